@@ -1,0 +1,19 @@
+# The engine: plain C++20 plus Eigen. Nothing else may be linked here (see docs/dev/architecture.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(harley_core STATIC
+  geometry/Predicates.cpp
+  mesh/Mesh.cpp
+  mesh/MeshValidity.cpp
+  mesh/GridConversion.cpp
+  triangulate/SpatialSort.cpp
+  triangulate/Inserter.cpp
+  triangulate/PointCloud.cpp
+  io/Lexer.cpp
+  io/AtomicFile.cpp
+  io/PointFile.cpp
+  io/GridFile.cpp
+)
+target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(harley_core PUBLIC Eigen3::Eigen)
+target_compile_features(harley_core PUBLIC cxx_std_20)

@@ -1,0 +1,104 @@
+#pragma once
+/// \file Mesh.h
+/// The one mesh structure of the engine: flat arrays, triangle-based adjacency, 32-bit ids.
+///
+/// Convention (drawn in docs/dev/architecture.md):
+///  - a triangle stores its vertices v[0], v[1], v[2] counter-clockwise;
+///  - n[i] is the neighbour across the edge OPPOSITE v[i], i.e. the edge (v[i+1], v[i+2]) (indices mod 3);
+///  - the unbounded outside is tiled by "ghost" triangles that have the infinite vertex kInfiniteVertex as
+///    one of their corners, one ghost per hull edge; so every real edge has a triangle on both sides and no
+///    neighbour is ever missing in a complete triangulation;
+///  - constraint flags are kept per triangle edge, and set on both sides of an edge;
+///  - every vertex keeps one incident triangle as a hint for walking round it.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geometry/Point.h"
+
+namespace harley {
+
+using VertexId = std::uint32_t;
+using TriangleId = std::uint32_t;
+
+/// "No such element" for any id.
+inline constexpr std::uint32_t kNoId = 0xFFFFFFFFu;
+/// The vertex at infinity, corner of every ghost triangle.
+inline constexpr VertexId kInfiniteVertex = 0xFFFFFFFEu;
+
+/// Index arithmetic on a triangle's corners.
+inline constexpr int next3(int i) { return i == 2 ? 0 : i + 1; }
+inline constexpr int prev3(int i) { return i == 0 ? 2 : i - 1; }
+
+struct Triangle {
+  std::array<VertexId, 3> v{kNoId, kNoId, kNoId};    ///< corners, counter-clockwise
+  std::array<TriangleId, 3> n{kNoId, kNoId, kNoId};  ///< n[i] lies across the edge opposite v[i]
+
+  bool hasInfinite() const { return v[0] == kInfiniteVertex || v[1] == kInfiniteVertex || v[2] == kInfiniteVertex; }
+  /// Position of vertex `x` in v[], or -1.
+  int indexOf(VertexId x) const { return v[0] == x ? 0 : v[1] == x ? 1 : v[2] == x ? 2 : -1; }
+  /// Position of neighbour `t` in n[], or -1.
+  int neighbourIndex(TriangleId t) const { return n[0] == t ? 0 : n[1] == t ? 1 : n[2] == t ? 2 : -1; }
+};
+
+class Mesh {
+ public:
+  Mesh() = default;
+
+  // ---- vertices ----
+  std::size_t vertexCount() const { return points_.size(); }
+  const Point2& point(VertexId v) const { return points_[v]; }
+  const std::vector<Point2>& points() const { return points_; }
+  VertexId addVertex(const Point2& p);
+  /// Moves a vertex (smoothing). The caller is responsible for keeping every incident cell positive.
+  void setPoint(VertexId v, const Point2& p) { points_[v] = p; }
+  /// A triangle incident to `v` (ghost or real), or kNoId for a vertex not yet in the triangulation.
+  TriangleId vertexTriangle(VertexId v) const { return v == kInfiniteVertex ? infiniteTriangle_ : vertexTriangle_[v]; }
+  void setVertexTriangle(VertexId v, TriangleId t) {
+    if (v == kInfiniteVertex) infiniteTriangle_ = t; else vertexTriangle_[v] = t;
+  }
+
+  // ---- triangles (real and ghost) ----
+  std::size_t triangleSlotCount() const { return triangles_.size(); }
+  const Triangle& triangle(TriangleId t) const { return triangles_[t]; }
+  Triangle& triangle(TriangleId t) { return triangles_[t]; }
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+  TriangleId addTriangle(VertexId a, VertexId b, VertexId c);
+  bool isGhost(TriangleId t) const { return triangles_[t].hasInfinite(); }
+  /// Number of real (finite) triangles: the cells.
+  std::size_t cellCount() const;
+
+  /// Makes t and u neighbours across t's edge it and u's edge iu.
+  void link(TriangleId t, int it, TriangleId u, int iu) {
+    triangles_[t].n[it] = u;
+    triangles_[u].n[iu] = t;
+  }
+
+  // ---- constraints ----
+  bool isConstrained(TriangleId t, int i) const { return (flags_[t] >> i) & 1u; }
+  /// Marks or clears the edge opposite corner i of t, on both of its sides.
+  void setConstrained(TriangleId t, int i, bool on);
+
+  void reserve(std::size_t vertices, std::size_t triangles);
+
+  /// Flips the edge opposite corner i of t (t and its neighbour must form a quadrilateral; no geometric check
+  /// here). After the flip, with t = (a, b, c) and the neighbour u = (c, b, d) across edge b-c, t becomes
+  /// (a, b, d) and u becomes (a, d, c). Constraint flags move with their edges; the flipped edge is free.
+  void flip(TriangleId t, int i);
+
+  /// Checks every invariant of the structure and of the geometry (exact orientation of every real cell,
+  /// neighbour symmetry, ghost layout, convex hull, vertex hints, constraint symmetry, Euler relation).
+  /// Returns true when all hold; otherwise false with a description in *why (if given).
+  bool isValid(std::string* why = nullptr) const;
+
+ private:
+  std::vector<Point2> points_;
+  std::vector<TriangleId> vertexTriangle_;
+  TriangleId infiniteTriangle_ = kNoId;
+  std::vector<Triangle> triangles_;
+  std::vector<std::uint8_t> flags_;  // bit i: edge opposite v[i] is constrained
+};
+
+}  // namespace harley

@@ -1,0 +1,26 @@
+#pragma once
+// Deterministic point-set generators for property tests and benchmarks.
+#include <cstdint>
+#include <vector>
+
+#include "geometry/Point.h"
+
+namespace harley::test {
+
+std::vector<Point2> uniformPoints(std::size_t n, std::uint64_t seed, double lo = 0.0, double hi = 1.0);
+/// Points in `clusters` Gaussian blobs of standard deviation `sigma` in the unit square.
+std::vector<Point2> gaussianClusters(std::size_t n, std::size_t clusters, double sigma, std::uint64_t seed);
+/// A side x side square lattice with unit spacing (every cell's four corners cocircular).
+std::vector<Point2> squareLattice(std::size_t side);
+/// n points exactly representable on (or rounded to nearest double on) a circle of radius r.
+std::vector<Point2> circlePoints(std::size_t n, double r);
+/// Points on a circle at the 8 exact lattice-like positions and integer Pythagorean triples: cocircular exactly.
+std::vector<Point2> exactCocircularPoints();
+/// `n` uniform points where every point appears `copies` times, shuffled.
+std::vector<Point2> withDuplicates(std::size_t n, int copies, std::uint64_t seed);
+/// Points spread over magnitudes 1e-12 .. 1e12 (log-uniform radius, random sign and angle).
+std::vector<Point2> logSpreadPoints(std::size_t n, std::uint64_t seed);
+/// Uniform points in the unit square translated by `offset` (1e9 loses most mantissa bits).
+std::vector<Point2> offsetPoints(std::size_t n, double offset, std::uint64_t seed);
+
+}  // namespace harley::test

@@ -1,0 +1,26 @@
+#pragma once
+// Locating the project's examples and the public data sets under ../shared/data, and reading the
+// delaunator fixtures (JSON arrays of [x, y]).
+#include <string>
+#include <vector>
+
+#include "geometry/Point.h"
+
+namespace harley::test {
+
+/// Absolute path of a file in the source tree (e.g. "examples/case1.input").
+std::string sourcePath(const std::string& relative);
+/// Absolute path of a file in ../shared/data beside the checkout (e.g. "delaunator-fixtures/ukraine.json").
+std::string sharedDataPath(const std::string& relative);
+/// A fresh, empty directory under the build tree for one test's files.
+std::string scratchDirectory(const std::string& testName);
+
+/// Reads a JSON array of [x, y] pairs; the numbers are parsed with strtod, so they are the exact doubles.
+std::vector<Point2> readJsonPoints(const std::string& path);
+/// The names of the delaunator fixtures.
+std::vector<std::string> delaunatorFixtures();
+
+std::string readFile(const std::string& path);
+void writeFile(const std::string& path, const std::string& text);
+
+}  // namespace harley::test
