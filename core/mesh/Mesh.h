@@ -66,6 +66,13 @@ class Mesh {
   Triangle& triangle(TriangleId t) { return triangles_[t]; }
   const std::vector<Triangle>& triangles() const { return triangles_; }
   TriangleId addTriangle(VertexId a, VertexId b, VertexId c);
+  /// Appends a fully formed triangle with its constraint flags, touching nothing else (the inserter wires
+  /// neighbours and vertex hints itself).
+  TriangleId appendTriangle(const Triangle& t, std::uint8_t flags) {
+    triangles_.push_back(t);
+    flags_.push_back(flags);
+    return static_cast<TriangleId>(triangles_.size() - 1);
+  }
   bool isGhost(TriangleId t) const { return triangles_[t].hasInfinite(); }
   /// Number of real (finite) triangles: the cells.
   std::size_t cellCount() const;
@@ -78,6 +85,9 @@ class Mesh {
 
   // ---- constraints ----
   bool isConstrained(TriangleId t, int i) const { return (flags_[t] >> i) & 1u; }
+  /// The raw flag byte of a triangle (bit i: edge opposite v[i] constrained).
+  std::uint8_t flags(TriangleId t) const { return flags_[t]; }
+  void setFlags(TriangleId t, std::uint8_t f) { flags_[t] = f; }
   /// Marks or clears the edge opposite corner i of t, on both of its sides.
   void setConstrained(TriangleId t, int i, bool on);
 

@@ -1,1 +1,325 @@
-// placeholder: being written
+#include "triangulate/Inserter.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "geometry/Predicates.h"
+
+namespace harley {
+
+namespace {
+
+// The four corners of the quadrilateral around the edge opposite corner i of t:
+// t = (a, b, c) with a at i, and d the corner of the neighbour u opposite the shared edge b-c.
+struct Quad {
+  VertexId a, b, c, d;
+};
+
+inline Quad quadAt(const Mesh& m, TriangleId t, int i) {
+  const Triangle& T = m.triangle(t);
+  const Triangle& U = m.triangle(T.n[i]);
+  return {T.v[i], T.v[next3(i)], T.v[prev3(i)], U.v[U.neighbourIndex(t)]};
+}
+
+// Swaps that involve the infinite vertex are structural, not a matter of taste: a hull edge (a real triangle
+// on one side) never swaps, and an edge between two ghosts swaps exactly when the swap creates a real,
+// strictly counter-clockwise triangle, which is what keeps the hull convex after a point is added outside.
+// Returns -1 when the quad is finite and the criterion must decide.
+inline int ghostRule(const Mesh& m, const Quad& q) {
+  if (q.a == kInfiniteVertex || q.d == kInfiniteVertex) return 0;
+  if (q.b == kInfiniteVertex) return orient2d(m.point(q.a), m.point(q.d), m.point(q.c)) > 0;
+  if (q.c == kInfiniteVertex) return orient2d(m.point(q.a), m.point(q.b), m.point(q.d)) > 0;
+  return -1;
+}
+
+// The largest angle of a triangle, computed as atan2(|cross|, dot) at the corner opposite the longest side:
+// accurate near 0 and near 180 degrees, where an arccos of a cosine is not.
+double maxAngle(const Point2& p0, const Point2& p1, const Point2& p2) {
+  const double l0 = (p1.x - p2.x) * (p1.x - p2.x) + (p1.y - p2.y) * (p1.y - p2.y);
+  const double l1 = (p2.x - p0.x) * (p2.x - p0.x) + (p2.y - p0.y) * (p2.y - p0.y);
+  const double l2 = (p0.x - p1.x) * (p0.x - p1.x) + (p0.y - p1.y) * (p0.y - p1.y);
+  const Point2 *apex, *u, *w;
+  if (l0 >= l1 && l0 >= l2) { apex = &p0; u = &p1; w = &p2; }
+  else if (l1 >= l2) { apex = &p1; u = &p2; w = &p0; }
+  else { apex = &p2; u = &p0; w = &p1; }
+  const double ux = u->x - apex->x, uy = u->y - apex->y, wx = w->x - apex->x, wy = w->y - apex->y;
+  return std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy);
+}
+
+// The same for a triangle given by vertex ids, evaluated in one canonical rotation (smallest id first) so
+// that a triangle always gets the very same rounded value whichever side asks. That makes every swap
+// decision a strict comparison of fixed numbers per triangle, which is what guarantees termination (the
+// sorted list of maximum angles decreases lexicographically) despite rounding.
+double maxAngle(const Mesh& m, VertexId x, VertexId y, VertexId z) {
+  if (y < x && y < z) return maxAngle(m.point(y), m.point(z), m.point(x));
+  if (z < x && z < y) return maxAngle(m.point(z), m.point(x), m.point(y));
+  return maxAngle(m.point(x), m.point(y), m.point(z));
+}
+
+// A swap must lower the larger maximum angle by more than this (radians, relative to pi) to be made, so
+// that rounding in the angles can never make two configurations swap back and forth.
+constexpr double kMinMaxTolerance = 1e-12;
+
+struct MaxMinPolicy {
+  static constexpr bool kBackwardPropagation = false;
+  static bool swap(const Mesh& m, TriangleId t, int i) {
+    const Quad q = quadAt(m, t, i);
+    const int g = ghostRule(m, q);
+    if (g >= 0) return g;
+    return incircle(m.point(q.a), m.point(q.b), m.point(q.c), m.point(q.d)) > 0;
+  }
+};
+
+struct MinMaxPolicy {
+  static constexpr bool kBackwardPropagation = true;
+  static bool swap(const Mesh& m, TriangleId t, int i) {
+    const Quad q = quadAt(m, t, i);
+    const int g = ghostRule(m, q);
+    if (g >= 0) return g;
+    const Point2 &a = m.point(q.a), &b = m.point(q.b), &c = m.point(q.c), &d = m.point(q.d);
+    // Only a strictly convex quadrilateral can take the other diagonal.
+    if (orient2d(a, b, d) <= 0 || orient2d(a, d, c) <= 0) return false;
+    const double before = std::max(maxAngle(m, q.a, q.b, q.c), maxAngle(m, q.d, q.c, q.b));
+    const double after = std::max(maxAngle(m, q.a, q.b, q.d), maxAngle(m, q.a, q.d, q.c));
+    return after < before - kMinMaxTolerance * before;
+  }
+};
+
+}  // namespace
+
+bool Inserter::shouldSwap(const Mesh& mesh, SwapCriterion criterion, TriangleId t, int i) {
+  if (mesh.isConstrained(t, i)) return false;
+  return criterion == SwapCriterion::MaxMin ? MaxMinPolicy::swap(mesh, t, i) : MinMaxPolicy::swap(mesh, t, i);
+}
+
+TriangleId Inserter::makeFirstTriangle(Mesh& mesh, VertexId a, VertexId b, VertexId c) {
+  const int o = orient2d(mesh.point(a), mesh.point(b), mesh.point(c));
+  assert(o != 0);
+  if (o < 0) std::swap(b, c);
+  // The real triangle R = (a, b, c) and one ghost outside each of its edges; a ghost (x, y, inf) stands
+  // outside the hull edge y -> x.
+  const TriangleId r = mesh.addTriangle(a, b, c);
+  const TriangleId gab = mesh.addTriangle(b, a, kInfiniteVertex);
+  const TriangleId gbc = mesh.addTriangle(c, b, kInfiniteVertex);
+  const TriangleId gca = mesh.addTriangle(a, c, kInfiniteVertex);
+  mesh.link(r, 2, gab, 2);
+  mesh.link(r, 0, gbc, 2);
+  mesh.link(r, 1, gca, 2);
+  mesh.link(gab, 0, gca, 1);
+  mesh.link(gab, 1, gbc, 0);
+  mesh.link(gbc, 1, gca, 0);
+  for (VertexId v : {a, b, c}) mesh.setVertexTriangle(v, r);
+  return r;
+}
+
+std::uint32_t Inserter::random() {
+  // xorshift32: the walk needs a cheap, not a good, source of randomness.
+  rng_ ^= rng_ << 13;
+  rng_ ^= rng_ >> 17;
+  rng_ ^= rng_ << 5;
+  return rng_;
+}
+
+namespace {
+
+// Where p lies relative to real triangle T given the three edge orientations o[k] (edge opposite corner k),
+// all known to be >= 0.
+Location classify(TriangleId t, const int o[3]) {
+  const int zeros = (o[0] == 0) + (o[1] == 0) + (o[2] == 0);
+  if (zeros == 0) return {Location::Kind::InTriangle, t, -1};
+  if (zeros == 1) return {Location::Kind::OnEdge, t, o[0] == 0 ? 0 : o[1] == 0 ? 1 : 2};
+  // On two edge lines: p is the corner those two edges share.
+  return {Location::Kind::OnVertex, t, o[0] != 0 ? 0 : o[1] != 0 ? 1 : 2};
+}
+
+}  // namespace
+
+Location Inserter::locate(const Point2& p, TriangleId start) {
+  const std::size_t slots = mesh_.triangleSlotCount();
+  TriangleId t = start < slots ? start : 0;
+  TriangleId previous = kNoId;
+  if (mesh_.isGhost(t)) {
+    // Step onto the real side; the hull edge is tested like any other, since p may lie beyond it.
+    t = mesh_.triangle(t).n[mesh_.triangle(t).indexOf(kInfiniteVertex)];
+  }
+  // A remembering stochastic walk terminates with probability one; the cap only guards against bad luck
+  // on pathological meshes, where a linear scan is still correct.
+  const std::size_t maxSteps = 4 * slots + 64;
+  for (std::size_t step = 0; step < maxSteps; ++step) {
+    const Triangle& T = mesh_.triangle(t);
+    const std::uint32_t first = static_cast<std::uint32_t>((std::uint64_t(random()) * 3) >> 32);
+    int o[3] = {1, 1, 1};
+    bool moved = false;
+    for (int j = 0; j < 3; ++j) {
+      const int k = (int(first) + j) % 3;
+      if (T.n[k] == previous) continue;  // p is strictly on this side of the edge we came through
+      o[k] = orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), p);
+      if (o[k] < 0) {
+        previous = t;
+        t = T.n[k];
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) return classify(t, o);
+    if (mesh_.isGhost(t)) return {Location::Kind::Outside, t, mesh_.triangle(t).indexOf(kInfiniteVertex)};
+  }
+  return scanLocate(p);
+}
+
+Location Inserter::scanLocate(const Point2& p) {
+  const std::size_t slots = mesh_.triangleSlotCount();
+  for (TriangleId t = 0; t < slots; ++t) {
+    const Triangle& T = mesh_.triangle(t);
+    if (T.hasInfinite()) continue;
+    int o[3];
+    bool inside = true;
+    for (int k = 0; k < 3 && inside; ++k) {
+      o[k] = orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), p);
+      inside = o[k] >= 0;
+    }
+    if (inside) return classify(t, o);
+  }
+  for (TriangleId t = 0; t < slots; ++t) {
+    const Triangle& T = mesh_.triangle(t);
+    const int g = T.indexOf(kInfiniteVertex);
+    if (g < 0) continue;
+    // The ghost (x, y, inf) stands outside hull edge y -> x: p is beyond it when y, x, p turn clockwise.
+    if (orient2d(mesh_.point(T.v[prev3(g)]), mesh_.point(T.v[next3(g)]), p) < 0)
+      return {Location::Kind::Outside, t, g};
+  }
+  assert(false && "point not found: the mesh is invalid");
+  return {};
+}
+
+Inserter::Result Inserter::insert(const Point2& p, TriangleId start) { return insertAt(p, locate(p, start)); }
+
+Inserter::Result Inserter::insertAt(const Point2& p, const Location& where) {
+  if (where.kind == Location::Kind::OnVertex) {
+    return {mesh_.triangle(where.triangle).v[where.index], true, where.triangle};
+  }
+  const VertexId q = mesh_.addVertex(p);
+  suspects_.clear();
+  if (where.kind == Location::Kind::OnEdge) {
+    splitEdge(where.triangle, where.index, q);
+  } else {
+    splitTriangle(where.triangle, q);
+  }
+  if (criterion_ == SwapCriterion::MaxMin) {
+    restore<MaxMinPolicy>();
+  } else {
+    restore<MinMaxPolicy>();
+  }
+  return {q, false, mesh_.vertexTriangle(q)};
+}
+
+TriangleId Inserter::splitTriangle(TriangleId t, VertexId q) {
+  // The three new triangles are the old one with corner k replaced by q (k = 0, 1, 2); the first reuses t.
+  // Triangle k keeps the old neighbour across the edge opposite corner k, and meets triangle m across its
+  // edge m.
+  const Triangle old = mesh_.triangle(t);
+  const std::uint8_t oldFlags = mesh_.flags(t);
+  TriangleId ids[3] = {t, mesh_.appendTriangle(old, 0), mesh_.appendTriangle(old, 0)};
+  for (int k = 0; k < 3; ++k) {
+    Triangle& T = mesh_.triangle(ids[k]);
+    T.v = old.v;
+    T.v[k] = q;
+    for (int m = 0; m < 3; ++m) T.n[m] = m == k ? old.n[k] : ids[m];
+    mesh_.setFlags(ids[k], static_cast<std::uint8_t>(oldFlags & (1u << k)));
+  }
+  for (int k = 1; k < 3; ++k) {
+    Triangle& N = mesh_.triangle(old.n[k]);
+    N.n[N.neighbourIndex(t)] = ids[k];
+  }
+  // Triangle next3(k) still holds the old corner k.
+  for (int k = 0; k < 3; ++k) mesh_.setVertexTriangle(old.v[k], ids[next3(k)]);
+  mesh_.setVertexTriangle(q, ids[0]);
+  for (int k = 0; k < 3; ++k) suspects_.push_back({ids[k], k});
+  return ids[0];
+}
+
+TriangleId Inserter::splitEdge(TriangleId t, int i, VertexId q) {
+  // t = (a, b, c) with a at i and u = (d, c, b) with d at j, sharing edge b-c on which q lies. Afterwards:
+  //   t  = (a, b, q)   t2 = (a, q, c)   u = (d, c, q)   u2 = (d, q, b)
+  // each keeping its corners' positions, so the edge opposite a given position keeps its old neighbour.
+  const TriangleId u = mesh_.triangle(t).n[i];
+  const Triangle T = mesh_.triangle(t);
+  const Triangle U = mesh_.triangle(u);
+  const int j = U.neighbourIndex(t);
+  const int i1 = next3(i), i2 = prev3(i), j1 = next3(j), j2 = prev3(j);
+  const std::uint8_t tf = mesh_.flags(t), uf = mesh_.flags(u);
+  const std::uint8_t split = (tf >> i) & 1u;  // a constrained edge stays constrained in both halves
+
+  const TriangleId t2 = mesh_.appendTriangle(T, 0);
+  const TriangleId u2 = mesh_.appendTriangle(U, 0);
+  Triangle& tNew = mesh_.triangle(t);
+  Triangle& tSecond = mesh_.triangle(t2);
+  Triangle& uNew = mesh_.triangle(u);
+  Triangle& uSecond = mesh_.triangle(u2);
+  tNew.v[i2] = q;
+  tSecond.v[i1] = q;
+  uNew.v[j2] = q;
+  uSecond.v[j1] = q;
+  tNew.n[i] = u2;
+  tNew.n[i1] = t2;
+  tNew.n[i2] = T.n[i2];
+  tSecond.n[i] = u;
+  tSecond.n[i1] = T.n[i1];
+  tSecond.n[i2] = t;
+  uNew.n[j] = t2;
+  uNew.n[j1] = u2;
+  uNew.n[j2] = U.n[j2];
+  uSecond.n[j] = t;
+  uSecond.n[j1] = U.n[j1];
+  uSecond.n[j2] = u;
+  {
+    Triangle& N = mesh_.triangle(T.n[i1]);
+    N.n[N.neighbourIndex(t)] = t2;
+  }
+  {
+    Triangle& N = mesh_.triangle(U.n[j1]);
+    N.n[N.neighbourIndex(u)] = u2;
+  }
+  mesh_.setFlags(t, static_cast<std::uint8_t>((tf & (1u << i2)) | (split << i)));
+  mesh_.setFlags(t2, static_cast<std::uint8_t>((tf & (1u << i1)) | (split << i)));
+  mesh_.setFlags(u, static_cast<std::uint8_t>((uf & (1u << j2)) | (split << j)));
+  mesh_.setFlags(u2, static_cast<std::uint8_t>((uf & (1u << j1)) | (split << j)));
+
+  mesh_.setVertexTriangle(T.v[i2], t2);  // c left t
+  mesh_.setVertexTriangle(T.v[i1], t);   // b left u
+  mesh_.setVertexTriangle(q, t);
+  suspects_.push_back({t, i2});
+  suspects_.push_back({t2, i1});
+  suspects_.push_back({u, j2});
+  suspects_.push_back({u2, j1});
+  if (criterion_ == SwapCriterion::MinMax) {
+    // The four new edges at q are not final under MinMax (the split edge's halves can be swapped away).
+    suspects_.push_back({t, i});
+    suspects_.push_back({t, i1});
+    suspects_.push_back({u, j});
+    suspects_.push_back({u, j1});
+  }
+  return t;
+}
+
+template <class Policy>
+void Inserter::restore() {
+  while (!suspects_.empty()) {
+    const auto [t, i] = suspects_.back();
+    suspects_.pop_back();
+    if (mesh_.isConstrained(t, i) || !Policy::swap(mesh_, t, i)) continue;
+    const TriangleId u = mesh_.triangle(t).n[i];
+    const int j = mesh_.triangle(u).neighbourIndex(t);
+    mesh_.flip(t, i);
+    ++swaps_;
+    // After the flip t = (a, b, d) and u = (d, c, a): the edges b-d (t, i) and d-c (u, j-1) face a.
+    suspects_.push_back({t, i});
+    suspects_.push_back({u, prev3(j)});
+    if constexpr (Policy::kBackwardPropagation) {
+      suspects_.push_back({t, prev3(i)});  // a-b
+      suspects_.push_back({u, j});         // c-a
+    }
+  }
+}
+
+}  // namespace harley

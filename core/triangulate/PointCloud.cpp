@@ -1,1 +1,72 @@
-// placeholder: being written
+#include <cmath>
+#include <numeric>
+
+#include "geometry/Predicates.h"
+#include "triangulate/Inserter.h"
+#include "triangulate/SpatialSort.h"
+#include "triangulate/Triangulation.h"
+#include "util/Errors.h"
+
+namespace harley {
+
+namespace {
+
+std::vector<std::uint32_t> insertionOrder(std::span<const Point2> points, InsertionOrder order) {
+  if (order == InsertionOrder::Spatial) return brioOrder(points);
+  std::vector<std::uint32_t> identity(points.size());
+  std::iota(identity.begin(), identity.end(), 0u);
+  return identity;
+}
+
+// Positions (in `order`) of the first three points that span a triangle: the first point, the first one
+// different from it, and the first one off their line. Throws when there is none.
+std::array<std::size_t, 3> firstTriangle(std::span<const Point2> points, const std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  const Point2& p0 = points[order[0]];
+  std::size_t k1 = 1;
+  while (k1 < n && points[order[k1]] == p0) ++k1;
+  if (k1 == n) throw GeometryError("cannot triangulate: all " + std::to_string(n) + " points are the same point");
+  const Point2& p1 = points[order[k1]];
+  std::size_t k2 = k1 + 1;
+  while (k2 < n && orient2d(p0, p1, points[order[k2]]) == 0) ++k2;
+  if (k2 == n) throw GeometryError("cannot triangulate: all " + std::to_string(n) + " points lie on one straight line");
+  return {0, k1, k2};
+}
+
+}  // namespace
+
+PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points, const TriangulationOptions& options) {
+  const std::size_t n = points.size();
+  if (n >= kInfiniteVertex) throw GeometryError("too many points for 32-bit vertex ids");
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(points[k].x) || !std::isfinite(points[k].y))
+      throw GeometryError("point " + std::to_string(k + 1) + " has a coordinate that is not a finite number");
+  }
+  if (n < 3) throw GeometryError("cannot triangulate fewer than 3 points (got " + std::to_string(n) + ")");
+
+  const std::vector<std::uint32_t> order = insertionOrder(points, options.order);
+  const auto first = firstTriangle(points, order);
+
+  PointCloudTriangulation result;
+  result.vertexOfInput.assign(n, kNoId);
+  Mesh& mesh = result.mesh;
+  mesh.reserve(n, 2 * n + 16);
+  for (std::size_t k : first) result.vertexOfInput[order[k]] = mesh.addVertex(points[order[k]]);
+  TriangleId hint = Inserter::makeFirstTriangle(mesh, 0, 1, 2);
+
+  Inserter inserter(mesh, options.criterion);
+  ProgressTicker ticker(options.observer, "Inserting points", n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t index = order[k];
+    if (result.vertexOfInput[index] != kNoId) continue;  // one of the first triangle's corners
+    const Inserter::Result r = inserter.insert(points[index], hint);
+    result.vertexOfInput[index] = r.vertex;
+    result.duplicateCount += r.duplicate ? 1 : 0;
+    hint = r.triangle;
+    ticker.tick(k);
+  }
+  ticker.finish();
+  return result;
+}
+
+}  // namespace harley

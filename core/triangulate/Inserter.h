@@ -1,0 +1,78 @@
+#pragma once
+/// \file Inserter.h
+/// The one insertion-and-swapping mechanism of the engine (manual 2.1.3): locate a point by walking, split
+/// the triangle (3 ways) or edge (4 ways) it falls in, then swap suspect edges until the swap criterion
+/// holds everywhere. The criterion is a policy: MaxMin swaps with forward propagation only (edges made
+/// incident to the new point are final), MinMax re-examines all four outer edges of every swapped
+/// quadrilateral (forward and backward propagation), because its swaps do not have that property.
+///
+/// Works on a Mesh with ghost triangles: a point outside the hull is inserted into the ghost of a hull edge
+/// it sees, and the ghost-aware test of each criterion restores convexity of the hull.
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/Mesh.h"
+#include "triangulate/SwapCriterion.h"
+
+namespace harley {
+
+/// Where a point lies relative to the triangulation.
+struct Location {
+  enum class Kind {
+    InTriangle,  ///< strictly inside real triangle `triangle`
+    OnEdge,      ///< in the relative interior of the edge opposite corner `index` of real triangle `triangle`
+    OnVertex,    ///< equal to corner `index` of `triangle`
+    Outside,     ///< strictly outside the hull, beyond the real edge of ghost triangle `triangle`
+  };
+  Kind kind = Kind::InTriangle;
+  TriangleId triangle = kNoId;
+  int index = -1;
+};
+
+class Inserter {
+ public:
+  Inserter(Mesh& mesh, SwapCriterion criterion) : mesh_(mesh), criterion_(criterion) {}
+
+  /// Builds the first triangle and its three ghosts on three vertices already added to an otherwise empty
+  /// mesh; they must not be collinear (any orientation). Returns the real triangle.
+  static TriangleId makeFirstTriangle(Mesh& mesh, VertexId a, VertexId b, VertexId c);
+
+  /// Finds p by a remembering stochastic visibility walk from `start` (any live triangle; ghosts are left at
+  /// once). The random choice of the first edge to test makes the walk terminate on non-Delaunay meshes too
+  /// (where a deterministic walk can cycle); a walk that still runs too long falls back to a scan.
+  Location locate(const Point2& p, TriangleId start);
+
+  struct Result {
+    VertexId vertex = kNoId;        ///< the new vertex, or the existing one p coincides with
+    bool duplicate = false;         ///< p was an existing vertex: nothing changed
+    TriangleId triangle = kNoId;    ///< a triangle incident to `vertex`: a good start for the next walk
+  };
+  /// Inserts p (locating it from `start`) and restores the criterion.
+  Result insert(const Point2& p, TriangleId start);
+  /// Inserts p at a known location (from locate()).
+  Result insertAt(const Point2& p, const Location& where);
+
+  /// Number of swaps performed so far (for tests and benchmarks).
+  std::uint64_t swapCount() const { return swaps_; }
+
+  /// True when the edge opposite corner i of t should be swapped under `criterion` (ghost-aware). Used by
+  /// the mechanism and by tests checking that a mesh is locally optimal.
+  static bool shouldSwap(const Mesh& mesh, SwapCriterion criterion, TriangleId t, int i);
+
+ private:
+  template <class Policy>
+  void restore();
+  TriangleId splitTriangle(TriangleId t, VertexId q);
+  TriangleId splitEdge(TriangleId t, int i, VertexId q);
+  Location scanLocate(const Point2& p);
+  std::uint32_t random();
+
+  Mesh& mesh_;
+  SwapCriterion criterion_;
+  std::vector<std::pair<TriangleId, int>> suspects_;  // edges to examine, as (triangle, corner opposite)
+  std::uint32_t rng_ = 0x9E3779B9u;
+  std::uint64_t swaps_ = 0;
+};
+
+}  // namespace harley
