@@ -1,0 +1,16 @@
+#pragma once
+// Runs the case a command line asks for and prints what HARLEY printed.
+#include <iosfwd>
+
+#include "CommandLine.h"
+
+namespace harley::cli {
+
+/// Exit codes: 0 success, 1 bad input or failed output, 2 usage error or a capability not available yet.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInputError = 1;
+inline constexpr int kExitUsage = 2;
+
+int runCommandLine(const CommandLine& cl, std::ostream& out, std::ostream& err);
+
+}  // namespace harley::cli

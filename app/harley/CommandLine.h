@@ -1,0 +1,40 @@
+#pragma once
+// The manual's command line (section 1.2), upper- and lower-case forms, plus the few options of our own.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "triangulate/Triangulation.h"
+
+namespace harley::cli {
+
+/// A command line the program cannot act on; the message names the offending argument.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CommandLine {
+  std::string inputPoints;        ///< -i
+  std::string outputGrid = "grid.dat";  ///< -o / -og (the manual's default)
+  std::string inputGrid;          ///< -ig
+  std::string inputSolution;      ///< -is
+  std::string outputSolution = "soln.new";  ///< -os
+  bool outputSolutionGiven = false;
+  bool minmax = false;            ///< -minmax
+  bool partition = false;         ///< -p
+  bool adapt = false;             ///< -a
+  std::optional<int> refineMeasure;  ///< -r ival (1..10; the manual's default is 6)
+  InsertionOrder order = InsertionOrder::Spatial;  ///< --order spatial|file
+  bool help = false;
+  bool version = false;
+};
+
+/// Parses argv[1..]. Throws UsageError for an unknown flag, a flag missing its value, or a bad value.
+CommandLine parseCommandLine(const std::vector<std::string>& args);
+
+/// The usage block, laid out as the manual's.
+std::string usageText();
+
+}  // namespace harley::cli
