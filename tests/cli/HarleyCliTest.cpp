@@ -1,0 +1,181 @@
+// The `harley` program as a user runs it: the manual's flags and screen output, exit codes, and what is (and
+// is not) left on disk, checked through the files it writes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "io/GridFile.h"
+#include "io/PointFile.h"
+#include "support/Generators.h"
+#include "support/TestData.h"
+
+namespace harley {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int exitCode = -1;
+  std::string out;  // standard output and standard error together, in order
+};
+
+// Runs harley with `args` in directory `dir`, standard input from /dev/null.
+Run harley(const std::string& dir, const std::string& args) {
+  const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' " + args + " </dev/null 2>&1";
+  Run run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  char buffer[4096];
+  std::size_t got;
+  while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, got);
+  const int status = pclose(pipe);
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string example() { return test::sourcePath("examples/case1.input"); }
+
+std::size_t hullSize(const Grid& g) { return g.curveStart.back(); }
+
+TEST(HarleyCli, Case1PrintsWhatTheManualShowsAndWritesAValidGrid) {
+  const std::string dir = test::scratchDirectory("cli_case1");
+  const Run r = harley(dir, "-i '" + example() + "' -o case1.grid");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("You have chosen a Max-Min triangulation"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Reading curve 1 Number of points 500"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Number of unreachable cells was: 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Grid write complete"), std::string::npos) << r.out;
+
+  // The counts printed are those of the file, and obey the Euler relation for a convex hull of h points.
+  const Grid g = readGridFile(dir + "/case1.grid");
+  const std::size_t n = g.points.size(), h = hullSize(g);
+  EXPECT_EQ(n, 500u);
+  EXPECT_EQ(g.cellCount, 2 * n - h - 2);
+  EXPECT_EQ(g.edgeVertices.size(), 3 * n - h - 3);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("Number of cells (\\d+)")));
+  EXPECT_EQ(std::stoul(m[1]), g.cellCount);
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("Number of edges (\\d+)")));
+  EXPECT_EQ(std::stoul(m[1]), g.edgeVertices.size());
+  // The grid holds exactly the input's points.
+  const PointInput input = readPointFile(example());
+  auto sorted = [](std::vector<Point2> p) {
+    std::sort(p.begin(), p.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    return p;
+  };
+  EXPECT_EQ(sorted(g.points), sorted(input.interior));
+}
+
+TEST(HarleyCli, UpperCaseFlagsMinMaxAndTheOgSynonym) {
+  const std::string dir = test::scratchDirectory("cli_flags");
+  Run r = harley(dir, "-I '" + example() + "' -OG upper.grid -MINMAX");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("You have chosen a Min-Max triangulation"), std::string::npos) << r.out;
+  EXPECT_NO_THROW(readGridFile(dir + "/upper.grid"));
+  r = harley(dir, "-i '" + example() + "' -og lower.grid -minmax --order file");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  // MinMax and MaxMin triangulate the same hull: the same counts, other edges.
+  const Grid a = readGridFile(dir + "/lower.grid");
+  r = harley(dir, "-i '" + example() + "' -O maxmin.grid");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const Grid b = readGridFile(dir + "/maxmin.grid");
+  EXPECT_EQ(a.cellCount, b.cellCount);
+  EXPECT_NE(a.edgeVertices, b.edgeVertices);
+}
+
+TEST(HarleyCli, WritesGridDatByDefault) {
+  const std::string dir = test::scratchDirectory("cli_default");
+  const Run r = harley(dir, "-i '" + example() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir + "/grid.dat"));
+}
+
+TEST(HarleyCli, HelpVersionAndUsage) {
+  const std::string dir = test::scratchDirectory("cli_help");
+  Run r = harley(dir, "--help");
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* flag : {"-i [-I]", "-o [-O, -og]", "-ig [-IG]", "-is [-IS]", "-os [-OS]", "-minmax [-MINMAX]",
+                           "-p [-partition]", "-a [-adapt]", "-r ival [-refine ival]", "Density Divided Difference"})
+    EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
+  r = harley(dir, "-h");
+  EXPECT_EQ(r.exitCode, 0);
+  r = harley(dir, "--version");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("harley"), std::string::npos);
+  r = harley(dir, "");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.out.find("harley usage"), std::string::npos);
+}
+
+TEST(HarleyCli, LaterCapabilitiesAreRefusedClearlyWithExitCode2AndNoOutput) {
+  const std::string dir = test::scratchDirectory("cli_unavailable");
+  const std::string in = " -i '" + example() + "' -o out.grid";
+  for (const std::string flags : {"-a", "-adapt", "-A", "-p", "-partition", "-P", "-r 3", "-refine 6", "-R 1",
+                                  "-ig g.grid", "-IG g.grid", "-is q.1", "-IS q.1", "-os q.new", "-OS q.new"}) {
+    const Run r = harley(dir, flags + in);
+    EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
+    EXPECT_NE(r.out.find("not available yet"), std::string::npos) << flags << ": " << r.out;
+    EXPECT_FALSE(fs::exists(dir + "/out.grid")) << flags;
+  }
+  // Curves in the input (Cases 2 and 3) are refused the same way.
+  test::writeFile(dir + "/curves.input", "1\n3\n0 0\n1 0\n0 1\n");
+  const Run r = harley(dir, "-i curves.input -o out.grid");
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("not available yet"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/out.grid"));
+}
+
+TEST(HarleyCli, UsageErrorsExitWith2) {
+  const std::string dir = test::scratchDirectory("cli_usage");
+  for (const std::string args : {"-q", "-i", "-i x -o", "-r", "-r 11 -i x", "-r six -i x", "--order sideways -i x", "-o x"}) {
+    const Run r = harley(dir, args);
+    EXPECT_EQ(r.exitCode, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find("harley: "), std::string::npos) << args;
+  }
+}
+
+TEST(HarleyCli, BadInputGivesFileLineMessageExit1AndLeavesAnExistingOutputAlone) {
+  const std::string dir = test::scratchDirectory("cli_bad_input");
+  test::writeFile(dir + "/out.grid", "precious\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"0\n3\n0 0\n1 zero\n0 1\n", "bad.input:4:"},
+      {"0\n4\n0 0\n1 0\n0 1\n", "bad.input:"},
+      {"0\n1000000000000\n0 0\n", "bad.input:2:"},
+      {"0\n5\n0 0\n1 1\n2 2\n3 3\n4 4\n", "straight line"},
+      {"0\n3\n1 1\n1 1\n1 1\n", "same point"},
+      {"", "bad.input"},
+  };
+  for (const auto& [text, expected] : cases) {
+    test::writeFile(dir + "/bad.input", text);
+    const Run r = harley(dir, "-i bad.input -o out.grid");
+    EXPECT_EQ(r.exitCode, 1) << text << r.out;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << "expected \"" << expected << "\" in: " << r.out;
+    EXPECT_EQ(test::readFile(dir + "/out.grid"), "precious\n");
+  }
+  const Run r = harley(dir, "-i does-not-exist.input -o out.grid");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.out.find("does-not-exist.input"), std::string::npos) << r.out;
+}
+
+TEST(HarleyCli, UnwritableOutputIsAnErrorNotACrash) {
+  const std::string dir = test::scratchDirectory("cli_unwritable");
+  const Run r = harley(dir, "-i '" + example() + "' -o no/such/dir/out.grid");
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("no/such/dir/out.grid"), std::string::npos) << r.out;
+}
+
+TEST(HarleyCli, DuplicatesAreMergedAndReported) {
+  const std::string dir = test::scratchDirectory("cli_duplicates");
+  test::writeFile(dir + "/dup.input", "0\n0\n0 0\n1 0\n0 1\n1 0\n1 1\n0 0\n");
+  const Run r = harley(dir, "-i dup.input -o dup.grid");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("Merged 2 duplicate points"), std::string::npos) << r.out;
+  EXPECT_EQ(readGridFile(dir + "/dup.grid").points.size(), 4u);
+}
+
+}  // namespace
+}  // namespace harley
