@@ -54,12 +54,17 @@ PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points, co
   for (std::size_t k : first) result.vertexOfInput[order[k]] = mesh.addVertex(points[order[k]]);
   TriangleId hint = Inserter::makeFirstTriangle(mesh, 0, 1, 2);
 
+  // Gathering the points in insertion order first turns the insertion loop's reads into a sequential scan;
+  // the gather's own reads are independent of each other, so the memory system overlaps their misses.
+  std::vector<Point2> ordered(n);
+  for (std::size_t k = 0; k < n; ++k) ordered[k] = points[order[k]];
+
   Inserter inserter(mesh, options.criterion);
   ProgressTicker ticker(options.observer, "Inserting points", n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t index = order[k];
     if (result.vertexOfInput[index] != kNoId) continue;  // one of the first triangle's corners
-    const Inserter::Result r = inserter.insert(points[index], hint);
+    const Inserter::Result r = inserter.insert(ordered[k], hint);
     result.vertexOfInput[index] = r.vertex;
     result.duplicateCount += r.duplicate ? 1 : 0;
     hint = r.triangle;

@@ -53,33 +53,140 @@ void hilbertRecurse(Item* first, Item* last) {
 
 void sortItems(Item* first, Item* last) { hilbertRecurse<0, true, true>(first, last); }
 
+
+// Position along a Hilbert curve of order kOrder (a 2^kOrder square grid) of the cell (x, y). At each level
+// the quadrant's digit is appended and the frame turned so that the sub-curve is in standard position; the
+// turn is done with masks rather than branches, which the quadrant sequence would make unpredictable.
+constexpr int kOrder = 14;
+constexpr std::uint32_t kCells = 1u << kOrder;
+
+std::uint32_t hilbertKey(std::uint32_t x, std::uint32_t y) {
+  std::uint32_t key = 0;
+  for (std::uint32_t s = kCells >> 1; s > 0; s >>= 1) {
+    const std::uint32_t rx = (x & s) ? 1u : 0u;
+    const std::uint32_t ry = (y & s) ? 1u : 0u;
+    key += s * s * ((3u * rx) ^ ry);
+    // When ry == 0: reflect if rx == 1, then swap x and y.
+    const std::uint32_t reflect = 0u - (rx & (ry ^ 1u));  // all ones when reflecting
+    x ^= reflect & (kCells - 1);
+    y ^= reflect & (kCells - 1);
+    const std::uint32_t swap = 0u - (ry ^ 1u);
+    const std::uint32_t t = (x ^ y) & swap;
+    x ^= t;
+    y ^= t;
+  }
+  return key;
+}
+
+struct Keyed {
+  std::uint32_t key;
+  std::uint32_t index;
+};
+
+// Least-significant-digit radix sort on the 32-bit key, 8 bits a pass: linear time, and stable.
+void radixSort(std::vector<Keyed>& items) {
+  std::vector<Keyed> scratch(items.size());
+  for (int shift = 0; shift < 32; shift += 8) {
+    std::size_t count[257] = {};
+    for (const Keyed& k : items) ++count[((k.key >> shift) & 0xFFu) + 1];
+    if (count[1 + ((items.empty() ? 0 : items[0].key >> shift) & 0xFFu)] == items.size()) continue;  // one bucket
+    for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
+    for (const Keyed& k : items) scratch[count[(k.key >> shift) & 0xFFu]++] = k;
+    items.swap(scratch);
+  }
+}
+
+// Maps coordinates onto the Hilbert grid over a bounding box, one scale for both axes so the cells are
+// square; the half-differences keep the span finite for the widest double ranges.
+class GridMap {
+ public:
+  template <class Range>
+  explicit GridMap(const Range& pointsInBox) {
+    bool first = true;
+    double maxX = 0.0, maxY = 0.0;
+    for (const Point2& q : pointsInBox) {
+      if (first) {
+        minX_ = maxX = q.x;
+        minY_ = maxY = q.y;
+        first = false;
+      }
+      minX_ = std::min(minX_, q.x);
+      maxX = std::max(maxX, q.x);
+      minY_ = std::min(minY_, q.y);
+      maxY = std::max(maxY, q.y);
+    }
+    const double span = std::max(0.5 * maxX - 0.5 * minX_, 0.5 * maxY - 0.5 * minY_);
+    scale_ = span > 0.0 ? double(kCells - 1) / (2.0 * span) : 0.0;
+  }
+  std::uint32_t key(const Point2& q) const {
+    const auto gx = static_cast<std::uint32_t>(std::min(double(kCells - 1), (q.x - minX_) * scale_));
+    const auto gy = static_cast<std::uint32_t>(std::min(double(kCells - 1), (q.y - minY_) * scale_));
+    return hilbertKey(gx, gy);
+  }
+
+ private:
+  double minX_ = 0.0, minY_ = 0.0, scale_ = 0.0;
+};
+
+// Items that share their whole key (points crowded into one grid cell, as in a cluster inside a huge
+// spread) are ordered by the median-split recursion, which adapts to any distribution.
+void orderCrowdedCells(std::span<const Point2> points, std::vector<Keyed>& items) {
+  constexpr std::size_t kCrowdedCell = 32;
+  std::vector<Item> crowd;
+  for (std::size_t k = 0, end; k < items.size(); k = end) {
+    end = k + 1;
+    while (end < items.size() && items[end].key == items[k].key) ++end;
+    if (end - k < kCrowdedCell) continue;
+    crowd.resize(end - k);
+    for (std::size_t m = k; m < end; ++m) crowd[m - k] = {points[items[m].index].x, points[items[m].index].y, items[m].index};
+    sortItems(crowd.data(), crowd.data() + crowd.size());
+    for (std::size_t m = k; m < end; ++m) items[m].index = crowd[m - k].index;
+  }
+}
+
+// splitmix64 finaliser: a well-mixed hash of a point's index, from which its BRIO round is drawn.
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 }  // namespace
 
 void hilbertSort(std::span<const Point2> points, std::span<std::uint32_t> indices) {
-  std::vector<Item> items(indices.size());
-  for (std::size_t k = 0; k < indices.size(); ++k) items[k] = {points[indices[k]].x, points[indices[k]].y, indices[k]};
-  sortItems(items.data(), items.data() + items.size());
+  if (indices.size() < 2) return;
+  std::vector<Point2> selected(indices.size());
+  for (std::size_t k = 0; k < indices.size(); ++k) selected[k] = points[indices[k]];
+  const GridMap grid(selected);
+  std::vector<Keyed> items(indices.size());
+  for (std::size_t k = 0; k < indices.size(); ++k) items[k] = {grid.key(selected[k]), indices[k]};
+  radixSort(items);
+  orderCrowdedCells(points, items);
   for (std::size_t k = 0; k < indices.size(); ++k) indices[k] = items[k].index;
 }
 
 std::vector<std::uint32_t> brioOrder(std::span<const Point2> points, std::uint64_t seed) {
+  // Each point draws its round at random: the last round with probability 7/8, the one before with 7/64,
+  // and so on (three random bits a round), which is the BRIO's geometric sampling. The round goes into the
+  // top bits of the sort key and the Hilbert position into the low ones, so one radix sort over keys
+  // computed in input order (sequential memory access) yields every round sorted along the curve.
+  constexpr int kRoundBits = 32 - 2 * kOrder;
+  constexpr std::uint32_t kLastRound = (1u << kRoundBits) - 1;
   const std::size_t n = points.size();
-  std::vector<Item> items(n);
-  for (std::size_t k = 0; k < n; ++k) items[k] = {points[k].x, points[k].y, static_cast<std::uint32_t>(k)};
-  std::mt19937_64 rng(seed);
-  std::shuffle(items.begin(), items.end(), rng);
-
-  // Rounds from the end: the last (largest) round holds 7/8 of what remains, and so on down to a first
-  // round small enough to sort in one piece.
-  constexpr double kRatio = 0.125;
-  constexpr std::size_t kSmallestRound = 64;
-  std::size_t end = n;
-  while (end > 0) {
-    std::size_t begin = end > kSmallestRound ? static_cast<std::size_t>(double(end) * kRatio) : 0;
-    if (begin < kSmallestRound) begin = 0;
-    sortItems(items.data() + begin, items.data() + end);
-    end = begin;
+  const GridMap grid(points);
+  std::vector<Keyed> items(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint64_t bits = mix(seed ^ (std::uint64_t(k) * 0xD1B54A32D192ED03ull));
+    std::uint32_t round = kLastRound;
+    while (round > 0 && (bits & 7u) == 0) {
+      --round;
+      bits >>= 3;
+    }
+    items[k] = {(round << (2 * kOrder)) | grid.key(points[k]), static_cast<std::uint32_t>(k)};
   }
+  radixSort(items);
+  orderCrowdedCells(points, items);
   std::vector<std::uint32_t> order(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = items[k].index;
   return order;
