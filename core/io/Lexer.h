@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace harley {
 
@@ -18,11 +19,16 @@ class Lexer {
 
   /// True when only separators and comments remain.
   bool atEnd();
-  /// Line of the next token (or of the end of the text).
+  /// Line of the next token; at the end of the text, the line of the last token (where the data stop).
   std::size_t line();
   /// Bytes not yet consumed: an upper bound for how many numbers can still follow (used to refuse counts
   /// the file cannot hold before allocating anything).
   std::size_t remainingBytes() const { return text_.size() - pos_; }
+  /// An upper bound for how many records of `numbersPerRecord` numbers the rest of the text can hold: every
+  /// number needs at least one character and one separator before it.
+  std::size_t maxRecords(std::size_t numbersPerRecord) const {
+    return (remainingBytes() + 1) / (2 * numbersPerRecord);
+  }
 
   /// Reads a non-negative integer count; throws InputError naming `what` if the next token is missing or is
   /// not a non-negative integer no larger than `maxValue`.
@@ -32,18 +38,86 @@ class Lexer {
   /// Reads an integer (may be negative); throws InputError naming `what` otherwise.
   long long readInt(std::string_view what);
 
+  /// The same, with the description built by `describe()` only when the read fails (reading millions of
+  /// numbers must not format millions of messages).
+  template <class Describe>
+  requires std::is_invocable_r_v<std::string, Describe&> std::size_t readCount(Describe&& describe,
+                                                                               std::size_t maxValue) {
+    std::size_t value = 0;
+    const Problem problem = scanCount(value, maxValue);
+    if (problem != Problem::kNone) failNumber(describe(), problem, maxValue);
+    return value;
+  }
+  template <class Describe>
+  requires std::is_invocable_r_v<std::string, Describe&>
+  double readReal(Describe&& describe) {
+    double value = 0.0;
+    const Problem problem = scanReal(value);
+    if (problem != Problem::kNone) failNumber(describe(), problem, 0);
+    return value;
+  }
+  template <class Describe>
+  requires std::is_invocable_r_v<std::string, Describe&>
+  long long readInt(Describe&& describe) {
+    long long value = 0;
+    const Problem problem = scanInt(value);
+    if (problem != Problem::kNone) failNumber(describe(), problem, 0);
+    return value;
+  }
+
+  /// The next token as it stands, uninterpreted (empty at the end of the text).
+  std::string_view readToken() { return takeToken(); }
+
+  /// Line of the token read last (1 before any).
+  std::size_t tokenLine() const { return tokenLine_; }
+  /// How many tokens have been read so far.
+  std::size_t tokenCount() const { return tokenCount_; }
+  /// Line of the token with 0-based position `index` in the text (for messages about a record found wrong
+  /// after it was read); the end line if the text has fewer tokens. Rescans the text: for error paths only.
+  std::size_t lineOfToken(std::size_t index) const;
+
   /// Throws InputError at the current line with `message`.
   [[noreturn]] void fail(const std::string& message);
   [[noreturn]] void failAt(std::size_t line, const std::string& message);
   const std::string& name() const { return name_; }
 
+  /// `"token"` as it should appear in a message: quoted, control bytes escaped, long tokens shortened.
+  static std::string quote(std::string_view token);
+
  private:
-  std::string_view nextToken(std::string_view what);
+  enum class Problem { kNone, kEnd, kMalformed, kNotFinite, kOutOfRange, kNegative, kTooLarge, kNotInteger };
+
+  /// The next token, empty at the end of the text.
+  std::string_view takeToken();
   void skipSeparators();
+  std::size_t endLine() const;
+  Problem scanCount(std::size_t& value, std::size_t maxValue);
+  Problem scanReal(double& value);
+  Problem scanInt(long long& value);
+  [[noreturn]] void failNumber(std::string_view what, Problem problem, std::size_t maxValue);
+
   std::string_view text_;
   std::string name_;
   std::size_t pos_ = 0;
   std::size_t line_ = 1;
+  std::string_view token_;
+  std::size_t tokenLine_ = 1;
+  std::size_t lastTokenLine_ = 1;
+  std::size_t tokenCount_ = 0;
+};
+
+/// The whole content of a file; throws InputError("FILE: cannot read: reason") if it cannot be read.
+std::string readTextFile(const std::string& path);
+
+/// The content of an input file for parsing, read into memory. (Mapping the file would spare the copy, but
+/// a file truncated by another process while mapped kills the reader with SIGBUS; a copy cannot.)
+class InputText {
+ public:
+  explicit InputText(const std::string& path);
+  std::string_view text() const { return copy_; }
+
+ private:
+  std::string copy_;
 };
 
 }  // namespace harley

@@ -18,15 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct Outcome {
   int exitCode = -1;
   std::string out;  // standard output and standard error together, in order
 };
 
 // Runs harley with `args` in directory `dir`, standard input from /dev/null.
-Run harley(const std::string& dir, const std::string& args) {
+Outcome harley(const std::string& dir, const std::string& args) {
   const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' " + args + " </dev/null 2>&1";
-  Run run;
+  Outcome run;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
   char buffer[4096];
@@ -43,7 +43,7 @@ std::size_t hullSize(const Grid& g) { return g.curveStart.back(); }
 
 TEST(HarleyCli, Case1PrintsWhatTheManualShowsAndWritesAValidGrid) {
   const std::string dir = test::scratchDirectory("cli_case1");
-  const Run r = harley(dir, "-i '" + example() + "' -o case1.grid");
+  const Outcome r = harley(dir, "-i '" + example() + "' -o case1.grid");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("You have chosen a Max-Min triangulation"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Reading curve 1 Number of points 500"), std::string::npos) << r.out;
@@ -72,7 +72,7 @@ TEST(HarleyCli, Case1PrintsWhatTheManualShowsAndWritesAValidGrid) {
 
 TEST(HarleyCli, UpperCaseFlagsMinMaxAndTheOgSynonym) {
   const std::string dir = test::scratchDirectory("cli_flags");
-  Run r = harley(dir, "-I '" + example() + "' -OG upper.grid -MINMAX");
+  Outcome r = harley(dir, "-I '" + example() + "' -OG upper.grid -MINMAX");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("You have chosen a Min-Max triangulation"), std::string::npos) << r.out;
   EXPECT_NO_THROW(readGridFile(dir + "/upper.grid"));
@@ -89,14 +89,14 @@ TEST(HarleyCli, UpperCaseFlagsMinMaxAndTheOgSynonym) {
 
 TEST(HarleyCli, WritesGridDatByDefault) {
   const std::string dir = test::scratchDirectory("cli_default");
-  const Run r = harley(dir, "-i '" + example() + "'");
+  const Outcome r = harley(dir, "-i '" + example() + "'");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir + "/grid.dat"));
 }
 
 TEST(HarleyCli, HelpVersionAndUsage) {
   const std::string dir = test::scratchDirectory("cli_help");
-  Run r = harley(dir, "--help");
+  Outcome r = harley(dir, "--help");
   EXPECT_EQ(r.exitCode, 0);
   for (const char* flag : {"-i [-I]", "-o [-O, -og]", "-ig [-IG]", "-is [-IS]", "-os [-OS]", "-minmax [-MINMAX]",
                            "-p [-partition]", "-a [-adapt]", "-r ival [-refine ival]", "Density Divided Difference"})
@@ -116,14 +116,14 @@ TEST(HarleyCli, LaterCapabilitiesAreRefusedClearlyWithExitCode2AndNoOutput) {
   const std::string in = " -i '" + example() + "' -o out.grid";
   for (const std::string flags : {"-a", "-adapt", "-A", "-p", "-partition", "-P", "-r 3", "-refine 6", "-R 1",
                                   "-ig g.grid", "-IG g.grid", "-is q.1", "-IS q.1", "-os q.new", "-OS q.new"}) {
-    const Run r = harley(dir, flags + in);
+    const Outcome r = harley(dir, flags + in);
     EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
     EXPECT_NE(r.out.find("not available yet"), std::string::npos) << flags << ": " << r.out;
     EXPECT_FALSE(fs::exists(dir + "/out.grid")) << flags;
   }
   // Curves in the input (Cases 2 and 3) are refused the same way.
   test::writeFile(dir + "/curves.input", "1\n3\n0 0\n1 0\n0 1\n");
-  const Run r = harley(dir, "-i curves.input -o out.grid");
+  const Outcome r = harley(dir, "-i curves.input -o out.grid");
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("not available yet"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/out.grid"));
@@ -132,7 +132,7 @@ TEST(HarleyCli, LaterCapabilitiesAreRefusedClearlyWithExitCode2AndNoOutput) {
 TEST(HarleyCli, UsageErrorsExitWith2) {
   const std::string dir = test::scratchDirectory("cli_usage");
   for (const std::string args : {"-q", "-i", "-i x -o", "-r", "-r 11 -i x", "-r six -i x", "--order sideways -i x", "-o x"}) {
-    const Run r = harley(dir, args);
+    const Outcome r = harley(dir, args);
     EXPECT_EQ(r.exitCode, 2) << args << ": " << r.out;
     EXPECT_NE(r.out.find("harley: "), std::string::npos) << args;
   }
@@ -151,19 +151,19 @@ TEST(HarleyCli, BadInputGivesFileLineMessageExit1AndLeavesAnExistingOutputAlone)
   };
   for (const auto& [text, expected] : cases) {
     test::writeFile(dir + "/bad.input", text);
-    const Run r = harley(dir, "-i bad.input -o out.grid");
+    const Outcome r = harley(dir, "-i bad.input -o out.grid");
     EXPECT_EQ(r.exitCode, 1) << text << r.out;
     EXPECT_NE(r.out.find(expected), std::string::npos) << "expected \"" << expected << "\" in: " << r.out;
     EXPECT_EQ(test::readFile(dir + "/out.grid"), "precious\n");
   }
-  const Run r = harley(dir, "-i does-not-exist.input -o out.grid");
+  const Outcome r = harley(dir, "-i does-not-exist.input -o out.grid");
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.out.find("does-not-exist.input"), std::string::npos) << r.out;
 }
 
 TEST(HarleyCli, UnwritableOutputIsAnErrorNotACrash) {
   const std::string dir = test::scratchDirectory("cli_unwritable");
-  const Run r = harley(dir, "-i '" + example() + "' -o no/such/dir/out.grid");
+  const Outcome r = harley(dir, "-i '" + example() + "' -o no/such/dir/out.grid");
   EXPECT_EQ(r.exitCode, 1) << r.out;
   EXPECT_NE(r.out.find("no/such/dir/out.grid"), std::string::npos) << r.out;
 }
@@ -171,7 +171,7 @@ TEST(HarleyCli, UnwritableOutputIsAnErrorNotACrash) {
 TEST(HarleyCli, DuplicatesAreMergedAndReported) {
   const std::string dir = test::scratchDirectory("cli_duplicates");
   test::writeFile(dir + "/dup.input", "0\n0\n0 0\n1 0\n0 1\n1 0\n1 1\n0 0\n");
-  const Run r = harley(dir, "-i dup.input -o dup.grid");
+  const Outcome r = harley(dir, "-i dup.input -o dup.grid");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("Merged 2 duplicate points"), std::string::npos) << r.out;
   EXPECT_EQ(readGridFile(dir + "/dup.grid").points.size(), 4u);
