@@ -6,6 +6,7 @@ add_library(harley_core STATIC
   mesh/Mesh.cpp
   mesh/MeshValidity.cpp
   mesh/GridConversion.cpp
+  mesh/Connectivity.cpp
   quality/CellQuality.cpp
   triangulate/SpatialSort.cpp
   triangulate/Inserter.cpp

@@ -5,6 +5,7 @@
 
 #include "io/GridFile.h"
 #include "io/PointFile.h"
+#include "mesh/Connectivity.h"
 #include "mesh/GridConversion.h"
 #include "triangulate/Triangulation.h"
 #include "util/Errors.h"
@@ -25,33 +26,6 @@ const char* unavailableCapability(const CommandLine& cl) {
   return nullptr;
 }
 
-// Cells the flood fill from the first cell does not reach through shared edges: the manual's
-// "unreachable cells", a check that the written mesh is one connected piece.
-std::size_t unreachableCells(const Grid& grid) {
-  if (grid.cellCount == 0) return 0;
-  std::vector<std::vector<std::uint32_t>> adjacent(grid.cellCount);
-  for (const auto& c : grid.edgeCells)
-    if (c[0] != kGridNoCell && c[1] != kGridNoCell) {
-      adjacent[c[0]].push_back(c[1]);
-      adjacent[c[1]].push_back(c[0]);
-    }
-  std::vector<char> seen(grid.cellCount, 0);
-  std::vector<std::uint32_t> stack{0};
-  seen[0] = 1;
-  std::size_t reached = 1;
-  while (!stack.empty()) {
-    const std::uint32_t c = stack.back();
-    stack.pop_back();
-    for (std::uint32_t d : adjacent[c])
-      if (!seen[d]) {
-        seen[d] = 1;
-        ++reached;
-        stack.push_back(d);
-      }
-  }
-  return grid.cellCount - reached;
-}
-
 int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostream& out) {
   out << "Reading curve 1 Number of points " << input.interior.size() << "\n";
   TriangulationOptions options;
@@ -63,7 +37,7 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostrea
   const Grid grid = gridFromMesh(result.mesh);
   out << "Number of cells " << grid.cellCount << "\n";
   out << "Number of edges " << grid.edgeVertices.size() << "\n";
-  out << "Number of unreachable cells was: " << unreachableCells(grid) << "\n";
+  out << "Number of unreachable cells was: " << unreachableCellCount(result.mesh) << "\n";
   writeGridFile(cl.outputGrid, grid);
   out << "Grid write complete\n";
   return kExitOk;

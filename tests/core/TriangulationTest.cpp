@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mesh/Connectivity.h"
 #include "mesh/GridConversion.h"
 #include "support/Generators.h"
 #include "support/MeshChecks.h"
@@ -79,6 +80,7 @@ void checkTriangulation(const Case& c, const TriangulationOptions& options) {
   const Grid grid = gridFromMesh(mesh);
   EXPECT_EQ(grid.edgeVertices.size(), 3 * n - h - 3);
   EXPECT_EQ(grid.cellCount, mesh.cellCount());
+  EXPECT_EQ(unreachableCellCount(mesh), 0u);
 
   if (options.criterion == SwapCriterion::MaxMin) {
     EXPECT_EQ(delaunayViolation(mesh), "");

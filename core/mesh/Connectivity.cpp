@@ -1,0 +1,29 @@
+#include "mesh/Connectivity.h"
+
+#include <vector>
+
+namespace harley {
+
+std::size_t unreachableCellCount(const Mesh& mesh) {
+  const std::size_t slots = mesh.triangleSlotCount();
+  TriangleId start = 0;
+  while (start < slots && mesh.isGhost(start)) ++start;
+  if (start == slots) return 0;
+  std::vector<char> seen(slots, 0);
+  std::vector<TriangleId> stack{start};
+  seen[start] = 1;
+  std::size_t reached = 1;
+  while (!stack.empty()) {
+    const TriangleId t = stack.back();
+    stack.pop_back();
+    for (TriangleId u : mesh.triangle(t).n) {
+      if (seen[u] || mesh.isGhost(u)) continue;
+      seen[u] = 1;
+      ++reached;
+      stack.push_back(u);
+    }
+  }
+  return mesh.cellCount() - reached;
+}
+
+}  // namespace harley
