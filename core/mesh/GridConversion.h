@@ -13,4 +13,11 @@ namespace harley {
 /// order. Boundary edges come first in the edge list, in boundary order; then interior edges.
 Grid gridFromMesh(const Mesh& mesh);
 
+/// Rebuilds a Mesh from a grid (as read from a file): the grid's vertices keep their numbers, its cells
+/// become the real triangles (in cell order), and a ghost triangle is put outside each boundary edge. This
+/// version accepts grids whose boundary is one convex curve (what a point-cloud triangulation writes); a
+/// grid with holes or a concave boundary gives a GeometryError saying so. The grid must already satisfy
+/// the file rules (readGridFile checks them).
+Mesh meshFromGrid(const Grid& grid);
+
 }  // namespace harley
