@@ -19,10 +19,14 @@ endif()
 
 option(HARLEY_BUILD_TESTS "Build the test suite (GoogleTest; CGAL as oracle)" ON)
 option(HARLEY_BUILD_BENCH "Build the benchmarks under tests/bench (needs CGAL)" ON)
+option(HARLEY_BUILD_STUDIO "Build harley-studio, the Qt6 + VTK application (and .vtu output)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)
+if(HARLEY_BUILD_STUDIO)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
 if(HARLEY_BUILD_TESTS)

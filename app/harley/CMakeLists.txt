@@ -2,3 +2,9 @@
 add_executable(harley main.cpp CommandLine.cpp CaseRunner.cpp)
 target_link_libraries(harley PRIVATE harley_core)
 target_compile_definitions(harley PRIVATE HARLEY_VERSION="${PROJECT_VERSION}")
+if(TARGET harley_vtk)
+  # An output name ending in .vtu is written through VTK's XML writer.
+  target_link_libraries(harley PRIVATE harley_vtk)
+  target_compile_definitions(harley PRIVATE HARLEY_WITH_VTK=1)
+  vtk_module_autoinit(TARGETS harley MODULES ${VTK_LIBRARIES})
+endif()

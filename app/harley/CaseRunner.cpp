@@ -9,6 +9,9 @@
 #include "mesh/GridConversion.h"
 #include "triangulate/Triangulation.h"
 #include "util/Errors.h"
+#ifdef HARLEY_WITH_VTK
+#include "vtk/VtuWriter.h"
+#endif
 
 namespace harley::cli {
 
@@ -26,6 +29,10 @@ const char* unavailableCapability(const CommandLine& cl) {
   return nullptr;
 }
 
+bool wantsVtu(const std::string& path) {
+  return path.size() >= 4 && (path.ends_with(".vtu") || path.ends_with(".VTU"));
+}
+
 int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostream& out) {
   out << "Reading curve 1 Number of points " << input.interior.size() << "\n";
   TriangulationOptions options;
@@ -38,7 +45,13 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostrea
   out << "Number of cells " << grid.cellCount << "\n";
   out << "Number of edges " << grid.edgeVertices.size() << "\n";
   out << "Number of unreachable cells was: " << unreachableCellCount(result.mesh) << "\n";
-  writeGridFile(cl.outputGrid, grid);
+  if (wantsVtu(cl.outputGrid)) {
+#ifdef HARLEY_WITH_VTK
+    vtkio::writeVtu(cl.outputGrid, result.mesh);
+#endif
+  } else {
+    writeGridFile(cl.outputGrid, grid);
+  }
   out << "Grid write complete\n";
   return kExitOk;
 }
@@ -50,6 +63,12 @@ int runCommandLine(const CommandLine& cl, std::ostream& out, std::ostream& err) 
     err << "harley: " << what << " is not available yet in this version\n";
     return kExitUsage;
   }
+#ifndef HARLEY_WITH_VTK
+  if (wantsVtu(cl.outputGrid)) {
+    err << "harley: .vtu output is not available in this build (built without VTK)\n";
+    return kExitUsage;
+  }
+#endif
   if (cl.inputPoints.empty()) {
     err << "harley: no input point file given (use -i FILE; harley --help lists the options)\n";
     return kExitUsage;

@@ -1,0 +1,99 @@
+#include "BatchRun.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QThread>
+#include <cstdio>
+
+#include "MainWindow.h"
+#include "model/EngineJob.h"
+#include "render/MeshView.h"
+
+namespace harley::ui {
+
+namespace {
+
+void say(const QString& message) { std::fprintf(stderr, "harley-studio: %s\n", message.toLocal8Bit().constData()); }
+
+// Lets the window lay itself out and paint a few frames.
+void settle(int milliseconds) {
+  QElapsedTimer timer;
+  timer.start();
+  while (timer.elapsed() < milliseconds) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(5);
+  }
+}
+
+}  // namespace
+
+QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
+  for (int k = 1; k < arguments.size(); ++k) {
+    const QString& a = arguments[k];
+    const auto value = [&]() -> std::optional<QString> {
+      if (k + 1 >= arguments.size()) return std::nullopt;
+      return arguments[++k];
+    };
+    if (a == "--open") {
+      const auto v = value();
+      if (!v) return "--open needs a file name";
+      request.open = *v;
+    } else if (a == "--triangulate") {
+      const auto v = value();
+      if (v == "maxmin") request.triangulate = SwapCriterion::MaxMin;
+      else if (v == "minmax") request.triangulate = SwapCriterion::MinMax;
+      else return "--triangulate takes maxmin or minmax";
+    } else if (a == "--colour" || a == "--color") {
+      const auto v = value();
+      if (v == "min-angle") request.colour = CellMeasure::MinAngle;
+      else if (v == "max-angle") request.colour = CellMeasure::MaxAngle;
+      else if (v == "aspect-ratio") request.colour = CellMeasure::AspectRatio;
+      else if (v == "area") request.colour = CellMeasure::Area;
+      else return a + " takes min-angle, max-angle, aspect-ratio or area";
+    } else if (a == "--screenshot") {
+      const auto v = value();
+      if (!v) return "--screenshot needs a file name";
+      request.screenshot = *v;
+    } else if (a == "--quit") {
+      request.quit = true;
+    } else if (!a.startsWith("-") && request.open.isEmpty()) {
+      request.open = a;  // harley-studio FILE opens it
+    } else {
+      return "unknown option " + a +
+             " (options: --open FILE, --triangulate maxmin|minmax, --colour MEASURE, --screenshot OUT.png, --quit)";
+    }
+  }
+  return {};
+}
+
+int runBatch(MainWindow& window, const BatchRequest& request) {
+  settle(300);
+  if (!request.open.isEmpty()) {
+    if (const QString error = window.openFile(request.open); !error.isEmpty()) {
+      say(error);
+      return 1;
+    }
+  }
+  if (request.triangulate) {
+    bool failed = false;
+    QObject::connect(window.job(), &EngineJob::failed, [&](const QString&, const QString& m) {
+      failed = true;
+      say(m);
+    });
+    if (!window.startTriangulation(*request.triangulate)) return 1;
+    window.job()->waitForOutcome();
+    if (failed) return 1;
+  }
+  if (request.colour) window.view()->setColouring(request.colour);
+  window.view()->fitToView();
+  settle(300);
+  if (!request.screenshot.isEmpty()) {
+    if (const QString error = window.exportPng(request.screenshot); !error.isEmpty()) {
+      say(error);
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace harley::ui

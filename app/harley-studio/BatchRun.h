@@ -1,0 +1,30 @@
+#pragma once
+// The studio's batch mode for scripts and documentation:
+//   harley-studio --open FILE [--triangulate maxmin|minmax] [--colour MEASURE] [--screenshot OUT.png] [--quit]
+// It drives the real window on whatever X display it is given (Xvfb included).
+#include <QString>
+#include <optional>
+
+#include "quality/CellQuality.h"
+#include "triangulate/SwapCriterion.h"
+
+namespace harley::ui {
+
+class MainWindow;
+
+struct BatchRequest {
+  QString open;
+  std::optional<SwapCriterion> triangulate;
+  std::optional<CellMeasure> colour;
+  QString screenshot;
+  bool quit = false;
+  bool any() const { return !open.isEmpty() || triangulate || !screenshot.isEmpty() || quit; }
+};
+
+/// Parses the batch options out of the arguments; returns the error message for a bad one (empty if none).
+QString parseBatchRequest(const QStringList& arguments, BatchRequest& request);
+
+/// Runs the request on a shown window; returns the process exit code (0 on success).
+int runBatch(MainWindow& window, const BatchRequest& request);
+
+}  // namespace harley::ui

@@ -1,0 +1,34 @@
+# The studio's layers over the engine:
+#   harley_vtk  the engine's meshes as VTK data sets and the .vtu writer (VTK only, no Qt: the CLI uses it);
+#   harley_ui   the Qt6 application: render bridge, document model, panels, main window.
+# Debian 12's VTK Qt module is built against Qt5, so only VTK's non-Qt modules are linked and the bridge to a
+# QOpenGLWidget is our own (render/VtkRenderWidget).
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingAnnotation
+  RenderingFreeType InteractionStyle IOXML IOImage)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+
+add_library(harley_vtk STATIC
+  vtk/MeshToVtk.cpp
+  vtk/VtuWriter.cpp
+)
+target_include_directories(harley_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(harley_vtk PUBLIC harley_core ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS harley_vtk MODULES ${VTK_LIBRARIES})
+
+set(CMAKE_AUTOMOC ON)
+add_library(harley_ui STATIC
+  render/VtkRenderWidget.cpp
+  render/MeshView.cpp
+  model/Document.cpp
+  model/Commands.cpp
+  model/EngineJob.cpp
+  panels/InputPanel.cpp
+  panels/TriangulatePanel.cpp
+  panels/QualityPanel.cpp
+  panels/HistogramWidget.cpp
+  MainWindow.cpp
+)
+target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(harley_ui PUBLIC harley_vtk Qt6::Widgets Qt6::OpenGLWidgets)
+vtk_module_autoinit(TARGETS harley_ui MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,332 @@
+#include "MainWindow.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextStream>
+#include <cstdio>
+
+#include "io/GridFile.h"
+#include "io/Lexer.h"
+#include "io/PointFile.h"
+#include "mesh/GridConversion.h"
+#include "model/Commands.h"
+#include "model/EngineJob.h"
+#include "panels/InputPanel.h"
+#include "panels/QualityPanel.h"
+#include "panels/TriangulatePanel.h"
+#include "render/MeshView.h"
+#include "util/Errors.h"
+#include "vtk/VtuWriter.h"
+
+namespace harley::ui {
+
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+
+const char* criterionName(SwapCriterion c) { return c == SwapCriterion::MaxMin ? "MaxMin" : "MinMax"; }
+
+// A grid file starts with four counts on its first record; a point file with one (ncurves).
+// Any problem in the sniffing is left for the real reader to report.
+bool looksLikeGrid(const std::string& path) {
+  try {
+    const InputText text(path);
+    Lexer lexer(text.text(), path);
+    std::size_t numbersOnFirstLine = 0;
+    const std::size_t firstLine = lexer.line();
+    while (!lexer.atEnd() && lexer.line() == firstLine && numbersOnFirstLine < 5) {
+      lexer.readReal("a number");
+      ++numbersOnFirstLine;
+    }
+    return numbersOnFirstLine == 4;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("HARLEY Studio"));
+  view_ = new MeshView;
+  setCentralWidget(view_);
+  job_ = new EngineJob(this);
+  buildDocks();
+  buildActions();
+  pickLabel_ = new QLabel;
+  statusBar()->addPermanentWidget(pickLabel_, 1);
+  statusBar()->showMessage(tr("Open a point file (File > Open points) to begin."));
+
+  connect(&document_, &Document::changed, this, &MainWindow::onDocumentChanged);
+  connect(view_, &MeshView::picked, pickLabel_, &QLabel::setText);
+  connect(qualityPanel_, &QualityPanel::colouringChanged, view_, &MeshView::setColouring);
+  connect(triangulatePanel_, &TriangulatePanel::runRequested, this, [this] { startTriangulation(); });
+  connect(triangulatePanel_, &TriangulatePanel::cancelRequested, job_, &EngineJob::cancel);
+  connect(inputPanel_, &InputPanel::openPointsRequested, this, &MainWindow::openPointsDialog);
+  connect(inputPanel_, &InputPanel::openGridRequested, this, &MainWindow::openGridDialog);
+  connect(job_, &EngineJob::progress, triangulatePanel_, &TriangulatePanel::setProgress);
+  connect(job_, &EngineJob::finished, this, &MainWindow::onJobFinished);
+  connect(job_, &EngineJob::failed, this, [this](const QString& title, const QString& message) {
+    triangulatePanel_->setRunning(false);
+    reportError(title, message);
+  });
+  connect(job_, &EngineJob::cancelled, this, [this](const QString& title) {
+    triangulatePanel_->setRunning(false);
+    statusBar()->showMessage(tr("%1 cancelled; the mesh is as it was.").arg(title));
+  });
+  resize(1200, 800);
+  onDocumentChanged();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  const auto dock = [this](const QString& title, QWidget* panel, const char* name) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(panel);
+    addDockWidget(Qt::LeftDockWidgetArea, d);
+    return d;
+  };
+  inputPanel_ = new InputPanel(&document_);
+  triangulatePanel_ = new TriangulatePanel;
+  qualityPanel_ = new QualityPanel(&document_);
+  dock(tr("Input"), inputPanel_, "inputDock");
+  dock(tr("Triangulate"), triangulatePanel_, "triangulateDock");
+  dock(tr("Quality"), qualityPanel_, "qualityDock");
+}
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("Open &points…"), QKeySequence::Open, this, &MainWindow::openPointsDialog);
+  file->addAction(tr("Open &grid…"), this, &MainWindow::openGridDialog);
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  file->addSeparator();
+  exportGridAction_ = file->addAction(tr("Export HARLEY &grid…"), QKeySequence::Save, this, [this] {
+    exportDialog(tr("Export HARLEY grid"), tr("HARLEY grids (*.grid *.dat);;All files (*)"), &MainWindow::exportGrid);
+  });
+  exportVtuAction_ = file->addAction(tr("Export &VTU…"), this, [this] {
+    exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), &MainWindow::exportVtu);
+  });
+  file->addAction(tr("Export &picture (PNG)…"), this, [this] {
+    exportDialog(tr("Export picture"), tr("PNG images (*.png)"), &MainWindow::exportPng);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_.undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  viewMenu->addAction(tr("&Fit to view"), QKeySequence(Qt::Key_F), view_, &MeshView::fitToView);
+
+  QMenu* mesh = menuBar()->addMenu(tr("&Mesh"));
+  mesh->addAction(tr("Triangulate &MaxMin"), this, [this] { startTriangulation(SwapCriterion::MaxMin); });
+  mesh->addAction(tr("Triangulate Mi&nMax"), this, [this] { startTriangulation(SwapCriterion::MinMax); });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About"), this, [this] {
+    QMessageBox::about(this, tr("About HARLEY Studio"),
+                       tr("HARLEY Studio: incremental triangulation by point insertion and local edge swapping "
+                          "(MaxMin and MinMax), after NASA's HARLEY."));
+  });
+  refreshRecentMenu();
+}
+
+void MainWindow::onDocumentChanged() {
+  view_->showDocument(document_);
+  const bool hasMesh = document_.hasMesh();
+  exportGridAction_->setEnabled(hasMesh);
+  exportVtuAction_->setEnabled(hasMesh);
+  // Curves (Cases 2 and 3) are not triangulated by this version; a bare cloud is.
+  triangulatePanel_->setRunEnabled(!document_.input().interior.empty() && document_.input().curves.empty());
+  QString title = tr("HARLEY Studio");
+  if (!document_.inputPath().isEmpty()) title = QFileInfo(document_.inputPath()).fileName() + " - " + title;
+  setWindowTitle(title + (document_.isModified() ? " *" : ""));
+}
+
+QString MainWindow::openFile(const QString& path) {
+  const std::string name = path.toStdString();
+  try {
+    if (looksLikeGrid(name)) {
+      const Grid grid = readGridFile(name);
+      MeshSnapshot snapshot;
+      snapshot.mesh = std::make_shared<const Mesh>(meshFromGrid(grid));
+      document_.replaceWithMesh(std::move(snapshot), path);
+    } else {
+      PointInput input = readPointFile(name);
+      document_.replaceInput(std::move(input), path);
+    }
+  } catch (const InputError& e) {
+    return QString::fromStdString(e.what());
+  } catch (const GeometryError& e) {
+    return QString::fromStdString(name + ": " + e.what());
+  }
+  addRecentFile(path);
+  statusBar()->showMessage(tr("Opened %1").arg(path));
+  return {};
+}
+
+void MainWindow::openPointsDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), {}, tr("Point files (*.input *.dat *.txt);;All files (*)"));
+  if (path.isEmpty()) return;
+  if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
+}
+
+void MainWindow::openGridDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), {}, tr("HARLEY grids (*.grid *.dat);;All files (*)"));
+  if (path.isEmpty()) return;
+  if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
+}
+
+bool MainWindow::startTriangulation() { return startTriangulation(triangulatePanel_->criterion()); }
+
+bool MainWindow::startTriangulation(SwapCriterion criterion) {
+  if (job_->isRunning()) return false;
+  if (document_.input().interior.empty() || !document_.input().curves.empty()) {
+    reportError(tr("Cannot triangulate"),
+                document_.input().curves.empty()
+                    ? tr("Open a point file first.")
+                    : tr("Constrained triangulation of boundary curves (Cases 2 and 3) is not available yet."));
+    return false;
+  }
+  triangulatePanel_->setCriterion(criterion);
+  TriangulationOptions options;
+  options.criterion = criterion;
+  options.order = triangulatePanel_->order();
+  const std::vector<Point2> points = document_.input().interior;  // the worker's own copy
+  triangulatePanel_->setRunning(true);
+  const QString title = tr("Triangulate (%1)").arg(criterionName(criterion));
+  return job_->start(title, [points, options](ProgressObserver& observer) {
+    TriangulationOptions o = options;
+    o.observer = &observer;
+    PointCloudTriangulation result = triangulatePointCloud(points, o);
+    MeshSnapshot snapshot;
+    snapshot.criterion = o.criterion;
+    snapshot.mergedDuplicates = result.duplicateCount;
+    snapshot.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
+    return snapshot;
+  });
+}
+
+void MainWindow::onJobFinished(const QString& title, const MeshSnapshot& result) {
+  triangulatePanel_->setRunning(false);
+  document_.undoStack()->push(new MeshChangeCommand(&document_, result, title));
+  QString message = tr("%1: %2 cells").arg(title).arg(result.mesh->cellCount());
+  if (result.mergedDuplicates > 0) message += tr(", %1 duplicate points merged").arg(result.mergedDuplicates);
+  statusBar()->showMessage(message);
+}
+
+QString MainWindow::exportGrid(const QString& path) {
+  if (!document_.hasMesh()) return tr("There is no mesh to export.");
+  try {
+    writeGridFile(path.toStdString(), gridFromMesh(*document_.mesh().mesh));
+  } catch (const OutputError& e) {
+    return QString::fromStdString(e.what());
+  }
+  document_.markSaved();
+  onDocumentChanged();
+  return {};
+}
+
+QString MainWindow::exportVtu(const QString& path) {
+  if (!document_.hasMesh()) return tr("There is no mesh to export.");
+  try {
+    vtkio::writeVtu(path.toStdString(), *document_.mesh().mesh);
+  } catch (const OutputError& e) {
+    return QString::fromStdString(e.what());
+  }
+  document_.markSaved();
+  onDocumentChanged();
+  return {};
+}
+
+QString MainWindow::exportPng(const QString& path) {
+  const QImage image = view_->grabImage();
+  if (image.isNull()) return tr("The view has no picture yet.");
+  // Through a temporary file and a rename, as every output.
+  const QString temp = path + ".tmp.png";
+  if (!image.save(temp, "PNG")) {
+    QFile::remove(temp);
+    return tr("cannot write %1").arg(path);
+  }
+  QFile::remove(path);
+  if (!QFile::rename(temp, path)) {
+    QFile::remove(temp);
+    return tr("cannot write %1").arg(path);
+  }
+  return {};
+}
+
+void MainWindow::exportDialog(const QString& title, const QString& filter,
+                              QString (MainWindow::*exporter)(const QString&)) {
+  const QString path = QFileDialog::getSaveFileName(this, title, {}, filter);
+  if (path.isEmpty()) return;
+  if (const QString error = (this->*exporter)(path); !error.isEmpty()) {
+    reportError(title, error);
+  } else {
+    statusBar()->showMessage(tr("Wrote %1").arg(path));
+  }
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+  QSettings settings;
+  QStringList files = settings.value("recentFiles").toStringList();
+  files.removeAll(path);
+  files.prepend(path);
+  while (files.size() > kMaxRecentFiles) files.removeLast();
+  settings.setValue("recentFiles", files);
+  refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu() {
+  recentMenu_->clear();
+  const QStringList files = QSettings().value("recentFiles").toStringList();
+  for (const QString& f : files) {
+    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
+      if (const QString error = openFile(f); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
+    })->setToolTip(f);
+  }
+  recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+  statusBar()->showMessage(message);
+  if (batch_) {
+    std::fprintf(stderr, "harley-studio: %s\n", message.toLocal8Bit().constData());
+    return;
+  }
+  QMessageBox::critical(this, title, message);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!batch_ && document_.isModified()) {
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved mesh"), tr("The mesh has changed since it was last exported. Quit anyway?"),
+        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer != QMessageBox::Discard) {
+      event->ignore();
+      return;
+    }
+  }
+  if (job_->isRunning()) {
+    job_->cancel();
+    job_->waitForOutcome();
+  }
+  event->accept();
+}
+
+}  // namespace harley::ui

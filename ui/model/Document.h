@@ -1,0 +1,61 @@
+#pragma once
+/// \file Document.h
+/// The studio's one document: the input (curves and points) and the current mesh, with the undo stack of
+/// every mesh-changing operation. Views and panels listen to changed().
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <memory>
+
+#include "io/PointFile.h"
+#include "mesh/Mesh.h"
+#include "triangulate/SwapCriterion.h"
+
+namespace harley::ui {
+
+/// A mesh as the document holds it: immutable once made, shared between the document, undo commands and
+/// views, so undo and redo swap pointers instead of copying meshes.
+struct MeshSnapshot {
+  std::shared_ptr<const Mesh> mesh;
+  SwapCriterion criterion = SwapCriterion::MaxMin;
+  std::size_t mergedDuplicates = 0;
+};
+
+class Document : public QObject {
+  Q_OBJECT
+ public:
+  explicit Document(QObject* parent = nullptr);
+
+  const PointInput& input() const { return input_; }
+  bool hasInput() const { return !input_.interior.empty() || !input_.curves.empty(); }
+  /// The file the input came from (empty for input made in memory).
+  const QString& inputPath() const { return inputPath_; }
+  /// Replaces the whole document (input and mesh); the undo history starts afresh. Callers read and check
+  /// a file completely before calling this, so a bad file never costs the user the document they had.
+  void replaceInput(PointInput input, const QString& path);
+  /// Replaces the whole document with a mesh read from a grid file (no input points).
+  void replaceWithMesh(MeshSnapshot mesh, const QString& path);
+
+  const MeshSnapshot& mesh() const { return mesh_; }
+  bool hasMesh() const { return static_cast<bool>(mesh_.mesh); }
+  /// Sets the current mesh; only undo commands call this (see Commands.h).
+  void setMesh(MeshSnapshot mesh);
+
+  QUndoStack* undoStack() { return &undoStack_; }
+  /// True when the mesh changed since it was last exported or loaded.
+  bool isModified() const { return !undoStack_.isClean(); }
+  void markSaved() { undoStack_.setClean(); }
+
+ signals:
+  /// Anything in the document changed (input, mesh, or both).
+  void changed();
+
+ private:
+  PointInput input_;
+  QString inputPath_;
+  MeshSnapshot mesh_;
+  QUndoStack undoStack_;
+};
+
+}  // namespace harley::ui

@@ -1,0 +1,89 @@
+#include "model/EngineJob.h"
+
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QMetaObject>
+#include <QThread>
+
+#include "util/Errors.h"
+
+namespace harley::ui {
+
+// Forwards the engine's progress to the GUI thread as queued signals, and answers its cancellation polls
+// from the shared flag.
+class EngineJob::Observer : public ProgressObserver {
+ public:
+  Observer(EngineJob* job, std::shared_ptr<std::atomic<bool>> flag) : job_(job), flag_(std::move(flag)) {}
+  void progress(std::string_view stage, std::size_t done, std::size_t total) override {
+    const QString name = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
+    QMetaObject::invokeMethod(job_, [job = job_, name, done, total] {
+      emit job->progress(name, done, total);
+    }, Qt::QueuedConnection);
+  }
+  bool cancelRequested() const override { return flag_->load(std::memory_order_relaxed); }
+
+ private:
+  EngineJob* job_;
+  std::shared_ptr<std::atomic<bool>> flag_;
+};
+
+EngineJob::EngineJob(QObject* parent) : QObject(parent) {}
+
+EngineJob::~EngineJob() {
+  if (thread_) {
+    cancel();
+    thread_->wait();
+  }
+}
+
+bool EngineJob::start(const QString& title, Work work) {
+  if (thread_) return false;
+  title_ = title;
+  result_ = {};
+  error_.clear();
+  wasCancelled_ = false;
+  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
+  auto flag = cancelFlag_;
+  thread_ = QThread::create([this, work = std::move(work), flag] {
+    Observer observer(this, flag);
+    try {
+      result_ = work(observer);
+    } catch (const OperationCancelled&) {
+      wasCancelled_ = true;
+    } catch (const std::bad_alloc&) {
+      error_ = QStringLiteral("out of memory");
+    } catch (const std::exception& e) {
+      error_ = QString::fromUtf8(e.what());
+    }
+  });
+  connect(thread_, &QThread::finished, this, &EngineJob::deliver);
+  thread_->start();
+  return true;
+}
+
+void EngineJob::cancel() {
+  if (cancelFlag_) cancelFlag_->store(true);
+}
+
+void EngineJob::deliver() {
+  thread_->deleteLater();
+  thread_ = nullptr;
+  if (wasCancelled_) {
+    emit cancelled(title_);
+  } else if (!error_.isEmpty()) {
+    emit failed(title_, error_);
+  } else {
+    emit finished(title_, result_);
+  }
+}
+
+void EngineJob::waitForOutcome() {
+  if (!thread_) return;
+  QEventLoop loop;
+  connect(this, &EngineJob::finished, &loop, &QEventLoop::quit);
+  connect(this, &EngineJob::failed, &loop, &QEventLoop::quit);
+  connect(this, &EngineJob::cancelled, &loop, &QEventLoop::quit);
+  loop.exec();
+}
+
+}  // namespace harley::ui

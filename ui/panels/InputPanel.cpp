@@ -1,0 +1,61 @@
+#include "panels/InputPanel.h"
+
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include "model/Document.h"
+
+namespace harley::ui {
+
+InputPanel::InputPanel(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
+  auto* layout = new QVBoxLayout(this);
+  auto* buttons = new QHBoxLayout;
+  auto* openPoints = new QPushButton(tr("Open points…"));
+  auto* openGrid = new QPushButton(tr("Open grid…"));
+  openPoints->setToolTip(tr("A point/curve file, as harley -i reads"));
+  openGrid->setToolTip(tr("A HARLEY grid file, as harley -ig reads"));
+  buttons->addWidget(openPoints);
+  buttons->addWidget(openGrid);
+  layout->addLayout(buttons);
+  file_ = new QLabel(tr("No input"));
+  file_->setWordWrap(true);
+  layout->addWidget(file_);
+  contents_ = new QTreeWidget;
+  contents_->setColumnCount(2);
+  contents_->setHeaderLabels({tr("Item"), tr("Points")});
+  contents_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  contents_->setRootIsDecorated(false);
+  layout->addWidget(contents_);
+  connect(openPoints, &QPushButton::clicked, this, &InputPanel::openPointsRequested);
+  connect(openGrid, &QPushButton::clicked, this, &InputPanel::openGridRequested);
+  connect(document_, &Document::changed, this, &InputPanel::refresh);
+  refresh();
+}
+
+void InputPanel::refresh() {
+  const QString path = document_->inputPath();
+  file_->setText(path.isEmpty() ? tr("No input") : QFileInfo(path).fileName());
+  file_->setToolTip(path);
+  contents_->clear();
+  const PointInput& in = document_->input();
+  for (std::size_t k = 0; k < in.curves.size(); ++k) {
+    const bool outer = k + 1 == in.curves.size();
+    auto* item = new QTreeWidgetItem({outer ? tr("Curve %1 (outer boundary)").arg(k + 1) : tr("Curve %1").arg(k + 1),
+                                      QString::number(in.curves[k].points.size())});
+    contents_->addTopLevelItem(item);
+  }
+  if (!in.interior.empty()) {
+    const QString what = in.curves.empty() ? tr("Point cloud") : tr("Interior points");
+    contents_->addTopLevelItem(new QTreeWidgetItem({what, QString::number(in.interior.size())}));
+  }
+  if (!document_->hasInput() && document_->hasMesh())
+    contents_->addTopLevelItem(new QTreeWidgetItem({tr("Grid (mesh only)"),
+                                                    QString::number(document_->mesh().mesh->vertexCount())}));
+}
+
+}  // namespace harley::ui

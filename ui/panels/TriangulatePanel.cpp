@@ -1,0 +1,85 @@
+#include "panels/TriangulatePanel.h"
+
+#include <QButtonGroup>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QVBoxLayout>
+
+namespace harley::ui {
+
+TriangulatePanel::TriangulatePanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  maxmin_ = new QRadioButton(tr("MaxMin (Delaunay)"));
+  minmax_ = new QRadioButton(tr("MinMax (minimise the largest angle)"));
+  maxmin_->setChecked(true);
+  maxmin_->setObjectName("maxmin");
+  minmax_->setObjectName("minmax");
+  auto* group = new QButtonGroup(this);
+  group->addButton(maxmin_);
+  group->addButton(minmax_);
+  layout->addWidget(maxmin_);
+  layout->addWidget(minmax_);
+  auto* form = new QFormLayout;
+  order_ = new QComboBox;
+  order_->addItem(tr("Spatial (Hilbert rounds)"), int(InsertionOrder::Spatial));
+  order_->addItem(tr("File order (as HARLEY)"), int(InsertionOrder::File));
+  form->addRow(tr("Insertion order"), order_);
+  layout->addLayout(form);
+  auto* buttons = new QHBoxLayout;
+  run_ = new QPushButton(tr("Triangulate"));
+  run_->setObjectName("run");
+  cancel_ = new QPushButton(tr("Cancel"));
+  cancel_->setObjectName("cancel");
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  layout->addLayout(buttons);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+  layout->addWidget(progress_);
+  stage_ = new QLabel;
+  layout->addWidget(stage_);
+  layout->addStretch();
+  connect(run_, &QPushButton::clicked, this, &TriangulatePanel::runRequested);
+  connect(cancel_, &QPushButton::clicked, this, &TriangulatePanel::cancelRequested);
+  setRunning(false);
+}
+
+SwapCriterion TriangulatePanel::criterion() const {
+  return minmax_->isChecked() ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
+}
+
+void TriangulatePanel::setCriterion(SwapCriterion c) {
+  (c == SwapCriterion::MinMax ? minmax_ : maxmin_)->setChecked(true);
+}
+
+InsertionOrder TriangulatePanel::order() const { return InsertionOrder(order_->currentData().toInt()); }
+
+void TriangulatePanel::setOrder(InsertionOrder o) { order_->setCurrentIndex(o == InsertionOrder::File ? 1 : 0); }
+
+void TriangulatePanel::setRunning(bool running) {
+  running_ = running;
+  run_->setEnabled(!running && runEnabled_);
+  cancel_->setEnabled(running);
+  if (running) {
+    progress_->setValue(0);
+    stage_->setText(tr("Starting…"));
+  }
+}
+
+void TriangulatePanel::setRunEnabled(bool enabled) {
+  runEnabled_ = enabled;
+  run_->setEnabled(!running_ && enabled);
+}
+
+void TriangulatePanel::setProgress(const QString& stage, qulonglong done, qulonglong total) {
+  progress_->setValue(total > 0 ? int(1000.0 * double(done) / double(total)) : 0);
+  stage_->setText(total > 0 ? tr("%1: %2 of %3").arg(stage).arg(done).arg(total) : stage);
+}
+
+}  // namespace harley::ui

@@ -1,0 +1,111 @@
+#include "vtk/MeshToVtk.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <vector>
+
+namespace harley::vtkio {
+
+namespace {
+
+constexpr CellMeasure kMeasures[] = {CellMeasure::MinAngle, CellMeasure::MaxAngle, CellMeasure::AspectRatio,
+                                     CellMeasure::Area};
+
+vtkSmartPointer<vtkPoints> meshPoints(const Mesh& mesh) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.vertexCount()));
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) points->SetPoint(v, mesh.point(v).x, mesh.point(v).y, 0.0);
+  return points;
+}
+
+vtkSmartPointer<vtkCellArray> meshTriangles(const Mesh& mesh) {
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->AllocateExact(static_cast<vtkIdType>(mesh.triangleSlotCount()), 3 * static_cast<vtkIdType>(mesh.triangleSlotCount()));
+  for (const Triangle& t : mesh.triangles()) {
+    if (t.hasInfinite()) continue;
+    const vtkIdType ids[3] = {t.v[0], t.v[1], t.v[2]};
+    cells->InsertNextCell(3, ids);
+  }
+  return cells;
+}
+
+void addMeasures(const Mesh& mesh, vtkCellData* data) {
+  for (CellMeasure m : kMeasures) {
+    const std::vector<double> values = cellMeasure(mesh, m);
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(measureArrayName(m));
+    array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+    for (std::size_t k = 0; k < values.size(); ++k) array->SetValue(static_cast<vtkIdType>(k), values[k]);
+    data->AddArray(array);
+  }
+}
+
+}  // namespace
+
+const char* measureArrayName(CellMeasure measure) {
+  switch (measure) {
+    case CellMeasure::MinAngle: return "MinAngle";
+    case CellMeasure::MaxAngle: return "MaxAngle";
+    case CellMeasure::AspectRatio: return "AspectRatio";
+    case CellMeasure::Area: return "Area";
+  }
+  return "";
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> meshToUnstructuredGrid(const Mesh& mesh, bool withMeasures) {
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(meshPoints(mesh));
+  grid->SetCells(VTK_TRIANGLE, meshTriangles(mesh));
+  if (withMeasures) addMeasures(mesh, grid->GetCellData());
+  return grid;
+}
+
+vtkSmartPointer<vtkPolyData> meshToPolyData(const Mesh& mesh, bool withMeasures) {
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(meshPoints(mesh));
+  poly->SetPolys(meshTriangles(mesh));
+  if (withMeasures) addMeasures(mesh, poly->GetCellData());
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> pointsToPolyData(std::span<const Point2> input) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(input.size()));
+  vtkNew<vtkCellArray> vertices;
+  vertices->AllocateExact(static_cast<vtkIdType>(input.size()), static_cast<vtkIdType>(input.size()));
+  for (std::size_t k = 0; k < input.size(); ++k) {
+    points->SetPoint(static_cast<vtkIdType>(k), input[k].x, input[k].y, 0.0);
+    const vtkIdType id = static_cast<vtkIdType>(k);
+    vertices->InsertNextCell(1, &id);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetVerts(vertices);
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> curvesToPolyData(std::span<const std::vector<Point2>> curves) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  for (const std::vector<Point2>& curve : curves) {
+    std::vector<vtkIdType> ids;
+    for (const Point2& p : curve) ids.push_back(points->InsertNextPoint(p.x, p.y, 0.0));
+    if (!ids.empty()) ids.push_back(ids.front());  // closed
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  return poly;
+}
+
+}  // namespace harley::vtkio
