@@ -1,0 +1,252 @@
+// The studio as a user drives it, on a real window under Xvfb: open the example, triangulate (the counts
+// are the CLI's), switch MaxMin/MinMax, undo and redo, cancel a long run while the window stays
+// responsive, see the mesh drawn, colour it, export, get errors as messages, be asked before losing work,
+// and the batch mode's screenshot.
+#include <QAbstractButton>
+#include <QApplication>
+#include <QMessageBox>
+#include <QTimer>
+#include <QtTest>
+#include <sys/wait.h>
+#include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <cstdio>
+#include <regex>
+
+#include "MainWindow.h"
+#include "model/EngineJob.h"
+#include "panels/QualityPanel.h"
+#include "render/MeshView.h"
+#include "support/Generators.h"
+#include "support/MeshChecks.h"
+#include "support/TestData.h"
+
+using namespace harley;
+using namespace harley::ui;
+
+namespace {
+
+struct CliCounts {
+  std::size_t cells = 0, edges = 0;
+};
+
+CliCounts cliCounts(const std::string& flags) {
+  const std::string dir = test::scratchDirectory("studio_cli");
+  const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' -i '" + test::sourcePath("examples/case1.input") +
+                              "' -o out.grid " + flags + " 2>&1";
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[512];
+  while (pipe && fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  if (pipe) pclose(pipe);
+  CliCounts c;
+  std::smatch m;
+  if (std::regex_search(out, m, std::regex("Number of cells (\\d+)"))) c.cells = std::stoul(m[1]);
+  if (std::regex_search(out, m, std::regex("Number of edges (\\d+)"))) c.edges = std::stoul(m[1]);
+  return c;
+}
+
+// Fraction of pixels within `tolerance` (per channel, 0..255) of a colour.
+double fractionNear(const QImage& image, const double rgb[3], int tolerance) {
+  std::size_t near = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - int(rgb[0] * 255)) <= tolerance && std::abs(c.green() - int(rgb[1] * 255)) <= tolerance &&
+          std::abs(c.blue() - int(rgb[2] * 255)) <= tolerance)
+        ++near;
+    }
+  return double(near) / double(image.width() * image.height());
+}
+
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
+  return colours.size();
+}
+
+void saveForInspection(const QImage& image, const QString& name) {
+  image.save(QCoreApplication::applicationDirPath() + "/StudioTest-" + name + ".png");
+}
+
+}  // namespace
+
+class StudioTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+
+  void triangulateAndWait(SwapCriterion criterion) {
+    QVERIFY(window_->startTriangulation(criterion));
+    window_->job()->waitForOutcome();
+    QVERIFY(!window_->job()->isRunning());
+  }
+
+ private slots:
+  void init() {
+    window_ = std::make_unique<MainWindow>();
+    window_->setBatchMode(true);  // errors to stderr, no modal dialogs unless a test makes one
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QCOMPARE(window_->openFile(QString::fromStdString(test::sourcePath("examples/case1.input"))), QString());
+  }
+  void cleanup() { window_.reset(); }
+
+  void triangulatedCountsEqualTheCli() {
+    triangulateAndWait(SwapCriterion::MaxMin);
+    QVERIFY(window_->document()->hasMesh());
+    const MeshQuality& q = window_->qualityPanel()->quality();
+    const CliCounts cli = cliCounts("");
+    QCOMPARE(q.cells, cli.cells);
+    QCOMPARE(q.edges, cli.edges);
+    QCOMPARE(q.points, std::size_t(500));
+    std::string why;
+    QVERIFY2(window_->document()->mesh().mesh->isValid(&why), why.c_str());
+
+    triangulateAndWait(SwapCriterion::MinMax);
+    const CliCounts cliMinMax = cliCounts("-minmax");
+    QCOMPARE(window_->qualityPanel()->quality().cells, cliMinMax.cells);
+    QCOMPARE(window_->qualityPanel()->quality().edges, cliMinMax.edges);
+    QVERIFY(test::localOptimalityViolation(*window_->document()->mesh().mesh, SwapCriterion::MinMax).empty());
+  }
+
+  void undoAndRedoEveryOperation() {
+    QUndoStack* stack = window_->document()->undoStack();
+    triangulateAndWait(SwapCriterion::MaxMin);
+    const auto maxmin = window_->document()->mesh().mesh;
+    triangulateAndWait(SwapCriterion::MinMax);
+    const auto minmax = window_->document()->mesh().mesh;
+    QCOMPARE(stack->count(), 2);
+    QVERIFY(test::meshEdges(*maxmin) != test::meshEdges(*minmax));
+    stack->undo();
+    QCOMPARE(window_->document()->mesh().mesh, maxmin);
+    QCOMPARE(window_->qualityPanel()->quality().cells, maxmin->cellCount());
+    stack->undo();
+    QVERIFY(!window_->document()->hasMesh());
+    QCOMPARE(window_->qualityPanel()->quality().cells, std::size_t(0));
+    stack->redo();
+    stack->redo();
+    QCOMPARE(window_->document()->mesh().mesh, minmax);
+    QVERIFY(window_->document()->isModified());
+  }
+
+  void cancelALongRunAndStayResponsive() {
+    PointInput big;
+    big.interior = test::uniformPoints(3'000'000, 77);
+    window_->document()->replaceInput(std::move(big), "generated");
+    QTest::qWait(1000);  // let the view draw the three million input points first
+    int ticks = 0;
+    QTimer heartbeat;
+    connect(&heartbeat, &QTimer::timeout, [&] { ++ticks; });
+    heartbeat.start(10);
+    bool cancelled = false, finished = false;
+    connect(window_->job(), &EngineJob::cancelled, [&] { cancelled = true; });
+    connect(window_->job(), &EngineJob::finished, [&] { finished = true; });
+    QVERIFY(window_->startTriangulation(SwapCriterion::MaxMin));
+    QVERIFY(window_->job()->isRunning());
+    QTest::qWait(300);  // the event loop runs while the engine works
+    QVERIFY(window_->job()->isRunning());
+    QVERIFY2(ticks >= 5, qPrintable(QString("the GUI thread ran only %1 timer ticks in 300 ms of work").arg(ticks)));
+    window_->job()->cancel();
+    window_->job()->waitForOutcome();
+    QVERIFY(cancelled);
+    QVERIFY(!finished);
+    QVERIFY(!window_->document()->hasMesh());
+    QCOMPARE(window_->document()->undoStack()->count(), 0);
+  }
+
+  void theMeshIsDrawnAndColoured() {
+    triangulateAndWait(SwapCriterion::MaxMin);
+    QTest::qWait(100);
+    const QImage image = window_->view()->grabImage();
+    saveForInspection(image, "mesh");
+    QVERIFY(!image.isNull());
+    const double meshPixels = fractionNear(image, MeshView::kMeshColour, 12);
+    QVERIFY2(meshPixels > 0.10, qPrintable(QString("mesh colour covers %1 of the view").arg(meshPixels)));
+    QVERIFY(distinctColours(image) > 3);  // not blank, not black: background, cells, edges
+
+    window_->view()->setColouring(CellMeasure::MinAngle);
+    QTest::qWait(100);
+    const QImage coloured = window_->view()->grabImage();
+    saveForInspection(coloured, "min-angle");
+    QVERIFY(fractionNear(coloured, MeshView::kMeshColour, 12) < 0.02);  // the uniform colour is gone
+    QVERIFY(distinctColours(coloured) > 20);                             // a colour map and a colour bar
+  }
+
+  void errorsComeAsTheCliMessageAndLoseNothing() {
+    triangulateAndWait(SwapCriterion::MaxMin);
+    const auto mesh = window_->document()->mesh().mesh;
+    const std::string dir = test::scratchDirectory("studio_errors");
+    test::writeFile(dir + "/bad.input", "0\n3\n0 0\n1 zero\n0 1\n");
+    const QString error = window_->openFile(QString::fromStdString(dir + "/bad.input"));
+    QVERIFY2(error.contains("bad.input:4:"), qPrintable(error));
+    QCOMPARE(window_->document()->mesh().mesh, mesh);  // the document is as it was
+    QVERIFY(window_->document()->inputPath().endsWith("case1.input"));
+    QVERIFY(!window_->exportVtu("/nonexistent-dir/x.vtu").isEmpty());
+  }
+
+  void exportsAndOpeningTheGridBack() {
+    triangulateAndWait(SwapCriterion::MaxMin);
+    const std::size_t cells = window_->document()->mesh().mesh->cellCount();
+    const std::string dir = test::scratchDirectory("studio_export");
+    QVERIFY(window_->document()->isModified());
+    QCOMPARE(window_->exportVtu(QString::fromStdString(dir + "/m.vtu")), QString());
+    QVERIFY(!window_->document()->isModified());
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName((dir + "/m.vtu").c_str());
+    reader->Update();
+    QCOMPARE(reader->GetOutput()->GetNumberOfCells(), vtkIdType(cells));
+    QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/m.grid")), QString());
+    QCOMPARE(window_->exportPng(QString::fromStdString(dir + "/m.png")), QString());
+    QVERIFY(!QImage(QString::fromStdString(dir + "/m.png")).isNull());
+    // The grid opens as a mesh (the -ig file).
+    QCOMPARE(window_->openFile(QString::fromStdString(dir + "/m.grid")), QString());
+    QVERIFY(window_->document()->hasMesh());
+    QCOMPARE(window_->document()->mesh().mesh->cellCount(), cells);
+  }
+
+  void quittingWithUnsavedChangesAsksFirst() {
+    triangulateAndWait(SwapCriterion::MaxMin);
+    window_->setBatchMode(false);
+    // Answer the question with Cancel: the window stays.
+    QTimer::singleShot(200, [] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) box->button(QMessageBox::Cancel)->click();
+    });
+    QVERIFY(!window_->close());
+    QVERIFY(window_->isVisible());
+    // Discard: it closes.
+    QTimer::singleShot(200, [] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) box->button(QMessageBox::Discard)->click();
+    });
+    QVERIFY(window_->close());
+  }
+
+  void batchModeSavesAScreenshot() {
+    const std::string dir = test::scratchDirectory("studio_batch");
+    const std::string shot = dir + "/shot.png";
+    const std::string command = "'" HARLEY_STUDIO_EXE "' --open '" + test::sourcePath("examples/case1.input") +
+                                "' --triangulate minmax --screenshot '" + shot + "' --quit 2>&1";
+    const int status = std::system(command.c_str());
+    QVERIFY(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    const QImage image(QString::fromStdString(shot));
+    QVERIFY(!image.isNull());
+    QVERIFY(fractionNear(image, MeshView::kMeshColour, 12) > 0.10);
+    // A bad option is refused.
+    const int bad = std::system("'" HARLEY_STUDIO_EXE "' --triangulate sideways --quit > /dev/null 2>&1");
+    QVERIFY(WIFEXITED(bad) && WEXITSTATUS(bad) == 2);
+  }
+};
+
+int main(int argc, char** argv) {
+  VtkRenderWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("HARLEY Studio Tests");
+  StudioTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "StudioTest.moc"
