@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QImage>
 #include <QThread>
 #include <cstdio>
 
@@ -54,13 +55,18 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       const auto v = value();
       if (!v) return "--screenshot needs a file name";
       request.screenshot = *v;
+    } else if (a == "--window-screenshot") {
+      const auto v = value();
+      if (!v) return "--window-screenshot needs a file name";
+      request.windowScreenshot = *v;
     } else if (a == "--quit") {
       request.quit = true;
     } else if (!a.startsWith("-") && request.open.isEmpty()) {
       request.open = a;  // harley-studio FILE opens it
     } else {
       return "unknown option " + a +
-             " (options: --open FILE, --triangulate maxmin|minmax, --colour MEASURE, --screenshot OUT.png, --quit)";
+             " (options: --open FILE, --triangulate maxmin|minmax, --colour MEASURE, --screenshot OUT.png, "
+             "--window-screenshot OUT.png, --quit)";
     }
   }
   return {};
@@ -90,6 +96,13 @@ int runBatch(MainWindow& window, const BatchRequest& request) {
   if (!request.screenshot.isEmpty()) {
     if (const QString error = window.exportPng(request.screenshot); !error.isEmpty()) {
       say(error);
+      return 1;
+    }
+  }
+  if (!request.windowScreenshot.isEmpty()) {
+    const QImage image = window.grab().toImage();
+    if (image.isNull() || !image.save(request.windowScreenshot, "PNG")) {
+      say("cannot write " + request.windowScreenshot);
       return 1;
     }
   }

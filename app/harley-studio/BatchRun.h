@@ -1,6 +1,7 @@
 #pragma once
 // The studio's batch mode for scripts and documentation:
-//   harley-studio --open FILE [--triangulate maxmin|minmax] [--colour MEASURE] [--screenshot OUT.png] [--quit]
+//   harley-studio --open FILE [--triangulate maxmin|minmax] [--colour MEASURE] [--screenshot OUT.png]
+//                 [--window-screenshot OUT.png] [--quit]
 // It drives the real window on whatever X display it is given (Xvfb included).
 #include <QString>
 #include <optional>
@@ -16,9 +17,12 @@ struct BatchRequest {
   QString open;
   std::optional<SwapCriterion> triangulate;
   std::optional<CellMeasure> colour;
-  QString screenshot;
+  QString screenshot;        ///< the mesh view only
+  QString windowScreenshot;  ///< the whole window, panels included (for documentation)
   bool quit = false;
-  bool any() const { return !open.isEmpty() || triangulate || !screenshot.isEmpty() || quit; }
+  bool any() const {
+    return !open.isEmpty() || triangulate || colour || !screenshot.isEmpty() || !windowScreenshot.isEmpty() || quit;
+  }
 };
 
 /// Parses the batch options out of the arguments; returns the error message for a bad one (empty if none).

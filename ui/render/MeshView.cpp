@@ -45,6 +45,17 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, vtkSmartPointer<vtkPolyDat
   return actor;
 }
 
+// The colour bar's title: short, since the bar is narrow.
+const char* shortName(CellMeasure m) {
+  switch (m) {
+    case CellMeasure::MinAngle: return "Min angle";
+    case CellMeasure::MaxAngle: return "Max angle";
+    case CellMeasure::AspectRatio: return "Aspect ratio";
+    case CellMeasure::Area: return "Area";
+  }
+  return "";
+}
+
 }  // namespace
 
 MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
@@ -57,8 +68,11 @@ MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
   scalarBar_->SetNumberOfLabels(5);
   scalarBar_->SetWidth(0.08);
   scalarBar_->SetHeight(0.6);
-  scalarBar_->SetPosition(0.9, 0.2);
-  scalarBar_->GetTitleTextProperty()->SetFontSize(12);
+  scalarBar_->SetPosition(0.87, 0.2);
+  scalarBar_->SetLabelFormat("%.4g");
+  scalarBar_->UnconstrainedFontSizeOn();
+  scalarBar_->GetTitleTextProperty()->SetFontSize(14);
+  scalarBar_->GetLabelTextProperty()->SetFontSize(12);
   scalarBar_->VisibilityOff();
   renderer()->AddActor2D(scalarBar_);
   setMouseTracking(false);
@@ -127,7 +141,7 @@ void MeshView::applyColouring() {
   meshMapper_->UseLookupTableScalarRangeOff();
   meshMapper_->ScalarVisibilityOn();
   lookupTable_->SetRange(range);
-  scalarBar_->SetTitle(cellMeasureName(*colouring_));
+  scalarBar_->SetTitle(shortName(*colouring_));
   scalarBar_->VisibilityOn();
 }
 

@@ -1,18 +1,17 @@
 #include "render/VtkRenderWidget.h"
 
-#include <QEvent>
-#include <QOpenGLContext>
-#include <QScopedValueRollback>
-#include <QScreen>
-#include <QSurfaceFormat>
 #include <QtGui/qopengl.h>  // GL enums only (GL_DRAW_FRAMEBUFFER, ...): no GL functions, no GLEW to link
-
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 
+#include <QEvent>
+#include <QOpenGLContext>
+#include <QScopedValueRollback>
+#include <QScreen>
+#include <QSurfaceFormat>
 #include <cmath>
 
 namespace harley::ui {
@@ -61,10 +60,10 @@ VtkRenderWidget::VtkRenderWidget(QWidget* parent)
   renderWindow_->SetUseOffScreenBuffers(false);
   // No interactor: mouse, wheel and keys are never forwarded to VTK.
 
-  observerIds_[0] = renderWindow_->AddObserver(
-      vtkCommand::WindowMakeCurrentEvent, this, &VtkRenderWidget::onRenderWindowEvent);
-  observerIds_[1] =
-      renderWindow_->AddObserver(vtkCommand::WindowIsCurrentEvent, this, &VtkRenderWidget::onRenderWindowEvent);
+  observerIds_[0] = renderWindow_->AddObserver(vtkCommand::WindowMakeCurrentEvent, this,
+                                               &VtkRenderWidget::onRenderWindowEvent);
+  observerIds_[1] = renderWindow_->AddObserver(vtkCommand::WindowIsCurrentEvent, this,
+                                               &VtkRenderWidget::onRenderWindowEvent);
   observerIds_[2] =
       renderWindow_->AddObserver(vtkCommand::WindowFrameEvent, this, &VtkRenderWidget::onRenderWindowEvent);
 }
@@ -89,9 +88,9 @@ void VtkRenderWidget::requestRender() {
 
 QImage VtkRenderWidget::grabImage() {
   frameFresh_ = false;
-  // grabFramebuffer() runs paintGL (so VTK renders and blits) and reads Qt's FBO back. On Qt 6.4 (checked with
-  // an asymmetric scene by RenderWidgetTest) the read-back is already flipped to top-down rows, so the image is
-  // returned as is; no mirrored() here.
+  // grabFramebuffer() runs paintGL (so VTK renders and blits) and reads Qt's FBO back. On Qt 6.4 (checked
+  // with an asymmetric scene by RenderWidgetTest) the read-back is already flipped to top-down rows, so the
+  // image is returned as is; no mirrored() here.
   return grabFramebuffer();
 }
 
@@ -115,7 +114,7 @@ void VtkRenderWidget::initializeGL() {
   // current again even after Qt called doneCurrent() (which clears QOpenGLContext::surface()).
   surface_ = context()->surface();
 
-  // Core profiles cap wide lines; VTK would otherwise query a maximum width it cannot use through Qt.
+  // Wide lines are deprecated in a core profile: report 1 so VTK draws lines wider than that itself.
   renderWindow_->SetForceMaximumHardwareLineWidth(1);
   renderWindow_->SetReadyForRendering(true);
   // The context belongs to Qt: VTK must never create, make current on its own or destroy it.
@@ -197,8 +196,8 @@ void VtkRenderWidget::paintGL() {
   syncWindowSize();
 
   vtkOpenGLState* state = renderWindow_->GetState();
-  // Qt changed GL state behind VTK's back (its FBO, viewport, ...): make VTK's state cache re-read it, and save
-  // it so Qt gets it back afterwards.
+  // Qt changed GL state behind VTK's back (its FBO, viewport, ...): make VTK's state cache re-read it, and
+  // save it so Qt gets it back afterwards.
   state->Reset();
   state->Push();
   // Qt leaves GL_LESS; VTK's passes expect GL_LEQUAL.

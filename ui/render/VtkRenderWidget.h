@@ -2,14 +2,15 @@
 
 // The render bridge: a QOpenGLWidget that hosts a VTK 9.1 render window.
 // Debian 12's VTK Qt module (QVTKOpenGLNativeWidget) is built against Qt5, and linking it into this Qt6
-// program would mix two Qt versions, so the studio owns this small bridge instead. It is the only place in the
-// program that issues OpenGL calls; everything else talks to the vtkRenderer / camera and calls requestRender().
+// program would mix two Qt versions, so the studio owns this small bridge instead. It is the only place in
+// the program that issues OpenGL calls; everything else talks to the vtkRenderer / camera and calls
+// requestRender().
+
+#include <vtkSmartPointer.h>
 
 #include <QImage>
 #include <QOpenGLWidget>
 #include <QPointF>
-
-#include <vtkSmartPointer.h>
 
 class QOpenGLContext;
 class QSurface;
@@ -22,7 +23,7 @@ namespace harley::ui {
 class VtkRenderWidget : public QOpenGLWidget {
   Q_OBJECT
 
-public:
+ public:
   explicit VtkRenderWidget(QWidget* parent = nullptr);
   ~VtkRenderWidget() override;
 
@@ -51,13 +52,13 @@ public:
 
   // A painted frame is announced by QOpenGLWidget::frameSwapped().
 
-protected:
+ protected:
   void initializeGL() override;
   void resizeGL(int w, int h) override;
   void paintGL() override;
   bool event(QEvent* event) override;
 
-private:
+ private:
   void onRenderWindowEvent(vtkObject* caller, unsigned long eventId, void* callData);
   void releaseContext();
   void syncWindowSize();
