@@ -7,7 +7,7 @@ namespace harley {
 std::size_t unreachableCellCount(const Mesh& mesh) {
   const std::size_t slots = mesh.triangleSlotCount();
   TriangleId start = 0;
-  while (start < slots && mesh.isGhost(start)) ++start;
+  while (start < slots && !mesh.isCell(start)) ++start;
   if (start == slots) return 0;
   std::vector<char> seen(slots, 0);
   std::vector<TriangleId> stack{start};
@@ -17,7 +17,7 @@ std::size_t unreachableCellCount(const Mesh& mesh) {
     const TriangleId t = stack.back();
     stack.pop_back();
     for (TriangleId u : mesh.triangle(t).n) {
-      if (seen[u] || mesh.isGhost(u)) continue;
+      if (seen[u] || !mesh.isCell(u)) continue;
       seen[u] = 1;
       ++reached;
       stack.push_back(u);

@@ -22,7 +22,7 @@ TriangleId Mesh::addTriangle(VertexId a, VertexId b, VertexId c) {
 
 std::size_t Mesh::cellCount() const {
   std::size_t n = 0;
-  for (const Triangle& t : triangles_) n += t.hasInfinite() ? 0 : 1;
+  for (TriangleId t = 0; t < triangles_.size(); ++t) n += isCell(t) ? 1 : 0;
   return n;
 }
 

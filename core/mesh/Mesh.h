@@ -9,6 +9,9 @@
 ///    one of their corners, one ghost per hull edge; so every real edge has a triangle on both sides and no
 ///    neighbour is ever missing in a complete triangulation;
 ///  - constraint flags are kept per triangle edge, and set on both sides of an edge;
+///  - a real triangle may be flagged "outside" the domain (inside a hole, or between a concave outer
+///    boundary and the hull): it stays in the structure, so insertion and walking need no special cases,
+///    but it is not a cell;
 ///  - every vertex keeps one incident triangle as a hint for walking round it.
 
 #include <array>
@@ -74,7 +77,14 @@ class Mesh {
     return static_cast<TriangleId>(triangles_.size() - 1);
   }
   bool isGhost(TriangleId t) const { return triangles_[t].hasInfinite(); }
-  /// Number of real (finite) triangles: the cells.
+  /// Outside the domain (a hole, or beyond a concave outer boundary); kept only to complete the structure.
+  bool isOutside(TriangleId t) const { return (flags_[t] >> kOutsideBit) & 1u; }
+  void setOutside(TriangleId t, bool on) {
+    flags_[t] = static_cast<std::uint8_t>(on ? (flags_[t] | (1u << kOutsideBit)) : (flags_[t] & ~(1u << kOutsideBit)));
+  }
+  /// A cell of the mesh: a real triangle inside the domain.
+  bool isCell(TriangleId t) const { return !isGhost(t) && !isOutside(t); }
+  /// Number of cells (real triangles inside the domain).
   std::size_t cellCount() const;
 
   /// Makes t and u neighbours across t's edge it and u's edge iu.
@@ -85,7 +95,9 @@ class Mesh {
 
   // ---- constraints ----
   bool isConstrained(TriangleId t, int i) const { return (flags_[t] >> i) & 1u; }
-  /// The raw flag byte of a triangle (bit i: edge opposite v[i] constrained).
+  /// Bit of the flag byte that marks a triangle outside the domain.
+  static constexpr int kOutsideBit = 3;
+  /// The raw flag byte of a triangle (bit i < 3: edge opposite v[i] constrained; kOutsideBit: outside).
   std::uint8_t flags(TriangleId t) const { return flags_[t]; }
   void setFlags(TriangleId t, std::uint8_t f) { flags_[t] = f; }
   /// Marks or clears the edge opposite corner i of t, on both of its sides.

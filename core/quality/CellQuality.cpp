@@ -58,8 +58,9 @@ const char* cellMeasureName(CellMeasure m) {
 std::vector<double> cellMeasure(const Mesh& mesh, CellMeasure measure) {
   std::vector<double> values;
   values.reserve(mesh.triangleSlotCount() / 2 + 1);
-  for (const Triangle& t : mesh.triangles()) {
-    if (t.hasInfinite()) continue;
+  for (TriangleId id = 0; id < mesh.triangleSlotCount(); ++id) {
+    if (!mesh.isCell(id)) continue;
+    const Triangle& t = mesh.triangle(id);
     const Point2 &a = mesh.point(t.v[0]), &b = mesh.point(t.v[1]), &c = mesh.point(t.v[2]);
     switch (measure) {
       case CellMeasure::MinAngle: values.push_back(minAngleDegrees(a, b, c)); break;
@@ -77,12 +78,10 @@ MeshQuality meshQuality(const Mesh& mesh) {
   MeshQuality q;
   q.points = mesh.vertexCount();
   q.minAngle = 180.0;
-  std::size_t halfEdgesToReal = 0;
-  for (const Triangle& t : mesh.triangles()) {
-    if (t.hasInfinite()) {
-      ++q.boundaryEdges;
-      continue;
-    }
+  std::size_t halfEdgesToCells = 0;
+  for (TriangleId id = 0; id < mesh.triangleSlotCount(); ++id) {
+    if (!mesh.isCell(id)) continue;
+    const Triangle& t = mesh.triangle(id);
     ++q.cells;
     const Point2 &a = mesh.point(t.v[0]), &b = mesh.point(t.v[1]), &c = mesh.point(t.v[2]);
     const double lo = minAngleDegrees(a, b, c), hi = maxAngleDegrees(a, b, c);
@@ -90,10 +89,13 @@ MeshQuality meshQuality(const Mesh& mesh) {
     q.maxAngle = std::max(q.maxAngle, hi);
     q.maxAspectRatio = std::max(q.maxAspectRatio, aspectRatio(a, b, c));
     q.minAngleHistogram[std::min<std::size_t>(9, static_cast<std::size_t>(lo / 6.0))]++;
-    for (TriangleId n : t.n) halfEdgesToReal += mesh.isGhost(n) ? 0 : 1;
+    for (TriangleId n : t.n) {
+      if (mesh.isCell(n)) ++halfEdgesToCells;
+      else ++q.boundaryEdges;
+    }
   }
   // Interior edges are seen from both sides, boundary edges once.
-  q.edges = halfEdgesToReal / 2 + q.boundaryEdges;
+  q.edges = halfEdgesToCells / 2 + q.boundaryEdges;
   if (q.cells == 0) q.minAngle = 0.0;
   return q;
 }

@@ -225,7 +225,8 @@ TriangleId Inserter::splitTriangle(TriangleId t, VertexId q) {
     T.v = old.v;
     T.v[k] = q;
     for (int m = 0; m < 3; ++m) T.n[m] = m == k ? old.n[k] : ids[m];
-    mesh_.setFlags(ids[k], static_cast<std::uint8_t>(oldFlags & (1u << k)));
+    // Edge k keeps its constraint; the domain marks (outside) carry over to all three parts.
+    mesh_.setFlags(ids[k], static_cast<std::uint8_t>((oldFlags & (1u << k)) | (oldFlags & ~7u)));
   }
   for (int k = 1; k < 3; ++k) {
     Triangle& N = mesh_.triangle(old.n[k]);
@@ -280,10 +281,11 @@ TriangleId Inserter::splitEdge(TriangleId t, int i, VertexId q) {
     Triangle& N = mesh_.triangle(U.n[j1]);
     N.n[N.neighbourIndex(u)] = u2;
   }
-  mesh_.setFlags(t, static_cast<std::uint8_t>((tf & (1u << i2)) | (split << i)));
-  mesh_.setFlags(t2, static_cast<std::uint8_t>((tf & (1u << i1)) | (split << i)));
-  mesh_.setFlags(u, static_cast<std::uint8_t>((uf & (1u << j2)) | (split << j)));
-  mesh_.setFlags(u2, static_cast<std::uint8_t>((uf & (1u << j1)) | (split << j)));
+  const std::uint8_t tDomain = tf & ~7u, uDomain = uf & ~7u;  // the outside marks carry over
+  mesh_.setFlags(t, static_cast<std::uint8_t>((tf & (1u << i2)) | (split << i) | tDomain));
+  mesh_.setFlags(t2, static_cast<std::uint8_t>((tf & (1u << i1)) | (split << i) | tDomain));
+  mesh_.setFlags(u, static_cast<std::uint8_t>((uf & (1u << j2)) | (split << j) | uDomain));
+  mesh_.setFlags(u2, static_cast<std::uint8_t>((uf & (1u << j1)) | (split << j) | uDomain));
 
   mesh_.setVertexTriangle(T.v[i2], t2);  // c left t
   mesh_.setVertexTriangle(T.v[i1], t);   // b left u

@@ -225,8 +225,8 @@ QString MeshView::describe(const Point2& at) const {
   // a million cells.
   std::size_t cellIndex = 0;
   for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
+    if (!m.isCell(t)) continue;
     const Triangle& T = m.triangle(t);
-    if (T.hasInfinite()) continue;
     const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
     if (orient2d(a, b, at) >= 0 && orient2d(b, c, at) >= 0 && orient2d(c, a, at) >= 0) {
       VertexId nearest = T.v[0];

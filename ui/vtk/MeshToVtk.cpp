@@ -28,8 +28,9 @@ vtkSmartPointer<vtkPoints> meshPoints(const Mesh& mesh) {
 vtkSmartPointer<vtkCellArray> meshTriangles(const Mesh& mesh) {
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->AllocateExact(static_cast<vtkIdType>(mesh.triangleSlotCount()), 3 * static_cast<vtkIdType>(mesh.triangleSlotCount()));
-  for (const Triangle& t : mesh.triangles()) {
-    if (t.hasInfinite()) continue;
+  for (TriangleId id = 0; id < mesh.triangleSlotCount(); ++id) {
+    if (!mesh.isCell(id)) continue;
+    const Triangle& t = mesh.triangle(id);
     const vtkIdType ids[3] = {t.v[0], t.v[1], t.v[2]};
     cells->InsertNextCell(3, ids);
   }
