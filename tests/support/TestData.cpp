@@ -1,5 +1,7 @@
 #include "support/TestData.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +17,9 @@ std::string sharedDataPath(const std::string& relative) {
 }
 
 std::string scratchDirectory(const std::string& testName) {
-  std::filesystem::path dir = std::filesystem::path(HARLEY_BINARY_DIR) / "test-scratch" / testName;
+  // CTest runs the cases of one executable as parallel processes; the process id keeps their files apart.
+  std::filesystem::path dir = std::filesystem::path(HARLEY_BINARY_DIR) / "test-scratch" /
+                              (testName + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

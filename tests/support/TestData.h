@@ -12,7 +12,7 @@ namespace harley::test {
 std::string sourcePath(const std::string& relative);
 /// Absolute path of a file in ../shared/data beside the checkout (e.g. "delaunator-fixtures/ukraine.json").
 std::string sharedDataPath(const std::string& relative);
-/// A fresh, empty directory under the build tree for one test's files.
+/// A fresh, empty directory under the build tree for one test's files (unique to this process).
 std::string scratchDirectory(const std::string& testName);
 
 /// Reads a JSON array of [x, y] pairs; the numbers are parsed with strtod, so they are the exact doubles.
