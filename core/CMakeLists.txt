@@ -7,6 +7,7 @@ add_library(harley_core STATIC
   mesh/MeshValidity.cpp
   mesh/GridConversion.cpp
   mesh/Connectivity.cpp
+  domain/DomainTriangulation.cpp
   quality/CellQuality.cpp
   triangulate/SpatialSort.cpp
   triangulate/Inserter.cpp

@@ -1,12 +1,23 @@
 #pragma once
 /// \file Connectivity.h
-/// Reachability of cells through shared edges.
+/// Adjacency queries: the edge between two vertices, and reachability of cells through shared edges.
 
 #include <cstddef>
 
 #include "mesh/Mesh.h"
 
 namespace harley {
+
+/// An edge as (triangle, corner opposite): the edge (v[i+1], v[i+2]) of triangle t.
+struct EdgeRef {
+  TriangleId triangle = kNoId;
+  int index = -1;
+  bool found() const { return triangle != kNoId; }
+};
+
+/// The edge from u to w, seen from the triangle on its left (u, w, x), found by turning round u; not found
+/// when u and w are not joined. O(degree of u).
+EdgeRef findEdge(const Mesh& mesh, VertexId u, VertexId w);
 
 /// The manual's "number of unreachable cells": cells that a flood fill started from the first cell does not
 /// reach by crossing edges between cells. Zero for every mesh the engine makes; anything else means the

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "mesh/Connectivity.h"
 #include "util/Errors.h"
 
 namespace harley {
@@ -37,17 +38,25 @@ std::vector<HullEdge> hullCounterClockwise(const Mesh& mesh) {
 }  // namespace
 
 Grid gridFromMesh(const Mesh& mesh) {
+  std::vector<VertexId> hull;
+  for (const HullEdge& e : hullCounterClockwise(mesh)) hull.push_back(e.from);
+  return gridFromDomain(mesh, {hull});
+}
+
+Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& curves) {
   Grid grid;
-  const std::vector<HullEdge> hull = hullCounterClockwise(mesh);
   const std::size_t nv = mesh.vertexCount();
 
-  // Vertices: the hull first, then the others in mesh order.
+  // Vertices: the curves' first, curve by curve, then the others in mesh order.
   std::vector<std::uint32_t> newId(nv, kNoId);
   grid.points.reserve(nv);
-  for (const HullEdge& e : hull) {
-    const VertexId v = e.from;
-    newId[v] = static_cast<std::uint32_t>(grid.points.size());
-    grid.points.push_back(mesh.point(v));
+  grid.curveStart.push_back(0);
+  for (const std::vector<VertexId>& curve : curves) {
+    for (VertexId v : curve) {
+      newId[v] = static_cast<std::uint32_t>(grid.points.size());
+      grid.points.push_back(mesh.point(v));
+    }
+    grid.curveStart.push_back(static_cast<std::uint32_t>(grid.points.size()));
   }
   for (VertexId v = 0; v < nv; ++v) {
     if (newId[v] != kNoId) continue;
@@ -55,36 +64,41 @@ Grid gridFromMesh(const Mesh& mesh) {
     grid.points.push_back(mesh.point(v));
   }
 
-  // Cells: the real triangles in slot order.
+  // Cells: the mesh's cells in slot order.
   std::vector<std::uint32_t> cellId(mesh.triangleSlotCount(), kGridNoCell);
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
-    if (!mesh.isGhost(t)) cellId[t] = grid.cellCount++;
+    if (mesh.isCell(t)) cellId[t] = grid.cellCount++;
 
   const std::size_t edgeEstimate = 3 * nv;
   grid.edgeVertices.reserve(edgeEstimate);
   grid.edgeCells.reserve(edgeEstimate);
 
-  // Boundary edges first, in boundary order, with the domain on their left.
-  const std::size_t h = hull.size();
-  for (const HullEdge& e : hull) {
-    grid.boundaryEdges.push_back(static_cast<std::uint32_t>(grid.edgeVertices.size()));
-    grid.boundaryCurve.push_back(1);
-    grid.edgeVertices.push_back({newId[e.from], newId[e.to]});
-    grid.edgeCells.push_back({cellId[e.cell], kGridNoCell});
+  // Boundary edges first, in boundary order, each with the cell on its left (the domain side).
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const std::vector<VertexId>& curve = curves[k];
+    for (std::size_t p = 0; p < curve.size(); ++p) {
+      const VertexId from = curve[p], to = curve[(p + 1) % curve.size()];
+      const EdgeRef e = findEdge(mesh, from, to);
+      if (!e.found() || !mesh.isCell(e.triangle))
+        throw GeometryError("boundary curve " + std::to_string(k + 1) + " is not an edge chain of the mesh with the domain on its left");
+      grid.boundaryEdges.push_back(static_cast<std::uint32_t>(grid.edgeVertices.size()));
+      grid.boundaryCurve.push_back(static_cast<std::uint32_t>(k + 1));
+      grid.edgeVertices.push_back({newId[from], newId[to]});
+      grid.edgeCells.push_back({cellId[e.triangle], kGridNoCell});
+    }
   }
 
-  // Interior edges, each once (from its triangle with the smaller slot), the triangle on its left.
+  // Interior edges, each once (from its cell with the smaller slot), the cell on its left first.
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
     const Triangle& T = mesh.triangle(t);
-    if (T.hasInfinite()) continue;
     for (int i = 0; i < 3; ++i) {
       const TriangleId u = T.n[i];
-      if (mesh.isGhost(u) || u < t) continue;
+      if (!mesh.isCell(u) || u < t) continue;
       grid.edgeVertices.push_back({newId[T.v[next3(i)]], newId[T.v[prev3(i)]]});
       grid.edgeCells.push_back({cellId[t], cellId[u]});
     }
   }
-  grid.curveStart = {0, static_cast<std::uint32_t>(h)};
   return grid;
 }
 

@@ -206,11 +206,20 @@ Inserter::Result Inserter::insertAt(const Point2& p, const Location& where) {
     splitTriangle(where.triangle, q);
   }
   if (criterion_ == SwapCriterion::MaxMin) {
-    restore<MaxMinPolicy>();
+    restore<MaxMinPolicy, MaxMinPolicy::kBackwardPropagation>();
   } else {
-    restore<MinMaxPolicy>();
+    restore<MinMaxPolicy, MinMaxPolicy::kBackwardPropagation>();
   }
   return {q, false, mesh_.vertexTriangle(q)};
+}
+
+void Inserter::optimiseEdges(std::vector<std::pair<TriangleId, int>> edges) {
+  suspects_ = std::move(edges);
+  if (criterion_ == SwapCriterion::MaxMin) {
+    restore<MaxMinPolicy, true>();
+  } else {
+    restore<MinMaxPolicy, true>();
+  }
 }
 
 TriangleId Inserter::splitTriangle(TriangleId t, VertexId q) {
@@ -304,7 +313,7 @@ TriangleId Inserter::splitEdge(TriangleId t, int i, VertexId q) {
   return t;
 }
 
-template <class Policy>
+template <class Policy, bool Backward>
 void Inserter::restore() {
   while (!suspects_.empty()) {
     const auto [t, i] = suspects_.back();
@@ -317,7 +326,7 @@ void Inserter::restore() {
     // After the flip t = (a, b, d) and u = (d, c, a): the edges b-d (t, i) and d-c (u, j-1) face a.
     suspects_.push_back({t, i});
     suspects_.push_back({u, prev3(j)});
-    if constexpr (Policy::kBackwardPropagation) {
+    if constexpr (Backward) {
       suspects_.push_back({t, prev3(i)});  // a-b
       suspects_.push_back({u, j});         // c-a
     }

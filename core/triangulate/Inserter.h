@@ -53,6 +53,11 @@ class Inserter {
   /// Inserts p at a known location (from locate()).
   Result insertAt(const Point2& p, const Location& where);
 
+  /// Swaps the given edges (and, after each swap, the four outer edges of its quadrilateral) until the
+  /// criterion holds on all of them: the same machinery with full propagation, for edges that did not come
+  /// from one point's insertion (segment recovery, optimising a whole mesh). Constrained edges never swap.
+  void optimiseEdges(std::vector<std::pair<TriangleId, int>> edges);
+
   /// Number of swaps performed so far (for tests and benchmarks).
   std::uint64_t swapCount() const { return swaps_; }
 
@@ -61,7 +66,7 @@ class Inserter {
   static bool shouldSwap(const Mesh& mesh, SwapCriterion criterion, TriangleId t, int i);
 
  private:
-  template <class Policy>
+  template <class Policy, bool Backward>
   void restore();
   TriangleId splitTriangle(TriangleId t, VertexId q);
   TriangleId splitEdge(TriangleId t, int i, VertexId q);

@@ -1,0 +1,55 @@
+#pragma once
+/// \file DomainTriangulation.h
+/// Triangulating the region bounded by boundary curves, with prescribed interior points (the manual's
+/// Cases 2 and 3, before refinement): triangulate the curve points, recover every curve segment as an edge
+/// by swapping (the constrained Delaunay triangulation for MaxMin; for MinMax the free edges are then
+/// MinMax-optimised), mark the triangles outside the outer curve and inside the inner curves, then insert
+/// the interior points with the chosen criterion.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "geometry/Point.h"
+#include "mesh/Mesh.h"
+#include "triangulate/SwapCriterion.h"
+#include "triangulate/Triangulation.h"
+#include "util/Progress.h"
+
+namespace harley {
+
+/// A boundary curve as the domain holds it: its vertices in boundary order, oriented with the domain on the
+/// left (the outer curve counter-clockwise, inner curves clockwise), as the grid file wants them.
+struct DomainCurve {
+  std::vector<VertexId> vertices;
+};
+
+struct Domain {
+  Mesh mesh;
+  /// The curves in input order, the last one the outer boundary. Refinement inserts split points into them.
+  std::vector<DomainCurve> curves;
+  std::size_t interiorInserted = 0;
+  std::size_t interiorOutside = 0;   ///< interior points outside the domain: skipped
+  std::size_t interiorOnCurve = 0;   ///< interior points exactly on a boundary curve: skipped
+  std::size_t interiorDuplicates = 0;  ///< interior points equal to a vertex already there: merged
+};
+
+struct DomainOptions {
+  SwapCriterion criterion = SwapCriterion::MaxMin;
+  InsertionOrder order = InsertionOrder::Spatial;  ///< for the interior points
+  ProgressObserver* observer = nullptr;
+};
+
+/// Triangulates the domain bounded by `curves` (each a closed polygon; the last one the outer boundary;
+/// already validated: simple, non-crossing, inner curves inside the outer one) with `interior` points.
+/// `counterClockwise[k]` says how curve k is oriented as given. Throws GeometryError if a segment cannot be
+/// recovered (which validated curves never cause), OperationCancelled on request.
+Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves, const std::vector<bool>& counterClockwise,
+                         std::span<const Point2> interior, const DomainOptions& options);
+
+/// Marks every real triangle outside or inside the domain from the constrained edges: a flood fill from the
+/// hull's ghosts that counts the constrained edges crossed; odd counts are inside. Returns the number of
+/// cells.
+std::size_t classifyDomain(Mesh& mesh);
+
+}  // namespace harley
