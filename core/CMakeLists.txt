@@ -9,6 +9,7 @@ add_library(harley_core STATIC
   mesh/Connectivity.cpp
   domain/DomainTriangulation.cpp
   quality/CellQuality.cpp
+  refine/Smoothing.cpp
   triangulate/SpatialSort.cpp
   triangulate/Inserter.cpp
   triangulate/PointCloud.cpp

@@ -176,6 +176,23 @@ Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves, const s
     curveStart.push_back(boundary.size());
   }
 
+  // Four corners of a box well outside the curves join the triangulation, so that the convex hull is the
+  // box's and no boundary segment lies on it: refinement then splits every segment the same way, with a
+  // real triangle on both sides. The corners carry no cell and are left out of the grid.
+  double minX = boundary[0].x, maxX = minX, minY = boundary[0].y, maxY = minY;
+  for (const Point2& p : boundary) {
+    minX = std::min(minX, p.x);
+    maxX = std::max(maxX, p.x);
+    minY = std::min(minY, p.y);
+    maxY = std::max(maxY, p.y);
+  }
+  const double margin = std::max(maxX - minX, maxY - minY);
+  const std::size_t curvePointCount = boundary.size();
+  boundary.push_back({minX - margin, minY - margin});
+  boundary.push_back({maxX + margin, minY - margin});
+  boundary.push_back({maxX + margin, maxY + margin});
+  boundary.push_back({minX - margin, maxY + margin});
+
   TriangulationOptions cloud;
   cloud.criterion = options.criterion;
   cloud.observer = options.observer;
@@ -190,7 +207,7 @@ Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves, const s
     for (std::size_t p = curveStart[k]; p < curveStart[k + 1]; ++p) domain.curves[k].vertices.push_back(base.vertexOfInput[p]);
 
   // Recover every segment, then let the criterion re-examine the edges the recovery made.
-  ProgressTicker recovery(options.observer, "Recovering boundary segments", boundary.size(), 1024);
+  ProgressTicker recovery(options.observer, "Recovering boundary segments", curvePointCount, 1024);
   std::vector<VertexPair> settled;
   std::size_t done = 0;
   for (const DomainCurve& c : domain.curves) {

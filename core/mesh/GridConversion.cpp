@@ -58,8 +58,14 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
     }
     grid.curveStart.push_back(static_cast<std::uint32_t>(grid.points.size()));
   }
+  // Interior vertices: those of some cell (a domain's mesh also holds vertices outside it, such as the
+  // corners of the box round its curves).
+  std::vector<char> inCell(nv, 0);
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+    if (mesh.isCell(t))
+      for (VertexId v : mesh.triangle(t).v) inCell[v] = 1;
   for (VertexId v = 0; v < nv; ++v) {
-    if (newId[v] != kNoId) continue;
+    if (newId[v] != kNoId || !inCell[v]) continue;
     newId[v] = static_cast<std::uint32_t>(grid.points.size());
     grid.points.push_back(mesh.point(v));
   }

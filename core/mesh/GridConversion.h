@@ -15,7 +15,8 @@ Grid gridFromMesh(const Mesh& mesh);
 
 /// Builds the grid of a domain bounded by curves: `curves[k]` lists curve k's vertices in boundary order
 /// with the domain on the left (outer curve counter-clockwise, inner ones clockwise), the outer one last.
-/// Vertices are numbered curve by curve, then the interior ones in mesh order; the boundary edges come
+/// Vertices are numbered curve by curve, then the interior ones in mesh order (vertices of no cell are left
+/// out); the boundary edges come
 /// first, curve by curve in boundary order; cells are the mesh's cells (real, not outside) in slot order.
 Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& curves);
 

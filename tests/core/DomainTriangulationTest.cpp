@@ -147,7 +147,7 @@ void check(const Case& c, SwapCriterion criterion) {
   EXPECT_EQ(d.interiorInserted + d.interiorOutside + d.interiorOnCurve + d.interiorDuplicates, c.interior.size());
   std::size_t curveVertices = 0;
   for (const DomainCurve& curve : d.curves) curveVertices += curve.vertices.size();
-  EXPECT_EQ(m.vertexCount(), curveVertices + d.interiorInserted);
+  EXPECT_EQ(m.vertexCount(), curveVertices + d.interiorInserted + 4);  // and the 4 box corners
 
   // The grid: the file's own reader accepts it, with the domain's counts.
   std::vector<std::vector<VertexId>> curves;
@@ -229,7 +229,21 @@ TEST(DomainTriangulation, ConvexHullCurveMatchesThePointCloudTriangulation) {
   all.insert(all.end(), inside.begin(), inside.end());
   const Mesh cloud = triangulatePointCloud(all, {}).mesh;
   EXPECT_EQ(d.mesh.cellCount(), cloud.cellCount());
-  EXPECT_EQ(test::meshEdges(d.mesh), test::meshEdges(cloud));
+  // Compare the cells' edges (the domain's mesh also holds the triangles of the box round its curves).
+  const auto cellEdges = [](const Mesh& m) {
+    std::set<std::pair<std::pair<double, double>, std::pair<double, double>>> edges;
+    for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
+      if (!m.isCell(t)) continue;
+      for (int i = 0; i < 3; ++i) {
+        const Point2 &p = m.point(m.triangle(t).v[i]), &q = m.point(m.triangle(t).v[next3(i)]);
+        std::pair<double, double> a{p.x, p.y}, b{q.x, q.y};
+        if (b < a) std::swap(a, b);
+        edges.insert({a, b});
+      }
+    }
+    return edges;
+  };
+  EXPECT_EQ(cellEdges(d.mesh), cellEdges(cloud));
 }
 
 }  // namespace

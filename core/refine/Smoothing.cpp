@@ -1,0 +1,116 @@
+#include "refine/Smoothing.h"
+
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/Predicates.h"
+
+namespace harley {
+
+namespace {
+
+// Vertices that never move: hull vertices (keep the convex hull and so the ghost layout and the total
+// area), end vertices of constrained edges (keep the boundary curves), corners of outside triangles (an
+// outside triangle is not a cell, so nothing may reshape the hole or the concavity it fills). A vertex that
+// is in no triangle has no neighbours and stays too.
+std::vector<char> fixedVertices(const Mesh& mesh) {
+  std::vector<char> fixed(mesh.vertexCount(), 0);
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    const Triangle& T = mesh.triangle(t);
+    const bool ghost = T.hasInfinite();
+    const bool outside = !ghost && mesh.isOutside(t);
+    for (int k = 0; k < 3; ++k) {
+      const VertexId x = T.v[k];
+      if (x == kInfiniteVertex) continue;
+      // Corner k is an end of the edges opposite k+1 and k+2.
+      if (ghost || outside || mesh.isConstrained(t, next3(k)) || mesh.isConstrained(t, prev3(k)))
+        fixed[x] = 1;
+    }
+  }
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (mesh.vertexTriangle(v) == kNoId) fixed[v] = 1;
+  return fixed;
+}
+
+// The neighbours of an interior vertex v, counter-clockwise: in T = (v, a, b) (v at corner k) the next
+// triangle counter-clockwise round v is the one across v-b, n[k+1]. Each triangle contributes its a, so the
+// incident triangles are exactly (v, ring[i], ring[i+1]) cyclically.
+void collectRing(const Mesh& mesh, VertexId v, std::vector<VertexId>& ring) {
+  ring.clear();
+  const TriangleId start = mesh.vertexTriangle(v);
+  TriangleId t = start;
+  do {
+    const Triangle& T = mesh.triangle(t);
+    const int k = T.indexOf(v);
+    assert(k >= 0 && !T.hasInfinite());
+    ring.push_back(T.v[next3(k)]);
+    t = T.n[next3(k)];
+    assert(ring.size() <= mesh.triangleSlotCount());
+  } while (t != start);
+}
+
+// Cancellation is polled this often within a sweep, so that a sweep over millions of vertices still answers
+// Cancel promptly (the same stride as ProgressTicker's default).
+constexpr std::size_t kCancelStride = 1u << 14;
+
+}  // namespace
+
+SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options) {
+  const double c = options.coefficient;
+  if (!(c >= 0.0 && c <= 1.0))  // also refuses NaN
+    throw std::invalid_argument("smoothing coefficient must be in [0, 1], got " + std::to_string(c));
+  if (options.iterations < 0)
+    throw std::invalid_argument("smoothing iterations must not be negative, got " +
+                                std::to_string(options.iterations));
+
+  SmoothingReport report;
+  if (options.iterations == 0) return report;
+
+  const std::vector<char> fixed = fixedVertices(mesh);
+  std::vector<VertexId> movable;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (!fixed[v]) movable.push_back(v);
+
+  // Gauss-Seidel: each vertex moves in place, in vertex order, so later vertices of the same sweep average
+  // positions already moved. This is also what makes the orientation check exact: it is made against the
+  // mesh as it is at that moment, so every single accepted move leaves a valid mesh (with Jacobi the checks
+  // would be against old neighbour positions, and simultaneous moves of two neighbours could still fold a
+  // cell). Vertices are numbered in insertion (Hilbert) order, which keeps the sweep cache-friendly.
+  ProgressTicker ticker(options.observer, "Smoothing", static_cast<std::size_t>(options.iterations), 1);
+  std::vector<VertexId> ring;
+  for (int it = 0; it < options.iterations; ++it) {
+    for (std::size_t i = 0; i < movable.size(); ++i) {
+      if (options.observer && i > 0 && i % kCancelStride == 0 && options.observer->cancelRequested())
+        throw OperationCancelled();
+      const VertexId v = movable[i];
+      collectRing(mesh, v, ring);
+      double sx = 0.0, sy = 0.0;
+      for (VertexId w : ring) {
+        sx += mesh.point(w).x;
+        sy += mesh.point(w).y;
+      }
+      const double m = static_cast<double>(ring.size());
+      const Point2 avg{sx / m, sy / m};
+      const Point2 p = mesh.point(v);
+      const Point2 q = c == 1.0 ? avg : Point2{p.x + c * (avg.x - p.x), p.y + c * (avg.y - p.y)};
+      if (q == p) continue;  // nothing to do (always so for c = 0): not a move, and the bits stay as they are
+      bool positive = true;
+      for (std::size_t k = 0; k < ring.size() && positive; ++k)
+        positive = orient2d(q, mesh.point(ring[k]), mesh.point(ring[k + 1 == ring.size() ? 0 : k + 1])) > 0;
+      if (!positive) {
+        ++report.refused;
+        continue;
+      }
+      mesh.setPoint(v, q);
+      ++report.moved;
+    }
+    report.iterations = it + 1;
+    ticker.tick(static_cast<std::size_t>(it + 1));
+  }
+  return report;
+}
+
+}  // namespace harley

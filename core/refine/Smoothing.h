@@ -1,0 +1,51 @@
+#pragma once
+/// \file Smoothing.h
+/// The manual's "Poor Man's" Laplacian smoothing, a post-process of a finished triangulation (Cases 2 to 5:
+/// "Enter smoothing coefficient [0,1]", "Enter # of smoothing iterations").
+
+#include <cstddef>
+
+#include "mesh/Mesh.h"
+#include "util/Progress.h"
+
+namespace harley {
+
+struct SmoothingOptions {
+  /// In [0, 1]: 0 = no movement, 1 = move each vertex to the centroid of its neighbours.
+  double coefficient = 0.0;
+  /// Number of sweeps over the vertices; the manual's default is 0 (no smoothing).
+  int iterations = 0;
+  ProgressObserver* observer = nullptr;
+};
+
+struct SmoothingReport {
+  /// Vertex moves made, summed over all sweeps (a move that would leave the point where it is is not one).
+  std::size_t moved = 0;
+  /// Moves not made because they would have made an incident cell not strictly counter-clockwise, summed
+  /// over all sweeps.
+  std::size_t refused = 0;
+  /// Sweeps completed.
+  int iterations = 0;
+};
+
+/// Moves every free vertex toward the average of its neighbours, p <- p + c (avg - p), for `iterations`
+/// sweeps (Gauss-Seidel: in place, in vertex order, so a vertex sees the moves already made in its sweep).
+///
+/// Fixed (decided once, before the first sweep): the end vertices of every constrained edge (boundary
+/// curves), the convex hull vertices (those incident to a ghost triangle), and every vertex incident to an
+/// outside triangle. So the domain and the hull keep their shape, and the cells' areas keep summing to the
+/// same total.
+///
+/// A move that would make any incident triangle not strictly counter-clockwise (exact orient2d <= 0) is not
+/// made and is counted in `refused`; hence the mesh stays valid after every single move. The connectivity
+/// is not touched: the triangulation is NOT re-swapped afterwards (as in HARLEY, smoothing is a
+/// post-process), so a MaxMin mesh is in general no longer Delaunay, nor a MinMax one locally optimal, once
+/// smoothed.
+///
+/// Throws std::invalid_argument for a coefficient outside [0, 1] (or not a number) or negative iterations,
+/// before touching the mesh. Reports progress as stage "Smoothing" with done = sweeps completed, and throws
+/// OperationCancelled when the observer asks (checked after every sweep and every 16384 vertices within
+/// one); the mesh is then valid, with the moves made so far kept.
+SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options);
+
+}  // namespace harley
