@@ -3,6 +3,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(harley_core STATIC
   geometry/Predicates.cpp
+  geometry/CurveSpline.cpp
   mesh/Mesh.cpp
   mesh/MeshValidity.cpp
   mesh/GridConversion.cpp
@@ -10,6 +11,7 @@ add_library(harley_core STATIC
   domain/DomainTriangulation.cpp
   quality/CellQuality.cpp
   refine/Smoothing.cpp
+  refine/Refinement.cpp
   triangulate/SpatialSort.cpp
   triangulate/Inserter.cpp
   triangulate/PointCloud.cpp

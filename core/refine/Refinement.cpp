@@ -1,0 +1,448 @@
+#include "refine/Refinement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <stdexcept>
+
+#include "geometry/CurveSpline.h"
+#include "geometry/Predicates.h"
+#include "quality/CellQuality.h"
+#include "triangulate/Inserter.h"
+#include "util/Errors.h"
+
+namespace harley {
+
+double refinementValue(RefinementMeasure measure, const Point2& a, const Point2& b, const Point2& c) {
+  return measure == RefinementMeasure::AspectRatio ? aspectRatio(a, b, c) : minAngleDegrees(a, b, c);
+}
+
+namespace {
+
+constexpr double kSharpCorner = 60.0;  // degrees: corners below this get concentric-shell splits
+
+// What refinement knows of a vertex on a boundary curve.
+struct BoundaryVertex {
+  std::uint32_t curve = kNoId;  // kNoId: not on a curve
+  std::uint32_t piece = 0;      // the spline piece (input segment) it lies on
+  double t = 0.0;               // its parameter on that piece; 0 for the input vertices
+  VertexId next = kNoId;        // the next vertex along the curve (domain on the left)
+  double cornerAngle = 180.0;   // for input vertices: the domain's angle there, in degrees
+  bool input = false;
+};
+
+Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c) {
+  const double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+  const double d = 2.0 * (bx * cy - by * cx);
+  const double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  return {a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d};
+}
+
+double distance(const Point2& p, const Point2& q) { return std::hypot(q.x - p.x, q.y - p.y); }
+
+class Refiner {
+ public:
+  Refiner(Domain& domain, const RefinementOptions& options)
+      : domain_(domain), mesh_(domain.mesh), options_(options), inserter_(domain.mesh, options.criterion) {}
+
+  RefinementReport run();
+
+ private:
+  // Larger is worse, for both measures; `threshold_` is the badness at and below which a cell is good.
+  double badness(TriangleId t) const {
+    const Triangle& T = mesh_.triangle(t);
+    const double v = refinementValue(options_.measure, mesh_.point(T.v[0]), mesh_.point(T.v[1]), mesh_.point(T.v[2]));
+    return options_.measure == RefinementMeasure::AspectRatio ? v : kMaxAngle - v;
+  }
+  double worstValue(double bad) const { return options_.measure == RefinementMeasure::AspectRatio ? bad : kMaxAngle - bad; }
+  static constexpr double kMaxAngle = 60.0;
+
+  struct Entry {
+    double badness;
+    TriangleId triangle;
+    std::array<VertexId, 3> v;
+    bool operator<(const Entry& o) const { return badness < o.badness; }
+  };
+
+  void setUpCurves();
+  void push(TriangleId t) {
+    if (!mesh_.isCell(t)) return;
+    heap_.push({badness(t), t, mesh_.triangle(t).v});
+  }
+  void pushStar(VertexId v);
+  bool stale(const Entry& e) const { return !mesh_.isCell(e.triangle) || mesh_.triangle(e.triangle).v != e.v; }
+  bool hopeless(TriangleId t) const;
+  Point2 steinerPoint(TriangleId t) const;
+
+  struct WalkResult {
+    Location location;           // where the point is, if reached
+    TriangleId blocked = kNoId;  // else: the triangle and edge of the segment in the way
+    int blockedEdge = -1;
+  };
+  WalkResult walk(TriangleId from, const Point2& target) const;
+  bool encroachedSegment(const Location& where, const Point2& p, TriangleId& t, int& i) const;
+  bool splitSegment(TriangleId t, int i);
+  void report(bool final);
+
+  Domain& domain_;
+  Mesh& mesh_;
+  const RefinementOptions& options_;
+  Inserter inserter_;
+  std::vector<CurveSpline> splines_;
+  std::vector<BoundaryVertex> boundary_;
+  std::priority_queue<Entry> heap_;
+  double threshold_ = 0.0;
+  double floorLength_ = 0.0;
+  std::size_t cells_ = 0;
+  RefinementReport report_;
+};
+
+void Refiner::setUpCurves() {
+  boundary_.assign(mesh_.vertexCount(), {});
+  for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
+    const std::vector<VertexId>& c = domain_.curves[k].vertices;
+    std::vector<Point2> points;
+    for (VertexId v : c) points.push_back(mesh_.point(v));
+    splines_.emplace_back(points);
+    for (std::uint32_t p = 0; p < c.size(); ++p) {
+      BoundaryVertex& b = boundary_[c[p]];
+      b.curve = k;
+      b.piece = p;
+      b.t = 0.0;
+      b.next = c[(p + 1) % c.size()];
+      b.input = true;
+      // The domain lies on the left of the curve: its angle at p runs from the outgoing direction
+      // counter-clockwise to the incoming one.
+      const Point2& v = mesh_.point(c[p]);
+      const Point2& w = mesh_.point(c[(p + 1) % c.size()]);
+      const Point2& u = mesh_.point(c[(p + c.size() - 1) % c.size()]);
+      double angle = std::atan2(u.y - v.y, u.x - v.x) - std::atan2(w.y - v.y, w.x - v.x);
+      while (angle <= 0) angle += 2 * std::numbers::pi;
+      while (angle > 2 * std::numbers::pi) angle -= 2 * std::numbers::pi;
+      b.cornerAngle = angle * 180.0 / std::numbers::pi;
+    }
+  }
+}
+
+void Refiner::pushStar(VertexId v) {
+  const TriangleId start = mesh_.vertexTriangle(v);
+  TriangleId t = start;
+  do {
+    push(t);
+    const Triangle& T = mesh_.triangle(t);
+    t = T.n[next3(T.indexOf(v))];
+  } while (t != start);
+}
+
+// Cells refinement must leave alone: those whose smallest angle sits in a boundary corner sharper than the
+// target (no Steiner point can open such an angle), and those too small to split in double precision.
+bool Refiner::hopeless(TriangleId t) const {
+  const Triangle& T = mesh_.triangle(t);
+  double shortest = std::numeric_limits<double>::infinity();
+  int apex = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double len = distance(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]));
+    if (len < shortest) {
+      shortest = len;
+      apex = k;  // the smallest angle is opposite the shortest side
+    }
+  }
+  if (shortest < floorLength_) return true;
+  const BoundaryVertex& b = boundary_[T.v[apex]];
+  return b.input && b.cornerAngle < kSharpCorner;
+}
+
+// The circumcentre, or for minimum-angle refinement the off-centre (Üngör) when it is nearer: the point on
+// the shortest edge's bisector that makes a triangle with that edge just meeting the target, which puts
+// fewer points in the mesh for the same guarantee.
+Point2 Refiner::steinerPoint(TriangleId t) const {
+  const Triangle& T = mesh_.triangle(t);
+  const Point2 &a = mesh_.point(T.v[0]), &b = mesh_.point(T.v[1]), &c = mesh_.point(T.v[2]);
+  const Point2 centre = circumcentre(a, b, c);
+  if (options_.measure != RefinementMeasure::MinAngle || options_.target <= 0.0) return centre;
+  const Point2* ends[3][2] = {{&b, &c}, {&c, &a}, {&a, &b}};
+  int k = 0;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < 3; ++e) {
+    const double len = distance(*ends[e][0], *ends[e][1]);
+    if (len < shortest) {
+      shortest = len;
+      k = e;
+    }
+  }
+  const Point2 mid{0.5 * (ends[k][0]->x + ends[k][1]->x), 0.5 * (ends[k][0]->y + ends[k][1]->y)};
+  const double toCentre = distance(mid, centre);
+  const double beta = options_.target * std::numbers::pi / 180.0;
+  const double height = 0.5 * shortest / std::tan(0.5 * beta);
+  if (!(toCentre > height) || toCentre == 0.0) return centre;
+  const double s = height / toCentre;
+  return {mid.x + s * (centre.x - mid.x), mid.y + s * (centre.y - mid.y)};
+}
+
+// Follows the straight line from the centroid of cell `from` to `target` through the cells, stopping at the
+// first boundary segment in the way: so a Steiner point beyond a segment (outside the domain, or across a
+// hole) is recognised and the segment split instead.
+Refiner::WalkResult Refiner::walk(TriangleId from, const Point2& target) const {
+  const Triangle& F = mesh_.triangle(from);
+  const Point2 g{(mesh_.point(F.v[0]).x + mesh_.point(F.v[1]).x + mesh_.point(F.v[2]).x) / 3.0,
+                 (mesh_.point(F.v[0]).y + mesh_.point(F.v[1]).y + mesh_.point(F.v[2]).y) / 3.0};
+  TriangleId t = from;
+  TriangleId previous = kNoId;
+  const std::size_t limit = mesh_.triangleSlotCount() + 16;
+  for (std::size_t step = 0; step < limit; ++step) {
+    const Triangle& T = mesh_.triangle(t);
+    int o[3];
+    for (int k = 0; k < 3; ++k) o[k] = orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), target);
+    if (o[0] >= 0 && o[1] >= 0 && o[2] >= 0) {
+      const int zeros = (o[0] == 0) + (o[1] == 0) + (o[2] == 0);
+      Location where{Location::Kind::InTriangle, t, -1};
+      if (zeros == 1) where = {Location::Kind::OnEdge, t, o[0] == 0 ? 0 : o[1] == 0 ? 1 : 2};
+      if (zeros == 2) where = {Location::Kind::OnVertex, t, o[0] != 0 ? 0 : o[1] != 0 ? 1 : 2};
+      return {where};
+    }
+    // The edge the line leaves through: the target beyond it, its ends on either side of the line.
+    int exit = -1;
+    for (int k = 0; k < 3 && exit < 0; ++k) {
+      if (o[k] >= 0 || T.n[k] == previous) continue;
+      const int sp = orient2d(g, target, mesh_.point(T.v[next3(k)]));
+      const int sq = orient2d(g, target, mesh_.point(T.v[prev3(k)]));
+      if (sp <= 0 && sq >= 0) exit = k;
+    }
+    if (exit < 0)
+      for (int k = 0; k < 3 && exit < 0; ++k)
+        if (o[k] < 0 && T.n[k] != previous) exit = k;  // the line runs through a vertex: any way out
+    if (exit < 0) break;
+    if (mesh_.isConstrained(t, exit)) return {{}, t, exit};
+    previous = t;
+    t = T.n[exit];
+    if (!mesh_.isCell(t)) break;
+  }
+  return {{}, kNoId, -1};
+}
+
+// A segment the point would encroach on (lie inside its diametral circle), among those bounding the region
+// whose triangles' circumcircles contain it: the segments the new point would see.
+bool Refiner::encroachedSegment(const Location& where, const Point2& p, TriangleId& segT, int& segI) const {
+  std::vector<TriangleId> stack{where.triangle};
+  std::vector<TriangleId> seen{where.triangle};
+  while (!stack.empty()) {
+    const TriangleId t = stack.back();
+    stack.pop_back();
+    const Triangle& T = mesh_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      if (mesh_.isConstrained(t, i)) {
+        const Point2 &a = mesh_.point(T.v[next3(i)]), &b = mesh_.point(T.v[prev3(i)]);
+        if ((a.x - p.x) * (b.x - p.x) + (a.y - p.y) * (b.y - p.y) < 0.0) {
+          segT = t;
+          segI = i;
+          return true;
+        }
+        continue;
+      }
+      const TriangleId u = T.n[i];
+      if (!mesh_.isCell(u) || std::find(seen.begin(), seen.end(), u) != seen.end()) continue;
+      const Triangle& U = mesh_.triangle(u);
+      if (incircle(mesh_.point(U.v[0]), mesh_.point(U.v[1]), mesh_.point(U.v[2]), p) > 0) {
+        seen.push_back(u);
+        stack.push_back(u);
+      }
+    }
+  }
+  return false;
+}
+
+// Splits the boundary segment opposite corner i of t: at its middle, or near a sharp corner at a power of
+// two from it (concentric shells, so that splits there do not cascade); on the curve's spline when allowed
+// and it does not fold the two triangles beside it, else on the straight segment.
+bool Refiner::splitSegment(TriangleId t, int i) {
+  const Triangle T = mesh_.triangle(t);
+  VertexId a = T.v[next3(i)], b = T.v[prev3(i)];
+  if (boundary_[a].next != b) std::swap(a, b);  // a precedes b along the curve
+  if (boundary_[a].next != b) return false;
+  const BoundaryVertex& ba = boundary_[a];
+  const BoundaryVertex& bb = boundary_[b];
+  const Point2 pa = mesh_.point(a), pb = mesh_.point(b);
+  const double length = distance(pa, pb);
+  if (length < 2.0 * floorLength_) return false;
+
+  // Fraction of the chord from a at which to split.
+  double s = 0.5;
+  const bool sharpA = ba.input && ba.cornerAngle < kSharpCorner, sharpB = bb.input && bb.cornerAngle < kSharpCorner;
+  if (sharpA != sharpB) {
+    const double d = std::exp2(std::round(std::log2(0.5 * length)));
+    s = std::clamp(d / length, 1.0 / 3.0, 2.0 / 3.0);
+    if (sharpB) s = 1.0 - s;
+  }
+  const Triangle& U = mesh_.triangle(T.n[i]);
+  const VertexId x = T.v[i], y = U.v[U.neighbourIndex(t)];
+  const auto unfolded = [&](const Point2& m) {
+    const Point2 &px = mesh_.point(x), &py = mesh_.point(y), &p = mesh_.point(T.v[next3(i)]), &q = mesh_.point(T.v[prev3(i)]);
+    return orient2d(px, p, m) > 0 && orient2d(px, m, q) > 0 && orient2d(py, q, m) > 0 && orient2d(py, m, p) > 0;
+  };
+  const double t0 = ba.t, t1 = bb.piece == ba.piece && !bb.input ? bb.t : 1.0;
+  double tm = t0 + s * (t1 - t0);
+  Point2 m{pa.x + s * (pb.x - pa.x), pa.y + s * (pb.y - pa.y)};
+  bool onSpline = false;
+  if (!options_.straightBoundary) {
+    const CurveSpline& spline = splines_[ba.curve];
+    const double ts = s == 0.5 ? spline.splitParameter(ba.piece, t0, t1) : tm;
+    const Point2 ms = spline.pointOn(ba.piece, ts);
+    if (unfolded(ms)) {
+      m = ms;
+      tm = ts;
+      onSpline = true;
+    }
+  }
+  if (!onSpline && !unfolded(m)) return false;
+
+  const Inserter::Result r = inserter_.insertAt(m, {Location::Kind::OnEdge, t, i});
+  const VertexId v = r.vertex;
+  boundary_.resize(mesh_.vertexCount());
+  boundary_[v] = {ba.curve, ba.piece, tm, b, 180.0, false};
+  boundary_[a].next = v;
+  // An off-line split point may leave its edges short of the criterion: let them swap.
+  std::vector<std::pair<TriangleId, int>> star;
+  const TriangleId start = mesh_.vertexTriangle(v);
+  TriangleId s0 = start;
+  do {
+    for (int k = 0; k < 3; ++k) star.push_back({s0, k});
+    const Triangle& S = mesh_.triangle(s0);
+    s0 = S.n[next3(S.indexOf(v))];
+  } while (s0 != start);
+  inserter_.optimiseEdges(std::move(star));
+  pushStar(v);
+  ++cells_;
+  ++report_.segmentSplits;
+  return true;
+}
+
+void Refiner::report(bool final) {
+  if (!options_.onPass) return;
+  double worst = heap_.empty() ? 0.0 : heap_.top().badness;
+  // The heap may hold stale entries at the top; the exact worst is cheap enough to compute for a pass line.
+  worst = -std::numeric_limits<double>::infinity();
+  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t)
+    if (mesh_.isCell(t)) worst = std::max(worst, badness(t));
+  options_.onPass({mesh_.vertexCount() - 4, cells_, worstValue(worst), final});
+}
+
+RefinementReport Refiner::run() {
+  if (options_.maxCells == 0 && options_.target <= 0.0)
+    throw std::invalid_argument("refinement needs a target measure or a maximum number of cells");
+  if (options_.measure == RefinementMeasure::AspectRatio && options_.target > 0.0 && options_.target < 1.0)
+    throw std::invalid_argument("an aspect ratio below 1 is impossible (1 is the equilateral triangle)");
+  if (options_.measure == RefinementMeasure::MinAngle && options_.target >= 60.0)
+    throw std::invalid_argument("a minimum angle of 60 degrees or more is impossible");
+  threshold_ = options_.target <= 0.0 ? -std::numeric_limits<double>::infinity()
+               : options_.measure == RefinementMeasure::AspectRatio ? options_.target
+                                                                     : kMaxAngle - options_.target;
+  setUpCurves();
+  double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
+  for (const DomainCurve& c : domain_.curves)
+    for (VertexId v : c.vertices) {
+      minX = std::min(minX, mesh_.point(v).x);
+      maxX = std::max(maxX, mesh_.point(v).x);
+      minY = std::min(minY, mesh_.point(v).y);
+      maxY = std::max(maxY, mesh_.point(v).y);
+    }
+  floorLength_ = 1e-10 * std::hypot(maxX - minX, maxY - minY);
+
+  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t) push(t);
+  cells_ = mesh_.cellCount();
+  const std::size_t span = options_.maxCells > cells_ ? options_.maxCells - cells_ : cells_;
+  const std::size_t passEvery = std::max<std::size_t>(100, span / 10);
+  std::size_t nextPass = cells_ + passEvery;
+  ProgressTicker ticker(options_.observer, "Refining", options_.maxCells, 2048);
+
+  report_.stopReason = "target reached";
+  while (!heap_.empty()) {
+    const Entry e = heap_.top();
+    if (stale(e)) {
+      heap_.pop();
+      continue;
+    }
+    if (e.badness <= threshold_) break;  // the worst cell is good: all are
+    if (options_.maxCells > 0 && cells_ + 1 > options_.maxCells) {
+      report_.stopReason = "maximum number of cells reached";
+      break;
+    }
+    heap_.pop();
+    if (hopeless(e.triangle)) {
+      ++report_.cellsLeftBad;
+      continue;
+    }
+    const Point2 p = steinerPoint(e.triangle);
+    const WalkResult w = walk(e.triangle, p);
+    TriangleId segT = w.blocked;
+    int segI = w.blockedEdge;
+    bool split = segT != kNoId;
+    if (!split && w.location.triangle == kNoId) {
+      ++report_.cellsLeftBad;  // the line could not be followed (degenerate); leave the cell
+      continue;
+    }
+    if (!split && w.location.kind == Location::Kind::OnVertex) {
+      ++report_.cellsLeftBad;
+      continue;
+    }
+    if (!split && w.location.kind == Location::Kind::OnEdge && mesh_.isConstrained(w.location.triangle, w.location.index)) {
+      segT = w.location.triangle;
+      segI = w.location.index;
+      split = true;
+    }
+    if (!split) split = encroachedSegment(w.location, p, segT, segI);
+    if (split) {
+      if (!splitSegment(segT, segI)) ++report_.cellsLeftBad;
+      else push(e.triangle);  // try the cell again once the segment is split (if it survived)
+    } else {
+      if (options_.maxCells > 0 && cells_ + 2 > options_.maxCells) {
+        report_.stopReason = "maximum number of cells reached";
+        heap_.push(e);
+        break;
+      }
+      const Inserter::Result r = inserter_.insertAt(p, w.location);
+      boundary_.resize(mesh_.vertexCount());  // the new vertex is on no curve
+      pushStar(r.vertex);
+      cells_ += 2;
+      ++report_.circumcentres;
+    }
+    if (cells_ >= nextPass) {
+      report(false);
+      nextPass = cells_ + passEvery;
+    }
+    ticker.tick(cells_);
+  }
+  report_.targetReached = true;
+  double worst = -std::numeric_limits<double>::infinity();
+  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t)
+    if (mesh_.isCell(t)) worst = std::max(worst, badness(t));
+  report_.worst = worstValue(worst);
+  report_.targetReached = worst <= threshold_;
+  if (!report_.targetReached && report_.stopReason == "target reached")
+    report_.stopReason = "the target cannot be reached: " + std::to_string(report_.cellsLeftBad) +
+                         " cells next to sharp boundary corners or too small to split were left as they are";
+  report(true);
+
+  // The curves, with their new points, in order.
+  for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
+    std::vector<VertexId>& c = domain_.curves[k].vertices;
+    const VertexId first = c.front();
+    c.clear();
+    VertexId v = first;
+    do {
+      c.push_back(v);
+      v = boundary_[v].next;
+    } while (v != first && v != kNoId);
+  }
+  return report_;
+}
+
+}  // namespace
+
+RefinementReport refineDomain(Domain& domain, const RefinementOptions& options) {
+  Refiner refiner(domain, options);
+  return refiner.run();
+}
+
+}  // namespace harley

@@ -1,0 +1,71 @@
+#pragma once
+/// \file Refinement.h
+/// Steiner refinement (manual 2.1.4, Case 3): the worst cell by the refinement measure is taken from a
+/// priority queue and its circumcentre inserted, with swapping by the chosen criterion, until the worst
+/// cell meets the target or the cell count reaches its maximum. A circumcentre outside the domain, or
+/// encroaching on a boundary segment (inside its diametral circle), splits that segment instead; the split
+/// point lies on the curve's monotone cubic spline (manual 2.1.5) unless that would fold the mesh or
+/// straight boundaries were asked for.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "domain/DomainTriangulation.h"
+#include "triangulate/SwapCriterion.h"
+#include "util/Progress.h"
+
+namespace harley {
+
+/// The measure refinement drives down; a plug-in of the one refinement loop.
+enum class RefinementMeasure {
+  AspectRatio,  ///< HARLEY's: circumradius / (2 inradius), 1 for an equilateral cell; refine while > target
+  MinAngle,     ///< the smallest angle in degrees (like Triangle's -q); refine while < target
+};
+
+/// One line of the manual's pass table: "Just made another pass  points  cells  worst".
+struct RefinementPass {
+  std::size_t points = 0;
+  std::size_t cells = 0;
+  double worst = 0.0;  ///< the worst cell's measure at that moment (aspect ratio, or minimum angle)
+  bool final = false;
+};
+
+struct RefinementOptions {
+  RefinementMeasure measure = RefinementMeasure::AspectRatio;
+  /// Aspect ratio: refine cells above it (0 = refine by cell count only). Minimum angle: refine cells
+  /// below it, in degrees (0 = by cell count only).
+  double target = 0.0;
+  /// Stop before the cell count would pass this (0 = no limit; then a target is required).
+  std::size_t maxCells = 0;
+  SwapCriterion criterion = SwapCriterion::MaxMin;
+  /// Keep new boundary points on the polygon's segments instead of the curve's spline.
+  bool straightBoundary = false;
+  ProgressObserver* observer = nullptr;
+  /// Called for each pass line, on the working thread (the CLI prints it, the studio tabulates it).
+  std::function<void(const RefinementPass&)> onPass;
+};
+
+struct RefinementReport {
+  std::size_t circumcentres = 0;   ///< points inserted inside the domain
+  std::size_t segmentSplits = 0;   ///< points inserted on boundary curves
+  double worst = 0.0;              ///< the worst cell's measure at the end
+  bool targetReached = false;
+  /// Why it stopped, in words ("target reached", "maximum number of cells reached", or why the target
+  /// cannot be reached).
+  std::string stopReason;
+  /// Bad cells left because refining them cannot succeed (next to boundary corners sharper than the
+  /// target allows, or too small to split in double precision).
+  std::size_t cellsLeftBad = 0;
+};
+
+/// The measure's value for one cell, and whether it is worse than the target.
+double refinementValue(RefinementMeasure measure, const Point2& a, const Point2& b, const Point2& c);
+
+/// Refines the domain in place. Throws std::invalid_argument for an impossible request (no target and no
+/// limit, a target below 1 for aspect ratio or above 60 degrees for the minimum angle), OperationCancelled
+/// when asked (the mesh so far is valid and kept).
+RefinementReport refineDomain(Domain& domain, const RefinementOptions& options);
+
+}  // namespace harley

@@ -1,0 +1,202 @@
+// Steiner refinement with exact oracles: the mesh stays valid and the domain's area is conserved, every
+// boundary curve is still a chain of constrained edges, the minimum-angle guarantee holds where it must,
+// the cell limit is met exactly, it terminates on sharp corners and slits, and impossible requests are
+// refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "domain/DomainTriangulation.h"
+#include "io/GridFile.h"
+#include "mesh/Connectivity.h"
+#include "mesh/GridConversion.h"
+#include "quality/CellQuality.h"
+#include "refine/Refinement.h"
+#include "support/TestData.h"
+#include "triangulate/Inserter.h"
+
+namespace harley {
+namespace {
+
+using Curve = std::vector<Point2>;
+
+double signedArea(const Curve& c) {
+  double a = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) a += c[k].x * c[(k + 1) % c.size()].y - c[(k + 1) % c.size()].x * c[k].y;
+  return 0.5 * a;
+}
+
+Curve circle(double cx, double cy, double r, int n) {
+  Curve c;
+  for (int k = 0; k < n; ++k) c.push_back({cx + r * std::cos(2 * std::numbers::pi * k / n), cy + r * std::sin(2 * std::numbers::pi * k / n)});
+  return c;
+}
+
+Curve readAirfoil(const std::string& name) {
+  std::ifstream in(test::sharedDataPath("nlr7301/" + name));
+  std::string line;
+  std::getline(in, line);
+  Curve c;
+  double x, y;
+  while (in >> x >> y) c.push_back({x, y});
+  if (c.size() > 1 && c.front() == c.back()) c.pop_back();
+  return c;
+}
+
+Domain makeDomain(const std::vector<Curve>& curves, SwapCriterion criterion = SwapCriterion::MaxMin) {
+  std::vector<bool> ccw;
+  for (const Curve& c : curves) ccw.push_back(signedArea(c) > 0);
+  DomainOptions o;
+  o.criterion = criterion;
+  return triangulateDomain(curves, ccw, {}, o);
+}
+
+double cellArea(const Mesh& m) {
+  double area = 0;
+  for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
+    if (!m.isCell(t)) continue;
+    const Triangle& T = m.triangle(t);
+    const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
+    area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  }
+  return area;
+}
+
+void checkStructure(const Domain& d) {
+  std::string why;
+  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  for (const DomainCurve& c : d.curves)
+    for (std::size_t p = 0; p < c.vertices.size(); ++p) {
+      const EdgeRef e = findEdge(d.mesh, c.vertices[p], c.vertices[(p + 1) % c.vertices.size()]);
+      ASSERT_TRUE(e.found());
+      ASSERT_TRUE(d.mesh.isConstrained(e.triangle, e.index));
+      ASSERT_TRUE(d.mesh.isCell(e.triangle));
+    }
+  std::vector<std::vector<VertexId>> curves;
+  for (const DomainCurve& c : d.curves) curves.push_back(c.vertices);
+  ASSERT_NO_THROW(parseGridText(formatGrid(gridFromDomain(d.mesh, curves)), "refined.grid"));
+}
+
+TEST(Refinement, MinimumAngleGuaranteeOnASquareWithAHole) {
+  const Curve hole = {{0.4, 0.4}, {0.4, 0.6}, {0.6, 0.6}, {0.6, 0.4}};
+  const Curve outer = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (double target : {20.7, 30.0}) {
+    Domain d = makeDomain({hole, outer});
+    RefinementOptions o;
+    o.measure = RefinementMeasure::MinAngle;
+    o.target = target;
+    o.straightBoundary = true;
+    const RefinementReport r = refineDomain(d, o);
+    checkStructure(d);
+    EXPECT_TRUE(r.targetReached) << r.stopReason;
+    EXPECT_GE(meshQuality(d.mesh).minAngle, target - 1e-9);
+    EXPECT_NEAR(cellArea(d.mesh), 1.0 - 0.04, 1e-12);
+  }
+}
+
+TEST(Refinement, StopsExactlyAtTheCellLimit) {
+  for (std::size_t limit : {5000u, 4999u}) {
+    Domain d = makeDomain({circle(0, 0, 1, 40)});
+    RefinementOptions o;
+    o.maxCells = limit;  // target 0: cells only
+    const RefinementReport r = refineDomain(d, o);
+    checkStructure(d);
+    EXPECT_LE(d.mesh.cellCount(), limit);
+    EXPECT_GE(d.mesh.cellCount(), limit - 1);  // circumcentres add two cells, segment splits one
+    EXPECT_EQ(r.stopReason, "maximum number of cells reached");
+  }
+}
+
+Curve everyNth(const Curve& c, std::size_t n) {
+  Curve out;
+  for (std::size_t k = 0; k < c.size(); k += n) out.push_back(c[k]);
+  return out;
+}
+
+TEST(Refinement, AspectRatioTargetOnTheNlr7301FollowsTheCurvedShape) {
+  // Coarse airfoils (every sixth point) so that refinement must split their segments.
+  const Curve main = everyNth(readAirfoil("NLR7301-main.dat"), 6), flap = everyNth(readAirfoil("NLR7301-flap.dat"), 6);
+  Domain d = makeDomain({main, flap, circle(0.5, 0, 20, 60)});
+  const double polygonArea = cellArea(d.mesh);
+  RefinementOptions o;
+  o.target = 1.6;
+  o.maxCells = 40000;
+  std::vector<RefinementPass> passes;
+  o.onPass = [&](const RefinementPass& p) { passes.push_back(p); };
+  const RefinementReport r = refineDomain(d, o);
+  checkStructure(d);
+  EXPECT_GT(r.segmentSplits, 0u) << r.stopReason;
+  ASSERT_FALSE(passes.empty());
+  EXPECT_TRUE(passes.back().final);
+  EXPECT_EQ(passes.back().cells, d.mesh.cellCount());
+  // Split points on the spline leave the polygon's segments, so the domain's area changes a little; with
+  // straight splits it does not.
+  EXPECT_GT(std::abs(cellArea(d.mesh) - polygonArea), 1e-7);
+  EXPECT_LT(std::abs(cellArea(d.mesh) - polygonArea), 1e-2);
+  Domain straight = makeDomain({main, flap, circle(0.5, 0, 20, 60)});
+  o.straightBoundary = true;
+  refineDomain(straight, o);
+  checkStructure(straight);
+  EXPECT_NEAR(cellArea(straight.mesh), polygonArea, 1e-9 * polygonArea);
+}
+
+TEST(Refinement, TerminatesOnAOneDegreeWedgeAndASlit) {
+  // A quadrilateral with a 1-degree corner at the origin.
+  const double a = std::numbers::pi / 180.0;
+  const Curve wedge = {{0, 0}, {6, 0}, {6, 0.3}, {5 * std::cos(a), 5 * std::sin(a)}};
+  Domain d = makeDomain({wedge});
+  RefinementOptions o;
+  o.measure = RefinementMeasure::MinAngle;
+  o.target = 25.0;
+  o.straightBoundary = true;
+  const RefinementReport r = refineDomain(d, o);
+  checkStructure(d);
+  EXPECT_GT(d.mesh.cellCount(), 20u);
+  // Bad cells remain only at the sharp corner.
+  for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t) {
+    if (!d.mesh.isCell(t)) continue;
+    const Triangle& T = d.mesh.triangle(t);
+    if (minAngleDegrees(d.mesh.point(T.v[0]), d.mesh.point(T.v[1]), d.mesh.point(T.v[2])) >= 25.0 - 1e-9) continue;
+    bool atCorner = false;
+    for (VertexId v : T.v) atCorner |= d.mesh.point(v) == Point2{0, 0};
+    EXPECT_TRUE(atCorner) << "a bad cell away from the sharp corner";
+  }
+  EXPECT_FALSE(r.targetReached);
+  EXPECT_NE(r.stopReason.find("cannot be reached"), std::string::npos);
+
+  const Curve slit = {{0.2, 0.5}, {0.8, 0.5001}, {0.8, 0.5002}};
+  const Curve outer = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  Domain s = makeDomain({slit, outer});
+  refineDomain(s, o);
+  checkStructure(s);
+  EXPECT_GT(s.mesh.cellCount(), 10u);
+}
+
+TEST(Refinement, MinMaxRefinementKeepsFreeEdgesLocallyOptimal) {
+  Domain d = makeDomain({circle(0, 0, 1, 30)}, SwapCriterion::MinMax);
+  RefinementOptions o;
+  o.criterion = SwapCriterion::MinMax;
+  o.maxCells = 2000;
+  refineDomain(d, o);
+  checkStructure(d);
+  for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t)
+    for (int i = 0; i < 3; ++i)
+      if (d.mesh.isCell(t) && d.mesh.isCell(d.mesh.triangle(t).n[i]))
+        EXPECT_FALSE(Inserter::shouldSwap(d.mesh, SwapCriterion::MinMax, t, i));
+}
+
+TEST(Refinement, ImpossibleRequestsAreRefused) {
+  Domain d = makeDomain({circle(0, 0, 1, 10)});
+  RefinementOptions o;
+  EXPECT_THROW(refineDomain(d, o), std::invalid_argument);  // neither target nor limit
+  o.target = 0.5;
+  EXPECT_THROW(refineDomain(d, o), std::invalid_argument);  // aspect ratio below 1
+  o.measure = RefinementMeasure::MinAngle;
+  o.target = 61;
+  EXPECT_THROW(refineDomain(d, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace harley
