@@ -19,6 +19,7 @@ add_library(harley_core STATIC
   io/AtomicFile.cpp
   io/PointFile.cpp
   io/GridFile.cpp
+  domain/CurveValidation.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)

@@ -3,15 +3,14 @@
 #include <ostream>
 #include <vector>
 
+#include "DomainCase.h"
+#include "Output.h"
 #include "io/GridFile.h"
 #include "io/PointFile.h"
 #include "mesh/Connectivity.h"
 #include "mesh/GridConversion.h"
 #include "triangulate/Triangulation.h"
 #include "util/Errors.h"
-#ifdef HARLEY_WITH_VTK
-#include "vtk/VtuWriter.h"
-#endif
 
 namespace harley::cli {
 
@@ -29,10 +28,6 @@ const char* unavailableCapability(const CommandLine& cl) {
   return nullptr;
 }
 
-bool wantsVtu(const std::string& path) {
-  return path.size() >= 4 && (path.ends_with(".vtu") || path.ends_with(".VTU"));
-}
-
 int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostream& out) {
   out << "Reading curve 1 Number of points " << input.interior.size() << "\n";
   TriangulationOptions options;
@@ -45,20 +40,14 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostrea
   out << "Number of cells " << grid.cellCount << "\n";
   out << "Number of edges " << grid.edgeVertices.size() << "\n";
   out << "Number of unreachable cells was: " << unreachableCellCount(result.mesh) << "\n";
-  if (wantsVtu(cl.outputGrid)) {
-#ifdef HARLEY_WITH_VTK
-    vtkio::writeVtu(cl.outputGrid, result.mesh);
-#endif
-  } else {
-    writeGridFile(cl.outputGrid, grid);
-  }
+  writeMeshOutput(cl.outputGrid, result.mesh, grid);
   out << "Grid write complete\n";
   return kExitOk;
 }
 
 }  // namespace
 
-int runCommandLine(const CommandLine& cl, std::ostream& out, std::ostream& err) {
+int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, std::ostream& err) {
   if (const char* what = unavailableCapability(cl)) {
     err << "harley: " << what << " is not available yet in this version\n";
     return kExitUsage;
@@ -76,12 +65,7 @@ int runCommandLine(const CommandLine& cl, std::ostream& out, std::ostream& err) 
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n" : "You have chosen a Max-Min triangulation\n");
   try {
     const PointInput input = readPointFile(cl.inputPoints);
-    if (!input.curves.empty()) {
-      err << "harley: " << cl.inputPoints << ": the file has " << input.curves.size()
-          << " boundary curves; constrained and Steiner triangulation of curves (Cases 2 and 3) is not "
-             "available yet in this version\n";
-      return kExitUsage;
-    }
+    if (!input.curves.empty()) return runDomainCase(cl, input, in, out);
     return triangulateCloud(cl, input, out);
   } catch (const InputError& e) {
     err << "harley: " << e.what() << "\n";
@@ -89,6 +73,9 @@ int runCommandLine(const CommandLine& cl, std::ostream& out, std::ostream& err) 
     err << "harley: " << cl.inputPoints << ": " << e.what() << "\n";
   } catch (const OutputError& e) {
     err << "harley: " << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {
+    err << "harley: " << e.what() << "\n";
+    return kExitUsage;
   }
   return kExitInputError;
 }

@@ -11,6 +11,6 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInputError = 1;
 inline constexpr int kExitUsage = 2;
 
-int runCommandLine(const CommandLine& cl, std::ostream& out, std::ostream& err);
+int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, std::ostream& err);
 
 }  // namespace harley::cli

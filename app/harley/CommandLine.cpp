@@ -1,6 +1,8 @@
 #include "CommandLine.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace harley::cli {
 
@@ -52,6 +54,31 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
       if (v == "spatial") cl.order = InsertionOrder::Spatial;
       else if (v == "file") cl.order = InsertionOrder::File;
       else throw UsageError("--order takes spatial or file, not \"" + v + "\"");
+    } else if (arg == "--max-ar" || arg == "--max-cells" || arg == "--min-angle" || arg == "--smooth" ||
+               arg == "--smooth-iters") {
+      const std::string v = value("a number");
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !std::isfinite(x) || x < 0)
+        throw UsageError("option " + arg + " takes a non-negative number, not \"" + v + "\"");
+      if (arg == "--max-ar") {
+        if (x != 0 && x < 1) throw UsageError("--max-ar below 1 is impossible (1 is the equilateral triangle)");
+        cl.maxAspectRatio = x;
+      } else if (arg == "--max-cells") {
+        if (x != std::floor(x) || x > 4e9) throw UsageError("--max-cells takes a whole number of cells");
+        cl.maxCells = static_cast<std::size_t>(x);
+      } else if (arg == "--min-angle") {
+        if (x >= 60) throw UsageError("--min-angle must be below 60 degrees");
+        cl.minAngle = x;
+      } else if (arg == "--smooth") {
+        if (x > 1) throw UsageError("--smooth takes a coefficient in [0,1]");
+        cl.smoothing = x;
+      } else {
+        if (x != std::floor(x) || x > 1e6) throw UsageError("--smooth-iters takes a whole number");
+        cl.smoothingIterations = static_cast<int>(x);
+      }
+    } else if (arg == "--straight-boundary") {
+      cl.straightBoundary = true;
     } else if (is(arg, {"-h", "-help", "--help", "-H"})) {
       cl.help = true;
     } else if (arg == "--version") {
@@ -87,6 +114,14 @@ std::string usageText() {
          "  options of this version:\n"
          "    --order spatial|file   insertion order: Hilbert-sorted rounds (fast) or the file's order\n"
          "                           (as the original HARLEY)                 <default:spatial>\n"
+         "    --max-ar AR            refinement target aspect ratio (0: by cell count only)\n"
+         "    --max-cells N          refinement stops before the cells would exceed N\n"
+         "    --min-angle DEG        refine until every cell's smallest angle is at least DEG\n"
+         "    --straight-boundary    keep new boundary points on the curves' straight segments\n"
+         "    --smooth C             smoothing coefficient in [0,1]\n"
+         "    --smooth-iters N       number of smoothing iterations\n"
+         "                           (these answer the manual's questions; without them harley asks\n"
+         "                           on standard input, where / or an empty line takes the default)\n"
          "    -h, --help             this text\n"
          "    --version              the program's version\n";
 }

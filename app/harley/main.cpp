@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       std::cout << "harley (HARLEY Studio) " << HARLEY_VERSION << "\n";
       return kExitOk;
     }
-    return runCommandLine(cl, std::cout, std::cerr);
+    return runCommandLine(cl, std::cin, std::cout, std::cerr);
   } catch (const UsageError& e) {
     std::cerr << "harley: " << e.what() << "\n";
     return kExitUsage;

@@ -330,10 +330,15 @@ void CurveChecker::checkPair(std::size_t a, std::size_t b) const {
   // Adjacent segments meet at their common end only: the fold-back and duplicate checks made sure of that.
   if (a == b || adjacent(a, b)) return;
   const Meeting m = classify(a, b);
+  if (m.kind == MeetingKind::kTouch) {
+    // Report a touch the same way whichever of the vertex's two segments found it.
+    vertexOnSegment(m.touch, m.touch == a || m.touch == next(a) ? b : a);
+  }
   if (m.kind != MeetingKind::kNone) reportPair(a, b, m);
 }
 
 void CurveChecker::vertexOnSegment(std::size_t v, std::size_t s) const {
+  // Canonical form: the vertex's outgoing segment and s, unless one of its segments runs along s.
   for (std::size_t t : {v, prev(v)}) {
     const Meeting m = classify(t, s);
     if (m.kind == MeetingKind::kOverlap) reportPair(t, s, m);

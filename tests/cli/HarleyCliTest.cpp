@@ -121,12 +121,61 @@ TEST(HarleyCli, LaterCapabilitiesAreRefusedClearlyWithExitCode2AndNoOutput) {
     EXPECT_NE(r.out.find("not available yet"), std::string::npos) << flags << ": " << r.out;
     EXPECT_FALSE(fs::exists(dir + "/out.grid")) << flags;
   }
-  // Curves in the input (Cases 2 and 3) are refused the same way.
-  test::writeFile(dir + "/curves.input", "1\n3\n0 0\n1 0\n0 1\n");
-  const Outcome r = harley(dir, "-i curves.input -o out.grid");
-  EXPECT_EQ(r.exitCode, 2) << r.out;
-  EXPECT_NE(r.out.find("not available yet"), std::string::npos) << r.out;
+}
+
+TEST(HarleyCli, Case3AsksTheManualsQuestionsAndStopsAtTheCellLimit) {
+  const std::string dir = test::scratchDirectory("cli_case3");
+  const std::string in = "-i '" + test::sourcePath("examples/case3.input") + "'";
+  // Answers on standard input, as typed at HARLEY's prompts.
+  const std::string command = "cd '" + dir + "' && printf '0, 3001\\n/\\n/\\n' | '" HARLEY_EXE "' " + in +
+                              " -o case3.grid 2>&1";
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  std::size_t got;
+  while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, got);
+  ASSERT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
+  for (const char* line : {"Reading curve 1 Number of points 80", "Reading curve 4 Number of points 80",
+                           "Number of cells so far:", "Maximum cell aspect ratio:", "Enter max AR and max cells:",
+                           "Just made another pass", "Just made the final pass", "Enter smoothing coefficient [0,1]:",
+                           "Enter # of smoothing iterations:", "Number of unreachable cells was: 0", "Grid write complete"})
+    EXPECT_NE(out.find(line), std::string::npos) << line << " in:\n" << out;
+  const Grid g = readGridFile(dir + "/case3.grid");
+  EXPECT_GE(g.cellCount, 3000u);
+  EXPECT_LE(g.cellCount, 3001u);
+  EXPECT_EQ(g.curveCount(), 4u);
+  // The same with flags and nothing on standard input: no question waits.
+  const Outcome r = harley(dir, in + " -o flags.grid --min-angle 25 --max-cells 20000 --smooth 0.5 --smooth-iters 2");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(r.out.find("Enter max AR"), std::string::npos) << r.out;
+  EXPECT_NO_THROW(readGridFile(dir + "/flags.grid"));
+}
+
+TEST(HarleyCli, Case2InteriorPointsAndNoRefinement) {
+  const std::string dir = test::scratchDirectory("cli_case2");
+  const Outcome r = harley(dir, "-i '" + test::sourcePath("examples/case2.input") + "' -o case2.grid -minmax");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("You have chosen a Min-Max triangulation"), std::string::npos);
+  EXPECT_NE(r.out.find("read interior pts, number of pts"), std::string::npos) << r.out;
+  const Grid g = readGridFile(dir + "/case2.grid");
+  EXPECT_EQ(g.curveCount(), 2u);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("Number of cells so far: (\\d+)")));
+  EXPECT_EQ(std::stoul(m[1]), g.cellCount);  // "/" to every question: the mesh as triangulated
+}
+
+TEST(HarleyCli, InvalidCurvesAreNamedWithExit1) {
+  const std::string dir = test::scratchDirectory("cli_bad_curves");
+  test::writeFile(dir + "/eight.input", "1\n4\n0 0\n1 1\n1 0\n0 1\n");
+  Outcome r = harley(dir, "-i eight.input -o out.grid");
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("eight.input:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("curve 1"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/out.grid"));
+  test::writeFile(dir + "/two.input", "1\n2\n0 0\n1 1\n");
+  r = harley(dir, "-i two.input -o out.grid");
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("at least 3"), std::string::npos) << r.out;
 }
 
 TEST(HarleyCli, UsageErrorsExitWith2) {

@@ -1,0 +1,130 @@
+#include "DomainCase.h"
+
+#include <unistd.h>
+
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "CaseRunner.h"
+#include "Output.h"
+#include "Questions.h"
+#include "domain/CurveValidation.h"
+#include "domain/DomainTriangulation.h"
+#include "mesh/Connectivity.h"
+#include "mesh/GridConversion.h"
+#include "quality/CellQuality.h"
+#include "refine/Refinement.h"
+#include "refine/Smoothing.h"
+
+namespace harley::cli {
+
+namespace {
+
+std::string real(double v) {
+  std::ostringstream s;
+  s << std::setprecision(16) << v;
+  return s.str();
+}
+
+void printPass(std::ostream& out, const RefinementPass& p) {
+  out << (p.final ? "Just made the final pass " : "Just made another pass ") << p.points << " " << p.cells << " "
+      << real(p.worst) << "\n"
+      << std::flush;
+}
+
+}  // namespace
+
+int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out) {
+  const std::vector<CurveSummary> curves = validateCurves(input);
+  std::vector<std::vector<Point2>> polygons;
+  std::vector<bool> ccw;
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    out << "Reading curve " << k + 1 << " Number of points " << curves[k].points.size() << "\n";
+    polygons.push_back(curves[k].points);
+    ccw.push_back(curves[k].counterClockwise);
+  }
+  if (!input.interior.empty()) out << "read interior pts, number of pts " << input.interior.size() << "\n";
+
+  const SwapCriterion criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
+  DomainOptions options;
+  options.criterion = criterion;
+  options.order = cl.order;
+  Domain domain = triangulateDomain(polygons, ccw, input.interior, options);
+  if (domain.interiorOutside > 0)
+    out << "Interior points outside the domain, skipped: " << domain.interiorOutside << "\n";
+  if (domain.interiorOnCurve > 0) out << "Interior points on a boundary curve, skipped: " << domain.interiorOnCurve << "\n";
+  if (domain.interiorDuplicates > 0) out << "Duplicate interior points merged: " << domain.interiorDuplicates << "\n";
+
+  const MeshQuality before = meshQuality(domain.mesh);
+  out << "Number of cells so far: " << before.cells << "\n";
+  out << "Maximum cell aspect ratio: " << real(before.maxAspectRatio) << "\n";
+
+  // Refinement: the flags answer the question; otherwise it is asked. "/" means none.
+  RefinementOptions refine;
+  refine.criterion = criterion;
+  refine.straightBoundary = cl.straightBoundary;
+  bool refining = false;
+  if (cl.minAngle || cl.maxAspectRatio || cl.maxCells) {
+    if (cl.minAngle) {
+      refine.measure = RefinementMeasure::MinAngle;
+      refine.target = *cl.minAngle;
+    } else {
+      refine.target = cl.maxAspectRatio.value_or(0.0);
+    }
+    refine.maxCells = cl.maxCells.value_or(0);
+    refining = refine.target > 0 || refine.maxCells > 0;
+  } else {
+    Questions questions(in, out, !isatty(STDIN_FILENO));
+    const std::vector<double> answer = questions.ask("Enter max AR and max cells:");
+    if (!answer.empty()) {
+      refine.target = answer[0];
+      refine.maxCells = answer.size() > 1 && answer[1] > 0 ? static_cast<std::size_t>(answer[1]) : 0;
+      if (refine.target != 0 && refine.target < 1) {
+        out << "An aspect ratio below 1 is impossible; no refinement.\n";
+      } else {
+        refining = refine.target > 0 || refine.maxCells > 0;
+      }
+    }
+  }
+  const char* measureName = refine.measure == RefinementMeasure::MinAngle ? "Min Angle" : "Max Aspect Ratio";
+  out << "-----------------------# of Points, # of cells, " << measureName << "-\n";
+  if (refining) {
+    refine.onPass = [&out](const RefinementPass& p) { printPass(out, p); };
+    const RefinementReport report = refineDomain(domain, refine);
+    if (!report.targetReached) out << "Refinement stopped: " << report.stopReason << "\n";
+  } else {
+    RefinementPass p;
+    p.points = before.points - 4;  // less the corners of the box round the curves
+    p.cells = before.cells;
+    p.worst = before.maxAspectRatio;
+    p.final = true;
+    printPass(out, p);
+  }
+
+  // Smoothing: flags or questions; the defaults (0 iterations) leave the mesh alone.
+  SmoothingOptions smooth;
+  if (cl.smoothing || cl.smoothingIterations) {
+    smooth.coefficient = cl.smoothing.value_or(0.5);
+    smooth.iterations = cl.smoothingIterations.value_or(cl.smoothing ? 1 : 0);
+  } else {
+    Questions questions(in, out, !isatty(STDIN_FILENO));
+    const std::vector<double> c = questions.ask("Enter smoothing coefficient [0,1]:");
+    const std::vector<double> n = questions.ask("Enter # of smoothing iterations:");
+    if (!c.empty() && c[0] >= 0 && c[0] <= 1) smooth.coefficient = c[0];
+    if (!n.empty() && n[0] >= 0) smooth.iterations = static_cast<int>(n[0]);
+  }
+  if (smooth.iterations > 0 && smooth.coefficient > 0) smoothMesh(domain.mesh, smooth);
+
+  std::vector<std::vector<VertexId>> boundary;
+  for (const DomainCurve& c : domain.curves) boundary.push_back(c.vertices);
+  const Grid grid = gridFromDomain(domain.mesh, boundary);
+  out << "Number of cells " << grid.cellCount << "\n";
+  out << "Number of edges " << grid.edgeVertices.size() << "\n";
+  out << "Number of unreachable cells was: " << unreachableCellCount(domain.mesh) << "\n";
+  writeMeshOutput(cl.outputGrid, domain.mesh, grid);
+  out << "Grid write complete\n";
+  return kExitOk;
+}
+
+}  // namespace harley::cli

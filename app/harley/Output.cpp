@@ -1,0 +1,26 @@
+#include "Output.h"
+
+#include "io/GridFile.h"
+#include "util/Errors.h"
+#ifdef HARLEY_WITH_VTK
+#include "vtk/VtuWriter.h"
+#endif
+
+namespace harley::cli {
+
+bool wantsVtu(const std::string& path) { return path.ends_with(".vtu") || path.ends_with(".VTU"); }
+
+void writeMeshOutput(const std::string& path, const Mesh& mesh, const Grid& grid) {
+  if (!wantsVtu(path)) {
+    writeGridFile(path, grid);
+    return;
+  }
+#ifdef HARLEY_WITH_VTK
+  vtkio::writeVtu(path, mesh);
+#else
+  (void)mesh;
+  throw OutputError("cannot write " + path + ": .vtu output needs a build with VTK");
+#endif
+}
+
+}  // namespace harley::cli
