@@ -27,6 +27,9 @@ add_library(harley_ui STATIC
   panels/TriangulatePanel.cpp
   panels/QualityPanel.cpp
   panels/HistogramWidget.cpp
+  panels/PassPlot.cpp
+  panels/RefinementPanel.cpp
+  panels/SmoothingPanel.cpp
   MainWindow.cpp
 )
 target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

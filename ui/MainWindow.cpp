@@ -10,17 +10,24 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
+#include <QRegularExpression>
 #include <QTextStream>
 #include <cstdio>
 
 #include "io/GridFile.h"
 #include "io/Lexer.h"
 #include "io/PointFile.h"
+#include "domain/CurveValidation.h"
+#include "domain/DomainTriangulation.h"
 #include "mesh/GridConversion.h"
+#include "refine/Refinement.h"
+#include "refine/Smoothing.h"
 #include "model/Commands.h"
 #include "model/EngineJob.h"
 #include "panels/InputPanel.h"
 #include "panels/QualityPanel.h"
+#include "panels/RefinementPanel.h"
+#include "panels/SmoothingPanel.h"
 #include "panels/TriangulatePanel.h"
 #include "render/MeshView.h"
 #include "util/Errors.h"
@@ -72,14 +79,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(triangulatePanel_, &TriangulatePanel::cancelRequested, job_, &EngineJob::cancel);
   connect(inputPanel_, &InputPanel::openPointsRequested, this, &MainWindow::openPointsDialog);
   connect(inputPanel_, &InputPanel::openGridRequested, this, &MainWindow::openGridDialog);
+  connect(refinementPanel_, &RefinementPanel::runRequested, this, [this] { startRefinement(); });
+  connect(refinementPanel_, &RefinementPanel::cancelRequested, job_, &EngineJob::cancel);
+  connect(smoothingPanel_, &SmoothingPanel::runRequested, this, [this] { startSmoothing(); });
   connect(job_, &EngineJob::progress, triangulatePanel_, &TriangulatePanel::setProgress);
   connect(job_, &EngineJob::finished, this, &MainWindow::onJobFinished);
   connect(job_, &EngineJob::failed, this, [this](const QString& title, const QString& message) {
-    triangulatePanel_->setRunning(false);
+    setBusy(false);
+    // A curve named in the message is shown in the view.
+    const QRegularExpressionMatch curve = QRegularExpression("curve (\\d+)").match(message);
+    view_->highlightCurve(curve.hasMatch() ? curve.captured(1).toInt() - 1 : -1);
     reportError(title, message);
   });
   connect(job_, &EngineJob::cancelled, this, [this](const QString& title) {
-    triangulatePanel_->setRunning(false);
+    setBusy(false);
     statusBar()->showMessage(tr("%1 cancelled; the mesh is as it was.").arg(title));
   });
   resize(1200, 800);
@@ -102,6 +115,12 @@ void MainWindow::buildDocks() {
   dock(tr("Input"), inputPanel_, "inputDock");
   dock(tr("Triangulate"), triangulatePanel_, "triangulateDock");
   dock(tr("Quality"), qualityPanel_, "qualityDock");
+  refinementPanel_ = new RefinementPanel;
+  smoothingPanel_ = new SmoothingPanel;
+  QDockWidget* refine = dock(tr("Refinement"), refinementPanel_, "refinementDock");
+  QDockWidget* smooth = dock(tr("Smoothing"), smoothingPanel_, "smoothingDock");
+  addDockWidget(Qt::RightDockWidgetArea, refine);
+  addDockWidget(Qt::RightDockWidgetArea, smooth);
 }
 
 void MainWindow::buildActions() {
@@ -136,6 +155,8 @@ void MainWindow::buildActions() {
   QMenu* mesh = menuBar()->addMenu(tr("&Mesh"));
   mesh->addAction(tr("Triangulate &MaxMin"), this, [this] { startTriangulation(SwapCriterion::MaxMin); });
   mesh->addAction(tr("Triangulate Mi&nMax"), this, [this] { startTriangulation(SwapCriterion::MinMax); });
+  mesh->addAction(tr("&Refine"), this, [this] { startRefinement(); });
+  mesh->addAction(tr("&Smooth"), this, [this] { startSmoothing(); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About"), this, [this] {
@@ -151,8 +172,9 @@ void MainWindow::onDocumentChanged() {
   const bool hasMesh = document_.hasMesh();
   exportGridAction_->setEnabled(hasMesh);
   exportVtuAction_->setEnabled(hasMesh);
-  // Curves (Cases 2 and 3) are not triangulated by this version; a bare cloud is.
-  triangulatePanel_->setRunEnabled(!document_.input().interior.empty() && document_.input().curves.empty());
+  triangulatePanel_->setRunEnabled(document_.hasInput());
+  refinementPanel_->setRunEnabled(hasMesh && !document_.mesh().curves.empty());
+  smoothingPanel_->setRunEnabled(hasMesh);
   QString title = tr("HARLEY Studio");
   if (!document_.inputPath().isEmpty()) title = QFileInfo(document_.inputPath()).fileName() + " - " + title;
   setWindowTitle(title + (document_.isModified() ? " *" : ""));
@@ -194,47 +216,138 @@ void MainWindow::openGridDialog() {
 
 bool MainWindow::startTriangulation() { return startTriangulation(triangulatePanel_->criterion()); }
 
+bool MainWindow::refuse(const QString& title, const QString& why) {
+  reportError(title, why);
+  return false;
+}
+
+void MainWindow::setBusy(bool busy) {
+  triangulatePanel_->setRunning(busy);
+  refinementPanel_->setRunning(busy);
+  smoothingPanel_->setRunEnabled(!busy && document_.hasMesh());
+}
+
 bool MainWindow::startTriangulation(SwapCriterion criterion) {
   if (job_->isRunning()) return false;
-  if (document_.input().interior.empty() || !document_.input().curves.empty()) {
-    reportError(tr("Cannot triangulate"),
-                document_.input().curves.empty()
-                    ? tr("Open a point file first.")
-                    : tr("Constrained triangulation of boundary curves (Cases 2 and 3) is not available yet."));
-    return false;
-  }
+  if (!document_.hasInput()) return refuse(tr("Cannot triangulate"), tr("Open a point file first."));
   triangulatePanel_->setCriterion(criterion);
-  TriangulationOptions options;
-  options.criterion = criterion;
-  options.order = triangulatePanel_->order();
-  const std::vector<Point2> points = document_.input().interior;  // the worker's own copy
-  triangulatePanel_->setRunning(true);
+  view_->highlightCurve(-1);
+  const PointInput input = document_.input();  // the worker's own copy
+  const InsertionOrder order = triangulatePanel_->order();
+  setBusy(true);
   const QString title = tr("Triangulate (%1)").arg(criterionName(criterion));
-  return job_->start(title, [points, options](ProgressObserver& observer) {
-    TriangulationOptions o = options;
-    o.observer = &observer;
-    PointCloudTriangulation result = triangulatePointCloud(points, o);
+  return job_->start(title, [input, order, criterion](ProgressObserver& observer) {
     MeshSnapshot snapshot;
-    snapshot.criterion = o.criterion;
-    snapshot.mergedDuplicates = result.duplicateCount;
-    snapshot.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
+    snapshot.criterion = criterion;
+    if (input.curves.empty()) {
+      TriangulationOptions o;
+      o.criterion = criterion;
+      o.order = order;
+      o.observer = &observer;
+      PointCloudTriangulation result = triangulatePointCloud(input.interior, o);
+      snapshot.mergedDuplicates = result.duplicateCount;
+      snapshot.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
+      if (result.duplicateCount > 0) snapshot.note = QObject::tr("%1 duplicate points merged").arg(result.duplicateCount);
+      return snapshot;
+    }
+    // Cases 2 and 3: the curves are checked first, so a bad one is named before anything is built.
+    const std::vector<CurveSummary> curves = validateCurves(input);
+    std::vector<std::vector<Point2>> polygons;
+    std::vector<bool> ccw;
+    for (const CurveSummary& c : curves) {
+      polygons.push_back(c.points);
+      ccw.push_back(c.counterClockwise);
+    }
+    DomainOptions o;
+    o.criterion = criterion;
+    o.order = order;
+    o.observer = &observer;
+    Domain domain = triangulateDomain(polygons, ccw, input.interior, o);
+    for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
+    QStringList notes;
+    if (domain.interiorOutside) notes << QObject::tr("%1 interior points outside the domain skipped").arg(domain.interiorOutside);
+    if (domain.interiorOnCurve) notes << QObject::tr("%1 interior points on a curve skipped").arg(domain.interiorOnCurve);
+    if (domain.interiorDuplicates) notes << QObject::tr("%1 duplicate points merged").arg(domain.interiorDuplicates);
+    snapshot.note = notes.join(", ");
+    snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+    return snapshot;
+  });
+}
+
+bool MainWindow::startRefinement() {
+  if (job_->isRunning()) return false;
+  if (!document_.hasMesh() || document_.mesh().curves.empty())
+    return refuse(tr("Cannot refine"), tr("Refinement works on a domain bounded by curves: open a curve file and triangulate it first."));
+  RefinementOptions options = refinementPanel_->options();
+  options.criterion = document_.mesh().criterion;
+  if (options.target <= 0.0 && options.maxCells == 0)
+    return refuse(tr("Cannot refine"), tr("Give a target or a maximum number of cells."));
+  const MeshSnapshot current = document_.mesh();
+  refinementPanel_->clearPasses();
+  setBusy(true);
+  RefinementPanel* panel = refinementPanel_;
+  const QString title = tr("Refine");
+  return job_->start(title, [current, options, panel](ProgressObserver& observer) {
+    Domain domain;
+    domain.mesh = *current.mesh;  // refinement works on its own copy; the document keeps the original
+    for (const auto& c : current.curves) domain.curves.push_back({c});
+    RefinementOptions o = options;
+    o.observer = &observer;
+    o.onPass = [panel](const RefinementPass& pass) {
+      QMetaObject::invokeMethod(panel, [panel, pass] { panel->addPass(pass); }, Qt::QueuedConnection);
+    };
+    MeshSnapshot snapshot = current;
+    try {
+      const RefinementReport report = refineDomain(domain, o);
+      snapshot.note = QString::fromStdString(report.stopReason);
+    } catch (const OperationCancelled&) {
+      // Cancel keeps the mesh so far: every insertion is whole, so it is valid.
+      snapshot.note = QObject::tr("cancelled; the mesh so far is kept");
+    }
+    snapshot.curves.clear();
+    for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
+    snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+    return snapshot;
+  });
+}
+
+bool MainWindow::startSmoothing() {
+  if (job_->isRunning()) return false;
+  if (!document_.hasMesh()) return refuse(tr("Cannot smooth"), tr("There is no mesh to smooth."));
+  const MeshSnapshot current = document_.mesh();
+  SmoothingOptions options;
+  options.coefficient = smoothingPanel_->coefficient();
+  options.iterations = smoothingPanel_->iterations();
+  setBusy(true);
+  return job_->start(tr("Smooth"), [current, options](ProgressObserver& observer) {
+    Mesh mesh = *current.mesh;
+    SmoothingOptions o = options;
+    o.observer = &observer;
+    const SmoothingReport report = smoothMesh(mesh, o);
+    MeshSnapshot snapshot = current;
+    snapshot.note = QObject::tr("%1 moves, %2 refused as they would fold a cell").arg(report.moved).arg(report.refused);
+    snapshot.mesh = std::make_shared<const Mesh>(std::move(mesh));
     return snapshot;
   });
 }
 
 void MainWindow::onJobFinished(const QString& title, const MeshSnapshot& result) {
-  triangulatePanel_->setRunning(false);
+  setBusy(false);
   document_.undoStack()->push(new MeshChangeCommand(&document_, result, title));
   QString message = tr("%1: %2 cells").arg(title).arg(result.mesh->cellCount());
-  if (result.mergedDuplicates > 0) message += tr(", %1 duplicate points merged").arg(result.mergedDuplicates);
+  if (!result.note.isEmpty()) message += "; " + result.note;
+  if (title == tr("Refine")) refinementPanel_->setMessage(result.note);
   statusBar()->showMessage(message);
 }
 
 QString MainWindow::exportGrid(const QString& path) {
   if (!document_.hasMesh()) return tr("There is no mesh to export.");
   try {
-    writeGridFile(path.toStdString(), gridFromMesh(*document_.mesh().mesh));
+    const MeshSnapshot& m = document_.mesh();
+    writeGridFile(path.toStdString(), m.curves.empty() ? gridFromMesh(*m.mesh) : gridFromDomain(*m.mesh, m.curves));
   } catch (const OutputError& e) {
+    return QString::fromStdString(e.what());
+  } catch (const GeometryError& e) {
     return QString::fromStdString(e.what());
   }
   document_.markSaved();

@@ -20,6 +20,8 @@ class EngineJob;
 class InputPanel;
 class MeshView;
 class QualityPanel;
+class RefinementPanel;
+class SmoothingPanel;
 class TriangulatePanel;
 
 class MainWindow : public QMainWindow {
@@ -33,6 +35,8 @@ class MainWindow : public QMainWindow {
   EngineJob* job() { return job_; }
   TriangulatePanel* triangulatePanel() { return triangulatePanel_; }
   QualityPanel* qualityPanel() { return qualityPanel_; }
+  RefinementPanel* refinementPanel() { return refinementPanel_; }
+  SmoothingPanel* smoothingPanel() { return smoothingPanel_; }
 
   /// When set, errors go to standard error instead of dialogs and quitting never asks (batch mode).
   void setBatchMode(bool batch) { batch_ = batch; }
@@ -44,6 +48,10 @@ class MainWindow : public QMainWindow {
   /// Starts triangulating the document's input with the panel's choices, or the given criterion.
   bool startTriangulation();
   bool startTriangulation(SwapCriterion criterion);
+  /// Starts Steiner refinement of the current domain mesh with the Refinement panel's settings.
+  bool startRefinement();
+  /// Starts smoothing the current mesh with the Smoothing panel's settings.
+  bool startSmoothing();
   /// Exports; each returns the error message or an empty string.
   QString exportGrid(const QString& path);
   QString exportVtu(const QString& path);
@@ -63,6 +71,8 @@ class MainWindow : public QMainWindow {
   void reportError(const QString& title, const QString& message);
   void onDocumentChanged();
   void onJobFinished(const QString& title, const MeshSnapshot& result);
+  void setBusy(bool busy);
+  bool refuse(const QString& title, const QString& why);
 
   Document document_;
   MeshView* view_ = nullptr;
@@ -70,6 +80,8 @@ class MainWindow : public QMainWindow {
   InputPanel* inputPanel_ = nullptr;
   TriangulatePanel* triangulatePanel_ = nullptr;
   QualityPanel* qualityPanel_ = nullptr;
+  RefinementPanel* refinementPanel_ = nullptr;
+  SmoothingPanel* smoothingPanel_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QLabel* pickLabel_ = nullptr;
   QAction* exportGridAction_ = nullptr;

@@ -8,6 +8,7 @@
 
 #include "MainWindow.h"
 #include "model/EngineJob.h"
+#include "panels/RefinementPanel.h"
 #include "render/MeshView.h"
 
 namespace harley::ui {
@@ -59,6 +60,15 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       const auto v = value();
       if (!v) return "--window-screenshot needs a file name";
       request.windowScreenshot = *v;
+    } else if (a == "--refine") {
+      request.refine = true;
+    } else if (a == "--max-cells" || a == "--min-angle") {
+      const auto v = value();
+      bool ok = false;
+      const double x = v ? v->toDouble(&ok) : 0.0;
+      if (!ok || x < 0) return a + " takes a non-negative number";
+      if (a == "--max-cells") request.maxCells = static_cast<std::size_t>(x);
+      else request.minAngle = x;
     } else if (a == "--quit") {
       request.quit = true;
     } else if (!a.startsWith("-") && request.open.isEmpty()) {
@@ -66,7 +76,7 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
     } else {
       return "unknown option " + a +
              " (options: --open FILE, --triangulate maxmin|minmax, --colour MEASURE, --screenshot OUT.png, "
-             "--window-screenshot OUT.png, --quit)";
+             "--window-screenshot OUT.png, --refine, --max-cells N, --min-angle DEG, --quit)";
     }
   }
   return {};
@@ -89,6 +99,19 @@ int runBatch(MainWindow& window, const BatchRequest& request) {
     if (!window.startTriangulation(*request.triangulate)) return 1;
     window.job()->waitForOutcome();
     if (failed) return 1;
+  }
+  if (request.refine) {
+    bool failed = false;
+    QObject::connect(window.job(), &EngineJob::failed, [&](const QString&, const QString& m) {
+      failed = true;
+      say(m);
+    });
+    if (request.minAngle) window.refinementPanel()->setMeasure(RefinementMeasure::MinAngle, *request.minAngle);
+    if (request.maxCells) window.refinementPanel()->setMaxCells(*request.maxCells);
+    if (!window.startRefinement()) return 1;
+    window.job()->waitForOutcome();
+    if (failed) return 1;
+    settle(200);  // let the pass table and plot take the queued passes
   }
   if (request.colour) window.view()->setColouring(request.colour);
   window.view()->fitToView();

@@ -1,6 +1,7 @@
 #pragma once
 // The studio's batch mode for scripts and documentation:
-//   harley-studio --open FILE [--triangulate maxmin|minmax] [--colour MEASURE] [--screenshot OUT.png]
+//   harley-studio --open FILE [--triangulate maxmin|minmax] [--refine [--max-cells N] [--min-angle DEG]]
+//                 [--colour MEASURE] [--screenshot OUT.png]
 //                 [--window-screenshot OUT.png] [--quit]
 // It drives the real window on whatever X display it is given (Xvfb included).
 #include <QString>
@@ -17,11 +18,15 @@ struct BatchRequest {
   QString open;
   std::optional<SwapCriterion> triangulate;
   std::optional<CellMeasure> colour;
+  bool refine = false;                   ///< refine with the Refinement panel's settings
+  std::optional<std::size_t> maxCells;   ///< ... with this many cells at most
+  std::optional<double> minAngle;        ///< ... by minimum angle instead of aspect ratio
   QString screenshot;        ///< the mesh view only
   QString windowScreenshot;  ///< the whole window, panels included (for documentation)
   bool quit = false;
   bool any() const {
-    return !open.isEmpty() || triangulate || colour || !screenshot.isEmpty() || !windowScreenshot.isEmpty() || quit;
+    return !open.isEmpty() || triangulate || refine || colour || !screenshot.isEmpty() || !windowScreenshot.isEmpty() ||
+           quit;
   }
 };
 

@@ -130,11 +130,14 @@ class CurveChecker {
   std::string segmentText(std::size_t s) const {
     return "the segment from point " + pointNumber(s) + " to point " + pointNumber(next(s));
   }
-  std::string segmentOfCurveText(std::size_t s) const { return segmentText(s) + " of curve " + curveNumber(s); }
+  std::string segmentOfCurveText(std::size_t s) const {
+    return segmentText(s) + " of curve " + curveNumber(s);
+  }
   [[noreturn]] void fail(std::size_t line, const std::string& message) const {
     throw InputError(input_.fileName, line, message);
   }
-  /// Reports segments a and b meeting as `m` says; `twin` is the vertex equal to m.touch for a repeated point.
+  /// Reports segments a and b meeting as `m` says; `twin` is the vertex equal to m.touch for a repeated
+  /// point.
   [[noreturn]] void reportPair(std::size_t a, std::size_t b, Meeting m, std::size_t twin = kNone) const;
 
   const PointInput& input_;
@@ -147,7 +150,7 @@ class CurveChecker {
   std::vector<std::size_t> lines_;
   std::vector<std::size_t> originalIndex_;
   std::vector<std::size_t> curveOf_;
-  std::vector<std::size_t> order_;  // global ids sorted lexicographically by point (ties by id)
+  std::vector<std::size_t> order_;         // global ids sorted lexicographically by point (ties by id)
   std::vector<std::size_t> left_, right_;  // the lexicographically smaller / larger end of each segment
   std::vector<std::size_t> lexMin_;        // per curve: its lexicographically smallest vertex
   std::vector<bool> ccw_;
@@ -220,7 +223,8 @@ void CurveChecker::cleanCurve(std::size_t c) {
   for (std::size_t i = 0; i < in.points.size(); ++i) {
     const Point2& p = in.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      fail(lineOf(i), "point " + std::to_string(i + 1) + " of " + curve + " has a NaN or infinite coordinate");
+      fail(lineOf(i),
+           "point " + std::to_string(i + 1) + " of " + curve + " has a NaN or infinite coordinate");
     if (!out.points.empty() && out.points.back() == p) {
       ++out.mergedDuplicates;
       continue;
@@ -247,7 +251,8 @@ void CurveChecker::cleanCurve(std::size_t c) {
   const Point2& a = out.points[0];
   const Point2& b = out.points[1];
   bool collinear = true;
-  for (std::size_t i = 2; i < out.points.size() && collinear; ++i) collinear = orient2d(a, b, out.points[i]) == 0;
+  for (std::size_t i = 2; i < out.points.size() && collinear; ++i)
+    collinear = orient2d(a, b, out.points[i]) == 0;
   if (collinear)
     fail(firstLine, curve + " has all its " + std::to_string(out.points.size()) +
                         " points on one straight line (zero area); a boundary curve must enclose an area");
@@ -356,8 +361,9 @@ void CurveChecker::reportPair(std::size_t a, std::size_t b, Meeting m, std::size
   std::string message;
   switch (m.kind) {
     case MeetingKind::kCross:
-      message = self ? ca + " crosses itself: " + segmentText(a) + " meets " + segmentText(b)
-                     : ca + " crosses " + cb + ": " + segmentOfCurveText(a) + " meets " + segmentOfCurveText(b);
+      message =
+          self ? ca + " crosses itself: " + segmentText(a) + " meets " + segmentText(b)
+               : ca + " crosses " + cb + ": " + segmentOfCurveText(a) + " meets " + segmentOfCurveText(b);
       break;
     case MeetingKind::kOverlap:
       message = self ? ca + " overlaps itself: " + segmentText(a) + " runs along " + segmentText(b)
@@ -375,10 +381,10 @@ void CurveChecker::reportPair(std::size_t a, std::size_t b, Meeting m, std::size
                              pointNumber(twin) + " of " + cb + ")";
       } else {
         const std::size_t other = (t == a || t == next(a)) ? b : a;  // the segment t lies on
-        message = self ? ca + " touches itself at point " + pointNumber(t) + ": " + segmentText(a) + " meets " +
-                             segmentText(b)
-                       : ca + " touches " + cb + " at point " + pointNumber(t) + " of curve " + curveNumber(t) +
-                             " (on " + segmentOfCurveText(other) + ")";
+        message = self ? ca + " touches itself at point " + pointNumber(t) + ": " + segmentText(a) +
+                             " meets " + segmentText(b)
+                       : ca + " touches " + cb + " at point " + pointNumber(t) + " of curve " +
+                             curveNumber(t) + " (on " + segmentOfCurveText(other) + ")";
       }
       break;
     }
@@ -464,8 +470,9 @@ void CurveChecker::checkContainment() {
            named(c) + " is not inside the outer boundary (curve " + std::to_string(outer + 1) + ")");
   for (std::size_t c = 0; c < outer; ++c)
     if (parent_[c] != outer)
-      fail(curveLine(c), named(c) + " lies inside " + named(parent_[c]) +
-                             "; an inner curve inside another inner curve (nested bodies) is not a valid domain");
+      fail(curveLine(c),
+           named(c) + " lies inside " + named(parent_[c]) +
+               "; an inner curve inside another inner curve (nested bodies) is not a valid domain");
 }
 
 }  // namespace

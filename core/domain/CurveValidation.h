@@ -20,7 +20,7 @@ struct CurveSummary {
   /// Orientation as given: the exact sign of the enclosed area (orient2d at the lexicographically smallest
   /// vertex, which is convex, so the sign is exact whatever the magnitude of the area).
   bool counterClockwise = true;
-  double area = 0.0;                  ///< absolute enclosed area (compensated shoelace sum; not exact)
+  double area = 0.0;                 ///< absolute enclosed area (compensated shoelace sum; not exact)
   std::size_t mergedDuplicates = 0;  ///< consecutive duplicates dropped
 };
 

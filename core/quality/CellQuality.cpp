@@ -76,13 +76,15 @@ std::vector<double> cellMeasure(const Mesh& mesh, CellMeasure measure) {
 
 MeshQuality meshQuality(const Mesh& mesh) {
   MeshQuality q;
-  q.points = mesh.vertexCount();
+  // The points of the cells: a domain's mesh also holds vertices outside it (its box's corners).
+  std::vector<char> used(mesh.vertexCount(), 0);
   q.minAngle = 180.0;
   std::size_t halfEdgesToCells = 0;
   for (TriangleId id = 0; id < mesh.triangleSlotCount(); ++id) {
     if (!mesh.isCell(id)) continue;
     const Triangle& t = mesh.triangle(id);
     ++q.cells;
+    for (VertexId v : t.v) used[v] = 1;
     const Point2 &a = mesh.point(t.v[0]), &b = mesh.point(t.v[1]), &c = mesh.point(t.v[2]);
     const double lo = minAngleDegrees(a, b, c), hi = maxAngleDegrees(a, b, c);
     q.minAngle = std::min(q.minAngle, lo);
@@ -94,6 +96,7 @@ MeshQuality meshQuality(const Mesh& mesh) {
       else ++q.boundaryEdges;
     }
   }
+  for (char u : used) q.points += u ? 1 : 0;
   // Interior edges are seen from both sides, boundary edges once.
   q.edges = halfEdgesToCells / 2 + q.boundaryEdges;
   if (q.cells == 0) q.minAngle = 0.0;

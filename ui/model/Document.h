@@ -7,6 +7,7 @@
 #include <QString>
 #include <QUndoStack>
 #include <memory>
+#include <vector>
 
 #include "io/PointFile.h"
 #include "mesh/Mesh.h"
@@ -18,8 +19,13 @@ namespace harley::ui {
 /// views, so undo and redo swap pointers instead of copying meshes.
 struct MeshSnapshot {
   std::shared_ptr<const Mesh> mesh;
+  /// For a domain bounded by curves: each curve's vertices in boundary order (domain on the left), the
+  /// outer one last. Empty for a point cloud, whose boundary is its convex hull.
+  std::vector<std::vector<VertexId>> curves;
   SwapCriterion criterion = SwapCriterion::MaxMin;
   std::size_t mergedDuplicates = 0;
+  /// A note for the status bar (skipped points, why refinement stopped, ...).
+  QString note;
 };
 
 class Document : public QObject {

@@ -26,8 +26,8 @@ InputPanel::InputPanel(Document* document, QWidget* parent) : QWidget(parent), d
   file_->setWordWrap(true);
   layout->addWidget(file_);
   contents_ = new QTreeWidget;
-  contents_->setColumnCount(2);
-  contents_->setHeaderLabels({tr("Item"), tr("Points")});
+  contents_->setColumnCount(3);
+  contents_->setHeaderLabels({tr("Item"), tr("Points"), tr("Orientation")});
   contents_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   contents_->setRootIsDecorated(false);
   layout->addWidget(contents_);
@@ -45,8 +45,12 @@ void InputPanel::refresh() {
   const PointInput& in = document_->input();
   for (std::size_t k = 0; k < in.curves.size(); ++k) {
     const bool outer = k + 1 == in.curves.size();
+    // The orientation as given (the program turns every curve itself), from the shoelace area.
+    double area = 0;
+    const auto& p = in.curves[k].points;
+    for (std::size_t i = 0; i < p.size(); ++i) area += p[i].x * p[(i + 1) % p.size()].y - p[(i + 1) % p.size()].x * p[i].y;
     auto* item = new QTreeWidgetItem({outer ? tr("Curve %1 (outer boundary)").arg(k + 1) : tr("Curve %1").arg(k + 1),
-                                      QString::number(in.curves[k].points.size())});
+                                      QString::number(p.size()), area > 0 ? tr("counter-clockwise") : tr("clockwise")});
     contents_->addTopLevelItem(item);
   }
   if (!in.interior.empty()) {

@@ -78,7 +78,7 @@ void TriangulatePanel::setRunEnabled(bool enabled) {
 }
 
 void TriangulatePanel::setProgress(const QString& stage, qulonglong done, qulonglong total) {
-  progress_->setValue(total > 0 ? int(1000.0 * double(done) / double(total)) : 0);
+  progress_->setValue(total > 0 ? int(1000.0 * double(done) / double(total)) : 1000);
   stage_->setText(total > 0 ? tr("%1: %2 of %3").arg(stage).arg(done).arg(total) : stage);
 }
 

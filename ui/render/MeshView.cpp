@@ -81,9 +81,9 @@ MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
 MeshView::~MeshView() = default;
 
 void MeshView::showDocument(const Document& document) {
-  for (vtkActor* a : {meshActor_.Get(), pointsActor_.Get(), curvesActor_.Get()})
+  for (vtkActor* a : {meshActor_.Get(), pointsActor_.Get(), curvesActor_.Get(), highlightActor_.Get()})
     if (a) renderer()->RemoveActor(a);
-  meshActor_ = pointsActor_ = curvesActor_ = nullptr;
+  meshActor_ = pointsActor_ = curvesActor_ = highlightActor_ = nullptr;
   meshMapper_ = nullptr;
   mesh_ = document.mesh().mesh;
 
@@ -100,10 +100,11 @@ void MeshView::showDocument(const Document& document) {
     pointsActor_->GetProperty()->SetPointSize(4);
     renderer()->AddActor(pointsActor_);
   }
-  if (!document.input().curves.empty()) {
-    std::vector<std::vector<Point2>> curves;
-    for (const InputCurve& c : document.input().curves) curves.push_back(c.points);
-    curvesActor_ = actorFor(vtkio::curvesToPolyData(curves));
+  curves_.clear();
+  for (const InputCurve& c : document.input().curves) curves_.push_back(c.points);
+  highlighted_ = -1;
+  if (!curves_.empty()) {
+    curvesActor_ = actorFor(vtkio::curvesToPolyData(curves_));
     const double orange[3] = {1.0, 0.55, 0.1};
     makeFlat(curvesActor_, orange);
     curvesActor_->GetProperty()->SetLineWidth(2);
@@ -111,6 +112,21 @@ void MeshView::showDocument(const Document& document) {
   }
   applyColouring();
   fitToView();
+}
+
+void MeshView::highlightCurve(int k) {
+  if (k == highlighted_ && (k >= 0) == bool(highlightActor_)) return;  // nothing changes: no costly re-render
+  if (highlightActor_) renderer()->RemoveActor(highlightActor_);
+  highlightActor_ = nullptr;
+  highlighted_ = k >= 0 && k < int(curves_.size()) ? k : -1;
+  if (highlighted_ >= 0) {
+    highlightActor_ = actorFor(vtkio::curvesToPolyData(std::span(&curves_[std::size_t(k)], 1)));
+    const double red[3] = {0.95, 0.1, 0.1};
+    makeFlat(highlightActor_, red);
+    highlightActor_->GetProperty()->SetLineWidth(4);
+    renderer()->AddActor(highlightActor_);
+  }
+  requestRender();
 }
 
 void MeshView::setColouring(std::optional<CellMeasure> measure) {

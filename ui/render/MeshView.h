@@ -35,6 +35,9 @@ class MeshView : public VtkRenderWidget {
   /// Colours the cells by `measure`, or uniformly with nullopt.
   void setColouring(std::optional<CellMeasure> measure);
   std::optional<CellMeasure> colouring() const { return colouring_; }
+  /// Draws input curve `k` (0-based) in red, to show where an error is; -1 clears it.
+  void highlightCurve(int k);
+  int highlightedCurve() const { return highlighted_; }
   /// Fits the camera to what is shown.
   void fitToView();
   /// World coordinates under a widget position.
@@ -58,7 +61,9 @@ class MeshView : public VtkRenderWidget {
 
   std::shared_ptr<const Mesh> mesh_;
   std::optional<CellMeasure> colouring_;
-  vtkSmartPointer<vtkActor> meshActor_, pointsActor_, curvesActor_;
+  vtkSmartPointer<vtkActor> meshActor_, pointsActor_, curvesActor_, highlightActor_;
+  std::vector<std::vector<Point2>> curves_;
+  int highlighted_ = -1;
   vtkSmartPointer<vtkPolyDataMapper> meshMapper_;
   vtkSmartPointer<vtkLookupTable> lookupTable_;
   vtkSmartPointer<vtkScalarBarActor> scalarBar_;

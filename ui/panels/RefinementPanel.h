@@ -1,0 +1,59 @@
+#pragma once
+/// \file RefinementPanel.h
+/// The manual's "Enter max AR and max cells" as controls: the measure (HARLEY's aspect ratio, or the
+/// minimum angle), its target, the maximum number of cells, where new boundary points go, Run and Cancel;
+/// and the run's passes as a table and a plot of the worst measure against the cell count.
+
+#include <QWidget>
+
+#include "refine/Refinement.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace harley::ui {
+
+class PassPlot;
+
+class RefinementPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RefinementPanel(QWidget* parent = nullptr);
+
+  /// The options the controls describe (without observer and pass callback).
+  RefinementOptions options() const;
+  void setMeasure(RefinementMeasure m, double target);
+  void setMaxCells(std::size_t cells);
+
+  void setRunning(bool running);
+  void setRunEnabled(bool enabled);
+  /// Appends one pass to the table and the plot (called on the GUI thread).
+  void addPass(const RefinementPass& pass);
+  void clearPasses();
+  int passCount() const;
+  void setMessage(const QString& text);
+
+ signals:
+  void runRequested();
+  void cancelRequested();
+
+ private:
+  QComboBox* measure_;
+  QDoubleSpinBox* target_;
+  QSpinBox* maxCells_;
+  QCheckBox* straight_;
+  QPushButton* run_;
+  QPushButton* cancel_;
+  QTableWidget* table_;
+  PassPlot* plot_;
+  QLabel* message_;
+  bool running_ = false;
+  bool runEnabled_ = false;
+};
+
+}  // namespace harley::ui

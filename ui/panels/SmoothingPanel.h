@@ -1,0 +1,31 @@
+#pragma once
+/// \file SmoothingPanel.h
+/// The manual's "Poor Man's" Laplacian smoothing: a coefficient in [0,1] and a number of iterations.
+
+#include <QWidget>
+
+class QDoubleSpinBox;
+class QPushButton;
+class QSpinBox;
+
+namespace harley::ui {
+
+class SmoothingPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit SmoothingPanel(QWidget* parent = nullptr);
+  double coefficient() const;
+  int iterations() const;
+  void setValues(double coefficient, int iterations);
+  void setRunEnabled(bool enabled);
+
+ signals:
+  void runRequested();
+
+ private:
+  QDoubleSpinBox* coefficient_;
+  QSpinBox* iterations_;
+  QPushButton* run_;
+};
+
+}  // namespace harley::ui
