@@ -64,9 +64,15 @@ double cellArea(const Mesh& m) {
   return area;
 }
 
-void checkStructure(const Domain& d) {
+void checkStructure(const Domain& d, SwapCriterion criterion = SwapCriterion::MaxMin) {
   std::string why;
   ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  // The criterion on every free edge between two cells: constrained Delaunay for MaxMin, locally MinMax
+  // optimal for MinMax.
+  for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t)
+    for (int i = 0; i < 3; ++i)
+      if (d.mesh.isCell(t) && !d.mesh.isConstrained(t, i) && d.mesh.isCell(d.mesh.triangle(t).n[i]))
+        ASSERT_FALSE(Inserter::shouldSwap(d.mesh, criterion, t, i)) << "free edge " << i << " of cell " << t;
   for (const DomainCurve& c : d.curves)
     for (std::size_t p = 0; p < c.vertices.size(); ++p) {
       const EdgeRef e = findEdge(d.mesh, c.vertices[p], c.vertices[(p + 1) % c.vertices.size()]);
@@ -80,8 +86,11 @@ void checkStructure(const Domain& d) {
 }
 
 TEST(Refinement, MinimumAngleGuaranteeOnASquareWithAHole) {
-  const Curve hole = {{0.4, 0.4}, {0.4, 0.6}, {0.6, 0.6}, {0.6, 0.4}};
+  // Every input angle is at least 60 degrees (square corners, a 24-gon's 165), so the guarantee holds
+  // everywhere; 30 degrees is beyond Ruppert's bound but reached in practice with off-centres.
+  const Curve hole = circle(0.5, 0.5, 0.15, 24);
   const Curve outer = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const double holeArea = std::abs(signedArea(hole));
   for (double target : {20.7, 30.0}) {
     Domain d = makeDomain({hole, outer});
     RefinementOptions o;
@@ -92,7 +101,8 @@ TEST(Refinement, MinimumAngleGuaranteeOnASquareWithAHole) {
     checkStructure(d);
     EXPECT_TRUE(r.targetReached) << r.stopReason;
     EXPECT_GE(meshQuality(d.mesh).minAngle, target - 1e-9);
-    EXPECT_NEAR(cellArea(d.mesh), 1.0 - 0.04, 1e-12);
+    EXPECT_GT(d.mesh.cellCount(), 100u);
+    EXPECT_NEAR(cellArea(d.mesh), 1.0 - holeArea, 1e-12);
   }
 }
 
@@ -180,11 +190,7 @@ TEST(Refinement, MinMaxRefinementKeepsFreeEdgesLocallyOptimal) {
   o.criterion = SwapCriterion::MinMax;
   o.maxCells = 2000;
   refineDomain(d, o);
-  checkStructure(d);
-  for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t)
-    for (int i = 0; i < 3; ++i)
-      if (d.mesh.isCell(t) && d.mesh.isCell(d.mesh.triangle(t).n[i]))
-        EXPECT_FALSE(Inserter::shouldSwap(d.mesh, SwapCriterion::MinMax, t, i));
+  checkStructure(d, SwapCriterion::MinMax);
 }
 
 TEST(Refinement, ImpossibleRequestsAreRefused) {
