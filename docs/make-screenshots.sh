@@ -10,4 +10,5 @@ run --open examples/case1.input --triangulate maxmin --window-screenshot docs/im
 run --open examples/case1.input --triangulate maxmin --colour min-angle --screenshot docs/images/maxmin-min-angle.png --quit
 run --open examples/case1.input --triangulate minmax --colour max-angle --screenshot docs/images/minmax-max-angle.png --quit
 run --open examples/case1.input --triangulate maxmin --colour max-angle --screenshot docs/images/maxmin-max-angle.png --quit
+run --open examples/case3.input --triangulate maxmin --refine --max-cells 5000 --colour aspect-ratio --window-screenshot docs/images/case3-refined.png --quit
 echo "Pictures written to docs/images/"
