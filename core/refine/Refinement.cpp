@@ -50,14 +50,30 @@ class Refiner {
   RefinementReport run();
 
  private:
-  // Larger is worse, for both measures; `threshold_` is the badness at and below which a cell is good.
+  // Larger is worse, for both measures; `threshold_` is the badness at and below which a cell is good. For the
+  // minimum angle the key is (R / l_min)^2 = 1 / (4 sin^2 theta_min), which orders cells as the angle does
+  // but needs no trigonometry: only squared lengths and the area.
   double badness(TriangleId t) const {
     const Triangle& T = mesh_.triangle(t);
-    const double v = refinementValue(options_.measure, mesh_.point(T.v[0]), mesh_.point(T.v[1]), mesh_.point(T.v[2]));
-    return options_.measure == RefinementMeasure::AspectRatio ? v : kMaxAngle - v;
+    const Point2 &a = mesh_.point(T.v[0]), &b = mesh_.point(T.v[1]), &c = mesh_.point(T.v[2]);
+    if (options_.measure == RefinementMeasure::AspectRatio) return aspectRatio(a, b, c);
+    const double la = (b.x - c.x) * (b.x - c.x) + (b.y - c.y) * (b.y - c.y);
+    const double lb = (c.x - a.x) * (c.x - a.x) + (c.y - a.y) * (c.y - a.y);
+    const double lc = (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
+    const double twiceArea = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if (!(twiceArea > 0.0)) return std::numeric_limits<double>::infinity();
+    // R^2 = la lb lc / (16 K^2) = la lb lc / (4 twiceArea^2); divided by the shortest squared side.
+    const double shortest = std::min({la, lb, lc});
+    return la * lb * lc / (4.0 * twiceArea * twiceArea * shortest);
   }
-  double worstValue(double bad) const { return options_.measure == RefinementMeasure::AspectRatio ? bad : kMaxAngle - bad; }
-  static constexpr double kMaxAngle = 60.0;
+  double worstValue(double bad) const {
+    if (options_.measure == RefinementMeasure::AspectRatio) return bad;
+    return std::asin(std::min(1.0, 1.0 / (2.0 * std::sqrt(bad)))) * 180.0 / std::numbers::pi;
+  }
+  static double keyForAngle(double degrees) {
+    const double s = std::sin(degrees * std::numbers::pi / 180.0);
+    return 1.0 / (4.0 * s * s);
+  }
 
   struct Entry {
     double badness;
@@ -93,6 +109,7 @@ class Refiner {
   std::vector<CurveSpline> splines_;
   std::vector<BoundaryVertex> boundary_;
   std::priority_queue<Entry> heap_;
+  mutable std::vector<TriangleId> stack_, seen_;  // scratch for encroachedSegment, kept to spare allocations
   double threshold_ = 0.0;
   double floorLength_ = 0.0;
   std::size_t cells_ = 0;
@@ -225,8 +242,10 @@ Refiner::WalkResult Refiner::walk(TriangleId from, const Point2& target) const {
 // A segment the point would encroach on (lie inside its diametral circle), among those bounding the region
 // whose triangles' circumcircles contain it: the segments the new point would see.
 bool Refiner::encroachedSegment(const Location& where, const Point2& p, TriangleId& segT, int& segI) const {
-  std::vector<TriangleId> stack{where.triangle};
-  std::vector<TriangleId> seen{where.triangle};
+  std::vector<TriangleId>& stack = stack_;
+  std::vector<TriangleId>& seen = seen_;
+  stack.assign(1, where.triangle);
+  seen.assign(1, where.triangle);
   while (!stack.empty()) {
     const TriangleId t = stack.back();
     stack.pop_back();
@@ -337,7 +356,7 @@ RefinementReport Refiner::run() {
     throw std::invalid_argument("a minimum angle of 60 degrees or more is impossible");
   threshold_ = options_.target <= 0.0 ? -std::numeric_limits<double>::infinity()
                : options_.measure == RefinementMeasure::AspectRatio ? options_.target
-                                                                     : kMaxAngle - options_.target;
+                                                                     : keyForAngle(options_.target);
   setUpCurves();
   double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
   for (const DomainCurve& c : domain_.curves)
@@ -349,8 +368,17 @@ RefinementReport Refiner::run() {
     }
   floorLength_ = 1e-10 * std::hypot(maxX - minX, maxY - minY);
 
-  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t) push(t);
   cells_ = mesh_.cellCount();
+  if (options_.maxCells > cells_) {
+    // Growing the arrays as the mesh grows would copy them over and over; the limit says how big they get.
+    const std::size_t extra = options_.maxCells - cells_;
+    mesh_.reserve(mesh_.vertexCount() + extra / 2 + 16, mesh_.triangleSlotCount() + extra + 16);
+    boundary_.reserve(mesh_.vertexCount() + extra / 2 + 16);
+    std::vector<Entry> storage;
+    storage.reserve(3 * extra + mesh_.triangleSlotCount());
+    heap_ = std::priority_queue<Entry>(std::less<Entry>(), std::move(storage));
+  }
+  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t) push(t);
   const std::size_t span = options_.maxCells > cells_ ? options_.maxCells - cells_ : cells_;
   const std::size_t passEvery = std::max<std::size_t>(100, span / 10);
   std::size_t nextPass = cells_ + passEvery;
