@@ -1,1 +1,21 @@
 # Benchmarks: built with the tests, run by hand (see docs/performance.md); they are not CTest tests.
+# CGAL is the speed and memory reference here only; it is never linked into harley_core.
+#
+# They are meant to be built in Release, like the product, so that both engines get the same -O3 -DNDEBUG.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+  message(WARNING "tests/bench: CMAKE_BUILD_TYPE is '${CMAKE_BUILD_TYPE}', not Release: timings will mean little")
+endif()
+
+# Our triangulation against CGAL's Delaunay_triangulation_2: time (best of K) and peak memory (forked child).
+add_executable(harley_bench_triangulation TriangulationBench.cpp)
+target_link_libraries(harley_bench_triangulation PRIVATE harley_core harley_test_support CGAL::CGAL)
+
+# Writes a 10^6-point Case-1 input file for timing the whole `harley` command.
+add_executable(harley_bench_cli_input CliInput.cpp)
+target_link_libraries(harley_bench_cli_input PRIVATE harley_core harley_test_support)
+
+# Steiner refinement (issue 4): our refineDomain against CGAL's Delaunay_mesher_2 on the unit square and the
+# three-element airfoil of examples/case3.input; cells/s, minimum angles, cells for the same angle.
+add_executable(harley_bench_refinement RefinementBench.cpp)
+target_link_libraries(harley_bench_refinement PRIVATE harley_core CGAL::CGAL)
+target_compile_definitions(harley_bench_refinement PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
