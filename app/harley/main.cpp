@@ -6,9 +6,11 @@
 
 #include "CaseRunner.h"
 #include "CommandLine.h"
+#include "common/MemoryTuning.h"
 
 int main(int argc, char** argv) {
   using namespace harley::cli;
+  harley::app::useHugePagesForLargeBlocks(argv);
   std::ios::sync_with_stdio(false);
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
