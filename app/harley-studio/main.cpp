@@ -6,9 +6,11 @@
 
 #include "BatchRun.h"
 #include "MainWindow.h"
+#include "common/MemoryTuning.h"
 #include "render/VtkRenderWidget.h"
 
 int main(int argc, char** argv) {
+  harley::app::useHugePagesForLargeBlocks(argv);
   harley::ui::VtkRenderWidget::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("HARLEY Studio");
