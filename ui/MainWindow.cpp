@@ -173,6 +173,7 @@ void MainWindow::onDocumentChanged() {
   exportGridAction_->setEnabled(hasMesh);
   exportVtuAction_->setEnabled(hasMesh);
   triangulatePanel_->setRunEnabled(document_.hasInput());
+  if (hasMesh) refinementPanel_->setCriterion(document_.mesh().criterion);
   refinementPanel_->setRunEnabled(hasMesh && !document_.mesh().curves.empty());
   smoothingPanel_->setRunEnabled(hasMesh);
   QString title = tr("HARLEY Studio");
@@ -278,8 +279,7 @@ bool MainWindow::startRefinement() {
   if (job_->isRunning()) return false;
   if (!document_.hasMesh() || document_.mesh().curves.empty())
     return refuse(tr("Cannot refine"), tr("Refinement works on a domain bounded by curves: open a curve file and triangulate it first."));
-  RefinementOptions options = refinementPanel_->options();
-  options.criterion = document_.mesh().criterion;
+  const RefinementOptions options = refinementPanel_->options();
   if (options.target <= 0.0 && options.maxCells == 0)
     return refuse(tr("Cannot refine"), tr("Give a target or a maximum number of cells."));
   const MeshSnapshot current = document_.mesh();
@@ -297,6 +297,7 @@ bool MainWindow::startRefinement() {
       QMetaObject::invokeMethod(panel, [panel, pass] { panel->addPass(pass); }, Qt::QueuedConnection);
     };
     MeshSnapshot snapshot = current;
+    snapshot.criterion = o.criterion;
     try {
       const RefinementReport report = refineDomain(domain, o);
       snapshot.note = QString::fromStdString(report.stopReason);

@@ -4,6 +4,7 @@
 // and the batch mode's screenshot.
 #include <QAbstractButton>
 #include <QApplication>
+#include <QWheelEvent>
 #include <QMessageBox>
 #include <QTimer>
 #include <QtTest>
@@ -178,6 +179,38 @@ class StudioTest : public QObject {
     saveForInspection(coloured, "min-angle");
     QVERIFY(fractionNear(coloured, MeshView::kMeshColour, 12) < 0.02);  // the uniform colour is gone
     QVERIFY(distinctColours(coloured) > 20);                             // a colour map and a colour bar
+  }
+
+  void pickPanZoomAndFit() {
+    triangulateAndWait(SwapCriterion::MaxMin);
+    MeshView* view = window_->view();
+    QTest::qWait(100);
+    QString picked;
+    connect(view, &MeshView::picked, [&](const QString& text) { picked = text; });
+    const QPoint centre = view->rect().center();
+    QTest::mouseClick(view, Qt::LeftButton, {}, centre);
+    QVERIFY2(picked.startsWith("Cell "), qPrintable(picked));
+    QVERIFY(picked.contains("nearest vertex"));
+    // Zoom about the cursor: the world point under it stays under it.
+    const QPoint corner = centre + QPoint(60, -40);
+    const Point2 before = view->worldAt(corner);
+    QWheelEvent wheel(corner, view->mapToGlobal(corner), {}, {0, 240}, Qt::NoButton, {}, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view, &wheel);
+    const Point2 after = view->worldAt(corner);
+    QVERIFY(std::abs(after.x - before.x) < 1e-9 && std::abs(after.y - before.y) < 1e-9);
+    const Point2 centreWorld = view->worldAt(centre);
+    // Pan: dragging moves the picture with the cursor.
+    QTest::mousePress(view, Qt::LeftButton, {}, centre);
+    QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(50, 0)), view->mapToGlobal(QPointF(centre + QPoint(50, 0))),
+                     Qt::NoButton, Qt::LeftButton, {});
+    QApplication::sendEvent(view, &move);
+    QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(50, 0));
+    QVERIFY(view->worldAt(centre).x < centreWorld.x);
+    // Fit brings the whole mesh back: a click in the centre is a cell again.
+    view->fitToView();
+    picked.clear();
+    QTest::mouseClick(view, Qt::LeftButton, {}, centre);
+    QVERIFY(picked.startsWith("Cell "));
   }
 
   void errorsComeAsTheCliMessageAndLoseNothing() {

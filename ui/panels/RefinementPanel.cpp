@@ -19,6 +19,10 @@ namespace harley::ui {
 RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
+  criterion_ = new QComboBox;
+  criterion_->addItem(tr("MaxMin (Delaunay)"), int(SwapCriterion::MaxMin));
+  criterion_->addItem(tr("MinMax"), int(SwapCriterion::MinMax));
+  criterion_->setToolTip(tr("The swapping after each inserted point; only MaxMin makes circumcentres truly justified"));
   measure_ = new QComboBox;
   measure_->setObjectName("measure");
   measure_->addItem(tr("Maximum aspect ratio"), int(RefinementMeasure::AspectRatio));
@@ -37,6 +41,7 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   maxCells_->setSpecialValueText(tr("no limit"));
   straight_ = new QCheckBox(tr("Keep new boundary points on straight segments"));
   straight_->setToolTip(tr("Otherwise they follow a monotone cubic spline through the curve's points"));
+  form->addRow(tr("Swapping"), criterion_);
   form->addRow(tr("Refine by"), measure_);
   form->addRow(tr("Target"), target_);
   form->addRow(tr("Maximum cells"), maxCells_);
@@ -76,8 +81,11 @@ RefinementOptions RefinementPanel::options() const {
   o.target = target_->value();
   o.maxCells = static_cast<std::size_t>(maxCells_->value());
   o.straightBoundary = straight_->isChecked();
+  o.criterion = SwapCriterion(criterion_->currentData().toInt());
   return o;
 }
+
+void RefinementPanel::setCriterion(SwapCriterion c) { criterion_->setCurrentIndex(c == SwapCriterion::MinMax ? 1 : 0); }
 
 void RefinementPanel::setMeasure(RefinementMeasure m, double target) {
   measure_->setCurrentIndex(m == RefinementMeasure::MinAngle ? 1 : 0);

@@ -29,6 +29,8 @@ class RefinementPanel : public QWidget {
   RefinementOptions options() const;
   void setMeasure(RefinementMeasure m, double target);
   void setMaxCells(std::size_t cells);
+  /// The swapping criterion after each insertion (the window sets the mesh's own whenever the mesh changes).
+  void setCriterion(SwapCriterion c);
 
   void setRunning(bool running);
   void setRunEnabled(bool enabled);
@@ -43,6 +45,7 @@ class RefinementPanel : public QWidget {
   void cancelRequested();
 
  private:
+  QComboBox* criterion_;
   QComboBox* measure_;
   QDoubleSpinBox* target_;
   QSpinBox* maxCells_;
