@@ -5,16 +5,11 @@
 namespace harley {
 
 EdgeRef findEdge(const Mesh& mesh, VertexId u, VertexId w) {
-  const TriangleId start = mesh.vertexTriangle(u);
-  if (start == kNoId) return {};
-  TriangleId t = start;
-  do {
-    const Triangle& T = mesh.triangle(t);
-    const int k = T.indexOf(u);
-    if (T.v[next3(k)] == w) return {t, prev3(k)};
-    t = T.n[next3(k)];  // across (v[k+2], u): the next triangle round u
-  } while (t != start);
-  return {};
+  EdgeRef found;
+  forEachTriangleAround(mesh, u, [&](TriangleId t, int k) {
+    if (mesh.triangle(t).v[next3(k)] == w) found = {t, prev3(k)};
+  });
+  return found;
 }
 
 std::size_t unreachableCellCount(const Mesh& mesh) {

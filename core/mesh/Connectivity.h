@@ -19,6 +19,22 @@ struct EdgeRef {
 /// when u and w are not joined. O(degree of u).
 EdgeRef findEdge(const Mesh& mesh, VertexId u, VertexId w);
 
+/// Calls visit(t, k) for every triangle t incident to v (ghosts included), with k the corner of t at v,
+/// turning counter-clockwise round v once from its hint: in t = (v, a, b) the next triangle is the one
+/// across v-b.
+template <class Visit>
+void forEachTriangleAround(const Mesh& mesh, VertexId v, Visit&& visit) {
+  const TriangleId start = mesh.vertexTriangle(v);
+  if (start == kNoId) return;
+  TriangleId t = start;
+  do {
+    const Triangle& T = mesh.triangle(t);
+    const int k = T.indexOf(v);
+    visit(t, k);
+    t = T.n[next3(k)];
+  } while (t != start);
+}
+
 /// The manual's "number of unreachable cells": cells that a flood fill started from the first cell does not
 /// reach by crossing edges between cells. Zero for every mesh the engine makes; anything else means the
 /// domain fell apart into pieces.

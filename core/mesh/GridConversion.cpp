@@ -24,6 +24,7 @@ std::vector<HullEdge> hullCounterClockwise(const Mesh& mesh) {
   do {
     const Triangle& G = mesh.triangle(g);
     const int gi = G.indexOf(kInfiniteVertex);
+    if (gi < 0) break;  // not a ghost: the mesh is invalid (isValid says why); stop rather than read past it
     hull.push_back({G.v[prev3(gi)], G.v[next3(gi)], G.n[gi]});
     g = G.n[prev3(gi)];  // the ghost of the edge leaving a
   } while (g != start);

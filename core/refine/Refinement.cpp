@@ -9,6 +9,7 @@
 
 #include "geometry/CurveSpline.h"
 #include "geometry/Predicates.h"
+#include "mesh/Connectivity.h"
 #include "quality/CellQuality.h"
 #include "triangulate/Inserter.h"
 #include "util/Errors.h"
@@ -144,13 +145,7 @@ void Refiner::setUpCurves() {
 }
 
 void Refiner::pushStar(VertexId v) {
-  const TriangleId start = mesh_.vertexTriangle(v);
-  TriangleId t = start;
-  do {
-    push(t);
-    const Triangle& T = mesh_.triangle(t);
-    t = T.n[next3(T.indexOf(v))];
-  } while (t != start);
+  forEachTriangleAround(mesh_, v, [this](TriangleId t, int) { push(t); });
 }
 
 // Cells refinement must leave alone: those whose smallest angle sits in a boundary corner sharper than the
@@ -323,13 +318,9 @@ bool Refiner::splitSegment(TriangleId t, int i) {
   boundary_[a].next = v;
   // An off-line split point may leave its edges short of the criterion: let them swap.
   std::vector<std::pair<TriangleId, int>> star;
-  const TriangleId start = mesh_.vertexTriangle(v);
-  TriangleId s0 = start;
-  do {
-    for (int k = 0; k < 3; ++k) star.push_back({s0, k});
-    const Triangle& S = mesh_.triangle(s0);
-    s0 = S.n[next3(S.indexOf(v))];
-  } while (s0 != start);
+  forEachTriangleAround(mesh_, v, [&star](TriangleId t, int) {
+    for (int k = 0; k < 3; ++k) star.push_back({t, k});
+  });
   inserter_.optimiseEdges(std::move(star));
   pushStar(v);
   ++cells_;

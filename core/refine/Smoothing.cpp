@@ -1,5 +1,7 @@
 #include "refine/Smoothing.h"
 
+#include "mesh/Connectivity.h"
+
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -40,16 +42,10 @@ std::vector<char> fixedVertices(const Mesh& mesh) {
 // incident triangles are exactly (v, ring[i], ring[i+1]) cyclically.
 void collectRing(const Mesh& mesh, VertexId v, std::vector<VertexId>& ring) {
   ring.clear();
-  const TriangleId start = mesh.vertexTriangle(v);
-  TriangleId t = start;
-  do {
-    const Triangle& T = mesh.triangle(t);
-    const int k = T.indexOf(v);
-    assert(k >= 0 && !T.hasInfinite());
-    ring.push_back(T.v[next3(k)]);
-    t = T.n[next3(k)];
-    assert(ring.size() <= mesh.triangleSlotCount());
-  } while (t != start);
+  forEachTriangleAround(mesh, v, [&](TriangleId t, int k) {
+    assert(!mesh.triangle(t).hasInfinite());
+    ring.push_back(mesh.triangle(t).v[next3(k)]);
+  });
 }
 
 // Cancellation is polled this often within a sweep, so that a sweep over millions of vertices still answers

@@ -24,15 +24,10 @@ namespace harley {
 namespace {
 
 using Curve = std::vector<Point2>;
+using test::readAirfoil;
+using test::signedArea;
 
-double signedArea(const Curve& c) {
-  double a = 0;
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const Point2 &p = c[k], &q = c[(k + 1) % c.size()];
-    a += p.x * q.y - q.x * p.y;
-  }
-  return 0.5 * a;
-}
+Curve circle(double cx, double cy, double r, int n) { return test::circleCurve(cx, cy, r, n); }
 
 Curve square(double x0, double y0, double side, int perSide, bool ccw) {
   Curve c;
@@ -45,26 +40,6 @@ Curve square(double x0, double y0, double side, int perSide, bool ccw) {
       c.push_back({x0 + side * (a[0] + t * (b[0] - a[0])), y0 + side * (a[1] + t * (b[1] - a[1]))});
     }
   if (!ccw) std::reverse(c.begin() + 1, c.end());
-  return c;
-}
-
-Curve circle(double cx, double cy, double r, int n) {
-  Curve c;
-  for (int k = 0; k < n; ++k) {
-    const double a = 2 * std::numbers::pi * k / n;
-    c.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
-  }
-  return c;
-}
-
-Curve readAirfoil(const std::string& name) {
-  std::ifstream in(test::sharedDataPath("nlr7301/" + name));
-  std::string line;
-  std::getline(in, line);  // the name line
-  Curve c;
-  double x, y;
-  while (in >> x >> y) c.push_back({x, y});
-  if (c.size() > 1 && c.front() == c.back()) c.pop_back();
   return c;
 }
 

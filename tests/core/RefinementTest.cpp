@@ -14,6 +14,8 @@
 #include "mesh/GridConversion.h"
 #include "quality/CellQuality.h"
 #include "refine/Refinement.h"
+#include "support/Generators.h"
+#include "support/MeshChecks.h"
 #include "support/TestData.h"
 #include "triangulate/Inserter.h"
 
@@ -21,29 +23,11 @@ namespace harley {
 namespace {
 
 using Curve = std::vector<Point2>;
+using test::readAirfoil;
+using test::signedArea;
 
-double signedArea(const Curve& c) {
-  double a = 0;
-  for (std::size_t k = 0; k < c.size(); ++k) a += c[k].x * c[(k + 1) % c.size()].y - c[(k + 1) % c.size()].x * c[k].y;
-  return 0.5 * a;
-}
-
-Curve circle(double cx, double cy, double r, int n) {
-  Curve c;
-  for (int k = 0; k < n; ++k) c.push_back({cx + r * std::cos(2 * std::numbers::pi * k / n), cy + r * std::sin(2 * std::numbers::pi * k / n)});
-  return c;
-}
-
-Curve readAirfoil(const std::string& name) {
-  std::ifstream in(test::sharedDataPath("nlr7301/" + name));
-  std::string line;
-  std::getline(in, line);
-  Curve c;
-  double x, y;
-  while (in >> x >> y) c.push_back({x, y});
-  if (c.size() > 1 && c.front() == c.back()) c.pop_back();
-  return c;
-}
+Curve circle(double cx, double cy, double r, int n) { return test::circleCurve(cx, cy, r, n); }
+double cellArea(const Mesh& m) { return test::meshArea(m); }
 
 Domain makeDomain(const std::vector<Curve>& curves, SwapCriterion criterion = SwapCriterion::MaxMin) {
   std::vector<bool> ccw;
@@ -53,17 +37,6 @@ Domain makeDomain(const std::vector<Curve>& curves, SwapCriterion criterion = Sw
   return triangulateDomain(curves, ccw, {}, o);
 }
 
-double cellArea(const Mesh& m) {
-  double area = 0;
-  for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
-    if (!m.isCell(t)) continue;
-    const Triangle& T = m.triangle(t);
-    const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
-    area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-  }
-  return area;
-}
-
 void checkStructure(const Domain& d, SwapCriterion criterion = SwapCriterion::MaxMin) {
   std::string why;
   ASSERT_TRUE(d.mesh.isValid(&why)) << why;
@@ -71,8 +44,9 @@ void checkStructure(const Domain& d, SwapCriterion criterion = SwapCriterion::Ma
   // optimal for MinMax.
   for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t)
     for (int i = 0; i < 3; ++i)
-      if (d.mesh.isCell(t) && !d.mesh.isConstrained(t, i) && d.mesh.isCell(d.mesh.triangle(t).n[i]))
+      if (d.mesh.isCell(t) && !d.mesh.isConstrained(t, i) && d.mesh.isCell(d.mesh.triangle(t).n[i])) {
         ASSERT_FALSE(Inserter::shouldSwap(d.mesh, criterion, t, i)) << "free edge " << i << " of cell " << t;
+      }
   for (const DomainCurve& c : d.curves)
     for (std::size_t p = 0; p < c.vertices.size(); ++p) {
       const EdgeRef e = findEdge(d.mesh, c.vertices[p], c.vertices[(p + 1) % c.vertices.size()]);

@@ -100,4 +100,19 @@ std::vector<Point2> offsetPoints(std::size_t n, double offset, std::uint64_t see
   return pts;
 }
 
+std::vector<Point2> circleCurve(double cx, double cy, double r, int n) {
+  std::vector<Point2> c;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * std::numbers::pi * k / n;
+    c.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
+  }
+  return c;
+}
+
+double signedArea(const std::vector<Point2>& c) {
+  double a = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) a += c[k].x * c[(k + 1) % c.size()].y - c[(k + 1) % c.size()].x * c[k].y;
+  return 0.5 * a;
+}
+
 }  // namespace harley::test

@@ -23,4 +23,9 @@ std::vector<Point2> logSpreadPoints(std::size_t n, std::uint64_t seed);
 /// Uniform points in the unit square translated by `offset` (1e9 loses most mantissa bits).
 std::vector<Point2> offsetPoints(std::size_t n, double offset, std::uint64_t seed);
 
+/// A closed curve of n points on a circle, counter-clockwise from angle 0.
+std::vector<Point2> circleCurve(double cx, double cy, double r, int n);
+/// The shoelace signed area of a closed polygon (positive when counter-clockwise).
+double signedArea(const std::vector<Point2>& polygon);
+
 }  // namespace harley::test

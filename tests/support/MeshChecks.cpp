@@ -80,8 +80,9 @@ std::set<std::pair<std::pair<double, double>, std::pair<double, double>>> meshEd
 
 double meshArea(const Mesh& mesh) {
   double area = 0.0;
-  for (const Triangle& T : mesh.triangles()) {
-    if (T.hasInfinite()) continue;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    const Triangle& T = mesh.triangle(t);
     const Point2 &a = mesh.point(T.v[0]), &b = mesh.point(T.v[1]), &c = mesh.point(T.v[2]);
     area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   }

@@ -21,7 +21,7 @@ std::set<std::pair<double, double>> exactHull(const std::vector<Point2>& points)
 std::set<std::pair<double, double>> meshHull(const Mesh& mesh);
 /// The mesh's real edges as sorted coordinate pairs (to compare with another program's triangulation).
 std::set<std::pair<std::pair<double, double>, std::pair<double, double>>> meshEdges(const Mesh& mesh);
-/// Sum of the cells' areas (inexact, for area-conservation checks with a tolerance).
+/// Sum of the cells' areas (real triangles inside the domain; inexact, for area checks with a tolerance).
 double meshArea(const Mesh& mesh);
 
 }  // namespace harley::test

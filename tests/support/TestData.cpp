@@ -59,6 +59,18 @@ std::vector<Point2> readJsonPoints(const std::string& path) {
   return points;
 }
 
+std::vector<Point2> readAirfoil(const std::string& fileName) {
+  std::ifstream in(sharedDataPath("nlr7301/" + fileName));
+  if (!in) throw std::runtime_error("cannot open " + fileName);
+  std::string line;
+  std::getline(in, line);  // the name line
+  std::vector<Point2> c;
+  double x, y;
+  while (in >> x >> y) c.push_back({x, y});
+  if (c.size() > 1 && c.front() == c.back()) c.pop_back();
+  return c;
+}
+
 std::vector<std::string> delaunatorFixtures() {
   return {"issue13.json",     "issue43.json",     "issue44.json",     "robustness1.json",
           "robustness2.json", "robustness3.json", "robustness4.json", "ukraine.json"};

@@ -17,6 +17,8 @@ std::string scratchDirectory(const std::string& testName);
 
 /// Reads a JSON array of [x, y] pairs; the numbers are parsed with strtod, so they are the exact doubles.
 std::vector<Point2> readJsonPoints(const std::string& path);
+/// An airfoil from ../shared/data/nlr7301 (a name line, then "x y" per line), closing point dropped.
+std::vector<Point2> readAirfoil(const std::string& fileName);
 /// The names of the delaunator fixtures.
 std::vector<std::string> delaunatorFixtures();
 
