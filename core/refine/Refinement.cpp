@@ -23,6 +23,10 @@ double refinementValue(RefinementMeasure measure, const Point2& a, const Point2&
 namespace {
 
 constexpr double kSharpCorner = 60.0;  // degrees: corners below this get concentric-shell splits
+// Without a cell limit, refinement toward a target no mesh can meet everywhere (an aspect ratio near 1, an
+// angle far beyond Ruppert's bound) would only stop at the limits of double precision, after exhausting
+// memory; so it stops here and says why.
+constexpr std::size_t kImplicitCellLimit = 10'000'000;
 
 // What refinement knows of a vertex on a boundary curve.
 struct BoundaryVertex {
@@ -387,6 +391,11 @@ RefinementReport Refiner::run() {
       report_.stopReason = "maximum number of cells reached";
       break;
     }
+    if (options_.maxCells == 0 && cells_ >= kImplicitCellLimit) {
+      report_.stopReason = "the target cannot be reached: stopped at " + std::to_string(cells_) +
+                           " cells without meeting it (give a maximum number of cells to go further)";
+      break;
+    }
     heap_.pop();
     if (hopeless(e.triangle)) {
       ++report_.cellsLeftBad;
@@ -432,7 +441,6 @@ RefinementReport Refiner::run() {
     }
     ticker.tick(cells_);
   }
-  report_.targetReached = true;
   double worst = -std::numeric_limits<double>::infinity();
   for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t)
     if (mesh_.isCell(t)) worst = std::max(worst, badness(t));
