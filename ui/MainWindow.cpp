@@ -112,7 +112,7 @@ void MainWindow::buildDocks() {
   inputPanel_ = new InputPanel(&document_);
   triangulatePanel_ = new TriangulatePanel;
   qualityPanel_ = new QualityPanel(&document_);
-  dock(tr("Input"), inputPanel_, "inputDock");
+  dock(tr("Input: curves and points"), inputPanel_, "inputDock");
   dock(tr("Triangulate"), triangulatePanel_, "triangulateDock");
   dock(tr("Quality"), qualityPanel_, "qualityDock");
   refinementPanel_ = new RefinementPanel;
