@@ -9,6 +9,7 @@ add_library(harley_core STATIC
   mesh/GridConversion.cpp
   mesh/Connectivity.cpp
   domain/DomainTriangulation.cpp
+  domain/DomainFromGrid.cpp
   quality/CellQuality.cpp
   refine/Smoothing.cpp
   refine/Refinement.cpp

@@ -18,6 +18,7 @@
 #include "io/Lexer.h"
 #include "io/PointFile.h"
 #include "domain/CurveValidation.h"
+#include "domain/DomainFromGrid.h"
 #include "domain/DomainTriangulation.h"
 #include "mesh/GridConversion.h"
 #include "refine/Refinement.h"
@@ -186,8 +187,10 @@ QString MainWindow::openFile(const QString& path) {
   try {
     if (looksLikeGrid(name)) {
       const Grid grid = readGridFile(name);
+      Domain domain = domainFromGrid(grid);
       MeshSnapshot snapshot;
-      snapshot.mesh = std::make_shared<const Mesh>(meshFromGrid(grid));
+      for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
+      snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
       document_.replaceWithMesh(std::move(snapshot), path);
     } else {
       PointInput input = readPointFile(name);

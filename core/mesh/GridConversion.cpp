@@ -109,24 +109,17 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
   return grid;
 }
 
-Mesh meshFromGrid(const Grid& grid) {
-  if (grid.curveCount() != 1)
-    throw GeometryError("the grid has " + std::to_string(grid.curveCount()) +
-                        " boundary curves; this version opens grids bounded by one convex curve");
-  Mesh mesh;
-  mesh.reserve(grid.points.size(), grid.cellCount + grid.boundaryEdges.size());
-  for (const Point2& p : grid.points) mesh.addVertex(p);
-
-  // Each cell's corners in counter-clockwise order: an edge whose left cell is c runs counter-clockwise
-  // round c, so two of c's edges give its three corners in order.
-  std::vector<std::array<std::uint32_t, 3>> corners(grid.cellCount, {kNoId, kNoId, kNoId});
+std::vector<std::array<VertexId, 3>> gridCellCorners(const Grid& grid) {
+  // An edge whose left cell is c runs counter-clockwise round c (and its right cell sees it reversed), so
+  // two of c's edges give its three corners in order.
+  std::vector<std::array<VertexId, 3>> corners(grid.cellCount, {kNoId, kNoId, kNoId});
   for (std::size_t e = 0; e < grid.edgeVertices.size(); ++e) {
     const auto [from, to] = grid.edgeVertices[e];
     const auto [left, right] = grid.edgeCells[e];
     for (int side = 0; side < 2; ++side) {
       const std::uint32_t c = side == 0 ? left : right;
       if (c == kGridNoCell) continue;
-      const std::uint32_t a = side == 0 ? from : to, b = side == 0 ? to : from;  // counter-clockwise round c
+      const VertexId a = side == 0 ? from : to, b = side == 0 ? to : from;  // counter-clockwise round c
       auto& k = corners[c];
       if (k[0] == kNoId) {
         k = {a, b, kNoId};
@@ -137,46 +130,9 @@ Mesh meshFromGrid(const Grid& grid) {
       }
     }
   }
-  for (std::uint32_t c = 0; c < grid.cellCount; ++c) {
-    const auto& k = corners[c];
-    if (k[2] == kNoId) throw GeometryError("cell " + std::to_string(c + 1) + " of the grid is not a triangle");
-    mesh.addTriangle(k[0], k[1], k[2]);
-  }
-  // Neighbours across interior edges: the edge a -> b with c on its left is the edge opposite the corner
-  // that follows b in c.
-  const auto opposite = [&](std::uint32_t c, std::uint32_t a, std::uint32_t b) {
-    const Triangle& t = mesh.triangle(c);
-    const int ia = t.indexOf(a);
-    if (ia < 0 || t.v[next3(ia)] != b) throw GeometryError("the grid's cells and edges disagree");
-    return prev3(ia);
-  };
-  std::vector<TriangleId> ghostLeaving(grid.points.size(), kNoId);  // ghost whose hull edge ends at a vertex
-  for (std::size_t e = 0; e < grid.edgeVertices.size(); ++e) {
-    const auto [from, to] = grid.edgeVertices[e];
-    const auto [left, right] = grid.edgeCells[e];
-    if (left != kGridNoCell && right != kGridNoCell) {
-      mesh.link(left, opposite(left, from, to), right, opposite(right, to, from));
-    } else {
-      // A boundary edge from -> to with the domain on its left: the ghost (to, from, inf) stands outside.
-      const TriangleId g = mesh.addTriangle(to, from, kInfiniteVertex);
-      mesh.link(g, 2, left, opposite(left, from, to));
-      ghostLeaving[from] = g;
-    }
-  }
-  // Round the hull: ghost (a, b, inf) meets, across (inf, a), the ghost of the edge leaving a, (y, a, inf).
-  for (TriangleId g = static_cast<TriangleId>(grid.cellCount); g < mesh.triangleSlotCount(); ++g) {
-    const VertexId a = mesh.triangle(g).v[0];
-    const TriangleId next = ghostLeaving[a];
-    if (next == kNoId) throw GeometryError("the grid's boundary does not close");
-    mesh.link(g, 1, next, 0);
-  }
-  std::string why;
-  if (!mesh.isValid(&why)) {
-    if (why.find("convex") != std::string::npos)
-      throw GeometryError("the grid's boundary is not convex; this version opens grids bounded by one convex curve");
-    throw GeometryError("the grid does not form a valid triangulation: " + why);
-  }
-  return mesh;
+  for (std::uint32_t c = 0; c < grid.cellCount; ++c)
+    if (corners[c][2] == kNoId) throw GeometryError("cell " + std::to_string(c + 1) + " of the grid is not a triangle");
+  return corners;
 }
 
 }  // namespace harley

@@ -3,6 +3,9 @@
 /// From the engine's Mesh to the file's Grid: vertices renumbered with the boundary first, edges enumerated
 /// and oriented, boundary edges listed curve by curve with the domain on their left.
 
+#include <array>
+#include <vector>
+
 #include "io/Grid.h"
 #include "mesh/Mesh.h"
 
@@ -20,11 +23,9 @@ Grid gridFromMesh(const Mesh& mesh);
 /// first, curve by curve in boundary order; cells are the mesh's cells (real, not outside) in slot order.
 Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& curves);
 
-/// Rebuilds a Mesh from a grid (as read from a file): the grid's vertices keep their numbers, its cells
-/// become the real triangles (in cell order), and a ghost triangle is put outside each boundary edge. This
-/// version accepts grids whose boundary is one convex curve (what a point-cloud triangulation writes); a
-/// grid with holes or a concave boundary gives a GeometryError saying so. The grid must already satisfy
-/// the file rules (readGridFile checks them).
-Mesh meshFromGrid(const Grid& grid);
+/// Each grid cell's corners, counter-clockwise, from its edges (the cell on an edge's left sees it run
+/// counter-clockwise). Throws GeometryError for a cell whose edges do not close a triangle. A whole Mesh is
+/// rebuilt from a grid by domainFromGrid (domain/DomainFromGrid.h).
+std::vector<std::array<VertexId, 3>> gridCellCorners(const Grid& grid);
 
 }  // namespace harley

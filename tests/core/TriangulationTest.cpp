@@ -227,48 +227,5 @@ TEST(Triangulation, GridOfAPointCloudHasTheHullAsItsOneCurve) {
 namespace harley {
 namespace {
 
-TEST(GridConversion, MeshFromGridRebuildsTheSameTriangulation) {
-  for (SwapCriterion criterion : {SwapCriterion::MaxMin, SwapCriterion::MinMax}) {
-    TriangulationOptions options;
-    options.criterion = criterion;
-    const Mesh original = triangulatePointCloud(test::uniformPoints(3000, 41), options).mesh;
-    const Grid grid = gridFromMesh(original);
-    const Mesh rebuilt = meshFromGrid(grid);
-    std::string why;
-    ASSERT_TRUE(rebuilt.isValid(&why)) << why;
-    EXPECT_EQ(rebuilt.cellCount(), original.cellCount());
-    EXPECT_EQ(test::meshEdges(rebuilt), test::meshEdges(original));
-    // And back again: the same grid, record for record.
-    const Grid again = gridFromMesh(rebuilt);
-    EXPECT_EQ(again.edgeVertices.size(), grid.edgeVertices.size());
-    EXPECT_EQ(again.cellCount, grid.cellCount);
-    EXPECT_EQ(again.curveStart, grid.curveStart);
-  }
-}
-
-TEST(GridConversion, MeshFromGridRefusesWhatItCannotHold) {
-  Grid grid = gridFromMesh(triangulatePointCloud(test::uniformPoints(100, 42), {}).mesh);
-  Grid twoCurves = grid;
-  twoCurves.curveStart = {0, 3, grid.curveStart[1]};
-  EXPECT_THROW(meshFromGrid(twoCurves), GeometryError);
-  // A concave boundary: an L-shaped grid of two cells' worth (square with a notch) is not convex.
-  Grid notch;
-  notch.points = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
-  notch.cellCount = 4;
-  // Cells: (0,1,2), (0,2,3), (0,3,4), (0,4,5); boundary 0-1-2-3-4-5-0, interior 0-2, 0-3, 0-4.
-  notch.edgeVertices = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {5, 0}, {0, 2}, {0, 3}, {0, 4}};
-  notch.edgeCells = {{0, kGridNoCell}, {0, kGridNoCell}, {1, kGridNoCell}, {2, kGridNoCell}, {3, kGridNoCell},
-                     {3, kGridNoCell}, {1, 0}, {2, 1}, {3, 2}};
-  notch.boundaryEdges = {0, 1, 2, 3, 4, 5};
-  notch.boundaryCurve = {1, 1, 1, 1, 1, 1};
-  notch.curveStart = {0, 6};
-  try {
-    meshFromGrid(notch);
-    ADD_FAILURE() << "a concave grid was accepted";
-  } catch (const GeometryError& e) {
-    EXPECT_NE(std::string(e.what()).find("not convex"), std::string::npos) << e.what();
-  }
-}
-
 }  // namespace
 }  // namespace harley
