@@ -106,6 +106,11 @@ class Refiner {
   bool encroachedSegment(const Location& where, const Point2& p, TriangleId& t, int& i) const;
   bool splitSegment(TriangleId t, int i);
   void report(bool final);
+  double exactWorst() const;
+  void leave(const Entry& e) {  // a bad cell refinement gives up on
+    ++report_.cellsLeftBad;
+    worstLeft_ = std::max(worstLeft_, e.badness);
+  }
 
   Domain& domain_;
   Mesh& mesh_;
@@ -116,6 +121,7 @@ class Refiner {
   std::priority_queue<Entry> heap_;
   mutable std::vector<TriangleId> stack_, seen_;  // scratch for encroachedSegment, kept to spare allocations
   double threshold_ = 0.0;
+  double worstLeft_ = -std::numeric_limits<double>::infinity();
   double floorLength_ = 0.0;
   std::size_t cells_ = 0;
   RefinementReport report_;
@@ -332,13 +338,25 @@ bool Refiner::splitSegment(TriangleId t, int i) {
   return true;
 }
 
-void Refiner::report(bool final) {
-  if (!options_.onPass) return;
-  double worst = heap_.empty() ? 0.0 : heap_.top().badness;
-  // The heap may hold stale entries at the top; the exact worst is cheap enough to compute for a pass line.
-  worst = -std::numeric_limits<double>::infinity();
+double Refiner::exactWorst() const {
+  double worst = -std::numeric_limits<double>::infinity();
   for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t)
     if (mesh_.isCell(t)) worst = std::max(worst, badness(t));
+  return worst;
+}
+
+void Refiner::report(bool final) {
+  if (!options_.onPass) return;
+  // A pass line between the first and the last reads the worst cell off the heap (after dropping the stale
+  // entries on top) and the cells left bad, instead of scanning the mesh: ten scans would cost as much as
+  // the refinement itself at 10^5 cells. The final line is exact.
+  double worst;
+  if (final) {
+    worst = exactWorst();
+  } else {
+    while (!heap_.empty() && stale(heap_.top())) heap_.pop();
+    worst = std::max(heap_.empty() ? -std::numeric_limits<double>::infinity() : heap_.top().badness, worstLeft_);
+  }
   options_.onPass({mesh_.vertexCount() - 4, cells_, worstValue(worst), final});
 }
 
@@ -398,7 +416,7 @@ RefinementReport Refiner::run() {
     }
     heap_.pop();
     if (hopeless(e.triangle)) {
-      ++report_.cellsLeftBad;
+      leave(e);
       continue;
     }
     const Point2 p = steinerPoint(e.triangle);
@@ -407,11 +425,11 @@ RefinementReport Refiner::run() {
     int segI = w.blockedEdge;
     bool split = segT != kNoId;
     if (!split && w.location.triangle == kNoId) {
-      ++report_.cellsLeftBad;  // the line could not be followed (degenerate); leave the cell
+      leave(e);  // the line could not be followed (degenerate); leave the cell
       continue;
     }
     if (!split && w.location.kind == Location::Kind::OnVertex) {
-      ++report_.cellsLeftBad;
+      leave(e);
       continue;
     }
     if (!split && w.location.kind == Location::Kind::OnEdge && mesh_.isConstrained(w.location.triangle, w.location.index)) {
@@ -421,7 +439,7 @@ RefinementReport Refiner::run() {
     }
     if (!split) split = encroachedSegment(w.location, p, segT, segI);
     if (split) {
-      if (!splitSegment(segT, segI)) ++report_.cellsLeftBad;
+      if (!splitSegment(segT, segI)) leave(e);
       else push(e.triangle);  // try the cell again once the segment is split (if it survived)
     } else {
       if (options_.maxCells > 0 && cells_ + 2 > options_.maxCells) {
@@ -441,9 +459,7 @@ RefinementReport Refiner::run() {
     }
     ticker.tick(cells_);
   }
-  double worst = -std::numeric_limits<double>::infinity();
-  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t)
-    if (mesh_.isCell(t)) worst = std::max(worst, badness(t));
+  const double worst = exactWorst();
   report_.worst = worstValue(worst);
   report_.targetReached = worst <= threshold_;
   if (!report_.targetReached && report_.stopReason == "target reached")
