@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <queue>
 #include <stdexcept>
 
 #include "geometry/CurveSpline.h"
+#include "refine/BadCellQueue.h"
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
 #include "quality/CellQuality.h"
@@ -80,17 +80,14 @@ class Refiner {
     return 1.0 / (4.0 * s * s);
   }
 
-  struct Entry {
-    double badness;
-    TriangleId triangle;
-    std::array<VertexId, 3> v;
-    bool operator<(const Entry& o) const { return badness < o.badness; }
-  };
+  using Entry = BadCellQueue::Entry;
 
   void setUpCurves();
+  // Only bad cells enter the queue: a good cell is never refined, and the loop ends when the queue is empty.
   void push(TriangleId t) {
     if (!mesh_.isCell(t)) return;
-    heap_.push({badness(t), t, mesh_.triangle(t).v});
+    const double b = badness(t);
+    if (b > threshold_) heap_.push({b, t, mesh_.triangle(t).v});
   }
   void pushStar(VertexId v);
   bool stale(const Entry& e) const { return !mesh_.isCell(e.triangle) || mesh_.triangle(e.triangle).v != e.v; }
@@ -118,7 +115,7 @@ class Refiner {
   Inserter inserter_;
   std::vector<CurveSpline> splines_;
   std::vector<BoundaryVertex> boundary_;
-  std::priority_queue<Entry> heap_;
+  BadCellQueue heap_;
   mutable std::vector<TriangleId> stack_, seen_;  // scratch for encroachedSegment, kept to spare allocations
   double threshold_ = 0.0;
   double worstLeft_ = -std::numeric_limits<double>::infinity();
@@ -162,16 +159,17 @@ void Refiner::pushStar(VertexId v) {
 // target (no Steiner point can open such an angle), and those too small to split in double precision.
 bool Refiner::hopeless(TriangleId t) const {
   const Triangle& T = mesh_.triangle(t);
-  double shortest = std::numeric_limits<double>::infinity();
+  double shortest = std::numeric_limits<double>::infinity();  // squared
   int apex = 0;
   for (int k = 0; k < 3; ++k) {
-    const double len = distance(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]));
+    const Point2 &p = mesh_.point(T.v[next3(k)]), &q = mesh_.point(T.v[prev3(k)]);
+    const double len = (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y);
     if (len < shortest) {
       shortest = len;
       apex = k;  // the smallest angle is opposite the shortest side
     }
   }
-  if (shortest < floorLength_) return true;
+  if (shortest < floorLength_ * floorLength_) return true;
   const BoundaryVertex& b = boundary_[T.v[apex]];
   return b.input && b.cornerAngle < kSharpCorner;
 }
@@ -356,6 +354,7 @@ void Refiner::report(bool final) {
   } else {
     while (!heap_.empty() && stale(heap_.top())) heap_.pop();
     worst = std::max(heap_.empty() ? -std::numeric_limits<double>::infinity() : heap_.top().badness, worstLeft_);
+    if (!(worst > -std::numeric_limits<double>::infinity())) worst = exactWorst();  // no bad cell left
   }
   options_.onPass({mesh_.vertexCount() - 4, cells_, worstValue(worst), final});
 }
@@ -387,9 +386,6 @@ RefinementReport Refiner::run() {
     const std::size_t extra = options_.maxCells - cells_;
     mesh_.reserve(mesh_.vertexCount() + extra / 2 + 16, mesh_.triangleSlotCount() + extra + 16);
     boundary_.reserve(mesh_.vertexCount() + extra / 2 + 16);
-    std::vector<Entry> storage;
-    storage.reserve(3 * extra + mesh_.triangleSlotCount());
-    heap_ = std::priority_queue<Entry>(std::less<Entry>(), std::move(storage));
   }
   for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t) push(t);
   const std::size_t span = options_.maxCells > cells_ ? options_.maxCells - cells_ : cells_;
@@ -404,7 +400,6 @@ RefinementReport Refiner::run() {
       heap_.pop();
       continue;
     }
-    if (e.badness <= threshold_) break;  // the worst cell is good: all are
     if (options_.maxCells > 0 && cells_ + 1 > options_.maxCells) {
       report_.stopReason = "maximum number of cells reached";
       break;

@@ -1,0 +1,65 @@
+#pragma once
+/// \file BadCellQueue.h
+/// The refinement's priority structure: bad cells in buckets by their badness on a logarithmic scale (64
+/// buckets per doubling, so cells within about 1% of each other share a bucket), popped from the worst
+/// non-empty bucket. Triangle's experience, which we share: buckets beat a binary heap here, since a push
+/// is an append and a pop an index walk, with none of the heap's cache misses. Entries remember their
+/// cell's corners; the caller drops the ones whose cell has changed since (lazy deletion).
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "mesh/Mesh.h"
+
+namespace harley {
+
+class BadCellQueue {
+ public:
+  struct Entry {
+    double badness;
+    TriangleId triangle;
+    std::array<VertexId, 3> v;
+  };
+
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+
+  void push(const Entry& e) {
+    const std::size_t b = bucketOf(e.badness);
+    buckets_[b].push_back(e);
+    if (b > top_ || size_ == 0) top_ = b;
+    ++size_;
+  }
+
+  /// The entry of the worst bucket (the most recently pushed of it); the queue must not be empty.
+  const Entry& top() {
+    while (buckets_[top_].empty()) --top_;
+    return buckets_[top_].back();
+  }
+  void pop() {
+    top();
+    buckets_[top_].pop_back();
+    --size_;
+  }
+
+ private:
+  static constexpr int kPerDoubling = 64;
+  static constexpr int kLowestExponent = -4;   // badness below 2^-4 shares the lowest bucket
+  static constexpr int kHighestExponent = 64;  // and above 2^64 (or infinite) the highest
+  static constexpr std::size_t kBuckets = (kHighestExponent - kLowestExponent) * kPerDoubling + 1;
+
+  static std::size_t bucketOf(double badness) {
+    if (!(badness < std::ldexp(1.0, kHighestExponent))) return kBuckets - 1;
+    const double scaled = (std::log2(badness > 0 ? badness : 1e-300) - kLowestExponent) * kPerDoubling;
+    if (scaled < 0) return 0;
+    return static_cast<std::size_t>(scaled);
+  }
+
+  std::vector<std::vector<Entry>> buckets_ = std::vector<std::vector<Entry>>(kBuckets);
+  std::size_t top_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace harley
