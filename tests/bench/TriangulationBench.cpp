@@ -35,6 +35,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/Predicates.h"
 #include "support/Generators.h"
 #include "triangulate/Triangulation.h"
 
@@ -193,8 +194,11 @@ int main(int argc, char** argv) {
     // Only our engine, on uniform points, K times: a clean process to run under perf or callgrind.
     const std::vector<harley::Point2> points = harley::test::uniformPoints(profileN, 12345);
     for (int k = 0; k < reps; ++k) {
+      harley::resetPredicateStats();
       const Run r = runOurs(points, harley::SwapCriterion::MaxMin);
-      std::printf("ours MaxMin uniform n=%zu: %.4f s, %zu cells\n", profileN, r.seconds, r.cells);
+      const harley::PredicateStats stats = harley::predicateStats();
+      std::printf("ours MaxMin uniform n=%zu: %.4f s, %zu cells; exact stage: %llu orient2d, %llu incircle\n",
+                  profileN, r.seconds, r.cells, stats.orientExact, stats.incircleExact);
     }
     return 0;
   }
