@@ -64,8 +64,8 @@ void Mesh::flip(TriangleId t, int i) {
   T.n[i1] = u;
   U.n[j] = nCA;
   U.n[j1] = t;
-  if (nBD != kNoId) triangles_[nBD].n[triangles_[nBD].neighbourIndex(u)] = t;
-  if (nCA != kNoId) triangles_[nCA].n[triangles_[nCA].neighbourIndex(t)] = u;
+  relink(nBD, u, t);
+  relink(nCA, t, u);
 
   // Keep the untouched edges' flags (i2 in t, j2 in u) and move the two outer edges that changed triangle.
   flags_[t] = static_cast<std::uint8_t>((tf & (1u << i2)) | (cBD ? 1u << i : 0u) | (tf & ~7u));

@@ -87,6 +87,13 @@ class Mesh {
   /// Number of cells (real triangles inside the domain).
   std::size_t cellCount() const;
 
+  /// Points neighbour `t`'s link that went to `from` at `to` instead (after `from` was split or flipped and
+  /// its edge with t now belongs to `to`). Does nothing for kNoId.
+  void relink(TriangleId t, TriangleId from, TriangleId to) {
+    if (t == kNoId) return;
+    Triangle& T = triangles_[t];
+    T.n[T.neighbourIndex(from)] = to;
+  }
   /// Makes t and u neighbours across t's edge it and u's edge iu.
   void link(TriangleId t, int it, TriangleId u, int iu) {
     triangles_[t].n[it] = u;

@@ -237,10 +237,7 @@ TriangleId Inserter::splitTriangle(TriangleId t, VertexId q) {
     // Edge k keeps its constraint; the domain marks (outside) carry over to all three parts.
     mesh_.setFlags(ids[k], static_cast<std::uint8_t>((oldFlags & (1u << k)) | (oldFlags & ~7u)));
   }
-  for (int k = 1; k < 3; ++k) {
-    Triangle& N = mesh_.triangle(old.n[k]);
-    N.n[N.neighbourIndex(t)] = ids[k];
-  }
+  for (int k = 1; k < 3; ++k) mesh_.relink(old.n[k], t, ids[k]);
   // Triangle next3(k) still holds the old corner k.
   for (int k = 0; k < 3; ++k) mesh_.setVertexTriangle(old.v[k], ids[next3(k)]);
   mesh_.setVertexTriangle(q, ids[0]);
@@ -282,14 +279,8 @@ TriangleId Inserter::splitEdge(TriangleId t, int i, VertexId q) {
   uSecond.n[j] = t;
   uSecond.n[j1] = U.n[j1];
   uSecond.n[j2] = u;
-  {
-    Triangle& N = mesh_.triangle(T.n[i1]);
-    N.n[N.neighbourIndex(t)] = t2;
-  }
-  {
-    Triangle& N = mesh_.triangle(U.n[j1]);
-    N.n[N.neighbourIndex(u)] = u2;
-  }
+  mesh_.relink(T.n[i1], t, t2);
+  mesh_.relink(U.n[j1], u, u2);
   const std::uint8_t tDomain = tf & ~7u, uDomain = uf & ~7u;  // the outside marks carry over
   mesh_.setFlags(t, static_cast<std::uint8_t>((tf & (1u << i2)) | (split << i) | tDomain));
   mesh_.setFlags(t2, static_cast<std::uint8_t>((tf & (1u << i1)) | (split << i) | tDomain));
