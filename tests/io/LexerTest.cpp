@@ -1,6 +1,8 @@
 // The common lexical rules of formats.md: separators, comments, number forms, line numbers, messages.
 #include <gtest/gtest.h>
 
+#include "support/InputErrors.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -18,21 +20,7 @@ namespace {
 
 constexpr std::size_t kAny = std::numeric_limits<std::size_t>::max();
 
-/// Runs `action`, which must throw InputError for `file` at `line` with every one of `words` in its message.
-void expectInputError(const std::function<void()>& action, const std::string& file, std::size_t line,
-                      const std::vector<std::string>& words) {
-  try {
-    action();
-    ADD_FAILURE() << "no InputError thrown";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.file(), file);
-    EXPECT_EQ(error.line(), line) << error.what();
-    for (const std::string& word : words)
-      EXPECT_NE(std::string(error.what()).find(word), std::string::npos) << error.what();
-    const std::string prefix = line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ";
-    EXPECT_EQ(std::string(error.what()).rfind(prefix, 0), 0u) << error.what();
-  }
-}
+using test::expectInputError;
 
 TEST(Lexer, SeparatorsAreSpacesTabsCommasAndNewlines) {
   const std::string text = "1, 2\t3\r\n4,,5 ,\t6\n";

@@ -1,6 +1,8 @@
 // The point / curve input file, formats.md section 1: every layout, every malformed case, exact round trips.
 #include <gtest/gtest.h>
 
+#include "support/InputErrors.h"
+
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -45,20 +47,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace harley {
 namespace {
 
-void expectInputError(const std::function<void()>& action, const std::string& file, std::size_t line,
-                      const std::vector<std::string>& words) {
-  try {
-    action();
-    ADD_FAILURE() << "no InputError thrown";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.file(), file);
-    EXPECT_EQ(error.line(), line) << error.what();
-    const std::string what = error.what();
-    for (const std::string& word : words) EXPECT_NE(what.find(word), std::string::npos) << what;
-    const std::string prefix = file + ":" + std::to_string(line) + ": ";
-    EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
-  }
-}
+using test::expectInputError;
 
 /// parsePointText on `text` must fail at `line` of "case.dat" with every one of `words`.
 void expectMalformed(const std::string& text, std::size_t line, const std::vector<std::string>& words) {
