@@ -8,21 +8,19 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
-#include <QRegularExpression>
 #include <QTextStream>
 #include <cstdio>
 
-#include "io/GridFile.h"
-#include "io/Lexer.h"
-#include "io/PointFile.h"
 #include "domain/CurveValidation.h"
 #include "domain/DomainFromGrid.h"
 #include "domain/DomainTriangulation.h"
+#include "io/GridFile.h"
+#include "io/Lexer.h"
+#include "io/PointFile.h"
 #include "mesh/GridConversion.h"
-#include "refine/Refinement.h"
-#include "refine/Smoothing.h"
 #include "model/Commands.h"
 #include "model/EngineJob.h"
 #include "panels/InputPanel.h"
@@ -30,6 +28,8 @@
 #include "panels/RefinementPanel.h"
 #include "panels/SmoothingPanel.h"
 #include "panels/TriangulatePanel.h"
+#include "refine/Refinement.h"
+#include "refine/Smoothing.h"
 #include "render/MeshView.h"
 #include "util/Errors.h"
 #include "vtk/VtuWriter.h"
@@ -131,7 +131,8 @@ void MainWindow::buildActions() {
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
   exportGridAction_ = file->addAction(tr("Export HARLEY &grid…"), QKeySequence::Save, this, [this] {
-    exportDialog(tr("Export HARLEY grid"), tr("HARLEY grids (*.grid *.dat);;All files (*)"), &MainWindow::exportGrid);
+    exportDialog(tr("Export HARLEY grid"), tr("HARLEY grids (*.grid *.dat);;All files (*)"),
+                 &MainWindow::exportGrid);
   });
   exportVtuAction_ = file->addAction(tr("Export &VTU…"), this, [this] {
     exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), &MainWindow::exportVtu);
@@ -161,9 +162,10 @@ void MainWindow::buildActions() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About"), this, [this] {
-    QMessageBox::about(this, tr("About HARLEY Studio"),
-                       tr("HARLEY Studio: incremental triangulation by point insertion and local edge swapping "
-                          "(MaxMin and MinMax), after NASA's HARLEY."));
+    QMessageBox::about(
+        this, tr("About HARLEY Studio"),
+        tr("HARLEY Studio: incremental triangulation by point insertion and local edge swapping "
+           "(MaxMin and MinMax), after NASA's HARLEY."));
   });
   refreshRecentMenu();
 }
@@ -207,13 +209,15 @@ QString MainWindow::openFile(const QString& path) {
 }
 
 void MainWindow::openPointsDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), {}, tr("Point files (*.input *.dat *.txt);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), {},
+                                                    tr("Point files (*.input *.dat *.txt);;All files (*)"));
   if (path.isEmpty()) return;
   if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
 }
 
 void MainWindow::openGridDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), {}, tr("HARLEY grids (*.grid *.dat);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), {},
+                                                    tr("HARLEY grids (*.grid *.dat);;All files (*)"));
   if (path.isEmpty()) return;
   if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
 }
@@ -251,7 +255,8 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
       PointCloudTriangulation result = triangulatePointCloud(input.interior, o);
       snapshot.mergedDuplicates = result.duplicateCount;
       snapshot.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
-      if (result.duplicateCount > 0) snapshot.note = QObject::tr("%1 duplicate points merged").arg(result.duplicateCount);
+      if (result.duplicateCount > 0)
+        snapshot.note = QObject::tr("%1 duplicate points merged").arg(result.duplicateCount);
       return snapshot;
     }
     // Cases 2 and 3: the curves are checked first, so a bad one is named before anything is built.
@@ -269,9 +274,12 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
     Domain domain = triangulateDomain(polygons, ccw, input.interior, o);
     for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
     QStringList notes;
-    if (domain.interiorOutside) notes << QObject::tr("%1 interior points outside the domain skipped").arg(domain.interiorOutside);
-    if (domain.interiorOnCurve) notes << QObject::tr("%1 interior points on a curve skipped").arg(domain.interiorOnCurve);
-    if (domain.interiorDuplicates) notes << QObject::tr("%1 duplicate points merged").arg(domain.interiorDuplicates);
+    if (domain.interiorOutside)
+      notes << QObject::tr("%1 interior points outside the domain skipped").arg(domain.interiorOutside);
+    if (domain.interiorOnCurve)
+      notes << QObject::tr("%1 interior points on a curve skipped").arg(domain.interiorOnCurve);
+    if (domain.interiorDuplicates)
+      notes << QObject::tr("%1 duplicate points merged").arg(domain.interiorDuplicates);
     snapshot.note = notes.join(", ");
     snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
     return snapshot;
@@ -281,7 +289,9 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
 bool MainWindow::startRefinement() {
   if (job_->isRunning()) return false;
   if (!document_.hasMesh() || document_.mesh().curves.empty())
-    return refuse(tr("Cannot refine"), tr("Refinement works on a domain bounded by curves: open a curve file and triangulate it first."));
+    return refuse(
+        tr("Cannot refine"),
+        tr("Refinement works on a domain bounded by curves: open a curve file and triangulate it first."));
   const RefinementOptions options = refinementPanel_->options();
   if (options.target <= 0.0 && options.maxCells == 0)
     return refuse(tr("Cannot refine"), tr("Give a target or a maximum number of cells."));
@@ -297,7 +307,8 @@ bool MainWindow::startRefinement() {
     RefinementOptions o = options;
     o.observer = &observer;
     o.onPass = [panel](const RefinementPass& pass) {
-      QMetaObject::invokeMethod(panel, [panel, pass] { panel->addPass(pass); }, Qt::QueuedConnection);
+      QMetaObject::invokeMethod(
+          panel, [panel, pass] { panel->addPass(pass); }, Qt::QueuedConnection);
     };
     MeshSnapshot snapshot = current;
     snapshot.criterion = o.criterion;
@@ -329,7 +340,8 @@ bool MainWindow::startSmoothing() {
     o.observer = &observer;
     const SmoothingReport report = smoothMesh(mesh, o);
     MeshSnapshot snapshot = current;
-    snapshot.note = QObject::tr("%1 moves, %2 refused as they would fold a cell").arg(report.moved).arg(report.refused);
+    snapshot.note =
+        QObject::tr("%1 moves, %2 refused as they would fold a cell").arg(report.moved).arg(report.refused);
     snapshot.mesh = std::make_shared<const Mesh>(std::move(mesh));
     return snapshot;
   });
@@ -348,7 +360,8 @@ QString MainWindow::exportGrid(const QString& path) {
   if (!document_.hasMesh()) return tr("There is no mesh to export.");
   try {
     const MeshSnapshot& m = document_.mesh();
-    writeGridFile(path.toStdString(), m.curves.empty() ? gridFromMesh(*m.mesh) : gridFromDomain(*m.mesh, m.curves));
+    writeGridFile(path.toStdString(),
+                  m.curves.empty() ? gridFromMesh(*m.mesh) : gridFromDomain(*m.mesh, m.curves));
   } catch (const OutputError& e) {
     return QString::fromStdString(e.what());
   } catch (const GeometryError& e) {
@@ -413,9 +426,13 @@ void MainWindow::refreshRecentMenu() {
   recentMenu_->clear();
   const QStringList files = QSettings().value("recentFiles").toStringList();
   for (const QString& f : files) {
-    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
-      if (const QString error = openFile(f); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
-    })->setToolTip(f);
+    recentMenu_
+        ->addAction(QFileInfo(f).fileName(), this,
+                    [this, f] {
+                      if (const QString error = openFile(f); !error.isEmpty())
+                        reportError(tr("Cannot open the file"), error);
+                    })
+        ->setToolTip(f);
   }
   recentMenu_->setEnabled(!files.isEmpty());
 }

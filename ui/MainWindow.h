@@ -65,7 +65,8 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void openPointsDialog();
   void openGridDialog();
-  void exportDialog(const QString& title, const QString& filter, QString (MainWindow::*exporter)(const QString&));
+  void exportDialog(const QString& title, const QString& filter,
+                    QString (MainWindow::*exporter)(const QString&));
   void addRecentFile(const QString& path);
   void refreshRecentMenu();
   void reportError(const QString& title, const QString& message);

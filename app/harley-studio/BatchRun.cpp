@@ -15,7 +15,9 @@ namespace harley::ui {
 
 namespace {
 
-void say(const QString& message) { std::fprintf(stderr, "harley-studio: %s\n", message.toLocal8Bit().constData()); }
+void say(const QString& message) {
+  std::fprintf(stderr, "harley-studio: %s\n", message.toLocal8Bit().constData());
+}
 
 // Lets the window lay itself out and paint a few frames.
 void settle(int milliseconds) {
@@ -42,16 +44,24 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       request.open = *v;
     } else if (a == "--triangulate") {
       const auto v = value();
-      if (v == "maxmin") request.triangulate = SwapCriterion::MaxMin;
-      else if (v == "minmax") request.triangulate = SwapCriterion::MinMax;
-      else return "--triangulate takes maxmin or minmax";
+      if (v == "maxmin")
+        request.triangulate = SwapCriterion::MaxMin;
+      else if (v == "minmax")
+        request.triangulate = SwapCriterion::MinMax;
+      else
+        return "--triangulate takes maxmin or minmax";
     } else if (a == "--colour" || a == "--color") {
       const auto v = value();
-      if (v == "min-angle") request.colour = CellMeasure::MinAngle;
-      else if (v == "max-angle") request.colour = CellMeasure::MaxAngle;
-      else if (v == "aspect-ratio") request.colour = CellMeasure::AspectRatio;
-      else if (v == "area") request.colour = CellMeasure::Area;
-      else return a + " takes min-angle, max-angle, aspect-ratio or area";
+      if (v == "min-angle")
+        request.colour = CellMeasure::MinAngle;
+      else if (v == "max-angle")
+        request.colour = CellMeasure::MaxAngle;
+      else if (v == "aspect-ratio")
+        request.colour = CellMeasure::AspectRatio;
+      else if (v == "area")
+        request.colour = CellMeasure::Area;
+      else
+        return a + " takes min-angle, max-angle, aspect-ratio or area";
     } else if (a == "--screenshot") {
       const auto v = value();
       if (!v) return "--screenshot needs a file name";
@@ -67,8 +77,10 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       bool ok = false;
       const double x = v ? v->toDouble(&ok) : 0.0;
       if (!ok || x < 0) return a + " takes a non-negative number";
-      if (a == "--max-cells") request.maxCells = static_cast<std::size_t>(x);
-      else request.minAngle = x;
+      if (a == "--max-cells")
+        request.maxCells = static_cast<std::size_t>(x);
+      else
+        request.minAngle = x;
     } else if (a == "--quit") {
       request.quit = true;
     } else if (!a.startsWith("-") && request.open.isEmpty()) {
@@ -106,7 +118,8 @@ int runBatch(MainWindow& window, const BatchRequest& request) {
       failed = true;
       say(m);
     });
-    if (request.minAngle) window.refinementPanel()->setMeasure(RefinementMeasure::MinAngle, *request.minAngle);
+    if (request.minAngle)
+      window.refinementPanel()->setMeasure(RefinementMeasure::MinAngle, *request.minAngle);
     if (request.maxCells) window.refinementPanel()->setMaxCells(*request.maxCells);
     if (!window.startRefinement()) return 1;
     window.job()->waitForOutcome();

@@ -18,15 +18,15 @@ struct BatchRequest {
   QString open;
   std::optional<SwapCriterion> triangulate;
   std::optional<CellMeasure> colour;
-  bool refine = false;                   ///< refine with the Refinement panel's settings
-  std::optional<std::size_t> maxCells;   ///< ... with this many cells at most
-  std::optional<double> minAngle;        ///< ... by minimum angle instead of aspect ratio
-  QString screenshot;        ///< the mesh view only
-  QString windowScreenshot;  ///< the whole window, panels included (for documentation)
+  bool refine = false;                  ///< refine with the Refinement panel's settings
+  std::optional<std::size_t> maxCells;  ///< ... with this many cells at most
+  std::optional<double> minAngle;       ///< ... by minimum angle instead of aspect ratio
+  QString screenshot;                   ///< the mesh view only
+  QString windowScreenshot;             ///< the whole window, panels included (for documentation)
   bool quit = false;
   bool any() const {
-    return !open.isEmpty() || triangulate || refine || colour || !screenshot.isEmpty() || !windowScreenshot.isEmpty() ||
-           quit;
+    return !open.isEmpty() || triangulate || refine || colour || !screenshot.isEmpty() ||
+           !windowScreenshot.isEmpty() || quit;
   }
 };
 

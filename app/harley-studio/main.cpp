@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("HARLEY Studio");
 
   harley::ui::BatchRequest request;
-  if (const QString error = harley::ui::parseBatchRequest(QApplication::arguments(), request); !error.isEmpty()) {
+  if (const QString error = harley::ui::parseBatchRequest(QApplication::arguments(), request);
+      !error.isEmpty()) {
     std::fprintf(stderr, "harley-studio: %s\n", error.toLocal8Bit().constData());
     return 2;
   }

@@ -62,7 +62,8 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
     err << "harley: no input point file given (use -i FILE; harley --help lists the options)\n";
     return kExitUsage;
   }
-  out << (cl.minmax ? "You have chosen a Min-Max triangulation\n" : "You have chosen a Max-Min triangulation\n");
+  out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
+                    : "You have chosen a Max-Min triangulation\n");
   try {
     const PointInput input = readPointFile(cl.inputPoints);
     if (!input.curves.empty()) return runDomainCase(cl, input, in, out);

@@ -51,9 +51,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
       cl.refineMeasure = ival;
     } else if (arg == "--order" || arg.starts_with("--order=")) {
       const std::string v = arg == "--order" ? value("spatial or file") : arg.substr(8);
-      if (v == "spatial") cl.order = InsertionOrder::Spatial;
-      else if (v == "file") cl.order = InsertionOrder::File;
-      else throw UsageError("--order takes spatial or file, not \"" + v + "\"");
+      if (v == "spatial")
+        cl.order = InsertionOrder::Spatial;
+      else if (v == "file")
+        cl.order = InsertionOrder::File;
+      else
+        throw UsageError("--order takes spatial or file, not \"" + v + "\"");
     } else if (arg == "--max-ar" || arg == "--max-cells" || arg == "--min-angle" || arg == "--smooth" ||
                arg == "--smooth-iters") {
       const std::string v = value("a number");
@@ -62,7 +65,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
       if (end == v.c_str() || *end != '\0' || !std::isfinite(x) || x < 0)
         throw UsageError("option " + arg + " takes a non-negative number, not \"" + v + "\"");
       if (arg == "--max-ar") {
-        if (x != 0 && x < 1) throw UsageError("--max-ar below 1 is impossible (1 is the equilateral triangle)");
+        if (x != 0 && x < 1)
+          throw UsageError("--max-ar below 1 is impossible (1 is the equilateral triangle)");
         cl.maxAspectRatio = x;
       } else if (arg == "--max-cells") {
         if (x != std::floor(x) || x > 4e9) throw UsageError("--max-cells takes a whole number of cells");

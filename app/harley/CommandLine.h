@@ -16,24 +16,24 @@ class UsageError : public std::runtime_error {
 };
 
 struct CommandLine {
-  std::string inputPoints;        ///< -i
-  std::string outputGrid = "grid.dat";  ///< -o / -og (the manual's default)
-  std::string inputGrid;          ///< -ig
-  std::string inputSolution;      ///< -is
+  std::string inputPoints;                  ///< -i
+  std::string outputGrid = "grid.dat";      ///< -o / -og (the manual's default)
+  std::string inputGrid;                    ///< -ig
+  std::string inputSolution;                ///< -is
   std::string outputSolution = "soln.new";  ///< -os
   bool outputSolutionGiven = false;
-  bool minmax = false;            ///< -minmax
-  bool partition = false;         ///< -p
-  bool adapt = false;             ///< -a
-  std::optional<int> refineMeasure;  ///< -r ival (1..10; the manual's default is 6)
+  bool minmax = false;                             ///< -minmax
+  bool partition = false;                          ///< -p
+  bool adapt = false;                              ///< -a
+  std::optional<int> refineMeasure;                ///< -r ival (1..10; the manual's default is 6)
   InsertionOrder order = InsertionOrder::Spatial;  ///< --order spatial|file
   // Answers to the manual's questions given as flags, so scripts never wait (Cases 2 and 3).
-  std::optional<double> maxAspectRatio;   ///< --max-ar
-  std::optional<std::size_t> maxCells;    ///< --max-cells
-  std::optional<double> minAngle;         ///< --min-angle DEG (refine by minimum angle instead)
-  bool straightBoundary = false;          ///< --straight-boundary
-  std::optional<double> smoothing;        ///< --smooth C in [0,1]
-  std::optional<int> smoothingIterations; ///< --smooth-iters N
+  std::optional<double> maxAspectRatio;    ///< --max-ar
+  std::optional<std::size_t> maxCells;     ///< --max-cells
+  std::optional<double> minAngle;          ///< --min-angle DEG (refine by minimum angle instead)
+  bool straightBoundary = false;           ///< --straight-boundary
+  std::optional<double> smoothing;         ///< --smooth C in [0,1]
+  std::optional<int> smoothingIterations;  ///< --smooth-iters N
   bool help = false;
   bool version = false;
 };

@@ -28,8 +28,8 @@ std::string real(double v) {
 }
 
 void printPass(std::ostream& out, const RefinementPass& p) {
-  out << (p.final ? "Just made the final pass " : "Just made another pass ") << p.points << " " << p.cells << " "
-      << real(p.worst) << "\n"
+  out << (p.final ? "Just made the final pass " : "Just made another pass ") << p.points << " " << p.cells
+      << " " << real(p.worst) << "\n"
       << std::flush;
 }
 
@@ -53,8 +53,10 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   Domain domain = triangulateDomain(polygons, ccw, input.interior, options);
   if (domain.interiorOutside > 0)
     out << "Interior points outside the domain, skipped: " << domain.interiorOutside << "\n";
-  if (domain.interiorOnCurve > 0) out << "Interior points on a boundary curve, skipped: " << domain.interiorOnCurve << "\n";
-  if (domain.interiorDuplicates > 0) out << "Duplicate interior points merged: " << domain.interiorDuplicates << "\n";
+  if (domain.interiorOnCurve > 0)
+    out << "Interior points on a boundary curve, skipped: " << domain.interiorOnCurve << "\n";
+  if (domain.interiorDuplicates > 0)
+    out << "Duplicate interior points merged: " << domain.interiorDuplicates << "\n";
 
   const MeshQuality before = meshQuality(domain.mesh);
   out << "Number of cells so far: " << before.cells << "\n";

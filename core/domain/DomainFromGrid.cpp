@@ -42,12 +42,15 @@ Domain domainFromGrid(const Grid& grid) {
     if (ia < 0 || t.v[next3(ia)] != b) throw GeometryError("the grid's cells and edges disagree");
     return prev3(ia);
   };
-  std::vector<TriangleId> cellLeavingVertex(grid.points.size(), kNoId);  // the cell left of the boundary edge from v
+  std::vector<TriangleId> cellLeavingVertex(grid.points.size(),
+                                            kNoId);  // the cell left of the boundary edge from v
   for (std::size_t e = 0; e < grid.edgeVertices.size(); ++e) {
     const auto [from, to] = grid.edgeVertices[e];
     const auto [left, right] = grid.edgeCells[e];
-    if (right != kGridNoCell) mesh.link(left, opposite(left, from, to), right, opposite(right, to, from));
-    else cellLeavingVertex[from] = left;
+    if (right != kGridNoCell)
+      mesh.link(left, opposite(left, from, to), right, opposite(right, to, from));
+    else
+      cellLeavingVertex[from] = left;
   }
 
   // The outside's triangles (outside-flagged, and the ghosts), joined to each other as they were and to the
@@ -77,7 +80,8 @@ Domain domainFromGrid(const Grid& grid) {
   }
   domain.curves.resize(curveCount);
   for (std::size_t k = 0; k < curveCount; ++k)
-    for (VertexId v = grid.curveStart[k]; v < grid.curveStart[k + 1]; ++v) domain.curves[k].vertices.push_back(v);
+    for (VertexId v = grid.curveStart[k]; v < grid.curveStart[k + 1]; ++v)
+      domain.curves[k].vertices.push_back(v);
   std::string why;
   if (!mesh.isValid(&why)) throw GeometryError("the grid's cells do not form a valid triangulation: " + why);
   return domain;

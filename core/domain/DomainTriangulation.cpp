@@ -40,7 +40,8 @@ std::vector<VertexPair> crossedEdges(const Mesh& mesh, VertexId a, VertexId b) {
     const VertexId v1 = T.v[next3(k)], v2 = T.v[prev3(k)];
     if (!T.hasInfinite()) {
       const int o1 = orient2d(pa, mesh.point(v1), pb), o2 = orient2d(pa, mesh.point(v2), pb);
-      if (o1 == 0 && v1 != b && (mesh.point(v1).x - pa.x) * (pb.x - pa.x) + (mesh.point(v1).y - pa.y) * (pb.y - pa.y) > 0)
+      if (o1 == 0 && v1 != b &&
+          (mesh.point(v1).x - pa.x) * (pb.x - pa.x) + (mesh.point(v1).y - pa.y) * (pb.y - pa.y) > 0)
         onSegment(v1);  // collinear and on b's side of a: inside the segment, since a-b is not an edge
       if (o1 > 0 && o2 < 0) {
         right = v1;
@@ -51,12 +52,15 @@ std::vector<VertexPair> crossedEdges(const Mesh& mesh, VertexId a, VertexId b) {
     }
     t = T.n[next3(k)];
   } while (t != start);
-  if (across == kNoId) throw GeometryError("the boundary segment from " + pointName(mesh, a) + " to " +
-                                           pointName(mesh, b) + " leaves the triangulation");
+  if (across == kNoId)
+    throw GeometryError("the boundary segment from " + pointName(mesh, a) + " to " + pointName(mesh, b) +
+                        " leaves the triangulation");
   std::vector<VertexPair> crossed{{right, left}};
   for (;;) {
     const Triangle& T = mesh.triangle(across);
-    const VertexId w = T.v[0] != right && T.v[0] != left ? T.v[0] : T.v[1] != right && T.v[1] != left ? T.v[1] : T.v[2];
+    const VertexId w = T.v[0] != right && T.v[0] != left   ? T.v[0]
+                       : T.v[1] != right && T.v[1] != left ? T.v[1]
+                                                           : T.v[2];
     if (w == b) break;
     const int o = orient2d(pa, pb, mesh.point(w));
     if (o == 0) onSegment(w);
@@ -112,16 +116,21 @@ std::vector<VertexPair> recoverSegment(Mesh& mesh, VertexId a, VertexId b) {
       queue.push_back({u, w});
       // Sloan's argument guarantees progress; this only turns a broken invariant into an error, not a hang.
       if (++sinceLastSwap > 2 * queue.size() + 16)
-        throw GeometryError("cannot recover the boundary segment from " + pointName(mesh, a) + " to " + pointName(mesh, b));
+        throw GeometryError("cannot recover the boundary segment from " + pointName(mesh, a) + " to " +
+                            pointName(mesh, b));
       continue;
     }
     sinceLastSwap = 0;
     mesh.flip(e.triangle, e.index);
-    if (crossesLine(mesh, a, b, x, y)) queue.push_back({x, y});
-    else settled.push_back({x, y});
+    if (crossesLine(mesh, a, b, x, y))
+      queue.push_back({x, y});
+    else
+      settled.push_back({x, y});
   }
   const EdgeRef ab = findEdge(mesh, a, b);
-  if (!ab.found()) throw GeometryError("cannot recover the boundary segment from " + pointName(mesh, a) + " to " + pointName(mesh, b));
+  if (!ab.found())
+    throw GeometryError("cannot recover the boundary segment from " + pointName(mesh, a) + " to " +
+                        pointName(mesh, b));
   mesh.setConstrained(ab.triangle, ab.index, true);
   return settled;
 }
@@ -147,8 +156,10 @@ std::size_t classifyDomain(Mesh& mesh) {
       const std::uint32_t d = depth[t] + (mesh.isConstrained(t, i) ? 1 : 0);
       if (d >= depth[u]) continue;
       depth[u] = d;
-      if (d == depth[t]) queue.push_front(u);
-      else queue.push_back(u);
+      if (d == depth[t])
+        queue.push_front(u);
+      else
+        queue.push_back(u);
     }
   }
   std::size_t cells = 0;
@@ -161,8 +172,9 @@ std::size_t classifyDomain(Mesh& mesh) {
   return cells;
 }
 
-Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves, const std::vector<bool>& counterClockwise,
-                         std::span<const Point2> interior, const DomainOptions& options) {
+Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves,
+                         const std::vector<bool>& counterClockwise, std::span<const Point2> interior,
+                         const DomainOptions& options) {
   if (curves.empty()) throw GeometryError("a domain needs at least one boundary curve");
   // The curve points, each curve turned so the domain is on its left: the outer (last) curve
   // counter-clockwise, the inner ones clockwise. Reversal keeps the first point first.
@@ -204,7 +216,8 @@ Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves, const s
   Mesh& mesh = domain.mesh;
   domain.curves.resize(curves.size());
   for (std::size_t k = 0; k < curves.size(); ++k)
-    for (std::size_t p = curveStart[k]; p < curveStart[k + 1]; ++p) domain.curves[k].vertices.push_back(base.vertexOfInput[p]);
+    for (std::size_t p = curveStart[k]; p < curveStart[k + 1]; ++p)
+      domain.curves[k].vertices.push_back(base.vertexOfInput[p]);
 
   // Recover every segment, then let the criterion re-examine the edges the recovery made.
   ProgressTicker recovery(options.observer, "Recovering boundary segments", curvePointCount, 1024);
@@ -212,7 +225,8 @@ Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves, const s
   std::size_t done = 0;
   for (const DomainCurve& c : domain.curves) {
     for (std::size_t p = 0; p < c.vertices.size(); ++p) {
-      const std::vector<VertexPair> made = recoverSegment(mesh, c.vertices[p], c.vertices[(p + 1) % c.vertices.size()]);
+      const std::vector<VertexPair> made =
+          recoverSegment(mesh, c.vertices[p], c.vertices[(p + 1) % c.vertices.size()]);
       settled.insert(settled.end(), made.begin(), made.end());
       recovery.tick(++done);
     }
@@ -221,7 +235,8 @@ Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves, const s
   std::vector<std::pair<TriangleId, int>> suspects;
   if (options.criterion == SwapCriterion::MaxMin) {
     for (const VertexPair& e : settled)
-      if (const EdgeRef r = findEdge(mesh, e.first, e.second); r.found()) suspects.push_back({r.triangle, r.index});
+      if (const EdgeRef r = findEdge(mesh, e.first, e.second); r.found())
+        suspects.push_back({r.triangle, r.index});
   } else {
     // MinMax swaps are not local in the way Delaunay ones are: optimise every free edge.
     for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)

@@ -29,8 +29,8 @@ struct Domain {
   /// The curves in input order, the last one the outer boundary. Refinement inserts split points into them.
   std::vector<DomainCurve> curves;
   std::size_t interiorInserted = 0;
-  std::size_t interiorOutside = 0;   ///< interior points outside the domain: skipped
-  std::size_t interiorOnCurve = 0;   ///< interior points exactly on a boundary curve: skipped
+  std::size_t interiorOutside = 0;     ///< interior points outside the domain: skipped
+  std::size_t interiorOnCurve = 0;     ///< interior points exactly on a boundary curve: skipped
   std::size_t interiorDuplicates = 0;  ///< interior points equal to a vertex already there: merged
 };
 
@@ -44,8 +44,9 @@ struct DomainOptions {
 /// already validated: simple, non-crossing, inner curves inside the outer one) with `interior` points.
 /// `counterClockwise[k]` says how curve k is oriented as given. Throws GeometryError if a segment cannot be
 /// recovered (which validated curves never cause), OperationCancelled on request.
-Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves, const std::vector<bool>& counterClockwise,
-                         std::span<const Point2> interior, const DomainOptions& options);
+Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves,
+                         const std::vector<bool>& counterClockwise, std::span<const Point2> interior,
+                         const DomainOptions& options);
 
 /// Marks every real triangle outside or inside the domain from the constrained edges: a flood fill from the
 /// hull's ghosts that counts the constrained edges crossed; odd counts are inside. Returns the number of

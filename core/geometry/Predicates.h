@@ -9,12 +9,13 @@
 
 namespace harley {
 
-/// Sign of the orientation determinant: +1 if a, b, c turn counter-clockwise, -1 if clockwise, 0 if collinear.
+/// Sign of the orientation determinant: +1 if a, b, c turn counter-clockwise, -1 if clockwise, 0 if
+/// collinear.
 int orient2d(const Point2& a, const Point2& b, const Point2& c);
 
-/// Sign of the incircle determinant for a counter-clockwise triangle a, b, c: +1 if d lies strictly inside its
-/// circumcircle, -1 if strictly outside, 0 if the four points are cocircular. (For a clockwise triangle the
-/// sign is reversed, as for the determinant itself.)
+/// Sign of the incircle determinant for a counter-clockwise triangle a, b, c: +1 if d lies strictly inside
+/// its circumcircle, -1 if strictly outside, 0 if the four points are cocircular. (For a clockwise triangle
+/// the sign is reversed, as for the determinant itself.)
 int incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 
 /// The determinants' approximate values (the filter's first stage), for callers that want a magnitude only;

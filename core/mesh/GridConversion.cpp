@@ -87,7 +87,8 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
       const VertexId from = curve[p], to = curve[(p + 1) % curve.size()];
       const EdgeRef e = findEdge(mesh, from, to);
       if (!e.found() || !mesh.isCell(e.triangle))
-        throw GeometryError("boundary curve " + std::to_string(k + 1) + " is not an edge chain of the mesh with the domain on its left");
+        throw GeometryError("boundary curve " + std::to_string(k + 1) +
+                            " is not an edge chain of the mesh with the domain on its left");
       grid.boundaryEdges.push_back(static_cast<std::uint32_t>(grid.edgeVertices.size()));
       grid.boundaryCurve.push_back(static_cast<std::uint32_t>(k + 1));
       grid.edgeVertices.push_back({newId[from], newId[to]});
@@ -131,7 +132,8 @@ std::vector<std::array<VertexId, 3>> gridCellCorners(const Grid& grid) {
     }
   }
   for (std::uint32_t c = 0; c < grid.cellCount; ++c)
-    if (corners[c][2] == kNoId) throw GeometryError("cell " + std::to_string(c + 1) + " of the grid is not a triangle");
+    if (corners[c][2] == kNoId)
+      throw GeometryError("cell " + std::to_string(c + 1) + " of the grid is not a triangle");
   return corners;
 }
 

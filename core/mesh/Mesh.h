@@ -39,7 +39,9 @@ struct Triangle {
   std::array<VertexId, 3> v{kNoId, kNoId, kNoId};    ///< corners, counter-clockwise
   std::array<TriangleId, 3> n{kNoId, kNoId, kNoId};  ///< n[i] lies across the edge opposite v[i]
 
-  bool hasInfinite() const { return v[0] == kInfiniteVertex || v[1] == kInfiniteVertex || v[2] == kInfiniteVertex; }
+  bool hasInfinite() const {
+    return v[0] == kInfiniteVertex || v[1] == kInfiniteVertex || v[2] == kInfiniteVertex;
+  }
   /// Position of vertex `x` in v[], or -1.
   int indexOf(VertexId x) const { return v[0] == x ? 0 : v[1] == x ? 1 : v[2] == x ? 2 : -1; }
   /// Position of neighbour `t` in n[], or -1.
@@ -58,9 +60,14 @@ class Mesh {
   /// Moves a vertex (smoothing). The caller is responsible for keeping every incident cell positive.
   void setPoint(VertexId v, const Point2& p) { points_[v] = p; }
   /// A triangle incident to `v` (ghost or real), or kNoId for a vertex not yet in the triangulation.
-  TriangleId vertexTriangle(VertexId v) const { return v == kInfiniteVertex ? infiniteTriangle_ : vertexTriangle_[v]; }
+  TriangleId vertexTriangle(VertexId v) const {
+    return v == kInfiniteVertex ? infiniteTriangle_ : vertexTriangle_[v];
+  }
   void setVertexTriangle(VertexId v, TriangleId t) {
-    if (v == kInfiniteVertex) infiniteTriangle_ = t; else vertexTriangle_[v] = t;
+    if (v == kInfiniteVertex)
+      infiniteTriangle_ = t;
+    else
+      vertexTriangle_[v] = t;
   }
 
   // ---- triangles (real and ghost) ----
@@ -80,7 +87,8 @@ class Mesh {
   /// Outside the domain (a hole, or beyond a concave outer boundary); kept only to complete the structure.
   bool isOutside(TriangleId t) const { return (flags_[t] >> kOutsideBit) & 1u; }
   void setOutside(TriangleId t, bool on) {
-    flags_[t] = static_cast<std::uint8_t>(on ? (flags_[t] | (1u << kOutsideBit)) : (flags_[t] & ~(1u << kOutsideBit)));
+    flags_[t] = static_cast<std::uint8_t>(on ? (flags_[t] | (1u << kOutsideBit))
+                                             : (flags_[t] & ~(1u << kOutsideBit)));
   }
   /// A cell of the mesh: a real triangle inside the domain.
   bool isCell(TriangleId t) const { return !isGhost(t) && !isOutside(t); }

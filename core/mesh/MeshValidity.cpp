@@ -20,7 +20,10 @@ std::string tri(TriangleId t, const Triangle& T) {
   s << "triangle " << t << " (";
   for (int k = 0; k < 3; ++k) {
     if (k) s << ", ";
-    if (T.v[k] == kInfiniteVertex) s << "inf"; else s << T.v[k];
+    if (T.v[k] == kInfiniteVertex)
+      s << "inf";
+    else
+      s << T.v[k];
   }
   s << ")";
   return s.str();
@@ -95,7 +98,8 @@ bool Mesh::isValid(std::string* why) const {
     if (!N.hasInfinite()) return fail(why, tri(g, G) + " is followed by a real triangle round the hull");
     const int ni = N.indexOf(kInfiniteVertex);
     const VertexId after = N.v[next3(ni)];
-    if (N.v[prev3(ni)] != a) return fail(why, "hull ghosts " + tri(g, G) + " and " + tri(nextGhost, N) + " do not chain");
+    if (N.v[prev3(ni)] != a)
+      return fail(why, "hull ghosts " + tri(g, G) + " and " + tri(nextGhost, N) + " do not chain");
     if (orient2d(points_[b], points_[a], points_[after]) < 0)
       return fail(why, "the hull is not convex at vertex " + std::to_string(a));
     g = nextGhost;

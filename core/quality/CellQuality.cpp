@@ -47,10 +47,14 @@ double maxAngleDegrees(const Point2& a, const Point2& b, const Point2& c) {
 
 const char* cellMeasureName(CellMeasure m) {
   switch (m) {
-    case CellMeasure::MinAngle: return "Minimum angle (degrees)";
-    case CellMeasure::MaxAngle: return "Maximum angle (degrees)";
-    case CellMeasure::AspectRatio: return "Aspect ratio";
-    case CellMeasure::Area: return "Area";
+    case CellMeasure::MinAngle:
+      return "Minimum angle (degrees)";
+    case CellMeasure::MaxAngle:
+      return "Maximum angle (degrees)";
+    case CellMeasure::AspectRatio:
+      return "Aspect ratio";
+    case CellMeasure::Area:
+      return "Area";
   }
   return "";
 }
@@ -63,9 +67,15 @@ std::vector<double> cellMeasure(const Mesh& mesh, CellMeasure measure) {
     const Triangle& t = mesh.triangle(id);
     const Point2 &a = mesh.point(t.v[0]), &b = mesh.point(t.v[1]), &c = mesh.point(t.v[2]);
     switch (measure) {
-      case CellMeasure::MinAngle: values.push_back(minAngleDegrees(a, b, c)); break;
-      case CellMeasure::MaxAngle: values.push_back(maxAngleDegrees(a, b, c)); break;
-      case CellMeasure::AspectRatio: values.push_back(aspectRatio(a, b, c)); break;
+      case CellMeasure::MinAngle:
+        values.push_back(minAngleDegrees(a, b, c));
+        break;
+      case CellMeasure::MaxAngle:
+        values.push_back(maxAngleDegrees(a, b, c));
+        break;
+      case CellMeasure::AspectRatio:
+        values.push_back(aspectRatio(a, b, c));
+        break;
       case CellMeasure::Area:
         values.push_back(0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)));
         break;
@@ -92,8 +102,10 @@ MeshQuality meshQuality(const Mesh& mesh) {
     q.maxAspectRatio = std::max(q.maxAspectRatio, aspectRatio(a, b, c));
     q.minAngleHistogram[std::min<std::size_t>(9, static_cast<std::size_t>(lo / 6.0))]++;
     for (TriangleId n : t.n) {
-      if (mesh.isCell(n)) ++halfEdgesToCells;
-      else ++q.boundaryEdges;
+      if (mesh.isCell(n))
+        ++halfEdgesToCells;
+      else
+        ++q.boundaryEdges;
     }
   }
   for (char u : used) q.points += u ? 1 : 0;

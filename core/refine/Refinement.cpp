@@ -7,10 +7,10 @@
 #include <stdexcept>
 
 #include "geometry/CurveSpline.h"
-#include "refine/BadCellQueue.h"
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
 #include "quality/CellQuality.h"
+#include "refine/BadCellQueue.h"
 #include "triangulate/Inserter.h"
 #include "util/Errors.h"
 
@@ -55,9 +55,9 @@ class Refiner {
   RefinementReport run();
 
  private:
-  // Larger is worse, for both measures; `threshold_` is the badness at and below which a cell is good. For the
-  // minimum angle the key is (R / l_min)^2 = 1 / (4 sin^2 theta_min), which orders cells as the angle does
-  // but needs no trigonometry: only squared lengths and the area.
+  // Larger is worse, for both measures; `threshold_` is the badness at and below which a cell is good. For
+  // the minimum angle the key is (R / l_min)^2 = 1 / (4 sin^2 theta_min), which orders cells as the angle
+  // does but needs no trigonometry: only squared lengths and the area.
   double badness(TriangleId t) const {
     const Triangle& T = mesh_.triangle(t);
     const Point2 &a = mesh_.point(T.v[0]), &b = mesh_.point(T.v[1]), &c = mesh_.point(T.v[2]);
@@ -90,7 +90,9 @@ class Refiner {
     if (b > threshold_) heap_.push({b, t, mesh_.triangle(t).v});
   }
   void pushStar(VertexId v);
-  bool stale(const Entry& e) const { return !mesh_.isCell(e.triangle) || mesh_.triangle(e.triangle).v != e.v; }
+  bool stale(const Entry& e) const {
+    return !mesh_.isCell(e.triangle) || mesh_.triangle(e.triangle).v != e.v;
+  }
   bool hopeless(TriangleId t) const;
   Point2 steinerPoint(TriangleId t) const;
 
@@ -214,7 +216,8 @@ Refiner::WalkResult Refiner::walk(TriangleId from, const Point2& target) const {
   for (std::size_t step = 0; step < limit; ++step) {
     const Triangle& T = mesh_.triangle(t);
     int o[3];
-    for (int k = 0; k < 3; ++k) o[k] = orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), target);
+    for (int k = 0; k < 3; ++k)
+      o[k] = orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), target);
     if (o[0] >= 0 && o[1] >= 0 && o[2] >= 0) {
       const int zeros = (o[0] == 0) + (o[1] == 0) + (o[2] == 0);
       Location where{Location::Kind::InTriangle, t, -1};
@@ -291,7 +294,8 @@ bool Refiner::splitSegment(TriangleId t, int i) {
 
   // Fraction of the chord from a at which to split.
   double s = 0.5;
-  const bool sharpA = ba.input && ba.cornerAngle < kSharpCorner, sharpB = bb.input && bb.cornerAngle < kSharpCorner;
+  const bool sharpA = ba.input && ba.cornerAngle < kSharpCorner,
+             sharpB = bb.input && bb.cornerAngle < kSharpCorner;
   if (sharpA != sharpB) {
     const double d = std::exp2(std::round(std::log2(0.5 * length)));
     s = std::clamp(d / length, 1.0 / 3.0, 2.0 / 3.0);
@@ -300,8 +304,10 @@ bool Refiner::splitSegment(TriangleId t, int i) {
   const Triangle& U = mesh_.triangle(T.n[i]);
   const VertexId x = T.v[i], y = U.v[U.neighbourIndex(t)];
   const auto unfolded = [&](const Point2& m) {
-    const Point2 &px = mesh_.point(x), &py = mesh_.point(y), &p = mesh_.point(T.v[next3(i)]), &q = mesh_.point(T.v[prev3(i)]);
-    return orient2d(px, p, m) > 0 && orient2d(px, m, q) > 0 && orient2d(py, q, m) > 0 && orient2d(py, m, p) > 0;
+    const Point2 &px = mesh_.point(x), &py = mesh_.point(y), &p = mesh_.point(T.v[next3(i)]),
+                 &q = mesh_.point(T.v[prev3(i)]);
+    return orient2d(px, p, m) > 0 && orient2d(px, m, q) > 0 && orient2d(py, q, m) > 0 &&
+           orient2d(py, m, p) > 0;
   };
   const double t0 = ba.t, t1 = bb.piece == ba.piece && !bb.input ? bb.t : 1.0;
   double tm = t0 + s * (t1 - t0);
@@ -353,7 +359,8 @@ void Refiner::report(bool final) {
     worst = exactWorst();
   } else {
     while (!heap_.empty() && stale(heap_.top())) heap_.pop();
-    worst = std::max(heap_.empty() ? -std::numeric_limits<double>::infinity() : heap_.top().badness, worstLeft_);
+    worst =
+        std::max(heap_.empty() ? -std::numeric_limits<double>::infinity() : heap_.top().badness, worstLeft_);
     if (!(worst > -std::numeric_limits<double>::infinity())) worst = exactWorst();  // no bad cell left
   }
   options_.onPass({mesh_.vertexCount() - 4, cells_, worstValue(worst), final});
@@ -366,9 +373,9 @@ RefinementReport Refiner::run() {
     throw std::invalid_argument("an aspect ratio below 1 is impossible (1 is the equilateral triangle)");
   if (options_.measure == RefinementMeasure::MinAngle && options_.target >= 60.0)
     throw std::invalid_argument("a minimum angle of 60 degrees or more is impossible");
-  threshold_ = options_.target <= 0.0 ? -std::numeric_limits<double>::infinity()
+  threshold_ = options_.target <= 0.0                               ? -std::numeric_limits<double>::infinity()
                : options_.measure == RefinementMeasure::AspectRatio ? options_.target
-                                                                     : keyForAngle(options_.target);
+                                                                    : keyForAngle(options_.target);
   setUpCurves();
   double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
   for (const DomainCurve& c : domain_.curves)
@@ -427,15 +434,18 @@ RefinementReport Refiner::run() {
       leave(e);
       continue;
     }
-    if (!split && w.location.kind == Location::Kind::OnEdge && mesh_.isConstrained(w.location.triangle, w.location.index)) {
+    if (!split && w.location.kind == Location::Kind::OnEdge &&
+        mesh_.isConstrained(w.location.triangle, w.location.index)) {
       segT = w.location.triangle;
       segI = w.location.index;
       split = true;
     }
     if (!split) split = encroachedSegment(w.location, p, segT, segI);
     if (split) {
-      if (!splitSegment(segT, segI)) leave(e);
-      else push(e.triangle);  // try the cell again once the segment is split (if it survived)
+      if (!splitSegment(segT, segI))
+        leave(e);
+      else
+        push(e.triangle);  // try the cell again once the segment is split (if it survived)
     } else {
       if (options_.maxCells > 0 && cells_ + 2 > options_.maxCells) {
         report_.stopReason = "maximum number of cells reached";

@@ -48,9 +48,9 @@ struct RefinementOptions {
 };
 
 struct RefinementReport {
-  std::size_t circumcentres = 0;   ///< points inserted inside the domain
-  std::size_t segmentSplits = 0;   ///< points inserted on boundary curves
-  double worst = 0.0;              ///< the worst cell's measure at the end
+  std::size_t circumcentres = 0;  ///< points inserted inside the domain
+  std::size_t segmentSplits = 0;  ///< points inserted on boundary curves
+  double worst = 0.0;             ///< the worst cell's measure at the end
   bool targetReached = false;
   /// Why it stopped, in words ("target reached", "maximum number of cells reached", or why the target
   /// cannot be reached).

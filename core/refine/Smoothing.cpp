@@ -1,7 +1,5 @@
 #include "refine/Smoothing.h"
 
-#include "mesh/Connectivity.h"
-
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "geometry/Predicates.h"
+#include "mesh/Connectivity.h"
 
 namespace harley {
 

@@ -39,9 +39,19 @@ double maxAngle(const Point2& p0, const Point2& p1, const Point2& p2) {
   const double l1 = (p2.x - p0.x) * (p2.x - p0.x) + (p2.y - p0.y) * (p2.y - p0.y);
   const double l2 = (p0.x - p1.x) * (p0.x - p1.x) + (p0.y - p1.y) * (p0.y - p1.y);
   const Point2 *apex, *u, *w;
-  if (l0 >= l1 && l0 >= l2) { apex = &p0; u = &p1; w = &p2; }
-  else if (l1 >= l2) { apex = &p1; u = &p2; w = &p0; }
-  else { apex = &p2; u = &p0; w = &p1; }
+  if (l0 >= l1 && l0 >= l2) {
+    apex = &p0;
+    u = &p1;
+    w = &p2;
+  } else if (l1 >= l2) {
+    apex = &p1;
+    u = &p2;
+    w = &p0;
+  } else {
+    apex = &p2;
+    u = &p0;
+    w = &p1;
+  }
   const double ux = u->x - apex->x, uy = u->y - apex->y, wx = w->x - apex->x, wy = w->y - apex->y;
   return std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy);
 }

@@ -44,9 +44,9 @@ class Inserter {
   Location locate(const Point2& p, TriangleId start);
 
   struct Result {
-    VertexId vertex = kNoId;        ///< the new vertex, or the existing one p coincides with
-    bool duplicate = false;         ///< p was an existing vertex: nothing changed
-    TriangleId triangle = kNoId;    ///< a triangle incident to `vertex`: a good start for the next walk
+    VertexId vertex = kNoId;      ///< the new vertex, or the existing one p coincides with
+    bool duplicate = false;       ///< p was an existing vertex: nothing changed
+    TriangleId triangle = kNoId;  ///< a triangle incident to `vertex`: a good start for the next walk
   };
   /// Inserts p (locating it from `start`) and restores the criterion.
   Result insert(const Point2& p, TriangleId start);

@@ -20,22 +20,26 @@ std::vector<std::uint32_t> insertionOrder(std::span<const Point2> points, Insert
 
 // Positions (in `order`) of the first three points that span a triangle: the first point, the first one
 // different from it, and the first one off their line. Throws when there is none.
-std::array<std::size_t, 3> firstTriangle(std::span<const Point2> points, const std::vector<std::uint32_t>& order) {
+std::array<std::size_t, 3> firstTriangle(std::span<const Point2> points,
+                                         const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
   const Point2& p0 = points[order[0]];
   std::size_t k1 = 1;
   while (k1 < n && points[order[k1]] == p0) ++k1;
-  if (k1 == n) throw GeometryError("cannot triangulate: all " + std::to_string(n) + " points are the same point");
+  if (k1 == n)
+    throw GeometryError("cannot triangulate: all " + std::to_string(n) + " points are the same point");
   const Point2& p1 = points[order[k1]];
   std::size_t k2 = k1 + 1;
   while (k2 < n && orient2d(p0, p1, points[order[k2]]) == 0) ++k2;
-  if (k2 == n) throw GeometryError("cannot triangulate: all " + std::to_string(n) + " points lie on one straight line");
+  if (k2 == n)
+    throw GeometryError("cannot triangulate: all " + std::to_string(n) + " points lie on one straight line");
   return {0, k1, k2};
 }
 
 }  // namespace
 
-PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points, const TriangulationOptions& options) {
+PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
+                                              const TriangulationOptions& options) {
   const std::size_t n = points.size();
   if (n >= kInfiniteVertex) throw GeometryError("too many points for 32-bit vertex ids");
   for (std::size_t k = 0; k < n; ++k) {

@@ -37,8 +37,8 @@ template <int Axis, bool UpX, bool UpY>
 void hilbertRecurse(Item* first, Item* last) {
   constexpr int kOther = 1 - Axis;
   if (last - first <= 2) {
-    if (last - first == 2 && (UpX ? coord<Axis>(first[1]) < coord<Axis>(first[0])
-                                  : coord<Axis>(first[1]) > coord<Axis>(first[0])))
+    if (last - first == 2 &&
+        (UpX ? coord<Axis>(first[1]) < coord<Axis>(first[0]) : coord<Axis>(first[1]) > coord<Axis>(first[0])))
       std::swap(first[0], first[1]);
     return;
   }
@@ -52,7 +52,6 @@ void hilbertRecurse(Item* first, Item* last) {
 }
 
 void sortItems(Item* first, Item* last) { hilbertRecurse<0, true, true>(first, last); }
-
 
 // Position along a Hilbert curve of order kOrder (a 2^kOrder square grid) of the cell (x, y). At each level
 // the quadrant's digit is appended and the frame turned so that the sub-curve is in standard position; the
@@ -89,7 +88,8 @@ void radixSort(std::vector<Keyed>& items) {
   for (int shift = 0; shift < 32; shift += 8) {
     std::size_t count[257] = {};
     for (const Keyed& k : items) ++count[((k.key >> shift) & 0xFFu) + 1];
-    if (count[1 + ((items.empty() ? 0 : items[0].key >> shift) & 0xFFu)] == items.size()) continue;  // one bucket
+    if (count[1 + ((items.empty() ? 0 : items[0].key >> shift) & 0xFFu)] == items.size())
+      continue;  // one bucket
     for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
     for (const Keyed& k : items) scratch[count[(k.key >> shift) & 0xFFu]++] = k;
     items.swap(scratch);
@@ -138,7 +138,8 @@ void orderCrowdedCells(std::span<const Point2> points, std::vector<Keyed>& items
     while (end < items.size() && items[end].key == items[k].key) ++end;
     if (end - k < kCrowdedCell) continue;
     crowd.resize(end - k);
-    for (std::size_t m = k; m < end; ++m) crowd[m - k] = {points[items[m].index].x, points[items[m].index].y, items[m].index};
+    for (std::size_t m = k; m < end; ++m)
+      crowd[m - k] = {points[items[m].index].x, points[items[m].index].y, items[m].index};
     sortItems(crowd.data(), crowd.data() + crowd.size());
     for (std::size_t m = k; m < end; ++m) items[m].index = crowd[m - k].index;
   }

@@ -37,6 +37,7 @@ struct PointCloudTriangulation {
 /// Triangulates the convex hull of `points` by incremental insertion and local edge swapping with the chosen
 /// criterion. Throws GeometryError when the points are fewer than three distinct ones, all collinear, or not
 /// finite; OperationCancelled when the observer asks (the partial result is discarded).
-PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points, const TriangulationOptions& options);
+PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
+                                              const TriangulationOptions& options);
 
 }  // namespace harley

@@ -13,7 +13,8 @@ namespace harley {
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::size_t line, const std::string& message)
-      : std::runtime_error(line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message),
+      : std::runtime_error(line > 0 ? file + ":" + std::to_string(line) + ": " + message
+                                    : file + ": " + message),
         file_(std::move(file)),
         line_(line) {}
   const std::string& file() const { return file_; }

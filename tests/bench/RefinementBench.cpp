@@ -34,10 +34,9 @@
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
 #include <CGAL/Delaunay_mesher_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <poll.h>
-#include <stdlib.h>
 #include <signal.h>
+#include <stdlib.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -77,8 +76,8 @@ using CgalPoint = Kernel::Point_2;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kAngle = 20.7;  // degrees: CGAL's default B = 0.125 = sin^2(20.7 degrees)
-// A cell counts as below an angle when it is below by more than this: rounding puts cells at the target less a
-// few ulps (our stop test compares 60 - angle with 60 - target).
+// A cell counts as below an angle when it is below by more than this: rounding puts cells at the target less
+// a few ulps (our stop test compares 60 - angle with 60 - target).
 constexpr double kAngleTolerance = 1e-9;
 
 double sinSquared(double degrees) {
@@ -102,7 +101,8 @@ struct Result {
   double seconds = 0.0;
   std::size_t cells = 0;
   double minAngle = 0.0;
-  std::size_t belowAngle = 0;  // cells whose minimum angle is below the run's angle (default kAngle), less 1e-9
+  std::size_t belowAngle =
+      0;  // cells whose minimum angle is below the run's angle (default kAngle), less 1e-9
   bool valid = true;
   bool targetReached = false;
   std::size_t cellsLeftBad = 0;
@@ -110,9 +110,7 @@ struct Result {
   char stop[160] = {};  // our stop reason
 };
 
-void copyText(char* dst, std::size_t n, const std::string& s) {
-  std::snprintf(dst, n, "%s", s.c_str());
-}
+void copyText(char* dst, std::size_t n, const std::string& s) { std::snprintf(dst, n, "%s", s.c_str()); }
 
 /// Runs `run` in a forked child; waits at most `timeoutSeconds` for its report, then kills it.
 Result runInChild(const std::function<Result()>& run, double timeoutSeconds) {
@@ -325,11 +323,19 @@ Case airfoil(const std::string& path) {
 std::string describe(const Result& r) {
   char b[800];
   switch (r.status) {
-    case Result::Timeout: std::snprintf(b, sizeof b, "TIMEOUT after %.0f s", r.seconds); return b;
-    case Result::Crashed: std::snprintf(b, sizeof b, "CRASHED (signal %d: %s)", r.signal, strsignal(r.signal)); return b;
-    case Result::Threw: std::snprintf(b, sizeof b, "THREW: %s", r.why); return b;
-    case Result::NotRun: return "not run";
-    default: break;
+    case Result::Timeout:
+      std::snprintf(b, sizeof b, "TIMEOUT after %.0f s", r.seconds);
+      return b;
+    case Result::Crashed:
+      std::snprintf(b, sizeof b, "CRASHED (signal %d: %s)", r.signal, strsignal(r.signal));
+      return b;
+    case Result::Threw:
+      std::snprintf(b, sizeof b, "THREW: %s", r.why);
+      return b;
+    case Result::NotRun:
+      return "not run";
+    default:
+      break;
   }
   if (!r.valid) {
     std::snprintf(b, sizeof b, "INVALID MESH: %s", r.why);
@@ -341,10 +347,11 @@ std::string describe(const Result& r) {
 bool ok(const Result& r) { return r.status == Result::Ok && r.valid; }
 
 void usage(const char* argv0) {
-  std::fprintf(stderr,
-               "usage: %s [--max-cells N] [--quick] [--reps K] [--timeout S] [--cgal-timeout S] [--input FILE]\n"
-               "       %s --profile square|airfoil N [--reps K] [--input FILE]\n",
-               argv0, argv0);
+  std::fprintf(
+      stderr,
+      "usage: %s [--max-cells N] [--quick] [--reps K] [--timeout S] [--cgal-timeout S] [--input FILE]\n"
+      "       %s --profile square|airfoil N [--reps K] [--input FILE]\n",
+      argv0, argv0);
 }
 
 }  // namespace
@@ -353,8 +360,8 @@ int main(int argc, char** argv) {
   std::size_t maxCells = 1000000;
   bool quick = false;
   int reps = 2;
-  double timeout = 120.0;      // ours, and CGAL's calibration and unbounded runs
-  double cgalTimeout = 60.0;   // CGAL's timed size runs: beyond it the size is skipped for CGAL
+  double timeout = 120.0;     // ours, and CGAL's calibration and unbounded runs
+  double cgalTimeout = 60.0;  // CGAL's timed size runs: beyond it the size is skipped for CGAL
   std::string inputPath = std::string(HARLEY_EXAMPLES_DIR) + "/case3.input";
   std::string profileCase;
   std::size_t profileN = 0;
@@ -398,8 +405,8 @@ int main(int argc, char** argv) {
     const Case& c = profileCase == "square" ? cases[0] : cases[1];
     for (int k = 0; k < reps; ++k) {
       const Result r = runOurs(c, 0.0, profileN, kAngle, false);
-      std::printf("ours %s, count only, maxCells %zu: %.4f s, %zu cells\n", c.name.c_str(), profileN, r.seconds,
-                  r.cells);
+      std::printf("ours %s, count only, maxCells %zu: %.4f s, %zu cells\n", c.name.c_str(), profileN,
+                  r.seconds, r.cells);
     }
     return 0;
   }
@@ -410,14 +417,22 @@ int main(int argc, char** argv) {
   if (sizes.empty()) sizes.push_back(maxCells);
 
   double load[3] = {0, 0, 0};
-  if (getloadavg(load, 3) == 3) std::printf("load average at start: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
-  std::printf("best of %d, refinement only; each run in a forked child (limit %.0f s; CGAL size runs %.0f s)\n",
-              reps, timeout, cgalTimeout);
-  std::printf("CGAL: Delaunay_mesher_2, Epick CDT, Delaunay_mesh_size_criteria_2(B, S); B = sin^2(min angle)\n");
+  if (getloadavg(load, 3) == 3)
+    std::printf("load average at start: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
+  std::printf(
+      "best of %d, refinement only; each run in a forked child (limit %.0f s; CGAL size runs %.0f s)\n", reps,
+      timeout, cgalTimeout);
+  std::printf(
+      "CGAL: Delaunay_mesher_2, Epick CDT, Delaunay_mesh_size_criteria_2(B, S); B = sin^2(min angle)\n");
   for (const Case& c : cases)
-    std::printf("%s: %zu curves, %zu boundary points, area %.4f, %zu hole seeds\n", c.name.c_str(), c.curves.size(),
-                [&] { std::size_t n = 0; for (auto& v : c.curves) n += v.size(); return n; }(), c.area,
-                c.holeSeeds.size());
+    std::printf(
+        "%s: %zu curves, %zu boundary points, area %.4f, %zu hole seeds\n", c.name.c_str(), c.curves.size(),
+        [&] {
+          std::size_t n = 0;
+          for (auto& v : c.curves) n += v.size();
+          return n;
+        }(),
+        c.area, c.holeSeeds.size());
   std::printf("\n");
 
   int failures = 0;
@@ -430,8 +445,9 @@ int main(int argc, char** argv) {
 
   // ---- 1. sizes ----
   std::printf("### Refinement to about N cells (min angle target %.1f degrees)\n\n", kAngle);
-  std::printf("| domain | N | engine / options | cells | time s | cells/s | min angle | cells < %.1f | stop |\n",
-              kAngle);
+  std::printf(
+      "| domain | N | engine / options | cells | time s | cells/s | min angle | cells < %.1f | stop |\n",
+      kAngle);
   std::printf("|---|---:|---|---:|---:|---:|---:|---:|---|\n");
   struct Summary {
     std::string domain;
@@ -453,8 +469,9 @@ int main(int argc, char** argv) {
         if (!ok(r)) {
           std::printf("| %s | %zu | %s | %s | | | | | |\n", c.name.c_str(), n, engine, describe(r).c_str());
         } else {
-          std::printf("| %s | %zu | %s | %zu | %.3f | %.3g | %.2f | %zu | %s |\n", c.name.c_str(), n, engine, r.cells,
-                      r.seconds, double(r.cells) / r.seconds, r.minAngle, r.belowAngle, r.stop[0] ? r.stop : "-");
+          std::printf("| %s | %zu | %s | %zu | %.3f | %.3g | %.2f | %zu | %s |\n", c.name.c_str(), n, engine,
+                      r.cells, r.seconds, double(r.cells) / r.seconds, r.minAngle, r.belowAngle,
+                      r.stop[0] ? r.stop : "-");
         }
         std::fflush(stdout);
       };
@@ -469,16 +486,19 @@ int main(int argc, char** argv) {
       // CGAL: B = 0.125 and a size bound for about n cells.
       if (cgalSkip) {
         s.cgalSkipped = true;
-        std::printf("| %s | %zu | CGAL B=0.125 | skipped: the smaller size took over %.0f s / 10 | | | | | |\n",
-                    c.name.c_str(), n, cgalTimeout);
+        std::printf(
+            "| %s | %zu | CGAL B=0.125 | skipped: the smaller size took over %.0f s / 10 | | | | | |\n",
+            c.name.c_str(), n, cgalTimeout);
       } else {
-        size = prevCells > 0 ? prevSize * std::sqrt(double(prevCells) / double(n)) : calibrateSize(c, n, timeout);
+        size = prevCells > 0 ? prevSize * std::sqrt(double(prevCells) / double(n))
+                             : calibrateSize(c, n, timeout);
         s.cgal = bestOf(reps, cgalTimeout, [&] { return runCgal(c, 0.125, size); });
         char label[120];
         std::snprintf(label, sizeof label, "CGAL B=0.125, S=%.4g", size);
         if (s.cgal.status == Result::Timeout) {
           s.cgalSkipped = true;
-          std::printf("| %s | %zu | %s | skipped: over %.0f s | | | | | |\n", c.name.c_str(), n, label, cgalTimeout);
+          std::printf("| %s | %zu | %s | skipped: over %.0f s | | | | | |\n", c.name.c_str(), n, label,
+                      cgalTimeout);
         } else {
           note(c.name + ", CGAL N " + std::to_string(n), s.cgal);
           row(label, s.cgal);
@@ -502,10 +522,13 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("\n### Throughput at the same cell count: ours (target 0, maxCells = CGAL's cells) against CGAL (B = "
-              "0.125, size bound for N)\n\n");
-  std::printf("| domain | N | cells | ours s | CGAL s | ours cells/s | CGAL cells/s | ours/CGAL | ours min angle | CGAL min "
-              "angle | ours s at N |\n");
+  std::printf(
+      "\n### Throughput at the same cell count: ours (target 0, maxCells = CGAL's cells) against CGAL (B = "
+      "0.125, size bound for N)\n\n");
+  std::printf(
+      "| domain | N | cells | ours s | CGAL s | ours cells/s | CGAL cells/s | ours/CGAL | ours min angle | "
+      "CGAL min "
+      "angle | ours s at N |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   double worstRatio = std::numeric_limits<double>::infinity();
   double oursAt1e6 = 0.0;
@@ -515,20 +538,23 @@ int main(int argc, char** argv) {
     if (s.n >= 1000000 && ok(s.count)) oursAt1e6 = std::max(oursAt1e6, s.count.seconds);
     if (ot > 0 && ct > 0) {
       worstRatio = std::min(worstRatio, ot / ct);
-      std::printf("| %s | %zu | %zu | %.3f | %.3f | %.3g | %.3g | %.2f | %.2f | %.2f | %.3f |\n", s.domain.c_str(), s.n,
-                  s.cgal.cells, s.countLike.seconds, s.cgal.seconds, ot, ct, ot / ct, s.countLike.minAngle,
-                  s.cgal.minAngle, s.count.seconds);
+      std::printf("| %s | %zu | %zu | %.3f | %.3f | %.3g | %.3g | %.2f | %.2f | %.2f | %.3f |\n",
+                  s.domain.c_str(), s.n, s.cgal.cells, s.countLike.seconds, s.cgal.seconds, ot, ct, ot / ct,
+                  s.countLike.minAngle, s.cgal.minAngle, s.count.seconds);
     } else {
       std::printf("| %s | %zu | | | %s | %.3g (at N) | | | %.2f | | %.3f |\n", s.domain.c_str(), s.n,
                   s.cgalSkipped ? "skipped" : "failed",
-                  ok(s.count) ? double(s.count.cells) / s.count.seconds : 0.0, s.count.minAngle, s.count.seconds);
+                  ok(s.count) ? double(s.count.cells) / s.count.seconds : 0.0, s.count.minAngle,
+                  s.count.seconds);
     }
   }
 
   // ---- 2. the same minimum angle, no cell limit ----
   std::printf("\n### Same minimum angle, no cell limit: cells made\n\n");
-  std::printf("| domain | angle | B = sin^2 | ours cells | ours s | ours min angle | ours cells < angle | ours stop | "
-              "CGAL cells | CGAL s | CGAL min angle | CGAL cells < angle | ours/CGAL cells |\n");
+  std::printf(
+      "| domain | angle | B = sin^2 | ours cells | ours s | ours min angle | ours cells < angle | ours stop "
+      "| "
+      "CGAL cells | CGAL s | CGAL min angle | CGAL cells < angle | ours/CGAL cells |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
   bool fewerEverywhere = true;
   for (const Case& c : cases) {
@@ -547,21 +573,24 @@ int main(int argc, char** argv) {
       } else {
         fewerEverywhere = false;
       }
-      std::printf("| %s | %.1f | %.4f | %s | %.4f | %.4f | %zu | %s | %s | %.4f | %.4f | %zu | %s |\n", c.name.c_str(),
-                  angle, b, oc.c_str(), o.seconds, o.minAngle, o.belowAngle, o.stop, gc.c_str(), g.seconds, g.minAngle,
-                  g.belowAngle, ratio);
+      std::printf("| %s | %.1f | %.4f | %s | %.4f | %.4f | %zu | %s | %s | %.4f | %.4f | %zu | %s |\n",
+                  c.name.c_str(), angle, b, oc.c_str(), o.seconds, o.minAngle, o.belowAngle, o.stop,
+                  gc.c_str(), g.seconds, g.minAngle, g.belowAngle, ratio);
       std::fflush(stdout);
     }
   }
 
   std::printf("\n### Targets\n\n");
   if (std::isfinite(worstRatio))
-    std::printf("- throughput >= 4x CGAL: %s (lowest ours/CGAL = %.2f)\n", worstRatio >= 4.0 ? "MET" : "NOT MET",
-                worstRatio);
+    std::printf("- throughput >= 4x CGAL: %s (lowest ours/CGAL = %.2f)\n",
+                worstRatio >= 4.0 ? "MET" : "NOT MET", worstRatio);
   if (oursAt1e6 > 0)
-    std::printf("- 10^6 cells in under 2 s: %s (slowest %.3f s)\n", oursAt1e6 < 2.0 ? "MET" : "NOT MET", oursAt1e6);
-  std::printf("- no more cells than CGAL for the same minimum angle: %s\n", fewerEverywhere ? "MET" : "NOT MET");
-  if (getloadavg(load, 3) == 3) std::printf("\nload average at the end: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
+    std::printf("- 10^6 cells in under 2 s: %s (slowest %.3f s)\n", oursAt1e6 < 2.0 ? "MET" : "NOT MET",
+                oursAt1e6);
+  std::printf("- no more cells than CGAL for the same minimum angle: %s\n",
+              fewerEverywhere ? "MET" : "NOT MET");
+  if (getloadavg(load, 3) == 3)
+    std::printf("\nload average at the end: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
   if (failures > 0) {
     std::printf("\nFAILURES (%d):\n", failures);
     for (const std::string& l : failureLines) std::printf("- %s\n", l.c_str());

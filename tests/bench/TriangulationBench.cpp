@@ -7,7 +7,8 @@
 //
 // For n = 1e4, 1e5, 1e6 (up to --max-n) and three distributions (uniform in the unit square; 100 Gaussian
 // clusters of sigma 0.01; a square lattice of side round(sqrt(n))):
-//  - time: best of K runs (steady_clock; ours and CGAL alternate) of only the call: triangulatePointCloud(points, {MaxMin, Spatial})
+//  - time: best of K runs (steady_clock; ours and CGAL alternate) of only the call:
+//  triangulatePointCloud(points, {MaxMin, Spatial})
 //    for ours, the range insert dt.insert(begin, end) for CGAL (which includes CGAL's own spatial sort);
 //  - peak memory: each run in a forked child, which reports getrusage(RUSAGE_SELF).ru_maxrss minus its
 //    resident set just before the call through a pipe, so no run's memory hides another's;
@@ -16,7 +17,6 @@
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -142,7 +142,8 @@ Run bestOf(int reps, const std::function<Run()>& run) {
 
 /// Best of `reps` runs of each of a and b, alternating a, b, a, b, ...: on a shared machine both then see
 /// the same spells of contention, which keeps their ratio honest.
-std::pair<Run, Run> bestOfAlternating(int reps, const std::function<Run()>& a, const std::function<Run()>& b) {
+std::pair<Run, Run> bestOfAlternating(int reps, const std::function<Run()>& a,
+                                      const std::function<Run()>& b) {
   Run bestA{std::numeric_limits<double>::infinity(), 0}, bestB = bestA;
   for (int k = 0; k < reps; ++k) {
     const Run ra = a();
@@ -159,7 +160,9 @@ struct Distribution {
 };
 
 void usage(const char* argv0) {
-  std::fprintf(stderr, "usage: %s [--max-n N] [--reps K] [--no-minmax] [--no-memory] | --profile N [--reps K]\n", argv0);
+  std::fprintf(stderr,
+               "usage: %s [--max-n N] [--reps K] [--no-minmax] [--no-memory] | --profile N [--reps K]\n",
+               argv0);
 }
 
 }  // namespace
@@ -207,11 +210,14 @@ int main(int argc, char** argv) {
       {"uniform", [](std::size_t n) { return harley::test::uniformPoints(n, 12345); }},
       {"clusters", [](std::size_t n) { return harley::test::gaussianClusters(n, 100, 0.01, 23456); }},
       {"lattice",
-       [](std::size_t n) { return harley::test::squareLattice(std::size_t(std::llround(std::sqrt(double(n))))); }},
+       [](std::size_t n) {
+         return harley::test::squareLattice(std::size_t(std::llround(std::sqrt(double(n)))));
+       }},
   };
   const std::size_t sizes[] = {10000, 100000, 1000000};
 
-  std::printf("best of %d; memory = peak RSS growth of a forked child over its RSS before the call\n\n", reps);
+  std::printf("best of %d; memory = peak RSS growth of a forked child over its RSS before the call\n\n",
+              reps);
   std::printf("%-9s %8s %10s %10s %7s %9s %9s %7s %10s %10s\n", "dist", "n", "ours s", "CGAL s", "ratio",
               "ours MB", "CGAL MB", "ratio", "ours cells", "CGAL cells");
   std::vector<std::string> warnings, minmaxLines;
@@ -235,8 +241,9 @@ int main(int argc, char** argv) {
       }
       const auto [o, c] = bestOfAlternating(reps, ours, cgal);
 
-      std::printf("%-9s %8zu %10.4f %10.4f %7.2f %9.1f %9.1f %7.2f %10zu %10zu\n", d.name, n, o.seconds, c.seconds,
-                  o.seconds / c.seconds, oursMiB, cgalMiB, memory ? oursMiB / cgalMiB : 0.0, o.cells, c.cells);
+      std::printf("%-9s %8zu %10.4f %10.4f %7.2f %9.1f %9.1f %7.2f %10zu %10zu\n", d.name, n, o.seconds,
+                  c.seconds, o.seconds / c.seconds, oursMiB, cgalMiB, memory ? oursMiB / cgalMiB : 0.0,
+                  o.cells, c.cells);
       std::fflush(stdout);
       if (o.cells != c.cells)
         warnings.push_back(std::string("WARNING: ") + d.name + " n=" + std::to_string(n) + ": ours has " +

@@ -64,7 +64,8 @@ TEST(HarleyCli, Case1PrintsWhatTheManualShowsAndWritesAValidGrid) {
   // The grid holds exactly the input's points.
   const PointInput input = readPointFile(example());
   auto sorted = [](std::vector<Point2> p) {
-    std::sort(p.begin(), p.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    std::sort(p.begin(), p.end(),
+              [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
     return p;
   };
   EXPECT_EQ(sorted(g.points), sorted(input.interior));
@@ -98,8 +99,9 @@ TEST(HarleyCli, HelpVersionAndUsage) {
   const std::string dir = test::scratchDirectory("cli_help");
   Outcome r = harley(dir, "--help");
   EXPECT_EQ(r.exitCode, 0);
-  for (const char* flag : {"-i [-I]", "-o [-O, -og]", "-ig [-IG]", "-is [-IS]", "-os [-OS]", "-minmax [-MINMAX]",
-                           "-p [-partition]", "-a [-adapt]", "-r ival [-refine ival]", "Density Divided Difference"})
+  for (const char* flag :
+       {"-i [-I]", "-o [-O, -og]", "-ig [-IG]", "-is [-IS]", "-os [-OS]", "-minmax [-MINMAX]",
+        "-p [-partition]", "-a [-adapt]", "-r ival [-refine ival]", "Density Divided Difference"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   r = harley(dir, "-h");
   EXPECT_EQ(r.exitCode, 0);
@@ -114,8 +116,9 @@ TEST(HarleyCli, HelpVersionAndUsage) {
 TEST(HarleyCli, LaterCapabilitiesAreRefusedClearlyWithExitCode2AndNoOutput) {
   const std::string dir = test::scratchDirectory("cli_unavailable");
   const std::string in = " -i '" + example() + "' -o out.grid";
-  for (const std::string flags : {"-a", "-adapt", "-A", "-p", "-partition", "-P", "-r 3", "-refine 6", "-R 1",
-                                  "-ig g.grid", "-IG g.grid", "-is q.1", "-IS q.1", "-os q.new", "-OS q.new"}) {
+  for (const std::string flags :
+       {"-a", "-adapt", "-A", "-p", "-partition", "-P", "-r 3", "-refine 6", "-R 1", "-ig g.grid",
+        "-IG g.grid", "-is q.1", "-IS q.1", "-os q.new", "-OS q.new"}) {
     const Outcome r = harley(dir, flags + in);
     EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
     EXPECT_NE(r.out.find("not available yet"), std::string::npos) << flags << ": " << r.out;
@@ -127,25 +130,27 @@ TEST(HarleyCli, Case3AsksTheManualsQuestionsAndStopsAtTheCellLimit) {
   const std::string dir = test::scratchDirectory("cli_case3");
   const std::string in = "-i '" + test::sourcePath("examples/case3.input") + "'";
   // Answers on standard input, as typed at HARLEY's prompts.
-  const std::string command = "cd '" + dir + "' && printf '0, 3001\\n/\\n/\\n' | '" HARLEY_EXE "' " + in +
-                              " -o case3.grid 2>&1";
+  const std::string command =
+      "cd '" + dir + "' && printf '0, 3001\\n/\\n/\\n' | '" HARLEY_EXE "' " + in + " -o case3.grid 2>&1";
   std::string out;
   FILE* pipe = popen(command.c_str(), "r");
   char buffer[4096];
   std::size_t got;
   while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, got);
   ASSERT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
-  for (const char* line : {"Reading curve 1 Number of points 80", "Reading curve 4 Number of points 80",
-                           "Number of cells so far:", "Maximum cell aspect ratio:", "Enter max AR and max cells:",
-                           "Just made another pass", "Just made the final pass", "Enter smoothing coefficient [0,1]:",
-                           "Enter # of smoothing iterations:", "Number of unreachable cells was: 0", "Grid write complete"})
+  for (const char* line :
+       {"Reading curve 1 Number of points 80", "Reading curve 4 Number of points 80",
+        "Number of cells so far:", "Maximum cell aspect ratio:", "Enter max AR and max cells:",
+        "Just made another pass", "Just made the final pass", "Enter smoothing coefficient [0,1]:",
+        "Enter # of smoothing iterations:", "Number of unreachable cells was: 0", "Grid write complete"})
     EXPECT_NE(out.find(line), std::string::npos) << line << " in:\n" << out;
   const Grid g = readGridFile(dir + "/case3.grid");
   EXPECT_GE(g.cellCount, 3000u);
   EXPECT_LE(g.cellCount, 3001u);
   EXPECT_EQ(g.curveCount(), 4u);
   // The same with flags and nothing on standard input: no question waits.
-  const Outcome r = harley(dir, in + " -o flags.grid --min-angle 25 --max-cells 20000 --smooth 0.5 --smooth-iters 2");
+  const Outcome r =
+      harley(dir, in + " -o flags.grid --min-angle 25 --max-cells 20000 --smooth 0.5 --smooth-iters 2");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_EQ(r.out.find("Enter max AR"), std::string::npos) << r.out;
   EXPECT_NO_THROW(readGridFile(dir + "/flags.grid"));
@@ -153,7 +158,8 @@ TEST(HarleyCli, Case3AsksTheManualsQuestionsAndStopsAtTheCellLimit) {
 
 TEST(HarleyCli, Case2InteriorPointsAndNoRefinement) {
   const std::string dir = test::scratchDirectory("cli_case2");
-  const Outcome r = harley(dir, "-i '" + test::sourcePath("examples/case2.input") + "' -o case2.grid -minmax");
+  const Outcome r =
+      harley(dir, "-i '" + test::sourcePath("examples/case2.input") + "' -o case2.grid -minmax");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("You have chosen a Min-Max triangulation"), std::string::npos);
   EXPECT_NE(r.out.find("read interior pts, number of pts"), std::string::npos) << r.out;
@@ -180,7 +186,8 @@ TEST(HarleyCli, InvalidCurvesAreNamedWithExit1) {
 
 TEST(HarleyCli, UsageErrorsExitWith2) {
   const std::string dir = test::scratchDirectory("cli_usage");
-  for (const std::string args : {"-q", "-i", "-i x -o", "-r", "-r 11 -i x", "-r six -i x", "--order sideways -i x", "-o x"}) {
+  for (const std::string args :
+       {"-q", "-i", "-i x -o", "-r", "-r 11 -i x", "-r six -i x", "--order sideways -i x", "-o x"}) {
     const Outcome r = harley(dir, args);
     EXPECT_EQ(r.exitCode, 2) << args << ": " << r.out;
     EXPECT_NE(r.out.find("harley: "), std::string::npos) << args;
@@ -191,12 +198,9 @@ TEST(HarleyCli, BadInputGivesFileLineMessageExit1AndLeavesAnExistingOutputAlone)
   const std::string dir = test::scratchDirectory("cli_bad_input");
   test::writeFile(dir + "/out.grid", "precious\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"0\n3\n0 0\n1 zero\n0 1\n", "bad.input:4:"},
-      {"0\n4\n0 0\n1 0\n0 1\n", "bad.input:"},
-      {"0\n1000000000000\n0 0\n", "bad.input:2:"},
-      {"0\n5\n0 0\n1 1\n2 2\n3 3\n4 4\n", "straight line"},
-      {"0\n3\n1 1\n1 1\n1 1\n", "same point"},
-      {"", "bad.input"},
+      {"0\n3\n0 0\n1 zero\n0 1\n", "bad.input:4:"}, {"0\n4\n0 0\n1 0\n0 1\n", "bad.input:"},
+      {"0\n1000000000000\n0 0\n", "bad.input:2:"},  {"0\n5\n0 0\n1 1\n2 2\n3 3\n4 4\n", "straight line"},
+      {"0\n3\n1 1\n1 1\n1 1\n", "same point"},      {"", "bad.input"},
   };
   for (const auto& [text, expected] : cases) {
     test::writeFile(dir + "/bad.input", text);

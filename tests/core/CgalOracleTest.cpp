@@ -6,10 +6,9 @@
 // which the two programs differ to be a genuine tie (its two triangles cocircular, exactly), on both sides.
 //
 // CGAL is only a test dependency here; it is never linked into harley_core.
-#include <gtest/gtest.h>
-
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <iterator>
@@ -70,8 +69,8 @@ CgalResult cgalTriangulate(const std::vector<Point2>& points) {
     if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
     const Delaunay::Point& d = dt.mirror_vertex(f, i)->point();
     // CGAL's own exact predicate, so this side of the tie check does not rely on our engine.
-    if (CGAL::side_of_oriented_circle(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), d) ==
-        CGAL::ON_ORIENTED_BOUNDARY)
+    if (CGAL::side_of_oriented_circle(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(),
+                                      d) == CGAL::ON_ORIENTED_BOUNDARY)
       r.ties.insert(edge);
   }
   auto c = dt.incident_vertices(dt.infinite_vertex()), done = c;
@@ -151,7 +150,8 @@ std::vector<Case> cases() {
   c.push_back({"clusters_tight_5000", test::gaussianClusters(5000, 5, 1e-6, 707), Uniqueness::General});
   c.push_back({"offset_1e9_3000", test::offsetPoints(3000, 1e9, 808), Uniqueness::General});
   // Integer coordinates: the fixture has exactly cocircular quadruples, so it is compared tie-aware.
-  c.push_back({"fixture_ukraine", test::readJsonPoints(test::sharedDataPath("delaunator-fixtures/ukraine.json")),
+  c.push_back({"fixture_ukraine",
+               test::readJsonPoints(test::sharedDataPath("delaunator-fixtures/ukraine.json")),
                Uniqueness::Cocircular});
   c.push_back({"lattice_100", test::squareLattice(100), Uniqueness::Cocircular});
   c.push_back({"lattice_7", test::squareLattice(7), Uniqueness::Cocircular});
@@ -171,12 +171,14 @@ TEST_P(CgalOracle, MaxMinMatchesCgalDelaunay) {
   const Case& c = GetParam();
   const CgalResult cgal = cgalTriangulate(c.points);
   if (c.uniqueness == Uniqueness::General) {
-    ASSERT_TRUE(cgal.ties.empty()) << "the input is not in general position; CGAL ties:" << describe(cgal.ties);
+    ASSERT_TRUE(cgal.ties.empty()) << "the input is not in general position; CGAL ties:"
+                                   << describe(cgal.ties);
   }
 
   for (InsertionOrder order : {InsertionOrder::Spatial, InsertionOrder::File}) {
     SCOPED_TRACE(orderName(order));
-    const PointCloudTriangulation r = triangulatePointCloud(c.points, {SwapCriterion::MaxMin, order, nullptr});
+    const PointCloudTriangulation r =
+        triangulatePointCloud(c.points, {SwapCriterion::MaxMin, order, nullptr});
     const Mesh& mesh = r.mesh;
     std::string why;
     ASSERT_TRUE(mesh.isValid(&why)) << why;
@@ -203,9 +205,11 @@ TEST_P(CgalOracle, MaxMinMatchesCgalDelaunay) {
       const EdgeSet unexplainedOurs = minus(onlyOurs, ties);
       const EdgeSet unexplainedCgal = minus(onlyCgal, cgal.ties);
       EXPECT_TRUE(unexplainedOurs.empty())
-          << unexplainedOurs.size() << " of our edges are not CGAL's and not ties:" << describe(unexplainedOurs);
+          << unexplainedOurs.size()
+          << " of our edges are not CGAL's and not ties:" << describe(unexplainedOurs);
       EXPECT_TRUE(unexplainedCgal.empty())
-          << unexplainedCgal.size() << " of CGAL's edges are not ours and not ties:" << describe(unexplainedCgal);
+          << unexplainedCgal.size()
+          << " of CGAL's edges are not ours and not ties:" << describe(unexplainedCgal);
       // Every edge that is not a tie in either triangulation is forced, so both must have it.
       EXPECT_EQ(minus(ours, ties), minus(cgal.edges, cgal.ties));
     }

@@ -103,7 +103,8 @@ void check(const Case& c, SwapCriterion criterion) {
     area += 0.5 * ((b.x - a.x) * (cc.y - a.y) - (b.y - a.y) * (cc.x - a.x));
     const Point2 g{(a.x + b.x + cc.x) / 3, (a.y + b.y + cc.y) / 3};
     ASSERT_TRUE(insidePolygon(outer, g)) << "cell " << t << " outside the outer curve";
-    for (std::size_t k = 0; k + 1 < c.curves.size(); ++k) ASSERT_FALSE(insidePolygon(c.curves[k], g)) << "cell in hole " << k;
+    for (std::size_t k = 0; k + 1 < c.curves.size(); ++k)
+      ASSERT_FALSE(insidePolygon(c.curves[k], g)) << "cell in hole " << k;
   }
   double expected = std::abs(signedArea(outer));
   for (std::size_t k = 0; k + 1 < c.curves.size(); ++k) expected -= std::abs(signedArea(c.curves[k]));
@@ -119,7 +120,8 @@ void check(const Case& c, SwapCriterion criterion) {
   }
 
   // Interior points: inserted + skipped = given; every inserted one is a vertex of the mesh.
-  EXPECT_EQ(d.interiorInserted + d.interiorOutside + d.interiorOnCurve + d.interiorDuplicates, c.interior.size());
+  EXPECT_EQ(d.interiorInserted + d.interiorOutside + d.interiorOnCurve + d.interiorDuplicates,
+            c.interior.size());
   std::size_t curveVertices = 0;
   for (const DomainCurve& curve : d.curves) curveVertices += curve.vertices.size();
   EXPECT_EQ(m.vertexCount(), curveVertices + d.interiorInserted + 4);  // and the 4 box corners
@@ -138,12 +140,14 @@ void check(const Case& c, SwapCriterion criterion) {
 std::vector<Case> cases() {
   std::vector<Case> all;
   {
-    Case c{"square_two_holes", {square(0.2, 0.2, 0.2, 5, true), square(0.6, 0.55, 0.25, 3, false), square(0, 0, 1, 10, true)}, {}};
+    Case c{"square_two_holes",
+           {square(0.2, 0.2, 0.2, 5, true), square(0.6, 0.55, 0.25, 3, false), square(0, 0, 1, 10, true)},
+           {}};
     c.interior = test::uniformPoints(2000, 51);
     c.interior.push_back({0.55, 0.0});  // on the outer curve
-    c.interior.push_back({0.3, 0.2});  // on a hole's side
-    c.interior.push_back({0.0, 0.0});  // a curve vertex
-    c.interior.push_back({2.0, 2.0});  // outside
+    c.interior.push_back({0.3, 0.2});   // on a hole's side
+    c.interior.push_back({0.0, 0.0});   // a curve vertex
+    c.interior.push_back({2.0, 2.0});   // outside
     all.push_back(c);
   }
   {
@@ -164,7 +168,9 @@ std::vector<Case> cases() {
   }
   {
     // The NLR 7301 main element and flap in a far-field circle, points clustered towards them.
-    Case c{"nlr7301", {readAirfoil("NLR7301-main.dat"), readAirfoil("NLR7301-flap.dat"), circle(0.5, 0, 10, 80)}, {}};
+    Case c{"nlr7301",
+           {readAirfoil("NLR7301-main.dat"), readAirfoil("NLR7301-flap.dat"), circle(0.5, 0, 10, 80)},
+           {}};
     for (const Point2& p : test::gaussianClusters(3000, 1, 0.3, 54)) c.interior.push_back({p.x, p.y - 0.5});
     all.push_back(c);
   }

@@ -101,7 +101,8 @@ Curve everyNth(const Curve& c, std::size_t n) {
 
 TEST(Refinement, AspectRatioTargetOnTheNlr7301FollowsTheCurvedShape) {
   // Coarse airfoils (every sixth point) so that refinement must split their segments.
-  const Curve main = everyNth(readAirfoil("NLR7301-main.dat"), 6), flap = everyNth(readAirfoil("NLR7301-flap.dat"), 6);
+  const Curve main = everyNth(readAirfoil("NLR7301-main.dat"), 6),
+              flap = everyNth(readAirfoil("NLR7301-flap.dat"), 6);
   Domain d = makeDomain({main, flap, circle(0.5, 0, 20, 60)});
   const double polygonArea = cellArea(d.mesh);
   RefinementOptions o;
@@ -142,7 +143,8 @@ TEST(Refinement, TerminatesOnAOneDegreeWedgeAndASlit) {
   for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t) {
     if (!d.mesh.isCell(t)) continue;
     const Triangle& T = d.mesh.triangle(t);
-    if (minAngleDegrees(d.mesh.point(T.v[0]), d.mesh.point(T.v[1]), d.mesh.point(T.v[2])) >= 25.0 - 1e-9) continue;
+    if (minAngleDegrees(d.mesh.point(T.v[0]), d.mesh.point(T.v[1]), d.mesh.point(T.v[2])) >= 25.0 - 1e-9)
+      continue;
     bool atCorner = false;
     for (VertexId v : T.v) atCorner |= d.mesh.point(v) == Point2{0, 0};
     EXPECT_TRUE(atCorner) << "a bad cell away from the sharp corner";

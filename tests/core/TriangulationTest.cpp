@@ -99,7 +99,8 @@ TEST_P(TriangulationProperties, HoldOnEveryInput) {
 
 INSTANTIATE_TEST_SUITE_P(AllCriteriaAndOrders, TriangulationProperties,
                          ::testing::Combine(::testing::Values(SwapCriterion::MaxMin, SwapCriterion::MinMax),
-                                            ::testing::Values(InsertionOrder::Spatial, InsertionOrder::File)));
+                                            ::testing::Values(InsertionOrder::Spatial,
+                                                              InsertionOrder::File)));
 
 TEST(Triangulation, MaxMinResultDoesNotDependOnInsertionOrder) {
   // With no four points cocircular the Delaunay triangulation is unique.
@@ -126,7 +127,7 @@ TEST(Triangulation, InsertingOneByOneKeepsTheMeshValidAfterEveryPoint) {
     std::vector<Point2> pts = test::uniformPoints(150, 13);
     const std::vector<Point2> lattice = test::squareLattice(6);
     pts.insert(pts.end(), lattice.begin(), lattice.end());  // points on edges and on vertices
-    pts.push_back({-3.0, 0.5});                               // outside the hull, then on its lines
+    pts.push_back({-3.0, 0.5});                             // outside the hull, then on its lines
     pts.push_back({-3.0, -3.0});
     pts.push_back({10.0, -3.0});
     pts.push_back({3.5, -3.0});  // on a hull edge
@@ -225,7 +226,5 @@ TEST(Triangulation, GridOfAPointCloudHasTheHullAsItsOneCurve) {
 }  // namespace harley
 
 namespace harley {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 }  // namespace harley

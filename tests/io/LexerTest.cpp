@@ -1,8 +1,6 @@
 // The common lexical rules of formats.md: separators, comments, number forms, line numbers, messages.
 #include <gtest/gtest.h>
 
-#include "support/InputErrors.h"
-
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "io/Lexer.h"
+#include "support/InputErrors.h"
 #include "support/TestData.h"
 #include "util/Errors.h"
 

@@ -1,8 +1,6 @@
 // The point / curve input file, formats.md section 1: every layout, every malformed case, exact round trips.
 #include <gtest/gtest.h>
 
-#include "support/InputErrors.h"
-
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -18,6 +16,7 @@
 #include <vector>
 
 #include "io/PointFile.h"
+#include "support/InputErrors.h"
 #include "support/TestData.h"
 #include "util/Errors.h"
 

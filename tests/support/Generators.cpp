@@ -111,7 +111,8 @@ std::vector<Point2> circleCurve(double cx, double cy, double r, int n) {
 
 double signedArea(const std::vector<Point2>& c) {
   double a = 0;
-  for (std::size_t k = 0; k < c.size(); ++k) a += c[k].x * c[(k + 1) % c.size()].y - c[(k + 1) % c.size()].x * c[k].y;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    a += c[k].x * c[(k + 1) % c.size()].y - c[(k + 1) % c.size()].x * c[k].y;
   return 0.5 * a;
 }
 

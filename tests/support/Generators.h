@@ -14,7 +14,8 @@ std::vector<Point2> gaussianClusters(std::size_t n, std::size_t clusters, double
 std::vector<Point2> squareLattice(std::size_t side);
 /// n points exactly representable on (or rounded to nearest double on) a circle of radius r.
 std::vector<Point2> circlePoints(std::size_t n, double r);
-/// Points on a circle at the 8 exact lattice-like positions and integer Pythagorean triples: cocircular exactly.
+/// Points on a circle at the 8 exact lattice-like positions and integer Pythagorean triples: cocircular
+/// exactly.
 std::vector<Point2> exactCocircularPoints();
 /// `n` uniform points where every point appears `copies` times, shuffled.
 std::vector<Point2> withDuplicates(std::size_t n, int copies, std::uint64_t seed);

@@ -37,7 +37,8 @@ std::string localOptimalityViolation(const Mesh& mesh, SwapCriterion criterion) 
 
 std::set<std::pair<double, double>> exactHull(const std::vector<Point2>& input) {
   std::vector<Point2> p = input;
-  std::sort(p.begin(), p.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(p.begin(), p.end(),
+            [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   p.erase(std::unique(p.begin(), p.end()), p.end());
   // Monotone chain keeping collinear points: pop only on a strict clockwise turn.
   std::vector<Point2> lower, upper;

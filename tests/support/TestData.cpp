@@ -10,7 +10,9 @@
 
 namespace harley::test {
 
-std::string sourcePath(const std::string& relative) { return std::string(HARLEY_SOURCE_DIR) + "/" + relative; }
+std::string sourcePath(const std::string& relative) {
+  return std::string(HARLEY_SOURCE_DIR) + "/" + relative;
+}
 
 std::string sharedDataPath(const std::string& relative) {
   return std::string(HARLEY_SOURCE_DIR) + "/../shared/data/" + relative;

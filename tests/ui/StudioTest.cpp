@@ -2,17 +2,17 @@
 // are the CLI's), switch MaxMin/MinMax, undo and redo, cancel a long run while the window stays
 // responsive, see the mesh drawn, colour it, export, get errors as messages, be asked before losing work,
 // and the batch mode's screenshot.
-#include <QAbstractButton>
-#include <QApplication>
-#include <QWheelEvent>
-#include <QMessageBox>
-#include <QTimer>
-#include <QtTest>
 #include <sys/wait.h>
 #include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <QAbstractButton>
+#include <QApplication>
+#include <QMessageBox>
+#include <QTimer>
+#include <QWheelEvent>
+#include <QtTest>
 #include <cstdio>
 #include <regex>
 
@@ -36,8 +36,8 @@ struct CliCounts {
 
 CliCounts cliCounts(const std::string& flags) {
   const std::string dir = test::scratchDirectory("studio_cli");
-  const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' -i '" + test::sourcePath("examples/case1.input") +
-                              "' -o out.grid " + flags + " 2>&1";
+  const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' -i '" +
+                              test::sourcePath("examples/case1.input") + "' -o out.grid " + flags + " 2>&1";
   std::string out;
   FILE* pipe = popen(command.c_str(), "r");
   char buffer[512];
@@ -56,7 +56,8 @@ double fractionNear(const QImage& image, const double rgb[3], int tolerance) {
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
       const QColor c = image.pixelColor(x, y);
-      if (std::abs(c.red() - int(rgb[0] * 255)) <= tolerance && std::abs(c.green() - int(rgb[1] * 255)) <= tolerance &&
+      if (std::abs(c.red() - int(rgb[0] * 255)) <= tolerance &&
+          std::abs(c.green() - int(rgb[1] * 255)) <= tolerance &&
           std::abs(c.blue() - int(rgb[2] * 255)) <= tolerance)
         ++near;
     }
@@ -154,7 +155,8 @@ class StudioTest : public QObject {
     // shares its core; what must not happen is no tick at all until the job ends.)
     QTest::qWait(600);
     QVERIFY(window_->job()->isRunning());
-    QVERIFY2(ticks >= 3, qPrintable(QString("the GUI thread ran only %1 timer ticks in 600 ms of work").arg(ticks)));
+    QVERIFY2(ticks >= 3,
+             qPrintable(QString("the GUI thread ran only %1 timer ticks in 600 ms of work").arg(ticks)));
     window_->job()->cancel();
     window_->job()->waitForOutcome();
     QVERIFY(cancelled);
@@ -178,7 +180,7 @@ class StudioTest : public QObject {
     const QImage coloured = window_->view()->grabImage();
     saveForInspection(coloured, "min-angle");
     QVERIFY(fractionNear(coloured, MeshView::kMeshColour, 12) < 0.02);  // the uniform colour is gone
-    QVERIFY(distinctColours(coloured) > 20);                             // a colour map and a colour bar
+    QVERIFY(distinctColours(coloured) > 20);                            // a colour map and a colour bar
   }
 
   void pickPanZoomAndFit() {
@@ -194,15 +196,16 @@ class StudioTest : public QObject {
     // Zoom about the cursor: the world point under it stays under it.
     const QPoint corner = centre + QPoint(60, -40);
     const Point2 before = view->worldAt(corner);
-    QWheelEvent wheel(corner, view->mapToGlobal(corner), {}, {0, 240}, Qt::NoButton, {}, Qt::NoScrollPhase, false);
+    QWheelEvent wheel(corner, view->mapToGlobal(corner), {}, {0, 240}, Qt::NoButton, {}, Qt::NoScrollPhase,
+                      false);
     QApplication::sendEvent(view, &wheel);
     const Point2 after = view->worldAt(corner);
     QVERIFY(std::abs(after.x - before.x) < 1e-9 && std::abs(after.y - before.y) < 1e-9);
     const Point2 centreWorld = view->worldAt(centre);
     // Pan: dragging moves the picture with the cursor.
     QTest::mousePress(view, Qt::LeftButton, {}, centre);
-    QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(50, 0)), view->mapToGlobal(QPointF(centre + QPoint(50, 0))),
-                     Qt::NoButton, Qt::LeftButton, {});
+    QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(50, 0)),
+                     view->mapToGlobal(QPointF(centre + QPoint(50, 0))), Qt::NoButton, Qt::LeftButton, {});
     QApplication::sendEvent(view, &move);
     QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(50, 0));
     QVERIFY(view->worldAt(centre).x < centreWorld.x);
@@ -250,13 +253,15 @@ class StudioTest : public QObject {
     window_->setBatchMode(false);
     // Answer the question with Cancel: the window stays.
     QTimer::singleShot(200, [] {
-      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) box->button(QMessageBox::Cancel)->click();
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+        box->button(QMessageBox::Cancel)->click();
     });
     QVERIFY(!window_->close());
     QVERIFY(window_->isVisible());
     // Discard: it closes.
     QTimer::singleShot(200, [] {
-      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) box->button(QMessageBox::Discard)->click();
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+        box->button(QMessageBox::Discard)->click();
     });
     QVERIFY(window_->close());
   }
@@ -269,10 +274,12 @@ class StudioTest : public QObject {
     const std::size_t initial = window_->document()->mesh().mesh->cellCount();
     // The CLI, answering "/" to every question, writes the same mesh.
     const std::string dir = test::scratchDirectory("studio_case3");
-    const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' -i '" + test::sourcePath("examples/case3.input") +
+    const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' -i '" +
+                                test::sourcePath("examples/case3.input") +
                                 "' -o c.grid < /dev/null > out.txt 2>&1";
     QCOMPARE(std::system(command.c_str()), 0);
-    QVERIFY(test::readFile(dir + "/out.txt").find("Number of cells " + std::to_string(initial) + "\n") != std::string::npos);
+    QVERIFY(test::readFile(dir + "/out.txt").find("Number of cells " + std::to_string(initial) + "\n") !=
+            std::string::npos);
 
     window_->refinementPanel()->setMaxCells(3001);
     QVERIFY(window_->startRefinement());
@@ -321,7 +328,8 @@ class StudioTest : public QObject {
   void aBadCurveIsNamedAndShown() {
     const std::string dir = test::scratchDirectory("studio_bad_curve");
     // Curve 2 crosses curve 1.
-    test::writeFile(dir + "/cross.input", "2\n4\n0.2 0.2\n0.6 0.2\n0.6 0.6\n0.2 0.6\n4\n0 0\n0.5 0\n0.5 1\n0 1\n");
+    test::writeFile(dir + "/cross.input",
+                    "2\n4\n0.2 0.2\n0.6 0.2\n0.6 0.6\n0.2 0.6\n4\n0 0\n0.5 0\n0.5 1\n0 1\n");
     QCOMPARE(window_->openFile(QString::fromStdString(dir + "/cross.input")), QString());
     bool failed = false;
     QString message;
@@ -340,7 +348,8 @@ class StudioTest : public QObject {
   void batchModeSavesAScreenshot() {
     const std::string dir = test::scratchDirectory("studio_batch");
     const std::string shot = dir + "/shot.png";
-    const std::string command = "'" HARLEY_STUDIO_EXE "' --open '" + test::sourcePath("examples/case1.input") +
+    const std::string command = "'" HARLEY_STUDIO_EXE "' --open '" +
+                                test::sourcePath("examples/case1.input") +
                                 "' --triangulate minmax --screenshot '" + shot + "' --quit 2>&1";
     const int status = std::system(command.c_str());
     QVERIFY(WIFEXITED(status) && WEXITSTATUS(status) == 0);

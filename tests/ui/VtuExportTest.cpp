@@ -1,6 +1,5 @@
 // The .vtu export read back by VTK's own XML reader: the same points, cells and measures; written
 // atomically; and the CLI's .vtu output.
-#include <QtTest>
 #include <sys/wait.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -8,6 +7,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <QtTest>
 #include <filesystem>
 
 #include "quality/CellQuality.h"
@@ -42,12 +42,14 @@ class VtuExportTest : public QObject {
     QCOMPARE(grid->GetNumberOfPoints(), vtkIdType(mesh.vertexCount()));
     QCOMPARE(grid->GetNumberOfCells(), vtkIdType(mesh.cellCount()));
     QCOMPARE(grid->GetCellType(0), int(VTK_TRIANGLE));
-    for (CellMeasure m : {CellMeasure::MinAngle, CellMeasure::MaxAngle, CellMeasure::AspectRatio, CellMeasure::Area}) {
+    for (CellMeasure m :
+         {CellMeasure::MinAngle, CellMeasure::MaxAngle, CellMeasure::AspectRatio, CellMeasure::Area}) {
       vtkDataArray* array = grid->GetCellData()->GetArray(vtkio::measureArrayName(m));
       QVERIFY2(array != nullptr, vtkio::measureArrayName(m));
       const std::vector<double> expected = cellMeasure(mesh, m);
       QCOMPARE(array->GetNumberOfTuples(), vtkIdType(expected.size()));
-      for (std::size_t k = 0; k < expected.size(); k += 97) QCOMPARE(array->GetTuple1(vtkIdType(k)), expected[k]);
+      for (std::size_t k = 0; k < expected.size(); k += 97)
+        QCOMPARE(array->GetTuple1(vtkIdType(k)), expected[k]);
     }
     // Coordinates survive exactly (the points are doubles).
     double p[3];
@@ -73,8 +75,8 @@ class VtuExportTest : public QObject {
 
   void cliWritesVtuWhenTheNameSaysSo() {
     const std::string dir = test::scratchDirectory("vtu_cli");
-    const std::string command = "'" HARLEY_EXE "' -i '" + test::sourcePath("examples/case1.input") + "' -o '" + dir +
-                                "/case1.vtu' > '" + dir + "/out.txt' 2>&1";
+    const std::string command = "'" HARLEY_EXE "' -i '" + test::sourcePath("examples/case1.input") +
+                                "' -o '" + dir + "/case1.vtu' > '" + dir + "/out.txt' 2>&1";
     const int status = std::system(command.c_str());
     QVERIFY(WIFEXITED(status) && WEXITSTATUS(status) == 0);
     const auto grid = read(dir + "/case1.vtu");

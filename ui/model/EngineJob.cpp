@@ -16,9 +16,9 @@ class EngineJob::Observer : public ProgressObserver {
   Observer(EngineJob* job, std::shared_ptr<std::atomic<bool>> flag) : job_(job), flag_(std::move(flag)) {}
   void progress(std::string_view stage, std::size_t done, std::size_t total) override {
     const QString name = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
-    QMetaObject::invokeMethod(job_, [job = job_, name, done, total] {
-      emit job->progress(name, done, total);
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        job_, [job = job_, name, done, total] { emit job->progress(name, done, total); },
+        Qt::QueuedConnection);
   }
   bool cancelRequested() const override { return flag_->load(std::memory_order_relaxed); }
 

@@ -48,9 +48,11 @@ void InputPanel::refresh() {
     // The orientation as given (the program turns every curve itself), from the shoelace area.
     double area = 0;
     const auto& p = in.curves[k].points;
-    for (std::size_t i = 0; i < p.size(); ++i) area += p[i].x * p[(i + 1) % p.size()].y - p[(i + 1) % p.size()].x * p[i].y;
-    auto* item = new QTreeWidgetItem({outer ? tr("Curve %1 (outer boundary)").arg(k + 1) : tr("Curve %1").arg(k + 1),
-                                      QString::number(p.size()), area > 0 ? tr("counter-clockwise") : tr("clockwise")});
+    for (std::size_t i = 0; i < p.size(); ++i)
+      area += p[i].x * p[(i + 1) % p.size()].y - p[(i + 1) % p.size()].x * p[i].y;
+    auto* item = new QTreeWidgetItem(
+        {outer ? tr("Curve %1 (outer boundary)").arg(k + 1) : tr("Curve %1").arg(k + 1),
+         QString::number(p.size()), area > 0 ? tr("counter-clockwise") : tr("clockwise")});
     contents_->addTopLevelItem(item);
   }
   if (!in.interior.empty()) {
@@ -58,8 +60,8 @@ void InputPanel::refresh() {
     contents_->addTopLevelItem(new QTreeWidgetItem({what, QString::number(in.interior.size())}));
   }
   if (!document_->hasInput() && document_->hasMesh())
-    contents_->addTopLevelItem(new QTreeWidgetItem({tr("Grid (mesh only)"),
-                                                    QString::number(document_->mesh().mesh->vertexCount())}));
+    contents_->addTopLevelItem(new QTreeWidgetItem(
+        {tr("Grid (mesh only)"), QString::number(document_->mesh().mesh->vertexCount())}));
 }
 
 }  // namespace harley::ui

@@ -55,7 +55,8 @@ void PassPlot::paintEvent(QPaintEvent*) {
   p.drawText(QRectF(0, area.top() - 2, 34, 14), Qt::AlignRight, QString::number(y1, 'g', 3));
   p.drawText(QRectF(0, area.bottom() - 12, 34, 14), Qt::AlignRight, QString::number(y0, 'g', 3));
   p.drawText(QRectF(area.left(), area.bottom() + 2, 80, 14), Qt::AlignLeft, QString::number(x0, 'f', 0));
-  p.drawText(QRectF(area.right() - 80, area.bottom() + 2, 80, 14), Qt::AlignRight, tr("%1 cells").arg(x1, 0, 'f', 0));
+  p.drawText(QRectF(area.right() - 80, area.bottom() + 2, 80, 14), Qt::AlignRight,
+             tr("%1 cells").arg(x1, 0, 'f', 0));
 }
 
 }  // namespace harley::ui

@@ -23,7 +23,8 @@ QualityPanel::QualityPanel(Document* document, QWidget* parent) : QWidget(parent
   colouring_ = new QComboBox;
   colouring_->setObjectName("colouring");
   colouring_->addItem(tr("Uniform"), -1);
-  for (CellMeasure m : {CellMeasure::MinAngle, CellMeasure::MaxAngle, CellMeasure::AspectRatio, CellMeasure::Area})
+  for (CellMeasure m :
+       {CellMeasure::MinAngle, CellMeasure::MaxAngle, CellMeasure::AspectRatio, CellMeasure::Area})
     colouring_->addItem(QString::fromUtf8(cellMeasureName(m)), int(m));
   form->addRow(tr("Colour cells by"), colouring_);
   layout->addLayout(form);

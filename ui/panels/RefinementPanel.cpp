@@ -22,7 +22,8 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   criterion_ = new QComboBox;
   criterion_->addItem(tr("MaxMin (Delaunay)"), int(SwapCriterion::MaxMin));
   criterion_->addItem(tr("MinMax"), int(SwapCriterion::MinMax));
-  criterion_->setToolTip(tr("The swapping after each inserted point; only MaxMin makes circumcentres truly justified"));
+  criterion_->setToolTip(
+      tr("The swapping after each inserted point; only MaxMin makes circumcentres truly justified"));
   measure_ = new QComboBox;
   measure_->setObjectName("measure");
   measure_->addItem(tr("Maximum aspect ratio"), int(RefinementMeasure::AspectRatio));
@@ -85,7 +86,9 @@ RefinementOptions RefinementPanel::options() const {
   return o;
 }
 
-void RefinementPanel::setCriterion(SwapCriterion c) { criterion_->setCurrentIndex(c == SwapCriterion::MinMax ? 1 : 0); }
+void RefinementPanel::setCriterion(SwapCriterion c) {
+  criterion_->setCurrentIndex(c == SwapCriterion::MinMax ? 1 : 0);
+}
 
 void RefinementPanel::setMeasure(RefinementMeasure m, double target) {
   measure_->setCurrentIndex(m == RefinementMeasure::MinAngle ? 1 : 0);

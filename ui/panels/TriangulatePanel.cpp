@@ -60,7 +60,9 @@ void TriangulatePanel::setCriterion(SwapCriterion c) {
 
 InsertionOrder TriangulatePanel::order() const { return InsertionOrder(order_->currentData().toInt()); }
 
-void TriangulatePanel::setOrder(InsertionOrder o) { order_->setCurrentIndex(o == InsertionOrder::File ? 1 : 0); }
+void TriangulatePanel::setOrder(InsertionOrder o) {
+  order_->setCurrentIndex(o == InsertionOrder::File ? 1 : 0);
+}
 
 void TriangulatePanel::setRunning(bool running) {
   running_ = running;

@@ -1,8 +1,5 @@
 #include "render/MeshView.h"
 
-#include <QKeyEvent>
-#include <QMouseEvent>
-#include <QWheelEvent>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
@@ -15,6 +12,9 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QWheelEvent>
 #include <cmath>
 #include <limits>
 
@@ -35,7 +35,8 @@ void makeFlat(vtkActor* actor, const double rgb[3]) {
   p->SetSpecular(0.0);
 }
 
-vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, vtkSmartPointer<vtkPolyDataMapper>* mapperOut = nullptr) {
+vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data,
+                                   vtkSmartPointer<vtkPolyDataMapper>* mapperOut = nullptr) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(data);
   mapper->ScalarVisibilityOff();
@@ -48,10 +49,14 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data, vtkSmartPointer<vtkPolyDat
 // The colour bar's title: short, since the bar is narrow.
 const char* shortName(CellMeasure m) {
   switch (m) {
-    case CellMeasure::MinAngle: return "Min angle";
-    case CellMeasure::MaxAngle: return "Max angle";
-    case CellMeasure::AspectRatio: return "Aspect ratio";
-    case CellMeasure::Area: return "Area";
+    case CellMeasure::MinAngle:
+      return "Min angle";
+    case CellMeasure::MaxAngle:
+      return "Max angle";
+    case CellMeasure::AspectRatio:
+      return "Aspect ratio";
+    case CellMeasure::Area:
+      return "Area";
   }
   return "";
 }
@@ -254,8 +259,9 @@ QString MeshView::describe(const Point2& at) const {
           nearest = v;
         }
       }
-      return QStringLiteral("Cell %1: vertices %2 %3 %4, min angle %5°, max angle %6°, aspect ratio %7 | "
-                            "nearest vertex %8 at (%9, %10)")
+      return QStringLiteral(
+                 "Cell %1: vertices %2 %3 %4, min angle %5°, max angle %6°, aspect ratio %7 | "
+                 "nearest vertex %8 at (%9, %10)")
           .arg(cellIndex + 1)
           .arg(T.v[0] + 1)
           .arg(T.v[1] + 1)

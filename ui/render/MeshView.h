@@ -5,10 +5,11 @@
 /// pan, wheel to zoom about the cursor, F or fitToView() to fit; a click picks the cell and the nearest
 /// vertex under the cursor.
 
+#include <vtkSmartPointer.h>
+
 #include <QPoint>
 #include <memory>
 #include <optional>
-#include <vtkSmartPointer.h>
 
 #include "model/Document.h"
 #include "quality/CellQuality.h"

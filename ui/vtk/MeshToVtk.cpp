@@ -21,13 +21,15 @@ vtkSmartPointer<vtkPoints> meshPoints(const Mesh& mesh) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.vertexCount()));
-  for (VertexId v = 0; v < mesh.vertexCount(); ++v) points->SetPoint(v, mesh.point(v).x, mesh.point(v).y, 0.0);
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    points->SetPoint(v, mesh.point(v).x, mesh.point(v).y, 0.0);
   return points;
 }
 
 vtkSmartPointer<vtkCellArray> meshTriangles(const Mesh& mesh) {
   auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->AllocateExact(static_cast<vtkIdType>(mesh.triangleSlotCount()), 3 * static_cast<vtkIdType>(mesh.triangleSlotCount()));
+  cells->AllocateExact(static_cast<vtkIdType>(mesh.triangleSlotCount()),
+                       3 * static_cast<vtkIdType>(mesh.triangleSlotCount()));
   for (TriangleId id = 0; id < mesh.triangleSlotCount(); ++id) {
     if (!mesh.isCell(id)) continue;
     const Triangle& t = mesh.triangle(id);
@@ -52,10 +54,14 @@ void addMeasures(const Mesh& mesh, vtkCellData* data) {
 
 const char* measureArrayName(CellMeasure measure) {
   switch (measure) {
-    case CellMeasure::MinAngle: return "MinAngle";
-    case CellMeasure::MaxAngle: return "MaxAngle";
-    case CellMeasure::AspectRatio: return "AspectRatio";
-    case CellMeasure::Area: return "Area";
+    case CellMeasure::MinAngle:
+      return "MinAngle";
+    case CellMeasure::MaxAngle:
+      return "MaxAngle";
+    case CellMeasure::AspectRatio:
+      return "AspectRatio";
+    case CellMeasure::Area:
+      return "Area";
   }
   return "";
 }

@@ -3,8 +3,9 @@
 /// The engine's meshes and point sets as VTK data sets (the adapter at the edge of the engine: VTK never
 /// appears in core/).
 
-#include <span>
 #include <vtkSmartPointer.h>
+
+#include <span>
 
 #include "geometry/Point.h"
 #include "mesh/Mesh.h"

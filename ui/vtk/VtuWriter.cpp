@@ -3,13 +3,13 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <vtkNew.h>
 
 #include "util/Errors.h"
 #include "vtk/MeshToVtk.h"
