@@ -8,7 +8,8 @@ find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_package(CGAL REQUIRED)
 
 # Shared test helpers: point generators, the shared data locator, oracles.
-add_library(harley_test_support STATIC support/TestData.cpp support/Generators.cpp support/MeshChecks.cpp)
+add_library(harley_test_support STATIC support/TestData.cpp support/Generators.cpp support/MeshChecks.cpp
+  support/Shapes.cpp)
 target_include_directories(harley_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_test_support PUBLIC harley_core GTest::gtest)
 target_compile_definitions(harley_test_support PUBLIC
