@@ -4,6 +4,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(harley_core STATIC
   geometry/Predicates.cpp
   geometry/CurveSpline.cpp
+  geometry/CurveCorners.cpp
   mesh/Mesh.cpp
   mesh/MeshValidity.cpp
   mesh/GridConversion.cpp

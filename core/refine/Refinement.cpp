@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "geometry/CurveCorners.h"
 #include "geometry/CurveSpline.h"
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
@@ -15,6 +16,18 @@
 #include "util/Errors.h"
 
 namespace harley {
+
+const char* curveBoundaryName(CurveBoundary mode) {
+  switch (mode) {
+    case CurveBoundary::Auto:
+      return "auto";
+    case CurveBoundary::Straight:
+      return "straight";
+    case CurveBoundary::Smooth:
+      return "smooth";
+  }
+  return "auto";
+}
 
 double refinementValue(RefinementMeasure measure, const Point2& a, const Point2& b, const Point2& c) {
   return measure == RefinementMeasure::AspectRatio ? aspectRatio(a, b, c) : minAngleDegrees(a, b, c);
@@ -28,14 +41,62 @@ constexpr double kSharpCorner = 60.0;  // degrees: corners below this get concen
 // memory; so it stops here and says why.
 constexpr std::size_t kImplicitCellLimit = 10'000'000;
 
+// A spline piece is split on the spline only while the sub-piece spans at least this much of the piece's
+// parameter; below it the split point goes on the chord. So each input segment gets at most about 2^7
+// spline points: after them the boundary is a fixed polygon, which refinement with concentric shells and
+// the sharp-corner rule finishes on, whatever the curve's shape (a spline through a jagged run could
+// otherwise keep making new small angles for ever). At that depth the spline is within rounding of its
+// chords on any curve smooth enough to be splined.
+constexpr double kSmallestSplineSpan = 1.0 / 128.0;
+
 // What refinement knows of a vertex on a boundary curve.
 struct BoundaryVertex {
   std::uint32_t curve = kNoId;  // kNoId: not on a curve
   std::uint32_t piece = 0;      // the spline piece (input segment) it lies on
   double t = 0.0;               // its parameter on that piece; 0 for the input vertices
   VertexId next = kNoId;        // the next vertex along the curve (domain on the left)
-  double cornerAngle = 180.0;   // for input vertices: the domain's angle there, in degrees
+  VertexId previous = kNoId;    // and the one before
+  double cornerAngle = 180.0;   // the domain's angle there now, in degrees
   bool input = false;
+};
+
+// The domain's angle at v between its curve neighbours u (before) and w (after), in degrees in (0, 360]:
+// from the outgoing direction counter-clockwise to the incoming one, the domain lying on the left.
+double domainAngle(const Point2& u, const Point2& v, const Point2& w) {
+  double angle = std::atan2(u.y - v.y, u.x - v.x) - std::atan2(w.y - v.y, w.x - v.x);
+  while (angle <= 0) angle += 2 * std::numbers::pi;
+  while (angle > 2 * std::numbers::pi) angle -= 2 * std::numbers::pi;
+  return angle * 180.0 / std::numbers::pi;
+}
+
+// Refinement's curve bookkeeping, kept by the insertion mechanism's observer: every new vertex gets its
+// entry before the mesh is split for it, and a vertex put on a boundary segment is linked into its curve
+// between the segment's ends. The refiner reads and writes entries by vertex id only, never through a
+// reference held across an insertion (the array grows then).
+class CurveBookkeeping final : public InsertionObserver {
+ public:
+  std::vector<BoundaryVertex> vertices;
+
+  void onInsertInTriangle(VertexId v, TriangleId, const std::array<VertexId, 3>&) override { grow(v); }
+  void onInsertOnEdge(VertexId v, TriangleId, int, VertexId a, VertexId b, bool constrained) override {
+    grow(v);
+    if (!constrained) return;
+    if (vertices[a].next != b) std::swap(a, b);  // a precedes b along the curve
+    if (vertices[a].next != b) return;
+    BoundaryVertex& m = vertices[v];
+    m.curve = vertices[a].curve;
+    m.piece = vertices[a].piece;
+    m.t = vertices[a].t;  // the refiner sets the parameter it chose
+    m.previous = a;
+    m.next = b;
+    vertices[a].next = v;
+    vertices[b].previous = v;
+  }
+
+ private:
+  void grow(VertexId v) {
+    if (vertices.size() <= v) vertices.resize(std::size_t(v) + 1);
+  }
 };
 
 Point2 circumcentre(const Point2& a, const Point2& b, const Point2& c) {
@@ -50,7 +111,9 @@ double distance(const Point2& p, const Point2& q) { return std::hypot(q.x - p.x,
 class Refiner {
  public:
   Refiner(Domain& domain, const RefinementOptions& options)
-      : domain_(domain), mesh_(domain.mesh), options_(options), inserter_(domain.mesh, options.criterion) {}
+      : domain_(domain), mesh_(domain.mesh), options_(options), inserter_(domain.mesh, options.criterion) {
+    inserter_.setObserver(&curves_);
+  }
 
   RefinementReport run();
 
@@ -94,6 +157,7 @@ class Refiner {
     return !mesh_.isCell(e.triangle) || mesh_.triangle(e.triangle).v != e.v;
   }
   bool hopeless(TriangleId t) const;
+  bool acrossSharpCorner(VertexId p, VertexId q) const;
   Point2 steinerPoint(TriangleId t) const;
 
   struct WalkResult {
@@ -116,7 +180,8 @@ class Refiner {
   const RefinementOptions& options_;
   Inserter inserter_;
   std::vector<CurveSpline> splines_;
-  std::vector<BoundaryVertex> boundary_;
+  std::vector<std::vector<bool>> splinePiece_;  // per curve and piece: split on the spline (else the chord)
+  CurveBookkeeping curves_;
   BadCellQueue heap_;
   mutable std::vector<TriangleId> stack_, seen_;  // scratch for encroachedSegment, kept to spare allocations
   double threshold_ = 0.0;
@@ -127,28 +192,35 @@ class Refiner {
 };
 
 void Refiner::setUpCurves() {
-  boundary_.assign(mesh_.vertexCount(), {});
+  std::vector<BoundaryVertex>& boundary = curves_.vertices;
+  boundary.assign(mesh_.vertexCount(), {});
   for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
     const std::vector<VertexId>& c = domain_.curves[k].vertices;
+    const std::size_t n = c.size();
     std::vector<Point2> points;
     for (VertexId v : c) points.push_back(mesh_.point(v));
     splines_.emplace_back(points);
-    for (std::uint32_t p = 0; p < c.size(); ++p) {
-      BoundaryVertex& b = boundary_[c[p]];
+
+    // Which pieces take spline points: none on a straight curve, all on a smooth one, and on an automatic
+    // one those whose two ends are both smooth points of the curve.
+    CurveBoundary mode = k < options_.curveBoundary.size() ? options_.curveBoundary[k] : CurveBoundary::Auto;
+    if (options_.straightBoundary) mode = CurveBoundary::Straight;
+    std::vector<bool> spline(n, mode == CurveBoundary::Smooth);
+    if (mode == CurveBoundary::Auto) {
+      const std::vector<bool> corner = findCorners(points, options_.cornerAngle);
+      for (std::size_t p = 0; p < n; ++p) spline[p] = !corner[p] && !corner[(p + 1) % n];
+    }
+    splinePiece_.push_back(std::move(spline));
+
+    for (std::uint32_t p = 0; p < n; ++p) {
+      BoundaryVertex& b = boundary[c[p]];
       b.curve = k;
       b.piece = p;
       b.t = 0.0;
-      b.next = c[(p + 1) % c.size()];
+      b.next = c[(p + 1) % n];
+      b.previous = c[(p + n - 1) % n];
       b.input = true;
-      // The domain lies on the left of the curve: its angle at p runs from the outgoing direction
-      // counter-clockwise to the incoming one.
-      const Point2& v = mesh_.point(c[p]);
-      const Point2& w = mesh_.point(c[(p + 1) % c.size()]);
-      const Point2& u = mesh_.point(c[(p + c.size() - 1) % c.size()]);
-      double angle = std::atan2(u.y - v.y, u.x - v.x) - std::atan2(w.y - v.y, w.x - v.x);
-      while (angle <= 0) angle += 2 * std::numbers::pi;
-      while (angle > 2 * std::numbers::pi) angle -= 2 * std::numbers::pi;
-      b.cornerAngle = angle * 180.0 / std::numbers::pi;
+      b.cornerAngle = domainAngle(points[(p + n - 1) % n], points[p], points[(p + 1) % n]);
     }
   }
 }
@@ -157,8 +229,31 @@ void Refiner::pushStar(VertexId v) {
   forEachTriangleAround(mesh_, v, [this](TriangleId t, int) { push(t); });
 }
 
-// Cells refinement must leave alone: those whose smallest angle sits in a boundary corner sharper than the
-// target (no Steiner point can open such an angle), and those too small to split in double precision.
+// True when p and q are split points on the two segments that meet at a sharp input corner, equally far
+// from it: the edge p-q then cuts across that corner, and a cell with it as its shortest side has an angle no
+// Steiner point can open (inserting one only splits the two segments again, nearer the corner, for ever).
+// Shewchuk's rule for small input angles, which Triangle also applies.
+bool Refiner::acrossSharpCorner(VertexId p, VertexId q) const {
+  const BoundaryVertex &bp = curves_.vertices[p], &bq = curves_.vertices[q];
+  if (bp.curve == kNoId || bp.curve != bq.curve || bp.input || bq.input || bp.piece == bq.piece) return false;
+  const std::vector<VertexId>& c = domain_.curves[bp.curve].vertices;
+  const std::size_t n = c.size();
+  const auto sharpApex = [&](std::uint32_t before, std::uint32_t after) {
+    if ((before + 1) % n != after) return false;  // the pieces must meet, at the input vertex `after`
+    const VertexId apex = c[after];
+    if (!(curves_.vertices[apex].cornerAngle < kSharpCorner)) return false;
+    // On concentric shells round the apex, as the shell splits put them: then p-q is a rung across the
+    // corner. A skinny cell with a shortest edge that is not a rung can still be improved.
+    const double dp = distance(mesh_.point(p), mesh_.point(apex)),
+                 dq = distance(mesh_.point(q), mesh_.point(apex));
+    return dp < 1.001 * dq && dq < 1.001 * dp;
+  };
+  return sharpApex(bp.piece, bq.piece) || sharpApex(bq.piece, bp.piece);
+}
+
+// Cells refinement must leave alone: those whose smallest angle sits in a boundary corner (of the input, or
+// made by spline points) sharper than the target, or faces one across it (no Steiner point can open such an
+// angle), and those too small to split in double precision.
 bool Refiner::hopeless(TriangleId t) const {
   const Triangle& T = mesh_.triangle(t);
   double shortest = std::numeric_limits<double>::infinity();  // squared
@@ -172,8 +267,9 @@ bool Refiner::hopeless(TriangleId t) const {
     }
   }
   if (shortest < floorLength_ * floorLength_) return true;
-  const BoundaryVertex& b = boundary_[T.v[apex]];
-  return b.input && b.cornerAngle < kSharpCorner;
+  const BoundaryVertex& b = curves_.vertices[T.v[apex]];
+  if (b.curve != kNoId && b.cornerAngle < kSharpCorner) return true;
+  return acrossSharpCorner(T.v[next3(apex)], T.v[prev3(apex)]);
 }
 
 // The circumcentre, or for minimum-angle refinement the off-centre (Üngör) when it is nearer: the point on
@@ -279,41 +375,41 @@ bool Refiner::encroachedSegment(const Location& where, const Point2& p, Triangle
 }
 
 // Splits the boundary segment opposite corner i of t: at its middle, or near a sharp corner at a power of
-// two from it (concentric shells, so that splits there do not cascade); on the curve's spline when allowed
-// and it does not fold the two triangles beside it, else on the straight segment.
+// two from it (concentric shells, so that splits there do not cascade); on the curve's spline where the
+// piece is splined and the point does not fold the two triangles beside it, else on the straight segment.
 bool Refiner::splitSegment(TriangleId t, int i) {
   const Triangle T = mesh_.triangle(t);
   VertexId a = T.v[next3(i)], b = T.v[prev3(i)];
-  if (boundary_[a].next != b) std::swap(a, b);  // a precedes b along the curve
-  if (boundary_[a].next != b) return false;
-  const BoundaryVertex& ba = boundary_[a];
-  const BoundaryVertex& bb = boundary_[b];
+  if (curves_.vertices[a].next != b) std::swap(a, b);  // a precedes b along the curve
+  if (curves_.vertices[a].next != b) return false;
+  // Copies: the bookkeeping array grows when the split point is inserted.
+  const BoundaryVertex ba = curves_.vertices[a];
+  const BoundaryVertex bb = curves_.vertices[b];
   const Point2 pa = mesh_.point(a), pb = mesh_.point(b);
   const double length = distance(pa, pb);
   if (length < 2.0 * floorLength_) return false;
 
   // Fraction of the chord from a at which to split.
   double s = 0.5;
-  const bool sharpA = ba.input && ba.cornerAngle < kSharpCorner,
-             sharpB = bb.input && bb.cornerAngle < kSharpCorner;
+  const bool sharpA = ba.cornerAngle < kSharpCorner, sharpB = bb.cornerAngle < kSharpCorner;
   if (sharpA != sharpB) {
     const double d = std::exp2(std::round(std::log2(0.5 * length)));
     s = std::clamp(d / length, 1.0 / 3.0, 2.0 / 3.0);
     if (sharpB) s = 1.0 - s;
   }
-  const Triangle& U = mesh_.triangle(T.n[i]);
-  const VertexId x = T.v[i], y = U.v[U.neighbourIndex(t)];
+  const Triangle U = mesh_.triangle(T.n[i]);
+  // The quadrilateral x, p, y, q round the segment p-q (t = x, p, q counter-clockwise; y beyond the segment).
+  const Point2 px = mesh_.point(T.v[i]), py = mesh_.point(U.v[U.neighbourIndex(t)]);
+  const Point2 pp = mesh_.point(T.v[next3(i)]), pq = mesh_.point(T.v[prev3(i)]);
   const auto unfolded = [&](const Point2& m) {
-    const Point2 &px = mesh_.point(x), &py = mesh_.point(y), &p = mesh_.point(T.v[next3(i)]),
-                 &q = mesh_.point(T.v[prev3(i)]);
-    return orient2d(px, p, m) > 0 && orient2d(px, m, q) > 0 && orient2d(py, q, m) > 0 &&
-           orient2d(py, m, p) > 0;
+    return orient2d(px, pp, m) > 0 && orient2d(px, m, pq) > 0 && orient2d(py, pq, m) > 0 &&
+           orient2d(py, m, pp) > 0;
   };
   const double t0 = ba.t, t1 = bb.piece == ba.piece && !bb.input ? bb.t : 1.0;
   double tm = t0 + s * (t1 - t0);
   Point2 m{pa.x + s * (pb.x - pa.x), pa.y + s * (pb.y - pa.y)};
   bool onSpline = false;
-  if (!options_.straightBoundary) {
+  if (splinePiece_[ba.curve][ba.piece] && t1 - t0 >= kSmallestSplineSpan) {
     const CurveSpline& spline = splines_[ba.curve];
     const double ts = s == 0.5 ? spline.splitParameter(ba.piece, t0, t1) : tm;
     const Point2 ms = spline.pointOn(ba.piece, ts);
@@ -327,9 +423,14 @@ bool Refiner::splitSegment(TriangleId t, int i) {
 
   const Inserter::Result r = inserter_.insertAt(m, {Location::Kind::OnEdge, t, i});
   const VertexId v = r.vertex;
-  boundary_.resize(mesh_.vertexCount());
-  boundary_[v] = {ba.curve, ba.piece, tm, b, 180.0, false};
-  boundary_[a].next = v;
+  std::vector<BoundaryVertex>& boundary = curves_.vertices;  // taken after the insertion grew it
+  boundary[v].t = tm;
+  if (onSpline) {
+    // An off-chord point changes the domain's angles at both ends of the segment, and makes one of its own.
+    boundary[v].cornerAngle = domainAngle(pa, m, pb);
+    boundary[a].cornerAngle = domainAngle(mesh_.point(ba.previous), pa, m);
+    boundary[b].cornerAngle = domainAngle(m, pb, mesh_.point(bb.next));
+  }
   // An off-line split point may leave its edges short of the criterion: let them swap.
   std::vector<std::pair<TriangleId, int>> star;
   forEachTriangleAround(mesh_, v, [&star](TriangleId t, int) {
@@ -392,7 +493,7 @@ RefinementReport Refiner::run() {
     // Growing the arrays as the mesh grows would copy them over and over; the limit says how big they get.
     const std::size_t extra = options_.maxCells - cells_;
     mesh_.reserve(mesh_.vertexCount() + extra / 2 + 16, mesh_.triangleSlotCount() + extra + 16);
-    boundary_.reserve(mesh_.vertexCount() + extra / 2 + 16);
+    curves_.vertices.reserve(mesh_.vertexCount() + extra / 2 + 16);
   }
   for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t) push(t);
   const std::size_t span = options_.maxCells > cells_ ? options_.maxCells - cells_ : cells_;
@@ -452,8 +553,7 @@ RefinementReport Refiner::run() {
         heap_.push(e);
         break;
       }
-      const Inserter::Result r = inserter_.insertAt(p, w.location);
-      boundary_.resize(mesh_.vertexCount());  // the new vertex is on no curve
+      const Inserter::Result r = inserter_.insertAt(p, w.location);  // the observer books it on no curve
       pushStar(r.vertex);
       cells_ += 2;
       ++report_.circumcentres;
@@ -480,7 +580,7 @@ RefinementReport Refiner::run() {
     VertexId v = first;
     do {
       c.push_back(v);
-      v = boundary_[v].next;
+      v = curves_.vertices[v].next;
     } while (v != first && v != kNoId);
   }
   return report_;

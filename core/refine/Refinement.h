@@ -3,9 +3,10 @@
 /// Steiner refinement (manual 2.1.4, Case 3): the worst cell by the refinement measure is taken from a
 /// priority queue and its circumcentre inserted, with swapping by the chosen criterion, until the worst
 /// cell meets the target or the cell count reaches its maximum. A circumcentre outside the domain, or
-/// encroaching on a boundary segment (inside its diametral circle), splits that segment instead; the split
-/// point lies on the curve's monotone cubic spline (manual 2.1.5) unless that would fold the mesh or
-/// straight boundaries were asked for.
+/// encroaching on a boundary segment (inside its diametral circle), splits that segment instead. Where the
+/// curve is smooth the split point lies on the curve's monotone cubic spline (manual 2.1.5); at corners
+/// (see CurveCorners.h), between corners, on curves asked to stay straight, and where the spline would fold
+/// the mesh, it lies on the polygon's segment.
 
 #include <cstddef>
 #include <functional>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "domain/DomainTriangulation.h"
+#include "geometry/CurveCorners.h"
 #include "triangulate/SwapCriterion.h"
 #include "util/Progress.h"
 
@@ -32,6 +34,16 @@ struct RefinementPass {
   bool final = false;
 };
 
+/// How a boundary curve's new points are placed when refinement splits its segments.
+enum class CurveBoundary {
+  Auto,      ///< on the spline along smooth runs; on the segment at and between corners (the default)
+  Straight,  ///< always on the polygon's segment: the curve keeps its polygon exactly
+  Smooth,    ///< on the spline through every point, corners or not (for a coarse but smooth curve)
+};
+
+/// "auto", "straight", "smooth".
+const char* curveBoundaryName(CurveBoundary mode);
+
 struct RefinementOptions {
   RefinementMeasure measure = RefinementMeasure::AspectRatio;
   /// Aspect ratio: refine cells above it (0 = refine by cell count only). Minimum angle: refine cells
@@ -40,8 +52,12 @@ struct RefinementOptions {
   /// Stop before the cell count would pass this (0 = no limit; then a target is required).
   std::size_t maxCells = 0;
   SwapCriterion criterion = SwapCriterion::MaxMin;
-  /// Keep new boundary points on the polygon's segments instead of the curve's spline.
+  /// Keep new boundary points on the polygon's segments on every curve (overrides curveBoundary).
   bool straightBoundary = false;
+  /// Per curve, in the domain's curve order; curves beyond the end of the list are Auto.
+  std::vector<CurveBoundary> curveBoundary;
+  /// A curve point where the boundary turns by more than this many degrees is a corner (for Auto curves).
+  double cornerAngle = kDefaultCornerAngle;
   ProgressObserver* observer = nullptr;
   /// Called for each pass line, on the working thread (the CLI prints it, the studio tabulates it).
   std::function<void(const RefinementPass&)> onPass;

@@ -210,6 +210,14 @@ Inserter::Result Inserter::insertAt(const Point2& p, const Location& where) {
   }
   const VertexId q = mesh_.addVertex(p);
   suspects_.clear();
+  if (observer_) {
+    const Triangle& T = mesh_.triangle(where.triangle);
+    if (where.kind == Location::Kind::OnEdge)
+      observer_->onInsertOnEdge(q, where.triangle, where.index, T.v[next3(where.index)],
+                                T.v[prev3(where.index)], mesh_.isConstrained(where.triangle, where.index));
+    else
+      observer_->onInsertInTriangle(q, where.triangle, T.v);
+  }
   if (where.kind == Location::Kind::OnEdge) {
     splitEdge(where.triangle, where.index, q);
   } else {
@@ -322,8 +330,10 @@ void Inserter::restore() {
     if (mesh_.isConstrained(t, i) || !Policy::swap(mesh_, t, i)) continue;
     const TriangleId u = mesh_.triangle(t).n[i];
     const int j = mesh_.triangle(u).neighbourIndex(t);
+    const Quad q = observer_ ? quadAt(mesh_, t, i) : Quad{};
     mesh_.flip(t, i);
     ++swaps_;
+    if (observer_) observer_->onFlip(t, u, q.b, q.c, q.a, q.d);
     // After the flip t = (a, b, d) and u = (d, c, a): the edges b-d (t, i) and d-c (u, j-1) face a.
     suspects_.push_back({t, i});
     suspects_.push_back({u, prev3(j)});

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mesh/Mesh.h"
+#include "triangulate/InsertionObserver.h"
 #include "triangulate/SwapCriterion.h"
 
 namespace harley {
@@ -58,6 +59,10 @@ class Inserter {
   /// from one point's insertion (segment recovery, optimising a whole mesh). Constrained edges never swap.
   void optimiseEdges(std::vector<std::pair<TriangleId, int>> edges);
 
+  /// Tells `observer` (or no one, for nullptr) of every vertex inserted and every edge flipped from now on.
+  /// The observer must outlive its registration.
+  void setObserver(InsertionObserver* observer) { observer_ = observer; }
+
   /// Number of swaps performed so far (for tests and benchmarks).
   std::uint64_t swapCount() const { return swaps_; }
 
@@ -75,6 +80,7 @@ class Inserter {
 
   Mesh& mesh_;
   SwapCriterion criterion_;
+  InsertionObserver* observer_ = nullptr;
   std::vector<std::pair<TriangleId, int>> suspects_;  // edges to examine, as (triangle, corner opposite)
   std::uint32_t rng_ = 0x9E3779B9u;
   std::uint64_t swaps_ = 0;

@@ -1,0 +1,40 @@
+#pragma once
+/// \file InsertionObserver.h
+/// The change hook of the one insertion mechanism (Inserter): whoever keeps data per vertex or per edge
+/// (refinement's curve bookkeeping, a flow solution, an undo journal, an incremental view) is told of every
+/// new vertex before the mesh is split for it, and of every edge flip after it is made. So side arrays grow
+/// with the mesh without anyone resizing them by hand, and no one holds a reference into a container
+/// across an insertion.
+
+#include <array>
+
+#include "mesh/Mesh.h"
+
+namespace harley {
+
+class InsertionObserver {
+ public:
+  virtual ~InsertionObserver() = default;
+
+  /// Vertex v (already in the mesh's point array, not yet in any triangle) is about to split triangle t,
+  /// whose corners are `corners` (counter-clockwise): a real triangle, or the ghost of the hull edge v lies
+  /// beyond (then one corner is kInfiniteVertex).
+  virtual void onInsertInTriangle(VertexId v, TriangleId t, const std::array<VertexId, 3>& corners) {
+    (void)v, (void)t, (void)corners;
+  }
+
+  /// Vertex v is about to split the edge from a to b, the edge opposite corner i of real triangle t (a and
+  /// b are t's corners next3(i) and prev3(i)). `constrained` says whether that edge is a boundary segment.
+  virtual void onInsertOnEdge(VertexId v, TriangleId t, int i, VertexId a, VertexId b, bool constrained) {
+    (void)v, (void)t, (void)i, (void)a, (void)b, (void)constrained;
+  }
+
+  /// The diagonal from `from0` to `from1` of a quadrilateral was replaced by the one from `to0` to `to1`;
+  /// t and u are the two triangles, as the mesh now holds them.
+  virtual void onFlip(TriangleId t, TriangleId u, VertexId from0, VertexId from1, VertexId to0,
+                      VertexId to1) {
+    (void)t, (void)u, (void)from0, (void)from1, (void)to0, (void)to1;
+  }
+};
+
+}  // namespace harley
