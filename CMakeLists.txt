@@ -21,7 +21,28 @@ option(HARLEY_BUILD_TESTS "Build the test suite (GoogleTest; CGAL as oracle)" ON
 option(HARLEY_BUILD_BENCH "Build the benchmarks under tests/bench (needs CGAL)" ON)
 option(HARLEY_BUILD_STUDIO "Build harley-studio, the Qt6 + VTK application (and .vtu output)" ON)
 
+option(HARLEY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (-O1 -g; .ci/sanitize)" OFF)
+option(HARLEY_FUZZ "Build the libFuzzer targets under tests/fuzz (needs clang; .ci/fuzz)" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+if(HARLEY_SANITIZE)
+  # Any report is fatal (no recovery), so a test that triggers one fails.
+  set(HARLEY_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${HARLEY_SANITIZE_FLAGS} -O1 -g)
+  add_link_options(${HARLEY_SANITIZE_FLAGS})
+endif()
+if(HARLEY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HARLEY_FUZZ needs clang (libFuzzer): configure with CC=clang-14 CXX=clang++-14")
+  endif()
+  # Everything is instrumented for coverage and checked by ASan + UBSan; each fuzz target adds
+  # -fsanitize=fuzzer at link time (tests/fuzz/CMakeLists.txt).
+  set(HARLEY_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+  add_compile_options(${HARLEY_FUZZ_FLAGS} -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(core)
 if(HARLEY_BUILD_STUDIO)
@@ -32,4 +53,7 @@ add_subdirectory(app)
 if(HARLEY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HARLEY_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
