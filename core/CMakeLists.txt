@@ -3,6 +3,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(harley_core STATIC
   geometry/Predicates.cpp
+  geometry/AnglePredicates.cpp
   geometry/CurveSpline.cpp
   geometry/CurveCorners.cpp
   mesh/Mesh.cpp

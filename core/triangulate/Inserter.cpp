@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "geometry/AnglePredicates.h"
 #include "geometry/Predicates.h"
 
 namespace harley {
@@ -32,44 +33,6 @@ inline int ghostRule(const Mesh& m, const Quad& q) {
   return -1;
 }
 
-// The largest angle of a triangle, computed as atan2(|cross|, dot) at the corner opposite the longest side:
-// accurate near 0 and near 180 degrees, where an arccos of a cosine is not.
-double maxAngle(const Point2& p0, const Point2& p1, const Point2& p2) {
-  const double l0 = (p1.x - p2.x) * (p1.x - p2.x) + (p1.y - p2.y) * (p1.y - p2.y);
-  const double l1 = (p2.x - p0.x) * (p2.x - p0.x) + (p2.y - p0.y) * (p2.y - p0.y);
-  const double l2 = (p0.x - p1.x) * (p0.x - p1.x) + (p0.y - p1.y) * (p0.y - p1.y);
-  const Point2 *apex, *u, *w;
-  if (l0 >= l1 && l0 >= l2) {
-    apex = &p0;
-    u = &p1;
-    w = &p2;
-  } else if (l1 >= l2) {
-    apex = &p1;
-    u = &p2;
-    w = &p0;
-  } else {
-    apex = &p2;
-    u = &p0;
-    w = &p1;
-  }
-  const double ux = u->x - apex->x, uy = u->y - apex->y, wx = w->x - apex->x, wy = w->y - apex->y;
-  return std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy);
-}
-
-// The same for a triangle given by vertex ids, evaluated in one canonical rotation (smallest id first) so
-// that a triangle always gets the very same rounded value whichever side asks. That makes every swap
-// decision a strict comparison of fixed numbers per triangle, which is what guarantees termination (the
-// sorted list of maximum angles decreases lexicographically) despite rounding.
-double maxAngle(const Mesh& m, VertexId x, VertexId y, VertexId z) {
-  if (y < x && y < z) return maxAngle(m.point(y), m.point(z), m.point(x));
-  if (z < x && z < y) return maxAngle(m.point(z), m.point(x), m.point(y));
-  return maxAngle(m.point(x), m.point(y), m.point(z));
-}
-
-// A swap must lower the larger maximum angle by more than this (radians, relative to pi) to be made, so
-// that rounding in the angles can never make two configurations swap back and forth.
-constexpr double kMinMaxTolerance = 1e-12;
-
 struct MaxMinPolicy {
   static constexpr bool kBackwardPropagation = false;
   static bool swap(const Mesh& m, TriangleId t, int i) {
@@ -86,12 +49,14 @@ struct MinMaxPolicy {
     const Quad q = quadAt(m, t, i);
     const int g = ghostRule(m, q);
     if (g >= 0) return g;
-    const Point2 &a = m.point(q.a), &b = m.point(q.b), &c = m.point(q.c), &d = m.point(q.d);
-    // Only a strictly convex quadrilateral can take the other diagonal.
-    if (orient2d(a, b, d) <= 0 || orient2d(a, d, c) <= 0) return false;
-    const double before = std::max(maxAngle(m, q.a, q.b, q.c), maxAngle(m, q.d, q.c, q.b));
-    const double after = std::max(maxAngle(m, q.a, q.b, q.d), maxAngle(m, q.a, q.d, q.c));
-    return after < before - kMinMaxTolerance * before;
+    // Exact and strict (AnglePredicates.h): swap a strictly convex quadrilateral's diagonal iff that strictly
+    // lowers the larger of the two largest angles. Why this terminates: every decision is the true
+    // comparison of the true angles, a function of the geometry alone (not of rounding, of which triangle
+    // asks, or of vertex order), so a swap replaces two triangles whose larger maximum angle is M by two
+    // whose maximum angles are both below M. The list of all maximum angles sorted in decreasing order
+    // therefore decreases strictly in lexicographic order at every swap, no triangulation can come back, and
+    // there are finitely many. Ties never swap.
+    return minMaxSwapImproves(m.point(q.a), m.point(q.b), m.point(q.c), m.point(q.d));
   }
 };
 
