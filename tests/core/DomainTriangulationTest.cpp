@@ -110,12 +110,18 @@ void check(const Case& c, SwapCriterion criterion) {
   for (std::size_t k = 0; k + 1 < c.curves.size(); ++k) expected -= std::abs(signedArea(c.curves[k]));
   EXPECT_NEAR(area, expected, 1e-11 * std::abs(signedArea(outer)));
 
-  // The criterion on every free edge between cells.
-  for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
-    if (!m.isCell(t)) continue;
-    for (int i = 0; i < 3; ++i) {
-      if (m.isConstrained(t, i) || !m.isCell(m.triangle(t).n[i])) continue;
-      EXPECT_FALSE(Inserter::shouldSwap(m, criterion, t, i)) << "free edge " << i << " of cell " << t;
+  // The criterion on every free edge between cells: the exact incircle test for MaxMin, the rational
+  // MinMax oracle (not the mechanism's own rule) for MinMax.
+  if (criterion == SwapCriterion::MinMax) {
+    std::string first;
+    EXPECT_EQ(test::countMinMaxViolationsExact(m, &first), 0u) << first;
+  } else {
+    for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
+      if (!m.isCell(t)) continue;
+      for (int i = 0; i < 3; ++i) {
+        if (m.isConstrained(t, i) || !m.isCell(m.triangle(t).n[i])) continue;
+        EXPECT_FALSE(Inserter::shouldSwap(m, criterion, t, i)) << "free edge " << i << " of cell " << t;
+      }
     }
   }
 

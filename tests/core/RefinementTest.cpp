@@ -40,13 +40,19 @@ Domain makeDomain(const std::vector<Curve>& curves, SwapCriterion criterion = Sw
 void checkStructure(const Domain& d, SwapCriterion criterion = SwapCriterion::MaxMin) {
   std::string why;
   ASSERT_TRUE(d.mesh.isValid(&why)) << why;
-  // The criterion on every free edge between two cells: constrained Delaunay for MaxMin, locally MinMax
-  // optimal for MinMax.
-  for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t)
-    for (int i = 0; i < 3; ++i)
-      if (d.mesh.isCell(t) && !d.mesh.isConstrained(t, i) && d.mesh.isCell(d.mesh.triangle(t).n[i])) {
-        ASSERT_FALSE(Inserter::shouldSwap(d.mesh, criterion, t, i)) << "free edge " << i << " of cell " << t;
-      }
+  // The criterion on every free edge between two cells: constrained Delaunay for MaxMin (the exact incircle
+  // test), locally MinMax optimal for MinMax (decided by the rational oracle, not by the mechanism's rule).
+  if (criterion == SwapCriterion::MinMax) {
+    std::string first;
+    ASSERT_EQ(test::countMinMaxViolationsExact(d.mesh, &first), 0u) << first;
+  } else {
+    for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t)
+      for (int i = 0; i < 3; ++i)
+        if (d.mesh.isCell(t) && !d.mesh.isConstrained(t, i) && d.mesh.isCell(d.mesh.triangle(t).n[i])) {
+          ASSERT_FALSE(Inserter::shouldSwap(d.mesh, criterion, t, i))
+              << "free edge " << i << " of cell " << t;
+        }
+  }
   for (const DomainCurve& c : d.curves)
     for (std::size_t p = 0; p < c.vertices.size(); ++p) {
       const EdgeRef e = findEdge(d.mesh, c.vertices[p], c.vertices[(p + 1) % c.vertices.size()]);
@@ -165,8 +171,13 @@ TEST(Refinement, MinMaxRefinementKeepsFreeEdgesLocallyOptimal) {
   RefinementOptions o;
   o.criterion = SwapCriterion::MinMax;
   o.maxCells = 2000;
-  refineDomain(d, o);
+  const std::size_t cellsBefore = d.mesh.cellCount();
+  const RefinementReport r = refineDomain(d, o);
   checkStructure(d, SwapCriterion::MinMax);
+  // It must have refined: a mesh left as it was would pass the check above trivially.
+  EXPECT_GT(r.circumcentres, 0u);
+  EXPECT_GT(d.mesh.cellCount(), cellsBefore + 1000);
+  EXPECT_LE(d.mesh.cellCount(), o.maxCells);
 }
 
 TEST(Refinement, ImpossibleRequestsAreRefused) {
