@@ -28,6 +28,11 @@ add_subdirectory(cli)
 if(HARLEY_BUILD_STUDIO)
   add_subdirectory(ui)
 endif()
+# The fuzz targets' seed corpus and regression inputs, replayed (label fuzz). With HARLEY_FUZZ the
+# top-level CMakeLists.txt adds the directory itself, for the libFuzzer executables.
+if(NOT HARLEY_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(HARLEY_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
