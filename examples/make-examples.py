@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the bundled Case 2 and Case 3 inputs from the public NLR 7301 geometry (../shared/data/nlr7301,
+"""Writes the bundled Case 2 and Case 3 inputs from the public NLR 7301 geometry (tests/data/nlr7301,
 MIT licence, mranneberg/viiflow-examples). Run from the repository root: python3 examples/make-examples.py
 
 case2.input: the NLR 7301 main element in a far-field circle, with interior points in layers that grow
@@ -12,7 +12,7 @@ import math
 import os
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DATA = os.path.join(ROOT, "..", "shared", "data", "nlr7301")
+DATA = os.path.join(ROOT, "tests", "data", "nlr7301")
 
 
 def read_airfoil(name):

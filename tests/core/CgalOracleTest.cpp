@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <iterator>
 #include <set>
 #include <sstream>
@@ -131,37 +132,47 @@ enum class Uniqueness {
   Cocircular,  ///< ties exist: compare only what is unique, and require the differences to be ties
 };
 
+/// One input. The points are made by `points()` in the test body, not when the case is registered: the
+/// cases are registered during static initialisation, which CTest's test discovery runs too, so a missing
+/// data file there would abort discovery instead of failing one test with a message.
 struct Case {
   std::string name;
-  std::vector<Point2> points;
+  std::function<std::vector<Point2>()> points;
   Uniqueness uniqueness;
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (" << c.points.size() << " points)"; }
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::vector<Case> cases() {
   std::vector<Case> c;
-  c.push_back({"uniform_10", test::uniformPoints(10, 101), Uniqueness::General});
-  c.push_back({"uniform_100", test::uniformPoints(100, 202), Uniqueness::General});
-  c.push_back({"uniform_10000", test::uniformPoints(10000, 303), Uniqueness::General});
-  c.push_back({"uniform_100000", test::uniformPoints(100000, 404), Uniqueness::General});
-  c.push_back({"uniform_wide_10000", test::uniformPoints(10000, 505, -1e6, 1e6), Uniqueness::General});
-  c.push_back({"clusters_20000", test::gaussianClusters(20000, 50, 0.01, 606), Uniqueness::General});
-  c.push_back({"clusters_tight_5000", test::gaussianClusters(5000, 5, 1e-6, 707), Uniqueness::General});
-  c.push_back({"offset_1e9_3000", test::offsetPoints(3000, 1e9, 808), Uniqueness::General});
+  c.push_back({"uniform_10", [] { return test::uniformPoints(10, 101); }, Uniqueness::General});
+  c.push_back({"uniform_100", [] { return test::uniformPoints(100, 202); }, Uniqueness::General});
+  c.push_back({"uniform_10000", [] { return test::uniformPoints(10000, 303); }, Uniqueness::General});
+  c.push_back({"uniform_100000", [] { return test::uniformPoints(100000, 404); }, Uniqueness::General});
+  c.push_back(
+      {"uniform_wide_10000", [] { return test::uniformPoints(10000, 505, -1e6, 1e6); }, Uniqueness::General});
+  c.push_back(
+      {"clusters_20000", [] { return test::gaussianClusters(20000, 50, 0.01, 606); }, Uniqueness::General});
+  c.push_back({"clusters_tight_5000", [] { return test::gaussianClusters(5000, 5, 1e-6, 707); },
+               Uniqueness::General});
+  c.push_back({"offset_1e9_3000", [] { return test::offsetPoints(3000, 1e9, 808); }, Uniqueness::General});
   // Integer coordinates: the fixture has exactly cocircular quadruples, so it is compared tie-aware.
   c.push_back({"fixture_ukraine",
-               test::readJsonPoints(test::sharedDataPath("delaunator-fixtures/ukraine.json")),
+               [] { return test::readJsonPoints(test::testDataPath("delaunator-fixtures/ukraine.json")); },
                Uniqueness::Cocircular});
-  c.push_back({"lattice_100", test::squareLattice(100), Uniqueness::Cocircular});
-  c.push_back({"lattice_7", test::squareLattice(7), Uniqueness::Cocircular});
-  c.push_back({"circle_500", test::circlePoints(500, 1.0), Uniqueness::Cocircular});
-  c.push_back({"circle_64_r3", test::circlePoints(64, 3.0), Uniqueness::Cocircular});
-  c.push_back({"exact_cocircular", test::exactCocircularPoints(), Uniqueness::Cocircular});
+  c.push_back({"lattice_100", [] { return test::squareLattice(100); }, Uniqueness::Cocircular});
+  c.push_back({"lattice_7", [] { return test::squareLattice(7); }, Uniqueness::Cocircular});
+  c.push_back({"circle_500", [] { return test::circlePoints(500, 1.0); }, Uniqueness::Cocircular});
+  c.push_back({"circle_64_r3", [] { return test::circlePoints(64, 3.0); }, Uniqueness::Cocircular});
+  c.push_back({"exact_cocircular", [] { return test::exactCocircularPoints(); }, Uniqueness::Cocircular});
   // The same without its centre: 20 points exactly on one circle, every interior edge a tie.
-  std::vector<Point2> ring = test::exactCocircularPoints();
-  ring.pop_back();
-  c.push_back({"exact_ring", ring, Uniqueness::Cocircular});
+  c.push_back({"exact_ring",
+               [] {
+                 std::vector<Point2> ring = test::exactCocircularPoints();
+                 ring.pop_back();
+                 return ring;
+               },
+               Uniqueness::Cocircular});
   return c;
 }
 
@@ -169,7 +180,9 @@ class CgalOracle : public ::testing::TestWithParam<Case> {};
 
 TEST_P(CgalOracle, MaxMinMatchesCgalDelaunay) {
   const Case& c = GetParam();
-  const CgalResult cgal = cgalTriangulate(c.points);
+  const std::vector<Point2> points = c.points();
+  RecordProperty("points", static_cast<int>(points.size()));
+  const CgalResult cgal = cgalTriangulate(points);
   if (c.uniqueness == Uniqueness::General) {
     ASSERT_TRUE(cgal.ties.empty()) << "the input is not in general position; CGAL ties:"
                                    << describe(cgal.ties);
@@ -177,8 +190,7 @@ TEST_P(CgalOracle, MaxMinMatchesCgalDelaunay) {
 
   for (InsertionOrder order : {InsertionOrder::Spatial, InsertionOrder::File}) {
     SCOPED_TRACE(orderName(order));
-    const PointCloudTriangulation r =
-        triangulatePointCloud(c.points, {SwapCriterion::MaxMin, order, nullptr});
+    const PointCloudTriangulation r = triangulatePointCloud(points, {SwapCriterion::MaxMin, order, nullptr});
     const Mesh& mesh = r.mesh;
     std::string why;
     ASSERT_TRUE(mesh.isValid(&why)) << why;

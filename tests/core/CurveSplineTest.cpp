@@ -129,7 +129,7 @@ TEST(CurveSpline, SegmentCountIsPointCount) {
 
 TEST(CurveSpline, ReproducesDataPointsExactly) {
   for (const std::vector<Point2>& points : {rectangle(0.4, {10.0, -3.0}), circle(37, 2.5, {1.0, -0.5}, 0.2),
-                                            readAirfoil(test::sharedDataPath("nlr7301/NLR7301-main.dat"))}) {
+                                            readAirfoil(test::testDataPath("nlr7301/NLR7301-main.dat"))}) {
     const CurveSpline spline(points);
     const std::size_t n = points.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -325,7 +325,7 @@ TEST(CurveSpline, RepeatedSplitsStayOnThePiece) {
 class AirfoilSpline : public ::testing::Test {
  protected:
   void SetUp() override {
-    points_ = readAirfoil(test::sharedDataPath("nlr7301/NLR7301-main.dat"));
+    points_ = readAirfoil(test::testDataPath("nlr7301/NLR7301-main.dat"));
     ASSERT_GE(points_.size(), 200u);
   }
   std::vector<Point2> points_;

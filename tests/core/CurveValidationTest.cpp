@@ -176,8 +176,8 @@ std::string pointText(const std::vector<Curve>& curves) {
 }
 
 TEST(CurveValidation, Nlr7301MainAndFlapInFarField) {
-  const Curve main = readDat(test::sharedDataPath("nlr7301/NLR7301-main.dat"));
-  const Curve flap = readDat(test::sharedDataPath("nlr7301/NLR7301-flap.dat"));
+  const Curve main = readDat(test::testDataPath("nlr7301/NLR7301-main.dat"));
+  const Curve flap = readDat(test::testDataPath("nlr7301/NLR7301-flap.dat"));
   ASSERT_GT(main.size(), 100u);
   ASSERT_GT(flap.size(), 100u);
   const Curve farField = circle(400, 20.0, 0.5, 0.0);

@@ -4,7 +4,6 @@
 // orders, and hard generated clouds.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,12 +15,7 @@
 namespace harley {
 namespace {
 
-// The fixture from tests/data, or from ../shared/data beside the checkout while tests/data is not there.
-std::string fixturePath(const std::string& name) {
-  const std::string inRepository = test::sourcePath("tests/data/delaunator-fixtures/" + name);
-  if (std::filesystem::exists(inRepository)) return inRepository;
-  return test::sourcePath("../shared/data/delaunator-fixtures/" + name);
-}
+std::string fixturePath(const std::string& name) { return test::testDataPath("delaunator-fixtures/" + name); }
 
 std::size_t violations(const std::vector<Point2>& points, InsertionOrder order, std::string* first) {
   TriangulationOptions options;

@@ -49,7 +49,7 @@ std::vector<Case> cases() {
   collinearFirst.insert(collinearFirst.end(), line.begin(), line.end());
   c.push_back({"collinear_prefix", collinearFirst});
   for (const std::string& f : test::delaunatorFixtures())
-    c.push_back({"fixture_" + f, test::readJsonPoints(test::sharedDataPath("delaunator-fixtures/" + f))});
+    c.push_back({"fixture_" + f, test::readJsonPoints(test::testDataPath("delaunator-fixtures/" + f))});
   return c;
 }
 

@@ -14,8 +14,13 @@ std::string sourcePath(const std::string& relative) {
   return std::string(HARLEY_SOURCE_DIR) + "/" + relative;
 }
 
-std::string sharedDataPath(const std::string& relative) {
-  return std::string(HARLEY_SOURCE_DIR) + "/../shared/data/" + relative;
+std::string testDataPath(const std::string& relative) {
+  const std::string path = sourcePath("tests/data/" + relative);
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error("test data file " + path +
+                             " is missing: the tests read their data from tests/data in the source tree (see "
+                             "tests/data/README.md)");
+  return path;
 }
 
 std::string scratchDirectory(const std::string& testName) {
@@ -62,8 +67,9 @@ std::vector<Point2> readJsonPoints(const std::string& path) {
 }
 
 std::vector<Point2> readAirfoil(const std::string& fileName) {
-  std::ifstream in(sharedDataPath("nlr7301/" + fileName));
-  if (!in) throw std::runtime_error("cannot open " + fileName);
+  const std::string path = testDataPath("nlr7301/" + fileName);
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
   std::string line;
   std::getline(in, line);  // the name line
   std::vector<Point2> c;
