@@ -43,6 +43,12 @@ constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
 bool lexLess(const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
 
+/// orient2d, counted: the work measure validateCurves reports.
+int orient(const Point2& a, const Point2& b, const Point2& c, std::size_t& count) {
+  ++count;
+  return orient2d(a, b, c);
+}
+
 /// How two segments meet.
 enum class MeetingKind { kNone, kCross, kOverlap, kTouch };
 struct Meeting {
@@ -63,6 +69,7 @@ struct SegmentBelow {
   const std::vector<Point2>* points;
   const std::vector<std::size_t>* left;
   const std::vector<std::size_t>* right;
+  std::size_t* orientations;
 
   const Point2& l(std::size_t s) const { return (*points)[(*left)[s]]; }
   const Point2& r(std::size_t s) const { return (*points)[(*right)[s]]; }
@@ -73,26 +80,32 @@ struct SegmentBelow {
     const Point2& bl = l(b);
     // Both start at the same vertex (two segments of one curve): the one turning counter-clockwise is above.
     // Never collinear: that would be a curve doubling back, rejected before the sweep.
-    if (al == bl) return orient2d(al, r(a), r(b)) > 0;
+    if (al == bl) return orient(al, r(a), r(b), *orientations) > 0;
     if (lexLess(bl, al)) {
-      const int side = orient2d(bl, r(b), al);
+      const int side = orient(bl, r(b), al, *orientations);
       if (side != 0) return side < 0;
-      return orient2d(bl, r(b), r(a)) < 0;  // not reached on a consistent status; keeps the order total
+      // Not reached on a consistent status; keeps the order total.
+      return orient(bl, r(b), r(a), *orientations) < 0;
     }
-    const int side = orient2d(al, r(a), bl);
+    const int side = orient(al, r(a), bl, *orientations);
     if (side != 0) return side > 0;
-    return orient2d(al, r(a), r(b)) > 0;
+    return orient(al, r(a), r(b), *orientations) > 0;
   }
   /// Segment below the point (the point is strictly above it).
-  bool operator()(std::size_t s, const PointKey& k) const { return orient2d(l(s), r(s), k.p) > 0; }
+  bool operator()(std::size_t s, const PointKey& k) const {
+    return orient(l(s), r(s), k.p, *orientations) > 0;
+  }
   /// Point strictly below the segment.
-  bool operator()(const PointKey& k, std::size_t s) const { return orient2d(l(s), r(s), k.p) < 0; }
+  bool operator()(const PointKey& k, std::size_t s) const {
+    return orient(l(s), r(s), k.p, *orientations) < 0;
+  }
 };
 
 class CurveChecker {
  public:
   explicit CurveChecker(const PointInput& input) : input_(input) {}
   std::vector<CurveSummary> run();
+  std::size_t orientations() const { return orientations_; }
 
  private:
   // Phase 1, per curve: finite coordinates, duplicates merged, at least 3 points, not all collinear.
@@ -156,6 +169,7 @@ class CurveChecker {
   std::vector<bool> ccw_;
   std::vector<std::size_t> parent_;  // per curve: the innermost curve containing it, kNone if none
   std::vector<bool> insideOuter_;
+  mutable std::size_t orientations_ = 0;  // orient2d evaluations so far
 };
 
 std::vector<CurveSummary> CurveChecker::run() {
@@ -195,7 +209,7 @@ std::vector<CurveSummary> CurveChecker::run() {
   ccw_.resize(curveCount);
   for (std::size_t c = 0; c < curveCount; ++c) {
     const std::size_t m = lexMin_[c];
-    ccw_[c] = orient2d(points_[prev(m)], points_[m], points_[next(m)]) > 0;
+    ccw_[c] = orient(points_[prev(m)], points_[m], points_[next(m)], orientations_) > 0;
     summaries_[c].counterClockwise = ccw_[c];
   }
 
@@ -252,7 +266,7 @@ void CurveChecker::cleanCurve(std::size_t c) {
   const Point2& b = out.points[1];
   bool collinear = true;
   for (std::size_t i = 2; i < out.points.size() && collinear; ++i)
-    collinear = orient2d(a, b, out.points[i]) == 0;
+    collinear = orient(a, b, out.points[i], orientations_) == 0;
   if (collinear)
     fail(firstLine, curve + " has all its " + std::to_string(out.points.size()) +
                         " points on one straight line (zero area); a boundary curve must enclose an area");
@@ -290,7 +304,7 @@ void CurveChecker::checkFoldBacks() {
   for (std::size_t q = 0; q < points_.size(); ++q) {
     const Point2& p = points_[prev(q)];
     const Point2& r = points_[next(q)];
-    if (orient2d(p, points_[q], r) != 0) continue;
+    if (orient(p, points_[q], r, orientations_) != 0) continue;
     // Collinear: the segments overlap unless q lies between p and r, i.e. unless p and r are on opposite
     // sides of q in lexicographic order (which is the order along the line).
     if (lexLess(p, points_[q]) != lexLess(r, points_[q])) continue;
@@ -302,8 +316,8 @@ void CurveChecker::checkFoldBacks() {
 Meeting CurveChecker::classify(std::size_t a, std::size_t b) const {
   const std::size_t a1i = next(a), b1i = next(b);
   const Point2 &a0 = points_[a], &a1 = points_[a1i], &b0 = points_[b], &b1 = points_[b1i];
-  const int d1 = orient2d(a0, a1, b0);
-  const int d2 = orient2d(a0, a1, b1);
+  const int d1 = orient(a0, a1, b0, orientations_);
+  const int d2 = orient(a0, a1, b1, orientations_);
   // For a point collinear with a segment: lexicographic order is the order along the line.
   auto within = [](const Point2& p, const Point2& s0, const Point2& s1) {
     const Point2& lo = lexLess(s0, s1) ? s0 : s1;
@@ -321,8 +335,8 @@ Meeting CurveChecker::classify(std::size_t a, std::size_t b) const {
     if (lo == hi) return {MeetingKind::kTouch, lo == a0 ? a : a1i};
     return {};
   }
-  const int d3 = orient2d(b0, b1, a0);
-  const int d4 = orient2d(b0, b1, a1);
+  const int d3 = orient(b0, b1, a0, orientations_);
+  const int d4 = orient(b0, b1, a1, orientations_);
   if (d1 * d2 < 0 && d3 * d4 < 0) return {MeetingKind::kCross, kNone};
   if (d1 == 0 && within(b0, a0, a1)) return {MeetingKind::kTouch, b};
   if (d2 == 0 && within(b1, a0, a1)) return {MeetingKind::kTouch, b1i};
@@ -396,7 +410,7 @@ void CurveChecker::reportPair(std::size_t a, std::size_t b, Meeting m, std::size
 
 void CurveChecker::sweep() {
   using Status = std::set<std::size_t, SegmentBelow>;
-  Status status(SegmentBelow{&points_, &left_, &right_});
+  Status status(SegmentBelow{&points_, &left_, &right_, &orientations_});
   std::vector<Status::iterator> where(points_.size(), status.end());
 
   for (std::size_t v : order_) {
@@ -477,7 +491,12 @@ void CurveChecker::checkContainment() {
 
 }  // namespace
 
-std::vector<CurveSummary> validateCurves(const PointInput& input) { return CurveChecker(input).run(); }
+std::vector<CurveSummary> validateCurves(const PointInput& input, std::size_t* work) {
+  CurveChecker checker(input);
+  std::vector<CurveSummary> curves = checker.run();
+  if (work) *work = checker.orientations();
+  return curves;
+}
 
 bool pointInPolygon(const Point2& p, const std::vector<Point2>& polygon) {
   // Crossings of the ray from p towards +x; an edge counts when it straddles the ray's line (half-open in y,

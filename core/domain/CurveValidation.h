@@ -40,7 +40,10 @@ struct CurveSummary {
 /// point number): the touching point when it is one of its ends, else its first point. For a containment
 /// error it is the line of the curve's first point. All decisions are exact (orient2d); the run time is
 /// O(n log n) in the total number of points whatever their layout.
-std::vector<CurveSummary> validateCurves(const PointInput& input);
+///
+/// If `work` is given, a successful check stores there the number of orient2d evaluations it made, so tests
+/// can check the O(n log n) bound by counting work instead of timing it.
+std::vector<CurveSummary> validateCurves(const PointInput& input, std::size_t* work = nullptr);
 
 /// Exact point-in-polygon test by crossing count (orient2d decides every crossing): true if `p` lies strictly
 /// inside the closed polygon `polygon` (any orientation, implicitly closed). The answer for a point ON the

@@ -1,12 +1,12 @@
 // Boundary-curve validation: valid domains (squares, an airfoil in a circle, the NLR 7301 two-element
-// aerofoil), every error with its message and file line, exactness at touching distance, the speed of the
-// sweep on 10^5-point curves (including layouts that defeat grids), and a randomised comparison with a
-// brute-force O(n^2) exact oracle on small integer-grid curves full of degeneracies.
+// aerofoil), every error with its message and file line, exactness at touching distance, the n log n growth
+// of the sweep's work on 10^5-point curves (including layouts that defeat grids), and a randomised comparison
+// with a brute-force O(n^2) exact oracle on small integer-grid curves full of degeneracies.
 #include <gtest/gtest.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <numbers>
 #include <optional>
@@ -432,35 +432,55 @@ TEST(CurveValidationExact, SlantedEdgesAtRoundingDistance) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Speed (times printed, not asserted)
+// Growth: the sweep's work (orient2d evaluations, counted by validateCurves) on 10^5-point curves, including
+// layouts that defeat grids, against the same layout 16 times smaller. O(n log n) work per n log2 n stays
+// flat from n to 16 n; O(n^2) work would grow about 12 times on these sizes. Counting, not timing: the
+// answer does not depend on the machine or its load.
 
-double seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+/// validateCurves' orient2d evaluations per n log2 n for `curves` (n: all their points).
+double workPerNLogN(const std::vector<Curve>& curves) {
+  std::size_t n = 0;
+  for (const Curve& c : curves) n += c.size();
+  std::size_t work = 0;
+  validateCurves(makeInput(curves), &work);
+  return double(work) / (double(n) * std::log2(double(n)));
 }
 
-TEST(CurveValidationSpeed, LargeCircleWithTenInnerCurves) {
+/// `layout(16)` and `layout(1)` make the same valid domain with 16 times more or fewer points. Expects the
+/// work per n log2 n of the large one within 25% of the small one's, and under 8 (at most about 4 today).
+/// Records both as properties `name`_small and `name`_large.
+void expectNLogNGrowth(const std::string& name,
+                       const std::function<std::vector<Curve>(std::size_t)>& layout) {
+  const double small = workPerNLogN(layout(1));
+  const double large = workPerNLogN(layout(16));
+  ::testing::Test::RecordProperty(name + "_small", std::to_string(small));
+  ::testing::Test::RecordProperty(name + "_large", std::to_string(large));
+  EXPECT_LT(large, 1.25 * small) << name << ": orient2d evaluations per n log2 n: " << small << " at n, "
+                                 << large << " at 16 n";
+  EXPECT_LT(large, 8.0) << name << ": orient2d evaluations per n log2 n";
+}
+
+/// A circle of 6250 * scale points round ten circles of 625 * scale points (every other one clockwise).
+std::vector<Curve> circleWithTenInnerCurves(std::size_t scale) {
   std::vector<Curve> curves;
   for (int k = 0; k < 10; ++k) {
     const double t = 2.0 * kPi * k / 10.0;
-    curves.push_back(circle(10000, 5.0, 50.0 * std::cos(t), 50.0 * std::sin(t), k % 2 == 0));
+    curves.push_back(circle(625 * scale, 5.0, 50.0 * std::cos(t), 50.0 * std::sin(t), k % 2 == 0));
   }
-  curves.push_back(circle(100000, 100.0));
-  const PointInput input = makeInput(curves);
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<CurveSummary> s = validateCurves(input);
-  std::cout << "10^5-point circle + 10 x 10^4-point inner circles: " << seconds(start) << " s\n";
-  ASSERT_EQ(s.size(), 11u);
-  EXPECT_NEAR(s[10].area, kPi * 1e4, 1e-3);
-  // A fine airfoil far inside a coarse far field: the layout that crowds a bounding-box grid into one cell.
-  const std::vector<Curve> crowded{naca(50000, 0.12), circle(200, 1000.0)};
-  const auto start2 = std::chrono::steady_clock::now();
-  EXPECT_EQ(validateCurves(makeInput(crowded)).size(), 2u);
-  std::cout << "10^5-point airfoil in a 200-point far field of radius 1000: " << seconds(start2) << " s\n";
+  curves.push_back(circle(6250 * scale, 100.0));
+  return curves;
 }
 
-TEST(CurveValidationSpeed, LongThinSpiral) {
-  // A band 0.5 wide wound 50 times: out along r = 1 + t / 2pi, back along r = 1.5 + t / 2pi.
-  const std::size_t half = 50000;
+/// A fine airfoil of about 6250 * scale points far inside a coarse far field: the layout that crowds a
+/// bounding-box grid into one cell.
+std::vector<Curve> crowdedAirfoil(std::size_t scale) {
+  return {naca(3125 * scale, 0.12), circle(200, 1000.0)};
+}
+
+/// A band 0.5 wide wound 50 times, 6250 * scale points: out along r = 1 + t / 2pi, back along
+/// r = 1.5 + t / 2pi.
+Curve spiralBand(std::size_t scale) {
+  const std::size_t half = 3125 * scale;
   const double turns = 50.0;
   Curve c;
   for (std::size_t i = 0; i < half; ++i) {
@@ -473,12 +493,45 @@ TEST(CurveValidationSpeed, LongThinSpiral) {
     const double r = 1.5 + t / (2.0 * kPi);
     c.push_back({r * std::cos(t), r * std::sin(t)});
   }
-  const auto start = std::chrono::steady_clock::now();
+  return c;
+}
+
+/// 3125 * scale long, nearly vertical teeth 0.001 apart, closed below: every segment's bounding box spans
+/// the height, the layout no grid cell size can separate, and the sweep status holds thousands of segments.
+Curve accordion(std::size_t scale) {
+  Curve c;
+  const std::size_t teeth = 3125 * scale;
+  for (std::size_t k = 0; k < teeth; ++k) {
+    c.push_back({1e-3 * double(k), 0.0});
+    c.push_back({1e-3 * (double(k) + 0.5), 1000.0});
+  }
+  c.push_back({1e-3 * double(teeth), 0.0});
+  c.push_back({1e-3 * double(teeth), -1.0});
+  c.push_back({0.0, -1.0});
+  return c;
+}
+
+TEST(CurveValidationGrowth, LargeCircleWithTenInnerCurves) {
+  const std::vector<CurveSummary> s = validateCurves(makeInput(circleWithTenInnerCurves(16)));
+  ASSERT_EQ(s.size(), 11u);
+  EXPECT_NEAR(s[10].area, kPi * 1e4, 1e-3);
+  expectNLogNGrowth("circles", circleWithTenInnerCurves);
+}
+
+TEST(CurveValidationGrowth, FineAirfoilInACoarseFarField) {
+  EXPECT_EQ(validateCurves(makeInput(crowdedAirfoil(16))).size(), 2u);
+  expectNLogNGrowth("airfoil", crowdedAirfoil);
+}
+
+TEST(CurveValidationGrowth, LongThinSpiral) {
+  const Curve c = spiralBand(16);
   const std::vector<CurveSummary> s = validateCurves(makeInput({c}));
-  std::cout << "10^5-point spiral band of 50 turns: " << seconds(start) << " s\n";
   ASSERT_EQ(s.size(), 1u);
   EXPECT_NEAR(s[0].area, double(std::abs(shoelace(c))), 1e-6 * s[0].area);
+  expectNLogNGrowth("spiral", [](std::size_t scale) { return std::vector<Curve>{spiralBand(scale)}; });
   // Now pinch it: one point of the return pass pushed out across the outgoing pass one turn further out.
+  const std::size_t half = c.size() / 2;
+  const double turns = 50.0;
   Curve bad = c;
   const std::size_t i = half + half / 2;
   const double t = 2.0 * kPi * turns * double(2 * half - 1 - i) / double(half - 1);
@@ -489,21 +542,20 @@ TEST(CurveValidationSpeed, LongThinSpiral) {
   EXPECT_NE(f->what.find("curve 1 crosses itself"), std::string::npos) << f->what;
 }
 
-TEST(CurveValidationSpeed, AccordionOfLongParallelSegments) {
-  // 10^5 long, nearly vertical teeth 0.001 apart, closed below: every segment's bounding box spans the
-  // height, the layout no grid cell size can separate.
-  Curve c;
-  const std::size_t teeth = 50000;
-  for (std::size_t k = 0; k < teeth; ++k) {
-    c.push_back({1e-3 * double(k), 0.0});
-    c.push_back({1e-3 * (double(k) + 0.5), 1000.0});
-  }
-  c.push_back({1e-3 * double(teeth), 0.0});
-  c.push_back({1e-3 * double(teeth), -1.0});
-  c.push_back({0.0, -1.0});
-  const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(validateCurves(makeInput({c})).size(), 1u);
-  std::cout << "10^5-segment accordion: " << seconds(start) << " s\n";
+/// `c` mirrored in the line y = x.
+Curve transposed(Curve c) {
+  for (Point2& p : c) std::swap(p.x, p.y);
+  return c;
+}
+
+TEST(CurveValidationGrowth, AccordionOfLongParallelSegments) {
+  EXPECT_EQ(validateCurves(makeInput({accordion(16)})).size(), 1u);
+  expectNLogNGrowth("standing", [](std::size_t scale) { return std::vector<Curve>{accordion(scale)}; });
+  // Lying down, the teeth run along the sweep: the sweep line crosses all of them at once, so the status
+  // holds every segment, and any step linear in the status would make the work quadratic.
+  EXPECT_EQ(validateCurves(makeInput({transposed(accordion(16))})).size(), 1u);
+  expectNLogNGrowth("lying",
+                    [](std::size_t scale) { return std::vector<Curve>{transposed(accordion(scale))}; });
 }
 
 // ---------------------------------------------------------------------------------------------------------
