@@ -3,6 +3,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -385,6 +386,30 @@ TEST(GridFile, EmptyGridRoundTrips) {
   EXPECT_EQ(formatGrid(Grid{}), "0 0 0 0\n0\n1\n");
 }
 
+/// The whitespace-separated tokens of `text`.
+std::vector<std::string> tokensOf(const std::string& text) {
+  std::vector<std::string> tokens;
+  std::istringstream in(text);
+  for (std::string token; in >> token;) tokens.push_back(token);
+  return tokens;
+}
+
+/// Token by token, `a` and `b` hold the same values: the same numbers (compared as doubles, bit for bit, so
+/// "1e300" and "1.0000000000000001e+300" agree) or else the same text.
+bool sameValues(const std::string& a, const std::string& b) {
+  const std::vector<std::string> ta = tokensOf(a), tb = tokensOf(b);
+  if (ta.size() != tb.size()) return false;
+  for (std::size_t i = 0; i < ta.size(); ++i) {
+    char* endA = nullptr;
+    char* endB = nullptr;
+    const double va = std::strtod(ta[i].c_str(), &endA);
+    const double vb = std::strtod(tb[i].c_str(), &endB);
+    const bool numbers = *endA == '\0' && *endB == '\0';
+    if (numbers ? !sameBits(va, vb) : ta[i] != tb[i]) return false;
+  }
+  return true;
+}
+
 TEST(GridFile, TruncatedOrCorruptedFilesThrowInputErrorNeverCrash) {
   const std::string hole = formatGrid(squareWithHole());
   std::size_t rejected = 0;
@@ -396,21 +421,56 @@ TEST(GridFile, TruncatedOrCorruptedFilesThrowInputErrorNeverCrash) {
     }
   }
   EXPECT_EQ(rejected, hole.size() - 1);  // only the text without its final newline is still complete
-  std::vector<std::string> tokens;
-  std::istringstream in(hole);
-  for (std::string token; in >> token;) tokens.push_back(token);
-  for (std::size_t i = 0; i < tokens.size(); ++i) {
-    for (const char* replacement : {"0", "1", "-1", "9", "17", "x", "4294967296", "1e300"}) {
-      std::vector<std::string> mutated = tokens;
-      mutated[i] = replacement;
-      std::string text;
-      for (const std::string& token : mutated) text += token + " ";
-      try {
-        parseGridText(text, "g");
-      } catch (const InputError&) {
+
+  // Every token replaced in turn, lines kept: each corrupted file is either refused with an InputError
+  // ("g:LINE: what", LINE within the file, or "g: what" for a cell) or accepted as exactly what it says,
+  // i.e. the grid read holds the file's values (written out again, it gives the same numbers) and reads
+  // back as itself. The one exception is idum1 and idum2 of a b_bc record (the only records of three
+  // tokens here): unused, any integer is accepted and 0 is written. Anything else (another exception, a
+  // crash) fails.
+  const std::vector<std::string> lines = splitLines(hole);
+  std::size_t refused = 0, accepted = 0;
+  for (std::size_t line = 0; line < lines.size(); ++line) {
+    const std::vector<std::string> tokens = tokensOf(lines[line]);
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+      for (const char* replacement : {"0", "1", "-1", "9", "17", "x", "4294967296", "1e300"}) {
+        std::vector<std::string> mutatedLines = lines;
+        std::string& mutated = mutatedLines[line];
+        mutated.clear();
+        for (std::size_t k = 0; k < tokens.size(); ++k)
+          mutated += (k > 0 ? " " : "") + (k == i ? std::string(replacement) : tokens[k]);
+        const std::string text = joinLines(mutatedLines);
+        const bool unusedField = tokens.size() == 3 && i > 0;
+        SCOPED_TRACE("line " + std::to_string(line + 1) + ", token " + std::to_string(i + 1) + " made \"" +
+                     replacement + "\"");
+        try {
+          const Grid grid = parseGridText(text, "g");
+          ++accepted;
+          const std::string back = formatGrid(grid);
+          const std::string& expected = unusedField ? hole : text;
+          EXPECT_TRUE(sameValues(back, expected)) << "read:\n" << text << "written back:\n" << back;
+          expectSameGrid(parseGridText(back, "g"), grid);
+        } catch (const InputError& error) {
+          ++refused;
+          const std::string what = error.what();
+          EXPECT_EQ(error.file(), "g") << what;
+          EXPECT_LE(error.line(), lines.size()) << what;
+          const std::string prefix =
+              error.line() > 0 ? "g:" + std::to_string(error.line()) + ": " : std::string("g: ");
+          EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
+          EXPECT_GT(what.size(), prefix.size() + 10) << "no explanation: " << what;
+        } catch (const std::exception& error) {
+          ADD_FAILURE() << "not an InputError: " << error.what();
+        }
       }
     }
   }
+  RecordProperty("mutations_refused", static_cast<int>(refused));
+  RecordProperty("mutations_accepted", static_cast<int>(accepted));
+  // Most corruptions break a rule; some are valid grids (a token replaced by itself, a point moved where
+  // its cells stay positive, an unused field).
+  EXPECT_GT(refused, 4 * accepted);
+  EXPECT_GT(accepted, 0u);
 }
 
 }  // namespace
