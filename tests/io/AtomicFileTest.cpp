@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
@@ -105,18 +104,23 @@ TEST(AtomicFile, MissingDirectoryThrowsOutputErrorNamingThePath) {
 }
 
 TEST(AtomicFile, UnwritableDirectoryThrowsOutputErrorNamingThePath) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories";
+  // The target's directory is a regular file, so the temporary cannot be created beside the target. A
+  // read-only directory would do for other users, but root writes into those, and CI runs as root; nobody
+  // can create a file inside a regular file.
   const std::string dir = test::scratchDirectory("AtomicUnwritableDir");
-  fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
-  const std::string path = dir + "/grid.dat";
+  const std::string notADirectory = dir + "/somefile";
+  test::writeFile(notADirectory, "a file, not a directory\n");
+  const std::string path = notADirectory + "/out.grid";
   try {
     AtomicFileWriter writer(path);
     ADD_FAILURE() << "no OutputError";
   } catch (const OutputError& error) {
-    EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+    const std::string what = error.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("Not a directory"), std::string::npos) << what;
   }
-  fs::permissions(dir, fs::perms::owner_all);
-  EXPECT_TRUE(filesIn(dir).empty());
+  EXPECT_EQ(filesIn(dir), std::vector<std::string>{"somefile"});
+  EXPECT_EQ(test::readFile(notADirectory), "a file, not a directory\n");
 }
 
 TEST(AtomicFile, FailedRenameThrowsAndRemovesTheTemporary) {
