@@ -178,6 +178,13 @@ void MainWindow::onDocumentChanged() {
   triangulatePanel_->setRunEnabled(document_.hasInput());
   if (hasMesh) refinementPanel_->setCriterion(document_.mesh().criterion);
   refinementPanel_->setRunEnabled(hasMesh && !document_.mesh().curves.empty());
+  std::vector<std::vector<Point2>> curves;
+  if (hasMesh)
+    for (const std::vector<VertexId>& c : document_.mesh().curves) {
+      curves.emplace_back();
+      for (VertexId v : c) curves.back().push_back(document_.mesh().mesh->point(v));
+    }
+  refinementPanel_->setCurves(curves);
   smoothingPanel_->setRunEnabled(hasMesh);
   QString title = tr("HARLEY Studio");
   if (!document_.inputPath().isEmpty()) title = QFileInfo(document_.inputPath()).fileName() + " - " + title;

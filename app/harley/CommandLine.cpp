@@ -83,6 +83,30 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
       }
     } else if (arg == "--straight-boundary") {
       cl.straightBoundary = true;
+    } else if (arg == "--corner-angle") {
+      const std::string v = value("an angle in degrees");
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(x >= 0 && x <= 180))
+        throw UsageError("--corner-angle takes an angle from 0 to 180 degrees, not \"" + v + "\"");
+      cl.cornerAngle = x;
+    } else if (arg == "--curve-boundary") {
+      const std::string v = value("CURVE:MODE (for example 2:straight)");
+      const std::size_t colon = v.find(':');
+      std::size_t curve = 0;
+      const char* last = v.data() + (colon == std::string::npos ? v.size() : colon);
+      const auto [end, ec] = std::from_chars(v.data(), last, curve);
+      const std::string mode = colon == std::string::npos ? "" : v.substr(colon + 1);
+      if (colon == std::string::npos || ec != std::errc() || end != last || curve == 0)
+        throw UsageError("--curve-boundary takes CURVE:MODE with a curve number from 1, not \"" + v + "\"");
+      if (mode == "auto")
+        cl.curveBoundary.push_back({curve, CurveBoundary::Auto});
+      else if (mode == "straight")
+        cl.curveBoundary.push_back({curve, CurveBoundary::Straight});
+      else if (mode == "smooth")
+        cl.curveBoundary.push_back({curve, CurveBoundary::Smooth});
+      else
+        throw UsageError("--curve-boundary: the mode is auto, straight or smooth, not \"" + mode + "\"");
     } else if (is(arg, {"-h", "-help", "--help", "-H"})) {
       cl.help = true;
     } else if (arg == "--version") {
@@ -121,7 +145,13 @@ std::string usageText() {
          "    --max-ar AR            refinement target aspect ratio (0: by cell count only)\n"
          "    --max-cells N          refinement stops before the cells would exceed N\n"
          "    --min-angle DEG        refine until every cell's smallest angle is at least DEG\n"
-         "    --straight-boundary    keep new boundary points on the curves' straight segments\n"
+         "    --straight-boundary    keep new boundary points on every curve's straight segments\n"
+         "    --corner-angle DEG     a curve point where the boundary turns by more than DEG degrees\n"
+         "                           is a corner; new boundary points follow the curve's spline only\n"
+         "                           along smooth runs, and stay on the segments at and between\n"
+         "                           corners                                  <default:30>\n"
+         "    --curve-boundary K:M   curve K's new boundary points: M = auto (as above), straight (the\n"
+         "                           polygon is kept) or smooth (spline through every point)\n"
          "    --smooth C             smoothing coefficient in [0,1]\n"
          "    --smooth-iters N       number of smoothing iterations\n"
          "                           (these answer the manual's questions; without them harley asks\n"

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "refine/Refinement.h"
 #include "triangulate/Triangulation.h"
 
 namespace harley::cli {
@@ -28,10 +29,13 @@ struct CommandLine {
   std::optional<int> refineMeasure;                ///< -r ival (1..10; the manual's default is 6)
   InsertionOrder order = InsertionOrder::Spatial;  ///< --order spatial|file
   // Answers to the manual's questions given as flags, so scripts never wait (Cases 2 and 3).
-  std::optional<double> maxAspectRatio;    ///< --max-ar
-  std::optional<std::size_t> maxCells;     ///< --max-cells
-  std::optional<double> minAngle;          ///< --min-angle DEG (refine by minimum angle instead)
-  bool straightBoundary = false;           ///< --straight-boundary
+  std::optional<double> maxAspectRatio;  ///< --max-ar
+  std::optional<std::size_t> maxCells;   ///< --max-cells
+  std::optional<double> minAngle;        ///< --min-angle DEG (refine by minimum angle instead)
+  bool straightBoundary = false;         ///< --straight-boundary
+  std::optional<double> cornerAngle;     ///< --corner-angle DEG
+  /// --curve-boundary K:MODE, in the order given: curve K (1-based) and how its new points are placed.
+  std::vector<std::pair<std::size_t, CurveBoundary>> curveBoundary;
   std::optional<double> smoothing;         ///< --smooth C in [0,1]
   std::optional<int> smoothingIterations;  ///< --smooth-iters N
   bool help = false;

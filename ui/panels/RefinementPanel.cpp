@@ -40,14 +40,34 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   maxCells_->setValue(5000);
   maxCells_->setSingleStep(1000);
   maxCells_->setSpecialValueText(tr("no limit"));
-  straight_ = new QCheckBox(tr("Keep new boundary points on straight segments"));
-  straight_->setToolTip(tr("Otherwise they follow a monotone cubic spline through the curve's points"));
+  straight_ = new QCheckBox(tr("Keep all new boundary points on straight segments"));
+  straight_->setObjectName("straightBoundary");
+  straight_->setToolTip(tr("Overrides the per-curve choices below: every curve keeps its polygon"));
+  cornerAngle_ = new QDoubleSpinBox;
+  cornerAngle_->setObjectName("cornerAngle");
+  cornerAngle_->setDecimals(1);
+  cornerAngle_->setRange(0.0, 180.0);
+  cornerAngle_->setSuffix(tr("°"));
+  cornerAngle_->setValue(kDefaultCornerAngle);
+  cornerAngle_->setToolTip(
+      tr("A curve point where the boundary turns by more than this is a corner: new boundary points stay on "
+         "the straight segments at corners and between them, and follow the curve's spline along smooth "
+         "runs"));
+  curves_ = new QTableWidget(0, 3);
+  curves_->setObjectName("curveBoundaries");
+  curves_->setHorizontalHeaderLabels({tr("Curve"), tr("Corners"), tr("New boundary points")});
+  curves_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  curves_->verticalHeader()->hide();
+  curves_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  curves_->setMinimumHeight(90);
   form->addRow(tr("Swapping"), criterion_);
   form->addRow(tr("Refine by"), measure_);
   form->addRow(tr("Target"), target_);
   form->addRow(tr("Maximum cells"), maxCells_);
+  form->addRow(tr("Corner angle"), cornerAngle_);
   layout->addLayout(form);
   layout->addWidget(straight_);
+  layout->addWidget(curves_);
   auto* buttons = new QHBoxLayout;
   run_ = new QPushButton(tr("Refine"));
   run_->setObjectName("refine");
@@ -71,6 +91,8 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
     // Sensible defaults per measure: HARLEY's Case 3 target, or Ruppert's guaranteed angle.
     target_->setValue(measure_->currentData().toInt() == int(RefinementMeasure::MinAngle) ? 20.7 : 1.6);
   });
+  connect(cornerAngle_, &QDoubleSpinBox::valueChanged, this, [this] { updateCorners(); });
+  connect(straight_, &QCheckBox::toggled, curves_, &QWidget::setDisabled);
   connect(run_, &QPushButton::clicked, this, &RefinementPanel::runRequested);
   connect(cancel_, &QPushButton::clicked, this, &RefinementPanel::cancelRequested);
   setRunning(false);
@@ -82,12 +104,64 @@ RefinementOptions RefinementPanel::options() const {
   o.target = target_->value();
   o.maxCells = static_cast<std::size_t>(maxCells_->value());
   o.straightBoundary = straight_->isChecked();
+  o.cornerAngle = cornerAngle_->value();
+  for (int row = 0; row < curves_->rowCount(); ++row) {
+    const auto* mode = qobject_cast<const QComboBox*>(curves_->cellWidget(row, 2));
+    o.curveBoundary.push_back(mode ? CurveBoundary(mode->currentData().toInt()) : CurveBoundary::Auto);
+  }
   o.criterion = SwapCriterion(criterion_->currentData().toInt());
   return o;
 }
 
 void RefinementPanel::setCriterion(SwapCriterion c) {
   criterion_->setCurrentIndex(c == SwapCriterion::MinMax ? 1 : 0);
+}
+
+void RefinementPanel::setCurves(const std::vector<std::vector<Point2>>& curves) {
+  const bool sameDomain = curves.size() == curvePoints_.size();
+  curvePoints_ = curves;
+  if (!sameDomain) {
+    curves_->setRowCount(0);
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      const int row = curves_->rowCount();
+      curves_->insertRow(row);
+      const bool outer = k + 1 == curves.size();
+      curves_->setItem(row, 0,
+                       new QTableWidgetItem(outer ? tr("%1 (outer)").arg(k + 1) : QString::number(k + 1)));
+      curves_->setItem(row, 1, new QTableWidgetItem);
+      auto* mode = new QComboBox;
+      mode->setObjectName(QString("curveBoundary%1").arg(k + 1));
+      mode->addItem(tr("Spline on smooth runs"), int(CurveBoundary::Auto));
+      mode->addItem(tr("Straight (keep the polygon)"), int(CurveBoundary::Straight));
+      mode->addItem(tr("Spline throughout"), int(CurveBoundary::Smooth));
+      mode->setToolTip(tr("Where refinement puts the points it adds on this curve"));
+      curves_->setCellWidget(row, 2, mode);
+    }
+  }
+  updateCorners();
+}
+
+void RefinementPanel::setCurveBoundary(std::size_t k, CurveBoundary mode) {
+  if (k >= std::size_t(curves_->rowCount())) return;
+  auto* combo = qobject_cast<QComboBox*>(curves_->cellWidget(int(k), 2));
+  if (combo) combo->setCurrentIndex(combo->findData(int(mode)));
+}
+
+int RefinementPanel::curveCount() const { return curves_->rowCount(); }
+
+int RefinementPanel::cornerCount(std::size_t k) const {
+  if (k >= std::size_t(curves_->rowCount())) return -1;
+  return curves_->item(int(k), 1)->text().toInt();
+}
+
+void RefinementPanel::setCornerAngle(double degrees) { cornerAngle_->setValue(degrees); }
+
+void RefinementPanel::updateCorners() {
+  for (std::size_t k = 0; k < curvePoints_.size() && int(k) < curves_->rowCount(); ++k) {
+    int corners = 0;
+    for (bool c : findCorners(curvePoints_[k], cornerAngle_->value())) corners += c;
+    curves_->item(int(k), 1)->setText(QString::number(corners));
+  }
 }
 
 void RefinementPanel::setMeasure(RefinementMeasure m, double target) {

@@ -1,10 +1,12 @@
 #pragma once
 /// \file RefinementPanel.h
 /// The manual's "Enter max AR and max cells" as controls: the measure (HARLEY's aspect ratio, or the
-/// minimum angle), its target, the maximum number of cells, where new boundary points go, Run and Cancel;
-/// and the run's passes as a table and a plot of the worst measure against the cell count.
+/// minimum angle), its target, the maximum number of cells, where new boundary points go (per curve: on
+/// the spline along smooth runs, straight, or smooth throughout; and the corner angle), Run and Cancel; and
+/// the run's passes as a table and a plot of the worst measure against the cell count.
 
 #include <QWidget>
+#include <vector>
 
 #include "refine/Refinement.h"
 
@@ -31,6 +33,15 @@ class RefinementPanel : public QWidget {
   void setMaxCells(std::size_t cells);
   /// The swapping criterion after each insertion (the window sets the mesh's own whenever the mesh changes).
   void setCriterion(SwapCriterion c);
+  /// The domain's curves (outer last), listed with their corners and a boundary choice each. A list with as
+  /// many curves as before keeps the user's choices (the same domain, refined); another starts afresh.
+  void setCurves(const std::vector<std::vector<Point2>>& curves);
+  /// The boundary choice of curve k (0-based).
+  void setCurveBoundary(std::size_t k, CurveBoundary mode);
+  int curveCount() const;
+  /// The number of corners of curve k at the current corner angle, as listed.
+  int cornerCount(std::size_t k) const;
+  void setCornerAngle(double degrees);
 
   void setRunning(bool running);
   void setRunEnabled(bool enabled);
@@ -50,6 +61,10 @@ class RefinementPanel : public QWidget {
   QDoubleSpinBox* target_;
   QSpinBox* maxCells_;
   QCheckBox* straight_;
+  QDoubleSpinBox* cornerAngle_;
+  QTableWidget* curves_;
+  std::vector<std::vector<Point2>> curvePoints_;
+  void updateCorners();
   QPushButton* run_;
   QPushButton* cancel_;
   QTableWidget* table_;

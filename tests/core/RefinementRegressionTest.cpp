@@ -1,0 +1,279 @@
+// Regression tests for the refinement defects of issue 10, each named after its bug, and the corner rules
+// that fixed the second: the bookkeeping of boundary vertices across insertions (a read through a reference
+// into an array the insertion grew), refinement that never ended on a spiky polygon with the spline
+// boundary, and a spline that turned polygons (a glyph) into blobs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "domain/DomainTriangulation.h"
+#include "geometry/CurveCorners.h"
+#include "geometry/Predicates.h"
+#include "mesh/Connectivity.h"
+#include "quality/CellQuality.h"
+#include "refine/Refinement.h"
+#include "support/Generators.h"
+#include "support/MeshChecks.h"
+#include "support/Shapes.h"
+#include "support/TestData.h"
+
+namespace harley {
+namespace {
+
+using Curve = std::vector<Point2>;
+
+Domain makeDomain(const std::vector<Curve>& curves, SwapCriterion criterion = SwapCriterion::MaxMin) {
+  std::vector<bool> ccw;
+  for (const Curve& c : curves) ccw.push_back(test::signedArea(c) > 0);
+  DomainOptions o;
+  o.criterion = criterion;
+  return triangulateDomain(curves, ccw, {}, o);
+}
+
+// Every curve is a closed chain of constrained edges between cells, and every boundary edge of the mesh
+// (a cell beside a non-cell) is on exactly one curve: the curve bookkeeping agrees with the mesh.
+void expectCurvesMatchMesh(const Domain& d) {
+  std::set<std::pair<VertexId, VertexId>> onCurves;
+  for (const DomainCurve& c : d.curves) {
+    ASSERT_GE(c.vertices.size(), 3u);
+    for (std::size_t p = 0; p < c.vertices.size(); ++p) {
+      const VertexId a = c.vertices[p], b = c.vertices[(p + 1) % c.vertices.size()];
+      const EdgeRef e = findEdge(d.mesh, a, b);
+      ASSERT_TRUE(e.found()) << "curve edge " << a << "-" << b << " is not in the mesh";
+      ASSERT_TRUE(d.mesh.isConstrained(e.triangle, e.index));
+      ASSERT_TRUE(onCurves.insert({std::min(a, b), std::max(a, b)}).second) << "a curve edge listed twice";
+    }
+  }
+  std::size_t boundaryEdges = 0;
+  for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t) {
+    if (!d.mesh.isCell(t)) continue;
+    for (int i = 0; i < 3; ++i)
+      if (!d.mesh.isCell(d.mesh.triangle(t).n[i])) ++boundaryEdges;
+  }
+  EXPECT_EQ(boundaryEdges, onCurves.size());
+}
+
+// The distance from p to the closed segment a-b.
+double segmentDistance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double s = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  return std::hypot(a.x + s * dx - p.x, a.y + s * dy - p.y);
+}
+
+// The point lies on the segment a-b up to the rounding of a split point computed on it (a point on a
+// tilted segment is rarely exactly representable): a spline point would be off by far more.
+bool onSegment(const Point2& p, const Point2& a, const Point2& b) {
+  return segmentDistance(p, a, b) <= 1e-13 * std::hypot(b.x - a.x, b.y - a.y);
+}
+
+// Defect 1 of issue 10: splitSegment read the two ends' entries through references into the boundary
+// array after the insertion had grown (and so reallocated) it; caught by AddressSanitizer as a
+// heap-use-after-free. A cell limit small against the splits a spiky polygon needs makes the array outgrow
+// the room reserved from the limit early.
+TEST(RefinementRegression, SplitSegmentReadsNoBoundaryEntryThroughAStaleReference) {
+  const test::Shape shape = test::spikyPolygon(300, 7);
+  Domain d = makeDomain(shape.curves);
+  const std::size_t before = d.mesh.cellCount();
+  RefinementOptions o;
+  o.measure = RefinementMeasure::MinAngle;
+  o.target = 20.7;
+  o.maxCells = before + 4000;
+  const RefinementReport r = refineDomain(d, o);
+  std::string why;
+  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  EXPECT_GT(r.segmentSplits, 1000u) << "the case must be dominated by boundary splits";
+  EXPECT_LE(d.mesh.cellCount(), o.maxCells);
+  expectCurvesMatchMesh(d);
+}
+
+// Defect 2 of issue 10: with the spline boundary (the default), refinement of a spiky polygon kept making
+// new small angles and ran to any cell limit, the worst angle never moving. Now it stops by itself, far
+// below the limit, and says why.
+TEST(RefinementRegression, SpikyPolygonRefinementStopsByItselfWithTheDefaultBoundary) {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    const test::Shape shape = test::spikyPolygon(1000, seed);
+    Domain d = makeDomain(shape.curves);
+    RefinementOptions o;
+    o.measure = RefinementMeasure::MinAngle;
+    o.target = 20.7;
+    o.maxCells = 2'000'000;
+    const RefinementReport r = refineDomain(d, o);
+    std::string why;
+    ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+    EXPECT_LT(d.mesh.cellCount(), o.maxCells / 10) << "seed " << seed;
+    EXPECT_FALSE(r.targetReached);
+    EXPECT_NE(r.stopReason.find("cannot be reached"), std::string::npos) << r.stopReason;
+    expectCurvesMatchMesh(d);
+    // The cells left under the target are the rungs of the ladders that concentric shells build in the
+    // spikes (Shewchuk's rule leaves them): all three corners on the boundary. No interior vertex is in a
+    // bad cell.
+    std::set<VertexId> boundary;
+    for (const DomainCurve& c : d.curves) boundary.insert(c.vertices.begin(), c.vertices.end());
+    std::size_t bad = 0;
+    for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t) {
+      if (!d.mesh.isCell(t)) continue;
+      const Triangle& T = d.mesh.triangle(t);
+      if (minAngleDegrees(d.mesh.point(T.v[0]), d.mesh.point(T.v[1]), d.mesh.point(T.v[2])) >= 20.7 - 1e-9)
+        continue;
+      ++bad;
+      for (VertexId v : T.v)
+        EXPECT_TRUE(boundary.count(v)) << "a bad cell with an interior corner, seed " << seed;
+    }
+    EXPECT_GT(bad, 0u);
+  }
+}
+
+// The same with MinMax swapping and the aspect-ratio measure (defect 4's case, small).
+TEST(RefinementRegression, SpikyPolygonMinMaxAspectRatioRefinementStopsByItself) {
+  const test::Shape shape = test::spikyPolygon(1000, 4);
+  Domain d = makeDomain(shape.curves, SwapCriterion::MinMax);
+  RefinementOptions o;
+  o.criterion = SwapCriterion::MinMax;
+  o.target = 1.5;
+  o.maxCells = 2'000'000;
+  const RefinementReport r = refineDomain(d, o);
+  std::string why;
+  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  EXPECT_LT(d.mesh.cellCount(), o.maxCells / 10);
+  EXPECT_FALSE(r.stopReason.empty());
+  expectCurvesMatchMesh(d);
+}
+
+// Defect 2, second half: the spline moved a glyph's boundary by 11.7% of its size and grew its area by
+// 32%; its triangular counter became a rounded blob. A polygon must stay that polygon: every boundary
+// vertex lies exactly on one of the input segments, and the cells' area is the polygon's.
+TEST(RefinementRegression, GlyphKeepsItsPolygonWithTheDefaultBoundary) {
+  for (const char letter : {'A', 'E'}) {
+    const test::Shape shape = test::glyph(letter);
+    Domain d = makeDomain(shape.curves);
+    RefinementOptions o;
+    o.measure = RefinementMeasure::MinAngle;
+    o.target = 30.0;
+    o.maxCells = 200'000;
+    const RefinementReport r = refineDomain(d, o);
+    std::string why;
+    ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+    EXPECT_GT(r.segmentSplits, 4u);
+    double polygonArea = 0;
+    for (std::size_t k = 0; k < shape.curves.size(); ++k) {
+      const double a = std::abs(test::signedArea(shape.curves[k]));
+      polygonArea += k + 1 == shape.curves.size() ? a : -a;
+    }
+    EXPECT_NEAR(test::meshArea(d.mesh), polygonArea, 1e-12 * polygonArea) << letter;
+    ASSERT_EQ(d.curves.size(), shape.curves.size());
+    for (std::size_t k = 0; k < d.curves.size(); ++k) {
+      const Curve& input = shape.curves[k];
+      for (VertexId v : d.curves[k].vertices) {
+        const Point2& p = d.mesh.point(v);
+        bool found = false;
+        for (std::size_t i = 0; i < input.size() && !found; ++i)
+          found = onSegment(p, input[i], input[(i + 1) % input.size()]);
+        EXPECT_TRUE(found) << letter << ": boundary point (" << p.x << ", " << p.y << ") of curve " << k + 1
+                           << " is off the input polygon";
+      }
+    }
+    expectCurvesMatchMesh(d);
+  }
+}
+
+// Smooth runs still follow the spline: on the NLR 7301 main element (every fourth point, so that its
+// segments need splitting), split points away from the trailing edge leave the polygon's chords, while
+// those on the two pieces at the trailing edge (a corner) stay on their chords.
+TEST(RefinementRegression, AirfoilSplitPointsFollowTheSplineAlongSmoothRunsOnly) {
+  const Curve full = test::readAirfoil("NLR7301-main.dat");
+  Curve airfoil;
+  for (std::size_t i = 0; i < full.size(); i += 4) airfoil.push_back(full[i]);
+  const Curve farField = test::circleCurve(0.5, 0.0, 0.75, 64);  // close, so the airfoil is split often
+  const std::vector<bool> corner = findCorners(airfoil);
+  std::size_t corners = 0;
+  for (bool c : corner) corners += c;
+  EXPECT_EQ(corners, 1u) << "the trailing edge only";
+  Domain d = makeDomain({airfoil, farField});
+  RefinementOptions o;  // by cell count only: the worst cells first, until the limit
+  o.measure = RefinementMeasure::MinAngle;
+  o.maxCells = 20'000;
+  refineDomain(d, o);
+  std::string why;
+  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  std::size_t offChord = 0, onCornerPieces = 0;
+  const std::size_t n = airfoil.size();
+  for (VertexId v : d.curves[0].vertices) {
+    const Point2& p = d.mesh.point(v);
+    if (std::find(airfoil.begin(), airfoil.end(), p) != airfoil.end()) continue;
+    // The piece it came from: the nearest chord (by distance to the segment).
+    std::size_t best = 0;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double distance = segmentDistance(p, airfoil[i], airfoil[(i + 1) % n]);
+      if (distance < bestDistance) bestDistance = distance, best = i;
+    }
+    const bool cornerPiece = corner[best] || corner[(best + 1) % n];
+    if (cornerPiece) {
+      ++onCornerPieces;
+      EXPECT_LT(bestDistance, 1e-12) << "a split point off a corner's piece";
+    } else if (bestDistance > 1e-9) {
+      ++offChord;
+    }
+  }
+  EXPECT_GT(offChord, 20u) << "split points on smooth pieces should follow the spline";
+  EXPECT_GT(onCornerPieces, 0u);
+}
+
+TEST(CurveCorners, TurningAnglesAndTheThreshold) {
+  const auto corners = [](const Curve& c, double angle) {
+    const std::vector<bool> found = findCorners(c, angle);
+    return std::count(found.begin(), found.end(), true);
+  };
+  const Curve square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (double t : turningAngles(square)) EXPECT_NEAR(t, 90.0, 1e-12);
+  EXPECT_EQ(corners(square, kDefaultCornerAngle), 4);
+  EXPECT_EQ(corners(square, 90.0), 0);  // more than the threshold makes a corner
+  // A 64-gon turns by 5.625 degrees at each point: no corners at the default, all at 5.
+  const Curve circle = test::circleCurve(0, 0, 1, 64);
+  EXPECT_EQ(corners(circle, kDefaultCornerAngle), 0);
+  EXPECT_EQ(corners(circle, 5.0), 64);
+  // A spike turns by nearly 180 degrees; a point on a straight run by 0.
+  const Curve spike = {{0, 0}, {1, 0}, {2, 0}, {0, 1e-3}};
+  const std::vector<double> t = turningAngles(spike);
+  EXPECT_NEAR(t[1], 0.0, 1e-12);
+  EXPECT_GT(t[2], 179.9);
+}
+
+// The per-curve choices: a straight curve keeps its polygon even where it is smooth, a smooth curve takes
+// spline points even next to its corners.
+TEST(CurveCorners, PerCurveBoundaryChoices) {
+  const Curve hole = test::circleCurve(0, 0, 1, 24);
+  const Curve square = {{-3, -3}, {3, -3}, {3, 3}, {-3, 3}};
+  for (const CurveBoundary mode : {CurveBoundary::Straight, CurveBoundary::Smooth, CurveBoundary::Auto}) {
+    Domain d = makeDomain({hole, square});
+    RefinementOptions o;
+    o.measure = RefinementMeasure::MinAngle;  // by cell count only, so that both curves are split often
+    o.maxCells = 5'000;
+    o.curveBoundary = {mode, CurveBoundary::Smooth};
+    refineDomain(d, o);
+    std::string why;
+    ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+    expectCurvesMatchMesh(d);
+    std::size_t holeOff = 0, squareOff = 0;
+    const auto offPolygon = [&](const Point2& p, const Curve& c) {
+      for (std::size_t i = 0; i < c.size(); ++i)
+        if (onSegment(p, c[i], c[(i + 1) % c.size()])) return false;
+      return true;
+    };
+    for (VertexId v : d.curves[0].vertices) holeOff += offPolygon(d.mesh.point(v), hole);
+    for (VertexId v : d.curves[1].vertices) squareOff += offPolygon(d.mesh.point(v), square);
+    if (mode == CurveBoundary::Straight)
+      EXPECT_EQ(holeOff, 0u);
+    else
+      EXPECT_GT(holeOff, 0u) << curveBoundaryName(mode);
+    // The square's sides are axis-parallel: the per-coordinate spline keeps them straight even when asked
+    // to spline them (CurveSpline.h), so "smooth" costs a polygon like this nothing.
+    EXPECT_EQ(squareOff, 0u);
+  }
+}
+
+}  // namespace
+}  // namespace harley
