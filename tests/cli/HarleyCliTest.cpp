@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <regex>
 
 #include "io/GridFile.h"
@@ -187,7 +190,10 @@ TEST(HarleyCli, InvalidCurvesAreNamedWithExit1) {
 TEST(HarleyCli, UsageErrorsExitWith2) {
   const std::string dir = test::scratchDirectory("cli_usage");
   for (const std::string args :
-       {"-q", "-i", "-i x -o", "-r", "-r 11 -i x", "-r six -i x", "--order sideways -i x", "-o x"}) {
+       {"-q", "-i", "-i x -o", "-r", "-r 11 -i x", "-r six -i x", "--order sideways -i x", "-o x",
+        "--corner-angle 190 -i x", "--corner-angle -1 -i x", "--corner-angle wide -i x",
+        "--curve-boundary 1 -i x", "--curve-boundary 0:straight -i x", "--curve-boundary 1:curly -i x",
+        "--curve-boundary x:auto -i x"}) {
     const Outcome r = harley(dir, args);
     EXPECT_EQ(r.exitCode, 2) << args << ": " << r.out;
     EXPECT_NE(r.out.find("harley: "), std::string::npos) << args;
@@ -228,6 +234,53 @@ TEST(HarleyCli, DuplicatesAreMergedAndReported) {
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("Merged 2 duplicate points"), std::string::npos) << r.out;
   EXPECT_EQ(readGridFile(dir + "/dup.grid").points.size(), 4u);
+}
+
+}  // namespace
+}  // namespace harley
+
+namespace harley {
+namespace {
+
+// --curve-boundary and --corner-angle: curve 1 of Case 3 (the slat, a coarse smooth section) takes spline
+// points by default and keeps its polygon when asked; a curve number beyond the input's is a usage error.
+TEST(HarleyCli, CurveBoundaryChoicesAndTheCornerAngle) {
+  const std::string dir = test::scratchDirectory("cli_curve_boundary");
+  const std::string input = test::sourcePath("examples/case3.input");
+  const std::string refine = " --min-angle 0 --max-cells 20000 --smooth 0 --smooth-iters 0";  // by cell count
+  const PointInput in = readPointFile(input);
+  const auto slatPointsOffPolygon = [&](const std::string& file) {
+    const Grid g = readGridFile(dir + "/" + file);
+    const std::vector<Point2>& slat = in.curves[0].points;
+    std::size_t off = 0;
+    for (std::uint32_t v = g.curveStart[0]; v < g.curveStart[1]; ++v) {
+      const Point2& p = g.points[v];
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < slat.size(); ++i) {
+        const Point2 &a = slat[i], &b = slat[(i + 1) % slat.size()];
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        const double s = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+        best = std::min(best, std::hypot(a.x + s * dx - p.x, a.y + s * dy - p.y));
+      }
+      off += best > 1e-12;
+    }
+    return off;
+  };
+  Outcome r = harley(dir, "-i '" + input + "' -o auto.grid" + refine);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_GT(slatPointsOffPolygon("auto.grid"), 0u);
+  r = harley(dir, "-i '" + input + "' -o straight.grid --curve-boundary 1:straight" + refine);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(slatPointsOffPolygon("straight.grid"), 0u);
+  // A corner angle of 0 makes every point a corner: the same as straight.
+  r = harley(dir, "-i '" + input + "' -o corners.grid --corner-angle 0" + refine);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(slatPointsOffPolygon("corners.grid"), 0u);
+
+  r = harley(dir, "-i '" + input + "' -o never.grid --curve-boundary 5:straight" + refine);
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("--curve-boundary 5: the input has 4 curves"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/never.grid"));
 }
 
 }  // namespace
