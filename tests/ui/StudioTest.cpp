@@ -13,10 +13,14 @@
 #include <QTimer>
 #include <QWheelEvent>
 #include <QtTest>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <regex>
 
 #include "MainWindow.h"
+#include "io/PointFile.h"
 #include "model/EngineJob.h"
 #include "panels/QualityPanel.h"
 #include "panels/RefinementPanel.h"
@@ -304,6 +308,56 @@ class StudioTest : public QObject {
 
     // The grid of the domain exports and reads back with its four curves.
     QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/studio.grid")), QString());
+  }
+
+  // The Refinement panel's curve table: one row per curve with its corners at the panel's corner angle, and
+  // a boundary choice that refinement follows (the slat, curve 1, keeps its polygon when Straight).
+  void curveTableChoosesWhereEachCurvesNewPointsGo() {
+    const std::string input = test::sourcePath("examples/case3.input");
+    QCOMPARE(window_->openFile(QString::fromStdString(input)), QString());
+    triangulateAndWait(SwapCriterion::MaxMin);
+    RefinementPanel* panel = window_->refinementPanel();
+    QCOMPARE(panel->curveCount(), 4);
+    QCOMPARE(panel->cornerCount(0), 1);  // the slat's trailing edge
+    QCOMPARE(panel->cornerCount(3), 0);  // the far-field circle
+    panel->setCornerAngle(0.0);          // every point a corner
+    QCOMPARE(panel->cornerCount(3), 80);  // its 80 points
+    panel->setCornerAngle(kDefaultCornerAngle);
+    const auto slatOffPolygon = [&]() {
+      const PointInput in = readPointFile(input);
+      const std::vector<Point2>& slat = in.curves[0].points;
+      const MeshSnapshot& m = window_->document()->mesh();
+      std::size_t off = 0;
+      for (VertexId v : m.curves[0]) {
+        const Point2& p = m.mesh->point(v);
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < slat.size(); ++i) {
+          const Point2 &a = slat[i], &b = slat[(i + 1) % slat.size()];
+          const double dx = b.x - a.x, dy = b.y - a.y;
+          const double s = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+          best = std::min(best, std::hypot(a.x + s * dx - p.x, a.y + s * dy - p.y));
+        }
+        off += best > 1e-12;
+      }
+      return off;
+    };
+    panel->setMeasure(RefinementMeasure::MinAngle, 0.0);  // by cell count, so every curve is split
+    panel->setMaxCells(20'000);
+    QVERIFY(window_->startRefinement());
+    window_->job()->waitForOutcome();
+    QTest::qWait(50);
+    QVERIFY(slatOffPolygon() > 0);
+    QCOMPARE(panel->curveCount(), 4);  // the same domain: the table and its choices stay
+
+    window_->document()->undoStack()->undo();
+    panel->setCurveBoundary(0, CurveBoundary::Straight);
+    QCOMPARE(panel->options().curveBoundary.size(), std::size_t(4));
+    QVERIFY(panel->options().curveBoundary[0] == CurveBoundary::Straight);
+    QVERIFY(window_->startRefinement());
+    window_->job()->waitForOutcome();
+    QTest::qWait(50);
+    QVERIFY(window_->document()->mesh().mesh->cellCount() > 10'000);
+    QCOMPARE(slatOffPolygon(), std::size_t(0));
   }
 
   void cancellingRefinementKeepsTheMeshSoFar() {
