@@ -428,17 +428,19 @@ TEST_P(StressDomain, TriangulatesRefinesAndSmoothsValidly) {
                                 std::to_string(report.worst) + ", min angle " + std::to_string(q.minAngle) +
                                 ", reason: \"" + report.stopReason + "\"";
     if (report.targetReached) {
-      if (p.measure == RefinementMeasure::AspectRatio)
+      if (p.measure == RefinementMeasure::AspectRatio) {
         EXPECT_LE(q.maxAspectRatio, p.target * (1 + 1e-9)) << summary;
-      else
+      } else {
         EXPECT_GE(q.minAngle, p.target - 1e-9) << summary;
+      }
     } else {
       EXPECT_FALSE(report.stopReason.empty()) << summary;
       EXPECT_NE(report.stopReason, "target reached") << summary;
       // Stopped by itself short of the target: the cells it gave up on must be there to say why.
-      if (report.stopReason != "maximum number of cells reached")
+      if (report.stopReason != "maximum number of cells reached") {
         EXPECT_GT(report.cellsLeftBad, 0u)
             << "the target is not reached, yet no cell was left bad: " << summary;
+      }
     }
     if (p.measure == RefinementMeasure::MinAngle && p.target <= 20.7) {
       // Within reach of Delaunay refinement: it must stop by itself, long before the limit.
