@@ -12,7 +12,8 @@
 //  - for a minimum angle of 20.7 degrees (within the reach of Delaunay refinement with off-centres) the
 //    refinement stops by itself, at most at half the cell limit, on every valid input.
 // The 10^4-corner spiky polygon (issue 10's own size) runs only the 20.7-degree refinements, to keep the
-// time; everything else runs every combination.
+// time, and only in optimised builds without sanitizers, where the 1000-corner one runs every combination;
+// everything else runs every combination in every build.
 // A failing case writes its input as a point/curve file (stress-<name>.input) into $HARLEY_STRESS_REPRO_DIR,
 // or the test's scratch directory, and prints the path.
 #include <gtest/gtest.h>
@@ -63,6 +64,7 @@ constexpr double kBuildFactor = 1.0;
 #else
 constexpr double kBuildFactor = 4.0;
 #endif
+constexpr bool kSlowBuild = kSlowdown * kBuildFactor > 1.0;
 /// Seconds any one operation may take in an optimised build (a 20000-cell refinement takes under 0.1 s).
 constexpr double kBudgetSeconds = 4.0;
 /// The budget of one operation, grown for refinements allowed more than 200,000 cells.
@@ -155,9 +157,15 @@ std::vector<InputSource> inputSources() {
   }
   // About 70 cells per corner for 20.7 degrees (69,000 for the 1000-gon), so the limits leave a factor 2.
   s.push_back({"spiky300s3", false, [] { return fromShape(test::spikyPolygon(300, 3), 60000); }});
-  s.push_back({"spiky1000s1", false, [] { return fromShape(test::spikyPolygon(1000, 1), 200000); }});
+  // A sanitizer or unoptimised build takes 10-30 s for each of these 10^5-cell refinements: there the
+  // 1000-gon runs only the 20.7-degree cases and the 10^4-gon not at all (the optimised build in CI runs
+  // them).
+  s.push_back(
+      {"spiky1000s1", false, [] { return fromShape(test::spikyPolygon(1000, 1), 200000); }, kSlowBuild});
   // Issue 10's polygon size (10^4 corners); its report: 306,954 cells with --straight-boundary.
-  s.push_back({"spiky10000s1", false, [] { return fromShape(test::spikyPolygon(10000, 1), 1000000); }, true});
+  if (!kSlowBuild)
+    s.push_back(
+        {"spiky10000s1", false, [] { return fromShape(test::spikyPolygon(10000, 1), 1000000); }, true});
   s.push_back({"slit", false, [] { return fromShape(test::slitDomain()); }});
   s.push_back({"holes3", false, [] { return fromShape(test::nestedHoles(3)); }});
   s.push_back({"coast7s1", false, [] { return fromShape(test::coastline(7, 1)); }});
