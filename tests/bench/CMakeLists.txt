@@ -19,3 +19,9 @@ target_link_libraries(harley_bench_cli_input PRIVATE harley_core harley_test_sup
 add_executable(harley_bench_refinement RefinementBench.cpp)
 target_link_libraries(harley_bench_refinement PRIVATE harley_core CGAL::CGAL)
 target_compile_definitions(harley_bench_refinement PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# Refinement on hard shapes (issue 10): MinMax against MaxMin refinement, and termination and cell counts
+# against CGAL's Delaunay_mesher_2, on the generated shapes of tests/support/Shapes.h and the airfoil.
+add_executable(harley_bench_robust_refinement RobustRefinementBench.cpp)
+target_link_libraries(harley_bench_robust_refinement PRIVATE harley_core harley_test_support CGAL::CGAL)
+target_compile_definitions(harley_bench_robust_refinement PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
