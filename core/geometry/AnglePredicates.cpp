@@ -1,7 +1,9 @@
 #include "geometry/AnglePredicates.h"
 
 #include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "geometry/Expansion.h"
@@ -35,15 +37,16 @@
 //    cosine decreases on [0, pi]), so the signs of the dot products need no separate test here.
 //
 // 2. Exact. The coordinate differences are recomputed exactly as two-component expansions. For an angle,
-//    the ratio d^2 / A is unchanged when either leg is scaled, so each leg is scaled by a power of two
-//    (exact) to bring its largest component just below 1: nothing can overflow, and the legs' magnitudes
-//    no longer matter. Then the signs of the dot products decide if they differ; otherwise
-//    d1^2 A2 - d2^2 A1 is formed exactly (degree 8: at most 2 * 512 * 512 components in theory, so those
-//    two products use heap buffers; in practice they are a few components long).
+//    the ratio d^2 / A is unchanged when either leg is scaled, so each leg whose largest component is not
+//    in [1/2, 2^60) is scaled by a power of two (exact) into [1/2, 1): nothing can overflow (every value of
+//    degree 8 stays below 2^500), and the legs' magnitudes no longer matter. Then the signs of the dot
+//    products decide if they differ; otherwise d1^2 A2 - d2^2 A1 is formed exactly (degree 8: at most 2 * 512
+//    * 512 components in theory, so those two products use heap buffers; in practice they are a few
+//    components long).
 //
 //    Range of the exact stage: every component of a leg's differences is an integer multiple of the
 //    smallest ulp of the leg's nonzero coordinates, at least Xmin 2^-53; the largest component, at most
-//    2 Xmax (1 + eps), is scaled into [1/2, 1), so the scaled grain is at least about 2^-55 Xmin / Xmax.
+//    2 Xmax (1 + eps), ends at least 1/2, so the grain ends at least about 2^-55 Xmin / Xmax.
 //    Every product formed in a degree-8 term is then a multiple of the product of 8 grains, and all of it is
 //    exact (no rounding error falls below 2^-1074) as long as that product is at least 2^-1074, that is Xmin
 //    / Xmax >= 2^-79.2 for every leg: the header's 2^78. For squared lengths (degree 2, one common scale for
@@ -75,20 +78,26 @@ inline double largestComponent(const Expansion<2>& e) {
   return e.length > 0 ? std::abs(e.c[e.length - 1]) : 0.0;  // the head is the largest
 }
 
-inline void scaleBy(Expansion<2>& e, int exponent) {
-  for (int i = 0; i < e.length; ++i) e.c[i] = std::ldexp(e.c[i], exponent);
-}
-
-// Multiplies every component of the vectors by 2^-e so that the largest is in [1/2, 1).
-void normalise(ExactVector* v, int count) {
+// Multiplies every component of the vectors by one power of two so that the largest lies in [1/2, 2^60):
+// left alone when it already does (the common case), else scaled into [1/2, 1) by a multiplier built from
+// its exponent bits (exact and cheap; std::ldexp only beyond 2^+-1000). The range keeps every degree-8 value
+// below 2^500 and every grain as large as with the largest component at 1/2 (see the file comment).
+inline void normalise(ExactVector* v, int count) {
   double big = 0.0;
-  for (int k = 0; k < count; ++k) big = std::max({big, largestComponent(v[k].x), largestComponent(v[k].y)});
-  if (big == 0.0) return;
-  int e = 0;
-  std::frexp(big, &e);
   for (int k = 0; k < count; ++k) {
-    scaleBy(v[k].x, -e);
-    scaleBy(v[k].y, -e);
+    big = std::max(big, largestComponent(v[k].x));
+    big = std::max(big, largestComponent(v[k].y));
+  }
+  if (big == 0.0 || (big >= 0.5 && big < 0x1p60)) return;
+  const int e =
+      static_cast<int>((std::bit_cast<std::uint64_t>(big) >> 52) & 0x7ff) - 1022;  // big in [2^(e-1), 2^e)
+  const bool bits = e > -1000 && e < 1000;
+  const double multiplier = bits ? std::bit_cast<double>(static_cast<std::uint64_t>(1023 - e) << 52) : 0.0;
+  for (int k = 0; k < count; ++k) {
+    Expansion<2>& x = v[k].x;
+    Expansion<2>& y = v[k].y;
+    for (int i = 0; i < x.length; ++i) x.c[i] = bits ? x.c[i] * multiplier : std::ldexp(x.c[i], -e);
+    for (int i = 0; i < y.length; ++i) y.c[i] = bits ? y.c[i] * multiplier : std::ldexp(y.c[i], -e);
   }
 }
 
@@ -96,40 +105,109 @@ inline ExactVector exactVector(const Point2& p, const Point2& q) {
   return {exactDiff(p.x, q.x), exactDiff(p.y, q.y)};
 }
 
+// u.w exactly.
+inline Expansion<16> exactDot(const ExactVector& u, const ExactVector& w) { return u.x * w.x + u.y * w.y; }
+
+// Integer coordinates (lattices) are where ties, and so the exact stage, are common; they get a shortcut.
+// x is an integer below 2^51 in magnitude (adding and removing 1.5 * 2^52 rounds to an integer there), so
+// differences of such coordinates are exact.
+inline bool integral(double x) { return std::abs(x) < 0x1p51 && (x + 0x1.8p52) - 0x1.8p52 == x; }
+inline bool integral(const Point2& p) { return integral(p.x) && integral(p.y); }
+
+// The exact sign of (p - q).(r - q) when it needs no expansion, else 2: when one of its two products has a
+// factor that is exactly zero (a rounded difference is zero only for equal coordinates, and always has the
+// exact difference's sign), or when the coordinates are integers whose differences are below 2^25, so that
+// the differences, the products and their sum are exact in double.
+inline int quickDotSign(const Point2& p, const Point2& q, const Point2& r) {
+  const double ux = p.x - q.x, uy = p.y - q.y, wx = r.x - q.x, wy = r.y - q.y;
+  const bool xZero = ux == 0.0 || wx == 0.0, yZero = uy == 0.0 || wy == 0.0;
+  if (xZero) return yZero ? 0 : signOf(uy) * signOf(wy);
+  if (yZero) return signOf(ux) * signOf(wx);
+  constexpr double kSmall = 0x1p25;
+  if (integral(p) && integral(q) && integral(r) && std::abs(ux) < kSmall && std::abs(uy) < kSmall &&
+      std::abs(wx) < kSmall && std::abs(wy) < kSmall)
+    return signOf(ux * wx + uy * wy);
+  return 2;
+}
+
+__extension__ typedef __int128 Int128;
+
+// The whole angle comparison in integers when the coordinates are integers and the differences below
+// 2^12: d and A are then below 2^25 and 2^50, and d |d| A' below 2^100. Returns 2 when that is not so.
+inline int integerAngleComparison(const Point2& p1, const Point2& q1, const Point2& r1, const Point2& p2,
+                                  const Point2& q2, const Point2& r2) {
+  const Point2* pts[6] = {&p1, &q1, &r1, &p2, &q2, &r2};
+  for (const Point2* p : pts)
+    if (!integral(*p)) return 2;
+  const double v[8] = {p1.x - q1.x, p1.y - q1.y, r1.x - q1.x, r1.y - q1.y,
+                       p2.x - q2.x, p2.y - q2.y, r2.x - q2.x, r2.y - q2.y};
+  std::int64_t n[8];
+  for (int i = 0; i < 8; ++i) {
+    if (!(std::abs(v[i]) < 0x1p12)) return 2;
+    n[i] = static_cast<std::int64_t>(v[i]);
+  }
+  const std::int64_t d1 = n[0] * n[2] + n[1] * n[3], d2 = n[4] * n[6] + n[5] * n[7];
+  const std::int64_t a1 = (n[0] * n[0] + n[1] * n[1]) * (n[2] * n[2] + n[3] * n[3]);
+  const std::int64_t a2 = (n[4] * n[4] + n[5] * n[5]) * (n[6] * n[6] + n[7] * n[7]);
+  const std::int64_t s1 = d1 * (d1 < 0 ? -d1 : d1), s2 = d2 * (d2 < 0 ? -d2 : d2);
+  const Int128 f = Int128(s1) * a2 - Int128(s2) * a1;  // > 0: the first angle is the smaller
+  return f > 0 ? -1 : f < 0 ? 1 : 0;
+}
+
 [[gnu::noinline, gnu::cold]] int compareSquaredLengthsExact(const Point2& a, const Point2& b, const Point2& c,
                                                             const Point2& d) {
   lengthExactCount.fetch_add(1, std::memory_order_relaxed);
+  // Integer coordinates with differences below 2^25: the squared lengths are exact in double.
+  const double abx = a.x - b.x, aby = a.y - b.y, cdx = c.x - d.x, cdy = c.y - d.y;
+  constexpr double kSmall = 0x1p25;
+  if (integral(a) && integral(b) && integral(c) && integral(d) && std::abs(abx) < kSmall &&
+      std::abs(aby) < kSmall && std::abs(cdx) < kSmall && std::abs(cdy) < kSmall)
+    return signOf((abx * abx + aby * aby) - (cdx * cdx + cdy * cdy));
   ExactVector v[2] = {exactVector(a, b), exactVector(c, d)};
   normalise(v, 2);  // one common scale: the comparison is homogeneous of degree 2
-  const Expansion<16> ab = v[0].x * v[0].x + v[0].y * v[0].y;
-  const Expansion<16> cd = v[1].x * v[1].x + v[1].y * v[1].y;
+  const Expansion<16> ab = exactDot(v[0], v[0]);
+  const Expansion<16> cd = exactDot(v[1], v[1]);
   return (ab - cd).sign();
 }
 
-// e * f exactly, into a heap buffer (for the degree-8 products, whose worst-case length is too large for
-// the stack): the sum over the shorter factor's components of the longer factor scaled by each.
-std::vector<double> multiply(const double* e, int m, const double* f, int n) {
+// Heap buffers for the degree-8 products, whose worst-case length (2 * 512 * 512) is too large for the
+// stack; kept per thread and reused, so the exact stage allocates only while they grow.
+struct ProductBuffers {
+  std::vector<double> t1, t2, diff, next, scaled;
+};
+
+// out = e * f exactly: the sum over the shorter factor's components of the longer factor scaled by each.
+void multiply(const double* e, int m, const double* f, int n, std::vector<double>& out, ProductBuffers& b) {
   if (m < n) {
     std::swap(e, f);
     std::swap(m, n);
   }
-  std::vector<double> sum, next, scaled(2 * static_cast<std::size_t>(m));
-  if (n == 0) return sum;
-  sum.resize(2 * static_cast<std::size_t>(m));
-  sum.resize(expansion_detail::scaleZeroElim(e, m, f[0], sum.data()));
+  out.clear();
+  if (n == 0) return;
+  const std::size_t scaledCapacity = 2 * static_cast<std::size_t>(m);
+  if (b.scaled.size() < scaledCapacity) b.scaled.resize(scaledCapacity);
+  out.resize(scaledCapacity);
+  out.resize(expansion_detail::scaleZeroElim(e, m, f[0], out.data()));
   for (int j = 1; j < n; ++j) {
-    const int k = expansion_detail::scaleZeroElim(e, m, f[j], scaled.data());
-    next.resize(sum.size() + k);
-    next.resize(expansion_detail::sumZeroElim(sum.data(), static_cast<int>(sum.size()), scaled.data(), k, 1.0,
-                                              next.data()));
-    std::swap(sum, next);
+    const int k = expansion_detail::scaleZeroElim(e, m, f[j], b.scaled.data());
+    b.next.resize(out.size() + k);
+    b.next.resize(expansion_detail::sumZeroElim(out.data(), static_cast<int>(out.size()), b.scaled.data(), k,
+                                                1.0, b.next.data()));
+    std::swap(out, b.next);
   }
-  return sum;
 }
 
 [[gnu::noinline, gnu::cold]] int compareAnglesExact(const Point2& p1, const Point2& q1, const Point2& r1,
                                                     const Point2& p2, const Point2& q2, const Point2& r2) {
   angleExactCount.fetch_add(1, std::memory_order_relaxed);
+  // Dot products whose sign needs no expansion (lattices: ties of right angles) first.
+  const int axis1 = quickDotSign(p1, q1, r1), axis2 = quickDotSign(p2, q2, r2);
+  if (axis1 != 2 && axis2 != 2) {
+    if (axis1 != axis2) return axis1 > axis2 ? -1 : 1;
+    if (axis1 == 0) return 0;
+  }
+  const int integer = integerAngleComparison(p1, q1, r1, p2, q2, r2);
+  if (integer != 2) return integer;
   // Each leg on its own scale: d^2 / A is homogeneous of degree 0 in each leg.
   ExactVector u1 = exactVector(p1, q1), w1 = exactVector(r1, q1);
   ExactVector u2 = exactVector(p2, q2), w2 = exactVector(r2, q2);
@@ -140,22 +218,23 @@ std::vector<double> multiply(const double* e, int m, const double* f, int n) {
 
   // The dot products' signs first: an acute angle is smaller than a right one, which is smaller than an
   // obtuse one.
-  const Expansion<16> d1 = u1.x * w1.x + u1.y * w1.y;
-  const Expansion<16> d2 = u2.x * w2.x + u2.y * w2.y;
+  const Expansion<16> d1 = exactDot(u1, w1);
+  const Expansion<16> d2 = exactDot(u2, w2);
   const int sign1 = d1.sign(), sign2 = d2.sign();
   if (sign1 != sign2) return sign1 > sign2 ? -1 : 1;
   if (sign1 == 0) return 0;  // two right angles
 
   // Same sign: compare d1^2 A2 with d2^2 A1 (A the product of the legs' squared lengths).
   const Expansion<512> dd1 = d1 * d1, dd2 = d2 * d2;
-  const Expansion<512> a1 = (u1.x * u1.x + u1.y * u1.y) * (w1.x * w1.x + w1.y * w1.y);
-  const Expansion<512> a2 = (u2.x * u2.x + u2.y * u2.y) * (w2.x * w2.x + w2.y * w2.y);
-  const std::vector<double> t1 = multiply(dd1.c.data(), dd1.length, a2.c.data(), a2.length);
-  const std::vector<double> t2 = multiply(dd2.c.data(), dd2.length, a1.c.data(), a1.length);
-  std::vector<double> diff(t1.size() + t2.size());
-  const int k = expansion_detail::sumZeroElim(t1.data(), static_cast<int>(t1.size()), t2.data(),
-                                              static_cast<int>(t2.size()), -1.0, diff.data());
-  const int cmp = k > 0 ? (diff[k - 1] > 0.0 ? 1 : -1) : 0;  // sign of cos1^2 - cos2^2
+  const Expansion<512> a1 = exactDot(u1, u1) * exactDot(w1, w1);
+  const Expansion<512> a2 = exactDot(u2, u2) * exactDot(w2, w2);
+  thread_local ProductBuffers b;
+  multiply(dd1.c.data(), dd1.length, a2.c.data(), a2.length, b.t1, b);
+  multiply(dd2.c.data(), dd2.length, a1.c.data(), a1.length, b.t2, b);
+  b.diff.resize(b.t1.size() + b.t2.size());
+  const int k = expansion_detail::sumZeroElim(b.t1.data(), static_cast<int>(b.t1.size()), b.t2.data(),
+                                              static_cast<int>(b.t2.size()), -1.0, b.diff.data());
+  const int cmp = k > 0 ? (b.diff[k - 1] > 0.0 ? 1 : -1) : 0;  // sign of cos1^2 - cos2^2
   // Acute angles: the larger squared cosine is the smaller angle; obtuse: the larger squared cosine is the
   // larger angle.
   return sign1 > 0 ? -cmp : cmp;
@@ -186,9 +265,28 @@ inline MaxCorner maxCornerOf(const Point2& p0, const Point2& p1, const Point2& p
   const double ey[3] = {p1.y - p2.y, p2.y - p0.y, p0.y - p1.y};
   const double l[3] = {ex[0] * ex[0] + ey[0] * ey[0], ex[1] * ex[1] + ey[1] * ey[1],
                        ex[2] * ex[2] + ey[2] * ey[2]};
-  // The longest side, ties to the lower corner; side k runs from P[k+1] to P[k+2].
-  int k = compareLengthsFiltered(l[1], l[0], p2, p0, p1, p2) > 0 ? 1 : 0;
-  if (compareLengthsFiltered(l[2], l[k], p0, p1, *P[(k + 1) % 3], *P[(k + 2) % 3]) > 0) k = 2;
+  // A longest side: the computed longest, confirmed against the longer of the other two by the filter (its
+  // bound grows with the other length, so that confirms it against the shorter too). Only if that fails is
+  // it checked against each (exactly where the filter is unsure) and the choice redone if one is longer
+  // after all. Between sides of equal length either will do: their opposite angles are equal. Side k runs
+  // from P[k+1] to P[k+2].
+  int k = l[1] > l[0] ? 1 : 0;
+  if (l[2] > l[k]) k = 2;
+  {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const double other = std::max(l[i], l[j]);
+    if (!(l[k] - other > kLengthBound * (l[k] + other) + kLengthSlack)) [[unlikely]] {
+      const auto side = [&](int s, int end) -> const Point2& { return *P[(s + end) % 3]; };
+      const int ci = compareLengthsFiltered(l[k], l[i], side(k, 1), side(k, 2), side(i, 1), side(i, 2));
+      const int cj = compareLengthsFiltered(l[k], l[j], side(k, 1), side(k, 2), side(j, 1), side(j, 2));
+      if (ci < 0 && cj < 0)
+        k = compareLengthsFiltered(l[i], l[j], side(i, 1), side(i, 2), side(j, 1), side(j, 2)) >= 0 ? i : j;
+      else if (ci < 0)
+        k = i;
+      else if (cj < 0)
+        k = j;
+    }
+  }
   const int i = (k + 1) % 3, j = (k + 2) % 3;
   // The legs from the apex P[k] are -e[j] (to P[i]) and e[i] (to P[j]), so d = -(e[i] . e[j]).
   const double d = -(ex[i] * ex[j] + ey[i] * ey[j]);

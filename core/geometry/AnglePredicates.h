@@ -32,7 +32,7 @@ int compareAngles(const Point2& p1, const Point2& q1, const Point2& r1, const Po
 
 /// The corner (0, 1 or 2) of the triangle p0, p1, p2 that carries its largest angle: the corner opposite a
 /// longest side, found by exact comparison of squared lengths. When several sides are longest their
-/// opposite angles are equal and the lowest corner is returned.
+/// opposite angles are equal, and any of their corners may be returned.
 int maxAngleCorner(const Point2& p0, const Point2& p1, const Point2& p2);
 
 /// Compares the largest angle of triangle a0 a1 a2 with the largest angle of triangle b0 b1 b2 (either

@@ -141,6 +141,21 @@ std::vector<NamedFamily> families() {
                  for (int i = 0; i < n; ++i) p.push_back({double(k(rng)), double(k(rng))});
                  return p;
                }});
+  // Integers with small differences far from the origin, and integers spread up to 2^30 (the exact stage's
+  // integer shortcuts on either side of their limits).
+  f.push_back({"integer_offset", [](std::mt19937_64& rng, int n) {
+                 std::uniform_int_distribution<int> k(0, 5);
+                 std::vector<Point2> p;
+                 for (int i = 0; i < n; ++i) p.push_back({0x1p40 + k(rng), -0x1p40 + k(rng)});
+                 return p;
+               }});
+  f.push_back({"integer_spread", [](std::mt19937_64& rng, int n) {
+                 std::uniform_int_distribution<int> e(0, 30), sign(0, 1);
+                 std::vector<Point2> p;
+                 const auto v = [&] { return (sign(rng) ? -1.0 : 1.0) * std::ldexp(1.0, e(rng)); };
+                 for (int i = 0; i < n; ++i) p.push_back({v(), v()});
+                 return p;
+               }});
   // Far outside the filter's range (squared lengths beyond 2^198, or in the underflow region), each set of
   // one magnitude so the exact stage's range holds.
   f.push_back({"huge_1e100", [](std::mt19937_64& rng, int n) {
