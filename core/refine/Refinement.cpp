@@ -58,6 +58,7 @@ struct BoundaryVertex {
   VertexId previous = kNoId;    // and the one before
   double cornerAngle = 180.0;   // the domain's angle there now, in degrees
   bool input = false;
+  bool onSpline = false;  // an input vertex, or a split point put on the spline (not on a chord)
 };
 
 // The domain's angle at v between its curve neighbours u (before) and w (after), in degrees in (0, 360]:
@@ -69,13 +70,16 @@ double domainAngle(const Point2& u, const Point2& v, const Point2& w) {
   return angle * 180.0 / std::numbers::pi;
 }
 
-// Refinement's curve bookkeeping, kept by the insertion mechanism's observer: every new vertex gets its
+// Refinement's bookkeeping, kept by the insertion mechanism's observer: every new vertex gets its curve
 // entry before the mesh is split for it, and a vertex put on a boundary segment is linked into its curve
-// between the segment's ends. The refiner reads and writes entries by vertex id only, never through a
-// reference held across an insertion (the array grows then).
-class CurveBookkeeping final : public InsertionObserver {
+// between the segment's ends; every flip's two triangles are noted, so that the refiner can queue cells
+// that MinMax's backward propagation changed away from the new vertex (MaxMin flips only round it). The
+// refiner reads and writes entries by vertex id only, never through a reference held across an insertion
+// (the array grows then).
+class RefinementBookkeeping final : public InsertionObserver {
  public:
   std::vector<BoundaryVertex> vertices;
+  std::vector<TriangleId> flipped;  // since the refiner last took them
 
   void onInsertInTriangle(VertexId v, TriangleId, const std::array<VertexId, 3>&) override { grow(v); }
   void onInsertOnEdge(VertexId v, TriangleId, int, VertexId a, VertexId b, bool constrained) override {
@@ -91,6 +95,10 @@ class CurveBookkeeping final : public InsertionObserver {
     m.next = b;
     vertices[a].next = v;
     vertices[b].previous = v;
+  }
+  void onFlip(TriangleId t, TriangleId u, VertexId, VertexId, VertexId, VertexId) override {
+    flipped.push_back(t);
+    flipped.push_back(u);
   }
 
  private:
@@ -153,6 +161,13 @@ class Refiner {
     if (b > threshold_) heap_.push({b, t, mesh_.triangle(t).v});
   }
   void pushStar(VertexId v);
+  // Queues the cells round v and those the insertion's flips made elsewhere.
+  void pushChanged(VertexId v) {
+    pushStar(v);
+    for (TriangleId t : curves_.flipped)
+      if (mesh_.triangle(t).indexOf(v) < 0) push(t);  // those round v are queued already
+    curves_.flipped.clear();
+  }
   bool stale(const Entry& e) const {
     return !mesh_.isCell(e.triangle) || mesh_.triangle(e.triangle).v != e.v;
   }
@@ -165,8 +180,9 @@ class Refiner {
     TriangleId blocked = kNoId;  // else: the triangle and edge of the segment in the way
     int blockedEdge = -1;
   };
-  WalkResult walk(TriangleId from, const Point2& target) const;
+  WalkResult walk(TriangleId from, const Point2& target);
   bool encroachedSegment(const Location& where, const Point2& p, TriangleId& t, int& i) const;
+  bool blockerEncroached(TriangleId cell, const Point2& p, TriangleId segT, int segI) const;
   bool splitSegment(TriangleId t, int i);
   void report(bool final);
   double exactWorst() const;
@@ -181,7 +197,7 @@ class Refiner {
   Inserter inserter_;
   std::vector<CurveSpline> splines_;
   std::vector<std::vector<bool>> splinePiece_;  // per curve and piece: split on the spline (else the chord)
-  CurveBookkeeping curves_;
+  RefinementBookkeeping curves_;
   BadCellQueue heap_;
   mutable std::vector<TriangleId> stack_, seen_;  // scratch for encroachedSegment, kept to spare allocations
   double threshold_ = 0.0;
@@ -220,6 +236,7 @@ void Refiner::setUpCurves() {
       b.next = c[(p + 1) % n];
       b.previous = c[(p + n - 1) % n];
       b.input = true;
+      b.onSpline = true;
       b.cornerAngle = domainAngle(points[(p + n - 1) % n], points[p], points[(p + 1) % n]);
     }
   }
@@ -302,14 +319,14 @@ Point2 Refiner::steinerPoint(TriangleId t) const {
 // Follows the straight line from the centroid of cell `from` to `target` through the cells, stopping at the
 // first boundary segment in the way: so a Steiner point beyond a segment (outside the domain, or across a
 // hole) is recognised and the segment split instead.
-Refiner::WalkResult Refiner::walk(TriangleId from, const Point2& target) const {
+Refiner::WalkResult Refiner::walk(TriangleId from, const Point2& target) {
   const Triangle& F = mesh_.triangle(from);
   const Point2 g{(mesh_.point(F.v[0]).x + mesh_.point(F.v[1]).x + mesh_.point(F.v[2]).x) / 3.0,
                  (mesh_.point(F.v[0]).y + mesh_.point(F.v[1]).y + mesh_.point(F.v[2]).y) / 3.0};
   TriangleId t = from;
   TriangleId previous = kNoId;
   const std::size_t limit = mesh_.triangleSlotCount() + 16;
-  for (std::size_t step = 0; step < limit; ++step) {
+  for (std::size_t step = 0; step < limit; ++step, ++report_.walkSteps) {
     const Triangle& T = mesh_.triangle(t);
     int o[3];
     for (int k = 0; k < 3; ++k)
@@ -374,6 +391,26 @@ bool Refiner::encroachedSegment(const Location& where, const Point2& p, Triangle
   return false;
 }
 
+// Whether the segment opposite corner segI of segT, which the walk from `cell` to its Steiner point p ran
+// into, is encroached by p or by a corner of the cell: the only case in which splitting it serves the cell.
+// In a constrained Delaunay mesh a segment between a cell and its circumcentre always is (the cell's corners
+// lie in the minor cap the segment cuts off the circumdisc, inside its diametral circle), so MaxMin never
+// meets the other case. MinMax does: its fans of slivers along a thin channel hold many vertices in their
+// circumcircles, the walk crosses them all to an unrelated segment on the far wall, and splitting that
+// segment leaves the cell as it is (MinMax keeps it with the new vertex in its circumcircle), so the cell
+// came back, walked again and split again, each split one more sliver for the next walk to cross: the
+// slow-down of issue 10's defect 4.
+bool Refiner::blockerEncroached(TriangleId cell, const Point2& p, TriangleId segT, int segI) const {
+  const Triangle& S = mesh_.triangle(segT);
+  const Point2 &a = mesh_.point(S.v[next3(segI)]), &b = mesh_.point(S.v[prev3(segI)]);
+  const auto encroaches = [&](const Point2& q) {
+    return (a.x - q.x) * (b.x - q.x) + (a.y - q.y) * (b.y - q.y) < 0.0;
+  };
+  const Triangle& T = mesh_.triangle(cell);
+  return encroaches(p) || encroaches(mesh_.point(T.v[0])) || encroaches(mesh_.point(T.v[1])) ||
+         encroaches(mesh_.point(T.v[2]));
+}
+
 // Splits the boundary segment opposite corner i of t: at its middle, or near a sharp corner at a power of
 // two from it (concentric shells, so that splits there do not cascade); on the curve's spline where the
 // piece is splined and the point does not fold the two triangles beside it, else on the straight segment.
@@ -409,7 +446,9 @@ bool Refiner::splitSegment(TriangleId t, int i) {
   double tm = t0 + s * (t1 - t0);
   Point2 m{pa.x + s * (pb.x - pa.x), pa.y + s * (pb.y - pa.y)};
   bool onSpline = false;
-  if (splinePiece_[ba.curve][ba.piece] && t1 - t0 >= kSmallestSplineSpan) {
+  // Only between two points on the spline: a chord point (put there when the spline point would fold) has a
+  // parameter but is not on the cubic, and a spline point next to it could land anywhere near it.
+  if (splinePiece_[ba.curve][ba.piece] && ba.onSpline && bb.onSpline && t1 - t0 >= kSmallestSplineSpan) {
     const CurveSpline& spline = splines_[ba.curve];
     const double ts = s == 0.5 ? spline.splitParameter(ba.piece, t0, t1) : tm;
     const Point2 ms = spline.pointOn(ba.piece, ts);
@@ -425,6 +464,7 @@ bool Refiner::splitSegment(TriangleId t, int i) {
   const VertexId v = r.vertex;
   std::vector<BoundaryVertex>& boundary = curves_.vertices;  // taken after the insertion grew it
   boundary[v].t = tm;
+  boundary[v].onSpline = onSpline;
   if (onSpline) {
     // An off-chord point changes the domain's angles at both ends of the segment, and makes one of its own.
     boundary[v].cornerAngle = domainAngle(pa, m, pb);
@@ -437,7 +477,7 @@ bool Refiner::splitSegment(TriangleId t, int i) {
     for (int k = 0; k < 3; ++k) star.push_back({t, k});
   });
   inserter_.optimiseEdges(std::move(star));
-  pushStar(v);
+  pushChanged(v);
   ++cells_;
   ++report_.segmentSplits;
   return true;
@@ -524,9 +564,14 @@ RefinementReport Refiner::run() {
     }
     const Point2 p = steinerPoint(e.triangle);
     const WalkResult w = walk(e.triangle, p);
+    ++report_.walks;
     TriangleId segT = w.blocked;
     int segI = w.blockedEdge;
     bool split = segT != kNoId;
+    if (split && segT != e.triangle && !blockerEncroached(e.triangle, p, segT, segI)) {
+      leave(e);  // splitting a segment the cell does not encroach cannot help it (see blockerEncroached)
+      continue;
+    }
     if (!split && w.location.triangle == kNoId) {
       leave(e);  // the line could not be followed (degenerate); leave the cell
       continue;
@@ -554,7 +599,7 @@ RefinementReport Refiner::run() {
         break;
       }
       const Inserter::Result r = inserter_.insertAt(p, w.location);  // the observer books it on no curve
-      pushStar(r.vertex);
+      pushChanged(r.vertex);
       cells_ += 2;
       ++report_.circumcentres;
     }

@@ -74,6 +74,9 @@ struct RefinementReport {
   /// Bad cells left because refining them cannot succeed (next to boundary corners sharper than the
   /// target allows, or too small to split in double precision).
   std::size_t cellsLeftBad = 0;
+  /// Work done, for tests and benchmarks: triangles the walks to Steiner points crossed, and the walks.
+  std::size_t walkSteps = 0;
+  std::size_t walks = 0;
 };
 
 /// The measure's value for one cell, and whether it is worse than the target.

@@ -12,6 +12,7 @@
 #include "domain/DomainTriangulation.h"
 #include "geometry/CurveCorners.h"
 #include "geometry/Predicates.h"
+#include "io/PointFile.h"
 #include "mesh/Connectivity.h"
 #include "quality/CellQuality.h"
 #include "refine/Refinement.h"
@@ -273,6 +274,59 @@ TEST(CurveCorners, PerCurveBoundaryChoices) {
     // to spline them (CurveSpline.h), so "smooth" costs a polygon like this nothing.
     EXPECT_EQ(squareOff, 0u);
   }
+}
+
+}  // namespace
+}  // namespace harley
+
+namespace harley {
+namespace {
+
+// Defect 4 of issue 10: MinMax refinement of a spiky polygon slowed to about 400 cells per second. A MinMax
+// mesh keeps slivers whose circumcircles hold many vertices, so a cell's walk to its circumcentre crossed a
+// whole fan of them to a segment on the far wall of a thin channel that it did not encroach; splitting that
+// segment left the cell as it was, so it walked again, each split one more sliver to cross (walks of
+// thousands of triangles). Counted, not timed: the walks stay short on average, as they are for MaxMin.
+// (Before the fix this case took minutes; a test timeout is a failure too.)
+TEST(RefinementRegression, MinMaxRefinementWalksStayShortOnASpikyPolygon) {
+  for (const std::uint64_t seed : {1u, 2u}) {
+    for (const SwapCriterion criterion : {SwapCriterion::MaxMin, SwapCriterion::MinMax}) {
+      const test::Shape shape = test::spikyPolygon(1000, seed);
+      Domain d = makeDomain(shape.curves, criterion);
+      RefinementOptions o;
+      o.criterion = criterion;
+      o.target = 1.5;
+      o.maxCells = 100'000;
+      // Spline throughout, as the default boundary was when this was found: the channels of slivers form
+      // between spline points (with corners found, the spikes' sides are straight and they do not).
+      o.curveBoundary = {CurveBoundary::Smooth};
+      const RefinementReport r = refineDomain(d, o);
+      std::string why;
+      ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+      ASSERT_GT(r.walks, 1000u);
+      EXPECT_LT(double(r.walkSteps), 4.0 * double(r.walks))
+          << (criterion == SwapCriterion::MinMax ? "MinMax" : "MaxMin") << ", seed " << seed << ": "
+          << r.walkSteps << " steps in " << r.walks << " walks";
+    }
+  }
+}
+
+// A MinMax insertion may flip edges away from the new vertex (backward propagation); the cells those flips
+// make must be queued too, or refinement stops with bad cells it never looked at (issue 10: Case 3 with
+// MinMax and aspect ratio 1.5 stopped at 1.862 claiming no cell was left).
+TEST(RefinementRegression, MinMaxRefinementQueuesTheCellsItsFlipsMake) {
+  const PointInput input = readPointFile(test::sourcePath("examples/case3.input"));
+  std::vector<Curve> curves;
+  for (const auto& c : input.curves) curves.push_back(c.points);
+  Domain d = makeDomain(curves, SwapCriterion::MinMax);
+  RefinementOptions o;
+  o.criterion = SwapCriterion::MinMax;
+  o.target = 1.5;
+  const RefinementReport r = refineDomain(d, o);
+  std::string why;
+  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  EXPECT_TRUE(r.targetReached) << r.stopReason << ", worst " << r.worst;
+  EXPECT_LE(r.worst, 1.5);
 }
 
 }  // namespace
