@@ -11,7 +11,8 @@
 // (b) minimum-angle target 20.7 degrees, maxCells 200000 both, default boundary. The domain is triangulated
 // with the run's criterion (as `harley -minmax` does) before the clock starts; the clock covers refineDomain
 // only. Best of K, the two criteria interleaved run by run. Issue 10's target: MinMax time / MaxMin time
-// <= 3 on every input.
+// <= 3 on every input. The "per cell" column is the ratio of seconds per cell made, which tells a slower
+// step from a refinement that makes more cells.
 //
 // Part 2, termination and economy: ours (MaxMin, minimum angle 20.7, maxCells 5e6, default boundary) against
 // CGAL's Delaunay_mesher_2 over an Epick Constrained_Delaunay_triangulation_2 with
@@ -25,6 +26,10 @@
 // progress while it runs, through a shared anonymous mapping. Cell counts and angles are computed from the
 // final meshes with one formula (minAngleDegrees), ours over its cells, CGAL's over its in-domain faces.
 // Ours is checked with Mesh::isValid after every run (outside the clock).
+//
+// Defaults: K = 3, ours cut off at 60 s (the child's whole life: triangulation, refinement, checks), CGAL at
+// 30 s, 6 GB of address space per child; about two to three minutes on two cores. --quick: K = 1, no
+// 10^4-gon and no coastlines above level 8, ours cut off at 20 s and CGAL at 10 s; a quarter of a minute.
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
@@ -471,7 +476,7 @@ void usage(const char* argv0) {
 int main(int argc, char** argv) {
   bool quick = false;
   int reps = 3;
-  double timeout = 30.0;      // one run of ours
+  double timeout = 60.0;      // one run of ours (with its triangulation and checks)
   double cgalTimeout = 30.0;  // one run of CGAL
   int part = 0;               // 0: both
   std::string only;
@@ -506,7 +511,7 @@ int main(int argc, char** argv) {
   }
   if (quick) {
     reps = 1;
-    timeout = 10.0;
+    timeout = 20.0;
     cgalTimeout = 10.0;
   }
   reps = repsGiven.value_or(reps);
