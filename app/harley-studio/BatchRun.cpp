@@ -29,6 +29,24 @@ void settle(int milliseconds) {
   }
 }
 
+// Watches one engine job of the batch for failure and says why. The connection lives exactly as long as
+// the watcher (its context object dies with it), so no handler is left behind pointing into a frame that
+// has returned when the window goes on running jobs after the batch (a run without --quit).
+class JobFailureWatch {
+ public:
+  explicit JobFailureWatch(EngineJob* job) {
+    QObject::connect(job, &EngineJob::failed, &context_, [this](const QString&, const QString& message) {
+      failed_ = true;
+      say(message);
+    });
+  }
+  bool failed() const { return failed_; }
+
+ private:
+  QObject context_;
+  bool failed_ = false;
+};
+
 }  // namespace
 
 QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
@@ -103,27 +121,19 @@ int runBatch(MainWindow& window, const BatchRequest& request) {
     }
   }
   if (request.triangulate) {
-    bool failed = false;
-    QObject::connect(window.job(), &EngineJob::failed, [&](const QString&, const QString& m) {
-      failed = true;
-      say(m);
-    });
+    const JobFailureWatch watch(window.job());
     if (!window.startTriangulation(*request.triangulate)) return 1;
     window.job()->waitForOutcome();
-    if (failed) return 1;
+    if (watch.failed()) return 1;
   }
   if (request.refine) {
-    bool failed = false;
-    QObject::connect(window.job(), &EngineJob::failed, [&](const QString&, const QString& m) {
-      failed = true;
-      say(m);
-    });
+    const JobFailureWatch watch(window.job());
     if (request.minAngle)
       window.refinementPanel()->setMeasure(RefinementMeasure::MinAngle, *request.minAngle);
     if (request.maxCells) window.refinementPanel()->setMaxCells(*request.maxCells);
     if (!window.startRefinement()) return 1;
     window.job()->waitForOutcome();
-    if (failed) return 1;
+    if (watch.failed()) return 1;
     settle(200);  // let the pass table and plot take the queued passes
   }
   if (request.colour) window.view()->setColouring(request.colour);

@@ -14,3 +14,8 @@ foreach(source ${test_sources})
   add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:${name}>)
   set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
+# The batch mode lives in the application; its test compiles it in.
+if(TARGET BatchRunTest)
+  target_sources(BatchRunTest PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio/BatchRun.cpp)
+  target_include_directories(BatchRunTest PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio)
+endif()
