@@ -612,9 +612,17 @@ RefinementReport Refiner::run() {
   const double worst = exactWorst();
   report_.worst = worstValue(worst);
   report_.targetReached = worst <= threshold_;
-  if (!report_.targetReached && report_.stopReason == "target reached")
+  // A cell can be given up on more than once (queued again unchanged); count the cells themselves. When the
+  // queue ran dry, every cell still worse than the target is one refinement left.
+  std::size_t bad = 0;
+  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t)
+    bad += mesh_.isCell(t) && badness(t) > threshold_;
+  const bool stoppedByItself = report_.stopReason == "target reached";
+  report_.cellsLeftBad = stoppedByItself ? bad : std::min(bad, report_.cellsLeftBad);
+  if (!report_.targetReached && stoppedByItself)
     report_.stopReason = "the target cannot be reached: " + std::to_string(report_.cellsLeftBad) +
-                         " cells next to sharp boundary corners or too small to split were left as they are";
+                         " cells were left worse than it, next to boundary corners sharper than it allows, "
+                         "too small to split, or out of reach behind a boundary segment";
   report(true);
 
   // The curves, with their new points, in order.

@@ -71,8 +71,10 @@ struct RefinementReport {
   /// Why it stopped, in words ("target reached", "maximum number of cells reached", or why the target
   /// cannot be reached).
   std::string stopReason;
-  /// Bad cells left because refining them cannot succeed (next to boundary corners sharper than the
-  /// target allows, or too small to split in double precision).
+  /// Cells left worse than the target because refining them cannot succeed (next to boundary corners
+  /// sharper than the target allows, too small to split in double precision, or with their Steiner point
+  /// behind a boundary segment they do not encroach). When refinement stopped by itself, every cell of the
+  /// final mesh worse than the target.
   std::size_t cellsLeftBad = 0;
   /// Work done, for tests and benchmarks: triangles the walks to Steiner points crossed, and the walks.
   std::size_t walkSteps = 0;
