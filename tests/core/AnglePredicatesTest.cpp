@@ -183,6 +183,7 @@ TEST(AnglePredicates, AnglesAndLengthsAgreeWithTheRationalOracle) {
   std::mt19937_64 rng(101);
   for (const NamedFamily& family : families()) {
     SCOPED_TRACE(family.name);
+    resetAnglePredicateStats();
     int checked = 0;
     for (int iter = 0; iter < 3000; ++iter) {
       const std::vector<Point2> p = family.make(rng, 6);
@@ -196,6 +197,17 @@ TEST(AnglePredicates, AnglesAndLengthsAgreeWithTheRationalOracle) {
       ++checked;
     }
     EXPECT_GT(checked, 1000);
+    // The near-degenerate families and those beyond the filter's range must reach the exact stage (else
+    // this test would only have checked the filter); ties of lengths come with the near-degenerate ones.
+    const std::string name = family.name;
+    const bool nearDegenerate = name == "near_duplicates_5e-17" || name == "ulp_grid" ||
+                                name == "exact_cocircular" || name == "lattice";
+    if (nearDegenerate || name == "huge_1e100" || name == "tiny_1e-150") {
+      EXPECT_GT(anglePredicateStats().angleExact, 0u);
+    }
+    if (nearDegenerate) {
+      EXPECT_GT(anglePredicateStats().lengthExact, 0u);
+    }
   }
 }
 
