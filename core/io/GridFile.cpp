@@ -146,8 +146,8 @@ std::uint32_t GridFileReader::readId(Describe&& describe, std::size_t count, boo
 void GridFileReader::readPoints() {
   grid_.points.resize(pointCount_);
   for (std::size_t i = 0; i < pointCount_; ++i) {
-    grid_.points[i].x = lexer_.readReal([&] { return "the x coordinate of point " + str(i + 1); });
-    grid_.points[i].y = lexer_.readReal([&] { return "the y coordinate of point " + str(i + 1); });
+    grid_.points[i].x = lexer_.readCoordinate([&] { return "the x coordinate of point " + str(i + 1); });
+    grid_.points[i].y = lexer_.readCoordinate([&] { return "the y coordinate of point " + str(i + 1); });
   }
 }
 

@@ -218,6 +218,11 @@ void Lexer::failNumber(std::string_view what, Problem problem, std::size_t maxVa
     case Problem::kNotInteger:
       message += " (not an integer)";
       break;
+    case Problem::kCoordinateRange:
+      message +=
+          " (a coordinate must be 0 or between 1e-40 and 1e40 in magnitude, where the exact predicates "
+          "decide without overflow or underflow: scale the input)";
+      break;
     default:
       break;
   }

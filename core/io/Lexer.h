@@ -10,6 +10,8 @@
 #include <string_view>
 #include <type_traits>
 
+#include "geometry/CoordinateRange.h"
+
 namespace harley {
 
 class Lexer {
@@ -56,6 +58,17 @@ class Lexer {
     if (problem != Problem::kNone) failNumber(describe(), problem, 0);
     return value;
   }
+  /// A real that is a coordinate the engine decides exactly (geometry/CoordinateRange.h); throws
+  /// InputError naming what `describe()` says otherwise.
+  template <class Describe>
+  requires std::is_invocable_r_v<std::string, Describe&>
+  double readCoordinate(Describe&& describe) {
+    double value = 0.0;
+    Problem problem = scanReal(value);
+    if (problem == Problem::kNone && !isDecidableCoordinate(value)) problem = Problem::kCoordinateRange;
+    if (problem != Problem::kNone) failNumber(describe(), problem, 0);
+    return value;
+  }
   template <class Describe>
   requires std::is_invocable_r_v<std::string, Describe&>
   long long readInt(Describe&& describe) {
@@ -85,7 +98,17 @@ class Lexer {
   static std::string quote(std::string_view token);
 
  private:
-  enum class Problem { kNone, kEnd, kMalformed, kNotFinite, kOutOfRange, kNegative, kTooLarge, kNotInteger };
+  enum class Problem {
+    kNone,
+    kEnd,
+    kMalformed,
+    kNotFinite,
+    kOutOfRange,
+    kNegative,
+    kTooLarge,
+    kNotInteger,
+    kCoordinateRange
+  };
 
   /// The next token, empty at the end of the text.
   std::string_view takeToken();

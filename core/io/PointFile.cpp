@@ -75,7 +75,9 @@ void PointFileReader::readCurve(std::size_t curveNumber) {
   readPairs(count, target.points, target.lines, [&](std::size_t i) {
     return "point " + std::to_string(i + 1) + " (of " + std::to_string(count) + ") of " + curve;
   });
-  if (target.points.size() > 1 && target.points.back() == target.points.front()) {
+  // Every repeat of the first point at the end is a closing point (so that a file written back holds the
+  // same curve: the writer never closes curves, and a second repeat read back would be dropped then).
+  while (target.points.size() > 1 && target.points.back() == target.points.front()) {
     target.points.pop_back();
     target.lines.pop_back();
     ++input_.droppedClosingPoints;
@@ -120,8 +122,8 @@ void PointFileReader::readPairs(std::size_t count, std::vector<Point2>& points,
   lines.reserve(lines.size() + count);
   for (std::size_t i = 0; i < count; ++i) {
     lines.push_back(lexer_.line());
-    const double x = lexer_.readReal([&] { return "the x coordinate of " + where(i); });
-    const double y = lexer_.readReal([&] { return "the y coordinate of " + where(i); });
+    const double x = lexer_.readCoordinate([&] { return "the x coordinate of " + where(i); });
+    const double y = lexer_.readCoordinate([&] { return "the y coordinate of " + where(i); });
     points.push_back({x, y});
   }
 }
@@ -131,12 +133,12 @@ void PointFileReader::readPairsToEnd(std::vector<Point2>& points, std::vector<st
   while (!lexer_.atEnd()) {
     const auto where = [&] { return noun + " " + std::to_string(points.size() + 1); };
     lines.push_back(lexer_.line());
-    const double x = lexer_.readReal([&] { return "the x coordinate of " + where(); });
+    const double x = lexer_.readCoordinate([&] { return "the x coordinate of " + where(); });
     if (lexer_.atEnd()) {
       lexer_.fail("expected the y coordinate of " + where() +
                   ", found end of file (the file holds an odd number of coordinates)");
     }
-    const double y = lexer_.readReal([&] { return "the y coordinate of " + where(); });
+    const double y = lexer_.readCoordinate([&] { return "the y coordinate of " + where(); });
     points.push_back({x, y});
   }
 }

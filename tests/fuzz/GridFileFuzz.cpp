@@ -47,12 +47,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!sameGrid(grid, again)) fail("the grid differs after a write/read round trip");
 
   if (grid.points.size() > 2000) return 0;  // keep each run short
-#ifdef HARLEY_FUZZ_SKIP_OPEN_ISSUES
-  // Open issue (crashes/README.md, CloudWithCoordinatesAbove1e154): coordinates whose differences'
-  // products overflow a double are not decided exactly.
-  for (const harley::Point2& p : grid.points)
-    if (std::abs(p.x) > 1e150 || std::abs(p.y) > 1e150) return 0;
-#endif
   try {
     const harley::Domain domain = harley::domainFromGrid(grid);
     std::string why;

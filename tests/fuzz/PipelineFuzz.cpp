@@ -48,16 +48,6 @@ void checkGridReadsBack(const harley::Grid& grid) {
   }
 }
 
-[[maybe_unused]] bool hasHugeCoordinate(const harley::PointInput& input) {
-  const auto huge = [](const harley::Point2& p) { return std::abs(p.x) > 1e150 || std::abs(p.y) > 1e150; };
-  for (const harley::Point2& p : input.interior)
-    if (huge(p)) return true;
-  for (const harley::InputCurve& c : input.curves)
-    for (const harley::Point2& p : c.points)
-      if (huge(p)) return true;
-  return false;
-}
-
 std::uint32_t hashOf(const std::uint8_t* data, std::size_t size) {
   std::uint32_t h = 2166136261u;  // FNV-1a
   for (std::size_t k = 0; k < size; ++k) h = (h ^ data[k]) * 16777619u;
@@ -124,11 +114,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t points = input.interior.size();
     for (const harley::InputCurve& c : input.curves) points += c.points.size();
     if (points > kMaxPoints) return -1;
-#ifdef HARLEY_FUZZ_SKIP_OPEN_ISSUES
-    // Open issue (crashes/README.md, CloudWithCoordinatesAbove1e154): coordinates whose differences'
-    // products overflow a double are read but not decided exactly.
-    if (hasHugeCoordinate(input)) return -1;
-#endif
     if (input.curves.empty())
       runCloud(input, (choice & 1) ? harley::SwapCriterion::MinMax : harley::SwapCriterion::MaxMin);
     else

@@ -68,12 +68,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (input.curves.size() != again.curves.size()) fail("curve count differs after a round trip");
   for (std::size_t k = 0; k < input.curves.size(); ++k) {
     const std::vector<harley::Point2>& points = input.curves[k].points;
-#ifdef HARLEY_FUZZ_SKIP_OPEN_ISSUES
-    // Open issue (crashes/README.md, CurveEndingInTwoClosingPoints): a curve read with its first point
-    // still at its end (it was repeated twice there) loses it again when written and read back. The
-    // libFuzzer build skips it so that the fuzzer goes on finding new faults; the replay test does not.
-    if (points.size() > 1 && points.front() == points.back()) continue;
-#endif
     if (!samePoints(points, again.curves[k].points)) fail("curve differs after a round trip");
   }
   return 0;

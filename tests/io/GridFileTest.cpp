@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/CoordinateRange.h"
 #include "io/GridFile.h"
 #include "support/TestData.h"
 #include "util/Errors.h"
@@ -365,9 +366,9 @@ TEST(GridFile, CellsMustBeClosedPositiveTriangles) {
 
 TEST(GridFile, SliverDecidedExactly) {
   Grid grid = squareWithInteriorPoint();
-  grid.points[4] = {0.5, 1e-300};
+  grid.points[4] = {0.5, kSmallestCoordinate};  // the thinnest sliver a grid may hold
   expectSameGrid(parseGridText(formatGrid(grid), "g"), grid);
-  grid.points[4] = {0.5, -1e-300};
+  grid.points[4] = {0.5, -kSmallestCoordinate};
   expectInvalid(formatGrid(grid), 0, {"cell 1 is inverted or has zero area"});
 }
 

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/CoordinateRange.h"
 #include "io/PointFile.h"
 #include "support/InputErrors.h"
 #include "support/TestData.h"
@@ -238,21 +239,20 @@ TEST(PointFile, ReadPointFileNamesTheFile) {
   }
 }
 
+// Awkward doubles within the coordinates the readers take (geometry/CoordinateRange.h; the readers refuse
+// the rest, see CoordinateRangeTest): the range's ends and their neighbours, -0, decimals without an exact
+// binary form, integers past 2^53.
 std::vector<double> awkwardDoubles() {
   return {0.0,
           -0.0,
-          1e-300,
-          -1e-300,
-          1e300,
-          -1e300,
+          kSmallestCoordinate,
+          -kSmallestCoordinate,
+          std::nextafter(kSmallestCoordinate, 1.0),
+          kLargestCoordinate,
+          -kLargestCoordinate,
+          std::nextafter(kLargestCoordinate, 0.0),
           0.1,
           1.0 / 3.0,
-          std::numeric_limits<double>::denorm_min(),
-          -std::numeric_limits<double>::denorm_min(),
-          std::numeric_limits<double>::min(),
-          std::numeric_limits<double>::min() / 3,  // subnormal
-          std::numeric_limits<double>::max(),
-          -std::numeric_limits<double>::max(),
           std::numeric_limits<double>::epsilon(),
           123456789012345678.0,
           9007199254740993.0};
@@ -263,8 +263,9 @@ std::vector<Point2> randomPoints(std::size_t n, std::mt19937_64& random) {
   const std::vector<double> awkward = awkwardDoubles();
   const auto next = [&] {
     while (true) {
-      const double value = std::bit_cast<double>(random());  // every bit pattern: subnormals, huge, tiny
-      if (std::isfinite(value)) return value;
+      // Every bit pattern of a decidable coordinate: any sign and mantissa, any exponent in the range.
+      const double value = std::bit_cast<double>(random());
+      if (std::isfinite(value) && isDecidableCoordinate(value)) return value;
     }
   };
   for (std::size_t i = 0; i < n; ++i) {
