@@ -31,7 +31,7 @@ if(NOT HARLEY_FUZZ)
     get_filename_component(dir ${input} DIRECTORY)
     get_filename_component(target ${dir} NAME)
     add_test(NAME FuzzRegression.${name} COMMAND replay_${target} ${input})
-    set_tests_properties(FuzzRegression.${name} PROPERTIES LABELS fuzz TIMEOUT 600)
+    set_tests_properties(FuzzRegression.${name} PROPERTIES LABELS fuzz TIMEOUT 120)
   endforeach()
 endif()
 
