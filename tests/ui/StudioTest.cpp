@@ -318,9 +318,9 @@ class StudioTest : public QObject {
     triangulateAndWait(SwapCriterion::MaxMin);
     RefinementPanel* panel = window_->refinementPanel();
     QCOMPARE(panel->curveCount(), 4);
-    QCOMPARE(panel->cornerCount(0), 1);  // the slat's trailing edge
-    QCOMPARE(panel->cornerCount(3), 0);  // the far-field circle
-    panel->setCornerAngle(0.0);          // every point a corner
+    QCOMPARE(panel->cornerCount(0), 1);   // the slat's trailing edge
+    QCOMPARE(panel->cornerCount(3), 0);   // the far-field circle
+    panel->setCornerAngle(0.0);           // every point a corner
     QCOMPARE(panel->cornerCount(3), 80);  // its 80 points
     panel->setCornerAngle(kDefaultCornerAngle);
     const auto slatOffPolygon = [&]() {
