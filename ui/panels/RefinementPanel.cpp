@@ -118,7 +118,12 @@ void RefinementPanel::setCriterion(SwapCriterion c) {
 }
 
 void RefinementPanel::setCurves(const std::vector<std::vector<Point2>>& curves) {
-  const bool sameDomain = curves.size() == curvePoints_.size();
+  // Refinement adds points to a curve but keeps its first one: the same count and first points is the same
+  // domain, refined or undone.
+  bool sameDomain = curves.size() == curvePoints_.size();
+  for (std::size_t k = 0; k < curves.size() && sameDomain; ++k)
+    sameDomain =
+        !curves[k].empty() && !curvePoints_[k].empty() && curves[k].front() == curvePoints_[k].front();
   curvePoints_ = curves;
   if (!sameDomain) {
     curves_->setRowCount(0);

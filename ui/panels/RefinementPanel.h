@@ -33,8 +33,9 @@ class RefinementPanel : public QWidget {
   void setMaxCells(std::size_t cells);
   /// The swapping criterion after each insertion (the window sets the mesh's own whenever the mesh changes).
   void setCriterion(SwapCriterion c);
-  /// The domain's curves (outer last), listed with their corners and a boundary choice each. A list with as
-  /// many curves as before keeps the user's choices (the same domain, refined); another starts afresh.
+  /// The domain's curves (outer last), listed with their corners and a boundary choice each. The same
+  /// domain again (as many curves, each starting at the same point: refined, or undone) keeps the user's
+  /// choices; another starts afresh.
   void setCurves(const std::vector<std::vector<Point2>>& curves);
   /// The boundary choice of curve k (0-based).
   void setCurveBoundary(std::size_t k, CurveBoundary mode);
