@@ -5,17 +5,18 @@
 
 namespace harley {
 
+double domainAngle(const Point2& u, const Point2& v, const Point2& w) {
+  double angle = std::atan2(u.y - v.y, u.x - v.x) - std::atan2(w.y - v.y, w.x - v.x);
+  while (angle <= 0) angle += 2 * std::numbers::pi;
+  while (angle > 2 * std::numbers::pi) angle -= 2 * std::numbers::pi;
+  return angle * 180.0 / std::numbers::pi;
+}
+
 std::vector<double> turningAngles(const std::vector<Point2>& curve) {
   const std::size_t n = curve.size();
   std::vector<double> turning(n, 0.0);
-  for (std::size_t i = 0; i < n && n >= 3; ++i) {
-    const Point2& u = curve[(i + n - 1) % n];
-    const Point2& v = curve[i];
-    const Point2& w = curve[(i + 1) % n];
-    const double ix = v.x - u.x, iy = v.y - u.y, ox = w.x - v.x, oy = w.y - v.y;
-    // atan2(|cross|, dot) is accurate at both ends of the range, unlike an arccos.
-    turning[i] = std::atan2(std::abs(ix * oy - iy * ox), ix * ox + iy * oy) * 180.0 / std::numbers::pi;
-  }
+  for (std::size_t i = 0; i < n && n >= 3; ++i)
+    turning[i] = std::abs(180.0 - domainAngle(curve[(i + n - 1) % n], curve[i], curve[(i + 1) % n]));
   return turning;
 }
 

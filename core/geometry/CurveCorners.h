@@ -17,6 +17,11 @@ namespace harley {
 /// leading edge.
 inline constexpr double kDefaultCornerAngle = 30.0;
 
+/// The domain's angle at v between its curve neighbours u (before) and w (after), the domain lying on the
+/// left of u -> v -> w: in degrees in (0, 360], from the outgoing direction counter-clockwise to the
+/// incoming one (under 180 at a convex corner, over 180 at a reflex one).
+double domainAngle(const Point2& u, const Point2& v, const Point2& w);
+
 /// The turning angle at each point of a closed curve (no repeated first point), in degrees in [0, 180]: the
 /// angle between the incoming and the outgoing segment's directions, 0 where the curve goes straight on.
 std::vector<double> turningAngles(const std::vector<Point2>& closedCurve);

@@ -61,15 +61,6 @@ struct BoundaryVertex {
   bool onSpline = false;  // an input vertex, or a split point put on the spline (not on a chord)
 };
 
-// The domain's angle at v between its curve neighbours u (before) and w (after), in degrees in (0, 360]:
-// from the outgoing direction counter-clockwise to the incoming one, the domain lying on the left.
-double domainAngle(const Point2& u, const Point2& v, const Point2& w) {
-  double angle = std::atan2(u.y - v.y, u.x - v.x) - std::atan2(w.y - v.y, w.x - v.x);
-  while (angle <= 0) angle += 2 * std::numbers::pi;
-  while (angle > 2 * std::numbers::pi) angle -= 2 * std::numbers::pi;
-  return angle * 180.0 / std::numbers::pi;
-}
-
 // Refinement's bookkeeping, kept by the insertion mechanism's observer: every new vertex gets its curve
 // entry before the mesh is split for it, and a vertex put on a boundary segment is linked into its curve
 // between the segment's ends; every flip's two triangles are noted, so that the refiner can queue cells
@@ -184,8 +175,13 @@ class Refiner {
   bool encroachedSegment(const Location& where, const Point2& p, TriangleId& t, int& i) const;
   bool blockerEncroached(TriangleId cell, const Point2& p, TriangleId segT, int segI) const;
   bool splitSegment(TriangleId t, int i);
-  void report(bool final);
-  double exactWorst() const;
+  void report(bool final, double finalWorst = 0.0);
+  // One pass over the cells: the worst badness and how many cells are worse than the target.
+  struct CellScan {
+    double worst = -std::numeric_limits<double>::infinity();
+    std::size_t bad = 0;
+  };
+  CellScan scanCells() const;
   void leave(const Entry& e) {  // a bad cell refinement gives up on
     ++report_.cellsLeftBad;
     worstLeft_ = std::max(worstLeft_, e.badness);
@@ -483,26 +479,30 @@ bool Refiner::splitSegment(TriangleId t, int i) {
   return true;
 }
 
-double Refiner::exactWorst() const {
-  double worst = -std::numeric_limits<double>::infinity();
-  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t)
-    if (mesh_.isCell(t)) worst = std::max(worst, badness(t));
-  return worst;
+Refiner::CellScan Refiner::scanCells() const {
+  CellScan scan;
+  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t) {
+    if (!mesh_.isCell(t)) continue;
+    const double b = badness(t);
+    scan.worst = std::max(scan.worst, b);
+    scan.bad += b > threshold_;
+  }
+  return scan;
 }
 
-void Refiner::report(bool final) {
+void Refiner::report(bool final, double finalWorst) {
   if (!options_.onPass) return;
   // A pass line between the first and the last reads the worst cell off the heap (after dropping the stale
   // entries on top) and the cells left bad, instead of scanning the mesh: ten scans would cost as much as
   // the refinement itself at 10^5 cells. The final line is exact.
   double worst;
   if (final) {
-    worst = exactWorst();
+    worst = finalWorst;
   } else {
     while (!heap_.empty() && stale(heap_.top())) heap_.pop();
     worst =
         std::max(heap_.empty() ? -std::numeric_limits<double>::infinity() : heap_.top().badness, worstLeft_);
-    if (!(worst > -std::numeric_limits<double>::infinity())) worst = exactWorst();  // no bad cell left
+    if (!(worst > -std::numeric_limits<double>::infinity())) worst = scanCells().worst;  // no bad cell left
   }
   options_.onPass({mesh_.vertexCount() - 4, cells_, worstValue(worst), final});
 }
@@ -541,7 +541,7 @@ RefinementReport Refiner::run() {
   std::size_t nextPass = cells_ + passEvery;
   ProgressTicker ticker(options_.observer, "Refining", options_.maxCells, 2048);
 
-  report_.stopReason = "target reached";
+  report_.stop = RefinementStop::TargetReached;  // unless the loop ends otherwise
   while (!heap_.empty()) {
     const Entry e = heap_.top();
     if (stale(e)) {
@@ -549,12 +549,11 @@ RefinementReport Refiner::run() {
       continue;
     }
     if (options_.maxCells > 0 && cells_ + 1 > options_.maxCells) {
-      report_.stopReason = "maximum number of cells reached";
+      report_.stop = RefinementStop::CellLimit;
       break;
     }
     if (options_.maxCells == 0 && cells_ >= kImplicitCellLimit) {
-      report_.stopReason = "the target cannot be reached: stopped at " + std::to_string(cells_) +
-                           " cells without meeting it (give a maximum number of cells to go further)";
+      report_.stop = RefinementStop::ImplicitCellLimit;
       break;
     }
     heap_.pop();
@@ -594,7 +593,7 @@ RefinementReport Refiner::run() {
         push(e.triangle);  // try the cell again once the segment is split (if it survived)
     } else {
       if (options_.maxCells > 0 && cells_ + 2 > options_.maxCells) {
-        report_.stopReason = "maximum number of cells reached";
+        report_.stop = RefinementStop::CellLimit;
         heap_.push(e);
         break;
       }
@@ -609,21 +608,32 @@ RefinementReport Refiner::run() {
     }
     ticker.tick(cells_);
   }
-  const double worst = exactWorst();
-  report_.worst = worstValue(worst);
-  report_.targetReached = worst <= threshold_;
+  const CellScan scan = scanCells();
+  report_.worst = worstValue(scan.worst);
+  report_.targetReached = scan.worst <= threshold_;
   // A cell can be given up on more than once (queued again unchanged); count the cells themselves. When the
   // queue ran dry, every cell still worse than the target is one refinement left.
-  std::size_t bad = 0;
-  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t)
-    bad += mesh_.isCell(t) && badness(t) > threshold_;
-  const bool stoppedByItself = report_.stopReason == "target reached";
-  report_.cellsLeftBad = stoppedByItself ? bad : std::min(bad, report_.cellsLeftBad);
-  if (!report_.targetReached && stoppedByItself)
-    report_.stopReason = "the target cannot be reached: " + std::to_string(report_.cellsLeftBad) +
-                         " cells were left worse than it, next to boundary corners sharper than it allows, "
-                         "too small to split, or out of reach behind a boundary segment";
-  report(true);
+  const bool queueEmptied = report_.stop == RefinementStop::TargetReached;
+  report_.cellsLeftBad = queueEmptied ? scan.bad : std::min(scan.bad, report_.cellsLeftBad);
+  if (queueEmptied && !report_.targetReached) report_.stop = RefinementStop::Unreachable;
+  switch (report_.stop) {
+    case RefinementStop::TargetReached:
+      report_.stopReason = "target reached";
+      break;
+    case RefinementStop::CellLimit:
+      report_.stopReason = "maximum number of cells reached";
+      break;
+    case RefinementStop::ImplicitCellLimit:
+      report_.stopReason = "the target cannot be reached: stopped at " + std::to_string(cells_) +
+                           " cells without meeting it (give a maximum number of cells to go further)";
+      break;
+    case RefinementStop::Unreachable:
+      report_.stopReason = "the target cannot be reached: " + std::to_string(report_.cellsLeftBad) +
+                           " cells were left worse than it, next to boundary corners sharper than it allows, "
+                           "too small to split, or out of reach behind a boundary segment";
+      break;
+  }
+  report(true, scan.worst);
 
   // The curves, with their new points, in order.
   for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {

@@ -63,13 +63,22 @@ struct RefinementOptions {
   std::function<void(const RefinementPass&)> onPass;
 };
 
+/// Why refinement stopped.
+enum class RefinementStop {
+  TargetReached,      ///< every cell meets the target
+  CellLimit,          ///< the next insertion would pass maxCells
+  ImplicitCellLimit,  ///< no maxCells was given and the mesh reached 10^7 cells without meeting the target
+  Unreachable,        ///< no cell it may refine is left, yet some are worse than the target (cellsLeftBad)
+};
+
 struct RefinementReport {
   std::size_t circumcentres = 0;  ///< points inserted inside the domain
   std::size_t segmentSplits = 0;  ///< points inserted on boundary curves
   double worst = 0.0;             ///< the worst cell's measure at the end
   bool targetReached = false;
-  /// Why it stopped, in words ("target reached", "maximum number of cells reached", or why the target
-  /// cannot be reached).
+  RefinementStop stop = RefinementStop::TargetReached;
+  /// The same in words, for the user ("target reached", "maximum number of cells reached", or why the
+  /// target cannot be reached).
   std::string stopReason;
   /// Cells left worse than the target because refining them cannot succeed (next to boundary corners
   /// sharper than the target allows, too small to split in double precision, or with their Steiner point

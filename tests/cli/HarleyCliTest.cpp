@@ -253,17 +253,8 @@ TEST(HarleyCli, CurveBoundaryChoicesAndTheCornerAngle) {
     const Grid g = readGridFile(dir + "/" + file);
     const std::vector<Point2>& slat = in.curves[0].points;
     std::size_t off = 0;
-    for (std::uint32_t v = g.curveStart[0]; v < g.curveStart[1]; ++v) {
-      const Point2& p = g.points[v];
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < slat.size(); ++i) {
-        const Point2 &a = slat[i], &b = slat[(i + 1) % slat.size()];
-        const double dx = b.x - a.x, dy = b.y - a.y;
-        const double s = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-        best = std::min(best, std::hypot(a.x + s * dx - p.x, a.y + s * dy - p.y));
-      }
-      off += best > 1e-12;
-    }
+    for (std::uint32_t v = g.curveStart[0]; v < g.curveStart[1]; ++v)
+      off += test::polygonDistance(g.points[v], slat) > 1e-12;
     return off;
   };
   Outcome r = harley(dir, "-i '" + input + "' -o auto.grid" + refine);

@@ -57,17 +57,20 @@ void expectCurvesMatchMesh(const Domain& d) {
   EXPECT_EQ(boundaryEdges, onCurves.size());
 }
 
-// The distance from p to the closed segment a-b.
-double segmentDistance(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double s = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-  return std::hypot(a.x + s * dx - p.x, a.y + s * dy - p.y);
+// Refines and checks what every case must hold afterwards: a valid mesh whose curves agree with it.
+RefinementReport refineChecked(Domain& d, const RefinementOptions& o) {
+  const RefinementReport r = refineDomain(d, o);
+  std::string why;
+  const bool valid = d.mesh.isValid(&why);
+  EXPECT_TRUE(valid) << why;
+  if (valid) expectCurvesMatchMesh(d);
+  return r;
 }
 
 // The point lies on the segment a-b up to the rounding of a split point computed on it (a point on a
 // tilted segment is rarely exactly representable): a spline point would be off by far more.
 bool onSegment(const Point2& p, const Point2& a, const Point2& b) {
-  return segmentDistance(p, a, b) <= 1e-13 * std::hypot(b.x - a.x, b.y - a.y);
+  return test::segmentDistance(p, a, b) <= 1e-13 * std::hypot(b.x - a.x, b.y - a.y);
 }
 
 // Defect 1 of issue 10: splitSegment read the two ends' entries through references into the boundary
@@ -82,12 +85,9 @@ TEST(RefinementRegression, SplitSegmentReadsNoBoundaryEntryThroughAStaleReferenc
   o.measure = RefinementMeasure::MinAngle;
   o.target = 20.7;
   o.maxCells = before + 4000;
-  const RefinementReport r = refineDomain(d, o);
-  std::string why;
-  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  const RefinementReport r = refineChecked(d, o);
   EXPECT_GT(r.segmentSplits, 1000u) << "the case must be dominated by boundary splits";
   EXPECT_LE(d.mesh.cellCount(), o.maxCells);
-  expectCurvesMatchMesh(d);
 }
 
 // Defect 2 of issue 10: with the spline boundary (the default), refinement of a spiky polygon kept making
@@ -101,13 +101,11 @@ TEST(RefinementRegression, SpikyPolygonRefinementStopsByItselfWithTheDefaultBoun
     o.measure = RefinementMeasure::MinAngle;
     o.target = 20.7;
     o.maxCells = 2'000'000;
-    const RefinementReport r = refineDomain(d, o);
-    std::string why;
-    ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+    const RefinementReport r = refineChecked(d, o);
     EXPECT_LT(d.mesh.cellCount(), o.maxCells / 10) << "seed " << seed;
     EXPECT_FALSE(r.targetReached);
+    EXPECT_EQ(r.stop, RefinementStop::Unreachable) << r.stopReason;
     EXPECT_NE(r.stopReason.find("cannot be reached"), std::string::npos) << r.stopReason;
-    expectCurvesMatchMesh(d);
     // The cells left under the target are the rungs of the ladders that concentric shells build in the
     // spikes (Shewchuk's rule leaves them): all three corners on the boundary. No interior vertex is in a
     // bad cell.
@@ -135,12 +133,9 @@ TEST(RefinementRegression, SpikyPolygonMinMaxAspectRatioRefinementStopsByItself)
   o.criterion = SwapCriterion::MinMax;
   o.target = 1.5;
   o.maxCells = 2'000'000;
-  const RefinementReport r = refineDomain(d, o);
-  std::string why;
-  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  const RefinementReport r = refineChecked(d, o);
   EXPECT_LT(d.mesh.cellCount(), o.maxCells / 10);
-  EXPECT_FALSE(r.stopReason.empty());
-  expectCurvesMatchMesh(d);
+  EXPECT_NE(r.stop, RefinementStop::CellLimit) << r.stopReason;
 }
 
 // Defect 2, second half: the spline moved a glyph's boundary by 11.7% of its size and grew its area by
@@ -154,9 +149,7 @@ TEST(RefinementRegression, GlyphKeepsItsPolygonWithTheDefaultBoundary) {
     o.measure = RefinementMeasure::MinAngle;
     o.target = 30.0;
     o.maxCells = 200'000;
-    const RefinementReport r = refineDomain(d, o);
-    std::string why;
-    ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+    const RefinementReport r = refineChecked(d, o);
     EXPECT_GT(r.segmentSplits, 4u);
     double polygonArea = 0;
     for (std::size_t k = 0; k < shape.curves.size(); ++k) {
@@ -176,7 +169,6 @@ TEST(RefinementRegression, GlyphKeepsItsPolygonWithTheDefaultBoundary) {
                            << " is off the input polygon";
       }
     }
-    expectCurvesMatchMesh(d);
   }
 }
 
@@ -196,9 +188,7 @@ TEST(RefinementRegression, AirfoilSplitPointsFollowTheSplineAlongSmoothRunsOnly)
   RefinementOptions o;  // by cell count only: the worst cells first, until the limit
   o.measure = RefinementMeasure::MinAngle;
   o.maxCells = 20'000;
-  refineDomain(d, o);
-  std::string why;
-  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  refineChecked(d, o);
   std::size_t offChord = 0, onCornerPieces = 0;
   const std::size_t n = airfoil.size();
   for (VertexId v : d.curves[0].vertices) {
@@ -208,7 +198,7 @@ TEST(RefinementRegression, AirfoilSplitPointsFollowTheSplineAlongSmoothRunsOnly)
     std::size_t best = 0;
     double bestDistance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
-      const double distance = segmentDistance(p, airfoil[i], airfoil[(i + 1) % n]);
+      const double distance = test::segmentDistance(p, airfoil[i], airfoil[(i + 1) % n]);
       if (distance < bestDistance) bestDistance = distance, best = i;
     }
     const bool cornerPiece = corner[best] || corner[(best + 1) % n];
@@ -254,10 +244,7 @@ TEST(CurveCorners, PerCurveBoundaryChoices) {
     o.measure = RefinementMeasure::MinAngle;  // by cell count only, so that both curves are split often
     o.maxCells = 5'000;
     o.curveBoundary = {mode, CurveBoundary::Smooth};
-    refineDomain(d, o);
-    std::string why;
-    ASSERT_TRUE(d.mesh.isValid(&why)) << why;
-    expectCurvesMatchMesh(d);
+    refineChecked(d, o);
     std::size_t holeOff = 0, squareOff = 0;
     const auto offPolygon = [&](const Point2& p, const Curve& c) {
       for (std::size_t i = 0; i < c.size(); ++i)
@@ -300,9 +287,7 @@ TEST(RefinementRegression, MinMaxRefinementWalksStayShortOnASpikyPolygon) {
       // Spline throughout, as the default boundary was when this was found: the channels of slivers form
       // between spline points (with corners found, the spikes' sides are straight and they do not).
       o.curveBoundary = {CurveBoundary::Smooth};
-      const RefinementReport r = refineDomain(d, o);
-      std::string why;
-      ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+      const RefinementReport r = refineChecked(d, o);
       ASSERT_GT(r.walks, 1000u);
       EXPECT_LT(double(r.walkSteps), 4.0 * double(r.walks))
           << (criterion == SwapCriterion::MinMax ? "MinMax" : "MaxMin") << ", seed " << seed << ": "
@@ -322,9 +307,7 @@ TEST(RefinementRegression, MinMaxRefinementQueuesTheCellsItsFlipsMake) {
   RefinementOptions o;
   o.criterion = SwapCriterion::MinMax;
   o.target = 1.5;
-  const RefinementReport r = refineDomain(d, o);
-  std::string why;
-  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  const RefinementReport r = refineChecked(d, o);
   EXPECT_TRUE(r.targetReached) << r.stopReason << ", worst " << r.worst;
   EXPECT_LE(r.worst, 1.5);
 }

@@ -453,16 +453,16 @@ TEST_P(StressDomain, TriangulatesRefinesAndSmoothsValidly) {
       }
     } else {
       EXPECT_FALSE(report.stopReason.empty()) << summary;
-      EXPECT_NE(report.stopReason, "target reached") << summary;
+      EXPECT_NE(report.stop, RefinementStop::TargetReached) << summary;
       // Stopped by itself short of the target: the cells it gave up on must be there to say why.
-      if (report.stopReason != "maximum number of cells reached") {
+      if (report.stop == RefinementStop::Unreachable) {
         EXPECT_GT(report.cellsLeftBad, 0u)
             << "the target is not reached, yet no cell was left bad: " << summary;
       }
     }
     if (p.measure == RefinementMeasure::MinAngle && p.target <= 20.7) {
       // Within reach of Delaunay refinement: it must stop by itself, long before the limit.
-      EXPECT_NE(report.stopReason, "maximum number of cells reached") << summary;
+      EXPECT_NE(report.stop, RefinementStop::CellLimit) << summary;
       EXPECT_LE(double(cells), in.selfStopFraction * double(in.cellLimit))
           << "did not stop by itself well before the limit: " << summary;
     }

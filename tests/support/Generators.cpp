@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -114,6 +115,19 @@ double signedArea(const std::vector<Point2>& c) {
   for (std::size_t k = 0; k < c.size(); ++k)
     a += c[k].x * c[(k + 1) % c.size()].y - c[(k + 1) % c.size()].x * c[k].y;
   return 0.5 * a;
+}
+
+double segmentDistance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double s = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  return std::hypot(a.x + s * dx - p.x, a.y + s * dy - p.y);
+}
+
+double polygonDistance(const Point2& p, const std::vector<Point2>& polygon) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    best = std::min(best, segmentDistance(p, polygon[i], polygon[(i + 1) % polygon.size()]));
+  return best;
 }
 
 }  // namespace harley::test

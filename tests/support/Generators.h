@@ -28,5 +28,9 @@ std::vector<Point2> offsetPoints(std::size_t n, double offset, std::uint64_t see
 std::vector<Point2> circleCurve(double cx, double cy, double r, int n);
 /// The shoelace signed area of a closed polygon (positive when counter-clockwise).
 double signedArea(const std::vector<Point2>& polygon);
+/// The distance from p to the closed segment a-b (inexact: for checks with a tolerance).
+double segmentDistance(const Point2& p, const Point2& a, const Point2& b);
+/// The distance from p to the nearest segment of a closed polygon (its last point joins its first).
+double polygonDistance(const Point2& p, const std::vector<Point2>& polygon);
 
 }  // namespace harley::test

@@ -328,17 +328,7 @@ class StudioTest : public QObject {
       const std::vector<Point2>& slat = in.curves[0].points;
       const MeshSnapshot& m = window_->document()->mesh();
       std::size_t off = 0;
-      for (VertexId v : m.curves[0]) {
-        const Point2& p = m.mesh->point(v);
-        double best = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < slat.size(); ++i) {
-          const Point2 &a = slat[i], &b = slat[(i + 1) % slat.size()];
-          const double dx = b.x - a.x, dy = b.y - a.y;
-          const double s = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-          best = std::min(best, std::hypot(a.x + s * dx - p.x, a.y + s * dy - p.y));
-        }
-        off += best > 1e-12;
-      }
+      for (VertexId v : m.curves[0]) off += test::polygonDistance(m.mesh->point(v), slat) > 1e-12;
       return off;
     };
     panel->setMeasure(RefinementMeasure::MinAngle, 0.0);  // by cell count, so every curve is split

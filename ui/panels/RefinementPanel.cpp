@@ -154,18 +154,15 @@ void RefinementPanel::setCurveBoundary(std::size_t k, CurveBoundary mode) {
 
 int RefinementPanel::curveCount() const { return curves_->rowCount(); }
 
-int RefinementPanel::cornerCount(std::size_t k) const {
-  if (k >= std::size_t(curves_->rowCount())) return -1;
-  return curves_->item(int(k), 1)->text().toInt();
-}
+int RefinementPanel::cornerCount(std::size_t k) const { return k < corners_.size() ? corners_[k] : -1; }
 
 void RefinementPanel::setCornerAngle(double degrees) { cornerAngle_->setValue(degrees); }
 
 void RefinementPanel::updateCorners() {
-  for (std::size_t k = 0; k < curvePoints_.size() && int(k) < curves_->rowCount(); ++k) {
-    int corners = 0;
-    for (bool c : findCorners(curvePoints_[k], cornerAngle_->value())) corners += c;
-    curves_->item(int(k), 1)->setText(QString::number(corners));
+  corners_.assign(curvePoints_.size(), 0);
+  for (std::size_t k = 0; k < curvePoints_.size(); ++k) {
+    for (bool c : findCorners(curvePoints_[k], cornerAngle_->value())) corners_[k] += c;
+    if (int(k) < curves_->rowCount()) curves_->item(int(k), 1)->setText(QString::number(corners_[k]));
   }
 }
 

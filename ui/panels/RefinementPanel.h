@@ -65,6 +65,7 @@ class RefinementPanel : public QWidget {
   QDoubleSpinBox* cornerAngle_;
   QTableWidget* curves_;
   std::vector<std::vector<Point2>> curvePoints_;
+  std::vector<int> corners_;  // per curve, at the current corner angle
   void updateCorners();
   QPushButton* run_;
   QPushButton* cancel_;
