@@ -15,6 +15,12 @@ add_library(harley_core STATIC
   quality/CellQuality.cpp
   refine/Smoothing.cpp
   refine/Refinement.cpp
+  refine/ShapeMeasures.cpp
+  solution/FlowState.cpp
+  solution/InputSolution.cpp
+  solution/SolutionField.cpp
+  solution/SolutionMeasures.cpp
+  solution/Adaptation.cpp
   triangulate/SpatialSort.cpp
   triangulate/Inserter.cpp
   triangulate/PointCloud.cpp
@@ -22,6 +28,7 @@ add_library(harley_core STATIC
   io/AtomicFile.cpp
   io/PointFile.cpp
   io/GridFile.cpp
+  io/SolutionFile.cpp
   domain/CurveValidation.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,36 @@
+#pragma once
+/// \file SolutionFile.h
+/// Reading and writing the solution file (`-is` input, `-os` output), shared/guides/formats.md section 3:
+/// three Fortran unformatted sequential records (n_points; fsmach alpha re time; the four variables, each
+/// over all vertices), little- or big-endian, REAL*4 or REAL*8, told from the record markers; or the same
+/// records as ASCII text.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "solution/Solution.h"
+
+namespace harley {
+
+/// Reads a solution file of any of the five encodings (binary LE/BE x REAL*4/REAL*8, or ASCII); the
+/// encoding found is kept in Solution::encoding. Throws InputError naming the file and the record (binary:
+/// "FILE: record 3: ..."; ASCII: "FILE:LINE: ...") for a file that cannot be opened, a truncated record,
+/// markers that disagree, a record of the wrong length, trailing data, or a value that is NaN or infinite.
+Solution readSolutionFile(const std::string& path);
+/// The same from bytes in memory (`name` stands for the file in messages).
+Solution parseSolution(std::string_view bytes, const std::string& name);
+
+/// Checks a solution against the grid it is for: as many values as the grid has points, density and
+/// pressure (with this gamma) positive everywhere. Throws InputError naming the file and the first
+/// offending point (1-based, as in the grid file).
+void checkSolution(const Solution& solution, std::size_t gridPoints, double gamma, const std::string& name);
+
+/// Writes the solution in `encoding`, atomically (the target keeps its old content if anything fails).
+/// Reals are written exactly: binary as they are (REAL*4 rounds each value to float), ASCII with 17
+/// significant digits. Throws OutputError.
+void writeSolutionFile(const std::string& path, const Solution& solution, const SolutionEncoding& encoding);
+/// The bytes writeSolutionFile would write.
+std::string formatSolution(const Solution& solution, const SolutionEncoding& encoding);
+
+}  // namespace harley

@@ -1,0 +1,1 @@
+// placeholder: implemented in the issue-7 work
