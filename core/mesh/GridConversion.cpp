@@ -44,7 +44,8 @@ Grid gridFromMesh(const Mesh& mesh) {
   return gridFromDomain(mesh, {hull});
 }
 
-Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& curves) {
+Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& curves,
+                    std::vector<VertexId>* meshVertexOfGridPoint) {
   Grid grid;
   const std::size_t nv = mesh.vertexCount();
 
@@ -69,6 +70,12 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
     if (newId[v] != kNoId || !inCell[v]) continue;
     newId[v] = static_cast<std::uint32_t>(grid.points.size());
     grid.points.push_back(mesh.point(v));
+  }
+
+  if (meshVertexOfGridPoint) {
+    meshVertexOfGridPoint->assign(grid.points.size(), kNoId);
+    for (VertexId v = 0; v < nv; ++v)
+      if (newId[v] != kNoId) (*meshVertexOfGridPoint)[newId[v]] = v;
   }
 
   // Cells: the mesh's cells in slot order.

@@ -21,7 +21,10 @@ Grid gridFromMesh(const Mesh& mesh);
 /// Vertices are numbered curve by curve, then the interior ones in mesh order (vertices of no cell are left
 /// out); the boundary edges come
 /// first, curve by curve in boundary order; cells are the mesh's cells (real, not outside) in slot order.
-Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& curves);
+/// With `meshVertexOfGridPoint`, it receives the mesh vertex of each grid point (so per-vertex data such as a
+/// solution can be written in grid order).
+Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& curves,
+                    std::vector<VertexId>* meshVertexOfGridPoint = nullptr);
 
 /// Each grid cell's corners, counter-clockwise, from its edges (the cell on an edge's left sees it run
 /// counter-clockwise). Throws GeometryError for a cell whose edges do not close a triangle. A whole Mesh is
