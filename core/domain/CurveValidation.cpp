@@ -146,8 +146,15 @@ class CurveChecker {
   std::string segmentOfCurveText(std::size_t s) const {
     return segmentText(s) + " of curve " + curveNumber(s);
   }
-  [[noreturn]] void fail(std::size_t line, const std::string& message) const {
-    throw InputError(input_.fileName, line, message);
+  /// Throws the CurveError: `curve` and `point` (0-based, the point as counted in the file) are the ones the
+  /// message names first.
+  [[noreturn]] void fail(std::size_t line, const std::string& message, std::size_t curve,
+                         std::size_t point) const {
+    throw CurveError(input_.fileName, line, message, curve, point);
+  }
+  /// The same for global vertex g.
+  [[noreturn]] void failAt(std::size_t line, const std::string& message, std::size_t g) const {
+    fail(line, message, curveOf_[g], originalIndex_[g] - 1);
   }
   /// Reports segments a and b meeting as `m` says; `twin` is the vertex equal to m.touch for a repeated
   /// point.
@@ -237,8 +244,8 @@ void CurveChecker::cleanCurve(std::size_t c) {
   for (std::size_t i = 0; i < in.points.size(); ++i) {
     const Point2& p = in.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      fail(lineOf(i),
-           "point " + std::to_string(i + 1) + " of " + curve + " has a NaN or infinite coordinate");
+      fail(lineOf(i), "point " + std::to_string(i + 1) + " of " + curve + " has a NaN or infinite coordinate",
+           c, i);
     if (!out.points.empty() && out.points.back() == p) {
       ++out.mergedDuplicates;
       continue;
@@ -258,8 +265,10 @@ void CurveChecker::cleanCurve(std::size_t c) {
   const std::size_t firstLine = out.lines.empty() ? lineOf(0) : out.lines.front();
   if (out.points.size() < 3) {
     const std::size_t k = out.points.size();
-    fail(firstLine, curve + " has only " + std::to_string(k) + " distinct point" + (k == 1 ? "" : "s") +
-                        "; a boundary curve needs at least 3");
+    fail(firstLine,
+         curve + " has only " + std::to_string(k) + " distinct point" + (k == 1 ? "" : "s") +
+             "; a boundary curve needs at least 3",
+         c, 0);
   }
   // All collinear (exactly): every point on the line through the first two (distinct) points.
   const Point2& a = out.points[0];
@@ -268,8 +277,10 @@ void CurveChecker::cleanCurve(std::size_t c) {
   for (std::size_t i = 2; i < out.points.size() && collinear; ++i)
     collinear = orient(a, b, out.points[i], orientations_) == 0;
   if (collinear)
-    fail(firstLine, curve + " has all its " + std::to_string(out.points.size()) +
-                        " points on one straight line (zero area); a boundary curve must enclose an area");
+    fail(firstLine,
+         curve + " has all its " + std::to_string(out.points.size()) +
+             " points on one straight line (zero area); a boundary curve must enclose an area",
+         c, 0);
 
   // Area: shoelace relative to the first point (smaller terms, less cancellation), Neumaier-compensated.
   double sum = 0.0, compensation = 0.0;
@@ -308,8 +319,10 @@ void CurveChecker::checkFoldBacks() {
     // Collinear: the segments overlap unless q lies between p and r, i.e. unless p and r are on opposite
     // sides of q in lexicographic order (which is the order along the line).
     if (lexLess(p, points_[q]) != lexLess(r, points_[q])) continue;
-    fail(lines_[q], "curve " + curveNumber(q) + " doubles back on itself at point " + pointNumber(q) + ": " +
-                        segmentText(prev(q)) + " runs along " + segmentText(q));
+    failAt(lines_[q],
+           "curve " + curveNumber(q) + " doubles back on itself at point " + pointNumber(q) + ": " +
+               segmentText(prev(q)) + " runs along " + segmentText(q),
+           q);
   }
 }
 
@@ -372,6 +385,7 @@ void CurveChecker::reportPair(std::size_t a, std::size_t b, Meeting m, std::size
   const std::string ca = "curve " + curveNumber(a);
   const std::string cb = "curve " + curveNumber(b);
   std::size_t line = lines_[a];
+  std::size_t named = a;  // the vertex the message names first
   std::string message;
   switch (m.kind) {
     case MeetingKind::kCross:
@@ -388,6 +402,7 @@ void CurveChecker::reportPair(std::size_t a, std::size_t b, Meeting m, std::size
       std::size_t t = m.touch;
       if (twin != kNone && t > twin) std::swap(t, twin);
       if (t == a || t == next(a)) line = lines_[t];
+      named = t;
       if (twin != kNone) {
         message = self ? ca + " touches itself at point " + pointNumber(t) + ", repeated as point " +
                              pointNumber(twin) + ": " + segmentText(a) + " meets " + segmentText(b)
@@ -405,7 +420,7 @@ void CurveChecker::reportPair(std::size_t a, std::size_t b, Meeting m, std::size
     case MeetingKind::kNone:
       throw std::logic_error("CurveValidation: reporting segments that do not meet");
   }
-  fail(line, message);
+  failAt(line, message, curveOf_[a] == curveOf_[named] ? named : a);
 }
 
 void CurveChecker::sweep() {
@@ -481,12 +496,13 @@ void CurveChecker::checkContainment() {
   for (std::size_t c = 0; c < outer; ++c)
     if (!insideOuter_[c])
       fail(curveLine(c),
-           named(c) + " is not inside the outer boundary (curve " + std::to_string(outer + 1) + ")");
+           named(c) + " is not inside the outer boundary (curve " + std::to_string(outer + 1) + ")", c, 0);
   for (std::size_t c = 0; c < outer; ++c)
     if (parent_[c] != outer)
       fail(curveLine(c),
            named(c) + " lies inside " + named(parent_[c]) +
-               "; an inner curve inside another inner curve (nested bodies) is not a valid domain");
+               "; an inner curve inside another inner curve (nested bodies) is not a valid domain",
+           c, 0);
 }
 
 }  // namespace

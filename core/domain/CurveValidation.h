@@ -4,12 +4,32 @@
 /// triangulated: every curve simple, no two curves meeting, every inner curve directly inside the outer one.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "geometry/Point.h"
 #include "io/PointFile.h"
+#include "util/Errors.h"
 
 namespace harley {
+
+/// The error validateCurves throws: an InputError (what() is "FILE:LINE: message") that also carries, as
+/// data, the curve and the point the message names first, so a caller can show them (the studio draws the
+/// curve red) without reading the text.
+class CurveError : public InputError {
+ public:
+  CurveError(std::string file, std::size_t line, const std::string& message, std::size_t curve,
+             std::size_t point)
+      : InputError(std::move(file), line, message), curve_(curve), point_(point) {}
+  /// The curve, 0-based in input order (for two curves meeting: the lower-numbered one).
+  std::size_t curve() const { return curve_; }
+  /// The point within that curve, 0-based and counted as in the file (merged duplicates keep their place).
+  std::size_t point() const { return point_; }
+
+ private:
+  std::size_t curve_;
+  std::size_t point_;
+};
 
 /// One boundary curve after validation.
 struct CurveSummary {
@@ -25,9 +45,9 @@ struct CurveSummary {
 };
 
 /// Checks the curves of `input` and returns them cleaned, in input order (the outer curve last). Throws
-/// InputError carrying `input.fileName` and the line of the offending point; the message names the curve
-/// number and the point numbers within the curve, 1-based and counted as in the file (merged duplicates
-/// keep their numbers), for:
+/// CurveError (an InputError) carrying `input.fileName` and the line of the offending point; the message
+/// names the curve number and the point numbers within the curve, 1-based and counted as in the file (merged
+/// duplicates keep their numbers), for:
 ///  - a NaN or infinite coordinate;
 ///  - a curve with fewer than 3 distinct points, or whose points are all collinear (zero area);
 ///  - a self-intersection or self-touching of a curve (two non-adjacent segments that share any point, a
