@@ -129,7 +129,7 @@ int runBatch(MainWindow& window, const BatchRequest& request) {
   if (request.refine) {
     const JobFailureWatch watch(window.job());
     if (request.minAngle)
-      window.refinementPanel()->setMeasure(RefinementMeasure::MinAngle, *request.minAngle);
+      window.refinementPanel()->setMeasure(ShapeMeasure::MinAngle, *request.minAngle);
     if (request.maxCells) window.refinementPanel()->setMaxCells(*request.maxCells);
     if (!window.startRefinement()) return 1;
     window.job()->waitForOutcome();

@@ -78,7 +78,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   bool refining = false;
   if (cl.minAngle || cl.maxAspectRatio || cl.maxCells) {
     if (cl.minAngle) {
-      refine.measure = RefinementMeasure::MinAngle;
+      refine.measure = ShapeMeasure::MinAngle;
       refine.target = *cl.minAngle;
     } else {
       refine.target = cl.maxAspectRatio.value_or(0.0);
@@ -98,7 +98,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
       }
     }
   }
-  const char* measureName = refine.measure == RefinementMeasure::MinAngle ? "Min Angle" : "Max Aspect Ratio";
+  const char* measureName = refine.measure == ShapeMeasure::MinAngle ? "Min Angle" : "Max Aspect Ratio";
   out << "-----------------------# of Points, # of cells, " << measureName << "-\n";
   if (refining) {
     refine.onPass = [&out](const RefinementPass& p) { printPass(out, p); };

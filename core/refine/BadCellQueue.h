@@ -2,7 +2,8 @@
 /// \file BadCellQueue.h
 /// The refinement's priority structure: bad cells in buckets by their badness on a logarithmic scale (64
 /// buckets per doubling, so cells within about 1% of each other share a bucket), popped from the worst
-/// non-empty bucket. Triangle's experience, which we share: buckets beat a binary heap here, since a push
+/// non-empty bucket. The buckets span the whole range of positive doubles, since solution measures (Case 4)
+/// may sit at any scale. Triangle's experience, which we share: buckets beat a binary heap here, since a push
 /// is an append and a pop an index walk, with none of the heap's cache misses. Entries remember their
 /// cell's corners; the caller drops the ones whose cell has changed since (lazy deletion).
 
@@ -46,8 +47,8 @@ class BadCellQueue {
 
  private:
   static constexpr int kPerDoubling = 64;
-  static constexpr int kLowestExponent = -4;   // badness below 2^-4 shares the lowest bucket
-  static constexpr int kHighestExponent = 64;  // and above 2^64 (or infinite) the highest
+  static constexpr int kLowestExponent = -1080;  // below the smallest double: zero shares the lowest bucket
+  static constexpr int kHighestExponent = 1030;  // 2^1030 is infinite: only infinity takes the highest
   static constexpr std::size_t kBuckets = (kHighestExponent - kLowestExponent) * kPerDoubling + 1;
 
   static std::size_t bucketOf(double badness) {

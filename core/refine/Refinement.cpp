@@ -29,8 +29,8 @@ const char* curveBoundaryName(CurveBoundary mode) {
   return "auto";
 }
 
-double refinementValue(RefinementMeasure measure, const Point2& a, const Point2& b, const Point2& c) {
-  return measure == RefinementMeasure::AspectRatio ? aspectRatio(a, b, c) : minAngleDegrees(a, b, c);
+double refinementValue(ShapeMeasure measure, const Point2& a, const Point2& b, const Point2& c) {
+  return measure == ShapeMeasure::AspectRatio ? aspectRatio(a, b, c) : minAngleDegrees(a, b, c);
 }
 
 namespace {
@@ -109,38 +109,22 @@ double distance(const Point2& p, const Point2& q) { return std::hypot(q.x - p.x,
 
 class Refiner {
  public:
-  Refiner(Domain& domain, const RefinementOptions& options)
-      : domain_(domain), mesh_(domain.mesh), options_(options), inserter_(domain.mesh, options.criterion) {
-    inserter_.setObserver(&curves_);
+  Refiner(Domain& domain, const RefinementMeasure& measure, const RefinementOptions& options)
+      : domain_(domain),
+        mesh_(domain.mesh),
+        measure_(measure),
+        options_(options),
+        inserter_(domain.mesh, options.criterion) {
+    observers_.add(&curves_);  // first: the others may read the curves' links of the new vertex
+    observers_.add(options.insertionObserver);
+    inserter_.setObserver(&observers_);
   }
 
   RefinementReport run();
 
  private:
-  // Larger is worse, for both measures; `threshold_` is the badness at and below which a cell is good. For
-  // the minimum angle the key is (R / l_min)^2 = 1 / (4 sin^2 theta_min), which orders cells as the angle
-  // does but needs no trigonometry: only squared lengths and the area.
-  double badness(TriangleId t) const {
-    const Triangle& T = mesh_.triangle(t);
-    const Point2 &a = mesh_.point(T.v[0]), &b = mesh_.point(T.v[1]), &c = mesh_.point(T.v[2]);
-    if (options_.measure == RefinementMeasure::AspectRatio) return aspectRatio(a, b, c);
-    const double la = (b.x - c.x) * (b.x - c.x) + (b.y - c.y) * (b.y - c.y);
-    const double lb = (c.x - a.x) * (c.x - a.x) + (c.y - a.y) * (c.y - a.y);
-    const double lc = (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
-    const double twiceArea = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    if (!(twiceArea > 0.0)) return std::numeric_limits<double>::infinity();
-    // R^2 = la lb lc / (16 K^2) = la lb lc / (4 twiceArea^2); divided by the shortest squared side.
-    const double shortest = std::min({la, lb, lc});
-    return la * lb * lc / (4.0 * twiceArea * twiceArea * shortest);
-  }
-  double worstValue(double bad) const {
-    if (options_.measure == RefinementMeasure::AspectRatio) return bad;
-    return std::asin(std::min(1.0, 1.0 / (2.0 * std::sqrt(bad)))) * 180.0 / std::numbers::pi;
-  }
-  static double keyForAngle(double degrees) {
-    const double s = std::sin(degrees * std::numbers::pi / 180.0);
-    return 1.0 / (4.0 * s * s);
-  }
+  double badness(TriangleId t) const { return measure_.badness(mesh_, t); }
+  double worstValue(double bad) const { return measure_.displayValue(bad); }
 
   using Entry = BadCellQueue::Entry;
 
@@ -189,8 +173,10 @@ class Refiner {
 
   Domain& domain_;
   Mesh& mesh_;
+  const RefinementMeasure& measure_;
   const RefinementOptions& options_;
   Inserter inserter_;
+  InsertionObserverChain observers_;
   std::vector<CurveSpline> splines_;
   std::vector<std::vector<bool>> splinePiece_;  // per curve and piece: split on the spline (else the chord)
   RefinementBookkeeping curves_;
@@ -280,6 +266,7 @@ bool Refiner::hopeless(TriangleId t) const {
     }
   }
   if (shortest < floorLength_ * floorLength_) return true;
+  if (!measure_.shapeMeasure()) return false;  // a smaller cell has a smaller solution measure
   const BoundaryVertex& b = curves_.vertices[T.v[apex]];
   if (b.curve != kNoId && b.cornerAngle < kSharpCorner) return true;
   return acrossSharpCorner(T.v[next3(apex)], T.v[prev3(apex)]);
@@ -292,7 +279,7 @@ Point2 Refiner::steinerPoint(TriangleId t) const {
   const Triangle& T = mesh_.triangle(t);
   const Point2 &a = mesh_.point(T.v[0]), &b = mesh_.point(T.v[1]), &c = mesh_.point(T.v[2]);
   const Point2 centre = circumcentre(a, b, c);
-  if (options_.measure != RefinementMeasure::MinAngle || options_.target <= 0.0) return centre;
+  if (!measure_.useOffCentres()) return centre;
   const Point2* ends[3][2] = {{&b, &c}, {&c, &a}, {&a, &b}};
   int k = 0;
   double shortest = std::numeric_limits<double>::infinity();
@@ -305,7 +292,7 @@ Point2 Refiner::steinerPoint(TriangleId t) const {
   }
   const Point2 mid{0.5 * (ends[k][0]->x + ends[k][1]->x), 0.5 * (ends[k][0]->y + ends[k][1]->y)};
   const double toCentre = distance(mid, centre);
-  const double beta = options_.target * std::numbers::pi / 180.0;
+  const double beta = measure_.offCentreAngle() * std::numbers::pi / 180.0;
   const double height = 0.5 * shortest / std::tan(0.5 * beta);
   if (!(toCentre > height) || toCentre == 0.0) return centre;
   const double s = height / toCentre;
@@ -508,15 +495,10 @@ void Refiner::report(bool final, double finalWorst) {
 }
 
 RefinementReport Refiner::run() {
-  if (options_.maxCells == 0 && options_.target <= 0.0)
+  if (options_.maxCells == 0 && !measure_.hasTarget())
     throw std::invalid_argument("refinement needs a target measure or a maximum number of cells");
-  if (options_.measure == RefinementMeasure::AspectRatio && options_.target > 0.0 && options_.target < 1.0)
-    throw std::invalid_argument("an aspect ratio below 1 is impossible (1 is the equilateral triangle)");
-  if (options_.measure == RefinementMeasure::MinAngle && options_.target >= 60.0)
-    throw std::invalid_argument("a minimum angle of 60 degrees or more is impossible");
-  threshold_ = options_.target <= 0.0                               ? -std::numeric_limits<double>::infinity()
-               : options_.measure == RefinementMeasure::AspectRatio ? options_.target
-                                                                    : keyForAngle(options_.target);
+  measure_.validate();
+  threshold_ = measure_.threshold();
   setUpCurves();
   double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
   for (const DomainCurve& c : domain_.curves)
@@ -651,9 +633,16 @@ RefinementReport Refiner::run() {
 
 }  // namespace
 
-RefinementReport refineDomain(Domain& domain, const RefinementOptions& options) {
-  Refiner refiner(domain, options);
+RefinementReport refineDomain(Domain& domain, const RefinementMeasure& measure,
+                              const RefinementOptions& options) {
+  Refiner refiner(domain, measure, options);
   return refiner.run();
+}
+
+RefinementReport refineDomain(Domain& domain, const RefinementOptions& options) {
+  if (options.measure == ShapeMeasure::MinAngle)
+    return refineDomain(domain, MinAngleMeasure(options.target), options);
+  return refineDomain(domain, AspectRatioMeasure(options.target), options);
 }
 
 }  // namespace harley

@@ -15,13 +15,15 @@
 
 #include "domain/DomainTriangulation.h"
 #include "geometry/CurveCorners.h"
+#include "refine/RefinementMeasure.h"
+#include "triangulate/InsertionObserver.h"
 #include "triangulate/SwapCriterion.h"
 #include "util/Progress.h"
 
 namespace harley {
 
-/// The measure refinement drives down; a plug-in of the one refinement loop.
-enum class RefinementMeasure {
+/// The shape measures of Case 3, chosen by name (each is a RefinementMeasure, RefinementMeasure.h).
+enum class ShapeMeasure {
   AspectRatio,  ///< HARLEY's: circumradius / (2 inradius), 1 for an equilateral cell; refine while > target
   MinAngle,     ///< the smallest angle in degrees (like Triangle's -q); refine while < target
 };
@@ -30,7 +32,7 @@ enum class RefinementMeasure {
 struct RefinementPass {
   std::size_t points = 0;
   std::size_t cells = 0;
-  double worst = 0.0;  ///< the worst cell's measure at that moment (aspect ratio, or minimum angle)
+  double worst = 0.0;  ///< the worst cell's measure at that moment (RefinementMeasure::displayValue)
   bool final = false;
 };
 
@@ -45,7 +47,9 @@ enum class CurveBoundary {
 const char* curveBoundaryName(CurveBoundary mode);
 
 struct RefinementOptions {
-  RefinementMeasure measure = RefinementMeasure::AspectRatio;
+  /// The shape measure and its target for refineDomain(domain, options); refineDomain(domain, measure,
+  /// options) takes any RefinementMeasure instead and ignores these two.
+  ShapeMeasure measure = ShapeMeasure::AspectRatio;
   /// Aspect ratio: refine cells above it (0 = refine by cell count only). Minimum angle: refine cells
   /// below it, in degrees (0 = by cell count only).
   double target = 0.0;
@@ -59,6 +63,9 @@ struct RefinementOptions {
   /// A curve point where the boundary turns by more than this many degrees is a corner (for Auto curves).
   double cornerAngle = kDefaultCornerAngle;
   ProgressObserver* observer = nullptr;
+  /// Told of every vertex refinement inserts and every flip, after refinement's own bookkeeping (a flow
+  /// solution that follows the mesh, say). Must outlive the call.
+  InsertionObserver* insertionObserver = nullptr;
   /// Called for each pass line, on the working thread (the CLI prints it, the studio tabulates it).
   std::function<void(const RefinementPass&)> onPass;
 };
@@ -90,12 +97,16 @@ struct RefinementReport {
   std::size_t walks = 0;
 };
 
-/// The measure's value for one cell, and whether it is worse than the target.
-double refinementValue(RefinementMeasure measure, const Point2& a, const Point2& b, const Point2& c);
+/// The shape measure's value for one cell (aspect ratio, or the minimum angle in degrees).
+double refinementValue(ShapeMeasure measure, const Point2& a, const Point2& b, const Point2& c);
 
-/// Refines the domain in place. Throws std::invalid_argument for an impossible request (no target and no
-/// limit, a target below 1 for aspect ratio or above 60 degrees for the minimum angle), OperationCancelled
+/// Refines the domain in place by `measure`: the one refinement loop. Throws std::invalid_argument for an
+/// impossible request (no target and no limit, or one the measure's validate() refuses), OperationCancelled
 /// when asked (the mesh so far is valid and kept).
+RefinementReport refineDomain(Domain& domain, const RefinementMeasure& measure,
+                              const RefinementOptions& options);
+
+/// The same by the shape measure and target of `options` (AspectRatioMeasure or MinAngleMeasure).
 RefinementReport refineDomain(Domain& domain, const RefinementOptions& options);
 
 }  // namespace harley

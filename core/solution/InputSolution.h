@@ -32,6 +32,10 @@ class InputSolution {
   std::size_t vertexCount() const { return values_.size(); }
 
  private:
+  TriangleId locate(const Point2& p, TriangleId start) const;
+  TriangleId nearestCell(const Point2& p, TriangleId from) const;
+  Conserved inCell(TriangleId c, const Point2& p) const;
+
   Mesh mesh_;
   std::vector<Conserved> values_;
   std::vector<TriangleId> cellOfVertex_;

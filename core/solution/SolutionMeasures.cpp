@@ -1,1 +1,90 @@
-// placeholder: implemented in the issue-7 work
+#include "solution/SolutionMeasures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace harley {
+
+namespace {
+
+constexpr FlowScalar kMeasureScalars[5] = {FlowScalar::Velocity, FlowScalar::Pressure, FlowScalar::Density,
+                                           FlowScalar::Entropy, FlowScalar::StagnationEnthalpy};
+
+}  // namespace
+
+FlowScalar SolutionMeasureChoice::scalar() const { return kMeasureScalars[std::clamp((ival - 1) / 2, 0, 4)]; }
+
+void SolutionMeasureChoice::validate() const {
+  if (ival < 1 || ival > 10)
+    throw std::invalid_argument("the refinement measure number is 1..10, not " + std::to_string(ival));
+  if (!(power >= 0.0 && power <= 1.0))
+    throw std::invalid_argument("the divided difference's power must be in [0,1], not " +
+                                std::to_string(power));
+  if (!(gamma > 1.0) || !std::isfinite(gamma))
+    throw std::invalid_argument("gamma must be a number above 1, not " + std::to_string(gamma));
+}
+
+std::string solutionMeasureTitle(int ival) {
+  static const char* const kScalarNames[5] = {"Velocity", "Pressure", "Density", "Entropy", "Stag Enthalpy"};
+  if (ival < 1 || ival > 10) return "unknown measure";
+  return std::string(kScalarNames[(ival - 1) / 2]) +
+         (ival % 2 == 1 ? " Sobolev measure" : " Divided Difference");
+}
+
+double solutionMeasure(const SolutionMeasureChoice& choice, const Point2& a, const Point2& b, const Point2& c,
+                       double fa, double fb, double fc) {
+  const double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+  const double twiceArea = bx * cy - by * cx;
+  if (!(twiceArea > 0.0)) return std::numeric_limits<double>::infinity();
+  const double area = 0.5 * twiceArea;
+  const double db = fb - fa, dc = fc - fa;
+  if (choice.sobolev()) {
+    // The gradient of the linear interpolant: solve [b-a; c-a] g = (db, dc).
+    const double gx = (db * cy - dc * by) / twiceArea;
+    const double gy = (dc * bx - db * cx) / twiceArea;
+    return (gx * gx + gy * gy) * area;
+  }
+  const double jump = std::max({std::abs(db), std::abs(dc), std::abs(fc - fb)});
+  return choice.power == 0.0 ? jump : jump * std::pow(std::sqrt(area), choice.power);
+}
+
+std::vector<double> solutionCellMeasures(const Mesh& mesh, std::span<const Conserved> values,
+                                         const SolutionMeasureChoice& choice) {
+  std::vector<double> scalars(values.size());
+  const FlowScalar f = choice.scalar();
+  for (std::size_t v = 0; v < values.size(); ++v) scalars[v] = flowScalar(f, values[v], choice.gamma);
+  std::vector<double> measures(mesh.triangleSlotCount(), 0.0);
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    const Triangle& T = mesh.triangle(t);
+    measures[t] = solutionMeasure(choice, mesh.point(T.v[0]), mesh.point(T.v[1]), mesh.point(T.v[2]),
+                                  scalars[T.v[0]], scalars[T.v[1]], scalars[T.v[2]]);
+  }
+  return measures;
+}
+
+double maximumSolutionMeasure(const Mesh& mesh, std::span<const Conserved> values,
+                              const SolutionMeasureChoice& choice) {
+  const std::vector<double> m = solutionCellMeasures(mesh, values, choice);
+  return m.empty() ? 0.0 : *std::max_element(m.begin(), m.end());
+}
+
+double SolutionRefinementMeasure::badness(const Mesh& mesh, TriangleId t) const {
+  const Triangle& T = mesh.triangle(t);
+  return solutionMeasure(choice_, mesh.point(T.v[0]), mesh.point(T.v[1]), mesh.point(T.v[2]),
+                         scalars_[T.v[0]], scalars_[T.v[1]], scalars_[T.v[2]]);
+}
+
+double SolutionRefinementMeasure::threshold() const {
+  return maxError_ > 0.0 ? maxError_ : -std::numeric_limits<double>::infinity();
+}
+
+void SolutionRefinementMeasure::validate() const {
+  choice_.validate();
+  if (!(maxError_ >= 0.0) || !std::isfinite(maxError_))
+    throw std::invalid_argument("the maximum error must be a number >= 0");
+}
+
+}  // namespace harley

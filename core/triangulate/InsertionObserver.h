@@ -7,6 +7,7 @@
 /// across an insertion.
 
 #include <array>
+#include <vector>
 
 #include "mesh/Mesh.h"
 
@@ -35,6 +36,28 @@ class InsertionObserver {
                       VertexId to1) {
     (void)t, (void)u, (void)from0, (void)from1, (void)to0, (void)to1;
   }
+};
+
+/// Tells every observer of a list, in order: how the one insertion mechanism serves several at once (the
+/// refinement's curve bookkeeping and a flow solution, say). The observers must outlive the chain.
+class InsertionObserverChain final : public InsertionObserver {
+ public:
+  void add(InsertionObserver* observer) {
+    if (observer) observers_.push_back(observer);
+  }
+  void onInsertInTriangle(VertexId v, TriangleId t, const std::array<VertexId, 3>& corners) override {
+    for (InsertionObserver* o : observers_) o->onInsertInTriangle(v, t, corners);
+  }
+  void onInsertOnEdge(VertexId v, TriangleId t, int i, VertexId a, VertexId b, bool constrained) override {
+    for (InsertionObserver* o : observers_) o->onInsertOnEdge(v, t, i, a, b, constrained);
+  }
+  void onFlip(TriangleId t, TriangleId u, VertexId from0, VertexId from1, VertexId to0,
+              VertexId to1) override {
+    for (InsertionObserver* o : observers_) o->onFlip(t, u, from0, from1, to0, to1);
+  }
+
+ private:
+  std::vector<InsertionObserver*> observers_;
 };
 
 }  // namespace harley

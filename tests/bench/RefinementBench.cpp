@@ -197,7 +197,7 @@ harley::Domain makeDomain(const Case& c) {
 Result runOurs(const Case& c, double target, std::size_t maxCells, double below = kAngle, bool check = true) {
   harley::Domain d = makeDomain(c);
   harley::RefinementOptions o;
-  o.measure = harley::RefinementMeasure::MinAngle;
+  o.measure = harley::ShapeMeasure::MinAngle;
   o.target = target;
   o.maxCells = maxCells;
   const auto t0 = Clock::now();

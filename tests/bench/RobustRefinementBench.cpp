@@ -326,7 +326,7 @@ class CellCounter : public harley::ProgressObserver {
 
 struct OursRun {
   harley::SwapCriterion criterion = harley::SwapCriterion::MaxMin;
-  harley::RefinementMeasure measure = harley::RefinementMeasure::MinAngle;
+  harley::ShapeMeasure measure = harley::ShapeMeasure::MinAngle;
   double target = kAngle;
   std::size_t maxCells = kPart1Cells;
 };
@@ -581,8 +581,8 @@ int main(int argc, char** argv) {
     std::string worstWhere, worstTinyWhere;
     for (const Shape& s : shapes) {
       for (const auto measure :
-           {harley::RefinementMeasure::AspectRatio, harley::RefinementMeasure::MinAngle}) {
-        const bool ar = measure == harley::RefinementMeasure::AspectRatio;
+           {harley::ShapeMeasure::AspectRatio, harley::ShapeMeasure::MinAngle}) {
+        const bool ar = measure == harley::ShapeMeasure::AspectRatio;
         const std::string targetName = ar ? "aspect 1.5" : "angle 20.7";
         OursRun maxmin{harley::SwapCriterion::MaxMin, measure, ar ? kAspect : kAngle, kPart1Cells};
         OursRun minmax = maxmin;
@@ -666,7 +666,7 @@ int main(int argc, char** argv) {
         "CGAL cells | CGAL s (CPU s) | CGAL finished | CGAL < 20.7 | CGAL min angle | ours/CGAL cells |\n");
     std::printf("|---|---:|---:|---|---:|---:|---:|---:|---|---:|---:|---:|\n");
     for (const Shape& s : shapes) {
-      const OursRun run{harley::SwapCriterion::MaxMin, harley::RefinementMeasure::MinAngle, kAngle,
+      const OursRun run{harley::SwapCriterion::MaxMin, harley::ShapeMeasure::MinAngle, kAngle,
                         kPart2Cells};
       const Outcome ours = best(reps, 10.0, [&] {
         return inChild(timeout, [&](std::atomic<std::uint64_t>& p) { return runOurs(s, run, p); });

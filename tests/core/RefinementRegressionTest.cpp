@@ -82,7 +82,7 @@ TEST(RefinementRegression, SplitSegmentReadsNoBoundaryEntryThroughAStaleReferenc
   Domain d = makeDomain(shape.curves);
   const std::size_t before = d.mesh.cellCount();
   RefinementOptions o;
-  o.measure = RefinementMeasure::MinAngle;
+  o.measure = ShapeMeasure::MinAngle;
   o.target = 20.7;
   o.maxCells = before + 4000;
   const RefinementReport r = refineChecked(d, o);
@@ -98,7 +98,7 @@ TEST(RefinementRegression, SpikyPolygonRefinementStopsByItselfWithTheDefaultBoun
     const test::Shape shape = test::spikyPolygon(1000, seed);
     Domain d = makeDomain(shape.curves);
     RefinementOptions o;
-    o.measure = RefinementMeasure::MinAngle;
+    o.measure = ShapeMeasure::MinAngle;
     o.target = 20.7;
     o.maxCells = 2'000'000;
     const RefinementReport r = refineChecked(d, o);
@@ -146,7 +146,7 @@ TEST(RefinementRegression, GlyphKeepsItsPolygonWithTheDefaultBoundary) {
     const test::Shape shape = test::glyph(letter);
     Domain d = makeDomain(shape.curves);
     RefinementOptions o;
-    o.measure = RefinementMeasure::MinAngle;
+    o.measure = ShapeMeasure::MinAngle;
     o.target = 30.0;
     o.maxCells = 200'000;
     const RefinementReport r = refineChecked(d, o);
@@ -186,7 +186,7 @@ TEST(RefinementRegression, AirfoilSplitPointsFollowTheSplineAlongSmoothRunsOnly)
   EXPECT_EQ(corners, 1u) << "the trailing edge only";
   Domain d = makeDomain({airfoil, farField});
   RefinementOptions o;  // by cell count only: the worst cells first, until the limit
-  o.measure = RefinementMeasure::MinAngle;
+  o.measure = ShapeMeasure::MinAngle;
   o.maxCells = 20'000;
   refineChecked(d, o);
   std::size_t offChord = 0, onCornerPieces = 0;
@@ -241,7 +241,7 @@ TEST(CurveCorners, PerCurveBoundaryChoices) {
   for (const CurveBoundary mode : {CurveBoundary::Straight, CurveBoundary::Smooth, CurveBoundary::Auto}) {
     Domain d = makeDomain({hole, square});
     RefinementOptions o;
-    o.measure = RefinementMeasure::MinAngle;  // by cell count only, so that both curves are split often
+    o.measure = ShapeMeasure::MinAngle;  // by cell count only, so that both curves are split often
     o.maxCells = 5'000;
     o.curveBoundary = {mode, CurveBoundary::Smooth};
     refineChecked(d, o);

@@ -74,7 +74,7 @@ TEST(Refinement, MinimumAngleGuaranteeOnASquareWithAHole) {
   for (double target : {20.7, 30.0}) {
     Domain d = makeDomain({hole, outer});
     RefinementOptions o;
-    o.measure = RefinementMeasure::MinAngle;
+    o.measure = ShapeMeasure::MinAngle;
     o.target = target;
     o.straightBoundary = true;
     const RefinementReport r = refineDomain(d, o);
@@ -139,7 +139,7 @@ TEST(Refinement, TerminatesOnAOneDegreeWedgeAndASlit) {
   const Curve wedge = {{0, 0}, {6, 0}, {6, 0.3}, {5 * std::cos(a), 5 * std::sin(a)}};
   Domain d = makeDomain({wedge});
   RefinementOptions o;
-  o.measure = RefinementMeasure::MinAngle;
+  o.measure = ShapeMeasure::MinAngle;
   o.target = 25.0;
   o.straightBoundary = true;
   const RefinementReport r = refineDomain(d, o);
@@ -186,7 +186,7 @@ TEST(Refinement, ImpossibleRequestsAreRefused) {
   EXPECT_THROW(refineDomain(d, o), std::invalid_argument);  // neither target nor limit
   o.target = 0.5;
   EXPECT_THROW(refineDomain(d, o), std::invalid_argument);  // aspect ratio below 1
-  o.measure = RefinementMeasure::MinAngle;
+  o.measure = ShapeMeasure::MinAngle;
   o.target = 61;
   EXPECT_THROW(refineDomain(d, o), std::invalid_argument);
 }

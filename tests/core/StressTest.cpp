@@ -308,7 +308,7 @@ struct DomainCaseParam {
   std::string input;
   bool boxed = false;  ///< a cloud as interior points in its bounding box
   SwapCriterion criterion;
-  RefinementMeasure measure;
+  ShapeMeasure measure;
   double target;
   bool straight;
 };
@@ -316,7 +316,7 @@ struct DomainCaseParam {
 std::string domainCaseName(const DomainCaseParam& p) {
   std::ostringstream s;
   s << p.input << (p.boxed ? "_boxed" : "") << "_" << criterionName(p.criterion) << "_"
-    << (p.measure == RefinementMeasure::AspectRatio ? "AR" : "Angle") << p.target << "_"
+    << (p.measure == ShapeMeasure::AspectRatio ? "AR" : "Angle") << p.target << "_"
     << (p.straight ? "Straight" : "Default");
   return identifier(s.str());
 }
@@ -329,9 +329,9 @@ std::string domainCaseParamName(const testing::TestParamInfo<DomainCaseParam>& i
 
 std::vector<DomainCaseParam> domainCases() {
   std::vector<DomainCaseParam> cases;
-  const std::pair<RefinementMeasure, double> targets[] = {{RefinementMeasure::AspectRatio, 1.5},
-                                                          {RefinementMeasure::MinAngle, 20.7},
-                                                          {RefinementMeasure::MinAngle, 30.0}};
+  const std::pair<ShapeMeasure, double> targets[] = {{ShapeMeasure::AspectRatio, 1.5},
+                                                          {ShapeMeasure::MinAngle, 20.7},
+                                                          {ShapeMeasure::MinAngle, 30.0}};
   for (const InputSource& s : inputSources())
     for (SwapCriterion c : {SwapCriterion::MaxMin, SwapCriterion::MinMax})
       for (const auto& [measure, target] : targets)
@@ -446,7 +446,7 @@ TEST_P(StressDomain, TriangulatesRefinesAndSmoothsValidly) {
                                 std::to_string(report.worst) + ", min angle " + std::to_string(q.minAngle) +
                                 ", reason: \"" + report.stopReason + "\"";
     if (report.targetReached) {
-      if (p.measure == RefinementMeasure::AspectRatio) {
+      if (p.measure == ShapeMeasure::AspectRatio) {
         EXPECT_LE(q.maxAspectRatio, p.target * (1 + 1e-9)) << summary;
       } else {
         EXPECT_GE(q.minAngle, p.target - 1e-9) << summary;
@@ -460,7 +460,7 @@ TEST_P(StressDomain, TriangulatesRefinesAndSmoothsValidly) {
             << "the target is not reached, yet no cell was left bad: " << summary;
       }
     }
-    if (p.measure == RefinementMeasure::MinAngle && p.target <= 20.7) {
+    if (p.measure == ShapeMeasure::MinAngle && p.target <= 20.7) {
       // Within reach of Delaunay refinement: it must stop by itself, long before the limit.
       EXPECT_NE(report.stop, RefinementStop::CellLimit) << summary;
       EXPECT_LE(double(cells), in.selfStopFraction * double(in.cellLimit))

@@ -81,7 +81,7 @@ void runDomain(const harley::PointInput& input, std::uint32_t choice) {
   refine.criterion = criterion;
   refine.maxCells = kMaxCells;
   if (choice & 2) {
-    refine.measure = harley::RefinementMeasure::MinAngle;
+    refine.measure = harley::ShapeMeasure::MinAngle;
     refine.target = 25.0;
   } else {
     refine.target = 1.5;

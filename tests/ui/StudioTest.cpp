@@ -331,7 +331,7 @@ class StudioTest : public QObject {
       for (VertexId v : m.curves[0]) off += test::polygonDistance(m.mesh->point(v), slat) > 1e-12;
       return off;
     };
-    panel->setMeasure(RefinementMeasure::MinAngle, 0.0);  // by cell count, so every curve is split
+    panel->setMeasure(ShapeMeasure::MinAngle, 0.0);  // by cell count, so every curve is split
     panel->setMaxCells(20'000);
     QVERIFY(window_->startRefinement());
     window_->job()->waitForOutcome();
@@ -354,7 +354,7 @@ class StudioTest : public QObject {
     QCOMPARE(window_->openFile(QString::fromStdString(test::sourcePath("examples/case3.input"))), QString());
     triangulateAndWait(SwapCriterion::MaxMin);
     const std::size_t initial = window_->document()->mesh().mesh->cellCount();
-    window_->refinementPanel()->setMeasure(RefinementMeasure::AspectRatio, 0.0);
+    window_->refinementPanel()->setMeasure(ShapeMeasure::AspectRatio, 0.0);
     window_->refinementPanel()->setMaxCells(3'000'000);
     QVERIFY(window_->startRefinement());
     QTest::qWait(700);

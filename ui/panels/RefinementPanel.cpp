@@ -26,8 +26,8 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
       tr("The swapping after each inserted point; only MaxMin makes circumcentres truly justified"));
   measure_ = new QComboBox;
   measure_->setObjectName("measure");
-  measure_->addItem(tr("Maximum aspect ratio"), int(RefinementMeasure::AspectRatio));
-  measure_->addItem(tr("Minimum angle (degrees)"), int(RefinementMeasure::MinAngle));
+  measure_->addItem(tr("Maximum aspect ratio"), int(ShapeMeasure::AspectRatio));
+  measure_->addItem(tr("Minimum angle (degrees)"), int(ShapeMeasure::MinAngle));
   target_ = new QDoubleSpinBox;
   target_->setObjectName("target");
   target_->setDecimals(3);
@@ -89,7 +89,7 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(message_);
   connect(measure_, &QComboBox::currentIndexChanged, this, [this] {
     // Sensible defaults per measure: HARLEY's Case 3 target, or Ruppert's guaranteed angle.
-    target_->setValue(measure_->currentData().toInt() == int(RefinementMeasure::MinAngle) ? 20.7 : 1.6);
+    target_->setValue(measure_->currentData().toInt() == int(ShapeMeasure::MinAngle) ? 20.7 : 1.6);
   });
   connect(cornerAngle_, &QDoubleSpinBox::valueChanged, this, [this] { updateCorners(); });
   connect(straight_, &QCheckBox::toggled, curves_, &QWidget::setDisabled);
@@ -100,7 +100,7 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
 
 RefinementOptions RefinementPanel::options() const {
   RefinementOptions o;
-  o.measure = RefinementMeasure(measure_->currentData().toInt());
+  o.measure = ShapeMeasure(measure_->currentData().toInt());
   o.target = target_->value();
   o.maxCells = static_cast<std::size_t>(maxCells_->value());
   o.straightBoundary = straight_->isChecked();
@@ -166,8 +166,8 @@ void RefinementPanel::updateCorners() {
   }
 }
 
-void RefinementPanel::setMeasure(RefinementMeasure m, double target) {
-  measure_->setCurrentIndex(m == RefinementMeasure::MinAngle ? 1 : 0);
+void RefinementPanel::setMeasure(ShapeMeasure m, double target) {
+  measure_->setCurrentIndex(m == ShapeMeasure::MinAngle ? 1 : 0);
   target_->setValue(target);
 }
 

@@ -29,7 +29,7 @@ class RefinementPanel : public QWidget {
 
   /// The options the controls describe (without observer and pass callback).
   RefinementOptions options() const;
-  void setMeasure(RefinementMeasure m, double target);
+  void setMeasure(ShapeMeasure m, double target);
   void setMaxCells(std::size_t cells);
   /// The swapping criterion after each insertion (the window sets the mesh's own whenever the mesh changes).
   void setCriterion(SwapCriterion c);
