@@ -5,6 +5,8 @@
 /// scalar functions of it that the refinement measures and the studio's colours use.
 
 #include <array>
+#include <optional>
+#include <string_view>
 
 namespace harley {
 
@@ -32,7 +34,7 @@ enum class FlowScalar {
 };
 
 inline constexpr std::array<FlowScalar, 6> kFlowScalars = {
-    FlowScalar::Velocity, FlowScalar::Pressure, FlowScalar::Density,
+    FlowScalar::Velocity, FlowScalar::Pressure,           FlowScalar::Density,
     FlowScalar::Entropy,  FlowScalar::StagnationEnthalpy, FlowScalar::Mach};
 
 double velocityMagnitude(const Conserved& u);
@@ -46,6 +48,8 @@ double flowScalar(FlowScalar f, const Conserved& u, double gamma);
 const char* flowScalarKey(FlowScalar f);
 /// "Velocity", "Pressure", "Density", "Entropy", "Stag Enthalpy", "Mach" (the manual's words).
 const char* flowScalarTitle(FlowScalar f);
+/// The scalar whose flowScalarKey() is `key` (exact, lower case); nullopt for any other text.
+std::optional<FlowScalar> flowScalarFromKey(std::string_view key);
 
 /// The conserved state of primitive variables (rho, u, v, p).
 Conserved conservedFromPrimitive(double rho, double u, double v, double p, double gamma);
