@@ -7,3 +7,10 @@ foreach(source ${test_sources})
   target_compile_definitions(${name} PRIVATE HARLEY_EXE="$<TARGET_FILE:harley>")
   add_dependencies(${name} harley)
 endforeach()
+# HarleyFieldTest checks the exact fields themselves (harley_fields) and runs `harley-field` (and `harley`,
+# to mesh a field's domain).
+if(TARGET HarleyFieldTest)
+  target_link_libraries(HarleyFieldTest PRIVATE harley_fields)
+  target_compile_definitions(HarleyFieldTest PRIVATE HARLEY_FIELD_EXE="$<TARGET_FILE:harley-field>")
+  add_dependencies(HarleyFieldTest harley-field)
+endif()
