@@ -3,6 +3,7 @@
 #include <ostream>
 #include <vector>
 
+#include "AdaptCase.h"
 #include "DomainCase.h"
 #include "Output.h"
 #include "io/GridFile.h"
@@ -19,13 +20,24 @@ namespace {
 // Flags for capabilities that later versions build: they are accepted by the parser (so scripts written
 // for HARLEY get a clear answer) and refused here.
 const char* unavailableCapability(const CommandLine& cl) {
-  if (cl.adapt) return "-a (solution-adaptive refinement)";
-  if (!cl.inputGrid.empty()) return "-ig (reading an initial grid for adaptation)";
-  if (!cl.inputSolution.empty()) return "-is (reading a solution for adaptation)";
-  if (cl.outputSolutionGiven) return "-os (writing an interpolated solution)";
-  if (cl.refineMeasure) return "-r (solution refinement measures)";
   if (cl.partition) return "-p (mesh partitioning)";
   return nullptr;
+}
+
+// The flags of Case 4 belong together: -a needs -ig and -is, and they (with -os and -r) need -a.
+std::string adaptationMisuse(const CommandLine& cl) {
+  if (cl.adapt) {
+    if (cl.inputGrid.empty()) return "-a needs an input grid (-ig FILE)";
+    if (cl.inputSolution.empty()) return "-a needs an input solution (-is FILE)";
+    if (!cl.inputPoints.empty()) return "-a adapts the grid of -ig; -i is for Cases 1 to 3";
+    return "";
+  }
+  if (!cl.inputGrid.empty()) return "-ig is the grid of a solution-adaptive run: give -a and -is too";
+  if (!cl.inputSolution.empty()) return "-is is the solution of a solution-adaptive run: give -a and -ig too";
+  if (cl.outputSolutionGiven) return "-os is written by a solution-adaptive run: give -a, -ig and -is";
+  if (cl.refineMeasure) return "-r chooses the measure of a solution-adaptive run: give -a, -ig and -is";
+  if (cl.power || cl.maxError) return "--power and --max-error belong to a solution-adaptive run (-a)";
+  return "";
 }
 
 int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostream& out) {
@@ -58,6 +70,25 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
     return kExitUsage;
   }
 #endif
+  if (const std::string misuse = adaptationMisuse(cl); !misuse.empty()) {
+    err << "harley: " << misuse << "\n";
+    return kExitUsage;
+  }
+  if (cl.adapt) {
+    try {
+      return runAdaptCase(cl, in, out);
+    } catch (const InputError& e) {
+      err << "harley: " << e.what() << "\n";
+    } catch (const GeometryError& e) {
+      err << "harley: " << cl.inputGrid << ": " << e.what() << "\n";
+    } catch (const OutputError& e) {
+      err << "harley: " << e.what() << "\n";
+    } catch (const std::invalid_argument& e) {
+      err << "harley: " << e.what() << "\n";
+      return kExitUsage;
+    }
+    return kExitInputError;
+  }
   if (cl.inputPoints.empty()) {
     err << "harley: no input point file given (use -i FILE; harley --help lists the options)\n";
     return kExitUsage;

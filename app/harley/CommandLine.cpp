@@ -81,6 +81,39 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         if (x != std::floor(x) || x > 1e6) throw UsageError("--smooth-iters takes a whole number");
         cl.smoothingIterations = static_cast<int>(x);
       }
+    } else if (arg == "--power" || arg == "--max-error" || arg == "--gamma") {
+      const std::string v = value("a number");
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !std::isfinite(x))
+        throw UsageError("option " + arg + " takes a number, not \"" + v + "\"");
+      if (arg == "--power") {
+        if (x < 0 || x > 1) throw UsageError("--power takes a number in [0,1], not \"" + v + "\"");
+        cl.power = x;
+      } else if (arg == "--max-error") {
+        if (x < 0) throw UsageError("--max-error takes a number >= 0, not \"" + v + "\"");
+        cl.maxError = x;
+      } else {
+        if (!(x > 1)) throw UsageError("--gamma takes a number above 1, not \"" + v + "\"");
+        cl.gamma = x;
+      }
+    } else if (arg == "--solution-format") {
+      const std::string v = value("input, ascii, real8-le, real8-be, real4-le or real4-be");
+      SolutionEncoding e;
+      if (v == "input") {
+        cl.solutionEncoding.reset();
+      } else if (v == "ascii") {
+        e.kind = SolutionEncoding::Kind::Ascii;
+        cl.solutionEncoding = e;
+      } else if (v == "real8-le" || v == "real8-be" || v == "real4-le" || v == "real4-be") {
+        e.realBytes = v[4] == '8' ? 8 : 4;
+        e.bigEndian = v.ends_with("be");
+        cl.solutionEncoding = e;
+      } else {
+        throw UsageError(
+            "--solution-format takes input, ascii, real8-le, real8-be, real4-le or real4-be, not \"" + v +
+            "\"");
+      }
     } else if (arg == "--straight-boundary") {
       cl.straightBoundary = true;
     } else if (arg == "--corner-angle") {
@@ -152,6 +185,11 @@ std::string usageText() {
          "                           corners                                  <default:30>\n"
          "    --curve-boundary K:M   curve K's new boundary points: M = auto (as above), straight (the\n"
          "                           polygon is kept) or smooth (spline through every point)\n"
+         "    --power P              Case 4: the divided difference's length exponent, in [0,1]\n"
+         "    --max-error E          Case 4: refine while a cell's measure exceeds E (0: by cells only)\n"
+         "    --gamma G              Case 4: ratio of specific heats of the gas  <default:1.4>\n"
+         "    --solution-format F    Case 4: -os as input (as -is was), ascii, real8-le, real8-be,\n"
+         "                           real4-le or real4-be                      <default:input>\n"
          "    --smooth C             smoothing coefficient in [0,1]\n"
          "    --smooth-iters N       number of smoothing iterations\n"
          "                           (these answer the manual's questions; without them harley asks\n"

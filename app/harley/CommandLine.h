@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "refine/Refinement.h"
+#include "solution/Solution.h"
 #include "triangulate/Triangulation.h"
 
 namespace harley::cli {
@@ -36,6 +37,12 @@ struct CommandLine {
   std::optional<double> cornerAngle;     ///< --corner-angle DEG
   /// --curve-boundary K:MODE, in the order given: curve K (1-based) and how its new points are placed.
   std::vector<std::pair<std::size_t, CurveBoundary>> curveBoundary;
+  // Case 4's answers and options.
+  std::optional<double> power;     ///< --power P in [0,1] (the divided difference's length exponent)
+  std::optional<double> maxError;  ///< --max-error E (0: by cell count only)
+  double gamma = 1.4;              ///< --gamma G, the gas's ratio of specific heats
+  /// --solution-format: how -os is written (default: as the input solution was).
+  std::optional<SolutionEncoding> solutionEncoding;
   std::optional<double> smoothing;         ///< --smooth C in [0,1]
   std::optional<int> smoothingIterations;  ///< --smooth-iters N
   bool help = false;

@@ -19,22 +19,6 @@
 
 namespace harley::cli {
 
-namespace {
-
-std::string real(double v) {
-  std::ostringstream s;
-  s << std::setprecision(16) << v;
-  return s.str();
-}
-
-void printPass(std::ostream& out, const RefinementPass& p) {
-  out << (p.final ? "Just made the final pass " : "Just made another pass ") << p.points << " " << p.cells
-      << " " << real(p.worst) << "\n"
-      << std::flush;
-}
-
-}  // namespace
-
 int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out) {
   const std::vector<CurveSummary> curves = validateCurves(input);
   std::vector<std::vector<Point2>> polygons;
@@ -113,18 +97,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
     printPass(out, p);
   }
 
-  // Smoothing: flags or questions; the defaults (0 iterations) leave the mesh alone.
-  SmoothingOptions smooth;
-  if (cl.smoothing || cl.smoothingIterations) {
-    smooth.coefficient = cl.smoothing.value_or(0.5);
-    smooth.iterations = cl.smoothingIterations.value_or(cl.smoothing ? 1 : 0);
-  } else {
-    Questions questions(in, out, !isatty(STDIN_FILENO));
-    const std::vector<double> c = questions.ask("Enter smoothing coefficient [0,1]:");
-    const std::vector<double> n = questions.ask("Enter # of smoothing iterations:");
-    if (!c.empty() && c[0] >= 0 && c[0] <= 1) smooth.coefficient = c[0];
-    if (!n.empty() && n[0] >= 0) smooth.iterations = static_cast<int>(n[0]);
-  }
+  const SmoothingOptions smooth = askSmoothing(cl, in, out);
   if (smooth.iterations > 0 && smooth.coefficient > 0) smoothMesh(domain.mesh, smooth);
 
   std::vector<std::vector<VertexId>> boundary;
@@ -136,6 +109,22 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   writeMeshOutput(cl.outputGrid, domain.mesh, grid);
   out << "Grid write complete\n";
   return kExitOk;
+}
+
+SmoothingOptions askSmoothing(const CommandLine& cl, std::istream& in, std::ostream& out) {
+  // Flags or questions; the defaults (0 iterations) leave the mesh alone.
+  SmoothingOptions smooth;
+  if (cl.smoothing || cl.smoothingIterations) {
+    smooth.coefficient = cl.smoothing.value_or(0.5);
+    smooth.iterations = cl.smoothingIterations.value_or(cl.smoothing ? 1 : 0);
+  } else {
+    Questions questions(in, out, !isatty(STDIN_FILENO));
+    const std::vector<double> c = questions.ask("Enter smoothing coefficient [0,1]:");
+    const std::vector<double> n = questions.ask("Enter # of smoothing iterations:");
+    if (!c.empty() && c[0] >= 0 && c[0] <= 1) smooth.coefficient = c[0];
+    if (!n.empty() && n[0] >= 0) smooth.iterations = static_cast<int>(n[0]);
+  }
+  return smooth;
 }
 
 }  // namespace harley::cli

@@ -1,5 +1,9 @@
 #include "Output.h"
 
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
 #include "io/GridFile.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
@@ -7,6 +11,18 @@
 #endif
 
 namespace harley::cli {
+
+std::string real(double v) {
+  std::ostringstream s;
+  s << std::setprecision(16) << v;
+  return s.str();
+}
+
+void printPass(std::ostream& out, const RefinementPass& p) {
+  out << (p.final ? "Just made the final pass " : "Just made another pass ") << p.points << " " << p.cells
+      << " " << real(p.worst) << "\n"
+      << std::flush;
+}
 
 bool wantsVtu(const std::string& path) { return path.ends_with(".vtu") || path.ends_with(".VTU"); }
 

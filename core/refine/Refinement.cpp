@@ -160,6 +160,8 @@ class Refiner {
   bool blockerEncroached(TriangleId cell, const Point2& p, TriangleId segT, int segI) const;
   bool splitSegment(TriangleId t, int i);
   void report(bool final, double finalWorst = 0.0);
+  void loop(ProgressTicker& ticker);
+  void writeCurves();  // the domain's curves, with the new points, in order
   // One pass over the cells: the worst badness and how many cells are worse than the target.
   struct CellScan {
     double worst = -std::numeric_limits<double>::infinity();
@@ -185,6 +187,7 @@ class Refiner {
   double threshold_ = 0.0;
   double worstLeft_ = -std::numeric_limits<double>::infinity();
   double floorLength_ = 0.0;
+  std::size_t passEvery_ = 100;
   std::size_t cells_ = 0;
   RefinementReport report_;
 };
@@ -494,35 +497,10 @@ void Refiner::report(bool final, double finalWorst) {
   options_.onPass({mesh_.vertexCount() - 4, cells_, worstValue(worst), final});
 }
 
-RefinementReport Refiner::run() {
-  if (options_.maxCells == 0 && !measure_.hasTarget())
-    throw std::invalid_argument("refinement needs a target measure or a maximum number of cells");
-  measure_.validate();
-  threshold_ = measure_.threshold();
-  setUpCurves();
-  double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
-  for (const DomainCurve& c : domain_.curves)
-    for (VertexId v : c.vertices) {
-      minX = std::min(minX, mesh_.point(v).x);
-      maxX = std::max(maxX, mesh_.point(v).x);
-      minY = std::min(minY, mesh_.point(v).y);
-      maxY = std::max(maxY, mesh_.point(v).y);
-    }
-  floorLength_ = 1e-10 * std::hypot(maxX - minX, maxY - minY);
-
-  cells_ = mesh_.cellCount();
-  if (options_.maxCells > cells_) {
-    // Growing the arrays as the mesh grows would copy them over and over; the limit says how big they get.
-    const std::size_t extra = options_.maxCells - cells_;
-    mesh_.reserve(mesh_.vertexCount() + extra / 2 + 16, mesh_.triangleSlotCount() + extra + 16);
-    curves_.vertices.reserve(mesh_.vertexCount() + extra / 2 + 16);
-  }
-  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t) push(t);
-  const std::size_t span = options_.maxCells > cells_ ? options_.maxCells - cells_ : cells_;
-  const std::size_t passEvery = std::max<std::size_t>(100, span / 10);
-  std::size_t nextPass = cells_ + passEvery;
-  ProgressTicker ticker(options_.observer, "Refining", options_.maxCells, 2048);
-
+// The loop proper: the worst bad cell off the queue, its Steiner point or a segment split, until the queue
+// is empty or a limit is reached (report_.stop says which).
+void Refiner::loop(ProgressTicker& ticker) {
+  std::size_t nextPass = cells_ + passEvery_;
   report_.stop = RefinementStop::TargetReached;  // unless the loop ends otherwise
   while (!heap_.empty()) {
     const Entry e = heap_.top();
@@ -586,10 +564,46 @@ RefinementReport Refiner::run() {
     }
     if (cells_ >= nextPass) {
       report(false);
-      nextPass = cells_ + passEvery;
+      nextPass = cells_ + passEvery_;
     }
     ticker.tick(cells_);
   }
+}
+
+RefinementReport Refiner::run() {
+  if (options_.maxCells == 0 && !measure_.hasTarget())
+    throw std::invalid_argument("refinement needs a target measure or a maximum number of cells");
+  measure_.validate();
+  threshold_ = measure_.threshold();
+  setUpCurves();
+  double minX = std::numeric_limits<double>::infinity(), maxX = -minX, minY = minX, maxY = -minX;
+  for (const DomainCurve& c : domain_.curves)
+    for (VertexId v : c.vertices) {
+      minX = std::min(minX, mesh_.point(v).x);
+      maxX = std::max(maxX, mesh_.point(v).x);
+      minY = std::min(minY, mesh_.point(v).y);
+      maxY = std::max(maxY, mesh_.point(v).y);
+    }
+  floorLength_ = 1e-10 * std::hypot(maxX - minX, maxY - minY);
+
+  cells_ = mesh_.cellCount();
+  if (options_.maxCells > cells_) {
+    // Growing the arrays as the mesh grows would copy them over and over; the limit says how big they get.
+    const std::size_t extra = options_.maxCells - cells_;
+    mesh_.reserve(mesh_.vertexCount() + extra / 2 + 16, mesh_.triangleSlotCount() + extra + 16);
+    curves_.vertices.reserve(mesh_.vertexCount() + extra / 2 + 16);
+  }
+  for (TriangleId t = 0; t < mesh_.triangleSlotCount(); ++t) push(t);
+  const std::size_t span = options_.maxCells > cells_ ? options_.maxCells - cells_ : cells_;
+  passEvery_ = std::max<std::size_t>(100, span / 10);
+  ProgressTicker ticker(options_.observer, "Refining", options_.maxCells, 2048);
+  try {
+    loop(ticker);
+  } catch (const OperationCancelled&) {
+    writeCurves();  // the domain so far, with its curves' new points, is valid and kept
+    throw;
+  }
+
   const CellScan scan = scanCells();
   report_.worst = worstValue(scan.worst);
   report_.targetReached = scan.worst <= threshold_;
@@ -617,7 +631,11 @@ RefinementReport Refiner::run() {
   }
   report(true, scan.worst);
 
-  // The curves, with their new points, in order.
+  writeCurves();
+  return report_;
+}
+
+void Refiner::writeCurves() {
   for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
     std::vector<VertexId>& c = domain_.curves[k].vertices;
     const VertexId first = c.front();
@@ -628,7 +646,6 @@ RefinementReport Refiner::run() {
       v = curves_.vertices[v].next;
     } while (v != first && v != kNoId);
   }
-  return report_;
 }
 
 }  // namespace

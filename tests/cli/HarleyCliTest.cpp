@@ -119,12 +119,23 @@ TEST(HarleyCli, HelpVersionAndUsage) {
 TEST(HarleyCli, LaterCapabilitiesAreRefusedClearlyWithExitCode2AndNoOutput) {
   const std::string dir = test::scratchDirectory("cli_unavailable");
   const std::string in = " -i '" + example() + "' -o out.grid";
-  for (const std::string flags :
-       {"-a", "-adapt", "-A", "-p", "-partition", "-P", "-r 3", "-refine 6", "-R 1", "-ig g.grid",
-        "-IG g.grid", "-is q.1", "-IS q.1", "-os q.new", "-OS q.new"}) {
+  for (const std::string flags : {"-p", "-partition", "-P"}) {
     const Outcome r = harley(dir, flags + in);
     EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
     EXPECT_NE(r.out.find("not available yet"), std::string::npos) << flags << ": " << r.out;
+    EXPECT_FALSE(fs::exists(dir + "/out.grid")) << flags;
+  }
+}
+
+TEST(HarleyCli, Case4FlagsOutsideAnAdaptiveRunAreUsageErrors) {
+  const std::string dir = test::scratchDirectory("cli_case4_misuse");
+  const std::string in = " -i '" + example() + "' -o out.grid";
+  for (const std::string flags :
+       {"-a", "-adapt", "-A", "-r 3", "-refine 6", "-R 1", "-ig g.grid", "-IG g.grid", "-is q.1", "-IS q.1",
+        "-os q.new", "-OS q.new", "--power 0.5", "--max-error 1"}) {
+    const Outcome r = harley(dir, flags + in);
+    EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
+    EXPECT_NE(r.out.find("harley: -"), std::string::npos) << flags << ": " << r.out;
     EXPECT_FALSE(fs::exists(dir + "/out.grid")) << flags;
   }
 }
