@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -103,6 +104,65 @@ Polygon samplePolygon(const std::vector<ParametricSide>& sides, std::size_t reso
     }
   }
   return polygon;
+}
+
+double perimeter(const Polygon& polygon) {
+  double length = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Point2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+    length += std::hypot(b.x - a.x, b.y - a.y);
+  }
+  return length;
+}
+
+namespace {
+
+bool insidePolygon(const Polygon& polygon, Point2 p) {
+  bool inside = false;  // crossings of the ray to +x
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Point2 a = polygon[i], b = polygon[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) inside = !inside;
+  }
+  return inside;
+}
+
+double distanceToBoundary(const Polygon& polygon, Point2 p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Point2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy));
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<Point2> latticePoints(const Polygon& polygon, double h) {
+  if (!(h > 0.0) || !std::isfinite(h)) throw std::invalid_argument("the lattice spacing must be positive");
+  if (polygon.size() < 3) throw std::invalid_argument("the polygon needs at least 3 points");
+  double x0 = polygon[0].x, x1 = x0, y0 = polygon[0].y, y1 = y0;
+  for (const Point2& p : polygon) {
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
+  const double dy = h * std::sqrt(3.0) / 2.0;
+  const double columns = std::floor((x1 - x0) / h) + 2, rows = std::floor((y1 - y0) / dy) + 2;
+  if (!(columns * rows <= 1e7))
+    throw std::invalid_argument("a lattice of spacing " + num(h) + " would have over 10^7 points");
+  std::vector<Point2> points;
+  for (long j = 0; j < static_cast<long>(rows); ++j) {
+    const double y = y0 + static_cast<double>(j) * dy;
+    const double shift = (j % 2) ? h / 2 : 0.0;
+    for (long i = 0; i < static_cast<long>(columns); ++i) {
+      const Point2 p{x0 + shift + static_cast<double>(i) * h, y};
+      if (insidePolygon(polygon, p) && distanceToBoundary(polygon, p) >= 0.6 * h) points.push_back(p);
+    }
+  }
+  return points;
 }
 
 // ---------------------------------------------------------------------------------------------------------

@@ -242,4 +242,13 @@ struct IsentropicVortex {
 using ParametricSide = std::function<Point2(double t)>;
 Polygon samplePolygon(const std::vector<ParametricSide>& sides, std::size_t resolution);
 
+/// Interior points for a near-uniform grid of `polygon`: the points of an equilateral triangular lattice of
+/// spacing h (rows h sqrt(3)/2 apart, every other row shifted by h/2, anchored at the polygon's lower left
+/// corner) that lie inside the polygon at least 0.6 h from its boundary. Give the boundary about the same
+/// spacing (resolution ~ perimeter / h) and the triangulation is a grid of near-equilateral cells of
+/// area about sqrt(3)/4 h^2. Throws std::invalid_argument for h <= 0 or more than 10^7 points.
+std::vector<Point2> latticePoints(const Polygon& polygon, double h);
+/// The polygon's perimeter.
+double perimeter(const Polygon& polygon);
+
 }  // namespace harley::fields

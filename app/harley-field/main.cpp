@@ -73,7 +73,7 @@ std::string usageText() {
          "usage:\n"
          "  harley-field FIELD -ig GRID -os SOLN [field parameters] [--gamma G] [--fsmach M]\n"
          "               [--ascii | --real4] [--big-endian]\n"
-         "  harley-field FIELD --domain-points FILE [--resolution N] [field parameters]\n"
+         "  harley-field FIELD --domain-points FILE [--resolution N] [--fill H] [field parameters]\n"
          "  harley-field --help\n"
          "\n"
          "  -ig [-IG] GRID         the grid (formats.md section 2); the field is evaluated at every point\n"
@@ -88,7 +88,11 @@ std::string usageText() {
          "                         the gamma = 1.4 solutions only)\n"
          "  --domain-points FILE   write the boundary of the field's standard domain as a point file\n"
          "                         (formats.md section 1), one closed curve, to mesh with harley -i\n"
-         "  --resolution N         about N boundary segments in all, by arc length (default 200)\n"
+         "  --resolution N         about N boundary segments in all, by arc length (default 200, or\n"
+         "                         the perimeter / H with --fill)\n"
+         "  --fill H               add interior points on a triangular lattice of spacing H (at least\n"
+         "                         0.6 H from the boundary): harley -i then makes a near-uniform grid\n"
+         "                         of cells of area about 0.433 H^2\n"
          "\n"
          "fields and their parameters (defaults in brackets; A,B,C means A + B x + C y):\n"
          "  linear                every conserved variable affine in x and y\n"
@@ -144,6 +148,7 @@ struct CommandLine {
   bool help = false, ascii = false, real4 = false, bigEndian = false;
   std::size_t resolution = 200;
   bool resolutionGiven = false;
+  std::optional<double> fill;
   std::map<std::string, std::vector<double>> parameters;
 
   double number(const std::string& flag, double fallback, int index = 0) const {
@@ -193,6 +198,11 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
                          "\"");
       cl.resolution = static_cast<std::size_t>(n);
       cl.resolutionGiven = true;
+    } else if (arg == "--fill") {
+      const std::string v = value("a lattice spacing");
+      const double h = parseNumbers(arg, v, 1)[0];
+      if (!(h > 0)) throw UsageError("--fill takes a positive lattice spacing, not \"" + v + "\"");
+      cl.fill = h;
     } else if (arg.starts_with("-")) {
       const ParameterFlag* found = nullptr;
       for (const ParameterFlag& p : kParameterFlags)
@@ -230,8 +240,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
   if ((cl.ascii || cl.real4 || cl.bigEndian || cl.has("--fsmach")) && cl.solution.empty())
     throw UsageError(
         "--ascii, --real4, --big-endian and --fsmach are about the solution file: give -ig and -os");
-  if (cl.resolutionGiven && cl.domainPoints.empty())
-    throw UsageError("--resolution is about the domain points: give --domain-points FILE");
+  if ((cl.resolutionGiven || cl.fill) && cl.domainPoints.empty())
+    throw UsageError("--resolution and --fill are about the domain points: give --domain-points FILE");
   if (!cl.grid.empty() && !cl.domainPoints.empty() &&
       (cl.domainPoints == cl.solution || cl.domainPoints == cl.grid))
     throw UsageError("--domain-points must name another file than -ig and -os");
@@ -322,9 +332,23 @@ std::string coordinates(Point2 p) {
 int run(const CommandLine& cl) {
   Field field;
   Polygon domain;
+  std::vector<Point2> interior;
   try {
     field = makeField(cl);
-    if (!cl.domainPoints.empty()) domain = field.domain(cl.resolution);
+    if (!cl.domainPoints.empty()) {
+      domain = field.domain(cl.resolution);
+      if (cl.fill) {
+        // The boundary spaced as the lattice, unless told otherwise.
+        if (!cl.resolutionGiven) {
+          const double n = std::round(perimeter(domain) / *cl.fill);
+          if (!(n >= 8 && n <= 1e7))
+            throw std::invalid_argument("--fill " + std::to_string(*cl.fill) + " gives " + std::to_string(n) +
+                                        " boundary segments; it must give 8 to 10000000");
+          domain = field.domain(static_cast<std::size_t>(n));
+        }
+        interior = latticePoints(domain, *cl.fill);
+      }
+    }
   } catch (const std::invalid_argument& e) {
     std::cerr << "harley-field: " << e.what() << "\n";
     return kExitUsage;
@@ -377,6 +401,7 @@ int run(const CommandLine& cl) {
       PointInput input;
       input.fileName = cl.domainPoints;
       input.curves.push_back(InputCurve{domain, {}});
+      input.interior = interior;
       writePointFile(cl.domainPoints, input);
     }
   } catch (const OutputError& e) {
@@ -388,8 +413,9 @@ int run(const CommandLine& cl) {
               << cl.solution << " (" << describe(solution.encoding) << ", fsmach " << solution.fsmach
               << ")\n";
   if (!cl.domainPoints.empty())
-    std::cout << cl.field << ": domain boundary of " << domain.size() << " points -> " << cl.domainPoints
-              << "\n";
+    std::cout << cl.field << ": domain boundary of " << domain.size() << " points"
+              << (cl.fill ? " and " + std::to_string(interior.size()) + " interior points" : std::string())
+              << " -> " << cl.domainPoints << "\n";
   return kExitOk;
 }
 

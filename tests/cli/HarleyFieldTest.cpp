@@ -440,6 +440,51 @@ TEST(ExactFields, IsentropicVortexIsIsentropicAndBalancedAboutItsCentre) {
   EXPECT_NEAR(signedArea(v.domainBoundary(100)), 100.0, 1e-9);
 }
 
+// ---- interior lattice ----------------------------------------------------------------------------------
+
+double distanceToSegments(const Polygon& poly, Point2 p) {
+  double best = 1e300;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Point2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    // The nearest point of segment ab: the foot of the perpendicular, or an end.
+    const double ux = b.x - a.x, uy = b.y - a.y, wx = p.x - a.x, wy = p.y - a.y;
+    const double t = (wx * ux + wy * uy) / (ux * ux + uy * uy);
+    if (t > 0 && t < 1) best = std::min(best, std::abs(wx * uy - wy * ux) / std::hypot(ux, uy));
+    best = std::min({best, std::hypot(wx, wy), std::hypot(p.x - b.x, p.y - b.y)});
+  }
+  return best;
+}
+
+TEST(ExactFields, LatticePointsFillTheDomainEvenlyAwayFromTheBoundary) {
+  const SupersonicVortex v;
+  const Polygon d = v.domainBoundary(120);
+  const double h = 0.03;
+  const std::vector<Point2> pts = latticePoints(d, h);
+  // Inside the annulus and the quadrant, at least 0.6 h from the boundary.
+  for (const Point2& p : pts) {
+    const double r = std::hypot(p.x, p.y);
+    EXPECT_GT(r, 1.0);
+    EXPECT_LT(r, 1.384);
+    EXPECT_GT(p.x, 0.0);
+    EXPECT_GT(p.y, 0.0);
+    EXPECT_GE(distanceToSegments(d, p), 0.6 * h * (1 - 1e-12));
+  }
+  // Nearest neighbours h apart: a triangular lattice.
+  for (std::size_t i = 0; i < pts.size(); i += 17) {
+    double nearest = 1e300;
+    for (std::size_t j = 0; j < pts.size(); ++j)
+      if (j != i) nearest = std::min(nearest, std::hypot(pts[i].x - pts[j].x, pts[i].y - pts[j].y));
+    EXPECT_NEAR(nearest, h, 1e-12);
+  }
+  // As many as the area holds: one point per sqrt(3)/2 h^2, less a boundary strip.
+  const double area = kPi / 4 * (1.384 * 1.384 - 1.0);
+  const double full = area / (std::sqrt(3.0) / 2 * h * h);
+  EXPECT_GT(static_cast<double>(pts.size()), 0.6 * full);
+  EXPECT_LT(static_cast<double>(pts.size()), full);
+  EXPECT_NEAR(perimeter(d), 2 * 0.384 + kPi / 2 * (1.0 + 1.384), 1e-3);
+  EXPECT_THROW(latticePoints(d, 0.0), std::invalid_argument);
+}
+
 // ---- the program ------------------------------------------------------------------------------------------
 
 struct Outcome {
@@ -478,6 +523,17 @@ TEST(HarleyField, WritesTheFieldAtEveryGridPointInGridOrder) {
   const PointInput domain = readPointFile(dir + "/sv.input");
   ASSERT_EQ(domain.curves.size(), 1u);
   EXPECT_NEAR(static_cast<double>(domain.curves[0].points.size()), 60.0, 4.0);
+  EXPECT_TRUE(domain.interior.empty());
+  // --fill adds the lattice, and spaces the boundary as it unless --resolution says otherwise.
+  Outcome filled = field(dir, "supersonic-vortex --domain-points filled.input --fill 0.05");
+  ASSERT_EQ(filled.exitCode, 0) << filled.out;
+  const PointInput f = readPointFile(dir + "/filled.input");
+  ASSERT_EQ(f.curves.size(), 1u);
+  EXPECT_NEAR(static_cast<double>(f.curves[0].points.size()), (2 * 0.384 + kPi / 2 * 2.384) / 0.05, 2.0);
+  EXPECT_EQ(f.interior, latticePoints(f.curves[0].points, 0.05));
+  filled = field(dir, "supersonic-vortex --domain-points filled.input --fill 0.05 --resolution 30");
+  ASSERT_EQ(filled.exitCode, 0) << filled.out;
+  EXPECT_NEAR(static_cast<double>(readPointFile(dir + "/filled.input").curves[0].points.size()), 30.0, 2.0);
 
   Outcome r = field(dir, "supersonic-vortex -ig sv.grid -os sv.soln");
   ASSERT_EQ(r.exitCode, 0) << r.out;
@@ -543,6 +599,30 @@ TEST(HarleyField, WritesTheFieldAtEveryGridPointInGridOrder) {
   }
 }
 
+TEST(HarleyField, Case4ExampleSolutionIsTheExactFieldOnTheExampleGrid) {
+  // examples/case4 (made by its make-case4.sh): the channel, its grid and the sharp oblique-shock field.
+  const PointInput channel = readPointFile(test::sourcePath("examples/case4/channel.input"));
+  ASSERT_EQ(channel.curves.size(), 1u);
+  for (const Point2& p : channel.curves[0].points)
+    EXPECT_TRUE(p.x == 0.0 || p.x == 4.0 || p.y == 0.0 || p.y == 1.0) << p.x << " " << p.y;
+  EXPECT_GT(channel.interior.size(), 800u);  // the lattice that makes the grid near-uniform
+  for (const Point2& p : channel.interior) EXPECT_TRUE(p.x > 0.0 && p.x < 4.0 && p.y > 0.0 && p.y < 1.0);
+  const Grid grid = readGridFile(test::sourcePath("examples/case4/channel.grid"));
+  EXPECT_NEAR(static_cast<double>(grid.cellCount), 2000.0, 10.0);
+  const Solution s = readSolutionFile(test::sourcePath("examples/case4/channel.soln"));
+  ASSERT_EQ(s.values.size(), grid.points.size());
+  EXPECT_DOUBLE_EQ(s.fsmach, 2.9);
+  const ObliqueShockReflection shock;
+  int inRegion[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < grid.points.size(); ++i) {
+    EXPECT_EQ(s.values[i], shock.state(grid.points[i])) << i;
+    ++inRegion[shock.region(grid.points[i])];
+  }
+  EXPECT_GT(inRegion[1], 100);
+  EXPECT_GT(inRegion[2], 100);
+  EXPECT_GT(inRegion[3], 100);
+}
+
 TEST(HarleyField, BadCommandLinesAndInputsAreRefusedClearlyAndWriteNothing) {
   const std::string dir = test::scratchDirectory("field_bad");
   vortexGrid(dir);
@@ -569,6 +649,9 @@ TEST(HarleyField, BadCommandLinesAndInputsAreRefusedClearlyAndWriteNothing) {
       {"isentropic-vortex -ig sv.grid -os out.soln --beta 20", 2, "beta"},
       {"ringleb --domain-points out.soln --kmin 0.4 --kmax 0.3", 2, "kmin"},
       {"ringleb --domain-points out.soln --resolution 3", 2, "--resolution"},
+      {"ringleb --domain-points out.soln --fill 0", 2, "--fill takes a positive"},
+      {"ringleb --domain-points out.soln --fill 1e-9", 2, "--fill"},
+      {"ringleb -ig sv.grid -os out.soln --fill 0.1", 2, "give --domain-points"},
       {"oblique-shock -ig missing.grid -os out.soln", 1, "missing.grid"},
       {"oblique-shock -ig sv.input -os out.soln", 1, "sv.input"},
       // The field has no state there, or an unphysical one: the message names the grid point.
@@ -589,9 +672,10 @@ TEST(HarleyField, BadCommandLinesAndInputsAreRefusedClearlyAndWriteNothing) {
 
   const Outcome help = field(dir, "--help");
   EXPECT_EQ(help.exitCode, 0);
-  for (const char* word : {"linear", "oblique-shock", "ringleb", "supersonic-vortex", "isentropic-vortex",
-                           "--width", "--domain-points", "--resolution", "--gamma", "--fsmach", "--ascii",
-                           "--real4", "--big-endian", "--beta", "--center", "--kmin", "--mach-inner"})
+  for (const char* word :
+       {"linear", "oblique-shock", "ringleb", "supersonic-vortex", "isentropic-vortex", "--width",
+        "--domain-points", "--resolution", "--fill", "--gamma", "--fsmach", "--ascii", "--real4",
+        "--big-endian", "--beta", "--center", "--kmin", "--mach-inner"})
     EXPECT_NE(help.out.find(word), std::string::npos) << word;
 }
 
