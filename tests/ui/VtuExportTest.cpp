@@ -4,12 +4,16 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <QtTest>
+#include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
+#include "domain/DomainTriangulation.h"
 #include "quality/CellQuality.h"
 #include "support/Generators.h"
 #include "support/TestData.h"
@@ -60,6 +64,78 @@ class VtuExportTest : public QObject {
     int files = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
     QCOMPARE(files, 1);
+  }
+
+  // The solution overload (the studio's and the CLI's Case 4 output): the flow variables as point data, the
+  // measure as cell data, checked against formulas written here.
+  void solutionArraysReadBack() {
+    const std::vector<std::vector<Point2>> square = {{{0, 0}, {2, 0}, {2, 1}, {0, 1}}};
+    DomainOptions options;
+    const Mesh mesh =
+        triangulateDomain(square, {true}, test::uniformPoints(300, 41), options).mesh;  // unit-square points
+    const double gamma = 1.3;
+    std::vector<Conserved> values(mesh.vertexCount());
+    for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+      const Point2 p = mesh.point(v);
+      values[v] = {1.0 + 0.2 * p.x, 0.3 + 0.1 * p.y, -0.2 + 0.05 * p.x, 3.0 + 0.5 * p.x - 0.25 * p.y};
+    }
+    // The measure: each slot's centroid x (0 for slots that are not cells), so a read-back cell can be
+    // checked against its own corners.
+    std::vector<double> measure(mesh.triangleSlotCount(), 0.0);
+    for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+      if (mesh.isCell(t)) {
+        const Triangle& T = mesh.triangle(t);
+        measure[t] = (mesh.point(T.v[0]).x + mesh.point(T.v[1]).x + mesh.point(T.v[2]).x) / 3.0;
+      }
+    const std::string dir = test::scratchDirectory("vtu_solution");
+    const std::string path = dir + "/flow.vtu";
+    vtkio::VtuSolution solution{values, gamma, measure, "Density Divided Difference"};
+    vtkio::writeVtu(path, mesh, solution);
+
+    const auto grid = read(path);
+    QCOMPARE(grid->GetNumberOfPoints(), vtkIdType(mesh.vertexCount()));
+    QCOMPARE(grid->GetNumberOfCells(), vtkIdType(mesh.cellCount()));
+    vtkPointData* pd = grid->GetPointData();
+    for (const char* name : {"rho", "momentum", "E", "p", "Mach", "s", "H"})
+      QVERIFY2(pd->GetArray(name), name);
+    QCOMPARE(pd->GetArray("momentum")->GetNumberOfComponents(), 3);
+    for (vtkIdType k = 0; k < grid->GetNumberOfPoints(); ++k) {
+      const Conserved& u = values[std::size_t(k)];
+      const double p = (gamma - 1.0) * (u.E - 0.5 * (u.rhoU * u.rhoU + u.rhoV * u.rhoV) / u.rho);
+      const double speed = std::hypot(u.rhoU / u.rho, u.rhoV / u.rho);
+      const double tolerance = 1e-12;
+      QCOMPARE(pd->GetArray("rho")->GetTuple1(k), u.rho);
+      const double* m = pd->GetArray("momentum")->GetTuple3(k);
+      QVERIFY(m[0] == u.rhoU && m[1] == u.rhoV && m[2] == 0.0);
+      QCOMPARE(pd->GetArray("E")->GetTuple1(k), u.E);
+      QVERIFY(std::abs(pd->GetArray("p")->GetTuple1(k) - p) <= tolerance * p);
+      const double mach = speed / std::sqrt(gamma * p / u.rho);
+      QVERIFY(std::abs(pd->GetArray("Mach")->GetTuple1(k) - mach) <= tolerance * mach);
+      const double s = std::log(p / std::pow(u.rho, gamma));
+      QVERIFY(std::abs(pd->GetArray("s")->GetTuple1(k) - s) <= tolerance * (1.0 + std::abs(s)));
+      const double H = (u.E + p) / u.rho;
+      QVERIFY(std::abs(pd->GetArray("H")->GetTuple1(k) - H) <= tolerance * H);
+    }
+    vtkDataArray* cellMeasure = grid->GetCellData()->GetArray("Density Divided Difference");
+    QVERIFY(cellMeasure != nullptr);
+    QCOMPARE(cellMeasure->GetNumberOfTuples(), vtkIdType(mesh.cellCount()));
+    QVERIFY(grid->GetCellData()->GetArray(vtkio::measureArrayName(CellMeasure::MinAngle)) != nullptr);
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+      double x = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        double q[3];
+        grid->GetPoint(grid->GetCell(c)->GetPointId(i), q);
+        x += q[0];
+      }
+      QVERIFY(std::abs(cellMeasure->GetTuple1(c) - x / 3.0) <= 1e-15 * 2.0);
+    }
+
+    // Mismatched sizes are refused before anything is written.
+    const std::vector<Conserved> fewer(values.begin(), values.end() - 1);
+    QVERIFY_THROWS_EXCEPTION(
+        std::invalid_argument,
+        vtkio::writeVtu(dir + "/bad.vtu", mesh, vtkio::VtuSolution{fewer, gamma, {}, {}}));
+    QVERIFY(!std::filesystem::exists(dir + "/bad.vtu"));
   }
 
   void unwritableTargetIsAnOutputError() {

@@ -4,6 +4,7 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
@@ -80,6 +81,54 @@ vtkSmartPointer<vtkPolyData> meshToPolyData(const Mesh& mesh, bool withMeasures)
   poly->SetPolys(meshTriangles(mesh));
   if (withMeasures) addMeasures(mesh, poly->GetCellData());
   return poly;
+}
+
+vtkSmartPointer<vtkDoubleArray> cellArrayFromSlots(const Mesh& mesh, std::span<const double> perSlot,
+                                                   const char* name) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(mesh.cellCount()));
+  vtkIdType k = 0;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount() && t < perSlot.size(); ++t)
+    if (mesh.isCell(t)) array->SetValue(k++, perSlot[t]);
+  return array;
+}
+
+vtkSmartPointer<vtkDoubleArray> scalarArray(std::span<const double> values, const char* name) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  for (std::size_t k = 0; k < values.size(); ++k) array->SetValue(static_cast<vtkIdType>(k), values[k]);
+  return array;
+}
+
+void addSolutionPointData(vtkPointData* data, std::span<const Conserved> values, double gamma) {
+  const auto n = static_cast<vtkIdType>(values.size());
+  const auto scalar = [&](const char* name, auto f) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->SetNumberOfValues(n);
+    for (vtkIdType k = 0; k < n; ++k) array->SetValue(k, f(values[std::size_t(k)]));
+    data->AddArray(array);
+  };
+  scalar("rho", [](const Conserved& u) { return u.rho; });
+  vtkNew<vtkDoubleArray> momentum;
+  momentum->SetName("momentum");
+  momentum->SetNumberOfComponents(3);
+  momentum->SetNumberOfTuples(n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    const Conserved& u = values[std::size_t(k)];
+    const double m[3] = {u.rhoU, u.rhoV, 0.0};
+    momentum->SetTypedTuple(k, m);
+  }
+  data->AddArray(momentum);
+  data->SetActiveVectors("momentum");
+  scalar("E", [](const Conserved& u) { return u.E; });
+  scalar("p", [gamma](const Conserved& u) { return pressure(u, gamma); });
+  scalar("Mach", [gamma](const Conserved& u) { return machNumber(u, gamma); });
+  scalar("s", [gamma](const Conserved& u) { return entropy(u, gamma); });
+  scalar("H", [gamma](const Conserved& u) { return stagnationEnthalpy(u, gamma); });
+  data->SetActiveScalars("rho");
 }
 
 vtkSmartPointer<vtkPolyData> pointsToPolyData(std::span<const Point2> input) {

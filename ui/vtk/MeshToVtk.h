@@ -10,7 +10,10 @@
 #include "geometry/Point.h"
 #include "mesh/Mesh.h"
 #include "quality/CellQuality.h"
+#include "solution/FlowState.h"
 
+class vtkDoubleArray;
+class vtkPointData;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -26,6 +29,17 @@ vtkSmartPointer<vtkUnstructuredGrid> meshToUnstructuredGrid(const Mesh& mesh, bo
 
 /// The same cells as polygons, for rendering; the measures as cell data too.
 vtkSmartPointer<vtkPolyData> meshToPolyData(const Mesh& mesh, bool withMeasures = true);
+
+/// A cell-data array for the cells of meshToPolyData / meshToUnstructuredGrid from values given per triangle
+/// slot (entries of slots that are not cells are skipped). perSlot.size() must be the slot count.
+vtkSmartPointer<vtkDoubleArray> cellArrayFromSlots(const Mesh& mesh, std::span<const double> perSlot,
+                                                   const char* name);
+/// A one-component array of the given values (per cell in cell order, or per mesh vertex id).
+vtkSmartPointer<vtkDoubleArray> scalarArray(std::span<const double> values, const char* name);
+
+/// The flow solution as point data (U per mesh vertex id, one per mesh vertex): "rho", "momentum" (3
+/// components, z = 0), "E", "p", "Mach", "s" (entropy) and "H" (stagnation enthalpy).
+void addSolutionPointData(vtkPointData* data, std::span<const Conserved> values, double gamma);
 
 /// Points as vertex cells (the input view before triangulation).
 vtkSmartPointer<vtkPolyData> pointsToPolyData(std::span<const Point2> points);

@@ -3,20 +3,26 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 
 #include "util/Errors.h"
 #include "vtk/MeshToVtk.h"
 
 namespace harley::vtkio {
 
-void writeVtu(const std::string& path, const Mesh& mesh) {
+namespace {
+
+void writeGrid(const std::string& path, vtkUnstructuredGrid* grid) {
   // VTK's writer wants a file name; reserve a unique temporary one beside the target so the final rename is
   // atomic (same file system), and let the writer overwrite it.
   std::string temp = path + ".tmpXXXXXX";
@@ -26,7 +32,7 @@ void writeVtu(const std::string& path, const Mesh& mesh) {
 
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(temp.c_str());
-  writer->SetInputData(meshToUnstructuredGrid(mesh));
+  writer->SetInputData(grid);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
   const int ok = writer->Write();
@@ -40,6 +46,27 @@ void writeVtu(const std::string& path, const Mesh& mesh) {
     std::remove(temp.c_str());
     throw OutputError("cannot write " + path + ": " + reason);
   }
+}
+
+}  // namespace
+
+void writeVtu(const std::string& path, const Mesh& mesh) { writeGrid(path, meshToUnstructuredGrid(mesh)); }
+
+void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solution) {
+  if (solution.values.size() != mesh.vertexCount())
+    throw std::invalid_argument("writeVtu: the solution has " + std::to_string(solution.values.size()) +
+                                " values for " + std::to_string(mesh.vertexCount()) + " mesh vertices");
+  if (!solution.cellMeasure.empty() && solution.cellMeasure.size() != mesh.triangleSlotCount())
+    throw std::invalid_argument("writeVtu: the measure has " + std::to_string(solution.cellMeasure.size()) +
+                                " values for " + std::to_string(mesh.triangleSlotCount()) +
+                                " triangle slots");
+  const vtkSmartPointer<vtkUnstructuredGrid> grid = meshToUnstructuredGrid(mesh);
+  addSolutionPointData(grid->GetPointData(), solution.values, solution.gamma);
+  if (!solution.cellMeasure.empty()) {
+    const std::string name = solution.measureName.empty() ? "measure" : solution.measureName;
+    grid->GetCellData()->AddArray(cellArrayFromSlots(mesh, solution.cellMeasure, name.c_str()));
+  }
+  writeGrid(path, grid);
 }
 
 }  // namespace harley::vtkio

@@ -2,9 +2,11 @@
 /// \file VtuWriter.h
 /// Writing a mesh as a VTK XML unstructured grid (.vtu) that ParaView and VTK's own reader open.
 
+#include <span>
 #include <string>
 
 #include "mesh/Mesh.h"
+#include "solution/FlowState.h"
 
 namespace harley::vtkio {
 
@@ -12,5 +14,19 @@ namespace harley::vtkio {
 /// zlib-compressed), atomically: to a temporary file in the same directory, renamed on success. Throws
 /// OutputError naming the path.
 void writeVtu(const std::string& path, const Mesh& mesh);
+
+/// A flow solution on the mesh, for the .vtu.
+struct VtuSolution {
+  std::span<const Conserved> values;  ///< U per mesh vertex id
+  double gamma = kDefaultGamma;
+  std::span<const double> cellMeasure;  ///< per triangle slot as solutionCellMeasures gives; may be empty
+  std::string measureName;              ///< the cell-data array's name ("measure" when empty)
+};
+
+/// The same with the solution: point data rho, momentum (a 3-component vector, z = 0), E, p, Mach, s
+/// (entropy ln(p / rho^gamma)) and H (stagnation enthalpy), and the refinement measure as cell data beside
+/// the quality measures. Throws std::invalid_argument when values has not one entry per mesh vertex or the
+/// measure not one per triangle slot, and OutputError as above.
+void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solution);
 
 }  // namespace harley::vtkio
