@@ -18,6 +18,12 @@ namespace harley {
 
 class BadCellQueue {
  public:
+  /// `perDoubling` buckets for each doubling of the badness: cells within a bucket come out most recent
+  /// first, which keeps consecutive refinements near each other (and the memory they touch in cache).
+  explicit BadCellQueue(int perDoubling = 64)
+      : perDoubling_(perDoubling),
+        buckets_(static_cast<std::size_t>(kHighestExponent - kLowestExponent) * perDoubling + 1) {}
+
   struct Entry {
     double badness;
     TriangleId triangle;
@@ -39,6 +45,12 @@ class BadCellQueue {
     while (buckets_[top_].empty()) --top_;
     return buckets_[top_].back();
   }
+  /// The entry that top() would give after one pop() if its bucket still has one, else nullptr (for
+  /// prefetching the next cell while this one is refined).
+  const Entry* peekNext() const {
+    const std::vector<Entry>& b = buckets_[top_];
+    return b.size() >= 2 ? &b[b.size() - 2] : nullptr;
+  }
   void pop() {
     top();
     buckets_[top_].pop_back();
@@ -46,19 +58,18 @@ class BadCellQueue {
   }
 
  private:
-  static constexpr int kPerDoubling = 64;
   static constexpr int kLowestExponent = -1080;  // below the smallest double: zero shares the lowest bucket
   static constexpr int kHighestExponent = 1030;  // 2^1030 is infinite: only infinity takes the highest
-  static constexpr std::size_t kBuckets = (kHighestExponent - kLowestExponent) * kPerDoubling + 1;
 
-  static std::size_t bucketOf(double badness) {
-    if (!(badness < std::ldexp(1.0, kHighestExponent))) return kBuckets - 1;
-    const double scaled = (std::log2(badness > 0 ? badness : 1e-300) - kLowestExponent) * kPerDoubling;
+  std::size_t bucketOf(double badness) const {
+    if (!(badness < std::ldexp(1.0, kHighestExponent))) return buckets_.size() - 1;
+    const double scaled = (std::log2(badness > 0 ? badness : 1e-300) - kLowestExponent) * perDoubling_;
     if (scaled < 0) return 0;
     return static_cast<std::size_t>(scaled);
   }
 
-  std::vector<std::vector<Entry>> buckets_ = std::vector<std::vector<Entry>>(kBuckets);
+  int perDoubling_;
+  std::vector<std::vector<Entry>> buckets_;
   std::size_t top_ = 0;
   std::size_t size_ = 0;
 };

@@ -114,7 +114,8 @@ class Refiner {
         mesh_(domain.mesh),
         measure_(measure),
         options_(options),
-        inserter_(domain.mesh, options.criterion) {
+        inserter_(domain.mesh, options.criterion),
+        heap_(measure.queueResolution()) {
     observers_.add(&curves_);  // first: the others may read the curves' links of the new vertex
     observers_.add(options.insertionObserver);
     inserter_.setObserver(&observers_);
@@ -515,6 +516,11 @@ void Refiner::loop(ProgressTicker& ticker) {
     if (options_.maxCells == 0 && cells_ >= kImplicitCellLimit) {
       report_.stop = RefinementStop::ImplicitCellLimit;
       break;
+    }
+    if (const Entry* next = heap_.peekNext()) {
+      // The next cell is most likely elsewhere in the mesh (solution measures jump about): start loading it.
+      __builtin_prefetch(&mesh_.triangle(next->triangle));
+      for (VertexId v : next->v) __builtin_prefetch(&mesh_.point(v));
     }
     heap_.pop();
     if (hopeless(e.triangle)) {

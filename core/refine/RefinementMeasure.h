@@ -29,6 +29,9 @@ class RefinementMeasure {
   virtual bool hasTarget() const = 0;
   /// The off-centre's target angle in degrees, when useOffCentres().
   virtual double offCentreAngle() const { return 0.0; }
+  /// How finely the loop orders cells: the queue's buckets per doubling of the badness (BadCellQueue.h).
+  /// Within a bucket the most recent cell comes first, so a coarser queue refines more locally.
+  virtual int queueResolution() const { return 64; }
   /// Throws std::invalid_argument for an impossible target.
   virtual void validate() const {}
   /// The measure's name, for messages.

@@ -28,6 +28,8 @@ RefinementReport adaptDomain(Domain& domain, std::vector<Conserved>& values, con
     throw std::invalid_argument("the solution has " + std::to_string(values.size()) + " values for " +
                                 std::to_string(domain.mesh.vertexCount()) + " vertices");
   SolutionField field(domain.mesh, values, input, options.measure.scalar(), options.measure.gamma);
+  if (options.maxCells > domain.mesh.cellCount())  // a new vertex per two cells, as Refinement reserves
+    field.reserve(domain.mesh.vertexCount() + (options.maxCells - domain.mesh.cellCount()) / 2 + 16);
   const SolutionRefinementMeasure measure(options.measure, options.maxError, field.scalars());
   RefinementOptions refine;
   refine.maxCells = options.maxCells;

@@ -16,6 +16,13 @@ SolutionField::SolutionField(const Mesh& mesh, std::vector<Conserved>& values, c
   }
 }
 
+void SolutionField::reserve(std::size_t vertices) {
+  values_.reserve(vertices);
+  scalars_.reserve(vertices);
+  hint_.reserve(vertices);
+  segment_.reserve(vertices);
+}
+
 void SolutionField::set(VertexId v, const Conserved& u, TriangleId hint) {
   if (values_.size() <= v) {
     values_.resize(std::size_t(v) + 1);

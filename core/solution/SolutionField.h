@@ -23,6 +23,8 @@ class SolutionField final : public InsertionObserver {
                 FlowScalar scalar, double gamma);
 
   const std::vector<double>& scalars() const { return scalars_; }
+  /// Makes room for this many vertices in all, so a refinement that knows its limit grows no array.
+  void reserve(std::size_t vertices);
 
   void onInsertInTriangle(VertexId v, TriangleId t, const std::array<VertexId, 3>& corners) override;
   void onInsertOnEdge(VertexId v, TriangleId t, int i, VertexId a, VertexId b, bool constrained) override;

@@ -47,7 +47,10 @@ double solutionMeasure(const SolutionMeasureChoice& choice, const Point2& a, con
     return (gx * gx + gy * gy) * area;
   }
   const double jump = std::max({std::abs(db), std::abs(dc), std::abs(fc - fb)});
-  return choice.power == 0.0 ? jump : jump * std::pow(std::sqrt(area), choice.power);
+  if (choice.power == 0.0) return jump;
+  if (choice.power == 1.0) return jump * std::sqrt(area);
+  if (choice.power == 0.5) return jump * std::sqrt(std::sqrt(area));
+  return jump * std::pow(area, 0.5 * choice.power);
 }
 
 std::vector<double> solutionCellMeasures(const Mesh& mesh, std::span<const Conserved> values,

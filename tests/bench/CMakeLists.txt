@@ -25,3 +25,8 @@ target_compile_definitions(harley_bench_refinement PRIVATE HARLEY_EXAMPLES_DIR="
 add_executable(harley_bench_robust_refinement RobustRefinementBench.cpp)
 target_link_libraries(harley_bench_robust_refinement PRIVATE harley_core harley_test_support CGAL::CGAL)
 target_compile_definitions(harley_bench_robust_refinement PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# Solution-adaptive refinement (issue 7): a 10^5-cell grid adapted to 10^6 cells by a solution measure,
+# against Case 3 refinement of the same grid to the same count; cells/s and peak memory, ratios.
+add_executable(harley_bench_adaptation AdaptationBench.cpp)
+target_link_libraries(harley_bench_adaptation PRIVATE harley_core)
