@@ -41,7 +41,7 @@ Conserved toConserved(const Primitive& w, double gamma);
 
 /// `linear`: every conserved variable an affine function of the position, q(x, y) = c0 + cx x + cy y.
 /// For checks of interpolation that must be exact for linear data. The defaults keep rho >= 0.7 and
-/// p >= 1.3 (gamma 1.4) on [-10, 10]^2, the field's standard domain; other coefficients may give rho <= 0
+/// p >= 1.54 (gamma 1.4) on [-10, 10]^2, the field's standard domain; other coefficients may give rho <= 0
 /// or p <= 0 somewhere (harley-field refuses to write such a solution).
 struct LinearField {
   struct Affine {
@@ -192,7 +192,7 @@ class RinglebFlow {
 /// dp/dr = rho speed^2 / r. rhoInner scales rho and p together (c_i stays 1).
 /// Standard domain: the quarter annulus r_i <= r <= r_o in the first quadrant (the classic one; the flow
 /// enters through the segment on the x axis and leaves through the one on the y axis), r_i = 1,
-/// r_o = 1.384, M_i = 2.25 (supersonic everywhere: M = 1.6 at r_o).
+/// r_o = 1.384, M_i = 2.25 (supersonic everywhere: M = 1.3346 at r_o).
 struct SupersonicVortex {
   double gamma = kDefaultGamma;
   double machInner = 2.25;

@@ -107,7 +107,7 @@ TEST(ExactFields, DefaultLinearFieldIsAffineAndPhysicalOnItsDomain) {
     EXPECT_NEAR(um.E, ua.E + t * (ub.E - ua.E), 1e-13);
     // What the header promises on [-10, 10]^2.
     EXPECT_GE(ua.rho, 0.7 - 1e-12);
-    EXPECT_GE(primitive(ua).p, 1.3);
+    EXPECT_GE(primitive(ua).p, 1.54);
   }
   const Polygon d = f.domainBoundary(80);
   EXPECT_NEAR(signedArea(d), 400.0, 1e-9);
