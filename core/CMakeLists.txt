@@ -1,5 +1,9 @@
 # The engine: plain C++20 plus Eigen. Nothing else may be linked here (see docs/dev/architecture.md).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Mesh partitioning (core/partition, issue 8) also uses Spectra 1.0 (header-only) and METIS 5.1.
+find_package(Spectra 1.0 REQUIRED)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
 
 add_library(harley_core STATIC
   geometry/Predicates.cpp
@@ -30,7 +34,17 @@ add_library(harley_core STATIC
   io/GridFile.cpp
   io/SolutionFile.cpp
   domain/CurveValidation.cpp
+  partition/DualGraph.cpp
+  partition/Bisection.cpp
+  partition/CuthillMcKee.cpp
+  partition/Spectral.cpp
+  partition/CutRefinement.cpp
+  partition/MetisPartition.cpp
+  partition/Partition.cpp
+  partition/CommunicationGraph.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)
+target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY})
+target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR})
 target_compile_features(harley_core PUBLIC cxx_std_20)

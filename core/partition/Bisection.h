@@ -1,0 +1,69 @@
+#pragma once
+/// \file Bisection.h
+/// The pieces of one bisection, public so that tests can check each against its own oracle: the weighted
+/// split of an ordering, the Cuthill-McKee ordering from a pseudo-peripheral vertex, the Fiedler pair of a
+/// connected graph (Spectra, shift-invert with a sparse LDLT), Fiduccia-Mattheyses cut refinement, and the
+/// METIS call. Graphs here are DualGraphs with local ids (a sub-graph of the cells' dual graph).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "partition/DualGraph.h"
+#include "partition/Partition.h"
+#include "util/Progress.h"
+
+namespace harley {
+
+/// Orders the vertices 0..key.size()-1 by (key, index) far enough to split them: on return the first k
+/// entries of `order` are the k smallest, where k is the prefix whose weight is nearest `target` (the
+/// smaller one on a tie), clamped to [minCount, n - minCount]. Linear time on average (repeated
+/// nth_element), not a full sort. Returns k.
+std::size_t weightedSplit(std::span<const double> key, std::span<const std::uint32_t> weight,
+                          std::uint64_t target, std::uint32_t minCount, std::vector<std::uint32_t>& order);
+
+/// A pseudo-peripheral vertex of the component of `start` (George and Liu: repeated breadth-first searches
+/// from a least-degree vertex of the last level while the eccentricity grows).
+std::uint32_t pseudoPeripheralVertex(const DualGraph& graph, std::uint32_t start);
+
+/// The Cuthill-McKee ordering of every component (in the order of its smallest vertex), each from a
+/// pseudo-peripheral vertex, neighbours visited by increasing degree (then id). `level` receives each
+/// vertex's breadth-first level, counted on across components (so a level set never spans two).
+std::vector<std::uint32_t> cuthillMcKeeOrder(const DualGraph& graph,
+                                             std::vector<std::uint32_t>* level = nullptr);
+
+/// lambda_2 and the Fiedler vector of a graph's Laplacian D - A.
+struct FiedlerPair {
+  double value = 0.0;
+  /// Unit length, orthogonal to the constant vector; its sign is normalised: the first vertex whose entry
+  /// is at least half the largest in magnitude has a positive entry.
+  std::vector<double> vector;
+  bool converged = true;
+  /// Solves (operator applications) the eigen-solver made; 0 for the dense path.
+  std::size_t operations = 0;
+};
+
+/// Graphs of at most this many vertices are solved densely (Eigen::SelfAdjointEigenSolver).
+inline constexpr std::uint32_t kDenseFiedlerLimit = 24;
+
+/// The Fiedler pair of a CONNECTED graph of at least 2 vertices: Spectra's SymEigsShiftSolver on
+/// (L - sigma I)^-1 with a small negative shift sigma, factorised once by Eigen::SimplicialLDLT, the
+/// constant vector deflated (projected out before and after every solve), results in ascending order.
+/// Small graphs go to the dense solver. Polls `progress` for cancellation at every solve.
+FiedlerPair fiedlerPair(const DualGraph& graph, ProgressObserver* progress = nullptr);
+
+/// Fiduccia-Mattheyses passes on the bisection `side` (0 or 1 per vertex): boundary vertices move, best
+/// gain first (gain buckets), each at most once a pass, while no side's weight passes maxWeight and no side
+/// keeps fewer than minCount vertices; every pass is rolled back to its best point (smallest cut, then the
+/// better balance). `side` must start within the bound. Returns the cut afterwards.
+std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,
+                            std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
+                            int maxPasses = 12);
+
+/// The part of every vertex by METIS 5.1 (METIS_PartGraphRecursive or METIS_PartGraphKway), with the
+/// vertex weights and a load imbalance of 1 + tolerance. One part, and more parts than vertices (on which
+/// METIS misbehaves), are answered without calling it: all zeros, and std::invalid_argument.
+std::vector<std::uint32_t> metisPartition(const DualGraph& graph, std::span<const std::uint32_t> weight,
+                                          std::uint32_t parts, MetisScheme scheme, double tolerance);
+
+}  // namespace harley

@@ -1,0 +1,337 @@
+// The recursive bisection driver (manual 2.2) and its three bisection policies.
+#include "partition/Partition.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mesh/GridConversion.h"
+#include "partition/Bisection.h"
+
+namespace harley {
+
+namespace {
+
+// A sub-graph of the dual graph with local ids: local vertex i is cell cells[i] (ascending).
+struct SubGraph {
+  DualGraph graph;
+  std::vector<std::uint32_t> weight;
+  std::vector<std::uint32_t> cells;
+};
+
+// The sub-graph induced by `vertices` (ascending ids of g). `localOf` is scratch of g's size, all kNoId on
+// entry and on return.
+SubGraph induced(const DualGraph& g, std::span<const std::uint32_t> weight,
+                 std::span<const std::uint32_t> vertices, std::vector<std::uint32_t>& localOf) {
+  SubGraph s;
+  s.cells.assign(vertices.begin(), vertices.end());
+  s.weight.resize(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    localOf[vertices[i]] = static_cast<std::uint32_t>(i);
+    s.weight[i] = weight[vertices[i]];
+  }
+  s.graph.offsets.assign(vertices.size() + 1, 0);
+  s.graph.adjacency.reserve(3 * vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    for (const std::uint32_t u : g.neighbours(vertices[i]))
+      if (localOf[u] != kNoId) s.graph.adjacency.push_back(localOf[u]);  // ascending: u and localOf agree
+    s.graph.offsets[i + 1] = static_cast<std::uint32_t>(s.graph.adjacency.size());
+  }
+  for (const std::uint32_t v : vertices) localOf[v] = kNoId;
+  return s;
+}
+
+std::uint64_t totalOf(std::span<const std::uint32_t> w) {
+  std::uint64_t t = 0;
+  for (const std::uint32_t x : w) t += x;
+  return t;
+}
+
+// What a policy is asked: the first half's target weight and the fewest vertices either half may keep.
+struct Target {
+  std::uint64_t weight = 0;
+  std::uint32_t minCount = 1;
+};
+
+void sidesFromOrder(const std::vector<std::uint32_t>& order, std::size_t k, std::vector<std::uint8_t>& side) {
+  side.assign(order.size(), 1);
+  for (std::size_t i = 0; i < k; ++i) side[order[i]] = 0;
+}
+
+void coordinateSplit(const SubGraph& s, std::span<const Point2> centroids, int level, CoordinateAxis axis,
+                     const Target& t, std::vector<std::uint8_t>& side) {
+  const std::size_t n = s.cells.size();
+  bool alongX = level % 2 == 0;
+  if (axis == CoordinateAxis::LongerExtent) {
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (const std::uint32_t c : s.cells) {
+      x0 = std::min(x0, centroids[c].x), x1 = std::max(x1, centroids[c].x);
+      y0 = std::min(y0, centroids[c].y), y1 = std::max(y1, centroids[c].y);
+    }
+    alongX = x1 - x0 >= y1 - y0;
+  }
+  std::vector<double> key(n);
+  for (std::size_t i = 0; i < n; ++i) key[i] = alongX ? centroids[s.cells[i]].x : centroids[s.cells[i]].y;
+  std::vector<std::uint32_t> order;
+  const std::size_t k = weightedSplit(key, s.weight, t.weight, t.minCount, order);
+  sidesFromOrder(order, k, side);
+}
+
+void cuthillMcKeeSplit(const SubGraph& s, CuthillMcKeeSplit how, const Target& t,
+                       std::vector<std::uint8_t>& side) {
+  const std::size_t n = s.cells.size();
+  std::vector<std::uint32_t> level;
+  const std::vector<std::uint32_t> order = cuthillMcKeeOrder(s.graph, &level);
+  const std::size_t low = std::min<std::size_t>(t.minCount, n / 2);
+  // Prefix weights along the ordering; k = the first k vertices of the ordering form the first half.
+  std::size_t k = n;
+  std::uint64_t prefix = 0, bestDistance = UINT64_MAX;
+  if (how == CuthillMcKeeSplit::LevelSet) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0 && level[order[i]] != level[order[i - 1]] && i >= low && n - i >= low) {
+        const std::uint64_t d = prefix > t.weight ? prefix - t.weight : t.weight - prefix;
+        if (d < bestDistance) bestDistance = d, k = i;
+      }
+      prefix += s.weight[order[i]];
+    }
+  }
+  if (k == n) {  // the median (also when no level boundary leaves both halves big enough)
+    std::vector<double> key(n);
+    for (std::size_t i = 0; i < n; ++i) key[order[i]] = static_cast<double>(i);
+    std::vector<std::uint32_t> byKey;
+    k = weightedSplit(key, s.weight, t.weight, t.minCount, byKey);
+    sidesFromOrder(byKey, k, side);
+    return;
+  }
+  sidesFromOrder(order, k, side);
+}
+
+// Spectral bisection: a connected sub-graph by its Fiedler vector; a disconnected one by its components
+// (heaviest first) into the first half while they fit, the straddling one by its own Fiedler vector.
+// Returns false when the eigen-solve did not converge (the caller falls back on Cuthill-McKee).
+bool spectralSplit(const SubGraph& s, const Target& t, bool keep, ProgressObserver* progress,
+                   BisectionRecord& record, std::vector<std::uint8_t>& side) {
+  const std::uint32_t n = static_cast<std::uint32_t>(s.cells.size());
+  std::vector<std::uint32_t> component;
+  const std::uint32_t count = connectedComponents(s.graph, component);
+  record.components = count;
+
+  // key: -2 for whole components in the first half, +2 for those in the second, the Fiedler vector's entry
+  // (in [-1, 1]) for the straddling component; the weighted median of the keys is the split.
+  std::vector<double> key(n, 2.0);
+  std::uint32_t straddler = kNoId;
+  if (count == 1) {
+    straddler = 0;
+  } else {
+    std::vector<std::uint64_t> weight(count, 0);
+    for (std::uint32_t v = 0; v < n; ++v) weight[component[v]] += s.weight[v];
+    std::vector<std::uint32_t> rank(count);
+    for (std::uint32_t c = 0; c < count; ++c) rank[c] = c;
+    std::stable_sort(rank.begin(), rank.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return weight[a] > weight[b]; });
+    std::vector<double> componentKey(count, 2.0);
+    std::uint64_t acc = 0;
+    for (const std::uint32_t c : rank) {
+      if (acc >= t.weight) break;
+      if (acc + weight[c] <= t.weight) {
+        componentKey[c] = -2.0;
+        acc += weight[c];
+      } else {
+        straddler = c;
+        componentKey[c] = 0.0;
+        break;
+      }
+    }
+    for (std::uint32_t v = 0; v < n; ++v) key[v] = componentKey[component[v]];
+  }
+
+  record.fiedlerValue = 0.0;
+  std::vector<std::uint32_t> members;
+  if (straddler != kNoId) {
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (component[v] == straddler) members.push_back(v);
+    if (members.size() >= 2) {
+      FiedlerPair pair;
+      if (count == 1) {
+        pair = fiedlerPair(s.graph, progress);
+      } else {
+        std::vector<std::uint32_t> localOf(n, kNoId);
+        const SubGraph piece = induced(s.graph, s.weight, members, localOf);
+        pair = fiedlerPair(piece.graph, progress);
+      }
+      if (!pair.converged) return false;
+      record.fiedlerValue = pair.value;
+      for (std::size_t i = 0; i < members.size(); ++i) key[members[i]] = pair.vector[i];
+      if (keep) {
+        record.fiedlerVector = pair.vector;
+        for (const std::uint32_t v : members) record.fiedlerCells.push_back(s.cells[v]);
+      }
+    }
+  }
+  std::vector<std::uint32_t> order;
+  const std::size_t k = weightedSplit(key, s.weight, t.weight, t.minCount, order);
+  sidesFromOrder(order, k, side);
+  if (keep && !members.empty()) {
+    // Halfway between the largest entry of the first half and the smallest of the second.
+    double below = -INFINITY, above = INFINITY;
+    for (const std::uint32_t v : members) {
+      if (side[v] == 0)
+        below = std::max(below, key[v]);
+      else
+        above = std::min(above, key[v]);
+    }
+    if (std::isfinite(below) && std::isfinite(above))
+      record.fiedlerSplit = 0.5 * (below + above);
+    else
+      record.fiedlerSplit = std::isfinite(below) ? below : above;
+  }
+  return true;
+}
+
+std::size_t subCut(const DualGraph& g, const std::vector<std::uint8_t>& side) {
+  std::size_t cut = 0;
+  for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
+    for (const std::uint32_t u : g.neighbours(v))
+      if (u > v && side[u] != side[v]) ++cut;
+  return cut;
+}
+
+}  // namespace
+
+std::vector<double> PartitionResult::fiedlerValues() const {
+  std::vector<double> v;
+  for (const BisectionRecord& b : bisections) v.push_back(b.fiedlerValue);
+  return v;
+}
+
+void summarisePartition(const DualGraph& graph, std::span<const std::uint32_t> weights, PartitionResult& r) {
+  r.cut = cutEdges(graph, r.part);
+  r.partCells.assign(r.partCount, 0);
+  r.partWeight.assign(r.partCount, 0);
+  for (std::size_t c = 0; c < r.part.size(); ++c) {
+    ++r.partCells[r.part[c]];
+    r.partWeight[r.part[c]] += weights[c];
+  }
+  r.totalWeight = totalOf(weights);
+  r.largestPartCells = r.partCells.empty() ? 0 : *std::max_element(r.partCells.begin(), r.partCells.end());
+  const std::uint64_t heaviest =
+      r.partWeight.empty() ? 0 : *std::max_element(r.partWeight.begin(), r.partWeight.end());
+  r.imbalance = r.totalWeight == 0
+                    ? 1.0
+                    : static_cast<double>(heaviest) * r.partCount / static_cast<double>(r.totalWeight);
+}
+
+PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint32_t> weights,
+                               std::span<const Point2> centroids, const PartitionOptions& options) {
+  const std::uint32_t n = graph.vertexCount();
+  if (options.dimension < 0 || options.dimension > kMaxPartitionDimension)
+    throw std::invalid_argument("the dimension of coloring must be 0 to " +
+                                std::to_string(kMaxPartitionDimension) + ", not " +
+                                std::to_string(options.dimension));
+  const int dim = options.dimension;
+  const std::uint32_t parts = 1u << dim;
+  if (parts > n && !(n == 0 && parts == 1))
+    throw std::invalid_argument("cannot split " + std::to_string(n) + (n == 1 ? " cell" : " cells") +
+                                " into " + std::to_string(parts) + " parts (dimension " +
+                                std::to_string(dim) + ")");
+  if (weights.size() != n) throw std::invalid_argument("partitionGraph: one weight per vertex is needed");
+  if (options.method == PartitionMethod::CoordinateBisection && centroids.size() != n)
+    throw std::invalid_argument("partitionGraph: coordinate bisection needs one centroid per vertex");
+  if (!(options.tolerance >= 0)) throw std::invalid_argument("partitionGraph: the tolerance must be >= 0");
+
+  PartitionResult r;
+  r.partCount = parts;
+  if (options.method == PartitionMethod::Metis) {
+    r.part = metisPartition(graph, weights, parts, options.metisScheme, options.tolerance);
+    summarisePartition(graph, weights, r);
+    return r;
+  }
+
+  // node[c]: the breadth-first node of the recursion tree that cell c is in (0 = the root).
+  std::vector<std::uint32_t> node(n, 0);
+  const double levelTolerance = dim > 0 ? std::pow(1.0 + options.tolerance, 1.0 / dim) - 1.0 : 0.0;
+  std::vector<std::uint32_t> localOf(n, kNoId);
+  ProgressTicker ticker(options.progress, "partition", std::size_t(n) * dim, 1);
+  std::size_t placed = 0;
+  std::vector<std::uint8_t> side;
+  for (int level = 0; level < dim; ++level) {
+    const std::uint32_t firstNode = (1u << level) - 1, nodes = 1u << level;
+    // The cells of each node, ascending (a counting sort by node).
+    std::vector<std::uint32_t> start(nodes + 1, 0), cells(n);
+    for (std::uint32_t c = 0; c < n; ++c) ++start[node[c] - firstNode + 1];
+    for (std::uint32_t j = 0; j < nodes; ++j) start[j + 1] += start[j];
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::uint32_t c = 0; c < n; ++c) cells[fill[node[c] - firstNode]++] = c;
+    }
+    for (std::uint32_t j = 0; j < nodes; ++j) {
+      const std::span<const std::uint32_t> mine(cells.data() + start[j], start[j + 1] - start[j]);
+      const SubGraph s = induced(graph, weights, mine, localOf);
+      const std::uint64_t total = totalOf(s.weight);
+      Target t;
+      t.weight = total / 2;
+      t.minCount = 1u << (dim - level - 1);
+      BisectionRecord rec;
+      rec.node = firstNode + j;
+      rec.level = level;
+      rec.cells = static_cast<std::uint32_t>(mine.size());
+      rec.components = 0;
+      switch (options.method) {
+        case PartitionMethod::CoordinateBisection:
+          coordinateSplit(s, centroids, level, options.axis, t, side);
+          break;
+        case PartitionMethod::CuthillMcKee:
+          cuthillMcKeeSplit(s, options.cuthillMcKeeSplit, t, side);
+          break;
+        case PartitionMethod::Spectral:
+          if (!spectralSplit(s, t, options.keepFiedlerVectors, options.progress, rec, side)) {
+            ++r.spectralFallbacks;
+            rec.fiedlerValue = std::numeric_limits<double>::quiet_NaN();
+            cuthillMcKeeSplit(s, CuthillMcKeeSplit::Median, t, side);
+          }
+          break;
+        case PartitionMethod::Metis:
+          break;
+      }
+      if (rec.components == 0) {
+        std::vector<std::uint32_t> component;
+        rec.components = connectedComponents(s.graph, component);
+      }
+      rec.cutBefore = rec.cutAfter = subCut(s.graph, side);
+      if (options.refineCut && mine.size() >= 2) {
+        std::uint64_t w[2] = {0, 0};
+        for (std::size_t i = 0; i < side.size(); ++i) w[side[i]] += s.weight[i];
+        const auto bound =
+            static_cast<std::uint64_t>(std::ceil(0.5 * static_cast<double>(total) * (1.0 + levelTolerance)));
+        rec.cutAfter = refineBisection(s.graph, s.weight, side, std::max({bound, w[0], w[1]}), t.minCount);
+      }
+      for (std::size_t i = 0; i < side.size(); ++i) {
+        node[s.cells[i]] = 2 * rec.node + 1 + side[i];
+        (side[i] == 0 ? rec.firstCells : rec.secondCells) += 1;
+        (side[i] == 0 ? rec.firstWeight : rec.secondWeight) += s.weight[i];
+      }
+      r.bisections.push_back(std::move(rec));
+      placed += mine.size();
+      ticker.tick(placed);
+    }
+  }
+  r.part.resize(n);
+  for (std::uint32_t c = 0; c < n; ++c) r.part[c] = node[c] - (parts - 1);
+  ticker.finish();
+  summarisePartition(graph, weights, r);
+  return r;
+}
+
+PartitionResult partitionGrid(const Grid& grid, const PartitionOptions& options) {
+  const DualGraph graph = dualGraph(grid);
+  const std::vector<std::uint32_t> weights = cellWeights(grid, options.balance);
+  std::vector<Point2> centroids;
+  if (options.method == PartitionMethod::CoordinateBisection) {
+    const std::vector<std::array<VertexId, 3>> corners = gridCellCorners(grid);
+    centroids = cellCentroids(grid, corners);
+  }
+  return partitionGraph(graph, weights, centroids, options);
+}
+
+}  // namespace harley
