@@ -128,7 +128,19 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   const bool nothingToDo = options.maxError > 0 && initial <= options.maxError;
   if (refining && !nothingToDo && !(options.maxCells > 0 && options.maxCells <= cellsBefore)) {
     options.onPass = [&out](const RefinementPass& p) { printPass(out, p); };
+    if (input.encoding.kind == SolutionEncoding::Kind::Binary && input.encoding.realBytes == 4)
+      options.roundingLevel = 1e-6;  // REAL*4 data carry about 7 digits
     const RefinementReport report = adaptDomain(domain, adaptive.values, field, options);
+    if (report.stop == RefinementStop::AtRoundingLevel) {
+      out << "Nothing needs refining: the largest measure, " << real(report.worst)
+          << ", is at rounding level for this field\n";
+      RefinementPass p;
+      p.points = grid.points.size();
+      p.cells = cellsBefore;
+      p.worst = report.worst;
+      p.final = true;
+      printPass(out, p);
+    }
     if (report.stop == RefinementStop::Unreachable || report.stop == RefinementStop::ImplicitCellLimit)
       out << "Refinement stopped: " << report.stopReason << "\n";
   } else {

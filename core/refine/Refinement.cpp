@@ -634,6 +634,9 @@ RefinementReport Refiner::run() {
                            " cells were left worse than it, next to boundary corners sharper than it allows, "
                            "too small to split, or out of reach behind a boundary segment";
       break;
+    case RefinementStop::AtRoundingLevel:  // decided before the loop by the solution adaptation
+      report_.stopReason = "nothing needs refining";
+      break;
   }
   report(true, scan.worst);
 

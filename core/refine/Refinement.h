@@ -76,6 +76,7 @@ enum class RefinementStop {
   CellLimit,          ///< the next insertion would pass maxCells
   ImplicitCellLimit,  ///< no maxCells was given and the mesh reached 10^7 cells without meeting the target
   Unreachable,        ///< no cell it may refine is left, yet some are worse than the target (cellsLeftBad)
+  AtRoundingLevel,    ///< (solution measures) every cell's measure is rounding noise: nothing was refined
 };
 
 struct RefinementReport {

@@ -27,6 +27,17 @@ RefinementReport adaptDomain(Domain& domain, std::vector<Conserved>& values, con
   if (values.size() != domain.mesh.vertexCount())
     throw std::invalid_argument("the solution has " + std::to_string(values.size()) + " values for " +
                                 std::to_string(domain.mesh.vertexCount()) + " vertices");
+  if (options.maxCells == 0 && !(options.maxError > 0.0))
+    throw std::invalid_argument("adaptation needs a maximum error or a maximum number of cells");
+  if (solutionMeasureAtRoundingLevel(domain.mesh, values, options.measure, options.roundingLevel)) {
+    RefinementReport report;
+    report.stop = RefinementStop::AtRoundingLevel;
+    report.worst = maximumSolutionMeasure(domain.mesh, values, options.measure);
+    report.targetReached = !(options.maxError > 0.0) || report.worst <= options.maxError;
+    report.stopReason = "nothing needs refining: every cell's " + solutionMeasureTitle(options.measure.ival) +
+                        " is at rounding level (the largest is " + std::to_string(report.worst) + ")";
+    return report;
+  }
   SolutionField field(domain.mesh, values, input, options.measure.scalar(), options.measure.gamma);
   if (options.maxCells > domain.mesh.cellCount())  // a new vertex per two cells, as Refinement reserves
     field.reserve(domain.mesh.vertexCount() + (options.maxCells - domain.mesh.cellCount()) / 2 + 16);

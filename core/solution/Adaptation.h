@@ -42,12 +42,17 @@ struct AdaptationOptions {
   bool straightBoundary = false;
   std::vector<CurveBoundary> curveBoundary;
   double cornerAngle = kDefaultCornerAngle;
+  /// Differences below this fraction of the scalar's size are rounding noise: when every cell's measure is
+  /// (solutionMeasureAtRoundingLevel), nothing is refined and the report says so. 1e-10 suits REAL*8 data;
+  /// REAL*4 data need about 1e-6.
+  double roundingLevel = 1e-10;
   ProgressObserver* observer = nullptr;
   std::function<void(const RefinementPass&)> onPass;
 };
 
 /// Refines `domain` by the chosen solution measure; `values` (U per mesh vertex id) grows with the mesh, each
-/// new vertex interpolated in `input`. Throws std::invalid_argument for an impossible request, and
+/// new vertex interpolated in `input`. When every measure is at rounding level, nothing is refined (stop
+/// RefinementStop::AtRoundingLevel). Throws std::invalid_argument for an impossible request, and
 /// OperationCancelled when asked: the mesh and values so far are then valid and consistent.
 RefinementReport adaptDomain(Domain& domain, std::vector<Conserved>& values, const InputSolution& input,
                              const AdaptationOptions& options);

@@ -74,6 +74,29 @@ double maximumSolutionMeasure(const Mesh& mesh, std::span<const Conserved> value
   return m.empty() ? 0.0 : *std::max_element(m.begin(), m.end());
 }
 
+bool solutionMeasureAtRoundingLevel(const Mesh& mesh, std::span<const Conserved> values,
+                                    const SolutionMeasureChoice& choice, double relative) {
+  const FlowScalar f = choice.scalar();
+  double scale = 0.0, largestArea = 0.0, largest = 0.0;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    const Triangle& T = mesh.triangle(t);
+    const Point2 &a = mesh.point(T.v[0]), &b = mesh.point(T.v[1]), &c = mesh.point(T.v[2]);
+    const double fa = flowScalar(f, values[T.v[0]], choice.gamma),
+                 fb = flowScalar(f, values[T.v[1]], choice.gamma),
+                 fc = flowScalar(f, values[T.v[2]], choice.gamma);
+    scale = std::max({scale, std::abs(fa), std::abs(fb), std::abs(fc)});
+    largestArea = std::max(largestArea, 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)));
+    largest = std::max(largest, solutionMeasure(choice, a, b, c, fa, fb, fc));
+  }
+  // The entropy is a logarithm: its rounding is absolute (relative rounding of p / rho^gamma), about 1e-16
+  // however small s itself is, so its scale is at least 1.
+  if (f == FlowScalar::Entropy) scale = std::max(scale, 1.0);
+  const double jump = relative * (scale > 0.0 ? scale : 1.0);
+  const double noise = choice.sobolev() ? jump * jump : jump * std::pow(std::sqrt(largestArea), choice.power);
+  return largest <= noise;
+}
+
 double SolutionRefinementMeasure::badness(const Mesh& mesh, TriangleId t) const {
   const Triangle& T = mesh.triangle(t);
   return solutionMeasure(choice_, mesh.point(T.v[0]), mesh.point(T.v[1]), mesh.point(T.v[2]),

@@ -45,6 +45,13 @@ std::vector<double> solutionCellMeasures(const Mesh& mesh, std::span<const Conse
 double maximumSolutionMeasure(const Mesh& mesh, std::span<const Conserved> values,
                               const SolutionMeasureChoice& choice);
 
+/// Whether every cell's measure is rounding noise of the scalar (a field the measure sees as constant, such
+/// as the entropy of an isentropic flow): the largest measure is at most what differences of `relative` times
+/// the largest |f| would give (divided difference: relative * max|f| * L_max^power; Sobolev: its square);
+/// for the entropy, a logarithm, |f| counts as at least 1.
+bool solutionMeasureAtRoundingLevel(const Mesh& mesh, std::span<const Conserved> values,
+                                    const SolutionMeasureChoice& choice, double relative);
+
 /// The measure as the refinement loop takes it: it reads the scalar of each vertex from `scalars`, a
 /// vector the caller keeps up to date as vertices are added (SolutionField does).
 class SolutionRefinementMeasure final : public RefinementMeasure {

@@ -253,7 +253,8 @@ TEST(Adaptation, MinMaxSwappingLeavesALocallyMinMaxOptimalMesh) {
 }
 
 TEST(Adaptation, ATinyMeasureEverywhereNeedsNoRefinement) {
-  // An isentropic field: the entropy measures are at rounding level, so nothing is refined.
+  // An isentropic field: the entropy measures are at rounding level, so nothing is refined, with a maximum
+  // error or with a cell limit alone.
   const Grid grid = channelGrid(400);
   const Field isentropic = [](const Point2& p) {
     const double rho = 1.0 + 0.3 * std::sin(p.x) * std::cos(2.0 * p.y);
@@ -261,14 +262,23 @@ TEST(Adaptation, ATinyMeasureEverywhereNeedsNoRefinement) {
                                   kDefaultGamma);
   };
   for (const int ival : {7, 8}) {
-    AdaptationOptions o;
-    o.measure.ival = ival;
-    o.maxError = 1e-9;
-    const Adapted a = adapt(grid, sample(grid, isentropic), o);
-    EXPECT_EQ(a.report.stop, RefinementStop::TargetReached);
-    EXPECT_EQ(a.report.circumcentres + a.report.segmentSplits, 0u);
-    EXPECT_LT(a.report.worst, 1e-12);
+    for (const bool byCells : {false, true}) {
+      AdaptationOptions o;
+      o.measure.ival = ival;
+      o.maxError = byCells ? 0.0 : 1e-9;
+      o.maxCells = byCells ? 5000 : 0;
+      const Adapted a = adapt(grid, sample(grid, isentropic), o);
+      EXPECT_EQ(a.report.stop, RefinementStop::AtRoundingLevel) << ival;
+      EXPECT_EQ(a.report.circumcentres + a.report.segmentSplits, 0u);
+      EXPECT_EQ(a.domain.domain.mesh.cellCount(), grid.cellCount);
+      EXPECT_LT(a.report.worst, 1e-12);
+    }
   }
+  // The density of the same field is not constant: it is refined.
+  AdaptationOptions o;
+  o.measure.ival = 6;
+  o.maxCells = 1000;
+  EXPECT_EQ(adapt(grid, sample(grid, isentropic), o).report.stop, RefinementStop::CellLimit);
 }
 
 class CancelAfter : public ProgressObserver {

@@ -13,3 +13,7 @@ endif()
 if(TARGET CgalOracleTest)
   target_link_libraries(CgalOracleTest PRIVATE CGAL::CGAL)
 endif()
+# Adaptation on the exact Euler fields of app/harley-field (oblique shock, Ringleb, supersonic vortex).
+if(TARGET AdaptationFieldsTest)
+  target_link_libraries(AdaptationFieldsTest PRIVATE harley_fields)
+endif()
