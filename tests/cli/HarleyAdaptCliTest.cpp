@@ -221,5 +221,23 @@ TEST(HarleyAdaptCli, BadInputIsNamedWithExit1AndNothingIsWritten) {
   }
 }
 
+#ifdef HARLEY_CLI_HAS_VTK
+TEST(HarleyAdaptCli, AVtuOutputCarriesTheSolutionAsPointDataAndTheMeasureAsCellData) {
+  const std::string dir = test::scratchDirectory("cli_case4_vtu");
+  writeCase(dir, channel(600), front);
+  const Outcome r = harley(dir,
+                           "-ig case4.grid.1 -is q.1 -a -r 6 --max-cells 1500 --smooth 0 --smooth-iters 0 "
+                           "-og adapted.vtu -os q.2");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  // The XML header names the arrays (the data themselves are appended, compressed).
+  const std::string vtu = test::readFile(dir + "/adapted.vtu");
+  for (const char* name : {"Name=\"rho\"", "Name=\"momentum\"", "Name=\"E\"", "Name=\"p\"", "Name=\"Mach\"",
+                           "Name=\"s\"", "Name=\"H\"", "Density Divided Difference"})
+    EXPECT_NE(vtu.find(name), std::string::npos) << name;
+  EXPECT_NE(vtu.find("NumberOfCells=\"" + std::to_string(count(r.out, "Number of cells (\\d+)\n")) + "\""),
+            std::string::npos);
+}
+#endif
+
 }  // namespace
 }  // namespace harley
