@@ -23,6 +23,7 @@ add_library(harley_ui STATIC
   model/Document.cpp
   model/Commands.cpp
   model/EngineJob.cpp
+  model/Fields.cpp
   panels/InputPanel.cpp
   panels/TriangulatePanel.cpp
   panels/QualityPanel.cpp
@@ -30,6 +31,8 @@ add_library(harley_ui STATIC
   panels/PassPlot.cpp
   panels/RefinementPanel.cpp
   panels/SmoothingPanel.cpp
+  panels/DisplayPanel.cpp
+  panels/AdaptPanel.cpp
   MainWindow.cpp
 )
 target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,16 +3,21 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QRegularExpression>
+#include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTextStream>
+#include <QUrl>
 #include <cstdio>
+#include <fstream>
+#include <stdexcept>
 
 #include "domain/CurveValidation.h"
 #include "domain/DomainFromGrid.h"
@@ -20,9 +25,12 @@
 #include "io/GridFile.h"
 #include "io/Lexer.h"
 #include "io/PointFile.h"
+#include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "model/Commands.h"
-#include "model/EngineJob.h"
+#include "model/Fields.h"
+#include "panels/AdaptPanel.h"
+#include "panels/DisplayPanel.h"
 #include "panels/InputPanel.h"
 #include "panels/QualityPanel.h"
 #include "panels/RefinementPanel.h"
@@ -31,6 +39,8 @@
 #include "refine/Refinement.h"
 #include "refine/Smoothing.h"
 #include "render/MeshView.h"
+#include "solution/Adaptation.h"
+#include "solution/InputSolution.h"
 #include "util/Errors.h"
 #include "vtk/VtuWriter.h"
 
@@ -60,6 +70,31 @@ bool looksLikeGrid(const std::string& path) {
   }
 }
 
+// A binary solution file starts with the 4-byte record marker of its first record (n_points), whose value
+// is 4, in either byte order.
+bool startsWithRecordMarker(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[4] = {};
+  if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
+  return (b[0] == 4 && b[1] == 0 && b[2] == 0 && b[3] == 0) ||
+         (b[0] == 0 && b[1] == 0 && b[2] == 0 && b[3] == 4);
+}
+
+// The values of new vertices (ids from values.size() on) interpolated in the mesh the values belong to: for
+// operations that only add vertices (Case 3 refinement).
+void interpolateNewVertices(const Mesh& before, std::vector<Conserved>& values, const Mesh& after) {
+  const InputSolution input(before, values);
+  TriangleId hint = kNoId;
+  for (VertexId v = static_cast<VertexId>(values.size()); v < after.vertexCount(); ++v)
+    values.push_back(input.at(after.point(v), hint));
+}
+
+std::shared_ptr<const SolutionState> withValues(const SolutionState& old, std::vector<Conserved> values) {
+  auto state = std::make_shared<SolutionState>(old);
+  state->values = std::move(values);
+  return state;
+}
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -74,8 +109,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->showMessage(tr("Open a point file (File > Open points) to begin."));
 
   connect(&document_, &Document::changed, this, &MainWindow::onDocumentChanged);
+  // The camera is refitted for a new file only: undo, redo and every operation keep the user's view.
+  connect(&document_, &Document::replaced, view_, &MeshView::fitToView);
   connect(view_, &MeshView::picked, pickLabel_, &QLabel::setText);
-  connect(qualityPanel_, &QualityPanel::colouringChanged, view_, &MeshView::setColouring);
+  connect(displayPanel_, &DisplayPanel::colourByChanged, view_, &MeshView::setColourBy);
+  connect(displayPanel_, &DisplayPanel::contoursChanged, view_, &MeshView::setContours);
+  connect(adaptPanel_, &AdaptPanel::measureChanged, displayPanel_, &DisplayPanel::setMeasure);
+  displayPanel_->setMeasure(adaptPanel_->measure());
+  view_->setContours(displayPanel_->contoursOn(), displayPanel_->contourLevels());
   connect(triangulatePanel_, &TriangulatePanel::runRequested, this, [this] { startTriangulation(); });
   connect(triangulatePanel_, &TriangulatePanel::cancelRequested, job_, &EngineJob::cancel);
   connect(inputPanel_, &InputPanel::openPointsRequested, this, &MainWindow::openPointsDialog);
@@ -83,19 +124,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(refinementPanel_, &RefinementPanel::runRequested, this, [this] { startRefinement(); });
   connect(refinementPanel_, &RefinementPanel::cancelRequested, job_, &EngineJob::cancel);
   connect(smoothingPanel_, &SmoothingPanel::runRequested, this, [this] { startSmoothing(); });
+  connect(adaptPanel_, &AdaptPanel::runRequested, this, [this] { startAdaptation(); });
+  connect(adaptPanel_, &AdaptPanel::againRequested, this, [this] { startAdaptAgain(); });
+  connect(adaptPanel_, &AdaptPanel::cancelRequested, job_, &EngineJob::cancel);
   connect(job_, &EngineJob::progress, triangulatePanel_, &TriangulatePanel::setProgress);
-  connect(job_, &EngineJob::finished, this, &MainWindow::onJobFinished);
-  connect(job_, &EngineJob::failed, this, [this](const QString& title, const QString& message) {
-    setBusy(false);
-    // A curve named in the message is shown in the view.
-    const QRegularExpressionMatch curve = QRegularExpression("curve (\\d+)").match(message);
-    view_->highlightCurve(curve.hasMatch() ? curve.captured(1).toInt() - 1 : -1);
-    reportError(title, message);
-  });
-  connect(job_, &EngineJob::cancelled, this, [this](const QString& title) {
-    setBusy(false);
-    statusBar()->showMessage(tr("%1 cancelled; the mesh is as it was.").arg(title));
-  });
+  connect(job_, &EngineJob::progress, adaptPanel_, &AdaptPanel::setProgress);
+  setAcceptDrops(true);
   resize(1200, 800);
   onDocumentChanged();
 }
@@ -116,23 +150,36 @@ void MainWindow::buildDocks() {
   dock(tr("Input: curves and points"), inputPanel_, "inputDock");
   dock(tr("Triangulate"), triangulatePanel_, "triangulateDock");
   dock(tr("Quality"), qualityPanel_, "qualityDock");
+  displayPanel_ = new DisplayPanel;
+  dock(tr("Display"), displayPanel_, "displayDock");
   refinementPanel_ = new RefinementPanel;
   smoothingPanel_ = new SmoothingPanel;
+  adaptPanel_ = new AdaptPanel;
   QDockWidget* refine = dock(tr("Refinement"), refinementPanel_, "refinementDock");
   QDockWidget* smooth = dock(tr("Smoothing"), smoothingPanel_, "smoothingDock");
+  QDockWidget* adapt = dock(tr("Adapt to the solution"), adaptPanel_, "adaptDock");
   addDockWidget(Qt::RightDockWidgetArea, refine);
   addDockWidget(Qt::RightDockWidgetArea, smooth);
+  addDockWidget(Qt::RightDockWidgetArea, adapt);
+  tabifyDockWidget(refine, adapt);
 }
 
 void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("Open &points…"), QKeySequence::Open, this, &MainWindow::openPointsDialog);
   file->addAction(tr("Open &grid…"), this, &MainWindow::openGridDialog);
+  openSolutionAction_ = file->addAction(tr("Open &solution…"), this, &MainWindow::openSolutionDialog);
+  openSolutionAction_->setToolTip(
+      tr("A flow solution for the grid that is open (as many points, in its order)"));
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
   exportGridAction_ = file->addAction(tr("Export HARLEY &grid…"), QKeySequence::Save, this, [this] {
     exportDialog(tr("Export HARLEY grid"), tr("HARLEY grids (*.grid *.dat);;All files (*)"),
                  &MainWindow::exportGrid);
+  });
+  exportSolutionAction_ = file->addAction(tr("Export s&olution…"), this, [this] {
+    exportDialog(tr("Export solution"), tr("Solution files (*.soln *.q *.new);;All files (*)"),
+                 &MainWindow::exportSolution);
   });
   exportVtuAction_ = file->addAction(tr("Export &VTU…"), this, [this] {
     exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), &MainWindow::exportVtu);
@@ -159,6 +206,8 @@ void MainWindow::buildActions() {
   mesh->addAction(tr("Triangulate Mi&nMax"), this, [this] { startTriangulation(SwapCriterion::MinMax); });
   mesh->addAction(tr("&Refine"), this, [this] { startRefinement(); });
   mesh->addAction(tr("&Smooth"), this, [this] { startSmoothing(); });
+  mesh->addAction(tr("&Adapt to the solution"), this, [this] { startAdaptation(); });
+  mesh->addAction(tr("Adapt a&gain"), this, [this] { startAdaptAgain(); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About"), this, [this] {
@@ -185,7 +234,13 @@ void MainWindow::onDocumentChanged() {
       for (VertexId v : c) curves.back().push_back(document_.mesh().mesh->point(v));
     }
   refinementPanel_->setCurves(curves);
-  smoothingPanel_->setRunEnabled(hasMesh);
+  smoothingPanel_->setRunEnabled(hasMesh && !job_->isRunning());
+  const MeshSnapshot& m = document_.mesh();
+  const bool hasSolution = hasMesh && m.solution;
+  openSolutionAction_->setEnabled(hasMesh && m.gridPointCount > 0);
+  exportSolutionAction_->setEnabled(hasSolution && !m.curves.empty());
+  displayPanel_->setSolutionAvailable(hasSolution);
+  adaptPanel_->setAvailable(hasSolution && !m.curves.empty(), hasSolution && m.solution->cycle > 0);
   QString title = tr("HARLEY Studio");
   if (!document_.inputPath().isEmpty()) title = QFileInfo(document_.inputPath()).fileName() + " - " + title;
   setWindowTitle(title + (document_.isModified() ? " *" : ""));
@@ -200,6 +255,7 @@ QString MainWindow::openFile(const QString& path) {
       MeshSnapshot snapshot;
       for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
       snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+      snapshot.gridPointCount = grid.points.size();
       document_.replaceWithMesh(std::move(snapshot), path);
     } else {
       PointInput input = readPointFile(name);
@@ -215,11 +271,93 @@ QString MainWindow::openFile(const QString& path) {
   return {};
 }
 
+QString MainWindow::openSolution(const QString& path) {
+  const std::string name = path.toStdString();
+  const MeshSnapshot& current = document_.mesh();
+  if (!current.mesh || current.gridPointCount == 0)
+    return tr("%1: a solution is opened on the grid it belongs to: open the grid first (File > Open grid)")
+        .arg(path);
+  auto state = std::make_shared<SolutionState>();
+  try {
+    Solution solution = readSolutionFile(name);
+    checkSolution(solution, current.gridPointCount, state->gamma, name);
+    state->values = valuesPerMeshVertex(solution.values, current.mesh->vertexCount());
+    solution.values.clear();
+    state->header = std::move(solution);
+  } catch (const InputError& e) {
+    return QString::fromStdString(e.what());
+  }
+  state->path = path;
+  MeshSnapshot snapshot = current;
+  snapshot.solution = std::move(state);
+  snapshot.note = tr("solution %1").arg(QFileInfo(path).fileName());
+  // Opening is an undo step (the solution follows undo), but it is no change to save.
+  const bool wasClean = !document_.isModified();
+  document_.undoStack()->push(new MeshChangeCommand(&document_, std::move(snapshot), tr("Open solution")));
+  if (wasClean) document_.markSaved();
+  onDocumentChanged();
+  addRecentFile(path);
+  statusBar()->showMessage(tr("Opened the solution %1 (freestream Mach number %2)")
+                               .arg(path)
+                               .arg(document_.mesh().solution->header.fsmach));
+  return {};
+}
+
+FileKind MainWindow::fileKind(const QString& path) {
+  const std::string name = path.toStdString();
+  if (looksLikeGrid(name)) return FileKind::Grid;
+  if (startsWithRecordMarker(name)) return FileKind::Solution;
+  // Text: an ASCII solution is exactly n_points, four reals and 4 n_points reals, which a point file
+  // practically never is; let the solution reader decide.
+  try {
+    (void)readSolutionFile(name);
+    return FileKind::Solution;
+  } catch (const InputError&) {
+    return FileKind::Points;
+  }
+}
+
+QString MainWindow::openFiles(const QStringList& paths) {
+  QStringList meshes, solutions;
+  for (const QString& p : paths) (fileKind(p) == FileKind::Solution ? solutions : meshes) << p;
+  QStringList errors;
+  for (const QString& p : meshes)
+    if (const QString e = openFile(p); !e.isEmpty()) errors << e;
+  for (const QString& p : solutions)
+    if (const QString e = openSolution(p); !e.isEmpty()) errors << e;
+  return errors.join('\n');
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (!event->mimeData()->hasUrls()) return;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (!url.isLocalFile()) return;
+  event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  if (paths.isEmpty()) return;
+  event->acceptProposedAction();
+  if (const QString error = openFiles(paths); !error.isEmpty())
+    reportError(tr("Cannot open the file"), error);
+}
+
 void MainWindow::openPointsDialog() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), {},
                                                     tr("Point files (*.input *.dat *.txt);;All files (*)"));
   if (path.isEmpty()) return;
   if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
+}
+
+void MainWindow::openSolutionDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open solution"), {}, tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
+  if (path.isEmpty()) return;
+  if (const QString error = openSolution(path); !error.isEmpty())
+    reportError(tr("Cannot open the solution"), error);
 }
 
 void MainWindow::openGridDialog() {
@@ -239,7 +377,38 @@ bool MainWindow::refuse(const QString& title, const QString& why) {
 void MainWindow::setBusy(bool busy) {
   triangulatePanel_->setRunning(busy);
   refinementPanel_->setRunning(busy);
+  adaptPanel_->setRunning(busy);
   smoothingPanel_->setRunEnabled(!busy && document_.hasMesh());
+}
+
+template <class Outcome>
+bool MainWindow::runJob(const QString& title, std::function<Outcome(ProgressObserver&)> work,
+                        std::function<void(Outcome&)> done,
+                        std::function<void(const JobFailure&)> onFailure) {
+  if (job_->isRunning()) return false;
+  setBusy(true);
+  return job_->start<Outcome>(
+      title, std::move(work),
+      [this, done = std::move(done)](Outcome& outcome) {
+        setBusy(false);
+        done(outcome);
+      },
+      [this, title, onFailure = std::move(onFailure)](const JobFailure& failure) {
+        setBusy(false);
+        if (onFailure) onFailure(failure);
+        reportError(title, failure.message);
+      },
+      [this, title] {
+        setBusy(false);
+        statusBar()->showMessage(tr("%1 cancelled; the mesh is as it was.").arg(title));
+      });
+}
+
+void MainWindow::commitMesh(const MeshSnapshot& snapshot, const QString& title) {
+  document_.undoStack()->push(new MeshChangeCommand(&document_, snapshot, title));
+  QString message = tr("%1: %2 cells").arg(title).arg(snapshot.mesh->cellCount());
+  if (!snapshot.note.isEmpty()) message += "; " + snapshot.note;
+  statusBar()->showMessage(message);
 }
 
 bool MainWindow::startTriangulation(SwapCriterion criterion) {
@@ -249,9 +418,8 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
   view_->highlightCurve(-1);
   const PointInput input = document_.input();  // the worker's own copy
   const InsertionOrder order = triangulatePanel_->order();
-  setBusy(true);
   const QString title = tr("Triangulate (%1)").arg(criterionName(criterion));
-  return job_->start(title, [input, order, criterion](ProgressObserver& observer) {
+  const auto work = [input, order, criterion](ProgressObserver& observer) {
     MeshSnapshot snapshot;
     snapshot.criterion = criterion;
     if (input.curves.empty()) {
@@ -264,7 +432,7 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
       snapshot.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
       if (result.duplicateCount > 0)
         snapshot.note = QObject::tr("%1 duplicate points merged").arg(result.duplicateCount);
-      return snapshot;
+      return MeshOutcome{snapshot};
     }
     // Cases 2 and 3: the curves are checked first, so a bad one is named before anything is built.
     const std::vector<CurveSummary> curves = validateCurves(input);
@@ -289,8 +457,20 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
       notes << QObject::tr("%1 duplicate points merged").arg(domain.interiorDuplicates);
     snapshot.note = notes.join(", ");
     snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
-    return snapshot;
-  });
+    return MeshOutcome{snapshot};
+  };
+  return runJob<MeshOutcome>(
+      title, work, [this, title](MeshOutcome& outcome) { commitMesh(outcome.snapshot, title); },
+      [this](const JobFailure& failure) {
+        // A bad curve is drawn red, its point marked: the error says which as data.
+        try {
+          std::rethrow_exception(failure.error);
+        } catch (const CurveError& e) {
+          view_->highlightCurve(int(e.curve()), int(e.point()));
+        } catch (...) {
+          view_->highlightCurve(-1);
+        }
+      });
 }
 
 bool MainWindow::startRefinement() {
@@ -304,10 +484,9 @@ bool MainWindow::startRefinement() {
     return refuse(tr("Cannot refine"), tr("Give a target or a maximum number of cells."));
   const MeshSnapshot current = document_.mesh();
   refinementPanel_->clearPasses();
-  setBusy(true);
   RefinementPanel* panel = refinementPanel_;
   const QString title = tr("Refine");
-  return job_->start(title, [current, options, panel](ProgressObserver& observer) {
+  const auto work = [current, options, panel](ProgressObserver& observer) {
     Domain domain;
     domain.mesh = *current.mesh;  // refinement works on its own copy; the document keeps the original
     for (const auto& c : current.curves) domain.curves.push_back({c});
@@ -319,6 +498,7 @@ bool MainWindow::startRefinement() {
     };
     MeshSnapshot snapshot = current;
     snapshot.criterion = o.criterion;
+    snapshot.gridPointCount = 0;
     try {
       const RefinementReport report = refineDomain(domain, o);
       snapshot.note = QString::fromStdString(report.stopReason);
@@ -326,10 +506,20 @@ bool MainWindow::startRefinement() {
       // Cancel keeps the mesh so far: every insertion is whole, so it is valid.
       snapshot.note = QObject::tr("cancelled; the mesh so far is kept");
     }
+    if (current.solution) {
+      // Refinement only adds vertices: the new ones take the solution interpolated in the mesh before.
+      std::vector<Conserved> values = current.solution->values;
+      interpolateNewVertices(*current.mesh, values, domain.mesh);
+      snapshot.solution = withValues(*current.solution, std::move(values));
+    }
     snapshot.curves.clear();
     for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
     snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
-    return snapshot;
+    return MeshOutcome{snapshot};
+  };
+  return runJob<MeshOutcome>(title, work, [this, title](MeshOutcome& outcome) {
+    commitMesh(outcome.snapshot, title);
+    refinementPanel_->setMessage(outcome.snapshot.note);
   });
 }
 
@@ -340,27 +530,118 @@ bool MainWindow::startSmoothing() {
   SmoothingOptions options;
   options.coefficient = smoothingPanel_->coefficient();
   options.iterations = smoothingPanel_->iterations();
-  setBusy(true);
-  return job_->start(tr("Smooth"), [current, options](ProgressObserver& observer) {
+  const QString title = tr("Smooth");
+  const auto work = [current, options](ProgressObserver& observer) {
     Mesh mesh = *current.mesh;
     SmoothingOptions o = options;
     o.observer = &observer;
-    const SmoothingReport report = smoothMesh(mesh, o);
     MeshSnapshot snapshot = current;
-    snapshot.note =
-        QObject::tr("%1 moves, %2 refused as they would fold a cell").arg(report.moved).arg(report.refused);
+    snapshot.gridPointCount = 0;
+    if (current.solution) {
+      // The moved vertices take the solution interpolated again in the mesh before smoothing.
+      std::vector<Conserved> values = current.solution->values;
+      const InputSolution input(*current.mesh, values);
+      smoothAdapted(mesh, values, input, o);
+      snapshot.solution = withValues(*current.solution, std::move(values));
+      snapshot.note = QObject::tr("smoothed; the solution interpolated again at the moved vertices");
+    } else {
+      const SmoothingReport report = smoothMesh(mesh, o);
+      snapshot.note =
+          QObject::tr("%1 moves, %2 refused as they would fold a cell").arg(report.moved).arg(report.refused);
+    }
     snapshot.mesh = std::make_shared<const Mesh>(std::move(mesh));
-    return snapshot;
+    return MeshOutcome{snapshot};
+  };
+  return runJob<MeshOutcome>(title, work,
+                             [this, title](MeshOutcome& outcome) { commitMesh(outcome.snapshot, title); });
+}
+
+bool MainWindow::startAdaptation() {
+  if (job_->isRunning()) return false;
+  const MeshSnapshot current = document_.mesh();
+  if (!current.mesh || !current.solution || current.curves.empty())
+    return refuse(tr("Cannot adapt"),
+                  tr("Adaptation needs a grid and its solution: open a grid (File > Open grid), then its "
+                     "solution (File > Open solution)."));
+  AdaptationOptions options = adaptPanel_->options();
+  options.measure.gamma = current.solution->gamma;
+  if (options.maxError <= 0.0 && options.maxCells == 0)
+    return refuse(tr("Cannot adapt"), tr("Give a maximum error or a maximum number of cells."));
+  try {
+    options.measure.validate();
+  } catch (const std::invalid_argument& e) {
+    return refuse(tr("Cannot adapt"), QString::fromUtf8(e.what()));
+  }
+  const std::optional<SmoothingOptions> smoothing = adaptPanel_->smoothing();
+  adaptPanel_->clearPasses();
+  AdaptPanel* panel = adaptPanel_;
+  const int cycle = current.solution->cycle + 1;
+  const QString title = tr("Adapt (cycle %1)").arg(cycle);
+  const auto work = [current, options, smoothing, panel, cycle](ProgressObserver& observer) {
+    Domain domain;
+    domain.mesh = *current.mesh;  // the worker's own copy; the document keeps the original
+    for (const auto& c : current.curves) domain.curves.push_back({c});
+    std::vector<Conserved> values = current.solution->values;
+    // The solution as handed in: piecewise linear on the mesh before this cycle.
+    const InputSolution input(domain.mesh, values);
+    AdaptationOptions o = options;
+    o.observer = &observer;
+    o.onPass = [panel](const RefinementPass& pass) {
+      QMetaObject::invokeMethod(
+          panel, [panel, pass] { panel->addPass(pass); }, Qt::QueuedConnection);
+    };
+    // A cancellation propagates: the document keeps the mesh it had.
+    AdaptOutcome outcome;
+    outcome.cellsBefore = current.mesh->cellCount();
+    outcome.maxCells = options.maxCells;
+    outcome.report = adaptDomain(domain, values, input, o);
+    QString note = QString::fromStdString(outcome.report.stopReason);
+    if (smoothing) {
+      SmoothingOptions s = *smoothing;
+      s.observer = &observer;
+      smoothAdapted(domain.mesh, values, input, s);
+      note += QObject::tr("; smoothed (%1 x %2)").arg(s.iterations).arg(s.coefficient);
+    }
+    MeshSnapshot& snapshot = outcome.snapshot;
+    snapshot = current;
+    snapshot.criterion = options.criterion;
+    snapshot.gridPointCount = 0;
+    snapshot.note = note;
+    auto state = std::make_shared<SolutionState>(*current.solution);
+    state->values = std::move(values);
+    state->cycle = cycle;
+    state->cycleCellsBefore = outcome.cellsBefore;
+    state->cycleMaxCells = options.maxCells;
+    snapshot.solution = std::move(state);
+    snapshot.curves.clear();
+    for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
+    snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+    return outcome;
+  };
+  return runJob<AdaptOutcome>(title, work, [this, title](AdaptOutcome& outcome) {
+    commitMesh(outcome.snapshot, title);
+    adaptPanel_->setMessage(tr("Cycle %1: %2 -> %3 cells; %4 (worst measure %5)")
+                                .arg(outcome.snapshot.solution->cycle)
+                                .arg(outcome.cellsBefore)
+                                .arg(outcome.snapshot.mesh->cellCount())
+                                .arg(outcome.snapshot.note)
+                                .arg(outcome.report.worst, 0, 'g', 8));
   });
 }
 
-void MainWindow::onJobFinished(const QString& title, const MeshSnapshot& result) {
-  setBusy(false);
-  document_.undoStack()->push(new MeshChangeCommand(&document_, result, title));
-  QString message = tr("%1: %2 cells").arg(title).arg(result.mesh->cellCount());
-  if (!result.note.isEmpty()) message += "; " + result.note;
-  if (title == tr("Refine")) refinementPanel_->setMessage(result.note);
-  statusBar()->showMessage(message);
+bool MainWindow::startAdaptAgain() {
+  if (job_->isRunning()) return false;
+  const MeshSnapshot& current = document_.mesh();
+  if (!current.mesh || !current.solution || current.solution->cycle == 0)
+    return refuse(tr("Cannot adapt again"),
+                  tr("Adapt once first: \"Adapt again\" runs the next cycle on the result."));
+  const SolutionState& s = *current.solution;
+  if (s.cycleMaxCells > 0 && s.cycleCellsBefore > 0) {
+    // The same growth as the last cycle's (the manual's 5000 -> 10000 -> 15000 grows by its own choice).
+    const double factor = double(s.cycleMaxCells) / double(s.cycleCellsBefore);
+    adaptPanel_->setMaxCells(std::size_t(std::llround(double(current.mesh->cellCount()) * factor)));
+  }
+  return startAdaptation();
 }
 
 QString MainWindow::exportGrid(const QString& path) {
@@ -379,10 +660,41 @@ QString MainWindow::exportGrid(const QString& path) {
   return {};
 }
 
+QString MainWindow::exportSolution(const QString& path) {
+  const MeshSnapshot& m = document_.mesh();
+  if (!m.mesh || !m.solution) return tr("There is no solution to export.");
+  if (m.curves.empty()) return tr("A solution is exported with a domain's grid; this mesh has no curves.");
+  try {
+    // The grid order exportGrid writes: gridFromDomain says which mesh vertex each grid point is.
+    std::vector<VertexId> meshVertexOfGridPoint;
+    (void)gridFromDomain(*m.mesh, m.curves, &meshVertexOfGridPoint);
+    const Solution solution = solutionForGrid(m.solution->header, m.solution->values, meshVertexOfGridPoint);
+    writeSolutionFile(path.toStdString(), solution, m.solution->header.encoding);
+  } catch (const OutputError& e) {
+    return QString::fromStdString(e.what());
+  } catch (const GeometryError& e) {
+    return QString::fromStdString(e.what());
+  }
+  document_.markSaved();
+  onDocumentChanged();
+  return {};
+}
+
 QString MainWindow::exportVtu(const QString& path) {
   if (!document_.hasMesh()) return tr("There is no mesh to export.");
+  const MeshSnapshot& m = document_.mesh();
   try {
-    vtkio::writeVtu(path.toStdString(), *document_.mesh().mesh);
+    if (m.solution) {
+      // The flow variables as point data, and the Adapt panel's measure as cell data.
+      SolutionMeasureChoice measure = adaptPanel_->measure();
+      measure.gamma = m.solution->gamma;
+      const std::vector<double> cellMeasure = solutionCellMeasures(*m.mesh, m.solution->values, measure);
+      const vtkio::VtuSolution solution{m.solution->values, m.solution->gamma, cellMeasure,
+                                        solutionMeasureTitle(measure.ival)};
+      vtkio::writeVtu(path.toStdString(), *m.mesh, solution);
+    } else {
+      vtkio::writeVtu(path.toStdString(), *m.mesh);
+    }
   } catch (const OutputError& e) {
     return QString::fromStdString(e.what());
   }

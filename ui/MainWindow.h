@@ -1,13 +1,18 @@
 #pragma once
 /// \file MainWindow.h
-/// The studio's main window: the mesh view in the centre, the Input, Triangulate and Quality panels docked
-/// round it, menus, a status bar and recent files. Each operation is a small slot bound to its action; the
-/// engine work runs in an EngineJob and enters the document as one undoable command.
+/// The studio's main window: the mesh view in the centre, the Input, Triangulate, Quality, Display,
+/// Refinement, Smoothing and Adapt panels docked round it, menus, a status bar and recent files. Each
+/// operation is a small slot bound to its action; the engine work runs in an EngineJob, returns that
+/// operation's own outcome type, and its own handler enters the result into the document as one undoable
+/// command.
 
 #include <QMainWindow>
 #include <QStringList>
+#include <functional>
+#include <optional>
 
 #include "model/Document.h"
+#include "model/EngineJob.h"
 #include "triangulate/Triangulation.h"
 
 class QAction;
@@ -16,13 +21,17 @@ class QMenu;
 
 namespace harley::ui {
 
-class EngineJob;
+class AdaptPanel;
+class DisplayPanel;
 class InputPanel;
 class MeshView;
 class QualityPanel;
 class RefinementPanel;
 class SmoothingPanel;
 class TriangulatePanel;
+
+/// What a file holds, told by its content (see MainWindow::fileKind).
+enum class FileKind { Points, Grid, Solution };
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -35,8 +44,11 @@ class MainWindow : public QMainWindow {
   EngineJob* job() { return job_; }
   TriangulatePanel* triangulatePanel() { return triangulatePanel_; }
   QualityPanel* qualityPanel() { return qualityPanel_; }
+  DisplayPanel* displayPanel() { return displayPanel_; }
   RefinementPanel* refinementPanel() { return refinementPanel_; }
   SmoothingPanel* smoothingPanel() { return smoothingPanel_; }
+  AdaptPanel* adaptPanel() { return adaptPanel_; }
+  QAction* openSolutionAction() { return openSolutionAction_; }
 
   /// When set, errors go to standard error instead of dialogs and quitting never asks (batch mode).
   void setBatchMode(bool batch) { batch_ = batch; }
@@ -45,6 +57,17 @@ class MainWindow : public QMainWindow {
   /// Returns the error message (as the CLI prints it), or an empty string on success; on failure the
   /// document is unchanged.
   QString openFile(const QString& path);
+  /// Opens a solution file for the grid that is open (as read: mesh vertex i is grid point i). One undo
+  /// step. Returns the error message (file and record, or the point whose values are impossible), or an
+  /// empty string; on failure the document is unchanged.
+  QString openSolution(const QString& path);
+  /// Opens files dropped on the window: grids and point files first, then solutions; each is told apart by
+  /// its content (fileKind). Returns the error messages, one per line (empty when all opened).
+  QString openFiles(const QStringList& paths);
+  /// Tells a grid (four counts on its first record), a binary solution (a 4-byte record marker first) and
+  /// an ASCII solution (the solution reader takes it) from a point file (anything else).
+  static FileKind fileKind(const QString& path);
+
   /// Starts triangulating the document's input with the panel's choices, or the given criterion.
   bool startTriangulation();
   bool startTriangulation(SwapCriterion criterion);
@@ -52,28 +75,43 @@ class MainWindow : public QMainWindow {
   bool startRefinement();
   /// Starts smoothing the current mesh with the Smoothing panel's settings.
   bool startSmoothing();
+  /// Starts one adaptation cycle on the current mesh and solution with the Adapt panel's settings.
+  bool startAdaptation();
+  /// The next cycle on an adaptation's result, its cell limit grown by the last cycle's factor.
+  bool startAdaptAgain();
   /// Exports; each returns the error message or an empty string.
   QString exportGrid(const QString& path);
+  /// The solution in the order of the grid exportGrid writes, in the encoding it was read in.
+  QString exportSolution(const QString& path);
   QString exportVtu(const QString& path);
   QString exportPng(const QString& path);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void buildActions();
   void buildDocks();
   void openPointsDialog();
   void openGridDialog();
+  void openSolutionDialog();
   void exportDialog(const QString& title, const QString& filter,
                     QString (MainWindow::*exporter)(const QString&));
   void addRecentFile(const QString& path);
   void refreshRecentMenu();
   void reportError(const QString& title, const QString& message);
   void onDocumentChanged();
-  void onJobFinished(const QString& title, const MeshSnapshot& result);
+  /// Enters a new mesh into the document as one undo step and says so in the status bar.
+  void commitMesh(const MeshSnapshot& snapshot, const QString& title);
   void setBusy(bool busy);
   bool refuse(const QString& title, const QString& why);
+  /// Runs `work` as the job `title`: busy while it runs, `done` with its outcome, errors reported (after
+  /// `onFailure`, for what the operation itself shows), a cancellation said in the status bar.
+  template <class Outcome>
+  bool runJob(const QString& title, std::function<Outcome(ProgressObserver&)> work,
+              std::function<void(Outcome&)> done, std::function<void(const JobFailure&)> onFailure = {});
 
   Document document_;
   MeshView* view_ = nullptr;
@@ -81,11 +119,15 @@ class MainWindow : public QMainWindow {
   InputPanel* inputPanel_ = nullptr;
   TriangulatePanel* triangulatePanel_ = nullptr;
   QualityPanel* qualityPanel_ = nullptr;
+  DisplayPanel* displayPanel_ = nullptr;
   RefinementPanel* refinementPanel_ = nullptr;
   SmoothingPanel* smoothingPanel_ = nullptr;
+  AdaptPanel* adaptPanel_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QLabel* pickLabel_ = nullptr;
+  QAction* openSolutionAction_ = nullptr;
   QAction* exportGridAction_ = nullptr;
+  QAction* exportSolutionAction_ = nullptr;
   QAction* exportVtuAction_ = nullptr;
   bool batch_ = false;
 };

@@ -1,13 +1,20 @@
 #pragma once
 // The studio's batch mode for scripts and documentation:
-//   harley-studio --open FILE [--triangulate maxmin|minmax] [--refine [--max-cells N] [--min-angle DEG]]
-//                 [--colour MEASURE] [--screenshot OUT.png]
-//                 [--window-screenshot OUT.png] [--quit]
-// It drives the real window on whatever X display it is given (Xvfb included).
+//   harley-studio [--open FILE] [--open-grid GRID] [--open-solution SOLN]
+//                 [--triangulate maxmin|minmax] [--refine [--min-angle DEG]]
+//                 [--colour-by FIELD] [--contours N]
+//                 [--adapt IVAL [--power P] [--max-error E]] [--max-cells N]
+//                 [--export-grid FILE] [--export-solution FILE] [--export-vtu FILE]
+//                 [--screenshot OUT.png] [--window-screenshot OUT.png] [--quit]
+//   harley-studio FILE [SOLN]      (opens FILE, and SOLN on it)
+// The actions run in the order listed above, whatever the order of the options. FIELD is density,
+// pressure, mach, velocity, entropy, enthalpy, measure (the Adapt panel's, IVAL with --adapt), min-angle,
+// max-angle, aspect-ratio or area; --colour is a synonym of --colour-by. It drives the real window on
+// whatever X display it is given (Xvfb included).
 #include <QString>
 #include <optional>
 
-#include "quality/CellQuality.h"
+#include "model/Fields.h"
 #include "triangulate/SwapCriterion.h"
 
 namespace harley::ui {
@@ -15,18 +22,26 @@ namespace harley::ui {
 class MainWindow;
 
 struct BatchRequest {
-  QString open;
+  QString open;          ///< a point file or a grid (told by content)
+  QString openGrid;      ///< a grid
+  QString openSolution;  ///< a solution for the grid opened
   std::optional<SwapCriterion> triangulate;
-  std::optional<CellMeasure> colour;
   bool refine = false;                  ///< refine with the Refinement panel's settings
-  std::optional<std::size_t> maxCells;  ///< ... with this many cells at most
-  std::optional<double> minAngle;       ///< ... by minimum angle instead of aspect ratio
-  QString screenshot;                   ///< the mesh view only
-  QString windowScreenshot;             ///< the whole window, panels included (for documentation)
+  std::optional<std::size_t> maxCells;  ///< the cell limit of --refine and --adapt
+  std::optional<double> minAngle;       ///< --refine by minimum angle instead of aspect ratio
+  std::optional<ColourBy> colour;       ///< for Measure, the measure is the Adapt panel's when it runs
+  std::optional<int> contours;          ///< contour levels; 0 = off
+  std::optional<int> adapt;             ///< one adaptation cycle by this measure (1..10)
+  std::optional<double> power;
+  std::optional<double> maxError;
+  QString exportGrid, exportSolution, exportVtu;
+  QString screenshot;        ///< the mesh view only
+  QString windowScreenshot;  ///< the whole window, panels included (for documentation)
   bool quit = false;
   bool any() const {
-    return !open.isEmpty() || triangulate || refine || colour || !screenshot.isEmpty() ||
-           !windowScreenshot.isEmpty() || quit;
+    return !open.isEmpty() || !openGrid.isEmpty() || !openSolution.isEmpty() || triangulate || refine ||
+           colour || contours || adapt || !exportGrid.isEmpty() || !exportSolution.isEmpty() ||
+           !exportVtu.isEmpty() || !screenshot.isEmpty() || !windowScreenshot.isEmpty() || quit;
   }
 };
 

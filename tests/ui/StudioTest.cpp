@@ -385,8 +385,13 @@ class StudioTest : public QObject {
     window_->job()->waitForOutcome();
     QVERIFY(failed);
     QVERIFY2(message.contains("cross.input:") && message.contains("curve"), qPrintable(message));
-    QVERIFY(window_->view()->highlightedCurve() >= 0);
+    // The error carries the curve as data: the one its message names first is drawn red.
+    QVERIFY2(message.contains("curve 1 crosses curve 2"), qPrintable(message));
+    QCOMPARE(window_->view()->highlightedCurve(), 0);
     QVERIFY(!window_->document()->hasMesh());
+    // Triangulating again clears it.
+    QCOMPARE(window_->openFile(QString::fromStdString(test::sourcePath("examples/case1.input"))), QString());
+    QCOMPARE(window_->view()->highlightedCurve(), -1);
   }
 
   void batchModeSavesAScreenshot() {

@@ -10,6 +10,7 @@ void Document::replaceInput(PointInput input, const QString& path) {
   inputPath_ = path;
   mesh_ = {};
   emit changed();
+  emit replaced();
 }
 
 void Document::replaceWithMesh(MeshSnapshot mesh, const QString& path) {
@@ -18,6 +19,7 @@ void Document::replaceWithMesh(MeshSnapshot mesh, const QString& path) {
   inputPath_ = path;
   mesh_ = std::move(mesh);
   emit changed();
+  emit replaced();
 }
 
 void Document::setMesh(MeshSnapshot mesh) {

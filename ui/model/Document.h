@@ -11,9 +11,29 @@
 
 #include "io/PointFile.h"
 #include "mesh/Mesh.h"
+#include "solution/Solution.h"
 #include "triangulate/SwapCriterion.h"
 
 namespace harley::ui {
+
+/// A flow solution on a snapshot's mesh: immutable once made and shared like the mesh, so it follows undo
+/// with it.
+struct SolutionState {
+  /// The solution file's header: fsmach, alpha, re, time, and the encoding it was read in (which exports
+  /// keep). Its values are left empty: they live below, per mesh vertex.
+  Solution header;
+  /// U per MESH VERTEX ID, one per mesh vertex. Vertices of no cell (the box corners round the curves)
+  /// carry a copy of a real vertex's value; nothing shows or exports them as data of the domain.
+  std::vector<Conserved> values;
+  double gamma = kDefaultGamma;
+  /// The file the solution was read from.
+  QString path;
+  /// Adaptation cycles made on it since it was read.
+  int cycle = 0;
+  /// For an adaptation's result (cycle > 0): the cells the cycle started from and its cell limit (0 = none),
+  /// so "Adapt again" can grow the limit by the same factor.
+  std::size_t cycleCellsBefore = 0, cycleMaxCells = 0;
+};
 
 /// A mesh as the document holds it: immutable once made, shared between the document, undo commands and
 /// views, so undo and redo swap pointers instead of copying meshes.
@@ -26,6 +46,12 @@ struct MeshSnapshot {
   std::size_t mergedDuplicates = 0;
   /// A note for the status bar (skipped points, why refinement stopped, ...).
   QString note;
+  /// The flow solution on this mesh (null when there is none).
+  std::shared_ptr<const SolutionState> solution;
+  /// For a mesh that is a grid file as it was read: the grid's point count, and mesh vertex i is grid point
+  /// i, so a solution file for that grid can be opened on it. 0 for any other mesh (every operation that
+  /// makes a new mesh clears it).
+  std::size_t gridPointCount = 0;
 };
 
 class Document : public QObject {
@@ -56,6 +82,9 @@ class Document : public QObject {
  signals:
   /// Anything in the document changed (input, mesh, or both).
   void changed();
+  /// The whole document was replaced (a new file): emitted after changed(); the view refits its camera then
+  /// and only then (or on request), so undo, redo and every operation keep the user's view.
+  void replaced();
 
  private:
   PointInput input_;

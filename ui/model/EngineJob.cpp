@@ -36,24 +36,31 @@ EngineJob::~EngineJob() {
   }
 }
 
-bool EngineJob::start(const QString& title, Work work) {
+bool EngineJob::startErased(const QString& title, std::function<void(ProgressObserver&)> work,
+                            std::function<void()> done, std::function<void(const JobFailure&)> onFailure,
+                            std::function<void()> onCancel) {
   if (thread_) return false;
   title_ = title;
-  result_ = {};
-  error_.clear();
+  done_ = std::move(done);
+  onFailure_ = std::move(onFailure);
+  onCancel_ = std::move(onCancel);
+  error_ = nullptr;
+  errorMessage_.clear();
   wasCancelled_ = false;
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   auto flag = cancelFlag_;
   thread_ = QThread::create([this, work = std::move(work), flag] {
     Observer observer(this, flag);
     try {
-      result_ = work(observer);
+      work(observer);
     } catch (const OperationCancelled&) {
       wasCancelled_ = true;
     } catch (const std::bad_alloc&) {
-      error_ = QStringLiteral("out of memory");
+      error_ = std::current_exception();
+      errorMessage_ = QStringLiteral("out of memory");
     } catch (const std::exception& e) {
-      error_ = QString::fromUtf8(e.what());
+      error_ = std::current_exception();
+      errorMessage_ = QString::fromUtf8(e.what());
     }
   });
   connect(thread_, &QThread::finished, this, &EngineJob::deliver);
@@ -68,12 +75,24 @@ void EngineJob::cancel() {
 void EngineJob::deliver() {
   thread_->deleteLater();
   thread_ = nullptr;
+  // The handlers may start the next job: take them first.
+  const auto done = std::move(done_);
+  const auto onFailure = std::move(onFailure_);
+  const auto onCancel = std::move(onCancel_);
+  done_ = {};
+  onFailure_ = {};
+  onCancel_ = {};
+  const QString title = title_;
   if (wasCancelled_) {
-    emit cancelled(title_);
-  } else if (!error_.isEmpty()) {
-    emit failed(title_, error_);
+    if (onCancel) onCancel();
+    emit cancelled(title);
+  } else if (error_) {
+    const JobFailure failure{errorMessage_, error_};
+    if (onFailure) onFailure(failure);
+    emit failed(title, failure.message);
   } else {
-    emit finished(title_, result_);
+    if (done) done();
+    emit finished(title);
   }
 }
 

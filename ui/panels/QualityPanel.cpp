@@ -1,7 +1,5 @@
 #include "panels/QualityPanel.h"
 
-#include <QComboBox>
-#include <QFormLayout>
 #include <QLabel>
 #include <QVBoxLayout>
 
@@ -19,20 +17,7 @@ QualityPanel::QualityPanel(Document* document, QWidget* parent) : QWidget(parent
   layout->addWidget(new QLabel(tr("Minimum angles (degrees)")));
   histogram_ = new HistogramWidget;
   layout->addWidget(histogram_);
-  auto* form = new QFormLayout;
-  colouring_ = new QComboBox;
-  colouring_->setObjectName("colouring");
-  colouring_->addItem(tr("Uniform"), -1);
-  for (CellMeasure m :
-       {CellMeasure::MinAngle, CellMeasure::MaxAngle, CellMeasure::AspectRatio, CellMeasure::Area})
-    colouring_->addItem(QString::fromUtf8(cellMeasureName(m)), int(m));
-  form->addRow(tr("Colour cells by"), colouring_);
-  layout->addLayout(form);
   layout->addStretch();
-  connect(colouring_, &QComboBox::currentIndexChanged, this, [this] {
-    const int m = colouring_->currentData().toInt();
-    emit colouringChanged(m < 0 ? std::nullopt : std::optional<CellMeasure>(CellMeasure(m)));
-  });
   connect(document_, &Document::changed, this, &QualityPanel::refresh);
   refresh();
 }

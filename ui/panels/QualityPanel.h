@@ -1,14 +1,12 @@
 #pragma once
 /// \file QualityPanel.h
 /// The current mesh's counts and shape quality: cells, edges, points, boundary edges, extreme angles, the
-/// largest aspect ratio, a histogram of minimum angles, and the choice of measure colouring the view.
+/// largest aspect ratio and a histogram of minimum angles. (What colours the view is the Display panel's.)
 
 #include <QWidget>
-#include <optional>
 
 #include "quality/CellQuality.h"
 
-class QComboBox;
 class QLabel;
 
 namespace harley::ui {
@@ -23,16 +21,12 @@ class QualityPanel : public QWidget {
   /// The summary shown (for tests; empty counts without a mesh).
   const MeshQuality& quality() const { return quality_; }
 
- signals:
-  void colouringChanged(std::optional<harley::CellMeasure> measure);
-
  private:
   void refresh();
   Document* document_;
   MeshQuality quality_;
   QLabel* summary_;
   HistogramWidget* histogram_;
-  QComboBox* colouring_;
 };
 
 }  // namespace harley::ui

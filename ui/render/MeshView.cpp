@@ -2,9 +2,15 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkContourFilter.h>
+#include <vtkDoubleArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLookupTable.h>
+#include <vtkMath.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -15,10 +21,12 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "geometry/Predicates.h"
+#include "solution/FlowState.h"
 #include "vtk/MeshToVtk.h"
 
 namespace harley::ui {
@@ -46,21 +54,6 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data,
   return actor;
 }
 
-// The colour bar's title: short, since the bar is narrow.
-const char* shortName(CellMeasure m) {
-  switch (m) {
-    case CellMeasure::MinAngle:
-      return "Min angle";
-    case CellMeasure::MaxAngle:
-      return "Max angle";
-    case CellMeasure::AspectRatio:
-      return "Aspect ratio";
-    case CellMeasure::Area:
-      return "Area";
-  }
-  return "";
-}
-
 }  // namespace
 
 MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
@@ -86,14 +79,19 @@ MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
 MeshView::~MeshView() = default;
 
 void MeshView::showDocument(const Document& document) {
-  for (vtkActor* a : {meshActor_.Get(), pointsActor_.Get(), curvesActor_.Get(), highlightActor_.Get()})
+  for (vtkActor* a :
+       {meshActor_.Get(), pointsActor_.Get(), curvesActor_.Get(), highlightActor_.Get(), contourActor_.Get()})
     if (a) renderer()->RemoveActor(a);
-  meshActor_ = pointsActor_ = curvesActor_ = highlightActor_ = nullptr;
+  meshActor_ = pointsActor_ = curvesActor_ = highlightActor_ = contourActor_ = nullptr;
   meshMapper_ = nullptr;
-  mesh_ = document.mesh().mesh;
+  meshData_ = nullptr;
+  contourFilter_ = nullptr;
+  snapshot_ = document.mesh();
 
-  if (mesh_) {
-    meshActor_ = actorFor(vtkio::meshToPolyData(*mesh_), &meshMapper_);
+  if (snapshot_.mesh) {
+    // The field's own array only: the quality measures are computed when one is shown.
+    meshData_ = vtkio::meshToPolyData(*snapshot_.mesh, false);
+    meshActor_ = actorFor(meshData_, &meshMapper_);
     makeFlat(meshActor_, kMeshColour);
     meshActor_->GetProperty()->EdgeVisibilityOn();
     meshActor_->GetProperty()->SetEdgeColor(0.10, 0.12, 0.22);
@@ -115,59 +113,156 @@ void MeshView::showDocument(const Document& document) {
     curvesActor_->GetProperty()->SetLineWidth(2);
     renderer()->AddActor(curvesActor_);
   }
-  applyColouring();
-  fitToView();
+  applyField();
+  applyContours();
+  renderer()->ResetCameraClippingRange();
+  requestRender();
 }
 
-void MeshView::highlightCurve(int k) {
-  if (k == highlighted_ && (k >= 0) == bool(highlightActor_)) return;  // nothing changes: no costly re-render
+void MeshView::highlightCurve(int k, int point) {
+  if (k == highlighted_ && k < 0 && !highlightActor_) return;  // nothing changes: no costly re-render
   if (highlightActor_) renderer()->RemoveActor(highlightActor_);
   highlightActor_ = nullptr;
   highlighted_ = k >= 0 && k < int(curves_.size()) ? k : -1;
   if (highlighted_ >= 0) {
-    highlightActor_ = actorFor(vtkio::curvesToPolyData(std::span(&curves_[std::size_t(k)], 1)));
+    const std::vector<Point2>& curve = curves_[std::size_t(k)];
+    vtkSmartPointer<vtkPolyData> data = vtkio::curvesToPolyData(std::span(&curve, 1));
+    if (point >= 0 && point < int(curve.size())) {
+      // curvesToPolyData numbers the curve's points in order: mark the one named.
+      vtkNew<vtkCellArray> marker;
+      const vtkIdType id = point;
+      marker->InsertNextCell(1, &id);
+      data->SetVerts(marker);
+    }
+    highlightActor_ = actorFor(data);
     const double red[3] = {0.95, 0.1, 0.1};
     makeFlat(highlightActor_, red);
     highlightActor_->GetProperty()->SetLineWidth(4);
+    highlightActor_->GetProperty()->SetPointSize(12);
+    highlightActor_->GetProperty()->RenderPointsAsSpheresOn();
     renderer()->AddActor(highlightActor_);
   }
   requestRender();
 }
 
-void MeshView::setColouring(std::optional<CellMeasure> measure) {
-  colouring_ = measure;
-  applyColouring();
+void MeshView::setColourBy(const ColourBy& choice) {
+  colourBy_ = choice;
+  applyField();
+  applyContours();
   requestRender();
 }
 
-void MeshView::applyColouring() {
-  if (!meshMapper_ || !colouring_) {
+void MeshView::setColouring(std::optional<CellMeasure> measure) {
+  setColourBy(measure ? ColourBy::byQuality(*measure) : ColourBy::uniform());
+}
+
+void MeshView::setContours(bool on, int levels) {
+  contoursOn_ = on;
+  contourLevels_ = std::max(1, levels);
+  applyContours();
+  requestRender();
+}
+
+void MeshView::applyField() {
+  field_ = evaluateField(snapshot_, colourBy_);
+  if (!meshMapper_ || !field_) {
     if (meshMapper_) meshMapper_->ScalarVisibilityOff();
     scalarBar_->VisibilityOff();
     return;
   }
-  vtkPolyData* data = vtkPolyData::SafeDownCast(meshMapper_->GetInput());
-  const char* name = vtkio::measureArrayName(*colouring_);
-  double range[2] = {0.0, 1.0};
-  if (vtkDataArray* array = data->GetCellData()->GetArray(name)) {
-    array->GetRange(range);
-    // Aspect ratios of slivers run to millions; clip the colour range at 10 so ordinary cells differ.
-    if (*colouring_ == CellMeasure::AspectRatio) range[1] = std::min(range[1], 10.0);
-    if (!(range[1] > range[0])) range[1] = range[0] + 1.0;
+  const MeshField& f = *field_;
+  const bool perCell = f.location == MeshField::Location::Cell;
+  vtkSmartPointer<vtkDoubleArray> array =
+      perCell ? vtkio::cellArrayFromSlots(*snapshot_.mesh, f.values, f.name.c_str())
+              : vtkio::scalarArray(f.values, f.name.c_str());
+  if (perCell) {
+    meshData_->GetCellData()->AddArray(array);
+    meshMapper_->SetScalarModeToUseCellFieldData();
+  } else {
+    meshData_->GetPointData()->AddArray(array);
+    meshMapper_->SetScalarModeToUsePointFieldData();
+    // Colours interpolated across each cell from its corners' values (not the corners' colours).
+    meshMapper_->InterpolateScalarsBeforeMappingOn();
   }
-  meshMapper_->SetScalarModeToUseCellFieldData();
-  meshMapper_->SelectColorArray(name);
+  double range[2] = {f.colourMin, f.colourMax};
+  if (f.categorical) {
+    // One distinct colour per label, spread round the hue circle.
+    const int labels = std::max(1, int(std::lround(f.max)) + 1);
+    lookupTable_->SetNumberOfTableValues(labels);
+    for (int k = 0; k < labels; ++k) {
+      double rgb[3];
+      vtkMath::HSVToRGB(std::fmod(k * 0.618033988749895, 1.0), 0.65, 0.95, rgb, rgb + 1, rgb + 2);
+      lookupTable_->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
+    }
+    range[0] = -0.5;
+    range[1] = labels - 0.5;
+  } else {
+    lookupTable_->SetNumberOfTableValues(256);
+    lookupTable_->SetHueRange(0.667, 0.0);  // blue (low) to red (high)
+    lookupTable_->SetRange(range);
+    lookupTable_->ForceBuild();
+  }
+  lookupTable_->SetRange(range);
+  meshMapper_->SelectColorArray(f.name.c_str());
   meshMapper_->SetLookupTable(lookupTable_);
   meshMapper_->SetScalarRange(range);
   meshMapper_->UseLookupTableScalarRangeOff();
   meshMapper_->ScalarVisibilityOn();
-  lookupTable_->SetRange(range);
-  scalarBar_->SetTitle(shortName(*colouring_));
+  scalarBar_->SetTitle(colourBarTitle().toUtf8().constData());
   scalarBar_->VisibilityOn();
+}
+
+QString MeshView::colourBarTitle() const {
+  if (!field_) return {};
+  return QStringLiteral("%1\n%2 .. %3")
+      .arg(field_->title)
+      .arg(field_->min, 0, 'g', 4)
+      .arg(field_->max, 0, 'g', 4);
+}
+
+QString MeshView::colourArrayName() const {
+  if (!meshMapper_ || !meshMapper_->GetScalarVisibility()) return {};
+  return QString::fromUtf8(meshMapper_->GetArrayName());
+}
+
+void MeshView::applyContours() {
+  if (contourActor_) renderer()->RemoveActor(contourActor_);
+  contourActor_ = nullptr;
+  contourFilter_ = nullptr;
+  if (!contoursOn_ || !meshData_) return;
+  const std::optional<MeshField> scalar = contourFieldFor(snapshot_, colourBy_);
+  if (!scalar) return;
+  const std::vector<double> levels = ui::contourLevels(scalar->min, scalar->max, contourLevels_);
+  if (levels.empty()) return;
+  // The mesh's points and cells with the scalar as the active point data, cut at each level.
+  vtkNew<vtkPolyData> input;
+  input->SetPoints(meshData_->GetPoints());
+  input->SetPolys(meshData_->GetPolys());
+  input->GetPointData()->SetScalars(vtkio::scalarArray(scalar->values, scalar->name.c_str()));
+  contourFilter_ = vtkSmartPointer<vtkContourFilter>::New();
+  contourFilter_->SetInputData(input);
+  contourFilter_->SetNumberOfContours(int(levels.size()));
+  for (std::size_t k = 0; k < levels.size(); ++k) contourFilter_->SetValue(int(k), levels[k]);
+  contourFilter_->ComputeScalarsOff();
+  contourFilter_->Update();
+  vtkSmartPointer<vtkPolyData> lines = contourFilter_->GetOutput();
+  contourActor_ = actorFor(lines);
+  makeFlat(contourActor_, kContourColour);
+  contourActor_->GetProperty()->SetLineWidth(1.5);
+  // Over the cells and their edges: lift the lines a little towards the camera (which looks down -z).
+  const double* b = meshData_->GetBounds();
+  contourActor_->SetPosition(0.0, 0.0, 1e-3 * std::max({b[1] - b[0], b[3] - b[2], 1e-30}));
+  renderer()->AddActor(contourActor_);
+}
+
+long long MeshView::contourLineCount() const {
+  if (!contourFilter_) return 0;
+  return contourFilter_->GetOutput()->GetNumberOfLines();
 }
 
 void MeshView::fitToView() {
   renderer()->ResetCamera();
+  renderer()->ResetCameraClippingRange();
   requestRender();
 }
 
@@ -239,9 +334,10 @@ void MeshView::keyPressEvent(QKeyEvent* event) {
   VtkRenderWidget::keyPressEvent(event);
 }
 
-QString MeshView::describe(const Point2& at) const {
-  if (!mesh_) return {};
-  const Mesh& m = *mesh_;
+MeshView::Probe MeshView::probe(const Point2& at) const {
+  Probe probe;
+  if (!snapshot_.mesh) return probe;
+  const Mesh& m = *snapshot_.mesh;
   // A click is rare and a linear scan of the cells is exact and simple; it takes milliseconds even on
   // a million cells.
   std::size_t cellIndex = 0;
@@ -250,32 +346,76 @@ QString MeshView::describe(const Point2& at) const {
     const Triangle& T = m.triangle(t);
     const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
     if (orient2d(a, b, at) >= 0 && orient2d(b, c, at) >= 0 && orient2d(c, a, at) >= 0) {
-      VertexId nearest = T.v[0];
+      probe.inCell = true;
+      probe.cellIndex = cellIndex;
+      probe.slot = t;
+      probe.corners = {T.v[0], T.v[1], T.v[2]};
+      probe.weights = barycentric(a, b, c, at);
       double best = std::numeric_limits<double>::infinity();
       for (VertexId v : T.v) {
         const double d = std::hypot(m.point(v).x - at.x, m.point(v).y - at.y);
         if (d < best) {
           best = d;
-          nearest = v;
+          probe.nearest = v;
         }
       }
-      return QStringLiteral(
-                 "Cell %1: vertices %2 %3 %4, min angle %5°, max angle %6°, aspect ratio %7 | "
-                 "nearest vertex %8 at (%9, %10)")
-          .arg(cellIndex + 1)
-          .arg(T.v[0] + 1)
-          .arg(T.v[1] + 1)
-          .arg(T.v[2] + 1)
-          .arg(minAngleDegrees(a, b, c), 0, 'f', 2)
-          .arg(maxAngleDegrees(a, b, c), 0, 'f', 2)
-          .arg(aspectRatio(a, b, c), 0, 'g', 6)
-          .arg(nearest + 1)
-          .arg(m.point(nearest).x, 0, 'g', 10)
-          .arg(m.point(nearest).y, 0, 'g', 10);
+      const auto mix = [&](auto value) {
+        return probe.weights[0] * value(T.v[0]) + probe.weights[1] * value(T.v[1]) +
+               probe.weights[2] * value(T.v[2]);
+      };
+      if (snapshot_.solution && snapshot_.solution->values.size() == m.vertexCount()) {
+        const std::vector<Conserved>& U = snapshot_.solution->values;
+        probe.u =
+            Conserved{mix([&](VertexId v) { return U[v].rho; }), mix([&](VertexId v) { return U[v].rhoU; }),
+                      mix([&](VertexId v) { return U[v].rhoV; }), mix([&](VertexId v) { return U[v].E; })};
+      }
+      if (field_ && field_->location == MeshField::Location::Cell && t < field_->values.size())
+        probe.fieldValue = field_->values[t];
+      else if (field_ && field_->location == MeshField::Location::Point)
+        probe.fieldValue = mix([&](VertexId v) { return field_->values[v]; });
+      return probe;
     }
     ++cellIndex;
   }
-  return QStringLiteral("(%1, %2): outside the mesh").arg(at.x, 0, 'g', 8).arg(at.y, 0, 'g', 8);
+  return probe;
+}
+
+QString MeshView::describe(const Point2& at) const {
+  if (!snapshot_.mesh) return {};
+  const Probe p = probe(at);
+  if (!p.inCell)
+    return QStringLiteral("(%1, %2): outside the mesh").arg(at.x, 0, 'g', 8).arg(at.y, 0, 'g', 8);
+  const Mesh& m = *snapshot_.mesh;
+  const Point2 &a = m.point(p.corners[0]), &b = m.point(p.corners[1]), &c = m.point(p.corners[2]);
+  QString text = QStringLiteral(
+                     "Cell %1: vertices %2 %3 %4, min angle %5°, max angle %6°, aspect ratio %7 | "
+                     "nearest vertex %8 at (%9, %10)")
+                     .arg(p.cellIndex + 1)
+                     .arg(p.corners[0] + 1)
+                     .arg(p.corners[1] + 1)
+                     .arg(p.corners[2] + 1)
+                     .arg(minAngleDegrees(a, b, c), 0, 'f', 2)
+                     .arg(maxAngleDegrees(a, b, c), 0, 'f', 2)
+                     .arg(aspectRatio(a, b, c), 0, 'g', 6)
+                     .arg(p.nearest + 1)
+                     .arg(m.point(p.nearest).x, 0, 'g', 10)
+                     .arg(m.point(p.nearest).y, 0, 'g', 10);
+  if (p.u) {
+    const double gamma = snapshot_.solution->gamma;
+    text += QStringLiteral(" | at (%1, %2): rho %3, u %4, v %5, p %6, Mach %7, s %8, H %9")
+                .arg(at.x, 0, 'g', 6)
+                .arg(at.y, 0, 'g', 6)
+                .arg(p.u->rho, 0, 'g', 6)
+                .arg(p.u->rhoU / p.u->rho, 0, 'g', 6)
+                .arg(p.u->rhoV / p.u->rho, 0, 'g', 6)
+                .arg(pressure(*p.u, gamma), 0, 'g', 6)
+                .arg(machNumber(*p.u, gamma), 0, 'g', 6)
+                .arg(entropy(*p.u, gamma), 0, 'g', 6)
+                .arg(stagnationEnthalpy(*p.u, gamma), 0, 'g', 6);
+  }
+  if (p.fieldValue && field_ && field_->location == MeshField::Location::Cell)
+    text += QStringLiteral(" | %1 %2").arg(field_->title).arg(*p.fieldValue, 0, 'g', 6);
+  return text;
 }
 
 }  // namespace harley::ui

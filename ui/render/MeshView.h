@@ -1,22 +1,29 @@
 #pragma once
 /// \file MeshView.h
-/// The studio's 2-D view of a document: input points and curves, the mesh with its edges, colouring of the
-/// cells by a quality measure with a colour bar. Drives the camera itself (parallel projection): drag to
-/// pan, wheel to zoom about the cursor, F or fitToView() to fit; a click picks the cell and the nearest
-/// vertex under the cursor.
+/// The studio's 2-D view of a document: input points and curves, the mesh with its edges, and one field
+/// (model/Fields.h) drawn over it: cells coloured by a per-cell value or by a per-vertex value interpolated
+/// across them, a colour bar titled with the quantity and its range, and contour lines of a per-vertex field.
+/// Drives the camera itself (parallel projection): drag to pan, wheel to zoom about the cursor, F or
+/// fitToView() to fit. The camera stays where the user left it when the document changes; it is refitted
+/// only for a new file (Document::replaced) or on request. A click picks the cell under the cursor and
+/// reports the values interpolated there.
 
 #include <vtkSmartPointer.h>
 
 #include <QPoint>
+#include <array>
 #include <memory>
 #include <optional>
 
 #include "model/Document.h"
+#include "model/Fields.h"
 #include "quality/CellQuality.h"
 #include "render/VtkRenderWidget.h"
 
 class vtkActor;
+class vtkContourFilter;
 class vtkLookupTable;
+class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkScalarBarActor;
 
@@ -25,27 +32,61 @@ namespace harley::ui {
 class MeshView : public VtkRenderWidget {
   Q_OBJECT
  public:
-  /// The uniform colour of cells when no measure colours them (the GUI tests look for it).
+  /// The uniform colour of cells when no field colours them (the GUI tests look for it).
   static constexpr double kMeshColour[3] = {0.56, 0.74, 0.93};
+  /// The contour lines' colour.
+  static constexpr double kContourColour[3] = {0.0, 0.0, 0.0};
 
   explicit MeshView(QWidget* parent = nullptr);
   ~MeshView() override;
 
-  /// Rebuilds the scene from the document (call on Document::changed).
+  /// Rebuilds the scene from the document (call on Document::changed); the camera stays.
   void showDocument(const Document& document);
-  /// Colours the cells by `measure`, or uniformly with nullopt.
+
+  /// What colours the cells (re-evaluated on every document change).
+  void setColourBy(const ColourBy& choice);
+  const ColourBy& colourBy() const { return colourBy_; }
+  /// Shorthand: a cell-quality measure, or uniform with nullopt.
   void setColouring(std::optional<CellMeasure> measure);
-  std::optional<CellMeasure> colouring() const { return colouring_; }
-  /// Draws input curve `k` (0-based) in red, to show where an error is; -1 clears it.
-  void highlightCurve(int k);
+  /// The field shown (nullopt when uniform, or when the choice needs a solution the document lacks).
+  const std::optional<MeshField>& field() const { return field_; }
+  /// The colour bar's title as shown ("Density\n0.5 .. 1.7"), empty when it is hidden.
+  QString colourBarTitle() const;
+  /// The name of the data array the mesh mapper colours by (empty when uniform).
+  QString colourArrayName() const;
+
+  /// Contour lines of the per-vertex field (the flow scalar shown, or the one the measure is taken of).
+  void setContours(bool on, int levels);
+  bool contoursOn() const { return contoursOn_; }
+  int contourLevels() const { return contourLevels_; }
+  /// Line segments the contour actor draws now (0 when off or nothing to contour).
+  long long contourLineCount() const;
+
+  /// Draws input curve `k` (0-based) in red, to show where an error is, and marks its point `point` (0-based,
+  /// -1 for none); k = -1 clears it.
+  void highlightCurve(int k, int point = -1);
   int highlightedCurve() const { return highlighted_; }
   /// Fits the camera to what is shown.
   void fitToView();
   /// World coordinates under a widget position.
   Point2 worldAt(const QPointF& widgetPos) const;
 
+  /// What a pick at a world point finds.
+  struct Probe {
+    bool inCell = false;
+    std::size_t cellIndex = 0;  ///< 0-based, in the grid's cell order
+    TriangleId slot = kNoId;
+    std::array<VertexId, 3> corners{};
+    std::array<double, 3> weights{};   ///< barycentric weights of the corners at the point
+    VertexId nearest = kNoId;          ///< the corner nearest the point
+    std::optional<Conserved> u;        ///< the solution interpolated at the point
+    std::optional<double> fieldValue;  ///< the shown field there (interpolated when per vertex)
+  };
+  Probe probe(const Point2& at) const;
+
  signals:
-  /// A click picked something; the text describes the cell and vertex (empty when nothing is under it).
+  /// A click picked something; the text describes the cell and the values there (empty when nothing is
+  /// under it).
   void picked(const QString& description);
 
  protected:
@@ -56,13 +97,19 @@ class MeshView : public VtkRenderWidget {
   void keyPressEvent(QKeyEvent* event) override;
 
  private:
-  void applyColouring();
+  void applyField();
+  void applyContours();
   QString describe(const Point2& at) const;
   double worldPerDevicePixel() const;
 
-  std::shared_ptr<const Mesh> mesh_;
-  std::optional<CellMeasure> colouring_;
-  vtkSmartPointer<vtkActor> meshActor_, pointsActor_, curvesActor_, highlightActor_;
+  MeshSnapshot snapshot_;
+  ColourBy colourBy_;
+  std::optional<MeshField> field_;
+  bool contoursOn_ = false;
+  int contourLevels_ = 10;
+  vtkSmartPointer<vtkActor> meshActor_, pointsActor_, curvesActor_, highlightActor_, contourActor_;
+  vtkSmartPointer<vtkPolyData> meshData_;
+  vtkSmartPointer<vtkContourFilter> contourFilter_;
   std::vector<std::vector<Point2>> curves_;
   int highlighted_ = -1;
   vtkSmartPointer<vtkPolyDataMapper> meshMapper_;

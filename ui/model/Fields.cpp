@@ -1,0 +1,149 @@
+#include "model/Fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace harley::ui {
+
+namespace {
+
+// The colour bar is narrow: short titles.
+const char* shortQualityTitle(CellMeasure m) {
+  switch (m) {
+    case CellMeasure::MinAngle:
+      return "Min angle";
+    case CellMeasure::MaxAngle:
+      return "Max angle";
+    case CellMeasure::AspectRatio:
+      return "Aspect ratio";
+    case CellMeasure::Area:
+      return "Area";
+  }
+  return "";
+}
+
+const char* qualityKey(CellMeasure m) {
+  switch (m) {
+    case CellMeasure::MinAngle:
+      return "min-angle";
+    case CellMeasure::MaxAngle:
+      return "max-angle";
+    case CellMeasure::AspectRatio:
+      return "aspect-ratio";
+    case CellMeasure::Area:
+      return "area";
+  }
+  return "";
+}
+
+// The range over the cells (a point field: over their corners), then the colour range from it.
+void setRanges(const Mesh& mesh, MeshField& field, double clipAbove) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  const auto take = [&](double x) {
+    if (!std::isfinite(x)) return;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  };
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    if (field.location == MeshField::Location::Cell) {
+      if (t < field.values.size()) take(field.values[t]);
+    } else {
+      for (VertexId v : mesh.triangle(t).v)
+        if (v < field.values.size()) take(field.values[v]);
+    }
+  }
+  if (lo > hi) lo = hi = 0.0;  // no cells, or nothing finite
+  field.min = lo;
+  field.max = hi;
+  field.colourMin = lo;
+  field.colourMax = std::min(hi, std::max(clipAbove, lo));
+  if (!(field.colourMax > field.colourMin)) field.colourMax = field.colourMin + 1.0;
+}
+
+std::optional<MeshField> flowField(const MeshSnapshot& snapshot, FlowScalar f) {
+  const SolutionState& s = *snapshot.solution;
+  MeshField field;
+  field.location = MeshField::Location::Point;
+  field.name = flowScalarKey(f);
+  field.title = QString::fromUtf8(flowScalarTitle(f));
+  field.values.reserve(s.values.size());
+  for (const Conserved& u : s.values) field.values.push_back(flowScalar(f, u, s.gamma));
+  setRanges(*snapshot.mesh, field, std::numeric_limits<double>::infinity());
+  return field;
+}
+
+}  // namespace
+
+std::optional<MeshField> evaluateField(const MeshSnapshot& snapshot, const ColourBy& choice) {
+  if (!snapshot.mesh || choice.kind == ColourBy::Kind::Uniform) return std::nullopt;
+  if (choice.needsSolution() && !snapshot.solution) return std::nullopt;
+  const Mesh& mesh = *snapshot.mesh;
+  switch (choice.kind) {
+    case ColourBy::Kind::Uniform:
+      return std::nullopt;
+    case ColourBy::Kind::Quality: {
+      MeshField field;
+      field.name = qualityKey(choice.quality);
+      field.title = QString::fromUtf8(shortQualityTitle(choice.quality));
+      const std::vector<double> perCell = cellMeasure(mesh, choice.quality);
+      field.values.assign(mesh.triangleSlotCount(), 0.0);
+      std::size_t k = 0;
+      for (TriangleId t = 0; t < mesh.triangleSlotCount() && k < perCell.size(); ++t)
+        if (mesh.isCell(t)) field.values[t] = perCell[k++];
+      // Aspect ratios of slivers run to millions; clip the colours at 10 so ordinary cells differ.
+      setRanges(mesh, field,
+                choice.quality == CellMeasure::AspectRatio ? 10.0 : std::numeric_limits<double>::infinity());
+      return field;
+    }
+    case ColourBy::Kind::Flow:
+      return flowField(snapshot, choice.flow);
+    case ColourBy::Kind::Measure: {
+      SolutionMeasureChoice m = choice.measure;
+      m.gamma = snapshot.solution->gamma;
+      MeshField field;
+      field.name = "measure";
+      field.title = QString::fromStdString(solutionMeasureTitle(m.ival));
+      field.values = solutionCellMeasures(mesh, snapshot.solution->values, m);
+      setRanges(mesh, field, std::numeric_limits<double>::infinity());
+      return field;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<MeshField> contourFieldFor(const MeshSnapshot& snapshot, const ColourBy& choice) {
+  if (!snapshot.mesh || !snapshot.solution) return std::nullopt;
+  if (choice.kind == ColourBy::Kind::Flow) return flowField(snapshot, choice.flow);
+  if (choice.kind == ColourBy::Kind::Measure) return flowField(snapshot, choice.measure.scalar());
+  return std::nullopt;
+}
+
+std::vector<double> contourLevels(double min, double max, int levels) {
+  std::vector<double> out;
+  if (levels <= 0 || !(max > min)) return out;
+  const double step = (max - min) / levels;
+  for (int k = 0; k < levels; ++k) out.push_back(min + (k + 0.5) * step);
+  return out;
+}
+
+std::vector<Conserved> valuesPerMeshVertex(std::span<const Conserved> gridValues, std::size_t meshVertices) {
+  std::vector<Conserved> values(gridValues.begin(), gridValues.end());
+  if (values.size() < meshVertices) values.resize(meshVertices, values.empty() ? Conserved{} : values[0]);
+  return values;
+}
+
+std::array<double, 3> barycentric(const Point2& a, const Point2& b, const Point2& c, const Point2& p) {
+  // Signed areas relative to p's corner triangles, over the whole (counter-clockwise, so positive).
+  const auto cross = [](const Point2& o, const Point2& u, const Point2& w) {
+    return (u.x - o.x) * (w.y - o.y) - (u.y - o.y) * (w.x - o.x);
+  };
+  const double whole = cross(a, b, c);
+  if (whole == 0.0) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
+  const double wa = cross(p, b, c) / whole;
+  const double wb = cross(a, p, c) / whole;
+  return {wa, wb, 1.0 - wa - wb};
+}
+
+}  // namespace harley::ui

@@ -1,0 +1,87 @@
+#pragma once
+/// \file AdaptPanel.h
+/// Solution-adaptive refinement (manual Case 4) as controls instead of the manual's prompts: the refinement
+/// measure (the ten of the usage block), the divided difference's power, the maximum error and the maximum
+/// number of cells, MaxMin or MinMax swapping, optional smoothing after each cycle; Adapt, Adapt again (the
+/// next cycle on the result, the cell limit grown by the last cycle's factor) and Cancel; the run's progress,
+/// its passes as a table and the worst measure against the cell count.
+
+#include <QWidget>
+
+#include "refine/Smoothing.h"
+#include "solution/Adaptation.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace harley::ui {
+
+class PassPlot;
+
+class AdaptPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit AdaptPanel(QWidget* parent = nullptr);
+
+  /// The measure and its power as chosen (gamma is the solution's, set by the caller).
+  SolutionMeasureChoice measure() const;
+  /// The options the controls describe (without observer and pass callback).
+  AdaptationOptions options() const;
+  /// Smoothing after each cycle: nullopt when off.
+  std::optional<SmoothingOptions> smoothing() const;
+
+  void setMeasure(int ival);
+  void setPower(double power);
+  void setMaxError(double maxError);
+  void setMaxCells(std::size_t cells);
+  std::size_t maxCells() const;
+  void setCriterion(SwapCriterion c);
+  void setSmoothing(bool on, double coefficient, int iterations);
+
+  /// Whether the document has a solution to adapt to, and whether its mesh is an adaptation's result.
+  void setAvailable(bool solution, bool adaptedResult);
+  void setRunning(bool running);
+  void setProgress(const QString& stage, qulonglong done, qulonglong total);
+  /// Appends one pass to the table and the plot (called on the GUI thread).
+  void addPass(const RefinementPass& pass);
+  void clearPasses();
+  int passCount() const;
+  void setMessage(const QString& text);
+  QString message() const;
+
+ signals:
+  void runRequested();
+  void againRequested();
+  void cancelRequested();
+  void measureChanged(const harley::SolutionMeasureChoice& measure);
+
+ private:
+  void updateRunButtons();
+
+  QComboBox* measure_;
+  QDoubleSpinBox* power_;
+  QDoubleSpinBox* maxError_;
+  QSpinBox* maxCells_;
+  QComboBox* criterion_;
+  QCheckBox* smooth_;
+  QDoubleSpinBox* smoothCoefficient_;
+  QSpinBox* smoothIterations_;
+  QPushButton* run_;
+  QPushButton* again_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+  QTableWidget* table_;
+  PassPlot* plot_;
+  QLabel* message_;
+  bool running_ = false;
+  bool available_ = false;
+  bool adaptedResult_ = false;
+};
+
+}  // namespace harley::ui
