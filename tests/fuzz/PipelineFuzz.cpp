@@ -7,6 +7,7 @@
 //
 // The options come from a hash of the input so that the fuzzer explores them all: criterion (MaxMin or
 // MinMax), measure (aspect ratio 1.5 or minimum angle 25 degrees), spline or straight boundary, smoothing.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -21,6 +22,7 @@
 #include "mesh/GridConversion.h"
 #include "refine/Refinement.h"
 #include "refine/Smoothing.h"
+#include "solution/Adaptation.h"
 #include "triangulate/Triangulation.h"
 #include "util/Errors.h"
 
@@ -62,6 +64,53 @@ void runCloud(const harley::PointInput& input, harley::SwapCriterion criterion) 
   checkGridReadsBack(harley::gridFromMesh(result.mesh));
 }
 
+// Case 4 on the grid made: a front across the domain's bounding box as the solution, adapted by one of the
+// ten measures. Every new vertex's U is a convex combination of the input's (interpolation in an input
+// cell or along an input segment), so each component stays within the input's range.
+void runAdaptation(const harley::Grid& grid, std::uint32_t choice) {
+  double minX = grid.points[0].x, maxX = minX;
+  for (const harley::Point2& p : grid.points) minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
+  const double mid = 0.5 * (minX + maxX), width = 0.05 * (maxX - minX) + 1e-300;
+  harley::Solution solution;
+  for (const harley::Point2& p : grid.points) {
+    const double s = std::tanh((p.x - mid) / width);
+    solution.values.push_back(
+        harley::conservedFromPrimitive(1.5 + 0.5 * s, 1.0 - 0.2 * s, 0.3 * s, 2.0 + s, 1.4));
+  }
+  harley::AdaptiveDomain adaptive = harley::adaptiveDomainFromGrid(grid, solution);
+  const harley::InputSolution input(adaptive.domain.mesh, adaptive.values);
+  harley::AdaptationOptions options;
+  options.measure.ival = 1 + static_cast<int>((choice >> 8) % 10);
+  options.measure.power = ((choice >> 12) % 5) / 4.0;
+  options.criterion = (choice & 1) ? harley::SwapCriterion::MinMax : harley::SwapCriterion::MaxMin;
+  options.maxCells = grid.cellCount + 1 + (choice >> 16) % 600;
+  harley::adaptDomain(adaptive.domain, adaptive.values, input, options);
+  checkMesh(adaptive.domain.mesh, "adaptDomain made an invalid mesh:");
+  if (adaptive.values.size() != adaptive.domain.mesh.vertexCount())
+    fail("adaptDomain lost track of the solution");
+  if (adaptive.domain.mesh.cellCount() > options.maxCells) fail("adaptDomain passed its cell limit");
+  const auto outside = [&](double value, auto component) {
+    double lo = component(solution.values[0]), hi = lo;
+    for (const harley::Conserved& u : solution.values)
+      lo = std::min(lo, component(u)), hi = std::max(hi, component(u));
+    const double slack = 1e-12 * std::max(std::abs(lo), std::abs(hi));
+    return value < lo - slack || value > hi + slack;
+  };
+  for (std::size_t v = grid.points.size() + 4; v < adaptive.values.size(); ++v) {
+    const harley::Conserved& u = adaptive.values[v];
+    if (outside(u.rho, [](const harley::Conserved& w) { return w.rho; }) ||
+        outside(u.E, [](const harley::Conserved& w) { return w.E; }))
+      fail("an interpolated value lies outside the input's range at vertex", std::to_string(v));
+  }
+  std::vector<std::vector<harley::VertexId>> boundary;
+  for (const harley::DomainCurve& c : adaptive.domain.curves) boundary.push_back(c.vertices);
+  std::vector<harley::VertexId> meshVertex;
+  const harley::Grid adapted = harley::gridFromDomain(adaptive.domain.mesh, boundary, &meshVertex);
+  checkGridReadsBack(adapted);
+  if (harley::solutionForGrid(solution, adaptive.values, meshVertex).values.size() != adapted.points.size())
+    fail("the adapted solution does not match its grid");
+}
+
 void runDomain(const harley::PointInput& input, std::uint32_t choice) {
   const harley::SwapCriterion criterion =
       (choice & 1) ? harley::SwapCriterion::MinMax : harley::SwapCriterion::MaxMin;
@@ -100,7 +149,9 @@ void runDomain(const harley::PointInput& input, std::uint32_t choice) {
   }
   std::vector<std::vector<harley::VertexId>> boundary;
   for (const harley::DomainCurve& c : domain.curves) boundary.push_back(c.vertices);
-  checkGridReadsBack(harley::gridFromDomain(domain.mesh, boundary));
+  const harley::Grid grid = harley::gridFromDomain(domain.mesh, boundary);
+  checkGridReadsBack(grid);
+  if (choice & 16) runAdaptation(grid, choice);
 }
 
 }  // namespace
