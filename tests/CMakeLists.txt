@@ -9,7 +9,7 @@ find_package(CGAL REQUIRED)
 
 # Shared test helpers: point generators, the shared data locator, oracles.
 add_library(harley_test_support STATIC support/TestData.cpp support/Generators.cpp support/MeshChecks.cpp
-  support/Shapes.cpp)
+  support/Shapes.cpp support/RunProgram.cpp)
 target_include_directories(harley_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_test_support PUBLIC harley_core GTest::gtest ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(harley_test_support PUBLIC

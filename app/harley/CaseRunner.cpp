@@ -1,5 +1,6 @@
 #include "CaseRunner.h"
 
+#include <functional>
 #include <ostream>
 #include <vector>
 
@@ -57,6 +58,24 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostrea
   return kExitOk;
 }
 
+// Runs a case, turning the errors a user can act on into "harley: ..." and their exit codes; a geometry
+// error is about the input file, which it names.
+int reportingErrors(const std::string& input, std::ostream& err, const std::function<int()>& work) {
+  try {
+    return work();
+  } catch (const InputError& e) {
+    err << "harley: " << e.what() << "\n";
+  } catch (const GeometryError& e) {
+    err << "harley: " << input << ": " << e.what() << "\n";
+  } catch (const OutputError& e) {
+    err << "harley: " << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {
+    err << "harley: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  return kExitInputError;
+}
+
 }  // namespace
 
 int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, std::ostream& err) {
@@ -74,42 +93,18 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
     err << "harley: " << misuse << "\n";
     return kExitUsage;
   }
-  if (cl.adapt) {
-    try {
-      return runAdaptCase(cl, in, out);
-    } catch (const InputError& e) {
-      err << "harley: " << e.what() << "\n";
-    } catch (const GeometryError& e) {
-      err << "harley: " << cl.inputGrid << ": " << e.what() << "\n";
-    } catch (const OutputError& e) {
-      err << "harley: " << e.what() << "\n";
-    } catch (const std::invalid_argument& e) {
-      err << "harley: " << e.what() << "\n";
-      return kExitUsage;
-    }
-    return kExitInputError;
-  }
+  if (cl.adapt) return reportingErrors(cl.inputGrid, err, [&] { return runAdaptCase(cl, in, out); });
   if (cl.inputPoints.empty()) {
     err << "harley: no input point file given (use -i FILE; harley --help lists the options)\n";
     return kExitUsage;
   }
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
                     : "You have chosen a Max-Min triangulation\n");
-  try {
+  return reportingErrors(cl.inputPoints, err, [&] {
     const PointInput input = readPointFile(cl.inputPoints);
     if (!input.curves.empty()) return runDomainCase(cl, input, in, out);
     return triangulateCloud(cl, input, out);
-  } catch (const InputError& e) {
-    err << "harley: " << e.what() << "\n";
-  } catch (const GeometryError& e) {
-    err << "harley: " << cl.inputPoints << ": " << e.what() << "\n";
-  } catch (const OutputError& e) {
-    err << "harley: " << e.what() << "\n";
-  } catch (const std::invalid_argument& e) {
-    err << "harley: " << e.what() << "\n";
-    return kExitUsage;
-  }
-  return kExitInputError;
+  });
 }
 
 }  // namespace harley::cli

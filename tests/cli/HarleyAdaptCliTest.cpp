@@ -3,10 +3,8 @@
 // that made the input), the cycles .1 -> .2 -> .3, the encodings kept, and bad input refused with nothing
 // written.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <regex>
 
@@ -15,6 +13,7 @@
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "refine/Refinement.h"
+#include "support/RunProgram.h"
 #include "support/TestData.h"
 
 namespace harley {
@@ -22,23 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exitCode = -1;
-  std::string out;
-};
+using Outcome = test::ProgramOutcome;
 
 Outcome harley(const std::string& dir, const std::string& args, const std::string& input = "") {
-  const std::string feed = input.empty() ? "</dev/null" : "<<'EOF'\n" + input + "EOF\n";
-  const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' " + args + " 2>&1 " + feed;
-  Outcome run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  std::size_t got;
-  while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, got);
-  const int status = pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return test::runProgram(dir, HARLEY_EXE, args, input);
 }
 
 // The channel [0,4] x [0,1] with a square hole, about `cells` cells.

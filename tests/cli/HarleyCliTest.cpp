@@ -1,7 +1,6 @@
 // The `harley` program as a user runs it: the manual's flags and screen output, exit codes, and what is (and
 // is not) left on disk, checked through the files it writes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "io/GridFile.h"
 #include "io/PointFile.h"
 #include "support/Generators.h"
+#include "support/RunProgram.h"
 #include "support/TestData.h"
 
 namespace harley {
@@ -21,23 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exitCode = -1;
-  std::string out;  // standard output and standard error together, in order
-};
+using Outcome = test::ProgramOutcome;
 
 // Runs harley with `args` in directory `dir`, standard input from /dev/null.
 Outcome harley(const std::string& dir, const std::string& args) {
-  const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' " + args + " </dev/null 2>&1";
-  Outcome run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  std::size_t got;
-  while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, got);
-  const int status = pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return test::runProgram(dir, HARLEY_EXE, args);
 }
 
 std::string example() { return test::sourcePath("examples/case1.input"); }
@@ -144,14 +132,9 @@ TEST(HarleyCli, Case3AsksTheManualsQuestionsAndStopsAtTheCellLimit) {
   const std::string dir = test::scratchDirectory("cli_case3");
   const std::string in = "-i '" + test::sourcePath("examples/case3.input") + "'";
   // Answers on standard input, as typed at HARLEY's prompts.
-  const std::string command =
-      "cd '" + dir + "' && printf '0, 3001\\n/\\n/\\n' | '" HARLEY_EXE "' " + in + " -o case3.grid 2>&1";
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  std::size_t got;
-  while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, got);
-  ASSERT_EQ(WEXITSTATUS(pclose(pipe)), 0) << out;
+  const Outcome asked = test::runProgram(dir, HARLEY_EXE, in + " -o case3.grid", "0, 3001\n/\n/\n");
+  const std::string& out = asked.out;
+  ASSERT_EQ(asked.exitCode, 0) << out;
   for (const char* line :
        {"Reading curve 1 Number of points 80", "Reading curve 4 Number of points 80",
         "Number of cells so far:", "Maximum cell aspect ratio:", "Enter max AR and max cells:",

@@ -2,7 +2,6 @@
 // formulas written here apart from the library's (fluxes across a shock, Ringleb's forward map, radial
 // equilibrium by finite differences), and the `harley-field` program as a user runs it.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include "io/GridFile.h"
 #include "io/PointFile.h"
 #include "io/SolutionFile.h"
+#include "support/RunProgram.h"
 #include "support/TestData.h"
 
 namespace harley {
@@ -487,22 +487,10 @@ TEST(ExactFields, LatticePointsFillTheDomainEvenlyAwayFromTheBoundary) {
 
 // ---- the program ------------------------------------------------------------------------------------------
 
-struct Outcome {
-  int exitCode = -1;
-  std::string out;
-};
+using Outcome = test::ProgramOutcome;
 
 Outcome runIn(const std::string& dir, const std::string& exe, const std::string& args) {
-  const std::string command = "cd '" + dir + "' && '" + exe + "' " + args + " </dev/null 2>&1";
-  Outcome run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  std::size_t got;
-  while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, got);
-  const int status = pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return test::runProgram(dir, exe, args);
 }
 
 Outcome field(const std::string& dir, const std::string& args) { return runIn(dir, HARLEY_FIELD_EXE, args); }
