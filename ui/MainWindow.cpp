@@ -128,7 +128,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(adaptPanel_, &AdaptPanel::againRequested, this, [this] { startAdaptAgain(); });
   connect(adaptPanel_, &AdaptPanel::cancelRequested, job_, &EngineJob::cancel);
   connect(job_, &EngineJob::progress, triangulatePanel_, &TriangulatePanel::setProgress);
-  connect(job_, &EngineJob::progress, adaptPanel_, &AdaptPanel::setProgress);
+  connect(job_, &EngineJob::progress, this, [this](const QString& stage, qulonglong done, qulonglong total) {
+    if (adapting_) adaptPanel_->setProgress(stage, done, total);
+  });
   setAcceptDrops(true);
   resize(1200, 800);
   onDocumentChanged();
@@ -375,6 +377,7 @@ bool MainWindow::refuse(const QString& title, const QString& why) {
 }
 
 void MainWindow::setBusy(bool busy) {
+  if (!busy) adapting_ = false;
   triangulatePanel_->setRunning(busy);
   refinementPanel_->setRunning(busy);
   adaptPanel_->setRunning(busy);
@@ -618,8 +621,10 @@ bool MainWindow::startAdaptation() {
     snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
     return outcome;
   };
+  adapting_ = true;
   return runJob<AdaptOutcome>(title, work, [this, title](AdaptOutcome& outcome) {
     commitMesh(outcome.snapshot, title);
+    adaptPanel_->finishProgress(tr("Cycle %1 done").arg(outcome.snapshot.solution->cycle));
     adaptPanel_->setMessage(tr("Cycle %1: %2 -> %3 cells; %4 (worst measure %5)")
                                 .arg(outcome.snapshot.solution->cycle)
                                 .arg(outcome.cellsBefore)

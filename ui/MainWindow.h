@@ -130,6 +130,7 @@ class MainWindow : public QMainWindow {
   QAction* exportSolutionAction_ = nullptr;
   QAction* exportVtuAction_ = nullptr;
   bool batch_ = false;
+  bool adapting_ = false;  ///< the running job is an adaptation (its progress goes to the Adapt panel)
 };
 
 }  // namespace harley::ui

@@ -187,6 +187,11 @@ void AdaptPanel::setProgress(const QString& stage, qulonglong done, qulonglong t
   progress_->setFormat(total > 0 ? tr("%1: %2 of %3").arg(stage).arg(done).arg(total) : stage);
 }
 
+void AdaptPanel::finishProgress(const QString& text) {
+  progress_->setValue(progress_->maximum());
+  progress_->setFormat(text);
+}
+
 void AdaptPanel::addPass(const RefinementPass& pass) {
   const int row = table_->rowCount();
   table_->insertRow(row);

@@ -48,6 +48,8 @@ class AdaptPanel : public QWidget {
   void setAvailable(bool solution, bool adaptedResult);
   void setRunning(bool running);
   void setProgress(const QString& stage, qulonglong done, qulonglong total);
+  /// Fills the progress bar with a closing word.
+  void finishProgress(const QString& text);
   /// Appends one pass to the table and the plot (called on the GUI thread).
   void addPass(const RefinementPass& pass);
   void clearPasses();

@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "model/Document.h"
 
@@ -59,9 +60,31 @@ void InputPanel::refresh() {
     const QString what = in.curves.empty() ? tr("Point cloud") : tr("Interior points");
     contents_->addTopLevelItem(new QTreeWidgetItem({what, QString::number(in.interior.size())}));
   }
+  // The points of the cells (not the corners of the box the mesh keeps round its curves).
+  std::size_t points = 0;
+  if (document_->hasMesh()) {
+    const Mesh& mesh = *document_->mesh().mesh;
+    std::vector<bool> used(mesh.vertexCount(), false);
+    for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+      if (mesh.isCell(t))
+        for (VertexId v : mesh.triangle(t).v) used[v] = true;
+    points = std::size_t(std::count(used.begin(), used.end(), true));
+  }
   if (!document_->hasInput() && document_->hasMesh())
+    contents_->addTopLevelItem(new QTreeWidgetItem({tr("Grid (mesh only)"), QString::number(points)}));
+  if (const auto& solution = document_->mesh().solution) {
+    const QString name = QFileInfo(solution->path).fileName();
     contents_->addTopLevelItem(new QTreeWidgetItem(
-        {tr("Grid (mesh only)"), QString::number(document_->mesh().mesh->vertexCount())}));
+        {solution->cycle == 0 ? tr("Solution %1").arg(name)
+                              : tr("Solution %1, adapted %2 times").arg(name).arg(solution->cycle),
+         QString::number(points)}));
+    contents_->topLevelItem(contents_->topLevelItemCount() - 1)
+        ->setToolTip(0, tr("Freestream Mach number %1, angle of attack %2, Reynolds number %3, time %4")
+                            .arg(solution->header.fsmach)
+                            .arg(solution->header.alpha)
+                            .arg(solution->header.re)
+                            .arg(solution->header.time));
+  }
 }
 
 }  // namespace harley::ui
