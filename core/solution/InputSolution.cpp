@@ -110,9 +110,10 @@ TriangleId InputSolution::nearestCell(const Point2& p, TriangleId from) const {
   TriangleId best = kNoId;
   double bestDistance = std::numeric_limits<double>::infinity();
   if (from != kNoId) {
-    // Breadth first over a few hundred triangles round `from`: the nearest cell is almost always among them.
+    // Breadth first over some dozens of triangles round `from`: a point just beyond the input polygon lies in
+    // an outside triangle on the boundary, next to the cells nearest to it.
     std::vector<TriangleId> queue{from};
-    for (std::size_t head = 0; head < queue.size() && queue.size() < 512; ++head) {
+    for (std::size_t head = 0; head < queue.size() && queue.size() < 64; ++head) {
       const Triangle& T = mesh_.triangle(queue[head]);
       if (mesh_.isCell(queue[head])) {
         const double d = distance2(queue[head]);

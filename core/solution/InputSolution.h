@@ -4,8 +4,8 @@
 /// in the input grid (a straight walk from a hint through a copy of the input mesh, exact orientation tests)
 /// and U interpolated barycentrically in the cell that contains it; a point on a boundary curve interpolates
 /// along the input segment it replaces. Points outside every input cell (a split point on a curve's spline
-/// bulging beyond the input polygon, a circumcentre there) take the value of the nearest point of the input
-/// grid's nearest cell.
+/// bulging beyond the input polygon, a circumcentre there) take the value at the nearest point of the nearest
+/// input cell among those round the outside triangle they lie in.
 
 #include <span>
 #include <vector>

@@ -195,6 +195,61 @@ TEST(Adaptation, EveryNewVertexIsTheInputGridsInterpolantThere) {
   }
 }
 
+// Inside the polygon (ray casting; points on it count as inside).
+bool insidePolygon(const std::vector<Point2>& poly, const Point2& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    if (test::segmentDistance(p, poly[i], poly[j]) < 1e-13) return true;
+    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+      in = !in;
+  }
+  return in;
+}
+
+TEST(Adaptation, OnACurvedBoundaryTheSplinePointsTakeTheirInputSegmentsValues) {
+  // A coarse circle: its new boundary points go on the spline, beyond the input polygon.
+  const std::vector<Point2> circle = test::circleCurve(2.0, 0.5, 0.45, 24);
+  Domain domain = triangulateDomain({circle}, {test::signedArea(circle) > 0}, {}, {});
+  RefinementOptions r;
+  r.maxCells = 300;
+  refineDomain(domain, r);
+  const Grid grid = gridFromDomain(domain.mesh, {domain.curves[0].vertices});
+  const std::vector<Point2> polygon(grid.points.begin(), grid.points.begin() + grid.curveStart[1]);
+  AdaptationOptions o;
+  o.maxCells = 3000;
+  o.measure.ival = 6;
+  const Adapted a = adapt(grid, sample(grid, linearField), o);
+  const Mesh& mesh = a.domain.domain.mesh;
+  expectValid(mesh);
+  std::size_t outside = 0, onCurve = 0;
+  std::vector<char> boundary(mesh.vertexCount(), 0);
+  for (VertexId v : a.domain.domain.curves[0].vertices) boundary[v] = 1;
+  for (VertexId v : cellVertices(mesh)) {
+    const Point2& p = mesh.point(v);
+    const Conserved& u = a.domain.values[v];
+    if (boundary[v] && v >= grid.points.size()) {
+      // On the input segment nearest to it, by projection: the linear field there.
+      std::size_t best = 0;
+      for (std::size_t k = 0; k < polygon.size(); ++k)
+        if (test::segmentDistance(p, polygon[k], polygon[(k + 1) % polygon.size()]) <
+            test::segmentDistance(p, polygon[best], polygon[(best + 1) % polygon.size()]))
+          best = k;
+      const Point2 &pa = polygon[best], &pb = polygon[(best + 1) % polygon.size()];
+      const double t = ((p.x - pa.x) * (pb.x - pa.x) + (p.y - pa.y) * (pb.y - pa.y)) /
+                       ((pb.x - pa.x) * (pb.x - pa.x) + (pb.y - pa.y) * (pb.y - pa.y));
+      ASSERT_LT(difference(u, linearField({pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y)})), 1e-12) << v;
+      ++onCurve;
+    } else if (insidePolygon(polygon, p)) {
+      ASSERT_LT(difference(u, linearField(p)), 1e-12) << v;
+    } else {
+      ++outside;  // in the bulge beyond the input polygon: the nearest input cell's value, near the field's
+      ASSERT_LT(difference(u, linearField(p)), 0.05) << v;
+    }
+  }
+  EXPECT_GT(onCurve, 20u);
+}
+
 TEST(Adaptation, TheWorstCellsAreRefinedFirstSoPointsGatherAtTheFront) {
   const Grid grid = channelGrid(800);
   AdaptationOptions o;
