@@ -249,6 +249,7 @@ void MainWindow::onDocumentChanged() {
 }
 
 QString MainWindow::openFile(const QString& path) {
+  if (job_->isRunning()) return tr("%1: wait for the running operation to finish, or cancel it").arg(path);
   const std::string name = path.toStdString();
   try {
     if (looksLikeGrid(name)) {
@@ -274,6 +275,7 @@ QString MainWindow::openFile(const QString& path) {
 }
 
 QString MainWindow::openSolution(const QString& path) {
+  if (job_->isRunning()) return tr("%1: wait for the running operation to finish, or cancel it").arg(path);
   const std::string name = path.toStdString();
   const MeshSnapshot& current = document_.mesh();
   if (!current.mesh || current.gridPointCount == 0)

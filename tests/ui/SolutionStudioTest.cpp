@@ -477,6 +477,10 @@ class SolutionStudioTest : public QObject {
     QVERIFY(window_->startAdaptation());
     QTRY_VERIFY_WITH_TIMEOUT(window_->adaptPanel()->passCount() >= 1, 20000);  // under way
     QVERIFY(window_->job()->isRunning());
+    // Nothing is opened under a running operation (its result would land on another document).
+    QVERIFY(window_->openFile(QString::fromStdString(c.grid)).contains("wait for the running operation"));
+    QVERIFY(
+        window_->openSolution(QString::fromStdString(c.solution)).contains("wait for the running operation"));
     window_->job()->cancel();
     window_->job()->waitForOutcome();
     QVERIFY(cancelled);

@@ -64,6 +64,7 @@ void setRanges(const Mesh& mesh, MeshField& field, double clipAbove) {
 
 std::optional<MeshField> flowField(const MeshSnapshot& snapshot, FlowScalar f) {
   const SolutionState& s = *snapshot.solution;
+  if (s.values.size() != snapshot.mesh->vertexCount()) return std::nullopt;  // never made so; never shown so
   MeshField field;
   field.location = MeshField::Location::Point;
   field.name = flowScalarKey(f);
@@ -105,6 +106,7 @@ std::optional<MeshField> evaluateField(const MeshSnapshot& snapshot, const Colou
       MeshField field;
       field.name = "measure";
       field.title = QString::fromStdString(solutionMeasureTitle(m.ival));
+      if (snapshot.solution->values.size() != mesh.vertexCount()) return std::nullopt;
       field.values = solutionCellMeasures(mesh, snapshot.solution->values, m);
       setRanges(mesh, field, std::numeric_limits<double>::infinity());
       return field;

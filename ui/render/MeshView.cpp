@@ -171,6 +171,9 @@ void MeshView::applyField() {
     return;
   }
   const MeshField& f = *field_;
+  // Only the field shown is kept on the mesh's data set.
+  meshData_->GetCellData()->Initialize();
+  meshData_->GetPointData()->Initialize();
   const bool perCell = f.location == MeshField::Location::Cell;
   vtkSmartPointer<vtkDoubleArray> array =
       perCell ? vtkio::cellArrayFromSlots(*snapshot_.mesh, f.values, f.name.c_str())
