@@ -42,6 +42,10 @@ add_library(harley_core STATIC
   partition/MetisPartition.cpp
   partition/Partition.cpp
   partition/CommunicationGraph.cpp
+  edit/Region.cpp
+  edit/EditStep.cpp
+  edit/DomainEditor.cpp
+  edit/EditHistory.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)

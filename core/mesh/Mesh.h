@@ -120,6 +120,23 @@ class Mesh {
 
   void reserve(std::size_t vertices, std::size_t triangles);
 
+  // ---- editing (core/edit: undo, vertex removal) ----
+  /// Drops the vertices from `count` on. No triangle or hint may refer to them any more.
+  void truncateVertices(std::size_t count) {
+    points_.resize(count);
+    vertexTriangle_.resize(count);
+  }
+  /// Drops the triangle slots from `count` on. No triangle or vertex hint may refer to them any more.
+  void truncateTriangles(std::size_t count) {
+    triangles_.resize(count);
+    flags_.resize(count);
+  }
+  /// Bytes the mesh's arrays hold (their capacities), for memory budgets.
+  std::size_t memoryBytes() const {
+    return points_.capacity() * sizeof(Point2) + vertexTriangle_.capacity() * sizeof(TriangleId) +
+           triangles_.capacity() * sizeof(Triangle) + flags_.capacity() * sizeof(std::uint8_t);
+  }
+
   /// Flips the edge opposite corner i of t (t and its neighbour must form a quadrilateral; no geometric check
   /// here). After the flip, with t = (a, b, c) and the neighbour u = (c, b, d) across edge b-c, t becomes
   /// (a, b, d) and u becomes (a, d, c). Constraint flags move with their edges; the flipped edge is free.

@@ -296,6 +296,7 @@ void Inserter::restore() {
     const TriangleId u = mesh_.triangle(t).n[i];
     const int j = mesh_.triangle(u).neighbourIndex(t);
     const Quad q = observer_ ? quadAt(mesh_, t, i) : Quad{};
+    if (observer_) observer_->onBeforeFlip(t, i);
     mesh_.flip(t, i);
     ++swaps_;
     if (observer_) observer_->onFlip(t, u, q.b, q.c, q.a, q.d);

@@ -30,6 +30,10 @@ class InsertionObserver {
     (void)v, (void)t, (void)i, (void)a, (void)b, (void)constrained;
   }
 
+  /// The edge opposite corner i of triangle t is about to be flipped (onFlip follows once it is): an undo
+  /// journal saves here what the flip will change (the two triangles, their neighbours, their corners' hints).
+  virtual void onBeforeFlip(TriangleId t, int i) { (void)t, (void)i; }
+
   /// The diagonal from `from0` to `from1` of a quadrilateral was replaced by the one from `to0` to `to1`;
   /// t and u are the two triangles, as the mesh now holds them.
   virtual void onFlip(TriangleId t, TriangleId u, VertexId from0, VertexId from1, VertexId to0,
@@ -50,6 +54,9 @@ class InsertionObserverChain final : public InsertionObserver {
   }
   void onInsertOnEdge(VertexId v, TriangleId t, int i, VertexId a, VertexId b, bool constrained) override {
     for (InsertionObserver* o : observers_) o->onInsertOnEdge(v, t, i, a, b, constrained);
+  }
+  void onBeforeFlip(TriangleId t, int i) override {
+    for (InsertionObserver* o : observers_) o->onBeforeFlip(t, i);
   }
   void onFlip(TriangleId t, TriangleId u, VertexId from0, VertexId from1, VertexId to0,
               VertexId to1) override {

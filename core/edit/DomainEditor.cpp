@@ -1,0 +1,980 @@
+#include "edit/DomainEditor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "geometry/Predicates.h"
+#include "mesh/Connectivity.h"
+#include "triangulate/Inserter.h"
+#include "util/Errors.h"
+
+namespace harley {
+
+const char* editKindName(EditKind kind) {
+  switch (kind) {
+    case EditKind::InsertVertex:
+      return "insert vertex";
+    case EditKind::DeleteVertex:
+      return "delete vertex";
+    case EditKind::MoveVertex:
+      return "move vertex";
+    case EditKind::SwapEdge:
+      return "swap edge";
+    case EditKind::RefineRegion:
+      return "refine region";
+    case EditKind::SmoothRegion:
+      return "smooth region";
+    case EditKind::ReplaceDomain:
+      return "replace domain";
+  }
+  return "edit";
+}
+
+const char* editRefusalName(EditRefusal refusal) {
+  switch (refusal) {
+    case EditRefusal::None:
+      return "none";
+    case EditRefusal::InvalidPoint:
+      return "invalid point";
+    case EditRefusal::NoSuchVertex:
+      return "no such vertex";
+    case EditRefusal::FixedVertex:
+      return "fixed vertex";
+    case EditRefusal::OutsideDomain:
+      return "outside the domain";
+    case EditRefusal::OnExistingVertex:
+      return "on an existing vertex";
+    case EditRefusal::NoSuchEdge:
+      return "no such edge";
+    case EditRefusal::ConstrainedEdge:
+      return "boundary segment";
+    case EditRefusal::NotBetweenCells:
+      return "not between two cells";
+    case EditRefusal::NonConvexQuadrilateral:
+      return "quadrilateral not convex";
+    case EditRefusal::WouldFoldCell:
+      return "a cell would fold";
+    case EditRefusal::WouldCrossCurve:
+      return "a curve would cross";
+    case EditRefusal::CurveTooShort:
+      return "curve too short";
+    case EditRefusal::CurveWouldBreak:
+      return "curve would break";
+    case EditRefusal::InvalidRegion:
+      return "invalid region";
+    case EditRefusal::EmptyRegion:
+      return "empty region";
+    case EditRefusal::InvalidOptions:
+      return "invalid options";
+    case EditRefusal::Cancelled:
+      return "cancelled";
+  }
+  return "refused";
+}
+
+namespace {
+
+std::string str(const Point2& p) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+
+bool finite(const Point2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+EditResult refuse(EditResult r, EditRefusal why, std::string message) {
+  r.refusal = why;
+  r.message = std::move(message);
+  r.step.reset();
+  return r;
+}
+
+// Closed segments p-q and r-s share a point (exact).
+bool segmentsMeet(const Point2& p, const Point2& q, const Point2& r, const Point2& s) {
+  const int o1 = orient2d(p, q, r), o2 = orient2d(p, q, s), o3 = orient2d(r, s, p), o4 = orient2d(r, s, q);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  const auto within = [](const Point2& a, const Point2& b, const Point2& x) {
+    return std::min(a.x, b.x) <= x.x && x.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= x.y &&
+           x.y <= std::max(a.y, b.y);
+  };
+  return (o1 == 0 && within(p, q, r)) || (o2 == 0 && within(p, q, s)) || (o3 == 0 && within(r, s, p)) ||
+         (o4 == 0 && within(r, s, q));
+}
+
+// Ear clipping of a simple counter-clockwise polygon (collinear corners allowed) into triangles whose
+// corners are the polygon's: an ear is a strictly convex corner whose closed triangle holds no other corner.
+// False when no ear is found (the polygon is not simple, which the callers rule out).
+bool earClip(const Mesh& mesh, std::vector<VertexId> poly, std::vector<std::array<VertexId, 3>>& out) {
+  while (poly.size() > 3) {
+    const std::size_t n = poly.size();
+    bool clipped = false;
+    for (std::size_t i = 0; i < n && !clipped; ++i) {
+      const VertexId a = poly[(i + n - 1) % n], b = poly[i], c = poly[(i + 1) % n];
+      const Point2 &pa = mesh.point(a), &pb = mesh.point(b), &pc = mesh.point(c);
+      if (orient2d(pa, pb, pc) <= 0) continue;
+      bool empty = true;
+      for (std::size_t j = 0; j < n && empty; ++j) {
+        const VertexId w = poly[j];
+        if (w == a || w == b || w == c) continue;
+        const Point2& pw = mesh.point(w);
+        if (orient2d(pa, pb, pw) >= 0 && orient2d(pb, pc, pw) >= 0 && orient2d(pc, pa, pw) >= 0)
+          empty = false;
+      }
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      poly.erase(poly.begin() + static_cast<std::ptrdiff_t>(i));
+      clipped = true;
+    }
+    if (!clipped) return false;
+  }
+  if (poly.size() == 3) {
+    if (orient2d(mesh.point(poly[0]), mesh.point(poly[1]), mesh.point(poly[2])) <= 0) return false;
+    out.push_back({poly[0], poly[1], poly[2]});
+  }
+  return true;
+}
+
+// The refinement measure of a region: the inner measure's badness for cells whose centroid is in the
+// region, good (-infinity) for all others.
+class RegionMeasure final : public RefinementMeasure {
+ public:
+  RegionMeasure(const RefinementMeasure& inner, const Region& region) : inner_(inner), region_(region) {}
+  double badness(const Mesh& mesh, TriangleId t) const override {
+    if (!region_.containsCell(mesh, t)) return -std::numeric_limits<double>::infinity();
+    return inner_.badness(mesh, t);
+  }
+  double threshold() const override { return inner_.threshold(); }
+  double displayValue(double badness) const override { return inner_.displayValue(badness); }
+  bool useOffCentres() const override { return inner_.useOffCentres(); }
+  bool shapeMeasure() const override { return inner_.shapeMeasure(); }
+  bool hasTarget() const override { return inner_.hasTarget(); }
+  double offCentreAngle() const override { return inner_.offCentreAngle(); }
+  int queueResolution() const override { return inner_.queueResolution(); }
+  void validate() const override { inner_.validate(); }
+  std::string name() const override { return inner_.name() + " in a region"; }
+
+ private:
+  const RefinementMeasure& inner_;
+  const Region& region_;
+};
+
+}  // namespace
+
+// The star of a vertex: its triangles (v, ring[i], ring[i+1]) counter-clockwise.
+struct DomainEditor::Star {
+  std::vector<TriangleId> triangles;
+  std::vector<VertexId> ring;
+  std::vector<TriangleId> outer;       // the triangle across link edge i (ring[i], ring[i+1])
+  std::vector<char> linkConstrained;   // link edge i is a boundary segment
+  std::vector<char> spokeConstrained;  // spoke v-ring[i] is a boundary segment
+  bool ghost = false;
+  bool anyCell = false;
+  bool anyOutside = false;
+  std::size_t constrainedSpokes = 0;
+};
+
+DomainEditor::DomainEditor(Domain& domain, SwapCriterion criterion)
+    : domain_(domain), criterion_(criterion), recorder_(domain, attributes_) {}
+
+DomainEditor::Star DomainEditor::collectStar(VertexId v) const {
+  const Mesh& mesh = domain_.mesh;
+  Star s;
+  forEachTriangleAround(mesh, v, [&](TriangleId t, int k) {
+    const Triangle& T = mesh.triangle(t);
+    s.triangles.push_back(t);
+    s.ring.push_back(T.v[next3(k)]);
+    s.outer.push_back(T.n[k]);
+    s.linkConstrained.push_back(mesh.isConstrained(t, k));
+    const bool spoke = mesh.isConstrained(t, prev3(k));  // v - T.v[next3(k)]
+    s.spokeConstrained.push_back(spoke);
+    s.constrainedSpokes += spoke;
+    if (T.hasInfinite()) {
+      s.ghost = true;
+    } else if (mesh.isOutside(t)) {
+      s.anyOutside = true;
+    } else {
+      s.anyCell = true;
+    }
+  });
+  return s;
+}
+
+DomainEditor::CurvePlace DomainEditor::findOnCurve(VertexId v) const {
+  for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
+    const std::vector<VertexId>& c = domain_.curves[k].vertices;
+    const auto it = std::find(c.begin(), c.end(), v);
+    if (it != c.end()) return {k, static_cast<std::uint32_t>(it - c.begin())};
+  }
+  return {};
+}
+
+bool DomainEditor::onSomeBoundarySegment(VertexId v) const {
+  const Mesh& mesh = domain_.mesh;
+  bool on = false;
+  forEachTriangleAround(mesh, v, [&](TriangleId t, int k) {
+    on = on || mesh.isConstrained(t, next3(k)) || mesh.isConstrained(t, prev3(k));
+  });
+  return on;
+}
+
+TriangleId DomainEditor::startTriangle() const {
+  const Mesh& mesh = domain_.mesh;
+  if (hint_ < mesh.triangleSlotCount()) return hint_;
+  if (!domain_.curves.empty() && !domain_.curves.back().vertices.empty())
+    return mesh.vertexTriangle(domain_.curves.back().vertices.front());
+  return 0;
+}
+
+EditResult DomainEditor::finish(EditResult r, const std::string& message) {
+  EditChanges changes;
+  std::shared_ptr<EditStep> step = recorder_.finish(&changes);
+  r.changes = std::move(changes);
+  r.message = message;
+  if (!r.changes.empty()) r.step = std::move(step);
+  return r;
+}
+
+void DomainEditor::linkSplitsIntoCurves() {
+  for (const EditRecorder::SegmentSplit& s : recorder_.segmentSplits()) {
+    bool linked = false;
+    for (std::uint32_t k = 0; k < domain_.curves.size() && !linked; ++k) {
+      const std::vector<VertexId>& c = domain_.curves[k].vertices;
+      for (std::size_t p = 0; p < c.size(); ++p) {
+        const VertexId x = c[p], y = c[(p + 1) % c.size()];
+        if ((x == s.a && y == s.b) || (x == s.b && y == s.a)) {
+          recorder_.curveInsert(k, static_cast<std::uint32_t>(p + 1), s.v);
+          linked = true;
+          break;
+        }
+      }
+    }
+    if (!linked) throw std::logic_error("a split boundary segment belongs to no curve");
+  }
+}
+
+// ---- insert ----
+
+EditResult DomainEditor::insertVertex(const Point2& p) {
+  EditResult r;
+  r.kind = EditKind::InsertVertex;
+  r.position = p;
+  if (!finite(p)) return refuse(r, EditRefusal::InvalidPoint, "the point " + str(p) + " is not finite");
+  Mesh& mesh = domain_.mesh;
+  if (mesh.triangleSlotCount() == 0) return refuse(r, EditRefusal::OutsideDomain, "the mesh is empty");
+  Inserter inserter(mesh, criterion_);
+  const Location where = inserter.locate(p, startTriangle());
+  switch (where.kind) {
+    case Location::Kind::OnVertex: {
+      const VertexId x = mesh.triangle(where.triangle).v[where.index];
+      r.vertex = x;
+      return refuse(r, EditRefusal::OnExistingVertex,
+                    "the point " + str(p) + " is vertex " + std::to_string(x));
+    }
+    case Location::Kind::Outside:
+      return refuse(r, EditRefusal::OutsideDomain, "the point " + str(p) + " is outside the domain");
+    case Location::Kind::InTriangle:
+      if (!mesh.isCell(where.triangle))
+        return refuse(r, EditRefusal::OutsideDomain, "the point " + str(p) + " is outside the domain");
+      break;
+    case Location::Kind::OnEdge:
+      if (!mesh.isConstrained(where.triangle, where.index) && !mesh.isCell(where.triangle))
+        return refuse(r, EditRefusal::OutsideDomain, "the point " + str(p) + " is outside the domain");
+      break;
+  }
+  recorder_.begin(EditKind::InsertVertex);
+  inserter.setObserver(&recorder_);
+  const Inserter::Result done = inserter.insertAt(p, where);
+  linkSplitsIntoCurves();
+  hint_ = done.triangle;
+  r.vertex = done.vertex;
+  std::string message = "inserted vertex " + std::to_string(done.vertex) + " at " + str(p);
+  if (!recorder_.segmentSplits().empty()) {
+    r.curve = findOnCurve(done.vertex).curve;
+    message += " on curve " + std::to_string(r.curve + 1);
+  }
+  return finish(std::move(r), message);
+}
+
+// ---- delete ----
+
+EditResult DomainEditor::deleteVertex(VertexId v) {
+  EditResult r;
+  r.kind = EditKind::DeleteVertex;
+  r.vertex = v;
+  Mesh& mesh = domain_.mesh;
+  if (v >= mesh.vertexCount())
+    return refuse(r, EditRefusal::NoSuchVertex, "there is no vertex " + std::to_string(v));
+  r.position = mesh.point(v);
+  const Star s = collectStar(v);
+  const std::string name = "vertex " + std::to_string(v);
+  if (s.ghost || !s.anyCell)
+    return refuse(r, EditRefusal::FixedVertex,
+                  name +
+                      " is not a vertex of the domain's cells (a corner of the box "
+                      "round the domain)");
+  const std::size_t k = s.ring.size();
+  CurvePlace place;
+  std::size_t ip = 0, in = 0;  // ring positions of the curve neighbours before and after v
+  if (s.constrainedSpokes != 0) {
+    place = findOnCurve(v);
+    if (s.constrainedSpokes != 2 || !place.found())
+      return refuse(r, EditRefusal::FixedVertex, name + " is on boundary segments that form no curve");
+    const std::vector<VertexId>& c = domain_.curves[place.curve].vertices;
+    r.curve = place.curve;
+    if (c.size() <= 3)
+      return refuse(r, EditRefusal::CurveTooShort,
+                    name + " is one of the last three points of curve " + std::to_string(place.curve + 1));
+    const VertexId prev = c[(place.position + c.size() - 1) % c.size()];
+    const VertexId next = c[(place.position + 1) % c.size()];
+    ip = static_cast<std::size_t>(std::find(s.ring.begin(), s.ring.end(), prev) - s.ring.begin());
+    in = static_cast<std::size_t>(std::find(s.ring.begin(), s.ring.end(), next) - s.ring.begin());
+    if (ip == k || in == k || !s.spokeConstrained[ip] || !s.spokeConstrained[in])
+      return refuse(r, EditRefusal::FixedVertex, name + "'s curve does not follow its boundary segments");
+  }
+
+  // Plan the cavity's new triangles; nothing is changed before the plan stands.
+  std::vector<std::array<VertexId, 3>> planned;
+  std::vector<char> plannedOutside;
+  VertexId chordA = kNoId, chordB = kNoId;
+  if (s.constrainedSpokes == 0) {
+    if (!earClip(mesh, s.ring, planned))
+      throw std::logic_error("the cavity of " + name + " could not be triangulated");
+    plannedOutside.assign(planned.size(), s.anyOutside ? 1 : 0);
+  } else {
+    const VertexId prev = s.ring[ip], next = s.ring[in];
+    chordA = prev;
+    chordB = next;
+    const Point2 &pp = mesh.point(prev), &pn = mesh.point(next);
+    const bool adjacent = (ip + 1) % k == in || (in + 1) % k == ip;
+    std::string why;
+    if (!adjacent) {
+      for (std::size_t j = 0; j < k && why.empty(); ++j) {
+        const VertexId w = s.ring[j];
+        const VertexId w2 = s.ring[(j + 1) % k];
+        if (w != prev && w != next && orient2d(pp, pn, mesh.point(w)) == 0 &&
+            segmentsMeet(pp, pn, mesh.point(w), mesh.point(w)))
+          why = "the segment joining its neighbours would pass through vertex " + std::to_string(w);
+        else if (w != prev && w != next && w2 != prev && w2 != next &&
+                 segmentsMeet(pp, pn, mesh.point(w), mesh.point(w2)))
+          why = "the segment joining its neighbours would cross the edge " + std::to_string(w) + "-" +
+                std::to_string(w2) + " (vertices would be cut off, or a curve would cross)";
+      }
+      if (why.empty()) {
+        // The segment must leave prev into the cavity (O'Rourke's in-cone test, the ring counter-clockwise).
+        const Point2 &a0 = mesh.point(s.ring[(ip + k - 1) % k]), &a1 = mesh.point(s.ring[(ip + 1) % k]);
+        const bool inCone = orient2d(pp, a1, a0) >= 0
+                                ? orient2d(pp, pn, a0) > 0 && orient2d(pn, pp, a1) > 0
+                                : !(orient2d(pp, pn, a1) >= 0 && orient2d(pn, pp, a0) >= 0);
+        if (!inCone) why = "the segment joining its neighbours would run outside its cavity";
+      }
+    }
+    // The two sides of the new segment: ring from next to prev, and from prev to next (counter-clockwise).
+    for (const auto& [from, to] : {std::pair{in, ip}, std::pair{ip, in}}) {
+      if (!why.empty()) break;
+      std::vector<VertexId> side;
+      for (std::size_t j = from;; j = (j + 1) % k) {
+        side.push_back(s.ring[j]);
+        if (j == to) break;
+      }
+      if (side.size() < 3) continue;
+      if (!earClip(mesh, side, planned)) {
+        why = "its cavity cannot be split along the segment joining its neighbours";
+        break;
+      }
+      plannedOutside.resize(planned.size(), mesh.isOutside(s.triangles[from]) ? 1 : 0);
+    }
+    if (!why.empty())
+      return refuse(r, EditRefusal::CurveWouldBreak,
+                    "curve point " + std::to_string(v) + " cannot be deleted: " + why);
+  }
+  if (planned.size() + 2 != k) throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
+
+  recorder_.begin(EditKind::DeleteVertex);
+  for (TriangleId t : s.triangles) recorder_.saveTriangleAndNeighbours(t);
+  recorder_.saveVertex(v);
+
+  // Write the new triangles into the first k - 2 slots of the star, then wire them to each other and to the
+  // triangles round the cavity. A directed edge x->y of a new triangle meets y->x of another new one, or the
+  // link edge x->y whose outer triangle holds y->x.
+  std::vector<TriangleId> slots(s.triangles.begin(),
+                                s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()));
+  for (std::size_t m = 0; m < planned.size(); ++m) {
+    Triangle& T = mesh.triangle(slots[m]);
+    T.v = planned[m];
+    T.n = {kNoId, kNoId, kNoId};
+    mesh.setFlags(slots[m], plannedOutside[m] ? std::uint8_t(1u << Mesh::kOutsideBit) : std::uint8_t(0));
+  }
+  const auto isChord = [&](VertexId x, VertexId y) {
+    return (x == chordA && y == chordB) || (x == chordB && y == chordA);
+  };
+  const auto setBit = [&](TriangleId t, int i, bool on) {
+    const std::uint8_t f = mesh.flags(t);
+    mesh.setFlags(t, static_cast<std::uint8_t>(on ? f | (1u << i) : f & ~(1u << i)));
+  };
+  for (std::size_t m = 0; m < planned.size(); ++m) {
+    for (int j = 0; j < 3; ++j) {
+      if (mesh.triangle(slots[m]).n[j] != kNoId) continue;
+      const VertexId x = planned[m][next3(j)], y = planned[m][prev3(j)];
+      bool wired = false;
+      for (std::size_t q = 0; q < planned.size() && !wired; ++q) {
+        if (q == m) continue;
+        for (int jq = 0; jq < 3; ++jq)
+          if (planned[q][next3(jq)] == y && planned[q][prev3(jq)] == x) {
+            mesh.link(slots[m], j, slots[q], jq);
+            setBit(slots[m], j, isChord(x, y));
+            setBit(slots[q], jq, isChord(x, y));
+            wired = true;
+            break;
+          }
+      }
+      for (std::size_t i = 0; i < k && !wired; ++i) {
+        if (s.ring[i] != x || s.ring[(i + 1) % k] != y) continue;
+        const TriangleId o = s.outer[i];
+        const Triangle& O = mesh.triangle(o);
+        int jo = -1;
+        for (int c = 0; c < 3; ++c)
+          if (O.v[next3(c)] == y && O.v[prev3(c)] == x) jo = c;
+        if (jo < 0) throw std::logic_error("a triangle round the cavity lost its edge");
+        mesh.link(slots[m], j, o, jo);
+        const bool constrained = s.linkConstrained[i] || isChord(x, y);
+        setBit(slots[m], j, constrained);
+        setBit(o, jo, constrained);
+        wired = true;
+      }
+      if (!wired) throw std::logic_error("an edge of the cavity of " + name + " has no neighbour");
+    }
+  }
+  for (std::size_t m = 0; m < planned.size(); ++m)
+    for (VertexId x : planned[m]) mesh.setVertexTriangle(x, slots[m]);
+
+  // Free the two slots left over: the last slot moves into each (highest first), so slots stay dense.
+  std::vector<TriangleId> freed(s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()),
+                                s.triangles.end());
+  std::sort(freed.begin(), freed.end(), std::greater<>());
+  for (TriangleId f : freed) {
+    const auto last = static_cast<TriangleId>(mesh.triangleSlotCount() - 1);
+    if (f != last) {
+      recorder_.saveTriangleAndNeighbours(last);
+      const Triangle moved = mesh.triangle(last);
+      mesh.triangle(f) = moved;
+      mesh.setFlags(f, mesh.flags(last));
+      for (TriangleId nb : moved.n) mesh.relink(nb, last, f);
+      for (VertexId x : moved.v)
+        if (mesh.vertexTriangle(x) == last) mesh.setVertexTriangle(x, f);
+      std::replace(slots.begin(), slots.end(), last, f);
+    }
+    mesh.truncateTriangles(last);
+  }
+
+  // Remove the vertex: the last one takes its id (its triangles, hint, curve entry and attribute values).
+  if (place.found()) recorder_.curveErase(place.curve, place.position);
+  const auto lastVertex = static_cast<VertexId>(mesh.vertexCount() - 1);
+  recorder_.saveVertex(lastVertex);
+  if (v != lastVertex) {
+    std::vector<std::pair<TriangleId, int>> around;
+    forEachTriangleAround(mesh, lastVertex, [&](TriangleId t, int c) { around.push_back({t, c}); });
+    const bool onCurve = onSomeBoundarySegment(lastVertex);
+    for (const auto& [t, c] : around) {
+      recorder_.saveTriangle(t);
+      mesh.triangle(t).v[c] = v;
+    }
+    mesh.setPoint(v, mesh.point(lastVertex));
+    mesh.setVertexTriangle(v, mesh.vertexTriangle(lastVertex));
+    for (VertexAttribute* a : attributes_) a->copy(lastVertex, v);
+    if (onCurve) {
+      const CurvePlace lp = findOnCurve(lastVertex);
+      if (lp.found()) recorder_.curveRename(lp.curve, lp.position, v);
+    }
+    recorder_.noteRenumbered(lastVertex, v);
+  }
+  mesh.truncateVertices(lastVertex);
+  for (VertexAttribute* a : attributes_) a->resize(lastVertex);
+  recorder_.noteRemoved(v);
+
+  // Let the criterion decide the cavity's edges and those round it.
+  Inserter inserter(mesh, criterion_);
+  inserter.setObserver(&recorder_);
+  std::vector<std::pair<TriangleId, int>> suspects;
+  for (TriangleId t : slots)
+    for (int i = 0; i < 3; ++i) suspects.push_back({t, i});
+  inserter.optimiseEdges(std::move(suspects));
+  hint_ = slots.empty() ? kNoId : slots.front();
+
+  std::string message = "deleted vertex " + std::to_string(v);
+  if (place.found()) message += " from curve " + std::to_string(place.curve + 1);
+  if (v != lastVertex)
+    message += "; vertex " + std::to_string(lastVertex) + " is now vertex " + std::to_string(v);
+  return finish(std::move(r), message);
+}
+
+// ---- move ----
+
+// The first boundary segment (not incident to `moving`) that one of the segments from a path's vertex (its
+// position now; `moving` means its old position) to `target` crosses or touches; found among the triangles
+// reachable from `start` whose bounding boxes meet the paths' (only on the refusal path of a move).
+std::optional<std::pair<VertexId, VertexId>> DomainEditor::crossedSegment(
+    VertexId moving, const std::vector<std::pair<VertexId, VertexId>>& paths, const Point2& target,
+    const std::vector<TriangleId>& start) const {
+  const Mesh& mesh = domain_.mesh;
+  Point2 lo = target, hi = target;
+  for (const auto& path : paths) {
+    const Point2& p = mesh.point(path.first);
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  const auto overlaps = [&](TriangleId t) {
+    const Triangle& T = mesh.triangle(t);
+    if (T.hasInfinite()) return false;
+    double x0 = 1e308, x1 = -1e308, y0 = 1e308, y1 = -1e308;
+    for (VertexId x : T.v) {
+      x0 = std::min(x0, mesh.point(x).x);
+      x1 = std::max(x1, mesh.point(x).x);
+      y0 = std::min(y0, mesh.point(x).y);
+      y1 = std::max(y1, mesh.point(x).y);
+    }
+    return x0 <= hi.x && lo.x <= x1 && y0 <= hi.y && lo.y <= y1;
+  };
+  std::vector<TriangleId> stack(start.begin(), start.end());
+  std::unordered_set<TriangleId> seen(start.begin(), start.end());
+  while (!stack.empty()) {
+    const TriangleId t = stack.back();
+    stack.pop_back();
+    const Triangle& T = mesh.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const VertexId a = T.v[next3(i)], b = T.v[prev3(i)];
+      if (mesh.isConstrained(t, i) && a != moving && b != moving) {
+        for (const auto& path : paths) {
+          const VertexId from = path.first;
+          const Point2 &pf = mesh.point(from), &pa = mesh.point(a), &pb = mesh.point(b);
+          bool meets;
+          if (from == a || from == b) {
+            // Sharing the path's start: only an overlap along the same line counts.
+            const Point2& other = from == a ? pb : pa;
+            meets = orient2d(pf, target, other) == 0 && segmentsMeet(pf, target, other, other);
+            meets = meets || (orient2d(pa, pb, target) == 0 && segmentsMeet(pa, pb, target, target));
+          } else {
+            meets = segmentsMeet(pf, target, pa, pb);
+          }
+          if (meets) return std::pair{a, b};
+        }
+      }
+      const TriangleId u = T.n[i];
+      if (!seen.count(u) && overlaps(u)) {
+        seen.insert(u);
+        stack.push_back(u);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void DomainEditor::interpolateMove(VertexId v, const Star& s, const Point2& to) {
+  if (attributes_.empty()) return;
+  const Mesh& mesh = domain_.mesh;
+  const Point2 pv = mesh.point(v);
+  const std::size_t k = s.ring.size();
+  const auto cross = [](const Point2& o, const Point2& q, const Point2& r) {
+    return (q.x - o.x) * (r.y - o.y) - (q.y - o.y) * (r.x - o.x);
+  };
+  for (std::size_t i = 0; i < k; ++i) {
+    const VertexId a = s.ring[i], b = s.ring[(i + 1) % k];
+    const Point2 &pa = mesh.point(a), &pb = mesh.point(b);
+    if (orient2d(pv, pa, to) < 0 || orient2d(pa, pb, to) < 0 || orient2d(pb, pv, to) < 0) continue;
+    const double area = cross(pv, pa, pb);
+    double w[3] = {cross(to, pa, pb) / area, cross(pv, to, pb) / area, 0.0};
+    w[2] = 1.0 - w[0] - w[1];
+    const VertexId from[3] = {v, a, b};
+    for (VertexAttribute* x : attributes_) x->interpolate(v, from, w);
+    return;
+  }
+}
+
+EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOptions& options) {
+  EditResult r;
+  r.kind = EditKind::MoveVertex;
+  r.vertex = v;
+  r.position = to;
+  Mesh& mesh = domain_.mesh;
+  if (v >= mesh.vertexCount())
+    return refuse(r, EditRefusal::NoSuchVertex, "there is no vertex " + std::to_string(v));
+  if (!finite(to)) return refuse(r, EditRefusal::InvalidPoint, "the point " + str(to) + " is not finite");
+  const Star s = collectStar(v);
+  const std::string name = "vertex " + std::to_string(v);
+  if (s.ghost || !s.anyCell)
+    return refuse(r, EditRefusal::FixedVertex,
+                  name +
+                      " is not a vertex of the domain's cells (a corner of the box "
+                      "round the domain)");
+  if (s.constrainedSpokes != 0 && s.constrainedSpokes != 2)
+    return refuse(r, EditRefusal::FixedVertex, name + " is on boundary segments that form no curve");
+  const std::size_t k = s.ring.size();
+  const Point2 pv = mesh.point(v);
+  Point2 target = to;
+  VertexId slideTo = kNoId;  // a curve point: the neighbour whose segment it slides on
+  double slide = 0.0;        // and how far, as a fraction of that segment
+  if (s.constrainedSpokes == 2) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < k; ++i) {
+      if (!s.spokeConstrained[i]) continue;
+      const Point2& pa = mesh.point(s.ring[i]);
+      const double dx = pa.x - pv.x, dy = pa.y - pv.y;
+      const double f = std::clamp(((to.x - pv.x) * dx + (to.y - pv.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      const Point2 q{pv.x + f * dx, pv.y + f * dy};
+      const double d = std::hypot(to.x - q.x, to.y - q.y);
+      if (d < best) {
+        best = d;
+        target = f == 1.0 ? pa : q;
+        slideTo = s.ring[i];
+        slide = f;
+      }
+    }
+    r.position = target;
+    if (slide == 1.0)
+      return refuse(r, EditRefusal::OnExistingVertex,
+                    name + " would slide onto its curve neighbour, vertex " + std::to_string(slideTo));
+  }
+  if (target == pv) {
+    r.message = name + " is already there";
+    return r;
+  }
+  // Every triangle round v must stay strictly counter-clockwise.
+  for (std::size_t i = 0; i < k; ++i) {
+    const VertexId a = s.ring[i], b = s.ring[(i + 1) % k];
+    if (orient2d(target, mesh.point(a), mesh.point(b)) > 0) continue;
+    // Which is it: a boundary segment crossed or touched (by the vertex's path, or by its new curve
+    // segments), or only a cell folded?
+    std::vector<std::pair<VertexId, VertexId>> paths;  // from a vertex to the target
+    if (s.constrainedSpokes == 2) {
+      for (std::size_t e = 0; e < k; ++e)
+        if (s.spokeConstrained[e]) paths.push_back({s.ring[e], kNoId});
+    } else {
+      paths.push_back({v, kNoId});
+    }
+    if (const auto seg = crossedSegment(v, paths, target, s.triangles))
+      return refuse(r, EditRefusal::WouldCrossCurve,
+                    "moving " + name + " to " + str(target) + " would cross or touch the boundary segment " +
+                        std::to_string(seg->first) + "-" + std::to_string(seg->second));
+    return refuse(r, EditRefusal::WouldFoldCell,
+                  "moving " + name + " to " + str(target) + " would fold the cell " + std::to_string(v) +
+                      ", " + std::to_string(a) + ", " + std::to_string(b));
+  }
+
+  recorder_.begin(EditKind::MoveVertex);
+  recorder_.saveVertex(v);
+  if (slideTo != kNoId) {
+    if (!attributes_.empty()) {
+      const VertexId from[2] = {v, slideTo};
+      const double w[2] = {1.0 - slide, slide};
+      for (VertexAttribute* a : attributes_) a->interpolate(v, from, w);
+    }
+  } else {
+    interpolateMove(v, s, target);
+  }
+  recorder_.movePoint(v, target);
+  if (options.reoptimise) {
+    Inserter inserter(mesh, criterion_);
+    inserter.setObserver(&recorder_);
+    std::vector<std::pair<TriangleId, int>> suspects;
+    for (TriangleId t : s.triangles)
+      for (int i = 0; i < 3; ++i) suspects.push_back({t, i});
+    inserter.optimiseEdges(std::move(suspects));
+  }
+  hint_ = mesh.vertexTriangle(v);
+  return finish(std::move(r), "moved " + name + " to " + str(target));
+}
+
+// ---- swap ----
+
+EditResult DomainEditor::swapEdge(VertexId a, VertexId b) {
+  EditResult r;
+  r.kind = EditKind::SwapEdge;
+  Mesh& mesh = domain_.mesh;
+  const std::string name = "the edge " + std::to_string(a) + "-" + std::to_string(b);
+  if (a >= mesh.vertexCount() || b >= mesh.vertexCount() || a == b)
+    return refuse(r, EditRefusal::NoSuchEdge,
+                  "there is no edge " + std::to_string(a) + "-" + std::to_string(b));
+  const EdgeRef e = findEdge(mesh, a, b);
+  if (!e.found())
+    return refuse(
+        r, EditRefusal::NoSuchEdge,
+        "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not joined by an edge");
+  if (mesh.isConstrained(e.triangle, e.index))
+    return refuse(r, EditRefusal::ConstrainedEdge, name + " is a boundary segment");
+  const Triangle& T = mesh.triangle(e.triangle);
+  const TriangleId u = T.n[e.index];
+  if (!mesh.isCell(e.triangle) || !mesh.isCell(u))
+    return refuse(r, EditRefusal::NotBetweenCells, name + " does not lie between two cells");
+  const Triangle& U = mesh.triangle(u);
+  const VertexId x = T.v[e.index], p = T.v[next3(e.index)], q = T.v[prev3(e.index)];
+  const VertexId y = U.v[U.neighbourIndex(e.triangle)];
+  if (orient2d(mesh.point(x), mesh.point(p), mesh.point(y)) <= 0 ||
+      orient2d(mesh.point(x), mesh.point(y), mesh.point(q)) <= 0)
+    return refuse(r, EditRefusal::NonConvexQuadrilateral,
+                  name + "'s quadrilateral " + std::to_string(x) + ", " + std::to_string(p) + ", " +
+                      std::to_string(y) + ", " + std::to_string(q) + " is not strictly convex");
+  recorder_.begin(EditKind::SwapEdge);
+  recorder_.onBeforeFlip(e.triangle, e.index);
+  mesh.flip(e.triangle, e.index);
+  recorder_.onFlip(e.triangle, u, p, q, x, y);
+  hint_ = e.triangle;
+  return finish(std::move(r),
+                "swapped " + name + " for the edge " + std::to_string(x) + "-" + std::to_string(y));
+}
+
+// ---- regions ----
+
+EditResult DomainEditor::refineRegion(const Region& region, const RegionRefinementOptions& options) {
+  EditResult r;
+  r.kind = EditKind::RefineRegion;
+  if (const std::string why = region.problem(); !why.empty())
+    return refuse(r, EditRefusal::InvalidRegion, why);
+  Mesh& mesh = domain_.mesh;
+  std::size_t cells = 0, inRegion = 0;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    ++cells;
+    inRegion += region.containsCell(mesh, t);
+  }
+  if (inRegion == 0) return refuse(r, EditRefusal::EmptyRegion, "no cell has its centre in the region");
+
+  const RefinementOptions& base = options.refinement;
+  std::unique_ptr<RefinementMeasure> inner;
+  if (base.measure == ShapeMeasure::MinAngle)
+    inner = std::make_unique<MinAngleMeasure>(base.target);
+  else
+    inner = std::make_unique<AspectRatioMeasure>(base.target);
+  try {
+    inner->validate();
+  } catch (const std::invalid_argument& e) {
+    return refuse(r, EditRefusal::InvalidOptions, e.what());
+  }
+  if (!inner->hasTarget() && options.maxNewCells == 0)
+    return refuse(r, EditRefusal::InvalidOptions,
+                  "refining a region needs a target or a maximum of new cells");
+  const RegionMeasure measure(*inner, region);
+  RefinementOptions o = base;
+  o.criterion = criterion_;
+  o.maxCells = options.maxNewCells > 0 ? cells + options.maxNewCells : 0;
+  InsertionObserverChain chain;
+  chain.add(&recorder_);
+  chain.add(base.insertionObserver);
+  o.insertionObserver = &chain;
+
+  const std::size_t v0 = mesh.vertexCount();
+  const auto recordCurves = [&] {
+    // The refiner rewrote the curves with its split points in place: record them as insertions, in
+    // increasing position, which replays the same curves from the old ones.
+    for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
+      const std::vector<VertexId>& c = domain_.curves[k].vertices;
+      for (std::size_t p = 0; p < c.size(); ++p)
+        if (c[p] >= v0) recorder_.curveInserted(k, static_cast<std::uint32_t>(p), c[p]);
+    }
+  };
+  recorder_.begin(EditKind::RefineRegion);
+  RefinementReport report;
+  try {
+    report = refineDomain(domain_, measure, o);
+  } catch (const OperationCancelled&) {
+    recordCurves();
+    recorder_.rollback();
+    return refuse(r, EditRefusal::Cancelled, "refinement of the region cancelled; nothing was changed");
+  } catch (const std::invalid_argument& e) {
+    recordCurves();
+    recorder_.rollback();
+    return refuse(r, EditRefusal::InvalidOptions, e.what());
+  } catch (...) {
+    recordCurves();
+    recorder_.rollback();
+    throw;
+  }
+  recordCurves();
+  r.refinement = report;
+  hint_ = kNoId;
+  const std::size_t added = mesh.vertexCount() - v0;
+  return finish(std::move(r), "refined " + std::to_string(inRegion) + " cells of the region: " +
+                                  std::to_string(added) + " vertices added, " + report.stopReason);
+}
+
+EditResult DomainEditor::smoothRegion(const Region& region, const RegionSmoothingOptions& options) {
+  EditResult r;
+  r.kind = EditKind::SmoothRegion;
+  if (const std::string why = region.problem(); !why.empty())
+    return refuse(r, EditRefusal::InvalidRegion, why);
+  if (!(options.coefficient >= 0.0 && options.coefficient <= 1.0))
+    return refuse(r, EditRefusal::InvalidOptions,
+                  "smoothing coefficient must be in [0, 1], got " + std::to_string(options.coefficient));
+  if (options.iterations < 0)
+    return refuse(r, EditRefusal::InvalidOptions,
+                  "smoothing iterations must not be negative, got " + std::to_string(options.iterations));
+  Mesh& mesh = domain_.mesh;
+  // smoothMesh's free vertices, inside the region.
+  std::vector<VertexId> movable;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    if (!region.contains(mesh.point(v))) continue;
+    const Star s = collectStar(v);
+    if (s.ghost || s.anyOutside || !s.anyCell || s.constrainedSpokes > 0) continue;
+    movable.push_back(v);
+  }
+  if (movable.empty())
+    return refuse(r, EditRefusal::EmptyRegion, "no vertex smoothing may move is in the region");
+
+  SmoothingReport report;
+  recorder_.begin(EditKind::SmoothRegion);
+  for (int it = 0; it < options.iterations; ++it) {
+    for (VertexId v : movable) {
+      const Star s = collectStar(v);
+      const std::size_t k = s.ring.size();
+      double sx = 0.0, sy = 0.0;
+      for (VertexId w : s.ring) {
+        sx += mesh.point(w).x;
+        sy += mesh.point(w).y;
+      }
+      const Point2 p = mesh.point(v);
+      const double c = options.coefficient;
+      const Point2 target{p.x + c * (sx / double(k) - p.x), p.y + c * (sy / double(k) - p.y)};
+      if (target == p) continue;
+      bool ok = true;
+      for (std::size_t i = 0; i < k && ok; ++i)
+        ok = orient2d(target, mesh.point(s.ring[i]), mesh.point(s.ring[(i + 1) % k])) > 0;
+      if (!ok) {
+        ++report.refused;
+        continue;
+      }
+      recorder_.saveVertex(v);
+      interpolateMove(v, s, target);
+      recorder_.movePoint(v, target);
+      ++report.moved;
+    }
+    report.iterations = it + 1;
+    if (options.observer) {
+      options.observer->progress("Smoothing the region", std::size_t(it + 1),
+                                 std::size_t(options.iterations));
+      if (options.observer->cancelRequested()) {
+        recorder_.rollback();
+        return refuse(r, EditRefusal::Cancelled, "smoothing of the region cancelled; nothing was changed");
+      }
+    }
+  }
+  if (options.reoptimise) {
+    Inserter inserter(mesh, criterion_);
+    inserter.setObserver(&recorder_);
+    std::vector<std::pair<TriangleId, int>> suspects;
+    for (VertexId v : movable)
+      forEachTriangleAround(mesh, v, [&](TriangleId t, int) {
+        for (int i = 0; i < 3; ++i) suspects.push_back({t, i});
+      });
+    inserter.optimiseEdges(std::move(suspects));
+  }
+  r.smoothing = report;
+  return finish(std::move(r), "smoothed the region: " + std::to_string(movable.size()) + " free vertices, " +
+                                  std::to_string(report.moved) + " moves, " + std::to_string(report.refused) +
+                                  " refused");
+}
+
+// ---- whole domain, undo, redo ----
+
+EditResult DomainEditor::replaceDomain(Domain replacement) {
+  EditResult r;
+  r.kind = EditKind::ReplaceDomain;
+  std::vector<std::vector<std::byte>> values;
+  for (const VertexAttribute* a : attributes_) {
+    std::vector<std::byte> bytes(a->size() * a->bytesPerVertex());
+    for (std::size_t v = 0; v < a->size(); ++v)
+      a->save(static_cast<VertexId>(v), bytes.data() + v * a->bytesPerVertex());
+    values.push_back(std::move(bytes));
+  }
+  r.changes.wholeDomain = true;
+  r.changes.verticesBefore = domain_.mesh.vertexCount();
+  r.changes.triangleSlotsBefore = domain_.mesh.triangleSlotCount();
+  Domain before = std::move(domain_);
+  domain_ = std::move(replacement);
+  for (VertexAttribute* a : attributes_) a->resize(domain_.mesh.vertexCount());
+  r.changes.verticesAfter = domain_.mesh.vertexCount();
+  r.changes.triangleSlotsAfter = domain_.mesh.triangleSlotCount();
+  r.step = EditStep::replacement(std::move(before), std::move(values));
+  r.message = "replaced the domain";
+  hint_ = kNoId;
+  return r;
+}
+
+EditResult DomainEditor::undo(EditStep& step) {
+  EditResult r;
+  r.kind = step.kind();
+  r.undo = true;
+  r.changes = step.undo(domain_, attributes_);
+  r.message = std::string("undid ") + editKindName(step.kind());
+  hint_ = kNoId;
+  return r;
+}
+
+EditResult DomainEditor::redo(EditStep& step) {
+  EditResult r;
+  r.kind = step.kind();
+  r.changes = step.redo(domain_, attributes_);
+  r.message = std::string("redid ") + editKindName(step.kind());
+  hint_ = kNoId;
+  return r;
+}
+
+// ---- picking ----
+
+VertexId DomainEditor::nearestVertex(const Point2& p) {
+  Mesh& mesh = domain_.mesh;
+  if (mesh.triangleSlotCount() == 0 || !finite(p)) return kNoId;
+  Inserter inserter(mesh, criterion_);
+  const Location where = inserter.locate(p, startTriangle());
+  const auto d2 = [&](VertexId x) {
+    const Point2& q = mesh.point(x);
+    return (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y);
+  };
+  VertexId best = kNoId;
+  for (VertexId x : mesh.triangle(where.triangle).v)
+    if (x != kInfiniteVertex && (best == kNoId || d2(x) < d2(best))) best = x;
+  for (bool better = true; better;) {
+    better = false;
+    const VertexId from = best;
+    forEachTriangleAround(mesh, from, [&](TriangleId t, int c) {
+      const VertexId w = mesh.triangle(t).v[next3(c)];
+      if (w != kInfiniteVertex && d2(w) < d2(best)) best = w;
+    });
+    better = best != from;
+  }
+  return best;
+}
+
+std::optional<std::pair<VertexId, VertexId>> DomainEditor::nearestEdge(const Point2& p) {
+  Mesh& mesh = domain_.mesh;
+  if (mesh.triangleSlotCount() == 0 || !finite(p)) return std::nullopt;
+  Inserter inserter(mesh, criterion_);
+  const Location where = inserter.locate(p, startTriangle());
+  std::vector<TriangleId> candidates{where.triangle};
+  for (VertexId x : mesh.triangle(where.triangle).v)
+    if (x != kInfiniteVertex)
+      forEachTriangleAround(mesh, x, [&](TriangleId t, int) { candidates.push_back(t); });
+  double best = std::numeric_limits<double>::infinity();
+  std::optional<std::pair<VertexId, VertexId>> edge;
+  for (TriangleId t : candidates) {
+    const Triangle& T = mesh.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      const VertexId a = T.v[next3(i)], b = T.v[prev3(i)];
+      if (a == kInfiniteVertex || b == kInfiniteVertex) continue;
+      const Point2 &pa = mesh.point(a), &pb = mesh.point(b);
+      const double dx = pb.x - pa.x, dy = pb.y - pa.y;
+      const double f = std::clamp(((p.x - pa.x) * dx + (p.y - pa.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      const double d = std::hypot(p.x - pa.x - f * dx, p.y - pa.y - f * dy);
+      if (d < best) {
+        best = d;
+        edge = std::pair{std::min(a, b), std::max(a, b)};
+      }
+    }
+  }
+  return edge;
+}
+
+}  // namespace harley

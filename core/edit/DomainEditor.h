@@ -1,0 +1,138 @@
+#pragma once
+/// \file DomainEditor.h
+/// Interactive editing of a domain (mesh + boundary curves), one small reversible step at a time: insert a
+/// vertex, delete one, move one, swap an edge, refine or smooth the cells of a region. Every edit either
+/// refuses (typed reason and message; the domain and the attached vertex data unchanged, bit for bit) or
+/// leaves Mesh::isValid() true and the curves a valid set of closed edge chains, and returns its journal
+/// (EditStep) for undo and redo. Plain C++: a studio wraps each step in its own undo command.
+///
+/// What each edit keeps of the swap criterion (the editor's MaxMin or MinMax):
+///  - insert, delete, refine a region, move and smooth with `reoptimise`: MaxMin meshes stay constrained
+///    Delaunay, MinMax meshes stay locally MinMax-optimal (every free edge);
+///  - move and smooth without `reoptimise`: only edges whose quadrilateral has a moved vertex may break it;
+///  - swap: the user overrides the criterion on one edge; only the swapped edge and the four edges round its
+///    quadrilateral may break it.
+/// See docs/dev/architecture.md, "Editing", for the rules and the vertex-numbering decision.
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "domain/DomainTriangulation.h"
+#include "edit/EditResult.h"
+#include "edit/EditStep.h"
+#include "edit/Region.h"
+#include "edit/VertexAttribute.h"
+#include "refine/Refinement.h"
+#include "triangulate/SwapCriterion.h"
+#include "util/Progress.h"
+
+namespace harley {
+
+struct MoveOptions {
+  /// After the move, let the criterion swap the edges round the vertex (their quadrilaterals are the only
+  /// ones the move changed, so the whole mesh keeps the criterion). Off: the connectivity stays as it is
+  /// (a live drag preview, say).
+  bool reoptimise = true;
+};
+
+struct RegionRefinementOptions {
+  /// The refiner's options: the shape measure and target, curve handling, progress, an insertion observer.
+  /// The criterion is the editor's and maxCells is set from maxNewCells.
+  RefinementOptions refinement;
+  /// Stop before this many cells were added (0 = no limit: then a target is required).
+  std::size_t maxNewCells = 0;
+};
+
+struct RegionSmoothingOptions {
+  double coefficient = 0.5;  ///< in [0, 1], as smoothMesh's
+  int iterations = 1;        ///< sweeps, >= 0
+  /// After smoothing, let the criterion swap the edges round every moved vertex (smoothMesh does not).
+  bool reoptimise = false;
+  ProgressObserver* observer = nullptr;  ///< polled after every sweep; a cancel rolls the smoothing back
+};
+
+class DomainEditor {
+ public:
+  /// Edits `domain` in place; it must outlive the editor. `criterion` is the swap criterion edits restore.
+  explicit DomainEditor(Domain& domain, SwapCriterion criterion = SwapCriterion::MaxMin);
+
+  Domain& domain() { return domain_; }
+  const Domain& domain() const { return domain_; }
+  SwapCriterion criterion() const { return criterion_; }
+  void setCriterion(SwapCriterion criterion) { criterion_ = criterion; }
+
+  /// Per-vertex data to keep in step with the mesh (its size must be the mesh's vertex count at every edit).
+  /// Steps made with a set of attributes must be undone and redone with the same set, in the same order.
+  void attach(VertexAttribute& attribute) { attributes_.push_back(&attribute); }
+  void detachAll() { attributes_.clear(); }
+  const std::vector<VertexAttribute*>& attributes() const { return attributes_; }
+
+  /// Inserts a vertex at p: inside a cell, or on an edge (on a boundary segment it becomes a curve point,
+  /// linked into its curve between the segment's ends), then restores the criterion. Refused outside the
+  /// domain and on an existing vertex.
+  EditResult insertVertex(const Point2& p);
+  /// Deletes vertex v and re-triangulates its cavity (ear clipping, then the criterion on every edge of the
+  /// cavity and round it). A curve point only when its curve keeps at least three points and its two
+  /// neighbours can be joined by a segment inside the cavity (so no vertex is cut off and no curve crosses);
+  /// the segment becomes the boundary. Vertex ids are compacted: the last vertex takes v's id.
+  EditResult deleteVertex(VertexId v);
+  /// Moves vertex v to `to`; a curve point slides along its curve instead: to the nearest point of its two
+  /// segments (the polyline previous - v - next), which keeps the curve's shape where v is a collinear
+  /// point and cuts the corner at v otherwise. Refused when a cell (or an outside triangle) would fold or
+  /// flatten, naming a curve when a boundary segment would be crossed or touched.
+  EditResult moveVertex(VertexId v, const Point2& to, const MoveOptions& options = {});
+  /// Swaps (flips) the edge a-b. Refused for boundary segments, edges not between two cells, and edges
+  /// whose quadrilateral is not strictly convex. The criterion is not restored (that would swap it back).
+  EditResult swapEdge(VertexId a, VertexId b);
+  /// Refines the cells whose centroid is in the region by refineDomain, with a measure that calls every
+  /// other cell good; circumcentres may fall just outside the region, and boundary segments split as in
+  /// Case 3. Refused for an empty or invalid region or an impossible target; a cancel rolls it back.
+  EditResult refineRegion(const Region& region, const RegionRefinementOptions& options);
+  /// Laplacian smoothing (smoothMesh's rule: Gauss-Seidel sweeps in vertex order, a move that would fold a
+  /// cell is not made) of the vertices inside the region that smoothMesh would move (not on a curve, not a
+  /// box corner, no outside triangle round them).
+  EditResult smoothRegion(const Region& region, const RegionSmoothingOptions& options);
+  /// A whole-domain operation as one step: the domain becomes `replacement`; the step keeps the old domain
+  /// (moved, not copied) and the attached attributes' old values, which are resized to the new vertex
+  /// count (the caller sets the new values before any undo).
+  EditResult replaceDomain(Domain replacement);
+
+  /// Undoes or redoes a step of this domain (in stack order: see EditStep).
+  EditResult undo(EditStep& step);
+  EditResult redo(EditStep& step);
+
+  /// Picking for commands that name a point: the vertex nearest to p (greedy descent from the cell that
+  /// holds p: exact for a Delaunay mesh, a close one otherwise), and the edge nearest to p among those of
+  /// the triangles round the cell that holds p. kNoId / nullopt for an empty mesh.
+  VertexId nearestVertex(const Point2& p);
+  std::optional<std::pair<VertexId, VertexId>> nearestEdge(const Point2& p);
+
+ private:
+  struct Star;
+  Star collectStar(VertexId v) const;
+  struct CurvePlace {
+    std::uint32_t curve = kNoId;
+    std::uint32_t position = 0;
+    bool found() const { return curve != kNoId; }
+  };
+  CurvePlace findOnCurve(VertexId v) const;
+  bool onSomeBoundarySegment(VertexId v) const;
+  TriangleId startTriangle() const;
+  void linkSplitsIntoCurves();
+  std::optional<std::pair<VertexId, VertexId>> crossedSegment(
+      VertexId moving, const std::vector<std::pair<VertexId, VertexId>>& paths, const Point2& target,
+      const std::vector<TriangleId>& start) const;
+  void interpolateMove(VertexId v, const Star& star, const Point2& to);
+  EditResult finish(EditResult r, const std::string& message);
+
+  Domain& domain_;
+  SwapCriterion criterion_;
+  std::vector<VertexAttribute*> attributes_;
+  EditRecorder recorder_;
+  TriangleId hint_ = kNoId;
+};
+
+}  // namespace harley
