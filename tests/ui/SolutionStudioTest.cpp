@@ -12,7 +12,9 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <QApplication>
+#include <QMessageBox>
 #include <QMimeData>
+#include <QTimer>
 #include <QUrl>
 #include <QWheelEvent>
 #include <QtTest>
@@ -238,6 +240,26 @@ class SolutionStudioTest : public QObject {
     QCOMPARE(window_->document()->mesh().mesh, mesh);
     QVERIFY(!window_->document()->mesh().solution);
     QCOMPARE(window_->document()->undoStack()->count(), 0);
+
+    // Outside batch mode the message comes as a dialog (here for a dropped file).
+    window_->setBatchMode(false);
+    QString shown;
+    QTimer::singleShot(200, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        shown = box->text();
+        box->accept();
+      }
+    });
+    auto mime = std::make_unique<QMimeData>();
+    mime->setUrls({QUrl::fromLocalFile(QString::fromStdString(dir_ + "/fewer.soln"))});
+    const QPointF at(window_->rect().center());
+    QDragEnterEvent enter(at.toPoint(), Qt::CopyAction, mime.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(window_.get(), &enter);
+    QDropEvent drop(at, Qt::CopyAction, mime.get(), Qt::LeftButton, {});
+    QApplication::sendEvent(window_.get(), &drop);
+    QVERIFY2(shown.contains("fewer.soln") && shown.contains("points"), qPrintable(shown));
+    QCOMPARE(window_->document()->mesh().mesh, mesh);
+    window_->setBatchMode(true);
   }
 
   void colouringByAFlowScalarChangesThePicture() {
