@@ -30,3 +30,8 @@ target_compile_definitions(harley_bench_robust_refinement PRIVATE HARLEY_EXAMPLE
 # against Case 3 refinement of the same grid to the same count; cells/s and peak memory, ratios.
 add_executable(harley_bench_adaptation AdaptationBench.cpp)
 target_link_libraries(harley_bench_adaptation PRIVATE harley_core)
+
+# Interactive editing (issue 9): 1000 random edits of a 10^6-cell domain and their undo; the journal's memory
+# against the mesh's, time per edit and per undo, the undone mesh checked bit for bit against the first.
+add_executable(harley_bench_edit EditBench.cpp)
+target_link_libraries(harley_bench_edit PRIVATE harley_core)

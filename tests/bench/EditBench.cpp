@@ -1,0 +1,157 @@
+// Interactive editing at scale (issue 9): a 10^6-cell domain (the unit square with random interior points,
+// MaxMin) takes 1000 random successful edits (insert, delete, move, swap, and a few smoothings and
+// refinements of small regions), each recorded in an EditHistory; then all are undone. Prints the mesh's
+// memory, the journal's after the edits and after the undo, their ratio to the mesh, the process's resident
+// set, the time per edit of each kind and per undo, and checks that the undone mesh is the first one bit for
+// bit. Run by hand in Release (docs/performance.md); not a CTest test.
+#include <malloc.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "domain/DomainTriangulation.h"
+#include "edit/DomainEditor.h"
+#include "edit/EditHistory.h"
+
+using namespace harley;
+
+namespace {
+
+// The resident set after giving free heap back to the system (glibc keeps freed blocks, such as a region
+// refinement's temporary arrays, mapped otherwise): what the process holds live.
+double residentMegabytes() {
+  malloc_trim(0);
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
+
+bool sameMesh(const Mesh& a, const Mesh& b) {
+  if (a.vertexCount() != b.vertexCount() || a.triangleSlotCount() != b.triangleSlotCount()) return false;
+  if (std::memcmp(a.points().data(), b.points().data(), a.vertexCount() * sizeof(Point2)) != 0) return false;
+  for (TriangleId t = 0; t < a.triangleSlotCount(); ++t)
+    if (a.triangle(t).v != b.triangle(t).v || a.triangle(t).n != b.triangle(t).n || a.flags(t) != b.flags(t))
+      return false;
+  for (VertexId v = 0; v < a.vertexCount(); ++v)
+    if (a.vertexTriangle(v) != b.vertexTriangle(v)) return false;
+  return a.vertexTriangle(kInfiniteVertex) == b.vertexTriangle(kInfiniteVertex);
+}
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::size_t cells = argc > 1 ? std::stoul(argv[1]) : 1'000'000;
+  const int edits = argc > 2 ? std::stoi(argv[2]) : 1000;
+
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Point2> interior(cells / 2);
+  for (Point2& p : interior) p = {unit(rng), unit(rng)};
+  const auto t0 = Clock::now();
+  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, {});
+  std::vector<Point2>().swap(interior);
+  const double build = std::chrono::duration<double>(Clock::now() - t0).count();
+  const Domain original = domain;
+  const std::size_t meshBytes = domainMemoryBytes(domain);
+  std::printf("domain: %zu cells, %zu vertices, built in %.2f s; mesh memory %.1f MB\n",
+              domain.mesh.cellCount(), domain.mesh.vertexCount(), build, meshBytes / 1e6);
+  const double rssBefore = residentMegabytes();
+
+  DomainEditor editor(domain, SwapCriterion::MaxMin);
+  EditHistory history(0);  // no limit: every step is kept
+  struct Tally {
+    std::size_t done = 0, refused = 0;
+    double seconds = 0.0;
+  };
+  std::map<EditKind, Tally> tally;
+  const double side = 1.0 / std::sqrt(double(domain.mesh.cellCount()));  // about a cell's size
+  int made = 0;
+  while (made < edits) {
+    const double pick = unit(rng);
+    const Point2 p{unit(rng), unit(rng)};
+    const auto start = Clock::now();
+    EditResult r;
+    if (pick < 0.35) {
+      r = editor.insertVertex(p);
+    } else if (pick < 0.65) {
+      r = editor.deleteVertex(editor.nearestVertex(p));
+    } else if (pick < 0.85) {
+      r = editor.moveVertex(editor.nearestVertex(p), {p.x + 0.3 * side * (unit(rng) - 0.5), p.y});
+    } else if (pick < 0.95) {
+      const auto e = editor.nearestEdge(p);
+      r = editor.swapEdge(e->first, e->second);
+    } else if (pick < 0.98) {
+      RegionSmoothingOptions o;
+      o.reoptimise = true;
+      r = editor.smoothRegion(Region::box({p.x - 3 * side, p.y - 3 * side}, {p.x + 3 * side, p.y + 3 * side}),
+                              o);
+    } else {
+      RegionRefinementOptions o;
+      o.refinement.measure = ShapeMeasure::MinAngle;
+      o.refinement.target = 30.0;
+      o.maxNewCells = 60;
+      r = editor.refineRegion(Region::box({p.x - 3 * side, p.y - 3 * side}, {p.x + 3 * side, p.y + 3 * side}),
+                              o);
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    Tally& t = tally[r.kind];
+    t.seconds += seconds;
+    if (r.ok() && r.step) {
+      ++t.done;
+      history.push(r.step);
+      ++made;
+    } else {
+      ++t.refused;
+    }
+  }
+  std::string why;
+  const bool valid = domain.mesh.isValid(&why);
+  const std::size_t journal = history.memoryBytes();
+  const double rssEdited = residentMegabytes();
+  std::printf("\n%d edits (kind: made, refused, mean time per attempt):\n", made);
+  for (const auto& [kind, t] : tally)
+    std::printf("  %-14s %5zu %5zu  %9.1f us\n", editKindName(kind), t.done, t.refused,
+                1e6 * t.seconds / double(t.done + t.refused));
+  std::printf("mesh after the edits: %zu cells, valid: %s %s\n", domain.mesh.cellCount(),
+              valid ? "yes" : "NO", why.c_str());
+  std::printf("journal after %d edits: %.3f MB = %.2f%% of the mesh's %.1f MB (%.0f bytes per edit)\n", made,
+              journal / 1e6, 100.0 * double(journal) / double(meshBytes), meshBytes / 1e6,
+              double(journal) / made);
+  std::printf("mesh arrays now: %.1f MB (capacity grown by %.2f%%)\n", domainMemoryBytes(domain) / 1e6,
+              100.0 * (double(domainMemoryBytes(domain)) - double(meshBytes)) / double(meshBytes));
+
+  const auto u0 = Clock::now();
+  int undone = 0;
+  while (history.canUndo()) {
+    history.undo(editor);
+    ++undone;
+  }
+  const double undoSeconds = std::chrono::duration<double>(Clock::now() - u0).count();
+  const std::size_t journalUndone = history.memoryBytes();
+  const bool same = sameMesh(domain.mesh, original.mesh) && [&] {
+    for (std::size_t k = 0; k < domain.curves.size(); ++k)
+      if (domain.curves[k].vertices != original.curves[k].vertices) return false;
+    return true;
+  }();
+  std::printf("\nundid %d steps in %.3f s (%.1f us each); the mesh is the first one bit for bit: %s\n",
+              undone, undoSeconds, 1e6 * undoSeconds / undone, same ? "yes" : "NO");
+  std::printf("journal after the undo (holding the redo images): %.3f MB = %.2f%% of the mesh\n",
+              journalUndone / 1e6, 100.0 * double(journalUndone) / double(meshBytes));
+  std::printf(
+      "resident set: %.1f MB with the mesh (and its copy for the check), %.1f MB after the edits, "
+      "%.1f MB after the undo\n",
+      rssBefore, rssEdited, residentMegabytes());
+  const double worst = 100.0 * double(std::max(journal, journalUndone)) / double(meshBytes);
+  std::printf("\njournal within 10%% of the mesh: %s (%.2f%%)\n", worst <= 10.0 ? "yes" : "NO", worst);
+  return valid && same && worst <= 10.0 ? 0 : 1;
+}
