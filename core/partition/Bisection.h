@@ -6,6 +6,7 @@
 /// METIS call. Graphs here are DualGraphs with local ids (a sub-graph of the cells' dual graph).
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -38,6 +39,11 @@ struct FiedlerPair {
   /// Unit length, orthogonal to the constant vector; its sign is normalised: the first vertex whose entry
   /// is at least half the largest in magnitude has a positive entry.
   std::vector<double> vector;
+  /// lambda_3 and its eigenvector (unit, orthogonal to the constant vector and to `vector`, sign normalised
+  /// the same way): when lambda_3 is close to lambda_2, their combinations are Fiedler vectors too (exactly
+  /// so when lambda_2 is repeated). Infinity and empty for a graph of two vertices.
+  double nextValue = std::numeric_limits<double>::infinity();
+  std::vector<double> next;
   bool converged = true;
   /// Solves (operator applications) the eigen-solver made; 0 for the dense path.
   std::size_t operations = 0;
@@ -48,14 +54,27 @@ inline constexpr std::uint32_t kDenseFiedlerLimit = 24;
 
 /// The Fiedler pair of a CONNECTED graph of at least 2 vertices: Spectra's SymEigsShiftSolver on
 /// (L - sigma I)^-1 with a small negative shift sigma, factorised once by Eigen::SimplicialLDLT, the
-/// constant vector deflated (projected out before and after every solve), results in ascending order.
+/// constant vector deflated (projected out before and after every solve), the two lowest pairs asked for and
+/// returned in ascending order.
 /// Small graphs go to the dense solver. Polls `progress` for cancellation at every solve.
-FiedlerPair fiedlerPair(const DualGraph& graph, ProgressObserver* progress = nullptr);
+/// The matrix is factorised in `eliminationOrder` (order[k]: the vertex eliminated k-th), or in
+/// minimumDegreeOrder's when none is given.
+FiedlerPair fiedlerPair(const DualGraph& graph, ProgressObserver* progress = nullptr,
+                        std::span<const std::uint32_t> eliminationOrder = {});
 
-/// Fiduccia-Mattheyses passes on the bisection `side` (0 or 1 per vertex): boundary vertices move, best
-/// gain first (gain buckets), each at most once a pass, while no side's weight passes maxWeight and no side
-/// keeps fewer than minCount vertices; every pass is rolled back to its best point (smallest cut, then the
-/// better balance). `side` must start within the bound. Returns the cut afterwards.
+/// A fill-reducing elimination order of the graph's Laplacian: Eigen's approximate minimum degree.
+/// order[k] is the vertex eliminated k-th. The partition driver computes it once for the whole mesh and
+/// factorises every sub-graph in its restriction, which is nearly as good and saves an ordering per
+/// bisection.
+std::vector<std::uint32_t> minimumDegreeOrder(const DualGraph& graph);
+
+/// Cut refinement of the bisection `side` (0 or 1 per vertex) by Fiduccia-Mattheyses on the boundary
+/// vertices: boundary vertices move, best gain first (gain buckets), each at most once a pass, while no
+/// side's weight passes maxWeight and no side keeps fewer than minCount vertices; every pass is rolled back
+/// to its best point (smallest cut, then the better balance). It works on the vertices within 64 steps of the
+/// cut, over a hierarchy of coarsened copies of them (multilevel), for as many V-cycles as pay; see
+/// CutRefinement.cpp. `side` must start within the bound. Returns the cut afterwards (never more than
+/// before).
 std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,
                             std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
                             int maxPasses = 12);

@@ -20,10 +20,12 @@ struct SubGraph {
   std::vector<std::uint32_t> cells;
 };
 
-// The sub-graph induced by `vertices` (ascending ids of g). `localOf` is scratch of g's size, all kNoId on
-// entry and on return.
+// The sub-graph induced by `vertices` (ascending ids of g), its adjacency only `withGraph`. `localOf` is
+// scratch of g's size, all kNoId on entry; on return it maps the vertices to their local ids (clear it with
+// forget()).
 SubGraph induced(const DualGraph& g, std::span<const std::uint32_t> weight,
-                 std::span<const std::uint32_t> vertices, std::vector<std::uint32_t>& localOf) {
+                 std::span<const std::uint32_t> vertices, std::vector<std::uint32_t>& localOf,
+                 bool withGraph = true) {
   SubGraph s;
   s.cells.assign(vertices.begin(), vertices.end());
   s.weight.resize(vertices.size());
@@ -31,6 +33,7 @@ SubGraph induced(const DualGraph& g, std::span<const std::uint32_t> weight,
     localOf[vertices[i]] = static_cast<std::uint32_t>(i);
     s.weight[i] = weight[vertices[i]];
   }
+  if (!withGraph) return s;
   s.graph.offsets.assign(vertices.size() + 1, 0);
   s.graph.adjacency.reserve(3 * vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) {
@@ -38,8 +41,11 @@ SubGraph induced(const DualGraph& g, std::span<const std::uint32_t> weight,
       if (localOf[u] != kNoId) s.graph.adjacency.push_back(localOf[u]);  // ascending: u and localOf agree
     s.graph.offsets[i + 1] = static_cast<std::uint32_t>(s.graph.adjacency.size());
   }
-  for (const std::uint32_t v : vertices) localOf[v] = kNoId;
   return s;
+}
+
+void forget(std::span<const std::uint32_t> vertices, std::vector<std::uint32_t>& localOf) {
+  for (const std::uint32_t v : vertices) localOf[v] = kNoId;
 }
 
 std::uint64_t totalOf(std::span<const std::uint32_t> w) {
@@ -107,11 +113,37 @@ void cuthillMcKeeSplit(const SubGraph& s, CuthillMcKeeSplit how, const Target& t
   sidesFromOrder(order, k, side);
 }
 
+// lambda_3 within this fraction of lambda_2 counts as a nearly repeated lambda_2, whose eigen-plane is
+// searched in kDirections directions.
+constexpr double kNearlyRepeated = 0.1;
+constexpr int kDirections = 12;
+
+// Edges of a graph between its two sides.
+std::size_t localCut(const DualGraph& g, const std::vector<std::uint8_t>& side) {
+  std::size_t cut = 0;
+  for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
+    for (const std::uint32_t u : g.neighbours(v))
+      if (u > v && side[u] != side[v]) ++cut;
+  return cut;
+}
+
+// The sign rule of fiedlerPair: the first entry at least half the largest in magnitude is positive.
+void normaliseSign(std::vector<double>& x) {
+  double largest = 0;
+  for (const double v : x) largest = std::max(largest, std::abs(v));
+  for (const double v : x)
+    if (std::abs(v) >= 0.5 * largest) {
+      if (v < 0)
+        for (double& w : x) w = -w;
+      return;
+    }
+}
+
 // Spectral bisection: a connected sub-graph by its Fiedler vector; a disconnected one by its components
 // (heaviest first) into the first half while they fit, the straddling one by its own Fiedler vector.
 // Returns false when the eigen-solve did not converge (the caller falls back on Cuthill-McKee).
-bool spectralSplit(const SubGraph& s, const Target& t, bool keep, ProgressObserver* progress,
-                   BisectionRecord& record, std::vector<std::uint8_t>& side) {
+bool spectralSplit(const SubGraph& s, const Target& t, bool keep, std::span<const std::uint32_t> rank,
+                   ProgressObserver* progress, BisectionRecord& record, std::vector<std::uint8_t>& side) {
   const std::uint32_t n = static_cast<std::uint32_t>(s.cells.size());
   std::vector<std::uint32_t> component;
   const std::uint32_t count = connectedComponents(s.graph, component);
@@ -152,19 +184,50 @@ bool spectralSplit(const SubGraph& s, const Target& t, bool keep, ProgressObserv
     for (std::uint32_t v = 0; v < n; ++v)
       if (component[v] == straddler) members.push_back(v);
     if (members.size() >= 2) {
+      // The component's elimination order: the whole mesh's, restricted to it.
+      std::vector<std::uint32_t> byRank(members.size());
+      for (std::uint32_t i = 0; i < byRank.size(); ++i) byRank[i] = i;
+      std::sort(byRank.begin(), byRank.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return rank[s.cells[members[a]]] < rank[s.cells[members[b]]];
+      });
       FiedlerPair pair;
       if (count == 1) {
-        pair = fiedlerPair(s.graph, progress);
+        pair = fiedlerPair(s.graph, progress, byRank);
       } else {
         std::vector<std::uint32_t> localOf(n, kNoId);
         const SubGraph piece = induced(s.graph, s.weight, members, localOf);
-        pair = fiedlerPair(piece.graph, progress);
+        forget(members, localOf);
+        pair = fiedlerPair(piece.graph, progress, byRank);
       }
       if (!pair.converged) return false;
       record.fiedlerValue = pair.value;
-      for (std::size_t i = 0; i < members.size(); ++i) key[members[i]] = pair.vector[i];
+      std::vector<double> chosen = pair.vector;
+      if (!pair.next.empty() && pair.nextValue <= (1.0 + kNearlyRepeated) * pair.value) {
+        // lambda_2 (nearly) repeated: any unit vector of the plane of the two eigenvectors is (nearly) a
+        // Fiedler vector, and the one the eigen-solver returned is arbitrary there. Take the direction of the
+        // plane, of kDirections, whose median split cuts fewest edges (the eigenvector itself on a tie).
+        std::size_t bestCut = SIZE_MAX;
+        std::vector<double> x(members.size());
+        std::vector<std::uint32_t> order;
+        std::vector<std::uint8_t> trial;
+        for (int j = 0; j < kDirections; ++j) {
+          const double angle = std::acos(-1.0) * j / kDirections, c = std::cos(angle), sn = std::sin(angle);
+          for (std::size_t i = 0; i < members.size(); ++i) {
+            x[i] = c * pair.vector[i] + sn * pair.next[i];
+            key[members[i]] = x[i];
+          }
+          sidesFromOrder(order, weightedSplit(key, s.weight, t.weight, t.minCount, order), trial);
+          const std::size_t cut = localCut(s.graph, trial);
+          if (cut < bestCut) {
+            bestCut = cut;
+            chosen = x;
+          }
+        }
+        normaliseSign(chosen);
+      }
+      for (std::size_t i = 0; i < members.size(); ++i) key[members[i]] = chosen[i];
       if (keep) {
-        record.fiedlerVector = pair.vector;
+        record.fiedlerVector = chosen;
         for (const std::uint32_t v : members) record.fiedlerCells.push_back(s.cells[v]);
       }
     }
@@ -189,11 +252,15 @@ bool spectralSplit(const SubGraph& s, const Target& t, bool keep, ProgressObserv
   return true;
 }
 
-std::size_t subCut(const DualGraph& g, const std::vector<std::uint8_t>& side) {
+// Edges of the sub-graph (of `cells`, local ids in localOf) between its two halves, from the whole graph.
+std::size_t subCut(const DualGraph& g, std::span<const std::uint32_t> cells,
+                   const std::vector<std::uint32_t>& localOf, const std::vector<std::uint8_t>& side) {
   std::size_t cut = 0;
-  for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
-    for (const std::uint32_t u : g.neighbours(v))
-      if (u > v && side[u] != side[v]) ++cut;
+  for (std::uint32_t i = 0; i < cells.size(); ++i)
+    for (const std::uint32_t u : g.neighbours(cells[i])) {
+      const std::uint32_t j = localOf[u];
+      if (j != kNoId && j > i && side[j] != side[i]) ++cut;
+    }
   return cut;
 }
 
@@ -255,6 +322,13 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
   ProgressTicker ticker(options.progress, "partition", std::size_t(n) * dim, 1);
   std::size_t placed = 0;
   std::vector<std::uint8_t> side;
+  // Spectral bisection factorises every sub-graph's Laplacian in the whole mesh's minimum degree order.
+  std::vector<std::uint32_t> rank;
+  if (options.method == PartitionMethod::Spectral && dim > 0) {
+    const std::vector<std::uint32_t> order = minimumDegreeOrder(graph);
+    rank.resize(n);
+    for (std::uint32_t k = 0; k < n; ++k) rank[order[k]] = k;
+  }
   for (int level = 0; level < dim; ++level) {
     const std::uint32_t firstNode = (1u << level) - 1, nodes = 1u << level;
     // The cells of each node, ascending (a counting sort by node).
@@ -267,7 +341,9 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
     }
     for (std::uint32_t j = 0; j < nodes; ++j) {
       const std::span<const std::uint32_t> mine(cells.data() + start[j], start[j + 1] - start[j]);
-      const SubGraph s = induced(graph, weights, mine, localOf);
+      // Coordinate bisection without refinement needs no adjacency of its own.
+      const bool needsGraph = options.method != PartitionMethod::CoordinateBisection || options.refineCut;
+      const SubGraph s = induced(graph, weights, mine, localOf, needsGraph);
       const std::uint64_t total = totalOf(s.weight);
       Target t;
       t.weight = total / 2;
@@ -285,7 +361,7 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
           cuthillMcKeeSplit(s, options.cuthillMcKeeSplit, t, side);
           break;
         case PartitionMethod::Spectral:
-          if (!spectralSplit(s, t, options.keepFiedlerVectors, options.progress, rec, side)) {
+          if (!spectralSplit(s, t, options.keepFiedlerVectors, rank, options.progress, rec, side)) {
             ++r.spectralFallbacks;
             rec.fiedlerValue = std::numeric_limits<double>::quiet_NaN();
             cuthillMcKeeSplit(s, CuthillMcKeeSplit::Median, t, side);
@@ -294,11 +370,12 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
         case PartitionMethod::Metis:
           break;
       }
-      if (rec.components == 0) {
+      if (rec.components == 0 && needsGraph) {
         std::vector<std::uint32_t> component;
         rec.components = connectedComponents(s.graph, component);
       }
-      rec.cutBefore = rec.cutAfter = subCut(s.graph, side);
+      rec.cutBefore = rec.cutAfter = subCut(graph, mine, localOf, side);
+      forget(mine, localOf);
       if (options.refineCut && mine.size() >= 2) {
         std::uint64_t w[2] = {0, 0};
         for (std::size_t i = 0; i < side.size(); ++i) w[side[i]] += s.weight[i];

@@ -77,7 +77,8 @@ struct BisectionRecord {
   /// Cells and weight of the two halves (the first half takes the lower part numbers).
   std::uint32_t firstCells = 0, secondCells = 0;
   std::uint64_t firstWeight = 0, secondWeight = 0;
-  /// Connected components of the sub-graph.
+  /// Connected components of the sub-graph (0: not counted, which coordinate bisection without cut
+  /// refinement skips, as it never looks at the graph).
   std::uint32_t components = 0;
   /// Edges of the sub-graph cut by this bisection, before and after cut refinement.
   std::size_t cutBefore = 0, cutAfter = 0;

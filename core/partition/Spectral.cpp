@@ -4,6 +4,7 @@
 #include <Spectra/SymEigsShiftSolver.h>
 
 #include <Eigen/Dense>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
@@ -36,8 +37,10 @@ class DeflatedShiftInvert {
   Eigen::Index cols() const { return laplacian_.cols(); }
 
   void set_shift(double sigma) {
+    // The diagonal is the last entry of every column of the upper triangle.
     SparseMatrix shifted = laplacian_;
-    for (Eigen::Index k = 0; k < shifted.outerSize(); ++k) shifted.coeffRef(k, k) -= sigma;
+    for (Eigen::Index j = 0; j < shifted.outerSize(); ++j)
+      shifted.valuePtr()[shifted.outerIndexPtr()[j + 1] - 1] -= sigma;
     ldlt_.compute(shifted);
     if (ldlt_.info() != Eigen::Success)
       throw std::runtime_error("the LDLT factorisation of L - sigma I failed");
@@ -58,7 +61,8 @@ class DeflatedShiftInvert {
  private:
   const SparseMatrix& laplacian_;
   ProgressObserver* progress_;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt_;
+  // The matrix comes already permuted into a fill-reducing order (see fiedlerPair).
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
   mutable Eigen::VectorXd work_;
   mutable std::size_t operations_ = 0;
 };
@@ -89,6 +93,15 @@ void deflateAndNormalise(std::vector<double>& x) {
     for (double& v : x) v /= norm;
 }
 
+// Deflates the constant vector and `against` (unit) from x, then scales x to unit length.
+void orthogonalise(std::vector<double>& x, const std::vector<double>& against) {
+  deflateAndNormalise(x);
+  double dot = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) dot += x[i] * against[i];
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] -= dot * against[i];
+  deflateAndNormalise(x);
+}
+
 FiedlerPair denseFiedler(const DualGraph& g) {
   const std::uint32_t n = g.vertexCount();
   Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
@@ -102,52 +115,121 @@ FiedlerPair denseFiedler(const DualGraph& g) {
   r.vector.assign(solver.eigenvectors().col(1).data(), solver.eigenvectors().col(1).data() + n);
   deflateAndNormalise(r.vector);
   normaliseSign(r.vector);
+  if (n >= 3) {
+    r.nextValue = std::max(r.value, solver.eigenvalues()(2));
+    r.next.assign(solver.eigenvectors().col(2).data(), solver.eigenvectors().col(2).data() + n);
+    orthogonalise(r.next, r.vector);
+    normaliseSign(r.next);
+  }
   return r;
 }
 
 }  // namespace
 
-FiedlerPair fiedlerPair(const DualGraph& g, ProgressObserver* progress) {
+std::vector<std::uint32_t> minimumDegreeOrder(const DualGraph& g) {
+  const std::uint32_t n = g.vertexCount();
+  if (n == 0) return {};
+  // The whole symmetric pattern with the diagonal, as Eigen's AMD wants it.
+  SparseMatrix c(n, n);
+  c.resizeNonZeros(static_cast<Eigen::Index>(n + g.adjacency.size()));
+  int* outer = c.outerIndexPtr();
+  int* inner = c.innerIndexPtr();
+  int k = 0;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    outer[v] = k;
+    bool diagonal = false;
+    for (const std::uint32_t u : g.neighbours(v)) {
+      if (!diagonal && u > v) inner[k++] = static_cast<int>(v), diagonal = true;
+      inner[k++] = static_cast<int>(u);
+    }
+    if (!diagonal) inner[k++] = static_cast<int>(v);
+  }
+  outer[n] = k;
+  std::fill(c.valuePtr(), c.valuePtr() + k, 1.0);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
+  Eigen::internal::minimum_degree_ordering(c, perm);
+  std::vector<std::uint32_t> order(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(perm.indices()[i]);
+  return order;
+}
+
+FiedlerPair fiedlerPair(const DualGraph& g, ProgressObserver* progress,
+                        std::span<const std::uint32_t> eliminationOrder) {
   const std::uint32_t n = g.vertexCount();
   if (n < 2) throw std::invalid_argument("a Fiedler vector needs at least two vertices");
   if (n <= kDenseFiedlerLimit) return denseFiedler(g);
-
-  // The Laplacian's lower triangle (SimplicialLDLT reads only that).
-  std::vector<Eigen::Triplet<double, int>> entries;
-  entries.reserve(n + g.edgeCount());
-  for (std::uint32_t v = 0; v < n; ++v) {
-    entries.emplace_back(v, v, static_cast<double>(g.degree(v)));
-    for (const std::uint32_t u : g.neighbours(v))
-      if (u > v) entries.emplace_back(u, v, -1.0);
+  if (!eliminationOrder.empty() && eliminationOrder.size() != n)
+    throw std::invalid_argument("fiedlerPair: the elimination order must list every vertex once");
+  std::vector<std::uint32_t> order;
+  if (eliminationOrder.empty())
+    order = minimumDegreeOrder(g);
+  else
+    order.assign(eliminationOrder.begin(), eliminationOrder.end());
+  std::vector<std::uint32_t> position(n, kNoId);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    if (order[k] >= n || position[order[k]] != kNoId)
+      throw std::invalid_argument("fiedlerPair: the elimination order must list every vertex once");
+    position[order[k]] = k;
   }
-  SparseMatrix L(n, n);
-  L.setFromTriplets(entries.begin(), entries.end());
-  L.makeCompressed();
 
+  // The Laplacian in the elimination order, its upper triangle (column j: the rows above j, ascending,
+  // then the diagonal) written straight into compressed columns.
+  SparseMatrix L(n, n);
+  L.resizeNonZeros(static_cast<Eigen::Index>(n + g.edgeCount()));
+  int* outer = L.outerIndexPtr();
+  int* inner = L.innerIndexPtr();
+  double* value = L.valuePtr();
+  int k = 0;
+  std::vector<int> rows;
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const std::uint32_t v = order[j];
+    outer[j] = k;
+    rows.clear();
+    for (const std::uint32_t u : g.neighbours(v))
+      if (position[u] < j) rows.push_back(static_cast<int>(position[u]));
+    std::sort(rows.begin(), rows.end());
+    for (const int r : rows) {
+      inner[k] = r;
+      value[k++] = -1.0;
+    }
+    inner[k] = static_cast<int>(j);
+    value[k++] = static_cast<double>(g.degree(v));
+  }
+  outer[n] = k;
   DeflatedShiftInvert op(L, progress);
   // A start vector orthogonal to the constant one, the same on every run and platform: a 64-bit linear
-  // congruential sequence, centred.
+  // congruential sequence over the vertices, centred (and then put in the elimination order).
   Eigen::VectorXd start(n);
   std::uint64_t state = 0x9E3779B97F4A7C15ull;
   for (std::uint32_t v = 0; v < n; ++v) {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
-    start(v) = static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5;
+    start(position[v]) = static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5;
   }
   start.array() -= start.mean();
 
   FiedlerPair r;
   for (const int ncv : {16, 40}) {
     const int subspace = std::min<int>(ncv, static_cast<int>(n));
-    Spectra::SymEigsShiftSolver<DeflatedShiftInvert> eigs(op, 1, subspace, kShift);
+    // lambda_2 and lambda_3 (the second tells the caller whether lambda_2 is nearly repeated).
+    Spectra::SymEigsShiftSolver<DeflatedShiftInvert> eigs(op, 2, subspace, kShift);
     eigs.init(start.data());
     eigs.compute(Spectra::SortRule::LargestMagn, 2000, 1e-9, Spectra::SortRule::SmallestAlge);
     r.operations = op.operations();
     if (eigs.info() == Spectra::CompInfo::Successful) {
-      r.value = std::max(0.0, eigs.eigenvalues()(0));
-      const Eigen::VectorXd x = eigs.eigenvectors(1).col(0);
-      r.vector.assign(x.data(), x.data() + n);
+      const Eigen::VectorXd values = eigs.eigenvalues();
+      const Eigen::MatrixXd vectors = eigs.eigenvectors(2);
+      r.value = std::max(0.0, values(0));
+      r.vector.resize(n);
+      r.next.resize(n);
+      for (std::uint32_t v = 0; v < n; ++v) {
+        r.vector[v] = vectors(position[v], 0);
+        r.next[v] = vectors(position[v], 1);
+      }
       deflateAndNormalise(r.vector);
       normaliseSign(r.vector);
+      r.nextValue = std::max(r.value, values(1));
+      orthogonalise(r.next, r.vector);
+      normaliseSign(r.next);
       r.converged = true;
       return r;
     }

@@ -31,6 +31,12 @@ target_compile_definitions(harley_bench_robust_refinement PRIVATE HARLEY_EXAMPLE
 add_executable(harley_bench_adaptation AdaptationBench.cpp)
 target_link_libraries(harley_bench_adaptation PRIVATE harley_core)
 
+# Mesh partitioning (issue 8): every method of core/partition with and without cut refinement against METIS
+# recursive bisection and k-way on the same dual graph (square and airfoil, 10^5 and 10^6 cells).
+add_executable(harley_bench_partition PartitionBench.cpp)
+target_link_libraries(harley_bench_partition PRIVATE harley_core)
+target_compile_definitions(harley_bench_partition PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
 # Interactive editing (issue 9): 1000 random edits of a 10^6-cell domain and their undo; the journal's memory
 # against the mesh's, time per edit and per undo, the undone mesh checked bit for bit against the first.
 add_executable(harley_bench_edit EditBench.cpp)

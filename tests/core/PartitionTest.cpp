@@ -272,6 +272,65 @@ TEST(Partition, IsReproducible) {
   }
 }
 
+TEST(Partition, CutRefinementOfAnyBisectionKeepsTheBoundAndLowersTheCut) {
+  const Grid g = channel(3000);
+  const DualGraph graph = dualGraph(g);
+  const std::vector<std::uint32_t> w = halfEdges(g);
+  std::uint64_t total = 0;
+  for (const std::uint32_t x : w) total += x;
+  // Bisections of three kinds: by x (a straight cut), by cell id parity (a cut almost everywhere) and by
+  // blocks of ids; the bound leaves 2% of slack.
+  const std::vector<Point2> centroid = cellCentroids(g, gridCellCorners(g));
+  for (int kind = 0; kind < 3; ++kind) {
+    std::vector<std::uint8_t> side(g.cellCount);
+    std::uint64_t first = 0;
+    for (std::uint32_t c = 0; c < g.cellCount; ++c) {
+      side[c] = kind == 0 ? centroid[c].x > 2.0 : kind == 1 ? c % 2 : (c / 97) % 2;
+      if (side[c] == 0) first += w[c];
+    }
+    const std::uint64_t bound = std::max(first, total - first) + total / 50;
+    std::vector<std::uint8_t> before = side;
+    const std::size_t cut = refineBisection(graph, w, side, bound, 10);
+    std::size_t counted = 0, cutBefore = 0;
+    for (const auto& [l, r] : g.edgeCells)
+      if (l != kGridNoCell && r != kGridNoCell) {
+        counted += side[l] != side[r];
+        cutBefore += before[l] != before[r];
+      }
+    EXPECT_EQ(cut, counted) << "kind " << kind;
+    EXPECT_LT(cut, cutBefore) << "kind " << kind;
+    std::uint64_t weight[2] = {0, 0};
+    std::uint32_t cells[2] = {0, 0};
+    for (std::uint32_t c = 0; c < g.cellCount; ++c) weight[side[c]] += w[c], ++cells[side[c]];
+    EXPECT_LE(std::max(weight[0], weight[1]), bound) << "kind " << kind;
+    EXPECT_GE(std::min(cells[0], cells[1]), 10u) << "kind " << kind;
+  }
+}
+
+TEST(Partition, MinimumDegreeOrderIsAPermutationAndAnyOrderGivesTheSameFiedlerPair) {
+  const Grid g = channel(800);
+  const DualGraph graph = dualGraph(g);
+  const std::vector<std::uint32_t> order = minimumDegreeOrder(graph);
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::uint32_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], k);
+  std::vector<std::uint32_t> identity(graph.vertexCount()), reversed(graph.vertexCount());
+  for (std::uint32_t k = 0; k < identity.size(); ++k)
+    identity[k] = k, reversed[k] = graph.vertexCount() - 1 - k;
+  const FiedlerPair a = fiedlerPair(graph), b = fiedlerPair(graph, nullptr, identity),
+                    c = fiedlerPair(graph, nullptr, reversed);
+  EXPECT_NEAR(a.value, b.value, 1e-10);
+  EXPECT_NEAR(a.value, c.value, 1e-10);
+  double ab = 0, ac = 0;
+  for (std::size_t i = 0; i < a.vector.size(); ++i)
+    ab += a.vector[i] * b.vector[i], ac += a.vector[i] * c.vector[i];
+  EXPECT_NEAR(std::abs(ab), 1.0, 1e-6);
+  EXPECT_NEAR(std::abs(ac), 1.0, 1e-6);
+  std::vector<std::uint32_t> bad = identity;
+  bad[0] = bad[1];
+  EXPECT_THROW(fiedlerPair(graph, nullptr, bad), std::invalid_argument);
+}
+
 class CancelAfter : public ProgressObserver {
  public:
   explicit CancelAfter(int reports) : left_(reports) {}

@@ -1,0 +1,207 @@
+// Mesh partitioning speed and quality (issue 8): every method of core/partition, with and without cut
+// refinement, against METIS 5.1's recursive bisection and k-way on the same dual graph in the same run.
+// Not a CTest test; run by hand, results go to docs/performance.md ("Mesh partitioning (issue 8)").
+//
+//   harley_bench_partition [--cells N,N,...] [--parts P,P,...] [--mesh square|airfoil|both] [--reps K]
+//                          [--input case3.input] [--skip-slow]
+//
+// Meshes (default N = 10^5 and 10^6 cells):
+//  - square: the unit square with N/2 uniformly random interior points (Case 2, no refinement): uniform;
+//  - airfoil: the three-element airfoil of examples/case3.input refined by Case 3 (refineDomain, aspect
+//    ratio, maxCells = N) with straight boundaries (--straight-boundary): graded towards the elements. (With
+//    spline boundaries Case 3 puts 73% of 10^6 cells within 0.05 of one point of the far-field circle, which
+//    is no mesh to partition.)
+// Each method partitions the
+// same dual graph (cell-wise balance, tolerance 3%) into P parts (default 8, 16, 64); the time is that of
+// partitionGraph alone (best of K, default 1), the graph and the centroids being built once beforehand.
+// Every result is checked: each cell in one part, and the cut recounted from the grid's edges.
+// --skip-slow leaves out Cuthill-McKee's level-set split and the unrefined spectral runs.
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "domain/CurveValidation.h"
+#include "domain/DomainTriangulation.h"
+#include "io/PointFile.h"
+#include "mesh/GridConversion.h"
+#include "partition/Partition.h"
+#include "refine/Refinement.h"
+
+namespace {
+
+using namespace harley;
+using Clock = std::chrono::steady_clock;
+
+struct Method {
+  const char* name;
+  PartitionMethod method;
+  bool refine = false;
+  MetisScheme scheme = MetisScheme::RecursiveBisection;
+  CuthillMcKeeSplit split = CuthillMcKeeSplit::Median;
+  bool slow = false;
+};
+
+const std::vector<Method> kMethods = {
+    {"METIS recursive", PartitionMethod::Metis, false, MetisScheme::RecursiveBisection},
+    {"METIS k-way", PartitionMethod::Metis, false, MetisScheme::KWay},
+    {"coordinate", PartitionMethod::CoordinateBisection},
+    {"coordinate + FM", PartitionMethod::CoordinateBisection, true},
+    {"Cuthill-McKee", PartitionMethod::CuthillMcKee},
+    {"Cuthill-McKee + FM", PartitionMethod::CuthillMcKee, true},
+    {"CM level sets", PartitionMethod::CuthillMcKee, false, MetisScheme::RecursiveBisection,
+     CuthillMcKeeSplit::LevelSet, true},
+    {"spectral", PartitionMethod::Spectral, false, MetisScheme::RecursiveBisection, CuthillMcKeeSplit::Median,
+     true},
+    {"spectral + FM", PartitionMethod::Spectral, true},
+};
+
+std::vector<std::size_t> numberList(const std::string& s) {
+  std::vector<std::size_t> v;
+  std::size_t start = 0;
+  while (start < s.size()) {
+    const std::size_t comma = s.find(',', start);
+    v.push_back(static_cast<std::size_t>(std::atof(s.substr(start, comma - start).c_str())));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return v;
+}
+
+Grid mesh(const std::vector<std::vector<Point2>>& curves, const std::vector<bool>& ccw, std::size_t cells,
+          bool uniform) {
+  std::vector<Point2> interior;
+  if (uniform) {
+    std::uint64_t state = 12345;
+    const auto next = [&] {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      return 0.001 + 0.998 * (static_cast<double>(state >> 11) * 0x1.0p-53);
+    };
+    for (std::size_t i = 0; i < cells / 2; ++i) interior.push_back({next(), next()});
+  }
+  Domain d = triangulateDomain(curves, ccw, interior, DomainOptions{});
+  if (!uniform) {
+    RefinementOptions o;
+    o.maxCells = cells;
+    o.straightBoundary = true;
+    refineDomain(d, o);
+  }
+  std::vector<std::vector<VertexId>> boundary;
+  for (const DomainCurve& c : d.curves) boundary.push_back(c.vertices);
+  return gridFromDomain(d.mesh, boundary);
+}
+
+std::size_t gridCut(const Grid& g, const std::vector<std::uint32_t>& part) {
+  std::size_t cut = 0;
+  for (const auto& [l, r] : g.edgeCells)
+    if (l != kGridNoCell && r != kGridNoCell && part[l] != part[r]) ++cut;
+  return cut;
+}
+
+struct Row {
+  double seconds = 1e300;
+  PartitionResult result;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::size_t> sizes{100000, 1000000}, partCounts{8, 16, 64};
+  std::string meshes = "both";
+  std::string input = std::string(HARLEY_EXAMPLES_DIR) + "/case3.input";
+  int reps = 1;
+  bool skipSlow = false;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    const auto next = [&]() -> std::string {
+      if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++k];
+    };
+    if (a == "--cells")
+      sizes = numberList(next());
+    else if (a == "--parts")
+      partCounts = numberList(next());
+    else if (a == "--mesh")
+      meshes = next();
+    else if (a == "--reps")
+      reps = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--input")
+      input = next();
+    else if (a == "--skip-slow")
+      skipSlow = true;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+
+  struct Shape {
+    std::string name;
+    std::vector<std::vector<Point2>> curves;
+    std::vector<bool> ccw;
+  };
+  std::vector<Shape> shapes;
+  if (meshes == "square" || meshes == "both")
+    shapes.push_back({"square", {{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}});
+  if (meshes == "airfoil" || meshes == "both") {
+    const PointInput in = readPointFile(input);
+    Shape s{"airfoil", {}, {}};
+    for (const CurveSummary& c : validateCurves(in)) {
+      s.curves.push_back(c.points);
+      s.ccw.push_back(c.counterClockwise);
+    }
+    shapes.push_back(s);
+  }
+
+  std::printf(
+      "| mesh | cells | parts | method | cut | cut / METIS rb | cut / METIS kway | imbalance | time s | "
+      "time / METIS rb |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Shape& shape : shapes)
+    for (const std::size_t size : sizes) {
+      const Grid grid = mesh(shape.curves, shape.ccw, size, shape.name == "square");
+      const DualGraph graph = dualGraph(grid);
+      const std::vector<std::uint32_t> weights = cellWeights(grid, PartitionBalance::Cells);
+      const std::vector<Point2> centroids = cellCentroids(grid, gridCellCorners(grid));
+      for (const std::size_t parts : partCounts) {
+        int dim = 0;
+        while ((std::size_t(1) << dim) < parts) ++dim;
+        std::vector<Row> rows(kMethods.size());
+        for (std::size_t m = 0; m < kMethods.size(); ++m) {
+          if (skipSlow && kMethods[m].slow) continue;
+          PartitionOptions o;
+          o.dimension = dim;
+          o.method = kMethods[m].method;
+          o.refineCut = kMethods[m].refine;
+          o.metisScheme = kMethods[m].scheme;
+          o.cuthillMcKeeSplit = kMethods[m].split;
+          for (int rep = 0; rep < reps; ++rep) {
+            const auto t0 = Clock::now();
+            PartitionResult r = partitionGraph(graph, weights, centroids, o);
+            const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+            if (gridCut(grid, r.part) != r.cut) {
+              std::fprintf(stderr, "%s: the reported cut is wrong\n", kMethods[m].name);
+              return 1;
+            }
+            if (s < rows[m].seconds) rows[m] = {s, std::move(r)};
+          }
+        }
+        const Row& rb = rows[0];
+        const Row& kway = rows[1];
+        for (std::size_t m = 0; m < kMethods.size(); ++m) {
+          if (skipSlow && kMethods[m].slow) continue;
+          const Row& r = rows[m];
+          std::printf("| %s | %u | %zu | %s | %zu | %.3f | %.3f | %.4f | %.3f | %.2f |\n", shape.name.c_str(),
+                      grid.cellCount, parts, kMethods[m].name, r.result.cut,
+                      double(r.result.cut) / double(rb.result.cut),
+                      double(r.result.cut) / double(kway.result.cut), r.result.imbalance, r.seconds,
+                      r.seconds / rb.seconds);
+          std::fflush(stdout);
+        }
+      }
+    }
+  return 0;
+}
