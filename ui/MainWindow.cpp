@@ -29,6 +29,7 @@
 #include "mesh/GridConversion.h"
 #include "model/Commands.h"
 #include "model/Fields.h"
+#include "model/PassRelay.h"
 #include "panels/AdaptPanel.h"
 #include "panels/DisplayPanel.h"
 #include "panels/InputPanel.h"
@@ -243,6 +244,10 @@ void MainWindow::onDocumentChanged() {
   exportSolutionAction_->setEnabled(hasSolution && !m.curves.empty());
   displayPanel_->setSolutionAvailable(hasSolution);
   adaptPanel_->setAvailable(hasSolution && !m.curves.empty(), hasSolution && m.solution->cycle > 0);
+  updateTitle();
+}
+
+void MainWindow::updateTitle() {
   QString title = tr("HARLEY Studio");
   if (!document_.inputPath().isEmpty()) title = QFileInfo(document_.inputPath()).fileName() + " - " + title;
   setWindowTitle(title + (document_.isModified() ? " *" : ""));
@@ -299,7 +304,7 @@ QString MainWindow::openSolution(const QString& path) {
   const bool wasClean = !document_.isModified();
   document_.undoStack()->push(new MeshChangeCommand(&document_, std::move(snapshot), tr("Open solution")));
   if (wasClean) document_.markSaved();
-  onDocumentChanged();
+  updateTitle();
   addRecentFile(path);
   statusBar()->showMessage(tr("Opened the solution %1 (freestream Mach number %2)")
                                .arg(path)
@@ -497,10 +502,8 @@ bool MainWindow::startRefinement() {
     for (const auto& c : current.curves) domain.curves.push_back({c});
     RefinementOptions o = options;
     o.observer = &observer;
-    o.onPass = [panel](const RefinementPass& pass) {
-      QMetaObject::invokeMethod(
-          panel, [panel, pass] { panel->addPass(pass); }, Qt::QueuedConnection);
-    };
+    o.onPass =
+        PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); });
     MeshSnapshot snapshot = current;
     snapshot.criterion = o.criterion;
     snapshot.gridPointCount = 0;
@@ -591,10 +594,8 @@ bool MainWindow::startAdaptation() {
     const InputSolution input(domain.mesh, values);
     AdaptationOptions o = options;
     o.observer = &observer;
-    o.onPass = [panel](const RefinementPass& pass) {
-      QMetaObject::invokeMethod(
-          panel, [panel, pass] { panel->addPass(pass); }, Qt::QueuedConnection);
-    };
+    o.onPass =
+        PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); });
     // A cancellation propagates: the document keeps the mesh it had.
     AdaptOutcome outcome;
     outcome.cellsBefore = current.mesh->cellCount();
@@ -663,7 +664,7 @@ QString MainWindow::exportGrid(const QString& path) {
     return QString::fromStdString(e.what());
   }
   document_.markSaved();
-  onDocumentChanged();
+  updateTitle();
   return {};
 }
 
@@ -683,7 +684,7 @@ QString MainWindow::exportSolution(const QString& path) {
     return QString::fromStdString(e.what());
   }
   document_.markSaved();
-  onDocumentChanged();
+  updateTitle();
   return {};
 }
 
@@ -706,7 +707,7 @@ QString MainWindow::exportVtu(const QString& path) {
     return QString::fromStdString(e.what());
   }
   document_.markSaved();
-  onDocumentChanged();
+  updateTitle();
   return {};
 }
 

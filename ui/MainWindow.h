@@ -103,6 +103,8 @@ class MainWindow : public QMainWindow {
   void refreshRecentMenu();
   void reportError(const QString& title, const QString& message);
   void onDocumentChanged();
+  /// The file name and a star when there are unsaved changes.
+  void updateTitle();
   /// Enters a new mesh into the document as one undo step and says so in the status bar.
   void commitMesh(const MeshSnapshot& snapshot, const QString& title);
   void setBusy(bool busy);

@@ -192,14 +192,18 @@ void AdaptPanel::finishProgress(const QString& text) {
   progress_->setFormat(text);
 }
 
-void AdaptPanel::addPass(const RefinementPass& pass) {
-  const int row = table_->rowCount();
-  table_->insertRow(row);
-  table_->setItem(row, 0, new QTableWidgetItem(QString::number(pass.points)));
-  table_->setItem(row, 1, new QTableWidgetItem(QString::number(pass.cells)));
-  table_->setItem(row, 2, new QTableWidgetItem(QString::number(pass.worst, 'g', 8)));
+void AdaptPanel::addPass(const RefinementPass& pass) { addPasses({pass}); }
+
+void AdaptPanel::addPasses(const std::vector<RefinementPass>& passes) {
+  for (const RefinementPass& pass : passes) {
+    const int row = table_->rowCount();
+    table_->insertRow(row);
+    table_->setItem(row, 0, new QTableWidgetItem(QString::number(pass.points)));
+    table_->setItem(row, 1, new QTableWidgetItem(QString::number(pass.cells)));
+    table_->setItem(row, 2, new QTableWidgetItem(QString::number(pass.worst, 'g', 8)));
+    plot_->addPoint(double(pass.cells), pass.worst);
+  }
   table_->scrollToBottom();
-  plot_->addPoint(double(pass.cells), pass.worst);
 }
 
 void AdaptPanel::clearPasses() {

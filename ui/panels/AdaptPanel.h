@@ -52,6 +52,8 @@ class AdaptPanel : public QWidget {
   void finishProgress(const QString& text);
   /// Appends one pass to the table and the plot (called on the GUI thread).
   void addPass(const RefinementPass& pass);
+  /// The same for several passes at once (one table update).
+  void addPasses(const std::vector<RefinementPass>& passes);
   void clearPasses();
   int passCount() const;
   void setMessage(const QString& text);

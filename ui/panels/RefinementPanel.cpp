@@ -184,14 +184,18 @@ void RefinementPanel::setRunEnabled(bool enabled) {
   run_->setEnabled(!running_ && enabled);
 }
 
-void RefinementPanel::addPass(const RefinementPass& pass) {
-  const int row = table_->rowCount();
-  table_->insertRow(row);
-  table_->setItem(row, 0, new QTableWidgetItem(QString::number(pass.points)));
-  table_->setItem(row, 1, new QTableWidgetItem(QString::number(pass.cells)));
-  table_->setItem(row, 2, new QTableWidgetItem(QString::number(pass.worst, 'g', 8)));
+void RefinementPanel::addPass(const RefinementPass& pass) { addPasses({pass}); }
+
+void RefinementPanel::addPasses(const std::vector<RefinementPass>& passes) {
+  for (const RefinementPass& pass : passes) {
+    const int row = table_->rowCount();
+    table_->insertRow(row);
+    table_->setItem(row, 0, new QTableWidgetItem(QString::number(pass.points)));
+    table_->setItem(row, 1, new QTableWidgetItem(QString::number(pass.cells)));
+    table_->setItem(row, 2, new QTableWidgetItem(QString::number(pass.worst, 'g', 8)));
+    plot_->addPoint(double(pass.cells), pass.worst);
+  }
   table_->scrollToBottom();
-  plot_->addPoint(double(pass.cells), pass.worst);
 }
 
 void RefinementPanel::clearPasses() {

@@ -48,6 +48,8 @@ class RefinementPanel : public QWidget {
   void setRunEnabled(bool enabled);
   /// Appends one pass to the table and the plot (called on the GUI thread).
   void addPass(const RefinementPass& pass);
+  /// The same for several passes at once (one table update).
+  void addPasses(const std::vector<RefinementPass>& passes);
   void clearPasses();
   int passCount() const;
   void setMessage(const QString& text);
