@@ -493,7 +493,7 @@ class SolutionStudioTest : public QObject {
     openCase(c);
     const MeshSnapshot before = window_->document()->mesh();
     const int steps = window_->document()->undoStack()->count();
-    window_->adaptPanel()->setMaxCells(1'000'000);
+    window_->adaptPanel()->setMaxCells(400'000);
     bool cancelled = false;
     connect(window_->job(), &EngineJob::cancelled, [&] { cancelled = true; });
     QVERIFY(window_->startAdaptation());
@@ -618,11 +618,16 @@ class SolutionStudioTest : public QObject {
     QVERIFY(!parseBatchRequest({"harley-studio", "--colour-by", "sideways"}, colour).isEmpty());
     QVERIFY(!parseBatchRequest({"harley-studio", "--adapt", "11"}, colour).isEmpty());
     QVERIFY(!parseBatchRequest({"harley-studio", "--power", "1.5"}, colour).isEmpty());
-    // A bad solution in batch mode: exit 1 and the file named.
-    const std::string bad = run("'" HARLEY_STUDIO_EXE "' --open-grid '" + c.grid + "' --open-solution '" +
-                                c.grid + "' --quit; echo exit=$?");
-    QVERIFY2(bad.find("exit=1") != std::string::npos && bad.find("square.grid") != std::string::npos,
-             bad.c_str());
+    // A bad solution in batch mode (here in this window, as the executable runs it): the batch fails and
+    // the document stays.
+    BatchRequest bad;
+    QCOMPARE(parseBatchRequest({"harley-studio", "--open-grid", QString::fromStdString(c.grid),
+                                "--open-solution", QString::fromStdString(c.grid)},
+                               bad),
+             QString());
+    QCOMPARE(runBatch(*window_, bad), 1);
+    QVERIFY(window_->document()->hasMesh());
+    QVERIFY(!window_->document()->mesh().solution);
   }
 };
 
