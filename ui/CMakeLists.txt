@@ -11,6 +11,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets)
 add_library(harley_vtk STATIC
   vtk/MeshToVtk.cpp
   vtk/VtuWriter.cpp
+  vtk/PvtuWriter.cpp
 )
 target_include_directories(harley_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_vtk PUBLIC harley_core ${VTK_LIBRARIES})

@@ -8,6 +8,7 @@
 #include "CaseRunner.h"
 #include "DomainCase.h"
 #include "Output.h"
+#include "PartitionCase.h"
 #include "Questions.h"
 #include "io/GridFile.h"
 #include "io/SolutionFile.h"
@@ -169,10 +170,22 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   out << "Number of cells " << result.cellCount << "\n";
   out << "Number of edges " << result.edgeVertices.size() << "\n";
   out << "Number of unreachable cells was: " << unreachableCellCount(domain.mesh) << "\n";
-  writeAdaptedGrid(cl.outputGrid, domain.mesh, result, adaptive.values, choice);
-  out << "Grid write complete\n";
+  if (!partitionWritesOutput(cl)) {
+    writeAdaptedGrid(cl.outputGrid, domain.mesh, result, adaptive.values, choice);
+    out << "Grid write complete\n";
+  }
   writeSolutionFile(cl.outputSolution, adapted, cl.solutionEncoding.value_or(input.encoding));
   out << "Solution write complete\n";
+  if (cl.partition) {  // Case 5 on the adapted grid; a .vtu or .pvtu carries the solution too
+    PartitionSubject subject;
+    subject.grid = &result;
+    subject.values = adapted.values;
+    subject.gamma = choice.gamma;
+    subject.cellMeasure =
+        inGridCellOrder(domain.mesh, solutionCellMeasures(domain.mesh, adaptive.values, choice));
+    subject.measureName = solutionMeasureTitle(choice.ival);
+    return runPartitionCase(cl, subject, in, out);
+  }
   return kExitOk;
 }
 

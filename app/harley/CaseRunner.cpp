@@ -7,6 +7,7 @@
 #include "AdaptCase.h"
 #include "DomainCase.h"
 #include "Output.h"
+#include "PartitionCase.h"
 #include "io/GridFile.h"
 #include "io/PointFile.h"
 #include "mesh/Connectivity.h"
@@ -18,13 +19,6 @@ namespace harley::cli {
 
 namespace {
 
-// Flags for capabilities that later versions build: they are accepted by the parser (so scripts written
-// for HARLEY get a clear answer) and refused here.
-const char* unavailableCapability(const CommandLine& cl) {
-  if (cl.partition) return "-p (mesh partitioning)";
-  return nullptr;
-}
-
 // The flags of Case 4 belong together: -a needs -ig and -is, and they (with -os and -r) need -a.
 std::string adaptationMisuse(const CommandLine& cl) {
   if (cl.adapt) {
@@ -33,7 +27,8 @@ std::string adaptationMisuse(const CommandLine& cl) {
     if (!cl.inputPoints.empty()) return "-a adapts the grid of -ig; -i is for Cases 1 to 3";
     return "";
   }
-  if (!cl.inputGrid.empty()) return "-ig is the grid of a solution-adaptive run: give -a and -is too";
+  if (!cl.inputGrid.empty() && !cl.partition)
+    return "-ig is the grid of a solution-adaptive run (give -a and -is too) or of a partitioning run (-p)";
   if (!cl.inputSolution.empty()) return "-is is the solution of a solution-adaptive run: give -a and -ig too";
   if (cl.outputSolutionGiven) return "-os is written by a solution-adaptive run: give -a, -ig and -is";
   if (cl.refineMeasure) return "-r chooses the measure of a solution-adaptive run: give -a, -ig and -is";
@@ -41,7 +36,7 @@ std::string adaptationMisuse(const CommandLine& cl) {
   return "";
 }
 
-int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostream& out) {
+int triangulateCloud(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out) {
   out << "Reading curve 1 Number of points " << input.interior.size() << "\n";
   TriangulationOptions options;
   options.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
@@ -53,8 +48,15 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::ostrea
   out << "Number of cells " << grid.cellCount << "\n";
   out << "Number of edges " << grid.edgeVertices.size() << "\n";
   out << "Number of unreachable cells was: " << unreachableCellCount(result.mesh) << "\n";
-  writeMeshOutput(cl.outputGrid, result.mesh, grid);
-  out << "Grid write complete\n";
+  if (!partitionWritesOutput(cl)) {
+    writeMeshOutput(cl.outputGrid, result.mesh, grid);
+    out << "Grid write complete\n";
+  }
+  if (cl.partition) {
+    PartitionSubject subject;
+    subject.grid = &grid;
+    return runPartitionCase(cl, subject, in, out);
+  }
   return kExitOk;
 }
 
@@ -79,21 +81,23 @@ int reportingErrors(const std::string& input, std::ostream& err, const std::func
 }  // namespace
 
 int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, std::ostream& err) {
-  if (const char* what = unavailableCapability(cl)) {
-    err << "harley: " << what << " is not available yet in this version\n";
-    return kExitUsage;
-  }
 #ifndef HARLEY_WITH_VTK
-  if (wantsVtu(cl.outputGrid)) {
+  if (wantsVtu(cl.outputGrid) || wantsPvtu(cl.outputGrid)) {
     err << "harley: .vtu output is not available in this build (built without VTK)\n";
     return kExitUsage;
   }
 #endif
+  if (const std::string misuse = partitionMisuse(cl); !misuse.empty()) {
+    err << "harley: " << misuse << "\n";
+    return kExitUsage;
+  }
   if (const std::string misuse = adaptationMisuse(cl); !misuse.empty()) {
     err << "harley: " << misuse << "\n";
     return kExitUsage;
   }
   if (cl.adapt) return reportingErrors(cl.inputGrid, err, [&] { return runAdaptCase(cl, in, out); });
+  if (!cl.inputGrid.empty())  // -ig -p: partition the grid read (Case 5 on a grid)
+    return reportingErrors(cl.inputGrid, err, [&] { return runGridPartitionCase(cl, in, out); });
   if (cl.inputPoints.empty()) {
     err << "harley: no input point file given (use -i FILE; harley --help lists the options)\n";
     return kExitUsage;
@@ -103,7 +107,7 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
   return reportingErrors(cl.inputPoints, err, [&] {
     const PointInput input = readPointFile(cl.inputPoints);
     if (!input.curves.empty()) return runDomainCase(cl, input, in, out);
-    return triangulateCloud(cl, input, out);
+    return triangulateCloud(cl, input, in, out);
   });
 }
 

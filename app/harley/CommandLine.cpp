@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "PartitionCase.h"
+
 namespace harley::cli {
 
 namespace {
@@ -140,6 +142,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
         cl.curveBoundary.push_back({curve, CurveBoundary::Smooth});
       else
         throw UsageError("--curve-boundary: the mode is auto, straight or smooth, not \"" + mode + "\"");
+    } else if (parsePartitionOption(arg, value, cl)) {
+      // a Case 5 option (PartitionCase.cpp)
     } else if (is(arg, {"-h", "-help", "--help", "-H"})) {
       cl.help = true;
     } else if (arg == "--version") {
@@ -155,7 +159,7 @@ std::string usageText() {
   return "harley usage:\n"
          "    -i [-I] input point file name                  <default:none>\n"
          "    -o [-O, -og] outfile grid file                 <default:grid.dat>\n"
-         "    -ig [-IG] input grid file (-a active)          <default:none>\n"
+         "    -ig [-IG] input grid file (-a or -p active)    <default:none>\n"
          "    -is [-IS] input solution file (-a active)      <default:none>\n"
          "    -os [-OS] output solution file (-a active)     <default:soln.new>\n"
          "    -minmax [-MINMAX]                              <default:maxmin>\n"
@@ -190,6 +194,20 @@ std::string usageText() {
          "    --gamma G              Case 4: ratio of specific heats of the gas  <default:1.4>\n"
          "    --solution-format F    Case 4: -os as input (as -is was), ascii, real8-le, real8-be,\n"
          "                           real4-le or real4-be                      <default:input>\n"
+         "    --partition-dim D      Case 5 (-p): 2^D parts, D = 0..12 (the manual's dimension of coloring)\n"
+         "    --partition-type T     Case 5: 1 coordinate, 2 cuthill-mckee, 3 spectral or 4 metis\n"
+         "    --balance B            Case 5: balance the parts' cells or edges      <default:cells>\n"
+         "    --refine-cut           Case 5: refine each bisection's cut (types 1 to 3)\n"
+         "    --cm-split S           Case 5: Cuthill-McKee splits at the median or at the level-set\n"
+         "                           boundary nearest it (median, level-set)    <default:median>\n"
+         "    --coordinate-axis A    Case 5: coordinate bisection alternates x and y, or splits across\n"
+         "                           the longer side (alternate, longer)         <default:alternate>\n"
+         "    --metis-scheme S       Case 5: METIS recursive bisection or k-way  <default:recursive>\n"
+         "    --message-cost A,B     Case 5: the schedule's cost per message, A + B * shared vertices\n"
+         "                                                                      <default:1,0.01>\n"
+         "                           (-p after Cases 1 to 4, or on a grid read with -ig; the part file\n"
+         "                           OUT.part.P and schedule OUT.comm.P go beside -o OUT; -o X.pvtu\n"
+         "                           writes one X_p.vtu piece per part)\n"
          "    --smooth C             smoothing coefficient in [0,1]\n"
          "    --smooth-iters N       number of smoothing iterations\n"
          "                           (these answer the manual's questions; without them harley asks\n"

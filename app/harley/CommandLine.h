@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "partition/Partition.h"
 #include "refine/Refinement.h"
 #include "solution/Solution.h"
 #include "triangulate/Triangulation.h"
@@ -45,6 +46,15 @@ struct CommandLine {
   std::optional<SolutionEncoding> solutionEncoding;
   std::optional<double> smoothing;         ///< --smooth C in [0,1]
   std::optional<int> smoothingIterations;  ///< --smooth-iters N
+  // Case 5's answers and options (-p; parsed by parsePartitionOption, PartitionCase.h).
+  std::optional<int> partitionDimension;                 ///< --partition-dim D (0..12)
+  std::optional<PartitionMethod> partitionType;          ///< --partition-type 1..4 or a name
+  std::optional<PartitionBalance> balance;               ///< --balance cells|edges
+  bool refineCut = false;                                ///< --refine-cut
+  std::optional<CuthillMcKeeSplit> cuthillMcKeeSplit;    ///< --cm-split median|level-set
+  std::optional<CoordinateAxis> coordinateAxis;          ///< --coordinate-axis alternate|longer
+  std::optional<MetisScheme> metisScheme;                ///< --metis-scheme recursive|kway
+  std::optional<std::pair<double, double>> messageCost;  ///< --message-cost ALPHA,BETA
   bool help = false;
   bool version = false;
 };

@@ -8,6 +8,7 @@
 
 #include "CaseRunner.h"
 #include "Output.h"
+#include "PartitionCase.h"
 #include "Questions.h"
 #include "domain/CurveValidation.h"
 #include "domain/DomainTriangulation.h"
@@ -106,8 +107,15 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   out << "Number of cells " << grid.cellCount << "\n";
   out << "Number of edges " << grid.edgeVertices.size() << "\n";
   out << "Number of unreachable cells was: " << unreachableCellCount(domain.mesh) << "\n";
-  writeMeshOutput(cl.outputGrid, domain.mesh, grid);
-  out << "Grid write complete\n";
+  if (!partitionWritesOutput(cl)) {
+    writeMeshOutput(cl.outputGrid, domain.mesh, grid);
+    out << "Grid write complete\n";
+  }
+  if (cl.partition) {  // Case 5
+    PartitionSubject subject;
+    subject.grid = &grid;
+    return runPartitionCase(cl, subject, in, out);
+  }
   return kExitOk;
 }
 

@@ -160,6 +160,53 @@ void colourExchanges(CommunicationGraph& g) {
     for (std::size_t i = 0; i < w; ++i) setColour(edge(u, fan[i]), shifted[i]);
     setColour(edge(u, fan[w]), d);
   }
+  // Misra-Gries may use maxDegree + 1 colours where maxDegree would do (an even cycle, any bipartite graph):
+  // try to empty the last colour, moving each of its exchanges to a colour free at both ends, or free at one
+  // end after swapping an alternating chain of two colours from the other (as the fan step does). Every
+  // move keeps the colouring proper, so the bound holds whatever happens.
+  const auto emptyLastColour = [&](std::uint32_t last) {
+    for (std::uint32_t e = 0; e < m; ++e) {
+      if (colour[e] != last) continue;
+      const std::uint32_t u = g.exchanges[e].a, v = g.exchanges[e].b;
+      bool moved = false;
+      for (std::uint32_t c = 0; c < last && !moved; ++c)
+        if (isFree(u, c) && isFree(v, c)) setColour(e, c), moved = true;
+      for (std::uint32_t a = 0; a < last && !moved; ++a) {
+        if (!isFree(u, a)) continue;
+        for (std::uint32_t b = 0; b < last && !moved; ++b) {
+          if (b == a || !isFree(v, b)) continue;
+          // The a/b chain from v (it starts with v's a-edge); if it does not reach u, swapping it frees a at
+          // v.
+          path.clear();
+          std::uint32_t x = v, col = a;
+          bool reachesU = false;
+          for (;;) {
+            const std::uint32_t f = at[std::size_t(x) * colours + col];
+            if (f == kNone) break;
+            path.push_back(f);
+            x = other(f, x);
+            if (x == u) reachesU = true;
+            col = col == a ? b : a;
+          }
+          if (reachesU) continue;
+          std::vector<std::uint32_t> was(path.size());
+          for (std::size_t i = 0; i < path.size(); ++i) {
+            was[i] = colour[path[i]];
+            setColour(path[i], kNone);
+          }
+          for (std::size_t i = 0; i < path.size(); ++i) setColour(path[i], was[i] == a ? b : a);
+          setColour(e, a);
+          moved = true;
+        }
+      }
+      if (!moved) return false;
+    }
+    return true;
+  };
+  std::uint32_t used = 0;
+  for (std::uint32_t e = 0; e < m; ++e) used = std::max(used, colour[e] + 1);
+  while (used > 1 && used >= g.maxDegree + 1 && emptyLastColour(used - 1)) --used;
+
   g.cycleCount = 0;
   for (std::uint32_t e = 0; e < m; ++e) {
     g.exchanges[e].cycle = colour[e];

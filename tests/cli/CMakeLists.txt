@@ -18,3 +18,9 @@ endif()
 if(TARGET harley_vtk AND TARGET HarleyAdaptCliTest)
   target_compile_definitions(HarleyAdaptCliTest PRIVATE HARLEY_CLI_HAS_VTK=1)
 endif()
+# HarleyPartitionCliTest reads the .vtu and .pvtu that `harley -p` writes with VTK's own readers, when VTK is
+# built in.
+if(TARGET HarleyPartitionCliTest AND TARGET harley_vtk)
+  target_link_libraries(HarleyPartitionCliTest PRIVATE harley_vtk)
+  target_compile_definitions(HarleyPartitionCliTest PRIVATE HARLEY_WITH_VTK=1)
+endif()

@@ -104,14 +104,16 @@ TEST(HarleyCli, HelpVersionAndUsage) {
   EXPECT_NE(r.out.find("harley usage"), std::string::npos);
 }
 
-TEST(HarleyCli, LaterCapabilitiesAreRefusedClearlyWithExitCode2AndNoOutput) {
-  const std::string dir = test::scratchDirectory("cli_unavailable");
-  const std::string in = " -i '" + example() + "' -o out.grid";
+TEST(HarleyCli, ThePartitionFlagInEveryFormRunsCase5) {
+  // (Case 5 itself is tested in HarleyPartitionCliTest.)
+  const std::string dir = test::scratchDirectory("cli_partition_flags");
+  const std::string in = " -i '" + example() + "' -o out.grid --partition-dim 1 --partition-type 1";
   for (const std::string flags : {"-p", "-partition", "-P"}) {
+    fs::remove(dir + "/out.grid.part.2");
     const Outcome r = harley(dir, flags + in);
-    EXPECT_EQ(r.exitCode, 2) << flags << ": " << r.out;
-    EXPECT_NE(r.out.find("not available yet"), std::string::npos) << flags << ": " << r.out;
-    EXPECT_FALSE(fs::exists(dir + "/out.grid")) << flags;
+    EXPECT_EQ(r.exitCode, 0) << flags << ": " << r.out;
+    EXPECT_NE(r.out.find("number of partitions = 2"), std::string::npos) << flags << ": " << r.out;
+    EXPECT_TRUE(fs::exists(dir + "/out.grid.part.2")) << flags;
   }
 }
 

@@ -109,6 +109,26 @@ TEST(PartitionCommunication, MisraGriesColoursHardGraphsWithinVizingsBound) {
       EXPECT_EQ(g.cycleCount, n);
     }
   }
+  // Even cycles and grid graphs are bipartite: max degree colours suffice (Konig), and the schedule finds
+  // them (Misra-Gries alone may use one more).
+  for (std::uint32_t n = 4; n <= 16; n += 2) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ring;
+    for (std::uint32_t a = 0; a < n; ++a) ring.push_back({a, (a + 1) % n});
+    const CommunicationGraph g = coloured(n, ring);
+    expectProperSchedule(g);
+    EXPECT_EQ(g.cycleCount, 2u) << "C_" << n;
+  }
+  for (std::uint32_t k = 2; k <= 6; ++k) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> lattice;
+    for (std::uint32_t j = 0; j < k; ++j)
+      for (std::uint32_t i = 0; i < k; ++i) {
+        if (i + 1 < k) lattice.push_back({j * k + i, j * k + i + 1});
+        if (j + 1 < k) lattice.push_back({j * k + i, (j + 1) * k + i});
+      }
+    const CommunicationGraph g = coloured(k * k, lattice);
+    expectProperSchedule(g);
+    EXPECT_EQ(g.cycleCount, g.maxDegree) << k << " x " << k << " grid";
+  }
   // The Petersen graph (class 2: max degree 3, needs 4) and random graphs.
   const std::vector<std::pair<std::uint32_t, std::uint32_t>> petersen{{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 0},
                                                                       {0, 5}, {1, 6}, {2, 7}, {3, 8}, {4, 9},

@@ -1,0 +1,296 @@
+#include "PartitionCase.h"
+
+#include <unistd.h>
+
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "CaseRunner.h"
+#include "Output.h"
+#include "Questions.h"
+#include "io/GridFile.h"
+#include "mesh/GridConversion.h"
+#include "partition/CommunicationGraph.h"
+#include "partition/Partition.h"
+#include "util/Errors.h"
+#ifdef HARLEY_WITH_VTK
+#include "vtk/PvtuWriter.h"
+#endif
+
+namespace harley::cli {
+
+namespace {
+
+constexpr int kDefaultDimension = 3;
+constexpr PartitionMethod kDefaultMethod = PartitionMethod::CoordinateBisection;
+constexpr double kDefaultAlpha = 1.0, kDefaultBeta = 0.01;
+
+std::optional<PartitionMethod> methodNamed(const std::string& v) {
+  if (v == "1" || v == "coordinate") return PartitionMethod::CoordinateBisection;
+  if (v == "2" || v == "cuthill-mckee") return PartitionMethod::CuthillMcKee;
+  if (v == "3" || v == "spectral") return PartitionMethod::Spectral;
+  if (v == "4" || v == "metis") return PartitionMethod::Metis;
+  return std::nullopt;
+}
+
+// A Fiedler value as the manual prints it: Fortran's E format with 14 decimals ("-1.67828261852264E+00").
+std::string fortranE(double v) {
+  if (v == 0) v = 0;  // no "-0"
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.14E", v);
+  return buffer;
+}
+
+// A cost as the schedule prints it: 6 significant digits.
+std::string cost6(double v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
+}
+
+// The -o path without a .vtu or .pvtu extension: what the part and schedule files are named after.
+std::string partBase(const std::string& output) {
+  for (const char* ext : {".pvtu", ".PVTU", ".vtu", ".VTU"}) {
+    const std::string e = ext;
+    if (output.size() > e.size() && output.ends_with(e)) return output.substr(0, output.size() - e.size());
+  }
+  return output;
+}
+
+}  // namespace
+
+bool parsePartitionOption(const std::string& arg, const std::function<std::string(const char*)>& value,
+                          CommandLine& cl) {
+  if (arg == "--partition-dim") {
+    const std::string v = value("a dimension 0..12");
+    char* end = nullptr;
+    const long d = std::strtol(v.c_str(), &end, 10);
+    if (end == v.c_str() || *end != '\0' || d < 0 || d > kMaxPartitionDimension)
+      throw UsageError("--partition-dim takes a whole number from 0 to 12 (2^D parts), not \"" + v + "\"");
+    cl.partitionDimension = static_cast<int>(d);
+  } else if (arg == "--partition-type") {
+    const std::string v = value("1, 2, 3, 4, coordinate, cuthill-mckee, spectral or metis");
+    cl.partitionType = methodNamed(v);
+    if (!cl.partitionType)
+      throw UsageError("--partition-type takes 1|coordinate, 2|cuthill-mckee, 3|spectral or 4|metis, not \"" +
+                       v + "\"");
+  } else if (arg == "--balance") {
+    const std::string v = value("cells or edges");
+    if (v == "cells")
+      cl.balance = PartitionBalance::Cells;
+    else if (v == "edges")
+      cl.balance = PartitionBalance::Edges;
+    else
+      throw UsageError("--balance takes cells or edges, not \"" + v + "\"");
+  } else if (arg == "--refine-cut") {
+    cl.refineCut = true;
+  } else if (arg == "--cm-split") {
+    const std::string v = value("median or level-set");
+    if (v == "median")
+      cl.cuthillMcKeeSplit = CuthillMcKeeSplit::Median;
+    else if (v == "level-set")
+      cl.cuthillMcKeeSplit = CuthillMcKeeSplit::LevelSet;
+    else
+      throw UsageError("--cm-split takes median or level-set, not \"" + v + "\"");
+  } else if (arg == "--coordinate-axis") {
+    const std::string v = value("alternate or longer");
+    if (v == "alternate")
+      cl.coordinateAxis = CoordinateAxis::Alternate;
+    else if (v == "longer")
+      cl.coordinateAxis = CoordinateAxis::LongerExtent;
+    else
+      throw UsageError("--coordinate-axis takes alternate or longer, not \"" + v + "\"");
+  } else if (arg == "--metis-scheme") {
+    const std::string v = value("recursive or kway");
+    if (v == "recursive")
+      cl.metisScheme = MetisScheme::RecursiveBisection;
+    else if (v == "kway")
+      cl.metisScheme = MetisScheme::KWay;
+    else
+      throw UsageError("--metis-scheme takes recursive or kway, not \"" + v + "\"");
+  } else if (arg == "--message-cost") {
+    const std::string v = value("ALPHA,BETA");
+    const std::size_t comma = v.find(',');
+    char *end1 = nullptr, *end2 = nullptr;
+    const std::string a = comma == std::string::npos ? v : v.substr(0, comma);
+    const std::string b = comma == std::string::npos ? "" : v.substr(comma + 1);
+    const double alpha = std::strtod(a.c_str(), &end1), beta = std::strtod(b.c_str(), &end2);
+    if (comma == std::string::npos || end1 == a.c_str() || *end1 != '\0' || end2 == b.c_str() ||
+        *end2 != '\0' || !std::isfinite(alpha) || !std::isfinite(beta) || alpha < 0 || beta < 0)
+      throw UsageError("--message-cost takes ALPHA,BETA, two numbers >= 0, not \"" + v + "\"");
+    cl.messageCost = {alpha, beta};
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool wantsPvtu(const std::string& path) { return path.ends_with(".pvtu") || path.ends_with(".PVTU"); }
+
+bool partitionWritesOutput(const CommandLine& cl) {
+  return cl.partition && (wantsVtu(cl.outputGrid) || wantsPvtu(cl.outputGrid));
+}
+
+std::string partitionMisuse(const CommandLine& cl) {
+  if (!cl.partition) {
+    if (cl.partitionDimension || cl.partitionType || cl.balance || cl.refineCut || cl.cuthillMcKeeSplit ||
+        cl.coordinateAxis || cl.metisScheme || cl.messageCost)
+      return "the partitioning options (--partition-dim, --partition-type, --balance, --refine-cut, ...) "
+             "need -p";
+    if (wantsPvtu(cl.outputGrid)) return "a .pvtu output holds one piece per part: give -p";
+    return "";
+  }
+  if (!cl.inputGrid.empty() && !cl.adapt) {
+    if (!cl.inputPoints.empty()) return "-ig with -p partitions the grid read; -i is for Cases 1 to 3";
+    if (!cl.inputSolution.empty()) return "-is is the solution of a solution-adaptive run: give -a too";
+  }
+  return "";
+}
+
+std::vector<double> inGridCellOrder(const Mesh& mesh, std::span<const double> perSlot) {
+  std::vector<double> v;
+  v.reserve(mesh.cellCount());
+  for (TriangleId t = 0; t < mesh.triangleSlotCount() && t < perSlot.size(); ++t)
+    if (mesh.isCell(t)) v.push_back(perSlot[t]);
+  return v;
+}
+
+int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std::istream& in,
+                     std::ostream& out) {
+  const Grid& grid = *subject.grid;
+  PartitionOptions options;
+  Questions questions(in, out, !isatty(STDIN_FILENO));
+  // The manual's two questions, unless the flags answer them.
+  if (cl.partitionDimension) {
+    options.dimension = *cl.partitionDimension;
+  } else {
+    const std::vector<double> d = questions.ask("Enter dimension of coloring:");
+    options.dimension = kDefaultDimension;
+    if (!d.empty()) {
+      if (d[0] >= 0 && d[0] <= kMaxPartitionDimension && d[0] == std::floor(d[0]))
+        options.dimension = static_cast<int>(d[0]);
+      else
+        out << "The dimension of coloring is a whole number from 0 to " << kMaxPartitionDimension
+            << "; taking " << kDefaultDimension << ".\n";
+    }
+  }
+  if (cl.partitionType) {
+    options.method = *cl.partitionType;
+  } else {
+    out << "    1 : Coordinate bisection\n"
+        << "    2 : Cuthill-McKee\n"
+        << "    3 : Spectral\n"
+        << "    4 : METIS\n";
+    const std::vector<double> t = questions.ask("Enter partitioning type:");
+    options.method = kDefaultMethod;
+    if (!t.empty()) {
+      if (t[0] == 1 || t[0] == 2 || t[0] == 3 || t[0] == 4)
+        options.method = static_cast<PartitionMethod>(static_cast<int>(t[0]));
+      else
+        out << "The partitioning type is 1, 2, 3 or 4; taking " << static_cast<int>(kDefaultMethod) << ".\n";
+    }
+  }
+  options.balance = cl.balance.value_or(PartitionBalance::Cells);
+  options.refineCut = cl.refineCut && options.method != PartitionMethod::Metis;
+  if (cl.cuthillMcKeeSplit) options.cuthillMcKeeSplit = *cl.cuthillMcKeeSplit;
+  if (cl.coordinateAxis) options.axis = *cl.coordinateAxis;
+  if (cl.metisScheme) options.metisScheme = *cl.metisScheme;
+  if (cl.refineCut && options.method == PartitionMethod::Metis)
+    out << "METIS refines its own cuts: --refine-cut is for types 1 to 3.\n";
+
+  const std::uint32_t parts = 1u << options.dimension;
+  if (parts > grid.cellCount)
+    throw std::invalid_argument("cannot split " + std::to_string(grid.cellCount) + " cells into " +
+                                std::to_string(parts) + " parts (dimension of coloring " +
+                                std::to_string(options.dimension) + ")");
+  out << "number of partitions = " << parts << "\n" << std::flush;
+  const PartitionResult result = partitionGrid(grid, options);
+  if (options.method == PartitionMethod::Spectral) {
+    // The manual's sign: its Laplacian is L = -D + A, whose eigenvalues are ours negated.
+    for (const double lambda : result.fiedlerValues())
+      out << "Fiedler Value = " << (std::isnan(lambda) ? std::string("(not converged)") : fortranE(-lambda))
+          << "\n";
+    if (result.spectralFallbacks > 0)
+      out << "The eigen-solver did not converge for " << result.spectralFallbacks
+          << (result.spectralFallbacks == 1 ? " bisection" : " bisections") << ": split by Cuthill-McKee\n";
+  }
+  const std::vector<std::array<VertexId, 3>> corners = gridCellCorners(grid);
+  const CommunicationGraph comm =
+      communicationGraph(corners, grid.points.size(), result.part, result.partCount);
+  assert(checkSchedule(comm).empty());  // Misra-Gries: proper, at most max degree + 1 colours
+  // Files: the .vtu / .pvtu (when -o names one), the part file and the schedule beside it.
+  const std::string& output = cl.outputGrid;
+  if (partitionWritesOutput(cl)) {
+#ifdef HARLEY_WITH_VTK
+    vtkio::PartitionedGrid pg;
+    pg.grid = &grid;
+    pg.part = result.part;
+    pg.partCount = result.partCount;
+    pg.values = subject.values;
+    pg.gamma = subject.gamma;
+    pg.cellMeasure = subject.cellMeasure;
+    pg.measureName = subject.measureName;
+    if (wantsPvtu(output))
+      vtkio::writePvtu(output, pg);
+    else
+      vtkio::writePartitionedVtu(output, pg);
+    out << "Grid write complete\n";
+#else
+    throw OutputError("cannot write " + output + ": VTK output needs a build with VTK");
+#endif
+  }
+  const std::string base = partBase(output);
+  writePartFile(partFileName(base, parts), result.part);
+  writeScheduleFile(scheduleFileName(base, parts), comm);
+  out << "Partitioning write complete\n";
+
+  std::ostringstream imbalance;
+  imbalance << std::fixed << std::setprecision(4) << result.imbalance;
+  out << "Partition: " << parts << " parts, cut " << result.cut << " edges, largest part "
+      << result.largestPartCells << " cells (imbalance " << imbalance.str()
+      << "), communication graph: " << comm.exchanges.size() << " pairs, max degree " << comm.maxDegree
+      << ", colours " << comm.cycleCount << "\n";
+  const double alpha = cl.messageCost ? cl.messageCost->first : kDefaultAlpha;
+  const double beta = cl.messageCost ? cl.messageCost->second : kDefaultBeta;
+  const CommunicationCost cost = communicationCost(comm, alpha, beta);
+  out << "Communication schedule (cycle: parts exchanging and their shared vertices; cost alpha + beta m of "
+         "the "
+         "longest message m, alpha = "
+      << cost6(alpha) << ", beta = " << cost6(beta) << "):\n";
+  std::size_t e = 0;
+  for (std::uint32_t c = 0; c < comm.cycleCount; ++c) {
+    out << "cycle " << c + 1 << ":";
+    for (; e < comm.exchanges.size() && comm.exchanges[e].cycle == c; ++e)
+      out << " " << comm.exchanges[e].a << "-" << comm.exchanges[e].b << " ("
+          << comm.exchanges[e].sharedVertices << ")";
+    out << "  cost " << cost6(cost.perCycle[c]) << "\n";
+  }
+  out << "Communication cost " << cost6(cost.total) << " over " << comm.cycleCount
+      << (comm.cycleCount == 1 ? " cycle" : " cycles") << "\n";
+  return kExitOk;
+}
+
+int runGridPartitionCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
+  out << "Begin grid read\n";
+  const Grid grid = readGridFile(cl.inputGrid);
+  out << "Number of cells = " << grid.cellCount << "\n"
+      << "Number of nodes = " << grid.points.size() << "\n"
+      << "Number of edges = " << grid.edgeVertices.size() << "\n"
+      << "Number of bc edges = " << grid.boundaryEdges.size() << "\n"
+      << "Number of curves = " << grid.curveCount() << "\n"
+      << "Grid read complete\n";
+  if (!partitionWritesOutput(cl)) {
+    writeGridFile(cl.outputGrid, grid);
+    out << "Grid write complete\n";
+  }
+  PartitionSubject subject;
+  subject.grid = &grid;
+  return runPartitionCase(cl, subject, in, out);
+}
+
+}  // namespace harley::cli
