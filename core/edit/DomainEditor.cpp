@@ -287,18 +287,71 @@ EditResult DomainEditor::insertVertex(const Point2& p) {
         return refuse(r, EditRefusal::OutsideDomain, "the point " + str(p) + " is outside the domain");
       break;
   }
+  return insertAt(std::move(r), p, where, false);
+}
+
+EditResult DomainEditor::insertAt(EditResult r, const Point2& p, const Location& where, bool reoptimiseStar) {
+  Mesh& mesh = domain_.mesh;
+  Inserter inserter(mesh, criterion_);
   recorder_.begin(EditKind::InsertVertex);
   inserter.setObserver(&recorder_);
   const Inserter::Result done = inserter.insertAt(p, where);
+  if (reoptimiseStar) {
+    // A point off the edge by rounding may leave the edges round it short of the criterion: let them swap.
+    std::vector<std::pair<TriangleId, int>> star;
+    forEachTriangleAround(mesh, done.vertex, [&star](TriangleId t, int) {
+      for (int k = 0; k < 3; ++k) star.push_back({t, k});
+    });
+    inserter.optimiseEdges(std::move(star));
+  }
   linkSplitsIntoCurves();
-  hint_ = done.triangle;
+  hint_ = mesh.vertexTriangle(done.vertex);
   r.vertex = done.vertex;
+  r.position = p;
   std::string message = "inserted vertex " + std::to_string(done.vertex) + " at " + str(p);
   if (!recorder_.segmentSplits().empty()) {
     r.curve = findOnCurve(done.vertex).curve;
     message += " on curve " + std::to_string(r.curve + 1);
   }
   return finish(std::move(r), message);
+}
+
+EditResult DomainEditor::insertVertexOnEdge(VertexId a, VertexId b, double t) {
+  EditResult r;
+  r.kind = EditKind::InsertVertex;
+  Mesh& mesh = domain_.mesh;
+  const std::string name = "the edge " + std::to_string(a) + "-" + std::to_string(b);
+  if (a >= mesh.vertexCount() || b >= mesh.vertexCount() || a == b)
+    return refuse(r, EditRefusal::NoSuchEdge,
+                  "there is no edge " + std::to_string(a) + "-" + std::to_string(b));
+  if (!(t > 0.0 && t < 1.0))
+    return refuse(r, EditRefusal::InvalidPoint,
+                  "the position on " + name + " must be strictly between 0 and 1");
+  const EdgeRef e = findEdge(mesh, a, b);
+  if (!e.found())
+    return refuse(
+        r, EditRefusal::NoSuchEdge,
+        "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not joined by an edge");
+  const Triangle& T = mesh.triangle(e.triangle);
+  const TriangleId u = T.n[e.index];
+  if (!mesh.isCell(e.triangle) && !mesh.isCell(u))
+    return refuse(r, EditRefusal::OutsideDomain, name + " is not an edge of a cell");
+  const Triangle& U = mesh.triangle(u);
+  const Point2 &pa = mesh.point(a), &pb = mesh.point(b);
+  const Point2 p{pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y)};
+  r.position = p;
+  if (p == pa || p == pb)
+    return refuse(r, EditRefusal::OnExistingVertex, "the point on " + name + " is an end of it");
+  // The four triangles the split makes must be strictly counter-clockwise (the quadrilateral x, a, y, b).
+  const VertexId x = T.v[e.index], y = U.v[U.neighbourIndex(e.triangle)];
+  if (x == kInfiniteVertex || y == kInfiniteVertex)
+    return refuse(r, EditRefusal::OutsideDomain, name + " is on the hull of the box round the domain");
+  const Point2 &px = mesh.point(x), &py = mesh.point(y);
+  if (!(orient2d(px, pa, p) > 0 && orient2d(px, p, pb) > 0 && orient2d(py, pb, p) > 0 &&
+        orient2d(py, p, pa) > 0))
+    return refuse(r, EditRefusal::WouldFoldCell,
+                  "the point " + str(p) + " on " + name + " would fold a cell");
+  return insertAt(std::move(r), p, {Location::Kind::OnEdge, e.triangle, e.index}, true);
 }
 
 // ---- delete ----
@@ -396,115 +449,121 @@ EditResult DomainEditor::deleteVertex(VertexId v) {
   if (planned.size() + 2 != k) throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
 
   recorder_.begin(EditKind::DeleteVertex);
-  for (TriangleId t : s.triangles) recorder_.saveTriangleAndNeighbours(t);
-  recorder_.saveVertex(v);
+  VertexId lastVertex = kNoId;
+  try {
+    for (TriangleId t : s.triangles) recorder_.saveTriangleAndNeighbours(t);
+    recorder_.saveVertex(v);
 
-  // Write the new triangles into the first k - 2 slots of the star, then wire them to each other and to the
-  // triangles round the cavity. A directed edge x->y of a new triangle meets y->x of another new one, or the
-  // link edge x->y whose outer triangle holds y->x.
-  std::vector<TriangleId> slots(s.triangles.begin(),
-                                s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()));
-  for (std::size_t m = 0; m < planned.size(); ++m) {
-    Triangle& T = mesh.triangle(slots[m]);
-    T.v = planned[m];
-    T.n = {kNoId, kNoId, kNoId};
-    mesh.setFlags(slots[m], plannedOutside[m] ? std::uint8_t(1u << Mesh::kOutsideBit) : std::uint8_t(0));
-  }
-  const auto isChord = [&](VertexId x, VertexId y) {
-    return (x == chordA && y == chordB) || (x == chordB && y == chordA);
-  };
-  const auto setBit = [&](TriangleId t, int i, bool on) {
-    const std::uint8_t f = mesh.flags(t);
-    mesh.setFlags(t, static_cast<std::uint8_t>(on ? f | (1u << i) : f & ~(1u << i)));
-  };
-  for (std::size_t m = 0; m < planned.size(); ++m) {
-    for (int j = 0; j < 3; ++j) {
-      if (mesh.triangle(slots[m]).n[j] != kNoId) continue;
-      const VertexId x = planned[m][next3(j)], y = planned[m][prev3(j)];
-      bool wired = false;
-      for (std::size_t q = 0; q < planned.size() && !wired; ++q) {
-        if (q == m) continue;
-        for (int jq = 0; jq < 3; ++jq)
-          if (planned[q][next3(jq)] == y && planned[q][prev3(jq)] == x) {
-            mesh.link(slots[m], j, slots[q], jq);
-            setBit(slots[m], j, isChord(x, y));
-            setBit(slots[q], jq, isChord(x, y));
-            wired = true;
-            break;
-          }
+    // Write the new triangles into the first k - 2 slots of the star, then wire them to each other and to the
+    // triangles round the cavity. A directed edge x->y of a new triangle meets y->x of another new one, or
+    // the link edge x->y whose outer triangle holds y->x.
+    std::vector<TriangleId> slots(s.triangles.begin(),
+                                  s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()));
+    for (std::size_t m = 0; m < planned.size(); ++m) {
+      Triangle& T = mesh.triangle(slots[m]);
+      T.v = planned[m];
+      T.n = {kNoId, kNoId, kNoId};
+      mesh.setFlags(slots[m], plannedOutside[m] ? std::uint8_t(1u << Mesh::kOutsideBit) : std::uint8_t(0));
+    }
+    const auto isChord = [&](VertexId x, VertexId y) {
+      return (x == chordA && y == chordB) || (x == chordB && y == chordA);
+    };
+    const auto setBit = [&](TriangleId t, int i, bool on) {
+      const std::uint8_t f = mesh.flags(t);
+      mesh.setFlags(t, static_cast<std::uint8_t>(on ? f | (1u << i) : f & ~(1u << i)));
+    };
+    for (std::size_t m = 0; m < planned.size(); ++m) {
+      for (int j = 0; j < 3; ++j) {
+        if (mesh.triangle(slots[m]).n[j] != kNoId) continue;
+        const VertexId x = planned[m][next3(j)], y = planned[m][prev3(j)];
+        bool wired = false;
+        for (std::size_t q = 0; q < planned.size() && !wired; ++q) {
+          if (q == m) continue;
+          for (int jq = 0; jq < 3; ++jq)
+            if (planned[q][next3(jq)] == y && planned[q][prev3(jq)] == x) {
+              mesh.link(slots[m], j, slots[q], jq);
+              setBit(slots[m], j, isChord(x, y));
+              setBit(slots[q], jq, isChord(x, y));
+              wired = true;
+              break;
+            }
+        }
+        for (std::size_t i = 0; i < k && !wired; ++i) {
+          if (s.ring[i] != x || s.ring[(i + 1) % k] != y) continue;
+          const TriangleId o = s.outer[i];
+          const Triangle& O = mesh.triangle(o);
+          int jo = -1;
+          for (int c = 0; c < 3; ++c)
+            if (O.v[next3(c)] == y && O.v[prev3(c)] == x) jo = c;
+          if (jo < 0) throw std::logic_error("a triangle round the cavity lost its edge");
+          mesh.link(slots[m], j, o, jo);
+          const bool constrained = s.linkConstrained[i] || isChord(x, y);
+          setBit(slots[m], j, constrained);
+          setBit(o, jo, constrained);
+          wired = true;
+        }
+        if (!wired) throw std::logic_error("an edge of the cavity of " + name + " has no neighbour");
       }
-      for (std::size_t i = 0; i < k && !wired; ++i) {
-        if (s.ring[i] != x || s.ring[(i + 1) % k] != y) continue;
-        const TriangleId o = s.outer[i];
-        const Triangle& O = mesh.triangle(o);
-        int jo = -1;
-        for (int c = 0; c < 3; ++c)
-          if (O.v[next3(c)] == y && O.v[prev3(c)] == x) jo = c;
-        if (jo < 0) throw std::logic_error("a triangle round the cavity lost its edge");
-        mesh.link(slots[m], j, o, jo);
-        const bool constrained = s.linkConstrained[i] || isChord(x, y);
-        setBit(slots[m], j, constrained);
-        setBit(o, jo, constrained);
-        wired = true;
+    }
+    for (std::size_t m = 0; m < planned.size(); ++m)
+      for (VertexId x : planned[m]) mesh.setVertexTriangle(x, slots[m]);
+
+    // Free the two slots left over: the last slot moves into each (highest first), so slots stay dense.
+    std::vector<TriangleId> freed(s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()),
+                                  s.triangles.end());
+    std::sort(freed.begin(), freed.end(), std::greater<>());
+    for (TriangleId f : freed) {
+      const auto last = static_cast<TriangleId>(mesh.triangleSlotCount() - 1);
+      if (f != last) {
+        recorder_.saveTriangleAndNeighbours(last);
+        const Triangle moved = mesh.triangle(last);
+        mesh.triangle(f) = moved;
+        mesh.setFlags(f, mesh.flags(last));
+        for (TriangleId nb : moved.n) mesh.relink(nb, last, f);
+        for (VertexId x : moved.v)
+          if (mesh.vertexTriangle(x) == last) mesh.setVertexTriangle(x, f);
+        std::replace(slots.begin(), slots.end(), last, f);
       }
-      if (!wired) throw std::logic_error("an edge of the cavity of " + name + " has no neighbour");
+      mesh.truncateTriangles(last);
     }
-  }
-  for (std::size_t m = 0; m < planned.size(); ++m)
-    for (VertexId x : planned[m]) mesh.setVertexTriangle(x, slots[m]);
 
-  // Free the two slots left over: the last slot moves into each (highest first), so slots stay dense.
-  std::vector<TriangleId> freed(s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()),
-                                s.triangles.end());
-  std::sort(freed.begin(), freed.end(), std::greater<>());
-  for (TriangleId f : freed) {
-    const auto last = static_cast<TriangleId>(mesh.triangleSlotCount() - 1);
-    if (f != last) {
-      recorder_.saveTriangleAndNeighbours(last);
-      const Triangle moved = mesh.triangle(last);
-      mesh.triangle(f) = moved;
-      mesh.setFlags(f, mesh.flags(last));
-      for (TriangleId nb : moved.n) mesh.relink(nb, last, f);
-      for (VertexId x : moved.v)
-        if (mesh.vertexTriangle(x) == last) mesh.setVertexTriangle(x, f);
-      std::replace(slots.begin(), slots.end(), last, f);
+    // Remove the vertex: the last one takes its id (its triangles, hint, curve entry and attribute values).
+    if (place.found()) recorder_.curveErase(place.curve, place.position);
+    lastVertex = static_cast<VertexId>(mesh.vertexCount() - 1);
+    recorder_.saveVertex(lastVertex);
+    if (v != lastVertex) {
+      std::vector<std::pair<TriangleId, int>> around;
+      forEachTriangleAround(mesh, lastVertex, [&](TriangleId t, int c) { around.push_back({t, c}); });
+      const bool onCurve = onSomeBoundarySegment(lastVertex);
+      for (const auto& [t, c] : around) {
+        recorder_.saveTriangle(t);
+        mesh.triangle(t).v[c] = v;
+      }
+      mesh.setPoint(v, mesh.point(lastVertex));
+      mesh.setVertexTriangle(v, mesh.vertexTriangle(lastVertex));
+      for (VertexAttribute* a : attributes_) a->copy(lastVertex, v);
+      if (onCurve) {
+        const CurvePlace lp = findOnCurve(lastVertex);
+        if (lp.found()) recorder_.curveRename(lp.curve, lp.position, v);
+      }
+      recorder_.noteRenumbered(lastVertex, v);
     }
-    mesh.truncateTriangles(last);
-  }
+    mesh.truncateVertices(lastVertex);
+    for (VertexAttribute* a : attributes_) a->resize(lastVertex);
+    recorder_.noteRemoved(v);
 
-  // Remove the vertex: the last one takes its id (its triangles, hint, curve entry and attribute values).
-  if (place.found()) recorder_.curveErase(place.curve, place.position);
-  const auto lastVertex = static_cast<VertexId>(mesh.vertexCount() - 1);
-  recorder_.saveVertex(lastVertex);
-  if (v != lastVertex) {
-    std::vector<std::pair<TriangleId, int>> around;
-    forEachTriangleAround(mesh, lastVertex, [&](TriangleId t, int c) { around.push_back({t, c}); });
-    const bool onCurve = onSomeBoundarySegment(lastVertex);
-    for (const auto& [t, c] : around) {
-      recorder_.saveTriangle(t);
-      mesh.triangle(t).v[c] = v;
-    }
-    mesh.setPoint(v, mesh.point(lastVertex));
-    mesh.setVertexTriangle(v, mesh.vertexTriangle(lastVertex));
-    for (VertexAttribute* a : attributes_) a->copy(lastVertex, v);
-    if (onCurve) {
-      const CurvePlace lp = findOnCurve(lastVertex);
-      if (lp.found()) recorder_.curveRename(lp.curve, lp.position, v);
-    }
-    recorder_.noteRenumbered(lastVertex, v);
+    // Let the criterion decide the cavity's edges and those round it.
+    Inserter inserter(mesh, criterion_);
+    inserter.setObserver(&recorder_);
+    std::vector<std::pair<TriangleId, int>> suspects;
+    for (TriangleId t : slots)
+      for (int i = 0; i < 3; ++i) suspects.push_back({t, i});
+    inserter.optimiseEdges(std::move(suspects));
+    hint_ = slots.empty() ? kNoId : slots.front();
+  } catch (...) {
+    recorder_.rollback();  // an internal error: leave the domain as it was
+    throw;
   }
-  mesh.truncateVertices(lastVertex);
-  for (VertexAttribute* a : attributes_) a->resize(lastVertex);
-  recorder_.noteRemoved(v);
-
-  // Let the criterion decide the cavity's edges and those round it.
-  Inserter inserter(mesh, criterion_);
-  inserter.setObserver(&recorder_);
-  std::vector<std::pair<TriangleId, int>> suspects;
-  for (TriangleId t : slots)
-    for (int i = 0; i < 3; ++i) suspects.push_back({t, i});
-  inserter.optimiseEdges(std::move(suspects));
-  hint_ = slots.empty() ? kNoId : slots.front();
 
   std::string message = "deleted vertex " + std::to_string(v);
   if (place.found()) message += " from curve " + std::to_string(place.curve + 1);

@@ -26,6 +26,7 @@
 #include "edit/Region.h"
 #include "edit/VertexAttribute.h"
 #include "refine/Refinement.h"
+#include "triangulate/Inserter.h"
 #include "triangulate/SwapCriterion.h"
 #include "util/Progress.h"
 
@@ -58,6 +59,8 @@ class DomainEditor {
  public:
   /// Edits `domain` in place; it must outlive the editor. `criterion` is the swap criterion edits restore.
   explicit DomainEditor(Domain& domain, SwapCriterion criterion = SwapCriterion::MaxMin);
+  DomainEditor(const DomainEditor&) = delete;
+  DomainEditor& operator=(const DomainEditor&) = delete;
 
   Domain& domain() { return domain_; }
   const Domain& domain() const { return domain_; }
@@ -74,6 +77,12 @@ class DomainEditor {
   /// linked into its curve between the segment's ends), then restores the criterion. Refused outside the
   /// domain and on an existing vertex.
   EditResult insertVertex(const Point2& p);
+  /// Inserts a vertex on the edge a-b, at a + t (b - a) for t in (0, 1) (rounded; the edge is split as the
+  /// refiner splits a segment, whether the rounded point lies exactly on it or not), then restores the
+  /// criterion round it. On a boundary segment it becomes a curve point. For a studio that snaps a click to
+  /// an edge: a point given to insertVertex a rounding error inside a hole is outside the domain. Refused
+  /// when a-b is no edge of a cell, t is not inside (0, 1), the point is an end, or a triangle would fold.
+  EditResult insertVertexOnEdge(VertexId a, VertexId b, double t);
   /// Deletes vertex v and re-triangulates its cavity (ear clipping, then the criterion on every edge of the
   /// cavity and round it). A curve point only when its curve keeps at least three points and its two
   /// neighbours can be joined by a segment inside the cavity (so no vertex is cut off and no curve crosses);
@@ -122,6 +131,7 @@ class DomainEditor {
   bool onSomeBoundarySegment(VertexId v) const;
   TriangleId startTriangle() const;
   void linkSplitsIntoCurves();
+  EditResult insertAt(EditResult r, const Point2& p, const Location& where, bool reoptimiseStar);
   std::optional<std::pair<VertexId, VertexId>> crossedSegment(
       VertexId moving, const std::vector<std::pair<VertexId, VertexId>>& paths, const Point2& target,
       const std::vector<TriangleId>& start) const;

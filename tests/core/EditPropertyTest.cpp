@@ -62,6 +62,10 @@ Counts runSequence(Domain domain, SwapCriterion criterion, Mix mix, std::uint64_
     std::string what;
     std::size_t curveSizeOfDeleted = 0;
     if (pick < 0.3) {
+      struct {
+        VertexId a = kNoId, b = kNoId;
+        double t = 0.0;
+      } onEdge;
       Point2 p{x0 + unit(rng) * (x1 - x0), y0 + unit(rng) * (y1 - y0)};
       if (unit(rng) < 0.3) {  // on a curve segment
         const auto& c = d.curves[static_cast<std::size_t>(unit(rng) * d.curves.size())].vertices;
@@ -69,8 +73,12 @@ Counts runSequence(Domain domain, SwapCriterion criterion, Mix mix, std::uint64_
         const Point2 a = d.mesh.point(c[k]), b = d.mesh.point(c[(k + 1) % c.size()]);
         const double t = 0.25 + 0.5 * unit(rng);
         p = {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+        if (unit(rng) < 0.5) onEdge = {c[k], c[(k + 1) % c.size()], t};
+      } else if (unit(rng) < 0.2) {  // on a free edge
+        const VertexId v = randomVertex();
+        onEdge = {v, neighbour(v), 0.2 + 0.6 * unit(rng)};
       }
-      r = editor.insertVertex(p);
+      r = onEdge.t > 0 ? editor.insertVertexOnEdge(onEdge.a, onEdge.b, onEdge.t) : editor.insertVertex(p);
     } else if (pick < 0.55) {
       const VertexId v = randomVertex();
       for (const DomainCurve& c : d.curves)

@@ -680,3 +680,75 @@ TEST(EditPick, NearestVertexAndEdge) {
 
 }  // namespace
 }  // namespace harley::test::edit
+
+namespace harley::test::edit {
+namespace {
+
+// A step holds what its edit touched, whatever the mesh's size: the same edits on a mesh 40 times larger
+// cost about the same journal.
+TEST(EditJournal, MemoryFollowsTheEditNotTheMesh) {
+  std::vector<std::size_t> perEdit;
+  for (std::size_t cells : {500u, 20000u}) {
+    Domain d = squareDomain(SwapCriterion::MaxMin, cells);
+    DomainEditor editor(d);
+    EditHistory history(0);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.05, 0.95);
+    int made = 0;
+    while (made < 60) {
+      const Point2 p{u(rng), u(rng)};
+      const EditResult r = made % 3 == 0   ? editor.insertVertex(p)
+                           : made % 3 == 1 ? editor.deleteVertex(interiorVertexNear(d, p))
+                                           : editor.moveVertex(editor.nearestVertex(p), {p.x + 1e-4, p.y});
+      if (r.ok() && r.step) {
+        history.push(r.step);
+        ++made;
+      }
+    }
+    perEdit.push_back(history.memoryBytes() / 60);
+    while (history.canUndo()) history.undo(editor);
+    EXPECT_LT(history.memoryBytes(), 60 * 4096u) << cells << " cells";
+  }
+  EXPECT_LT(perEdit[1], 2 * perEdit[0] + 256);
+  EXPECT_LT(perEdit[0], 4096u);
+}
+
+// The grid written to a file after edits is read back by the grid reader with the mesh's counts and
+// coordinates.
+TEST(EditJournal, TheGridFileWrittenAfterEditsReadsBack) {
+  Fixture f(airfoilDomain(SwapCriterion::MinMax), SwapCriterion::MinMax);
+  ASSERT_TRUE(f.editor.insertVertex({0.5, 0.3}).ok());
+  ASSERT_TRUE(f.editor.deleteVertex(interiorVertexNear(f.d, {1.5, -0.5})).ok());
+  const std::vector<VertexId>& wing = f.d.curves[0].vertices;
+  // A click on a wing segment, snapped to it: the midpoint given as a point is a rounding error off the
+  // curved wing's chord, inside the wing (outside the domain), so the studio names the edge instead.
+  const Point2 a = f.d.mesh.point(wing[5]), b = f.d.mesh.point(wing[6]);
+  const std::size_t wingSize = wing.size();
+  const VertexId w5 = wing[5], w6 = wing[6];
+  EXPECT_EQ(f.editor.insertVertex({0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}).refusal,
+            EditRefusal::OutsideDomain);
+  const EditResult onWing = f.editor.insertVertexOnEdge(w5, w6, 0.5);
+  ASSERT_TRUE(onWing.ok()) << onWing.message;
+  EXPECT_EQ(onWing.curve, 0u);
+  ASSERT_EQ(f.d.curves[0].vertices.size(), wingSize + 1);
+  EXPECT_EQ(f.d.curves[0].vertices[6], onWing.vertex);
+  EXPECT_EQ(f.d.curves[0].vertices[7], w6);
+  ASSERT_TRUE(f.editor.deleteVertex(f.d.curves[0].vertices[9]).ok());
+  EXPECT_EQ(countMinMaxViolationsExact(f.d.mesh), 0u);
+  std::vector<std::vector<VertexId>> curves;
+  for (const DomainCurve& c : f.d.curves) curves.push_back(c.vertices);
+  std::vector<VertexId> meshVertex;
+  const Grid g = gridFromDomain(f.d.mesh, curves, &meshVertex);
+  const std::string path = ::testing::TempDir() + "edited.grid";
+  writeGridFile(path, g);
+  const Grid back = readGridFile(path);
+  EXPECT_EQ(back.cellCount, f.d.mesh.cellCount());
+  ASSERT_EQ(back.points.size(), meshVertex.size());
+  for (std::size_t i = 0; i < back.points.size(); ++i)
+    EXPECT_EQ(back.points[i], f.d.mesh.point(meshVertex[i]));
+  EXPECT_EQ(back.curveCount(), f.d.curves.size());
+  EXPECT_EQ(back.curveStart[1], f.d.curves[0].vertices.size());
+}
+
+}  // namespace
+}  // namespace harley::test::edit
