@@ -3,7 +3,10 @@
 # display). Run from anywhere after building: bash docs/make-screenshots.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-studio=./build/app/harley-studio/harley-studio
+build="${HARLEY_BUILD:-./build}"
+studio="$build/app/harley-studio/harley-studio"
+harley="$build/app/harley/harley"
+field="$build/app/harley-field/harley-field"
 run() { if [ -n "${DISPLAY:-}" ]; then "$studio" "$@"; else xvfb-run -a -s "-screen 0 1600x1200x24" "$studio" "$@"; fi; }
 mkdir -p docs/images
 run --open examples/case1.input --triangulate maxmin --window-screenshot docs/images/studio-maxmin.png --quit
@@ -11,4 +14,16 @@ run --open examples/case1.input --triangulate maxmin --colour min-angle --screen
 run --open examples/case1.input --triangulate minmax --colour max-angle --screenshot docs/images/minmax-max-angle.png --quit
 run --open examples/case1.input --triangulate maxmin --colour max-angle --screenshot docs/images/maxmin-max-angle.png --quit
 run --open examples/case3.input --triangulate maxmin --refine --max-cells 5000 --colour aspect-ratio --window-screenshot docs/images/case3-refined.png --quit
+# Case 4: the shock-reflection channel before adaptation, after one cycle (the interpolated solution), and
+# after a second cycle on the exact field sampled at the first cycle's grid (what the next solver run gives).
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+c4=examples/case4
+run --open-grid $c4/channel.grid --open-solution $c4/channel.soln --colour-by density --contours 12 --screenshot docs/images/case4-input.png --quit
+"$harley" -ig $c4/channel.grid -is $c4/channel.soln -og "$tmp/g2" -os "$tmp/q2" -a -r 6 --power 0.2 --max-cells 6000 --smooth 0 --smooth-iters 0 >/dev/null
+"$field" oblique-shock -ig "$tmp/g2" -os "$tmp/q2x"
+"$harley" -ig "$tmp/g2" -is "$tmp/q2x" -og "$tmp/g3" -os "$tmp/q3" -a -r 6 --power 0.2 --max-cells 12000 --smooth 0 --smooth-iters 0 >/dev/null
+"$field" oblique-shock -ig "$tmp/g3" -os "$tmp/q3x"
+run --open-grid "$tmp/g2" --open-solution "$tmp/q2" --colour-by density --contours 12 --screenshot docs/images/case4-cycle1.png --quit
+run --open-grid "$tmp/g3" --open-solution "$tmp/q3x" --colour-by density --contours 12 --screenshot docs/images/case4-cycle2.png --quit
 echo "Pictures written to docs/images/"
