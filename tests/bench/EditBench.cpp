@@ -1,9 +1,10 @@
 // Interactive editing at scale (issue 9): a 10^6-cell domain (the unit square with random interior points,
-// MaxMin) takes 1000 random successful edits (insert, delete, move, swap, and a few smoothings and
+// MaxMin or MinMax) takes 1000 random successful edits (insert, delete, move, swap, and a few smoothings and
 // refinements of small regions), each recorded in an EditHistory; then all are undone. Prints the mesh's
 // memory, the journal's after the edits and after the undo, their ratio to the mesh, the process's resident
 // set, the time per edit of each kind and per undo, and checks that the undone mesh is the first one bit for
-// bit. Run by hand in Release (docs/performance.md); not a CTest test.
+// bit. Run by hand in Release (the figures are quoted in docs/dev/architecture.md, "Editing"); not a CTest
+// test. Arguments: cells (10^6), edits (1000), criterion (maxmin or minmax).
 #include <malloc.h>
 
 #include <chrono>
@@ -52,22 +53,27 @@ using Clock = std::chrono::steady_clock;
 int main(int argc, char** argv) {
   const std::size_t cells = argc > 1 ? std::stoul(argv[1]) : 1'000'000;
   const int edits = argc > 2 ? std::stoi(argv[2]) : 1000;
+  const SwapCriterion criterion =
+      argc > 3 && std::string(argv[3]) == "minmax" ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
 
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Point2> interior(cells / 2);
   for (Point2& p : interior) p = {unit(rng), unit(rng)};
   const auto t0 = Clock::now();
-  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, {});
+  DomainOptions options;
+  options.criterion = criterion;
+  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, options);
   std::vector<Point2>().swap(interior);
   const double build = std::chrono::duration<double>(Clock::now() - t0).count();
   const Domain original = domain;
   const std::size_t meshBytes = domainMemoryBytes(domain);
-  std::printf("domain: %zu cells, %zu vertices, built in %.2f s; mesh memory %.1f MB\n",
-              domain.mesh.cellCount(), domain.mesh.vertexCount(), build, meshBytes / 1e6);
+  std::printf("domain (%s): %zu cells, %zu vertices, built in %.2f s; mesh memory %.1f MB\n",
+              criterion == SwapCriterion::MaxMin ? "MaxMin" : "MinMax", domain.mesh.cellCount(),
+              domain.mesh.vertexCount(), build, meshBytes / 1e6);
   const double rssBefore = residentMegabytes();
 
-  DomainEditor editor(domain, SwapCriterion::MaxMin);
+  DomainEditor editor(domain, criterion);
   EditHistory history(0);  // no limit: every step is kept
   struct Tally {
     std::size_t done = 0, refused = 0;
