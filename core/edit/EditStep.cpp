@@ -119,6 +119,35 @@ EditChanges EditStep::describe(const Mesh& mesh, bool forward) const {
   return c;
 }
 
+std::uint64_t EditStep::stateHash(const Mesh& mesh) const {
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a over the bytes of the slots' contents
+  const auto mix = [&h](const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 0x100000001b3ull;
+  };
+  const auto vertex = [&](VertexId v) {
+    const Point2 p = mesh.point(v);
+    const TriangleId hint = mesh.vertexTriangle(v);
+    mix(&p, sizeof p);
+    mix(&hint, sizeof hint);
+  };
+  const auto triangle = [&](TriangleId t) {
+    const Triangle& T = mesh.triangle(t);
+    const std::uint8_t f = mesh.flags(t);
+    mix(T.v.data(), sizeof T.v);
+    mix(T.n.data(), sizeof T.n);
+    mix(&f, 1);
+  };
+  for (const VertexImage& img : vertices_) vertex(img.id);
+  for (std::size_t v = std::min(v0_, v1_); v < mesh.vertexCount(); ++v) vertex(static_cast<VertexId>(v));
+  for (const TriangleImage& img : triangles_) triangle(img.id);
+  for (std::size_t t = std::min(t0_, t1_); t < mesh.triangleSlotCount(); ++t)
+    triangle(static_cast<TriangleId>(t));
+  const TriangleId inf = mesh.vertexTriangle(kInfiniteVertex);
+  mix(&inf, sizeof inf);
+  return h;
+}
+
 EditChanges EditStep::toggle(Domain& domain, std::span<VertexAttribute* const> attributes) {
   Mesh& mesh = domain.mesh;
   const bool undoing = applied_;
@@ -156,6 +185,9 @@ EditChanges EditStep::toggle(Domain& domain, std::span<VertexAttribute* const> a
                            std::to_string(vCur) + " and " + std::to_string(tCur) + ")");
   if (stride(attributes) != attributeStride_)
     throw std::logic_error("edit step: not the vertex attributes it was made with");
+  if (stateHash(mesh) != fingerprint_)
+    throw std::logic_error(
+        "edit step: the mesh is not in the state the step left (undo and redo in stack order)");
   for (const VertexAttribute* a : attributes)
     if (a->size() != vCur) throw std::logic_error("edit step: a vertex attribute's size is not the mesh's");
 
@@ -240,6 +272,7 @@ EditChanges EditStep::toggle(Domain& domain, std::span<VertexAttribute* const> a
   infinite_ = infinite;
 
   applied_ = !applied_;
+  fingerprint_ = stateHash(mesh);
   return describe(mesh, !undoing);
 }
 
@@ -450,6 +483,7 @@ std::shared_ptr<EditStep> EditRecorder::finish(EditChanges* changes) {
   step->removed_.shrink_to_fit();
   step->moved_.shrink_to_fit();
   step->renumbered_.shrink_to_fit();
+  step->fingerprint_ = step->stateHash(mesh);
   if (changes) *changes = step->describe(mesh, true);
   savedVertices_.clear();
   savedTriangles_.clear();

@@ -10,7 +10,8 @@
 /// current (before the edit while it is applied, after it while it is undone), and the slots that exist in
 /// only one state (a new vertex, the slot a removal freed) while that state is not current. Undo then redo
 /// gives the very same arrays back, bit for bit, as long as steps are undone and redone in stack order
-/// (EditHistory, or a studio's undo stack); a step applied to any other state throws std::logic_error.
+/// (EditHistory, or a studio's undo stack); a step applied to any other state (other array lengths, or other
+/// contents in the slots it swaps) throws std::logic_error and changes nothing.
 
 #include <cstddef>
 #include <cstdint>
@@ -70,6 +71,9 @@ class EditStep {
 
   EditChanges toggle(Domain& domain, std::span<VertexAttribute* const> attributes);
   EditChanges describe(const Mesh& mesh, bool forward) const;
+  // A hash of what the mesh holds in the slots this step swaps, in the state it left: undo and redo check it,
+  // so a step used out of stack order is refused instead of corrupting the mesh.
+  std::uint64_t stateHash(const Mesh& mesh) const;
   void applyCurves(Domain& domain, bool forward) const;
   std::size_t stride(std::span<VertexAttribute* const> attributes) const;
 
@@ -91,6 +95,7 @@ class EditStep {
   std::vector<VertexId> added_, removed_, moved_;
   std::vector<VertexRenumbering> renumbered_;
   std::size_t flips_ = 0;
+  std::uint64_t fingerprint_ = 0;
   // A replacement step: the other domain and the other state's attribute values, whole.
   std::unique_ptr<Domain> other_;
   std::vector<std::vector<std::byte>> otherValues_;

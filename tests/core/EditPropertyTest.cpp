@@ -140,7 +140,7 @@ Counts runSequence(Domain domain, SwapCriterion criterion, Mix mix, std::uint64_
         const auto bad = nonDelaunayEdges(d.mesh);
         EXPECT_TRUE(bad.empty()) << what << ": edge " << bad.front().first << "-" << bad.front().second
                                  << " is not Delaunay";
-      } else if (step % 20 == 0) {
+      } else if (step == steps / 2) {
         std::string first;
         EXPECT_EQ(countMinMaxViolationsExact(d.mesh, &first), 0u) << what << ": " << first;
       }

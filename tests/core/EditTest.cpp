@@ -595,6 +595,21 @@ TEST(EditHistory, AStepUndoneOnAnotherStateIsRefusedLoudly) {
   f.editor.undo(*a.step);
   EXPECT_EQ(validity(f.d.mesh), "");
   EXPECT_THROW(f.editor.undo(*a.step), std::logic_error);
+  // Two moves of one vertex leave the array lengths alone; undoing the first before the second is still
+  // refused, and changes nothing.
+  const VertexId v = interiorVertexNear(f.d, {0.5, 0.5});
+  const Point2 p = f.d.mesh.point(v);
+  MoveOptions keep;
+  keep.reoptimise = false;
+  const EditResult m1 = f.editor.moveVertex(v, {p.x + 1e-3, p.y}, keep);
+  const EditResult m2 = f.editor.moveVertex(v, {p.x + 2e-3, p.y}, keep);
+  ASSERT_TRUE(m1.ok() && m2.ok() && m1.step && m2.step);
+  const DomainImage now = f.snap();
+  EXPECT_THROW(f.editor.undo(*m1.step), std::logic_error);
+  EXPECT_TRUE(f.snap() == now);
+  f.editor.undo(*m2.step);
+  f.editor.undo(*m1.step);
+  EXPECT_EQ(f.d.mesh.point(v), p);
 }
 
 TEST(EditHistory, AWholeDomainReplacementSwapsBack) {
