@@ -767,3 +767,40 @@ TEST(EditJournal, TheGridFileWrittenAfterEditsReadsBack) {
 
 }  // namespace
 }  // namespace harley::test::edit
+
+namespace harley::test::edit {
+namespace {
+
+// Refining a region at the airfoil's nose with spline points on its smooth runs: the new curve points are
+// linked in order, and everything undoes exactly.
+TEST(EditRegion, RefiningAtACurvedBoundaryLinksSplinePointsIntoTheCurve) {
+  for (SwapCriterion criterion : {SwapCriterion::MaxMin, SwapCriterion::MinMax}) {
+    Domain d = airfoilDomain(criterion);
+    DomainEditor editor(d, criterion);
+    const DomainImage before = image(d);
+    const std::size_t wing = d.curves[0].vertices.size();
+    RegionRefinementOptions o;  // no target: the region's worst cells first, 300 new cells
+    o.maxNewCells = 300;
+    const EditResult r =
+        editor.refineRegion(Region::polygon({{-0.1, -0.1}, {0.15, -0.1}, {0.15, 0.1}, {-0.1, 0.1}}), o);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_GT(r.refinement->segmentSplits, 0u);
+    EXPECT_GT(d.curves[0].vertices.size(), wing);
+    EXPECT_EQ(validity(d.mesh), "");
+    EXPECT_EQ(curveProblem(d), "");
+    EXPECT_EQ(gridProblem(d), "");
+    if (criterion == SwapCriterion::MaxMin) {
+      EXPECT_TRUE(nonDelaunayEdges(d.mesh).empty());
+    } else {
+      EXPECT_EQ(countMinMaxViolationsExact(d.mesh), 0u);
+    }
+    const DomainImage after = image(d);
+    editor.undo(*r.step);
+    EXPECT_TRUE(image(d) == before);
+    editor.redo(*r.step);
+    EXPECT_TRUE(image(d) == after);
+  }
+}
+
+}  // namespace
+}  // namespace harley::test::edit
