@@ -693,12 +693,6 @@ TEST(EditPick, NearestVertexAndEdge) {
   }
 }
 
-}  // namespace
-}  // namespace harley::test::edit
-
-namespace harley::test::edit {
-namespace {
-
 // A step holds what its edit touched, whatever the mesh's size: the same edits on a mesh 40 times larger
 // cost about the same journal.
 TEST(EditJournal, MemoryFollowsTheEditNotTheMesh) {
@@ -764,12 +758,6 @@ TEST(EditJournal, TheGridFileWrittenAfterEditsReadsBack) {
   EXPECT_EQ(back.curveCount(), f.d.curves.size());
   EXPECT_EQ(back.curveStart[1], f.d.curves[0].vertices.size());
 }
-
-}  // namespace
-}  // namespace harley::test::edit
-
-namespace harley::test::edit {
-namespace {
 
 // Refining a region at the airfoil's nose with spline points on its smooth runs: the new curve points are
 // linked in order, and everything undoes exactly.
