@@ -368,7 +368,7 @@ TEST(EditSwap, SwapsConvexFreeEdgesOnly) {
   Fixture f(holeyDomain(SwapCriterion::MaxMin));
   const Mesh& mesh = f.d.mesh;
   const DomainImage before = f.snap();
-  int constrained = 0, nonConvex = 0, swapped = 0, notCells = 0;
+  int constrained = 0, nonConvex = 0, swapped = 0, notCells = 0, overridden = 0;
   for (TriangleId t = 0; t < mesh.triangleSlotCount() && swapped < 20; t += 7) {
     for (int i = 0; i < 3; ++i) {
       const Triangle T = mesh.triangle(t);
@@ -376,6 +376,8 @@ TEST(EditSwap, SwapsConvexFreeEdgesOnly) {
       if (a == kInfiniteVertex || b == kInfiniteVertex) continue;
       const bool wasConstrained = mesh.isConstrained(t, i);
       const bool cells = mesh.isCell(t) && mesh.isCell(T.n[i]);
+      const Triangle& N = mesh.triangle(T.n[i]);
+      const VertexId x = T.v[i], y = N.v[N.neighbourIndex(t)];
       const DomainImage pre = f.snap();
       const EditResult r = f.editor.swapEdge(a, b);
       if (wasConstrained) {
@@ -392,23 +394,21 @@ TEST(EditSwap, SwapsConvexFreeEdgesOnly) {
       }
       ++swapped;
       EXPECT_FALSE(findEdge(mesh, a, b).found());
+      EXPECT_TRUE(findEdge(mesh, x, y).found());
       EXPECT_EQ(validity(mesh), "");
-      // The new diagonal's ends are the old quadrilateral's other corners, and only the five edges of that
-      // quadrilateral may be non-Delaunay.
-      const Triangle& U = mesh.triangle(t);
-      (void)U;
+      // Only the new diagonal x-y and the four sides of the quadrilateral x, a, y, b may be non-Delaunay.
+      const std::set<std::pair<VertexId, VertexId>> quad = {
+          std::minmax(x, y), std::minmax(x, a), std::minmax(a, y), std::minmax(y, b), std::minmax(b, x)};
       const auto bad = nonDelaunayEdges(mesh);
-      EXPECT_LE(bad.size(), 5u);
-      for (const auto& [x, y] : bad) {
-        const bool inQuad = (x == a || x == b || y == a || y == b || findEdge(mesh, x, y).found());
-        EXPECT_TRUE(inQuad);
-      }
+      for (const auto& e : bad) EXPECT_TRUE(quad.count(e)) << e.first << "-" << e.second;
+      overridden += !bad.empty();
       f.roundTrip(r, pre);
       f.editor.undo(*r.step);
       EXPECT_TRUE(f.snap() == pre);
     }
   }
   EXPECT_GT(swapped, 0);
+  EXPECT_GT(overridden, 0);  // swaps that broke Delaunay where the user asked
   EXPECT_GT(constrained, 0);
   EXPECT_TRUE(f.snap() == before);
   EXPECT_EQ(f.editor.swapEdge(0, 0).refusal, EditRefusal::NoSuchEdge);
