@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -82,20 +83,27 @@ int main(int argc, char** argv) {
   std::map<EditKind, Tally> tally;
   const double side = 1.0 / std::sqrt(double(domain.mesh.cellCount()));  // about a cell's size
   int made = 0;
+  double pickSeconds = 0.0;
+  std::size_t picks = 0;
   while (made < edits) {
     const double pick = unit(rng);
     const Point2 p{unit(rng), unit(rng)};
+    // Picking (the walk to the point, as a studio's click or a command's X Y) is timed apart from the edit.
+    const auto picking = Clock::now();
+    const VertexId near = pick >= 0.35 && pick < 0.85 ? editor.nearestVertex(p) : kNoId;
+    const auto edge = pick >= 0.85 && pick < 0.95 ? editor.nearestEdge(p) : std::nullopt;
     const auto start = Clock::now();
+    pickSeconds += std::chrono::duration<double>(start - picking).count();
+    picks += near != kNoId || edge;
     EditResult r;
     if (pick < 0.35) {
-      r = editor.insertVertex(p);
+      r = editor.insertVertex(p);  // its walk to p is part of the edit
     } else if (pick < 0.65) {
-      r = editor.deleteVertex(editor.nearestVertex(p));
+      r = editor.deleteVertex(near);
     } else if (pick < 0.85) {
-      r = editor.moveVertex(editor.nearestVertex(p), {p.x + 0.3 * side * (unit(rng) - 0.5), p.y});
+      r = editor.moveVertex(near, {p.x + 0.3 * side * (unit(rng) - 0.5), p.y});
     } else if (pick < 0.95) {
-      const auto e = editor.nearestEdge(p);
-      r = editor.swapEdge(e->first, e->second);
+      r = editor.swapEdge(edge->first, edge->second);
     } else if (pick < 0.98) {
       RegionSmoothingOptions o;
       o.reoptimise = true;
@@ -128,6 +136,8 @@ int main(int argc, char** argv) {
   for (const auto& [kind, t] : tally)
     std::printf("  %-14s %5zu %5zu  %9.1f us\n", editKindName(kind), t.done, t.refused,
                 1e6 * t.seconds / double(t.done + t.refused));
+  std::printf("  (picking the vertex or edge nearest to a random point: %.1f us each, not included)\n",
+              1e6 * pickSeconds / double(std::max<std::size_t>(picks, 1)));
   std::printf("mesh after the edits: %zu cells, valid: %s %s\n", domain.mesh.cellCount(),
               valid ? "yes" : "NO", why.c_str());
   std::printf("journal after %d edits: %.3f MB = %.2f%% of the mesh's %.1f MB (%.0f bytes per edit)\n", made,
