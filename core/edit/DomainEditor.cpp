@@ -108,35 +108,53 @@ bool segmentsMeet(const Point2& p, const Point2& q, const Point2& r, const Point
 }
 
 // Ear clipping of a simple counter-clockwise polygon (collinear corners allowed) into triangles whose
-// corners are the polygon's: an ear is a strictly convex corner whose closed triangle holds no other corner.
-// False when no ear is found (the polygon is not simple, which the callers rule out).
-bool earClip(const Mesh& mesh, std::vector<VertexId> poly, std::vector<std::array<VertexId, 3>>& out) {
-  while (poly.size() > 3) {
-    const std::size_t n = poly.size();
-    bool clipped = false;
-    for (std::size_t i = 0; i < n && !clipped; ++i) {
-      const VertexId a = poly[(i + n - 1) % n], b = poly[i], c = poly[(i + 1) % n];
-      const Point2 &pa = mesh.point(a), &pb = mesh.point(b), &pc = mesh.point(c);
-      if (orient2d(pa, pb, pc) <= 0) continue;
-      bool empty = true;
-      for (std::size_t j = 0; j < n && empty; ++j) {
-        const VertexId w = poly[j];
-        if (w == a || w == b || w == c) continue;
-        const Point2& pw = mesh.point(w);
-        if (orient2d(pa, pb, pw) >= 0 && orient2d(pb, pc, pw) >= 0 && orient2d(pc, pa, pw) >= 0)
-          empty = false;
-      }
-      if (!empty) continue;
-      out.push_back({a, b, c});
-      poly.erase(poly.begin() + static_cast<std::ptrdiff_t>(i));
-      clipped = true;
+// corners are the polygon's: an ear is a strictly convex corner whose closed triangle holds no other corner
+// (only corners that are not strictly convex can be inside it, so only those are tried). Each clip changes
+// the ears of its two neighbours alone, so the work is O(n^2) in all. False when no ear is found (the
+// polygon is not simple, which the callers rule out).
+bool earClip(const Mesh& mesh, const std::vector<VertexId>& poly, std::vector<std::array<VertexId, 3>>& out) {
+  const std::size_t n = poly.size();
+  if (n < 3) return n == 2;
+  std::vector<std::size_t> prev(n), next(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    prev[i] = (i + n - 1) % n;
+    next[i] = (i + 1) % n;
+  }
+  const auto p = [&](std::size_t i) -> const Point2& { return mesh.point(poly[i]); };
+  const auto convex = [&](std::size_t i) { return orient2d(p(prev[i]), p(i), p(next[i])) > 0; };
+  std::size_t first = 0, remaining = n;
+  const auto isEar = [&](std::size_t i) {
+    if (!convex(i)) return false;
+    const std::size_t a = prev[i], c = next[i];
+    for (std::size_t j = next[c]; j != a; j = next[j]) {
+      if (convex(j)) continue;
+      if (orient2d(p(a), p(i), p(j)) >= 0 && orient2d(p(i), p(c), p(j)) >= 0 &&
+          orient2d(p(c), p(a), p(j)) >= 0)
+        return false;
     }
-    if (!clipped) return false;
+    return true;
+  };
+  std::vector<char> ear(n);
+  for (std::size_t i = 0; i < n; ++i) ear[i] = isEar(i);
+  while (remaining > 3) {
+    std::size_t i = first, seen = 0;
+    while (!ear[i] && seen < remaining) {
+      i = next[i];
+      ++seen;
+    }
+    if (!ear[i]) return false;
+    const std::size_t a = prev[i], c = next[i];
+    out.push_back({poly[a], poly[i], poly[c]});
+    next[a] = c;
+    prev[c] = a;
+    --remaining;
+    first = c;
+    ear[a] = isEar(a);
+    ear[c] = isEar(c);
   }
-  if (poly.size() == 3) {
-    if (orient2d(mesh.point(poly[0]), mesh.point(poly[1]), mesh.point(poly[2])) <= 0) return false;
-    out.push_back({poly[0], poly[1], poly[2]});
-  }
+  const std::size_t a = prev[first], c = next[first];
+  if (orient2d(p(a), p(first), p(c)) <= 0) return false;
+  out.push_back({poly[a], poly[first], poly[c]});
   return true;
 }
 

@@ -143,6 +143,34 @@ TEST(EditDelete, AnInteriorVertexCompactsAndKeepsTheCriterion) {
   }
 }
 
+// The centre of a 400-gon is joined to every corner: its cavity is the whole polygon, every corner on one
+// circle (the ear clipping takes O(n^2) work, and the Delaunay test ties everywhere).
+TEST(EditDelete, AVertexOfVeryHighDegree) {
+  std::vector<Point2> circle;
+  for (int i = 0; i < 400; ++i)
+    circle.push_back({std::cos(2 * std::numbers::pi * i / 400), std::sin(2 * std::numbers::pi * i / 400)});
+  for (SwapCriterion criterion : {SwapCriterion::MaxMin, SwapCriterion::MinMax}) {
+    DomainOptions options;
+    options.criterion = criterion;
+    Fixture f(triangulateDomain({circle}, {true}, std::vector<Point2>{{0.0, 0.0}}, options), criterion);
+    const VertexId centre = f.editor.nearestVertex({0, 0});
+    std::size_t degree = 0;
+    forEachTriangleAround(f.d.mesh, centre, [&](TriangleId, int) { ++degree; });
+    const DomainImage before = f.snap();
+    const EditResult r = f.editor.deleteVertex(centre);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(f.d.mesh.cellCount(), 398u);
+    expectSound(f.d, f.values);
+    if (criterion == SwapCriterion::MaxMin) {
+      EXPECT_TRUE(nonDelaunayEdges(f.d.mesh).empty());
+    } else {
+      EXPECT_EQ(countMinMaxViolationsExact(f.d.mesh), 0u);
+    }
+    f.roundTrip(r, before);
+    EXPECT_GT(degree, 20u);
+  }
+}
+
 TEST(EditDelete, FixedVerticesAndMissingOnesAreRefused) {
   Fixture f(squareDomain(SwapCriterion::MaxMin));
   const DomainImage before = f.snap();
