@@ -31,7 +31,8 @@ class InsertionObserver {
   }
 
   /// The edge opposite corner i of triangle t is about to be flipped (onFlip follows once it is): an undo
-  /// journal saves here what the flip will change (the two triangles, their neighbours, their corners' hints).
+  /// journal saves here what the flip will change (the two triangles, their neighbours, their corners'
+  /// hints).
   virtual void onBeforeFlip(TriangleId t, int i) { (void)t, (void)i; }
 
   /// The diagonal from `from0` to `from1` of a quadrilateral was replaced by the one from `to0` to `to1`;
