@@ -106,7 +106,8 @@ struct EditResult {
   /// The curve the vertex was added to or removed from (0-based), or kNoId.
   std::uint32_t curve = kNoId;
   /// The journal of the edit: undo and redo it (EditHistory, or a studio's undo command). Null when refused,
-  /// and when the edit changed nothing (moving a vertex where it is).
+  /// and when the edit succeeded without changing anything (moving a vertex where it is, a smoothing whose
+  /// every move was refused): then there is nothing to push on an undo stack.
   std::shared_ptr<EditStep> step;
   /// Refinement of a region: the refiner's report. Smoothing of a region: the smoother's.
   std::optional<RefinementReport> refinement;
