@@ -580,8 +580,7 @@ int main(int argc, char** argv) {
     double worstRatio = 0.0, worstTinyRatio = 0.0;
     std::string worstWhere, worstTinyWhere;
     for (const Shape& s : shapes) {
-      for (const auto measure :
-           {harley::ShapeMeasure::AspectRatio, harley::ShapeMeasure::MinAngle}) {
+      for (const auto measure : {harley::ShapeMeasure::AspectRatio, harley::ShapeMeasure::MinAngle}) {
         const bool ar = measure == harley::ShapeMeasure::AspectRatio;
         const std::string targetName = ar ? "aspect 1.5" : "angle 20.7";
         OursRun maxmin{harley::SwapCriterion::MaxMin, measure, ar ? kAspect : kAngle, kPart1Cells};
@@ -666,8 +665,7 @@ int main(int argc, char** argv) {
         "CGAL cells | CGAL s (CPU s) | CGAL finished | CGAL < 20.7 | CGAL min angle | ours/CGAL cells |\n");
     std::printf("|---|---:|---:|---|---:|---:|---:|---:|---|---:|---:|---:|\n");
     for (const Shape& s : shapes) {
-      const OursRun run{harley::SwapCriterion::MaxMin, harley::ShapeMeasure::MinAngle, kAngle,
-                        kPart2Cells};
+      const OursRun run{harley::SwapCriterion::MaxMin, harley::ShapeMeasure::MinAngle, kAngle, kPart2Cells};
       const Outcome ours = best(reps, 10.0, [&] {
         return inChild(timeout, [&](std::atomic<std::uint64_t>& p) { return runOurs(s, run, p); });
       });

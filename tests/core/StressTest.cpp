@@ -329,9 +329,8 @@ std::string domainCaseParamName(const testing::TestParamInfo<DomainCaseParam>& i
 
 std::vector<DomainCaseParam> domainCases() {
   std::vector<DomainCaseParam> cases;
-  const std::pair<ShapeMeasure, double> targets[] = {{ShapeMeasure::AspectRatio, 1.5},
-                                                          {ShapeMeasure::MinAngle, 20.7},
-                                                          {ShapeMeasure::MinAngle, 30.0}};
+  const std::pair<ShapeMeasure, double> targets[] = {
+      {ShapeMeasure::AspectRatio, 1.5}, {ShapeMeasure::MinAngle, 20.7}, {ShapeMeasure::MinAngle, 30.0}};
   for (const InputSource& s : inputSources())
     for (SwapCriterion c : {SwapCriterion::MaxMin, SwapCriterion::MinMax})
       for (const auto& [measure, target] : targets)
