@@ -25,6 +25,7 @@
 #include "quality/CellQuality.h"
 #include "util/Errors.h"
 #include "vtk/MeshToVtk.h"
+#include "vtk/VtuWriter.h"
 
 namespace harley::vtkio {
 
@@ -138,29 +139,6 @@ void check(const PartitionedGrid& g) {
     throw std::invalid_argument("PartitionedGrid: the cell measure needs one value per cell");
 }
 
-// VTK's XML writer, binary and compressed, to a temporary file beside `path` renamed over it on success.
-void writeAtomically(const std::string& path, vtkUnstructuredGrid* data) {
-  std::string temp = path + ".tmpXXXXXX";
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
-  ::close(fd);
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(temp.c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-    std::remove(temp.c_str());
-    throw OutputError("cannot write " + path + ": the VTK writer failed");
-  }
-  ::chmod(temp.c_str(), 0644);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temp.c_str());
-    throw OutputError("cannot write " + path + ": " + reason);
-  }
-}
-
 // The XML type name VTK's writer gives an array of this type.
 const char* xmlType(vtkAbstractArray* a) {
   switch (a->GetDataType()) {
@@ -226,7 +204,7 @@ void writePartitionedVtu(const std::string& path, const PartitionedGrid& g) {
   std::vector<std::uint32_t> all(g.grid->cellCount);
   for (std::uint32_t c = 0; c < all.size(); ++c) all[c] = c;
   std::vector<VertexId> pointOf(g.grid->points.size(), kNoId);
-  writeAtomically(path, piece(g, corners, all, false, pointOf));
+  writeUnstructuredGrid(path, piece(g, corners, all, false, pointOf));
 }
 
 std::vector<std::string> pvtuPiecePaths(const std::string& path, std::uint32_t parts) {
@@ -254,7 +232,7 @@ void writePvtu(const std::string& path, const PartitionedGrid& g) {
   for (std::uint32_t p = 0; p < g.partCount; ++p) {
     const std::span<const std::uint32_t> mine(cells.data() + start[p], start[p + 1] - start[p]);
     vtkSmartPointer<vtkUnstructuredGrid> ug = piece(g, corners, mine, true, pointOf);
-    writeAtomically(pieces[p], ug);
+    writeUnstructuredGrid(pieces[p], ug);
     if (p == 0) first = ug;
   }
   // The summary file: the arrays as the pieces have them, and the pieces by name relative to it.

@@ -20,9 +20,7 @@
 
 namespace harley::vtkio {
 
-namespace {
-
-void writeGrid(const std::string& path, vtkUnstructuredGrid* grid) {
+void writeUnstructuredGrid(const std::string& path, vtkUnstructuredGrid* grid) {
   // VTK's writer wants a file name; reserve a unique temporary one beside the target so the final rename is
   // atomic (same file system), and let the writer overwrite it.
   std::string temp = path + ".tmpXXXXXX";
@@ -48,9 +46,9 @@ void writeGrid(const std::string& path, vtkUnstructuredGrid* grid) {
   }
 }
 
-}  // namespace
-
-void writeVtu(const std::string& path, const Mesh& mesh) { writeGrid(path, meshToUnstructuredGrid(mesh)); }
+void writeVtu(const std::string& path, const Mesh& mesh) {
+  writeUnstructuredGrid(path, meshToUnstructuredGrid(mesh));
+}
 
 void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solution) {
   if (solution.values.size() != mesh.vertexCount())
@@ -66,7 +64,7 @@ void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solu
     const std::string name = solution.measureName.empty() ? "measure" : solution.measureName;
     grid->GetCellData()->AddArray(cellArrayFromSlots(mesh, solution.cellMeasure, name.c_str()));
   }
-  writeGrid(path, grid);
+  writeUnstructuredGrid(path, grid);
 }
 
 }  // namespace harley::vtkio

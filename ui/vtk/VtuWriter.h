@@ -8,7 +8,13 @@
 #include "mesh/Mesh.h"
 #include "solution/FlowState.h"
 
+class vtkUnstructuredGrid;
+
 namespace harley::vtkio {
+
+/// Writes any unstructured grid through VTK's XML writer (binary, zlib-compressed), atomically: to a
+/// temporary file beside `path`, renamed over it on success. Throws OutputError naming the path.
+void writeUnstructuredGrid(const std::string& path, vtkUnstructuredGrid* grid);
 
 /// Writes the mesh's cells with the cell-quality measures as cell data, through VTK's XML writer (binary,
 /// zlib-compressed), atomically: to a temporary file in the same directory, renamed on success. Throws
