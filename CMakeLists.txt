@@ -44,9 +44,11 @@ if(HARLEY_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 if(HARLEY_BUILD_STUDIO)
   add_subdirectory(ui)
+  add_subdirectory(resources)
 endif()
 add_subdirectory(app)
 
@@ -57,3 +59,6 @@ endif()
 if(HARLEY_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# cmake --install and cpack -G DEB (.ci/package).
+include(cmake/Packaging.cmake)

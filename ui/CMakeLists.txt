@@ -18,7 +18,18 @@ target_link_libraries(harley_vtk PUBLIC harley_core ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS harley_vtk MODULES ${VTK_LIBRARIES})
 
 set(CMAKE_AUTOMOC ON)
+# The icon and the licences the About dialog shows (resources/studio_resources.qrc), compiled in by rcc.
+set(CMAKE_AUTORCC ON)
+# The project's version for the About dialog (Version.h, generated).
+configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/Version.h @ONLY)
 add_library(harley_ui STATIC
+  ${PROJECT_SOURCE_DIR}/resources/studio_resources.qrc
+  model/AppResources.cpp
+  model/Autosave.cpp
+  model/GridSnapshot.cpp
+  model/Settings.cpp
+  panels/AboutDialog.cpp
+  panels/RecoveryPrompt.cpp
   render/VtkRenderWidget.cpp
   render/MeshView.cpp
   model/Document.cpp
@@ -36,6 +47,6 @@ add_library(harley_ui STATIC
   panels/AdaptPanel.cpp
   MainWindow.cpp
 )
-target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(harley_ui PUBLIC harley_vtk Qt6::Widgets Qt6::OpenGLWidgets)
 vtk_module_autoinit(TARGETS harley_ui MODULES ${VTK_LIBRARIES})

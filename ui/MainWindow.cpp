@@ -20,16 +20,19 @@
 #include <stdexcept>
 
 #include "domain/CurveValidation.h"
-#include "domain/DomainFromGrid.h"
 #include "domain/DomainTriangulation.h"
 #include "io/GridFile.h"
 #include "io/Lexer.h"
 #include "io/PointFile.h"
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
+#include "model/AppResources.h"
 #include "model/Commands.h"
 #include "model/Fields.h"
+#include "model/GridSnapshot.h"
 #include "model/PassRelay.h"
+#include "model/Settings.h"
+#include "panels/AboutDialog.h"
 #include "panels/AdaptPanel.h"
 #include "panels/DisplayPanel.h"
 #include "panels/InputPanel.h"
@@ -100,6 +103,7 @@ std::shared_ptr<const SolutionState> withValues(const SolutionState& old, std::v
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("HARLEY Studio"));
+  setWindowIcon(applicationIcon());
   view_ = new MeshView;
   setCentralWidget(view_);
   job_ = new EngineJob(this);
@@ -175,6 +179,7 @@ void MainWindow::buildActions() {
   openSolutionAction_->setToolTip(
       tr("A flow solution for the grid that is open (as many points, in its order)"));
   recentMenu_ = file->addMenu(tr("Open &recent"));
+  recentMenu_->setObjectName("recentMenu");
   file->addSeparator();
   exportGridAction_ = file->addAction(tr("Export HARLEY &grid…"), QKeySequence::Save, this, [this] {
     exportDialog(tr("Export HARLEY grid"), tr("HARLEY grids (*.grid *.dat);;All files (*)"),
@@ -213,12 +218,9 @@ void MainWindow::buildActions() {
   mesh->addAction(tr("Adapt a&gain"), this, [this] { startAdaptAgain(); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About"), this, [this] {
-    QMessageBox::about(
-        this, tr("About HARLEY Studio"),
-        tr("HARLEY Studio: incremental triangulation by point insertion and local edge swapping "
-           "(MaxMin and MinMax), after NASA's HARLEY."));
-  });
+  QAction* about = help->addAction(tr("&About HARLEY Studio"), this, [this] { AboutDialog(this).exec(); });
+  about->setObjectName("aboutAction");
+  about->setToolTip(tr("The version, and the licences of the libraries and data HARLEY Studio uses"));
   refreshRecentMenu();
 }
 
@@ -258,13 +260,7 @@ QString MainWindow::openFile(const QString& path) {
   const std::string name = path.toStdString();
   try {
     if (looksLikeGrid(name)) {
-      const Grid grid = readGridFile(name);
-      Domain domain = domainFromGrid(grid);
-      MeshSnapshot snapshot;
-      for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-      snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
-      snapshot.gridPointCount = grid.points.size();
-      document_.replaceWithMesh(std::move(snapshot), path);
+      document_.replaceWithMesh(readGridSnapshot(name), path);
     } else {
       PointInput input = readPointFile(name);
       document_.replaceInput(std::move(input), path);
@@ -286,17 +282,12 @@ QString MainWindow::openSolution(const QString& path) {
   if (!current.mesh || current.gridPointCount == 0)
     return tr("%1: a solution is opened on the grid it belongs to: open the grid first (File > Open grid)")
         .arg(path);
-  auto state = std::make_shared<SolutionState>();
+  std::shared_ptr<SolutionState> state;
   try {
-    Solution solution = readSolutionFile(name);
-    checkSolution(solution, current.gridPointCount, state->gamma, name);
-    state->values = valuesPerMeshVertex(solution.values, current.mesh->vertexCount());
-    solution.values.clear();
-    state->header = std::move(solution);
+    state = readSolutionFor(current, name);
   } catch (const InputError& e) {
     return QString::fromStdString(e.what());
   }
-  state->path = path;
   MeshSnapshot snapshot = current;
   snapshot.solution = std::move(state);
   snapshot.note = tr("solution %1").arg(QFileInfo(path).fileName());
@@ -355,23 +346,27 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::openPointsDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), {},
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), settings::lastFolder("points"),
                                                     tr("Point files (*.input *.dat *.txt);;All files (*)"));
+  settings::rememberFolder("points", path);
   if (path.isEmpty()) return;
   if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
 }
 
 void MainWindow::openSolutionDialog() {
-  const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open solution"), {}, tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Open solution"), settings::lastFolder("solution"),
+                                   tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
+  settings::rememberFolder("solution", path);
   if (path.isEmpty()) return;
   if (const QString error = openSolution(path); !error.isEmpty())
     reportError(tr("Cannot open the solution"), error);
 }
 
 void MainWindow::openGridDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), {},
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), settings::lastFolder("grid"),
                                                     tr("HARLEY grids (*.grid *.dat);;All files (*)"));
+  settings::rememberFolder("grid", path);
   if (path.isEmpty()) return;
   if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
 }
@@ -730,7 +725,8 @@ QString MainWindow::exportPng(const QString& path) {
 
 void MainWindow::exportDialog(const QString& title, const QString& filter,
                               QString (MainWindow::*exporter)(const QString&)) {
-  const QString path = QFileDialog::getSaveFileName(this, title, {}, filter);
+  const QString path = QFileDialog::getSaveFileName(this, title, settings::lastFolder("export"), filter);
+  settings::rememberFolder("export", path);
   if (path.isEmpty()) return;
   if (const QString error = (this->*exporter)(path); !error.isEmpty()) {
     reportError(title, error);

@@ -6,3 +6,4 @@ target_include_directories(harley_fields PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(harley-field main.cpp)
 target_link_libraries(harley-field PRIVATE harley_fields)
+install(TARGETS harley-field RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

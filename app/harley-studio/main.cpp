@@ -1,20 +1,26 @@
 // harley-studio: the desktop application. Without options it opens the window; with the batch options
-// (BatchRun.h) it does what they say on the real window and, with --quit, exits.
+// (BatchRun.h) it does what they say on the real window and, with --quit, exits. An interactive session
+// (no --quit) keeps its window layout, autosaves a changed document and, with no batch options, offers the
+// autosave of a session that did not end cleanly (InteractiveSession.h).
 #include <QApplication>
 #include <QTimer>
 #include <cstdio>
 
 #include "BatchRun.h"
+#include "InteractiveSession.h"
 #include "MainWindow.h"
+#include "Usage.h"
 #include "common/MemoryTuning.h"
 #include "render/VtkRenderWidget.h"
 
 int main(int argc, char** argv) {
+  if (const std::optional<int> code = harley::ui::answerInfoOptions(argc, argv)) return *code;
   harley::app::useHugePagesForLargeBlocks(argv);
   harley::ui::VtkRenderWidget::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("HARLEY Studio");
   QApplication::setOrganizationName("HARLEY Studio");
+  QApplication::setDesktopFileName("harley-studio");
 
   harley::ui::BatchRequest request;
   if (const QString error = harley::ui::parseBatchRequest(QApplication::arguments(), request);
@@ -24,10 +30,13 @@ int main(int argc, char** argv) {
   }
   harley::ui::MainWindow window;
   window.setBatchMode(request.quit);
+  std::optional<harley::ui::InteractiveSession> session;
+  if (!request.quit) session.emplace(window);
   window.show();
-  if (!request.any()) return QApplication::exec();
+  if (session && !request.any()) session->offerRecovery();
+  if (!request.any()) return session->run();
 
   const int code = harley::ui::runBatch(window, request);
   if (request.quit || code != 0) return code;
-  return QApplication::exec();
+  return session->run();
 }

@@ -8,7 +8,8 @@ foreach(source ${test_sources})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE harley_ui harley_test_support Qt6::Test)
   target_compile_definitions(${name} PRIVATE HARLEY_EXE="$<TARGET_FILE:harley>"
-                                             HARLEY_STUDIO_EXE="$<TARGET_FILE:harley-studio>")
+                                             HARLEY_STUDIO_EXE="$<TARGET_FILE:harley-studio>"
+                                             HARLEY_PROJECT_VERSION="${PROJECT_VERSION}")
   add_dependencies(${name} harley harley-studio)
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
   add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:${name}>)

@@ -1,0 +1,425 @@
+// Session safety and the desktop citizen, on real windows under Xvfb: the autosave writes a recovery that
+// reads back into the same mesh and solution; a new window offers it and restores it (the question box
+// driven as a user would), Discard deletes it, Later keeps it, a live session's recovery is never
+// offered, export and a clean end remove it; the window layout and the file dialogs' folders survive a
+// restart through QSettings (on the test-mode paths); recent files persist and open; the About dialog
+// shows the version and the licences; the window has its icon.
+#include <QAbstractButton>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTextBrowser>
+#include <QTimer>
+#include <QtTest>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "MainWindow.h"
+#include "model/Autosave.h"
+#include "model/EngineJob.h"
+#include "model/Settings.h"
+#include "panels/AboutDialog.h"
+#include "panels/RecoveryPrompt.h"
+#include "panels/SmoothingPanel.h"
+#include "render/MeshView.h"
+#include "render/VtkRenderWidget.h"
+#include "support/TestData.h"
+
+using namespace harley;
+using namespace harley::ui;
+
+namespace {
+
+using Corner = std::pair<double, double>;
+using Cell = std::array<Corner, 3>;
+
+// The mesh as a user sees it, independent of numbering: its cells as sets of corner coordinates, the
+// vertices of those cells, and the solution at each of them.
+struct MeshPicture {
+  std::set<Cell> cells;
+  std::set<Corner> vertices;
+  std::map<Corner, Conserved> values;
+};
+
+MeshPicture picture(const MeshSnapshot& snapshot) {
+  MeshPicture p;
+  const Mesh& mesh = *snapshot.mesh;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    Cell cell;
+    for (int i = 0; i < 3; ++i) {
+      const VertexId v = mesh.triangle(t).v[i];
+      cell[i] = {mesh.point(v).x, mesh.point(v).y};
+      p.vertices.insert(cell[i]);
+      if (snapshot.solution) p.values[cell[i]] = snapshot.solution->values[v];
+    }
+    std::sort(cell.begin(), cell.end());
+    p.cells.insert(cell);
+  }
+  return p;
+}
+
+// Calls `act` on the next modal widget of type T once it is up.
+template <class T>
+void onNextModal(std::function<void(T*)> act) {
+  auto attempt = std::make_shared<std::function<void()>>();
+  *attempt = [act, weak = std::weak_ptr<std::function<void()>>(attempt)] {
+    if (auto* modal = qobject_cast<T*>(QApplication::activeModalWidget())) {
+      act(modal);
+      return;
+    }
+    if (auto again = weak.lock()) QTimer::singleShot(20, [again] { (*again)(); });
+  };
+  QTimer::singleShot(0, [attempt] { (*attempt)(); });
+}
+
+// Clicks the button named `buttonName` of the next question box, once it is up.
+void clickInNextModal(const QString& buttonName) {
+  onNextModal<QMessageBox>([buttonName](QMessageBox* box) {
+    auto* button = box->findChild<QAbstractButton*>(buttonName);
+    QVERIFY2(button, qPrintable(buttonName));
+    QTest::mouseClick(button, Qt::LeftButton);
+  });
+}
+
+QAction* findAction(QWidget* window, const QString& name) {
+  for (QAction* a : window->findChildren<QAction*>())
+    if (a->objectName() == name) return a;
+  return nullptr;
+}
+
+}  // namespace
+
+class SessionTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<QTemporaryDir> root_;  ///< the recovery root of each test
+  QString recoveryRoot() const { return root_->path(); }
+
+  std::unique_ptr<MainWindow> newWindow() {
+    auto window = std::make_unique<MainWindow>();
+    window->show();
+    if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
+    return window;
+  }
+
+  // The Case 4 channel grid and its solution, smoothed: a changed document with a solution.
+  void openChangedChannel(MainWindow& window) {
+    QCOMPARE(window.openFile(QString::fromStdString(test::sourcePath("examples/case4/channel.grid"))),
+             QString());
+    QCOMPARE(window.openSolution(QString::fromStdString(test::sourcePath("examples/case4/channel.soln"))),
+             QString());
+    window.smoothingPanel()->setValues(0.5, 3);
+    QVERIFY(window.startSmoothing());
+    window.job()->waitForOutcome();
+    QVERIFY(window.document()->isModified());
+    QVERIFY(window.document()->mesh().solution);
+  }
+
+  // Writes the window's document into a recovery and waits for it.
+  void autosaveNow(Autosave& autosave) {
+    QSignalSpy written(&autosave, &Autosave::written);
+    QVERIFY(autosave.saveNow());
+    autosave.waitForWrite();
+    QCOMPARE(written.count(), 1);
+    QVERIFY(QFileInfo::exists(autosave.manifestPath()));
+  }
+
+ private slots:
+  void initTestCase() {
+    // Settings and standard paths of the test mode (~/.qttest), never the user's.
+    QStandardPaths::setTestModeEnabled(true);
+    QVERIFY(QSettings().fileName().contains(".qttest"));
+  }
+  void init() {
+    root_ = std::make_unique<QTemporaryDir>();
+    QVERIFY(root_->isValid());
+    QSettings().clear();
+  }
+  void cleanup() { root_.reset(); }
+
+  void autosaveReadsBackIntoTheSameMesh() {
+    auto window = newWindow();
+    QVERIFY(window);
+    openChangedChannel(*window);
+    Autosave autosave(window->document(), recoveryRoot());
+    autosaveNow(autosave);
+
+    // A live session's recovery is not another session's to restore.
+    QVERIFY(Autosave::findRecoveries(recoveryRoot()).empty());
+
+    // Read back through the engine's readers: the same cells, vertices and solution values, exactly.
+    RecoveryInfo info;
+    info.folder = autosave.folder();
+    info.manifest = autosave.manifestPath();
+    const RecoveryRead read = Autosave::readRecovery(info);
+    QVERIFY2(read.snapshot, qPrintable(read.error));
+    const MeshPicture before = picture(window->document()->mesh());
+    const MeshPicture after = picture(*read.snapshot);
+    QVERIFY(!before.cells.empty());
+    QCOMPARE(after.cells.size(), before.cells.size());
+    QVERIFY(after.cells == before.cells);
+    QVERIFY(after.vertices == before.vertices);
+    QVERIFY(after.values == before.values);
+    QCOMPARE(read.documentPath, window->document()->inputPath());
+    std::string why;
+    QVERIFY2(read.snapshot->mesh->isValid(&why), why.c_str());
+    // The solution keeps the encoding it was read in (for its export), not the recovery's.
+    QVERIFY(read.snapshot->solution->header.encoding == window->document()->mesh().solution->header.encoding);
+  }
+
+  void aNewWindowOffersTheRecoveryAndRestoresIt() {
+    MeshPicture before;
+    QString documentPath;
+    {
+      auto crashed = newWindow();
+      QVERIFY(crashed);
+      openChangedChannel(*crashed);
+      Autosave autosave(crashed->document(), recoveryRoot());
+      autosaveNow(autosave);
+      before = picture(crashed->document()->mesh());
+      documentPath = crashed->document()->inputPath();
+      // The session goes without endSession (as a crash or a kill would): its recovery stays.
+    }
+    const std::vector<RecoveryInfo> found = Autosave::findRecoveries(recoveryRoot());
+    QCOMPARE(found.size(), std::size_t(1));
+    QCOMPARE(found.front().cells, before.cells.size());
+    QVERIFY(found.front().hasSolution);
+
+    auto window = newWindow();
+    QVERIFY(window);
+    clickInNextModal("restoreButton");
+    QCOMPARE(offerRecovery(*window, recoveryRoot()), RecoveryChoice::Restored);
+    Document* document = window->document();
+    QVERIFY(document->hasMesh());
+    const MeshPicture restored = picture(document->mesh());
+    QVERIFY(restored.cells == before.cells);
+    QVERIFY(restored.values == before.values);
+    QCOMPARE(document->inputPath(), documentPath);
+    // Restored as a change that is not exported: the quit prompt would ask.
+    QVERIFY(document->isModified());
+    QVERIFY(window->windowTitle().startsWith("channel.grid"));
+    // Offered once: the recovery is gone.
+    QVERIFY(Autosave::findRecoveries(recoveryRoot()).empty());
+    // Undo gives the empty document back, redo the restored mesh.
+    document->undoStack()->undo();
+    QVERIFY(!document->hasMesh());
+    document->undoStack()->redo();
+    QVERIFY(picture(document->mesh()).cells == before.cells);
+  }
+
+  void discardDeletesTheRecoveryAndLaterKeepsIt() {
+    {
+      auto crashed = newWindow();
+      QVERIFY(crashed);
+      openChangedChannel(*crashed);
+      Autosave autosave(crashed->document(), recoveryRoot());
+      autosaveNow(autosave);
+    }
+    auto window = newWindow();
+    QVERIFY(window);
+    clickInNextModal("laterButton");
+    QCOMPARE(offerRecovery(*window, recoveryRoot()), RecoveryChoice::Kept);
+    QVERIFY(!window->document()->hasMesh());
+    QCOMPARE(Autosave::findRecoveries(recoveryRoot()).size(), std::size_t(1));
+
+    clickInNextModal("discardButton");
+    QCOMPARE(offerRecovery(*window, recoveryRoot()), RecoveryChoice::Discarded);
+    QVERIFY(!window->document()->hasMesh());
+    QVERIFY(Autosave::findRecoveries(recoveryRoot()).empty());
+    QVERIFY(QDir(recoveryRoot()).entryList(QDir::Dirs | QDir::NoDotAndDotDot).isEmpty());
+    // Nothing to offer: no question at all.
+    QCOMPARE(offerRecovery(*window, recoveryRoot()), RecoveryChoice::None);
+  }
+
+  void exportAndACleanEndRemoveTheRecovery() {
+    auto window = newWindow();
+    QVERIFY(window);
+    openChangedChannel(*window);
+    Autosave autosave(window->document(), recoveryRoot());
+    autosaveNow(autosave);
+    // Exported: the document is clean, so there is nothing to recover.
+    const QString exported = root_->filePath("exported.grid");
+    QCOMPARE(window->exportGrid(exported), QString());
+    QVERIFY(!window->document()->isModified());
+    QVERIFY(!QFileInfo::exists(autosave.manifestPath()));
+    QVERIFY(!autosave.saveNow());  // a clean document is not written
+
+    // Changed again and written; a clean end removes the session's folder.
+    window->document()->undoStack()->undo();
+    QVERIFY(window->document()->isModified());
+    autosaveNow(autosave);
+    autosave.endSession();
+    QVERIFY(!QFileInfo::exists(autosave.folder()));
+    QVERIFY(Autosave::findRecoveries(recoveryRoot()).empty());
+  }
+
+  void theTimerWritesAChangedDocument() {
+    auto window = newWindow();
+    QVERIFY(window);
+    Autosave autosave(window->document(), recoveryRoot());
+    autosave.setInterval(std::chrono::milliseconds(50));
+    QCOMPARE(autosave.interval(), std::chrono::milliseconds(50));
+    QSignalSpy written(&autosave, &Autosave::written);
+    // Nothing changed: the timer writes nothing.
+    QTest::qWait(200);
+    QCOMPARE(written.count(), 0);
+    openChangedChannel(*window);
+    QVERIFY(written.wait(10000));
+    QVERIFY(QFileInfo::exists(autosave.manifestPath()));
+    autosave.setInterval(std::chrono::milliseconds(0));
+    QCOMPARE(autosave.interval(), std::chrono::milliseconds(0));
+    autosave.endSession();
+  }
+
+  void windowLayoutAndFoldersSurviveARestart() {
+    QSize size;
+    Qt::DockWidgetArea qualityArea = Qt::NoDockWidgetArea;
+    {
+      auto window = newWindow();
+      QVERIFY(window);
+      window->resize(930, 640);
+      auto* quality = window->findChild<QDockWidget*>("qualityDock");
+      auto* display = window->findChild<QDockWidget*>("displayDock");
+      QVERIFY(quality && display);
+      QCOMPARE(window->dockWidgetArea(quality), Qt::LeftDockWidgetArea);
+      window->addDockWidget(Qt::RightDockWidgetArea, quality);
+      display->hide();
+      QTest::qWait(50);
+      size = window->size();
+      qualityArea = window->dockWidgetArea(quality);
+      settings::saveWindow(*window);
+    }
+    QCOMPARE(qualityArea, Qt::RightDockWidgetArea);
+    auto window = newWindow();
+    QVERIFY(window);
+    QVERIFY(window->size() != size);  // a new window starts at its own size...
+    QVERIFY(settings::restoreWindow(*window));
+    QTest::qWait(50);
+    QCOMPARE(window->size(), size);  // ...and takes the stored one back
+    QCOMPARE(window->dockWidgetArea(window->findChild<QDockWidget*>("qualityDock")), Qt::RightDockWidgetArea);
+    QVERIFY(window->findChild<QDockWidget*>("displayDock")->isHidden());
+
+    // The Open points dialog starts in the folder the last one was left in, and remembers the new one.
+    const QString examples = QString::fromStdString(test::sourcePath("examples"));
+    const QString case4 = examples + "/case4";
+    settings::rememberFolder("points", case4 + "/channel.input");
+    QCOMPARE(settings::lastFolder("points"), case4);
+    QCOMPARE(settings::lastFolder("grid"), QDir::homePath());  // each dialog its own
+    QString shownFolder;
+    onNextModal<QFileDialog>([&shownFolder, examples](QFileDialog* dialog) {
+      shownFolder = dialog->directory().absolutePath();
+      dialog->selectFile(examples + "/case1.input");
+      QMetaObject::invokeMethod(dialog, "accept");  // as the Open button does
+    });
+    QAction* openPoints = nullptr;
+    for (QAction* a : window->menuBar()->actions().first()->menu()->actions())
+      if (a->shortcut() == QKeySequence(QKeySequence::Open)) openPoints = a;
+    QVERIFY(openPoints);
+    openPoints->trigger();
+    QCOMPARE(shownFolder, case4);
+    QCOMPARE(window->document()->inputPath(), examples + "/case1.input");
+    QCOMPARE(settings::lastFolder("points"), examples);
+
+    // The settings are on disk, where the next process reads them.
+    QSettings().sync();
+    QSettings onDisk(QSettings().fileName(), QSettings::IniFormat);
+    QCOMPARE(onDisk.value("folders/points").toString(), examples);
+    QVERIFY(!onDisk.value("window/state").toByteArray().isEmpty());
+
+    settings::setAutosaveMinutes(7);
+    QCOMPARE(settings::autosaveMinutes(), 7);
+    settings::setAutosaveMinutes(-3);
+    QCOMPARE(settings::autosaveMinutes(), 0);
+  }
+
+  void recentFilesPersistAndOpen() {
+    const QString case1 = QString::fromStdString(test::sourcePath("examples/case1.input"));
+    const QString grid = QString::fromStdString(test::sourcePath("examples/case4/channel.grid"));
+    {
+      auto window = newWindow();
+      QVERIFY(window);
+      QCOMPARE(window->openFile(case1), QString());
+      QCOMPARE(window->openFile(grid), QString());
+    }
+    QSettings().sync();
+    QSettings onDisk(QSettings().fileName(), QSettings::IniFormat);
+    QCOMPARE(onDisk.value("recentFiles").toStringList(), (QStringList{grid, case1}));
+
+    auto window = newWindow();
+    QVERIFY(window);
+    auto* recent = window->findChild<QMenu*>("recentMenu");
+    QVERIFY(recent);
+    QVERIFY(recent->isEnabled());
+    const QList<QAction*> entries = recent->actions();
+    QCOMPARE(entries.size(), 2);
+    QCOMPARE(entries[0]->text(), QString("channel.grid"));
+    QCOMPARE(entries[1]->toolTip(), case1);
+    entries[1]->trigger();
+    QCOMPARE(window->document()->inputPath(), case1);
+    QVERIFY(window->document()->hasInput());
+    // The file opened last comes first.
+    QCOMPARE(QSettings().value("recentFiles").toStringList().first(), case1);
+  }
+
+  void aboutShowsTheVersionAndTheLicences() {
+    auto window = newWindow();
+    QVERIFY(window);
+    QAction* about = findAction(window.get(), "aboutAction");
+    QVERIFY(about);
+    QString version, licences, title;
+    onNextModal<AboutDialog>([&](AboutDialog* dialog) {
+      title = dialog->windowTitle();
+      version = dialog->versionLabel()->text();
+      licences = dialog->licences()->toPlainText();
+      dialog->reject();
+    });
+    about->trigger();
+    QCOMPARE(title, QString("About HARLEY Studio"));
+    // The version CMake's project() gives, passed to this test on its own.
+    QVERIFY2(version.contains("HARLEY Studio " HARLEY_PROJECT_VERSION), qPrintable(version));
+    for (const char* licence : {"LGPL-3.0", "BSD-3-Clause", "MPL-2.0", "Apache-2.0", "MIT", "ISC"})
+      QVERIFY2(licences.contains(licence), licence);
+    for (const char* library : {"Qt 6", "VTK", "Eigen", "Spectra", "METIS", "NLR 7301"})
+      QVERIFY2(licences.contains(library), library);
+  }
+
+  void theWindowHasItsIcon() {
+    auto window = newWindow();
+    QVERIFY(window);
+    const QIcon icon = window->windowIcon();
+    QVERIFY(!icon.isNull());
+    const QList<QSize> sizes = icon.availableSizes();
+    for (int s : {16, 32, 48, 256}) QVERIFY(sizes.contains(QSize(s, s)));
+    // A real picture: opaque pixels of more than one colour.
+    const QImage image = icon.pixmap(QSize(48, 48)).toImage();
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) colours.insert(image.pixel(x, y));
+    QVERIFY(colours.size() > 10);
+  }
+};
+
+int main(int argc, char** argv) {
+  VtkRenderWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("HARLEY Studio");
+  QApplication::setOrganizationName("HARLEY Studio Tests");
+  SessionTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "SessionTest.moc"

@@ -1,0 +1,31 @@
+#include "model/GridSnapshot.h"
+
+#include "domain/DomainFromGrid.h"
+#include "io/GridFile.h"
+#include "io/SolutionFile.h"
+#include "model/Fields.h"
+
+namespace harley::ui {
+
+MeshSnapshot readGridSnapshot(const std::string& path) {
+  const Grid grid = readGridFile(path);
+  Domain domain = domainFromGrid(grid);
+  MeshSnapshot snapshot;
+  for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
+  snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+  snapshot.gridPointCount = grid.points.size();
+  return snapshot;
+}
+
+std::shared_ptr<SolutionState> readSolutionFor(const MeshSnapshot& mesh, const std::string& path) {
+  auto state = std::make_shared<SolutionState>();
+  Solution solution = readSolutionFile(path);
+  checkSolution(solution, mesh.gridPointCount, state->gamma, path);
+  state->values = valuesPerMeshVertex(solution.values, mesh.mesh->vertexCount());
+  solution.values.clear();
+  state->header = std::move(solution);
+  state->path = QString::fromStdString(path);
+  return state;
+}
+
+}  // namespace harley::ui

@@ -1,0 +1,23 @@
+#pragma once
+/// \file GridSnapshot.h
+/// A grid file and its solution file read into the document's form, the one way File > Open grid, File >
+/// Open solution and the autosave recovery read them.
+
+#include <memory>
+#include <string>
+
+#include "model/Document.h"
+
+namespace harley::ui {
+
+/// Reads a grid file as a domain (domainFromGrid): its curves, and mesh vertex i is grid point i
+/// (gridPointCount is the grid's point count, so a solution for the grid can be opened on it). Throws
+/// InputError for a malformed file and GeometryError for cells that do not make a triangulation.
+MeshSnapshot readGridSnapshot(const std::string& path);
+
+/// Reads and checks a solution file for the grid `mesh` was read from (readGridSnapshot): as many points
+/// as the grid, positive density and pressure; the values per mesh vertex. Throws InputError naming the
+/// file and the record or point.
+std::shared_ptr<SolutionState> readSolutionFor(const MeshSnapshot& mesh, const std::string& path);
+
+}  // namespace harley::ui
