@@ -36,6 +36,12 @@ add_library(harley_ui STATIC
   model/Commands.cpp
   model/EngineJob.cpp
   model/Fields.cpp
+  model/PartitionState.cpp
+  model/PartitionExport.cpp
+  render/ContourLines.cpp
+  render/PartitionOverlay.cpp
+  panels/PartitionPanel.cpp
+  MainWindowPartition.cpp
   panels/InputPanel.cpp
   panels/TriangulatePanel.cpp
   panels/QualityPanel.cpp

@@ -36,6 +36,7 @@
 #include "panels/AdaptPanel.h"
 #include "panels/DisplayPanel.h"
 #include "panels/InputPanel.h"
+#include "panels/PartitionPanel.h"
 #include "panels/QualityPanel.h"
 #include "panels/RefinementPanel.h"
 #include "panels/SmoothingPanel.h"
@@ -43,6 +44,7 @@
 #include "refine/Refinement.h"
 #include "refine/Smoothing.h"
 #include "render/MeshView.h"
+#include "render/PartitionOverlay.h"
 #include "solution/Adaptation.h"
 #include "solution/InputSolution.h"
 #include "util/Errors.h"
@@ -108,6 +110,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(view_);
   job_ = new EngineJob(this);
   buildDocks();
+  buildPartition();
   buildActions();
   pickLabel_ = new QLabel;
   statusBar()->addPermanentWidget(pickLabel_, 1);
@@ -192,6 +195,7 @@ void MainWindow::buildActions() {
   exportVtuAction_ = file->addAction(tr("Export &VTU…"), this, [this] {
     exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), &MainWindow::exportVtu);
   });
+  buildPartitionExports(file);
   file->addAction(tr("Export &picture (PNG)…"), this, [this] {
     exportDialog(tr("Export picture"), tr("PNG images (*.png)"), &MainWindow::exportPng);
   });
@@ -246,6 +250,7 @@ void MainWindow::onDocumentChanged() {
   exportSolutionAction_->setEnabled(hasSolution && !m.curves.empty());
   displayPanel_->setSolutionAvailable(hasSolution);
   adaptPanel_->setAvailable(hasSolution && !m.curves.empty(), hasSolution && m.solution->cycle > 0);
+  showPartition();
   updateTitle();
 }
 
@@ -379,10 +384,11 @@ bool MainWindow::refuse(const QString& title, const QString& why) {
 }
 
 void MainWindow::setBusy(bool busy) {
-  if (!busy) adapting_ = false;
+  if (!busy) adapting_ = partitioning_ = false;
   triangulatePanel_->setRunning(busy);
   refinementPanel_->setRunning(busy);
   adaptPanel_->setRunning(busy);
+  partitionPanel_->setRunning(busy);
   smoothingPanel_->setRunEnabled(!busy && document_.hasMesh());
 }
 
@@ -408,6 +414,12 @@ bool MainWindow::runJob(const QString& title, std::function<Outcome(ProgressObse
         statusBar()->showMessage(tr("%1 cancelled; the mesh is as it was.").arg(title));
       });
 }
+
+// The partition's job is started in MainWindowPartition.cpp.
+template bool MainWindow::runJob<PartitionOutcome>(const QString&,
+                                                   std::function<PartitionOutcome(ProgressObserver&)>,
+                                                   std::function<void(PartitionOutcome&)>,
+                                                   std::function<void(const JobFailure&)>);
 
 void MainWindow::commitMesh(const MeshSnapshot& snapshot, const QString& title) {
   document_.undoStack()->push(new MeshChangeCommand(&document_, snapshot, title));

@@ -9,7 +9,9 @@
 #include <QMainWindow>
 #include <QStringList>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "model/Document.h"
 #include "model/EngineJob.h"
@@ -25,6 +27,9 @@ class AdaptPanel;
 class DisplayPanel;
 class InputPanel;
 class MeshView;
+class PartitionOverlay;
+class PartitionPanel;
+struct PartitionRequest;
 class QualityPanel;
 class RefinementPanel;
 class SmoothingPanel;
@@ -48,6 +53,8 @@ class MainWindow : public QMainWindow {
   RefinementPanel* refinementPanel() { return refinementPanel_; }
   SmoothingPanel* smoothingPanel() { return smoothingPanel_; }
   AdaptPanel* adaptPanel() { return adaptPanel_; }
+  PartitionPanel* partitionPanel() { return partitionPanel_; }
+  PartitionOverlay* partitionOverlay() { return partitionOverlay_.get(); }
   QAction* openSolutionAction() { return openSolutionAction_; }
 
   /// When set, errors go to standard error instead of dialogs and quitting never asks (batch mode).
@@ -79,7 +86,18 @@ class MainWindow : public QMainWindow {
   bool startAdaptation();
   /// The next cycle on an adaptation's result, its cell limit grown by the last cycle's factor.
   bool startAdaptAgain();
-  /// Exports; each returns the error message or an empty string.
+  /// Starts partitioning the current mesh (manual Case 5) with `request` (the Partition panel shows it), or
+  /// with the panel's choices: one undo step that keeps the cells and restores the previous parts. Refuses
+  /// (false, with the reason reported) without a mesh, for a dimension outside 0..12 or more parts than
+  /// cells; false while a job runs. In MainWindowPartition.cpp.
+  bool startPartition(const PartitionRequest& request);
+  bool startPartition();
+  /// Exports; each returns the error message or an empty string. The partition's (part file, schedule,
+  /// .vtu with the parts, .pvtu with a piece per part) need a partition.
+  QString exportPartFile(const QString& path);
+  QString exportSchedule(const QString& path);
+  QString exportPartitionedVtu(const QString& path);
+  QString exportPvtu(const QString& path);
   QString exportGrid(const QString& path);
   /// The solution in the order of the grid exportGrid writes, in the encoding it was read in.
   QString exportSolution(const QString& path);
@@ -94,6 +112,11 @@ class MainWindow : public QMainWindow {
  private:
   void buildActions();
   void buildDocks();
+  /// The Partition panel's dock and wiring, and its File menu entries (MainWindowPartition.cpp).
+  void buildPartition();
+  void buildPartitionExports(QMenu* file);
+  /// Shows the document's partition in the panels and the overlay (on every document change).
+  void showPartition();
   void openPointsDialog();
   void openGridDialog();
   void openSolutionDialog();
@@ -125,6 +148,9 @@ class MainWindow : public QMainWindow {
   RefinementPanel* refinementPanel_ = nullptr;
   SmoothingPanel* smoothingPanel_ = nullptr;
   AdaptPanel* adaptPanel_ = nullptr;
+  PartitionPanel* partitionPanel_ = nullptr;
+  std::unique_ptr<PartitionOverlay> partitionOverlay_;
+  std::vector<QAction*> partitionExportActions_;
   QMenu* recentMenu_ = nullptr;
   QLabel* pickLabel_ = nullptr;
   QAction* openSolutionAction_ = nullptr;
@@ -133,6 +159,8 @@ class MainWindow : public QMainWindow {
   QAction* exportVtuAction_ = nullptr;
   bool batch_ = false;
   bool adapting_ = false;  ///< the running job is an adaptation (its progress goes to the Adapt panel)
+  bool partitioning_ =
+      false;  ///< the running job is a partitioning (its progress goes to the Partition panel)
 };
 
 }  // namespace harley::ui

@@ -63,6 +63,8 @@ std::optional<ColourBy> colourByName(const QString& name) {
   if (name == "max-angle") return ColourBy::byQuality(CellMeasure::MaxAngle);
   if (name == "aspect-ratio") return ColourBy::byQuality(CellMeasure::AspectRatio);
   if (name == "area") return ColourBy::byQuality(CellMeasure::Area);
+  if (name == "part") return ColourBy::byPart();
+  if (name == "fiedler") return ColourBy::byFiedler(0);
   return std::nullopt;
 }
 
@@ -125,7 +127,7 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       if (!request.colour)
         return a +
                " takes density, pressure, mach, velocity, entropy, enthalpy, measure, min-angle, max-angle, "
-               "aspect-ratio or area";
+               "aspect-ratio, area, part or fiedler";
     } else if (a == "--contours") {
       const auto x = number(200);
       if (!x || *x != std::floor(*x)) return a + " takes a whole number of levels in [0, 200] (0 = off)";
@@ -151,6 +153,20 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
         request.maxCells = static_cast<std::size_t>(*x);
       else
         request.minAngle = *x;
+    } else if (a == "--partition") {
+      const auto x = number(kMaxPartitionDimension);
+      if (!x || *x != std::floor(*x)) return a + " takes a dimension 0..12 (2^DIM parts)";
+      request.partition = int(*x);
+    } else if (a == "--partition-type") {
+      const auto v = value();
+      request.partitionType = v ? partitionMethodNamed(v->toStdString()) : std::nullopt;
+      if (!request.partitionType) return a + " takes 1|coordinate, 2|cuthill-mckee, 3|spectral or 4|metis";
+    } else if (a == "--refine-cut") {
+      request.refineCut = true;
+    } else if (a == "--export-part") {
+      if (QString e = fileName(request.exportPart); !e.isEmpty()) return e;
+    } else if (a == "--export-pvtu") {
+      if (QString e = fileName(request.exportPvtu); !e.isEmpty()) return e;
     } else if (a == "--quit") {
       request.quit = true;
     } else if (!a.startsWith("-") && positional < 2) {
@@ -161,9 +177,18 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
              " (options: --open FILE, --open-grid GRID, --open-solution SOLN, --triangulate maxmin|minmax, "
              "--refine, --min-angle DEG, --colour-by FIELD, --contours N, --adapt IVAL, --power P, "
              "--max-error E, --max-cells N, --export-grid FILE, --export-solution FILE, --export-vtu FILE, "
+             "--partition DIM, --partition-type TYPE, --refine-cut, --export-part FILE, --export-pvtu FILE, "
              "--screenshot OUT.png, --window-screenshot OUT.png, --quit)";
     }
   }
+  if ((request.partitionType || request.refineCut || !request.exportPart.isEmpty() ||
+       !request.exportPvtu.isEmpty()) &&
+      !request.partition)
+    return "--partition-type, --refine-cut, --export-part and --export-pvtu need --partition DIM";
+  if (request.colour && request.colour->kind == ColourBy::Kind::Fiedler &&
+      request.partitionType != PartitionMethod::Spectral)
+    return "--colour-by fiedler shows a spectral bisection's Fiedler vector: give --partition DIM "
+           "--partition-type spectral";
   return {};
 }
 
@@ -214,6 +239,18 @@ int runBatch(MainWindow& window, const BatchRequest& request) {
     if (watch.failed()) return 1;
     settle(200);
   }
+  if (request.partition) {
+    PartitionRequest partition;
+    partition.dimension = *request.partition;
+    partition.method = request.partitionType.value_or(PartitionMethod::CoordinateBisection);
+    partition.refineCut = request.refineCut;
+    const JobFailureWatch watch(window.job());
+    if (!window.startPartition(partition)) return 1;
+    window.job()->waitForOutcome();
+    if (watch.failed() || !window.document()->mesh().partition) return 1;
+  }
+  if (!request.exportPart.isEmpty() && failedWith(window.exportPartFile(request.exportPart))) return 1;
+  if (!request.exportPvtu.isEmpty() && failedWith(window.exportPvtu(request.exportPvtu))) return 1;
   if (!request.exportGrid.isEmpty() && failedWith(window.exportGrid(request.exportGrid))) return 1;
   if (!request.exportSolution.isEmpty() && failedWith(window.exportSolution(request.exportSolution)))
     return 1;

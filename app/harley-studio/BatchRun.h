@@ -4,17 +4,22 @@
 //                 [--triangulate maxmin|minmax] [--refine [--min-angle DEG]]
 //                 [--colour-by FIELD] [--contours N]
 //                 [--adapt IVAL [--power P] [--max-error E]] [--max-cells N]
+//                 [--partition DIM [--partition-type TYPE] [--refine-cut]]
+//                 [--export-part FILE] [--export-pvtu FILE.pvtu]
 //                 [--export-grid FILE] [--export-solution FILE] [--export-vtu FILE]
 //                 [--screenshot OUT.png] [--window-screenshot OUT.png] [--quit]
 //   harley-studio FILE [SOLN]      (opens FILE, and SOLN on it)
 // The actions run in the order listed above, whatever the order of the options. FIELD is density,
 // pressure, mach, velocity, entropy, enthalpy, measure (the Adapt panel's, IVAL with --adapt), min-angle,
-// max-angle, aspect-ratio or area; --colour is a synonym of --colour-by. It drives the real window on
+// max-angle, aspect-ratio, area, part or fiedler (the whole mesh's bisection; needs --partition-type
+// spectral); --colour is a synonym of --colour-by. TYPE is 1|coordinate, 2|cuthill-mckee, 3|spectral or
+// 4|metis; the partitioning runs after the adaptation. It drives the real window on
 // whatever X display it is given (Xvfb included).
 #include <QString>
 #include <optional>
 
 #include "model/Fields.h"
+#include "model/PartitionState.h"
 #include "triangulate/SwapCriterion.h"
 
 namespace harley::ui {
@@ -35,12 +40,16 @@ struct BatchRequest {
   std::optional<double> power;
   std::optional<double> maxError;
   QString exportGrid, exportSolution, exportVtu;
+  std::optional<int> partition;  ///< --partition DIM: 2^DIM parts
+  std::optional<PartitionMethod> partitionType;
+  bool refineCut = false;
+  QString exportPart, exportPvtu;
   QString screenshot;        ///< the mesh view only
   QString windowScreenshot;  ///< the whole window, panels included (for documentation)
   bool quit = false;
   bool any() const {
     return !open.isEmpty() || !openGrid.isEmpty() || !openSolution.isEmpty() || triangulate || refine ||
-           colour || contours || adapt || !exportGrid.isEmpty() || !exportSolution.isEmpty() ||
+           colour || contours || adapt || partition || !exportGrid.isEmpty() || !exportSolution.isEmpty() ||
            !exportVtu.isEmpty() || !screenshot.isEmpty() || !windowScreenshot.isEmpty() || quit;
   }
 };

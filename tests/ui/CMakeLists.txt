@@ -16,7 +16,7 @@ foreach(source ${test_sources})
   set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
 # The batch mode lives in the application; the tests that call it compile it in.
-foreach(name BatchRunTest SolutionStudioTest)
+foreach(name BatchRunTest SolutionStudioTest PartitionStudioTest)
   if(TARGET ${name})
     target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio/BatchRun.cpp)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio)

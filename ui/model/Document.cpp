@@ -1,6 +1,18 @@
 #include "model/Document.h"
 
+#include "model/PartitionState.h"
+
 namespace harley::ui {
+
+namespace {
+
+// A partition belongs to the mesh it was made on.
+MeshSnapshot withoutForeignPartition(MeshSnapshot mesh) {
+  if (mesh.partition && mesh.partition->mesh != mesh.mesh) mesh.partition.reset();
+  return mesh;
+}
+
+}  // namespace
 
 Document::Document(QObject* parent) : QObject(parent) {}
 
@@ -17,13 +29,13 @@ void Document::replaceWithMesh(MeshSnapshot mesh, const QString& path) {
   undoStack_.clear();
   input_ = {};
   inputPath_ = path;
-  mesh_ = std::move(mesh);
+  mesh_ = withoutForeignPartition(std::move(mesh));
   emit changed();
   emit replaced();
 }
 
 void Document::setMesh(MeshSnapshot mesh) {
-  mesh_ = std::move(mesh);
+  mesh_ = withoutForeignPartition(std::move(mesh));
   emit changed();
 }
 

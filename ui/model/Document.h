@@ -16,6 +16,8 @@
 
 namespace harley::ui {
 
+struct PartitionState;  // model/PartitionState.h
+
 /// A flow solution on a snapshot's mesh: immutable once made and shared like the mesh, so it follows undo
 /// with it.
 struct SolutionState {
@@ -48,6 +50,9 @@ struct MeshSnapshot {
   QString note;
   /// The flow solution on this mesh (null when there is none).
   std::shared_ptr<const SolutionState> solution;
+  /// The partition of this mesh (null when there is none): shared and immutable like the solution, so
+  /// partitioning is one undo step; kept only while the snapshot holds the mesh it was made on.
+  std::shared_ptr<const PartitionState> partition;
   /// For a mesh that is a grid file as it was read: the grid's point count, and mesh vertex i is grid point
   /// i, so a solution file for that grid can be opened on it. 0 for any other mesh (every operation that
   /// makes a new mesh clears it).
@@ -71,7 +76,8 @@ class Document : public QObject {
 
   const MeshSnapshot& mesh() const { return mesh_; }
   bool hasMesh() const { return static_cast<bool>(mesh_.mesh); }
-  /// Sets the current mesh; only undo commands call this (see Commands.h).
+  /// Sets the current mesh; only undo commands call this (see Commands.h). A partition made on another mesh
+  /// than the snapshot's is dropped: any mesh change drops the parts.
   void setMesh(MeshSnapshot mesh);
 
   QUndoStack* undoStack() { return &undoStack_; }

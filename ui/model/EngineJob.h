@@ -38,6 +38,11 @@ struct AdaptOutcome {
   std::size_t maxCells = 0;  ///< the cycle's cell limit (0 = none)
 };
 
+/// A partition of the mesh the job started on (model/PartitionState.h).
+struct PartitionOutcome {
+  std::shared_ptr<const PartitionState> state;
+};
+
 /// Why a job failed: the message as the user sees it, and the exception the work threw.
 struct JobFailure {
   QString message;

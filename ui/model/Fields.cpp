@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "model/PartitionState.h"
+
 namespace harley::ui {
 
 namespace {
@@ -75,11 +77,43 @@ std::optional<MeshField> flowField(const MeshSnapshot& snapshot, FlowScalar f) {
   return field;
 }
 
+// The parts, coloured so that neighbouring parts differ.
+std::optional<MeshField> partField(const MeshSnapshot& snapshot) {
+  const PartitionState& p = *snapshot.partition;
+  MeshField field;
+  field.name = "part";
+  field.title = QStringLiteral("Part");
+  field.categorical = true;
+  field.values.assign(snapshot.mesh->triangleSlotCount(), 0.0);
+  for (TriangleId t = 0; t < field.values.size() && t < p.partOfSlot.size(); ++t)
+    if (p.partOfSlot[t] != PartitionState::kNoPart) field.values[t] = p.partOfSlot[t];
+  const std::vector<std::array<double, 3>> palette = categoricalPalette(p.paletteSize);
+  for (const std::uint32_t c : p.colourOfPart) field.categoryColours.push_back(palette[c]);
+  setRanges(*snapshot.mesh, field, std::numeric_limits<double>::infinity());
+  return field;
+}
+
+std::optional<MeshField> fiedlerField(const MeshSnapshot& snapshot, int bisection) {
+  const PartitionState& p = *snapshot.partition;
+  if (bisection < 0) return std::nullopt;
+  MeshField field;
+  field.location = MeshField::Location::Point;
+  field.values = fiedlerAtVertices(p, std::size_t(bisection));
+  if (field.values.empty()) return std::nullopt;
+  field.name = "fiedler";
+  field.title = QStringLiteral("Fiedler %1").arg(bisection);
+  field.dashBelow = p.result.bisections[std::size_t(bisection)].fiedlerSplit;
+  setRanges(*snapshot.mesh, field, std::numeric_limits<double>::infinity());
+  return field;
+}
+
 }  // namespace
 
 std::optional<MeshField> evaluateField(const MeshSnapshot& snapshot, const ColourBy& choice) {
   if (!snapshot.mesh || choice.kind == ColourBy::Kind::Uniform) return std::nullopt;
   if (choice.needsSolution() && !snapshot.solution) return std::nullopt;
+  if ((choice.kind == ColourBy::Kind::Part || choice.kind == ColourBy::Kind::Fiedler) && !snapshot.partition)
+    return std::nullopt;
   const Mesh& mesh = *snapshot.mesh;
   switch (choice.kind) {
     case ColourBy::Kind::Uniform:
@@ -111,11 +145,16 @@ std::optional<MeshField> evaluateField(const MeshSnapshot& snapshot, const Colou
       setRanges(mesh, field, std::numeric_limits<double>::infinity());
       return field;
     }
+    case ColourBy::Kind::Part:
+      return partField(snapshot);
+    case ColourBy::Kind::Fiedler:
+      return fiedlerField(snapshot, choice.bisection);
   }
   return std::nullopt;
 }
 
 std::optional<MeshField> contourFieldFor(const MeshSnapshot& snapshot, const ColourBy& choice) {
+  if (choice.kind == ColourBy::Kind::Fiedler) return evaluateField(snapshot, choice);
   if (!snapshot.mesh || !snapshot.solution) return std::nullopt;
   if (choice.kind == ColourBy::Kind::Flow) return flowField(snapshot, choice.flow);
   if (choice.kind == ColourBy::Kind::Measure) return flowField(snapshot, choice.measure.scalar());

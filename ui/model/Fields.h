@@ -7,6 +7,7 @@
 /// categorical per-cell labels (the partitions of a later issue) are a MeshField too.
 
 #include <QString>
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -26,12 +27,16 @@ struct ColourBy {
     Quality,  ///< a cell-quality measure (per cell)
     Flow,     ///< a scalar of the flow solution (per vertex, colours interpolated across cells)
     Measure,  ///< a solution refinement measure (per cell)
+    Part,     ///< the partition's parts (per cell, categorical; model/PartitionState.h)
+    Fiedler,  ///< the Fiedler vector of one spectral bisection (per vertex, with its median dashed)
   };
   Kind kind = Kind::Uniform;
   CellMeasure quality = CellMeasure::MinAngle;
   FlowScalar flow = FlowScalar::Density;
   /// For Measure: which of the ten and its power (gamma is the solution's own).
   SolutionMeasureChoice measure;
+  /// For Fiedler: the bisection, breadth-first (0 splits the whole mesh; see BisectionRecord).
+  int bisection = 0;
 
   static ColourBy uniform() { return {}; }
   static ColourBy byQuality(CellMeasure m) {
@@ -50,6 +55,17 @@ struct ColourBy {
     ColourBy c;
     c.kind = Kind::Measure;
     c.measure = m;
+    return c;
+  }
+  static ColourBy byPart() {
+    ColourBy c;
+    c.kind = Kind::Part;
+    return c;
+  }
+  static ColourBy byFiedler(int bisection) {
+    ColourBy c;
+    c.kind = Kind::Fiedler;
+    c.bisection = bisection;
     return c;
   }
   /// Whether it needs a flow solution.
@@ -75,6 +91,13 @@ struct MeshField {
   double colourMin = 0.0, colourMax = 1.0;
   /// Values are labels 0..n-1 shown in distinct colours (for partitions), not a colour ramp.
   bool categorical = false;
+  /// For a categorical field: the colour (RGB in 0..1) of each label; empty: distinct hues chosen by the
+  /// view.
+  std::vector<std::array<double, 3>> categoryColours;
+  /// Contour lines at levels below this value are drawn dashed (the Fiedler vector's median split, manual
+  /// figure 2.2.4(c)); nullopt: all solid. Contours are drawn only in cells whose corners all have finite
+  /// values.
+  std::optional<double> dashBelow;
 };
 
 /// The field `choice` gives on `snapshot`: nullopt for Uniform, without a mesh, or when the choice needs a
@@ -82,7 +105,7 @@ struct MeshField {
 std::optional<MeshField> evaluateField(const MeshSnapshot& snapshot, const ColourBy& choice);
 
 /// The per-vertex field contour lines are drawn of when the mesh is coloured by `choice`: the flow scalar
-/// itself, or the scalar a refinement measure is taken of; nullopt for the others.
+/// itself, the scalar a refinement measure is taken of, or the Fiedler vector; nullopt for the others.
 std::optional<MeshField> contourFieldFor(const MeshSnapshot& snapshot, const ColourBy& choice);
 
 /// `levels` contour values spread evenly inside (min, max): the middles of `levels` equal bands, so no

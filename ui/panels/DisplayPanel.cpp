@@ -30,15 +30,20 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
     colour_->addItem(tr("%1 (solution)").arg(QString::fromUtf8(flowScalarTitle(f))),
                      code(ColourBy::Kind::Flow, int(f)));
   colour_->addItem(tr("Refinement measure (Adapt panel)"), code(ColourBy::Kind::Measure, 0));
+  colour_->insertSeparator(colour_->count());
+  colour_->addItem(tr("Part (partition)"), code(ColourBy::Kind::Part, 0));
+  colour_->addItem(tr("Fiedler vector (Partition panel's bisection)"), code(ColourBy::Kind::Fiedler, 0));
+  colour_->setToolTip(tr("What colours the cells"));
   contours_ = new QCheckBox(tr("Contour lines"));
   contours_->setObjectName("contours");
   contours_->setToolTip(
-      tr("Lines of equal value of the flow scalar shown (for the refinement measure: of "
-         "the scalar it is taken of)"));
+      tr("Lines of equal value of the flow scalar shown (for the refinement measure: of the scalar it is "
+         "taken of), or of the Fiedler vector (dashed below its median)"));
   levels_ = new QSpinBox;
   levels_->setObjectName("contourLevels");
   levels_->setRange(1, 200);
   levels_->setValue(12);
+  levels_->setToolTip(tr("How many contour levels, spread evenly over the field's range"));
   form->addRow(tr("Colour by"), colour_);
   form->addRow(contours_, levels_);
   layout->addLayout(form);
@@ -62,6 +67,10 @@ ColourBy DisplayPanel::colourBy() const {
       return ColourBy::byFlow(FlowScalar(c % 100));
     case ColourBy::Kind::Measure:
       return ColourBy::byMeasure(measure_);
+    case ColourBy::Kind::Part:
+      return ColourBy::byPart();
+    case ColourBy::Kind::Fiedler:
+      return ColourBy::byFiedler(fiedlerBisection_);
   }
   return ColourBy::uniform();
 }
@@ -71,6 +80,7 @@ void DisplayPanel::setColourBy(const ColourBy& choice) {
   if (choice.kind == ColourBy::Kind::Quality) which = int(choice.quality);
   if (choice.kind == ColourBy::Kind::Flow) which = int(choice.flow);
   if (choice.kind == ColourBy::Kind::Measure) measure_ = choice.measure;
+  if (choice.kind == ColourBy::Kind::Fiedler) fiedlerBisection_ = choice.bisection;
   const int index = colour_->findData(code(choice.kind, which));
   if (index < 0) return;
   if (index == colour_->currentIndex())
@@ -84,16 +94,35 @@ void DisplayPanel::setMeasure(const SolutionMeasureChoice& measure) {
   if (colourBy().kind == ColourBy::Kind::Measure) emit colourByChanged(colourBy());
 }
 
+void DisplayPanel::setFiedlerBisection(int node) {
+  fiedlerBisection_ = node;
+  if (colourBy().kind == ColourBy::Kind::Fiedler) emit colourByChanged(colourBy());
+}
+
 void DisplayPanel::setSolutionAvailable(bool available) {
-  // Disable (not remove) the flow entries: the choice stays selected, and shows again after an undo.
+  solution_ = available;
+  enableEntries();
+}
+
+void DisplayPanel::setPartitionAvailable(bool parts, bool fiedler) {
+  parts_ = parts;
+  fiedler_ = fiedler;
+  enableEntries();
+}
+
+void DisplayPanel::enableEntries() {
+  // Disable (not remove) the entries without data: the choice stays selected, and shows again after an undo.
   auto* model = qobject_cast<QStandardItemModel*>(colour_->model());
   for (int k = 0; k < colour_->count(); ++k) {
     const auto kind = ColourBy::Kind(colour_->itemData(k).toInt() / 100);
-    if (model && (kind == ColourBy::Kind::Flow || kind == ColourBy::Kind::Measure) && model->item(k))
-      model->item(k)->setEnabled(available);
+    if (!model || !model->item(k) || colour_->itemData(k).isNull()) continue;
+    if (kind == ColourBy::Kind::Flow || kind == ColourBy::Kind::Measure)
+      model->item(k)->setEnabled(solution_);
+    if (kind == ColourBy::Kind::Part) model->item(k)->setEnabled(parts_);
+    if (kind == ColourBy::Kind::Fiedler) model->item(k)->setEnabled(fiedler_);
   }
-  contours_->setEnabled(available);
-  levels_->setEnabled(available);
+  contours_->setEnabled(solution_ || fiedler_);
+  levels_->setEnabled(solution_ || fiedler_);
 }
 
 bool DisplayPanel::contoursOn() const { return contours_->isChecked(); }

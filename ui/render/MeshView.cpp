@@ -4,7 +4,6 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkContourFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLookupTable.h>
@@ -26,6 +25,7 @@
 #include <limits>
 
 #include "geometry/Predicates.h"
+#include "render/ContourLines.h"
 #include "solution/FlowState.h"
 #include "vtk/MeshToVtk.h"
 
@@ -73,6 +73,7 @@ MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
   scalarBar_->GetLabelTextProperty()->SetFontSize(12);
   scalarBar_->VisibilityOff();
   renderer()->AddActor2D(scalarBar_);
+  lookupTable_->SetNanColor(0.82, 0.82, 0.82, 1.0);  // where a field is not defined (a Fiedler vector's)
   setMouseTracking(false);
 }
 
@@ -82,10 +83,10 @@ void MeshView::showDocument(const Document& document) {
   for (vtkActor* a :
        {meshActor_.Get(), pointsActor_.Get(), curvesActor_.Get(), highlightActor_.Get(), contourActor_.Get()})
     if (a) renderer()->RemoveActor(a);
-  meshActor_ = pointsActor_ = curvesActor_ = highlightActor_ = contourActor_ = nullptr;
+  if (dashedContourActor_) renderer()->RemoveActor(dashedContourActor_);
+  meshActor_ = pointsActor_ = curvesActor_ = highlightActor_ = contourActor_ = dashedContourActor_ = nullptr;
   meshMapper_ = nullptr;
   meshData_ = nullptr;
-  contourFilter_ = nullptr;
   snapshot_ = document.mesh();
 
   if (snapshot_.mesh) {
@@ -189,12 +190,16 @@ void MeshView::applyField() {
   }
   double range[2] = {f.colourMin, f.colourMax};
   if (f.categorical) {
-    // One distinct colour per label, spread round the hue circle.
-    const int labels = std::max(1, int(std::lround(f.max)) + 1);
+    // The field's own colour per label, or distinct ones spread round the hue circle.
+    const int labels =
+        f.categoryColours.empty() ? std::max(1, int(std::lround(f.max)) + 1) : int(f.categoryColours.size());
     lookupTable_->SetNumberOfTableValues(labels);
     for (int k = 0; k < labels; ++k) {
       double rgb[3];
-      vtkMath::HSVToRGB(std::fmod(k * 0.618033988749895, 1.0), 0.65, 0.95, rgb, rgb + 1, rgb + 2);
+      if (f.categoryColours.empty())
+        vtkMath::HSVToRGB(std::fmod(k * 0.618033988749895, 1.0), 0.65, 0.95, rgb, rgb + 1, rgb + 2);
+      else
+        std::copy_n(f.categoryColours[std::size_t(k)].begin(), 3, rgb);
       lookupTable_->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
     }
     range[0] = -0.5;
@@ -229,38 +234,43 @@ QString MeshView::colourArrayName() const {
 }
 
 void MeshView::applyContours() {
-  if (contourActor_) renderer()->RemoveActor(contourActor_);
-  contourActor_ = nullptr;
-  contourFilter_ = nullptr;
+  for (vtkActor* a : {contourActor_.Get(), dashedContourActor_.Get()})
+    if (a) renderer()->RemoveActor(a);
+  contourActor_ = dashedContourActor_ = nullptr;
+  contourSegments_ = dashedContourSegments_ = 0;
+  solidLevels_.clear();
+  dashedLevels_.clear();
   if (!contoursOn_ || !meshData_) return;
   const std::optional<MeshField> scalar = contourFieldFor(snapshot_, colourBy_);
   if (!scalar) return;
-  const std::vector<double> levels = ui::contourLevels(scalar->min, scalar->max, contourLevels_);
-  if (levels.empty()) return;
-  // The mesh's points and cells with the scalar as the active point data, cut at each level.
-  vtkNew<vtkPolyData> input;
-  input->SetPoints(meshData_->GetPoints());
-  input->SetPolys(meshData_->GetPolys());
-  input->GetPointData()->SetScalars(vtkio::scalarArray(scalar->values, scalar->name.c_str()));
-  contourFilter_ = vtkSmartPointer<vtkContourFilter>::New();
-  contourFilter_->SetInputData(input);
-  contourFilter_->SetNumberOfContours(int(levels.size()));
-  for (std::size_t k = 0; k < levels.size(); ++k) contourFilter_->SetValue(int(k), levels[k]);
-  contourFilter_->ComputeScalarsOff();
-  contourFilter_->Update();
-  vtkSmartPointer<vtkPolyData> lines = contourFilter_->GetOutput();
-  contourActor_ = actorFor(lines);
-  makeFlat(contourActor_, kContourColour);
-  contourActor_->GetProperty()->SetLineWidth(1.5);
-  // Over the cells and their edges: lift the lines a little towards the camera (which looks down -z).
+  for (const double level : ui::contourLevels(scalar->min, scalar->max, contourLevels_))
+    (scalar->dashBelow && level < *scalar->dashBelow ? dashedLevels_ : solidLevels_).push_back(level);
   const double* b = meshData_->GetBounds();
-  contourActor_->SetPosition(0.0, 0.0, 1e-3 * std::max({b[1] - b[0], b[3] - b[2], 1e-30}));
-  renderer()->AddActor(contourActor_);
+  const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
+  // The mesh's points and cells cut at each level; the dashed levels' lines cut into dashes.
+  const auto draw = [&](const std::vector<double>& levels, bool dashed, long long& segments) {
+    if (levels.empty()) return vtkSmartPointer<vtkActor>();
+    vtkSmartPointer<vtkPolyData> lines =
+        contourLines(meshData_->GetPoints(), meshData_->GetPolys(), scalar->values, levels);
+    segments = lines->GetNumberOfPoints() > 0
+                   ? lines->GetLines()->GetNumberOfConnectivityIds() - lines->GetLines()->GetNumberOfCells()
+                   : 0;
+    if (dashed) lines = dashedLines(lines, 0.012 * size, 0.008 * size);
+    vtkSmartPointer<vtkActor> actor = actorFor(lines);
+    makeFlat(actor, kContourColour);
+    actor->GetProperty()->SetLineWidth(1.5);
+    // Over the cells and their edges: lift the lines a little towards the camera (which looks down -z).
+    actor->SetPosition(0.0, 0.0, 1e-3 * size);
+    renderer()->AddActor(actor);
+    return actor;
+  };
+  contourActor_ = draw(solidLevels_, false, contourSegments_);
+  dashedContourActor_ = draw(dashedLevels_, true, dashedContourSegments_);
 }
 
-long long MeshView::contourLineCount() const {
-  if (!contourFilter_) return 0;
-  return contourFilter_->GetOutput()->GetNumberOfLines();
+long long MeshView::contourDashCount() const {
+  if (!dashedContourActor_) return 0;
+  return vtkPolyData::SafeDownCast(dashedContourActor_->GetMapper()->GetInput())->GetNumberOfLines();
 }
 
 void MeshView::fitToView() {

@@ -21,7 +21,6 @@
 #include "render/VtkRenderWidget.h"
 
 class vtkActor;
-class vtkContourFilter;
 class vtkLookupTable;
 class vtkPolyData;
 class vtkPolyDataMapper;
@@ -59,8 +58,15 @@ class MeshView : public VtkRenderWidget {
   void setContours(bool on, int levels);
   bool contoursOn() const { return contoursOn_; }
   int contourLevels() const { return contourLevels_; }
-  /// Line segments the contour actor draws now (0 when off or nothing to contour).
-  long long contourLineCount() const;
+  /// Line segments of the contour lines drawn now, solid and dashed (0 when off or nothing to contour).
+  long long contourLineCount() const { return contourSegments_ + dashedContourSegments_; }
+  /// Of them, the segments of the levels drawn dashed (below the field's dashBelow), and the dash pieces
+  /// drawn for them.
+  long long dashedContourLineCount() const { return dashedContourSegments_; }
+  long long contourDashCount() const;
+  /// The contour levels drawn now, solid and dashed.
+  const std::vector<double>& solidContourLevels() const { return solidLevels_; }
+  const std::vector<double>& dashedContourLevels() const { return dashedLevels_; }
 
   /// Draws input curve `k` (0-based) in red, to show where an error is, and marks its point `point` (0-based,
   /// -1 for none); k = -1 clears it.
@@ -107,9 +113,11 @@ class MeshView : public VtkRenderWidget {
   std::optional<MeshField> field_;
   bool contoursOn_ = false;
   int contourLevels_ = 10;
-  vtkSmartPointer<vtkActor> meshActor_, pointsActor_, curvesActor_, highlightActor_, contourActor_;
+  vtkSmartPointer<vtkActor> meshActor_, pointsActor_, curvesActor_, highlightActor_, contourActor_,
+      dashedContourActor_;
   vtkSmartPointer<vtkPolyData> meshData_;
-  vtkSmartPointer<vtkContourFilter> contourFilter_;
+  long long contourSegments_ = 0, dashedContourSegments_ = 0;
+  std::vector<double> solidLevels_, dashedLevels_;
   std::vector<std::vector<Point2>> curves_;
   int highlighted_ = -1;
   vtkSmartPointer<vtkPolyDataMapper> meshMapper_;

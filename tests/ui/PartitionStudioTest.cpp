@@ -1,0 +1,452 @@
+// The studio's partitioning (manual Case 5) on a real window under Xvfb: the Partition panel runs every
+// method and its table and totals are what the test counts itself from the parts; neighbouring parts are
+// coloured apart; part boundaries and the communication graph; the Fiedler view of a chosen bisection with
+// its contour lines dashed below the median; undo restores the previous parts and a mesh change drops them;
+// Cancel keeps the document; the exports; the batch mode's screenshot. Every mesh is made here by the engine.
+#include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPUnstructuredGridReader.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QtTest>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "BatchRun.h"
+#include "MainWindow.h"
+#include "domain/DomainTriangulation.h"
+#include "io/GridFile.h"
+#include "mesh/GridConversion.h"
+#include "model/EngineJob.h"
+#include "model/PartitionState.h"
+#include "panels/DisplayPanel.h"
+#include "panels/PartitionPanel.h"
+#include "render/MeshView.h"
+#include "render/PartitionOverlay.h"
+#include "support/Generators.h"
+#include "support/TestData.h"
+
+using namespace harley;
+using namespace harley::ui;
+
+namespace {
+
+// The rectangle [0,2] x [0,1] with `interior` random points, triangulated by the engine, as a grid file.
+std::string makeGrid(const std::string& dir, std::size_t interior = 200) {
+  std::vector<Point2> points = test::uniformPoints(interior, 31, 0.02, 0.98);
+  for (Point2& p : points) p.x *= 2.0;
+  const std::vector<std::vector<Point2>> square = {{{0, 0}, {2, 0}, {2, 1}, {0, 1}}};
+  const Domain domain = triangulateDomain(square, {true}, points, {});
+  std::vector<std::vector<VertexId>> curves;
+  for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
+  const std::string path = dir + "/square.grid";
+  writeGridFile(path, gridFromDomain(domain.mesh, curves));
+  return path;
+}
+
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(("{ " + command + "; } 2>&1").c_str(), "r");
+  char buffer[512];
+  while (pipe && fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  if (pipe) pclose(pipe);
+  return out;
+}
+
+// What the test knows of a partition, counted from the mesh and the part of every cell slot alone.
+struct Counted {
+  std::uint32_t parts = 0;
+  std::size_t cut = 0;  // edges between cells of two parts
+  std::vector<std::uint32_t> cells, interfaceVertices;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> adjacent;  // parts sharing a vertex, a < b
+  std::size_t boundaryEdges = 0;
+};
+
+Counted count(const Mesh& mesh, const std::vector<std::uint32_t>& partOfSlot, std::uint32_t parts) {
+  Counted c;
+  c.parts = parts;
+  c.cells.assign(parts, 0);
+  c.interfaceVertices.assign(parts, 0);
+  std::vector<std::set<std::uint32_t>> partsAt(mesh.vertexCount());
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    const std::uint32_t p = partOfSlot[t];
+    ++c.cells[p];
+    const Triangle& T = mesh.triangle(t);
+    for (const VertexId v : T.v) partsAt[v].insert(p);
+    for (const TriangleId u : T.n)
+      if (u != kNoId && u > t && mesh.isCell(u) && partOfSlot[u] != p) ++c.cut;
+  }
+  c.boundaryEdges = c.cut;
+  for (const std::set<std::uint32_t>& at : partsAt) {
+    if (at.size() > 1)
+      for (const std::uint32_t p : at) ++c.interfaceVertices[p];
+    for (const std::uint32_t a : at)
+      for (const std::uint32_t b : at)
+        if (a < b) c.adjacent.insert({a, b});
+  }
+  return c;
+}
+
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
+  return colours.size();
+}
+
+// Colours that cover at least `share` of the image's pixels.
+int dominantColours(const QImage& image, double share) {
+  std::map<QRgb, std::size_t> n;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) ++n[image.pixel(x, y)];
+  int k = 0;
+  for (const auto& [colour, pixels] : n) k += double(pixels) >= share * image.width() * image.height();
+  return k;
+}
+
+}  // namespace
+
+class PartitionStudioTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+  std::string dir_;
+
+  PartitionPanel* panel() { return window_->partitionPanel(); }
+  template <class T>
+  T* widget(const char* name) {
+    T* w = panel()->findChild<T*>(name);
+    if (!w) qFatal("no widget %s in the Partition panel", name);
+    return w;
+  }
+  // Sets the panel's controls as a user would and presses Partition.
+  void partitionByPanel(int dimension, PartitionMethod method, bool refineCut = false) {
+    auto* dim = widget<QSpinBox>("partitionDimension");
+    dim->setFocus();
+    dim->selectAll();
+    QTest::keyClicks(dim, QString::number(dimension));
+    QCOMPARE(dim->value(), dimension);
+    auto* type = widget<QComboBox>("partitionType");
+    type->setCurrentIndex(type->findData(int(method)));
+    auto* refine = widget<QCheckBox>("refineCut");
+    if (refine->isChecked() != refineCut) QTest::mouseClick(refine, Qt::LeftButton);
+    QTest::mouseClick(widget<QPushButton>("partitionRun"), Qt::LeftButton);
+    window_->job()->waitForOutcome();
+    QTest::qWait(20);
+    QVERIFY(window_->document()->mesh().partition != nullptr);
+  }
+  QString total(const char* name) { return widget<QLabel>(name)->text(); }
+
+ private slots:
+  void init() {
+    window_ = std::make_unique<MainWindow>();
+    window_->setBatchMode(true);  // errors to stderr, no modal dialogs
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    dir_ = test::scratchDirectory(QTest::currentTestFunction());
+  }
+  void cleanup() { window_.reset(); }
+
+  void thePanelRunsEveryMethodAndItsTotalsAreTheParts() {
+    QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
+    const Mesh& mesh = *window_->document()->mesh().mesh;
+    for (const PartitionMethod method : {PartitionMethod::CoordinateBisection, PartitionMethod::CuthillMcKee,
+                                         PartitionMethod::Spectral, PartitionMethod::Metis}) {
+      for (const bool refine : {false, true}) {
+        if (method == PartitionMethod::Metis && refine) continue;
+        partitionByPanel(3, method, refine);
+        const MeshSnapshot& m = window_->document()->mesh();
+        QCOMPARE(m.mesh.get(), &mesh);  // partitioning changes no cells
+        const PartitionState& s = *m.partition;
+        QCOMPARE(s.request.method, method);
+        QCOMPARE(s.result.partCount, 8u);
+        // Every cell in exactly one part, as the test counts it from the slots.
+        for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+          QVERIFY(mesh.isCell(t) ? s.partOfSlot[t] < 8u : s.partOfSlot[t] == PartitionState::kNoPart);
+        const Counted c = count(mesh, s.partOfSlot, 8);
+        QCOMPARE(total("partitionCut"), QString::number(c.cut));
+        const std::uint32_t largest = *std::max_element(c.cells.begin(), c.cells.end());
+        const double imbalance = double(largest) / (double(mesh.cellCount()) / 8.0);
+        QCOMPARE(total("partitionImbalance"), QString::number(imbalance, 'f', 4));
+        QVERIFY(imbalance < 1.2);
+        std::vector<std::uint32_t> degree(8, 0);
+        for (const auto& [a, b] : c.adjacent) ++degree[a], ++degree[b];
+        const std::uint32_t maxDegree = *std::max_element(degree.begin(), degree.end());
+        QCOMPARE(total("partitionMaxDegree"), QString::number(maxDegree));
+        const int colours = total("partitionColours").toInt();
+        QVERIFY(colours >= int(maxDegree) && colours <= int(maxDegree) + 1);
+        // The cost with the panel's alpha and beta: per cycle alpha + beta x its longest message.
+        double cost = 0;
+        for (std::uint32_t k = 0; k < s.communication.cycleCount; ++k) {
+          std::uint32_t longest = 0;
+          for (const Exchange& e : s.communication.exchanges)
+            if (e.cycle == k) longest = std::max(longest, e.sharedVertices);
+          cost += panel()->alpha() + panel()->beta() * longest;
+        }
+        QCOMPARE(total("partitionCost"), QString::number(cost, 'g', 6));
+        // The table: a row per part.
+        auto* table = widget<QTableWidget>("partitionTable");
+        QCOMPARE(table->rowCount(), 8);
+        for (int p = 0; p < 8; ++p) {
+          QCOMPARE(table->item(p, 1)->text(), QString::number(c.cells[p]));
+          QCOMPARE(table->item(p, 2)->text(), QString::number(c.interfaceVertices[p]));
+          QStringList neighbours;
+          for (const auto& [a, b] : c.adjacent)
+            if (a == std::uint32_t(p) || b == std::uint32_t(p))
+              neighbours << QString::number(a == std::uint32_t(p) ? b : a);
+          QCOMPARE(table->item(p, 3)->text(), neighbours.join(' '));
+          QCOMPARE(table->item(p, 4)->text().split(' ', Qt::SkipEmptyParts).size(), neighbours.size());
+        }
+      }
+    }
+    // An impossible request is refused with the reason, and the document keeps its parts.
+    const auto before = window_->document()->mesh().partition;
+    PartitionRequest tooMany;
+    tooMany.dimension = 12;
+    QVERIFY(!window_->startPartition(tooMany));
+    QCOMPARE(window_->document()->mesh().partition, before);
+  }
+
+  void neighbouringPartsNeverShareAColour() {
+    QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_, 400))), QString());
+    partitionByPanel(4, PartitionMethod::CoordinateBisection);
+    QTest::mouseClick(widget<QPushButton>("showParts"), Qt::LeftButton);
+    MeshView* view = window_->view();
+    QCOMPARE(view->colourArrayName(), QString("part"));
+    const MeshSnapshot& m = window_->document()->mesh();
+    const Counted c = count(*m.mesh, m.partition->partOfSlot, 16);
+    QVERIFY(c.adjacent.size() > 16);
+    const MeshField& field = *view->field();
+    QVERIFY(field.categorical);
+    QCOMPARE(field.categoryColours.size(), std::size_t(16));
+    for (const auto& [a, b] : c.adjacent)
+      QVERIFY2(field.categoryColours[a] != field.categoryColours[b],
+               qPrintable(QString("parts %1 and %2 alike").arg(a).arg(b)));
+    QTest::qWait(50);
+    const QImage image = view->grabImage();
+    QVERIFY(dominantColours(image, 0.01) >= 4);
+
+    // Part boundaries: every edge between two parts, switched off and on by its check box.
+    PartitionOverlay* overlay = window_->partitionOverlay();
+    QCOMPARE(overlay->boundarySegmentCount(), (long long)c.boundaryEdges);
+    QTest::mouseClick(widget<QCheckBox>("partBoundaries"), Qt::LeftButton);
+    QCOMPARE(overlay->boundarySegmentCount(), 0LL);
+    // The communication graph: a line per pair of parts sharing a vertex; a part's lines in distinct colours.
+    QCOMPARE(overlay->communicationEdgeCount(), 0LL);
+    QTest::mouseClick(widget<QCheckBox>("communicationGraph"), Qt::LeftButton);
+    QCOMPARE(overlay->communicationEdgeCount(), (long long)c.adjacent.size());
+    const std::vector<Exchange>& exchanges = m.partition->communication.exchanges;
+    const auto& colours = overlay->communicationColours();
+    QCOMPARE(colours.size(), exchanges.size());
+    for (std::size_t i = 0; i < exchanges.size(); ++i) {
+      QVERIFY(c.adjacent.count({exchanges[i].a, exchanges[i].b}) == 1);
+      for (std::size_t j = i + 1; j < exchanges.size(); ++j) {
+        const bool sharePart = exchanges[i].a == exchanges[j].a || exchanges[i].a == exchanges[j].b ||
+                               exchanges[i].b == exchanges[j].a || exchanges[i].b == exchanges[j].b;
+        if (sharePart) QVERIFY(colours[i] != colours[j]);
+      }
+    }
+    QTest::qWait(50);
+    QVERIFY(view->grabImage() != image);
+  }
+
+  void theFiedlerViewShowsTheChosenBisection() {
+    QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
+    partitionByPanel(2, PartitionMethod::Spectral);
+    const MeshSnapshot& m = window_->document()->mesh();
+    auto* chooser = widget<QComboBox>("fiedlerBisection");
+    QCOMPARE(chooser->count(), 3);  // bisections 0, 1 and 2
+    for (const int node : {1, 0}) {
+      chooser->setCurrentIndex(chooser->findData(node));
+      QTest::mouseClick(widget<QPushButton>("showFiedler"), Qt::LeftButton);
+      MeshView* view = window_->view();
+      QCOMPARE(view->colourArrayName(), QString("fiedler"));
+      const MeshField& field = *view->field();
+      QCOMPARE(field.location, MeshField::Location::Point);
+      // The vertex values: the mean of the bisection's cell entries round each vertex, counted here.
+      const BisectionRecord& b = m.partition->result.bisections[std::size_t(node)];
+      std::vector<TriangleId> slotOfCell;
+      for (TriangleId t = 0; t < m.mesh->triangleSlotCount(); ++t)
+        if (m.mesh->isCell(t)) slotOfCell.push_back(t);
+      std::vector<double> sum(m.mesh->vertexCount(), 0.0);
+      std::vector<int> n(m.mesh->vertexCount(), 0);
+      for (std::size_t k = 0; k < b.fiedlerCells.size(); ++k)
+        for (const VertexId v : m.mesh->triangle(slotOfCell[b.fiedlerCells[k]]).v) {
+          sum[v] += b.fiedlerVector[k];
+          ++n[v];
+        }
+      int defined = 0;
+      for (std::size_t v = 0; v < sum.size(); ++v) {
+        if (n[v] == 0) {
+          QVERIFY(std::isnan(field.values[v]));
+        } else {
+          QVERIFY(std::abs(field.values[v] - sum[v] / n[v]) <= 1e-12);
+          ++defined;
+        }
+      }
+      QVERIFY(defined > (node == 0 ? 150 : 50));
+      QVERIFY(field.dashBelow && *field.dashBelow == b.fiedlerSplit);
+      // Contour lines: solid at and above the median split, dashed below it.
+      auto* contours = window_->displayPanel()->findChild<QCheckBox*>("contours");
+      QVERIFY(contours->isEnabled());
+      if (!contours->isChecked()) QTest::mouseClick(contours, Qt::LeftButton);
+      QVERIFY(view->contoursOn());
+      QVERIFY(!view->solidContourLevels().empty());
+      QVERIFY(!view->dashedContourLevels().empty());
+      for (const double level : view->solidContourLevels()) QVERIFY(level >= b.fiedlerSplit);
+      for (const double level : view->dashedContourLevels()) QVERIFY(level < b.fiedlerSplit);
+      QVERIFY(view->dashedContourLineCount() > 0);
+      QVERIFY(view->contourLineCount() > view->dashedContourLineCount());
+      QVERIFY(view->contourDashCount() > 0);
+    }
+    // A method without Fiedler vectors offers none.
+    partitionByPanel(2, PartitionMethod::CoordinateBisection);
+    QCOMPARE(chooser->count(), 0);
+    QVERIFY(!widget<QPushButton>("showFiedler")->isEnabled());
+    QVERIFY(!window_->view()->field());  // the Fiedler choice has nothing to show now
+  }
+
+  void undoRestoresThePreviousPartsAndAMeshChangeDropsThem() {
+    QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
+    const auto mesh = window_->document()->mesh().mesh;
+    partitionByPanel(1, PartitionMethod::CoordinateBisection);
+    const auto two = window_->document()->mesh().partition;
+    partitionByPanel(3, PartitionMethod::CuthillMcKee);
+    const auto eight = window_->document()->mesh().partition;
+    QVERIFY(two != eight);
+    QUndoStack* undo = window_->document()->undoStack();
+    undo->undo();
+    QCOMPARE(window_->document()->mesh().partition, two);
+    QCOMPARE(window_->document()->mesh().mesh, mesh);
+    QCOMPARE(widget<QTableWidget>("partitionTable")->rowCount(), 2);
+    QCOMPARE(total("partitionCut"), QString::number(two->result.cut));
+    undo->undo();
+    QVERIFY(!window_->document()->mesh().partition);
+    QCOMPARE(widget<QTableWidget>("partitionTable")->rowCount(), 0);
+    undo->redo();
+    undo->redo();
+    QCOMPARE(window_->document()->mesh().partition, eight);
+    // Any mesh change drops the parts; undoing it brings them back with the mesh.
+    QVERIFY(window_->startSmoothing());
+    window_->job()->waitForOutcome();
+    QVERIFY(window_->document()->mesh().mesh != mesh);
+    QVERIFY(!window_->document()->mesh().partition);
+    QCOMPARE(window_->partitionOverlay()->boundarySegmentCount(), 0LL);
+    QCOMPARE(window_->exportPartFile(QString::fromStdString(dir_ + "/none.part")).isEmpty(), false);
+    undo->undo();
+    QCOMPARE(window_->document()->mesh().partition, eight);
+  }
+
+  void cancelKeepsTheDocument() {
+    QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_, 8000))), QString());
+    partitionByPanel(1, PartitionMethod::CoordinateBisection);
+    const auto before = window_->document()->mesh().partition;
+    const int steps = window_->document()->undoStack()->count();
+    bool cancelled = false, finished = false;
+    connect(window_->job(), &EngineJob::cancelled, [&] { cancelled = true; });
+    connect(window_->job(), &EngineJob::finished, [&] { finished = true; });
+    // Spectral into 4096 parts of some 16000 cells: thousands of eigen-solves, the first on the whole mesh,
+    // so the job is still at its start when Cancel is pressed right after it began.
+    auto* type = widget<QComboBox>("partitionType");
+    type->setCurrentIndex(type->findData(int(PartitionMethod::Spectral)));
+    widget<QSpinBox>("partitionDimension")->setValue(12);
+    QTest::mouseClick(widget<QPushButton>("partitionRun"), Qt::LeftButton);
+    QVERIFY(window_->job()->isRunning());
+    auto* cancel = widget<QPushButton>("partitionCancel");
+    QVERIFY(cancel->isEnabled());
+    QVERIFY(!widget<QPushButton>("partitionRun")->isEnabled());
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    window_->job()->waitForOutcome();
+    QVERIFY(cancelled);
+    QVERIFY(!finished);
+    QCOMPARE(window_->document()->mesh().partition, before);
+    QCOMPARE(window_->document()->undoStack()->count(), steps);
+    QVERIFY(widget<QPushButton>("partitionRun")->isEnabled());
+    QVERIFY(!cancel->isEnabled());
+  }
+
+  void exportsWriteThePartsTheScheduleAndThePvtu() {
+    QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
+    partitionByPanel(2, PartitionMethod::Spectral, true);
+    const PartitionState& s = *window_->document()->mesh().partition;
+    const QString base = QString::fromStdString(dir_ + "/square");
+    QCOMPARE(window_->exportPartFile(base + ".part.4"), QString());
+    QCOMPARE(window_->exportSchedule(base + ".comm.4"), QString());
+    QCOMPARE(window_->exportPartitionedVtu(base + ".vtu"), QString());
+    QCOMPARE(window_->exportPvtu(base + ".pvtu"), QString());
+    std::ifstream parts((base + ".part.4").toStdString());
+    std::vector<std::uint32_t> read;
+    for (std::uint32_t p; parts >> p;) read.push_back(p);
+    QCOMPARE(read, s.result.part);
+    std::ifstream schedule((base + ".comm.4").toStdString());
+    std::size_t lines = 0;
+    for (std::string line; std::getline(schedule, line);) lines += !line.empty();
+    QCOMPARE(lines, s.communication.exchanges.size());
+    vtkNew<vtkXMLPUnstructuredGridReader> reader;
+    reader->SetFileName((base + ".pvtu").toStdString().c_str());
+    reader->Update();
+    QCOMPARE(reader->GetOutput()->GetNumberOfCells(),
+             vtkIdType(window_->document()->mesh().mesh->cellCount()));
+    QVERIFY(!window_->exportPvtu(QString::fromStdString(dir_ + "/no/such/dir/x.pvtu")).isEmpty());
+  }
+
+  void batchModePartitionsAndTakesTheScreenshot() {
+    const std::string grid = makeGrid(dir_);
+    const std::string shot = dir_ + "/parts.png", fiedler = dir_ + "/fiedler.png";
+    const std::string out =
+        run("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
+            "' --partition 3 --partition-type spectral --refine-cut --colour-by part --export-part '" + dir_ +
+            "/b.part' --export-pvtu '" + dir_ + "/b.pvtu' --screenshot '" + shot + "' --quit; echo exit=$?");
+    QVERIFY2(out.find("exit=0") != std::string::npos, out.c_str());
+    const QImage image(QString::fromStdString(shot));
+    QVERIFY(!image.isNull());
+    QVERIFY2(dominantColours(image, 0.01) >= 5, qPrintable(QString::number(dominantColours(image, 0.01))));
+    QVERIFY(std::filesystem::exists(dir_ + "/b.part"));
+    QVERIFY(std::filesystem::exists(dir_ + "/b_7.vtu"));
+    const std::string out2 = run("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
+                                 "' --partition 2 --partition-type 3 --colour-by fiedler --contours 8 "
+                                 "--screenshot '" +
+                                 fiedler + "' --quit; echo exit=$?");
+    QVERIFY2(out2.find("exit=0") != std::string::npos, out2.c_str());
+    QVERIFY(distinctColours(QImage(QString::fromStdString(fiedler))) > 30);  // a smooth ramp
+
+    // Flags that cannot work are refused with the reason.
+    const auto refused = [](const QStringList& arguments) {
+      BatchRequest request;
+      return !parseBatchRequest(arguments, request).isEmpty();
+    };
+    QVERIFY(refused({"harley-studio", "--partition", "13"}));
+    QVERIFY(refused({"harley-studio", "--partition", "2", "--partition-type", "sideways"}));
+    QVERIFY(refused({"harley-studio", "--partition-type", "metis"}));
+    QVERIFY(refused({"harley-studio", "--partition", "2", "--colour-by", "fiedler"}));
+    BatchRequest good;
+    QCOMPARE(parseBatchRequest({"harley-studio", "--partition", "4", "--partition-type", "metis"}, good),
+             QString());
+    QCOMPARE(good.partition, std::optional<int>(4));
+    QCOMPARE(good.partitionType, std::optional<PartitionMethod>(PartitionMethod::Metis));
+    // More parts than cells: the batch fails and says so.
+    const std::string bad =
+        run("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid + "' --partition 12 --quit; echo exit=$?");
+    QVERIFY2(bad.find("exit=1") != std::string::npos && bad.find("parts") != std::string::npos, bad.c_str());
+  }
+};
+
+int main(int argc, char** argv) {
+  VtkRenderWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("HARLEY Studio Tests");
+  PartitionStudioTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "PartitionStudioTest.moc"

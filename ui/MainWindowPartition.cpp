@@ -1,0 +1,156 @@
+// MainWindow's partitioning (manual Case 5): the Partition panel's dock and wiring, its File menu entries,
+// the job, and the exports. Apart from MainWindow.cpp so that file stays about the window as a whole.
+#include <QDockWidget>
+#include <QMenu>
+#include <QStatusBar>
+
+#include "MainWindow.h"
+#include "model/Commands.h"
+#include "model/PartitionExport.h"
+#include "model/PartitionState.h"
+#include "panels/DisplayPanel.h"
+#include "panels/PartitionPanel.h"
+#include "render/MeshView.h"
+#include "render/PartitionOverlay.h"
+
+namespace harley::ui {
+
+void MainWindow::buildPartition() {
+  partitionPanel_ = new PartitionPanel;
+  auto* dock = new QDockWidget(tr("Partition"), this);
+  dock->setObjectName("partitionDock");
+  dock->setWidget(partitionPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  if (auto* adapt = findChild<QDockWidget*>("adaptDock")) tabifyDockWidget(adapt, dock);
+  partitionOverlay_ = std::make_unique<PartitionOverlay>(view_->renderer());
+  partitionOverlay_->setBoundariesVisible(partitionPanel_->boundariesOn());
+  partitionOverlay_->setCommunicationVisible(partitionPanel_->communicationOn());
+
+  connect(partitionPanel_, &PartitionPanel::runRequested, this, [this] { startPartition(); });
+  connect(partitionPanel_, &PartitionPanel::cancelRequested, job_, &EngineJob::cancel);
+  connect(partitionPanel_, &PartitionPanel::fiedlerBisectionChanged, displayPanel_,
+          &DisplayPanel::setFiedlerBisection);
+  connect(partitionPanel_, &PartitionPanel::colourRequested, displayPanel_, &DisplayPanel::setColourBy);
+  connect(partitionPanel_, &PartitionPanel::boundariesToggled, this, [this](bool on) {
+    partitionOverlay_->setBoundariesVisible(on);
+    view_->requestRender();
+  });
+  connect(partitionPanel_, &PartitionPanel::communicationToggled, this, [this](bool on) {
+    partitionOverlay_->setCommunicationVisible(on);
+    view_->requestRender();
+  });
+  connect(job_, &EngineJob::progress, this, [this](const QString& stage, qulonglong done, qulonglong total) {
+    if (partitioning_) partitionPanel_->setProgress(stage, done, total);
+  });
+}
+
+void MainWindow::buildPartitionExports(QMenu* file) {
+  const auto add = [&](const QString& text, const QString& tip, const QString& filter, PartitionFile kind) {
+    QAction* action = file->addAction(text, this, [this, text, filter, kind] {
+      const QString title = QString(text).remove('&').remove(QStringLiteral("…"));
+      exportDialog(title, filter,
+                   kind == PartitionFile::Parts      ? &MainWindow::exportPartFile
+                   : kind == PartitionFile::Schedule ? &MainWindow::exportSchedule
+                   : kind == PartitionFile::Vtu      ? &MainWindow::exportPartitionedVtu
+                                                     : &MainWindow::exportPvtu);
+    });
+    action->setToolTip(tip);
+    partitionExportActions_.push_back(action);
+  };
+  add(tr("Export part &file…"), tr("GRID.part.P: each cell's part, one a line, in grid cell order"),
+      tr("Part files (*.part.*);;All files (*)"), PartitionFile::Parts);
+  add(tr("Export &schedule…"),
+      tr("GRID.comm.P: one line per exchange, \"cycle part_a part_b shared_vertices\""),
+      tr("Schedules (*.comm.*);;All files (*)"), PartitionFile::Schedule);
+  add(tr("Export VTU with &parts…"), tr("The grid as one .vtu with the \"part\" cell array"),
+      tr("VTK unstructured grids (*.vtu)"), PartitionFile::Vtu);
+  add(tr("Export parallel VT&U (.pvtu)…"), tr("A .pvtu with one .vtu piece per part beside it"),
+      tr("Parallel VTK unstructured grids (*.pvtu)"), PartitionFile::Pvtu);
+  for (QAction* a : partitionExportActions_) a->setEnabled(false);
+}
+
+void MainWindow::showPartition() {
+  const MeshSnapshot& m = document_.mesh();
+  bool fiedler = false;
+  if (m.partition)
+    for (const BisectionRecord& b : m.partition->result.bisections)
+      fiedler = fiedler || !b.fiedlerVector.empty();
+  partitionPanel_->showPartition(m.partition);
+  partitionPanel_->setAvailable(document_.hasMesh());
+  displayPanel_->setPartitionAvailable(m.partition != nullptr, fiedler);
+  for (QAction* a : partitionExportActions_) a->setEnabled(m.partition != nullptr);
+  partitionOverlay_->show(m);
+  view_->requestRender();
+}
+
+bool MainWindow::startPartition() { return startPartition(partitionPanel_->request()); }
+
+bool MainWindow::startPartition(const PartitionRequest& request) {
+  if (job_->isRunning()) return false;
+  if (!document_.hasMesh())
+    return refuse(tr("Cannot partition"),
+                  tr("There is no mesh to partition: open a grid or triangulate first."));
+  const MeshSnapshot current = document_.mesh();
+  if (request.dimension < 0 || request.dimension > kMaxPartitionDimension)
+    return refuse(tr("Cannot partition"),
+                  tr("The dimension of coloring is a whole number from 0 to %1, not %2.")
+                      .arg(kMaxPartitionDimension)
+                      .arg(request.dimension));
+  const std::size_t parts = std::size_t(1) << request.dimension, cells = current.mesh->cellCount();
+  if (parts > cells)
+    return refuse(tr("Cannot partition"), tr("Cannot split %1 cells into %2 parts (dimension %3): choose a "
+                                             "smaller dimension.")
+                                              .arg(cells)
+                                              .arg(parts)
+                                              .arg(request.dimension));
+  partitionPanel_->setRequest(request);
+  partitionPanel_->setMessage({});
+  const QString title = tr("Partition (%1 parts, %2)").arg(parts).arg(partitionMethodTitle(request.method));
+  const auto work = [current, request](ProgressObserver& observer) {
+    return PartitionOutcome{std::make_shared<const PartitionState>(
+        partitionMesh(current.mesh, current.curves, request, &observer))};
+  };
+  partitioning_ = true;
+  return runJob<PartitionOutcome>(title, work, [this, title](PartitionOutcome& outcome) {
+    if (document_.mesh().mesh != outcome.state->mesh) {
+      reportError(title, tr("The mesh changed while it was being partitioned; the parts are dropped."));
+      return;
+    }
+    const PartitionState& s = *outcome.state;
+    const QString summary =
+        tr("%1 parts, cut %2 edges, largest part %3 cells (imbalance %4), %5 exchanges in "
+           "%6 cycles")
+            .arg(s.result.partCount)
+            .arg(s.result.cut)
+            .arg(s.result.largestPartCells)
+            .arg(s.result.imbalance, 0, 'f', 4)
+            .arg(s.communication.exchanges.size())
+            .arg(s.communication.cycleCount);
+    MeshSnapshot snapshot = document_.mesh();
+    snapshot.partition = outcome.state;
+    document_.undoStack()->push(new MeshChangeCommand(&document_, std::move(snapshot), title));
+    if (displayPanel_->colourBy().kind == ColourBy::Kind::Uniform)
+      displayPanel_->setColourBy(ColourBy::byPart());
+    partitionPanel_->finishProgress(tr("Partitioned"));
+    partitionPanel_->setMessage(summary);
+    statusBar()->showMessage(title + ": " + summary);
+  });
+}
+
+QString MainWindow::exportPartFile(const QString& path) {
+  return writePartitionFile(document_.mesh(), PartitionFile::Parts, path);
+}
+
+QString MainWindow::exportSchedule(const QString& path) {
+  return writePartitionFile(document_.mesh(), PartitionFile::Schedule, path);
+}
+
+QString MainWindow::exportPartitionedVtu(const QString& path) {
+  return writePartitionFile(document_.mesh(), PartitionFile::Vtu, path);
+}
+
+QString MainWindow::exportPvtu(const QString& path) {
+  return writePartitionFile(document_.mesh(), PartitionFile::Pvtu, path);
+}
+
+}  // namespace harley::ui

@@ -1,0 +1,311 @@
+#include "panels/PartitionPanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStringList>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace harley::ui {
+
+namespace {
+
+QString numbers(const std::vector<std::uint32_t>& values) {
+  QStringList out;
+  for (const std::uint32_t v : values) out << QString::number(v);
+  return out.join(' ');
+}
+
+}  // namespace
+
+PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  dimension_ = new QSpinBox;
+  dimension_->setObjectName("partitionDimension");
+  dimension_->setRange(0, kMaxPartitionDimension);
+  dimension_->setValue(2);
+  dimension_->setToolTip(
+      tr("The manual's \"dimension of coloring\": the mesh is split into 2^dimension parts"));
+  method_ = new QComboBox;
+  method_->setObjectName("partitionType");
+  for (const PartitionMethod m : {PartitionMethod::CoordinateBisection, PartitionMethod::CuthillMcKee,
+                                  PartitionMethod::Spectral, PartitionMethod::Metis})
+    method_->addItem(QStringLiteral("%1 : %2").arg(int(m)).arg(partitionMethodTitle(m)), int(m));
+  method_->setToolTip(
+      tr("Recursive bisection by centroid coordinates (x and y alternating), by the Cuthill-McKee ordering, "
+         "by the Fiedler vector of the graph Laplacian (spectral), or METIS"));
+  balance_ = new QComboBox;
+  balance_->setObjectName("partitionBalance");
+  balance_->addItem(tr("Cells"), int(PartitionBalance::Cells));
+  balance_->addItem(tr("Edges"), int(PartitionBalance::Edges));
+  balance_->setToolTip(
+      tr("Balance the parts' cell counts, or their edges (each edge shared by the cells beside it: the "
+         "load of an edge-based solver)"));
+  refineCut_ = new QCheckBox(tr("Refine the cut"));
+  refineCut_->setObjectName("refineCut");
+  refineCut_->setToolTip(
+      tr("Fiduccia-Mattheyses refinement of the cut after every bisection, keeping the balance (types 1 "
+         "to 3; METIS refines its own)"));
+  form->addRow(tr("Dimension"), dimension_);
+  form->addRow(tr("Type"), method_);
+  form->addRow(tr("Balance"), balance_);
+  form->addRow(refineCut_);
+  layout->addLayout(form);
+
+  auto* buttons = new QHBoxLayout;
+  run_ = new QPushButton(tr("Partition"));
+  run_->setObjectName("partitionRun");
+  run_->setToolTip(tr("Split the current mesh's cells into 2^dimension parts (one undo step)"));
+  cancel_ = new QPushButton(tr("Cancel"));
+  cancel_->setObjectName("partitionCancel");
+  cancel_->setToolTip(tr("Stop the running operation; the document keeps the parts it had"));
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  layout->addLayout(buttons);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+  progress_->setToolTip(tr("The partitioning's progress: cells placed at the current level"));
+  layout->addWidget(progress_);
+
+  table_ = new QTableWidget(0, 5);
+  table_->setObjectName("partitionTable");
+  table_->setHorizontalHeaderLabels(
+      {tr("Part"), tr("Cells"), tr("Interface vertices"), tr("Neighbours"), tr("Message lengths")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->verticalHeader()->hide();
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setMinimumHeight(120);
+  table_->setToolTip(
+      tr("Per part: its cells, its vertices shared with other parts, the parts it exchanges with and the "
+         "message length (shared vertices) to each, in the same order"));
+  layout->addWidget(table_);
+
+  auto* totals = new QGridLayout;
+  const auto total = [&](const char* name, const QString& label, const QString& tip, int row, int column) {
+    auto* value = new QLabel(QStringLiteral("-"));
+    value->setObjectName(name);
+    value->setToolTip(tip);
+    auto* title = new QLabel(label);
+    title->setToolTip(tip);
+    totals->addWidget(title, row, column);
+    totals->addWidget(value, row, column + 1);
+    return value;
+  };
+  cut_ = total("partitionCut", tr("Cut"), tr("Interior edges between cells of different parts"), 0, 0);
+  imbalance_ = total("partitionImbalance", tr("Imbalance"),
+                     tr("The heaviest part's load over the average load (1 = perfect)"), 0, 2);
+  maxDegree_ =
+      total("partitionMaxDegree", tr("Max degree"),
+            tr("The most parts one part exchanges with (the communication graph's maximum degree)"), 1, 0);
+  colours_ =
+      total("partitionColours", tr("Colours"),
+            tr("Communication cycles: colours of the exchanges, no part twice in one (at most max degree "
+               "+ 1)"),
+            1, 2);
+  cost_ = total("partitionCost", tr("Cost"),
+                tr("sum over the cycles of alpha + beta m, m the cycle's longest message"), 2, 0);
+  layout->addLayout(totals);
+  auto* costRow = new QHBoxLayout;
+  alpha_ = new QDoubleSpinBox;
+  alpha_->setObjectName("messageAlpha");
+  alpha_->setRange(0.0, 1e9);
+  alpha_->setDecimals(4);
+  alpha_->setValue(1.0);
+  alpha_->setToolTip(tr("alpha: the start-up cost of a message"));
+  beta_ = new QDoubleSpinBox;
+  beta_->setObjectName("messageBeta");
+  beta_->setRange(0.0, 1e9);
+  beta_->setDecimals(4);
+  beta_->setValue(0.01);
+  beta_->setToolTip(tr("beta: the cost per shared vertex sent"));
+  costRow->addWidget(new QLabel(QStringLiteral("α")));
+  costRow->addWidget(alpha_);
+  costRow->addWidget(new QLabel(QStringLiteral("β")));
+  costRow->addWidget(beta_);
+  layout->addLayout(costRow);
+
+  auto* viewForm = new QFormLayout;
+  bisection_ = new QComboBox;
+  bisection_->setObjectName("fiedlerBisection");
+  bisection_->setToolTip(
+      tr("The spectral bisection whose Fiedler vector the view shows (0 splits the whole mesh; k's halves "
+         "are split by 2k+1 and 2k+2)"));
+  viewForm->addRow(tr("Bisection"), bisection_);
+  layout->addLayout(viewForm);
+  auto* toggles = new QHBoxLayout;
+  boundaries_ = new QCheckBox(tr("Part boundaries"));
+  boundaries_->setObjectName("partBoundaries");
+  boundaries_->setChecked(true);
+  boundaries_->setToolTip(tr("Draw the edges between parts as thick lines"));
+  communication_ = new QCheckBox(tr("Communication graph"));
+  communication_->setObjectName("communicationGraph");
+  communication_->setToolTip(
+      tr("Join the centroids of parts that exchange data, each line coloured by its communication cycle"));
+  toggles->addWidget(boundaries_);
+  toggles->addWidget(communication_);
+  layout->addLayout(toggles);
+  auto* shows = new QHBoxLayout;
+  showParts_ = new QPushButton(tr("Colour by part"));
+  showParts_->setObjectName("showParts");
+  showParts_->setToolTip(tr("Colour the cells by part, neighbouring parts in different colours"));
+  showFiedler_ = new QPushButton(tr("Show Fiedler vector"));
+  showFiedler_->setObjectName("showFiedler");
+  showFiedler_->setToolTip(
+      tr("Colour by the chosen bisection's Fiedler vector, with contour lines dashed below its median"));
+  shows->addWidget(showParts_);
+  shows->addWidget(showFiedler_);
+  layout->addLayout(shows);
+  message_ = new QLabel;
+  message_->setWordWrap(true);
+  layout->addWidget(message_);
+  layout->addStretch();
+
+  connect(run_, &QPushButton::clicked, this, &PartitionPanel::runRequested);
+  connect(cancel_, &QPushButton::clicked, this, &PartitionPanel::cancelRequested);
+  connect(alpha_, &QDoubleSpinBox::valueChanged, this, &PartitionPanel::updateCost);
+  connect(beta_, &QDoubleSpinBox::valueChanged, this, &PartitionPanel::updateCost);
+  connect(bisection_, &QComboBox::currentIndexChanged, this,
+          [this] { emit fiedlerBisectionChanged(fiedlerBisection()); });
+  connect(boundaries_, &QCheckBox::toggled, this, &PartitionPanel::boundariesToggled);
+  connect(communication_, &QCheckBox::toggled, this, &PartitionPanel::communicationToggled);
+  connect(showParts_, &QPushButton::clicked, this, [this] { emit colourRequested(ColourBy::byPart()); });
+  connect(showFiedler_, &QPushButton::clicked, this,
+          [this] { emit colourRequested(ColourBy::byFiedler(fiedlerBisection())); });
+  connect(method_, &QComboBox::currentIndexChanged, this,
+          [this] { refineCut_->setEnabled(request().method != PartitionMethod::Metis); });
+  showPartition(nullptr);
+  setRunning(false);
+}
+
+PartitionRequest PartitionPanel::request() const {
+  PartitionRequest r;
+  r.dimension = dimension_->value();
+  r.method = PartitionMethod(method_->currentData().toInt());
+  r.balance = PartitionBalance(balance_->currentData().toInt());
+  r.refineCut = refineCut_->isChecked();
+  return r;
+}
+
+void PartitionPanel::setRequest(const PartitionRequest& r) {
+  dimension_->setValue(r.dimension);
+  if (const int k = method_->findData(int(r.method)); k >= 0) method_->setCurrentIndex(k);
+  if (const int k = balance_->findData(int(r.balance)); k >= 0) balance_->setCurrentIndex(k);
+  refineCut_->setChecked(r.refineCut);
+}
+
+double PartitionPanel::alpha() const { return alpha_->value(); }
+
+double PartitionPanel::beta() const { return beta_->value(); }
+
+void PartitionPanel::setAvailable(bool mesh) {
+  available_ = mesh;
+  updateButtons();
+}
+
+void PartitionPanel::setRunning(bool running) {
+  running_ = running;
+  if (running) progress_->setValue(0);
+  updateButtons();
+}
+
+void PartitionPanel::updateButtons() {
+  run_->setEnabled(!running_ && available_);
+  cancel_->setEnabled(running_);
+  showParts_->setEnabled(state_ != nullptr);
+  showFiedler_->setEnabled(fiedlerBisection() >= 0);
+}
+
+void PartitionPanel::setProgress(const QString& stage, qulonglong done, qulonglong total) {
+  progress_->setValue(total > 0 ? int(1000.0 * double(std::min(done, total)) / double(total)) : 1000);
+  progress_->setFormat(total > 0 ? tr("%1: %2 of %3").arg(stage).arg(done).arg(total) : stage);
+}
+
+void PartitionPanel::finishProgress(const QString& text) {
+  progress_->setValue(progress_->maximum());
+  progress_->setFormat(text);
+}
+
+void PartitionPanel::setMessage(const QString& text) { message_->setText(text); }
+
+QString PartitionPanel::message() const { return message_->text(); }
+
+void PartitionPanel::showPartition(std::shared_ptr<const PartitionState> state) {
+  if (state && state == state_) return;
+  state_ = std::move(state);
+  const int chosen = fiedlerBisection();
+  {
+    const QSignalBlocker block(bisection_);
+    bisection_->clear();
+    table_->setRowCount(0);
+    if (state_) {
+      const PartitionResult& r = state_->result;
+      table_->setRowCount(int(state_->rows.size()));
+      for (std::size_t p = 0; p < state_->rows.size(); ++p) {
+        const PartRow& row = state_->rows[p];
+        const int k = int(p);
+        table_->setItem(k, 0, new QTableWidgetItem(QString::number(p)));
+        table_->setItem(k, 1, new QTableWidgetItem(QString::number(row.cells)));
+        table_->setItem(k, 2, new QTableWidgetItem(QString::number(row.interfaceVertices)));
+        table_->setItem(k, 3, new QTableWidgetItem(numbers(row.neighbours)));
+        table_->setItem(k, 4, new QTableWidgetItem(numbers(row.messageLengths)));
+      }
+      for (const BisectionRecord& b : r.bisections)
+        if (!b.fiedlerVector.empty())
+          bisection_->addItem(tr("%1: level %2, %3 cells, λ2 = %4")
+                                  .arg(b.node)
+                                  .arg(b.level)
+                                  .arg(b.cells)
+                                  .arg(b.fiedlerValue, 0, 'g', 6),
+                              int(b.node));
+      if (const int k = bisection_->findData(chosen); k >= 0) bisection_->setCurrentIndex(k);
+    }
+  }
+  if (state_) {
+    const PartitionResult& r = state_->result;
+    cut_->setText(QString::number(r.cut));
+    imbalance_->setText(QString::number(r.imbalance, 'f', 4));
+    maxDegree_->setText(QString::number(state_->communication.maxDegree));
+    colours_->setText(QString::number(state_->communication.cycleCount));
+  } else {
+    for (QLabel* l : {cut_, imbalance_, maxDegree_, colours_}) l->setText(QStringLiteral("-"));
+  }
+  updateCost();
+  updateButtons();
+  if (fiedlerBisection() != chosen) emit fiedlerBisectionChanged(fiedlerBisection());
+}
+
+void PartitionPanel::updateCost() {
+  if (!state_) {
+    cost_->setText(QStringLiteral("-"));
+    return;
+  }
+  const CommunicationCost cost = communicationCost(state_->communication, alpha(), beta());
+  cost_->setText(QString::number(cost.total, 'g', 6));
+}
+
+int PartitionPanel::fiedlerBisection() const {
+  return bisection_->count() > 0 ? bisection_->currentData().toInt() : -1;
+}
+
+void PartitionPanel::setFiedlerBisection(int node) {
+  if (const int k = bisection_->findData(node); k >= 0) bisection_->setCurrentIndex(k);
+}
+
+bool PartitionPanel::boundariesOn() const { return boundaries_->isChecked(); }
+
+bool PartitionPanel::communicationOn() const { return communication_->isChecked(); }
+
+}  // namespace harley::ui

@@ -1,0 +1,86 @@
+#pragma once
+/// \file PartitionPanel.h
+/// Mesh partitioning (manual Case 5) as controls instead of the manual's two prompts: the dimension of
+/// coloring (2^dim parts), the partitioning type (coordinate bisection, Cuthill-McKee, spectral, METIS), the
+/// balance (cells or edges) and cut refinement; Partition and Cancel with the run's progress. Then a row per
+/// part (cells, interface vertices, neighbours and the message length to each) and the totals (cut,
+/// imbalance, max degree, colours, communication cost sum(alpha + beta m) for the alpha and beta given),
+/// the bisection whose Fiedler vector the view shows, and the view's partition overlays.
+
+#include <QWidget>
+
+#include "model/Fields.h"
+#include "model/PartitionState.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace harley::ui {
+
+class PartitionPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PartitionPanel(QWidget* parent = nullptr);
+
+  /// The request the controls describe, and the controls set to one.
+  PartitionRequest request() const;
+  void setRequest(const PartitionRequest& request);
+  /// The cost model's alpha (per message) and beta (per shared vertex).
+  double alpha() const;
+  double beta() const;
+
+  /// Whether there is a mesh to partition.
+  void setAvailable(bool mesh);
+  void setRunning(bool running);
+  void setProgress(const QString& stage, qulonglong done, qulonglong total);
+  void finishProgress(const QString& text);
+  void setMessage(const QString& text);
+  QString message() const;
+
+  /// Shows a partition's table, totals and bisections (null: none; the same state again changes nothing).
+  void showPartition(std::shared_ptr<const PartitionState> state);
+  /// The bisection chosen for the Fiedler view (-1 when there is none with a Fiedler vector).
+  int fiedlerBisection() const;
+  void setFiedlerBisection(int node);
+  bool boundariesOn() const;
+  bool communicationOn() const;
+
+ signals:
+  void runRequested();
+  void cancelRequested();
+  void fiedlerBisectionChanged(int node);
+  void boundariesToggled(bool on);
+  void communicationToggled(bool on);
+  /// "Colour by part" or "Show Fiedler vector" was pressed.
+  void colourRequested(const harley::ui::ColourBy& choice);
+
+ private:
+  void updateButtons();
+  void updateCost();
+
+  QSpinBox* dimension_;
+  QComboBox* method_;
+  QComboBox* balance_;
+  QCheckBox* refineCut_;
+  QPushButton* run_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+  QTableWidget* table_;
+  QLabel *cut_, *imbalance_, *maxDegree_, *colours_, *cost_;
+  QDoubleSpinBox *alpha_, *beta_;
+  QComboBox* bisection_;
+  QCheckBox *boundaries_, *communication_;
+  QPushButton *showParts_, *showFiedler_;
+  QLabel* message_;
+  std::shared_ptr<const PartitionState> state_;
+  bool running_ = false;
+  bool available_ = false;
+};
+
+}  // namespace harley::ui
