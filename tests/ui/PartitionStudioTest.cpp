@@ -209,6 +209,27 @@ class PartitionStudioTest : public QObject {
         }
       }
     }
+    // Balanced by edges: a cell weighs 2 per boundary edge and 1 per interior edge (each edge shared by the
+    // cells beside it, in half edges); the imbalance is the heaviest part's weight over the average.
+    auto* balance = widget<QComboBox>("partitionBalance");
+    balance->setCurrentIndex(balance->findData(int(PartitionBalance::Edges)));
+    partitionByPanel(2, PartitionMethod::CoordinateBisection);
+    {
+      const PartitionState& s = *window_->document()->mesh().partition;
+      QCOMPARE(s.request.balance, PartitionBalance::Edges);
+      std::vector<double> weight(4, 0.0);
+      double all = 0;
+      for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+        if (!mesh.isCell(t)) continue;
+        double w = 0;
+        for (const TriangleId u : mesh.triangle(t).n) w += u != kNoId && mesh.isCell(u) ? 1 : 2;
+        weight[s.partOfSlot[t]] += w;
+        all += w;
+      }
+      const double imbalance = *std::max_element(weight.begin(), weight.end()) / (all / 4);
+      QCOMPARE(total("partitionImbalance"), QString::number(imbalance, 'f', 4));
+    }
+
     // An impossible request is refused with the reason, and the document keeps its parts.
     const auto before = window_->document()->mesh().partition;
     PartitionRequest tooMany;
