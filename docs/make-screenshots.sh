@@ -14,6 +14,9 @@ run --open examples/case1.input --triangulate maxmin --colour min-angle --screen
 run --open examples/case1.input --triangulate minmax --colour max-angle --screenshot docs/images/minmax-max-angle.png --quit
 run --open examples/case1.input --triangulate maxmin --colour max-angle --screenshot docs/images/maxmin-max-angle.png --quit
 run --open examples/case3.input --triangulate maxmin --refine --max-cells 5000 --colour aspect-ratio --window-screenshot docs/images/case3-refined.png --quit
+# Case 5: the Case 1 mesh in 8 spectral parts, and the Fiedler vector of its first bisection.
+run --open examples/case1.input --triangulate maxmin --partition 3 --partition-type spectral --refine-cut --colour-by part --screenshot docs/images/case5-parts.png --quit
+run --open examples/case1.input --triangulate maxmin --partition 3 --partition-type spectral --colour-by fiedler --contours 16 --screenshot docs/images/case5-fiedler.png --quit
 # Case 4: the shock-reflection channel before adaptation, after one cycle (the interpolated solution), and
 # after a second cycle on the exact field sampled at the first cycle's grid (what the next solver run gives).
 tmp=$(mktemp -d)
