@@ -146,6 +146,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() = default;
 
+void MainWindow::addFileMenuAction(QAction* action) { fileMenu_->insertAction(quitAction_, action); }
+
 void MainWindow::buildDocks() {
   const auto dock = [this](const QString& title, QWidget* panel, const char* name) {
     auto* d = new QDockWidget(title, this);
@@ -200,7 +202,8 @@ void MainWindow::buildActions() {
     exportDialog(tr("Export picture"), tr("PNG images (*.png)"), &MainWindow::exportPng);
   });
   file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+  fileMenu_ = file;
+  quitAction_ = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));

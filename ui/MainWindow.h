@@ -59,6 +59,8 @@ class MainWindow : public QMainWindow {
 
   /// When set, errors go to standard error instead of dialogs and quitting never asks (batch mode).
   void setBatchMode(bool batch) { batch_ = batch; }
+  /// Puts an action of the session's (the autosave interval) into the File menu, above Quit.
+  void addFileMenuAction(QAction* action);
 
   /// Opens a point/curve file or a grid file (chosen by content: a grid's first record has four counts).
   /// Returns the error message (as the CLI prints it), or an empty string on success; on failure the
@@ -152,6 +154,8 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<PartitionOverlay> partitionOverlay_;
   std::vector<QAction*> partitionExportActions_;
   QMenu* recentMenu_ = nullptr;
+  QMenu* fileMenu_ = nullptr;
+  QAction* quitAction_ = nullptr;
   QLabel* pickLabel_ = nullptr;
   QAction* openSolutionAction_ = nullptr;
   QAction* exportGridAction_ = nullptr;

@@ -19,6 +19,9 @@ class InteractiveSession {
   int run();
 
  private:
+  /// File > Autosave interval…: asks for the minutes, stores them and applies them at once.
+  void askInterval();
+
   MainWindow& window_;
   Autosave autosave_;
 };

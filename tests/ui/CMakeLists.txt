@@ -15,6 +15,11 @@ foreach(source ${test_sources})
   add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:${name}>)
   set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
+# The session's glue (layout, autosave, its File menu action) lives in the application too.
+if(TARGET SessionTest)
+  target_sources(SessionTest PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio/InteractiveSession.cpp)
+  target_include_directories(SessionTest PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio)
+endif()
 # The batch mode lives in the application; the tests that call it compile it in.
 foreach(name BatchRunTest SolutionStudioTest PartitionStudioTest)
   if(TARGET ${name})

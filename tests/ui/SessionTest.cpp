@@ -8,13 +8,17 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
+#include <QSysInfo>
 #include <QTemporaryDir>
 #include <QTextBrowser>
 #include <QTimer>
@@ -26,6 +30,7 @@
 #include <map>
 #include <set>
 
+#include "InteractiveSession.h"
 #include "MainWindow.h"
 #include "model/Autosave.h"
 #include "model/EngineJob.h"
@@ -221,6 +226,37 @@ class SessionTest : public QObject {
     QVERIFY(picture(document->mesh()).cells == before.cells);
   }
 
+  void aCrashedSessionsLockIsTakenOver() {
+    auto window = newWindow();
+    QVERIFY(window);
+    openChangedChannel(*window);
+    Autosave autosave(window->document(), recoveryRoot());
+    autosaveNow(autosave);
+    // A session killed while it held its lock: its files, and a lock file naming a process that is gone.
+    QProcess gone;
+    gone.start("sleep", {"0"});
+    QVERIFY(gone.waitForStarted());
+    const qint64 deadPid = gone.processId();
+    QVERIFY(gone.waitForFinished());
+    const QString crashed = root_->filePath("session-crashed");
+    QVERIFY(QDir().mkpath(crashed));
+    for (const QString& name : QDir(autosave.folder()).entryList({"manifest.json", "mesh-*"}, QDir::Files))
+      QVERIFY(QFile::copy(QDir(autosave.folder()).filePath(name), QDir(crashed).filePath(name)));
+    QFile lock(QDir(crashed).filePath("session.lock"));
+    QVERIFY(lock.open(QIODevice::WriteOnly));
+    lock.write(
+        QStringLiteral("%1\nharley-studio\n%2\n").arg(deadPid).arg(QSysInfo::machineHostName()).toUtf8());
+    lock.close();
+    // Only the crashed one is offered; the live session's own (same files) is not.
+    const std::vector<RecoveryInfo> found = Autosave::findRecoveries(recoveryRoot());
+    QCOMPARE(found.size(), std::size_t(1));
+    QCOMPARE(found.front().folder, crashed);
+    QCOMPARE(found.front().documentPath, QFileInfo(window->document()->inputPath()).absoluteFilePath());
+    // The lock was taken over and released again: the folder is free for the prompt to restore.
+    QVERIFY(!QFileInfo::exists(QDir(crashed).filePath("session.lock")));
+    QVERIFY(Autosave::readRecovery(found.front()).snapshot);
+  }
+
   void discardDeletesTheRecoveryAndLaterKeepsIt() {
     {
       auto crashed = newWindow();
@@ -344,6 +380,46 @@ class SessionTest : public QObject {
     QCOMPARE(settings::autosaveMinutes(), 7);
     settings::setAutosaveMinutes(-3);
     QCOMPARE(settings::autosaveMinutes(), 0);
+  }
+
+  void anInteractiveSessionKeepsLayoutAndAsksForTheInterval() {
+    settings::setAutosaveMinutes(4);
+    QSize size;
+    {
+      auto window = newWindow();
+      QVERIFY(window);
+      window->resize(1010, 690);
+      QTest::qWait(50);
+      size = window->size();
+      settings::saveWindow(*window);
+    }
+    auto window = std::make_unique<MainWindow>();
+    InteractiveSession session(*window);  // restores the layout before the window is shown
+    window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    QCOMPARE(window->size(), size);
+
+    // File > Autosave interval…, just above Quit, asks for the minutes and keeps them.
+    QAction* interval = findAction(window.get(), "autosaveIntervalAction");
+    QVERIFY(interval);
+    QMenu* file = window->menuBar()->actions().first()->menu();
+    const QList<QAction*> items = file->actions();
+    const qsizetype at = items.indexOf(interval);
+    QVERIFY(at >= 0 && at + 1 < items.size());
+    QCOMPARE(items[at + 1]->shortcut(), QKeySequence(QKeySequence::Quit));
+    QVERIFY(!interval->toolTip().isEmpty());
+    int shown = -1;
+    onNextModal<QInputDialog>([&shown](QInputDialog* dialog) {
+      shown = dialog->intValue();
+      auto* spin = dialog->findChild<QSpinBox*>();
+      QVERIFY(spin);
+      spin->selectAll();
+      QTest::keyClicks(spin, "9");
+      QTest::keyClick(spin, Qt::Key_Return);
+    });
+    interval->trigger();
+    QCOMPARE(shown, 4);
+    QCOMPARE(settings::autosaveMinutes(), 9);
   }
 
   void recentFilesPersistAndOpen() {

@@ -167,7 +167,10 @@ bool Autosave::saveNow() {
   if (writtenRevision_ == revision_ && QFileInfo::exists(manifestPath())) return false;
   // The snapshot's mesh and solution are immutable and shared: the thread reads its own copy of the handles.
   const MeshSnapshot snapshot = document_->mesh();
-  const QString folder = folder_, documentPath = document_->inputPath();
+  const QString folder = folder_;
+  // Absolute: the next start may run in another folder.
+  const QString documentPath =
+      document_->inputPath().isEmpty() ? QString() : QFileInfo(document_->inputPath()).absoluteFilePath();
   const int generation = ++generation_;
   writingRevision_ = revision_;
   auto write = std::make_shared<Write>();
