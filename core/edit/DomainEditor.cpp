@@ -174,6 +174,7 @@ class RegionMeasure final : public RefinementMeasure {
   bool hasTarget() const override { return inner_.hasTarget(); }
   double offCentreAngle() const override { return inner_.offCentreAngle(); }
   int queueResolution() const override { return inner_.queueResolution(); }
+  double settledBadness() const override { return inner_.settledBadness(); }
   void validate() const override { inner_.validate(); }
   std::string name() const override { return inner_.name() + " in a region"; }
 

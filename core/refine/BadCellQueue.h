@@ -25,7 +25,7 @@ class BadCellQueue {
         buckets_(static_cast<std::size_t>(kHighestExponent - kLowestExponent) * perDoubling + 1) {}
 
   struct Entry {
-    double badness;
+    double priority;  ///< the measure's order (RefinementMeasure::priority): larger comes out first
     TriangleId triangle;
     std::array<VertexId, 3> v;
   };
@@ -34,7 +34,7 @@ class BadCellQueue {
   std::size_t size() const { return size_; }
 
   void push(const Entry& e) {
-    const std::size_t b = bucketOf(e.badness);
+    const std::size_t b = bucketOf(e.priority);
     buckets_[b].push_back(e);
     if (b > top_ || size_ == 0) top_ = b;
     ++size_;
@@ -61,9 +61,9 @@ class BadCellQueue {
   static constexpr int kLowestExponent = -1080;  // below the smallest double: zero shares the lowest bucket
   static constexpr int kHighestExponent = 1030;  // 2^1030 is infinite: only infinity takes the highest
 
-  std::size_t bucketOf(double badness) const {
-    if (!(badness < std::ldexp(1.0, kHighestExponent))) return buckets_.size() - 1;
-    const double scaled = (std::log2(badness > 0 ? badness : 1e-300) - kLowestExponent) * perDoubling_;
+  std::size_t bucketOf(double priority) const {
+    if (!(priority < std::ldexp(1.0, kHighestExponent))) return buckets_.size() - 1;
+    const double scaled = (std::log2(priority > 0 ? priority : 1e-300) - kLowestExponent) * perDoubling_;
     if (scaled < 0) return 0;
     return static_cast<std::size_t>(scaled);
   }

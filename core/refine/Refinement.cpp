@@ -134,7 +134,28 @@ class Refiner {
   void push(TriangleId t) {
     if (!mesh_.isCell(t)) return;
     const double b = badness(t);
-    if (b > threshold_) heap_.push({b, t, mesh_.triangle(t).v});
+    if (b > threshold_) heap_.push({priority(t, b), t, mesh_.triangle(t).v});
+  }
+  // Settled cells (RefinementMeasure::settledBadness) are refined in generations. A cell's generation is
+  // its newest corner's; the Steiner point put into a settled cell, and the boundary split it causes, start
+  // the next one; an older generation always comes first, and cells worse than settled before any settled
+  // one. So a cell count beyond the settled quality splits every cell in turn, and the mesh keeps its
+  // grading. Worst first would refine one spot ever deeper, since a settled cell's children have much the
+  // same shape (RefinementRegressionTest, "RefinesEvenly").
+  double priority(TriangleId t, double b) const {
+    if (b > settled_) return b;
+    return std::ldexp(settled_, -1 - static_cast<int>(generation(t)));
+  }
+  std::uint16_t generation(TriangleId t) const {
+    std::uint16_t g = 0;
+    for (VertexId v : mesh_.triangle(t).v)
+      if (v < generation_.size()) g = std::max(g, generation_[v]);
+    return g;
+  }
+  void setGeneration(VertexId v, std::uint16_t g) {
+    if (g == 0) return;
+    if (generation_.size() <= v) generation_.resize(std::max<std::size_t>(v + 1, 2 * generation_.size()), 0);
+    generation_[v] = g;
   }
   void pushStar(VertexId v);
   // Queues the cells round v and those the insertion's flips made elsewhere.
@@ -169,9 +190,9 @@ class Refiner {
     std::size_t bad = 0;
   };
   CellScan scanCells() const;
-  void leave(const Entry& e) {  // a bad cell refinement gives up on
+  void leave(const Entry& e) {  // a bad cell refinement gives up on (unchanged since it was queued)
     ++report_.cellsLeftBad;
-    worstLeft_ = std::max(worstLeft_, e.badness);
+    worstLeft_ = std::max(worstLeft_, badness(e.triangle));
   }
 
   Domain& domain_;
@@ -188,6 +209,9 @@ class Refiner {
   double threshold_ = 0.0;
   double worstLeft_ = -std::numeric_limits<double>::infinity();
   double floorLength_ = 0.0;
+  double settled_ = -std::numeric_limits<double>::infinity();  // the measure's settledBadness()
+  std::vector<std::uint16_t> generation_;  // per vertex (0 beyond its end): see priority()
+  std::uint16_t newGeneration_ = 0;        // of the vertices the current refinement step inserts
   std::size_t passEvery_ = 100;
   std::size_t cells_ = 0;
   RefinementReport report_;
@@ -449,6 +473,7 @@ bool Refiner::splitSegment(TriangleId t, int i) {
 
   const Inserter::Result r = inserter_.insertAt(m, {Location::Kind::OnEdge, t, i});
   const VertexId v = r.vertex;
+  setGeneration(v, newGeneration_);
   std::vector<BoundaryVertex>& boundary = curves_.vertices;  // taken after the insertion grew it
   boundary[v].t = tm;
   boundary[v].onSpline = onSpline;
@@ -485,15 +510,19 @@ void Refiner::report(bool final, double finalWorst) {
   if (!options_.onPass) return;
   // A pass line between the first and the last reads the worst cell off the heap (after dropping the stale
   // entries on top) and the cells left bad, instead of scanning the mesh: ten scans would cost as much as
-  // the refinement itself at 10^5 cells. The final line is exact.
+  // the refinement itself at 10^5 cells. Once the queue orders cells by something other than their badness
+  // (settled cells by generation), its top is not the worst cell and the line scans. The final line is
+  // exact.
   double worst;
   if (final) {
     worst = finalWorst;
   } else {
     while (!heap_.empty() && stale(heap_.top())) heap_.pop();
-    worst =
-        std::max(heap_.empty() ? -std::numeric_limits<double>::infinity() : heap_.top().badness, worstLeft_);
-    if (!(worst > -std::numeric_limits<double>::infinity())) worst = scanCells().worst;  // no bad cell left
+    if (heap_.empty() || !(badness(heap_.top().triangle) > settled_)) {
+      worst = scanCells().worst;
+    } else {
+      worst = std::max(badness(heap_.top().triangle), worstLeft_);
+    }
   }
   options_.onPass({mesh_.vertexCount() - 4, cells_, worstValue(worst), final});
 }
@@ -526,6 +555,10 @@ void Refiner::loop(ProgressTicker& ticker) {
     if (hopeless(e.triangle)) {
       leave(e);
       continue;
+    }
+    {
+      const std::uint16_t g = generation(e.triangle);
+      newGeneration_ = badness(e.triangle) > settled_ || g == UINT16_MAX ? g : g + 1;
     }
     const Point2 p = steinerPoint(e.triangle);
     const WalkResult w = walk(e.triangle, p);
@@ -564,6 +597,7 @@ void Refiner::loop(ProgressTicker& ticker) {
         break;
       }
       const Inserter::Result r = inserter_.insertAt(p, w.location);  // the observer books it on no curve
+      setGeneration(r.vertex, newGeneration_);
       pushChanged(r.vertex);
       cells_ += 2;
       ++report_.circumcentres;
@@ -591,6 +625,8 @@ RefinementReport Refiner::run() {
       maxY = std::max(maxY, mesh_.point(v).y);
     }
   floorLength_ = 1e-10 * std::hypot(maxX - minX, maxY - minY);
+  settled_ = measure_.settledBadness();
+  if (!(settled_ > 0.0)) settled_ = -std::numeric_limits<double>::infinity();
 
   cells_ = mesh_.cellCount();
   if (options_.maxCells > cells_) {

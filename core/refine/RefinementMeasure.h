@@ -4,6 +4,7 @@
 /// and below which a cell is good, and how the loop treats the cells it picks. The shape measures of Case 3
 /// (aspect ratio, minimum angle) and the solution measures of Case 4 (SolutionMeasures.h) implement it.
 
+#include <limits>
 #include <string>
 
 #include "mesh/Mesh.h"
@@ -32,6 +33,10 @@ class RefinementMeasure {
   /// How finely the loop orders cells: the queue's buckets per doubling of the badness (BadCellQueue.h).
   /// Within a bucket the most recent cell comes first, so a coarser queue refines more locally.
   virtual int queueResolution() const { return 64; }
+  /// Cells whose badness is at most this (positive, or -infinity for none) are settled: as good as
+  /// refinement reliably makes any cell. The loop refines them only for a stricter target or to reach a cell
+  /// count, and then in generations instead of worst first (Refinement.cpp, "settled cells").
+  virtual double settledBadness() const { return -std::numeric_limits<double>::infinity(); }
   /// Throws std::invalid_argument for an impossible target.
   virtual void validate() const {}
   /// The measure's name, for messages.
@@ -49,6 +54,8 @@ class AspectRatioMeasure final : public RefinementMeasure {
   bool useOffCentres() const override { return false; }
   bool shapeMeasure() const override { return true; }
   bool hasTarget() const override { return target_ > 0.0; }
+  /// Circumcentre refinement leaves no cell worse than about 1.37 once it has run long enough.
+  double settledBadness() const override { return 1.4; }
   void validate() const override;
   std::string name() const override { return "aspect ratio"; }
 
@@ -68,6 +75,8 @@ class MinAngleMeasure final : public RefinementMeasure {
   bool shapeMeasure() const override { return true; }
   bool hasTarget() const override { return target_ > 0.0; }
   double offCentreAngle() const override { return target_; }
+  /// A smallest angle of 30 degrees, (R / l_min)^2 = 1: what refinement reaches everywhere.
+  double settledBadness() const override { return 1.0; }
   void validate() const override;
   std::string name() const override { return "minimum angle"; }
 

@@ -312,5 +312,57 @@ TEST(RefinementRegression, MinMaxRefinementQueuesTheCellsItsFlipsMake) {
   EXPECT_LE(r.worst, 1.5);
 }
 
+// Found refining the Case 3 example (three airfoil elements in a far-field circle) by cell count: past
+// about 2*10^5 cells, 73% of the cells of a 10^6-cell mesh sat within 0.05 of one point. Once every cell is
+// as good as circumcentre refinement makes them (aspect ratio about 1.37), refining the worst cell makes
+// children of the same shape, and the queue, most recent first within a badness bucket, refined them ever
+// deeper in one spot. Refinement by cell count, or towards a target stricter than that settled quality,
+// must spread instead. The oracle counts the vertices in each square of a 16 x 16 grid over the domain:
+// before the fix the fullest square of a 20,000-cell aspect-ratio mesh held 12% of them (a uniform mesh
+// puts 0.4% in each), after it 2 to 3%.
+TEST(RefinementRegression, RefinementByCellCountSpreadsInsteadOfCrowdingOneSpot) {
+  Curve square;
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < 8; ++i) {
+      const double s = i / 8.0;
+      const Point2 corners[4] = {{s, 0}, {1, s}, {1 - s, 1}, {0, 1 - s}};
+      square.push_back(corners[side]);
+    }
+  struct Case {
+    ShapeMeasure measure;
+    double target;  // 0: by cell count only; else a target stricter than refinement settles at
+    bool straight;
+  };
+  for (const Case c :
+       {Case{ShapeMeasure::AspectRatio, 0.0, false}, Case{ShapeMeasure::AspectRatio, 0.0, true},
+        Case{ShapeMeasure::AspectRatio, 1.2, false}, Case{ShapeMeasure::MinAngle, 0.0, false},
+        Case{ShapeMeasure::MinAngle, 36.0, true}}) {
+    SCOPED_TRACE(testing::Message() << (c.measure == ShapeMeasure::AspectRatio ? "aspect ratio" : "min angle")
+                                    << " target " << c.target << (c.straight ? " straight" : " spline"));
+    Domain d = makeDomain({square});
+    RefinementOptions o;
+    o.measure = c.measure;
+    o.target = c.target;
+    o.maxCells = 20'000;
+    o.straightBoundary = c.straight;
+    const RefinementReport r = refineChecked(d, o);
+    EXPECT_EQ(r.stop, RefinementStop::CellLimit);
+    ASSERT_GT(d.mesh.cellCount(), 19'900u);
+    constexpr int kSquares = 16;
+    std::vector<std::size_t> inSquare(kSquares * kSquares, 0);
+    std::size_t vertices = 0;
+    for (VertexId v = 0; v < d.mesh.vertexCount(); ++v) {
+      const Point2& p = d.mesh.point(v);
+      if (p.x < 0 || p.x > 1 || p.y < 0 || p.y > 1) continue;  // the corners of the box round the domain
+      const int i = std::min(kSquares - 1, static_cast<int>(p.x * kSquares));
+      const int j = std::min(kSquares - 1, static_cast<int>(p.y * kSquares));
+      ++inSquare[i * kSquares + j];
+      ++vertices;
+    }
+    const std::size_t fullest = *std::max_element(inSquare.begin(), inSquare.end());
+    EXPECT_LT(static_cast<double>(fullest) / vertices, 0.06) << fullest << " of " << vertices << " vertices";
+  }
+}
+
 }  // namespace
 }  // namespace harley
