@@ -42,6 +42,8 @@ add_library(harley_ui STATIC
   render/PartitionOverlay.cpp
   panels/PartitionPanel.cpp
   MainWindowPartition.cpp
+  model/UndoActions.cpp
+  model/UnsavedChanges.cpp
   panels/InputPanel.cpp
   panels/TriangulatePanel.cpp
   panels/QualityPanel.cpp
@@ -51,6 +53,10 @@ add_library(harley_ui STATIC
   panels/SmoothingPanel.cpp
   panels/DisplayPanel.cpp
   panels/AdaptPanel.cpp
+  panels/LogPanel.cpp
+  panels/JobProgress.cpp
+  panels/ExportDialog.cpp
+  panels/PanelsMenu.cpp
   MainWindow.cpp
 )
 target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -15,6 +15,7 @@
 #include <QStatusBar>
 #include <QTextStream>
 #include <QUrl>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -32,10 +33,16 @@
 #include "model/GridSnapshot.h"
 #include "model/PassRelay.h"
 #include "model/Settings.h"
+#include "model/UndoActions.h"
+#include "model/UnsavedChanges.h"
 #include "panels/AboutDialog.h"
 #include "panels/AdaptPanel.h"
 #include "panels/DisplayPanel.h"
+#include "panels/ExportDialog.h"
 #include "panels/InputPanel.h"
+#include "panels/JobProgress.h"
+#include "panels/LogPanel.h"
+#include "panels/PanelsMenu.h"
 #include "panels/PartitionPanel.h"
 #include "panels/QualityPanel.h"
 #include "panels/RefinementPanel.h"
@@ -112,11 +119,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildDocks();
   buildPartition();
   buildActions();
+  // The pick label sits at the right at its own width, leaving the rest of the bar to the messages.
   pickLabel_ = new QLabel;
-  statusBar()->addPermanentWidget(pickLabel_, 1);
+  pickLabel_->setObjectName("pickLabel");
+  pickLabel_->setMaximumWidth(560);
+  pickLabel_->setToolTip(tr("The cell last clicked in the view"));
+  statusBar()->addPermanentWidget(pickLabel_);
   statusBar()->showMessage(tr("Open a point file (File > Open points) to begin."));
 
   connect(&document_, &Document::changed, this, &MainWindow::onDocumentChanged);
+  // The star follows the stack after its index moved (Document::changed comes from inside undo/redo,
+  // before the index does).
+  connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(document_.undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
   // The camera is refitted for a new file only: undo, redo and every operation keep the user's view.
   connect(&document_, &Document::replaced, view_, &MeshView::fitToView);
   connect(view_, &MeshView::picked, pickLabel_, &QLabel::setText);
@@ -135,10 +150,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(adaptPanel_, &AdaptPanel::runRequested, this, [this] { startAdaptation(); });
   connect(adaptPanel_, &AdaptPanel::againRequested, this, [this] { startAdaptAgain(); });
   connect(adaptPanel_, &AdaptPanel::cancelRequested, job_, &EngineJob::cancel);
-  connect(job_, &EngineJob::progress, triangulatePanel_, &TriangulatePanel::setProgress);
+  // A job's progress goes to the panel that started it (runJob), and only while it runs.
   connect(job_, &EngineJob::progress, this, [this](const QString& stage, qulonglong done, qulonglong total) {
-    if (adapting_) adaptPanel_->setProgress(stage, done, total);
+    if (jobProgress_) jobProgress_->setProgress(stage, done, total);
   });
+  connect(&document_, &Document::replaced, this, &MainWindow::resetPanels);
   setAcceptDrops(true);
   resize(1200, 800);
   onDocumentChanged();
@@ -174,6 +190,8 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, smooth);
   addDockWidget(Qt::RightDockWidgetArea, adapt);
   tabifyDockWidget(refine, adapt);
+  logPanel_ = new LogPanel;
+  addDockWidget(Qt::BottomDockWidgetArea, dock(tr("Log"), logPanel_, "logDock"));
 }
 
 void MainWindow::buildActions() {
@@ -186,35 +204,33 @@ void MainWindow::buildActions() {
   recentMenu_ = file->addMenu(tr("Open &recent"));
   recentMenu_->setObjectName("recentMenu");
   file->addSeparator();
-  exportGridAction_ = file->addAction(tr("Export HARLEY &grid…"), QKeySequence::Save, this, [this] {
-    exportDialog(tr("Export HARLEY grid"), tr("HARLEY grids (*.grid *.dat);;All files (*)"),
-                 &MainWindow::exportGrid);
-  });
+  exportGridAction_ =
+      file->addAction(tr("Export HARLEY &grid…"), QKeySequence::Save, this, [this] { exportGridDialog(); });
   exportSolutionAction_ = file->addAction(tr("Export s&olution…"), this, [this] {
-    exportDialog(tr("Export solution"), tr("Solution files (*.soln *.q *.new);;All files (*)"),
+    exportDialog(tr("Export solution"), tr("Solution files (*.soln *.q *.new);;All files (*)"), "soln",
                  &MainWindow::exportSolution);
   });
   exportVtuAction_ = file->addAction(tr("Export &VTU…"), this, [this] {
-    exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), &MainWindow::exportVtu);
+    exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), "vtu", &MainWindow::exportVtu);
   });
   buildPartitionExports(file);
   file->addAction(tr("Export &picture (PNG)…"), this, [this] {
-    exportDialog(tr("Export picture"), tr("PNG images (*.png)"), &MainWindow::exportPng);
+    exportDialog(tr("Export picture"), tr("PNG images (*.png)"), "png", &MainWindow::exportPng);
   });
   file->addSeparator();
   fileMenu_ = file;
   quitAction_ = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = document_.undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
-  edit->addAction(undo);
-  edit->addAction(redo);
+  undoActions_ = new UndoActions(
+      document_.undoStack(), [this](const QString& step) { return busyRefusal(step); },
+      [this](const QString& why) { inform(why); }, this);
+  edit->addAction(undoActions_->undoAction());
+  edit->addAction(undoActions_->redoAction());
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   viewMenu->addAction(tr("&Fit to view"), QKeySequence(Qt::Key_F), view_, &MeshView::fitToView);
+  addPanelsMenu(this, viewMenu);
 
   QMenu* mesh = menuBar()->addMenu(tr("&Mesh"));
   mesh->addAction(tr("Triangulate &MaxMin"), this, [this] { startTriangulation(SwapCriterion::MaxMin); });
@@ -264,7 +280,7 @@ void MainWindow::updateTitle() {
 }
 
 QString MainWindow::openFile(const QString& path) {
-  if (job_->isRunning()) return tr("%1: wait for the running operation to finish, or cancel it").arg(path);
+  if (const QString why = busyRefusal(path); !why.isEmpty()) return why;
   const std::string name = path.toStdString();
   try {
     if (looksLikeGrid(name)) {
@@ -279,12 +295,12 @@ QString MainWindow::openFile(const QString& path) {
     return QString::fromStdString(name + ": " + e.what());
   }
   addRecentFile(path);
-  statusBar()->showMessage(tr("Opened %1").arg(path));
+  inform(tr("Opened %1").arg(path));
   return {};
 }
 
 QString MainWindow::openSolution(const QString& path) {
-  if (job_->isRunning()) return tr("%1: wait for the running operation to finish, or cancel it").arg(path);
+  if (const QString why = busyRefusal(path); !why.isEmpty()) return why;
   const std::string name = path.toStdString();
   const MeshSnapshot& current = document_.mesh();
   if (!current.mesh || current.gridPointCount == 0)
@@ -305,9 +321,9 @@ QString MainWindow::openSolution(const QString& path) {
   if (wasClean) document_.markSaved();
   updateTitle();
   addRecentFile(path);
-  statusBar()->showMessage(tr("Opened the solution %1 (freestream Mach number %2)")
-                               .arg(path)
-                               .arg(document_.mesh().solution->header.fsmach));
+  inform(tr("Opened the solution %1 (freestream Mach number %2)")
+             .arg(path)
+             .arg(document_.mesh().solution->header.fsmach));
   return {};
 }
 
@@ -349,19 +365,21 @@ void MainWindow::dropEvent(QDropEvent* event) {
     if (url.isLocalFile()) paths << url.toLocalFile();
   if (paths.isEmpty()) return;
   event->acceptProposedAction();
-  if (const QString error = openFiles(paths); !error.isEmpty())
-    reportError(tr("Cannot open the file"), error);
+  openFromUser(paths);
 }
 
 void MainWindow::openPointsDialog() {
+  if (const QString why = busyRefusal(tr("Open points")); !why.isEmpty())
+    return reportError(tr("Cannot open the file"), why);
   const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), settings::lastFolder("points"),
                                                     tr("Point files (*.input *.dat *.txt);;All files (*)"));
   settings::rememberFolder("points", path);
-  if (path.isEmpty()) return;
-  if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
+  if (!path.isEmpty()) openFromUser({path});
 }
 
 void MainWindow::openSolutionDialog() {
+  if (const QString why = busyRefusal(tr("Open solution")); !why.isEmpty())
+    return reportError(tr("Cannot open the solution"), why);
   const QString path =
       QFileDialog::getOpenFileName(this, tr("Open solution"), settings::lastFolder("solution"),
                                    tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
@@ -372,11 +390,12 @@ void MainWindow::openSolutionDialog() {
 }
 
 void MainWindow::openGridDialog() {
+  if (const QString why = busyRefusal(tr("Open grid")); !why.isEmpty())
+    return reportError(tr("Cannot open the file"), why);
   const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), settings::lastFolder("grid"),
                                                     tr("HARLEY grids (*.grid *.dat);;All files (*)"));
   settings::rememberFolder("grid", path);
-  if (path.isEmpty()) return;
-  if (const QString error = openFile(path); !error.isEmpty()) reportError(tr("Cannot open the file"), error);
+  if (!path.isEmpty()) openFromUser({path});
 }
 
 bool MainWindow::startTriangulation() { return startTriangulation(triangulatePanel_->criterion()); }
@@ -387,7 +406,6 @@ bool MainWindow::refuse(const QString& title, const QString& why) {
 }
 
 void MainWindow::setBusy(bool busy) {
-  if (!busy) adapting_ = partitioning_ = false;
   triangulatePanel_->setRunning(busy);
   refinementPanel_->setRunning(busy);
   adaptPanel_->setRunning(busy);
@@ -396,30 +414,47 @@ void MainWindow::setBusy(bool busy) {
 }
 
 template <class Outcome>
-bool MainWindow::runJob(const QString& title, std::function<Outcome(ProgressObserver&)> work,
-                        std::function<void(Outcome&)> done,
+bool MainWindow::runJob(const QString& title, JobProgress* progress,
+                        std::function<Outcome(ProgressObserver&)> work, std::function<void(Outcome&)> done,
                         std::function<void(const JobFailure&)> onFailure) {
   if (job_->isRunning()) return false;
+  // The result belongs to the document as it is now: if anything replaced or changed it meanwhile, the
+  // result is dropped (with a message) instead of landing in another file's window.
+  const quint64 revision = document_.revision();
+  const auto end = [this, progress](const QString& text, bool completed) {
+    jobProgress_ = nullptr;
+    progress->finish(text, completed);
+    setBusy(false);
+  };
+  jobProgress_ = progress;
+  progress->start();
   setBusy(true);
-  return job_->start<Outcome>(
+  const bool started = job_->start<Outcome>(
       title, std::move(work),
-      [this, done = std::move(done)](Outcome& outcome) {
-        setBusy(false);
+      [this, title, revision, end, done = std::move(done)](Outcome& outcome) {
+        if (document_.revision() != revision) {
+          end(tr("Dropped"), false);
+          inform(tr("%1: the result was dropped, as the document changed while it ran.").arg(title));
+          return;
+        }
+        end(tr("%1: done").arg(title), true);
         done(outcome);
       },
-      [this, title, onFailure = std::move(onFailure)](const JobFailure& failure) {
-        setBusy(false);
+      [this, title, end, onFailure = std::move(onFailure)](const JobFailure& failure) {
+        end(tr("%1: failed").arg(title), false);
         if (onFailure) onFailure(failure);
         reportError(title, failure.message);
       },
-      [this, title] {
-        setBusy(false);
-        statusBar()->showMessage(tr("%1 cancelled; the mesh is as it was.").arg(title));
+      [this, title, end] {
+        end(tr("%1: cancelled").arg(title), false);
+        inform(tr("%1 cancelled; the mesh is as it was.").arg(title));
       });
+  if (!started) end({}, false);
+  return started;
 }
 
 // The partition's job is started in MainWindowPartition.cpp.
-template bool MainWindow::runJob<PartitionOutcome>(const QString&,
+template bool MainWindow::runJob<PartitionOutcome>(const QString&, JobProgress*,
                                                    std::function<PartitionOutcome(ProgressObserver&)>,
                                                    std::function<void(PartitionOutcome&)>,
                                                    std::function<void(const JobFailure&)>);
@@ -428,7 +463,7 @@ void MainWindow::commitMesh(const MeshSnapshot& snapshot, const QString& title) 
   document_.undoStack()->push(new MeshChangeCommand(&document_, snapshot, title));
   QString message = tr("%1: %2 cells").arg(title).arg(snapshot.mesh->cellCount());
   if (!snapshot.note.isEmpty()) message += "; " + snapshot.note;
-  statusBar()->showMessage(message);
+  inform(message);
 }
 
 bool MainWindow::startTriangulation(SwapCriterion criterion) {
@@ -480,7 +515,8 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
     return MeshOutcome{snapshot};
   };
   return runJob<MeshOutcome>(
-      title, work, [this, title](MeshOutcome& outcome) { commitMesh(outcome.snapshot, title); },
+      title, triangulatePanel_->progress(), work,
+      [this, title](MeshOutcome& outcome) { commitMesh(outcome.snapshot, title); },
       [this](const JobFailure& failure) {
         // A bad curve is drawn red, its point marked: the error says which as data.
         try {
@@ -535,7 +571,7 @@ bool MainWindow::startRefinement() {
     snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
     return MeshOutcome{snapshot};
   };
-  return runJob<MeshOutcome>(title, work, [this, title](MeshOutcome& outcome) {
+  return runJob<MeshOutcome>(title, refinementPanel_->progress(), work, [this, title](MeshOutcome& outcome) {
     commitMesh(outcome.snapshot, title);
     refinementPanel_->setMessage(outcome.snapshot.note);
   });
@@ -570,7 +606,7 @@ bool MainWindow::startSmoothing() {
     snapshot.mesh = std::make_shared<const Mesh>(std::move(mesh));
     return MeshOutcome{snapshot};
   };
-  return runJob<MeshOutcome>(title, work,
+  return runJob<MeshOutcome>(title, smoothingPanel_->progress(), work,
                              [this, title](MeshOutcome& outcome) { commitMesh(outcome.snapshot, title); });
 }
 
@@ -634,10 +670,9 @@ bool MainWindow::startAdaptation() {
     snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
     return outcome;
   };
-  adapting_ = true;
-  return runJob<AdaptOutcome>(title, work, [this, title](AdaptOutcome& outcome) {
+  return runJob<AdaptOutcome>(title, adaptPanel_->progress(), work, [this, title](AdaptOutcome& outcome) {
     commitMesh(outcome.snapshot, title);
-    adaptPanel_->finishProgress(tr("Cycle %1 done").arg(outcome.snapshot.solution->cycle));
+    adaptPanel_->progress()->finish(tr("Cycle %1 done").arg(outcome.snapshot.solution->cycle), true);
     adaptPanel_->setMessage(tr("Cycle %1: %2 -> %3 cells; %4 (worst measure %5)")
                                 .arg(outcome.snapshot.solution->cycle)
                                 .arg(outcome.cellsBefore)
@@ -738,16 +773,52 @@ QString MainWindow::exportPng(const QString& path) {
   return {};
 }
 
-void MainWindow::exportDialog(const QString& title, const QString& filter,
+bool MainWindow::exportDialog(const QString& title, const QString& filter, const QString& extension,
                               QString (MainWindow::*exporter)(const QString&)) {
-  const QString path = QFileDialog::getSaveFileName(this, title, settings::lastFolder("export"), filter);
-  settings::rememberFolder("export", path);
-  if (path.isEmpty()) return;
+  const QString path = askExportPath(this, title, filter, extension, document_.inputPath());
+  if (path.isEmpty()) return false;
   if (const QString error = (this->*exporter)(path); !error.isEmpty()) {
     reportError(title, error);
-  } else {
-    statusBar()->showMessage(tr("Wrote %1").arg(path));
+    return false;
   }
+  inform(tr("Wrote %1").arg(path));
+  return true;
+}
+
+bool MainWindow::exportGridDialog() {
+  return exportDialog(tr("Export HARLEY grid"), tr("HARLEY grids (*.grid *.dat);;All files (*)"), "grid",
+                      &MainWindow::exportGrid);
+}
+
+QString MainWindow::busyRefusal(const QString& what) const {
+  if (!job_->isRunning()) return {};
+  return tr("%1: wait for the running operation to finish, or cancel it").arg(what);
+}
+
+bool MainWindow::mayLoseMesh(const QString& question) {
+  if (batch_) return true;
+  return harley::ui::mayLoseMesh(this, document_, question, [this] { return exportGridDialog(); });
+}
+
+void MainWindow::openFromUser(const QStringList& paths) {
+  if (paths.isEmpty()) return;
+  if (const QString why = busyRefusal(paths.join(", ")); !why.isEmpty())
+    return reportError(tr("Cannot open the file"), why);
+  // Only a solution added to the open grid keeps the mesh.
+  const bool replaces = std::any_of(paths.begin(), paths.end(),
+                                    [](const QString& p) { return fileKind(p) != FileKind::Solution; });
+  if (replaces && !mayLoseMesh(tr("Open another file anyway?"))) return;
+  if (const QString error = openFiles(paths); !error.isEmpty())
+    reportError(tr("Cannot open the file"), error);
+}
+
+void MainWindow::resetPanels() {
+  for (JobProgress* p : {triangulatePanel_->progress(), refinementPanel_->progress(),
+                         smoothingPanel_->progress(), adaptPanel_->progress(), partitionPanel_->progress()})
+    p->reset();
+  refinementPanel_->clearPasses();
+  adaptPanel_->clearPasses();
+  pickLabel_->clear();
 }
 
 void MainWindow::addRecentFile(const QString& path) {
@@ -764,18 +835,18 @@ void MainWindow::refreshRecentMenu() {
   recentMenu_->clear();
   const QStringList files = QSettings().value("recentFiles").toStringList();
   for (const QString& f : files) {
-    recentMenu_
-        ->addAction(QFileInfo(f).fileName(), this,
-                    [this, f] {
-                      if (const QString error = openFile(f); !error.isEmpty())
-                        reportError(tr("Cannot open the file"), error);
-                    })
-        ->setToolTip(f);
+    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFromUser({f}); })->setToolTip(f);
   }
   recentMenu_->setEnabled(!files.isEmpty());
 }
 
+void MainWindow::inform(const QString& message) {
+  logPanel_->add(LogPanel::Level::Message, message);
+  statusBar()->showMessage(message);
+}
+
 void MainWindow::reportError(const QString& title, const QString& message) {
+  logPanel_->add(LogPanel::Level::Error, title + ": " + message);
   statusBar()->showMessage(message);
   if (batch_) {
     std::fprintf(stderr, "harley-studio: %s\n", message.toLocal8Bit().constData());
@@ -785,14 +856,9 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!batch_ && document_.isModified()) {
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved mesh"), tr("The mesh has changed since it was last exported. Quit anyway?"),
-        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
-    if (answer != QMessageBox::Discard) {
-      event->ignore();
-      return;
-    }
+  if (!mayLoseMesh(tr("Quit anyway?"))) {
+    event->ignore();
+    return;
   }
   if (job_->isRunning()) {
     job_->cancel();

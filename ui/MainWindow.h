@@ -26,6 +26,8 @@ namespace harley::ui {
 class AdaptPanel;
 class DisplayPanel;
 class InputPanel;
+class JobProgress;
+class LogPanel;
 class MeshView;
 class PartitionOverlay;
 class PartitionPanel;
@@ -34,6 +36,7 @@ class QualityPanel;
 class RefinementPanel;
 class SmoothingPanel;
 class TriangulatePanel;
+class UndoActions;
 
 /// What a file holds, told by its content (see MainWindow::fileKind).
 enum class FileKind { Points, Grid, Solution };
@@ -55,7 +58,10 @@ class MainWindow : public QMainWindow {
   AdaptPanel* adaptPanel() { return adaptPanel_; }
   PartitionPanel* partitionPanel() { return partitionPanel_; }
   PartitionOverlay* partitionOverlay() { return partitionOverlay_.get(); }
+  LogPanel* logPanel() { return logPanel_; }
   QAction* openSolutionAction() { return openSolutionAction_; }
+  /// Edit > Undo and Redo: refused with a message while a job runs, as opening a file is.
+  UndoActions* undoActions() { return undoActions_; }
 
   /// When set, errors go to standard error instead of dialogs and quitting never asks (batch mode).
   void setBatchMode(bool batch) { batch_ = batch; }
@@ -122,11 +128,24 @@ class MainWindow : public QMainWindow {
   void openPointsDialog();
   void openGridDialog();
   void openSolutionDialog();
-  void exportDialog(const QString& title, const QString& filter,
+  /// Asks where to export (the input's name with `extension` suggested) and exports; true when written.
+  bool exportDialog(const QString& title, const QString& filter, const QString& extension,
                     QString (MainWindow::*exporter)(const QString&));
+  bool exportGridDialog();
+  /// Why `what` cannot be done now (a job is running), or an empty string.
+  QString busyRefusal(const QString& what) const;
+  /// Export, Discard or Cancel before the mesh would be lost (never asks in batch mode): true to go on.
+  bool mayLoseMesh(const QString& question);
+  /// Opening files as the user asks (dialogs, recent files, drag and drop): refused while a job runs,
+  /// asking before an unexported mesh is lost, errors reported.
+  void openFromUser(const QStringList& paths);
+  /// A new document: every panel's progress, the pass tables and plots, and the pick label cleared.
+  void resetPanels();
   void addRecentFile(const QString& path);
   void refreshRecentMenu();
   void reportError(const QString& title, const QString& message);
+  /// A message for the status bar, kept in the log too.
+  void inform(const QString& message);
   void onDocumentChanged();
   /// The file name and a star when there are unsaved changes.
   void updateTitle();
@@ -134,10 +153,12 @@ class MainWindow : public QMainWindow {
   void commitMesh(const MeshSnapshot& snapshot, const QString& title);
   void setBusy(bool busy);
   bool refuse(const QString& title, const QString& why);
-  /// Runs `work` as the job `title`: busy while it runs, `done` with its outcome, errors reported (after
-  /// `onFailure`, for what the operation itself shows), a cancellation said in the status bar.
+  /// Runs `work` as the job `title`: busy while it runs, its progress in `progress` (the starting panel's,
+  /// finished with a closing word when it ends), `done` with its outcome only if the document is still the
+  /// one it started from (else the result is dropped with a message), errors reported (after `onFailure`,
+  /// for what the operation itself shows), a cancellation said in the status bar and the log.
   template <class Outcome>
-  bool runJob(const QString& title, std::function<Outcome(ProgressObserver&)> work,
+  bool runJob(const QString& title, JobProgress* progress, std::function<Outcome(ProgressObserver&)> work,
               std::function<void(Outcome&)> done, std::function<void(const JobFailure&)> onFailure = {});
 
   Document document_;
@@ -153,6 +174,7 @@ class MainWindow : public QMainWindow {
   PartitionPanel* partitionPanel_ = nullptr;
   std::unique_ptr<PartitionOverlay> partitionOverlay_;
   std::vector<QAction*> partitionExportActions_;
+  LogPanel* logPanel_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* fileMenu_ = nullptr;
   QAction* quitAction_ = nullptr;
@@ -162,9 +184,8 @@ class MainWindow : public QMainWindow {
   QAction* exportSolutionAction_ = nullptr;
   QAction* exportVtuAction_ = nullptr;
   bool batch_ = false;
-  bool adapting_ = false;  ///< the running job is an adaptation (its progress goes to the Adapt panel)
-  bool partitioning_ =
-      false;  ///< the running job is a partitioning (its progress goes to the Partition panel)
+  JobProgress* jobProgress_ = nullptr;  ///< the progress of the panel whose job is running
+  UndoActions* undoActions_ = nullptr;
 };
 
 }  // namespace harley::ui

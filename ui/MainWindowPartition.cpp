@@ -2,13 +2,13 @@
 // the job, and the exports. Apart from MainWindow.cpp so that file stays about the window as a whole.
 #include <QDockWidget>
 #include <QMenu>
-#include <QStatusBar>
 
 #include "MainWindow.h"
 #include "model/Commands.h"
 #include "model/PartitionExport.h"
 #include "model/PartitionState.h"
 #include "panels/DisplayPanel.h"
+#include "panels/JobProgress.h"
 #include "panels/PartitionPanel.h"
 #include "render/MeshView.h"
 #include "render/PartitionOverlay.h"
@@ -39,16 +39,20 @@ void MainWindow::buildPartition() {
     partitionOverlay_->setCommunicationVisible(on);
     view_->requestRender();
   });
-  connect(job_, &EngineJob::progress, this, [this](const QString& stage, qulonglong done, qulonglong total) {
-    if (partitioning_) partitionPanel_->setProgress(stage, done, total);
-  });
 }
 
 void MainWindow::buildPartitionExports(QMenu* file) {
   const auto add = [&](const QString& text, const QString& tip, const QString& filter, PartitionFile kind) {
     QAction* action = file->addAction(text, this, [this, text, filter, kind] {
       const QString title = QString(text).remove('&').remove(QStringLiteral("…"));
-      exportDialog(title, filter,
+      // GRID.part.P and GRID.comm.P name the part count; the VTU files their own extension.
+      const std::uint32_t parts =
+          document_.mesh().partition ? document_.mesh().partition->result.partCount : 0;
+      const QString extension = kind == PartitionFile::Parts      ? QString("part.%1").arg(parts)
+                                : kind == PartitionFile::Schedule ? QString("comm.%1").arg(parts)
+                                : kind == PartitionFile::Vtu      ? QString("vtu")
+                                                                  : QString("pvtu");
+      exportDialog(title, filter, extension,
                    kind == PartitionFile::Parts      ? &MainWindow::exportPartFile
                    : kind == PartitionFile::Schedule ? &MainWindow::exportSchedule
                    : kind == PartitionFile::Vtu      ? &MainWindow::exportPartitionedVtu
@@ -110,31 +114,31 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
     return PartitionOutcome{std::make_shared<const PartitionState>(
         partitionMesh(current.mesh, current.curves, request, &observer))};
   };
-  partitioning_ = true;
-  return runJob<PartitionOutcome>(title, work, [this, title](PartitionOutcome& outcome) {
-    if (document_.mesh().mesh != outcome.state->mesh) {
-      reportError(title, tr("The mesh changed while it was being partitioned; the parts are dropped."));
-      return;
-    }
-    const PartitionState& s = *outcome.state;
-    const QString summary =
-        tr("%1 parts, cut %2 edges, largest part %3 cells (imbalance %4), %5 exchanges in "
-           "%6 cycles")
-            .arg(s.result.partCount)
-            .arg(s.result.cut)
-            .arg(s.result.largestPartCells)
-            .arg(s.result.imbalance, 0, 'f', 4)
-            .arg(s.communication.exchanges.size())
-            .arg(s.communication.cycleCount);
-    MeshSnapshot snapshot = document_.mesh();
-    snapshot.partition = outcome.state;
-    document_.undoStack()->push(new MeshChangeCommand(&document_, std::move(snapshot), title));
-    if (displayPanel_->colourBy().kind == ColourBy::Kind::Uniform)
-      displayPanel_->setColourBy(ColourBy::byPart());
-    partitionPanel_->finishProgress(tr("Partitioned"));
-    partitionPanel_->setMessage(summary);
-    statusBar()->showMessage(title + ": " + summary);
-  });
+  return runJob<PartitionOutcome>(
+      title, partitionPanel_->progress(), work, [this, title](PartitionOutcome& outcome) {
+        if (document_.mesh().mesh != outcome.state->mesh) {
+          reportError(title, tr("The mesh changed while it was being partitioned; the parts are dropped."));
+          return;
+        }
+        const PartitionState& s = *outcome.state;
+        const QString summary =
+            tr("%1 parts, cut %2 edges, largest part %3 cells (imbalance %4), %5 exchanges in "
+               "%6 cycles")
+                .arg(s.result.partCount)
+                .arg(s.result.cut)
+                .arg(s.result.largestPartCells)
+                .arg(s.result.imbalance, 0, 'f', 4)
+                .arg(s.communication.exchanges.size())
+                .arg(s.communication.cycleCount);
+        MeshSnapshot snapshot = document_.mesh();
+        snapshot.partition = outcome.state;
+        document_.undoStack()->push(new MeshChangeCommand(&document_, std::move(snapshot), title));
+        if (displayPanel_->colourBy().kind == ColourBy::Kind::Uniform)
+          displayPanel_->setColourBy(ColourBy::byPart());
+        partitionPanel_->progress()->finish(tr("Partitioned"), true);
+        partitionPanel_->setMessage(summary);
+        inform(title + ": " + summary);
+      });
 }
 
 QString MainWindow::exportPartFile(const QString& path) {

@@ -1,6 +1,7 @@
 // The .vtu export read back by VTK's own XML reader: the same points, cells and measures; written
 // atomically; and the CLI's .vtu output.
 #include <sys/wait.h>
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -9,11 +10,16 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 #include "domain/DomainTriangulation.h"
+#include "io/GridFile.h"
+#include "io/PointFile.h"
 #include "quality/CellQuality.h"
 #include "support/Generators.h"
 #include "support/TestData.h"
@@ -28,6 +34,22 @@ class VtuExportTest : public QObject {
   Q_OBJECT
 
  private:
+  // The number of distinct mesh vertices that are corners of cells (counted here, apart from the writer).
+  static std::size_t usedVertexCount(const Mesh& mesh) {
+    std::set<VertexId> used;
+    for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+      if (mesh.isCell(t)) used.insert(mesh.triangle(t).v.begin(), mesh.triangle(t).v.end());
+    return used.size();
+  }
+
+  // Every point of the grid is a corner of one of its cells.
+  static bool everyPointInACell(vtkUnstructuredGrid* grid) {
+    std::vector<bool> used(std::size_t(grid->GetNumberOfPoints()), false);
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+      for (int i = 0; i < 3; ++i) used[std::size_t(grid->GetCell(c)->GetPointId(i))] = true;
+    return std::all_of(used.begin(), used.end(), [](bool b) { return b; });
+  }
+
   static vtkSmartPointer<vtkUnstructuredGrid> read(const std::string& path) {
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(path.c_str());
@@ -93,14 +115,23 @@ class VtuExportTest : public QObject {
     vtkio::writeVtu(path, mesh, solution);
 
     const auto grid = read(path);
-    QCOMPARE(grid->GetNumberOfPoints(), vtkIdType(mesh.vertexCount()));
+    // The domain's mesh keeps the 4 corners of its box, which no cell uses: they are not written.
+    QCOMPARE(grid->GetNumberOfPoints(), vtkIdType(usedVertexCount(mesh)));
+    QCOMPARE(grid->GetNumberOfPoints(), vtkIdType(mesh.vertexCount() - 4));
     QCOMPARE(grid->GetNumberOfCells(), vtkIdType(mesh.cellCount()));
+    // Each point's values are its own vertex's (found by its coordinates), however the points are numbered.
+    std::map<std::pair<double, double>, VertexId> vertexAt;
+    for (VertexId v = 0; v < mesh.vertexCount(); ++v) vertexAt[{mesh.point(v).x, mesh.point(v).y}] = v;
     vtkPointData* pd = grid->GetPointData();
     for (const char* name : {"rho", "momentum", "E", "p", "Mach", "s", "H"})
       QVERIFY2(pd->GetArray(name), name);
     QCOMPARE(pd->GetArray("momentum")->GetNumberOfComponents(), 3);
     for (vtkIdType k = 0; k < grid->GetNumberOfPoints(); ++k) {
-      const Conserved& u = values[std::size_t(k)];
+      double xyz[3];
+      grid->GetPoint(k, xyz);
+      const auto at = vertexAt.find({xyz[0], xyz[1]});
+      QVERIFY(at != vertexAt.end());
+      const Conserved& u = values[at->second];
       const double p = (gamma - 1.0) * (u.E - 0.5 * (u.rhoU * u.rhoU + u.rhoV * u.rhoV) / u.rho);
       const double speed = std::hypot(u.rhoU / u.rho, u.rhoV / u.rho);
       const double tolerance = 1e-12;
@@ -161,6 +192,37 @@ class VtuExportTest : public QObject {
     const auto at = out.find("Number of cells ");
     QVERIFY(at != std::string::npos);
     QCOMPARE(grid->GetNumberOfCells(), vtkIdType(std::stol(out.substr(at + 16))));
+  }
+
+  // A curve domain (Case 2) written by the CLI: the bounds are the outer curve's and the points are the
+  // grid's, not the mesh's box corners at (+-30, +-30) as well.
+  void aCurveDomainsVtuHoldsOnlyTheVerticesOfCells() {
+    const std::string dir = test::scratchDirectory("vtu_domain");
+    const std::string input = test::sourcePath("examples/case2.input");
+    for (const char* name : {"case2.vtu", "case2.grid"}) {
+      const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' -i '" + input + "' -o " + name +
+                                  " < /dev/null > out.txt 2>&1";
+      const int status = std::system(command.c_str());
+      QVERIFY2(WIFEXITED(status) && WEXITSTATUS(status) == 0, test::readFile(dir + "/out.txt").c_str());
+    }
+    const auto vtu = read(dir + "/case2.vtu");
+    const Grid grid = readGridFile(dir + "/case2.grid");
+    QCOMPARE(vtu->GetNumberOfCells(), vtkIdType(grid.cellCount));
+    QCOMPARE(vtu->GetNumberOfPoints(), vtkIdType(grid.points.size()));
+    QVERIFY(everyPointInACell(vtu));
+    const PointInput in = readPointFile(input);
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (const auto& curve : in.curves)
+      for (const Point2& p : curve.points) {
+        lo[0] = std::min(lo[0], p.x), lo[1] = std::min(lo[1], p.y);
+        hi[0] = std::max(hi[0], p.x), hi[1] = std::max(hi[1], p.y);
+      }
+    double b[6];
+    vtu->GetBounds(b);
+    QCOMPARE(b[0], lo[0]);
+    QCOMPARE(b[1], hi[0]);
+    QCOMPARE(b[2], lo[1]);
+    QCOMPARE(b[3], hi[1]);
   }
 };
 

@@ -18,6 +18,7 @@ Document::Document(QObject* parent) : QObject(parent) {}
 
 void Document::replaceInput(PointInput input, const QString& path) {
   undoStack_.clear();
+  ++revision_;
   input_ = std::move(input);
   inputPath_ = path;
   mesh_ = {};
@@ -27,6 +28,7 @@ void Document::replaceInput(PointInput input, const QString& path) {
 
 void Document::replaceWithMesh(MeshSnapshot mesh, const QString& path) {
   undoStack_.clear();
+  ++revision_;
   input_ = {};
   inputPath_ = path;
   mesh_ = withoutForeignPartition(std::move(mesh));
@@ -35,6 +37,7 @@ void Document::replaceWithMesh(MeshSnapshot mesh, const QString& path) {
 }
 
 void Document::setMesh(MeshSnapshot mesh) {
+  ++revision_;
   mesh_ = withoutForeignPartition(std::move(mesh));
   emit changed();
 }

@@ -80,6 +80,10 @@ class Document : public QObject {
   /// than the snapshot's is dropped: any mesh change drops the parts.
   void setMesh(MeshSnapshot mesh);
 
+  /// Counts every change (a new file, every mesh set by a command, undo and redo): a job remembers it when
+  /// it starts and enters its result only into the document it started from, unchanged since.
+  quint64 revision() const { return revision_; }
+
   QUndoStack* undoStack() { return &undoStack_; }
   /// True when the mesh changed since it was last exported or loaded.
   bool isModified() const { return !undoStack_.isClean(); }
@@ -97,6 +101,7 @@ class Document : public QObject {
   QString inputPath_;
   MeshSnapshot mesh_;
   QUndoStack undoStack_;
+  quint64 revision_ = 0;
 };
 
 }  // namespace harley::ui

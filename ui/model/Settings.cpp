@@ -24,6 +24,11 @@ QString lastFolder(const QString& dialog) {
   return QDir::homePath();
 }
 
+bool hasFolder(const QString& dialog) {
+  const QString folder = QSettings().value(folderKey(dialog)).toString();
+  return !folder.isEmpty() && QFileInfo(folder).isDir();
+}
+
 void rememberFolder(const QString& dialog, const QString& chosenPath) {
   if (chosenPath.isEmpty()) return;
   QSettings().setValue(folderKey(dialog), QFileInfo(chosenPath).absolutePath());

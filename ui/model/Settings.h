@@ -13,6 +13,8 @@ namespace harley::ui::settings {
 /// The folder the file dialog `dialog` ("points", "grid", "solution", "export", ...) showed last; the
 /// user's home folder the first time.
 QString lastFolder(const QString& dialog);
+/// Whether a folder is remembered for `dialog` (one that still exists).
+bool hasFolder(const QString& dialog);
 /// Remembers the folder of `chosenPath` (a file the user picked in the dialog `dialog`); an empty path
 /// (the dialog was cancelled) changes nothing.
 void rememberFolder(const QString& dialog, const QString& chosenPath);

@@ -7,12 +7,12 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "panels/JobProgress.h"
 #include "panels/PassPlot.h"
 
 namespace harley::ui {
@@ -85,9 +85,7 @@ AdaptPanel::AdaptPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(again_);
   buttons->addWidget(cancel_);
   layout->addLayout(buttons);
-  progress_ = new QProgressBar;
-  progress_->setRange(0, 1000);
-  progress_->setValue(0);
+  progress_ = new JobProgress;
   layout->addWidget(progress_);
   table_ = new QTableWidget(0, 3);
   table_->setHorizontalHeaderLabels({tr("Points"), tr("Cells"), tr("Worst measure")});
@@ -172,7 +170,6 @@ void AdaptPanel::setAvailable(bool solution, bool adaptedResult) {
 
 void AdaptPanel::setRunning(bool running) {
   running_ = running;
-  if (running) progress_->setValue(0);
   updateRunButtons();
 }
 
@@ -180,16 +177,6 @@ void AdaptPanel::updateRunButtons() {
   run_->setEnabled(!running_ && available_);
   again_->setEnabled(!running_ && available_ && adaptedResult_);
   cancel_->setEnabled(running_);
-}
-
-void AdaptPanel::setProgress(const QString& stage, qulonglong done, qulonglong total) {
-  progress_->setValue(total > 0 ? int(1000.0 * double(std::min(done, total)) / double(total)) : 1000);
-  progress_->setFormat(total > 0 ? tr("%1: %2 of %3").arg(stage).arg(done).arg(total) : stage);
-}
-
-void AdaptPanel::finishProgress(const QString& text) {
-  progress_->setValue(progress_->maximum());
-  progress_->setFormat(text);
 }
 
 void AdaptPanel::addPass(const RefinementPass& pass) { addPasses({pass}); }

@@ -15,13 +15,13 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
-class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
 
 namespace harley::ui {
 
+class JobProgress;
 class PassPlot;
 
 class AdaptPanel : public QWidget {
@@ -47,9 +47,8 @@ class AdaptPanel : public QWidget {
   /// Whether the document has a solution to adapt to, and whether its mesh is an adaptation's result.
   void setAvailable(bool solution, bool adaptedResult);
   void setRunning(bool running);
-  void setProgress(const QString& stage, qulonglong done, qulonglong total);
-  /// Fills the progress bar with a closing word.
-  void finishProgress(const QString& text);
+  /// The progress of this panel's adaptation cycles.
+  JobProgress* progress() { return progress_; }
   /// Appends one pass to the table and the plot (called on the GUI thread).
   void addPass(const RefinementPass& pass);
   /// The same for several passes at once (one table update).
@@ -79,7 +78,7 @@ class AdaptPanel : public QWidget {
   QPushButton* run_;
   QPushButton* again_;
   QPushButton* cancel_;
-  QProgressBar* progress_;
+  JobProgress* progress_;
   QTableWidget* table_;
   PassPlot* plot_;
   QLabel* message_;

@@ -8,13 +8,14 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStringList>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
+
+#include "panels/JobProgress.h"
 
 namespace harley::ui {
 
@@ -73,9 +74,7 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(run_);
   buttons->addWidget(cancel_);
   layout->addLayout(buttons);
-  progress_ = new QProgressBar;
-  progress_->setRange(0, 1000);
-  progress_->setValue(0);
+  progress_ = new JobProgress;
   progress_->setToolTip(tr("The partitioning's progress: cells placed at the current level"));
   layout->addWidget(progress_);
 
@@ -217,7 +216,6 @@ void PartitionPanel::setAvailable(bool mesh) {
 
 void PartitionPanel::setRunning(bool running) {
   running_ = running;
-  if (running) progress_->setValue(0);
   updateButtons();
 }
 
@@ -226,16 +224,6 @@ void PartitionPanel::updateButtons() {
   cancel_->setEnabled(running_);
   showParts_->setEnabled(state_ != nullptr);
   showFiedler_->setEnabled(fiedlerBisection() >= 0);
-}
-
-void PartitionPanel::setProgress(const QString& stage, qulonglong done, qulonglong total) {
-  progress_->setValue(total > 0 ? int(1000.0 * double(std::min(done, total)) / double(total)) : 1000);
-  progress_->setFormat(total > 0 ? tr("%1: %2 of %3").arg(stage).arg(done).arg(total) : stage);
-}
-
-void PartitionPanel::finishProgress(const QString& text) {
-  progress_->setValue(progress_->maximum());
-  progress_->setFormat(text);
 }
 
 void PartitionPanel::setMessage(const QString& text) { message_->setText(text); }

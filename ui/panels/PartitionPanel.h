@@ -16,12 +16,13 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
-class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
 
 namespace harley::ui {
+
+class JobProgress;
 
 class PartitionPanel : public QWidget {
   Q_OBJECT
@@ -38,8 +39,8 @@ class PartitionPanel : public QWidget {
   /// Whether there is a mesh to partition.
   void setAvailable(bool mesh);
   void setRunning(bool running);
-  void setProgress(const QString& stage, qulonglong done, qulonglong total);
-  void finishProgress(const QString& text);
+  /// The progress of this panel's partitionings.
+  JobProgress* progress() { return progress_; }
   void setMessage(const QString& text);
   QString message() const;
 
@@ -70,7 +71,7 @@ class PartitionPanel : public QWidget {
   QCheckBox* refineCut_;
   QPushButton* run_;
   QPushButton* cancel_;
-  QProgressBar* progress_;
+  JobProgress* progress_;
   QTableWidget* table_;
   QLabel *cut_, *imbalance_, *maxDegree_, *colours_, *cost_;
   QDoubleSpinBox *alpha_, *beta_;

@@ -12,6 +12,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "panels/JobProgress.h"
 #include "panels/PassPlot.h"
 
 namespace harley::ui {
@@ -87,6 +88,8 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   message_ = new QLabel;
   message_->setWordWrap(true);
   layout->addWidget(message_);
+  progress_ = new JobProgress;
+  layout->addWidget(progress_);
   connect(measure_, &QComboBox::currentIndexChanged, this, [this] {
     // Sensible defaults per measure: HARLEY's Case 3 target, or Ruppert's guaranteed angle.
     target_->setValue(measure_->currentData().toInt() == int(ShapeMeasure::MinAngle) ? 20.7 : 1.6);

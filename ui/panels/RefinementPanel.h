@@ -20,6 +20,7 @@ class QTableWidget;
 
 namespace harley::ui {
 
+class JobProgress;
 class PassPlot;
 
 class RefinementPanel : public QWidget {
@@ -46,6 +47,8 @@ class RefinementPanel : public QWidget {
 
   void setRunning(bool running);
   void setRunEnabled(bool enabled);
+  /// The progress of this panel's refinements.
+  JobProgress* progress() { return progress_; }
   /// Appends one pass to the table and the plot (called on the GUI thread).
   void addPass(const RefinementPass& pass);
   /// The same for several passes at once (one table update).
@@ -74,6 +77,7 @@ class RefinementPanel : public QWidget {
   QTableWidget* table_;
   PassPlot* plot_;
   QLabel* message_;
+  JobProgress* progress_;
   bool running_ = false;
   bool runEnabled_ = false;
 };

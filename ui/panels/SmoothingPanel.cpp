@@ -6,6 +6,8 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "panels/JobProgress.h"
+
 namespace harley::ui {
 
 SmoothingPanel::SmoothingPanel(QWidget* parent) : QWidget(parent) {
@@ -24,6 +26,8 @@ SmoothingPanel::SmoothingPanel(QWidget* parent) : QWidget(parent) {
   run_ = new QPushButton(tr("Smooth"));
   run_->setToolTip(tr("Boundary points stay fixed; a move that would fold a cell is not made"));
   layout->addWidget(run_);
+  progress_ = new JobProgress;
+  layout->addWidget(progress_);
   layout->addStretch();
   connect(run_, &QPushButton::clicked, this, &SmoothingPanel::runRequested);
 }

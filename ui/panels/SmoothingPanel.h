@@ -10,6 +10,8 @@ class QSpinBox;
 
 namespace harley::ui {
 
+class JobProgress;
+
 class SmoothingPanel : public QWidget {
   Q_OBJECT
  public:
@@ -18,6 +20,8 @@ class SmoothingPanel : public QWidget {
   int iterations() const;
   void setValues(double coefficient, int iterations);
   void setRunEnabled(bool enabled);
+  /// The progress of this panel's smoothing runs.
+  JobProgress* progress() { return progress_; }
 
  signals:
   void runRequested();
@@ -26,6 +30,7 @@ class SmoothingPanel : public QWidget {
   QDoubleSpinBox* coefficient_;
   QSpinBox* iterations_;
   QPushButton* run_;
+  JobProgress* progress_;
 };
 
 }  // namespace harley::ui

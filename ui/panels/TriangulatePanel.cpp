@@ -4,11 +4,11 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QLabel>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QVBoxLayout>
+
+#include "panels/JobProgress.h"
 
 namespace harley::ui {
 
@@ -38,12 +38,8 @@ TriangulatePanel::TriangulatePanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(run_);
   buttons->addWidget(cancel_);
   layout->addLayout(buttons);
-  progress_ = new QProgressBar;
-  progress_->setRange(0, 1000);
-  progress_->setValue(0);
+  progress_ = new JobProgress;
   layout->addWidget(progress_);
-  stage_ = new QLabel;
-  layout->addWidget(stage_);
   layout->addStretch();
   connect(run_, &QPushButton::clicked, this, &TriangulatePanel::runRequested);
   connect(cancel_, &QPushButton::clicked, this, &TriangulatePanel::cancelRequested);
@@ -68,20 +64,11 @@ void TriangulatePanel::setRunning(bool running) {
   running_ = running;
   run_->setEnabled(!running && runEnabled_);
   cancel_->setEnabled(running);
-  if (running) {
-    progress_->setValue(0);
-    stage_->setText(tr("Starting…"));
-  }
 }
 
 void TriangulatePanel::setRunEnabled(bool enabled) {
   runEnabled_ = enabled;
   run_->setEnabled(!running_ && enabled);
-}
-
-void TriangulatePanel::setProgress(const QString& stage, qulonglong done, qulonglong total) {
-  progress_->setValue(total > 0 ? int(1000.0 * double(done) / double(total)) : 1000);
-  stage_->setText(total > 0 ? tr("%1: %2 of %3").arg(stage).arg(done).arg(total) : stage);
 }
 
 }  // namespace harley::ui

@@ -1,19 +1,19 @@
 #pragma once
 /// \file TriangulatePanel.h
 /// The manual's triangulation choices as controls: MaxMin or MinMax, the insertion order, Run, and the
-/// running job's progress with Cancel.
+/// progress of its triangulation (JobProgress) with Cancel.
 
 #include <QWidget>
 
 #include "triangulate/Triangulation.h"
 
 class QComboBox;
-class QLabel;
-class QProgressBar;
 class QPushButton;
 class QRadioButton;
 
 namespace harley::ui {
+
+class JobProgress;
 
 class TriangulatePanel : public QWidget {
   Q_OBJECT
@@ -27,7 +27,8 @@ class TriangulatePanel : public QWidget {
 
   /// Reflects a running job: Run disabled, Cancel enabled, progress shown.
   void setRunning(bool running);
-  void setProgress(const QString& stage, qulonglong done, qulonglong total);
+  /// The progress of this panel's triangulations.
+  JobProgress* progress() { return progress_; }
   void setRunEnabled(bool enabled);
 
  signals:
@@ -40,8 +41,7 @@ class TriangulatePanel : public QWidget {
   QComboBox* order_;
   QPushButton* run_;
   QPushButton* cancel_;
-  QProgressBar* progress_;
-  QLabel* stage_;
+  JobProgress* progress_;
   bool running_ = false;
   bool runEnabled_ = false;
 };

@@ -27,6 +27,32 @@ vtkSmartPointer<vtkPoints> meshPoints(const Mesh& mesh) {
   return points;
 }
 
+// The given mesh vertices as points, point k being vertices[k].
+vtkSmartPointer<vtkPoints> pointsOf(const Mesh& mesh, const std::vector<VertexId>& vertices) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(vertices.size()));
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    const Point2 p = mesh.point(vertices[k]);
+    points->SetPoint(static_cast<vtkIdType>(k), p.x, p.y, 0.0);
+  }
+  return points;
+}
+
+// The cells with their corners renumbered: mesh vertex v is point pointOf[v].
+vtkSmartPointer<vtkCellArray> renumberedTriangles(const Mesh& mesh, const std::vector<vtkIdType>& pointOf) {
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->AllocateExact(static_cast<vtkIdType>(mesh.cellCount()),
+                       3 * static_cast<vtkIdType>(mesh.cellCount()));
+  for (TriangleId id = 0; id < mesh.triangleSlotCount(); ++id) {
+    if (!mesh.isCell(id)) continue;
+    const Triangle& t = mesh.triangle(id);
+    const vtkIdType ids[3] = {pointOf[t.v[0]], pointOf[t.v[1]], pointOf[t.v[2]]};
+    cells->InsertNextCell(3, ids);
+  }
+  return cells;
+}
+
 vtkSmartPointer<vtkCellArray> meshTriangles(const Mesh& mesh) {
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->AllocateExact(static_cast<vtkIdType>(mesh.triangleSlotCount()),
@@ -67,10 +93,24 @@ const char* measureArrayName(CellMeasure measure) {
   return "";
 }
 
+std::vector<VertexId> cellVertices(const Mesh& mesh) {
+  std::vector<bool> used(mesh.vertexCount(), false);
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+    if (mesh.isCell(t))
+      for (const VertexId v : mesh.triangle(t).v) used[v] = true;
+  std::vector<VertexId> vertices;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (used[v]) vertices.push_back(v);
+  return vertices;
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> meshToUnstructuredGrid(const Mesh& mesh, bool withMeasures) {
+  const std::vector<VertexId> vertices = cellVertices(mesh);
+  std::vector<vtkIdType> pointOf(mesh.vertexCount(), -1);
+  for (std::size_t k = 0; k < vertices.size(); ++k) pointOf[vertices[k]] = static_cast<vtkIdType>(k);
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(meshPoints(mesh));
-  grid->SetCells(VTK_TRIANGLE, meshTriangles(mesh));
+  grid->SetPoints(pointsOf(mesh, vertices));
+  grid->SetCells(VTK_TRIANGLE, renumberedTriangles(mesh, pointOf));
   if (withMeasures) addMeasures(mesh, grid->GetCellData());
   return grid;
 }

@@ -6,6 +6,7 @@
 #include <vtkSmartPointer.h>
 
 #include <span>
+#include <vector>
 
 #include "geometry/Point.h"
 #include "mesh/Mesh.h"
@@ -22,9 +23,14 @@ namespace harley::vtkio {
 /// Name of the cell-data array holding a measure ("MinAngle", "MaxAngle", "AspectRatio", "Area").
 const char* measureArrayName(CellMeasure measure);
 
-/// The cells of `mesh` as an unstructured grid: its vertices as points (z = 0) in mesh order and one
-/// VTK_TRIANGLE per cell, in the cell order of cellMeasure() and gridFromMesh(); with `withMeasures`, one
-/// cell-data array per CellMeasure.
+/// The mesh vertices that are a corner of some cell, in increasing id order. A curve domain's mesh keeps the
+/// four corners of the box round its curves, which no cell uses: they are left out here.
+std::vector<VertexId> cellVertices(const Mesh& mesh);
+
+/// The cells of `mesh` as an unstructured grid: point k (z = 0) is mesh vertex cellVertices(mesh)[k], so
+/// only vertices of cells are written and the bounds are the cells' own; one VTK_TRIANGLE per cell, in the
+/// cell order of cellMeasure() and gridFromMesh(); with `withMeasures`, one cell-data array per CellMeasure.
+/// Point data per mesh vertex must be gathered through cellVertices() the same way.
 vtkSmartPointer<vtkUnstructuredGrid> meshToUnstructuredGrid(const Mesh& mesh, bool withMeasures = true);
 
 /// The same cells as polygons, for rendering; the measures as cell data too.

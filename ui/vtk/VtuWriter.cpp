@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include "util/Errors.h"
 #include "vtk/MeshToVtk.h"
@@ -59,7 +60,11 @@ void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solu
                                 " values for " + std::to_string(mesh.triangleSlotCount()) +
                                 " triangle slots");
   const vtkSmartPointer<vtkUnstructuredGrid> grid = meshToUnstructuredGrid(mesh);
-  addSolutionPointData(grid->GetPointData(), solution.values, solution.gamma);
+  // The grid's points are the vertices of cells only: their values, in the same order.
+  const std::vector<VertexId> vertices = cellVertices(mesh);
+  std::vector<Conserved> values(vertices.size());
+  for (std::size_t k = 0; k < vertices.size(); ++k) values[k] = solution.values[vertices[k]];
+  addSolutionPointData(grid->GetPointData(), values, solution.gamma);
   if (!solution.cellMeasure.empty()) {
     const std::string name = solution.measureName.empty() ? "measure" : solution.measureName;
     grid->GetCellData()->AddArray(cellArrayFromSlots(mesh, solution.cellMeasure, name.c_str()));

@@ -16,7 +16,8 @@ namespace harley::vtkio {
 /// temporary file beside `path`, renamed over it on success. Throws OutputError naming the path.
 void writeUnstructuredGrid(const std::string& path, vtkUnstructuredGrid* grid);
 
-/// Writes the mesh's cells with the cell-quality measures as cell data, through VTK's XML writer (binary,
+/// Writes the mesh's cells (and only the vertices of cells: see meshToUnstructuredGrid) with the
+/// cell-quality measures as cell data, through VTK's XML writer (binary,
 /// zlib-compressed), atomically: to a temporary file in the same directory, renamed on success. Throws
 /// OutputError naming the path.
 void writeVtu(const std::string& path, const Mesh& mesh);
@@ -29,10 +30,10 @@ struct VtuSolution {
   std::string measureName;              ///< the cell-data array's name ("measure" when empty)
 };
 
-/// The same with the solution: point data rho, momentum (a 3-component vector, z = 0), E, p, Mach, s
-/// (entropy ln(p / rho^gamma)) and H (stagnation enthalpy), and the refinement measure as cell data beside
-/// the quality measures. Throws std::invalid_argument when values has not one entry per mesh vertex or the
-/// measure not one per triangle slot, and OutputError as above.
+/// The same with the solution (its values taken for the written points only): point data rho, momentum (a
+/// 3-component vector, z = 0), E, p, Mach, s (entropy ln(p / rho^gamma)) and H (stagnation enthalpy), and the
+/// refinement measure as cell data beside the quality measures. Throws std::invalid_argument when values has
+/// not one entry per mesh vertex or the measure not one per triangle slot, and OutputError as above.
 void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solution);
 
 }  // namespace harley::vtkio
