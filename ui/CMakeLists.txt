@@ -12,6 +12,7 @@ add_library(harley_vtk STATIC
   vtk/MeshToVtk.cpp
   vtk/VtuWriter.cpp
   vtk/PvtuWriter.cpp
+  vtk/IncrementalUpdate.cpp
 )
 target_include_directories(harley_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_vtk PUBLIC harley_core ${VTK_LIBRARIES})
@@ -44,6 +45,9 @@ add_library(harley_ui STATIC
   MainWindowPartition.cpp
   model/UndoActions.cpp
   model/UnsavedChanges.cpp
+  model/EditableMesh.cpp
+  model/EditController.cpp
+  model/Picking.cpp
   panels/InputPanel.cpp
   panels/TriangulatePanel.cpp
   panels/QualityPanel.cpp
@@ -57,6 +61,12 @@ add_library(harley_ui STATIC
   panels/JobProgress.cpp
   panels/ExportDialog.cpp
   panels/PanelsMenu.cpp
+  panels/PropertiesPanel.cpp
+  tools/EditTool.cpp
+  tools/ClickTools.cpp
+  tools/MoveTool.cpp
+  tools/RegionTool.cpp
+  tools/EditToolbar.cpp
   MainWindow.cpp
 )
 target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -29,6 +29,7 @@
 #include "mesh/GridConversion.h"
 #include "model/AppResources.h"
 #include "model/Commands.h"
+#include "model/EditableMesh.h"
 #include "model/Fields.h"
 #include "model/GridSnapshot.h"
 #include "model/PassRelay.h"
@@ -54,6 +55,7 @@
 #include "render/PartitionOverlay.h"
 #include "solution/Adaptation.h"
 #include "solution/InputSolution.h"
+#include "tools/EditToolbar.h"
 #include "util/Errors.h"
 #include "vtk/VtuWriter.h"
 
@@ -118,6 +120,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   job_ = new EngineJob(this);
   buildDocks();
   buildPartition();
+  EditToolbar::Options editing;
+  editing.busy = [this] { return job_->isRunning(); };
+  editing.refinement = [this] {
+    RegionRefinementOptions o;
+    o.refinement = refinementPanel_->options();
+    o.maxNewCells = o.refinement.maxCells;
+    return o;
+  };
+  editing.smoothing = [this] {
+    RegionSmoothingOptions o;
+    o.coefficient = smoothingPanel_->coefficient();
+    o.iterations = smoothingPanel_->iterations();
+    return o;
+  };
+  editing_ = new EditToolbar(this, &document_, view_, std::move(editing));
   buildActions();
   // The pick label sits at the right at its own width, leaving the rest of the bar to the messages.
   pickLabel_ = new QLabel;
@@ -227,6 +244,8 @@ void MainWindow::buildActions() {
       [this](const QString& why) { inform(why); }, this);
   edit->addAction(undoActions_->undoAction());
   edit->addAction(undoActions_->redoAction());
+  edit->addSeparator();
+  edit->addAction(editing_->undoLimitAction());
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   viewMenu->addAction(tr("&Fit to view"), QKeySequence(Qt::Key_F), view_, &MeshView::fitToView);
@@ -248,7 +267,10 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::onDocumentChanged() {
-  view_->showDocument(document_);
+  if (const EditChanges* edit = document_.editChanges())
+    view_->applyEdit(document_.mesh(), *edit);  // only the changed cells
+  else
+    view_->showDocument(document_);
   const bool hasMesh = document_.hasMesh();
   exportGridAction_->setEnabled(hasMesh);
   exportVtuAction_->setEnabled(hasMesh);
@@ -484,7 +506,7 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
       o.observer = &observer;
       PointCloudTriangulation result = triangulatePointCloud(input.interior, o);
       snapshot.mergedDuplicates = result.duplicateCount;
-      snapshot.mesh = std::make_shared<const Mesh>(std::move(result.mesh));
+      snapshot.mesh = shareMesh(std::move(result.mesh));
       if (result.duplicateCount > 0)
         snapshot.note = QObject::tr("%1 duplicate points merged").arg(result.duplicateCount);
       return MeshOutcome{snapshot};
@@ -511,7 +533,7 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
     if (domain.interiorDuplicates)
       notes << QObject::tr("%1 duplicate points merged").arg(domain.interiorDuplicates);
     snapshot.note = notes.join(", ");
-    snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+    snapshot.mesh = shareMesh(std::move(domain.mesh));
     return MeshOutcome{snapshot};
   };
   return runJob<MeshOutcome>(
@@ -568,7 +590,7 @@ bool MainWindow::startRefinement() {
     }
     snapshot.curves.clear();
     for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-    snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+    snapshot.mesh = shareMesh(std::move(domain.mesh));
     return MeshOutcome{snapshot};
   };
   return runJob<MeshOutcome>(title, refinementPanel_->progress(), work, [this, title](MeshOutcome& outcome) {
@@ -603,7 +625,7 @@ bool MainWindow::startSmoothing() {
       snapshot.note =
           QObject::tr("%1 moves, %2 refused as they would fold a cell").arg(report.moved).arg(report.refused);
     }
-    snapshot.mesh = std::make_shared<const Mesh>(std::move(mesh));
+    snapshot.mesh = shareMesh(std::move(mesh));
     return MeshOutcome{snapshot};
   };
   return runJob<MeshOutcome>(title, smoothingPanel_->progress(), work,
@@ -667,7 +689,7 @@ bool MainWindow::startAdaptation() {
     snapshot.solution = std::move(state);
     snapshot.curves.clear();
     for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-    snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+    snapshot.mesh = shareMesh(std::move(domain.mesh));
     return outcome;
   };
   return runJob<AdaptOutcome>(title, adaptPanel_->progress(), work, [this, title](AdaptOutcome& outcome) {

@@ -25,6 +25,7 @@ namespace harley::ui {
 
 class AdaptPanel;
 class DisplayPanel;
+class EditToolbar;
 class InputPanel;
 class JobProgress;
 class LogPanel;
@@ -59,6 +60,8 @@ class MainWindow : public QMainWindow {
   PartitionPanel* partitionPanel() { return partitionPanel_; }
   PartitionOverlay* partitionOverlay() { return partitionOverlay_.get(); }
   LogPanel* logPanel() { return logPanel_; }
+  /// The editing tools, their controller and the Properties panel (tools/EditToolbar.h).
+  EditToolbar* editing() { return editing_; }
   QAction* openSolutionAction() { return openSolutionAction_; }
   /// Edit > Undo and Redo: refused with a message while a job runs, as opening a file is.
   UndoActions* undoActions() { return undoActions_; }
@@ -175,6 +178,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<PartitionOverlay> partitionOverlay_;
   std::vector<QAction*> partitionExportActions_;
   LogPanel* logPanel_ = nullptr;
+  EditToolbar* editing_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* fileMenu_ = nullptr;
   QAction* quitAction_ = nullptr;

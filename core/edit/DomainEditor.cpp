@@ -73,6 +73,10 @@ const char* editRefusalName(EditRefusal refusal) {
       return "invalid options";
     case EditRefusal::Cancelled:
       return "cancelled";
+    case EditRefusal::NoMesh:
+      return "no mesh";
+    case EditRefusal::Busy:
+      return "busy";
   }
   return "refused";
 }

@@ -55,6 +55,8 @@ enum class EditRefusal {
   EmptyRegion,      ///< no cell (refinement) or no movable vertex (smoothing) inside the region
   InvalidOptions,   ///< a target, coefficient or count out of range (the message says which)
   Cancelled,        ///< the progress observer asked to stop; the partial work was rolled back
+  NoMesh,           ///< a studio has no mesh to edit
+  Busy,             ///< a studio runs an engine job on the mesh: edits wait until it ends
 };
 
 /// "invalid point", "no such vertex", ...

@@ -1,5 +1,7 @@
 #include "model/Document.h"
 
+#include <algorithm>
+
 #include "model/PartitionState.h"
 
 namespace harley::ui {
@@ -19,6 +21,7 @@ Document::Document(QObject* parent) : QObject(parent) {}
 void Document::replaceInput(PointInput input, const QString& path) {
   undoStack_.clear();
   ++revision_;
+  undoStack_.setUndoLimit(undoLimit_);
   input_ = std::move(input);
   inputPath_ = path;
   mesh_ = {};
@@ -29,6 +32,7 @@ void Document::replaceInput(PointInput input, const QString& path) {
 void Document::replaceWithMesh(MeshSnapshot mesh, const QString& path) {
   undoStack_.clear();
   ++revision_;
+  undoStack_.setUndoLimit(undoLimit_);
   input_ = {};
   inputPath_ = path;
   mesh_ = withoutForeignPartition(std::move(mesh));
@@ -40,6 +44,18 @@ void Document::setMesh(MeshSnapshot mesh) {
   ++revision_;
   mesh_ = withoutForeignPartition(std::move(mesh));
   emit changed();
+}
+
+void Document::setEditedMesh(MeshSnapshot mesh, const EditChanges& changes) {
+  mesh_ = std::move(mesh);
+  editChanges_ = &changes;
+  emit changed();
+  editChanges_ = nullptr;
+}
+
+void Document::setUndoLimit(int limit) {
+  undoLimit_ = std::max(0, limit);
+  if (undoStack_.count() == 0) undoStack_.setUndoLimit(undoLimit_);
 }
 
 }  // namespace harley::ui

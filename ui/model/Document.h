@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "edit/EditResult.h"
 #include "io/PointFile.h"
 #include "mesh/Mesh.h"
 #include "solution/Solution.h"
@@ -18,8 +19,9 @@ namespace harley::ui {
 
 struct PartitionState;  // model/PartitionState.h
 
-/// A flow solution on a snapshot's mesh: immutable once made and shared like the mesh, so it follows undo
-/// with it.
+/// A flow solution on a snapshot's mesh: shared like the mesh, so it follows undo with it. Always made
+/// non-const (std::make_shared<SolutionState>): the edit controller's commands keep `values` in step with
+/// an in-place edit of the mesh, as they do the mesh.
 struct SolutionState {
   /// The solution file's header: fsmach, alpha, re, time, and the encoding it was read in (which exports
   /// keep). Its values are left empty: they live below, per mesh vertex.
@@ -37,8 +39,12 @@ struct SolutionState {
   std::size_t cycleCellsBefore = 0, cycleMaxCells = 0;
 };
 
-/// A mesh as the document holds it: immutable once made, shared between the document, undo commands and
-/// views, so undo and redo swap pointers instead of copying meshes.
+/// A mesh as the document holds it: shared between the document, undo commands and views, so undo and redo
+/// swap pointers instead of copying meshes. Readers see it const. The one writer is the edit controller,
+/// whose undo commands change a mesh made by shareMesh in place (model/EditableMesh.h): a mesh's contents
+/// are a function of the undo stack's index, so a snapshot is consistent whenever its command reinstalls it.
+/// Nothing may read a snapshot's mesh or solution off the GUI thread except an EngineJob, while which edits
+/// are refused.
 struct MeshSnapshot {
   std::shared_ptr<const Mesh> mesh;
   /// For a domain bounded by curves: each curve's vertices in boundary order (domain on the left), the
@@ -79,6 +85,11 @@ class Document : public QObject {
   /// Sets the current mesh; only undo commands call this (see Commands.h). A partition made on another mesh
   /// than the snapshot's is dropped: any mesh change drops the parts.
   void setMesh(MeshSnapshot mesh);
+  /// Sets the current mesh after an in-place edit of it (EditController's commands only): changed() is
+  /// emitted while editChanges() tells what the edit changed, so a view can update only those cells.
+  void setEditedMesh(MeshSnapshot mesh, const EditChanges& changes);
+  /// During changed() for an edit: what it changed; null for any other change.
+  const EditChanges* editChanges() const { return editChanges_; }
 
   /// Counts every change (a new file, every mesh set by a command, undo and redo): a job remembers it when
   /// it starts and enters its result only into the document it started from, unchanged since.
@@ -88,6 +99,10 @@ class Document : public QObject {
   /// True when the mesh changed since it was last exported or loaded.
   bool isModified() const { return !undoStack_.isClean(); }
   void markSaved() { undoStack_.setClean(); }
+  /// The most undo steps kept (0 = no limit). QUndoStack takes a new limit only while it is empty, so a
+  /// change applies at once when it is, else from the next file opened.
+  void setUndoLimit(int limit);
+  int undoLimit() const { return undoLimit_; }
 
  signals:
   /// Anything in the document changed (input, mesh, or both).
@@ -102,6 +117,8 @@ class Document : public QObject {
   MeshSnapshot mesh_;
   QUndoStack undoStack_;
   quint64 revision_ = 0;
+  const EditChanges* editChanges_ = nullptr;
+  int undoLimit_ = 0;
 };
 
 }  // namespace harley::ui

@@ -3,6 +3,7 @@
 #include "domain/DomainFromGrid.h"
 #include "io/GridFile.h"
 #include "io/SolutionFile.h"
+#include "model/EditableMesh.h"
 #include "model/Fields.h"
 
 namespace harley::ui {
@@ -12,7 +13,7 @@ MeshSnapshot readGridSnapshot(const std::string& path) {
   Domain domain = domainFromGrid(grid);
   MeshSnapshot snapshot;
   for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-  snapshot.mesh = std::make_shared<const Mesh>(std::move(domain.mesh));
+  snapshot.mesh = shareMesh(std::move(domain.mesh));
   snapshot.gridPointCount = grid.points.size();
   return snapshot;
 }

@@ -10,6 +10,7 @@
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -27,6 +28,7 @@
 #include "geometry/Predicates.h"
 #include "render/ContourLines.h"
 #include "solution/FlowState.h"
+#include "tools/EditTool.h"
 #include "vtk/MeshToVtk.h"
 
 namespace harley::ui {
@@ -90,13 +92,7 @@ void MeshView::showDocument(const Document& document) {
   snapshot_ = document.mesh();
 
   if (snapshot_.mesh) {
-    // The field's own array only: the quality measures are computed when one is shown.
-    meshData_ = vtkio::meshToPolyData(*snapshot_.mesh, false);
-    meshActor_ = actorFor(meshData_, &meshMapper_);
-    makeFlat(meshActor_, kMeshColour);
-    meshActor_->GetProperty()->EdgeVisibilityOn();
-    meshActor_->GetProperty()->SetEdgeColor(0.10, 0.12, 0.22);
-    renderer()->AddActor(meshActor_);
+    buildMeshActor();
   } else if (!document.input().interior.empty()) {
     pointsActor_ = actorFor(vtkio::pointsToPolyData(document.input().interior));
     const double yellow[3] = {1.0, 0.85, 0.2};
@@ -118,6 +114,88 @@ void MeshView::showDocument(const Document& document) {
   applyContours();
   renderer()->ResetCameraClippingRange();
   requestRender();
+}
+
+void MeshView::buildMeshActor() {
+  // The field's own array only: the quality measures are computed when one is shown.
+  meshData_ = vtkio::meshToPolyData(*snapshot_.mesh, false);
+  incremental_.reset(*snapshot_.mesh);
+  meshActor_ = actorFor(meshData_, &meshMapper_);
+  makeFlat(meshActor_, kMeshColour);
+  meshActor_->GetProperty()->EdgeVisibilityOn();
+  meshActor_->GetProperty()->SetEdgeColor(0.10, 0.12, 0.22);
+  renderer()->AddActor(meshActor_);
+}
+
+void MeshView::applyEdit(const MeshSnapshot& snapshot, const EditChanges& changes) {
+  snapshot_ = snapshot;
+  if (!snapshot_.mesh) return;
+  if (meshData_ && incremental_.apply(meshData_, *snapshot_.mesh, changes)) {
+    ++incrementalUpdates_;
+  } else {
+    ++rebuildUpdates_;
+    if (meshActor_) renderer()->RemoveActor(meshActor_);
+    buildMeshActor();
+  }
+  applyField();
+  applyContours();
+  renderer()->ResetCameraClippingRange();
+  requestRender();
+}
+
+void MeshView::setTool(EditTool* tool) {
+  if (tool_ && tool_ != tool) tool_->cancel();
+  tool_ = tool;
+  toolDragging_ = false;
+}
+
+void MeshView::setOverlay(const std::vector<std::vector<Point2>>& polylines, bool closed) {
+  if (overlayActor_) renderer()->RemoveActor(overlayActor_);
+  overlayActor_ = nullptr;
+  overlayData_ = nullptr;
+  if (!polylines.empty()) {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    for (const std::vector<Point2>& line : polylines) {
+      if (line.size() < 2) continue;
+      const vtkIdType first = points->GetNumberOfPoints();
+      for (const Point2& p : line) points->InsertNextPoint(p.x, p.y, 0.0);
+      const vtkIdType n = vtkIdType(line.size());
+      for (vtkIdType k = 0; k + 1 < n + (closed && n > 2 ? 1 : 0); ++k) {
+        const vtkIdType segment[2] = {first + k, first + (k + 1) % n};
+        lines->InsertNextCell(2, segment);
+      }
+    }
+    overlayData_ = vtkSmartPointer<vtkPolyData>::New();
+    overlayData_->SetPoints(points);
+    overlayData_->SetLines(lines);
+    overlayActor_ = actorFor(overlayData_);
+    const double magenta[3] = {0.85, 0.0, 0.75};
+    makeFlat(overlayActor_, magenta);
+    overlayActor_->GetProperty()->SetLineWidth(2.5);
+    // Over the cells and their edges, as the contours.
+    double scale = renderer()->GetActiveCamera()->GetParallelScale();
+    overlayActor_->SetPosition(0.0, 0.0, 2e-3 * std::max(scale, 1e-30));
+    renderer()->AddActor(overlayActor_);
+  }
+  requestRender();
+}
+
+vtkPolyData* MeshView::meshData() const { return meshData_; }
+
+long long MeshView::overlayLineCount() const { return overlayData_ ? overlayData_->GetNumberOfLines() : 0; }
+
+QPointF MeshView::widgetAt(const Point2& world) const {
+  const int* size = renderWindow()->GetSize();
+  double focal[3];
+  renderer()->GetActiveCamera()->GetFocalPoint(focal);
+  const double wpp = worldPerDevicePixel();
+  const double dx = (world.x - focal[0]) / wpp + 0.5 * size[0];
+  const double dy = (world.y - focal[1]) / wpp + 0.5 * size[1];
+  // VTK display (device pixels, origin bottom-left) back to widget (logical) pixels: toVtkDisplay inverted.
+  const double ratio = devicePixelRatioF();
+  const double deviceHeight = (this->size() * ratio).height();
+  return {dx / ratio, (deviceHeight - 1.0 - dy) / ratio};
 }
 
 void MeshView::highlightCurve(int k, int point) {
@@ -295,12 +373,21 @@ Point2 MeshView::worldAt(const QPointF& widgetPos) const {
 }
 
 void MeshView::mousePressEvent(QMouseEvent* event) {
+  if (tool_ && event->button() == Qt::LeftButton && tool_->press(worldAt(event->position()))) {
+    toolDragging_ = true;
+    event->accept();
+    return;
+  }
   pressPos_ = lastPos_ = event->pos();
   dragging_ = true;
   event->accept();
 }
 
 void MeshView::mouseMoveEvent(QMouseEvent* event) {
+  if (toolDragging_ && tool_) {
+    tool_->drag(worldAt(event->position()));
+    return;
+  }
   if (!dragging_) return;
   // Pan: move camera and focal point together by the world distance the cursor moved.
   const double wpp = worldPerDevicePixel() * devicePixelRatioForVtk();
@@ -317,8 +404,17 @@ void MeshView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void MeshView::mouseReleaseEvent(QMouseEvent* event) {
+  if (toolDragging_) {
+    toolDragging_ = false;
+    if (tool_) tool_->release(worldAt(event->position()));
+    return;
+  }
   dragging_ = false;
-  if ((event->pos() - pressPos_).manhattanLength() <= 3) emit picked(describe(worldAt(event->position())));
+  if ((event->pos() - pressPos_).manhattanLength() <= 3) {
+    const Point2 at = worldAt(event->position());
+    emit picked(describe(at));
+    emit pickedAt(at);
+  }
 }
 
 void MeshView::wheelEvent(QWheelEvent* event) {
@@ -342,6 +438,11 @@ void MeshView::wheelEvent(QWheelEvent* event) {
 void MeshView::keyPressEvent(QKeyEvent* event) {
   if (event->key() == Qt::Key_F) {
     fitToView();
+    return;
+  }
+  if (event->key() == Qt::Key_Escape && tool_ && toolDragging_) {
+    toolDragging_ = false;
+    tool_->cancel();
     return;
   }
   VtkRenderWidget::keyPressEvent(event);

@@ -19,6 +19,7 @@
 #include "model/Fields.h"
 #include "quality/CellQuality.h"
 #include "render/VtkRenderWidget.h"
+#include "vtk/IncrementalUpdate.h"
 
 class vtkActor;
 class vtkLookupTable;
@@ -27,6 +28,8 @@ class vtkPolyDataMapper;
 class vtkScalarBarActor;
 
 namespace harley::ui {
+
+class EditTool;
 
 class MeshView : public VtkRenderWidget {
   Q_OBJECT
@@ -41,6 +44,26 @@ class MeshView : public VtkRenderWidget {
 
   /// Rebuilds the scene from the document (call on Document::changed); the camera stays.
   void showDocument(const Document& document);
+  /// After an edit of the mesh shown (Document::editChanges): updates only the changed points and cells
+  /// of the render data (vtk/IncrementalUpdate), or rebuilds the mesh's data when that cannot be done by
+  /// parts (a whole-domain change); the field and contours follow; the camera stays.
+  void applyEdit(const MeshSnapshot& snapshot, const EditChanges& changes);
+  /// The mesh's render data set (for tests: it must equal a rebuild's after any edit); null without a mesh.
+  vtkPolyData* meshData() const;
+  /// How many edits were applied by parts, and how many needed a rebuild, since the view was made.
+  int incrementalUpdates() const { return incrementalUpdates_; }
+  int rebuildUpdates() const { return rebuildUpdates_; }
+
+  /// The editing tool that takes left-button presses (null: the left button pans and picks). Not owned.
+  void setTool(EditTool* tool);
+  EditTool* tool() const { return tool_; }
+  /// Lines drawn over the mesh (a tool's rubber band, a preview of the cells a move affects); each polyline
+  /// is closed when `closed`. Empty clears them.
+  void setOverlay(const std::vector<std::vector<Point2>>& polylines, bool closed = false);
+  /// Segments the overlay draws now.
+  long long overlayLineCount() const;
+  /// Widget position of a world point (the inverse of worldAt), for tools and tests.
+  QPointF widgetAt(const Point2& world) const;
 
   /// What colours the cells (re-evaluated on every document change).
   void setColourBy(const ColourBy& choice);
@@ -94,6 +117,8 @@ class MeshView : public VtkRenderWidget {
   /// A click picked something; the text describes the cell and the values there (empty when nothing is
   /// under it).
   void picked(const QString& description);
+  /// The same click, as the world point it was at.
+  void pickedAt(const harley::Point2& at);
 
  protected:
   void mousePressEvent(QMouseEvent* event) override;
@@ -103,6 +128,7 @@ class MeshView : public VtkRenderWidget {
   void keyPressEvent(QKeyEvent* event) override;
 
  private:
+  void buildMeshActor();
   void applyField();
   void applyContours();
   QString describe(const Point2& at) const;
@@ -125,6 +151,12 @@ class MeshView : public VtkRenderWidget {
   vtkSmartPointer<vtkScalarBarActor> scalarBar_;
   QPoint pressPos_, lastPos_;
   bool dragging_ = false;
+  EditTool* tool_ = nullptr;
+  bool toolDragging_ = false;
+  vtkSmartPointer<vtkActor> overlayActor_;
+  vtkSmartPointer<vtkPolyData> overlayData_;
+  vtkio::IncrementalMeshData incremental_;
+  int incrementalUpdates_ = 0, rebuildUpdates_ = 0;
 };
 
 }  // namespace harley::ui

@@ -1,0 +1,97 @@
+#pragma once
+/// \file EditController.h
+/// The studio's mesh editing (no widgets): connects the document to a DomainEditor (core/edit). Each edit
+/// changes the document's mesh IN PLACE and enters the undo stack as one EditCommand that holds the edit's
+/// own small journal (EditStep: insert <-> remove, move <-> move, swap <-> swap), so undo costs memory in
+/// proportion to the edit, never a copy of the mesh; whole-mesh operations keep their MeshChangeCommand
+/// snapshots. The flow solution's values follow every edit as a VertexAttribute (a new vertex's value is
+/// interpolated, a removal compacts). Edits are refused (typed, EditRefusal::Busy) while an engine job runs,
+/// and every refusal leaves the mesh as it was. See docs/dev/architecture.md, "Editing in the studio".
+
+#include <QObject>
+#include <QString>
+#include <QUndoCommand>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include "edit/DomainEditor.h"
+#include "edit/EditResult.h"
+#include "edit/Region.h"
+#include "model/Document.h"
+
+namespace harley::ui {
+
+class EditController;
+
+/// One edit on the undo stack: the step, and the snapshots before and after it without their curves (the
+/// curves come from the edited domain, so a command never holds a copy of them either).
+class EditCommand : public QUndoCommand {
+ public:
+  EditCommand(EditController* controller, std::shared_ptr<EditStep> step, MeshSnapshot before,
+              MeshSnapshot after, EditChanges changes, const QString& text);
+  void undo() override;
+  void redo() override;
+  const EditStep& step() const { return *step_; }
+
+ private:
+  friend class EditController;
+  EditController* controller_;
+  std::shared_ptr<EditStep> step_;
+  MeshSnapshot before_, after_;
+  EditChanges firstChanges_;  // for the push's own redo: the edit is already made
+  bool made_ = true;          // the next redo() is the push's: install only
+};
+
+class EditController : public QObject {
+  Q_OBJECT
+ public:
+  explicit EditController(Document* document, QObject* parent = nullptr);
+
+  Document* document() const { return document_; }
+
+  /// Tells whether an engine job runs on the document (edits are refused then).
+  void setBusyCheck(std::function<bool()> busy) { busy_ = std::move(busy); }
+
+  // The edits, in the model's coordinates. Each returns the editor's typed result; a refusal leaves the
+  // mesh unchanged and is announced by refused().
+  EditResult insertVertex(const Point2& p);
+  /// Deletes the vertex nearest to p.
+  EditResult deleteVertexNear(const Point2& p);
+  /// Moves the vertex nearest to `from` to `to`.
+  EditResult moveVertex(const Point2& from, const Point2& to);
+  /// Moves vertex v (a mesh id) to `to`.
+  EditResult moveVertexId(VertexId v, const Point2& to);
+  /// Swaps the edge nearest to p.
+  EditResult swapEdgeNear(const Point2& p);
+  EditResult refineRegion(const Region& region, const RegionRefinementOptions& options);
+  EditResult smoothRegion(const Region& region, const RegionSmoothingOptions& options);
+
+  /// Picking as the editor does it (changes nothing): the vertex nearest to p, the edge nearest to p.
+  VertexId nearestVertex(const Point2& p);
+  std::optional<std::pair<VertexId, VertexId>> nearestEdge(const Point2& p);
+
+  /// The undo limit preference (QSettings "editing/undoLimit", 0 = none), applied to the document.
+  static int savedUndoLimit();
+  void setUndoLimit(int limit);
+
+ signals:
+  /// An edit was made (result.ok(), with a step); its message is for the status bar.
+  void edited(const harley::EditResult& result);
+  /// An edit was refused; the mesh is unchanged.
+  void refused(const harley::EditResult& result);
+
+ private:
+  friend class EditCommand;
+  EditResult run(EditKind kind, const std::function<EditResult(DomainEditor&)>& edit);
+  EditResult refusal(EditKind kind, EditRefusal why, const QString& message);
+  /// Undoes or redoes a command's step on its domain and installs its snapshot.
+  void replay(EditCommand& command, bool undo);
+  void install(const MeshSnapshot& snapshot, const EditChanges& changes);
+
+  Document* document_;
+  std::function<bool()> busy_;
+};
+
+}  // namespace harley::ui

@@ -1,0 +1,44 @@
+#pragma once
+/// \file EditTool.h
+/// A tool of the editing toolbar: what a left-button press, drag and release on the mesh view do. The view
+/// hands those to the active tool (MeshView::setTool); a tool that declines a press (returns false) leaves
+/// it to the view, which pans and picks. Every tool names itself and says what a click will do, for the
+/// status bar.
+
+#include <QObject>
+#include <QString>
+
+#include "geometry/Point.h"
+
+namespace harley::ui {
+
+class EditController;
+class MeshView;
+
+class EditTool : public QObject {
+  Q_OBJECT
+ public:
+  EditTool(EditController* controller, MeshView* view, QObject* parent = nullptr)
+      : QObject(parent), controller_(controller), view_(view) {}
+
+  /// "Insert", "Move", ...
+  virtual QString name() const = 0;
+  /// What a click (or drag) does now, for the status bar.
+  virtual QString hint() const = 0;
+  /// A left-button press at a world point; true when the tool takes the drag.
+  virtual bool press(const Point2& at) = 0;
+  virtual void drag(const Point2& at) { (void)at; }
+  virtual void release(const Point2& at) { (void)at; }
+  /// Drops a drag in progress (Esc, another tool chosen); nothing is edited.
+  virtual void cancel();
+
+ signals:
+  /// The hint changed (a region was selected, ...).
+  void hintChanged();
+
+ protected:
+  EditController* controller_;
+  MeshView* view_;
+};
+
+}  // namespace harley::ui

@@ -1,0 +1,168 @@
+#include "tools/EditToolbar.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QDockWidget>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMainWindow>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "model/EditController.h"
+#include "model/Picking.h"
+#include "panels/PropertiesPanel.h"
+#include "render/MeshView.h"
+#include "tools/ClickTools.h"
+#include "tools/MoveTool.h"
+#include "tools/RegionTool.h"
+
+namespace harley::ui {
+
+EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view, Options options)
+    : QObject(window), window_(window), document_(document), view_(view), options_(std::move(options)) {
+  controller_ = new EditController(document, this);
+  controller_->setBusyCheck(options_.busy);
+
+  properties_ = new PropertiesPanel;
+  propertiesDock_ = new QDockWidget(tr("Properties"), window);
+  propertiesDock_->setObjectName("propertiesDock");
+  propertiesDock_->setWidget(properties_);
+  window->addDockWidget(Qt::RightDockWidgetArea, propertiesDock_);
+
+  box_ = new RegionTool(RegionTool::Shape::Box, controller_, view, this);
+  lasso_ = new RegionTool(RegionTool::Shape::Lasso, controller_, view, this);
+  tools_ = {nullptr,
+            ClickTool::insert(controller_, view, this),
+            ClickTool::remove(controller_, view, this),
+            new MoveTool(controller_, view, this),
+            ClickTool::swap(controller_, view, this),
+            box_,
+            lasso_};
+
+  toolBar_ = window->addToolBar(tr("Edit tools"));
+  toolBar_->setObjectName("editToolBar");
+  group_ = new QActionGroup(this);
+  struct Entry {
+    Tool tool;
+    QString text;
+    Qt::Key key;
+    QString tip;
+  };
+  const Entry entries[] = {
+      {Tool::Select, tr("Select"), Qt::Key_S,
+       tr("Select (S): click a cell to see its properties; drag to pan")},
+      {Tool::Insert, tr("Insert"), Qt::Key_I, tr("Insert (I): click to insert a vertex")},
+      {Tool::Delete, tr("Delete"), Qt::Key_D, tr("Delete (D): click to delete the nearest vertex")},
+      {Tool::Move, tr("Move"), Qt::Key_M, tr("Move (M): drag a vertex to a new place")},
+      {Tool::Swap, tr("Swap"), Qt::Key_W, tr("Swap (W): click to swap the nearest edge")},
+      {Tool::BoxRegion, tr("Box"), Qt::Key_B, tr("Box region (B): drag a box to select cells")},
+      {Tool::LassoRegion, tr("Lasso"), Qt::Key_L, tr("Lasso region (L): draw round the cells to select")},
+  };
+  for (const Entry& e : entries) {
+    QAction* a = toolBar_->addAction(e.text);
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(e.key));
+    a->setToolTip(e.tip);
+    a->setStatusTip(e.tip);
+    group_->addAction(a);
+    const Tool tool = e.tool;
+    connect(a, &QAction::triggered, this, [this, tool] { setTool(tool); });
+    actions_.push_back(a);
+  }
+  actions_[0]->setChecked(true);
+  toolBar_->addSeparator();
+  refineRegion_ = toolBar_->addAction(tr("Refine region"), this, [this] { runOnRegion(true); });
+  refineRegion_->setToolTip(
+      tr("Refine the cells inside the selected region to the Refinement panel's target (its cell limit "
+         "caps the new cells)"));
+  smoothRegion_ = toolBar_->addAction(tr("Smooth region"), this, [this] { runOnRegion(false); });
+  smoothRegion_->setToolTip(
+      tr("Smooth the vertices inside the selected region with the Smoothing panel's coefficient and "
+         "iterations"));
+  clearRegion_ = toolBar_->addAction(tr("Clear region"), this, [this] {
+    if (RegionTool* r = activeRegion()) r->clear();
+  });
+  clearRegion_->setToolTip(tr("Forget the selected region"));
+  for (RegionTool* r : {box_, lasso_})
+    connect(r, &RegionTool::regionChanged, this, &EditToolbar::updateRegionActions);
+  for (EditTool* t : tools_)
+    if (t) connect(t, &EditTool::hintChanged, this, &EditToolbar::updateLabel);
+
+  undoLimitAction_ = new QAction(tr("Undo &limit…"), this);
+  undoLimitAction_->setToolTip(
+      tr("How many steps Undo keeps (0: no limit); applies from the next file opened "
+         "when the history is not empty"));
+  connect(undoLimitAction_, &QAction::triggered, this, [this] {
+    bool ok = false;
+    const int limit = QInputDialog::getInt(window_, tr("Undo limit"), tr("Steps kept (0: no limit):"),
+                                           document_->undoLimit(), 0, 1000000, 1, &ok);
+    if (ok) controller_->setUndoLimit(limit);
+  });
+
+  toolLabel_ = new QLabel;
+  toolLabel_->setToolTip(tr("The editing tool and what a click on the mesh does"));
+  window->statusBar()->addPermanentWidget(toolLabel_);
+
+  connect(controller_, &EditController::edited, this, [this](const EditResult& r) {
+    window_->statusBar()->showMessage(QString::fromStdString(r.message));
+    if (RegionTool* region = activeRegion()) region->showRegion();
+  });
+  connect(controller_, &EditController::refused, this, [this](const EditResult& r) {
+    window_->statusBar()->showMessage(tr("Refused: %1").arg(QString::fromStdString(r.message)));
+    QApplication::beep();
+  });
+  connect(view_, &MeshView::pickedAt, this, [this](const Point2& at) {
+    if (document_->hasMesh()) properties_->setPick(pick(document_->mesh(), at));
+  });
+  updateRegionActions();
+  updateLabel();
+}
+
+QAction* EditToolbar::toolAction(Tool tool) const { return actions_[std::size_t(tool)]; }
+
+void EditToolbar::setTool(Tool tool) {
+  tool_ = tool;
+  actions_[std::size_t(tool)]->setChecked(true);
+  EditTool* t = tools_[std::size_t(tool)];
+  view_->setTool(t);
+  view_->setOverlay({});
+  if (RegionTool* r = activeRegion()) r->showRegion();
+  updateRegionActions();
+  updateLabel();
+}
+
+RegionTool* EditToolbar::activeRegion() const {
+  return tool_ == Tool::BoxRegion ? box_ : tool_ == Tool::LassoRegion ? lasso_ : nullptr;
+}
+
+void EditToolbar::updateRegionActions() {
+  const RegionTool* r = activeRegion();
+  const bool selected = r && r->region();
+  refineRegion_->setEnabled(selected);
+  smoothRegion_->setEnabled(selected);
+  clearRegion_->setEnabled(selected);
+}
+
+void EditToolbar::updateLabel() {
+  const EditTool* t = tools_[std::size_t(tool_)];
+  const QString text = t ? tr("%1: %2").arg(t->name(), t->hint())
+                         : tr("Select: click a cell to see its properties; drag to pan, wheel to zoom");
+  toolLabel_->setText(text);
+}
+
+void EditToolbar::runOnRegion(bool refine) {
+  const RegionTool* r = activeRegion();
+  if (!r || !r->region()) return;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  if (refine)
+    controller_->refineRegion(*r->region(),
+                              options_.refinement ? options_.refinement() : RegionRefinementOptions{});
+  else
+    controller_->smoothRegion(*r->region(),
+                              options_.smoothing ? options_.smoothing() : RegionSmoothingOptions{});
+  QApplication::restoreOverrideCursor();
+}
+
+}  // namespace harley::ui

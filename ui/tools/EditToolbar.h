@@ -1,0 +1,84 @@
+#pragma once
+/// \file EditToolbar.h
+/// The editing toolbar and what belongs to it: the edit controller, the tools (Select, Insert, Delete,
+/// Move, Swap, Box region, Lasso region, each a checkable action with a key), Refine region and Smooth
+/// region on the selected region, the Properties dock of what a click picks, the undo-limit preference, and
+/// the status bar's tool label (the tool and what a click will do). MainWindow makes one and adds nothing
+/// else for editing.
+
+#include <QObject>
+#include <functional>
+#include <vector>
+
+#include "edit/DomainEditor.h"
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMainWindow;
+class QToolBar;
+
+namespace harley::ui {
+
+class ClickTool;
+class Document;
+class EditController;
+class EditTool;
+class MeshView;
+class MoveTool;
+class PropertiesPanel;
+class RegionTool;
+
+class EditToolbar : public QObject {
+  Q_OBJECT
+ public:
+  struct Options {
+    std::function<bool()> busy;  ///< an engine job runs
+    std::function<RegionRefinementOptions()> refinement;
+    std::function<RegionSmoothingOptions()> smoothing;
+  };
+  EditToolbar(QMainWindow* window, Document* document, MeshView* view, Options options);
+
+  EditController* controller() const { return controller_; }
+  PropertiesPanel* propertiesPanel() const { return properties_; }
+  QDockWidget* propertiesDock() const { return propertiesDock_; }
+  QToolBar* toolBar() const { return toolBar_; }
+  /// "Undo limit…": the preference, for the Edit menu.
+  QAction* undoLimitAction() const { return undoLimitAction_; }
+  /// The status bar's label: the tool's name and what a click does.
+  QLabel* toolLabel() const { return toolLabel_; }
+
+  enum class Tool { Select, Insert, Delete, Move, Swap, BoxRegion, LassoRegion };
+  void setTool(Tool tool);
+  Tool tool() const { return tool_; }
+  QAction* toolAction(Tool tool) const;
+  QAction* refineRegionAction() const { return refineRegion_; }
+  QAction* smoothRegionAction() const { return smoothRegion_; }
+  RegionTool* boxTool() const { return box_; }
+  RegionTool* lassoTool() const { return lasso_; }
+
+ private:
+  void updateLabel();
+  void updateRegionActions();
+  RegionTool* activeRegion() const;
+  void runOnRegion(bool refine);
+
+  QMainWindow* window_;
+  Document* document_;
+  MeshView* view_;
+  Options options_;
+  EditController* controller_;
+  PropertiesPanel* properties_;
+  QDockWidget* propertiesDock_;
+  QToolBar* toolBar_;
+  QLabel* toolLabel_;
+  QActionGroup* group_;
+  std::vector<QAction*> actions_;  // by Tool
+  std::vector<EditTool*> tools_;   // by Tool; null for Select
+  RegionTool *box_, *lasso_;
+  QAction *refineRegion_, *smoothRegion_, *clearRegion_, *undoLimitAction_;
+  Tool tool_ = Tool::Select;
+};
+
+}  // namespace harley::ui
