@@ -27,6 +27,7 @@
 #include "model/EditController.h"
 #include "model/EngineJob.h"
 #include "panels/PropertiesPanel.h"
+#include "panels/RefinementPanel.h"
 #include "render/MeshView.h"
 #include "support/Generators.h"
 #include "support/TestData.h"
@@ -440,6 +441,122 @@ class EditStudioTest : public QObject {
     QCOMPARE(panel->value("Coordinates"), QString("(%1, %2)")
                                               .arg(QString::number(m.point(nearest).x, 'g', 10))
                                               .arg(QString::number(m.point(nearest).y, 'g', 10)));
+  }
+
+  void lassoRegionRefinesInside() {
+    chooseTool(Qt::Key_L, EditToolbar::Tool::LassoRegion);
+    // A triangle drawn round the lower-left corner.
+    const std::vector<Point2> path = {{0.1, 0.1}, {1.3, 0.1}, {1.3, 0.7}, {0.7, 1.3}, {0.1, 1.3}};
+    QTest::mousePress(view(), Qt::LeftButton, {}, pixelOf(path[0]));
+    for (std::size_t k = 1; k < path.size(); ++k) QTest::mouseMove(view(), pixelOf(path[k]));
+    QTest::mouseRelease(view(), Qt::LeftButton, {}, pixelOf(path.back()));
+    QVERIFY(editing()->lassoTool()->region());
+    QVERIFY(!editing()->lassoTool()->region()->isBox());
+    QVERIFY(editing()->refineRegionAction()->isEnabled());
+    window_->refinementPanel()->setMeasure(ShapeMeasure::MinAngle, 30.0);
+    window_->refinementPanel()->setMaxCells(200);
+    const State before = capture(*doc());
+    editing()->refineRegionAction()->trigger();
+    const State after = capture(*doc());
+    QVERIFY2(after.points.size() > before.points.size(), qPrintable(status()));
+    // Every new vertex near the lasso (its bounding box is [0.1, 1.3]^2): circumcentres may fall just
+    // outside it, and an encroached boundary segment (the sides are 4 long) splits at its middle.
+    for (std::size_t k = before.points.size(); k < after.points.size(); ++k)
+      QVERIFY2(after.points[k].x <= 2.0 && after.points[k].y <= 2.0,
+               qPrintable(QString("(%1, %2)").arg(after.points[k].x).arg(after.points[k].y)));
+    // The cells far from it are those there were.
+    std::set<std::array<VertexId, 3>> farBefore, farAfter;
+    for (const auto* s : {&before, &after})
+      for (std::size_t t = 0; t < s->triangles.size(); ++t) {
+        const Triangle& T = s->triangles[t];
+        if (T.hasInfinite()) continue;
+        bool right = true, top = true;
+        for (VertexId v : T.v) {
+          right = right && s->points[v].x > 3.0;
+          top = top && s->points[v].y > 3.0;
+        }
+        const bool far = right || top;
+        if (far) (s == &before ? farBefore : farAfter).insert({T.v[0], T.v[1], T.v[2]});
+      }
+    QVERIFY(farBefore == farAfter);
+    checkValid();
+    checkViewData();
+    checkUndoRedo(before, after);
+  }
+
+  void theSolutionFollowsAnInsertion() {
+    // A grid and a linear solution on it: an inserted vertex's value, interpolated in its cell, is the
+    // linear field at the point.
+    const std::string dir = test::scratchDirectory("edit_studio_solution");
+    const auto field = [](const Point2& p) {
+      return Conserved{1.0 + 0.1 * p.x + 0.2 * p.y, 0.3 - 0.05 * p.x, 0.1 * p.y, 2.5 + 0.01 * p.x};
+    };
+    std::vector<std::vector<VertexId>> curves = doc()->mesh().curves;
+    const Grid grid = gridFromDomain(mesh(), curves);
+    writeGridFile(dir + "/g.grid", grid);
+    Solution solution;
+    solution.fsmach = 0.5;
+    for (const Point2& p : grid.points) solution.values.push_back(field(p));
+    writeSolutionFile(dir + "/g.soln", solution, {});
+    QCOMPARE(window_->openFile(QString::fromStdString(dir + "/g.grid")), QString());
+    QCOMPARE(window_->openSolution(QString::fromStdString(dir + "/g.soln")), QString());
+    view()->fitToView();
+    QTest::qWait(50);
+    chooseTool(Qt::Key_I, EditToolbar::Tool::Insert);
+    const State before = capture(*doc());
+    const Point2 at = clickPoint({3.4, 0.6});
+    click({3.4, 0.6});
+    QCOMPARE(mesh().vertexCount(), before.points.size() + 1);
+    const std::vector<Conserved>& values = doc()->mesh().solution->values;
+    QCOMPARE(values.size(), mesh().vertexCount());
+    const Conserved got = values.back(), want = field(at);
+    QVERIFY(std::abs(got.rho - want.rho) < 1e-12 && std::abs(got.rhoU - want.rhoU) < 1e-12 &&
+            std::abs(got.rhoV - want.rhoV) < 1e-12 && std::abs(got.E - want.E) < 1e-12);
+    // The other vertices keep theirs.
+    for (std::size_t k = 0; k < before.solution.size(); ++k) QVERIFY(values[k] == before.solution[k]);
+    QCOMPARE(doc()->mesh().gridPointCount, std::size_t(0));
+    checkUndoRedo(before, capture(*doc()));
+    // A deletion compacts the values with the vertices.
+    chooseTool(Qt::Key_D, EditToolbar::Tool::Delete);
+    const VertexId v = interiorVertexNear({1.0, 3.0});
+    const VertexId last = VertexId(mesh().vertexCount() - 1);
+    const Point2 lastPoint = mesh().point(last);
+    const Conserved lastValue = values[last];
+    const State beforeDelete = capture(*doc());
+    click(mesh().point(v));
+    QCOMPARE(mesh().vertexCount(), beforeDelete.points.size() - 1);
+    const std::vector<Conserved>& now = doc()->mesh().solution->values;
+    QCOMPARE(now.size(), mesh().vertexCount());
+    for (VertexId w = 0; w < mesh().vertexCount(); ++w)
+      if (mesh().point(w).x == lastPoint.x && mesh().point(w).y == lastPoint.y) QVERIFY(now[w] == lastValue);
+    checkUndoRedo(beforeDelete, capture(*doc()));
+    // Undone to the grid as read: a solution can be opened on it again.
+    doc()->undoStack()->undo();
+    doc()->undoStack()->undo();
+    QVERIFY(doc()->mesh().gridPointCount > 0);
+  }
+
+  void theUndoLimitIsAPreference() {
+    editing()->controller()->setUndoLimit(3);
+    QCOMPARE(doc()->undoLimit(), 3);
+    // The history is not empty: the limit takes effect with the next document.
+    PointInput input;
+    input.curves.push_back({{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {}});
+    input.interior = test::uniformPoints(60, 9, 0.05, 3.95);
+    doc()->replaceInput(std::move(input), "generated");
+    QCOMPARE(doc()->undoStack()->undoLimit(), 3);
+    QVERIFY(window_->startTriangulation(SwapCriterion::MaxMin));
+    window_->job()->waitForOutcome();
+    QTRY_VERIFY(doc()->hasMesh());
+    int made = 0;
+    for (double x = 0.5; x < 3.6; x += 0.5)
+      if (editing()->controller()->insertVertex({x, 0.37 + 0.1 * x}).ok()) ++made;
+    QVERIFY(made > 3);
+    QCOMPARE(doc()->undoStack()->count(), 3);
+    for (int k = 0; k < 3; ++k) doc()->undoStack()->undo();
+    checkValid();
+    QVERIFY(!doc()->undoStack()->canUndo());
+    editing()->controller()->setUndoLimit(200);  // the preference as it was
   }
 
   void editsAreRefusedWhileAJobRuns() {
