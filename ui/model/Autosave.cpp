@@ -125,6 +125,8 @@ Autosave::Autosave(Document* document, const QString& root, QObject* parent)
   lock_->tryLock(0);  // a fresh folder of its own: nobody else holds it
 
   connect(document_, &Document::changed, this, [this] { ++revision_; });
+  // The writer thread reads the snapshot's mesh: an edit in place waits for it to finish first.
+  connect(document_, &Document::aboutToEditInPlace, this, &Autosave::waitForWrite);
   // Exported (or undone to the exported state): nothing left to recover.
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
     if (clean && !thread_) removeFiles();
@@ -165,7 +167,8 @@ bool Autosave::saveNow() {
     return false;
   }
   if (writtenRevision_ == revision_ && QFileInfo::exists(manifestPath())) return false;
-  // The snapshot's mesh and solution are immutable and shared: the thread reads its own copy of the handles.
+  // The thread reads its own copy of the snapshot's handles; an edit in place waits for it
+  // (aboutToEditInPlace).
   const MeshSnapshot snapshot = document_->mesh();
   const QString folder = folder_;
   // Absolute: the next start may run in another folder.

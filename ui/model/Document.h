@@ -43,8 +43,8 @@ struct SolutionState {
 /// swap pointers instead of copying meshes. Readers see it const. The one writer is the edit controller,
 /// whose undo commands change a mesh made by shareMesh in place (model/EditableMesh.h): a mesh's contents
 /// are a function of the undo stack's index, so a snapshot is consistent whenever its command reinstalls it.
-/// Nothing may read a snapshot's mesh or solution off the GUI thread except an EngineJob, while which edits
-/// are refused.
+/// Off the GUI thread, a snapshot's mesh or solution is read only by an EngineJob (edits are refused while
+/// one runs) or by a reader that finishes on aboutToEditInPlace() (the autosave writer).
 struct MeshSnapshot {
   std::shared_ptr<const Mesh> mesh;
   /// For a domain bounded by curves: each curve's vertices in boundary order (domain on the left), the
@@ -90,6 +90,9 @@ class Document : public QObject {
   void setEditedMesh(MeshSnapshot mesh, const EditChanges& changes);
   /// During changed() for an edit: what it changed; null for any other change.
   const EditChanges* editChanges() const { return editChanges_; }
+  /// Called by the edit controller before it writes to the current mesh in place (an edit, its undo or
+  /// redo): emits aboutToEditInPlace(), so a reader of the snapshot on another thread finishes first.
+  void prepareInPlaceEdit() { emit aboutToEditInPlace(); }
 
   /// Counts every change (a new file, every mesh set by a command, undo and redo): a job remembers it when
   /// it starts and enters its result only into the document it started from, unchanged since.
@@ -110,6 +113,9 @@ class Document : public QObject {
   /// The whole document was replaced (a new file): emitted after changed(); the view refits its camera then
   /// and only then (or on request), so undo, redo and every operation keep the user's view.
   void replaced();
+  /// The current mesh (and its solution) is about to be written to in place: whoever reads a snapshot off
+  /// the GUI thread (the autosave writer) must finish before returning (connect directly).
+  void aboutToEditInPlace();
 
  private:
   PointInput input_;

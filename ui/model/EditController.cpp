@@ -131,6 +131,7 @@ EditResult EditController::run(EditKind kind, const std::function<EditResult(Dom
   if (!document_->hasMesh())
     return refusal(kind, EditRefusal::NoMesh,
                    tr("%1 refused: there is no mesh to edit.").arg(tr(commandText(kind))));
+  document_->prepareInPlaceEdit();
   const MeshSnapshot before = document_->mesh();
   std::shared_ptr<const Mesh> mesh = before.mesh;
   Domain* domain = editableDomain(mesh);
@@ -182,6 +183,7 @@ void EditController::replay(EditCommand& command, bool undo) {
     qWarning("EditController: an edit undone or redone out of stack order was ignored");
     return;
   }
+  document_->prepareInPlaceEdit();
   domain->curves = domainCurves(current.curves);
   DomainEditor editor(*domain, current.criterion);
   SolutionAttribute solution(current);
