@@ -559,6 +559,36 @@ class EditStudioTest : public QObject {
     editing()->controller()->setUndoLimit(200);  // the preference as it was
   }
 
+  void aPointCloudMeshIsEditedToo() {
+    // Case 1: no curves; its hull is the boundary. Every edit either keeps the mesh valid or is refused
+    // with the mesh unchanged.
+    QCOMPARE(window_->openFile(QString::fromStdString(test::sourcePath("examples/case1.input"))), QString());
+    QVERIFY(window_->startTriangulation(SwapCriterion::MaxMin));
+    window_->job()->waitForOutcome();
+    QTRY_VERIFY(doc()->hasMesh());
+    EditController* c = editing()->controller();
+    const Mesh& m = mesh();
+    Point2 lo = m.point(0), hi = m.point(0);
+    for (VertexId v : cellVertices(m)) {
+      lo = {std::min(lo.x, m.point(v).x), std::min(lo.y, m.point(v).y)};
+      hi = {std::max(hi.x, m.point(v).x), std::max(hi.y, m.point(v).y)};
+    }
+    const Point2 mid{(lo.x + hi.x) / 2, (lo.y + hi.y) / 2};
+    const std::vector<Point2> probes = {
+        mid, lo, hi, {lo.x, hi.y}, {mid.x, lo.y}, {hi.x + (hi.x - lo.x), mid.y}};
+    for (const Point2& p : probes)
+      for (int kind = 0; kind < 4; ++kind) {
+        const State before = capture(*doc());
+        const EditResult r = kind == 0   ? c->insertVertex(p)
+                             : kind == 1 ? c->deleteVertexNear(p)
+                             : kind == 2 ? c->moveVertex(p, {p.x + 0.01 * (hi.x - lo.x), p.y})
+                                         : c->swapEdgeNear(p);
+        if (!r.ok()) QVERIFY(same(capture(*doc()), before));
+        checkValid();
+        checkViewData();
+      }
+  }
+
   void editsAreRefusedWhileAJobRuns() {
     // A long refinement: the edit is refused (typed) and nothing changes.
     RegionRefinementOptions o;

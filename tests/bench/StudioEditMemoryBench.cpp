@@ -1,0 +1,123 @@
+// Editing in the studio at scale (issue 9): a 10^6-cell domain (the unit square with random interior points)
+// is opened in a Document and takes 1000 successful random edits through the studio's EditController
+// (insert at a point, delete the vertex nearest to a point, move the vertex nearest to a point a little,
+// swap the edge nearest to a point), each one QUndoCommand on the document's QUndoStack (no limit); then
+// all are undone. Prints the mesh's memory, the resident set before the edits, after them and after the
+// undo, the bytes the commands' steps hold, their ratios to the mesh, the time per edit and per undo, and
+// checks that the undone mesh is the first one bit for bit. Run by hand in Release; not a CTest test.
+// Arguments: cells (10^6), edits (1000).
+#include <malloc.h>
+
+#include <QCoreApplication>
+#include <QUndoStack>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "domain/DomainTriangulation.h"
+#include "edit/EditStep.h"
+#include "model/Document.h"
+#include "model/EditController.h"
+#include "model/EditableMesh.h"
+
+using namespace harley;
+using namespace harley::ui;
+
+namespace {
+
+double residentMegabytes() {
+  malloc_trim(0);
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
+
+bool sameMesh(const Mesh& a, const Mesh& b) {
+  if (a.vertexCount() != b.vertexCount() || a.triangleSlotCount() != b.triangleSlotCount()) return false;
+  if (std::memcmp(a.points().data(), b.points().data(), a.vertexCount() * sizeof(Point2)) != 0) return false;
+  for (TriangleId t = 0; t < a.triangleSlotCount(); ++t)
+    if (a.triangle(t).v != b.triangle(t).v || a.triangle(t).n != b.triangle(t).n || a.flags(t) != b.flags(t))
+      return false;
+  return true;
+}
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setOrganizationName("harley-bench");
+  const std::size_t cells = argc > 1 ? std::stoul(argv[1]) : 1'000'000;
+  const int edits = argc > 2 ? std::stoi(argv[2]) : 1000;
+
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Point2> interior(cells / 2);
+  for (Point2& p : interior) p = {unit(rng), unit(rng)};
+  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, {});
+  std::vector<Point2>().swap(interior);
+  const Mesh original = domain.mesh;
+  const std::size_t meshBytes = domainMemoryBytes(domain);
+
+  Document document;
+  EditController controller(&document);
+  document.setUndoLimit(0);  // every step kept (the stack is empty: it applies now)
+  MeshSnapshot snapshot;
+  for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
+  snapshot.mesh = shareMesh(std::move(domain.mesh));
+  document.replaceWithMesh(std::move(snapshot), "generated");
+  std::printf("domain: %zu cells, %zu vertices; mesh memory %.1f MB\n", document.mesh().mesh->cellCount(),
+              document.mesh().mesh->vertexCount(), meshBytes / 1e6);
+  const double rssBefore = residentMegabytes();
+
+  const double side = 1.0 / std::sqrt(double(cells));
+  int made = 0, attempts = 0;
+  const auto t0 = Clock::now();
+  while (made < edits && attempts < 20 * edits) {
+    ++attempts;
+    const Point2 p{unit(rng), unit(rng)};
+    const double pick = unit(rng);
+    EditResult r;
+    if (pick < 0.3)
+      r = controller.insertVertex(p);
+    else if (pick < 0.55)
+      r = controller.deleteVertexNear(p);
+    else if (pick < 0.8)
+      r = controller.moveVertex(p,
+                                {p.x + 0.2 * side * (unit(rng) - 0.5), p.y + 0.2 * side * (unit(rng) - 0.5)});
+    else
+      r = controller.swapEdgeNear(p);
+    if (r.ok() && r.step) ++made;
+  }
+  const double editSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  QUndoStack* stack = document.undoStack();
+  std::size_t stepBytes = 0;
+  for (int k = 0; k < stack->count(); ++k)
+    if (const auto* c = dynamic_cast<const EditCommand*>(stack->command(k)))
+      stepBytes += c->step().memoryBytes() + sizeof(EditCommand);
+  const double rssEdited = residentMegabytes();
+  std::printf("%d edits made (%d attempts) in %.2f s (%.1f us per attempt); %d commands\n", made, attempts,
+              editSeconds, 1e6 * editSeconds / attempts, stack->count());
+  std::printf("commands' steps: %.2f MB = %.2f%% of the mesh\n", stepBytes / 1e6,
+              100.0 * stepBytes / meshBytes);
+  std::printf("resident: %.1f MB before, %.1f MB after the edits (+%.1f MB = %.2f%% of the mesh)\n",
+              rssBefore, rssEdited, rssEdited - rssBefore, 100.0 * (rssEdited - rssBefore) * 1e6 / meshBytes);
+
+  const auto t1 = Clock::now();
+  while (stack->canUndo()) stack->undo();
+  const double undoSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
+  const double rssUndone = residentMegabytes();
+  std::printf("undo of all: %.3f s (%.1f us each); resident %.1f MB (+%.1f MB = %.2f%% of the mesh)\n",
+              undoSeconds, 1e6 * undoSeconds / std::max(1, stack->count()), rssUndone, rssUndone - rssBefore,
+              100.0 * (rssUndone - rssBefore) * 1e6 / meshBytes);
+  const bool same = sameMesh(*document.mesh().mesh, original);
+  std::printf("undone mesh %s the first one\n", same ? "is bit for bit" : "DIFFERS FROM");
+  return same ? 0 : 1;
+}
