@@ -33,6 +33,9 @@ add_library(harley_ui STATIC
   panels/RecoveryPrompt.cpp
   render/VtkRenderWidget.cpp
   render/MeshView.cpp
+  render/RenderData.cpp
+  render/ScaleBar.cpp
+  render/CellNumbers.cpp
   model/Document.cpp
   model/Commands.cpp
   model/EngineJob.cpp
@@ -48,6 +51,7 @@ add_library(harley_ui STATIC
   model/EditableMesh.cpp
   model/EditController.cpp
   model/Picking.cpp
+  model/MeasureHistogram.cpp
   panels/InputPanel.cpp
   panels/TriangulatePanel.cpp
   panels/QualityPanel.cpp
@@ -56,6 +60,7 @@ add_library(harley_ui STATIC
   panels/RefinementPanel.cpp
   panels/SmoothingPanel.cpp
   panels/DisplayPanel.cpp
+  panels/ViewActions.cpp
   panels/AdaptPanel.cpp
   panels/LogPanel.cpp
   panels/JobProgress.cpp

@@ -11,6 +11,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTextStream>
@@ -49,6 +50,7 @@
 #include "panels/RefinementPanel.h"
 #include "panels/SmoothingPanel.h"
 #include "panels/TriangulatePanel.h"
+#include "panels/ViewActions.h"
 #include "refine/Refinement.h"
 #include "refine/Smoothing.h"
 #include "render/MeshView.h"
@@ -152,6 +154,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // The camera is refitted for a new file only: undo, redo and every operation keep the user's view.
   connect(&document_, &Document::replaced, view_, &MeshView::fitToView);
   connect(view_, &MeshView::picked, pickLabel_, &QLabel::setText);
+  auto* cursorLabel = new QLabel;
+  cursorLabel->setObjectName("cursorCoordinates");
+  cursorLabel->setToolTip(tr("The cursor's position in the model's coordinates"));
+  statusBar()->addPermanentWidget(cursorLabel);
+  connect(view_, &MeshView::cursorMoved, cursorLabel, [cursorLabel](double x, double y) {
+    cursorLabel->setText(QStringLiteral("x %1  y %2").arg(x, 0, 'g', 7).arg(y, 0, 'g', 7));
+  });
+  connect(displayPanel_, &DisplayPanel::optionsChanged, view_, &MeshView::setDisplayOptions);
+  connect(view_, &MeshView::displayNoteChanged, displayPanel_, &DisplayPanel::setNote);
+  view_->setDisplayOptions(displayPanel_->options());
+  connect(qualityPanel_, &QualityPanel::thresholdChanged, view_, &MeshView::setThreshold);
+  connect(inputPanel_, &InputPanel::curveSelected, view_, [this](int k) { view_->highlightCurve(k); });
   connect(displayPanel_, &DisplayPanel::colourByChanged, view_, &MeshView::setColourBy);
   connect(displayPanel_, &DisplayPanel::contoursChanged, view_, &MeshView::setContours);
   connect(adaptPanel_, &AdaptPanel::measureChanged, displayPanel_, &DisplayPanel::setMeasure);
@@ -185,7 +199,13 @@ void MainWindow::buildDocks() {
   const auto dock = [this](const QString& title, QWidget* panel, const char* name) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
-    d->setWidget(panel);
+    // In a scroll area: the docks' contents never make the window taller than the screen, nor grow it
+    // when a panel's text changes.
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    d->setWidget(scroll);
     addDockWidget(Qt::LeftDockWidgetArea, d);
     return d;
   };
@@ -250,12 +270,17 @@ void MainWindow::buildActions() {
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   viewMenu->addAction(tr("&Fit to view"), QKeySequence(Qt::Key_F), view_, &MeshView::fitToView);
   addPanelsMenu(this, viewMenu);
+  addDisplayActions(viewMenu, displayPanel_, view_);
 
   QMenu* mesh = menuBar()->addMenu(tr("&Mesh"));
-  mesh->addAction(tr("Triangulate &MaxMin"), this, [this] { startTriangulation(SwapCriterion::MaxMin); });
-  mesh->addAction(tr("Triangulate Mi&nMax"), this, [this] { startTriangulation(SwapCriterion::MinMax); });
-  mesh->addAction(tr("&Refine"), this, [this] { startRefinement(); });
-  mesh->addAction(tr("&Smooth"), this, [this] { startSmoothing(); });
+  mesh->addAction(tr("Triangulate &MaxMin"), QKeySequence(tr("Ctrl+T")), this,
+                  [this] { startTriangulation(SwapCriterion::MaxMin); });
+  mesh->addAction(tr("Triangulate Mi&nMax"), QKeySequence(tr("Ctrl+Shift+T")), this,
+                  [this] { startTriangulation(SwapCriterion::MinMax); });
+  mesh->addAction(tr("&Refine"), QKeySequence(tr("Ctrl+R")), this, [this] { startRefinement(); });
+  mesh->addAction(tr("&Smooth"), QKeySequence(tr("Ctrl+M")), this, [this] { startSmoothing(); });
+  mesh->addAction(tr("&Cancel the running operation"), QKeySequence(Qt::Key_Escape), job_, &EngineJob::cancel)
+      ->setObjectName("cancelJob");
   mesh->addAction(tr("&Adapt to the solution"), this, [this] { startAdaptation(); });
   mesh->addAction(tr("Adapt a&gain"), this, [this] { startAdaptAgain(); });
 

@@ -49,3 +49,12 @@ if(TARGET harley_ui)
   add_executable(harley_bench_studio_edit StudioEditMemoryBench.cpp)
   target_link_libraries(harley_bench_studio_edit PRIVATE harley_ui)
 endif()
+
+# The studio's mesh view (issue 9): opening a 10^6-cell grid to its first frame, and frame times over a
+# scripted pan and zoom with edges shown and hidden. Run under xvfb-run.
+if(TARGET harley_ui)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+  add_executable(harley_bench_view ViewFrameBench.cpp)
+  target_link_libraries(harley_bench_view PRIVATE harley_ui harley_core Qt6::Test)
+  vtk_module_autoinit(TARGETS harley_bench_view MODULES ${VTK_LIBRARIES})
+endif()

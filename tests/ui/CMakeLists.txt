@@ -21,7 +21,7 @@ if(TARGET SessionTest)
   target_include_directories(SessionTest PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio)
 endif()
 # The batch mode lives in the application; the tests that call it compile it in.
-foreach(name BatchRunTest SolutionStudioTest PartitionStudioTest)
+foreach(name BatchRunTest SolutionStudioTest PartitionStudioTest ViewTest)
   if(TARGET ${name})
     target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio/BatchRun.cpp)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio)

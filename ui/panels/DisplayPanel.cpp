@@ -3,6 +3,8 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
+#include <QGridLayout>
+#include <QLabel>
 #include <QSpinBox>
 #include <QStandardItemModel>
 #include <QVBoxLayout>
@@ -46,8 +48,52 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   levels_->setToolTip(tr("How many contour levels, spread evenly over the field's range"));
   form->addRow(tr("Colour by"), colour_);
   form->addRow(contours_, levels_);
+  colour_->setToolTip(tr("What colours the cells; the colour bar names it and its range"));
+  levels_->setToolTip(tr("How many contour levels, spread evenly over the scalar's range"));
+  edges_ = new QComboBox;
+  edges_->setObjectName("edges");
+  edges_->addItem(tr("Automatic"), int(EdgeMode::Automatic));
+  edges_->addItem(tr("Shown"), int(EdgeMode::Shown));
+  edges_->addItem(tr("Hidden"), int(EdgeMode::Hidden));
+  edges_->setToolTip(tr("Cell edges. Automatic hides them when they would be less than %1 pixels apart at "
+                        "the current zoom or the mesh has more than %2 cells (a solid colour otherwise)")
+                         .arg(DisplayOptions::kMinEdgePixels)
+                         .arg(DisplayOptions::kMaxAutoEdgeCells));
+  form->addRow(tr("Edges"), edges_);
+  const auto box = [](const QString& text, const char* name, const QString& tip) {
+    auto* b = new QCheckBox(text);
+    b->setObjectName(name);
+    b->setToolTip(tip);
+    return b;
+  };
+  vertices_ = box(tr("Vertices"), "vertices", tr("Mark the vertices of the cells shown"));
+  curves_ = box(tr("Curves"), "curves", tr("Draw the boundary curves (the input's, or an opened grid's)"));
+  cellNumbers_ = box(tr("Cell numbers"), "cellNumbers",
+                     tr("Number the cells as the exported grid does, when at most %1 are in view")
+                         .arg(DisplayOptions::kMaxNumberedCells));
+  scaleBar_ = box(tr("Scale bar"), "scaleBar", tr("A bar of a round length in model units, bottom left"));
+  // Two columns, and a note of fixed height: the docks' minimum heights must not grow the window.
+  auto* toggles = new QGridLayout;
+  toggles->addWidget(vertices_, 0, 0);
+  toggles->addWidget(curves_, 0, 1);
+  toggles->addWidget(cellNumbers_, 1, 0);
+  toggles->addWidget(scaleBar_, 1, 1);
+  form->addRow(tr("Show"), toggles);
   layout->addLayout(form);
+  note_ = new QLabel;
+  note_->setObjectName("displayNote");
+  note_->setWordWrap(true);
+  note_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  note_->setFixedHeight(3 * note_->fontMetrics().lineSpacing());
+  note_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  note_->setToolTip(tr("What the view leaves out, and why"));
+  layout->addWidget(note_);
   layout->addStretch();
+  setOptions(DisplayOptions{});
+  const auto optionsChangedNow = [this] { emit optionsChanged(options()); };
+  connect(edges_, &QComboBox::currentIndexChanged, this, optionsChangedNow);
+  for (QCheckBox* b : {vertices_, curves_, cellNumbers_, scaleBar_})
+    connect(b, &QCheckBox::toggled, this, optionsChangedNow);
   connect(colour_, &QComboBox::currentIndexChanged, this, [this] { emit colourByChanged(colourBy()); });
   const auto contoursChangedNow = [this] { emit contoursChanged(contoursOn(), contourLevels()); };
   connect(contours_, &QCheckBox::toggled, this, contoursChangedNow);
@@ -87,6 +133,33 @@ void DisplayPanel::setColourBy(const ColourBy& choice) {
     emit colourByChanged(colourBy());
   else
     colour_->setCurrentIndex(index);
+}
+
+DisplayOptions DisplayPanel::options() const {
+  DisplayOptions o;
+  o.edges = EdgeMode(edges_->currentData().toInt());
+  o.vertices = vertices_->isChecked();
+  o.curves = curves_->isChecked();
+  o.cellNumbers = cellNumbers_->isChecked();
+  o.scaleBar = scaleBar_->isChecked();
+  return o;
+}
+
+void DisplayPanel::setOptions(const DisplayOptions& o) {
+  {
+    const QSignalBlocker a(edges_), b(vertices_), c(curves_), d(cellNumbers_), e(scaleBar_);
+    edges_->setCurrentIndex(edges_->findData(int(o.edges)));
+    vertices_->setChecked(o.vertices);
+    curves_->setChecked(o.curves);
+    cellNumbers_->setChecked(o.cellNumbers);
+    scaleBar_->setChecked(o.scaleBar);
+  }
+  emit optionsChanged(options());
+}
+
+void DisplayPanel::setNote(const QString& note) {
+  note_->setText(note);
+  note_->setToolTip(note.isEmpty() ? tr("What the view leaves out, and why") : note);
 }
 
 void DisplayPanel::setMeasure(const SolutionMeasureChoice& measure) {

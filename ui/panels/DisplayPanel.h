@@ -3,14 +3,18 @@
 /// What the view draws over the mesh: the field colouring it (uniform, a cell-quality measure, a scalar of
 /// the flow solution, the refinement measure chosen in the Adapt panel, the parts, or the Fiedler vector of
 /// the bisection chosen in the Partition panel) and the contour lines of the flow
-/// scalar or the Fiedler vector (on or off, and how many levels); a partition's parts.
+/// scalar or the Fiedler vector (on or off, and how many levels); a partition's parts; and the display
+/// toggles (render/DisplayOptions.h): edges (automatic, shown, hidden), vertices, curves, cell numbers, the
+/// scale bar, with a note saying why the view leaves something out.
 
 #include <QWidget>
 
 #include "model/Fields.h"
+#include "render/DisplayOptions.h"
 
 class QCheckBox;
 class QComboBox;
+class QLabel;
 class QSpinBox;
 
 namespace harley::ui {
@@ -35,15 +39,23 @@ class DisplayPanel : public QWidget {
   bool contoursOn() const;
   int contourLevels() const;
   void setContours(bool on, int levels);
+  DisplayOptions options() const;
+  void setOptions(const DisplayOptions& options);
+  /// The view's note (why edges or cell numbers are not drawn).
+  void setNote(const QString& note);
 
  signals:
   void colourByChanged(const harley::ui::ColourBy& choice);
   void contoursChanged(bool on, int levels);
+  void optionsChanged(const harley::ui::DisplayOptions& options);
 
  private:
   QComboBox* colour_;
   QCheckBox* contours_;
   QSpinBox* levels_;
+  QComboBox* edges_;
+  QCheckBox *vertices_, *curves_, *cellNumbers_, *scaleBar_;
+  QLabel* note_;
   SolutionMeasureChoice measure_;
   int fiedlerBisection_ = 0;
   bool solution_ = false, parts_ = false, fiedler_ = false;

@@ -31,7 +31,13 @@ InputPanel::InputPanel(Document* document, QWidget* parent) : QWidget(parent), d
   contents_->setHeaderLabels({tr("Item"), tr("Points"), tr("Orientation")});
   contents_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   contents_->setRootIsDecorated(false);
+  contents_->setObjectName("inputContents");
+  contents_->setToolTip(tr("Select a curve to highlight it in the view"));
   layout->addWidget(contents_);
+  connect(contents_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    const QVariant curve = item ? item->data(0, Qt::UserRole) : QVariant();
+    emit curveSelected(curve.isValid() ? curve.toInt() : -1);
+  });
   connect(openPoints, &QPushButton::clicked, this, &InputPanel::openPointsRequested);
   connect(openGrid, &QPushButton::clicked, this, &InputPanel::openGridRequested);
   connect(document_, &Document::changed, this, &InputPanel::refresh);
@@ -42,7 +48,11 @@ void InputPanel::refresh() {
   const QString path = document_->inputPath();
   file_->setText(path.isEmpty() ? tr("No input") : QFileInfo(path).fileName());
   file_->setToolTip(path);
-  contents_->clear();
+  {
+    // A new list selects nothing: the view's highlight is dropped with the document's old curves.
+    const QSignalBlocker block(contents_);
+    contents_->clear();
+  }
   const PointInput& in = document_->input();
   for (std::size_t k = 0; k < in.curves.size(); ++k) {
     const bool outer = k + 1 == in.curves.size();
@@ -54,7 +64,19 @@ void InputPanel::refresh() {
     auto* item = new QTreeWidgetItem(
         {outer ? tr("Curve %1 (outer boundary)").arg(k + 1) : tr("Curve %1").arg(k + 1),
          QString::number(p.size()), area > 0 ? tr("counter-clockwise") : tr("clockwise")});
+    item->setData(0, Qt::UserRole, int(k));
     contents_->addTopLevelItem(item);
+  }
+  if (in.curves.empty() && document_->hasMesh()) {
+    // An opened grid's boundary curves (the mesh's own, outer one last).
+    const auto& curves = document_->mesh().curves;
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      auto* item = new QTreeWidgetItem(
+          {k + 1 == curves.size() ? tr("Curve %1 (outer boundary)").arg(k + 1) : tr("Curve %1").arg(k + 1),
+           QString::number(curves[k].size())});
+      item->setData(0, Qt::UserRole, int(k));
+      contents_->addTopLevelItem(item);
+    }
   }
   if (!in.interior.empty()) {
     const QString what = in.curves.empty() ? tr("Point cloud") : tr("Interior points");

@@ -1,7 +1,8 @@
 #pragma once
 /// \file InputPanel.h
 /// What the document holds as input: its file, its curves (point counts) and its interior points, with
-/// buttons to open a point/curve file (-i) or a grid file (-ig).
+/// buttons to open a point/curve file (-i) or a grid file (-ig). An opened grid's boundary curves are listed
+/// too; selecting a curve highlights it in the view.
 
 #include <QWidget>
 
@@ -20,6 +21,8 @@ class InputPanel : public QWidget {
  signals:
   void openPointsRequested();
   void openGridRequested();
+  /// A curve was selected in the list (0-based, as the view numbers them), or -1 for none.
+  void curveSelected(int curve);
 
  private:
   void refresh();

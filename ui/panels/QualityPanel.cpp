@@ -1,12 +1,38 @@
 #include "panels/QualityPanel.h"
 
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QVBoxLayout>
 
 #include "model/Document.h"
+#include "model/MeasureHistogram.h"
 #include "panels/HistogramWidget.h"
 
 namespace harley::ui {
+
+namespace {
+
+constexpr CellMeasure kMeasures[] = {CellMeasure::MinAngle, CellMeasure::MaxAngle, CellMeasure::AspectRatio,
+                                     CellMeasure::Area};
+
+double defaultThreshold(CellMeasure m) {
+  switch (m) {
+    case CellMeasure::MinAngle:
+      return 30.0;
+    case CellMeasure::MaxAngle:
+      return 90.0;
+    case CellMeasure::AspectRatio:
+      return 2.0;
+    case CellMeasure::Area:
+      return 1.0;
+  }
+  return 1.0;
+}
+
+}  // namespace
 
 QualityPanel::QualityPanel(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
   auto* layout = new QVBoxLayout(this);
@@ -14,12 +40,68 @@ QualityPanel::QualityPanel(Document* document, QWidget* parent) : QWidget(parent
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   summary_->setObjectName("summary");
   layout->addWidget(summary_);
-  layout->addWidget(new QLabel(tr("Minimum angles (degrees)")));
+  measure_ = new QComboBox;
+  measure_->setObjectName("histogramMeasure");
+  for (CellMeasure m : kMeasures) measure_->addItem(QString::fromUtf8(cellMeasureName(m)), int(m));
+  measure_->setToolTip(tr("The cell measure the histogram shows and the threshold below uses"));
+  auto* measureRow = new QHBoxLayout;
+  measureRow->addWidget(new QLabel(tr("Histogram of")));
+  measureRow->addWidget(measure_, 1);
+  layout->addLayout(measureRow);
   histogram_ = new HistogramWidget;
+  histogram_->setToolTip(
+      tr("How many cells have each value of the chosen measure (each bar's lower end below)"));
   layout->addWidget(histogram_);
+  auto* thresholdRow = new QHBoxLayout;
+  thresholdOn_ = new QCheckBox(tr("Show only cells below"));
+  thresholdOn_->setObjectName("threshold");
+  thresholdOn_->setToolTip(
+      tr("Hide every cell whose chosen measure is at or above the value, to find the "
+         "bad ones (e.g. minimum angles below 20 degrees)"));
+  thresholdValue_ = new QLineEdit(QString::number(defaultThreshold(CellMeasure::MinAngle)));
+  thresholdValue_->setObjectName("thresholdValue");
+  thresholdValue_->setToolTip(
+      tr("The value, in the measure's units (degrees for angles); any number, "
+         "e.g. 1e-12 for areas"));
+  thresholdRow->addWidget(thresholdOn_);
+  thresholdRow->addWidget(thresholdValue_, 1);
+  layout->addLayout(thresholdRow);
   layout->addStretch();
+  const auto thresholdNow = [this] { emit thresholdChanged(threshold()); };
+  connect(measure_, &QComboBox::currentIndexChanged, this, [this, thresholdNow] {
+    {
+      const QSignalBlocker block(thresholdValue_);
+      thresholdValue_->setText(QString::number(defaultThreshold(measure())));
+    }
+    refreshHistogram();
+    thresholdNow();
+  });
+  connect(thresholdOn_, &QCheckBox::toggled, this, thresholdNow);
+  connect(thresholdValue_, &QLineEdit::editingFinished, this, thresholdNow);
   connect(document_, &Document::changed, this, &QualityPanel::refresh);
   refresh();
+}
+
+CellMeasure QualityPanel::measure() const { return CellMeasure(measure_->currentData().toInt()); }
+
+void QualityPanel::setMeasure(CellMeasure measure) {
+  measure_->setCurrentIndex(measure_->findData(int(measure)));
+}
+
+std::optional<CellThreshold> QualityPanel::threshold() const {
+  bool ok = false;
+  const double value = thresholdValue_->text().toDouble(&ok);
+  if (!thresholdOn_->isChecked() || !ok) return std::nullopt;
+  return CellThreshold{measure(), value};
+}
+
+void QualityPanel::setThreshold(bool on, double below) {
+  {
+    const QSignalBlocker a(thresholdOn_), b(thresholdValue_);
+    thresholdOn_->setChecked(on);
+    thresholdValue_->setText(QString::number(below, 'g', 12));
+  }
+  emit thresholdChanged(threshold());
 }
 
 void QualityPanel::refresh() {
@@ -39,9 +121,13 @@ void QualityPanel::refresh() {
                         .arg(quality_.minAngle, 0, 'f', 3)
                         .arg(quality_.maxAngle, 0, 'f', 3)
                         .arg(quality_.maxAspectRatio, 0, 'g', 6));
-  QStringList labels;
-  for (int k = 0; k < int(quality_.minAngleHistogram.size()); ++k) labels << QString::number(6 * k);
-  histogram_->setBins({quality_.minAngleHistogram.begin(), quality_.minAngleHistogram.end()}, labels);
+  refreshHistogram();
+}
+
+void QualityPanel::refreshHistogram() {
+  if (!document_->hasMesh()) return;
+  const MeasureHistogram h = measureHistogram(measure(), cellMeasure(*document_->mesh().mesh, measure()));
+  histogram_->setBins(h.counts, h.labels);
 }
 
 }  // namespace harley::ui

@@ -4,15 +4,19 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLookupTable.h>
 #include <vtkMath.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProp3D.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -20,13 +24,16 @@
 
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QRubberBand>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "geometry/Predicates.h"
+#include "render/CellNumbers.h"
 #include "render/ContourLines.h"
+#include "render/ScaleBar.h"
 #include "solution/FlowState.h"
 #include "tools/EditTool.h"
 #include "vtk/MeshToVtk.h"
@@ -56,6 +63,23 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data,
   return actor;
 }
 
+// How far overlays are lifted towards the camera (which looks down -z), in units of the frame: over the
+// cells, and in this order over each other.
+constexpr double kVerticesLift = 1e-3, kCurvesLift = 2e-3, kHighlightLift = 4e-3, kPickLift = 5e-3,
+                 kOverlayLift = 6e-3;
+
+// The mean edge length, from the mean cell area (an equilateral triangle's edge is 1.52 sqrt(area)).
+double meanEdgeOf(const Mesh& mesh) {
+  double area = 0.0;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    const Triangle& T = mesh.triangle(t);
+    const Point2 &a = mesh.point(T.v[0]), &b = mesh.point(T.v[1]), &c = mesh.point(T.v[2]);
+    area += 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  }
+  return mesh.cellCount() > 0 ? 1.52 * std::sqrt(area / double(mesh.cellCount())) : 0.0;
+}
+
 }  // namespace
 
 MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
@@ -76,10 +100,45 @@ MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
   scalarBar_->VisibilityOff();
   renderer()->AddActor2D(scalarBar_);
   lookupTable_->SetNanColor(0.82, 0.82, 0.82, 1.0);  // where a field is not defined (a Fiedler vector's)
-  setMouseTracking(false);
+  scaleBar_ = std::make_unique<ScaleBar>(renderer());
+  cellNumbers_ = std::make_unique<CellNumbers>(renderer());
+  frameMatrix_ = vtkSmartPointer<vtkMatrix4x4>::New();
+  // Every 3-D prop is drawn through the frame, whoever added it (see render/RenderData.h).
+  frameObserver_ = renderer()->AddObserver(vtkCommand::StartEvent, this, &MeshView::frameProps);
+  band_ = new QRubberBand(QRubberBand::Rectangle, this);
+  // The cursor's coordinates follow it without a button pressed.
+  setMouseTracking(true);
 }
 
-MeshView::~MeshView() = default;
+MeshView::~MeshView() { renderer()->RemoveObserver(frameObserver_); }
+
+void MeshView::frameProps(vtkObject*, unsigned long, void*) {
+  vtkPropCollection* props = renderer()->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* p = props->GetNextProp())
+    if (auto* p3 = vtkProp3D::SafeDownCast(p); p3 && p3->GetUserMatrix() != frameMatrix_.Get())
+      p3->SetUserMatrix(frameMatrix_);
+  // Overlays come and go: the clipping range always holds them all.
+  renderer()->ResetCameraClippingRange();
+}
+
+void MeshView::setFrame(const ViewFrame& frame) {
+  // Keep what the camera shows, in model units: only its render coordinates change.
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  double focal[3], position[3];
+  camera->GetFocalPoint(focal);
+  camera->GetPosition(position);
+  const Point2 centre = frame_.toModel(focal[0], focal[1]);
+  const double ratio = frame_.scale / frame.scale;
+  const auto f = frame.toRender(centre);
+  camera->SetParallelScale(camera->GetParallelScale() * ratio);
+  camera->SetFocalPoint(f[0], f[1], focal[2] * ratio);
+  camera->SetPosition(f[0], f[1], position[2] * ratio);
+  frame_ = frame;
+  // A new matrix object, so every prop sees a new user matrix (and recomputes its own).
+  frameMatrix_ = vtkSmartPointer<vtkMatrix4x4>::New();
+  frameMatrix_->DeepCopy(frame.matrix().data());
+}
 
 void MeshView::showDocument(const Document& document) {
   for (vtkActor* a :
@@ -89,10 +148,36 @@ void MeshView::showDocument(const Document& document) {
   meshActor_ = pointsActor_ = curvesActor_ = highlightActor_ = contourActor_ = dashedContourActor_ = nullptr;
   meshMapper_ = nullptr;
   meshData_ = nullptr;
+  for (vtkActor* a : {verticesActor_.Get(), pickActor_.Get()})
+    if (a) renderer()->RemoveActor(a);
+  verticesActor_ = pickActor_ = nullptr;
+  picked_.reset();
+  cellNumber_.clear();
   snapshot_ = document.mesh();
 
+  // The content's bounds in model units; the render frame follows them when they leave it far behind.
+  bounds_ = {};
   if (snapshot_.mesh) {
-    buildMeshActor();
+    bounds_ = cellBounds(*snapshot_.mesh);
+  } else {
+    for (const Point2& p : document.input().interior) bounds_.add(p);
+    for (const InputCurve& c : document.input().curves)
+      for (const Point2& p : c.points) bounds_.add(p);
+  }
+  if (!frame_.suits(bounds_)) setFrame(ViewFrame::around(bounds_));
+
+  meanEdge_ = 0.0;
+  if (snapshot_.mesh) {
+    const Mesh& mesh = *snapshot_.mesh;
+    // The field's own array only: the quality measures are computed when one is shown.
+    meshData_ = vtkSmartPointer<vtkPolyData>::New();
+    meshData_->SetPoints(renderPoints(mesh));
+    rebuildCells();
+    meshActor_ = actorFor(meshData_, &meshMapper_);
+    makeFlat(meshActor_, kMeshColour);
+    meshActor_->GetProperty()->SetEdgeColor(0.10, 0.12, 0.22);
+    renderer()->AddActor(meshActor_);
+    meanEdge_ = meanEdgeOf(mesh);
   } else if (!document.input().interior.empty()) {
     pointsActor_ = actorFor(vtkio::pointsToPolyData(document.input().interior));
     const double yellow[3] = {1.0, 0.85, 0.2};
@@ -100,47 +185,73 @@ void MeshView::showDocument(const Document& document) {
     pointsActor_->GetProperty()->SetPointSize(4);
     renderer()->AddActor(pointsActor_);
   }
+  // The mesh's own curves (an opened grid's, or the input's as refinement split them), else the input's.
   curves_.clear();
-  for (const InputCurve& c : document.input().curves) curves_.push_back(c.points);
-  highlighted_ = -1;
-  if (!curves_.empty()) {
-    curvesActor_ = actorFor(vtkio::curvesToPolyData(curves_));
-    const double orange[3] = {1.0, 0.55, 0.1};
-    makeFlat(curvesActor_, orange);
-    curvesActor_->GetProperty()->SetLineWidth(2);
-    renderer()->AddActor(curvesActor_);
+  if (snapshot_.mesh && !snapshot_.curves.empty()) {
+    for (const std::vector<VertexId>& c : snapshot_.curves) {
+      curves_.emplace_back();
+      for (VertexId v : c) curves_.back().push_back(snapshot_.mesh->point(v));
+    }
+  } else {
+    for (const InputCurve& c : document.input().curves) curves_.push_back(c.points);
   }
+  highlighted_ = -1;
+  buildCurves();
   applyField();
   applyContours();
-  renderer()->ResetCameraClippingRange();
-  requestRender();
+  applyOptions();
 }
 
-void MeshView::buildMeshActor() {
-  // The field's own array only: the quality measures are computed when one is shown.
-  meshData_ = vtkio::meshToPolyData(*snapshot_.mesh, false);
-  incremental_.reset(*snapshot_.mesh);
-  meshActor_ = actorFor(meshData_, &meshMapper_);
-  makeFlat(meshActor_, kMeshColour);
-  meshActor_->GetProperty()->EdgeVisibilityOn();
-  meshActor_->GetProperty()->SetEdgeColor(0.10, 0.12, 0.22);
-  renderer()->AddActor(meshActor_);
+void MeshView::buildCurves() {
+  if (curvesActor_) renderer()->RemoveActor(curvesActor_);
+  curvesActor_ = nullptr;
+  if (curves_.empty()) return;
+  curvesActor_ = actorFor(polylines(curves_, true));
+  const double orange[3] = {1.0, 0.55, 0.1};
+  makeFlat(curvesActor_, orange);
+  curvesActor_->GetProperty()->SetLineWidth(2);
+  curvesActor_->SetPosition(0.0, 0.0, kCurvesLift * frame_.scale);
+  renderer()->AddActor(curvesActor_);
 }
 
 void MeshView::applyEdit(const MeshSnapshot& snapshot, const EditChanges& changes) {
   snapshot_ = snapshot;
-  if (!snapshot_.mesh) return;
-  if (meshData_ && incremental_.apply(meshData_, *snapshot_.mesh, changes)) {
+  if (!snapshot_.mesh || !meshData_ || !meshActor_) return;  // the document's next change rebuilds all
+  const Mesh& mesh = *snapshot_.mesh;
+  // By parts only in the layout the incremental update follows: every cell shown, in slot order (with a
+  // threshold an edit can move cells into or out of the shown set: rebuild).
+  if (!threshold_ && incrementalValid_ && incremental_.apply(meshData_, mesh, changes)) {
     ++incrementalUpdates_;
+    slots_ = shownSlots(mesh);
   } else {
     ++rebuildUpdates_;
-    if (meshActor_) renderer()->RemoveActor(meshActor_);
-    buildMeshActor();
+    meshData_->SetPoints(renderPoints(mesh));
+    rebuildCells();
   }
+  meshGeometryChanged();
   applyField();
   applyContours();
-  renderer()->ResetCameraClippingRange();
-  requestRender();
+  applyOptions();
+}
+
+void MeshView::meshGeometryChanged() {
+  const Mesh& mesh = *snapshot_.mesh;
+  cellNumber_.clear();
+  bounds_ = cellBounds(mesh);
+  if (!frame_.suits(bounds_)) setFrame(ViewFrame::around(bounds_));
+  meanEdge_ = meanEdgeOf(mesh);
+  if (!snapshot_.curves.empty()) {
+    curves_.clear();
+    for (const std::vector<VertexId>& c : snapshot_.curves) {
+      curves_.emplace_back();
+      for (VertexId v : c) curves_.back().push_back(mesh.point(v));
+    }
+    buildCurves();
+  }
+  // The vertices' cells follow the shown cells: applyOptions makes them again.
+  if (verticesActor_) renderer()->RemoveActor(verticesActor_);
+  verticesActor_ = nullptr;
+  showPick();
 }
 
 void MeshView::setTool(EditTool* tool) {
@@ -173,9 +284,8 @@ void MeshView::setOverlay(const std::vector<std::vector<Point2>>& polylines, boo
     const double magenta[3] = {0.85, 0.0, 0.75};
     makeFlat(overlayActor_, magenta);
     overlayActor_->GetProperty()->SetLineWidth(2.5);
-    // Over the cells and their edges, as the contours.
-    double scale = renderer()->GetActiveCamera()->GetParallelScale();
-    overlayActor_->SetPosition(0.0, 0.0, 2e-3 * std::max(scale, 1e-30));
+    // Over the cells, their edges and the other overlays (model units: the frame's matrix follows).
+    overlayActor_->SetPosition(0.0, 0.0, kOverlayLift * frame_.scale);
     renderer()->AddActor(overlayActor_);
   }
   requestRender();
@@ -190,12 +300,178 @@ QPointF MeshView::widgetAt(const Point2& world) const {
   double focal[3];
   renderer()->GetActiveCamera()->GetFocalPoint(focal);
   const double wpp = worldPerDevicePixel();
-  const double dx = (world.x - focal[0]) / wpp + 0.5 * size[0];
-  const double dy = (world.y - focal[1]) / wpp + 0.5 * size[1];
+  const auto r = frame_.toRender(world);
+  const double dx = (r[0] - focal[0]) / wpp + 0.5 * size[0];
+  const double dy = (r[1] - focal[1]) / wpp + 0.5 * size[1];
   // VTK display (device pixels, origin bottom-left) back to widget (logical) pixels: toVtkDisplay inverted.
   const double ratio = devicePixelRatioF();
   const double deviceHeight = (this->size() * ratio).height();
   return {dx / ratio, (deviceHeight - 1.0 - dy) / ratio};
+}
+
+void MeshView::rebuildCells() {
+  if (!snapshot_.mesh || !meshData_) {
+    slots_.clear();
+    return;
+  }
+  const Mesh& mesh = *snapshot_.mesh;
+  if (threshold_) {
+    // Per cell in cell order (the slots' order): kept when below the value.
+    const std::vector<double> perCell = cellMeasure(mesh, threshold_->measure);
+    std::vector<char> keep(mesh.triangleSlotCount(), 0);
+    std::size_t k = 0;
+    for (TriangleId t = 0; t < mesh.triangleSlotCount() && k < perCell.size(); ++t)
+      if (mesh.isCell(t)) keep[t] = perCell[k++] < threshold_->below;
+    slots_ = shownSlots(mesh, [&](TriangleId t) { return keep[t] != 0; });
+  } else {
+    slots_ = shownSlots(mesh);
+  }
+  meshData_->SetPolys(triangleCells(mesh, slots_));
+  // Every cell in slot order is the incremental update's layout (vtk/IncrementalUpdate).
+  incrementalValid_ = !threshold_;
+  if (incrementalValid_) incremental_.reset(mesh);
+}
+
+void MeshView::setDisplayOptions(const DisplayOptions& options) {
+  options_ = options;
+  applyOptions();
+}
+
+void MeshView::setThreshold(const std::optional<CellThreshold>& threshold) {
+  if (threshold == threshold_) return;
+  threshold_ = threshold;
+  if (!snapshot_.mesh) return;
+  rebuildCells();
+  applyField();
+  applyContours();
+  if (verticesActor_) renderer()->RemoveActor(verticesActor_);
+  verticesActor_ = nullptr;
+  applyOptions();
+}
+
+void MeshView::applyOptions() {
+  if (curvesActor_) curvesActor_->SetVisibility(options_.curves);
+  if (options_.vertices && meshData_ && !verticesActor_) {
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(meshData_->GetPoints());
+    data->SetVerts(vertexCells(*snapshot_.mesh, slots_));
+    verticesActor_ = actorFor(data);
+    const double dark[3] = {0.08, 0.08, 0.1};
+    makeFlat(verticesActor_, dark);
+    verticesActor_->GetProperty()->SetPointSize(5);
+    verticesActor_->SetPosition(0.0, 0.0, kVerticesLift * frame_.scale);
+    renderer()->AddActor(verticesActor_);
+  }
+  if (verticesActor_) verticesActor_->SetVisibility(options_.vertices);
+  if (!options_.cellNumbers) cellNumbers_->clear();
+  cameraChanged();
+}
+
+bool MeshView::verticesDrawn() const { return verticesActor_ && verticesActor_->GetVisibility(); }
+
+bool MeshView::curvesDrawn() const { return curvesActor_ && curvesActor_->GetVisibility(); }
+
+int MeshView::cellNumberCount() const { return cellNumbers_->labelCount(); }
+
+bool MeshView::scaleBarDrawn() const { return scaleBar_->visible() && scaleBar_->pixels() > 0; }
+
+void MeshView::cameraChanged() {
+  const double modelPerPixel = worldPerDevicePixel() * frame_.scale;
+  // Edges: the user's choice, or (automatic) only when they are a few pixels apart and not too many.
+  bool edges = false;
+  edgeNote_.clear();
+  if (meshActor_) {
+    switch (options_.edges) {
+      case EdgeMode::Shown:
+        edges = true;
+        break;
+      case EdgeMode::Hidden:
+        break;
+      case EdgeMode::Automatic: {
+        const double pixels = modelPerPixel > 0 ? meanEdge_ / modelPerPixel : 0.0;
+        if (shownCellCount() > DisplayOptions::kMaxAutoEdgeCells)
+          edgeNote_ = tr("Edges hidden: %1 cells (automatic edges stop at %2; choose Edges: shown)")
+                          .arg(shownCellCount())
+                          .arg(DisplayOptions::kMaxAutoEdgeCells);
+        else if (pixels < DisplayOptions::kMinEdgePixels)
+          edgeNote_ = tr("Edges hidden: about %1 px apart at this zoom (zoom in, or choose Edges: shown)")
+                          .arg(pixels, 0, 'f', 1);
+        else
+          edges = true;
+        break;
+      }
+    }
+    meshActor_->GetProperty()->SetEdgeVisibility(edges);
+  }
+  if (edges != edgesDrawn_) {
+    edgesDrawn_ = edges;
+    emit edgesDrawnChanged(edges);
+  }
+  // Cell numbers, when few cells are in view.
+  numbersNote_.clear();
+  if (options_.cellNumbers && snapshot_.mesh && meshData_) {
+    const Mesh& mesh = *snapshot_.mesh;
+    if (cellNumber_.empty()) {
+      cellNumber_.assign(mesh.triangleSlotCount(), 0);
+      std::size_t n = 0;
+      for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+        if (mesh.isCell(t)) cellNumber_[t] = ++n;
+    }
+    vtkCamera* camera = renderer()->GetActiveCamera();
+    double focal[3];
+    camera->GetFocalPoint(focal);
+    const int* size = renderWindow()->GetSize();
+    const double halfH = camera->GetParallelScale();
+    const double halfW = size[1] > 0 ? halfH * double(size[0]) / double(size[1]) : halfH;
+    const double box[4] = {focal[0] - halfW, focal[0] + halfW, focal[1] - halfH, focal[1] + halfH};
+    const long long inView =
+        cellNumbers_->update(mesh, slots_, cellNumber_, frame_, box, DisplayOptions::kMaxNumberedCells);
+    if (inView > DisplayOptions::kMaxNumberedCells)
+      numbersNote_ = tr("Cell numbers: %1 cells in view; zoom in to %2 or fewer")
+                         .arg(inView)
+                         .arg(DisplayOptions::kMaxNumberedCells);
+  }
+  scaleBar_->update(modelPerPixel, devicePixelRatioForVtk());
+  scaleBar_->setVisible(options_.scaleBar && !bounds_.empty());
+  updateNote();
+  requestRender();
+}
+
+void MeshView::updateNote() {
+  QStringList parts;
+  if (!edgeNote_.isEmpty()) parts << edgeNote_;
+  if (!numbersNote_.isEmpty()) parts << numbersNote_;
+  const QString note = parts.join('\n');
+  if (note == note_) return;
+  note_ = note;
+  emit displayNoteChanged(note_);
+}
+
+MeshView::ModelWindow MeshView::modelWindow() const {
+  double focal[3];
+  renderer()->GetActiveCamera()->GetFocalPoint(focal);
+  return {frame_.toModel(focal[0], focal[1]),
+          renderer()->GetActiveCamera()->GetParallelScale() * frame_.scale};
+}
+
+void MeshView::showPick() {
+  if (pickActor_) renderer()->RemoveActor(pickActor_);
+  pickActor_ = nullptr;
+  if (picked_ && snapshot_.mesh && *picked_ < snapshot_.mesh->triangleSlotCount() &&
+      snapshot_.mesh->isCell(*picked_)) {
+    const Triangle& T = snapshot_.mesh->triangle(*picked_);
+    const std::vector<Point2> corners = {snapshot_.mesh->point(T.v[0]), snapshot_.mesh->point(T.v[1]),
+                                         snapshot_.mesh->point(T.v[2])};
+    pickActor_ = actorFor(polylines(std::span(&corners, 1), true));
+    const double yellow[3] = {1.0, 0.95, 0.0};
+    makeFlat(pickActor_, yellow);
+    pickActor_->GetProperty()->SetLineWidth(3);
+    pickActor_->SetPosition(0.0, 0.0, kPickLift * frame_.scale);
+    renderer()->AddActor(pickActor_);
+  } else {
+    picked_.reset();
+  }
+  requestRender();
 }
 
 void MeshView::highlightCurve(int k, int point) {
@@ -205,7 +481,7 @@ void MeshView::highlightCurve(int k, int point) {
   highlighted_ = k >= 0 && k < int(curves_.size()) ? k : -1;
   if (highlighted_ >= 0) {
     const std::vector<Point2>& curve = curves_[std::size_t(k)];
-    vtkSmartPointer<vtkPolyData> data = vtkio::curvesToPolyData(std::span(&curve, 1));
+    vtkSmartPointer<vtkPolyData> data = polylines(std::span(&curve, 1), true);
     if (point >= 0 && point < int(curve.size())) {
       // curvesToPolyData numbers the curve's points in order: mark the one named.
       vtkNew<vtkCellArray> marker;
@@ -219,6 +495,7 @@ void MeshView::highlightCurve(int k, int point) {
     highlightActor_->GetProperty()->SetLineWidth(4);
     highlightActor_->GetProperty()->SetPointSize(12);
     highlightActor_->GetProperty()->RenderPointsAsSpheresOn();
+    highlightActor_->SetPosition(0.0, 0.0, kHighlightLift * frame_.scale);
     renderer()->AddActor(highlightActor_);
   }
   requestRender();
@@ -254,9 +531,8 @@ void MeshView::applyField() {
   meshData_->GetCellData()->Initialize();
   meshData_->GetPointData()->Initialize();
   const bool perCell = f.location == MeshField::Location::Cell;
-  vtkSmartPointer<vtkDoubleArray> array =
-      perCell ? vtkio::cellArrayFromSlots(*snapshot_.mesh, f.values, f.name.c_str())
-              : vtkio::scalarArray(f.values, f.name.c_str());
+  vtkSmartPointer<vtkDoubleArray> array = perCell ? valuesOfSlots(f.values, slots_, f.name.c_str())
+                                                  : vtkio::scalarArray(f.values, f.name.c_str());
   if (perCell) {
     meshData_->GetCellData()->AddArray(array);
     meshMapper_->SetScalarModeToUseCellFieldData();
@@ -300,10 +576,14 @@ void MeshView::applyField() {
 
 QString MeshView::colourBarTitle() const {
   if (!field_) return {};
-  return QStringLiteral("%1\n%2 .. %3")
-      .arg(field_->title)
-      .arg(field_->min, 0, 'g', 4)
-      .arg(field_->max, 0, 'g', 4);
+  QString title = QStringLiteral("%1\n%2 .. %3")
+                      .arg(field_->title)
+                      .arg(field_->min, 0, 'g', 4)
+                      .arg(field_->max, 0, 'g', 4);
+  // The colours stop short of the values (aspect ratios are clipped): say where.
+  if (!field_->categorical && field_->max > field_->colourMax)
+    title += QStringLiteral("\ntop colour: \u2265 %1").arg(field_->colourMax, 0, 'g', 4);
+  return title;
 }
 
 QString MeshView::colourArrayName() const {
@@ -352,9 +632,46 @@ long long MeshView::contourDashCount() const {
 }
 
 void MeshView::fitToView() {
-  renderer()->ResetCamera();
-  renderer()->ResetCameraClippingRange();
-  requestRender();
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  if (bounds_.empty()) {
+    renderer()->ResetCamera();
+  } else {
+    const auto lo = frame_.toRender({bounds_.xmin, bounds_.ymin});
+    const auto hi = frame_.toRender({bounds_.xmax, bounds_.ymax});
+    const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+    const int* size = renderWindow()->GetSize();
+    const double aspect = size[0] > 0 && size[1] > 0 ? double(size[0]) / double(size[1]) : 1.0;
+    double scale = 1.05 * std::max(0.5 * (hi[1] - lo[1]), 0.5 * (hi[0] - lo[0]) / aspect);
+    if (!(scale > 0.0)) scale = 1.0;
+    camera->SetFocalPoint(cx, cy, 0.0);
+    camera->SetPosition(cx, cy, 10.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    camera->SetParallelScale(scale);
+  }
+  cameraChanged();
+}
+
+void MeshView::zoomToBox(const Point2& a, const Point2& b) {
+  const auto p = frame_.toRender(a), q = frame_.toRender(b);
+  const double w = std::abs(q[0] - p[0]), h = std::abs(q[1] - p[1]);
+  if (!(w > 0.0) && !(h > 0.0)) return;
+  const int* size = renderWindow()->GetSize();
+  const double aspect = size[0] > 0 && size[1] > 0 ? double(size[0]) / double(size[1]) : 1.0;
+  vtkCamera* camera = renderer()->GetActiveCamera();
+  double position[3];
+  camera->GetPosition(position);
+  const double cx = 0.5 * (p[0] + q[0]), cy = 0.5 * (p[1] + q[1]);
+  camera->SetFocalPoint(cx, cy, 0.0);
+  camera->SetPosition(cx, cy, position[2]);
+  camera->SetParallelScale(std::max(0.5 * h, 0.5 * w / aspect));
+  cameraChanged();
+}
+
+void MeshView::armBoxZoom(bool on) {
+  if (on == boxZoomArmed_) return;
+  boxZoomArmed_ = on;
+  setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+  emit boxZoomArmedChanged(on);
 }
 
 double MeshView::worldPerDevicePixel() const {
@@ -363,7 +680,7 @@ double MeshView::worldPerDevicePixel() const {
   return 2.0 * renderer()->GetActiveCamera()->GetParallelScale() / height;
 }
 
-Point2 MeshView::worldAt(const QPointF& widgetPos) const {
+Point2 MeshView::renderAt(const QPointF& widgetPos) const {
   const QPointF d = toVtkDisplay(widgetPos);
   const int* size = renderWindow()->GetSize();
   double focal[3];
@@ -372,20 +689,36 @@ Point2 MeshView::worldAt(const QPointF& widgetPos) const {
   return {focal[0] + (d.x() - 0.5 * size[0]) * wpp, focal[1] + (d.y() - 0.5 * size[1]) * wpp};
 }
 
+Point2 MeshView::worldAt(const QPointF& widgetPos) const {
+  const Point2 r = renderAt(widgetPos);
+  return frame_.toModel(r.x, r.y);
+}
+
 void MeshView::mousePressEvent(QMouseEvent* event) {
-  if (tool_ && event->button() == Qt::LeftButton && tool_->press(worldAt(event->position()))) {
-    toolDragging_ = true;
-    event->accept();
-    return;
-  }
   pressPos_ = lastPos_ = event->pos();
-  dragging_ = true;
+  // Shift-drag (or an armed box zoom) zooms whatever the tool; a plain press goes to the tool, and one it
+  // declines pans and picks.
+  if (event->button() == Qt::LeftButton && (boxZoomArmed_ || event->modifiers() & Qt::ShiftModifier)) {
+    boxing_ = true;
+    band_->setGeometry(QRect(pressPos_, QSize()));
+    band_->show();
+  } else if (tool_ && event->button() == Qt::LeftButton && tool_->press(worldAt(event->position()))) {
+    toolDragging_ = true;
+  } else {
+    dragging_ = true;
+  }
   event->accept();
 }
 
 void MeshView::mouseMoveEvent(QMouseEvent* event) {
+  const Point2 at = worldAt(event->position());
+  emit cursorMoved(at.x, at.y);
+  if (boxing_) {
+    band_->setGeometry(QRect(pressPos_, event->pos()).normalized());
+    return;
+  }
   if (toolDragging_ && tool_) {
-    tool_->drag(worldAt(event->position()));
+    tool_->drag(at);
     return;
   }
   if (!dragging_) return;
@@ -400,10 +733,18 @@ void MeshView::mouseMoveEvent(QMouseEvent* event) {
   const double dx = -delta.x() * wpp, dy = delta.y() * wpp;
   camera->SetFocalPoint(focal[0] + dx, focal[1] + dy, focal[2]);
   camera->SetPosition(position[0] + dx, position[1] + dy, position[2]);
-  requestRender();
+  cameraChanged();
 }
 
 void MeshView::mouseReleaseEvent(QMouseEvent* event) {
+  if (boxing_) {
+    boxing_ = false;
+    band_->hide();
+    const QRect box = QRect(pressPos_, event->pos()).normalized();
+    if (box.width() > 3 && box.height() > 3) zoomToBox(worldAt(box.topLeft()), worldAt(box.bottomRight()));
+    armBoxZoom(false);
+    return;
+  }
   if (toolDragging_) {
     toolDragging_ = false;
     if (tool_) tool_->release(worldAt(event->position()));
@@ -412,6 +753,9 @@ void MeshView::mouseReleaseEvent(QMouseEvent* event) {
   dragging_ = false;
   if ((event->pos() - pressPos_).manhattanLength() <= 3) {
     const Point2 at = worldAt(event->position());
+    const Probe p = probe(at);
+    picked_ = p.inCell ? std::optional<TriangleId>(p.slot) : std::nullopt;
+    showPick();
     emit picked(describe(at));
     emit pickedAt(at);
   }
@@ -421,7 +765,7 @@ void MeshView::wheelEvent(QWheelEvent* event) {
   // Zoom about the cursor: the world point under it stays under it.
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0.0) return;
-  const Point2 anchor = worldAt(event->position());
+  const Point2 anchor = renderAt(event->position());
   vtkCamera* camera = renderer()->GetActiveCamera();
   const double factor = std::pow(1.15, -steps);
   double focal[3], position[3];
@@ -431,7 +775,7 @@ void MeshView::wheelEvent(QWheelEvent* event) {
   camera->SetParallelScale(camera->GetParallelScale() * factor);
   camera->SetFocalPoint(fx, fy, focal[2]);
   camera->SetPosition(fx, fy, position[2]);
-  requestRender();
+  cameraChanged();
   event->accept();
 }
 
@@ -440,12 +784,29 @@ void MeshView::keyPressEvent(QKeyEvent* event) {
     fitToView();
     return;
   }
+  if (event->key() == Qt::Key_Escape && (boxing_ || boxZoomArmed_)) {
+    boxing_ = false;
+    band_->hide();
+    armBoxZoom(false);
+    return;
+  }
   if (event->key() == Qt::Key_Escape && tool_ && toolDragging_) {
     toolDragging_ = false;
     tool_->cancel();
     return;
   }
   VtkRenderWidget::keyPressEvent(event);
+}
+
+bool MeshView::event(QEvent* event) {
+  // Esc is the window's Cancel shortcut (the running job); while a box zoom or a tool's drag is in
+  // progress here it drops that instead (keyPressEvent).
+  if (event->type() == QEvent::ShortcutOverride && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape &&
+      (boxing_ || boxZoomArmed_ || toolDragging_)) {
+    event->accept();
+    return true;
+  }
+  return VtkRenderWidget::event(event);
 }
 
 MeshView::Probe MeshView::probe(const Point2& at) const {

@@ -3,10 +3,15 @@
 /// The studio's 2-D view of a document: input points and curves, the mesh with its edges, and one field
 /// (model/Fields.h) drawn over it: cells coloured by a per-cell value or by a per-vertex value interpolated
 /// across them, a colour bar titled with the quantity and its range, and contour lines of a per-vertex field.
-/// Drives the camera itself (parallel projection): drag to pan, wheel to zoom about the cursor, F or
-/// fitToView() to fit. The camera stays where the user left it when the document changes; it is refitted
-/// only for a new file (Document::replaced) or on request. A click picks the cell under the cursor and
-/// reports the values interpolated there.
+/// Drives the camera itself (parallel projection): drag to pan, wheel to zoom about the cursor, shift-drag
+/// (or a drag after armBoxZoom()) to zoom to a box, F or fitToView() to fit. The camera stays where the
+/// user left it when the document changes; it is refitted only for a new file (Document::replaced) or on
+/// request. A click picks the cell under the cursor, outlines it and reports the values interpolated there.
+/// Display options (render/DisplayOptions.h): edges (automatic: hidden when denser than a few pixels),
+/// vertices, curves (an opened grid's too), cell numbers (when few are in view), a scale bar, and a quality
+/// threshold. The view draws in coordinates normalised by the content's bounds (render/RenderData.h), so
+/// meshes of any size render alike; everything it reports is in model units. The layout of its VTK data
+/// is documented in render/RenderData.h.
 
 #include <vtkSmartPointer.h>
 
@@ -18,18 +23,25 @@
 #include "model/Document.h"
 #include "model/Fields.h"
 #include "quality/CellQuality.h"
+#include "render/DisplayOptions.h"
+#include "render/RenderData.h"
 #include "render/VtkRenderWidget.h"
 #include "vtk/IncrementalUpdate.h"
 
+class QRubberBand;
 class vtkActor;
+class vtkObject;
 class vtkLookupTable;
+class vtkMatrix4x4;
 class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkScalarBarActor;
 
 namespace harley::ui {
 
+class CellNumbers;
 class EditTool;
+class ScaleBar;
 
 class MeshView : public VtkRenderWidget {
   Q_OBJECT
@@ -45,24 +57,27 @@ class MeshView : public VtkRenderWidget {
   /// Rebuilds the scene from the document (call on Document::changed); the camera stays.
   void showDocument(const Document& document);
   /// After an edit of the mesh shown (Document::editChanges): updates only the changed points and cells
-  /// of the render data (vtk/IncrementalUpdate), or rebuilds the mesh's data when that cannot be done by
-  /// parts (a whole-domain change); the field and contours follow; the camera stays.
+  /// of the render data (vtk/IncrementalUpdate) when every cell is shown, or rebuilds the mesh's points and
+  /// cells when that cannot be done by parts (a whole-domain change, a quality threshold on); the field,
+  /// contours, vertices, curves and pick follow; the camera stays.
   void applyEdit(const MeshSnapshot& snapshot, const EditChanges& changes);
-  /// The mesh's render data set (for tests: it must equal a rebuild's after any edit); null without a mesh.
+  /// The mesh's render data set (for tests: without a threshold it must equal a rebuild's after any edit);
+  /// null without a mesh.
   vtkPolyData* meshData() const;
   /// How many edits were applied by parts, and how many needed a rebuild, since the view was made.
   int incrementalUpdates() const { return incrementalUpdates_; }
   int rebuildUpdates() const { return rebuildUpdates_; }
 
-  /// The editing tool that takes left-button presses (null: the left button pans and picks). Not owned.
+  /// The editing tool that takes plain left-button presses (null: the left button pans and picks); a
+  /// shift-drag zooms to a box whatever the tool. Not owned.
   void setTool(EditTool* tool);
   EditTool* tool() const { return tool_; }
-  /// Lines drawn over the mesh (a tool's rubber band, a preview of the cells a move affects); each polyline
-  /// is closed when `closed`. Empty clears them.
+  /// Lines drawn over the mesh in model coordinates (a tool's rubber band, a preview of the cells a move
+  /// affects); each polyline is closed when `closed`. Empty clears them.
   void setOverlay(const std::vector<std::vector<Point2>>& polylines, bool closed = false);
   /// Segments the overlay draws now.
   long long overlayLineCount() const;
-  /// Widget position of a world point (the inverse of worldAt), for tools and tests.
+  /// Widget position of a world (model) point (the inverse of worldAt), for tools and tests.
   QPointF widgetAt(const Point2& world) const;
 
   /// What colours the cells (re-evaluated on every document change).
@@ -97,8 +112,40 @@ class MeshView : public VtkRenderWidget {
   int highlightedCurve() const { return highlighted_; }
   /// Fits the camera to what is shown.
   void fitToView();
-  /// World coordinates under a widget position.
+  /// Model coordinates under a widget position.
   Point2 worldAt(const QPointF& widgetPos) const;
+
+  /// The display toggles and the quality threshold (nullopt: every cell is shown).
+  void setDisplayOptions(const DisplayOptions& options);
+  const DisplayOptions& displayOptions() const { return options_; }
+  void setThreshold(const std::optional<CellThreshold>& threshold);
+  const std::optional<CellThreshold>& threshold() const { return threshold_; }
+  /// The next drag (without shift) zooms to the box it spans.
+  void armBoxZoom(bool on);
+  bool boxZoomArmed() const { return boxZoomArmed_; }
+  /// Zooms so the model-coordinate box [x0, x1] x [y0, y1] fills the view.
+  void zoomToBox(const Point2& a, const Point2& b);
+
+  /// What is drawn now (for the panels and the tests).
+  long long shownCellCount() const { return static_cast<long long>(slots_.size()); }
+  bool edgesDrawn() const { return edgesDrawn_; }
+  bool verticesDrawn() const;
+  bool curvesDrawn() const;
+  int cellNumberCount() const;
+  bool scaleBarDrawn() const;
+  const ScaleBar& scaleBar() const { return *scaleBar_; }
+  /// Why edges or cell numbers are not drawn although asked for ("" when nothing to say).
+  const QString& displayNote() const { return note_; }
+  /// The picked cell's triangle slot (outlined), if any.
+  std::optional<TriangleId> pickedCell() const { return picked_; }
+  /// The view in model units: its centre and half its height.
+  struct ModelWindow {
+    Point2 centre;
+    double halfHeight = 0.0;
+  };
+  ModelWindow modelWindow() const;
+  /// Model to render coordinates (see render/RenderData.h).
+  const ViewFrame& frame() const { return frame_; }
 
   /// What a pick at a world point finds.
   struct Probe {
@@ -119,6 +166,14 @@ class MeshView : public VtkRenderWidget {
   void picked(const QString& description);
   /// The same click, as the world point it was at.
   void pickedAt(const harley::Point2& at);
+  /// The cursor moved over the view: its model coordinates.
+  void cursorMoved(double x, double y);
+  /// displayNote() changed.
+  void displayNoteChanged(const QString& note);
+  /// Whether edges are drawn changed (automatic edges follow the zoom).
+  void edgesDrawnChanged(bool drawn);
+  /// A box zoom armed with armBoxZoom() was made (or disarmed).
+  void boxZoomArmedChanged(bool armed);
 
  protected:
   void mousePressEvent(QMouseEvent* event) override;
@@ -126,9 +181,22 @@ class MeshView : public VtkRenderWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  /// Takes Esc from the window's Cancel shortcut while a box zoom or a tool's drag is in progress.
+  bool event(QEvent* event) override;
 
  private:
-  void buildMeshActor();
+  void rebuildCells();
+  /// What follows the mesh's points and cells: bounds and frame, mean edge, curves, vertices, pick.
+  void meshGeometryChanged();
+  void buildCurves();
+  void applyOptions();
+  /// After every camera change: automatic edges, cell numbers and the scale bar follow the zoom.
+  void cameraChanged();
+  void updateNote();
+  void showPick();
+  void setFrame(const ViewFrame& frame);
+  void frameProps(vtkObject*, unsigned long, void*);
+  Point2 renderAt(const QPointF& widgetPos) const;
   void applyField();
   void applyContours();
   QString describe(const Point2& at) const;
@@ -151,11 +219,31 @@ class MeshView : public VtkRenderWidget {
   vtkSmartPointer<vtkScalarBarActor> scalarBar_;
   QPoint pressPos_, lastPos_;
   bool dragging_ = false;
+  // Display options, the frame and what they build.
+  DisplayOptions options_;
+  std::optional<CellThreshold> threshold_;
+  ViewFrame frame_;
+  ModelBounds bounds_;
+  vtkSmartPointer<vtkMatrix4x4> frameMatrix_;
+  std::vector<TriangleId> slots_;        ///< VTK cell k of meshData_ is triangle slot slots_[k]
+  std::vector<std::size_t> cellNumber_;  ///< per slot: its number in the grid (1-based), built lazily
+  double meanEdge_ = 0.0;                ///< model units
+  bool edgesDrawn_ = false;
+  QString edgeNote_, numbersNote_, note_;
+  vtkSmartPointer<vtkActor> verticesActor_, pickActor_;
+  std::unique_ptr<ScaleBar> scaleBar_;
+  std::unique_ptr<CellNumbers> cellNumbers_;
+  std::optional<TriangleId> picked_;
+  QRubberBand* band_ = nullptr;
+  bool boxZoomArmed_ = false, boxing_ = false;
+  unsigned long frameObserver_ = 0;
+  // Editing: the active tool, its overlay, and the incremental update's state (valid without a threshold).
   EditTool* tool_ = nullptr;
   bool toolDragging_ = false;
   vtkSmartPointer<vtkActor> overlayActor_;
   vtkSmartPointer<vtkPolyData> overlayData_;
   vtkio::IncrementalMeshData incremental_;
+  bool incrementalValid_ = false;
   int incrementalUpdates_ = 0, rebuildUpdates_ = 0;
 };
 

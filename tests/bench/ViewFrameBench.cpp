@@ -1,0 +1,181 @@
+// The studio's mesh view at scale (issue 9): a 10^6-cell domain (the unit square with random interior
+// points) is written as a HARLEY grid, then opened in a real MainWindow: the time to open it (read, the
+// document, the view's VTK data, the panels) and to its first frame; then the frame times over a scripted
+// pan and zoom (wheel and drag events sent to the view, each followed by its frame), with edges shown and
+// hidden: median, 95th percentile and frames per second. Also the snapshot -> VTK conversion alone.
+// Run by hand under xvfb-run in Release (the figures are in docs/performance.md); not a CTest test.
+// Arguments: cells (10^6), frames per run (100).
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QWheelEvent>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "MainWindow.h"
+#include "domain/DomainTriangulation.h"
+#include "io/GridFile.h"
+#include "mesh/GridConversion.h"
+#include "panels/DisplayPanel.h"
+#include "render/MeshView.h"
+#include "render/RenderData.h"
+#include "render/VtkRenderWidget.h"
+#include "vtk/MeshToVtk.h"
+
+using namespace harley;
+using namespace harley::ui;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Waits for the view's next frame; false after 30 s without one.
+bool waitForFrame(MeshView* view, QSignalSpy& spy) {
+  if (spy.count() > 0) {
+    spy.clear();
+    return true;
+  }
+  const bool got = spy.wait(30000);
+  spy.clear();
+  return got;
+}
+
+struct Figures {
+  double median = 0, p95 = 0, fps = 0;
+};
+
+Figures summarise(std::vector<double> ms) {
+  std::sort(ms.begin(), ms.end());
+  Figures f;
+  f.median = ms[ms.size() / 2];
+  f.p95 = ms[std::min(ms.size() - 1, std::size_t(0.95 * double(ms.size())))];
+  double total = 0;
+  for (double m : ms) total += m;
+  f.fps = 1000.0 * double(ms.size()) / total;
+  return f;
+}
+
+// The scripted interaction: zoom in by wheel steps about points round the centre, pan by drags, zoom out.
+std::vector<double> scriptedFrames(MeshView* view, int frames) {
+  QSignalSpy spy(view, &QOpenGLWidget::frameSwapped);
+  std::vector<double> ms;
+  const QPointF centre(view->width() / 2.0, view->height() / 2.0);
+  QPoint drag = centre.toPoint();
+  for (int k = 0; k < frames; ++k) {
+    spy.clear();
+    const auto t = Clock::now();
+    const int phase = k % 20;
+    if (phase < 5 || phase >= 15) {
+      const double steps = phase < 5 ? 1.0 : -1.0;
+      const QPointF at = centre + QPointF(30.0 * (k % 3 - 1), 20.0 * (k % 2));
+      QWheelEvent wheel(at, view->mapToGlobal(at), QPoint(), QPoint(0, int(120 * steps)), Qt::NoButton,
+                        Qt::NoModifier, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(view, &wheel);
+    } else {
+      if (phase == 5) {
+        QMouseEvent press(QEvent::MouseButtonPress, drag, view->mapToGlobal(drag), Qt::LeftButton,
+                          Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &press);
+      }
+      drag += QPoint(phase < 10 ? 25 : -25, phase < 10 ? 10 : -10);
+      QMouseEvent move(QEvent::MouseMove, drag, view->mapToGlobal(drag), Qt::NoButton, Qt::LeftButton,
+                       Qt::NoModifier);
+      QApplication::sendEvent(view, &move);
+      if (phase == 14) {
+        QMouseEvent release(QEvent::MouseButtonRelease, drag, view->mapToGlobal(drag), Qt::LeftButton,
+                            Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &release);
+      }
+    }
+    if (!waitForFrame(view, spy)) {
+      std::fprintf(stderr, "no frame after 30 s\n");
+      break;
+    }
+    ms.push_back(1000.0 * since(t));
+  }
+  return ms;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  VtkRenderWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("HARLEY Studio Bench");
+  const std::size_t cells = argc > 1 ? std::stoul(argv[1]) : 1'000'000;
+  const int frames = argc > 2 ? std::stoi(argv[2]) : 100;
+
+  // The grid to open.
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Point2> interior(cells / 2);
+  for (Point2& p : interior) p = {unit(rng), unit(rng)};
+  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, {});
+  std::vector<Point2>().swap(interior);
+  std::vector<std::vector<VertexId>> curves;
+  for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
+  const std::string path = "/tmp/harley_view_bench.grid";
+  writeGridFile(path, gridFromDomain(domain.mesh, curves));
+  std::printf("grid: %zu cells, %zu vertices, %s\n", domain.mesh.cellCount(), domain.mesh.vertexCount(),
+              path.c_str());
+
+  // The conversion alone: the studio's render data against the .vtu writer's data set.
+  {
+    auto t = Clock::now();
+    vtkSmartPointer<vtkPolyData> old = vtkio::meshToPolyData(domain.mesh, false);
+    const double before = since(t);
+    t = Clock::now();
+    vtkSmartPointer<vtkPoints> points = renderPoints(domain.mesh);
+    const std::vector<TriangleId> slots = shownSlots(domain.mesh);
+    vtkSmartPointer<vtkCellArray> polys = triangleCells(domain.mesh, slots);
+    const double now = since(t);
+    std::printf("snapshot -> VTK: %.0f ms (vtkio::meshToPolyData, InsertNextCell per cell: %.0f ms)\n",
+                1000 * now, 1000 * before);
+  }
+
+  MainWindow window;
+  window.setBatchMode(true);
+  window.resize(1200, 800);
+  window.show();
+  while (!window.isVisible()) QApplication::processEvents();
+  QApplication::processEvents();
+  MeshView* view = window.view();
+  std::printf("view: %d x %d device pixels\n", int(view->width() * view->devicePixelRatioF()),
+              int(view->height() * view->devicePixelRatioF()));
+
+  {
+    QSignalSpy spy(view, &QOpenGLWidget::frameSwapped);
+    const auto t = Clock::now();
+    const QString error = window.openFile(QString::fromStdString(path));
+    const double opened = since(t);
+    if (!error.isEmpty()) {
+      std::fprintf(stderr, "%s\n", error.toLocal8Bit().constData());
+      return 1;
+    }
+    waitForFrame(view, spy);
+    const double first = since(t);
+    std::printf("open %zu cells: openFile %.2f s, first frame at %.2f s\n", cells, opened, first);
+    const auto t2 = Clock::now();
+    view->showDocument(*window.document());
+    std::printf("  of which the view's rebuild (MeshView::showDocument): %.2f s\n", since(t2));
+  }
+
+  for (EdgeMode mode : {EdgeMode::Hidden, EdgeMode::Shown}) {
+    DisplayOptions o = window.displayPanel()->options();
+    o.edges = mode;
+    window.displayPanel()->setOptions(o);
+    view->fitToView();
+    QSignalSpy spy(view, &QOpenGLWidget::frameSwapped);
+    waitForFrame(view, spy);
+    const Figures f = summarise(scriptedFrames(view, frames));
+    std::printf("pan/zoom, edges %s: %d frames, median %.1f ms, 95th percentile %.1f ms, %.1f fps\n",
+                mode == EdgeMode::Shown ? "shown " : "hidden", frames, f.median, f.p95, f.fps);
+  }
+  return 0;
+}
