@@ -132,8 +132,8 @@ int main(int argc, char** argv) {
     const double before = since(t);
     t = Clock::now();
     vtkSmartPointer<vtkPoints> points = renderPoints(domain.mesh);
-    const std::vector<TriangleId> slots = shownSlots(domain.mesh);
-    vtkSmartPointer<vtkCellArray> polys = triangleCells(domain.mesh, slots);
+    const std::vector<TriangleId> shown = shownSlots(domain.mesh);
+    vtkSmartPointer<vtkCellArray> polys = triangleCells(domain.mesh, shown);
     const double now = since(t);
     std::printf("snapshot -> VTK: %.0f ms (vtkio::meshToPolyData, InsertNextCell per cell: %.0f ms)\n",
                 1000 * now, 1000 * before);
