@@ -28,6 +28,7 @@
 #include "model/EngineJob.h"
 #include "panels/PropertiesPanel.h"
 #include "panels/RefinementPanel.h"
+#include "render/DisplayOptions.h"
 #include "render/MeshView.h"
 #include "support/Generators.h"
 #include "support/TestData.h"
@@ -232,6 +233,64 @@ class EditStudioTest : public QObject {
     QCOMPARE(focalAfter[1], focal[1]);
     QCOMPARE(view()->renderer()->GetActiveCamera()->GetParallelScale(), scale);
     checkUndoRedo(before, capture(*doc()));
+  }
+
+  // With a quality threshold on, an edit rebuilds the shown cells: the view's cells are then exactly the
+  // cells whose smallest angle (computed here) is below the threshold, in slot order.
+  void insertWithAThresholdShowsTheThresholdedCells() {
+    view()->setThreshold(CellThreshold{CellMeasure::MinAngle, 40.0});
+    chooseTool(Qt::Key_I, EditToolbar::Tool::Insert);
+    const std::size_t vertices = mesh().vertexCount();
+    const int rebuilds = view()->rebuildUpdates();
+    click({0.7, 3.1});
+    QCOMPARE(mesh().vertexCount(), vertices + 1);
+    QCOMPARE(view()->rebuildUpdates(), rebuilds + 1);
+    const Mesh& m = mesh();
+    const auto angle = [](const Point2& p, const Point2& q, const Point2& r) {
+      const double ux = q.x - p.x, uy = q.y - p.y, vx = r.x - p.x, vy = r.y - p.y;
+      return std::acos((ux * vx + uy * vy) / (std::hypot(ux, uy) * std::hypot(vx, vy))) * 180.0 / M_PI;
+    };
+    std::vector<TriangleId> expected;
+    for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
+      if (!m.isCell(t)) continue;
+      const Triangle& T = m.triangle(t);
+      const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
+      if (std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) < 40.0) expected.push_back(t);
+    }
+    QVERIFY(!expected.empty() && expected.size() < m.cellCount());
+    vtkCellArray* polys = view()->meshData()->GetPolys();
+    QCOMPARE(polys->GetNumberOfCells(), vtkIdType(expected.size()));
+    QCOMPARE(view()->meshData()->GetNumberOfPoints(), vtkIdType(m.vertexCount()));
+    for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c) {
+      vtkIdType n;
+      const vtkIdType* ids;
+      polys->GetCellAtId(c, n, ids);
+      QCOMPARE(n, vtkIdType(3));
+      for (int k = 0; k < 3; ++k) QCOMPARE(ids[k], vtkIdType(m.triangle(expected[std::size_t(c)]).v[k]));
+    }
+    // Off again: every cell, and the next edit is made by parts.
+    view()->setThreshold(std::nullopt);
+    checkViewData();
+    const int incremental = view()->incrementalUpdates();
+    click({3.3, 0.6});
+    QCOMPARE(view()->incrementalUpdates(), incremental + 1);
+    checkViewData();
+  }
+
+  // A shift-drag zooms to its box even with a tool on, and edits nothing.
+  void shiftDragZoomsWhateverTheTool() {
+    chooseTool(Qt::Key_I, EditToolbar::Tool::Insert);
+    const State before = capture(*doc());
+    const double scale = view()->renderer()->GetActiveCamera()->GetParallelScale();
+    const QPoint from = pixelOf({1.0, 1.0}), to = pixelOf({2.0, 2.0});
+    QTest::mousePress(view(), Qt::LeftButton, Qt::ShiftModifier, from);
+    QTest::mouseMove(view(), to);
+    QTest::mouseRelease(view(), Qt::LeftButton, Qt::ShiftModifier, to);
+    QVERIFY(same(capture(*doc()), before));
+    QVERIFY(view()->renderer()->GetActiveCamera()->GetParallelScale() < 0.5 * scale);
+    // The box's corners are now near the view's edges: (1, 1) to (2, 2) fills it.
+    const MeshView::ModelWindow w = view()->modelWindow();
+    QVERIFY(std::abs(w.centre.x - 1.5) < 0.05 && std::abs(w.centre.y - 1.5) < 0.05);
   }
 
   void insertOutsideIsRefusedAndChangesNothing() {
