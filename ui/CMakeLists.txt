@@ -72,6 +72,13 @@ add_library(harley_ui STATIC
   tools/MoveTool.cpp
   tools/RegionTool.cpp
   tools/EditToolbar.cpp
+  panels/ConsolePanel.cpp
+  commands/CommandLine.cpp
+  commands/CommandRegistry.cpp
+  commands/StudioCommands.cpp
+  commands/CommandScript.cpp
+  commands/PartitionCommands.cpp
+  commands/EditCommands.cpp
   MainWindow.cpp
 )
 target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

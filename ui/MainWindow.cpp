@@ -21,6 +21,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "commands/CommandRegistry.h"
+#include "commands/EditCommands.h"
+#include "commands/StudioCommands.h"
 #include "domain/CurveValidation.h"
 #include "domain/DomainTriangulation.h"
 #include "io/GridFile.h"
@@ -39,6 +42,7 @@
 #include "model/UnsavedChanges.h"
 #include "panels/AboutDialog.h"
 #include "panels/AdaptPanel.h"
+#include "panels/ConsolePanel.h"
 #include "panels/DisplayPanel.h"
 #include "panels/ExportDialog.h"
 #include "panels/InputPanel.h"
@@ -120,6 +124,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   view_ = new MeshView;
   setCentralWidget(view_);
   job_ = new EngineJob(this);
+  commands_ = new CommandRegistry(job_, this);
   buildDocks();
   buildPartition();
   EditToolbar::Options editing;
@@ -137,6 +142,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     return o;
   };
   editing_ = new EditToolbar(this, &document_, view_, std::move(editing));
+  registerStudioCommands(*commands_, *this);
+  registerEditCommands(*commands_, *editing_->controller());  // replaces the placeholders
   buildActions();
   // The pick label sits at the right at its own width, leaving the rest of the bar to the messages.
   pickLabel_ = new QLabel;
@@ -171,16 +178,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(adaptPanel_, &AdaptPanel::measureChanged, displayPanel_, &DisplayPanel::setMeasure);
   displayPanel_->setMeasure(adaptPanel_->measure());
   view_->setContours(displayPanel_->contoursOn(), displayPanel_->contourLevels());
-  connect(triangulatePanel_, &TriangulatePanel::runRequested, this, [this] { startTriangulation(); });
-  connect(triangulatePanel_, &TriangulatePanel::cancelRequested, job_, &EngineJob::cancel);
+  // The panels' buttons run the same commands as the menus, the console and batch mode.
+  const auto command = [this](const char* name) { return [this, name] { runCommand(name); }; };
+  connect(triangulatePanel_, &TriangulatePanel::runRequested, this, command("triangulate"));
+  connect(triangulatePanel_, &TriangulatePanel::cancelRequested, this, command("cancel"));
   connect(inputPanel_, &InputPanel::openPointsRequested, this, &MainWindow::openPointsDialog);
   connect(inputPanel_, &InputPanel::openGridRequested, this, &MainWindow::openGridDialog);
-  connect(refinementPanel_, &RefinementPanel::runRequested, this, [this] { startRefinement(); });
-  connect(refinementPanel_, &RefinementPanel::cancelRequested, job_, &EngineJob::cancel);
-  connect(smoothingPanel_, &SmoothingPanel::runRequested, this, [this] { startSmoothing(); });
-  connect(adaptPanel_, &AdaptPanel::runRequested, this, [this] { startAdaptation(); });
-  connect(adaptPanel_, &AdaptPanel::againRequested, this, [this] { startAdaptAgain(); });
-  connect(adaptPanel_, &AdaptPanel::cancelRequested, job_, &EngineJob::cancel);
+  connect(refinementPanel_, &RefinementPanel::runRequested, this, command("refine"));
+  connect(refinementPanel_, &RefinementPanel::cancelRequested, this, command("cancel"));
+  connect(smoothingPanel_, &SmoothingPanel::runRequested, this, command("smooth"));
+  connect(adaptPanel_, &AdaptPanel::runRequested, this, command("adapt"));
+  connect(adaptPanel_, &AdaptPanel::againRequested, this, command("adapt-again"));
+  connect(adaptPanel_, &AdaptPanel::cancelRequested, this, command("cancel"));
   // A job's progress goes to the panel that started it (runJob), and only while it runs.
   connect(job_, &EngineJob::progress, this, [this](const QString& stage, qulonglong done, qulonglong total) {
     if (jobProgress_) jobProgress_->setProgress(stage, done, total);
@@ -229,6 +238,9 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(refine, adapt);
   logPanel_ = new LogPanel;
   addDockWidget(Qt::BottomDockWidgetArea, dock(tr("Log"), logPanel_, "logDock"));
+  consolePanel_ = new ConsolePanel(commands_);
+  consoleDock_ = dock(tr("Console"), consolePanel_, "consoleDock");
+  addDockWidget(Qt::BottomDockWidgetArea, consoleDock_);
 }
 
 void MainWindow::buildActions() {
@@ -245,44 +257,52 @@ void MainWindow::buildActions() {
       file->addAction(tr("Export HARLEY &grid…"), QKeySequence::Save, this, [this] { exportGridDialog(); });
   exportSolutionAction_ = file->addAction(tr("Export s&olution…"), this, [this] {
     exportDialog(tr("Export solution"), tr("Solution files (*.soln *.q *.new);;All files (*)"), "soln",
-                 &MainWindow::exportSolution);
+                 "export-solution");
   });
   exportVtuAction_ = file->addAction(tr("Export &VTU…"), this, [this] {
-    exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), "vtu", &MainWindow::exportVtu);
+    exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), "vtu", "export-vtu");
   });
   buildPartitionExports(file);
   file->addAction(tr("Export &picture (PNG)…"), this, [this] {
-    exportDialog(tr("Export picture"), tr("PNG images (*.png)"), "png", &MainWindow::exportPng);
+    exportDialog(tr("Export picture"), tr("PNG images (*.png)"), "png", "screenshot");
   });
   file->addSeparator();
   fileMenu_ = file;
-  quitAction_ = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+  quitAction_ = file->addAction(tr("&Quit"), QKeySequence::Quit, this, [this] { runCommand("quit"); });
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  // Edit > Undo and Redo run the undo and redo commands; UndoActions keeps the refusal while a job runs for
+  // callers outside the command language.
   undoActions_ = new UndoActions(
       document_.undoStack(), [this](const QString& step) { return busyRefusal(step); },
       [this](const QString& why) { inform(why); }, this);
-  edit->addAction(undoActions_->undoAction());
-  edit->addAction(undoActions_->redoAction());
+  addUndoRedoActions(*this, *edit);
   edit->addSeparator();
   edit->addAction(editing_->undoLimitAction());
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
-  viewMenu->addAction(tr("&Fit to view"), QKeySequence(Qt::Key_F), view_, &MeshView::fitToView);
+  viewMenu->addAction(tr("&Fit to view"), QKeySequence(Qt::Key_F), this, [this] { runCommand("fit"); });
+  QAction* console = consoleDock_->toggleViewAction();
+  console->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_QuoteLeft));
+  console->setToolTip(tr("Show or hide the command console"));
+  viewMenu->addAction(console);
   addPanelsMenu(this, viewMenu);
   addDisplayActions(viewMenu, displayPanel_, view_);
 
   QMenu* mesh = menuBar()->addMenu(tr("&Mesh"));
   mesh->addAction(tr("Triangulate &MaxMin"), QKeySequence(tr("Ctrl+T")), this,
-                  [this] { startTriangulation(SwapCriterion::MaxMin); });
+                  [this] { runCommand("triangulate", {"maxmin"}); });
   mesh->addAction(tr("Triangulate Mi&nMax"), QKeySequence(tr("Ctrl+Shift+T")), this,
-                  [this] { startTriangulation(SwapCriterion::MinMax); });
-  mesh->addAction(tr("&Refine"), QKeySequence(tr("Ctrl+R")), this, [this] { startRefinement(); });
-  mesh->addAction(tr("&Smooth"), QKeySequence(tr("Ctrl+M")), this, [this] { startSmoothing(); });
-  mesh->addAction(tr("&Cancel the running operation"), QKeySequence(Qt::Key_Escape), job_, &EngineJob::cancel)
+                  [this] { runCommand("triangulate", {"minmax"}); });
+  mesh->addAction(tr("&Refine"), QKeySequence(tr("Ctrl+R")), this, [this] { runCommand("refine"); });
+  mesh->addAction(tr("&Smooth"), QKeySequence(tr("Ctrl+M")), this, [this] { runCommand("smooth"); });
+  mesh->addAction(tr("&Cancel the running operation"), QKeySequence(Qt::Key_Escape), this,
+                  [this] {
+                    if (job_->isRunning()) runCommand("cancel");
+                  })
       ->setObjectName("cancelJob");
-  mesh->addAction(tr("&Adapt to the solution"), this, [this] { startAdaptation(); });
-  mesh->addAction(tr("Adapt a&gain"), this, [this] { startAdaptAgain(); });
+  mesh->addAction(tr("&Adapt to the solution"), this, [this] { runCommand("adapt"); });
+  mesh->addAction(tr("Adapt a&gain"), this, [this] { runCommand("adapt-again"); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* about = help->addAction(tr("&About HARLEY Studio"), this, [this] { AboutDialog(this).exec(); });
@@ -431,9 +451,7 @@ void MainWindow::openSolutionDialog() {
       QFileDialog::getOpenFileName(this, tr("Open solution"), settings::lastFolder("solution"),
                                    tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
   settings::rememberFolder("solution", path);
-  if (path.isEmpty()) return;
-  if (const QString error = openSolution(path); !error.isEmpty())
-    reportError(tr("Cannot open the solution"), error);
+  if (!path.isEmpty()) runCommand("open-solution", {path});
 }
 
 void MainWindow::openGridDialog() {
@@ -444,6 +462,38 @@ void MainWindow::openGridDialog() {
   settings::rememberFolder("grid", path);
   if (!path.isEmpty()) openFromUser({path});
 }
+
+void MainWindow::runCommand(const QString& name, const QStringList& arguments) {
+  const ParsedCommand parsed = commands_->parse(name, arguments);
+  const auto command = parsed.command;
+  commands_->run(parsed, [this, command, name](const CommandResult& result) {
+    showCommandResult(command && !command->title.isEmpty() ? command->title : name, result);
+  });
+}
+
+bool MainWindow::runCommandToEnd(const QString& name, const QStringList& arguments) {
+  const ParsedCommand parsed = commands_->parse(name, arguments);
+  const CommandResult result = commands_->runToEnd(parsed);
+  showCommandResult(parsed.command && !parsed.command->title.isEmpty() ? parsed.command->title : name,
+                    result);
+  return !result.failedNow();
+}
+
+void MainWindow::showCommandResult(const QString& title, const CommandResult& result) {
+  if (result.failedNow()) {
+    reportError(title, result.message);
+  } else if (result.quit) {
+    close();
+  } else if (!result.output.isEmpty()) {
+    inform(result.output.section('\n', 0, 0));
+  }
+}
+
+MainWindow::ReportCapture::ReportCapture(MainWindow& window) : window_(window) {
+  window_.captures_.push_back(&messages_);
+}
+
+MainWindow::ReportCapture::~ReportCapture() { std::erase(window_.captures_, &messages_); }
 
 bool MainWindow::startTriangulation() { return startTriangulation(triangulatePanel_->criterion()); }
 
@@ -476,6 +526,8 @@ bool MainWindow::runJob(const QString& title, JobProgress* progress,
   jobProgress_ = progress;
   progress->start();
   setBusy(true);
+  // A job a command started has its failure told by the command's result; others report it here.
+  const bool callerReports = !captures_.empty();
   const bool started = job_->start<Outcome>(
       title, std::move(work),
       [this, title, revision, end, done = std::move(done)](Outcome& outcome) {
@@ -487,10 +539,13 @@ bool MainWindow::runJob(const QString& title, JobProgress* progress,
         end(tr("%1: done").arg(title), true);
         done(outcome);
       },
-      [this, title, end, onFailure = std::move(onFailure)](const JobFailure& failure) {
+      [this, title, end, callerReports, onFailure = std::move(onFailure)](const JobFailure& failure) {
         end(tr("%1: failed").arg(title), false);
         if (onFailure) onFailure(failure);
-        reportError(title, failure.message);
+        if (callerReports)
+          statusBar()->showMessage(failure.message);
+        else
+          reportError(title, failure.message);
       },
       [this, title, end] {
         end(tr("%1: cancelled").arg(title), false);
@@ -821,20 +876,15 @@ QString MainWindow::exportPng(const QString& path) {
 }
 
 bool MainWindow::exportDialog(const QString& title, const QString& filter, const QString& extension,
-                              QString (MainWindow::*exporter)(const QString&)) {
+                              const QString& command) {
   const QString path = askExportPath(this, title, filter, extension, document_.inputPath());
   if (path.isEmpty()) return false;
-  if (const QString error = (this->*exporter)(path); !error.isEmpty()) {
-    reportError(title, error);
-    return false;
-  }
-  inform(tr("Wrote %1").arg(path));
-  return true;
+  return runCommandToEnd(command, {path});
 }
 
 bool MainWindow::exportGridDialog() {
   return exportDialog(tr("Export HARLEY grid"), tr("HARLEY grids (*.grid *.dat);;All files (*)"), "grid",
-                      &MainWindow::exportGrid);
+                      "export-grid");
 }
 
 QString MainWindow::busyRefusal(const QString& what) const {
@@ -855,7 +905,8 @@ void MainWindow::openFromUser(const QStringList& paths) {
   const bool replaces = std::any_of(paths.begin(), paths.end(),
                                     [](const QString& p) { return fileKind(p) != FileKind::Solution; });
   if (replaces && !mayLoseMesh(tr("Open another file anyway?"))) return;
-  if (const QString error = openFiles(paths); !error.isEmpty())
+  if (paths.size() == 1 && replaces) return runCommand("open", paths);  // a dialog's or a recent file
+  if (const QString error = openFiles(paths); !error.isEmpty())         // files dropped together
     reportError(tr("Cannot open the file"), error);
 }
 
@@ -895,6 +946,10 @@ void MainWindow::inform(const QString& message) {
 void MainWindow::reportError(const QString& title, const QString& message) {
   logPanel_->add(LogPanel::Level::Error, title + ": " + message);
   statusBar()->showMessage(message);
+  if (!captures_.empty()) {
+    captures_.back()->append(message);
+    return;
+  }
   if (batch_) {
     std::fprintf(stderr, "harley-studio: %s\n", message.toLocal8Bit().constData());
     return;

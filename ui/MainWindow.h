@@ -18,12 +18,16 @@
 #include "triangulate/Triangulation.h"
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
 
 namespace harley::ui {
 
 class AdaptPanel;
+class CommandRegistry;
+struct CommandResult;
+class ConsolePanel;
 class DisplayPanel;
 class EditToolbar;
 class InputPanel;
@@ -62,9 +66,33 @@ class MainWindow : public QMainWindow {
   LogPanel* logPanel() { return logPanel_; }
   /// The editing tools, their controller and the Properties panel (tools/EditToolbar.h).
   EditToolbar* editing() { return editing_; }
+  ConsolePanel* consolePanel() { return consolePanel_; }
   QAction* openSolutionAction() { return openSolutionAction_; }
   /// Edit > Undo and Redo: refused with a message while a job runs, as opening a file is.
   UndoActions* undoActions() { return undoActions_; }
+  /// The command language (commands/CommandRegistry.h): every action below is a command there.
+  CommandRegistry* commands() { return commands_; }
+  /// Runs a command as a menu item or a button does: a failure is reported as reportError does (a dialog,
+  /// or standard error in batch mode), the output goes to the status bar.
+  void runCommand(const QString& name, const QStringList& arguments = {});
+  /// The same, waiting for a job the command starts; true when it succeeded.
+  bool runCommandToEnd(const QString& name, const QStringList& arguments = {});
+
+  /// While one lives, what the window would report (a dialog, or standard error in batch mode) is collected
+  /// here instead (the newest capture takes it): a command returns it in its result. A job started while one
+  /// lives leaves its failure to whoever started it (the command's result), too.
+  class ReportCapture {
+   public:
+    explicit ReportCapture(MainWindow& window);
+    ~ReportCapture();
+    ReportCapture(const ReportCapture&) = delete;
+    ReportCapture& operator=(const ReportCapture&) = delete;
+    QString text() const { return messages_.join('\n'); }
+
+   private:
+    MainWindow& window_;
+    QStringList messages_;
+  };
 
   /// When set, errors go to standard error instead of dialogs and quitting never asks (batch mode).
   void setBatchMode(bool batch) { batch_ = batch; }
@@ -132,8 +160,12 @@ class MainWindow : public QMainWindow {
   void openGridDialog();
   void openSolutionDialog();
   /// Asks where to export (the input's name with `extension` suggested) and exports; true when written.
+  /// Asks where to export (the input's name with `extension` suggested) and runs the export `command` on
+  /// the file; true when written.
   bool exportDialog(const QString& title, const QString& filter, const QString& extension,
-                    QString (MainWindow::*exporter)(const QString&));
+                    const QString& command);
+  /// A command's end as a menu item shows it: an error reported, the output in the status bar and log.
+  void showCommandResult(const QString& title, const CommandResult& result);
   bool exportGridDialog();
   /// Why `what` cannot be done now (a job is running), or an empty string.
   QString busyRefusal(const QString& what) const;
@@ -179,6 +211,8 @@ class MainWindow : public QMainWindow {
   std::vector<QAction*> partitionExportActions_;
   LogPanel* logPanel_ = nullptr;
   EditToolbar* editing_ = nullptr;
+  ConsolePanel* consolePanel_ = nullptr;
+  QDockWidget* consoleDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* fileMenu_ = nullptr;
   QAction* quitAction_ = nullptr;
@@ -187,6 +221,8 @@ class MainWindow : public QMainWindow {
   QAction* exportGridAction_ = nullptr;
   QAction* exportSolutionAction_ = nullptr;
   QAction* exportVtuAction_ = nullptr;
+  CommandRegistry* commands_ = nullptr;
+  std::vector<QStringList*> captures_;  ///< the live ReportCaptures, oldest first
   bool batch_ = false;
   JobProgress* jobProgress_ = nullptr;  ///< the progress of the panel whose job is running
   UndoActions* undoActions_ = nullptr;

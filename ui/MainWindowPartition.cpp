@@ -26,8 +26,10 @@ void MainWindow::buildPartition() {
   partitionOverlay_->setBoundariesVisible(partitionPanel_->boundariesOn());
   partitionOverlay_->setCommunicationVisible(partitionPanel_->communicationOn());
 
-  connect(partitionPanel_, &PartitionPanel::runRequested, this, [this] { startPartition(); });
-  connect(partitionPanel_, &PartitionPanel::cancelRequested, job_, &EngineJob::cancel);
+  // Run is the command `partition DIM` (the rest of the panel's choices are the command's defaults).
+  connect(partitionPanel_, &PartitionPanel::runRequested, this,
+          [this] { runCommand("partition", {QString::number(partitionPanel_->request().dimension)}); });
+  connect(partitionPanel_, &PartitionPanel::cancelRequested, this, [this] { runCommand("cancel"); });
   connect(partitionPanel_, &PartitionPanel::fiedlerBisectionChanged, displayPanel_,
           &DisplayPanel::setFiedlerBisection);
   connect(partitionPanel_, &PartitionPanel::colourRequested, displayPanel_, &DisplayPanel::setColourBy);
@@ -53,10 +55,10 @@ void MainWindow::buildPartitionExports(QMenu* file) {
                                 : kind == PartitionFile::Vtu      ? QString("vtu")
                                                                   : QString("pvtu");
       exportDialog(title, filter, extension,
-                   kind == PartitionFile::Parts      ? &MainWindow::exportPartFile
-                   : kind == PartitionFile::Schedule ? &MainWindow::exportSchedule
-                   : kind == PartitionFile::Vtu      ? &MainWindow::exportPartitionedVtu
-                                                     : &MainWindow::exportPvtu);
+                   kind == PartitionFile::Parts      ? "export-part"
+                   : kind == PartitionFile::Schedule ? "export-schedule"
+                   : kind == PartitionFile::Vtu      ? "export-partitioned-vtu"
+                                                     : "export-pvtu");
     });
     action->setToolTip(tip);
     partitionExportActions_.push_back(action);

@@ -9,11 +9,10 @@
 #include <cstdio>
 
 #include "MainWindow.h"
-#include "model/EngineJob.h"
-#include "panels/AdaptPanel.h"
-#include "panels/DisplayPanel.h"
-#include "panels/RefinementPanel.h"
-#include "render/MeshView.h"
+#include "commands/CommandLine.h"
+#include "commands/CommandRegistry.h"
+#include "commands/PartitionCommands.h"
+#include "commands/StudioCommands.h"
 
 namespace harley::ui {
 
@@ -31,41 +30,6 @@ void settle(int milliseconds) {
     QApplication::processEvents(QEventLoop::AllEvents, 20);
     QThread::msleep(5);
   }
-}
-
-// Watches one engine job of the batch for failure and says why. The connection lives exactly as long as
-// the watcher (its context object dies with it), so no handler is left behind pointing into a frame that
-// has returned when the window goes on running jobs after the batch (a run without --quit).
-class JobFailureWatch {
- public:
-  explicit JobFailureWatch(EngineJob* job) {
-    QObject::connect(job, &EngineJob::failed, &context_, [this](const QString&, const QString& message) {
-      failed_ = true;
-      say(message);
-    });
-  }
-  bool failed() const { return failed_; }
-
- private:
-  QObject context_;
-  bool failed_ = false;
-};
-
-}  // namespace
-
-namespace {
-
-std::optional<ColourBy> colourByName(const QString& name) {
-  for (FlowScalar f : kFlowScalars)
-    if (name == QLatin1String(flowScalarKey(f))) return ColourBy::byFlow(f);
-  if (name == "measure") return ColourBy::byMeasure({});
-  if (name == "min-angle") return ColourBy::byQuality(CellMeasure::MinAngle);
-  if (name == "max-angle") return ColourBy::byQuality(CellMeasure::MaxAngle);
-  if (name == "aspect-ratio") return ColourBy::byQuality(CellMeasure::AspectRatio);
-  if (name == "area") return ColourBy::byQuality(CellMeasure::Area);
-  if (name == "part") return ColourBy::byPart();
-  if (name == "fiedler") return ColourBy::byFiedler(0);
-  return std::nullopt;
 }
 
 }  // namespace
@@ -97,7 +61,9 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       target = *v;
       return QString();
     };
-    if (a == "--open") {
+    if (a == "--commands") {
+      if (QString e = fileName(request.commandsFile); !e.isEmpty()) return e;
+    } else if (a == "--open") {
       if (QString e = fileName(request.open); !e.isEmpty()) return e;
     } else if (a == "--open-grid") {
       if (QString e = fileName(request.openGrid); !e.isEmpty()) return e;
@@ -124,10 +90,8 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
     } else if (a == "--colour-by" || a == "--colour" || a == "--color") {
       const auto v = value();
       request.colour = v ? colourByName(*v) : std::nullopt;
-      if (!request.colour)
-        return a +
-               " takes density, pressure, mach, velocity, entropy, enthalpy, measure, min-angle, max-angle, "
-               "aspect-ratio, area, part or fiedler";
+      if (!request.colour) return a + " takes " + colourByNames().join(", ");
+      request.colourName = *v;
     } else if (a == "--contours") {
       const auto x = number(200);
       if (!x || *x != std::floor(*x)) return a + " takes a whole number of levels in [0, 200] (0 = off)";
@@ -174,7 +138,8 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       (positional++ == 0 ? request.open : request.openSolution) = a;
     } else {
       return "unknown option " + a +
-             " (options: --open FILE, --open-grid GRID, --open-solution SOLN, --triangulate maxmin|minmax, "
+             " (options: --commands FILE, --open FILE, --open-grid GRID, --open-solution SOLN, --triangulate "
+             "maxmin|minmax, "
              "--refine, --min-angle DEG, --colour-by FIELD, --contours N, --adapt IVAL, --power P, "
              "--max-error E, --max-cells N, --export-grid FILE, --export-solution FILE, --export-vtu FILE, "
              "--partition DIM, --partition-type TYPE, --refine-cut, --export-part FILE, --export-pvtu FILE, "
@@ -192,78 +157,75 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
   return {};
 }
 
-int runBatch(MainWindow& window, const BatchRequest& request) {
-  settle(300);
-  const auto failedWith = [](const QString& error) {
-    if (error.isEmpty()) return false;
-    say(error);
-    return true;
+std::vector<ScriptLine> batchCommandLines(const BatchRequest& request) {
+  std::vector<ScriptLine> lines;
+  const auto add = [&lines](const QString& name, const QStringList& arguments = {}) {
+    QStringList words{name};
+    for (const QString& a : arguments) words << quoteCommandWord(a);
+    lines.push_back({words.join(' '), {}});
   };
-  // Settings first (the colour by "measure" is the Adapt panel's), then the actions in their fixed order.
-  AdaptPanel* adapt = window.adaptPanel();
-  if (request.adapt) adapt->setMeasure(*request.adapt);
-  if (request.power) adapt->setPower(*request.power);
-  if (request.maxError) adapt->setMaxError(*request.maxError);
-  if (request.maxCells) {
-    adapt->setMaxCells(*request.maxCells);
-    window.refinementPanel()->setMaxCells(*request.maxCells);
-  }
-  if (!request.open.isEmpty() && failedWith(window.openFile(request.open))) return 1;
-  if (!request.openGrid.isEmpty() && failedWith(window.openFile(request.openGrid))) return 1;
-  if (!request.openSolution.isEmpty() && failedWith(window.openSolution(request.openSolution))) return 1;
-  if (request.triangulate) {
-    const JobFailureWatch watch(window.job());
-    if (!window.startTriangulation(*request.triangulate)) return 1;
-    window.job()->waitForOutcome();
-    if (watch.failed()) return 1;
-  }
+  const auto number = [](double x) { return QString::number(x, 'g', 17); };
+  if (!request.open.isEmpty()) add("open", {request.open});
+  if (!request.openGrid.isEmpty()) add("open", {request.openGrid});
+  if (!request.openSolution.isEmpty()) add("open-solution", {request.openSolution});
+  if (request.triangulate)
+    add("triangulate", {*request.triangulate == SwapCriterion::MaxMin ? "maxmin" : "minmax"});
   if (request.refine) {
-    const JobFailureWatch watch(window.job());
-    if (request.minAngle) window.refinementPanel()->setMeasure(ShapeMeasure::MinAngle, *request.minAngle);
-    if (!window.startRefinement()) return 1;
-    window.job()->waitForOutcome();
-    if (watch.failed()) return 1;
-    settle(200);  // let the pass table and plot take the queued passes
+    QStringList a;
+    if (request.minAngle) a << "min-angle" << number(*request.minAngle);
+    if (request.maxCells) a << "max-cells" << QString::number(*request.maxCells);
+    add("refine", a);
   }
-  if (request.colour) {
-    ColourBy colour = *request.colour;
-    if (colour.kind == ColourBy::Kind::Measure) colour.measure = adapt->measure();
-    window.displayPanel()->setColourBy(colour);
-  }
-  if (request.contours)
-    window.displayPanel()->setContours(*request.contours > 0, std::max(1, *request.contours));
+  if (request.colour) add("colour-by", {request.colourName});
+  if (request.contours) add("contours", {QString::number(*request.contours)});
   if (request.adapt) {
-    const JobFailureWatch watch(window.job());
-    if (!window.startAdaptation()) return 1;
-    window.job()->waitForOutcome();
-    if (watch.failed()) return 1;
-    settle(200);
+    QStringList a{QString::number(*request.adapt)};
+    if (request.power) a << "power" << number(*request.power);
+    if (request.maxError) a << "max-error" << number(*request.maxError);
+    if (request.maxCells) a << "max-cells" << QString::number(*request.maxCells);
+    add("adapt", a);
   }
   if (request.partition) {
-    PartitionRequest partition;
-    partition.dimension = *request.partition;
-    partition.method = request.partitionType.value_or(PartitionMethod::CoordinateBisection);
-    partition.refineCut = request.refineCut;
-    const JobFailureWatch watch(window.job());
-    if (!window.startPartition(partition)) return 1;
-    window.job()->waitForOutcome();
-    if (watch.failed() || !window.document()->mesh().partition) return 1;
+    // The flags' default method is coordinate bisection (not the Partition panel's choice).
+    QStringList a{QString::number(*request.partition),
+                  partitionMethodKey(request.partitionType.value_or(PartitionMethod::CoordinateBisection))};
+    if (request.refineCut)
+      a << "refine-cut"
+        << "yes";
+    add("partition", a);
   }
-  if (!request.exportPart.isEmpty() && failedWith(window.exportPartFile(request.exportPart))) return 1;
-  if (!request.exportPvtu.isEmpty() && failedWith(window.exportPvtu(request.exportPvtu))) return 1;
-  if (!request.exportGrid.isEmpty() && failedWith(window.exportGrid(request.exportGrid))) return 1;
-  if (!request.exportSolution.isEmpty() && failedWith(window.exportSolution(request.exportSolution)))
-    return 1;
-  if (!request.exportVtu.isEmpty() && failedWith(window.exportVtu(request.exportVtu))) return 1;
-  window.view()->fitToView();
+  if (!request.exportPart.isEmpty()) add("export-part", {request.exportPart});
+  if (!request.exportPvtu.isEmpty()) add("export-pvtu", {request.exportPvtu});
+  if (!request.exportGrid.isEmpty()) add("export-grid", {request.exportGrid});
+  if (!request.exportSolution.isEmpty()) add("export-solution", {request.exportSolution});
+  if (!request.exportVtu.isEmpty()) add("export-vtu", {request.exportVtu});
+  if (!request.screenshot.isEmpty() || !request.windowScreenshot.isEmpty()) add("fit");
+  if (!request.screenshot.isEmpty()) add("screenshot", {request.screenshot});
+  if (!request.windowScreenshot.isEmpty()) add("window-screenshot", {request.windowScreenshot});
+  return lines;
+}
+
+int runBatch(MainWindow& window, const BatchRequest& request) {
   settle(300);
-  if (!request.screenshot.isEmpty() && failedWith(window.exportPng(request.screenshot))) return 1;
-  if (!request.windowScreenshot.isEmpty()) {
-    const QImage image = window.grab().toImage();
-    if (image.isNull() || !image.save(request.windowScreenshot, "PNG")) {
-      say("cannot write " + request.windowScreenshot);
+  // The flags are shorthands: the commands they stand for run first, in their fixed order, then the file's.
+  std::vector<ScriptLine> lines = batchCommandLines(request);
+  if (!request.commandsFile.isEmpty()) {
+    QString error;
+    const std::vector<ScriptLine> file = readCommandsFile(request.commandsFile, error);
+    if (!error.isEmpty()) {
+      std::fprintf(stderr, "%s\n", error.toLocal8Bit().constData());
       return 1;
     }
+    lines.insert(lines.end(), file.begin(), file.end());
+  }
+  const ScriptOutcome outcome = runCommandLines(*window.commands(), lines);
+  if (!outcome.ok) {
+    // A flag's failure is told as before ("harley-studio: message"); a file's line as FILE:LINE: COMMAND:.
+    if (outcome.failurePlaced)
+      std::fprintf(stderr, "%s\n", outcome.failure.toLocal8Bit().constData());
+    else
+      say(outcome.failure);
+    return 1;
   }
   return 0;
 }

@@ -9,7 +9,10 @@
 //                 [--export-grid FILE] [--export-solution FILE] [--export-vtu FILE]
 //                 [--screenshot OUT.png] [--window-screenshot OUT.png] [--quit]
 //   harley-studio FILE [SOLN]      (opens FILE, and SOLN on it)
-// The actions run in the order listed above, whatever the order of the options. FIELD is density,
+//   harley-studio --commands FILE  (runs the command file, then exits: 0, or 1 at the first failure)
+// Each flag is a shorthand for a command of the command language (commands/CommandRegistry.h): --refine
+// --min-angle 25 --max-cells 900 is `refine min-angle 25 max-cells 900`. The actions run in the order listed
+// above, whatever the order of the options, and before the lines of a --commands file. FIELD is density,
 // pressure, mach, velocity, entropy, enthalpy, measure (the Adapt panel's, IVAL with --adapt), min-angle,
 // max-angle, aspect-ratio, area, part or fiedler (the whole mesh's bisection; needs --partition-type
 // spectral); --colour is a synonym of --colour-by. TYPE is 1|coordinate, 2|cuthill-mckee, 3|spectral or
@@ -17,7 +20,9 @@
 // whatever X display it is given (Xvfb included).
 #include <QString>
 #include <optional>
+#include <vector>
 
+#include "commands/CommandScript.h"
 #include "model/Fields.h"
 #include "model/PartitionState.h"
 #include "triangulate/SwapCriterion.h"
@@ -27,6 +32,7 @@ namespace harley::ui {
 class MainWindow;
 
 struct BatchRequest {
+  QString commandsFile;  ///< --commands FILE: run after the flags' commands; the program then exits
   QString open;          ///< a point file or a grid (told by content)
   QString openGrid;      ///< a grid
   QString openSolution;  ///< a solution for the grid opened
@@ -35,6 +41,7 @@ struct BatchRequest {
   std::optional<std::size_t> maxCells;  ///< the cell limit of --refine and --adapt
   std::optional<double> minAngle;       ///< --refine by minimum angle instead of aspect ratio
   std::optional<ColourBy> colour;       ///< for Measure, the measure is the Adapt panel's when it runs
+  QString colourName;                   ///< the name it was given by (colour-by NAME)
   std::optional<int> contours;          ///< contour levels; 0 = off
   std::optional<int> adapt;             ///< one adaptation cycle by this measure (1..10)
   std::optional<double> power;
@@ -48,16 +55,22 @@ struct BatchRequest {
   QString windowScreenshot;  ///< the whole window, panels included (for documentation)
   bool quit = false;
   bool any() const {
-    return !open.isEmpty() || !openGrid.isEmpty() || !openSolution.isEmpty() || triangulate || refine ||
-           colour || contours || adapt || partition || !exportGrid.isEmpty() || !exportSolution.isEmpty() ||
-           !exportVtu.isEmpty() || !screenshot.isEmpty() || !windowScreenshot.isEmpty() || quit;
+    return !commandsFile.isEmpty() || !open.isEmpty() || !openGrid.isEmpty() || !openSolution.isEmpty() ||
+           triangulate || refine || colour || contours || adapt || partition || !exportGrid.isEmpty() ||
+           !exportSolution.isEmpty() || !exportVtu.isEmpty() || !screenshot.isEmpty() ||
+           !windowScreenshot.isEmpty() || quit;
   }
 };
 
 /// Parses the batch options out of the arguments; returns the error message for a bad one (empty if none).
 QString parseBatchRequest(const QStringList& arguments, BatchRequest& request);
 
-/// Runs the request on a shown window; returns the process exit code (0 on success).
+/// The command lines the flags stand for, in the fixed order of the actions (see above).
+std::vector<ScriptLine> batchCommandLines(const BatchRequest& request);
+
+/// Runs the request on a shown window: the flags' commands, then the commands file's, each to its end;
+/// at the first failure says why on standard error (a file's line as FILE:LINE: COMMAND: message) and
+/// returns 1; otherwise 0.
 int runBatch(MainWindow& window, const BatchRequest& request);
 
 }  // namespace harley::ui

@@ -1,7 +1,7 @@
 // harley-studio: the desktop application. Without options it opens the window; with the batch options
-// (BatchRun.h) it does what they say on the real window and, with --quit, exits. An interactive session
-// (no --quit) keeps its window layout, autosaves a changed document and, with no batch options, offers the
-// autosave of a session that did not end cleanly (InteractiveSession.h).
+// (BatchRun.h) it does what they say on the real window and, with --quit or --commands FILE, exits. An
+// interactive session (neither) keeps its window layout, autosaves a changed document and, with no batch
+// options, offers the autosave of a session that did not end cleanly (InteractiveSession.h).
 #include <QApplication>
 #include <QTimer>
 #include <cstdio>
@@ -29,14 +29,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   harley::ui::MainWindow window;
-  window.setBatchMode(request.quit);
+  // A commands file runs to its end (or its quit) and the program exits, as with --quit.
+  const bool exits = request.quit || !request.commandsFile.isEmpty();
+  window.setBatchMode(exits);
   std::optional<harley::ui::InteractiveSession> session;
-  if (!request.quit) session.emplace(window);
+  if (!exits) session.emplace(window);
   window.show();
   if (session && !request.any()) session->offerRecovery();
   if (!request.any()) return session->run();
 
   const int code = harley::ui::runBatch(window, request);
-  if (request.quit || code != 0) return code;
+  if (exits || code != 0) return code;
   return session->run();
 }

@@ -1,0 +1,92 @@
+#include "commands/PartitionCommands.h"
+
+#include "MainWindow.h"
+#include "commands/CommandRegistry.h"
+#include "commands/StudioCommands.h"
+#include "model/PartitionState.h"
+#include "panels/PartitionPanel.h"
+
+namespace harley::ui {
+
+QString partitionMethodKey(PartitionMethod method) {
+  switch (method) {
+    case PartitionMethod::CoordinateBisection:
+      return QStringLiteral("coordinate");
+    case PartitionMethod::CuthillMcKee:
+      return QStringLiteral("cuthill-mckee");
+    case PartitionMethod::Spectral:
+      return QStringLiteral("spectral");
+    case PartitionMethod::Metis:
+      return QStringLiteral("metis");
+  }
+  return QStringLiteral("coordinate");
+}
+
+void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
+  using P = CommandParam;
+  Command partition;
+  partition.name = "partition";
+  partition.title = QObject::tr("Cannot partition");
+  partition.params = {
+      P::integer("DIM", 0, kMaxPartitionDimension),
+      P::choice("TYPE", {"coordinate", "cuthill-mckee", "spectral", "metis", "1", "2", "3", "4"}).orNot(),
+      P::choice("B", {"cells", "edges"}).after("balance"),
+      P::choice("yes|no", {"yes", "no"}).after("refine-cut")};
+  partition.help = QObject::tr(
+      "Splits the mesh into 2^DIM parts by coordinate bisection, Cuthill-McKee, spectral bisection or METIS "
+      "(the -c and -t of harley), balancing cells or edges, optionally refining each cut. What is not given "
+      "is the Partition panel's.");
+  partition.run = [&w](const CommandArgs& a) {
+    PartitionRequest request = w.partitionPanel()->request();
+    request.dimension = int(a.integer("DIM"));
+    if (a.has("TYPE")) request.method = *partitionMethodNamed(a.text("TYPE").toStdString());
+    if (a.has("balance"))
+      request.balance = a.text("balance") == "edges" ? PartitionBalance::Edges : PartitionBalance::Cells;
+    if (a.has("refine-cut")) request.refineCut = a.text("refine-cut") == "yes";
+    Document* document = w.document();
+    return startWindowJob(
+        w, QObject::tr("Partition"), [&w, request] { return w.startPartition(request); },
+        [document](const JobEnd& end) {
+          // The parts are dropped when the mesh changed meanwhile (the window says so): no partition, no
+          // success.
+          const auto& p = document->mesh().partition;
+          if (!p)
+            return CommandResult::failed(
+                QObject::tr("%1: the parts were dropped (the mesh changed meanwhile)").arg(end.title));
+          return CommandResult::ok(QObject::tr("%1: %2 parts, cut %3 edges, largest part %4 cells")
+                                       .arg(end.title)
+                                       .arg(p->result.partCount)
+                                       .arg(p->result.cut)
+                                       .arg(p->result.largestPartCells));
+        });
+  };
+  r.add(std::move(partition));
+
+  struct Export {
+    const char* name;
+    QString (MainWindow::*exporter)(const QString&);
+    const char* help;
+  };
+  const Export exports[] = {
+      {"export-part", &MainWindow::exportPartFile,
+       "Writes each cell's part, one a line, in grid cell order."},
+      {"export-schedule", &MainWindow::exportSchedule,
+       "Writes the communication schedule: one line per exchange, \"cycle part_a part_b shared_vertices\"."},
+      {"export-partitioned-vtu", &MainWindow::exportPartitionedVtu,
+       "Writes the grid as one .vtu with the \"part\" cell array."},
+      {"export-pvtu", &MainWindow::exportPvtu, "Writes a .pvtu with one .vtu piece per part beside it."},
+  };
+  for (const Export& e : exports) {
+    Command c;
+    c.name = e.name;
+    c.title = QObject::tr("Cannot write the file");
+    c.params = {P::file()};
+    c.help = QObject::tr(e.help);
+    c.run = [&w, exporter = e.exporter](const CommandArgs& a) {
+      return exportWith(w, exporter, a.text("FILE"));
+    };
+    r.add(std::move(c));
+  }
+}
+
+}  // namespace harley::ui

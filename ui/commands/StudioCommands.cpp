@@ -1,0 +1,379 @@
+#include "commands/StudioCommands.h"
+
+#include <QAction>
+#include <QFileInfo>
+#include <QImage>
+#include <QMenu>
+#include <QUndoStack>
+#include <algorithm>
+
+#include "MainWindow.h"
+#include "commands/CommandRegistry.h"
+#include "commands/PartitionCommands.h"
+#include "model/EngineJob.h"
+#include "panels/AdaptPanel.h"
+#include "panels/DisplayPanel.h"
+#include "panels/RefinementPanel.h"
+#include "panels/SmoothingPanel.h"
+#include "render/MeshView.h"
+
+namespace harley::ui {
+
+namespace {
+
+using P = CommandParam;
+
+QString tr(const char* text) { return QObject::tr(text); }
+
+QString busy() { return tr("wait for the running operation to finish, or cancel it (cancel)"); }
+
+// "123 cells, 70 vertices; target reached" for the document's mesh.
+QString meshSummary(const Document& document) {
+  const MeshSnapshot& m = document.mesh();
+  if (!m.mesh) return tr("no mesh");
+  QString s = tr("%1 cells, %2 vertices").arg(m.mesh->cellCount()).arg(m.mesh->vertexCount());
+  if (!m.note.isEmpty()) s += "; " + m.note;
+  return s;
+}
+
+// A synchronous operation of the window returning its error message (empty on success).
+CommandResult fromError(const QString& error, const QString& done) {
+  return error.isEmpty() ? CommandResult::ok(done) : CommandResult::failed(error);
+}
+
+void addOpening(CommandRegistry& r, MainWindow& w) {
+  Command open;
+  open.name = "open";
+  open.title = tr("Cannot open the file");
+  open.params = {P::file()};
+  open.help = tr("Opens a point/curve file or a HARLEY grid (told apart by content).");
+  open.run = [&w](const CommandArgs& a) {
+    if (w.job()->isRunning()) return CommandResult::failed(busy());
+    const QString path = a.text("FILE");
+    const QString error = w.openFile(path);
+    if (!error.isEmpty()) return CommandResult::failed(error);
+    const Document& d = *w.document();
+    if (d.hasMesh()) return CommandResult::ok(tr("Opened the grid %1: %2").arg(path, meshSummary(d)));
+    return CommandResult::ok(tr("Opened %1: %2 curves, %3 interior points")
+                                 .arg(path)
+                                 .arg(d.input().curves.size())
+                                 .arg(d.input().interior.size()));
+  };
+  r.add(std::move(open));
+
+  Command solution;
+  solution.name = "open-solution";
+  solution.title = tr("Cannot open the solution");
+  solution.params = {P::file()};
+  solution.help = tr("Opens a flow solution for the grid that is open (as many points, in its order).");
+  solution.run = [&w](const CommandArgs& a) {
+    if (w.job()->isRunning()) return CommandResult::failed(busy());
+    return fromError(w.openSolution(a.text("FILE")), tr("Opened the solution %1").arg(a.text("FILE")));
+  };
+  r.add(std::move(solution));
+}
+
+void addMeshing(CommandRegistry& r, MainWindow& w) {
+  Command triangulate;
+  triangulate.name = "triangulate";
+  triangulate.title = tr("Cannot triangulate");
+  triangulate.params = {P::choice("CRITERION", {"maxmin", "minmax"}).orNot()};
+  triangulate.help =
+      tr("Triangulates the open input with MaxMin or MinMax swapping (without: the Triangulate panel's "
+         "choice).");
+  triangulate.run = [&w](const CommandArgs& a) {
+    return startWindowJob(w, tr("Triangulate"), [&w, &a] {
+      if (!a.has("CRITERION")) return w.startTriangulation();
+      return w.startTriangulation(a.text("CRITERION") == "maxmin" ? SwapCriterion::MaxMin
+                                                                  : SwapCriterion::MinMax);
+    });
+  };
+  r.add(std::move(triangulate));
+
+  Command refine;
+  refine.name = "refine";
+  refine.title = tr("Cannot refine");
+  refine.params = {P::choice("MEASURE", {"aspect-ratio", "min-angle"}).orNot(),
+                   P::real("TARGET", 0, 1e6).withPrevious(), P::integer("N", 0, 1e8).after("max-cells")};
+  refine.help =
+      tr("Steiner refinement of the domain mesh until every cell meets TARGET (maximum aspect ratio, or "
+         "minimum angle in degrees) or the mesh has N cells. What is not given is the Refinement panel's.");
+  refine.check = [](const CommandArgs& a) {
+    if (a.text("MEASURE") == "min-angle" && a.real("TARGET") >= 60)
+      return tr("TARGET: no triangle has all its angles above 60 degrees");
+    return QString();
+  };
+  refine.run = [&w](const CommandArgs& a) {
+    if (w.job()->isRunning()) return CommandResult::failed(busy());
+    RefinementPanel* panel = w.refinementPanel();
+    if (a.has("MEASURE"))
+      panel->setMeasure(a.text("MEASURE") == "min-angle" ? ShapeMeasure::MinAngle : ShapeMeasure::AspectRatio,
+                        a.real("TARGET"));
+    if (a.has("max-cells")) panel->setMaxCells(std::size_t(a.integer("max-cells")));
+    return startWindowJob(w, tr("Refine"), [&w] { return w.startRefinement(); });
+  };
+  r.add(std::move(refine));
+
+  Command smooth;
+  smooth.name = "smooth";
+  smooth.title = tr("Cannot smooth");
+  smooth.params = {P::real("COEFF", 0, 1).orNot(), P::integer("ITERS", 1, 1000).withPrevious()};
+  smooth.help =
+      tr("Laplacian smoothing: each vertex moves COEFF of the way to its neighbours' centre, ITERS times "
+         "(boundary points stay; without arguments: the Smoothing panel's).");
+  smooth.run = [&w](const CommandArgs& a) {
+    if (w.job()->isRunning()) return CommandResult::failed(busy());
+    if (a.has("COEFF")) w.smoothingPanel()->setValues(a.real("COEFF"), int(a.integer("ITERS")));
+    return startWindowJob(w, tr("Smooth"), [&w] { return w.startSmoothing(); });
+  };
+  r.add(std::move(smooth));
+
+  Command adapt;
+  adapt.name = "adapt";
+  adapt.title = tr("Cannot adapt");
+  adapt.params = {P::integer("IVAL", 1, 10).orNot(), P::real("P", 0, 1).after("power"),
+                  P::real("E", 0, 1e12).after("max-error"), P::integer("N", 0, 1e8).after("max-cells")};
+  adapt.help =
+      tr("One cycle of adaptation to the solution by refinement measure IVAL (the -r of harley) with the "
+         "divided difference's power P, until the worst measure is at most E or the mesh has N cells. What "
+         "is not given is the Adapt panel's.");
+  adapt.run = [&w](const CommandArgs& a) {
+    if (w.job()->isRunning()) return CommandResult::failed(busy());
+    AdaptPanel* panel = w.adaptPanel();
+    if (a.has("IVAL")) panel->setMeasure(int(a.integer("IVAL")));
+    if (a.has("power")) panel->setPower(a.real("power"));
+    if (a.has("max-error")) panel->setMaxError(a.real("max-error"));
+    if (a.has("max-cells")) panel->setMaxCells(std::size_t(a.integer("max-cells")));
+    return startWindowJob(w, tr("Adapt"), [&w] { return w.startAdaptation(); });
+  };
+  r.add(std::move(adapt));
+
+  Command again;
+  again.name = "adapt-again";
+  again.title = tr("Cannot adapt again");
+  again.help =
+      tr("The next adaptation cycle on an adaptation's result, its cell limit grown by the last "
+         "cycle's factor.");
+  again.run = [&w](const CommandArgs&) {
+    return startWindowJob(w, tr("Adapt again"), [&w] { return w.startAdaptAgain(); });
+  };
+  r.add(std::move(again));
+
+  Command cancel;
+  cancel.name = "cancel";
+  cancel.help = tr("Asks the running operation to stop (a refinement keeps the mesh so far).");
+  cancel.run = [&w](const CommandArgs&) {
+    if (!w.job()->isRunning()) return CommandResult::failed(tr("nothing is running"));
+    w.job()->cancel();
+    return CommandResult::ok(tr("Cancelling"));
+  };
+  r.add(std::move(cancel));
+}
+
+void addHistory(CommandRegistry& r, MainWindow& w) {
+  for (const bool isUndo : {true, false}) {
+    Command c;
+    c.name = isUndo ? "undo" : "redo";
+    c.title = isUndo ? tr("Cannot undo") : tr("Cannot redo");
+    c.help = isUndo ? tr("Undoes the last change of the mesh (an operation, or opening a solution).")
+                    : tr("Redoes the change undo undid.");
+    c.run = [&w, isUndo](const CommandArgs&) {
+      if (w.job()->isRunning()) return CommandResult::failed(busy());
+      QUndoStack* stack = w.document()->undoStack();
+      if (isUndo ? !stack->canUndo() : !stack->canRedo())
+        return CommandResult::failed(isUndo ? tr("nothing to undo") : tr("nothing to redo"));
+      const QString step = isUndo ? stack->undoText() : stack->redoText();
+      isUndo ? stack->undo() : stack->redo();
+      return CommandResult::ok(
+          (isUndo ? tr("Undid %1: %2") : tr("Redid %1: %2")).arg(step, meshSummary(*w.document())));
+    };
+    r.add(std::move(c));
+  }
+}
+
+void addDisplay(CommandRegistry& r, MainWindow& w) {
+  Command colour;
+  colour.name = "colour-by";
+  colour.params = {P::choice("NAME", colourByNames())};
+  colour.help =
+      tr("Colours the cells by a quality measure, a flow scalar of the solution, the Adapt panel's "
+         "refinement measure, or one colour (uniform).");
+  colour.run = [&w](const CommandArgs& a) {
+    ColourBy c = *colourByName(a.text("NAME"));
+    if (c.kind == ColourBy::Kind::Measure) c.measure = w.adaptPanel()->measure();
+    w.displayPanel()->setColourBy(c);
+    const bool needsSolution = c.kind == ColourBy::Kind::Flow || c.kind == ColourBy::Kind::Measure;
+    const MeshSnapshot& m = w.document()->mesh();
+    QString out = tr("Colouring by %1").arg(a.text("NAME"));
+    if (needsSolution && !m.solution) out += tr(" (shown when a solution is open)");
+    return CommandResult::ok(out);
+  };
+  r.add(std::move(colour));
+
+  Command contours;
+  contours.name = "contours";
+  contours.params = {P::integer("N", 0, 200)};
+  contours.help = tr("Draws N contour levels of the flow scalar the cells are coloured by (0: none).");
+  contours.run = [&w](const CommandArgs& a) {
+    const int n = int(a.integer("N"));
+    w.displayPanel()->setContours(n > 0, std::max(1, n));
+    return CommandResult::ok(n > 0 ? tr("%1 contour levels").arg(n) : tr("No contours"));
+  };
+  r.add(std::move(contours));
+
+  Command fit;
+  fit.name = "fit";
+  fit.help = tr("Fits the view to the mesh.");
+  fit.run = [&w](const CommandArgs&) {
+    w.view()->fitToView();
+    return CommandResult::ok();
+  };
+  r.add(std::move(fit));
+}
+
+void addExports(CommandRegistry& r, MainWindow& w) {
+  struct Export {
+    const char* name;
+    QString (MainWindow::*exporter)(const QString&);
+    const char* help;
+  };
+  const Export exports[] = {
+      {"export-grid", &MainWindow::exportGrid, "Writes the mesh as a HARLEY grid file."},
+      {"export-vtu", &MainWindow::exportVtu,
+       "Writes the mesh as a VTK .vtu file (with the solution and the Adapt panel's measure when there is a "
+       "solution)."},
+      {"export-solution", &MainWindow::exportSolution,
+       "Writes the solution in the order of the grid export-grid writes, in the encoding it was read in."},
+      {"screenshot", &MainWindow::exportPng, "Saves the mesh view as a PNG image."},
+  };
+  for (const Export& e : exports) {
+    Command c;
+    c.name = e.name;
+    c.title = tr("Cannot write the file");
+    c.params = {P::file()};
+    c.help = tr(e.help);
+    c.run = [&w, exporter = e.exporter](const CommandArgs& a) {
+      return exportWith(w, exporter, a.text("FILE"));
+    };
+    r.add(std::move(c));
+  }
+  Command window;
+  window.name = "window-screenshot";
+  window.params = {P::file()};
+  window.help = tr("Saves the whole window, panels included, as a PNG image (for documentation).");
+  window.run = [&w](const CommandArgs& a) {
+    const QString path = a.text("FILE");
+    const QImage image = w.grab().toImage();
+    if (image.isNull() || !image.save(path, "PNG"))
+      return CommandResult::failed(tr("cannot write %1").arg(path));
+    return CommandResult::ok(tr("Wrote %1").arg(path));
+  };
+  r.add(std::move(window));
+
+  Command quit;
+  quit.name = "quit";
+  quit.help = tr("Ends the session (a commands file ends here with status 0; the window closes).");
+  quit.run = [](const CommandArgs&) { return CommandResult::endSession(); };
+  r.add(std::move(quit));
+}
+
+// Commands whose capabilities are built by other parts of the studio (the editing tools): known, with their
+// arguments, until those parts register the real ones.
+void addPlaceholders(CommandRegistry& r) {
+  const QString editing = tr("the mesh editing tools have not landed in this build");
+  const P x = P::real("X", -1e300, 1e300), y = P::real("Y", -1e300, 1e300);
+  r.addUnavailable("insert-vertex", {x, y}, tr("Inserts a vertex at X Y (in the model's coordinates)."),
+                   editing);
+  r.addUnavailable("delete-vertex", {x, y}, tr("Deletes the vertex nearest to X Y."), editing);
+  r.addUnavailable("move-vertex", {x, y, P::real("X2", -1e300, 1e300), P::real("Y2", -1e300, 1e300)},
+                   tr("Moves the vertex nearest to X Y to X2 Y2."), editing);
+  r.addUnavailable("swap-edge", {x, y}, tr("Swaps the edge nearest to X Y."), editing);
+}
+
+}  // namespace
+
+CommandResult startWindowJob(MainWindow& w, const QString& what, const std::function<bool()>& start,
+                             std::function<CommandResult(const JobEnd&)> complete) {
+  if (w.job()->isRunning()) return CommandResult::failed(busy());
+  MainWindow::ReportCapture capture(w);
+  if (!start()) {
+    const QString why = capture.text();
+    return CommandResult::failed(why.isEmpty() ? tr("%1 did not start").arg(what) : why);
+  }
+  Document* document = w.document();
+  return CommandResult::started(
+      tr("%1 running").arg(what), [document, complete = std::move(complete)](const JobEnd& end) {
+        switch (end.kind) {
+          case JobEnd::Kind::Finished:
+            return complete ? complete(end) : CommandResult::ok(end.title + ": " + meshSummary(*document));
+          case JobEnd::Kind::Failed:
+            return CommandResult::failed(end.message);
+          case JobEnd::Kind::Cancelled:
+            break;
+        }
+        return CommandResult::failed(tr("%1 cancelled; the mesh is as it was").arg(end.title));
+      });
+}
+
+CommandResult exportWith(MainWindow& w, QString (MainWindow::*exporter)(const QString&),
+                         const QString& path) {
+  if (w.job()->isRunning()) return CommandResult::failed(busy());
+  return fromError((w.*exporter)(path), tr("Wrote %1").arg(path));
+}
+
+std::optional<ColourBy> colourByName(const QString& name) {
+  for (FlowScalar f : kFlowScalars)
+    if (name == QLatin1String(flowScalarKey(f))) return ColourBy::byFlow(f);
+  if (name == "measure") return ColourBy::byMeasure({});
+  if (name == "min-angle") return ColourBy::byQuality(CellMeasure::MinAngle);
+  if (name == "max-angle") return ColourBy::byQuality(CellMeasure::MaxAngle);
+  if (name == "aspect-ratio") return ColourBy::byQuality(CellMeasure::AspectRatio);
+  if (name == "area") return ColourBy::byQuality(CellMeasure::Area);
+  if (name == "part") return ColourBy::byPart();
+  if (name == "fiedler") return ColourBy::byFiedler(0);
+  if (name == "uniform") return ColourBy::uniform();
+  return std::nullopt;
+}
+
+QStringList colourByNames() {
+  QStringList names;
+  for (FlowScalar f : kFlowScalars) names << QLatin1String(flowScalarKey(f));
+  names << "measure"
+        << "min-angle"
+        << "max-angle"
+        << "aspect-ratio"
+        << "area"
+        << "uniform";
+  return names;
+}
+
+void registerStudioCommands(CommandRegistry& registry, MainWindow& window) {
+  addOpening(registry, window);
+  addMeshing(registry, window);
+  addHistory(registry, window);
+  addDisplay(registry, window);
+  addExports(registry, window);
+  addPlaceholders(registry);
+  registerPartitionCommands(registry, window);
+}
+
+void addUndoRedoActions(MainWindow& window, QMenu& menu) {
+  QUndoStack* stack = window.document()->undoStack();
+  QAction* undo = menu.addAction(QObject::tr("&Undo"), &window, [&window] { window.runCommand("undo"); });
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setToolTip(QObject::tr("Undo the last change of the mesh (the undo command)"));
+  QAction* redo = menu.addAction(QObject::tr("&Redo"), &window, [&window] { window.runCommand("redo"); });
+  redo->setShortcut(QKeySequence::Redo);
+  redo->setToolTip(QObject::tr("Redo the change undo undid (the redo command)"));
+  const auto follow = [stack, undo, redo] {
+    undo->setEnabled(stack->canUndo());
+    redo->setEnabled(stack->canRedo());
+    undo->setText(stack->canUndo() ? QObject::tr("&Undo %1").arg(stack->undoText()) : QObject::tr("&Undo"));
+    redo->setText(stack->canRedo() ? QObject::tr("&Redo %1").arg(stack->redoText()) : QObject::tr("&Redo"));
+  };
+  QObject::connect(stack, &QUndoStack::indexChanged, undo, follow);
+  QObject::connect(stack, &QUndoStack::cleanChanged, undo, follow);
+  follow();
+}
+
+}  // namespace harley::ui

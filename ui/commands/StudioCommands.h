@@ -1,0 +1,43 @@
+#pragma once
+/// \file StudioCommands.h
+/// The studio's own commands (open, triangulate, refine, smooth, adapt, undo, colour-by, export-..., quit,
+/// ...), registered on the window's CommandRegistry: each is the one implementation behind its menu item,
+/// panel button, console line and batch line. The partition commands are in PartitionCommands.cpp; the
+/// editing tools' are registered here as known but unavailable until those parts add their own.
+
+#include <QString>
+#include <functional>
+#include <optional>
+
+#include "commands/Command.h"
+#include "model/Fields.h"
+
+class QMenu;
+
+namespace harley::ui {
+
+class CommandRegistry;
+class MainWindow;
+
+void registerStudioCommands(CommandRegistry& registry, MainWindow& window);
+
+/// Undo and Redo for the Edit menu: they run the `undo` and `redo` commands, and follow the undo stack's
+/// state (enabled, and the text of the step they would undo).
+void addUndoRedoActions(MainWindow& window, QMenu& menu);
+
+/// A command's run of one of the window's start... operations: refused while a job runs; a refusal the
+/// window reports (ReportCapture) is the failure; else Started, its final result from the job's end (a
+/// failure or a cancellation fails; a finished job gives `complete`'s result, or the mesh's counts).
+CommandResult startWindowJob(MainWindow& window, const QString& what, const std::function<bool()>& start,
+                             std::function<CommandResult(const JobEnd&)> complete = {});
+/// A command's run of one of the window's exports (refused while a job runs).
+CommandResult exportWith(MainWindow& window, QString (MainWindow::*exporter)(const QString&),
+                         const QString& path);
+
+/// The colourings `colour-by` takes: density, pressure, mach, velocity, entropy, enthalpy (flow), measure
+/// (the Adapt panel's), min-angle, max-angle, aspect-ratio, area (quality), part, fiedler (a partition's),
+/// uniform.
+std::optional<ColourBy> colourByName(const QString& name);
+QStringList colourByNames();
+
+}  // namespace harley::ui

@@ -1,0 +1,90 @@
+#include "panels/ConsolePanel.h"
+
+#include <QKeyEvent>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "commands/CommandRegistry.h"
+
+namespace harley::ui {
+
+ConsolePanel::ConsolePanel(CommandRegistry* registry, QWidget* parent)
+    : QWidget(parent), registry_(registry) {
+  auto* layout = new QVBoxLayout(this);
+  output_ = new QPlainTextEdit;
+  output_->setObjectName("consoleOutput");
+  output_->setReadOnly(true);
+  output_->setMaximumBlockCount(5000);
+  output_->setToolTip(
+      tr("Every command the studio runs (typed here, or from a menu or button), its output "
+         "and its errors"));
+  input_ = new QLineEdit;
+  input_->setObjectName("consoleInput");
+  input_->setPlaceholderText(tr("Type a command (help lists them), then Enter"));
+  input_->setToolTip(
+      tr("A command of the command language, as in a --commands file; Up and Down recall "
+         "earlier ones"));
+  input_->installEventFilter(this);
+  layout->addWidget(output_, 1);
+  layout->addWidget(input_);
+  connect(input_, &QLineEdit::returnPressed, this, &ConsolePanel::submit);
+  connect(registry_, &CommandRegistry::commandStarted, this, &ConsolePanel::onStarted);
+  connect(registry_, &CommandRegistry::commandFinished, this, &ConsolePanel::onFinished);
+}
+
+QString ConsolePanel::transcript() const { return output_->toPlainText(); }
+
+void ConsolePanel::append(const QString& text, const QString& colour) {
+  if (colour.isEmpty()) {
+    output_->appendPlainText(text);
+    return;
+  }
+  output_->appendHtml(QStringLiteral("<span style=\"color:%1\">%2</span>")
+                          .arg(colour, text.toHtmlEscaped().replace('\n', "<br>")));
+}
+
+void ConsolePanel::submit() {
+  const QString text = input_->text();
+  input_->clear();
+  if (text.trimmed().isEmpty()) return;
+  history_ << text;
+  historyIndex_ = int(history_.size());
+  ParsedCommand parsed = registry_->parse(text);
+  parsed.where = tr("line %1").arg(++lineNumber_);
+  if (parsed.empty) {  // a comment
+    append(text, "gray");
+    return;
+  }
+  registry_->run(parsed, [this](const CommandResult& result) {
+    if (result.quit) window()->close();
+  });
+}
+
+void ConsolePanel::onStarted(const QString& text, const QString& where) {
+  append((where.isEmpty() ? QStringLiteral("(menu) ") : QString()) + "> " + text, "#1f4e99");
+}
+
+void ConsolePanel::onFinished(const QString& text, const QString& where, const CommandResult& result) {
+  if (result.failedNow()) {
+    const QString name = text.section(' ', 0, 0, QString::SectionSkipEmpty);
+    append((where.isEmpty() ? QString() : where + ": ") + name + ": " + result.message, "#b00020");
+  } else if (!result.output.isEmpty()) {
+    append(result.output);
+  }
+}
+
+bool ConsolePanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == input_ && event->type() == QEvent::KeyPress) {
+    const int key = static_cast<QKeyEvent*>(event)->key();
+    if ((key == Qt::Key_Up || key == Qt::Key_Down) && !history_.isEmpty()) {
+      historyIndex_ = std::clamp(historyIndex_ + (key == Qt::Key_Up ? -1 : 1), 0, int(history_.size()));
+      input_->setText(historyIndex_ < history_.size() ? history_[historyIndex_] : QString());
+      return true;
+    }
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+}  // namespace harley::ui

@@ -1,0 +1,46 @@
+#pragma once
+/// \file ConsolePanel.h
+/// The command console: a line where the user types commands of the command language (help lists them),
+/// with a history (Up and Down), and a view of every command the studio runs, whoever ran it (the console,
+/// a menu, a button), with its output and errors. Errors of the console's own lines name the line:
+/// `line N: COMMAND: message`.
+
+#include <QStringList>
+#include <QWidget>
+
+class QLineEdit;
+class QPlainTextEdit;
+
+namespace harley::ui {
+
+class CommandRegistry;
+struct CommandResult;
+
+class ConsolePanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ConsolePanel(CommandRegistry* registry, QWidget* parent = nullptr);
+
+  QLineEdit* input() const { return input_; }
+  /// Everything the output view shows, as text.
+  QString transcript() const;
+  const QStringList& history() const { return history_; }
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void submit();
+  void append(const QString& text, const QString& colour = {});
+  void onStarted(const QString& text, const QString& where);
+  void onFinished(const QString& text, const QString& where, const CommandResult& result);
+
+  CommandRegistry* registry_;
+  QLineEdit* input_;
+  QPlainTextEdit* output_;
+  QStringList history_;
+  int historyIndex_ = 0;  ///< == history_.size() when not browsing
+  int lineNumber_ = 0;    ///< the console's own lines, counted from 1
+};
+
+}  // namespace harley::ui
