@@ -343,6 +343,8 @@ QStringList colourByNames() {
         << "max-angle"
         << "aspect-ratio"
         << "area"
+        << "part"
+        << "fiedler"
         << "uniform";
   return names;
 }
