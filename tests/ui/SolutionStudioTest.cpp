@@ -493,11 +493,16 @@ class SolutionStudioTest : public QObject {
     openCase(c);
     const MeshSnapshot before = window_->document()->mesh();
     const int steps = window_->document()->undoStack()->count();
-    window_->adaptPanel()->setMaxCells(400'000);
-    bool cancelled = false;
+    // A limit far beyond what the test waits for, so that the job is still running when it is cancelled
+    // (pass lines reach the panel in batches: waiting for one could outlast a smaller adaptation).
+    window_->adaptPanel()->setMaxCells(4'000'000);
+    bool cancelled = false, progressed = false;
     connect(window_->job(), &EngineJob::cancelled, [&] { cancelled = true; });
+    connect(window_->job(), &EngineJob::progress, [&](const QString&, qulonglong done, qulonglong) {
+      if (done > 0) progressed = true;
+    });
     QVERIFY(window_->startAdaptation());
-    QTRY_VERIFY_WITH_TIMEOUT(window_->adaptPanel()->passCount() >= 1, 20000);  // under way
+    QTRY_VERIFY_WITH_TIMEOUT(progressed || window_->adaptPanel()->passCount() >= 1, 20000);  // under way
     QVERIFY(window_->job()->isRunning());
     // Nothing is opened under a running operation (its result would land on another document).
     QVERIFY(window_->openFile(QString::fromStdString(c.grid)).contains("wait for the running operation"));
