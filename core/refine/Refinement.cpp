@@ -141,7 +141,7 @@ class Refiner {
   // the next one; an older generation always comes first, and cells worse than settled before any settled
   // one. So a cell count beyond the settled quality splits every cell in turn, and the mesh keeps its
   // grading. Worst first would refine one spot ever deeper, since a settled cell's children have much the
-  // same shape (RefinementRegressionTest, "RefinesEvenly").
+  // same shape (RefinementRegressionTest, "CrowdingOneSpot").
   double priority(TriangleId t, double b) const {
     if (b > settled_) return b;
     return std::ldexp(settled_, -1 - static_cast<int>(generation(t)));
