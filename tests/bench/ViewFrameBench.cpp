@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -120,7 +121,8 @@ int main(int argc, char** argv) {
   std::vector<Point2>().swap(interior);
   std::vector<std::vector<VertexId>> curves;
   for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
-  const std::string path = "/tmp/harley_view_bench.grid";
+  // In the system's temporary folder (TMPDIR), not a fixed path.
+  const std::string path = (std::filesystem::temp_directory_path() / "harley_view_bench.grid").string();
   writeGridFile(path, gridFromDomain(domain.mesh, curves));
   std::printf("grid: %zu cells, %zu vertices, %s\n", domain.mesh.cellCount(), domain.mesh.vertexCount(),
               path.c_str());
