@@ -28,6 +28,8 @@ add_library(harley_ui STATIC
   model/AppResources.cpp
   model/Autosave.cpp
   model/GridSnapshot.cpp
+  model/OpenFile.cpp
+  model/BackgroundTask.cpp
   model/Settings.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp
@@ -46,6 +48,7 @@ add_library(harley_ui STATIC
   render/PartitionOverlay.cpp
   panels/PartitionPanel.cpp
   MainWindowPartition.cpp
+  MainWindowExport.cpp
   model/UndoActions.cpp
   model/UnsavedChanges.cpp
   model/EditableMesh.cpp

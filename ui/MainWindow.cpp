@@ -36,6 +36,7 @@
 #include "model/EditableMesh.h"
 #include "model/Fields.h"
 #include "model/GridSnapshot.h"
+#include "model/OpenFile.h"
 #include "model/PassRelay.h"
 #include "model/Settings.h"
 #include "model/UndoActions.h"
@@ -72,34 +73,6 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 
 const char* criterionName(SwapCriterion c) { return c == SwapCriterion::MaxMin ? "MaxMin" : "MinMax"; }
-
-// A grid file starts with four counts on its first record; a point file with one (ncurves).
-// Any problem in the sniffing is left for the real reader to report.
-bool looksLikeGrid(const std::string& path) {
-  try {
-    const InputText text(path);
-    Lexer lexer(text.text(), path);
-    std::size_t numbersOnFirstLine = 0;
-    const std::size_t firstLine = lexer.line();
-    while (!lexer.atEnd() && lexer.line() == firstLine && numbersOnFirstLine < 5) {
-      lexer.readReal("a number");
-      ++numbersOnFirstLine;
-    }
-    return numbersOnFirstLine == 4;
-  } catch (const InputError&) {
-    return false;
-  }
-}
-
-// A binary solution file starts with the 4-byte record marker of its first record (n_points), whose value
-// is 4, in either byte order.
-bool startsWithRecordMarker(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char b[4] = {};
-  if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
-  return (b[0] == 4 && b[1] == 0 && b[2] == 0 && b[3] == 0) ||
-         (b[0] == 0 && b[1] == 0 && b[2] == 0 && b[3] == 4);
-}
 
 // The values of new vertices (ids from values.size() on) interpolated in the mesh the values belong to: for
 // operations that only add vertices (Case 3 refinement).
@@ -151,6 +124,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   pickLabel_->setMaximumWidth(560);
   pickLabel_->setToolTip(tr("The cell last clicked in the view"));
   statusBar()->addPermanentWidget(pickLabel_);
+  // The exports' progress (they run off the GUI thread): a small bar at the right.
+  exportProgress_ = new JobProgress;
+  exportProgress_->setObjectName("exportProgress");
+  exportProgress_->setMaximumWidth(260);
+  exportProgress_->setToolTip(tr("The file being written (Esc cancels)"));
+  statusBar()->addPermanentWidget(exportProgress_);
   statusBar()->showMessage(tr("Open a point file (File > Open points) to begin."));
 
   connect(&document_, &Document::changed, this, &MainWindow::onDocumentChanged);
@@ -348,22 +327,32 @@ void MainWindow::updateTitle() {
 
 QString MainWindow::openFile(const QString& path) {
   if (const QString why = busyRefusal(path); !why.isEmpty()) return why;
-  const std::string name = path.toStdString();
+  OpenOutcome opened;
   try {
-    if (looksLikeGrid(name)) {
-      document_.replaceWithMesh(readGridSnapshot(name), path);
-    } else {
-      PointInput input = readPointFile(name);
-      document_.replaceInput(std::move(input), path);
-    }
+    opened = readDocumentFile(path);
   } catch (const InputError& e) {
     return QString::fromStdString(e.what());
-  } catch (const GeometryError& e) {
-    return QString::fromStdString(name + ": " + e.what());
   }
-  addRecentFile(path);
-  inform(tr("Opened %1").arg(path));
+  installOpened(opened);
   return {};
+}
+
+bool MainWindow::startOpen(const QString& path) {
+  if (job_->isRunning()) return false;
+  const QString title = tr("Open %1").arg(QFileInfo(path).fileName());
+  return runJob<OpenOutcome>(
+      title, inputPanel_->progress(),
+      [path](ProgressObserver& observer) { return readDocumentFile(path, &observer); },
+      [this](OpenOutcome& opened) { installOpened(opened); });
+}
+
+void MainWindow::installOpened(OpenOutcome& opened) {
+  if (opened.grid)
+    document_.replaceWithMesh(std::move(*opened.grid), opened.path);
+  else
+    document_.replaceInput(std::move(opened.input), opened.path);
+  addRecentFile(opened.path);
+  inform(tr("Opened %1").arg(opened.path));
 }
 
 QString MainWindow::openSolution(const QString& path) {
@@ -394,19 +383,7 @@ QString MainWindow::openSolution(const QString& path) {
   return {};
 }
 
-FileKind MainWindow::fileKind(const QString& path) {
-  const std::string name = path.toStdString();
-  if (looksLikeGrid(name)) return FileKind::Grid;
-  if (startsWithRecordMarker(name)) return FileKind::Solution;
-  // Text: an ASCII solution is exactly n_points, four reals and 4 n_points reals, which a point file
-  // practically never is; let the solution reader decide.
-  try {
-    (void)readSolutionFile(name);
-    return FileKind::Solution;
-  } catch (const InputError&) {
-    return FileKind::Points;
-  }
-}
+FileKind MainWindow::fileKind(const QString& path) { return fileKindOf(path.toStdString()); }
 
 QString MainWindow::openFiles(const QStringList& paths) {
   QStringList meshes, solutions;
@@ -555,11 +532,15 @@ bool MainWindow::runJob(const QString& title, JobProgress* progress,
   return started;
 }
 
-// The partition's job is started in MainWindowPartition.cpp.
+// The partition's job is started in MainWindowPartition.cpp, the exports' in MainWindowExport.cpp.
 template bool MainWindow::runJob<PartitionOutcome>(const QString&, JobProgress*,
                                                    std::function<PartitionOutcome(ProgressObserver&)>,
                                                    std::function<void(PartitionOutcome&)>,
                                                    std::function<void(const JobFailure&)>);
+template bool MainWindow::runJob<ExportOutcome>(const QString&, JobProgress*,
+                                                std::function<ExportOutcome(ProgressObserver&)>,
+                                                std::function<void(ExportOutcome&)>,
+                                                std::function<void(const JobFailure&)>);
 
 void MainWindow::commitMesh(const MeshSnapshot& snapshot, const QString& title) {
   document_.undoStack()->push(new MeshChangeCommand(&document_, snapshot, title));
@@ -797,65 +778,6 @@ bool MainWindow::startAdaptAgain() {
     adaptPanel_->setMaxCells(std::size_t(std::llround(double(current.mesh->cellCount()) * factor)));
   }
   return startAdaptation();
-}
-
-QString MainWindow::exportGrid(const QString& path) {
-  if (!document_.hasMesh()) return tr("There is no mesh to export.");
-  try {
-    const MeshSnapshot& m = document_.mesh();
-    writeGridFile(path.toStdString(),
-                  m.curves.empty() ? gridFromMesh(*m.mesh) : gridFromDomain(*m.mesh, m.curves));
-  } catch (const OutputError& e) {
-    return QString::fromStdString(e.what());
-  } catch (const GeometryError& e) {
-    return QString::fromStdString(e.what());
-  }
-  document_.markSaved();
-  updateTitle();
-  return {};
-}
-
-QString MainWindow::exportSolution(const QString& path) {
-  const MeshSnapshot& m = document_.mesh();
-  if (!m.mesh || !m.solution) return tr("There is no solution to export.");
-  if (m.curves.empty()) return tr("A solution is exported with a domain's grid; this mesh has no curves.");
-  try {
-    // The grid order exportGrid writes: gridFromDomain says which mesh vertex each grid point is.
-    std::vector<VertexId> meshVertexOfGridPoint;
-    (void)gridFromDomain(*m.mesh, m.curves, &meshVertexOfGridPoint);
-    const Solution solution = solutionForGrid(m.solution->header, m.solution->values, meshVertexOfGridPoint);
-    writeSolutionFile(path.toStdString(), solution, m.solution->header.encoding);
-  } catch (const OutputError& e) {
-    return QString::fromStdString(e.what());
-  } catch (const GeometryError& e) {
-    return QString::fromStdString(e.what());
-  }
-  document_.markSaved();
-  updateTitle();
-  return {};
-}
-
-QString MainWindow::exportVtu(const QString& path) {
-  if (!document_.hasMesh()) return tr("There is no mesh to export.");
-  const MeshSnapshot& m = document_.mesh();
-  try {
-    if (m.solution) {
-      // The flow variables as point data, and the Adapt panel's measure as cell data.
-      SolutionMeasureChoice measure = adaptPanel_->measure();
-      measure.gamma = m.solution->gamma;
-      const std::vector<double> cellMeasure = solutionCellMeasures(*m.mesh, m.solution->values, measure);
-      const vtkio::VtuSolution solution{m.solution->values, m.solution->gamma, cellMeasure,
-                                        solutionMeasureTitle(measure.ival)};
-      vtkio::writeVtu(path.toStdString(), *m.mesh, solution);
-    } else {
-      vtkio::writeVtu(path.toStdString(), *m.mesh);
-    }
-  } catch (const OutputError& e) {
-    return QString::fromStdString(e.what());
-  }
-  document_.markSaved();
-  updateTitle();
-  return {};
 }
 
 QString MainWindow::exportPng(const QString& path) {

@@ -15,6 +15,8 @@
 
 #include "model/Document.h"
 #include "model/EngineJob.h"
+#include "model/ExportPlan.h"
+#include "model/OpenFile.h"
 #include "triangulate/Triangulation.h"
 
 class QAction;
@@ -42,9 +44,6 @@ class RefinementPanel;
 class SmoothingPanel;
 class TriangulatePanel;
 class UndoActions;
-
-/// What a file holds, told by its content (see MainWindow::fileKind).
-enum class FileKind { Points, Grid, Solution };
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -99,10 +98,15 @@ class MainWindow : public QMainWindow {
   /// Puts an action of the session's (the autosave interval) into the File menu, above Quit.
   void addFileMenuAction(QAction* action);
 
-  /// Opens a point/curve file or a grid file (chosen by content: a grid's first record has four counts).
-  /// Returns the error message (as the CLI prints it), or an empty string on success; on failure the
-  /// document is unchanged.
+  /// Opens a point/curve file or a grid file (chosen by content: a grid's first record has four counts),
+  /// reading it on the GUI thread (for tests, dropped files and the autosave's recovery). Returns the
+  /// error message (as the CLI prints it), or an empty string on success; on failure the document is
+  /// unchanged.
   QString openFile(const QString& path);
+  /// The same as a job (the `open` command, so the dialogs, recent files and a dropped file): the file is
+  /// read off the GUI thread with its progress in the Input panel, and Esc cancels; the document is
+  /// replaced only when the file was read completely. False while a job runs.
+  bool startOpen(const QString& path);
   /// Opens a solution file for the grid that is open (as read: mesh vertex i is grid point i). One undo
   /// step. Returns the error message (file and record, or the point whose values are impossible), or an
   /// empty string; on failure the document is unchanged.
@@ -131,8 +135,17 @@ class MainWindow : public QMainWindow {
   /// cells; false while a job runs. In MainWindowPartition.cpp.
   bool startPartition(const PartitionRequest& request);
   bool startPartition();
-  /// Exports; each returns the error message or an empty string. The partition's (part file, schedule,
-  /// .vtu with the parts, .pvtu with a piece per part) need a partition.
+  /// What an export would write, prepared on the GUI thread from the document as it is now (the writing
+  /// itself may then run anywhere). In MainWindowExport.cpp.
+  ExportPlan planExport(ExportKind kind, const QString& path);
+  /// Writes an export now, on the GUI thread; returns the error message or an empty string.
+  QString exportNow(ExportKind kind, const QString& path);
+  /// Writes an export as a job (the export commands, so the menus and dialogs): off the GUI thread, its
+  /// progress in the status bar, Esc cancels (nothing is left at the path). False, with the reason
+  /// reported, when there is nothing to export; false while a job runs.
+  bool startExport(ExportKind kind, const QString& path);
+  /// Exports now (exportNow); each returns the error message or an empty string. The partition's (part
+  /// file, schedule, .vtu with the parts, .pvtu with a piece per part) need a partition.
   QString exportPartFile(const QString& path);
   QString exportSchedule(const QString& path);
   QString exportPartitionedVtu(const QString& path);
@@ -176,6 +189,8 @@ class MainWindow : public QMainWindow {
   void openFromUser(const QStringList& paths);
   /// A new document: every panel's progress, the pass tables and plots, and the pick label cleared.
   void resetPanels();
+  /// Enters a file read completely into the document (replacing it), as a recent file.
+  void installOpened(OpenOutcome& opened);
   void addRecentFile(const QString& path);
   void refreshRecentMenu();
   void reportError(const QString& title, const QString& message);
@@ -221,6 +236,7 @@ class MainWindow : public QMainWindow {
   QAction* exportGridAction_ = nullptr;
   QAction* exportSolutionAction_ = nullptr;
   QAction* exportVtuAction_ = nullptr;
+  JobProgress* exportProgress_ = nullptr;
   CommandRegistry* commands_ = nullptr;
   std::vector<QStringList*> captures_;  ///< the live ReportCaptures, oldest first
   bool batch_ = false;

@@ -143,20 +143,4 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
       });
 }
 
-QString MainWindow::exportPartFile(const QString& path) {
-  return writePartitionFile(document_.mesh(), PartitionFile::Parts, path);
-}
-
-QString MainWindow::exportSchedule(const QString& path) {
-  return writePartitionFile(document_.mesh(), PartitionFile::Schedule, path);
-}
-
-QString MainWindow::exportPartitionedVtu(const QString& path) {
-  return writePartitionFile(document_.mesh(), PartitionFile::Vtu, path);
-}
-
-QString MainWindow::exportPvtu(const QString& path) {
-  return writePartitionFile(document_.mesh(), PartitionFile::Pvtu, path);
-}
-
 }  // namespace harley::ui

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <stdexcept>
 
 #include "geometry/Predicates.h"
 #include "io/AtomicFile.h"
 #include "io/Lexer.h"
 #include "util/Errors.h"
+#include "util/Progress.h"
 
 namespace harley {
 
@@ -34,7 +36,8 @@ struct GridLayout {
 /// of records against one another follow, each reporting the offending record's line or cell.
 class GridFileReader {
  public:
-  GridFileReader(std::string_view text, const std::string& name) : lexer_(text, name) {}
+  GridFileReader(std::string_view text, const std::string& name, ProgressObserver* observer)
+      : lexer_(text, name), observer_(observer) {}
   Grid read();
 
  private:
@@ -71,6 +74,10 @@ class GridFileReader {
   }
 
   Lexer lexer_;
+  ProgressObserver* observer_;
+  /// Counts the records read (points, then each edge's cells, then its vertices) for the observer.
+  std::optional<ProgressTicker> ticker_;
+  std::size_t recordsRead_ = 0;
   GridLayout layout_;
   Grid grid_;
   std::size_t edgeCount_ = 0;
@@ -101,6 +108,7 @@ void GridFileReader::readHeader() {
   boundaryEdgeCount_ = lexer_.readCount("the number of boundary edges (n_b_edges)", kMaxCount);
   pointCount_ = lexer_.readCount("the number of points (n_points)", kMaxCount);
   checkHeaderRoom();
+  ticker_.emplace(observer_, "Reading the grid", pointCount_ + 2 * edgeCount_);
 }
 
 void GridFileReader::checkHeaderRoom() {
@@ -148,6 +156,7 @@ void GridFileReader::readPoints() {
   for (std::size_t i = 0; i < pointCount_; ++i) {
     grid_.points[i].x = lexer_.readCoordinate([&] { return "the x coordinate of point " + str(i + 1); });
     grid_.points[i].y = lexer_.readCoordinate([&] { return "the y coordinate of point " + str(i + 1); });
+    ticker_->tick(++recordsRead_);
   }
 }
 
@@ -160,6 +169,7 @@ void GridFileReader::readEdges() {
     };
     grid_.edgeCells[e][0] = readId([&] { return describe("left cell (c1)"); }, grid_.cellCount, true);
     grid_.edgeCells[e][1] = readId([&] { return describe("right cell (c2)"); }, grid_.cellCount, true);
+    ticker_->tick(++recordsRead_);
   }
   layout_.edgeVertices = lexer_.tokenCount();
   grid_.edgeVertices.resize(edgeCount_);
@@ -169,6 +179,7 @@ void GridFileReader::readEdges() {
     };
     grid_.edgeVertices[e][0] = readId([&] { return describe("first vertex (v1)"); }, pointCount_, false);
     grid_.edgeVertices[e][1] = readId([&] { return describe("second vertex (v2)"); }, pointCount_, false);
+    ticker_->tick(++recordsRead_);
   }
 }
 
@@ -483,13 +494,13 @@ void emitGrid(TextWriter& out, const Grid& grid) {
 
 }  // namespace
 
-Grid parseGridText(const std::string& text, const std::string& name) {
-  return GridFileReader(text, name).read();
+Grid parseGridText(const std::string& text, const std::string& name, ProgressObserver* observer) {
+  return GridFileReader(text, name, observer).read();
 }
 
-Grid readGridFile(const std::string& path) {
+Grid readGridFile(const std::string& path, ProgressObserver* observer) {
   const InputText input(path);
-  return GridFileReader(input.text(), path).read();
+  return GridFileReader(input.text(), path, observer).read();
 }
 
 std::string formatGrid(const Grid& grid) {

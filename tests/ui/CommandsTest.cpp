@@ -399,6 +399,7 @@ class CommandsTest : public QObject {
     input->setFocus();
     QTest::keyClicks(input, "open " + QString::fromStdString(inQuotes(case2_)));
     QTest::keyClick(input, Qt::Key_Return);
+    window_->job()->waitForOutcome();  // the file is read off the GUI thread
     QVERIFY(window_->document()->hasInput());
     QTest::keyClicks(input, "triangulate minmax");
     QTest::keyClick(input, Qt::Key_Return);

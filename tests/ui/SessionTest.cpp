@@ -366,6 +366,7 @@ class SessionTest : public QObject {
       if (a->shortcut() == QKeySequence(QKeySequence::Open)) openPoints = a;
     QVERIFY(openPoints);
     openPoints->trigger();
+    window->job()->waitForOutcome();  // the file is read off the GUI thread
     QCOMPARE(shownFolder, case4);
     QCOMPARE(window->document()->inputPath(), examples + "/case1.input");
     QCOMPARE(settings::lastFolder("points"), examples);
@@ -445,6 +446,7 @@ class SessionTest : public QObject {
     QCOMPARE(entries[0]->text(), QString("channel.grid"));
     QCOMPARE(entries[1]->toolTip(), case1);
     entries[1]->trigger();
+    window->job()->waitForOutcome();
     QCOMPARE(window->document()->inputPath(), case1);
     QVERIFY(window->document()->hasInput());
     // The file opened last comes first.

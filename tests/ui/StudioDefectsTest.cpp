@@ -264,6 +264,7 @@ class StudioDefectsTest : public QObject {
       QVERIFY(openRecent(window_.get(), "case3.input"));
       QVERIFY(driver.allAnswered());
       QVERIFY(std::filesystem::exists(dir + "/kept.grid"));
+      window_->job()->waitForOutcome();  // the file is read off the GUI thread
       QVERIFY(window_->document()->inputPath().endsWith("case3.input"));  // then it opened
       // The grid written is the mesh that was asked about.
       QCOMPARE(window_->openFile(target), QString());
@@ -275,6 +276,7 @@ class StudioDefectsTest : public QObject {
       DialogDriver driver({answer(QMessageBox::Discard)});
       QVERIFY(openRecent(window_.get(), "case3.input"));
       QVERIFY(driver.allAnswered());
+      window_->job()->waitForOutcome();
       QVERIFY(window_->document()->inputPath().endsWith("case3.input"));
       QVERIFY(!window_->document()->hasMesh());
     }
@@ -291,6 +293,7 @@ class StudioDefectsTest : public QObject {
     QCOMPARE(window_->openFile(case1), QString());
     run(window_->startTriangulation(SwapCriterion::MaxMin));
     QVERIFY(openRecent(window_.get(), "case3.input"));
+    window_->job()->waitForOutcome();
     QVERIFY(window_->document()->inputPath().endsWith("case3.input"));
   }
 

@@ -64,17 +64,17 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
 
   struct Export {
     const char* name;
-    QString (MainWindow::*exporter)(const QString&);
+    ExportKind kind;
     const char* help;
   };
   const Export exports[] = {
-      {"export-part", &MainWindow::exportPartFile,
+      {"export-part", ExportKind::PartFile,
        "Writes each cell's part, one a line, in grid cell order."},
-      {"export-schedule", &MainWindow::exportSchedule,
+      {"export-schedule", ExportKind::Schedule,
        "Writes the communication schedule: one line per exchange, \"cycle part_a part_b shared_vertices\"."},
-      {"export-partitioned-vtu", &MainWindow::exportPartitionedVtu,
+      {"export-partitioned-vtu", ExportKind::PartitionedVtu,
        "Writes the grid as one .vtu with the \"part\" cell array."},
-      {"export-pvtu", &MainWindow::exportPvtu, "Writes a .pvtu with one .vtu piece per part beside it."},
+      {"export-pvtu", ExportKind::Pvtu, "Writes a .pvtu with one .vtu piece per part beside it."},
   };
   for (const Export& e : exports) {
     Command c;
@@ -82,9 +82,7 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
     c.title = QObject::tr("Cannot write the file");
     c.params = {P::file()};
     c.help = QObject::tr(e.help);
-    c.run = [&w, exporter = e.exporter](const CommandArgs& a) {
-      return exportWith(w, exporter, a.text("FILE"));
-    };
+    c.run = [&w, kind = e.kind](const CommandArgs& a) { return exportCommand(w, kind, a.text("FILE")); };
     r.add(std::move(c));
   }
 }

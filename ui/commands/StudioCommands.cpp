@@ -48,16 +48,18 @@ void addOpening(CommandRegistry& r, MainWindow& w) {
   open.params = {P::file()};
   open.help = tr("Opens a point/curve file or a HARLEY grid (told apart by content).");
   open.run = [&w](const CommandArgs& a) {
-    if (w.job()->isRunning()) return CommandResult::failed(busy());
     const QString path = a.text("FILE");
-    const QString error = w.openFile(path);
-    if (!error.isEmpty()) return CommandResult::failed(error);
-    const Document& d = *w.document();
-    if (d.hasMesh()) return CommandResult::ok(tr("Opened the grid %1: %2").arg(path, meshSummary(d)));
-    return CommandResult::ok(tr("Opened %1: %2 curves, %3 interior points")
-                                 .arg(path)
-                                 .arg(d.input().curves.size())
-                                 .arg(d.input().interior.size()));
+    // Read off the GUI thread; the summary when the document holds the file.
+    return startWindowJob(
+        w, tr("Open"), [&w, &path] { return w.startOpen(path); },
+        [&w, path](const JobEnd&) {
+          const Document& d = *w.document();
+          if (d.hasMesh()) return CommandResult::ok(tr("Opened the grid %1: %2").arg(path, meshSummary(d)));
+          return CommandResult::ok(tr("Opened %1: %2 curves, %3 interior points")
+                                       .arg(path)
+                                       .arg(d.input().curves.size())
+                                       .arg(d.input().interior.size()));
+        });
   };
   r.add(std::move(open));
 
@@ -234,17 +236,16 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
 void addExports(CommandRegistry& r, MainWindow& w) {
   struct Export {
     const char* name;
-    QString (MainWindow::*exporter)(const QString&);
+    ExportKind kind;
     const char* help;
   };
   const Export exports[] = {
-      {"export-grid", &MainWindow::exportGrid, "Writes the mesh as a HARLEY grid file."},
-      {"export-vtu", &MainWindow::exportVtu,
+      {"export-grid", ExportKind::Grid, "Writes the mesh as a HARLEY grid file."},
+      {"export-vtu", ExportKind::Vtu,
        "Writes the mesh as a VTK .vtu file (with the solution and the Adapt panel's measure when there is a "
        "solution)."},
-      {"export-solution", &MainWindow::exportSolution,
+      {"export-solution", ExportKind::Solution,
        "Writes the solution in the order of the grid export-grid writes, in the encoding it was read in."},
-      {"screenshot", &MainWindow::exportPng, "Saves the mesh view as a PNG image."},
   };
   for (const Export& e : exports) {
     Command c;
@@ -252,11 +253,20 @@ void addExports(CommandRegistry& r, MainWindow& w) {
     c.title = tr("Cannot write the file");
     c.params = {P::file()};
     c.help = tr(e.help);
-    c.run = [&w, exporter = e.exporter](const CommandArgs& a) {
-      return exportWith(w, exporter, a.text("FILE"));
-    };
+    c.run = [&w, kind = e.kind](const CommandArgs& a) { return exportCommand(w, kind, a.text("FILE")); };
     r.add(std::move(c));
   }
+  Command screenshot;
+  screenshot.name = "screenshot";
+  screenshot.title = tr("Cannot write the file");
+  screenshot.params = {P::file()};
+  screenshot.help = tr("Saves the mesh view as a PNG image.");
+  screenshot.run = [&w](const CommandArgs& a) {
+    if (w.job()->isRunning()) return CommandResult::failed(busy());
+    const QString path = a.text("FILE");
+    return fromError(w.exportPng(path), tr("Wrote %1").arg(path));
+  };
+  r.add(std::move(screenshot));
   Command window;
   window.name = "window-screenshot";
   window.params = {P::file()};
@@ -315,10 +325,10 @@ CommandResult startWindowJob(MainWindow& w, const QString& what, const std::func
       });
 }
 
-CommandResult exportWith(MainWindow& w, QString (MainWindow::*exporter)(const QString&),
-                         const QString& path) {
-  if (w.job()->isRunning()) return CommandResult::failed(busy());
-  return fromError((w.*exporter)(path), tr("Wrote %1").arg(path));
+CommandResult exportCommand(MainWindow& w, ExportKind kind, const QString& path) {
+  return startWindowJob(
+      w, tr("Export"), [&w, kind, &path] { return w.startExport(kind, path); },
+      [path](const JobEnd&) { return CommandResult::ok(tr("Wrote %1").arg(path)); });
 }
 
 std::optional<ColourBy> colourByName(const QString& name) {

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "commands/Command.h"
+#include "model/ExportPlan.h"
 #include "model/Fields.h"
 
 class QMenu;
@@ -30,9 +31,9 @@ void addUndoRedoActions(MainWindow& window, QMenu& menu);
 /// failure or a cancellation fails; a finished job gives `complete`'s result, or the mesh's counts).
 CommandResult startWindowJob(MainWindow& window, const QString& what, const std::function<bool()>& start,
                              std::function<CommandResult(const JobEnd&)> complete = {});
-/// A command's run of one of the window's exports (refused while a job runs).
-CommandResult exportWith(MainWindow& window, QString (MainWindow::*exporter)(const QString&),
-                         const QString& path);
+/// A command's run of one of the window's exports: a job (MainWindow::startExport), refused while one runs;
+/// "Wrote FILE" when written.
+CommandResult exportCommand(MainWindow& window, ExportKind kind, const QString& path);
 
 /// The colourings `colour-by` takes: density, pressure, mach, velocity, entropy, enthalpy (flow), measure
 /// (the Adapt panel's), min-angle, max-angle, aspect-ratio, area (quality), part, fiedler (a partition's),

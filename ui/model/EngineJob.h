@@ -43,6 +43,11 @@ struct PartitionOutcome {
   std::shared_ptr<const PartitionState> state;
 };
 
+/// A file written by an export (model/ExportPlan.h).
+struct ExportOutcome {
+  QString path;
+};
+
 /// Why a job failed: the message as the user sees it, and the exception the work threw.
 struct JobFailure {
   QString message;

@@ -8,8 +8,12 @@
 
 namespace harley::ui {
 
-MeshSnapshot readGridSnapshot(const std::string& path) {
-  const Grid grid = readGridFile(path);
+MeshSnapshot readGridSnapshot(const std::string& path, ProgressObserver* observer) {
+  const Grid grid = readGridFile(path, observer);
+  if (observer) {
+    observer->progress("Building the mesh", 0, 0);
+    if (observer->cancelRequested()) throw OperationCancelled();
+  }
   Domain domain = domainFromGrid(grid);
   MeshSnapshot snapshot;
   for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);

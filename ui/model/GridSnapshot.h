@@ -7,13 +7,15 @@
 #include <string>
 
 #include "model/Document.h"
+#include "util/Progress.h"
 
 namespace harley::ui {
 
 /// Reads a grid file as a domain (domainFromGrid): its curves, and mesh vertex i is grid point i
 /// (gridPointCount is the grid's point count, so a solution for the grid can be opened on it). Throws
-/// InputError for a malformed file and GeometryError for cells that do not make a triangulation.
-MeshSnapshot readGridSnapshot(const std::string& path);
+/// InputError for a malformed file and GeometryError for cells that do not make a triangulation. An
+/// observer follows the reading and may cancel it (OperationCancelled).
+MeshSnapshot readGridSnapshot(const std::string& path, ProgressObserver* observer = nullptr);
 
 /// Reads and checks a solution file for the grid `mesh` was read from (readGridSnapshot): as many points
 /// as the grid, positive density and pressure; the values per mesh vertex. Throws InputError naming the

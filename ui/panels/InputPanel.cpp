@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "model/Document.h"
+#include "panels/JobProgress.h"
 
 namespace harley::ui {
 
@@ -23,6 +24,9 @@ InputPanel::InputPanel(Document* document, QWidget* parent) : QWidget(parent), d
   buttons->addWidget(openPoints);
   buttons->addWidget(openGrid);
   layout->addLayout(buttons);
+  progress_ = new JobProgress;
+  progress_->setToolTip(tr("Reading the file being opened (Esc cancels)"));
+  layout->addWidget(progress_);
   file_ = new QLabel(tr("No input"));
   file_->setWordWrap(true);
   layout->addWidget(file_);

@@ -12,11 +12,14 @@ class QTreeWidget;
 namespace harley::ui {
 
 class Document;
+class JobProgress;
 
 class InputPanel : public QWidget {
   Q_OBJECT
  public:
   explicit InputPanel(Document* document, QWidget* parent = nullptr);
+  /// The progress of opening a file (read off the GUI thread).
+  JobProgress* progress() { return progress_; }
 
  signals:
   void openPointsRequested();
@@ -29,6 +32,7 @@ class InputPanel : public QWidget {
   Document* document_;
   QLabel* file_;
   QTreeWidget* contents_;
+  JobProgress* progress_;
 };
 
 }  // namespace harley::ui

@@ -7,6 +7,7 @@
 #include <QLineEdit>
 #include <QVBoxLayout>
 
+#include "model/BackgroundTask.h"
 #include "model/Document.h"
 #include "model/MeasureHistogram.h"
 #include "panels/HistogramWidget.h"
@@ -34,7 +35,8 @@ double defaultThreshold(CellMeasure m) {
 
 }  // namespace
 
-QualityPanel::QualityPanel(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
+QualityPanel::QualityPanel(Document* document, QWidget* parent)
+    : QWidget(parent), document_(document), task_(new BackgroundTask(this)) {
   auto* layout = new QVBoxLayout(this);
   summary_ = new QLabel;
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -79,8 +81,14 @@ QualityPanel::QualityPanel(Document* document, QWidget* parent) : QWidget(parent
   connect(thresholdOn_, &QCheckBox::toggled, this, thresholdNow);
   connect(thresholdValue_, &QLineEdit::editingFinished, this, thresholdNow);
   connect(document_, &Document::changed, this, &QualityPanel::refresh);
+  // The worker reads the snapshot's mesh: it ends before an edit writes to it.
+  connect(document_, &Document::aboutToEditInPlace, task_, &BackgroundTask::finish, Qt::DirectConnection);
   refresh();
 }
+
+bool QualityPanel::statisticsPending() const { return task_->isBusy(); }
+
+void QualityPanel::waitForStatistics() { task_->waitForResult(); }
 
 CellMeasure QualityPanel::measure() const { return CellMeasure(measure_->currentData().toInt()); }
 
@@ -106,12 +114,37 @@ void QualityPanel::setThreshold(bool on, double below) {
 
 void QualityPanel::refresh() {
   if (!document_->hasMesh()) {
+    task_->finish();
     quality_ = {};
     summary_->setText(tr("No mesh yet: triangulate the input."));
     histogram_->setBins({}, {});
     return;
   }
-  quality_ = meshQuality(*document_->mesh().mesh);
+  const std::shared_ptr<const Mesh> mesh = document_->mesh().mesh;
+  const CellMeasure m = measure();
+  if (mesh->cellCount() < backgroundCells_) {
+    task_->finish();
+    quality_ = meshQuality(*mesh);
+    showSummary();
+    const MeasureHistogram h = measureHistogram(m, cellMeasure(*mesh, m));
+    histogram_->setBins(h.counts, h.labels);
+    return;
+  }
+  summary_->setText(tr("Cells: %1\nComputing the statistics…").arg(mesh->cellCount()));
+  histogram_->setBins({}, {});
+  task_->run([this, mesh, m](const std::atomic<bool>& stop) -> std::function<void()> {
+    MeshQuality quality = meshQuality(*mesh);
+    if (stop) return {};
+    MeasureHistogram h = measureHistogram(m, cellMeasure(*mesh, m));
+    return [this, quality, h = std::move(h)] {
+      quality_ = quality;
+      showSummary();
+      histogram_->setBins(h.counts, h.labels);
+    };
+  });
+}
+
+void QualityPanel::showSummary() {
   summary_->setText(tr("Cells: %1\nEdges: %2\nPoints: %3\nBoundary edges: %4\n"
                        "Minimum angle: %5°\nMaximum angle: %6°\nMaximum aspect ratio: %7")
                         .arg(quality_.cells)
@@ -121,13 +154,19 @@ void QualityPanel::refresh() {
                         .arg(quality_.minAngle, 0, 'f', 3)
                         .arg(quality_.maxAngle, 0, 'f', 3)
                         .arg(quality_.maxAspectRatio, 0, 'g', 6));
-  refreshHistogram();
 }
 
 void QualityPanel::refreshHistogram() {
   if (!document_->hasMesh()) return;
-  const MeasureHistogram h = measureHistogram(measure(), cellMeasure(*document_->mesh().mesh, measure()));
-  histogram_->setBins(h.counts, h.labels);
+  const std::shared_ptr<const Mesh> mesh = document_->mesh().mesh;
+  const CellMeasure m = measure();
+  if (mesh->cellCount() < backgroundCells_) {
+    const MeasureHistogram h = measureHistogram(m, cellMeasure(*mesh, m));
+    histogram_->setBins(h.counts, h.labels);
+    return;
+  }
+  // The whole refresh: a newer request replaces a running one, whose summary would be lost.
+  refresh();
 }
 
 }  // namespace harley::ui

@@ -3,6 +3,8 @@
 /// The current mesh's counts and shape quality: cells, edges, points, boundary edges, extreme angles, the
 /// largest aspect ratio; a histogram of the measure chosen in the panel; and the quality threshold: show
 /// only the cells whose chosen measure is below a value. (What colours the view is the Display panel's.)
+/// A large mesh's statistics are computed off the GUI thread (model/BackgroundTask.h): the panel says so
+/// until they arrive, and the window stays responsive.
 
 #include <QWidget>
 #include <optional>
@@ -17,6 +19,7 @@ class QLineEdit;
 
 namespace harley::ui {
 
+class BackgroundTask;
 class Document;
 class HistogramWidget;
 
@@ -33,6 +36,13 @@ class QualityPanel : public QWidget {
   std::optional<CellThreshold> threshold() const;
   void setThreshold(bool on, double below);
   const HistogramWidget* histogram() const { return histogram_; }
+  /// Meshes of at least this many cells have their statistics computed off the GUI thread.
+  static constexpr std::size_t kBackgroundCells = 50000;
+  void setBackgroundCells(std::size_t cells) { backgroundCells_ = cells; }
+  /// True while statistics are being computed off the GUI thread (quality() is then the previous mesh's).
+  bool statisticsPending() const;
+  /// Blocks, handling events, until the statistics shown are the document's (for tests and batch mode).
+  void waitForStatistics();
 
  signals:
   void thresholdChanged(const std::optional<harley::ui::CellThreshold>& threshold);
@@ -40,7 +50,10 @@ class QualityPanel : public QWidget {
  private:
   void refresh();
   void refreshHistogram();
+  void showSummary();
   Document* document_;
+  BackgroundTask* task_;
+  std::size_t backgroundCells_ = kBackgroundCells;
   MeshQuality quality_;
   QLabel* summary_;
   QComboBox* measure_;

@@ -3,7 +3,9 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -17,11 +19,34 @@
 #include <vector>
 
 #include "util/Errors.h"
+#include "util/Progress.h"
 #include "vtk/MeshToVtk.h"
 
 namespace harley::vtkio {
 
-void writeUnstructuredGrid(const std::string& path, vtkUnstructuredGrid* grid) {
+namespace {
+
+// Forwards the VTK writer's progress to the observer; a cancellation asks the writer to abort and is
+// remembered, so the temporary file is dropped whatever the writer made of the request.
+struct WriteProgress {
+  ProgressObserver* observer = nullptr;
+  vtkAlgorithm* writer = nullptr;
+  bool cancelled = false;
+
+  static void onProgress(vtkObject*, unsigned long, void* self, void* callData) {
+    auto* p = static_cast<WriteProgress*>(self);
+    const double fraction = callData ? *static_cast<double*>(callData) : 0.0;
+    p->observer->progress("Writing the .vtu", static_cast<std::size_t>(1000.0 * fraction), 1000);
+    if (!p->cancelled && p->observer->cancelRequested()) {
+      p->cancelled = true;
+      p->writer->AbortExecuteOn();
+    }
+  }
+};
+
+}  // namespace
+
+void writeUnstructuredGrid(const std::string& path, vtkUnstructuredGrid* grid, ProgressObserver* observer) {
   // VTK's writer wants a file name; reserve a unique temporary one beside the target so the final rename is
   // atomic (same file system), and let the writer overwrite it.
   std::string temp = path + ".tmpXXXXXX";
@@ -34,7 +59,19 @@ void writeUnstructuredGrid(const std::string& path, vtkUnstructuredGrid* grid) {
   writer->SetInputData(grid);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  const int ok = writer->Write();
+  WriteProgress progress{observer, writer, false};
+  vtkNew<vtkCallbackCommand> onProgress;
+  if (observer) {
+    onProgress->SetCallback(&WriteProgress::onProgress);
+    onProgress->SetClientData(&progress);
+    writer->AddObserver(vtkCommand::ProgressEvent, onProgress);
+    if (observer->cancelRequested()) progress.cancelled = true;
+  }
+  const int ok = progress.cancelled ? 0 : writer->Write();
+  if (progress.cancelled || (observer && observer->cancelRequested())) {
+    std::remove(temp.c_str());
+    throw OperationCancelled();
+  }
   if (ok != 1 || writer->GetErrorCode() != 0) {
     std::remove(temp.c_str());
     throw OutputError("cannot write " + path + ": the VTK writer failed");
@@ -47,11 +84,12 @@ void writeUnstructuredGrid(const std::string& path, vtkUnstructuredGrid* grid) {
   }
 }
 
-void writeVtu(const std::string& path, const Mesh& mesh) {
-  writeUnstructuredGrid(path, meshToUnstructuredGrid(mesh));
+void writeVtu(const std::string& path, const Mesh& mesh, ProgressObserver* observer) {
+  writeUnstructuredGrid(path, meshToUnstructuredGrid(mesh), observer);
 }
 
-void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solution) {
+void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solution,
+              ProgressObserver* observer) {
   if (solution.values.size() != mesh.vertexCount())
     throw std::invalid_argument("writeVtu: the solution has " + std::to_string(solution.values.size()) +
                                 " values for " + std::to_string(mesh.vertexCount()) + " mesh vertices");
@@ -69,7 +107,7 @@ void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solu
     const std::string name = solution.measureName.empty() ? "measure" : solution.measureName;
     grid->GetCellData()->AddArray(cellArrayFromSlots(mesh, solution.cellMeasure, name.c_str()));
   }
-  writeUnstructuredGrid(path, grid);
+  writeUnstructuredGrid(path, grid, observer);
 }
 
 }  // namespace harley::vtkio

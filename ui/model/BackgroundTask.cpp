@@ -1,0 +1,74 @@
+#include "model/BackgroundTask.h"
+
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QThread>
+
+namespace harley::ui {
+
+BackgroundTask::BackgroundTask(QObject* parent) : QObject(parent) {}
+
+BackgroundTask::~BackgroundTask() { finish(); }
+
+void BackgroundTask::run(Work work) {
+  pending_ = std::move(work);
+  if (thread_)
+    stop_->store(true);  // its end starts the pending work
+  else
+    startPending();
+}
+
+void BackgroundTask::startPending() {
+  Work work = std::move(pending_);
+  pending_ = {};
+  stop_ = std::make_shared<std::atomic<bool>>(false);
+  result_ = std::make_shared<std::function<void()>>();
+  thread_ = QThread::create([work = std::move(work), stop = stop_, result = result_] {
+    // A failure of a statistic is no failure of the document: the panel just shows nothing new.
+    try {
+      *result = work(*stop);
+    } catch (const std::exception&) {
+      *result = {};
+    }
+  });
+  connect(thread_, &QThread::finished, this, &BackgroundTask::threadEnded);
+  thread_->start();
+}
+
+void BackgroundTask::threadEnded() {
+  if (!thread_) return;  // finish() already collected it
+  thread_->deleteLater();
+  thread_ = nullptr;
+  const bool stopped = stop_->load();
+  const std::function<void()> deliver = std::move(*result_);
+  result_.reset();
+  if (pending_) {
+    startPending();
+    return;
+  }
+  if (stopped || !deliver) return;
+  deliver();
+  emit delivered();
+}
+
+void BackgroundTask::finish() {
+  pending_ = {};
+  if (!thread_) return;
+  stop_->store(true);
+  thread_->wait();
+  // Its finished() signal may still be queued: threadEnded() ignores it once thread_ is cleared.
+  disconnect(thread_, nullptr, this, nullptr);
+  thread_->deleteLater();
+  thread_ = nullptr;
+  result_.reset();
+}
+
+void BackgroundTask::waitForResult() {
+  // The worker's end arrives as a queued event: keep handling events until the newest request is done.
+  while (isBusy()) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(1);
+  }
+}
+
+}  // namespace harley::ui

@@ -1,0 +1,51 @@
+#pragma once
+/// \file BackgroundTask.h
+/// A panel's own computation off the GUI thread (the Quality panel's statistics of a large mesh): one
+/// worker at a time, the newest request wins, and a result reaches the GUI thread only when no newer
+/// request or finish() came after it. Unlike an EngineJob it is no operation of the document: it blocks
+/// nothing and has no progress; it only reads a snapshot, so whoever is about to change that snapshot in
+/// place calls finish() first (Document::aboutToEditInPlace).
+
+#include <QObject>
+#include <atomic>
+#include <functional>
+#include <memory>
+
+class QThread;
+
+namespace harley::ui {
+
+class BackgroundTask : public QObject {
+  Q_OBJECT
+ public:
+  /// Runs on the worker; returns what to do with the result on the GUI thread. It may poll `stop` and return
+  /// early (its result is then dropped anyway).
+  using Work = std::function<std::function<void()>(const std::atomic<bool>& stop)>;
+
+  explicit BackgroundTask(QObject* parent = nullptr);
+  ~BackgroundTask() override;
+
+  /// Starts `work` now, or when the running one ends (which is then told to stop and its result dropped).
+  void run(Work work);
+  /// Drops every result not yet delivered and waits for the running work to end.
+  void finish();
+  /// True while a request has not been delivered or dropped.
+  bool isBusy() const { return thread_ != nullptr || static_cast<bool>(pending_); }
+  /// Blocks (running the event loop) until the newest request is delivered (for tests).
+  void waitForResult();
+
+ signals:
+  /// A result was delivered (after its GUI-thread part ran).
+  void delivered();
+
+ private:
+  void startPending();
+  void threadEnded();
+
+  QThread* thread_ = nullptr;
+  std::shared_ptr<std::atomic<bool>> stop_;
+  std::shared_ptr<std::function<void()>> result_;  ///< what the running work returned
+  Work pending_;
+};
+
+}  // namespace harley::ui

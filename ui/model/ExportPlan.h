@@ -1,0 +1,34 @@
+#pragma once
+/// \file ExportPlan.h
+/// An export split so its writing can run off the GUI thread: the plan is made on the GUI thread from the
+/// document as it is then (every snapshot it needs captured by value, shared), and its `write` runs in an
+/// EngineJob, or at once for exportNow. Each kind of file the studio writes is an ExportKind.
+
+#include <QString>
+#include <functional>
+
+#include "util/Progress.h"
+
+namespace harley::ui {
+
+enum class ExportKind {
+  Grid,            ///< the HARLEY grid (export-grid)
+  Solution,        ///< the solution in the grid's order (export-solution)
+  Vtu,             ///< the mesh (and solution) as .vtu (export-vtu)
+  PartFile,        ///< a partition's part file (export-part)
+  Schedule,        ///< its communication schedule (export-schedule)
+  PartitionedVtu,  ///< the .vtu with the parts (export-partitioned-vtu)
+  Pvtu,            ///< a .pvtu with one .vtu piece per part (export-pvtu)
+};
+
+struct ExportPlan {
+  /// Non-empty: there is nothing to write, and why (no mesh, no solution, no partition).
+  QString error;
+  /// Writes the file atomically; throws OutputError (or GeometryError) with the message, and
+  /// OperationCancelled when the observer (may be null) asked to stop, leaving nothing at the path.
+  std::function<void(ProgressObserver*)> write;
+  /// Writing it makes the document count as saved (the grid, the solution, the .vtu).
+  bool marksSaved = false;
+};
+
+}  // namespace harley::ui

@@ -1,0 +1,43 @@
+#pragma once
+/// \file OpenFile.h
+/// Opening a file into the document, split so the reading runs off the GUI thread: `readDocumentFile` reads
+/// and checks a grid or a point/curve file completely (in an EngineJob, with progress and Cancel) and
+/// returns an OpenOutcome; the window then installs it into the document in one step. A file that fails
+/// to read never touches the document. The sniffing that tells the kinds of file apart is here too.
+
+#include <QString>
+#include <optional>
+#include <string>
+
+#include "io/PointFile.h"
+#include "model/Document.h"
+#include "util/Progress.h"
+
+namespace harley::ui {
+
+/// What a file holds, told by its content (fileKindOf).
+enum class FileKind { Points, Grid, Solution };
+
+/// A file read completely: a grid as the document's mesh snapshot, or a point/curve input.
+struct OpenOutcome {
+  QString path;
+  std::optional<MeshSnapshot> grid;  ///< set for a grid file
+  PointInput input;                  ///< a point/curve file's contents (when `grid` is empty)
+};
+
+/// A grid file starts with four counts on its first record; a point file with one (ncurves). Reads only
+/// the file's beginning; any problem is left for the real reader to report (false).
+bool looksLikeGrid(const std::string& path);
+/// A binary solution file starts with the 4-byte record marker of its first record (n_points), whose
+/// value is 4, in either byte order.
+bool startsWithRecordMarker(const std::string& path);
+/// A grid, a binary solution, an ASCII solution (the solution reader takes it) or a point file (anything
+/// else).
+FileKind fileKindOf(const std::string& path);
+
+/// Reads `path` as a grid (looksLikeGrid) or a point/curve file, reporting progress to `observer` (which
+/// may cancel: OperationCancelled). Throws InputError for a malformed file, and InputError naming the file
+/// for a grid whose cells do not make a triangulation.
+OpenOutcome readDocumentFile(const QString& path, ProgressObserver* observer = nullptr);
+
+}  // namespace harley::ui
