@@ -68,8 +68,7 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
     const char* help;
   };
   const Export exports[] = {
-      {"export-part", ExportKind::PartFile,
-       "Writes each cell's part, one a line, in grid cell order."},
+      {"export-part", ExportKind::PartFile, "Writes each cell's part, one a line, in grid cell order."},
       {"export-schedule", ExportKind::Schedule,
        "Writes the communication schedule: one line per exchange, \"cycle part_a part_b shared_vertices\"."},
       {"export-partitioned-vtu", ExportKind::PartitionedVtu,
