@@ -54,6 +54,7 @@ class MainWindow : public QMainWindow {
   Document* document() { return &document_; }
   MeshView* view() { return view_; }
   EngineJob* job() { return job_; }
+  InputPanel* inputPanel() { return inputPanel_; }
   TriangulatePanel* triangulatePanel() { return triangulatePanel_; }
   QualityPanel* qualityPanel() { return qualityPanel_; }
   DisplayPanel* displayPanel() { return displayPanel_; }
@@ -67,6 +68,8 @@ class MainWindow : public QMainWindow {
   EditToolbar* editing() { return editing_; }
   ConsolePanel* consolePanel() { return consolePanel_; }
   QAction* openSolutionAction() { return openSolutionAction_; }
+  /// The exports' progress in the status bar (they run as jobs).
+  JobProgress* exportProgress() { return exportProgress_; }
   /// Edit > Undo and Redo: refused with a message while a job runs, as opening a file is.
   UndoActions* undoActions() { return undoActions_; }
   /// The command language (commands/CommandRegistry.h): every action below is a command there.

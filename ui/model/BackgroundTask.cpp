@@ -31,12 +31,14 @@ void BackgroundTask::startPending() {
       *result = {};
     }
   });
-  connect(thread_, &QThread::finished, this, &BackgroundTask::threadEnded);
+  // Which worker ended: a stale end (of one finish() already collected) must not end the one after it.
+  const quint64 generation = ++generation_;
+  connect(thread_, &QThread::finished, this, [this, generation] { threadEnded(generation); });
   thread_->start();
 }
 
-void BackgroundTask::threadEnded() {
-  if (!thread_) return;  // finish() already collected it
+void BackgroundTask::threadEnded(quint64 generation) {
+  if (!thread_ || generation != generation_) return;  // finish() already collected it
   thread_->deleteLater();
   thread_ = nullptr;
   const bool stopped = stop_->load();
@@ -56,7 +58,8 @@ void BackgroundTask::finish() {
   if (!thread_) return;
   stop_->store(true);
   thread_->wait();
-  // Its finished() signal may still be queued: threadEnded() ignores it once thread_ is cleared.
+  // Its finished() signal may still be queued (a disconnect does not recall it): threadEnded() ignores it
+  // by its generation.
   disconnect(thread_, nullptr, this, nullptr);
   thread_->deleteLater();
   thread_ = nullptr;

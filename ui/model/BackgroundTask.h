@@ -40,9 +40,10 @@ class BackgroundTask : public QObject {
 
  private:
   void startPending();
-  void threadEnded();
+  void threadEnded(quint64 generation);
 
   QThread* thread_ = nullptr;
+  quint64 generation_ = 0;  ///< counts the workers started
   std::shared_ptr<std::atomic<bool>> stop_;
   std::shared_ptr<std::function<void()>> result_;  ///< what the running work returned
   Work pending_;
