@@ -58,3 +58,11 @@ if(TARGET harley_ui)
   target_link_libraries(harley_bench_view PRIVATE harley_ui harley_core Qt6::Test)
   vtk_module_autoinit(TARGETS harley_bench_view MODULES ${VTK_LIBRARIES})
 endif()
+
+# The studio stays responsive (issue 9): opening a 10^6-cell grid and exporting its .vtu and grid, through the
+# commands (jobs, background statistics) and at once on the GUI thread; the longest GUI-thread stall of each.
+if(TARGET harley_ui)
+  add_executable(harley_bench_responsiveness ResponsivenessBench.cpp)
+  target_link_libraries(harley_bench_responsiveness PRIVATE harley_ui harley_core Qt6::Test)
+  vtk_module_autoinit(TARGETS harley_bench_responsiveness MODULES ${VTK_LIBRARIES})
+endif()
