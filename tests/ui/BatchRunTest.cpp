@@ -12,6 +12,7 @@
 #include "MainWindow.h"
 #include "model/EngineJob.h"
 #include "render/VtkRenderWidget.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
 using namespace harley;
@@ -84,12 +85,6 @@ class BatchRunTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  BatchRunTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return test::runStudioTest<BatchRunTest>(argc, argv); }
 
 #include "BatchRunTest.moc"

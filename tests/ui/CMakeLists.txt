@@ -1,12 +1,15 @@
 # GUI tests: QtTest executables, one per *Test.cpp, run under xvfb-run so they need no display, labelled "ui".
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 find_program(XVFB_RUN xvfb-run REQUIRED)
+# The studio tests' shared helpers (tests/support): a settings folder of their own, their main.
+add_library(harley_studio_test_support STATIC ${PROJECT_SOURCE_DIR}/tests/support/IsolatedSettings.cpp)
+target_link_libraries(harley_studio_test_support PUBLIC harley_ui harley_test_support Qt6::Test)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
-  target_link_libraries(${name} PRIVATE harley_ui harley_test_support Qt6::Test)
+  target_link_libraries(${name} PRIVATE harley_studio_test_support)
   target_compile_definitions(${name} PRIVATE HARLEY_EXE="$<TARGET_FILE:harley>"
                                              HARLEY_STUDIO_EXE="$<TARGET_FILE:harley-studio>"
                                              HARLEY_PROJECT_VERSION="${PROJECT_VERSION}")

@@ -29,6 +29,7 @@
 #include "panels/SmoothingPanel.h"
 #include "render/VtkRenderWidget.h"
 #include "support/RunProgram.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
 using namespace harley;
@@ -545,12 +546,6 @@ class CommandsTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  CommandsTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return test::runStudioTest<CommandsTest>(argc, argv); }
 
 #include "CommandsTest.moc"

@@ -31,6 +31,7 @@
 #include "render/DisplayOptions.h"
 #include "render/MeshView.h"
 #include "support/Generators.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 #include "tools/EditToolbar.h"
 #include "tools/MoveTool.h"
@@ -663,5 +664,8 @@ class EditStudioTest : public QObject {
   }
 };
 
-QTEST_MAIN(EditStudioTest)
+int main(int argc, char** argv) {
+  // 96 dpi, as QTEST_MAIN sets it.
+  return test::runStudioTest<EditStudioTest>(argc, argv, [] { QApplication::setAttribute(Qt::AA_Use96Dpi); });
+}
 #include "EditStudioTest.moc"

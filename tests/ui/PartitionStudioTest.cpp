@@ -32,6 +32,7 @@
 #include "render/MeshView.h"
 #include "render/PartitionOverlay.h"
 #include "support/Generators.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
 using namespace harley;
@@ -462,12 +463,6 @@ class PartitionStudioTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  PartitionStudioTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return test::runStudioTest<PartitionStudioTest>(argc, argv); }
 
 #include "PartitionStudioTest.moc"

@@ -24,6 +24,7 @@
 #include <memory>
 
 #include "render/VtkRenderWidget.h"
+#include "support/StudioTestMain.h"
 
 using harley::ui::VtkRenderWidget;
 
@@ -311,12 +312,6 @@ void RenderWidgetTest::mapsWidgetPositionsToVtkDisplay() {
                           .arg(display[1])));
 }
 
-int main(int argc, char** argv) {
-  // Must precede QApplication (QTEST_MAIN gives no hook for it).
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  RenderWidgetTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return harley::test::runStudioTest<RenderWidgetTest>(argc, argv); }
 
 #include "RenderWidgetTest.moc"

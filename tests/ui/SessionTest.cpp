@@ -2,8 +2,8 @@
 // reads back into the same mesh and solution; a new window offers it and restores it (the question box
 // driven as a user would), Discard deletes it, Later keeps it, a live session's recovery is never
 // offered, export and a clean end remove it; the window layout and the file dialogs' folders survive a
-// restart through QSettings (on the test-mode paths); recent files persist and open; the About dialog
-// shows the version and the licences; the window has its icon.
+// restart through QSettings (in the test's own settings folder); recent files persist and open; the About
+// dialog shows the version and the licences; the window has its icon.
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDockWidget>
@@ -17,7 +17,6 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <QStandardPaths>
 #include <QSysInfo>
 #include <QTemporaryDir>
 #include <QTextBrowser>
@@ -40,6 +39,7 @@
 #include "panels/SmoothingPanel.h"
 #include "render/MeshView.h"
 #include "render/VtkRenderWidget.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
 using namespace harley;
@@ -145,9 +145,10 @@ class SessionTest : public QObject {
 
  private slots:
   void initTestCase() {
-    // Settings and standard paths of the test mode (~/.qttest), never the user's.
-    QStandardPaths::setTestModeEnabled(true);
-    QVERIFY(QSettings().fileName().contains(".qttest"));
+    // Settings and standard paths of the test's own folder (test::IsolatedSettings), never the user's.
+    const QString own = qEnvironmentVariable("XDG_CONFIG_HOME");
+    QVERIFY(own.contains("harley-test-settings-"));
+    QVERIFY(QSettings().fileName().startsWith(own + "/"));
   }
   void init() {
     root_ = std::make_unique<QTemporaryDir>();
@@ -492,12 +493,8 @@ class SessionTest : public QObject {
 };
 
 int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setApplicationName("HARLEY Studio");
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  SessionTest test;
-  return QTest::qExec(&test, argc, argv);
+  return test::runStudioTest<SessionTest>(argc, argv,
+                                          [] { QApplication::setApplicationName("HARLEY Studio"); });
 }
 
 #include "SessionTest.moc"

@@ -35,6 +35,7 @@
 #include "render/MeshView.h"
 #include "solution/Adaptation.h"
 #include "support/Generators.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
 using namespace harley;
@@ -636,12 +637,6 @@ class SolutionStudioTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  SolutionStudioTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return test::runStudioTest<SolutionStudioTest>(argc, argv); }
 
 #include "SolutionStudioTest.moc"

@@ -45,6 +45,7 @@
 #include "panels/TriangulatePanel.h"
 #include "render/MeshView.h"
 #include "render/VtkRenderWidget.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
 using namespace harley;
@@ -545,13 +546,10 @@ class StudioDefectsTest : public QObject {
 };
 
 int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  QApplication::setApplicationName("StudioDefectsTest");
-  QApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
-  StudioDefectsTest test;
-  return QTest::qExec(&test, argc, argv);
+  return test::runStudioTest<StudioDefectsTest>(argc, argv, [] {
+    QApplication::setApplicationName("StudioDefectsTest");
+    QApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
+  });
 }
 
 #include "StudioDefectsTest.moc"

@@ -27,6 +27,7 @@
 #include "render/MeshView.h"
 #include "support/Generators.h"
 #include "support/MeshChecks.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
 using namespace harley;
@@ -411,12 +412,6 @@ class StudioTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  StudioTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return test::runStudioTest<StudioTest>(argc, argv); }
 
 #include "StudioTest.moc"

@@ -28,6 +28,7 @@
 #include "render/MeshView.h"
 #include "render/ScaleBar.h"
 #include "render/VtkRenderWidget.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
 using namespace harley;
@@ -409,12 +410,6 @@ class ViewTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  ViewTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+int main(int argc, char** argv) { return test::runStudioTest<ViewTest>(argc, argv); }
 
 #include "ViewTest.moc"

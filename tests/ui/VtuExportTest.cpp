@@ -22,6 +22,7 @@
 #include "io/PointFile.h"
 #include "quality/CellQuality.h"
 #include "support/Generators.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 #include "triangulate/Triangulation.h"
 #include "util/Errors.h"
@@ -226,5 +227,5 @@ class VtuExportTest : public QObject {
   }
 };
 
-QTEST_GUILESS_MAIN(VtuExportTest)
+int main(int argc, char** argv) { return test::runStudioTest<VtuExportTest, QCoreApplication>(argc, argv); }
 #include "VtuExportTest.moc"
