@@ -11,6 +11,7 @@
 
 #include <QAction>
 #include <QLabel>
+#include <QRegularExpression>
 #include <QStatusBar>
 #include <QUndoStack>
 #include <QtTest>
@@ -501,6 +502,77 @@ class EditStudioTest : public QObject {
     QCOMPARE(panel->value("Coordinates"), QString("(%1, %2)")
                                               .arg(QString::number(m.point(nearest).x, 'g', 10))
                                               .arg(QString::number(m.point(nearest).y, 'g', 10)));
+  }
+
+  // The status bar's pick text and the Properties panel give the same cell and vertex numbers, the
+  // exported grid's (gridFromDomain's numbering), on meshes whose vertex ids are not those numbers less
+  // one: the triangulated domain (the box's corners come first) and an opened grid with a vertex inserted
+  // (the box's corners come before it).
+  void thePickTextGivesTheGridsNumbersAsThePanelDoes() {
+    const auto pickLabel = window_->statusBar()->findChild<QLabel*>("pickLabel");
+    QVERIFY(pickLabel);
+    PropertiesPanel* panel = editing()->propertiesPanel();
+    int shifted = 0;  // numbers the old text (mesh id + 1) would have got wrong
+    const auto checkPickAt = [&](const Point2& target) {
+      chooseTool(Qt::Key_S, EditToolbar::Tool::Select);
+      click(target);
+      const Mesh& m = mesh();
+      std::vector<VertexId> meshVertexOfGridPoint;
+      gridFromDomain(m, doc()->mesh().curves, &meshVertexOfGridPoint);
+      std::vector<std::size_t> gridNumber(m.vertexCount(), 0);
+      for (std::size_t g = 0; g < meshVertexOfGridPoint.size(); ++g)
+        gridNumber[meshVertexOfGridPoint[g]] = g + 1;
+      const QRegularExpressionMatch match =
+          QRegularExpression(R"(^Cell (\d+): vertices (\d+) (\d+) (\d+),.*\| nearest vertex (\d+) at )")
+              .match(pickLabel->text());
+      QVERIFY2(match.hasMatch(), qPrintable(pickLabel->text()));
+      QCOMPARE(match.captured(1), panel->value("Cell"));
+      QCOMPARE(match.captured(2) + " " + match.captured(3) + " " + match.captured(4),
+               panel->value("Cell vertices"));
+      QCOMPARE(match.captured(5), panel->value("Vertex"));
+      // The numbers are the exported grid's: each names a grid point at a corner of the cell clicked.
+      const Point2 at = clickPoint(target);
+      std::set<VertexId> corners;
+      for (int k = 2; k <= 5; ++k) {
+        const std::size_t number = match.captured(k).toULongLong();
+        QVERIFY(number >= 1 && number <= meshVertexOfGridPoint.size());
+        const VertexId v = meshVertexOfGridPoint[number - 1];
+        QCOMPARE(gridNumber[v], number);
+        shifted += number != std::size_t(v) + 1;
+        if (k < 5) corners.insert(v);
+      }
+      QCOMPARE(corners.size(), std::size_t(3));
+      const Point2 &a = m.point(*corners.begin()), &b = m.point(*std::next(corners.begin())),
+                   &c = m.point(*corners.rbegin());
+      const auto side = [&at](const Point2& p, const Point2& q) {
+        return (q.x - p.x) * (at.y - p.y) - (q.y - p.y) * (at.x - p.x);
+      };
+      const double s1 = side(a, b), s2 = side(b, c), s3 = side(c, a);
+      QVERIFY((s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0));  // the point is in it
+      const VertexId nearest = meshVertexOfGridPoint[match.captured(5).toULongLong() - 1];
+      QVERIFY(corners.count(nearest) == 1);
+      for (const VertexId v : corners) QVERIFY(dist(m.point(nearest), at) <= dist(m.point(v), at));
+    };
+    for (const Point2 target : {Point2{3.3, 3.1}, Point2{0.6, 2.2}, Point2{2.9, 0.4}}) {
+      checkPickAt(target);
+      if (QTest::currentTestFailed()) return;  // a check in the lambda failed
+    }
+    QVERIFY(shifted > 0);
+
+    // The domain as an exported grid, opened, and a vertex inserted: its mesh id is after the box's corners.
+    const std::string dir = test::scratchDirectory(QTest::currentTestFunction());
+    QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/domain.grid")), QString());
+    QCOMPARE(window_->openFile(QString::fromStdString(dir + "/domain.grid")), QString());
+    view()->fitToView();
+    QTest::qWait(50);
+    chooseTool(Qt::Key_I, EditToolbar::Tool::Insert);
+    const std::size_t vertices = mesh().vertexCount();
+    click({0.8, 3.3});
+    QCOMPARE(mesh().vertexCount(), vertices + 1);
+    shifted = 0;
+    checkPickAt({0.8, 3.3});  // the inserted vertex is the nearest
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(shifted > 0);
   }
 
   void lassoRegionRefinesInside() {

@@ -31,6 +31,7 @@
 #include <limits>
 
 #include "geometry/Predicates.h"
+#include "model/Picking.h"
 #include "render/CellNumbers.h"
 #include "render/ContourLines.h"
 #include "render/ScaleBar.h"
@@ -862,17 +863,18 @@ QString MeshView::describe(const Point2& at) const {
     return QStringLiteral("(%1, %2): outside the mesh").arg(at.x, 0, 'g', 8).arg(at.y, 0, 'g', 8);
   const Mesh& m = *snapshot_.mesh;
   const Point2 &a = m.point(p.corners[0]), &b = m.point(p.corners[1]), &c = m.point(p.corners[2]);
+  const std::vector<std::size_t> ids = gridVertexIds(snapshot_);  // as the Properties panel numbers them
   QString text = QStringLiteral(
                      "Cell %1: vertices %2 %3 %4, min angle %5°, max angle %6°, aspect ratio %7 | "
                      "nearest vertex %8 at (%9, %10)")
                      .arg(p.cellIndex + 1)
-                     .arg(p.corners[0] + 1)
-                     .arg(p.corners[1] + 1)
-                     .arg(p.corners[2] + 1)
+                     .arg(ids[p.corners[0]])
+                     .arg(ids[p.corners[1]])
+                     .arg(ids[p.corners[2]])
                      .arg(minAngleDegrees(a, b, c), 0, 'f', 2)
                      .arg(maxAngleDegrees(a, b, c), 0, 'f', 2)
                      .arg(aspectRatio(a, b, c), 0, 'g', 6)
-                     .arg(p.nearest + 1)
+                     .arg(ids[p.nearest])
                      .arg(m.point(p.nearest).x, 0, 'g', 10)
                      .arg(m.point(p.nearest).y, 0, 'g', 10);
   if (p.u) {
