@@ -91,7 +91,6 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       const auto v = value();
       request.colour = v ? colourByName(*v) : std::nullopt;
       if (!request.colour) return a + " takes " + colourByNames().join(", ");
-      request.colourName = *v;
     } else if (a == "--contours") {
       const auto x = number(200);
       if (!x || *x != std::floor(*x)) return a + " takes a whole number of levels in [0, 200] (0 = off)";
@@ -176,7 +175,7 @@ std::vector<ScriptLine> batchCommandLines(const BatchRequest& request) {
     if (request.maxCells) a << "max-cells" << QString::number(*request.maxCells);
     add("refine", a);
   }
-  if (request.colour) add("colour-by", {request.colourName});
+  if (request.colour) add("colour-by", {colourByNameOf(*request.colour)});
   if (request.contours) add("contours", {QString::number(*request.contours)});
   if (request.adapt) {
     QStringList a{QString::number(*request.adapt)};

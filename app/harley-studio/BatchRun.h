@@ -41,7 +41,6 @@ struct BatchRequest {
   std::optional<std::size_t> maxCells;  ///< the cell limit of --refine and --adapt
   std::optional<double> minAngle;       ///< --refine by minimum angle instead of aspect ratio
   std::optional<ColourBy> colour;       ///< for Measure, the measure is the Adapt panel's when it runs
-  QString colourName;                   ///< the name it was given by (colour-by NAME)
   std::optional<int> contours;          ///< contour levels; 0 = off
   std::optional<int> adapt;             ///< one adaptation cycle by this measure (1..10)
   std::optional<double> power;

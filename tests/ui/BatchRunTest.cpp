@@ -10,6 +10,7 @@
 
 #include "BatchRun.h"
 #include "MainWindow.h"
+#include "commands/StudioCommands.h"
 #include "model/EngineJob.h"
 #include "render/VtkRenderWidget.h"
 #include "support/StudioTestMain.h"
@@ -66,6 +67,29 @@ class BatchRunTest : public QObject {
     window.job()->waitForOutcome();
     QCOMPARE(failures.count(), 1);
     QCOMPARE(after, before);  // only the window's own handler is left
+  }
+
+  // A request holds the colouring alone; the colour-by line the batch runs names it again, for every name
+  // colour-by takes (and for the choices a name does not carry: a measure's, a Fiedler's bisection).
+  void theColourByLineNamesTheRequestsColouring() {
+    for (const QString& name : colourByNames()) {
+      BatchRequest request;
+      if (name == "fiedler")  // the flag wants a spectral partition too
+        request.colour = colourByName(name);
+      else
+        QCOMPARE(parseBatchRequest({"harley-studio", "--colour-by", name}, request), QString());
+      QVERIFY(request.colour);
+      const std::vector<ScriptLine> lines = batchCommandLines(request);
+      QCOMPARE(lines.size(), std::size_t(1));
+      QCOMPARE(lines[0].text, "colour-by " + name);
+    }
+    BatchRequest fiedler;
+    fiedler.colour = ColourBy::byFiedler(3);
+    QCOMPARE(batchCommandLines(fiedler).at(0).text, QString("colour-by fiedler"));
+    BatchRequest measure;
+    measure.colour = ColourBy::byMeasure({});
+    measure.colour->measure.ival = 7;
+    QCOMPARE(batchCommandLines(measure).at(0).text, QString("colour-by measure"));
   }
 
   void aFailedBatchJobIsReportedAndLeavesNoHandler() {

@@ -284,7 +284,6 @@ class ViewTest : public QObject {
     request.open = QString::fromStdString(path);
     request.triangulate = SwapCriterion::MaxMin;
     request.colour = ColourBy::byQuality(CellMeasure::AspectRatio);
-    request.colourName = "aspect-ratio";  // the word the batch line gives the colour-by command
     QCOMPARE(runBatch(*window_, request), 0);
     QCOMPARE(widget<QComboBox>(display(), "colourBy")->currentText(),
              QString::fromUtf8(cellMeasureName(CellMeasure::AspectRatio)));

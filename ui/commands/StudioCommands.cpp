@@ -359,6 +359,16 @@ QStringList colourByNames() {
   return names;
 }
 
+QString colourByNameOf(const ColourBy& colour) {
+  for (const QString& name : colourByNames()) {
+    const ColourBy c = *colourByName(name);
+    if (c.kind == colour.kind && (c.kind != ColourBy::Kind::Quality || c.quality == colour.quality) &&
+        (c.kind != ColourBy::Kind::Flow || c.flow == colour.flow))
+      return name;
+  }
+  return {};
+}
+
 void registerStudioCommands(CommandRegistry& registry, MainWindow& window) {
   addOpening(registry, window);
   addMeshing(registry, window);

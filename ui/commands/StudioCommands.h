@@ -40,5 +40,8 @@ CommandResult exportCommand(MainWindow& window, ExportKind kind, const QString& 
 /// uniform.
 std::optional<ColourBy> colourByName(const QString& name);
 QStringList colourByNames();
+/// The name of colourByNames() that stands for `colour` (its kind, and its measure or scalar for the quality
+/// and flow colourings; a Measure's choice and a Fiedler's bisection are not in a name).
+QString colourByNameOf(const ColourBy& colour);
 
 }  // namespace harley::ui
