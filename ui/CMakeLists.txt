@@ -49,7 +49,6 @@ add_library(harley_ui STATIC
   panels/PartitionPanel.cpp
   MainWindowPartition.cpp
   MainWindowExport.cpp
-  model/UndoActions.cpp
   model/UnsavedChanges.cpp
   model/EditableMesh.cpp
   model/EditController.cpp

@@ -39,7 +39,6 @@
 #include "model/OpenFile.h"
 #include "model/PassRelay.h"
 #include "model/Settings.h"
-#include "model/UndoActions.h"
 #include "model/UnsavedChanges.h"
 #include "panels/AboutDialog.h"
 #include "panels/AdaptPanel.h"
@@ -250,11 +249,7 @@ void MainWindow::buildActions() {
   quitAction_ = file->addAction(tr("&Quit"), QKeySequence::Quit, this, [this] { runCommand("quit"); });
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  // Edit > Undo and Redo run the undo and redo commands; UndoActions keeps the refusal while a job runs for
-  // callers outside the command language.
-  undoActions_ = new UndoActions(
-      document_.undoStack(), [this](const QString& step) { return busyRefusal(step); },
-      [this](const QString& why) { inform(why); }, this);
+  // Edit > Undo and Redo run the undo and redo commands (refused there while a job runs).
   addUndoRedoActions(*this, *edit);
   edit->addSeparator();
   edit->addAction(editing_->undoLimitAction());

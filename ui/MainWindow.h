@@ -43,7 +43,6 @@ class QualityPanel;
 class RefinementPanel;
 class SmoothingPanel;
 class TriangulatePanel;
-class UndoActions;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -70,8 +69,6 @@ class MainWindow : public QMainWindow {
   QAction* openSolutionAction() { return openSolutionAction_; }
   /// The exports' progress in the status bar (they run as jobs).
   JobProgress* exportProgress() { return exportProgress_; }
-  /// Edit > Undo and Redo: refused with a message while a job runs, as opening a file is.
-  UndoActions* undoActions() { return undoActions_; }
   /// The command language (commands/CommandRegistry.h): every action below is a command there.
   CommandRegistry* commands() { return commands_; }
   /// Runs a command as a menu item or a button does: a failure is reported as reportError does (a dialog,
@@ -244,7 +241,6 @@ class MainWindow : public QMainWindow {
   std::vector<QStringList*> captures_;  ///< the live ReportCaptures, oldest first
   bool batch_ = false;
   JobProgress* jobProgress_ = nullptr;  ///< the progress of the panel whose job is running
-  UndoActions* undoActions_ = nullptr;
 };
 
 }  // namespace harley::ui

@@ -36,7 +36,6 @@
 #include "MainWindow.h"
 #include "io/PointFile.h"
 #include "model/EngineJob.h"
-#include "model/UndoActions.h"
 #include "panels/AdaptPanel.h"
 #include "panels/JobProgress.h"
 #include "panels/LogPanel.h"
@@ -209,16 +208,20 @@ class StudioDefectsTest : public QObject {
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
     QTest::keySequence(window_.get(), QKeySequence::Redo);
-    QVERIFY(!window_->undoActions()->undo().isEmpty());
-    QVERIFY(!window_->undoActions()->redo().isEmpty());
+    QVERIFY(!window_->runCommandToEnd("undo"));
+    QVERIFY(!window_->runCommandToEnd("redo"));
     QVERIFY(window_->job()->isRunning());  // the test must still be within the job
     QCOMPARE(window_->document()->inputPath(), case3);
     QCOMPARE(window_->document()->mesh().mesh, mesh);
     QCOMPARE(stack->index(), 1);
     QCOMPARE(stack->count(), 2);
-    // Each refusal is said (recent and drop as errors, the shortcuts and calls as messages).
+    // Each refusal is said; undo and redo, by the shortcut or the command, in the one words of their check.
     const QString log = window_->logPanel()->text();
     QVERIFY2(log.count("wait for the running operation") >= 6, qPrintable(log));
+    for (const char* step : {"undo", "redo"})
+      QVERIFY2(log.count(QString("Cannot %1: wait for the running operation to finish, or cancel it (cancel)")
+                             .arg(step)) == 2,
+               qPrintable(log));
     QVERIFY(window_->logPanel()->entryCount() >= logged + 6);
 
     // Replaced behind the job's back (as nothing in the window can now): the result is dropped.
