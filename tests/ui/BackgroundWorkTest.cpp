@@ -31,6 +31,7 @@
 #include "panels/QualityPanel.h"
 #include "render/VtkRenderWidget.h"
 #include "support/Generators.h"
+#include "support/StudioTestMain.h"
 #include "support/TestData.h"
 #include "tools/EditToolbar.h"
 #include "util/Errors.h"
@@ -268,12 +269,8 @@ class BackgroundWorkTest : public QObject {
 };
 
 int main(int argc, char** argv) {
-  VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("HARLEY Studio Tests");
-  QApplication::setApplicationName("BackgroundWorkTest");
-  BackgroundWorkTest test;
-  return QTest::qExec(&test, argc, argv);
+  return test::runStudioTest<BackgroundWorkTest>(
+      argc, argv, [] { QApplication::setApplicationName("BackgroundWorkTest"); });
 }
 
 #include "BackgroundWorkTest.moc"
