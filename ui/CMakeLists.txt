@@ -38,6 +38,8 @@ add_library(harley_ui STATIC
   render/RenderData.cpp
   render/ScaleBar.cpp
   render/CellNumbers.cpp
+  render/VertexClustering.cpp
+  render/InteractionLod.cpp
   model/Document.cpp
   model/Commands.cpp
   model/EngineJob.cpp

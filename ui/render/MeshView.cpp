@@ -25,6 +25,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QRubberBand>
+#include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -34,6 +35,7 @@
 #include "model/Picking.h"
 #include "render/CellNumbers.h"
 #include "render/ContourLines.h"
+#include "render/InteractionLod.h"
 #include "render/ScaleBar.h"
 #include "solution/FlowState.h"
 #include "tools/EditTool.h"
@@ -107,6 +109,13 @@ MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
   // Every 3-D prop is drawn through the frame, whoever added it (see render/RenderData.h).
   frameObserver_ = renderer()->AddObserver(vtkCommand::StartEvent, this, &MeshView::frameProps);
   band_ = new QRubberBand(QRubberBand::Rectangle, this);
+  lod_ = std::make_unique<InteractionLod>(renderer());
+  lodIdle_ = new QTimer(this);
+  lodIdle_->setSingleShot(true);
+  lodIdle_->setInterval(kLodIdleMs);
+  connect(lodIdle_, &QTimer::timeout, this, [this] {
+    if (!dragging_) endMove();
+  });
   // The cursor's coordinates follow it without a button pressed.
   setMouseTracking(true);
 }
@@ -119,6 +128,8 @@ void MeshView::frameProps(vtkObject*, unsigned long, void*) {
   while (vtkProp* p = props->GetNextProp())
     if (auto* p3 = vtkProp3D::SafeDownCast(p); p3 && p3->GetUserMatrix() != frameMatrix_.Get())
       p3->SetUserMatrix(frameMatrix_);
+  // The copy follows what changed since the last frame (a new field, an edit) while it is drawn.
+  applyLod();
   // Overlays come and go: the clipping range always holds them all.
   renderer()->ResetCameraClippingRange();
 }
@@ -435,8 +446,25 @@ void MeshView::cameraChanged() {
   scaleBar_->update(modelPerPixel, devicePixelRatioForVtk());
   scaleBar_->setVisible(options_.scaleBar && !bounds_.empty());
   updateNote();
+  applyLod();
   requestRender();
 }
+
+void MeshView::applyLod() {
+  const bool lod = lod_->update(moving_, meshActor_, meshMapper_, meshData_);
+  if (verticesActor_) verticesActor_->SetVisibility(options_.vertices && !lod);
+}
+
+void MeshView::endMove() {
+  lodIdle_->stop();
+  if (!moving_) return;
+  moving_ = false;
+  const bool wasShown = lod_->shown();
+  applyLod();
+  if (wasShown) requestRender();
+}
+
+bool MeshView::lodShown() const { return lod_->shown(); }
 
 void MeshView::updateNote() {
   QStringList parts;
@@ -734,6 +762,7 @@ void MeshView::mouseMoveEvent(QMouseEvent* event) {
   const double dx = -delta.x() * wpp, dy = delta.y() * wpp;
   camera->SetFocalPoint(focal[0] + dx, focal[1] + dy, focal[2]);
   camera->SetPosition(position[0] + dx, position[1] + dy, position[2]);
+  moving_ = true;
   cameraChanged();
 }
 
@@ -752,6 +781,7 @@ void MeshView::mouseReleaseEvent(QMouseEvent* event) {
     return;
   }
   dragging_ = false;
+  endMove();
   if ((event->pos() - pressPos_).manhattanLength() <= 3) {
     const Point2 at = worldAt(event->position());
     const Probe p = probe(at);
@@ -776,6 +806,8 @@ void MeshView::wheelEvent(QWheelEvent* event) {
   camera->SetParallelScale(camera->GetParallelScale() * factor);
   camera->SetFocalPoint(fx, fy, focal[2]);
   camera->SetPosition(fx, fy, position[2]);
+  moving_ = true;
+  lodIdle_->start();
   cameraChanged();
   event->accept();
 }

@@ -11,7 +11,8 @@
 /// vertices, curves (an opened grid's too), cell numbers (when few are in view), a scale bar, and a quality
 /// threshold. The view draws in coordinates normalised by the content's bounds (render/RenderData.h), so
 /// meshes of any size render alike; everything it reports is in model units. The layout of its VTK data
-/// is documented in render/RenderData.h.
+/// is documented in render/RenderData.h. While a pan or zoom of a large mesh is in progress it draws a
+/// coarse copy instead (render/InteractionLod.h), and the full mesh when the move stops.
 
 #include <vtkSmartPointer.h>
 
@@ -29,6 +30,7 @@
 #include "vtk/IncrementalUpdate.h"
 
 class QRubberBand;
+class QTimer;
 class vtkActor;
 class vtkObject;
 class vtkLookupTable;
@@ -41,6 +43,7 @@ namespace harley::ui {
 
 class CellNumbers;
 class EditTool;
+class InteractionLod;
 class ScaleBar;
 
 class MeshView : public VtkRenderWidget {
@@ -134,6 +137,14 @@ class MeshView : public VtkRenderWidget {
   int cellNumberCount() const;
   bool scaleBarDrawn() const;
   const ScaleBar& scaleBar() const { return *scaleBar_; }
+  /// The level of detail drawn while the camera moves (its thresholds can be changed, for tests).
+  InteractionLod& lod() { return *lod_; }
+  const InteractionLod& lod() const { return *lod_; }
+  /// Whether the coarse copy is drawn instead of the mesh now (a pan or zoom of a large mesh under way;
+  /// edges and vertices are not drawn then).
+  bool lodShown() const;
+  /// The full mesh comes back this long after the last wheel step (after a pan: at the button's release).
+  static constexpr int kLodIdleMs = 250;
   /// Why edges or cell numbers are not drawn although asked for ("" when nothing to say).
   const QString& displayNote() const { return note_; }
   /// The picked cell's triangle slot (outlined), if any.
@@ -192,6 +203,10 @@ class MeshView : public VtkRenderWidget {
   void applyOptions();
   /// After every camera change: automatic edges, cell numbers and the scale bar follow the zoom.
   void cameraChanged();
+  /// The coarse copy or the mesh, as the move in progress asks (also before every render).
+  void applyLod();
+  /// A pan or zoom stopped: full detail again.
+  void endMove();
   void updateNote();
   void showPick();
   void setFrame(const ViewFrame& frame);
@@ -245,6 +260,10 @@ class MeshView : public VtkRenderWidget {
   vtkio::IncrementalMeshData incremental_;
   bool incrementalValid_ = false;
   int incrementalUpdates_ = 0, rebuildUpdates_ = 0;
+  // The level of detail: whether a pan or zoom is under way, and the timer that ends a zoom.
+  std::unique_ptr<InteractionLod> lod_;
+  bool moving_ = false;
+  QTimer* lodIdle_ = nullptr;
 };
 
 }  // namespace harley::ui

@@ -1,0 +1,76 @@
+#include "render/InteractionLod.h"
+
+#include <vtkActor.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include <chrono>
+
+namespace harley::ui {
+
+InteractionLod::InteractionLod(vtkRenderer* renderer) {
+  mapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper_->ScalarVisibilityOff();
+  actor_ = vtkSmartPointer<vtkActor>::New();
+  actor_->SetMapper(mapper_);
+  actor_->VisibilityOff();
+  actor_->PickableOff();
+  renderer->AddActor(actor_);
+}
+
+InteractionLod::~InteractionLod() = default;
+
+void InteractionLod::setTargetCells(long long cells) {
+  targetCells_ = cells;
+  source_ = nullptr;
+  sourceTime_ = 0;
+}
+
+bool InteractionLod::update(bool moving, vtkActor* meshActor, vtkPolyDataMapper* meshMapper,
+                            vtkPolyData* source) {
+  const bool use = moving && meshActor && meshMapper && source && source->GetNumberOfPolys() > minCells_;
+  if (use) {
+    if (source != source_ || source->GetMTime() != sourceTime_ || !data_) {
+      const auto start = std::chrono::steady_clock::now();
+      data_ = clusterToTarget(source, targetCells_, &grid_);
+      lastBuildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ++builds_;
+      source_ = source;
+      sourceTime_ = source->GetMTime();
+      mapper_->SetInputData(data_);
+    }
+    mirror(meshActor, meshMapper);
+  }
+  actor_->SetVisibility(use);
+  if (meshActor) meshActor->SetVisibility(!use);
+  shown_ = use;
+  return use;
+}
+
+void InteractionLod::mirror(vtkActor* meshActor, vtkPolyDataMapper* meshMapper) {
+  // Setting what is already set changes nothing (VTK's setters compare), so the copy's buffers are
+  // uploaded again only when the colouring really changed.
+  mapper_->SetLookupTable(meshMapper->GetLookupTable());
+  mapper_->SetScalarVisibility(meshMapper->GetScalarVisibility());
+  mapper_->SetScalarMode(meshMapper->GetScalarMode());
+  mapper_->SetColorMode(meshMapper->GetColorMode());
+  mapper_->SetScalarRange(meshMapper->GetScalarRange());
+  mapper_->SetUseLookupTableScalarRange(meshMapper->GetUseLookupTableScalarRange());
+  mapper_->SetInterpolateScalarsBeforeMapping(meshMapper->GetInterpolateScalarsBeforeMapping());
+  mapper_->SetArrayAccessMode(meshMapper->GetArrayAccessMode());
+  mapper_->SetArrayName(meshMapper->GetArrayName());
+  mapper_->SetArrayId(meshMapper->GetArrayId());
+  mapper_->SetArrayComponent(meshMapper->GetArrayComponent());
+  vtkProperty* from = meshActor->GetProperty();
+  vtkProperty* to = actor_->GetProperty();
+  to->SetColor(from->GetColor());
+  to->SetAmbient(from->GetAmbient());
+  to->SetDiffuse(from->GetDiffuse());
+  to->SetSpecular(from->GetSpecular());
+  to->SetOpacity(from->GetOpacity());
+  to->EdgeVisibilityOff();
+}
+
+}  // namespace harley::ui
