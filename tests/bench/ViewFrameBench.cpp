@@ -2,9 +2,14 @@
 // points) is written as a HARLEY grid, then opened in a real MainWindow: the time to open it (read, the
 // document, the view's VTK data, the panels) and to its first frame; then the frame times over a scripted
 // pan and zoom (wheel and drag events sent to the view, each followed by its frame), with edges shown and
-// hidden: median, 95th percentile and frames per second. Also the snapshot -> VTK conversion alone.
-// Run by hand under xvfb-run in Release (the figures are in docs/performance.md); not a CTest test.
-// Arguments: cells (10^6), frames per run (100).
+// hidden: median, 95th percentile and frames per second. The pan and zoom draw the view's level of detail
+// (render/InteractionLod.h) above its threshold: the frames are measured with it (for several target
+// sizes) and without it, and so is the still frame that follows when a move stops (the full mesh, timed
+// from the button's release to its frame), and the time to build the level of detail. Also the snapshot ->
+// VTK conversion alone. Run by hand under xvfb-run in Release (the figures are in docs/performance.md);
+// not a CTest test. Arguments: cells (10^6), frames per run (100).
+#include <vtkPolyData.h>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
@@ -14,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -23,8 +29,10 @@
 #include "io/GridFile.h"
 #include "mesh/GridConversion.h"
 #include "panels/DisplayPanel.h"
+#include "render/InteractionLod.h"
 #include "render/MeshView.h"
 #include "render/RenderData.h"
+#include "render/VertexClustering.h"
 #include "render/VtkRenderWidget.h"
 #include "vtk/MeshToVtk.h"
 
@@ -103,6 +111,40 @@ std::vector<double> scriptedFrames(MeshView* view, int frames) {
   return ms;
 }
 
+// Lets a move in progress end (the view's idle timer after a wheel step) and its frame be drawn.
+void settle(MeshView* view) {
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < 2 * MeshView::kLodIdleMs || view->lodShown()) QApplication::processEvents();
+}
+
+// The still frame: a short drag (its frames drawn), then the time from the button's release to the frame
+// of the full mesh it brings back.
+std::vector<double> stillFrames(MeshView* view, int count) {
+  QSignalSpy spy(view, &QOpenGLWidget::frameSwapped);
+  std::vector<double> ms;
+  const QPoint centre(view->width() / 2, view->height() / 2);
+  for (int k = 0; k < count; ++k) {
+    QPoint at = centre;
+    QMouseEvent press(QEvent::MouseButtonPress, at, view->mapToGlobal(at), Qt::LeftButton, Qt::LeftButton,
+                      Qt::NoModifier);
+    QApplication::sendEvent(view, &press);
+    at += QPoint(k % 2 ? -20 : 20, 8);
+    QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+    waitForFrame(view, spy);
+    spy.clear();
+    const auto t = Clock::now();
+    QMouseEvent release(QEvent::MouseButtonRelease, at, view->mapToGlobal(at), Qt::LeftButton, Qt::NoButton,
+                        Qt::NoModifier);
+    QApplication::sendEvent(view, &release);
+    if (!waitForFrame(view, spy)) break;
+    ms.push_back(1000.0 * since(t));
+  }
+  return ms;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -143,7 +185,8 @@ int main(int argc, char** argv) {
 
   MainWindow window;
   window.setBatchMode(true);
-  window.resize(1200, 800);
+  // Larger than the default layout's, where the docks leave the view about 414 x 747 pixels.
+  window.resize(1600, 1000);
   window.show();
   while (!window.isVisible()) QApplication::processEvents();
   QApplication::processEvents();
@@ -168,16 +211,53 @@ int main(int argc, char** argv) {
     std::printf("  of which the view's rebuild (MeshView::showDocument): %.2f s\n", since(t2));
   }
 
+  // The level of detail's build alone, for a few target sizes (the view builds its own at the first move).
+  for (long long target : {50'000LL, 100'000LL, 200'000LL}) {
+    ClusterGrid grid;
+    const auto t = Clock::now();
+    vtkSmartPointer<vtkPolyData> lod = clusterToTarget(view->meshData(), target, &grid);
+    std::printf("LOD build, target %lld: %.0f ms, %lld triangles, %lld points, %d x %d bins\n", target,
+                1000 * since(t), (long long)lod->GetNumberOfPolys(), (long long)lod->GetNumberOfPoints(),
+                grid.nx, grid.ny);
+  }
+
+  InteractionLod& lod = view->lod();
+  const long long defaultTarget = lod.targetCells();
   for (EdgeMode mode : {EdgeMode::Hidden, EdgeMode::Shown}) {
     DisplayOptions o = window.displayPanel()->options();
     o.edges = mode;
     window.displayPanel()->setOptions(o);
+    const char* edges = mode == EdgeMode::Shown ? "shown " : "hidden";
+    // Without the level of detail (every frame draws the whole mesh), then with it for a few targets.
+    for (long long target : {0LL, 50'000LL, 100'000LL, 200'000LL}) {
+      if (target == 0) {
+        lod.setMinCells(std::numeric_limits<long long>::max());
+      } else {
+        lod.setMinCells(InteractionLod::kDefaultMinCells);
+        lod.setTargetCells(target);
+      }
+      settle(view);
+      view->fitToView();
+      QSignalSpy spy(view, &QOpenGLWidget::frameSwapped);
+      waitForFrame(view, spy);
+      const int builds = lod.builds();
+      const Figures f = summarise(scriptedFrames(view, frames));
+      std::printf("pan/zoom, edges %s, %s: %d frames, median %.1f ms, 95th percentile %.1f ms, %.1f fps",
+                  edges, target == 0 ? "no LOD         " : "LOD", frames, f.median, f.p95, f.fps);
+      if (target > 0)
+        std::printf(" (target %lld: %lld triangles, built %d times, last in %.0f ms)", target,
+                    lod.data() ? (long long)lod.data()->GetNumberOfPolys() : 0LL, lod.builds() - builds,
+                    1000 * lod.lastBuildSeconds());
+      std::printf("\n");
+    }
+    lod.setTargetCells(defaultTarget);
+    settle(view);
     view->fitToView();
     QSignalSpy spy(view, &QOpenGLWidget::frameSwapped);
     waitForFrame(view, spy);
-    const Figures f = summarise(scriptedFrames(view, frames));
-    std::printf("pan/zoom, edges %s: %d frames, median %.1f ms, 95th percentile %.1f ms, %.1f fps\n",
-                mode == EdgeMode::Shown ? "shown " : "hidden", frames, f.median, f.p95, f.fps);
+    const Figures still = summarise(stillFrames(view, std::max(5, frames / 4)));
+    std::printf("still frame after a pan (full mesh), edges %s: median %.1f ms, 95th percentile %.1f ms\n",
+                edges, still.median, still.p95);
   }
   return 0;
 }

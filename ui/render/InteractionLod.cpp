@@ -22,6 +22,10 @@ InteractionLod::InteractionLod(vtkRenderer* renderer) {
 
 InteractionLod::~InteractionLod() = default;
 
+vtkPolyData* InteractionLod::data() const { return data_; }
+vtkActor* InteractionLod::actor() const { return actor_; }
+vtkPolyDataMapper* InteractionLod::mapper() const { return mapper_; }
+
 void InteractionLod::setTargetCells(long long cells) {
   targetCells_ = cells;
   source_ = nullptr;

@@ -49,11 +49,11 @@ class InteractionLod {
   long long targetCells() const { return targetCells_; }
 
   /// The copy last built (null before the first) and the grid it was clustered on.
-  vtkPolyData* data() const { return data_; }
+  vtkPolyData* data() const;
   const ClusterGrid& grid() const { return grid_; }
   /// The copy's actor and mapper (hidden when not shown).
-  vtkActor* actor() const { return actor_; }
-  vtkPolyDataMapper* mapper() const { return mapper_; }
+  vtkActor* actor() const;
+  vtkPolyDataMapper* mapper() const;
   /// How many copies were built, and how long the last build took.
   int builds() const { return builds_; }
   double lastBuildSeconds() const { return lastBuildSeconds_; }

@@ -43,8 +43,9 @@ vtkSmartPointer<vtkPolyData> clusterVertices(vtkPolyData* input, const ClusterGr
 vtkSmartPointer<vtkPolyData> clusterToTarget(vtkPolyData* input, long long targetCells,
                                              ClusterGrid* grid = nullptr);
 
-/// Surviving triangles per occupied bin on a fine uniform mesh (measured: about 2.7, see
-/// docs/performance.md), for the first grid clusterToTarget tries.
-inline constexpr double kCellsPerBin = 2.7;
+/// Surviving triangles per bin on a fine uniform mesh, for the first grid clusterToTarget tries: 2.0 was
+/// measured on the benchmark's 10^6-cell square (docs/performance.md); a little more, so the first grid
+/// lands under the target.
+inline constexpr double kCellsPerBin = 2.1;
 
 }  // namespace harley::ui
