@@ -137,6 +137,8 @@ class LodTest : public QObject {
     QCOMPARE(m->GetScalarMode(), VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
     QCOMPARE(QString::fromUtf8(m->GetArrayName()), view()->colourArrayName());
     QVERIFY(m->GetLookupTable());
+    QCOMPARE(m->GetLookupTable()->GetRange()[0], view()->field()->colourMin);
+    QCOMPARE(m->GetLookupTable()->GetRange()[1], view()->field()->colourMax);
     QCOMPARE(m->GetScalarRange()[0], view()->field()->colourMin);
     QCOMPARE(m->GetScalarRange()[1], view()->field()->colourMax);
   }
