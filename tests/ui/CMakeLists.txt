@@ -1,8 +1,10 @@
 # GUI tests: QtTest executables, one per *Test.cpp, run under xvfb-run so they need no display, labelled "ui".
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 find_program(XVFB_RUN xvfb-run REQUIRED)
-# The studio tests' shared helpers (tests/support): a settings folder of their own, their main.
-add_library(harley_studio_test_support STATIC ${PROJECT_SOURCE_DIR}/tests/support/IsolatedSettings.cpp)
+# The studio tests' shared helpers (tests/support): a settings folder of their own, their main, the
+# workflow tests' fixtures.
+add_library(harley_studio_test_support STATIC ${PROJECT_SOURCE_DIR}/tests/support/IsolatedSettings.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/StudioFixtures.cpp)
 target_link_libraries(harley_studio_test_support PUBLIC harley_ui harley_test_support Qt6::Test)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*Test.cpp)
 foreach(source ${test_sources})

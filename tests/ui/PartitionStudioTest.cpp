@@ -22,16 +22,14 @@
 
 #include "BatchRun.h"
 #include "MainWindow.h"
-#include "domain/DomainTriangulation.h"
 #include "io/GridFile.h"
-#include "mesh/GridConversion.h"
 #include "model/EngineJob.h"
 #include "model/PartitionState.h"
 #include "panels/DisplayPanel.h"
 #include "panels/PartitionPanel.h"
 #include "render/MeshView.h"
 #include "render/PartitionOverlay.h"
-#include "support/Generators.h"
+#include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
@@ -42,24 +40,9 @@ namespace {
 
 // The rectangle [0,2] x [0,1] with `interior` random points, triangulated by the engine, as a grid file.
 std::string makeGrid(const std::string& dir, std::size_t interior = 200) {
-  std::vector<Point2> points = test::uniformPoints(interior, 31, 0.02, 0.98);
-  for (Point2& p : points) p.x *= 2.0;
-  const std::vector<std::vector<Point2>> square = {{{0, 0}, {2, 0}, {2, 1}, {0, 1}}};
-  const Domain domain = triangulateDomain(square, {true}, points, {});
-  std::vector<std::vector<VertexId>> curves;
-  for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
   const std::string path = dir + "/square.grid";
-  writeGridFile(path, gridFromDomain(domain.mesh, curves));
+  writeGridFile(path, test::rectangleGrid(interior, 31));
   return path;
-}
-
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(("{ " + command + "; } 2>&1").c_str(), "r");
-  char buffer[512];
-  while (pipe && fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  if (pipe) pclose(pipe);
-  return out;
 }
 
 // What the test knows of a partition, counted from the mesh and the part of every cell slot alone.
@@ -97,13 +80,6 @@ Counted count(const Mesh& mesh, const std::vector<std::uint32_t>& partOfSlot, st
   return c;
 }
 
-int distinctColours(const QImage& image) {
-  QSet<QRgb> colours;
-  for (int y = 0; y < image.height(); y += 2)
-    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
-  return colours.size();
-}
-
 // Colours that cover at least `share` of the image's pixels.
 int dominantColours(const QImage& image, double share) {
   std::map<QRgb, std::size_t> n;
@@ -116,13 +92,10 @@ int dominantColours(const QImage& image, double share) {
 
 }  // namespace
 
-class PartitionStudioTest : public QObject {
+class PartitionStudioTest : public QObject, test::StudioWindowFixture {
   Q_OBJECT
 
  private:
-  std::unique_ptr<MainWindow> window_;
-  std::string dir_;
-
   PartitionPanel* panel() { return window_->partitionPanel(); }
   template <class T>
   T* widget(const char* name) {
@@ -149,14 +122,8 @@ class PartitionStudioTest : public QObject {
   QString total(const char* name) { return widget<QLabel>(name)->text(); }
 
  private slots:
-  void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->setBatchMode(true);  // errors to stderr, no modal dialogs
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    dir_ = test::scratchDirectory(QTest::currentTestFunction());
-  }
-  void cleanup() { window_.reset(); }
+  void init() { QVERIFY(openWindow()); }
+  void cleanup() { closeWindow(); }
 
   void thePanelRunsEveryMethodAndItsTotalsAreTheParts() {
     QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
@@ -425,22 +392,23 @@ class PartitionStudioTest : public QObject {
   void batchModePartitionsAndTakesTheScreenshot() {
     const std::string grid = makeGrid(dir_);
     const std::string shot = dir_ + "/parts.png", fiedler = dir_ + "/fiedler.png";
-    const std::string out =
-        run("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
-            "' --partition 3 --partition-type spectral --refine-cut --colour-by part --export-part '" + dir_ +
-            "/b.part' --export-pvtu '" + dir_ + "/b.pvtu' --screenshot '" + shot + "' --quit; echo exit=$?");
+    const std::string out = test::shellOutput(
+        "'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
+        "' --partition 3 --partition-type spectral --refine-cut --colour-by part --export-part '" + dir_ +
+        "/b.part' --export-pvtu '" + dir_ + "/b.pvtu' --screenshot '" + shot + "' --quit; echo exit=$?");
     QVERIFY2(out.find("exit=0") != std::string::npos, out.c_str());
     const QImage image(QString::fromStdString(shot));
     QVERIFY(!image.isNull());
     QVERIFY2(dominantColours(image, 0.01) >= 5, qPrintable(QString::number(dominantColours(image, 0.01))));
     QVERIFY(std::filesystem::exists(dir_ + "/b.part"));
     QVERIFY(std::filesystem::exists(dir_ + "/b_7.vtu"));
-    const std::string out2 = run("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
-                                 "' --partition 2 --partition-type 3 --colour-by fiedler --contours 8 "
-                                 "--screenshot '" +
-                                 fiedler + "' --quit; echo exit=$?");
+    const std::string out2 =
+        test::shellOutput("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
+                          "' --partition 2 --partition-type 3 --colour-by fiedler --contours 8 "
+                          "--screenshot '" +
+                          fiedler + "' --quit; echo exit=$?");
     QVERIFY2(out2.find("exit=0") != std::string::npos, out2.c_str());
-    QVERIFY(distinctColours(QImage(QString::fromStdString(fiedler))) > 30);  // a smooth ramp
+    QVERIFY(test::distinctColours(QImage(QString::fromStdString(fiedler))) > 30);  // a smooth ramp
 
     // Flags that cannot work are refused with the reason.
     const auto refused = [](const QStringList& arguments) {
@@ -457,8 +425,8 @@ class PartitionStudioTest : public QObject {
     QCOMPARE(good.partition, std::optional<int>(4));
     QCOMPARE(good.partitionType, std::optional<PartitionMethod>(PartitionMethod::Metis));
     // More parts than cells: the batch fails and says so.
-    const std::string bad =
-        run("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid + "' --partition 12 --quit; echo exit=$?");
+    const std::string bad = test::shellOutput("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
+                                              "' --partition 12 --quit; echo exit=$?");
     QVERIFY2(bad.find("exit=1") != std::string::npos && bad.find("parts") != std::string::npos, bad.c_str());
   }
 };

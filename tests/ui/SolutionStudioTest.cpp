@@ -28,13 +28,12 @@
 #include "domain/DomainTriangulation.h"
 #include "io/GridFile.h"
 #include "io/SolutionFile.h"
-#include "mesh/GridConversion.h"
 #include "model/EngineJob.h"
 #include "panels/AdaptPanel.h"
 #include "panels/DisplayPanel.h"
 #include "render/MeshView.h"
 #include "solution/Adaptation.h"
-#include "support/Generators.h"
+#include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
@@ -67,14 +66,8 @@ struct Case {
 // grid, and the field sampled at its points written as a solution file.
 Case makeCase(const std::string& dir, const Field& field, std::size_t interior = 250,
               SolutionEncoding encoding = {}) {
-  std::vector<Point2> points = test::uniformPoints(interior, 97, 0.02, 0.98);
-  for (Point2& p : points) p.x *= 2.0;
-  const std::vector<std::vector<Point2>> square = {{{0, 0}, {2, 0}, {2, 1}, {0, 1}}};
-  const Domain domain = triangulateDomain(square, {true}, points, {});
-  std::vector<std::vector<VertexId>> curves;
-  for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
   Case c;
-  c.g = gridFromDomain(domain.mesh, curves);
+  c.g = test::rectangleGrid(interior, 97);
   c.grid = dir + "/square.grid";
   writeGridFile(c.grid, c.g);
   c.s.fsmach = 0.85;
@@ -91,13 +84,6 @@ Case makeCase(const std::string& dir, const Field& field, std::size_t interior =
 bool near(const Conserved& a, const Conserved& b, double tolerance) {
   return std::abs(a.rho - b.rho) <= tolerance && std::abs(a.rhoU - b.rhoU) <= tolerance &&
          std::abs(a.rhoV - b.rhoV) <= tolerance && std::abs(a.E - b.E) <= tolerance;
-}
-
-int distinctColours(const QImage& image) {
-  QSet<QRgb> colours;
-  for (int y = 0; y < image.height(); y += 2)
-    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
-  return colours.size();
 }
 
 // Pixels within `tolerance` of a colour.
@@ -125,15 +111,6 @@ void saveForInspection(const QImage& image, const QString& name) {
   image.save(QCoreApplication::applicationDirPath() + "/SolutionStudioTest-" + name + ".png");
 }
 
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(("{ " + command + "; } 2>&1").c_str(), "r");
-  char buffer[512];
-  while (pipe && fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  if (pipe) pclose(pipe);
-  return out;
-}
-
 // The engine alone, as a caller of the API would adapt the grid: the oracle the panel is compared with.
 AdaptiveDomain adaptDirectly(const Case& c, const AdaptationOptions& options) {
   AdaptiveDomain adaptive = adaptiveDomainFromGrid(readGridFile(c.grid), readSolutionFile(c.solution));
@@ -144,13 +121,10 @@ AdaptiveDomain adaptDirectly(const Case& c, const AdaptationOptions& options) {
 
 }  // namespace
 
-class SolutionStudioTest : public QObject {
+class SolutionStudioTest : public QObject, test::StudioWindowFixture {
   Q_OBJECT
 
  private:
-  std::unique_ptr<MainWindow> window_;
-  std::string dir_;
-
   void openCase(const Case& c) {
     QCOMPARE(window_->openFile(QString::fromStdString(c.grid)), QString());
     QCOMPARE(window_->openSolution(QString::fromStdString(c.solution)), QString());
@@ -164,14 +138,8 @@ class SolutionStudioTest : public QObject {
   }
 
  private slots:
-  void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->setBatchMode(true);  // errors to stderr, no modal dialogs
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    dir_ = test::scratchDirectory(QTest::currentTestFunction());
-  }
-  void cleanup() { window_.reset(); }
+  void init() { QVERIFY(openWindow()); }
+  void cleanup() { closeWindow(); }
 
   void openingASolutionPutsItOnTheGridAndFollowsUndo() {
     const Case c = makeCase(dir_, linearField);
@@ -291,7 +259,7 @@ class SolutionStudioTest : public QObject {
     const QImage density = view->grabImage();
     saveForInspection(density, "density");
     QVERIFY(pixelsNear(density, MeshView::kMeshColour, 12) < meshPixels / 10);  // the uniform colour gone
-    QVERIFY(distinctColours(density) > 30);                                     // a ramp and a colour bar
+    QVERIFY(test::distinctColours(density) > 30);                               // a ramp and a colour bar
 
     // Pressure is constant in this field: one colour over the cells, unlike the density's.
     window_->displayPanel()->setColourBy(ColourBy::byFlow(FlowScalar::Pressure));
@@ -432,8 +400,8 @@ class SolutionStudioTest : public QObject {
     QCOMPARE(window_->exportGrid(QString::fromStdString(dir_ + "/studio.grid")), QString());
     QCOMPARE(window_->exportSolution(QString::fromStdString(dir_ + "/studio.soln")), QString());
     const std::string out =
-        run("cd '" + dir_ + "' && '" HARLEY_EXE "' -ig '" + c.grid + "' -is '" + c.solution +
-            "' -a -r 6 --power 0.5 --max-cells 1500 -og cli.grid -os cli.soln < /dev/null");
+        test::shellOutput("cd '" + dir_ + "' && '" HARLEY_EXE "' -ig '" + c.grid + "' -is '" + c.solution +
+                          "' -a -r 6 --power 0.5 --max-cells 1500 -og cli.grid -os cli.soln < /dev/null");
     std::smatch match;
     QVERIFY2(std::regex_search(out, match, std::regex("\nNumber of cells (\\d+)\n")), out.c_str());
     QCOMPARE(std::size_t(std::stoul(match[1])), m.mesh->cellCount());
@@ -597,11 +565,11 @@ class SolutionStudioTest : public QObject {
     options.maxCells = 1300;
     const AdaptiveDomain direct = adaptDirectly(c, options);
     const std::string shot = dir_ + "/shot.png";
-    const std::string out =
-        run("'" HARLEY_STUDIO_EXE "' --open-grid '" + c.grid + "' --open-solution '" + c.solution +
-            "' --colour-by density --contours 8 --adapt 6 --power 0.25 --max-cells 1300 --export-grid '" +
-            dir_ + "/b.grid' --export-solution '" + dir_ + "/b.soln' --export-vtu '" + dir_ +
-            "/b.vtu' --screenshot '" + shot + "' --quit; echo exit=$?");
+    const std::string out = test::shellOutput(
+        "'" HARLEY_STUDIO_EXE "' --open-grid '" + c.grid + "' --open-solution '" + c.solution +
+        "' --colour-by density --contours 8 --adapt 6 --power 0.25 --max-cells 1300 --export-grid '" + dir_ +
+        "/b.grid' --export-solution '" + dir_ + "/b.soln' --export-vtu '" + dir_ + "/b.vtu' --screenshot '" +
+        shot + "' --quit; echo exit=$?");
     QVERIFY2(out.find("exit=0") != std::string::npos, out.c_str());
     const Grid grid = readGridFile(dir_ + "/b.grid");
     QCOMPARE(grid.cellCount, direct.domain.mesh.cellCount());
@@ -610,7 +578,7 @@ class SolutionStudioTest : public QObject {
     QVERIFY(std::filesystem::exists(dir_ + "/b.vtu"));
     const QImage image(QString::fromStdString(shot));
     QVERIFY(!image.isNull());
-    QVERIFY(distinctColours(image) > 30);
+    QVERIFY(test::distinctColours(image) > 30);
     QVERIFY(pixelsNear(image, MeshView::kContourColour, 8) > 50);  // the contour lines
 
     // The command line form harley-studio GRID SOLN.

@@ -1,0 +1,49 @@
+#include "support/StudioFixtures.h"
+
+#include <QSet>
+#include <QTest>
+#include <cstdio>
+
+#include "domain/DomainTriangulation.h"
+#include "mesh/GridConversion.h"
+#include "support/Generators.h"
+#include "support/TestData.h"
+
+namespace harley::test {
+
+Grid rectangleGrid(std::size_t interior, std::uint64_t seed) {
+  std::vector<Point2> points = uniformPoints(interior, seed, 0.02, 0.98);
+  for (Point2& p : points) p.x *= 2.0;
+  const std::vector<std::vector<Point2>> rectangle = {{{0, 0}, {2, 0}, {2, 1}, {0, 1}}};
+  const Domain domain = triangulateDomain(rectangle, {true}, points, {});
+  std::vector<std::vector<VertexId>> curves;
+  for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
+  return gridFromDomain(domain.mesh, curves);
+}
+
+bool StudioWindowFixture::openWindow() {
+  window_ = std::make_unique<ui::MainWindow>();
+  window_->setBatchMode(true);
+  window_->show();
+  dir_ = scratchDirectory(QTest::currentTestFunction());
+  return QTest::qWaitForWindowExposed(window_.get());
+}
+
+std::string shellOutput(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(("{ " + command + "; } 2>&1").c_str(), "r");
+  if (!pipe) return out;
+  char buffer[512];
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  pclose(pipe);
+  return out;
+}
+
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
+  return colours.size();
+}
+
+}  // namespace harley::test

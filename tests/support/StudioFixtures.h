@@ -1,0 +1,37 @@
+#pragma once
+// What the studio tests of whole workflows (tests/ui/PartitionStudioTest, SolutionStudioTest) set up alike:
+// a grid the engine made, a window in batch mode, a shell command's output, a picture's colour count.
+#include <QImage>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "MainWindow.h"
+#include "io/Grid.h"
+
+namespace harley::test {
+
+/// The rectangle [0,2] x [0,1] with `interior` random points (uniformPoints with `seed` in [0.02, 0.98]^2,
+/// x stretched by 2), triangulated by the engine as a curve domain, as the exported grid numbers it.
+Grid rectangleGrid(std::size_t interior, std::uint64_t seed);
+
+/// A test object's window and scratch folder, made anew for each test function: its init() slot checks
+/// openWindow(), its cleanup() slot calls closeWindow().
+class StudioWindowFixture {
+ protected:
+  /// A main window in batch mode (errors to standard error, no modal dialogs), shown, and a fresh scratch
+  /// folder named after the running test function; false when the window was not exposed.
+  bool openWindow();
+  void closeWindow() { window_.reset(); }
+
+  std::unique_ptr<ui::MainWindow> window_;
+  std::string dir_;
+};
+
+/// What a shell command writes to standard output and standard error, together.
+std::string shellOutput(const std::string& command);
+
+/// The distinct colours of every other pixel of every other row.
+int distinctColours(const QImage& image);
+
+}  // namespace harley::test
