@@ -39,14 +39,14 @@ target_compile_definitions(harley_bench_partition PRIVATE HARLEY_EXAMPLES_DIR="$
 
 # Interactive editing (issue 9): 1000 random edits of a 10^6-cell domain and their undo; the journal's memory
 # against the mesh's, time per edit and per undo, the undone mesh checked bit for bit against the first.
-add_executable(harley_bench_edit EditBench.cpp)
+add_executable(harley_bench_edit EditBench.cpp EditBenchSupport.cpp)
 target_link_libraries(harley_bench_edit PRIVATE harley_core)
 
 # Editing in the studio (issue 9): the same 1000 edits of a 10^6-cell domain made through the studio's
 # EditController (one QUndoCommand per edit, the mesh edited in place) and undone on the QUndoStack; the
 # process's resident set and the commands' memory against the mesh's.
 if(TARGET harley_ui)
-  add_executable(harley_bench_studio_edit StudioEditMemoryBench.cpp)
+  add_executable(harley_bench_studio_edit StudioEditMemoryBench.cpp EditBenchSupport.cpp)
   target_link_libraries(harley_bench_studio_edit PRIVATE harley_ui)
 endif()
 

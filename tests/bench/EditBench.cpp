@@ -5,18 +5,15 @@
 // set, the time per edit of each kind and per undo, and checks that the undone mesh is the first one bit for
 // bit. Run by hand in Release (the figures are quoted in docs/dev/architecture.md, "Editing"); not a CTest
 // test. Arguments: cells (10^6), edits (1000), criterion (maxmin or minmax).
-#include <malloc.h>
-
 #include <chrono>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "EditBenchSupport.h"
 #include "domain/DomainTriangulation.h"
 #include "edit/DomainEditor.h"
 #include "edit/EditHistory.h"
@@ -25,29 +22,16 @@ using namespace harley;
 
 namespace {
 
-// The resident set after giving free heap back to the system (glibc keeps freed blocks, such as a region
-// refinement's temporary arrays, mapped otherwise): what the process holds live.
-double residentMegabytes() {
-  malloc_trim(0);
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0.0;
-}
-
+// The cells (EditBenchSupport.h) and the vertices' triangles.
 bool sameMesh(const Mesh& a, const Mesh& b) {
-  if (a.vertexCount() != b.vertexCount() || a.triangleSlotCount() != b.triangleSlotCount()) return false;
-  if (std::memcmp(a.points().data(), b.points().data(), a.vertexCount() * sizeof(Point2)) != 0) return false;
-  for (TriangleId t = 0; t < a.triangleSlotCount(); ++t)
-    if (a.triangle(t).v != b.triangle(t).v || a.triangle(t).n != b.triangle(t).n || a.flags(t) != b.flags(t))
-      return false;
+  if (!bench::samePointsAndSlots(a, b)) return false;
   for (VertexId v = 0; v < a.vertexCount(); ++v)
     if (a.vertexTriangle(v) != b.vertexTriangle(v)) return false;
   return a.vertexTriangle(kInfiniteVertex) == b.vertexTriangle(kInfiniteVertex);
 }
 
 using Clock = std::chrono::steady_clock;
+using bench::residentMegabytes;
 
 }  // namespace
 
@@ -59,14 +43,10 @@ int main(int argc, char** argv) {
 
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Point2> interior(cells / 2);
-  for (Point2& p : interior) p = {unit(rng), unit(rng)};
-  const auto t0 = Clock::now();
   DomainOptions options;
   options.criterion = criterion;
-  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, options);
-  std::vector<Point2>().swap(interior);
-  const double build = std::chrono::duration<double>(Clock::now() - t0).count();
+  double build = 0.0;
+  Domain domain = bench::randomSquareDomain(cells, rng, options, &build);
   const Domain original = domain;
   const std::size_t meshBytes = domainMemoryBytes(domain);
   std::printf("domain (%s): %zu cells, %zu vertices, built in %.2f s; mesh memory %.1f MB\n",

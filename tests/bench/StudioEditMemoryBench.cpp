@@ -6,18 +6,15 @@
 // undo, the bytes the commands' steps hold, their ratios to the mesh, the time per edit and per undo, and
 // checks that the undone mesh is the first one bit for bit. Run by hand in Release; not a CTest test.
 // Arguments: cells (10^6), edits (1000).
-#include <malloc.h>
-
 #include <QCoreApplication>
 #include <QUndoStack>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "EditBenchSupport.h"
 #include "domain/DomainTriangulation.h"
 #include "edit/EditStep.h"
 #include "model/Document.h"
@@ -29,25 +26,8 @@ using namespace harley::ui;
 
 namespace {
 
-double residentMegabytes() {
-  malloc_trim(0);
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0.0;
-}
-
-bool sameMesh(const Mesh& a, const Mesh& b) {
-  if (a.vertexCount() != b.vertexCount() || a.triangleSlotCount() != b.triangleSlotCount()) return false;
-  if (std::memcmp(a.points().data(), b.points().data(), a.vertexCount() * sizeof(Point2)) != 0) return false;
-  for (TriangleId t = 0; t < a.triangleSlotCount(); ++t)
-    if (a.triangle(t).v != b.triangle(t).v || a.triangle(t).n != b.triangle(t).n || a.flags(t) != b.flags(t))
-      return false;
-  return true;
-}
-
 using Clock = std::chrono::steady_clock;
+using bench::residentMegabytes;
 
 }  // namespace
 
@@ -59,10 +39,7 @@ int main(int argc, char** argv) {
 
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Point2> interior(cells / 2);
-  for (Point2& p : interior) p = {unit(rng), unit(rng)};
-  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, {});
-  std::vector<Point2>().swap(interior);
+  Domain domain = bench::randomSquareDomain(cells, rng);
   const Mesh original = domain.mesh;
   const std::size_t meshBytes = domainMemoryBytes(domain);
 
@@ -117,7 +94,7 @@ int main(int argc, char** argv) {
   std::printf("undo of all: %.3f s (%.1f us each); resident %.1f MB (+%.1f MB = %.2f%% of the mesh)\n",
               undoSeconds, 1e6 * undoSeconds / std::max(1, stack->count()), rssUndone, rssUndone - rssBefore,
               100.0 * (rssUndone - rssBefore) * 1e6 / meshBytes);
-  const bool same = sameMesh(*document.mesh().mesh, original);
+  const bool same = bench::samePointsAndSlots(*document.mesh().mesh, original);
   std::printf("undone mesh %s the first one\n", same ? "is bit for bit" : "DIFFERS FROM");
   return same ? 0 : 1;
 }

@@ -1,0 +1,43 @@
+#include "EditBenchSupport.h"
+
+#include <malloc.h>
+
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace harley::bench {
+
+Domain randomSquareDomain(std::size_t cells, std::mt19937_64& rng, const DomainOptions& options,
+                          double* seconds) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Point2> interior(cells / 2);
+  for (Point2& p : interior) p = {unit(rng), unit(rng)};
+  const auto t0 = std::chrono::steady_clock::now();
+  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, options);
+  std::vector<Point2>().swap(interior);  // within the time, as the benchmarks have always timed it
+  if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return domain;
+}
+
+double residentMegabytes() {
+  malloc_trim(0);
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
+
+bool samePointsAndSlots(const Mesh& a, const Mesh& b) {
+  if (a.vertexCount() != b.vertexCount() || a.triangleSlotCount() != b.triangleSlotCount()) return false;
+  if (std::memcmp(a.points().data(), b.points().data(), a.vertexCount() * sizeof(Point2)) != 0) return false;
+  for (TriangleId t = 0; t < a.triangleSlotCount(); ++t)
+    if (a.triangle(t).v != b.triangle(t).v || a.triangle(t).n != b.triangle(t).n || a.flags(t) != b.flags(t))
+      return false;
+  return true;
+}
+
+}  // namespace harley::bench
