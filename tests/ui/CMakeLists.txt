@@ -18,7 +18,11 @@ foreach(source ${test_sources})
   add_dependencies(${name} harley harley-studio)
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
   add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:${name}>)
-  set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  # Each program makes a settings folder of its own (support/StudioTestMain.h); under CTest, one that does
+  # not still writes to the build tree rather than the user's ~/.config and ~/.local.
+  set(settings ${CMAKE_CURRENT_BINARY_DIR}/settings/${name})
+  set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT
+    "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${settings}/config;XDG_DATA_HOME=${settings}/data;XDG_CACHE_HOME=${settings}/cache")
 endforeach()
 # The session's glue (layout, autosave, its File menu action) lives in the application too.
 if(TARGET SessionTest)

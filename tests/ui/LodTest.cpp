@@ -38,6 +38,7 @@
 #include "render/MeshView.h"
 #include "render/VertexClustering.h"
 #include "support/Generators.h"
+#include "support/StudioTestMain.h"
 #include "tools/EditToolbar.h"
 
 using namespace harley;
@@ -437,5 +438,8 @@ class LodTest : public QObject {
   }
 };
 
-QTEST_MAIN(LodTest)
+int main(int argc, char** argv) {
+  // 96 dpi, as QTEST_MAIN sets it.
+  return test::runStudioTest<LodTest>(argc, argv, [] { QApplication::setAttribute(Qt::AA_Use96Dpi); });
+}
 #include "LodTest.moc"
