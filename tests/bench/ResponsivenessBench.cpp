@@ -154,7 +154,8 @@ int main(int argc, char** argv) {
   std::FILE* f = std::fopen(tiny.c_str(), "w");
   std::fputs("0\n3\n0 0\n1 0\n0 1\n", f);
   std::fclose(f);
-  for (const bool asJob : {false, true}) {
+  // The job first: the first open of a process also pays for the pages its heap has not touched yet.
+  for (const bool asJob : {true, false}) {
     window.openFile(QString::fromStdString(tiny));
     const OpenFigures f = openGrid(window, QString::fromStdString(grid), asJob, stalls);
     std::printf("%-34s %8.2fs %11.2fs %10.2fs %11.0f ms\n",

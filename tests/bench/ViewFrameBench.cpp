@@ -1,6 +1,7 @@
 // The studio's mesh view at scale (issue 9): a 10^6-cell domain (the unit square with random interior
-// points) is written as a HARLEY grid, then opened in a real MainWindow: the time to open it (read, the
-// document, the view's VTK data, the panels) and to its first frame; then the frame times over a scripted
+// points) is written as a HARLEY grid, then opened in a real MainWindow as the user opens it (the open
+// command: read in a job): the time to the document, to its first frame (the coarse copy a new large mesh
+// starts with), to the full-detail frame and to the statistics; then the frame times over a scripted
 // pan and zoom (wheel and drag events sent to the view, each followed by its frame), with edges shown and
 // hidden: median, 95th percentile and frames per second. The pan and zoom draw the view's level of detail
 // (render/InteractionLod.h) above its threshold: the frames are measured with it (for several target
@@ -29,6 +30,7 @@
 #include "io/GridFile.h"
 #include "mesh/GridConversion.h"
 #include "panels/DisplayPanel.h"
+#include "panels/QualityPanel.h"
 #include "render/InteractionLod.h"
 #include "render/MeshView.h"
 #include "render/RenderData.h"
@@ -45,7 +47,7 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Waits for the view's next frame; false after 30 s without one.
-bool waitForFrame(MeshView* view, QSignalSpy& spy) {
+bool waitForFrame(MeshView*, QSignalSpy& spy) {
   if (spy.count() > 0) {
     spy.clear();
     return true;
@@ -195,20 +197,43 @@ int main(int argc, char** argv) {
               int(view->height() * view->devicePixelRatioF()));
 
   {
-    QSignalSpy spy(view, &QOpenGLWidget::frameSwapped);
+    // As the user opens it (the open command: read in a job, the statistics on a background task): the
+    // document installed, the first frame (a new large mesh is drawn coarse first), the frame in full
+    // detail, and the statistics shown.
+    // Every frame after the document is installed, with whether it was the coarse copy.
+    bool installedYet = false;
+    std::vector<std::pair<double, bool>> frames;
     const auto t = Clock::now();
-    const QString error = window.openFile(QString::fromStdString(path));
-    const double opened = since(t);
-    if (!error.isEmpty()) {
-      std::fprintf(stderr, "%s\n", error.toLocal8Bit().constData());
+    const QMetaObject::Connection onFrame = QObject::connect(view, &QOpenGLWidget::frameSwapped, [&] {
+      if (installedYet) frames.emplace_back(since(t), view->lodShown());
+    });
+    window.runCommand("open", {QString::fromStdString(path)});
+    while (window.job()->isRunning()) QApplication::processEvents(QEventLoop::AllEvents, 5);
+    const double installed = since(t);
+    installedYet = true;
+    if (!window.document()->hasMesh()) {
+      std::fprintf(stderr, "the grid did not open\n");
       return 1;
     }
-    waitForFrame(view, spy);
-    const double first = since(t);
-    std::printf("open %zu cells: openFile %.2f s, first frame at %.2f s\n", cells, opened, first);
+    // Until a frame of the full mesh (at most 30 s).
+    while ((frames.empty() || frames.back().second) && since(t) < installed + 30)
+      QApplication::processEvents(QEventLoop::AllEvents, 5);
+    QObject::disconnect(onFrame);
+    if (frames.empty()) {
+      std::fprintf(stderr, "no frame after 30 s\n");
+      return 1;
+    }
+    const double first = frames.front().first, full = frames.back().first;
+    const bool firstCoarse = frames.front().second;
+    while (window.qualityPanel()->statisticsPending()) QApplication::processEvents(QEventLoop::AllEvents, 5);
+    const double statistics = since(t);
+    std::printf(
+        "open %zu cells (open command): document at %.2f s, first frame at %.2f s (%s), full detail at "
+        "%.2f s, statistics at %.2f s\n",
+        cells, installed, first, firstCoarse ? "coarse copy" : "full mesh", full, statistics);
     const auto t2 = Clock::now();
     view->showDocument(*window.document());
-    std::printf("  of which the view's rebuild (MeshView::showDocument): %.2f s\n", since(t2));
+    std::printf("  the view's rebuild alone (MeshView::showDocument): %.2f s\n", since(t2));
   }
 
   // The level of detail's build alone, for a few target sizes (the view builds its own at the first move).

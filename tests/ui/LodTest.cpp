@@ -215,6 +215,23 @@ class LodTest : public QObject {
     QCOMPARE(grab("still-back"), still0);
   }
 
+  // A new mesh above the threshold (here a smoothing's result) is drawn coarse first and in full detail
+  // after the idle time; that picture is the one drawn without a level of detail.
+  void aNewLargeMeshIsDrawnCoarseFirst() {
+    setOptions(EdgeMode::Hidden, false);
+    QVERIFY(window_->startSmoothing());
+    window_->job()->waitForOutcome();
+    QVERIFY(view()->lodShown());
+    const QImage coarse = grab("new-mesh-coarse");
+    QTRY_VERIFY(!view()->lodShown());
+    const QImage full = grab("new-mesh-full");
+    QVERIFY(coarse != full);
+    view()->lod().setMinCells(std::numeric_limits<long long>::max());
+    view()->showDocument(*doc());
+    QVERIFY(!view()->lodShown());
+    QCOMPARE(grab("new-mesh-without-lod"), full);
+  }
+
   void aDragShowsTheLodUntilTheRelease() {
     setOptions(EdgeMode::Hidden, false);
     const QImage still0 = grab("drag-before");

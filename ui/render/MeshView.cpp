@@ -211,6 +211,12 @@ void MeshView::showDocument(const Document& document) {
   buildCurves();
   applyField();
   applyContours();
+  // A new large mesh is drawn coarse first (the copy takes a tenth of the full mesh's first frame, whose
+  // buffers are built then), and in full detail when the idle time has passed, as after a move.
+  if (meshData_ && shownCellCount() > lod_->minCells()) {
+    moving_ = true;
+    lodIdle_->start();
+  }
   applyOptions();
 }
 

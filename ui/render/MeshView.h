@@ -140,10 +140,11 @@ class MeshView : public VtkRenderWidget {
   /// The level of detail drawn while the camera moves (its thresholds can be changed, for tests).
   InteractionLod& lod() { return *lod_; }
   const InteractionLod& lod() const { return *lod_; }
-  /// Whether the coarse copy is drawn instead of the mesh now (a pan or zoom of a large mesh under way;
-  /// edges and vertices are not drawn then).
+  /// Whether the coarse copy is drawn instead of the mesh now (a pan or zoom of a large mesh under way, or
+  /// a new large mesh's first kLodIdleMs; edges and vertices are not drawn then).
   bool lodShown() const;
-  /// The full mesh comes back this long after the last wheel step (after a pan: at the button's release).
+  /// The full mesh comes back this long after the last wheel step (after a pan: at the button's release)
+  /// and after a new large mesh was shown.
   static constexpr int kLodIdleMs = 250;
   /// Why edges or cell numbers are not drawn although asked for ("" when nothing to say).
   const QString& displayNote() const { return note_; }
