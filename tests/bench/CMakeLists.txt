@@ -39,14 +39,14 @@ target_compile_definitions(harley_bench_partition PRIVATE HARLEY_EXAMPLES_DIR="$
 
 # Interactive editing (issue 9): 1000 random edits of a 10^6-cell domain and their undo; the journal's memory
 # against the mesh's, time per edit and per undo, the undone mesh checked bit for bit against the first.
-add_executable(harley_bench_edit EditBench.cpp EditBenchSupport.cpp)
+add_executable(harley_bench_edit EditBench.cpp BenchSupport.cpp)
 target_link_libraries(harley_bench_edit PRIVATE harley_core)
 
 # Editing in the studio (issue 9): the same 1000 edits of a 10^6-cell domain made through the studio's
 # EditController (one QUndoCommand per edit, the mesh edited in place) and undone on the QUndoStack; the
 # process's resident set and the commands' memory against the mesh's.
 if(TARGET harley_ui)
-  add_executable(harley_bench_studio_edit StudioEditMemoryBench.cpp EditBenchSupport.cpp)
+  add_executable(harley_bench_studio_edit StudioEditMemoryBench.cpp BenchSupport.cpp)
   target_link_libraries(harley_bench_studio_edit PRIVATE harley_ui)
 endif()
 
@@ -54,7 +54,7 @@ endif()
 # scripted pan and zoom with edges shown and hidden. Run under xvfb-run.
 if(TARGET harley_ui)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
-  add_executable(harley_bench_view ViewFrameBench.cpp)
+  add_executable(harley_bench_view ViewFrameBench.cpp BenchSupport.cpp)
   target_link_libraries(harley_bench_view PRIVATE harley_ui harley_core Qt6::Test)
   vtk_module_autoinit(TARGETS harley_bench_view MODULES ${VTK_LIBRARIES})
 endif()
@@ -62,7 +62,7 @@ endif()
 # The studio stays responsive (issue 9): opening a 10^6-cell grid and exporting its .vtu and grid, through the
 # commands (jobs, background statistics) and at once on the GUI thread; the longest GUI-thread stall of each.
 if(TARGET harley_ui)
-  add_executable(harley_bench_responsiveness ResponsivenessBench.cpp)
+  add_executable(harley_bench_responsiveness ResponsivenessBench.cpp BenchSupport.cpp)
   target_link_libraries(harley_bench_responsiveness PRIVATE harley_ui harley_core Qt6::Test)
   vtk_module_autoinit(TARGETS harley_bench_responsiveness MODULES ${VTK_LIBRARIES})
 endif()

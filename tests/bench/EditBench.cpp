@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "EditBenchSupport.h"
+#include "BenchSupport.h"
 #include "domain/DomainTriangulation.h"
 #include "edit/DomainEditor.h"
 #include "edit/EditHistory.h"
@@ -22,7 +22,7 @@ using namespace harley;
 
 namespace {
 
-// The cells (EditBenchSupport.h) and the vertices' triangles.
+// The cells (BenchSupport.h) and the vertices' triangles.
 bool sameMesh(const Mesh& a, const Mesh& b) {
   if (!bench::samePointsAndSlots(a, b)) return false;
   for (VertexId v = 0; v < a.vertexCount(); ++v)

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchSupport.h"
 #include "MainWindow.h"
 #include "domain/DomainTriangulation.h"
 #include "io/GridFile.h"
@@ -127,15 +128,9 @@ int main(int argc, char** argv) {
   const std::size_t cells = argc > 1 ? std::stoul(argv[1]) : 1'000'000;
 
   std::mt19937_64 rng(2026);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Point2> interior(cells / 2);
-  for (Point2& p : interior) p = {unit(rng), unit(rng)};
-  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, {});
-  std::vector<std::vector<VertexId>> curves;
-  for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
+  const Domain domain = bench::randomSquareDomain(cells, rng);
+  const std::string grid = bench::writeTemporaryGrid(domain, "harley_responsiveness.grid");
   const std::filesystem::path dir = std::filesystem::temp_directory_path();
-  const std::string grid = (dir / "harley_responsiveness.grid").string();
-  writeGridFile(grid, gridFromDomain(domain.mesh, curves));
   std::printf("grid: %zu cells, %s (%.0f MB)\n", domain.mesh.cellCount(), grid.c_str(),
               double(std::filesystem::file_size(grid)) / 1e6);
 

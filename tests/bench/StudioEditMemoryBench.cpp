@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "EditBenchSupport.h"
+#include "BenchSupport.h"
 #include "domain/DomainTriangulation.h"
 #include "edit/EditStep.h"
 #include "model/Document.h"

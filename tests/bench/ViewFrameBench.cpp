@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchSupport.h"
 #include "MainWindow.h"
 #include "domain/DomainTriangulation.h"
 #include "io/GridFile.h"
@@ -158,16 +159,8 @@ int main(int argc, char** argv) {
 
   // The grid to open.
   std::mt19937_64 rng(2026);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Point2> interior(cells / 2);
-  for (Point2& p : interior) p = {unit(rng), unit(rng)};
-  Domain domain = triangulateDomain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, {true}, interior, {});
-  std::vector<Point2>().swap(interior);
-  std::vector<std::vector<VertexId>> curves;
-  for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
-  // In the system's temporary folder (TMPDIR), not a fixed path.
-  const std::string path = (std::filesystem::temp_directory_path() / "harley_view_bench.grid").string();
-  writeGridFile(path, gridFromDomain(domain.mesh, curves));
+  const Domain domain = bench::randomSquareDomain(cells, rng);
+  const std::string path = bench::writeTemporaryGrid(domain, "harley_view_bench.grid");
   std::printf("grid: %zu cells, %zu vertices, %s\n", domain.mesh.cellCount(), domain.mesh.vertexCount(),
               path.c_str());
 

@@ -1,12 +1,16 @@
-#include "EditBenchSupport.h"
+#include "BenchSupport.h"
 
 #include <malloc.h>
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "io/GridFile.h"
+#include "mesh/GridConversion.h"
 
 namespace harley::bench {
 
@@ -20,6 +24,14 @@ Domain randomSquareDomain(std::size_t cells, std::mt19937_64& rng, const DomainO
   std::vector<Point2>().swap(interior);  // within the time, as the benchmarks have always timed it
   if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return domain;
+}
+
+std::string writeTemporaryGrid(const Domain& domain, const std::string& fileName) {
+  std::vector<std::vector<VertexId>> curves;
+  for (const DomainCurve& c : domain.curves) curves.push_back(c.vertices);
+  const std::string path = (std::filesystem::temp_directory_path() / fileName).string();
+  writeGridFile(path, gridFromDomain(domain.mesh, curves));
+  return path;
 }
 
 double residentMegabytes() {
