@@ -113,6 +113,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     o.iterations = smoothingPanel_->iterations();
     return o;
   };
+  // Region edits run as jobs: made on a copy on the worker, the step redone on the document's mesh.
+  editing.startJob = [this](bool refine, std::function<RegionEditOutcome(ProgressObserver&)> work) {
+    return runJob<RegionEditOutcome>(
+        refine ? tr("Refine region") : tr("Smooth region"),
+        refine ? refinementPanel_->progress() : smoothingPanel_->progress(), std::move(work),
+        [this](RegionEditOutcome& outcome) { editing_->controller()->applyRegionEdit(outcome); });
+  };
   editing_ = new EditToolbar(this, &document_, view_, std::move(editing));
   registerStudioCommands(*commands_, *this);
   registerEditCommands(*commands_, *editing_->controller());  // replaces the placeholders

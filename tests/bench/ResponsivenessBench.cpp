@@ -21,12 +21,15 @@
 #include "BenchSupport.h"
 #include "MainWindow.h"
 #include "domain/DomainTriangulation.h"
+#include "edit/Region.h"
 #include "io/GridFile.h"
 #include "mesh/GridConversion.h"
+#include "model/EditController.h"
 #include "model/EngineJob.h"
 #include "panels/QualityPanel.h"
 #include "render/MeshView.h"
 #include "render/VtkRenderWidget.h"
+#include "tools/EditToolbar.h"
 
 using namespace harley;
 using namespace harley::ui;
@@ -167,6 +170,43 @@ int main(int argc, char** argv) {
     const ExportFigures g = exportFile(window, ExportKind::Grid, "export-grid", out, asJob, stalls);
     std::printf("%-34s %8.2fs %11.0f ms\n",
                 asJob ? "export-grid command (job)" : "exportNow grid (GUI thread)", g.written, g.stall);
+  }
+  // Region refinement of a box holding about 4% of the cells, to a 30-degree minimum angle: at once on the
+  // GUI thread, and as the studio now makes it (the edit on a copy by the worker, then its step redone on
+  // the document's mesh on the GUI thread, with the view's update).
+  {
+    EditController* edit = window.editing()->controller();
+    const Region box = Region::box({0.4, 0.4}, {0.6, 0.6});
+    RegionRefinementOptions o;
+    o.refinement.measure = ShapeMeasure::MinAngle;
+    o.refinement.target = 30.0;
+    o.maxNewCells = 100000;
+    o.refinement.maxCells = o.maxNewCells;
+    const std::size_t cellsBefore = window.document()->mesh().mesh->cellCount();
+    QElapsedTimer t;
+    t.start();
+    const EditResult direct = edit->refineRegion(box, o);
+    const double onGui = seconds(t);
+    const std::size_t added = window.document()->mesh().mesh->cellCount() - cellsBefore;
+    window.document()->undoStack()->undo();
+    QApplication::processEvents();
+    t.restart();
+    auto work = edit->prepareRegionEdit(box, o);
+    const double prepared = seconds(t);
+    struct : ProgressObserver {
+      void progress(std::string_view, std::size_t, std::size_t) override {}
+    } quiet;
+    t.restart();
+    RegionEditOutcome outcome = work(quiet);
+    const double worker = seconds(t);
+    t.restart();
+    const EditResult applied = edit->applyRegionEdit(outcome);
+    const double apply = seconds(t);
+    std::printf(
+        "refine region (%zu cells added; %s): on the GUI thread %.2f s; as a job: prepared %.0f ms, "
+        "worker %.2f s, GUI-thread part (redo + view) %.0f ms; same cells: %s\n",
+        added, direct.ok() ? "ok" : direct.message.c_str(), onGui, 1e3 * prepared, worker, 1e3 * apply,
+        applied.ok() && window.document()->mesh().mesh->cellCount() == cellsBefore + added ? "yes" : "NO");
   }
   std::printf(".vtu size: %.0f MB\n", double(std::filesystem::file_size(vtu.toStdString())) / 1e6);
   for (const std::string& file : {grid, tiny, vtu.toStdString(), out.toStdString()})

@@ -507,6 +507,43 @@ TEST(EditRegion, RefiningABoxMeetsTheTargetInsideIt) {
   }
 }
 
+// The studio makes a region edit off the GUI thread on a copy of the domain, undoes it there and redoes the
+// step on the original (model/EditController.h): that must give, bit for bit, what the edit made directly
+// on the original gives, and undo there must restore the original.
+TEST(EditRegion, AStepMadeOnACopyRedoesOnTheOriginalAsTheEditItself) {
+  for (const bool refine : {true, false}) {
+    for (SwapCriterion criterion : {SwapCriterion::MaxMin, SwapCriterion::MinMax}) {
+      Fixture direct(squareDomain(criterion, 300), criterion);
+      Fixture original(squareDomain(criterion, 300), criterion);
+      Fixture copy(Domain(original.d), criterion);
+      ASSERT_TRUE(copy.snap() == original.snap());
+      const DomainImage before = original.snap();
+      const Region box = Region::box({0.15, 0.2}, {0.55, 0.7});
+      RegionRefinementOptions r;
+      r.refinement.measure = ShapeMeasure::MinAngle;
+      r.refinement.target = 31.0;
+      r.refinement.straightBoundary = true;
+      r.maxNewCells = 3000;
+      RegionSmoothingOptions s;
+      s.iterations = 3;
+      const auto edit = [&](DomainEditor& e) {
+        return refine ? e.refineRegion(box, r) : e.smoothRegion(box, s);
+      };
+      const EditResult made = edit(direct.editor);
+      ASSERT_TRUE(made.ok()) << made.message;
+      const EditResult onCopy = edit(copy.editor);
+      ASSERT_TRUE(onCopy.ok() && onCopy.step) << onCopy.message;
+      copy.editor.undo(*onCopy.step);
+      ASSERT_TRUE(copy.snap() == before);
+      original.editor.redo(*onCopy.step);
+      EXPECT_TRUE(original.snap() == direct.snap()) << (refine ? "refine" : "smooth");
+      EXPECT_EQ(validity(original.d.mesh), "");
+      original.editor.undo(*onCopy.step);
+      EXPECT_TRUE(original.snap() == before);
+    }
+  }
+}
+
 struct CancelAfter final : ProgressObserver {
   void progress(std::string_view, std::size_t, std::size_t) override { ++calls; }
   bool cancelRequested() const override { return calls >= 1; }

@@ -430,6 +430,10 @@ class EditStudioTest : public QObject {
     };
     const State before = capture(*doc());
     editing()->smoothRegionAction()->trigger();
+    // A job: made on a copy off the GUI thread, the document untouched until its step is redone here.
+    QVERIFY(window_->job()->isRunning());
+    QCOMPARE(capture(*doc()).points, before.points);
+    window_->job()->waitForOutcome();
     const State after = capture(*doc());
     QCOMPARE(after.points.size(), before.points.size());
     std::size_t moved = 0;
@@ -589,6 +593,9 @@ class EditStudioTest : public QObject {
     window_->refinementPanel()->setMaxCells(200);
     const State before = capture(*doc());
     editing()->refineRegionAction()->trigger();
+    QVERIFY(window_->job()->isRunning());
+    QCOMPARE(capture(*doc()).points.size(), before.points.size());
+    window_->job()->waitForOutcome();
     const State after = capture(*doc());
     QVERIFY2(after.points.size() > before.points.size(), qPrintable(status()));
     // Every new vertex near the lasso (its bounding box is [0.1, 1.3]^2): circumcentres may fall just

@@ -157,14 +157,98 @@ EditResult EditController::run(EditKind kind, const std::function<EditResult(Dom
     return result;
   }
   if (!result.step) return result;  // nothing changed: nothing to undo
+  commit(result, before, mesh);
+  return result;
+}
+
+void EditController::commit(EditResult& result, const MeshSnapshot& before,
+                            std::shared_ptr<const Mesh> mesh) {
   MeshSnapshot after = before;
-  after.mesh = mesh;
+  after.mesh = std::move(mesh);
   after.gridPointCount = 0;  // the numbering is no longer the grid file's
   after.partition.reset();   // its parts are of the cells before the edit (undo brings them back)
   after.note = QString::fromStdString(result.message);
-  document_->undoStack()->push(
-      new EditCommand(this, result.step, before, std::move(after), result.changes, tr(commandText(kind))));
+  document_->undoStack()->push(new EditCommand(this, result.step, before, std::move(after), result.changes,
+                                               tr(commandText(result.kind))));
   emit edited(result);
+}
+
+std::function<RegionEditOutcome(ProgressObserver&)> EditController::prepare(
+    EditKind kind, std::function<EditResult(DomainEditor&, ProgressObserver&)> edit) {
+  if (!document_->hasMesh()) {
+    refusal(kind, EditRefusal::NoMesh,
+            tr("%1 refused: there is no mesh to edit.").arg(tr(commandText(kind))));
+    return {};
+  }
+  const MeshSnapshot before = document_->mesh();
+  return [before, kind, edit = std::move(edit)](ProgressObserver& observer) {
+    // The copy the worker edits: the document's domain as it is (curves from the snapshot), its solution.
+    const Domain* shared = editableDomain(before.mesh);
+    Domain copy = shared ? *shared : Domain{};
+    if (!shared) copy.mesh = *before.mesh;
+    copy.curves = domainCurves(before.curves);
+    std::vector<Conserved> values;
+    std::optional<VectorAttribute<Conserved>> solution;
+    if (before.solution) {
+      values = before.solution->values;
+      solution.emplace(values, combine);
+    }
+    DomainEditor editor(copy, before.criterion);
+    if (solution) editor.attach(*solution);
+    RegionEditOutcome outcome{edit(editor, observer)};
+    outcome.result.kind = kind;
+    // Undone on the copy, the step holds the edit's results, ready to be redone on the document's domain.
+    if (outcome.result.ok() && outcome.result.step) (void)editor.undo(*outcome.result.step);
+    return outcome;
+  };
+}
+
+std::function<RegionEditOutcome(ProgressObserver&)> EditController::prepareRegionEdit(
+    const Region& region, const RegionRefinementOptions& options) {
+  return prepare(EditKind::RefineRegion, [region, options](DomainEditor& e, ProgressObserver& observer) {
+    RegionRefinementOptions o = options;
+    o.refinement.observer = &observer;
+    return e.refineRegion(region, o);
+  });
+}
+
+std::function<RegionEditOutcome(ProgressObserver&)> EditController::prepareRegionEdit(
+    const Region& region, const RegionSmoothingOptions& options) {
+  return prepare(EditKind::SmoothRegion, [region, options](DomainEditor& e, ProgressObserver& observer) {
+    RegionSmoothingOptions o = options;
+    o.observer = &observer;
+    return e.smoothRegion(region, o);
+  });
+}
+
+EditResult EditController::applyRegionEdit(const RegionEditOutcome& outcome) {
+  EditResult result = outcome.result;
+  if (!result.ok()) {
+    emit refused(result);
+    return result;
+  }
+  if (!result.step) return result;  // nothing changed
+  document_->prepareInPlaceEdit();
+  const MeshSnapshot before = document_->mesh();
+  std::shared_ptr<const Mesh> mesh = before.mesh;
+  Domain* domain = editableDomain(mesh);
+  if (!domain) {
+    mesh = shareMesh(Mesh(*before.mesh));
+    domain = editableDomain(mesh);
+  }
+  domain->curves = domainCurves(before.curves);
+  DomainEditor editor(*domain, before.criterion);
+  SolutionAttribute solution(before);
+  solution.attachTo(editor);
+  try {
+    result.changes = editor.redo(*result.step).changes;
+  } catch (const std::logic_error&) {
+    // Only if the mesh changed after the copy was made, which the job's revision check rules out.
+    return refusal(
+        result.kind, EditRefusal::InvalidOptions,
+        tr("%1 refused: the mesh changed while it was being made.").arg(tr(commandText(result.kind))));
+  }
+  commit(result, before, mesh);
   return result;
 }
 

@@ -25,6 +25,13 @@ namespace harley::ui {
 
 class EditController;
 
+/// A region refinement or smoothing made off the GUI thread (EditController::prepareRegionEdit): the
+/// editor's result, its step made on a copy of the domain and undone there again, so it can be redone on
+/// the document's own domain, which is in the state the copy was made from.
+struct RegionEditOutcome {
+  EditResult result;
+};
+
 /// One edit on the undo stack: the step, and the snapshots before and after it without their curves (the
 /// curves come from the edited domain, so a command never holds a copy of them either).
 class EditCommand : public QUndoCommand {
@@ -37,6 +44,13 @@ class EditCommand : public QUndoCommand {
 
  private:
   friend class EditController;
+
+  /// A region refinement or smoothing made off the GUI thread (EditController::prepareRegionEdit): the
+  /// editor's result, its step made on a copy of the domain and undone there again, so it can be redone on
+  /// the document's own domain, which is in the state the copy was made from.
+  struct RegionEditOutcome {
+    EditResult result;
+  };
   EditController* controller_;
   std::shared_ptr<EditStep> step_;
   MeshSnapshot before_, after_;
@@ -68,6 +82,19 @@ class EditController : public QObject {
   EditResult refineRegion(const Region& region, const RegionRefinementOptions& options);
   EditResult smoothRegion(const Region& region, const RegionSmoothingOptions& options);
 
+  /// The same as a job's work (it runs on a worker; MainWindow::startRegionEdit): the document's domain is
+  /// copied there (only read meanwhile: edits and every other writer wait while a job runs), the region
+  /// edited on the copy with `observer` for progress and Cancel, and the step undone on the copy. Empty
+  /// when refused at once (no mesh); the refusal is announced.
+  std::function<RegionEditOutcome(ProgressObserver&)> prepareRegionEdit(
+      const Region& region, const RegionRefinementOptions& options);
+  std::function<RegionEditOutcome(ProgressObserver&)> prepareRegionEdit(
+      const Region& region, const RegionSmoothingOptions& options);
+  /// Enters a prepared region edit on the GUI thread: its step is redone on the document's domain (cost in
+  /// proportion to what it changed) and becomes one undo command, as any edit. The document must be the
+  /// one it was prepared on (the job's revision check).
+  EditResult applyRegionEdit(const RegionEditOutcome& outcome);
+
   /// Picking as the editor does it (changes nothing): the vertex nearest to p, the edge nearest to p.
   VertexId nearestVertex(const Point2& p);
   std::optional<std::pair<VertexId, VertexId>> nearestEdge(const Point2& p);
@@ -85,6 +112,10 @@ class EditController : public QObject {
  private:
   friend class EditCommand;
   EditResult run(EditKind kind, const std::function<EditResult(DomainEditor&)>& edit);
+  std::function<RegionEditOutcome(ProgressObserver&)> prepare(
+      EditKind kind, std::function<EditResult(DomainEditor&, ProgressObserver&)> edit);
+  /// Pushes a made edit (its step applied to `mesh`) as one command after `before`.
+  void commit(EditResult& result, const MeshSnapshot& before, std::shared_ptr<const Mesh> mesh);
   EditResult refusal(EditKind kind, EditRefusal why, const QString& message);
   /// Undoes or redoes a command's step on its domain and installs its snapshot.
   void replay(EditCommand& command, bool undo);

@@ -155,13 +155,28 @@ void EditToolbar::updateLabel() {
 void EditToolbar::runOnRegion(bool refine) {
   const RegionTool* r = activeRegion();
   if (!r || !r->region()) return;
+  const RegionRefinementOptions refinement =
+      options_.refinement ? options_.refinement() : RegionRefinementOptions{};
+  const RegionSmoothingOptions smoothing =
+      options_.smoothing ? options_.smoothing() : RegionSmoothingOptions{};
+  if (options_.startJob) {
+    // Off the GUI thread: the region is edited on a copy, and the step redone here when it is made.
+    if (options_.busy && options_.busy()) {
+      // Refused with the controller's own message.
+      refine ? (void)controller_->refineRegion(*r->region(), refinement)
+             : (void)controller_->smoothRegion(*r->region(), smoothing);
+      return;
+    }
+    auto work = refine ? controller_->prepareRegionEdit(*r->region(), refinement)
+                       : controller_->prepareRegionEdit(*r->region(), smoothing);
+    if (work) options_.startJob(refine, std::move(work));
+    return;
+  }
   QApplication::setOverrideCursor(Qt::WaitCursor);
   if (refine)
-    controller_->refineRegion(*r->region(),
-                              options_.refinement ? options_.refinement() : RegionRefinementOptions{});
+    controller_->refineRegion(*r->region(), refinement);
   else
-    controller_->smoothRegion(*r->region(),
-                              options_.smoothing ? options_.smoothing() : RegionSmoothingOptions{});
+    controller_->smoothRegion(*r->region(), smoothing);
   QApplication::restoreOverrideCursor();
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "edit/DomainEditor.h"
+#include "model/EditController.h"
 
 class QAction;
 class QActionGroup;
@@ -37,6 +38,9 @@ class EditToolbar : public QObject {
     std::function<bool()> busy;  ///< an engine job runs
     std::function<RegionRefinementOptions()> refinement;
     std::function<RegionSmoothingOptions()> smoothing;
+    /// Runs a prepared region edit as a job (its progress in `refine`'s panel or the smoothing's); without
+    /// it a region edit is made at once on the GUI thread.
+    std::function<bool(bool refine, std::function<RegionEditOutcome(ProgressObserver&)> work)> startJob;
   };
   EditToolbar(QMainWindow* window, Document* document, MeshView* view, Options options);
 
