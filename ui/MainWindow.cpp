@@ -18,7 +18,6 @@
 #include <QUrl>
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "commands/CommandRegistry.h"
@@ -26,11 +25,7 @@
 #include "commands/StudioCommands.h"
 #include "domain/CurveValidation.h"
 #include "domain/DomainTriangulation.h"
-#include "io/GridFile.h"
-#include "io/Lexer.h"
 #include "io/PointFile.h"
-#include "io/SolutionFile.h"
-#include "mesh/GridConversion.h"
 #include "model/AppResources.h"
 #include "model/Commands.h"
 #include "model/EditableMesh.h"
@@ -63,7 +58,6 @@
 #include "solution/InputSolution.h"
 #include "tools/EditToolbar.h"
 #include "util/Errors.h"
-#include "vtk/VtuWriter.h"
 
 namespace harley::ui {
 

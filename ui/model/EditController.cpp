@@ -45,18 +45,40 @@ MeshSnapshot withoutCurves(MeshSnapshot s) {
   return s;
 }
 
-// The solution's values, which the edits change in place with the mesh (SolutionState is always made
-// non-const: model/Document.h), as an attribute of the editor; none when the snapshot has no solution.
+// Solution values as an attribute of the editor, so the edits change them with the mesh; none without
+// values. The document's are its SolutionState's, changed in place (always made non-const:
+// model/Document.h); a worker's are its own copy.
 struct SolutionAttribute {
   std::optional<VectorAttribute<Conserved>> attribute;
-  explicit SolutionAttribute(const MeshSnapshot& s) {
-    if (!s.solution) return;
-    auto state = std::const_pointer_cast<SolutionState>(s.solution);
-    attribute.emplace(state->values, combine);
+  explicit SolutionAttribute(std::vector<Conserved>* values) {
+    if (values) attribute.emplace(*values, combine);
   }
-  void attachTo(DomainEditor& editor) {
-    if (attribute) editor.attach(*attribute);
+};
+
+std::vector<Conserved>* valuesOf(const MeshSnapshot& s) {
+  return s.solution ? &std::const_pointer_cast<SolutionState>(s.solution)->values : nullptr;
+}
+
+// The snapshot's mesh when it can be edited in place, else a copy made once by shareMesh (the edit's
+// command keeps the original).
+std::shared_ptr<const Mesh> editableMeshOf(const MeshSnapshot& s) {
+  return editableDomain(s.mesh) ? s.mesh : shareMesh(Mesh(*s.mesh));
+}
+
+Domain& withCurves(Domain& domain, const std::vector<std::vector<VertexId>>& curves) {
+  domain.curves = domainCurves(curves);
+  return domain;
+}
+
+// An editor on `domain` in a snapshot's state: its curves and criterion, the solution values attached (the
+// same set for an edit, its undo and its redo).
+struct SnapshotEditor {
+  SnapshotEditor(Domain& domain, const MeshSnapshot& s, std::vector<Conserved>* values)
+      : solution(values), editor(withCurves(domain, s.curves), s.criterion) {
+    if (solution.attribute) editor.attach(*solution.attribute);
   }
+  SolutionAttribute solution;
+  DomainEditor editor;
 };
 
 const char* commandText(EditKind kind) {
@@ -123,7 +145,7 @@ EditResult EditController::refusal(EditKind kind, EditRefusal why, const QString
   return r;
 }
 
-EditResult EditController::run(EditKind kind, const std::function<EditResult(DomainEditor&)>& edit) {
+std::optional<EditResult> EditController::refusedNow(EditKind kind) {
   if (busy_ && busy_())
     return refusal(kind, EditRefusal::Busy,
                    tr("%1 refused: an operation is running; wait for it or cancel it (Esc).")
@@ -131,26 +153,23 @@ EditResult EditController::run(EditKind kind, const std::function<EditResult(Dom
   if (!document_->hasMesh())
     return refusal(kind, EditRefusal::NoMesh,
                    tr("%1 refused: there is no mesh to edit.").arg(tr(commandText(kind))));
+  return std::nullopt;
+}
+
+EditResult EditController::run(EditKind kind, const std::function<EditResult(DomainEditor&)>& edit) {
+  if (std::optional<EditResult> no = refusedNow(kind)) return *no;
   document_->prepareInPlaceEdit();
   const MeshSnapshot before = document_->mesh();
-  std::shared_ptr<const Mesh> mesh = before.mesh;
-  Domain* domain = editableDomain(mesh);
-  if (!domain) {
-    // A mesh not made by shareMesh: edited in a copy made once (this edit's command keeps the original).
-    mesh = shareMesh(Mesh(*before.mesh));
-    domain = editableDomain(mesh);
-  }
-  domain->curves = domainCurves(before.curves);
-  DomainEditor editor(*domain, before.criterion);
-  SolutionAttribute solution(before);
-  if (solution.attribute && solution.attribute->size() != domain->mesh.vertexCount())
+  const std::shared_ptr<const Mesh> mesh = editableMeshOf(before);
+  Domain& domain = *editableDomain(mesh);
+  if (before.solution && before.solution->values.size() != domain.mesh.vertexCount())
     return refusal(kind, EditRefusal::InvalidOptions,
                    tr("%1 refused: the solution has %2 values for %3 vertices.")
                        .arg(tr(commandText(kind)))
-                       .arg(solution.attribute->size())
-                       .arg(domain->mesh.vertexCount()));
-  solution.attachTo(editor);
-  EditResult result = edit(editor);
+                       .arg(before.solution->values.size())
+                       .arg(domain.mesh.vertexCount()));
+  SnapshotEditor e(domain, before, valuesOf(before));
+  EditResult result = edit(e.editor);
   result.kind = kind;
   if (!result.ok()) {
     emit refused(result);
@@ -175,30 +194,19 @@ void EditController::commit(EditResult& result, const MeshSnapshot& before,
 
 std::function<RegionEditOutcome(ProgressObserver&)> EditController::prepare(
     EditKind kind, std::function<EditResult(DomainEditor&, ProgressObserver&)> edit) {
-  if (!document_->hasMesh()) {
-    refusal(kind, EditRefusal::NoMesh,
-            tr("%1 refused: there is no mesh to edit.").arg(tr(commandText(kind))));
-    return {};
-  }
+  if (refusedNow(kind)) return {};
   const MeshSnapshot before = document_->mesh();
   return [before, kind, edit = std::move(edit)](ProgressObserver& observer) {
-    // The copy the worker edits: the document's domain as it is (curves from the snapshot), its solution.
-    const Domain* shared = editableDomain(before.mesh);
-    Domain copy = shared ? *shared : Domain{};
-    if (!shared) copy.mesh = *before.mesh;
-    copy.curves = domainCurves(before.curves);
-    std::vector<Conserved> values;
-    std::optional<VectorAttribute<Conserved>> solution;
-    if (before.solution) {
-      values = before.solution->values;
-      solution.emplace(values, combine);
-    }
-    DomainEditor editor(copy, before.criterion);
-    if (solution) editor.attach(*solution);
-    RegionEditOutcome outcome{edit(editor, observer)};
+    // The worker's own copy of the document's mesh and solution values; its curves are the snapshot's
+    // (the shared domain's curves are the GUI thread's working copy, never read here).
+    Domain copy;
+    copy.mesh = *before.mesh;
+    std::vector<Conserved> values = before.solution ? before.solution->values : std::vector<Conserved>();
+    SnapshotEditor e(copy, before, before.solution ? &values : nullptr);
+    RegionEditOutcome outcome{edit(e.editor, observer)};
     outcome.result.kind = kind;
     // Undone on the copy, the step holds the edit's results, ready to be redone on the document's domain.
-    if (outcome.result.ok() && outcome.result.step) (void)editor.undo(*outcome.result.step);
+    if (outcome.result.ok() && outcome.result.step) (void)e.editor.undo(*outcome.result.step);
     return outcome;
   };
 }
@@ -230,18 +238,10 @@ EditResult EditController::applyRegionEdit(const RegionEditOutcome& outcome) {
   if (!result.step) return result;  // nothing changed
   document_->prepareInPlaceEdit();
   const MeshSnapshot before = document_->mesh();
-  std::shared_ptr<const Mesh> mesh = before.mesh;
-  Domain* domain = editableDomain(mesh);
-  if (!domain) {
-    mesh = shareMesh(Mesh(*before.mesh));
-    domain = editableDomain(mesh);
-  }
-  domain->curves = domainCurves(before.curves);
-  DomainEditor editor(*domain, before.criterion);
-  SolutionAttribute solution(before);
-  solution.attachTo(editor);
+  const std::shared_ptr<const Mesh> mesh = editableMeshOf(before);
+  SnapshotEditor e(*editableDomain(mesh), before, valuesOf(before));
   try {
-    result.changes = editor.redo(*result.step).changes;
+    result.changes = e.editor.redo(*result.step).changes;
   } catch (const std::logic_error&) {
     // Only if the mesh changed after the copy was made, which the job's revision check rules out.
     return refusal(
@@ -268,12 +268,9 @@ void EditController::replay(EditCommand& command, bool undo) {
     return;
   }
   document_->prepareInPlaceEdit();
-  domain->curves = domainCurves(current.curves);
-  DomainEditor editor(*domain, current.criterion);
-  SolutionAttribute solution(current);
-  solution.attachTo(editor);
+  SnapshotEditor e(*domain, current, valuesOf(current));
   try {
-    const EditResult r = undo ? editor.undo(*command.step_) : editor.redo(*command.step_);
+    const EditResult r = undo ? e.editor.undo(*command.step_) : e.editor.redo(*command.step_);
     install(undo ? command.before_ : command.after_, r.changes);
   } catch (const std::logic_error& e) {
     qWarning("EditController: %s", e.what());
@@ -319,8 +316,7 @@ VertexId EditController::nearestVertex(const Point2& p) {
   if (!document_->hasMesh()) return kNoId;
   const MeshSnapshot& s = document_->mesh();
   if (Domain* domain = editableDomain(s.mesh)) {
-    domain->curves = domainCurves(s.curves);
-    DomainEditor editor(*domain, s.criterion);
+    DomainEditor editor(withCurves(*domain, s.curves), s.criterion);
     return editor.nearestVertex(p);
   }
   // A mesh the controller has not copied yet: the nearest corner of a cell, by a scan.
@@ -345,8 +341,7 @@ std::optional<std::pair<VertexId, VertexId>> EditController::nearestEdge(const P
   const MeshSnapshot& s = document_->mesh();
   Domain* domain = editableDomain(s.mesh);
   if (!domain) return std::nullopt;
-  domain->curves = domainCurves(s.curves);
-  DomainEditor editor(*domain, s.criterion);
+  DomainEditor editor(withCurves(*domain, s.curves), s.criterion);
   return editor.nearestEdge(p);
 }
 

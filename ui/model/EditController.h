@@ -44,13 +44,6 @@ class EditCommand : public QUndoCommand {
 
  private:
   friend class EditController;
-
-  /// A region refinement or smoothing made off the GUI thread (EditController::prepareRegionEdit): the
-  /// editor's result, its step made on a copy of the domain and undone there again, so it can be redone on
-  /// the document's own domain, which is in the state the copy was made from.
-  struct RegionEditOutcome {
-    EditResult result;
-  };
   EditController* controller_;
   std::shared_ptr<EditStep> step_;
   MeshSnapshot before_, after_;
@@ -112,6 +105,8 @@ class EditController : public QObject {
  private:
   friend class EditCommand;
   EditResult run(EditKind kind, const std::function<EditResult(DomainEditor&)>& edit);
+  /// Why an edit cannot start now (a job runs, no mesh), announced; nullopt when it can.
+  std::optional<EditResult> refusedNow(EditKind kind);
   std::function<RegionEditOutcome(ProgressObserver&)> prepare(
       EditKind kind, std::function<EditResult(DomainEditor&, ProgressObserver&)> edit);
   /// Pushes a made edit (its step applied to `mesh`) as one command after `before`.

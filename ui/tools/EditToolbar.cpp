@@ -160,13 +160,8 @@ void EditToolbar::runOnRegion(bool refine) {
   const RegionSmoothingOptions smoothing =
       options_.smoothing ? options_.smoothing() : RegionSmoothingOptions{};
   if (options_.startJob) {
-    // Off the GUI thread: the region is edited on a copy, and the step redone here when it is made.
-    if (options_.busy && options_.busy()) {
-      // Refused with the controller's own message.
-      refine ? (void)controller_->refineRegion(*r->region(), refinement)
-             : (void)controller_->smoothRegion(*r->region(), smoothing);
-      return;
-    }
+    // Off the GUI thread: the region is edited on a copy, and the step redone here when it is made (no
+    // work when the controller refused: a job runs, or there is no mesh).
     auto work = refine ? controller_->prepareRegionEdit(*r->region(), refinement)
                        : controller_->prepareRegionEdit(*r->region(), smoothing);
     if (work) options_.startJob(refine, std::move(work));
