@@ -21,6 +21,7 @@ add_library(harley_core STATIC
   refine/Refinement.cpp
   refine/ShapeMeasures.cpp
   solution/FlowState.cpp
+  solution/SolutionCheck.cpp
   solution/InputSolution.cpp
   solution/SolutionField.cpp
   solution/SolutionMeasures.cpp
@@ -46,6 +47,11 @@ add_library(harley_core STATIC
   edit/EditStep.cpp
   edit/DomainEditor.cpp
   edit/EditHistory.cpp
+  pipeline/Triangulate.cpp
+  pipeline/Refine.cpp
+  pipeline/Smooth.cpp
+  pipeline/AdaptCycle.cpp
+  pipeline/GridOutput.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)

@@ -36,3 +36,7 @@ endif()
 if(HARLEY_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The engine's floors: every include in core/ goes downward (docs/dev/architecture.md, "Layers").
+add_test(NAME Layers.CoreIncludesGoDownward
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/check-layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Layers.CoreIncludesGoDownward PROPERTIES LABELS core)

@@ -43,6 +43,7 @@ add_library(harley_ui STATIC
   model/Document.cpp
   model/Commands.cpp
   model/EngineJob.cpp
+  model/MeshOperations.cpp
   model/Fields.cpp
   model/PartitionState.cpp
   model/PartitionExport.cpp

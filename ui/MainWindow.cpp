@@ -24,13 +24,13 @@
 #include "commands/EditCommands.h"
 #include "commands/StudioCommands.h"
 #include "domain/CurveValidation.h"
-#include "domain/DomainTriangulation.h"
 #include "io/PointFile.h"
 #include "model/AppResources.h"
 #include "model/Commands.h"
 #include "model/EditableMesh.h"
 #include "model/Fields.h"
 #include "model/GridSnapshot.h"
+#include "model/MeshOperations.h"
 #include "model/OpenFile.h"
 #include "model/PassRelay.h"
 #include "model/Settings.h"
@@ -50,12 +50,8 @@
 #include "panels/SmoothingPanel.h"
 #include "panels/TriangulatePanel.h"
 #include "panels/ViewActions.h"
-#include "refine/Refinement.h"
-#include "refine/Smoothing.h"
 #include "render/MeshView.h"
 #include "render/PartitionOverlay.h"
-#include "solution/Adaptation.h"
-#include "solution/InputSolution.h"
 #include "tools/EditToolbar.h"
 #include "util/Errors.h"
 
@@ -66,21 +62,6 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 
 const char* criterionName(SwapCriterion c) { return c == SwapCriterion::MaxMin ? "MaxMin" : "MinMax"; }
-
-// The values of new vertices (ids from values.size() on) interpolated in the mesh the values belong to: for
-// operations that only add vertices (Case 3 refinement).
-void interpolateNewVertices(const Mesh& before, std::vector<Conserved>& values, const Mesh& after) {
-  const InputSolution input(before, values);
-  TriangleId hint = kNoId;
-  for (VertexId v = static_cast<VertexId>(values.size()); v < after.vertexCount(); ++v)
-    values.push_back(input.at(after.point(v), hint));
-}
-
-std::shared_ptr<const SolutionState> withValues(const SolutionState& old, std::vector<Conserved> values) {
-  auto state = std::make_shared<SolutionState>(old);
-  state->values = std::move(values);
-  return state;
-}
 
 }  // namespace
 
@@ -116,7 +97,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   };
   editing_ = new EditToolbar(this, &document_, view_, std::move(editing));
   registerStudioCommands(*commands_, *this);
-  registerEditCommands(*commands_, *editing_->controller());  // replaces the placeholders
+  registerEditCommands(*commands_, *editing_->controller());
   buildActions();
   // The pick label sits at the right at its own width, leaving the rest of the bar to the messages.
   pickLabel_ = new QLabel;
@@ -551,47 +532,14 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
   triangulatePanel_->setCriterion(criterion);
   view_->highlightCurve(-1);
   const PointInput input = document_.input();  // the worker's own copy
-  const InsertionOrder order = triangulatePanel_->order();
   const QString title = tr("Triangulate (%1)").arg(criterionName(criterion));
-  const auto work = [input, order, criterion](ProgressObserver& observer) {
-    MeshSnapshot snapshot;
-    snapshot.criterion = criterion;
-    if (input.curves.empty()) {
-      TriangulationOptions o;
-      o.criterion = criterion;
-      o.order = order;
-      o.observer = &observer;
-      PointCloudTriangulation result = triangulatePointCloud(input.interior, o);
-      snapshot.mergedDuplicates = result.duplicateCount;
-      snapshot.mesh = shareMesh(std::move(result.mesh));
-      if (result.duplicateCount > 0)
-        snapshot.note = QObject::tr("%1 duplicate points merged").arg(result.duplicateCount);
-      return MeshOutcome{snapshot};
-    }
-    // Cases 2 and 3: the curves are checked first, so a bad one is named before anything is built.
-    const std::vector<CurveSummary> curves = validateCurves(input);
-    std::vector<std::vector<Point2>> polygons;
-    std::vector<bool> ccw;
-    for (const CurveSummary& c : curves) {
-      polygons.push_back(c.points);
-      ccw.push_back(c.counterClockwise);
-    }
-    DomainOptions o;
-    o.criterion = criterion;
-    o.order = order;
-    o.observer = &observer;
-    Domain domain = triangulateDomain(polygons, ccw, input.interior, o);
-    for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-    QStringList notes;
-    if (domain.interiorOutside)
-      notes << QObject::tr("%1 interior points outside the domain skipped").arg(domain.interiorOutside);
-    if (domain.interiorOnCurve)
-      notes << QObject::tr("%1 interior points on a curve skipped").arg(domain.interiorOnCurve);
-    if (domain.interiorDuplicates)
-      notes << QObject::tr("%1 duplicate points merged").arg(domain.interiorDuplicates);
-    snapshot.note = notes.join(", ");
-    snapshot.mesh = shareMesh(std::move(domain.mesh));
-    return MeshOutcome{snapshot};
+  pipeline::TriangulateRequest request;
+  request.criterion = criterion;
+  request.order = triangulatePanel_->order();
+  const auto work = [input, request](ProgressObserver& observer) {
+    pipeline::TriangulateRequest r = request;
+    r.observer = &observer;
+    return triangulateSnapshot(input, r);
   };
   return runJob<MeshOutcome>(
       title, triangulatePanel_->progress(), work,
@@ -622,33 +570,9 @@ bool MainWindow::startRefinement() {
   RefinementPanel* panel = refinementPanel_;
   const QString title = tr("Refine");
   const auto work = [current, options, panel](ProgressObserver& observer) {
-    Domain domain;
-    domain.mesh = *current.mesh;  // refinement works on its own copy; the document keeps the original
-    for (const auto& c : current.curves) domain.curves.push_back({c});
-    RefinementOptions o = options;
-    o.observer = &observer;
-    o.onPass =
-        PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); });
-    MeshSnapshot snapshot = current;
-    snapshot.criterion = o.criterion;
-    snapshot.gridPointCount = 0;
-    try {
-      const RefinementReport report = refineDomain(domain, o);
-      snapshot.note = QString::fromStdString(report.stopReason);
-    } catch (const OperationCancelled&) {
-      // Cancel keeps the mesh so far: every insertion is whole, so it is valid.
-      snapshot.note = QObject::tr("cancelled; the mesh so far is kept");
-    }
-    if (current.solution) {
-      // Refinement only adds vertices: the new ones take the solution interpolated in the mesh before.
-      std::vector<Conserved> values = current.solution->values;
-      interpolateNewVertices(*current.mesh, values, domain.mesh);
-      snapshot.solution = withValues(*current.solution, std::move(values));
-    }
-    snapshot.curves.clear();
-    for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-    snapshot.mesh = shareMesh(std::move(domain.mesh));
-    return MeshOutcome{snapshot};
+    return refineSnapshot(
+        current, options, observer,
+        PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }));
   };
   return runJob<MeshOutcome>(title, refinementPanel_->progress(), work, [this, title](MeshOutcome& outcome) {
     commitMesh(outcome.snapshot, title);
@@ -665,25 +589,7 @@ bool MainWindow::startSmoothing() {
   options.iterations = smoothingPanel_->iterations();
   const QString title = tr("Smooth");
   const auto work = [current, options](ProgressObserver& observer) {
-    Mesh mesh = *current.mesh;
-    SmoothingOptions o = options;
-    o.observer = &observer;
-    MeshSnapshot snapshot = current;
-    snapshot.gridPointCount = 0;
-    if (current.solution) {
-      // The moved vertices take the solution interpolated again in the mesh before smoothing.
-      std::vector<Conserved> values = current.solution->values;
-      const InputSolution input(*current.mesh, values);
-      smoothAdapted(mesh, values, input, o);
-      snapshot.solution = withValues(*current.solution, std::move(values));
-      snapshot.note = QObject::tr("smoothed; the solution interpolated again at the moved vertices");
-    } else {
-      const SmoothingReport report = smoothMesh(mesh, o);
-      snapshot.note =
-          QObject::tr("%1 moves, %2 refused as they would fold a cell").arg(report.moved).arg(report.refused);
-    }
-    snapshot.mesh = shareMesh(std::move(mesh));
-    return MeshOutcome{snapshot};
+    return smoothSnapshot(current, options, observer);
   };
   return runJob<MeshOutcome>(title, smoothingPanel_->progress(), work,
                              [this, title](MeshOutcome& outcome) { commitMesh(outcome.snapshot, title); });
@@ -710,44 +616,10 @@ bool MainWindow::startAdaptation() {
   AdaptPanel* panel = adaptPanel_;
   const int cycle = current.solution->cycle + 1;
   const QString title = tr("Adapt (cycle %1)").arg(cycle);
-  const auto work = [current, options, smoothing, panel, cycle](ProgressObserver& observer) {
-    Domain domain;
-    domain.mesh = *current.mesh;  // the worker's own copy; the document keeps the original
-    for (const auto& c : current.curves) domain.curves.push_back({c});
-    std::vector<Conserved> values = current.solution->values;
-    // The solution as handed in: piecewise linear on the mesh before this cycle.
-    const InputSolution input(domain.mesh, values);
-    AdaptationOptions o = options;
-    o.observer = &observer;
-    o.onPass =
-        PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); });
-    // A cancellation propagates: the document keeps the mesh it had.
-    AdaptOutcome outcome;
-    outcome.cellsBefore = current.mesh->cellCount();
-    outcome.maxCells = options.maxCells;
-    outcome.report = adaptDomain(domain, values, input, o);
-    QString note = QString::fromStdString(outcome.report.stopReason);
-    if (smoothing) {
-      SmoothingOptions s = *smoothing;
-      s.observer = &observer;
-      smoothAdapted(domain.mesh, values, input, s);
-      note += QObject::tr("; smoothed (%1 x %2)").arg(s.iterations).arg(s.coefficient);
-    }
-    MeshSnapshot& snapshot = outcome.snapshot;
-    snapshot = current;
-    snapshot.criterion = options.criterion;
-    snapshot.gridPointCount = 0;
-    snapshot.note = note;
-    auto state = std::make_shared<SolutionState>(*current.solution);
-    state->values = std::move(values);
-    state->cycle = cycle;
-    state->cycleCellsBefore = outcome.cellsBefore;
-    state->cycleMaxCells = options.maxCells;
-    snapshot.solution = std::move(state);
-    snapshot.curves.clear();
-    for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-    snapshot.mesh = shareMesh(std::move(domain.mesh));
-    return outcome;
+  const auto work = [current, options, smoothing, panel](ProgressObserver& observer) {
+    return adaptSnapshot(
+        current, options, smoothing, observer,
+        PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }));
   };
   return runJob<AdaptOutcome>(title, adaptPanel_->progress(), work, [this, title](AdaptOutcome& outcome) {
     commitMesh(outcome.snapshot, title);

@@ -1,10 +1,12 @@
 #pragma once
 /// \file MainWindow.h
-/// The studio's main window: the mesh view in the centre, the Input, Triangulate, Quality, Display,
-/// Refinement, Smoothing and Adapt panels docked round it, menus, a status bar and recent files. Each
-/// operation is a small slot bound to its action; the engine work runs in an EngineJob, returns that
-/// operation's own outcome type, and its own handler enters the result into the document as one undoable
-/// command.
+/// The studio's main window: the mesh view in the centre, the panels docked round it (Input, Triangulate,
+/// Quality, Display, Refinement, Smoothing, Adapt, Partition, Properties, Log, Console), menus, a status bar
+/// and recent files. Menu items, panel buttons, the console and batch mode run commands of the window's
+/// CommandRegistry (commands/); a command that changes the mesh starts its operation here: the request is
+/// checked, the work runs in an EngineJob through the operation's function of model/MeshOperations.h (the
+/// engine's pipeline, shared with `harley`), returns that operation's own outcome type, and its handler
+/// enters the result into the document as one undoable step.
 
 #include <QMainWindow>
 #include <QStringList>

@@ -12,12 +12,11 @@
 #include "Questions.h"
 #include "io/GridFile.h"
 #include "io/SolutionFile.h"
-#include "mesh/Connectivity.h"
-#include "mesh/GridConversion.h"
+#include "pipeline/AdaptCycle.h"
+#include "pipeline/GridOutput.h"
+#include "pipeline/Smooth.h"
 #include "solution/Adaptation.h"
-#ifdef HARLEY_WITH_VTK
-#include "vtk/VtuWriter.h"
-#endif
+#include "solution/SolutionCheck.h"
 
 namespace harley::cli {
 
@@ -35,26 +34,6 @@ void printMeasureForm(std::ostream& out, const SolutionMeasureChoice& choice) {
         << "error measure = max(function divided difference)*(length)^power\n"
         << "length = sqrt(cell area)\n";
   }
-}
-
-void writeAdaptedGrid(const std::string& path, const Mesh& mesh, const Grid& grid,
-                      const std::vector<Conserved>& values, const SolutionMeasureChoice& choice) {
-  if (!wantsVtu(path)) {
-    writeGridFile(path, grid);
-    return;
-  }
-#ifdef HARLEY_WITH_VTK
-  const std::vector<double> measure = solutionCellMeasures(mesh, values, choice);
-  vtkio::VtuSolution solution;
-  solution.values = values;
-  solution.gamma = choice.gamma;
-  solution.cellMeasure = measure;
-  solution.measureName = solutionMeasureTitle(choice.ival);
-  vtkio::writeVtu(path, mesh, solution);
-#else
-  (void)mesh, (void)values, (void)choice;
-  throw OutputError("cannot write " + path + ": .vtu output needs a build with VTK");
-#endif
 }
 
 }  // namespace
@@ -102,7 +81,8 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   out << "Number of cells so far: " << cellsBefore << "\n";
   out << "Maximum error " << real(initial) << "\n";
 
-  AdaptationOptions options;
+  pipeline::AdaptRequest request;
+  AdaptationOptions& options = request.options;
   options.measure = choice;
   options.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
   options.straightBoundary = cl.straightBoundary;
@@ -125,64 +105,57 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
     }
   }
   out << "----------------------# of Points, # of cells, Max Refinement Value--\n";
-  const bool refining = options.maxError > 0 || options.maxCells > 0;
-  const bool nothingToDo = options.maxError > 0 && initial <= options.maxError;
-  if (refining && !nothingToDo && !(options.maxCells > 0 && options.maxCells <= cellsBefore)) {
-    options.onPass = [&out](const RefinementPass& p) { printPass(out, p); };
-    if (input.encoding.kind == SolutionEncoding::Kind::Binary && input.encoding.realBytes == 4)
-      options.roundingLevel = 1e-6;  // REAL*4 data carry about 7 digits
-    const RefinementReport report = adaptDomain(domain, adaptive.values, field, options);
+  options.onPass = [&out](const RefinementPass& p) { printPass(out, p); };
+  options.roundingLevel = pipeline::roundingLevelFor(input.encoding);
+  const pipeline::AdaptCycleOutcome cycle = pipeline::adaptCycle(domain, adaptive.values, field, request);
+  const RefinementReport& report = cycle.report;
+  RefinementPass unrefined;  // the final pass line of a cycle that refined nothing
+  unrefined.points = grid.points.size();
+  unrefined.cells = cellsBefore;
+  unrefined.worst = cycle.worst();
+  unrefined.final = true;
+  if (cycle.start == pipeline::AdaptStart::Refined) {
     if (report.stop == RefinementStop::AtRoundingLevel) {
       out << "Nothing needs refining: the largest measure, " << real(report.worst)
           << ", is at rounding level for this field\n";
-      RefinementPass p;
-      p.points = grid.points.size();
-      p.cells = cellsBefore;
-      p.worst = report.worst;
-      p.final = true;
-      printPass(out, p);
+      printPass(out, unrefined);
     }
     if (report.stop == RefinementStop::Unreachable || report.stop == RefinementStop::ImplicitCellLimit)
       out << "Refinement stopped: " << report.stopReason << "\n";
   } else {
-    if (nothingToDo)
+    if (cycle.start == pipeline::AdaptStart::WithinMaxError)
       out << "Nothing needs refining: the largest measure, " << real(initial)
           << ", is at most the maximum error " << real(options.maxError) << "\n";
-    else if (refining)
+    else if (cycle.start == pipeline::AdaptStart::AtCellLimit)
       out << "The grid has " << cellsBefore << " cells already: no refinement\n";
-    RefinementPass p;
-    p.points = grid.points.size();
-    p.cells = cellsBefore;
-    p.worst = initial;
-    p.final = true;
-    printPass(out, p);
+    printPass(out, unrefined);
   }
 
-  const SmoothingOptions smooth = askSmoothing(cl, in, out);
-  if (smooth.iterations > 0 && smooth.coefficient > 0)
-    smoothAdapted(domain.mesh, adaptive.values, field, smooth);
+  pipeline::SmoothRequest smooth;
+  smooth.options = askSmoothing(cl, in, out);
+  pipeline::smooth(domain.mesh, &adaptive.values, &field, smooth);
 
-  std::vector<std::vector<VertexId>> boundary;
-  for (const DomainCurve& c : domain.curves) boundary.push_back(c.vertices);
-  std::vector<VertexId> meshVertexOfGridPoint;
-  const Grid result = gridFromDomain(domain.mesh, boundary, &meshVertexOfGridPoint);
-  const Solution adapted = solutionForGrid(input, adaptive.values, meshVertexOfGridPoint);
-  out << "Number of cells " << result.cellCount << "\n";
-  out << "Number of edges " << result.edgeVertices.size() << "\n";
-  out << "Number of unreachable cells was: " << unreachableCellCount(domain.mesh) << "\n";
-  if (!partitionWritesOutput(cl)) {
-    writeAdaptedGrid(cl.outputGrid, domain.mesh, result, adaptive.values, choice);
-    out << "Grid write complete\n";
-  }
+  const pipeline::GridOutcome result = pipeline::gridOf(domain);
+  const Solution adapted = solutionForGrid(input, adaptive.values, result.meshVertexOfGridPoint);
+  printGridSummary(out, result);
+  // The refinement measure per cell, for a .vtu and the partition's files (both carry it).
+  std::vector<double> measure;
+  if (wantsVtu(cl.outputGrid) || cl.partition)
+    measure = solutionCellMeasures(domain.mesh, adaptive.values, choice);
+  OutputSolution carried;
+  carried.values = adaptive.values;
+  carried.gamma = choice.gamma;
+  carried.cellMeasure = measure;
+  carried.measureName = solutionMeasureTitle(choice.ival);
+  writeGridOutput(cl, domain.mesh, result.grid, &carried, out);
   writeSolutionFile(cl.outputSolution, adapted, cl.solutionEncoding.value_or(input.encoding));
   out << "Solution write complete\n";
   if (cl.partition) {  // Case 5 on the adapted grid; a .vtu or .pvtu carries the solution too
     PartitionSubject subject;
-    subject.grid = &result;
+    subject.grid = &result.grid;
     subject.values = adapted.values;
     subject.gamma = choice.gamma;
-    subject.cellMeasure =
-        inGridCellOrder(domain.mesh, solutionCellMeasures(domain.mesh, adaptive.values, choice));
+    subject.cellMeasure = inGridCellOrder(domain.mesh, measure);
     subject.measureName = solutionMeasureTitle(choice.ival);
     return runPartitionCase(cl, subject, in, out);
   }

@@ -2,17 +2,13 @@
 
 #include <functional>
 #include <ostream>
-#include <vector>
 
 #include "AdaptCase.h"
 #include "DomainCase.h"
 #include "Output.h"
 #include "PartitionCase.h"
-#include "io/GridFile.h"
 #include "io/PointFile.h"
-#include "mesh/Connectivity.h"
-#include "mesh/GridConversion.h"
-#include "triangulate/Triangulation.h"
+#include "pipeline/Triangulate.h"
 #include "util/Errors.h"
 
 namespace harley::cli {
@@ -38,26 +34,13 @@ std::string adaptationMisuse(const CommandLine& cl) {
 
 int triangulateCloud(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out) {
   out << "Reading curve 1 Number of points " << input.interior.size() << "\n";
-  TriangulationOptions options;
-  options.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
-  options.order = cl.order;
-  const PointCloudTriangulation result = triangulatePointCloud(input.interior, options);
-  if (result.duplicateCount > 0)
-    out << "Merged " << result.duplicateCount << " duplicate points (exact copies of earlier points)\n";
-  const Grid grid = gridFromMesh(result.mesh);
-  out << "Number of cells " << grid.cellCount << "\n";
-  out << "Number of edges " << grid.edgeVertices.size() << "\n";
-  out << "Number of unreachable cells was: " << unreachableCellCount(result.mesh) << "\n";
-  if (!partitionWritesOutput(cl)) {
-    writeMeshOutput(cl.outputGrid, result.mesh, grid);
-    out << "Grid write complete\n";
-  }
-  if (cl.partition) {
-    PartitionSubject subject;
-    subject.grid = &grid;
-    return runPartitionCase(cl, subject, in, out);
-  }
-  return kExitOk;
+  pipeline::TriangulateRequest request;
+  request.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
+  request.order = cl.order;
+  const pipeline::TriangulateOutcome result = pipeline::triangulateInput(input, request);
+  if (result.cloudDuplicates > 0)
+    out << "Merged " << result.cloudDuplicates << " duplicate points (exact copies of earlier points)\n";
+  return writeAndPartition(cl, result.domain, in, out);
 }
 
 // Runs a case, turning the errors a user can act on into "harley: ..." and their exit codes; a geometry
@@ -71,9 +54,8 @@ int reportingErrors(const std::string& input, std::ostream& err, const std::func
     err << "harley: " << input << ": " << e.what() << "\n";
   } catch (const OutputError& e) {
     err << "harley: " << e.what() << "\n";
-  } catch (const std::invalid_argument& e) {
+  } catch (const ImpossibleRequest& e) {  // a request no input can meet: the reason, exit 1
     err << "harley: " << e.what() << "\n";
-    return kExitUsage;
   }
   return kExitInputError;
 }

@@ -6,7 +6,8 @@
 
 namespace harley::cli {
 
-/// Exit codes: 0 success, 1 bad input or failed output, 2 usage error or a capability not available yet.
+/// Exit codes: 0 success, 1 bad input, an impossible request (ImpossibleRequest) or failed output, 2 usage
+/// error (a malformed command line) or a capability not available yet.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInputError = 1;
 inline constexpr int kExitUsage = 2;

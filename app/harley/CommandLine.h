@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "io/Solution.h"
 #include "partition/Partition.h"
 #include "refine/Refinement.h"
-#include "solution/Solution.h"
 #include "triangulate/Triangulation.h"
 
 namespace harley::cli {

@@ -10,32 +10,25 @@
 #include "Output.h"
 #include "PartitionCase.h"
 #include "Questions.h"
-#include "domain/CurveValidation.h"
-#include "domain/DomainTriangulation.h"
-#include "mesh/Connectivity.h"
-#include "mesh/GridConversion.h"
+#include "pipeline/Refine.h"
+#include "pipeline/Smooth.h"
+#include "pipeline/Triangulate.h"
 #include "quality/CellQuality.h"
 #include "refine/Refinement.h"
-#include "refine/Smoothing.h"
 
 namespace harley::cli {
 
 int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out) {
-  const std::vector<CurveSummary> curves = validateCurves(input);
-  std::vector<std::vector<Point2>> polygons;
-  std::vector<bool> ccw;
-  for (std::size_t k = 0; k < curves.size(); ++k) {
-    out << "Reading curve " << k + 1 << " Number of points " << curves[k].points.size() << "\n";
-    polygons.push_back(curves[k].points);
-    ccw.push_back(curves[k].counterClockwise);
-  }
-  if (!input.interior.empty()) out << "read interior pts, number of pts " << input.interior.size() << "\n";
-
   const SwapCriterion criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
-  DomainOptions options;
-  options.criterion = criterion;
-  options.order = cl.order;
-  Domain domain = triangulateDomain(polygons, ccw, input.interior, options);
+  pipeline::TriangulateRequest request;
+  request.criterion = criterion;
+  request.order = cl.order;
+  pipeline::TriangulateOutcome triangulated = pipeline::triangulateInput(input, request);
+  const std::vector<CurveSummary>& curves = triangulated.curves;
+  for (std::size_t k = 0; k < curves.size(); ++k)
+    out << "Reading curve " << k + 1 << " Number of points " << curves[k].points.size() << "\n";
+  if (!input.interior.empty()) out << "read interior pts, number of pts " << input.interior.size() << "\n";
+  Domain& domain = triangulated.domain;
   if (domain.interiorOutside > 0)
     out << "Interior points outside the domain, skipped: " << domain.interiorOutside << "\n";
   if (domain.interiorOnCurve > 0)
@@ -87,36 +80,23 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   out << "-----------------------# of Points, # of cells, " << measureName << "-\n";
   if (refining) {
     refine.onPass = [&out](const RefinementPass& p) { printPass(out, p); };
-    const RefinementReport report = refineDomain(domain, refine);
+    pipeline::RefineRequest request;
+    request.options = refine;
+    const RefinementReport report = pipeline::refine(domain, nullptr, request).report;
     if (!report.targetReached) out << "Refinement stopped: " << report.stopReason << "\n";
   } else {
     RefinementPass p;
-    p.points = before.points - 4;  // less the corners of the box round the curves
+    p.points = before.points - kBoxCornerCount;  // the box round the curves is not the domain's
     p.cells = before.cells;
     p.worst = before.maxAspectRatio;
     p.final = true;
     printPass(out, p);
   }
 
-  const SmoothingOptions smooth = askSmoothing(cl, in, out);
-  if (smooth.iterations > 0 && smooth.coefficient > 0) smoothMesh(domain.mesh, smooth);
-
-  std::vector<std::vector<VertexId>> boundary;
-  for (const DomainCurve& c : domain.curves) boundary.push_back(c.vertices);
-  const Grid grid = gridFromDomain(domain.mesh, boundary);
-  out << "Number of cells " << grid.cellCount << "\n";
-  out << "Number of edges " << grid.edgeVertices.size() << "\n";
-  out << "Number of unreachable cells was: " << unreachableCellCount(domain.mesh) << "\n";
-  if (!partitionWritesOutput(cl)) {
-    writeMeshOutput(cl.outputGrid, domain.mesh, grid);
-    out << "Grid write complete\n";
-  }
-  if (cl.partition) {  // Case 5
-    PartitionSubject subject;
-    subject.grid = &grid;
-    return runPartitionCase(cl, subject, in, out);
-  }
-  return kExitOk;
+  pipeline::SmoothRequest smooth;
+  smooth.options = askSmoothing(cl, in, out);
+  pipeline::smooth(domain.mesh, nullptr, nullptr, smooth);
+  return writeAndPartition(cl, domain, in, out);
 }
 
 SmoothingOptions askSmoothing(const CommandLine& cl, std::istream& in, std::ostream& out) {

@@ -4,6 +4,8 @@
 #include <ostream>
 #include <sstream>
 
+#include "CaseRunner.h"
+#include "PartitionCase.h"
 #include "io/GridFile.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
@@ -26,17 +28,54 @@ void printPass(std::ostream& out, const RefinementPass& p) {
 
 bool wantsVtu(const std::string& path) { return path.ends_with(".vtu") || path.ends_with(".VTU"); }
 
-void writeMeshOutput(const std::string& path, const Mesh& mesh, const Grid& grid) {
+void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid) {
+  out << "Number of cells " << grid.grid.cellCount << "\n";
+  out << "Number of edges " << grid.grid.edgeVertices.size() << "\n";
+  out << "Number of unreachable cells was: " << grid.unreachableCells << "\n";
+}
+
+namespace {
+
+void writeMeshFile(const std::string& path, const Mesh& mesh, const Grid& grid,
+                   const OutputSolution* solution) {
   if (!wantsVtu(path)) {
     writeGridFile(path, grid);
     return;
   }
 #ifdef HARLEY_WITH_VTK
-  vtkio::writeVtu(path, mesh);
+  if (!solution) {
+    vtkio::writeVtu(path, mesh);
+    return;
+  }
+  vtkio::VtuSolution s;
+  s.values = solution->values;
+  s.gamma = solution->gamma;
+  s.cellMeasure = solution->cellMeasure;
+  s.measureName = solution->measureName;
+  vtkio::writeVtu(path, mesh, s);
 #else
-  (void)mesh;
+  (void)mesh, (void)solution;
   throw OutputError("cannot write " + path + ": .vtu output needs a build with VTK");
 #endif
+}
+
+}  // namespace
+
+void writeGridOutput(const CommandLine& cl, const Mesh& mesh, const Grid& grid,
+                     const OutputSolution* solution, std::ostream& out) {
+  if (partitionWritesOutput(cl)) return;
+  writeMeshFile(cl.outputGrid, mesh, grid, solution);
+  out << "Grid write complete\n";
+}
+
+int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out) {
+  const pipeline::GridOutcome grid = pipeline::gridOf(domain);
+  printGridSummary(out, grid);
+  writeGridOutput(cl, domain.mesh, grid.grid, nullptr, out);
+  if (!cl.partition) return kExitOk;
+  PartitionSubject subject;  // Case 5
+  subject.grid = &grid.grid;
+  return runPartitionCase(cl, subject, in, out);
 }
 
 }  // namespace harley::cli

@@ -205,9 +205,9 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
 
   const std::uint32_t parts = 1u << options.dimension;
   if (parts > grid.cellCount)
-    throw std::invalid_argument("cannot split " + std::to_string(grid.cellCount) + " cells into " +
-                                std::to_string(parts) + " parts (dimension of coloring " +
-                                std::to_string(options.dimension) + ")");
+    throw ImpossibleRequest("cannot split " + std::to_string(grid.cellCount) + " cells into " +
+                            std::to_string(parts) + " parts (dimension of coloring " +
+                            std::to_string(options.dimension) + ")");
   out << "number of partitions = " << parts << "\n" << std::flush;
   const PartitionResult result = partitionGrid(grid, options);
   if (options.method == PartitionMethod::Spectral) {

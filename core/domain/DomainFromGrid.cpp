@@ -47,7 +47,7 @@ Domain domainFromGrid(const Grid& grid) {
   for (std::size_t e = 0; e < grid.edgeVertices.size(); ++e) {
     const auto [from, to] = grid.edgeVertices[e];
     const auto [left, right] = grid.edgeCells[e];
-    if (right != kGridNoCell)
+    if (right != kNoId)
       mesh.link(left, opposite(left, from, to), right, opposite(right, to, from));
     else
       cellLeavingVertex[from] = left;

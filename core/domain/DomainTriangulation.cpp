@@ -13,6 +13,20 @@
 
 namespace harley {
 
+std::vector<std::vector<VertexId>> curveVertices(const std::vector<DomainCurve>& curves) {
+  std::vector<std::vector<VertexId>> lists;
+  lists.reserve(curves.size());
+  for (const DomainCurve& c : curves) lists.push_back(c.vertices);
+  return lists;
+}
+
+std::vector<DomainCurve> domainCurves(const std::vector<std::vector<VertexId>>& curves) {
+  std::vector<DomainCurve> out;
+  out.reserve(curves.size());
+  for (const std::vector<VertexId>& c : curves) out.push_back({c});
+  return out;
+}
+
 namespace {
 
 using VertexPair = std::pair<VertexId, VertexId>;

@@ -24,6 +24,10 @@ struct DomainCurve {
   std::vector<VertexId> vertices;
 };
 
+/// The extra vertices round a domain's curves: the corners of a box, so that no boundary segment lies on the
+/// convex hull. They are vertices of the mesh but of no cell, and are left out of the grid.
+inline constexpr std::size_t kBoxCornerCount = 4;
+
 struct Domain {
   Mesh mesh;
   /// The curves in input order, the last one the outer boundary. Refinement inserts split points into them.
@@ -33,6 +37,11 @@ struct Domain {
   std::size_t interiorOnCurve = 0;     ///< interior points exactly on a boundary curve: skipped
   std::size_t interiorDuplicates = 0;  ///< interior points equal to a vertex already there: merged
 };
+
+/// Each curve's vertex list, as the grid conversion (mesh/GridConversion.h) and the studio's snapshot take
+/// them; and back.
+std::vector<std::vector<VertexId>> curveVertices(const std::vector<DomainCurve>& curves);
+std::vector<DomainCurve> domainCurves(const std::vector<std::vector<VertexId>>& curves);
 
 struct DomainOptions {
   SwapCriterion criterion = SwapCriterion::MaxMin;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/Point.h"
+#include "util/Ids.h"
 
 namespace harley {
 
@@ -19,7 +20,7 @@ struct Grid {
   std::vector<Point2> points;
   /// Edge e runs from edgeVertices[e][0] to edgeVertices[e][1] (0-based vertex ids).
   std::vector<std::array<std::uint32_t, 2>> edgeVertices;
-  /// edgeCells[e][0] is the cell on the LEFT of the edge, [1] the one on its RIGHT; kGridNoCell when none.
+  /// edgeCells[e][0] is the cell on the LEFT of the edge, [1] the one on its RIGHT; kNoId when none.
   std::vector<std::array<std::uint32_t, 2>> edgeCells;
   /// The boundary edges (0-based edge ids), curve by curve, each curve's edges in boundary order.
   std::vector<std::uint32_t> boundaryEdges;
@@ -31,8 +32,5 @@ struct Grid {
 
   std::size_t curveCount() const { return curveStart.empty() ? 0 : curveStart.size() - 1; }
 };
-
-/// "No cell" in Grid::edgeCells (0 in the file).
-inline constexpr std::uint32_t kGridNoCell = 0xFFFFFFFFu;
 
 }  // namespace harley

@@ -15,12 +15,11 @@ namespace harley {
 
 namespace {
 
-// Ids are 32-bit and kGridNoCell is taken, so no count may exceed this.
+// Ids are 32-bit and kNoId is taken, so no count may exceed this.
 constexpr std::size_t kMaxCount = 0xFFFFFFFEu;
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
 std::string str(std::size_t value) { return std::to_string(value); }
-std::string fileId(std::uint32_t id) { return id == kNone ? "0" : std::to_string(std::size_t{id} + 1); }
+std::string fileId(std::uint32_t id) { return id == kNoId ? "0" : std::to_string(std::size_t{id} + 1); }
 
 /// Where each section starts, counted in tokens: a check made after reading finds its record's line again.
 struct GridLayout {
@@ -148,7 +147,7 @@ std::uint32_t GridFileReader::readId(Describe&& describe, std::size_t count, boo
     failAt(lexer_.tokenLine(), describe() + " is " + std::to_string(id) + ", out of range (" + range +
                                    (zeroMeansNone ? ", 0 = no cell)" : ")"));
   }
-  return id == 0 ? kNone : static_cast<std::uint32_t>(id - 1);
+  return id == 0 ? kNoId : static_cast<std::uint32_t>(id - 1);
 }
 
 void GridFileReader::readPoints() {
@@ -244,11 +243,11 @@ void GridFileReader::checkEdges() const {
   for (std::size_t e = 0; e < edgeCount_; ++e) {
     const auto [left, right] = grid_.edgeCells[e];
     const auto [v1, v2] = grid_.edgeVertices[e];
-    if (left != kNone && left != right && v1 != v2) continue;
+    if (left != kNoId && left != right && v1 != v2) continue;
     const std::string edge = "edge " + str(e + 1);
-    if (left == kNone && right == kNone) failAt(edgeCellsLine(e), edge + " has no cell on either side");
+    if (left == kNoId && right == kNoId) failAt(edgeCellsLine(e), edge + " has no cell on either side");
     if (left == right) failAt(edgeCellsLine(e), edge + " has cell " + fileId(left) + " on both sides");
-    if (left == kNone) {
+    if (left == kNoId) {
       failAt(edgeCellsLine(e),
              edge + " has no cell on its left (c1 = 0, c2 = " + fileId(right) +
                  "): a boundary edge must have the domain on its left (c1 = its cell, c2 = 0)");
@@ -258,23 +257,23 @@ void GridFileReader::checkEdges() const {
 }
 
 void GridFileReader::checkBoundaryList() const {
-  std::vector<std::uint32_t> listedAt(edgeCount_, kNone);
+  std::vector<std::uint32_t> listedAt(edgeCount_, kNoId);
   for (std::size_t i = 0; i < boundaryEdgeCount_; ++i) {
     const std::uint32_t e = grid_.boundaryEdges[i];
     const auto [left, right] = grid_.edgeCells[e];
-    if (right != kNone) {
+    if (right != kNoId) {
       failAt(boundaryEdgeLine(i), "boundary edge " + str(i + 1) + " (b_e) is edge " + fileId(e) +
                                       ", which has cells on both sides (c1 = " + fileId(left) +
                                       ", c2 = " + fileId(right) + ")");
     }
-    if (listedAt[e] != kNone) {
+    if (listedAt[e] != kNoId) {
       failAt(boundaryEdgeLine(i), "edge " + fileId(e) + " is listed twice in b_e (boundary edges " +
                                       fileId(listedAt[e]) + " and " + str(i + 1) + ")");
     }
     listedAt[e] = static_cast<std::uint32_t>(i);
   }
   for (std::size_t e = 0; e < edgeCount_; ++e) {
-    if (grid_.edgeCells[e][1] == kNone && listedAt[e] == kNone) {
+    if (grid_.edgeCells[e][1] == kNoId && listedAt[e] == kNoId) {
       failAt(edgeCellsLine(e),
              "edge " + str(e + 1) + " has no cell on its right (c2 = 0) but is not listed in b_e");
     }
@@ -301,7 +300,7 @@ void GridFileReader::checkCurveVertices() const {
   // Each boundary vertex starts exactly one boundary edge, of its own curve; with as many edges per curve as
   // vertices, the boundary edges then visit every boundary vertex once.
   const std::size_t boundaryVertexCount = grid_.curveStart.back();
-  std::vector<std::uint32_t> startedBy(boundaryVertexCount, kNone);
+  std::vector<std::uint32_t> startedBy(boundaryVertexCount, kNoId);
   std::vector<std::size_t> edgesOfCurve(grid_.curveCount(), 0);
   for (std::size_t i = 0; i < boundaryEdgeCount_; ++i) {
     const std::uint32_t e = grid_.boundaryEdges[i];
@@ -316,7 +315,7 @@ void GridFileReader::checkCurveVertices() const {
       }
     }
     const std::uint32_t v1 = grid_.edgeVertices[e][0];
-    if (startedBy[v1] != kNone) {
+    if (startedBy[v1] != kNoId) {
       failAt(boundaryEdgeLine(i), "vertex " + fileId(v1) + " starts two boundary edges, " +
                                       edgeText(grid_.boundaryEdges[startedBy[v1]]) + " and " + edgeText(e));
     }
@@ -372,13 +371,13 @@ void GridFileReader::checkDistinctEdges() const {
     const auto& v = grid_.edgeVertices[e];
     bucketed[fill[std::min(v[0], v[1])]++] = static_cast<std::uint32_t>(e);
   }
-  std::vector<std::uint32_t> seenAt(pointCount_, kNone);
+  std::vector<std::uint32_t> seenAt(pointCount_, kNoId);
   for (std::size_t low = 0; low < pointCount_; ++low) {
     for (std::uint32_t i = bucketStart[low]; i < bucketStart[low + 1]; ++i) {
       const std::uint32_t e = bucketed[i];
       const std::uint32_t high = std::max(grid_.edgeVertices[e][0], grid_.edgeVertices[e][1]);
       const std::uint32_t other = seenAt[high];
-      if (other != kNone && other >= bucketStart[low]) {
+      if (other != kNoId && other >= bucketStart[low]) {
         const std::uint32_t first = std::min(e, bucketed[other]);
         const std::uint32_t second = std::max(e, bucketed[other]);
         failAt(edgeVerticesLine(second), "edge " + fileId(second) + " joins vertices " + fileId(low) +
@@ -396,7 +395,7 @@ void GridFileReader::checkCells() const {
   std::vector<std::uint32_t> edgesOfCell(grid_.cellCount, 0);
   for (std::size_t e = 0; e < edgeCount_; ++e) {
     for (const std::uint32_t cell : grid_.edgeCells[e]) {
-      if (cell == kNone) continue;
+      if (cell == kNoId) continue;
       if (edgesOfCell[cell] < 3) cellEdges[cell][edgesOfCell[cell]] = static_cast<std::uint32_t>(e);
       ++edgesOfCell[cell];
     }
@@ -449,7 +448,7 @@ void checkWritable(const Grid& grid) {
 }
 
 void writeIdPair(TextWriter& out, std::uint32_t a, std::uint32_t b) {
-  // kGridNoCell + 1 wraps to 0, the file's "no cell".
+  // kNoId + 1 wraps to 0, the file's "no cell".
   out.writeInt(static_cast<std::uint32_t>(a + 1));
   out.write(' ');
   out.writeInt(static_cast<std::uint32_t>(b + 1));

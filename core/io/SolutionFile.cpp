@@ -390,27 +390,6 @@ Solution readSolutionFile(const std::string& path) {
   return parseSolution(text.text(), path);
 }
 
-void checkSolution(const Solution& solution, std::size_t gridPoints, double gamma, const std::string& name) {
-  const std::size_t n = solution.values.size();
-  if (n != gridPoints) {
-    throw InputError(name, 0, "the solution has " + str(n) + " points, the grid " + str(gridPoints));
-  }
-  for (std::size_t j = 0; j < n; ++j) {
-    const Conserved& u = solution.values[j];
-    if (!(u.rho > 0.0)) {
-      throw InputError(
-          name, 0,
-          "point " + str(j + 1) + ": the density (rho) is " + realText(u.rho) + ": it must be positive");
-    }
-    const double p = pressure(u, gamma);
-    if (!(p > 0.0)) {
-      throw InputError(name, 0,
-                       "point " + str(j + 1) + ": the pressure (gamma " + realText(gamma) + ") is " +
-                           realText(p) + ": it must be positive");
-    }
-  }
-}
-
 std::string formatSolution(const Solution& solution, const SolutionEncoding& encoding) {
   checkWritable(solution, encoding, "the solution");
   const std::size_t values = 4 * solution.values.size() + 4;

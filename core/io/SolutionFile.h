@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "solution/Solution.h"
+#include "io/Solution.h"
 
 namespace harley {
 
@@ -20,11 +20,6 @@ namespace harley {
 Solution readSolutionFile(const std::string& path);
 /// The same from bytes in memory (`name` stands for the file in messages).
 Solution parseSolution(std::string_view bytes, const std::string& name);
-
-/// Checks a solution against the grid it is for: as many values as the grid has points, density and
-/// pressure (with this gamma) positive everywhere. Throws InputError naming the file and the first
-/// offending point (1-based, as in the grid file).
-void checkSolution(const Solution& solution, std::size_t gridPoints, double gamma, const std::string& name);
 
 /// Writes the solution in `encoding`, atomically (the target keeps its old content if anything fails).
 /// Reals are written exactly: binary as they are (REAL*4 rounds each value to float), ASCII with 17

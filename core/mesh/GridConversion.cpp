@@ -79,7 +79,7 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
   }
 
   // Cells: the mesh's cells in slot order.
-  std::vector<std::uint32_t> cellId(mesh.triangleSlotCount(), kGridNoCell);
+  std::vector<std::uint32_t> cellId(mesh.triangleSlotCount(), kNoId);
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
     if (mesh.isCell(t)) cellId[t] = grid.cellCount++;
 
@@ -99,7 +99,7 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
       grid.boundaryEdges.push_back(static_cast<std::uint32_t>(grid.edgeVertices.size()));
       grid.boundaryCurve.push_back(static_cast<std::uint32_t>(k + 1));
       grid.edgeVertices.push_back({newId[from], newId[to]});
-      grid.edgeCells.push_back({cellId[e.triangle], kGridNoCell});
+      grid.edgeCells.push_back({cellId[e.triangle], kNoId});
     }
   }
 
@@ -126,7 +126,7 @@ std::vector<std::array<VertexId, 3>> gridCellCorners(const Grid& grid) {
     const auto [left, right] = grid.edgeCells[e];
     for (int side = 0; side < 2; ++side) {
       const std::uint32_t c = side == 0 ? left : right;
-      if (c == kGridNoCell) continue;
+      if (c == kNoId) continue;
       const VertexId a = side == 0 ? from : to, b = side == 0 ? to : from;  // counter-clockwise round c
       auto& k = corners[c];
       if (k[0] == kNoId) {

@@ -20,14 +20,13 @@
 #include <vector>
 
 #include "geometry/Point.h"
+#include "util/Ids.h"  // kNoId, "no such element" for any id
 
 namespace harley {
 
 using VertexId = std::uint32_t;
 using TriangleId = std::uint32_t;
 
-/// "No such element" for any id.
-inline constexpr std::uint32_t kNoId = 0xFFFFFFFFu;
 /// The vertex at infinity, corner of every ghost triangle.
 inline constexpr VertexId kInfiniteVertex = 0xFFFFFFFEu;
 

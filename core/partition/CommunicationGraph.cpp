@@ -66,10 +66,9 @@ void colourExchanges(CommunicationGraph& g) {
   const std::uint32_t n = g.partCount;
   const std::uint32_t colours = g.maxDegree + 1;
   const std::size_t m = g.exchanges.size();
-  constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   // at[x * colours + c]: the exchange of part x coloured c, or none.
-  std::vector<std::uint32_t> at(std::size_t(n) * colours, kNone);
-  std::vector<std::uint32_t> colour(m, kNone);
+  std::vector<std::uint32_t> at(std::size_t(n) * colours, kNoId);
+  std::vector<std::uint32_t> colour(m, kNoId);
   std::unordered_map<std::uint64_t, std::uint32_t> edgeOf;
   std::vector<std::vector<std::uint32_t>> incident(n);
   for (std::uint32_t e = 0; e < m; ++e) {
@@ -84,20 +83,20 @@ void colourExchanges(CommunicationGraph& g) {
     return edgeOf.at(x < y ? std::uint64_t(x) * n + y : std::uint64_t(y) * n + x);
   };
   const auto isFree = [&](std::uint32_t x, std::uint32_t c) {
-    return at[std::size_t(x) * colours + c] == kNone;
+    return at[std::size_t(x) * colours + c] == kNoId;
   };
   const auto freeColour = [&](std::uint32_t x) {
     for (std::uint32_t c = 0; c < colours; ++c)
       if (isFree(x, c)) return c;
-    return kNone;  // impossible: x has at most maxDegree exchanges, one of them uncoloured
+    return kNoId;  // impossible: x has at most maxDegree exchanges, one of them uncoloured
   };
   const auto setColour = [&](std::uint32_t e, std::uint32_t c) {
-    if (colour[e] != kNone) {
-      at[std::size_t(g.exchanges[e].a) * colours + colour[e]] = kNone;
-      at[std::size_t(g.exchanges[e].b) * colours + colour[e]] = kNone;
+    if (colour[e] != kNoId) {
+      at[std::size_t(g.exchanges[e].a) * colours + colour[e]] = kNoId;
+      at[std::size_t(g.exchanges[e].b) * colours + colour[e]] = kNoId;
     }
     colour[e] = c;
-    if (c != kNone) {
+    if (c != kNoId) {
       at[std::size_t(g.exchanges[e].a) * colours + c] = e;
       at[std::size_t(g.exchanges[e].b) * colours + c] = e;
     }
@@ -114,7 +113,7 @@ void colourExchanges(CommunicationGraph& g) {
       for (std::uint32_t c = 0; c < colours && !grown; ++c) {
         if (!isFree(last, c)) continue;
         const std::uint32_t e = at[std::size_t(u) * colours + c];
-        if (e == kNone) continue;
+        if (e == kNoId) continue;
         const std::uint32_t z = other(e, u);
         if (std::find(fan.begin(), fan.end(), z) != fan.end()) continue;
         fan.push_back(z);
@@ -128,7 +127,7 @@ void colourExchanges(CommunicationGraph& g) {
       std::uint32_t x = u, col = d;
       for (;;) {
         const std::uint32_t e = at[std::size_t(x) * colours + col];
-        if (e == kNone) break;
+        if (e == kNoId) break;
         path.push_back(e);
         x = other(e, x);
         col = col == d ? c : d;
@@ -136,7 +135,7 @@ void colourExchanges(CommunicationGraph& g) {
       std::vector<std::uint32_t> was(path.size());
       for (std::size_t i = 0; i < path.size(); ++i) {
         was[i] = colour[path[i]];
-        setColour(path[i], kNone);
+        setColour(path[i], kNoId);
       }
       for (std::size_t i = 0; i < path.size(); ++i) setColour(path[i], was[i] == c ? d : c);
     }
@@ -146,7 +145,7 @@ void colourExchanges(CommunicationGraph& g) {
       bool isFan = true;
       for (std::size_t j = 0; j + 1 <= i && isFan; ++j) {
         const std::uint32_t cj = colour[edge(u, fan[j + 1])];
-        isFan = cj != kNone && isFree(fan[j], cj);
+        isFan = cj != kNoId && isFree(fan[j], cj);
       }
       if (!isFan) break;
       if (isFree(fan[i], d)) {
@@ -156,7 +155,7 @@ void colourExchanges(CommunicationGraph& g) {
     }
     std::vector<std::uint32_t> shifted(w);
     for (std::size_t i = 0; i < w; ++i) shifted[i] = colour[edge(u, fan[i + 1])];
-    for (std::size_t i = 0; i < w; ++i) setColour(edge(u, fan[i + 1]), kNone);
+    for (std::size_t i = 0; i < w; ++i) setColour(edge(u, fan[i + 1]), kNoId);
     for (std::size_t i = 0; i < w; ++i) setColour(edge(u, fan[i]), shifted[i]);
     setColour(edge(u, fan[w]), d);
   }
@@ -182,7 +181,7 @@ void colourExchanges(CommunicationGraph& g) {
           bool reachesU = false;
           for (;;) {
             const std::uint32_t f = at[std::size_t(x) * colours + col];
-            if (f == kNone) break;
+            if (f == kNoId) break;
             path.push_back(f);
             x = other(f, x);
             if (x == u) reachesU = true;
@@ -192,7 +191,7 @@ void colourExchanges(CommunicationGraph& g) {
           std::vector<std::uint32_t> was(path.size());
           for (std::size_t i = 0; i < path.size(); ++i) {
             was[i] = colour[path[i]];
-            setColour(path[i], kNone);
+            setColour(path[i], kNoId);
           }
           for (std::size_t i = 0; i < path.size(); ++i) setColour(path[i], was[i] == a ? b : a);
           setColour(e, a);

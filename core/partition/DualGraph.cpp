@@ -45,7 +45,7 @@ DualGraph dualGraph(const Grid& grid) {
   pairs.reserve(grid.edgeCells.size());
   for (std::size_t e = 0; e < grid.edgeCells.size(); ++e) {
     const auto [left, right] = grid.edgeCells[e];
-    if (left == kGridNoCell || right == kGridNoCell) continue;
+    if (left == kNoId || right == kNoId) continue;
     if (left >= grid.cellCount || right >= grid.cellCount)
       throw GeometryError("edge " + std::to_string(e + 1) + " names a cell beyond the grid's " +
                           std::to_string(grid.cellCount));
@@ -61,9 +61,9 @@ std::vector<std::uint32_t> cellWeights(const Grid& grid, PartitionBalance balanc
   if (balance == PartitionBalance::Cells) return std::vector<std::uint32_t>(grid.cellCount, 1);
   std::vector<std::uint32_t> w(grid.cellCount, 0);
   for (const auto& [left, right] : grid.edgeCells) {
-    const bool interior = left != kGridNoCell && right != kGridNoCell;
+    const bool interior = left != kNoId && right != kNoId;
     for (const std::uint32_t c : {left, right})
-      if (c != kGridNoCell && c < grid.cellCount) w[c] += interior ? 1 : 2;
+      if (c != kNoId && c < grid.cellCount) w[c] += interior ? 1 : 2;
   }
   return w;
 }

@@ -16,13 +16,13 @@ static_assert(sizeof(idx_t) >= sizeof(std::int32_t), "METIS must be built with a
 std::vector<std::uint32_t> metisPartition(const DualGraph& g, std::span<const std::uint32_t> weight,
                                           std::uint32_t parts, MetisScheme scheme, double tolerance) {
   const std::uint32_t n = g.vertexCount();
-  if (parts == 0) throw std::invalid_argument("METIS: the number of parts must be at least 1");
+  if (parts == 0) throw ImpossibleRequest("METIS: the number of parts must be at least 1");
   // METIS_PartGraphKway crashes or fails on one part, and both entry points misbehave with more parts than
   // vertices: answer the first ourselves and refuse the second.
   if (parts == 1) return std::vector<std::uint32_t>(n, 0);
   if (parts > n)
-    throw std::invalid_argument("cannot split " + std::to_string(n) + " cells into " + std::to_string(parts) +
-                                " parts");
+    throw ImpossibleRequest("cannot split " + std::to_string(n) + " cells into " + std::to_string(parts) +
+                            " parts");
   if (n > static_cast<std::uint64_t>(INT32_MAX) || g.adjacency.size() > static_cast<std::uint64_t>(INT32_MAX))
     throw std::invalid_argument("METIS: the graph is too large for 32-bit indices");
 

@@ -8,6 +8,7 @@
 
 #include "mesh/GridConversion.h"
 #include "partition/Bisection.h"
+#include "util/Errors.h"
 
 namespace harley {
 
@@ -293,15 +294,14 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
                                std::span<const Point2> centroids, const PartitionOptions& options) {
   const std::uint32_t n = graph.vertexCount();
   if (options.dimension < 0 || options.dimension > kMaxPartitionDimension)
-    throw std::invalid_argument("the dimension of coloring must be 0 to " +
-                                std::to_string(kMaxPartitionDimension) + ", not " +
-                                std::to_string(options.dimension));
+    throw ImpossibleRequest("the dimension of coloring must be 0 to " +
+                            std::to_string(kMaxPartitionDimension) + ", not " +
+                            std::to_string(options.dimension));
   const int dim = options.dimension;
   const std::uint32_t parts = 1u << dim;
   if (parts > n && !(n == 0 && parts == 1))
-    throw std::invalid_argument("cannot split " + std::to_string(n) + (n == 1 ? " cell" : " cells") +
-                                " into " + std::to_string(parts) + " parts (dimension " +
-                                std::to_string(dim) + ")");
+    throw ImpossibleRequest("cannot split " + std::to_string(n) + (n == 1 ? " cell" : " cells") + " into " +
+                            std::to_string(parts) + " parts (dimension " + std::to_string(dim) + ")");
   if (weights.size() != n) throw std::invalid_argument("partitionGraph: one weight per vertex is needed");
   if (options.method == PartitionMethod::CoordinateBisection && centroids.size() != n)
     throw std::invalid_argument("partitionGraph: coordinate bisection needs one centroid per vertex");

@@ -1,7 +1,7 @@
 #pragma once
 /// \file CellQuality.h
-/// Shape measures of a triangle and their summary over a mesh: what the Quality panel shows and what
-/// refinement will later drive down.
+/// Shape measures of a triangle and their summary over a mesh: what the Quality panel and `harley`'s screen
+/// output show. Refinement's own measures (refine/RefinementMeasure.h) order cells without trigonometry.
 
 #include <array>
 #include <cstddef>

@@ -29,10 +29,6 @@ const char* curveBoundaryName(CurveBoundary mode) {
   return "auto";
 }
 
-double refinementValue(ShapeMeasure measure, const Point2& a, const Point2& b, const Point2& c) {
-  return measure == ShapeMeasure::AspectRatio ? aspectRatio(a, b, c) : minAngleDegrees(a, b, c);
-}
-
 namespace {
 
 constexpr double kSharpCorner = 60.0;  // degrees: corners below this get concentric-shell splits
@@ -524,7 +520,7 @@ void Refiner::report(bool final, double finalWorst) {
       worst = std::max(badness(heap_.top().triangle), worstLeft_);
     }
   }
-  options_.onPass({mesh_.vertexCount() - 4, cells_, worstValue(worst), final});
+  options_.onPass({mesh_.vertexCount() - kBoxCornerCount, cells_, worstValue(worst), final});
 }
 
 // The loop proper: the worst bad cell off the queue, its Steiner point or a segment split, until the queue
@@ -612,7 +608,7 @@ void Refiner::loop(ProgressTicker& ticker) {
 
 RefinementReport Refiner::run() {
   if (options_.maxCells == 0 && !measure_.hasTarget())
-    throw std::invalid_argument("refinement needs a target measure or a maximum number of cells");
+    throw ImpossibleRequest("refinement needs a target measure or a maximum number of cells");
   measure_.validate();
   threshold_ = measure_.threshold();
   setUpCurves();

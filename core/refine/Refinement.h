@@ -98,9 +98,6 @@ struct RefinementReport {
   std::size_t walks = 0;
 };
 
-/// The shape measure's value for one cell (aspect ratio, or the minimum angle in degrees).
-double refinementValue(ShapeMeasure measure, const Point2& a, const Point2& b, const Point2& c);
-
 /// Refines the domain in place by `measure`: the one refinement loop. Throws std::invalid_argument for an
 /// impossible request (no target and no limit, or one the measure's validate() refuses), OperationCancelled
 /// when asked (the mesh so far is valid and kept).

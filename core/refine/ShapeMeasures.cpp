@@ -6,6 +6,7 @@
 
 #include "quality/CellQuality.h"
 #include "refine/RefinementMeasure.h"
+#include "util/Errors.h"
 
 namespace harley {
 
@@ -20,7 +21,7 @@ double AspectRatioMeasure::threshold() const {
 
 void AspectRatioMeasure::validate() const {
   if (target_ > 0.0 && target_ < 1.0)
-    throw std::invalid_argument("an aspect ratio below 1 is impossible (1 is the equilateral triangle)");
+    throw ImpossibleRequest("an aspect ratio below 1 is impossible (1 is the equilateral triangle)");
 }
 
 double MinAngleMeasure::badness(const Mesh& mesh, TriangleId t) const {
@@ -47,7 +48,7 @@ double MinAngleMeasure::displayValue(double badness) const {
 }
 
 void MinAngleMeasure::validate() const {
-  if (target_ >= 60.0) throw std::invalid_argument("a minimum angle of 60 degrees or more is impossible");
+  if (target_ >= 60.0) throw ImpossibleRequest("a minimum angle of 60 degrees or more is impossible");
 }
 
 }  // namespace harley

@@ -8,6 +8,7 @@
 
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
+#include "util/Errors.h"
 
 namespace harley {
 
@@ -56,10 +57,10 @@ constexpr std::size_t kCancelStride = 1u << 14;
 SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options) {
   const double c = options.coefficient;
   if (!(c >= 0.0 && c <= 1.0))  // also refuses NaN
-    throw std::invalid_argument("smoothing coefficient must be in [0, 1], got " + std::to_string(c));
+    throw ImpossibleRequest("smoothing coefficient must be in [0, 1], got " + std::to_string(c));
   if (options.iterations < 0)
-    throw std::invalid_argument("smoothing iterations must not be negative, got " +
-                                std::to_string(options.iterations));
+    throw ImpossibleRequest("smoothing iterations must not be negative, got " +
+                            std::to_string(options.iterations));
 
   SmoothingReport report;
   if (options.iterations == 0) return report;

@@ -6,6 +6,7 @@
 #include "domain/DomainFromGrid.h"
 #include "solution/SolutionField.h"
 #include "triangulate/SpatialSort.h"
+#include "util/Errors.h"
 
 namespace harley {
 
@@ -28,7 +29,7 @@ RefinementReport adaptDomain(Domain& domain, std::vector<Conserved>& values, con
     throw std::invalid_argument("the solution has " + std::to_string(values.size()) + " values for " +
                                 std::to_string(domain.mesh.vertexCount()) + " vertices");
   if (options.maxCells == 0 && !(options.maxError > 0.0))
-    throw std::invalid_argument("adaptation needs a maximum error or a maximum number of cells");
+    throw ImpossibleRequest("adaptation needs a maximum error or a maximum number of cells");
   if (solutionMeasureAtRoundingLevel(domain.mesh, values, options.measure, options.roundingLevel)) {
     RefinementReport report;
     report.stop = RefinementStop::AtRoundingLevel;
@@ -54,10 +55,10 @@ RefinementReport adaptDomain(Domain& domain, std::vector<Conserved>& values, con
   return refineDomain(domain, measure, refine);
 }
 
-void smoothAdapted(Mesh& mesh, std::vector<Conserved>& values, const InputSolution& input,
-                   const SmoothingOptions& options) {
+SmoothingReport smoothAdapted(Mesh& mesh, std::vector<Conserved>& values, const InputSolution& input,
+                              const SmoothingOptions& options) {
   const std::vector<Point2> before = mesh.points();
-  smoothMesh(mesh, options);
+  const SmoothingReport report = smoothMesh(mesh, options);
   std::vector<std::uint32_t> moved;
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
     if (mesh.point(v).x != before[v].x || mesh.point(v).y != before[v].y) moved.push_back(v);
@@ -68,6 +69,7 @@ void smoothAdapted(Mesh& mesh, std::vector<Conserved>& values, const InputSoluti
     if (v < input.vertexCount() && input.cellOf(v) != kNoId) hint = input.cellOf(v);
     values[v] = input.at(mesh.point(v), hint);
   }
+  return report;
 }
 
 Solution solutionForGrid(const Solution& header, const std::vector<Conserved>& values,

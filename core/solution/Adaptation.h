@@ -11,10 +11,10 @@
 
 #include "domain/DomainTriangulation.h"
 #include "io/Grid.h"
+#include "io/Solution.h"
 #include "refine/Refinement.h"
 #include "refine/Smoothing.h"
 #include "solution/InputSolution.h"
-#include "solution/Solution.h"
 #include "solution/SolutionMeasures.h"
 #include "util/Progress.h"
 
@@ -57,9 +57,10 @@ struct AdaptationOptions {
 RefinementReport adaptDomain(Domain& domain, std::vector<Conserved>& values, const InputSolution& input,
                              const AdaptationOptions& options);
 
-/// Laplacian smoothing after adaptation: the vertices that moved are interpolated again in `input`.
-void smoothAdapted(Mesh& mesh, std::vector<Conserved>& values, const InputSolution& input,
-                   const SmoothingOptions& options);
+/// Laplacian smoothing after adaptation: the vertices that moved are interpolated again in `input`. Returns
+/// smoothMesh's report.
+SmoothingReport smoothAdapted(Mesh& mesh, std::vector<Conserved>& values, const InputSolution& input,
+                              const SmoothingOptions& options);
 
 /// The solution of a grid made by gridFromDomain: `meshVertexOfGridPoint` (from gridFromDomain) says which
 /// mesh vertex each grid point is; the header (fsmach, alpha, re, time, encoding) is copied from `header`.

@@ -8,20 +8,12 @@
 #include <optional>
 #include <string_view>
 
+#include "io/Solution.h"  // Conserved
+
 namespace harley {
 
 /// gamma of air, the manual's (and formats.md's) default.
 inline constexpr double kDefaultGamma = 1.4;
-
-/// The four conserved variables at one vertex.
-struct Conserved {
-  double rho = 1.0;   ///< density
-  double rhoU = 0.0;  ///< x momentum per unit volume
-  double rhoV = 0.0;  ///< y momentum per unit volume
-  double E = 1.0;     ///< total energy per unit volume
-
-  friend bool operator==(const Conserved&, const Conserved&) = default;
-};
 
 /// The scalars a flow state gives (the first five are the manual's, in its -r order).
 enum class FlowScalar {

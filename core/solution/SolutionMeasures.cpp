@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "util/Errors.h"
+
 namespace harley {
 
 namespace {
@@ -18,12 +20,11 @@ FlowScalar SolutionMeasureChoice::scalar() const { return kMeasureScalars[std::c
 
 void SolutionMeasureChoice::validate() const {
   if (ival < 1 || ival > 10)
-    throw std::invalid_argument("the refinement measure number is 1..10, not " + std::to_string(ival));
+    throw ImpossibleRequest("the refinement measure number is 1..10, not " + std::to_string(ival));
   if (!(power >= 0.0 && power <= 1.0))
-    throw std::invalid_argument("the divided difference's power must be in [0,1], not " +
-                                std::to_string(power));
+    throw ImpossibleRequest("the divided difference's power must be in [0,1], not " + std::to_string(power));
   if (!(gamma > 1.0) || !std::isfinite(gamma))
-    throw std::invalid_argument("gamma must be a number above 1, not " + std::to_string(gamma));
+    throw ImpossibleRequest("gamma must be a number above 1, not " + std::to_string(gamma));
 }
 
 std::string solutionMeasureTitle(int ival) {
@@ -110,7 +111,7 @@ double SolutionRefinementMeasure::threshold() const {
 void SolutionRefinementMeasure::validate() const {
   choice_.validate();
   if (!(maxError_ >= 0.0) || !std::isfinite(maxError_))
-    throw std::invalid_argument("the maximum error must be a number >= 0");
+    throw ImpossibleRequest("the maximum error must be a number >= 0");
 }
 
 }  // namespace harley

@@ -31,6 +31,16 @@ class GeometryError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A request the engine cannot carry out as asked, whatever the input's content: a target no triangle can
+/// meet (a minimum angle of 60 degrees), refinement with neither a target nor a cell limit, more parts than
+/// cells, a smoothing coefficient outside [0, 1]. what() is the reason in the user's terms. The CLI exits 1
+/// with it (not 2, which is for a malformed command line); the studio shows it as the operation's failure.
+/// A std::invalid_argument, so a caller that treats every bad argument alike still catches it.
+class ImpossibleRequest : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// An output file that could not be written. Nothing was left behind at the target path.
 class OutputError : public std::runtime_error {
  public:

@@ -98,7 +98,7 @@ Grid mesh(const std::vector<std::vector<Point2>>& curves, const std::vector<bool
 std::size_t gridCut(const Grid& g, const std::vector<std::uint32_t>& part) {
   std::size_t cut = 0;
   for (const auto& [l, r] : g.edgeCells)
-    if (l != kGridNoCell && r != kGridNoCell && part[l] != part[r]) ++cut;
+    if (l != kNoId && r != kNoId && part[l] != part[r]) ++cut;
   return cut;
 }
 

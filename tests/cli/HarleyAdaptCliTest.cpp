@@ -13,6 +13,7 @@
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "refine/Refinement.h"
+#include "solution/FlowState.h"
 #include "support/RunProgram.h"
 #include "support/TestData.h"
 

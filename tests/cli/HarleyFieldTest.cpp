@@ -15,6 +15,8 @@
 #include "io/GridFile.h"
 #include "io/PointFile.h"
 #include "io/SolutionFile.h"
+#include "solution/FlowState.h"
+#include "solution/SolutionCheck.h"
 #include "support/RunProgram.h"
 #include "support/TestData.h"
 

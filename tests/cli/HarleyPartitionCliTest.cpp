@@ -114,7 +114,7 @@ void checkFiles(const Grid& grid, const std::string& partFile, const std::string
   EXPECT_EQ(*std::max_element(cells.begin(), cells.end()), s.largest);
   std::size_t cut = 0;
   for (const auto& [l, r] : grid.edgeCells)
-    if (l != kGridNoCell && r != kGridNoCell && part[l] != part[r]) ++cut;
+    if (l != kNoId && r != kNoId && part[l] != part[r]) ++cut;
   EXPECT_EQ(cut, s.cut);
 
   // Pairs of parts sharing vertices, by brute force over the cells' corners.
@@ -181,7 +181,7 @@ TEST(HarleyPartitionCli, SpectralAfterCase3PrintsTheManualsOutputAndWritesConsis
   // The first Fiedler value is -lambda_2 of the whole grid's dual graph, solved densely here.
   Eigen::MatrixXd L = Eigen::MatrixXd::Zero(grid.cellCount, grid.cellCount);
   for (const auto& [l, r] : grid.edgeCells)
-    if (l != kGridNoCell && r != kGridNoCell) L(l, l) += 1, L(r, r) += 1, L(l, r) -= 1, L(r, l) -= 1;
+    if (l != kNoId && r != kNoId) L(l, l) += 1, L(r, r) += 1, L(l, r) -= 1, L(r, l) -= 1;
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense(L, Eigen::EigenvaluesOnly);
   EXPECT_NEAR(values[0], -dense.eigenvalues()(1), 1e-12 + 1e-9 * dense.eigenvalues()(1));
 
@@ -254,9 +254,9 @@ TEST(HarleyPartitionCli, AGridReadWithIgIsPartitionedAndWrittenBesideTheOutput) 
     const std::vector<std::uint32_t> part = readParts(dir + "/out.grid.part.16");
     std::vector<double> load(16, 0.0);
     for (const auto& [l, r] : grid.edgeCells) {
-      const bool interior = l != kGridNoCell && r != kGridNoCell;
-      if (l != kGridNoCell) load[part[l]] += interior ? 0.5 : 1.0;
-      if (r != kGridNoCell) load[part[r]] += interior ? 0.5 : 1.0;
+      const bool interior = l != kNoId && r != kNoId;
+      if (l != kNoId) load[part[l]] += interior ? 0.5 : 1.0;
+      if (r != kNoId) load[part[r]] += interior ? 0.5 : 1.0;
     }
     EXPECT_LE(*std::max_element(load.begin(), load.end()), grid.edgeVertices.size() / 16.0 * 1.03 + 4 * 3.0);
   }
@@ -303,7 +303,6 @@ TEST(HarleyPartitionCli, UsageErrorsAreRefusedWithAMessage) {
       {"-ig in.grid", "or of a partitioning run (-p)"},
       {"-ig in.grid -i channel.input -p", "-ig with -p partitions the grid read"},
       {"-i channel.input -o x.pvtu", ""},
-      {"-ig in.grid -o out.grid -p --partition-dim 12 --partition-type 1", "cannot split"},
   };
   for (const auto& c : cases) {
     const Outcome run = harley(dir, c.args);
@@ -311,6 +310,11 @@ TEST(HarleyPartitionCli, UsageErrorsAreRefusedWithAMessage) {
     EXPECT_NE(run.out.find(c.message), std::string::npos) << c.args << "\n" << run.out;
     EXPECT_NE(run.out.find("harley: "), std::string::npos) << c.args;
   }
+  // More parts than cells is no malformed command line but a request no grid of that size can meet: the
+  // reason and exit 1 (ImpossibleRequest), and nothing written.
+  const Outcome impossible = harley(dir, "-ig in.grid -o out.grid -p --partition-dim 12 --partition-type 1");
+  EXPECT_EQ(impossible.exitCode, 1) << impossible.out;
+  EXPECT_NE(impossible.out.find("harley: cannot split"), std::string::npos) << impossible.out;
   EXPECT_FALSE(fs::exists(dir + "/out.grid.part.4096"));
   // A grid that is not there: an input error naming it.
   const Outcome missing = harley(dir, "-ig nothere.grid -p --partition-dim 1");

@@ -63,9 +63,8 @@ TEST(DomainFromGrid, ConcaveAndMultiplyConnectedGridsComeBack) {
   notch.points = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
   notch.cellCount = 4;
   notch.edgeVertices = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {5, 0}, {0, 2}, {0, 3}, {0, 4}};
-  notch.edgeCells = {{0, kGridNoCell}, {0, kGridNoCell}, {1, kGridNoCell},
-                     {2, kGridNoCell}, {3, kGridNoCell}, {3, kGridNoCell},
-                     {1, 0},           {2, 1},           {3, 2}};
+  notch.edgeCells = {{0, kNoId}, {0, kNoId}, {1, kNoId}, {2, kNoId}, {3, kNoId},
+                     {3, kNoId}, {1, 0},     {2, 1},     {3, 2}};
   notch.boundaryEdges = {0, 1, 2, 3, 4, 5};
   notch.boundaryCurve = {1, 1, 1, 1, 1, 1};
   notch.curveStart = {0, 6};

@@ -42,7 +42,7 @@ Eigen::MatrixXd laplacian(std::uint32_t n, const Edges& edges) {
 Edges gridEdges(const Grid& g) {
   Edges e;
   for (const auto& [l, r] : g.edgeCells)
-    if (l != kGridNoCell && r != kGridNoCell) e.push_back({l, r});
+    if (l != kNoId && r != kNoId) e.push_back({l, r});
   return e;
 }
 

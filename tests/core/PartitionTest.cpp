@@ -41,7 +41,7 @@ Grid channel(std::size_t cells) {
 std::size_t countCut(const Grid& g, const std::vector<std::uint32_t>& part) {
   std::size_t cut = 0;
   for (const auto& [l, r] : g.edgeCells)
-    if (l != kGridNoCell && r != kGridNoCell && part[l] != part[r]) ++cut;
+    if (l != kNoId && r != kNoId && part[l] != part[r]) ++cut;
   return cut;
 }
 
@@ -49,9 +49,9 @@ std::size_t countCut(const Grid& g, const std::vector<std::uint32_t>& part) {
 std::vector<std::uint32_t> halfEdges(const Grid& g) {
   std::vector<std::uint32_t> w(g.cellCount, 0);
   for (const auto& [l, r] : g.edgeCells) {
-    const bool interior = l != kGridNoCell && r != kGridNoCell;
-    if (l != kGridNoCell) w[l] += interior ? 1 : 2;
-    if (r != kGridNoCell) w[r] += interior ? 1 : 2;
+    const bool interior = l != kNoId && r != kNoId;
+    if (l != kNoId) w[l] += interior ? 1 : 2;
+    if (r != kNoId) w[r] += interior ? 1 : 2;
   }
   return w;
 }
@@ -293,7 +293,7 @@ TEST(Partition, CutRefinementOfAnyBisectionKeepsTheBoundAndLowersTheCut) {
     const std::size_t cut = refineBisection(graph, w, side, bound, 10);
     std::size_t counted = 0, cutBefore = 0;
     for (const auto& [l, r] : g.edgeCells)
-      if (l != kGridNoCell && r != kGridNoCell) {
+      if (l != kNoId && r != kNoId) {
         counted += side[l] != side[r];
         cutBefore += before[l] != before[r];
       }

@@ -211,14 +211,14 @@ TEST(Triangulation, GridOfAPointCloudHasTheHullAsItsOneCurve) {
     // Boundary order, counter-clockwise: hull vertex k to k+1, domain (c1) on the left, c2 empty.
     EXPECT_EQ(e[0], k);
     EXPECT_EQ(e[1], (k + 1) % h);
-    EXPECT_NE(g.edgeCells[g.boundaryEdges[k]][0], kGridNoCell);
-    EXPECT_EQ(g.edgeCells[g.boundaryEdges[k]][1], kGridNoCell);
+    EXPECT_NE(g.edgeCells[g.boundaryEdges[k]][0], kNoId);
+    EXPECT_EQ(g.edgeCells[g.boundaryEdges[k]][1], kNoId);
   }
   // Every cell appears on exactly three edge sides.
   std::vector<int> sides(g.cellCount, 0);
   for (const auto& c : g.edgeCells)
     for (std::uint32_t cell : c)
-      if (cell != kGridNoCell) ++sides[cell];
+      if (cell != kNoId) ++sides[cell];
   for (int s : sides) EXPECT_EQ(s, 3);
 }
 

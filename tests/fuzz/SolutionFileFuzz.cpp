@@ -14,6 +14,8 @@
 #include <string>
 
 #include "io/SolutionFile.h"
+#include "solution/FlowState.h"
+#include "solution/SolutionCheck.h"
 #include "util/Errors.h"
 
 namespace {

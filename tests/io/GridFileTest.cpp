@@ -17,7 +17,7 @@
 namespace harley {
 namespace {
 
-constexpr std::uint32_t N = kGridNoCell;
+constexpr std::uint32_t N = kNoId;
 
 // The unit square split along its diagonal 1 -> 3 (file numbering, 1-based):
 //

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "io/SolutionFile.h"
+#include "solution/FlowState.h"
+#include "solution/SolutionCheck.h"
 #include "support/InputErrors.h"
 #include "support/TestData.h"
 #include "util/Errors.h"

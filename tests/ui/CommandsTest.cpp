@@ -373,7 +373,7 @@ class CommandsTest : public QObject {
     double enclosed = 0;
     for (std::uint32_t e : g.boundaryEdges) {
       Point2 a = g.points[g.edgeVertices[e][0]], b = g.points[g.edgeVertices[e][1]];
-      if (g.edgeCells[e][0] == kGridNoCell) std::swap(a, b);
+      if (g.edgeCells[e][0] == kNoId) std::swap(a, b);
       enclosed += (a.x * b.y - b.x * a.y) / 2;
     }
     QVERIFY2(std::abs(area - enclosed) < 1e-12 * enclosed,

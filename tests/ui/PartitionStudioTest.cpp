@@ -140,7 +140,7 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
         QCOMPARE(s.result.partCount, 8u);
         // Every cell in exactly one part, as the test counts it from the slots.
         for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
-          QVERIFY(mesh.isCell(t) ? s.partOfSlot[t] < 8u : s.partOfSlot[t] == PartitionState::kNoPart);
+          QVERIFY(mesh.isCell(t) ? s.partOfSlot[t] < 8u : s.partOfSlot[t] == kNoId);
         const Counted c = count(mesh, s.partOfSlot, 8);
         QCOMPARE(total("partitionCut"), QString::number(c.cut));
         const std::uint32_t largest = *std::max_element(c.cells.begin(), c.cells.end());

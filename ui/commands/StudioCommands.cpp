@@ -287,19 +287,6 @@ void addExports(CommandRegistry& r, MainWindow& w) {
   r.add(std::move(quit));
 }
 
-// Commands whose capabilities are built by other parts of the studio (the editing tools): known, with their
-// arguments, until those parts register the real ones.
-void addPlaceholders(CommandRegistry& r) {
-  const QString editing = tr("the mesh editing tools have not landed in this build");
-  const P x = P::real("X", -1e300, 1e300), y = P::real("Y", -1e300, 1e300);
-  r.addUnavailable("insert-vertex", {x, y}, tr("Inserts a vertex at X Y (in the model's coordinates)."),
-                   editing);
-  r.addUnavailable("delete-vertex", {x, y}, tr("Deletes the vertex nearest to X Y."), editing);
-  r.addUnavailable("move-vertex", {x, y, P::real("X2", -1e300, 1e300), P::real("Y2", -1e300, 1e300)},
-                   tr("Moves the vertex nearest to X Y to X2 Y2."), editing);
-  r.addUnavailable("swap-edge", {x, y}, tr("Swaps the edge nearest to X Y."), editing);
-}
-
 }  // namespace
 
 CommandResult startWindowJob(MainWindow& w, const QString& what, const std::function<bool()>& start,
@@ -375,7 +362,6 @@ void registerStudioCommands(CommandRegistry& registry, MainWindow& window) {
   addHistory(registry, window);
   addDisplay(registry, window);
   addExports(registry, window);
-  addPlaceholders(registry);
   registerPartitionCommands(registry, window);
 }
 

@@ -2,8 +2,8 @@
 /// \file StudioCommands.h
 /// The studio's own commands (open, triangulate, refine, smooth, adapt, undo, colour-by, export-..., quit,
 /// ...), registered on the window's CommandRegistry: each is the one implementation behind its menu item,
-/// panel button, console line and batch line. The partition commands are in PartitionCommands.cpp; the
-/// editing tools' are registered here as known but unavailable until those parts add their own.
+/// panel button, console line and batch line. The partition commands are in PartitionCommands.cpp, the
+/// editing commands in EditCommands.cpp.
 
 #include <QString>
 #include <functional>

@@ -5,8 +5,9 @@
 /// engine's writers: the mesh and its curves as a HARLEY grid file, the solution (if any) as a REAL*8
 /// solution file in the grid's order, and a small JSON manifest naming them. The manifest is written last
 /// and atomically (QSaveFile), and names files of its own generation, so a recovery folder holds either
-/// the previous complete save or the new one, never half of one. The writing runs on a thread of its own
-/// (the document's snapshot is immutable and shared), so the window never waits for it.
+/// the previous complete save or the new one, never half of one. The writing runs on a thread of its own, so
+/// the window never waits for it; it reads the document's shared snapshot, which the edit controller writes
+/// in place, so an edit first waits for a running save to finish (Document::aboutToEditInPlace).
 ///
 /// The folder is removed when the document becomes clean (exported, or undone to where it was exported)
 /// and when the session ends cleanly (endSession). A lock file in the folder is held while the session

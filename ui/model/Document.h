@@ -11,8 +11,9 @@
 
 #include "edit/EditResult.h"
 #include "io/PointFile.h"
+#include "io/Solution.h"
 #include "mesh/Mesh.h"
-#include "solution/Solution.h"
+#include "solution/FlowState.h"
 #include "triangulate/SwapCriterion.h"
 
 namespace harley::ui {
@@ -51,7 +52,6 @@ struct MeshSnapshot {
   /// outer one last. Empty for a point cloud, whose boundary is its convex hull.
   std::vector<std::vector<VertexId>> curves;
   SwapCriterion criterion = SwapCriterion::MaxMin;
-  std::size_t mergedDuplicates = 0;
   /// A note for the status bar (skipped points, why refinement stopped, ...).
   QString note;
   /// The flow solution on this mesh (null when there is none).

@@ -86,7 +86,7 @@ std::optional<MeshField> partField(const MeshSnapshot& snapshot) {
   field.categorical = true;
   field.values.assign(snapshot.mesh->triangleSlotCount(), 0.0);
   for (TriangleId t = 0; t < field.values.size() && t < p.partOfSlot.size(); ++t)
-    if (p.partOfSlot[t] != PartitionState::kNoPart) field.values[t] = p.partOfSlot[t];
+    if (p.partOfSlot[t] != kNoId) field.values[t] = p.partOfSlot[t];
   const std::vector<std::array<double, 3>> palette = categoricalPalette(p.paletteSize);
   for (const std::uint32_t c : p.colourOfPart) field.categoryColours.push_back(palette[c]);
   setRanges(*snapshot.mesh, field, std::numeric_limits<double>::infinity());

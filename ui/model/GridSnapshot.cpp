@@ -5,6 +5,7 @@
 #include "io/SolutionFile.h"
 #include "model/EditableMesh.h"
 #include "model/Fields.h"
+#include "solution/SolutionCheck.h"
 
 namespace harley::ui {
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "mesh/GridConversion.h"
+#include "util/Errors.h"
 
 namespace harley::ui {
 
@@ -45,8 +46,7 @@ std::uint32_t colourParts(std::uint32_t partCount, std::span<const Exchange> exc
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return adjacent[a].size() > adjacent[b].size(); });
-  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-  colourOfPart.assign(partCount, kNone);
+  colourOfPart.assign(partCount, kNoId);
   std::uint32_t count = 0;
   std::vector<char> taken;
   for (const std::uint32_t p : order) {
@@ -112,19 +112,19 @@ std::vector<std::array<double, 3>> categoricalPalette(std::uint32_t count) {
 PartitionState partitionMesh(std::shared_ptr<const Mesh> mesh,
                              const std::vector<std::vector<VertexId>>& curves,
                              const PartitionRequest& request, ProgressObserver* observer) {
-  if (!mesh) throw std::invalid_argument("there is no mesh to partition");
+  if (!mesh) throw ImpossibleRequest("there is no mesh to partition");
   PartitionState s;
   s.mesh = mesh;
   s.request = request;
   s.grid = curves.empty() ? gridFromMesh(*mesh) : gridFromDomain(*mesh, curves, &s.meshVertexOfGridPoint);
   if (request.dimension < 0 || request.dimension > kMaxPartitionDimension)
-    throw std::invalid_argument("the dimension of coloring is a whole number from 0 to " +
-                                std::to_string(kMaxPartitionDimension));
+    throw ImpossibleRequest("the dimension of coloring is a whole number from 0 to " +
+                            std::to_string(kMaxPartitionDimension));
   const std::uint64_t parts = std::uint64_t(1) << request.dimension;
   if (parts > s.grid.cellCount)
-    throw std::invalid_argument("cannot split " + std::to_string(s.grid.cellCount) + " cells into " +
-                                std::to_string(parts) + " parts (dimension " +
-                                std::to_string(request.dimension) + ")");
+    throw ImpossibleRequest("cannot split " + std::to_string(s.grid.cellCount) + " cells into " +
+                            std::to_string(parts) + " parts (dimension " + std::to_string(request.dimension) +
+                            ")");
   PartitionOptions options;
   options.dimension = request.dimension;
   options.method = request.method;
@@ -135,7 +135,7 @@ PartitionState partitionMesh(std::shared_ptr<const Mesh> mesh,
   s.result = partitionGrid(s.grid, options);
 
   // The grid's cells are the mesh's cells in slot order (gridFromDomain).
-  s.partOfSlot.assign(mesh->triangleSlotCount(), PartitionState::kNoPart);
+  s.partOfSlot.assign(mesh->triangleSlotCount(), kNoId);
   for (TriangleId t = 0; t < mesh->triangleSlotCount(); ++t)
     if (mesh->isCell(t)) {
       s.partOfSlot[t] = s.result.part[s.slotOfCell.size()];

@@ -58,15 +58,13 @@ struct PartitionState {
   Grid grid;
   /// For a domain: the mesh vertex of each grid point (empty for a point cloud).
   std::vector<VertexId> meshVertexOfGridPoint;
-  /// Grid cell -> triangle slot, and triangle slot -> part (kNoPart for slots that are no cell).
+  /// Grid cell -> triangle slot, and triangle slot -> part (kNoId for slots that are no cell).
   std::vector<TriangleId> slotOfCell;
   std::vector<std::uint32_t> partOfSlot;
   /// A palette index per part: parts sharing a mesh vertex (an edge included) never share one.
   std::vector<std::uint32_t> colourOfPart;
   std::uint32_t paletteSize = 0;
   std::vector<PartRow> rows;
-
-  static constexpr std::uint32_t kNoPart = 0xffffffffu;
 };
 
 /// Partitions the snapshot's mesh (its cells in slot order, as its grid file numbers them), keeping every

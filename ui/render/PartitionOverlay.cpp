@@ -80,8 +80,7 @@ void PartitionOverlay::show(const MeshSnapshot& snapshot) {
     for (int i = 0; i < 3; ++i) {
       const TriangleId u = T.n[i];
       if (u == kNoId || u < t || u >= state.partOfSlot.size()) continue;
-      if (state.partOfSlot[u] == PartitionState::kNoPart || state.partOfSlot[u] == state.partOfSlot[t])
-        continue;
+      if (state.partOfSlot[u] == kNoId || state.partOfSlot[u] == state.partOfSlot[t]) continue;
       const Point2& a = mesh.point(T.v[(i + 1) % 3]);
       const Point2& b = mesh.point(T.v[(i + 2) % 3]);
       const vtkIdType ids[2] = {points->InsertNextPoint(a.x, a.y, 0.0),

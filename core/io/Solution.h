@@ -5,9 +5,18 @@
 
 #include <vector>
 
-#include "solution/FlowState.h"
-
 namespace harley {
+
+/// The four conserved variables at one vertex, U = (rho, rho u, rho v, E): what a solution file holds per
+/// point. The physics of them (pressure, Mach number, ...) is solution/FlowState.h's.
+struct Conserved {
+  double rho = 1.0;   ///< density
+  double rhoU = 0.0;  ///< x momentum per unit volume
+  double rhoV = 0.0;  ///< y momentum per unit volume
+  double E = 1.0;     ///< total energy per unit volume
+
+  friend bool operator==(const Conserved&, const Conserved&) = default;
+};
 
 /// How a solution file is (or is to be) encoded.
 struct SolutionEncoding {

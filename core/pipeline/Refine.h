@@ -1,0 +1,33 @@
+#pragma once
+/// \file Refine.h
+/// Steiner refinement of a domain's mesh by a shape measure (Case 3, `harley
+/// --max-ar/--min-angle/--max-cells` and the studio's Refine), with a flow solution, when there is one,
+/// carried onto the new vertices.
+
+#include <vector>
+
+#include "domain/DomainTriangulation.h"
+#include "io/Solution.h"
+#include "refine/Refinement.h"
+
+namespace harley::pipeline {
+
+struct RefineRequest {
+  /// The measure, target, cell limit, criterion, boundary placement, observer and pass callback.
+  RefinementOptions options;
+  /// On Cancel, keep the mesh refined so far (every insertion is whole, so it is valid) and report
+  /// `cancelled`, instead of letting OperationCancelled out.
+  bool keepOnCancel = false;
+};
+
+struct RefineOutcome {
+  RefinementReport report;  ///< as refinement left it (partial when cancelled)
+  bool cancelled = false;
+};
+
+/// Refines `domain` in place. `values` (U per mesh vertex, or null): refinement only adds vertices, and each
+/// new one takes the solution interpolated in the mesh as it was before the call. Throws ImpossibleRequest
+/// for a request no mesh can meet (no target and no limit, a minimum angle of 60 degrees).
+RefineOutcome refine(Domain& domain, std::vector<Conserved>* values, const RefineRequest& request);
+
+}  // namespace harley::pipeline

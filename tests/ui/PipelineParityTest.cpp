@@ -1,0 +1,119 @@
+// One request, two front ends: `harley` with its flags and `harley-studio --commands` with the same request
+// in the command language run the same pipeline functions (core/pipeline), so they must write the same
+// files byte for byte. Each case runs both real programs on the bundled examples and compares the grids,
+// solutions and part files they wrote.
+#include <QObject>
+#include <QTest>
+#include <string>
+
+#include "support/StudioFixtures.h"
+#include "support/StudioTestMain.h"
+#include "support/TestData.h"
+
+namespace {
+
+using harley::test::readFile;
+using harley::test::shellOutput;
+using harley::test::sourcePath;
+using harley::test::writeFile;
+
+std::string quoted(const std::string& path) { return "'" + path + "'"; }
+
+// Runs harley in `dir` with `flags` (no questions: standard input is empty); its output, "exit N" last.
+std::string runHarley(const std::string& dir, const std::string& flags) {
+  return shellOutput("cd " + quoted(dir) + " && " + quoted(HARLEY_EXE) + " " + flags +
+                     " < /dev/null; echo \"exit $?\"");
+}
+
+// Runs the studio on a commands file in `dir`; its output, "exit N" last.
+std::string runStudio(const std::string& dir, const std::string& commands) {
+  writeFile(dir + "/run.cmd", commands);
+  return shellOutput("cd " + quoted(dir) + " && " + quoted(HARLEY_STUDIO_EXE) +
+                     " --commands run.cmd < /dev/null; echo \"exit $?\"");
+}
+
+bool exitedZero(const std::string& output) { return output.ends_with("exit 0\n"); }
+
+}  // namespace
+
+class PipelineParityTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::string dir_;
+
+  // Both programs' runs succeed and their files named in `files` (pairs: harley's, the studio's) are equal
+  // and not empty.
+  void compare(const std::string& cli, const std::string& studio,
+               const std::vector<std::pair<std::string, std::string>>& files) {
+    const std::string c = runHarley(dir_, cli);
+    QVERIFY2(exitedZero(c), c.c_str());
+    const std::string s = runStudio(dir_, studio);
+    QVERIFY2(exitedZero(s), s.c_str());
+    for (const auto& [a, b] : files) {
+      const std::string fa = readFile(dir_ + "/" + a), fb = readFile(dir_ + "/" + b);
+      QVERIFY2(!fa.empty(), a.c_str());
+      QVERIFY2(fa == fb, (a + " differs from " + b).c_str());
+    }
+  }
+
+ private slots:
+  void init() { dir_ = harley::test::scratchDirectory(QTest::currentTestFunction()); }
+
+  void aPointCloudTriangulatedBothWays() {
+    const std::string in = quoted(sourcePath("examples/case1.input"));
+    compare("-i " + in + " -o cli.grid", "open " + in + "\ntriangulate maxmin\nexport-grid studio.grid\n",
+            {{"cli.grid", "studio.grid"}});
+    compare("-i " + in + " -o cli-minmax.grid -minmax",
+            "open " + in + "\ntriangulate minmax\nexport-grid studio-minmax.grid\n",
+            {{"cli-minmax.grid", "studio-minmax.grid"}});
+  }
+
+  void curvesRefinedByAngleAndSmoothed() {
+    const std::string in = quoted(sourcePath("examples/case3.input"));
+    compare("-i " + in + " -o cli.grid --min-angle 25 --max-cells 3000 --smooth 0.5 --smooth-iters 2",
+            "open " + in +
+                "\ntriangulate maxmin\nrefine min-angle 25 max-cells 3000\nsmooth 0.5 2\n"
+                "export-grid studio.grid\n",
+            {{"cli.grid", "studio.grid"}});
+  }
+
+  void curvesRefinedByAspectRatioWithMinMax() {
+    const std::string in = quoted(sourcePath("examples/case2.input"));
+    compare("-i " + in + " -o cli.grid -minmax --max-ar 1.6 --max-cells 2500 --smooth-iters 0",
+            "open " + in +
+                "\ntriangulate minmax\nrefine aspect-ratio 1.6 max-cells 2500\nexport-grid studio.grid\n",
+            {{"cli.grid", "studio.grid"}});
+  }
+
+  void anAdaptationCycleAndItsSolution() {
+    const std::string grid = quoted(sourcePath("examples/case4/channel.grid"));
+    const std::string soln = quoted(sourcePath("examples/case4/channel.soln"));
+    compare("-ig " + grid + " -is " + soln +
+                " -a -r 6 --power 0.2 --max-cells 6000 --smooth-iters 0 -og cli.grid -os cli.soln",
+            "open " + grid + "\nopen-solution " + soln +
+                "\nadapt 6 power 0.2 max-cells 6000\nexport-grid studio.grid\nexport-solution studio.soln\n",
+            {{"cli.grid", "studio.grid"}, {"cli.soln", "studio.soln"}});
+  }
+
+  // Both partition the grid of the mesh they made. (A grid opened from a file is renumbered by the studio
+  // as it exports any mesh, so its edges may come in another order than the file's: `-ig` partitions the
+  // file's numbering, the studio its own.)
+  void aPartitionOfTheSameMesh() {
+    const std::string in = quoted(sourcePath("examples/case3.input"));
+    for (const std::string type : {"1", "3", "4"}) {
+      compare("-i " + in + " -o parts" + type +
+                  ".grid --min-angle 25 --max-cells 3000 --smooth-iters 0 -p --partition-dim 3 "
+                  "--partition-type " +
+                  type,
+              "open " + in + "\ntriangulate maxmin\nrefine min-angle 25 max-cells 3000\npartition 3 " + type +
+                  "\nexport-grid studio" + type + ".grid\nexport-part studio" + type + ".part\n",
+              {{"parts" + type + ".grid", "studio" + type + ".grid"},
+               {"parts" + type + ".grid.part.8", "studio" + type + ".part"}});
+    }
+  }
+};
+
+int main(int argc, char** argv) { return harley::test::runStudioTest<PipelineParityTest>(argc, argv); }
+
+#include "PipelineParityTest.moc"
