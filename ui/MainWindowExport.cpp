@@ -48,7 +48,7 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
   ExportPlan plan;
   switch (kind) {
     case ExportKind::Grid:
-      plan.marksSaved = true;
+      plan.marksSaved = true;  // the only file that opens again as this document
       plan.write = [m, file](ProgressObserver* observer) {
         if (observer) observer->progress("Writing the grid", 0, 0);
         const Grid grid = m.curves.empty() ? gridFromMesh(*m.mesh) : gridFromDomain(*m.mesh, m.curves);
@@ -60,7 +60,6 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
       if (!m.solution) return nothing(tr("There is no solution to export."));
       if (m.curves.empty())
         return nothing(tr("A solution is exported with a domain's grid; this mesh has no curves."));
-      plan.marksSaved = true;
       plan.write = [m, file](ProgressObserver* observer) {
         if (observer) observer->progress("Writing the solution", 0, 0);
         // The grid order export-grid writes: gridFromDomain says which mesh vertex each grid point is.
@@ -73,7 +72,6 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
       };
       return plan;
     case ExportKind::Vtu: {
-      plan.marksSaved = true;
       if (!m.solution) {
         plan.write = [m, file](ProgressObserver* observer) { vtkio::writeVtu(file, *m.mesh, observer); };
         return plan;

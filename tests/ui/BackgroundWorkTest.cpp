@@ -212,8 +212,9 @@ class BackgroundWorkTest : public QObject {
   }
 
   // The .vtu is written by a job: when the command returns nothing is at the path yet and the status bar's
-  // progress runs; then VTK's reader finds the mesh's cells in it and the title's star is gone. A cancelled
-  // export leaves nothing at its path, not even the writer's temporary file.
+  // progress runs; then VTK's reader finds the mesh's cells in it (the title's star stays: only the grid
+  // marks the document saved). A cancelled export leaves nothing at its path, not even the writer's
+  // temporary file.
   void exportsRunOffTheGuiThread() {
     QCOMPARE(window_->openFile(QString::fromStdString(grid_)), QString());
     window_->document()->undoStack()->setClean();
@@ -229,7 +230,7 @@ class BackgroundWorkTest : public QObject {
     window_->job()->waitForOutcome();
     QVERIFY(std::filesystem::exists(path));
     QVERIFY(!window_->exportProgress()->isRunning());
-    QVERIFY(!window_->windowTitle().endsWith(" *"));
+    QVERIFY(window_->windowTitle().endsWith(" *"));
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();
@@ -249,6 +250,7 @@ class BackgroundWorkTest : public QObject {
     const std::string gridPath = dir_ + "/written.grid";
     QVERIFY(window_->runCommandToEnd("export-grid", {QString::fromStdString(gridPath)}));
     QCOMPARE(std::size_t(readGridFile(gridPath).cellCount), window_->document()->mesh().mesh->cellCount());
+    QVERIFY(!window_->windowTitle().endsWith(" *"));  // the grid is the save
   }
 
   // The .vtu writer itself: an observer that asks to stop leaves no file and no temporary file.

@@ -427,11 +427,47 @@ class StudioDefectsTest : public QObject {
     QVERIFY(!starred());  // the exported mesh again
     stack->redo();
     QVERIFY(starred());
-    QCOMPARE(window_->exportVtu(QString::fromStdString(dir + "/a.vtu")), QString());
+    QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/b.grid")), QString());
     QVERIFY(!starred());
     stack->undo();
     QCOMPARE(starred(), !stack->isClean());
     QVERIFY(starred());
+  }
+
+  // Issue 17: only an export that opens again as this document (the grid) marks it saved. After a .vtu
+  // (the command, and File > Export VTU with its dialog) and a .pvtu the star stays and closing asks; after
+  // the grid it is clean and closing does not ask.
+  void onlyAGridExportMarksTheDocumentSaved() {
+    run(window_->startTriangulation(SwapCriterion::MaxMin));
+    QVERIFY(starred());
+    const std::string dir = test::scratchDirectory("defects_saved_by_grid");
+    const QString folder = QString::fromStdString(dir);
+    QVERIFY(window_->runCommandToEnd("export-vtu", {folder + "/a.vtu"}));
+    QVERIFY(std::filesystem::exists(dir + "/a.vtu"));
+    QVERIFY(starred());
+    {
+      DialogDriver driver({fileDialog({}, folder + "/b.vtu")});
+      QMenu* file = menuNamed(window_.get(), "File");
+      QVERIFY(file && actionNamed(file, "Export VTU…"));
+      actionNamed(file, "Export VTU…")->trigger();
+      QVERIFY(driver.allAnswered());
+    }
+    QVERIFY(std::filesystem::exists(dir + "/b.vtu"));
+    QVERIFY(starred());
+    QVERIFY(window_->runCommandToEnd("partition", {"2"}));
+    QVERIFY(window_->runCommandToEnd("export-pvtu", {folder + "/c.pvtu"}));
+    QVERIFY(std::filesystem::exists(dir + "/c.pvtu"));
+    QVERIFY(starred());
+    window_->setBatchMode(false);
+    {
+      DialogDriver driver({answer(QMessageBox::Cancel)});
+      QVERIFY(!window_->close());
+      QVERIFY(driver.allAnswered());
+      QVERIFY(window_->isVisible());
+    }
+    QVERIFY(window_->runCommandToEnd("export-grid", {folder + "/d.grid"}));
+    QVERIFY(!starred());
+    QVERIFY(window_->close());  // no question: nothing would be lost
   }
 
   // The message of an operation is drawn where it can be read: the pick label (now showing a cell) leaves

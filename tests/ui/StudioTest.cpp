@@ -239,12 +239,13 @@ class StudioTest : public QObject {
     const std::string dir = test::scratchDirectory("studio_export");
     QVERIFY(window_->document()->isModified());
     QCOMPARE(window_->exportVtu(QString::fromStdString(dir + "/m.vtu")), QString());
-    QVERIFY(!window_->document()->isModified());
+    QVERIFY(window_->document()->isModified());  // a .vtu does not open again as the document
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName((dir + "/m.vtu").c_str());
     reader->Update();
     QCOMPARE(reader->GetOutput()->GetNumberOfCells(), vtkIdType(cells));
     QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/m.grid")), QString());
+    QVERIFY(!window_->document()->isModified());
     QCOMPARE(window_->exportPng(QString::fromStdString(dir + "/m.png")), QString());
     QVERIFY(!QImage(QString::fromStdString(dir + "/m.png")).isNull());
     // The grid opens as a mesh (the -ig file).

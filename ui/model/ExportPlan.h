@@ -27,7 +27,8 @@ struct ExportPlan {
   /// Writes the file atomically; throws OutputError (or GeometryError) with the message, and
   /// OperationCancelled when the observer (may be null) asked to stop, leaving nothing at the path.
   std::function<void(ProgressObserver*)> write;
-  /// Writing it makes the document count as saved (the grid, the solution, the .vtu).
+  /// Writing it makes the document count as saved: only a file that can be opened again as this document
+  /// (the HARLEY grid). A .vtu, .pvtu, solution or partition file alone cannot, so the changes stay unsaved.
   bool marksSaved = false;
 };
 
