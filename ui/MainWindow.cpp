@@ -454,7 +454,10 @@ bool MainWindow::runCommandToEnd(const QString& name, const QStringList& argumen
 
 void MainWindow::showCommandResult(const QString& title, const CommandResult& result) {
   if (result.failedNow()) {
-    reportError(title, result.message);
+    if (result.refusal == CommandRefusal::Cancelled)  // the person's own choice: no error to show
+      inform(result.message);
+    else
+      reportError(title, result.message);
   } else if (result.quit) {
     close();
   } else if (!result.output.isEmpty()) {
@@ -815,6 +818,11 @@ bool MainWindow::mayLoseMesh(const QString& question) {
   return harley::ui::mayLoseMesh(this, document_, question, [this] { return exportGridDialog(); });
 }
 
+ChangesVerdict MainWindow::mayReplaceDocument(ChangesRule rule) {
+  return decideUnexportedChanges(document_, rule,
+                                 [this] { return mayLoseMesh(tr("Open another file anyway?")); });
+}
+
 void MainWindow::openFromUser(const QStringList& paths) {
   if (paths.isEmpty()) return;
   if (const QString why = busyRefusal(paths.join(", ")); !why.isEmpty())
@@ -822,9 +830,10 @@ void MainWindow::openFromUser(const QStringList& paths) {
   // Only a solution added to the open grid keeps the mesh.
   const bool replaces = std::any_of(paths.begin(), paths.end(),
                                     [](const QString& p) { return fileKind(p) != FileKind::Solution; });
-  if (replaces && !mayLoseMesh(tr("Open another file anyway?"))) return;
-  if (paths.size() == 1 && replaces) return runCommand("open", paths);  // a dialog's or a recent file
-  if (const QString error = openFiles(paths); !error.isEmpty())         // files dropped together
+  if (paths.size() == 1 && replaces)
+    return runCommand("open", paths);  // a dialog's or a recent file: it asks
+  if (replaces && mayReplaceDocument(ChangesRule::Ask) != ChangesVerdict::GoOn) return;
+  if (const QString error = openFiles(paths); !error.isEmpty())  // files dropped together
     reportError(tr("Cannot open the file"), error);
 }
 

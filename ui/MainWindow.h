@@ -17,6 +17,7 @@
 #include "model/EngineJob.h"
 #include "model/ExportPlan.h"
 #include "model/OpenFile.h"
+#include "model/UnsavedChanges.h"
 #include "triangulate/Triangulation.h"
 
 class QAction;
@@ -107,6 +108,11 @@ class MainWindow : public QMainWindow {
   /// read off the GUI thread with its progress in the Input panel, and Esc cancels; the document is
   /// replaced only when the file was read completely. False while a job runs.
   bool startOpen(const QString& path);
+  /// Whether the document may be replaced now that a file is to be opened: the one decision of every way
+  /// of opening (the dialogs, Open recent, dropped files, and the `open` command of the console and of
+  /// commands files). With unexported changes, `rule` Ask puts the question of model/UnsavedChanges (Export,
+  /// Discard or Cancel; batch mode never asks and goes on), Keep keeps them (a script), Discard drops them.
+  ChangesVerdict mayReplaceDocument(ChangesRule rule);
   /// Opens a solution file for the grid that is open (as read: mesh vertex i is grid point i). One undo
   /// step. Returns the error message (file and record, or the point whose values are impossible), or an
   /// empty string; on failure the document is unchanged.
@@ -185,7 +191,7 @@ class MainWindow : public QMainWindow {
   /// Export, Discard or Cancel before the mesh would be lost (never asks in batch mode): true to go on.
   bool mayLoseMesh(const QString& question);
   /// Opening files as the user asks (dialogs, recent files, drag and drop): refused while a job runs,
-  /// asking before an unexported mesh is lost, errors reported.
+  /// asking before an unexported mesh is lost (one file: the `open` command asks), errors reported.
   void openFromUser(const QStringList& paths);
   /// A new document: every panel's progress, the pass tables and plots, and the pick label cleared.
   void resetPanels();

@@ -318,6 +318,56 @@ class CommandsTest : public QObject {
     QCOMPARE(window_->document()->undoStack()->count(), 6);
   }
 
+  // Issue 17: a commands file never drops unexported changes. An `open` after an edit fails at its line
+  // with the reason, typed (CommandRefusal::UnexportedChanges, not read from the text), and the edited mesh,
+  // its undo history and the lines after it are kept from harm; `open --discard FILE` opens, and help and
+  // the real executable say so.
+  void aCommandsFileKeepsUnexportedChangesUnlessToldToDiscard() {
+    const QString grid = QString::fromStdString(test::sourcePath("examples/case4/channel.grid"));
+    const QString soln = QString::fromStdString(test::sourcePath("examples/case4/channel.soln"));
+    const QString case1 = QString::fromStdString(test::sourcePath("examples/case1.input"));
+    const std::string after = dir_ + "/after-refused-open.grid";
+    std::filesystem::remove(after);
+    CommandRegistry& r = *window_->commands();
+    ScriptOutcome out = runCommandLines(
+        r, numbered({"open " + quoteCommandWord(grid), "open-solution " + quoteCommandWord(soln),
+                     "insert-vertex 1.0 0.5", "open " + quoteCommandWord(case1),
+                     "export-grid " + QString::fromStdString(inQuotes(after))}));
+    QVERIFY(!out.ok);
+    QVERIFY2(out.failure.startsWith("t.cmd:4: open: ") && out.failure.contains("open --discard"),
+             qPrintable(out.failure));
+    QVERIFY(!std::filesystem::exists(after));
+    QCOMPARE(window_->document()->inputPath(), grid);
+    QVERIFY(window_->document()->isModified());
+    const int steps = window_->document()->undoStack()->count();
+    QVERIFY(steps >= 2);  // the solution and the edit
+    // The refusal is data.
+    ParsedCommand open = r.parse("open " + quoteCommandWord(case1));
+    open.source = CommandSource::Script;
+    const CommandResult refused = r.runToEnd(open);
+    QVERIFY(refused.failedNow());
+    QCOMPARE(refused.refusal, CommandRefusal::UnexportedChanges);
+    QCOMPARE(window_->document()->undoStack()->count(), steps);
+    // Told to drop them, it opens; the keyword stands in the syntax.
+    QVERIFY2(r.helpText("open").startsWith("open [--discard] FILE"), qPrintable(r.helpText("open")));
+    out = runCommandLines(r, numbered({"open --discard " + quoteCommandWord(case1)}));
+    QVERIFY2(out.ok, qPrintable(out.failure));
+    QCOMPARE(window_->document()->inputPath(), case1);
+    QVERIFY(!window_->document()->isModified());
+    QVERIFY(runCommandLines(r, numbered({"open --discard --discard x"})).failure.contains("given twice"));
+
+    // The executable stops there with status 1 and the line's number.
+    const std::string script = dir_ + "/refused-open.cmd";
+    test::writeFile(script, "open " + inQuotes(grid.toStdString()) + "\ninsert-vertex 1.0 0.5\nopen " +
+                                inQuotes(case1.toStdString()) + "\nexport-grid " + inQuotes(after) + "\n");
+    test::ProgramOutcome run = test::runProgram(dir_, HARLEY_STUDIO_EXE, "--commands '" + script + "'");
+    QVERIFY2(run.exitCode == 1, run.out.c_str());
+    QVERIFY2(
+        run.out.find(script + ":3: open: the mesh has changes that are not exported") != std::string::npos,
+        run.out.c_str());
+    QVERIFY(!std::filesystem::exists(after));
+  }
+
   void aCommandsFileRefinesSmoothsAndExportsAGridThatReadsBack() {
     const std::string grid = dir_ + "/refined smoothed.grid";  // a space: the name is quoted
     const std::string script = dir_ + "/refine.cmd";

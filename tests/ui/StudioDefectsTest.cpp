@@ -37,6 +37,7 @@
 #include "io/PointFile.h"
 #include "model/EngineJob.h"
 #include "panels/AdaptPanel.h"
+#include "panels/ConsolePanel.h"
 #include "panels/JobProgress.h"
 #include "panels/LogPanel.h"
 #include "panels/RefinementPanel.h"
@@ -432,6 +433,69 @@ class StudioDefectsTest : public QObject {
     stack->undo();
     QCOMPARE(starred(), !stack->isClean());
     QVERIFY(starred());
+  }
+
+  // Issue 17: the console's `open` asks before an unexported mesh is lost, with the question File > Open
+  // recent asks (the same buttons); Cancel keeps the edited mesh, its undo history and its star, and the
+  // command fails saying why; Discard opens the file.
+  void theConsolesOpenAsksAsTheMenusDo() {
+    const QString grid = examplePath("examples/case4/channel.grid");
+    const QString case1 = examplePath("examples/case1.input");
+    QCOMPARE(window_->openFile(grid), QString());
+    QCOMPARE(window_->openSolution(examplePath("examples/case4/channel.soln")), QString());
+    window_->setBatchMode(false);
+    ConsolePanel* console = window_->consolePanel();
+    QLineEdit* input = console->input();
+    const auto type = [input](const QString& line) {
+      input->setFocus();
+      QTest::keyClicks(input, line);
+      QTest::keyClick(input, Qt::Key_Return);
+    };
+    type("insert-vertex 1.0 0.5");
+    QVERIFY(starred());
+    const std::size_t vertices = window_->document()->mesh().mesh->vertexCount();
+    const int steps = window_->document()->undoStack()->count();
+    // Records the question's buttons, then clicks Cancel.
+    const auto cancelNoting = [](QStringList& buttons) {
+      return [&buttons](QWidget* w) {
+        auto* box = qobject_cast<QMessageBox*>(w);
+        if (!box || !box->button(QMessageBox::Cancel)) return false;
+        for (QAbstractButton* b : box->buttons()) buttons << b->text();
+        buttons.sort();
+        box->button(QMessageBox::Cancel)->click();
+        return true;
+      };
+    };
+    QStringList fromConsole, fromMenu;
+    {
+      DialogDriver driver({cancelNoting(fromConsole)});
+      type("open \"" + case1 + "\"");
+      QVERIFY(driver.allAnswered());
+    }
+    window_->job()->waitForOutcome();
+    QCOMPARE(window_->document()->inputPath(), grid);
+    QCOMPARE(window_->document()->mesh().mesh->vertexCount(), vertices);
+    QCOMPARE(window_->document()->undoStack()->count(), steps);
+    QVERIFY(window_->document()->undoStack()->canUndo());
+    QVERIFY(starred());
+    const QString transcript = console->transcript();
+    QVERIFY2(transcript.contains("line 2: open: ") && transcript.contains("kept"), qPrintable(transcript));
+    {
+      DialogDriver driver({cancelNoting(fromMenu)});
+      QVERIFY(openRecent(window_.get(), "case1.input"));
+      QVERIFY(driver.allAnswered());
+    }
+    QCOMPARE(fromConsole, fromMenu);
+    QCOMPARE(fromConsole.size(), 3);
+    QCOMPARE(window_->document()->inputPath(), grid);
+    {
+      DialogDriver driver({answer(QMessageBox::Discard)});
+      type("open \"" + case1 + "\"");
+      QVERIFY(driver.allAnswered());
+    }
+    window_->job()->waitForOutcome();
+    QCOMPARE(window_->document()->inputPath(), case1);
+    QVERIFY(!starred());
   }
 
   // Issue 17: only an export that opens again as this document (the grid) marks it saved. After a .vtu

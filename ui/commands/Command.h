@@ -23,6 +23,21 @@ struct JobEnd {
   QString message;  ///< for Failed: the engine's message
 };
 
+/// Who runs a command: a handler that may ask a question (open with unexported changes) asks a person and
+/// never a script.
+enum class CommandSource {
+  Window,   ///< a menu item, a button, an editing tool, a dialog (someone at the window)
+  Console,  ///< a line typed in the console (someone at the window)
+  Script,   ///< a commands file or the batch flags: nobody to ask
+};
+
+/// Why a failed command did not run, as data for its invoker (which never reads the message for it).
+enum class CommandRefusal {
+  None,               ///< an ordinary failure (an error)
+  Cancelled,          ///< the person asked chose Cancel: nothing changed
+  UnexportedChanges,  ///< a script's open would drop unexported changes (`open --discard` would)
+};
+
 /// What a command did.
 struct CommandResult {
   enum class Status {
@@ -31,9 +46,10 @@ struct CommandResult {
     Started,  ///< an engine job is running; `complete` gives the final result from its end
   };
   Status status = Status::Ok;
-  QString output;     ///< what the command reports (for Started: what it started)
-  QString message;    ///< for Failed: what is wrong
-  bool quit = false;  ///< the session ends after this command (quit)
+  QString output;                                 ///< what the command reports (for Started: what it started)
+  QString message;                                ///< for Failed: what is wrong
+  CommandRefusal refusal = CommandRefusal::None;  ///< for Failed: why, when it was a refusal
+  bool quit = false;                              ///< the session ends after this command (quit)
   /// For Started: the command's final result from the way its job ended (called on the GUI thread once).
   std::function<CommandResult(const JobEnd&)> complete;
 
@@ -46,6 +62,11 @@ struct CommandResult {
     CommandResult r;
     r.status = Status::Failed;
     r.message = message;
+    return r;
+  }
+  static CommandResult refused(CommandRefusal why, const QString& message) {
+    CommandResult r = failed(message);
+    r.refusal = why;
     return r;
   }
   static CommandResult started(const QString& output, std::function<CommandResult(const JobEnd&)> complete) {
@@ -68,7 +89,7 @@ struct CommandResult {
 /// first, in order (optional ones only after the required ones); keyword arguments (`max-cells N`) follow in
 /// any order.
 struct CommandParam {
-  enum class Kind { Choice, Real, Integer, File };
+  enum class Kind { Choice, Real, Integer, File, Flag };
   Kind kind = Kind::Real;
   QString name;         ///< as the syntax shows it: TARGET, FILE
   QStringList choices;  ///< Choice: the words it takes
@@ -96,6 +117,15 @@ struct CommandParam {
   static CommandParam integer(const QString& name, double lo, double hi) {
     CommandParam p = real(name, lo, hi);
     p.kind = Kind::Integer;
+    return p;
+  }
+  /// A word standing alone (`--discard`), anywhere among the arguments; always optional.
+  static CommandParam flag(const QString& word) {
+    CommandParam p;
+    p.kind = Kind::Flag;
+    p.name = word;
+    p.keyword = word;
+    p.optional = true;
     return p;
   }
   static CommandParam file(const QString& name = QStringLiteral("FILE")) {
@@ -127,11 +157,14 @@ struct CommandParam {
 };
 
 /// The checked arguments of one command, by CommandParam::key(): Choice and File as text, Real as double,
-/// Integer as qlonglong.
+/// Integer as qlonglong, a Flag present or not; and who runs the command.
 class CommandArgs {
  public:
   void set(const QString& key, const QVariant& value) { values_[key] = value; }
   bool has(const QString& key) const { return values_.count(key) != 0; }
+  bool flag(const QString& word) const { return has(word); }
+  CommandSource source() const { return source_; }
+  void setSource(CommandSource source) { source_ = source; }
   QString text(const QString& key) const { return value(key).toString(); }
   double real(const QString& key) const { return value(key).toDouble(); }
   qlonglong integer(const QString& key) const { return value(key).toLongLong(); }
@@ -142,6 +175,7 @@ class CommandArgs {
     return it == values_.end() ? QVariant() : it->second;
   }
   std::map<QString, QVariant> values_;
+  CommandSource source_ = CommandSource::Window;
 };
 
 struct Command {

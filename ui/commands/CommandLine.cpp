@@ -1,5 +1,6 @@
 #include "commands/CommandLine.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace harley::ui {
@@ -27,6 +28,9 @@ QString takeValue(const CommandParam& p, const QString& word, CommandArgs& args)
             .arg(label, p.choices.join(QStringLiteral(" or ")), word);
       args.set(p.key(), word);
       return {};
+    case CommandParam::Kind::Flag:
+      args.set(p.key(), true);
+      return {};
     case CommandParam::Kind::File:
       if (word.isEmpty()) return QStringLiteral("%1 is empty").arg(label);
       args.set(p.key(), word);
@@ -52,6 +56,7 @@ QString takeValue(const CommandParam& p, const QString& word, CommandArgs& args)
 }  // namespace
 
 QString CommandParam::usage() const {
+  if (kind == Kind::Flag) return keyword;
   const QString value = kind == Kind::Choice ? choices.join('|') : name;
   return keyword.isEmpty() ? value : keyword + ' ' + value;
 }
@@ -105,9 +110,23 @@ LineWords splitCommandLine(const QString& line) {
   return out;
 }
 
-QString parseCommandArguments(const Command& command, const QStringList& words, CommandArgs& args) {
+QString parseCommandArguments(const Command& command, const QStringList& givenWords, CommandArgs& args) {
   std::vector<const CommandParam*> positional, keyed;
-  for (const CommandParam& p : command.params) (p.keyword.isEmpty() ? positional : keyed).push_back(&p);
+  QStringList words;
+  for (const CommandParam& p : command.params)
+    if (p.kind != CommandParam::Kind::Flag) (p.keyword.isEmpty() ? positional : keyed).push_back(&p);
+  // Flags stand alone anywhere among the words; the others are read without them.
+  for (const QString& w : givenWords) {
+    const auto flag = std::find_if(command.params.begin(), command.params.end(), [&w](const CommandParam& p) {
+      return p.kind == CommandParam::Kind::Flag && p.keyword == w;
+    });
+    if (flag == command.params.end()) {
+      words << w;
+      continue;
+    }
+    if (args.has(flag->key())) return QStringLiteral("%1 given twice").arg(w);
+    (void)takeValue(*flag, w, args);
+  }
   const auto keywordParam = [&](const QString& w) -> const CommandParam* {
     for (const CommandParam* p : keyed)
       if (p->keyword == w) return p;

@@ -116,7 +116,9 @@ CommandResult CommandRegistry::execute(const ParsedCommand& command) {
   if (!command.error.isEmpty()) return CommandResult::failed(command.error);
   if (!command.command->unavailable.isEmpty())
     return CommandResult::failed(tr("not available yet: %1").arg(command.command->unavailable));
-  CommandResult r = command.command->run(command.args);
+  CommandArgs args = command.args;
+  args.setSource(command.source);
+  CommandResult r = command.command->run(args);
   if (r.startedJob() && !job_->isRunning()) {
     // A handler that says it started a job must have: a result nobody completes would hang the batch.
     return CommandResult::failed(tr("the operation did not start"));

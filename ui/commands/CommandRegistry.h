@@ -34,6 +34,7 @@ struct ParsedCommand {
   QString text;   ///< the line as written (for the console and messages)
   QString where;  ///< where it was written, for messages ("line 3", "run.txt:3"); empty for menus and buttons
   QString name;   ///< the command's name as written (the first word)
+  CommandSource source = CommandSource::Window;  ///< who runs it (the console and scripts set theirs)
   std::shared_ptr<const Command> command;
   CommandArgs args;
   QString error;

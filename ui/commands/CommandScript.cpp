@@ -40,6 +40,7 @@ ScriptOutcome runCommandLines(CommandRegistry& registry, const std::vector<Scrip
   for (const ScriptLine& line : lines) {
     parsed.push_back(registry.parse(line.text));
     parsed.back().where = line.where;
+    parsed.back().source = CommandSource::Script;
     const ParsedCommand& p = parsed.back();
     if (!p.error.isEmpty()) {
       outcome.ok = false;

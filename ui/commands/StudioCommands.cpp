@@ -45,10 +45,29 @@ void addOpening(CommandRegistry& r, MainWindow& w) {
   Command open;
   open.name = "open";
   open.title = tr("Cannot open the file");
-  open.params = {P::file()};
-  open.help = tr("Opens a point/curve file or a HARLEY grid (told apart by content).");
+  open.params = {P::flag("--discard"), P::file()};
+  open.help =
+      tr("Opens a point/curve file or a HARLEY grid (told apart by content). A mesh with changes that are "
+         "not exported is never dropped silently: the console asks as the menus do (Export, Discard or "
+         "Cancel); a commands file fails here unless --discard says to drop them.");
   open.run = [&w](const CommandArgs& a) {
+    if (w.job()->isRunning()) return CommandResult::failed(busy());
     const QString path = a.text("FILE");
+    const ChangesRule rule = a.flag("--discard")                   ? ChangesRule::Discard
+                             : a.source() == CommandSource::Script ? ChangesRule::Keep
+                                                                   : ChangesRule::Ask;
+    switch (w.mayReplaceDocument(rule)) {
+      case ChangesVerdict::GoOn:
+        break;
+      case ChangesVerdict::Cancelled:
+        return CommandResult::refused(CommandRefusal::Cancelled,
+                                      tr("cancelled: the mesh and its unexported changes are kept"));
+      case ChangesVerdict::Kept:
+        return CommandResult::refused(
+            CommandRefusal::UnexportedChanges,
+            tr("the mesh has changes that are not exported; they are kept: export them first (export-grid "
+               "FILE), or write open --discard FILE to drop them"));
+    }
     // Read off the GUI thread; the summary when the document holds the file.
     return startWindowJob(
         w, tr("Open"), [&w, &path] { return w.startOpen(path); },

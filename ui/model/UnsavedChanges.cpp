@@ -7,6 +7,20 @@
 
 namespace harley::ui {
 
+ChangesVerdict decideUnexportedChanges(const Document& document, ChangesRule rule,
+                                       const std::function<bool()>& ask) {
+  if (!document.isModified()) return ChangesVerdict::GoOn;
+  switch (rule) {
+    case ChangesRule::Ask:
+      return ask() ? ChangesVerdict::GoOn : ChangesVerdict::Cancelled;
+    case ChangesRule::Keep:
+      return ChangesVerdict::Kept;
+    case ChangesRule::Discard:
+      break;
+  }
+  return ChangesVerdict::GoOn;
+}
+
 bool mayLoseMesh(QWidget* parent, const Document& document, const QString& question,
                  const std::function<bool()>& exportMesh) {
   if (!document.isModified()) return true;

@@ -53,6 +53,7 @@ void ConsolePanel::submit() {
   historyIndex_ = int(history_.size());
   ParsedCommand parsed = registry_->parse(text);
   parsed.where = tr("line %1").arg(++lineNumber_);
+  parsed.source = CommandSource::Console;
   if (parsed.empty) {  // a comment
     append(text, "gray");
     return;
