@@ -109,10 +109,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   };
   // Region edits run as jobs: made on a copy on the worker, the step redone on the document's mesh.
   editing.startJob = [this](bool refine, std::function<RegionEditOutcome(ProgressObserver&)> work) {
-    return runJob<RegionEditOutcome>(
-        refine ? tr("Refine region") : tr("Smooth region"),
-        refine ? refinementPanel_->progress() : smoothingPanel_->progress(), std::move(work),
-        [this](RegionEditOutcome& outcome) { editing_->controller()->applyRegionEdit(outcome); });
+    return runJob<RegionEditOutcome>(refine ? tr("Refine region") : tr("Smooth region"),
+                                     refine ? refinementPanel_->progress() : smoothingPanel_->progress(),
+                                     std::move(work), [this, refine](RegionEditOutcome& outcome) {
+                                       // Not a command yet (a region has no words): its result is logged
+                                       // here, the reason in full.
+                                       const EditResult r = editing_->controller()->applyRegionEdit(outcome);
+                                       logPanel_->add(
+                                           r.ok() ? LogPanel::Level::Message : LogPanel::Level::Error,
+                                           (refine ? tr("Refine region") : tr("Smooth region")) + ": " +
+                                               QString::fromStdString(r.message));
+                                     });
+  };
+  // The click tools' edits are commands, echoed in the console and the log as every command.
+  editing.runCommand = [this](const QString& name, const QStringList& arguments) {
+    runCommand(name, arguments);
   };
   editing_ = new EditToolbar(this, &document_, view_, std::move(editing));
   registerStudioCommands(*commands_, *this);
@@ -131,6 +142,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   exportProgress_->setToolTip(tr("The file being written (Esc cancels)"));
   statusBar()->addPermanentWidget(exportProgress_);
   statusBar()->showMessage(tr("Open a point file (File > Open points) to begin."));
+  // The whole message on hovering, however little of it the bar has room for.
+  connect(statusBar(), &QStatusBar::messageChanged, statusBar(), &QStatusBar::setToolTip);
+  // Every command's end in the log, whoever ran it (the console shows them all too).
+  connect(
+      commands_, &CommandRegistry::commandFinished, this,
+      [this](const QString& text, const QString&, const CommandResult& result) { logCommand(text, result); });
 
   connect(&document_, &Document::changed, this, &MainWindow::onDocumentChanged);
   // The star follows the stack after its index moved (Document::changed comes from inside undo/redo,
@@ -453,16 +470,33 @@ bool MainWindow::runCommandToEnd(const QString& name, const QStringList& argumen
 }
 
 void MainWindow::showCommandResult(const QString& title, const CommandResult& result) {
+  // The log has the command's end already (logCommand); here it is shown.
   if (result.failedNow()) {
-    if (result.refusal == CommandRefusal::Cancelled)  // the person's own choice: no error to show
-      inform(result.message);
-    else
-      reportError(title, result.message);
+    switch (result.refusal) {
+      case CommandRefusal::None:
+      case CommandRefusal::UnexportedChanges:
+        presentError(title, result.message);
+        break;
+      case CommandRefusal::Cancelled:  // the person's own choice: no error to show
+        statusBar()->showMessage(result.message);
+        break;
+      case CommandRefusal::EditRefused:  // a click the editor refused: said without a dialog
+        statusBar()->showMessage(tr("Refused: %1").arg(result.message));
+        break;
+    }
   } else if (result.quit) {
     close();
   } else if (!result.output.isEmpty()) {
-    inform(result.output.section('\n', 0, 0));
+    statusBar()->showMessage(result.output.section('\n', 0, 0));
   }
+}
+
+void MainWindow::logCommand(const QString& text, const CommandResult& result) {
+  if (result.failedNow())
+    logPanel_->add(LogPanel::Level::Error, text + ": " + result.message);
+  else if (!result.quit)
+    logPanel_->add(LogPanel::Level::Message,
+                   result.output.isEmpty() ? text : text + ": " + result.output.section('\n', 0, 0));
 }
 
 MainWindow::ReportCapture::ReportCapture(MainWindow& window) : window_(window) {
@@ -871,7 +905,12 @@ void MainWindow::inform(const QString& message) {
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {
-  logPanel_->add(LogPanel::Level::Error, title + ": " + message);
+  // Under a capture the message becomes a command's failure, which the log takes when the command ends.
+  if (captures_.empty()) logPanel_->add(LogPanel::Level::Error, title + ": " + message);
+  presentError(title, message);
+}
+
+void MainWindow::presentError(const QString& title, const QString& message) {
   statusBar()->showMessage(message);
   if (!captures_.empty()) {
     captures_.back()->append(message);

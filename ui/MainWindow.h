@@ -200,6 +200,10 @@ class MainWindow : public QMainWindow {
   void addRecentFile(const QString& path);
   void refreshRecentMenu();
   void reportError(const QString& title, const QString& message);
+  /// reportError's showing without its log entry (a command's end is logged when it finishes).
+  void presentError(const QString& title, const QString& message);
+  /// Every command's end in the log, whoever ran it: its line and its output, or its whole reason.
+  void logCommand(const QString& text, const CommandResult& result);
   /// A message for the status bar, kept in the log too.
   void inform(const QString& message);
   void onDocumentChanged();

@@ -27,6 +27,8 @@
 #include "mesh/GridConversion.h"
 #include "model/EditController.h"
 #include "model/EngineJob.h"
+#include "panels/ConsolePanel.h"
+#include "panels/LogPanel.h"
 #include "panels/PropertiesPanel.h"
 #include "panels/RefinementPanel.h"
 #include "render/DisplayOptions.h"
@@ -449,6 +451,57 @@ class EditStudioTest : public QObject {
     checkValid();
     checkViewData();
     checkUndoRedo(before, after);
+  }
+
+  // Issue 17: an edit made with a tool is the command it ran: the console shows its line (the click's model
+  // coordinates) and the log its result; a refused edit's whole reason is in the log and in the tooltip of
+  // the status bar's message, however little of it the bar has room for.
+  void toolEditsAreEchoedInTheConsoleAndTheLog() {
+    const auto number = [](double x) { return QString::number(x, 'g', QLocale::FloatingPointShortest); };
+    const auto console = [this] { return window_->consolePanel()->transcript(); };
+    const auto log = [this] { return window_->logPanel()->text(); };
+    chooseTool(Qt::Key_I, EditToolbar::Tool::Insert);
+    const std::size_t vertices = mesh().vertexCount();
+    const Point2 at = clickPoint({0.7, 3.1});
+    click({0.7, 3.1});
+    QCOMPARE(mesh().vertexCount(), vertices + 1);
+    const QString insert = "insert-vertex " + number(at.x) + " " + number(at.y);
+    QVERIFY2(console().contains("> " + insert), qPrintable(console()));
+    QVERIFY2(log().contains(insert + ": inserted vertex"), qPrintable(log()));
+
+    // Refused: a click in the hole. The reason is the editor's, in full.
+    const Point2 hole = clickPoint({2.0, 2.0});
+    const State before = capture(*doc());
+    click({2.0, 2.0});
+    QVERIFY(same(capture(*doc()), before));
+    const QString reason = QString::fromStdString(editing()->controller()->insertVertex(hole).message);
+    QVERIFY(reason.contains("outside the domain"));
+    const QString refused = "insert-vertex " + number(hole.x) + " " + number(hole.y);
+    QVERIFY2(console().contains("> " + refused), qPrintable(console()));
+    QVERIFY2(log().contains("error: " + refused + ": " + reason), qPrintable(log()));
+    QVERIFY2(window_->statusBar()->toolTip().contains(reason), qPrintable(window_->statusBar()->toolTip()));
+
+    // Delete and move: their commands too.
+    chooseTool(Qt::Key_D, EditToolbar::Tool::Delete);
+    const VertexId v = interiorVertexNear({3.2, 0.8});
+    const Point2 gone = clickPoint(mesh().point(v));
+    click(mesh().point(v));
+    const QString remove = "delete-vertex " + number(gone.x) + " " + number(gone.y);
+    QVERIFY2(console().contains("> " + remove), qPrintable(console()));
+    QVERIFY2(log().contains(remove + ": deleted vertex"), qPrintable(log()));
+    chooseTool(Qt::Key_M, EditToolbar::Tool::Move);
+    const VertexId w = interiorVertexNear({1.0, 1.0});
+    const Point2 from = mesh().point(w);
+    const QPoint press = pixelOf(from), to = press + QPoint(4, -3);
+    QTest::mousePress(view(), Qt::LeftButton, {}, press);
+    QTest::mouseMove(view(), to);
+    QTest::mouseRelease(view(), Qt::LeftButton, {}, to);
+    const Point2 target = view()->worldAt(QPointF(to));
+    QCOMPARE(mesh().point(w).x, target.x);
+    const QString move = "move-vertex " + number(from.x) + " " + number(from.y) + " " + number(target.x) +
+                         " " + number(target.y);
+    QVERIFY2(console().contains("> " + move), qPrintable(console()));
+    QVERIFY2(log().contains(move + ": moved "), qPrintable(log()));
   }
 
   void propertiesPanelShowsThePick() {

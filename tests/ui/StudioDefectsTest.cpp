@@ -216,11 +216,12 @@ class StudioDefectsTest : public QObject {
     QCOMPARE(window_->document()->mesh().mesh, mesh);
     QCOMPARE(stack->index(), 1);
     QCOMPARE(stack->count(), 2);
-    // Each refusal is said; undo and redo, by the shortcut or the command, in the one words of their check.
+    // Each refusal is said; undo and redo, by the shortcut or the command, in the one words of their check,
+    // logged once each as the command that was refused.
     const QString log = window_->logPanel()->text();
     QVERIFY2(log.count("wait for the running operation") >= 6, qPrintable(log));
     for (const char* step : {"undo", "redo"})
-      QVERIFY2(log.count(QString("Cannot %1: wait for the running operation to finish, or cancel it (cancel)")
+      QVERIFY2(log.count(QString("error: %1: wait for the running operation to finish, or cancel it (cancel)")
                              .arg(step)) == 2,
                qPrintable(log));
     QVERIFY(window_->logPanel()->entryCount() >= logged + 6);

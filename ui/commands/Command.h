@@ -36,6 +36,7 @@ enum class CommandRefusal {
   None,               ///< an ordinary failure (an error)
   Cancelled,          ///< the person asked chose Cancel: nothing changed
   UnexportedChanges,  ///< a script's open would drop unexported changes (`open --discard` would)
+  EditRefused,        ///< the mesh editor refused the edit (its reason in the message); nothing changed
 };
 
 /// What a command did.

@@ -11,7 +11,7 @@ namespace {
 
 CommandResult fromEdit(const EditResult& r) {
   const QString message = QString::fromStdString(r.message);
-  if (!r.ok()) return CommandResult::failed(message);
+  if (!r.ok()) return CommandResult::refused(CommandRefusal::EditRefused, message);
   return CommandResult::ok(message.isEmpty() ? QObject::tr("nothing to change") : message);
 }
 

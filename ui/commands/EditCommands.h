@@ -3,7 +3,8 @@
 /// The editing commands of the command language (commands/CommandRegistry.h), each the same call the
 /// editing tools make on the EditController: `insert-vertex X Y`, `delete-vertex X Y` (the vertex nearest
 /// to X Y), `move-vertex X Y X2 Y2` (the vertex nearest to X Y to X2 Y2), `swap-edge X Y` (the edge nearest
-/// to X Y). A refused edit fails with the editor's reason; the mesh is unchanged.
+/// to X Y). A refused edit fails with the editor's reason (CommandRefusal::EditRefused); the mesh is
+/// unchanged. The editing tools run these commands, so a click is echoed as any command is.
 
 namespace harley::ui {
 

@@ -64,7 +64,8 @@ void ConsolePanel::submit() {
 }
 
 void ConsolePanel::onStarted(const QString& text, const QString& where) {
-  append((where.isEmpty() ? QStringLiteral("(menu) ") : QString()) + "> " + text, "#1f4e99");
+  // A command without a line of its own came from the window: a menu, a button, an editing tool.
+  append((where.isEmpty() ? QStringLiteral("(window) ") : QString()) + "> " + text, "#1f4e99");
 }
 
 void ConsolePanel::onFinished(const QString& text, const QString& where, const CommandResult& result) {

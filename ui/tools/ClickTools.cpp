@@ -1,33 +1,31 @@
 #include "tools/ClickTools.h"
 
-#include "model/EditController.h"
-
 namespace harley::ui {
 
-ClickTool::ClickTool(QString name, QString hint, Action action, EditController* controller, MeshView* view,
+ClickTool::ClickTool(QString name, QString hint, QString command, EditController* controller, MeshView* view,
                      QObject* parent)
     : EditTool(controller, view, parent),
       name_(std::move(name)),
       hint_(std::move(hint)),
-      action_(std::move(action)) {}
+      command_(std::move(command)) {}
 
 ClickTool* ClickTool::insert(EditController* controller, MeshView* view, QObject* parent) {
   return new ClickTool(
       tr("Insert"),
       tr("click inside a cell or on an edge to insert a vertex there (on a boundary: a curve point)"),
-      [](EditController& c, const Point2& p) { return c.insertVertex(p); }, controller, view, parent);
+      QStringLiteral("insert-vertex"), controller, view, parent);
 }
 
 ClickTool* ClickTool::remove(EditController* controller, MeshView* view, QObject* parent) {
   return new ClickTool(
       tr("Delete"), tr("click to delete the vertex nearest to the cursor; its cavity is triangulated again"),
-      [](EditController& c, const Point2& p) { return c.deleteVertexNear(p); }, controller, view, parent);
+      QStringLiteral("delete-vertex"), controller, view, parent);
 }
 
 ClickTool* ClickTool::swap(EditController* controller, MeshView* view, QObject* parent) {
-  return new ClickTool(
-      tr("Swap"), tr("click to swap the edge nearest to the cursor (not a boundary segment)"),
-      [](EditController& c, const Point2& p) { return c.swapEdgeNear(p); }, controller, view, parent);
+  return new ClickTool(tr("Swap"),
+                       tr("click to swap the edge nearest to the cursor (not a boundary segment)"),
+                       QStringLiteral("swap-edge"), controller, view, parent);
 }
 
 bool ClickTool::press(const Point2& at) {
@@ -40,7 +38,7 @@ void ClickTool::release(const Point2& at) {
   (void)at;  // the edit is at the press: a click that slips a pixel still means where it started
   if (!pressed_) return;
   pressed_ = false;
-  action_(*controller_, pressAt_);
+  runEdit(command_, {pressAt_.x, pressAt_.y});
 }
 
 void ClickTool::cancel() {

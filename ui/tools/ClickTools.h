@@ -1,11 +1,9 @@
 #pragma once
 /// \file ClickTools.h
 /// The tools whose click is one edit at the clicked point: insert a vertex there, delete the vertex
-/// nearest to it, swap the edge nearest to it. One mechanism, the edit a policy.
+/// nearest to it, swap the edge nearest to it. One mechanism, the edit a policy: the command it runs
+/// (`insert-vertex X Y`, `delete-vertex X Y`, `swap-edge X Y`).
 
-#include <functional>
-
-#include "edit/EditResult.h"
 #include "tools/EditTool.h"
 
 namespace harley::ui {
@@ -13,8 +11,7 @@ namespace harley::ui {
 class ClickTool : public EditTool {
   Q_OBJECT
  public:
-  using Action = std::function<EditResult(EditController&, const Point2&)>;
-  ClickTool(QString name, QString hint, Action action, EditController* controller, MeshView* view,
+  ClickTool(QString name, QString hint, QString command, EditController* controller, MeshView* view,
             QObject* parent = nullptr);
 
   static ClickTool* insert(EditController* controller, MeshView* view, QObject* parent);
@@ -29,7 +26,7 @@ class ClickTool : public EditTool {
 
  private:
   QString name_, hint_;
-  Action action_;
+  QString command_;  ///< the edit command a click runs at its point
   bool pressed_ = false;
   Point2 pressAt_;
 };

@@ -3,10 +3,13 @@
 /// A tool of the editing toolbar: what a left-button press, drag and release on the mesh view do. The view
 /// hands those to the active tool (MeshView::setTool); a tool that declines a press (returns false) leaves
 /// it to the view, which pans and picks. Every tool names itself and says what a click will do, for the
-/// status bar.
+/// status bar. A tool's edit is a command of the command language (commands/EditCommands.h), run through
+/// the window's registry, so it is echoed in the console and the log as every command is.
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
+#include <functional>
 
 #include "geometry/Point.h"
 
@@ -18,8 +21,13 @@ class MeshView;
 class EditTool : public QObject {
   Q_OBJECT
  public:
+  /// Runs a command by name with its arguments, as the window's menus do.
+  using RunCommand = std::function<void(const QString& name, const QStringList& arguments)>;
+
   EditTool(EditController* controller, MeshView* view, QObject* parent = nullptr)
       : QObject(parent), controller_(controller), view_(view) {}
+
+  void setRunCommand(RunCommand run) { runCommand_ = std::move(run); }
 
   /// "Insert", "Move", ...
   virtual QString name() const = 0;
@@ -37,8 +45,13 @@ class EditTool : public QObject {
   void hintChanged();
 
  protected:
+  /// Runs the edit command `name` with model coordinates as its arguments (written so they read back
+  /// exactly).
+  void runEdit(const QString& name, std::initializer_list<double> coordinates);
+
   EditController* controller_;
   MeshView* view_;
+  RunCommand runCommand_;
 };
 
 }  // namespace harley::ui

@@ -88,7 +88,10 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
   for (RegionTool* r : {box_, lasso_})
     connect(r, &RegionTool::regionChanged, this, &EditToolbar::updateRegionActions);
   for (EditTool* t : tools_)
-    if (t) connect(t, &EditTool::hintChanged, this, &EditToolbar::updateLabel);
+    if (t) {
+      connect(t, &EditTool::hintChanged, this, &EditToolbar::updateLabel);
+      t->setRunCommand(options_.runCommand);
+    }
 
   undoLimitAction_ = new QAction(tr("Undo &limit…"), this);
   undoLimitAction_->setToolTip(

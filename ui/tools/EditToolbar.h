@@ -41,6 +41,8 @@ class EditToolbar : public QObject {
     /// Runs a prepared region edit as a job (its progress in `refine`'s panel or the smoothing's); without
     /// it a region edit is made at once on the GUI thread.
     std::function<bool(bool refine, std::function<RegionEditOutcome(ProgressObserver&)> work)> startJob;
+    /// Runs a command as the window's menus do: the click tools' edits are the editing commands.
+    std::function<void(const QString& name, const QStringList& arguments)> runCommand;
   };
   EditToolbar(QMainWindow* window, Document* document, MeshView* view, Options options);
 

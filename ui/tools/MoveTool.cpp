@@ -52,12 +52,13 @@ void MoveTool::drag(const Point2& at) {
 
 void MoveTool::release(const Point2& at) {
   if (vertex_ == kNoId) return;
-  const VertexId v = vertex_;
+  // The vertex is named by its own place: nearest to it, it is itself.
+  const Point2 from = controller_->document()->mesh().mesh->point(vertex_);
   vertex_ = kNoId;
   star_.clear();
   view_->setOverlay({});
   emit hintChanged();
-  controller_->moveVertexId(v, at);
+  runEdit(QStringLiteral("move-vertex"), {from.x, from.y, at.x, at.y});
 }
 
 void MoveTool::cancel() {
