@@ -19,6 +19,7 @@
 #include "model/EngineJob.h"
 #include "model/ExportPlan.h"
 #include "model/OpenFile.h"
+#include "model/UnsavedChanges.h"
 #include "triangulate/Triangulation.h"
 
 class QAction;
@@ -109,6 +110,11 @@ class MainWindow : public QMainWindow {
   /// read off the GUI thread with its progress in the Input panel, and Esc cancels; the document is
   /// replaced only when the file was read completely. False while a job runs.
   bool startOpen(const QString& path);
+  /// Whether the document may be replaced now that a file is to be opened: the one decision of every way
+  /// of opening (the dialogs, Open recent, dropped files, and the `open` command of the console and of
+  /// commands files). With unexported changes, `rule` Ask puts the question of model/UnsavedChanges (Export,
+  /// Discard or Cancel; batch mode never asks and goes on), Keep keeps them (a script), Discard drops them.
+  ChangesVerdict mayReplaceDocument(ChangesRule rule);
   /// Opens a solution file for the grid that is open (as read: mesh vertex i is grid point i). One undo
   /// step. Returns the error message (file and record, or the point whose values are impossible), or an
   /// empty string; on failure the document is unchanged.
@@ -187,7 +193,7 @@ class MainWindow : public QMainWindow {
   /// Export, Discard or Cancel before the mesh would be lost (never asks in batch mode): true to go on.
   bool mayLoseMesh(const QString& question);
   /// Opening files as the user asks (dialogs, recent files, drag and drop): refused while a job runs,
-  /// asking before an unexported mesh is lost, errors reported.
+  /// asking before an unexported mesh is lost (one file: the `open` command asks), errors reported.
   void openFromUser(const QStringList& paths);
   /// A new document: every panel's progress, the pass tables and plots, and the pick label cleared.
   void resetPanels();
@@ -196,6 +202,10 @@ class MainWindow : public QMainWindow {
   void addRecentFile(const QString& path);
   void refreshRecentMenu();
   void reportError(const QString& title, const QString& message);
+  /// reportError's showing without its log entry (a command's end is logged when it finishes).
+  void presentError(const QString& title, const QString& message);
+  /// Every command's end in the log, whoever ran it: its line and its output, or its whole reason.
+  void logCommand(const QString& text, const CommandResult& result);
   /// A message for the status bar, kept in the log too.
   void inform(const QString& message);
   void onDocumentChanged();

@@ -37,6 +37,7 @@
 #include "io/PointFile.h"
 #include "model/EngineJob.h"
 #include "panels/AdaptPanel.h"
+#include "panels/ConsolePanel.h"
 #include "panels/JobProgress.h"
 #include "panels/LogPanel.h"
 #include "panels/RefinementPanel.h"
@@ -215,11 +216,12 @@ class StudioDefectsTest : public QObject {
     QCOMPARE(window_->document()->mesh().mesh, mesh);
     QCOMPARE(stack->index(), 1);
     QCOMPARE(stack->count(), 2);
-    // Each refusal is said; undo and redo, by the shortcut or the command, in the one words of their check.
+    // Each refusal is said; undo and redo, by the shortcut or the command, in the one words of their check,
+    // logged once each as the command that was refused.
     const QString log = window_->logPanel()->text();
     QVERIFY2(log.count("wait for the running operation") >= 6, qPrintable(log));
     for (const char* step : {"undo", "redo"})
-      QVERIFY2(log.count(QString("Cannot %1: wait for the running operation to finish, or cancel it (cancel)")
+      QVERIFY2(log.count(QString("error: %1: wait for the running operation to finish, or cancel it (cancel)")
                              .arg(step)) == 2,
                qPrintable(log));
     QVERIFY(window_->logPanel()->entryCount() >= logged + 6);
@@ -427,11 +429,110 @@ class StudioDefectsTest : public QObject {
     QVERIFY(!starred());  // the exported mesh again
     stack->redo();
     QVERIFY(starred());
-    QCOMPARE(window_->exportVtu(QString::fromStdString(dir + "/a.vtu")), QString());
+    QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/b.grid")), QString());
     QVERIFY(!starred());
     stack->undo();
     QCOMPARE(starred(), !stack->isClean());
     QVERIFY(starred());
+  }
+
+  // Issue 17: the console's `open` asks before an unexported mesh is lost, with the question File > Open
+  // recent asks (the same buttons); Cancel keeps the edited mesh, its undo history and its star, and the
+  // command fails saying why; Discard opens the file.
+  void theConsolesOpenAsksAsTheMenusDo() {
+    const QString grid = examplePath("examples/case4/channel.grid");
+    const QString case1 = examplePath("examples/case1.input");
+    QCOMPARE(window_->openFile(grid), QString());
+    QCOMPARE(window_->openSolution(examplePath("examples/case4/channel.soln")), QString());
+    window_->setBatchMode(false);
+    ConsolePanel* console = window_->consolePanel();
+    QLineEdit* input = console->input();
+    const auto type = [input](const QString& line) {
+      input->setFocus();
+      QTest::keyClicks(input, line);
+      QTest::keyClick(input, Qt::Key_Return);
+    };
+    type("insert-vertex 1.0 0.5");
+    QVERIFY(starred());
+    const std::size_t vertices = window_->document()->mesh().mesh->vertexCount();
+    const int steps = window_->document()->undoStack()->count();
+    // Records the question's buttons, then clicks Cancel.
+    const auto cancelNoting = [](QStringList& buttons) {
+      return [&buttons](QWidget* w) {
+        auto* box = qobject_cast<QMessageBox*>(w);
+        if (!box || !box->button(QMessageBox::Cancel)) return false;
+        for (QAbstractButton* b : box->buttons()) buttons << b->text();
+        buttons.sort();
+        box->button(QMessageBox::Cancel)->click();
+        return true;
+      };
+    };
+    QStringList fromConsole, fromMenu;
+    {
+      DialogDriver driver({cancelNoting(fromConsole)});
+      type("open \"" + case1 + "\"");
+      QVERIFY(driver.allAnswered());
+    }
+    window_->job()->waitForOutcome();
+    QCOMPARE(window_->document()->inputPath(), grid);
+    QCOMPARE(window_->document()->mesh().mesh->vertexCount(), vertices);
+    QCOMPARE(window_->document()->undoStack()->count(), steps);
+    QVERIFY(window_->document()->undoStack()->canUndo());
+    QVERIFY(starred());
+    const QString transcript = console->transcript();
+    QVERIFY2(transcript.contains("line 2: open: ") && transcript.contains("kept"), qPrintable(transcript));
+    {
+      DialogDriver driver({cancelNoting(fromMenu)});
+      QVERIFY(openRecent(window_.get(), "case1.input"));
+      QVERIFY(driver.allAnswered());
+    }
+    QCOMPARE(fromConsole, fromMenu);
+    QCOMPARE(fromConsole.size(), 3);
+    QCOMPARE(window_->document()->inputPath(), grid);
+    {
+      DialogDriver driver({answer(QMessageBox::Discard)});
+      type("open \"" + case1 + "\"");
+      QVERIFY(driver.allAnswered());
+    }
+    window_->job()->waitForOutcome();
+    QCOMPARE(window_->document()->inputPath(), case1);
+    QVERIFY(!starred());
+  }
+
+  // Issue 17: only an export that opens again as this document (the grid) marks it saved. After a .vtu
+  // (the command, and File > Export VTU with its dialog) and a .pvtu the star stays and closing asks; after
+  // the grid it is clean and closing does not ask.
+  void onlyAGridExportMarksTheDocumentSaved() {
+    run(window_->startTriangulation(SwapCriterion::MaxMin));
+    QVERIFY(starred());
+    const std::string dir = test::scratchDirectory("defects_saved_by_grid");
+    const QString folder = QString::fromStdString(dir);
+    QVERIFY(window_->runCommandToEnd("export-vtu", {folder + "/a.vtu"}));
+    QVERIFY(std::filesystem::exists(dir + "/a.vtu"));
+    QVERIFY(starred());
+    {
+      DialogDriver driver({fileDialog({}, folder + "/b.vtu")});
+      QMenu* file = menuNamed(window_.get(), "File");
+      QVERIFY(file && actionNamed(file, "Export VTU…"));
+      actionNamed(file, "Export VTU…")->trigger();
+      QVERIFY(driver.allAnswered());
+    }
+    QVERIFY(std::filesystem::exists(dir + "/b.vtu"));
+    QVERIFY(starred());
+    QVERIFY(window_->runCommandToEnd("partition", {"2"}));
+    QVERIFY(window_->runCommandToEnd("export-pvtu", {folder + "/c.pvtu"}));
+    QVERIFY(std::filesystem::exists(dir + "/c.pvtu"));
+    QVERIFY(starred());
+    window_->setBatchMode(false);
+    {
+      DialogDriver driver({answer(QMessageBox::Cancel)});
+      QVERIFY(!window_->close());
+      QVERIFY(driver.allAnswered());
+      QVERIFY(window_->isVisible());
+    }
+    QVERIFY(window_->runCommandToEnd("export-grid", {folder + "/d.grid"}));
+    QVERIFY(!starred());
+    QVERIFY(window_->close());  // no question: nothing would be lost
   }
 
   // The message of an operation is drawn where it can be read: the pick label (now showing a cell) leaves
