@@ -45,6 +45,7 @@ add_library(harley_core STATIC
   edit/Region.cpp
   edit/EditStep.cpp
   edit/DomainEditor.cpp
+  edit/DomainShape.cpp
   edit/EditHistory.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

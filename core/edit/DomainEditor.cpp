@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "edit/DomainShape.h"
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
 #include "triangulate/Inserter.h"
@@ -77,6 +78,8 @@ const char* editRefusalName(EditRefusal refusal) {
       return "no mesh";
     case EditRefusal::Busy:
       return "busy";
+    case EditRefusal::ChangesDomain:
+      return "would change the domain";
   }
   return "refused";
 }
@@ -379,7 +382,7 @@ EditResult DomainEditor::insertVertexOnEdge(VertexId a, VertexId b, double t) {
 
 // ---- delete ----
 
-EditResult DomainEditor::deleteVertex(VertexId v) {
+EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) {
   EditResult r;
   r.kind = EditKind::DeleteVertex;
   r.vertex = v;
@@ -470,6 +473,19 @@ EditResult DomainEditor::deleteVertex(VertexId v) {
                     "curve point " + std::to_string(v) + " cannot be deleted: " + why);
   }
   if (planned.size() + 2 != k) throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
+  if (place.found() && !options.force) {
+    // The deletion is possible; it keeps the domain only when v lies on the segment joining its neighbours.
+    const Point2 &pp = mesh.point(s.ring[ip]), &pn = mesh.point(s.ring[in]);
+    if (isCurveCorner(pp, mesh.point(v), pn)) {
+      std::ostringstream why;
+      why.precision(3);
+      why << name << " is a corner of curve " << place.curve + 1 << " (the boundary turns by "
+          << turningDegrees(pp, mesh.point(v), pn) << " degrees there, between vertices " << s.ring[ip]
+          << " and " << s.ring[in] << "): deleting it would change the domain's shape; force the deletion "
+          << "to make it anyway";
+      return refuse(r, EditRefusal::ChangesDomain, why.str());
+    }
+  }
 
   recorder_.begin(EditKind::DeleteVertex);
   VertexId lastVertex = kNoId;
@@ -698,6 +714,8 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
   const std::size_t k = s.ring.size();
   const Point2 pv = mesh.point(v);
   Point2 target = to;
+  std::vector<VertexId> curveEnds;  // an unforced move of a curve corner: its curve neighbours
+  CurvePlace place;
   VertexId slideTo = kNoId;  // a curve point: the neighbour whose segment it slides on
   double slide = 0.0;        // and how far, as a fraction of that segment
   if (s.constrainedSpokes == 2) {
@@ -720,6 +738,29 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
     if (slide == 1.0)
       return refuse(r, EditRefusal::OnExistingVertex,
                     name + " would slide onto its curve neighbour, vertex " + std::to_string(slideTo));
+    if (!options.force) {
+      // A move keeps the domain only for a point on the straight segment joining its curve neighbours, to
+      // a place exactly on that segment (a corner is refused below, once the move is known to be possible).
+      for (std::size_t i = 0; i < k; ++i)
+        if (s.spokeConstrained[i]) curveEnds.push_back(s.ring[i]);
+      const Point2 &pa = mesh.point(curveEnds[0]), &pb = mesh.point(curveEnds[1]);
+      place = findOnCurve(v);
+      r.curve = place.curve;
+      if (!isCurveCorner(pa, pv, pb)) {
+        const std::optional<Point2> exact = pointOnSegmentNear(pa, pb, target);
+        if (!exact)
+          return refuse(r, EditRefusal::ChangesDomain,
+                        "no point near " + str(target) + " lies exactly on the boundary segment " +
+                            std::to_string(curveEnds[0]) + "-" + std::to_string(curveEnds[1]) +
+                            (place.found() ? " of curve " + std::to_string(place.curve + 1) : "") +
+                            ": moving " + name +
+                            " there would move the boundary off its curve; force the move to make it "
+                            "anyway");
+        target = *exact;
+        r.position = target;
+        curveEnds.clear();  // not a corner
+      }
+    }
   }
   if (target == pv) {
     r.message = name + " is already there";
@@ -745,6 +786,19 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
     return refuse(r, EditRefusal::WouldFoldCell,
                   "moving " + name + " to " + str(target) + " would fold the cell " + std::to_string(v) +
                       ", " + std::to_string(a) + ", " + std::to_string(b));
+  }
+
+  if (!curveEnds.empty()) {
+    // The move is possible; moving a corner changes the domain.
+    const Point2 &pa = mesh.point(curveEnds[0]), &pb = mesh.point(curveEnds[1]);
+    std::ostringstream why;
+    why.precision(3);
+    why << name << " is a corner"
+        << (place.found() ? " of curve " + std::to_string(place.curve + 1) : std::string())
+        << " (the boundary turns by " << turningDegrees(pa, pv, pb) << " degrees there, between vertices "
+        << curveEnds[0] << " and " << curveEnds[1]
+        << "): moving it would change the domain's shape; force the move to make it anyway";
+    return refuse(r, EditRefusal::ChangesDomain, why.str());
   }
 
   recorder_.begin(EditKind::MoveVertex);

@@ -37,6 +37,15 @@ struct MoveOptions {
   /// ones the move changed, so the whole mesh keeps the criterion). Off: the connectivity stays as it is
   /// (a live drag preview, say).
   bool reoptimise = true;
+  /// Make the move even when it changes the domain's shape (a corner moved, a curve point moved off its
+  /// straight segment); otherwise such a move is refused with EditRefusal::ChangesDomain.
+  bool force = false;
+};
+
+struct DeleteOptions {
+  /// Delete a curve point even when that changes the domain's shape (a corner, a point off the segment
+  /// joining its curve neighbours); otherwise refused with EditRefusal::ChangesDomain.
+  bool force = false;
 };
 
 struct RegionRefinementOptions {
@@ -86,12 +95,17 @@ class DomainEditor {
   /// Deletes vertex v and re-triangulates its cavity (ear clipping, then the criterion on every edge of the
   /// cavity and round it). A curve point only when its curve keeps at least three points and its two
   /// neighbours can be joined by a segment inside the cavity (so no vertex is cut off and no curve crosses);
-  /// the segment becomes the boundary. Vertex ids are compacted: the last vertex takes v's id.
-  EditResult deleteVertex(VertexId v);
+  /// the segment becomes the boundary. A curve point that is not exactly on the segment joining its curve
+  /// neighbours (a corner: orient2d, DomainShape.h) is refused with EditRefusal::ChangesDomain unless
+  /// `options.force`. Vertex ids are compacted: the last vertex takes v's id.
+  EditResult deleteVertex(VertexId v, const DeleteOptions& options = {});
   /// Moves vertex v to `to`; a curve point slides along its curve instead: to the nearest point of its two
   /// segments (the polyline previous - v - next), which keeps the curve's shape where v is a collinear
-  /// point and cuts the corner at v otherwise. Refused when a cell (or an outside triangle) would fold or
-  /// flatten, naming a curve when a boundary segment would be crossed or touched.
+  /// point and cuts the corner at v otherwise. Unless `options.force`, a move that changes the domain's
+  /// shape is refused with EditRefusal::ChangesDomain: a corner's, and a collinear point's to a place not
+  /// exactly on the segment joining its neighbours (the slid point is moved to an exact one nearby when
+  /// there is one). Refused when a cell (or an outside triangle) would fold or flatten, naming a curve when
+  /// a boundary segment would be crossed or touched.
   EditResult moveVertex(VertexId v, const Point2& to, const MoveOptions& options = {});
   /// Swaps (flips) the edge a-b. Refused for boundary segments, edges not between two cells, and edges
   /// whose quadrilateral is not strictly convex. The criterion is not restored (that would swap it back).

@@ -57,6 +57,9 @@ enum class EditRefusal {
   Cancelled,        ///< the progress observer asked to stop; the partial work was rolled back
   NoMesh,           ///< a studio has no mesh to edit
   Busy,             ///< a studio runs an engine job on the mesh: edits wait until it ends
+  /// The edit would change the domain's shape (deleting or moving a curve corner, moving a curve point off
+  /// its straight segment). The one refusal a forced edit overrides (DeleteOptions, MoveOptions::force).
+  ChangesDomain,
 };
 
 /// "invalid point", "no such vertex", ...

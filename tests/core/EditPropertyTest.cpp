@@ -84,13 +84,15 @@ Counts runSequence(Domain domain, SwapCriterion criterion, Mix mix, std::uint64_
       for (const DomainCurve& c : d.curves)
         if (std::find(c.vertices.begin(), c.vertices.end(), v) != c.vertices.end())
           curveSizeOfDeleted = c.vertices.size();
-      r = editor.deleteVertex(v);
+      // Half of them forced: a curve corner goes too (the domain's shape changes, its validity must not).
+      r = editor.deleteVertex(v, DeleteOptions{unit(rng) < 0.5});
     } else if (pick < 0.8) {
       const VertexId v = randomVertex();
       const Point2 p = d.mesh.point(v), q = d.mesh.point(neighbour(v));
       const double reach = (unit(rng) < 0.2 ? 4.0 : 0.6) * std::hypot(q.x - p.x, q.y - p.y);
       MoveOptions o;
       o.reoptimise = mix == Mix::KeepCriterion || unit(rng) < 0.5;
+      o.force = unit(rng) < 0.5;
       r = editor.moveVertex(v, {p.x + reach * (2 * unit(rng) - 1), p.y + reach * (2 * unit(rng) - 1)}, o);
     } else if (pick < 0.88 && mix == Mix::Everything) {
       const VertexId v = randomVertex();

@@ -204,7 +204,11 @@ TEST(EditDelete, CurvePointsOnlyWhereTheCurveStaysValidAndNeverTheLastThree) {
   const VertexId corner2 = f.editor.nearestVertex({1, 1});
   ASSERT_EQ(f.d.mesh.point(corner2), (Point2{1, 1}));
   before = f.snap();
+  // A corner: refused as changing the domain unless forced (EditShapeTest checks that rule).
   r = f.editor.deleteVertex(corner2);
+  EXPECT_EQ(r.refusal, EditRefusal::ChangesDomain) << r.message;
+  EXPECT_TRUE(f.snap() == before);
+  r = f.editor.deleteVertex(corner2, DeleteOptions{true});
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.curve, 0u);
   ASSERT_EQ(f.d.curves[0].vertices.size(), 3u);
@@ -314,7 +318,7 @@ TEST(EditMove, FoldsAreRefusedAndTheMeshIsUnchanged) {
   EXPECT_TRUE(f.snap() == before);
 }
 
-TEST(EditMove, ACurvePointSlidesAlongItsTwoSegments) {
+TEST(EditMove, AForcedMoveOfACurvePointSlidesAlongItsTwoSegments) {
   Fixture f(airfoilDomain(SwapCriterion::MaxMin));
   const std::vector<VertexId>& wing = f.d.curves[0].vertices;
   const std::size_t n = wing.size();
@@ -326,7 +330,13 @@ TEST(EditMove, ACurvePointSlidesAlongItsTwoSegments) {
     const double dx = pn.x - pv.x, dy = pn.y - pv.y;
     const Point2 aim{pv.x + 0.3 * dx - 0.2 * dy, pv.y + 0.3 * dy + 0.2 * dx};
     const DomainImage before = f.snap();
-    const EditResult r = f.editor.moveVertex(v, aim);
+    // The wing's points are corners (not on their neighbours' segment): refused unless forced, then slid.
+    const EditResult unforced = f.editor.moveVertex(v, aim);
+    EXPECT_EQ(unforced.refusal, EditRefusal::ChangesDomain) << unforced.message;
+    EXPECT_TRUE(f.snap() == before);
+    MoveOptions force;
+    force.force = true;
+    const EditResult r = f.editor.moveVertex(v, aim, force);
     if (!r.ok()) {
       EXPECT_TRUE(r.refusal == EditRefusal::WouldFoldCell || r.refusal == EditRefusal::WouldCrossCurve)
           << r.message;
@@ -368,17 +378,20 @@ TEST(EditMove, NoCurveMayCrossAnother) {
   // Sliding the corner (1, 1) far along the top side would cut the hole off.
   const VertexId corner = f.editor.nearestVertex({1, 1});
   ASSERT_EQ(f.d.mesh.point(corner), (Point2{1, 1}));
-  EditResult r = f.editor.moveVertex(corner, {0.3, 1.2});
+  MoveOptions force;  // moving a corner changes the domain: only forced
+  force.force = true;
+  EditResult r = f.editor.moveVertex(corner, {0.3, 1.2}, force);
   EXPECT_EQ(r.refusal, EditRefusal::WouldFoldCell) << r.message;  // the hole would be cut off whole
   EXPECT_NEAR(r.position.x, 0.3, 1e-15);
   EXPECT_TRUE(f.snap() == before);
   // Sliding it to (0.94, 1): the new side (1, 0) - (0.94, 1) would run through the hole.
-  r = f.editor.moveVertex(corner, {0.94, 1.05});
+  r = f.editor.moveVertex(corner, {0.94, 1.05}, force);
   EXPECT_EQ(r.refusal, EditRefusal::WouldCrossCurve) << r.message;
   EXPECT_EQ(r.position.y, 1.0);
   EXPECT_TRUE(f.snap() == before);
-  // A short slide is fine.
-  r = f.editor.moveVertex(corner, {0.99, 1.05});
+  // A short slide is fine, when forced.
+  EXPECT_EQ(f.editor.moveVertex(corner, {0.99, 1.05}).refusal, EditRefusal::ChangesDomain);
+  r = f.editor.moveVertex(corner, {0.99, 1.05}, force);
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR(f.d.mesh.point(corner).x, 0.99, 1e-15);
   EXPECT_EQ(f.d.mesh.point(corner).y, 1.0);
@@ -807,7 +820,7 @@ TEST(EditJournal, TheGridFileWrittenAfterEditsReadsBack) {
   ASSERT_EQ(f.d.curves[0].vertices.size(), wingSize + 1);
   EXPECT_EQ(f.d.curves[0].vertices[6], onWing.vertex);
   EXPECT_EQ(f.d.curves[0].vertices[7], w6);
-  ASSERT_TRUE(f.editor.deleteVertex(f.d.curves[0].vertices[9]).ok());
+  ASSERT_TRUE(f.editor.deleteVertex(f.d.curves[0].vertices[9], DeleteOptions{true}).ok());
   EXPECT_EQ(countMinMaxViolationsExact(f.d.mesh), 0u);
   std::vector<std::vector<VertexId>> curves;
   for (const DomainCurve& c : f.d.curves) curves.push_back(c.vertices);
