@@ -46,6 +46,7 @@ add_library(harley_core STATIC
   edit/EditStep.cpp
   edit/DomainEditor.cpp
   edit/DomainShape.cpp
+  edit/RegionMeasure.cpp
   edit/EditHistory.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

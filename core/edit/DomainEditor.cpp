@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "edit/DomainShape.h"
+#include "edit/RegionMeasure.h"
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
 #include "triangulate/Inserter.h"
@@ -164,31 +165,6 @@ bool earClip(const Mesh& mesh, const std::vector<VertexId>& poly, std::vector<st
   out.push_back({poly[a], poly[first], poly[c]});
   return true;
 }
-
-// The refinement measure of a region: the inner measure's badness for cells whose centroid is in the
-// region, good (-infinity) for all others.
-class RegionMeasure final : public RefinementMeasure {
- public:
-  RegionMeasure(const RefinementMeasure& inner, const Region& region) : inner_(inner), region_(region) {}
-  double badness(const Mesh& mesh, TriangleId t) const override {
-    if (!region_.containsCell(mesh, t)) return -std::numeric_limits<double>::infinity();
-    return inner_.badness(mesh, t);
-  }
-  double threshold() const override { return inner_.threshold(); }
-  double displayValue(double badness) const override { return inner_.displayValue(badness); }
-  bool useOffCentres() const override { return inner_.useOffCentres(); }
-  bool shapeMeasure() const override { return inner_.shapeMeasure(); }
-  bool hasTarget() const override { return inner_.hasTarget(); }
-  double offCentreAngle() const override { return inner_.offCentreAngle(); }
-  int queueResolution() const override { return inner_.queueResolution(); }
-  double settledBadness() const override { return inner_.settledBadness(); }
-  void validate() const override { inner_.validate(); }
-  std::string name() const override { return inner_.name() + " in a region"; }
-
- private:
-  const RefinementMeasure& inner_;
-  const Region& region_;
-};
 
 }  // namespace
 
@@ -893,7 +869,10 @@ EditResult DomainEditor::refineRegion(const Region& region, const RegionRefineme
   if (!inner->hasTarget() && options.maxNewCells == 0)
     return refuse(r, EditRefusal::InvalidOptions,
                   "refining a region needs a target or a maximum of new cells");
-  const RegionMeasure measure(*inner, region);
+  // Cells outside the region are refined only when the edit made them worse than the worst cell of the
+  // whole mesh before it (or than the target, if that is laxer): the region's border stays as good.
+  const double worstBefore = worstBadness(mesh, *inner);
+  const RegionMeasure measure(*inner, region, worstBefore);
   RefinementOptions o = base;
   o.criterion = criterion_;
   o.maxCells = options.maxNewCells > 0 ? cells + options.maxNewCells : 0;
@@ -930,7 +909,34 @@ EditResult DomainEditor::refineRegion(const Region& region, const RegionRefineme
     throw;
   }
   recordCurves();
+  // What the edit reached, measured over the cells (not the refiner's own scan), said as it is.
+  const double worstAfter = worstBadness(mesh, *inner), worstInRegion = worstBadnessIn(mesh, *inner, region);
+  RegionQuality quality;
+  quality.meshBefore = inner->displayValue(worstBefore);
+  quality.meshAfter = inner->displayValue(worstAfter);
+  quality.region = inner->displayValue(worstInRegion);
+  quality.meshWorse = worstAfter > worstBefore;
+  // The target is reached when every cell of the region meets it and no cell is worse than both it and the
+  // mesh's worst before.
+  const double threshold = inner->threshold();
+  report.targetReached =
+      inner->hasTarget() && worstInRegion <= threshold && worstAfter <= std::max(worstBefore, threshold);
+  std::ostringstream reached;
+  reached.precision(4);
+  const bool angle = base.measure == ShapeMeasure::MinAngle;
+  const char* what = angle ? "smallest angle " : "worst aspect ratio ";
+  const char* unit = angle ? " degrees" : "";
+  reached << what << quality.region << unit << " in the region; the whole mesh's " << quality.meshAfter
+          << unit << (quality.meshWorse ? ", worse than " : ", ") << quality.meshBefore << unit << " before";
+  if (report.stop == RefinementStop::TargetReached)
+    report.stopReason = (report.targetReached ? "target reached: "
+                         : inner->hasTarget() ? "stopped short of the target: "
+                                              : "done: ") +
+                        reached.str();
+  else
+    report.stopReason += ": " + reached.str();
   r.refinement = report;
+  r.regionQuality = quality;
   hint_ = kNoId;
   const std::size_t added = mesh.vertexCount() - v0;
   return finish(std::move(r), "refined " + std::to_string(inRegion) + " cells of the region: " +

@@ -110,9 +110,14 @@ class DomainEditor {
   /// Swaps (flips) the edge a-b. Refused for boundary segments, edges not between two cells, and edges
   /// whose quadrilateral is not strictly convex. The criterion is not restored (that would swap it back).
   EditResult swapEdge(VertexId a, VertexId b);
-  /// Refines the cells whose centroid is in the region by refineDomain, with a measure that calls every
-  /// other cell good; circumcentres may fall just outside the region, and boundary segments split as in
-  /// Case 3. Refused for an empty or invalid region or an impossible target; a cancel rolls it back.
+  /// Refines the cells whose centroid is in the region by refineDomain, and with them every cell outside it
+  /// that is worse than the worst cell of the whole mesh before the edit, or than the target if that is
+  /// laxer (RegionMeasure.h): so the cells the edit makes at the region's border are no worse than the mesh
+  /// was, and cells it did not touch are left. Circumcentres may fall outside the region, and boundary
+  /// segments split as in Case 3. The result's regionQuality gives the worst cell before and after, over
+  /// the mesh and in the region, and the report's stop reason says them ("target reached" only when the
+  /// region meets the target and no cell is worse than both it and the mesh before). Refused for an empty or
+  /// invalid region or an impossible target; a cancel rolls it back.
   EditResult refineRegion(const Region& region, const RegionRefinementOptions& options);
   /// Laplacian smoothing (smoothMesh's rule: Gauss-Seidel sweeps in vertex order, a move that would fold a
   /// cell is not made) of the vertices inside the region that smoothMesh would move (not on a curve, not a

@@ -98,6 +98,15 @@ struct EditChanges {
 };
 
 /// The typed result of one edit (or of undoing or redoing one).
+/// A region refinement's quality, by the region's measure (its display values: degrees for the minimum
+/// angle, the aspect ratio itself), measured over the cells apart from the refiner.
+struct RegionQuality {
+  double meshBefore = 0.0;  ///< the worst cell of the whole mesh before the edit
+  double meshAfter = 0.0;   ///< and after it
+  double region = 0.0;      ///< the worst cell whose centroid is in the region, after the edit
+  bool meshWorse = false;   ///< the whole mesh's worst cell is worse than before
+};
+
 struct EditResult {
   EditKind kind = EditKind::InsertVertex;
   EditRefusal refusal = EditRefusal::None;
@@ -117,6 +126,7 @@ struct EditResult {
   /// Refinement of a region: the refiner's report. Smoothing of a region: the smoother's.
   std::optional<RefinementReport> refinement;
   std::optional<SmoothingReport> smoothing;
+  std::optional<RegionQuality> regionQuality;  ///< refinement of a region
   bool undo = false;  ///< this result is of an undo (redo: false, with kind the step's)
 
   bool ok() const { return refusal == EditRefusal::None; }
