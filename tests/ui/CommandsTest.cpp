@@ -144,6 +144,9 @@ class CommandsTest : public QObject {
         {{"fit now"}, "t.cmd:1: fit: ", "too many arguments"},
         {{"open \"unterminated"}, "t.cmd:1: open: ", "not closed"},
         {{"insert-vertex 0"}, "t.cmd:1: insert-vertex: ", "Y missing"},
+        {{"delete-vertex 1 2 --force --force"}, "t.cmd:1: delete-vertex: ", "--force given twice"},
+        {{"delete-vertex 1 --force"}, "t.cmd:1: delete-vertex: ", "Y missing"},
+        {{"move-vertex 1 2 3 4 --forced"}, "t.cmd:1: move-vertex: ", "too many arguments ('--forced')"},
         {{"partition 13"}, "t.cmd:1: partition: ", "DIM takes a whole number in [0, 12]"},
         {{"partition 2 spectral balance weight"}, "t.cmd:1: partition: ", "balance takes cells or edges"},
     };

@@ -65,10 +65,10 @@ struct CommandResult {
 };
 
 /// One argument of a command, as data: what kind of word it takes and its bounds. Positional arguments come
-/// first, in order (optional ones only after the required ones); keyword arguments (`max-cells N`) follow in
-/// any order.
+/// first, in order (optional ones only after the required ones); keyword arguments (`max-cells N`) and flags
+/// (`--force`, no value) follow in any order.
 struct CommandParam {
-  enum class Kind { Choice, Real, Integer, File };
+  enum class Kind { Choice, Real, Integer, File, Flag };
   Kind kind = Kind::Real;
   QString name;         ///< as the syntax shows it: TARGET, FILE
   QStringList choices;  ///< Choice: the words it takes
@@ -96,6 +96,14 @@ struct CommandParam {
   static CommandParam integer(const QString& name, double lo, double hi) {
     CommandParam p = real(name, lo, hi);
     p.kind = Kind::Integer;
+    return p;
+  }
+  /// A word that takes no value, given or not (`--force`); CommandArgs::has(word) tells.
+  static CommandParam flag(const QString& word) {
+    CommandParam p;
+    p.kind = Kind::Flag;
+    p.keyword = word;
+    p.optional = true;
     return p;
   }
   static CommandParam file(const QString& name = QStringLiteral("FILE")) {
@@ -127,7 +135,7 @@ struct CommandParam {
 };
 
 /// The checked arguments of one command, by CommandParam::key(): Choice and File as text, Real as double,
-/// Integer as qlonglong.
+/// Integer as qlonglong, a Flag as true when given.
 class CommandArgs {
  public:
   void set(const QString& key, const QVariant& value) { values_[key] = value; }

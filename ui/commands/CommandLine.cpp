@@ -27,6 +27,9 @@ QString takeValue(const CommandParam& p, const QString& word, CommandArgs& args)
             .arg(label, p.choices.join(QStringLiteral(" or ")), word);
       args.set(p.key(), word);
       return {};
+    case CommandParam::Kind::Flag:
+      args.set(p.key(), true);
+      return {};
     case CommandParam::Kind::File:
       if (word.isEmpty()) return QStringLiteral("%1 is empty").arg(label);
       args.set(p.key(), word);
@@ -52,6 +55,7 @@ QString takeValue(const CommandParam& p, const QString& word, CommandArgs& args)
 }  // namespace
 
 QString CommandParam::usage() const {
+  if (kind == Kind::Flag) return keyword;
   const QString value = kind == Kind::Choice ? choices.join('|') : name;
   return keyword.isEmpty() ? value : keyword + ' ' + value;
 }
@@ -133,6 +137,11 @@ QString parseCommandArguments(const Command& command, const QStringList& words, 
     const CommandParam* p = keywordParam(words[k]);
     if (!p) return QStringLiteral("unexpected '%1'; usage: %2").arg(words[k], command.syntax());
     if (args.has(p->key())) return QStringLiteral("%1 given twice").arg(p->keyword);
+    if (p->kind == CommandParam::Kind::Flag) {
+      args.set(p->key(), true);
+      ++k;
+      continue;
+    }
     if (k + 1 >= words.size()) return QStringLiteral("%1 needs %2").arg(p->keyword, p->name);
     if (QString e = takeValue(*p, words[k + 1], args); !e.isEmpty()) return e;
     k += 2;

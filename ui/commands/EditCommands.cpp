@@ -37,15 +37,21 @@ void registerEditCommands(CommandRegistry& registry, EditController& controller)
       QObject::tr("Insert vertex"), [c](const CommandArgs& a) {
         return fromEdit(c->insertVertex({a.real("X"), a.real("Y")}));
       });
-  add("delete-vertex", {coordinate("X"), coordinate("Y")},
-      QObject::tr("Deletes the vertex nearest to X Y; its cavity is triangulated again."),
+  add("delete-vertex", {coordinate("X"), coordinate("Y"), CommandParam::flag("--force")},
+      QObject::tr("Deletes the vertex nearest to X Y; its cavity is triangulated again. A curve corner (a "
+                  "point off the segment joining its curve neighbours) is refused, as deleting it changes "
+                  "the domain's shape, unless --force."),
       QObject::tr("Delete vertex"), [c](const CommandArgs& a) {
-        return fromEdit(c->deleteVertexNear({a.real("X"), a.real("Y")}));
+        return fromEdit(c->deleteVertexNear({a.real("X"), a.real("Y")}, a.has("--force")));
       });
-  add("move-vertex", {coordinate("X"), coordinate("Y"), coordinate("X2"), coordinate("Y2")},
-      QObject::tr("Moves the vertex nearest to X Y to X2 Y2 (a boundary vertex slides along its curve)."),
+  add("move-vertex",
+      {coordinate("X"), coordinate("Y"), coordinate("X2"), coordinate("Y2"), CommandParam::flag("--force")},
+      QObject::tr("Moves the vertex nearest to X Y to X2 Y2 (a boundary vertex slides along its curve). A "
+                  "move that changes the domain's shape (a curve corner, or a curve point to a place off "
+                  "its straight segment) is refused unless --force."),
       QObject::tr("Move vertex"), [c](const CommandArgs& a) {
-        return fromEdit(c->moveVertex({a.real("X"), a.real("Y")}, {a.real("X2"), a.real("Y2")}));
+        return fromEdit(
+            c->moveVertex({a.real("X"), a.real("Y")}, {a.real("X2"), a.real("Y2")}, a.has("--force")));
       });
   add("swap-edge", {coordinate("X"), coordinate("Y")},
       QObject::tr(

@@ -281,19 +281,29 @@ EditResult EditController::insertVertex(const Point2& p) {
   return run(EditKind::InsertVertex, [&](DomainEditor& e) { return e.insertVertex(p); });
 }
 
-EditResult EditController::deleteVertexNear(const Point2& p) {
+EditResult EditController::deleteVertexNear(const Point2& p, bool force) {
   return run(EditKind::DeleteVertex, [&](DomainEditor& e) {
     const VertexId v = e.nearestVertex(p);
-    return e.deleteVertex(v);
+    DeleteOptions options;
+    options.force = force;
+    return e.deleteVertex(v, options);
   });
 }
 
-EditResult EditController::moveVertex(const Point2& from, const Point2& to) {
-  return run(EditKind::MoveVertex, [&](DomainEditor& e) { return e.moveVertex(e.nearestVertex(from), to); });
+EditResult EditController::moveVertex(const Point2& from, const Point2& to, bool force) {
+  return run(EditKind::MoveVertex, [&](DomainEditor& e) {
+    MoveOptions options;
+    options.force = force;
+    return e.moveVertex(e.nearestVertex(from), to, options);
+  });
 }
 
-EditResult EditController::moveVertexId(VertexId v, const Point2& to) {
-  return run(EditKind::MoveVertex, [&](DomainEditor& e) { return e.moveVertex(v, to); });
+EditResult EditController::moveVertexId(VertexId v, const Point2& to, bool force) {
+  return run(EditKind::MoveVertex, [&](DomainEditor& e) {
+    MoveOptions options;
+    options.force = force;
+    return e.moveVertex(v, to, options);
+  });
 }
 
 EditResult EditController::swapEdgeNear(const Point2& p) {

@@ -64,12 +64,14 @@ class EditController : public QObject {
   // The edits, in the model's coordinates. Each returns the editor's typed result; a refusal leaves the
   // mesh unchanged and is announced by refused().
   EditResult insertVertex(const Point2& p);
+  // An edit that would change the domain's shape (a curve corner deleted or moved, a curve point moved off
+  // its segment) is refused with EditRefusal::ChangesDomain unless `force`.
   /// Deletes the vertex nearest to p.
-  EditResult deleteVertexNear(const Point2& p);
+  EditResult deleteVertexNear(const Point2& p, bool force = false);
   /// Moves the vertex nearest to `from` to `to`.
-  EditResult moveVertex(const Point2& from, const Point2& to);
+  EditResult moveVertex(const Point2& from, const Point2& to, bool force = false);
   /// Moves vertex v (a mesh id) to `to`.
-  EditResult moveVertexId(VertexId v, const Point2& to);
+  EditResult moveVertexId(VertexId v, const Point2& to, bool force = false);
   /// Swaps the edge nearest to p.
   EditResult swapEdgeNear(const Point2& p);
   EditResult refineRegion(const Region& region, const RegionRefinementOptions& options);

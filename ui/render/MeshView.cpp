@@ -737,7 +737,8 @@ void MeshView::mousePressEvent(QMouseEvent* event) {
     boxing_ = true;
     band_->setGeometry(QRect(pressPos_, QSize()));
     band_->show();
-  } else if (tool_ && event->button() == Qt::LeftButton && tool_->press(worldAt(event->position()))) {
+  } else if (tool_ && event->button() == Qt::LeftButton &&
+             (tool_->setModifiers(event->modifiers()), tool_->press(worldAt(event->position())))) {
     toolDragging_ = true;
   } else {
     dragging_ = true;
@@ -753,6 +754,7 @@ void MeshView::mouseMoveEvent(QMouseEvent* event) {
     return;
   }
   if (toolDragging_ && tool_) {
+    tool_->setModifiers(event->modifiers());
     tool_->drag(at);
     return;
   }
@@ -783,7 +785,10 @@ void MeshView::mouseReleaseEvent(QMouseEvent* event) {
   }
   if (toolDragging_) {
     toolDragging_ = false;
-    if (tool_) tool_->release(worldAt(event->position()));
+    if (tool_) {
+      tool_->setModifiers(event->modifiers());
+      tool_->release(worldAt(event->position()));
+    }
     return;
   }
   dragging_ = false;

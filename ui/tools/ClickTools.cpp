@@ -15,23 +15,27 @@ ClickTool* ClickTool::insert(EditController* controller, MeshView* view, QObject
   return new ClickTool(
       tr("Insert"),
       tr("click inside a cell or on an edge to insert a vertex there (on a boundary: a curve point)"),
-      [](EditController& c, const Point2& p) { return c.insertVertex(p); }, controller, view, parent);
+      [](EditController& c, const Point2& p, bool) { return c.insertVertex(p); }, controller, view, parent);
 }
 
 ClickTool* ClickTool::remove(EditController* controller, MeshView* view, QObject* parent) {
   return new ClickTool(
-      tr("Delete"), tr("click to delete the vertex nearest to the cursor; its cavity is triangulated again"),
-      [](EditController& c, const Point2& p) { return c.deleteVertexNear(p); }, controller, view, parent);
+      tr("Delete"),
+      tr("click to delete the vertex nearest to the cursor; its cavity is triangulated again (a curve "
+         "corner changes the domain's shape: Ctrl+click to force)"),
+      [](EditController& c, const Point2& p, bool forced) { return c.deleteVertexNear(p, forced); },
+      controller, view, parent);
 }
 
 ClickTool* ClickTool::swap(EditController* controller, MeshView* view, QObject* parent) {
   return new ClickTool(
       tr("Swap"), tr("click to swap the edge nearest to the cursor (not a boundary segment)"),
-      [](EditController& c, const Point2& p) { return c.swapEdgeNear(p); }, controller, view, parent);
+      [](EditController& c, const Point2& p, bool) { return c.swapEdgeNear(p); }, controller, view, parent);
 }
 
 bool ClickTool::press(const Point2& at) {
   pressed_ = true;
+  pressForced_ = forced();
   pressAt_ = at;
   return true;
 }
@@ -40,7 +44,7 @@ void ClickTool::release(const Point2& at) {
   (void)at;  // the edit is at the press: a click that slips a pixel still means where it started
   if (!pressed_) return;
   pressed_ = false;
-  action_(*controller_, pressAt_);
+  action_(*controller_, pressAt_, pressForced_);
 }
 
 void ClickTool::cancel() {

@@ -13,7 +13,8 @@ namespace harley::ui {
 class ClickTool : public EditTool {
   Q_OBJECT
  public:
-  using Action = std::function<EditResult(EditController&, const Point2&)>;
+  /// The edit at a point; `forced`: Ctrl was held at the press (EditTool::kForceModifier).
+  using Action = std::function<EditResult(EditController&, const Point2&, bool forced)>;
   ClickTool(QString name, QString hint, Action action, EditController* controller, MeshView* view,
             QObject* parent = nullptr);
 
@@ -31,6 +32,7 @@ class ClickTool : public EditTool {
   QString name_, hint_;
   Action action_;
   bool pressed_ = false;
+  bool pressForced_ = false;
   Point2 pressAt_;
 };
 

@@ -2,11 +2,13 @@
 /// \file EditTool.h
 /// A tool of the editing toolbar: what a left-button press, drag and release on the mesh view do. The view
 /// hands those to the active tool (MeshView::setTool); a tool that declines a press (returns false) leaves
-/// it to the view, which pans and picks. Every tool names itself and says what a click will do, for the
-/// status bar.
+/// it to the view, which pans and picks. Ctrl (kForceModifier) with a Delete click or a Move drag forces an
+/// edit that changes the domain's shape, which is otherwise refused with its reason. Every tool names itself
+/// and says what a click will do, for the status bar.
 
 #include <QObject>
 #include <QString>
+#include <Qt>
 
 #include "geometry/Point.h"
 
@@ -31,14 +33,22 @@ class EditTool : public QObject {
   virtual void release(const Point2& at) { (void)at; }
   /// Drops a drag in progress (Esc, another tool chosen); nothing is edited.
   virtual void cancel();
+  /// The keyboard modifiers of the mouse event handed over next (MeshView sets them before each press,
+  /// drag and release).
+  void setModifiers(Qt::KeyboardModifiers modifiers) { modifiers_ = modifiers; }
+  /// Held with a click or drag, it forces an edit that changes the domain's shape (Delete, Move).
+  static constexpr Qt::KeyboardModifier kForceModifier = Qt::ControlModifier;
 
  signals:
   /// The hint changed (a region was selected, ...).
   void hintChanged();
 
  protected:
+  bool forced() const { return modifiers_.testFlag(kForceModifier); }
+
   EditController* controller_;
   MeshView* view_;
+  Qt::KeyboardModifiers modifiers_;
 };
 
 }  // namespace harley::ui

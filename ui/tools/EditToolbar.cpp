@@ -110,7 +110,10 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
     if (RegionTool* region = activeRegion()) region->showRegion();
   });
   connect(controller_, &EditController::refused, this, [this](const EditResult& r) {
-    window_->statusBar()->showMessage(tr("Refused: %1").arg(QString::fromStdString(r.message)));
+    QString message = tr("Refused: %1").arg(QString::fromStdString(r.message));
+    if (r.refusal == EditRefusal::ChangesDomain)
+      message += tr(" (with the Delete or Move tool, hold Ctrl to force it)");
+    window_->statusBar()->showMessage(message);
     QApplication::beep();
   });
   connect(view_, &MeshView::pickedAt, this, [this](const Point2& at) {

@@ -9,7 +9,9 @@ namespace harley::ui {
 
 QString MoveTool::hint() const {
   if (vertex_ != kNoId) return tr("release to move vertex %1 here; Esc cancels").arg(vertex_ + 1);
-  return tr("drag a vertex to move it (boundary vertices slide along their curve); drag elsewhere to pan");
+  return tr(
+      "drag a vertex to move it (curve points slide along their straight segment; Ctrl+drag forces a "
+      "move that changes the domain's shape); drag elsewhere to pan");
 }
 
 bool MoveTool::press(const Point2& at) {
@@ -21,6 +23,8 @@ bool MoveTool::press(const Point2& at) {
   const QPointF grab = view_->widgetAt(mesh.point(v)), cursor = view_->widgetAt(at);
   if (std::hypot(grab.x() - cursor.x(), grab.y() - cursor.y()) > kGrabPixels) return false;
   vertex_ = v;
+  pressAt_ = at;
+  dragged_ = false;
   star_.clear();
   // A press is rare: the cells round v by a scan (exact whatever the hints say).
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
@@ -46,18 +50,28 @@ void MoveTool::preview(const Point2& at) {
   view_->setOverlay(lines, true);
 }
 
+bool MoveTool::farFromPress(const Point2& at) const {
+  const QPointF a = view_->widgetAt(pressAt_), b = view_->widgetAt(at);
+  return std::hypot(a.x() - b.x(), a.y() - b.y()) > kClickPixels;
+}
+
 void MoveTool::drag(const Point2& at) {
-  if (vertex_ != kNoId) preview(at);
+  if (vertex_ == kNoId) return;
+  dragged_ = dragged_ || farFromPress(at);
+  preview(at);
 }
 
 void MoveTool::release(const Point2& at) {
   if (vertex_ == kNoId) return;
   const VertexId v = vertex_;
+  const bool dragged = dragged_ || farFromPress(at);
   vertex_ = kNoId;
+  dragged_ = false;
   star_.clear();
   view_->setOverlay({});
   emit hintChanged();
-  controller_->moveVertexId(v, at);
+  if (!dragged) return;  // a click is no move: it would pull the vertex to the cursor, a pixel or so off
+  controller_->moveVertexId(v, at, forced());
 }
 
 void MoveTool::cancel() {

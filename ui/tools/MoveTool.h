@@ -2,8 +2,10 @@
 /// \file MoveTool.h
 /// Drag a vertex: press near it (within a few pixels), drag with a live preview (the rubber band of the
 /// cells round it, drawn with the vertex at the cursor; the mesh itself is untouched), release to move it
-/// there (one edit; refused with a message when a cell would fold or a curve would cross). A press away
-/// from every vertex pans.
+/// there (one edit; refused with a message when a cell would fold or a curve would cross, or when it would
+/// change the domain's shape: a curve corner, or a curve point off its straight segment, which Ctrl forces).
+/// A click without a drag (the cursor within kClickPixels of the press) moves nothing. A press away from
+/// every vertex pans.
 
 #include <array>
 #include <vector>
@@ -18,6 +20,8 @@ class MoveTool : public EditTool {
  public:
   /// How close (widget pixels) a press must be to a vertex to take it.
   static constexpr double kGrabPixels = 12.0;
+  /// A release within this many widget pixels of the press, the cursor never farther, is a click: no move.
+  static constexpr double kClickPixels = 3.0;
 
   using EditTool::EditTool;
   QString name() const override { return tr("Move"); }
@@ -33,7 +37,11 @@ class MoveTool : public EditTool {
  private:
   void preview(const Point2& at);
 
+  bool farFromPress(const Point2& at) const;
+
   VertexId vertex_ = kNoId;
+  Point2 pressAt_;
+  bool dragged_ = false;  // the cursor went farther than kClickPixels from the press
   // The cells round the vertex: their corners, the vertex's own place marked kNoId.
   std::vector<std::array<VertexId, 3>> star_;
 };
