@@ -29,24 +29,28 @@ bool strictlyInside(const Point2& a, const Point2& b, const Point2& q) {
 std::optional<Point2> pointOnSegmentNear(const Point2& a, const Point2& b, const Point2& q) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   std::vector<Point2> tries{q};
-  if (dx != 0.0) tries.push_back({q.x, a.y + (q.x - a.x) * dy / dx});
-  if (dy != 0.0) tries.push_back({a.x + (q.y - a.y) * dx / dy, q.y});
-  const std::size_t base = tries.size();
-  for (std::size_t i = 0; i < base; ++i) {
-    // The representable neighbours of each try, a few ulps either way in the coordinate that was solved.
-    Point2 up = tries[i], down = tries[i];
-    for (int step = 0; step < 4; ++step) {
-      up = {std::nextafter(up.x, HUGE_VAL), up.y};
-      down = {std::nextafter(down.x, -HUGE_VAL), down.y};
-      tries.push_back(up);
-      tries.push_back(down);
+  // The doubles next to q's x (or y), each with the other coordinate solved from the segment's line: on a
+  // side whose slope has a small denominator (axis-parallel, 1:1, 1:3, ...) one of them is on it exactly.
+  // A generic slanted segment passes through almost no representable point but its ends.
+  constexpr int kSteps = 16;
+  if (dx != 0.0) {
+    double up = q.x, down = q.x;
+    tries.push_back({q.x, a.y + (q.x - a.x) * dy / dx});
+    for (int step = 0; step < kSteps; ++step) {
+      up = std::nextafter(up, HUGE_VAL);
+      down = std::nextafter(down, -HUGE_VAL);
+      tries.push_back({up, a.y + (up - a.x) * dy / dx});
+      tries.push_back({down, a.y + (down - a.x) * dy / dx});
     }
-    up = down = tries[i];
-    for (int step = 0; step < 4; ++step) {
-      up = {up.x, std::nextafter(up.y, HUGE_VAL)};
-      down = {down.x, std::nextafter(down.y, -HUGE_VAL)};
-      tries.push_back(up);
-      tries.push_back(down);
+  }
+  if (dy != 0.0) {
+    double up = q.y, down = q.y;
+    tries.push_back({a.x + (q.y - a.y) * dx / dy, q.y});
+    for (int step = 0; step < kSteps; ++step) {
+      up = std::nextafter(up, HUGE_VAL);
+      down = std::nextafter(down, -HUGE_VAL);
+      tries.push_back({a.x + (up - a.y) * dx / dy, up});
+      tries.push_back({a.x + (down - a.y) * dx / dy, down});
     }
   }
   for (const Point2& t : tries)

@@ -19,8 +19,9 @@ bool isCurveCorner(const Point2& a, const Point2& p, const Point2& b);
 double turningDegrees(const Point2& a, const Point2& p, const Point2& b);
 
 /// A point near q that lies exactly on the open segment a-b (orient2d zero, strictly between the ends): q
-/// itself, or q with one coordinate recomputed from the other, or one of their neighbouring doubles.
-/// Nullopt when none is exact (a slanted segment may pass between representable points).
+/// itself, or one of the doubles within a few ulps of q's x (or y) with the other coordinate computed from
+/// the segment's line. Found on axis-parallel sides and on slopes of small denominators; nullopt otherwise
+/// (a generic slanted segment passes through almost no representable point but its ends).
 std::optional<Point2> pointOnSegmentNear(const Point2& a, const Point2& b, const Point2& q);
 
 }  // namespace harley

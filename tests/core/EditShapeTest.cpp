@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "EditTestSupport.h"
+#include "edit/DomainShape.h"
 #include "io/PointFile.h"
 #include "support/Generators.h"
 #include "support/TestData.h"
@@ -234,6 +235,41 @@ TEST(EditShape, MovingACornerIsRefusedAndACollinearPointStaysOnItsSegment) {
       }
     }
   }
+}
+
+// The exact point a slid curve point goes to: on the segment exactly (the rational oracle), strictly between
+// its ends, next to the point asked for; found for nearly all sides with small-integer ends, whatever their
+// slope (a generic slanted side passes through almost no representable point).
+TEST(EditShape, APointExactlyOnASegmentNearTheSlidPoint) {
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> coordinate(-5, 5);
+  std::uniform_real_distribution<double> along(0.05, 0.95), any(-2.0, 2.0);
+  std::size_t found = 0, integerMisses = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const bool integer = i % 2 == 0;
+    const Point2 a =
+        integer ? Point2{double(coordinate(rng)), double(coordinate(rng))} : Point2{any(rng), any(rng)};
+    const Point2 b =
+        integer ? Point2{double(coordinate(rng)), double(coordinate(rng))} : Point2{any(rng), any(rng)};
+    if (a == b) continue;
+    const double t = along(rng);
+    const Point2 q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    const std::optional<Point2> p = pointOnSegmentNear(a, b, q);
+    if (!p) {
+      integerMisses += integer;
+      continue;
+    }
+    ++found;
+    EXPECT_EQ(crossSign(a, *p, b), 0);
+    EXPECT_FALSE(*p == a || *p == b);
+    EXPECT_LE(std::min(a.x, b.x), p->x);
+    EXPECT_LE(p->x, std::max(a.x, b.x));
+    EXPECT_LE(std::min(a.y, b.y), p->y);
+    EXPECT_LE(p->y, std::max(a.y, b.y));
+    EXPECT_LT(std::hypot(p->x - q.x, p->y - q.y), 1e-13 * (1.0 + std::hypot(q.x, q.y)));
+  }
+  EXPECT_GT(found, 900u);
+  EXPECT_LT(integerMisses, 10u);  // of 1000: the few where no double near q's x or y solves exactly
 }
 
 }  // namespace
