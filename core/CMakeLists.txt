@@ -46,6 +46,8 @@ add_library(harley_core STATIC
   edit/Region.cpp
   edit/EditStep.cpp
   edit/DomainEditor.cpp
+  edit/DomainShape.cpp
+  edit/RegionMeasure.cpp
   edit/EditHistory.cpp
   pipeline/Triangulate.cpp
   pipeline/Refine.cpp

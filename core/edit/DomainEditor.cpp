@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "edit/DomainShape.h"
+#include "edit/RegionMeasure.h"
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
 #include "triangulate/Inserter.h"
@@ -77,6 +79,8 @@ const char* editRefusalName(EditRefusal refusal) {
       return "no mesh";
     case EditRefusal::Busy:
       return "busy";
+    case EditRefusal::ChangesDomain:
+      return "would change the domain";
   }
   return "refused";
 }
@@ -161,31 +165,6 @@ bool earClip(const Mesh& mesh, const std::vector<VertexId>& poly, std::vector<st
   out.push_back({poly[a], poly[first], poly[c]});
   return true;
 }
-
-// The refinement measure of a region: the inner measure's badness for cells whose centroid is in the
-// region, good (-infinity) for all others.
-class RegionMeasure final : public RefinementMeasure {
- public:
-  RegionMeasure(const RefinementMeasure& inner, const Region& region) : inner_(inner), region_(region) {}
-  double badness(const Mesh& mesh, TriangleId t) const override {
-    if (!region_.containsCell(mesh, t)) return -std::numeric_limits<double>::infinity();
-    return inner_.badness(mesh, t);
-  }
-  double threshold() const override { return inner_.threshold(); }
-  double displayValue(double badness) const override { return inner_.displayValue(badness); }
-  bool useOffCentres() const override { return inner_.useOffCentres(); }
-  bool shapeMeasure() const override { return inner_.shapeMeasure(); }
-  bool hasTarget() const override { return inner_.hasTarget(); }
-  double offCentreAngle() const override { return inner_.offCentreAngle(); }
-  int queueResolution() const override { return inner_.queueResolution(); }
-  double settledBadness() const override { return inner_.settledBadness(); }
-  void validate() const override { inner_.validate(); }
-  std::string name() const override { return inner_.name() + " in a region"; }
-
- private:
-  const RefinementMeasure& inner_;
-  const Region& region_;
-};
 
 }  // namespace
 
@@ -379,7 +358,7 @@ EditResult DomainEditor::insertVertexOnEdge(VertexId a, VertexId b, double t) {
 
 // ---- delete ----
 
-EditResult DomainEditor::deleteVertex(VertexId v) {
+EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) {
   EditResult r;
   r.kind = EditKind::DeleteVertex;
   r.vertex = v;
@@ -470,6 +449,19 @@ EditResult DomainEditor::deleteVertex(VertexId v) {
                     "curve point " + std::to_string(v) + " cannot be deleted: " + why);
   }
   if (planned.size() + 2 != k) throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
+  if (place.found() && !options.force) {
+    // The deletion is possible; it keeps the domain only when v lies on the segment joining its neighbours.
+    const Point2 &pp = mesh.point(s.ring[ip]), &pn = mesh.point(s.ring[in]);
+    if (isCurveCorner(pp, mesh.point(v), pn)) {
+      std::ostringstream why;
+      why.precision(3);
+      why << name << " is a corner of curve " << place.curve + 1 << " (the boundary turns by "
+          << turningDegrees(pp, mesh.point(v), pn) << " degrees there, between vertices " << s.ring[ip]
+          << " and " << s.ring[in] << "): deleting it would change the domain's shape; force the deletion "
+          << "to make it anyway";
+      return refuse(r, EditRefusal::ChangesDomain, why.str());
+    }
+  }
 
   recorder_.begin(EditKind::DeleteVertex);
   VertexId lastVertex = kNoId;
@@ -698,6 +690,8 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
   const std::size_t k = s.ring.size();
   const Point2 pv = mesh.point(v);
   Point2 target = to;
+  std::vector<VertexId> curveEnds;  // an unforced move of a curve corner: its curve neighbours
+  CurvePlace place;
   VertexId slideTo = kNoId;  // a curve point: the neighbour whose segment it slides on
   double slide = 0.0;        // and how far, as a fraction of that segment
   if (s.constrainedSpokes == 2) {
@@ -720,6 +714,29 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
     if (slide == 1.0)
       return refuse(r, EditRefusal::OnExistingVertex,
                     name + " would slide onto its curve neighbour, vertex " + std::to_string(slideTo));
+    if (!options.force) {
+      // A move keeps the domain only for a point on the straight segment joining its curve neighbours, to
+      // a place exactly on that segment (a corner is refused below, once the move is known to be possible).
+      for (std::size_t i = 0; i < k; ++i)
+        if (s.spokeConstrained[i]) curveEnds.push_back(s.ring[i]);
+      const Point2 &pa = mesh.point(curveEnds[0]), &pb = mesh.point(curveEnds[1]);
+      place = findOnCurve(v);
+      r.curve = place.curve;
+      if (!isCurveCorner(pa, pv, pb)) {
+        const std::optional<Point2> exact = pointOnSegmentNear(pa, pb, target);
+        if (!exact)
+          return refuse(r, EditRefusal::ChangesDomain,
+                        "no point near " + str(target) + " lies exactly on the boundary segment " +
+                            std::to_string(curveEnds[0]) + "-" + std::to_string(curveEnds[1]) +
+                            (place.found() ? " of curve " + std::to_string(place.curve + 1) : "") +
+                            ": moving " + name +
+                            " there would move the boundary off its curve; force the move to make it "
+                            "anyway");
+        target = *exact;
+        r.position = target;
+        curveEnds.clear();  // not a corner
+      }
+    }
   }
   if (target == pv) {
     r.message = name + " is already there";
@@ -745,6 +762,19 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
     return refuse(r, EditRefusal::WouldFoldCell,
                   "moving " + name + " to " + str(target) + " would fold the cell " + std::to_string(v) +
                       ", " + std::to_string(a) + ", " + std::to_string(b));
+  }
+
+  if (!curveEnds.empty()) {
+    // The move is possible; moving a corner changes the domain.
+    const Point2 &pa = mesh.point(curveEnds[0]), &pb = mesh.point(curveEnds[1]);
+    std::ostringstream why;
+    why.precision(3);
+    why << name << " is a corner"
+        << (place.found() ? " of curve " + std::to_string(place.curve + 1) : std::string())
+        << " (the boundary turns by " << turningDegrees(pa, pv, pb) << " degrees there, between vertices "
+        << curveEnds[0] << " and " << curveEnds[1]
+        << "): moving it would change the domain's shape; force the move to make it anyway";
+    return refuse(r, EditRefusal::ChangesDomain, why.str());
   }
 
   recorder_.begin(EditKind::MoveVertex);
@@ -839,7 +869,10 @@ EditResult DomainEditor::refineRegion(const Region& region, const RegionRefineme
   if (!inner->hasTarget() && options.maxNewCells == 0)
     return refuse(r, EditRefusal::InvalidOptions,
                   "refining a region needs a target or a maximum of new cells");
-  const RegionMeasure measure(*inner, region);
+  // Cells outside the region are refined only when the edit made them worse than the worst cell of the
+  // whole mesh before it (or than the target, if that is laxer): the region's border stays as good.
+  const double worstBefore = worstBadness(mesh, *inner);
+  const RegionMeasure measure(*inner, region, worstBefore);
   RefinementOptions o = base;
   o.criterion = criterion_;
   o.maxCells = options.maxNewCells > 0 ? cells + options.maxNewCells : 0;
@@ -876,7 +909,34 @@ EditResult DomainEditor::refineRegion(const Region& region, const RegionRefineme
     throw;
   }
   recordCurves();
+  // What the edit reached, measured over the cells (not the refiner's own scan), said as it is.
+  const double worstAfter = worstBadness(mesh, *inner), worstInRegion = worstBadnessIn(mesh, *inner, region);
+  RegionQuality quality;
+  quality.meshBefore = inner->displayValue(worstBefore);
+  quality.meshAfter = inner->displayValue(worstAfter);
+  quality.region = inner->displayValue(worstInRegion);
+  quality.meshWorse = worstAfter > worstBefore;
+  // The target is reached when every cell of the region meets it and no cell is worse than both it and the
+  // mesh's worst before.
+  const double threshold = inner->threshold();
+  report.targetReached =
+      inner->hasTarget() && worstInRegion <= threshold && worstAfter <= std::max(worstBefore, threshold);
+  std::ostringstream reached;
+  reached.precision(4);
+  const bool angle = base.measure == ShapeMeasure::MinAngle;
+  const char* what = angle ? "smallest angle " : "worst aspect ratio ";
+  const char* unit = angle ? " degrees" : "";
+  reached << what << quality.region << unit << " in the region; the whole mesh's " << quality.meshAfter
+          << unit << (quality.meshWorse ? ", worse than " : ", ") << quality.meshBefore << unit << " before";
+  if (report.stop == RefinementStop::TargetReached)
+    report.stopReason = (report.targetReached ? "target reached: "
+                         : inner->hasTarget() ? "stopped short of the target: "
+                                              : "done: ") +
+                        reached.str();
+  else
+    report.stopReason += ": " + reached.str();
   r.refinement = report;
+  r.regionQuality = quality;
   hint_ = kNoId;
   const std::size_t added = mesh.vertexCount() - v0;
   return finish(std::move(r), "refined " + std::to_string(inRegion) + " cells of the region: " +

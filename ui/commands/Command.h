@@ -87,8 +87,8 @@ struct CommandResult {
 };
 
 /// One argument of a command, as data: what kind of word it takes and its bounds. Positional arguments come
-/// first, in order (optional ones only after the required ones); keyword arguments (`max-cells N`) follow in
-/// any order.
+/// first, in order (optional ones only after the required ones); keyword arguments (`max-cells N`) and flags
+/// (`--force`, no value) follow in any order.
 struct CommandParam {
   enum class Kind { Choice, Real, Integer, File, Flag };
   Kind kind = Kind::Real;

@@ -18,7 +18,9 @@ ClickTool* ClickTool::insert(EditController* controller, MeshView* view, QObject
 
 ClickTool* ClickTool::remove(EditController* controller, MeshView* view, QObject* parent) {
   return new ClickTool(
-      tr("Delete"), tr("click to delete the vertex nearest to the cursor; its cavity is triangulated again"),
+      tr("Delete"),
+      tr("click to delete the vertex nearest to the cursor; its cavity is triangulated again "
+         "(a curve corner changes the domain's shape: Ctrl+click to force)"),
       QStringLiteral("delete-vertex"), controller, view, parent);
 }
 
@@ -30,6 +32,7 @@ ClickTool* ClickTool::swap(EditController* controller, MeshView* view, QObject* 
 
 bool ClickTool::press(const Point2& at) {
   pressed_ = true;
+  pressForced_ = forced();
   pressAt_ = at;
   return true;
 }
@@ -38,7 +41,8 @@ void ClickTool::release(const Point2& at) {
   (void)at;  // the edit is at the press: a click that slips a pixel still means where it started
   if (!pressed_) return;
   pressed_ = false;
-  runEdit(command_, {pressAt_.x, pressAt_.y});
+  // Only deleting can change the domain's shape among the click edits: the others take no --force.
+  runEdit(command_, {pressAt_.x, pressAt_.y}, pressForced_ && command_ == QLatin1String("delete-vertex"));
 }
 
 void ClickTool::cancel() {

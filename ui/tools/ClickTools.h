@@ -28,6 +28,7 @@ class ClickTool : public EditTool {
   QString name_, hint_;
   QString command_;  ///< the edit command a click runs at its point
   bool pressed_ = false;
+  bool pressForced_ = false;
   Point2 pressAt_;
 };
 

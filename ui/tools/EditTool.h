@@ -4,11 +4,14 @@
 /// hands those to the active tool (MeshView::setTool); a tool that declines a press (returns false) leaves
 /// it to the view, which pans and picks. Every tool names itself and says what a click will do, for the
 /// status bar. A tool's edit is a command of the command language (commands/EditCommands.h), run through
-/// the window's registry, so it is echoed in the console and the log as every command is.
+/// the window's registry, so it is echoed in the console and the log as every command is. Ctrl
+/// (kForceModifier) with a Delete click or a Move drag forces an edit that changes the domain's shape (the
+/// command's --force), which is otherwise refused with its reason.
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <Qt>
 #include <functional>
 
 #include "geometry/Point.h"
@@ -39,6 +42,11 @@ class EditTool : public QObject {
   virtual void release(const Point2& at) { (void)at; }
   /// Drops a drag in progress (Esc, another tool chosen); nothing is edited.
   virtual void cancel();
+  /// The keyboard modifiers of the mouse event handed over next (MeshView sets them before each press,
+  /// drag and release).
+  void setModifiers(Qt::KeyboardModifiers modifiers) { modifiers_ = modifiers; }
+  /// Held with a click or drag, it forces an edit that changes the domain's shape (Delete, Move).
+  static constexpr Qt::KeyboardModifier kForceModifier = Qt::ControlModifier;
 
  signals:
   /// The hint changed (a region was selected, ...).
@@ -46,12 +54,14 @@ class EditTool : public QObject {
 
  protected:
   /// Runs the edit command `name` with model coordinates as its arguments (written so they read back
-  /// exactly).
-  void runEdit(const QString& name, std::initializer_list<double> coordinates);
+  /// exactly), and --force when `force`.
+  void runEdit(const QString& name, std::initializer_list<double> coordinates, bool force = false);
+  bool forced() const { return modifiers_.testFlag(kForceModifier); }
 
   EditController* controller_;
   MeshView* view_;
   RunCommand runCommand_;
+  Qt::KeyboardModifiers modifiers_;
 };
 
 }  // namespace harley::ui
