@@ -10,7 +10,9 @@ namespace harley::ui {
 namespace {
 
 CommandResult fromEdit(const EditResult& r) {
-  const QString message = QString::fromStdString(r.message);
+  QString message = QString::fromStdString(r.message);
+  if (r.refusal == EditRefusal::ChangesDomain)
+    message += QObject::tr(" (give --force; with the Delete or Move tool, hold Ctrl)");
   if (!r.ok()) return CommandResult::refused(CommandRefusal::EditRefused, message);
   return CommandResult::ok(message.isEmpty() ? QObject::tr("nothing to change") : message);
 }
