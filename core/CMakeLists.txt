@@ -54,6 +54,7 @@ add_library(harley_core STATIC
   pipeline/Smooth.cpp
   pipeline/AdaptCycle.cpp
   pipeline/GridOutput.cpp
+  pipeline/MeshFormats.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)

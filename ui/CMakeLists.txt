@@ -12,6 +12,7 @@ add_library(harley_vtk STATIC
   vtk/MeshToVtk.cpp
   vtk/VtuWriter.cpp
   vtk/PvtuWriter.cpp
+  vtk/VtkFormats.cpp
   vtk/IncrementalUpdate.cpp
 )
 target_include_directories(harley_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,9 +1,9 @@
 // The main window's exports (MainWindow.h: planExport, exportNow, startExport): each kind of file is
 // planned from the document on the GUI thread, then written at once or in a job.
 #include <QFileInfo>
+#include <optional>
 
 #include "MainWindow.h"
-#include "io/GridFile.h"
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "model/Fields.h"
@@ -12,7 +12,7 @@
 #include "panels/JobProgress.h"
 #include "solution/Adaptation.h"
 #include "util/Errors.h"
-#include "vtk/VtuWriter.h"
+#include "vtk/VtkFormats.h"
 
 namespace harley::ui {
 
@@ -38,7 +38,42 @@ ExportPlan partitionPlan(const MeshSnapshot& m, PartitionFile kind, const QStrin
   return plan;
 }
 
+// A mesh file in one of the registry's formats: the grid numbering made only for a format that needs it,
+// the solution (and the measure per cell) given to a format that carries it.
+ExportPlan meshPlan(const MeshSnapshot& m, const pipeline::MeshFormat* format, const std::string& file,
+                    const std::optional<SolutionMeasureChoice>& measure) {
+  if (!format)
+    return nothing(QObject::tr("No format writes %1 in this build.").arg(QString::fromStdString(file)));
+  ExportPlan plan;
+  plan.marksSaved = format->opensAsDocument();  // only a file that opens again as this document saves it
+  plan.write = [m, format, file, measure](ProgressObserver* observer) {
+    if (observer) observer->progress("Preparing the file", 0, 0);
+    Grid grid;
+    if (format->needsGrid())
+      grid = m.curves.empty() ? gridFromMesh(*m.mesh) : gridFromDomain(*m.mesh, m.curves);
+    std::vector<double> cellMeasure;
+    pipeline::SolutionData solution;
+    if (m.solution && measure) {
+      cellMeasure = solutionCellMeasures(*m.mesh, m.solution->values, *measure);
+      solution = {m.solution->values, m.solution->gamma, cellMeasure, solutionMeasureTitle(measure->ival)};
+    }
+    if (observer && observer->cancelRequested()) throw OperationCancelled();
+    pipeline::MeshOutput output;
+    output.mesh = m.mesh.get();
+    output.grid = &grid;
+    output.solution = m.solution && measure ? &solution : nullptr;
+    output.observer = observer;
+    format->write(file, output);
+  };
+  return plan;
+}
+
 }  // namespace
+
+const pipeline::MeshFormatRegistry& meshFormats() {
+  static const pipeline::MeshFormatRegistry formats = vtkio::allMeshFormats();
+  return formats;
+}
 
 ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
   if (!document_.hasMesh()) return nothing(tr("There is no mesh to export."));
@@ -48,14 +83,7 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
   ExportPlan plan;
   switch (kind) {
     case ExportKind::Grid:
-      plan.marksSaved = true;  // the only file that opens again as this document
-      plan.write = [m, file](ProgressObserver* observer) {
-        if (observer) observer->progress("Writing the grid", 0, 0);
-        const Grid grid = m.curves.empty() ? gridFromMesh(*m.mesh) : gridFromDomain(*m.mesh, m.curves);
-        if (observer && observer->cancelRequested()) throw OperationCancelled();
-        writeGridFile(file, grid);
-      };
-      return plan;
+      return meshPlan(m, meshFormats().withExtension(".grid"), file, {});
     case ExportKind::Solution:
       if (!m.solution) return nothing(tr("There is no solution to export."));
       if (m.curves.empty())
@@ -72,21 +100,15 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
       };
       return plan;
     case ExportKind::Vtu: {
-      if (!m.solution) {
-        plan.write = [m, file](ProgressObserver* observer) { vtkio::writeVtu(file, *m.mesh, observer); };
-        return plan;
-      }
-      // The flow variables as point data, and the Adapt panel's measure (chosen now) as cell data.
+      // With a solution, the Adapt panel's measure (chosen now) goes with it as cell data.
       SolutionMeasureChoice measure = adaptPanel_->measure();
-      measure.gamma = m.solution->gamma;
-      plan.write = [m, file, measure](ProgressObserver* observer) {
-        if (observer) observer->progress("Measuring the cells", 0, 0);
-        const std::vector<double> cellMeasure = solutionCellMeasures(*m.mesh, m.solution->values, measure);
-        const vtkio::VtuSolution solution{m.solution->values, m.solution->gamma, cellMeasure,
-                                          solutionMeasureTitle(measure.ival)};
-        vtkio::writeVtu(file, *m.mesh, solution, observer);
-      };
-      return plan;
+      if (m.solution) measure.gamma = m.solution->gamma;
+      return meshPlan(m, meshFormats().withExtension(".vtu"), file, measure);
+    }
+    case ExportKind::ByName: {
+      SolutionMeasureChoice measure = adaptPanel_->measure();
+      if (m.solution) measure.gamma = m.solution->gamma;
+      return meshPlan(m, &meshFormats().forPath(file), file, measure);
     }
     case ExportKind::PartFile:
       return partitionPlan(m, PartitionFile::Parts, path);

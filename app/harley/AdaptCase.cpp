@@ -14,6 +14,7 @@
 #include "io/SolutionFile.h"
 #include "pipeline/AdaptCycle.h"
 #include "pipeline/GridOutput.h"
+#include "pipeline/MeshFormats.h"
 #include "pipeline/Smooth.h"
 #include "solution/Adaptation.h"
 #include "solution/SolutionCheck.h"
@@ -142,7 +143,7 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   std::vector<double> measure;
   if (wantsVtu(cl.outputGrid) || cl.partition)
     measure = solutionCellMeasures(domain.mesh, adaptive.values, choice);
-  OutputSolution carried;
+  pipeline::SolutionData carried;
   carried.values = adaptive.values;
   carried.gamma = choice.gamma;
   carried.cellMeasure = measure;

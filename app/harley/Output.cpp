@@ -6,10 +6,10 @@
 
 #include "CaseRunner.h"
 #include "PartitionCase.h"
-#include "io/GridFile.h"
+#include "pipeline/MeshFormats.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
-#include "vtk/VtuWriter.h"
+#include "vtk/VtkFormats.h"
 #endif
 
 namespace harley::cli {
@@ -36,35 +36,26 @@ void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid) {
 
 namespace {
 
-void writeMeshFile(const std::string& path, const Mesh& mesh, const Grid& grid,
-                   const OutputSolution* solution) {
-  if (!wantsVtu(path)) {
-    writeGridFile(path, grid);
-    return;
-  }
+// The formats -o chooses from by the name's extension (a HARLEY grid for any other name).
+const pipeline::MeshFormatRegistry& outputFormats() {
 #ifdef HARLEY_WITH_VTK
-  if (!solution) {
-    vtkio::writeVtu(path, mesh);
-    return;
-  }
-  vtkio::VtuSolution s;
-  s.values = solution->values;
-  s.gamma = solution->gamma;
-  s.cellMeasure = solution->cellMeasure;
-  s.measureName = solution->measureName;
-  vtkio::writeVtu(path, mesh, s);
+  static const pipeline::MeshFormatRegistry formats = vtkio::allMeshFormats();
 #else
-  (void)mesh, (void)solution;
-  throw OutputError("cannot write " + path + ": .vtu output needs a build with VTK");
+  static const pipeline::MeshFormatRegistry formats = pipeline::coreMeshFormats();
 #endif
+  return formats;
 }
 
 }  // namespace
 
 void writeGridOutput(const CommandLine& cl, const Mesh& mesh, const Grid& grid,
-                     const OutputSolution* solution, std::ostream& out) {
+                     const pipeline::SolutionData* solution, std::ostream& out) {
   if (partitionWritesOutput(cl)) return;
-  writeMeshFile(cl.outputGrid, mesh, grid, solution);
+  pipeline::MeshOutput output;
+  output.mesh = &mesh;
+  output.grid = &grid;
+  output.solution = solution;
+  outputFormats().forPath(cl.outputGrid).write(cl.outputGrid, output);
   out << "Grid write complete\n";
 }
 

@@ -69,6 +69,18 @@ class PipelineParityTest : public QObject {
             {{"cli-minmax.grid", "studio-minmax.grid"}});
   }
 
+  // `export FILE` chooses the format by the name's extension from the registry `harley -o` uses.
+  void theFormatChosenByTheFilesName() {
+    const std::string in = quoted(sourcePath("examples/case2.input"));
+    compare("-i " + in + " -o cli.vtu --smooth-iters 0",
+            "open " + in + "\ntriangulate maxmin\nexport studio.vtu\nexport studio.grid.1\n",
+            {{"cli.vtu", "studio.vtu"}});
+    const std::string c = runHarley(dir_, "-i " + in + " -o cli.grid.1 --smooth-iters 0");
+    QVERIFY2(exitedZero(c), c.c_str());
+    QVERIFY(readFile(dir_ + "/cli.grid.1") == readFile(dir_ + "/studio.grid.1"));
+    QVERIFY(readFile(dir_ + "/studio.vtu").find("<VTKFile type=\"UnstructuredGrid\"") != std::string::npos);
+  }
+
   void curvesRefinedByAngleAndSmoothed() {
     const std::string in = quoted(sourcePath("examples/case3.input"));
     compare("-i " + in + " -o cli.grid --min-angle 25 --max-cells 3000 --smooth 0.5 --smooth-iters 2",

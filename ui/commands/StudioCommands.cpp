@@ -275,6 +275,19 @@ void addExports(CommandRegistry& r, MainWindow& w) {
     c.run = [&w, kind = e.kind](const CommandArgs& a) { return exportCommand(w, kind, a.text("FILE")); };
     r.add(std::move(c));
   }
+  // The mesh in whichever registered format the name selects, as `harley -o` chooses.
+  QStringList formats;
+  for (const pipeline::MeshFormat* f : meshFormats().formats())
+    formats << QString::fromStdString(f->name() + " (" + f->extensions().front() + ")");
+  Command any;
+  any.name = "export";
+  any.title = tr("Cannot write the file");
+  any.params = {P::file()};
+  any.help = tr("Writes the mesh in the format the file name's extension selects: %1; any other name is a "
+                "HARLEY grid.")
+                 .arg(formats.join(", "));
+  any.run = [&w](const CommandArgs& a) { return exportCommand(w, ExportKind::ByName, a.text("FILE")); };
+  r.add(std::move(any));
   Command screenshot;
   screenshot.name = "screenshot";
   screenshot.title = tr("Cannot write the file");

@@ -7,6 +7,7 @@
 #include <QString>
 #include <functional>
 
+#include "pipeline/MeshFormats.h"
 #include "util/Progress.h"
 
 namespace harley::ui {
@@ -19,7 +20,11 @@ enum class ExportKind {
   Schedule,        ///< its communication schedule (export-schedule)
   PartitionedVtu,  ///< the .vtu with the parts (export-partitioned-vtu)
   Pvtu,            ///< a .pvtu with one .vtu piece per part (export-pvtu)
+  ByName,          ///< the mesh in the format the file's extension selects (export; MeshFormats.h)
 };
+
+/// The mesh formats the studio writes: the engine's and VTK's (the same registry as `harley -o`).
+const pipeline::MeshFormatRegistry& meshFormats();
 
 struct ExportPlan {
   /// Non-empty: there is nothing to write, and why (no mesh, no solution, no partition).

@@ -1,0 +1,75 @@
+#pragma once
+/// \file MeshFormats.h
+/// The mesh file formats a run can write, in one registry that `harley -o` and the studio's exports both
+/// choose from: a name, the extensions that select it, whether the file opens again as the document, and
+/// its writer. The engine registers the HARLEY grid (coreMeshFormats); the VTK layer adds the .vtu
+/// (vtk/VtkFormats.h); the solver formats register the same way. A name with no registered extension is a
+/// HARLEY grid, as the manual's `-o` takes any name.
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "io/Grid.h"
+#include "io/Solution.h"
+#include "mesh/Mesh.h"
+#include "util/Progress.h"
+
+namespace harley::pipeline {
+
+/// A flow solution a format may carry beside the cells.
+struct SolutionData {
+  std::span<const Conserved> values;  ///< U per mesh vertex id
+  double gamma = 1.4;
+  std::span<const double> cellMeasure;  ///< the refinement measure per triangle slot (may be empty)
+  std::string measureName;
+};
+
+/// What a mesh file is written from: the mesh and its grid (gridOf), and what else there is.
+struct MeshOutput {
+  const Mesh* mesh = nullptr;
+  const Grid* grid = nullptr;
+  const SolutionData* solution = nullptr;  ///< null: no solution
+  ProgressObserver* observer = nullptr;    ///< progress and Cancel, for a writer that reports them
+};
+
+class MeshFormat {
+ public:
+  virtual ~MeshFormat() = default;
+  /// "HARLEY grid", "VTK unstructured grid".
+  virtual std::string name() const = 0;
+  /// Lower case, with the dot: ".grid", ".vtu". The first is the one a dialog suggests.
+  virtual std::vector<std::string> extensions() const = 0;
+  /// True when the file can be opened again as the same document (its curves and numbering kept): writing
+  /// it saves the studio's document. A view format (.vtu) cannot.
+  virtual bool opensAsDocument() const = 0;
+  /// True when the writer reads MeshOutput::grid (the grid numbering); false when the mesh is enough.
+  virtual bool needsGrid() const = 0;
+  /// Writes atomically (nothing is left at `path` on failure); throws OutputError naming the path.
+  virtual void write(const std::string& path, const MeshOutput& output) const = 0;
+};
+
+class MeshFormatRegistry {
+ public:
+  /// Adds a format; a later one with an extension already taken takes it over. The `fallback` format is
+  /// the one for a name no extension selects.
+  void add(std::shared_ptr<const MeshFormat> format, bool fallback = false);
+  /// The format whose extension ends `path` (case-insensitive), or null.
+  const MeshFormat* byExtension(const std::string& path) const;
+  /// The format that takes `extension` (".vtu"), or null.
+  const MeshFormat* withExtension(const std::string& extension) const;
+  /// The format for `path`: by extension, else the fallback. Throws OutputError when there is neither.
+  const MeshFormat& forPath(const std::string& path) const;
+  /// Every format, in the order added.
+  std::vector<const MeshFormat*> formats() const;
+
+ private:
+  std::vector<std::shared_ptr<const MeshFormat>> formats_;
+  std::shared_ptr<const MeshFormat> fallback_;
+};
+
+/// The engine's own formats: the HARLEY grid (.grid, .dat), also the fallback.
+MeshFormatRegistry coreMeshFormats();
+
+}  // namespace harley::pipeline

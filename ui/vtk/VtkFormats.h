@@ -1,0 +1,16 @@
+#pragma once
+/// \file VtkFormats.h
+/// The VTK layer's mesh formats for the engine's format registry (pipeline/MeshFormats.h): the .vtu, with
+/// the cell-quality measures and, when there is one, the flow solution.
+
+#include "pipeline/MeshFormats.h"
+
+namespace harley::vtkio {
+
+/// Adds the .vtu format to `registry`.
+void addVtkMeshFormats(pipeline::MeshFormatRegistry& registry);
+
+/// The engine's formats and VTK's: what `harley` and the studio write.
+pipeline::MeshFormatRegistry allMeshFormats();
+
+}  // namespace harley::vtkio
