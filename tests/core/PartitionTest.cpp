@@ -141,8 +141,27 @@ TEST(Partition, CoordinateBisectionHalvesLieEitherSideOfAMedianLineAtEveryLevel)
   }
 }
 
+// The test's own yardstick of a partition's quality: the cut of `parts` vertical strips of equal cell
+// counts, cells ordered by their centroids' x. A partitioner whose cut is far above this one ignores the
+// mesh's geometry (round robin, random parts: several times the whole mesh's edges cut).
+std::size_t stripsCut(const Grid& g, std::uint32_t parts) {
+  const std::vector<std::array<VertexId, 3>> corners = gridCellCorners(g);
+  std::vector<std::pair<double, std::uint32_t>> byX;
+  for (std::uint32_t c = 0; c < g.cellCount; ++c) {
+    double x = 0;
+    for (const VertexId v : corners[c]) x += g.points[v].x;
+    byX.push_back({x, c});
+  }
+  std::sort(byX.begin(), byX.end());
+  std::vector<std::uint32_t> part(g.cellCount);
+  for (std::size_t k = 0; k < byX.size(); ++k) part[byX[k].second] = std::uint32_t(k * parts / byX.size());
+  return countCut(g, part);
+}
+
 TEST(Partition, EveryMethodAndBalanceGivesAValidPartitionWithTheReportedCut) {
   const Grid g = channel(2500);
+  const std::size_t strips = stripsCut(g, 8);
+  ASSERT_GT(strips, 0u);
   for (const PartitionMethod m : {PartitionMethod::CoordinateBisection, PartitionMethod::CuthillMcKee,
                                   PartitionMethod::Spectral, PartitionMethod::Metis})
     for (const PartitionBalance b : {PartitionBalance::Cells, PartitionBalance::Edges})
@@ -158,6 +177,12 @@ TEST(Partition, EveryMethodAndBalanceGivesAValidPartitionWithTheReportedCut) {
         const PartitionResult r = partitionGrid(g, o);
         checkPartition(g, o, r);
         EXPECT_EQ(r.bisections.size(), m == PartitionMethod::Metis ? 0u : 7u);
+        // Quality, not only validity: no method cuts more than twice what eight strips cut.
+        EXPECT_LE(r.cut, 2 * strips) << "strips cut " << strips;
+        // And a partition that ignored the geometry would: round robin cuts nearly every edge.
+        std::vector<std::uint32_t> roundRobin(g.cellCount);
+        for (std::uint32_t c = 0; c < g.cellCount; ++c) roundRobin[c] = c % 8;
+        EXPECT_GT(countCut(g, roundRobin), 2 * strips);
       }
 }
 

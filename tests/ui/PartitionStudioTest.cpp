@@ -245,8 +245,28 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
         if (sharePart) QVERIFY(colours[i] != colours[j]);
       }
     }
-    QTest::qWait(50);
-    QVERIFY(view->grabImage() != image);
+    // Each exchange's line is drawn in its cycle's colour: pixels of that colour the picture before lacked.
+    const QImage drawn = view->grabImage();
+    const auto near = [](const QImage& picture, const std::array<double, 3>& rgb) {
+      std::size_t n = 0;
+      for (int y = 0; y < picture.height(); ++y)
+        for (int x = 0; x < picture.width(); ++x) {
+          const QColor p = picture.pixelColor(x, y);
+          if (std::abs(p.red() - int(rgb[0] * 255)) <= 8 && std::abs(p.green() - int(rgb[1] * 255)) <= 8 &&
+              std::abs(p.blue() - int(rgb[2] * 255)) <= 8)
+            ++n;
+        }
+      return n;
+    };
+    for (const std::array<double, 3>& rgb : colours) {
+      const std::size_t before = near(image, rgb), after = near(drawn, rgb);
+      QVERIFY2(after >= before + 20, qPrintable(QString("colour %1 %2 %3: %4 pixels before, %5 after")
+                                                    .arg(rgb[0])
+                                                    .arg(rgb[1])
+                                                    .arg(rgb[2])
+                                                    .arg(before)
+                                                    .arg(after)));
+    }
   }
 
   void theFiedlerViewShowsTheChosenBisection() {

@@ -235,15 +235,15 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     const Case c = makeCase(dir_, jumpField);
     openCase(c);
     MeshView* view = window_->view();
-    QTest::qWait(100);
-    const QImage uniform = view->grabImage();
+    // Until the opened mesh is drawn in its uniform colour (no fixed sleep: the condition itself).
+    QImage uniform;
+    std::size_t meshPixels = 0;
+    QTRY_VERIFY((uniform = view->grabImage(), meshPixels = pixelsNear(uniform, MeshView::kMeshColour, 12),
+                 meshPixels > std::size_t(uniform.width() * uniform.height() / 10)));
     saveForInspection(uniform, "uniform");
-    const std::size_t meshPixels = pixelsNear(uniform, MeshView::kMeshColour, 12);
-    QVERIFY(meshPixels > std::size_t(uniform.width() * uniform.height() / 10));
 
     window_->displayPanel()->setColourBy(ColourBy::byFlow(FlowScalar::Density));
-    QTest::qWait(100);
-    QCOMPARE(view->colourArrayName(), QString("density"));
+    QTRY_COMPARE(view->colourArrayName(), QString("density"));
     QVERIFY(view->field() && view->field()->location == MeshField::Location::Point);
     // The range is the density's over the grid's points (every point is a cell corner here).
     double lo = 1e300, hi = -1e300;
@@ -263,8 +263,7 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
 
     // Pressure is constant in this field: one colour over the cells, unlike the density's.
     window_->displayPanel()->setColourBy(ColourBy::byFlow(FlowScalar::Pressure));
-    QTest::qWait(100);
-    QCOMPARE(view->colourArrayName(), QString("pressure"));
+    QTRY_COMPARE(view->colourArrayName(), QString("pressure"));
     const QImage pressure = view->grabImage();
     QVERIFY(differentPixels(density, pressure) > std::size_t(density.width() * density.height() / 10));
 
