@@ -48,14 +48,7 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
                     : "You have chosen a Max-Min triangulation\n");
 
-  out << "Begin grid read\n";
-  const Grid grid = readGridFile(cl.inputGrid);
-  out << "Number of cells = " << grid.cellCount << "\n"
-      << "Number of nodes = " << grid.points.size() << "\n"
-      << "Number of edges = " << grid.edgeVertices.size() << "\n"
-      << "Number of bc edges = " << grid.boundaryEdges.size() << "\n"
-      << "Number of curves = " << grid.curveCount() << "\n"
-      << "Grid read complete\n";
+  const Grid grid = readGridSaying(cl.inputGrid, out);
   const Solution input = readSolutionFile(cl.inputSolution);
   checkSolution(input, grid.points.size(), choice.gamma, cl.inputSolution);
   out << "Solution read complete\n";
@@ -88,13 +81,7 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   options.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
   options.straightBoundary = cl.straightBoundary;
   if (cl.cornerAngle) options.cornerAngle = *cl.cornerAngle;
-  for (const auto& [curve, mode] : cl.curveBoundary) {
-    if (curve > grid.curveCount())
-      throw UsageError("--curve-boundary " + std::to_string(curve) + ": the grid has " +
-                       std::to_string(grid.curveCount()) + (grid.curveCount() == 1 ? " curve" : " curves"));
-    options.curveBoundary.resize(grid.curveCount(), CurveBoundary::Auto);
-    options.curveBoundary[curve - 1] = mode;
-  }
+  options.curveBoundary = curveBoundaryChoices(cl, grid.curveCount(), "grid");
   if (cl.maxError || cl.maxCells) {
     options.maxError = cl.maxError.value_or(0.0);
     options.maxCells = cl.maxCells.value_or(0);

@@ -45,14 +45,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   refine.criterion = criterion;
   refine.straightBoundary = cl.straightBoundary;
   if (cl.cornerAngle) refine.cornerAngle = *cl.cornerAngle;
-  for (const auto& [curve, mode] : cl.curveBoundary) {
-    if (curve > curves.size())
-      throw UsageError("--curve-boundary " + std::to_string(curve) + ": the input has " +
-                       std::to_string(curves.size()) + (curves.size() == 1 ? " curve" : " curves"));
-    if (refine.curveBoundary.size() < curves.size())
-      refine.curveBoundary.resize(curves.size(), CurveBoundary::Auto);
-    refine.curveBoundary[curve - 1] = mode;
-  }
+  refine.curveBoundary = curveBoundaryChoices(cl, curves.size(), "input");
   bool refining = false;
   if (cl.minAngle || cl.maxAspectRatio || cl.maxCells) {
     if (cl.minAngle) {

@@ -6,6 +6,7 @@
 
 #include "CaseRunner.h"
 #include "PartitionCase.h"
+#include "io/GridFile.h"
 #include "pipeline/MeshFormats.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
@@ -27,6 +28,31 @@ void printPass(std::ostream& out, const RefinementPass& p) {
 }
 
 bool wantsVtu(const std::string& path) { return path.ends_with(".vtu") || path.ends_with(".VTU"); }
+
+Grid readGridSaying(const std::string& path, std::ostream& out) {
+  out << "Begin grid read\n";
+  Grid grid = readGridFile(path);
+  out << "Number of cells = " << grid.cellCount << "\n"
+      << "Number of nodes = " << grid.points.size() << "\n"
+      << "Number of edges = " << grid.edgeVertices.size() << "\n"
+      << "Number of bc edges = " << grid.boundaryEdges.size() << "\n"
+      << "Number of curves = " << grid.curveCount() << "\n"
+      << "Grid read complete\n";
+  return grid;
+}
+
+std::vector<CurveBoundary> curveBoundaryChoices(const CommandLine& cl, std::size_t curves,
+                                                const std::string& of) {
+  std::vector<CurveBoundary> choices;
+  for (const auto& [curve, mode] : cl.curveBoundary) {
+    if (curve > curves)
+      throw UsageError("--curve-boundary " + std::to_string(curve) + ": the " + of + " has " +
+                       std::to_string(curves) + (curves == 1 ? " curve" : " curves"));
+    choices.resize(curves, CurveBoundary::Auto);
+    choices[curve - 1] = mode;
+  }
+  return choices;
+}
 
 void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid) {
   out << "Number of cells " << grid.grid.cellCount << "\n";

@@ -23,6 +23,13 @@ void printPass(std::ostream& out, const RefinementPass& p);
 
 bool wantsVtu(const std::string& path);
 
+/// Reads the grid of -ig, saying so as HARLEY did ("Begin grid read", its counts, "Grid read complete").
+Grid readGridSaying(const std::string& path, std::ostream& out);
+/// The --curve-boundary choices for a domain of `curves` curves (`of`: "input" or "grid", for the message).
+/// Throws UsageError for a curve the domain does not have.
+std::vector<CurveBoundary> curveBoundaryChoices(const CommandLine& cl, std::size_t curves,
+                                                const std::string& of);
+
 /// "Number of cells N", "Number of edges N", "Number of unreachable cells was: N".
 void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid);
 /// Writes -o atomically in the format its name selects (pipeline/MeshFormats.h: .vtu, else a HARLEY grid)

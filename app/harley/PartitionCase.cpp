@@ -276,14 +276,7 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
 }
 
 int runGridPartitionCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
-  out << "Begin grid read\n";
-  const Grid grid = readGridFile(cl.inputGrid);
-  out << "Number of cells = " << grid.cellCount << "\n"
-      << "Number of nodes = " << grid.points.size() << "\n"
-      << "Number of edges = " << grid.edgeVertices.size() << "\n"
-      << "Number of bc edges = " << grid.boundaryEdges.size() << "\n"
-      << "Number of curves = " << grid.curveCount() << "\n"
-      << "Grid read complete\n";
+  const Grid grid = readGridSaying(cl.inputGrid, out);
   if (!partitionWritesOutput(cl)) {
     writeGridFile(cl.outputGrid, grid);
     out << "Grid write complete\n";
