@@ -23,6 +23,12 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 # The project's version for the About dialog (Version.h, generated).
 configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/Version.h @ONLY)
+# Where Help > User guide finds the installed guide (cmake/Packaging.cmake installs it in
+# datadir/doc/harley-studio), relative to the programs' folder.
+include(GNUInstallDirs)
+file(RELATIVE_PATH HARLEY_DOC_DIR_FROM_BIN /prefix/${CMAKE_INSTALL_BINDIR}
+     /prefix/${CMAKE_INSTALL_DATADIR}/doc/harley-studio)
+configure_file(DocPaths.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/DocPaths.h @ONLY)
 add_library(harley_ui STATIC
   ${PROJECT_SOURCE_DIR}/resources/studio_resources.qrc
   model/AppResources.cpp
@@ -57,10 +63,13 @@ add_library(harley_ui STATIC
   model/EditController.cpp
   model/Picking.cpp
   model/MeasureHistogram.cpp
+  model/QualityReport.cpp
   panels/InputPanel.cpp
   panels/TriangulatePanel.cpp
   panels/QualityPanel.cpp
   panels/HistogramWidget.cpp
+  panels/DocumentWindow.cpp
+  model/UserGuide.cpp
   panels/PassPlot.cpp
   panels/RefinementPanel.cpp
   panels/SmoothingPanel.cpp
@@ -83,6 +92,9 @@ add_library(harley_ui STATIC
   commands/StudioCommands.cpp
   commands/CommandScript.cpp
   commands/PartitionCommands.cpp
+  commands/QualityCommands.cpp
+  commands/HelpCommands.cpp
+  commands/HistoryCommands.cpp
   commands/EditCommands.cpp
   MainWindow.cpp
 )

@@ -148,7 +148,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(displayPanel_, &DisplayPanel::optionsChanged, view_, &MeshView::setDisplayOptions);
   connect(view_, &MeshView::displayNoteChanged, displayPanel_, &DisplayPanel::setNote);
   view_->setDisplayOptions(displayPanel_->options());
+  const auto command = [this](const char* name) { return [this, name] { runCommand(name); }; };
   connect(qualityPanel_, &QualityPanel::thresholdChanged, view_, &MeshView::setThreshold);
+  // The quality report's buttons run its commands (commands/QualityCommands.h).
+  connect(qualityPanel_, &QualityPanel::markedCellsChanged, view_, &MeshView::setMarkedCells);
+  connect(qualityPanel_, &QualityPanel::goToCellRequested, this,
+          [this](std::size_t cell) { runCommand("go-to-cell", {QString::number(cell)}); });
+  connect(qualityPanel_, &QualityPanel::goToWorstRequested, this, command("go-to-worst"));
+  connect(qualityPanel_, &QualityPanel::markWorstRequested, this,
+          [this](bool on) { runCommand("mark-worst", {on ? "on" : "off"}); });
+  connect(consolePanel_, &ConsolePanel::saveHistoryRequested, this, [this] {
+    exportDialog(tr("Save the history"), tr("Commands files (*.cmd);;All files (*)"), "cmd", "save-history");
+  });
+  connect(qualityPanel_, &QualityPanel::exportRequested, this, [this] {
+    exportDialog(tr("Export quality report"), tr("CSV files (*.csv)"), "csv", "export-quality");
+  });
   connect(inputPanel_, &InputPanel::curveSelected, view_, [this](int k) { view_->highlightCurve(k); });
   connect(displayPanel_, &DisplayPanel::colourByChanged, view_, &MeshView::setColourBy);
   connect(displayPanel_, &DisplayPanel::contoursChanged, view_, &MeshView::setContours);
@@ -156,7 +170,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   displayPanel_->setMeasure(adaptPanel_->measure());
   view_->setContours(displayPanel_->contoursOn(), displayPanel_->contourLevels());
   // The panels' buttons run the same commands as the menus, the console and batch mode.
-  const auto command = [this](const char* name) { return [this, name] { runCommand(name); }; };
   connect(triangulatePanel_, &TriangulatePanel::runRequested, this, command("triangulate"));
   connect(triangulatePanel_, &TriangulatePanel::cancelRequested, this, command("cancel"));
   connect(inputPanel_, &InputPanel::openPointsRequested, this, &MainWindow::openPointsDialog);
@@ -278,6 +291,14 @@ void MainWindow::buildActions() {
   mesh->addAction(tr("Adapt a&gain"), this, [this] { runCommand("adapt-again"); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* guide = help->addAction(tr("&User guide"), this, [this] { runCommand("user-guide"); });
+  guide->setObjectName("userGuideAction");
+  guide->setToolTip(tr("The user guide, as installed (the user-guide command)"));
+  QAction* reference =
+      help->addAction(tr("&Command reference"), this, [this] { runCommand("command-reference"); });
+  reference->setObjectName("commandReferenceAction");
+  reference->setToolTip(tr("Every command's syntax and help (the command-reference command)"));
+  help->addSeparator();
   QAction* about = help->addAction(tr("&About HARLEY Studio"), this, [this] { AboutDialog(this).exec(); });
   about->setObjectName("aboutAction");
   about->setToolTip(tr("The version, and the licences of the libraries and data HARLEY Studio uses"));

@@ -9,7 +9,10 @@
 
 #include "MainWindow.h"
 #include "commands/CommandRegistry.h"
+#include "commands/HelpCommands.h"
+#include "commands/HistoryCommands.h"
 #include "commands/PartitionCommands.h"
+#include "commands/QualityCommands.h"
 #include "model/EngineJob.h"
 #include "panels/AdaptPanel.h"
 #include "panels/DisplayPanel.h"
@@ -382,6 +385,9 @@ void registerStudioCommands(CommandRegistry& registry, MainWindow& window) {
   addDisplay(registry, window);
   addExports(registry, window);
   registerPartitionCommands(registry, window);
+  registerQualityCommands(registry, window);
+  registerHelpCommands(registry, window);
+  registerHistoryCommands(registry);
 }
 
 void addUndoRedoActions(MainWindow& window, QMenu& menu) {

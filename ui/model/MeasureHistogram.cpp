@@ -6,10 +6,23 @@
 
 namespace harley::ui {
 
+namespace {
+
+constexpr int kBins = 10;
+
+// The finite positive extremes of `values` (for a log scale), or nothing.
+bool positiveRange(std::span<const double> values, double& lo, double& hi) {
+  lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (double v : values)
+    if (std::isfinite(v) && v > 0) lo = std::min(lo, v), hi = std::max(hi, v);
+  return hi >= lo;
+}
+
+}  // namespace
+
 MeasureHistogram measureHistogram(CellMeasure measure, std::span<const double> values) {
+  MeasureHistogram h;
   double lo = 0.0, width = 1.0;
-  int bins = 10;
-  bool openTop = false;
   switch (measure) {
     case CellMeasure::MinAngle:
       lo = 0.0, width = 6.0;
@@ -18,33 +31,30 @@ MeasureHistogram measureHistogram(CellMeasure measure, std::span<const double> v
       lo = 60.0, width = 12.0;
       break;
     case CellMeasure::AspectRatio:
-      lo = 1.0, width = 1.0, openTop = true;
-      break;
     case CellMeasure::Area: {
-      double mn = std::numeric_limits<double>::infinity(), mx = -mn;
-      for (double v : values)
-        if (std::isfinite(v)) mn = std::min(mn, v), mx = std::max(mx, v);
-      if (!(mx >= mn)) mn = 0.0, mx = 1.0;
-      lo = mn;
-      width = mx > mn ? (mx - mn) / bins : 1.0;
+      h.logScale = true;
+      double mn = 1.0, mx = 10.0;
+      if (!positiveRange(values, mn, mx)) mn = 1.0, mx = 10.0;
+      if (measure == CellMeasure::AspectRatio) mn = 1.0, mx = std::max(mx, 1.0);
+      if (!(mx > mn)) mx = mn * 10.0;  // one value: a decade above it
+      lo = std::log10(mn);
+      width = (std::log10(mx) - lo) / kBins;
       break;
     }
   }
-  MeasureHistogram h;
-  h.counts.assign(std::size_t(bins), 0);
+  h.counts.assign(std::size_t(kBins), 0);
   for (double v : values) {
     if (std::isnan(v)) continue;
-    const double x = std::floor((v - lo) / width);
-    const int k = x < 0 ? 0 : x >= bins ? bins - 1 : int(x);
+    const double at = h.logScale ? (v > 0 ? std::log10(v) : -std::numeric_limits<double>::infinity()) : v;
+    const double x = std::floor((at - lo) / width);
+    const int k = x < 0 ? 0 : x >= kBins ? kBins - 1 : int(x);
     ++h.counts[std::size_t(k)];
   }
-  for (int k = 0; k < bins; ++k) {
+  for (int k = 0; k <= kBins; ++k) {
     const double edge = lo + k * width;
-    if (openTop && k == bins - 1)
-      h.labels << QStringLiteral("\u2265%1").arg(edge, 0, 'g', 3);
-    else
-      h.labels << QString::number(edge, 'g', 3);
+    h.edges.push_back(h.logScale ? std::pow(10.0, edge) : edge);
   }
+  for (int k = 0; k < kBins; ++k) h.labels << QString::number(h.edges[std::size_t(k)], 'g', 3);
   return h;
 }
 

@@ -1,8 +1,10 @@
 #include "panels/ConsolePanel.h"
 
+#include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -27,8 +29,17 @@ ConsolePanel::ConsolePanel(CommandRegistry* registry, QWidget* parent)
       tr("A command of the command language, as in a --commands file; Up and Down recall "
          "earlier ones"));
   input_->installEventFilter(this);
+  auto* save = new QPushButton(tr("Save history…"));
+  save->setObjectName("saveHistory");
+  save->setToolTip(
+      tr("Write the session's commands (the menus' and buttons' too) as a commands file for "
+         "harley-studio --commands (the save-history command)"));
+  connect(save, &QPushButton::clicked, this, &ConsolePanel::saveHistoryRequested);
+  auto* row = new QHBoxLayout;
+  row->addWidget(input_, 1);
+  row->addWidget(save);
   layout->addWidget(output_, 1);
-  layout->addWidget(input_);
+  layout->addLayout(row);
   connect(input_, &QLineEdit::returnPressed, this, &ConsolePanel::submit);
   connect(registry_, &CommandRegistry::commandStarted, this, &ConsolePanel::onStarted);
   connect(registry_, &CommandRegistry::commandFinished, this, &ConsolePanel::onFinished);

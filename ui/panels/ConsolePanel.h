@@ -26,6 +26,10 @@ class ConsolePanel : public QWidget {
   QString transcript() const;
   const QStringList& history() const { return history_; }
 
+ signals:
+  /// The Save history button: the window asks for a file and runs save-history.
+  void saveHistoryRequested();
+
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 

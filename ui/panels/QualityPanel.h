@@ -2,13 +2,17 @@
 /// \file QualityPanel.h
 /// The current mesh's counts and shape quality: cells, edges, points, boundary edges, extreme angles, the
 /// largest aspect ratio; a histogram of the measure chosen in the panel; and the quality threshold: show
-/// only the cells whose chosen measure is below a value. (What colours the view is the Display panel's.)
+/// only the cells whose chosen measure is below a value; the report on that measure (model/QualityReport.h):
+/// the cells below the value, the worst cells listed (a click goes to one), "Go to worst cell", outlining
+/// the worst in the view, and its CSV export. The buttons ask the window to run their commands
+/// (go-to-cell, go-to-worst, mark-worst, export-quality). (What colours the view is the Display panel's.)
 /// A large mesh's statistics are computed off the GUI thread (model/BackgroundTask.h): the panel says so
 /// until they arrive, and the window stays responsive.
 
 #include <QWidget>
 #include <optional>
 
+#include "model/QualityReport.h"
 #include "quality/CellQuality.h"
 #include "render/DisplayOptions.h"
 
@@ -16,6 +20,8 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QListWidget;
+class QPushButton;
 
 namespace harley::ui {
 
@@ -36,6 +42,15 @@ class QualityPanel : public QWidget {
   std::optional<CellThreshold> threshold() const;
   void setThreshold(bool on, double below);
   const HistogramWidget* histogram() const { return histogram_; }
+  /// The threshold's value whether it is on or not (its measure's default when not a number).
+  double thresholdValue() const;
+  /// The report shown (empty without a mesh, the previous mesh's while statistics are pending).
+  const QualityReport& report() const { return report_; }
+  /// How many worst cells the report lists.
+  static constexpr std::size_t kWorstCells = 10;
+  /// Whether the worst cells are outlined in the view (mark-worst).
+  void setMarkWorst(bool on);
+  bool markWorst() const { return markWorst_; }
   /// Meshes of at least this many cells have their statistics computed off the GUI thread.
   static constexpr std::size_t kBackgroundCells = 50000;
   void setBackgroundCells(std::size_t cells) { backgroundCells_ = cells; }
@@ -46,11 +61,21 @@ class QualityPanel : public QWidget {
 
  signals:
   void thresholdChanged(const std::optional<harley::ui::CellThreshold>& threshold);
+  /// The worst cells to outline in the view (empty: none), on every new report and mark-worst change.
+  void markedCellsChanged(const std::vector<std::array<harley::Point2, 3>>& cells);
+  /// The user asks for a command: go to cell `cell` (1-based), to the worst, outline the worst or not,
+  /// export the report.
+  void goToCellRequested(std::size_t cell);
+  void goToWorstRequested();
+  void markWorstRequested(bool on);
+  void exportRequested();
 
  private:
   void refresh();
   void refreshHistogram();
   void showSummary();
+  void showReport(QualityReport report, std::vector<std::array<Point2, 3>> worstCorners);
+  void emitMarks();
   Document* document_;
   BackgroundTask* task_;
   std::size_t backgroundCells_ = kBackgroundCells;
@@ -60,6 +85,12 @@ class QualityPanel : public QWidget {
   HistogramWidget* histogram_;
   QCheckBox* thresholdOn_;
   QLineEdit* thresholdValue_;
+  QualityReport report_;
+  std::vector<std::array<Point2, 3>> worstCorners_;
+  bool markWorst_ = false;
+  QLabel* below_;
+  QListWidget* worstList_;
+  QCheckBox* markWorstBox_;
 };
 
 }  // namespace harley::ui

@@ -69,7 +69,7 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data,
 // How far overlays are lifted towards the camera (which looks down -z), in units of the frame: over the
 // cells, and in this order over each other.
 constexpr double kVerticesLift = 1e-3, kCurvesLift = 2e-3, kHighlightLift = 4e-3, kPickLift = 5e-3,
-                 kOverlayLift = 6e-3;
+                 kMarksLift = 4.5e-3, kOverlayLift = 6e-3;
 
 // The mean edge length, from the mean cell area (an equilateral triangle's edge is 1.52 sqrt(area)).
 double meanEdgeOf(const Mesh& mesh) {
@@ -505,6 +505,42 @@ void MeshView::showPick() {
     renderer()->AddActor(pickActor_);
   } else {
     picked_.reset();
+  }
+  requestRender();
+}
+
+void MeshView::focusCell(TriangleId slot) {
+  if (!snapshot_.mesh || slot >= snapshot_.mesh->triangleSlotCount() || !snapshot_.mesh->isCell(slot)) return;
+  const Triangle& T = snapshot_.mesh->triangle(slot);
+  ModelBounds box;
+  Point2 centre{0.0, 0.0};
+  for (VertexId v : T.v) {
+    const Point2& p = snapshot_.mesh->point(v);
+    box.add(p);
+    centre.x += p.x / 3.0, centre.y += p.y / 3.0;
+  }
+  const double extent = std::max(box.width(), box.height());
+  const double half = std::min(modelWindow().halfHeight, 5.0 * extent);
+  zoomToBox({centre.x - half, centre.y - half}, {centre.x + half, centre.y + half});
+  picked_ = slot;
+  showPick();
+  emit picked(describe(centre));
+  emit pickedAt(centre);
+}
+
+void MeshView::setMarkedCells(const std::vector<std::array<Point2, 3>>& cells) {
+  if (marksActor_) renderer()->RemoveActor(marksActor_);
+  marksActor_ = nullptr;
+  markedCells_ = cells.size();
+  if (!cells.empty()) {
+    std::vector<std::vector<Point2>> outlines;
+    for (const std::array<Point2, 3>& c : cells) outlines.push_back({c[0], c[1], c[2]});
+    marksActor_ = actorFor(polylines(outlines, true));
+    const double red[3] = {0.9, 0.15, 0.1};
+    makeFlat(marksActor_, red);
+    marksActor_->GetProperty()->SetLineWidth(3);
+    marksActor_->SetPosition(0.0, 0.0, kMarksLift * frame_.scale);
+    renderer()->AddActor(marksActor_);
   }
   requestRender();
 }

@@ -150,6 +150,14 @@ class MeshView : public VtkRenderWidget {
   const QString& displayNote() const { return note_; }
   /// The picked cell's triangle slot (outlined), if any.
   std::optional<TriangleId> pickedCell() const { return picked_; }
+  /// Centres the view on the cell in triangle slot `slot` (zooming in until the cell is about a tenth of the
+  /// view's height, never out), outlines it as the picked cell and reports it as a click there does
+  /// (picked, pickedAt).
+  void focusCell(TriangleId slot);
+  /// Outlines these triangles (model coordinates: the Quality panel's worst cells) over the mesh, until
+  /// replaced; empty clears them.
+  void setMarkedCells(const std::vector<std::array<Point2, 3>>& cells);
+  std::size_t markedCellCount() const { return markedCells_; }
   /// The view in model units: its centre and half its height.
   struct ModelWindow {
     Point2 centre;
@@ -250,6 +258,8 @@ class MeshView : public VtkRenderWidget {
   std::unique_ptr<ScaleBar> scaleBar_;
   std::unique_ptr<CellNumbers> cellNumbers_;
   std::optional<TriangleId> picked_;
+  vtkSmartPointer<vtkActor> marksActor_;
+  std::size_t markedCells_ = 0;
   QRubberBand* band_ = nullptr;
   bool boxZoomArmed_ = false, boxing_ = false;
   unsigned long frameObserver_ = 0;
