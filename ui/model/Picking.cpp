@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "geometry/Predicates.h"
+#include "model/PartitionState.h"
 #include "quality/CellQuality.h"
 
 namespace harley::ui {
@@ -74,6 +75,10 @@ PickResult pick(const MeshSnapshot& snapshot, const Point2& at) {
     }
     const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
     r.aspectRatio = aspectRatio(a, b, c);
+    if (const PartitionState* parts = snapshot.partition.get(); parts && r.slot < parts->partOfSlot.size()) {
+      r.part = parts->partOfSlot[r.slot];
+      r.parts = parts->rows.size();
+    }
     r.area = 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
     double best = std::numeric_limits<double>::infinity(), bestEdge = best;
     for (int k = 0; k < 3; ++k) {

@@ -26,6 +26,8 @@ struct PickResult {
   std::array<std::size_t, 3> cornerIds{};  ///< grid ids (1-based)
   std::array<double, 3> angles{};          ///< at each corner, degrees
   double aspectRatio = 0.0, area = 0.0;
+  std::uint32_t part = kNoId;  ///< the cell's part (0-based, as the Partition panel numbers them), or kNoId
+  std::size_t parts = 0;       ///< how many parts the document's partition has (0: none)
   // The vertex: the cell's corner nearest to the point (or the nearest vertex of any cell outside cells).
   VertexId vertex = kNoId;   ///< mesh id
   std::size_t vertexId = 0;  ///< grid id (1-based); 0 when the vertex is in no cell

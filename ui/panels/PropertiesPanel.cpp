@@ -55,6 +55,9 @@ void PropertiesPanel::setPick(const PickResult& p) {
     addRow(tr("Aspect ratio"), number(p.aspectRatio),
            tr("The cell's aspect ratio (1 for an equilateral cell)"));
     addRow(tr("Area"), number(p.area), tr("The cell's area"));
+    if (p.part != kNoId)
+      addRow(tr("Part"), tr("%1 of %2").arg(p.part).arg(p.parts),
+             tr("The cell's part in the document's partition (numbered from 0, as in the Partition panel)"));
   } else {
     addRow(tr("Cell"), tr("none: outside the mesh"), tr("The click was outside every cell"));
   }
