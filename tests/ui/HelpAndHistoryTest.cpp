@@ -105,6 +105,15 @@ class HelpAndHistoryTest : public QObject {
     }
   }
 
+  void helpListsThePartitionFlagsAndTheNewCommands() {
+    const test::ProgramOutcome run = test::runProgram(dir_, HARLEY_STUDIO_EXE, "--help");
+    QCOMPARE(run.exitCode, 0);
+    for (const char* word : {"--partition DIM", "--partition-type", "--refine-cut", "--export-part",
+                             "--export-pvtu", "part or fiedler", "save-history FILE", "export-quality FILE",
+                             "go-to-worst", "mark-worst", "user-guide", "command-reference"})
+      QVERIFY2(run.out.find(word) != std::string::npos, word);
+  }
+
   void savedHistoryRunsBack() {
     ConsolePanel* console = window_->consolePanel();
     const QString input = QString::fromStdString(test::sourcePath("examples/case2.input"));
