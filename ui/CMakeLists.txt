@@ -6,7 +6,8 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingAnnotation
   RenderingFreeType InteractionStyle IOXML IOImage)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+# Concurrent: the background work (model/Worker: QtConcurrent::run and QFutureWatcher); qt6-base-dev has it.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent)
 
 add_library(harley_vtk STATIC
   vtk/MeshToVtk.cpp
@@ -30,6 +31,7 @@ add_library(harley_ui STATIC
   model/GridSnapshot.cpp
   model/OpenFile.cpp
   model/BackgroundTask.cpp
+  model/Worker.cpp
   model/Settings.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp
@@ -87,5 +89,5 @@ add_library(harley_ui STATIC
   MainWindow.cpp
 )
 target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(harley_ui PUBLIC harley_vtk Qt6::Widgets Qt6::OpenGLWidgets)
+target_link_libraries(harley_ui PUBLIC harley_vtk Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent)
 vtk_module_autoinit(TARGETS harley_ui MODULES ${VTK_LIBRARIES})

@@ -8,7 +8,6 @@
 #include <QLockFile>
 #include <QSaveFile>
 #include <QStandardPaths>
-#include <QThread>
 #include <QUuid>
 #include <algorithm>
 
@@ -111,10 +110,6 @@ std::optional<QJsonObject> readManifest(const QString& path) {
 
 }  // namespace
 
-struct Autosave::Write {
-  QString error;
-};
-
 Autosave::Autosave(Document* document, const QString& root, QObject* parent)
     : QObject(parent), document_(document) {
   const QString base = root.isEmpty() ? recoveryRoot() : root;
@@ -129,17 +124,14 @@ Autosave::Autosave(Document* document, const QString& root, QObject* parent)
   connect(document_, &Document::aboutToEditInPlace, this, &Autosave::waitForWrite);
   // Exported (or undone to the exported state): nothing left to recover.
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
-    if (clean && !thread_) removeFiles();
+    if (clean && !worker_.isRunning()) removeFiles();
   });
   connect(&timer_, &QTimer::timeout, this, [this] { saveNow(); });
 }
 
 Autosave::~Autosave() {
-  // The document may be gone already: only the thread is waited for.
-  if (thread_) {
-    thread_->wait();
-    delete thread_;
-  }
+  // The document may be gone already: only the write is waited for.
+  worker_.drop();
 }
 
 QString Autosave::recoveryRoot() {
@@ -161,13 +153,13 @@ std::chrono::milliseconds Autosave::interval() const {
 QString Autosave::manifestPath() const { return QDir(folder_).filePath(kManifestName); }
 
 bool Autosave::saveNow() {
-  if (thread_ || !lock_) return false;
+  if (worker_.isRunning() || !lock_) return false;
   if (!document_->hasMesh() || !document_->isModified()) {
     removeFiles();
     return false;
   }
   if (writtenRevision_ == revision_ && QFileInfo::exists(manifestPath())) return false;
-  // The thread reads its own copy of the snapshot's handles; an edit in place waits for it
+  // The writer reads its own copy of the snapshot's handles; an edit in place waits for it
   // (aboutToEditInPlace).
   const MeshSnapshot snapshot = document_->mesh();
   const QString folder = folder_;
@@ -176,32 +168,18 @@ bool Autosave::saveNow() {
       document_->inputPath().isEmpty() ? QString() : QFileInfo(document_->inputPath()).absoluteFilePath();
   const int generation = ++generation_;
   writingRevision_ = revision_;
-  auto write = std::make_shared<Write>();
-  write_ = write;
-  thread_ = QThread::create([write, folder, generation, snapshot, documentPath] {
-    write->error = writeRecovery(folder, generation, snapshot, documentPath);
-  });
-  // A write reported by waitForWrite already must not be reported again when its queued signal arrives.
-  connect(thread_, &QThread::finished, this, [this, write] {
-    if (write_ == write) onWriteFinished();
-  });
-  thread_->start(QThread::LowPriority);
-  return true;
+  // A write reported by waitForWrite already is not reported again when its queued end arrives (the worker's
+  // generations).
+  return worker_.start([folder, generation, snapshot,
+                        documentPath] { return writeRecovery(folder, generation, snapshot, documentPath); },
+                       [this](const QString& error) { onWriteFinished(error); });
 }
 
-void Autosave::waitForWrite() {
-  if (!thread_) return;
-  thread_->wait();
-  onWriteFinished();
-}
+void Autosave::waitForWrite() { worker_.waitForEnd(); }
 
-void Autosave::onWriteFinished() {
-  if (!thread_) return;  // already handled (waitForWrite ran it before the queued signal arrived)
-  thread_->deleteLater();
-  thread_ = nullptr;
-  const std::shared_ptr<Write> write = std::move(write_);
-  if (!write->error.isEmpty()) {
-    emit failed(write->error);
+void Autosave::onWriteFinished(const QString& error) {
+  if (!error.isEmpty()) {
+    emit failed(error);
     return;
   }
   writtenRevision_ = writingRevision_;

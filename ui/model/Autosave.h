@@ -5,9 +5,10 @@
 /// engine's writers: the mesh and its curves as a HARLEY grid file, the solution (if any) as a REAL*8
 /// solution file in the grid's order, and a small JSON manifest naming them. The manifest is written last
 /// and atomically (QSaveFile), and names files of its own generation, so a recovery folder holds either
-/// the previous complete save or the new one, never half of one. The writing runs on a thread of its own, so
-/// the window never waits for it; it reads the document's shared snapshot, which the edit controller writes
-/// in place, so an edit first waits for a running save to finish (Document::aboutToEditInPlace).
+/// the previous complete save or the new one, never half of one. The writing runs on a thread of its own
+/// (model/Worker.h: QtConcurrent::run, low priority), so the window never waits for it; it reads the
+/// document's shared snapshot, which the edit controller writes in place, so an edit first waits for a
+/// running save to finish (Document::aboutToEditInPlace).
 ///
 /// The folder is removed when the document becomes clean (exported, or undone to where it was exported)
 /// and when the session ends cleanly (endSession). A lock file in the folder is held while the session
@@ -24,9 +25,9 @@
 #include <vector>
 
 #include "model/Document.h"
+#include "model/Worker.h"
 
 class QLockFile;
-class QThread;
 
 namespace harley::ui {
 
@@ -92,16 +93,14 @@ class Autosave : public QObject {
   void failed(const QString& message);
 
  private:
-  void onWriteFinished();
+  void onWriteFinished(const QString& error);
   void removeFiles();
 
   Document* document_;
   QString folder_;
   std::unique_ptr<QLockFile> lock_;
   QTimer timer_;
-  QThread* thread_ = nullptr;
-  struct Write;
-  std::shared_ptr<Write> write_;  ///< the write in progress
+  Worker worker_{QThread::LowPriority};  ///< the write in progress
   int generation_ = 0;
   quint64 revision_ = 0;         ///< counts the document's changes
   quint64 writtenRevision_ = 0;  ///< the revision the recovery holds (0 = none)

@@ -12,7 +12,7 @@ BackgroundTask::~BackgroundTask() { finish(); }
 
 void BackgroundTask::run(Work work) {
   pending_ = std::move(work);
-  if (thread_)
+  if (worker_.isRunning())
     stop_->store(true);  // its end starts the pending work
   else
     startPending();
@@ -22,28 +22,19 @@ void BackgroundTask::startPending() {
   Work work = std::move(pending_);
   pending_ = {};
   stop_ = std::make_shared<std::atomic<bool>>(false);
-  result_ = std::make_shared<std::function<void()>>();
-  thread_ = QThread::create([work = std::move(work), stop = stop_, result = result_] {
-    // A failure of a statistic is no failure of the document: the panel just shows nothing new.
-    try {
-      *result = work(*stop);
-    } catch (const std::exception&) {
-      *result = {};
-    }
-  });
-  // Which worker ended: a stale end (of one finish() already collected) must not end the one after it.
-  const quint64 generation = ++generation_;
-  connect(thread_, &QThread::finished, this, [this, generation] { threadEnded(generation); });
-  thread_->start();
+  worker_.start(
+      [work = std::move(work), stop = stop_]() -> std::function<void()> {
+        // A failure of a statistic is no failure of the document: the panel just shows nothing new.
+        try {
+          return work(*stop);
+        } catch (const std::exception&) {
+          return {};
+        }
+      },
+      [this, stop = stop_](std::function<void()> deliver) { ended(stop->load(), std::move(deliver)); });
 }
 
-void BackgroundTask::threadEnded(quint64 generation) {
-  if (!thread_ || generation != generation_) return;  // finish() already collected it
-  thread_->deleteLater();
-  thread_ = nullptr;
-  const bool stopped = stop_->load();
-  const std::function<void()> deliver = std::move(*result_);
-  result_.reset();
+void BackgroundTask::ended(bool stopped, std::function<void()> deliver) {
   if (pending_) {
     startPending();
     return;
@@ -55,15 +46,10 @@ void BackgroundTask::threadEnded(quint64 generation) {
 
 void BackgroundTask::finish() {
   pending_ = {};
-  if (!thread_) return;
+  if (!worker_.isRunning()) return;
   stop_->store(true);
-  thread_->wait();
-  // Its finished() signal may still be queued (a disconnect does not recall it): threadEnded() ignores it
-  // by its generation.
-  disconnect(thread_, nullptr, this, nullptr);
-  thread_->deleteLater();
-  thread_ = nullptr;
-  result_.reset();
+  // Its end may still be queued (it cannot be recalled): the worker ignores it by its generation.
+  worker_.drop();
 }
 
 void BackgroundTask::waitForResult() {

@@ -4,14 +4,15 @@
 /// worker at a time, the newest request wins, and a result reaches the GUI thread only when no newer
 /// request or finish() came after it. Unlike an EngineJob it is no operation of the document: it blocks
 /// nothing and has no progress; it only reads a snapshot, so whoever is about to change that snapshot in
-/// place calls finish() first (Document::aboutToEditInPlace).
+/// place calls finish() first (Document::aboutToEditInPlace). The worker is a model/Worker (QtConcurrent::run
+/// on a thread of its own), whose generations drop the end of a worker that finish() collected.
 
 #include <QObject>
 #include <atomic>
 #include <functional>
 #include <memory>
 
-class QThread;
+#include "model/Worker.h"
 
 namespace harley::ui {
 
@@ -30,7 +31,7 @@ class BackgroundTask : public QObject {
   /// Drops every result not yet delivered and waits for the running work to end.
   void finish();
   /// True while a request has not been delivered or dropped.
-  bool isBusy() const { return thread_ != nullptr || static_cast<bool>(pending_); }
+  bool isBusy() const { return worker_.isRunning() || static_cast<bool>(pending_); }
   /// Blocks (running the event loop) until the newest request is delivered (for tests).
   void waitForResult();
 
@@ -40,12 +41,10 @@ class BackgroundTask : public QObject {
 
  private:
   void startPending();
-  void threadEnded(quint64 generation);
+  void ended(bool stopped, std::function<void()> deliver);
 
-  QThread* thread_ = nullptr;
-  quint64 generation_ = 0;  ///< counts the workers started
-  std::shared_ptr<std::atomic<bool>> stop_;
-  std::shared_ptr<std::function<void()>> result_;  ///< what the running work returned
+  Worker worker_;
+  std::shared_ptr<std::atomic<bool>> stop_;  ///< the running work's
   Work pending_;
 };
 

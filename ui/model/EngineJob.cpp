@@ -3,7 +3,6 @@
 #include <QCoreApplication>
 #include <QEventLoop>
 #include <QMetaObject>
-#include <QThread>
 
 #include "util/Errors.h"
 
@@ -27,54 +26,55 @@ class EngineJob::Observer : public ProgressObserver {
   std::shared_ptr<std::atomic<bool>> flag_;
 };
 
+// How the work ended: cancelled, failed (with the exception and its message) or done (neither).
+struct EngineJob::Ending {
+  bool cancelled = false;
+  std::exception_ptr error;
+  QString message;
+};
+
 EngineJob::EngineJob(QObject* parent) : QObject(parent) {}
 
 EngineJob::~EngineJob() {
-  if (thread_) {
-    cancel();
-    thread_->wait();
-  }
+  cancel();
+  worker_.drop();
 }
 
 bool EngineJob::startErased(const QString& title, std::function<void(ProgressObserver&)> work,
                             std::function<void()> done, std::function<void(const JobFailure&)> onFailure,
                             std::function<void()> onCancel) {
-  if (thread_) return false;
+  if (worker_.isRunning()) return false;
   title_ = title;
   done_ = std::move(done);
   onFailure_ = std::move(onFailure);
   onCancel_ = std::move(onCancel);
-  error_ = nullptr;
-  errorMessage_.clear();
-  wasCancelled_ = false;
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   auto flag = cancelFlag_;
-  thread_ = QThread::create([this, work = std::move(work), flag] {
-    Observer observer(this, flag);
-    try {
-      work(observer);
-    } catch (const OperationCancelled&) {
-      wasCancelled_ = true;
-    } catch (const std::bad_alloc&) {
-      error_ = std::current_exception();
-      errorMessage_ = QStringLiteral("out of memory");
-    } catch (const std::exception& e) {
-      error_ = std::current_exception();
-      errorMessage_ = QString::fromUtf8(e.what());
-    }
-  });
-  connect(thread_, &QThread::finished, this, &EngineJob::deliver);
-  thread_->start();
-  return true;
+  return worker_.start(
+      [this, work = std::move(work), flag] {
+        Ending ending;
+        Observer observer(this, flag);
+        try {
+          work(observer);
+        } catch (const OperationCancelled&) {
+          ending.cancelled = true;
+        } catch (const std::bad_alloc&) {
+          ending.error = std::current_exception();
+          ending.message = QStringLiteral("out of memory");
+        } catch (const std::exception& e) {
+          ending.error = std::current_exception();
+          ending.message = QString::fromUtf8(e.what());
+        }
+        return ending;
+      },
+      [this](const Ending& ending) { deliver(ending); });
 }
 
 void EngineJob::cancel() {
   if (cancelFlag_) cancelFlag_->store(true);
 }
 
-void EngineJob::deliver() {
-  thread_->deleteLater();
-  thread_ = nullptr;
+void EngineJob::deliver(const Ending& ending) {
   // The handlers may start the next job: take them first.
   const auto done = std::move(done_);
   const auto onFailure = std::move(onFailure_);
@@ -83,11 +83,11 @@ void EngineJob::deliver() {
   onFailure_ = {};
   onCancel_ = {};
   const QString title = title_;
-  if (wasCancelled_) {
+  if (ending.cancelled) {
     if (onCancel) onCancel();
     emit cancelled(title);
-  } else if (error_) {
-    const JobFailure failure{errorMessage_, error_};
+  } else if (ending.error) {
+    const JobFailure failure{ending.message, ending.error};
     if (onFailure) onFailure(failure);
     emit failed(title, failure.message);
   } else {
@@ -97,7 +97,7 @@ void EngineJob::deliver() {
 }
 
 void EngineJob::waitForOutcome() {
-  if (!thread_) return;
+  if (!worker_.isRunning()) return;
   QEventLoop loop;
   connect(this, &EngineJob::finished, &loop, &QEventLoop::quit);
   connect(this, &EngineJob::failed, &loop, &QEventLoop::quit);

@@ -1,8 +1,9 @@
 #pragma once
 /// \file EngineJob.h
-/// Runs one long engine operation on a worker thread so the window stays responsive: progress comes back as
-/// queued signals, Cancel sets a flag the engine polls through its ProgressObserver, and the outcome is
-/// delivered on the GUI thread to the handlers of the operation that started the job.
+/// Runs one long engine operation on a worker thread (model/Worker.h: QtConcurrent::run on a thread of the
+/// job's own) so the window stays responsive: progress comes back as queued signals, Cancel sets a flag the
+/// engine polls through its ProgressObserver, and the outcome is delivered on the GUI thread to the handlers
+/// of the operation that started the job.
 ///
 /// Outcomes are typed: the work returns a value of its operation's own outcome type (MeshOutcome,
 /// AdaptOutcome, ... a later operation adds its own) and the operation's handler receives exactly that type.
@@ -18,10 +19,9 @@
 #include <memory>
 
 #include "model/Document.h"
+#include "model/Worker.h"
 #include "refine/Refinement.h"
 #include "util/Progress.h"
-
-class QThread;
 
 namespace harley::ui {
 
@@ -80,7 +80,7 @@ class EngineJob : public QObject {
   }
   /// Asks the running work to stop at its next safe point; its cancel handler and cancelled() follow.
   void cancel();
-  bool isRunning() const { return thread_ != nullptr; }
+  bool isRunning() const { return worker_.isRunning(); }
   /// Blocks until the running job has delivered its outcome (for batch mode and tests).
   void waitForOutcome();
 
@@ -96,18 +96,15 @@ class EngineJob : public QObject {
   bool startErased(const QString& title, std::function<void(ProgressObserver&)> work,
                    std::function<void()> done, std::function<void(const JobFailure&)> onFailure,
                    std::function<void()> onCancel);
-  void deliver();
+  struct Ending;
+  void deliver(const Ending& ending);
 
-  QThread* thread_ = nullptr;
+  Worker worker_;
   std::shared_ptr<std::atomic<bool>> cancelFlag_;
   QString title_;
   std::function<void()> done_;
   std::function<void(const JobFailure&)> onFailure_;
   std::function<void()> onCancel_;
-  // Written by the worker, read on the GUI thread after the thread finished.
-  std::exception_ptr error_;
-  QString errorMessage_;
-  bool wasCancelled_ = false;
 };
 
 }  // namespace harley::ui
