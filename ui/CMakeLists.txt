@@ -5,7 +5,7 @@
 # QOpenGLWidget is our own (render/VtkRenderWidget).
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingAnnotation
-  RenderingFreeType InteractionStyle IOXML IOImage)
+  RenderingFreeType InteractionStyle IOXML IOParallelXML IOImage)
 # Concurrent: the background work (model/Worker: QtConcurrent::run and QFutureWatcher); qt6-base-dev has it.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent)
 

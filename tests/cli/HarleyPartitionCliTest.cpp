@@ -32,6 +32,9 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
+
+#include "util/Errors.h"
+#include "vtk/PvtuWriter.h"
 #endif
 
 namespace harley {
@@ -401,6 +404,42 @@ TEST(HarleyPartitionCli, VtuAndPvtuOutputsReadBackWithVtksReaders) {
     EXPECT_NEAR(rho->GetTuple1(k), 1.0 + 0.1 * xyz[0] + 0.05 * xyz[1], 1e-12);
   }
   EXPECT_NE(ad->GetCellData()->GetArray("part"), nullptr);
+}
+
+// writePvtu (VTK's parallel writer, which by itself leaves an empty piece out): a part without cells still
+// gets its piece, empty, and its entry in the summary; nothing temporary is left beside the files; a folder
+// that does not exist is an OutputError and leaves nothing.
+TEST(PvtuWriter, APartWithoutCellsGetsAnEmptyPieceAndNothingIsLeftBehind) {
+  const std::string dir = test::scratchDirectory("PvtuWriter.EmptyPart");
+  writeChannelInput(dir + "/channel.input");
+  ASSERT_EQ(harley(dir, "-i channel.input -o in.grid --max-cells 300 --smooth-iters 0").exitCode, 0);
+  const Grid grid = readGridFile(dir + "/in.grid");
+  std::vector<std::uint32_t> part(grid.cellCount);
+  for (std::uint32_t c = 0; c < grid.cellCount; ++c) part[c] = c % 2 == 0 ? 0 : 2;  // part 1 has no cells
+  vtkio::PartitionedGrid pg;
+  pg.grid = &grid;
+  pg.part = part;
+  pg.partCount = 3;
+  vtkio::writePvtu(dir + "/e.pvtu", pg);
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
+  EXPECT_EQ(names,
+            (std::set<std::string>{"channel.input", "in.grid", "e.pvtu", "e_0.vtu", "e_1.vtu", "e_2.vtu"}));
+  std::ifstream summary(dir + "/e.pvtu");
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<Piece Source=\"e_1.vtu\"/>"), std::string::npos) << text;
+  vtkNew<vtkXMLUnstructuredGridReader> empty;
+  empty->SetFileName((dir + "/e_1.vtu").c_str());
+  empty->Update();
+  EXPECT_EQ(empty->GetOutput()->GetNumberOfCells(), 0);
+  vtkNew<vtkXMLPUnstructuredGridReader> reader;
+  reader->SetFileName((dir + "/e.pvtu").c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetNumberOfPieces(), 3);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), vtkIdType(grid.cellCount));
+
+  EXPECT_THROW(vtkio::writePvtu(dir + "/no/such/folder/x.pvtu", pg), OutputError);
+  EXPECT_FALSE(fs::exists(dir + "/no"));
 }
 #else
 TEST(HarleyPartitionCli, VtkOutputsAreRefusedWithoutVtk) {

@@ -7,20 +7,27 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkUnstructuredGridAlgorithm.h>
+#include <vtkXMLPUnstructuredGridWriter.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <functional>
 #include <stdexcept>
 
-#include "io/AtomicFile.h"
 #include "mesh/GridConversion.h"
 #include "quality/CellQuality.h"
 #include "util/Errors.h"
@@ -139,57 +146,46 @@ void check(const PartitionedGrid& g) {
     throw std::invalid_argument("PartitionedGrid: the cell measure needs one value per cell");
 }
 
-// The XML type name VTK's writer gives an array of this type.
-const char* xmlType(vtkAbstractArray* a) {
-  switch (a->GetDataType()) {
-    case VTK_DOUBLE:
-      return "Float64";
-    case VTK_FLOAT:
-      return "Float32";
-    case VTK_INT:
-      return "Int32";
-    case VTK_ID_TYPE:
-      return sizeof(vtkIdType) == 8 ? "Int64" : "Int32";
-    case VTK_LONG_LONG:
-      return "Int64";
-    default:
-      return a->GetDataTypeAsString();
-  }
-}
+// VTK's parallel writer with one change: a piece without cells is written too, file and summary entry (VTK's
+// leaves an empty piece out of both), so there is one piece per part. (Here and below no vtkTypeMacro: these
+// classes are never asked their type, and the macro's use with a semicolon trips -Wpedantic.)
+class EveryPieceWriter : public vtkXMLPUnstructuredGridWriter {
+ public:
+  static EveryPieceWriter* New();
 
-void declareArrays(AtomicFileWriter& out, vtkFieldData* data) {
-  for (int i = 0; i < data->GetNumberOfArrays(); ++i) {
-    vtkAbstractArray* a = data->GetAbstractArray(i);
-    out.write("      <PDataArray type=\"");
-    out.write(xmlType(a));
-    out.write("\" Name=\"");
-    for (const char* c = a->GetName(); c && *c; ++c) {
-      switch (*c) {
-        case '&':
-          out.write("&amp;");
-          break;
-        case '<':
-          out.write("&lt;");
-          break;
-        case '>':
-          out.write("&gt;");
-          break;
-        case '"':
-          out.write("&quot;");
-          break;
-        default:
-          out.write(*c);
-      }
+ protected:
+  int WritePieceInternal() override {
+    const int piece = GetCurrentPiece();
+    if (!WritePiece(piece)) {
+      DeleteFiles();
+      return 0;
     }
-    out.write("\"");
-    if (a->GetNumberOfComponents() != 1) {
-      out.write(" NumberOfComponents=\"");
-      out.writeInt(a->GetNumberOfComponents());
-      out.write("\"");
-    }
-    out.write("/>\n");
+    PieceWrittenFlags[piece] = 1;
+    return 1;
   }
-}
+};
+vtkStandardNewMacro(EveryPieceWriter);
+
+// A source whose piece p (of the writer's requests) is the unstructured grid `makePiece(p)` gives.
+class PieceSource : public vtkUnstructuredGridAlgorithm {
+ public:
+  std::function<vtkSmartPointer<vtkUnstructuredGrid>(int)> makePiece;
+  static PieceSource* New();
+
+ protected:
+  PieceSource() { SetNumberOfInputPorts(0); }
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override {
+    out->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+    return 1;
+  }
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override {
+    vtkInformation* info = out->GetInformationObject(0);
+    const int p = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+    vtkUnstructuredGrid::GetData(info)->ShallowCopy(makePiece(p));
+    return 1;
+  }
+};
+vtkStandardNewMacro(PieceSource);
 
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -228,36 +224,42 @@ void writePvtu(const std::string& path, const PartitionedGrid& g) {
   }
   const std::vector<std::string> pieces = pvtuPiecePaths(path, g.partCount);
   std::vector<VertexId> pointOf(g.grid->points.size(), kNoId);
-  vtkSmartPointer<vtkUnstructuredGrid> first;
-  for (std::uint32_t p = 0; p < g.partCount; ++p) {
+  // VTK's parallel writer writes the pieces and the summary (the arrays as the pieces have them, the pieces
+  // by name relative to it) into a temporary folder beside the target, under the target's stem; they are then
+  // renamed into place, the pieces first and the summary last, each atomically (same file system).
+  std::string folder = path + ".tmpXXXXXX";
+  if (!::mkdtemp(folder.data())) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
+  const std::string first = pvtuPiecePaths(path, 1)[0];
+  const std::string stem = baseName(first.substr(0, first.size() - 6));  // STEM of STEM_0.vtu
+  const auto fail = [&](const std::string& reason) {
+    std::error_code ignored;
+    std::filesystem::remove_all(folder, ignored);
+    throw OutputError("cannot write " + path + ": " + reason);
+  };
+  vtkNew<PieceSource> source;
+  source->makePiece = [&](int p) {
     const std::span<const std::uint32_t> mine(cells.data() + start[p], start[p + 1] - start[p]);
-    vtkSmartPointer<vtkUnstructuredGrid> ug = piece(g, corners, mine, true, pointOf);
-    writeUnstructuredGrid(pieces[p], ug);
-    if (p == 0) first = ug;
-  }
-  // The summary file: the arrays as the pieces have them, and the pieces by name relative to it.
-  AtomicFileWriter out(path);
-  out.write("<?xml version=\"1.0\"?>\n");
-  out.write(
-      "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\">\n");
-  out.write("  <PUnstructuredGrid GhostLevel=\"0\">\n");
-  out.write("    <PPointData GlobalIds=\"GlobalPointId\"");
-  if (!g.values.empty()) out.write(" Scalars=\"rho\" Vectors=\"momentum\"");
-  out.write(">\n");
-  declareArrays(out, first->GetPointData());
-  out.write("    </PPointData>\n");
-  out.write("    <PCellData Scalars=\"part\" GlobalIds=\"GlobalCellId\">\n");
-  declareArrays(out, first->GetCellData());
-  out.write("    </PCellData>\n");
-  out.write("    <PPoints>\n      <PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n    </PPoints>\n");
-  for (const std::string& name : pieces) {
-    out.write("    <Piece Source=\"");
-    out.write(baseName(name));
-    out.write("\"/>\n");
-  }
-  out.write("  </PUnstructuredGrid>\n</VTKFile>\n");
-  out.commit();
+    return piece(g, corners, mine, true, pointOf);
+  };
+  vtkNew<EveryPieceWriter> writer;
+  writer->SetController(nullptr);  // no MPI: this process writes every piece and the summary
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetFileName((folder + "/" + stem + ".pvtu").c_str());
+  writer->SetNumberOfPieces(static_cast<int>(g.partCount));
+  writer->SetStartPiece(0);
+  writer->SetEndPiece(static_cast<int>(g.partCount) - 1);
+  writer->SetDataModeToBinary();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0) fail("the VTK writer failed");
+  const auto moveIntoPlace = [&](const std::string& name, const std::string& target) {
+    const std::string from = folder + "/" + name;
+    ::chmod(from.c_str(), 0644);
+    if (std::rename(from.c_str(), target.c_str()) != 0) fail(std::strerror(errno));
+  };
+  for (std::uint32_t p = 0; p < g.partCount; ++p)
+    moveIntoPlace(stem + "_" + std::to_string(p) + ".vtu", pieces[p]);
+  moveIntoPlace(stem + ".pvtu", path);
+  ::rmdir(folder.c_str());
 }
 
 }  // namespace harley::vtkio
