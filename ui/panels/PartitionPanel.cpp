@@ -31,6 +31,24 @@ QString numbers(const std::vector<std::uint32_t>& values) {
 
 PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
+  addRequestForm(layout);
+  addRunControls(layout);
+  addPartTable(layout);
+  addTotals(layout);
+  addCostWeights(layout);
+  addViewControls(layout);
+  message_ = new QLabel;
+  message_->setWordWrap(true);
+  layout->addWidget(message_);
+  layout->addStretch();
+
+  connectControls();
+  showPartition(nullptr);
+  setRunning(false);
+}
+
+// The request: dimension, method, balance, cut refinement.
+void PartitionPanel::addRequestForm(QVBoxLayout* layout) {
   auto* form = new QFormLayout;
   dimension_ = new QSpinBox;
   dimension_->setObjectName("partitionDimension");
@@ -63,7 +81,10 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Balance"), balance_);
   form->addRow(refineCut_);
   layout->addLayout(form);
+}
 
+// Partition and Cancel, and the job's progress.
+void PartitionPanel::addRunControls(QVBoxLayout* layout) {
   auto* buttons = new QHBoxLayout;
   run_ = new QPushButton(tr("Partition"));
   run_->setObjectName("partitionRun");
@@ -77,7 +98,10 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   progress_ = new JobProgress;
   progress_->setToolTip(tr("The partitioning's progress: cells placed at the current level"));
   layout->addWidget(progress_);
+}
 
+// The per-part rows.
+void PartitionPanel::addPartTable(QVBoxLayout* layout) {
   table_ = new QTableWidget(0, 5);
   table_->setObjectName("partitionTable");
   table_->setHorizontalHeaderLabels(
@@ -91,7 +115,10 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
       tr("Per part: its cells, its vertices shared with other parts, the parts it exchanges with and the "
          "message length (shared vertices) to each, in the same order"));
   layout->addWidget(table_);
+}
 
+// The partition's totals: cut, imbalance, maximum degree, colours, cost.
+void PartitionPanel::addTotals(QVBoxLayout* layout) {
   auto* totals = new QGridLayout;
   const auto total = [&](const char* name, const QString& label, const QString& tip, int row, int column) {
     auto* value = new QLabel(QStringLiteral("-"));
@@ -117,6 +144,10 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   cost_ = total("partitionCost", tr("Cost"),
                 tr("sum over the cycles of alpha + beta m, m the cycle's longest message"), 2, 0);
   layout->addLayout(totals);
+}
+
+// The message cost's alpha and beta.
+void PartitionPanel::addCostWeights(QVBoxLayout* layout) {
   auto* costRow = new QHBoxLayout;
   alpha_ = new QDoubleSpinBox;
   alpha_->setObjectName("messageAlpha");
@@ -135,7 +166,10 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   costRow->addWidget(new QLabel(QStringLiteral("β")));
   costRow->addWidget(beta_);
   layout->addLayout(costRow);
+}
 
+// What the view shows: the Fiedler bisection, the boundaries and the graph, the colourings.
+void PartitionPanel::addViewControls(QVBoxLayout* layout) {
   auto* viewForm = new QFormLayout;
   bisection_ = new QComboBox;
   bisection_->setObjectName("fiedlerBisection");
@@ -167,11 +201,10 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   shows->addWidget(showParts_);
   shows->addWidget(showFiedler_);
   layout->addLayout(shows);
-  message_ = new QLabel;
-  message_->setWordWrap(true);
-  layout->addWidget(message_);
-  layout->addStretch();
+}
 
+// The controls' signals to the panel's.
+void PartitionPanel::connectControls() {
   connect(run_, &QPushButton::clicked, this, &PartitionPanel::runRequested);
   connect(cancel_, &QPushButton::clicked, this, &PartitionPanel::cancelRequested);
   connect(alpha_, &QDoubleSpinBox::valueChanged, this, &PartitionPanel::updateCost);
@@ -185,8 +218,6 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
           [this] { emit colourRequested(ColourBy::byFiedler(fiedlerBisection())); });
   connect(method_, &QComboBox::currentIndexChanged, this,
           [this] { refineCut_->setEnabled(request().method != PartitionMethod::Metis); });
-  showPartition(nullptr);
-  setRunning(false);
 }
 
 PartitionRequest PartitionPanel::request() const {

@@ -19,6 +19,7 @@ class QLabel;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QVBoxLayout;
 
 namespace harley::ui {
 
@@ -62,6 +63,14 @@ class PartitionPanel : public QWidget {
   void colourRequested(const harley::ui::ColourBy& choice);
 
  private:
+  // The constructor's steps, top to bottom.
+  void addRequestForm(QVBoxLayout* layout);
+  void addRunControls(QVBoxLayout* layout);
+  void addPartTable(QVBoxLayout* layout);
+  void addTotals(QVBoxLayout* layout);
+  void addCostWeights(QVBoxLayout* layout);
+  void addViewControls(QVBoxLayout* layout);
+  void connectControls();
   void updateButtons();
   void updateCost();
 
