@@ -62,111 +62,45 @@ CommunicationGraph communicationGraph(std::span<const std::array<VertexId, 3>> c
   return g;
 }
 
-void colourExchanges(CommunicationGraph& g) {
-  const std::uint32_t n = g.partCount;
-  const std::uint32_t colours = g.maxDegree + 1;
-  const std::size_t m = g.exchanges.size();
-  // at[x * colours + c]: the exchange of part x coloured c, or none.
-  std::vector<std::uint32_t> at(std::size_t(n) * colours, kNoId);
-  std::vector<std::uint32_t> colour(m, kNoId);
-  std::unordered_map<std::uint64_t, std::uint32_t> edgeOf;
-  std::vector<std::vector<std::uint32_t>> incident(n);
-  for (std::uint32_t e = 0; e < m; ++e) {
-    edgeOf[std::uint64_t(g.exchanges[e].a) * n + g.exchanges[e].b] = e;
-    incident[g.exchanges[e].a].push_back(e);
-    incident[g.exchanges[e].b].push_back(e);
-  }
-  const auto other = [&](std::uint32_t e, std::uint32_t x) {
-    return g.exchanges[e].a == x ? g.exchanges[e].b : g.exchanges[e].a;
-  };
-  const auto edge = [&](std::uint32_t x, std::uint32_t y) {
-    return edgeOf.at(x < y ? std::uint64_t(x) * n + y : std::uint64_t(y) * n + x);
-  };
-  const auto isFree = [&](std::uint32_t x, std::uint32_t c) {
-    return at[std::size_t(x) * colours + c] == kNoId;
-  };
-  const auto freeColour = [&](std::uint32_t x) {
-    for (std::uint32_t c = 0; c < colours; ++c)
-      if (isFree(x, c)) return c;
-    return kNoId;  // impossible: x has at most maxDegree exchanges, one of them uncoloured
-  };
-  const auto setColour = [&](std::uint32_t e, std::uint32_t c) {
-    if (colour[e] != kNoId) {
-      at[std::size_t(g.exchanges[e].a) * colours + colour[e]] = kNoId;
-      at[std::size_t(g.exchanges[e].b) * colours + colour[e]] = kNoId;
-    }
-    colour[e] = c;
-    if (c != kNoId) {
-      at[std::size_t(g.exchanges[e].a) * colours + c] = e;
-      at[std::size_t(g.exchanges[e].b) * colours + c] = e;
-    }
-  };
+namespace {
 
-  std::vector<std::uint32_t> fan, path;
-  for (std::uint32_t e0 = 0; e0 < m; ++e0) {
-    const std::uint32_t u = g.exchanges[e0].a, v = g.exchanges[e0].b;
-    // A maximal fan of u from v: each next neighbour's edge from u has a colour free on the previous one.
-    fan.assign(1, v);
-    for (bool grown = true; grown;) {
-      grown = false;
-      const std::uint32_t last = fan.back();
-      for (std::uint32_t c = 0; c < colours && !grown; ++c) {
-        if (!isFree(last, c)) continue;
-        const std::uint32_t e = at[std::size_t(u) * colours + c];
-        if (e == kNoId) continue;
-        const std::uint32_t z = other(e, u);
-        if (std::find(fan.begin(), fan.end(), z) != fan.end()) continue;
-        fan.push_back(z);
-        grown = true;
-      }
-    }
-    const std::uint32_t c = freeColour(u), d = freeColour(fan.back());
+// Misra and Gries' edge colouring of a communication graph's exchanges, with the state its steps share: the
+// colour of each exchange, and for each part and colour the part's exchange of that colour.
+class EdgeColouring {
+ public:
+  explicit EdgeColouring(const CommunicationGraph& g)
+      : g_(g),
+        n_(g.partCount),
+        colours_(g.maxDegree + 1),
+        at_(std::size_t(n_) * colours_, kNoId),
+        colour_(g.exchanges.size(), kNoId) {
+    for (std::uint32_t e = 0; e < g_.exchanges.size(); ++e)
+      edgeOf_[std::uint64_t(g_.exchanges[e].a) * n_ + g_.exchanges[e].b] = e;
+  }
+
+  std::uint32_t colourOf(std::uint32_t e) const { return colour_[e]; }
+
+  // Colours exchange e0 (a Misra-Gries step: a maximal fan, a cd-path inverted, the fan rotated).
+  void colourByFan(std::uint32_t e0) {
+    const std::uint32_t u = g_.exchanges[e0].a, v = g_.exchanges[e0].b;
+    growFan(u, v);
+    const std::uint32_t c = freeColour(u), d = freeColour(fan_.back());
     // Invert the cd-path from u (it starts with u's d-edge, if any; c is free on u).
     if (c != d) {
-      path.clear();
-      std::uint32_t x = u, col = d;
-      for (;;) {
-        const std::uint32_t e = at[std::size_t(x) * colours + col];
-        if (e == kNoId) break;
-        path.push_back(e);
-        x = other(e, x);
-        col = col == d ? c : d;
-      }
-      std::vector<std::uint32_t> was(path.size());
-      for (std::size_t i = 0; i < path.size(); ++i) {
-        was[i] = colour[path[i]];
-        setColour(path[i], kNoId);
-      }
-      for (std::size_t i = 0; i < path.size(); ++i) setColour(path[i], was[i] == c ? d : c);
+      alternatingPath(u, d, c, kNoId);
+      swapColours(c, d);
     }
-    // The first fan vertex w on which d is free such that the fan up to w is still a fan; rotate it.
-    std::size_t w = fan.size() - 1;
-    for (std::size_t i = 0; i < fan.size(); ++i) {
-      bool isFan = true;
-      for (std::size_t j = 0; j + 1 <= i && isFan; ++j) {
-        const std::uint32_t cj = colour[edge(u, fan[j + 1])];
-        isFan = cj != kNoId && isFree(fan[j], cj);
-      }
-      if (!isFan) break;
-      if (isFree(fan[i], d)) {
-        w = i;
-        break;
-      }
-    }
-    std::vector<std::uint32_t> shifted(w);
-    for (std::size_t i = 0; i < w; ++i) shifted[i] = colour[edge(u, fan[i + 1])];
-    for (std::size_t i = 0; i < w; ++i) setColour(edge(u, fan[i + 1]), kNoId);
-    for (std::size_t i = 0; i < w; ++i) setColour(edge(u, fan[i]), shifted[i]);
-    setColour(edge(u, fan[w]), d);
+    rotateFan(u, d);
   }
+
   // Misra-Gries may use maxDegree + 1 colours where maxDegree would do (an even cycle, any bipartite graph):
-  // try to empty the last colour, moving each of its exchanges to a colour free at both ends, or free at one
-  // end after swapping an alternating chain of two colours from the other (as the fan step does). Every
-  // move keeps the colouring proper, so the bound holds whatever happens.
-  const auto emptyLastColour = [&](std::uint32_t last) {
-    for (std::uint32_t e = 0; e < m; ++e) {
-      if (colour[e] != last) continue;
-      const std::uint32_t u = g.exchanges[e].a, v = g.exchanges[e].b;
+  // tries to empty the last colour, moving each of its exchanges to a colour free at both ends, or free at
+  // one end after swapping an alternating chain of two colours from the other (as the fan step does). Every
+  // move keeps the colouring proper, so the bound holds whatever happens. Returns whether it emptied it.
+  bool emptyLastColour(std::uint32_t last) {
+    for (std::uint32_t e = 0; e < colour_.size(); ++e) {
+      if (colour_[e] != last) continue;
+      const std::uint32_t u = g_.exchanges[e].a, v = g_.exchanges[e].b;
       bool moved = false;
       for (std::uint32_t c = 0; c < last && !moved; ++c)
         if (isFree(u, c) && isFree(v, c)) setColour(e, c), moved = true;
@@ -176,24 +110,8 @@ void colourExchanges(CommunicationGraph& g) {
           if (b == a || !isFree(v, b)) continue;
           // The a/b chain from v (it starts with v's a-edge); if it does not reach u, swapping it frees a at
           // v.
-          path.clear();
-          std::uint32_t x = v, col = a;
-          bool reachesU = false;
-          for (;;) {
-            const std::uint32_t f = at[std::size_t(x) * colours + col];
-            if (f == kNoId) break;
-            path.push_back(f);
-            x = other(f, x);
-            if (x == u) reachesU = true;
-            col = col == a ? b : a;
-          }
-          if (reachesU) continue;
-          std::vector<std::uint32_t> was(path.size());
-          for (std::size_t i = 0; i < path.size(); ++i) {
-            was[i] = colour[path[i]];
-            setColour(path[i], kNoId);
-          }
-          for (std::size_t i = 0; i < path.size(); ++i) setColour(path[i], was[i] == a ? b : a);
+          if (alternatingPath(v, a, b, u)) continue;
+          swapColours(a, b);
           setColour(e, a);
           moved = true;
         }
@@ -201,15 +119,123 @@ void colourExchanges(CommunicationGraph& g) {
       if (!moved) return false;
     }
     return true;
-  };
+  }
+
+ private:
+  std::uint32_t other(std::uint32_t e, std::uint32_t x) const {
+    return g_.exchanges[e].a == x ? g_.exchanges[e].b : g_.exchanges[e].a;
+  }
+  std::uint32_t edge(std::uint32_t x, std::uint32_t y) const {
+    return edgeOf_.at(x < y ? std::uint64_t(x) * n_ + y : std::uint64_t(y) * n_ + x);
+  }
+  bool isFree(std::uint32_t x, std::uint32_t c) const { return at_[std::size_t(x) * colours_ + c] == kNoId; }
+  std::uint32_t freeColour(std::uint32_t x) const {
+    for (std::uint32_t c = 0; c < colours_; ++c)
+      if (isFree(x, c)) return c;
+    return kNoId;  // impossible: x has at most maxDegree exchanges, one of them uncoloured
+  }
+  void setColour(std::uint32_t e, std::uint32_t c) {
+    if (colour_[e] != kNoId) {
+      at_[std::size_t(g_.exchanges[e].a) * colours_ + colour_[e]] = kNoId;
+      at_[std::size_t(g_.exchanges[e].b) * colours_ + colour_[e]] = kNoId;
+    }
+    colour_[e] = c;
+    if (c != kNoId) {
+      at_[std::size_t(g_.exchanges[e].a) * colours_ + c] = e;
+      at_[std::size_t(g_.exchanges[e].b) * colours_ + c] = e;
+    }
+  }
+
+  // A maximal fan of u from v into fan_: each next neighbour's edge from u has a colour free on the previous
+  // one.
+  void growFan(std::uint32_t u, std::uint32_t v) {
+    fan_.assign(1, v);
+    for (bool grown = true; grown;) {
+      grown = false;
+      const std::uint32_t last = fan_.back();
+      for (std::uint32_t c = 0; c < colours_ && !grown; ++c) {
+        if (!isFree(last, c)) continue;
+        const std::uint32_t e = at_[std::size_t(u) * colours_ + c];
+        if (e == kNoId) continue;
+        const std::uint32_t z = other(e, u);
+        if (std::find(fan_.begin(), fan_.end(), z) != fan_.end()) continue;
+        fan_.push_back(z);
+        grown = true;
+      }
+    }
+  }
+
+  // The first fan vertex w on which d is free such that the fan up to w is still a fan; rotates the fan's
+  // colours down to it and gives its edge d.
+  void rotateFan(std::uint32_t u, std::uint32_t d) {
+    std::size_t w = fan_.size() - 1;
+    for (std::size_t i = 0; i < fan_.size(); ++i) {
+      bool isFan = true;
+      for (std::size_t j = 0; j + 1 <= i && isFan; ++j) {
+        const std::uint32_t cj = colour_[edge(u, fan_[j + 1])];
+        isFan = cj != kNoId && isFree(fan_[j], cj);
+      }
+      if (!isFan) break;
+      if (isFree(fan_[i], d)) {
+        w = i;
+        break;
+      }
+    }
+    std::vector<std::uint32_t> shifted(w);
+    for (std::size_t i = 0; i < w; ++i) shifted[i] = colour_[edge(u, fan_[i + 1])];
+    for (std::size_t i = 0; i < w; ++i) setColour(edge(u, fan_[i + 1]), kNoId);
+    for (std::size_t i = 0; i < w; ++i) setColour(edge(u, fan_[i]), shifted[i]);
+    setColour(edge(u, fan_[w]), d);
+  }
+
+  // The chain from x of exchanges coloured first, second, first, ... into path_; whether it passes through
+  // part `target`.
+  bool alternatingPath(std::uint32_t x, std::uint32_t first, std::uint32_t second, std::uint32_t target) {
+    path_.clear();
+    bool reaches = false;
+    for (std::uint32_t col = first;;) {
+      const std::uint32_t e = at_[std::size_t(x) * colours_ + col];
+      if (e == kNoId) break;
+      path_.push_back(e);
+      x = other(e, x);
+      if (x == target) reaches = true;
+      col = col == first ? second : first;
+    }
+    return reaches;
+  }
+
+  // Swaps colours a and b along path_.
+  void swapColours(std::uint32_t a, std::uint32_t b) {
+    std::vector<std::uint32_t> was(path_.size());
+    for (std::size_t i = 0; i < path_.size(); ++i) {
+      was[i] = colour_[path_[i]];
+      setColour(path_[i], kNoId);
+    }
+    for (std::size_t i = 0; i < path_.size(); ++i) setColour(path_[i], was[i] == a ? b : a);
+  }
+
+  const CommunicationGraph& g_;
+  const std::uint32_t n_, colours_;
+  std::vector<std::uint32_t> at_;      ///< at_[x * colours_ + c]: the exchange of part x coloured c, or none
+  std::vector<std::uint32_t> colour_;  ///< per exchange, or kNoId
+  std::unordered_map<std::uint64_t, std::uint32_t> edgeOf_;
+  std::vector<std::uint32_t> fan_, path_;
+};
+
+}  // namespace
+
+void colourExchanges(CommunicationGraph& g) {
+  const std::uint32_t m = static_cast<std::uint32_t>(g.exchanges.size());
+  EdgeColouring colouring(g);
+  for (std::uint32_t e = 0; e < m; ++e) colouring.colourByFan(e);
   std::uint32_t used = 0;
-  for (std::uint32_t e = 0; e < m; ++e) used = std::max(used, colour[e] + 1);
-  while (used > 1 && used >= g.maxDegree + 1 && emptyLastColour(used - 1)) --used;
+  for (std::uint32_t e = 0; e < m; ++e) used = std::max(used, colouring.colourOf(e) + 1);
+  while (used > 1 && used >= g.maxDegree + 1 && colouring.emptyLastColour(used - 1)) --used;
 
   g.cycleCount = 0;
   for (std::uint32_t e = 0; e < m; ++e) {
-    g.exchanges[e].cycle = colour[e];
-    g.cycleCount = std::max(g.cycleCount, colour[e] + 1);
+    g.exchanges[e].cycle = colouring.colourOf(e);
+    g.cycleCount = std::max(g.cycleCount, g.exchanges[e].cycle + 1);
   }
   std::sort(g.exchanges.begin(), g.exchanges.end(), [](const Exchange& p, const Exchange& q) {
     return p.cycle != q.cycle ? p.cycle < q.cycle : p.a != q.a ? p.a < q.a : p.b < q.b;
