@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 
 #include "PartitionCase.h"
 
@@ -16,134 +17,177 @@ bool is(const std::string& arg, std::initializer_list<const char*> names) {
   return false;
 }
 
+using ValueOf = std::function<std::string(const char*)>;
+
+// The files: -i, -o (-og), -ig, -is, -os.
+bool parseFileOption(const std::string& arg, const ValueOf& value, CommandLine& cl) {
+  if (is(arg, {"-i", "-I"})) {
+    cl.inputPoints = value("an input point file name");
+  } else if (is(arg, {"-o", "-O", "-og", "-OG"})) {
+    cl.outputGrid = value("an output grid file name");
+  } else if (is(arg, {"-ig", "-IG"})) {
+    cl.inputGrid = value("an input grid file name");
+  } else if (is(arg, {"-is", "-IS"})) {
+    cl.inputSolution = value("an input solution file name");
+  } else if (is(arg, {"-os", "-OS"})) {
+    cl.outputSolution = value("an output solution file name");
+    cl.outputSolutionGiven = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Which cases run and how: -minmax, -p, -a, -r, --order.
+bool parseCaseOption(const std::string& arg, const ValueOf& value, CommandLine& cl) {
+  if (is(arg, {"-minmax", "-MINMAX"})) {
+    cl.minmax = true;
+  } else if (is(arg, {"-p", "-P", "-partition", "-PARTITION"})) {
+    cl.partition = true;
+  } else if (is(arg, {"-a", "-A", "-adapt", "-ADAPT"})) {
+    cl.adapt = true;
+  } else if (is(arg, {"-r", "-R", "-refine", "-REFINE"})) {
+    const std::string v = value("a refinement measure number 1..10");
+    int ival = 0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), ival);
+    if (ec != std::errc() || end != v.data() + v.size() || ival < 1 || ival > 10)
+      throw UsageError("option " + arg + " takes a refinement measure number 1..10, not \"" + v + "\"");
+    cl.refineMeasure = ival;
+  } else if (arg == "--order" || arg.starts_with("--order=")) {
+    const std::string v = arg == "--order" ? value("spatial or file") : arg.substr(8);
+    if (v == "spatial")
+      cl.order = InsertionOrder::Spatial;
+    else if (v == "file")
+      cl.order = InsertionOrder::File;
+    else
+      throw UsageError("--order takes spatial or file, not \"" + v + "\"");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Cases 2 and 3's non-negative answers: --max-ar, --max-cells, --min-angle, --smooth, --smooth-iters.
+bool parseLimitOption(const std::string& arg, const ValueOf& value, CommandLine& cl) {
+  if (arg == "--max-ar" || arg == "--max-cells" || arg == "--min-angle" || arg == "--smooth" ||
+      arg == "--smooth-iters") {
+    const std::string v = value("a number");
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end != '\0' || !std::isfinite(x) || x < 0)
+      throw UsageError("option " + arg + " takes a non-negative number, not \"" + v + "\"");
+    if (arg == "--max-ar") {
+      if (x != 0 && x < 1) throw UsageError("--max-ar below 1 is impossible (1 is the equilateral triangle)");
+      cl.maxAspectRatio = x;
+    } else if (arg == "--max-cells") {
+      if (x != std::floor(x) || x > 4e9) throw UsageError("--max-cells takes a whole number of cells");
+      cl.maxCells = static_cast<std::size_t>(x);
+    } else if (arg == "--min-angle") {
+      if (x >= 60) throw UsageError("--min-angle must be below 60 degrees");
+      cl.minAngle = x;
+    } else if (arg == "--smooth") {
+      if (x > 1) throw UsageError("--smooth takes a coefficient in [0,1]");
+      cl.smoothing = x;
+    } else {
+      if (x != std::floor(x) || x > 1e6) throw UsageError("--smooth-iters takes a whole number");
+      cl.smoothingIterations = static_cast<int>(x);
+    }
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Case 4's: --power, --max-error, --gamma, --solution-format.
+bool parseAdaptationOption(const std::string& arg, const ValueOf& value, CommandLine& cl) {
+  if (arg == "--power" || arg == "--max-error" || arg == "--gamma") {
+    const std::string v = value("a number");
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end != '\0' || !std::isfinite(x))
+      throw UsageError("option " + arg + " takes a number, not \"" + v + "\"");
+    if (arg == "--power") {
+      if (x < 0 || x > 1) throw UsageError("--power takes a number in [0,1], not \"" + v + "\"");
+      cl.power = x;
+    } else if (arg == "--max-error") {
+      if (x < 0) throw UsageError("--max-error takes a number >= 0, not \"" + v + "\"");
+      cl.maxError = x;
+    } else {
+      if (!(x > 1)) throw UsageError("--gamma takes a number above 1, not \"" + v + "\"");
+      cl.gamma = x;
+    }
+  } else if (arg == "--solution-format") {
+    const std::string v = value("input, ascii, real8-le, real8-be, real4-le or real4-be");
+    SolutionEncoding e;
+    if (v == "input") {
+      cl.solutionEncoding.reset();
+    } else if (v == "ascii") {
+      e.kind = SolutionEncoding::Kind::Ascii;
+      cl.solutionEncoding = e;
+    } else if (v == "real8-le" || v == "real8-be" || v == "real4-le" || v == "real4-be") {
+      e.realBytes = v[4] == '8' ? 8 : 4;
+      e.bigEndian = v.ends_with("be");
+      cl.solutionEncoding = e;
+    } else {
+      throw UsageError(
+          "--solution-format takes input, ascii, real8-le, real8-be, real4-le or real4-be, not \"" + v +
+          "\"");
+    }
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// How boundary points are placed: --straight-boundary, --corner-angle, --curve-boundary.
+bool parseBoundaryOption(const std::string& arg, const ValueOf& value, CommandLine& cl) {
+  if (arg == "--straight-boundary") {
+    cl.straightBoundary = true;
+  } else if (arg == "--corner-angle") {
+    const std::string v = value("an angle in degrees");
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end != '\0' || !(x >= 0 && x <= 180))
+      throw UsageError("--corner-angle takes an angle from 0 to 180 degrees, not \"" + v + "\"");
+    cl.cornerAngle = x;
+  } else if (arg == "--curve-boundary") {
+    const std::string v = value("CURVE:MODE (for example 2:straight)");
+    const std::size_t colon = v.find(':');
+    std::size_t curve = 0;
+    const char* last = v.data() + (colon == std::string::npos ? v.size() : colon);
+    const auto [end, ec] = std::from_chars(v.data(), last, curve);
+    const std::string mode = colon == std::string::npos ? "" : v.substr(colon + 1);
+    if (colon == std::string::npos || ec != std::errc() || end != last || curve == 0)
+      throw UsageError("--curve-boundary takes CURVE:MODE with a curve number from 1, not \"" + v + "\"");
+    if (mode == "auto")
+      cl.curveBoundary.push_back({curve, CurveBoundary::Auto});
+    else if (mode == "straight")
+      cl.curveBoundary.push_back({curve, CurveBoundary::Straight});
+    else if (mode == "smooth")
+      cl.curveBoundary.push_back({curve, CurveBoundary::Smooth});
+    else
+      throw UsageError("--curve-boundary: the mode is auto, straight or smooth, not \"" + mode + "\"");
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 CommandLine parseCommandLine(const std::vector<std::string>& args) {
   CommandLine cl;
   for (std::size_t k = 0; k < args.size(); ++k) {
     const std::string& arg = args[k];
-    const auto value = [&](const char* what) -> std::string {
+    const ValueOf value = [&](const char* what) -> std::string {
       if (k + 1 >= args.size() || args[k + 1].empty())
         throw UsageError("option " + arg + " needs " + what + " after it");
       return args[++k];
     };
-    if (is(arg, {"-i", "-I"})) {
-      cl.inputPoints = value("an input point file name");
-    } else if (is(arg, {"-o", "-O", "-og", "-OG"})) {
-      cl.outputGrid = value("an output grid file name");
-    } else if (is(arg, {"-ig", "-IG"})) {
-      cl.inputGrid = value("an input grid file name");
-    } else if (is(arg, {"-is", "-IS"})) {
-      cl.inputSolution = value("an input solution file name");
-    } else if (is(arg, {"-os", "-OS"})) {
-      cl.outputSolution = value("an output solution file name");
-      cl.outputSolutionGiven = true;
-    } else if (is(arg, {"-minmax", "-MINMAX"})) {
-      cl.minmax = true;
-    } else if (is(arg, {"-p", "-P", "-partition", "-PARTITION"})) {
-      cl.partition = true;
-    } else if (is(arg, {"-a", "-A", "-adapt", "-ADAPT"})) {
-      cl.adapt = true;
-    } else if (is(arg, {"-r", "-R", "-refine", "-REFINE"})) {
-      const std::string v = value("a refinement measure number 1..10");
-      int ival = 0;
-      const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), ival);
-      if (ec != std::errc() || end != v.data() + v.size() || ival < 1 || ival > 10)
-        throw UsageError("option " + arg + " takes a refinement measure number 1..10, not \"" + v + "\"");
-      cl.refineMeasure = ival;
-    } else if (arg == "--order" || arg.starts_with("--order=")) {
-      const std::string v = arg == "--order" ? value("spatial or file") : arg.substr(8);
-      if (v == "spatial")
-        cl.order = InsertionOrder::Spatial;
-      else if (v == "file")
-        cl.order = InsertionOrder::File;
-      else
-        throw UsageError("--order takes spatial or file, not \"" + v + "\"");
-    } else if (arg == "--max-ar" || arg == "--max-cells" || arg == "--min-angle" || arg == "--smooth" ||
-               arg == "--smooth-iters") {
-      const std::string v = value("a number");
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !std::isfinite(x) || x < 0)
-        throw UsageError("option " + arg + " takes a non-negative number, not \"" + v + "\"");
-      if (arg == "--max-ar") {
-        if (x != 0 && x < 1)
-          throw UsageError("--max-ar below 1 is impossible (1 is the equilateral triangle)");
-        cl.maxAspectRatio = x;
-      } else if (arg == "--max-cells") {
-        if (x != std::floor(x) || x > 4e9) throw UsageError("--max-cells takes a whole number of cells");
-        cl.maxCells = static_cast<std::size_t>(x);
-      } else if (arg == "--min-angle") {
-        if (x >= 60) throw UsageError("--min-angle must be below 60 degrees");
-        cl.minAngle = x;
-      } else if (arg == "--smooth") {
-        if (x > 1) throw UsageError("--smooth takes a coefficient in [0,1]");
-        cl.smoothing = x;
-      } else {
-        if (x != std::floor(x) || x > 1e6) throw UsageError("--smooth-iters takes a whole number");
-        cl.smoothingIterations = static_cast<int>(x);
-      }
-    } else if (arg == "--power" || arg == "--max-error" || arg == "--gamma") {
-      const std::string v = value("a number");
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !std::isfinite(x))
-        throw UsageError("option " + arg + " takes a number, not \"" + v + "\"");
-      if (arg == "--power") {
-        if (x < 0 || x > 1) throw UsageError("--power takes a number in [0,1], not \"" + v + "\"");
-        cl.power = x;
-      } else if (arg == "--max-error") {
-        if (x < 0) throw UsageError("--max-error takes a number >= 0, not \"" + v + "\"");
-        cl.maxError = x;
-      } else {
-        if (!(x > 1)) throw UsageError("--gamma takes a number above 1, not \"" + v + "\"");
-        cl.gamma = x;
-      }
-    } else if (arg == "--solution-format") {
-      const std::string v = value("input, ascii, real8-le, real8-be, real4-le or real4-be");
-      SolutionEncoding e;
-      if (v == "input") {
-        cl.solutionEncoding.reset();
-      } else if (v == "ascii") {
-        e.kind = SolutionEncoding::Kind::Ascii;
-        cl.solutionEncoding = e;
-      } else if (v == "real8-le" || v == "real8-be" || v == "real4-le" || v == "real4-be") {
-        e.realBytes = v[4] == '8' ? 8 : 4;
-        e.bigEndian = v.ends_with("be");
-        cl.solutionEncoding = e;
-      } else {
-        throw UsageError(
-            "--solution-format takes input, ascii, real8-le, real8-be, real4-le or real4-be, not \"" + v +
-            "\"");
-      }
-    } else if (arg == "--straight-boundary") {
-      cl.straightBoundary = true;
-    } else if (arg == "--corner-angle") {
-      const std::string v = value("an angle in degrees");
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(x >= 0 && x <= 180))
-        throw UsageError("--corner-angle takes an angle from 0 to 180 degrees, not \"" + v + "\"");
-      cl.cornerAngle = x;
-    } else if (arg == "--curve-boundary") {
-      const std::string v = value("CURVE:MODE (for example 2:straight)");
-      const std::size_t colon = v.find(':');
-      std::size_t curve = 0;
-      const char* last = v.data() + (colon == std::string::npos ? v.size() : colon);
-      const auto [end, ec] = std::from_chars(v.data(), last, curve);
-      const std::string mode = colon == std::string::npos ? "" : v.substr(colon + 1);
-      if (colon == std::string::npos || ec != std::errc() || end != last || curve == 0)
-        throw UsageError("--curve-boundary takes CURVE:MODE with a curve number from 1, not \"" + v + "\"");
-      if (mode == "auto")
-        cl.curveBoundary.push_back({curve, CurveBoundary::Auto});
-      else if (mode == "straight")
-        cl.curveBoundary.push_back({curve, CurveBoundary::Straight});
-      else if (mode == "smooth")
-        cl.curveBoundary.push_back({curve, CurveBoundary::Smooth});
-      else
-        throw UsageError("--curve-boundary: the mode is auto, straight or smooth, not \"" + mode + "\"");
-    } else if (parsePartitionOption(arg, value, cl)) {
-      // a Case 5 option (PartitionCase.cpp)
+    if (parseFileOption(arg, value, cl) || parseCaseOption(arg, value, cl) ||
+        parseLimitOption(arg, value, cl) || parseAdaptationOption(arg, value, cl) ||
+        parseBoundaryOption(arg, value, cl) || parsePartitionOption(arg, value, cl)) {
+      // parsed (a Case 5 option by PartitionCase.cpp)
     } else if (is(arg, {"-h", "-help", "--help", "-H"})) {
       cl.help = true;
     } else if (arg == "--version") {
