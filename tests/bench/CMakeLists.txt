@@ -66,3 +66,11 @@ if(TARGET harley_ui)
   target_link_libraries(harley_bench_responsiveness PRIVATE harley_ui harley_core Qt6::Test)
   vtk_module_autoinit(TARGETS harley_bench_responsiveness MODULES ${VTK_LIBRARIES})
 endif()
+
+# The level-of-detail copy (issue 16): our vertex clustering against VTK's vtkBinnedDecimation on 10^6-cell
+# meshes: times, output sizes, holes and overlaps in a raster of the copy, a point field's error.
+if(TARGET harley_ui)
+  find_package(VTK 9.1 REQUIRED COMPONENTS FiltersCore)
+  add_executable(harley_bench_lod LodBench.cpp BenchSupport.cpp)
+  target_link_libraries(harley_bench_lod PRIVATE harley_ui harley_core harley_test_support VTK::FiltersCore)
+endif()

@@ -56,6 +56,9 @@ bool InteractionLod::update(bool moving, vtkActor* meshActor, vtkPolyDataMapper*
 void InteractionLod::mirror(vtkActor* meshActor, vtkPolyDataMapper* meshMapper) {
   // Setting what is already set changes nothing (VTK's setters compare), so the copy's buffers are
   // uploaded again only when the colouring really changed.
+  // Not vtkMapper::ShallowCopy: the override that runs (vtkOpenGLPolyDataMapper's, through
+  // vtkPolyDataMapper's) also takes the mesh mapper's input connection, so the copy would draw the full mesh;
+  // and vtkMapper's own part asks the mesh mapper for GetLookupTable unconditionally (see below).
   // vtkMapper::GetLookupTable makes a default table (and so modifies the mesh mapper, whose buffers would
   // then be built again) when there is none: ask for it only when the mesh is coloured, when it has one.
   if (meshMapper->GetScalarVisibility()) mapper_->SetLookupTable(meshMapper->GetLookupTable());
