@@ -11,7 +11,9 @@
 #include <QApplication>
 #include <QLabel>
 #include <QSettings>
+#include <QThread>
 #include <QtTest>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +27,7 @@
 #include "mesh/GridConversion.h"
 #include "model/EditController.h"
 #include "model/EngineJob.h"
+#include "model/Worker.h"
 #include "panels/InputPanel.h"
 #include "panels/JobProgress.h"
 #include "panels/LogPanel.h"
@@ -267,6 +270,58 @@ class BackgroundWorkTest : public QObject {
     }
     QVERIFY(stopped);
     QCOMPARE(filesStartingWith(dir_, "stopped.vtu"), 0);
+  }
+
+  // The glue the three background owners share (model/Worker): the result arrives on the GUI thread, typed,
+  // through the event loop; one run at a time; a run dropped or already delivered by waitForEnd() is never
+  // delivered again when its queued end arrives; a handler may start the next run.
+  void theWorkerDeliversEachResultOnceOnTheGuiThread() {
+    Worker worker;
+    std::vector<int> got;
+    QThread* deliveredOn = nullptr;
+    std::atomic<bool> release{false};
+    QVERIFY(worker.start(
+        [&release] {
+          while (!release.load()) QThread::msleep(1);
+          return 7;
+        },
+        [&](int v) {
+          got.push_back(v);
+          deliveredOn = QThread::currentThread();
+        }));
+    QVERIFY(worker.isRunning());
+    QVERIFY(!worker.start([] { return 0; }, [&](int v) { got.push_back(v); }));  // one run at a time
+    release = true;
+    QTRY_VERIFY(!worker.isRunning());
+    QCOMPARE(got, std::vector<int>{7});
+    QCOMPARE(deliveredOn, QThread::currentThread());
+
+    // Dropped: waited for, never delivered, even after its queued end is handled.
+    QVERIFY(worker.start([] { return 1; }, [&](int v) { got.push_back(v); }));
+    worker.drop();
+    QVERIFY(!worker.isRunning());
+    QTest::qWait(50);
+    QCOMPARE(got, std::vector<int>{7});
+
+    // Delivered at once by waitForEnd(), and not again by its queued end; the handler starts the next run.
+    QVERIFY(worker.start([] { return 2; },
+                         [&](int v) {
+                           got.push_back(v);
+                           worker.start([] { return 3; }, [&](int w) { got.push_back(w); });
+                         }));
+    worker.waitForEnd();
+    QCOMPARE(got, (std::vector<int>{7, 2}));
+    QVERIFY(worker.isRunning());
+    QTRY_VERIFY(!worker.isRunning());
+    QTest::qWait(50);
+    QCOMPARE(got, (std::vector<int>{7, 2, 3}));
+
+    // A result that is only movable travels too.
+    std::unique_ptr<int> moved;
+    QVERIFY(worker.start([] { return std::make_unique<int>(5); },
+                         [&](std::unique_ptr<int> p) { moved = std::move(p); }));
+    worker.waitForEnd();
+    QVERIFY(moved && *moved == 5);
   }
 };
 
