@@ -78,6 +78,7 @@ add_library(harley_ui STATIC
   tools/RegionTool.cpp
   tools/EditToolbar.cpp
   panels/ConsolePanel.cpp
+  KeyboardRules.cpp
   commands/CommandLine.cpp
   commands/CommandRegistry.cpp
   commands/StudioCommands.cpp

@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "KeyboardRules.h"
 #include "commands/CommandRegistry.h"
 #include "commands/EditCommands.h"
 #include "commands/StudioCommands.h"
@@ -110,6 +111,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   registerStudioCommands(*commands_, *this);
   registerEditCommands(*commands_, *editing_->controller());
   buildActions();
+  new KeyboardRules(this, view_, editing_, consolePanel_, [this] {
+    consoleDock_->show();
+    consoleDock_->raise();
+  });
   // The pick label sits at the right at its own width, leaving the rest of the bar to the messages.
   pickLabel_ = new QLabel;
   pickLabel_->setObjectName("pickLabel");

@@ -7,6 +7,7 @@
 #include <QUndoStack>
 #include <algorithm>
 
+#include "KeyboardRules.h"
 #include "MainWindow.h"
 #include "commands/CommandRegistry.h"
 #include "commands/PartitionCommands.h"
@@ -387,10 +388,10 @@ void registerStudioCommands(CommandRegistry& registry, MainWindow& window) {
 void addUndoRedoActions(MainWindow& window, QMenu& menu) {
   QUndoStack* stack = window.document()->undoStack();
   QAction* undo = menu.addAction(QObject::tr("&Undo"), &window, [&window] { window.runCommand("undo"); });
-  undo->setShortcut(QKeySequence::Undo);
+  undo->setShortcuts(KeyboardRules::undoKeys());  // the window's whatever has the focus (KeyboardRules.h)
   undo->setToolTip(QObject::tr("Undo the last change of the mesh (the undo command)"));
   QAction* redo = menu.addAction(QObject::tr("&Redo"), &window, [&window] { window.runCommand("redo"); });
-  redo->setShortcut(QKeySequence::Redo);
+  redo->setShortcuts(KeyboardRules::redoKeys());
   redo->setToolTip(QObject::tr("Redo the change undo undid (the redo command)"));
   const auto follow = [stack, undo, redo] {
     undo->setEnabled(stack->canUndo());

@@ -78,8 +78,18 @@ void ConsolePanel::onFinished(const QString& text, const QString& where, const C
 }
 
 bool ConsolePanel::eventFilter(QObject* watched, QEvent* event) {
+  // Esc is the line's (not the window's Cancel shortcut): it leaves the console.
+  if (watched == input_ && event->type() == QEvent::ShortcutOverride &&
+      static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+    event->accept();
+    return true;
+  }
   if (watched == input_ && event->type() == QEvent::KeyPress) {
     const int key = static_cast<QKeyEvent*>(event)->key();
+    if (key == Qt::Key_Escape) {
+      emit leaveRequested();
+      return true;
+    }
     if ((key == Qt::Key_Up || key == Qt::Key_Down) && !history_.isEmpty()) {
       historyIndex_ = std::clamp(historyIndex_ + (key == Qt::Key_Up ? -1 : 1), 0, int(history_.size()));
       input_->setText(historyIndex_ < history_.size() ? history_[historyIndex_] : QString());

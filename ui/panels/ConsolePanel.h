@@ -3,7 +3,8 @@
 /// The command console: a line where the user types commands of the command language (help lists them),
 /// with a history (Up and Down), and a view of every command the studio runs, whoever ran it (the console,
 /// a menu, a button), with its output and errors. Errors of the console's own lines name the line:
-/// `line N: COMMAND: message`.
+/// `line N: COMMAND: message`. Esc in the line asks to give the focus back (leaveRequested; the window
+/// gives it to the view), and cancels nothing.
 
 #include <QStringList>
 #include <QWidget>
@@ -25,6 +26,10 @@ class ConsolePanel : public QWidget {
   /// Everything the output view shows, as text.
   QString transcript() const;
   const QStringList& history() const { return history_; }
+
+ signals:
+  /// Esc was pressed in the line.
+  void leaveRequested();
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
