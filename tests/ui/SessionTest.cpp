@@ -180,6 +180,19 @@ class SessionTest : public QObject {
     QVERIFY(after.cells == before.cells);
     QVERIFY(after.vertices == before.vertices);
     QVERIFY(after.values == before.values);
+    // Each cell starts at the corner it did (a refinement's Steiner points depend on it).
+    const auto cellsAsStarted = [](const Mesh& mesh) {
+      std::set<Cell> cells;
+      for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+        if (!mesh.isCell(t)) continue;
+        Cell cell;
+        for (int i = 0; i < 3; ++i)
+          cell[i] = {mesh.point(mesh.triangle(t).v[i]).x, mesh.point(mesh.triangle(t).v[i]).y};
+        cells.insert(cell);
+      }
+      return cells;
+    };
+    QVERIFY(cellsAsStarted(*read.snapshot->mesh) == cellsAsStarted(*window->document()->mesh().mesh));
     QCOMPARE(read.documentPath, window->document()->inputPath());
     std::string why;
     QVERIFY2(read.snapshot->mesh->isValid(&why), why.c_str());

@@ -15,6 +15,8 @@
 #include "io/GridFile.h"
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
+#include "model/CellCorners.h"
+#include "model/EditableMesh.h"
 #include "model/GridSnapshot.h"
 #include "solution/Adaptation.h"
 #include "util/Errors.h"
@@ -52,13 +54,19 @@ QString writeRecovery(const QString& folder, int generation, const MeshSnapshot&
                       const QString& documentPath) {
   const QString stem = QStringLiteral("mesh-%1").arg(generation);
   const QString gridName = stem + ".grid";
-  QString solutionName;
+  QString solutionName, cornersName;
   try {
     std::vector<VertexId> meshVertexOfGridPoint;
     const Grid grid = snapshot.curves.empty()
                           ? gridFromMesh(*snapshot.mesh)
                           : gridFromDomain(*snapshot.mesh, snapshot.curves, &meshVertexOfGridPoint);
     writeGridFile(QDir(folder).filePath(gridName).toStdString(), grid);
+    if (!snapshot.curves.empty()) {  // where each cell starts, which the grid does not keep
+      cornersName = stem + ".corners";
+      const QString error = writeCellCorners(QDir(folder).filePath(cornersName),
+                                             cellCornersAsGridPoints(*snapshot.mesh, meshVertexOfGridPoint));
+      if (!error.isEmpty()) return error;
+    }
     if (snapshot.solution && !snapshot.curves.empty()) {
       solutionName = stem + ".soln";
       const SolutionState& s = *snapshot.solution;
@@ -79,6 +87,7 @@ QString writeRecovery(const QString& folder, int generation, const MeshSnapshot&
                        {"grid", gridName},
                        {"criterion", criterionKey(snapshot.criterion)},
                        {"cells", qint64(snapshot.mesh->cellCount())}};
+  if (!cornersName.isEmpty()) manifest["corners"] = cornersName;
   if (!solutionName.isEmpty()) {
     const SolutionState& s = *snapshot.solution;
     manifest["solution"] = QJsonObject{{"file", solutionName},
@@ -270,6 +279,11 @@ RecoveryRead Autosave::readRecovery(const RecoveryInfo& recovery) {
   const QDir dir(recovery.folder);
   try {
     MeshSnapshot snapshot = readGridSnapshot(dir.filePath(manifest->value("grid").toString()).toStdString());
+    if (manifest->contains("corners")) {  // each cell starting where it did
+      Mesh mesh = *snapshot.mesh;
+      turnCellsToCorners(mesh, readCellCorners(dir.filePath(manifest->value("corners").toString())));
+      snapshot.mesh = shareMesh(std::move(mesh));
+    }
     snapshot.criterion =
         manifest->value("criterion").toString() == "minmax" ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
     if (manifest->contains("solution")) {
