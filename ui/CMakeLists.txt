@@ -31,6 +31,7 @@ add_library(harley_ui STATIC
   model/OpenFile.cpp
   model/BackgroundTask.cpp
   model/Settings.cpp
+  model/OperationSettings.cpp
   model/CellCorners.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp

@@ -33,6 +33,7 @@
 #include "model/GridSnapshot.h"
 #include "model/MeshOperations.h"
 #include "model/OpenFile.h"
+#include "model/OperationSettings.h"
 #include "model/PassRelay.h"
 #include "model/Settings.h"
 #include "model/UnsavedChanges.h"
@@ -48,6 +49,7 @@
 #include "panels/PartitionPanel.h"
 #include "panels/QualityPanel.h"
 #include "panels/RefinementPanel.h"
+#include "panels/SettingsBinding.h"
 #include "panels/SmoothingPanel.h"
 #include "panels/TriangulatePanel.h"
 #include "panels/ViewActions.h"
@@ -72,21 +74,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   view_ = new MeshView;
   setCentralWidget(view_);
   job_ = new EngineJob(this);
+  settings_ = new OperationSettings(this);
   commands_ = new CommandRegistry(job_, this);
   buildDocks();
   buildPartition();
+  bindSettings();
   EditToolbar::Options editing;
   editing.busy = [this] { return job_->isRunning(); };
   editing.refinement = [this] {
     RegionRefinementOptions o;
-    o.refinement = refinementPanel_->options();
+    o.refinement = settings_->refine().options();
     o.maxNewCells = o.refinement.maxCells;
     return o;
   };
   editing.smoothing = [this] {
     RegionSmoothingOptions o;
-    o.coefficient = smoothingPanel_->coefficient();
-    o.iterations = smoothingPanel_->iterations();
+    o.coefficient = settings_->smooth().coefficient;
+    o.iterations = settings_->smooth().iterations;
     return o;
   };
   // Region edits run as jobs: made on a copy on the worker, the step redone on the document's mesh.
@@ -157,8 +161,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(inputPanel_, &InputPanel::curveSelected, view_, [this](int k) { view_->highlightCurve(k); });
   connect(displayPanel_, &DisplayPanel::colourByChanged, view_, &MeshView::setColourBy);
   connect(displayPanel_, &DisplayPanel::contoursChanged, view_, &MeshView::setContours);
-  connect(adaptPanel_, &AdaptPanel::measureChanged, displayPanel_, &DisplayPanel::setMeasure);
-  displayPanel_->setMeasure(adaptPanel_->measure());
+  // The Display panel's "measure" is the adapt settings' measure.
+  displayPanel_->setMeasure(settings_->adapt().measureChoice());
+  connect(settings_, &OperationSettings::adaptChanged, displayPanel_,
+          [this, shown = settings_->adapt().measureChoice()]() mutable {
+            const SolutionMeasureChoice m = settings_->adapt().measureChoice();
+            if (m.ival == shown.ival && m.power == shown.power) return;
+            shown = m;
+            displayPanel_->setMeasure(m);
+          });
   view_->setContours(displayPanel_->contoursOn(), displayPanel_->contourLevels());
   // The panels' buttons run the same commands as the menus, the console and batch mode.
   const auto command = [this](const char* name) { return [this, name] { runCommand(name); }; };
@@ -223,6 +234,20 @@ void MainWindow::buildDocks() {
   consolePanel_ = new ConsolePanel(commands_);
   consoleDock_ = dock(tr("Console"), consolePanel_, "consoleDock");
   addDockWidget(Qt::BottomDockWidgetArea, consoleDock_);
+}
+
+void MainWindow::bindSettings() {
+  using S = OperationSettings;
+  harley::ui::bindSettings(triangulatePanel_, settings_, &S::triangulate, &S::setTriangulate,
+                           &S::triangulateChanged, &TriangulatePanel::settingsEdited);
+  harley::ui::bindSettings(refinementPanel_, settings_, &S::refine, &S::setRefine, &S::refineChanged,
+                           &RefinementPanel::settingsEdited);
+  harley::ui::bindSettings(smoothingPanel_, settings_, &S::smooth, &S::setSmooth, &S::smoothChanged,
+                           &SmoothingPanel::settingsEdited);
+  harley::ui::bindSettings(adaptPanel_, settings_, &S::adapt, &S::setAdapt, &S::adaptChanged,
+                           &AdaptPanel::settingsEdited);
+  harley::ui::bindSettings(partitionPanel_, settings_, &S::partition, &S::setPartition, &S::partitionChanged,
+                           &PartitionPanel::settingsEdited);
 }
 
 void MainWindow::buildActions() {
@@ -298,7 +323,11 @@ void MainWindow::onDocumentChanged() {
   exportGridAction_->setEnabled(hasMesh);
   exportVtuAction_->setEnabled(hasMesh);
   triangulatePanel_->setRunEnabled(document_.hasInput());
-  if (hasMesh) refinementPanel_->setCriterion(document_.mesh().criterion);
+  if (hasMesh) {  // refinement swaps as the mesh was made
+    RefineSettings refine = settings_->refine();
+    refine.criterion = document_.mesh().criterion;
+    settings_->setRefine(refine);
+  }
   refinementPanel_->setRunEnabled(hasMesh && !document_.mesh().curves.empty());
   std::vector<std::vector<Point2>> curves;
   if (hasMesh)
@@ -491,7 +520,7 @@ MainWindow::ReportCapture::ReportCapture(MainWindow& window) : window_(window) {
 
 MainWindow::ReportCapture::~ReportCapture() { std::erase(window_.captures_, &messages_); }
 
-bool MainWindow::startTriangulation() { return startTriangulation(triangulatePanel_->criterion()); }
+bool MainWindow::startTriangulation() { return startTriangulation(settings_->triangulate().criterion); }
 
 bool MainWindow::refuse(const QString& title, const QString& why) {
   reportError(title, why);
@@ -571,13 +600,15 @@ void MainWindow::commitMesh(const MeshSnapshot& snapshot, const QString& title) 
 bool MainWindow::startTriangulation(SwapCriterion criterion) {
   if (job_->isRunning()) return false;
   if (!document_.hasInput()) return refuse(tr("Cannot triangulate"), tr("Open a point file first."));
-  triangulatePanel_->setCriterion(criterion);
+  TriangulateSettings settings = settings_->triangulate();
+  settings.criterion = criterion;
+  settings_->setTriangulate(settings);
   view_->highlightCurve(-1);
   const PointInput input = document_.input();  // the worker's own copy
   const QString title = tr("Triangulate (%1)").arg(criterionName(criterion));
   pipeline::TriangulateRequest request;
   request.criterion = criterion;
-  request.order = triangulatePanel_->order();
+  request.order = settings.order;
   const auto work = [input, request](ProgressObserver& observer) {
     pipeline::TriangulateRequest r = request;
     r.observer = &observer;
@@ -604,7 +635,7 @@ bool MainWindow::startRefinement() {
     return refuse(
         tr("Cannot refine"),
         tr("Refinement works on a domain bounded by curves: open a curve file and triangulate it first."));
-  const RefinementOptions options = refinementPanel_->options();
+  const RefinementOptions options = settings_->refine().options();
   if (options.target <= 0.0 && options.maxCells == 0)
     return refuse(tr("Cannot refine"), tr("Give a target or a maximum number of cells."));
   const MeshSnapshot current = document_.mesh();
@@ -626,9 +657,7 @@ bool MainWindow::startSmoothing() {
   if (job_->isRunning()) return false;
   if (!document_.hasMesh()) return refuse(tr("Cannot smooth"), tr("There is no mesh to smooth."));
   const MeshSnapshot current = document_.mesh();
-  SmoothingOptions options;
-  options.coefficient = smoothingPanel_->coefficient();
-  options.iterations = smoothingPanel_->iterations();
+  const SmoothingOptions options = settings_->smooth().options();
   const QString title = tr("Smooth");
   const auto work = [current, options](ProgressObserver& observer) {
     return smoothSnapshot(current, options, observer);
@@ -644,7 +673,7 @@ bool MainWindow::startAdaptation() {
     return refuse(tr("Cannot adapt"),
                   tr("Adaptation needs a grid and its solution: open a grid (File > Open grid), then its "
                      "solution (File > Open solution)."));
-  AdaptationOptions options = adaptPanel_->options();
+  AdaptationOptions options = settings_->adapt().options();
   options.measure.gamma = current.solution->gamma;
   if (options.maxError <= 0.0 && options.maxCells == 0)
     return refuse(tr("Cannot adapt"), tr("Give a maximum error or a maximum number of cells."));
@@ -653,7 +682,7 @@ bool MainWindow::startAdaptation() {
   } catch (const std::invalid_argument& e) {
     return refuse(tr("Cannot adapt"), QString::fromUtf8(e.what()));
   }
-  const std::optional<SmoothingOptions> smoothing = adaptPanel_->smoothing();
+  const std::optional<SmoothingOptions> smoothing = settings_->adapt().smoothing();
   adaptPanel_->clearPasses();
   AdaptPanel* panel = adaptPanel_;
   const int cycle = current.solution->cycle + 1;
@@ -685,7 +714,9 @@ bool MainWindow::startAdaptAgain() {
   if (s.cycleMaxCells > 0 && s.cycleCellsBefore > 0) {
     // The same growth as the last cycle's (the manual's 5000 -> 10000 -> 15000 grows by its own choice).
     const double factor = double(s.cycleMaxCells) / double(s.cycleCellsBefore);
-    adaptPanel_->setMaxCells(std::size_t(std::llround(double(current.mesh->cellCount()) * factor)));
+    AdaptSettings adapt = settings_->adapt();
+    adapt.maxCells = std::size_t(std::llround(double(current.mesh->cellCount()) * factor));
+    settings_->setAdapt(adapt);
   }
   return startAdaptation();
 }

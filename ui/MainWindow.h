@@ -39,6 +39,7 @@ class InputPanel;
 class JobProgress;
 class LogPanel;
 class MeshView;
+class OperationSettings;
 class PartitionOverlay;
 class PartitionPanel;
 struct PartitionRequest;
@@ -65,6 +66,9 @@ class MainWindow : public QMainWindow {
   AdaptPanel* adaptPanel() { return adaptPanel_; }
   PartitionPanel* partitionPanel() { return partitionPanel_; }
   PartitionOverlay* partitionOverlay() { return partitionOverlay_.get(); }
+  /// Each operation's settings (model/OperationSettings.h): the panels show and edit them, the commands
+  /// take their defaults from them and write their arguments into them, the operations read them.
+  OperationSettings* operationSettings() { return settings_; }
   LogPanel* logPanel() { return logPanel_; }
   /// The editing tools, their controller and the Properties panel (tools/EditToolbar.h).
   EditToolbar* editing() { return editing_; }
@@ -126,19 +130,21 @@ class MainWindow : public QMainWindow {
   /// an ASCII solution (the solution reader takes it) from a point file (anything else).
   static FileKind fileKind(const QString& path);
 
-  /// Starts triangulating the document's input with the panel's choices, or the given criterion.
+  /// Starts triangulating the document's input with the triangulate settings, or the given criterion
+  /// (which the settings then keep).
   bool startTriangulation();
   bool startTriangulation(SwapCriterion criterion);
-  /// Starts Steiner refinement of the current domain mesh with the Refinement panel's settings.
+  /// Starts Steiner refinement of the current domain mesh with the refine settings.
   bool startRefinement();
-  /// Starts smoothing the current mesh with the Smoothing panel's settings.
+  /// Starts smoothing the current mesh with the smooth settings.
   bool startSmoothing();
-  /// Starts one adaptation cycle on the current mesh and solution with the Adapt panel's settings.
+  /// Starts one adaptation cycle on the current mesh and solution with the adapt settings.
   bool startAdaptation();
-  /// The next cycle on an adaptation's result, its cell limit grown by the last cycle's factor.
+  /// The next cycle on an adaptation's result, its cell limit grown by the last cycle's factor (the adapt
+  /// settings keep the new limit).
   bool startAdaptAgain();
-  /// Starts partitioning the current mesh (manual Case 5) with `request` (the Partition panel shows it), or
-  /// with the panel's choices: one undo step that keeps the cells and restores the previous parts. Refuses
+  /// Starts partitioning the current mesh (manual Case 5) with `request` (the partition settings keep it),
+  /// or with the settings' own: one undo step that keeps the cells and restores the previous parts. Refuses
   /// (false, with the reason reported) without a mesh, for a dimension outside 0..12 or more parts than
   /// cells; false while a job runs. In MainWindowPartition.cpp.
   bool startPartition(const PartitionRequest& request);
@@ -172,6 +178,8 @@ class MainWindow : public QMainWindow {
  private:
   void buildActions();
   void buildDocks();
+  /// Binds each operation's panel to its settings (panels/SettingsBinding.h).
+  void bindSettings();
   /// The Partition panel's dock and wiring, and its File menu entries (MainWindowPartition.cpp).
   void buildPartition();
   void buildPartitionExports(QMenu* file);
@@ -224,6 +232,7 @@ class MainWindow : public QMainWindow {
               std::function<void(Outcome&)> done, std::function<void(const JobFailure&)> onFailure = {});
 
   Document document_;
+  OperationSettings* settings_ = nullptr;
   MeshView* view_ = nullptr;
   EngineJob* job_ = nullptr;
   InputPanel* inputPanel_ = nullptr;

@@ -7,8 +7,8 @@
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "model/Fields.h"
+#include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
-#include "panels/AdaptPanel.h"
 #include "panels/JobProgress.h"
 #include "solution/Adaptation.h"
 #include "util/Errors.h"
@@ -76,8 +76,8 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
         plan.write = [m, file](ProgressObserver* observer) { vtkio::writeVtu(file, *m.mesh, observer); };
         return plan;
       }
-      // The flow variables as point data, and the Adapt panel's measure (chosen now) as cell data.
-      SolutionMeasureChoice measure = adaptPanel_->measure();
+      // The flow variables as point data, and the adapt settings' measure (chosen now) as cell data.
+      SolutionMeasureChoice measure = settings_->adapt().measureChoice();
       measure.gamma = m.solution->gamma;
       plan.write = [m, file, measure](ProgressObserver* observer) {
         if (observer) observer->progress("Measuring the cells", 0, 0);

@@ -5,6 +5,7 @@
 
 #include "MainWindow.h"
 #include "model/Commands.h"
+#include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
 #include "model/PartitionState.h"
 #include "panels/DisplayPanel.h"
@@ -28,7 +29,7 @@ void MainWindow::buildPartition() {
 
   // Run is the command `partition DIM` (the rest of the panel's choices are the command's defaults).
   connect(partitionPanel_, &PartitionPanel::runRequested, this,
-          [this] { runCommand("partition", {QString::number(partitionPanel_->request().dimension)}); });
+          [this] { runCommand("partition", {QString::number(settings_->partition().dimension)}); });
   connect(partitionPanel_, &PartitionPanel::cancelRequested, this, [this] { runCommand("cancel"); });
   connect(partitionPanel_, &PartitionPanel::fiedlerBisectionChanged, displayPanel_,
           &DisplayPanel::setFiedlerBisection);
@@ -89,7 +90,7 @@ void MainWindow::showPartition() {
   view_->requestRender();
 }
 
-bool MainWindow::startPartition() { return startPartition(partitionPanel_->request()); }
+bool MainWindow::startPartition() { return startPartition(settings_->partition().request()); }
 
 bool MainWindow::startPartition(const PartitionRequest& request) {
   if (job_->isRunning()) return false;
@@ -109,7 +110,9 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
                                               .arg(cells)
                                               .arg(parts)
                                               .arg(request.dimension));
-  partitionPanel_->setRequest(request);
+  PartitionSettings settings = settings_->partition();
+  settings.setRequest(request);
+  settings_->setPartition(settings);
   partitionPanel_->setMessage({});
   const QString title = tr("Partition (%1 parts, %2)").arg(parts).arg(partitionMethodTitle(request.method));
   const auto work = [current, request](ProgressObserver& observer) {

@@ -14,6 +14,8 @@ namespace harley::ui {
 
 InteractiveSession::InteractiveSession(MainWindow& window) : window_(window), autosave_(window.document()) {
   settings::restoreWindow(window_);
+  settings::restoreOperationSettings(*window_.operationSettings());
+  autosave_.keepSettings(window_.operationSettings());
   autosave_.setInterval(std::chrono::minutes(settings::autosaveMinutes()));
   QObject::connect(&autosave_, &Autosave::failed, &window_, [this](const QString& message) {
     window_.statusBar()->showMessage(QObject::tr("Autosave failed: %1").arg(message));
@@ -46,6 +48,7 @@ void InteractiveSession::offerRecovery() {
 int InteractiveSession::run() {
   const int code = QApplication::exec();
   settings::saveWindow(window_);
+  settings::saveOperationSettings(*window_.operationSettings());
   autosave_.endSession();
   return code;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // What an interactive session of the studio adds to the window (a batch run with --quit has none of it):
-// the window's layout restored from the settings and stored at the end, the document autosaved every
+// the window's layout and the operations' settings restored from the settings file and stored at the end,
+// the document (with the operations' settings) autosaved every
 // settings::autosaveMinutes() minutes (ui/model/Autosave.h), the autosave of a session that did not end
 // cleanly offered back (ui/panels/RecoveryPrompt.h), and a clean end that removes this session's autosave.
 #include "model/Autosave.h"

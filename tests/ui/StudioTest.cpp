@@ -343,8 +343,11 @@ class StudioTest : public QObject {
 
     window_->document()->undoStack()->undo();
     panel->setCurveBoundary(0, CurveBoundary::Straight);
-    QCOMPARE(panel->options().curveBoundary.size(), std::size_t(4));
-    QVERIFY(panel->options().curveBoundary[0] == CurveBoundary::Straight);
+    // The choice is the refine settings' (what the refinement reads), as the panel shows it.
+    const RefineSettings& settings = window_->operationSettings()->refine();
+    QCOMPARE(settings.curveBoundary.size(), std::size_t(4));
+    QVERIFY(settings.curveBoundary[0] == CurveBoundary::Straight);
+    QVERIFY(panel->settings() == settings);
     QVERIFY(window_->startRefinement());
     window_->job()->waitForOutcome();
     QTest::qWait(50);

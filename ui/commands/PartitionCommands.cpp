@@ -3,8 +3,8 @@
 #include "MainWindow.h"
 #include "commands/CommandRegistry.h"
 #include "commands/StudioCommands.h"
+#include "model/OperationSettings.h"
 #include "model/PartitionState.h"
-#include "panels/PartitionPanel.h"
 
 namespace harley::ui {
 
@@ -35,9 +35,9 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
   partition.help = QObject::tr(
       "Splits the mesh into 2^DIM parts by coordinate bisection, Cuthill-McKee, spectral bisection or METIS "
       "(the -c and -t of harley), balancing cells or edges, optionally refining each cut. What is not given "
-      "is the Partition panel's.");
+      "is the partition settings' (the Partition panel's); what is given becomes them.");
   partition.run = [&w](const CommandArgs& a) {
-    PartitionRequest request = w.partitionPanel()->request();
+    PartitionRequest request = w.operationSettings()->partition().request();
     request.dimension = int(a.integer("DIM"));
     if (a.has("TYPE")) request.method = *partitionMethodNamed(a.text("TYPE").toStdString());
     if (a.has("balance"))

@@ -12,10 +12,8 @@
 #include "commands/CommandRegistry.h"
 #include "commands/PartitionCommands.h"
 #include "model/EngineJob.h"
-#include "panels/AdaptPanel.h"
+#include "model/OperationSettings.h"
 #include "panels/DisplayPanel.h"
-#include "panels/RefinementPanel.h"
-#include "panels/SmoothingPanel.h"
 #include "render/MeshView.h"
 
 namespace harley::ui {
@@ -101,8 +99,8 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
   triangulate.title = tr("Cannot triangulate");
   triangulate.params = {P::choice("CRITERION", {"maxmin", "minmax"}).orNot()};
   triangulate.help =
-      tr("Triangulates the open input with MaxMin or MinMax swapping (without: the Triangulate panel's "
-         "choice).");
+      tr("Triangulates the open input with MaxMin or MinMax swapping (without: the triangulate settings' "
+         "choice, the Triangulate panel's; the one given becomes it).");
   triangulate.run = [&w](const CommandArgs& a) {
     return startWindowJob(w, tr("Triangulate"), [&w, &a] {
       if (!a.has("CRITERION")) return w.startTriangulation();
@@ -119,7 +117,8 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
                    P::real("TARGET", 0, 1e6).withPrevious(), P::integer("N", 0, 1e8).after("max-cells")};
   refine.help =
       tr("Steiner refinement of the domain mesh until every cell meets TARGET (maximum aspect ratio, or "
-         "minimum angle in degrees) or the mesh has N cells. What is not given is the Refinement panel's.");
+         "minimum angle in degrees) or the mesh has N cells. What is not given is the refine settings' (the "
+         "Refinement panel's); what is given becomes them.");
   refine.check = [](const CommandArgs& a) {
     if (a.text("MEASURE") == "min-angle" && a.real("TARGET") >= 60)
       return tr("TARGET: no triangle has all its angles above 60 degrees");
@@ -127,11 +126,13 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
   };
   refine.run = [&w](const CommandArgs& a) {
     if (w.job()->isRunning()) return CommandResult::failed(busy());
-    RefinementPanel* panel = w.refinementPanel();
-    if (a.has("MEASURE"))
-      panel->setMeasure(a.text("MEASURE") == "min-angle" ? ShapeMeasure::MinAngle : ShapeMeasure::AspectRatio,
-                        a.real("TARGET"));
-    if (a.has("max-cells")) panel->setMaxCells(std::size_t(a.integer("max-cells")));
+    RefineSettings s = w.operationSettings()->refine();
+    if (a.has("MEASURE")) {
+      s.measure = a.text("MEASURE") == "min-angle" ? ShapeMeasure::MinAngle : ShapeMeasure::AspectRatio;
+      s.target = a.real("TARGET");
+    }
+    if (a.has("max-cells")) s.maxCells = std::size_t(a.integer("max-cells"));
+    w.operationSettings()->setRefine(s);
     return startWindowJob(w, tr("Refine"), [&w] { return w.startRefinement(); });
   };
   r.add(std::move(refine));
@@ -140,12 +141,18 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
   smooth.name = "smooth";
   smooth.title = tr("Cannot smooth");
   smooth.params = {P::real("COEFF", 0, 1).orNot(), P::integer("ITERS", 1, 1000).withPrevious()};
-  smooth.help =
-      tr("Laplacian smoothing: each vertex moves COEFF of the way to its neighbours' centre, ITERS times "
-         "(boundary points stay; without arguments: the Smoothing panel's).");
+  smooth.help = tr(
+      "Laplacian smoothing: each vertex moves COEFF of the way to its neighbours' centre, ITERS times "
+      "(boundary points stay; without arguments: the smooth settings', the Smoothing panel's; the ones given "
+      "become them).");
   smooth.run = [&w](const CommandArgs& a) {
     if (w.job()->isRunning()) return CommandResult::failed(busy());
-    if (a.has("COEFF")) w.smoothingPanel()->setValues(a.real("COEFF"), int(a.integer("ITERS")));
+    if (a.has("COEFF")) {
+      SmoothSettings s = w.operationSettings()->smooth();
+      s.coefficient = a.real("COEFF");
+      s.iterations = int(a.integer("ITERS"));
+      w.operationSettings()->setSmooth(s);
+    }
     return startWindowJob(w, tr("Smooth"), [&w] { return w.startSmoothing(); });
   };
   r.add(std::move(smooth));
@@ -158,14 +165,15 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
   adapt.help =
       tr("One cycle of adaptation to the solution by refinement measure IVAL (the -r of harley) with the "
          "divided difference's power P, until the worst measure is at most E or the mesh has N cells. What "
-         "is not given is the Adapt panel's.");
+         "is not given is the adapt settings' (the Adapt panel's); what is given becomes them.");
   adapt.run = [&w](const CommandArgs& a) {
     if (w.job()->isRunning()) return CommandResult::failed(busy());
-    AdaptPanel* panel = w.adaptPanel();
-    if (a.has("IVAL")) panel->setMeasure(int(a.integer("IVAL")));
-    if (a.has("power")) panel->setPower(a.real("power"));
-    if (a.has("max-error")) panel->setMaxError(a.real("max-error"));
-    if (a.has("max-cells")) panel->setMaxCells(std::size_t(a.integer("max-cells")));
+    AdaptSettings s = w.operationSettings()->adapt();
+    if (a.has("IVAL")) s.measure = int(a.integer("IVAL"));
+    if (a.has("power")) s.power = a.real("power");
+    if (a.has("max-error")) s.maxError = a.real("max-error");
+    if (a.has("max-cells")) s.maxCells = std::size_t(a.integer("max-cells"));
+    w.operationSettings()->setAdapt(s);
     return startWindowJob(w, tr("Adapt"), [&w] { return w.startAdaptation(); });
   };
   r.add(std::move(adapt));
@@ -222,7 +230,7 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
          "refinement measure, or one colour (uniform).");
   colour.run = [&w](const CommandArgs& a) {
     ColourBy c = *colourByName(a.text("NAME"));
-    if (c.kind == ColourBy::Kind::Measure) c.measure = w.adaptPanel()->measure();
+    if (c.kind == ColourBy::Kind::Measure) c.measure = w.operationSettings()->adapt().measureChoice();
     w.displayPanel()->setColourBy(c);
     const bool needsSolution = c.kind == ColourBy::Kind::Flow || c.kind == ColourBy::Kind::Measure;
     const MeshSnapshot& m = w.document()->mesh();

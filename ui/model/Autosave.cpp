@@ -18,6 +18,7 @@
 #include "model/CellCorners.h"
 #include "model/EditableMesh.h"
 #include "model/GridSnapshot.h"
+#include "model/OperationSettings.h"
 #include "solution/Adaptation.h"
 #include "util/Errors.h"
 
@@ -51,7 +52,7 @@ SolutionEncoding encodingFromJson(const QJsonObject& o) {
 // (REAL*8, exact), then the manifest naming them; files of other generations are removed afterwards.
 // Returns the error message, empty on success. Runs on the autosave thread: it touches only its arguments.
 QString writeRecovery(const QString& folder, int generation, const MeshSnapshot& snapshot,
-                      const QString& documentPath) {
+                      const QString& documentPath, const QJsonObject& settings) {
   const QString stem = QStringLiteral("mesh-%1").arg(generation);
   const QString gridName = stem + ".grid";
   QString solutionName, cornersName;
@@ -88,6 +89,7 @@ QString writeRecovery(const QString& folder, int generation, const MeshSnapshot&
                        {"criterion", criterionKey(snapshot.criterion)},
                        {"cells", qint64(snapshot.mesh->cellCount())}};
   if (!cornersName.isEmpty()) manifest["corners"] = cornersName;
+  if (!settings.isEmpty()) manifest["settings"] = settings;
   if (!solutionName.isEmpty()) {
     const SolutionState& s = *snapshot.solution;
     manifest["solution"] = QJsonObject{{"file", solutionName},
@@ -143,6 +145,12 @@ Autosave::Autosave(Document* document, const QString& root, QObject* parent)
   connect(&timer_, &QTimer::timeout, this, [this] { saveNow(); });
 }
 
+void Autosave::keepSettings(const OperationSettings* settings) {
+  if (settings_) disconnect(settings_, nullptr, this, nullptr);
+  settings_ = settings;
+  if (settings_) connect(settings_, &OperationSettings::changed, this, [this] { ++revision_; });
+}
+
 Autosave::~Autosave() {
   // The document may be gone already: only the thread is waited for.
   if (thread_) {
@@ -183,12 +191,13 @@ bool Autosave::saveNow() {
   // Absolute: the next start may run in another folder.
   const QString documentPath =
       document_->inputPath().isEmpty() ? QString() : QFileInfo(document_->inputPath()).absoluteFilePath();
+  const QJsonObject settings = settings_ ? settings_->toJson() : QJsonObject();
   const int generation = ++generation_;
   writingRevision_ = revision_;
   auto write = std::make_shared<Write>();
   write_ = write;
-  thread_ = QThread::create([write, folder, generation, snapshot, documentPath] {
-    write->error = writeRecovery(folder, generation, snapshot, documentPath);
+  thread_ = QThread::create([write, folder, generation, snapshot, documentPath, settings] {
+    write->error = writeRecovery(folder, generation, snapshot, documentPath, settings);
   });
   // A write reported by waitForWrite already must not be reported again when its queued signal arrives.
   connect(thread_, &QThread::finished, this, [this, write] {
@@ -308,6 +317,7 @@ RecoveryRead Autosave::readRecovery(const RecoveryInfo& recovery) {
     read.error = QString::fromStdString(e.what());
   }
   read.documentPath = manifest->value("document").toString();
+  read.settings = manifest->value("settings").toObject();
   return read;
 }
 

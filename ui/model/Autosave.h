@@ -7,8 +7,10 @@
 /// solution file in the grid's order, and a small JSON manifest naming them. The manifest is written last
 /// and atomically (QSaveFile), and names files of its own generation, so a recovery folder holds either
 /// the previous complete save or the new one, never half of one. The writing runs on a thread of its own, so
-/// the window never waits for it; it reads the document's shared snapshot, which the edit controller writes
-/// in place, so an edit first waits for a running save to finish (Document::aboutToEditInPlace).
+/// the window never waits for it; it reads the document's shared snapshot, which the edit
+/// controller writes in place, so an edit first waits for a running save to finish
+/// (Document::aboutToEditInPlace). The manifest also holds the operations' settings (keepSettings), so a
+/// restored session goes on with the choices it had.
 ///
 /// The folder is removed when the document becomes clean (exported, or undone to where it was exported)
 /// and when the session ends cleanly (endSession). A lock file in the folder is held while the session
@@ -16,6 +18,7 @@
 /// that did not end cleanly, and findRecoveries offers it to the next start (RecoveryPrompt.h).
 
 #include <QDateTime>
+#include <QJsonObject>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -31,6 +34,8 @@ class QThread;
 
 namespace harley::ui {
 
+class OperationSettings;
+
 /// A recovery left by a session that did not end cleanly.
 struct RecoveryInfo {
   QString folder;        ///< the session's recovery folder
@@ -45,6 +50,8 @@ struct RecoveryInfo {
 struct RecoveryRead {
   std::optional<MeshSnapshot> snapshot;
   QString documentPath;
+  /// The operations' settings when it was written (OperationSettings::toJson); empty when it has none.
+  QJsonObject settings;
   QString error;  ///< the reader's message (file and line, or what is wrong); empty on success
 };
 
@@ -60,6 +67,10 @@ class Autosave : public QObject {
 
   /// QStandardPaths::AppDataLocation + "/recovery".
   static QString recoveryRoot();
+
+  /// Writes `settings` into every recovery too (OperationSettings::toJson); a change of them is a change to
+  /// write, as one of the document is. They must outlive this object.
+  void keepSettings(const OperationSettings* settings);
 
   /// The time between autosaves; zero or negative turns the timer off (saveNow still works).
   void setInterval(std::chrono::milliseconds interval);
@@ -97,6 +108,7 @@ class Autosave : public QObject {
   void removeFiles();
 
   Document* document_;
+  const OperationSettings* settings_ = nullptr;
   QString folder_;
   std::unique_ptr<QLockFile> lock_;
   QTimer timer_;

@@ -2,9 +2,13 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QMainWindow>
 #include <QSettings>
 #include <algorithm>
+
+#include "model/OperationSettings.h"
 
 namespace harley::ui::settings {
 
@@ -15,6 +19,8 @@ constexpr int kStateVersion = 1;
 constexpr int kDefaultAutosaveMinutes = 3;
 
 QString folderKey(const QString& dialog) { return QStringLiteral("folders/") + dialog; }
+
+constexpr const char* kOperations[] = {"triangulate", "refine", "smooth", "adapt", "partition"};
 
 }  // namespace
 
@@ -57,5 +63,30 @@ int autosaveMinutes() {
 }
 
 void setAutosaveMinutes(int minutes) { QSettings().setValue("autosave/minutes", std::max(0, minutes)); }
+
+}  // namespace harley::ui::settings
+
+namespace harley::ui::settings {
+
+void saveOperationSettings(const OperationSettings& settings) {
+  QSettings s;
+  const QJsonObject all = settings.toJson();
+  for (const char* operation : kOperations)
+    s.setValue(
+        QStringLiteral("operations/") + operation,
+        QString::fromUtf8(QJsonDocument(all.value(operation).toObject()).toJson(QJsonDocument::Compact)));
+}
+
+bool restoreOperationSettings(OperationSettings& settings) {
+  QSettings s;
+  QJsonObject all;
+  for (const char* operation : kOperations) {
+    const QJsonDocument json =
+        QJsonDocument::fromJson(s.value(QStringLiteral("operations/") + operation).toString().toUtf8());
+    if (json.isObject()) all[operation] = json.object();
+  }
+  settings.setFromJson(all);
+  return !all.isEmpty();
+}
 
 }  // namespace harley::ui::settings

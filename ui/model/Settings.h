@@ -2,11 +2,16 @@
 /// \file Settings.h
 /// What the studio remembers between sessions, in QSettings (on Linux ~/.config/HARLEY Studio/HARLEY
 /// Studio.conf): the main window's geometry and its docks' layout, the last folder of each file dialog,
-/// and the autosave interval. The recent files are kept there too (MainWindow, key "recentFiles").
+/// the autosave interval and the operations' settings. The recent files are kept there too (MainWindow, key
+/// "recentFiles").
 
 #include <QString>
 
 class QMainWindow;
+
+namespace harley::ui {
+class OperationSettings;
+}
 
 namespace harley::ui::settings {
 
@@ -28,5 +33,10 @@ bool restoreWindow(QMainWindow& window);
 /// Minutes between autosaves of a changed document (default 3; 0 turns autosave off).
 int autosaveMinutes();
 void setAutosaveMinutes(int minutes);
+
+/// Stores each operation's settings (group "operations", a key per operation holding its JSON object).
+void saveOperationSettings(const OperationSettings& settings);
+/// Sets them to what saveOperationSettings stored (defaults where nothing was); false when nothing was.
+bool restoreOperationSettings(OperationSettings& settings);
 
 }  // namespace harley::ui::settings

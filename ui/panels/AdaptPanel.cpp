@@ -100,12 +100,17 @@ AdaptPanel::AdaptPanel(QWidget* parent) : QWidget(parent) {
   message_->setWordWrap(true);
   layout->addWidget(message_);
 
-  const auto measureChangedNow = [this] {
-    power_->setEnabled(!measure().sobolev());
-    emit measureChanged(measure());
-  };
-  connect(measure_, &QComboBox::currentIndexChanged, this, measureChangedNow);
-  connect(power_, &QDoubleSpinBox::valueChanged, this, measureChangedNow);
+  // The power is the divided differences' only.
+  connect(measure_, &QComboBox::currentIndexChanged, this,
+          [this] { power_->setEnabled(!measure().sobolev()); });
+  connect(measure_, &QComboBox::currentIndexChanged, this, &AdaptPanel::edited);
+  connect(power_, &QDoubleSpinBox::valueChanged, this, &AdaptPanel::edited);
+  connect(maxError_, &QDoubleSpinBox::valueChanged, this, &AdaptPanel::edited);
+  connect(maxCells_, &QSpinBox::valueChanged, this, &AdaptPanel::edited);
+  connect(criterion_, &QComboBox::currentIndexChanged, this, &AdaptPanel::edited);
+  connect(smooth_, &QCheckBox::toggled, this, &AdaptPanel::edited);
+  connect(smoothCoefficient_, &QDoubleSpinBox::valueChanged, this, &AdaptPanel::edited);
+  connect(smoothIterations_, &QSpinBox::valueChanged, this, &AdaptPanel::edited);
   connect(run_, &QPushButton::clicked, this, &AdaptPanel::runRequested);
   connect(again_, &QPushButton::clicked, this, &AdaptPanel::againRequested);
   connect(cancel_, &QPushButton::clicked, this, &AdaptPanel::cancelRequested);
@@ -120,21 +125,32 @@ SolutionMeasureChoice AdaptPanel::measure() const {
   return m;
 }
 
-AdaptationOptions AdaptPanel::options() const {
-  AdaptationOptions o;
-  o.measure = measure();
-  o.maxError = maxError_->value();
-  o.maxCells = static_cast<std::size_t>(maxCells_->value());
-  o.criterion = SwapCriterion(criterion_->currentData().toInt());
-  return o;
+AdaptSettings AdaptPanel::settings() const {
+  AdaptSettings s;
+  s.measure = measure_->currentData().toInt();
+  s.power = power_->value();
+  s.maxError = maxError_->value();
+  s.maxCells = static_cast<std::size_t>(maxCells_->value());
+  s.criterion = SwapCriterion(criterion_->currentData().toInt());
+  s.smoothAfter = smooth_->isChecked();
+  s.smoothCoefficient = smoothCoefficient_->value();
+  s.smoothIterations = smoothIterations_->value();
+  return s;
 }
 
-std::optional<SmoothingOptions> AdaptPanel::smoothing() const {
-  if (!smooth_->isChecked()) return std::nullopt;
-  SmoothingOptions o;
-  o.coefficient = smoothCoefficient_->value();
-  o.iterations = smoothIterations_->value();
-  return o;
+void AdaptPanel::showSettings(const AdaptSettings& s) {
+  showing_ = true;
+  setMeasure(s.measure);
+  power_->setValue(s.power);
+  maxError_->setValue(s.maxError);
+  setMaxCells(s.maxCells);
+  setCriterion(s.criterion);
+  setSmoothing(s.smoothAfter, s.smoothCoefficient, s.smoothIterations);
+  showing_ = false;
+}
+
+void AdaptPanel::edited() {
+  if (!showing_) emit settingsEdited(settings());
 }
 
 void AdaptPanel::setMeasure(int ival) {

@@ -4,12 +4,13 @@
 /// measure (the ten of the usage block), the divided difference's power, the maximum error and the maximum
 /// number of cells, MaxMin or MinMax swapping, optional smoothing after each cycle; Adapt, Adapt again (the
 /// next cycle on the result, the cell limit grown by the last cycle's factor) and Cancel; the run's progress,
-/// its passes as a table and the worst measure against the cell count.
+/// its passes as a table and the worst measure against the cell count. The controls show the window's
+/// AdaptSettings (model/OperationSettings.h): showSettings sets them, and every edit of one emits
+/// settingsEdited with what they describe.
 
 #include <QWidget>
 
-#include "refine/Smoothing.h"
-#include "solution/Adaptation.h"
+#include "model/OperationSettings.h"
 
 class QCheckBox;
 class QComboBox;
@@ -29,13 +30,13 @@ class AdaptPanel : public QWidget {
  public:
   explicit AdaptPanel(QWidget* parent = nullptr);
 
+  /// The settings the controls describe, and the controls set to show `s` (without settingsEdited).
+  AdaptSettings settings() const;
+  void showSettings(const AdaptSettings& s);
   /// The measure and its power as chosen (gamma is the solution's, set by the caller).
   SolutionMeasureChoice measure() const;
-  /// The options the controls describe (without observer and pass callback).
-  AdaptationOptions options() const;
-  /// Smoothing after each cycle: nullopt when off.
-  std::optional<SmoothingOptions> smoothing() const;
 
+  /// The controls' own setters, as a user's edit (settingsEdited follows).
   void setMeasure(int ival);
   void setPower(double power);
   void setMaxError(double maxError);
@@ -62,10 +63,12 @@ class AdaptPanel : public QWidget {
   void runRequested();
   void againRequested();
   void cancelRequested();
-  void measureChanged(const harley::SolutionMeasureChoice& measure);
+  /// A control was edited: the settings they describe now.
+  void settingsEdited(const harley::ui::AdaptSettings& settings);
 
  private:
   void updateRunButtons();
+  void edited();
 
   QComboBox* measure_;
   QDoubleSpinBox* power_;
@@ -85,6 +88,7 @@ class AdaptPanel : public QWidget {
   bool running_ = false;
   bool available_ = false;
   bool adaptedResult_ = false;
+  bool showing_ = false;  ///< showSettings is setting the controls: no settingsEdited
 };
 
 }  // namespace harley::ui

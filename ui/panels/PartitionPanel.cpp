@@ -185,6 +185,12 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
           [this] { emit colourRequested(ColourBy::byFiedler(fiedlerBisection())); });
   connect(method_, &QComboBox::currentIndexChanged, this,
           [this] { refineCut_->setEnabled(request().method != PartitionMethod::Metis); });
+  connect(dimension_, &QSpinBox::valueChanged, this, &PartitionPanel::edited);
+  connect(method_, &QComboBox::currentIndexChanged, this, &PartitionPanel::edited);
+  connect(balance_, &QComboBox::currentIndexChanged, this, &PartitionPanel::edited);
+  connect(refineCut_, &QCheckBox::toggled, this, &PartitionPanel::edited);
+  connect(alpha_, &QDoubleSpinBox::valueChanged, this, &PartitionPanel::edited);
+  connect(beta_, &QDoubleSpinBox::valueChanged, this, &PartitionPanel::edited);
   showPartition(nullptr);
   setRunning(false);
 }
@@ -198,11 +204,27 @@ PartitionRequest PartitionPanel::request() const {
   return r;
 }
 
-void PartitionPanel::setRequest(const PartitionRequest& r) {
-  dimension_->setValue(r.dimension);
-  if (const int k = method_->findData(int(r.method)); k >= 0) method_->setCurrentIndex(k);
-  if (const int k = balance_->findData(int(r.balance)); k >= 0) balance_->setCurrentIndex(k);
-  refineCut_->setChecked(r.refineCut);
+PartitionSettings PartitionPanel::settings() const {
+  PartitionSettings s;
+  s.setRequest(request());
+  s.alpha = alpha();
+  s.beta = beta();
+  return s;
+}
+
+void PartitionPanel::showSettings(const PartitionSettings& s) {
+  showing_ = true;
+  dimension_->setValue(s.dimension);
+  if (const int k = method_->findData(int(s.method)); k >= 0) method_->setCurrentIndex(k);
+  if (const int k = balance_->findData(int(s.balance)); k >= 0) balance_->setCurrentIndex(k);
+  refineCut_->setChecked(s.refineCut);
+  alpha_->setValue(s.alpha);
+  beta_->setValue(s.beta);
+  showing_ = false;
+}
+
+void PartitionPanel::edited() {
+  if (!showing_) emit settingsEdited(settings());
 }
 
 double PartitionPanel::alpha() const { return alpha_->value(); }

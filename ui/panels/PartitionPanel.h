@@ -5,11 +5,14 @@
 /// balance (cells or edges) and cut refinement; Partition and Cancel with the run's progress. Then a row per
 /// part (cells, interface vertices, neighbours and the message length to each) and the totals (cut,
 /// imbalance, max degree, colours, communication cost sum(alpha + beta m) for the alpha and beta given),
-/// the bisection whose Fiedler vector the view shows, and the view's partition overlays.
+/// the bisection whose Fiedler vector the view shows, and the view's partition overlays. The choices (the
+/// request and the cost model) show the window's PartitionSettings (model/OperationSettings.h):
+/// showSettings sets them, and every edit of one emits settingsEdited.
 
 #include <QWidget>
 
 #include "model/Fields.h"
+#include "model/OperationSettings.h"
 #include "model/PartitionState.h"
 
 class QCheckBox;
@@ -29,9 +32,11 @@ class PartitionPanel : public QWidget {
  public:
   explicit PartitionPanel(QWidget* parent = nullptr);
 
-  /// The request the controls describe, and the controls set to one.
+  /// The settings the controls describe, and the controls set to show `s` (without settingsEdited).
+  PartitionSettings settings() const;
+  void showSettings(const PartitionSettings& s);
+  /// The request the controls describe.
   PartitionRequest request() const;
-  void setRequest(const PartitionRequest& request);
   /// The cost model's alpha (per message) and beta (per shared vertex).
   double alpha() const;
   double beta() const;
@@ -60,8 +65,12 @@ class PartitionPanel : public QWidget {
   void communicationToggled(bool on);
   /// "Colour by part" or "Show Fiedler vector" was pressed.
   void colourRequested(const harley::ui::ColourBy& choice);
+  /// A choice was edited: the settings the controls describe now.
+  void settingsEdited(const harley::ui::PartitionSettings& settings);
 
  private:
+  void edited();
+  bool showing_ = false;
   void updateButtons();
   void updateCost();
 

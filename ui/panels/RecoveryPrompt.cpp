@@ -8,6 +8,7 @@
 #include "MainWindow.h"
 #include "model/Autosave.h"
 #include "model/Commands.h"
+#include "model/OperationSettings.h"
 #include "render/MeshView.h"
 
 namespace harley::ui {
@@ -57,6 +58,9 @@ RecoveryChoice offerRecovery(MainWindow& window, const QString& root) {
   document->replaceWithMesh(MeshSnapshot{}, read.documentPath);
   document->undoStack()->push(
       new MeshChangeCommand(document, std::move(*read.snapshot), QObject::tr("Restore the autosaved mesh")));
+  // The operations' settings as they were (after the mesh, whose curves set the refinement's per-curve
+  // choices afresh).
+  if (!read.settings.isEmpty()) window.operationSettings()->setFromJson(read.settings);
   window.view()->fitToView();
   // The running session's own autosave keeps it from here on.
   Autosave::discardRecovery(info);

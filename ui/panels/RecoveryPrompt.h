@@ -2,7 +2,8 @@
 /// \file RecoveryPrompt.h
 /// At start: offers the newest recovery of a session that did not end cleanly (Autosave::findRecoveries)
 /// in a question box with Restore, Discard and Later. Restore enters it into the window's document as one
-/// undoable change that is not exported (the title has its star; undo gives the empty document back),
+/// undoable change that is not exported (the title has its star; undo gives the empty document back) and
+/// sets the window's operation settings to the ones it was written with,
 /// Discard deletes it, Later keeps it for the next start.
 
 #include <QString>

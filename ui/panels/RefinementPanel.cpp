@@ -11,6 +11,7 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "panels/JobProgress.h"
 #include "panels/PassPlot.h"
@@ -96,13 +97,19 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(cornerAngle_, &QDoubleSpinBox::valueChanged, this, [this] { updateCorners(); });
   connect(straight_, &QCheckBox::toggled, curves_, &QWidget::setDisabled);
+  connect(criterion_, &QComboBox::currentIndexChanged, this, &RefinementPanel::edited);
+  connect(measure_, &QComboBox::currentIndexChanged, this, &RefinementPanel::edited);
+  connect(target_, &QDoubleSpinBox::valueChanged, this, &RefinementPanel::edited);
+  connect(maxCells_, &QSpinBox::valueChanged, this, &RefinementPanel::edited);
+  connect(cornerAngle_, &QDoubleSpinBox::valueChanged, this, &RefinementPanel::edited);
+  connect(straight_, &QCheckBox::toggled, this, &RefinementPanel::edited);
   connect(run_, &QPushButton::clicked, this, &RefinementPanel::runRequested);
   connect(cancel_, &QPushButton::clicked, this, &RefinementPanel::cancelRequested);
   setRunning(false);
 }
 
-RefinementOptions RefinementPanel::options() const {
-  RefinementOptions o;
+RefineSettings RefinementPanel::settings() const {
+  RefineSettings o;
   o.measure = ShapeMeasure(measure_->currentData().toInt());
   o.target = target_->value();
   o.maxCells = static_cast<std::size_t>(maxCells_->value());
@@ -116,8 +123,20 @@ RefinementOptions RefinementPanel::options() const {
   return o;
 }
 
-void RefinementPanel::setCriterion(SwapCriterion c) {
-  criterion_->setCurrentIndex(c == SwapCriterion::MinMax ? 1 : 0);
+void RefinementPanel::showSettings(const RefineSettings& s) {
+  showing_ = true;
+  criterion_->setCurrentIndex(s.criterion == SwapCriterion::MinMax ? 1 : 0);
+  measure_->setCurrentIndex(s.measure == ShapeMeasure::MinAngle ? 1 : 0);  // sets the measure's default
+  target_->setValue(s.target);                                             // and then the target
+  maxCells_->setValue(int(std::min<std::size_t>(s.maxCells, std::size_t(maxCells_->maximum()))));
+  straight_->setChecked(s.straightBoundary);
+  cornerAngle_->setValue(s.cornerAngle);
+  for (std::size_t k = 0; k < s.curveBoundary.size(); ++k) setCurveBoundary(k, s.curveBoundary[k]);
+  showing_ = false;
+}
+
+void RefinementPanel::edited() {
+  if (!showing_) emit settingsEdited(settings());
 }
 
 void RefinementPanel::setCurves(const std::vector<std::vector<Point2>>& curves) {
@@ -143,10 +162,12 @@ void RefinementPanel::setCurves(const std::vector<std::vector<Point2>>& curves) 
       mode->addItem(tr("Straight (keep the polygon)"), int(CurveBoundary::Straight));
       mode->addItem(tr("Spline throughout"), int(CurveBoundary::Smooth));
       mode->setToolTip(tr("Where refinement puts the points it adds on this curve"));
+      connect(mode, &QComboBox::currentIndexChanged, this, &RefinementPanel::edited);
       curves_->setCellWidget(row, 2, mode);
     }
   }
   updateCorners();
+  if (!sameDomain) edited();  // the new domain's curves, each on its default
 }
 
 void RefinementPanel::setCurveBoundary(std::size_t k, CurveBoundary mode) {

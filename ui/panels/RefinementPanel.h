@@ -3,11 +3,14 @@
 /// The manual's "Enter max AR and max cells" as controls: the measure (HARLEY's aspect ratio, or the
 /// minimum angle), its target, the maximum number of cells, where new boundary points go (per curve: on
 /// the spline along smooth runs, straight, or smooth throughout; and the corner angle), Run and Cancel; and
-/// the run's passes as a table and a plot of the worst measure against the cell count.
+/// the run's passes as a table and a plot of the worst measure against the cell count. The controls show
+/// the window's RefineSettings (model/OperationSettings.h): showSettings sets them, and every edit of one
+/// (the domain's new curves too) emits settingsEdited with what they describe.
 
 #include <QWidget>
 #include <vector>
 
+#include "model/OperationSettings.h"
 #include "refine/Refinement.h"
 
 class QCheckBox;
@@ -28,12 +31,12 @@ class RefinementPanel : public QWidget {
  public:
   explicit RefinementPanel(QWidget* parent = nullptr);
 
-  /// The options the controls describe (without observer and pass callback).
-  RefinementOptions options() const;
+  /// The settings the controls describe, and the controls set to show `s` (without settingsEdited).
+  RefineSettings settings() const;
+  void showSettings(const RefineSettings& s);
+  /// The controls' own setters, as a user's edit (settingsEdited follows).
   void setMeasure(ShapeMeasure m, double target);
   void setMaxCells(std::size_t cells);
-  /// The swapping criterion after each insertion (the window sets the mesh's own whenever the mesh changes).
-  void setCriterion(SwapCriterion c);
   /// The domain's curves (outer last), listed with their corners and a boundary choice each. The same
   /// domain again (as many curves, each starting at the same point: refined, or undone) keeps the user's
   /// choices; another starts afresh.
@@ -60,8 +63,12 @@ class RefinementPanel : public QWidget {
  signals:
   void runRequested();
   void cancelRequested();
+  /// A control was edited (or the curves' rows were made afresh): the settings they describe now.
+  void settingsEdited(const harley::ui::RefineSettings& settings);
 
  private:
+  void edited();
+
   QComboBox* criterion_;
   QComboBox* measure_;
   QDoubleSpinBox* target_;
@@ -80,6 +87,7 @@ class RefinementPanel : public QWidget {
   JobProgress* progress_;
   bool running_ = false;
   bool runEnabled_ = false;
+  bool showing_ = false;  ///< showSettings is setting the controls: no settingsEdited
 };
 
 }  // namespace harley::ui

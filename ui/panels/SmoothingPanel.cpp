@@ -14,10 +14,12 @@ SmoothingPanel::SmoothingPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
   coefficient_ = new QDoubleSpinBox;
+  coefficient_->setObjectName("smoothCoefficient");
   coefficient_->setRange(0.0, 1.0);
   coefficient_->setSingleStep(0.1);
   coefficient_->setValue(0.5);
   iterations_ = new QSpinBox;
+  iterations_->setObjectName("smoothIterations");
   iterations_->setRange(1, 1000);
   iterations_->setValue(3);
   form->addRow(tr("Coefficient [0,1]"), coefficient_);
@@ -30,6 +32,25 @@ SmoothingPanel::SmoothingPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(progress_);
   layout->addStretch();
   connect(run_, &QPushButton::clicked, this, &SmoothingPanel::runRequested);
+  connect(coefficient_, &QDoubleSpinBox::valueChanged, this, &SmoothingPanel::edited);
+  connect(iterations_, &QSpinBox::valueChanged, this, &SmoothingPanel::edited);
+}
+
+SmoothSettings SmoothingPanel::settings() const {
+  SmoothSettings s;
+  s.coefficient = coefficient_->value();
+  s.iterations = iterations_->value();
+  return s;
+}
+
+void SmoothingPanel::showSettings(const SmoothSettings& s) {
+  showing_ = true;
+  setValues(s.coefficient, s.iterations);
+  showing_ = false;
+}
+
+void SmoothingPanel::edited() {
+  if (!showing_) emit settingsEdited(settings());
 }
 
 double SmoothingPanel::coefficient() const { return coefficient_->value(); }

@@ -43,21 +43,27 @@ TriangulatePanel::TriangulatePanel(QWidget* parent) : QWidget(parent) {
   layout->addStretch();
   connect(run_, &QPushButton::clicked, this, &TriangulatePanel::runRequested);
   connect(cancel_, &QPushButton::clicked, this, &TriangulatePanel::cancelRequested);
+  connect(minmax_, &QRadioButton::toggled, this, &TriangulatePanel::edited);
+  connect(order_, &QComboBox::currentIndexChanged, this, &TriangulatePanel::edited);
   setRunning(false);
 }
 
-SwapCriterion TriangulatePanel::criterion() const {
-  return minmax_->isChecked() ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
+TriangulateSettings TriangulatePanel::settings() const {
+  TriangulateSettings s;
+  s.criterion = minmax_->isChecked() ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
+  s.order = InsertionOrder(order_->currentData().toInt());
+  return s;
 }
 
-void TriangulatePanel::setCriterion(SwapCriterion c) {
-  (c == SwapCriterion::MinMax ? minmax_ : maxmin_)->setChecked(true);
+void TriangulatePanel::showSettings(const TriangulateSettings& s) {
+  showing_ = true;
+  (s.criterion == SwapCriterion::MinMax ? minmax_ : maxmin_)->setChecked(true);
+  order_->setCurrentIndex(s.order == InsertionOrder::File ? 1 : 0);
+  showing_ = false;
 }
 
-InsertionOrder TriangulatePanel::order() const { return InsertionOrder(order_->currentData().toInt()); }
-
-void TriangulatePanel::setOrder(InsertionOrder o) {
-  order_->setCurrentIndex(o == InsertionOrder::File ? 1 : 0);
+void TriangulatePanel::edited() {
+  if (!showing_) emit settingsEdited(settings());
 }
 
 void TriangulatePanel::setRunning(bool running) {

@@ -1,11 +1,13 @@
 #pragma once
 /// \file TriangulatePanel.h
 /// The manual's triangulation choices as controls: MaxMin or MinMax, the insertion order, Run, and the
-/// progress of its triangulation (JobProgress) with Cancel.
+/// progress of its triangulation (JobProgress) with Cancel. The controls show the window's
+/// TriangulateSettings (model/OperationSettings.h): showSettings sets them, and every edit of one emits
+/// settingsEdited.
 
 #include <QWidget>
 
-#include "triangulate/Triangulation.h"
+#include "model/OperationSettings.h"
 
 class QComboBox;
 class QPushButton;
@@ -20,10 +22,9 @@ class TriangulatePanel : public QWidget {
  public:
   explicit TriangulatePanel(QWidget* parent = nullptr);
 
-  SwapCriterion criterion() const;
-  void setCriterion(SwapCriterion c);
-  InsertionOrder order() const;
-  void setOrder(InsertionOrder o);
+  /// The settings the controls describe, and the controls set to show `s` (without settingsEdited).
+  TriangulateSettings settings() const;
+  void showSettings(const TriangulateSettings& s);
 
   /// Reflects a running job: Run disabled, Cancel enabled, progress shown.
   void setRunning(bool running);
@@ -34,8 +35,12 @@ class TriangulatePanel : public QWidget {
  signals:
   void runRequested();
   void cancelRequested();
+  /// A control was edited: the settings they describe now.
+  void settingsEdited(const harley::ui::TriangulateSettings& settings);
 
  private:
+  void edited();
+  bool showing_ = false;
   QRadioButton* maxmin_;
   QRadioButton* minmax_;
   QComboBox* order_;
