@@ -1,8 +1,8 @@
 // Each operation's settings live in the window's OperationSettings (issue 17 item 7, issue 16's design),
-// proven with real events on real windows under Xvfb: what is typed into a panel is the settings, a
-// command's arguments become them and the panel shows them, they come back at the next start (QSettings),
-// and after a crash Restore brings them back from the autosave, so "Adapt again" there gives exactly the
-// mesh the session that did not crash gets.
+// proven with real events on real windows under Xvfb (and their JSON on its own): what is typed into a panel
+// is the settings, a command's arguments become them and the panel shows them, they come back at the next
+// start (QSettings), and after a crash Restore brings them back from the autosave, so "Adapt again" there
+// gives exactly the mesh the session that did not crash gets.
 #include <QAbstractButton>
 #include <QApplication>
 #include <QCheckBox>
@@ -133,6 +133,57 @@ class OperationSettingsTest : public QObject {
 
  private slots:
   void init() { QSettings().clear(); }
+
+  void theSettingsTravelAsJson() {
+    OperationSettings settings;
+    TriangulateSettings t;
+    t.criterion = SwapCriterion::MinMax;
+    t.order = InsertionOrder::File;
+    RefineSettings r;
+    r.measure = ShapeMeasure::MinAngle;
+    r.target = 25.5;
+    r.maxCells = 123456;
+    r.straightBoundary = true;
+    r.curveBoundary = {CurveBoundary::Straight, CurveBoundary::Smooth, CurveBoundary::Auto};
+    r.cornerAngle = 42.0;
+    AdaptSettings a;
+    a.measure = 9;
+    a.power = 0.2;
+    a.maxError = 1e-5;
+    a.smoothAfter = true;
+    a.smoothIterations = 7;
+    PartitionSettings p;
+    p.dimension = 5;
+    p.method = PartitionMethod::Spectral;
+    p.balance = PartitionBalance::Edges;
+    p.refineCut = true;
+    p.beta = 0.5;
+    settings.setTriangulate(t);
+    settings.setRefine(r);
+    settings.setSmooth({0.25, 9});
+    settings.setAdapt(a);
+    settings.setPartition(p);
+    OperationSettings back;
+    QSignalSpy changed(&back, &OperationSettings::changed);
+    back.setFromJson(settings.toJson());
+    QCOMPARE(changed.count(), 5);  // each operation once
+    QVERIFY(back.triangulate() == t);
+    QVERIFY(back.refine() == r);
+    QVERIFY(back.smooth() == (SmoothSettings{0.25, 9}));
+    QVERIFY(back.adapt() == a);
+    QVERIFY(back.partition() == p);
+    back.setFromJson(settings.toJson());
+    QCOMPARE(changed.count(), 5);  // the same again changes nothing
+    // What is missing is the default; what is out of range, clamped; an unknown word, the default.
+    back.setFromJson(QJsonObject{{"adapt", QJsonObject{{"power", 3.0}, {"measure", 0}}},
+                                 {"partition", QJsonObject{{"type", "unknown"}, {"dimension", 99}}}});
+    QCOMPARE(back.adapt().power, 1.0);
+    QCOMPARE(back.adapt().measure, 1);
+    QCOMPARE(back.adapt().maxCells, AdaptSettings{}.maxCells);
+    QVERIFY(back.partition().method == PartitionMethod::CoordinateBisection);
+    QCOMPARE(back.partition().dimension, kMaxPartitionDimension);
+    QVERIFY(back.triangulate() == TriangulateSettings{});
+  }
 
   void aPanelEditIsTheSettingsAndACommandsArgumentsBecomeThem() {
     auto window = newWindow();
