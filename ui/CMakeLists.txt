@@ -40,6 +40,8 @@ add_library(harley_ui STATIC
   model/BackgroundTask.cpp
   model/Worker.cpp
   model/Settings.cpp
+  model/OperationSettings.cpp
+  model/CellCorners.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp
   render/VtkRenderWidget.cpp
@@ -90,6 +92,7 @@ add_library(harley_ui STATIC
   tools/RegionTool.cpp
   tools/EditToolbar.cpp
   panels/ConsolePanel.cpp
+  KeyboardRules.cpp
   commands/CommandLine.cpp
   commands/CommandRegistry.cpp
   commands/StudioCommands.cpp

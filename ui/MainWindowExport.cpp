@@ -7,8 +7,8 @@
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "model/Fields.h"
+#include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
-#include "panels/AdaptPanel.h"
 #include "panels/JobProgress.h"
 #include "solution/Adaptation.h"
 #include "util/Errors.h"
@@ -100,13 +100,13 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
       };
       return plan;
     case ExportKind::Vtu: {
-      // With a solution, the Adapt panel's measure (chosen now) goes with it as cell data.
-      SolutionMeasureChoice measure = adaptPanel_->measure();
+      // With a solution, the adapt settings' measure (chosen now) goes with it as cell data.
+      SolutionMeasureChoice measure = settings_->adapt().measureChoice();
       if (m.solution) measure.gamma = m.solution->gamma;
       return meshPlan(m, meshFormats().withExtension(".vtu"), file, measure);
     }
     case ExportKind::ByName: {
-      SolutionMeasureChoice measure = adaptPanel_->measure();
+      SolutionMeasureChoice measure = settings_->adapt().measureChoice();
       if (m.solution) measure.gamma = m.solution->gamma;
       return meshPlan(m, &meshFormats().forPath(file), file, measure);
     }

@@ -14,7 +14,10 @@
 #include "io/GridFile.h"
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
+#include "model/CellCorners.h"
+#include "model/EditableMesh.h"
 #include "model/GridSnapshot.h"
+#include "model/OperationSettings.h"
 #include "solution/Adaptation.h"
 #include "util/Errors.h"
 
@@ -48,16 +51,22 @@ SolutionEncoding encodingFromJson(const QJsonObject& o) {
 // (REAL*8, exact), then the manifest naming them; files of other generations are removed afterwards.
 // Returns the error message, empty on success. Runs on the autosave thread: it touches only its arguments.
 QString writeRecovery(const QString& folder, int generation, const MeshSnapshot& snapshot,
-                      const QString& documentPath) {
+                      const QString& documentPath, const QJsonObject& settings) {
   const QString stem = QStringLiteral("mesh-%1").arg(generation);
   const QString gridName = stem + ".grid";
-  QString solutionName;
+  QString solutionName, cornersName;
   try {
     std::vector<VertexId> meshVertexOfGridPoint;
     const Grid grid = snapshot.curves.empty()
                           ? gridFromMesh(*snapshot.mesh)
                           : gridFromDomain(*snapshot.mesh, snapshot.curves, &meshVertexOfGridPoint);
     writeGridFile(QDir(folder).filePath(gridName).toStdString(), grid);
+    if (!snapshot.curves.empty()) {  // where each cell starts, which the grid does not keep
+      cornersName = stem + ".corners";
+      const QString error = writeCellCorners(QDir(folder).filePath(cornersName),
+                                             cellCornersAsGridPoints(*snapshot.mesh, meshVertexOfGridPoint));
+      if (!error.isEmpty()) return error;
+    }
     if (snapshot.solution && !snapshot.curves.empty()) {
       solutionName = stem + ".soln";
       const SolutionState& s = *snapshot.solution;
@@ -78,6 +87,8 @@ QString writeRecovery(const QString& folder, int generation, const MeshSnapshot&
                        {"grid", gridName},
                        {"criterion", criterionKey(snapshot.criterion)},
                        {"cells", qint64(snapshot.mesh->cellCount())}};
+  if (!cornersName.isEmpty()) manifest["corners"] = cornersName;
+  if (!settings.isEmpty()) manifest["settings"] = settings;
   if (!solutionName.isEmpty()) {
     const SolutionState& s = *snapshot.solution;
     manifest["solution"] = QJsonObject{{"file", solutionName},
@@ -129,6 +140,12 @@ Autosave::Autosave(Document* document, const QString& root, QObject* parent)
   connect(&timer_, &QTimer::timeout, this, [this] { saveNow(); });
 }
 
+void Autosave::keepSettings(const OperationSettings* settings) {
+  if (settings_) disconnect(settings_, nullptr, this, nullptr);
+  settings_ = settings;
+  if (settings_) connect(settings_, &OperationSettings::changed, this, [this] { ++revision_; });
+}
+
 Autosave::~Autosave() {
   // The document may be gone already: only the write is waited for.
   worker_.drop();
@@ -166,13 +183,16 @@ bool Autosave::saveNow() {
   // Absolute: the next start may run in another folder.
   const QString documentPath =
       document_->inputPath().isEmpty() ? QString() : QFileInfo(document_->inputPath()).absoluteFilePath();
+  const QJsonObject settings = settings_ ? settings_->toJson() : QJsonObject();
   const int generation = ++generation_;
   writingRevision_ = revision_;
   // A write reported by waitForWrite already is not reported again when its queued end arrives (the worker's
   // generations).
-  return worker_.start([folder, generation, snapshot,
-                        documentPath] { return writeRecovery(folder, generation, snapshot, documentPath); },
-                       [this](const QString& error) { onWriteFinished(error); });
+  return worker_.start(
+      [folder, generation, snapshot, documentPath, settings] {
+        return writeRecovery(folder, generation, snapshot, documentPath, settings);
+      },
+      [this](const QString& error) { onWriteFinished(error); });
 }
 
 void Autosave::waitForWrite() { worker_.waitForEnd(); }
@@ -248,6 +268,11 @@ RecoveryRead Autosave::readRecovery(const RecoveryInfo& recovery) {
   const QDir dir(recovery.folder);
   try {
     MeshSnapshot snapshot = readGridSnapshot(dir.filePath(manifest->value("grid").toString()).toStdString());
+    if (manifest->contains("corners")) {  // each cell starting where it did
+      Mesh mesh = *snapshot.mesh;
+      turnCellsToCorners(mesh, readCellCorners(dir.filePath(manifest->value("corners").toString())));
+      snapshot.mesh = shareMesh(std::move(mesh));
+    }
     snapshot.criterion =
         manifest->value("criterion").toString() == "minmax" ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
     if (manifest->contains("solution")) {
@@ -272,6 +297,7 @@ RecoveryRead Autosave::readRecovery(const RecoveryInfo& recovery) {
     read.error = QString::fromStdString(e.what());
   }
   read.documentPath = manifest->value("document").toString();
+  read.settings = manifest->value("settings").toObject();
   return read;
 }
 
