@@ -13,6 +13,7 @@
 #include "quality/CellQuality.h"
 #include "refine/BadCellQueue.h"
 #include "triangulate/Inserter.h"
+#include "triangulate/Locate.h"
 #include "util/Errors.h"
 
 namespace harley {
@@ -338,13 +339,7 @@ Refiner::WalkResult Refiner::walk(TriangleId from, const Point2& target) {
     int o[3];
     for (int k = 0; k < 3; ++k)
       o[k] = orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), target);
-    if (o[0] >= 0 && o[1] >= 0 && o[2] >= 0) {
-      const int zeros = (o[0] == 0) + (o[1] == 0) + (o[2] == 0);
-      Location where{Location::Kind::InTriangle, t, -1};
-      if (zeros == 1) where = {Location::Kind::OnEdge, t, o[0] == 0 ? 0 : o[1] == 0 ? 1 : 2};
-      if (zeros == 2) where = {Location::Kind::OnVertex, t, o[0] != 0 ? 0 : o[1] != 0 ? 1 : 2};
-      return {where};
-    }
+    if (o[0] >= 0 && o[1] >= 0 && o[2] >= 0) return {classify(t, o)};
     // The edge the line leaves through: the target beyond it, its ends on either side of the line.
     int exit = -1;
     for (int k = 0; k < 3 && exit < 0; ++k) {

@@ -95,20 +95,6 @@ std::uint32_t Inserter::random() {
   return rng_;
 }
 
-namespace {
-
-// Where p lies relative to real triangle T given the three edge orientations o[k] (edge opposite corner k),
-// all known to be >= 0.
-Location classify(TriangleId t, const int o[3]) {
-  const int zeros = (o[0] == 0) + (o[1] == 0) + (o[2] == 0);
-  if (zeros == 0) return {Location::Kind::InTriangle, t, -1};
-  if (zeros == 1) return {Location::Kind::OnEdge, t, o[0] == 0 ? 0 : o[1] == 0 ? 1 : 2};
-  // On two edge lines: p is the corner those two edges share.
-  return {Location::Kind::OnVertex, t, o[0] != 0 ? 0 : o[1] != 0 ? 1 : 2};
-}
-
-}  // namespace
-
 Location Inserter::locate(const Point2& p, TriangleId start) {
   const std::size_t slots = mesh_.triangleSlotCount();
   TriangleId t = start < slots ? start : 0;

@@ -14,22 +14,10 @@
 
 #include "mesh/Mesh.h"
 #include "triangulate/InsertionObserver.h"
+#include "triangulate/Locate.h"
 #include "triangulate/SwapCriterion.h"
 
 namespace harley {
-
-/// Where a point lies relative to the triangulation.
-struct Location {
-  enum class Kind {
-    InTriangle,  ///< strictly inside real triangle `triangle`
-    OnEdge,      ///< in the relative interior of the edge opposite corner `index` of real triangle `triangle`
-    OnVertex,    ///< equal to corner `index` of `triangle`
-    Outside,     ///< strictly outside the hull, beyond the real edge of ghost triangle `triangle`
-  };
-  Kind kind = Kind::InTriangle;
-  TriangleId triangle = kNoId;
-  int index = -1;
-};
 
 class Inserter {
  public:
