@@ -648,16 +648,16 @@ std::optional<std::pair<VertexId, VertexId>> DomainEditor::crossedSegment(
   return std::nullopt;
 }
 
-void DomainEditor::interpolateMove(VertexId v, const Star& s, const Point2& to) {
+void DomainEditor::interpolateMove(VertexId v, std::span<const VertexId> ring, const Point2& to) {
   if (attributes_.empty()) return;
   const Mesh& mesh = domain_.mesh;
   const Point2 pv = mesh.point(v);
-  const std::size_t k = s.ring.size();
+  const std::size_t k = ring.size();
   const auto cross = [](const Point2& o, const Point2& q, const Point2& r) {
     return (q.x - o.x) * (r.y - o.y) - (q.y - o.y) * (r.x - o.x);
   };
   for (std::size_t i = 0; i < k; ++i) {
-    const VertexId a = s.ring[i], b = s.ring[(i + 1) % k];
+    const VertexId a = ring[i], b = ring[(i + 1) % k];
     const Point2 &pa = mesh.point(a), &pb = mesh.point(b);
     if (orient2d(pv, pa, to) < 0 || orient2d(pa, pb, to) < 0 || orient2d(pb, pv, to) < 0) continue;
     const double area = cross(pv, pa, pb);
@@ -786,7 +786,7 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
       for (VertexAttribute* a : attributes_) a->interpolate(v, from, w);
     }
   } else {
-    interpolateMove(v, s, target);
+    interpolateMove(v, s.ring, target);
   }
   recorder_.movePoint(v, target);
   if (options.reoptimise) {
@@ -955,53 +955,31 @@ EditResult DomainEditor::smoothRegion(const Region& region, const RegionSmoothin
     return refuse(r, EditRefusal::InvalidOptions,
                   "smoothing iterations must not be negative, got " + std::to_string(options.iterations));
   Mesh& mesh = domain_.mesh;
-  // smoothMesh's free vertices, inside the region.
-  std::vector<VertexId> movable;
-  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
-    if (!region.contains(mesh.point(v))) continue;
-    const Star s = collectStar(v);
-    if (s.ghost || s.anyOutside || !s.anyCell || s.constrainedSpokes > 0) continue;
-    movable.push_back(v);
-  }
+  // smoothMesh's free vertices, inside the region, moved by smoothMesh's loop.
+  const std::vector<VertexId> movable =
+      smoothableVertices(mesh, [&](VertexId v) { return region.contains(mesh.point(v)); });
   if (movable.empty())
     return refuse(r, EditRefusal::EmptyRegion, "no vertex smoothing may move is in the region");
 
+  SmoothingOptions sweep;
+  sweep.coefficient = options.coefficient;
+  sweep.iterations = options.iterations;
+  sweep.observer = options.observer;
   SmoothingReport report;
   recorder_.begin(EditKind::SmoothRegion);
-  for (int it = 0; it < options.iterations; ++it) {
-    for (VertexId v : movable) {
-      const Star s = collectStar(v);
-      const std::size_t k = s.ring.size();
-      double sx = 0.0, sy = 0.0;
-      for (VertexId w : s.ring) {
-        sx += mesh.point(w).x;
-        sy += mesh.point(w).y;
-      }
-      const Point2 p = mesh.point(v);
-      const double c = options.coefficient;
-      const Point2 target{p.x + c * (sx / double(k) - p.x), p.y + c * (sy / double(k) - p.y)};
-      if (target == p) continue;
-      bool ok = true;
-      for (std::size_t i = 0; i < k && ok; ++i)
-        ok = orient2d(target, mesh.point(s.ring[i]), mesh.point(s.ring[(i + 1) % k])) > 0;
-      if (!ok) {
-        ++report.refused;
-        continue;
-      }
-      recorder_.saveVertex(v);
-      interpolateMove(v, s, target);
-      recorder_.movePoint(v, target);
-      ++report.moved;
-    }
-    report.iterations = it + 1;
-    if (options.observer) {
-      options.observer->progress("Smoothing the region", std::size_t(it + 1),
-                                 std::size_t(options.iterations));
-      if (options.observer->cancelRequested()) {
-        recorder_.rollback();
-        return refuse(r, EditRefusal::Cancelled, "smoothing of the region cancelled; nothing was changed");
-      }
-    }
+  try {
+    report = smoothVertices(mesh, movable, sweep, "Smoothing the region",
+                            [this](VertexId v, const Point2& to, std::span<const VertexId> ring) {
+                              recorder_.saveVertex(v);
+                              interpolateMove(v, ring, to);
+                              recorder_.movePoint(v, to);  // the loop's own write then changes nothing
+                            });
+  } catch (const OperationCancelled&) {
+    recorder_.rollback();
+    return refuse(r, EditRefusal::Cancelled, "smoothing of the region cancelled; nothing was changed");
+  } catch (...) {
+    recorder_.rollback();
+    throw;
   }
   if (options.reoptimise) {
     Inserter inserter(mesh, criterion_);

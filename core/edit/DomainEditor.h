@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -154,7 +155,7 @@ class DomainEditor {
   std::optional<std::pair<VertexId, VertexId>> crossedSegment(
       VertexId moving, const std::vector<std::pair<VertexId, VertexId>>& paths, const Point2& target,
       const std::vector<TriangleId>& start) const;
-  void interpolateMove(VertexId v, const Star& star, const Point2& to);
+  void interpolateMove(VertexId v, std::span<const VertexId> ring, const Point2& to);
   EditResult finish(EditResult r, const std::string& message);
 
   Domain& domain_;

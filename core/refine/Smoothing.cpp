@@ -1,5 +1,6 @@
 #include "refine/Smoothing.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -54,6 +55,31 @@ constexpr std::size_t kCancelStride = 1u << 14;
 
 }  // namespace
 
+bool isSmoothable(const Mesh& mesh, VertexId v) {
+  if (mesh.vertexTriangle(v) == kNoId) return false;
+  bool free = true;
+  forEachTriangleAround(mesh, v, [&](TriangleId t, int k) {
+    // Corner k is an end of the edges opposite k+1 and k+2.
+    free = free && !mesh.triangle(t).hasInfinite() && !mesh.isOutside(t) &&
+           !mesh.isConstrained(t, next3(k)) && !mesh.isConstrained(t, prev3(k));
+  });
+  return free;
+}
+
+std::vector<VertexId> smoothableVertices(const Mesh& mesh, const std::function<bool(VertexId)>& filter) {
+  std::vector<VertexId> movable;
+  if (!filter) {
+    // Every vertex: one pass over the triangles is cheaper than a walk round each vertex.
+    const std::vector<char> fixed = fixedVertices(mesh);
+    for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+      if (!fixed[v]) movable.push_back(v);
+    return movable;
+  }
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (filter(v) && isSmoothable(mesh, v)) movable.push_back(v);
+  return movable;
+}
+
 SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options) {
   const double c = options.coefficient;
   if (!(c >= 0.0 && c <= 1.0))  // also refuses NaN
@@ -61,21 +87,21 @@ SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options) {
   if (options.iterations < 0)
     throw ImpossibleRequest("smoothing iterations must not be negative, got " +
                             std::to_string(options.iterations));
+  if (options.iterations == 0) return {};
+  return smoothVertices(mesh, smoothableVertices(mesh), options);
+}
 
+SmoothingReport smoothVertices(Mesh& mesh, std::span<const VertexId> movable, const SmoothingOptions& options,
+                               std::string_view stage, const SmoothingMoveHook& onMove) {
+  const double c = options.coefficient;
   SmoothingReport report;
-  if (options.iterations == 0) return report;
-
-  const std::vector<char> fixed = fixedVertices(mesh);
-  std::vector<VertexId> movable;
-  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
-    if (!fixed[v]) movable.push_back(v);
-
   // Gauss-Seidel: each vertex moves in place, in vertex order, so later vertices of the same sweep average
   // positions already moved. This is also what makes the orientation check exact: it is made against the
   // mesh as it is at that moment, so every single accepted move leaves a valid mesh (with Jacobi the checks
   // would be against old neighbour positions, and simultaneous moves of two neighbours could still fold a
   // cell). Vertices are numbered in insertion (Hilbert) order, which keeps the sweep cache-friendly.
-  ProgressTicker ticker(options.observer, "Smoothing", static_cast<std::size_t>(options.iterations), 1);
+  ProgressTicker ticker(options.observer, stage, static_cast<std::size_t>(std::max(options.iterations, 0)),
+                        1);
   std::vector<VertexId> ring;
   for (int it = 0; it < options.iterations; ++it) {
     for (std::size_t i = 0; i < movable.size(); ++i) {
@@ -100,6 +126,7 @@ SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options) {
         ++report.refused;
         continue;
       }
+      if (onMove) onMove(v, q, ring);
       mesh.setPoint(v, q);
       ++report.moved;
     }

@@ -4,6 +4,10 @@
 /// "Enter smoothing coefficient [0,1]", "Enter # of smoothing iterations").
 
 #include <cstddef>
+#include <functional>
+#include <span>
+#include <string_view>
+#include <vector>
 
 #include "mesh/Mesh.h"
 #include "util/Progress.h"
@@ -47,5 +51,28 @@ struct SmoothingReport {
 /// OperationCancelled when the observer asks (checked after every sweep and every 16384 vertices within
 /// one); the mesh is then valid, with the moves made so far kept.
 SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options);
+
+/// A vertex smoothing may move: in a triangle, on no constrained edge, not on the hull (no ghost round it),
+/// and in no outside triangle. smoothMesh moves exactly these; the editor's region smoothing those of them in
+/// its region.
+bool isSmoothable(const Mesh& mesh, VertexId v);
+
+/// The smoothable vertices (isSmoothable) that pass `filter` (every one for an empty filter), in increasing
+/// id order: the vertex set of one smoothing, decided before its first sweep.
+std::vector<VertexId> smoothableVertices(const Mesh& mesh, const std::function<bool(VertexId)>& filter = {});
+
+/// Called for each vertex v about to move from where it is to `to`, before the mesh changes; `ring` is its
+/// neighbours counter-clockwise (its triangles are (v, ring[i], ring[i+1]) cyclically). The hook may record
+/// the move (an undo journal) or carry per-vertex data along; it must not change the mesh.
+using SmoothingMoveHook = std::function<void(VertexId v, const Point2& to, std::span<const VertexId> ring)>;
+
+/// The one smoothing loop, smoothMesh's rule on a given vertex set: `iterations` Gauss-Seidel sweeps over
+/// `movable` in its order, each vertex moved to p + c (avg - p) (to avg itself for c = 1) unless that leaves
+/// it where it is or makes an incident triangle not strictly counter-clockwise (refused). `onMove` (may be
+/// empty) is told of every move before it is made. Progress goes to `options.observer` as `stage` after
+/// every sweep; a cancel (polled then and every 16384 vertices) throws OperationCancelled with the moves made
+/// so far kept. The options must be valid (smoothMesh checks them); `movable` must hold smoothable vertices.
+SmoothingReport smoothVertices(Mesh& mesh, std::span<const VertexId> movable, const SmoothingOptions& options,
+                               std::string_view stage = "Smoothing", const SmoothingMoveHook& onMove = {});
 
 }  // namespace harley

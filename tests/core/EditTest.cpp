@@ -628,6 +628,33 @@ TEST(EditRegion, SmoothingALassoMovesOnlyFreeVerticesInsideIt) {
   f.roundTrip(r2, before);
 }
 
+// One smoothing loop (refine/Smoothing.h): a region holding the whole domain smooths exactly as smoothMesh,
+// bit for bit, with the same counts, for any coefficient (1 included: the vertex goes to the average itself).
+TEST(EditRegion, SmoothingARegionOfTheWholeDomainIsSmoothMeshBitForBit) {
+  for (const SwapCriterion criterion : {SwapCriterion::MaxMin, SwapCriterion::MinMax})
+    for (const double c : {0.3, 0.5, 1.0}) {
+      Fixture f(airfoilDomain(criterion), criterion);
+      Mesh alone = f.d.mesh;
+      SmoothingOptions so;
+      so.coefficient = c;
+      so.iterations = 3;
+      const SmoothingReport expected = smoothMesh(alone, so);
+      RegionSmoothingOptions o;
+      o.coefficient = c;
+      o.iterations = 3;
+      const EditResult r = f.editor.smoothRegion(Region::box({-10, -10}, {10, 10}), o);
+      ASSERT_TRUE(r.ok()) << r.message;
+      ASSERT_TRUE(r.smoothing);
+      EXPECT_EQ(r.smoothing->moved, expected.moved);
+      EXPECT_EQ(r.smoothing->refused, expected.refused);
+      EXPECT_GT(expected.moved, 0u);
+      ASSERT_EQ(alone.vertexCount(), f.d.mesh.vertexCount());
+      for (VertexId v = 0; v < alone.vertexCount(); ++v)
+        ASSERT_EQ(alone.point(v), f.d.mesh.point(v)) << "vertex " << v << ", coefficient " << c;
+      expectSound(f.d, f.values);
+    }
+}
+
 TEST(EditHistory, TheLimitDropsTheOldestSteps) {
   Fixture f(squareDomain(SwapCriterion::MaxMin, 200));
   EditHistory history(5);
