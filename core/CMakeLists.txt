@@ -28,6 +28,7 @@ add_library(harley_core STATIC
   solution/Adaptation.cpp
   triangulate/SpatialSort.cpp
   triangulate/Inserter.cpp
+  triangulate/Locate.cpp
   triangulate/PointCloud.cpp
   io/Lexer.cpp
   io/AtomicFile.cpp

@@ -13,6 +13,7 @@
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
 #include "triangulate/Inserter.h"
+#include "triangulate/Locate.h"
 #include "util/Errors.h"
 
 namespace harley {
@@ -269,8 +270,7 @@ EditResult DomainEditor::insertVertex(const Point2& p) {
   if (!finite(p)) return refuse(r, EditRefusal::InvalidPoint, "the point " + str(p) + " is not finite");
   Mesh& mesh = domain_.mesh;
   if (mesh.triangleSlotCount() == 0) return refuse(r, EditRefusal::OutsideDomain, "the mesh is empty");
-  Inserter inserter(mesh, criterion_);
-  const Location where = inserter.locate(p, startTriangle());
+  const Location where = locate(mesh, p, startTriangle());
   switch (where.kind) {
     case Location::Kind::OnVertex: {
       const VertexId x = mesh.triangle(where.triangle).v[where.index];
@@ -1047,8 +1047,7 @@ EditResult DomainEditor::redo(EditStep& step) {
 VertexId DomainEditor::nearestVertex(const Point2& p) {
   Mesh& mesh = domain_.mesh;
   if (mesh.triangleSlotCount() == 0 || !finite(p)) return kNoId;
-  Inserter inserter(mesh, criterion_);
-  const Location where = inserter.locate(p, startTriangle());
+  const Location where = locate(mesh, p, startTriangle());
   const auto d2 = [&](VertexId x) {
     const Point2& q = mesh.point(x);
     return (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y);
@@ -1071,8 +1070,7 @@ VertexId DomainEditor::nearestVertex(const Point2& p) {
 std::optional<std::pair<VertexId, VertexId>> DomainEditor::nearestEdge(const Point2& p) {
   Mesh& mesh = domain_.mesh;
   if (mesh.triangleSlotCount() == 0 || !finite(p)) return std::nullopt;
-  Inserter inserter(mesh, criterion_);
-  const Location where = inserter.locate(p, startTriangle());
+  const Location where = locate(mesh, p, startTriangle());
   std::vector<TriangleId> candidates{where.triangle};
   for (VertexId x : mesh.triangle(where.triangle).v)
     if (x != kInfiniteVertex)

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "geometry/Predicates.h"
+#include "triangulate/Locate.h"
 
 namespace harley {
 
@@ -51,46 +51,15 @@ TriangleId InputSolution::cellOf(VertexId v) const {
   return v < cellOfVertex_.size() ? cellOfVertex_[v] : kNoId;
 }
 
-// A remembering stochastic visibility walk (exact orientation tests): from triangle t, cross an edge that p
-// lies strictly beyond, never straight back, the first edge tried chosen at random so that the walk cannot
-// cycle on a non-Delaunay grid. Ends in the triangle holding p (on its boundary, perhaps), or at a ghost when
-// p is beyond the hull. A walk that runs too long (it should not) falls back to a scan.
+// The one walk (triangulate/Locate.h) through the input mesh, its sequence seeded by p, so that where p is
+// found depends on p and the hint alone. Ends in the triangle holding p (on its boundary, perhaps), or at a
+// ghost when p is beyond the hull; kNoId when the input has no cell to start from.
 TriangleId InputSolution::locate(const Point2& p, TriangleId start) const {
-  TriangleId t = start;
-  if (t == kNoId || t >= mesh_.triangleSlotCount()) t = cellOfVertex_.empty() ? 0 : cellOfVertex_[0];
-  if (t == kNoId) return kNoId;
-  if (mesh_.triangle(t).hasInfinite()) t = mesh_.triangle(t).n[mesh_.triangle(t).indexOf(kInfiniteVertex)];
-  std::uint32_t rng =
-      0x9E3779B9u ^ static_cast<std::uint32_t>(std::hash<double>{}(p.x) * 31u + std::hash<double>{}(p.y));
-  TriangleId previous = kNoId;
-  const std::size_t limit = 4 * mesh_.triangleSlotCount() + 64;
-  for (std::size_t step = 0; step < limit; ++step) {
-    const Triangle& T = mesh_.triangle(t);
-    if (T.hasInfinite()) return t;
-    rng = rng * 1664525u + 1013904223u;
-    const int first = static_cast<int>((rng >> 16) % 3);
-    TriangleId nextT = kNoId;
-    for (int j = 0; j < 3; ++j) {
-      const int k = (first + j) % 3;
-      if (T.n[k] == previous) continue;
-      if (orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), p) < 0) {
-        nextT = T.n[k];
-        break;
-      }
-    }
-    if (nextT == kNoId) return t;
-    previous = t;
-    t = nextT;
-  }
-  for (TriangleId u = 0; u < mesh_.triangleSlotCount(); ++u) {
-    const Triangle& U = mesh_.triangle(u);
-    if (U.hasInfinite()) continue;
-    if (orient2d(mesh_.point(U.v[0]), mesh_.point(U.v[1]), p) >= 0 &&
-        orient2d(mesh_.point(U.v[1]), mesh_.point(U.v[2]), p) >= 0 &&
-        orient2d(mesh_.point(U.v[2]), mesh_.point(U.v[0]), p) >= 0)
-      return u;
-  }
-  return kNoId;
+  if (start == kNoId || start >= mesh_.triangleSlotCount())
+    start = cellOfVertex_.empty() ? 0 : cellOfVertex_[0];
+  if (start == kNoId || mesh_.triangleSlotCount() == 0) return kNoId;
+  WalkRandom random = WalkRandom::seededBy(p);
+  return harley::locate(mesh_, p, start, random).triangle;
 }
 
 // The input cell nearest to p, for a p in no input cell (beyond the input polygon, where a split point on a

@@ -1,7 +1,7 @@
 #pragma once
 /// \file InputSolution.h
 /// The solver's solution as it was handed in: piecewise linear on the input grid's cells. A point is found
-/// in the input grid (a straight walk from a hint through a copy of the input mesh, exact orientation tests)
+/// in the input grid (the one walk of triangulate/Locate.h from a hint through a copy of the input mesh)
 /// and U interpolated barycentrically in the cell that contains it; a point on a boundary curve interpolates
 /// along the input segment it replaces. Points outside every input cell (a split point on a curve's spline
 /// bulging beyond the input polygon, a circumcentre there) take the value at the nearest point of the nearest

@@ -87,70 +87,8 @@ TriangleId Inserter::makeFirstTriangle(Mesh& mesh, VertexId a, VertexId b, Verte
   return r;
 }
 
-std::uint32_t Inserter::random() {
-  // xorshift32: the walk needs a cheap, not a good, source of randomness.
-  rng_ ^= rng_ << 13;
-  rng_ ^= rng_ >> 17;
-  rng_ ^= rng_ << 5;
-  return rng_;
-}
-
 Location Inserter::locate(const Point2& p, TriangleId start) {
-  const std::size_t slots = mesh_.triangleSlotCount();
-  TriangleId t = start < slots ? start : 0;
-  TriangleId previous = kNoId;
-  if (mesh_.isGhost(t)) {
-    // Step onto the real side; the hull edge is tested like any other, since p may lie beyond it.
-    t = mesh_.triangle(t).n[mesh_.triangle(t).indexOf(kInfiniteVertex)];
-  }
-  // A remembering stochastic walk terminates with probability one; the cap only guards against bad luck
-  // on pathological meshes, where a linear scan is still correct.
-  const std::size_t maxSteps = 4 * slots + 64;
-  for (std::size_t step = 0; step < maxSteps; ++step) {
-    const Triangle& T = mesh_.triangle(t);
-    const std::uint32_t first = static_cast<std::uint32_t>((std::uint64_t(random()) * 3) >> 32);
-    int o[3] = {1, 1, 1};
-    bool moved = false;
-    for (int j = 0; j < 3; ++j) {
-      const int k = (int(first) + j) % 3;
-      if (T.n[k] == previous) continue;  // p is strictly on this side of the edge we came through
-      o[k] = orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), p);
-      if (o[k] < 0) {
-        previous = t;
-        t = T.n[k];
-        moved = true;
-        break;
-      }
-    }
-    if (!moved) return classify(t, o);
-    if (mesh_.isGhost(t)) return {Location::Kind::Outside, t, mesh_.triangle(t).indexOf(kInfiniteVertex)};
-  }
-  return scanLocate(p);
-}
-
-Location Inserter::scanLocate(const Point2& p) {
-  const std::size_t slots = mesh_.triangleSlotCount();
-  for (TriangleId t = 0; t < slots; ++t) {
-    const Triangle& T = mesh_.triangle(t);
-    if (T.hasInfinite()) continue;
-    int o[3];
-    bool inside = true;
-    for (int k = 0; k < 3 && inside; ++k) {
-      o[k] = orient2d(mesh_.point(T.v[next3(k)]), mesh_.point(T.v[prev3(k)]), p);
-      inside = o[k] >= 0;
-    }
-    if (inside) return classify(t, o);
-  }
-  for (TriangleId t = 0; t < slots; ++t) {
-    const Triangle& T = mesh_.triangle(t);
-    const int g = T.indexOf(kInfiniteVertex);
-    if (g < 0) continue;
-    // The ghost (x, y, inf) stands outside hull edge y -> x: p is beyond it when y, x, p turn clockwise.
-    if (orient2d(mesh_.point(T.v[prev3(g)]), mesh_.point(T.v[next3(g)]), p) < 0)
-      return {Location::Kind::Outside, t, g};
-  }
-  assert(false && "point not found: the mesh is invalid");
-  return {};
+  return harley::locate(mesh_, p, start, random_);
 }
 
 Inserter::Result Inserter::insert(const Point2& p, TriangleId start) { return insertAt(p, locate(p, start)); }

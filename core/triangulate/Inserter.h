@@ -27,9 +27,8 @@ class Inserter {
   /// mesh; they must not be collinear (any orientation). Returns the real triangle.
   static TriangleId makeFirstTriangle(Mesh& mesh, VertexId a, VertexId b, VertexId c);
 
-  /// Finds p by a remembering stochastic visibility walk from `start` (any live triangle; ghosts are left at
-  /// once). The random choice of the first edge to test makes the walk terminate on non-Delaunay meshes too
-  /// (where a deterministic walk can cycle); a walk that still runs too long falls back to a scan.
+  /// Finds p by the one walk (harley::locate, Locate.h) from `start`, drawing on this inserter's own random
+  /// sequence, which goes on from one insertion to the next (the meshes it makes depend on it).
   Location locate(const Point2& p, TriangleId start);
 
   struct Result {
@@ -63,14 +62,12 @@ class Inserter {
   void restore();
   TriangleId splitTriangle(TriangleId t, VertexId q);
   TriangleId splitEdge(TriangleId t, int i, VertexId q);
-  Location scanLocate(const Point2& p);
-  std::uint32_t random();
 
   Mesh& mesh_;
   SwapCriterion criterion_;
   InsertionObserver* observer_ = nullptr;
   std::vector<std::pair<TriangleId, int>> suspects_;  // edges to examine, as (triangle, corner opposite)
-  std::uint32_t rng_ = 0x9E3779B9u;
+  WalkRandom random_;                                 // the walk's sequence, kept across insertions
   std::uint64_t swaps_ = 0;
 };
 

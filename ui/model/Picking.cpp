@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "geometry/Predicates.h"
 #include "quality/CellQuality.h"
+#include "triangulate/Locate.h"
 
 namespace harley::ui {
 
@@ -27,6 +27,12 @@ double angleAt(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 }  // namespace
+
+std::size_t cellNumber(const Mesh& mesh, TriangleId t) {
+  std::size_t n = 0;
+  for (TriangleId u = 0; u < t; ++u) n += mesh.isCell(u) ? 1 : 0;
+  return n;
+}
 
 std::vector<std::size_t> gridVertexIds(const MeshSnapshot& snapshot) {
   std::vector<std::size_t> ids;
@@ -52,18 +58,11 @@ PickResult pick(const MeshSnapshot& snapshot, const Point2& at) {
   if (!snapshot.mesh) return r;
   const Mesh& m = *snapshot.mesh;
   const std::vector<std::size_t> ids = gridVertexIds(snapshot);
-  // The cell under the point: a click is rare, and a scan is exact whatever the mesh.
-  std::size_t cellIndex = 0;
-  for (TriangleId t = 0; t < m.triangleSlotCount() && !r.inCell; ++t) {
-    if (!m.isCell(t)) continue;
-    const Triangle& T = m.triangle(t);
-    const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
-    if (orient2d(a, b, at) >= 0 && orient2d(b, c, at) >= 0 && orient2d(c, a, at) >= 0) {
-      r.inCell = true;
-      r.slot = t;
-      r.cellId = cellIndex + 1;
-    }
-    ++cellIndex;
+  // The cell under the point, located by the engine's walk (the lowest slot on a shared edge or vertex).
+  if (const TriangleId t = cellContaining(m, at); t != kNoId) {
+    r.inCell = true;
+    r.slot = t;
+    r.cellId = cellNumber(m, t) + 1;
   }
   if (r.inCell) {
     const Triangle& T = m.triangle(r.slot);

@@ -40,6 +40,9 @@ struct PickResult {
   std::uint32_t edgeCurve = kNoId;  ///< the curve the edge is a segment of, or kNoId
 };
 
+/// The number (0-based) of cell t among the mesh's cells in slot order, as the exported grid numbers cells.
+std::size_t cellNumber(const Mesh& mesh, TriangleId t);
+
 /// The grid id (1-based) of every mesh vertex as the exported grid numbers them (0 for a vertex of no
 /// cell). A point cloud's grid (gridFromMesh) numbers its hull first; its mesh order is reported instead.
 std::vector<std::size_t> gridVertexIds(const MeshSnapshot& snapshot);

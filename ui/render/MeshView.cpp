@@ -39,6 +39,7 @@
 #include "render/ScaleBar.h"
 #include "solution/FlowState.h"
 #include "tools/EditTool.h"
+#include "triangulate/Locate.h"
 #include "vtk/MeshToVtk.h"
 
 namespace harley::ui {
@@ -857,45 +858,37 @@ MeshView::Probe MeshView::probe(const Point2& at) const {
   Probe probe;
   if (!snapshot_.mesh) return probe;
   const Mesh& m = *snapshot_.mesh;
-  // A click is rare and a linear scan of the cells is exact and simple; it takes milliseconds even on
-  // a million cells.
-  std::size_t cellIndex = 0;
-  for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
-    if (!m.isCell(t)) continue;
-    const Triangle& T = m.triangle(t);
-    const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
-    if (orient2d(a, b, at) >= 0 && orient2d(b, c, at) >= 0 && orient2d(c, a, at) >= 0) {
-      probe.inCell = true;
-      probe.cellIndex = cellIndex;
-      probe.slot = t;
-      probe.corners = {T.v[0], T.v[1], T.v[2]};
-      probe.weights = barycentric(a, b, c, at);
-      double best = std::numeric_limits<double>::infinity();
-      for (VertexId v : T.v) {
-        const double d = std::hypot(m.point(v).x - at.x, m.point(v).y - at.y);
-        if (d < best) {
-          best = d;
-          probe.nearest = v;
-        }
-      }
-      const auto mix = [&](auto value) {
-        return probe.weights[0] * value(T.v[0]) + probe.weights[1] * value(T.v[1]) +
-               probe.weights[2] * value(T.v[2]);
-      };
-      if (snapshot_.solution && snapshot_.solution->values.size() == m.vertexCount()) {
-        const std::vector<Conserved>& U = snapshot_.solution->values;
-        probe.u =
-            Conserved{mix([&](VertexId v) { return U[v].rho; }), mix([&](VertexId v) { return U[v].rhoU; }),
-                      mix([&](VertexId v) { return U[v].rhoV; }), mix([&](VertexId v) { return U[v].E; })};
-      }
-      if (field_ && field_->location == MeshField::Location::Cell && t < field_->values.size())
-        probe.fieldValue = field_->values[t];
-      else if (field_ && field_->location == MeshField::Location::Point)
-        probe.fieldValue = mix([&](VertexId v) { return field_->values[v]; });
-      return probe;
+  // The cell under the point, located by the engine's walk (the lowest slot on a shared edge or vertex).
+  const TriangleId t = cellContaining(m, at);
+  if (t == kNoId) return probe;
+  const Triangle& T = m.triangle(t);
+  const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
+  probe.inCell = true;
+  probe.cellIndex = cellNumber(m, t);
+  probe.slot = t;
+  probe.corners = {T.v[0], T.v[1], T.v[2]};
+  probe.weights = barycentric(a, b, c, at);
+  double best = std::numeric_limits<double>::infinity();
+  for (VertexId v : T.v) {
+    const double d = std::hypot(m.point(v).x - at.x, m.point(v).y - at.y);
+    if (d < best) {
+      best = d;
+      probe.nearest = v;
     }
-    ++cellIndex;
   }
+  const auto mix = [&](auto value) {
+    return probe.weights[0] * value(T.v[0]) + probe.weights[1] * value(T.v[1]) +
+           probe.weights[2] * value(T.v[2]);
+  };
+  if (snapshot_.solution && snapshot_.solution->values.size() == m.vertexCount()) {
+    const std::vector<Conserved>& U = snapshot_.solution->values;
+    probe.u = Conserved{mix([&](VertexId v) { return U[v].rho; }), mix([&](VertexId v) { return U[v].rhoU; }),
+                        mix([&](VertexId v) { return U[v].rhoV; }), mix([&](VertexId v) { return U[v].E; })};
+  }
+  if (field_ && field_->location == MeshField::Location::Cell && t < field_->values.size())
+    probe.fieldValue = field_->values[t];
+  else if (field_ && field_->location == MeshField::Location::Point)
+    probe.fieldValue = mix([&](VertexId v) { return field_->values[v]; });
   return probe;
 }
 
