@@ -15,6 +15,7 @@ add_library(harley_core STATIC
   mesh/GridConversion.cpp
   mesh/Connectivity.cpp
   domain/DomainTriangulation.cpp
+  domain/CurveIndex.cpp
   domain/DomainFromGrid.cpp
   quality/CellQuality.cpp
   refine/Smoothing.cpp

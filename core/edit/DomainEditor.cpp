@@ -208,22 +208,28 @@ DomainEditor::Star DomainEditor::collectStar(VertexId v) const {
   return s;
 }
 
-DomainEditor::CurvePlace DomainEditor::findOnCurve(VertexId v) const {
-  for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
-    const std::vector<VertexId>& c = domain_.curves[k].vertices;
-    const auto it = std::find(c.begin(), c.end(), v);
-    if (it != c.end()) return {k, static_cast<std::uint32_t>(it - c.begin())};
+// The curve index of the domain as it is: kept in step by the editor's own edits (the insertion observer,
+// unlink and renumber on a deletion), rebuilt when the curves were changed otherwise (undo, redo, a region
+// refinement, a rollback, a studio writing them), which a comparison with the lists it was made for tells.
+CurveIndex& DomainEditor::curveIndex() const {
+  bool same = indexed_ && indexedCurves_.size() == domain_.curves.size();
+  for (std::size_t k = 0; same && k < indexedCurves_.size(); ++k)
+    same = indexedCurves_[k] == domain_.curves[k].vertices;
+  if (!same) {
+    curveIndex_.assign(domain_.curves, domain_.mesh.vertexCount());
+    indexedCurves_ = curveVertices(domain_.curves);
+    indexed_ = true;
   }
-  return {};
+  return curveIndex_;
 }
 
-bool DomainEditor::onSomeBoundarySegment(VertexId v) const {
-  const Mesh& mesh = domain_.mesh;
-  bool on = false;
-  forEachTriangleAround(mesh, v, [&](TriangleId t, int k) {
-    on = on || mesh.isConstrained(t, next3(k)) || mesh.isConstrained(t, prev3(k));
-  });
-  return on;
+void DomainEditor::curvesKeptInStep() const { indexedCurves_ = curveVertices(domain_.curves); }
+
+DomainEditor::CurvePlace DomainEditor::findOnCurve(VertexId v) const {
+  const CurveIndex& index = curveIndex();
+  const std::uint32_t k = index.curve(v);
+  if (k == kNoId) return {};
+  return {k, index.position(v)};
 }
 
 TriangleId DomainEditor::startTriangle() const {
@@ -243,22 +249,16 @@ EditResult DomainEditor::finish(EditResult r, const std::string& message) {
   return r;
 }
 
+// The insertion's observer linked each vertex put on a boundary segment into the curve index; the curves'
+// lists (journalled) follow, the vertex at the position the index gives it.
 void DomainEditor::linkSplitsIntoCurves() {
+  if (recorder_.segmentSplits().empty()) return;
   for (const EditRecorder::SegmentSplit& s : recorder_.segmentSplits()) {
-    bool linked = false;
-    for (std::uint32_t k = 0; k < domain_.curves.size() && !linked; ++k) {
-      const std::vector<VertexId>& c = domain_.curves[k].vertices;
-      for (std::size_t p = 0; p < c.size(); ++p) {
-        const VertexId x = c[p], y = c[(p + 1) % c.size()];
-        if ((x == s.a && y == s.b) || (x == s.b && y == s.a)) {
-          recorder_.curveInsert(k, static_cast<std::uint32_t>(p + 1), s.v);
-          linked = true;
-          break;
-        }
-      }
-    }
-    if (!linked) throw std::logic_error("a split boundary segment belongs to no curve");
+    const std::uint32_t k = curveIndex_.curve(s.v);
+    if (k == kNoId) throw std::logic_error("a split boundary segment belongs to no curve");
+    recorder_.curveInsert(k, curveIndex_.position(s.v), s.v);
   }
+  curvesKeptInStep();
 }
 
 // ---- insert ----
@@ -295,8 +295,11 @@ EditResult DomainEditor::insertVertex(const Point2& p) {
 EditResult DomainEditor::insertAt(EditResult r, const Point2& p, const Location& where, bool reoptimiseStar) {
   Mesh& mesh = domain_.mesh;
   Inserter inserter(mesh, criterion_);
+  InsertionObserverChain observers;  // the journal, and the curve index that links a split segment's vertex
+  observers.add(&recorder_);
+  observers.add(&curveIndex());
   recorder_.begin(EditKind::InsertVertex);
-  inserter.setObserver(&recorder_);
+  inserter.setObserver(&observers);
   const Inserter::Result done = inserter.insertAt(p, where);
   if (reoptimiseStar) {
     // A point off the edge by rounding may leave the edges round it short of the criterion: let them swap.
@@ -312,7 +315,7 @@ EditResult DomainEditor::insertAt(EditResult r, const Point2& p, const Location&
   r.position = p;
   std::string message = "inserted vertex " + std::to_string(done.vertex) + " at " + str(p);
   if (!recorder_.segmentSplits().empty()) {
-    r.curve = findOnCurve(done.vertex).curve;
+    r.curve = curveIndex_.curve(done.vertex);
     message += " on curve " + std::to_string(r.curve + 1);
   }
   return finish(std::move(r), message);
@@ -543,13 +546,16 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
     }
 
     // Remove the vertex: the last one takes its id (its triangles, hint, curve entry and attribute values).
-    if (place.found()) recorder_.curveErase(place.curve, place.position);
+    CurveIndex& index = curveIndex();
+    if (place.found()) {
+      recorder_.curveErase(place.curve, place.position);
+      index.unlink(v);
+    }
     lastVertex = static_cast<VertexId>(mesh.vertexCount() - 1);
     recorder_.saveVertex(lastVertex);
     if (v != lastVertex) {
       std::vector<std::pair<TriangleId, int>> around;
       forEachTriangleAround(mesh, lastVertex, [&](TriangleId t, int c) { around.push_back({t, c}); });
-      const bool onCurve = onSomeBoundarySegment(lastVertex);
       for (const auto& [t, c] : around) {
         recorder_.saveTriangle(t);
         mesh.triangle(t).v[c] = v;
@@ -557,12 +563,13 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
       mesh.setPoint(v, mesh.point(lastVertex));
       mesh.setVertexTriangle(v, mesh.vertexTriangle(lastVertex));
       for (VertexAttribute* a : attributes_) a->copy(lastVertex, v);
-      if (onCurve) {
-        const CurvePlace lp = findOnCurve(lastVertex);
-        if (lp.found()) recorder_.curveRename(lp.curve, lp.position, v);
-      }
+      if (const std::uint32_t k = index.curve(lastVertex); k != kNoId)
+        recorder_.curveRename(k, index.position(lastVertex), v);
+      index.renumber(lastVertex, v);
       recorder_.noteRenumbered(lastVertex, v);
     }
+    index.truncate(lastVertex);
+    curvesKeptInStep();
     mesh.truncateVertices(lastVertex);
     for (VertexAttribute* a : attributes_) a->resize(lastVertex);
     recorder_.noteRemoved(v);

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "domain/CurveIndex.h"
 #include "domain/DomainTriangulation.h"
 #include "edit/EditResult.h"
 #include "edit/EditStep.h"
@@ -148,7 +149,8 @@ class DomainEditor {
     bool found() const { return curve != kNoId; }
   };
   CurvePlace findOnCurve(VertexId v) const;
-  bool onSomeBoundarySegment(VertexId v) const;
+  CurveIndex& curveIndex() const;
+  void curvesKeptInStep() const;
   TriangleId startTriangle() const;
   void linkSplitsIntoCurves();
   EditResult insertAt(EditResult r, const Point2& p, const Location& where, bool reoptimiseStar);
@@ -163,6 +165,10 @@ class DomainEditor {
   std::vector<VertexAttribute*> attributes_;
   EditRecorder recorder_;
   TriangleId hint_ = kNoId;
+  // Which curve and where each vertex is (see curveIndex()), and the curve lists it was made for.
+  mutable CurveIndex curveIndex_;
+  mutable std::vector<std::vector<VertexId>> indexedCurves_;
+  mutable bool indexed_ = false;
 };
 
 }  // namespace harley

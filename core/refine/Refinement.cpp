@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "domain/CurveIndex.h"
 #include "geometry/CurveCorners.h"
 #include "geometry/CurveSpline.h"
 #include "geometry/Predicates.h"
@@ -46,43 +47,39 @@ constexpr std::size_t kImplicitCellLimit = 10'000'000;
 // chords on any curve smooth enough to be splined.
 constexpr double kSmallestSplineSpan = 1.0 / 128.0;
 
-// What refinement knows of a vertex on a boundary curve.
+// What refinement knows of a vertex on a boundary curve besides its curve and neighbours (the CurveIndex).
 struct BoundaryVertex {
-  std::uint32_t curve = kNoId;  // kNoId: not on a curve
-  std::uint32_t piece = 0;      // the spline piece (input segment) it lies on
-  double t = 0.0;               // its parameter on that piece; 0 for the input vertices
-  VertexId next = kNoId;        // the next vertex along the curve (domain on the left)
-  VertexId previous = kNoId;    // and the one before
-  double cornerAngle = 180.0;   // the domain's angle there now, in degrees
+  std::uint32_t piece = 0;     // the spline piece (input segment) it lies on
+  double t = 0.0;              // its parameter on that piece; 0 for the input vertices
+  double cornerAngle = 180.0;  // the domain's angle there now, in degrees
   bool input = false;
   bool onSpline = false;  // an input vertex, or a split point put on the spline (not on a chord)
 };
 
-// Refinement's bookkeeping, kept by the insertion mechanism's observer: every new vertex gets its curve
-// entry before the mesh is split for it, and a vertex put on a boundary segment is linked into its curve
-// between the segment's ends; every flip's two triangles are noted, so that the refiner can queue cells
-// that MinMax's backward propagation changed away from the new vertex (MaxMin flips only round it). The
-// refiner reads and writes entries by vertex id only, never through a reference held across an insertion
-// (the array grows then).
+// Refinement's bookkeeping, kept by the insertion mechanism's observer: the curve index (domain/CurveIndex.h)
+// links a vertex put on a boundary segment into its curve between the segment's ends before the mesh is
+// split for it, and every new vertex gets its spline entry (on a curve: the piece and parameter of the
+// vertex before it, until the refiner sets the parameter it chose); every flip's two triangles are noted, so
+// that the refiner can queue cells that MinMax's backward propagation changed away from the new vertex
+// (MaxMin flips only round it). The refiner reads and writes entries by vertex id only, never through a
+// reference held across an insertion (the arrays grow then).
 class RefinementBookkeeping final : public InsertionObserver {
  public:
+  CurveIndex index;
   std::vector<BoundaryVertex> vertices;
   std::vector<TriangleId> flipped;  // since the refiner last took them
 
-  void onInsertInTriangle(VertexId v, TriangleId, const std::array<VertexId, 3>&) override { grow(v); }
-  void onInsertOnEdge(VertexId v, TriangleId, int, VertexId a, VertexId b, bool constrained) override {
+  void onInsertInTriangle(VertexId v, TriangleId t, const std::array<VertexId, 3>& corners) override {
+    index.onInsertInTriangle(v, t, corners);
     grow(v);
-    if (!constrained) return;
-    if (vertices[a].next != b) std::swap(a, b);  // a precedes b along the curve
-    if (vertices[a].next != b) return;
-    BoundaryVertex& m = vertices[v];
-    m.curve = vertices[a].curve;
-    m.piece = vertices[a].piece;
-    m.t = vertices[a].t;  // the refiner sets the parameter it chose
-    m.previous = a;
-    m.next = b;
-    vertices[a].next = v;
-    vertices[b].previous = v;
+  }
+  void onInsertOnEdge(VertexId v, TriangleId t, int i, VertexId a, VertexId b, bool constrained) override {
+    index.onInsertOnEdge(v, t, i, a, b, constrained);
+    grow(v);
+    if (!index.at(v).onCurve()) return;
+    const BoundaryVertex before = vertices[index.at(v).previous];
+    vertices[v].piece = before.piece;
+    vertices[v].t = before.t;
   }
   void onFlip(TriangleId t, TriangleId u, VertexId, VertexId, VertexId, VertexId) override {
     flipped.push_back(t);
@@ -215,6 +212,7 @@ class Refiner {
 };
 
 void Refiner::setUpCurves() {
+  curves_.index.assign(domain_.curves, mesh_.vertexCount());
   std::vector<BoundaryVertex>& boundary = curves_.vertices;
   boundary.assign(mesh_.vertexCount(), {});
   for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
@@ -237,11 +235,8 @@ void Refiner::setUpCurves() {
 
     for (std::uint32_t p = 0; p < n; ++p) {
       BoundaryVertex& b = boundary[c[p]];
-      b.curve = k;
       b.piece = p;
       b.t = 0.0;
-      b.next = c[(p + 1) % n];
-      b.previous = c[(p + n - 1) % n];
       b.input = true;
       b.onSpline = true;
       b.cornerAngle = domainAngle(points[(p + n - 1) % n], points[p], points[(p + 1) % n]);
@@ -259,8 +254,11 @@ void Refiner::pushStar(VertexId v) {
 // Shewchuk's rule for small input angles, which Triangle also applies.
 bool Refiner::acrossSharpCorner(VertexId p, VertexId q) const {
   const BoundaryVertex &bp = curves_.vertices[p], &bq = curves_.vertices[q];
-  if (bp.curve == kNoId || bp.curve != bq.curve || bp.input || bq.input || bp.piece == bq.piece) return false;
-  const std::vector<VertexId>& c = domain_.curves[bp.curve].vertices;
+  const std::uint32_t curve = curves_.index.curve(p);
+  if (curve == kNoId || curve != curves_.index.curve(q) || bp.input || bq.input || bp.piece == bq.piece)
+    return false;
+  const std::vector<VertexId>& c =
+      domain_.curves[curve].vertices;  // the input curve: written back at the end
   const std::size_t n = c.size();
   const auto sharpApex = [&](std::uint32_t before, std::uint32_t after) {
     if ((before + 1) % n != after) return false;  // the pieces must meet, at the input vertex `after`
@@ -292,8 +290,8 @@ bool Refiner::hopeless(TriangleId t) const {
   }
   if (shortest < floorLength_ * floorLength_) return true;
   if (!measure_.shapeMeasure()) return false;  // a smaller cell has a smaller solution measure
-  const BoundaryVertex& b = curves_.vertices[T.v[apex]];
-  if (b.curve != kNoId && b.cornerAngle < kSharpCorner) return true;
+  if (curves_.index.at(T.v[apex]).onCurve() && curves_.vertices[T.v[apex]].cornerAngle < kSharpCorner)
+    return true;
   return acrossSharpCorner(T.v[next3(apex)], T.v[prev3(apex)]);
 }
 
@@ -419,11 +417,14 @@ bool Refiner::blockerEncroached(TriangleId cell, const Point2& p, TriangleId seg
 bool Refiner::splitSegment(TriangleId t, int i) {
   const Triangle T = mesh_.triangle(t);
   VertexId a = T.v[next3(i)], b = T.v[prev3(i)];
-  if (curves_.vertices[a].next != b) std::swap(a, b);  // a precedes b along the curve
-  if (curves_.vertices[a].next != b) return false;
-  // Copies: the bookkeeping array grows when the split point is inserted.
+  VertexId first = kNoId;
+  const std::uint32_t curve = curves_.index.segmentCurve(a, b, &first);
+  if (curve == kNoId) return false;
+  if (first != a) std::swap(a, b);  // a precedes b along the curve
+  // Copies: the bookkeeping arrays grow when the split point is inserted.
   const BoundaryVertex ba = curves_.vertices[a];
   const BoundaryVertex bb = curves_.vertices[b];
+  const VertexId beforeA = curves_.index.at(a).previous, afterB = curves_.index.at(b).next;
   const Point2 pa = mesh_.point(a), pb = mesh_.point(b);
   const double length = distance(pa, pb);
   if (length < 2.0 * floorLength_) return false;
@@ -450,8 +451,8 @@ bool Refiner::splitSegment(TriangleId t, int i) {
   bool onSpline = false;
   // Only between two points on the spline: a chord point (put there when the spline point would fold) has a
   // parameter but is not on the cubic, and a spline point next to it could land anywhere near it.
-  if (splinePiece_[ba.curve][ba.piece] && ba.onSpline && bb.onSpline && t1 - t0 >= kSmallestSplineSpan) {
-    const CurveSpline& spline = splines_[ba.curve];
+  if (splinePiece_[curve][ba.piece] && ba.onSpline && bb.onSpline && t1 - t0 >= kSmallestSplineSpan) {
+    const CurveSpline& spline = splines_[curve];
     const double ts = s == 0.5 ? spline.splitParameter(ba.piece, t0, t1) : tm;
     const Point2 ms = spline.pointOn(ba.piece, ts);
     if (unfolded(ms)) {
@@ -471,8 +472,8 @@ bool Refiner::splitSegment(TriangleId t, int i) {
   if (onSpline) {
     // An off-chord point changes the domain's angles at both ends of the segment, and makes one of its own.
     boundary[v].cornerAngle = domainAngle(pa, m, pb);
-    boundary[a].cornerAngle = domainAngle(mesh_.point(ba.previous), pa, m);
-    boundary[b].cornerAngle = domainAngle(m, pb, mesh_.point(bb.next));
+    boundary[a].cornerAngle = domainAngle(mesh_.point(beforeA), pa, m);
+    boundary[b].cornerAngle = domainAngle(m, pb, mesh_.point(afterB));
   }
   // An off-line split point may leave its edges short of the criterion: let them swap.
   std::vector<std::pair<TriangleId, int>> star;
@@ -671,18 +672,7 @@ RefinementReport Refiner::run() {
   return report_;
 }
 
-void Refiner::writeCurves() {
-  for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
-    std::vector<VertexId>& c = domain_.curves[k].vertices;
-    const VertexId first = c.front();
-    c.clear();
-    VertexId v = first;
-    do {
-      c.push_back(v);
-      v = curves_.vertices[v].next;
-    } while (v != first && v != kNoId);
-  }
-}
+void Refiner::writeCurves() { curves_.index.writeTo(domain_.curves); }
 
 }  // namespace
 
