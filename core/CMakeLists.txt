@@ -14,6 +14,7 @@ add_library(harley_core STATIC
   mesh/MeshValidity.cpp
   mesh/GridConversion.cpp
   mesh/Connectivity.cpp
+  mesh/VertexRemoval.cpp
   domain/DomainTriangulation.cpp
   domain/CurveIndex.cpp
   domain/DomainFromGrid.cpp

@@ -12,6 +12,7 @@
 #include "edit/RegionMeasure.h"
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
+#include "mesh/VertexRemoval.h"
 #include "triangulate/Inserter.h"
 #include "triangulate/Locate.h"
 #include "util/Errors.h"
@@ -116,65 +117,11 @@ bool segmentsMeet(const Point2& p, const Point2& q, const Point2& r, const Point
          (o4 == 0 && within(r, s, q));
 }
 
-// Ear clipping of a simple counter-clockwise polygon (collinear corners allowed) into triangles whose
-// corners are the polygon's: an ear is a strictly convex corner whose closed triangle holds no other corner
-// (only corners that are not strictly convex can be inside it, so only those are tried). Each clip changes
-// the ears of its two neighbours alone, so the work is O(n^2) in all. False when no ear is found (the
-// polygon is not simple, which the callers rule out).
-bool earClip(const Mesh& mesh, const std::vector<VertexId>& poly, std::vector<std::array<VertexId, 3>>& out) {
-  const std::size_t n = poly.size();
-  if (n < 3) return n == 2;
-  std::vector<std::size_t> prev(n), next(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    prev[i] = (i + n - 1) % n;
-    next[i] = (i + 1) % n;
-  }
-  const auto p = [&](std::size_t i) -> const Point2& { return mesh.point(poly[i]); };
-  const auto convex = [&](std::size_t i) { return orient2d(p(prev[i]), p(i), p(next[i])) > 0; };
-  std::size_t first = 0, remaining = n;
-  const auto isEar = [&](std::size_t i) {
-    if (!convex(i)) return false;
-    const std::size_t a = prev[i], c = next[i];
-    for (std::size_t j = next[c]; j != a; j = next[j]) {
-      if (convex(j)) continue;
-      if (orient2d(p(a), p(i), p(j)) >= 0 && orient2d(p(i), p(c), p(j)) >= 0 &&
-          orient2d(p(c), p(a), p(j)) >= 0)
-        return false;
-    }
-    return true;
-  };
-  std::vector<char> ear(n);
-  for (std::size_t i = 0; i < n; ++i) ear[i] = isEar(i);
-  while (remaining > 3) {
-    std::size_t i = first, seen = 0;
-    while (!ear[i] && seen < remaining) {
-      i = next[i];
-      ++seen;
-    }
-    if (!ear[i]) return false;
-    const std::size_t a = prev[i], c = next[i];
-    out.push_back({poly[a], poly[i], poly[c]});
-    next[a] = c;
-    prev[c] = a;
-    --remaining;
-    first = c;
-    ear[a] = isEar(a);
-    ear[c] = isEar(c);
-  }
-  const std::size_t a = prev[first], c = next[first];
-  if (orient2d(p(a), p(first), p(c)) <= 0) return false;
-  out.push_back({poly[a], poly[first], poly[c]});
-  return true;
-}
-
 }  // namespace
 
 // The star of a vertex: its triangles (v, ring[i], ring[i+1]) counter-clockwise.
-struct DomainEditor::Star {
-  std::vector<TriangleId> triangles;
-  std::vector<VertexId> ring;
-  std::vector<TriangleId> outer;       // the triangle across link edge i (ring[i], ring[i+1])
-  std::vector<char> linkConstrained;   // link edge i is a boundary segment
+// (triangles, ring, the triangle across each link edge and whether it is a boundary segment: RemovalStar)
+struct DomainEditor::Star : RemovalStar {
   std::vector<char> spokeConstrained;  // spoke v-ring[i] is a boundary segment
   bool ghost = false;
   bool anyCell = false;
@@ -468,109 +415,36 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
 
   recorder_.begin(EditKind::DeleteVertex);
   VertexId lastVertex = kNoId;
+  VertexRemoval removal;
   try {
     for (TriangleId t : s.triangles) recorder_.saveTriangleAndNeighbours(t);
     recorder_.saveVertex(v);
 
-    // Write the new triangles into the first k - 2 slots of the star, then wire them to each other and to the
-    // triangles round the cavity. A directed edge x->y of a new triangle meets y->x of another new one, or
-    // the link edge x->y whose outer triangle holds y->x.
-    std::vector<TriangleId> slots(s.triangles.begin(),
-                                  s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()));
-    for (std::size_t m = 0; m < planned.size(); ++m) {
-      Triangle& T = mesh.triangle(slots[m]);
-      T.v = planned[m];
-      T.n = {kNoId, kNoId, kNoId};
-      mesh.setFlags(slots[m], plannedOutside[m] ? std::uint8_t(1u << Mesh::kOutsideBit) : std::uint8_t(0));
-    }
-    const auto isChord = [&](VertexId x, VertexId y) {
-      return (x == chordA && y == chordB) || (x == chordB && y == chordA);
-    };
-    const auto setBit = [&](TriangleId t, int i, bool on) {
-      const std::uint8_t f = mesh.flags(t);
-      mesh.setFlags(t, static_cast<std::uint8_t>(on ? f | (1u << i) : f & ~(1u << i)));
-    };
-    for (std::size_t m = 0; m < planned.size(); ++m) {
-      for (int j = 0; j < 3; ++j) {
-        if (mesh.triangle(slots[m]).n[j] != kNoId) continue;
-        const VertexId x = planned[m][next3(j)], y = planned[m][prev3(j)];
-        bool wired = false;
-        for (std::size_t q = 0; q < planned.size() && !wired; ++q) {
-          if (q == m) continue;
-          for (int jq = 0; jq < 3; ++jq)
-            if (planned[q][next3(jq)] == y && planned[q][prev3(jq)] == x) {
-              mesh.link(slots[m], j, slots[q], jq);
-              setBit(slots[m], j, isChord(x, y));
-              setBit(slots[q], jq, isChord(x, y));
-              wired = true;
-              break;
-            }
-        }
-        for (std::size_t i = 0; i < k && !wired; ++i) {
-          if (s.ring[i] != x || s.ring[(i + 1) % k] != y) continue;
-          const TriangleId o = s.outer[i];
-          const Triangle& O = mesh.triangle(o);
-          int jo = -1;
-          for (int c = 0; c < 3; ++c)
-            if (O.v[next3(c)] == y && O.v[prev3(c)] == x) jo = c;
-          if (jo < 0) throw std::logic_error("a triangle round the cavity lost its edge");
-          mesh.link(slots[m], j, o, jo);
-          const bool constrained = s.linkConstrained[i] || isChord(x, y);
-          setBit(slots[m], j, constrained);
-          setBit(o, jo, constrained);
-          wired = true;
-        }
-        if (!wired) throw std::logic_error("an edge of the cavity of " + name + " has no neighbour");
-      }
-    }
-    for (std::size_t m = 0; m < planned.size(); ++m)
-      for (VertexId x : planned[m]) mesh.setVertexTriangle(x, slots[m]);
+    // The mesh surgery (mesh/VertexRemoval.h), the journal told of every write beyond the star.
+    CavityFill fill{std::move(planned), std::move(plannedOutside), chordA, chordB};
+    RemovalHooks hooks;
+    hooks.beforeSlotMoves = [this](TriangleId last) { recorder_.saveTriangleAndNeighbours(last); };
+    hooks.beforeVertexMoves = [this](VertexId last) { recorder_.saveVertex(last); };
+    hooks.beforeCornerRenamed = [this](TriangleId t) { recorder_.saveTriangle(t); };
+    removal = removeVertex(mesh, v, s, fill, hooks);
+    lastVertex = removal.lastVertex;
 
-    // Free the two slots left over: the last slot moves into each (highest first), so slots stay dense.
-    std::vector<TriangleId> freed(s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()),
-                                  s.triangles.end());
-    std::sort(freed.begin(), freed.end(), std::greater<>());
-    for (TriangleId f : freed) {
-      const auto last = static_cast<TriangleId>(mesh.triangleSlotCount() - 1);
-      if (f != last) {
-        recorder_.saveTriangleAndNeighbours(last);
-        const Triangle moved = mesh.triangle(last);
-        mesh.triangle(f) = moved;
-        mesh.setFlags(f, mesh.flags(last));
-        for (TriangleId nb : moved.n) mesh.relink(nb, last, f);
-        for (VertexId x : moved.v)
-          if (mesh.vertexTriangle(x) == last) mesh.setVertexTriangle(x, f);
-        std::replace(slots.begin(), slots.end(), last, f);
-      }
-      mesh.truncateTriangles(last);
-    }
-
-    // Remove the vertex: the last one takes its id (its triangles, hint, curve entry and attribute values).
+    // The domain's part: v leaves its curve, and the last vertex's curve entry and attached values take v's
+    // id.
     CurveIndex& index = curveIndex();
     if (place.found()) {
       recorder_.curveErase(place.curve, place.position);
       index.unlink(v);
     }
-    lastVertex = static_cast<VertexId>(mesh.vertexCount() - 1);
-    recorder_.saveVertex(lastVertex);
     if (v != lastVertex) {
-      std::vector<std::pair<TriangleId, int>> around;
-      forEachTriangleAround(mesh, lastVertex, [&](TriangleId t, int c) { around.push_back({t, c}); });
-      for (const auto& [t, c] : around) {
-        recorder_.saveTriangle(t);
-        mesh.triangle(t).v[c] = v;
-      }
-      mesh.setPoint(v, mesh.point(lastVertex));
-      mesh.setVertexTriangle(v, mesh.vertexTriangle(lastVertex));
       for (VertexAttribute* a : attributes_) a->copy(lastVertex, v);
-      if (const std::uint32_t k = index.curve(lastVertex); k != kNoId)
-        recorder_.curveRename(k, index.position(lastVertex), v);
+      if (const std::uint32_t c = index.curve(lastVertex); c != kNoId)
+        recorder_.curveRename(c, index.position(lastVertex), v);
       index.renumber(lastVertex, v);
       recorder_.noteRenumbered(lastVertex, v);
     }
     index.truncate(lastVertex);
     curvesKeptInStep();
-    mesh.truncateVertices(lastVertex);
     for (VertexAttribute* a : attributes_) a->resize(lastVertex);
     recorder_.noteRemoved(v);
 
@@ -578,10 +452,10 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
     Inserter inserter(mesh, criterion_);
     inserter.setObserver(&recorder_);
     std::vector<std::pair<TriangleId, int>> suspects;
-    for (TriangleId t : slots)
+    for (TriangleId t : removal.cavity)
       for (int i = 0; i < 3; ++i) suspects.push_back({t, i});
     inserter.optimiseEdges(std::move(suspects));
-    hint_ = slots.empty() ? kNoId : slots.front();
+    hint_ = removal.cavity.empty() ? kNoId : removal.cavity.front();
   } catch (...) {
     recorder_.rollback();  // an internal error: leave the domain as it was
     throw;

@@ -27,6 +27,7 @@
 #include "edit/EditStep.h"
 #include "edit/Region.h"
 #include "edit/VertexAttribute.h"
+#include "mesh/VertexRemoval.h"
 #include "refine/Refinement.h"
 #include "triangulate/Inserter.h"
 #include "triangulate/SwapCriterion.h"
