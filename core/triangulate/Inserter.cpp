@@ -100,12 +100,14 @@ Inserter::Result Inserter::insertAt(const Point2& p, const Location& where) {
   const VertexId q = mesh_.addVertex(p);
   suspects_.clear();
   if (observer_) {
-    const Triangle& T = mesh_.triangle(where.triangle);
+    // A copy: an observer (or one after it in a chain) must not be handed a reference into the mesh's arrays.
+    const std::array<VertexId, 3> corners = mesh_.triangle(where.triangle).v;
     if (where.kind == Location::Kind::OnEdge)
-      observer_->onInsertOnEdge(q, where.triangle, where.index, T.v[next3(where.index)],
-                                T.v[prev3(where.index)], mesh_.isConstrained(where.triangle, where.index));
+      observer_->onInsertOnEdge(q, where.triangle, where.index, corners[next3(where.index)],
+                                corners[prev3(where.index)],
+                                mesh_.isConstrained(where.triangle, where.index));
     else
-      observer_->onInsertInTriangle(q, where.triangle, T.v);
+      observer_->onInsertInTriangle(q, where.triangle, corners);
   }
   if (where.kind == Location::Kind::OnEdge) {
     splitEdge(where.triangle, where.index, q);
