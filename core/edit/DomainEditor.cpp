@@ -105,18 +105,6 @@ EditResult refuse(EditResult r, EditRefusal why, std::string message) {
   return r;
 }
 
-// Closed segments p-q and r-s share a point (exact).
-bool segmentsMeet(const Point2& p, const Point2& q, const Point2& r, const Point2& s) {
-  const int o1 = orient2d(p, q, r), o2 = orient2d(p, q, s), o3 = orient2d(r, s, p), o4 = orient2d(r, s, q);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  const auto within = [](const Point2& a, const Point2& b, const Point2& x) {
-    return std::min(a.x, b.x) <= x.x && x.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= x.y &&
-           x.y <= std::max(a.y, b.y);
-  };
-  return (o1 == 0 && within(p, q, r)) || (o2 == 0 && within(p, q, s)) || (o3 == 0 && within(r, s, p)) ||
-         (o4 == 0 && within(r, s, q));
-}
-
 }  // namespace
 
 // The star of a vertex: its triangles (v, ring[i], ring[i+1]) counter-clockwise.
@@ -343,62 +331,37 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
       return refuse(r, EditRefusal::FixedVertex, name + "'s curve does not follow its boundary segments");
   }
 
-  // Plan the cavity's new triangles; nothing is changed before the plan stands.
-  std::vector<std::array<VertexId, 3>> planned;
-  std::vector<char> plannedOutside;
-  VertexId chordA = kNoId, chordB = kNoId;
+  // Plan the cavity's fill (mesh/VertexRemoval.h); nothing is changed before the plan stands.
+  CavityFill fill;
   if (s.constrainedSpokes == 0) {
-    if (!earClip(mesh, s.ring, planned))
+    if (!fillCavity(mesh, s, s.anyOutside, fill))
       throw std::logic_error("the cavity of " + name + " could not be triangulated");
-    plannedOutside.assign(planned.size(), s.anyOutside ? 1 : 0);
   } else {
-    const VertexId prev = s.ring[ip], next = s.ring[in];
-    chordA = prev;
-    chordB = next;
-    const Point2 &pp = mesh.point(prev), &pn = mesh.point(next);
-    const bool adjacent = (ip + 1) % k == in || (in + 1) % k == ip;
+    const ChordProblem problem = fillCavityAlongChord(mesh, s, ip, in, fill);
     std::string why;
-    if (!adjacent) {
-      for (std::size_t j = 0; j < k && why.empty(); ++j) {
-        const VertexId w = s.ring[j];
-        const VertexId w2 = s.ring[(j + 1) % k];
-        if (w != prev && w != next && orient2d(pp, pn, mesh.point(w)) == 0 &&
-            segmentsMeet(pp, pn, mesh.point(w), mesh.point(w)))
-          why = "the segment joining its neighbours would pass through vertex " + std::to_string(w);
-        else if (w != prev && w != next && w2 != prev && w2 != next &&
-                 segmentsMeet(pp, pn, mesh.point(w), mesh.point(w2)))
-          why = "the segment joining its neighbours would cross the edge " + std::to_string(w) + "-" +
-                std::to_string(w2) + " (vertices would be cut off, or a curve would cross)";
-      }
-      if (why.empty()) {
-        // The segment must leave prev into the cavity (O'Rourke's in-cone test, the ring counter-clockwise).
-        const Point2 &a0 = mesh.point(s.ring[(ip + k - 1) % k]), &a1 = mesh.point(s.ring[(ip + 1) % k]);
-        const bool inCone = orient2d(pp, a1, a0) >= 0
-                                ? orient2d(pp, pn, a0) > 0 && orient2d(pn, pp, a1) > 0
-                                : !(orient2d(pp, pn, a1) >= 0 && orient2d(pn, pp, a0) >= 0);
-        if (!inCone) why = "the segment joining its neighbours would run outside its cavity";
-      }
-    }
-    // The two sides of the new segment: ring from next to prev, and from prev to next (counter-clockwise).
-    for (const auto& [from, to] : {std::pair{in, ip}, std::pair{ip, in}}) {
-      if (!why.empty()) break;
-      std::vector<VertexId> side;
-      for (std::size_t j = from;; j = (j + 1) % k) {
-        side.push_back(s.ring[j]);
-        if (j == to) break;
-      }
-      if (side.size() < 3) continue;
-      if (!earClip(mesh, side, planned)) {
+    switch (problem.kind) {
+      case ChordProblem::Kind::None:
+        break;
+      case ChordProblem::Kind::ThroughVertex:
+        why = "the segment joining its neighbours would pass through vertex " + std::to_string(problem.a);
+        break;
+      case ChordProblem::Kind::CrossesEdge:
+        why = "the segment joining its neighbours would cross the edge " + std::to_string(problem.a) + "-" +
+              std::to_string(problem.b) + " (vertices would be cut off, or a curve would cross)";
+        break;
+      case ChordProblem::Kind::OutsideCavity:
+        why = "the segment joining its neighbours would run outside its cavity";
+        break;
+      case ChordProblem::Kind::NoEar:
         why = "its cavity cannot be split along the segment joining its neighbours";
         break;
-      }
-      plannedOutside.resize(planned.size(), mesh.isOutside(s.triangles[from]) ? 1 : 0);
     }
     if (!why.empty())
       return refuse(r, EditRefusal::CurveWouldBreak,
                     "curve point " + std::to_string(v) + " cannot be deleted: " + why);
   }
-  if (planned.size() + 2 != k) throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
+  if (fill.triangles.size() + 2 != k)
+    throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
   if (place.found() && !options.force) {
     // The deletion is possible; it keeps the domain only when v lies on the segment joining its neighbours.
     const Point2 &pp = mesh.point(s.ring[ip]), &pn = mesh.point(s.ring[in]);
@@ -421,7 +384,6 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
     recorder_.saveVertex(v);
 
     // The mesh surgery (mesh/VertexRemoval.h), the journal told of every write beyond the star.
-    CavityFill fill{std::move(planned), std::move(plannedOutside), chordA, chordB};
     RemovalHooks hooks;
     hooks.beforeSlotMoves = [this](TriangleId last) { recorder_.saveTriangleAndNeighbours(last); };
     hooks.beforeVertexMoves = [this](VertexId last) { recorder_.saveVertex(last); };
@@ -511,10 +473,10 @@ std::optional<std::pair<VertexId, VertexId>> DomainEditor::crossedSegment(
           if (from == a || from == b) {
             // Sharing the path's start: only an overlap along the same line counts.
             const Point2& other = from == a ? pb : pa;
-            meets = orient2d(pf, target, other) == 0 && segmentsMeet(pf, target, other, other);
-            meets = meets || (orient2d(pa, pb, target) == 0 && segmentsMeet(pa, pb, target, target));
+            meets = orient2d(pf, target, other) == 0 && closedSegmentsMeet(pf, target, other, other);
+            meets = meets || (orient2d(pa, pb, target) == 0 && closedSegmentsMeet(pa, pb, target, target));
           } else {
-            meets = segmentsMeet(pf, target, pa, pb);
+            meets = closedSegmentsMeet(pf, target, pa, pb);
           }
           if (meets) return std::pair{a, b};
         }

@@ -1,5 +1,6 @@
 #include "geometry/Predicates.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -139,6 +140,17 @@ PredicateStats predicateStats() {
 void resetPredicateStats() {
   orientExactCount.store(0, std::memory_order_relaxed);
   incircleExactCount.store(0, std::memory_order_relaxed);
+}
+
+bool closedSegmentsMeet(const Point2& p, const Point2& q, const Point2& r, const Point2& s) {
+  const int o1 = orient2d(p, q, r), o2 = orient2d(p, q, s), o3 = orient2d(r, s, p), o4 = orient2d(r, s, q);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  const auto within = [](const Point2& a, const Point2& b, const Point2& x) {
+    return std::min(a.x, b.x) <= x.x && x.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= x.y &&
+           x.y <= std::max(a.y, b.y);
+  };
+  return (o1 == 0 && within(p, q, r)) || (o2 == 0 && within(p, q, s)) || (o3 == 0 && within(r, s, p)) ||
+         (o4 == 0 && within(r, s, q));
 }
 
 }  // namespace harley

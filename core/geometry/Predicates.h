@@ -18,6 +18,9 @@ int orient2d(const Point2& a, const Point2& b, const Point2& c);
 /// the sign is reversed, as for the determinant itself.)
 int incircle(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 
+/// Whether the closed segments p-q and r-s share a point (exact; a segment may be a single point).
+bool closedSegmentsMeet(const Point2& p, const Point2& q, const Point2& r, const Point2& s);
+
 /// The determinants' approximate values (the filter's first stage), for callers that want a magnitude only;
 /// their signs are NOT guaranteed. Exposed for tests and diagnostics.
 double orient2dApprox(const Point2& a, const Point2& b, const Point2& c);

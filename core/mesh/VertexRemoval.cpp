@@ -57,6 +57,53 @@ bool earClip(const Mesh& mesh, const std::vector<VertexId>& poly, std::vector<st
   return true;
 }
 
+bool fillCavity(const Mesh& mesh, const RemovalStar& star, bool outside, CavityFill& fill) {
+  if (!earClip(mesh, star.ring, fill.triangles)) return false;
+  fill.outside.assign(fill.triangles.size(), outside ? 1 : 0);
+  return true;
+}
+
+ChordProblem fillCavityAlongChord(const Mesh& mesh, const RemovalStar& s, std::size_t ip, std::size_t in,
+                                  CavityFill& fill) {
+  const std::size_t k = s.ring.size();
+  const VertexId prev = s.ring[ip], next = s.ring[in];
+  const Point2 &pp = mesh.point(prev), &pn = mesh.point(next);
+  const bool adjacent = (ip + 1) % k == in || (in + 1) % k == ip;
+  if (!adjacent) {
+    for (std::size_t j = 0; j < k; ++j) {
+      const VertexId w = s.ring[j];
+      const VertexId w2 = s.ring[(j + 1) % k];
+      if (w != prev && w != next && orient2d(pp, pn, mesh.point(w)) == 0 &&
+          closedSegmentsMeet(pp, pn, mesh.point(w), mesh.point(w)))
+        return {ChordProblem::Kind::ThroughVertex, w, kNoId};
+      if (w != prev && w != next && w2 != prev && w2 != next &&
+          closedSegmentsMeet(pp, pn, mesh.point(w), mesh.point(w2)))
+        return {ChordProblem::Kind::CrossesEdge, w, w2};
+    }
+    // The segment must leave prev into the cavity (O'Rourke's in-cone test, the ring counter-clockwise).
+    const Point2 &a0 = mesh.point(s.ring[(ip + k - 1) % k]), &a1 = mesh.point(s.ring[(ip + 1) % k]);
+    const bool inCone = orient2d(pp, a1, a0) >= 0 ? orient2d(pp, pn, a0) > 0 && orient2d(pn, pp, a1) > 0
+                                                  : !(orient2d(pp, pn, a1) >= 0 && orient2d(pn, pp, a0) >= 0);
+    if (!inCone) return {ChordProblem::Kind::OutsideCavity, kNoId, kNoId};
+  }
+  // The two sides of the new segment: ring from next to prev, and from prev to next (counter-clockwise).
+  CavityFill planned;
+  planned.chordA = prev;
+  planned.chordB = next;
+  for (const auto& [from, to] : {std::pair{in, ip}, std::pair{ip, in}}) {
+    std::vector<VertexId> side;
+    for (std::size_t j = from;; j = (j + 1) % k) {
+      side.push_back(s.ring[j]);
+      if (j == to) break;
+    }
+    if (side.size() < 3) continue;
+    if (!earClip(mesh, side, planned.triangles)) return {ChordProblem::Kind::NoEar, kNoId, kNoId};
+    planned.outside.resize(planned.triangles.size(), mesh.isOutside(s.triangles[from]) ? 1 : 0);
+  }
+  fill = std::move(planned);
+  return {};
+}
+
 VertexRemoval removeVertex(Mesh& mesh, VertexId v, const RemovalStar& s, const CavityFill& fill,
                            const RemovalHooks& hooks) {
   const std::size_t k = s.ring.size();

@@ -38,6 +38,30 @@ struct CavityFill {
   VertexId chordA = kNoId, chordB = kNoId;
 };
 
+/// The fill of a whole cavity: its link polygon ear-clipped, every triangle inside or `outside` the domain,
+/// appended to `fill` (no chord). False when no ear is found (the star is not a simple polygon).
+bool fillCavity(const Mesh& mesh, const RemovalStar& star, bool outside, CavityFill& fill);
+
+/// Why a cavity cannot be split along a chord (a, b: the vertex or edge in the way).
+struct ChordProblem {
+  enum class Kind {
+    None,           ///< the fill was made
+    ThroughVertex,  ///< the chord passes through link vertex a
+    CrossesEdge,    ///< the chord crosses or touches the link edge a-b
+    OutsideCavity,  ///< the chord leaves its first end outside the cavity (O'Rourke's in-cone test)
+    NoEar,          ///< a side could not be ear-clipped
+  };
+  Kind kind = Kind::None;
+  VertexId a = kNoId, b = kNoId;
+};
+
+/// The fill of a cavity split along the chord from ring[from] to ring[to] (a curve point's deletion: the
+/// chord becomes the curve's segment): the chord must be a diagonal of the link polygon (through no other
+/// link vertex, crossing no link edge, into the cavity), then each side is ear-clipped on its own and keeps
+/// the inside or outside flag of its star triangles. Written into `fill` (chord set) only when possible.
+ChordProblem fillCavityAlongChord(const Mesh& mesh, const RemovalStar& star, std::size_t from, std::size_t to,
+                                  CavityFill& fill);
+
 /// Told before the surgery writes to what is outside v's star.
 struct RemovalHooks {
   std::function<void(TriangleId last)> beforeSlotMoves;  ///< the last slot moves into a freed one
