@@ -14,7 +14,9 @@ add_library(harley_core STATIC
   mesh/MeshValidity.cpp
   mesh/GridConversion.cpp
   mesh/Connectivity.cpp
+  mesh/VertexRemoval.cpp
   domain/DomainTriangulation.cpp
+  domain/CurveIndex.cpp
   domain/DomainFromGrid.cpp
   quality/CellQuality.cpp
   refine/Smoothing.cpp
@@ -28,6 +30,7 @@ add_library(harley_core STATIC
   solution/Adaptation.cpp
   triangulate/SpatialSort.cpp
   triangulate/Inserter.cpp
+  triangulate/Locate.cpp
   triangulate/PointCloud.cpp
   io/Lexer.cpp
   io/AtomicFile.cpp

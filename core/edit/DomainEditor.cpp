@@ -12,7 +12,9 @@
 #include "edit/RegionMeasure.h"
 #include "geometry/Predicates.h"
 #include "mesh/Connectivity.h"
+#include "mesh/VertexRemoval.h"
 #include "triangulate/Inserter.h"
+#include "triangulate/Locate.h"
 #include "util/Errors.h"
 
 namespace harley {
@@ -103,77 +105,11 @@ EditResult refuse(EditResult r, EditRefusal why, std::string message) {
   return r;
 }
 
-// Closed segments p-q and r-s share a point (exact).
-bool segmentsMeet(const Point2& p, const Point2& q, const Point2& r, const Point2& s) {
-  const int o1 = orient2d(p, q, r), o2 = orient2d(p, q, s), o3 = orient2d(r, s, p), o4 = orient2d(r, s, q);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  const auto within = [](const Point2& a, const Point2& b, const Point2& x) {
-    return std::min(a.x, b.x) <= x.x && x.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= x.y &&
-           x.y <= std::max(a.y, b.y);
-  };
-  return (o1 == 0 && within(p, q, r)) || (o2 == 0 && within(p, q, s)) || (o3 == 0 && within(r, s, p)) ||
-         (o4 == 0 && within(r, s, q));
-}
-
-// Ear clipping of a simple counter-clockwise polygon (collinear corners allowed) into triangles whose
-// corners are the polygon's: an ear is a strictly convex corner whose closed triangle holds no other corner
-// (only corners that are not strictly convex can be inside it, so only those are tried). Each clip changes
-// the ears of its two neighbours alone, so the work is O(n^2) in all. False when no ear is found (the
-// polygon is not simple, which the callers rule out).
-bool earClip(const Mesh& mesh, const std::vector<VertexId>& poly, std::vector<std::array<VertexId, 3>>& out) {
-  const std::size_t n = poly.size();
-  if (n < 3) return n == 2;
-  std::vector<std::size_t> prev(n), next(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    prev[i] = (i + n - 1) % n;
-    next[i] = (i + 1) % n;
-  }
-  const auto p = [&](std::size_t i) -> const Point2& { return mesh.point(poly[i]); };
-  const auto convex = [&](std::size_t i) { return orient2d(p(prev[i]), p(i), p(next[i])) > 0; };
-  std::size_t first = 0, remaining = n;
-  const auto isEar = [&](std::size_t i) {
-    if (!convex(i)) return false;
-    const std::size_t a = prev[i], c = next[i];
-    for (std::size_t j = next[c]; j != a; j = next[j]) {
-      if (convex(j)) continue;
-      if (orient2d(p(a), p(i), p(j)) >= 0 && orient2d(p(i), p(c), p(j)) >= 0 &&
-          orient2d(p(c), p(a), p(j)) >= 0)
-        return false;
-    }
-    return true;
-  };
-  std::vector<char> ear(n);
-  for (std::size_t i = 0; i < n; ++i) ear[i] = isEar(i);
-  while (remaining > 3) {
-    std::size_t i = first, seen = 0;
-    while (!ear[i] && seen < remaining) {
-      i = next[i];
-      ++seen;
-    }
-    if (!ear[i]) return false;
-    const std::size_t a = prev[i], c = next[i];
-    out.push_back({poly[a], poly[i], poly[c]});
-    next[a] = c;
-    prev[c] = a;
-    --remaining;
-    first = c;
-    ear[a] = isEar(a);
-    ear[c] = isEar(c);
-  }
-  const std::size_t a = prev[first], c = next[first];
-  if (orient2d(p(a), p(first), p(c)) <= 0) return false;
-  out.push_back({poly[a], poly[first], poly[c]});
-  return true;
-}
-
 }  // namespace
 
 // The star of a vertex: its triangles (v, ring[i], ring[i+1]) counter-clockwise.
-struct DomainEditor::Star {
-  std::vector<TriangleId> triangles;
-  std::vector<VertexId> ring;
-  std::vector<TriangleId> outer;       // the triangle across link edge i (ring[i], ring[i+1])
-  std::vector<char> linkConstrained;   // link edge i is a boundary segment
+// (triangles, ring, the triangle across each link edge and whether it is a boundary segment: RemovalStar)
+struct DomainEditor::Star : RemovalStar {
   std::vector<char> spokeConstrained;  // spoke v-ring[i] is a boundary segment
   bool ghost = false;
   bool anyCell = false;
@@ -207,22 +143,28 @@ DomainEditor::Star DomainEditor::collectStar(VertexId v) const {
   return s;
 }
 
-DomainEditor::CurvePlace DomainEditor::findOnCurve(VertexId v) const {
-  for (std::uint32_t k = 0; k < domain_.curves.size(); ++k) {
-    const std::vector<VertexId>& c = domain_.curves[k].vertices;
-    const auto it = std::find(c.begin(), c.end(), v);
-    if (it != c.end()) return {k, static_cast<std::uint32_t>(it - c.begin())};
+// The curve index of the domain as it is: kept in step by the editor's own edits (the insertion observer,
+// unlink and renumber on a deletion), rebuilt when the curves were changed otherwise (undo, redo, a region
+// refinement, a rollback, a studio writing them), which a comparison with the lists it was made for tells.
+CurveIndex& DomainEditor::curveIndex() const {
+  bool same = indexed_ && indexedCurves_.size() == domain_.curves.size();
+  for (std::size_t k = 0; same && k < indexedCurves_.size(); ++k)
+    same = indexedCurves_[k] == domain_.curves[k].vertices;
+  if (!same) {
+    curveIndex_.assign(domain_.curves, domain_.mesh.vertexCount());
+    indexedCurves_ = curveVertices(domain_.curves);
+    indexed_ = true;
   }
-  return {};
+  return curveIndex_;
 }
 
-bool DomainEditor::onSomeBoundarySegment(VertexId v) const {
-  const Mesh& mesh = domain_.mesh;
-  bool on = false;
-  forEachTriangleAround(mesh, v, [&](TriangleId t, int k) {
-    on = on || mesh.isConstrained(t, next3(k)) || mesh.isConstrained(t, prev3(k));
-  });
-  return on;
+void DomainEditor::curvesKeptInStep() const { indexedCurves_ = curveVertices(domain_.curves); }
+
+DomainEditor::CurvePlace DomainEditor::findOnCurve(VertexId v) const {
+  const CurveIndex& index = curveIndex();
+  const std::uint32_t k = index.curve(v);
+  if (k == kNoId) return {};
+  return {k, index.position(v)};
 }
 
 TriangleId DomainEditor::startTriangle() const {
@@ -242,22 +184,16 @@ EditResult DomainEditor::finish(EditResult r, const std::string& message) {
   return r;
 }
 
+// The insertion's observer linked each vertex put on a boundary segment into the curve index; the curves'
+// lists (journalled) follow, the vertex at the position the index gives it.
 void DomainEditor::linkSplitsIntoCurves() {
+  if (recorder_.segmentSplits().empty()) return;
   for (const EditRecorder::SegmentSplit& s : recorder_.segmentSplits()) {
-    bool linked = false;
-    for (std::uint32_t k = 0; k < domain_.curves.size() && !linked; ++k) {
-      const std::vector<VertexId>& c = domain_.curves[k].vertices;
-      for (std::size_t p = 0; p < c.size(); ++p) {
-        const VertexId x = c[p], y = c[(p + 1) % c.size()];
-        if ((x == s.a && y == s.b) || (x == s.b && y == s.a)) {
-          recorder_.curveInsert(k, static_cast<std::uint32_t>(p + 1), s.v);
-          linked = true;
-          break;
-        }
-      }
-    }
-    if (!linked) throw std::logic_error("a split boundary segment belongs to no curve");
+    const std::uint32_t k = curveIndex_.curve(s.v);
+    if (k == kNoId) throw std::logic_error("a split boundary segment belongs to no curve");
+    recorder_.curveInsert(k, curveIndex_.position(s.v), s.v);
   }
+  curvesKeptInStep();
 }
 
 // ---- insert ----
@@ -269,8 +205,7 @@ EditResult DomainEditor::insertVertex(const Point2& p) {
   if (!finite(p)) return refuse(r, EditRefusal::InvalidPoint, "the point " + str(p) + " is not finite");
   Mesh& mesh = domain_.mesh;
   if (mesh.triangleSlotCount() == 0) return refuse(r, EditRefusal::OutsideDomain, "the mesh is empty");
-  Inserter inserter(mesh, criterion_);
-  const Location where = inserter.locate(p, startTriangle());
+  const Location where = locate(mesh, p, startTriangle());
   switch (where.kind) {
     case Location::Kind::OnVertex: {
       const VertexId x = mesh.triangle(where.triangle).v[where.index];
@@ -295,8 +230,11 @@ EditResult DomainEditor::insertVertex(const Point2& p) {
 EditResult DomainEditor::insertAt(EditResult r, const Point2& p, const Location& where, bool reoptimiseStar) {
   Mesh& mesh = domain_.mesh;
   Inserter inserter(mesh, criterion_);
+  InsertionObserverChain observers;  // the journal, and the curve index that links a split segment's vertex
+  observers.add(&recorder_);
+  observers.add(&curveIndex());
   recorder_.begin(EditKind::InsertVertex);
-  inserter.setObserver(&recorder_);
+  inserter.setObserver(&observers);
   const Inserter::Result done = inserter.insertAt(p, where);
   if (reoptimiseStar) {
     // A point off the edge by rounding may leave the edges round it short of the criterion: let them swap.
@@ -312,7 +250,7 @@ EditResult DomainEditor::insertAt(EditResult r, const Point2& p, const Location&
   r.position = p;
   std::string message = "inserted vertex " + std::to_string(done.vertex) + " at " + str(p);
   if (!recorder_.segmentSplits().empty()) {
-    r.curve = findOnCurve(done.vertex).curve;
+    r.curve = curveIndex_.curve(done.vertex);
     message += " on curve " + std::to_string(r.curve + 1);
   }
   return finish(std::move(r), message);
@@ -393,62 +331,37 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
       return refuse(r, EditRefusal::FixedVertex, name + "'s curve does not follow its boundary segments");
   }
 
-  // Plan the cavity's new triangles; nothing is changed before the plan stands.
-  std::vector<std::array<VertexId, 3>> planned;
-  std::vector<char> plannedOutside;
-  VertexId chordA = kNoId, chordB = kNoId;
+  // Plan the cavity's fill (mesh/VertexRemoval.h); nothing is changed before the plan stands.
+  CavityFill fill;
   if (s.constrainedSpokes == 0) {
-    if (!earClip(mesh, s.ring, planned))
+    if (!fillCavity(mesh, s, s.anyOutside, fill))
       throw std::logic_error("the cavity of " + name + " could not be triangulated");
-    plannedOutside.assign(planned.size(), s.anyOutside ? 1 : 0);
   } else {
-    const VertexId prev = s.ring[ip], next = s.ring[in];
-    chordA = prev;
-    chordB = next;
-    const Point2 &pp = mesh.point(prev), &pn = mesh.point(next);
-    const bool adjacent = (ip + 1) % k == in || (in + 1) % k == ip;
+    const ChordProblem problem = fillCavityAlongChord(mesh, s, ip, in, fill);
     std::string why;
-    if (!adjacent) {
-      for (std::size_t j = 0; j < k && why.empty(); ++j) {
-        const VertexId w = s.ring[j];
-        const VertexId w2 = s.ring[(j + 1) % k];
-        if (w != prev && w != next && orient2d(pp, pn, mesh.point(w)) == 0 &&
-            segmentsMeet(pp, pn, mesh.point(w), mesh.point(w)))
-          why = "the segment joining its neighbours would pass through vertex " + std::to_string(w);
-        else if (w != prev && w != next && w2 != prev && w2 != next &&
-                 segmentsMeet(pp, pn, mesh.point(w), mesh.point(w2)))
-          why = "the segment joining its neighbours would cross the edge " + std::to_string(w) + "-" +
-                std::to_string(w2) + " (vertices would be cut off, or a curve would cross)";
-      }
-      if (why.empty()) {
-        // The segment must leave prev into the cavity (O'Rourke's in-cone test, the ring counter-clockwise).
-        const Point2 &a0 = mesh.point(s.ring[(ip + k - 1) % k]), &a1 = mesh.point(s.ring[(ip + 1) % k]);
-        const bool inCone = orient2d(pp, a1, a0) >= 0
-                                ? orient2d(pp, pn, a0) > 0 && orient2d(pn, pp, a1) > 0
-                                : !(orient2d(pp, pn, a1) >= 0 && orient2d(pn, pp, a0) >= 0);
-        if (!inCone) why = "the segment joining its neighbours would run outside its cavity";
-      }
-    }
-    // The two sides of the new segment: ring from next to prev, and from prev to next (counter-clockwise).
-    for (const auto& [from, to] : {std::pair{in, ip}, std::pair{ip, in}}) {
-      if (!why.empty()) break;
-      std::vector<VertexId> side;
-      for (std::size_t j = from;; j = (j + 1) % k) {
-        side.push_back(s.ring[j]);
-        if (j == to) break;
-      }
-      if (side.size() < 3) continue;
-      if (!earClip(mesh, side, planned)) {
+    switch (problem.kind) {
+      case ChordProblem::Kind::None:
+        break;
+      case ChordProblem::Kind::ThroughVertex:
+        why = "the segment joining its neighbours would pass through vertex " + std::to_string(problem.a);
+        break;
+      case ChordProblem::Kind::CrossesEdge:
+        why = "the segment joining its neighbours would cross the edge " + std::to_string(problem.a) + "-" +
+              std::to_string(problem.b) + " (vertices would be cut off, or a curve would cross)";
+        break;
+      case ChordProblem::Kind::OutsideCavity:
+        why = "the segment joining its neighbours would run outside its cavity";
+        break;
+      case ChordProblem::Kind::NoEar:
         why = "its cavity cannot be split along the segment joining its neighbours";
         break;
-      }
-      plannedOutside.resize(planned.size(), mesh.isOutside(s.triangles[from]) ? 1 : 0);
     }
     if (!why.empty())
       return refuse(r, EditRefusal::CurveWouldBreak,
                     "curve point " + std::to_string(v) + " cannot be deleted: " + why);
   }
-  if (planned.size() + 2 != k) throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
+  if (fill.triangles.size() + 2 != k)
+    throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
   if (place.found() && !options.force) {
     // The deletion is possible; it keeps the domain only when v lies on the segment joining its neighbours.
     const Point2 &pp = mesh.point(s.ring[ip]), &pn = mesh.point(s.ring[in]);
@@ -465,105 +378,35 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
 
   recorder_.begin(EditKind::DeleteVertex);
   VertexId lastVertex = kNoId;
+  VertexRemoval removal;
   try {
     for (TriangleId t : s.triangles) recorder_.saveTriangleAndNeighbours(t);
     recorder_.saveVertex(v);
 
-    // Write the new triangles into the first k - 2 slots of the star, then wire them to each other and to the
-    // triangles round the cavity. A directed edge x->y of a new triangle meets y->x of another new one, or
-    // the link edge x->y whose outer triangle holds y->x.
-    std::vector<TriangleId> slots(s.triangles.begin(),
-                                  s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()));
-    for (std::size_t m = 0; m < planned.size(); ++m) {
-      Triangle& T = mesh.triangle(slots[m]);
-      T.v = planned[m];
-      T.n = {kNoId, kNoId, kNoId};
-      mesh.setFlags(slots[m], plannedOutside[m] ? std::uint8_t(1u << Mesh::kOutsideBit) : std::uint8_t(0));
-    }
-    const auto isChord = [&](VertexId x, VertexId y) {
-      return (x == chordA && y == chordB) || (x == chordB && y == chordA);
-    };
-    const auto setBit = [&](TriangleId t, int i, bool on) {
-      const std::uint8_t f = mesh.flags(t);
-      mesh.setFlags(t, static_cast<std::uint8_t>(on ? f | (1u << i) : f & ~(1u << i)));
-    };
-    for (std::size_t m = 0; m < planned.size(); ++m) {
-      for (int j = 0; j < 3; ++j) {
-        if (mesh.triangle(slots[m]).n[j] != kNoId) continue;
-        const VertexId x = planned[m][next3(j)], y = planned[m][prev3(j)];
-        bool wired = false;
-        for (std::size_t q = 0; q < planned.size() && !wired; ++q) {
-          if (q == m) continue;
-          for (int jq = 0; jq < 3; ++jq)
-            if (planned[q][next3(jq)] == y && planned[q][prev3(jq)] == x) {
-              mesh.link(slots[m], j, slots[q], jq);
-              setBit(slots[m], j, isChord(x, y));
-              setBit(slots[q], jq, isChord(x, y));
-              wired = true;
-              break;
-            }
-        }
-        for (std::size_t i = 0; i < k && !wired; ++i) {
-          if (s.ring[i] != x || s.ring[(i + 1) % k] != y) continue;
-          const TriangleId o = s.outer[i];
-          const Triangle& O = mesh.triangle(o);
-          int jo = -1;
-          for (int c = 0; c < 3; ++c)
-            if (O.v[next3(c)] == y && O.v[prev3(c)] == x) jo = c;
-          if (jo < 0) throw std::logic_error("a triangle round the cavity lost its edge");
-          mesh.link(slots[m], j, o, jo);
-          const bool constrained = s.linkConstrained[i] || isChord(x, y);
-          setBit(slots[m], j, constrained);
-          setBit(o, jo, constrained);
-          wired = true;
-        }
-        if (!wired) throw std::logic_error("an edge of the cavity of " + name + " has no neighbour");
-      }
-    }
-    for (std::size_t m = 0; m < planned.size(); ++m)
-      for (VertexId x : planned[m]) mesh.setVertexTriangle(x, slots[m]);
+    // The mesh surgery (mesh/VertexRemoval.h), the journal told of every write beyond the star.
+    RemovalHooks hooks;
+    hooks.beforeSlotMoves = [this](TriangleId last) { recorder_.saveTriangleAndNeighbours(last); };
+    hooks.beforeVertexMoves = [this](VertexId last) { recorder_.saveVertex(last); };
+    hooks.beforeCornerRenamed = [this](TriangleId t) { recorder_.saveTriangle(t); };
+    removal = removeVertex(mesh, v, s, fill, hooks);
+    lastVertex = removal.lastVertex;
 
-    // Free the two slots left over: the last slot moves into each (highest first), so slots stay dense.
-    std::vector<TriangleId> freed(s.triangles.begin() + static_cast<std::ptrdiff_t>(planned.size()),
-                                  s.triangles.end());
-    std::sort(freed.begin(), freed.end(), std::greater<>());
-    for (TriangleId f : freed) {
-      const auto last = static_cast<TriangleId>(mesh.triangleSlotCount() - 1);
-      if (f != last) {
-        recorder_.saveTriangleAndNeighbours(last);
-        const Triangle moved = mesh.triangle(last);
-        mesh.triangle(f) = moved;
-        mesh.setFlags(f, mesh.flags(last));
-        for (TriangleId nb : moved.n) mesh.relink(nb, last, f);
-        for (VertexId x : moved.v)
-          if (mesh.vertexTriangle(x) == last) mesh.setVertexTriangle(x, f);
-        std::replace(slots.begin(), slots.end(), last, f);
-      }
-      mesh.truncateTriangles(last);
+    // The domain's part: v leaves its curve, and the last vertex's curve entry and attached values take v's
+    // id.
+    CurveIndex& index = curveIndex();
+    if (place.found()) {
+      recorder_.curveErase(place.curve, place.position);
+      index.unlink(v);
     }
-
-    // Remove the vertex: the last one takes its id (its triangles, hint, curve entry and attribute values).
-    if (place.found()) recorder_.curveErase(place.curve, place.position);
-    lastVertex = static_cast<VertexId>(mesh.vertexCount() - 1);
-    recorder_.saveVertex(lastVertex);
     if (v != lastVertex) {
-      std::vector<std::pair<TriangleId, int>> around;
-      forEachTriangleAround(mesh, lastVertex, [&](TriangleId t, int c) { around.push_back({t, c}); });
-      const bool onCurve = onSomeBoundarySegment(lastVertex);
-      for (const auto& [t, c] : around) {
-        recorder_.saveTriangle(t);
-        mesh.triangle(t).v[c] = v;
-      }
-      mesh.setPoint(v, mesh.point(lastVertex));
-      mesh.setVertexTriangle(v, mesh.vertexTriangle(lastVertex));
       for (VertexAttribute* a : attributes_) a->copy(lastVertex, v);
-      if (onCurve) {
-        const CurvePlace lp = findOnCurve(lastVertex);
-        if (lp.found()) recorder_.curveRename(lp.curve, lp.position, v);
-      }
+      if (const std::uint32_t c = index.curve(lastVertex); c != kNoId)
+        recorder_.curveRename(c, index.position(lastVertex), v);
+      index.renumber(lastVertex, v);
       recorder_.noteRenumbered(lastVertex, v);
     }
-    mesh.truncateVertices(lastVertex);
+    index.truncate(lastVertex);
+    curvesKeptInStep();
     for (VertexAttribute* a : attributes_) a->resize(lastVertex);
     recorder_.noteRemoved(v);
 
@@ -571,10 +414,10 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
     Inserter inserter(mesh, criterion_);
     inserter.setObserver(&recorder_);
     std::vector<std::pair<TriangleId, int>> suspects;
-    for (TriangleId t : slots)
+    for (TriangleId t : removal.cavity)
       for (int i = 0; i < 3; ++i) suspects.push_back({t, i});
     inserter.optimiseEdges(std::move(suspects));
-    hint_ = slots.empty() ? kNoId : slots.front();
+    hint_ = removal.cavity.empty() ? kNoId : removal.cavity.front();
   } catch (...) {
     recorder_.rollback();  // an internal error: leave the domain as it was
     throw;
@@ -630,10 +473,10 @@ std::optional<std::pair<VertexId, VertexId>> DomainEditor::crossedSegment(
           if (from == a || from == b) {
             // Sharing the path's start: only an overlap along the same line counts.
             const Point2& other = from == a ? pb : pa;
-            meets = orient2d(pf, target, other) == 0 && segmentsMeet(pf, target, other, other);
-            meets = meets || (orient2d(pa, pb, target) == 0 && segmentsMeet(pa, pb, target, target));
+            meets = orient2d(pf, target, other) == 0 && closedSegmentsMeet(pf, target, other, other);
+            meets = meets || (orient2d(pa, pb, target) == 0 && closedSegmentsMeet(pa, pb, target, target));
           } else {
-            meets = segmentsMeet(pf, target, pa, pb);
+            meets = closedSegmentsMeet(pf, target, pa, pb);
           }
           if (meets) return std::pair{a, b};
         }
@@ -648,16 +491,16 @@ std::optional<std::pair<VertexId, VertexId>> DomainEditor::crossedSegment(
   return std::nullopt;
 }
 
-void DomainEditor::interpolateMove(VertexId v, const Star& s, const Point2& to) {
+void DomainEditor::interpolateMove(VertexId v, std::span<const VertexId> ring, const Point2& to) {
   if (attributes_.empty()) return;
   const Mesh& mesh = domain_.mesh;
   const Point2 pv = mesh.point(v);
-  const std::size_t k = s.ring.size();
+  const std::size_t k = ring.size();
   const auto cross = [](const Point2& o, const Point2& q, const Point2& r) {
     return (q.x - o.x) * (r.y - o.y) - (q.y - o.y) * (r.x - o.x);
   };
   for (std::size_t i = 0; i < k; ++i) {
-    const VertexId a = s.ring[i], b = s.ring[(i + 1) % k];
+    const VertexId a = ring[i], b = ring[(i + 1) % k];
     const Point2 &pa = mesh.point(a), &pb = mesh.point(b);
     if (orient2d(pv, pa, to) < 0 || orient2d(pa, pb, to) < 0 || orient2d(pb, pv, to) < 0) continue;
     const double area = cross(pv, pa, pb);
@@ -786,7 +629,7 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
       for (VertexAttribute* a : attributes_) a->interpolate(v, from, w);
     }
   } else {
-    interpolateMove(v, s, target);
+    interpolateMove(v, s.ring, target);
   }
   recorder_.movePoint(v, target);
   if (options.reoptimise) {
@@ -955,53 +798,31 @@ EditResult DomainEditor::smoothRegion(const Region& region, const RegionSmoothin
     return refuse(r, EditRefusal::InvalidOptions,
                   "smoothing iterations must not be negative, got " + std::to_string(options.iterations));
   Mesh& mesh = domain_.mesh;
-  // smoothMesh's free vertices, inside the region.
-  std::vector<VertexId> movable;
-  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
-    if (!region.contains(mesh.point(v))) continue;
-    const Star s = collectStar(v);
-    if (s.ghost || s.anyOutside || !s.anyCell || s.constrainedSpokes > 0) continue;
-    movable.push_back(v);
-  }
+  // smoothMesh's free vertices, inside the region, moved by smoothMesh's loop.
+  const std::vector<VertexId> movable =
+      smoothableVertices(mesh, [&](VertexId v) { return region.contains(mesh.point(v)); });
   if (movable.empty())
     return refuse(r, EditRefusal::EmptyRegion, "no vertex smoothing may move is in the region");
 
+  SmoothingOptions sweep;
+  sweep.coefficient = options.coefficient;
+  sweep.iterations = options.iterations;
+  sweep.observer = options.observer;
   SmoothingReport report;
   recorder_.begin(EditKind::SmoothRegion);
-  for (int it = 0; it < options.iterations; ++it) {
-    for (VertexId v : movable) {
-      const Star s = collectStar(v);
-      const std::size_t k = s.ring.size();
-      double sx = 0.0, sy = 0.0;
-      for (VertexId w : s.ring) {
-        sx += mesh.point(w).x;
-        sy += mesh.point(w).y;
-      }
-      const Point2 p = mesh.point(v);
-      const double c = options.coefficient;
-      const Point2 target{p.x + c * (sx / double(k) - p.x), p.y + c * (sy / double(k) - p.y)};
-      if (target == p) continue;
-      bool ok = true;
-      for (std::size_t i = 0; i < k && ok; ++i)
-        ok = orient2d(target, mesh.point(s.ring[i]), mesh.point(s.ring[(i + 1) % k])) > 0;
-      if (!ok) {
-        ++report.refused;
-        continue;
-      }
-      recorder_.saveVertex(v);
-      interpolateMove(v, s, target);
-      recorder_.movePoint(v, target);
-      ++report.moved;
-    }
-    report.iterations = it + 1;
-    if (options.observer) {
-      options.observer->progress("Smoothing the region", std::size_t(it + 1),
-                                 std::size_t(options.iterations));
-      if (options.observer->cancelRequested()) {
-        recorder_.rollback();
-        return refuse(r, EditRefusal::Cancelled, "smoothing of the region cancelled; nothing was changed");
-      }
-    }
+  try {
+    report = smoothVertices(mesh, movable, sweep, "Smoothing the region",
+                            [this](VertexId v, const Point2& to, std::span<const VertexId> ring) {
+                              recorder_.saveVertex(v);
+                              interpolateMove(v, ring, to);
+                              recorder_.movePoint(v, to);  // the loop's own write then changes nothing
+                            });
+  } catch (const OperationCancelled&) {
+    recorder_.rollback();
+    return refuse(r, EditRefusal::Cancelled, "smoothing of the region cancelled; nothing was changed");
+  } catch (...) {
+    recorder_.rollback();
+    throw;
   }
   if (options.reoptimise) {
     Inserter inserter(mesh, criterion_);
@@ -1069,8 +890,7 @@ EditResult DomainEditor::redo(EditStep& step) {
 VertexId DomainEditor::nearestVertex(const Point2& p) {
   Mesh& mesh = domain_.mesh;
   if (mesh.triangleSlotCount() == 0 || !finite(p)) return kNoId;
-  Inserter inserter(mesh, criterion_);
-  const Location where = inserter.locate(p, startTriangle());
+  const Location where = locate(mesh, p, startTriangle());
   const auto d2 = [&](VertexId x) {
     const Point2& q = mesh.point(x);
     return (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y);
@@ -1093,8 +913,7 @@ VertexId DomainEditor::nearestVertex(const Point2& p) {
 std::optional<std::pair<VertexId, VertexId>> DomainEditor::nearestEdge(const Point2& p) {
   Mesh& mesh = domain_.mesh;
   if (mesh.triangleSlotCount() == 0 || !finite(p)) return std::nullopt;
-  Inserter inserter(mesh, criterion_);
-  const Location where = inserter.locate(p, startTriangle());
+  const Location where = locate(mesh, p, startTriangle());
   std::vector<TriangleId> candidates{where.triangle};
   for (VertexId x : mesh.triangle(where.triangle).v)
     if (x != kInfiniteVertex)

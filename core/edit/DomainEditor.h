@@ -17,14 +17,17 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
+#include "domain/CurveIndex.h"
 #include "domain/DomainTriangulation.h"
 #include "edit/EditResult.h"
 #include "edit/EditStep.h"
 #include "edit/Region.h"
 #include "edit/VertexAttribute.h"
+#include "mesh/VertexRemoval.h"
 #include "refine/Refinement.h"
 #include "triangulate/Inserter.h"
 #include "triangulate/SwapCriterion.h"
@@ -147,14 +150,15 @@ class DomainEditor {
     bool found() const { return curve != kNoId; }
   };
   CurvePlace findOnCurve(VertexId v) const;
-  bool onSomeBoundarySegment(VertexId v) const;
+  CurveIndex& curveIndex() const;
+  void curvesKeptInStep() const;
   TriangleId startTriangle() const;
   void linkSplitsIntoCurves();
   EditResult insertAt(EditResult r, const Point2& p, const Location& where, bool reoptimiseStar);
   std::optional<std::pair<VertexId, VertexId>> crossedSegment(
       VertexId moving, const std::vector<std::pair<VertexId, VertexId>>& paths, const Point2& target,
       const std::vector<TriangleId>& start) const;
-  void interpolateMove(VertexId v, const Star& star, const Point2& to);
+  void interpolateMove(VertexId v, std::span<const VertexId> ring, const Point2& to);
   EditResult finish(EditResult r, const std::string& message);
 
   Domain& domain_;
@@ -162,6 +166,10 @@ class DomainEditor {
   std::vector<VertexAttribute*> attributes_;
   EditRecorder recorder_;
   TriangleId hint_ = kNoId;
+  // Which curve and where each vertex is (see curveIndex()), and the curve lists it was made for.
+  mutable CurveIndex curveIndex_;
+  mutable std::vector<std::vector<VertexId>> indexedCurves_;
+  mutable bool indexed_ = false;
 };
 
 }  // namespace harley
