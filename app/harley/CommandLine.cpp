@@ -256,7 +256,10 @@ std::string usageText() {
          "                           (these answer the manual's questions; without them harley asks\n"
          "                           on standard input, where / or an empty line takes the default)\n"
          "    -h, --help             this text\n"
-         "    --version              the program's version\n";
+         "    --version              the program's version\n"
+         "  -o chooses the format by the name: .vtu a VTK unstructured grid, any other a HARLEY grid.\n"
+         "  Exit status: 0 done; 1 a bad input file, an output not written, or a request no input can\n"
+         "  meet (the reason is printed); 2 a malformed command line.\n";
 }
 
 }  // namespace harley::cli
