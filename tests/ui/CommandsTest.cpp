@@ -21,6 +21,7 @@
 #include "commands/CommandRegistry.h"
 #include "commands/CommandScript.h"
 #include "domain/DomainFromGrid.h"
+#include "domain/DomainTriangulation.h"
 #include "io/GridFile.h"
 #include "io/PointFile.h"
 #include "model/EngineJob.h"
@@ -369,6 +370,19 @@ class CommandsTest : public QObject {
         run.out.find(script + ":3: open: the mesh has changes that are not exported") != std::string::npos,
         run.out.c_str());
     QVERIFY(!std::filesystem::exists(after));
+  }
+
+  // The summary of an opened grid counts the grid's points, not the mesh's vertices (which include the four
+  // corners of the box round the curves).
+  void theOpenSummaryCountsTheGridsPoints() {
+    const std::string path = test::sourcePath("examples/case4/channel.grid");
+    const Grid grid = readGridFile(path);
+    const CommandResult r =
+        window_->commands()->runToEnd(window_->commands()->parse("open", {QString::fromStdString(path)}));
+    QVERIFY2(!r.failedNow(), qPrintable(r.message));
+    const QString expected = QString("%1 cells, %2 vertices").arg(grid.cellCount).arg(grid.points.size());
+    QVERIFY2(r.output.contains(expected), qPrintable(r.output + " lacks " + expected));
+    QCOMPARE(window_->document()->mesh().mesh->vertexCount(), grid.points.size() + kBoxCornerCount);
   }
 
   void aCommandsFileRefinesSmoothsAndExportsAGridThatReadsBack() {
