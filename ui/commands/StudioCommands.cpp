@@ -18,6 +18,7 @@
 #include "model/OperationSettings.h"
 #include "panels/DisplayPanel.h"
 #include "render/MeshView.h"
+#include "vtk/MeshToVtk.h"
 
 namespace harley::ui {
 
@@ -29,27 +30,13 @@ QString tr(const char* text) { return QObject::tr(text); }
 
 QString busy() { return tr("wait for the running operation to finish, or cancel it (cancel)"); }
 
-// The vertices of cells: a domain's mesh also holds the corners of the box round its curves
-// (kBoxCornerCount), which belong to no cell and are no vertices of the grid.
-std::size_t cellVertexCount(const Mesh& mesh) {
-  std::vector<bool> used(mesh.vertexCount(), false);
-  std::size_t count = 0;
-  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
-    if (!mesh.isCell(t)) continue;
-    for (const VertexId v : mesh.triangle(t).v)
-      if (!used[v]) {
-        used[v] = true;
-        ++count;
-      }
-  }
-  return count;
-}
-
 // "123 cells, 70 vertices; target reached" for the document's mesh (its grid's counts).
 QString meshSummary(const Document& document) {
   const MeshSnapshot& m = document.mesh();
   if (!m.mesh) return tr("no mesh");
-  QString s = tr("%1 cells, %2 vertices").arg(m.mesh->cellCount()).arg(cellVertexCount(*m.mesh));
+  QString s = tr("%1 cells, %2 vertices")
+                  .arg(m.mesh->cellCount())
+                  .arg(vtkio::cellVertices(*m.mesh).size());  // the grid's points: no box corner
   if (!m.note.isEmpty()) s += "; " + m.note;
   return s;
 }
