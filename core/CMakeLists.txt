@@ -37,6 +37,7 @@ add_library(harley_core STATIC
   io/PointFile.cpp
   io/GridFile.cpp
   io/SolutionFile.cpp
+  io/Markers.cpp
   domain/CurveValidation.cpp
   partition/DualGraph.cpp
   partition/Bisection.cpp
