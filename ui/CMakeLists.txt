@@ -52,7 +52,6 @@ add_library(harley_ui STATIC
   render/VertexClustering.cpp
   render/InteractionLod.cpp
   model/Document.cpp
-  model/Commands.cpp
   model/EngineJob.cpp
   model/MeshOperations.cpp
   model/Fields.cpp
@@ -64,7 +63,6 @@ add_library(harley_ui STATIC
   MainWindowPartition.cpp
   MainWindowExport.cpp
   model/UnsavedChanges.cpp
-  model/EditableMesh.cpp
   model/EditController.cpp
   model/Picking.cpp
   model/MeasureHistogram.cpp

@@ -27,8 +27,6 @@
 #include "domain/CurveValidation.h"
 #include "io/PointFile.h"
 #include "model/AppResources.h"
-#include "model/Commands.h"
-#include "model/EditableMesh.h"
 #include "model/Fields.h"
 #include "model/GridSnapshot.h"
 #include "model/MeshOperations.h"
@@ -337,7 +335,7 @@ void MainWindow::buildActions() {
 
 void MainWindow::onDocumentChanged() {
   if (const EditChanges* edit = document_.editChanges())
-    view_->applyEdit(document_.mesh(), *edit);  // only the changed cells
+    view_->applyEdit(document_.view(), *edit);  // only the changed cells
   else
     view_->showDocument(document_);
   const bool hasMesh = document_.hasMesh();
@@ -346,19 +344,19 @@ void MainWindow::onDocumentChanged() {
   triangulatePanel_->setRunEnabled(document_.hasInput());
   if (hasMesh) {  // refinement swaps as the mesh was made
     RefineSettings refine = settings_->refine();
-    refine.criterion = document_.mesh().criterion;
+    refine.criterion = document_.state().criterion;
     settings_->setRefine(refine);
   }
-  refinementPanel_->setRunEnabled(hasMesh && !document_.mesh().curves.empty());
+  refinementPanel_->setRunEnabled(hasMesh && !document_.domain().curves.empty());
   std::vector<std::vector<Point2>> curves;
   if (hasMesh)
-    for (const std::vector<VertexId>& c : document_.mesh().curves) {
+    for (const DomainCurve& c : document_.domain().curves) {
       curves.emplace_back();
-      for (VertexId v : c) curves.back().push_back(document_.mesh().mesh->point(v));
+      for (VertexId v : c.vertices) curves.back().push_back(document_.domain().mesh.point(v));
     }
   refinementPanel_->setCurves(curves);
   smoothingPanel_->setRunEnabled(hasMesh && !job_->isRunning());
-  const MeshSnapshot& m = document_.mesh();
+  const DocumentView m = document_.view();
   const bool hasSolution = hasMesh && m.solution;
   openSolutionAction_->setEnabled(hasMesh && m.gridPointCount > 0);
   exportSolutionAction_->setEnabled(hasSolution && !m.curves.empty());
@@ -407,7 +405,7 @@ void MainWindow::installOpened(OpenOutcome& opened) {
 QString MainWindow::openSolution(const QString& path) {
   if (const QString why = busyRefusal(path); !why.isEmpty()) return why;
   const std::string name = path.toStdString();
-  const MeshSnapshot& current = document_.mesh();
+  const DocumentView current = document_.view();
   if (!current.mesh || current.gridPointCount == 0)
     return tr("%1: a solution is opened on the grid it belongs to: open the grid first (File > Open grid)")
         .arg(path);
@@ -417,18 +415,18 @@ QString MainWindow::openSolution(const QString& path) {
   } catch (const InputError& e) {
     return QString::fromStdString(e.what());
   }
-  MeshSnapshot snapshot = current;
-  snapshot.solution = std::move(state);
-  snapshot.note = tr("solution %1").arg(QFileInfo(path).fileName());
+  DocumentState after = document_.state();
+  after.solution = std::move(state);
+  after.note = tr("solution %1").arg(QFileInfo(path).fileName());
   // Opening is an undo step (the solution follows undo), but it is no change to save.
   const bool wasClean = !document_.isModified();
-  document_.undoStack()->push(new MeshChangeCommand(&document_, std::move(snapshot), tr("Open solution")));
+  document_.commitState(std::move(after), tr("Open solution"));
   if (wasClean) document_.markSaved();
   updateTitle();
   addRecentFile(path);
   inform(tr("Opened the solution %1 (freestream Mach number %2)")
              .arg(path)
-             .arg(document_.mesh().solution->header.fsmach));
+             .arg(document_.state().solution->header.fsmach));
   return {};
 }
 
@@ -611,10 +609,10 @@ template bool MainWindow::runJob<ExportOutcome>(const QString&, JobProgress*,
                                                 std::function<void(ExportOutcome&)>,
                                                 std::function<void(const JobFailure&)>);
 
-void MainWindow::commitMesh(const MeshSnapshot& snapshot, const QString& title) {
-  document_.undoStack()->push(new MeshChangeCommand(&document_, snapshot, title));
-  QString message = tr("%1: %2 cells").arg(title).arg(snapshot.mesh->cellCount());
-  if (!snapshot.note.isEmpty()) message += "; " + snapshot.note;
+void MainWindow::commitMesh(DocumentCopy& result, const QString& title) {
+  QString message = tr("%1: %2 cells").arg(title).arg(result.domain.mesh.cellCount());
+  if (!result.state.note.isEmpty()) message += "; " + result.state.note;
+  document_.commitDomain(std::move(result), title);
   inform(message);
 }
 
@@ -652,36 +650,36 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
 
 bool MainWindow::startRefinement() {
   if (job_->isRunning()) return false;
-  if (!document_.hasMesh() || document_.mesh().curves.empty())
+  if (!document_.hasMesh() || document_.domain().curves.empty())
     return refuse(
         tr("Cannot refine"),
         tr("Refinement works on a domain bounded by curves: open a curve file and triangulate it first."));
   const RefinementOptions options = settings_->refine().options();
   if (options.target <= 0.0 && options.maxCells == 0)
     return refuse(tr("Cannot refine"), tr("Give a target or a maximum number of cells."));
-  const MeshSnapshot current = document_.mesh();
+  const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
   refinementPanel_->clearPasses();
   RefinementPanel* panel = refinementPanel_;
   const QString title = tr("Refine");
   const auto work = [current, options, panel](ProgressObserver& observer) {
     return refineSnapshot(
-        current, options, observer,
+        *current, options, observer,
         PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }));
   };
   return runJob<MeshOutcome>(title, refinementPanel_->progress(), work, [this, title](MeshOutcome& outcome) {
     commitMesh(outcome.snapshot, title);
-    refinementPanel_->setMessage(outcome.snapshot.note);
+    refinementPanel_->setMessage(document_.state().note);
   });
 }
 
 bool MainWindow::startSmoothing() {
   if (job_->isRunning()) return false;
   if (!document_.hasMesh()) return refuse(tr("Cannot smooth"), tr("There is no mesh to smooth."));
-  const MeshSnapshot current = document_.mesh();
+  const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
   const SmoothingOptions options = settings_->smooth().options();
   const QString title = tr("Smooth");
   const auto work = [current, options](ProgressObserver& observer) {
-    return smoothSnapshot(current, options, observer);
+    return smoothSnapshot(*current, options, observer);
   };
   return runJob<MeshOutcome>(title, smoothingPanel_->progress(), work,
                              [this, title](MeshOutcome& outcome) { commitMesh(outcome.snapshot, title); });
@@ -689,13 +687,13 @@ bool MainWindow::startSmoothing() {
 
 bool MainWindow::startAdaptation() {
   if (job_->isRunning()) return false;
-  const MeshSnapshot current = document_.mesh();
-  if (!current.mesh || !current.solution || current.curves.empty())
+  const DocumentView view = document_.view();
+  if (!view.mesh || !view.solution || view.curves.empty())
     return refuse(tr("Cannot adapt"),
                   tr("Adaptation needs a grid and its solution: open a grid (File > Open grid), then its "
                      "solution (File > Open solution)."));
   AdaptationOptions options = settings_->adapt().options();
-  options.measure.gamma = current.solution->gamma;
+  options.measure.gamma = view.solution->gamma;
   if (options.maxError <= 0.0 && options.maxCells == 0)
     return refuse(tr("Cannot adapt"), tr("Give a maximum error or a maximum number of cells."));
   try {
@@ -706,28 +704,30 @@ bool MainWindow::startAdaptation() {
   const std::optional<SmoothingOptions> smoothing = settings_->adapt().smoothing();
   adaptPanel_->clearPasses();
   AdaptPanel* panel = adaptPanel_;
-  const int cycle = current.solution->cycle + 1;
+  const int cycle = view.solution->cycle + 1;
   const QString title = tr("Adapt (cycle %1)").arg(cycle);
+  const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
   const auto work = [current, options, smoothing, panel](ProgressObserver& observer) {
     return adaptSnapshot(
-        current, options, smoothing, observer,
+        *current, options, smoothing, observer,
         PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }));
   };
   return runJob<AdaptOutcome>(title, adaptPanel_->progress(), work, [this, title](AdaptOutcome& outcome) {
     commitMesh(outcome.snapshot, title);
-    adaptPanel_->progress()->finish(tr("Cycle %1 done").arg(outcome.snapshot.solution->cycle), true);
+    const DocumentView adapted = document_.view();
+    adaptPanel_->progress()->finish(tr("Cycle %1 done").arg(adapted.solution->cycle), true);
     adaptPanel_->setMessage(tr("Cycle %1: %2 -> %3 cells; %4 (worst measure %5)")
-                                .arg(outcome.snapshot.solution->cycle)
+                                .arg(adapted.solution->cycle)
                                 .arg(outcome.cellsBefore)
-                                .arg(outcome.snapshot.mesh->cellCount())
-                                .arg(outcome.snapshot.note)
+                                .arg(adapted.mesh->cellCount())
+                                .arg(adapted.note)
                                 .arg(outcome.report.worst, 0, 'g', 8));
   });
 }
 
 bool MainWindow::startAdaptAgain() {
   if (job_->isRunning()) return false;
-  const MeshSnapshot& current = document_.mesh();
+  const DocumentView current = document_.view();
   if (!current.mesh || !current.solution || current.solution->cycle == 0)
     return refuse(tr("Cannot adapt again"),
                   tr("Adapt once first: \"Adapt again\" runs the next cycle on the result."));

@@ -220,7 +220,7 @@ class MainWindow : public QMainWindow {
   /// The file name and a star when there are unsaved changes.
   void updateTitle();
   /// Enters a new mesh into the document as one undo step and says so in the status bar.
-  void commitMesh(const MeshSnapshot& snapshot, const QString& title);
+  void commitMesh(DocumentCopy& result, const QString& title);
   void setBusy(bool busy);
   bool refuse(const QString& title, const QString& why);
   /// Runs `work` as the job `title`: busy while it runs, its progress in `progress` (the starting panel's,

@@ -5,11 +5,11 @@
 
 #include "MainWindow.h"
 #include "io/SolutionFile.h"
-#include "mesh/GridConversion.h"
 #include "model/Fields.h"
 #include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
 #include "panels/JobProgress.h"
+#include "pipeline/GridOutput.h"
 #include "solution/Adaptation.h"
 #include "util/Errors.h"
 #include "vtk/VtkFormats.h"
@@ -25,14 +25,15 @@ ExportPlan nothing(const QString& why) {
 }
 
 // The partition's files, written by writePartitionFile (which returns its error).
-ExportPlan partitionPlan(const MeshSnapshot& m, PartitionFile kind, const QString& path) {
+ExportPlan partitionPlan(const std::shared_ptr<const DocumentCopy>& copy, PartitionFile kind,
+                         const QString& path) {
   ExportPlan plan;
-  plan.write = [m, kind, path](ProgressObserver* observer) {
+  plan.write = [copy, kind, path](ProgressObserver* observer) {
     if (observer) {
       observer->progress("Writing", 0, 0);
       if (observer->cancelRequested()) throw OperationCancelled();
     }
-    if (const QString error = writePartitionFile(m, kind, path); !error.isEmpty())
+    if (const QString error = writePartitionFile(copy->view(), kind, path); !error.isEmpty())
       throw OutputError(error.toStdString());
   };
   return plan;
@@ -40,17 +41,17 @@ ExportPlan partitionPlan(const MeshSnapshot& m, PartitionFile kind, const QStrin
 
 // A mesh file in one of the registry's formats: the grid numbering made only for a format that needs it,
 // the solution (and the measure per cell) given to a format that carries it.
-ExportPlan meshPlan(const MeshSnapshot& m, const pipeline::MeshFormat* format, const std::string& file,
-                    const std::optional<SolutionMeasureChoice>& measure) {
+ExportPlan meshPlan(const std::shared_ptr<const DocumentCopy>& copy, const pipeline::MeshFormat* format,
+                    const std::string& file, const std::optional<SolutionMeasureChoice>& measure) {
   if (!format)
     return nothing(QObject::tr("No format writes %1 in this build.").arg(QString::fromStdString(file)));
   ExportPlan plan;
   plan.marksSaved = format->opensAsDocument();  // only a file that opens again as this document saves it
-  plan.write = [m, format, file, measure](ProgressObserver* observer) {
+  plan.write = [copy, format, file, measure](ProgressObserver* observer) {
     if (observer) observer->progress("Preparing the file", 0, 0);
+    const DocumentView m = copy->view();
     Grid grid;
-    if (format->needsGrid())
-      grid = m.curves.empty() ? gridFromMesh(*m.mesh) : gridFromDomain(*m.mesh, m.curves);
+    if (format->needsGrid()) grid = pipeline::gridOf(copy->domain).grid;
     std::vector<double> cellMeasure;
     pipeline::SolutionData solution;
     if (m.solution && measure) {
@@ -59,7 +60,7 @@ ExportPlan meshPlan(const MeshSnapshot& m, const pipeline::MeshFormat* format, c
     }
     if (observer && observer->cancelRequested()) throw OperationCancelled();
     pipeline::MeshOutput output;
-    output.mesh = m.mesh.get();
+    output.mesh = m.mesh;
     output.grid = &grid;
     output.solution = m.solution && measure ? &solution : nullptr;
     output.observer = observer;
@@ -77,47 +78,47 @@ const pipeline::MeshFormatRegistry& meshFormats() {
 
 ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
   if (!document_.hasMesh()) return nothing(tr("There is no mesh to export."));
-  // The snapshot is shared: the writer reads it while the document may move on (edits wait for the job).
-  const MeshSnapshot m = document_.mesh();
+  // The writer's own copy, taken now: the document may move on while it writes.
+  const auto copy = std::make_shared<const DocumentCopy>(document_.copy());
+  const DocumentView m = copy->view();
   const std::string file = path.toStdString();
   ExportPlan plan;
   switch (kind) {
     case ExportKind::Grid:
-      return meshPlan(m, meshFormats().withExtension(".grid"), file, {});
+      return meshPlan(copy, meshFormats().withExtension(".grid"), file, {});
     case ExportKind::Solution:
       if (!m.solution) return nothing(tr("There is no solution to export."));
       if (m.curves.empty())
         return nothing(tr("A solution is exported with a domain's grid; this mesh has no curves."));
-      plan.write = [m, file](ProgressObserver* observer) {
+      plan.write = [copy, file](ProgressObserver* observer) {
         if (observer) observer->progress("Writing the solution", 0, 0);
-        // The grid order export-grid writes: gridFromDomain says which mesh vertex each grid point is.
-        std::vector<VertexId> meshVertexOfGridPoint;
-        (void)gridFromDomain(*m.mesh, m.curves, &meshVertexOfGridPoint);
+        // The grid order export-grid writes: gridOf says which mesh vertex each grid point is.
+        const SolutionState& s = *copy->state.solution;
         const Solution solution =
-            solutionForGrid(m.solution->header, m.solution->values, meshVertexOfGridPoint);
+            solutionForGrid(s.header, s.values, pipeline::gridOf(copy->domain).meshVertexOfGridPoint);
         if (observer && observer->cancelRequested()) throw OperationCancelled();
-        writeSolutionFile(file, solution, m.solution->header.encoding);
+        writeSolutionFile(file, solution, s.header.encoding);
       };
       return plan;
     case ExportKind::Vtu: {
       // With a solution, the adapt settings' measure (chosen now) goes with it as cell data.
       SolutionMeasureChoice measure = settings_->adapt().measureChoice();
       if (m.solution) measure.gamma = m.solution->gamma;
-      return meshPlan(m, meshFormats().withExtension(".vtu"), file, measure);
+      return meshPlan(copy, meshFormats().withExtension(".vtu"), file, measure);
     }
     case ExportKind::ByName: {
       SolutionMeasureChoice measure = settings_->adapt().measureChoice();
       if (m.solution) measure.gamma = m.solution->gamma;
-      return meshPlan(m, &meshFormats().forPath(file), file, measure);
+      return meshPlan(copy, &meshFormats().forPath(file), file, measure);
     }
     case ExportKind::PartFile:
-      return partitionPlan(m, PartitionFile::Parts, path);
+      return partitionPlan(copy, PartitionFile::Parts, path);
     case ExportKind::Schedule:
-      return partitionPlan(m, PartitionFile::Schedule, path);
+      return partitionPlan(copy, PartitionFile::Schedule, path);
     case ExportKind::PartitionedVtu:
-      return partitionPlan(m, PartitionFile::Vtu, path);
+      return partitionPlan(copy, PartitionFile::Vtu, path);
     case ExportKind::Pvtu:
-      return partitionPlan(m, PartitionFile::Pvtu, path);
+      return partitionPlan(copy, PartitionFile::Pvtu, path);
   }
   return nothing(tr("unknown export"));
 }

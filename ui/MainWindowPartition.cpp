@@ -4,7 +4,6 @@
 #include <QMenu>
 
 #include "MainWindow.h"
-#include "model/Commands.h"
 #include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
 #include "model/PartitionState.h"
@@ -50,7 +49,7 @@ void MainWindow::buildPartitionExports(QMenu* file) {
       const QString title = QString(text).remove('&').remove(QStringLiteral("…"));
       // GRID.part.P and GRID.comm.P name the part count; the VTU files their own extension.
       const std::uint32_t parts =
-          document_.mesh().partition ? document_.mesh().partition->result.partCount : 0;
+          document_.state().partition ? document_.state().partition->result.partCount : 0;
       const QString extension = kind == PartitionFile::Parts      ? QString("part.%1").arg(parts)
                                 : kind == PartitionFile::Schedule ? QString("comm.%1").arg(parts)
                                 : kind == PartitionFile::Vtu      ? QString("vtu")
@@ -77,12 +76,12 @@ void MainWindow::buildPartitionExports(QMenu* file) {
 }
 
 void MainWindow::showPartition() {
-  const MeshSnapshot& m = document_.mesh();
+  const DocumentView m = document_.view();
   bool fiedler = false;
   if (m.partition)
     for (const BisectionRecord& b : m.partition->result.bisections)
       fiedler = fiedler || !b.fiedlerVector.empty();
-  partitionPanel_->showPartition(m.partition);
+  partitionPanel_->showPartition(document_.state().partition);
   partitionPanel_->setAvailable(document_.hasMesh());
   displayPanel_->setPartitionAvailable(m.partition != nullptr, fiedler);
   for (QAction* a : partitionExportActions_) a->setEnabled(m.partition != nullptr);
@@ -97,13 +96,13 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
   if (!document_.hasMesh())
     return refuse(tr("Cannot partition"),
                   tr("There is no mesh to partition: open a grid or triangulate first."));
-  const MeshSnapshot current = document_.mesh();
+  const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
   if (request.dimension < 0 || request.dimension > kMaxPartitionDimension)
     return refuse(tr("Cannot partition"),
                   tr("The dimension of coloring is a whole number from 0 to %1, not %2.")
                       .arg(kMaxPartitionDimension)
                       .arg(request.dimension));
-  const std::size_t parts = std::size_t(1) << request.dimension, cells = current.mesh->cellCount();
+  const std::size_t parts = std::size_t(1) << request.dimension, cells = current->domain.mesh.cellCount();
   if (parts > cells)
     return refuse(tr("Cannot partition"), tr("Cannot split %1 cells into %2 parts (dimension %3): choose a "
                                              "smaller dimension.")
@@ -116,15 +115,12 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
   partitionPanel_->setMessage({});
   const QString title = tr("Partition (%1 parts, %2)").arg(parts).arg(partitionMethodTitle(request.method));
   const auto work = [current, request](ProgressObserver& observer) {
-    return PartitionOutcome{std::make_shared<const PartitionState>(
-        partitionMesh(current.mesh, current.curves, request, &observer))};
+    return PartitionOutcome{
+        std::make_shared<const PartitionState>(partitionMesh(current->domain, request, &observer))};
   };
   return runJob<PartitionOutcome>(
       title, partitionPanel_->progress(), work, [this, title](PartitionOutcome& outcome) {
-        if (document_.mesh().mesh != outcome.state->mesh) {
-          reportError(title, tr("The mesh changed while it was being partitioned; the parts are dropped."));
-          return;
-        }
+        // runJob enters it only into the document it started from, unchanged since.
         const PartitionState& s = *outcome.state;
         const QString summary =
             tr("%1 parts, cut %2 edges, largest part %3 cells (imbalance %4), %5 exchanges in "
@@ -135,9 +131,9 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
                 .arg(s.result.imbalance, 0, 'f', 4)
                 .arg(s.communication.exchanges.size())
                 .arg(s.communication.cycleCount);
-        MeshSnapshot snapshot = document_.mesh();
-        snapshot.partition = outcome.state;
-        document_.undoStack()->push(new MeshChangeCommand(&document_, std::move(snapshot), title));
+        DocumentState after = document_.state();
+        after.partition = outcome.state;
+        document_.commitState(std::move(after), title);
         if (displayPanel_->colourBy().kind == ColourBy::Kind::Uniform)
           displayPanel_->setColourBy(ColourBy::byPart());
         partitionPanel_->progress()->finish(tr("Partitioned"), true);

@@ -1,8 +1,9 @@
 #pragma once
 /// \file EditHistory.h
 /// The engine's undo stack of edit steps (core/edit): push each successful edit's step, undo and redo in
-/// order, with a limit on the number of steps that drops the oldest. A studio may use its own undo stack
-/// instead, one command per EditStep; the rule is the same: steps are undone and redone in stack order.
+/// order, with a limit on the number of steps that drops the oldest. The studio's document keeps its
+/// history here (ui/model/Document.h), its QUndoStack being only the menus' face of it; the rule is that
+/// steps are undone and redone in stack order.
 
 #include <cstddef>
 #include <deque>
@@ -32,6 +33,12 @@ class EditHistory {
   }
 
   bool canUndo() const { return cursor_ > 0; }
+  /// The step undo() or redo() would take next, or null.
+  const EditStep* nextUndo() const { return canUndo() ? steps_[cursor_ - 1].get() : nullptr; }
+  const EditStep* nextRedo() const { return canRedo() ? steps_[cursor_].get() : nullptr; }
+  /// Drops the redoable steps (a change that is no step of this history was made on top of the applied
+  /// ones, so they can no longer be redone).
+  void discardRedo() { steps_.erase(steps_.begin() + static_cast<std::ptrdiff_t>(cursor_), steps_.end()); }
   bool canRedo() const { return cursor_ < steps_.size(); }
   std::size_t undoCount() const { return cursor_; }
   std::size_t redoCount() const { return steps_.size() - cursor_; }

@@ -182,12 +182,12 @@ int main(int argc, char** argv) {
     o.refinement.target = 30.0;
     o.maxNewCells = 100000;
     o.refinement.maxCells = o.maxNewCells;
-    const std::size_t cellsBefore = window.document()->mesh().mesh->cellCount();
+    const std::size_t cellsBefore = window.document()->domain().mesh.cellCount();
     QElapsedTimer t;
     t.start();
     const EditResult direct = edit->refineRegion(box, o);
     const double onGui = seconds(t);
-    const std::size_t added = window.document()->mesh().mesh->cellCount() - cellsBefore;
+    const std::size_t added = window.document()->domain().mesh.cellCount() - cellsBefore;
     window.document()->undoStack()->undo();
     QApplication::processEvents();
     t.restart();
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
         "refine region (%zu cells added; %s): on the GUI thread %.2f s; as a job: prepared %.0f ms, "
         "worker %.2f s, GUI-thread part (redo + view) %.0f ms; same cells: %s\n",
         added, direct.ok() ? "ok" : direct.message.c_str(), onGui, 1e3 * prepared, worker, 1e3 * apply,
-        applied.ok() && window.document()->mesh().mesh->cellCount() == cellsBefore + added ? "yes" : "NO");
+        applied.ok() && window.document()->domain().mesh.cellCount() == cellsBefore + added ? "yes" : "NO");
   }
   std::printf(".vtu size: %.0f MB\n", double(std::filesystem::file_size(vtu.toStdString())) / 1e6);
   for (const std::string& file : {grid, tiny, vtu.toStdString(), out.toStdString()})

@@ -1,11 +1,11 @@
 // Editing in the studio at scale (issue 9): a 10^6-cell domain (the unit square with random interior points)
 // is opened in a Document and takes 1000 successful random edits through the studio's EditController
 // (insert at a point, delete the vertex nearest to a point, move the vertex nearest to a point a little,
-// swap the edge nearest to a point), each one QUndoCommand on the document's QUndoStack (no limit); then
-// all are undone. Prints the mesh's memory, the resident set before the edits, after them and after the
-// undo, the bytes the commands' steps hold, their ratios to the mesh, the time per edit and per undo, and
-// checks that the undone mesh is the first one bit for bit. Run by hand in Release; not a CTest test.
-// Arguments: cells (10^6), edits (1000).
+// swap the edge nearest to a point), each one step of the document's history (its QUndoStack's commands
+// hold no mesh data; no limit); then all are undone. Prints the mesh's memory, the resident set before the
+// edits, after them and after the undo, the bytes the history's steps hold, their ratios to the mesh, the
+// time per edit and per undo, and checks that the undone mesh is the first one bit for bit. Run by hand in
+// Release; not a CTest test. Arguments: cells (10^6), edits (1000).
 #include <QCoreApplication>
 #include <QUndoStack>
 #include <chrono>
@@ -19,7 +19,6 @@
 #include "edit/EditStep.h"
 #include "model/Document.h"
 #include "model/EditController.h"
-#include "model/EditableMesh.h"
 
 using namespace harley;
 using namespace harley::ui;
@@ -46,12 +45,11 @@ int main(int argc, char** argv) {
   Document document;
   EditController controller(&document);
   document.setUndoLimit(0);  // every step kept (the stack is empty: it applies now)
-  MeshSnapshot snapshot;
-  for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-  snapshot.mesh = shareMesh(std::move(domain.mesh));
+  DocumentCopy snapshot;
+  snapshot.domain = std::move(domain);
   document.replaceWithMesh(std::move(snapshot), "generated");
-  std::printf("domain: %zu cells, %zu vertices; mesh memory %.1f MB\n", document.mesh().mesh->cellCount(),
-              document.mesh().mesh->vertexCount(), meshBytes / 1e6);
+  std::printf("domain: %zu cells, %zu vertices; mesh memory %.1f MB\n", document.domain().mesh.cellCount(),
+              document.domain().mesh.vertexCount(), meshBytes / 1e6);
   const double rssBefore = residentMegabytes();
 
   const double side = 1.0 / std::sqrt(double(cells));
@@ -75,14 +73,12 @@ int main(int argc, char** argv) {
   }
   const double editSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
   QUndoStack* stack = document.undoStack();
-  std::size_t stepBytes = 0;
-  for (int k = 0; k < stack->count(); ++k)
-    if (const auto* c = dynamic_cast<const EditCommand*>(stack->command(k)))
-      stepBytes += c->step().memoryBytes() + sizeof(EditCommand);
+  const std::size_t stepBytes =
+      document.history().memoryBytes() + std::size_t(stack->count()) * sizeof(DocumentCommand);
   const double rssEdited = residentMegabytes();
   std::printf("%d edits made (%d attempts) in %.2f s (%.1f us per attempt); %d commands\n", made, attempts,
               editSeconds, 1e6 * editSeconds / attempts, stack->count());
-  std::printf("commands' steps: %.2f MB = %.2f%% of the mesh\n", stepBytes / 1e6,
+  std::printf("history's steps and commands: %.2f MB = %.2f%% of the mesh\n", stepBytes / 1e6,
               100.0 * stepBytes / meshBytes);
   std::printf("resident: %.1f MB before, %.1f MB after the edits (+%.1f MB = %.2f%% of the mesh)\n",
               rssBefore, rssEdited, rssEdited - rssBefore, 100.0 * (rssEdited - rssBefore) * 1e6 / meshBytes);
@@ -94,7 +90,7 @@ int main(int argc, char** argv) {
   std::printf("undo of all: %.3f s (%.1f us each); resident %.1f MB (+%.1f MB = %.2f%% of the mesh)\n",
               undoSeconds, 1e6 * undoSeconds / std::max(1, stack->count()), rssUndone, rssUndone - rssBefore,
               100.0 * (rssUndone - rssBefore) * 1e6 / meshBytes);
-  const bool same = bench::samePointsAndSlots(*document.mesh().mesh, original);
+  const bool same = bench::samePointsAndSlots(document.domain().mesh, original);
   std::printf("undone mesh %s the first one\n", same ? "is bit for bit" : "DIFFERS FROM");
   return same ? 0 : 1;
 }

@@ -149,8 +149,8 @@ class BackgroundWorkTest : public QObject {
     window_->job()->waitForOutcome();
     QCOMPARE(window_->document()->inputPath(), QString::fromStdString(grid_));
     QVERIFY(window_->document()->hasMesh());
-    QCOMPARE(window_->document()->mesh().mesh->cellCount(), std::size_t(grid.cellCount));
-    QCOMPARE(window_->document()->mesh().gridPointCount, grid.points.size());
+    QCOMPARE(window_->document()->domain().mesh.cellCount(), std::size_t(grid.cellCount));
+    QCOMPARE(window_->document()->state().gridPointCount, grid.points.size());
     QVERIFY(!window_->inputPanel()->progress()->isRunning());
     const auto reading = std::find_if(stages.begin(), stages.end(),
                                       [](const auto& s) { return s.first == "Reading the grid"; });
@@ -193,7 +193,7 @@ class BackgroundWorkTest : public QObject {
     QVERIFY(quality->findChild<QLabel*>("summary")->text().contains("Computing"));
     quality->waitForStatistics();
     QVERIFY(!quality->statisticsPending());
-    const Mesh& mesh = *window_->document()->mesh().mesh;
+    const Mesh& mesh = window_->document()->domain().mesh;
     Counts expected = countsOf(mesh);
     QCOMPARE(quality->quality().cells, expected.cells);
     QCOMPARE(quality->quality().points, expected.points);
@@ -208,7 +208,7 @@ class BackgroundWorkTest : public QObject {
     QVERIFY(quality->statisticsPending());
     QVERIFY(edit->insertVertex({0.6931, 0.5772}).ok());
     quality->waitForStatistics();
-    expected = countsOf(*window_->document()->mesh().mesh);
+    expected = countsOf(window_->document()->domain().mesh);
     QCOMPARE(quality->quality().cells, expected.cells);
     QCOMPARE(quality->quality().points, expected.points);
     QCOMPARE(quality->quality().edges, expected.edges);
@@ -223,7 +223,7 @@ class BackgroundWorkTest : public QObject {
     window_->document()->undoStack()->setClean();
     QVERIFY(window_->editing()->controller()->insertVertex({0.5001, 0.4999}).ok());  // a change to save
     QVERIFY(window_->windowTitle().endsWith(" *"));
-    const std::size_t cells = window_->document()->mesh().mesh->cellCount();
+    const std::size_t cells = window_->document()->domain().mesh.cellCount();
     const std::string path = dir_ + "/written.vtu";
     std::filesystem::remove(path);
     window_->runCommand("export-vtu", {QString::fromStdString(path)});
@@ -252,7 +252,7 @@ class BackgroundWorkTest : public QObject {
     // The grid export too, read back by the grid reader.
     const std::string gridPath = dir_ + "/written.grid";
     QVERIFY(window_->runCommandToEnd("export-grid", {QString::fromStdString(gridPath)}));
-    QCOMPARE(std::size_t(readGridFile(gridPath).cellCount), window_->document()->mesh().mesh->cellCount());
+    QCOMPARE(std::size_t(readGridFile(gridPath).cellCount), window_->document()->domain().mesh.cellCount());
     QVERIFY(!window_->windowTitle().endsWith(" *"));  // the grid is the save
   }
 

@@ -205,11 +205,11 @@ class CommandsTest : public QObject {
                         numbered({"open " + QString::fromStdString(inQuotes(case2_)), "triangulate maxmin"}))
             .ok,
         "open and triangulate");
-    const MeshSnapshot snapshot = window_->document()->mesh();
-    const Mesh& m = *snapshot.mesh;
+    const DocumentCopy snapshot = window_->document()->copy();
+    const Mesh& m = snapshot.domain.mesh;
     std::vector<bool> onCurve(m.vertexCount(), false);
-    for (const auto& c : snapshot.curves)
-      for (VertexId v : c) onCurve[v] = true;
+    for (const DomainCurve& c : snapshot.domain.curves)
+      for (VertexId v : c.vertices) onCurve[v] = true;
     const auto centroid = [&](TriangleId t) {
       const Triangle& T = m.triangle(t);
       return Point2{(m.point(T.v[0]).x + m.point(T.v[1]).x + m.point(T.v[2]).x) / 3,
@@ -254,7 +254,7 @@ class CommandsTest : public QObject {
       to = {p.x + 0.05 * (sx / k - p.x), p.y + 0.05 * (sy / k - p.y)};
     }
     QVERIFY(moved != kNoId);
-    // Counted now: the edits change the mesh in place (ui/model/EditableMesh.h).
+    // Counted now: the edits change the document's one mesh in place (ui/model/Document.h).
     std::vector<bool> ofCell(m.vertexCount(), false);  // the grid holds the vertices of cells only
     for (TriangleId t : cells)
       for (VertexId v : m.triangle(t).v) ofCell[v] = true;
@@ -382,7 +382,7 @@ class CommandsTest : public QObject {
     QVERIFY2(!r.failedNow(), qPrintable(r.message));
     const QString expected = QString("%1 cells, %2 vertices").arg(grid.cellCount).arg(grid.points.size());
     QVERIFY2(r.output.contains(expected), qPrintable(r.output + " lacks " + expected));
-    QCOMPARE(window_->document()->mesh().mesh->vertexCount(), grid.points.size() + kBoxCornerCount);
+    QCOMPARE(window_->document()->domain().mesh.vertexCount(), grid.points.size() + kBoxCornerCount);
   }
 
   void aCommandsFileRefinesSmoothsAndExportsAGridThatReadsBack() {
@@ -455,7 +455,7 @@ class CommandsTest : public QObject {
     const ScriptOutcome parted = runCommandLines(*window_->commands(), numbered({"partition 2 coordinate"}));
     QVERIFY2(parted.ok, qPrintable(parted.failure));
     QVERIFY2(parted.output.join(' ').contains("4 parts"), qPrintable(parted.output.join(' ')));
-    const auto& partition = window_->document()->mesh().partition;
+    const auto& partition = window_->document()->state().partition;
     QVERIFY(partition && partition->result.partCount == 4);
     QCOMPARE(partition->result.part.size(), cells);
   }
@@ -474,7 +474,7 @@ class CommandsTest : public QObject {
     QVERIFY(window_->job()->isRunning() || window_->document()->hasMesh());
     waitForJob();
     QVERIFY(window_->document()->hasMesh());
-    const std::size_t cells = window_->document()->mesh().mesh->cellCount();
+    const std::size_t cells = window_->document()->domain().mesh.cellCount();
     QString transcript = console->transcript();
     QVERIFY2(transcript.contains("> triangulate minmax"), qPrintable(transcript));
     QVERIFY2(transcript.contains(QString("Triangulate (MinMax): %1 cells").arg(cells)),
@@ -532,7 +532,7 @@ class CommandsTest : public QObject {
     QVERIFY(window_->document()->hasMesh());
     QVERIFY(!finished.isEmpty());
     QCOMPARE(finished.last().at(0).toString(), QString("triangulate maxmin"));
-    const auto byMenu = window_->document()->mesh().mesh;
+    const Mesh* byMenu = &window_->document()->domain().mesh;
 
     // The command in a second window gives the same document.
     MainWindow other;
@@ -540,7 +540,7 @@ class CommandsTest : public QObject {
     const ScriptOutcome out = runCommandLines(
         *other.commands(), numbered({"open " + quoteCommandWord(path), "triangulate maxmin"}));
     QVERIFY2(out.ok, qPrintable(out.failure));
-    const auto byCommand = other.document()->mesh().mesh;
+    const Mesh* byCommand = &other.document()->domain().mesh;
     QCOMPARE(byCommand->cellCount(), byMenu->cellCount());
     QVERIFY(byCommand->points() == byMenu->points());
     QCOMPARE(other.document()->undoStack()->count(), window_->document()->undoStack()->count());
@@ -553,7 +553,7 @@ class CommandsTest : public QObject {
     waitForJob();
     QCOMPARE(finished.last().at(0).toString(), QString("smooth"));
     QVERIFY(runCommandLines(*other.commands(), numbered({"smooth 0.4 2"})).ok);
-    QVERIFY(window_->document()->mesh().mesh->points() == other.document()->mesh().mesh->points());
+    QVERIFY(window_->document()->domain().mesh.points() == other.document()->domain().mesh.points());
 
     // Edit > Undo is the undo command; the undone state is the same in both.
     QAction* undo = menuAction(*window_, "Edit", "Undo");
@@ -561,8 +561,8 @@ class CommandsTest : public QObject {
     undo->trigger();
     QCOMPARE(finished.last().at(0).toString(), QString("undo"));
     QVERIFY(runCommandLines(*other.commands(), numbered({"undo"})).ok);
-    QVERIFY(window_->document()->mesh().mesh->points() == other.document()->mesh().mesh->points());
-    QVERIFY(window_->document()->mesh().mesh->points() == byMenu->points());
+    QVERIFY(window_->document()->domain().mesh.points() == other.document()->domain().mesh.points());
+    QVERIFY(window_->document()->domain().mesh.points() == byMenu->points());
   }
 
   void theExecutableStopsAtTheFirstFailingLine() {

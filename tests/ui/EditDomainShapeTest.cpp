@@ -66,7 +66,7 @@ class EditDomainShapeTest : public QObject {
   std::unique_ptr<MainWindow> window_;
 
   Document* doc() { return window_->document(); }
-  const Mesh& mesh() { return *doc()->mesh().mesh; }
+  const Mesh& mesh() { return doc()->domain().mesh; }
   MeshView* view() { return window_->view(); }
   EditToolbar* editing() { return window_->editing(); }
   EditController* controller() { return editing()->controller(); }
@@ -225,7 +225,7 @@ class EditDomainShapeTest : public QObject {
     QTRY_VERIFY(!window_->job()->isRunning());
     const long double before = smallestAngle(mesh());
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    const auto& curves = doc()->mesh().curves;
+    const auto& curves = curveVertices(doc()->domain().curves);
     for (std::size_t k = 0; k + 1 < curves.size(); ++k)
       for (VertexId v : curves[k]) {
         x0 = std::min(x0, mesh().point(v).x);
@@ -251,7 +251,7 @@ class EditDomainShapeTest : public QObject {
     QTRY_VERIFY(mesh().cellCount() > cells);
     checkValid();
     const long double after = smallestAngle(mesh());
-    const QString note = doc()->mesh().note;
+    const QString note = doc()->state().note;
     qInfo("smallest angle %.3f before, %.3f after: %s", double(before), double(after), qPrintable(note));
     QVERIFY2(after >= std::min<long double>(before, 30.0L) - 1e-9L, qPrintable(note));
     // The report gives the figures it reached, the whole mesh's among them.

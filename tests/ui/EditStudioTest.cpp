@@ -57,12 +57,12 @@ struct State {
 
 State capture(const Document& d) {
   State s;
-  const Mesh& m = *d.mesh().mesh;
+  const Mesh& m = d.domain().mesh;
   s.points = m.points();
   s.triangles = m.triangles();
   for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) s.flags.push_back(m.flags(t));
-  s.curves = d.mesh().curves;
-  if (d.mesh().solution) s.solution = d.mesh().solution->values;
+  s.curves = curveVertices(d.domain().curves);
+  if (d.state().solution) s.solution = d.state().solution->values;
   return s;
 }
 
@@ -85,7 +85,7 @@ std::set<VertexId> cellVertices(const Mesh& m) {
 }
 
 bool onCurve(const Document& d, VertexId v) {
-  for (const auto& c : d.mesh().curves)
+  for (const auto& c : curveVertices(d.domain().curves))
     if (std::find(c.begin(), c.end(), v) != c.end()) return true;
   return false;
 }
@@ -115,7 +115,7 @@ class EditStudioTest : public QObject {
   std::unique_ptr<MainWindow> window_;
 
   Document* doc() { return window_->document(); }
-  const Mesh& mesh() { return *doc()->mesh().mesh; }
+  const Mesh& mesh() { return doc()->domain().mesh; }
   MeshView* view() { return window_->view(); }
   EditToolbar* editing() { return window_->editing(); }
 
@@ -528,7 +528,7 @@ class EditStudioTest : public QObject {
     QCOMPARE(panel->value("Cell"), QString::number(cellNumber));
     // Grid numbers as the exported grid has them.
     std::vector<VertexId> meshVertexOfGridPoint;
-    const Grid grid = gridFromDomain(m, doc()->mesh().curves, &meshVertexOfGridPoint);
+    const Grid grid = gridFromDomain(m, curveVertices(doc()->domain().curves), &meshVertexOfGridPoint);
     std::vector<std::size_t> gridNumber(m.vertexCount(), 0);
     for (std::size_t g = 0; g < meshVertexOfGridPoint.size(); ++g)
       gridNumber[meshVertexOfGridPoint[g]] = g + 1;
@@ -575,7 +575,7 @@ class EditStudioTest : public QObject {
       click(target);
       const Mesh& m = mesh();
       std::vector<VertexId> meshVertexOfGridPoint;
-      gridFromDomain(m, doc()->mesh().curves, &meshVertexOfGridPoint);
+      gridFromDomain(m, curveVertices(doc()->domain().curves), &meshVertexOfGridPoint);
       std::vector<std::size_t> gridNumber(m.vertexCount(), 0);
       for (std::size_t g = 0; g < meshVertexOfGridPoint.size(); ++g)
         gridNumber[meshVertexOfGridPoint[g]] = g + 1;
@@ -683,7 +683,7 @@ class EditStudioTest : public QObject {
     const auto field = [](const Point2& p) {
       return Conserved{1.0 + 0.1 * p.x + 0.2 * p.y, 0.3 - 0.05 * p.x, 0.1 * p.y, 2.5 + 0.01 * p.x};
     };
-    std::vector<std::vector<VertexId>> curves = doc()->mesh().curves;
+    std::vector<std::vector<VertexId>> curves = curveVertices(doc()->domain().curves);
     const Grid grid = gridFromDomain(mesh(), curves);
     writeGridFile(dir + "/g.grid", grid);
     Solution solution;
@@ -699,14 +699,14 @@ class EditStudioTest : public QObject {
     const Point2 at = clickPoint({3.4, 0.6});
     click({3.4, 0.6});
     QCOMPARE(mesh().vertexCount(), before.points.size() + 1);
-    const std::vector<Conserved>& values = doc()->mesh().solution->values;
+    const std::vector<Conserved>& values = doc()->state().solution->values;
     QCOMPARE(values.size(), mesh().vertexCount());
     const Conserved got = values.back(), want = field(at);
     QVERIFY(std::abs(got.rho - want.rho) < 1e-12 && std::abs(got.rhoU - want.rhoU) < 1e-12 &&
             std::abs(got.rhoV - want.rhoV) < 1e-12 && std::abs(got.E - want.E) < 1e-12);
     // The other vertices keep theirs.
     for (std::size_t k = 0; k < before.solution.size(); ++k) QVERIFY(values[k] == before.solution[k]);
-    QCOMPARE(doc()->mesh().gridPointCount, std::size_t(0));
+    QCOMPARE(doc()->state().gridPointCount, std::size_t(0));
     checkUndoRedo(before, capture(*doc()));
     // A deletion compacts the values with the vertices.
     chooseTool(Qt::Key_D, EditToolbar::Tool::Delete);
@@ -717,7 +717,7 @@ class EditStudioTest : public QObject {
     const State beforeDelete = capture(*doc());
     click(mesh().point(v));
     QCOMPARE(mesh().vertexCount(), beforeDelete.points.size() - 1);
-    const std::vector<Conserved>& now = doc()->mesh().solution->values;
+    const std::vector<Conserved>& now = doc()->state().solution->values;
     QCOMPARE(now.size(), mesh().vertexCount());
     for (VertexId w = 0; w < mesh().vertexCount(); ++w)
       if (mesh().point(w).x == lastPoint.x && mesh().point(w).y == lastPoint.y) QVERIFY(now[w] == lastValue);
@@ -725,7 +725,7 @@ class EditStudioTest : public QObject {
     // Undone to the grid as read: a solution can be opened on it again.
     doc()->undoStack()->undo();
     doc()->undoStack()->undo();
-    QVERIFY(doc()->mesh().gridPointCount > 0);
+    QVERIFY(doc()->state().gridPointCount > 0);
   }
 
   void theUndoLimitIsAPreference() {

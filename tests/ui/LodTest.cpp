@@ -78,7 +78,7 @@ class LodTest : public QObject {
 
   MeshView* view() { return window_->view(); }
   Document* doc() { return window_->document(); }
-  const Mesh& mesh() { return *doc()->mesh().mesh; }
+  const Mesh& mesh() { return doc()->domain().mesh; }
 
   QImage grab(const QString& name) {
     const QImage image = view()->grabImage();

@@ -50,7 +50,7 @@ struct MeshPicture {
   std::size_t vertexCount = 0;
 };
 
-MeshPicture picture(const MeshSnapshot& snapshot) {
+MeshPicture picture(const DocumentView& snapshot) {
   MeshPicture p;
   const Mesh& mesh = *snapshot.mesh;
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
@@ -264,7 +264,7 @@ class OperationSettingsTest : public QObject {
       // Had it not crashed, the session's next cycle would be this one.
       clickButton(panel, "adaptAgain");
       waitForTheJob(*window);
-      uncrashed = picture(window->document()->mesh());
+      uncrashed = picture(window->document()->view());
       // Then it goes without endSession, as a crash would: the recovery stays.
     }
     auto window = newWindow();
@@ -281,7 +281,7 @@ class OperationSettingsTest : public QObject {
 
     clickButton(window->adaptPanel(), "adaptAgain");
     waitForTheJob(*window);
-    const MeshPicture after = picture(window->document()->mesh());
+    const MeshPicture after = picture(window->document()->view());
     qInfo() << "the next cycle:" << after.vertexCount << "vertices," << after.cells.size() << "cells";
     QCOMPARE(after.vertexCount, uncrashed.vertexCount);
     QCOMPARE(after.cells.size(), uncrashed.cells.size());

@@ -30,7 +30,7 @@ class PartitionInspectionTest : public QObject {
   }
   // A click on the centroid of the cell in `slot`.
   void clickCell(TriangleId slot) {
-    const Mesh& m = *window_->document()->mesh().mesh;
+    const Mesh& m = window_->document()->domain().mesh;
     const Triangle& T = m.triangle(slot);
     Point2 c{0, 0};
     for (VertexId v : T.v) c.x += m.point(v).x / 3, c.y += m.point(v).y / 3;
@@ -50,11 +50,11 @@ class PartitionInspectionTest : public QObject {
     type("open \"" + QString::fromStdString(test::sourcePath("examples/case1.input")) + "\"");
     type("triangulate maxmin");
     type("partition 2 spectral");
-    const auto parts = window_->document()->mesh().partition;
+    const auto parts = window_->document()->state().partition;
     QVERIFY(parts);
     PropertiesPanel* properties = window_->editing()->propertiesPanel();
     // The largest cell of each part: big enough to hit at its centroid.
-    const Mesh& m = *window_->document()->mesh().mesh;
+    const Mesh& m = window_->document()->domain().mesh;
     for (std::uint32_t part = 0; part < 4; ++part) {
       TriangleId best = kNoId;
       double area = 0;
@@ -71,7 +71,7 @@ class PartitionInspectionTest : public QObject {
       QCOMPARE(properties->value("Part"), QString("%1 of 4").arg(part));
     }
     type("undo");
-    QVERIFY(!window_->document()->mesh().partition);
+    QVERIFY(!window_->document()->state().partition);
     clickCell(window_->view()->pickedCell().value_or(0));
     QVERIFY(!properties->value("Cell").isEmpty());
     QCOMPARE(properties->value("Part"), QString());

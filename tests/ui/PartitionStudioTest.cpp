@@ -29,6 +29,7 @@
 #include "panels/PartitionPanel.h"
 #include "render/MeshView.h"
 #include "render/PartitionOverlay.h"
+#include "support/SameMesh.h"
 #include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
@@ -117,7 +118,7 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     QTest::mouseClick(widget<QPushButton>("partitionRun"), Qt::LeftButton);
     window_->job()->waitForOutcome();
     QTest::qWait(20);
-    QVERIFY(window_->document()->mesh().partition != nullptr);
+    QVERIFY(window_->document()->state().partition != nullptr);
   }
   QString total(const char* name) { return widget<QLabel>(name)->text(); }
 
@@ -127,14 +128,14 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
 
   void thePanelRunsEveryMethodAndItsTotalsAreTheParts() {
     QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
-    const Mesh& mesh = *window_->document()->mesh().mesh;
+    const Mesh mesh = window_->document()->domain().mesh;
     for (const PartitionMethod method : {PartitionMethod::CoordinateBisection, PartitionMethod::CuthillMcKee,
                                          PartitionMethod::Spectral, PartitionMethod::Metis}) {
       for (const bool refine : {false, true}) {
         if (method == PartitionMethod::Metis && refine) continue;
         partitionByPanel(3, method, refine);
-        const MeshSnapshot& m = window_->document()->mesh();
-        QCOMPARE(m.mesh.get(), &mesh);  // partitioning changes no cells
+        const DocumentView m = window_->document()->view();
+        QVERIFY(test::sameMesh(*m.mesh, mesh));  // partitioning changes no cells
         const PartitionState& s = *m.partition;
         QCOMPARE(s.request.method, method);
         QCOMPARE(s.result.partCount, 8u);
@@ -183,7 +184,7 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     balance->setCurrentIndex(balance->findData(int(PartitionBalance::Edges)));
     partitionByPanel(2, PartitionMethod::CoordinateBisection);
     {
-      const PartitionState& s = *window_->document()->mesh().partition;
+      const PartitionState& s = *window_->document()->state().partition;
       QCOMPARE(s.request.balance, PartitionBalance::Edges);
       std::vector<double> weight(4, 0.0);
       double all = 0;
@@ -199,11 +200,11 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     }
 
     // An impossible request is refused with the reason, and the document keeps its parts.
-    const auto before = window_->document()->mesh().partition;
+    const auto before = window_->document()->state().partition;
     PartitionRequest tooMany;
     tooMany.dimension = 12;
     QVERIFY(!window_->startPartition(tooMany));
-    QCOMPARE(window_->document()->mesh().partition, before);
+    QCOMPARE(window_->document()->state().partition, before);
   }
 
   void neighbouringPartsNeverShareAColour() {
@@ -212,7 +213,7 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     QTest::mouseClick(widget<QPushButton>("showParts"), Qt::LeftButton);
     MeshView* view = window_->view();
     QCOMPARE(view->colourArrayName(), QString("part"));
-    const MeshSnapshot& m = window_->document()->mesh();
+    const DocumentView m = window_->document()->view();
     const Counted c = count(*m.mesh, m.partition->partOfSlot, 16);
     QVERIFY(c.adjacent.size() > 16);
     const MeshField& field = *view->field();
@@ -272,7 +273,7 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
   void theFiedlerViewShowsTheChosenBisection() {
     QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
     partitionByPanel(2, PartitionMethod::Spectral);
-    const MeshSnapshot& m = window_->document()->mesh();
+    const DocumentView m = window_->document()->view();
     auto* chooser = widget<QComboBox>("fiedlerBisection");
     QCOMPARE(chooser->count(), 3);  // bisections 0, 1 and 2
     for (const int node : {1, 0}) {
@@ -327,39 +328,39 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
 
   void undoRestoresThePreviousPartsAndAMeshChangeDropsThem() {
     QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
-    const auto mesh = window_->document()->mesh().mesh;
+    const Mesh mesh = window_->document()->domain().mesh;
     partitionByPanel(1, PartitionMethod::CoordinateBisection);
-    const auto two = window_->document()->mesh().partition;
+    const auto two = window_->document()->state().partition;
     partitionByPanel(3, PartitionMethod::CuthillMcKee);
-    const auto eight = window_->document()->mesh().partition;
+    const auto eight = window_->document()->state().partition;
     QVERIFY(two != eight);
     QUndoStack* undo = window_->document()->undoStack();
     undo->undo();
-    QCOMPARE(window_->document()->mesh().partition, two);
-    QCOMPARE(window_->document()->mesh().mesh, mesh);
+    QCOMPARE(window_->document()->state().partition, two);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, mesh));
     QCOMPARE(widget<QTableWidget>("partitionTable")->rowCount(), 2);
     QCOMPARE(total("partitionCut"), QString::number(two->result.cut));
     undo->undo();
-    QVERIFY(!window_->document()->mesh().partition);
+    QVERIFY(!window_->document()->state().partition);
     QCOMPARE(widget<QTableWidget>("partitionTable")->rowCount(), 0);
     undo->redo();
     undo->redo();
-    QCOMPARE(window_->document()->mesh().partition, eight);
+    QCOMPARE(window_->document()->state().partition, eight);
     // Any mesh change drops the parts; undoing it brings them back with the mesh.
     QVERIFY(window_->startSmoothing());
     window_->job()->waitForOutcome();
-    QVERIFY(window_->document()->mesh().mesh != mesh);
-    QVERIFY(!window_->document()->mesh().partition);
+    QVERIFY(!test::sameMesh(window_->document()->domain().mesh, mesh));
+    QVERIFY(!window_->document()->state().partition);
     QCOMPARE(window_->partitionOverlay()->boundarySegmentCount(), 0LL);
     QCOMPARE(window_->exportPartFile(QString::fromStdString(dir_ + "/none.part")).isEmpty(), false);
     undo->undo();
-    QCOMPARE(window_->document()->mesh().partition, eight);
+    QCOMPARE(window_->document()->state().partition, eight);
   }
 
   void cancelKeepsTheDocument() {
     QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_, 8000))), QString());
     partitionByPanel(1, PartitionMethod::CoordinateBisection);
-    const auto before = window_->document()->mesh().partition;
+    const auto before = window_->document()->state().partition;
     const int steps = window_->document()->undoStack()->count();
     bool cancelled = false, finished = false;
     connect(window_->job(), &EngineJob::cancelled, [&] { cancelled = true; });
@@ -378,7 +379,7 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     window_->job()->waitForOutcome();
     QVERIFY(cancelled);
     QVERIFY(!finished);
-    QCOMPARE(window_->document()->mesh().partition, before);
+    QCOMPARE(window_->document()->state().partition, before);
     QCOMPARE(window_->document()->undoStack()->count(), steps);
     QVERIFY(widget<QPushButton>("partitionRun")->isEnabled());
     QVERIFY(!cancel->isEnabled());
@@ -387,7 +388,7 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
   void exportsWriteThePartsTheScheduleAndThePvtu() {
     QCOMPARE(window_->openFile(QString::fromStdString(makeGrid(dir_))), QString());
     partitionByPanel(2, PartitionMethod::Spectral, true);
-    const PartitionState& s = *window_->document()->mesh().partition;
+    const PartitionState& s = *window_->document()->state().partition;
     const QString base = QString::fromStdString(dir_ + "/square");
     QCOMPARE(window_->exportPartFile(base + ".part.4"), QString());
     QCOMPARE(window_->exportSchedule(base + ".comm.4"), QString());
@@ -405,7 +406,7 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     reader->SetFileName((base + ".pvtu").toStdString().c_str());
     reader->Update();
     QCOMPARE(reader->GetOutput()->GetNumberOfCells(),
-             vtkIdType(window_->document()->mesh().mesh->cellCount()));
+             vtkIdType(window_->document()->domain().mesh.cellCount()));
     QVERIFY(!window_->exportPvtu(QString::fromStdString(dir_ + "/no/such/dir/x.pvtu")).isEmpty());
   }
 

@@ -39,7 +39,7 @@ class QualityReportTest : public QObject {
     if (!w) qFatal("no widget %s", name);
     return w;
   }
-  const Mesh& mesh() { return *window_->document()->mesh().mesh; }
+  const Mesh& mesh() { return window_->document()->domain().mesh; }
   // The cellSlotsNow of the cells in cell order (the exported grid's numbering).
   std::vector<TriangleId> cellSlots() {
     std::vector<TriangleId> s;

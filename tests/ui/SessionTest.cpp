@@ -58,7 +58,7 @@ struct MeshPicture {
   std::map<Corner, Conserved> values;
 };
 
-MeshPicture picture(const MeshSnapshot& snapshot) {
+MeshPicture picture(const DocumentView& snapshot) {
   MeshPicture p;
   const Mesh& mesh = *snapshot.mesh;
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
@@ -131,7 +131,7 @@ class SessionTest : public QObject {
     QVERIFY(window.startSmoothing());
     window.job()->waitForOutcome();
     QVERIFY(window.document()->isModified());
-    QVERIFY(window.document()->mesh().solution);
+    QVERIFY(window.document()->state().solution);
   }
 
   // Writes the window's document into a recovery and waits for it.
@@ -173,8 +173,8 @@ class SessionTest : public QObject {
     info.manifest = autosave.manifestPath();
     const RecoveryRead read = Autosave::readRecovery(info);
     QVERIFY2(read.snapshot, qPrintable(read.error));
-    const MeshPicture before = picture(window->document()->mesh());
-    const MeshPicture after = picture(*read.snapshot);
+    const MeshPicture before = picture(window->document()->view());
+    const MeshPicture after = picture(read.snapshot->view());
     QVERIFY(!before.cells.empty());
     QCOMPARE(after.cells.size(), before.cells.size());
     QVERIFY(after.cells == before.cells);
@@ -192,12 +192,13 @@ class SessionTest : public QObject {
       }
       return cells;
     };
-    QVERIFY(cellsAsStarted(*read.snapshot->mesh) == cellsAsStarted(*window->document()->mesh().mesh));
+    QVERIFY(cellsAsStarted(read.snapshot->domain.mesh) == cellsAsStarted(window->document()->domain().mesh));
     QCOMPARE(read.documentPath, window->document()->inputPath());
     std::string why;
-    QVERIFY2(read.snapshot->mesh->isValid(&why), why.c_str());
+    QVERIFY2(read.snapshot->domain.mesh.isValid(&why), why.c_str());
     // The solution keeps the encoding it was read in (for its export), not the recovery's.
-    QVERIFY(read.snapshot->solution->header.encoding == window->document()->mesh().solution->header.encoding);
+    QVERIFY(read.snapshot->state.solution->header.encoding ==
+            window->document()->state().solution->header.encoding);
   }
 
   void aNewWindowOffersTheRecoveryAndRestoresIt() {
@@ -209,7 +210,7 @@ class SessionTest : public QObject {
       openChangedChannel(*crashed);
       Autosave autosave(crashed->document(), recoveryRoot());
       autosaveNow(autosave);
-      before = picture(crashed->document()->mesh());
+      before = picture(crashed->document()->view());
       documentPath = crashed->document()->inputPath();
       // The session goes without endSession (as a crash or a kill would): its recovery stays.
     }
@@ -224,7 +225,7 @@ class SessionTest : public QObject {
     QCOMPARE(offerRecovery(*window, recoveryRoot()), RecoveryChoice::Restored);
     Document* document = window->document();
     QVERIFY(document->hasMesh());
-    const MeshPicture restored = picture(document->mesh());
+    const MeshPicture restored = picture(document->view());
     QVERIFY(restored.cells == before.cells);
     QVERIFY(restored.values == before.values);
     QCOMPARE(document->inputPath(), documentPath);
@@ -237,7 +238,7 @@ class SessionTest : public QObject {
     document->undoStack()->undo();
     QVERIFY(!document->hasMesh());
     document->undoStack()->redo();
-    QVERIFY(picture(document->mesh()).cells == before.cells);
+    QVERIFY(picture(document->view()).cells == before.cells);
   }
 
   void aCrashedSessionsLockIsTakenOver() {

@@ -33,6 +33,7 @@
 #include "panels/DisplayPanel.h"
 #include "render/MeshView.h"
 #include "solution/Adaptation.h"
+#include "support/SameMesh.h"
 #include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
@@ -128,7 +129,7 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
   void openCase(const Case& c) {
     QCOMPARE(window_->openFile(QString::fromStdString(c.grid)), QString());
     QCOMPARE(window_->openSolution(QString::fromStdString(c.solution)), QString());
-    QVERIFY(window_->document()->mesh().solution != nullptr);
+    QVERIFY(window_->document()->state().solution != nullptr);
   }
   void adaptAndWait(bool again = false) {
     QVERIFY(again ? window_->startAdaptAgain() : window_->startAdaptation());
@@ -145,17 +146,17 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     const Case c = makeCase(dir_, linearField);
     QCOMPARE(window_->openFile(QString::fromStdString(c.grid)), QString());
     QVERIFY(window_->openSolutionAction()->isEnabled());
-    QVERIFY(!window_->document()->mesh().solution);
-    const auto mesh = window_->document()->mesh().mesh;
+    QVERIFY(!window_->document()->state().solution);
+    const Mesh mesh = window_->document()->domain().mesh;
     QCOMPARE(window_->openSolution(QString::fromStdString(c.solution)), QString());
-    const MeshSnapshot& m = window_->document()->mesh();
+    const DocumentView m = window_->document()->view();
     QVERIFY(m.solution != nullptr);
-    QCOMPARE(m.mesh, mesh);  // the same mesh, now with its solution
-    QCOMPARE(m.solution->values.size(), std::size_t(mesh->vertexCount()));
+    QVERIFY(test::sameMesh(*m.mesh, mesh));  // the same mesh, now with its solution
+    QCOMPARE(m.solution->values.size(), std::size_t(mesh.vertexCount()));
     // Mesh vertex i is grid point i: its value is the file's i-th, and the field at its position.
     for (std::size_t i = 0; i < c.g.points.size(); ++i) {
       QVERIFY(m.solution->values[i] == c.s.values[i]);
-      QVERIFY(mesh->point(VertexId(i)) == c.g.points[i]);
+      QVERIFY(mesh.point(VertexId(i)) == c.g.points[i]);
     }
     QCOMPARE(m.solution->header.fsmach, 0.85);
     QCOMPARE(m.solution->header.re, 1e6);
@@ -165,19 +166,19 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     QUndoStack* stack = window_->document()->undoStack();
     QCOMPARE(stack->count(), 1);
     stack->undo();
-    QVERIFY(!window_->document()->mesh().solution);
-    QCOMPARE(window_->document()->mesh().mesh, mesh);
+    QVERIFY(!window_->document()->state().solution);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, mesh));
     stack->redo();
-    QCOMPARE(window_->document()->mesh().solution, solution);
+    QCOMPARE(window_->document()->state().solution.get(), solution);
 
     // A smoothing step keeps the solution, re-interpolated, and undo brings the original back.
     QVERIFY(window_->startSmoothing());
     window_->job()->waitForOutcome();
-    QVERIFY(window_->document()->mesh().solution != solution);
-    QVERIFY(window_->document()->mesh().solution != nullptr);
+    QVERIFY(window_->document()->state().solution.get() != solution);
+    QVERIFY(window_->document()->state().solution != nullptr);
     QVERIFY(!window_->openSolutionAction()->isEnabled());  // the mesh is no longer the grid as read
     stack->undo();
-    QCOMPARE(window_->document()->mesh().solution, solution);
+    QCOMPARE(window_->document()->state().solution.get(), solution);
     QVERIFY(window_->openSolutionAction()->isEnabled());
   }
 
@@ -185,7 +186,7 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     const Case c = makeCase(dir_, linearField);
     QVERIFY(window_->openSolution(QString::fromStdString(c.solution)).contains("open the grid first"));
     QCOMPARE(window_->openFile(QString::fromStdString(c.grid)), QString());
-    const auto mesh = window_->document()->mesh().mesh;
+    const Mesh mesh = window_->document()->domain().mesh;
 
     // Fewer points than the grid.
     Solution fewer = c.s;
@@ -206,8 +207,8 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     error = window_->openSolution(QString::fromStdString(dir_ + "/negative.soln"));
     QVERIFY2(error.contains("negative.soln") && error.contains("7"), qPrintable(error));
 
-    QCOMPARE(window_->document()->mesh().mesh, mesh);
-    QVERIFY(!window_->document()->mesh().solution);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, mesh));
+    QVERIFY(!window_->document()->state().solution);
     QCOMPARE(window_->document()->undoStack()->count(), 0);
 
     // Outside batch mode the message comes as a dialog (here for a dropped file).
@@ -227,7 +228,7 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     QDropEvent drop(at, Qt::CopyAction, mime.get(), Qt::LeftButton, {});
     QApplication::sendEvent(window_.get(), &drop);
     QVERIFY2(shown.contains("fewer.soln") && shown.contains("points"), qPrintable(shown));
-    QCOMPARE(window_->document()->mesh().mesh, mesh);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, mesh));
     window_->setBatchMode(true);
   }
 
@@ -374,9 +375,9 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     panel->setPower(0.5);
     panel->setMaxError(0.0);
     panel->setMaxCells(1500);
-    const std::size_t before = window_->document()->mesh().mesh->cellCount();
+    const std::size_t before = window_->document()->domain().mesh.cellCount();
     adaptAndWait();
-    const MeshSnapshot& m = window_->document()->mesh();
+    const DocumentView m = window_->document()->view();
     QVERIFY(m.mesh->cellCount() > before);
     QVERIFY(m.mesh->cellCount() <= 1500);
     QVERIFY(panel->passCount() >= 2);
@@ -411,55 +412,54 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
   void adaptAgainIsTheNextCycleOneUndoStepEach() {
     const Case c = makeCase(dir_, jumpField);
     openCase(c);
-    const MeshSnapshot original = window_->document()->mesh();
+    const DocumentCopy original = window_->document()->copy();
     AdaptPanel* panel = window_->adaptPanel();
-    const std::size_t cells0 = original.mesh->cellCount();
+    const std::size_t cells0 = original.domain.mesh.cellCount();
     panel->setMaxCells(2 * cells0);
     QUndoStack* stack = window_->document()->undoStack();
     const int steps = stack->count();
     adaptAndWait();
-    const MeshSnapshot first = window_->document()->mesh();
+    const DocumentCopy first = window_->document()->copy();
     QCOMPARE(stack->count(), steps + 1);
-    const std::size_t cells1 = first.mesh->cellCount();
+    const std::size_t cells1 = first.domain.mesh.cellCount();
     QVERIFY(cells1 > cells0 && cells1 <= 2 * cells0);
 
     adaptAndWait(true);
-    const MeshSnapshot second = window_->document()->mesh();
+    const DocumentCopy second = window_->document()->copy();
     QCOMPARE(stack->count(), steps + 2);
-    QCOMPARE(second.solution->cycle, 2);
+    QCOMPARE(second.state.solution->cycle, 2);
     // The cell limit grew by the first cycle's factor, 2.
     QCOMPARE(panel->maxCells(), std::size_t(std::llround(2.0 * double(cells1))));
-    QVERIFY(second.mesh->cellCount() > cells1);
-    QVERIFY(second.mesh->cellCount() <= 2 * cells1);
+    QVERIFY(second.domain.mesh.cellCount() > cells1);
+    QVERIFY(second.domain.mesh.cellCount() <= 2 * cells1);
     // The second cycle is the engine's cycle on the first one's result.
     {
       Domain domain;
-      domain.mesh = *first.mesh;
-      for (const auto& k : first.curves) domain.curves.push_back({k});
-      std::vector<Conserved> values = first.solution->values;
+      domain = first.domain;
+      std::vector<Conserved> values = first.state.solution->values;
       const InputSolution input(domain.mesh, values);
       AdaptationOptions options;
       options.maxCells = panel->maxCells();
       adaptDomain(domain, values, input, options);
-      QCOMPARE(domain.mesh.cellCount(), second.mesh->cellCount());
-      QVERIFY(values == second.solution->values);
+      QCOMPARE(domain.mesh.cellCount(), second.domain.mesh.cellCount());
+      QVERIFY(values == second.state.solution->values);
     }
 
     stack->undo();
-    QCOMPARE(window_->document()->mesh().mesh, first.mesh);
-    QCOMPARE(window_->document()->mesh().solution, first.solution);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, first.domain.mesh));
+    QVERIFY(window_->document()->state().solution->values == first.state.solution->values);
     stack->undo();
-    QCOMPARE(window_->document()->mesh().mesh, original.mesh);
-    QCOMPARE(window_->document()->mesh().solution, original.solution);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, original.domain.mesh));
+    QVERIFY(window_->document()->state().solution->values == original.state.solution->values);
     stack->redo();
     stack->redo();
-    QCOMPARE(window_->document()->mesh().mesh, second.mesh);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, second.domain.mesh));
   }
 
   void cancellingAnAdaptationKeepsThePreviousMesh() {
     const Case c = makeCase(dir_, jumpField);
     openCase(c);
-    const MeshSnapshot before = window_->document()->mesh();
+    const DocumentCopy before = window_->document()->copy();
     const int steps = window_->document()->undoStack()->count();
     // A limit far beyond what the test waits for, so that the job is still running when it is cancelled
     // (pass lines reach the panel in batches: waiting for one could outlast a smaller adaptation).
@@ -479,8 +479,8 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     window_->job()->cancel();
     window_->job()->waitForOutcome();
     QVERIFY(cancelled);
-    QCOMPARE(window_->document()->mesh().mesh, before.mesh);
-    QCOMPARE(window_->document()->mesh().solution, before.solution);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, before.domain.mesh));
+    QVERIFY(window_->document()->state().solution->values == before.state.solution->values);
     QCOMPARE(window_->document()->undoStack()->count(), steps);
   }
 
@@ -489,7 +489,7 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     bigEndian.bigEndian = true;
     const Case c = makeCase(dir_, linearField, 250, bigEndian);
     openCase(c);
-    QCOMPARE(window_->document()->mesh().solution->header.encoding, bigEndian);
+    QCOMPARE(window_->document()->state().solution->header.encoding, bigEndian);
     window_->adaptPanel()->setMaxCells(1200);
     adaptAndWait();
     QCOMPARE(window_->exportGrid(QString::fromStdString(dir_ + "/a.grid")), QString());
@@ -497,7 +497,7 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     QCOMPARE(window_->exportVtu(QString::fromStdString(dir_ + "/a.vtu")), QString());
     const Grid grid = readGridFile(dir_ + "/a.grid");
     const Solution solution = readSolutionFile(dir_ + "/a.soln");
-    QCOMPARE(grid.cellCount, window_->document()->mesh().mesh->cellCount());
+    QCOMPARE(grid.cellCount, window_->document()->domain().mesh.cellCount());
     QCOMPARE(solution.values.size(), grid.points.size());
     QCOMPARE(solution.encoding, bigEndian);
     QCOMPARE(solution.fsmach, 0.85);
@@ -550,9 +550,9 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     QApplication::sendEvent(window_.get(), &drop);
     QVERIFY(drop.isAccepted());
     QVERIFY(window_->document()->hasMesh());
-    QVERIFY(window_->document()->mesh().solution != nullptr);
-    QVERIFY(window_->document()->mesh().solution->header.encoding == ascii);
-    QCOMPARE(window_->document()->mesh().mesh->cellCount(), c.g.cellCount);
+    QVERIFY(window_->document()->state().solution != nullptr);
+    QVERIFY(window_->document()->state().solution->header.encoding == ascii);
+    QCOMPARE(window_->document()->domain().mesh.cellCount(), c.g.cellCount);
   }
 
   void batchModeOpensColoursAdaptsAndExports() {
@@ -600,7 +600,7 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
              QString());
     QCOMPARE(runBatch(*window_, bad), 1);
     QVERIFY(window_->document()->hasMesh());
-    QVERIFY(!window_->document()->mesh().solution);
+    QVERIFY(!window_->document()->state().solution);
   }
 };
 

@@ -45,6 +45,7 @@
 #include "panels/TriangulatePanel.h"
 #include "render/MeshView.h"
 #include "render/VtkRenderWidget.h"
+#include "support/SameMesh.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
@@ -195,7 +196,7 @@ class StudioDefectsTest : public QObject {
     QUndoStack* stack = window_->document()->undoStack();
     stack->undo();  // so that there is a step to redo as well
     QCOMPARE(stack->index(), 1);
-    const auto mesh = window_->document()->mesh().mesh;
+    const Mesh mesh = window_->document()->domain().mesh;
     window_->refinementPanel()->setMeasure(ShapeMeasure::AspectRatio, 0.0);
     window_->refinementPanel()->setMaxCells(3'000'000);
     QVERIFY(window_->startRefinement());
@@ -213,7 +214,7 @@ class StudioDefectsTest : public QObject {
     QVERIFY(!window_->runCommandToEnd("redo"));
     QVERIFY(window_->job()->isRunning());  // the test must still be within the job
     QCOMPARE(window_->document()->inputPath(), case3);
-    QCOMPARE(window_->document()->mesh().mesh, mesh);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, mesh));
     QCOMPARE(stack->index(), 1);
     QCOMPARE(stack->count(), 2);
     // Each refusal is said; undo and redo, by the shortcut or the command, in the one words of their check,
@@ -237,7 +238,7 @@ class StudioDefectsTest : public QObject {
     QVERIFY(window_->statusBar()->currentMessage().contains("dropped"));
     // And the next job works on the new document.
     run(window_->startTriangulation(SwapCriterion::MaxMin));
-    QCOMPARE(window_->document()->mesh().mesh->vertexCount(), std::size_t(500));
+    QCOMPARE(window_->document()->domain().mesh.vertexCount(), std::size_t(500));
   }
 
   // Open recent, drag and drop and quit ask before an unexported mesh is lost: Cancel keeps it, Export runs
@@ -250,18 +251,18 @@ class StudioDefectsTest : public QObject {
     QCOMPARE(window_->openFile(case1), QString());  // both in the recent files
     run(window_->startTriangulation(SwapCriterion::MaxMin));
     window_->setBatchMode(false);
-    const auto mesh = window_->document()->mesh().mesh;
+    const Mesh mesh = window_->document()->domain().mesh;
     {
       DialogDriver driver({answer(QMessageBox::Cancel)});
       QVERIFY(openRecent(window_.get(), "case3.input"));
       QVERIFY(driver.allAnswered());
-      QCOMPARE(window_->document()->mesh().mesh, mesh);
+      QVERIFY(test::sameMesh(window_->document()->domain().mesh, mesh));
     }
     {
       DialogDriver driver({answer(QMessageBox::Save), fileDialog({}, QString())});
       dropFiles(window_.get(), {examplePath("examples/case3.input")});
       QVERIFY(driver.allAnswered());
-      QCOMPARE(window_->document()->mesh().mesh, mesh);  // export cancelled: nothing opened
+      QVERIFY(test::sameMesh(window_->document()->domain().mesh, mesh));  // export cancelled: nothing opened
       QVERIFY(window_->document()->inputPath().endsWith("case1.input"));
     }
     {
@@ -274,7 +275,7 @@ class StudioDefectsTest : public QObject {
       QVERIFY(window_->document()->inputPath().endsWith("case3.input"));  // then it opened
       // The grid written is the mesh that was asked about.
       QCOMPARE(window_->openFile(target), QString());
-      QCOMPARE(window_->document()->mesh().mesh->cellCount(), mesh->cellCount());
+      QCOMPARE(window_->document()->domain().mesh.cellCount(), mesh.cellCount());
     }
     QCOMPARE(window_->openFile(case1), QString());
     run(window_->startTriangulation(SwapCriterion::MaxMin));
@@ -454,7 +455,7 @@ class StudioDefectsTest : public QObject {
     };
     type("insert-vertex 1.0 0.5");
     QVERIFY(starred());
-    const std::size_t vertices = window_->document()->mesh().mesh->vertexCount();
+    const std::size_t vertices = window_->document()->domain().mesh.vertexCount();
     const int steps = window_->document()->undoStack()->count();
     // Records the question's buttons, then clicks Cancel.
     const auto cancelNoting = [](QStringList& buttons) {
@@ -475,7 +476,7 @@ class StudioDefectsTest : public QObject {
     }
     window_->job()->waitForOutcome();
     QCOMPARE(window_->document()->inputPath(), grid);
-    QCOMPARE(window_->document()->mesh().mesh->vertexCount(), vertices);
+    QCOMPARE(window_->document()->domain().mesh.vertexCount(), vertices);
     QCOMPARE(window_->document()->undoStack()->count(), steps);
     QVERIFY(window_->document()->undoStack()->canUndo());
     QVERIFY(starred());

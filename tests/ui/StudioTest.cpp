@@ -27,6 +27,7 @@
 #include "render/MeshView.h"
 #include "support/Generators.h"
 #include "support/MeshChecks.h"
+#include "support/SameMesh.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
@@ -113,32 +114,33 @@ class StudioTest : public QObject {
     QCOMPARE(q.edges, cli.edges);
     QCOMPARE(q.points, std::size_t(500));
     std::string why;
-    QVERIFY2(window_->document()->mesh().mesh->isValid(&why), why.c_str());
+    QVERIFY2(window_->document()->domain().mesh.isValid(&why), why.c_str());
 
     triangulateAndWait(SwapCriterion::MinMax);
     const CliCounts cliMinMax = cliCounts("-minmax");
     QCOMPARE(window_->qualityPanel()->quality().cells, cliMinMax.cells);
     QCOMPARE(window_->qualityPanel()->quality().edges, cliMinMax.edges);
-    QVERIFY(test::localOptimalityViolation(*window_->document()->mesh().mesh, SwapCriterion::MinMax).empty());
+    QVERIFY(
+        test::localOptimalityViolation(window_->document()->domain().mesh, SwapCriterion::MinMax).empty());
   }
 
   void undoAndRedoEveryOperation() {
     QUndoStack* stack = window_->document()->undoStack();
     triangulateAndWait(SwapCriterion::MaxMin);
-    const auto maxmin = window_->document()->mesh().mesh;
+    const Mesh maxmin = window_->document()->domain().mesh;
     triangulateAndWait(SwapCriterion::MinMax);
-    const auto minmax = window_->document()->mesh().mesh;
+    const Mesh minmax = window_->document()->domain().mesh;
     QCOMPARE(stack->count(), 2);
-    QVERIFY(test::meshEdges(*maxmin) != test::meshEdges(*minmax));
+    QVERIFY(test::meshEdges(maxmin) != test::meshEdges(minmax));
     stack->undo();
-    QCOMPARE(window_->document()->mesh().mesh, maxmin);
-    QCOMPARE(window_->qualityPanel()->quality().cells, maxmin->cellCount());
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, maxmin));
+    QCOMPARE(window_->qualityPanel()->quality().cells, maxmin.cellCount());
     stack->undo();
     QVERIFY(!window_->document()->hasMesh());
     QCOMPARE(window_->qualityPanel()->quality().cells, std::size_t(0));
     stack->redo();
     stack->redo();
-    QCOMPARE(window_->document()->mesh().mesh, minmax);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, minmax));
     QVERIFY(window_->document()->isModified());
   }
 
@@ -223,19 +225,19 @@ class StudioTest : public QObject {
 
   void errorsComeAsTheCliMessageAndLoseNothing() {
     triangulateAndWait(SwapCriterion::MaxMin);
-    const auto mesh = window_->document()->mesh().mesh;
+    const Mesh mesh = window_->document()->domain().mesh;
     const std::string dir = test::scratchDirectory("studio_errors");
     test::writeFile(dir + "/bad.input", "0\n3\n0 0\n1 zero\n0 1\n");
     const QString error = window_->openFile(QString::fromStdString(dir + "/bad.input"));
     QVERIFY2(error.contains("bad.input:4:"), qPrintable(error));
-    QCOMPARE(window_->document()->mesh().mesh, mesh);  // the document is as it was
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, mesh));  // the document is as it was
     QVERIFY(window_->document()->inputPath().endsWith("case1.input"));
     QVERIFY(!window_->exportVtu("/nonexistent-dir/x.vtu").isEmpty());
   }
 
   void exportsAndOpeningTheGridBack() {
     triangulateAndWait(SwapCriterion::MaxMin);
-    const std::size_t cells = window_->document()->mesh().mesh->cellCount();
+    const std::size_t cells = window_->document()->domain().mesh.cellCount();
     const std::string dir = test::scratchDirectory("studio_export");
     QVERIFY(window_->document()->isModified());
     QCOMPARE(window_->exportVtu(QString::fromStdString(dir + "/m.vtu")), QString());
@@ -251,7 +253,7 @@ class StudioTest : public QObject {
     // The grid opens as a mesh (the -ig file).
     QCOMPARE(window_->openFile(QString::fromStdString(dir + "/m.grid")), QString());
     QVERIFY(window_->document()->hasMesh());
-    QCOMPARE(window_->document()->mesh().mesh->cellCount(), cells);
+    QCOMPARE(window_->document()->domain().mesh.cellCount(), cells);
   }
 
   void quittingWithUnsavedChangesAsksFirst() {
@@ -276,8 +278,8 @@ class StudioTest : public QObject {
     QCOMPARE(window_->openFile(QString::fromStdString(test::sourcePath("examples/case3.input"))), QString());
     triangulateAndWait(SwapCriterion::MaxMin);
     QVERIFY(window_->document()->hasMesh());
-    QCOMPARE(window_->document()->mesh().curves.size(), std::size_t(4));
-    const std::size_t initial = window_->document()->mesh().mesh->cellCount();
+    QCOMPARE(window_->document()->domain().curves.size(), std::size_t(4));
+    const std::size_t initial = window_->document()->domain().mesh.cellCount();
     // The CLI, answering "/" to every question, writes the same mesh.
     const std::string dir = test::scratchDirectory("studio_case3");
     const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' -i '" +
@@ -291,22 +293,22 @@ class StudioTest : public QObject {
     QVERIFY(window_->startRefinement());
     window_->job()->waitForOutcome();
     QTest::qWait(100);
-    const auto refined = window_->document()->mesh().mesh;
-    QVERIFY(refined->cellCount() > initial);
-    QVERIFY(refined->cellCount() <= 3001);
+    const Mesh refined = window_->document()->domain().mesh;
+    QVERIFY(refined.cellCount() > initial);
+    QVERIFY(refined.cellCount() <= 3001);
     std::string why;
-    QVERIFY2(refined->isValid(&why), why.c_str());
+    QVERIFY2(refined.isValid(&why), why.c_str());
     QVERIFY(window_->refinementPanel()->passCount() >= 2);  // the live pass table got its lines
 
     QVERIFY(window_->startSmoothing());
     window_->job()->waitForOutcome();
-    QVERIFY(window_->document()->mesh().mesh != refined);
+    QVERIFY(!test::sameMesh(window_->document()->domain().mesh, refined));
     QUndoStack* stack = window_->document()->undoStack();
     QCOMPARE(stack->count(), 3);
     stack->undo();
-    QCOMPARE(window_->document()->mesh().mesh, refined);
+    QVERIFY(test::sameMesh(window_->document()->domain().mesh, refined));
     stack->undo();
-    QCOMPARE(window_->document()->mesh().mesh->cellCount(), initial);
+    QCOMPARE(window_->document()->domain().mesh.cellCount(), initial);
 
     // The grid of the domain exports and reads back with its four curves.
     QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/studio.grid")), QString());
@@ -328,9 +330,9 @@ class StudioTest : public QObject {
     const auto slatOffPolygon = [&]() {
       const PointInput in = readPointFile(input);
       const std::vector<Point2>& slat = in.curves[0].points;
-      const MeshSnapshot& m = window_->document()->mesh();
+      const DocumentView m = window_->document()->view();
       std::size_t off = 0;
-      for (VertexId v : m.curves[0]) off += test::polygonDistance(m.mesh->point(v), slat) > 1e-12;
+      for (VertexId v : m.curves[0].vertices) off += test::polygonDistance(m.mesh->point(v), slat) > 1e-12;
       return off;
     };
     panel->setMeasure(ShapeMeasure::MinAngle, 0.0);  // by cell count, so every curve is split
@@ -351,14 +353,14 @@ class StudioTest : public QObject {
     QVERIFY(window_->startRefinement());
     window_->job()->waitForOutcome();
     QTest::qWait(50);
-    QVERIFY(window_->document()->mesh().mesh->cellCount() > 10'000);
+    QVERIFY(window_->document()->domain().mesh.cellCount() > 10'000);
     QCOMPARE(slatOffPolygon(), std::size_t(0));
   }
 
   void cancellingRefinementKeepsTheMeshSoFar() {
     QCOMPARE(window_->openFile(QString::fromStdString(test::sourcePath("examples/case3.input"))), QString());
     triangulateAndWait(SwapCriterion::MaxMin);
-    const std::size_t initial = window_->document()->mesh().mesh->cellCount();
+    const std::size_t initial = window_->document()->domain().mesh.cellCount();
     window_->refinementPanel()->setMeasure(ShapeMeasure::AspectRatio, 0.0);
     window_->refinementPanel()->setMaxCells(3'000'000);
     QVERIFY(window_->startRefinement());
@@ -366,11 +368,11 @@ class StudioTest : public QObject {
     QVERIFY(window_->job()->isRunning());
     window_->job()->cancel();
     window_->job()->waitForOutcome();
-    const auto partial = window_->document()->mesh().mesh;
-    QVERIFY(partial->cellCount() > initial);
-    QVERIFY(partial->cellCount() < 3'000'000);
+    const Mesh partial = window_->document()->domain().mesh;
+    QVERIFY(partial.cellCount() > initial);
+    QVERIFY(partial.cellCount() < 3'000'000);
     std::string why;
-    QVERIFY2(partial->isValid(&why), why.c_str());
+    QVERIFY2(partial.isValid(&why), why.c_str());
     QCOMPARE(window_->document()->undoStack()->count(), 2);  // triangulate, and the cancelled refinement
   }
 

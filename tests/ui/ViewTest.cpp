@@ -198,7 +198,7 @@ class ViewTest : public QObject {
     QCOMPARE(pixelsNear(grab("toggles-curves-off"), orange, 3), 0LL);
 
     click(widget<QCheckBox>(display(), "cellNumbers"));
-    QCOMPARE(view()->cellNumberCount(), int(window_->document()->mesh().mesh->cellCount()));
+    QCOMPARE(view()->cellNumberCount(), int(window_->document()->domain().mesh.cellCount()));
 
     // The scale bar: a round length about 100 pixels long.
     const ScaleBar& bar = view()->scaleBar();
@@ -225,7 +225,7 @@ class ViewTest : public QObject {
   void thresholdKeepsExactlyTheCellsBelow() {
     open(cloudFile(dir_, "cloud.input", 400, 11));
     triangulate();
-    const Mesh& mesh = *window_->document()->mesh().mesh;
+    const Mesh& mesh = window_->document()->domain().mesh;
     long long below = 0;
     for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
       if (!mesh.isCell(t)) continue;
@@ -250,7 +250,7 @@ class ViewTest : public QObject {
   void histogramFollowsTheMeasure() {
     open(cloudFile(dir_, "cloud.input", 400, 11));
     triangulate();
-    const std::size_t cells = window_->document()->mesh().mesh->cellCount();
+    const std::size_t cells = window_->document()->domain().mesh.cellCount();
     const HistogramWidget* h = window_->qualityPanel()->histogram();
     const auto total = [h] {
       std::size_t n = 0;
@@ -267,7 +267,7 @@ class ViewTest : public QObject {
     QVERIFY(h->counts() != minAngles);
     QVERIFY(window_->qualityPanel()->findChild<HistogramWidget*>());
     // The minimum-angle bins (6 degrees wide from 0) hold the cells counted here from their own angles.
-    const Mesh& mesh = *window_->document()->mesh().mesh;
+    const Mesh& mesh = window_->document()->domain().mesh;
     std::vector<std::size_t> expected(10, 0);
     for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
       if (!mesh.isCell(t)) continue;
@@ -354,7 +354,7 @@ class ViewTest : public QObject {
     QTest::mouseClick(view(), Qt::LeftButton, {}, where);
     QVERIFY(view()->pickedCell());
     // The picked slot holds the point (checked here with the triangle's own edge signs).
-    const Mesh& mesh = *window_->document()->mesh().mesh;
+    const Mesh& mesh = window_->document()->domain().mesh;
     const Triangle& T = mesh.triangle(*view()->pickedCell());
     for (int i = 0; i < 3; ++i) {
       const Point2 &a = mesh.point(T.v[i]), &b = mesh.point(T.v[(i + 1) % 3]);

@@ -49,7 +49,7 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
         [document](const JobEnd& end) {
           // The parts are dropped when the mesh changed meanwhile (the window says so): no partition, no
           // success.
-          const auto& p = document->mesh().partition;
+          const auto& p = document->state().partition;
           if (!p)
             return CommandResult::failed(
                 QObject::tr("%1: the parts were dropped (the mesh changed meanwhile)").arg(end.title));

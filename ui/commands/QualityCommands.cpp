@@ -22,7 +22,7 @@ QString noMesh() { return tr("there is no mesh: triangulate or open a grid first
 // The report on the document's mesh with the Quality panel's measure and threshold value.
 QualityReport currentReport(MainWindow& w, std::size_t worst) {
   QualityPanel* panel = w.qualityPanel();
-  return qualityReport(*w.document()->mesh().mesh, panel->measure(), panel->thresholdValue(), worst);
+  return qualityReport(w.document()->domain().mesh, panel->measure(), panel->thresholdValue(), worst);
 }
 
 QString valueText(const QualityReport& r, const WorstCell& c) {
@@ -38,7 +38,7 @@ void registerQualityCommands(CommandRegistry& r, MainWindow& w) {
   goTo.help = tr("Centres the view on cell N (numbered as in the exported grid, from 1) and outlines it.");
   goTo.run = [&w](const CommandArgs& a) {
     if (!w.document()->hasMesh()) return CommandResult::failed(noMesh());
-    const Mesh& mesh = *w.document()->mesh().mesh;
+    const Mesh& mesh = w.document()->domain().mesh;
     const std::size_t cell = std::size_t(a.integer("N"));
     const TriangleId slot = cellSlot(mesh, cell);
     if (slot == kNoId) return CommandResult::failed(tr("the mesh has %1 cells").arg(mesh.cellCount()));

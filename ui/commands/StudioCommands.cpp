@@ -32,7 +32,7 @@ QString busy() { return tr("wait for the running operation to finish, or cancel 
 
 // "123 cells, 70 vertices; target reached" for the document's mesh (its grid's counts).
 QString meshSummary(const Document& document) {
-  const MeshSnapshot& m = document.mesh();
+  const DocumentView m = document.view();
   if (!m.mesh) return tr("no mesh");
   QString s = tr("%1 cells, %2 vertices")
                   .arg(m.mesh->cellCount())
@@ -239,7 +239,7 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
     if (c.kind == ColourBy::Kind::Measure) c.measure = w.operationSettings()->adapt().measureChoice();
     w.displayPanel()->setColourBy(c);
     const bool needsSolution = c.kind == ColourBy::Kind::Flow || c.kind == ColourBy::Kind::Measure;
-    const MeshSnapshot& m = w.document()->mesh();
+    const DocumentView m = w.document()->view();
     QString out = tr("Colouring by %1").arg(a.text("NAME"));
     if (needsSolution && !m.solution) out += tr(" (shown when a solution is open)");
     return CommandResult::ok(out);

@@ -15,9 +15,9 @@
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "model/CellCorners.h"
-#include "model/EditableMesh.h"
 #include "model/GridSnapshot.h"
 #include "model/OperationSettings.h"
+#include "pipeline/GridOutput.h"
 #include "solution/Adaptation.h"
 #include "util/Errors.h"
 
@@ -50,16 +50,16 @@ SolutionEncoding encodingFromJson(const QJsonObject& o) {
 // Writes `snapshot` into `folder` as generation `generation`: the grid, the solution in the grid's order
 // (REAL*8, exact), then the manifest naming them; files of other generations are removed afterwards.
 // Returns the error message, empty on success. Runs on the autosave thread: it touches only its arguments.
-QString writeRecovery(const QString& folder, int generation, const MeshSnapshot& snapshot,
+QString writeRecovery(const QString& folder, int generation, const DocumentCopy& copy,
                       const QString& documentPath, const QJsonObject& settings) {
+  const DocumentView snapshot = copy.view();
   const QString stem = QStringLiteral("mesh-%1").arg(generation);
   const QString gridName = stem + ".grid";
   QString solutionName, cornersName;
   try {
-    std::vector<VertexId> meshVertexOfGridPoint;
-    const Grid grid = snapshot.curves.empty()
-                          ? gridFromMesh(*snapshot.mesh)
-                          : gridFromDomain(*snapshot.mesh, snapshot.curves, &meshVertexOfGridPoint);
+    const pipeline::GridOutcome made = pipeline::gridOf(copy.domain);
+    const Grid& grid = made.grid;
+    const std::vector<VertexId>& meshVertexOfGridPoint = made.meshVertexOfGridPoint;
     writeGridFile(QDir(folder).filePath(gridName).toStdString(), grid);
     if (!snapshot.curves.empty()) {  // where each cell starts, which the grid does not keep
       cornersName = stem + ".corners";
@@ -131,8 +131,6 @@ Autosave::Autosave(Document* document, const QString& root, QObject* parent)
   lock_->tryLock(0);  // a fresh folder of its own: nobody else holds it
 
   connect(document_, &Document::changed, this, [this] { ++revision_; });
-  // The writer thread reads the snapshot's mesh: an edit in place waits for it to finish first.
-  connect(document_, &Document::aboutToEditInPlace, this, &Autosave::waitForWrite);
   // Exported (or undone to the exported state): nothing left to recover.
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
     if (clean && !worker_.isRunning()) removeFiles();
@@ -176,9 +174,8 @@ bool Autosave::saveNow() {
     return false;
   }
   if (writtenRevision_ == revision_ && QFileInfo::exists(manifestPath())) return false;
-  // The writer reads its own copy of the snapshot's handles; an edit in place waits for it
-  // (aboutToEditInPlace).
-  const MeshSnapshot snapshot = document_->mesh();
+  // The writer reads its own copy of the document, taken now: the document goes on meanwhile.
+  const auto snapshot = std::make_shared<const DocumentCopy>(document_->copy());
   const QString folder = folder_;
   // Absolute: the next start may run in another folder.
   const QString documentPath =
@@ -190,7 +187,7 @@ bool Autosave::saveNow() {
   // generations).
   return worker_.start(
       [folder, generation, snapshot, documentPath, settings] {
-        return writeRecovery(folder, generation, snapshot, documentPath, settings);
+        return writeRecovery(folder, generation, *snapshot, documentPath, settings);
       },
       [this](const QString& error) { onWriteFinished(error); });
 }
@@ -267,29 +264,27 @@ RecoveryRead Autosave::readRecovery(const RecoveryInfo& recovery) {
   }
   const QDir dir(recovery.folder);
   try {
-    MeshSnapshot snapshot = readGridSnapshot(dir.filePath(manifest->value("grid").toString()).toStdString());
-    if (manifest->contains("corners")) {  // each cell starting where it did
-      Mesh mesh = *snapshot.mesh;
-      turnCellsToCorners(mesh, readCellCorners(dir.filePath(manifest->value("corners").toString())));
-      snapshot.mesh = shareMesh(std::move(mesh));
-    }
-    snapshot.criterion =
+    DocumentCopy snapshot = readGridSnapshot(dir.filePath(manifest->value("grid").toString()).toStdString());
+    if (manifest->contains("corners"))  // each cell starting where it did
+      turnCellsToCorners(snapshot.domain.mesh,
+                         readCellCorners(dir.filePath(manifest->value("corners").toString())));
+    snapshot.state.criterion =
         manifest->value("criterion").toString() == "minmax" ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
     if (manifest->contains("solution")) {
       const QJsonObject s = manifest->value("solution").toObject();
-      auto state = readSolutionFor(snapshot, dir.filePath(s.value("file").toString()).toStdString());
+      auto state = readSolutionFor(snapshot.view(), dir.filePath(s.value("file").toString()).toStdString());
       state->header.encoding = encodingFromJson(s.value("encoding").toObject());
       state->gamma = s.value("gamma").toDouble(kDefaultGamma);
       state->path = s.value("path").toString();
       state->cycle = s.value("cycle").toInt();
       state->cycleCellsBefore = std::size_t(s.value("cycleCellsBefore").toInteger());
       state->cycleMaxCells = std::size_t(s.value("cycleMaxCells").toInteger());
-      snapshot.solution = std::move(state);
+      snapshot.state.solution = std::move(state);
     }
     // The restored mesh is a new one, as every operation's result: no longer a grid as read.
-    snapshot.gridPointCount = 0;
-    snapshot.note = QObject::tr("restored from the autosave of %1")
-                        .arg(recovery.savedAt.toString(QLocale().dateTimeFormat(QLocale::ShortFormat)));
+    snapshot.state.gridPointCount = 0;
+    snapshot.state.note = QObject::tr("restored from the autosave of %1")
+                              .arg(recovery.savedAt.toString(QLocale().dateTimeFormat(QLocale::ShortFormat)));
     read.snapshot = std::move(snapshot);
   } catch (const InputError& e) {
     read.error = QString::fromStdString(e.what());

@@ -7,10 +7,9 @@
 /// solution file in the grid's order, and a small JSON manifest naming them. The manifest is written last
 /// and atomically (QSaveFile), and names files of its own generation, so a recovery folder holds either
 /// the previous complete save or the new one, never half of one. The writing runs on a thread of its own
-/// (model/Worker.h: QtConcurrent::run, low priority), so the window never waits for it; it reads the
-/// document's shared snapshot, which the edit controller writes in place, so an edit first waits for a
-/// running save to finish (Document::aboutToEditInPlace). The manifest also holds the operations' settings
-/// (keepSettings), so a restored session goes on with the choices it had.
+/// (model/Worker.h: QtConcurrent::run, low priority), so the window never waits for it; it writes its own
+/// copy of the document (Document::copy), taken when the save starts. The manifest also holds the operations'
+/// settings (keepSettings), so a restored session goes on with the choices it had.
 ///
 /// The folder is removed when the document becomes clean (exported, or undone to where it was exported)
 /// and when the session ends cleanly (endSession). A lock file in the folder is held while the session
@@ -48,7 +47,7 @@ struct RecoveryInfo {
 
 /// What reading a recovery gives: the document's mesh, curves and solution, or why it cannot be read.
 struct RecoveryRead {
-  std::optional<MeshSnapshot> snapshot;
+  std::optional<DocumentCopy> snapshot;
   QString documentPath;
   /// The operations' settings when it was written (OperationSettings::toJson); empty when it has none.
   QJsonObject settings;

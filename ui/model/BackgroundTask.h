@@ -4,7 +4,7 @@
 /// worker at a time, the newest request wins, and a result reaches the GUI thread only when no newer
 /// request or finish() came after it. Unlike an EngineJob it is no operation of the document: it blocks
 /// nothing and has no progress; it only reads a snapshot, so whoever is about to change that snapshot in
-/// place calls finish() first (Document::aboutToEditInPlace). The worker is a model/Worker (QtConcurrent::run
+/// place calls finish() first (Document::aboutToChange). The worker is a model/Worker (QtConcurrent::run
 /// on a thread of its own), whose generations drop the end of a worker that finish() collected.
 
 #include <QObject>

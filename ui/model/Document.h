@@ -1,14 +1,29 @@
 #pragma once
 /// \file Document.h
-/// The studio's one document: the input (curves and points) and the current mesh, with the undo stack of
-/// every mesh-changing operation. Views and panels listen to changed().
+/// The studio's one document (docs/dev/architecture.md, "The studio's document"): the input (curves and
+/// points) and ONE mutable domain (mesh and curves) with what goes with it (DocumentState: the criterion,
+/// the flow solution's values per vertex, the partition), and the undo history of every change.
+///
+/// The undo history is the engine's (core/edit/EditHistory): an edit's step is its own small journal, a
+/// whole-domain operation's (triangulate, refine, smooth, adapt, restore) is a replacement step that keeps
+/// the domain it replaced (moved, never copied). QUndoStack is only the face the menus and the undo view
+/// see: one DocumentCommand per change, which undoes the history's newest step and puts back the small
+/// state before it. Readers on the GUI thread see the document through view(); a worker takes its own
+/// copy() when it starts, so the document may change meanwhile, and its result comes back through
+/// commitDomain, commitState or edit. Views and panels listen to changed().
 
 #include <QObject>
 #include <QString>
+#include <QUndoCommand>
 #include <QUndoStack>
+#include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
+#include "domain/DomainTriangulation.h"
+#include "edit/DomainEditor.h"
+#include "edit/EditHistory.h"
 #include "edit/EditResult.h"
 #include "io/PointFile.h"
 #include "io/Solution.h"
@@ -20,9 +35,7 @@ namespace harley::ui {
 
 struct PartitionState;  // model/PartitionState.h
 
-/// A flow solution on a snapshot's mesh: shared like the mesh, so it follows undo with it. Always made
-/// non-const (std::make_shared<SolutionState>): the edit controller's commands keep `values` in step with
-/// an in-place edit of the mesh, as they do the mesh.
+/// A flow solution on the document's mesh.
 struct SolutionState {
   /// The solution file's header: fsmach, alpha, re, time, and the encoding it was read in (which exports
   /// keep). Its values are left empty: they live below, per mesh vertex.
@@ -40,24 +53,21 @@ struct SolutionState {
   std::size_t cycleCellsBefore = 0, cycleMaxCells = 0;
 };
 
-/// A mesh as the document holds it: shared between the document, undo commands and views, so undo and redo
-/// swap pointers instead of copying meshes. Readers see it const. The one writer is the edit controller,
-/// whose undo commands change a mesh made by shareMesh in place (model/EditableMesh.h): a mesh's contents
-/// are a function of the undo stack's index, so a snapshot is consistent whenever its command reinstalls it.
-/// Off the GUI thread, a snapshot's mesh or solution is read only by an EngineJob (edits are refused while
-/// one runs) or by a reader that finishes on aboutToEditInPlace() (the autosave writer).
-struct MeshSnapshot {
-  std::shared_ptr<const Mesh> mesh;
-  /// For a domain bounded by curves: each curve's vertices in boundary order (domain on the left), the
-  /// outer one last. Empty for a point cloud, whose boundary is its convex hull.
-  std::vector<std::vector<VertexId>> curves;
+/// How the solution's values are interpolated at a new or moved vertex (the editor's VertexAttribute): the
+/// weighted sum of each conserved variable.
+Conserved combineConserved(std::span<const Conserved> values, std::span<const double> weights);
+
+/// What the document holds beside its domain: small, so each undo command keeps it whole, before and after.
+struct DocumentState {
   SwapCriterion criterion = SwapCriterion::MaxMin;
   /// A note for the status bar (skipped points, why refinement stopped, ...).
   QString note;
-  /// The flow solution on this mesh (null when there is none).
-  std::shared_ptr<const SolutionState> solution;
-  /// The partition of this mesh (null when there is none): shared and immutable like the solution, so
-  /// partitioning is one undo step; kept only while the snapshot holds the mesh it was made on.
+  /// The flow solution (null when there is none). Its values are the document's per-vertex attribute:
+  /// edits change them in place with the mesh, in undo-stack order (so every state that shares it holds
+  /// the values that state had whenever it is current again).
+  std::shared_ptr<SolutionState> solution;
+  /// The partition of the current mesh (null when there is none): any change of the domain drops it, and
+  /// undo brings it back with the state it belonged to.
   std::shared_ptr<const PartitionState> partition;
   /// For a mesh that is a grid file as it was read: the grid's point count, and mesh vertex i is grid point
   /// i, so a solution file for that grid can be opened on it. 0 for any other mesh (every operation that
@@ -65,10 +75,54 @@ struct MeshSnapshot {
   std::size_t gridPointCount = 0;
 };
 
+/// A read-only view of a mesh and what goes with it: the live document's (Document::view(), valid until
+/// its next change, on the GUI thread) or a worker's copy's (DocumentCopy::view()).
+struct DocumentView {
+  const Domain* domain = nullptr;  ///< null when there is no mesh
+  const Mesh* mesh = nullptr;      ///< &domain->mesh, or null
+  /// For a domain bounded by curves: each curve's vertices in boundary order (domain on the left), the
+  /// outer one last. Empty for a point cloud, whose boundary is its convex hull.
+  std::span<const DomainCurve> curves;
+  SwapCriterion criterion = SwapCriterion::MaxMin;
+  QString note;
+  const SolutionState* solution = nullptr;
+  const PartitionState* partition = nullptr;
+  std::size_t gridPointCount = 0;
+};
+
+/// A document's mesh taken by value: what a worker reads while the document goes on (a copy of the domain
+/// and of the solution's values), what a job or a file reader hands back to be committed.
+struct DocumentCopy {
+  Domain domain;
+  DocumentState state;
+  bool hasMesh() const { return domain.mesh.triangleSlotCount() > 0; }
+  DocumentView view() const;
+};
+
+class Document;
+
+/// The one undo command: a change of the document (an edit, a whole-domain operation, a state change such
+/// as a partition), undone and redone by the document in stack order.
+class DocumentCommand final : public QUndoCommand {
+ public:
+  DocumentCommand(Document* document, bool hasStep, DocumentState before, DocumentState after,
+                  const QString& text);
+  void undo() override;
+  void redo() override;
+
+ private:
+  friend class Document;
+  Document* document_;
+  bool hasStep_;  ///< the change has a step in the document's EditHistory (false: the state alone changed)
+  DocumentState before_, after_;
+  bool made_ = true;  ///< the next redo() is the push's: the change is made already
+};
+
 class Document : public QObject {
   Q_OBJECT
  public:
   explicit Document(QObject* parent = nullptr);
+  ~Document() override;
 
   const PointInput& input() const { return input_; }
   bool hasInput() const { return !input_.interior.empty() || !input_.curves.empty(); }
@@ -78,27 +132,41 @@ class Document : public QObject {
   /// a file completely before calling this, so a bad file never costs the user the document they had.
   void replaceInput(PointInput input, const QString& path);
   /// Replaces the whole document with a mesh read from a grid file (no input points).
-  void replaceWithMesh(MeshSnapshot mesh, const QString& path);
+  void replaceWithMesh(DocumentCopy mesh, const QString& path);
 
-  const MeshSnapshot& mesh() const { return mesh_; }
-  bool hasMesh() const { return static_cast<bool>(mesh_.mesh); }
-  /// Sets the current mesh; only undo commands call this (see Commands.h). A partition made on another mesh
-  /// than the snapshot's is dropped: any mesh change drops the parts.
-  void setMesh(MeshSnapshot mesh);
-  /// Sets the current mesh after an in-place edit of it (EditController's commands only): changed() is
-  /// emitted while editChanges() tells what the edit changed, so a view can update only those cells.
-  void setEditedMesh(MeshSnapshot mesh, const EditChanges& changes);
-  /// During changed() for an edit: what it changed; null for any other change.
+  bool hasMesh() const { return domain_.mesh.triangleSlotCount() > 0; }
+  const Domain& domain() const { return domain_; }
+  const DocumentState& state() const { return state_; }
+  /// The mesh and what goes with it, as readers on the GUI thread see it (until the next change).
+  DocumentView view() const;
+  /// Its own copy of the mesh, curves and solution, for a worker (jobs, exports, the autosave).
+  DocumentCopy copy() const;
+
+  /// Enters a whole-domain operation's result as one undo step (a replacement step: the domain before is
+  /// kept, moved). `result.state` becomes the state (the partition is dropped unless it was made on it).
+  void commitDomain(DocumentCopy result, const QString& text);
+  /// Enters a change of the state alone (a partition, a solution opened on the mesh) as one undo step.
+  void commitState(DocumentState after, const QString& text);
+  /// Runs one edit through the document's editor (its curves, its criterion, the solution's values
+  /// attached) and, when it made a step, enters it as one undo step with `text`; the state after it has
+  /// `note` and no partition (the parts were of the cells before). A refusal changes nothing.
+  EditResult edit(const std::function<EditResult(DomainEditor&)>& run, const QString& text);
+  /// Redoes a step prepared on a copy of this document (and undone there: see EditController's region
+  /// edits) and enters it like edit(). std::logic_error when the domain is not the one it was made on.
+  EditResult redoPrepared(EditResult prepared, const QString& text);
+  /// Picking through the document's editor (changes nothing).
+  DomainEditor& editor() { return editor_; }
+
+  /// During changed() for an edit or its undo or redo: what it changed; null for any other change.
   const EditChanges* editChanges() const { return editChanges_; }
-  /// Called by the edit controller before it writes to the current mesh in place (an edit, its undo or
-  /// redo): emits aboutToEditInPlace(), so a reader of the snapshot on another thread finishes first.
-  void prepareInPlaceEdit() { emit aboutToEditInPlace(); }
 
-  /// Counts every change (a new file, every mesh set by a command, undo and redo): a job remembers it when
-  /// it starts and enters its result only into the document it started from, unchanged since.
+  /// Counts every change (a new file, every committed change, undo and redo): a job remembers it when it
+  /// starts and enters its result only into the document it started from, unchanged since.
   quint64 revision() const { return revision_; }
 
   QUndoStack* undoStack() { return &undoStack_; }
+  /// The engine's history of steps behind the undo stack (its memory, in the editing benchmark).
+  const EditHistory& history() const { return history_; }
   /// True when the mesh changed since it was last exported or loaded.
   bool isModified() const { return !undoStack_.isClean(); }
   void markSaved() { undoStack_.setClean(); }
@@ -113,17 +181,32 @@ class Document : public QObject {
   /// The whole document was replaced (a new file): emitted after changed(); the view refits its camera then
   /// and only then (or on request), so undo, redo and every operation keep the user's view.
   void replaced();
-  /// The current mesh (and its solution) is about to be written to in place: whoever reads a snapshot off
-  /// the GUI thread (the autosave writer) must finish before returning (connect directly).
-  void aboutToEditInPlace();
+  /// The domain or its solution is about to be written to: whoever reads them off the GUI thread (the
+  /// quality panel's task) must finish before returning (connect directly).
+  void aboutToChange();
 
  private:
+  friend class DocumentCommand;
+  void undoCommand(DocumentCommand& command);
+  void redoCommand(DocumentCommand& command);
+  /// Attaches the solution's values to the editor (a step is undone and redone with the attributes it was
+  /// made with: edits with the solution's, replacements with none, as they keep the state whole).
+  void attachValues(bool forEdit);
+  void pushEdit(EditResult& result, const QString& text);
+  void install(DocumentState state, const EditChanges* changes);
+  void clearHistory();
+
   PointInput input_;
   QString inputPath_;
-  MeshSnapshot mesh_;
+  Domain domain_;
+  DocumentState state_;
+  DomainEditor editor_;
+  EditHistory history_{0};
+  std::unique_ptr<VertexAttribute> values_;  ///< the solution's values as the editor's attribute
   QUndoStack undoStack_;
   quint64 revision_ = 0;
   const EditChanges* editChanges_ = nullptr;
+  const EditChanges* pendingChanges_ = nullptr;  ///< what the edit being pushed changed
   int undoLimit_ = 0;
 };
 

@@ -1,16 +1,15 @@
 #pragma once
 /// \file EditController.h
-/// The studio's mesh editing (no widgets): connects the document to a DomainEditor (core/edit). Each edit
-/// changes the document's mesh IN PLACE and enters the undo stack as one EditCommand that holds the edit's
-/// own small journal (EditStep: insert <-> remove, move <-> move, swap <-> swap), so undo costs memory in
-/// proportion to the edit, never a copy of the mesh; whole-mesh operations keep their MeshChangeCommand
-/// snapshots. The flow solution's values follow every edit as a VertexAttribute (a new vertex's value is
-/// interpolated, a removal compacts). Edits are refused (typed, EditRefusal::Busy) while an engine job runs,
-/// and every refusal leaves the mesh as it was. See docs/dev/architecture.md, "Editing in the studio".
+/// The studio's mesh editing (no widgets): the edits a tool or a command asks for, run through the
+/// document's own DomainEditor (Document::edit). Each changes the document's domain in place and enters its
+/// history as the edit's own small journal (EditStep: insert <-> remove, move <-> move, swap <-> swap), so
+/// undo costs memory in proportion to the edit, never a copy of the mesh. The flow solution's values follow
+/// every edit as a VertexAttribute (a new vertex's value is interpolated, a removal compacts). Edits are
+/// refused (typed, EditRefusal::Busy) while an engine job runs, and every refusal leaves the mesh as it was.
+/// See docs/dev/architecture.md, "Editing in the studio".
 
 #include <QObject>
 #include <QString>
-#include <QUndoCommand>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -30,25 +29,6 @@ class EditController;
 /// the document's own domain, which is in the state the copy was made from.
 struct RegionEditOutcome {
   EditResult result;
-};
-
-/// One edit on the undo stack: the step, and the snapshots before and after it without their curves (the
-/// curves come from the edited domain, so a command never holds a copy of them either).
-class EditCommand : public QUndoCommand {
- public:
-  EditCommand(EditController* controller, std::shared_ptr<EditStep> step, MeshSnapshot before,
-              MeshSnapshot after, EditChanges changes, const QString& text);
-  void undo() override;
-  void redo() override;
-  const EditStep& step() const { return *step_; }
-
- private:
-  friend class EditController;
-  EditController* controller_;
-  std::shared_ptr<EditStep> step_;
-  MeshSnapshot before_, after_;
-  EditChanges firstChanges_;  // for the push's own redo: the edit is already made
-  bool made_ = true;          // the next redo() is the push's: install only
 };
 
 class EditController : public QObject {
@@ -77,10 +57,10 @@ class EditController : public QObject {
   EditResult refineRegion(const Region& region, const RegionRefinementOptions& options);
   EditResult smoothRegion(const Region& region, const RegionSmoothingOptions& options);
 
-  /// The same as a job's work (it runs on a worker; MainWindow::startRegionEdit): the document's domain is
-  /// copied there (only read meanwhile: edits and every other writer wait while a job runs), the region
-  /// edited on the copy with `observer` for progress and Cancel, and the step undone on the copy. Empty
-  /// when refused at once (no mesh); the refusal is announced.
+  /// The same as a job's work (it runs on a worker; MainWindow::startRegionEdit): the document's domain and
+  /// solution are copied when it is prepared, the region edited on the copy with `observer` for progress
+  /// and Cancel, and the step undone on the copy. Empty when refused at once (no mesh); the refusal is
+  /// announced.
   std::function<RegionEditOutcome(ProgressObserver&)> prepareRegionEdit(
       const Region& region, const RegionRefinementOptions& options);
   std::function<RegionEditOutcome(ProgressObserver&)> prepareRegionEdit(
@@ -105,18 +85,13 @@ class EditController : public QObject {
   void refused(const harley::EditResult& result);
 
  private:
-  friend class EditCommand;
   EditResult run(EditKind kind, const std::function<EditResult(DomainEditor&)>& edit);
   /// Why an edit cannot start now (a job runs, no mesh), announced; nullopt when it can.
   std::optional<EditResult> refusedNow(EditKind kind);
   std::function<RegionEditOutcome(ProgressObserver&)> prepare(
       EditKind kind, std::function<EditResult(DomainEditor&, ProgressObserver&)> edit);
-  /// Pushes a made edit (its step applied to `mesh`) as one command after `before`.
-  void commit(EditResult& result, const MeshSnapshot& before, std::shared_ptr<const Mesh> mesh);
+  void announce(const EditResult& result);
   EditResult refusal(EditKind kind, EditRefusal why, const QString& message);
-  /// Undoes or redoes a command's step on its domain and installs its snapshot.
-  void replay(EditCommand& command, bool undo);
-  void install(const MeshSnapshot& snapshot, const EditChanges& changes);
 
   Document* document_;
   std::function<bool()> busy_;

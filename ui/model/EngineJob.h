@@ -27,12 +27,12 @@ namespace harley::ui {
 
 /// A new mesh (triangulation, refinement, smoothing; with its solution when the document has one).
 struct MeshOutcome {
-  MeshSnapshot snapshot;
+  DocumentCopy snapshot;
 };
 
 /// One adaptation cycle: the adapted mesh with its solution, and the refinement's report.
 struct AdaptOutcome {
-  MeshSnapshot snapshot;
+  DocumentCopy snapshot;
   RefinementReport report;
   std::size_t cellsBefore = 0;
   std::size_t maxCells = 0;  ///< the cycle's cell limit (0 = none)

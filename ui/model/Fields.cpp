@@ -64,7 +64,7 @@ void setRanges(const Mesh& mesh, MeshField& field, double clipAbove) {
   if (!(field.colourMax > field.colourMin)) field.colourMax = field.colourMin + 1.0;
 }
 
-std::optional<MeshField> flowField(const MeshSnapshot& snapshot, FlowScalar f) {
+std::optional<MeshField> flowField(const DocumentView& snapshot, FlowScalar f) {
   const SolutionState& s = *snapshot.solution;
   if (s.values.size() != snapshot.mesh->vertexCount()) return std::nullopt;  // never made so; never shown so
   MeshField field;
@@ -78,7 +78,7 @@ std::optional<MeshField> flowField(const MeshSnapshot& snapshot, FlowScalar f) {
 }
 
 // The parts, coloured so that neighbouring parts differ.
-std::optional<MeshField> partField(const MeshSnapshot& snapshot) {
+std::optional<MeshField> partField(const DocumentView& snapshot) {
   const PartitionState& p = *snapshot.partition;
   MeshField field;
   field.name = "part";
@@ -93,12 +93,12 @@ std::optional<MeshField> partField(const MeshSnapshot& snapshot) {
   return field;
 }
 
-std::optional<MeshField> fiedlerField(const MeshSnapshot& snapshot, int bisection) {
+std::optional<MeshField> fiedlerField(const DocumentView& snapshot, int bisection) {
   const PartitionState& p = *snapshot.partition;
   if (bisection < 0) return std::nullopt;
   MeshField field;
   field.location = MeshField::Location::Point;
-  field.values = fiedlerAtVertices(p, std::size_t(bisection));
+  field.values = fiedlerAtVertices(*snapshot.mesh, p, std::size_t(bisection));
   if (field.values.empty()) return std::nullopt;
   field.name = "fiedler";
   field.title = QStringLiteral("Fiedler %1").arg(bisection);
@@ -109,7 +109,7 @@ std::optional<MeshField> fiedlerField(const MeshSnapshot& snapshot, int bisectio
 
 }  // namespace
 
-std::optional<MeshField> evaluateField(const MeshSnapshot& snapshot, const ColourBy& choice) {
+std::optional<MeshField> evaluateField(const DocumentView& snapshot, const ColourBy& choice) {
   if (!snapshot.mesh || choice.kind == ColourBy::Kind::Uniform) return std::nullopt;
   if (choice.needsSolution() && !snapshot.solution) return std::nullopt;
   if ((choice.kind == ColourBy::Kind::Part || choice.kind == ColourBy::Kind::Fiedler) && !snapshot.partition)
@@ -153,7 +153,7 @@ std::optional<MeshField> evaluateField(const MeshSnapshot& snapshot, const Colou
   return std::nullopt;
 }
 
-std::optional<MeshField> contourFieldFor(const MeshSnapshot& snapshot, const ColourBy& choice) {
+std::optional<MeshField> contourFieldFor(const DocumentView& snapshot, const ColourBy& choice) {
   if (choice.kind == ColourBy::Kind::Fiedler) return evaluateField(snapshot, choice);
   if (!snapshot.mesh || !snapshot.solution) return std::nullopt;
   if (choice.kind == ColourBy::Kind::Flow) return flowField(snapshot, choice.flow);

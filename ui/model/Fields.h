@@ -102,11 +102,11 @@ struct MeshField {
 
 /// The field `choice` gives on `snapshot`: nullopt for Uniform, without a mesh, or when the choice needs a
 /// solution the snapshot has not got.
-std::optional<MeshField> evaluateField(const MeshSnapshot& snapshot, const ColourBy& choice);
+std::optional<MeshField> evaluateField(const DocumentView& snapshot, const ColourBy& choice);
 
 /// The per-vertex field contour lines are drawn of when the mesh is coloured by `choice`: the flow scalar
 /// itself, the scalar a refinement measure is taken of, or the Fiedler vector; nullopt for the others.
-std::optional<MeshField> contourFieldFor(const MeshSnapshot& snapshot, const ColourBy& choice);
+std::optional<MeshField> contourFieldFor(const DocumentView& snapshot, const ColourBy& choice);
 
 /// `levels` contour values spread evenly inside (min, max): the middles of `levels` equal bands, so no
 /// level sits on an extreme, where the contour would be a point.

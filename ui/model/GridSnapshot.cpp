@@ -3,27 +3,24 @@
 #include "domain/DomainFromGrid.h"
 #include "io/GridFile.h"
 #include "io/SolutionFile.h"
-#include "model/EditableMesh.h"
 #include "model/Fields.h"
 #include "solution/SolutionCheck.h"
 
 namespace harley::ui {
 
-MeshSnapshot readGridSnapshot(const std::string& path, ProgressObserver* observer) {
+DocumentCopy readGridSnapshot(const std::string& path, ProgressObserver* observer) {
   const Grid grid = readGridFile(path, observer);
   if (observer) {
     observer->progress("Building the mesh", 0, 0);
     if (observer->cancelRequested()) throw OperationCancelled();
   }
-  Domain domain = domainFromGrid(grid);
-  MeshSnapshot snapshot;
-  for (const DomainCurve& c : domain.curves) snapshot.curves.push_back(c.vertices);
-  snapshot.mesh = shareMesh(std::move(domain.mesh));
-  snapshot.gridPointCount = grid.points.size();
+  DocumentCopy snapshot;
+  snapshot.domain = domainFromGrid(grid);
+  snapshot.state.gridPointCount = grid.points.size();
   return snapshot;
 }
 
-std::shared_ptr<SolutionState> readSolutionFor(const MeshSnapshot& mesh, const std::string& path) {
+std::shared_ptr<SolutionState> readSolutionFor(const DocumentView& mesh, const std::string& path) {
   auto state = std::make_shared<SolutionState>();
   Solution solution = readSolutionFile(path);
   checkSolution(solution, mesh.gridPointCount, state->gamma, path);

@@ -15,11 +15,11 @@ namespace harley::ui {
 /// (gridPointCount is the grid's point count, so a solution for the grid can be opened on it). Throws
 /// InputError for a malformed file and GeometryError for cells that do not make a triangulation. An
 /// observer follows the reading and may cancel it (OperationCancelled).
-MeshSnapshot readGridSnapshot(const std::string& path, ProgressObserver* observer = nullptr);
+DocumentCopy readGridSnapshot(const std::string& path, ProgressObserver* observer = nullptr);
 
 /// Reads and checks a solution file for the grid `mesh` was read from (readGridSnapshot): as many points
 /// as the grid, positive density and pressure; the values per mesh vertex. Throws InputError naming the
 /// file and the record or point.
-std::shared_ptr<SolutionState> readSolutionFor(const MeshSnapshot& mesh, const std::string& path);
+std::shared_ptr<SolutionState> readSolutionFor(const DocumentView& mesh, const std::string& path);
 
 }  // namespace harley::ui

@@ -1,9 +1,10 @@
 #pragma once
 /// \file MeshOperations.h
-/// The studio's side of the engine's pipeline (core/pipeline): each operation takes the document's snapshot
-/// (or input) by value on a worker, runs the same pipeline function `harley` runs, and returns the new
-/// snapshot with a note for the status bar. MainWindow only checks the request, starts the job and commits
-/// the outcome, so the CLI and the studio make the same mesh from the same request.
+/// The studio's side of the engine's pipeline (core/pipeline): each operation takes the document's copy
+/// (Document::copy, or its input) on a worker, runs the same pipeline function `harley` runs, and returns
+/// the new domain and state with a note for the status bar (Document::commitDomain enters it). MainWindow
+/// only checks the request, starts the job and commits the outcome, so the CLI and the studio make the same
+/// mesh from the same request.
 
 #include <functional>
 #include <optional>
@@ -27,12 +28,12 @@ using PassSink = std::function<void(const RefinementPass&)>;
 MeshOutcome triangulateSnapshot(const PointInput& input, pipeline::TriangulateRequest request);
 /// Refines the snapshot's domain by a shape measure; a solution's new vertices take interpolated values.
 /// Cancel keeps the mesh so far.
-MeshOutcome refineSnapshot(const MeshSnapshot& current, RefinementOptions options, ProgressObserver& observer,
+MeshOutcome refineSnapshot(const DocumentCopy& current, RefinementOptions options, ProgressObserver& observer,
                            PassSink onPass);
 /// Smooths the snapshot's mesh; a solution is interpolated again at the moved vertices.
-MeshOutcome smoothSnapshot(const MeshSnapshot& current, SmoothingOptions options, ProgressObserver& observer);
+MeshOutcome smoothSnapshot(const DocumentCopy& current, SmoothingOptions options, ProgressObserver& observer);
 /// One adaptation cycle on the snapshot (which has a solution), with smoothing after it when asked.
-AdaptOutcome adaptSnapshot(const MeshSnapshot& current, AdaptationOptions options,
+AdaptOutcome adaptSnapshot(const DocumentCopy& current, AdaptationOptions options,
                            const std::optional<SmoothingOptions>& smoothing, ProgressObserver& observer,
                            PassSink onPass);
 

@@ -21,7 +21,7 @@ enum class FileKind { Points, Grid, Solution };
 /// A file read completely: a grid as the document's mesh snapshot, or a point/curve input.
 struct OpenOutcome {
   QString path;
-  std::optional<MeshSnapshot> grid;  ///< set for a grid file
+  std::optional<DocumentCopy> grid;  ///< set for a grid file
   PointInput input;                  ///< a point/curve file's contents (when `grid` is empty)
 };
 

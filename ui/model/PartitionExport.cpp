@@ -10,7 +10,7 @@
 
 namespace harley::ui {
 
-QString writePartitionFile(const MeshSnapshot& snapshot, PartitionFile kind, const QString& path) {
+QString writePartitionFile(const DocumentView& snapshot, PartitionFile kind, const QString& path) {
   if (!snapshot.mesh || !snapshot.partition)
     return QObject::tr("There is no partition to export: partition the mesh first (Partition panel).");
   const PartitionState& p = *snapshot.partition;

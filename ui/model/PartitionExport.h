@@ -14,6 +14,6 @@ enum class PartitionFile { Parts, Schedule, Vtu, Pvtu };
 
 /// Writes the snapshot's partition as `kind` to `path`; returns the error message (no partition, a file
 /// that cannot be written), or an empty string.
-QString writePartitionFile(const MeshSnapshot& snapshot, PartitionFile kind, const QString& path);
+QString writePartitionFile(const DocumentView& snapshot, PartitionFile kind, const QString& path);
 
 }  // namespace harley::ui

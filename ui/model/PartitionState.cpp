@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "mesh/GridConversion.h"
+#include "pipeline/GridOutput.h"
 #include "util/Errors.h"
 
 namespace harley::ui {
@@ -109,14 +110,15 @@ std::vector<std::array<double, 3>> categoricalPalette(std::uint32_t count) {
   return out;
 }
 
-PartitionState partitionMesh(std::shared_ptr<const Mesh> mesh,
-                             const std::vector<std::vector<VertexId>>& curves,
-                             const PartitionRequest& request, ProgressObserver* observer) {
-  if (!mesh) throw ImpossibleRequest("there is no mesh to partition");
+PartitionState partitionMesh(const Domain& domain, const PartitionRequest& request,
+                             ProgressObserver* observer) {
+  if (domain.mesh.triangleSlotCount() == 0) throw ImpossibleRequest("there is no mesh to partition");
+  const Mesh* mesh = &domain.mesh;
   PartitionState s;
-  s.mesh = mesh;
   s.request = request;
-  s.grid = curves.empty() ? gridFromMesh(*mesh) : gridFromDomain(*mesh, curves, &s.meshVertexOfGridPoint);
+  pipeline::GridOutcome grid = pipeline::gridOf(domain);
+  s.grid = std::move(grid.grid);
+  s.meshVertexOfGridPoint = std::move(grid.meshVertexOfGridPoint);
   if (request.dimension < 0 || request.dimension > kMaxPartitionDimension)
     throw ImpossibleRequest("the dimension of coloring is a whole number from 0 to " +
                             std::to_string(kMaxPartitionDimension));
@@ -184,11 +186,10 @@ PartitionState partitionMesh(std::shared_ptr<const Mesh> mesh,
   return s;
 }
 
-std::vector<double> fiedlerAtVertices(const PartitionState& state, std::size_t node) {
-  if (node >= state.result.bisections.size() || !state.mesh) return {};
+std::vector<double> fiedlerAtVertices(const Mesh& mesh, const PartitionState& state, std::size_t node) {
+  if (node >= state.result.bisections.size()) return {};
   const BisectionRecord& b = state.result.bisections[node];
   if (b.fiedlerCells.empty() || b.fiedlerCells.size() != b.fiedlerVector.size()) return {};
-  const Mesh& mesh = *state.mesh;
   std::vector<double> sum(mesh.vertexCount(), 0.0);
   std::vector<std::uint32_t> count(mesh.vertexCount(), 0);
   for (std::size_t k = 0; k < b.fiedlerCells.size(); ++k) {

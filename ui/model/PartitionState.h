@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "domain/DomainTriangulation.h"
 #include "io/Grid.h"
 #include "mesh/Mesh.h"
 #include "partition/CommunicationGraph.h"
@@ -47,8 +48,6 @@ struct PartRow {
 };
 
 struct PartitionState {
-  /// The mesh it was made on: a snapshot keeps the partition only while it holds this very mesh.
-  std::shared_ptr<const Mesh> mesh;
   PartitionRequest request;
   /// Parts in grid cell order, bisections with their Fiedler vectors (spectral), cut and balance.
   PartitionResult result;
@@ -70,9 +69,8 @@ struct PartitionState {
 /// Partitions the snapshot's mesh (its cells in slot order, as its grid file numbers them), keeping every
 /// spectral bisection's Fiedler vector. Throws std::invalid_argument for an impossible request (more parts
 /// than cells, a dimension outside 0..12), OperationCancelled when the observer asks.
-PartitionState partitionMesh(std::shared_ptr<const Mesh> mesh,
-                             const std::vector<std::vector<VertexId>>& curves,
-                             const PartitionRequest& request, ProgressObserver* observer);
+PartitionState partitionMesh(const Domain& domain, const PartitionRequest& request,
+                             ProgressObserver* observer);
 
 /// A greedy colouring of the parts' adjacency (`exchanges`: pairs sharing a vertex), parts taken by falling
 /// degree: a colour per part, no two adjacent parts alike, at most max degree + 1 colours. Returns the count.
@@ -86,6 +84,6 @@ std::vector<std::array<double, 3>> categoricalPalette(std::uint32_t count);
 /// The Fiedler vector of bisection `node` at the mesh's vertices: each vertex takes the mean of the entries
 /// of the bisection's cells round it; NaN for a vertex of none of them. Empty when the bisection kept no
 /// vector (not spectral, or split by its components alone).
-std::vector<double> fiedlerAtVertices(const PartitionState& state, std::size_t node);
+std::vector<double> fiedlerAtVertices(const Mesh& mesh, const PartitionState& state, std::size_t node);
 
 }  // namespace harley::ui

@@ -35,7 +35,7 @@ std::size_t cellNumber(const Mesh& mesh, TriangleId t) {
   return n;
 }
 
-std::vector<std::size_t> gridVertexIds(const MeshSnapshot& snapshot) {
+std::vector<std::size_t> gridVertexIds(const DocumentView& snapshot) {
   std::vector<std::size_t> ids;
   if (!snapshot.mesh) return ids;
   const Mesh& m = *snapshot.mesh;
@@ -45,15 +45,15 @@ std::vector<std::size_t> gridVertexIds(const MeshSnapshot& snapshot) {
     if (m.isCell(t))
       for (VertexId v : m.triangle(t).v) inCell[v] = true;
   std::size_t next = 0;
-  for (const std::vector<VertexId>& curve : snapshot.curves)
-    for (VertexId v : curve)
+  for (const DomainCurve& curve : snapshot.curves)
+    for (VertexId v : curve.vertices)
       if (ids[v] == 0) ids[v] = ++next;
   for (VertexId v = 0; v < m.vertexCount(); ++v)
     if (inCell[v] && ids[v] == 0) ids[v] = ++next;
   return ids;
 }
 
-PickResult pick(const MeshSnapshot& snapshot, const Point2& at) {
+PickResult pick(const DocumentView& snapshot, const Point2& at) {
   PickResult r;
   r.at = at;
   if (!snapshot.mesh) return r;
@@ -74,7 +74,7 @@ PickResult pick(const MeshSnapshot& snapshot, const Point2& at) {
     }
     const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
     r.aspectRatio = aspectRatio(a, b, c);
-    if (const PartitionState* parts = snapshot.partition.get(); parts && r.slot < parts->partOfSlot.size()) {
+    if (const PartitionState* parts = snapshot.partition; parts && r.slot < parts->partOfSlot.size()) {
       r.part = parts->partOfSlot[r.slot];
       r.parts = parts->rows.size();
     }
@@ -107,7 +107,7 @@ PickResult pick(const MeshSnapshot& snapshot, const Point2& at) {
   r.vertexPoint = m.point(r.vertex);
   if (r.edge[0] != kNoId) r.edgeIds = {ids[r.edge[0]], ids[r.edge[1]]};
   for (std::uint32_t k = 0; k < snapshot.curves.size(); ++k) {
-    const std::vector<VertexId>& curve = snapshot.curves[k];
+    const std::vector<VertexId>& curve = snapshot.curves[k].vertices;
     for (std::size_t i = 0; i < curve.size(); ++i) {
       if (curve[i] == r.vertex) r.vertexCurve = k;
       const VertexId next = curve[(i + 1) % curve.size()];

@@ -47,9 +47,9 @@ std::size_t cellNumber(const Mesh& mesh, TriangleId t);
 
 /// The grid id (1-based) of every mesh vertex as the exported grid numbers them (0 for a vertex of no
 /// cell). A point cloud's grid (gridFromMesh) numbers its hull first; its mesh order is reported instead.
-std::vector<std::size_t> gridVertexIds(const MeshSnapshot& snapshot);
+std::vector<std::size_t> gridVertexIds(const DocumentView& snapshot);
 
 /// What a click at `at` picks (inCell false outside every cell; the nearest vertex is still reported).
-PickResult pick(const MeshSnapshot& snapshot, const Point2& at);
+PickResult pick(const DocumentView& snapshot, const Point2& at);
 
 }  // namespace harley::ui

@@ -73,11 +73,11 @@ void InputPanel::refresh() {
   }
   if (in.curves.empty() && document_->hasMesh()) {
     // An opened grid's boundary curves (the mesh's own, outer one last).
-    const auto& curves = document_->mesh().curves;
+    const auto& curves = document_->domain().curves;
     for (std::size_t k = 0; k < curves.size(); ++k) {
       auto* item = new QTreeWidgetItem(
           {k + 1 == curves.size() ? tr("Curve %1 (outer boundary)").arg(k + 1) : tr("Curve %1").arg(k + 1),
-           QString::number(curves[k].size())});
+           QString::number(curves[k].vertices.size())});
       item->setData(0, Qt::UserRole, int(k));
       contents_->addTopLevelItem(item);
     }
@@ -89,7 +89,7 @@ void InputPanel::refresh() {
   // The points of the cells (not the corners of the box the mesh keeps round its curves).
   std::size_t points = 0;
   if (document_->hasMesh()) {
-    const Mesh& mesh = *document_->mesh().mesh;
+    const Mesh& mesh = document_->domain().mesh;
     std::vector<bool> used(mesh.vertexCount(), false);
     for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
       if (mesh.isCell(t))
@@ -98,7 +98,7 @@ void InputPanel::refresh() {
   }
   if (!document_->hasInput() && document_->hasMesh())
     contents_->addTopLevelItem(new QTreeWidgetItem({tr("Grid (mesh only)"), QString::number(points)}));
-  if (const auto& solution = document_->mesh().solution) {
+  if (const auto& solution = document_->state().solution) {
     const QString name = QFileInfo(solution->path).fileName();
     contents_->addTopLevelItem(new QTreeWidgetItem(
         {solution->cycle == 0 ? tr("Solution %1").arg(name)

@@ -136,8 +136,8 @@ QualityPanel::QualityPanel(Document* document, QWidget* parent)
   // The count below the value follows the value.
   connect(thresholdValue_, &QLineEdit::editingFinished, this, &QualityPanel::refreshHistogram);
   connect(document_, &Document::changed, this, &QualityPanel::refresh);
-  // The worker reads the snapshot's mesh: it ends before an edit writes to it.
-  connect(document_, &Document::aboutToEditInPlace, task_, &BackgroundTask::finish, Qt::DirectConnection);
+  // The worker reads the document's mesh: it ends before anything writes to it.
+  connect(document_, &Document::aboutToChange, task_, &BackgroundTask::finish, Qt::DirectConnection);
   refresh();
 }
 
@@ -212,7 +212,8 @@ void QualityPanel::refresh() {
     below_->clear();
     return;
   }
-  const std::shared_ptr<const Mesh> mesh = document_->mesh().mesh;
+  // Read in place, also by the worker: it ends before the document changes (aboutToChange).
+  const Mesh* mesh = &document_->domain().mesh;
   const CellMeasure m = measure();
   const double below = thresholdValue();
   if (mesh->cellCount() < backgroundCells_) {
@@ -251,7 +252,7 @@ void QualityPanel::showSummary() {
 
 void QualityPanel::refreshHistogram() {
   if (!document_->hasMesh()) return;
-  const std::shared_ptr<const Mesh> mesh = document_->mesh().mesh;
+  const Mesh* mesh = &document_->domain().mesh;
   if (mesh->cellCount() < backgroundCells_) {
     Computed c = compute(*mesh, measure(), thresholdValue());
     showReport(std::move(c.report), std::move(c.corners));

@@ -7,7 +7,6 @@
 
 #include "MainWindow.h"
 #include "model/Autosave.h"
-#include "model/Commands.h"
 #include "model/OperationSettings.h"
 #include "render/MeshView.h"
 
@@ -55,9 +54,8 @@ RecoveryChoice offerRecovery(MainWindow& window, const QString& root) {
     return RecoveryChoice::Failed;
   }
   Document* document = window.document();
-  document->replaceWithMesh(MeshSnapshot{}, read.documentPath);
-  document->undoStack()->push(
-      new MeshChangeCommand(document, std::move(*read.snapshot), QObject::tr("Restore the autosaved mesh")));
+  document->replaceWithMesh(DocumentCopy{}, read.documentPath);
+  document->commitDomain(std::move(*read.snapshot), QObject::tr("Restore the autosaved mesh"));
   // The operations' settings as they were (after the mesh, whose curves set the refinement's per-curve
   // choices afresh).
   if (!read.settings.isEmpty()) window.operationSettings()->setFromJson(read.settings);

@@ -166,7 +166,7 @@ void MeshView::showDocument(const Document& document) {
   verticesActor_ = pickActor_ = nullptr;
   picked_.reset();
   cellNumber_.clear();
-  snapshot_ = document.mesh();
+  snapshot_ = document.view();
 
   // The content's bounds in model units; the render frame follows them when they leave it far behind.
   bounds_ = {};
@@ -201,9 +201,9 @@ void MeshView::showDocument(const Document& document) {
   // The mesh's own curves (an opened grid's, or the input's as refinement split them), else the input's.
   curves_.clear();
   if (snapshot_.mesh && !snapshot_.curves.empty()) {
-    for (const std::vector<VertexId>& c : snapshot_.curves) {
+    for (const DomainCurve& c : snapshot_.curves) {
       curves_.emplace_back();
-      for (VertexId v : c) curves_.back().push_back(snapshot_.mesh->point(v));
+      for (VertexId v : c.vertices) curves_.back().push_back(snapshot_.mesh->point(v));
     }
   } else {
     for (const InputCurve& c : document.input().curves) curves_.push_back(c.points);
@@ -233,7 +233,7 @@ void MeshView::buildCurves() {
   renderer()->AddActor(curvesActor_);
 }
 
-void MeshView::applyEdit(const MeshSnapshot& snapshot, const EditChanges& changes) {
+void MeshView::applyEdit(const DocumentView& snapshot, const EditChanges& changes) {
   snapshot_ = snapshot;
   if (!snapshot_.mesh || !meshData_ || !meshActor_) return;  // the document's next change rebuilds all
   const Mesh& mesh = *snapshot_.mesh;
@@ -261,9 +261,9 @@ void MeshView::meshGeometryChanged() {
   meanEdge_ = meanEdgeOf(mesh);
   if (!snapshot_.curves.empty()) {
     curves_.clear();
-    for (const std::vector<VertexId>& c : snapshot_.curves) {
+    for (const DomainCurve& c : snapshot_.curves) {
       curves_.emplace_back();
-      for (VertexId v : c) curves_.back().push_back(mesh.point(v));
+      for (VertexId v : c.vertices) curves_.back().push_back(mesh.point(v));
     }
     buildCurves();
   }

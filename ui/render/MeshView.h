@@ -63,7 +63,7 @@ class MeshView : public VtkRenderWidget {
   /// of the render data (vtk/IncrementalUpdate) when every cell is shown, or rebuilds the mesh's points and
   /// cells when that cannot be done by parts (a whole-domain change, a quality threshold on); the field,
   /// contours, vertices, curves and pick follow; the camera stays.
-  void applyEdit(const MeshSnapshot& snapshot, const EditChanges& changes);
+  void applyEdit(const DocumentView& snapshot, const EditChanges& changes);
   /// The mesh's render data set (for tests: without a threshold it must equal a rebuild's after any edit);
   /// null without a mesh.
   vtkPolyData* meshData() const;
@@ -226,7 +226,7 @@ class MeshView : public VtkRenderWidget {
   QString describe(const Point2& at) const;
   double worldPerDevicePixel() const;
 
-  MeshSnapshot snapshot_;
+  DocumentView snapshot_;  ///< the document shown (as of its last change: every change updates it)
   ColourBy colourBy_;
   std::optional<MeshField> field_;
   bool contoursOn_ = false;

@@ -53,7 +53,7 @@ std::array<double, 3> PartitionOverlay::cycleColour(std::uint32_t cycle) {
   return {0.55 * c[0], 0.55 * c[1], 0.55 * c[2]};
 }
 
-void PartitionOverlay::show(const MeshSnapshot& snapshot) {
+void PartitionOverlay::show(const DocumentView& snapshot) {
   for (vtkActor* a : {boundaries_.Get(), communication_.Get(), centroids_.Get()})
     if (a) renderer_->RemoveActor(a);
   boundaries_ = communication_ = centroids_ = nullptr;

@@ -30,7 +30,7 @@ class PartitionOverlay {
   PartitionOverlay& operator=(const PartitionOverlay&) = delete;
 
   /// Rebuilds from the snapshot's partition (nothing is drawn without one). The caller renders.
-  void show(const MeshSnapshot& snapshot);
+  void show(const DocumentView& snapshot);
   void setBoundariesVisible(bool on);
   void setCommunicationVisible(bool on);
   bool boundariesVisible() const { return boundariesOn_; }

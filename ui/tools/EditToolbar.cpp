@@ -120,7 +120,7 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
     QApplication::beep();
   });
   connect(view_, &MeshView::pickedAt, this, [this](const Point2& at) {
-    if (document_->hasMesh()) properties_->setPick(pick(document_->mesh(), at));
+    if (document_->hasMesh()) properties_->setPick(pick(document_->view(), at));
   });
   updateRegionActions();
   updateLabel();

@@ -19,7 +19,7 @@ bool MoveTool::press(const Point2& at) {
   if (!document->hasMesh()) return false;
   const VertexId v = controller_->nearestVertex(at);
   if (v == kNoId) return false;
-  const Mesh& mesh = *document->mesh().mesh;
+  const Mesh& mesh = document->domain().mesh;
   const QPointF grab = view_->widgetAt(mesh.point(v)), cursor = view_->widgetAt(at);
   if (std::hypot(grab.x() - cursor.x(), grab.y() - cursor.y()) > kGrabPixels) return false;
   vertex_ = v;
@@ -40,7 +40,7 @@ bool MoveTool::press(const Point2& at) {
 }
 
 void MoveTool::preview(const Point2& at) {
-  const Mesh& mesh = *controller_->document()->mesh().mesh;
+  const Mesh& mesh = controller_->document()->domain().mesh;
   std::vector<std::vector<Point2>> lines;
   for (const auto& corners : star_) {
     std::vector<Point2> cell;
@@ -65,7 +65,7 @@ void MoveTool::release(const Point2& at) {
   if (vertex_ == kNoId) return;
   const bool dragged = dragged_ || farFromPress(at);
   // The vertex is named by its own place: nearest to it, it is itself.
-  const Point2 from = controller_->document()->mesh().mesh->point(vertex_);
+  const Point2 from = controller_->document()->domain().mesh.point(vertex_);
   vertex_ = kNoId;
   dragged_ = false;
   star_.clear();
