@@ -1,0 +1,269 @@
+// The studio's document model (ui/model/Document.h) on its own, without a window: one mutable domain whose
+// history is core's EditHistory, with QUndoStack as its face. A random mix of every kind of change (whole-
+// domain results entered by commitDomain, edits through the EditController, state changes by commitState:
+// a solution opened, a partition) is made, each state captured by value (points, triangle slots, flags,
+// curves, the solution's values, the partition); undoing every step gives each captured state back bit
+// for bit, and redoing them gives them all again, with Mesh::isValid() after every step. Also: a worker's
+// copy does not follow the document, the undo limit drops the oldest steps of both stacks, and a state
+// change made over undone edits drops them from the engine's history as the undo stack drops its commands.
+#include <QUndoStack>
+#include <QtTest>
+#include <random>
+
+#include "model/Document.h"
+#include "model/EditController.h"
+#include "model/PartitionState.h"
+#include "pipeline/Refine.h"
+#include "pipeline/Triangulate.h"
+#include "support/SameMesh.h"
+#include "support/StudioTestMain.h"
+
+using namespace harley;
+using namespace harley::ui;
+
+namespace {
+
+// What the document holds, taken by value.
+struct Captured {
+  Mesh mesh;
+  std::vector<std::vector<VertexId>> curves;
+  bool hasSolution = false;
+  std::vector<Conserved> values;
+  const PartitionState* partition = nullptr;
+  SwapCriterion criterion = SwapCriterion::MaxMin;
+};
+
+Captured capture(const Document& d) {
+  Captured c;
+  c.mesh = d.domain().mesh;
+  c.curves = curveVertices(d.domain().curves);
+  c.hasSolution = d.state().solution != nullptr;
+  if (c.hasSolution) c.values = d.state().solution->values;
+  c.partition = d.state().partition.get();
+  c.criterion = d.state().criterion;
+  return c;
+}
+
+bool same(const Captured& a, const Captured& b) {
+  return test::sameMesh(a.mesh, b.mesh) && a.curves == b.curves && a.hasSolution == b.hasSolution &&
+         a.values == b.values && a.partition == b.partition && a.criterion == b.criterion;
+}
+
+// The unit square with `n` random interior points.
+PointInput squareInput(std::size_t n, std::mt19937_64& rng) {
+  PointInput in;
+  in.fileName = "generated";
+  InputCurve square;
+  square.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  square.lines = {1, 2, 3, 4};
+  in.curves.push_back(square);
+  std::uniform_real_distribution<double> u(0.02, 0.98);
+  for (std::size_t k = 0; k < n; ++k) {
+    in.interior.push_back({u(rng), u(rng)});
+    in.interiorLines.push_back(5 + k);
+  }
+  return in;
+}
+
+// A solution on the document's mesh: a smooth field of the coordinates.
+std::shared_ptr<SolutionState> fieldOn(const Mesh& mesh) {
+  auto s = std::make_shared<SolutionState>();
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    const Point2 p = mesh.point(v);
+    s->values.push_back({1.0 + p.x, 0.5 * p.y, 0.1 * p.x * p.y, 2.5 + p.x * p.x});
+  }
+  return s;
+}
+
+}  // namespace
+
+class DocumentTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void everyStateComesBackBitForBitThroughUndoAndRedo() {
+    std::mt19937_64 rng(16);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Document d;
+    EditController edits(&d);
+    d.setUndoLimit(0);
+    PointInput input = squareInput(300, rng);
+    d.replaceInput(input, "generated");
+    std::vector<Captured> states{capture(d)};
+    std::vector<QString> kinds;
+    const auto check = [&](const QString& what) {
+      std::string why;
+      QVERIFY2(d.domain().mesh.triangleSlotCount() == 0 || d.domain().mesh.isValid(&why),
+               qPrintable(what + ": " + QString::fromStdString(why)));
+      if (d.state().solution) QCOMPARE(d.state().solution->values.size(), d.domain().mesh.vertexCount());
+    };
+    // The first mesh.
+    pipeline::TriangulateOutcome t = pipeline::triangulateInput(input, {});
+    DocumentCopy first;
+    first.domain = std::move(t.domain);
+    d.commitDomain(std::move(first), "Triangulate");
+    check("triangulate");
+    states.push_back(capture(d));
+    kinds.push_back("triangulate");
+
+    int made = 0;
+    for (int attempt = 0; attempt < 400 && made < 60; ++attempt) {
+      const double pick = unit(rng);
+      const Point2 p{unit(rng), unit(rng)};
+      QString kind;
+      if (pick < 0.25) {
+        if (edits.insertVertex(p).ok()) kind = "insert";
+      } else if (pick < 0.4) {
+        if (edits.deleteVertexNear(p).ok()) kind = "delete";
+      } else if (pick < 0.55) {
+        if (edits.moveVertex(p, {p.x + 0.01 * (unit(rng) - 0.5), p.y + 0.01 * (unit(rng) - 0.5)}).ok())
+          kind = "move";
+      } else if (pick < 0.65) {
+        if (edits.swapEdgeNear(p).ok()) kind = "swap";
+      } else if (pick < 0.72) {
+        // A whole-domain result, as a refinement job enters it (the solution's values carried along).
+        DocumentCopy copy = d.copy();
+        pipeline::RefineRequest r;
+        r.options.measure = ShapeMeasure::MinAngle;
+        r.options.target = 30.0;
+        r.options.maxCells = copy.domain.mesh.cellCount() + 40;
+        std::vector<Conserved> values;
+        if (copy.state.solution) values = copy.state.solution->values;
+        pipeline::refine(copy.domain, copy.state.solution ? &values : nullptr, r);
+        if (copy.state.solution) {
+          auto s = std::make_shared<SolutionState>(*copy.state.solution);
+          s->values = std::move(values);
+          copy.state.solution = std::move(s);
+        }
+        d.commitDomain(std::move(copy), "Refine");
+        kind = "refine";
+      } else if (pick < 0.8) {
+        DocumentState after = d.state();
+        after.solution = fieldOn(d.domain().mesh);
+        d.commitState(std::move(after), "Open solution");
+        kind = "solution";
+      } else if (pick < 0.86) {
+        PartitionRequest request;
+        request.dimension = 2;
+        DocumentState after = d.state();
+        after.partition = std::make_shared<const PartitionState>(partitionMesh(d.domain(), request, nullptr));
+        d.commitState(std::move(after), "Partition");
+        kind = "partition";
+      } else {
+        DocumentState after = d.state();
+        after.criterion =
+            after.criterion == SwapCriterion::MaxMin ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
+        d.commitState(std::move(after), "Criterion");
+        kind = "criterion";
+      }
+      if (kind.isEmpty()) continue;  // refused: nothing changed, no step
+      ++made;
+      check(kind);
+      QVERIFY2(!same(capture(d), states.back()) || kind == "criterion" || kind == "partition",
+               qPrintable(kind + " changed nothing"));
+      states.push_back(capture(d));
+      kinds.push_back(kind);
+      // An edit drops the partition (its parts were of the cells before); undo brings it back.
+      if (kind == "insert" || kind == "delete" || kind == "move" || kind == "swap" || kind == "refine")
+        QVERIFY(!d.state().partition);
+    }
+    QVERIFY(made >= 40);
+    const auto has = [&](const char* k) {
+      return std::find(kinds.begin(), kinds.end(), QString(k)) != kinds.end();
+    };
+    QVERIFY(has("refine") && has("solution") && has("insert"));
+    QUndoStack* stack = d.undoStack();
+    QCOMPARE(stack->count(), int(states.size()) - 1);
+
+    for (int k = int(states.size()) - 2; k >= 0; --k) {
+      stack->undo();
+      check("undo of " + kinds[std::size_t(k)]);
+      QVERIFY2(same(capture(d), states[std::size_t(k)]),
+               qPrintable(QString("after undoing step %1 (%2)").arg(k + 1).arg(kinds[std::size_t(k)])));
+    }
+    QVERIFY(!stack->canUndo());
+    QVERIFY(!d.hasMesh());
+    for (std::size_t k = 1; k < states.size(); ++k) {
+      stack->redo();
+      check("redo of " + kinds[k - 1]);
+      QVERIFY2(same(capture(d), states[k]),
+               qPrintable(QString("after redoing step %1 (%2)").arg(k).arg(kinds[k - 1])));
+    }
+  }
+
+  void aWorkersCopyDoesNotFollowTheDocument() {
+    std::mt19937_64 rng(7);
+    Document d;
+    EditController edits(&d);
+    PointInput input = squareInput(100, rng);
+    d.replaceInput(input, "generated");
+    DocumentCopy first;
+    first.domain = pipeline::triangulateInput(input, {}).domain;
+    d.commitDomain(std::move(first), "Triangulate");
+    DocumentState withSolution = d.state();
+    withSolution.solution = fieldOn(d.domain().mesh);
+    d.commitState(std::move(withSolution), "Open solution");
+
+    const DocumentCopy copy = d.copy();
+    const Mesh before = copy.domain.mesh;
+    const std::vector<Conserved> valuesBefore = copy.state.solution->values;
+    QVERIFY(edits.insertVertex({0.5, 0.5}).ok());
+    QVERIFY(!test::sameMesh(d.domain().mesh, before));
+    QVERIFY(test::sameMesh(copy.domain.mesh, before));
+    QCOMPARE(copy.state.solution->values, valuesBefore);
+    QVERIFY(copy.state.solution.get() != d.state().solution.get());
+    QCOMPARE(d.state().solution->values.size(), valuesBefore.size() + 1);
+  }
+
+  void theUndoLimitDropsTheOldestStepsOfBothStacks() {
+    std::mt19937_64 rng(3);
+    Document d;
+    EditController edits(&d);
+    d.setUndoLimit(3);
+    PointInput input = squareInput(100, rng);
+    d.replaceInput(input, "generated");
+    DocumentCopy first;
+    first.domain = pipeline::triangulateInput(input, {}).domain;
+    d.commitDomain(std::move(first), "Triangulate");
+    for (double x : {0.21, 0.33, 0.47, 0.58, 0.69}) QVERIFY(edits.insertVertex({x, 0.512}).ok());
+    QCOMPARE(d.undoStack()->count(), 3);
+    QCOMPARE(d.history().undoCount(), std::size_t(3));
+    const Captured last = capture(d);
+    for (int k = 0; k < 3; ++k) d.undoStack()->undo();
+    QVERIFY(!d.undoStack()->canUndo());
+    QCOMPARE(d.domain().mesh.vertexCount(), last.mesh.vertexCount() - 3);  // two edits stay made
+    for (int k = 0; k < 3; ++k) d.undoStack()->redo();
+    QVERIFY(same(capture(d), last));
+  }
+
+  void aStateChangeOverUndoneEditsDropsThemFromBothStacks() {
+    std::mt19937_64 rng(5);
+    Document d;
+    EditController edits(&d);
+    PointInput input = squareInput(100, rng);
+    d.replaceInput(input, "generated");
+    DocumentCopy first;
+    first.domain = pipeline::triangulateInput(input, {}).domain;
+    d.commitDomain(std::move(first), "Triangulate");
+    QVERIFY(edits.insertVertex({0.4, 0.4}).ok());
+    QVERIFY(edits.insertVertex({0.6, 0.6}).ok());
+    d.undoStack()->undo();
+    QCOMPARE(d.history().redoCount(), std::size_t(1));
+    DocumentState after = d.state();
+    after.criterion = SwapCriterion::MinMax;
+    d.commitState(std::move(after), "Criterion");
+    QVERIFY(!d.undoStack()->canRedo());
+    QCOMPARE(d.history().redoCount(), std::size_t(0));
+    // Undo goes back through the state change, the first edit and the triangulation, in that order.
+    d.undoStack()->undo();
+    QCOMPARE(d.state().criterion, SwapCriterion::MaxMin);
+    const std::size_t withOne = d.domain().mesh.vertexCount();
+    d.undoStack()->undo();
+    QCOMPARE(d.domain().mesh.vertexCount(), withOne - 1);
+    d.undoStack()->undo();
+    QVERIFY(!d.hasMesh());
+  }
+};
+
+int main(int argc, char** argv) { return test::runStudioTest<DocumentTest, QCoreApplication>(argc, argv); }
+#include "DocumentTest.moc"
