@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
 
   const double side = 1.0 / std::sqrt(double(cells));
   int made = 0, attempts = 0;
+  double rssFirst = 0.0;  // after the first edit: the editor's curve index (one entry per vertex) is built
   const auto t0 = Clock::now();
   while (made < edits && attempts < 20 * edits) {
     ++attempts;
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
                                 {p.x + 0.2 * side * (unit(rng) - 0.5), p.y + 0.2 * side * (unit(rng) - 0.5)});
     else
       r = controller.swapEdgeNear(p);
-    if (r.ok() && r.step) ++made;
+    if (r.ok() && r.step && ++made == 1) rssFirst = residentMegabytes();
   }
   const double editSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
   QUndoStack* stack = document.undoStack();
@@ -82,6 +83,10 @@ int main(int argc, char** argv) {
               100.0 * stepBytes / meshBytes);
   std::printf("resident: %.1f MB before, %.1f MB after the edits (+%.1f MB = %.2f%% of the mesh)\n",
               rssBefore, rssEdited, rssEdited - rssBefore, 100.0 * (rssEdited - rssBefore) * 1e6 / meshBytes);
+  std::printf(
+      "resident after the first edit %.1f MB (the document's editor and its curve index, kept for the "
+      "next edits: +%.1f MB); the other 999 edits: +%.1f MB = %.2f%% of the mesh\n",
+      rssFirst, rssFirst - rssBefore, rssEdited - rssFirst, 100.0 * (rssEdited - rssFirst) * 1e6 / meshBytes);
 
   const auto t1 = Clock::now();
   while (stack->canUndo()) stack->undo();
