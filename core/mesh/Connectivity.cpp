@@ -34,4 +34,12 @@ std::size_t unreachableCellCount(const Mesh& mesh) {
   return mesh.cellCount() - reached;
 }
 
+std::vector<bool> cellVertexFlags(const Mesh& mesh) {
+  std::vector<bool> used(mesh.vertexCount(), false);
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+    if (mesh.isCell(t))
+      for (const VertexId v : mesh.triangle(t).v) used[v] = true;
+  return used;
+}
+
 }  // namespace harley

@@ -3,6 +3,7 @@
 /// Adjacency queries: the edge between two vertices, and reachability of cells through shared edges.
 
 #include <cstddef>
+#include <vector>
 
 #include "mesh/Mesh.h"
 
@@ -34,6 +35,10 @@ void forEachTriangleAround(const Mesh& mesh, VertexId v, Visit&& visit) {
     t = T.n[next3(k)];
   } while (t != start);
 }
+
+/// For each vertex, whether it is a corner of a cell (the box corners round a domain's curves, and points
+/// skipped or merged, are not): the grid's points, as every writer and every count of points takes them.
+std::vector<bool> cellVertexFlags(const Mesh& mesh);
 
 /// The manual's "number of unreachable cells": cells that a flood fill started from the first cell does not
 /// reach by crossing edges between cells. Zero for every mesh the engine makes; anything else means the

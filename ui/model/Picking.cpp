@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mesh/Connectivity.h"
 #include "model/PartitionState.h"
 #include "quality/CellQuality.h"
 #include "triangulate/Locate.h"
@@ -40,10 +41,7 @@ std::vector<std::size_t> gridVertexIds(const DocumentView& snapshot) {
   if (!snapshot.mesh) return ids;
   const Mesh& m = *snapshot.mesh;
   ids.assign(m.vertexCount(), 0);
-  std::vector<bool> inCell(m.vertexCount(), false);
-  for (TriangleId t = 0; t < m.triangleSlotCount(); ++t)
-    if (m.isCell(t))
-      for (VertexId v : m.triangle(t).v) inCell[v] = true;
+  const std::vector<bool> inCell = cellVertexFlags(m);
   std::size_t next = 0;
   for (const DomainCurve& curve : snapshot.curves)
     for (VertexId v : curve.vertices)

@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "mesh/Connectivity.h"
 #include "model/Document.h"
 #include "panels/JobProgress.h"
 
@@ -90,10 +91,7 @@ void InputPanel::refresh() {
   std::size_t points = 0;
   if (document_->hasMesh()) {
     const Mesh& mesh = document_->domain().mesh;
-    std::vector<bool> used(mesh.vertexCount(), false);
-    for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
-      if (mesh.isCell(t))
-        for (VertexId v : mesh.triangle(t).v) used[v] = true;
+    const std::vector<bool> used = cellVertexFlags(mesh);
     points = std::size_t(std::count(used.begin(), used.end(), true));
   }
   if (!document_->hasInput() && document_->hasMesh())

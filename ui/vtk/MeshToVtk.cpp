@@ -11,6 +11,8 @@
 
 #include <vector>
 
+#include "mesh/Connectivity.h"
+
 namespace harley::vtkio {
 
 namespace {
@@ -94,10 +96,7 @@ const char* measureArrayName(CellMeasure measure) {
 }
 
 std::vector<VertexId> cellVertices(const Mesh& mesh) {
-  std::vector<bool> used(mesh.vertexCount(), false);
-  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
-    if (mesh.isCell(t))
-      for (const VertexId v : mesh.triangle(t).v) used[v] = true;
+  const std::vector<bool> used = cellVertexFlags(mesh);
   std::vector<VertexId> vertices;
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
     if (used[v]) vertices.push_back(v);
