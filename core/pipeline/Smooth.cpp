@@ -8,9 +8,7 @@ namespace harley::pipeline {
 
 SmoothOutcome smooth(Mesh& mesh, std::vector<Conserved>* values, const InputSolution* field,
                      const SmoothRequest& request) {
-  SmoothingOptions check = request.options;
-  check.iterations = 0;
-  smoothMesh(mesh, check);  // refuses an impossible coefficient or count before anything moves
+  request.options.validate();  // an impossible coefficient or count, before anything moves
   SmoothOutcome outcome;
   if (request.options.iterations == 0 || request.options.coefficient == 0.0) return outcome;
   if (!values) {

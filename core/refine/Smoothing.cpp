@@ -80,13 +80,15 @@ std::vector<VertexId> smoothableVertices(const Mesh& mesh, const std::function<b
   return movable;
 }
 
+void SmoothingOptions::validate() const {
+  if (!(coefficient >= 0.0 && coefficient <= 1.0))  // also refuses NaN
+    throw ImpossibleRequest("smoothing coefficient must be in [0, 1], got " + std::to_string(coefficient));
+  if (iterations < 0)
+    throw ImpossibleRequest("smoothing iterations must not be negative, got " + std::to_string(iterations));
+}
+
 SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options) {
-  const double c = options.coefficient;
-  if (!(c >= 0.0 && c <= 1.0))  // also refuses NaN
-    throw ImpossibleRequest("smoothing coefficient must be in [0, 1], got " + std::to_string(c));
-  if (options.iterations < 0)
-    throw ImpossibleRequest("smoothing iterations must not be negative, got " +
-                            std::to_string(options.iterations));
+  options.validate();
   if (options.iterations == 0) return {};
   return smoothVertices(mesh, smoothableVertices(mesh), options);
 }

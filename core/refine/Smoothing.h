@@ -20,6 +20,8 @@ struct SmoothingOptions {
   /// Number of sweeps over the vertices; the manual's default is 0 (no smoothing).
   int iterations = 0;
   ProgressObserver* observer = nullptr;
+  /// Throws ImpossibleRequest for a coefficient outside [0, 1] (or not a number) or negative iterations.
+  void validate() const;
 };
 
 struct SmoothingReport {
@@ -46,10 +48,10 @@ struct SmoothingReport {
 /// post-process), so a MaxMin mesh is in general no longer Delaunay, nor a MinMax one locally optimal, once
 /// smoothed.
 ///
-/// Throws std::invalid_argument for a coefficient outside [0, 1] (or not a number) or negative iterations,
-/// before touching the mesh. Reports progress as stage "Smoothing" with done = sweeps completed, and throws
-/// OperationCancelled when the observer asks (checked after every sweep and every 16384 vertices within
-/// one); the mesh is then valid, with the moves made so far kept.
+/// Throws ImpossibleRequest (options.validate()) before touching the mesh. Reports progress as stage
+/// "Smoothing" with done = sweeps completed, and throws OperationCancelled when the observer asks (checked
+/// after every sweep and every 16384 vertices within one); the mesh is then valid, with the moves made so far
+/// kept.
 SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options);
 
 /// A vertex smoothing may move: in a triangle, on no constrained edge, not on the hull (no ghost round it),
