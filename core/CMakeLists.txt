@@ -4,6 +4,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Spectra 1.0 REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
+# The CGNS writer (io/CgnsFile, issue 18) uses Debian's libcgns-dev, which ships no CMake package; the library
+# links HDF5 itself. A C library linked privately, as METIS is: core's users see no CGNS header.
+find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
+find_library(CGNS_LIBRARY cgns REQUIRED)
 
 add_library(harley_core STATIC
   geometry/Predicates.cpp
@@ -38,6 +42,8 @@ add_library(harley_core STATIC
   io/GridFile.cpp
   io/SolutionFile.cpp
   io/Markers.cpp
+  io/CgnsFile.cpp
+  io/FoamMesh.cpp
   domain/CurveValidation.cpp
   partition/DualGraph.cpp
   partition/Bisection.cpp
@@ -59,9 +65,11 @@ add_library(harley_core STATIC
   pipeline/AdaptCycle.cpp
   pipeline/GridOutput.cpp
   pipeline/MeshFormats.cpp
+  pipeline/SolverFormats.cpp
+  pipeline/SolverMeshOutput.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)
-target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY})
-target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY} ${CGNS_LIBRARY})
+target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR} ${CGNS_INCLUDE_DIR})
 target_compile_features(harley_core PUBLIC cxx_std_20)

@@ -136,4 +136,38 @@ void AtomicFileWriter::commit() {
   committed_ = true;
 }
 
+AtomicPath::AtomicPath(std::string path) : path_(std::move(path)) {
+  const int fd = createTemporary(path_, tempPath_);
+  if (fd < 0) {
+    const std::string reason = std::strerror(errno);
+    tempPath_.clear();
+    throw OutputError("cannot write " + path_ + ": " + reason);
+  }
+  ::close(fd);
+}
+
+AtomicPath::~AtomicPath() {
+  if (!tempPath_.empty()) std::remove(tempPath_.c_str());
+}
+
+void AtomicPath::writeText(std::string_view text) {
+  if (tempPath_.empty()) throw std::logic_error("AtomicPath: writing to " + path_ + " after commit()");
+  std::FILE* file = std::fopen(tempPath_.c_str(), "wb");
+  if (file == nullptr) throw OutputError("cannot write " + path_ + ": " + std::strerror(errno));
+  errno = 0;
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  const int writeErrno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !closed)
+    throw OutputError("cannot write " + path_ + ": " +
+                      (writeErrno != 0 ? std::strerror(writeErrno) : std::strerror(errno)));
+}
+
+void AtomicPath::commit() {
+  if (tempPath_.empty()) return;
+  if (std::rename(tempPath_.c_str(), path_.c_str()) != 0)
+    throw OutputError("cannot write " + path_ + ": " + std::strerror(errno));
+  tempPath_.clear();
+}
+
 }  // namespace harley

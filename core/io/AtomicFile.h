@@ -112,4 +112,27 @@ class AtomicFileWriter : public TextWriter {
   bool committed_ = false;
 };
 
+/// A temporary file beside `path` for writers that take a file name (a library's, or several files that
+/// must appear together): whatever is written to temporaryPath() replaces `path` on commit(), by rename.
+/// Without commit() the temporary file is removed and the target left untouched.
+class AtomicPath {
+ public:
+  /// Creates the (empty) temporary file. Throws OutputError if the directory is not writable.
+  explicit AtomicPath(std::string path);
+  ~AtomicPath();
+  AtomicPath(const AtomicPath&) = delete;
+  AtomicPath& operator=(const AtomicPath&) = delete;
+
+  const std::string& path() const { return path_; }
+  const std::string& temporaryPath() const { return tempPath_; }
+  /// Writes `text` to the temporary file, replacing what it held. Throws OutputError naming the target.
+  void writeText(std::string_view text);
+  /// Renames the temporary file over the target. Throws OutputError.
+  void commit();
+
+ private:
+  std::string path_;
+  std::string tempPath_;
+};
+
 }  // namespace harley

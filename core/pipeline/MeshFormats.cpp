@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "io/GridFile.h"
+#include "pipeline/SolverFormats.h"
 #include "util/Errors.h"
 
 namespace harley::pipeline {
@@ -38,7 +39,8 @@ const MeshFormat* MeshFormatRegistry::byExtension(const std::string& path) const
   const std::string name = lowerCase(path);
   for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
     for (const std::string& e : (*it)->extensions())
-      if (name.size() > e.size() && name.ends_with(e)) return it->get();
+      // ".vtu" alone is no VTK file, but "constant/polyMesh" alone is an OpenFOAM mesh
+      if ((name.size() > e.size() || e[0] != '.') && name.ends_with(e)) return it->get();
   return nullptr;
 }
 
@@ -65,6 +67,7 @@ std::vector<const MeshFormat*> MeshFormatRegistry::formats() const {
 MeshFormatRegistry coreMeshFormats() {
   MeshFormatRegistry r;
   r.add(std::make_shared<HarleyGridFormat>(), true);
+  addSolverFormats(r);  // CGNS, OpenFOAM polyMesh
   return r;
 }
 
