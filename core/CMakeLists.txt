@@ -44,6 +44,9 @@ add_library(harley_core STATIC
   io/Markers.cpp
   io/CgnsFile.cpp
   io/FoamMesh.cpp
+  io/AirfoilFile.cpp
+  io/PointSolution.cpp
+  io/RestartCsv.cpp
   domain/CurveValidation.cpp
   partition/DualGraph.cpp
   partition/Bisection.cpp
@@ -67,6 +70,7 @@ add_library(harley_core STATIC
   pipeline/MeshFormats.cpp
   pipeline/SolverFormats.cpp
   pipeline/SolverMeshOutput.cpp
+  pipeline/AirfoilInput.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)

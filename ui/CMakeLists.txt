@@ -5,7 +5,7 @@
 # QOpenGLWidget is our own (render/VtkRenderWidget).
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingAnnotation
-  RenderingFreeType InteractionStyle IOXML IOParallelXML IOImage)
+  RenderingFreeType InteractionStyle IOXML IOParallelXML IOImage IOLegacy)
 # Concurrent: the background work (model/Worker: QtConcurrent::run and QFutureWatcher); qt6-base-dev has it.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets Concurrent)
 
@@ -15,6 +15,7 @@ add_library(harley_vtk STATIC
   vtk/PvtuWriter.cpp
   vtk/VtkFormats.cpp
   vtk/IncrementalUpdate.cpp
+  vtk/VtkSolutionReader.cpp
 )
 target_include_directories(harley_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_vtk PUBLIC harley_core ${VTK_LIBRARIES})

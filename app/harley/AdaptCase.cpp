@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstring>
 #include <iomanip>
 #include <ostream>
 
@@ -11,6 +12,8 @@
 #include "PartitionCase.h"
 #include "Questions.h"
 #include "io/GridFile.h"
+#include "io/PointSolution.h"
+#include "io/RestartCsv.h"
 #include "io/SolutionFile.h"
 #include "pipeline/AdaptCycle.h"
 #include "pipeline/GridOutput.h"
@@ -18,6 +21,10 @@
 #include "pipeline/Smooth.h"
 #include "solution/Adaptation.h"
 #include "solution/SolutionCheck.h"
+#include "util/Errors.h"
+#ifdef HARLEY_WITH_VTK
+#include "vtk/VtkSolutionReader.h"
+#endif
 
 namespace harley::cli {
 
@@ -37,6 +44,27 @@ void printMeasureForm(std::ostream& out, const SolutionMeasureChoice& choice) {
   }
 }
 
+bool endsWith(const std::string& path, const char* ext) {
+  std::string lower = path;
+  for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return lower.size() > std::strlen(ext) && lower.ends_with(ext);
+}
+
+// -is by its extension: another solver's solution (SU2's restart_flow.csv, a .vtu or .vtk's point data)
+// matched to the grid's points by coordinates, or else a HARLEY solution file.
+Solution readInputSolution(const CommandLine& cl, const Grid& grid) {
+  const std::string& path = cl.inputSolution;
+  if (endsWith(path, ".csv")) return matchToGrid(readRestartCsv(path), grid.points);
+  if (endsWith(path, ".vtu") || endsWith(path, ".vtk")) {
+#ifdef HARLEY_WITH_VTK
+    return matchToGrid(vtkio::readVtkSolution(path, cl.gamma), grid.points);
+#else
+    throw InputError(path, 0, "reading a solution from a VTK file needs a build with VTK");
+#endif
+  }
+  return readSolutionFile(path);
+}
+
 }  // namespace
 
 int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
@@ -49,7 +77,7 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
                     : "You have chosen a Max-Min triangulation\n");
 
   const Grid grid = readGridSaying(cl.inputGrid, out);
-  const Solution input = readSolutionFile(cl.inputSolution);
+  const Solution input = readInputSolution(cl, grid);
   checkSolution(input, grid.points.size(), choice.gamma, cl.inputSolution);
   out << "Solution read complete\n";
   out << "Freestream Mach Number = " << std::fixed << std::setprecision(7) << input.fsmach << "\n"
@@ -135,7 +163,7 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   carried.gamma = choice.gamma;
   carried.cellMeasure = measure;
   carried.measureName = solutionMeasureTitle(choice.ival);
-  writeGridOutput(cl, domain.mesh, result.grid, &carried, out);
+  writeGridOutput(cl, domain.mesh, result.grid, &carried, out, result.meshVertexOfGridPoint);
   writeSolutionFile(cl.outputSolution, adapted, cl.solutionEncoding.value_or(input.encoding));
   out << "Solution write complete\n";
   if (cl.partition) {  // Case 5 on the adapted grid; a .vtu or .pvtu carries the solution too

@@ -1,5 +1,6 @@
 #include "CaseRunner.h"
 
+#include <algorithm>
 #include <functional>
 #include <ostream>
 
@@ -7,7 +8,9 @@
 #include "DomainCase.h"
 #include "Output.h"
 #include "PartitionCase.h"
+#include "io/AirfoilFile.h"
 #include "io/PointFile.h"
+#include "pipeline/AirfoilInput.h"
 #include "pipeline/Triangulate.h"
 #include "util/Errors.h"
 
@@ -41,6 +44,41 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::istrea
   if (result.cloudDuplicates > 0)
     out << "Merged " << result.cloudDuplicates << " duplicate points (exact copies of earlier points)\n";
   return writeAndPartition(cl, result.domain, in, out);
+}
+
+bool isAirfoilFile(const std::string& path) {
+  return path.size() > 4 && (path.ends_with(".dat") || path.ends_with(".DAT"));
+}
+
+// -i given more than once is for airfoil elements only, and an airfoil needs a far field round it.
+std::string airfoilMisuse(const CommandLine& cl) {
+  const bool airfoils = std::any_of(cl.inputFiles.begin(), cl.inputFiles.end(), isAirfoilFile);
+  if (!airfoils) {
+    if (cl.inputFiles.size() > 1)
+      return "-i is given once, except for airfoil elements (FILE.dat, one -i each)";
+    if (cl.farField) return "--far-field goes round airfoil elements: give them with -i FILE.dat";
+    return "";
+  }
+  for (const std::string& f : cl.inputFiles)
+    if (!isAirfoilFile(f))
+      return "-i " + f + ": with airfoil elements every -i is an airfoil file (FILE.dat)";
+  if (!cl.farField)
+    return "airfoil elements need a far field: --far-field circle:R:N or rect:XMIN,YMIN,XMAX,YMAX:N";
+  return "";
+}
+
+// Cases 2 and 3 on airfoil elements in a far field: one curve per element, the far field last.
+int runAirfoilCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
+  std::vector<AirfoilElement> elements;
+  for (const std::string& path : cl.inputFiles) {
+    elements.push_back(readAirfoilFile(path));
+    const AirfoilElement& e = elements.back();
+    out << "Airfoil element " << elements.size() << " " << path << ": " << airfoilLayoutName(e.layout) << ", "
+        << e.curve.points.size() << " points" << (e.openTrailingEdge ? ", blunt trailing edge closed" : "")
+        << "\n";
+  }
+  const pipeline::AirfoilDomainInput airfoils = pipeline::airfoilInput(elements, *cl.farField);
+  return runDomainCase(cl, airfoils.input, in, out, airfoils.markers);
 }
 
 // Runs a case, turning the errors a user can act on into "harley: ..." and their exit codes; a geometry
@@ -77,6 +115,10 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
     err << "harley: " << misuse << "\n";
     return kExitUsage;
   }
+  if (const std::string misuse = airfoilMisuse(cl); !misuse.empty()) {
+    err << "harley: " << misuse << "\n";
+    return kExitUsage;
+  }
   if (cl.adapt) return reportingErrors(cl.inputGrid, err, [&] { return runAdaptCase(cl, in, out); });
   if (!cl.inputGrid.empty())  // -ig -p: partition the grid read (Case 5 on a grid)
     return reportingErrors(cl.inputGrid, err, [&] { return runGridPartitionCase(cl, in, out); });
@@ -86,6 +128,8 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
   }
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
                     : "You have chosen a Max-Min triangulation\n");
+  if (isAirfoilFile(cl.inputPoints))
+    return reportingErrors(cl.inputPoints, err, [&] { return runAirfoilCase(cl, in, out); });
   return reportingErrors(cl.inputPoints, err, [&] {
     const PointInput input = readPointFile(cl.inputPoints);
     if (!input.curves.empty()) return runDomainCase(cl, input, in, out);

@@ -7,6 +7,7 @@
 
 #include "io/Solution.h"
 #include "partition/Partition.h"
+#include "pipeline/AirfoilInput.h"
 #include "refine/Refinement.h"
 #include "triangulate/Triangulation.h"
 
@@ -19,11 +20,14 @@ class UsageError : public std::runtime_error {
 };
 
 struct CommandLine {
-  std::string inputPoints;                  ///< -i
-  std::string outputGrid = "grid.dat";      ///< -o / -og (the manual's default)
-  std::string inputGrid;                    ///< -ig
-  std::string inputSolution;                ///< -is
-  std::string outputSolution = "soln.new";  ///< -os
+  std::string inputPoints;  ///< -i (the last one given)
+  /// Every -i in order: several only for airfoil elements (FILE.dat), one curve each.
+  std::vector<std::string> inputFiles;
+  std::optional<pipeline::FarField> farField;  ///< --far-field circle:R:N | rect:XMIN,YMIN,XMAX,YMAX:N
+  std::string outputGrid = "grid.dat";         ///< -o / -og (the manual's default)
+  std::string inputGrid;                       ///< -ig
+  std::string inputSolution;                   ///< -is
+  std::string outputSolution = "soln.new";     ///< -os
   bool outputSolutionGiven = false;
   bool minmax = false;                             ///< -minmax
   bool partition = false;                          ///< -p

@@ -18,7 +18,8 @@
 
 namespace harley::cli {
 
-int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out) {
+int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out,
+                  const std::vector<Marker>& markers) {
   const SwapCriterion criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
   pipeline::TriangulateRequest request;
   request.criterion = criterion;
@@ -89,7 +90,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   pipeline::SmoothRequest smooth;
   smooth.options = askSmoothing(cl, in, out);
   pipeline::smooth(domain.mesh, nullptr, nullptr, smooth);
-  return writeAndPartition(cl, domain, in, out);
+  return writeAndPartition(cl, domain, in, out, markers);
 }
 
 SmoothingOptions askSmoothing(const CommandLine& cl, std::istream& in, std::ostream& out) {

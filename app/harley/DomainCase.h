@@ -4,6 +4,7 @@
 #include <iosfwd>
 
 #include "CommandLine.h"
+#include "io/Markers.h"
 #include "io/PointFile.h"
 #include "refine/Smoothing.h"
 
@@ -12,6 +13,8 @@ namespace harley::cli {
 /// The smoothing flags, or the manual's two smoothing questions when none is given (Cases 2 to 4).
 SmoothingOptions askSmoothing(const CommandLine& cl, std::istream& in, std::ostream& out);
 
-int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out);
+/// `markers` name the input's curves for the solver formats (empty: curve_K each).
+int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out,
+                  const std::vector<Marker>& markers = {});
 
 }  // namespace harley::cli

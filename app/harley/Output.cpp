@@ -8,6 +8,7 @@
 #include "PartitionCase.h"
 #include "io/GridFile.h"
 #include "pipeline/MeshFormats.h"
+#include "pipeline/SolverMeshOutput.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
 #include "vtk/VtkFormats.h"
@@ -75,20 +76,28 @@ const pipeline::MeshFormatRegistry& outputFormats() {
 }  // namespace
 
 void writeGridOutput(const CommandLine& cl, const Mesh& mesh, const Grid& grid,
-                     const pipeline::SolutionData* solution, std::ostream& out) {
+                     const pipeline::SolutionData* solution, std::ostream& out,
+                     std::span<const VertexId> meshVertexOfGridPoint, const std::vector<Marker>& markers) {
   if (partitionWritesOutput(cl)) return;
   pipeline::MeshOutput output;
   output.mesh = &mesh;
   output.grid = &grid;
   output.solution = solution;
+  output.meshVertexOfGridPoint = meshVertexOfGridPoint;
+  SolverMesh named;  // the solver formats' mesh, when the curves have names of their own
+  if (!markers.empty()) {
+    named = pipeline::solverMeshOf(grid, markers);
+    output.solverMesh = &named;
+  }
   outputFormats().forPath(cl.outputGrid).write(cl.outputGrid, output);
   out << "Grid write complete\n";
 }
 
-int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out) {
+int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out,
+                      const std::vector<Marker>& markers) {
   const pipeline::GridOutcome grid = pipeline::gridOf(domain);
   printGridSummary(out, grid);
-  writeGridOutput(cl, domain.mesh, grid.grid, nullptr, out);
+  writeGridOutput(cl, domain.mesh, grid.grid, nullptr, out, grid.meshVertexOfGridPoint, markers);
   if (!cl.partition) return kExitOk;
   PartitionSubject subject;  // Case 5
   subject.grid = &grid.grid;

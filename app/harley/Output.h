@@ -2,12 +2,14 @@
 // The end every case shares: the grid's counts on the screen, the output file of -o (a HARLEY grid, or a
 // .vtu when the name ends so and VTK is built in), and Case 5 when -p asks for it.
 #include <iosfwd>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "CommandLine.h"
 #include "domain/DomainTriangulation.h"
 #include "io/Grid.h"
+#include "io/Markers.h"
 #include "mesh/Mesh.h"
 #include "pipeline/GridOutput.h"
 #include "pipeline/MeshFormats.h"
@@ -34,11 +36,15 @@ std::vector<CurveBoundary> curveBoundaryChoices(const CommandLine& cl, std::size
 void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid);
 /// Writes -o atomically in the format its name selects (pipeline/MeshFormats.h: .vtu, else a HARLEY grid)
 /// unless the partition writes it (partitionWritesOutput), then says "Grid write complete". A .vtu carries
-/// `solution` (may be null). Throws OutputError.
+/// `solution` (may be null); a solver format writes it at the grid's points through `meshVertexOfGridPoint`
+/// and names the curves by `markers` (empty: curve_K). Throws OutputError.
 void writeGridOutput(const CommandLine& cl, const Mesh& mesh, const Grid& grid,
-                     const pipeline::SolutionData* solution, std::ostream& out);
+                     const pipeline::SolutionData* solution, std::ostream& out,
+                     std::span<const VertexId> meshVertexOfGridPoint = {},
+                     const std::vector<Marker>& markers = {});
 /// The end of Cases 1 to 3: the grid of `domain`, its summary, -o, and Case 5 when -p is given. Returns the
 /// exit code.
-int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out);
+int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out,
+                      const std::vector<Marker>& markers = {});
 
 }  // namespace harley::cli

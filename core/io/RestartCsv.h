@@ -1,0 +1,20 @@
+#pragma once
+/// \file RestartCsv.h
+/// SU2's restart file in its CSV form (`restart_flow.csv`, `-is FILE.csv`, issue 18): a header line of
+/// quoted column names, `"PointID","x","y","Density","Momentum_x","Momentum_y","Energy",...`, then one line
+/// per point. Columns are found by name, in any order, separated by commas (SU2 7 and later) or tabs
+/// (earlier versions); other columns are ignored.
+
+#include <string>
+
+#include "io/PointSolution.h"
+
+namespace harley {
+
+/// Reads a restart_flow.csv. Throws InputError ("FILE:LINE: what") for a missing column (line 1), a line
+/// with too few fields or a field that is not a finite number, or a file without points.
+PointSolution readRestartCsv(const std::string& path);
+/// The same from text in memory; `name` is used in messages.
+PointSolution parseRestartCsv(const std::string& text, const std::string& name);
+
+}  // namespace harley
