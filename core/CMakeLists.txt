@@ -68,7 +68,7 @@ add_library(harley_core STATIC
   pipeline/AdaptCycle.cpp
   pipeline/GridOutput.cpp
   pipeline/MeshFormats.cpp
-  pipeline/SolverFormats.cpp
+  pipeline/CgnsFoamFormats.cpp
   pipeline/SolverMeshOutput.cpp
   pipeline/AirfoilInput.cpp
 )

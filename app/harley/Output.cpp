@@ -8,7 +8,6 @@
 #include "PartitionCase.h"
 #include "io/GridFile.h"
 #include "pipeline/MeshFormats.h"
-#include "pipeline/SolverMeshOutput.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
 #include "vtk/VtkFormats.h"
@@ -84,11 +83,7 @@ void writeGridOutput(const CommandLine& cl, const Mesh& mesh, const Grid& grid,
   output.grid = &grid;
   output.solution = solution;
   output.meshVertexOfGridPoint = meshVertexOfGridPoint;
-  SolverMesh named;  // the solver formats' mesh, when the curves have names of their own
-  if (!markers.empty()) {
-    named = pipeline::solverMeshOf(grid, markers);
-    output.solverMesh = &named;
-  }
+  output.markers = markers;
   outputFormats().forPath(cl.outputGrid).write(cl.outputGrid, output);
   out << "Grid write complete\n";
 }

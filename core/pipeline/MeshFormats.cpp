@@ -4,7 +4,7 @@
 #include <cctype>
 
 #include "io/GridFile.h"
-#include "pipeline/SolverFormats.h"
+#include "pipeline/CgnsFoamFormats.h"
 #include "util/Errors.h"
 
 namespace harley::pipeline {
@@ -67,7 +67,7 @@ std::vector<const MeshFormat*> MeshFormatRegistry::formats() const {
 MeshFormatRegistry coreMeshFormats() {
   MeshFormatRegistry r;
   r.add(std::make_shared<HarleyGridFormat>(), true);
-  addSolverFormats(r);  // CGNS, OpenFOAM polyMesh
+  addCgnsAndFoamFormats(r);
   return r;
 }
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "io/Grid.h"
+#include "io/Markers.h"
 #include "io/Solution.h"
-#include "io/SolverMesh.h"
 #include "mesh/Mesh.h"
 #include "util/Progress.h"
 
@@ -33,9 +33,8 @@ struct MeshOutput {
   const Grid* grid = nullptr;
   const SolutionData* solution = nullptr;  ///< null: no solution
   ProgressObserver* observer = nullptr;    ///< progress and Cancel, for a writer that reports them
-  /// The solver formats' mesh with its markers (pipeline/SolverMeshOutput.h); null: they make it from the
-  /// grid, every curve with its default marker.
-  const SolverMesh* solverMesh = nullptr;
+  /// One marker per grid curve, for the solver formats; empty or short: the defaults `curve_K`.
+  std::span<const Marker> markers;
   /// The mesh vertex of each grid point (GridOutcome::meshVertexOfGridPoint): a solver format writes the
   /// solution at the grid's points through it.
   std::span<const VertexId> meshVertexOfGridPoint;

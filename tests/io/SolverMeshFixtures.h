@@ -25,7 +25,7 @@ inline SolverMesh solverMeshOfInput(const PointInput& input, double minAngle = 0
     r.options.target = minAngle;
     pipeline::refine(t.domain, nullptr, r);
   }
-  return pipeline::solverMeshOf(pipeline::gridOf(t.domain).grid, std::move(markers));
+  return pipeline::solverMeshOf(pipeline::gridOf(t.domain).grid, markers);
 }
 
 inline SolverMesh solverMeshOfExample(const std::string& example, double minAngle = 0,

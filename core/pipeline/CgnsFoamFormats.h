@@ -1,13 +1,13 @@
 #pragma once
-/// \file SolverFormats.h
+/// \file CgnsFoamFormats.h
 /// The solver mesh formats of this layer for the registry (pipeline/MeshFormats.h): CGNS (`.cgns`,
 /// io/CgnsFile.h) and the OpenFOAM polyMesh (a name ending in `constant/polyMesh`, io/FoamMesh.h). Each
-/// writes MeshOutput::solverMesh, or the grid's own solver mesh with default markers when there is none.
+/// writes the solver mesh of the run's grid (SolverMeshOutput.h) with MeshOutput::markers.
 
 #include "pipeline/MeshFormats.h"
 
 namespace harley::pipeline {
 
-void addSolverFormats(MeshFormatRegistry& registry);
+void addCgnsAndFoamFormats(MeshFormatRegistry& registry);
 
 }  // namespace harley::pipeline

@@ -1,4 +1,4 @@
-#include "pipeline/SolverFormats.h"
+#include "pipeline/CgnsFoamFormats.h"
 
 #include "io/CgnsFile.h"
 #include "io/FoamMesh.h"
@@ -9,12 +9,19 @@ namespace harley::pipeline {
 
 namespace {
 
-// The output's solver mesh: the one given, else made here (into `made`) from the grid.
-const SolverMesh& solverMeshFor(const std::string& path, const MeshOutput& output, SolverMesh& made) {
-  if (output.solverMesh) return *output.solverMesh;
+SolverMesh solverMeshFor(const std::string& path, const MeshOutput& output) {
   if (!output.grid) throw OutputError("cannot write " + path + ": there is no grid");
-  made = solverMeshOf(*output.grid);
-  return made;
+  return solverMeshOf(*output.grid, output.markers);
+}
+
+// U at each grid point, from U per mesh vertex through the mesh vertex of each grid point.
+std::vector<Conserved> valuesAtGridPoints(const std::string& path, const MeshOutput& output) {
+  if (output.meshVertexOfGridPoint.size() != output.grid->points.size())
+    throw OutputError("cannot write " + path + ": the solution has no point numbering for the grid");
+  std::vector<Conserved> values;
+  values.reserve(output.meshVertexOfGridPoint.size());
+  for (VertexId v : output.meshVertexOfGridPoint) values.push_back(output.solution->values[v]);
+  return values;
 }
 
 class CgnsFormat : public MeshFormat {
@@ -24,12 +31,9 @@ class CgnsFormat : public MeshFormat {
   bool opensAsDocument() const override { return false; }
   bool needsGrid() const override { return true; }
   void write(const std::string& path, const MeshOutput& output) const override {
-    SolverMesh made;
-    const SolverMesh& mesh = solverMeshFor(path, output, made);
+    const SolverMesh mesh = solverMeshFor(path, output);
     if (!output.solution) return writeCgnsFile(path, mesh);
-    if (output.meshVertexOfGridPoint.size() != mesh.points.size())
-      throw OutputError("cannot write " + path + ": the solution has no point numbering for the grid");
-    writeCgnsFile(path, mesh, valuesAtGridPoints(output.solution->values, output.meshVertexOfGridPoint));
+    writeCgnsFile(path, mesh, valuesAtGridPoints(path, output));
   }
 };
 
@@ -40,14 +44,13 @@ class FoamFormat : public MeshFormat {
   bool opensAsDocument() const override { return false; }
   bool needsGrid() const override { return true; }
   void write(const std::string& path, const MeshOutput& output) const override {
-    SolverMesh made;
-    writeFoamPolyMesh(path, solverMeshFor(path, output, made));
+    writeFoamPolyMesh(path, solverMeshFor(path, output));
   }
 };
 
 }  // namespace
 
-void addSolverFormats(MeshFormatRegistry& registry) {
+void addCgnsAndFoamFormats(MeshFormatRegistry& registry) {
   registry.add(std::make_shared<CgnsFormat>());
   registry.add(std::make_shared<FoamFormat>());
 }
