@@ -52,7 +52,7 @@ TEST(MeshFormats, TheExtensionChoosesAndAnyOtherNameIsAHarleyGrid) {
   formats.add(other);
   EXPECT_EQ(formats.byExtension("x.grid"), other.get());
   EXPECT_EQ(&formats.forPath("x.grid.2"), grid);
-  EXPECT_EQ(formats.formats().size(), 3u);
+  EXPECT_EQ(formats.formats().size(), pipeline::coreMeshFormats().formats().size() + 2);
   formats.forPath("y.vtu").write("y.vtu", {});
   EXPECT_EQ(vtu->written, "y.vtu");
 }
