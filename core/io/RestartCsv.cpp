@@ -11,20 +11,20 @@ namespace harley {
 
 namespace {
 
-// The fields of a line: split at commas and tabs, each trimmed of blanks and of one pair of quotes.
-std::vector<std::string> fieldsOf(const std::string& line) {
+// The fields of a line: split at `separator`, each trimmed of blanks and tabs and of one pair of quotes.
+std::vector<std::string> fieldsOf(const std::string& line, char separator) {
   std::vector<std::string> fields;
   std::string field;
   const auto finish = [&] {
-    const auto first = field.find_first_not_of(" \r");
-    const auto last = field.find_last_not_of(" \r");
+    const auto first = field.find_first_not_of(" \t\r");
+    const auto last = field.find_last_not_of(" \t\r");
     std::string f = first == std::string::npos ? "" : field.substr(first, last - first + 1);
     if (f.size() >= 2 && f.front() == '"' && f.back() == '"') f = f.substr(1, f.size() - 2);
     fields.push_back(f);
     field.clear();
   };
   for (char c : line) {
-    if (c == ',' || c == '\t')
+    if (c == separator)
       finish();
     else
       field.push_back(c);
@@ -41,7 +41,9 @@ PointSolution parseRestartCsv(const std::string& text, const std::string& name) 
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw InputError(name, 0, "the file is empty (expected a header line)");
-  const std::vector<std::string> header = fieldsOf(line);
+  // SU2 7 and later separate by commas, earlier versions by tabs: the header tells which.
+  const char separator = line.find(',') != std::string::npos ? ',' : '\t';
+  const std::vector<std::string> header = fieldsOf(line, separator);
   const char* wanted[6] = {"x", "y", "Density", "Momentum_x", "Momentum_y", "Energy"};
   std::size_t column[6];
   std::size_t needed = 0;
@@ -60,7 +62,7 @@ PointSolution parseRestartCsv(const std::string& text, const std::string& name) 
   while (std::getline(in, line)) {
     ++lineNo;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> fields = fieldsOf(line);
+    const std::vector<std::string> fields = fieldsOf(line, separator);
     if (fields.size() < needed)
       throw InputError(
           name, lineNo,

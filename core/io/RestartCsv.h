@@ -2,8 +2,9 @@
 /// \file RestartCsv.h
 /// SU2's restart file in its CSV form (`restart_flow.csv`, `-is FILE.csv`, issue 18): a header line of
 /// quoted column names, `"PointID","x","y","Density","Momentum_x","Momentum_y","Energy",...`, then one line
-/// per point. Columns are found by name, in any order, separated by commas (SU2 7 and later) or tabs
-/// (earlier versions); other columns are ignored.
+/// per point. Columns are found by name, in any order, separated by commas (SU2 7 and later; a header
+/// without a comma: tabs, as earlier versions wrote it); blanks round a field are ignored, and so are
+/// other columns.
 
 #include <string>
 
