@@ -238,6 +238,19 @@ TEST(HarleySolverIoCli, Su2sRestartCsvByColumnNameAdaptsAsTheSolutionFile) {
   expectSameAdaptation(ref, "restart_flow.csv", true);
 }
 
+TEST(HarleySolverIoCli, TheAdaptedSolutionGoesIntoTheCgnsFileAtTheGridsPoints) {
+  const Reference ref = reference("cli_cgns_solution");
+  const test::ProgramOutcome r = harley(
+      ref.dir,
+      "-ig channel.grid -is channel.soln -a -r 6 --power 0.2 --max-cells 3000 --smooth 0 -og out.cgns -os "
+      "out.soln");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const CgnsContents back = readCgnsFile(ref.dir + "/out.cgns");
+  EXPECT_EQ(back.mesh.points, readGridFile(ref.dir + "/out.grid").points);
+  EXPECT_EQ(back.solution, ref.adapted.values);
+  EXPECT_EQ(back.solution, readSolutionFile(ref.dir + "/out.soln").values);
+}
+
 TEST(HarleySolverIoCli, ASolutionMissingAGridPointOrAColumnIsRefusedAndNothingWritten) {
   const std::string dir = test::scratchDirectory("cli_is_bad");
   fs::copy_file(test::sourcePath("examples/case4/channel.grid"), dir + "/channel.grid");
