@@ -96,6 +96,14 @@ TEST(HarleySolverIoCli, OneAirfoilInARectangleIsACgnsFileWithItsMarkers) {
   EXPECT_EQ(farEdges, 32u);  // 4 sides of 9 points
 }
 
+TEST(HarleySolverIoCli, HelpListsTheAirfoilSolutionAndSolverMeshFlags) {
+  const test::ProgramOutcome r = harley(test::scratchDirectory("cli_solver_help"), "--help");
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* text : {"-i FILE.dat", "--far-field circle:R:N", "--far-field rect:XMIN,YMIN,XMAX,YMAX:N",
+                           "-is FILE.csv|.vtu|.vtk", ".cgns CGNS", "constant/polyMesh an OpenFOAM"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << "\n" << r.out;
+}
+
 TEST(HarleySolverIoCli, AirfoilMisuseAndBadFilesAreRefused) {
   const std::string dir = test::scratchDirectory("cli_airfoil_bad");
   test::ProgramOutcome r = harley(dir, "-i " + nlr("main") + " -o a.grid");
