@@ -105,7 +105,14 @@ class CgnsWriter {
   }
 
   void checkNames() const {
-    for (const Marker& m : mesh_.markers) {
+    for (std::size_t k = 0; k < mesh_.markers.size(); ++k) {
+      const Marker& m = mesh_.markers[k];
+      for (std::size_t j = 0; j < k; ++j)
+        if (mesh_.markers[j].name == m.name)
+          throw OutputError("cannot write " + path_ + ": two markers are named \"" + m.name + "\" (curves " +
+                            std::to_string(j + 1) + " and " + std::to_string(k + 1) + ")");
+      if (m.name.find('/') != std::string::npos)
+        throw OutputError("cannot write " + path_ + ": marker \"" + m.name + "\": a CGNS name has no /");
       if (m.name.size() > kCgnsNameLength)
         throw OutputError("cannot write " + path_ + ": marker \"" + m.name +
                           "\": a CGNS name has at most 32 characters");

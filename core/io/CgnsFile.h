@@ -21,8 +21,9 @@ namespace harley {
 inline constexpr std::size_t kCgnsNameLength = 32;
 
 /// Writes `mesh` (and `solution`, U per point, when not empty) atomically. Throws OutputError naming the
-/// path: a marker name CGNS cannot hold (longer than 32 characters, or `Triangles`, which the triangle
-/// section has), a solution of the wrong size, or a failure the library reports.
+/// path: a marker name CGNS cannot hold (longer than 32 characters, with a `/`, `Triangles`, which the
+/// triangle section has, or the name of another marker), a solution of the wrong size, or a failure the
+/// library reports.
 void writeCgnsFile(const std::string& path, const SolverMesh& mesh, std::span<const Conserved> solution = {});
 
 struct CgnsContents {

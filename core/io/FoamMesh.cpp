@@ -210,7 +210,12 @@ std::string boundaryText(const FoamFaces& f) {
 }
 
 void checkPatchNames(const std::string& directory, const SolverMesh& mesh) {
-  for (const Marker& m : mesh.markers) {
+  for (std::size_t k = 0; k < mesh.markers.size(); ++k) {
+    const Marker& m = mesh.markers[k];
+    for (std::size_t j = 0; j < k; ++j)
+      if (mesh.markers[j].name == m.name)
+        throw OutputError("cannot write " + directory + ": two markers are named \"" + m.name +
+                          "\" (curves " + std::to_string(j + 1) + " and " + std::to_string(k + 1) + ")");
     const bool reserved = m.name == kFoamFrontAndBack;
     if (reserved || m.name.find_first_of(";{}()/\\") != std::string::npos)
       throw OutputError("cannot write " + directory + ": marker \"" + m.name + "\" " +

@@ -24,7 +24,8 @@ double foamThickness(const SolverMesh& mesh);
 /// Writes the polyMesh folder `directory` (made, with its parents, when missing). Every file is written to
 /// a temporary file first and all are renamed into place only when all are complete; on failure nothing
 /// is left (folders this call made are removed). Throws OutputError naming the folder: a marker name that
-/// is not an OpenFOAM word (one of ;{}()/\ or `frontAndBack`), or a file that cannot be written.
+/// is not an OpenFOAM word (one of ;{}()/\ or `frontAndBack`), two markers of one name, or a file that
+/// cannot be written.
 void writeFoamPolyMesh(const std::string& directory, const SolverMesh& mesh);
 
 }  // namespace harley

@@ -24,11 +24,9 @@ if(TARGET HarleyPartitionCliTest AND TARGET harley_vtk)
   target_link_libraries(HarleyPartitionCliTest PRIVATE harley_vtk)
   target_compile_definitions(HarleyPartitionCliTest PRIVATE HARLEY_WITH_VTK=1)
 endif()
-# HarleySolverIoCliTest writes the other solvers' .vtu and .vtk with VTK's own writers.
-if(TARGET HarleySolverIoCliTest)
-  if(TARGET harley_vtk)
-    target_link_libraries(HarleySolverIoCliTest PRIVATE harley_vtk)
-  else()
-    set_target_properties(HarleySolverIoCliTest PROPERTIES EXCLUDE_FROM_ALL ON)
-  endif()
+# HarleySolverIoCliTest writes the other solvers' .vtu and .vtk with VTK's own writers, when VTK is built in
+# (harley reads them only then).
+if(TARGET HarleySolverIoCliTest AND TARGET harley_vtk)
+  target_link_libraries(HarleySolverIoCliTest PRIVATE harley_vtk)
+  target_compile_definitions(HarleySolverIoCliTest PRIVATE HARLEY_WITH_VTK=1)
 endif()

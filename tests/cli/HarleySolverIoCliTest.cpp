@@ -4,6 +4,7 @@
 // in any point order, giving the same adapted grid and solution as the HARLEY solution file; and the
 // refusals, with exit codes, messages and nothing written.
 #include <gtest/gtest.h>
+#ifdef HARLEY_WITH_VTK
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -11,6 +12,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#endif
 
 #include <algorithm>
 #include <filesystem>
@@ -176,6 +178,7 @@ void expectSameAdaptation(const Reference& ref, const std::string& solutionFile,
   }
 }
 
+#ifdef HARLEY_WITH_VTK  // harley reads .vtu and .vtk only when built with VTK
 vtkNew<vtkUnstructuredGrid> pointGrid(const Reference& ref, bool conservative, double gamma) {
   vtkNew<vtkUnstructuredGrid> ug;
   vtkNew<vtkPoints> points;
@@ -227,6 +230,8 @@ TEST(HarleySolverIoCli, ALegacyVtkOfFoamToVtksPrimitiveNamesIsConvertedWithGamma
   ASSERT_EQ(w->Write(), 1);
   expectSameAdaptation(ref, "foam.vtk", false);
 }
+
+#endif
 
 TEST(HarleySolverIoCli, Su2sRestartCsvByColumnNameAdaptsAsTheSolutionFile) {
   const Reference ref = reference("cli_is_csv");

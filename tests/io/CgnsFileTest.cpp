@@ -92,6 +92,10 @@ TEST(CgnsFile, RefusesANameCgnsCannotHoldAndLeavesNothing) {
   }
   mesh.markers[0].name = "Triangles";
   EXPECT_THROW(writeCgnsFile(path, mesh), OutputError);
+  mesh.markers[0].name = "a/b";
+  EXPECT_THROW(writeCgnsFile(path, mesh), OutputError);
+  mesh.markers[0].name = mesh.markers[1].name;
+  EXPECT_THROW(writeCgnsFile(path, mesh), OutputError);
   std::vector<Conserved> tooFew(3);
   mesh.markers[0].name = "wall";
   EXPECT_THROW(writeCgnsFile(path, mesh, tooFew), OutputError);

@@ -189,7 +189,7 @@ TEST(FoamMesh, Case3PassesCheckMeshWithAPatchPerMarkerTypedFromItsKind) {
 TEST(FoamMesh, RefusesAPatchNameOpenFoamCannotReadAndLeavesNoFolder) {
   const std::string dir = test::scratchDirectory("foam_refusal");
   SolverMesh mesh = test::solverMeshOfExample("case2.input");
-  for (const char* bad : {"a;b", "frontAndBack", "x(1)"}) {
+  for (const char* bad : {"a;b", "frontAndBack", "x(1)", "curve_2"}) {  // curve_2: curve 2's name
     mesh.markers[0].name = bad;
     EXPECT_THROW(writeFoamPolyMesh(dir + "/case/constant/polyMesh", mesh), OutputError) << bad;
   }
