@@ -40,7 +40,7 @@ class CgnsFormat : public MeshFormat {
 class FoamFormat : public MeshFormat {
  public:
   std::string name() const override { return "OpenFOAM polyMesh"; }
-  std::vector<std::string> extensions() const override { return {"constant/polymesh", "constant/polymesh/"}; }
+  std::vector<std::string> extensions() const override { return {"constant/polyMesh", "constant/polyMesh/"}; }
   bool opensAsDocument() const override { return false; }
   bool needsGrid() const override { return true; }
   void write(const std::string& path, const MeshOutput& output) const override {

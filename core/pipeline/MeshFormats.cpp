@@ -40,7 +40,7 @@ const MeshFormat* MeshFormatRegistry::byExtension(const std::string& path) const
   for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
     for (const std::string& e : (*it)->extensions())
       // ".vtu" alone is no VTK file, but "constant/polyMesh" alone is an OpenFOAM mesh
-      if ((name.size() > e.size() || e[0] != '.') && name.ends_with(e)) return it->get();
+      if ((name.size() > e.size() || e[0] != '.') && name.ends_with(lowerCase(e))) return it->get();
   return nullptr;
 }
 
@@ -48,7 +48,7 @@ const MeshFormat* MeshFormatRegistry::withExtension(const std::string& extension
   const std::string wanted = lowerCase(extension);
   for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
     for (const std::string& e : (*it)->extensions())
-      if (e == wanted) return it->get();
+      if (lowerCase(e) == wanted) return it->get();
   return nullptr;
 }
 

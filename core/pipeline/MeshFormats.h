@@ -45,7 +45,8 @@ class MeshFormat {
   virtual ~MeshFormat() = default;
   /// "HARLEY grid", "VTK unstructured grid".
   virtual std::string name() const = 0;
-  /// Lower case, with the dot: ".grid", ".vtu". The first is the one a dialog suggests.
+  /// With the dot: ".grid", ".vtu" (or a name's end without one: "constant/polyMesh"), matched whatever
+  /// the case. The first is the one a dialog suggests.
   virtual std::vector<std::string> extensions() const = 0;
   /// True when the file can be opened again as the same document (its curves and numbering kept): writing
   /// it saves the studio's document. A view format (.vtu) cannot.
