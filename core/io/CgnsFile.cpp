@@ -289,6 +289,7 @@ class CgnsReader {
       m.name = name;
       out_.mesh.markers.push_back(m);
       markerOfSection_[m.name] = marker;
+      sectionRange_.push_back({start, end});
       for (std::size_t i = 0; i < corners.size(); i += 2)
         out_.mesh.boundary.push_back({vertex(corners[i]), vertex(corners[i + 1]), marker});
     }
@@ -312,6 +313,18 @@ class CgnsReader {
       const auto it = markerOfSection_.find(name);
       if (it == markerOfSection_.end())
         fail(std::string("boundary condition ") + name + " has no BAR_2 section");
+      // Its edges: EdgeCenter and the point list of exactly its section's element numbers.
+      CGNS_ENUMT(GridLocation_t) location;
+      check(cg_boco_gridlocation_read(fn_, 1, 1, bc, &location));
+      const auto [first, last] = sectionRange_[it->second];
+      if (location != CGNS_ENUMV(EdgeCenter) || set != CGNS_ENUMV(PointList) || count != last - first + 1)
+        fail(std::string("boundary condition ") + name + " is not the EdgeCenter point list of its section");
+      std::vector<cgsize_t> elements(static_cast<std::size_t>(count));
+      check(cg_boco_read(fn_, 1, 1, bc, elements.data(), nullptr));
+      for (cgsize_t k = 0; k < count; ++k)
+        if (elements[std::size_t(k)] != first + k)
+          fail(std::string("boundary condition ") + name + " lists element " +
+               std::to_string(elements[std::size_t(k)]) + ", not its section's " + std::to_string(first + k));
       out_.mesh.markers[it->second].kind = kindOf(type);
     }
   }
@@ -335,6 +348,7 @@ class CgnsReader {
   int fn_ = -1;
   cgsize_t points_ = 0, cells_ = 0;
   std::map<std::string, std::uint32_t> markerOfSection_;
+  std::vector<std::array<cgsize_t, 2>> sectionRange_;  ///< per marker, its BAR_2 section's elements
   CgnsContents out_;
 };
 

@@ -32,7 +32,8 @@ struct CgnsContents {
 };
 
 /// Reads a file as writeCgnsFile writes it (one base, one unstructured zone, a TRI_3 section, BAR_2
-/// sections with a BC_t of the same name). Throws InputError naming the file for anything else.
+/// sections, each with a BC_t of the same name at EdgeCenter listing exactly its elements). Throws
+/// InputError naming the file for anything else.
 CgnsContents readCgnsFile(const std::string& path);
 
 }  // namespace harley
