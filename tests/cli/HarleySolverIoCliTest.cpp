@@ -114,6 +114,9 @@ TEST(HarleySolverIoCli, AirfoilMisuseAndBadFilesAreRefused) {
   r = harley(dir, "-i '" + test::sourcePath("examples/case1.input") + "' -i " + nlr("main") +
                       " --far-field circle:5:20");
   EXPECT_EQ(r.exitCode, 2) << r.out;
+  r = harley(dir, "-i '" + test::sourcePath("examples/case2.input") + "' --far-field circle:5:20");
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("--far-field goes round airfoil elements"), std::string::npos) << r.out;
   r = harley(dir, "-i " + nlr("main") + " --far-field circle:5");
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("--far-field takes circle:R:N"), std::string::npos) << r.out;
