@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "geometry/Predicates.h"
 #include "io/AtomicFile.h"
 #include "util/Errors.h"
 
@@ -37,12 +38,31 @@ struct FoamFaces {
 
 std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
 
-const char* patchType(MarkerKind kind) {
-  switch (kind) {
+// True when every edge of `marker` lies on one straight line (exact orient2d): its faces are one plane.
+bool isStraight(const SolverMesh& mesh, std::uint32_t marker) {
+  std::optional<std::pair<Point2, Point2>> line;
+  for (const BoundaryEdge& e : mesh.boundary) {
+    if (e.marker != marker) continue;
+    const Point2 a = mesh.points[e.a], b = mesh.points[e.b];
+    if (!line) {
+      line = std::pair{a, b};
+      continue;
+    }
+    if (orient2d(line->first, line->second, a) != 0 || orient2d(line->first, line->second, b) != 0)
+      return false;
+  }
+  return true;
+}
+
+// OpenFOAM refuses a symmetryPlane patch that is not planar ("split the patch into planar parts or use the
+// symmetry patch type"), and a marker is often a whole closed curve: so a symmetry marker is a
+// symmetryPlane when its edges lie on one line, and a symmetry patch otherwise.
+const char* patchType(const SolverMesh& mesh, std::uint32_t marker) {
+  switch (mesh.markers[marker].kind) {
     case MarkerKind::Wall:
       return "wall";
     case MarkerKind::Symmetry:
-      return "symmetryPlane";
+      return isStraight(mesh, marker) ? "symmetryPlane" : "symmetry";
     default:
       return "patch";
   }
@@ -93,7 +113,7 @@ class FoamFaceBuilder {
 
   void boundaryFaces() {
     for (std::uint32_t m = 0; m < mesh_.markers.size(); ++m) {
-      Patch patch{mesh_.markers[m].name, patchType(mesh_.markers[m].kind), out_.faces.size(), 0};
+      Patch patch{mesh_.markers[m].name, patchType(mesh_, m), out_.faces.size(), 0};
       for (const BoundaryEdge& e : mesh_.boundary) {
         if (e.marker != m) continue;
         const std::optional<std::uint32_t> cell = cellLeftOf(e.a, e.b);

@@ -6,8 +6,10 @@
 /// `faces`, `owner`, `neighbour` and `boundary`, each with its FoamFile header: the internal faces first in
 /// upper-triangular order (by owner, then neighbour), the owner the lower-numbered cell and every face's
 /// normal (right-hand rule) out of its owner; then one patch per marker, named as the marker and typed from
-/// its kind (wall -> wall, symmetry -> symmetryPlane, any other -> patch), and last `frontAndBack`, of type
-/// empty, the triangles at z = 0 and at the top, which makes the mesh two-dimensional for OpenFOAM.
+/// its kind (wall -> wall, symmetry -> symmetryPlane when its edges lie on one straight line, else
+/// symmetry, since OpenFOAM refuses a symmetryPlane that is not planar; any other -> patch), and last
+/// `frontAndBack`, of type empty, the triangles at z = 0 and at the top, which makes the mesh
+/// two-dimensional for OpenFOAM.
 
 #include <string>
 

@@ -176,13 +176,39 @@ TEST(FoamMesh, Case3PassesCheckMeshWithAPatchPerMarkerTypedFromItsKind) {
   const std::string boundary = test::readFile(polyMesh + "/boundary");
   for (const char* patch :
        {"slat\n    {\n        type            wall;", "farfield\n    {\n        type            patch;",
-        "flap\n    {\n        type            symmetryPlane;",
+        "flap\n    {\n        type            symmetry;",
         "frontAndBack\n    {\n        type            empty;"})
     EXPECT_NE(boundary.find(patch), std::string::npos) << patch << "\n" << boundary;
-  // The symmetry plane is not planar here, so checkMesh is run on the walls-and-patches version.
-  SolverMesh plain = mesh;
-  plain.markers[2].kind = MarkerKind::Wall;
-  writeFoamPolyMesh(polyMesh, plain);
+  // The flap is a closed curve, no plane: a symmetry patch (a symmetryPlane is OpenFOAM's fatal error).
+  expectMeshOk(dir + "/case");
+}
+
+// A rectangle of two rows of triangles, its bottom a symmetry marker on the line y = 0.
+SolverMesh strip() {
+  SolverMesh m;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 5; ++i) m.points.push_back({0.5 * i, 0.5 * j});
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    m.triangles.push_back({i, i + 1, i + 6});
+    m.triangles.push_back({i, i + 6, i + 5});
+  }
+  for (std::uint32_t i = 0; i < 4; ++i) m.boundary.push_back({i, i + 1, 0});
+  m.boundary.push_back({4, 9, 1});
+  for (std::uint32_t i = 9; i > 5; --i) m.boundary.push_back({i, i - 1, 1});
+  m.boundary.push_back({5, 0, 1});
+  m.markers = {test::marker("bottom", MarkerKind::Symmetry), test::marker("rest", MarkerKind::Wall)};
+  return m;
+}
+
+TEST(FoamMesh, AStraightSymmetryMarkerIsASymmetryPlaneCheckMeshPasses) {
+  const std::string dir = test::scratchDirectory("foam_symmetry_plane");
+  const std::string polyMesh = dir + "/case/constant/polyMesh";
+  const SolverMesh mesh = strip();
+  writeFoamPolyMesh(polyMesh, mesh);
+  const std::string boundary = test::readFile(polyMesh + "/boundary");
+  EXPECT_NE(boundary.find("bottom\n    {\n        type            symmetryPlane;"), std::string::npos)
+      << boundary;
+  expectFoamOrdering(polyMesh, mesh.triangles.size());
   expectMeshOk(dir + "/case");
 }
 
