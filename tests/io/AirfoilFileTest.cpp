@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <sstream>
 
 #include "domain/CurveValidation.h"
@@ -130,6 +131,35 @@ TEST(AirfoilFile, BadFilesAreRefusedWithFileAndLine) {
   test::expectInputError([] { parseAirfoilText("NAME\n10. 10.\n0 0\n1 0\n", "counts.dat"); }, "counts.dat", 2,
                          {"counts line", "10 + 10"});
   test::expectInputError([] { parseAirfoilText("", "empty.dat"); }, "empty.dat", 0, {"no points"});
+}
+
+// Every file a byte's change away from a real one reads, with finite points, three or more distinct and one
+// line each, or is an InputError; nothing else escapes the reader.
+TEST(AirfoilFile, MangledFilesReadOrAreInputErrors) {
+  const std::string good = selig(surface(12, 1, 0.002), surface(12, -1, 0.002)) + "\n" +
+                           lednicer(surface(5, 1, 0), surface(5, -1, 0), true);
+  const std::string alphabet = "0123456789.-+eE \t\n,xnai";
+  std::mt19937 random(18);
+  std::size_t read = 0, refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = good.substr(0, random() % (good.size() + 1));
+    for (int k = 0, edits = 1 + int(random() % 4); k < edits && !text.empty(); ++k)
+      text[random() % text.size()] = alphabet[random() % alphabet.size()];
+    try {
+      const AirfoilElement e = parseAirfoilText(text, "m.dat");
+      ASSERT_GE(e.curve.points.size(), 3u) << text;
+      ASSERT_EQ(e.curve.lines.size(), e.curve.points.size());
+      for (const Point2& p : e.curve.points) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << text;
+      for (std::size_t i = 1; i < e.curve.points.size(); ++i)
+        ASSERT_NE(e.curve.points[i], e.curve.points[i - 1]);
+      ++read;
+    } catch (const InputError& error) {
+      ASSERT_EQ(error.file(), "m.dat");
+      ++refused;
+    }
+  }
+  EXPECT_GT(read, 100u);  // both outcomes are exercised
+  EXPECT_GT(refused, 100u);
 }
 
 TEST(AirfoilInput, ASelfIntersectingElementIsNamedByItsFileAndLine) {

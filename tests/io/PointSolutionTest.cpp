@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "io/PointSolution.h"
@@ -96,6 +97,32 @@ TEST(RestartCsv, BadFilesAreRefusedWithFileAndLine) {
                          {"Energy is not a finite number: \"x\""});
   test::expectInputError([&] { parseRestartCsv(head, "g.csv"); }, "g.csv", 1, {"no points"});
   test::expectInputError([] { parseRestartCsv("", "h.csv"); }, "h.csv", 0, {"empty"});
+}
+
+TEST(RestartCsv, MangledFilesReadOrAreInputErrors) {
+  const std::string good =
+      "\"PointID\",\"x\",\"y\",\"Density\",\"Momentum_x\",\"Momentum_y\",\"Energy\"\n"
+      "0, 0.5, -0.25, 1.2, 0.3, -0.1, 2.75\n1, 1, 2, 1.5, 0, 0, 3\n2, 3, 4, 1, 1, 1, 9\n";
+  const std::string alphabet = "0123456789.-+eE \t\n,\"xyDn";
+  std::mt19937 random(18);
+  std::size_t read = 0, refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = good.substr(0, random() % (good.size() + 1));
+    for (int k = 0, edits = 1 + int(random() % 3); k < edits && !text.empty(); ++k)
+      text[random() % text.size()] = alphabet[random() % alphabet.size()];
+    try {
+      const PointSolution s = parseRestartCsv(text, "m.csv");
+      ASSERT_FALSE(s.points.empty());
+      ASSERT_EQ(s.values.size(), s.points.size());
+      for (const Conserved& u : s.values) ASSERT_TRUE(std::isfinite(u.rho) && std::isfinite(u.E)) << text;
+      ++read;
+    } catch (const InputError& error) {
+      ASSERT_EQ(error.file(), "m.csv");
+      ++refused;
+    }
+  }
+  EXPECT_GT(read, 10u);  // both outcomes are exercised (a cut line is mostly an error)
+  EXPECT_GT(refused, 100u);
 }
 
 }  // namespace
