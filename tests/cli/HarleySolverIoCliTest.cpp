@@ -234,6 +234,48 @@ TEST(HarleySolverIoCli, ALegacyVtkOfFoamToVtksPrimitiveNamesIsConvertedWithGamma
   expectSameAdaptation(ref, "foam.vtk", false);
 }
 
+// OpenFOAM's own foamToVTK on a case whose mesh harley wrote: its .vtu (the default) and its legacy .vtk
+// (-legacy), single-precision points twice each (z = 0 and the top) and cell values interpolated to the
+// points, read back as the solution on the same mesh's HARLEY grid.
+TEST(HarleySolverIoCli, FoamToVtksVtuAndLegacyVtkAreReadOnTheGridOfTheSameMesh) {
+  const std::string dir = test::scratchDirectory("cli_foam_to_vtk");
+  const std::string input =
+      "-i '" + test::sourcePath("examples/case4/channel.input") + "' --max-ar 0 --max-cells 0 --smooth 0 ";
+  ASSERT_EQ(harley(dir, input + "-o channel.grid").exitCode, 0);
+  ASSERT_EQ(harley(dir, input + "-o case/constant/polyMesh").exitCode, 0);
+  writeCaseFiles(dir + "/case");
+  fs::create_directories(dir + "/case/0");
+  const char* fields[3][4] = {{"p", "volScalarField", "[1 -1 -2 0 0 0 0]", "100000"},
+                              {"rho", "volScalarField", "[1 -3 0 0 0 0 0]", "1.25"},
+                              {"U", "volVectorField", "[0 1 -1 0 0 0 0]", "(100 20 0)"}};
+  for (const auto& f : fields)
+    test::writeFile(dir + "/case/0/" + f[0],
+                    std::string("FoamFile { version 2.0; format ascii; class ") + f[1] + "; object " + f[0] +
+                        "; }\ndimensions " + f[2] + ";\ninternalField uniform " + f[3] +
+                        ";\nboundaryField { \".*\" { type zeroGradient; } frontAndBack { type empty; } }\n");
+  ASSERT_TRUE(fs::exists("/usr/share/openfoam/etc/bashrc"))
+      << "OpenFOAM missing: install openfoam (.ci/deps)";
+  const test::ProgramOutcome vtk = test::runProgram(dir, "bash",
+                                                    "-c '. /usr/share/openfoam/etc/bashrc 2>/dev/null && "
+                                                    "foamToVTK -case case && foamToVTK -legacy -case case'");
+  ASSERT_EQ(vtk.exitCode, 0) << vtk.out;
+  const Conserved expected = conservedFromPrimitive(1.25, 100, 20, 1e5, 1.4);
+  for (const char* file : {"case/VTK/case_0/internal.vtu", "case/VTK/case_0.vtk"}) {
+    ASSERT_TRUE(fs::exists(dir + "/" + file)) << file << "\n" << vtk.out;
+    const test::ProgramOutcome r = harley(dir, std::string("-ig channel.grid -is ") + file +
+                                                   " -a --max-cells 1 --smooth 0 -og out.grid -os out.soln");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const Solution s = readSolutionFile(dir + "/out.soln");
+    ASSERT_EQ(s.values.size(), readGridFile(dir + "/channel.grid").points.size());
+    for (const Conserved& u : s.values) {  // foamToVTK writes single precision
+      EXPECT_NEAR(u.rho, expected.rho, 1e-6 * expected.rho) << file;
+      EXPECT_NEAR(u.rhoU, expected.rhoU, 1e-6 * expected.rhoU) << file;
+      EXPECT_NEAR(u.rhoV, expected.rhoV, 1e-6 * expected.rhoV) << file;
+      EXPECT_NEAR(u.E, expected.E, 1e-6 * expected.E) << file;
+    }
+  }
+}
+
 #endif
 
 TEST(HarleySolverIoCli, Su2sRestartCsvByColumnNameAdaptsAsTheSolutionFile) {
