@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
-#include <unordered_map>
+#include <utility>
 
 #include "geometry/Predicates.h"
 #include "io/AtomicFile.h"
@@ -19,7 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using Face = std::vector<std::uint32_t>;
+// A face's corners: four for a prism's side, three (the last kNoCorner) for its ends.
+using Face = std::array<std::uint32_t, 4>;
+constexpr std::uint32_t kNoCorner = 0xFFFFFFFF;
 
 struct Patch {
   std::string name;
@@ -73,7 +76,8 @@ class FoamFaceBuilder {
   explicit FoamFaceBuilder(const SolverMesh& mesh) : mesh_(mesh), n_(std::uint32_t(mesh.points.size())) {
     cellOfEdge_.reserve(3 * mesh.triangles.size());
     for (std::uint32_t c = 0; c < mesh.triangles.size(); ++c)
-      for (int i = 0; i < 3; ++i) cellOfEdge_[edgeKey(corner(c, i), corner(c, i + 1))] = c;
+      for (int i = 0; i < 3; ++i) cellOfEdge_.emplace_back(edgeKey(corner(c, i), corner(c, i + 1)), c);
+    std::sort(cellOfEdge_.begin(), cellOfEdge_.end());
   }
 
   FoamFaces build() {
@@ -88,8 +92,10 @@ class FoamFaceBuilder {
   // The side face over edge a -> b of a counter-clockwise triangle: its normal points out of that triangle.
   Face sideFace(std::uint32_t a, std::uint32_t b) const { return {a, b, b + n_, a + n_}; }
   std::optional<std::uint32_t> cellLeftOf(std::uint32_t a, std::uint32_t b) const {
-    const auto it = cellOfEdge_.find(edgeKey(a, b));
-    if (it == cellOfEdge_.end()) return std::nullopt;
+    const std::uint64_t key = edgeKey(a, b);
+    const auto it =
+        std::lower_bound(cellOfEdge_.begin(), cellOfEdge_.end(), std::pair{key, std::uint32_t(0)});
+    if (it == cellOfEdge_.end() || it->first != key) return std::nullopt;
     return it->second;
   }
 
@@ -103,8 +109,8 @@ class FoamFaceBuilder {
         if (other && *other > c) faces.emplace_back(*other, sideFace(a, b));
       }
       std::sort(faces.begin(), faces.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-      for (auto& [other, face] : faces) {
-        out_.faces.push_back(std::move(face));
+      for (const auto& [other, face] : faces) {
+        out_.faces.push_back(face);
         out_.owner.push_back(c);
         out_.neighbour.push_back(other);
       }
@@ -130,9 +136,9 @@ class FoamFaceBuilder {
     Patch patch{kFoamFrontAndBack, "empty", out_.faces.size(), 0};
     for (std::uint32_t c = 0; c < mesh_.triangles.size(); ++c) {
       const auto& t = mesh_.triangles[c];
-      out_.faces.push_back({t[0], t[2], t[1]});  // z = 0: clockwise seen from above, so the normal is -z
+      out_.faces.push_back({t[0], t[2], t[1], kNoCorner});  // z = 0: clockwise seen from above, normal -z
       out_.owner.push_back(c);
-      out_.faces.push_back({t[0] + n_, t[1] + n_, t[2] + n_});
+      out_.faces.push_back({t[0] + n_, t[1] + n_, t[2] + n_, kNoCorner});
       out_.owner.push_back(c);
       patch.count += 2;
     }
@@ -141,7 +147,8 @@ class FoamFaceBuilder {
 
   const SolverMesh& mesh_;
   const std::uint32_t n_;
-  std::unordered_map<std::uint64_t, std::uint32_t> cellOfEdge_;
+  /// Every triangle's directed edges (a << 32 | b, counter-clockwise) with the triangle, sorted.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> cellOfEdge_;
   FoamFaces out_;
 };
 
@@ -188,9 +195,10 @@ std::string facesText(const FoamFaces& f) {
   w.writeInt(static_cast<long long>(f.faces.size()));
   w.write("\n(\n");
   for (const Face& face : f.faces) {
-    w.writeInt(static_cast<long long>(face.size()));
+    const std::size_t corners = face[3] == kNoCorner ? 3 : 4;
+    w.writeInt(static_cast<long long>(corners));
     w.write('(');
-    for (std::size_t i = 0; i < face.size(); ++i) {
+    for (std::size_t i = 0; i < corners; ++i) {
       if (i > 0) w.write(' ');
       w.writeInt(face[i]);
     }
@@ -275,12 +283,13 @@ void writeFoamPolyMesh(const std::string& directory, const SolverMesh& mesh) {
                            " nCells:" + std::to_string(mesh.triangles.size()) +
                            " nFaces:" + std::to_string(faces.faces.size()) +
                            " nInternalFaces:" + std::to_string(faces.neighbour.size());
-  const std::pair<const char*, std::string> files[] = {
-      {"points", pointsText(mesh, foamThickness(mesh))},
-      {"faces", facesText(faces)},
-      {"owner", labelsText(faces.owner, "owner", note)},
-      {"neighbour", labelsText(faces.neighbour, "neighbour", note)},
-      {"boundary", boundaryText(faces)},
+  // Each file's text is made when it is written, so only one is held at a time.
+  const std::pair<const char*, std::function<std::string()>> files[] = {
+      {"points", [&] { return pointsText(mesh, foamThickness(mesh)); }},
+      {"faces", [&] { return facesText(faces); }},
+      {"owner", [&] { return labelsText(faces.owner, "owner", note); }},
+      {"neighbour", [&] { return labelsText(faces.neighbour, "neighbour", note); }},
+      {"boundary", [&] { return boundaryText(faces); }},
   };
 
   fs::path folder(directory);
@@ -294,7 +303,7 @@ void writeFoamPolyMesh(const std::string& directory, const SolverMesh& mesh) {
     std::vector<std::unique_ptr<AtomicPath>> written;
     for (const auto& [name, text] : files) {
       written.push_back(std::make_unique<AtomicPath>((folder / name).string()));
-      written.back()->writeText(text);
+      written.back()->writeText(text());
     }
     for (auto& file : written) file->commit();
   } catch (...) {
