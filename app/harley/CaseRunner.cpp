@@ -1,6 +1,7 @@
 #include "CaseRunner.h"
 
 #include <algorithm>
+#include <cctype>
 #include <functional>
 #include <ostream>
 
@@ -46,8 +47,11 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::istrea
   return writeAndPartition(cl, result.domain, in, out);
 }
 
+// A name ending in .dat, whatever the case.
 bool isAirfoilFile(const std::string& path) {
-  return path.size() > 4 && (path.ends_with(".dat") || path.ends_with(".DAT"));
+  std::string end = path.size() > 4 ? path.substr(path.size() - 4) : "";
+  for (char& c : end) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return end == ".dat";
 }
 
 // -i given more than once is for airfoil elements only, and an airfoil needs a far field round it.
