@@ -75,20 +75,24 @@ const pipeline::MeshFormatRegistry& outputFormats() {
 }  // namespace
 
 void writeGridOutput(const CommandLine& cl, const Mesh& mesh, const Grid& grid,
-                     const pipeline::SolutionData* solution, std::ostream& out) {
+                     const pipeline::SolutionData* solution, std::ostream& out,
+                     std::span<const VertexId> meshVertexOfGridPoint, const std::vector<Marker>& markers) {
   if (partitionWritesOutput(cl)) return;
   pipeline::MeshOutput output;
   output.mesh = &mesh;
   output.grid = &grid;
   output.solution = solution;
+  output.meshVertexOfGridPoint = meshVertexOfGridPoint;
+  output.markers = markers;
   outputFormats().forPath(cl.outputGrid).write(cl.outputGrid, output);
   out << "Grid write complete\n";
 }
 
-int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out) {
+int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out,
+                      const std::vector<Marker>& markers) {
   const pipeline::GridOutcome grid = pipeline::gridOf(domain);
   printGridSummary(out, grid);
-  writeGridOutput(cl, domain.mesh, grid.grid, nullptr, out);
+  writeGridOutput(cl, domain.mesh, grid.grid, nullptr, out, grid.meshVertexOfGridPoint, markers);
   if (!cl.partition) return kExitOk;
   PartitionSubject subject;  // Case 5
   subject.grid = &grid.grid;

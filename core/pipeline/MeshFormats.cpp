@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "io/GridFile.h"
+#include "pipeline/CgnsFoamFormats.h"
 #include "util/Errors.h"
 
 namespace harley::pipeline {
@@ -38,7 +39,8 @@ const MeshFormat* MeshFormatRegistry::byExtension(const std::string& path) const
   const std::string name = lowerCase(path);
   for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
     for (const std::string& e : (*it)->extensions())
-      if (name.size() > e.size() && name.ends_with(e)) return it->get();
+      // ".vtu" alone is no VTK file, but "constant/polyMesh" alone is an OpenFOAM mesh
+      if ((name.size() > e.size() || e[0] != '.') && name.ends_with(lowerCase(e))) return it->get();
   return nullptr;
 }
 
@@ -46,7 +48,7 @@ const MeshFormat* MeshFormatRegistry::withExtension(const std::string& extension
   const std::string wanted = lowerCase(extension);
   for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
     for (const std::string& e : (*it)->extensions())
-      if (e == wanted) return it->get();
+      if (lowerCase(e) == wanted) return it->get();
   return nullptr;
 }
 
@@ -65,6 +67,7 @@ std::vector<const MeshFormat*> MeshFormatRegistry::formats() const {
 MeshFormatRegistry coreMeshFormats() {
   MeshFormatRegistry r;
   r.add(std::make_shared<HarleyGridFormat>(), true);
+  addCgnsAndFoamFormats(r);
   return r;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/Grid.h"
+#include "io/Markers.h"
 #include "io/Solution.h"
 #include "mesh/Mesh.h"
 #include "util/Progress.h"
@@ -32,6 +33,11 @@ struct MeshOutput {
   const Grid* grid = nullptr;
   const SolutionData* solution = nullptr;  ///< null: no solution
   ProgressObserver* observer = nullptr;    ///< progress and Cancel, for a writer that reports them
+  /// One marker per grid curve, for the solver formats; empty or short: the defaults `curve_K`.
+  std::span<const Marker> markers;
+  /// The mesh vertex of each grid point (GridOutcome::meshVertexOfGridPoint): a solver format writes the
+  /// solution at the grid's points through it.
+  std::span<const VertexId> meshVertexOfGridPoint;
 };
 
 class MeshFormat {
@@ -39,7 +45,8 @@ class MeshFormat {
   virtual ~MeshFormat() = default;
   /// "HARLEY grid", "VTK unstructured grid".
   virtual std::string name() const = 0;
-  /// Lower case, with the dot: ".grid", ".vtu". The first is the one a dialog suggests.
+  /// With the dot: ".grid", ".vtu" (or a name's end without one: "constant/polyMesh"), matched whatever
+  /// the case. The first is the one a dialog suggests.
   virtual std::vector<std::string> extensions() const = 0;
   /// True when the file can be opened again as the same document (its curves and numbering kept): writing
   /// it saves the studio's document. A view format (.vtu) cannot.
