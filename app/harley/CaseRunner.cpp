@@ -47,11 +47,12 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::istrea
   return writeAndPartition(cl, result.domain, in, out);
 }
 
-// A name ending in .dat, whatever the case.
+// A name ending in .dat, whatever the case, that does not begin as a HARLEY point file (a point file
+// named .dat is still one).
 bool isAirfoilFile(const std::string& path) {
   std::string end = path.size() > 4 ? path.substr(path.size() - 4) : "";
   for (char& c : end) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return end == ".dat";
+  return end == ".dat" && !startsAsPointFile(path);
 }
 
 // -i given more than once is for airfoil elements only, and an airfoil needs a far field round it.

@@ -218,4 +218,26 @@ AirfoilElement readAirfoilFile(const std::string& path) {
   return parseAirfoilText(text.str(), path);
 }
 
+bool startsAsPointFile(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return false;
+  std::string head(4096, '\0');
+  file.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(file.gcount()));
+  std::size_t start = 0;
+  while (start < head.size()) {
+    std::size_t end = head.find('\n', start);
+    if (end == std::string::npos) end = head.size();
+    std::string line = head.substr(start, end - start);
+    start = end + 1;
+    if (const std::size_t bang = line.find('!'); bang != std::string::npos) line.resize(bang);
+    std::size_t a = line.find_first_not_of(" \t\r,");
+    if (a == std::string::npos) continue;  // blank or a comment
+    std::size_t b = line.find_last_not_of(" \t\r,");
+    const std::string token = line.substr(a, b - a + 1);
+    return !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
+  }
+  return false;
+}
+
 }  // namespace harley

@@ -42,6 +42,11 @@ struct AirfoilElement {
 /// points do not match, or fewer than three distinct points. (Whether the element is a simple polygon is
 /// checked with the other curves, pipeline/AirfoilInput.h.)
 AirfoilElement readAirfoilFile(const std::string& path);
+/// Whether a file begins as a HARLEY point/curve file does: its first line that is not blank or a `!`
+/// comment holds one whole number (ncurves) and nothing else. No airfoil file begins so (a name line has
+/// words, a coordinate line two numbers), so `harley -i FILE.dat` tells the two apart by this. Reads only
+/// the file's first 4 KB; false for a file that cannot be read (the real reader then says why).
+bool startsAsPointFile(const std::string& path);
 /// The same from text in memory; `name` is used in messages.
 AirfoilElement parseAirfoilText(const std::string& text, const std::string& name);
 

@@ -336,3 +336,23 @@ TEST(HarleySolverIoCli, ASolutionMissingAGridPointOrAColumnIsRefusedAndNothingWr
 
 }  // namespace
 }  // namespace harley
+
+namespace harley {
+namespace {
+
+// A HARLEY point file named .dat is still one (the manual's files are given any name): the same grid as
+// from its .input name.
+TEST(HarleySolverIoCli, APointFileNamedDatIsStillAPointFile) {
+  const std::string dir = test::scratchDirectory("cli_point_dat");
+  fs::copy_file(test::sourcePath("examples/case1.input"), dir + "/case1.dat",
+                fs::copy_options::overwrite_existing);
+  const test::ProgramOutcome a = harley(dir, "-i case1.dat -o dat.grid");
+  ASSERT_EQ(a.exitCode, 0) << a.out;
+  const test::ProgramOutcome b =
+      harley(dir, "-i '" + test::sourcePath("examples/case1.input") + "' -o input.grid");
+  ASSERT_EQ(b.exitCode, 0) << b.out;
+  EXPECT_EQ(test::readFile(dir + "/dat.grid"), test::readFile(dir + "/input.grid"));
+}
+
+}  // namespace
+}  // namespace harley

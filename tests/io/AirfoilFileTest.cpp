@@ -235,3 +235,25 @@ TEST(AirfoilInput, FarFieldsAreInChordsAboutTheFirstElementsBoxCentre) {
 
 }  // namespace
 }  // namespace harley
+
+namespace harley {
+namespace {
+
+// harley -i FILE.dat tells a HARLEY point file named .dat from an airfoil by its first line.
+TEST(AirfoilFile, APointFileIsToldFromAnAirfoilByItsFirstLine) {
+  const std::string dir = test::scratchDirectory("airfoil_sniff");
+  const auto starts = [&](const std::string& name, const std::string& text) {
+    test::writeFile(dir + "/" + name, text);
+    return startsAsPointFile(dir + "/" + name);
+  };
+  EXPECT_TRUE(starts("points.dat", "1\n4\n0 0\n1 0\n1 1\n0 1\n"));
+  EXPECT_TRUE(starts("commented.dat", "! case 1\n\n  0   ! a point cloud\n3\n0 0\n1 0\n0 1\n"));
+  EXPECT_FALSE(starts("selig.dat", "NACA 0012\n1.0 0.0\n0.5 0.06\n0.0 0.0\n0.5 -0.06\n1.0 0.0\n"));
+  EXPECT_FALSE(starts("bare.dat", "1.000000 0.001260\n0.5 0.06\n0.0 0.0\n0.5 -0.06\n"));
+  EXPECT_FALSE(starts("lednicer.dat", "NACA 0012 AIRFOILS\n  3.  3.\n\n0. 0.\n0.5 0.06\n1. 0.\n"));
+  EXPECT_FALSE(starts("empty.dat", ""));
+  EXPECT_FALSE(startsAsPointFile(dir + "/missing.dat"));
+}
+
+}  // namespace
+}  // namespace harley
