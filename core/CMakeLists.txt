@@ -38,6 +38,13 @@ add_library(harley_core STATIC
   io/GridFile.cpp
   io/SolutionFile.cpp
   io/Markers.cpp
+  io/MarkerFile.cpp
+  io/TextLines.cpp
+  io/SolverMeshText.cpp
+  io/Su2File.cpp
+  io/GmshFile.cpp
+  io/MeditFile.cpp
+  io/TriangleFile.cpp
   domain/CurveValidation.cpp
   partition/DualGraph.cpp
   partition/Bisection.cpp
@@ -58,6 +65,9 @@ add_library(harley_core STATIC
   pipeline/Smooth.cpp
   pipeline/AdaptCycle.cpp
   pipeline/GridOutput.cpp
+  pipeline/SolverMeshOutput.cpp
+  pipeline/SolverMeshInput.cpp
+  pipeline/SolverFormats.cpp
   pipeline/MeshFormats.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

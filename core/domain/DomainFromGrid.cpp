@@ -79,6 +79,7 @@ Domain domainFromGrid(const Grid& grid) {
     }
   }
   domain.curves.resize(curveCount);
+  domain.markers = markersForCurves({}, curveCount);  // curve K is b_bc K: curve_K until a sidecar names it
   for (std::size_t k = 0; k < curveCount; ++k)
     for (VertexId v = grid.curveStart[k]; v < grid.curveStart[k + 1]; ++v)
       domain.curves[k].vertices.push_back(v);

@@ -10,8 +10,9 @@
 
 namespace harley {
 
-/// The grid must satisfy the file rules (readGridFile checks them). Throws GeometryError when its cells do
-/// not form a valid triangulation together with the outside.
+/// Its markers are the defaults of its curve numbers (b_bc K: `curve_K`); the caller names them (a sidecar,
+/// io/MarkerFile.h). The grid must satisfy the file rules (readGridFile checks them). Throws GeometryError
+/// when its cells do not form a valid triangulation together with the outside.
 Domain domainFromGrid(const Grid& grid);
 
 }  // namespace harley

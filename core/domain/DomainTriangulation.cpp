@@ -229,6 +229,7 @@ Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves,
   domain.mesh = std::move(base.mesh);
   Mesh& mesh = domain.mesh;
   domain.curves.resize(curves.size());
+  domain.markers = markersForCurves({}, curves.size());
   for (std::size_t k = 0; k < curves.size(); ++k)
     for (std::size_t p = curveStart[k]; p < curveStart[k + 1]; ++p)
       domain.curves[k].vertices.push_back(base.vertexOfInput[p]);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/Point.h"
+#include "io/Markers.h"
 #include "mesh/Mesh.h"
 #include "triangulate/SwapCriterion.h"
 #include "triangulate/Triangulation.h"
@@ -32,6 +33,9 @@ struct Domain {
   Mesh mesh;
   /// The curves in input order, the last one the outer boundary. Refinement inserts split points into them.
   std::vector<DomainCurve> curves;
+  /// One marker per curve, in the curves' order (io/Markers.h): the default `curve_K` unless named. Every
+  /// operation keeps the curves' count and order, so the markers stay with their curves.
+  std::vector<Marker> markers;
   std::size_t interiorInserted = 0;
   std::size_t interiorOutside = 0;     ///< interior points outside the domain: skipped
   std::size_t interiorOnCurve = 0;     ///< interior points exactly on a boundary curve: skipped

@@ -12,6 +12,7 @@ GridOutcome gridOf(const Domain& domain) {
   else
     outcome.grid = gridFromDomain(domain.mesh, curveVertices(domain.curves), &outcome.meshVertexOfGridPoint);
   outcome.unreachableCells = unreachableCellCount(domain.mesh);
+  outcome.markers = markersForCurves(domain.markers, outcome.grid.curveCount());
   return outcome;
 }
 

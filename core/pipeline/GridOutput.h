@@ -18,6 +18,8 @@ struct GridOutcome {
   std::vector<VertexId> meshVertexOfGridPoint;
   /// Cells no walk across interior edges reaches from the first one (the manual's screen line).
   std::size_t unreachableCells = 0;
+  /// One marker per grid curve (the domain's; a point cloud's hull is `curve_1`).
+  std::vector<Marker> markers;
 };
 
 GridOutcome gridOf(const Domain& domain);

@@ -4,6 +4,8 @@
 #include <cctype>
 
 #include "io/GridFile.h"
+#include "io/MarkerFile.h"
+#include "pipeline/SolverFormats.h"
 #include "util/Errors.h"
 
 namespace harley::pipeline {
@@ -24,6 +26,9 @@ class HarleyGridFormat : public MeshFormat {
   void write(const std::string& path, const MeshOutput& output) const override {
     if (!output.grid) throw OutputError("cannot write " + path + ": there is no grid");
     writeGridFile(path, *output.grid);
+    const std::vector<Marker> markers =
+        markersForCurves({output.markers.begin(), output.markers.end()}, output.grid->curveCount());
+    if (!allDefaultMarkers(markers)) writeMarkerFile(markerSidecarPath(path), markers);
   }
 };
 
@@ -65,6 +70,7 @@ std::vector<const MeshFormat*> MeshFormatRegistry::formats() const {
 MeshFormatRegistry coreMeshFormats() {
   MeshFormatRegistry r;
   r.add(std::make_shared<HarleyGridFormat>(), true);
+  addSolverMeshFormats(r);
   return r;
 }
 

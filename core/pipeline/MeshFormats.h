@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "io/GmshFile.h"
 #include "io/Grid.h"
+#include "io/Markers.h"
 #include "io/Solution.h"
 #include "mesh/Mesh.h"
 #include "util/Progress.h"
@@ -32,6 +34,12 @@ struct MeshOutput {
   const Grid* grid = nullptr;
   const SolutionData* solution = nullptr;  ///< null: no solution
   ProgressObserver* observer = nullptr;    ///< progress and Cancel, for a writer that reports them
+  /// One marker per grid curve (GridOutcome::markers); empty or short: the defaults `curve_K`.
+  std::span<const Marker> markers;
+  /// The mesh vertex of each grid point (GridOutcome::meshVertexOfGridPoint); empty: found by coordinates.
+  std::span<const VertexId> meshVertexOfGridPoint;
+  /// The .msh version (`--msh-version`).
+  MshVersion mshVersion = MshVersion::V41;
 };
 
 class MeshFormat {
@@ -69,7 +77,9 @@ class MeshFormatRegistry {
   std::shared_ptr<const MeshFormat> fallback_;
 };
 
-/// The engine's own formats: the HARLEY grid (.grid, .dat), also the fallback.
+/// The engine's own formats: the HARLEY grid (.grid, .dat), also the fallback, which writes the marker
+/// sidecar `FILE.markers` beside the grid when the markers are not all default (io/MarkerFile.h); and the
+/// solver formats (SolverFormats.h): SU2 (.su2), Gmsh (.msh), Medit (.mesh) and Triangle (.node).
 MeshFormatRegistry coreMeshFormats();
 
 }  // namespace harley::pipeline

@@ -28,6 +28,7 @@ TriangulateOutcome triangulateInput(const PointInput& input, const TriangulateRe
   o.order = request.order;
   o.observer = request.observer;
   outcome.domain = triangulateDomain(polygons, counterClockwise, input.interior, o);
+  outcome.domain.markers = markersForCurves(request.markers, outcome.domain.curves.size());
   return outcome;
 }
 

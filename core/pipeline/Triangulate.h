@@ -19,6 +19,8 @@ namespace harley::pipeline {
 struct TriangulateRequest {
   SwapCriterion criterion = SwapCriterion::MaxMin;
   InsertionOrder order = InsertionOrder::Spatial;
+  /// The curves' markers in input order (io/Markers.h); missing ones are the defaults, extra ones dropped.
+  std::vector<Marker> markers;
   ProgressObserver* observer = nullptr;
 };
 
