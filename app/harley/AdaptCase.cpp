@@ -48,7 +48,8 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
                     : "You have chosen a Max-Min triangulation\n");
 
-  const Grid grid = readGridSaying(cl.inputGrid, out);
+  std::vector<Marker> markers;
+  const Grid grid = readGridSaying(cl, cl.inputGrid, out, markers);
   const Solution input = readSolutionFile(cl.inputSolution);
   checkSolution(input, grid.points.size(), choice.gamma, cl.inputSolution);
   out << "Solution read complete\n";
@@ -57,6 +58,7 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
 
   AdaptiveDomain adaptive = adaptiveDomainFromGrid(grid, input);
   Domain& domain = adaptive.domain;
+  domain.markers = markers;
   const InputSolution field(domain.mesh, adaptive.values);
 
   printMeasureForm(out, choice);
@@ -128,14 +130,19 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   printGridSummary(out, result);
   // The refinement measure per cell, for a .vtu and the partition's files (both carry it).
   std::vector<double> measure;
-  if (wantsVtu(cl.outputGrid) || cl.partition)
-    measure = solutionCellMeasures(domain.mesh, adaptive.values, choice);
+  if (anyVtuOutput(cl) || cl.partition) measure = solutionCellMeasures(domain.mesh, adaptive.values, choice);
   pipeline::SolutionData carried;
   carried.values = adaptive.values;
   carried.gamma = choice.gamma;
   carried.cellMeasure = measure;
   carried.measureName = solutionMeasureTitle(choice.ival);
-  writeGridOutput(cl, domain.mesh, result.grid, &carried, out);
+  pipeline::MeshOutput output;
+  output.mesh = &domain.mesh;
+  output.grid = &result.grid;
+  output.solution = &carried;
+  output.markers = result.markers;
+  output.meshVertexOfGridPoint = result.meshVertexOfGridPoint;
+  writeGridOutput(cl, output, out);
   writeSolutionFile(cl.outputSolution, adapted, cl.solutionEncoding.value_or(input.encoding));
   out << "Solution write complete\n";
   if (cl.partition) {  // Case 5 on the adapted grid; a .vtu or .pvtu carries the solution too

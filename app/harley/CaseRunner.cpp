@@ -1,5 +1,6 @@
 #include "CaseRunner.h"
 
+#include <cctype>
 #include <functional>
 #include <ostream>
 
@@ -8,6 +9,8 @@
 #include "Output.h"
 #include "PartitionCase.h"
 #include "io/PointFile.h"
+#include "io/TriangleFile.h"
+#include "pipeline/SolverMeshInput.h"
 #include "pipeline/Triangulate.h"
 #include "util/Errors.h"
 
@@ -23,7 +26,7 @@ std::string adaptationMisuse(const CommandLine& cl) {
     if (!cl.inputPoints.empty()) return "-a adapts the grid of -ig; -i is for Cases 1 to 3";
     return "";
   }
-  if (!cl.inputGrid.empty() && !cl.partition)
+  if (!cl.inputGrid.empty() && !cl.partition && !cl.meshInput)
     return "-ig is the grid of a solution-adaptive run (give -a and -is too) or of a partitioning run (-p)";
   if (!cl.inputSolution.empty()) return "-is is the solution of a solution-adaptive run: give -a and -ig too";
   if (cl.outputSolutionGiven) return "-os is written by a solution-adaptive run: give -a, -ig and -is";
@@ -37,7 +40,8 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::istrea
   pipeline::TriangulateRequest request;
   request.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
   request.order = cl.order;
-  const pipeline::TriangulateOutcome result = pipeline::triangulateInput(input, request);
+  pipeline::TriangulateOutcome result = pipeline::triangulateInput(input, request);
+  result.domain.markers = resolveMarkers(cl, cl.inputPoints, 1);  // the hull is the grid's one curve
   if (result.cloudDuplicates > 0)
     out << "Merged " << result.cloudDuplicates << " duplicate points (exact copies of earlier points)\n";
   return writeAndPartition(cl, result.domain, in, out);
@@ -62,9 +66,38 @@ int reportingErrors(const std::string& input, std::ostream& err, const std::func
 
 }  // namespace
 
-int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, std::ostream& err) {
+// -i of a mesh made elsewhere (.su2, .msh) is read as -ig reads a grid.
+CommandLine meshInputAsGrid(CommandLine cl) {
+  if (!cl.inputPoints.empty() && pipeline::isSolverMeshPath(cl.inputPoints)) {
+    if (!cl.inputGrid.empty())
+      throw UsageError("-i " + cl.inputPoints + " is a mesh, read as a grid: give it or -ig, not both");
+    cl.inputGrid = cl.inputPoints;
+    cl.inputPoints.clear();
+    cl.meshInput = true;
+  }
+  return cl;
+}
+
+// -i FILE.su2|FILE.msh alone: the mesh read and written to every -o.
+int convertMesh(const CommandLine& cl, std::ostream& out) {
+  std::vector<Marker> markers;
+  const Grid grid = readGridSaying(cl, cl.inputGrid, out, markers);
+  writeReadGrid(cl, grid, markers, out);
+  return kExitOk;
+}
+
+// A point file, or a Triangle .poly file (its curves, interior points and holes).
+PointInput readInput(const std::string& path) {
+  std::string lower = path;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.size() > 5 && lower.ends_with(".poly")) return readPolyFile(path).input;
+  return readPointFile(path);
+}
+
+int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out, std::ostream& err) {
+  const CommandLine cl = meshInputAsGrid(given);
 #ifndef HARLEY_WITH_VTK
-  if (wantsVtu(cl.outputGrid) || wantsPvtu(cl.outputGrid)) {
+  if (anyVtuOutput(cl) || wantsPvtu(cl.outputGrid)) {
     err << "harley: .vtu output is not available in this build (built without VTK)\n";
     return kExitUsage;
   }
@@ -78,8 +111,9 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
     return kExitUsage;
   }
   if (cl.adapt) return reportingErrors(cl.inputGrid, err, [&] { return runAdaptCase(cl, in, out); });
-  if (!cl.inputGrid.empty())  // -ig -p: partition the grid read (Case 5 on a grid)
+  if (!cl.inputGrid.empty() && cl.partition)  // -ig -p: partition the grid read (Case 5 on a grid)
     return reportingErrors(cl.inputGrid, err, [&] { return runGridPartitionCase(cl, in, out); });
+  if (cl.meshInput) return reportingErrors(cl.inputGrid, err, [&] { return convertMesh(cl, out); });
   if (cl.inputPoints.empty()) {
     err << "harley: no input point file given (use -i FILE; harley --help lists the options)\n";
     return kExitUsage;
@@ -87,7 +121,7 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
                     : "You have chosen a Max-Min triangulation\n");
   return reportingErrors(cl.inputPoints, err, [&] {
-    const PointInput input = readPointFile(cl.inputPoints);
+    const PointInput input = readInput(cl.inputPoints);
     if (!input.curves.empty()) return runDomainCase(cl, input, in, out);
     return triangulateCloud(cl, input, in, out);
   });

@@ -24,7 +24,12 @@ bool parseFileOption(const std::string& arg, const ValueOf& value, CommandLine& 
   if (is(arg, {"-i", "-I"})) {
     cl.inputPoints = value("an input point file name");
   } else if (is(arg, {"-o", "-O", "-og", "-OG"})) {
-    cl.outputGrid = value("an output grid file name");
+    const std::string path = value("an output grid file name");
+    if (cl.outputGiven)
+      cl.moreOutputs.push_back(path);
+    else
+      cl.outputGrid = path;
+    cl.outputGiven = true;
   } else if (is(arg, {"-ig", "-IG"})) {
     cl.inputGrid = value("an input grid file name");
   } else if (is(arg, {"-is", "-IS"})) {
@@ -173,7 +178,38 @@ bool parseBoundaryOption(const std::string& arg, const ValueOf& value, CommandLi
   return true;
 }
 
+// Boundary markers and solver formats: --marker, --msh-version.
+bool parseMarkerOption(const std::string& arg, const ValueOf& value, CommandLine& cl) {
+  if (arg == "--marker") {
+    const std::string v = value("K:NAME[:KIND] (for example 2:wall:wall)");
+    const std::size_t colon = v.find(':');
+    std::size_t curve = 0;
+    const char* last = v.data() + (colon == std::string::npos ? v.size() : colon);
+    const auto [end, ec] = std::from_chars(v.data(), last, curve);
+    if (colon == std::string::npos || ec != std::errc() || end != last || curve == 0)
+      throw UsageError("--marker takes K:NAME[:KIND] with a curve number K from 1, not \"" + v + "\"");
+    cl.markerFlags.push_back(v);
+  } else if (arg == "--msh-version") {
+    const std::string v = value("4.1 or 2.2");
+    if (v == "4.1")
+      cl.mshVersion = MshVersion::V41;
+    else if (v == "2.2")
+      cl.mshVersion = MshVersion::V22;
+    else
+      throw UsageError("--msh-version takes 4.1 or 2.2, not \"" + v + "\"");
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+std::vector<std::string> outputPaths(const CommandLine& cl) {
+  std::vector<std::string> paths{cl.outputGrid};
+  paths.insert(paths.end(), cl.moreOutputs.begin(), cl.moreOutputs.end());
+  return paths;
+}
 
 CommandLine parseCommandLine(const std::vector<std::string>& args) {
   CommandLine cl;
@@ -186,7 +222,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
     };
     if (parseFileOption(arg, value, cl) || parseCaseOption(arg, value, cl) ||
         parseLimitOption(arg, value, cl) || parseAdaptationOption(arg, value, cl) ||
-        parseBoundaryOption(arg, value, cl) || parsePartitionOption(arg, value, cl)) {
+        parseBoundaryOption(arg, value, cl) || parseMarkerOption(arg, value, cl) ||
+        parsePartitionOption(arg, value, cl)) {
       // parsed (a Case 5 option by PartitionCase.cpp)
     } else if (is(arg, {"-h", "-help", "--help", "-H"})) {
       cl.help = true;
@@ -202,6 +239,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
 std::string usageText() {
   return "harley usage:\n"
          "    -i [-I] input point file name                  <default:none>\n"
+         "        (FILE.poly: a Triangle .poly file; FILE.su2, FILE.msh: a mesh, read as -ig reads a grid)\n"
          "    -o [-O, -og] outfile grid file                 <default:grid.dat>\n"
          "    -ig [-IG] input grid file (-a or -p active)    <default:none>\n"
          "    -is [-IS] input solution file (-a active)      <default:none>\n"
@@ -251,13 +289,21 @@ std::string usageText() {
          "                           (-p after Cases 1 to 4, or on a grid read with -ig; the part file\n"
          "                           OUT.part.P and the schedule OUT.comm.P go beside -o OUT; -o X.pvtu\n"
          "                           writes one piece X_p.vtu per part)\n"
+         "    --marker K:NAME[:KIND] names curve K (from 1, the input's order) for the solver formats;\n"
+         "                           KIND wall, farfield, inlet, outlet, symmetry or a word of your own\n"
+         "                           (repeatable; a file INPUT.markers beside the input, lines K NAME "
+         "[KIND],\n"
+         "                           is read first; a grid with named curves is written with G.markers)\n"
+         "    --msh-version V        -o X.msh writes Gmsh MSH 4.1 or 2.2        <default:4.1>\n"
          "    --smooth C             smoothing coefficient in [0,1]\n"
          "    --smooth-iters N       number of smoothing iterations\n"
          "                           (these answer the manual's questions; without them harley asks\n"
          "                           on standard input, where / or an empty line takes the default)\n"
          "    -h, --help             this text\n"
          "    --version              the program's version\n"
-         "  -o chooses the format by the name: .vtu a VTK unstructured grid, any other a HARLEY grid.\n"
+         "  -o chooses the format by the name: .su2 SU2; .msh Gmsh; .mesh Medit (+ .sol with a solution);\n"
+         "  .node Triangle (.node, .ele and .poly); .vtu a VTK unstructured grid; any other a HARLEY grid.\n"
+         "  -o may be given several times: every file is written from the same mesh.\n"
          "  Exit status: 0 done; 1 a bad input file, an output not written, or a request no input can\n"
          "  meet (the reason is printed); 2 a malformed command line.\n";
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/GmshFile.h"
 #include "io/Solution.h"
 #include "partition/Partition.h"
 #include "refine/Refinement.h"
@@ -19,10 +20,13 @@ class UsageError : public std::runtime_error {
 };
 
 struct CommandLine {
-  std::string inputPoints;                  ///< -i
-  std::string outputGrid = "grid.dat";      ///< -o / -og (the manual's default)
-  std::string inputGrid;                    ///< -ig
-  std::string inputSolution;                ///< -is
+  std::string inputPoints;               ///< -i
+  std::string outputGrid = "grid.dat";   ///< -o / -og (the manual's default): the first -o
+  std::vector<std::string> moreOutputs;  ///< the second and later -o: the same mesh, other files
+  bool outputGiven = false;
+  std::string inputGrid;      ///< -ig
+  bool meshInput = false;     ///< -i named an .su2 or .msh mesh, moved to inputGrid (CaseRunner)
+  std::string inputSolution;  ///< -is
   std::string outputSolution = "soln.new";  ///< -os
   bool outputSolutionGiven = false;
   bool minmax = false;                             ///< -minmax
@@ -55,12 +59,19 @@ struct CommandLine {
   std::optional<CoordinateAxis> coordinateAxis;          ///< --coordinate-axis alternate|longer
   std::optional<MetisScheme> metisScheme;                ///< --metis-scheme recursive|kway
   std::optional<std::pair<double, double>> messageCost;  ///< --message-cost ALPHA,BETA
+  // Boundary markers and solver formats (issue 18).
+  std::vector<std::string>
+      markerFlags;  ///< --marker K:NAME[:KIND], as given (checked when the curves are known)
+  MshVersion mshVersion = MshVersion::V41;  ///< --msh-version 4.1|2.2
   bool help = false;
   bool version = false;
 };
 
 /// Parses argv[1..]. Throws UsageError for an unknown flag, a flag missing its value, or a bad value.
 CommandLine parseCommandLine(const std::vector<std::string>& args);
+
+/// Every -o, the first one first.
+std::vector<std::string> outputPaths(const CommandLine& cl);
 
 /// The usage block, laid out as the manual's.
 std::string usageText();

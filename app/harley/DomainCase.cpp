@@ -23,6 +23,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   pipeline::TriangulateRequest request;
   request.criterion = criterion;
   request.order = cl.order;
+  request.markers = resolveMarkers(cl, cl.inputPoints, input.curves.size());
   pipeline::TriangulateOutcome triangulated = pipeline::triangulateInput(input, request);
   const std::vector<CurveSummary>& curves = triangulated.curves;
   for (std::size_t k = 0; k < curves.size(); ++k)

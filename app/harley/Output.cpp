@@ -1,5 +1,6 @@
 #include "Output.h"
 
+#include <filesystem>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -7,7 +8,9 @@
 #include "CaseRunner.h"
 #include "PartitionCase.h"
 #include "io/GridFile.h"
+#include "io/MarkerFile.h"
 #include "pipeline/MeshFormats.h"
+#include "pipeline/SolverMeshInput.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
 #include "vtk/VtkFormats.h"
@@ -29,9 +32,35 @@ void printPass(std::ostream& out, const RefinementPass& p) {
 
 bool wantsVtu(const std::string& path) { return path.ends_with(".vtu") || path.ends_with(".VTU"); }
 
-Grid readGridSaying(const std::string& path, std::ostream& out) {
+std::vector<Marker> resolveMarkers(const CommandLine& cl, const std::string& input, std::size_t curves,
+                                   std::vector<Marker> start) {
+  std::vector<Marker> markers = markersForCurves(std::move(start), curves);
+  const std::string sidecar = markerSidecarPath(input);
+  if (std::filesystem::exists(sidecar)) applyMarkers(markers, readMarkerFile(sidecar), sidecar);
+  std::vector<MarkerAssignment> flags;
+  for (const std::string& flag : cl.markerFlags) {
+    try {
+      flags.push_back(parseMarkerFlag(flag));
+    } catch (const std::invalid_argument& e) {
+      throw ImpossibleRequest(e.what());
+    }
+  }
+  applyMarkers(markers, flags, "--marker");
+  return markers;
+}
+
+Grid readGridSaying(const CommandLine& cl, const std::string& path, std::ostream& out,
+                    std::vector<Marker>& markers) {
   out << "Begin grid read\n";
-  Grid grid = readGridFile(path);
+  Grid grid;
+  if (pipeline::isSolverMeshPath(path)) {
+    pipeline::GridRead read = pipeline::readSolverMeshGrid(path);
+    grid = std::move(read.grid);
+    markers = resolveMarkers(cl, path, grid.curveCount(), std::move(read.markers));
+  } else {
+    grid = readGridFile(path);
+    markers = resolveMarkers(cl, path, grid.curveCount());
+  }
   out << "Number of cells = " << grid.cellCount << "\n"
       << "Number of nodes = " << grid.points.size() << "\n"
       << "Number of edges = " << grid.edgeVertices.size() << "\n"
@@ -74,21 +103,33 @@ const pipeline::MeshFormatRegistry& outputFormats() {
 
 }  // namespace
 
-void writeGridOutput(const CommandLine& cl, const Mesh& mesh, const Grid& grid,
-                     const pipeline::SolutionData* solution, std::ostream& out) {
-  if (partitionWritesOutput(cl)) return;
-  pipeline::MeshOutput output;
-  output.mesh = &mesh;
-  output.grid = &grid;
-  output.solution = solution;
-  outputFormats().forPath(cl.outputGrid).write(cl.outputGrid, output);
-  out << "Grid write complete\n";
+void writeGridOutput(const CommandLine& cl, pipeline::MeshOutput output, std::ostream& out) {
+  output.mshVersion = cl.mshVersion;
+  const std::vector<std::string> paths = outputPaths(cl);
+  bool wrote = false;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    if (k == 0 && partitionWritesOutput(cl)) continue;
+    outputFormats().forPath(paths[k]).write(paths[k], output);
+    wrote = true;
+  }
+  if (wrote) out << "Grid write complete\n";
+}
+
+bool anyVtuOutput(const CommandLine& cl) {
+  for (const std::string& path : outputPaths(cl))
+    if (wantsVtu(path)) return true;
+  return false;
 }
 
 int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out) {
   const pipeline::GridOutcome grid = pipeline::gridOf(domain);
   printGridSummary(out, grid);
-  writeGridOutput(cl, domain.mesh, grid.grid, nullptr, out);
+  pipeline::MeshOutput output;
+  output.mesh = &domain.mesh;
+  output.grid = &grid.grid;
+  output.markers = grid.markers;
+  output.meshVertexOfGridPoint = grid.meshVertexOfGridPoint;
+  writeGridOutput(cl, output, out);
   if (!cl.partition) return kExitOk;
   PartitionSubject subject;  // Case 5
   subject.grid = &grid.grid;

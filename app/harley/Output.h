@@ -23,8 +23,16 @@ void printPass(std::ostream& out, const RefinementPass& p);
 
 bool wantsVtu(const std::string& path);
 
-/// Reads the grid of -ig, saying so as HARLEY did ("Begin grid read", its counts, "Grid read complete").
-Grid readGridSaying(const std::string& path, std::ostream& out);
+/// The markers of a domain of `curves` curves read from `input`: `start` (the file's own names, or none)
+/// grown with defaults, then the sidecar `input.markers` when it exists, then the --marker flags. Throws
+/// InputError for a bad sidecar line or a curve the domain does not have, ImpossibleRequest for a bad name.
+std::vector<Marker> resolveMarkers(const CommandLine& cl, const std::string& input, std::size_t curves,
+                                   std::vector<Marker> start = {});
+
+/// Reads the grid of -ig (a HARLEY grid, or an .su2 or .msh mesh), saying so as HARLEY did ("Begin grid
+/// read", its counts, "Grid read complete"); `markers` receives its curves' markers (resolveMarkers).
+Grid readGridSaying(const CommandLine& cl, const std::string& path, std::ostream& out,
+                    std::vector<Marker>& markers);
 /// The --curve-boundary choices for a domain of `curves` curves (`of`: "input" or "grid", for the message).
 /// Throws UsageError for a curve the domain does not have.
 std::vector<CurveBoundary> curveBoundaryChoices(const CommandLine& cl, std::size_t curves,
@@ -32,11 +40,12 @@ std::vector<CurveBoundary> curveBoundaryChoices(const CommandLine& cl, std::size
 
 /// "Number of cells N", "Number of edges N", "Number of unreachable cells was: N".
 void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid);
-/// Writes -o atomically in the format its name selects (pipeline/MeshFormats.h: .vtu, else a HARLEY grid)
-/// unless the partition writes it (partitionWritesOutput), then says "Grid write complete". A .vtu carries
-/// `solution` (may be null). Throws OutputError.
-void writeGridOutput(const CommandLine& cl, const Mesh& mesh, const Grid& grid,
-                     const pipeline::SolutionData* solution, std::ostream& out);
+/// Writes every -o atomically in the format its name selects (pipeline/MeshFormats.h), all from `output`
+/// (its mesh, grid, markers, solution), except a first -o the partition writes (partitionWritesOutput),
+/// then says "Grid write complete". Throws OutputError.
+void writeGridOutput(const CommandLine& cl, pipeline::MeshOutput output, std::ostream& out);
+/// True when some -o is a .vtu (which needs the mesh, not only the grid).
+bool anyVtuOutput(const CommandLine& cl);
 /// The end of Cases 1 to 3: the grid of `domain`, its summary, -o, and Case 5 when -p is given. Returns the
 /// exit code.
 int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out);

@@ -13,6 +13,7 @@
 #include "CaseRunner.h"
 #include "Output.h"
 #include "Questions.h"
+#include "domain/DomainFromGrid.h"
 #include "io/GridFile.h"
 #include "mesh/GridConversion.h"
 #include "partition/CommunicationGraph.h"
@@ -275,12 +276,21 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
   return kExitOk;
 }
 
+void writeReadGrid(const CommandLine& cl, const Grid& grid, const std::vector<Marker>& markers,
+                   std::ostream& out) {
+  std::optional<Domain> domain;  // a .vtu is written from the mesh: rebuilt only when one is asked for
+  if (anyVtuOutput(cl)) domain = domainFromGrid(grid);
+  pipeline::MeshOutput output;
+  output.mesh = domain ? &domain->mesh : nullptr;
+  output.grid = &grid;
+  output.markers = markers;
+  writeGridOutput(cl, output, out);
+}
+
 int runGridPartitionCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
-  const Grid grid = readGridSaying(cl.inputGrid, out);
-  if (!partitionWritesOutput(cl)) {
-    writeGridFile(cl.outputGrid, grid);
-    out << "Grid write complete\n";
-  }
+  std::vector<Marker> markers;
+  const Grid grid = readGridSaying(cl, cl.inputGrid, out, markers);
+  writeReadGrid(cl, grid, markers, out);
   PartitionSubject subject;
   subject.grid = &grid;
   return runPartitionCase(cl, subject, in, out);

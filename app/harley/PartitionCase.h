@@ -47,6 +47,11 @@ std::vector<double> inGridCellOrder(const Mesh& mesh, std::span<const double> pe
 int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std::istream& in,
                      std::ostream& out);
 
+/// Writes every -o of a grid read (-ig, or -i of an .su2 or .msh mesh) with its markers; the mesh of a
+/// .vtu is rebuilt from the grid (domainFromGrid).
+void writeReadGrid(const CommandLine& cl, const Grid& grid, const std::vector<Marker>& markers,
+                   std::ostream& out);
+
 /// -ig with -p and without -a: the grid read, partitioned and written to -o with its part files.
 int runGridPartitionCase(const CommandLine& cl, std::istream& in, std::ostream& out);
 
