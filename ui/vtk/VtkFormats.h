@@ -1,7 +1,8 @@
 #pragma once
 /// \file VtkFormats.h
 /// The VTK layer's mesh formats for the engine's format registry (pipeline/MeshFormats.h): the .vtu, with
-/// the cell-quality measures and, when there is one, the flow solution.
+/// the cell-quality measures, the flow solution when there is one, and (from the grid) the boundary edges
+/// as line cells after the triangles with the cell array "marker" (the curve number; 0 on a triangle).
 
 #include "pipeline/MeshFormats.h"
 

@@ -85,11 +85,17 @@ void writeUnstructuredGrid(const std::string& path, vtkUnstructuredGrid* grid, P
 }
 
 void writeVtu(const std::string& path, const Mesh& mesh, ProgressObserver* observer) {
-  writeUnstructuredGrid(path, meshToUnstructuredGrid(mesh), observer);
+  writeUnstructuredGrid(path, vtuGrid(mesh, nullptr), observer);
 }
 
 void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solution,
               ProgressObserver* observer) {
+  writeUnstructuredGrid(path, vtuGrid(mesh, &solution), observer);
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> vtuGrid(const Mesh& mesh, const VtuSolution* given) {
+  if (!given) return meshToUnstructuredGrid(mesh);
+  const VtuSolution& solution = *given;
   if (solution.values.size() != mesh.vertexCount())
     throw std::invalid_argument("writeVtu: the solution has " + std::to_string(solution.values.size()) +
                                 " values for " + std::to_string(mesh.vertexCount()) + " mesh vertices");
@@ -107,7 +113,7 @@ void writeVtu(const std::string& path, const Mesh& mesh, const VtuSolution& solu
     const std::string name = solution.measureName.empty() ? "measure" : solution.measureName;
     grid->GetCellData()->AddArray(cellArrayFromSlots(mesh, solution.cellMeasure, name.c_str()));
   }
-  writeUnstructuredGrid(path, grid, observer);
+  return grid;
 }
 
 }  // namespace harley::vtkio

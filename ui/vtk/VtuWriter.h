@@ -2,6 +2,8 @@
 /// \file VtuWriter.h
 /// Writing a mesh as a VTK XML unstructured grid (.vtu) that ParaView and VTK's own reader open.
 
+#include <vtkSmartPointer.h>
+
 #include <span>
 #include <string>
 
@@ -36,6 +38,11 @@ struct VtuSolution {
   std::span<const double> cellMeasure;  ///< per triangle slot as solutionCellMeasures gives; may be empty
   std::string measureName;              ///< the cell-data array's name ("measure" when empty)
 };
+
+/// The unstructured grid writeVtu writes: the mesh's cells with the measures, and the solution when given.
+/// Throws std::invalid_argument as writeVtu does.
+struct VtuSolution;
+vtkSmartPointer<vtkUnstructuredGrid> vtuGrid(const Mesh& mesh, const VtuSolution* solution);
 
 /// The same with the solution (its values taken for the written points only): point data rho, momentum (a
 /// 3-component vector, z = 0), E, p, Mach, s (entropy ln(p / rho^gamma)) and H (stagnation enthalpy), and the
