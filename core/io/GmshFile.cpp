@@ -253,6 +253,7 @@ class MshParser {
     if (!nodes) lines_.failAt(std::max<std::size_t>(lines_.line(), 1), "the file has no $Nodes section");
     if (!elements)
       lines_.failAt(std::max<std::size_t>(lines_.line(), 1), "the file has no $Elements section");
+    orderByTag();
     buildMarkers();
     return std::move(out_);
   }
@@ -453,6 +454,23 @@ class MshParser {
       }
     }
     endSection("$EndElements");
+  }
+
+  // The points in increasing node-tag order (a 4.1 file lists them entity by entity; their tags are the
+  // mesh's numbering), the elements renumbered to match.
+  void orderByTag() {
+    std::vector<std::pair<long long, std::uint32_t>> byTag(nodeIndex_.begin(), nodeIndex_.end());
+    std::sort(byTag.begin(), byTag.end());
+    std::vector<std::uint32_t> renumber(byTag.size());
+    std::vector<Point2> points(byTag.size());
+    for (std::size_t k = 0; k < byTag.size(); ++k) {
+      renumber[byTag[k].second] = static_cast<std::uint32_t>(k);
+      points[k] = out_.mesh.points[byTag[k].second];
+    }
+    out_.mesh.points = std::move(points);
+    for (auto& t : out_.mesh.triangles)
+      for (std::uint32_t& v : t) v = renumber[v];
+    for (BoundaryEdge& e : out_.mesh.boundary) e.a = renumber[e.a], e.b = renumber[e.b];
   }
 
   // Markers in increasing group order: physical curves first (by tag), then unnamed elementary ones.

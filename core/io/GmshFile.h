@@ -11,9 +11,10 @@
 /// elements (type 1) curve by curve, then the triangles (type 2). In 2.2, `$Nodes` and `$Elements` with two
 /// tags per element, physical then elementary (the same numbers).
 ///
-/// Read: both versions (2.x as 2.2); triangles (type 2) and lines (type 1); points (type 15) ignored;
-/// lines grouped into markers by their physical curve (by their elementary curve when they have none),
-/// in increasing tag order, named by `$PhysicalNames` (white space in a name becomes '_') or `curve_K`.
+/// Read: both versions (2.x as 2.2); the points in increasing node-tag order; triangles (type 2) and lines
+/// (type 1); points (type 15) ignored; lines grouped into markers by their physical curve (by their
+/// elementary curve when they have none), in increasing tag order, named by `$PhysicalNames` (white space in
+/// a name becomes '_') or `curve_K`.
 
 #include <string>
 

@@ -3,6 +3,8 @@
 // taking an extension over, and the grid format writing exactly what writeGridFile writes.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "io/GridFile.h"
 #include "mesh/GridConversion.h"
 #include "pipeline/MeshFormats.h"
@@ -52,7 +54,7 @@ TEST(MeshFormats, TheExtensionChoosesAndAnyOtherNameIsAHarleyGrid) {
   formats.add(other);
   EXPECT_EQ(formats.byExtension("x.grid"), other.get());
   EXPECT_EQ(&formats.forPath("x.grid.2"), grid);
-  EXPECT_EQ(formats.formats().size(), 3u);
+  EXPECT_EQ(formats.formats().size(), 7u);  // the grid, SU2, Gmsh, Medit, Triangle, and the two added
   formats.forPath("y.vtu").write("y.vtu", {});
   EXPECT_EQ(vtu->written, "y.vtu");
 }
@@ -77,6 +79,39 @@ TEST(MeshFormats, TheGridFormatWritesTheGridFilesBytes) {
   EXPECT_FALSE(test::readFile(dir + "/a.grid").empty());
   pipeline::MeshOutput noGrid;
   EXPECT_THROW(pipeline::coreMeshFormats().forPath("c.grid").write(dir + "/c.grid", noGrid), OutputError);
+}
+
+TEST(MeshFormats, TheSolverFormatsAreChosenByExtension) {
+  const pipeline::MeshFormatRegistry formats = pipeline::coreMeshFormats();
+  EXPECT_EQ(formats.forPath("a.su2").name(), "SU2 mesh");
+  EXPECT_EQ(formats.forPath("a.MSH").name(), "Gmsh mesh");
+  EXPECT_EQ(formats.forPath("a.mesh").name(), "Medit mesh");
+  EXPECT_EQ(formats.forPath("a.node").name(), "Triangle files");
+  EXPECT_EQ(formats.forPath("a.grid").name(), "HARLEY grid");
+  for (const char* ext : {".su2", ".msh", ".mesh", ".node"}) {
+    EXPECT_TRUE(formats.forPath(std::string("a") + ext).needsGrid()) << ext;
+    EXPECT_FALSE(formats.forPath(std::string("a") + ext).opensAsDocument()) << ext;
+  }
+}
+
+TEST(MeshFormats, AGridWithNamedCurvesIsWrittenWithItsSidecar) {
+  const std::string dir = test::scratchDirectory("MeshFormats.Sidecar");
+  const PointCloudTriangulation t = triangulatePointCloud(std::vector<Point2>{{0, 0}, {1, 0}, {0, 1}}, {});
+  const Grid grid = gridFromMesh(t.mesh);
+  pipeline::MeshOutput output;
+  output.mesh = &t.mesh;
+  output.grid = &grid;
+  const pipeline::MeshFormatRegistry formats = pipeline::coreMeshFormats();
+  formats.forPath(dir + "/plain.grid").write(dir + "/plain.grid", output);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/plain.grid.markers"));  // default names: no sidecar
+  const std::vector<Marker> markers = {{"hull", MarkerKind::Farfield, ""}};
+  output.markers = markers;
+  formats.forPath(dir + "/named.grid").write(dir + "/named.grid", output);
+  EXPECT_EQ(test::readFile(dir + "/named.grid.markers"),
+            "# HARLEY boundary markers: curve name [kind]\n1 hull farfield\n");
+  formats.forPath(dir + "/named.node").write(dir + "/named.node", output);
+  for (const char* f : {"/named.node", "/named.ele", "/named.poly", "/named.poly.markers"})
+    EXPECT_TRUE(std::filesystem::exists(dir + f)) << f;
 }
 
 }  // namespace
