@@ -24,3 +24,9 @@ if(TARGET HarleyPartitionCliTest AND TARGET harley_vtk)
   target_link_libraries(HarleyPartitionCliTest PRIVATE harley_vtk)
   target_compile_definitions(HarleyPartitionCliTest PRIVATE HARLEY_WITH_VTK=1)
 endif()
+# The solver formats read by the real programs: Gmsh 4.8 (python3-gmsh) and meshio (python3-meshio), with
+# the Debian python that has them (.ci/deps installs both; the test fails without them).
+add_test(NAME SolverFormats.ReadByGmshAndMeshio
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/solver_formats_programs.py $<TARGET_FILE:harley>
+          ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/solver_formats_programs)
+set_tests_properties(SolverFormats.ReadByGmshAndMeshio PROPERTIES LABELS cli TIMEOUT 600)
