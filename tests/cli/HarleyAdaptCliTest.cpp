@@ -214,14 +214,17 @@ TEST(HarleyAdaptCli, AVtuOutputCarriesTheSolutionAsPointDataAndTheMeasureAsCellD
   writeCase(dir, channel(600), front);
   const Outcome r = harley(dir,
                            "-ig case4.grid.1 -is q.1 -a -r 6 --max-cells 1500 --smooth 0 --smooth-iters 0 "
-                           "-og adapted.vtu -os q.2");
+                           "-og adapted.vtu -og adapted.grid -os q.2");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   // The XML header names the arrays (the data themselves are appended, compressed).
   const std::string vtu = test::readFile(dir + "/adapted.vtu");
   for (const char* name : {"Name=\"rho\"", "Name=\"momentum\"", "Name=\"E\"", "Name=\"p\"", "Name=\"Mach\"",
-                           "Name=\"s\"", "Name=\"H\"", "Density Divided Difference"})
+                           "Name=\"s\"", "Name=\"H\"", "Density Divided Difference", "Name=\"marker\""})
     EXPECT_NE(vtu.find(name), std::string::npos) << name;
-  EXPECT_NE(vtu.find("NumberOfCells=\"" + std::to_string(count(r.out, "Number of cells (\\d+)\n")) + "\""),
+  // The cells, then the boundary edges as lines (the same mesh as the grid written beside it).
+  const Grid grid = readGridFile(dir + "/adapted.grid");
+  EXPECT_EQ(grid.cellCount, count(r.out, "Number of cells (\\d+)\n"));
+  EXPECT_NE(vtu.find("NumberOfCells=\"" + std::to_string(grid.cellCount + grid.boundaryEdges.size()) + "\""),
             std::string::npos);
 }
 #endif
