@@ -136,7 +136,7 @@ class GridBuilder {
     std::rotate(chains_.begin() + outer[0], chains_.begin() + outer[0] + 1, chains_.end());
     for (const Chain& c : chains_) {
       Marker m = mesh_.markers[c.marker];
-      if (chainsOf[c.marker] > 1 && c.index > 0) m.name += "_" + std::to_string(c.index + 1);
+      if (chainsOf[c.marker] > 1 && c.index > 0) m.name.append(1, '_').append(std::to_string(c.index + 1));
       markers_.push_back(m);
     }
   }

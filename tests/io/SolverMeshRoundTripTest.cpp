@@ -107,6 +107,27 @@ TEST(SolverMeshRoundTrip, AMeshFromElsewhereIsTurnedAndChained) {
   EXPECT_EQ(d.mesh.cellCount(), 8u);
 }
 
+TEST(SolverMeshRoundTrip, AMarkerOfSeveralClosedChainsGivesACurveEach) {
+  // Two holes under one marker "wall" (as a multi-element airfoil's SU2 file may have them).
+  PointInput in;
+  in.fileName = "holes.input";
+  in.curves.push_back({{{1, 1}, {1, 2}, {2, 2}, {2, 1}}, {1, 2, 3, 4}});
+  in.curves.push_back({{{3, 1}, {3, 2}, {4, 2}, {4, 1}}, {5, 6, 7, 8}});
+  in.curves.push_back({{{0, 0}, {5, 0}, {5, 3}, {0, 3}}, {9, 10, 11, 12}});
+  const pipeline::GridOutcome g = pipeline::gridOf(pipeline::triangulateInput(in, {}).domain);
+  SolverMeshRead r;
+  r.fileName = "holes.su2";
+  r.mesh = pipeline::solverMeshOf(g.grid, {});
+  for (BoundaryEdge& e : r.mesh.boundary) e.marker = e.marker == 2 ? 1 : 0;
+  r.mesh.markers = {{"wall", MarkerKind::Other, ""}, {"far", MarkerKind::Other, ""}};
+  const pipeline::GridRead back = pipeline::gridFromSolverMesh(r);
+  ASSERT_EQ(back.markers.size(), 3u);
+  EXPECT_EQ(back.markers[0].name, "wall");
+  EXPECT_EQ(back.markers[1].name, "wall_2");
+  EXPECT_EQ(back.markers[2].name, "far");
+  EXPECT_TRUE(formatGrid(back.grid) == formatGrid(g.grid));
+}
+
 TEST(SolverMeshRoundTrip, MarkersThatDoNotCloseAreRefusedNamingTheMarker) {
   // The SU2 documentation's square: four markers round one boundary, none closed on its own.
   const std::string text =

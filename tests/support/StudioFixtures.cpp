@@ -1,5 +1,8 @@
 #include "support/StudioFixtures.h"
 
+#include <vtkCellType.h>
+#include <vtkUnstructuredGrid.h>
+
 #include <QSet>
 #include <QTest>
 #include <cstdio>
@@ -44,6 +47,23 @@ int distinctColours(const QImage& image) {
   for (int y = 0; y < image.height(); y += 2)
     for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
   return colours.size();
+}
+
+VtuCells vtuCells(vtkUnstructuredGrid* grid) {
+  VtuCells counts;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+    const int type = grid->GetCellType(c);
+    (type == VTK_TRIANGLE ? counts.triangles : type == VTK_LINE ? counts.lines : counts.others) += 1;
+  }
+  return counts;
+}
+
+std::size_t boundaryEdgeCount(const Mesh& mesh) {
+  std::size_t edges = 0;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+    if (mesh.isCell(t))
+      for (int i = 0; i < 3; ++i) edges += !mesh.isCell(mesh.triangle(t).n[i]);
+  return edges;
 }
 
 }  // namespace harley::test

@@ -8,6 +8,9 @@
 
 #include "MainWindow.h"
 #include "io/Grid.h"
+#include "mesh/Mesh.h"
+
+class vtkUnstructuredGrid;
 
 namespace harley::test {
 
@@ -27,6 +30,16 @@ class StudioWindowFixture {
   std::unique_ptr<ui::MainWindow> window_;
   std::string dir_;
 };
+
+/// A .vtu's cells by type: the triangles (the mesh's cells) and the lines (its boundary edges, which the
+/// registry's .vtu writes after the triangles since issue 18).
+struct VtuCells {
+  long long triangles = 0, lines = 0, others = 0;
+};
+VtuCells vtuCells(vtkUnstructuredGrid* grid);
+
+/// The edges of a mesh's cells with no cell across them, counted from the cells' neighbours.
+std::size_t boundaryEdgeCount(const Mesh& mesh);
 
 /// What a shell command writes to standard output and standard error, together.
 std::string shellOutput(const std::string& command);

@@ -34,6 +34,7 @@
 #include "panels/QualityPanel.h"
 #include "render/VtkRenderWidget.h"
 #include "support/Generators.h"
+#include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 #include "tools/EditToolbar.h"
@@ -237,7 +238,9 @@ class BackgroundWorkTest : public QObject {
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();
-    QCOMPARE(reader->GetOutput()->GetNumberOfCells(), vtkIdType(cells));
+    QCOMPARE(test::vtuCells(reader->GetOutput()).triangles, static_cast<long long>(cells));
+    QCOMPARE(test::vtuCells(reader->GetOutput()).lines,
+             static_cast<long long>(test::boundaryEdgeCount(*window_->document()->mesh().mesh)));
 
     QVERIFY(window_->editing()->controller()->insertVertex({0.25, 0.75}).ok());
     const std::string cancelled = dir_ + "/cancelled.vtu";

@@ -511,7 +511,8 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     reader->SetFileName((dir_ + "/a.vtu").c_str());
     reader->Update();
     vtkUnstructuredGrid* vtu = reader->GetOutput();
-    QCOMPARE(vtu->GetNumberOfCells(), vtkIdType(grid.cellCount));
+    QCOMPARE(test::vtuCells(vtu).triangles, static_cast<long long>(grid.cellCount));
+    QCOMPARE(test::vtuCells(vtu).lines, static_cast<long long>(grid.boundaryEdges.size()));
     for (const char* name : {"rho", "momentum", "E", "p", "Mach", "s", "H"})
       QVERIFY2(vtu->GetPointData()->GetArray(name), name);
     QVERIFY(vtu->GetCellData()->GetArray(solutionMeasureTitle(6).c_str()));

@@ -644,7 +644,8 @@ class StudioDefectsTest : public QObject {
     QCOMPARE(b[3], hi[1]);
     std::vector<bool> used(std::size_t(grid->GetNumberOfPoints()), false);
     for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
-      for (int i = 0; i < 3; ++i) used[std::size_t(grid->GetCell(c)->GetPointId(i))] = true;
+      for (vtkIdType i = 0; i < grid->GetCell(c)->GetNumberOfPoints(); ++i)
+        used[std::size_t(grid->GetCell(c)->GetPointId(i))] = true;
     QVERIFY(std::all_of(used.begin(), used.end(), [](bool u) { return u; }));
   }
 };

@@ -27,6 +27,7 @@
 #include "render/MeshView.h"
 #include "support/Generators.h"
 #include "support/MeshChecks.h"
+#include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 
@@ -243,7 +244,9 @@ class StudioTest : public QObject {
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName((dir + "/m.vtu").c_str());
     reader->Update();
-    QCOMPARE(reader->GetOutput()->GetNumberOfCells(), vtkIdType(cells));
+    QCOMPARE(test::vtuCells(reader->GetOutput()).triangles, static_cast<long long>(cells));
+    QCOMPARE(test::vtuCells(reader->GetOutput()).lines,
+             static_cast<long long>(test::boundaryEdgeCount(*window_->document()->mesh().mesh)));
     QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/m.grid")), QString());
     QVERIFY(!window_->document()->isModified());
     QCOMPARE(window_->exportPng(QString::fromStdString(dir + "/m.png")), QString());

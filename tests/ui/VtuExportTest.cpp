@@ -22,6 +22,7 @@
 #include "io/PointFile.h"
 #include "quality/CellQuality.h"
 #include "support/Generators.h"
+#include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 #include "triangulate/Triangulation.h"
@@ -47,7 +48,8 @@ class VtuExportTest : public QObject {
   static bool everyPointInACell(vtkUnstructuredGrid* grid) {
     std::vector<bool> used(std::size_t(grid->GetNumberOfPoints()), false);
     for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
-      for (int i = 0; i < 3; ++i) used[std::size_t(grid->GetCell(c)->GetPointId(i))] = true;
+      for (vtkIdType i = 0; i < grid->GetCell(c)->GetNumberOfPoints(); ++i)
+        used[std::size_t(grid->GetCell(c)->GetPointId(i))] = true;
     return std::all_of(used.begin(), used.end(), [](bool b) { return b; });
   }
 
@@ -184,7 +186,8 @@ class VtuExportTest : public QObject {
   void cliWritesVtuWhenTheNameSaysSo() {
     const std::string dir = test::scratchDirectory("vtu_cli");
     const std::string command = "'" HARLEY_EXE "' -i '" + test::sourcePath("examples/case1.input") +
-                                "' -o '" + dir + "/case1.vtu' > '" + dir + "/out.txt' 2>&1";
+                                "' -o '" + dir + "/case1.vtu' -o '" + dir + "/case1.grid' > '" + dir +
+                                "/out.txt' 2>&1";
     const int status = std::system(command.c_str());
     QVERIFY(WIFEXITED(status) && WEXITSTATUS(status) == 0);
     const auto grid = read(dir + "/case1.vtu");
@@ -192,7 +195,11 @@ class VtuExportTest : public QObject {
     const std::string out = test::readFile(dir + "/out.txt");
     const auto at = out.find("Number of cells ");
     QVERIFY(at != std::string::npos);
-    QCOMPARE(grid->GetNumberOfCells(), vtkIdType(std::stol(out.substr(at + 16))));
+    // The cells as triangles, then the hull's edges as lines (the grid written beside it has them).
+    const test::VtuCells cells = test::vtuCells(grid);
+    QCOMPARE(cells.triangles, std::stoll(out.substr(at + 16)));
+    QCOMPARE(cells.lines, static_cast<long long>(readGridFile(dir + "/case1.grid").boundaryEdges.size()));
+    QCOMPARE(cells.others, 0LL);
   }
 
   // A curve domain (Case 2) written by the CLI: the bounds are the outer curve's and the points are the
@@ -208,7 +215,8 @@ class VtuExportTest : public QObject {
     }
     const auto vtu = read(dir + "/case2.vtu");
     const Grid grid = readGridFile(dir + "/case2.grid");
-    QCOMPARE(vtu->GetNumberOfCells(), vtkIdType(grid.cellCount));
+    QCOMPARE(test::vtuCells(vtu).triangles, static_cast<long long>(grid.cellCount));
+    QCOMPARE(test::vtuCells(vtu).lines, static_cast<long long>(grid.boundaryEdges.size()));
     QCOMPARE(vtu->GetNumberOfPoints(), vtkIdType(grid.points.size()));
     QVERIFY(everyPointInACell(vtu));
     const PointInput in = readPointFile(input);
