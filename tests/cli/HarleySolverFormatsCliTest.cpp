@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 
 #include "io/GmshFile.h"
 #include "io/GridFile.h"
 #include "io/MarkerFile.h"
+#include "io/SolutionFile.h"
 #include "io/Su2File.h"
 #include "support/RunProgram.h"
 #include "support/TestData.h"
@@ -169,6 +171,37 @@ TEST(HarleySolverFormats, APolyFileIsAnInputWithItsHolesAndItsSidecar) {
   EXPECT_EQ(bad.exitCode, 1) << bad.out;
   EXPECT_NE(bad.out.find("harley: bad.poly:6: point 1 ends 1 segment"), std::string::npos) << bad.out;
   EXPECT_FALSE(fs::exists(dir + "/x.grid"));
+}
+
+TEST(HarleySolverFormats, AnAdaptedMeshInMeditHasItsSolutionBesideItInGridOrder) {
+  const std::string dir = test::scratchDirectory("cli_medit_sol");
+  const std::string c4 = test::sourcePath("examples/case4");
+  // The grid's sidecar names its one curve; the adapted grid is written with it.
+  fs::copy_file(c4 + "/channel.grid", dir + "/c.grid");
+  test::writeFile(dir + "/c.grid.markers", "1 channel wall\n");
+  const auto r = harley(dir, "-ig c.grid -is '" + c4 +
+                                 "/channel.soln' -a --max-cells 2500 --power 0.5 --smooth-iters 0 -o a.mesh "
+                                 "-o a.grid -os a.soln --solution-format ascii");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(test::readFile(dir + "/a.grid.markers"),
+            "# HARLEY boundary markers: curve name [kind]\n1 channel wall\n");
+  const Grid grid = readGridFile(dir + "/a.grid");
+  // The .sol's values are the solution file's, point by point (both in the grid's order).
+  const std::string sol = test::readFile(dir + "/a.sol");
+  ASSERT_EQ(sol.rfind("MeshVersionFormatted 2\n\nDimension 2\n\nSolAtVertices\n" +
+                          std::to_string(grid.points.size()) + "\n4 1 1 1 1\n",
+                      0),
+            0u);
+  const Solution solution = readSolutionFile(dir + "/a.soln");
+  ASSERT_EQ(solution.values.size(), grid.points.size());
+  std::istringstream values(sol.substr(sol.find("4 1 1 1 1\n") + 10));
+  for (const Conserved& u : solution.values) {
+    Conserved v;
+    values >> v.rho >> v.rhoU >> v.rhoV >> v.E;
+    ASSERT_EQ(v, u);
+  }
+  EXPECT_NE(test::readFile(dir + "/a.mesh").find("Triangles\n" + std::to_string(grid.cellCount) + "\n"),
+            std::string::npos);
 }
 
 }  // namespace
