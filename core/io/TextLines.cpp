@@ -23,7 +23,7 @@ bool TextLines::next() {
   while (pos_ < text_.size()) {
     const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
     std::string_view lineText = text_.substr(pos_, end - pos_);
-    pos_ = end + 1;
+    pos_ = end < text_.size() ? end + 1 : text_.size();  // a last line without '\n' ends the text
     line_ = nextLine_++;
     if (comment_ != '\0') lineText = lineText.substr(0, std::min(lineText.find(comment_), lineText.size()));
     while (!lineText.empty() && isSpace(lineText.front())) lineText.remove_prefix(1);

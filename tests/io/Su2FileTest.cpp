@@ -152,6 +152,8 @@ TEST(Su2File, BadFilesAreRefusedWithFileAndLine) {
   expectBad(square(30, "MARKER_TAG= right"), 30, {"a second marker named right"});
   expectBad(square(21, "NMARK= 5"), 37, {"NMARK= 5", "announces 5", "has 4"});
   expectBad(square(2, "NELEM= 1000000000"), 2, {"too short"});
+  // A count on a last line without a newline (found by fuzz_su2_file: the bound on the lines left wrapped).
+  expectBad("NDIME= 2\nNELEM= 99", 2, {"too short"});
   expectBad("NDIME= 2\nNELEM= 0\nNPOIN= 0\n", 3, {"no NMARK"});
   expectBad(square(5, "5 1 4"), 5, {"5 i j k"});
 }
