@@ -47,6 +47,13 @@ add_library(harley_core STATIC
   io/AirfoilFile.cpp
   io/PointSolution.cpp
   io/RestartCsv.cpp
+  io/MarkerFile.cpp
+  io/TextLines.cpp
+  io/SolverMeshText.cpp
+  io/Su2File.cpp
+  io/GmshFile.cpp
+  io/MeditFile.cpp
+  io/TriangleFile.cpp
   domain/CurveValidation.cpp
   partition/DualGraph.cpp
   partition/Bisection.cpp
@@ -67,6 +74,9 @@ add_library(harley_core STATIC
   pipeline/Smooth.cpp
   pipeline/AdaptCycle.cpp
   pipeline/GridOutput.cpp
+  pipeline/SolverMeshOutput.cpp
+  pipeline/SolverMeshInput.cpp
+  pipeline/SolverFormats.cpp
   pipeline/MeshFormats.cpp
   pipeline/CgnsFoamFormats.cpp
   pipeline/SolverMeshOutput.cpp

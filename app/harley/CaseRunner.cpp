@@ -12,6 +12,8 @@
 #include "io/AirfoilFile.h"
 #include "io/PointFile.h"
 #include "pipeline/AirfoilInput.h"
+#include "io/TriangleFile.h"
+#include "pipeline/SolverMeshInput.h"
 #include "pipeline/Triangulate.h"
 #include "util/Errors.h"
 
@@ -27,7 +29,7 @@ std::string adaptationMisuse(const CommandLine& cl) {
     if (!cl.inputPoints.empty()) return "-a adapts the grid of -ig; -i is for Cases 1 to 3";
     return "";
   }
-  if (!cl.inputGrid.empty() && !cl.partition)
+  if (!cl.inputGrid.empty() && !cl.partition && !cl.meshInput)
     return "-ig is the grid of a solution-adaptive run (give -a and -is too) or of a partitioning run (-p)";
   if (!cl.inputSolution.empty()) return "-is is the solution of a solution-adaptive run: give -a and -ig too";
   if (cl.outputSolutionGiven) return "-os is written by a solution-adaptive run: give -a, -ig and -is";
@@ -41,7 +43,8 @@ int triangulateCloud(const CommandLine& cl, const PointInput& input, std::istrea
   pipeline::TriangulateRequest request;
   request.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
   request.order = cl.order;
-  const pipeline::TriangulateOutcome result = pipeline::triangulateInput(input, request);
+  pipeline::TriangulateOutcome result = pipeline::triangulateInput(input, request);
+  result.domain.markers = resolveMarkers(cl, cl.inputPoints, 1);  // the hull is the grid's one curve
   if (result.cloudDuplicates > 0)
     out << "Merged " << result.cloudDuplicates << " duplicate points (exact copies of earlier points)\n";
   return writeAndPartition(cl, result.domain, in, out);
@@ -105,9 +108,38 @@ int reportingErrors(const std::string& input, std::ostream& err, const std::func
 
 }  // namespace
 
-int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, std::ostream& err) {
+// -i of a mesh made elsewhere (.su2, .msh) is read as -ig reads a grid.
+CommandLine meshInputAsGrid(CommandLine cl) {
+  if (!cl.inputPoints.empty() && pipeline::isSolverMeshPath(cl.inputPoints)) {
+    if (!cl.inputGrid.empty())
+      throw UsageError("-i " + cl.inputPoints + " is a mesh, read as a grid: give it or -ig, not both");
+    cl.inputGrid = cl.inputPoints;
+    cl.inputPoints.clear();
+    cl.meshInput = true;
+  }
+  return cl;
+}
+
+// -i FILE.su2|FILE.msh alone: the mesh read and written to every -o.
+int convertMesh(const CommandLine& cl, std::ostream& out) {
+  std::vector<Marker> markers;
+  const Grid grid = readGridSaying(cl, cl.inputGrid, out, markers);
+  writeReadGrid(cl, grid, markers, out);
+  return kExitOk;
+}
+
+// A point file, or a Triangle .poly file (its curves, interior points and holes).
+PointInput readInput(const std::string& path) {
+  std::string lower = path;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.size() > 5 && lower.ends_with(".poly")) return readPolyFile(path).input;
+  return readPointFile(path);
+}
+
+int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out, std::ostream& err) {
+  const CommandLine cl = meshInputAsGrid(given);
 #ifndef HARLEY_WITH_VTK
-  if (wantsVtu(cl.outputGrid) || wantsPvtu(cl.outputGrid)) {
+  if (anyVtuOutput(cl) || wantsPvtu(cl.outputGrid)) {
     err << "harley: .vtu output is not available in this build (built without VTK)\n";
     return kExitUsage;
   }
@@ -125,8 +157,9 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
     return kExitUsage;
   }
   if (cl.adapt) return reportingErrors(cl.inputGrid, err, [&] { return runAdaptCase(cl, in, out); });
-  if (!cl.inputGrid.empty())  // -ig -p: partition the grid read (Case 5 on a grid)
+  if (!cl.inputGrid.empty() && cl.partition)  // -ig -p: partition the grid read (Case 5 on a grid)
     return reportingErrors(cl.inputGrid, err, [&] { return runGridPartitionCase(cl, in, out); });
+  if (cl.meshInput) return reportingErrors(cl.inputGrid, err, [&] { return convertMesh(cl, out); });
   if (cl.inputPoints.empty()) {
     err << "harley: no input point file given (use -i FILE; harley --help lists the options)\n";
     return kExitUsage;
@@ -136,7 +169,7 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
   if (isAirfoilFile(cl.inputPoints))
     return reportingErrors(cl.inputPoints, err, [&] { return runAirfoilCase(cl, in, out); });
   return reportingErrors(cl.inputPoints, err, [&] {
-    const PointInput input = readPointFile(cl.inputPoints);
+    const PointInput input = readInput(cl.inputPoints);
     if (!input.curves.empty()) return runDomainCase(cl, input, in, out);
     return triangulateCloud(cl, input, in, out);
   });

@@ -24,6 +24,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   pipeline::TriangulateRequest request;
   request.criterion = criterion;
   request.order = cl.order;
+  request.markers = resolveMarkers(cl, cl.inputPoints, input.curves.size(), markers);
   pipeline::TriangulateOutcome triangulated = pipeline::triangulateInput(input, request);
   const std::vector<CurveSummary>& curves = triangulated.curves;
   for (std::size_t k = 0; k < curves.size(); ++k)
@@ -90,7 +91,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   pipeline::SmoothRequest smooth;
   smooth.options = askSmoothing(cl, in, out);
   pipeline::smooth(domain.mesh, nullptr, nullptr, smooth);
-  return writeAndPartition(cl, domain, in, out, markers);
+  return writeAndPartition(cl, domain, in, out);
 }
 
 SmoothingOptions askSmoothing(const CommandLine& cl, std::istream& in, std::ostream& out) {

@@ -13,7 +13,7 @@ namespace harley::cli {
 /// The smoothing flags, or the manual's two smoothing questions when none is given (Cases 2 to 4).
 SmoothingOptions askSmoothing(const CommandLine& cl, std::istream& in, std::ostream& out);
 
-/// `markers` name the input's curves for the solver formats (empty: curve_K each).
+/// `markers` name the input's curves before the sidecar and --marker (empty: curve_K each): an airfoil's.
 int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out,
                   const std::vector<Marker>& markers = {});
 

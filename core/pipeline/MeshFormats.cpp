@@ -5,6 +5,8 @@
 
 #include "io/GridFile.h"
 #include "pipeline/CgnsFoamFormats.h"
+#include "io/MarkerFile.h"
+#include "pipeline/SolverFormats.h"
 #include "util/Errors.h"
 
 namespace harley::pipeline {
@@ -25,6 +27,9 @@ class HarleyGridFormat : public MeshFormat {
   void write(const std::string& path, const MeshOutput& output) const override {
     if (!output.grid) throw OutputError("cannot write " + path + ": there is no grid");
     writeGridFile(path, *output.grid);
+    const std::vector<Marker> markers =
+        markersForCurves({output.markers.begin(), output.markers.end()}, output.grid->curveCount());
+    if (!allDefaultMarkers(markers)) writeMarkerFile(markerSidecarPath(path), markers);
   }
 };
 
@@ -68,6 +73,7 @@ MeshFormatRegistry coreMeshFormats() {
   MeshFormatRegistry r;
   r.add(std::make_shared<HarleyGridFormat>(), true);
   addCgnsAndFoamFormats(r);
+  addSolverMeshFormats(r);
   return r;
 }
 
