@@ -4,6 +4,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Spectra 1.0 REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
+# Size fields given as expressions of x and y (core/size/SizeExpression, issue 19): Debian's muParser.
+find_path(MUPARSER_INCLUDE_DIR muParser.h REQUIRED)
+find_library(MUPARSER_LIBRARY muparser REQUIRED)
 
 add_library(harley_core STATIC
   geometry/Predicates.cpp
@@ -22,6 +25,12 @@ add_library(harley_core STATIC
   refine/Smoothing.cpp
   refine/Refinement.cpp
   refine/ShapeMeasures.cpp
+  refine/SizeMeasure.cpp
+  size/SegmentDistance.cpp
+  size/SizeSpec.cpp
+  size/SizeExpression.cpp
+  size/GradedSizeField.cpp
+  size/BuildSizeField.cpp
   solution/FlowState.cpp
   solution/SolutionCheck.cpp
   solution/InputSolution.cpp
@@ -62,6 +71,6 @@ add_library(harley_core STATIC
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)
-target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY})
-target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY} ${MUPARSER_LIBRARY})
+target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR} ${MUPARSER_INCLUDE_DIR})
 target_compile_features(harley_core PUBLIC cxx_std_20)

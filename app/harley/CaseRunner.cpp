@@ -7,6 +7,7 @@
 #include "DomainCase.h"
 #include "Output.h"
 #include "PartitionCase.h"
+#include "SizeOptions.h"
 #include "io/PointFile.h"
 #include "pipeline/Triangulate.h"
 #include "util/Errors.h"
@@ -77,6 +78,10 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
     err << "harley: " << misuse << "\n";
     return kExitUsage;
   }
+  if (const std::string misuse = sizeMisuse(cl); !misuse.empty()) {
+    err << "harley: " << misuse << "\n";
+    return kExitUsage;
+  }
   if (cl.adapt) return reportingErrors(cl.inputGrid, err, [&] { return runAdaptCase(cl, in, out); });
   if (!cl.inputGrid.empty())  // -ig -p: partition the grid read (Case 5 on a grid)
     return reportingErrors(cl.inputGrid, err, [&] { return runGridPartitionCase(cl, in, out); });
@@ -87,7 +92,11 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
                     : "You have chosen a Max-Min triangulation\n");
   return reportingErrors(cl.inputPoints, err, [&] {
+    validateSizeSpec(cl.size);  // a bad size or ratio is refused before the input is read
     const PointInput input = readPointFile(cl.inputPoints);
+    if (!cl.size.empty() && input.curves.empty())
+      throw ImpossibleRequest("the size field options (--size-max, --attractor, ...) refine a domain, and " +
+                              cl.inputPoints + " has no curves");
     if (!input.curves.empty()) return runDomainCase(cl, input, in, out);
     return triangulateCloud(cl, input, in, out);
   });

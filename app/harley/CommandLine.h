@@ -8,6 +8,7 @@
 #include "io/Solution.h"
 #include "partition/Partition.h"
 #include "refine/Refinement.h"
+#include "size/SizeSpec.h"
 #include "triangulate/Triangulation.h"
 
 namespace harley::cli {
@@ -55,6 +56,7 @@ struct CommandLine {
   std::optional<CoordinateAxis> coordinateAxis;          ///< --coordinate-axis alternate|longer
   std::optional<MetisScheme> metisScheme;                ///< --metis-scheme recursive|kway
   std::optional<std::pair<double, double>> messageCost;  ///< --message-cost ALPHA,BETA
+  SizeSpec size;  ///< --size-max, --size-min, --attractor, --size-box, --size-expr, --grading (SizeOptions.h)
   bool help = false;
   bool version = false;
 };

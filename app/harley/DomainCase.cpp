@@ -10,6 +10,7 @@
 #include "Output.h"
 #include "PartitionCase.h"
 #include "Questions.h"
+#include "SizeOptions.h"
 #include "pipeline/Refine.h"
 #include "pipeline/Smooth.h"
 #include "pipeline/Triangulate.h"
@@ -47,7 +48,9 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
   if (cl.cornerAngle) refine.cornerAngle = *cl.cornerAngle;
   refine.curveBoundary = curveBoundaryChoices(cl, curves.size(), "input");
   bool refining = false;
-  if (cl.minAngle || cl.maxAspectRatio || cl.maxCells) {
+  // A size field is a target of its own, met together with --min-angle or --max-ar when given.
+  const std::shared_ptr<const GradedSizeField> sizeField = sizeFieldFor(cl, domain, out);
+  if (cl.minAngle || cl.maxAspectRatio || cl.maxCells || sizeField) {
     if (cl.minAngle) {
       refine.measure = ShapeMeasure::MinAngle;
       refine.target = *cl.minAngle;
@@ -55,7 +58,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
       refine.target = cl.maxAspectRatio.value_or(0.0);
     }
     refine.maxCells = cl.maxCells.value_or(0);
-    refining = refine.target > 0 || refine.maxCells > 0;
+    refining = refine.target > 0 || refine.maxCells > 0 || sizeField;
   } else {
     Questions questions(in, out, !isatty(STDIN_FILENO));
     const std::vector<double> answer = questions.ask("Enter max AR and max cells:");
@@ -69,12 +72,15 @@ int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& 
       }
     }
   }
-  const char* measureName = refine.measure == ShapeMeasure::MinAngle ? "Min Angle" : "Max Aspect Ratio";
+  const char* measureName = sizeField                                  ? "Max Size Ratio"
+                            : refine.measure == ShapeMeasure::MinAngle ? "Min Angle"
+                                                                       : "Max Aspect Ratio";
   out << "-----------------------# of Points, # of cells, " << measureName << "-\n";
   if (refining) {
     refine.onPass = [&out](const RefinementPass& p) { printPass(out, p); };
     pipeline::RefineRequest request;
     request.options = refine;
+    request.sizeField = sizeField;
     const RefinementReport report = pipeline::refine(domain, nullptr, request).report;
     if (!report.targetReached) out << "Refinement stopped: " << report.stopReason << "\n";
   } else {

@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "refine/SizeMeasure.h"
 #include "solution/InputSolution.h"
 #include "util/Errors.h"
 
@@ -13,7 +14,19 @@ RefineOutcome refine(Domain& domain, std::vector<Conserved>* values, const Refin
   if (values) field.emplace(domain.mesh, *values);
   RefineOutcome outcome;
   try {
-    outcome.report = refineDomain(domain, request.options);
+    if (request.sizeField) {
+      const RefinementOptions& o = request.options;
+      std::shared_ptr<const RefinementMeasure> shape;
+      if (o.target > 0.0) {
+        if (o.measure == ShapeMeasure::MinAngle)
+          shape = std::make_shared<MinAngleMeasure>(o.target);
+        else
+          shape = std::make_shared<AspectRatioMeasure>(o.target);
+      }
+      outcome.report = refineDomain(domain, SizeMeasure(request.sizeField, shape), o);
+    } else {
+      outcome.report = refineDomain(domain, request.options);
+    }
   } catch (const OperationCancelled&) {
     if (!request.keepOnCancel) throw;
     outcome.cancelled = true;

@@ -4,11 +4,13 @@
 /// --max-ar/--min-angle/--max-cells` and the studio's Refine), with a flow solution, when there is one,
 /// carried onto the new vertices.
 
+#include <memory>
 #include <vector>
 
 #include "domain/DomainTriangulation.h"
 #include "io/Solution.h"
 #include "refine/Refinement.h"
+#include "size/SizeField.h"
 
 namespace harley::pipeline {
 
@@ -18,6 +20,9 @@ struct RefineRequest {
   /// On Cancel, keep the mesh refined so far (every insertion is whole, so it is valid) and report
   /// `cancelled`, instead of letting OperationCancelled out.
   bool keepOnCancel = false;
+  /// A size field (size/BuildSizeField.h), or null: then cells are refined to it (refine/SizeMeasure.h),
+  /// together with the options' shape measure when it has a target, and the size field alone is a target.
+  std::shared_ptr<const SizeField> sizeField;
 };
 
 struct RefineOutcome {

@@ -289,7 +289,8 @@ bool Refiner::hopeless(TriangleId t) const {
     }
   }
   if (shortest < floorLength_ * floorLength_) return true;
-  if (!measure_.shapeMeasure()) return false;  // a smaller cell has a smaller solution measure
+  // A smaller cell has a smaller solution measure, and one too big for its size gets smaller.
+  if (!measure_.badOnlyByShape(mesh_, t)) return false;
   if (curves_.index.at(T.v[apex]).onCurve() && curves_.vertices[T.v[apex]].cornerAngle < kSharpCorner)
     return true;
   return acrossSharpCorner(T.v[next3(apex)], T.v[prev3(apex)]);

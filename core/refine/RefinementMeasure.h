@@ -26,6 +26,9 @@ class RefinementMeasure {
   /// Whether the badness is the cell's shape alone: then cells whose worst angle sits in a sharp input
   /// corner cannot improve, and are left (a solution measure falls with the cell's size instead).
   virtual bool shapeMeasure() const = 0;
+  /// Whether cell t, which is worse than the threshold, is so by its shape alone: then the shape rules apply
+  /// to it. A measure of shape alone says shapeMeasure(); one that combines size and shape asks the cell.
+  virtual bool badOnlyByShape(const Mesh&, TriangleId) const { return shapeMeasure(); }
   /// Whether there is a target (else only a cell limit stops refinement).
   virtual bool hasTarget() const = 0;
   /// The off-centre's target angle in degrees, when useOffCentres().

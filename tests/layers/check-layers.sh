@@ -16,10 +16,11 @@ declare -A allowed=(
   [quality]="util geometry io mesh"
   [partition]="util geometry io mesh"
   [domain]="util geometry io mesh triangulate"
-  [refine]="util geometry io mesh triangulate quality domain"
-  [solution]="util geometry io mesh triangulate quality domain refine"
-  [edit]="util geometry io mesh triangulate quality domain refine solution"
-  [pipeline]="util geometry io mesh triangulate quality domain refine solution edit partition"
+  [size]="util geometry io mesh triangulate domain"
+  [refine]="util geometry io mesh triangulate quality domain size"
+  [solution]="util geometry io mesh triangulate quality domain size refine"
+  [edit]="util geometry io mesh triangulate quality domain size refine solution"
+  [pipeline]="util geometry io mesh triangulate quality domain size refine solution edit partition"
 )
 
 broken=0

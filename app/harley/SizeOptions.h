@@ -1,0 +1,31 @@
+#pragma once
+// The size field's options (issue 19): --size-max, --size-min, --attractor, --size-box, --size-expr,
+// --grading; parsed here into CommandLine::size, checked and built over the domain by the Case 2/3 run.
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "CommandLine.h"
+#include "size/GradedSizeField.h"
+
+namespace harley::cli {
+
+/// Parses one size-field option at `arg` (its value through `value`); false when `arg` is none. Throws
+/// UsageError for a value of the wrong form (not a number, missing fields); the values themselves (a size
+/// <= 0, a ratio below 1, a curve) are checked by the run, which exits 1 naming the option.
+bool parseSizeOption(const std::string& arg, const std::function<std::string(const char*)>& value,
+                     CommandLine& cl);
+
+/// A usage problem with the size options (empty when there is none): given to a run that refines no domain.
+std::string sizeMisuse(const CommandLine& cl);
+
+/// The field of the command line's size options over `domain` (null when none was given), after printing
+/// "Size field: min H, max H, grading R". Throws ImpossibleRequest naming the option for a bad value.
+std::shared_ptr<const GradedSizeField> sizeFieldFor(const CommandLine& cl, const Domain& domain,
+                                                    std::ostream& out);
+
+/// The options' lines of the usage text.
+const char* sizeUsageText();
+
+}  // namespace harley::cli
