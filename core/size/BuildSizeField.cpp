@@ -92,6 +92,7 @@ std::shared_ptr<const GradedSizeField> buildSizeField(const SizeSpec& spec, cons
   for (const SizeAttractor& a : spec.attractors) smallest = std::min({smallest, a.sizeMin, a.sizeMax});
   for (const SizeBox& b : spec.boxes) smallest = std::min(smallest, b.size);
   if (spec.sizeMin) smallest = std::max(smallest, *spec.sizeMin);
+  if (!expressions.empty()) smallest = 0.0;  // an expression's sizes are unknown before it is sampled
   const double area = std::max(width, 1e-300) * std::max(height, 1e-300);
   const double spacing = std::max({std::sqrt(area / kMaxGridNodes), 0.5 * smallest,
                                    1e-9 * std::max(width, height), std::numeric_limits<double>::min()});
