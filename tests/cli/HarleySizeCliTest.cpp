@@ -1,0 +1,130 @@
+// harley's size-field options (issue 19) as a user runs them: the line saying which field was used, a
+// refined grid whose edges follow it (fine at the airfoil, coarse far from it), the options in --help, and
+// bad values refused with the option (and curve, or point) named, exit 1 and no grid written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "io/GridFile.h"
+#include "io/PointFile.h"
+#include "support/RunProgram.h"
+#include "support/TestData.h"
+
+namespace harley {
+namespace {
+
+namespace fs = std::filesystem;
+
+test::ProgramOutcome harley(const std::string& dir, const std::string& args) {
+  return test::runProgram(dir, HARLEY_EXE, args);
+}
+
+// The three-element airfoil in a circle of radius 10; curve 2 is the NLR 7301 main element.
+std::string case3() { return "-i '" + test::sourcePath("examples/case3.input") + "'"; }
+
+TEST(HarleySizeCli, AnAttractorRefinesToItsSizeAndSaysWhichField) {
+  const std::string dir = test::scratchDirectory("cli_size_attractor");
+  const test::ProgramOutcome r =
+      harley(dir, case3() + " -o size.grid --attractor curve:2:0.01:0.1:0.5:2 --smooth 0 --smooth-iters 0");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("\nSize field: min 0.01, max 0.5, grading 1.2\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("# of Points, # of cells, Max Size Ratio-"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Refinement stopped"), std::string::npos) << r.out;
+  const Grid g = readGridFile(dir + "/size.grid");
+  const PointInput input = readPointFile(test::sourcePath("examples/case3.input"));
+  const std::vector<Point2>& airfoil = input.curves[1].points;
+  const auto toAirfoil = [&](const Point2& p) {
+    double d = INFINITY;
+    for (const Point2& q : airfoil) d = std::min(d, std::hypot(p.x - q.x, p.y - q.y));
+    return d;
+  };
+  double nearLongest = 0, farLongest = 0;
+  std::size_t near = 0;
+  for (const auto& e : g.edgeVertices) {
+    const Point2 a = g.points[e[0]], b = g.points[e[1]];
+    const Point2 mid{(a.x + b.x) / 2, (a.y + b.y) / 2};
+    const double len = std::hypot(b.x - a.x, b.y - a.y), d = toAirfoil(mid);
+    if (d < 0.03) {
+      ++near;
+      nearLongest = std::max(nearLongest, len);
+    } else if (d > 4) {
+      farLongest = std::max(farLongest, len);
+    }
+  }
+  EXPECT_GT(near, 500u);
+  EXPECT_LE(nearLongest, 0.02) << "edges at the main element follow its size 0.01";
+  EXPECT_LE(farLongest, 1.4 * 0.5 * 1.001) << "no edge far away longer than 1.4 times 0.5";
+  EXPECT_GE(farLongest, 0.35) << "far away the cells are coarse";
+}
+
+TEST(HarleySizeCli, GradingAndACellLimitWithAMinimumAngle) {
+  const std::string dir = test::scratchDirectory("cli_size_limit");
+  test::ProgramOutcome r =
+      harley(dir, case3() +
+                      " -o g.grid --size-max 0.001 --grading 1.5 --min-angle 25 --max-cells 5000 "
+                      "--smooth 0 --smooth-iters 0");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("\nSize field: min 0.001, max 0.001, grading 1.5\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Refinement stopped: maximum number of cells reached"), std::string::npos) << r.out;
+  EXPECT_LE(readGridFile(dir + "/g.grid").cellCount, 5000u);
+}
+
+TEST(HarleySizeCli, HelpListsTheOptions) {
+  const test::ProgramOutcome r = harley(test::scratchDirectory("cli_size_help"), "--help");
+  ASSERT_EQ(r.exitCode, 0);
+  for (const char* flag : {"--size-max H", "--size-min H", "--attractor curve:K:HMIN:D1:HMAX:D2",
+                           "--size-box X0,Y0,X1,Y1:H:W", "--size-expr \"EXPR\"", "--grading R"})
+    EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
+}
+
+TEST(HarleySizeCli, BadValuesNameTheOptionExitOneAndWriteNothing) {
+  const std::string dir = test::scratchDirectory("cli_size_bad");
+  const std::pair<const char*, const char*> cases[] = {
+      {"--size-max 0", "harley: --size-max: a size must be a positive number, not 0\n"},
+      {"--size-min -0.5", "harley: --size-min: a size must be a positive number, not -0.5\n"},
+      {"--size-max 1 --grading 0.8",
+       "harley: --grading 0.8: the ratio must be at least 1 (1 keeps the size constant)\n"},
+      {"--attractor curve:9:0.01:0.1:0.5:2",
+       "harley: --attractor curve:9:0.01:0.1:0.5:2: there is no curve 9 (the input has 4 curves)\n"},
+      {"--attractor curve:2:-1:0.1:0.5:2",
+       "harley: --attractor curve:2:-1:0.1:0.5:2 (HMIN): a size must be a positive number, not -1\n"},
+      {"--size-box 0,0,1,1:0:0.5",
+       "harley: --size-box 0,0,1,1:0:0.5: a size must be a positive number, not 0\n"},
+      {"--size-expr 'x +'", "harley: --size-expr \"x +\": Unexpected end of expression at position 4\n"},
+      {"--size-expr 'foo(x)'",
+       "harley: --size-expr \"foo(x)\": Unexpected token \"foo\" found at position 0.\n"},
+  };
+  for (const auto& [args, message] : cases) {
+    const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid " + args);
+    EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir + "/bad.grid")) << args;
+  }
+  // A value at a point: the point is named.
+  const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid --size-expr '0.1 - x'");
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("harley: --size-expr \"0.1 - x\": the size is "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" at ("), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
+}
+
+TEST(HarleySizeCli, MalformedValuesAreUsageErrors) {
+  const std::string dir = test::scratchDirectory("cli_size_malformed");
+  const std::pair<const char*, const char*> cases[] = {
+      {"--attractor curve:2:0.01",
+       "harley: --attractor takes curve:K:HMIN:D1:HMAX:D2 or point:X,Y:HMIN:D1:HMAX:D2"},
+      {"--size-max big", "harley: --size-max takes a size, and \"big\" is not a number"},
+      {"--grading 1.2", "harley: --grading grades a size field: give its parts too"},
+  };
+  for (const auto& [args, message] : cases) {
+    const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid " + args);
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir + "/bad.grid")) << args;
+  }
+}
+
+}  // namespace
+}  // namespace harley
