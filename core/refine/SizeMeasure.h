@@ -28,7 +28,7 @@ double longestEdgeInMetric(const Mesh& mesh, TriangleId t, const SizeField& fiel
 
 class SizeMeasure final : public RefinementMeasure {
  public:
-  /// `field` must outlive the measure; `shape` (may be null) is met at the same time.
+  /// `shape` (may be null, or without a target: then size alone) is met at the same time.
   SizeMeasure(std::shared_ptr<const SizeField> field, std::shared_ptr<const RefinementMeasure> shape);
 
   double badness(const Mesh& mesh, TriangleId t) const override;

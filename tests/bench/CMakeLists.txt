@@ -74,3 +74,8 @@ if(TARGET harley_ui)
   add_executable(harley_bench_lod LodBench.cpp BenchSupport.cpp)
   target_link_libraries(harley_bench_lod PRIVATE harley_ui harley_core harley_test_support VTK::FiltersCore)
 endif()
+
+# Refinement to a size field (issue 19): 10^6 cells with a threshold attractor on the NLR 7301 and with a
+# uniform size; the field's build and the refinement timed apart, the share of edges within [0.7, 1.4] h.
+add_executable(harley_bench_size_field SizeFieldBench.cpp)
+target_link_libraries(harley_bench_size_field PRIVATE harley_core harley_test_support)
