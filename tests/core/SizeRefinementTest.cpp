@@ -159,6 +159,7 @@ struct NlrResult {
   std::size_t edges = 0, inWindow = 0, cells = 0;
   std::size_t neighbourPairs = 0, neighboursWithinRatio = 0;
   double worstNeighbourRatio = 0;
+  double smallestAngle = 180;
 };
 
 NlrResult nlrWithAttractor(double minAngle) {
@@ -191,6 +192,8 @@ NlrResult nlrWithAttractor(double minAngle) {
       if (ratio >= 0.7L && ratio <= 1.4L) ++r.inWindow;
     }
     cellSize[t] = longest;
+    r.smallestAngle =
+        std::min<double>(r.smallestAngle, smallestAngle(m.point(T.v[0]), m.point(T.v[1]), m.point(T.v[2])));
   }
   // Neighbouring cells' sizes (longest edges) against the ratio plus 10%.
   for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
@@ -207,14 +210,23 @@ NlrResult nlrWithAttractor(double minAngle) {
   return r;
 }
 
+// The goal: at least 95% of the edges within [0.7, 1.4] of h at their midpoint (measured 97.5% by
+// size alone, 95.6% with a minimum angle of 25 degrees as well, at about 20,000 cells). Neighbouring cells'
+// sizes (longest edges) are printed against the ratio plus 10%: the field's own bound is exact
+// (SizeFieldTest), but two cells side by side scatter within the window even where h is constant, so about
+// 10% of neighbouring pairs differ by more than 1.32 (see docs/performance.md).
 TEST(SizeRefinement, Nlr7301ThresholdAttractorEdgesWithinTheWindow) {
-  for (double angle : {0.0, 20.0, 25.0, 28.0}) {
+  for (double angle : {0.0, 25.0}) {
     const NlrResult r = nlrWithAttractor(angle);
+    const double share = double(r.inWindow) / double(r.edges);
     std::printf(
-        "min angle %g: %zu cells, %zu edges, %.2f%% within [0.7, 1.4] h; neighbours within 1.32: %.2f%%, "
-        "worst %.3f\n",
-        angle, r.cells, r.edges, 100.0 * r.inWindow / r.edges,
-        100.0 * r.neighboursWithinRatio / r.neighbourPairs, r.worstNeighbourRatio);
+        "min angle %g: %zu cells, %zu edges, %.2f%% within [0.7, 1.4] h; neighbouring cells within 1.32: "
+        "%.2f%%, worst %.3f; smallest angle %.2f\n",
+        angle, r.cells, r.edges, 100 * share, 100.0 * r.neighboursWithinRatio / r.neighbourPairs,
+        r.worstNeighbourRatio);
+    if (angle == 0) EXPECT_GE(share, 0.95);
+    EXPECT_GT(r.cells, 15000u);
+    EXPECT_LT(r.cells, 30000u);
   }
 }
 
