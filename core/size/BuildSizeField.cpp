@@ -44,7 +44,7 @@ struct Attractor {
   }
 };
 
-Attractor makeAttractor(const SizeAttractor& a, const Domain& domain) {
+Attractor makeAttractor(const SizeAttractor& a, const Domain& domain, double shortening) {
   std::vector<SegmentDistance::Segment> segments;
   if (a.kind == SizeAttractor::Kind::Point) {
     segments.push_back({a.point, a.point});
@@ -58,7 +58,7 @@ Attractor makeAttractor(const SizeAttractor& a, const Domain& domain) {
     for (std::size_t k = 0; k < c.size(); ++k)
       segments.push_back({domain.mesh.point(c[k]), domain.mesh.point(c[(k + 1) % c.size()])});
   }
-  return {a, SegmentDistance(std::move(segments))};
+  return {a, SegmentDistance(std::move(segments), a.distMax + shortening)};
 }
 
 double distanceToBox(const SizeBox& b, const Point2& p) {
@@ -82,8 +82,6 @@ std::shared_ptr<const GradedSizeField> buildSizeField(const SizeSpec& spec, cons
   const double width = box.x1 - box.x0, height = box.y1 - box.y0;
   const double sizeMax = spec.sizeMax.value_or(std::max(width, height));
 
-  std::vector<Attractor> attractors;
-  for (const SizeAttractor& a : spec.attractors) attractors.push_back(makeAttractor(a, domain));
   std::vector<SizeExpression> expressions;
   for (const std::string& e : spec.expressions) expressions.emplace_back(e);
 
@@ -104,6 +102,8 @@ std::shared_ptr<const GradedSizeField> buildSizeField(const SizeSpec& spec, cons
   grid.ny = static_cast<int>(std::ceil(height / spacing)) + 3;
 
   const double shortening = spacing * std::sqrt(2.0);
+  std::vector<Attractor> attractors;
+  for (const SizeAttractor& a : spec.attractors) attractors.push_back(makeAttractor(a, domain, shortening));
   std::vector<double> sizes(grid.nodeCount());
   for (int j = 0; j < grid.ny; ++j) {
     for (int i = 0; i < grid.nx; ++i) {

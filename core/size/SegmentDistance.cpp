@@ -6,7 +6,8 @@
 
 namespace harley {
 
-SegmentDistance::SegmentDistance(std::vector<Segment> segments) : segments_(std::move(segments)) {
+SegmentDistance::SegmentDistance(std::vector<Segment> segments, double queryScale)
+    : segments_(std::move(segments)) {
   if (segments_.empty()) return;
   double x1 = -std::numeric_limits<double>::infinity(), y1 = x1;
   x0_ = y0_ = std::numeric_limits<double>::infinity();
@@ -22,7 +23,7 @@ SegmentDistance::SegmentDistance(std::vector<Segment> segments) : segments_(std:
   // then touches a few buckets, and the buckets along a curve hold a few segments each.
   const double w = x1 - x0_, h = y1 - y0_;
   const double n = static_cast<double>(segments_.size());
-  cell_ = std::max({total / n, std::sqrt(w * h / (4.0 * n)), 1e-300});
+  cell_ = std::max({total / n, std::sqrt(w * h / (4.0 * n)), queryScale / 8.0, 1e-300});
   if (!(cell_ * 4096.0 > std::max(w, h))) cell_ = std::max(w, h) / 4096.0;
   nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)) + 1);
   ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)) + 1);
@@ -51,17 +52,20 @@ SegmentDistance::SegmentDistance(std::vector<Segment> segments) : segments_(std:
   }
 }
 
-double SegmentDistance::toSegment(const Point2& p, const Segment& s) const {
+double SegmentDistance::squaredToSegment(const Point2& p, const Segment& s) const {
   const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
   const double len2 = dx * dx + dy * dy;
   double t = len2 > 0.0 ? ((p.x - s.a.x) * dx + (p.y - s.a.y) * dy) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (s.a.x + t * dx), p.y - (s.a.y + t * dy));
+  const double ex = p.x - (s.a.x + t * dx), ey = p.y - (s.a.y + t * dy);
+  return ex * ex + ey * ey;
 }
 
+// Squared distances throughout (the coordinates' range, CoordinateRange.h, keeps the squares finite); one
+// square root at the end.
 double SegmentDistance::distance(const Point2& p, double limit) const {
-  double best = limit;
-  if (segments_.empty()) return best;
+  if (segments_.empty()) return limit;
+  double best = limit * limit;
   // The bucket of p, clamped into the grid; ring r holds the buckets at Chebyshev index distance r from it.
   // A bucket's gap is the distance from p to its box: no segment in it is nearer than that.
   const double fx = (p.x - x0_) / cell_, fy = (p.y - y0_) / cell_;
@@ -71,7 +75,7 @@ double SegmentDistance::distance(const Point2& p, double limit) const {
     const double bx0 = x0_ + i * cell_, by0 = y0_ + j * cell_;
     const double gx = std::max({0.0, bx0 - p.x, p.x - (bx0 + cell_)});
     const double gy = std::max({0.0, by0 - p.y, p.y - (by0 + cell_)});
-    return std::hypot(gx, gy);
+    return gx * gx + gy * gy;
   };
   const int maxRing = std::max({ci, nx_ - 1 - ci, cj, ny_ - 1 - cj});
   for (int r = 0; r <= maxRing; ++r) {
@@ -86,7 +90,7 @@ double SegmentDistance::distance(const Point2& p, double limit) const {
           if (gap < best) {
             const std::size_t b = std::size_t(j) * nx_ + i;
             for (std::uint32_t k = start_[b]; k < start_[b + 1]; ++k)
-              best = std::min(best, toSegment(p, segments_[items_[k]]));
+              best = std::min(best, squaredToSegment(p, segments_[items_[k]]));
           }
         }
         if (r == 0) break;
@@ -96,7 +100,7 @@ double SegmentDistance::distance(const Point2& p, double limit) const {
     // bucket), so nothing nearer than `best` can come.
     if (nearestInRing >= best) break;
   }
-  return best;
+  return std::min(std::sqrt(best), limit);
 }
 
 }  // namespace harley

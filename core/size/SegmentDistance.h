@@ -20,14 +20,17 @@ class SegmentDistance {
   struct Segment {
     Point2 a, b;
   };
-  explicit SegmentDistance(std::vector<Segment> segments);
+  /// `queryScale`: the distance up to which queries are usually asked (their limit), or 0. Buckets are at
+  /// least an eighth of it wide, so that a query costs at most a few hundred buckets, whatever the segments'
+  /// lengths.
+  explicit SegmentDistance(std::vector<Segment> segments, double queryScale = 0.0);
 
   /// min(distance from p to the nearest segment, limit); +infinity without segments and limit.
   double distance(const Point2& p, double limit) const;
   std::size_t segmentCount() const { return segments_.size(); }
 
  private:
-  double toSegment(const Point2& p, const Segment& s) const;
+  double squaredToSegment(const Point2& p, const Segment& s) const;
   std::vector<Segment> segments_;
   double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
   int nx_ = 1, ny_ = 1;

@@ -66,14 +66,16 @@ TEST(SegmentDistance, MatchesAScanOfEverySegment) {
     const Point2 p{u(rng), u(rng)};
     segments.push_back({p, p});
   }
-  const SegmentDistance index(segments);
+  const SegmentDistance index(segments), coarse(segments, 0.5);  // buckets of the segments, and of 1/16
   for (int q = 0; q < 20000; ++q) {
     const double spread = q % 3 == 0 ? 5.0 : 1.2;  // a third of the queries far outside the segments' box
     const Point2 p{spread * u(rng), spread * u(rng)};
     const long double exact = scanDistance(p, segments);
     const double limit = q % 2 == 0 ? INFINITY : 0.3 * std::fabs(u(rng));
-    const double got = index.distance(p, limit);
-    ASSERT_NEAR(got, std::min<long double>(exact, limit), 1e-12) << p.x << " " << p.y << " limit " << limit;
+    ASSERT_NEAR(index.distance(p, limit), std::min<long double>(exact, limit), 1e-12)
+        << p.x << " " << p.y << " limit " << limit;
+    ASSERT_NEAR(coarse.distance(p, limit), std::min<long double>(exact, limit), 1e-12)
+        << p.x << " " << p.y << " limit " << limit;
   }
 }
 
