@@ -31,6 +31,7 @@ add_library(harley_core STATIC
   size/SizeExpression.cpp
   size/GradedSizeField.cpp
   size/BuildSizeField.cpp
+  size/CurveSpacing.cpp
   solution/FlowState.cpp
   solution/SolutionCheck.cpp
   solution/InputSolution.cpp

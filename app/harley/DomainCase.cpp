@@ -19,7 +19,8 @@
 
 namespace harley::cli {
 
-int runDomainCase(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out) {
+int runDomainCase(const CommandLine& cl, const PointInput& given, std::istream& in, std::ostream& out) {
+  const PointInput input = withCurveSpacing(cl, given, out);
   const SwapCriterion criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
   pipeline::TriangulateRequest request;
   request.criterion = criterion;

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <ostream>
+#include <sstream>
 #include <vector>
 
 #include "size/BuildSizeField.h"
+#include "util/Errors.h"
 
 namespace harley::cli {
 
@@ -73,6 +75,26 @@ SizeBox parseBox(const std::string& v) {
   return b;
 }
 
+CurveSpacing parseCurveSpacing(const std::string& v) {
+  const std::string form = "K:H or K:curvature:N";
+  const std::vector<std::string> f = split(v, ':');
+  if (f.size() != 2 && !(f.size() == 3 && f[1] == "curvature"))
+    throw UsageError("--curve-spacing takes " + form + ", not \"" + v + "\"");
+  CurveSpacing s;
+  const double k = number(f[0], "--curve-spacing", form);
+  if (k < 1 || k != std::floor(k) || k > 1e9)
+    throw UsageError("--curve-spacing " + v + ": the curve is a whole number from 1, not \"" + f[0] + "\"");
+  s.curve = static_cast<std::size_t>(k);
+  if (f.size() == 2) {
+    s.kind = CurveSpacing::Kind::Uniform;
+    s.spacing = number(f[1], "--curve-spacing", form);
+  } else {
+    s.kind = CurveSpacing::Kind::Curvature;
+    s.pointsPerRadian = number(f[2], "--curve-spacing", form);
+  }
+  return s;
+}
+
 }  // namespace
 
 bool parseSizeOption(const std::string& arg, const std::function<std::string(const char*)>& value,
@@ -89,6 +111,8 @@ bool parseSizeOption(const std::string& arg, const std::function<std::string(con
     spec.attractors.push_back(parseAttractor(value("curve:K:HMIN:D1:HMAX:D2")));
   } else if (arg == "--size-box") {
     spec.boxes.push_back(parseBox(value("X0,Y0,X1,Y1:H:W")));
+  } else if (arg == "--curve-spacing") {
+    spec.curveSpacing.push_back(parseCurveSpacing(value("K:H or K:curvature:N")));
   } else if (arg == "--size-expr") {
     spec.expressions.push_back(value("an expression of x and y"));
   } else {
@@ -98,9 +122,11 @@ bool parseSizeOption(const std::string& arg, const std::function<std::string(con
 }
 
 std::string sizeMisuse(const CommandLine& cl) {
-  if (cl.size.empty() && !cl.size.gradingGiven) return "";
+  if (cl.size.empty() && !cl.size.gradingGiven && cl.size.curveSpacing.empty()) return "";
   if (cl.adapt || !cl.inputGrid.empty())
-    return "the size field options (--size-max, --attractor, ...) refine a domain read with -i";
+    return "the size field options (--size-max, --attractor, --curve-spacing, ...) refine a domain read with "
+           "-i";
+  if (cl.size.empty() && !cl.size.gradingGiven) return "";
   if (cl.size.empty())
     return "--grading grades a size field: give its parts too (--size-max, --attractor, ...)";
   return "";
@@ -115,6 +141,29 @@ std::shared_ptr<const GradedSizeField> sizeFieldFor(const CommandLine& cl, const
   return field;
 }
 
+PointInput withCurveSpacing(const CommandLine& cl, const PointInput& input, std::ostream& out) {
+  PointInput spaced = input;
+  for (const CurveSpacing& s : cl.size.curveSpacing) {
+    if (s.curve > input.curves.size()) {
+      std::ostringstream m;
+      m << "--curve-spacing " << s.curve << ":";
+      if (s.kind == CurveSpacing::Kind::Uniform)
+        m << s.spacing;
+      else
+        m << "curvature:" << s.pointsPerRadian;
+      m << ": there is no curve " << s.curve << " (the input has " << input.curves.size() << " curves)";
+      throw ImpossibleRequest(m.str());
+    }
+    InputCurve& curve = spaced.curves[s.curve - 1];
+    const std::size_t before = curve.points.size();
+    curve.points = resampleCurve(curve.points, s, cl.cornerAngle.value_or(kDefaultCornerAngle));
+    // A resampled point has no line of its own: it takes the curve's first line, for messages.
+    curve.lines.assign(curve.points.size(), curve.lines.empty() ? 0 : curve.lines.front());
+    out << "Curve " << s.curve << " resampled: " << before << " -> " << curve.points.size() << " points\n";
+  }
+  return spaced;
+}
+
 const char* sizeUsageText() {
   return "    --size-max H           size field: no cell edge wanted longer than H  <default: the\n"
          "                           domain's bounding box>\n"
@@ -123,6 +172,9 @@ const char* sizeUsageText() {
          "                           linear between (also point:X,Y:HMIN:D1:HMAX:D2); repeatable\n"
          "    --size-box X0,Y0,X1,Y1:H:W   size H inside the box, growing to the maximum over W\n"
          "    --size-expr \"EXPR\"     size as a muParser expression of x and y; repeatable\n"
+         "    --curve-spacing K:H    resample curve K before meshing: segments of about H between its\n"
+         "                           corners (kept); K:curvature:N puts about N points per radian of\n"
+         "                           turning instead; repeatable\n"
          "    --grading R            size field: neighbouring sizes differ by at most the ratio R,\n"
          "                           |h(p) - h(q)| <= (R - 1) |p - q|            <default:1.2>\n"
          "                           (the parts combine by minimum; refinement splits cells until\n"

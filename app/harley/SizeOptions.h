@@ -7,6 +7,7 @@
 #include <string>
 
 #include "CommandLine.h"
+#include "io/PointFile.h"
 #include "size/GradedSizeField.h"
 
 namespace harley::cli {
@@ -24,6 +25,10 @@ std::string sizeMisuse(const CommandLine& cl);
 /// "Size field: min H, max H, grading R". Throws ImpossibleRequest naming the option for a bad value.
 std::shared_ptr<const GradedSizeField> sizeFieldFor(const CommandLine& cl, const Domain& domain,
                                                     std::ostream& out);
+
+/// `input` with the curves --curve-spacing names resampled, printing "Curve K resampled: N -> M points" for
+/// each. Throws ImpossibleRequest naming the option for a curve the input does not have or a bad spacing.
+PointInput withCurveSpacing(const CommandLine& cl, const PointInput& input, std::ostream& out);
 
 /// The options' lines of the usage text.
 const char* sizeUsageText();

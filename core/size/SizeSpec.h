@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/Point.h"
+#include "size/CurveSpacing.h"
 
 namespace harley {
 
@@ -38,6 +39,9 @@ struct SizeSpec {
   std::vector<std::string> expressions;  ///< muParser expressions of x and y
   double grading = kDefaultGrading;      ///< the ratio R: |h(p) - h(q)| <= (R - 1) |p - q|
   bool gradingGiven = false;
+  /// --curve-spacing: curves resampled before they are triangulated (CurveSpacing.h); not part of the field
+  /// refinement reads, so not counted by empty().
+  std::vector<CurveSpacing> curveSpacing;
 
   /// Whether any part was given (a grading alone is no field).
   bool empty() const {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <regex>
 
 #include "io/GridFile.h"
 #include "io/PointFile.h"
@@ -71,11 +72,49 @@ TEST(HarleySizeCli, GradingAndACellLimitWithAMinimumAngle) {
   EXPECT_LE(readGridFile(dir + "/g.grid").cellCount, 5000u);
 }
 
+TEST(HarleySizeCli, CurveSpacingResamplesTheCurveBeforeMeshing) {
+  const std::string dir = test::scratchDirectory("cli_curve_spacing");
+  const test::ProgramOutcome r =
+      harley(dir, case3() +
+                      " -o cs.grid --curve-spacing 2:0.02 --curve-spacing 4:curvature:3 "
+                      "--max-cells 3000 --smooth 0 --smooth-iters 0");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("Curve 2 resampled: 247 -> (\\d+) points\n"))) << r.out;
+  const std::size_t points = std::stoul(m[1]);
+  // The main element is about 2.04 long: about 100 segments of 0.02.
+  EXPECT_GT(points, 90u);
+  EXPECT_LT(points, 115u);
+  EXPECT_NE(r.out.find("Reading curve 2 Number of points " + std::to_string(points) + "\n"),
+            std::string::npos)
+      << r.out;
+  // The far-field circle turns by 2 pi: about 3 points per radian, 19 points.
+  EXPECT_NE(r.out.find("Curve 4 resampled: 80 -> 19 points\n"), std::string::npos) << r.out;
+  const Grid g = readGridFile(dir + "/cs.grid");
+  EXPECT_GE(g.curveStart[2] - g.curveStart[1], points);
+
+  const test::ProgramOutcome bad = harley(dir, case3() + " -o bad.grid --curve-spacing 7:0.1");
+  EXPECT_EQ(bad.exitCode, 1) << bad.out;
+  EXPECT_NE(bad.out.find("harley: --curve-spacing 7:0.1: there is no curve 7 (the input has 4 curves)\n"),
+            std::string::npos)
+      << bad.out;
+  EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
+  const test::ProgramOutcome zero = harley(dir, case3() + " -o bad.grid --curve-spacing 2:0");
+  EXPECT_EQ(zero.exitCode, 1) << zero.out;
+  EXPECT_NE(zero.out.find("harley: --curve-spacing 2:0: the spacing must be a positive number\n"),
+            std::string::npos)
+      << zero.out;
+  const test::ProgramOutcome malformed = harley(dir, case3() + " -o bad.grid --curve-spacing 2");
+  EXPECT_EQ(malformed.exitCode, 2) << malformed.out;
+  EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
+}
+
 TEST(HarleySizeCli, HelpListsTheOptions) {
   const test::ProgramOutcome r = harley(test::scratchDirectory("cli_size_help"), "--help");
   ASSERT_EQ(r.exitCode, 0);
-  for (const char* flag : {"--size-max H", "--size-min H", "--attractor curve:K:HMIN:D1:HMAX:D2",
-                           "--size-box X0,Y0,X1,Y1:H:W", "--size-expr \"EXPR\"", "--grading R"})
+  for (const char* flag :
+       {"--size-max H", "--size-min H", "--attractor curve:K:HMIN:D1:HMAX:D2", "--size-box X0,Y0,X1,Y1:H:W",
+        "--curve-spacing K:H", "--size-expr \"EXPR\"", "--grading R"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 
