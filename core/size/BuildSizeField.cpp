@@ -92,8 +92,9 @@ std::shared_ptr<const GradedSizeField> buildSizeField(const SizeSpec& spec, cons
   if (spec.sizeMin) smallest = std::max(smallest, *spec.sizeMin);
   if (!expressions.empty()) smallest = 0.0;  // an expression's sizes are unknown before it is sampled
   const double area = std::max(width, 1e-300) * std::max(height, 1e-300);
+  // At most about 2^20 nodes, and at most 2^16 along either side (a long thin domain).
   const double spacing = std::max({std::sqrt(area / kMaxGridNodes), 0.5 * smallest,
-                                   1e-9 * std::max(width, height), std::numeric_limits<double>::min()});
+                                   std::max(width, height) / 65536.0, std::numeric_limits<double>::min()});
   SizeGrid grid;
   grid.spacing = spacing;
   grid.x0 = box.x0 - spacing;

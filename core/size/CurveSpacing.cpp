@@ -11,6 +11,8 @@ namespace harley {
 
 namespace {
 
+constexpr double kMaxPiecesPerRun = 1e7;
+
 // A run of the curve as a polyline from one kept point to the next (both included), with a measure along
 // it: arc length (uniform) or turning (curvature), cumulative at each vertex and linear on each half
 // segment; points are put where the measure reaches k / n of the run's total.
@@ -56,11 +58,19 @@ void resampleRun(const Run& run, const std::vector<double>& turning, const Curve
     value.push_back(value.back() + (uniform ? half : after));
   }
   const double total = value.back();
-  int n = 1;
-  if (s.kind == CurveSpacing::Kind::Uniform)
-    n = std::max(1, static_cast<int>(std::lround(total / s.spacing)));
-  else
-    n = std::max(1, static_cast<int>(std::ceil(s.pointsPerRadian * total - 1e-9)));
+  const double pieces = s.kind == CurveSpacing::Kind::Uniform ? std::round(total / s.spacing)
+                                                              : std::ceil(s.pointsPerRadian * total - 1e-9);
+  if (!(pieces <= kMaxPiecesPerRun)) {
+    std::ostringstream m;
+    m << "--curve-spacing " << s.curve << ":";
+    if (s.kind == CurveSpacing::Kind::Uniform)
+      m << s.spacing;
+    else
+      m << "curvature:" << s.pointsPerRadian;
+    m << ": more than 10^7 points between two corners of curve " << s.curve;
+    throw ImpossibleRequest(m.str());
+  }
+  const int n = std::max(1, static_cast<int>(pieces));
   out.push_back(p[0]);
   if (total > 0.0) emitCuts(where, value, n, out);
 }

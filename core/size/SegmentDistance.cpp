@@ -69,8 +69,9 @@ double SegmentDistance::distance(const Point2& p, double limit) const {
   // The bucket of p, clamped into the grid; ring r holds the buckets at Chebyshev index distance r from it.
   // A bucket's gap is the distance from p to its box: no segment in it is nearer than that.
   const double fx = (p.x - x0_) / cell_, fy = (p.y - y0_) / cell_;
-  const int ci = std::clamp(static_cast<int>(std::floor(fx)), 0, nx_ - 1);
-  const int cj = std::clamp(static_cast<int>(std::floor(fy)), 0, ny_ - 1);
+  // Clamped as doubles first: a point far outside would overflow an int.
+  const int ci = static_cast<int>(std::clamp(std::floor(fx), 0.0, double(nx_ - 1)));
+  const int cj = static_cast<int>(std::clamp(std::floor(fy), 0.0, double(ny_ - 1)));
   const auto gapToBucket = [&](int i, int j) {
     const double bx0 = x0_ + i * cell_, by0 = y0_ + j * cell_;
     const double gx = std::max({0.0, bx0 - p.x, p.x - (bx0 + cell_)});

@@ -111,6 +111,16 @@ TEST(CurveSpacing, BadValuesNameTheOption) {
   }
 }
 
+TEST(CurveSpacing, AbsurdlyFineIsRefusedNotAllocated) {
+  const Curve square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  try {
+    resampleCurve(square, uniform(1e-300));
+    ADD_FAILURE() << "no error";
+  } catch (const ImpossibleRequest& e) {
+    EXPECT_STREQ(e.what(), "--curve-spacing 1:1e-300: more than 10^7 points between two corners of curve 1");
+  }
+}
+
 TEST(CurveSpacing, TooCoarseStillLeavesThreePoints) {
   const Curve circle = test::circleCurve(0, 0, 1, 50);
   const Curve out = resampleCurve(circle, uniform(100));
