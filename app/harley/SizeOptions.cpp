@@ -165,8 +165,8 @@ PointInput withCurveSpacing(const CommandLine& cl, const PointInput& input, std:
 }
 
 const char* sizeUsageText() {
-  return "    --size-max H           size field: no cell edge wanted longer than H  <default: the\n"
-         "                           domain's bounding box>\n"
+  return "    --size-max H           size field: no size above H   <default: the longer side of\n"
+         "                           the curves' bounding box>\n"
          "    --size-min H           size field: no size below H, whatever the other parts say\n"
          "    --attractor curve:K:HMIN:D1:HMAX:D2   size HMIN within D1 of curve K, HMAX beyond D2,\n"
          "                           linear between (also point:X,Y:HMIN:D1:HMAX:D2); repeatable\n"
