@@ -79,3 +79,5 @@ endif()
 # uniform size; the field's build and the refinement timed apart, the share of edges within [0.7, 1.4] h.
 add_executable(harley_bench_size_field SizeFieldBench.cpp)
 target_link_libraries(harley_bench_size_field PRIVATE harley_core harley_test_support)
+# --gmsh runs Gmsh 4.8's side (gmsh_size_field.py, Debian's python3-gmsh) in the same run.
+target_compile_definitions(harley_bench_size_field PRIVATE HARLEY_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

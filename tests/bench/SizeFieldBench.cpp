@@ -5,7 +5,12 @@
 // edges within [0.7, 1.4] of h at their midpoint. Not a CTest test; the figures go to docs/performance.md
 // ("Size field (issue 19)"). The issue's target: 10^6 cells in under 2 s.
 //
-//   harley_bench_size_field [--cells N] [--reps K]
+//   harley_bench_size_field [--cells N] [--reps K] [--gmsh]
+//
+// --gmsh: first the issue's case itself (sizes 0.01 and 0.5, about 20,000 cells) by ours and, in the same
+// run, by Gmsh 4.8's Frontal-Delaunay and Delaunay with the same Threshold field (gmsh_size_field.py
+// beside this file, through Debian's /usr/bin/python3 and python3-gmsh): cells, time, the share of edges in
+// the window (each against its own field: ours graded, Gmsh's the Threshold itself), angles.
 
 #include <algorithm>
 #include <chrono>
@@ -106,23 +111,41 @@ void bench(const char* name, const std::vector<std::vector<Point2>>& curves, Spe
 int main(int argc, char** argv) {
   double cells = 1e6;
   int reps = 3;
+  bool gmsh = false;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--cells") && k + 1 < argc)
       cells = std::atof(argv[++k]);
     else if (!std::strcmp(argv[k], "--reps") && k + 1 < argc)
       reps = std::atoi(argv[++k]);
+    else if (!std::strcmp(argv[k], "--gmsh"))
+      gmsh = true;
   }
   const auto main = test::readAirfoil("NLR7301-main.dat"), flap = test::readAirfoil("NLR7301-flap.dat");
   const std::vector<std::vector<Point2>> nlr{main, flap, test::circleCurve(0.5, 0, 10, 80)};
-  bench(
-      "NLR 7301, threshold attractor, grading 1.2", nlr,
-      [](double f) {
-        SizeSpec s;
-        for (std::size_t k : {1u, 2u})
-          s.attractors.push_back({SizeAttractor::Kind::Curve, k, {}, 0.01 * f, 0.1, 0.5 * f, 2});
-        return s;
-      },
-      cells, reps);
+  const auto nlrSpec = [](double f) {
+    SizeSpec s;
+    for (std::size_t k : {1u, 2u})
+      s.attractors.push_back({SizeAttractor::Kind::Curve, k, {}, 0.01 * f, 0.1, 0.5 * f, 2});
+    return s;
+  };
+  if (gmsh) {
+    Run best;
+    best.buildSeconds = best.refineSeconds = INFINITY;
+    for (int k = 0; k < reps; ++k) {
+      const Run r = runOnce(nlr, nlrSpec(1.0));
+      if (r.buildSeconds + r.refineSeconds < best.buildSeconds + best.refineSeconds) best = r;
+    }
+    std::printf(
+        "ours, the issue's case (scale 1): %zu cells in %.3f s (CPU %.3f s), %.1f%% of edges in [0.7, 1.4] "
+        "h\n",
+        best.cells, best.buildSeconds + best.refineSeconds, best.buildCpu + best.refineCpu, 100 * best.share);
+    std::fflush(stdout);
+    const std::string command = "/usr/bin/python3 '" HARLEY_BENCH_DIR "/gmsh_size_field.py' '" +
+                                test::testDataPath("nlr7301/NLR7301-main.dat") + "' '" +
+                                test::testDataPath("nlr7301/NLR7301-flap.dat") + "'";
+    if (std::system(command.c_str()) != 0) std::printf("Gmsh's run failed: %s\n", command.c_str());
+  }
+  bench("NLR 7301, threshold attractor, grading 1.2", nlr, nlrSpec, cells, reps);
   const std::vector<std::vector<Point2>> square{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
   bench(
       "unit square, uniform --size-max", square,

@@ -223,8 +223,12 @@ TEST(SizeRefinement, Nlr7301ThresholdAttractorEdgesWithinTheWindow) {
         "min angle %g: %zu cells, %zu edges, %.2f%% within [0.7, 1.4] h; neighbouring cells within 1.32: "
         "%.2f%%, worst %.3f; smallest angle %.2f\n",
         angle, r.cells, r.edges, 100 * share, 100.0 * r.neighboursWithinRatio / r.neighbourPairs,
-        r.worstNeighbourRatio);
-    if (angle == 0) EXPECT_GE(share, 0.95);
+        r.worstNeighbourRatio, r.smallestAngle);
+    if (angle == 0) {
+      EXPECT_GE(share, 0.95);
+    } else {
+      EXPECT_GE(r.smallestAngle, angle - 1e-9);  // no corner of this domain is sharper than 25 degrees
+    }
     EXPECT_GT(r.cells, 15000u);
     EXPECT_LT(r.cells, 30000u);
   }
