@@ -67,7 +67,9 @@ TEST(CurveSpacing, UniformOnTheNlr7301PutsItsPointsOnTheAirfoilAndKeepsItsCorner
     EXPECT_NEAR(double(out.size()), perimeter / h, 2.0 + 0.02 * perimeter / h) << h;
     for (const Point2& p : out) ASSERT_LT(toPolygon(p, main), 1e-14) << h;
     for (std::size_t k = 0; k < main.size(); ++k)
-      if (corner[k]) EXPECT_NE(std::find(out.begin(), out.end(), main[k]), out.end()) << "corner " << k;
+      if (corner[k]) {
+        EXPECT_NE(std::find(out.begin(), out.end(), main[k]), out.end()) << "corner " << k;
+      }
     // Chords of equal arc length: none longer than h (a chord is at most its arc), most close to it.
     std::size_t close = 0;
     for (std::size_t k = 0; k < out.size(); ++k) {
