@@ -32,6 +32,7 @@ add_library(harley_core STATIC
   size/GradedSizeField.cpp
   size/BuildSizeField.cpp
   size/CurveSpacing.cpp
+  size/SizeSpecText.cpp
   solution/FlowState.cpp
   solution/SolutionCheck.cpp
   solution/InputSolution.cpp

@@ -92,12 +92,13 @@ int runCommandLine(const CommandLine& cl, std::istream& in, std::ostream& out, s
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
                     : "You have chosen a Max-Min triangulation\n");
   return reportingErrors(cl.inputPoints, err, [&] {
-    validateSizeSpec(cl.size);  // a bad size or ratio is refused before the input is read
+    const CommandLine sized = withSizeFieldFile(cl);  // a bad size-field file: its line, exit 1
+    validateSizeSpec(sized.size);  // a bad size or ratio is refused before the input is read
     const PointInput input = readPointFile(cl.inputPoints);
-    if (!cl.size.empty() && input.curves.empty())
+    if (!sized.size.empty() && input.curves.empty())
       throw ImpossibleRequest("the size field options (--size-max, --attractor, ...) refine a domain, and " +
                               cl.inputPoints + " has no curves");
-    if (!input.curves.empty()) return runDomainCase(cl, input, in, out);
+    if (!input.curves.empty()) return runDomainCase(sized, input, in, out);
     return triangulateCloud(cl, input, in, out);
   });
 }

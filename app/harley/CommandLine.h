@@ -56,6 +56,7 @@ struct CommandLine {
   std::optional<CoordinateAxis> coordinateAxis;          ///< --coordinate-axis alternate|longer
   std::optional<MetisScheme> metisScheme;                ///< --metis-scheme recursive|kway
   std::optional<std::pair<double, double>> messageCost;  ///< --message-cost ALPHA,BETA
+  std::string sizeFieldFile;  ///< --size-field FILE (read by the run: SizeOptions.h)
   SizeSpec size;  ///< --size-max, --size-min, --attractor, --size-box, --size-expr, --grading (SizeOptions.h)
   bool help = false;
   bool version = false;

@@ -12,11 +12,16 @@
 
 namespace harley::cli {
 
-/// Parses one size-field option at `arg` (its value through `value`); false when `arg` is none. Throws
-/// UsageError for a value of the wrong form (not a number, missing fields); the values themselves (a size
-/// <= 0, a ratio below 1, a curve) are checked by the run, which exits 1 naming the option.
+/// Parses one size-field option at `arg` (its value through `value`, parsed by size/SizeSpecText.h, the
+/// file's parser too); false when `arg` is none. Throws UsageError for a value of the wrong form (not a
+/// number, missing fields); the values themselves (a size <= 0, a ratio below 1, a curve) are checked by the
+/// run, which exits 1 naming the option.
 bool parseSizeOption(const std::string& arg, const std::function<std::string(const char*)>& value,
                      CommandLine& cl);
+
+/// `cl` with the parts of its --size-field file first (read here: InputError "FILE:LINE: what" for a bad
+/// file), then those of its flags; `cl` itself when there is no file.
+CommandLine withSizeFieldFile(const CommandLine& cl);
 
 /// A usage problem with the size options (empty when there is none): given to a run that refines no domain.
 std::string sizeMisuse(const CommandLine& cl);

@@ -109,6 +109,35 @@ TEST(HarleySizeCli, CurveSpacingResamplesTheCurveBeforeMeshing) {
   EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
 }
 
+TEST(HarleySizeCli, ASizeFieldFileGivesTheSameGridAsItsFlags) {
+  const std::string dir = test::scratchDirectory("cli_size_file");
+  test::writeFile(dir + "/nlr.size",
+                  "# written by hand\nharley-size-field 1\nattractor curve:2:0.01:0.1:0.5:2\ngrading 1.5\n");
+  const std::string common = case3() + " --smooth 0 --smooth-iters 0 ";
+  // The flags' scalars win over the file's: --grading 1.3 replaces the file's 1.5.
+  const test::ProgramOutcome a = harley(dir, common + "-o file.grid --size-field nlr.size --grading 1.3");
+  ASSERT_EQ(a.exitCode, 0) << a.out;
+  EXPECT_NE(a.out.find("\nSize field: min 0.01, max 0.5, grading 1.3\n"), std::string::npos) << a.out;
+  const test::ProgramOutcome b =
+      harley(dir, common + "-o flags.grid --attractor curve:2:0.01:0.1:0.5:2 --grading 1.3");
+  ASSERT_EQ(b.exitCode, 0) << b.out;
+  EXPECT_EQ(test::readFile(dir + "/file.grid"), test::readFile(dir + "/flags.grid"));
+
+  test::writeFile(dir + "/bad.size", "harley-size-field 1\nsize-max 0.5\nattractor curve:9:0.01:0.1:0.5:2\n");
+  const test::ProgramOutcome c = harley(dir, common + "-o bad.grid --size-field bad.size");
+  EXPECT_EQ(c.exitCode, 1) << c.out;
+  EXPECT_NE(c.out.find(
+                "harley: --attractor curve:9:0.01:0.1:0.5:2: there is no curve 9 (the input has 4 curves)\n"),
+            std::string::npos)
+      << c.out;
+  test::writeFile(dir + "/worse.size", "harley-size-field 1\nsize-max\n");
+  const test::ProgramOutcome d = harley(dir, common + "-o bad.grid --size-field worse.size");
+  EXPECT_EQ(d.exitCode, 1) << d.out;
+  EXPECT_NE(d.out.find("harley: worse.size:2: size-max needs a value after it\n"), std::string::npos)
+      << d.out;
+  EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
+}
+
 TEST(HarleySizeCli, HelpListsTheOptions) {
   const test::ProgramOutcome r = harley(test::scratchDirectory("cli_size_help"), "--help");
   ASSERT_EQ(r.exitCode, 0);

@@ -1,0 +1,248 @@
+#include "size/SizeSpecText.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <vector>
+
+#include "io/AtomicFile.h"
+#include "util/Errors.h"
+
+namespace harley {
+
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts(1);
+  for (char c : s) {
+    if (c == sep)
+      parts.emplace_back();
+    else
+      parts.back() += c;
+  }
+  return parts;
+}
+
+// A number of any sign (its range is validateSizeSpec's to check, so that the message can name the whole
+// option).
+double number(const std::string& text, const std::string& option, const std::string& form) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x))
+    throw SizeTextError(option + " takes " + form + ", and \"" + text + "\" is not a number");
+  return x;
+}
+
+std::size_t curveNumber(const std::string& text, const std::string& option, const std::string& value,
+                        const std::string& form) {
+  const double k = number(text, option, form);
+  if (k < 1 || k != std::floor(k) || k > 1e9)
+    throw SizeTextError(option + " " + value + ": the curve is a whole number from 1, not \"" + text + "\"");
+  return static_cast<std::size_t>(k);
+}
+
+SizeAttractor parseAttractor(const std::string& v) {
+  const std::string form = "curve:K:HMIN:D1:HMAX:D2 or point:X,Y:HMIN:D1:HMAX:D2";
+  const std::vector<std::string> f = split(v, ':');
+  if (f.size() != 6 || (f[0] != "curve" && f[0] != "point"))
+    throw SizeTextError("--attractor takes " + form + ", not \"" + v + "\"");
+  SizeAttractor a;
+  if (f[0] == "curve") {
+    a.kind = SizeAttractor::Kind::Curve;
+    a.curve = curveNumber(f[1], "--attractor", v, form);
+  } else {
+    const std::vector<std::string> xy = split(f[1], ',');
+    if (xy.size() != 2) throw SizeTextError("--attractor takes " + form + ", not \"" + v + "\"");
+    a.kind = SizeAttractor::Kind::Point;
+    a.point = {number(xy[0], "--attractor", form), number(xy[1], "--attractor", form)};
+  }
+  a.sizeMin = number(f[2], "--attractor", form);
+  a.distMin = number(f[3], "--attractor", form);
+  a.sizeMax = number(f[4], "--attractor", form);
+  a.distMax = number(f[5], "--attractor", form);
+  return a;
+}
+
+SizeBox parseBox(const std::string& v) {
+  const std::string form = "X0,Y0,X1,Y1:H:W";
+  const std::vector<std::string> f = split(v, ':');
+  const std::vector<std::string> corners = split(f[0], ',');
+  if (f.size() != 3 || corners.size() != 4)
+    throw SizeTextError("--size-box takes " + form + ", not \"" + v + "\"");
+  SizeBox b;
+  b.x0 = number(corners[0], "--size-box", form);
+  b.y0 = number(corners[1], "--size-box", form);
+  b.x1 = number(corners[2], "--size-box", form);
+  b.y1 = number(corners[3], "--size-box", form);
+  b.size = number(f[1], "--size-box", form);
+  b.width = number(f[2], "--size-box", form);
+  return b;
+}
+
+CurveSpacing parseCurveSpacing(const std::string& v) {
+  const std::string form = "K:H or K:curvature:N";
+  const std::vector<std::string> f = split(v, ':');
+  if (f.size() != 2 && !(f.size() == 3 && f[1] == "curvature"))
+    throw SizeTextError("--curve-spacing takes " + form + ", not \"" + v + "\"");
+  CurveSpacing s;
+  s.curve = curveNumber(f[0], "--curve-spacing", v, form);
+  if (f.size() == 2) {
+    s.kind = CurveSpacing::Kind::Uniform;
+    s.spacing = number(f[1], "--curve-spacing", form);
+  } else {
+    s.kind = CurveSpacing::Kind::Curvature;
+    s.pointsPerRadian = number(f[2], "--curve-spacing", form);
+  }
+  return s;
+}
+
+constexpr const char* kHeader = "harley-size-field 1";
+
+std::string trimmed(const std::string& s) {
+  const std::size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+bool isSizeOption(const std::string& name) {
+  return name == "size-max" || name == "size-min" || name == "grading" || name == "attractor" ||
+         name == "size-box" || name == "size-expr" || name == "curve-spacing";
+}
+
+void applySizeOption(const std::string& name, const std::string& value, SizeSpec& spec) {
+  if (name == "size-max") {
+    spec.sizeMax = number(value, "--size-max", "a size");
+  } else if (name == "size-min") {
+    spec.sizeMin = number(value, "--size-min", "a size");
+  } else if (name == "grading") {
+    spec.grading = number(value, "--grading", "a ratio of at least 1");
+    spec.gradingGiven = true;
+  } else if (name == "attractor") {
+    spec.attractors.push_back(parseAttractor(value));
+  } else if (name == "size-box") {
+    spec.boxes.push_back(parseBox(value));
+  } else if (name == "size-expr") {
+    spec.expressions.push_back(value);
+  } else if (name == "curve-spacing") {
+    spec.curveSpacing.push_back(parseCurveSpacing(value));
+  } else {
+    throw std::logic_error("applySizeOption: not a size option: " + name);
+  }
+}
+
+void mergeSizeSpec(SizeSpec& spec, const SizeSpec& more) {
+  if (more.sizeMax) spec.sizeMax = more.sizeMax;
+  if (more.sizeMin) spec.sizeMin = more.sizeMin;
+  if (more.gradingGiven) {
+    spec.grading = more.grading;
+    spec.gradingGiven = true;
+  }
+  spec.attractors.insert(spec.attractors.end(), more.attractors.begin(), more.attractors.end());
+  spec.boxes.insert(spec.boxes.end(), more.boxes.begin(), more.boxes.end());
+  spec.expressions.insert(spec.expressions.end(), more.expressions.begin(), more.expressions.end());
+  spec.curveSpacing.insert(spec.curveSpacing.end(), more.curveSpacing.begin(), more.curveSpacing.end());
+}
+
+SizeSpec readSizeFieldFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open the size-field file");
+  SizeSpec spec;
+  std::string line;
+  std::size_t number = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string text = trimmed(line);
+    if (text.empty() || text[0] == '#') continue;
+    if (!header) {
+      if (text != kHeader)
+        throw InputError(path, number, "a size-field file starts with \"" + std::string(kHeader) + "\"");
+      header = true;
+      continue;
+    }
+    const std::size_t space = text.find_first_of(" \t");
+    const std::string name = text.substr(0, space);
+    const std::string value = space == std::string::npos ? "" : trimmed(text.substr(space));
+    if (!isSizeOption(name))
+      throw InputError(path, number,
+                       "unknown part \"" + name +
+                           "\" (size-max, size-min, attractor, size-box, size-expr, curve-spacing, grading)");
+    if (value.empty()) throw InputError(path, number, name + " needs a value after it");
+    try {
+      applySizeOption(name, value, spec);
+    } catch (const SizeTextError& e) {
+      throw InputError(path, number, e.what());
+    }
+  }
+  if (!header)
+    throw InputError(path, number, "a size-field file starts with \"" + std::string(kHeader) + "\"");
+  return spec;
+}
+
+void writeSizeFieldFile(const std::string& path, const SizeSpec& spec) {
+  std::string out = std::string(kHeader) + "\n";
+  const auto real = [&out](double x) { appendReal(out, x); };
+  if (spec.sizeMax) {
+    out += "size-max ";
+    real(*spec.sizeMax);
+    out += "\n";
+  }
+  if (spec.sizeMin) {
+    out += "size-min ";
+    real(*spec.sizeMin);
+    out += "\n";
+  }
+  for (const SizeAttractor& a : spec.attractors) {
+    out += "attractor ";
+    if (a.kind == SizeAttractor::Kind::Curve) {
+      out += "curve:" + std::to_string(a.curve);
+    } else {
+      out += "point:";
+      real(a.point.x);
+      out += ",";
+      real(a.point.y);
+    }
+    for (double x : {a.sizeMin, a.distMin, a.sizeMax, a.distMax}) {
+      out += ":";
+      real(x);
+    }
+    out += "\n";
+  }
+  for (const SizeBox& b : spec.boxes) {
+    out += "size-box ";
+    real(b.x0);
+    out += ",";
+    real(b.y0);
+    out += ",";
+    real(b.x1);
+    out += ",";
+    real(b.y1);
+    out += ":";
+    real(b.size);
+    out += ":";
+    real(b.width);
+    out += "\n";
+  }
+  for (const std::string& e : spec.expressions) out += "size-expr " + e + "\n";
+  for (const CurveSpacing& c : spec.curveSpacing) {
+    out += "curve-spacing " + std::to_string(c.curve) + ":";
+    if (c.kind == CurveSpacing::Kind::Uniform) {
+      real(c.spacing);
+    } else {
+      out += "curvature:";
+      real(c.pointsPerRadian);
+    }
+    out += "\n";
+  }
+  if (spec.gradingGiven) {
+    out += "grading ";
+    real(spec.grading);
+    out += "\n";
+  }
+  AtomicFileWriter file(path);
+  file.write(out);
+  file.commit();
+}
+
+}  // namespace harley
