@@ -8,6 +8,9 @@ find_library(METIS_LIBRARY metis REQUIRED)
 # links HDF5 itself. A C library linked privately, as METIS is: core's users see no CGNS header.
 find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
 find_library(CGNS_LIBRARY cgns REQUIRED)
+# Size fields given as expressions of x and y (core/size/SizeExpression, issue 19): Debian's muParser.
+find_path(MUPARSER_INCLUDE_DIR muParser.h REQUIRED)
+find_library(MUPARSER_LIBRARY muparser REQUIRED)
 
 add_library(harley_core STATIC
   geometry/Predicates.cpp
@@ -26,6 +29,14 @@ add_library(harley_core STATIC
   refine/Smoothing.cpp
   refine/Refinement.cpp
   refine/ShapeMeasures.cpp
+  refine/SizeMeasure.cpp
+  size/SegmentDistance.cpp
+  size/SizeSpec.cpp
+  size/SizeExpression.cpp
+  size/GradedSizeField.cpp
+  size/BuildSizeField.cpp
+  size/CurveSpacing.cpp
+  size/SizeSpecText.cpp
   solution/FlowState.cpp
   solution/SolutionCheck.cpp
   solution/InputSolution.cpp
@@ -84,6 +95,6 @@ add_library(harley_core STATIC
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen)
-target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY} ${CGNS_LIBRARY})
-target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR} ${CGNS_INCLUDE_DIR})
+target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY} ${CGNS_LIBRARY} ${MUPARSER_LIBRARY})
+target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR} ${CGNS_INCLUDE_DIR} ${MUPARSER_INCLUDE_DIR})
 target_compile_features(harley_core PUBLIC cxx_std_20)

@@ -9,10 +9,11 @@
 #include "DomainCase.h"
 #include "Output.h"
 #include "PartitionCase.h"
+#include "SizeOptions.h"
 #include "io/AirfoilFile.h"
 #include "io/PointFile.h"
-#include "pipeline/AirfoilInput.h"
 #include "io/TriangleFile.h"
+#include "pipeline/AirfoilInput.h"
 #include "pipeline/SolverMeshInput.h"
 #include "pipeline/Triangulate.h"
 #include "util/Errors.h"
@@ -156,6 +157,10 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
     err << "harley: " << misuse << "\n";
     return kExitUsage;
   }
+  if (const std::string misuse = sizeMisuse(cl); !misuse.empty()) {
+    err << "harley: " << misuse << "\n";
+    return kExitUsage;
+  }
   if (cl.adapt) return reportingErrors(cl.inputGrid, err, [&] { return runAdaptCase(cl, in, out); });
   if (!cl.inputGrid.empty() && cl.partition)  // -ig -p: partition the grid read (Case 5 on a grid)
     return reportingErrors(cl.inputGrid, err, [&] { return runGridPartitionCase(cl, in, out); });
@@ -167,10 +172,19 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
   out << (cl.minmax ? "You have chosen a Min-Max triangulation\n"
                     : "You have chosen a Max-Min triangulation\n");
   if (isAirfoilFile(cl.inputPoints))
-    return reportingErrors(cl.inputPoints, err, [&] { return runAirfoilCase(cl, in, out); });
+    return reportingErrors(cl.inputPoints, err, [&] {
+      const CommandLine sized = withSizeFieldFile(cl);  // a bad size-field file: its line, exit 1
+      validateSizeSpec(sized.size);
+      return runAirfoilCase(sized, in, out);
+    });
   return reportingErrors(cl.inputPoints, err, [&] {
+    const CommandLine sized = withSizeFieldFile(cl);  // a bad size-field file: its line, exit 1
+    validateSizeSpec(sized.size);  // a bad size or ratio is refused before the input is read
     const PointInput input = readInput(cl.inputPoints);
-    if (!input.curves.empty()) return runDomainCase(cl, input, in, out);
+    if (!sized.size.empty() && input.curves.empty())
+      throw ImpossibleRequest("the size field options (--size-max, --attractor, ...) refine a domain, and " +
+                              cl.inputPoints + " has no curves");
+    if (!input.curves.empty()) return runDomainCase(sized, input, in, out);
     return triangulateCloud(cl, input, in, out);
   });
 }

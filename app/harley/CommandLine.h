@@ -10,6 +10,7 @@
 #include "partition/Partition.h"
 #include "pipeline/AirfoilInput.h"
 #include "refine/Refinement.h"
+#include "size/SizeSpec.h"
 #include "triangulate/Triangulation.h"
 
 namespace harley::cli {
@@ -67,6 +68,8 @@ struct CommandLine {
   std::vector<std::string>
       markerFlags;  ///< --marker K:NAME[:KIND], as given (checked when the curves are known)
   MshVersion mshVersion = MshVersion::V41;  ///< --msh-version 4.1|2.2
+  std::string sizeFieldFile;  ///< --size-field FILE (read by the run: SizeOptions.h)
+  SizeSpec size;  ///< --size-max, --size-min, --attractor, --size-box, --size-expr, --grading (SizeOptions.h)
   bool help = false;
   bool version = false;
 };
