@@ -38,6 +38,18 @@ void MainWindow::buildPartition() {
     partitionOverlay_->setBoundariesVisible(on);
     view_->requestRender();
   });
+  // A part is highlighted by a click on its row, or on one of its cells in the view.
+  connect(partitionPanel_, &PartitionPanel::partSelected, this, [this](int part) {
+    partitionOverlay_->highlightPart(part);
+    view_->requestRender();
+  });
+  connect(view_, &MeshView::pickedAt, this, [this] {
+    const auto& parts = document_.mesh().partition;
+    const std::optional<TriangleId> cell = view_->pickedCell();
+    if (parts && parts->mesh == document_.mesh().mesh)
+      partitionPanel_->selectPart(cell && *cell < parts->partOfSlot.size() ? int(parts->partOfSlot[*cell])
+                                                                           : -1);
+  });
   connect(partitionPanel_, &PartitionPanel::communicationToggled, this, [this](bool on) {
     partitionOverlay_->setCommunicationVisible(on);
     view_->requestRender();

@@ -124,6 +124,34 @@ class PipelineParityTest : public QObject {
                {"parts" + type + ".grid.part.8", "studio" + type + ".part"}});
     }
   }
+
+  // harley's --coordinate-axis, --cm-split and --metis-scheme are the partition command's keywords of the
+  // same names, and give the same part files (each choice also changes the parts here, so neither front
+  // end can be ignoring it).
+  void eachMethodsOwnChoice() {
+    const std::string in = quoted(sourcePath("examples/case2.input"));
+    const std::string mesh = " --min-angle 25 --max-cells 2000 --smooth-iters 0 -p --partition-dim 4 ";
+    const std::string open = "open " + in + "\ntriangulate maxmin\nrefine min-angle 25 max-cells 2000\n";
+    struct Case {
+      std::string name, type, flag, word, byDefault;
+    };
+    const Case cases[] = {{"axis", "1", "coordinate-axis", "longer", "alternate"},
+                          {"split", "2", "cm-split", "level-set", "median"},
+                          {"scheme", "4", "metis-scheme", "kway", "recursive"}};
+    for (const Case& c : cases) {
+      for (const std::string& word : {c.word, c.byDefault}) {
+        const std::string name = c.name + "-" + word;
+        compare("-i " + in + " -o " + name + ".grid" + mesh + "--partition-type " + c.type + " --" + c.flag +
+                    " " + word,
+                open + "partition 4 " + c.type + " " + c.flag + " " + word + "\nexport-part studio-" + name +
+                    ".part\n",
+                {{name + ".grid.part.16", "studio-" + name + ".part"}});
+      }
+      QVERIFY2(readFile(dir_ + "/" + c.name + "-" + c.word + ".grid.part.16") !=
+                   readFile(dir_ + "/" + c.name + "-" + c.byDefault + ".grid.part.16"),
+               (c.flag + " " + c.word + " gives the default's parts").c_str());
+    }
+  }
 };
 
 int main(int argc, char** argv) { return harley::test::runStudioTest<PipelineParityTest>(argc, argv); }

@@ -31,11 +31,16 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
       P::integer("DIM", 0, kMaxPartitionDimension),
       P::choice("TYPE", {"coordinate", "cuthill-mckee", "spectral", "metis", "1", "2", "3", "4"}).orNot(),
       P::choice("B", {"cells", "edges"}).after("balance"),
-      P::choice("yes|no", {"yes", "no"}).after("refine-cut")};
+      P::choice("yes|no", {"yes", "no"}).after("refine-cut"),
+      P::choice("A", {"alternate", "longer"}).after("coordinate-axis"),
+      P::choice("S", {"median", "level-set"}).after("cm-split"),
+      P::choice("S", {"recursive", "kway"}).after("metis-scheme")};
   partition.help = QObject::tr(
       "Splits the mesh into 2^DIM parts by coordinate bisection, Cuthill-McKee, spectral bisection or METIS "
-      "(the -c and -t of harley), balancing cells or edges, optionally refining each cut. What is not given "
-      "is the partition settings' (the Partition panel's); what is given becomes them.");
+      "(harley's --partition-dim and --partition-type), balancing cells or edges, optionally refining each "
+      "cut; coordinate-axis, cm-split and metis-scheme are harley's flags of those names, each used by its "
+      "method. What is not given is the partition settings' (the Partition panel's); what is given becomes "
+      "them.");
   partition.run = [&w](const CommandArgs& a) {
     PartitionRequest request = w.operationSettings()->partition().request();
     request.dimension = int(a.integer("DIM"));
@@ -43,6 +48,9 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
     if (a.has("balance"))
       request.balance = a.text("balance") == "edges" ? PartitionBalance::Edges : PartitionBalance::Cells;
     if (a.has("refine-cut")) request.refineCut = a.text("refine-cut") == "yes";
+    if (a.has("coordinate-axis")) request.axis = *coordinateAxisNamed(a.text("coordinate-axis"));
+    if (a.has("cm-split")) request.cuthillMcKeeSplit = *cuthillMcKeeSplitNamed(a.text("cm-split"));
+    if (a.has("metis-scheme")) request.metisScheme = *metisSchemeNamed(a.text("metis-scheme"));
     Document* document = w.document();
     return startWindowJob(
         w, QObject::tr("Partition"), [&w, request] { return w.startPartition(request); },

@@ -8,12 +8,18 @@ namespace harley::ui {
 
 namespace {
 
-// The value `word` names (words[k] names values[k]), or the fallback for a missing or unknown word.
+// The value `word` names (words[k] names values[k]), or nullopt.
 template <class E, std::size_t N>
-E valueNamed(const QString& word, const char* const (&words)[N], const E (&values)[N], E fallback) {
+std::optional<E> named(const QString& word, const char* const (&words)[N], const E (&values)[N]) {
   for (std::size_t k = 0; k < N; ++k)
     if (word == QLatin1String(words[k])) return values[k];
-  return fallback;
+  return std::nullopt;
+}
+
+// The value `word` names, or the fallback for a missing or unknown word.
+template <class E, std::size_t N>
+E valueNamed(const QString& word, const char* const (&words)[N], const E (&values)[N], E fallback) {
+  return named(word, words, values).value_or(fallback);
 }
 
 template <class E, std::size_t N>
@@ -53,9 +59,29 @@ constexpr PartitionMethod kMethods[] = {PartitionMethod::CoordinateBisection, Pa
 constexpr const char* kBalanceWords[] = {"cells", "edges"};
 constexpr PartitionBalance kBalances[] = {PartitionBalance::Cells, PartitionBalance::Edges};
 
+constexpr const char* kAxisWords[] = {"alternate", "longer"};
+constexpr CoordinateAxis kAxes[] = {CoordinateAxis::Alternate, CoordinateAxis::LongerExtent};
+constexpr const char* kSplitWords[] = {"median", "level-set"};
+constexpr CuthillMcKeeSplit kSplits[] = {CuthillMcKeeSplit::Median, CuthillMcKeeSplit::LevelSet};
+constexpr const char* kSchemeWords[] = {"recursive", "kway"};
+constexpr MetisScheme kSchemes[] = {MetisScheme::RecursiveBisection, MetisScheme::KWay};
+
 constexpr qint64 kMaxCells = 100'000'000;  // the panels' spin boxes' range
 
 }  // namespace
+
+QString partitionChoiceWord(CoordinateAxis axis) { return wordFor(axis, kAxisWords, kAxes); }
+QString partitionChoiceWord(CuthillMcKeeSplit split) { return wordFor(split, kSplitWords, kSplits); }
+QString partitionChoiceWord(MetisScheme scheme) { return wordFor(scheme, kSchemeWords, kSchemes); }
+std::optional<CoordinateAxis> coordinateAxisNamed(const QString& word) {
+  return named(word, kAxisWords, kAxes);
+}
+std::optional<CuthillMcKeeSplit> cuthillMcKeeSplitNamed(const QString& word) {
+  return named(word, kSplitWords, kSplits);
+}
+std::optional<MetisScheme> metisSchemeNamed(const QString& word) {
+  return named(word, kSchemeWords, kSchemes);
+}
 
 RefinementOptions RefineSettings::options() const {
   RefinementOptions o;
@@ -106,6 +132,9 @@ PartitionRequest PartitionSettings::request() const {
   r.method = method;
   r.balance = balance;
   r.refineCut = refineCut;
+  r.axis = axis;
+  r.cuthillMcKeeSplit = cuthillMcKeeSplit;
+  r.metisScheme = metisScheme;
   return r;
 }
 
@@ -114,6 +143,9 @@ void PartitionSettings::setRequest(const PartitionRequest& r) {
   method = r.method;
   balance = r.balance;
   refineCut = r.refineCut;
+  axis = r.axis;
+  cuthillMcKeeSplit = r.cuthillMcKeeSplit;
+  metisScheme = r.metisScheme;
 }
 
 QJsonObject toJson(const TriangulateSettings& s) {
@@ -153,6 +185,9 @@ QJsonObject toJson(const PartitionSettings& s) {
           {"type", wordFor(s.method, kMethodWords, kMethods)},
           {"balance", wordFor(s.balance, kBalanceWords, kBalances)},
           {"refineCut", s.refineCut},
+          {"coordinateAxis", partitionChoiceWord(s.axis)},
+          {"cmSplit", partitionChoiceWord(s.cuthillMcKeeSplit)},
+          {"metisScheme", partitionChoiceWord(s.metisScheme)},
           {"alpha", s.alpha},
           {"beta", s.beta}};
 }
@@ -203,6 +238,9 @@ PartitionSettings partitionSettingsFrom(const QJsonObject& o) {
   s.method = wordOf(o, "type", kMethodWords, kMethods, s.method);
   s.balance = wordOf(o, "balance", kBalanceWords, kBalances, s.balance);
   s.refineCut = o.value("refineCut").toBool(s.refineCut);
+  s.axis = wordOf(o, "coordinateAxis", kAxisWords, kAxes, s.axis);
+  s.cuthillMcKeeSplit = wordOf(o, "cmSplit", kSplitWords, kSplits, s.cuthillMcKeeSplit);
+  s.metisScheme = wordOf(o, "metisScheme", kSchemeWords, kSchemes, s.metisScheme);
   s.alpha = realOf(o, "alpha", s.alpha, 0.0, 1e9);
   s.beta = realOf(o, "beta", s.beta, 0.0, 1e9);
   return s;

@@ -73,6 +73,10 @@ struct PartitionSettings {
   PartitionMethod method = PartitionMethod::CoordinateBisection;
   PartitionBalance balance = PartitionBalance::Cells;
   bool refineCut = false;
+  /// Each method's own choice (harley's --coordinate-axis, --cm-split, --metis-scheme).
+  CoordinateAxis axis = CoordinateAxis::Alternate;
+  CuthillMcKeeSplit cuthillMcKeeSplit = CuthillMcKeeSplit::Median;
+  MetisScheme metisScheme = MetisScheme::RecursiveBisection;
   /// The communication cost model: alpha per message, beta per shared vertex.
   double alpha = 1.0;
   double beta = 0.01;
@@ -83,6 +87,15 @@ struct PartitionSettings {
 
 /// Each operation's settings as JSON objects (unknown or missing keys keep the defaults; values outside
 /// their range are clamped to it, an unknown word keeps the default).
+/// The words of the partition methods' own choices, as harley's flags and the partition command take them
+/// (alternate|longer, median|level-set, recursive|kway); nullopt for another word.
+QString partitionChoiceWord(CoordinateAxis axis);
+QString partitionChoiceWord(CuthillMcKeeSplit split);
+QString partitionChoiceWord(MetisScheme scheme);
+std::optional<CoordinateAxis> coordinateAxisNamed(const QString& word);
+std::optional<CuthillMcKeeSplit> cuthillMcKeeSplitNamed(const QString& word);
+std::optional<MetisScheme> metisSchemeNamed(const QString& word);
+
 QJsonObject toJson(const TriangulateSettings& s);
 QJsonObject toJson(const RefineSettings& s);
 QJsonObject toJson(const SmoothSettings& s);

@@ -130,6 +130,9 @@ PartitionState partitionMesh(std::shared_ptr<const Mesh> mesh,
   options.method = request.method;
   options.balance = request.balance;
   options.refineCut = request.refineCut && request.method != PartitionMethod::Metis;
+  options.axis = request.axis;
+  options.cuthillMcKeeSplit = request.cuthillMcKeeSplit;
+  options.metisScheme = request.metisScheme;
   options.keepFiedlerVectors = true;
   options.progress = observer;
   s.result = partitionGrid(s.grid, options);

@@ -29,6 +29,12 @@ struct PartitionRequest {
   PartitionMethod method = PartitionMethod::CoordinateBisection;
   PartitionBalance balance = PartitionBalance::Cells;
   bool refineCut = false;  ///< ignored by METIS, which refines its own cuts
+  /// The method's own choices (harley's --coordinate-axis, --cm-split, --metis-scheme): each is used by its
+  /// method only.
+  CoordinateAxis axis = CoordinateAxis::Alternate;
+  CuthillMcKeeSplit cuthillMcKeeSplit = CuthillMcKeeSplit::Median;
+  MetisScheme metisScheme = MetisScheme::RecursiveBisection;
+  bool operator==(const PartitionRequest&) const = default;
 };
 
 /// The method named as the CLI names it: 1|coordinate, 2|cuthill-mckee, 3|spectral, 4|metis.

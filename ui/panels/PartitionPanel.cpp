@@ -43,6 +43,7 @@ PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   layout->addStretch();
 
   connectControls();
+  updateMethodChoices();
   showPartition(nullptr);
   setRunning(false);
 }
@@ -76,10 +77,33 @@ void PartitionPanel::addRequestForm(QVBoxLayout* layout) {
   refineCut_->setToolTip(
       tr("Fiduccia-Mattheyses refinement of the cut after every bisection, keeping the balance (types 1 "
          "to 3; METIS refines its own)"));
+  axis_ = new QComboBox;
+  axis_->setObjectName("coordinateAxis");
+  axis_->addItem(tr("Alternate x and y"), int(CoordinateAxis::Alternate));
+  axis_->addItem(tr("Across the longer side"), int(CoordinateAxis::LongerExtent));
+  axis_->setToolTip(
+      tr("Coordinate bisection: x and y in turn by level (the manual's rule), or across the longer side of "
+         "each sub-mesh's bounding box (harley --coordinate-axis alternate|longer)"));
+  cmSplit_ = new QComboBox;
+  cmSplit_->setObjectName("cmSplit");
+  cmSplit_->addItem(tr("Median"), int(CuthillMcKeeSplit::Median));
+  cmSplit_->addItem(tr("Level-set boundary"), int(CuthillMcKeeSplit::LevelSet));
+  cmSplit_->setToolTip(
+      tr("Cuthill-McKee: split the ordering at its weighted median (balanced), or at the level-set boundary "
+         "nearest it (fewer disconnected parts; harley --cm-split median|level-set)"));
+  metisScheme_ = new QComboBox;
+  metisScheme_->setObjectName("metisScheme");
+  metisScheme_->addItem(tr("Recursive bisection"), int(MetisScheme::RecursiveBisection));
+  metisScheme_->addItem(tr("k-way"), int(MetisScheme::KWay));
+  metisScheme_->setToolTip(
+      tr("METIS: recursive bisection or its k-way partitioning (harley --metis-scheme recursive|kway)"));
   form->addRow(tr("Dimension"), dimension_);
   form->addRow(tr("Type"), method_);
   form->addRow(tr("Balance"), balance_);
   form->addRow(refineCut_);
+  form->addRow(tr("Axis"), axis_);
+  form->addRow(tr("CM split"), cmSplit_);
+  form->addRow(tr("METIS"), metisScheme_);
   layout->addLayout(form);
 }
 
@@ -110,10 +134,13 @@ void PartitionPanel::addPartTable(QVBoxLayout* layout) {
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setMinimumHeight(120);
   table_->setToolTip(
       tr("Per part: its cells, its vertices shared with other parts, the parts it exchanges with and the "
-         "message length (shared vertices) to each, in the same order"));
+         "message length (shared vertices) to each, in the same order. Click a row (or a cell of the part "
+         "in the view) to highlight the part: the other parts are dimmed"));
   layout->addWidget(table_);
 }
 
@@ -216,12 +243,14 @@ void PartitionPanel::connectControls() {
   connect(showParts_, &QPushButton::clicked, this, [this] { emit colourRequested(ColourBy::byPart()); });
   connect(showFiedler_, &QPushButton::clicked, this,
           [this] { emit colourRequested(ColourBy::byFiedler(fiedlerBisection())); });
-  connect(method_, &QComboBox::currentIndexChanged, this,
-          [this] { refineCut_->setEnabled(request().method != PartitionMethod::Metis); });
+  connect(method_, &QComboBox::currentIndexChanged, this, &PartitionPanel::updateMethodChoices);
   connect(dimension_, &QSpinBox::valueChanged, this, &PartitionPanel::edited);
   connect(method_, &QComboBox::currentIndexChanged, this, &PartitionPanel::edited);
   connect(balance_, &QComboBox::currentIndexChanged, this, &PartitionPanel::edited);
   connect(refineCut_, &QCheckBox::toggled, this, &PartitionPanel::edited);
+  for (QComboBox* choice : {axis_, cmSplit_, metisScheme_})
+    connect(choice, &QComboBox::currentIndexChanged, this, &PartitionPanel::edited);
+  connect(table_, &QTableWidget::itemSelectionChanged, this, [this] { emit partSelected(selectedPart()); });
   connect(alpha_, &QDoubleSpinBox::valueChanged, this, &PartitionPanel::edited);
   connect(beta_, &QDoubleSpinBox::valueChanged, this, &PartitionPanel::edited);
 }
@@ -232,6 +261,9 @@ PartitionRequest PartitionPanel::request() const {
   r.method = PartitionMethod(method_->currentData().toInt());
   r.balance = PartitionBalance(balance_->currentData().toInt());
   r.refineCut = refineCut_->isChecked();
+  r.axis = CoordinateAxis(axis_->currentData().toInt());
+  r.cuthillMcKeeSplit = CuthillMcKeeSplit(cmSplit_->currentData().toInt());
+  r.metisScheme = MetisScheme(metisScheme_->currentData().toInt());
   return r;
 }
 
@@ -249,6 +281,9 @@ void PartitionPanel::showSettings(const PartitionSettings& s) {
   if (const int k = method_->findData(int(s.method)); k >= 0) method_->setCurrentIndex(k);
   if (const int k = balance_->findData(int(s.balance)); k >= 0) balance_->setCurrentIndex(k);
   refineCut_->setChecked(s.refineCut);
+  if (const int k = axis_->findData(int(s.axis)); k >= 0) axis_->setCurrentIndex(k);
+  if (const int k = cmSplit_->findData(int(s.cuthillMcKeeSplit)); k >= 0) cmSplit_->setCurrentIndex(k);
+  if (const int k = metisScheme_->findData(int(s.metisScheme)); k >= 0) metisScheme_->setCurrentIndex(k);
   alpha_->setValue(s.alpha);
   beta_->setValue(s.beta);
   showing_ = false;
@@ -277,6 +312,15 @@ void PartitionPanel::updateButtons() {
   cancel_->setEnabled(running_);
   showParts_->setEnabled(state_ != nullptr);
   showFiedler_->setEnabled(fiedlerBisection() >= 0);
+}
+
+// Each method's own choice is enabled with its method; the cut refinement is not METIS's.
+void PartitionPanel::updateMethodChoices() {
+  const PartitionMethod m = request().method;
+  refineCut_->setEnabled(m != PartitionMethod::Metis);
+  axis_->setEnabled(m == PartitionMethod::CoordinateBisection);
+  cmSplit_->setEnabled(m == PartitionMethod::CuthillMcKee);
+  metisScheme_->setEnabled(m == PartitionMethod::Metis);
 }
 
 void PartitionPanel::setMessage(const QString& text) { message_->setText(text); }
@@ -343,6 +387,18 @@ int PartitionPanel::fiedlerBisection() const {
 
 void PartitionPanel::setFiedlerBisection(int node) {
   if (const int k = bisection_->findData(node); k >= 0) bisection_->setCurrentIndex(k);
+}
+
+int PartitionPanel::selectedPart() const {
+  const QList<QTableWidgetItem*> items = table_->selectedItems();
+  return state_ && !items.isEmpty() ? items.front()->row() : -1;
+}
+
+void PartitionPanel::selectPart(int part) {
+  if (part < 0 || part >= table_->rowCount())
+    table_->clearSelection();
+  else
+    table_->selectRow(part);
 }
 
 bool PartitionPanel::boundariesOn() const { return boundaries_->isChecked(); }

@@ -2,7 +2,8 @@
 /// \file PartitionPanel.h
 /// Mesh partitioning (manual Case 5) as controls instead of the manual's two prompts: the dimension of
 /// coloring (2^dim parts), the partitioning type (coordinate bisection, Cuthill-McKee, spectral, METIS), the
-/// balance (cells or edges) and cut refinement; Partition and Cancel with the run's progress. Then a row per
+/// balance (cells or edges), cut refinement and each method's own choice (harley's --coordinate-axis,
+/// --cm-split and --metis-scheme); Partition and Cancel with the run's progress. Then a row per
 /// part (cells, interface vertices, neighbours and the message length to each) and the totals (cut,
 /// imbalance, max degree, colours, communication cost sum(alpha + beta m) for the alpha and beta given),
 /// the bisection whose Fiedler vector the view shows, and the view's partition overlays. The choices (the
@@ -57,6 +58,10 @@ class PartitionPanel : public QWidget {
   void setFiedlerBisection(int node);
   bool boundariesOn() const;
   bool communicationOn() const;
+  /// The part whose row is selected (-1: none); selecting one (a click on its row, or selectPart) emits
+  /// partSelected.
+  int selectedPart() const;
+  void selectPart(int part);
 
  signals:
   void runRequested();
@@ -64,6 +69,8 @@ class PartitionPanel : public QWidget {
   void fiedlerBisectionChanged(int node);
   void boundariesToggled(bool on);
   void communicationToggled(bool on);
+  /// A part's row was selected (-1: the selection was cleared, or the parts are gone).
+  void partSelected(int part);
   /// "Colour by part" or "Show Fiedler vector" was pressed.
   void colourRequested(const harley::ui::ColourBy& choice);
   /// A choice was edited: the settings the controls describe now.
@@ -81,12 +88,16 @@ class PartitionPanel : public QWidget {
   void edited();
   bool showing_ = false;
   void updateButtons();
+  void updateMethodChoices();
   void updateCost();
 
   QSpinBox* dimension_;
   QComboBox* method_;
   QComboBox* balance_;
   QCheckBox* refineCut_;
+  QComboBox* axis_;
+  QComboBox* cmSplit_;
+  QComboBox* metisScheme_;
   QPushButton* run_;
   QPushButton* cancel_;
   JobProgress* progress_;

@@ -44,7 +44,7 @@ vtkSmartPointer<vtkActor> flatActor(vtkPolyData* data, const double rgb[3], bool
 PartitionOverlay::PartitionOverlay(vtkRenderer* renderer) : renderer_(renderer) {}
 
 PartitionOverlay::~PartitionOverlay() {
-  for (vtkActor* a : {boundaries_.Get(), communication_.Get(), centroids_.Get()})
+  for (vtkActor* a : {boundaries_.Get(), communication_.Get(), centroids_.Get(), veil_.Get()})
     if (a) renderer_->RemoveActor(a);
 }
 
@@ -59,6 +59,10 @@ void PartitionOverlay::show(const MeshSnapshot& snapshot) {
   boundaries_ = communication_ = centroids_ = nullptr;
   exchangeColours_.clear();
   boundarySegments_ = exchanges_ = 0;
+  if (snapshot.partition != state_) {
+    state_ = snapshot.mesh ? snapshot.partition : nullptr;
+    highlightPart(-1);
+  }
   if (!snapshot.mesh || !snapshot.partition) return;
   const Mesh& mesh = *snapshot.mesh;
   const PartitionState& state = *snapshot.partition;
@@ -145,6 +149,41 @@ void PartitionOverlay::show(const MeshSnapshot& snapshot) {
   renderer_->AddActor(communication_);
   renderer_->AddActor(centroids_);
   applyVisibility();
+}
+
+void PartitionOverlay::highlightPart(int part) {
+  if (veil_) renderer_->RemoveActor(veil_);
+  veil_ = nullptr;
+  veiledCells_ = 0;
+  highlighted_ = state_ && part >= 0 && std::uint32_t(part) < state_->result.partCount ? part : -1;
+  if (highlighted_ < 0) return;
+  const Mesh& mesh = *state_->mesh;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (std::size_t c = 0; c < state_->slotOfCell.size(); ++c) {
+    const Triangle& T = mesh.triangle(state_->slotOfCell[c]);
+    for (const VertexId v : T.v) {
+      lo[0] = std::min(lo[0], mesh.point(v).x), hi[0] = std::max(hi[0], mesh.point(v).x);
+      lo[1] = std::min(lo[1], mesh.point(v).y), hi[1] = std::max(hi[1], mesh.point(v).y);
+    }
+    if (state_->result.part[c] == std::uint32_t(highlighted_)) continue;
+    vtkIdType ids[3];
+    for (int i = 0; i < 3; ++i)
+      ids[i] = points->InsertNextPoint(mesh.point(T.v[i]).x, mesh.point(T.v[i]).y, 0.0);
+    cells->InsertNextCell(3, ids);
+    ++veiledCells_;
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetPolys(cells);
+  const double white[3] = {1.0, 1.0, 1.0};
+  veil_ = flatActor(data, white, false);
+  veil_->GetProperty()->SetOpacity(kVeilOpacity);
+  // Over the cells and their edges, under the part boundaries and the communication graph.
+  const double size = std::max({hi[0] - lo[0], hi[1] - lo[1], 1e-30});
+  veil_->SetPosition(0.0, 0.0, 1e-3 * size);
+  renderer_->AddActor(veil_);
 }
 
 void PartitionOverlay::setBoundariesVisible(bool on) {

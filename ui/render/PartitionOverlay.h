@@ -3,7 +3,8 @@
 /// What the mesh view draws of a partition over the cells (the cells' colours by part and the Fiedler
 /// vector go through the one field display, model/Fields.h): the part boundaries as thick lines, and the
 /// communication graph (each part's centroid, centroids of parts that exchange joined, each exchange
-/// coloured by its communication cycle). Each can be switched on and off.
+/// coloured by its communication cycle). Each can be switched on and off. One part can be highlighted: the
+/// cells of every other part are dimmed by a white veil, so the part keeps its colour and stands out.
 
 #include <vtkSmartPointer.h>
 
@@ -23,6 +24,8 @@ class PartitionOverlay {
   /// The part boundaries' colour, and the communication graph's centroid markers'.
   static constexpr double kBoundaryColour[3] = {0.0, 0.0, 0.0};
   static constexpr double kCentroidColour[3] = {1.0, 1.0, 1.0};
+  /// The veil over the parts not highlighted: white at this opacity.
+  static constexpr double kVeilOpacity = 0.7;
 
   explicit PartitionOverlay(vtkRenderer* renderer);
   ~PartitionOverlay();
@@ -36,6 +39,13 @@ class PartitionOverlay {
   bool boundariesVisible() const { return boundariesOn_; }
   bool communicationVisible() const { return communicationOn_; }
 
+  /// Highlights part `part` (-1, or a part the partition has not: none). Kept while show() is given the same
+  /// partition, dropped with it. The caller renders.
+  void highlightPart(int part);
+  int highlightedPart() const { return highlighted_; }
+  /// Cells under the veil now (0 when no part is highlighted).
+  long long veiledCellCount() const { return veiledCells_; }
+
   /// Mesh edges drawn as part boundaries now (0 when hidden or without a partition).
   long long boundarySegmentCount() const;
   /// Exchanges drawn now, and the colour of each in the communication graph's order.
@@ -48,7 +58,10 @@ class PartitionOverlay {
   void applyVisibility();
 
   vtkRenderer* renderer_;
-  vtkSmartPointer<vtkActor> boundaries_, communication_, centroids_;
+  vtkSmartPointer<vtkActor> boundaries_, communication_, centroids_, veil_;
+  std::shared_ptr<const PartitionState> state_;
+  int highlighted_ = -1;
+  long long veiledCells_ = 0;
   std::vector<std::array<double, 3>> exchangeColours_;
   long long boundarySegments_ = 0, exchanges_ = 0;
   bool boundariesOn_ = true;
