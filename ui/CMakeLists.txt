@@ -48,6 +48,7 @@ add_library(harley_ui STATIC
   render/MeshView.cpp
   render/RenderData.cpp
   render/ScaleBar.cpp
+  render/ColourLegend.cpp
   render/CellNumbers.cpp
   render/VertexClustering.cpp
   render/InteractionLod.cpp

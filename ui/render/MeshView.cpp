@@ -19,7 +19,6 @@
 #include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 
 #include <QKeyEvent>
@@ -34,6 +33,7 @@
 #include "geometry/Predicates.h"
 #include "model/Picking.h"
 #include "render/CellNumbers.h"
+#include "render/ColourLegend.h"
 #include "render/ContourLines.h"
 #include "render/InteractionLod.h"
 #include "render/ScaleBar.h"
@@ -91,18 +91,7 @@ MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
   lookupTable_ = vtkSmartPointer<vtkLookupTable>::New();
   lookupTable_->SetHueRange(0.667, 0.0);  // blue (low) to red (high)
   lookupTable_->Build();
-  scalarBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
-  scalarBar_->SetLookupTable(lookupTable_);
-  scalarBar_->SetNumberOfLabels(5);
-  scalarBar_->SetWidth(0.08);
-  scalarBar_->SetHeight(0.6);
-  scalarBar_->SetPosition(0.87, 0.2);
-  scalarBar_->SetLabelFormat("%.4g");
-  scalarBar_->UnconstrainedFontSizeOn();
-  scalarBar_->GetTitleTextProperty()->SetFontSize(14);
-  scalarBar_->GetLabelTextProperty()->SetFontSize(12);
-  scalarBar_->VisibilityOff();
-  renderer()->AddActor2D(scalarBar_);
+  legend_ = std::make_unique<ColourLegend>(renderer());
   lookupTable_->SetNanColor(0.82, 0.82, 0.82, 1.0);  // where a field is not defined (a Fiedler vector's)
   scaleBar_ = std::make_unique<ScaleBar>(renderer());
   cellNumbers_ = std::make_unique<CellNumbers>(renderer());
@@ -133,6 +122,8 @@ void MeshView::frameProps(vtkObject*, unsigned long, void*) {
   applyLod();
   // Overlays come and go: the clipping range always holds them all.
   renderer()->ResetCameraClippingRange();
+  // The legend fits the window as it is now (a screenshot's size included).
+  layoutLegend();
 }
 
 void MeshView::setFrame(const ViewFrame& frame) {
@@ -595,7 +586,7 @@ void MeshView::applyField() {
   field_ = evaluateField(snapshot_, colourBy_);
   if (!meshMapper_ || !field_) {
     if (meshMapper_) meshMapper_->ScalarVisibilityOff();
-    scalarBar_->VisibilityOff();
+    legend_->hide();
     return;
   }
   const MeshField& f = *field_;
@@ -620,6 +611,7 @@ void MeshView::applyField() {
     const int labels =
         f.categoryColours.empty() ? std::max(1, int(std::lround(f.max)) + 1) : int(f.categoryColours.size());
     lookupTable_->SetNumberOfTableValues(labels);
+    std::vector<ColourLegend::Entry> entries;
     for (int k = 0; k < labels; ++k) {
       double rgb[3];
       if (f.categoryColours.empty())
@@ -627,7 +619,9 @@ void MeshView::applyField() {
       else
         std::copy_n(f.categoryColours[std::size_t(k)].begin(), 3, rgb);
       lookupTable_->SetTableValue(k, rgb[0], rgb[1], rgb[2], 1.0);
+      entries.push_back({QString::number(k), {rgb[0], rgb[1], rgb[2]}});
     }
+    legend_->showCategories(colourBarTitle(), std::move(entries));
     range[0] = -0.5;
     range[1] = labels - 0.5;
   } else {
@@ -642,12 +636,18 @@ void MeshView::applyField() {
   meshMapper_->SetScalarRange(range);
   meshMapper_->UseLookupTableScalarRangeOff();
   meshMapper_->ScalarVisibilityOn();
-  scalarBar_->SetTitle(colourBarTitle().toUtf8().constData());
-  scalarBar_->VisibilityOn();
+  if (!f.categorical) legend_->showRamp(colourBarTitle(), lookupTable_, range[0], range[1]);
+  layoutLegend();
+}
+
+void MeshView::layoutLegend() {
+  const int* size = renderWindow()->GetSize();
+  legend_->layout(size[0], size[1], renderWindow()->GetDPI());
 }
 
 QString MeshView::colourBarTitle() const {
   if (!field_) return {};
+  if (field_->categorical) return field_->title;  // the swatches say the rest
   QString title = QStringLiteral("%1\n%2 .. %3")
                       .arg(field_->title)
                       .arg(field_->min, 0, 'g', 4)
@@ -712,11 +712,15 @@ void MeshView::fitToView() {
     const auto hi = frame_.toRender({bounds_.xmax, bounds_.ymax});
     const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
     const int* size = renderWindow()->GetSize();
-    const double aspect = size[0] > 0 && size[1] > 0 ? double(size[0]) / double(size[1]) : 1.0;
+    // The legend's width at the right is left free: the content is fitted into the rest, centred there.
+    layoutLegend();
+    const double free = std::max(0.25 * size[0], size[0] - legend_->reservedWidth());
+    const double aspect = free > 0 && size[1] > 0 ? free / double(size[1]) : 1.0;
     double scale = 1.05 * std::max(0.5 * (hi[1] - lo[1]), 0.5 * (hi[0] - lo[0]) / aspect);
     if (!(scale > 0.0)) scale = 1.0;
-    camera->SetFocalPoint(cx, cy, 0.0);
-    camera->SetPosition(cx, cy, 10.0);
+    const double shift = size[1] > 0 ? 0.5 * (size[0] - free) * 2.0 * scale / size[1] : 0.0;
+    camera->SetFocalPoint(cx + shift, cy, 0.0);
+    camera->SetPosition(cx + shift, cy, 10.0);
     camera->SetViewUp(0.0, 1.0, 0.0);
     camera->SetParallelScale(scale);
   }

@@ -2,12 +2,13 @@
 /// \file MeshView.h
 /// The studio's 2-D view of a document: input points and curves, the mesh with its edges, and one field
 /// (model/Fields.h) drawn over it: cells coloured by a per-cell value or by a per-vertex value interpolated
-/// across them, a colour bar titled with the quantity and its range, and contour lines of a per-vertex field.
-/// Drives the camera itself (parallel projection): drag to pan, wheel to zoom about the cursor, shift-drag
-/// (or a drag after armBoxZoom()) to zoom to a box, F or fitToView() to fit. The camera stays where the
-/// user left it when the document changes; it is refitted only for a new file (Document::replaced) or on
-/// request. A click picks the cell under the cursor, outlines it and reports the values interpolated there.
-/// Display options (render/DisplayOptions.h): edges (automatic: hidden when denser than a few pixels),
+/// across them, a legend at the right edge (render/ColourLegend.h: the quantity and its range over a colour
+/// ramp, or a swatch per part), and contour lines of a per-vertex field. A fit leaves the legend's width
+/// free. Drives the camera itself (parallel projection): drag to pan, wheel to zoom about the cursor,
+/// shift-drag (or a drag after armBoxZoom()) to zoom to a box, F or fitToView() to fit. The camera stays
+/// where the user left it when the document changes; it is refitted only for a new file (Document::replaced)
+/// or on request. A click picks the cell under the cursor, outlines it and reports the values interpolated
+/// there. Display options (render/DisplayOptions.h): edges (automatic: hidden when denser than a few pixels),
 /// vertices, curves (an opened grid's too), cell numbers (when few are in view), a scale bar, and a quality
 /// threshold. The view draws in coordinates normalised by the content's bounds (render/RenderData.h), so
 /// meshes of any size render alike; everything it reports is in model units. The layout of its VTK data
@@ -37,11 +38,11 @@ class vtkLookupTable;
 class vtkMatrix4x4;
 class vtkPolyData;
 class vtkPolyDataMapper;
-class vtkScalarBarActor;
 
 namespace harley::ui {
 
 class CellNumbers;
+class ColourLegend;
 class EditTool;
 class InteractionLod;
 class ScaleBar;
@@ -90,8 +91,10 @@ class MeshView : public VtkRenderWidget {
   void setColouring(std::optional<CellMeasure> measure);
   /// The field shown (nullopt when uniform, or when the choice needs a solution the document lacks).
   const std::optional<MeshField>& field() const { return field_; }
-  /// The colour bar's title as shown ("Density\n0.5 .. 1.7"), empty when it is hidden.
+  /// The legend's title as shown ("Density\n0.5 .. 1.7"; "Part" for the parts), empty when it is hidden.
   QString colourBarTitle() const;
+  /// The legend (its entries, and its box as last laid out).
+  const ColourLegend& legend() const { return *legend_; }
   /// The name of the data array the mesh mapper colours by (empty when uniform).
   QString colourArrayName() const;
 
@@ -222,6 +225,7 @@ class MeshView : public VtkRenderWidget {
   void frameProps(vtkObject*, unsigned long, void*);
   Point2 renderAt(const QPointF& widgetPos) const;
   void applyField();
+  void layoutLegend();
   void applyContours();
   QString describe(const Point2& at) const;
   double worldPerDevicePixel() const;
@@ -240,7 +244,7 @@ class MeshView : public VtkRenderWidget {
   int highlighted_ = -1;
   vtkSmartPointer<vtkPolyDataMapper> meshMapper_;
   vtkSmartPointer<vtkLookupTable> lookupTable_;
-  vtkSmartPointer<vtkScalarBarActor> scalarBar_;
+  std::unique_ptr<ColourLegend> legend_;
   QPoint pressPos_, lastPos_;
   bool dragging_ = false;
   // Display options, the frame and what they build.
