@@ -68,6 +68,7 @@ add_library(harley_ui STATIC
   model/EditableMesh.cpp
   model/EditController.cpp
   model/Picking.cpp
+  model/RecentFiles.cpp
   model/MeasureHistogram.cpp
   model/QualityReport.cpp
   panels/InputPanel.cpp

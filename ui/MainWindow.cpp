@@ -35,6 +35,7 @@
 #include "model/OpenFile.h"
 #include "model/OperationSettings.h"
 #include "model/PassRelay.h"
+#include "model/RecentFiles.h"
 #include "model/Settings.h"
 #include "model/UnsavedChanges.h"
 #include "panels/AboutDialog.h"
@@ -203,6 +204,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&document_, &Document::replaced, this, &MainWindow::resetPanels);
   setAcceptDrops(true);
   resize(1200, 800);
+  // The docks on each side take a fifth of the width: the view keeps more than half (a saved layout,
+  // restored later, overrides this).
+  const int side = width() / 5;
+  resizeDocks({findChild<QDockWidget*>("inputDock"), findChild<QDockWidget*>("refinementDock")}, {side, side},
+              Qt::Horizontal);
   onDocumentChanged();
 }
 
@@ -364,6 +370,7 @@ void MainWindow::onDocumentChanged() {
   exportSolutionAction_->setEnabled(hasSolution && !m.curves.empty());
   displayPanel_->setSolutionAvailable(hasSolution);
   adaptPanel_->setAvailable(hasSolution && !m.curves.empty(), hasSolution && m.solution->cycle > 0);
+  adaptPanel_->showFor(m.mesh);  // the cycle's passes while its result is shown
   showPartition();
   updateTitle();
 }
@@ -464,7 +471,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
 void MainWindow::openPointsDialog() {
   if (const QString why = busyRefusal(tr("Open points")); !why.isEmpty())
     return reportError(tr("Cannot open the file"), why);
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), settings::lastFolder("points"),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"),
+                                                    settings::startFolder("points", document_.inputPath()),
                                                     tr("Point files (*.input *.dat *.txt);;All files (*)"));
   settings::rememberFolder("points", path);
   if (!path.isEmpty()) openFromUser({path});
@@ -473,9 +481,9 @@ void MainWindow::openPointsDialog() {
 void MainWindow::openSolutionDialog() {
   if (const QString why = busyRefusal(tr("Open solution")); !why.isEmpty())
     return reportError(tr("Cannot open the solution"), why);
-  const QString path =
-      QFileDialog::getOpenFileName(this, tr("Open solution"), settings::lastFolder("solution"),
-                                   tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open solution"), settings::startFolder("solution", document_.inputPath()),
+      tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
   settings::rememberFolder("solution", path);
   if (!path.isEmpty()) runCommand("open-solution", {path});
 }
@@ -483,7 +491,8 @@ void MainWindow::openSolutionDialog() {
 void MainWindow::openGridDialog() {
   if (const QString why = busyRefusal(tr("Open grid")); !why.isEmpty())
     return reportError(tr("Cannot open the file"), why);
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), settings::lastFolder("grid"),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"),
+                                                    settings::startFolder("grid", document_.inputPath()),
                                                     tr("HARLEY grids (*.grid *.dat);;All files (*)"));
   settings::rememberFolder("grid", path);
   if (!path.isEmpty()) openFromUser({path});
@@ -528,7 +537,9 @@ void MainWindow::showCommandResult(const QString& title, const CommandResult& re
 }
 
 void MainWindow::logCommand(const QString& text, const CommandResult& result) {
-  if (result.failedNow())
+  if (result.failedNow() && result.refusal == CommandRefusal::Cancelled)  // the user's choice: no error
+    logPanel_->add(LogPanel::Level::Message, text + ": " + result.message);
+  else if (result.failedNow())
     logPanel_->add(LogPanel::Level::Error, text + ": " + result.message);
   else if (!result.quit)
     logPanel_->add(LogPanel::Level::Message,
@@ -714,6 +725,7 @@ bool MainWindow::startAdaptation() {
         PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }));
   };
   return runJob<AdaptOutcome>(title, adaptPanel_->progress(), work, [this, title](AdaptOutcome& outcome) {
+    adaptPanel_->keepFor(outcome.snapshot.mesh);
     commitMesh(outcome.snapshot, title);
     adaptPanel_->progress()->finish(tr("Cycle %1 done").arg(outcome.snapshot.solution->cycle), true);
     adaptPanel_->setMessage(tr("Cycle %1: %2 -> %3 cells; %4 (worst measure %5)")
@@ -811,19 +823,17 @@ void MainWindow::resetPanels() {
 
 void MainWindow::addRecentFile(const QString& path) {
   QSettings settings;
-  QStringList files = settings.value("recentFiles").toStringList();
-  files.removeAll(path);
-  files.prepend(path);
-  while (files.size() > kMaxRecentFiles) files.removeLast();
-  settings.setValue("recentFiles", files);
+  settings.setValue("recentFiles",
+                    withRecentFile(settings.value("recentFiles").toStringList(), path, kMaxRecentFiles));
   refreshRecentMenu();
 }
 
 void MainWindow::refreshRecentMenu() {
   recentMenu_->clear();
-  const QStringList files = QSettings().value("recentFiles").toStringList();
+  const QStringList files = distinctRecentFiles(QSettings().value("recentFiles").toStringList());
   for (const QString& f : files) {
-    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFromUser({f}); })->setToolTip(f);
+    QString label = recentFileLabel(f);
+    recentMenu_->addAction(label.replace('&', "&&"), this, [this, f] { openFromUser({f}); })->setToolTip(f);
   }
   recentMenu_->setEnabled(!files.isEmpty());
 }

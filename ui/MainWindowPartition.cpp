@@ -137,23 +137,13 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
           reportError(title, tr("The mesh changed while it was being partitioned; the parts are dropped."));
           return;
         }
-        const PartitionState& s = *outcome.state;
-        const QString summary =
-            tr("%1 parts, cut %2 edges, largest part %3 cells (imbalance %4), %5 exchanges in "
-               "%6 cycles")
-                .arg(s.result.partCount)
-                .arg(s.result.cut)
-                .arg(s.result.largestPartCells)
-                .arg(s.result.imbalance, 0, 'f', 4)
-                .arg(s.communication.exchanges.size())
-                .arg(s.communication.cycleCount);
+        const QString summary = partitionSummary(*outcome.state);
         MeshSnapshot snapshot = document_.mesh();
         snapshot.partition = outcome.state;
         document_.undoStack()->push(new MeshChangeCommand(&document_, std::move(snapshot), title));
         if (displayPanel_->colourBy().kind == ColourBy::Kind::Uniform)
           displayPanel_->setColourBy(ColourBy::byPart());
         partitionPanel_->progress()->finish(tr("Partitioned"), true);
-        partitionPanel_->setMessage(summary);
         inform(title + ": " + summary);
       });
 }

@@ -480,12 +480,14 @@ class CommandsTest : public QObject {
     QVERIFY2(transcript.contains(QString("Triangulate (MinMax): %1 cells").arg(cells)),
              qPrintable(transcript));
 
-    // A bad line is named by its number in the console's session, and changes nothing.
+    // A bad line typed here is the line just typed: its error names the command, not a line number (a
+    // commands file's names FILE:LINE), and it changes nothing.
     QTest::keyClicks(input, "smooth 2 3");
     QTest::keyClick(input, Qt::Key_Return);
     transcript = console->transcript();
-    QVERIFY2(transcript.contains("line 3: smooth: COEFF takes a number in [0, 1], not '2'"),
+    QVERIFY2(transcript.contains("\nsmooth: COEFF takes a number in [0, 1], not '2'"),
              qPrintable(transcript));
+    QVERIFY2(!transcript.contains("line 3"), qPrintable(transcript));
     QCOMPARE(window_->document()->undoStack()->count(), 1);
 
     // History: Up recalls the last line, Up again the one before, Down goes back.

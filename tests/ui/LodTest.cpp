@@ -13,7 +13,9 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkIdList.h>
 #include <vtkLookupTable.h>
+#include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -23,6 +25,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QMouseEvent>
+#include <QPainter>
+#include <QPolygonF>
 #include <QWheelEvent>
 #include <QtTest>
 #include <cmath>
@@ -64,6 +68,22 @@ std::pair<long long, long long> binAt(const ClusterGrid& g, double x, double y) 
   return {index(x, g.x0, g.nx), index(y, g.y0, g.ny)};
 }
 
+// Pixels within 2 of a colour (0..1 components).
+long long pixelsOf(const QImage& image, const double rgb[3]) {
+  long long n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += std::abs(c.red() - rgb[0] * 255) <= 2 && std::abs(c.green() - rgb[1] * 255) <= 2 &&
+           std::abs(c.blue() - rgb[2] * 255) <= 2;
+    }
+  return n;
+}
+
+// The edges' and the vertices' colours (MeshView).
+constexpr double kEdgeColour[3] = {0.10, 0.12, 0.22};
+constexpr double kVertexColour[3] = {0.08, 0.08, 0.10};
+
 double triangleArea(const double a[3], const double b[3], const double c[3]) {
   return 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
 }
@@ -84,6 +104,44 @@ class LodTest : public QObject {
     const QImage image = view()->grabImage();
     save(image, name);
     return image;
+  }
+  // The pixels a render data set's triangles cover in the view (1) and the rest (0), drawn by QPainter
+  // from the triangles' corners (render coordinates, through the view's frame to the widget).
+  QImage coverage(const QSize& size, vtkPolyData* data) {
+    QImage mask(size, QImage::Format_Indexed8);
+    mask.setColorTable({qRgb(0, 0, 0), qRgb(255, 255, 255)});
+    mask.fill(0);
+    QImage canvas(size, QImage::Format_RGB32);
+    canvas.fill(Qt::black);
+    {
+      QPainter painter(&canvas);
+      painter.setRenderHint(QPainter::Antialiasing, false);
+      painter.setPen(Qt::NoPen);
+      painter.setBrush(Qt::white);
+      const double dpr = view()->devicePixelRatioF();
+      vtkCellArray* polys = data->GetPolys();
+      vtkNew<vtkIdList> ids;
+      for (polys->InitTraversal(); polys->GetNextCell(ids);) {
+        QPolygonF triangle;
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+          double p[3];
+          data->GetPoint(ids->GetId(k), p);
+          triangle << view()->widgetAt(view()->frame().toModel(p[0], p[1])) * dpr;
+        }
+        painter.drawPolygon(triangle);
+      }
+    }
+    for (int y = 0; y < size.height(); ++y)
+      for (int x = 0; x < size.width(); ++x) mask.setPixel(x, y, qRed(canvas.pixel(x, y)) > 127 ? 1 : 0);
+    return mask;
+  }
+  // Whether the 3 x 3 pixels round (x, y) are all alike in a mask.
+  static bool uniformAround(const QImage& mask, int x, int y) {
+    const int v = mask.pixelIndex(x, y);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (mask.pixelIndex(x + dx, y + dy) != v) return false;
+    return true;
   }
   CameraState camera() {
     CameraState s;
@@ -208,7 +266,12 @@ class LodTest : public QObject {
     const CameraState stillCamera = camera();
     QVERIFY(std::memcmp(&stillCamera, &referenceCamera, sizeof stillCamera) == 0);
     const QImage still = grab("still-after-wheel");
-    QVERIFY(lod != still);  // no edges, no vertices in motion
+    // In motion no vertex and no edge is drawn (not a pixel of their colours); at rest the vertices cover
+    // the mesh (and hide most edges: 60000 of them in some 500 x 500 pixels).
+    const long long stillVertices = pixelsOf(still, kVertexColour);
+    QVERIFY2(stillVertices > still.width() * still.height() / 4, qPrintable(QString::number(stillVertices)));
+    QCOMPARE(pixelsOf(lod, kVertexColour), 0LL);
+    QCOMPARE(pixelsOf(lod, kEdgeColour), 0LL);
     QCOMPARE(still, reference);
     // Back at the first camera: the first picture exactly.
     view()->fitToView();
@@ -223,9 +286,35 @@ class LodTest : public QObject {
     window_->job()->waitForOutcome();
     QVERIFY(view()->lodShown());
     const QImage coarse = grab("new-mesh-coarse");
+    // What the coarse copy covers, drawn here from its triangles, and what the mesh's cells cover.
+    const QImage copyCover = coverage(coarse.size(), view()->lod().data());
     QTRY_VERIFY(!view()->lodShown());
     const QImage full = grab("new-mesh-full");
-    QVERIFY(coarse != full);
+    const QImage meshCover = coverage(full.size(), view()->meshData());
+    // Each picture covers what its triangles cover, at every pixel away from their outlines; and there are
+    // such pixels where the copy and the mesh differ, so the coarse picture is the copy's, not the mesh's.
+    long long differing = 0;
+    for (int y = 1; y + 1 < coarse.height(); ++y)
+      for (int x = 1; x + 1 < coarse.width(); ++x) {
+        if (!uniformAround(copyCover, x, y) || !uniformAround(meshCover, x, y)) continue;
+        const bool byCopy = copyCover.pixelIndex(x, y) != 0, byMesh = meshCover.pixelIndex(x, y) != 0;
+        for (const auto& [picture, covered] : {std::pair{&coarse, byCopy}, std::pair{&full, byMesh}}) {
+          const QColor c = picture->pixelColor(x, y);
+          const bool meshColoured = std::abs(c.red() - MeshView::kMeshColour[0] * 255) <= 3 &&
+                                    std::abs(c.green() - MeshView::kMeshColour[1] * 255) <= 3 &&
+                                    std::abs(c.blue() - MeshView::kMeshColour[2] * 255) <= 3;
+          const bool background = std::abs(c.red() - 0.12 * 255) <= 3 &&
+                                  std::abs(c.green() - 0.14 * 255) <= 3 &&
+                                  std::abs(c.blue() - 0.18 * 255) <= 3;
+          if (!meshColoured && !background) continue;  // the scale bar and its text
+          QVERIFY2(meshColoured == covered, qPrintable(QString("pixel (%1, %2) of the %3 picture")
+                                                           .arg(x)
+                                                           .arg(y)
+                                                           .arg(picture == &coarse ? "coarse" : "full")));
+        }
+        differing += byCopy != byMesh;
+      }
+    QVERIFY2(differing >= 20, qPrintable(QString::number(differing)));
     view()->lod().setMinCells(std::numeric_limits<long long>::max());
     view()->showDocument(*doc());
     QVERIFY(!view()->lodShown());

@@ -20,6 +20,7 @@
 #include <QSignalSpy>
 #include <QVBoxLayout>
 #include <QtTest>
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 
@@ -289,13 +290,52 @@ void RenderWidgetTest::mapsWidgetPositionsToVtkDisplay() {
   QVERIFY(waitForFrame(widget, swapped));
   widget.grabImage();
 
+  // Every pixel of the picture against the mapping: widget pixel (x, y), mapped to VTK's display pixel and
+  // through VTK to the world at that pixel's centre, is inside the triangle exactly when the picture is
+  // orange there. Pixels whose centre is within 0.75 px of an edge are left out (rasterisation decides
+  // them), so a mapping a pixel off (a missing "- 1"), flipped, mirrored or scaled shows along the
+  // hypotenuse, where centres lie at every distance from the edge.
+  const QImage picture = widget.grabImage();
   const double dpr = widget.devicePixelRatioForVtk();
-  const QPointF topLeft = widget.toVtkDisplay(QPointF(0, 0));
-  QCOMPARE(topLeft.x(), 0.0);
-  QCOMPARE(topLeft.y(), 300 * dpr - 1.0);
-  const QPointF bottomRight = widget.toVtkDisplay(QPointF(399, 299));
-  QCOMPARE(bottomRight.x(), 399 * dpr);
-  QCOMPARE(bottomRight.y(), 300 * dpr - 1.0 - 299 * dpr);  // 0 at a ratio of 1
+  QCOMPARE(picture.size(), QSize(400, 300) * dpr);
+  vtkRenderer* scene = widget.renderer();
+  const double worldPerPixel = kBoxWidth / picture.width();
+  // Signed distance (world units) of p from the edge a -> b, positive on the triangle's side.
+  const auto side = [](const double* a, const double* b, const double* c, double x, double y) {
+    const double ex = b[0] - a[0], ey = b[1] - a[1];
+    const double d = (ex * (y - a[1]) - ey * (x - a[0])) / std::hypot(ex, ey);
+    const double inward = ex * (c[1] - a[1]) - ey * (c[0] - a[0]);
+    return inward > 0 ? d : -d;
+  };
+  long long checked = 0, nearHypotenuse = 0;
+  for (int y = 0; y < picture.height(); ++y)
+    for (int x = 0; x < picture.width(); ++x) {
+      const QPointF d = widget.toVtkDisplay(QPointF(x / dpr, y / dpr));
+      scene->SetDisplayPoint(d.x() + 0.5, d.y() + 0.5, 0.0);
+      scene->DisplayToWorld();
+      double w[4];
+      scene->GetWorldPoint(w);
+      const double wx = w[0] / w[3], wy = w[1] / w[3];
+      double inside = 1e300;
+      for (int e = 0; e < 3; ++e)
+        inside = std::min(inside, side(kTriangle[e], kTriangle[(e + 1) % 3], kTriangle[(e + 2) % 3], wx, wy));
+      if (std::abs(inside) < 0.75 * worldPerPixel) continue;
+      const bool orange = isOrange(picture.pixel(x, y));
+      QVERIFY2(orange == (inside > 0),
+               qPrintable(QString("pixel (%1, %2): world (%3, %4) is %5 the triangle, "
+                                  "the picture %6 orange")
+                              .arg(x)
+                              .arg(y)
+                              .arg(wx)
+                              .arg(wy)
+                              .arg(inside > 0 ? "inside" : "outside")
+                              .arg(orange ? "is" : "is not")));
+      ++checked;
+      const double h = side(kTriangle[1], kTriangle[2], kTriangle[0], wx, wy);
+      if (std::abs(h) < 1.0 * worldPerPixel) ++nearHypotenuse;
+    }
+  QVERIFY(checked > picture.width() * picture.height() * 9 / 10);
+  QVERIFY2(nearHypotenuse > 20, qPrintable(QString::number(nearHypotenuse)));
 
   // The triangle's right-angle corner, world (0.2, 2.8), is at widget (20, 20); VTK agrees to a pixel.
   vtkRenderer* renderer = widget.renderer();

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <set>
@@ -457,7 +458,11 @@ class SessionTest : public QObject {
     QVERIFY(recent->isEnabled());
     const QList<QAction*> entries = recent->actions();
     QCOMPARE(entries.size(), 2);
-    QCOMPARE(entries[0]->text(), QString("channel.grid"));
+    // The name, then its folder; the whole path as the tooltip.
+    QVERIFY2(entries[0]->text().startsWith(QString::fromUtf8("channel.grid \u2014 ")) &&
+                 entries[0]->text().endsWith("/case4"),
+             qPrintable(entries[0]->text()));
+    QCOMPARE(entries[0]->toolTip(), grid);
     QCOMPARE(entries[1]->toolTip(), case1);
     entries[1]->trigger();
     window->job()->waitForOutcome();
@@ -465,6 +470,81 @@ class SessionTest : public QObject {
     QVERIFY(window->document()->hasInput());
     // The file opened last comes first.
     QCOMPARE(QSettings().value("recentFiles").toStringList().first(), case1);
+  }
+
+  // Each file once in Open recent, however its path was written; two files of one name are told apart by
+  // their folders.
+  void recentFilesAreDistinctAndNamedByTheirFolders() {
+    const std::string dir = test::scratchDirectory("recentFilesAreDistinct");
+    std::filesystem::create_directories(dir + "/a");
+    std::filesystem::create_directories(dir + "/b");
+    const std::string points = test::readFile(test::sourcePath("examples/case1.input"));
+    test::writeFile(dir + "/a/wing.input", points);
+    test::writeFile(dir + "/b/wing.input", points);
+    std::filesystem::create_directory_symlink(dir + "/a", dir + "/link");
+    const QString a = QString::fromStdString(dir + "/a/wing.input");
+    const QString b = QString::fromStdString(dir + "/b/wing.input");
+    auto window = newWindow();
+    QVERIFY(window);
+    QCOMPARE(window->openFile(a), QString());
+    QCOMPARE(window->openFile(QString::fromStdString(dir + "/b/../a/./wing.input")), QString());
+    QCOMPARE(window->openFile(QString::fromStdString(dir + "/link/wing.input")), QString());
+    QCOMPARE(window->openFile(b), QString());
+    auto* recent = window->findChild<QMenu*>("recentMenu");
+    QVERIFY(recent);
+    QStringList tips, texts;
+    for (QAction* e : recent->actions()) tips << e->toolTip(), texts << e->text();
+    QCOMPARE(tips.size(), 2);
+    QCOMPARE(tips, (QStringList{QFileInfo(b).canonicalFilePath(), QFileInfo(a).canonicalFilePath()}));
+    QVERIFY2(texts[0] != texts[1] && texts[0].endsWith("/b") && texts[1].endsWith("/a"),
+             qPrintable(texts.join(" | ")));
+  }
+
+  // The open dialogs start in the open file's folder; an export suggests a name no file has, never the
+  // input's own.
+  void dialogsStartAtTheOpenFileAndExportsSuggestANewName() {
+    const std::string dir = test::scratchDirectory("dialogsStartAtTheOpenFile");
+    test::writeFile(dir + "/channel.grid", test::readFile(test::sourcePath("examples/case4/channel.grid")));
+    const QString grid = QString::fromStdString(dir + "/channel.grid");
+    settings::rememberFolder("grid", QString::fromStdString(test::sourcePath("examples/case1.input")));
+    auto window = newWindow();
+    QVERIFY(window);
+    QCOMPARE(window->openFile(grid), QString());
+    QString shownFolder;
+    onNextModal<QFileDialog>([&shownFolder](QFileDialog* dialog) {
+      shownFolder = dialog->directory().absolutePath();
+      dialog->reject();
+    });
+    QAction* openGrid = nullptr;
+    for (QAction* a : window->menuBar()->actions().first()->menu()->actions())
+      if (a->text() == QString::fromUtf8("Open &grid\u2026")) openGrid = a;
+    QVERIFY(openGrid);
+    openGrid->trigger();
+    QCOMPARE(shownFolder, QFileInfo(grid).absolutePath());
+
+    QString suggested;
+    onNextModal<QFileDialog>([&suggested](QFileDialog* dialog) {
+      suggested = dialog->selectedFiles().value(0);
+      dialog->reject();
+    });
+    QAction* exportGrid = nullptr;
+    for (QAction* a : window->menuBar()->actions().first()->menu()->actions())
+      if (a->text() == QString::fromUtf8("Export HARLEY &grid\u2026")) exportGrid = a;
+    QVERIFY(exportGrid);
+    exportGrid->trigger();
+    QCOMPARE(QFileInfo(suggested).fileName(), QString("channel-2.grid"));
+    QCOMPARE(QFileInfo(suggested).absolutePath(), QFileInfo(grid).absolutePath());
+    QCOMPARE(test::readFile(dir + "/channel.grid"),
+             test::readFile(test::sourcePath("examples/case4/channel.grid")));
+  }
+
+  // A new window's view is at least half its width: the docks share the rest.
+  void theDefaultWindowLeavesTheViewRoom() {
+    auto window = newWindow();
+    QVERIFY(window);
+    QTest::qWait(50);
+    QVERIFY2(window->view()->width() >= window->width() / 2,
+             qPrintable(QString("view %1 px of %2").arg(window->view()->width()).arg(window->width())));
   }
 
   void aboutShowsTheVersionAndTheLicences() {

@@ -15,16 +15,19 @@
 #include <QDockWidget>
 #include <QDropEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTextDocument>
 #include <QTimer>
 #include <QUrl>
 #include <QtTest>
@@ -140,10 +143,13 @@ bool openRecent(QMainWindow* window, const QString& name) {
   QMenu* file = menuNamed(window, "File");
   QAction* recent = file ? actionNamed(file, "Open recent") : nullptr;
   if (!recent || !recent->menu()) return false;
-  QAction* item = actionNamed(recent->menu(), name);
-  if (!item) return false;
-  item->trigger();
-  return true;
+  // An entry is the file's name, then its folder; its tooltip the whole path.
+  for (QAction* item : recent->menu()->actions())
+    if (QFileInfo(item->toolTip()).fileName() == name && item->text().startsWith(name + " ")) {
+      item->trigger();
+      return true;
+    }
+  return false;
 }
 
 void dropFiles(QWidget* window, const QStringList& paths) {
@@ -480,7 +486,16 @@ class StudioDefectsTest : public QObject {
     QVERIFY(window_->document()->undoStack()->canUndo());
     QVERIFY(starred());
     const QString transcript = console->transcript();
-    QVERIFY2(transcript.contains("line 2: open: ") && transcript.contains("kept"), qPrintable(transcript));
+    // A line typed here is named by itself, not by a number; the user's Cancel is said plainly, not as an
+    // error (in the console's red, or the log's "error: ").
+    QVERIFY2(transcript.contains("\nopen: cancelled: the mesh and its unexported changes are kept"),
+             qPrintable(transcript));
+    QVERIFY2(!transcript.contains("line 2:"), qPrintable(transcript));
+    const QString html = console->findChild<QPlainTextEdit*>("consoleOutput")->document()->toHtml();
+    QVERIFY2(!html.contains("#b00020"), qPrintable(html));
+    QVERIFY2(window_->logPanel()->text().contains("cancelled: the mesh and its unexported changes are kept"),
+             qPrintable(window_->logPanel()->text()));
+    QVERIFY2(!window_->logPanel()->text().contains("error: "), qPrintable(window_->logPanel()->text()));
     {
       DialogDriver driver({cancelNoting(fromMenu)});
       QVERIFY(openRecent(window_.get(), "case1.input"));

@@ -80,6 +80,21 @@ void saveForInspection(const QImage& image, const QString& name) {
   image.save(QCoreApplication::applicationDirPath() + "/StudioTest-" + name + ".png");
 }
 
+// A mesh's points and triangles (corners, in slot order), to compare meshes by what they hold.
+struct MeshContents {
+  std::vector<std::pair<double, double>> points;
+  std::vector<std::array<VertexId, 3>> triangles;
+  bool operator==(const MeshContents&) const = default;
+};
+
+MeshContents contentsOf(const Mesh& m) {
+  MeshContents c;
+  for (VertexId v = 0; v < m.vertexCount(); ++v) c.points.emplace_back(m.point(v).x, m.point(v).y);
+  for (TriangleId t = 0; t < m.triangleSlotCount(); ++t)
+    c.triangles.push_back({m.triangle(t).v[0], m.triangle(t).v[1], m.triangle(t).v[2]});
+  return c;
+}
+
 }  // namespace
 
 class StudioTest : public QObject {
@@ -214,8 +229,41 @@ class StudioTest : public QObject {
     QApplication::sendEvent(view, &move);
     QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(50, 0));
     QVERIFY(view->worldAt(centre).x < centreWorld.x);
-    // Fit brings the whole mesh back: a click in the centre is a cell again.
+    // Pan the mesh out of the view: the centre is outside it.
+    for (int k = 0; k < 3 && !picked.contains("outside the mesh"); ++k) {
+      QTest::mousePress(view, Qt::LeftButton, {}, centre);
+      const QPointF to(centre.x() + view->width() / 2 - 2, centre.y());
+      QMouseEvent far(QEvent::MouseMove, to, view->mapToGlobal(to), Qt::NoButton, Qt::LeftButton, {});
+      QApplication::sendEvent(view, &far);
+      QTest::mouseRelease(view, Qt::LeftButton, {}, to.toPoint());
+      picked.clear();
+      QTest::mouseClick(view, Qt::LeftButton, {}, centre);
+    }
+    QVERIFY2(picked.contains("outside the mesh"), qPrintable(picked));
+    // Fit brings the whole mesh back: every cell inside the view, the mesh filling its width or height,
+    // centred; a click in the centre is a cell again.
     view->fitToView();
+    const Mesh& mesh = *window_->document()->mesh().mesh;
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+      if (mesh.isCell(t))
+        for (const VertexId v : mesh.triangle(t).v) {
+          const QPointF w = view->widgetAt(mesh.point(v));
+          x0 = std::min(x0, w.x()), x1 = std::max(x1, w.x()), y0 = std::min(y0, w.y()),
+          y1 = std::max(y1, w.y());
+        }
+    const QString extent = QString("mesh at x %1..%2, y %3..%4 in a view %5 x %6")
+                               .arg(x0)
+                               .arg(x1)
+                               .arg(y0)
+                               .arg(y1)
+                               .arg(view->width())
+                               .arg(view->height());
+    QVERIFY2(x0 >= 0 && y0 >= 0 && x1 <= view->width() - 1 && y1 <= view->height() - 1, qPrintable(extent));
+    QVERIFY2(x1 - x0 >= 0.9 * view->width() || y1 - y0 >= 0.9 * view->height(), qPrintable(extent));
+    QVERIFY2(std::abs(0.5 * (x0 + x1) - 0.5 * view->width()) <= 2 &&
+                 std::abs(0.5 * (y0 + y1) - 0.5 * view->height()) <= 2,
+             qPrintable(extent));
     picked.clear();
     QTest::mouseClick(view, Qt::LeftButton, {}, centre);
     QVERIFY(picked.startsWith("Cell "));
@@ -278,6 +326,7 @@ class StudioTest : public QObject {
     QVERIFY(window_->document()->hasMesh());
     QCOMPARE(window_->document()->mesh().curves.size(), std::size_t(4));
     const std::size_t initial = window_->document()->mesh().mesh->cellCount();
+    const MeshContents triangulated = contentsOf(*window_->document()->mesh().mesh);
     // The CLI, answering "/" to every question, writes the same mesh.
     const std::string dir = test::scratchDirectory("studio_case3");
     const std::string command = "cd '" + dir + "' && '" HARLEY_EXE "' -i '" +
@@ -298,15 +347,26 @@ class StudioTest : public QObject {
     QVERIFY2(refined->isValid(&why), why.c_str());
     QVERIFY(window_->refinementPanel()->passCount() >= 2);  // the live pass table got its lines
 
+    const MeshContents refinedContents = contentsOf(*refined);
     QVERIFY(window_->startSmoothing());
     window_->job()->waitForOutcome();
-    QVERIFY(window_->document()->mesh().mesh != refined);
+    const MeshContents smoothed = contentsOf(*window_->document()->mesh().mesh);
+    QVERIFY(smoothed.triangles == refinedContents.triangles);  // smoothing moves vertices only...
+    QVERIFY(smoothed.points != refinedContents.points);        // ...and it moved some
     QUndoStack* stack = window_->document()->undoStack();
     QCOMPARE(stack->count(), 3);
+    // Each undo brings back the mesh before its step exactly: every point and every triangle.
     stack->undo();
-    QCOMPARE(window_->document()->mesh().mesh, refined);
+    QVERIFY(contentsOf(*window_->document()->mesh().mesh) == refinedContents);
     stack->undo();
-    QCOMPARE(window_->document()->mesh().mesh->cellCount(), initial);
+    QVERIFY(contentsOf(*window_->document()->mesh().mesh) == triangulated);
+    // And redo the meshes after them.
+    stack->redo();
+    QVERIFY(contentsOf(*window_->document()->mesh().mesh) == refinedContents);
+    stack->redo();
+    QVERIFY(contentsOf(*window_->document()->mesh().mesh) == smoothed);
+    stack->undo();
+    stack->undo();
 
     // The grid of the domain exports and reads back with its four curves.
     QCOMPARE(window_->exportGrid(QString::fromStdString(dir + "/studio.grid")), QString());

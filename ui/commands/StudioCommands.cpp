@@ -30,14 +30,15 @@ QString tr(const char* text) { return QObject::tr(text); }
 
 QString busy() { return tr("wait for the running operation to finish, or cancel it (cancel)"); }
 
-// "123 cells, 70 vertices; target reached" for the document's mesh (its grid's counts).
-QString meshSummary(const Document& document) {
+// "123 cells, 70 vertices; target reached" for the document's mesh (its grid's counts; the note of the step
+// that made it when `withNote`).
+QString meshSummary(const Document& document, bool withNote = true) {
   const MeshSnapshot& m = document.mesh();
   if (!m.mesh) return tr("no mesh");
   QString s = tr("%1 cells, %2 vertices")
                   .arg(m.mesh->cellCount())
                   .arg(vtkio::cellVertices(*m.mesh).size());  // the grid's points: no box corner
-  if (!m.note.isEmpty()) s += "; " + m.note;
+  if (withNote && !m.note.isEmpty()) s += "; " + m.note;
   return s;
 }
 
@@ -220,8 +221,10 @@ void addHistory(CommandRegistry& r, MainWindow& w) {
         return CommandResult::failed(isUndo ? tr("nothing to undo") : tr("nothing to redo"));
       const QString step = isUndo ? stack->undoText() : stack->redoText();
       isUndo ? stack->undo() : stack->redo();
-      return CommandResult::ok(
-          (isUndo ? tr("Undid %1: %2") : tr("Redid %1: %2")).arg(step, meshSummary(*w.document())));
+      // The summary of the mesh now, with its note only after a redo: after an undo the note is the step
+      // before's, not the undone step's.
+      return CommandResult::ok((isUndo ? tr("Undid %1: back to %2") : tr("Redid %1: %2"))
+                                   .arg(step, meshSummary(*w.document(), !isUndo)));
     };
     r.add(std::move(c));
   }
@@ -355,7 +358,8 @@ CommandResult startWindowJob(MainWindow& w, const QString& what, const std::func
           case JobEnd::Kind::Cancelled:
             break;
         }
-        return CommandResult::failed(tr("%1 cancelled; the mesh is as it was").arg(end.title));
+        return CommandResult::refused(CommandRefusal::Cancelled,
+                                      tr("%1 cancelled; the mesh is as it was").arg(end.title));
       });
 }
 

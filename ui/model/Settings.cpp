@@ -30,6 +30,12 @@ QString lastFolder(const QString& dialog) {
   return QDir::homePath();
 }
 
+QString startFolder(const QString& dialog, const QString& openFile) {
+  const QFileInfo file(openFile);
+  if (!openFile.isEmpty() && file.absoluteDir().exists()) return file.absolutePath();
+  return lastFolder(dialog);
+}
+
 bool hasFolder(const QString& dialog) {
   const QString folder = QSettings().value(folderKey(dialog)).toString();
   return !folder.isEmpty() && QFileInfo(folder).isDir();

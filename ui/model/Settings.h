@@ -18,6 +18,9 @@ namespace harley::ui::settings {
 /// The folder the file dialog `dialog` ("points", "grid", "solution", "export", ...) showed last; the
 /// user's home folder the first time.
 QString lastFolder(const QString& dialog);
+/// Where an open dialog starts: the folder of `openFile` (the document's file) when there is one that
+/// exists, else the dialog's last folder.
+QString startFolder(const QString& dialog, const QString& openFile);
 /// Whether a folder is remembered for `dialog` (one that still exists).
 bool hasFolder(const QString& dialog);
 /// Remembers the folder of `chosenPath` (a file the user picked in the dialog `dialog`); an empty path

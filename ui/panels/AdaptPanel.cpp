@@ -198,6 +198,7 @@ void AdaptPanel::updateRunButtons() {
 void AdaptPanel::addPass(const RefinementPass& pass) { addPasses({pass}); }
 
 void AdaptPanel::addPasses(const std::vector<RefinementPass>& passes) {
+  passes_.insert(passes_.end(), passes.begin(), passes.end());
   for (const RefinementPass& pass : passes) {
     const int row = table_->rowCount();
     table_->insertRow(row);
@@ -210,6 +211,9 @@ void AdaptPanel::addPasses(const std::vector<RefinementPass>& passes) {
 }
 
 void AdaptPanel::clearPasses() {
+  passes_.clear();
+  cycleMessage_.clear();
+  result_.reset();
   table_->setRowCount(0);
   plot_->clear();
   message_->clear();
@@ -217,7 +221,27 @@ void AdaptPanel::clearPasses() {
 
 int AdaptPanel::passCount() const { return table_->rowCount(); }
 
-void AdaptPanel::setMessage(const QString& text) { message_->setText(text); }
+void AdaptPanel::setMessage(const QString& text) {
+  cycleMessage_ = text;
+  message_->setText(text);
+}
+
+void AdaptPanel::keepFor(const std::shared_ptr<const Mesh>& result) { result_ = result; }
+
+void AdaptPanel::showFor(const std::shared_ptr<const Mesh>& mesh) {
+  const std::shared_ptr<const Mesh> result = result_.lock();
+  const bool shown = result && result == mesh;
+  if (shown == (table_->rowCount() > 0 || !message_->text().isEmpty())) return;
+  table_->setRowCount(0);
+  plot_->clear();
+  message_->clear();
+  if (!shown) return;
+  // Again, as the cycle showed them.
+  const std::vector<RefinementPass> passes = std::move(passes_);
+  passes_.clear();
+  addPasses(passes);
+  message_->setText(cycleMessage_);
+}
 
 QString AdaptPanel::message() const { return message_->text(); }
 

@@ -9,7 +9,10 @@
 /// settingsEdited with what they describe.
 
 #include <QWidget>
+#include <memory>
+#include <vector>
 
+#include "mesh/Mesh.h"
 #include "model/OperationSettings.h"
 
 class QCheckBox;
@@ -58,6 +61,11 @@ class AdaptPanel : public QWidget {
   int passCount() const;
   void setMessage(const QString& text);
   QString message() const;
+  /// The passes and the message describe the cycle that made `result` (call before it is committed).
+  void keepFor(const std::shared_ptr<const Mesh>& result);
+  /// The document shows `mesh` now: the passes and the message are shown while it is the cycle's result,
+  /// and hidden otherwise (after an undo or another file), to come back with it (a redo).
+  void showFor(const std::shared_ptr<const Mesh>& mesh);
 
  signals:
   void runRequested();
@@ -83,6 +91,10 @@ class AdaptPanel : public QWidget {
   QPushButton* cancel_;
   JobProgress* progress_;
   QTableWidget* table_;
+  // The last cycle's passes and message, and the mesh it made (nothing while it runs or after a failure).
+  std::vector<RefinementPass> passes_;
+  QString cycleMessage_;
+  std::weak_ptr<const Mesh> result_;
   PassPlot* plot_;
   QLabel* message_;
   bool running_ = false;

@@ -63,12 +63,15 @@ void ConsolePanel::submit() {
   history_ << text;
   historyIndex_ = int(history_.size());
   ParsedCommand parsed = registry_->parse(text);
+  // The console's lines have a `where` of their own (so the window's commands, which have none, are told
+  // apart), which their messages do not show.
   parsed.where = tr("line %1").arg(++lineNumber_);
   parsed.source = CommandSource::Console;
   if (parsed.empty) {  // a comment
     append(text, "gray");
     return;
   }
+  ownLines_ << parsed.where;
   registry_->run(parsed, [this](const CommandResult& result) {
     if (result.quit) window()->close();
   });
@@ -80,9 +83,14 @@ void ConsolePanel::onStarted(const QString& text, const QString& where) {
 }
 
 void ConsolePanel::onFinished(const QString& text, const QString& where, const CommandResult& result) {
+  const bool typedHere = ownLines_.removeOne(where);
   if (result.failedNow()) {
     const QString name = text.section(' ', 0, 0, QString::SectionSkipEmpty);
-    append((where.isEmpty() ? QString() : where + ": ") + name + ": " + result.message, "#b00020");
+    const QString place = where.isEmpty() || typedHere ? QString() : where + ": ";
+    if (result.refusal == CommandRefusal::Cancelled)  // the user's own choice: said, not an error
+      append(place + name + ": " + result.message);
+    else
+      append(place + name + ": " + result.message, "#b00020");
   } else if (!result.output.isEmpty()) {
     append(result.output);
   }

@@ -2,9 +2,11 @@
 /// \file ConsolePanel.h
 /// The command console: a line where the user types commands of the command language (help lists them),
 /// with a history (Up and Down), and a view of every command the studio runs, whoever ran it (the console,
-/// a menu, a button), with its output and errors. Errors of the console's own lines name the line:
-/// `line N: COMMAND: message`. Esc in the line asks to give the focus back (leaveRequested; the window
-/// gives it to the view), and cancels nothing.
+/// a menu, a button), with its output and errors. An error of a line typed here is `COMMAND: message`
+/// (the line is the one just typed: no number), in red; one of a commands file's line keeps its
+/// `FILE:LINE: COMMAND: message`; a Cancel the user chose (CommandRefusal::Cancelled) is a plain line,
+/// not an error. Esc in the line asks to give the focus back (leaveRequested; the window gives it to the
+/// view), and cancels nothing.
 
 #include <QStringList>
 #include <QWidget>
@@ -48,6 +50,7 @@ class ConsolePanel : public QWidget {
   QStringList history_;
   int historyIndex_ = 0;  ///< == history_.size() when not browsing
   int lineNumber_ = 0;    ///< the console's own lines, counted from 1
+  QStringList ownLines_;  ///< the `where` of the console's lines still running
 };
 
 }  // namespace harley::ui

@@ -94,7 +94,10 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   connect(edges_, &QComboBox::currentIndexChanged, this, optionsChangedNow);
   for (QCheckBox* b : {vertices_, curves_, cellNumbers_, scaleBar_})
     connect(b, &QCheckBox::toggled, this, optionsChangedNow);
-  connect(colour_, &QComboBox::currentIndexChanged, this, [this] { emit colourByChanged(colourBy()); });
+  connect(colour_, &QComboBox::currentIndexChanged, this, [this] {
+    waiting_ = -1;  // a choice of the user's (or a command's) replaces the one waiting for its data
+    emit colourByChanged(colourBy());
+  });
   const auto contoursChangedNow = [this] { emit contoursChanged(contoursOn(), contourLevels()); };
   connect(contours_, &QCheckBox::toggled, this, contoursChangedNow);
   connect(levels_, &QSpinBox::valueChanged, this, contoursChangedNow);
@@ -129,6 +132,7 @@ void DisplayPanel::setColourBy(const ColourBy& choice) {
   if (choice.kind == ColourBy::Kind::Fiedler) fiedlerBisection_ = choice.bisection;
   const int index = colour_->findData(code(choice.kind, which));
   if (index < 0) return;
+  waiting_ = -1;
   if (index == colour_->currentIndex())
     emit colourByChanged(colourBy());
   else
@@ -196,6 +200,22 @@ void DisplayPanel::enableEntries() {
   }
   contours_->setEnabled(solution_ || fiedler_);
   levels_->setEnabled(solution_ || fiedler_);
+  // The entry shown is what the view draws: a choice without its data shows as Uniform, and comes back
+  // with them (the view kept it: nothing is emitted for the Uniform shown meanwhile).
+  const auto enabled = [&](int k) { return !model || !model->item(k) || model->item(k)->isEnabled(); };
+  if (waiting_ < 0 && !enabled(colour_->currentIndex())) {
+    waiting_ = colour_->currentIndex();
+    const QSignalBlocker block(colour_);
+    colour_->setCurrentIndex(colour_->findData(code(ColourBy::Kind::Uniform, 0)));
+  } else if (waiting_ >= 0 && enabled(waiting_)) {
+    const int back = waiting_;
+    {
+      const QSignalBlocker block(colour_);
+      colour_->setCurrentIndex(back);
+    }
+    waiting_ = -1;
+    emit colourByChanged(colourBy());
+  }
 }
 
 bool DisplayPanel::contoursOn() const { return contours_->isChecked(); }

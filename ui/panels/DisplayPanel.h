@@ -32,7 +32,9 @@ class DisplayPanel : public QWidget {
   /// Whether the document has a solution: the flow entries are offered only then.
   void setSolutionAvailable(bool available);
   /// Whether the document has a partition, and one with Fiedler vectors: the part and Fiedler entries
-  /// (and, for the Fiedler vector, the contour lines) are offered only then.
+  /// (and, for the Fiedler vector, the contour lines) are offered only then. A choice whose data are gone
+  /// (the parts after an undo, the solution after another file) shows as Uniform, as the view draws it,
+  /// and comes back when its data do (a redo), unless another choice was made meanwhile.
   void setPartitionAvailable(bool parts, bool fiedler);
   /// The bisection "Fiedler vector" stands for (the Partition panel's choice).
   void setFiedlerBisection(int node);
@@ -58,6 +60,8 @@ class DisplayPanel : public QWidget {
   QLabel* note_;
   SolutionMeasureChoice measure_;
   int fiedlerBisection_ = 0;
+  /// The list's entry chosen whose data are gone (shown as Uniform meanwhile); -1 for none.
+  int waiting_ = -1;
   bool solution_ = false, parts_ = false, fiedler_ = false;
   void enableEntries();
 };

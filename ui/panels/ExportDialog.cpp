@@ -15,7 +15,11 @@ QString suggestedExportPath(const QString& inputPath, const QString& folder, con
   QString dir = folder;
   if (dir.isEmpty() && !inputPath.isEmpty()) dir = input.absolutePath();
   if (dir.isEmpty()) dir = QDir::currentPath();
-  return QDir(dir).filePath(base + "." + extension);
+  // A new name: never the input file itself, nor another file already there (NAME-2, NAME-3, ...).
+  QString path = QDir(dir).filePath(base + "." + extension);
+  for (int n = 2; QFileInfo::exists(path) && n < 10000; ++n)
+    path = QDir(dir).filePath(QStringLiteral("%1-%2.%3").arg(base).arg(n).arg(extension));
+  return path;
 }
 
 QString withExtension(const QString& path, const QString& extension) {

@@ -29,6 +29,17 @@ QString numbers(const std::vector<std::uint32_t>& values) {
 
 }  // namespace
 
+QString partitionSummary(const PartitionState& s) {
+  return QObject::tr(
+             "%1 parts, cut %2 edges, largest part %3 cells (imbalance %4), %5 exchanges in %6 cycles")
+      .arg(s.result.partCount)
+      .arg(s.result.cut)
+      .arg(s.result.largestPartCells)
+      .arg(s.result.imbalance, 0, 'f', 4)
+      .arg(s.communication.exchanges.size())
+      .arg(s.communication.cycleCount);
+}
+
 PartitionPanel::PartitionPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   addRequestForm(layout);
@@ -330,6 +341,7 @@ QString PartitionPanel::message() const { return message_->text(); }
 void PartitionPanel::showPartition(std::shared_ptr<const PartitionState> state) {
   if (state && state == state_) return;
   state_ = std::move(state);
+  setMessage(state_ ? partitionSummary(*state_) : QString());
   const int chosen = fiedlerBisection();
   {
     const QSignalBlocker block(bisection_);

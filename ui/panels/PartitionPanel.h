@@ -29,6 +29,10 @@ namespace harley::ui {
 
 class JobProgress;
 
+/// A partition in one line: "4 parts, cut 37 edges, largest part 120 cells (imbalance 1.0084), 5 exchanges
+/// in 3 cycles" (the panel's message and the window's report).
+QString partitionSummary(const PartitionState& state);
+
 class PartitionPanel : public QWidget {
   Q_OBJECT
  public:
@@ -51,7 +55,8 @@ class PartitionPanel : public QWidget {
   void setMessage(const QString& text);
   QString message() const;
 
-  /// Shows a partition's table, totals and bisections (null: none; the same state again changes nothing).
+  /// Shows a partition's table, totals, bisections and summary (null: none, and no message; the same state
+  /// again changes nothing), so the panel always describes the document's parts, after an undo too.
   void showPartition(std::shared_ptr<const PartitionState> state);
   /// The bisection chosen for the Fiedler view (-1 when there is none with a Fiedler vector).
   int fiedlerBisection() const;

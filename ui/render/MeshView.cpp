@@ -210,6 +210,7 @@ void MeshView::showDocument(const Document& document) {
     lodIdle_->start();
   }
   applyOptions();
+  emit shown();
 }
 
 void MeshView::buildCurves() {
@@ -242,6 +243,7 @@ void MeshView::applyEdit(const MeshSnapshot& snapshot, const EditChanges& change
   applyField();
   applyContours();
   applyOptions();
+  emit shown();
 }
 
 void MeshView::meshGeometryChanged() {

@@ -189,6 +189,9 @@ class MeshView : public VtkRenderWidget {
   void picked(const QString& description);
   /// The same click, as the world point it was at.
   void pickedAt(const harley::Point2& at);
+  /// The view shows the document as it is now (after showDocument or applyEdit); pickedCell() tells
+  /// whether the pick survived (a whole new mesh drops it, an edit keeps it while its cell is one).
+  void shown();
   /// The cursor moved over the view: its model coordinates.
   void cursorMoved(double x, double y);
   /// displayNote() changed.

@@ -120,7 +120,18 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
     QApplication::beep();
   });
   connect(view_, &MeshView::pickedAt, this, [this](const Point2& at) {
+    pickedAt_ = at;
     if (document_->hasMesh()) properties_->setPick(pick(document_->mesh(), at));
+  });
+  // The properties follow the document (undo, redo, an operation, another file): what is at the point
+  // picked now while the view keeps its pick, nothing once it dropped it.
+  connect(view_, &MeshView::shown, this, [this] {
+    if (pickedAt_ && view_->pickedCell() && document_->hasMesh()) {
+      properties_->setPick(pick(document_->mesh(), *pickedAt_));
+    } else {
+      pickedAt_.reset();
+      properties_->clear();
+    }
   });
   updateRegionActions();
   updateLabel();

@@ -8,6 +8,7 @@
 
 #include <QObject>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "edit/DomainEditor.h"
@@ -69,6 +70,8 @@ class EditToolbar : public QObject {
   void updateRegionActions();
   RegionTool* activeRegion() const;
   void runOnRegion(bool refine);
+  /// Where the shown pick was made (the Properties panel's), while the view keeps it.
+  std::optional<Point2> pickedAt_;
 
   QMainWindow* window_;
   Document* document_;
