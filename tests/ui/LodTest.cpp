@@ -21,6 +21,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
+#include <vtkScalarsToColors.h>
 
 #include <QAction>
 #include <QApplication>
@@ -38,6 +39,7 @@
 #include "MainWindow.h"
 #include "model/EngineJob.h"
 #include "panels/DisplayPanel.h"
+#include "render/ColourLegend.h"
 #include "render/InteractionLod.h"
 #include "render/MeshView.h"
 #include "render/VertexClustering.h"
@@ -135,12 +137,35 @@ class LodTest : public QObject {
       for (int x = 0; x < size.width(); ++x) mask.setPixel(x, y, qRed(canvas.pixel(x, y)) > 127 ? 1 : 0);
     return mask;
   }
-  // Whether the 3 x 3 pixels round (x, y) are all alike in a mask.
+  // The pixels away from the triangles' outlines (5 x 5 alike in the mask) where the picture is not what
+  // the mask says: the mesh's flat colour where covered, the background elsewhere (the scale bar's pixels
+  // aside).
+  static long long mismatches(const QImage& picture, const QImage& mask) {
+    const auto near = [](const QColor& c, const double rgb[3]) {
+      return std::abs(c.red() - rgb[0] * 255) <= 3 && std::abs(c.green() - rgb[1] * 255) <= 3 &&
+             std::abs(c.blue() - rgb[2] * 255) <= 3;
+    };
+    constexpr double kBackground[3] = {0.12, 0.14, 0.18};
+    long long wrong = 0;
+    for (int y = 0; y < picture.height(); ++y)
+      for (int x = 0; x < picture.width(); ++x) {
+        if (!uniformAround(mask, x, y)) continue;
+        if (x < 160 && y > picture.height() - 60) continue;  // the scale bar and its label, bottom left
+        if (!near(picture.pixelColor(x, y), mask.pixelIndex(x, y) ? MeshView::kMeshColour : kBackground))
+          ++wrong;
+      }
+    return wrong;
+  }
+  // Whether the 5 x 5 pixels round (x, y) are all alike in a mask (the outlines are blended over a pixel,
+  // and QPainter and OpenGL may round a corner's position to neighbouring pixels).
   static bool uniformAround(const QImage& mask, int x, int y) {
     const int v = mask.pixelIndex(x, y);
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if (mask.pixelIndex(x + dx, y + dy) != v) return false;
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const int u = x + dx, w = y + dy;
+        if (u < 0 || w < 0 || u >= mask.width() || w >= mask.height() || mask.pixelIndex(u, w) != v)
+          return false;
+      }
     return true;
   }
   CameraState camera() {
@@ -272,6 +297,8 @@ class LodTest : public QObject {
     QVERIFY2(stillVertices > still.width() * still.height() / 4, qPrintable(QString::number(stillVertices)));
     QCOMPARE(pixelsOf(lod, kVertexColour), 0LL);
     QCOMPARE(pixelsOf(lod, kEdgeColour), 0LL);
+    // The moving picture is the coarse copy's cells in the mesh's flat colour, nothing over them.
+    QCOMPARE(mismatches(lod, coverage(lod.size(), view()->lod().data())), 0LL);
     QCOMPARE(still, reference);
     // Back at the first camera: the first picture exactly.
     view()->fitToView();
@@ -282,39 +309,65 @@ class LodTest : public QObject {
   // after the idle time; that picture is the one drawn without a level of detail.
   void aNewLargeMeshIsDrawnCoarseFirst() {
     setOptions(EdgeMode::Hidden, false);
+    // Coloured by each cell's area: every cell of the copy has the value of the mesh cell it comes from.
+    window_->displayPanel()->setColourBy(ColourBy::byQuality(CellMeasure::Area));
+    view()->lod().setTargetCells(3000);  // cells of the copy several pixels wide
     QVERIFY(window_->startSmoothing());
     window_->job()->waitForOutcome();
     QVERIFY(view()->lodShown());
     const QImage coarse = grab("new-mesh-coarse");
-    // What the coarse copy covers, drawn here from its triangles, and what the mesh's cells cover.
-    const QImage copyCover = coverage(coarse.size(), view()->lod().data());
+    // The coarse picture is the copy's: at the centre of each copy cell at least 6 pixels across,
+    // the colour of that cell's value (the drawn mesh's cells there are a few pixels wide and of other
+    // values); away from the outlines, flat colour inside the copy and background outside it.
+    vtkPolyData* copy = view()->lod().data();
+    vtkDataArray* values = copy->GetCellData()->GetArray(view()->field()->name.c_str());
+    QVERIFY(values);
+    vtkScalarsToColors* colours = view()->lod().mapper()->GetLookupTable();
+    const double dpr = view()->devicePixelRatioF();
+    long long sampled = 0, wrong = 0;
+    vtkNew<vtkIdList> ids;
+    vtkIdType cell = 0;
+    for (copy->GetPolys()->InitTraversal(); copy->GetPolys()->GetNextCell(ids); ++cell) {
+      QPointF corner[3];
+      for (int k = 0; k < 3; ++k) {
+        double p[3];
+        copy->GetPoint(ids->GetId(k), p);
+        corner[k] = view()->widgetAt(view()->frame().toModel(p[0], p[1])) * dpr;
+      }
+      const auto length = [](const QPointF& a, const QPointF& b) {
+        return std::hypot(a.x() - b.x(), a.y() - b.y());
+      };
+      const double area = 0.5 * std::abs((corner[1].x() - corner[0].x()) * (corner[2].y() - corner[0].y()) -
+                                         (corner[1].y() - corner[0].y()) * (corner[2].x() - corner[0].x()));
+      const double inradius =
+          2 * area /
+          (length(corner[0], corner[1]) + length(corner[1], corner[2]) + length(corner[2], corner[0]));
+      if (inradius < 3.0) continue;  // the pixel at the incentre is then wholly inside
+      // The incentre: the point farthest inside.
+      const double a = length(corner[1], corner[2]), b = length(corner[2], corner[0]),
+                   c = length(corner[0], corner[1]);
+      const QPointF centre = (a * corner[0] + b * corner[1] + c * corner[2]) / (a + b + c);
+      const int x = int(centre.x()), y = int(centre.y());
+      if (x < 0 || y < 0 || x >= coarse.width() || y >= coarse.height()) continue;
+      // Not under the colour legend (the view was fitted before the colouring: its ramp is over the mesh).
+      const std::array<double, 4>& legend = view()->legend().box();
+      if (x >= legend[0] - 4 && x <= legend[2] + 4 && coarse.height() - y >= legend[1] - 4 &&
+          coarse.height() - y <= legend[3] + 4)
+        continue;
+      double rgb[3];
+      colours->GetColor(values->GetTuple1(cell), rgb);
+      const QColor drawn = coarse.pixelColor(x, y);
+      ++sampled;
+      const bool bad = std::abs(drawn.red() - rgb[0] * 255) > 3 ||
+                       std::abs(drawn.green() - rgb[1] * 255) > 3 ||
+                       std::abs(drawn.blue() - rgb[2] * 255) > 3;
+      wrong += bad;
+    }
+    QVERIFY2(sampled >= 100, qPrintable(QString::number(sampled)));
+    QVERIFY2(wrong == 0,
+             qPrintable(QString("%1 of %2 copy cells drawn in another colour").arg(wrong).arg(sampled)));
     QTRY_VERIFY(!view()->lodShown());
     const QImage full = grab("new-mesh-full");
-    const QImage meshCover = coverage(full.size(), view()->meshData());
-    // Each picture covers what its triangles cover, at every pixel away from their outlines; and there are
-    // such pixels where the copy and the mesh differ, so the coarse picture is the copy's, not the mesh's.
-    long long differing = 0;
-    for (int y = 1; y + 1 < coarse.height(); ++y)
-      for (int x = 1; x + 1 < coarse.width(); ++x) {
-        if (!uniformAround(copyCover, x, y) || !uniformAround(meshCover, x, y)) continue;
-        const bool byCopy = copyCover.pixelIndex(x, y) != 0, byMesh = meshCover.pixelIndex(x, y) != 0;
-        for (const auto& [picture, covered] : {std::pair{&coarse, byCopy}, std::pair{&full, byMesh}}) {
-          const QColor c = picture->pixelColor(x, y);
-          const bool meshColoured = std::abs(c.red() - MeshView::kMeshColour[0] * 255) <= 3 &&
-                                    std::abs(c.green() - MeshView::kMeshColour[1] * 255) <= 3 &&
-                                    std::abs(c.blue() - MeshView::kMeshColour[2] * 255) <= 3;
-          const bool background = std::abs(c.red() - 0.12 * 255) <= 3 &&
-                                  std::abs(c.green() - 0.14 * 255) <= 3 &&
-                                  std::abs(c.blue() - 0.18 * 255) <= 3;
-          if (!meshColoured && !background) continue;  // the scale bar and its text
-          QVERIFY2(meshColoured == covered, qPrintable(QString("pixel (%1, %2) of the %3 picture")
-                                                           .arg(x)
-                                                           .arg(y)
-                                                           .arg(picture == &coarse ? "coarse" : "full")));
-        }
-        differing += byCopy != byMesh;
-      }
-    QVERIFY2(differing >= 20, qPrintable(QString::number(differing)));
     view()->lod().setMinCells(std::numeric_limits<long long>::max());
     view()->showDocument(*doc());
     QVERIFY(!view()->lodShown());
