@@ -322,7 +322,10 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     partitionByPanel(2, PartitionMethod::CoordinateBisection);
     QCOMPARE(chooser->count(), 0);
     QVERIFY(!widget<QPushButton>("showFiedler")->isEnabled());
-    QVERIFY(!window_->view()->field());  // the Fiedler choice has nothing to show now
+    // The Fiedler choice has nothing to show now: the Display panel says Uniform, not a Fiedler vector that
+    // is gone, so the new partition is shown by its parts, as after any partitioning of a uniform view.
+    QCOMPARE(window_->displayPanel()->colourBy().kind, ColourBy::Kind::Part);
+    QCOMPARE(window_->view()->colourArrayName(), QString("part"));
   }
 
   void undoRestoresThePreviousPartsAndAMeshChangeDropsThem() {
