@@ -125,7 +125,6 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
   PartitionSettings settings = settings_->partition();
   settings.setRequest(request);
   settings_->setPartition(settings);
-  partitionPanel_->setMessage({});
   const QString title = tr("Partition (%1 parts, %2)").arg(parts).arg(partitionMethodTitle(request.method));
   const auto work = [current, request](ProgressObserver& observer) {
     return PartitionOutcome{std::make_shared<const PartitionState>(
