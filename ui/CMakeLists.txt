@@ -49,6 +49,7 @@ add_library(harley_ui STATIC
   render/MeshView.cpp
   render/RenderData.cpp
   render/ScaleBar.cpp
+  render/ColourLegend.cpp
   render/CellNumbers.cpp
   render/VertexClustering.cpp
   render/InteractionLod.cpp
@@ -66,6 +67,7 @@ add_library(harley_ui STATIC
   model/UnsavedChanges.cpp
   model/EditController.cpp
   model/Picking.cpp
+  model/RecentFiles.cpp
   model/MeasureHistogram.cpp
   model/QualityReport.cpp
   panels/InputPanel.cpp

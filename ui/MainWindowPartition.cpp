@@ -37,6 +37,18 @@ void MainWindow::buildPartition() {
     partitionOverlay_->setBoundariesVisible(on);
     view_->requestRender();
   });
+  // A part is highlighted by a click on its row, or on one of its cells in the view.
+  connect(partitionPanel_, &PartitionPanel::partSelected, this, [this](int part) {
+    partitionOverlay_->highlightPart(part);
+    view_->requestRender();
+  });
+  connect(view_, &MeshView::pickedAt, this, [this] {
+    const auto& parts = document_.state().partition;
+    const std::optional<TriangleId> cell = view_->pickedCell();
+    if (parts)
+      partitionPanel_->selectPart(cell && *cell < parts->partOfSlot.size() ? int(parts->partOfSlot[*cell])
+                                                                           : -1);
+  });
   connect(partitionPanel_, &PartitionPanel::communicationToggled, this, [this](bool on) {
     partitionOverlay_->setCommunicationVisible(on);
     view_->requestRender();
@@ -112,7 +124,6 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
   PartitionSettings settings = settings_->partition();
   settings.setRequest(request);
   settings_->setPartition(settings);
-  partitionPanel_->setMessage({});
   const QString title = tr("Partition (%1 parts, %2)").arg(parts).arg(partitionMethodTitle(request.method));
   const auto work = [current, request](ProgressObserver& observer) {
     return PartitionOutcome{
@@ -121,23 +132,13 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
   return runJob<PartitionOutcome>(
       title, partitionPanel_->progress(), work, [this, title](PartitionOutcome& outcome) {
         // runJob enters it only into the document it started from, unchanged since.
-        const PartitionState& s = *outcome.state;
-        const QString summary =
-            tr("%1 parts, cut %2 edges, largest part %3 cells (imbalance %4), %5 exchanges in "
-               "%6 cycles")
-                .arg(s.result.partCount)
-                .arg(s.result.cut)
-                .arg(s.result.largestPartCells)
-                .arg(s.result.imbalance, 0, 'f', 4)
-                .arg(s.communication.exchanges.size())
-                .arg(s.communication.cycleCount);
+        const QString summary = partitionSummary(*outcome.state);
         DocumentState after = document_.state();
         after.partition = outcome.state;
         document_.commitState(std::move(after), title);
         if (displayPanel_->colourBy().kind == ColourBy::Kind::Uniform)
           displayPanel_->setColourBy(ColourBy::byPart());
         partitionPanel_->progress()->finish(tr("Partitioned"), true);
-        partitionPanel_->setMessage(summary);
         inform(title + ": " + summary);
       });
 }

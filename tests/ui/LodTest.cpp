@@ -13,16 +13,21 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkIdList.h>
 #include <vtkLookupTable.h>
+#include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
+#include <vtkScalarsToColors.h>
 
 #include <QAction>
 #include <QApplication>
 #include <QMouseEvent>
+#include <QPainter>
+#include <QPolygonF>
 #include <QWheelEvent>
 #include <QtTest>
 #include <cmath>
@@ -34,6 +39,7 @@
 #include "MainWindow.h"
 #include "model/EngineJob.h"
 #include "panels/DisplayPanel.h"
+#include "render/ColourLegend.h"
 #include "render/InteractionLod.h"
 #include "render/MeshView.h"
 #include "render/VertexClustering.h"
@@ -64,6 +70,22 @@ std::pair<long long, long long> binAt(const ClusterGrid& g, double x, double y) 
   return {index(x, g.x0, g.nx), index(y, g.y0, g.ny)};
 }
 
+// Pixels within 2 of a colour (0..1 components).
+long long pixelsOf(const QImage& image, const double rgb[3]) {
+  long long n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += std::abs(c.red() - rgb[0] * 255) <= 2 && std::abs(c.green() - rgb[1] * 255) <= 2 &&
+           std::abs(c.blue() - rgb[2] * 255) <= 2;
+    }
+  return n;
+}
+
+// The edges' and the vertices' colours (MeshView).
+constexpr double kEdgeColour[3] = {0.10, 0.12, 0.22};
+constexpr double kVertexColour[3] = {0.08, 0.08, 0.10};
+
 double triangleArea(const double a[3], const double b[3], const double c[3]) {
   return 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
 }
@@ -84,6 +106,67 @@ class LodTest : public QObject {
     const QImage image = view()->grabImage();
     save(image, name);
     return image;
+  }
+  // The pixels a render data set's triangles cover in the view (1) and the rest (0), drawn by QPainter
+  // from the triangles' corners (render coordinates, through the view's frame to the widget).
+  QImage coverage(const QSize& size, vtkPolyData* data) {
+    QImage mask(size, QImage::Format_Indexed8);
+    mask.setColorTable({qRgb(0, 0, 0), qRgb(255, 255, 255)});
+    mask.fill(0);
+    QImage canvas(size, QImage::Format_RGB32);
+    canvas.fill(Qt::black);
+    {
+      QPainter painter(&canvas);
+      painter.setRenderHint(QPainter::Antialiasing, false);
+      painter.setPen(Qt::NoPen);
+      painter.setBrush(Qt::white);
+      const double dpr = view()->devicePixelRatioF();
+      vtkCellArray* polys = data->GetPolys();
+      vtkNew<vtkIdList> ids;
+      for (polys->InitTraversal(); polys->GetNextCell(ids);) {
+        QPolygonF triangle;
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+          double p[3];
+          data->GetPoint(ids->GetId(k), p);
+          triangle << view()->widgetAt(view()->frame().toModel(p[0], p[1])) * dpr;
+        }
+        painter.drawPolygon(triangle);
+      }
+    }
+    for (int y = 0; y < size.height(); ++y)
+      for (int x = 0; x < size.width(); ++x) mask.setPixel(x, y, qRed(canvas.pixel(x, y)) > 127 ? 1 : 0);
+    return mask;
+  }
+  // The pixels away from the triangles' outlines (5 x 5 alike in the mask) where the picture is not what
+  // the mask says: the mesh's flat colour where covered, the background elsewhere (the scale bar's pixels
+  // aside).
+  static long long mismatches(const QImage& picture, const QImage& mask) {
+    const auto near = [](const QColor& c, const double rgb[3]) {
+      return std::abs(c.red() - rgb[0] * 255) <= 3 && std::abs(c.green() - rgb[1] * 255) <= 3 &&
+             std::abs(c.blue() - rgb[2] * 255) <= 3;
+    };
+    constexpr double kBackground[3] = {0.12, 0.14, 0.18};
+    long long wrong = 0;
+    for (int y = 0; y < picture.height(); ++y)
+      for (int x = 0; x < picture.width(); ++x) {
+        if (!uniformAround(mask, x, y)) continue;
+        if (x < 160 && y > picture.height() - 60) continue;  // the scale bar and its label, bottom left
+        if (!near(picture.pixelColor(x, y), mask.pixelIndex(x, y) ? MeshView::kMeshColour : kBackground))
+          ++wrong;
+      }
+    return wrong;
+  }
+  // Whether the 5 x 5 pixels round (x, y) are all alike in a mask (the outlines are blended over a pixel,
+  // and QPainter and OpenGL may round a corner's position to neighbouring pixels).
+  static bool uniformAround(const QImage& mask, int x, int y) {
+    const int v = mask.pixelIndex(x, y);
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const int u = x + dx, w = y + dy;
+        if (u < 0 || w < 0 || u >= mask.width() || w >= mask.height() || mask.pixelIndex(u, w) != v)
+          return false;
+      }
+    return true;
   }
   CameraState camera() {
     CameraState s;
@@ -208,7 +291,14 @@ class LodTest : public QObject {
     const CameraState stillCamera = camera();
     QVERIFY(std::memcmp(&stillCamera, &referenceCamera, sizeof stillCamera) == 0);
     const QImage still = grab("still-after-wheel");
-    QVERIFY(lod != still);  // no edges, no vertices in motion
+    // In motion no vertex and no edge is drawn (not a pixel of their colours); at rest the vertices cover
+    // the mesh (and hide most edges: 60000 of them in some 500 x 500 pixels).
+    const long long stillVertices = pixelsOf(still, kVertexColour);
+    QVERIFY2(stillVertices > still.width() * still.height() / 4, qPrintable(QString::number(stillVertices)));
+    QCOMPARE(pixelsOf(lod, kVertexColour), 0LL);
+    QCOMPARE(pixelsOf(lod, kEdgeColour), 0LL);
+    // The moving picture is the coarse copy's cells in the mesh's flat colour, nothing over them.
+    QCOMPARE(mismatches(lod, coverage(lod.size(), view()->lod().data())), 0LL);
     QCOMPARE(still, reference);
     // Back at the first camera: the first picture exactly.
     view()->fitToView();
@@ -219,13 +309,65 @@ class LodTest : public QObject {
   // after the idle time; that picture is the one drawn without a level of detail.
   void aNewLargeMeshIsDrawnCoarseFirst() {
     setOptions(EdgeMode::Hidden, false);
+    // Coloured by each cell's area: every cell of the copy has the value of the mesh cell it comes from.
+    window_->displayPanel()->setColourBy(ColourBy::byQuality(CellMeasure::Area));
+    view()->lod().setTargetCells(3000);  // cells of the copy several pixels wide
     QVERIFY(window_->startSmoothing());
     window_->job()->waitForOutcome();
     QVERIFY(view()->lodShown());
     const QImage coarse = grab("new-mesh-coarse");
+    // The coarse picture is the copy's: at the centre of each copy cell at least 6 pixels across,
+    // the colour of that cell's value (the drawn mesh's cells there are a few pixels wide and of other
+    // values); away from the outlines, flat colour inside the copy and background outside it.
+    vtkPolyData* copy = view()->lod().data();
+    vtkDataArray* values = copy->GetCellData()->GetArray(view()->field()->name.c_str());
+    QVERIFY(values);
+    vtkScalarsToColors* colours = view()->lod().mapper()->GetLookupTable();
+    const double dpr = view()->devicePixelRatioF();
+    long long sampled = 0, wrong = 0;
+    vtkNew<vtkIdList> ids;
+    vtkIdType cell = 0;
+    for (copy->GetPolys()->InitTraversal(); copy->GetPolys()->GetNextCell(ids); ++cell) {
+      QPointF corner[3];
+      for (int k = 0; k < 3; ++k) {
+        double p[3];
+        copy->GetPoint(ids->GetId(k), p);
+        corner[k] = view()->widgetAt(view()->frame().toModel(p[0], p[1])) * dpr;
+      }
+      const auto length = [](const QPointF& a, const QPointF& b) {
+        return std::hypot(a.x() - b.x(), a.y() - b.y());
+      };
+      const double area = 0.5 * std::abs((corner[1].x() - corner[0].x()) * (corner[2].y() - corner[0].y()) -
+                                         (corner[1].y() - corner[0].y()) * (corner[2].x() - corner[0].x()));
+      const double inradius =
+          2 * area /
+          (length(corner[0], corner[1]) + length(corner[1], corner[2]) + length(corner[2], corner[0]));
+      if (inradius < 3.0) continue;  // the pixel at the incentre is then wholly inside
+      // The incentre: the point farthest inside.
+      const double a = length(corner[1], corner[2]), b = length(corner[2], corner[0]),
+                   c = length(corner[0], corner[1]);
+      const QPointF centre = (a * corner[0] + b * corner[1] + c * corner[2]) / (a + b + c);
+      const int x = int(centre.x()), y = int(centre.y());
+      if (x < 0 || y < 0 || x >= coarse.width() || y >= coarse.height()) continue;
+      // Not under the colour legend (the view was fitted before the colouring: its ramp is over the mesh).
+      const std::array<double, 4>& legend = view()->legend().box();
+      if (x >= legend[0] - 4 && x <= legend[2] + 4 && coarse.height() - y >= legend[1] - 4 &&
+          coarse.height() - y <= legend[3] + 4)
+        continue;
+      double rgb[3];
+      colours->GetColor(values->GetTuple1(cell), rgb);
+      const QColor drawn = coarse.pixelColor(x, y);
+      ++sampled;
+      const bool bad = std::abs(drawn.red() - rgb[0] * 255) > 3 ||
+                       std::abs(drawn.green() - rgb[1] * 255) > 3 ||
+                       std::abs(drawn.blue() - rgb[2] * 255) > 3;
+      wrong += bad;
+    }
+    QVERIFY2(sampled >= 100, qPrintable(QString::number(sampled)));
+    QVERIFY2(wrong == 0,
+             qPrintable(QString("%1 of %2 copy cells drawn in another colour").arg(wrong).arg(sampled)));
     QTRY_VERIFY(!view()->lodShown());
     const QImage full = grab("new-mesh-full");
-    QVERIFY(coarse != full);
     view()->lod().setMinCells(std::numeric_limits<long long>::max());
     view()->showDocument(*doc());
     QVERIFY(!view()->lodShown());

@@ -132,6 +132,9 @@ PartitionState partitionMesh(const Domain& domain, const PartitionRequest& reque
   options.method = request.method;
   options.balance = request.balance;
   options.refineCut = request.refineCut && request.method != PartitionMethod::Metis;
+  options.axis = request.axis;
+  options.cuthillMcKeeSplit = request.cuthillMcKeeSplit;
+  options.metisScheme = request.metisScheme;
   options.keepFiedlerVectors = true;
   options.progress = observer;
   s.result = partitionGrid(s.grid, options);

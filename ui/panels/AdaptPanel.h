@@ -9,7 +9,10 @@
 /// settingsEdited with what they describe.
 
 #include <QWidget>
+#include <memory>
+#include <vector>
 
+#include "mesh/Mesh.h"
 #include "model/OperationSettings.h"
 
 class QCheckBox;
@@ -58,6 +61,13 @@ class AdaptPanel : public QWidget {
   int passCount() const;
   void setMessage(const QString& text);
   QString message() const;
+  /// The passes and the message describe the cycle whose result is known by `result` (call before it is
+  /// committed): a token of that result alone, its solution state (each cycle makes a new one, and undo and
+  /// redo bring back the very one).
+  void keepFor(const std::shared_ptr<const void>& result);
+  /// The document's state is `current` now: the passes and the message are shown while it is the cycle's
+  /// result, and hidden otherwise (after an undo or another file), to come back with it (a redo).
+  void showFor(const void* current);
 
  signals:
   void runRequested();
@@ -83,6 +93,10 @@ class AdaptPanel : public QWidget {
   QPushButton* cancel_;
   JobProgress* progress_;
   QTableWidget* table_;
+  // The last cycle's passes and message, and the mesh it made (nothing while it runs or after a failure).
+  std::vector<RefinementPass> passes_;
+  QString cycleMessage_;
+  std::weak_ptr<const void> result_;
   PassPlot* plot_;
   QLabel* message_;
   bool running_ = false;
