@@ -102,6 +102,11 @@ add_library(harley_ui STATIC
   commands/HelpCommands.cpp
   commands/HistoryCommands.cpp
   commands/EditCommands.cpp
+  commands/ActionBinding.cpp
+  commands/ViewCommands.cpp
+  commands/RegionCommands.cpp
+  model/DisplaySettings.cpp
+  DisplayBinding.cpp
   MainWindow.cpp
 )
 target_include_directories(harley_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -16,18 +17,24 @@
 #include <QStatusBar>
 #include <QTextStream>
 #include <QUrl>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
 #include "KeyboardRules.h"
 #include "commands/CommandRegistry.h"
+#include "commands/ActionBinding.h"
 #include "commands/EditCommands.h"
+#include "commands/RegionCommands.h"
+#include "commands/ViewCommands.h"
 #include "commands/StudioCommands.h"
 #include "domain/CurveValidation.h"
 #include "io/PointFile.h"
 #include "model/AppResources.h"
 #include "model/Commands.h"
+#include "model/DisplaySettings.h"
 #include "model/EditableMesh.h"
 #include "model/Fields.h"
 #include "model/GridSnapshot.h"
@@ -37,6 +44,7 @@
 #include "model/PassRelay.h"
 #include "model/Settings.h"
 #include "model/UnsavedChanges.h"
+#include "DisplayBinding.h"
 #include "panels/AboutDialog.h"
 #include "panels/AdaptPanel.h"
 #include "panels/ConsolePanel.h"
@@ -75,6 +83,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(view_);
   job_ = new EngineJob(this);
   settings_ = new OperationSettings(this);
+  display_ = new DisplaySettings(this);
   commands_ = new CommandRegistry(job_, this);
   buildDocks();
   buildPartition();
@@ -93,19 +102,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     o.iterations = settings_->smooth().iterations;
     return o;
   };
-  // Region edits run as jobs: made on a copy on the worker, the step redone on the document's mesh.
+  // Region edits run as jobs: made on a copy on the worker, the step redone on the document's mesh. The
+  // tools run them as the refine-region and smooth-region commands (commands/RegionCommands.h).
   editing.startJob = [this](bool refine, std::function<RegionEditOutcome(ProgressObserver&)> work) {
-    return runJob<RegionEditOutcome>(refine ? tr("Refine region") : tr("Smooth region"),
-                                     refine ? refinementPanel_->progress() : smoothingPanel_->progress(),
-                                     std::move(work), [this, refine](RegionEditOutcome& outcome) {
-                                       // Not a command yet (a region has no words): its result is logged
-                                       // here, the reason in full.
-                                       const EditResult r = editing_->controller()->applyRegionEdit(outcome);
-                                       logPanel_->add(
-                                           r.ok() ? LogPanel::Level::Message : LogPanel::Level::Error,
-                                           (refine ? tr("Refine region") : tr("Smooth region")) + ": " +
-                                               QString::fromStdString(r.message));
-                                     });
+    return startRegionEdit(refine, std::move(work), {});
   };
   // The click tools' edits are commands, echoed in the console and the log as every command.
   editing.runCommand = [this](const QString& name, const QStringList& arguments) {
@@ -114,6 +114,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   editing_ = new EditToolbar(this, &document_, view_, std::move(editing));
   registerStudioCommands(*commands_, *this);
   registerEditCommands(*commands_, *editing_->controller());
+  registerRegionCommands(*commands_, *this);
+  registerViewCommands(*commands_, *this);
   buildActions();
   new KeyboardRules(this, view_, editing_, consolePanel_, [this] {
     consoleDock_->show();
@@ -185,6 +187,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             displayPanel_->setMeasure(m);
           });
   view_->setContours(displayPanel_->contoursOn(), displayPanel_->contourLevels());
+  // The commands set what the view shows in one store, which the panels follow (DisplayBinding.h).
+  bindDisplaySettings(display_, displayPanel_, qualityPanel_);
   // The panels' buttons run the same commands as the menus, the console and batch mode.
   connect(triangulatePanel_, &TriangulatePanel::runRequested, this, command("triangulate"));
   connect(triangulatePanel_, &TriangulatePanel::cancelRequested, this, command("cancel"));
@@ -201,12 +205,48 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (jobProgress_) jobProgress_->setProgress(stage, done, total);
   });
   connect(&document_, &Document::replaced, this, &MainWindow::resetPanels);
+  nameButtonCommands();
   setAcceptDrops(true);
   resize(1200, 800);
   onDocumentChanged();
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::nameButtonCommands() {
+  // The panels' buttons in the binding table (commands/ActionBinding.h): the command each one's signal
+  // runs above. `asks`: its arguments come from a dialog or the panel's settings when it runs.
+  struct Entry {
+    QWidget* panel;
+    const char* button;
+    const char* command;
+    QStringList arguments;
+    bool asks;
+  };
+  const Entry entries[] = {
+      {inputPanel_, "openPoints", "open", {}, true},
+      {inputPanel_, "openGrid", "open", {}, true},
+      {triangulatePanel_, "run", "triangulate", {}, false},
+      {triangulatePanel_, "cancel", "cancel", {}, false},
+      {refinementPanel_, "refine", "refine", {}, false},
+      {refinementPanel_, "refineCancel", "cancel", {}, false},
+      {smoothingPanel_, "smoothRun", "smooth", {}, false},
+      {adaptPanel_, "adapt", "adapt", {}, false},
+      {adaptPanel_, "adaptAgain", "adapt-again", {}, false},
+      {adaptPanel_, "adaptCancel", "cancel", {}, false},
+      {partitionPanel_, "partitionRun", "partition", {}, true},
+      {partitionPanel_, "partitionCancel", "cancel", {}, false},
+      {partitionPanel_, "showParts", "colour-by", {"part"}, false},
+      {partitionPanel_, "showFiedler", "colour-by", {}, true},
+      {qualityPanel_, "goToWorst", "go-to-worst", {}, false},
+      {qualityPanel_, "exportQuality", "export-quality", {}, true},
+      {consolePanel_, "saveHistory", "save-history", {}, true},
+  };
+  for (const Entry& e : entries)
+    if (auto* b = e.panel->findChild<QAbstractButton*>(e.button)) nameCommand(b, e.command, e.arguments, e.asks);
+  if (auto* copy = logPanel_->findChild<QAbstractButton*>("copyLog"))
+    markNotACommand(copy, tr("copies the log to the clipboard; it changes nothing in the studio"));
+}
 
 void MainWindow::addFileMenuAction(QAction* action) { fileMenu_->insertAction(quitAction_, action); }
 
@@ -264,31 +304,46 @@ void MainWindow::bindSettings() {
 }
 
 void MainWindow::buildActions() {
+  // Every action runs a command (commands/ActionBinding.h): fixed ones by bindCommand; those that ask for a
+  // file or a number first are named in the table (nameCommand) and run the command with the answer.
+  const RunCommand run = [this](const QString& name, const QStringList& arguments) {
+    runCommand(name, arguments);
+  };
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("Open &points…"), QKeySequence::Open, this, &MainWindow::openPointsDialog);
-  file->addAction(tr("Open &grid…"), this, &MainWindow::openGridDialog);
+  nameCommand(file->addAction(tr("Open &points…"), QKeySequence::Open, this, &MainWindow::openPointsDialog),
+              "open", {}, true);
+  nameCommand(file->addAction(tr("Open &grid…"), this, &MainWindow::openGridDialog), "open", {}, true);
   openSolutionAction_ = file->addAction(tr("Open &solution…"), this, &MainWindow::openSolutionDialog);
   openSolutionAction_->setToolTip(
       tr("A flow solution for the grid that is open (as many points, in its order)"));
+  nameCommand(openSolutionAction_, "open-solution", {}, true);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   recentMenu_->setObjectName("recentMenu");
   file->addSeparator();
   exportGridAction_ =
       file->addAction(tr("Export HARLEY &grid…"), QKeySequence::Save, this, [this] { exportGridDialog(); });
+  nameCommand(exportGridAction_, "export-grid", {}, true);
   exportSolutionAction_ = file->addAction(tr("Export s&olution…"), this, [this] {
     exportDialog(tr("Export solution"), tr("Solution files (*.soln *.q *.new);;All files (*)"), "soln",
                  "export-solution");
   });
+  nameCommand(exportSolutionAction_, "export-solution", {}, true);
   exportVtuAction_ = file->addAction(tr("Export &VTU…"), this, [this] {
     exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), "vtu", "export-vtu");
   });
+  nameCommand(exportVtuAction_, "export-vtu", {}, true);
   buildPartitionExports(file);
-  file->addAction(tr("Export &picture (PNG)…"), this, [this] {
-    exportDialog(tr("Export picture"), tr("PNG images (*.png)"), "png", "screenshot");
-  });
+  nameCommand(file->addAction(tr("Export &picture (PNG)…"), this,
+                              [this] {
+                                exportDialog(tr("Export picture"), tr("PNG images (*.png)"), "png",
+                                             "screenshot");
+                              }),
+              "screenshot", {}, true);
   file->addSeparator();
   fileMenu_ = file;
-  quitAction_ = file->addAction(tr("&Quit"), QKeySequence::Quit, this, [this] { runCommand("quit"); });
+  quitAction_ = file->addAction(tr("&Quit"));
+  quitAction_->setShortcut(QKeySequence::Quit);
+  bindCommand(quitAction_, run, "quit");
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   // Edit > Undo and Redo run the undo and redo commands (refused there while a job runs).
@@ -297,39 +352,47 @@ void MainWindow::buildActions() {
   edit->addAction(editing_->undoLimitAction());
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
-  viewMenu->addAction(tr("&Fit to view"), QKeySequence(Qt::Key_F), this, [this] { runCommand("fit"); });
-  QAction* console = consoleDock_->toggleViewAction();
+  const auto add = [this, &run](QMenu* menu, const QString& text, const QKeySequence& key,
+                                const QString& name, const QStringList& arguments = {}) {
+    QAction* a = menu->addAction(text);
+    if (!key.isEmpty()) a->setShortcut(key);
+    bindCommand(a, run, name, arguments);
+    return a;
+  };
+  add(viewMenu, tr("&Fit to view"), QKeySequence(Qt::Key_F), "fit");
+  QAction* console = panelToggleAction(consoleDock_, run, this);
+  console->setText(tr("&Console"));
+  console->setObjectName("consoleAction");
   console->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_QuoteLeft));
   console->setToolTip(tr("Show or hide the command console"));
   viewMenu->addAction(console);
-  addPanelsMenu(this, viewMenu);
-  addDisplayActions(viewMenu, displayPanel_, view_);
+  addPanelsMenu(this, viewMenu, run);
+  addDisplayActions(viewMenu, display_, view_, run);
 
   QMenu* mesh = menuBar()->addMenu(tr("&Mesh"));
-  mesh->addAction(tr("Triangulate &MaxMin"), QKeySequence(tr("Ctrl+T")), this,
-                  [this] { runCommand("triangulate", {"maxmin"}); });
-  mesh->addAction(tr("Triangulate Mi&nMax"), QKeySequence(tr("Ctrl+Shift+T")), this,
-                  [this] { runCommand("triangulate", {"minmax"}); });
-  mesh->addAction(tr("&Refine"), QKeySequence(tr("Ctrl+R")), this, [this] { runCommand("refine"); });
-  mesh->addAction(tr("&Smooth"), QKeySequence(tr("Ctrl+M")), this, [this] { runCommand("smooth"); });
-  mesh->addAction(tr("&Cancel the running operation"), QKeySequence(Qt::Key_Escape), this,
-                  [this] {
-                    if (job_->isRunning()) runCommand("cancel");
-                  })
-      ->setObjectName("cancelJob");
-  mesh->addAction(tr("&Adapt to the solution"), this, [this] { runCommand("adapt"); });
-  mesh->addAction(tr("Adapt a&gain"), this, [this] { runCommand("adapt-again"); });
+  add(mesh, tr("Triangulate &MaxMin"), QKeySequence(tr("Ctrl+T")), "triangulate", {"maxmin"});
+  add(mesh, tr("Triangulate Mi&nMax"), QKeySequence(tr("Ctrl+Shift+T")), "triangulate", {"minmax"});
+  add(mesh, tr("&Refine"), QKeySequence(tr("Ctrl+R")), "refine");
+  add(mesh, tr("&Smooth"), QKeySequence(tr("Ctrl+M")), "smooth");
+  // Esc: the cancel command when a job runs (Esc otherwise belongs to the view and the tools).
+  QAction* cancel = mesh->addAction(tr("&Cancel the running operation"), QKeySequence(Qt::Key_Escape), this,
+                                    [this] {
+                                      if (job_->isRunning()) runCommand("cancel");
+                                    });
+  cancel->setObjectName("cancelJob");
+  nameCommand(cancel, "cancel");
+  add(mesh, tr("&Adapt to the solution"), {}, "adapt");
+  add(mesh, tr("Adapt a&gain"), {}, "adapt-again");
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  QAction* guide = help->addAction(tr("&User guide"), this, [this] { runCommand("user-guide"); });
+  QAction* guide = add(help, tr("&User guide"), {}, "user-guide");
   guide->setObjectName("userGuideAction");
   guide->setToolTip(tr("The user guide, as installed (the user-guide command)"));
-  QAction* reference =
-      help->addAction(tr("&Command reference"), this, [this] { runCommand("command-reference"); });
+  QAction* reference = add(help, tr("&Command reference"), {}, "command-reference");
   reference->setObjectName("commandReferenceAction");
   reference->setToolTip(tr("Every command's syntax and help (the command-reference command)"));
   help->addSeparator();
-  QAction* about = help->addAction(tr("&About HARLEY Studio"), this, [this] { AboutDialog(this).exec(); });
+  QAction* about = add(help, tr("&About HARLEY Studio"), {}, "about");
   about->setObjectName("aboutAction");
   about->setToolTip(tr("The version, and the licences of the libraries and data HARLEY Studio uses"));
   refreshRecentMenu();
@@ -462,8 +525,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
 }
 
 void MainWindow::openPointsDialog() {
-  if (const QString why = busyRefusal(tr("Open points")); !why.isEmpty())
-    return reportError(tr("Cannot open the file"), why);
+  if (refusedNow("open")) return;  // no dialog for a file that cannot be opened now
   const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), settings::lastFolder("points"),
                                                     tr("Point files (*.input *.dat *.txt);;All files (*)"));
   settings::rememberFolder("points", path);
@@ -471,8 +533,7 @@ void MainWindow::openPointsDialog() {
 }
 
 void MainWindow::openSolutionDialog() {
-  if (const QString why = busyRefusal(tr("Open solution")); !why.isEmpty())
-    return reportError(tr("Cannot open the solution"), why);
+  if (refusedNow("open-solution")) return;  // no dialog for a file that cannot be opened now
   const QString path =
       QFileDialog::getOpenFileName(this, tr("Open solution"), settings::lastFolder("solution"),
                                    tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
@@ -481,8 +542,7 @@ void MainWindow::openSolutionDialog() {
 }
 
 void MainWindow::openGridDialog() {
-  if (const QString why = busyRefusal(tr("Open grid")); !why.isEmpty())
-    return reportError(tr("Cannot open the file"), why);
+  if (refusedNow("open")) return;  // no dialog for a file that cannot be opened now
   const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), settings::lastFolder("grid"),
                                                     tr("HARLEY grids (*.grid *.dat);;All files (*)"));
   settings::rememberFolder("grid", path);
@@ -518,6 +578,11 @@ void MainWindow::showCommandResult(const QString& title, const CommandResult& re
         break;
       case CommandRefusal::EditRefused:  // a click the editor refused: said without a dialog
         statusBar()->showMessage(tr("Refused: %1").arg(result.message));
+        break;
+      case CommandRefusal::Busy:           // wait, or cancel: no error to acknowledge
+      case CommandRefusal::NotApplicable:  // nothing to do it on (the whole reason in the tooltip and log)
+        statusBar()->showMessage(result.message);
+        QApplication::beep();
         break;
     }
   } else if (result.quit) {
@@ -742,8 +807,36 @@ bool MainWindow::startAdaptAgain() {
   return startAdaptation();
 }
 
-QString MainWindow::exportPng(const QString& path) {
+bool MainWindow::startRegionEdit(bool refine, std::function<RegionEditOutcome(ProgressObserver&)> work,
+                                 std::function<void(const EditResult&)> applied) {
+  const QString title = refine ? tr("Refine region") : tr("Smooth region");
+  return runJob<RegionEditOutcome>(
+      title, refine ? refinementPanel_->progress() : smoothingPanel_->progress(), std::move(work),
+      [this, applied = std::move(applied)](RegionEditOutcome& outcome) {
+        const EditResult r = editing_->controller()->applyRegionEdit(outcome);
+        if (applied) applied(r);
+      });
+}
+
+// The view drawn at `size`: the camera's scale grows so the part of the model the view shows fits (the
+// parallel scale is half the height shown), then both come back.
+QImage MainWindow::grabViewAt(const QSize& size) {
+  vtkCamera* camera = view_->renderer()->GetActiveCamera();
+  const double scale = camera->GetParallelScale();
+  const QSize old = view_->size();
+  const double oldAspect = double(old.width()) / double(std::max(1, old.height()));
+  const double newAspect = double(size.width()) / double(size.height());
+  view_->resize(size);
+  camera->SetParallelScale(scale * std::max(1.0, oldAspect / newAspect));
   const QImage image = view_->grabImage();
+  view_->resize(old);
+  camera->SetParallelScale(scale);
+  view_->requestRender();
+  return image;
+}
+
+QString MainWindow::exportPng(const QString& path, std::optional<QSize> size) {
+  const QImage image = size ? grabViewAt(*size) : view_->grabImage();
   if (image.isNull()) return tr("The view has no picture yet.");
   // Through a temporary file and a rename, as every output.
   const QString temp = path + ".tmp.png";
@@ -773,7 +866,15 @@ bool MainWindow::exportGridDialog() {
 
 QString MainWindow::busyRefusal(const QString& what) const {
   if (!job_->isRunning()) return {};
-  return tr("%1: wait for the running operation to finish, or cancel it").arg(what);
+  return what + ": " + CommandRegistry::busyMessage();
+}
+
+bool MainWindow::refusedNow(const QString& command) {
+  const auto c = commands_->find(command);
+  const CommandResult why = commands_->refusalNow(*c);
+  if (!why.failedNow()) return false;
+  showCommandResult(c->title.isEmpty() ? command : c->title, why);
+  return true;
 }
 
 bool MainWindow::mayLoseMesh(const QString& question) {
@@ -786,18 +887,17 @@ ChangesVerdict MainWindow::mayReplaceDocument(ChangesRule rule) {
                                  [this] { return mayLoseMesh(tr("Open another file anyway?")); });
 }
 
-void MainWindow::openFromUser(const QStringList& paths) {
-  if (paths.isEmpty()) return;
-  if (const QString why = busyRefusal(paths.join(", ")); !why.isEmpty())
-    return reportError(tr("Cannot open the file"), why);
-  // Only a solution added to the open grid keeps the mesh.
+QString MainWindow::openCommandFor(const QStringList& paths) {
+  // Only a solution added to the open grid keeps the mesh; one file that replaces it is `open`.
   const bool replaces = std::any_of(paths.begin(), paths.end(),
                                     [](const QString& p) { return fileKind(p) != FileKind::Solution; });
-  if (paths.size() == 1 && replaces)
-    return runCommand("open", paths);  // a dialog's or a recent file: it asks
-  if (replaces && mayReplaceDocument(ChangesRule::Ask) != ChangesVerdict::GoOn) return;
-  if (const QString error = openFiles(paths); !error.isEmpty())  // files dropped together
-    reportError(tr("Cannot open the file"), error);
+  return paths.size() == 1 && replaces ? QStringLiteral("open") : QStringLiteral("drop");
+}
+
+void MainWindow::openFromUser(const QStringList& paths) {
+  if (paths.isEmpty()) return;
+  // The command asks before unexported changes are lost, and is refused while a job runs.
+  runCommand(openCommandFor(paths), paths);
 }
 
 void MainWindow::resetPanels() {
@@ -823,7 +923,9 @@ void MainWindow::refreshRecentMenu() {
   recentMenu_->clear();
   const QStringList files = QSettings().value("recentFiles").toStringList();
   for (const QString& f : files) {
-    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFromUser({f}); })->setToolTip(f);
+    QAction* a = recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFromUser({f}); });
+    a->setToolTip(f);
+    nameCommand(a, openCommandFor({f}), {f});  // what openFromUser runs
   }
   recentMenu_->setEnabled(!files.isEmpty());
 }

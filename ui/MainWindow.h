@@ -9,6 +9,7 @@
 /// enters the result into the document as one undoable step.
 
 #include <QMainWindow>
+#include <QSize>
 #include <QStringList>
 #include <functional>
 #include <memory>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "model/Document.h"
+#include "model/EditController.h"
 #include "model/EngineJob.h"
 #include "model/ExportPlan.h"
 #include "model/OpenFile.h"
@@ -24,6 +26,7 @@
 
 class QAction;
 class QDockWidget;
+class QImage;
 class QLabel;
 class QMenu;
 
@@ -34,6 +37,7 @@ class CommandRegistry;
 struct CommandResult;
 class ConsolePanel;
 class DisplayPanel;
+class DisplaySettings;
 class EditToolbar;
 class InputPanel;
 class JobProgress;
@@ -168,7 +172,18 @@ class MainWindow : public QMainWindow {
   /// The solution in the order of the grid exportGrid writes, in the encoding it was read in.
   QString exportSolution(const QString& path);
   QString exportVtu(const QString& path);
-  QString exportPng(const QString& path);
+  /// The mesh view as a PNG image; with `size`, drawn at that many pixels showing (at least) what the view
+  /// shows, centred where it is (the camera and the view's size are restored after).
+  QString exportPng(const QString& path, std::optional<QSize> size = std::nullopt);
+
+  /// What the view shows (the display toggles, the colouring, the contours, the worst cells' outline): the
+  /// commands set it, the Display and Quality panels and the View menu follow it (model/DisplaySettings.h).
+  DisplaySettings* displaySettings() { return display_; }
+  /// Runs a prepared region edit (EditController::prepareRegionEdit) as a job with the Refinement panel's
+  /// progress (`refine`) or the Smoothing panel's; `applied` receives the editor's result when its step is
+  /// entered into the document (the refine-region and smooth-region commands). False while a job runs.
+  bool startRegionEdit(bool refine, std::function<RegionEditOutcome(ProgressObserver&)> work,
+                       std::function<void(const EditResult&)> applied);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -177,6 +192,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildActions();
+  /// Enters the panels' buttons in the command binding table.
+  void nameButtonCommands();
   void buildDocks();
   /// Binds each operation's panel to its settings (panels/SettingsBinding.h).
   void bindSettings();
@@ -198,11 +215,18 @@ class MainWindow : public QMainWindow {
   bool exportGridDialog();
   /// Why `what` cannot be done now (a job is running), or an empty string.
   QString busyRefusal(const QString& what) const;
+  /// Whether `command` would be refused now (CommandRegistry::refusalNow); the refusal is shown then.
+  bool refusedNow(const QString& command);
   /// Export, Discard or Cancel before the mesh would be lost (never asks in batch mode): true to go on.
   bool mayLoseMesh(const QString& question);
   /// Opening files as the user asks (dialogs, recent files, drag and drop): refused while a job runs,
   /// asking before an unexported mesh is lost (one file: the `open` command asks), errors reported.
   void openFromUser(const QStringList& paths);
+  /// The command opening `paths` as the user asked: `open` for one file that is not a solution, `drop`
+  /// otherwise.
+  static QString openCommandFor(const QStringList& paths);
+  /// The view drawn at `size` pixels (exportPng).
+  QImage grabViewAt(const QSize& size);
   /// A new document: every panel's progress, the pass tables and plots, and the pick label cleared.
   void resetPanels();
   /// Enters a file read completely into the document (replacing it), as a recent file.
@@ -233,6 +257,7 @@ class MainWindow : public QMainWindow {
 
   Document document_;
   OperationSettings* settings_ = nullptr;
+  DisplaySettings* display_ = nullptr;
   MeshView* view_ = nullptr;
   EngineJob* job_ = nullptr;
   InputPanel* inputPanel_ = nullptr;

@@ -33,7 +33,13 @@ void MainWindow::buildPartition() {
   connect(partitionPanel_, &PartitionPanel::cancelRequested, this, [this] { runCommand("cancel"); });
   connect(partitionPanel_, &PartitionPanel::fiedlerBisectionChanged, displayPanel_,
           &DisplayPanel::setFiedlerBisection);
-  connect(partitionPanel_, &PartitionPanel::colourRequested, displayPanel_, &DisplayPanel::setColourBy);
+  // Colour by part and Show Fiedler vector are the colour-by command.
+  connect(partitionPanel_, &PartitionPanel::colourRequested, this, [this](const ColourBy& colour) {
+    if (colour.kind == ColourBy::Kind::Fiedler)
+      runCommand("colour-by", {"fiedler", "bisection", QString::number(colour.bisection)});
+    else
+      runCommand("colour-by", {"part"});
+  });
   connect(partitionPanel_, &PartitionPanel::boundariesToggled, this, [this](bool on) {
     partitionOverlay_->setBoundariesVisible(on);
     view_->requestRender();

@@ -2,17 +2,14 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QImage>
+#include <QRegularExpression>
 #include <QThread>
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "MainWindow.h"
 #include "commands/CommandLine.h"
 #include "commands/CommandRegistry.h"
-#include "commands/PartitionCommands.h"
-#include "commands/StudioCommands.h"
 
 namespace harley::ui {
 
@@ -32,182 +29,168 @@ void settle(int milliseconds) {
   }
 }
 
+BatchFlag runs(const char* flag, const char* value, const char* command, QStringList words, const char* help,
+               const char* before = "") {
+  return {flag, value, command, true, std::move(words), {}, before, QObject::tr(help)};
+}
+
+BatchFlag adds(const char* flag, const char* value, const char* command, QStringList words, const char* help,
+               QStringList absent = {}) {
+  return {flag, value, command, false, std::move(words), std::move(absent), {}, QObject::tr(help)};
+}
+
+// The row's words with the flag's value put in.
+QStringList expand(const BatchFlag& row, const QString& value) {
+  QStringList out;
+  const QStringList parts = value.split('x');
+  for (const QString& w : row.words) {
+    if (w == "%")
+      out << value;
+    else if (w == "%1" || w == "%2")
+      out << parts.value(w == "%1" ? 0 : 1);
+    else
+      out << w;
+  }
+  return out;
+}
+
+QString flagWithValue(const BatchFlag& row) { return row.value.isEmpty() ? row.flag : row.flag + ' ' + row.value; }
+
+// The program's own options (not commands), for the unknown-option message and --help.
+const char* const kProgramOptions[] = {"--commands", "--verbose", "--quit", "--help", "-h", "--version"};
+
 }  // namespace
 
+const std::vector<BatchFlag>& batchFlags() {
+  static const std::vector<BatchFlag> table = {
+      runs("--open", "FILE", "open", {"%"}, "a point file or a grid (told by content)"),
+      runs("--open-grid", "GRID", "open", {"%"}, "a grid"),
+      runs("--open-solution", "SOLN", "open-solution", {"%"}, "a solution for the grid opened"),
+      runs("--triangulate", "maxmin|minmax", "triangulate", {"%"}, "triangulate the input"),
+      runs("--refine", "", "refine", {}, "refine (what is not given: the Refinement panel's settings)"),
+      adds("--min-angle", "DEG", "refine", {"min-angle", "%"}, "... to a smallest angle of DEG degrees"),
+      adds("--max-cells", "N", "refine", {"max-cells", "%"}, "the cell limit of --refine and --adapt"),
+      runs("--adapt", "IVAL", "adapt", {"%"}, "one adaptation cycle by measure IVAL (1..10)"),
+      adds("--power", "P", "adapt", {"power", "%"}, "... with the divided difference's power P"),
+      adds("--max-error", "E", "adapt", {"max-error", "%"}, "... until the worst measure is at most E"),
+      adds("--max-cells", "N", "adapt", {"max-cells", "%"}, ""),
+      runs("--partition", "DIM", "partition", {"%"}, "2^DIM parts, after any adaptation"),
+      adds("--partition-type", "TYPE", "partition", {"%"},
+           "1|coordinate (the default), 2|cuthill-mckee, 3|spectral, 4|metis", {"coordinate"}),
+      adds("--refine-cut", "", "partition", {"refine-cut", "yes"}, "refine each cut (Fiduccia-Mattheyses)"),
+      runs("--colour-by", "FIELD", "colour-by", {"%"}, "colour the cells (after the partition: part works)"),
+      runs("--colour", "FIELD", "colour-by", {"%"}, "the same"),
+      runs("--color", "FIELD", "colour-by", {"%"}, "the same"),
+      runs("--contours", "N", "contours", {"%"}, "N contour levels (0 = off)"),
+      runs("--export-part", "FILE", "export-part", {"%"}, "the partition's part file"),
+      runs("--export-pvtu", "FILE.pvtu", "export-pvtu", {"%"}, "the partition's .pvtu"),
+      runs("--export-grid", "FILE", "export-grid", {"%"}, "the mesh as a HARLEY grid"),
+      runs("--export-solution", "FILE", "export-solution", {"%"}, "the solution"),
+      runs("--export-vtu", "FILE", "export-vtu", {"%"}, "the mesh as a .vtu"),
+      runs("--screenshot", "OUT.png", "screenshot", {"%"}, "the mesh view, fitted", "fit"),
+      adds("--screenshot-size", "WxH", "screenshot", {"%1", "%2"}, "... W by H pixels (640x480)"),
+      runs("--window-screenshot", "OUT.png", "window-screenshot", {"%"}, "the whole window, fitted", "fit"),
+  };
+  return table;
+}
+
 QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
+  const std::vector<BatchFlag>& table = batchFlags();
+  std::map<QString, QString> given;  // flag -> value (the last one given)
   int positional = 0;
   for (int k = 1; k < arguments.size(); ++k) {
-    const QString& a = arguments[k];
-    const auto value = [&]() -> std::optional<QString> {
-      if (k + 1 >= arguments.size()) return std::nullopt;
-      return arguments[++k];
-    };
-    // A non-negative number; nullopt (with the message in `error`) otherwise.
-    QString error;
-    const auto number = [&](double upper = 1e300) -> std::optional<double> {
-      const auto v = value();
-      bool ok = false;
-      const double x = v ? v->toDouble(&ok) : 0.0;
-      if (!ok || !(x >= 0.0) || x > upper) {
-        error = upper < 1e300 ? a + " takes a number in [0, " + QString::number(upper) + "]"
-                              : a + " takes a non-negative number";
-        return std::nullopt;
-      }
-      return x;
-    };
-    const auto fileName = [&](QString& target) {
-      const auto v = value();
-      if (!v) return a + " needs a file name";
-      target = *v;
-      return QString();
-    };
-    if (a == "--commands") {
-      if (QString e = fileName(request.commandsFile); !e.isEmpty()) return e;
-    } else if (a == "--open") {
-      if (QString e = fileName(request.open); !e.isEmpty()) return e;
-    } else if (a == "--open-grid") {
-      if (QString e = fileName(request.openGrid); !e.isEmpty()) return e;
-    } else if (a == "--open-solution") {
-      if (QString e = fileName(request.openSolution); !e.isEmpty()) return e;
-    } else if (a == "--export-grid") {
-      if (QString e = fileName(request.exportGrid); !e.isEmpty()) return e;
-    } else if (a == "--export-solution") {
-      if (QString e = fileName(request.exportSolution); !e.isEmpty()) return e;
-    } else if (a == "--export-vtu") {
-      if (QString e = fileName(request.exportVtu); !e.isEmpty()) return e;
-    } else if (a == "--screenshot") {
-      if (QString e = fileName(request.screenshot); !e.isEmpty()) return e;
-    } else if (a == "--window-screenshot") {
-      if (QString e = fileName(request.windowScreenshot); !e.isEmpty()) return e;
-    } else if (a == "--triangulate") {
-      const auto v = value();
-      if (v == "maxmin")
-        request.triangulate = SwapCriterion::MaxMin;
-      else if (v == "minmax")
-        request.triangulate = SwapCriterion::MinMax;
-      else
-        return "--triangulate takes maxmin or minmax";
-    } else if (a == "--colour-by" || a == "--colour" || a == "--color") {
-      const auto v = value();
-      request.colour = v ? colourByName(*v) : std::nullopt;
-      if (!request.colour) return a + " takes " + colourByNames().join(", ");
-    } else if (a == "--contours") {
-      const auto x = number(200);
-      if (!x || *x != std::floor(*x)) return a + " takes a whole number of levels in [0, 200] (0 = off)";
-      request.contours = int(*x);
-    } else if (a == "--adapt") {
-      const auto x = number(10);
-      if (!x || *x != std::floor(*x) || *x < 1) return a + " takes a measure number 1..10 (the -r of harley)";
-      request.adapt = int(*x);
-    } else if (a == "--power") {
-      const auto x = number(1.0);
-      if (!x) return error;
-      request.power = *x;
-    } else if (a == "--max-error") {
-      const auto x = number();
-      if (!x) return error;
-      request.maxError = *x;
-    } else if (a == "--refine") {
-      request.refine = true;
-    } else if (a == "--max-cells" || a == "--min-angle") {
-      const auto x = number();
-      if (!x) return error;
-      if (a == "--max-cells")
-        request.maxCells = static_cast<std::size_t>(*x);
-      else
-        request.minAngle = *x;
-    } else if (a == "--partition") {
-      const auto x = number(kMaxPartitionDimension);
-      if (!x || *x != std::floor(*x)) return a + " takes a dimension 0..12 (2^DIM parts)";
-      request.partition = int(*x);
-    } else if (a == "--partition-type") {
-      const auto v = value();
-      request.partitionType = v ? partitionMethodNamed(v->toStdString()) : std::nullopt;
-      if (!request.partitionType) return a + " takes 1|coordinate, 2|cuthill-mckee, 3|spectral or 4|metis";
-    } else if (a == "--refine-cut") {
-      request.refineCut = true;
-    } else if (a == "--export-part") {
-      if (QString e = fileName(request.exportPart); !e.isEmpty()) return e;
-    } else if (a == "--export-pvtu") {
-      if (QString e = fileName(request.exportPvtu); !e.isEmpty()) return e;
-    } else if (a == "--quit") {
+    QString a = arguments[k];
+    if (a == "--quit") {
       request.quit = true;
-    } else if (!a.startsWith("-") && positional < 2) {
-      // harley-studio FILE [SOLN]
-      (positional++ == 0 ? request.open : request.openSolution) = a;
-    } else {
-      return "unknown option " + a +
-             " (options: --commands FILE, --open FILE, --open-grid GRID, --open-solution SOLN, --triangulate "
-             "maxmin|minmax, "
-             "--refine, --min-angle DEG, --colour-by FIELD, --contours N, --adapt IVAL, --power P, "
-             "--max-error E, --max-cells N, --export-grid FILE, --export-solution FILE, --export-vtu FILE, "
-             "--partition DIM, --partition-type TYPE, --refine-cut, --export-part FILE, --export-pvtu FILE, "
-             "--screenshot OUT.png, --window-screenshot OUT.png, --quit)";
+      continue;
+    }
+    if (a == "--verbose") {
+      request.verbose = true;
+      continue;
+    }
+    if (a == "--commands") {
+      if (k + 1 >= arguments.size()) return "--commands needs a file name";
+      request.commandsFile = arguments[++k];
+      continue;
+    }
+    if (!a.startsWith('-') && positional < 2) {  // harley-studio FILE [SOLN]
+      given[positional++ == 0 ? "--open" : "--open-solution"] = a;
+      continue;
+    }
+    const auto row = std::find_if(table.begin(), table.end(), [&a](const BatchFlag& f) { return f.flag == a; });
+    if (row == table.end()) {
+      QStringList known;
+      for (const char* o : kProgramOptions) known << o;
+      for (const BatchFlag& f : table)
+        if (!known.contains(f.flag)) known << f.flag;
+      return "unknown option " + a + " (options: " + known.join(", ") + "; --help tells more)";
+    }
+    QString value;
+    if (!row->value.isEmpty()) {
+      if (k + 1 >= arguments.size()) return a + " needs " + row->value;
+      value = arguments[++k];
+      if (row->value == "WxH" && !QRegularExpression("^\\d+x\\d+$").match(value).hasMatch())
+        return a + " takes WxH, two whole numbers of pixels (640x480), not '" + value + "'";
+    }
+    given[a] = value;
+  }
+  // Each argument flag needs a flag that runs its command.
+  for (const auto& [flag, value] : given) {
+    QStringList commands;
+    bool ran = false;
+    for (const BatchFlag& f : table) {
+      if (f.flag != flag || f.runs) continue;
+      commands << f.command;
+      for (const BatchFlag& r : table)
+        if (r.runs && r.command == f.command && given.count(r.flag)) ran = true;
+    }
+    if (!commands.isEmpty() && !ran) {
+      QStringList need;
+      for (const BatchFlag& r : table)
+        if (r.runs && commands.contains(r.command) && !need.contains(r.flag)) need << flagWithValue(r);
+      return flag + " is an argument of " + commands.join(" or ") + ": give " + need.join(" or ");
     }
   }
-  if ((request.partitionType || request.refineCut || !request.exportPart.isEmpty() ||
-       !request.exportPvtu.isEmpty()) &&
-      !request.partition)
-    return "--partition-type, --refine-cut, --export-part and --export-pvtu need --partition DIM";
-  if (request.colour && request.colour->kind == ColourBy::Kind::Fiedler &&
-      request.partitionType != PartitionMethod::Spectral)
-    return "--colour-by fiedler shows a spectral bisection's Fiedler vector: give --partition DIM "
-           "--partition-type spectral";
+  // The lines, in the table's order.
+  for (const BatchFlag& row : table) {
+    if (!row.runs || !given.count(row.flag)) continue;
+    if (!row.before.isEmpty()) request.lines.push_back({row.before, row.flag});
+    QStringList words{row.command};
+    QStringList flags{row.value.isEmpty() ? row.flag : row.flag + ' ' + given[row.flag]};
+    words << expand(row, given[row.flag]);
+    for (const BatchFlag& arg : table) {
+      if (arg.runs || arg.command != row.command) continue;
+      if (given.count(arg.flag)) {
+        words << expand(arg, given[arg.flag]);
+        flags << (arg.value.isEmpty() ? arg.flag : arg.flag + ' ' + given[arg.flag]);
+      } else {
+        words << arg.absent;
+      }
+    }
+    QStringList quoted;
+    for (const QString& w : words) quoted << quoteCommandWord(w);
+    request.lines.push_back({quoted.join(' '), flags.join(' ')});
+  }
   return {};
 }
 
-std::vector<ScriptLine> batchCommandLines(const BatchRequest& request) {
-  std::vector<ScriptLine> lines;
-  const auto add = [&lines](const QString& name, const QStringList& arguments = {}) {
-    QStringList words{name};
-    for (const QString& a : arguments) words << quoteCommandWord(a);
-    lines.push_back({words.join(' '), {}});
-  };
-  const auto number = [](double x) { return QString::number(x, 'g', 17); };
-  if (!request.open.isEmpty()) add("open", {request.open});
-  if (!request.openGrid.isEmpty()) add("open", {request.openGrid});
-  if (!request.openSolution.isEmpty()) add("open-solution", {request.openSolution});
-  if (request.triangulate)
-    add("triangulate", {*request.triangulate == SwapCriterion::MaxMin ? "maxmin" : "minmax"});
-  if (request.refine) {
-    QStringList a;
-    if (request.minAngle) a << "min-angle" << number(*request.minAngle);
-    if (request.maxCells) a << "max-cells" << QString::number(*request.maxCells);
-    add("refine", a);
+QString checkBatchLines(const CommandRegistry& registry, const BatchRequest& request) {
+  for (const ScriptLine& line : request.lines) {
+    const ParsedCommand p = registry.parse(line.text);
+    if (!p.error.isEmpty()) return line.where + ": " + p.name + ": " + p.error;
   }
-  if (request.colour) add("colour-by", {colourByNameOf(*request.colour)});
-  if (request.contours) add("contours", {QString::number(*request.contours)});
-  if (request.adapt) {
-    QStringList a{QString::number(*request.adapt)};
-    if (request.power) a << "power" << number(*request.power);
-    if (request.maxError) a << "max-error" << number(*request.maxError);
-    if (request.maxCells) a << "max-cells" << QString::number(*request.maxCells);
-    add("adapt", a);
-  }
-  if (request.partition) {
-    // The flags' default method is coordinate bisection (not the Partition panel's choice).
-    QStringList a{QString::number(*request.partition),
-                  partitionMethodKey(request.partitionType.value_or(PartitionMethod::CoordinateBisection))};
-    if (request.refineCut)
-      a << "refine-cut"
-        << "yes";
-    add("partition", a);
-  }
-  if (!request.exportPart.isEmpty()) add("export-part", {request.exportPart});
-  if (!request.exportPvtu.isEmpty()) add("export-pvtu", {request.exportPvtu});
-  if (!request.exportGrid.isEmpty()) add("export-grid", {request.exportGrid});
-  if (!request.exportSolution.isEmpty()) add("export-solution", {request.exportSolution});
-  if (!request.exportVtu.isEmpty()) add("export-vtu", {request.exportVtu});
-  if (!request.screenshot.isEmpty() || !request.windowScreenshot.isEmpty()) add("fit");
-  if (!request.screenshot.isEmpty()) add("screenshot", {request.screenshot});
-  if (!request.windowScreenshot.isEmpty()) add("window-screenshot", {request.windowScreenshot});
-  return lines;
+  return {};
 }
 
 int runBatch(MainWindow& window, const BatchRequest& request) {
+  if (const QString error = checkBatchLines(*window.commands(), request); !error.isEmpty()) {
+    say(error);
+    return 2;
+  }
   settle(300);
   // The flags are shorthands: the commands they stand for run first, in their fixed order, then the file's.
-  std::vector<ScriptLine> lines = batchCommandLines(request);
+  std::vector<ScriptLine> lines = request.lines;
+  const std::size_t flagLines = lines.size();
   if (!request.commandsFile.isEmpty()) {
     QString error;
     const std::vector<ScriptLine> file = readCommandsFile(request.commandsFile, error);
@@ -217,16 +200,42 @@ int runBatch(MainWindow& window, const BatchRequest& request) {
     }
     lines.insert(lines.end(), file.begin(), file.end());
   }
-  const ScriptOutcome outcome = runCommandLines(*window.commands(), lines);
+  ScriptOptions options;
+  if (request.verbose)
+    options.echo = [](const ScriptLine& line, const CommandResult& result) {
+      std::fputs(scriptEchoText(line, result).toLocal8Bit().constData(), stdout);
+      std::fflush(stdout);
+    };
+  const ScriptOutcome outcome = runCommandLines(*window.commands(), lines, options);
   if (!outcome.ok) {
-    // A flag's failure is told as before ("harley-studio: message"); a file's line as FILE:LINE: COMMAND:.
-    if (outcome.failurePlaced)
-      std::fprintf(stderr, "%s\n", outcome.failure.toLocal8Bit().constData());
-    else
+    // A flag's failure is told as "harley-studio: FLAGS: COMMAND: message"; a file's as FILE:LINE: COMMAND:.
+    if (outcome.failedLine < flagLines)
       say(outcome.failure);
+    else
+      std::fprintf(stderr, "%s\n", outcome.failure.toLocal8Bit().constData());
     return 1;
   }
   return 0;
+}
+
+QString batchUsage(const CommandRegistry& registry) {
+  QStringList out;
+  const auto row = [&out](const QString& left, const QString& right) {
+    out << QStringLiteral("  %1 %2").arg(left, -28).arg(right);
+  };
+  out << QObject::tr("Batch flags: each is a command (or an argument of one); they run in this order, whatever");
+  out << QObject::tr("their order here, then the lines of --commands FILE:");
+  for (const BatchFlag& f : batchFlags()) {
+    QString command = f.runs ? f.command : f.command + " ...";
+    for (const QString& w : f.words)
+      command += ' ' + (w == "%" ? f.value : w == "%1" ? QStringLiteral("W") : w == "%2" ? QStringLiteral("H") : w);
+    QString right = command;
+    if (!f.help.isEmpty()) right = QStringLiteral("%1  %2").arg(command, -30).arg(f.help);
+    row(flagWithValue(f), right);
+  }
+  out << QString() << QObject::tr("Commands (the console's help; in a --commands file, one a line):");
+  for (const QString& name : registry.names()) out << "  " + registry.find(name)->syntax();
+  return out.join('\n') + '\n';
 }
 
 }  // namespace harley::ui

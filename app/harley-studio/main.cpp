@@ -14,13 +14,24 @@
 #include "render/VtkRenderWidget.h"
 
 int main(int argc, char** argv) {
-  if (const std::optional<int> code = harley::ui::answerInfoOptions(argc, argv)) return *code;
+  if (const std::optional<int> code = harley::ui::answerVersion(argc, argv)) return *code;
+  const bool help = harley::ui::asksForHelp(argc, argv);
+  // --help lists the registry's commands: a window that is never shown, needing no display.
+  if (help) qputenv("QT_QPA_PLATFORM", "offscreen");
   harley::app::useHugePagesForLargeBlocks(argv);
   harley::ui::VtkRenderWidget::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("HARLEY Studio");
   QApplication::setOrganizationName("HARLEY Studio");
   QApplication::setDesktopFileName("harley-studio");
+
+  if (help) {
+    // The offscreen platform's notes (no OpenGL widget there) are not for the reader of --help.
+    qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString&) {});
+    harley::ui::MainWindow window;
+    std::fputs(harley::ui::usageText(*window.commands()).toLocal8Bit().constData(), stdout);
+    return 0;
+  }
 
   harley::ui::BatchRequest request;
   if (const QString error = harley::ui::parseBatchRequest(QApplication::arguments(), request);
@@ -38,7 +49,7 @@ int main(int argc, char** argv) {
   if (session && !request.any()) session->offerRecovery();
   if (!request.any()) return session->run();
 
-  const int code = harley::ui::runBatch(window, request);
+  const int code = harley::ui::runBatch(window, request);  // 2: a flag's value refused
   if (exits || code != 0) return code;
   return session->run();
 }

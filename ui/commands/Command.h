@@ -37,6 +37,8 @@ enum class CommandRefusal {
   Cancelled,          ///< the person asked chose Cancel: nothing changed
   UnexportedChanges,  ///< a script's open would drop unexported changes (`open --discard` would)
   EditRefused,        ///< the mesh editor refused the edit (its reason in the message); nothing changed
+  Busy,               ///< an engine job runs and the command waits for none (the registry's one answer)
+  NotApplicable,      ///< what the command works on is not there (colour-by part without a partition, ...)
 };
 
 /// What a command did.
@@ -99,6 +101,7 @@ struct CommandParam {
   bool optional = false;
   QString keyword;  ///< non-empty: written `keyword VALUE` after the positional arguments (always optional)
   bool joined = false;  ///< an optional positional given exactly when the one before it is (`MEASURE TARGET`)
+  bool repeated = false;  ///< the last positional: takes every word up to the first keyword (`X Y ...`)
 
   static CommandParam choice(const QString& name, const QStringList& words) {
     CommandParam p;
@@ -145,6 +148,12 @@ struct CommandParam {
     p.joined = true;
     return p;
   }
+  /// The last positional taking one or more words (each checked as this kind), as a list.
+  CommandParam many() const {
+    CommandParam p = *this;
+    p.repeated = true;
+    return p;
+  }
   CommandParam after(const QString& word) const {
     CommandParam p = *this;
     p.keyword = word;
@@ -169,6 +178,14 @@ class CommandArgs {
   QString text(const QString& key) const { return value(key).toString(); }
   double real(const QString& key) const { return value(key).toDouble(); }
   qlonglong integer(const QString& key) const { return value(key).toLongLong(); }
+  /// A repeated parameter's words (CommandParam::many), as given.
+  QStringList words(const QString& key) const { return value(key).toStringList(); }
+  /// The same as numbers (a repeated Real).
+  std::vector<double> reals(const QString& key) const {
+    std::vector<double> out;
+    for (const QString& w : words(key)) out.push_back(w.toDouble());
+    return out;
+  }
 
  private:
   QVariant value(const QString& key) const {
@@ -190,6 +207,9 @@ struct Command {
   std::function<CommandResult(const CommandArgs&)> run;
   /// Non-empty: the command is known but its capability has not landed; running it answers this.
   QString unavailable;
+  /// Whether it may run while an engine job runs (cancel, the view, help). The registry refuses every
+  /// other command then (CommandRefusal::Busy); no handler checks the job itself.
+  bool whileBusy = false;
 
   /// `refine [aspect-ratio|min-angle TARGET] [max-cells N]`, made from the params.
   QString syntax() const;

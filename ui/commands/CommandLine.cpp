@@ -57,7 +57,8 @@ QString takeValue(const CommandParam& p, const QString& word, CommandArgs& args)
 
 QString CommandParam::usage() const {
   if (kind == Kind::Flag) return keyword;
-  const QString value = kind == Kind::Choice ? choices.join('|') : name;
+  QString value = kind == Kind::Choice ? choices.join('|') : name;
+  if (repeated) value += QStringLiteral(" ...");
   return keyword.isEmpty() ? value : keyword + ' ' + value;
 }
 
@@ -137,7 +138,19 @@ QString parseCommandArguments(const Command& command, const QStringList& givenWo
   while (k < words.size() && !keywordParam(words[k])) {
     if (given >= positional.size())
       return QStringLiteral("too many arguments ('%1'); usage: %2").arg(words[k], command.syntax());
-    if (QString e = takeValue(*positional[given], words[k], args); !e.isEmpty()) return e;
+    const CommandParam& p = *positional[given];
+    if (p.repeated) {  // every word up to the first keyword, each checked alone
+      QStringList taken;
+      for (; k < words.size() && !keywordParam(words[k]); ++k) {
+        CommandArgs one;
+        if (QString e = takeValue(p, words[k], one); !e.isEmpty()) return e;
+        taken << words[k];
+      }
+      args.set(p.key(), taken);
+      ++given;
+      break;
+    }
+    if (QString e = takeValue(p, words[k], args); !e.isEmpty()) return e;
     ++given;
     ++k;
   }

@@ -38,6 +38,7 @@ CommandRegistry::CommandRegistry(EngineJob* job, QObject* parent) : QObject(pare
   help.name = QStringLiteral("help");
   help.params = {CommandParam::file(QStringLiteral("COMMAND")).orNot()};
   help.help = tr("Lists the commands, or shows one command's arguments and what it does.");
+  help.whileBusy = true;
   help.run = [this](const CommandArgs& a) -> CommandResult {
     const QString name = a.text(QStringLiteral("COMMAND"));
     if (!name.isEmpty() && !find(name))
@@ -45,6 +46,21 @@ CommandRegistry::CommandRegistry(EngineJob* job, QObject* parent) : QObject(pare
     return CommandResult::ok(helpText(name));
   };
   add(std::move(help));
+}
+
+QString CommandRegistry::busyMessage() {
+  return tr("wait for the running operation to finish, or cancel it (cancel)");
+}
+
+CommandResult CommandRegistry::refusalNow(const Command& command) const {
+  if (!command.whileBusy && job_->isRunning())
+    return CommandResult::refused(CommandRefusal::Busy, busyMessage());
+  return CommandResult::ok();
+}
+
+bool CommandRegistry::mayRunNow(const QString& name) const {
+  const auto c = find(name);
+  return c && c->unavailable.isEmpty() && !refusalNow(*c).failedNow();
 }
 
 void CommandRegistry::add(Command command) {
@@ -116,6 +132,7 @@ CommandResult CommandRegistry::execute(const ParsedCommand& command) {
   if (!command.error.isEmpty()) return CommandResult::failed(command.error);
   if (!command.command->unavailable.isEmpty())
     return CommandResult::failed(tr("not available yet: %1").arg(command.command->unavailable));
+  if (const CommandResult busy = refusalNow(*command.command); busy.failedNow()) return busy;
   CommandArgs args = command.args;
   args.setSource(command.source);
   CommandResult r = command.command->run(args);

@@ -57,6 +57,13 @@ class CommandRegistry : public QObject {
   /// The names, in alphabetical order.
   QStringList names() const;
   bool isAvailable(const QString& name) const;
+  /// The one answer to "may this command run now?": refused (CommandRefusal::Busy) while an engine job runs,
+  /// unless the command runs whileBusy; Ok otherwise. Every command is run through it, and the actions that
+  /// follow a command's state ask it too.
+  CommandResult refusalNow(const Command& command) const;
+  bool mayRunNow(const QString& name) const;
+  /// The busy refusal's words.
+  static QString busyMessage();
 
   ParsedCommand parse(const QString& line) const;
   /// The same from words already split (a file name from a dialog needs no quoting).

@@ -33,7 +33,16 @@ std::vector<ScriptLine> readCommandsFile(const QString& path, QString& error) {
   return lines;
 }
 
-ScriptOutcome runCommandLines(CommandRegistry& registry, const std::vector<ScriptLine>& lines) {
+QString scriptEchoText(const ScriptLine& line, const CommandResult& result) {
+  QString text = (line.where.isEmpty() ? line.text : line.where + ": " + line.text.trimmed()) + '\n';
+  if (result.failedNow()) return text + "  error: " + result.message + '\n';
+  if (!result.output.isEmpty())
+    for (const QString& l : result.output.split('\n')) text += "  " + l + '\n';
+  return text;
+}
+
+ScriptOutcome runCommandLines(CommandRegistry& registry, const std::vector<ScriptLine>& lines,
+                              const ScriptOptions& options) {
   ScriptOutcome outcome;
   std::vector<ParsedCommand> parsed;
   parsed.reserve(lines.size());
@@ -44,6 +53,7 @@ ScriptOutcome runCommandLines(CommandRegistry& registry, const std::vector<Scrip
     const ParsedCommand& p = parsed.back();
     if (!p.error.isEmpty()) {
       outcome.ok = false;
+      outcome.failedLine = std::size_t(&line - lines.data());
       outcome.failure = failureText(line, p.name, p.error);
       outcome.failurePlaced = !line.where.isEmpty();
       return outcome;
@@ -54,9 +64,11 @@ ScriptOutcome runCommandLines(CommandRegistry& registry, const std::vector<Scrip
     const CommandResult result = registry.runToEnd(parsed[k]);
     // Whatever the job queued for the panels (passes, progress) is taken before the next command.
     QCoreApplication::processEvents();
+    if (options.echo) options.echo(lines[k], result);
     if (!result.output.isEmpty()) outcome.output << result.output;
     if (result.failedNow()) {
       outcome.ok = false;
+      outcome.failedLine = k;
       outcome.failure = failureText(lines[k], parsed[k].name, result.message);
       outcome.failurePlaced = !lines[k].where.isEmpty();
       return outcome;

@@ -7,11 +7,13 @@
 
 #include <QString>
 #include <QStringList>
+#include <functional>
 #include <vector>
 
 namespace harley::ui {
 
 class CommandRegistry;
+struct CommandResult;
 
 struct ScriptLine {
   QString text;   ///< the command line
@@ -23,13 +25,24 @@ std::vector<ScriptLine> readCommandsFile(const QString& path, QString& error);
 
 struct ScriptOutcome {
   bool ok = true;
+  std::size_t failedLine = 0;  ///< for a failure: the index of its line in the list
   bool quit = false;           ///< it stopped at `quit`
   QString failure;             ///< `FILE:LINE: COMMAND: message` (or the message alone without a place)
   bool failurePlaced = false;  ///< the failure names its place (a line of a file)
   QStringList output;          ///< what the commands said, in order
 };
 
+struct ScriptOptions {
+  /// Called after each command with its final result (`harley-studio --commands FILE --verbose`).
+  std::function<void(const ScriptLine& line, const CommandResult& result)> echo;
+};
+
 /// Runs the lines on the registry.
-ScriptOutcome runCommandLines(CommandRegistry& registry, const std::vector<ScriptLine>& lines);
+ScriptOutcome runCommandLines(CommandRegistry& registry, const std::vector<ScriptLine>& lines,
+                              const ScriptOptions& options = {});
+
+/// What --verbose prints for one command: `WHERE: LINE` (the line alone without a place), then each line
+/// of its output indented by two spaces, or `  error: MESSAGE` for a failure.
+QString scriptEchoText(const ScriptLine& line, const CommandResult& result);
 
 }  // namespace harley::ui

@@ -9,17 +9,17 @@ namespace harley::ui {
 
 namespace {
 
-CommandResult fromEdit(const EditResult& r) {
+CommandParam coordinate(const QString& name) { return CommandParam::real(name, -1e300, 1e300); }
+
+}  // namespace
+
+CommandResult editCommandResult(const EditResult& r) {
   QString message = QString::fromStdString(r.message);
   if (r.refusal == EditRefusal::ChangesDomain)
     message += QObject::tr(" (give --force; with the Delete or Move tool, hold Ctrl)");
   if (!r.ok()) return CommandResult::refused(CommandRefusal::EditRefused, message);
   return CommandResult::ok(message.isEmpty() ? QObject::tr("nothing to change") : message);
 }
-
-CommandParam coordinate(const QString& name) { return CommandParam::real(name, -1e300, 1e300); }
-
-}  // namespace
 
 void registerEditCommands(CommandRegistry& registry, EditController& controller) {
   EditController* c = &controller;
@@ -37,14 +37,14 @@ void registerEditCommands(CommandRegistry& registry, EditController& controller)
       QObject::tr("Inserts a vertex at X Y (in the model's coordinates); on a boundary segment it becomes a "
                   "curve point."),
       QObject::tr("Insert vertex"), [c](const CommandArgs& a) {
-        return fromEdit(c->insertVertex({a.real("X"), a.real("Y")}));
+        return editCommandResult(c->insertVertex({a.real("X"), a.real("Y")}));
       });
   add("delete-vertex", {coordinate("X"), coordinate("Y"), CommandParam::flag("--force")},
       QObject::tr("Deletes the vertex nearest to X Y; its cavity is triangulated again. A curve corner (a "
                   "point off the segment joining its curve neighbours) is refused, as deleting it changes "
                   "the domain's shape, unless --force."),
       QObject::tr("Delete vertex"), [c](const CommandArgs& a) {
-        return fromEdit(c->deleteVertexNear({a.real("X"), a.real("Y")}, a.has("--force")));
+        return editCommandResult(c->deleteVertexNear({a.real("X"), a.real("Y")}, a.has("--force")));
       });
   add("move-vertex",
       {coordinate("X"), coordinate("Y"), coordinate("X2"), coordinate("Y2"), CommandParam::flag("--force")},
@@ -52,14 +52,14 @@ void registerEditCommands(CommandRegistry& registry, EditController& controller)
                   "move that changes the domain's shape (a curve corner, or a curve point to a place off "
                   "its straight segment) is refused unless --force."),
       QObject::tr("Move vertex"), [c](const CommandArgs& a) {
-        return fromEdit(
+        return editCommandResult(
             c->moveVertex({a.real("X"), a.real("Y")}, {a.real("X2"), a.real("Y2")}, a.has("--force")));
       });
   add("swap-edge", {coordinate("X"), coordinate("Y")},
       QObject::tr(
           "Swaps the edge nearest to X Y (not a boundary segment; its quadrilateral must be convex)."),
       QObject::tr("Swap edge"), [c](const CommandArgs& a) {
-        return fromEdit(c->swapEdgeNear({a.real("X"), a.real("Y")}));
+        return editCommandResult(c->swapEdgeNear({a.real("X"), a.real("Y")}));
       });
 }
 

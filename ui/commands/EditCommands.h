@@ -6,10 +6,17 @@
 /// to X Y). A refused edit fails with the editor's reason (CommandRefusal::EditRefused); the mesh is
 /// unchanged. The editing tools run these commands, so a click is echoed as any command is.
 
+#include "commands/Command.h"
+#include "edit/EditResult.h"
+
 namespace harley::ui {
 
 class CommandRegistry;
 class EditController;
+
+/// An editor's result as a command's: Ok with its message, or refused (CommandRefusal::EditRefused) with
+/// the reason (and, for a change of the domain's shape, how to force it).
+CommandResult editCommandResult(const EditResult& result);
 
 void registerEditCommands(CommandRegistry& registry, EditController& controller);
 

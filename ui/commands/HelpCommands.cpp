@@ -45,6 +45,7 @@ void registerHelpCommands(CommandRegistry& r, MainWindow& w) {
     present(d);
     return CommandResult::ok(QObject::tr("User guide: %1").arg(path));
   };
+  guide.whileBusy = true;
   r.add(std::move(guide));
 
   Command reference;
@@ -56,6 +57,7 @@ void registerHelpCommands(CommandRegistry& r, MainWindow& w) {
     present(d);
     return CommandResult::ok(QObject::tr("Command reference: %1 commands").arg(r.names().size()));
   };
+  reference.whileBusy = true;
   r.add(std::move(reference));
 }
 

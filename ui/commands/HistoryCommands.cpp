@@ -52,6 +52,7 @@ void registerHistoryCommands(CommandRegistry& r) {
       return CommandResult::failed(QObject::tr("cannot write %1: %2").arg(path, file.errorString()));
     return CommandResult::ok(QObject::tr("Wrote %1 commands to %2").arg(history->lines().size()).arg(path));
   };
+  save.whileBusy = true;
   r.add(std::move(save));
 }
 

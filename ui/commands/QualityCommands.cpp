@@ -5,6 +5,7 @@
 
 #include "MainWindow.h"
 #include "commands/CommandRegistry.h"
+#include "model/DisplaySettings.h"
 #include "model/QualityReport.h"
 #include "panels/QualityPanel.h"
 #include "render/MeshView.h"
@@ -45,6 +46,7 @@ void registerQualityCommands(CommandRegistry& r, MainWindow& w) {
     w.view()->focusCell(slot);
     return CommandResult::ok(tr("Cell %1").arg(cell));
   };
+  goTo.whileBusy = true;  // the mesh is only read
   r.add(std::move(goTo));
 
   Command worst;
@@ -63,6 +65,7 @@ void registerQualityCommands(CommandRegistry& r, MainWindow& w) {
     w.view()->focusCell(c.slot);
     return CommandResult::ok(tr("Cell %1: %2").arg(c.cell).arg(valueText(report, c)));
   };
+  worst.whileBusy = true;  // the mesh is only read
   r.add(std::move(worst));
 
   Command mark;
@@ -71,10 +74,11 @@ void registerQualityCommands(CommandRegistry& r, MainWindow& w) {
   mark.help = tr("Outlines the Quality panel's worst cells in the view (on), or stops (off).");
   mark.run = [&w](const CommandArgs& a) {
     const bool on = a.text("on|off") == "on";
-    w.qualityPanel()->setMarkWorst(on);
+    w.displaySettings()->setMarkWorst(on);
     return CommandResult::ok(on ? tr("Outlining the %1 worst cells").arg(QualityPanel::kWorstCells)
                                 : tr("No cells outlined"));
   };
+  mark.whileBusy = true;  // the mesh is only read
   r.add(std::move(mark));
 
   Command csv;
@@ -94,6 +98,7 @@ void registerQualityCommands(CommandRegistry& r, MainWindow& w) {
       return CommandResult::failed(tr("cannot write %1: %2").arg(path, file.errorString()));
     return CommandResult::ok(tr("Wrote %1").arg(path));
   };
+  csv.whileBusy = true;  // the mesh is only read
   r.add(std::move(csv));
 }
 

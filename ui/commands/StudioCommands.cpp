@@ -15,8 +15,9 @@
 #include "commands/PartitionCommands.h"
 #include "commands/QualityCommands.h"
 #include "model/EngineJob.h"
+#include "model/DisplaySettings.h"
 #include "model/OperationSettings.h"
-#include "panels/DisplayPanel.h"
+#include "model/PartitionState.h"
 #include "render/MeshView.h"
 #include "vtk/MeshToVtk.h"
 
@@ -27,8 +28,6 @@ namespace {
 using P = CommandParam;
 
 QString tr(const char* text) { return QObject::tr(text); }
-
-QString busy() { return tr("wait for the running operation to finish, or cancel it (cancel)"); }
 
 // "123 cells, 70 vertices; target reached" for the document's mesh (its grid's counts).
 QString meshSummary(const Document& document) {
@@ -46,6 +45,27 @@ CommandResult fromError(const QString& error, const QString& done) {
   return error.isEmpty() ? CommandResult::ok(done) : CommandResult::failed(error);
 }
 
+// Whether an open may replace the document (MainWindow::mayReplaceDocument by the command's source, or
+// --discard): Ok, or the typed refusal.
+CommandResult mayReplace(MainWindow& w, const CommandArgs& a) {
+  const ChangesRule rule = a.flag("--discard")                   ? ChangesRule::Discard
+                           : a.source() == CommandSource::Script ? ChangesRule::Keep
+                                                                 : ChangesRule::Ask;
+  switch (w.mayReplaceDocument(rule)) {
+    case ChangesVerdict::GoOn:
+      break;
+    case ChangesVerdict::Cancelled:
+      return CommandResult::refused(CommandRefusal::Cancelled,
+                                    tr("cancelled: the mesh and its unexported changes are kept"));
+    case ChangesVerdict::Kept:
+      return CommandResult::refused(
+          CommandRefusal::UnexportedChanges,
+          tr("the mesh has changes that are not exported; they are kept: export them first (export-grid "
+             "FILE), or write open --discard FILE to drop them"));
+  }
+  return CommandResult::ok();
+}
+
 void addOpening(CommandRegistry& r, MainWindow& w) {
   Command open;
   open.name = "open";
@@ -56,23 +76,8 @@ void addOpening(CommandRegistry& r, MainWindow& w) {
          "not exported is never dropped silently: the console asks as the menus do (Export, Discard or "
          "Cancel); a commands file fails here unless --discard says to drop them.");
   open.run = [&w](const CommandArgs& a) {
-    if (w.job()->isRunning()) return CommandResult::failed(busy());
     const QString path = a.text("FILE");
-    const ChangesRule rule = a.flag("--discard")                   ? ChangesRule::Discard
-                             : a.source() == CommandSource::Script ? ChangesRule::Keep
-                                                                   : ChangesRule::Ask;
-    switch (w.mayReplaceDocument(rule)) {
-      case ChangesVerdict::GoOn:
-        break;
-      case ChangesVerdict::Cancelled:
-        return CommandResult::refused(CommandRefusal::Cancelled,
-                                      tr("cancelled: the mesh and its unexported changes are kept"));
-      case ChangesVerdict::Kept:
-        return CommandResult::refused(
-            CommandRefusal::UnexportedChanges,
-            tr("the mesh has changes that are not exported; they are kept: export them first (export-grid "
-               "FILE), or write open --discard FILE to drop them"));
-    }
+    if (CommandResult kept = mayReplace(w, a); kept.failedNow()) return kept;
     // Read off the GUI thread; the summary when the document holds the file.
     return startWindowJob(
         w, tr("Open"), [&w, &path] { return w.startOpen(path); },
@@ -93,10 +98,33 @@ void addOpening(CommandRegistry& r, MainWindow& w) {
   solution.params = {P::file()};
   solution.help = tr("Opens a flow solution for the grid that is open (as many points, in its order).");
   solution.run = [&w](const CommandArgs& a) {
-    if (w.job()->isRunning()) return CommandResult::failed(busy());
     return fromError(w.openSolution(a.text("FILE")), tr("Opened the solution %1").arg(a.text("FILE")));
   };
   r.add(std::move(solution));
+
+  Command drop;
+  drop.name = "drop";
+  drop.title = tr("Cannot open the file");
+  drop.params = {P::flag("--discard"), P::file().many()};
+  drop.help =
+      tr("Opens files as dropping them on the window does: each told apart by its content, the grids and point "
+         "files first, then the solutions for the grid. One file that is not a solution is `open FILE`; "
+         "unexported changes are kept or asked about as `open` does.");
+  drop.run = [&w, &r](const CommandArgs& a) {
+    const QStringList files = a.words("FILE");
+    const bool replaces = std::any_of(files.begin(), files.end(), [](const QString& f) {
+      return MainWindow::fileKind(f) != FileKind::Solution;
+    });
+    if (files.size() == 1 && replaces) {  // one file: the open command itself, its job and its question
+      CommandArgs open = a;
+      open.set("FILE", files.first());
+      return r.find("open")->run(open);
+    }
+    if (replaces)
+      if (CommandResult kept = mayReplace(w, a); kept.failedNow()) return kept;
+    return fromError(w.openFiles(files), tr("Opened %1").arg(files.join(", ")));
+  };
+  r.add(std::move(drop));
 }
 
 void addMeshing(CommandRegistry& r, MainWindow& w) {
@@ -131,7 +159,6 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
     return QString();
   };
   refine.run = [&w](const CommandArgs& a) {
-    if (w.job()->isRunning()) return CommandResult::failed(busy());
     RefineSettings s = w.operationSettings()->refine();
     if (a.has("MEASURE")) {
       s.measure = a.text("MEASURE") == "min-angle" ? ShapeMeasure::MinAngle : ShapeMeasure::AspectRatio;
@@ -139,7 +166,23 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
     }
     if (a.has("max-cells")) s.maxCells = std::size_t(a.integer("max-cells"));
     w.operationSettings()->setRefine(s);
-    return startWindowJob(w, tr("Refine"), [&w] { return w.startRefinement(); });
+    const std::size_t before = w.document()->hasMesh() ? w.document()->mesh().mesh->cellCount() : 0;
+    Document* document = w.document();
+    return startWindowJob(
+        w, tr("Refine"), [&w] { return w.startRefinement(); },
+        [document, before, limit = s.maxCells](const JobEnd& end) {
+          // A refinement that added no cell says why, not only the stop (issue 17: a limit below the
+          // triangulation's count "reached" the limit at once).
+          const std::size_t after = document->mesh().mesh->cellCount();
+          if (after != before) return CommandResult::ok(end.title + ": " + meshSummary(*document));
+          if (limit != 0 && before >= limit)
+            return CommandResult::ok(tr("%1: nothing was refined: the mesh has %2 cells already, and max-cells "
+                                        "is %3 (give a larger max-cells, or 0 for none)")
+                                         .arg(end.title)
+                                         .arg(before)
+                                         .arg(limit));
+          return CommandResult::ok(tr("%1: nothing was refined: %2").arg(end.title, meshSummary(*document)));
+        });
   };
   r.add(std::move(refine));
 
@@ -152,7 +195,6 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
       "(boundary points stay; without arguments: the smooth settings', the Smoothing panel's; the ones given "
       "become them).");
   smooth.run = [&w](const CommandArgs& a) {
-    if (w.job()->isRunning()) return CommandResult::failed(busy());
     if (a.has("COEFF")) {
       SmoothSettings s = w.operationSettings()->smooth();
       s.coefficient = a.real("COEFF");
@@ -173,7 +215,6 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
          "divided difference's power P, until the worst measure is at most E or the mesh has N cells. What "
          "is not given is the adapt settings' (the Adapt panel's); what is given becomes them.");
   adapt.run = [&w](const CommandArgs& a) {
-    if (w.job()->isRunning()) return CommandResult::failed(busy());
     AdaptSettings s = w.operationSettings()->adapt();
     if (a.has("IVAL")) s.measure = int(a.integer("IVAL"));
     if (a.has("power")) s.power = a.real("power");
@@ -198,8 +239,10 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
   Command cancel;
   cancel.name = "cancel";
   cancel.help = tr("Asks the running operation to stop (a refinement keeps the mesh so far).");
+  cancel.whileBusy = true;
   cancel.run = [&w](const CommandArgs&) {
-    if (!w.job()->isRunning()) return CommandResult::failed(tr("nothing is running"));
+    if (!w.job()->isRunning())
+      return CommandResult::refused(CommandRefusal::NotApplicable, tr("nothing is running"));
     w.job()->cancel();
     return CommandResult::ok(tr("Cancelling"));
   };
@@ -214,8 +257,7 @@ void addHistory(CommandRegistry& r, MainWindow& w) {
     c.help = isUndo ? tr("Undoes the last change of the mesh (an operation, or opening a solution).")
                     : tr("Redoes the change undo undid.");
     c.run = [&w, isUndo](const CommandArgs&) {
-      if (w.job()->isRunning()) return CommandResult::failed(busy());
-      QUndoStack* stack = w.document()->undoStack();
+        QUndoStack* stack = w.document()->undoStack();
       if (isUndo ? !stack->canUndo() : !stack->canRedo())
         return CommandResult::failed(isUndo ? tr("nothing to undo") : tr("nothing to redo"));
       const QString step = isUndo ? stack->undoText() : stack->redoText();
@@ -230,16 +272,38 @@ void addHistory(CommandRegistry& r, MainWindow& w) {
 void addDisplay(CommandRegistry& r, MainWindow& w) {
   Command colour;
   colour.name = "colour-by";
-  colour.params = {P::choice("NAME", colourByNames())};
+  colour.params = {P::choice("NAME", colourByNames()), P::integer("N", 0, 1e6).after("bisection")};
   colour.help =
       tr("Colours the cells by a quality measure, a flow scalar of the solution, the Adapt panel's "
-         "refinement measure, or one colour (uniform).");
+         "refinement measure, the partition's parts, a spectral bisection's Fiedler vector (bisection N, "
+         "breadth-first from 0, the whole mesh's), or one colour (uniform). Parts and the Fiedler vector "
+         "need a partition (a spectral one for the Fiedler vector).");
+  colour.whileBusy = true;
+  colour.check = [](const CommandArgs& a) {
+    if (a.has("bisection") && a.text("NAME") != "fiedler") return tr("bisection N is for colour-by fiedler");
+    return QString();
+  };
   colour.run = [&w](const CommandArgs& a) {
     ColourBy c = *colourByName(a.text("NAME"));
     if (c.kind == ColourBy::Kind::Measure) c.measure = w.operationSettings()->adapt().measureChoice();
-    w.displayPanel()->setColourBy(c);
-    const bool needsSolution = c.kind == ColourBy::Kind::Flow || c.kind == ColourBy::Kind::Measure;
+    if (a.has("bisection")) c.bisection = int(a.integer("bisection"));
     const MeshSnapshot& m = w.document()->mesh();
+    const auto& partition = m.partition;
+    if (c.kind == ColourBy::Kind::Part && !partition)
+      return CommandResult::refused(CommandRefusal::NotApplicable,
+                                    tr("there is no partition to colour by: partition the mesh first "
+                                       "(partition DIM)"));
+    const auto hasFiedler = [&partition](std::size_t node) {
+      return partition && node < partition->result.bisections.size() &&
+             !partition->result.bisections[node].fiedlerVector.empty();
+    };
+    if (c.kind == ColourBy::Kind::Fiedler && !hasFiedler(std::size_t(c.bisection)))
+      return CommandResult::refused(CommandRefusal::NotApplicable,
+                                    tr("there is no Fiedler vector of bisection %1 to show: partition the mesh "
+                                       "by spectral bisection first (partition DIM spectral)")
+                                        .arg(c.bisection));
+    w.displaySettings()->setColourBy(c);
+    const bool needsSolution = c.kind == ColourBy::Kind::Flow || c.kind == ColourBy::Kind::Measure;
     QString out = tr("Colouring by %1").arg(a.text("NAME"));
     if (needsSolution && !m.solution) out += tr(" (shown when a solution is open)");
     return CommandResult::ok(out);
@@ -250,9 +314,11 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
   contours.name = "contours";
   contours.params = {P::integer("N", 0, 200)};
   contours.help = tr("Draws N contour levels of the flow scalar the cells are coloured by (0: none).");
+  contours.whileBusy = true;
   contours.run = [&w](const CommandArgs& a) {
     const int n = int(a.integer("N"));
-    w.displayPanel()->setContours(n > 0, std::max(1, n));
+    DisplaySettings* d = w.displaySettings();
+    d->setContours(n > 0, n > 0 ? n : d->contourLevels());
     return CommandResult::ok(n > 0 ? tr("%1 contour levels").arg(n) : tr("No contours"));
   };
   r.add(std::move(contours));
@@ -260,6 +326,7 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
   Command fit;
   fit.name = "fit";
   fit.help = tr("Fits the view to the mesh.");
+  fit.whileBusy = true;
   fit.run = [&w](const CommandArgs&) {
     w.view()->fitToView();
     return CommandResult::ok();
@@ -306,18 +373,22 @@ void addExports(CommandRegistry& r, MainWindow& w) {
   Command screenshot;
   screenshot.name = "screenshot";
   screenshot.title = tr("Cannot write the file");
-  screenshot.params = {P::file()};
-  screenshot.help = tr("Saves the mesh view as a PNG image.");
+  screenshot.params = {P::file(), P::integer("W", 16, 8192).orNot(), P::integer("H", 16, 8192).withPrevious()};
+  screenshot.help =
+      tr("Saves the mesh view as a PNG image: at the view's size, or W by H pixels showing what the view "
+         "shows (the view's part of the model fitted into the picture, centred).");
   screenshot.run = [&w](const CommandArgs& a) {
-    if (w.job()->isRunning()) return CommandResult::failed(busy());
     const QString path = a.text("FILE");
-    return fromError(w.exportPng(path), tr("Wrote %1").arg(path));
+    std::optional<QSize> size;
+    if (a.has("W")) size = QSize(int(a.integer("W")), int(a.integer("H")));
+    return fromError(w.exportPng(path, size), tr("Wrote %1").arg(path));
   };
   r.add(std::move(screenshot));
   Command window;
   window.name = "window-screenshot";
   window.params = {P::file()};
   window.help = tr("Saves the whole window, panels included, as a PNG image (for documentation).");
+  window.whileBusy = true;
   window.run = [&w](const CommandArgs& a) {
     const QString path = a.text("FILE");
     const QImage image = w.grab().toImage();
@@ -330,6 +401,7 @@ void addExports(CommandRegistry& r, MainWindow& w) {
   Command quit;
   quit.name = "quit";
   quit.help = tr("Ends the session (a commands file ends here with status 0; the window closes).");
+  quit.whileBusy = true;
   quit.run = [](const CommandArgs&) { return CommandResult::endSession(); };
   r.add(std::move(quit));
 }
@@ -338,7 +410,7 @@ void addExports(CommandRegistry& r, MainWindow& w) {
 
 CommandResult startWindowJob(MainWindow& w, const QString& what, const std::function<bool()>& start,
                              std::function<CommandResult(const JobEnd&)> complete) {
-  if (w.job()->isRunning()) return CommandResult::failed(busy());
+  // Busy was answered by the registry (CommandRegistry::refusalNow) before the handler ran.
   MainWindow::ReportCapture capture(w);
   if (!start()) {
     const QString why = capture.text();

@@ -81,6 +81,7 @@ AdaptPanel::AdaptPanel(QWidget* parent) : QWidget(parent) {
   again_->setObjectName("adaptAgain");
   again_->setToolTip(tr("The next cycle on the result, its cell limit grown by the last cycle's factor"));
   cancel_ = new QPushButton(tr("Cancel"));
+  cancel_->setObjectName("adaptCancel");
   buttons->addWidget(run_);
   buttons->addWidget(again_);
   buttons->addWidget(cancel_);

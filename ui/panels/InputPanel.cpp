@@ -19,6 +19,8 @@ InputPanel::InputPanel(Document* document, QWidget* parent) : QWidget(parent), d
   auto* buttons = new QHBoxLayout;
   auto* openPoints = new QPushButton(tr("Open points…"));
   auto* openGrid = new QPushButton(tr("Open grid…"));
+  openPoints->setObjectName("openPoints");
+  openGrid->setObjectName("openGrid");
   openPoints->setToolTip(tr("A point/curve file, as harley -i reads"));
   openGrid->setToolTip(tr("A HARLEY grid file, as harley -ig reads"));
   buttons->addWidget(openPoints);

@@ -22,6 +22,7 @@ LogPanel::LogPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(view_);
   auto* buttons = new QHBoxLayout;
   copy_ = new QPushButton(tr("Copy all"));
+  copy_->setObjectName("copyLog");
   copy_->setToolTip(tr("Copy the whole log to the clipboard"));
   buttons->addStretch();
   buttons->addWidget(copy_);

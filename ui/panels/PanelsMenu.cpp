@@ -8,26 +8,49 @@
 
 namespace harley::ui {
 
-void fillPanelsMenu(QMainWindow* window, QMenu* menu) {
-  // The items are the docks' own actions: removing them from the menu leaves them to their docks.
-  menu->clear();
+QString dockCommandName(const QDockWidget* dock) {
+  QString name = dock->objectName();
+  if (name.endsWith(QLatin1String("Dock"))) name.chop(4);
+  return name;
+}
+
+QAction* panelToggleAction(QDockWidget* dock, const RunCommand& run, QObject* parent) {
+  auto* a = new QAction(dock->windowTitle(), parent);
+  a->setCheckable(true);
+  a->setChecked(dock->isVisible());
+  a->setToolTip(QMenu::tr("Show or hide the %1 panel").arg(dock->windowTitle()));
+  bindToggleCommand(a, run, "panel", {dockCommandName(dock)});
+  QObject::connect(dock, &QDockWidget::visibilityChanged, a, [a, dock] {
+    const QSignalBlocker block(a);
+    a->setChecked(!dock->isHidden());
+  });
+  return a;
+}
+
+void fillPanelsMenu(QMainWindow* window, QMenu* menu, const RunCommand& run) {
+  menu->clear();  // deletes the items made here (the menu owns them), leaves the docks' own toggles
   QList<QDockWidget*> docks = window->findChildren<QDockWidget*>();
   std::sort(docks.begin(), docks.end(), [](const QDockWidget* a, const QDockWidget* b) {
     return a->windowTitle().localeAwareCompare(b->windowTitle()) < 0;
   });
   for (QDockWidget* dock : docks) {
-    QAction* toggle = dock->toggleViewAction();
-    toggle->setToolTip(QMenu::tr("Show or hide the %1 panel").arg(dock->windowTitle()));
-    menu->addAction(toggle);
+    if (dockCommandName(dock).isEmpty()) {  // no name to give the command: the dock's own toggle
+      menu->addAction(dock->toggleViewAction());
+      continue;
+    }
+    QAction* a = panelToggleAction(dock, run, menu);
+    a->setChecked(!dock->isHidden());
+    menu->addAction(a);
   }
 }
 
-QMenu* addPanelsMenu(QMainWindow* window, QMenu* parent) {
+QMenu* addPanelsMenu(QMainWindow* window, QMenu* parent, const RunCommand& run) {
   QMenu* menu = parent->addMenu(QMenu::tr("&Panels"));
   menu->setObjectName("panelsMenu");
   menu->setToolTipsVisible(true);
-  QObject::connect(menu, &QMenu::aboutToShow, window, [window, menu] { fillPanelsMenu(window, menu); });
-  fillPanelsMenu(window, menu);
+  QObject::connect(menu, &QMenu::aboutToShow, window,
+                   [window, menu, run] { fillPanelsMenu(window, menu, run); });
+  fillPanelsMenu(window, menu, run);
   return menu;
 }
 

@@ -74,6 +74,7 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   run_ = new QPushButton(tr("Refine"));
   run_->setObjectName("refine");
   cancel_ = new QPushButton(tr("Cancel"));
+  cancel_->setObjectName("refineCancel");
   buttons->addWidget(run_);
   buttons->addWidget(cancel_);
   layout->addLayout(buttons);

@@ -26,6 +26,7 @@ SmoothingPanel::SmoothingPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Iterations"), iterations_);
   layout->addLayout(form);
   run_ = new QPushButton(tr("Smooth"));
+  run_->setObjectName("smoothRun");
   run_->setToolTip(tr("Boundary points stay fixed; a move that would fold a cell is not made"));
   layout->addWidget(run_);
   progress_ = new JobProgress;

@@ -1,16 +1,20 @@
 #pragma once
 /// \file ViewActions.h
-/// The View menu's display toggles: checkable actions mirroring the Display panel's options (one state, the
-/// panel's; the actions follow it), the box zoom, and the automatic edges' state shown on "Show edges".
+/// The View menu's display toggles: checkable actions that run the `show ITEM on|off` and `box-zoom on|off`
+/// commands (commands/ViewCommands.h) and follow the display settings (one state, the store's; the
+/// Display panel follows it too), and the automatic edges' state shown on "Show edges".
+
+#include "commands/ActionBinding.h"
 
 class QMenu;
 
 namespace harley::ui {
 
-class DisplayPanel;
+class DisplaySettings;
 class MeshView;
 
-/// Adds the toggles to `menu` and keeps them and `panel` in step; `view` shows them.
-void addDisplayActions(QMenu* menu, DisplayPanel* panel, MeshView* view);
+/// Adds the toggles to `menu`, each running its command through `run`, and keeps them in step with
+/// `display` and `view`.
+void addDisplayActions(QMenu* menu, DisplaySettings* display, MeshView* view, const RunCommand& run);
 
 }  // namespace harley::ui

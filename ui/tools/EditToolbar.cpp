@@ -10,6 +10,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "commands/ActionBinding.h"
+#include "commands/RegionCommands.h"
 #include "model/EditController.h"
 #include "model/Picking.h"
 #include "panels/PropertiesPanel.h"
@@ -46,19 +48,20 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
   group_ = new QActionGroup(this);
   struct Entry {
     Tool tool;
+    const char* command;  // the word of `tool NAME`
     QString text;
     Qt::Key key;
     QString tip;
   };
   const Entry entries[] = {
-      {Tool::Select, tr("Select"), Qt::Key_S,
+      {Tool::Select, "select", tr("Select"), Qt::Key_S,
        tr("Select (S): click a cell to see its properties; drag to pan")},
-      {Tool::Insert, tr("Insert"), Qt::Key_I, tr("Insert (I): click to insert a vertex")},
-      {Tool::Delete, tr("Delete"), Qt::Key_D, tr("Delete (D): click to delete the nearest vertex")},
-      {Tool::Move, tr("Move"), Qt::Key_M, tr("Move (M): drag a vertex to a new place")},
-      {Tool::Swap, tr("Swap"), Qt::Key_W, tr("Swap (W): click to swap the nearest edge")},
-      {Tool::BoxRegion, tr("Box"), Qt::Key_B, tr("Box region (B): drag a box to select cells")},
-      {Tool::LassoRegion, tr("Lasso"), Qt::Key_L, tr("Lasso region (L): draw round the cells to select")},
+      {Tool::Insert, "insert", tr("Insert"), Qt::Key_I, tr("Insert (I): click to insert a vertex")},
+      {Tool::Delete, "delete", tr("Delete"), Qt::Key_D, tr("Delete (D): click to delete the nearest vertex")},
+      {Tool::Move, "move", tr("Move"), Qt::Key_M, tr("Move (M): drag a vertex to a new place")},
+      {Tool::Swap, "swap", tr("Swap"), Qt::Key_W, tr("Swap (W): click to swap the nearest edge")},
+      {Tool::BoxRegion, "box", tr("Box"), Qt::Key_B, tr("Box region (B): drag a box to select cells")},
+      {Tool::LassoRegion, "lasso", tr("Lasso"), Qt::Key_L, tr("Lasso region (L): draw round the cells to select")},
   };
   for (const Entry& e : entries) {
     QAction* a = toolBar_->addAction(e.text);
@@ -67,8 +70,11 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
     a->setToolTip(e.tip);
     a->setStatusTip(e.tip);
     group_->addAction(a);
-    const Tool tool = e.tool;
-    connect(a, &QAction::triggered, this, [this, tool] { setTool(tool); });
+    // The choice is the `tool NAME` command (echoed in the console); without a runner, made here.
+    if (options_.runCommand)
+      bindCommand(a, options_.runCommand, "tool", {e.command});
+    else
+      connect(a, &QAction::triggered, this, [this, tool = e.tool] { setTool(tool); });
     actions_.push_back(a);
   }
   actions_[0]->setChecked(true);
@@ -82,8 +88,15 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
       tr("Smooth the vertices inside the selected region with the Smoothing panel's coefficient and "
          "iterations"));
   clearRegion_ = toolBar_->addAction(tr("Clear region"), this, [this] {
-    if (RegionTool* r = activeRegion()) r->clear();
+    if (options_.runCommand)
+      options_.runCommand("clear-region", {});
+    else
+      clearRegion();
   });
+  nameCommand(clearRegion_, "clear-region");
+  // The region's words come from the selection when the action runs.
+  nameCommand(refineRegion_, "refine-region", {}, true);
+  nameCommand(smoothRegion_, "smooth-region", {}, true);
   clearRegion_->setToolTip(tr("Forget the selected region"));
   for (RegionTool* r : {box_, lasso_})
     connect(r, &RegionTool::regionChanged, this, &EditToolbar::updateRegionActions);
@@ -101,8 +114,13 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
     bool ok = false;
     const int limit = QInputDialog::getInt(window_, tr("Undo limit"), tr("Steps kept (0: no limit):"),
                                            document_->undoLimit(), 0, 1000000, 1, &ok);
-    if (ok) controller_->setUndoLimit(limit);
+    if (!ok) return;
+    if (options_.runCommand)
+      options_.runCommand("undo-limit", {QString::number(limit)});
+    else
+      controller_->setUndoLimit(limit);
   });
+  nameCommand(undoLimitAction_, "undo-limit", {}, true);  // the number is asked for first
 
   toolLabel_ = new QLabel;
   toolLabel_->setToolTip(tr("The editing tool and what a click on the mesh does"));
@@ -158,9 +176,20 @@ void EditToolbar::updateLabel() {
   toolLabel_->setText(text);
 }
 
+bool EditToolbar::clearRegion() {
+  RegionTool* r = activeRegion();
+  if (!r || !r->region()) return false;
+  r->clear();
+  return true;
+}
+
 void EditToolbar::runOnRegion(bool refine) {
   const RegionTool* r = activeRegion();
   if (!r || !r->region()) return;
+  if (options_.runCommand) {  // the command, with the selection's words (echoed and logged as any)
+    options_.runCommand(refine ? "refine-region" : "smooth-region", regionCommandWords(*r->region()));
+    return;
+  }
   const RegionRefinementOptions refinement =
       options_.refinement ? options_.refinement() : RegionRefinementOptions{};
   const RegionSmoothingOptions smoothing =

@@ -61,6 +61,8 @@ class EditToolbar : public QObject {
   QAction* toolAction(Tool tool) const;
   QAction* refineRegionAction() const { return refineRegion_; }
   QAction* smoothRegionAction() const { return smoothRegion_; }
+  /// Forgets the active region tool's selection; false when there is none (the clear-region command).
+  bool clearRegion();
   RegionTool* boxTool() const { return box_; }
   RegionTool* lassoTool() const { return lasso_; }
 

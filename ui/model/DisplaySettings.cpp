@@ -1,0 +1,48 @@
+#include "model/DisplaySettings.h"
+
+namespace harley::ui {
+
+void DisplaySettings::setOptions(const DisplayOptions& options) {
+  if (options == options_) return;
+  options_ = options;
+  emit optionsChanged(options_);
+}
+
+bool DisplaySettings::sameColouring(const ColourBy& a, const ColourBy& b) {
+  if (a.kind != b.kind) return false;
+  switch (a.kind) {
+    case ColourBy::Kind::Quality:
+      return a.quality == b.quality;
+    case ColourBy::Kind::Flow:
+      return a.flow == b.flow;
+    case ColourBy::Kind::Measure:
+      return a.measure.ival == b.measure.ival && a.measure.power == b.measure.power;
+    case ColourBy::Kind::Fiedler:
+      return a.bisection == b.bisection;
+    case ColourBy::Kind::Uniform:
+    case ColourBy::Kind::Part:
+      break;
+  }
+  return true;
+}
+
+void DisplaySettings::setColourBy(const ColourBy& colour) {
+  if (sameColouring(colour, colourBy_)) return;
+  colourBy_ = colour;
+  emit colourByChanged(colourBy_);
+}
+
+void DisplaySettings::setContours(bool on, int levels) {
+  if (on == contoursOn_ && levels == contourLevels_) return;
+  contoursOn_ = on;
+  contourLevels_ = levels;
+  emit contoursChanged(on, levels);
+}
+
+void DisplaySettings::setMarkWorst(bool on) {
+  if (on == markWorst_) return;
+  markWorst_ = on;
+  emit markWorstChanged(on);
+}
+
+}  // namespace harley::ui

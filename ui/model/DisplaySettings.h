@@ -1,0 +1,49 @@
+#pragma once
+/// \file DisplaySettings.h
+/// What the view shows, as one store the commands write and the controls follow: the display toggles
+/// (render/DisplayOptions), the colouring, the contour levels and the outline of the Quality panel's worst
+/// cells. The `show`, `colour-by`, `contours` and `mark-worst` commands set it; the Display and Quality
+/// panels and the View menu's toggles are bound to it (ui/DisplayBinding.h), so no command calls a panel's
+/// setter and a change from any side reaches the others once (a setter that changes nothing says nothing).
+
+#include <QObject>
+
+#include "model/Fields.h"
+#include "render/DisplayOptions.h"
+
+namespace harley::ui {
+
+class DisplaySettings : public QObject {
+  Q_OBJECT
+ public:
+  explicit DisplaySettings(QObject* parent = nullptr) : QObject(parent) {}
+
+  const DisplayOptions& options() const { return options_; }
+  const ColourBy& colourBy() const { return colourBy_; }
+  bool contoursOn() const { return contoursOn_; }
+  int contourLevels() const { return contourLevels_; }
+  bool markWorst() const { return markWorst_; }
+
+  void setOptions(const DisplayOptions& options);
+  void setColourBy(const ColourBy& colour);
+  void setContours(bool on, int levels);
+  void setMarkWorst(bool on);
+
+  /// Whether two colourings show the same thing (a measure's choice and a bisection included).
+  static bool sameColouring(const ColourBy& a, const ColourBy& b);
+
+ signals:
+  void optionsChanged(const harley::ui::DisplayOptions& options);
+  void colourByChanged(const harley::ui::ColourBy& colour);
+  void contoursChanged(bool on, int levels);
+  void markWorstChanged(bool on);
+
+ private:
+  DisplayOptions options_;
+  ColourBy colourBy_;
+  bool contoursOn_ = false;
+  int contourLevels_ = 10;
+  bool markWorst_ = false;
+};
+
+}  // namespace harley::ui
