@@ -4,6 +4,7 @@
 #include <QMenu>
 
 #include "MainWindow.h"
+#include "commands/ActionBinding.h"
 #include "model/Commands.h"
 #include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
@@ -68,6 +69,12 @@ void MainWindow::buildPartitionExports(QMenu* file) {
                                                      : "export-pvtu");
     });
     action->setToolTip(tip);
+    nameCommand(action,  // the file is asked for first
+                kind == PartitionFile::Parts      ? "export-part"
+                : kind == PartitionFile::Schedule ? "export-schedule"
+                : kind == PartitionFile::Vtu      ? "export-partitioned-vtu"
+                                                  : "export-pvtu",
+                {}, true);
     partitionExportActions_.push_back(action);
   };
   add(tr("Export part &file…"), tr("GRID.part.P: each cell's part, one a line, in grid cell order"),

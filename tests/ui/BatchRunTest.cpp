@@ -52,10 +52,10 @@ class BatchRunTest : public QObject {
     const int before = failureHandlers(window.job());
 
     BatchRequest request;
-    request.open = QString::fromStdString(square);
-    request.triangulate = SwapCriterion::MaxMin;
-    request.refine = true;
-    request.maxCells = 200;
+    QCOMPARE(parseBatchRequest({"harley-studio", "--open", QString::fromStdString(square), "--triangulate",
+                                "maxmin", "--refine", "--max-cells", "200"},
+                               request),
+             QString());
     QCOMPARE(runBatch(window, request), 0);  // no --quit: the window stays up
     const int after = failureHandlers(window.job());
 
@@ -69,27 +69,14 @@ class BatchRunTest : public QObject {
     QCOMPARE(after, before);  // only the window's own handler is left
   }
 
-  // A request holds the colouring alone; the colour-by line the batch runs names it again, for every name
-  // colour-by takes (and for the choices a name does not carry: a measure's, a Fiedler's bisection).
-  void theColourByLineNamesTheRequestsColouring() {
+  // Every name colour-by takes is a --colour-by value, the flag a shorthand for the command line.
+  void theColourByFlagIsTheColourByCommand() {
     for (const QString& name : colourByNames()) {
       BatchRequest request;
-      if (name == "fiedler")  // the flag wants a spectral partition too
-        request.colour = colourByName(name);
-      else
-        QCOMPARE(parseBatchRequest({"harley-studio", "--colour-by", name}, request), QString());
-      QVERIFY(request.colour);
-      const std::vector<ScriptLine> lines = batchCommandLines(request);
-      QCOMPARE(lines.size(), std::size_t(1));
-      QCOMPARE(lines[0].text, "colour-by " + name);
+      QCOMPARE(parseBatchRequest({"harley-studio", "--colour-by", name}, request), QString());
+      QCOMPARE(request.lines.size(), std::size_t(1));
+      QCOMPARE(request.lines[0].text, "colour-by " + name);
     }
-    BatchRequest fiedler;
-    fiedler.colour = ColourBy::byFiedler(3);
-    QCOMPARE(batchCommandLines(fiedler).at(0).text, QString("colour-by fiedler"));
-    BatchRequest measure;
-    measure.colour = ColourBy::byMeasure({});
-    measure.colour->measure.ival = 7;
-    QCOMPARE(batchCommandLines(measure).at(0).text, QString("colour-by measure"));
   }
 
   void aFailedBatchJobIsReportedAndLeavesNoHandler() {
@@ -102,8 +89,10 @@ class BatchRunTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     const int before = failureHandlers(window.job());
     BatchRequest request;
-    request.open = QString::fromStdString(bowtie);
-    request.triangulate = SwapCriterion::MinMax;
+    QCOMPARE(
+        parseBatchRequest(
+            {"harley-studio", "--open", QString::fromStdString(bowtie), "--triangulate", "minmax"}, request),
+        QString());
     QCOMPARE(runBatch(window, request), 1);  // the batch still sees its own job fail
     QCOMPARE(failureHandlers(window.job()), before);
   }

@@ -430,20 +430,30 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     QVERIFY2(out2.find("exit=0") != std::string::npos, out2.c_str());
     QVERIFY(test::distinctColours(QImage(QString::fromStdString(fiedler))) > 30);  // a smooth ramp
 
-    // Flags that cannot work are refused with the reason.
-    const auto refused = [](const QStringList& arguments) {
+    // Flags that cannot work are refused with the reason, before anything runs.
+    const auto refused = [this](const QStringList& arguments) {
       BatchRequest request;
-      return !parseBatchRequest(arguments, request).isEmpty();
+      const QString structure = parseBatchRequest(arguments, request);
+      return !(structure.isEmpty() ? checkBatchLines(*window_->commands(), request) : structure).isEmpty();
     };
     QVERIFY(refused({"harley-studio", "--partition", "13"}));
     QVERIFY(refused({"harley-studio", "--partition", "2", "--partition-type", "sideways"}));
     QVERIFY(refused({"harley-studio", "--partition-type", "metis"}));
-    QVERIFY(refused({"harley-studio", "--partition", "2", "--colour-by", "fiedler"}));
     BatchRequest good;
     QCOMPARE(parseBatchRequest({"harley-studio", "--partition", "4", "--partition-type", "metis"}, good),
              QString());
-    QCOMPARE(good.partition, std::optional<int>(4));
-    QCOMPARE(good.partitionType, std::optional<PartitionMethod>(PartitionMethod::Metis));
+    QCOMPARE(good.lines.size(), std::size_t(1));
+    QCOMPARE(good.lines[0].text, QString("partition 4 metis"));
+    BatchRequest plain;  // the flags' default method is coordinate bisection, not the panel's choice
+    QCOMPARE(parseBatchRequest({"harley-studio", "--partition", "2"}, plain), QString());
+    QCOMPARE(plain.lines.at(0).text, QString("partition 2 coordinate"));
+    // A Fiedler vector needs a spectral partition: the command says so, and the batch exits 1.
+    const std::string noFiedler =
+        test::shellOutput("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
+                          "' --partition 2 --colour-by fiedler --quit 2>&1; echo exit=$?");
+    QVERIFY2(noFiedler.find("exit=1") != std::string::npos &&
+                 noFiedler.find("partition DIM spectral") != std::string::npos,
+             noFiedler.c_str());
     // More parts than cells: the batch fails and says so.
     const std::string bad = test::shellOutput("'" HARLEY_STUDIO_EXE "' --open-grid '" + grid +
                                               "' --partition 12 --quit; echo exit=$?");

@@ -479,8 +479,8 @@ class SessionTest : public QObject {
       licences = dialog->licences()->toPlainText();
       dialog->reject();
     });
-    about->trigger();
-    QCOMPARE(title, QString("About HARLEY Studio"));
+    about->trigger();  // the about command opens it without waiting (a command never waits for a person)
+    QTRY_COMPARE(title, QString("About HARLEY Studio"));
     // The version CMake's project() gives, passed to this test on its own.
     QVERIFY2(version.contains("HARLEY Studio " HARLEY_PROJECT_VERSION), qPrintable(version));
     for (const char* licence : {"LGPL-3.0", "BSD-3-Clause", "MPL-2.0", "Apache-2.0", "MIT", "ISC"})

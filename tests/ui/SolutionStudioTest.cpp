@@ -583,14 +583,22 @@ class SolutionStudioTest : public QObject, test::StudioWindowFixture {
     // The command line form harley-studio GRID SOLN.
     BatchRequest request;
     QCOMPARE(parseBatchRequest({"harley-studio", "g.grid", "s.soln"}, request), QString());
-    QCOMPARE(request.open, QString("g.grid"));
-    QCOMPARE(request.openSolution, QString("s.soln"));
+    QCOMPARE(request.lines.size(), std::size_t(2));
+    QCOMPARE(request.lines[0].text, QString("open g.grid"));
+    QCOMPARE(request.lines[1].text, QString("open-solution s.soln"));
     BatchRequest colour;
     QCOMPARE(parseBatchRequest({"harley-studio", "--colour", "aspect-ratio"}, colour), QString());
-    QVERIFY(colour.colour && colour.colour->kind == ColourBy::Kind::Quality);
-    QVERIFY(!parseBatchRequest({"harley-studio", "--colour-by", "sideways"}, colour).isEmpty());
-    QVERIFY(!parseBatchRequest({"harley-studio", "--adapt", "11"}, colour).isEmpty());
-    QVERIFY(!parseBatchRequest({"harley-studio", "--power", "1.5"}, colour).isEmpty());
+    QCOMPARE(colour.lines.at(0).text, QString("colour-by aspect-ratio"));
+    // A value the command refuses is refused before anything runs.
+    const auto refused = [this](const QStringList& arguments) {
+      BatchRequest r;
+      const QString structure = parseBatchRequest(arguments, r);
+      return !structure.isEmpty() ? structure : checkBatchLines(*window_->commands(), r);
+    };
+    QVERIFY(!refused({"harley-studio", "--colour-by", "sideways"}).isEmpty());
+    QVERIFY(!refused({"harley-studio", "--adapt", "11"}).isEmpty());
+    QVERIFY(refused({"harley-studio", "--adapt", "3", "--power", "1.5"}).contains("--power 1.5"));
+    QVERIFY(refused({"harley-studio", "--power", "0.5"}).contains("--adapt IVAL"));  // no adapt to give it to
     // A bad solution in batch mode (here in this window, as the executable runs it): the batch fails and
     // the document stays.
     BatchRequest bad;

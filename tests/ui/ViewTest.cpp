@@ -281,9 +281,10 @@ class ViewTest : public QObject {
   void batchColourBySetsTheControl() {
     const std::string path = squareFile(dir_, "square.input", 1.0, 3);
     BatchRequest request;
-    request.open = QString::fromStdString(path);
-    request.triangulate = SwapCriterion::MaxMin;
-    request.colour = ColourBy::byQuality(CellMeasure::AspectRatio);
+    QCOMPARE(parseBatchRequest({"harley-studio", "--open", QString::fromStdString(path), "--triangulate",
+                                "maxmin", "--colour-by", "aspect-ratio"},
+                               request),
+             QString());
     QCOMPARE(runBatch(*window_, request), 0);
     QCOMPARE(widget<QComboBox>(display(), "colourBy")->currentText(),
              QString::fromUtf8(cellMeasureName(CellMeasure::AspectRatio)));

@@ -9,13 +9,14 @@
 
 #include "KeyboardRules.h"
 #include "MainWindow.h"
+#include "commands/ActionBinding.h"
 #include "commands/CommandRegistry.h"
 #include "commands/HelpCommands.h"
 #include "commands/HistoryCommands.h"
 #include "commands/PartitionCommands.h"
 #include "commands/QualityCommands.h"
-#include "model/EngineJob.h"
 #include "model/DisplaySettings.h"
+#include "model/EngineJob.h"
 #include "model/OperationSettings.h"
 #include "model/PartitionState.h"
 #include "render/MeshView.h"
@@ -106,10 +107,10 @@ void addOpening(CommandRegistry& r, MainWindow& w) {
   drop.name = "drop";
   drop.title = tr("Cannot open the file");
   drop.params = {P::flag("--discard"), P::file().many()};
-  drop.help =
-      tr("Opens files as dropping them on the window does: each told apart by its content, the grids and point "
-         "files first, then the solutions for the grid. One file that is not a solution is `open FILE`; "
-         "unexported changes are kept or asked about as `open` does.");
+  drop.help = tr(
+      "Opens files as dropping them on the window does: each told apart by its content, the grids and point "
+      "files first, then the solutions for the grid. One file that is not a solution is `open FILE`; "
+      "unexported changes are kept or asked about as `open` does.");
   drop.run = [&w, &r](const CommandArgs& a) {
     const QStringList files = a.words("FILE");
     const bool replaces = std::any_of(files.begin(), files.end(), [](const QString& f) {
@@ -176,11 +177,12 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
           const std::size_t after = document->mesh().mesh->cellCount();
           if (after != before) return CommandResult::ok(end.title + ": " + meshSummary(*document));
           if (limit != 0 && before >= limit)
-            return CommandResult::ok(tr("%1: nothing was refined: the mesh has %2 cells already, and max-cells "
-                                        "is %3 (give a larger max-cells, or 0 for none)")
-                                         .arg(end.title)
-                                         .arg(before)
-                                         .arg(limit));
+            return CommandResult::ok(
+                tr("%1: nothing was refined: the mesh has %2 cells already, and max-cells "
+                   "is %3 (give a larger max-cells, or 0 for none)")
+                    .arg(end.title)
+                    .arg(before)
+                    .arg(limit));
           return CommandResult::ok(tr("%1: nothing was refined: %2").arg(end.title, meshSummary(*document)));
         });
   };
@@ -257,7 +259,7 @@ void addHistory(CommandRegistry& r, MainWindow& w) {
     c.help = isUndo ? tr("Undoes the last change of the mesh (an operation, or opening a solution).")
                     : tr("Redoes the change undo undid.");
     c.run = [&w, isUndo](const CommandArgs&) {
-        QUndoStack* stack = w.document()->undoStack();
+      QUndoStack* stack = w.document()->undoStack();
       if (isUndo ? !stack->canUndo() : !stack->canRedo())
         return CommandResult::failed(isUndo ? tr("nothing to undo") : tr("nothing to redo"));
       const QString step = isUndo ? stack->undoText() : stack->redoText();
@@ -298,10 +300,11 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
              !partition->result.bisections[node].fiedlerVector.empty();
     };
     if (c.kind == ColourBy::Kind::Fiedler && !hasFiedler(std::size_t(c.bisection)))
-      return CommandResult::refused(CommandRefusal::NotApplicable,
-                                    tr("there is no Fiedler vector of bisection %1 to show: partition the mesh "
-                                       "by spectral bisection first (partition DIM spectral)")
-                                        .arg(c.bisection));
+      return CommandResult::refused(
+          CommandRefusal::NotApplicable,
+          tr("there is no Fiedler vector of bisection %1 to show: partition the mesh "
+             "by spectral bisection first (partition DIM spectral)")
+              .arg(c.bisection));
     w.displaySettings()->setColourBy(c);
     const bool needsSolution = c.kind == ColourBy::Kind::Flow || c.kind == ColourBy::Kind::Measure;
     QString out = tr("Colouring by %1").arg(a.text("NAME"));
@@ -373,7 +376,8 @@ void addExports(CommandRegistry& r, MainWindow& w) {
   Command screenshot;
   screenshot.name = "screenshot";
   screenshot.title = tr("Cannot write the file");
-  screenshot.params = {P::file(), P::integer("W", 16, 8192).orNot(), P::integer("H", 16, 8192).withPrevious()};
+  screenshot.params = {P::file(), P::integer("W", 16, 8192).orNot(),
+                       P::integer("H", 16, 8192).withPrevious()};
   screenshot.help =
       tr("Saves the mesh view as a PNG image: at the view's size, or W by H pixels showing what the view "
          "shows (the view's part of the model fitted into the picture, centred).");
@@ -489,10 +493,15 @@ void registerStudioCommands(CommandRegistry& registry, MainWindow& window) {
 
 void addUndoRedoActions(MainWindow& window, QMenu& menu) {
   QUndoStack* stack = window.document()->undoStack();
-  QAction* undo = menu.addAction(QObject::tr("&Undo"), &window, [&window] { window.runCommand("undo"); });
+  const RunCommand run = [&window](const QString& name, const QStringList& arguments) {
+    window.runCommand(name, arguments);
+  };
+  QAction* undo = menu.addAction(QObject::tr("&Undo"));
+  bindCommand(undo, run, "undo");
   undo->setShortcuts(KeyboardRules::undoKeys());  // the window's whatever has the focus (KeyboardRules.h)
   undo->setToolTip(QObject::tr("Undo the last change of the mesh (the undo command)"));
-  QAction* redo = menu.addAction(QObject::tr("&Redo"), &window, [&window] { window.runCommand("redo"); });
+  QAction* redo = menu.addAction(QObject::tr("&Redo"));
+  bindCommand(redo, run, "redo");
   redo->setShortcuts(KeyboardRules::redoKeys());
   redo->setToolTip(QObject::tr("Redo the change undo undid (the redo command)"));
   const auto follow = [stack, undo, redo] {
