@@ -54,7 +54,9 @@ QStringList expand(const BatchFlag& row, const QString& value) {
   return out;
 }
 
-QString flagWithValue(const BatchFlag& row) { return row.value.isEmpty() ? row.flag : row.flag + ' ' + row.value; }
+QString flagWithValue(const BatchFlag& row) {
+  return row.value.isEmpty() ? row.flag : row.flag + ' ' + row.value;
+}
 
 // The program's own options (not commands), for the unknown-option message and --help.
 const char* const kProgramOptions[] = {"--commands", "--verbose", "--quit", "--help", "-h", "--version"};
@@ -117,7 +119,8 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
       given[positional++ == 0 ? "--open" : "--open-solution"] = a;
       continue;
     }
-    const auto row = std::find_if(table.begin(), table.end(), [&a](const BatchFlag& f) { return f.flag == a; });
+    const auto row =
+        std::find_if(table.begin(), table.end(), [&a](const BatchFlag& f) { return f.flag == a; });
     if (row == table.end()) {
       QStringList known;
       for (const char* o : kProgramOptions) known << o;
@@ -223,12 +226,16 @@ QString batchUsage(const CommandRegistry& registry) {
   const auto row = [&out](const QString& left, const QString& right) {
     out << QStringLiteral("  %1 %2").arg(left, -28).arg(right);
   };
-  out << QObject::tr("Batch flags: each is a command (or an argument of one); they run in this order, whatever");
+  out << QObject::tr(
+      "Batch flags: each is a command (or an argument of one); they run in this order, whatever");
   out << QObject::tr("their order here, then the lines of --commands FILE:");
   for (const BatchFlag& f : batchFlags()) {
     QString command = f.runs ? f.command : f.command + " ...";
     for (const QString& w : f.words)
-      command += ' ' + (w == "%" ? f.value : w == "%1" ? QStringLiteral("W") : w == "%2" ? QStringLiteral("H") : w);
+      command += ' ' + (w == "%"    ? f.value
+                        : w == "%1" ? QStringLiteral("W")
+                        : w == "%2" ? QStringLiteral("H")
+                                    : w);
     QString right = command;
     if (!f.help.isEmpty()) right = QStringLiteral("%1  %2").arg(command, -30).arg(f.help);
     row(flagWithValue(f), right);
