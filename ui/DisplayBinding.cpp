@@ -11,14 +11,24 @@ void bindDisplaySettings(DisplaySettings* store, DisplayPanel* display, QualityP
   store->setColourBy(display->colourBy());
   store->setContours(display->contoursOn(), display->contourLevels());
   store->setMarkWorst(quality->markWorst());
-  // The store's setters say nothing when nothing changes, so a round trip ends after one step.
-  QObject::connect(store, &DisplaySettings::optionsChanged, display, &DisplayPanel::setOptions);
+  // The store's setters say nothing when nothing changes, and the panel is set only when it shows
+  // something else (its setters announce every call, and the view redraws on each), so a change from
+  // either side reaches the view once.
+  QObject::connect(store, &DisplaySettings::optionsChanged, display, [display](const DisplayOptions& o) {
+    if (!(display->options() == o)) display->setOptions(o);
+  });
   QObject::connect(display, &DisplayPanel::optionsChanged, store, &DisplaySettings::setOptions);
-  QObject::connect(store, &DisplaySettings::colourByChanged, display, &DisplayPanel::setColourBy);
+  QObject::connect(store, &DisplaySettings::colourByChanged, display, [display](const ColourBy& c) {
+    if (!DisplaySettings::sameColouring(display->colourBy(), c)) display->setColourBy(c);
+  });
   QObject::connect(display, &DisplayPanel::colourByChanged, store, &DisplaySettings::setColourBy);
-  QObject::connect(store, &DisplaySettings::contoursChanged, display, &DisplayPanel::setContours);
+  QObject::connect(store, &DisplaySettings::contoursChanged, display, [display](bool on, int levels) {
+    if (display->contoursOn() != on || display->contourLevels() != levels) display->setContours(on, levels);
+  });
   QObject::connect(display, &DisplayPanel::contoursChanged, store, &DisplaySettings::setContours);
-  QObject::connect(store, &DisplaySettings::markWorstChanged, quality, &QualityPanel::setMarkWorst);
+  QObject::connect(store, &DisplaySettings::markWorstChanged, quality, [quality](bool on) {
+    if (quality->markWorst() != on) quality->setMarkWorst(on);
+  });
 }
 
 }  // namespace harley::ui

@@ -1,5 +1,8 @@
 #include "MainWindow.h"
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include <QAbstractButton>
 #include <QApplication>
 #include <QCloseEvent>
@@ -17,19 +20,18 @@
 #include <QStatusBar>
 #include <QTextStream>
 #include <QUrl>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
+#include "DisplayBinding.h"
 #include "KeyboardRules.h"
-#include "commands/CommandRegistry.h"
 #include "commands/ActionBinding.h"
+#include "commands/CommandRegistry.h"
 #include "commands/EditCommands.h"
 #include "commands/RegionCommands.h"
-#include "commands/ViewCommands.h"
 #include "commands/StudioCommands.h"
+#include "commands/ViewCommands.h"
 #include "domain/CurveValidation.h"
 #include "io/PointFile.h"
 #include "model/AppResources.h"
@@ -44,7 +46,6 @@
 #include "model/PassRelay.h"
 #include "model/Settings.h"
 #include "model/UnsavedChanges.h"
-#include "DisplayBinding.h"
 #include "panels/AboutDialog.h"
 #include "panels/AdaptPanel.h"
 #include "panels/ConsolePanel.h"
@@ -243,7 +244,8 @@ void MainWindow::nameButtonCommands() {
       {consolePanel_, "saveHistory", "save-history", {}, true},
   };
   for (const Entry& e : entries)
-    if (auto* b = e.panel->findChild<QAbstractButton*>(e.button)) nameCommand(b, e.command, e.arguments, e.asks);
+    if (auto* b = e.panel->findChild<QAbstractButton*>(e.button))
+      nameCommand(b, e.command, e.arguments, e.asks);
   if (auto* copy = logPanel_->findChild<QAbstractButton*>("copyLog"))
     markNotACommand(copy, tr("copies the log to the clipboard; it changes nothing in the studio"));
 }
@@ -333,12 +335,11 @@ void MainWindow::buildActions() {
   });
   nameCommand(exportVtuAction_, "export-vtu", {}, true);
   buildPartitionExports(file);
-  nameCommand(file->addAction(tr("Export &picture (PNG)…"), this,
-                              [this] {
-                                exportDialog(tr("Export picture"), tr("PNG images (*.png)"), "png",
-                                             "screenshot");
-                              }),
-              "screenshot", {}, true);
+  nameCommand(
+      file->addAction(
+          tr("Export &picture (PNG)…"), this,
+          [this] { exportDialog(tr("Export picture"), tr("PNG images (*.png)"), "png", "screenshot"); }),
+      "screenshot", {}, true);
   file->addSeparator();
   fileMenu_ = file;
   quitAction_ = file->addAction(tr("&Quit"));
@@ -375,10 +376,10 @@ void MainWindow::buildActions() {
   add(mesh, tr("&Refine"), QKeySequence(tr("Ctrl+R")), "refine");
   add(mesh, tr("&Smooth"), QKeySequence(tr("Ctrl+M")), "smooth");
   // Esc: the cancel command when a job runs (Esc otherwise belongs to the view and the tools).
-  QAction* cancel = mesh->addAction(tr("&Cancel the running operation"), QKeySequence(Qt::Key_Escape), this,
-                                    [this] {
-                                      if (job_->isRunning()) runCommand("cancel");
-                                    });
+  QAction* cancel =
+      mesh->addAction(tr("&Cancel the running operation"), QKeySequence(Qt::Key_Escape), this, [this] {
+        if (job_->isRunning()) runCommand("cancel");
+      });
   cancel->setObjectName("cancelJob");
   nameCommand(cancel, "cancel");
   add(mesh, tr("&Adapt to the solution"), {}, "adapt");
@@ -810,12 +811,12 @@ bool MainWindow::startAdaptAgain() {
 bool MainWindow::startRegionEdit(bool refine, std::function<RegionEditOutcome(ProgressObserver&)> work,
                                  std::function<void(const EditResult&)> applied) {
   const QString title = refine ? tr("Refine region") : tr("Smooth region");
-  return runJob<RegionEditOutcome>(
-      title, refine ? refinementPanel_->progress() : smoothingPanel_->progress(), std::move(work),
-      [this, applied = std::move(applied)](RegionEditOutcome& outcome) {
-        const EditResult r = editing_->controller()->applyRegionEdit(outcome);
-        if (applied) applied(r);
-      });
+  return runJob<RegionEditOutcome>(title, refine ? refinementPanel_->progress() : smoothingPanel_->progress(),
+                                   std::move(work),
+                                   [this, applied = std::move(applied)](RegionEditOutcome& outcome) {
+                                     const EditResult r = editing_->controller()->applyRegionEdit(outcome);
+                                     if (applied) applied(r);
+                                   });
 }
 
 // The view drawn at `size`: the camera's scale grows so the part of the model the view shows fits (the

@@ -236,9 +236,14 @@ QString batchUsage(const CommandRegistry& registry) {
                         : w == "%1" ? QStringLiteral("W")
                         : w == "%2" ? QStringLiteral("H")
                                     : w);
-    QString right = command;
-    if (!f.help.isEmpty()) right = QStringLiteral("%1  %2").arg(command, -30).arg(f.help);
-    row(flagWithValue(f), right);
+    const QString line =
+        QStringLiteral("  %1 %2  %3").arg(flagWithValue(f), -28).arg(command, -28).arg(f.help);
+    if (line.trimmed().size() + 2 <= 110 || f.help.isEmpty()) {
+      out << line.trimmed().prepend("  ");
+    } else {  // the help below, where it fits
+      row(flagWithValue(f), command);
+      out << QString(33, ' ') + f.help;
+    }
   }
   out << QString() << QObject::tr("Commands (the console's help; in a --commands file, one a line):");
   for (const QString& name : registry.names()) out << "  " + registry.find(name)->syntax();

@@ -109,7 +109,7 @@ class HelpAndHistoryTest : public QObject {
     const test::ProgramOutcome run = test::runProgram(dir_, HARLEY_STUDIO_EXE, "--help");
     QCOMPARE(run.exitCode, 0);
     for (const char* word : {"--partition DIM", "--partition-type", "--refine-cut", "--export-part",
-                             "--export-pvtu", "part or fiedler", "save-history FILE", "export-quality FILE",
+                             "--export-pvtu", "|part|fiedler|", "save-history FILE", "export-quality FILE",
                              "go-to-worst", "mark-worst", "user-guide", "command-reference"})
       QVERIFY2(run.out.find(word) != std::string::npos, word);
   }

@@ -22,7 +22,8 @@ void bindCommand(QAction* action, const RunCommand& run, const QString& name, co
 void bindCommand(QAbstractButton* button, const RunCommand& run, const QString& name,
                  const QStringList& arguments) {
   nameCommand(button, name, arguments);
-  QObject::connect(button, &QAbstractButton::clicked, button, [run, name, arguments] { run(name, arguments); });
+  QObject::connect(button, &QAbstractButton::clicked, button,
+                   [run, name, arguments] { run(name, arguments); });
 }
 
 void bindToggleCommand(QAction* action, const RunCommand& run, const QString& name,
@@ -34,7 +35,9 @@ void bindToggleCommand(QAction* action, const RunCommand& run, const QString& na
   });
 }
 
-void markNotACommand(QObject* control, const QString& why) { control->setProperty(kNotACommandProperty, why); }
+void markNotACommand(QObject* control, const QString& why) {
+  control->setProperty(kNotACommandProperty, why);
+}
 
 QString boundCommandLine(const QObject* trigger, bool checked) {
   const QString name = trigger->property(kCommandProperty).toString();

@@ -25,9 +25,9 @@ class QObject;
 namespace harley::ui {
 
 /// The properties of the table, on the QAction or the button.
-inline constexpr char kCommandProperty[] = "harleyCommand";             ///< QString: the command's name
+inline constexpr char kCommandProperty[] = "harleyCommand";               ///< QString: the command's name
 inline constexpr char kCommandArgumentsProperty[] = "harleyCommandArgs";  ///< QStringList: fixed arguments
-inline constexpr char kCommandToggleProperty[] = "harleyCommandToggle";  ///< bool: `on|off` appended
+inline constexpr char kCommandToggleProperty[] = "harleyCommandToggle";   ///< bool: `on|off` appended
 inline constexpr char kCommandAsksProperty[] = "harleyCommandAsks";  ///< bool: the rest is asked for first
 inline constexpr char kNotACommandProperty[] = "harleyNotACommand";  ///< QString: why it runs no command
 

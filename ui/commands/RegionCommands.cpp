@@ -107,7 +107,8 @@ void addRefineRegion(CommandRegistry& r, MainWindow& w) {
     RegionRefinementOptions o;
     o.refinement = s.options();
     o.maxNewCells = o.refinement.maxCells;
-    return runRegionEdit(w, true, tr("Refine region"), w.editing()->controller()->prepareRegionEdit(region, o));
+    return runRegionEdit(w, true, tr("Refine region"),
+                         w.editing()->controller()->prepareRegionEdit(region, o));
   };
   r.add(std::move(c));
 }
@@ -138,7 +139,8 @@ void addSmoothRegion(CommandRegistry& r, MainWindow& w) {
     RegionSmoothingOptions o;
     o.coefficient = s.coefficient;
     o.iterations = s.iterations;
-    return runRegionEdit(w, false, tr("Smooth region"), w.editing()->controller()->prepareRegionEdit(region, o));
+    return runRegionEdit(w, false, tr("Smooth region"),
+                         w.editing()->controller()->prepareRegionEdit(region, o));
   };
   r.add(std::move(c));
 }

@@ -37,9 +37,9 @@ std::vector<std::pair<QString, QDockWidget*>> docksByName(MainWindow& w) {
 }
 
 const std::pair<const char*, EditToolbar::Tool> kTools[] = {
-    {"select", EditToolbar::Tool::Select},   {"insert", EditToolbar::Tool::Insert},
-    {"delete", EditToolbar::Tool::Delete},   {"move", EditToolbar::Tool::Move},
-    {"swap", EditToolbar::Tool::Swap},       {"box", EditToolbar::Tool::BoxRegion},
+    {"select", EditToolbar::Tool::Select},     {"insert", EditToolbar::Tool::Insert},
+    {"delete", EditToolbar::Tool::Delete},     {"move", EditToolbar::Tool::Move},
+    {"swap", EditToolbar::Tool::Swap},         {"box", EditToolbar::Tool::BoxRegion},
     {"lasso", EditToolbar::Tool::LassoRegion},
 };
 
@@ -48,7 +48,8 @@ void addShow(CommandRegistry& r, MainWindow& w) {
       "show",
       {P::choice("ITEM", {"edges", "vertices", "curves", "cell-numbers", "scale-bar"}),
        P::choice("STATE", {"on", "off", "auto"})},
-      tr("Shows or hides the cell edges, the vertices, the boundary curves, the cell numbers or the scale bar "
+      tr("Shows or hides the cell edges, the vertices, the boundary curves, the cell numbers or the scale "
+         "bar "
          "(the View menu's toggles and the Display panel's boxes); edges auto: drawn when not denser than a "
          "few pixels."));
   show.check = [](const CommandArgs& a) {
@@ -88,9 +89,9 @@ void addShow(CommandRegistry& r, MainWindow& w) {
 void addWindow(CommandRegistry& r, MainWindow& w) {
   QStringList panels;
   for (const auto& [name, dock] : docksByName(w)) panels << name;
-  Command panel = viewCommand("panel", {P::file("NAME"), P::choice("on|off", {"on", "off"})},
-                              tr("Shows (on) or hides (off) a panel of the window (View > Panels): %1.")
-                                  .arg(panels.join(", ")));
+  Command panel = viewCommand(
+      "panel", {P::file("NAME"), P::choice("on|off", {"on", "off"})},
+      tr("Shows (on) or hides (off) a panel of the window (View > Panels): %1.").arg(panels.join(", ")));
   panel.run = [&w](const CommandArgs& a) {
     for (const auto& [name, dock] : docksByName(w)) {
       if (name != a.text("NAME")) continue;

@@ -26,9 +26,9 @@ void addDisplayActions(QMenu* menu, DisplaySettings* display, MeshView* view, co
                              "showVertices", "vertices");
   QAction* curves =
       toggle(QObject::tr("Show &curves"), QObject::tr("Draw the boundary curves"), "showCurves", "curves");
-  QAction* numbers = toggle(QObject::tr("Show cell &numbers"),
-                            QObject::tr("Number the cells when few are in view"), "showCellNumbers",
-                            "cell-numbers");
+  QAction* numbers =
+      toggle(QObject::tr("Show cell &numbers"), QObject::tr("Number the cells when few are in view"),
+             "showCellNumbers", "cell-numbers");
   QAction* scale = toggle(QObject::tr("Show &scale bar"), QObject::tr("A scale bar in model units"),
                           "showScaleBar", "scale-bar");
   QAction* box = menu->addAction(QObject::tr("&Box zoom"));

@@ -61,7 +61,8 @@ EditToolbar::EditToolbar(QMainWindow* window, Document* document, MeshView* view
       {Tool::Move, "move", tr("Move"), Qt::Key_M, tr("Move (M): drag a vertex to a new place")},
       {Tool::Swap, "swap", tr("Swap"), Qt::Key_W, tr("Swap (W): click to swap the nearest edge")},
       {Tool::BoxRegion, "box", tr("Box"), Qt::Key_B, tr("Box region (B): drag a box to select cells")},
-      {Tool::LassoRegion, "lasso", tr("Lasso"), Qt::Key_L, tr("Lasso region (L): draw round the cells to select")},
+      {Tool::LassoRegion, "lasso", tr("Lasso"), Qt::Key_L,
+       tr("Lasso region (L): draw round the cells to select")},
   };
   for (const Entry& e : entries) {
     QAction* a = toolBar_->addAction(e.text);
