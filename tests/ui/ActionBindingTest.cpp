@@ -273,7 +273,7 @@ class ActionBindingTest : public QObject, test::StudioWindowFixture {
     QTest::mouseRelease(view, Qt::LeftButton, {}, to);
     QAction* refine = window_->editing()->refineRegionAction();
     QVERIFY(refine->isEnabled());
-    const std::size_t before = window_->document()->mesh().mesh->cellCount();
+    const std::size_t before = window_->document()->view().mesh->cellCount();
     QSignalSpy started(&registry(), &CommandRegistry::commandStarted);
     refine->trigger();
     window_->job()->waitForOutcome();
@@ -281,16 +281,16 @@ class ActionBindingTest : public QObject, test::StudioWindowFixture {
     QCOMPARE(started.size(), 1);
     const QString line = started.first().at(0).toString();
     QVERIFY2(line.startsWith("refine-region box "), qPrintable(line));
-    const std::size_t refined = window_->document()->mesh().mesh->cellCount();
+    const std::size_t refined = window_->document()->view().mesh->cellCount();
     QVERIFY2(refined > before, qPrintable(QString("%1 -> %2: %3 / %4")
                                               .arg(before)
                                               .arg(refined)
                                               .arg(line, window_->logPanel()->text().right(400))));
     QVERIFY(window_->runCommandToEnd("undo"));
-    QCOMPARE(window_->document()->mesh().mesh->cellCount(), before);
+    QCOMPARE(window_->document()->view().mesh->cellCount(), before);
     const ParsedCommand again = registry().parse(line);
     QVERIFY(!registry().runToEnd(again).failedNow());
-    QCOMPARE(window_->document()->mesh().mesh->cellCount(), refined);
+    QCOMPARE(window_->document()->view().mesh->cellCount(), refined);
 
     QAction* lasso = window_->editing()->toolAction(EditToolbar::Tool::LassoRegion);
     lasso->trigger();
@@ -322,7 +322,7 @@ class ActionBindingTest : public QObject, test::StudioWindowFixture {
       dropFiles(window_.get(), {soln, grid});
     });
     QVERIFY(window_->document()->hasMesh());
-    QVERIFY(window_->document()->mesh().solution);
+    QVERIFY(window_->document()->view().solution);
     verifyRuns("drop one", "open " + example("examples/case1.input"),
                [this] { dropFiles(window_.get(), {example("examples/case1.input")}); });
     QVERIFY(window_->document()->hasInput());
@@ -333,7 +333,7 @@ class ActionBindingTest : public QObject, test::StudioWindowFixture {
   void theRegistryAnswersBusyForEveryCommand() {
     openCase3();
     startLongJob();
-    const auto mesh = window_->document()->mesh().mesh;
+    const quint64 revision = window_->document()->revision();
     int refused = 0;
     for (const QString& name : registry().names()) {
       const auto command = registry().find(name);
@@ -348,7 +348,7 @@ class ActionBindingTest : public QObject, test::StudioWindowFixture {
     }
     QVERIFY(refused >= 25);
     QVERIFY(window_->job()->isRunning());
-    QCOMPARE(window_->document()->mesh().mesh, mesh);
+    QCOMPARE(window_->document()->revision(), revision);  // nothing changed it
     QVERIFY(window_->runCommandToEnd("show", {"vertices", "on"}));
     QVERIFY(window_->runCommandToEnd("cancel"));
     window_->job()->waitForOutcome();

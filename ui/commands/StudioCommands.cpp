@@ -32,7 +32,7 @@ QString tr(const char* text) { return QObject::tr(text); }
 
 // "123 cells, 70 vertices; target reached" for the document's mesh (its grid's counts).
 QString meshSummary(const Document& document) {
-  const MeshSnapshot& m = document.mesh();
+  const DocumentView m = document.view();
   if (!m.mesh) return tr("no mesh");
   QString s = tr("%1 cells, %2 vertices")
                   .arg(m.mesh->cellCount())
@@ -167,14 +167,14 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
     }
     if (a.has("max-cells")) s.maxCells = std::size_t(a.integer("max-cells"));
     w.operationSettings()->setRefine(s);
-    const std::size_t before = w.document()->hasMesh() ? w.document()->mesh().mesh->cellCount() : 0;
+    const std::size_t before = w.document()->hasMesh() ? w.document()->view().mesh->cellCount() : 0;
     Document* document = w.document();
     return startWindowJob(
         w, tr("Refine"), [&w] { return w.startRefinement(); },
         [document, before, limit = s.maxCells](const JobEnd& end) {
           // A refinement that added no cell says why, not only the stop (issue 17: a limit below the
           // triangulation's count "reached" the limit at once).
-          const std::size_t after = document->mesh().mesh->cellCount();
+          const std::size_t after = document->view().mesh->cellCount();
           if (after != before) return CommandResult::ok(end.title + ": " + meshSummary(*document));
           if (limit != 0 && before >= limit)
             return CommandResult::ok(
@@ -289,13 +289,13 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
     ColourBy c = *colourByName(a.text("NAME"));
     if (c.kind == ColourBy::Kind::Measure) c.measure = w.operationSettings()->adapt().measureChoice();
     if (a.has("bisection")) c.bisection = int(a.integer("bisection"));
-    const MeshSnapshot& m = w.document()->mesh();
-    const auto& partition = m.partition;
+    const DocumentView m = w.document()->view();
+    const PartitionState* partition = m.partition;
     if (c.kind == ColourBy::Kind::Part && !partition)
       return CommandResult::refused(CommandRefusal::NotApplicable,
                                     tr("there is no partition to colour by: partition the mesh first "
                                        "(partition DIM)"));
-    const auto hasFiedler = [&partition](std::size_t node) {
+    const auto hasFiedler = [partition](std::size_t node) {
       return partition && node < partition->result.bisections.size() &&
              !partition->result.bisections[node].fiedlerVector.empty();
     };
