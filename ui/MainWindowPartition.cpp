@@ -4,6 +4,7 @@
 #include <QMenu>
 
 #include "MainWindow.h"
+#include "commands/ActionBinding.h"
 #include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
 #include "model/PartitionState.h"
@@ -32,7 +33,13 @@ void MainWindow::buildPartition() {
   connect(partitionPanel_, &PartitionPanel::cancelRequested, this, [this] { runCommand("cancel"); });
   connect(partitionPanel_, &PartitionPanel::fiedlerBisectionChanged, displayPanel_,
           &DisplayPanel::setFiedlerBisection);
-  connect(partitionPanel_, &PartitionPanel::colourRequested, displayPanel_, &DisplayPanel::setColourBy);
+  // Colour by part and Show Fiedler vector are the colour-by command.
+  connect(partitionPanel_, &PartitionPanel::colourRequested, this, [this](const ColourBy& colour) {
+    if (colour.kind == ColourBy::Kind::Fiedler)
+      runCommand("colour-by", {"fiedler", "bisection", QString::number(colour.bisection)});
+    else
+      runCommand("colour-by", {"part"});
+  });
   connect(partitionPanel_, &PartitionPanel::boundariesToggled, this, [this](bool on) {
     partitionOverlay_->setBoundariesVisible(on);
     view_->requestRender();
@@ -73,6 +80,12 @@ void MainWindow::buildPartitionExports(QMenu* file) {
                                                      : "export-pvtu");
     });
     action->setToolTip(tip);
+    nameCommand(action,  // the file is asked for first
+                kind == PartitionFile::Parts      ? "export-part"
+                : kind == PartitionFile::Schedule ? "export-schedule"
+                : kind == PartitionFile::Vtu      ? "export-partitioned-vtu"
+                                                  : "export-pvtu",
+                {}, true);
     partitionExportActions_.push_back(action);
   };
   add(tr("Export part &file…"), tr("GRID.part.P: each cell's part, one a line, in grid cell order"),
