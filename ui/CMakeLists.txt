@@ -46,6 +46,7 @@ add_library(harley_ui STATIC
   panels/RecoveryPrompt.cpp
   render/VtkRenderWidget.cpp
   render/MeshView.cpp
+  render/MeshScene.cpp
   render/RenderData.cpp
   render/ScaleBar.cpp
   render/CellNumbers.cpp

@@ -743,6 +743,7 @@ bool MainWindow::startAdaptAgain() {
 }
 
 QString MainWindow::exportPng(const QString& path) {
+  view_->waitForScene(true);  // the document's picture in full detail, not the one before or its coarse copy
   const QImage image = view_->grabImage();
   if (image.isNull()) return tr("The view has no picture yet.");
   // Through a temporary file and a rename, as every output.

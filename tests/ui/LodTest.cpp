@@ -160,6 +160,7 @@ class LodTest : public QObject {
     QVERIFY(window_->startTriangulation(SwapCriterion::MaxMin));
     window_->job()->waitForOutcome();
     QTRY_VERIFY(doc()->hasMesh());
+    view()->waitForScene();  // built on the worker: the mesh is above MeshView::kBackgroundCells
     QVERIFY(view()->shownCellCount() > 100'000);
     view()->lod().setMinCells(kMinCells);
     view()->lod().setTargetCells(kTarget);
@@ -221,6 +222,7 @@ class LodTest : public QObject {
     setOptions(EdgeMode::Hidden, false);
     QVERIFY(window_->startSmoothing());
     window_->job()->waitForOutcome();
+    view()->waitForScene();
     QVERIFY(view()->lodShown());
     const QImage coarse = grab("new-mesh-coarse");
     QTRY_VERIFY(!view()->lodShown());
@@ -228,6 +230,7 @@ class LodTest : public QObject {
     QVERIFY(coarse != full);
     view()->lod().setMinCells(std::numeric_limits<long long>::max());
     view()->showDocument(*doc());
+    view()->waitForScene();
     QVERIFY(!view()->lodShown());
     QCOMPARE(grab("new-mesh-without-lod"), full);
   }
@@ -264,6 +267,7 @@ class LodTest : public QObject {
 
   void theLodCarriesTheFieldAndFollowsIt() {
     view()->setColouring(CellMeasure::MinAngle);
+    view()->waitForScene();  // whose copy the worker made with the mesh's
     wheel(1);
     QVERIFY(view()->lodShown());
     QCOMPARE(view()->lod().builds(), 1);
@@ -271,6 +275,7 @@ class LodTest : public QObject {
     QTRY_VERIFY(!view()->lodShown());
     // Another measure: a new copy with the new field.
     view()->setColouring(CellMeasure::MaxAngle);
+    view()->waitForScene();
     QCOMPARE(view()->colourArrayName(), QString::fromStdString(view()->field()->name));
     wheel(1);
     QCOMPARE(view()->lod().builds(), 2);
@@ -283,6 +288,7 @@ class LodTest : public QObject {
     QCOMPARE(view()->lod().builds(), 1);
     QTRY_VERIFY(!view()->lodShown());
     view()->setThreshold(CellThreshold{CellMeasure::MinAngle, 45.0});
+    view()->waitForScene();
     const long long shown = view()->shownCellCount();
     QVERIFY(shown > kMinCells && shown < (long long)mesh().cellCount());
     wheel(1);
@@ -291,6 +297,7 @@ class LodTest : public QObject {
     QVERIFY(view()->lod().data()->GetNumberOfPolys() < shown);
     QTRY_VERIFY(!view()->lodShown());
     view()->setThreshold(std::nullopt);
+    view()->waitForScene();
     wheel(1);
     QCOMPARE(view()->lod().builds(), 3);
     QTRY_VERIFY(!view()->lodShown());

@@ -52,6 +52,11 @@ void BackgroundTask::finish() {
   worker_.drop();
 }
 
+void BackgroundTask::deliverNow() {
+  // Each end delivers, or starts the pending request (which the next pass waits for).
+  while (worker_.isRunning()) worker_.waitForEnd();
+}
+
 void BackgroundTask::waitForResult() {
   // The worker's end arrives as a queued event: keep handling events until the newest request is done.
   while (isBusy()) {

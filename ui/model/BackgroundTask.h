@@ -34,6 +34,9 @@ class BackgroundTask : public QObject {
   bool isBusy() const { return worker_.isRunning() || static_cast<bool>(pending_); }
   /// Blocks (running the event loop) until the newest request is delivered (for tests).
   void waitForResult();
+  /// Blocks without running the event loop until the newest request has run, and delivers its result now
+  /// (the mesh view's scene before a screenshot).
+  void deliverNow();
 
  signals:
   /// A result was delivered (after its GUI-thread part ran).

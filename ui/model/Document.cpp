@@ -55,6 +55,9 @@ void DocumentCommand::redo() { document_->redoCommand(*this); }
 Document::Document(QObject* parent) : QObject(parent), editor_(domain_) {}
 
 Document::~Document() {
+  // Whoever reads the domain off the GUI thread stops first (the view's scene build, the quality panel's
+  // statistics: both may outlive the document by a moment, as a window's widgets do its members).
+  emit aboutToChange();
   // The commands refer to this document: they go first.
   undoStack_.clear();
 }

@@ -32,6 +32,16 @@ void InteractionLod::setTargetCells(long long cells) {
   sourceTime_ = 0;
 }
 
+void InteractionLod::adopt(vtkPolyData* copy, const ClusterGrid& grid, vtkPolyData* source, double seconds) {
+  data_ = copy;
+  grid_ = grid;
+  source_ = source;
+  sourceTime_ = source->GetMTime();
+  lastBuildSeconds_ = seconds;
+  ++builds_;
+  mapper_->SetInputData(data_);
+}
+
 bool InteractionLod::update(bool moving, vtkActor* meshActor, vtkPolyDataMapper* meshMapper,
                             vtkPolyData* source) {
   const bool use = moving && meshActor && meshMapper && source && source->GetNumberOfPolys() > minCells_;

@@ -39,6 +39,9 @@ class InteractionLod {
   /// source has more than minCells() polys, building it when it is missing or out of date; otherwise
   /// draws the mesh actor and hides the copy. Null arguments: the copy is hidden. Returns shown().
   bool update(bool moving, vtkActor* meshActor, vtkPolyDataMapper* meshMapper, vtkPolyData* source);
+  /// Takes `copy`, clustered on `grid` from `source` as it is now (off the GUI thread: render/MeshScene.h),
+  /// as the copy of `source`, so the next update() need not build one; counts as a build.
+  void adopt(vtkPolyData* copy, const ClusterGrid& grid, vtkPolyData* source, double seconds);
   /// Whether the copy is drawn instead of the mesh now.
   bool shown() const { return shown_; }
 
@@ -54,7 +57,7 @@ class InteractionLod {
   /// The copy's actor and mapper (hidden when not shown).
   vtkActor* actor() const;
   vtkPolyDataMapper* mapper() const;
-  /// How many copies were built, and how long the last build took.
+  /// How many copies were built (here or adopted), and how long the last build took.
   int builds() const { return builds_; }
   double lastBuildSeconds() const { return lastBuildSeconds_; }
 

@@ -32,6 +32,7 @@
 #include <limits>
 
 #include "geometry/Predicates.h"
+#include "model/BackgroundTask.h"
 #include "model/Picking.h"
 #include "render/CellNumbers.h"
 #include "render/ContourLines.h"
@@ -72,18 +73,6 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data,
 constexpr double kVerticesLift = 1e-3, kCurvesLift = 2e-3, kHighlightLift = 4e-3, kPickLift = 5e-3,
                  kMarksLift = 4.5e-3, kOverlayLift = 6e-3;
 
-// The mean edge length, from the mean cell area (an equilateral triangle's edge is 1.52 sqrt(area)).
-double meanEdgeOf(const Mesh& mesh) {
-  double area = 0.0;
-  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
-    if (!mesh.isCell(t)) continue;
-    const Triangle& T = mesh.triangle(t);
-    const Point2 &a = mesh.point(T.v[0]), &b = mesh.point(T.v[1]), &c = mesh.point(T.v[2]);
-    area += 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-  }
-  return mesh.cellCount() > 0 ? 1.52 * std::sqrt(area / double(mesh.cellCount())) : 0.0;
-}
-
 }  // namespace
 
 MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
@@ -117,11 +106,18 @@ MeshView::MeshView(QWidget* parent) : VtkRenderWidget(parent) {
   connect(lodIdle_, &QTimer::timeout, this, [this] {
     if (!dragging_) endMove();
   });
+  sceneTask_ = std::make_unique<BackgroundTask>();
   // The cursor's coordinates follow it without a button pressed.
   setMouseTracking(true);
 }
 
-MeshView::~MeshView() { renderer()->RemoveObserver(frameObserver_); }
+MeshView::~MeshView() {
+  // A build under way ends first (it may read the document and it hands its scene to this view).
+  if (gate_) gate_->cancel();
+  sceneTask_.reset();
+  QObject::disconnect(aboutToChange_);
+  renderer()->RemoveObserver(frameObserver_);
+}
 
 void MeshView::frameProps(vtkObject*, unsigned long, void*) {
   vtkPropCollection* props = renderer()->GetViewProps();
@@ -153,72 +149,192 @@ void MeshView::setFrame(const ViewFrame& frame) {
   frameMatrix_->DeepCopy(frame.matrix().data());
 }
 
+void MeshView::watch(const Document& document) {
+  if (document_ == &document) return;
+  QObject::disconnect(aboutToChange_);
+  document_ = &document;
+  // Direct: the document is written right after it returns.
+  aboutToChange_ = connect(&document, &Document::aboutToChange, this, &MeshView::documentAboutToChange,
+                           Qt::DirectConnection);
+}
+
+void MeshView::documentAboutToChange() {
+  if (!gate_ || !gate_->abandon()) return;  // no build reading the document
+  // The build stopped reading and will not deliver: the change's changed() asks for a new one; when
+  // none comes (a refused edit changes nothing), the view builds again from the document as it is.
+  gate_.reset();
+  sceneOutOfDate_ = true;
+  QMetaObject::invokeMethod(
+      this,
+      [this] {
+        if (sceneOutOfDate_ && document_) showDocument(*document_);
+      },
+      Qt::QueuedConnection);
+}
+
 void MeshView::showDocument(const Document& document) {
-  for (vtkActor* a :
-       {meshActor_.Get(), pointsActor_.Get(), curvesActor_.Get(), highlightActor_.Get(), contourActor_.Get()})
-    if (a) renderer()->RemoveActor(a);
-  if (dashedContourActor_) renderer()->RemoveActor(dashedContourActor_);
-  meshActor_ = pointsActor_ = curvesActor_ = highlightActor_ = contourActor_ = dashedContourActor_ = nullptr;
-  meshMapper_ = nullptr;
-  meshData_ = nullptr;
-  for (vtkActor* a : {verticesActor_.Get(), pickActor_.Get()})
-    if (a) renderer()->RemoveActor(a);
-  verticesActor_ = pickActor_ = nullptr;
+  watch(document);
+  if (highlightActor_) renderer()->RemoveActor(highlightActor_);
+  highlightActor_ = nullptr;
+  highlighted_ = -1;
+  if (pickActor_) renderer()->RemoveActor(pickActor_);
+  pickActor_ = nullptr;
   picked_.reset();
   cellNumber_.clear();
   snapshot_ = document.view();
-
-  // The content's bounds in model units; the render frame follows them when they leave it far behind.
-  bounds_ = {};
+  inputCurves_.clear();
+  for (const InputCurve& c : document.input().curves) inputCurves_.push_back(c.points);
   if (snapshot_.mesh) {
-    bounds_ = cellBounds(*snapshot_.mesh);
-  } else {
-    for (const Point2& p : document.input().interior) bounds_.add(p);
-    for (const InputCurve& c : document.input().curves)
-      for (const Point2& p : c.points) bounds_.add(p);
+    requestScene();
+    return;
   }
+  // No mesh: the input's points and curves, at once; a build under way is not wanted any more.
+  ++sceneGeneration_;
+  if (gate_) gate_->cancel();
+  gate_.reset();
+  scenePending_ = sceneOutOfDate_ = false;
+  clearMesh();
+  bounds_ = {};
+  for (const Point2& p : document.input().interior) bounds_.add(p);
+  for (const InputCurve& c : document.input().curves)
+    for (const Point2& p : c.points) bounds_.add(p);
   if (!frame_.suits(bounds_)) setFrame(ViewFrame::around(bounds_));
-
   meanEdge_ = 0.0;
-  if (snapshot_.mesh) {
-    const Mesh& mesh = *snapshot_.mesh;
-    // The field's own array only: the quality measures are computed when one is shown.
-    meshData_ = vtkSmartPointer<vtkPolyData>::New();
-    meshData_->SetPoints(renderPoints(mesh));
-    rebuildCells();
-    meshActor_ = actorFor(meshData_, &meshMapper_);
-    makeFlat(meshActor_, kMeshColour);
-    meshActor_->GetProperty()->SetEdgeColor(0.10, 0.12, 0.22);
-    renderer()->AddActor(meshActor_);
-    meanEdge_ = meanEdgeOf(mesh);
-  } else if (!document.input().interior.empty()) {
+  if (!document.input().interior.empty()) {
     pointsActor_ = actorFor(vtkio::pointsToPolyData(document.input().interior));
     const double yellow[3] = {1.0, 0.85, 0.2};
     makeFlat(pointsActor_, yellow);
     pointsActor_->GetProperty()->SetPointSize(4);
     renderer()->AddActor(pointsActor_);
   }
-  // The mesh's own curves (an opened grid's, or the input's as refinement split them), else the input's.
-  curves_.clear();
-  if (snapshot_.mesh && !snapshot_.curves.empty()) {
-    for (const DomainCurve& c : snapshot_.curves) {
-      curves_.emplace_back();
-      for (VertexId v : c.vertices) curves_.back().push_back(snapshot_.mesh->point(v));
-    }
-  } else {
-    for (const InputCurve& c : document.input().curves) curves_.push_back(c.points);
-  }
-  highlighted_ = -1;
+  curves_ = inputCurves_;
   buildCurves();
-  applyField();
-  applyContours();
-  // A new large mesh is drawn coarse first (the copy takes a tenth of the full mesh's first frame, whose
+  field_.reset();
+  scalarBar_->VisibilityOff();
+  applyOptions();
+  if (fitPending_) {
+    fitPending_ = false;
+    fitToView();
+  }
+  emit sceneReady();
+}
+
+void MeshView::clearMesh() {
+  for (vtkActor* a : {meshActor_.Get(), pointsActor_.Get(), contourActor_.Get(), dashedContourActor_.Get(),
+                      verticesActor_.Get()})
+    if (a) renderer()->RemoveActor(a);
+  meshActor_ = pointsActor_ = contourActor_ = dashedContourActor_ = verticesActor_ = nullptr;
+  contourSegments_ = dashedContourSegments_ = 0;
+  solidLevels_.clear();
+  dashedLevels_.clear();
+  meshMapper_ = nullptr;
+  meshData_ = nullptr;
+  slots_.clear();
+  incrementalValid_ = false;
+  cellNumber_.clear();
+}
+
+SceneRequest MeshView::sceneRequest() const {
+  SceneRequest r;
+  r.colourBy = colourBy_;
+  r.threshold = threshold_;
+  r.contours = contoursOn_;
+  r.contourLevels = contourLevels_;
+  r.lodMinCells = lod_->minCells();
+  r.lodTargetCells = lod_->targetCells();
+  return r;
+}
+
+bool MeshView::buildsInBackground() const {
+  // The worker keeps the document's state alive and is stopped by its aboutToChange: it needs the document.
+  return document_ && snapshot_.mesh && snapshot_.mesh->cellCount() >= backgroundCells_;
+}
+
+void MeshView::requestScene() {
+  sceneOutOfDate_ = false;
+  const quint64 generation = ++sceneGeneration_;
+  if (gate_) gate_->cancel();  // an older build's scene is not wanted any more
+  gate_.reset();
+  const SceneRequest request = sceneRequest();
+  if (!buildsInBackground()) {
+    const auto never = [] { return false; };
+    MeshScene scene;
+    readScene(snapshot_, request, scene, never);
+    finishScene(scene, request, never);
+    installScene(std::move(scene));
+    return;
+  }
+  scenePending_ = true;
+  auto gate = std::make_shared<SceneGate>();
+  gate_ = gate;
+  // What the snapshot points to in the state lives as long as the build (a state change replaces it without
+  // aboutToChange); the domain is the live one, read only while the gate is held.
+  const std::shared_ptr<const SolutionState> solution = document_->state().solution;
+  const std::shared_ptr<const PartitionState> partition = document_->state().partition;
+  sceneTask_->run([this, view = snapshot_, request, gate, solution, partition,
+                   generation](const std::atomic<bool>& stop) -> std::function<void()> {
+    const auto stopped = [&] { return stop.load() || gate->abandoned(); };
+    if (!gate->enter()) return {};
+    auto scene = std::make_shared<MeshScene>();
+    bool read = false;
+    try {
+      read = readScene(view, request, *scene, stopped);
+    } catch (...) {
+      gate->leave();
+      throw;
+    }
+    gate->leave();
+    if (!read || stopped() || !finishScene(*scene, request, stopped)) return {};
+    return [this, scene, generation] {
+      if (generation != sceneGeneration_) return;  // a newer request was made meanwhile
+      ++backgroundBuilds_;
+      installScene(std::move(*scene));
+    };
+  });
+}
+
+void MeshView::waitForScene(bool fullDetail) {
+  if (sceneOutOfDate_ && document_) showDocument(*document_);
+  if (scenePending_) sceneTask_->deliverNow();
+  if (fullDetail && !dragging_) endMove();
+}
+
+void MeshView::installScene(MeshScene scene) {
+  gate_.reset();
+  clearMesh();
+  meshData_ = scene.mesh;
+  slots_ = std::move(scene.cellSlots);
+  incremental_ = std::move(scene.incremental);
+  incrementalValid_ = scene.incrementalValid;
+  bounds_ = scene.bounds;
+  if (!frame_.suits(bounds_)) setFrame(ViewFrame::around(bounds_));
+  meanEdge_ = scene.meanEdge;
+  // The mesh's own curves (an opened grid's, or the input's as refinement split them), else the input's.
+  curves_ = scene.curves.empty() ? inputCurves_ : std::move(scene.curves);
+  buildCurves();
+  if (highlighted_ >= int(curves_.size())) highlightCurve(-1);
+  meshActor_ = actorFor(meshData_, &meshMapper_);
+  makeFlat(meshActor_, kMeshColour);
+  meshActor_->GetProperty()->SetEdgeColor(0.10, 0.12, 0.22);
+  renderer()->AddActor(meshActor_);
+  field_ = std::move(scene.field);
+  applyFieldColours();
+  installContours(std::move(scene.contours));
+  if (scene.lod) lod_->adopt(scene.lod, scene.lodGrid, meshData_, scene.lodSeconds);
+  scenePending_ = false;
+  // A new large picture is drawn coarse first (the copy takes a tenth of the full mesh's first frame, whose
   // buffers are built then), and in full detail when the idle time has passed, as after a move.
-  if (meshData_ && shownCellCount() > lod_->minCells()) {
+  if (shownCellCount() > lod_->minCells()) {
     moving_ = true;
     lodIdle_->start();
   }
+  showPick();
   applyOptions();
+  if (fitPending_) {
+    fitPending_ = false;
+    fitToView();
+  }
+  emit sceneReady();
 }
 
 void MeshView::buildCurves() {
@@ -235,22 +351,23 @@ void MeshView::buildCurves() {
 
 void MeshView::applyEdit(const DocumentView& snapshot, const EditChanges& changes) {
   snapshot_ = snapshot;
-  if (!snapshot_.mesh || !meshData_ || !meshActor_) return;  // the document's next change rebuilds all
+  if (!snapshot_.mesh) return;
+  if (!scenePending_ && (!meshData_ || !meshActor_)) return;  // the document's next change rebuilds all
   const Mesh& mesh = *snapshot_.mesh;
   // By parts only in the layout the incremental update follows: every cell shown, in slot order (with a
-  // threshold an edit can move cells into or out of the shown set: rebuild).
-  if (!threshold_ && incrementalValid_ && incremental_.apply(meshData_, mesh, changes)) {
+  // threshold an edit can move cells into or out of the shown set: rebuild), and only on the picture of
+  // the mesh before the edit (not while a newer one is being built).
+  if (!scenePending_ && !threshold_ && incrementalValid_ && incremental_.apply(meshData_, mesh, changes)) {
     ++incrementalUpdates_;
     slots_ = shownSlots(mesh);
+    meshGeometryChanged();
+    applyField();
+    applyContours();
+    applyOptions();
   } else {
     ++rebuildUpdates_;
-    meshData_->SetPoints(renderPoints(mesh));
-    rebuildCells();
+    requestScene();
   }
-  meshGeometryChanged();
-  applyField();
-  applyContours();
-  applyOptions();
 }
 
 void MeshView::meshGeometryChanged() {
@@ -328,29 +445,6 @@ QPointF MeshView::widgetAt(const Point2& world) const {
   return {dx / ratio, (deviceHeight - 1.0 - dy) / ratio};
 }
 
-void MeshView::rebuildCells() {
-  if (!snapshot_.mesh || !meshData_) {
-    slots_.clear();
-    return;
-  }
-  const Mesh& mesh = *snapshot_.mesh;
-  if (threshold_) {
-    // Per cell in cell order (the slots' order): kept when below the value.
-    const std::vector<double> perCell = cellMeasure(mesh, threshold_->measure);
-    std::vector<char> keep(mesh.triangleSlotCount(), 0);
-    std::size_t k = 0;
-    for (TriangleId t = 0; t < mesh.triangleSlotCount() && k < perCell.size(); ++t)
-      if (mesh.isCell(t)) keep[t] = perCell[k++] < threshold_->below;
-    slots_ = shownSlots(mesh, [&](TriangleId t) { return keep[t] != 0; });
-  } else {
-    slots_ = shownSlots(mesh);
-  }
-  meshData_->SetPolys(triangleCells(mesh, slots_));
-  // Every cell in slot order is the incremental update's layout (vtk/IncrementalUpdate).
-  incrementalValid_ = !threshold_;
-  if (incrementalValid_) incremental_.reset(mesh);
-}
-
 void MeshView::setDisplayOptions(const DisplayOptions& options) {
   options_ = options;
   applyOptions();
@@ -360,17 +454,12 @@ void MeshView::setThreshold(const std::optional<CellThreshold>& threshold) {
   if (threshold == threshold_) return;
   threshold_ = threshold;
   if (!snapshot_.mesh) return;
-  rebuildCells();
-  applyField();
-  applyContours();
-  if (verticesActor_) renderer()->RemoveActor(verticesActor_);
-  verticesActor_ = nullptr;
-  applyOptions();
+  requestScene();
 }
 
 void MeshView::applyOptions() {
   if (curvesActor_) curvesActor_->SetVisibility(options_.curves);
-  if (options_.vertices && meshData_ && !verticesActor_) {
+  if (options_.vertices && meshData_ && !verticesActor_ && !scenePending_) {
     vtkNew<vtkPolyData> data;
     data->SetPoints(meshData_->GetPoints());
     data->SetVerts(vertexCells(*snapshot_.mesh, slots_));
@@ -428,7 +517,8 @@ void MeshView::cameraChanged() {
   }
   // Cell numbers, when few cells are in view.
   numbersNote_.clear();
-  if (options_.cellNumbers && snapshot_.mesh && meshData_) {
+  // (Not while a newer scene is being built: the cells shown are not the document's.)
+  if (options_.cellNumbers && snapshot_.mesh && meshData_ && !scenePending_) {
     const Mesh& mesh = *snapshot_.mesh;
     if (cellNumber_.empty()) {
       cellNumber_.assign(mesh.triangleSlotCount(), 0);
@@ -575,8 +665,12 @@ void MeshView::highlightCurve(int k, int point) {
 
 void MeshView::setColourBy(const ColourBy& choice) {
   colourBy_ = choice;
-  applyField();
-  applyContours();
+  if (snapshot_.mesh && (scenePending_ || buildsInBackground())) {
+    requestScene();  // the field, its array, the contours and the level of detail's copy, on the worker
+  } else {
+    applyField();
+    applyContours();
+  }
   requestRender();
 }
 
@@ -587,29 +681,29 @@ void MeshView::setColouring(std::optional<CellMeasure> measure) {
 void MeshView::setContours(bool on, int levels) {
   contoursOn_ = on;
   contourLevels_ = std::max(1, levels);
-  applyContours();
+  if (snapshot_.mesh && (scenePending_ || buildsInBackground()))
+    requestScene();
+  else
+    applyContours();
   requestRender();
 }
 
 void MeshView::applyField() {
   field_ = evaluateField(snapshot_, colourBy_);
+  if (meshData_) attachField(meshData_, field_, slots_);
+  applyFieldColours();
+}
+
+void MeshView::applyFieldColours() {
   if (!meshMapper_ || !field_) {
     if (meshMapper_) meshMapper_->ScalarVisibilityOff();
     scalarBar_->VisibilityOff();
     return;
   }
   const MeshField& f = *field_;
-  // Only the field shown is kept on the mesh's data set.
-  meshData_->GetCellData()->Initialize();
-  meshData_->GetPointData()->Initialize();
-  const bool perCell = f.location == MeshField::Location::Cell;
-  vtkSmartPointer<vtkDoubleArray> array = perCell ? valuesOfSlots(f.values, slots_, f.name.c_str())
-                                                  : vtkio::scalarArray(f.values, f.name.c_str());
-  if (perCell) {
-    meshData_->GetCellData()->AddArray(array);
+  if (f.location == MeshField::Location::Cell) {
     meshMapper_->SetScalarModeToUseCellFieldData();
   } else {
-    meshData_->GetPointData()->AddArray(array);
     meshMapper_->SetScalarModeToUsePointFieldData();
     // Colours interpolated across each cell from its corners' values (not the corners' colours).
     meshMapper_->InterpolateScalarsBeforeMappingOn();
@@ -664,28 +758,29 @@ QString MeshView::colourArrayName() const {
 }
 
 void MeshView::applyContours() {
+  SceneContours contours;
+  if (contoursOn_ && meshData_)
+    if (const std::optional<MeshField> scalar = contourFieldFor(snapshot_, colourBy_)) {
+      const double* b = meshData_->GetBounds();
+      const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
+      contours = contourScene(meshData_->GetPoints(), meshData_->GetPolys(), *scalar, contourLevels_, size);
+    }
+  installContours(std::move(contours));
+}
+
+void MeshView::installContours(SceneContours contours) {
   for (vtkActor* a : {contourActor_.Get(), dashedContourActor_.Get()})
     if (a) renderer()->RemoveActor(a);
   contourActor_ = dashedContourActor_ = nullptr;
-  contourSegments_ = dashedContourSegments_ = 0;
-  solidLevels_.clear();
-  dashedLevels_.clear();
-  if (!contoursOn_ || !meshData_) return;
-  const std::optional<MeshField> scalar = contourFieldFor(snapshot_, colourBy_);
-  if (!scalar) return;
-  for (const double level : ui::contourLevels(scalar->min, scalar->max, contourLevels_))
-    (scalar->dashBelow && level < *scalar->dashBelow ? dashedLevels_ : solidLevels_).push_back(level);
-  const double* b = meshData_->GetBounds();
-  const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
-  // The mesh's points and cells cut at each level; the dashed levels' lines cut into dashes.
-  const auto draw = [&](const std::vector<double>& levels, bool dashed, long long& segments) {
-    if (levels.empty()) return vtkSmartPointer<vtkActor>();
-    vtkSmartPointer<vtkPolyData> lines =
-        contourLines(meshData_->GetPoints(), meshData_->GetPolys(), scalar->values, levels);
-    segments = lines->GetNumberOfPoints() > 0
-                   ? lines->GetLines()->GetNumberOfConnectivityIds() - lines->GetLines()->GetNumberOfCells()
-                   : 0;
-    if (dashed) lines = dashedLines(lines, 0.012 * size, 0.008 * size);
+  contourSegments_ = contours.solidSegments;
+  dashedContourSegments_ = contours.dashedSegments;
+  solidLevels_ = std::move(contours.solidLevels);
+  dashedLevels_ = std::move(contours.dashedLevels);
+  if (!meshData_) return;
+  const auto draw = [&](vtkPolyData* lines) {
+    if (!lines) return vtkSmartPointer<vtkActor>();
+    const double* b = meshData_->GetBounds();
+    const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
     vtkSmartPointer<vtkActor> actor = actorFor(lines);
     makeFlat(actor, kContourColour);
     actor->GetProperty()->SetLineWidth(1.5);
@@ -694,8 +789,8 @@ void MeshView::applyContours() {
     renderer()->AddActor(actor);
     return actor;
   };
-  contourActor_ = draw(solidLevels_, false, contourSegments_);
-  dashedContourActor_ = draw(dashedLevels_, true, dashedContourSegments_);
+  contourActor_ = draw(contours.solid);
+  dashedContourActor_ = draw(contours.dashed);
 }
 
 long long MeshView::contourDashCount() const {
@@ -704,6 +799,10 @@ long long MeshView::contourDashCount() const {
 }
 
 void MeshView::fitToView() {
+  if (scenePending_) {
+    fitPending_ = true;  // to the new scene's bounds, when it is installed
+    return;
+  }
   vtkCamera* camera = renderer()->GetActiveCamera();
   if (bounds_.empty()) {
     renderer()->ResetCamera();
@@ -921,9 +1020,12 @@ MeshView::Probe MeshView::probe(const Point2& at) const {
     probe.u = Conserved{mix([&](VertexId v) { return U[v].rho; }), mix([&](VertexId v) { return U[v].rhoU; }),
                         mix([&](VertexId v) { return U[v].rhoV; }), mix([&](VertexId v) { return U[v].E; })};
   }
+  // (The field shown is of an older mesh while a newer scene is being built.)
+  if (scenePending_) return probe;
   if (field_ && field_->location == MeshField::Location::Cell && t < field_->values.size())
     probe.fieldValue = field_->values[t];
-  else if (field_ && field_->location == MeshField::Location::Point)
+  else if (field_ && field_->location == MeshField::Location::Point &&
+           field_->values.size() == m.vertexCount())
     probe.fieldValue = mix([&](VertexId v) { return field_->values[v]; });
   return probe;
 }

@@ -13,10 +13,19 @@
 /// meshes of any size render alike; everything it reports is in model units. The layout of its VTK data
 /// is documented in render/RenderData.h. While a pan or zoom of a large mesh is in progress it draws a
 /// coarse copy instead (render/InteractionLod.h), and the full mesh when the move stops.
+///
+/// The picture of a large mesh (backgroundCells() cells or more) is built on a worker (render/MeshScene.h):
+/// after a change of the document, the colouring, the contours or the threshold the previous picture stays
+/// (scenePending()) until the new one is ready, which is then installed on the GUI thread (sceneReady());
+/// a newer change supersedes a build under way. The worker reads the live document only until it has its
+/// points, cells and field, and the document's aboutToChange stops it there first (the view then builds
+/// again if no change follows). A small mesh's picture is built at once. Screenshots and tests that look at
+/// the view's data after a change call waitForScene() first.
 
 #include <vtkSmartPointer.h>
 
 #include <QPoint>
+#include <QPointer>
 #include <array>
 #include <memory>
 #include <optional>
@@ -25,6 +34,7 @@
 #include "model/Fields.h"
 #include "quality/CellQuality.h"
 #include "render/DisplayOptions.h"
+#include "render/MeshScene.h"
 #include "render/RenderData.h"
 #include "render/VtkRenderWidget.h"
 #include "vtk/IncrementalUpdate.h"
@@ -41,6 +51,7 @@ class vtkScalarBarActor;
 
 namespace harley::ui {
 
+class BackgroundTask;
 class CellNumbers;
 class EditTool;
 class InteractionLod;
@@ -57,8 +68,23 @@ class MeshView : public VtkRenderWidget {
   explicit MeshView(QWidget* parent = nullptr);
   ~MeshView() override;
 
-  /// Rebuilds the scene from the document (call on Document::changed); the camera stays.
+  /// Rebuilds the scene from the document (call on Document::changed); the camera stays. For a large mesh
+  /// the scene is built on a worker: this returns at once and the previous picture stays until it is ready.
   void showDocument(const Document& document);
+
+  /// Meshes of at least this many cells get their scene built on a worker (measured: docs/performance.md).
+  static constexpr std::size_t kBackgroundCells = 50'000;
+  void setBackgroundCells(std::size_t cells) { backgroundCells_ = cells; }
+  std::size_t backgroundCells() const { return backgroundCells_; }
+  /// Whether the picture shown is not the document's yet (its scene is being built on the worker).
+  bool scenePending() const { return scenePending_; }
+  /// Blocks, without running the event loop, until the document's scene is installed (batch mode's
+  /// screenshots; tests that inspect the view's data after a change of a large mesh). With `fullDetail`,
+  /// the coarse copy a new large picture is first drawn as gives way to the mesh too (unless a pan is under
+  /// way).
+  void waitForScene(bool fullDetail = false);
+  /// How many scenes were built on the worker since the view was made.
+  int backgroundBuilds() const { return backgroundBuilds_; }
   /// After an edit of the mesh shown (Document::editChanges): updates only the changed points and cells
   /// of the render data (vtk/IncrementalUpdate) when every cell is shown, or rebuilds the mesh's points and
   /// cells when that cannot be done by parts (a whole-domain change, a quality threshold on); the field,
@@ -194,6 +220,8 @@ class MeshView : public VtkRenderWidget {
   void edgesDrawnChanged(bool drawn);
   /// A box zoom armed with armBoxZoom() was made (or disarmed).
   void boxZoomArmedChanged(bool armed);
+  /// The document's scene was installed (at once for a small mesh, from the worker for a large one).
+  void sceneReady();
 
  protected:
   void mousePressEvent(QMouseEvent* event) override;
@@ -205,7 +233,22 @@ class MeshView : public VtkRenderWidget {
   bool event(QEvent* event) override;
 
  private:
-  void rebuildCells();
+  /// Follows `document`'s aboutToChange (once per document).
+  void watch(const Document& document);
+  /// Before the document changes: a worker still reading it stops (the view builds again after).
+  void documentAboutToChange();
+  /// Builds the scene of snapshot_ (which has a mesh): at once for a small mesh, else on the worker.
+  void requestScene();
+  SceneRequest sceneRequest() const;
+  /// Whether scenes of the mesh shown are built on the worker.
+  bool buildsInBackground() const;
+  /// Shows a built scene: its data, actors, field colours, contours and level of detail; the camera stays.
+  void installScene(MeshScene scene);
+  /// Removes the mesh's actors and data (before a new scene, or for a document without a mesh).
+  void clearMesh();
+  void installContours(SceneContours contours);
+  /// The mesh mapper's colouring and the colour bar for field_.
+  void applyFieldColours();
   /// What follows the mesh's points and cells: bounds and frame, mean edge, curves, vertices, pick.
   void meshGeometryChanged();
   void buildCurves();
@@ -227,6 +270,16 @@ class MeshView : public VtkRenderWidget {
   double worldPerDevicePixel() const;
 
   DocumentView snapshot_;  ///< the document shown (as of its last change: every change updates it)
+  QPointer<const Document> document_;  ///< the document last shown (its aboutToChange is followed)
+  QMetaObject::Connection aboutToChange_;
+  std::vector<std::vector<Point2>> inputCurves_;  ///< the input's curves, drawn when the mesh has none
+  // The scene's build: the worker, the gate of the build under way, the request's generation.
+  std::unique_ptr<BackgroundTask> sceneTask_;
+  std::shared_ptr<SceneGate> gate_;
+  quint64 sceneGeneration_ = 0;
+  bool scenePending_ = false, sceneOutOfDate_ = false, fitPending_ = false;
+  std::size_t backgroundCells_ = kBackgroundCells;
+  int backgroundBuilds_ = 0;
   ColourBy colourBy_;
   std::optional<MeshField> field_;
   bool contoursOn_ = false;
