@@ -3,17 +3,28 @@
 #include <QCoreApplication>
 #include <QEventLoop>
 #include <QMetaObject>
+#include <chrono>
+#include <string>
 
 #include "util/Errors.h"
 
 namespace harley::ui {
 
 // Forwards the engine's progress to the GUI thread as queued signals, and answers its cancellation polls
-// from the shared flag.
+// from the shared flag. A report is forwarded when it starts a stage or ends one, else at most every
+// kProgressInterval: each report repaints a progress bar, which costs the GUI thread a window's composition
+// (tens of milliseconds with a software OpenGL), and a 10^6-cell grid's reader reports hundreds of times a
+// second, which kept the GUI thread from answering for a second (issue 17).
 class EngineJob::Observer : public ProgressObserver {
  public:
+  static constexpr std::chrono::milliseconds kProgressInterval{100};
+
   Observer(EngineJob* job, std::shared_ptr<std::atomic<bool>> flag) : job_(job), flag_(std::move(flag)) {}
   void progress(std::string_view stage, std::size_t done, std::size_t total) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (stage == lastStage_ && done < total && now - lastReport_ < kProgressInterval) return;
+    lastStage_ = stage;
+    lastReport_ = now;
     const QString name = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
     QMetaObject::invokeMethod(
         job_, [job = job_, name, done, total] { emit job->progress(name, done, total); },
@@ -24,6 +35,9 @@ class EngineJob::Observer : public ProgressObserver {
  private:
   EngineJob* job_;
   std::shared_ptr<std::atomic<bool>> flag_;
+  // The last report forwarded (the observer lives on the worker: no other thread touches these).
+  std::string lastStage_;
+  std::chrono::steady_clock::time_point lastReport_;
 };
 
 // How the work ended: cancelled, failed (with the exception and its message) or done (neither).

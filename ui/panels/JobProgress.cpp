@@ -19,8 +19,12 @@ JobProgress::JobProgress(QWidget* parent) : QWidget(parent) {
 
 void JobProgress::display(int value, const QString& text) {
   text_ = text;
+  // QProgressBar::setValue repaints at once, and a repaint composes the whole window (the view's OpenGL
+  // picture too: tens of milliseconds with a software OpenGL); the next paint shows the new value as well.
+  bar_->setUpdatesEnabled(false);
   bar_->setValue(value);
   bar_->setFormat(text.isEmpty() ? QString() : text);
+  bar_->setUpdatesEnabled(true);  // schedules the paint
 }
 
 void JobProgress::start() {
