@@ -5,13 +5,23 @@
 // before). A timer on the GUI thread ticks every 5 ms throughout; the longest gap between two ticks is how
 // long the window could not answer the user. Prints, per operation and way: the wall time to its end (for
 // an open: the document installed, the first frame, the statistics shown) and the longest stall.
+// Then the document changes whose GUI-thread part follows a large result (issue 17 item 5): a smoothing
+// result landing, its undo and redo, colour changes (uniform -> a quality measure -> a flow scalar of a
+// solution made for the grid -> uniform) and an adaptation to twice the cells; each row prints the longest
+// stall, the longest stall outside the frames drawn (the full-detail frame of a new picture is one render,
+// not counted against the 100 ms), the longest frame, the call that made the change and the longest other
+// event, and where the GUI thread's time goes: Document::changed emitted again, and the view's part alone.
 // Run by hand under xvfb-run in Release (figures in docs/performance.md); not a CTest test.
-// Arguments: cells (10^6).
+// Arguments: cells (10^6), then "noadapt" to leave the adaptation out.
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTimer>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -23,9 +33,12 @@
 #include "domain/DomainTriangulation.h"
 #include "edit/Region.h"
 #include "io/GridFile.h"
+#include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "model/EditController.h"
 #include "model/EngineJob.h"
+#include "model/Fields.h"
+#include "panels/AdaptPanel.h"
 #include "panels/QualityPanel.h"
 #include "render/MeshView.h"
 #include "render/VtkRenderWidget.h"
@@ -36,15 +49,95 @@ using namespace harley::ui;
 
 namespace {
 
-// The longest time the GUI thread went without running its 5 ms timer, since the last reset.
+// The application, timing every event it delivers at the outermost level. An event during which VTK
+// rendered (watch() its render window) is a frame: a repaint of the window, whose time includes the
+// render and the composition of the window (llvmpipe finishes the render's rasterisation then); the
+// frames' total time is kept, and the longest other event, named by its receiver's class and object name
+// and the event's type (a queued call is a MetaCall, 43).
+class TimedApplication : public QApplication {
+ public:
+  using QApplication::QApplication;
+  void watch(vtkRenderWindow* window) {
+    window->AddObserver(vtkCommand::StartEvent, this, &TimedApplication::rendered);
+  }
+  bool notify(QObject* receiver, QEvent* event) override {
+    if (depth_++ > 0) {
+      const bool r = QApplication::notify(receiver, event);
+      --depth_;
+      return r;
+    }
+    const int type = event->type();
+    const QString what =
+        QString::fromLatin1(receiver->metaObject()->className()) + "(" + receiver->objectName() + ")";
+    const int rendersBefore = renders_;
+    const qint64 start = clock_.nsecsElapsed();
+    const bool r = QApplication::notify(receiver, event);
+    const qint64 took = clock_.nsecsElapsed() - start;
+    --depth_;
+    if (took > 10'000'000)
+      slow_.push_back({start, took, renders_ != rendersBefore, what + QStringLiteral(" %1").arg(type)});
+    if (renders_ != rendersBefore) {
+      frames_ += took;
+      longestFrame_ = std::max(longestFrame_, took);
+    } else if (took > longestOther_) {
+      longestOther_ = took;
+      longestOtherWhat_ = what + QStringLiteral(" event %1").arg(type);
+    }
+    return r;
+  }
+  struct Slow {
+    qint64 start, took;
+    bool frame;
+    QString what;
+  };
+  // The events over 10 ms since the last reset.
+  const std::vector<Slow>& slowEvents() const { return slow_; }
+  qint64 now() const { return clock_.nsecsElapsed(); }
+  void resetLongest() {
+    slow_.clear();
+    longestFrame_ = longestOther_ = 0;
+    longestOtherWhat_.clear();
+  }
+  // The frames' time so far.
+  qint64 framesNs() const { return frames_; }
+  double longestFrameMs() const { return 1e-6 * double(longestFrame_); }
+  QString longestOtherEvent() const {
+    return QStringLiteral("%1 ms in %2").arg(1e-6 * double(longestOther_), 0, 'f', 0).arg(longestOtherWhat_);
+  }
+  static TimedApplication& instance() {
+    return *static_cast<TimedApplication*>(QCoreApplication::instance());
+  }
+
+ private:
+  void rendered() { ++renders_; }
+
+  QElapsedTimer clock_ = [] {
+    QElapsedTimer t;
+    t.start();
+    return t;
+  }();
+  int depth_ = 0, renders_ = 0;
+  qint64 frames_ = 0, longestFrame_ = 0, longestOther_ = 0;
+  QString longestOtherWhat_;
+  std::vector<Slow> slow_;
+};
+
+// The longest time the GUI thread went without running its 5 ms timer, since the last reset; also the
+// longest such gap less the frames drawn in it (TimedApplication).
 class StallMeter {
  public:
   StallMeter() {
     timer_.setInterval(5);
     QObject::connect(&timer_, &QTimer::timeout, [this] {
-      const qint64 now = clock_.nsecsElapsed();
+      const qint64 now = clock_.nsecsElapsed(), frames = TimedApplication::instance().framesNs();
       longest_ = std::max(longest_, now - last_);
+      if (now - last_ - (frames - framesAtLast_) > longestOutside_) {
+        longestOutside_ = now - last_ - (frames - framesAtLast_);
+        gapStart_ = TimedApplication::instance().now() - (now - last_);
+        gapEnd_ = TimedApplication::instance().now();
+      }
       last_ = now;
+      framesAtLast_ = frames;
     });
     clock_.start();
     timer_.start();
@@ -52,25 +145,151 @@ class StallMeter {
   void reset() {
     QApplication::processEvents();
     last_ = clock_.nsecsElapsed();
-    longest_ = 0;
+    framesAtLast_ = TimedApplication::instance().framesNs();
+    longest_ = longestOutside_ = 0;
+    TimedApplication::instance().resetLongest();
   }
-  // Includes the time since the last tick (a stall still going on).
+  // Include the time since the last tick (a stall still going on).
   double longestMs() const { return 1e-6 * double(std::max(longest_, clock_.nsecsElapsed() - last_)); }
+  double longestOutsideFramesMs() const {
+    const qint64 frames = TimedApplication::instance().framesNs() - framesAtLast_;
+    return 1e-6 * double(std::max(longestOutside_, clock_.nsecsElapsed() - last_ - frames));
+  }
 
  private:
   QTimer timer_;
   QElapsedTimer clock_;
-  qint64 last_ = 0, longest_ = 0;
+  qint64 last_ = 0, longest_ = 0, longestOutside_ = 0, framesAtLast_ = 0;
+
+ public:
+  qint64 gapStart_ = 0, gapEnd_ = 0;  ///< the longest gap outside frames, on the application's clock
 };
 
 double seconds(const QElapsedTimer& t) { return 1e-9 * double(t.nsecsElapsed()); }
 
-// Handles events until `done` holds (at most 120 s).
+// The first line of /proc/loadavg (the machine is shared: the figures are as noisy as it is busy).
+std::string loadAverage() {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  char line[128] = "?\n";
+  if (f) {
+    if (!std::fgets(line, sizeof line, f)) std::snprintf(line, sizeof line, "?\n");
+    std::fclose(f);
+  }
+  return line;
+}
+
+// Handles events until `done` holds (at most `limitMs`).
 template <class Done>
-void waitUntil(Done done) {
+void waitUntil(Done done, qint64 limitMs = 600000) {
   QElapsedTimer t;
   t.start();
-  while (!done() && t.elapsed() < 120000) QApplication::processEvents(QEventLoop::AllEvents, 5);
+  while (!done() && t.elapsed() < limitMs) QApplication::processEvents(QEventLoop::AllEvents, 5);
+}
+
+double milliseconds(const QElapsedTimer& t) { return 1e-6 * double(t.nsecsElapsed()); }
+
+// Everything a change sets off has ended: the job, the statistics, the view's picture (its scene built and
+// installed, the coarse copy of a new large picture gone, and the full-detail frame drawn after it, or
+// half a second without one).
+void settle(MainWindow& window) {
+  MeshView* view = window.view();
+  QSignalSpy frames(view, &QOpenGLWidget::frameSwapped);
+  waitUntil([&] {
+    return !window.job()->isRunning() && !window.qualityPanel()->statisticsPending() &&
+           !view->scenePending() && !view->lodShown();
+  });
+  frames.clear();
+  waitUntil([&] { return frames.count() > 0; }, 500);
+}
+
+// One document change, measured from `change()` until everything it set off has ended.
+struct ChangeFigures {
+  double wall = 0, stall = 0, outside = 0, frame = 0;
+  double call = 0;  ///< the call that makes the change, in ms
+  QString event;    ///< the longest event handled
+};
+
+template <class Change>
+ChangeFigures measureChange(MainWindow& window, StallMeter& stalls, Change change) {
+  settle(window);
+  ChangeFigures f;
+  stalls.reset();
+  QElapsedTimer t;
+  t.start();
+  change();
+  f.call = milliseconds(t);
+  settle(window);
+  f.wall = seconds(t);
+  f.stall = stalls.longestMs();
+  f.outside = stalls.longestOutsideFramesMs();
+  f.frame = TimedApplication::instance().longestFrameMs();
+  f.event = TimedApplication::instance().longestOtherEvent();
+  if (f.outside > 100) {
+    std::printf("    events over 10 ms in the longest gap (%.0f ms):\n",
+                1e-6 * double(stalls.gapEnd_ - stalls.gapStart_));
+    for (const auto& e : TimedApplication::instance().slowEvents())
+      if (e.start + e.took >= stalls.gapStart_ && e.start <= stalls.gapEnd_)
+        std::printf("      +%.0f ms: %.0f ms %s%s\n", 1e-6 * double(e.start - stalls.gapStart_),
+                    1e-6 * double(e.took), e.frame ? "(frame) " : "", qPrintable(e.what));
+  }
+  return f;
+}
+
+void printChange(const char* what, const ChangeFigures& f) {
+  std::printf(
+      "%-40s %7.2fs %10.0f ms %10.0f ms %10.0f ms\n    the call itself %.0f ms; the longest other event %s\n",
+      what, f.wall, f.stall, f.outside, f.frame, f.call, qPrintable(f.event));
+}
+
+// Where the GUI thread's time goes on the document as it is now: Document::changed emitted again (every
+// listener: the window's handler with the view's rebuild, the panels, the autosave's count), the view's
+// rebuild alone, and the Input panel's count of the cells' points (the same loop, timed here: the panel's
+// refresh is its own).
+void printListeners(MainWindow& window) {
+  Document* document = window.document();
+  QElapsedTimer t;
+  settle(window);
+  t.start();
+  emit document->changed();
+  const double all = milliseconds(t);
+  settle(window);
+  t.restart();
+  window.view()->showDocument(*document);
+  const double view = milliseconds(t);
+  settle(window);
+  t.restart();
+  std::size_t points = 0;
+  if (document->hasMesh()) {
+    const Mesh& mesh = document->domain().mesh;
+    std::vector<bool> used(mesh.vertexCount(), false);
+    for (TriangleId c = 0; c < mesh.triangleSlotCount(); ++c)
+      if (mesh.isCell(c))
+        for (VertexId v : mesh.triangle(c).v) used[v] = true;
+    points = std::size_t(std::count(used.begin(), used.end(), true));
+  }
+  const double count = milliseconds(t);
+  std::printf(
+      "    GUI thread: changed() %.0f ms, of it the view's showDocument %.0f ms, the rest (window, "
+      "panels) %.0f ms; a count of the cells' points (%zu) %.0f ms\n",
+      all, view, all - view, points, count);
+}
+
+// The colour change alone: MeshView::setColourBy, timed on the GUI thread.
+void printColourCost(MainWindow& window, const ColourBy& choice) {
+  settle(window);
+  QElapsedTimer t;
+  t.start();
+  window.view()->setColourBy(choice);
+  const double view = milliseconds(t);
+  settle(window);
+  std::printf("    GUI thread: the view's setColourBy %.0f ms\n", view);
+}
+
+// A smooth density jump across the square, as a flow solution's values at a point (pressure 1, u = 1).
+Conserved flowAt(const Point2& p) {
+  const double rho = 1.5 + 0.5 * std::tanh((p.x - 0.6 - 0.3 * p.y) / 0.05);
+  const double u = 1.0, pressure = 1.0;
+  return {rho, rho * u, 0.0, pressure / (kDefaultGamma - 1.0) + 0.5 * rho * u * u};
 }
 
 struct OpenFigures {
@@ -126,9 +345,10 @@ ExportFigures exportFile(MainWindow& window, ExportKind kind, const char* comman
 
 int main(int argc, char** argv) {
   VtkRenderWidget::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
+  TimedApplication app(argc, argv);
   QApplication::setOrganizationName("HARLEY Studio Bench");
   const std::size_t cells = argc > 1 ? std::stoul(argv[1]) : 1'000'000;
+  const bool adapt = !(argc > 2 && std::string(argv[2]) == "noadapt");
 
   std::mt19937_64 rng(2026);
   const Domain domain = bench::randomSquareDomain(cells, rng);
@@ -144,6 +364,7 @@ int main(int argc, char** argv) {
   while (!window.isVisible()) QApplication::processEvents();
   QApplication::processEvents();
   StallMeter stalls;
+  app.watch(window.view()->renderWindow());
 
   std::printf("%-34s %9s %12s %11s %14s\n", "open (way)", "installed", "first frame", "statistics",
               "longest stall");
@@ -208,6 +429,59 @@ int main(int argc, char** argv) {
         added, direct.ok() ? "ok" : direct.message.c_str(), onGui, 1e3 * prepared, worker, 1e3 * apply,
         applied.ok() && window.document()->domain().mesh.cellCount() == cellsBefore + added ? "yes" : "NO");
   }
+  // Document changes after large results (issue 17 item 5).
+  const std::string soln = (dir / "harley_responsiveness.soln").string();
+  {
+    Solution solution;
+    solution.fsmach = 0.8;
+    for (const Point2& p : readGridFile(grid).points) solution.values.push_back(flowAt(p));
+    writeSolutionFile(soln, solution, {});
+  }
+  const QString gridPath = QString::fromStdString(grid);
+  window.runCommand("open", {gridPath});
+  settle(window);
+  std::printf("%-40s %8s %13s %13s %13s\n", "document change", "wall", "longest stall", "outside frames",
+              "longest frame");
+  printChange("open command (job + background)",
+              measureChange(window, stalls, [&] { window.runCommand("open", {gridPath}); }));
+  printListeners(window);
+  printChange("smooth command (job), result landing",
+              measureChange(window, stalls, [&] { window.runCommand("smooth"); }));
+  printListeners(window);
+  printChange("undo the smoothing", measureChange(window, stalls, [&] { window.runCommand("undo"); }));
+  printListeners(window);
+  printChange("redo the smoothing", measureChange(window, stalls, [&] { window.runCommand("redo"); }));
+  printChange("undo again (the grid as read)",
+              measureChange(window, stalls, [&] { window.runCommand("undo"); }));
+  printChange("open its solution", measureChange(window, stalls, [&] {
+                window.runCommand("open-solution", {QString::fromStdString(soln)});
+              }));
+  const bool solved = window.document()->state().solution != nullptr;
+  printChange("colour-by min-angle",
+              measureChange(window, stalls, [&] { window.runCommand("colour-by", {"min-angle"}); }));
+  printColourCost(window, ColourBy::byQuality(CellMeasure::MinAngle));
+  printChange(solved ? "colour-by density" : "colour-by density (NO SOLUTION)",
+              measureChange(window, stalls, [&] { window.runCommand("colour-by", {"density"}); }));
+  printColourCost(window, ColourBy::byFlow(FlowScalar::Density));
+  printChange("colour-by uniform",
+              measureChange(window, stalls, [&] { window.runCommand("colour-by", {"uniform"}); }));
+  printColourCost(window, ColourBy::uniform());
+  if (adapt && solved) {
+    window.runCommand("colour-by", {"density"});
+    AdaptPanel* panel = window.adaptPanel();
+    panel->setMeasure(6);
+    panel->setPower(0.5);
+    panel->setMaxError(0.0);
+    panel->setMaxCells(2 * cells);
+    const ChangeFigures a = measureChange(window, stalls, [&] { window.runCommand("adapt"); });
+    char what[80];
+    std::snprintf(what, sizeof what, "adapt to %zu cells (coloured by density)",
+                  window.document()->domain().mesh.cellCount());
+    printChange(what, a);
+    printListeners(window);
+  }
+  std::printf("load average while running: %s", loadAverage().c_str());
+  std::filesystem::remove(soln);
   std::printf(".vtu size: %.0f MB\n", double(std::filesystem::file_size(vtu.toStdString())) / 1e6);
   for (const std::string& file : {grid, tiny, vtu.toStdString(), out.toStdString()})
     std::filesystem::remove(file);
