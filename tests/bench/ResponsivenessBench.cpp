@@ -268,10 +268,14 @@ void printListeners(MainWindow& window) {
     points = std::size_t(std::count(used.begin(), used.end(), true));
   }
   const double count = milliseconds(t);
+  t.restart();
+  const std::size_t copied = document->copy().domain.mesh.cellCount();
+  const double copy = milliseconds(t);
   std::printf(
       "    GUI thread: changed() %.0f ms, of it the view's showDocument %.0f ms, the rest (window, "
-      "panels) %.0f ms; a count of the cells' points (%zu) %.0f ms\n",
-      all, view, all - view, points, count);
+      "panels) %.0f ms; a count of the cells' points (%zu) %.0f ms; Document::copy (a job's start, "
+      "%zu cells) %.0f ms\n",
+      all, view, all - view, points, count, copied, copy);
 }
 
 // The colour change alone: MeshView::setColourBy, timed on the GUI thread.
@@ -442,6 +446,8 @@ int main(int argc, char** argv) {
   settle(window);
   std::printf("%-40s %8s %13s %13s %13s\n", "document change", "wall", "longest stall", "outside frames",
               "longest frame");
+  // The floor: a repaint of the whole window with nothing new to draw (the view's picture composed again).
+  printChange("repaint of the window (nothing new)", measureChange(window, stalls, [&] { window.update(); }));
   printChange("open command (job + background)",
               measureChange(window, stalls, [&] { window.runCommand("open", {gridPath}); }));
   printListeners(window);
