@@ -276,15 +276,16 @@ void MeshView::requestScene() {
     const auto stopped = [&] { return stop.load() || gate->abandoned(); };
     if (!gate->enter()) return {};
     auto scene = std::make_shared<MeshScene>();
-    bool read = false;
     try {
-      read = readScene(view, request, *scene, stopped);
-    } catch (...) {
+      const bool read = readScene(view, request, *scene, stopped);
       gate->leave();
-      throw;
+      if (!read || stopped() || !finishScene(*scene, request, stopped)) return {};
+    } catch (const std::exception& e) {
+      // (Out of memory, say.) The previous picture stays, still pending: the next change builds again.
+      gate->leave();
+      qWarning("MeshView: the scene could not be built: %s", e.what());
+      return {};
     }
-    gate->leave();
-    if (!read || stopped() || !finishScene(*scene, request, stopped)) return {};
     return [this, scene, generation] {
       if (generation != sceneGeneration_) return;  // a newer request was made meanwhile
       ++backgroundBuilds_;
