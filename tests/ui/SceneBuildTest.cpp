@@ -200,6 +200,13 @@ class SceneBuildTest : public QObject, test::StudioWindowFixture {
     QVERIFY(!view()->scenePending());
     QVERIFY(!view()->field());
     QVERIFY(QImage(png).width() > 0);
+    // The window's screenshot (batch mode's --window-screenshot) waits too.
+    view()->setColourBy(ColourBy::byQuality(CellMeasure::MaxAngle));
+    QVERIFY(view()->scenePending());
+    window_->runCommand("window-screenshot", {QString::fromStdString(dir_ + "/window.png")});
+    QVERIFY(!view()->scenePending());
+    QVERIFY(view()->field());
+    QVERIFY(QImage(QString::fromStdString(dir_ + "/window.png")).width() > 0);
   }
 
   // The gate: a build abandoned before it starts never reads; one reading is waited for; one that has read

@@ -320,6 +320,8 @@ void addExports(CommandRegistry& r, MainWindow& w) {
   window.help = tr("Saves the whole window, panels included, as a PNG image (for documentation).");
   window.run = [&w](const CommandArgs& a) {
     const QString path = a.text("FILE");
+    // The document's picture, not the one before it (a large mesh's is built on a worker).
+    w.view()->waitForScene(true);
     const QImage image = w.grab().toImage();
     if (image.isNull() || !image.save(path, "PNG"))
       return CommandResult::failed(tr("cannot write %1").arg(path));
