@@ -47,6 +47,7 @@ add_library(harley_ui STATIC
   panels/RecoveryPrompt.cpp
   render/VtkRenderWidget.cpp
   render/MeshView.cpp
+  render/MeshScene.cpp
   render/RenderData.cpp
   render/ScaleBar.cpp
   render/ColourLegend.cpp

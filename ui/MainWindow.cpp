@@ -855,6 +855,7 @@ QImage MainWindow::grabViewAt(const QSize& size) {
 }
 
 QString MainWindow::exportPng(const QString& path, std::optional<QSize> size) {
+  view_->waitForScene(true);  // the document's picture in full detail, not the one before or its coarse copy
   const QImage image = size ? grabViewAt(*size) : view_->grabImage();
   if (image.isNull()) return tr("The view has no picture yet.");
   // Through a temporary file and a rename, as every output.

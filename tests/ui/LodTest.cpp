@@ -243,6 +243,7 @@ class LodTest : public QObject {
     QVERIFY(window_->startTriangulation(SwapCriterion::MaxMin));
     window_->job()->waitForOutcome();
     QTRY_VERIFY(doc()->hasMesh());
+    view()->waitForScene();  // built on the worker: the mesh is above MeshView::kBackgroundCells
     QVERIFY(view()->shownCellCount() > 100'000);
     view()->lod().setMinCells(kMinCells);
     view()->lod().setTargetCells(kTarget);
@@ -314,6 +315,7 @@ class LodTest : public QObject {
     view()->lod().setTargetCells(3000);  // cells of the copy several pixels wide
     QVERIFY(window_->startSmoothing());
     window_->job()->waitForOutcome();
+    view()->waitForScene();
     QVERIFY(view()->lodShown());
     const QImage coarse = grab("new-mesh-coarse");
     // The coarse picture is the copy's: at the centre of each copy cell at least 6 pixels across,
@@ -370,6 +372,7 @@ class LodTest : public QObject {
     const QImage full = grab("new-mesh-full");
     view()->lod().setMinCells(std::numeric_limits<long long>::max());
     view()->showDocument(*doc());
+    view()->waitForScene();
     QVERIFY(!view()->lodShown());
     QCOMPARE(grab("new-mesh-without-lod"), full);
   }
@@ -406,6 +409,7 @@ class LodTest : public QObject {
 
   void theLodCarriesTheFieldAndFollowsIt() {
     view()->setColouring(CellMeasure::MinAngle);
+    view()->waitForScene();  // whose copy the worker made with the mesh's
     wheel(1);
     QVERIFY(view()->lodShown());
     QCOMPARE(view()->lod().builds(), 1);
@@ -413,6 +417,7 @@ class LodTest : public QObject {
     QTRY_VERIFY(!view()->lodShown());
     // Another measure: a new copy with the new field.
     view()->setColouring(CellMeasure::MaxAngle);
+    view()->waitForScene();
     QCOMPARE(view()->colourArrayName(), QString::fromStdString(view()->field()->name));
     wheel(1);
     QCOMPARE(view()->lod().builds(), 2);
@@ -425,6 +430,7 @@ class LodTest : public QObject {
     QCOMPARE(view()->lod().builds(), 1);
     QTRY_VERIFY(!view()->lodShown());
     view()->setThreshold(CellThreshold{CellMeasure::MinAngle, 45.0});
+    view()->waitForScene();
     const long long shown = view()->shownCellCount();
     QVERIFY(shown > kMinCells && shown < (long long)mesh().cellCount());
     wheel(1);
@@ -433,6 +439,7 @@ class LodTest : public QObject {
     QVERIFY(view()->lod().data()->GetNumberOfPolys() < shown);
     QTRY_VERIFY(!view()->lodShown());
     view()->setThreshold(std::nullopt);
+    view()->waitForScene();
     wheel(1);
     QCOMPARE(view()->lod().builds(), 3);
     QTRY_VERIFY(!view()->lodShown());
