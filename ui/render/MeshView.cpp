@@ -201,7 +201,7 @@ void MeshView::showDocument(const Document& document) {
   curves_ = inputCurves_;
   buildCurves();
   field_.reset();
-  scalarBar_->VisibilityOff();
+  legend_->hide();
   applyOptions();
   if (fitPending_) {
     fitPending_ = false;
