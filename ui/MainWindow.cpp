@@ -540,7 +540,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 void MainWindow::openPointsDialog() {
   if (refusedNow("open")) return;  // no dialog for a file that cannot be opened now
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"), settings::startFolder("points", document_.inputPath()),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"),
+                                                    settings::startFolder("points", document_.inputPath()),
                                                     tr("Point files (*.input *.dat *.txt);;All files (*)"));
   settings::rememberFolder("points", path);
   if (!path.isEmpty()) openFromUser({path});
@@ -548,16 +549,17 @@ void MainWindow::openPointsDialog() {
 
 void MainWindow::openSolutionDialog() {
   if (refusedNow("open-solution")) return;  // no dialog for a file that cannot be opened now
-  const QString path =
-      QFileDialog::getOpenFileName(this, tr("Open solution"), settings::startFolder("solution", document_.inputPath()),
-                                   tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open solution"), settings::startFolder("solution", document_.inputPath()),
+      tr("Solution files (*.soln *.q *.new *.dat);;All files (*)"));
   settings::rememberFolder("solution", path);
   if (!path.isEmpty()) runCommand("open-solution", {path});
 }
 
 void MainWindow::openGridDialog() {
   if (refusedNow("open")) return;  // no dialog for a file that cannot be opened now
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"), settings::startFolder("grid", document_.inputPath()),
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"),
+                                                    settings::startFolder("grid", document_.inputPath()),
                                                     tr("HARLEY grids (*.grid *.dat);;All files (*)"));
   settings::rememberFolder("grid", path);
   if (!path.isEmpty()) openFromUser({path});

@@ -142,18 +142,19 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
     return PartitionOutcome{
         std::make_shared<const PartitionState>(partitionMesh(current->domain, request, &observer))};
   };
-  return runJob<PartitionOutcome>(
-      title, partitionPanel_->progress(), work, [this, title](PartitionOutcome& outcome) {
-        // runJob enters it only into the document it started from, unchanged since.
-        const QString summary = partitionSummary(*outcome.state);
-        DocumentState after = document_.state();
-        after.partition = outcome.state;
-        document_.commitState(std::move(after), title);
-        if (displayPanel_->colourBy().kind == ColourBy::Kind::Uniform)
-          displayPanel_->setColourBy(ColourBy::byPart());
-        partitionPanel_->progress()->finish(tr("Partitioned"), true);
-        inform(title + ": " + summary);
-      });
+  return runJob<PartitionOutcome>(title, partitionPanel_->progress(), work,
+                                  [this, title](PartitionOutcome& outcome) {
+                                    // runJob enters it only into the document it started from, unchanged
+                                    // since.
+                                    const QString summary = partitionSummary(*outcome.state);
+                                    DocumentState after = document_.state();
+                                    after.partition = outcome.state;
+                                    document_.commitState(std::move(after), title);
+                                    if (displayPanel_->colourBy().kind == ColourBy::Kind::Uniform)
+                                      displayPanel_->setColourBy(ColourBy::byPart());
+                                    partitionPanel_->progress()->finish(tr("Partitioned"), true);
+                                    inform(title + ": " + summary);
+                                  });
 }
 
 }  // namespace harley::ui

@@ -26,8 +26,8 @@ struct CommandLine {
   /// Every -i in order: several only for airfoil elements (FILE.dat), one curve each.
   std::vector<std::string> inputFiles;
   std::optional<pipeline::FarField> farField;  ///< --far-field circle:R:N | rect:XMIN,YMIN,XMAX,YMAX:N
-  std::string outputGrid = "grid.dat";   ///< -o / -og (the manual's default): the first -o
-  std::vector<std::string> moreOutputs;  ///< the second and later -o: the same mesh, other files
+  std::string outputGrid = "grid.dat";         ///< -o / -og (the manual's default): the first -o
+  std::vector<std::string> moreOutputs;        ///< the second and later -o: the same mesh, other files
   bool outputGiven = false;
   std::string inputGrid;      ///< -ig
   bool meshInput = false;     ///< -i named an .su2 or .msh mesh, moved to inputGrid (CaseRunner)
@@ -68,7 +68,7 @@ struct CommandLine {
   std::vector<std::string>
       markerFlags;  ///< --marker K:NAME[:KIND], as given (checked when the curves are known)
   MshVersion mshVersion = MshVersion::V41;  ///< --msh-version 4.1|2.2
-  std::string sizeFieldFile;  ///< --size-field FILE (read by the run: SizeOptions.h)
+  std::string sizeFieldFile;                ///< --size-field FILE (read by the run: SizeOptions.h)
   SizeSpec size;  ///< --size-max, --size-min, --attractor, --size-box, --size-expr, --grading (SizeOptions.h)
   bool help = false;
   bool version = false;

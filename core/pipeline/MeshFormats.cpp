@@ -4,8 +4,8 @@
 #include <cctype>
 
 #include "io/GridFile.h"
-#include "pipeline/CgnsFoamFormats.h"
 #include "io/MarkerFile.h"
+#include "pipeline/CgnsFoamFormats.h"
 #include "pipeline/SolverFormats.h"
 #include "util/Errors.h"
 
