@@ -134,7 +134,7 @@ void Document::commitDomain(DocumentCopy result, const QString& text) {
 }
 
 void Document::commitState(DocumentState after, const QString& text) {
-  emit aboutToChange();  // the state's pointers change: readers off the GUI thread stop first
+  emit aboutToChange();    // the state's pointers change: readers off the GUI thread stop first
   history_.discardRedo();  // the undo stack drops the commands they belong to
   undoStack_.push(new DocumentCommand(this, false, state_, std::move(after), text));
 }
