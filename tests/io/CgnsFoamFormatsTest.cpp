@@ -30,7 +30,7 @@ TEST(CgnsFoamFormats, TheNamesChooseThem) {
   EXPECT_EQ(formats.byExtension("constant/polyMesh"), foam);
   EXPECT_EQ(formats.withExtension("constant/polyMesh"), foam);
   EXPECT_EQ(foam->extensions().front(), "constant/polyMesh");  // as a dialog or the help shows it
-  EXPECT_EQ(formats.byExtension("/tmp/case/constant/polyMesh/"), foam);
+  EXPECT_EQ(formats.byExtension("runs/case/constant/polyMesh/"), foam);
   EXPECT_EQ(&formats.forPath("polyMesh"), formats.byExtension("x.grid"));  // a HARLEY grid named polyMesh
   EXPECT_FALSE(cgns->opensAsDocument());
   EXPECT_FALSE(foam->opensAsDocument());
