@@ -30,6 +30,11 @@ add_library(harley_core STATIC
   refine/Refinement.cpp
   refine/ShapeMeasures.cpp
   refine/SizeMeasure.cpp
+  layers/FirstHeight.cpp
+  layers/SegmentCrossings.cpp
+  layers/LayerPlanning.cpp
+  layers/LayerMesh.cpp
+  layers/LayerMeasure.cpp
   size/SegmentDistance.cpp
   size/SizeSpec.cpp
   size/SizeExpression.cpp
@@ -81,6 +86,7 @@ add_library(harley_core STATIC
   edit/RegionMeasure.cpp
   edit/EditHistory.cpp
   pipeline/Triangulate.cpp
+  pipeline/BoundaryLayers.cpp
   pipeline/Refine.cpp
   pipeline/Smooth.cpp
   pipeline/AdaptCycle.cpp

@@ -7,6 +7,7 @@
 
 #include "AdaptCase.h"
 #include "DomainCase.h"
+#include "LayerOptions.h"
 #include "Output.h"
 #include "PartitionCase.h"
 #include "SizeOptions.h"
@@ -154,6 +155,10 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
     return kExitUsage;
   }
   if (const std::string misuse = airfoilMisuse(cl); !misuse.empty()) {
+    err << "harley: " << misuse << "\n";
+    return kExitUsage;
+  }
+  if (const std::string misuse = layerMisuse(cl); !misuse.empty()) {
     err << "harley: " << misuse << "\n";
     return kExitUsage;
   }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <functional>
 
+#include "LayerOptions.h"
 #include "PartitionCase.h"
 #include "SizeOptions.h"
 
@@ -266,8 +267,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
     if (parseFileOption(arg, value, cl) || parseCaseOption(arg, value, cl) ||
         parseLimitOption(arg, value, cl) || parseAdaptationOption(arg, value, cl) ||
         parseBoundaryOption(arg, value, cl) || parseMarkerOption(arg, value, cl) ||
-        parsePartitionOption(arg, value, cl) || parseSizeOption(arg, value, cl)) {
-      // parsed (a Case 5 option by PartitionCase.cpp, a size-field one by SizeOptions.cpp)
+        parsePartitionOption(arg, value, cl) || parseSizeOption(arg, value, cl) ||
+        parseLayerOption(arg, value, cl)) {
+      // parsed (a Case 5 option by PartitionCase.cpp, a size-field one by SizeOptions.cpp, a boundary
+      // layer's by LayerOptions.cpp)
     } else if (arg == "--far-field") {
       cl.farField = parseFarField(value("circle:R:N or rect:XMIN,YMIN,XMAX,YMAX:N"));
     } else if (is(arg, {"-h", "-help", "--help", "-H"})) {
@@ -355,7 +358,7 @@ std::string usageText() {
              "[KIND],\n"
              "                           is read first; a grid with named curves is written with G.markers)\n"
              "    --msh-version V        -o X.msh writes Gmsh MSH 4.1 or 2.2        <default:4.1>\n") +
-         sizeUsageText() +
+         sizeUsageText() + layerUsageText() +
          "    --smooth C             smoothing coefficient in [0,1]\n"
          "    --smooth-iters N       number of smoothing iterations\n"
          "                           (these answer the manual's questions; without them harley asks\n"

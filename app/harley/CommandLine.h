@@ -70,6 +70,11 @@ struct CommandLine {
   MshVersion mshVersion = MshVersion::V41;  ///< --msh-version 4.1|2.2
   std::string sizeFieldFile;                ///< --size-field FILE (read by the run: SizeOptions.h)
   SizeSpec size;  ///< --size-max, --size-min, --attractor, --size-box, --size-expr, --grading (SizeOptions.h)
+  // Boundary layers (issue 19; parsed and turned into a request by LayerOptions.cpp).
+  std::vector<std::size_t> layerWalls;  ///< --layers K[,K...], numbered from 1
+  bool layersGiven = false;
+  std::optional<double> firstHeight, yplus, reynolds, refLength, growth, layerThickness;
+  std::optional<double> maxLayers, fan;  ///< --max-layers N, --fan N (whole numbers, checked by the run)
   bool help = false;
   bool version = false;
 };

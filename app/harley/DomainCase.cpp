@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "CaseRunner.h"
+#include "LayerOptions.h"
 #include "Output.h"
 #include "PartitionCase.h"
 #include "Questions.h"
@@ -53,6 +54,14 @@ int runDomainCase(const CommandLine& cl, const PointInput& given, std::istream& 
   bool refining = false;
   // A size field is a target of its own, met together with --min-angle or --max-ar when given.
   const std::shared_ptr<const GradedSizeField> sizeField = sizeFieldFor(cl, domain, out);
+  // Boundary layers go in before refinement, which then meshes the region outside them.
+  std::shared_ptr<const LayerCells> layerCells;
+  if (cl.layersGiven) {
+    const pipeline::BoundaryLayerOutcome layers =
+        pipeline::growBoundaryLayers(domain, layerRequestOf(cl, criterion), sizeField.get());
+    printLayers(layers, out);
+    layerCells = layers.cells;
+  }
   if (cl.minAngle || cl.maxAspectRatio || cl.maxCells || sizeField) {
     if (cl.minAngle) {
       refine.measure = ShapeMeasure::MinAngle;
@@ -84,6 +93,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& given, std::istream& 
     pipeline::RefineRequest request;
     request.options = refine;
     request.sizeField = sizeField;
+    request.layerCells = layerCells;
     const RefinementReport report = pipeline::refine(domain, nullptr, request).report;
     if (!report.targetReached) out << "Refinement stopped: " << report.stopReason << "\n";
   } else {

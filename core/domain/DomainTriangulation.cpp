@@ -151,6 +151,10 @@ std::vector<VertexPair> recoverSegment(Mesh& mesh, VertexId a, VertexId b) {
 
 }  // namespace
 
+std::vector<std::pair<VertexId, VertexId>> recoverConstrainedEdge(Mesh& mesh, VertexId a, VertexId b) {
+  return recoverSegment(mesh, a, b);
+}
+
 std::size_t classifyDomain(Mesh& mesh) {
   // A 0-1 breadth-first search over triangles: crossing a free edge keeps the depth, crossing a constrained
   // edge adds one. Ghosts (the unbounded outside) are depth 0.

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "geometry/Point.h"
@@ -65,5 +66,11 @@ Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves,
 /// hull's ghosts that counts the constrained edges crossed; odd counts are inside. Returns the number of
 /// cells.
 std::size_t classifyDomain(Mesh& mesh);
+
+/// Makes a-b an edge of the mesh and constrains it, by the swaps that recover a boundary segment (Sloan's
+/// method, as triangulateDomain uses it): for edges that must stay, such as a boundary layer's
+/// (layers/LayerMesh.h). Returns the edges the swaps made, for the criterion to re-examine. Throws
+/// GeometryError when a-b passes through a vertex or crosses a constrained edge.
+std::vector<std::pair<VertexId, VertexId>> recoverConstrainedEdge(Mesh& mesh, VertexId a, VertexId b);
 
 }  // namespace harley

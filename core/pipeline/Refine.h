@@ -9,6 +9,7 @@
 
 #include "domain/DomainTriangulation.h"
 #include "io/Solution.h"
+#include "layers/LayerMesh.h"
 #include "refine/Refinement.h"
 #include "size/SizeField.h"
 
@@ -23,6 +24,9 @@ struct RefineRequest {
   /// A size field (size/BuildSizeField.h), or null: then cells are refined to it (refine/SizeMeasure.h),
   /// together with the options' shape measure when it has a target, and the size field alone is a target.
   std::shared_ptr<const SizeField> sizeField;
+  /// A boundary layer's cells (pipeline/BoundaryLayers.h), or null: then they are good whatever the measure
+  /// says (layers/LayerMeasure.h), so refinement meshes the region outside the layer only.
+  std::shared_ptr<const LayerCells> layerCells;
 };
 
 struct RefineOutcome {

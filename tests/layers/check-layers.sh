@@ -18,9 +18,10 @@ declare -A allowed=(
   [domain]="util geometry io mesh triangulate"
   [size]="util geometry io mesh triangulate domain"
   [refine]="util geometry io mesh triangulate quality domain size"
+  [layers]="util geometry io mesh triangulate quality domain size refine"
   [solution]="util geometry io mesh triangulate quality domain size refine"
   [edit]="util geometry io mesh triangulate quality domain size refine solution"
-  [pipeline]="util geometry io mesh triangulate quality domain size refine solution edit partition"
+  [pipeline]="util geometry io mesh triangulate quality domain size refine layers solution edit partition"
 )
 
 broken=0
