@@ -123,7 +123,7 @@ const char* layerUsageText() {
          "    --max-layers N         at most N layers per wall point\n"
          "    --layer-thickness T    at most T thick (an error where a gap holds the layer below it)\n"
          "    --fan N                N fan cells per pi at convex corners and trailing edges\n"
-         "                           (0: none)                               <default:8>\n"
+         "                           (0: none)                               <default:12>\n"
          "                           (each front also stops where its next layer would be as high as\n"
          "                           the outer size, the size field or the wall's spacing; where it\n"
          "                           would fold a cell or meet another front or a curve; and one layer\n"

@@ -22,7 +22,7 @@ struct LayerSpec {
   /// At most this total thickness per wall point (0: no limit of its own).
   double thickness = 0.0;
   /// Fan cells per pi of turning at a convex corner (the trailing edge); 0: no fans, one bisector normal.
-  int fanPerPi = 8;
+  int fanPerPi = 12;
   /// Passes of normal smoothing along each wall (each normal averaged with its two neighbours 1:2:1).
   int smoothingPasses = 3;
 };

@@ -38,7 +38,7 @@ struct BoundaryLayerRequest {
   double thickness = 0.0;     ///< `--layer-thickness` (0: not given)
   bool thicknessGiven = false;
   bool maxLayersGiven = false;
-  int fanPerPi = 8;  ///< `--fan`, fan cells per pi at convex corners (0: none)
+  int fanPerPi = 12;  ///< `--fan`, fan cells per pi at convex corners (0: none)
   /// The criterion the outer mesh keeps (the edges the layer's recovery made outside it are handed back).
   SwapCriterion outerCriterion = SwapCriterion::MaxMin;
 };

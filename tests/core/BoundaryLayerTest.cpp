@@ -162,9 +162,16 @@ TEST(BoundaryLayer, TheSharpTrailingEdgeGetsAFan) {
       ++fan;
       grown += column.size() > 1 ? 1 : 0;
     }
-  // The closed trailing edge turns by about 166 degrees; 8 fan cells per pi make ceil(166 / 22.5) = 8
-  // cells, 9 columns.
-  EXPECT_EQ(fan, 9u);
+  // The trailing edge's wedge between its two segments is about 16.6 degrees, so the wall turns by about
+  // 163.4 there; 12 fan cells per pi (the default) make ceil(163.4 / 15) = 11 cells, 12 columns.
+  const Curve airfoil = naca0012();
+  const Point2 up = airfoil[1], down = airfoil.back(), te = airfoil[0];
+  const long double wedge = std::acos(((up.x - te.x) * (long double)(down.x - te.x) +
+                                       (up.y - te.y) * (long double)(down.y - te.y)) /
+                                      (distance(te, up) * distance(te, down))) *
+                            180 / std::numbers::pi_v<long double>;
+  EXPECT_NEAR(wedge, 16.6, 0.2);
+  EXPECT_EQ(fan, static_cast<std::size_t>(std::ceil((180 - wedge) / 15)) + 1);
   EXPECT_EQ(grown, fan) << "every fan column grows layers";
 }
 
@@ -212,7 +219,7 @@ TEST(BoundaryLayer, NoCellFoldsTheDiagonalsAreMinMaxAndTheOuterMeshMeetsTheMinim
   EXPECT_GT(layerCells, 20000u);
   EXPECT_GT(outerCells, 1000u);
   EXPECT_GE(smallestOuter, 25.0L - 1e-9L) << "outside the layer every cell meets the minimum angle";
-  EXPECT_LT(largestLayer, 120.0L) << "no near-180-degree angle in the stretched cells";
+  EXPECT_LT(largestLayer, 99.0L) << "no near-180-degree angle in the stretched cells (Gmsh's field: 99.0)";
   std::printf("layer cells %zu, largest angle %.2Lf; outer cells %zu, smallest angle %.2Lf\n", layerCells,
               largestLayer, outerCells, smallestOuter);
 }
