@@ -81,3 +81,10 @@ add_executable(harley_bench_size_field SizeFieldBench.cpp)
 target_link_libraries(harley_bench_size_field PRIVATE harley_core harley_test_support)
 # --gmsh runs Gmsh 4.8's side (gmsh_size_field.py, Debian's python3-gmsh) in the same run.
 target_compile_definitions(harley_bench_size_field PRIVATE HARLEY_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Boundary layers (issue 19): NACA 0012 at Re 6e6, y+ 1, 30 layers at 1.15 as 400 segments, against Gmsh
+# 4.8's BoundaryLayer field (gmsh_boundary_layer.py, Debian's python3-gmsh) on two splines and on the
+# segments, in the same run: cells, time, the layer's largest angle.
+add_executable(harley_bench_boundary_layer BoundaryLayerBench.cpp)
+target_link_libraries(harley_bench_boundary_layer PRIVATE harley_core)
+target_compile_definitions(harley_bench_boundary_layer PRIVATE HARLEY_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
