@@ -19,6 +19,7 @@
 #include "mesh/Connectivity.h"
 #include "pipeline/BoundaryLayers.h"
 #include "pipeline/Refine.h"
+#include "size/SizeField.h"
 #include "support/Generators.h"
 #include "support/MeshChecks.h"
 #include "util/Errors.h"
@@ -147,6 +148,37 @@ TEST(BoundaryLayer, EveryLayerOnThePolylineAirfoilIsExactlyY0TimesRToTheJ) {
   }
   EXPECT_GE(full, out.vertexOf[0].size() * 9 / 10) << "most of the airfoil grows all 30 layers";
   EXPECT_GT(checked, 10000u);
+}
+
+// A size field of one size everywhere: every front stops below the first layer as high as it (or at 30).
+class UniformSize final : public SizeField {
+ public:
+  explicit UniformSize(double h) : h_(h) {}
+  double sizeAt(const Point2&) const override { return h_; }
+
+ private:
+  double h_;
+};
+
+TEST(BoundaryLayer, FrontsStopWhereTheirCellsReachTheOuterSize) {
+  Domain d = makeDomain({naca0012(), test::circleCurve(0.5, 0.0, 20.0, 64)});
+  const UniformSize size(1e-4);
+  const pipeline::BoundaryLayerOutcome out = pipeline::growBoundaryLayers(d, nacaRequest(), &size);
+  std::string why;
+  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  // Layer j is y0 1.15^j high: the first at least 1e-4 high is j = ceil(log(1e-4 / y0) / log 1.15) = 23.
+  const double y0 = out.firstHeight;
+  std::size_t first = 0;
+  while (y0 * std::pow(1.15, (double)first) < 1e-4) ++first;
+  EXPECT_EQ(first, 23u);
+  std::size_t atSize = 0;
+  for (const std::vector<VertexId>& column : out.vertexOf[0]) {
+    EXPECT_LE(column.size() - 1, first);
+    atSize += column.size() - 1 == first ? 1 : 0;
+  }
+  EXPECT_GE(atSize, out.vertexOf[0].size() * 9 / 10);
+  EXPECT_EQ(out.walls[0].mostLayers, first);
+  EXPECT_GE(out.walls[0].stopped[static_cast<std::size_t>(LayerStop::OuterSize)], atSize);
 }
 
 TEST(BoundaryLayer, TheSharpTrailingEdgeGetsAFan) {
