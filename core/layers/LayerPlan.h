@@ -23,7 +23,7 @@ enum class LayerStop : std::uint8_t {
   OuterSize,  ///< its next layer would be as high as the outer field's size there: the layer blends in
   Gap,        ///< its next layer would take more than its share of the gap to the curve ahead
   Fold,       ///< its next layer would fold a cell (exact orientation)
-  Collision,  ///< its next layer would cross or touch another front or a curve (exact)
+  Collision,  ///< its next layer would cross or touch another front or a curve, or hold a point (exact)
   Neighbour,  ///< held to one layer more than a neighbour, so that the front steps gently
 };
 

@@ -241,6 +241,75 @@ std::vector<Cut> collidingCells(const Domain& domain, const LayerPlan& plan) {
   return cuts;
 }
 
+// Cells that would hold a vertex already in the mesh that is not on a curve (an interior point of the
+// input): inside or on the cell, by exact orientation. The points are bucketed over the cells' bounding box.
+std::vector<Cut> cellsHoldingPoints(const Domain& domain, const LayerPlan& plan) {
+  const Mesh& mesh = domain.mesh;
+  std::vector<bool> onCurve(mesh.vertexCount(), false);
+  for (const DomainCurve& c : domain.curves)
+    for (const VertexId v : c.vertices) onCurve[v] = true;
+  struct Placed {
+    std::size_t wall;
+    LayerCell cell;
+    Point2 p[4];
+  };
+  std::vector<Placed> cells;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (std::size_t w = 0; w < plan.walls.size(); ++w)
+    for (std::uint32_t a = 0; a < plan.walls[w].columns.size(); ++a)
+      forEachRegionCell(plan.walls[w], a, [&](const LayerCell& cell) {
+        Placed c{w, cell, {}};
+        for (int k = 0; k < cell.count; ++k) {
+          c.p[k] = plan.point(mesh, plan.walls[w], cell.corner[k]);
+          x0 = std::min(x0, c.p[k].x);
+          x1 = std::max(x1, c.p[k].x);
+          y0 = std::min(y0, c.p[k].y);
+          y1 = std::max(y1, c.p[k].y);
+        }
+        cells.push_back(c);
+      });
+  std::vector<Point2> points;
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
+    const Point2& p = mesh.point(v);
+    if (!onCurve[v] && p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) points.push_back(p);
+  }
+  if (points.empty()) return {};
+  const double w = std::max(x1 - x0, 1e-300), h = std::max(y1 - y0, 1e-300);
+  const double size =
+      std::max(std::sqrt(w * h / static_cast<double>(points.size())), std::max(w, h) / 2048.0);
+  const int nx = std::max(1, static_cast<int>(std::ceil(w / size)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(h / size)));
+  const auto column = [&](double x) { return std::clamp(static_cast<int>((x - x0) / size), 0, nx - 1); };
+  const auto row = [&](double y) { return std::clamp(static_cast<int>((y - y0) / size), 0, ny - 1); };
+  std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(nx) * ny);
+  for (std::uint32_t i = 0; i < points.size(); ++i)
+    buckets[static_cast<std::size_t>(row(points[i].y)) * nx + column(points[i].x)].push_back(i);
+  std::vector<Cut> cuts;
+  for (const Placed& c : cells) {
+    double cx0 = c.p[0].x, cx1 = cx0, cy0 = c.p[0].y, cy1 = cy0;
+    for (int k = 1; k < c.cell.count; ++k) {
+      cx0 = std::min(cx0, c.p[k].x);
+      cx1 = std::max(cx1, c.p[k].x);
+      cy0 = std::min(cy0, c.p[k].y);
+      cy1 = std::max(cy1, c.p[k].y);
+    }
+    bool holds = false;
+    for (int r = row(cy0); r <= row(cy1) && !holds; ++r)
+      for (int q = column(cx0); q <= column(cx1) && !holds; ++q)
+        for (const std::uint32_t i : buckets[static_cast<std::size_t>(r) * nx + q]) {
+          bool inside = true;
+          for (int k = 0; k < c.cell.count && inside; ++k)
+            inside = orient2d(c.p[k], c.p[(k + 1) % c.cell.count], points[i]) >= 0;
+          if (inside) {
+            holds = true;
+            break;
+          }
+        }
+    if (holds) addCuts(c.wall, c.cell, cuts);
+  }
+  return cuts;
+}
+
 }  // namespace
 
 double rayDistanceToCurves(const Domain& domain, VertexId wall, const Point2& p, const Point2& d) {
@@ -286,6 +355,7 @@ LayerPlan planLayers(const Domain& domain, const LayerSpec& spec, const SizeFiel
       cuts = collidingCells(domain, plan);
       why = LayerStop::Collision;
     }
+    if (cuts.empty()) cuts = cellsHoldingPoints(domain, plan);
     if (cuts.empty()) break;
     for (const Cut& c : cuts) cutColumn(plan.walls[c.wall].columns[c.column], c.layers, why);
   }

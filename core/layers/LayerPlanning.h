@@ -7,8 +7,9 @@
 /// distance along its normal to another curve (two facing fronts then leave a tenth of their gap to the
 /// outer mesh); a cell that would fold (exact orientation: every triangle strictly counter-clockwise, every
 /// quadrilateral strictly convex); an edge that would cross or touch another front's or a curve (exact
-/// segment intersection); one layer more than a neighbouring column (so the front steps gently). The last
-/// three are settled together, cutting columns until none holds.
+/// segment intersection) or a cell that would hold a point already in the domain (an interior point of the
+/// input, exact orientation); one layer more than a neighbouring column (so the front steps gently). The
+/// last four are settled together, cutting columns until none holds.
 
 #include <cstddef>
 #include <vector>

@@ -315,6 +315,41 @@ TEST(BoundaryLayer, FrontsOfTwoCloseElementsStopBeforeCrossing) {
   EXPECT_LT(top(0).x, top(1).x);
 }
 
+TEST(BoundaryLayer, FrontsStopBelowAnInteriorPointOfTheInput) {
+  // A disc of radius 0.5 with an interior point of the input 0.02 off its wall; layers 0.18 thick.
+  const std::vector<Curve> curves{test::circleCurve(0.0, 0.0, 0.5, 96), test::circleCurve(0.0, 0.0, 6.0, 64)};
+  const std::vector<Point2> interior{{0.52, 0.001}};
+  Domain d = triangulateDomain(curves, {true, true}, interior, DomainOptions{});
+  ASSERT_EQ(d.interiorInserted, 1u);
+  pipeline::BoundaryLayerRequest r;
+  r.walls = {1};
+  r.firstHeight = 1e-3;
+  r.growth = 1.2;
+  r.maxLayers = 20;
+  r.maxLayersGiven = true;
+  const pipeline::BoundaryLayerOutcome out = pipeline::growBoundaryLayers(d, r, nullptr);
+  std::string why;
+  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  VertexId point = kNoId;
+  for (VertexId v = 0; v < d.mesh.vertexCount(); ++v)
+    if (d.mesh.point(v) == interior[0]) point = v;
+  ASSERT_NE(point, kNoId);
+  // The point is a corner of no layer cell and inside none (rational orientation against every cell).
+  for (const std::array<VertexId, 3>& cell : out.cells->cells) {
+    ASSERT_TRUE(cell[0] != point && cell[1] != point && cell[2] != point);
+    Point2 p[3] = {d.mesh.point(cell[0]), d.mesh.point(cell[1]), d.mesh.point(cell[2])};
+    if (rationalOrientation(p[0], p[1], p[2]) < 0) std::swap(p[1], p[2]);
+    const bool inside = rationalOrientation(p[0], p[1], interior[0]) >= 0 &&
+                        rationalOrientation(p[1], p[2], interior[0]) >= 0 &&
+                        rationalOrientation(p[2], p[0], interior[0]) >= 0;
+    ASSERT_FALSE(inside);
+  }
+  std::size_t full = 0;
+  for (const auto& column : out.vertexOf[0]) full += column.size() == 21 ? 1 : 0;
+  EXPECT_LT(full, out.vertexOf[0].size()) << "the fronts at the point stopped";
+  EXPECT_GE(full, out.vertexOf[0].size() * 3 / 4) << "the others grew all 20 layers";
+}
+
 TEST(BoundaryLayer, BadRequestsNameTheOptionAndTheCurve) {
   const auto message = [](pipeline::BoundaryLayerRequest r) -> std::string {
     Domain d = makeDomain({test::circleCurve(0.0, 0.0, 0.5, 48), test::circleCurve(1.02, 0.0, 0.5, 48),
