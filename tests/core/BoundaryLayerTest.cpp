@@ -22,6 +22,7 @@
 #include "size/SizeField.h"
 #include "support/Generators.h"
 #include "support/MeshChecks.h"
+#include "support/Shapes.h"
 #include "util/Errors.h"
 
 namespace harley {
@@ -348,6 +349,49 @@ TEST(BoundaryLayer, FrontsStopBelowAnInteriorPointOfTheInput) {
   for (const auto& column : out.vertexOf[0]) full += column.size() == 21 ? 1 : 0;
   EXPECT_LT(full, out.vertexOf[0].size()) << "the fronts at the point stopped";
   EXPECT_GE(full, out.vertexOf[0].size() * 3 / 4) << "the others grew all 20 layers";
+}
+
+// Layers on every curve of the hard shapes (spikes of a few degrees, a slit 1e-3 wide, rings of holes 1e-3
+// apart, a coastline, glyphs), thick enough to meet each other: the mesh stays valid, no layer cell folds
+// (rational orientation), refinement outside leaves every layer cell as it was, and the layer grows.
+TEST(BoundaryLayer, HardShapesWithLayersOnEveryCurve) {
+  std::vector<test::Shape> shapes{test::spikyPolygon(40, 7), test::slitDomain(), test::nestedHoles(2),
+                                  test::coastline(5, 3),     test::glyph('A'),   test::glyph('E'),
+                                  test::glyph('O')};
+  for (const test::Shape& shape : shapes) {
+    SCOPED_TRACE(shape.name);
+    Domain d = triangulateDomain(shape.curves, test::orientations(shape), shape.interior, DomainOptions{});
+    pipeline::BoundaryLayerRequest r;
+    for (std::size_t k = 1; k <= shape.curves.size(); ++k) r.walls.push_back(k);
+    r.firstHeight = 2e-3;
+    r.growth = 1.2;
+    r.maxLayers = 15;
+    r.maxLayersGiven = true;
+    const pipeline::BoundaryLayerOutcome out = pipeline::growBoundaryLayers(d, r, nullptr);
+    std::string why;
+    ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+    std::size_t points = 0;
+    for (const pipeline::WallLayerSummary& w : out.walls) points += w.points;
+    EXPECT_GT(points, 0u);
+    pipeline::RefineRequest refine;
+    refine.options.target = 2.0;
+    refine.options.maxCells = 200000;
+    refine.layerCells = out.cells;
+    pipeline::refine(d, nullptr, refine);
+    ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+    for (const std::array<VertexId, 3>& cell : out.cells->cells) {
+      const EdgeRef e = findEdge(d.mesh, cell[0], cell[1]);
+      ASSERT_TRUE(e.found());
+    }
+    std::size_t kept = 0;
+    for (TriangleId t = 0; t < d.mesh.triangleSlotCount(); ++t)
+      if (d.mesh.isCell(t) && isLayerCell(*out.cells, d.mesh, t)) {
+        ++kept;
+        const Triangle& T = d.mesh.triangle(t);
+        ASSERT_GT(rationalOrientation(d.mesh.point(T.v[0]), d.mesh.point(T.v[1]), d.mesh.point(T.v[2])), 0);
+      }
+    EXPECT_EQ(kept, out.cells->cells.size());
+  }
 }
 
 TEST(BoundaryLayer, BadRequestsNameTheOptionAndTheCurve) {
