@@ -42,8 +42,13 @@ std::vector<std::pair<std::size_t, std::size_t>> crossingPairs(const std::vector
   const double cell = std::max(std::sqrt(w * h / static_cast<double>(owned)), std::max(w, h) / 2048.0);
   const int nx = std::max(1, static_cast<int>(std::ceil(w / cell))),
             ny = std::max(1, static_cast<int>(std::ceil(h / cell)));
-  const auto column = [&](double x) { return std::clamp(static_cast<int>((x - x0) / cell), 0, nx - 1); };
-  const auto row = [&](double y) { return std::clamp(static_cast<int>((y - y0) / cell), 0, ny - 1); };
+  // Clamped as doubles first: a curve segment reaching the grid may end far beyond it.
+  const auto column = [&](double x) {
+    return static_cast<int>(std::clamp(std::floor((x - x0) / cell), 0.0, static_cast<double>(nx - 1)));
+  };
+  const auto row = [&](double y) {
+    return static_cast<int>(std::clamp(std::floor((y - y0) / cell), 0.0, static_cast<double>(ny - 1)));
+  };
   std::vector<std::vector<std::uint32_t>> buckets(static_cast<std::size_t>(nx) * ny);
   for (std::size_t i = 0; i < segments.size(); ++i) {
     const CrossingSegment& s = segments[i];
