@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ostream>
+#include <sstream>
 
 #include "util/Errors.h"
 
@@ -37,8 +38,11 @@ std::vector<std::size_t> curveList(const std::string& v) {
 }
 
 std::size_t wholeNumber(const char* option, double x) {
-  if (x != std::floor(x) || x < 0 || x > 1e6)
-    throw ImpossibleRequest(std::string(option) + " " + std::to_string(x) + ": a whole number is needed");
+  if (x != std::floor(x) || x < 0 || x > 1e6) {
+    std::ostringstream m;
+    m << option << " " << x << ": a whole number from 0 to 10^6 is needed";
+    throw ImpossibleRequest(m.str());
+  }
   return static_cast<std::size_t>(x);
 }
 

@@ -90,6 +90,9 @@ TEST(HarleyLayersCli, BadValuesNameTheOptionAndTheCurveExitOneAndWriteNothing) {
        "harley: --ref-length -2: the reference length must be positive\n"},
       {"--layers 2 --first-height 1e-3 --growth 1.3 --layer-thickness 0.2",
        "harley: --layer-thickness 0.2: the layer cannot fit on curve 2: at its point ("},
+      {"--layers 2 --first-height 1e-4 --fan 2.5",
+       "harley: --fan 2.5: a whole number from 0 to 10^6 is needed\n"},
+      {"--layers 2 --first-height 1e-4 --max-layers 0", "harley: --max-layers 0: grow at least one layer\n"},
   };
   for (const auto& [args, message] : cases) {
     const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid --min-angle 20 " + args);
