@@ -35,6 +35,7 @@ add_library(harley_core STATIC
   layers/LayerPlanning.cpp
   layers/LayerMesh.cpp
   layers/LayerMeasure.cpp
+  layers/LayerStatistics.cpp
   size/SegmentDistance.cpp
   size/SizeSpec.cpp
   size/SizeExpression.cpp

@@ -115,6 +115,15 @@ void printLayers(const pipeline::BoundaryLayerOutcome& outcome, std::ostream& ou
       out << (k ? ", " : " ") << layerStopName(static_cast<LayerStop>(k)) << " " << w.stopped[k];
     out << "\n";
   }
+  const LayerStatistics& s = outcome.statistics;
+  char line[200];
+  std::snprintf(
+      line, sizeof line,
+      "Boundary layer cells: %zu, first height %.4g to %.4g, growth %.4g to %.4g, largest angle %.1f "
+      "(99th percentile %.1f)\n",
+      s.cells, s.firstHeightMin, s.firstHeightMax, s.growthMin, s.growthMax, s.largestAngle,
+      s.largestAngle99);
+  out << line;
 }
 
 const char* layerUsageText() {

@@ -26,7 +26,8 @@ std::string layerMisuse(const CommandLine& cl);
 /// whole number where one is needed, or --yplus without --reynolds.
 pipeline::BoundaryLayerRequest layerRequestOf(const CommandLine& cl, SwapCriterion outerCriterion);
 
-/// Prints "First layer height: %.3e" and, per wall curve, its layers and where its fronts stopped.
+/// Prints "First layer height: %.3e", per wall curve its layers and where its fronts stopped, and the
+/// layer's measured statistics (cells, first height, growth, largest angle).
 void printLayers(const pipeline::BoundaryLayerOutcome& outcome, std::ostream& out);
 
 /// The options' lines of the usage text.

@@ -122,6 +122,7 @@ BoundaryLayerOutcome growBoundaryLayers(Domain& domain, const BoundaryLayerReque
   outcome.cells = std::make_shared<const LayerCells>(std::move(mesh.cells));
   outcome.vertexOf = std::move(mesh.vertexOf);
   for (const WallLayerPlan& wall : outcome.plan.walls) outcome.walls.push_back(summaryOf(wall));
+  outcome.statistics = layerStatistics(domain.mesh, outcome.vertexOf, *outcome.cells);
   return outcome;
 }
 

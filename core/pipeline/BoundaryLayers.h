@@ -15,6 +15,7 @@
 #include "domain/DomainTriangulation.h"
 #include "layers/LayerMesh.h"
 #include "layers/LayerPlan.h"
+#include "layers/LayerStatistics.h"
 #include "size/SizeField.h"
 #include "triangulate/SwapCriterion.h"
 
@@ -60,6 +61,8 @@ struct BoundaryLayerOutcome {
   /// vertexOf[w][c][j]: the mesh vertex of wall w's column c at level j (LayerMesh.h).
   std::vector<std::vector<std::vector<VertexId>>> vertexOf;
   std::vector<WallLayerSummary> walls;
+  /// Measured from the mesh after the layer went in (refinement outside leaves it so).
+  LayerStatistics statistics;
 };
 
 /// The first height the request asks for. Throws ImpossibleRequest naming the option for a bad value.

@@ -53,6 +53,11 @@ TEST(HarleyLayersCli, YPlusPrintsTheHeightAndEveryElementGrowsALayer) {
                           "[0-9]+\n");
     EXPECT_TRUE(std::regex_search(r.out, line)) << "curve " << k << "\n" << r.out;
   }
+  EXPECT_TRUE(std::regex_search(
+      r.out,
+      std::regex("\nBoundary layer cells: [0-9]+, first height 4.46[0-9]*e-06 to 4.46[0-9]*e-06, growth "
+                 "1.2 to 1.2, largest angle [0-9.]+ \\(99th percentile [0-9.]+\\)\n")))
+      << r.out;
   // The grid: points at the first height from each element, and none nearer.
   const Grid g = readGridFile(dir + "/bl.grid");
   const PointInput input = readPointFile(test::sourcePath("examples/case3.input"));

@@ -253,6 +253,15 @@ TEST(BoundaryLayer, NoCellFoldsTheDiagonalsAreMinMaxAndTheOuterMeshMeetsTheMinim
   EXPECT_GT(outerCells, 1000u);
   EXPECT_GE(smallestOuter, 25.0L - 1e-9L) << "outside the layer every cell meets the minimum angle";
   EXPECT_LT(largestLayer, 99.0L) << "no near-180-degree angle in the stretched cells (Gmsh's field: 99.0)";
+  // The outcome's statistics (layers/LayerStatistics.h) say what this test measured.
+  const LayerStatistics& st = out.statistics;
+  EXPECT_EQ(st.cells, layerCells);
+  EXPECT_NEAR(st.largestAngle, (double)largestLayer, 1e-6);
+  EXPECT_NEAR(st.firstHeightMin / out.firstHeight, 1.0, 1e-9);
+  EXPECT_NEAR(st.firstHeightMax / out.firstHeight, 1.0, 1e-9);
+  EXPECT_NEAR(st.growthMin, 1.15, 1e-6);
+  EXPECT_NEAR(st.growthMax, 1.15, 1e-6);
+  EXPECT_LE(st.largestAngle99, st.largestAngle);
   std::printf("layer cells %zu, largest angle %.2Lf; outer cells %zu, smallest angle %.2Lf\n", layerCells,
               largestLayer, outerCells, smallestOuter);
 }
