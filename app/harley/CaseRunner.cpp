@@ -189,6 +189,9 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
     if (!sized.size.empty() && input.curves.empty())
       throw ImpossibleRequest("the size field options (--size-max, --attractor, ...) refine a domain, and " +
                               cl.inputPoints + " has no curves");
+    if (cl.layersGiven && input.curves.empty())
+      throw ImpossibleRequest("--layers grows boundary layers on a domain's curves, and " + cl.inputPoints +
+                              " has no curves");
     if (!input.curves.empty()) return runDomainCase(sized, input, in, out);
     return triangulateCloud(cl, input, in, out);
   });

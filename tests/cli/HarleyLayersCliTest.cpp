@@ -105,6 +105,12 @@ TEST(HarleyLayersCli, BadValuesNameTheOptionAndTheCurveExitOneAndWriteNothing) {
     EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(dir + "/bad.grid")) << args;
   }
+  const test::ProgramOutcome cloud = harley(dir, "-i '" + test::sourcePath("examples/case1.input") +
+                                                     "' -o bad.grid --layers 1 --first-height 1e-3");
+  EXPECT_EQ(cloud.exitCode, 1) << cloud.out;
+  EXPECT_NE(cloud.out.find("--layers grows boundary layers on a domain's curves, and "), std::string::npos)
+      << cloud.out;
+  EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
   const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid --growth 1.2");
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("need --layers K[,K...]"), std::string::npos) << r.out;
