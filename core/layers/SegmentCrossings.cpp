@@ -68,6 +68,12 @@ std::vector<std::pair<std::size_t, std::size_t>> crossingPairs(const std::vector
         const CrossingSegment &s = segments[b[u]], &t = segments[b[v]];
         if (s.owner == t.owner) continue;  // one cell's edges, or two curve segments
         if (s.keyA == t.keyA || s.keyA == t.keyB || s.keyB == t.keyA || s.keyB == t.keyB) continue;
+        // Bounding boxes apart (exact comparisons): the segments cannot meet.
+        if (std::max(s.a.x, s.b.x) < std::min(t.a.x, t.b.x) ||
+            std::max(t.a.x, t.b.x) < std::min(s.a.x, s.b.x) ||
+            std::max(s.a.y, s.b.y) < std::min(t.a.y, t.b.y) ||
+            std::max(t.a.y, t.b.y) < std::min(s.a.y, s.b.y))
+          continue;
         if (segmentsMeet(s.a, s.b, t.a, t.b)) pairs.push_back({std::min(b[u], b[v]), std::max(b[u], b[v])});
       }
   std::sort(pairs.begin(), pairs.end());

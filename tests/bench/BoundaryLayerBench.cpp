@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
   request.maxLayers = 30;
   request.maxLayersGiven = true;
 
-  double bestWall = INFINITY, bestCpu = INFINITY, layerWall = 0;
+  double bestWall = INFINITY, bestCpu = INFINITY, layerWall = 0, layerCpu = 0;
   Domain domain;
   pipeline::BoundaryLayerOutcome layers;
   for (int r = 0; r < reps; ++r) {
@@ -117,8 +117,10 @@ int main(int argc, char** argv) {
     Domain d =
         triangulateDomain({airfoil, far}, {true, true}, {}, DomainOptions{});  // both counter-clockwise
     const auto w1 = std::chrono::steady_clock::now();
+    const std::clock_t c1 = std::clock();
     pipeline::BoundaryLayerOutcome out = pipeline::growBoundaryLayers(d, request, nullptr);
     const auto w2 = std::chrono::steady_clock::now();
+    const double layersCpu = double(std::clock() - c1) / CLOCKS_PER_SEC;
     pipeline::RefineRequest refine;
     refine.options.measure = ShapeMeasure::MinAngle;
     refine.options.target = 25.0;
@@ -130,6 +132,7 @@ int main(int argc, char** argv) {
       bestWall = wall;
       bestCpu = cpu;
       layerWall = std::chrono::duration<double>(w2 - w1).count();
+      layerCpu = layersCpu;
       domain = std::move(d);
       layers = std::move(out);
     }
@@ -153,9 +156,12 @@ int main(int argc, char** argv) {
   std::printf("first layer height %.3e, %zu columns, %zu to %zu layers\n", layers.firstHeight, w.columns,
               w.fewestLayers, w.mostLayers);
   std::printf(
-      "ours (400 segments): %zu cells in %.3f s (CPU %.3f s; layers %.3f s), best of %d; layer %zu cells, "
+      "ours (400 segments): %zu cells in %.3f s (CPU %.3f s; layers %.3f s, CPU %.3f s), best of %d; layer "
+      "%zu "
+      "cells, "
       "largest angle %.1f (99th percentile %.1f); within the layer's thickness %zu triangles, %.1f (%.1f)\n",
-      m.cellCount(), bestWall, bestCpu, layerWall, reps, s.count, s.max, s.p99, n.count, n.max, n.p99);
+      m.cellCount(), bestWall, bestCpu, layerWall, layerCpu, reps, s.count, s.max, s.p99, n.count, n.max,
+      n.p99);
   std::fflush(stdout);
   if (!gmsh) return 0;
   for (const char* mode : {"splines", "segments"}) {
