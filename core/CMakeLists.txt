@@ -83,6 +83,7 @@ add_library(harley_core STATIC
   pipeline/Triangulate.cpp
   pipeline/Refine.cpp
   pipeline/Smooth.cpp
+  pipeline/Partition.cpp
   pipeline/AdaptCycle.cpp
   pipeline/GridOutput.cpp
   pipeline/SolverMeshOutput.cpp

@@ -30,6 +30,10 @@ class QImage;
 class QLabel;
 class QMenu;
 
+namespace harley::pipeline {
+struct PartitionRequest;
+}
+
 namespace harley::ui {
 
 class AdaptPanel;
@@ -46,11 +50,12 @@ class MeshView;
 class OperationSettings;
 class PartitionOverlay;
 class PartitionPanel;
-struct PartitionRequest;
 class QualityPanel;
 class RefinementPanel;
 class SmoothingPanel;
 class TriangulatePanel;
+
+using pipeline::PartitionRequest;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT

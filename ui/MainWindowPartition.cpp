@@ -122,18 +122,10 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
     return refuse(tr("Cannot partition"),
                   tr("There is no mesh to partition: open a grid or triangulate first."));
   const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
-  if (request.dimension < 0 || request.dimension > kMaxPartitionDimension)
-    return refuse(tr("Cannot partition"),
-                  tr("The dimension of coloring is a whole number from 0 to %1, not %2.")
-                      .arg(kMaxPartitionDimension)
-                      .arg(request.dimension));
-  const std::size_t parts = std::size_t(1) << request.dimension, cells = current->domain.mesh.cellCount();
-  if (parts > cells)
-    return refuse(tr("Cannot partition"), tr("Cannot split %1 cells into %2 parts (dimension %3): choose a "
-                                             "smaller dimension.")
-                                              .arg(cells)
-                                              .arg(parts)
-                                              .arg(request.dimension));
+  if (const std::optional<std::string> why =
+          pipeline::partitionRefusal(current->domain.mesh.cellCount(), request))
+    return refuse(tr("Cannot partition"), QString::fromStdString(*why) + tr(": choose a smaller dimension."));
+  const std::size_t parts = std::size_t(1) << request.dimension;
   PartitionSettings settings = settings_->partition();
   settings.setRequest(request);
   settings_->setPartition(settings);

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +17,7 @@
 #include "mesh/GridConversion.h"
 #include "partition/CommunicationGraph.h"
 #include "partition/Partition.h"
+#include "pipeline/Partition.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
 #include "vtk/PvtuWriter.h"
@@ -30,14 +30,6 @@ namespace {
 constexpr int kDefaultDimension = 3;
 constexpr PartitionMethod kDefaultMethod = PartitionMethod::CoordinateBisection;
 constexpr double kDefaultAlpha = 1.0, kDefaultBeta = 0.01;
-
-std::optional<PartitionMethod> methodNamed(const std::string& v) {
-  if (v == "1" || v == "coordinate") return PartitionMethod::CoordinateBisection;
-  if (v == "2" || v == "cuthill-mckee") return PartitionMethod::CuthillMcKee;
-  if (v == "3" || v == "spectral") return PartitionMethod::Spectral;
-  if (v == "4" || v == "metis") return PartitionMethod::Metis;
-  return std::nullopt;
-}
 
 // A Fiedler value as the manual prints it: Fortran's E format with 14 decimals ("-1.67828261852264E+00").
 std::string fortranE(double v) {
@@ -76,7 +68,7 @@ bool parsePartitionOption(const std::string& arg, const std::function<std::strin
     cl.partitionDimension = static_cast<int>(d);
   } else if (arg == "--partition-type") {
     const std::string v = value("1, 2, 3, 4, coordinate, cuthill-mckee, spectral or metis");
-    cl.partitionType = methodNamed(v);
+    cl.partitionType = pipeline::partitionMethodNamed(v);
     if (!cl.partitionType)
       throw UsageError("--partition-type takes 1|coordinate, 2|cuthill-mckee, 3|spectral or 4|metis, not \"" +
                        v + "\"");
@@ -164,54 +156,54 @@ std::vector<double> inGridCellOrder(const Mesh& mesh, std::span<const double> pe
 int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std::istream& in,
                      std::ostream& out) {
   const Grid& grid = *subject.grid;
-  PartitionOptions options;
+  pipeline::PartitionRequest request;
   Questions questions(in, out, !isatty(STDIN_FILENO));
   // The manual's two questions, unless the flags answer them.
   if (cl.partitionDimension) {
-    options.dimension = *cl.partitionDimension;
+    request.dimension = *cl.partitionDimension;
   } else {
     const std::vector<double> d = questions.ask("Enter dimension of coloring:");
-    options.dimension = kDefaultDimension;
+    request.dimension = kDefaultDimension;
     if (!d.empty()) {
       if (d[0] >= 0 && d[0] <= kMaxPartitionDimension && d[0] == std::floor(d[0]))
-        options.dimension = static_cast<int>(d[0]);
+        request.dimension = static_cast<int>(d[0]);
       else
         out << "The dimension of coloring is a whole number from 0 to " << kMaxPartitionDimension
             << "; taking " << kDefaultDimension << ".\n";
     }
   }
   if (cl.partitionType) {
-    options.method = *cl.partitionType;
+    request.method = *cl.partitionType;
   } else {
     out << "    1 : Coordinate bisection\n"
         << "    2 : Cuthill-McKee\n"
         << "    3 : Spectral\n"
         << "    4 : METIS\n";
     const std::vector<double> t = questions.ask("Enter partitioning type:");
-    options.method = kDefaultMethod;
+    request.method = kDefaultMethod;
     if (!t.empty()) {
       if (t[0] == 1 || t[0] == 2 || t[0] == 3 || t[0] == 4)
-        options.method = static_cast<PartitionMethod>(static_cast<int>(t[0]));
+        request.method = static_cast<PartitionMethod>(static_cast<int>(t[0]));
       else
         out << "The partitioning type is 1, 2, 3 or 4; taking " << static_cast<int>(kDefaultMethod) << ".\n";
     }
   }
-  options.balance = cl.balance.value_or(PartitionBalance::Cells);
-  options.refineCut = cl.refineCut && options.method != PartitionMethod::Metis;
-  if (cl.cuthillMcKeeSplit) options.cuthillMcKeeSplit = *cl.cuthillMcKeeSplit;
-  if (cl.coordinateAxis) options.axis = *cl.coordinateAxis;
-  if (cl.metisScheme) options.metisScheme = *cl.metisScheme;
-  if (cl.refineCut && options.method == PartitionMethod::Metis)
+  request.balance = cl.balance.value_or(PartitionBalance::Cells);
+  request.refineCut = cl.refineCut;
+  if (cl.cuthillMcKeeSplit) request.cuthillMcKeeSplit = *cl.cuthillMcKeeSplit;
+  if (cl.coordinateAxis) request.axis = *cl.coordinateAxis;
+  if (cl.metisScheme) request.metisScheme = *cl.metisScheme;
+  if (cl.refineCut && request.method == PartitionMethod::Metis)
     out << "METIS refines its own cuts: --refine-cut is for types 1 to 3.\n";
 
-  const std::uint32_t parts = 1u << options.dimension;
-  if (parts > grid.cellCount)
-    throw ImpossibleRequest("cannot split " + std::to_string(grid.cellCount) + " cells into " +
-                            std::to_string(parts) + " parts (dimension of coloring " +
-                            std::to_string(options.dimension) + ")");
+  const std::uint32_t parts = 1u << request.dimension;
+  if (const std::optional<std::string> why = pipeline::partitionRefusal(grid.cellCount, request))
+    throw ImpossibleRequest(*why);
   out << "number of partitions = " << parts << "\n" << std::flush;
-  const PartitionResult result = partitionGrid(grid, options);
-  if (options.method == PartitionMethod::Spectral) {
+  const pipeline::PartitionOutcome outcome = pipeline::partition(grid, request, nullptr);
+  const PartitionResult& result = outcome.result;
+  const CommunicationGraph& comm = outcome.communication;
+  if (request.method == PartitionMethod::Spectral) {
     // The manual's sign: its Laplacian is L = -D + A, whose eigenvalues are ours negated.
     for (const double lambda : result.fiedlerValues())
       out << "Fiedler Value = " << (std::isnan(lambda) ? std::string("(not converged)") : fortranE(-lambda))
@@ -220,10 +212,6 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
       out << "The eigen-solver did not converge for " << result.spectralFallbacks
           << (result.spectralFallbacks == 1 ? " bisection" : " bisections") << ": split by Cuthill-McKee\n";
   }
-  const std::vector<std::array<VertexId, 3>> corners = gridCellCorners(grid);
-  const CommunicationGraph comm =
-      communicationGraph(corners, grid.points.size(), result.part, result.partCount);
-  assert(checkSchedule(comm).empty());  // Misra-Gries: proper, at most max degree + 1 colours
   // Files: the .vtu / .pvtu (when -o names one), the part file and the schedule beside it.
   const std::string& output = cl.outputGrid;
   if (partitionWritesOutput(cl)) {
@@ -250,12 +238,7 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
   writeScheduleFile(scheduleFileName(base, parts), comm);
   out << "Partitioning write complete\n";
 
-  std::ostringstream imbalance;
-  imbalance << std::fixed << std::setprecision(4) << result.imbalance;
-  out << "Partition: " << parts << " parts, cut " << result.cut << " edges, largest part "
-      << result.largestPartCells << " cells (imbalance " << imbalance.str()
-      << "), communication graph: " << comm.exchanges.size() << " pairs, max degree " << comm.maxDegree
-      << ", colours " << comm.cycleCount << "\n";
+  out << pipeline::partitionSummaryLine(outcome) << "\n";
   const double alpha = cl.messageCost ? cl.messageCost->first : kDefaultAlpha;
   const double beta = cl.messageCost ? cl.messageCost->second : kDefaultBeta;
   const CommunicationCost cost = communicationCost(comm, alpha, beta);

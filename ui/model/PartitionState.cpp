@@ -12,28 +12,6 @@
 
 namespace harley::ui {
 
-std::optional<PartitionMethod> partitionMethodNamed(const std::string& v) {
-  if (v == "1" || v == "coordinate") return PartitionMethod::CoordinateBisection;
-  if (v == "2" || v == "cuthill-mckee") return PartitionMethod::CuthillMcKee;
-  if (v == "3" || v == "spectral") return PartitionMethod::Spectral;
-  if (v == "4" || v == "metis") return PartitionMethod::Metis;
-  return std::nullopt;
-}
-
-const char* partitionMethodTitle(PartitionMethod method) {
-  switch (method) {
-    case PartitionMethod::CoordinateBisection:
-      return "Coordinate bisection";
-    case PartitionMethod::CuthillMcKee:
-      return "Cuthill-McKee";
-    case PartitionMethod::Spectral:
-      return "Spectral";
-    case PartitionMethod::Metis:
-      return "METIS";
-  }
-  return "";
-}
-
 std::uint32_t colourParts(std::uint32_t partCount, std::span<const Exchange> exchanges,
                           std::vector<std::uint32_t>& colourOfPart) {
   std::vector<std::vector<std::uint32_t>> adjacent(partCount);
@@ -119,25 +97,9 @@ PartitionState partitionMesh(const Domain& domain, const PartitionRequest& reque
   pipeline::GridOutcome grid = pipeline::gridOf(domain);
   s.grid = std::move(grid.grid);
   s.meshVertexOfGridPoint = std::move(grid.meshVertexOfGridPoint);
-  if (request.dimension < 0 || request.dimension > kMaxPartitionDimension)
-    throw ImpossibleRequest("the dimension of coloring is a whole number from 0 to " +
-                            std::to_string(kMaxPartitionDimension));
-  const std::uint64_t parts = std::uint64_t(1) << request.dimension;
-  if (parts > s.grid.cellCount)
-    throw ImpossibleRequest("cannot split " + std::to_string(s.grid.cellCount) + " cells into " +
-                            std::to_string(parts) + " parts (dimension " + std::to_string(request.dimension) +
-                            ")");
-  PartitionOptions options;
-  options.dimension = request.dimension;
-  options.method = request.method;
-  options.balance = request.balance;
-  options.refineCut = request.refineCut && request.method != PartitionMethod::Metis;
-  options.axis = request.axis;
-  options.cuthillMcKeeSplit = request.cuthillMcKeeSplit;
-  options.metisScheme = request.metisScheme;
-  options.keepFiedlerVectors = true;
-  options.progress = observer;
-  s.result = partitionGrid(s.grid, options);
+  pipeline::PartitionOutcome outcome = pipeline::partition(s.grid, request, observer, true);
+  s.result = std::move(outcome.result);
+  s.communication = std::move(outcome.communication);
 
   // The grid's cells are the mesh's cells in slot order (gridFromDomain).
   s.partOfSlot.assign(mesh->triangleSlotCount(), kNoId);
@@ -148,7 +110,6 @@ PartitionState partitionMesh(const Domain& domain, const PartitionRequest& reque
     }
 
   const std::vector<std::array<VertexId, 3>> corners = gridCellCorners(s.grid);
-  s.communication = communicationGraph(corners, s.grid.points.size(), s.result.part, s.result.partCount);
   s.paletteSize = colourParts(s.result.partCount, s.communication.exchanges, s.colourOfPart);
 
   // The table: cells, interface vertices (a grid point is on an interface when cells of two parts meet at

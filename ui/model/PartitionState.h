@@ -20,28 +20,16 @@
 #include "mesh/Mesh.h"
 #include "partition/CommunicationGraph.h"
 #include "partition/Partition.h"
+#include "pipeline/Partition.h"
 #include "util/Progress.h"
 
 namespace harley::ui {
 
-/// What the user asks of a partitioning (the Partition panel, batch mode and console commands).
-struct PartitionRequest {
-  int dimension = 2;  ///< 2^dimension parts, 0..kMaxPartitionDimension
-  PartitionMethod method = PartitionMethod::CoordinateBisection;
-  PartitionBalance balance = PartitionBalance::Cells;
-  bool refineCut = false;  ///< ignored by METIS, which refines its own cuts
-  /// The method's own choices (harley's --coordinate-axis, --cm-split, --metis-scheme): each is used by its
-  /// method only.
-  CoordinateAxis axis = CoordinateAxis::Alternate;
-  CuthillMcKeeSplit cuthillMcKeeSplit = CuthillMcKeeSplit::Median;
-  MetisScheme metisScheme = MetisScheme::RecursiveBisection;
-  bool operator==(const PartitionRequest&) const = default;
-};
-
-/// The method named as the CLI names it: 1|coordinate, 2|cuthill-mckee, 3|spectral, 4|metis.
-std::optional<PartitionMethod> partitionMethodNamed(const std::string& name);
-/// The method's name for titles and the status bar ("Spectral").
-const char* partitionMethodTitle(PartitionMethod method);
+/// What the user asks of a partitioning (the Partition panel, batch mode and console commands), as
+/// `harley -p` asks it.
+using pipeline::partitionMethodNamed;
+using pipeline::partitionMethodTitle;
+using pipeline::PartitionRequest;
 
 /// One row of the Partition panel's table.
 struct PartRow {
@@ -73,8 +61,8 @@ struct PartitionState {
 };
 
 /// Partitions the snapshot's mesh (its cells in slot order, as its grid file numbers them), keeping every
-/// spectral bisection's Fiedler vector. Throws std::invalid_argument for an impossible request (more parts
-/// than cells, a dimension outside 0..12), OperationCancelled when the observer asks.
+/// spectral bisection's Fiedler vector, by pipeline::partition. Throws ImpossibleRequest for an impossible
+/// request (more parts than cells, a dimension outside 0..12), OperationCancelled when the observer asks.
 PartitionState partitionMesh(const Domain& domain, const PartitionRequest& request,
                              ProgressObserver* observer);
 
