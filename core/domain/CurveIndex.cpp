@@ -2,10 +2,38 @@
 
 namespace harley {
 
+CurveIndex::Entry& CurveIndex::slot(VertexId v) {
+  if (sparse_) return sparseEntries_[v];
+  grow(v);
+  return entries_[v];
+}
+
+void CurveIndex::clear(VertexId v) {
+  if (sparse_)
+    sparseEntries_.erase(v);
+  else if (v < entries_.size())
+    entries_[v] = {};
+}
+
+void CurveIndex::setPosition(VertexId v, std::uint32_t p) const {
+  if (sparse_) {
+    sparsePosition_[v] = p;
+    return;
+  }
+  if (position_.size() <= v) position_.resize(std::size_t(v) + 1, kNoId);
+  position_[v] = p;
+}
+
 void CurveIndex::assign(const std::vector<DomainCurve>& curves, std::size_t vertexCount) {
-  entries_.assign(vertexCount, {});
+  entries_.clear();
+  sparseEntries_.clear();
+  position_.clear();
+  sparsePosition_.clear();
+  if (!sparse_) {
+    entries_.assign(vertexCount, {});
+    position_.assign(vertexCount, kNoId);
+  }
   first_.assign(curves.size(), kNoId);
-  position_.assign(vertexCount, kNoId);
   positionsValid_.assign(curves.size(), 1);
   for (std::uint32_t k = 0; k < curves.size(); ++k) {
     const std::vector<VertexId>& c = curves[k].vertices;
@@ -13,10 +41,8 @@ void CurveIndex::assign(const std::vector<DomainCurve>& curves, std::size_t vert
     if (n == 0) continue;
     first_[k] = c.front();
     for (std::size_t p = 0; p < n; ++p) {
-      grow(c[p]);
-      if (position_.size() <= c[p]) position_.resize(std::size_t(c[p]) + 1, kNoId);
-      entries_[c[p]] = {k, c[(p + 1) % n], c[(p + n - 1) % n]};
-      position_[c[p]] = static_cast<std::uint32_t>(p);
+      slot(c[p]) = {k, c[(p + 1) % n], c[(p + n - 1) % n]};
+      setPosition(c[p], static_cast<std::uint32_t>(p));
     }
   }
 }
@@ -40,12 +66,12 @@ std::uint32_t CurveIndex::position(VertexId v) const {
     std::uint32_t p = 0;
     VertexId x = first_[k];
     do {
-      if (position_.size() <= x) position_.resize(std::size_t(x) + 1, kNoId);
-      position_[x] = p++;
-      x = entries_[x].next;
+      setPosition(x, p++);
+      x = at(x).next;
     } while (x != first_[k] && x != kNoId);
     positionsValid_[k] = 1;
   }
+  if (sparse_) return sparsePosition_.at(v);
   return position_[v];
 }
 
@@ -56,7 +82,7 @@ std::vector<VertexId> CurveIndex::vertices(std::uint32_t k) const {
   VertexId v = first;
   do {
     c.push_back(v);
-    v = entries_[v].next;
+    v = at(v).next;
   } while (v != first && v != kNoId);
   return c;
 }
@@ -69,11 +95,10 @@ std::uint32_t CurveIndex::link(VertexId v, VertexId a, VertexId b) {
   VertexId before = kNoId;
   const std::uint32_t k = segmentCurve(a, b, &before);
   if (k == kNoId) return kNoId;
-  grow(v);
-  const VertexId after = entries_[before].next;
-  entries_[v] = {k, after, before};
-  entries_[before].next = v;
-  entries_[after].previous = v;
+  const VertexId after = at(before).next;
+  slot(v) = {k, after, before};
+  slot(before).next = v;
+  slot(after).previous = v;
   changed(k);
   return k;
 }
@@ -81,26 +106,35 @@ std::uint32_t CurveIndex::link(VertexId v, VertexId a, VertexId b) {
 void CurveIndex::unlink(VertexId v) {
   const Entry e = at(v);
   if (!e.onCurve()) return;
-  entries_[e.previous].next = e.next;
-  entries_[e.next].previous = e.previous;
+  slot(e.previous).next = e.next;
+  slot(e.next).previous = e.previous;
   if (first_[e.curve] == v) first_[e.curve] = e.next;
-  entries_[v] = {};
+  clear(v);
+  if (sparse_) sparsePosition_.erase(v);
   changed(e.curve);
 }
 
 void CurveIndex::renumber(VertexId from, VertexId to) {
   const Entry e = at(from);
-  grow(to);
-  entries_[to] = e;
-  if (from < entries_.size()) entries_[from] = {};
-  if (!e.onCurve()) return;
-  entries_[e.previous].next = to;
-  entries_[e.next].previous = to;
+  clear(from);
+  if (sparse_) sparsePosition_.erase(from);
+  if (!e.onCurve()) {
+    if (!sparse_) slot(to) = e;  // Dense: `to` is made to exist, as before
+    return;
+  }
+  slot(to) = e;
+  slot(e.previous).next = to;
+  slot(e.next).previous = to;
   if (first_[e.curve] == from) first_[e.curve] = to;
   changed(e.curve);
 }
 
 void CurveIndex::truncate(std::size_t count) {
+  if (sparse_) {
+    std::erase_if(sparseEntries_, [count](const auto& e) { return e.first >= count; });
+    std::erase_if(sparsePosition_, [count](const auto& e) { return e.first >= count; });
+    return;
+  }
   if (entries_.size() > count) entries_.resize(count);
   if (position_.size() > count) position_.resize(count);
 }

@@ -8,8 +8,14 @@
 /// hand. Refinement (its curve bookkeeping) and the editor (curve points inserted, deleted, renumbered) both
 /// keep their curves with it. Entries are read by copy or by id: nothing holds a reference into the index
 /// across an insertion, which grows it.
+///
+/// Two storages, one behaviour: Dense keeps an entry per vertex of the mesh (refinement, which asks about
+/// every vertex it makes and must not pay a hash lookup per query); Sparse keeps entries only for the
+/// vertices on a curve (the studio's editor, which lives as long as the document and would otherwise hold
+/// 16 bytes per vertex of a large mesh for the few it edits).
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "domain/DomainTriangulation.h"
@@ -26,13 +32,25 @@ class CurveIndex final : public InsertionObserver {
     bool onCurve() const { return curve != kNoId; }
   };
 
-  CurveIndex() = default;
+  enum class Storage { Dense, Sparse };
+
+  explicit CurveIndex(Storage storage = Storage::Dense) : sparse_(storage == Storage::Sparse) {}
   /// The index of `curves` (each a closed chain, as the domain holds them) over `vertexCount` vertices.
-  CurveIndex(const std::vector<DomainCurve>& curves, std::size_t vertexCount) { assign(curves, vertexCount); }
+  CurveIndex(const std::vector<DomainCurve>& curves, std::size_t vertexCount,
+             Storage storage = Storage::Dense)
+      : sparse_(storage == Storage::Sparse) {
+    assign(curves, vertexCount);
+  }
   void assign(const std::vector<DomainCurve>& curves, std::size_t vertexCount);
 
-  /// The entry of v, by copy (an empty one beyond the end).
-  Entry at(VertexId v) const { return v < entries_.size() ? entries_[v] : Entry{}; }
+  /// The entry of v, by copy (an empty one beyond the end, or for a vertex on no curve).
+  Entry at(VertexId v) const {
+    if (sparse_) {
+      const auto it = sparseEntries_.find(v);
+      return it == sparseEntries_.end() ? Entry{} : it->second;
+    }
+    return v < entries_.size() ? entries_[v] : Entry{};
+  }
   std::uint32_t curve(VertexId v) const { return at(v).curve; }
   /// Whether a-b (either way) is a segment of a curve: then the curve, else kNoId; `first` is set to the end
   /// that precedes the other along the curve.
@@ -65,14 +83,21 @@ class CurveIndex final : public InsertionObserver {
 
  private:
   void grow(VertexId v) {
-    if (entries_.size() <= v) entries_.resize(std::size_t(v) + 1);
+    if (!sparse_ && entries_.size() <= v) entries_.resize(std::size_t(v) + 1);
   }
+  // The entry of v to write (made when missing), and v's entry cleared.
+  Entry& slot(VertexId v);
+  void clear(VertexId v);
+  void setPosition(VertexId v, std::uint32_t p) const;
   void changed(std::uint32_t k) const { positionsValid_[k] = 0; }
 
-  std::vector<Entry> entries_;
-  std::vector<VertexId> first_;                  // per curve: the vertex its list begins with
-  mutable std::vector<std::uint32_t> position_;  // per vertex, valid for the curves marked valid below
-  mutable std::vector<char> positionsValid_;     // per curve
+  bool sparse_ = false;
+  std::vector<Entry> entries_;                         // Dense: per vertex
+  std::unordered_map<VertexId, Entry> sparseEntries_;  // Sparse: per vertex on a curve
+  std::vector<VertexId> first_;                        // per curve: the vertex its list begins with
+  mutable std::vector<std::uint32_t> position_;        // Dense: per vertex, for the valid curves
+  mutable std::unordered_map<VertexId, std::uint32_t> sparsePosition_;  // Sparse: the same
+  mutable std::vector<char> positionsValid_;                            // per curve
 };
 
 }  // namespace harley

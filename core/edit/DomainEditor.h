@@ -167,7 +167,7 @@ class DomainEditor {
   EditRecorder recorder_;
   TriangleId hint_ = kNoId;
   // Which curve and where each vertex is (see curveIndex()), and the curve lists it was made for.
-  mutable CurveIndex curveIndex_;
+  mutable CurveIndex curveIndex_{CurveIndex::Storage::Sparse};  // entries for curve vertices only
   mutable std::vector<std::vector<VertexId>> indexedCurves_;
   mutable bool indexed_ = false;
 };

@@ -1,6 +1,7 @@
 // The one curve model (domain/CurveIndex.h): built from a domain's curves, kept in step by the insertion
 // mechanism when a boundary segment is split, and by unlink and renumber when a vertex goes; its lists and
-// positions always those of the curves it stands for.
+// positions always those of the curves it stands for. Every test runs on both storages (Dense for
+// refinement, Sparse for the studio's editor): they must behave alike.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +20,8 @@ Domain squareWithHole() {
                            {false, true}, interior, DomainOptions{});
 }
 
+class CurveIndexStorage : public ::testing::TestWithParam<CurveIndex::Storage> {};
+
 void expectSameAs(const CurveIndex& index, const std::vector<DomainCurve>& curves) {
   ASSERT_EQ(index.curveCount(), curves.size());
   for (std::uint32_t k = 0; k < curves.size(); ++k) {
@@ -34,9 +37,9 @@ void expectSameAs(const CurveIndex& index, const std::vector<DomainCurve>& curve
   }
 }
 
-TEST(CurveIndex, StandsForTheCurvesItWasMadeOf) {
+TEST_P(CurveIndexStorage, StandsForTheCurvesItWasMadeOf) {
   const Domain d = squareWithHole();
-  const CurveIndex index(d.curves, d.mesh.vertexCount());
+  const CurveIndex index(d.curves, d.mesh.vertexCount(), GetParam());
   expectSameAs(index, d.curves);
   EXPECT_FALSE(index.at(VertexId(d.mesh.vertexCount() - 1)).onCurve());   // an interior point
   EXPECT_FALSE(index.at(VertexId(d.mesh.vertexCount() + 10)).onCurve());  // beyond the end
@@ -47,9 +50,9 @@ TEST(CurveIndex, StandsForTheCurvesItWasMadeOf) {
   EXPECT_EQ(index.segmentCurve(outer[0], outer[2]), kNoId);
 }
 
-TEST(CurveIndex, AnInsertionOnASegmentLinksTheVertexBetweenItsEnds) {
+TEST_P(CurveIndexStorage, AnInsertionOnASegmentLinksTheVertexBetweenItsEnds) {
   Domain d = squareWithHole();
-  CurveIndex index(d.curves, d.mesh.vertexCount());
+  CurveIndex index(d.curves, d.mesh.vertexCount(), GetParam());
   Inserter inserter(d.mesh, SwapCriterion::MaxMin);
   inserter.setObserver(&index);
   // Split every boundary segment once, then put a point inside: the lists follow the splits, in order.
@@ -84,9 +87,9 @@ TEST(CurveIndex, AnInsertionOnASegmentLinksTheVertexBetweenItsEnds) {
   for (std::size_t k = 0; k < written.size(); ++k) EXPECT_EQ(written[k].vertices, expected[k].vertices);
 }
 
-TEST(CurveIndex, UnlinkAndRenumberFollowARemovalsCompaction) {
+TEST_P(CurveIndexStorage, UnlinkAndRenumberFollowARemovalsCompaction) {
   const Domain d = squareWithHole();
-  CurveIndex index(d.curves, d.mesh.vertexCount());
+  CurveIndex index(d.curves, d.mesh.vertexCount(), GetParam());
   std::vector<DomainCurve> expected = d.curves;
   // Remove the outer curve's first point: its neighbours join and the list begins at the next one.
   const VertexId gone = expected[1].vertices.front();
@@ -101,6 +104,13 @@ TEST(CurveIndex, UnlinkAndRenumberFollowARemovalsCompaction) {
   EXPECT_FALSE(index.at(from).onCurve());
   expectSameAs(index, expected);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothStorages, CurveIndexStorage,
+                         ::testing::Values(CurveIndex::Storage::Dense, CurveIndex::Storage::Sparse),
+                         [](const auto& info) {
+                           return info.param == CurveIndex::Storage::Dense ? std::string("Dense")
+                                                                           : std::string("Sparse");
+                         });
 
 }  // namespace
 }  // namespace harley
