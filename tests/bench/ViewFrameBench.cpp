@@ -226,7 +226,8 @@ int main(int argc, char** argv) {
         cells, installed, first, firstCoarse ? "coarse copy" : "full mesh", full, statistics);
     const auto t2 = Clock::now();
     view->showDocument(*window.document());
-    std::printf("  the view's rebuild alone (MeshView::showDocument): %.2f s\n", since(t2));
+    view->waitForScene(true);  // from 50,000 cells the scene is built on a worker (MeshScene)
+    std::printf("  the view's rebuild alone (MeshView::showDocument, its scene built): %.2f s\n", since(t2));
   }
 
   // The level of detail's build alone, for a few target sizes (the view builds its own at the first move).
