@@ -90,6 +90,7 @@ add_library(harley_core STATIC
   pipeline/BoundaryLayers.cpp
   pipeline/Refine.cpp
   pipeline/Smooth.cpp
+  pipeline/Partition.cpp
   pipeline/AdaptCycle.cpp
   pipeline/GridOutput.cpp
   pipeline/SolverMeshOutput.cpp
