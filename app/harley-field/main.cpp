@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <new>
@@ -16,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "DensityError.h"
 #include "ExactFields.h"
+#include "common/SolutionByExtension.h"
 #include "io/GridFile.h"
 #include "io/PointFile.h"
 #include "io/SolutionFile.h"
@@ -74,6 +77,7 @@ std::string usageText() {
          "  harley-field FIELD -ig GRID -os SOLN [field parameters] [--gamma G] [--fsmach M]\n"
          "               [--ascii | --real4] [--big-endian]\n"
          "  harley-field FIELD --domain-points FILE [--resolution N] [--fill H] [field parameters]\n"
+         "  harley-field FIELD -ig GRID --l1-error SOLN [field parameters] [--gamma G]\n"
          "  harley-field --help\n"
          "\n"
          "  -ig [-IG] GRID         the grid (formats.md section 2); the field is evaluated at every point\n"
@@ -86,6 +90,10 @@ std::string usageText() {
          "  --fsmach M             the header's free-stream Mach number instead of the field's\n"
          "  --gamma G              ratio of specific heats (default 1.4; oblique-shock and ringleb are\n"
          "                         the gamma = 1.4 solutions only)\n"
+         "  --l1-error SOLN        print \"L1 density error E\": E the integral over GRID's cells of\n"
+         "                         |rho - rho_exact|, rho linear in each cell through SOLN's point values\n"
+         "                         (a HARLEY solution, SU2's restart_flow.csv, or a .vtu/.vtk's point\n"
+         "                         data as harley -is reads them, with --gamma); writes nothing\n"
          "  --domain-points FILE   write the boundary of the field's standard domain as a point file\n"
          "                         (formats.md section 1), one closed curve, to mesh with harley -i\n"
          "  --resolution N         about N boundary segments in all, by arc length (default 200, or\n"
@@ -144,7 +152,7 @@ std::vector<double> parseNumbers(const std::string& flag, const std::string& tex
 
 struct CommandLine {
   std::string field;
-  std::string grid, solution, domainPoints;
+  std::string grid, solution, domainPoints, errorOf;
   bool help = false, ascii = false, real4 = false, bigEndian = false;
   std::size_t resolution = 200;
   bool resolutionGiven = false;
@@ -182,6 +190,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
       cl.grid = value("a grid file name");
     } else if (arg == "-os" || arg == "-OS") {
       cl.solution = value("a solution file name");
+    } else if (arg == "--l1-error") {
+      cl.errorOf = value("a solution file name");
     } else if (arg == "--domain-points") {
       cl.domainPoints = value("a point file name");
     } else if (arg == "--ascii") {
@@ -229,6 +239,12 @@ CommandLine parseCommandLine(const std::vector<std::string>& args) {
     for (const ParameterFlag& p : kParameterFlags)
       if (flag == p.flag && !appliesTo(p, cl.field))
         throw UsageError(flag + " is not a parameter of " + cl.field + " (it belongs to " + p.field + ")");
+  }
+  if (!cl.errorOf.empty()) {
+    if (cl.grid.empty()) throw UsageError("--l1-error needs the grid the solution is on: give -ig GRID");
+    if (!cl.solution.empty() || !cl.domainPoints.empty())
+      throw UsageError("--l1-error only measures: it cannot be combined with -os or --domain-points");
+    return cl;
   }
   if (cl.grid.empty() != cl.solution.empty())
     throw UsageError(cl.grid.empty() ? "-os needs the grid to sample the field on: give -ig GRID"
@@ -329,6 +345,27 @@ std::string coordinates(Point2 p) {
   return s.str();
 }
 
+// --l1-error: the solution read as harley -is reads it, measured against the field.
+int printDensityError(const CommandLine& cl, const Field& field) {
+  double error = 0.0;
+  try {
+    const Grid grid = readGridFile(cl.grid);
+    const Solution solution = cli::readSolutionByExtension(cl.errorOf, grid, field.gamma);
+    error = l1DensityError(grid, solution.values, [&](Point2 p) { return field.state(p).rho; });
+  } catch (const InputError& e) {
+    std::cerr << "harley-field: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::domain_error& e) {
+    std::cerr << "harley-field: " << cl.grid << ": " << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "harley-field: " << cl.errorOf << ": " << e.what() << "\n";
+    return kExitFailure;
+  }
+  std::cout << "L1 density error " << std::setprecision(10) << error << "\n";
+  return kExitOk;
+}
+
 int run(const CommandLine& cl) {
   Field field;
   Polygon domain;
@@ -353,6 +390,8 @@ int run(const CommandLine& cl) {
     std::cerr << "harley-field: " << e.what() << "\n";
     return kExitUsage;
   }
+
+  if (!cl.errorOf.empty()) return printDensityError(cl, field);
 
   // Everything is computed and checked before anything is written.
   Solution solution;

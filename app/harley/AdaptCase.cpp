@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <cstring>
 #include <iomanip>
 #include <ostream>
 
@@ -11,9 +10,8 @@
 #include "Output.h"
 #include "PartitionCase.h"
 #include "Questions.h"
+#include "common/SolutionByExtension.h"
 #include "io/GridFile.h"
-#include "io/PointSolution.h"
-#include "io/RestartCsv.h"
 #include "io/SolutionFile.h"
 #include "pipeline/AdaptCycle.h"
 #include "pipeline/GridOutput.h"
@@ -22,9 +20,6 @@
 #include "solution/Adaptation.h"
 #include "solution/SolutionCheck.h"
 #include "util/Errors.h"
-#ifdef HARLEY_WITH_VTK
-#include "vtk/VtkSolutionReader.h"
-#endif
 
 namespace harley::cli {
 
@@ -44,27 +39,6 @@ void printMeasureForm(std::ostream& out, const SolutionMeasureChoice& choice) {
   }
 }
 
-bool endsWith(const std::string& path, const char* ext) {
-  std::string lower = path;
-  for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return lower.size() > std::strlen(ext) && lower.ends_with(ext);
-}
-
-// -is by its extension: another solver's solution (SU2's restart_flow.csv, a .vtu or .vtk's point data)
-// matched to the grid's points by coordinates, or else a HARLEY solution file.
-Solution readInputSolution(const CommandLine& cl, const Grid& grid) {
-  const std::string& path = cl.inputSolution;
-  if (endsWith(path, ".csv")) return matchToGrid(readRestartCsv(path), grid.points);
-  if (endsWith(path, ".vtu") || endsWith(path, ".vtk")) {
-#ifdef HARLEY_WITH_VTK
-    return matchToGrid(vtkio::readVtkSolution(path, cl.gamma), grid.points);
-#else
-    throw InputError(path, 0, "reading a solution from a VTK file needs a build with VTK");
-#endif
-  }
-  return readSolutionFile(path);
-}
-
 }  // namespace
 
 int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
@@ -78,7 +52,7 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
 
   std::vector<Marker> markers;
   const Grid grid = readGridSaying(cl, cl.inputGrid, out, markers);
-  const Solution input = readInputSolution(cl, grid);
+  const Solution input = readSolutionByExtension(cl.inputSolution, grid, cl.gamma);
   checkSolution(input, grid.points.size(), choice.gamma, cl.inputSolution);
   out << "Solution read complete\n";
   out << "Freestream Mach Number = " << std::fixed << std::setprecision(7) << input.fsmach << "\n"
