@@ -14,6 +14,11 @@ if(TARGET HarleyFieldTest)
   target_compile_definitions(HarleyFieldTest PRIVATE HARLEY_FIELD_EXE="$<TARGET_FILE:harley-field>")
   add_dependencies(HarleyFieldTest harley-field)
 endif()
+# HarleyFieldErrorTest runs `harley-field --l1-error` (and `harley` to mesh the channel).
+if(TARGET HarleyFieldErrorTest)
+  target_compile_definitions(HarleyFieldErrorTest PRIVATE HARLEY_FIELD_EXE="$<TARGET_FILE:harley-field>")
+  add_dependencies(HarleyFieldErrorTest harley-field)
+endif()
 # With VTK, harley writes .vtu; HarleyAdaptCliTest checks the solution arrays in it.
 if(TARGET harley_vtk AND TARGET HarleyAdaptCliTest)
   target_compile_definitions(HarleyAdaptCliTest PRIVATE HARLEY_CLI_HAS_VTK=1)
