@@ -1,0 +1,9 @@
+# The Case 4 loop with a real flow solver (examples/shock-reflection/run.sh --coarse: OpenFOAM's
+# rhoCentralFoam from Debian's `openfoam`, which .ci/deps installs), label "solver". The timeout is the
+# issue's bound on the coarse run: it takes about 2 minutes on 2 loaded cores (docs/performance.md).
+add_executable(ShockReflectionLoopTest ShockReflectionLoopTest.cpp)
+target_link_libraries(ShockReflectionLoopTest PRIVATE harley_test_support GTest::gtest_main)
+target_compile_definitions(ShockReflectionLoopTest PRIVATE HARLEY_EXE="$<TARGET_FILE:harley>"
+  HARLEY_FIELD_EXE="$<TARGET_FILE:harley-field>")
+add_dependencies(ShockReflectionLoopTest harley harley-field)
+gtest_discover_tests(ShockReflectionLoopTest PROPERTIES LABELS solver TIMEOUT 300 DISCOVERY_TIMEOUT 60)
