@@ -55,7 +55,9 @@ std::string cost6(double v) {
 }
 
 // The -o path without a .vtu or .pvtu extension: what the part and schedule files are named after.
-std::string partBase(const std::string& output) {
+std::string partBase(std::string output) {
+  // "case/constant/polyMesh/" names the polyMesh folder: its files go beside it, as for "...polyMesh".
+  while (output.size() > 1 && output.back() == '/') output.pop_back();
   for (const char* ext : {".pvtu", ".PVTU", ".vtu", ".VTU"}) {
     const std::string e = ext;
     if (output.size() > e.size() && output.ends_with(e)) return output.substr(0, output.size() - e.size());

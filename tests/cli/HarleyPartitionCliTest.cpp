@@ -287,6 +287,26 @@ TEST(HarleyPartitionCli, AnAdaptedGridIsPartitionedAfterCase4) {
   checkFiles(adapted, dir + "/g.2.part.4", dir + "/g.2.comm.4", summary(run.out), 4);
 }
 
+// -p with an OpenFOAM output: the case's folders are made as without -p, and the part and schedule files
+// go beside the polyMesh folder (not into it as hidden files when the path ends in a slash).
+TEST(HarleyPartitionCli, APolyMeshOutputMakesItsFoldersAndThePartFilesGoBesideIt) {
+  const std::string dir = test::scratchDirectory("HarleyPartitionCli.PolyMesh");
+  writeChannelInput(dir + "/channel.input");
+  ASSERT_EQ(harley(dir, "-i channel.input -o in.grid --max-cells 600 --smooth-iters 0").exitCode, 0);
+  for (const std::string output : {"a/constant/polyMesh", "b/constant/polyMesh/"}) {
+    SCOPED_TRACE(output);
+    const std::string base = dir + "/" + output.substr(0, output.find("polyMesh")) + "polyMesh";
+    const Outcome run = harley(dir, "-ig in.grid -p --partition-dim 2 --partition-type 1 -o " + output);
+    ASSERT_EQ(run.exitCode, 0) << run.out;
+    for (const char* file : {"points", "faces", "owner", "neighbour", "boundary"})
+      EXPECT_TRUE(fs::is_regular_file(base + "/" + file)) << file;
+    EXPECT_TRUE(fs::is_regular_file(base + ".part.4"));
+    EXPECT_TRUE(fs::is_regular_file(base + ".comm.4"));
+    EXPECT_FALSE(fs::exists(base + "/.part.4"));
+    EXPECT_FALSE(fs::exists(base + "/.comm.4"));
+  }
+}
+
 TEST(HarleyPartitionCli, UsageErrorsAreRefusedWithAMessage) {
   const std::string dir = test::scratchDirectory("HarleyPartitionCli.Usage");
   writeChannelInput(dir + "/channel.input");
