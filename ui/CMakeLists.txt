@@ -16,6 +16,7 @@ add_library(harley_vtk STATIC
   vtk/VtkFormats.cpp
   vtk/IncrementalUpdate.cpp
   vtk/VtkSolutionReader.cpp
+  vtk/VtkSolutionWriter.cpp
 )
 target_include_directories(harley_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_vtk PUBLIC harley_core ${VTK_LIBRARIES})

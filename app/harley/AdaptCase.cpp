@@ -52,7 +52,8 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
 
   std::vector<Marker> markers;
   const Grid grid = readGridSaying(cl, cl.inputGrid, out, markers);
-  const Solution input = readSolutionByExtension(cl.inputSolution, grid, cl.gamma);
+  PointForm inputForm = PointForm::Conservative;
+  const Solution input = readSolutionByExtension(cl.inputSolution, grid, cl.gamma, &inputForm);
   checkSolution(input, grid.points.size(), choice.gamma, cl.inputSolution);
   out << "Solution read complete\n";
   out << "Freestream Mach Number = " << std::fixed << std::setprecision(7) << input.fsmach << "\n"
@@ -145,7 +146,11 @@ int runAdaptCase(const CommandLine& cl, std::istream& in, std::ostream& out) {
   output.markers = result.markers;
   output.meshVertexOfGridPoint = result.meshVertexOfGridPoint;
   writeGridOutput(cl, output, out);
-  writeSolutionFile(cl.outputSolution, adapted, cl.solutionEncoding.value_or(input.encoding));
+  std::vector<std::string> solutionPaths{cl.outputSolution};
+  solutionPaths.insert(solutionPaths.end(), cl.moreSolutionOutputs.begin(), cl.moreSolutionOutputs.end());
+  for (const std::string& path : solutionPaths)
+    writeSolutionByExtension(path, result.grid, adapted, cl.solutionEncoding.value_or(input.encoding),
+                             inputForm, choice.gamma);
   out << "Solution write complete\n";
   if (cl.partition) {  // Case 5 on the adapted grid; a .vtu or .pvtu carries the solution too
     PartitionSubject subject;

@@ -37,7 +37,11 @@ bool parseFileOption(const std::string& arg, const ValueOf& value, CommandLine& 
   } else if (is(arg, {"-is", "-IS"})) {
     cl.inputSolution = value("an input solution file name");
   } else if (is(arg, {"-os", "-OS"})) {
-    cl.outputSolution = value("an output solution file name");
+    const std::string path = value("an output solution file name");
+    if (cl.outputSolutionGiven)
+      cl.moreSolutionOutputs.push_back(path);
+    else
+      cl.outputSolution = path;
     cl.outputSolutionGiven = true;
   } else {
     return false;
@@ -349,6 +353,10 @@ std::string usageText() {
              "                           U, p as foamToVTK does, with --gamma), matched to the grid's "
              "points\n"
              "                           by coordinates\n"
+             "    -os FILE.csv|.vtu      Case 4: the adapted solution as SU2's restart_flow.csv, or as a\n"
+             "                           .vtu's point data in the form -is gave (rho, U, p from foamToVTK;\n"
+             "                           else Density, Momentum, Energy); any other name a HARLEY solution\n"
+             "                           file; -os may be given several times\n"
              "    --marker K:NAME[:KIND] names curve K (from 1, the input's order) for the solver formats;\n"
              "                           KIND wall, farfield, inlet, outlet, symmetry or a word of your own\n"
              "                           (repeatable; a file INPUT.markers beside the input, lines K NAME "

@@ -32,7 +32,8 @@ struct CommandLine {
   std::string inputGrid;      ///< -ig
   bool meshInput = false;     ///< -i named an .su2 or .msh mesh, moved to inputGrid (CaseRunner)
   std::string inputSolution;  ///< -is
-  std::string outputSolution = "soln.new";  ///< -os
+  std::string outputSolution = "soln.new";       ///< -os (the first)
+  std::vector<std::string> moreSolutionOutputs;  ///< the second and later -os: the same solution, other forms
   bool outputSolutionGiven = false;
   bool minmax = false;                             ///< -minmax
   bool partition = false;                          ///< -p

@@ -13,8 +13,13 @@
 
 namespace harley {
 
+/// How a file gives the state: conservative (SU2's Density, Momentum, Energy) or primitive (foamToVTK's
+/// rho, U, p). A solution written back for the same solver (`-os FILE.vtu`) keeps the form it came in.
+enum class PointForm { Conservative, Primitive };
+
 struct PointSolution {
   std::string fileName;  ///< for messages
+  PointForm form = PointForm::Conservative;
   std::vector<Point2> points;
   std::vector<Conserved> values;  ///< one per point
 };

@@ -4,7 +4,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
+#include "io/AtomicFile.h"
 #include "util/Errors.h"
 
 namespace harley {
@@ -88,6 +90,30 @@ PointSolution readRestartCsv(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return parseRestartCsv(text.str(), path);
+}
+
+std::string formatRestartCsv(std::span<const Point2> points, std::span<const Conserved> values) {
+  if (points.size() != values.size())
+    throw std::invalid_argument("a restart_flow.csv needs one value per point");
+  std::string out = "\"PointID\",\"x\",\"y\",\"Density\",\"Momentum_x\",\"Momentum_y\",\"Energy\"\n";
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    appendInt(out, static_cast<long long>(k));
+    for (const double v :
+         {points[k].x, points[k].y, values[k].rho, values[k].rhoU, values[k].rhoV, values[k].E}) {
+      out += ',';
+      appendReal(out, v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void writeRestartCsv(const std::string& path, std::span<const Point2> points,
+                     std::span<const Conserved> values) {
+  const std::string text = formatRestartCsv(points, values);
+  AtomicPath file(path);
+  file.writeText(text);
+  file.commit();
 }
 
 }  // namespace harley

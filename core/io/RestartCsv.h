@@ -6,7 +6,9 @@
 /// without a comma: tabs, as earlier versions wrote it); blanks round a field are ignored, and so are
 /// other columns.
 
+#include <span>
 #include <string>
+#include <vector>
 
 #include "io/PointSolution.h"
 
@@ -17,5 +19,13 @@ namespace harley {
 PointSolution readRestartCsv(const std::string& path);
 /// The same from text in memory; `name` is used in messages.
 PointSolution parseRestartCsv(const std::string& text, const std::string& name);
+
+/// The restart_flow.csv of a solution at `points` (one value each), as SU2 7 writes it and the reader above
+/// reads it: `"PointID","x","y","Density","Momentum_x","Momentum_y","Energy"`, then one line per point,
+/// PointID from 0, every real with 17 significant digits (read back, they are the same doubles).
+std::string formatRestartCsv(std::span<const Point2> points, std::span<const Conserved> values);
+/// Writes it atomically. Throws OutputError naming the path, std::invalid_argument when the counts differ.
+void writeRestartCsv(const std::string& path, std::span<const Point2> points,
+                     std::span<const Conserved> values);
 
 }  // namespace harley

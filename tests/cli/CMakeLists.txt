@@ -35,6 +35,12 @@ if(TARGET HarleySolverIoCliTest AND TARGET harley_vtk)
   target_link_libraries(HarleySolverIoCliTest PRIVATE harley_vtk)
   target_compile_definitions(HarleySolverIoCliTest PRIVATE HARLEY_WITH_VTK=1)
 endif()
+# HarleySolutionOutputCliTest reads the .vtu that -os writes with the project's VTK reader, when VTK is
+# built in.
+if(TARGET HarleySolutionOutputCliTest AND TARGET harley_vtk)
+  target_link_libraries(HarleySolutionOutputCliTest PRIVATE harley_vtk)
+  target_compile_definitions(HarleySolutionOutputCliTest PRIVATE HARLEY_WITH_VTK=1)
+endif()
 # The solver formats read by the real programs: Gmsh 4.8 (python3-gmsh) and meshio (python3-meshio), with
 # the Debian python that has them (.ci/deps installs both; the test fails without them).
 add_test(NAME SolverFormats.ReadByGmshAndMeshio

@@ -76,6 +76,7 @@ PointSolution readVtkSolution(const std::string& path, double gamma) {
   }
   PointSolution out;
   out.fileName = path;
+  out.form = conservative ? PointForm::Conservative : PointForm::Primitive;
   const vtkIdType n = data->GetNumberOfPoints();
   out.points.reserve(std::size_t(n));
   out.values.reserve(std::size_t(n));
