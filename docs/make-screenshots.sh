@@ -29,4 +29,21 @@ run --open-grid $c4/channel.grid --open-solution $c4/channel.soln --colour-by de
 "$field" oblique-shock -ig "$tmp/g3" -os "$tmp/q3x"
 run --open-grid "$tmp/g2" --open-solution "$tmp/q2" --colour-by density --contours 12 --screenshot docs/images/case4-cycle1.png --quit
 run --open-grid "$tmp/g3" --open-solution "$tmp/q3x" --colour-by density --contours 12 --screenshot docs/images/case4-cycle2.png --quit
+# The Case 4 loop with OpenFOAM (examples/shock-reflection): the starting mesh and the two adapted ones,
+# coloured by rhoCentralFoam's density on each. HARLEY_SHOCK_LOOP names the work folder of a run.sh run
+# already made (run.sh --work DIR; the full loop takes long); without it the coarse loop is run here. The
+# solver's .vtu becomes a HARLEY solution through harley -a at the grid's own cell count (no refinement).
+loop=${HARLEY_SHOCK_LOOP:-}
+if [ -z "$loop" ]; then
+  loop="$tmp/loop"
+  HARLEY="$harley" HARLEY_FIELD="$field" examples/shock-reflection/run.sh --coarse --work "$loop" >/dev/null
+fi
+for k in mesh0 adapt1 adapt2; do
+  cells=$(awk '{ print $1; exit }' "$loop/$k.grid")
+  vtu=$(ls -d "$loop/$k"/VTK/*/internal.vtu | tail -n 1)
+  "$harley" -ig "$loop/$k.grid" -is "$vtu" --gamma 1.4 -a --max-cells "$cells" --smooth 0 --smooth-iters 0 \
+    -og "$tmp/$k.grid" -os "$tmp/$k.soln" </dev/null >/dev/null
+  run --open-grid "$tmp/$k.grid" --open-solution "$tmp/$k.soln" --colour-by density --contours 12 \
+    --screenshot "docs/images/shock-reflection-$k.png" --quit
+done
 echo "Pictures written to docs/images/"

@@ -62,7 +62,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 if [ $coarse -eq 1 ]; then
-  spacing=0.12 start=600 cycles=(1500 3000) end_time=3
+  spacing=0.14 start=450 cycles=(1000 2000) end_time=3
 else
   spacing=0.068 start=2000 cycles=(6000 12000) end_time=4
 fi

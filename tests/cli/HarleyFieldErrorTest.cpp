@@ -51,9 +51,10 @@ TEST(HarleyFieldError, UniformDensityMeasuresTheAreasBehindTheShocks) {
   const double expected = area2 * (1.69997 - 1) + area3 * (2.687234 - 1);
   const double measured =
       printedError(test::runProgram(dir, kField, "oblique-shock -ig channel.grid --l1-error one.soln"));
-  // The quadrature places a shock to 1/8 of a cell: along about 4.4 of shock length, cells of 0.04 and
-  // jumps below 1, the error of the integral is well below 0.01.
-  EXPECT_NEAR(measured, expected, 0.01) << "expected " << expected;
+  // A shock misplaced by a row of cells (0.04 wide along 4.4 of shock length, jumps of 0.7 to 1) would
+  // cost about 0.15; the quadrature places it to 1/8 of a cell, and the cells cut on either side cancel
+  // on the whole, so the two agree much closer than 2e-3.
+  EXPECT_NEAR(measured, expected, 2e-3) << "expected " << expected;
 }
 
 TEST(HarleyFieldError, ALinearFieldAgainstItselfIsExact) {

@@ -1,6 +1,6 @@
 # The Case 4 loop with a real flow solver (examples/shock-reflection/run.sh --coarse: OpenFOAM's
 # rhoCentralFoam from Debian's `openfoam`, which .ci/deps installs), label "solver". The timeout is the
-# issue's bound on the coarse run: it takes about 2 minutes on 2 loaded cores (docs/performance.md).
+# issue's bound on the coarse run: it took 1.5 to 2 minutes on 2 cores under a load of 15 (docs/performance.md).
 add_executable(ShockReflectionLoopTest ShockReflectionLoopTest.cpp)
 target_link_libraries(ShockReflectionLoopTest PRIVATE harley_test_support GTest::gtest_main)
 target_compile_definitions(ShockReflectionLoopTest PRIVATE HARLEY_EXE="$<TARGET_FILE:harley>"
