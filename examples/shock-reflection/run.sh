@@ -156,6 +156,7 @@ for target in "${cycles[@]}"; do
   # The uniform mesh of as many cells, solved and measured the same way.
   mesh_uniform "uniform$k" "$n" "$(spacing_for "$n")"
   m=$(cells "uniform$k.mesh.log")
-  u=$(error "uniform$k.grid" "$(solve "uniform$k")")
+  uniform_vtu=$(solve "uniform$k")
+  u=$(error "uniform$k.grid" "$uniform_vtu")
   echo "cycle $k: cells $n, L1 density error $e, uniform mesh of $m cells: $u"
 done
