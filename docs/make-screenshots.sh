@@ -43,7 +43,9 @@ for k in mesh0 adapt1 adapt2; do
   vtu=$(ls -d "$loop/$k"/VTK/*/internal.vtu | tail -n 1)
   "$harley" -ig "$loop/$k.grid" -is "$vtu" --gamma 1.4 -a --max-cells "$cells" --smooth 0 --smooth-iters 0 \
     -og "$tmp/$k.grid" -os "$tmp/$k.soln" </dev/null >/dev/null
-  run --open-grid "$tmp/$k.grid" --open-solution "$tmp/$k.soln" --colour-by density --contours 12 \
-    --screenshot "docs/images/shock-reflection-$k.png" --quit
+  # edges on: the view leaves them out of a dense mesh at this size, and the pictures are of the meshes
+  printf 'open %s\nopen-solution %s\ncolour-by density\ncontours 12\nshow edges on\nfit\nscreenshot %s\n' \
+    "$tmp/$k.grid" "$tmp/$k.soln" "docs/images/shock-reflection-$k.png" >"$tmp/$k.cmd"
+  run --commands "$tmp/$k.cmd" --quit
 done
 echo "Pictures written to docs/images/"
