@@ -14,6 +14,11 @@ if(TARGET HarleyFieldTest)
   target_compile_definitions(HarleyFieldTest PRIVATE HARLEY_FIELD_EXE="$<TARGET_FILE:harley-field>")
   add_dependencies(HarleyFieldTest harley-field)
 endif()
+# HarleyFieldErrorTest runs `harley-field --l1-error` (and `harley` to mesh the channel).
+if(TARGET HarleyFieldErrorTest)
+  target_compile_definitions(HarleyFieldErrorTest PRIVATE HARLEY_FIELD_EXE="$<TARGET_FILE:harley-field>")
+  add_dependencies(HarleyFieldErrorTest harley-field)
+endif()
 # With VTK, harley writes .vtu; HarleyAdaptCliTest checks the solution arrays in it.
 if(TARGET harley_vtk AND TARGET HarleyAdaptCliTest)
   target_compile_definitions(HarleyAdaptCliTest PRIVATE HARLEY_CLI_HAS_VTK=1)
@@ -29,6 +34,12 @@ endif()
 if(TARGET HarleySolverIoCliTest AND TARGET harley_vtk)
   target_link_libraries(HarleySolverIoCliTest PRIVATE harley_vtk)
   target_compile_definitions(HarleySolverIoCliTest PRIVATE HARLEY_WITH_VTK=1)
+endif()
+# HarleySolutionOutputCliTest reads the .vtu that -os writes with the project's VTK reader, when VTK is
+# built in.
+if(TARGET HarleySolutionOutputCliTest AND TARGET harley_vtk)
+  target_link_libraries(HarleySolutionOutputCliTest PRIVATE harley_vtk)
+  target_compile_definitions(HarleySolutionOutputCliTest PRIVATE HARLEY_WITH_VTK=1)
 endif()
 # The solver formats read by the real programs: Gmsh 4.8 (python3-gmsh) and meshio (python3-meshio), with
 # the Debian python that has them (.ci/deps installs both; the test fails without them).
