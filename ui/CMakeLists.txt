@@ -55,6 +55,7 @@ add_library(harley_ui STATIC
   render/VertexClustering.cpp
   render/InteractionLod.cpp
   model/Document.cpp
+  model/DeferredCopy.cpp
   model/EngineJob.cpp
   model/MeshOperations.cpp
   model/Fields.cpp

@@ -35,6 +35,7 @@
 #include "domain/CurveValidation.h"
 #include "io/PointFile.h"
 #include "model/AppResources.h"
+#include "model/DeferredCopy.h"
 #include "model/DisplaySettings.h"
 #include "model/Fields.h"
 #include "model/GridSnapshot.h"
@@ -481,21 +482,47 @@ void MainWindow::installOpened(OpenOutcome& opened) {
   inform(tr("Opened %1").arg(opened.path));
 }
 
-QString MainWindow::openSolution(const QString& path) {
+QString MainWindow::solutionRefusal(const QString& path) const {
   if (const QString why = busyRefusal(path); !why.isEmpty()) return why;
-  const std::string name = path.toStdString();
   const DocumentView current = document_.view();
   if (!current.mesh || current.gridPointCount == 0)
     return tr("%1: a solution is opened on the grid it belongs to: open the grid first (File > Open grid)")
         .arg(path);
-  std::shared_ptr<SolutionState> state;
+  return {};
+}
+
+QString MainWindow::openSolution(const QString& path) {
+  if (const QString why = solutionRefusal(path); !why.isEmpty()) return why;
+  SolutionOutcome opened{path, {}};
   try {
-    state = readSolutionFor(current, name);
+    opened.state = readSolutionFor(document_.view(), path.toStdString());
   } catch (const InputError& e) {
     return QString::fromStdString(e.what());
   }
+  installSolution(opened);
+  return {};
+}
+
+bool MainWindow::startOpenSolution(const QString& path) {
+  if (job_->isRunning()) return false;
+  if (const QString why = solutionRefusal(path); !why.isEmpty())
+    return refuse(tr("Cannot open the solution"), why);
+  // All the worker needs of the document: two counts.
+  const std::size_t gridPoints = document_.state().gridPointCount,
+                    meshVertices = document_.domain().mesh.vertexCount();
+  return runJob<SolutionOutcome>(
+      tr("Open %1").arg(QFileInfo(path).fileName()), inputPanel_->progress(),
+      [path, gridPoints, meshVertices](ProgressObserver& observer) {
+        return SolutionOutcome{path,
+                               readSolutionFor(gridPoints, meshVertices, path.toStdString(), &observer)};
+      },
+      [this](SolutionOutcome& opened) { installSolution(opened); });
+}
+
+void MainWindow::installSolution(SolutionOutcome& opened) {
+  const QString& path = opened.path;
   DocumentState after = document_.state();
-  after.solution = std::move(state);
+  after.solution = std::move(opened.state);
   after.note = tr("solution %1").arg(QFileInfo(path).fileName());
   // Opening is an undo step (the solution follows undo), but it is no change to save.
   const bool wasClean = !document_.isModified();
@@ -506,7 +533,6 @@ QString MainWindow::openSolution(const QString& path) {
   inform(tr("Opened the solution %1 (freestream Mach number %2)")
              .arg(path)
              .arg(document_.state().solution->header.fsmach));
-  return {};
 }
 
 FileKind MainWindow::fileKind(const QString& path) { return fileKindOf(path.toStdString()); }
@@ -742,13 +768,13 @@ bool MainWindow::startRefinement() {
   const RefinementOptions options = settings_->refine().options();
   if (options.target <= 0.0 && options.maxCells == 0)
     return refuse(tr("Cannot refine"), tr("Give a target or a maximum number of cells."));
-  const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
+  const auto current = document_.deferredCopy();  // the worker's own, made by the worker
   refinementPanel_->clearPasses();
   RefinementPanel* panel = refinementPanel_;
   const QString title = tr("Refine");
   const auto work = [current, options, panel](ProgressObserver& observer) {
     return refineSnapshot(
-        *current, options, observer,
+        current->get(), options, observer,
         PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }));
   };
   return runJob<MeshOutcome>(title, refinementPanel_->progress(), work, [this, title](MeshOutcome& outcome) {
@@ -760,11 +786,11 @@ bool MainWindow::startRefinement() {
 bool MainWindow::startSmoothing() {
   if (job_->isRunning()) return false;
   if (!document_.hasMesh()) return refuse(tr("Cannot smooth"), tr("There is no mesh to smooth."));
-  const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
+  const auto current = document_.deferredCopy();  // the worker's own, made by the worker
   const SmoothingOptions options = settings_->smooth().options();
   const QString title = tr("Smooth");
   const auto work = [current, options](ProgressObserver& observer) {
-    return smoothSnapshot(*current, options, observer);
+    return smoothSnapshot(current->get(), options, observer);
   };
   return runJob<MeshOutcome>(title, smoothingPanel_->progress(), work,
                              [this, title](MeshOutcome& outcome) { commitMesh(outcome.snapshot, title); });
@@ -791,10 +817,10 @@ bool MainWindow::startAdaptation() {
   AdaptPanel* panel = adaptPanel_;
   const int cycle = view.solution->cycle + 1;
   const QString title = tr("Adapt (cycle %1)").arg(cycle);
-  const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
+  const auto current = document_.deferredCopy();  // the worker's own, made by the worker
   const auto work = [current, options, smoothing, panel](ProgressObserver& observer) {
     return adaptSnapshot(
-        *current, options, smoothing, observer,
+        current->get(), options, smoothing, observer,
         PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }));
   };
   return runJob<AdaptOutcome>(title, adaptPanel_->progress(), work, [this, title](AdaptOutcome& outcome) {

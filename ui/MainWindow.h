@@ -125,8 +125,12 @@ class MainWindow : public QMainWindow {
   ChangesVerdict mayReplaceDocument(ChangesRule rule);
   /// Opens a solution file for the grid that is open (as read: mesh vertex i is grid point i). One undo
   /// step. Returns the error message (file and record, or the point whose values are impossible), or an
-  /// empty string; on failure the document is unchanged.
+  /// empty string; on failure the document is unchanged. Read on the GUI thread (several dropped files).
   QString openSolution(const QString& path);
+  /// The same as a job (the `open-solution` command, so File > Open solution): read and checked off the GUI
+  /// thread with its progress in the Input panel, Esc cancels. False while a job runs or when it is refused
+  /// (reported).
+  bool startOpenSolution(const QString& path);
   /// Opens files dropped on the window: grids and point files first, then solutions; each is told apart by
   /// its content (fileKind). Returns the error messages, one per line (empty when all opened).
   QString openFiles(const QStringList& paths);
@@ -231,6 +235,10 @@ class MainWindow : public QMainWindow {
   void resetPanels();
   /// Enters a file read completely into the document (replacing it), as a recent file.
   void installOpened(OpenOutcome& opened);
+  /// Why no solution can be opened now (busy, no grid as read), or empty.
+  QString solutionRefusal(const QString& path) const;
+  /// Enters a solution read completely into the document (one undo step), as a recent file.
+  void installSolution(SolutionOutcome& opened);
   void addRecentFile(const QString& path);
   void refreshRecentMenu();
   void reportError(const QString& title, const QString& message);

@@ -5,6 +5,7 @@
 
 #include "MainWindow.h"
 #include "io/SolutionFile.h"
+#include "model/DeferredCopy.h"
 #include "model/Fields.h"
 #include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
@@ -25,15 +26,14 @@ ExportPlan nothing(const QString& why) {
 }
 
 // The partition's files, written by writePartitionFile (which returns its error).
-ExportPlan partitionPlan(const std::shared_ptr<const DocumentCopy>& copy, PartitionFile kind,
-                         const QString& path) {
+ExportPlan partitionPlan(const std::shared_ptr<DeferredCopy>& copy, PartitionFile kind, const QString& path) {
   ExportPlan plan;
   plan.write = [copy, kind, path](ProgressObserver* observer) {
     if (observer) {
       observer->progress("Writing", 0, 0);
       if (observer->cancelRequested()) throw OperationCancelled();
     }
-    if (const QString error = writePartitionFile(copy->view(), kind, path); !error.isEmpty())
+    if (const QString error = writePartitionFile(copy->get().view(), kind, path); !error.isEmpty())
       throw OutputError(error.toStdString());
   };
   return plan;
@@ -41,7 +41,7 @@ ExportPlan partitionPlan(const std::shared_ptr<const DocumentCopy>& copy, Partit
 
 // A mesh file in one of the registry's formats: the grid numbering made only for a format that needs it,
 // the solution (and the measure per cell) given to a format that carries it.
-ExportPlan meshPlan(const std::shared_ptr<const DocumentCopy>& copy, const pipeline::MeshFormat* format,
+ExportPlan meshPlan(const std::shared_ptr<DeferredCopy>& copy, const pipeline::MeshFormat* format,
                     const std::string& file, const std::optional<SolutionMeasureChoice>& measure) {
   if (!format)
     return nothing(QObject::tr("No format writes %1 in this build.").arg(QString::fromStdString(file)));
@@ -49,9 +49,10 @@ ExportPlan meshPlan(const std::shared_ptr<const DocumentCopy>& copy, const pipel
   plan.marksSaved = format->opensAsDocument();  // only a file that opens again as this document saves it
   plan.write = [copy, format, file, measure](ProgressObserver* observer) {
     if (observer) observer->progress("Preparing the file", 0, 0);
-    const DocumentView m = copy->view();
+    const DocumentCopy& c = copy->get();
+    const DocumentView m = c.view();
     Grid grid;
-    if (format->needsGrid()) grid = pipeline::gridOf(copy->domain).grid;
+    if (format->needsGrid()) grid = pipeline::gridOf(c.domain).grid;
     std::vector<double> cellMeasure;
     pipeline::SolutionData solution;
     if (m.solution && measure) {
@@ -78,9 +79,10 @@ const pipeline::MeshFormatRegistry& meshFormats() {
 
 ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
   if (!document_.hasMesh()) return nothing(tr("There is no mesh to export."));
-  // The writer's own copy, taken now: the document may move on while it writes.
-  const auto copy = std::make_shared<const DocumentCopy>(document_.copy());
-  const DocumentView m = copy->view();
+  // The writer's own copy of the document as it is now, made by the writer: the document may move on while
+  // it writes. The checks below read the document itself.
+  const auto copy = document_.deferredCopy();
+  const DocumentView m = document_.view();
   const std::string file = path.toStdString();
   ExportPlan plan;
   switch (kind) {
@@ -93,9 +95,10 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
       plan.write = [copy, file](ProgressObserver* observer) {
         if (observer) observer->progress("Writing the solution", 0, 0);
         // The grid order export-grid writes: gridOf says which mesh vertex each grid point is.
-        const SolutionState& s = *copy->state.solution;
+        const DocumentCopy& c = copy->get();
+        const SolutionState& s = *c.state.solution;
         const Solution solution =
-            solutionForGrid(s.header, s.values, pipeline::gridOf(copy->domain).meshVertexOfGridPoint);
+            solutionForGrid(s.header, s.values, pipeline::gridOf(c.domain).meshVertexOfGridPoint);
         if (observer && observer->cancelRequested()) throw OperationCancelled();
         writeSolutionFile(file, solution, s.header.encoding);
       };

@@ -5,6 +5,7 @@
 
 #include "MainWindow.h"
 #include "commands/ActionBinding.h"
+#include "model/DeferredCopy.h"
 #include "model/OperationSettings.h"
 #include "model/PartitionExport.h"
 #include "model/PartitionState.h"
@@ -121,13 +122,12 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
   if (!document_.hasMesh())
     return refuse(tr("Cannot partition"),
                   tr("There is no mesh to partition: open a grid or triangulate first."));
-  const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
   if (request.dimension < 0 || request.dimension > kMaxPartitionDimension)
     return refuse(tr("Cannot partition"),
                   tr("The dimension of coloring is a whole number from 0 to %1, not %2.")
                       .arg(kMaxPartitionDimension)
                       .arg(request.dimension));
-  const std::size_t parts = std::size_t(1) << request.dimension, cells = current->domain.mesh.cellCount();
+  const std::size_t parts = std::size_t(1) << request.dimension, cells = document_.domain().mesh.cellCount();
   if (parts > cells)
     return refuse(tr("Cannot partition"), tr("Cannot split %1 cells into %2 parts (dimension %3): choose a "
                                              "smaller dimension.")
@@ -138,9 +138,10 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
   settings.setRequest(request);
   settings_->setPartition(settings);
   const QString title = tr("Partition (%1 parts, %2)").arg(parts).arg(partitionMethodTitle(request.method));
+  const auto current = document_.deferredCopy();  // the worker's own, made by the worker
   const auto work = [current, request](ProgressObserver& observer) {
     return PartitionOutcome{
-        std::make_shared<const PartitionState>(partitionMesh(current->domain, request, &observer))};
+        std::make_shared<const PartitionState>(partitionMesh(current->get().domain, request, &observer))};
   };
   return runJob<PartitionOutcome>(title, partitionPanel_->progress(), work,
                                   [this, title](PartitionOutcome& outcome) {

@@ -210,8 +210,7 @@ EditResult DomainEditor::insertVertex(const Point2& p) {
     case Location::Kind::OnVertex: {
       const VertexId x = mesh.triangle(where.triangle).v[where.index];
       r.vertex = x;
-      return refuse(r, EditRefusal::OnExistingVertex,
-                    "the point " + str(p) + " is vertex " + std::to_string(x));
+      return refuse(r, EditRefusal::OnExistingVertex, "the point " + str(p) + " is vertex " + number(x));
     }
     case Location::Kind::Outside:
       return refuse(r, EditRefusal::OutsideDomain, "the point " + str(p) + " is outside the domain");
@@ -248,7 +247,7 @@ EditResult DomainEditor::insertAt(EditResult r, const Point2& p, const Location&
   hint_ = mesh.vertexTriangle(done.vertex);
   r.vertex = done.vertex;
   r.position = p;
-  std::string message = "inserted vertex " + std::to_string(done.vertex) + " at " + str(p);
+  std::string message = "inserted vertex " + number(done.vertex) + " at " + str(p);
   if (!recorder_.segmentSplits().empty()) {
     r.curve = curveIndex_.curve(done.vertex);
     message += " on curve " + std::to_string(r.curve + 1);
@@ -260,7 +259,7 @@ EditResult DomainEditor::insertVertexOnEdge(VertexId a, VertexId b, double t) {
   EditResult r;
   r.kind = EditKind::InsertVertex;
   Mesh& mesh = domain_.mesh;
-  const std::string name = "the edge " + std::to_string(a) + "-" + std::to_string(b);
+  const std::string name = "the edge " + number(a) + "-" + number(b);
   if (a >= mesh.vertexCount() || b >= mesh.vertexCount() || a == b)
     return refuse(r, EditRefusal::NoSuchEdge,
                   "there is no edge " + std::to_string(a) + "-" + std::to_string(b));
@@ -269,9 +268,8 @@ EditResult DomainEditor::insertVertexOnEdge(VertexId a, VertexId b, double t) {
                   "the position on " + name + " must be strictly between 0 and 1");
   const EdgeRef e = findEdge(mesh, a, b);
   if (!e.found())
-    return refuse(
-        r, EditRefusal::NoSuchEdge,
-        "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not joined by an edge");
+    return refuse(r, EditRefusal::NoSuchEdge,
+                  "vertices " + number(a) + " and " + number(b) + " are not joined by an edge");
   const Triangle& T = mesh.triangle(e.triangle);
   const TriangleId u = T.n[e.index];
   if (!mesh.isCell(e.triangle) && !mesh.isCell(u))
@@ -305,7 +303,7 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
     return refuse(r, EditRefusal::NoSuchVertex, "there is no vertex " + std::to_string(v));
   r.position = mesh.point(v);
   const Star s = collectStar(v);
-  const std::string name = "vertex " + std::to_string(v);
+  const std::string name = "vertex " + number(v);
   if (s.ghost || !s.anyCell)
     return refuse(r, EditRefusal::FixedVertex,
                   name +
@@ -343,11 +341,11 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
       case ChordProblem::Kind::None:
         break;
       case ChordProblem::Kind::ThroughVertex:
-        why = "the segment joining its neighbours would pass through vertex " + std::to_string(problem.a);
+        why = "the segment joining its neighbours would pass through vertex " + number(problem.a);
         break;
       case ChordProblem::Kind::CrossesEdge:
-        why = "the segment joining its neighbours would cross the edge " + std::to_string(problem.a) + "-" +
-              std::to_string(problem.b) + " (vertices would be cut off, or a curve would cross)";
+        why = "the segment joining its neighbours would cross the edge " + number(problem.a) + "-" +
+              number(problem.b) + " (vertices would be cut off, or a curve would cross)";
         break;
       case ChordProblem::Kind::OutsideCavity:
         why = "the segment joining its neighbours would run outside its cavity";
@@ -358,7 +356,7 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
     }
     if (!why.empty())
       return refuse(r, EditRefusal::CurveWouldBreak,
-                    "curve point " + std::to_string(v) + " cannot be deleted: " + why);
+                    "curve point " + number(v) + " cannot be deleted: " + why);
   }
   if (fill.triangles.size() + 2 != k)
     throw std::logic_error("the cavity of " + name + " was triangulated wrongly");
@@ -423,9 +421,9 @@ EditResult DomainEditor::deleteVertex(VertexId v, const DeleteOptions& options) 
     throw;
   }
 
-  std::string message = "deleted vertex " + std::to_string(v);
+  std::string message = "deleted " + name;
   if (place.found()) message += " from curve " + std::to_string(place.curve + 1);
-  if (v != lastVertex)
+  if (v != lastVertex && !numbering_)  // the mesh's own ids shift; a grid's numbers are the user's
     message += "; vertex " + std::to_string(lastVertex) + " is now vertex " + std::to_string(v);
   return finish(std::move(r), message);
 }
@@ -522,7 +520,7 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
     return refuse(r, EditRefusal::NoSuchVertex, "there is no vertex " + std::to_string(v));
   if (!finite(to)) return refuse(r, EditRefusal::InvalidPoint, "the point " + str(to) + " is not finite");
   const Star s = collectStar(v);
-  const std::string name = "vertex " + std::to_string(v);
+  const std::string name = "vertex " + number(v);
   if (s.ghost || !s.anyCell)
     return refuse(r, EditRefusal::FixedVertex,
                   name +
@@ -556,7 +554,7 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
     r.position = target;
     if (slide == 1.0)
       return refuse(r, EditRefusal::OnExistingVertex,
-                    name + " would slide onto its curve neighbour, vertex " + std::to_string(slideTo));
+                    name + " would slide onto its curve neighbour, vertex " + number(slideTo));
     if (!options.force) {
       // A move keeps the domain only for a point on the straight segment joining its curve neighbours, to
       // a place exactly on that segment (a corner is refused below, once the move is known to be possible).
@@ -570,7 +568,7 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
         if (!exact)
           return refuse(r, EditRefusal::ChangesDomain,
                         "no point near " + str(target) + " lies exactly on the boundary segment " +
-                            std::to_string(curveEnds[0]) + "-" + std::to_string(curveEnds[1]) +
+                            number(curveEnds[0]) + "-" + number(curveEnds[1]) +
                             (place.found() ? " of curve " + std::to_string(place.curve + 1) : "") +
                             ": moving " + name +
                             " there would move the boundary off its curve; force the move to make it "
@@ -601,10 +599,10 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
     if (const auto seg = crossedSegment(v, paths, target, s.triangles))
       return refuse(r, EditRefusal::WouldCrossCurve,
                     "moving " + name + " to " + str(target) + " would cross or touch the boundary segment " +
-                        std::to_string(seg->first) + "-" + std::to_string(seg->second));
+                        number(seg->first) + "-" + number(seg->second));
     return refuse(r, EditRefusal::WouldFoldCell,
-                  "moving " + name + " to " + str(target) + " would fold the cell " + std::to_string(v) +
-                      ", " + std::to_string(a) + ", " + std::to_string(b));
+                  "moving " + name + " to " + str(target) + " would fold the cell " + number(v) + ", " +
+                      number(a) + ", " + number(b));
   }
 
   if (!curveEnds.empty()) {
@@ -615,7 +613,7 @@ EditResult DomainEditor::moveVertex(VertexId v, const Point2& to, const MoveOpti
     why << name << " is a corner"
         << (place.found() ? " of curve " + std::to_string(place.curve + 1) : std::string())
         << " (the boundary turns by " << turningDegrees(pa, pv, pb) << " degrees there, between vertices "
-        << curveEnds[0] << " and " << curveEnds[1]
+        << number(curveEnds[0]) << " and " << number(curveEnds[1])
         << "): moving it would change the domain's shape; force the move to make it anyway";
     return refuse(r, EditRefusal::ChangesDomain, why.str());
   }
@@ -650,15 +648,14 @@ EditResult DomainEditor::swapEdge(VertexId a, VertexId b) {
   EditResult r;
   r.kind = EditKind::SwapEdge;
   Mesh& mesh = domain_.mesh;
-  const std::string name = "the edge " + std::to_string(a) + "-" + std::to_string(b);
+  const std::string name = "the edge " + number(a) + "-" + number(b);
   if (a >= mesh.vertexCount() || b >= mesh.vertexCount() || a == b)
     return refuse(r, EditRefusal::NoSuchEdge,
                   "there is no edge " + std::to_string(a) + "-" + std::to_string(b));
   const EdgeRef e = findEdge(mesh, a, b);
   if (!e.found())
-    return refuse(
-        r, EditRefusal::NoSuchEdge,
-        "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are not joined by an edge");
+    return refuse(r, EditRefusal::NoSuchEdge,
+                  "vertices " + number(a) + " and " + number(b) + " are not joined by an edge");
   if (mesh.isConstrained(e.triangle, e.index))
     return refuse(r, EditRefusal::ConstrainedEdge, name + " is a boundary segment");
   const Triangle& T = mesh.triangle(e.triangle);
@@ -671,15 +668,14 @@ EditResult DomainEditor::swapEdge(VertexId a, VertexId b) {
   if (orient2d(mesh.point(x), mesh.point(p), mesh.point(y)) <= 0 ||
       orient2d(mesh.point(x), mesh.point(y), mesh.point(q)) <= 0)
     return refuse(r, EditRefusal::NonConvexQuadrilateral,
-                  name + "'s quadrilateral " + std::to_string(x) + ", " + std::to_string(p) + ", " +
-                      std::to_string(y) + ", " + std::to_string(q) + " is not strictly convex");
+                  name + "'s quadrilateral " + number(x) + ", " + number(p) + ", " + number(y) + ", " +
+                      number(q) + " is not strictly convex");
   recorder_.begin(EditKind::SwapEdge);
   recorder_.onBeforeFlip(e.triangle, e.index);
   mesh.flip(e.triangle, e.index);
   recorder_.onFlip(e.triangle, u, p, q, x, y);
   hint_ = e.triangle;
-  return finish(std::move(r),
-                "swapped " + name + " for the edge " + std::to_string(x) + "-" + std::to_string(y));
+  return finish(std::move(r), "swapped " + name + " for the edge " + number(x) + "-" + number(y));
 }
 
 // ---- regions ----

@@ -15,9 +15,11 @@
 /// See docs/dev/architecture.md, "Editing", for the rules and the vertex-numbering decision.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -78,6 +80,11 @@ class DomainEditor {
   const Domain& domain() const { return domain_; }
   SwapCriterion criterion() const { return criterion_; }
   void setCriterion(SwapCriterion criterion) { criterion_ = criterion; }
+  /// How the messages number vertices: the mesh's own ids unless a numbering is given (the studio gives
+  /// the exported grid's, as its Properties panel shows). Asked when a message is made, on the domain as
+  /// it is then: a deleted vertex is numbered before it goes, an inserted one after it came.
+  using VertexNumbering = std::function<std::size_t(VertexId)>;
+  void setVertexNumbering(VertexNumbering numbering) { numbering_ = std::move(numbering); }
 
   /// Per-vertex data to keep in step with the mesh (its size must be the mesh's vertex count at every edit).
   /// Steps made with a set of attributes must be undone and redone with the same set, in the same order.
@@ -163,6 +170,9 @@ class DomainEditor {
 
   Domain& domain_;
   SwapCriterion criterion_;
+  VertexNumbering numbering_;
+  /// A vertex's number in messages (numbering_, else its id).
+  std::string number(VertexId v) const { return std::to_string(numbering_ ? numbering_(v) : std::size_t(v)); }
   std::vector<VertexAttribute*> attributes_;
   EditRecorder recorder_;
   TriangleId hint_ = kNoId;

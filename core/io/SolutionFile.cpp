@@ -30,6 +30,7 @@ constexpr double Solution::*kHeader[4] = {&Solution::fsmach, &Solution::alpha, &
 
 /// Fortran record markers are signed 4-byte integers: no record may be longer than this.
 constexpr std::uint64_t kMaxRecordBytes = 0x7FFFFFFFu;
+constexpr std::string_view kReadingStage = "Reading the solution";
 constexpr std::int64_t kMaxPoints = std::numeric_limits<std::int32_t>::max();
 /// Doubles of at least this magnitude round to an infinite float (halfway between FLT_MAX and 2^128).
 constexpr double kFloatOverflow = 0x1.ffffffp127;
@@ -83,8 +84,8 @@ bool isTextByte(char c) {
 
 class BinaryReader {
  public:
-  BinaryReader(std::string_view bytes, const std::string& name, bool bigEndian)
-      : bytes_(bytes), name_(name), bigEndian_(bigEndian) {}
+  BinaryReader(std::string_view bytes, const std::string& name, bool bigEndian, ProgressObserver* observer)
+      : bytes_(bytes), name_(name), bigEndian_(bigEndian), observer_(observer) {}
   Solution read();
 
  private:
@@ -106,6 +107,7 @@ class BinaryReader {
   std::string_view bytes_;
   const std::string& name_;
   bool bigEndian_;
+  ProgressObserver* observer_;
   int realBytes_ = 8;
   std::size_t pos_ = 0;
 };
@@ -176,8 +178,10 @@ Solution BinaryReader::read() {
   const std::size_t data = body(3, length3);
   // The whole record is there: only now is its count allocated.
   solution.values.resize(n);
+  ProgressTicker ticker(observer_, kReadingStage, 4 * n);
   for (std::size_t v = 0; v < 4; ++v) {
     for (std::size_t j = 0; j < n; ++j) {
+      ticker.tick(v * n + j);
       const double value = real(data + (v * n + j) * static_cast<std::size_t>(realBytes_));
       if (!std::isfinite(value)) {
         fail(3, std::string(kVariableNames[v]) + " at point " + str(j + 1) + " is " + nonFiniteText(value));
@@ -185,6 +189,7 @@ Solution BinaryReader::read() {
       solution.values[j].*kVariables[v] = value;
     }
   }
+  ticker.finish();
   if (left() != 0) fail(3, "the last record, yet " + str(left()) + " more bytes follow it");
 
   solution.encoding = {SolutionEncoding::Kind::Binary, realBytes_, bigEndian_};
@@ -211,7 +216,7 @@ Solution BinaryReader::read() {
 // ---------------------------------------------------------------------------------------------------------
 // ASCII: the same numbers as text (formats.md's common lexical rules).
 
-Solution readAscii(std::string_view text, const std::string& name) {
+Solution readAscii(std::string_view text, const std::string& name, ProgressObserver* observer) {
   Lexer lexer(text, name);
   Solution solution;
   const long long points = lexer.readInt("the number of points (n_points, record 1)");
@@ -236,12 +241,15 @@ Solution readAscii(std::string_view text, const std::string& name) {
                                 str(room));
   }
   solution.values.resize(n);
+  ProgressTicker ticker(observer, kReadingStage, 4 * n);
   for (std::size_t v = 0; v < 4; ++v) {
     for (std::size_t j = 0; j < n; ++j) {
+      ticker.tick(v * n + j);
       solution.values[j].*kVariables[v] =
           lexer.readReal([&] { return std::string(kVariableNames[v]) + " at point " + str(j + 1); });
     }
   }
+  ticker.finish();
   if (!lexer.atEnd()) {
     const std::string_view token = lexer.readToken();
     lexer.failAt(lexer.tokenLine(), "unexpected data after the last value (the total energy (E) at point " +
@@ -372,22 +380,23 @@ void emitSolution(TextWriter& out, const Solution& solution, const SolutionEncod
 
 }  // namespace
 
-Solution parseSolution(std::string_view bytes, const std::string& name) {
+Solution parseSolution(std::string_view bytes, const std::string& name, ProgressObserver* observer) {
   if (bytes.empty()) throw InputError(name, 0, "the file is empty: a solution file starts with n_points");
   if (bytes.size() >= 4) {
-    if (load<std::uint32_t>(bytes.data(), false) == 4) return BinaryReader(bytes, name, false).read();
-    if (load<std::uint32_t>(bytes.data(), true) == 4) return BinaryReader(bytes, name, true).read();
+    if (load<std::uint32_t>(bytes.data(), false) == 4)
+      return BinaryReader(bytes, name, false, observer).read();
+    if (load<std::uint32_t>(bytes.data(), true) == 4) return BinaryReader(bytes, name, true, observer).read();
   }
   const std::string_view start = bytes.substr(0, 4);
   for (const char c : start) {
     if (!isTextByte(c)) failFirstMarker(bytes, name);
   }
-  return readAscii(bytes, name);
+  return readAscii(bytes, name, observer);
 }
 
-Solution readSolutionFile(const std::string& path) {
+Solution readSolutionFile(const std::string& path, ProgressObserver* observer) {
   const InputText text(path);
-  return parseSolution(text.text(), path);
+  return parseSolution(text.text(), path, observer);
 }
 
 std::string formatSolution(const Solution& solution, const SolutionEncoding& encoding) {

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "io/Solution.h"
+#include "util/Progress.h"
 
 namespace harley {
 
@@ -17,9 +18,11 @@ namespace harley {
 /// encoding found is kept in Solution::encoding. Throws InputError naming the file and the record (binary:
 /// "FILE: record 3: ..."; ASCII: "FILE:LINE: ...") for a file that cannot be opened, a truncated record,
 /// markers that disagree, a record of the wrong length, trailing data, or a value that is NaN or infinite.
-Solution readSolutionFile(const std::string& path);
+/// `observer` (may be null) hears the values read ("Reading the solution", 4 x n_points) and may cancel
+/// (OperationCancelled).
+Solution readSolutionFile(const std::string& path, ProgressObserver* observer = nullptr);
 /// The same from bytes in memory (`name` stands for the file in messages).
-Solution parseSolution(std::string_view bytes, const std::string& name);
+Solution parseSolution(std::string_view bytes, const std::string& name, ProgressObserver* observer = nullptr);
 
 /// Writes the solution in `encoding`, atomically (the target keeps its old content if anything fails).
 /// Reals are written exactly: binary as they are (REAL*4 rounds each value to float), ASCII with 17

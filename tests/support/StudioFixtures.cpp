@@ -3,12 +3,15 @@
 #include <vtkCellType.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <QLineEdit>
 #include <QSet>
 #include <QTest>
 #include <cstdio>
 
 #include "domain/DomainTriangulation.h"
 #include "mesh/GridConversion.h"
+#include "model/EngineJob.h"
+#include "panels/ConsolePanel.h"
 #include "support/Generators.h"
 #include "support/TestData.h"
 
@@ -24,12 +27,29 @@ Grid rectangleGrid(std::size_t interior, std::uint64_t seed) {
   return gridFromDomain(domain.mesh, curves);
 }
 
-bool StudioWindowFixture::openWindow() {
+QString quotedSource(const char* path) { return "\"" + QString::fromStdString(sourcePath(path)) + "\""; }
+
+bool StudioWindowFixture::openWindow(bool active) {
   window_ = std::make_unique<ui::MainWindow>();
   window_->setBatchMode(true);
   window_->show();
   dir_ = scratchDirectory(QTest::currentTestFunction());
-  return QTest::qWaitForWindowExposed(window_.get());
+  if (!QTest::qWaitForWindowExposed(window_.get())) return false;
+  if (!active) return true;
+  window_->activateWindow();
+  return QTest::qWaitForWindowActive(window_.get());
+}
+
+void StudioWindowFixture::typeOnly(const QString& line) {
+  QLineEdit* input = window_->consolePanel()->input();
+  input->setFocus();
+  QTest::keyClicks(input, line);
+  QTest::keyClick(input, Qt::Key_Return);
+}
+
+void StudioWindowFixture::type(const QString& line) {
+  typeOnly(line);
+  QTRY_VERIFY(!window_->job()->isRunning());
 }
 
 std::string shellOutput(const std::string& command) {
@@ -56,6 +76,19 @@ VtuCells vtuCells(vtkUnstructuredGrid* grid) {
     (type == VTK_TRIANGLE ? counts.triangles : type == VTK_LINE ? counts.lines : counts.others) += 1;
   }
   return counts;
+}
+
+Point2 largestCellCentroid(const Mesh& m) {
+  double area = 0;
+  Point2 best{0, 0};
+  for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
+    if (!m.isCell(t)) continue;
+    const Triangle& T = m.triangle(t);
+    const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
+    const double A = 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    if (A > area) area = A, best = {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
+  }
+  return best;
 }
 
 std::size_t boundaryEdgeCount(const Mesh& mesh) {

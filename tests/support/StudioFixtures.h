@@ -1,7 +1,8 @@
 #pragma once
-// What the studio tests of whole workflows (tests/ui/PartitionStudioTest, SolutionStudioTest) set up alike:
-// a grid the engine made, a window in batch mode, a shell command's output, a picture's colour count.
+// What the studio tests set up alike: a grid the engine made, a window in batch mode driven through its
+// console, a shell command's output, a picture's colour count.
 #include <QImage>
+#include <QString>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -18,14 +19,22 @@ namespace harley::test {
 /// x stretched by 2), triangulated by the engine as a curve domain, as the exported grid numbers it.
 Grid rectangleGrid(std::size_t interior, std::uint64_t seed);
 
+/// A source file's path (support/TestData.h: sourcePath) in double quotes, as a console line takes it.
+QString quotedSource(const char* path);
+
 /// A test object's window and scratch folder, made anew for each test function: its init() slot checks
 /// openWindow(), its cleanup() slot calls closeWindow().
 class StudioWindowFixture {
  protected:
   /// A main window in batch mode (errors to standard error, no modal dialogs), shown, and a fresh scratch
-  /// folder named after the running test function; false when the window was not exposed.
-  bool openWindow();
+  /// folder named after the running test function; false when the window was not exposed. `active`: the
+  /// window is made the active one too (the window-wide shortcuts go to it).
+  bool openWindow(bool active = false);
   void closeWindow() { window_.reset(); }
+  /// Types `line` into the console and presses Return, as a user does.
+  void typeOnly(const QString& line);
+  /// The same, then waits until the job it started (if any) has ended.
+  void type(const QString& line);
 
   std::unique_ptr<ui::MainWindow> window_;
   std::string dir_;
@@ -37,6 +46,9 @@ struct VtuCells {
   long long triangles = 0, lines = 0, others = 0;
 };
 VtuCells vtuCells(vtkUnstructuredGrid* grid);
+
+/// The centroid of the mesh's largest cell (a place a click or an insertion hits for sure).
+Point2 largestCellCentroid(const Mesh& mesh);
 
 /// The edges of a mesh's cells with no cell across them, counted from the cells' neighbours.
 std::size_t boundaryEdgeCount(const Mesh& mesh);

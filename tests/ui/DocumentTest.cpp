@@ -4,12 +4,15 @@
 // a solution opened, a partition) is made, each state captured by value (points, triangle slots, flags,
 // curves, the solution's values, the partition); undoing every step gives each captured state back bit
 // for bit, and redoing them gives them all again, with Mesh::isValid() after every step. Also: a worker's
-// copy does not follow the document, the undo limit drops the oldest steps of both stacks, and a state
+// copy does not follow the document, nor does a deferred copy, made by its worker or, when the document
+// changes first, before the change; the undo limit drops the oldest steps of both stacks, and a state
 // change made over undone edits drops them from the engine's history as the undo stack drops its commands.
 #include <QUndoStack>
 #include <QtTest>
 #include <random>
+#include <thread>
 
+#include "model/DeferredCopy.h"
 #include "model/Document.h"
 #include "model/EditController.h"
 #include "model/PartitionState.h"
@@ -33,16 +36,19 @@ struct Captured {
   SwapCriterion criterion = SwapCriterion::MaxMin;
 };
 
-Captured capture(const Document& d) {
+Captured capture(const Domain& domain, const DocumentState& state) {
   Captured c;
-  c.mesh = d.domain().mesh;
-  c.curves = curveVertices(d.domain().curves);
-  c.hasSolution = d.state().solution != nullptr;
-  if (c.hasSolution) c.values = d.state().solution->values;
-  c.partition = d.state().partition.get();
-  c.criterion = d.state().criterion;
+  c.mesh = domain.mesh;
+  c.curves = curveVertices(domain.curves);
+  c.hasSolution = state.solution != nullptr;
+  if (c.hasSolution) c.values = state.solution->values;
+  c.partition = state.partition.get();
+  c.criterion = state.criterion;
   return c;
 }
+
+Captured capture(const Document& d) { return capture(d.domain(), d.state()); }
+Captured capture(DeferredCopy& c) { return capture(c.get().domain, c.get().state); }
 
 bool same(const Captured& a, const Captured& b) {
   return test::sameMesh(a.mesh, b.mesh) && a.curves == b.curves && a.hasSolution == b.hasSolution &&
@@ -73,6 +79,18 @@ std::shared_ptr<SolutionState> fieldOn(const Mesh& mesh) {
     s->values.push_back({1.0 + p.x, 0.5 * p.y, 0.1 * p.x * p.y, 2.5 + p.x * p.x});
   }
   return s;
+}
+
+// The document made the unit square with `n` random points, triangulated, with a solution opened on it.
+void triangulatedWithSolution(Document& d, std::size_t n, std::mt19937_64& rng) {
+  PointInput input = squareInput(n, rng);
+  d.replaceInput(input, "generated");
+  DocumentCopy first;
+  first.domain = pipeline::triangulateInput(input, {}).domain;
+  d.commitDomain(std::move(first), "Triangulate");
+  DocumentState withSolution = d.state();
+  withSolution.solution = fieldOn(d.domain().mesh);
+  d.commitState(std::move(withSolution), "Open solution");
 }
 
 }  // namespace
@@ -195,14 +213,7 @@ class DocumentTest : public QObject {
     std::mt19937_64 rng(7);
     Document d;
     EditController edits(&d);
-    PointInput input = squareInput(100, rng);
-    d.replaceInput(input, "generated");
-    DocumentCopy first;
-    first.domain = pipeline::triangulateInput(input, {}).domain;
-    d.commitDomain(std::move(first), "Triangulate");
-    DocumentState withSolution = d.state();
-    withSolution.solution = fieldOn(d.domain().mesh);
-    d.commitState(std::move(withSolution), "Open solution");
+    triangulatedWithSolution(d, 100, rng);
 
     const DocumentCopy copy = d.copy();
     const Mesh before = copy.domain.mesh;
@@ -213,6 +224,55 @@ class DocumentTest : public QObject {
     QCOMPARE(copy.state.solution->values, valuesBefore);
     QVERIFY(copy.state.solution.get() != d.state().solution.get());
     QCOMPARE(d.state().solution->values.size(), valuesBefore.size() + 1);
+  }
+
+  // A job's start takes a deferred copy and copies nothing (issue 17 item 5: the copy of a large mesh
+  // stalled the GUI thread); the copy is always of the document as it was then: made by the worker (here a
+  // thread of the test's), or, when the document changes first, by the document before the change (an
+  // edit, a state change, undo), whose later changes it does not follow. One dropped unread costs nothing.
+  void aDeferredCopyIsOfTheDocumentAsItWasWhenTaken() {
+    std::mt19937_64 rng(11);
+    Document d;
+    EditController edits(&d);
+    triangulatedWithSolution(d, 200, rng);
+    const Captured asTaken = capture(d);
+
+    // Made by a worker while the document stays as it is.
+    const std::shared_ptr<DeferredCopy> byWorker = d.deferredCopy();
+    QVERIFY(!byWorker->made());
+    std::thread worker([&byWorker] { (void)byWorker->get(); });
+    worker.join();
+    QVERIFY(byWorker->made());
+
+    // Not read before the document changes: the change makes it first, of the document before it.
+    const std::shared_ptr<DeferredCopy> beforeEdit = d.deferredCopy();
+    const std::shared_ptr<DeferredCopy> beforeState = d.deferredCopy();
+    std::weak_ptr<DeferredCopy> dropped = d.deferredCopy();  // no one holds it: it is never made
+    QVERIFY(dropped.expired());
+    QVERIFY(!beforeEdit->made());
+    QVERIFY(edits.insertVertex({0.5, 0.5}).ok());
+    QVERIFY(beforeEdit->made());
+    QVERIFY(beforeState->made());
+    const Captured afterEdit = capture(d);
+    QVERIFY(!same(afterEdit, asTaken));
+    DocumentState criterion = d.state();
+    criterion.criterion = SwapCriterion::MinMax;
+    const std::shared_ptr<DeferredCopy> beforeCriterion = d.deferredCopy();
+    d.commitState(std::move(criterion), "Criterion");
+    const std::shared_ptr<DeferredCopy> beforeUndo = d.deferredCopy();
+    d.undoStack()->undo();
+    d.undoStack()->undo();
+
+    QVERIFY(same(capture(*byWorker), asTaken));
+    QVERIFY(same(capture(*beforeEdit), asTaken));
+    QVERIFY(same(capture(*beforeState), asTaken));
+    QVERIFY(same(capture(*beforeCriterion), afterEdit));
+    Captured minMax = afterEdit;
+    minMax.criterion = SwapCriterion::MinMax;
+    QVERIFY(same(capture(*beforeUndo), minMax));
+    // The copies' values are their own: the document's are another array.
+    QVERIFY(beforeEdit->get().state.solution.get() != d.state().solution.get());
+    QVERIFY(same(capture(d), asTaken));  // both undone
   }
 
   void theUndoLimitDropsTheOldestStepsOfBothStacks() {

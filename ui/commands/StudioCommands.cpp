@@ -100,7 +100,11 @@ void addOpening(CommandRegistry& r, MainWindow& w) {
   solution.params = {P::file()};
   solution.help = tr("Opens a flow solution for the grid that is open (as many points, in its order).");
   solution.run = [&w](const CommandArgs& a) {
-    return fromError(w.openSolution(a.text("FILE")), tr("Opened the solution %1").arg(a.text("FILE")));
+    const QString path = a.text("FILE");
+    // Read off the GUI thread (a job, as `open`).
+    return startWindowJob(
+        w, tr("Open solution"), [&w, &path] { return w.startOpenSolution(path); },
+        [path](const JobEnd&) { return CommandResult::ok(tr("Opened the solution %1").arg(path)); });
   };
   r.add(std::move(solution));
 

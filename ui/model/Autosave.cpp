@@ -15,6 +15,7 @@
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "model/CellCorners.h"
+#include "model/DeferredCopy.h"
 #include "model/GridSnapshot.h"
 #include "model/OperationSettings.h"
 #include "pipeline/GridOutput.h"
@@ -174,8 +175,9 @@ bool Autosave::saveNow() {
     return false;
   }
   if (writtenRevision_ == revision_ && QFileInfo::exists(manifestPath())) return false;
-  // The writer reads its own copy of the document, taken now: the document goes on meanwhile.
-  const auto snapshot = std::make_shared<const DocumentCopy>(document_->copy());
+  // The writer reads its own copy of the document as it is now, made by the writer: the document goes on
+  // meanwhile.
+  const auto snapshot = document_->deferredCopy();
   const QString folder = folder_;
   // Absolute: the next start may run in another folder.
   const QString documentPath =
@@ -187,7 +189,7 @@ bool Autosave::saveNow() {
   // generations).
   return worker_.start(
       [folder, generation, snapshot, documentPath, settings] {
-        return writeRecovery(folder, generation, *snapshot, documentPath, settings);
+        return writeRecovery(folder, generation, snapshot->get(), documentPath, settings);
       },
       [this](const QString& error) { onWriteFinished(error); });
 }

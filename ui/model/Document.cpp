@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "edit/VertexAttribute.h"
+#include "model/DeferredCopy.h"
 #include "model/PartitionState.h"
 
 namespace harley::ui {
@@ -52,7 +53,10 @@ void DocumentCommand::undo() { document_->undoCommand(*this); }
 
 void DocumentCommand::redo() { document_->redoCommand(*this); }
 
-Document::Document(QObject* parent) : QObject(parent), editor_(domain_) {}
+Document::Document(QObject* parent) : QObject(parent), editor_(domain_) {
+  // Connected first, so the copies are made before any other listener runs and before any write.
+  connect(this, &Document::aboutToChange, this, &Document::makeDeferredCopies, Qt::DirectConnection);
+}
 
 Document::~Document() {
   // Whoever reads the domain off the GUI thread stops first (the view's scene build, the quality panel's
@@ -71,6 +75,20 @@ DocumentCopy Document::copy() const {
   // The worker's own values: the document's may change in place meanwhile.
   if (state_.solution) c.state.solution = std::make_shared<SolutionState>(*state_.solution);
   return c;
+}
+
+std::shared_ptr<DeferredCopy> Document::deferredCopy() const {
+  std::erase_if(deferred_, [](const std::weak_ptr<DeferredCopy>& c) { return c.expired(); });
+  auto copy = std::make_shared<DeferredCopy>(*this);
+  deferred_.push_back(copy);
+  return copy;
+}
+
+void Document::makeDeferredCopies() {
+  // A copy dropped unread (its job never started) has expired; one a worker made already returns at once.
+  for (const std::weak_ptr<DeferredCopy>& c : deferred_)
+    if (const std::shared_ptr<DeferredCopy> copy = c.lock()) (void)copy->get();
+  deferred_.clear();
 }
 
 void Document::clearHistory() {

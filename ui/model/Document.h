@@ -8,9 +8,10 @@
 /// whole-domain operation's (triangulate, refine, smooth, adapt, restore) is a replacement step that keeps
 /// the domain it replaced (moved, never copied). QUndoStack is only the face the menus and the undo view
 /// see: one DocumentCommand per change, which undoes the history's newest step and puts back the small
-/// state before it. Readers on the GUI thread see the document through view(); a worker takes its own
-/// copy() when it starts, so the document may change meanwhile, and its result comes back through
-/// commitDomain, commitState or edit. Views and panels listen to changed().
+/// state before it. Readers on the GUI thread see the document through view(); a worker reads its own
+/// copy, a deferredCopy() it makes when it starts (the document makes any not made yet before it changes),
+/// so the document may change meanwhile, and its result comes back through commitDomain, commitState or
+/// edit. Views and panels listen to changed().
 
 #include <QObject>
 #include <QString>
@@ -34,6 +35,7 @@
 namespace harley::ui {
 
 struct PartitionState;  // model/PartitionState.h
+class DeferredCopy;     // model/DeferredCopy.h
 
 /// A flow solution on the document's mesh.
 struct SolutionState {
@@ -139,8 +141,12 @@ class Document : public QObject {
   const DocumentState& state() const { return state_; }
   /// The mesh and what goes with it, as readers on the GUI thread see it (until the next change).
   DocumentView view() const;
-  /// Its own copy of the mesh, curves and solution, for a worker (jobs, exports, the autosave).
+  /// Its own copy of the mesh, curves and solution, made now.
   DocumentCopy copy() const;
+  /// The same copy, made by the worker that reads it (jobs, exports, the autosave, region edits: their
+  /// starts on the GUI thread copy nothing) and always of the document as it is now: before its next change
+  /// the document makes it on the GUI thread unless a worker has (model/DeferredCopy.h).
+  std::shared_ptr<DeferredCopy> deferredCopy() const;
 
   /// Enters a whole-domain operation's result as one undo step (a replacement step: the domain before is
   /// kept, moved). `result.state` becomes the state (the partition is dropped unless it was made on it).
@@ -195,6 +201,9 @@ class Document : public QObject {
   void pushEdit(EditResult& result, const QString& text);
   void install(DocumentState state, const EditChanges* changes);
   void clearHistory();
+  /// On aboutToChange, before any other listener: every deferred copy still wanted is made (or its
+  /// worker's making of it awaited).
+  void makeDeferredCopies();
 
   PointInput input_;
   QString inputPath_;
@@ -208,6 +217,7 @@ class Document : public QObject {
   const EditChanges* editChanges_ = nullptr;
   const EditChanges* pendingChanges_ = nullptr;  ///< what the edit being pushed changed
   int undoLimit_ = 0;
+  mutable std::vector<std::weak_ptr<DeferredCopy>> deferred_;  ///< GUI thread only
 };
 
 }  // namespace harley::ui

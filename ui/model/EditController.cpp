@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "edit/VertexAttribute.h"
+#include "model/DeferredCopy.h"
 #include "model/PartitionState.h"
+#include "model/Picking.h"
 
 namespace harley::ui {
 
@@ -37,6 +39,12 @@ const char* commandText(EditKind kind) {
 
 EditController::EditController(Document* document, QObject* parent) : QObject(parent), document_(document) {
   document_->setUndoLimit(savedUndoLimit());
+  // The edits' messages number vertices as the exported grid does (and the Properties panel and the pick
+  // text): on the domain as it is when the message is made (a deleted vertex before it goes).
+  document_->editor().setVertexNumbering([document](VertexId v) {
+    const std::vector<std::size_t> ids = gridVertexIds(document->view());
+    return v < ids.size() ? ids[v] : std::size_t(0);
+  });
 }
 
 int EditController::savedUndoLimit() { return QSettings().value("editing/undoLimit", 200).toInt(); }
@@ -96,11 +104,12 @@ void EditController::announce(const EditResult& result) {
 std::function<RegionEditOutcome(ProgressObserver&)> EditController::prepare(
     EditKind kind, std::function<EditResult(DomainEditor&, ProgressObserver&)> edit) {
   if (refusedNow(kind)) return {};
-  // The worker's own copy of the document's domain and solution values, taken now.
-  auto copy = std::make_shared<DocumentCopy>(document_->copy());
-  return [copy, kind, edit = std::move(edit)](ProgressObserver& observer) {
-    const DocumentState& state = copy->state;
-    DomainEditor editor(copy->domain, state.criterion);
+  // The worker's own copy of the document's domain and solution values as they are now, made by the worker.
+  const std::shared_ptr<DeferredCopy> deferred = document_->deferredCopy();
+  return [deferred, kind, edit = std::move(edit)](ProgressObserver& observer) {
+    DocumentCopy& copy = deferred->get();
+    const DocumentState& state = copy.state;
+    DomainEditor editor(copy.domain, state.criterion);
     std::optional<VectorAttribute<Conserved>> values;
     if (state.solution) {
       values.emplace(state.solution->values, combineConserved);

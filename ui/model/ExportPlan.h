@@ -1,8 +1,9 @@
 #pragma once
 /// \file ExportPlan.h
 /// An export split so its writing can run off the GUI thread: the plan is made on the GUI thread from the
-/// document as it is then (every snapshot it needs captured by value, shared), and its `write` runs in an
-/// EngineJob, or at once for exportNow. Each kind of file the studio writes is an ExportKind.
+/// document as it is then (its checks read the document; its `write` reads the document's DeferredCopy,
+/// made when the writing starts), and its `write` runs in an EngineJob, or at once for exportNow. Each kind
+/// of file the studio writes is an ExportKind.
 
 #include <QString>
 #include <functional>

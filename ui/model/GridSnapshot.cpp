@@ -21,10 +21,19 @@ DocumentCopy readGridSnapshot(const std::string& path, ProgressObserver* observe
 }
 
 std::shared_ptr<SolutionState> readSolutionFor(const DocumentView& mesh, const std::string& path) {
+  return readSolutionFor(mesh.gridPointCount, mesh.mesh->vertexCount(), path, nullptr);
+}
+
+std::shared_ptr<SolutionState> readSolutionFor(std::size_t gridPoints, std::size_t meshVertices,
+                                               const std::string& path, ProgressObserver* observer) {
   auto state = std::make_shared<SolutionState>();
-  Solution solution = readSolutionFile(path);
-  checkSolution(solution, mesh.gridPointCount, state->gamma, path);
-  state->values = valuesPerMeshVertex(solution.values, mesh.mesh->vertexCount());
+  Solution solution = readSolutionFile(path, observer);
+  if (observer) {
+    observer->progress("Checking the solution", 0, 0);
+    if (observer->cancelRequested()) throw OperationCancelled();
+  }
+  checkSolution(solution, gridPoints, state->gamma, path);
+  state->values = valuesPerMeshVertex(solution.values, meshVertices);
   solution.values.clear();
   state->header = std::move(solution);
   state->path = QString::fromStdString(path);

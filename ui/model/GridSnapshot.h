@@ -21,5 +21,9 @@ DocumentCopy readGridSnapshot(const std::string& path, ProgressObserver* observe
 /// as the grid, positive density and pressure; the values per mesh vertex. Throws InputError naming the
 /// file and the record or point.
 std::shared_ptr<SolutionState> readSolutionFor(const DocumentView& mesh, const std::string& path);
+/// The same for a grid of `gridPoints` points read as a mesh of `meshVertices` vertices (all a worker needs
+/// of the document); `observer` (may be null) follows the reading and may cancel it (OperationCancelled).
+std::shared_ptr<SolutionState> readSolutionFor(std::size_t gridPoints, std::size_t meshVertices,
+                                               const std::string& path, ProgressObserver* observer);
 
 }  // namespace harley::ui

@@ -6,6 +6,7 @@
 /// to read never touches the document. The sniffing that tells the kinds of file apart is here too.
 
 #include <QString>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,12 @@ struct OpenOutcome {
   QString path;
   std::optional<DocumentCopy> grid;  ///< set for a grid file
   PointInput input;                  ///< a point/curve file's contents (when `grid` is empty)
+};
+
+/// A solution file read and checked for the document's grid (readSolutionFor): its values per mesh vertex.
+struct SolutionOutcome {
+  QString path;
+  std::shared_ptr<SolutionState> state;
 };
 
 /// A grid file starts with four counts on its first record; a point file with one (ncurves). Reads only
