@@ -11,6 +11,7 @@ void bindDisplaySettings(DisplaySettings* store, DisplayPanel* display, QualityP
   store->setColourBy(display->colourBy());
   store->setContours(display->contoursOn(), display->contourLevels());
   store->setMarkWorst(quality->markWorst());
+  store->setQuality(quality->choice());
   // The store's setters say nothing when nothing changes, and the panel is set only when it shows
   // something else (its setters announce every call, and the view redraws on each), so a change from
   // either side reaches the view once.
@@ -28,6 +29,18 @@ void bindDisplaySettings(DisplaySettings* store, DisplayPanel* display, QualityP
   QObject::connect(display, &DisplayPanel::contoursChanged, store, &DisplaySettings::setContours);
   QObject::connect(store, &DisplaySettings::markWorstChanged, quality, [quality](bool on) {
     if (quality->markWorst() != on) quality->setMarkWorst(on);
+  });
+  // The panel announces its choice with every threshold change (a new measure, the box, the value).
+  QObject::connect(quality, &QualityPanel::thresholdChanged, store,
+                   [store, quality] { store->setQuality(quality->choice()); });
+  QObject::connect(store, &DisplaySettings::qualityChanged, quality, [quality](const QualityChoice& c) {
+    if (quality->choice() == c) return;
+    {
+      // A new measure resets the value to its default: the panel speaks once, with the whole choice.
+      const QSignalBlocker quiet(quality);
+      quality->setMeasure(c.measure);
+    }
+    quality->setThreshold(c.thresholdOn, c.below);
   });
 }
 

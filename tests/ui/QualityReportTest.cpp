@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -15,8 +16,10 @@
 
 #include "MainWindow.h"
 #include "commands/CommandRegistry.h"
+#include "model/DisplaySettings.h"
 #include "model/QualityReport.h"
 #include "panels/HistogramWidget.h"
+#include "panels/LogPanel.h"
 #include "panels/QualityPanel.h"
 #include "render/MeshView.h"
 #include "support/FileDialogAnswer.h"
@@ -121,6 +124,48 @@ class QualityReportTest : public QObject {
     QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(third).center());
     QCOMPARE(finished.last().at(0).toString(), QString("go-to-cell %1").arg(cell));
     verifyCentredOn(cellSlotsNow[cell - 1]);
+  }
+
+  // The quality commands read the panel's measure and value from the display settings, which the panel
+  // writes when the user changes them and shows when they are set: the Aspect ratio chosen and a value
+  // typed, go-to-worst goes to the largest aspect ratio; the settings set to minimum angles below 25, the
+  // panel shows them and export-quality counts the cells below 25 degrees.
+  void theCommandsReadTheDisplaySettings() {
+    auto* measure = widget<QComboBox>("histogramMeasure");
+    const int target = measure->findData(int(CellMeasure::AspectRatio));
+    measure->setFocus();
+    while (measure->currentIndex() != target) QTest::keyClick(measure, Qt::Key_Down);
+    auto* value = widget<QLineEdit>("thresholdValue");
+    value->setFocus();
+    value->selectAll();
+    QTest::keyClicks(value, "1.8");
+    QTest::keyClick(value, Qt::Key_Return);
+    const QualityChoice chosen = window_->displaySettings()->quality();
+    QCOMPARE(chosen.measure, CellMeasure::AspectRatio);
+    QCOMPARE(chosen.below, 1.8);
+    QVERIFY(!chosen.thresholdOn);
+    const std::vector<double> ratios = cellMeasure(mesh(), CellMeasure::AspectRatio);
+    const std::size_t worst = std::size_t(std::max_element(ratios.begin(), ratios.end()) - ratios.begin());
+    QVERIFY(window_->runCommandToEnd("go-to-worst"));
+    const QString log = window_->logPanel()->text();
+    QVERIFY2(log.contains(QString("go-to-worst: Cell %1: %2 ")
+                              .arg(worst + 1)
+                              .arg(QString::fromUtf8(cellMeasureName(CellMeasure::AspectRatio)))),
+             qPrintable(log));
+    verifyCentredOn(cellSlots()[worst]);
+
+    window_->displaySettings()->setQuality({CellMeasure::MinAngle, 25.0, true});
+    QCOMPARE(panel()->measure(), CellMeasure::MinAngle);
+    QCOMPARE(value->text(), QString("25"));
+    QVERIFY(widget<QCheckBox>("threshold")->isChecked());
+    const std::vector<double> angles = cellMeasure(mesh(), CellMeasure::MinAngle);
+    const std::size_t below =
+        std::size_t(std::count_if(angles.begin(), angles.end(), [](double a) { return a < 25; }));
+    const QString csv = QString::fromStdString(dir_ + "/settings.csv");
+    QVERIFY(window_->runCommandToEnd("export-quality", {csv}));
+    const QString text = QString::fromStdString(test::readFile(csv.toStdString()));
+    QVERIFY2(text.contains(QString("below,,,25,%1,,").arg(below)), qPrintable(text.left(400)));
+    QCOMPARE(window_->displaySettings()->quality(), (QualityChoice{CellMeasure::MinAngle, 25.0, true}));
   }
 
   void outlinesTheWorstInTheView() {

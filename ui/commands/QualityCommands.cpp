@@ -20,10 +20,11 @@ QString tr(const char* text) { return QObject::tr(text); }
 
 QString noMesh() { return tr("there is no mesh: triangulate or open a grid first"); }
 
-// The report on the document's mesh with the Quality panel's measure and threshold value.
+// The report on the document's mesh with the Quality panel's measure and threshold value, as the display
+// settings keep them.
 QualityReport currentReport(MainWindow& w, std::size_t worst) {
-  QualityPanel* panel = w.qualityPanel();
-  return qualityReport(w.document()->domain().mesh, panel->measure(), panel->thresholdValue(), worst);
+  const QualityChoice& choice = w.displaySettings()->quality();
+  return qualityReport(w.document()->domain().mesh, choice.measure, choice.below, worst);
 }
 
 QString valueText(const QualityReport& r, const WorstCell& c) {

@@ -45,4 +45,10 @@ void DisplaySettings::setMarkWorst(bool on) {
   emit markWorstChanged(on);
 }
 
+void DisplaySettings::setQuality(const QualityChoice& choice) {
+  if (choice == quality_) return;
+  quality_ = choice;
+  emit qualityChanged(quality_);
+}
+
 }  // namespace harley::ui

@@ -1,8 +1,9 @@
 #pragma once
 /// \file DisplaySettings.h
 /// What the view shows, as one store the commands write and the controls follow: the display toggles
-/// (render/DisplayOptions), the colouring, the contour levels and the outline of the Quality panel's worst
-/// cells. The `show`, `colour-by`, `contours` and `mark-worst` commands set it; the Display and Quality
+/// (render/DisplayOptions), the colouring, the contour levels, the Quality panel's measure and threshold
+/// (QualityChoice, which the quality commands read) and the outline of its worst cells. The `show`,
+/// `colour-by`, `contours` and `mark-worst` commands set it; the Display and Quality
 /// panels and the View menu's toggles are bound to it (ui/DisplayBinding.h), so no command calls a panel's
 /// setter and a change from any side reaches the others once (a setter that changes nothing says nothing).
 
@@ -12,6 +13,15 @@
 #include "render/DisplayOptions.h"
 
 namespace harley::ui {
+
+/// The Quality panel's choice: the measure its histogram, report and threshold use, the threshold's value
+/// (in the measure's units), and whether only the cells below it are shown.
+struct QualityChoice {
+  CellMeasure measure = CellMeasure::MinAngle;
+  double below = 30.0;
+  bool thresholdOn = false;
+  bool operator==(const QualityChoice&) const = default;
+};
 
 class DisplaySettings : public QObject {
   Q_OBJECT
@@ -23,11 +33,13 @@ class DisplaySettings : public QObject {
   bool contoursOn() const { return contoursOn_; }
   int contourLevels() const { return contourLevels_; }
   bool markWorst() const { return markWorst_; }
+  const QualityChoice& quality() const { return quality_; }
 
   void setOptions(const DisplayOptions& options);
   void setColourBy(const ColourBy& colour);
   void setContours(bool on, int levels);
   void setMarkWorst(bool on);
+  void setQuality(const QualityChoice& choice);
 
   /// Whether two colourings show the same thing (a measure's choice and a bisection included).
   static bool sameColouring(const ColourBy& a, const ColourBy& b);
@@ -37,6 +49,7 @@ class DisplaySettings : public QObject {
   void colourByChanged(const harley::ui::ColourBy& colour);
   void contoursChanged(bool on, int levels);
   void markWorstChanged(bool on);
+  void qualityChanged(const harley::ui::QualityChoice& choice);
 
  private:
   DisplayOptions options_;
@@ -44,6 +57,7 @@ class DisplaySettings : public QObject {
   bool contoursOn_ = false;
   int contourLevels_ = 10;
   bool markWorst_ = false;
+  QualityChoice quality_;
 };
 
 }  // namespace harley::ui

@@ -157,6 +157,10 @@ double QualityPanel::thresholdValue() const {
   return ok ? value : defaultThreshold(measure());
 }
 
+QualityChoice QualityPanel::choice() const {
+  return {measure(), thresholdValue(), thresholdOn_->isChecked()};
+}
+
 void QualityPanel::setMarkWorst(bool on) {
   markWorst_ = on;
   markWorstBox_->setChecked(on);

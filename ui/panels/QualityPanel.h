@@ -12,6 +12,7 @@
 #include <QWidget>
 #include <optional>
 
+#include "model/DisplaySettings.h"
 #include "model/QualityReport.h"
 #include "quality/CellQuality.h"
 #include "render/DisplayOptions.h"
@@ -44,6 +45,9 @@ class QualityPanel : public QWidget {
   const HistogramWidget* histogram() const { return histogram_; }
   /// The threshold's value whether it is on or not (its measure's default when not a number).
   double thresholdValue() const;
+  /// The measure, the threshold's value and whether it is on, as the display settings keep them (the
+  /// quality commands read them there: ui/DisplayBinding.h).
+  QualityChoice choice() const;
   /// The report shown (empty without a mesh, the previous mesh's while statistics are pending).
   const QualityReport& report() const { return report_; }
   /// How many worst cells the report lists.
