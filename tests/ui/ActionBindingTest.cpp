@@ -2,7 +2,8 @@
 // editing tools included) and each button of a panel that runs an operation names a registered command in
 // the binding table (commands/ActionBinding.h), and triggering it runs exactly that command through the
 // registry (so the console echoes it, issue 17 item 4). Region refine and smooth, the view toggles, the
-// panels' visibility and dropped files are commands; the registry answers "busy" for every command.
+// panels' visibility (a dock's own close button too) and dropped files are commands; the registry answers
+// "busy" for every command.
 #include <QAbstractButton>
 #include <QDialog>
 #include <QDockWidget>
@@ -22,6 +23,7 @@
 #include "model/DisplaySettings.h"
 #include "model/EngineJob.h"
 #include "model/OperationSettings.h"
+#include "panels/ConsolePanel.h"
 #include "panels/DisplayPanel.h"
 #include "panels/LogPanel.h"
 #include "panels/QualityPanel.h"
@@ -252,6 +254,26 @@ class ActionBindingTest : public QObject, test::StudioWindowFixture {
     QVERIFY(window_->runCommandToEnd("tool", {"lasso"}));
     QCOMPARE(window_->editing()->tool(), EditToolbar::Tool::LassoRegion);
     QVERIFY(window_->editing()->toolAction(EditToolbar::Tool::LassoRegion)->isChecked());
+  }
+
+  // A dock's own close button (its title bar's) runs `panel NAME off`, as View > Panels does, so the
+  // console echoes it and the log has it; the command brings it back.
+  void aDocksCloseButtonRunsThePanelCommand() {
+    auto* quality = window_->findChild<QDockWidget*>("qualityDock");
+    QVERIFY(quality && quality->isVisible());
+    auto* close = quality->findChild<QAbstractButton*>("qt_dockwidget_closebutton");
+    QVERIFY(close && close->isVisible());
+    QSignalSpy finished(window_->commands(), &CommandRegistry::commandFinished);
+    QTest::mouseClick(close, Qt::LeftButton);
+    QTRY_VERIFY(!quality->isVisible());
+    QCOMPARE(finished.count(), 1);
+    QCOMPARE(finished.at(0).at(0).toString(), QString("panel quality off"));
+    QVERIFY2(window_->consolePanel()->transcript().contains("panel quality off"),
+             qPrintable(window_->consolePanel()->transcript()));
+    QVERIFY2(window_->logPanel()->text().contains("panel quality off"),
+             qPrintable(window_->logPanel()->text()));
+    QVERIFY(window_->runCommandToEnd("panel", {"quality", "on"}));
+    QTRY_VERIFY(quality->isVisible());
   }
 
   // The Box tool's Refine region runs `refine-region box X0 Y0 X1 Y1`, and that line run again after undo

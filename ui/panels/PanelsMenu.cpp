@@ -2,11 +2,46 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QEvent>
 #include <QMainWindow>
 #include <QMenu>
 #include <algorithm>
 
 namespace harley::ui {
+
+namespace {
+
+// A dock's Close (its title bar's button, or a floating dock's window closed) becomes the command; the
+// command hides the dock with setVisible, which sends no close event.
+class DockCloseRoute : public QObject {
+ public:
+  DockCloseRoute(QMainWindow* window, RunCommand run) : QObject(window), run_(std::move(run)) {
+    setObjectName(kName);
+  }
+  static constexpr const char* kName = "dockCloseRoute";
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() != QEvent::Close) return false;
+    const auto* dock = qobject_cast<QDockWidget*>(watched);
+    if (!dock || dockCommandName(dock).isEmpty()) return false;
+    event->ignore();
+    run_("panel", {dockCommandName(dock), "off"});
+    return true;
+  }
+
+ private:
+  RunCommand run_;
+};
+
+}  // namespace
+
+void routeDockCloses(QMainWindow* window, const RunCommand& run) {
+  QObject* route = window->findChild<QObject*>(DockCloseRoute::kName, Qt::FindDirectChildrenOnly);
+  if (!route) route = new DockCloseRoute(window, run);
+  for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
+    dock->removeEventFilter(route);  // once each
+    dock->installEventFilter(route);
+  }
+}
 
 QString dockCommandName(const QDockWidget* dock) {
   QString name = dock->objectName();
@@ -29,6 +64,7 @@ QAction* panelToggleAction(QDockWidget* dock, const RunCommand& run, QObject* pa
 
 void fillPanelsMenu(QMainWindow* window, QMenu* menu, const RunCommand& run) {
   menu->clear();  // deletes the items made here (the menu owns them), leaves the docks' own toggles
+  routeDockCloses(window, run);
   QList<QDockWidget*> docks = window->findChildren<QDockWidget*>();
   std::sort(docks.begin(), docks.end(), [](const QDockWidget* a, const QDockWidget* b) {
     return a->windowTitle().localeAwareCompare(b->windowTitle()) < 0;

@@ -3,7 +3,8 @@
 /// View > Panels: a check item per dock of the window, so a closed dock can always be brought back. The
 /// menu is filled each time it opens from the docks the window has then (docks added later by any part of
 /// the studio appear without being registered). Each item runs the `panel NAME on|off` command
-/// (commands/ViewCommands.h), NAME the dock's object name without its "Dock" (inputDock: input).
+/// (commands/ViewCommands.h), NAME the dock's object name without its "Dock" (inputDock: input), and so
+/// does a dock's own close button (routeDockCloses), so the console and the log show it as every command.
 
 #include <QString>
 
@@ -21,6 +22,9 @@ QMenu* addPanelsMenu(QMainWindow* window, QMenu* parent, const RunCommand& run);
 void fillPanelsMenu(QMainWindow* window, QMenu* menu, const RunCommand& run);
 /// The name the `panel` command knows a dock by (empty for a dock without an object name).
 QString dockCommandName(const QDockWidget* dock);
+/// Makes the close button of each dock `window` has now run `panel NAME off` through `run` instead of
+/// hiding the dock by itself (filling the menu does it for docks added later).
+void routeDockCloses(QMainWindow* window, const RunCommand& run);
 /// A checkable action that runs `panel NAME on|off` for `dock` and follows its visibility.
 QAction* panelToggleAction(QDockWidget* dock, const RunCommand& run, QObject* parent);
 
