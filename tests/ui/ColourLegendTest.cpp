@@ -22,10 +22,6 @@ using namespace harley::ui;
 
 namespace {
 
-QString quotedSource(const char* path) {
-  return "\"" + QString::fromStdString(test::sourcePath(path)) + "\"";
-}
-
 bool near(const QColor& c, const std::array<double, 3>& rgb, int tolerance = 3) {
   return std::abs(c.red() - rgb[0] * 255) <= tolerance && std::abs(c.green() - rgb[1] * 255) <= tolerance &&
          std::abs(c.blue() - rgb[2] * 255) <= tolerance;
@@ -47,18 +43,9 @@ int pixelsOnTheEdges(const QImage& image, int band = 2) {
 
 }  // namespace
 
-class ColourLegendTest : public QObject {
+class ColourLegendTest : public QObject, test::StudioWindowFixture {
   Q_OBJECT
 
-  std::unique_ptr<MainWindow> window_;
-
-  void type(const QString& line) {
-    QLineEdit* input = window_->consolePanel()->input();
-    input->setFocus();
-    QTest::keyClicks(input, line);
-    QTest::keyClick(input, Qt::Key_Return);
-    QTRY_VERIFY(!window_->job()->isRunning());
-  }
   MeshView* view() { return window_->view(); }
   // The legend's box in the grabbed image's pixels (x0, y0 top, x1, y1 bottom).
   QRectF legendInImage() {
@@ -82,17 +69,12 @@ class ColourLegendTest : public QObject {
   }
 
  private slots:
-  void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->setBatchMode(true);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-  }
-  void cleanup() { window_.reset(); }
+  void init() { QVERIFY(openWindow()); }
+  void cleanup() { closeWindow(); }
 
   // A swatch per part, in the part's colour, numbered as the Partition panel numbers the parts.
   void thePartsGetACategoricalLegend() {
-    type("open " + quotedSource("examples/case1.input"));
+    type("open " + test::quotedSource("examples/case1.input"));
     type("triangulate maxmin");
     type("partition 2 spectral");
     type("colour-by part");
@@ -131,8 +113,8 @@ class ColourLegendTest : public QObject {
 
   // After a fit the legend covers no cell: the mesh ends left of it, and a flow field's ramp is drawn.
   void aFitLeavesTheLegendFree() {
-    type("open " + quotedSource("examples/case4/channel.grid"));
-    type("open-solution " + quotedSource("examples/case4/channel.soln"));
+    type("open " + test::quotedSource("examples/case4/channel.grid"));
+    type("open-solution " + test::quotedSource("examples/case4/channel.soln"));
     type("colour-by density");
     type("fit");
     QVERIFY(view()->legend().visible());
@@ -153,8 +135,8 @@ class ColourLegendTest : public QObject {
 
   // The longest measure title and numbers with exponents stay inside a narrow view and a screenshot.
   void longTitlesAndNumbersAreNotCut() {
-    type("open " + quotedSource("examples/case4/channel.grid"));
-    type("open-solution " + quotedSource("examples/case4/channel.soln"));
+    type("open " + test::quotedSource("examples/case4/channel.grid"));
+    type("open-solution " + test::quotedSource("examples/case4/channel.soln"));
     AdaptSettings adapt = window_->operationSettings()->adapt();
     adapt.measure = 10;  // "Stag Enthalpy Divided Difference", values about 1e-3
     window_->operationSettings()->setAdapt(adapt);

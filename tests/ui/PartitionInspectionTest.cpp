@@ -19,6 +19,7 @@
 #include "panels/PropertiesPanel.h"
 #include "render/MeshView.h"
 #include "render/PartitionOverlay.h"
+#include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 #include "tools/EditToolbar.h"
@@ -26,18 +27,9 @@
 using namespace harley;
 using namespace harley::ui;
 
-class PartitionInspectionTest : public QObject {
+class PartitionInspectionTest : public QObject, test::StudioWindowFixture {
   Q_OBJECT
 
-  std::unique_ptr<MainWindow> window_;
-
-  void type(const QString& line) {
-    QLineEdit* input = window_->consolePanel()->input();
-    input->setFocus();
-    QTest::keyClicks(input, line);
-    QTest::keyClick(input, Qt::Key_Return);
-    QTRY_VERIFY(!window_->job()->isRunning());
-  }
   // A click on the centroid of the cell in `slot`.
   void clickCell(TriangleId slot) {
     QTest::mouseClick(window_->view(), Qt::LeftButton, {},
@@ -94,13 +86,8 @@ class PartitionInspectionTest : public QObject {
   }
 
  private slots:
-  void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->setBatchMode(true);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-  }
-  void cleanup() { window_.reset(); }
+  void init() { QVERIFY(openWindow()); }
+  void cleanup() { closeWindow(); }
 
   void propertiesShowThePickedCellsPart() {
     type("open \"" + QString::fromStdString(test::sourcePath("examples/case1.input")) + "\"");

@@ -17,6 +17,7 @@
 #include "panels/PartitionPanel.h"
 #include "panels/PropertiesPanel.h"
 #include "render/MeshView.h"
+#include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
 #include "tools/EditToolbar.h"
@@ -24,26 +25,9 @@
 using namespace harley;
 using namespace harley::ui;
 
-namespace {
-
-QString quotedSource(const char* path) {
-  return "\"" + QString::fromStdString(test::sourcePath(path)) + "\"";
-}
-
-}  // namespace
-
-class StalePanelsTest : public QObject {
+class StalePanelsTest : public QObject, test::StudioWindowFixture {
   Q_OBJECT
 
-  std::unique_ptr<MainWindow> window_;
-
-  void type(const QString& line) {
-    QLineEdit* input = window_->consolePanel()->input();
-    input->setFocus();
-    QTest::keyClicks(input, line);
-    QTest::keyClick(input, Qt::Key_Return);
-    QTRY_VERIFY(!window_->job()->isRunning());
-  }
   // Ctrl+Z and Ctrl+Y to the widget with the focus (the window's shortcuts: KeyboardRules).
   void keys(Qt::Key key) {
     QWidget* target = QApplication::focusWidget();
@@ -55,20 +39,6 @@ class StalePanelsTest : public QObject {
   }
   void undoByKeys() { keys(Qt::Key_Z); }
   void redoByKeys() { keys(Qt::Key_Y); }
-  // The largest cell's centroid: big enough to hit.
-  Point2 largestCellCentroid() {
-    const Mesh& m = window_->document()->domain().mesh;
-    double area = 0;
-    Point2 best{0, 0};
-    for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
-      if (!m.isCell(t)) continue;
-      const Triangle& T = m.triangle(t);
-      const Point2 &a = m.point(T.v[0]), &b = m.point(T.v[1]), &c = m.point(T.v[2]);
-      const double A = 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-      if (A > area) area = A, best = {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
-    }
-    return best;
-  }
   PropertiesPanel* properties() { return window_->editing()->propertiesPanel(); }
   // What the Properties panel shows for a pick at `at` in the document's mesh now.
   QString expectedCell(const Point2& at) {
@@ -82,22 +52,15 @@ class StalePanelsTest : public QObject {
   }
 
  private slots:
-  void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->setBatchMode(true);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    window_->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
-  }
-  void cleanup() { window_.reset(); }
+  void init() { QVERIFY(openWindow(true)); }
+  void cleanup() { closeWindow(); }
 
   // The picked cell's properties follow an edit of the mesh, and go with the pick after undo and another
   // file.
   void thePropertiesFollowTheDocument() {
-    type("open " + quotedSource("examples/case2.input"));
+    type("open " + test::quotedSource("examples/case2.input"));
     type("triangulate maxmin");
-    Point2 at = largestCellCentroid();
+    Point2 at = test::largestCellCentroid(window_->document()->domain().mesh);
     {
       // The point picked is the pixel's, a little off the centroid.
       int picks = 0;
@@ -132,14 +95,14 @@ class StalePanelsTest : public QObject {
     // Another file: nothing of the old mesh is left.
     QTest::mouseClick(window_->view(), Qt::LeftButton, {}, window_->view()->widgetAt(at).toPoint());
     QVERIFY(!properties()->value("Cell").isEmpty());
-    type("open --discard " + quotedSource("examples/case1.input"));
+    type("open --discard " + test::quotedSource("examples/case1.input"));
     QCOMPARE(properties()->value("Cell"), QString());
     QCOMPARE(properties()->value("Vertex"), QString());
   }
 
   // The partition's summary and "Colour by: Part" go with the parts on undo and come back on redo.
   void thePartitionPanelAndTheColouringFollowTheParts() {
-    type("open " + quotedSource("examples/case1.input"));
+    type("open " + test::quotedSource("examples/case1.input"));
     type("triangulate maxmin");
     type("partition 2 coordinate");
     type("colour-by part");
@@ -172,8 +135,8 @@ class StalePanelsTest : public QObject {
 
   // The Adapt panel's passes and message are the cycle's while its result is the document's mesh.
   void theAdaptTableFollowsTheCycle() {
-    type("open " + quotedSource("examples/case4/channel.grid"));
-    type("open-solution " + quotedSource("examples/case4/channel.soln"));
+    type("open " + test::quotedSource("examples/case4/channel.grid"));
+    type("open-solution " + test::quotedSource("examples/case4/channel.soln"));
     type("adapt 6 power 0.2 max-cells 4000");
     AdaptPanel* adapt = window_->adaptPanel();
     const int passes = adapt->passCount();
@@ -188,7 +151,7 @@ class StalePanelsTest : public QObject {
     QCOMPARE(window_->document()->state().solution->cycle, 1);
     QCOMPARE(adapt->passCount(), passes);
     QCOMPARE(adapt->message(), message);
-    type("open --discard " + quotedSource("examples/case1.input"));
+    type("open --discard " + test::quotedSource("examples/case1.input"));
     QCOMPARE(adapt->passCount(), 0);
     QCOMPARE(adapt->message(), QString());
   }
