@@ -3,6 +3,10 @@
 // rendered; the reference lists every registered command's syntax and help; the history saved from the
 // console's button holds the typed lines and the menus' commands, and the real harley-studio runs it back
 // to the same mesh.
+#include <QAbstractButton>
+#include <QAbstractSpinBox>
+#include <QComboBox>
+#include <QDockWidget>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
@@ -91,6 +95,28 @@ class HelpAndHistoryTest : public QObject {
     QVERIFY(headings > 5);
     // The guide's own list of the commands is there, the new ones included.
     QVERIFY(plain.contains("save-history FILE"));
+  }
+
+  // Every field and button of every panel says what it is for in a tooltip (issue 17: "tooltips on every
+  // field"), the docks hidden by default included.
+  void everyFieldOfEveryPanelHasATooltip() {
+    QStringList missing;
+    for (QDockWidget* dock : window_->findChildren<QDockWidget*>()) {
+      const QList<QWidget*> fields = dock->widget()->findChildren<QWidget*>();
+      for (QWidget* w : fields) {
+        const bool field = qobject_cast<QAbstractButton*>(w) || qobject_cast<QLineEdit*>(w) ||
+                           qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w);
+        // A spin box's or a combo box's own line edit is the box's; a dock's title buttons and a table's
+        // corner button are Qt's.
+        if (!field || qobject_cast<QAbstractSpinBox*>(w->parentWidget()) ||
+            qobject_cast<QComboBox*>(w->parentWidget()) || w->objectName().startsWith("qt_") ||
+            qstrcmp(w->metaObject()->className(), "QTableCornerButton") == 0)
+          continue;
+        if (w->toolTip().isEmpty())
+          missing << dock->objectName() + "/" + w->metaObject()->className() + "(" + w->objectName() + ")";
+      }
+    }
+    QVERIFY2(missing.isEmpty(), qPrintable(missing.join(", ")));
   }
 
   void commandReferenceListsEveryCommand() {

@@ -42,15 +42,20 @@ AdaptPanel::AdaptPanel(QWidget* parent) : QWidget(parent) {
   maxError_->setRange(0.0, 1e12);
   maxError_->setValue(0.0);
   maxError_->setSpecialValueText(tr("none (cells only)"));
+  maxError_->setToolTip(
+      tr("Refine until no cell's measure exceeds this (the manual's maximum error; 0: "
+         "none, the cell limit alone)"));
   maxCells_ = new QSpinBox;
   maxCells_->setObjectName("adaptMaxCells");
   maxCells_->setRange(0, 100'000'000);
   maxCells_->setSingleStep(1000);
   maxCells_->setValue(10'000);
   maxCells_->setSpecialValueText(tr("no limit"));
+  maxCells_->setToolTip(tr("Stop the cycle before the mesh would have more cells than this (0: no limit)"));
   criterion_ = new QComboBox;
   criterion_->addItem(tr("MaxMin (Delaunay)"), int(SwapCriterion::MaxMin));
   criterion_->addItem(tr("MinMax"), int(SwapCriterion::MinMax));
+  criterion_->setToolTip(tr("The swapping after each inserted point"));
   smooth_ = new QCheckBox(tr("Smooth after each cycle"));
   smooth_->setObjectName("adaptSmooth");
   smoothCoefficient_ = new QDoubleSpinBox;
@@ -60,6 +65,9 @@ AdaptPanel::AdaptPanel(QWidget* parent) : QWidget(parent) {
   smoothIterations_ = new QSpinBox;
   smoothIterations_->setRange(1, 1000);
   smoothIterations_->setValue(3);
+  smooth_->setToolTip(tr("Smooth the adapted mesh after each cycle, with the coefficient and sweeps beside"));
+  smoothCoefficient_->setToolTip(tr("The smoothing coefficient after each cycle [0, 1]"));
+  smoothIterations_->setToolTip(tr("The smoothing sweeps after each cycle"));
   form->addRow(tr("Measure"), measure_);
   form->addRow(tr("Power"), power_);
   form->addRow(tr("Maximum error"), maxError_);
@@ -82,6 +90,7 @@ AdaptPanel::AdaptPanel(QWidget* parent) : QWidget(parent) {
   again_->setToolTip(tr("The next cycle on the result, its cell limit grown by the last cycle's factor"));
   cancel_ = new QPushButton(tr("Cancel"));
   cancel_->setObjectName("adaptCancel");
+  cancel_->setToolTip(tr("Stop the cycle; the document stays as it was (Esc)"));
   buttons->addWidget(run_);
   buttons->addWidget(again_);
   buttons->addWidget(cancel_);

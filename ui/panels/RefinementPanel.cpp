@@ -30,18 +30,23 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   measure_->setObjectName("measure");
   measure_->addItem(tr("Maximum aspect ratio"), int(ShapeMeasure::AspectRatio));
   measure_->addItem(tr("Minimum angle (degrees)"), int(ShapeMeasure::MinAngle));
+  measure_->setToolTip(tr("The cell measure refinement drives towards the target"));
   target_ = new QDoubleSpinBox;
   target_->setObjectName("target");
   target_->setDecimals(3);
   target_->setRange(0.0, 1e6);
   target_->setValue(1.6);
   target_->setSpecialValueText(tr("none (cells only)"));
+  target_->setToolTip(
+      tr("Refine until every cell's measure meets this value (0: none, the cell limit "
+         "alone)"));
   maxCells_ = new QSpinBox;
   maxCells_->setObjectName("maxCells");
   maxCells_->setRange(0, 100'000'000);
   maxCells_->setValue(5000);
   maxCells_->setSingleStep(1000);
   maxCells_->setSpecialValueText(tr("no limit"));
+  maxCells_->setToolTip(tr("Stop before the mesh would have more cells than this (0: no limit)"));
   straight_ = new QCheckBox(tr("Keep all new boundary points on straight segments"));
   straight_->setObjectName("straightBoundary");
   straight_->setToolTip(tr("Overrides the per-curve choices below: every curve keeps its polygon"));
@@ -75,6 +80,8 @@ RefinementPanel::RefinementPanel(QWidget* parent) : QWidget(parent) {
   run_->setObjectName("refine");
   cancel_ = new QPushButton(tr("Cancel"));
   cancel_->setObjectName("refineCancel");
+  run_->setToolTip(tr("Refine the mesh in the background (the refine command)"));
+  cancel_->setToolTip(tr("Stop the refinement; the mesh refined so far is kept (Esc)"));
   buttons->addWidget(run_);
   buttons->addWidget(cancel_);
   layout->addLayout(buttons);

@@ -18,10 +18,14 @@ SmoothingPanel::SmoothingPanel(QWidget* parent) : QWidget(parent) {
   coefficient_->setRange(0.0, 1.0);
   coefficient_->setSingleStep(0.1);
   coefficient_->setValue(0.5);
+  coefficient_->setToolTip(
+      tr("How far each vertex moves towards its neighbours' centroid in one sweep "
+         "(0: not at all, 1: all the way)"));
   iterations_ = new QSpinBox;
   iterations_->setObjectName("smoothIterations");
   iterations_->setRange(1, 1000);
   iterations_->setValue(3);
+  iterations_->setToolTip(tr("How many sweeps over the mesh's free vertices"));
   form->addRow(tr("Coefficient [0,1]"), coefficient_);
   form->addRow(tr("Iterations"), iterations_);
   layout->addLayout(form);

@@ -19,6 +19,12 @@ TriangulatePanel::TriangulatePanel(QWidget* parent) : QWidget(parent) {
   maxmin_->setChecked(true);
   maxmin_->setObjectName("maxmin");
   minmax_->setObjectName("minmax");
+  maxmin_->setToolTip(
+      tr("Swap when the fourth point lies in a triangle's circumcircle: the Delaunay "
+         "triangulation, which maximises the smallest angle"));
+  minmax_->setToolTip(
+      tr("Swap when that lowers the larger of the two triangles' largest angles: no "
+         "near-180-degree angles, for stretched meshes"));
   auto* group = new QButtonGroup(this);
   group->addButton(maxmin_);
   group->addButton(minmax_);
@@ -28,6 +34,9 @@ TriangulatePanel::TriangulatePanel(QWidget* parent) : QWidget(parent) {
   order_ = new QComboBox;
   order_->addItem(tr("Spatial (Hilbert rounds)"), int(InsertionOrder::Spatial));
   order_->addItem(tr("File order (as HARLEY)"), int(InsertionOrder::File));
+  order_->setToolTip(
+      tr("The order the points are inserted in: randomised rounds along a Hilbert curve "
+         "(fast), or the file's (as HARLEY did)"));
   form->addRow(tr("Insertion order"), order_);
   layout->addLayout(form);
   auto* buttons = new QHBoxLayout;
@@ -35,6 +44,8 @@ TriangulatePanel::TriangulatePanel(QWidget* parent) : QWidget(parent) {
   run_->setObjectName("run");
   cancel_ = new QPushButton(tr("Cancel"));
   cancel_->setObjectName("cancel");
+  run_->setToolTip(tr("Triangulate the input in the background (the triangulate command)"));
+  cancel_->setToolTip(tr("Stop the triangulation; the document stays as it was (Esc)"));
   buttons->addWidget(run_);
   buttons->addWidget(cancel_);
   layout->addLayout(buttons);
