@@ -16,6 +16,7 @@
 #include "io/PointFile.h"
 #include "model/EditController.h"
 #include "model/EngineJob.h"
+#include "model/Picking.h"
 #include "panels/RefinementPanel.h"
 #include "render/MeshView.h"
 #include "support/Generators.h"
@@ -88,6 +89,9 @@ class EditDomainShapeTest : public QObject {
     QTest::qWait(20);
   }
 
+  // A vertex's number in the exported grid, as the editing messages give it (model/Picking.h).
+  std::size_t gridNumber(VertexId v) { return gridVertexIds(window_->document()->view())[v]; }
+
  private slots:
   void init() {
     window_ = std::make_unique<MainWindow>();
@@ -127,7 +131,7 @@ class EditDomainShapeTest : public QObject {
     QCOMPARE(vertexAt(mesh(), {4.0, 0.0}), corner);
     QCOMPARE(doc()->undoStack()->count(), steps);
     QVERIFY2(status().startsWith("Refused") &&
-                 status().contains(QString("vertex %1 is a corner of curve 2").arg(corner)) &&
+                 status().contains(QString("vertex %1 is a corner of curve 2").arg(gridNumber(corner))) &&
                  status().contains("Ctrl"),
              qPrintable(status()));
     QTest::mouseClick(view(), Qt::LeftButton, Qt::ControlModifier, pixelOf({4.0, 0.0}));
@@ -201,7 +205,7 @@ class EditDomainShapeTest : public QObject {
     QTest::mouseMove(view(), to);
     QTest::mouseRelease(view(), Qt::LeftButton, {}, to);
     QVERIFY(points() == before);
-    QVERIFY2(status().contains(QString("vertex %1 is a corner of curve 2").arg(corner)),
+    QVERIFY2(status().contains(QString("vertex %1 is a corner of curve 2").arg(gridNumber(corner))),
              qPrintable(status()));
     QTest::mousePress(view(), Qt::LeftButton, Qt::ControlModifier, from);
     QTest::mouseMove(view(), to);
