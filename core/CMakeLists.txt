@@ -90,6 +90,7 @@ add_library(harley_core STATIC
   pipeline/SolverFormats.cpp
   pipeline/MeshFormats.cpp
   pipeline/CgnsFoamFormats.cpp
+  pipeline/FarFieldText.cpp
   pipeline/SolverMeshOutput.cpp
   pipeline/AirfoilInput.cpp
 )

@@ -38,6 +38,7 @@ add_library(harley_ui STATIC
   model/Autosave.cpp
   model/GridSnapshot.cpp
   model/OpenFile.cpp
+  model/AirfoilImport.cpp
   model/BackgroundTask.cpp
   model/Worker.cpp
   model/Settings.cpp
@@ -107,6 +108,7 @@ add_library(harley_ui STATIC
   commands/ActionBinding.cpp
   commands/ViewCommands.cpp
   commands/RegionCommands.cpp
+  commands/SolverCommands.cpp
   model/DisplaySettings.cpp
   DisplayBinding.cpp
   MainWindow.cpp

@@ -30,6 +30,7 @@
 #include "commands/CommandRegistry.h"
 #include "commands/EditCommands.h"
 #include "commands/RegionCommands.h"
+#include "commands/SolverCommands.h"
 #include "commands/StudioCommands.h"
 #include "commands/ViewCommands.h"
 #include "domain/CurveValidation.h"
@@ -116,6 +117,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   registerEditCommands(*commands_, *editing_->controller());
   registerRegionCommands(*commands_, *this);
   registerViewCommands(*commands_, *this);
+  registerSolverCommands(*commands_, *this);
   buildActions();
   new KeyboardRules(this, view_, editing_, consolePanel_, [this] {
     consoleDock_->show();
@@ -175,6 +177,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     exportDialog(tr("Export quality report"), tr("CSV files (*.csv)"), "csv", "export-quality");
   });
   connect(inputPanel_, &InputPanel::curveSelected, view_, [this](int k) { view_->highlightCurve(k); });
+  // A marker edited in the Input list is the marker command (one undo step; a bad name is refused there).
+  connect(inputPanel_, &InputPanel::markerEdited, this,
+          [this](int k, const QString& name, const QString& kind) {
+            QStringList arguments{QString::number(k), name};
+            if (!kind.isEmpty()) arguments << kind;
+            runCommand("marker", arguments);
+          });
   connect(displayPanel_, &DisplayPanel::colourByChanged, view_, &MeshView::setColourBy);
   connect(displayPanel_, &DisplayPanel::contoursChanged, view_, &MeshView::setContours);
   // The Display panel's "measure" is the adapt settings' measure.
@@ -476,7 +485,7 @@ void MainWindow::installOpened(OpenOutcome& opened) {
   if (opened.grid)
     document_.replaceWithMesh(std::move(*opened.grid), opened.path);
   else
-    document_.replaceInput(std::move(opened.input), opened.path);
+    document_.replaceInput(std::move(opened.input), opened.path, std::move(opened.markers));
   addRecentFile(opened.path);
   inform(tr("Opened %1").arg(opened.path));
 }
@@ -713,6 +722,7 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
   pipeline::TriangulateRequest request;
   request.criterion = criterion;
   request.order = settings.order;
+  request.markers = document_.domain().markers;  // named before the mesh: the input's curves' markers
   const auto work = [input, request](ProgressObserver& observer) {
     pipeline::TriangulateRequest r = request;
     r.observer = &observer;

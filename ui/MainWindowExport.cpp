@@ -41,17 +41,21 @@ ExportPlan partitionPlan(const std::shared_ptr<const DocumentCopy>& copy, Partit
 
 // A mesh file in one of the registry's formats: the grid numbering made only for a format that needs it,
 // the solution (and the measure per cell) given to a format that carries it.
+// The grid, its markers and its points' mesh vertices are gridOf's, as `harley -o` writes them, so the
+// files are the same byte for byte.
 ExportPlan meshPlan(const std::shared_ptr<const DocumentCopy>& copy, const pipeline::MeshFormat* format,
-                    const std::string& file, const std::optional<SolutionMeasureChoice>& measure) {
+                    const std::string& file, const std::optional<SolutionMeasureChoice>& measure,
+                    MshVersion mshVersion = MshVersion::V41) {
   if (!format)
     return nothing(QObject::tr("No format writes %1 in this build.").arg(QString::fromStdString(file)));
   ExportPlan plan;
   plan.marksSaved = format->opensAsDocument();  // only a file that opens again as this document saves it
-  plan.write = [copy, format, file, measure](ProgressObserver* observer) {
+  plan.write = [copy, format, file, measure, mshVersion](ProgressObserver* observer) {
     if (observer) observer->progress("Preparing the file", 0, 0);
     const DocumentView m = copy->view();
-    Grid grid;
-    if (format->needsGrid()) grid = pipeline::gridOf(copy->domain).grid;
+    pipeline::GridOutcome made;
+    if (format->needsGrid()) made = pipeline::gridOf(copy->domain);
+    const Grid& grid = made.grid;
     std::vector<double> cellMeasure;
     pipeline::SolutionData solution;
     if (m.solution && measure) {
@@ -64,12 +68,35 @@ ExportPlan meshPlan(const std::shared_ptr<const DocumentCopy>& copy, const pipel
     output.grid = &grid;
     output.solution = m.solution && measure ? &solution : nullptr;
     output.observer = observer;
+    output.markers = made.markers;
+    output.meshVertexOfGridPoint = made.meshVertexOfGridPoint;
+    output.mshVersion = mshVersion;
     format->write(file, output);
   };
   return plan;
 }
 
 }  // namespace
+
+std::string solverFormatExtension(ExportKind kind) {
+  switch (kind) {
+    case ExportKind::Su2:
+      return ".su2";
+    case ExportKind::Msh41:
+    case ExportKind::Msh22:
+      return ".msh";
+    case ExportKind::Cgns:
+      return ".cgns";
+    case ExportKind::Foam:
+      return "constant/polyMesh";
+    case ExportKind::Medit:
+      return ".mesh";
+    case ExportKind::Triangle:
+      return ".node";
+    default:
+      return "";
+  }
+}
 
 const pipeline::MeshFormatRegistry& meshFormats() {
   static const pipeline::MeshFormatRegistry formats = vtkio::allMeshFormats();
@@ -110,6 +137,18 @@ ExportPlan MainWindow::planExport(ExportKind kind, const QString& path) {
       SolutionMeasureChoice measure = settings_->adapt().measureChoice();
       if (m.solution) measure.gamma = m.solution->gamma;
       return meshPlan(copy, &meshFormats().forPath(file), file, measure);
+    }
+    case ExportKind::Su2:
+    case ExportKind::Msh41:
+    case ExportKind::Msh22:
+    case ExportKind::Cgns:
+    case ExportKind::Foam:
+    case ExportKind::Medit:
+    case ExportKind::Triangle: {
+      SolutionMeasureChoice measure = settings_->adapt().measureChoice();
+      if (m.solution) measure.gamma = m.solution->gamma;
+      const MshVersion version = kind == ExportKind::Msh22 ? MshVersion::V22 : MshVersion::V41;
+      return meshPlan(copy, meshFormats().withExtension(solverFormatExtension(kind)), file, measure, version);
     }
     case ExportKind::PartFile:
       return partitionPlan(copy, PartitionFile::Parts, path);

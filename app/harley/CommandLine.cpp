@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <stdexcept>
 
 #include "PartitionCase.h"
 #include "SizeOptions.h"
+#include "pipeline/FarFieldText.h"
 
 namespace harley::cli {
 
@@ -180,45 +182,14 @@ bool parseBoundaryOption(const std::string& arg, const ValueOf& value, CommandLi
   return true;
 }
 
-// --far-field circle:R:N or rect:XMIN,YMIN,XMAX,YMAX:N (lengths in chords, N points).
+// --far-field circle:R:N or rect:XMIN,YMIN,XMAX,YMAX:N (lengths in chords, N points), by the parser the
+// studio shares.
 pipeline::FarField parseFarField(const std::string& v) {
-  const std::string usage = "--far-field takes circle:R:N or rect:XMIN,YMIN,XMAX,YMAX:N, not \"" + v + "\"";
-  const std::size_t first = v.find(':'), last = v.rfind(':');
-  if (first == std::string::npos || first == last) throw UsageError(usage);
-  const std::string shape = v.substr(0, first), sizes = v.substr(first + 1, last - first - 1);
-  const std::string count = v.substr(last + 1);
-  std::vector<double> numbers;
-  for (std::size_t from = 0;;) {
-    const std::size_t comma = sizes.find(',', from);
-    const std::string text =
-        sizes.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
-    char* end = nullptr;
-    const double x = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(x)) throw UsageError(usage);
-    numbers.push_back(x);
-    if (comma == std::string::npos) break;
-    from = comma + 1;
+  try {
+    return pipeline::parseFarField(v, "--far-field");
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  std::size_t n = 0;
-  const auto [end, ec] = std::from_chars(count.data(), count.data() + count.size(), n);
-  if (ec != std::errc() || end != count.data() + count.size()) throw UsageError(usage);
-  pipeline::FarField f;
-  f.points = n;
-  if (shape == "circle" && numbers.size() == 1) {
-    f.radius = numbers[0];
-    if (!(f.radius > 0) || n < 3) throw UsageError("--far-field circle:R:N needs R > 0 and N >= 3");
-  } else if (shape == "rect" && numbers.size() == 4) {
-    f.shape = pipeline::FarField::Shape::Rectangle;
-    f.xmin = numbers[0];
-    f.ymin = numbers[1];
-    f.xmax = numbers[2];
-    f.ymax = numbers[3];
-    if (!(f.xmax > f.xmin && f.ymax > f.ymin) || n < 2)
-      throw UsageError("--far-field rect:XMIN,YMIN,XMAX,YMAX:N needs XMAX > XMIN, YMAX > YMIN and N >= 2");
-  } else {
-    throw UsageError(usage);
-  }
-  return f;
 }
 
 // Boundary markers and solver formats: --marker, --msh-version.

@@ -47,27 +47,6 @@ CommandResult fromError(const QString& error, const QString& done) {
   return error.isEmpty() ? CommandResult::ok(done) : CommandResult::failed(error);
 }
 
-// Whether an open may replace the document (MainWindow::mayReplaceDocument by the command's source, or
-// --discard): Ok, or the typed refusal.
-CommandResult mayReplace(MainWindow& w, const CommandArgs& a) {
-  const ChangesRule rule = a.flag("--discard")                   ? ChangesRule::Discard
-                           : a.source() == CommandSource::Script ? ChangesRule::Keep
-                                                                 : ChangesRule::Ask;
-  switch (w.mayReplaceDocument(rule)) {
-    case ChangesVerdict::GoOn:
-      break;
-    case ChangesVerdict::Cancelled:
-      return CommandResult::refused(CommandRefusal::Cancelled,
-                                    tr("cancelled: the mesh and its unexported changes are kept"));
-    case ChangesVerdict::Kept:
-      return CommandResult::refused(
-          CommandRefusal::UnexportedChanges,
-          tr("the mesh has changes that are not exported; they are kept: export them first (export-grid "
-             "FILE), or write open --discard FILE to drop them"));
-  }
-  return CommandResult::ok();
-}
-
 void addOpening(CommandRegistry& r, MainWindow& w) {
   Command open;
   open.name = "open";
@@ -416,6 +395,25 @@ void addExports(CommandRegistry& r, MainWindow& w) {
 }
 
 }  // namespace
+
+CommandResult mayReplace(MainWindow& w, const CommandArgs& a) {
+  const ChangesRule rule = a.flag("--discard")                   ? ChangesRule::Discard
+                           : a.source() == CommandSource::Script ? ChangesRule::Keep
+                                                                 : ChangesRule::Ask;
+  switch (w.mayReplaceDocument(rule)) {
+    case ChangesVerdict::GoOn:
+      break;
+    case ChangesVerdict::Cancelled:
+      return CommandResult::refused(CommandRefusal::Cancelled,
+                                    tr("cancelled: the mesh and its unexported changes are kept"));
+    case ChangesVerdict::Kept:
+      return CommandResult::refused(
+          CommandRefusal::UnexportedChanges,
+          tr("the mesh has changes that are not exported; they are kept: export them first (export-grid "
+             "FILE), or write open --discard FILE to drop them"));
+  }
+  return CommandResult::ok();
+}
 
 CommandResult startWindowJob(MainWindow& w, const QString& what, const std::function<bool()>& start,
                              std::function<CommandResult(const JobEnd&)> complete) {

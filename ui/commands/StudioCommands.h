@@ -31,6 +31,9 @@ void addUndoRedoActions(MainWindow& window, QMenu& menu);
 /// failure or a cancellation fails; a finished job gives `complete`'s result, or the mesh's counts).
 CommandResult startWindowJob(MainWindow& window, const QString& what, const std::function<bool()>& start,
                              std::function<CommandResult(const JobEnd&)> complete = {});
+/// Whether an open may replace the document (MainWindow::mayReplaceDocument by the command's source, or
+/// its --discard flag): Ok, or the typed refusal.
+CommandResult mayReplace(MainWindow& window, const CommandArgs& arguments);
 /// A command's run of one of the window's exports: a job (MainWindow::startExport), refused while one runs;
 /// "Wrote FILE" when written.
 CommandResult exportCommand(MainWindow& window, ExportKind kind, const QString& path);

@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "io/GridFile.h"
+#include "io/MarkerFile.h"
 #include "io/SolutionFile.h"
 #include "mesh/GridConversion.h"
 #include "model/CellCorners.h"
@@ -55,12 +56,16 @@ QString writeRecovery(const QString& folder, int generation, const DocumentCopy&
   const DocumentView snapshot = copy.view();
   const QString stem = QStringLiteral("mesh-%1").arg(generation);
   const QString gridName = stem + ".grid";
-  QString solutionName, cornersName;
+  QString solutionName, cornersName, markersName;
   try {
     const pipeline::GridOutcome made = pipeline::gridOf(copy.domain);
     const Grid& grid = made.grid;
     const std::vector<VertexId>& meshVertexOfGridPoint = made.meshVertexOfGridPoint;
     writeGridFile(QDir(folder).filePath(gridName).toStdString(), grid);
+    if (!allDefaultMarkers(made.markers)) {  // the grid keeps curve numbers; the names go beside it
+      markersName = gridName + ".markers";   // the sidecar readGridSnapshot reads back
+      writeMarkerFile(QDir(folder).filePath(markersName).toStdString(), made.markers);
+    }
     if (!snapshot.curves.empty()) {  // where each cell starts, which the grid does not keep
       cornersName = stem + ".corners";
       const QString error = writeCellCorners(QDir(folder).filePath(cornersName),
@@ -88,6 +93,7 @@ QString writeRecovery(const QString& folder, int generation, const DocumentCopy&
                        {"criterion", criterionKey(snapshot.criterion)},
                        {"cells", qint64(snapshot.mesh->cellCount())}};
   if (!cornersName.isEmpty()) manifest["corners"] = cornersName;
+  if (!markersName.isEmpty()) manifest["markers"] = markersName;
   if (!settings.isEmpty()) manifest["settings"] = settings;
   if (!solutionName.isEmpty()) {
     const SolutionState& s = *snapshot.solution;

@@ -2,7 +2,8 @@
 /// \file Autosave.h
 /// Session safety: while the document has unexported changes, Autosave writes it every few minutes to a
 /// recovery folder of its own under QStandardPaths::AppDataLocation ("recovery/<session>/"), through the
-/// engine's writers: the mesh and its curves as a HARLEY grid file with each cell's corners beside it (so
+/// engine's writers: the mesh and its curves as a HARLEY grid file (its markers in the sidecar beside it,
+/// io/MarkerFile.h, when they are named) with each cell's corners beside it (so
 /// the cells come back starting where they did: model/CellCorners.h), the solution (if any) as a REAL*8
 /// solution file in the grid's order, and a small JSON manifest naming them. The manifest is written last
 /// and atomically (QSaveFile), and names files of its own generation, so a recovery folder holds either

@@ -80,14 +80,16 @@ void Document::clearHistory() {
   history_.setLimit(static_cast<std::size_t>(undoLimit_));
 }
 
-void Document::replaceInput(PointInput input, const QString& path) {
+void Document::replaceInput(PointInput input, const QString& path, std::vector<Marker> markers) {
   emit aboutToChange();
   clearHistory();
   ++revision_;
   input_ = std::move(input);
   inputPath_ = path;
   editor_.detachAll();
-  (void)editor_.replaceDomain(Domain{});  // through the editor, so it forgets the old mesh
+  Domain empty;  // no mesh yet; the markers of the curves to come
+  empty.markers = markersForCurves(std::move(markers), input_.curves.size());
+  (void)editor_.replaceDomain(std::move(empty));  // through the editor, so it forgets the old mesh
   state_ = {};
   emit changed();
   emit replaced();
@@ -131,6 +133,23 @@ void Document::commitDomain(DocumentCopy result, const QString& text) {
   DocumentState after = std::move(result.state);
   after.partition.reset();  // it was of the cells before
   undoStack_.push(new DocumentCommand(this, true, state_, std::move(after), text));
+}
+
+std::size_t Document::markedCurveCount() const {
+  return hasMesh() ? domain_.curves.size() : input_.curves.size();
+}
+
+void Document::setMarker(std::size_t curve, const Marker& marker, const QString& text) {
+  const std::size_t curves = markedCurveCount();
+  if (curve >= curves) throw std::out_of_range("no such curve");
+  Domain changed = domain_;
+  changed.markers = markersForCurves(std::move(changed.markers), curves);
+  changed.markers[curve] = marker;
+  emit aboutToChange();
+  attachValues(false);  // a replacement step: the states keep their solutions whole
+  EditResult r = editor_.replaceDomain(std::move(changed));
+  history_.push(r.step);
+  undoStack_.push(new DocumentCommand(this, true, state_, state_, text));
 }
 
 void Document::commitState(DocumentState after, const QString& text) {

@@ -25,6 +25,7 @@
 #include "edit/DomainEditor.h"
 #include "edit/EditHistory.h"
 #include "edit/EditResult.h"
+#include "io/Markers.h"
 #include "io/PointFile.h"
 #include "io/Solution.h"
 #include "mesh/Mesh.h"
@@ -130,7 +131,10 @@ class Document : public QObject {
   const QString& inputPath() const { return inputPath_; }
   /// Replaces the whole document (input and mesh); the undo history starts afresh. Callers read and check
   /// a file completely before calling this, so a bad file never costs the user the document they had.
-  void replaceInput(PointInput input, const QString& path);
+  /// `markers` name the input's curves (the sidecar's, an airfoil's); missing ones are the defaults. Before
+  /// a mesh is made they live in the (empty) domain, so a marker edit is an undo step as after it, and the
+  /// triangulation takes them (Domain::markers).
+  void replaceInput(PointInput input, const QString& path, std::vector<Marker> markers = {});
   /// Replaces the whole document with a mesh read from a grid file (no input points).
   void replaceWithMesh(DocumentCopy mesh, const QString& path);
 
@@ -145,6 +149,12 @@ class Document : public QObject {
   /// Enters a whole-domain operation's result as one undo step (a replacement step: the domain before is
   /// kept, moved). `result.state` becomes the state (the partition is dropped unless it was made on it).
   void commitDomain(DocumentCopy result, const QString& text);
+  /// The curves the markers belong to: the domain's when there is a mesh with curves, else the input's.
+  std::size_t markedCurveCount() const;
+  /// Gives curve `curve` (0-based) `marker` as one undo step (a replacement of the domain by a copy with
+  /// the new marker, so undo and redo give the very same domain back); the state, partition included, is
+  /// kept. std::out_of_range for a curve the document does not have.
+  void setMarker(std::size_t curve, const Marker& marker, const QString& text);
   /// Enters a change of the state alone (a partition, a solution opened on the mesh) as one undo step.
   void commitState(DocumentState after, const QString& text);
   /// Runs one edit through the document's editor (its curves, its criterion, the solution's values

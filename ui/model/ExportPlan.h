@@ -6,6 +6,7 @@
 
 #include <QString>
 #include <functional>
+#include <string>
 
 #include "pipeline/MeshFormats.h"
 #include "util/Progress.h"
@@ -21,7 +22,18 @@ enum class ExportKind {
   PartitionedVtu,  ///< the .vtu with the parts (export-partitioned-vtu)
   Pvtu,            ///< a .pvtu with one .vtu piece per part (export-pvtu)
   ByName,          ///< the mesh in the format the file's extension selects (export; MeshFormats.h)
+  // The solver formats (issue 18), each written by its registry entry whatever the name's extension:
+  Su2,       ///< export-su2
+  Msh41,     ///< export-msh (Gmsh MSH 4.1)
+  Msh22,     ///< export-msh --msh-version 2.2
+  Cgns,      ///< export-cgns
+  Foam,      ///< export-foam (the polyMesh folder)
+  Medit,     ///< export-medit (.mesh, and .sol with a solution)
+  Triangle,  ///< export-triangle (.node, .ele and .poly)
 };
+
+/// The registry extension of a solver format's kind (".su2", "constant/polyMesh"); empty for the others.
+std::string solverFormatExtension(ExportKind kind);
 
 /// The mesh formats the studio writes: the engine's and VTK's (the same registry as `harley -o`).
 const pipeline::MeshFormatRegistry& meshFormats();

@@ -1,28 +1,74 @@
 #include "model/GridSnapshot.h"
 
+#include <QString>
+#include <filesystem>
+#include <optional>
+
 #include "domain/DomainFromGrid.h"
 #include "io/GridFile.h"
+#include "io/MarkerFile.h"
+#include "io/PointSolution.h"
+#include "io/RestartCsv.h"
 #include "io/SolutionFile.h"
 #include "model/Fields.h"
+#include "pipeline/SolverMeshInput.h"
 #include "solution/SolutionCheck.h"
+#include "vtk/VtkSolutionReader.h"
 
 namespace harley::ui {
 
-DocumentCopy readGridSnapshot(const std::string& path, ProgressObserver* observer) {
-  const Grid grid = readGridFile(path, observer);
+namespace {
+
+DocumentCopy snapshotOf(const Grid& grid, std::vector<Marker> markers, ProgressObserver* observer) {
   if (observer) {
     observer->progress("Building the mesh", 0, 0);
     if (observer->cancelRequested()) throw OperationCancelled();
   }
   DocumentCopy snapshot;
   snapshot.domain = domainFromGrid(grid);
+  snapshot.domain.markers = std::move(markers);
   snapshot.state.gridPointCount = grid.points.size();
   return snapshot;
 }
 
+bool hasExtension(const std::string& path, const char* extension) {
+  return QString::fromStdString(path).endsWith(QLatin1String(extension), Qt::CaseInsensitive);
+}
+
+// Another solver's solution at its own points, in the grid's order (as `harley -is` reads one), or null.
+std::optional<Solution> readPointSolution(const DocumentView& mesh, const std::string& path, double gamma) {
+  const bool csv = hasExtension(path, ".csv");
+  if (!csv && !hasExtension(path, ".vtu") && !hasExtension(path, ".vtk")) return std::nullopt;
+  std::vector<Point2> gridPoints;  // mesh vertex i is grid point i
+  for (std::size_t i = 0; i < mesh.gridPointCount; ++i) gridPoints.push_back(mesh.mesh->point(VertexId(i)));
+  return matchToGrid(csv ? readRestartCsv(path) : vtkio::readVtkSolution(path, gamma), gridPoints);
+}
+
+}  // namespace
+
+std::vector<Marker> withSidecarMarkers(const std::string& path, std::size_t curves,
+                                       std::vector<Marker> markers) {
+  markers = markersForCurves(std::move(markers), curves);
+  const std::string sidecar = markerSidecarPath(path);
+  if (std::filesystem::exists(sidecar)) applyMarkers(markers, readMarkerFile(sidecar), sidecar);
+  return markers;
+}
+
+DocumentCopy readGridSnapshot(const std::string& path, ProgressObserver* observer) {
+  const Grid grid = readGridFile(path, observer);
+  return snapshotOf(grid, withSidecarMarkers(path, grid.curveCount()), observer);
+}
+
+DocumentCopy readSolverMeshSnapshot(const std::string& path, ProgressObserver* observer) {
+  pipeline::GridRead read = pipeline::readSolverMeshGrid(path);
+  const std::size_t curves = read.grid.curveCount();
+  return snapshotOf(read.grid, withSidecarMarkers(path, curves, std::move(read.markers)), observer);
+}
+
 std::shared_ptr<SolutionState> readSolutionFor(const DocumentView& mesh, const std::string& path) {
   auto state = std::make_shared<SolutionState>();
-  Solution solution = readSolutionFile(path);
+  std::optional<Solution> fromPoints = readPointSolution(mesh, path, state->gamma);
+  Solution solution = fromPoints ? std::move(*fromPoints) : readSolutionFile(path);
   checkSolution(solution, mesh.gridPointCount, state->gamma, path);
   state->values = valuesPerMeshVertex(solution.values, mesh.mesh->vertexCount());
   solution.values.clear();

@@ -4,7 +4,9 @@
 
 #include "io/Lexer.h"
 #include "io/SolutionFile.h"
+#include "io/TriangleFile.h"
 #include "model/GridSnapshot.h"
+#include "pipeline/SolverMeshInput.h"
 #include "util/Errors.h"
 
 namespace harley::ui {
@@ -70,14 +72,17 @@ OpenOutcome readDocumentFile(const QString& path, ProgressObserver* observer) {
   OpenOutcome outcome;
   outcome.path = path;
   if (observer) observer->progress("Reading the file", 0, 0);
-  if (looksLikeGrid(name)) {
+  const bool mesh = pipeline::isSolverMeshPath(name);
+  if (mesh || looksLikeGrid(name)) {
     try {
-      outcome.grid = readGridSnapshot(name, observer);
+      outcome.grid = mesh ? readSolverMeshSnapshot(name, observer) : readGridSnapshot(name, observer);
     } catch (const GeometryError& e) {
       throw InputError(name, 0, e.what());
     }
   } else {
-    outcome.input = readPointFile(name);
+    const bool poly = path.endsWith(QLatin1String(".poly"), Qt::CaseInsensitive);
+    outcome.input = poly ? readPolyFile(name).input : readPointFile(name);
+    outcome.markers = withSidecarMarkers(name, outcome.input.curves.size());
   }
   if (observer && observer->cancelRequested()) throw OperationCancelled();
   return outcome;

@@ -8,6 +8,7 @@
 #include <QString>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "io/PointFile.h"
 #include "model/Document.h"
@@ -23,6 +24,7 @@ struct OpenOutcome {
   QString path;
   std::optional<DocumentCopy> grid;  ///< set for a grid file
   PointInput input;                  ///< a point/curve file's contents (when `grid` is empty)
+  std::vector<Marker> markers;       ///< the input's curves' markers (its sidecar's; the defaults)
 };
 
 /// A grid file starts with four counts on its first record; a point file with one (ncurves). Reads only
@@ -35,9 +37,10 @@ bool startsWithRecordMarker(const std::string& path);
 /// else).
 FileKind fileKindOf(const std::string& path);
 
-/// Reads `path` as a grid (looksLikeGrid) or a point/curve file, reporting progress to `observer` (which
-/// may cancel: OperationCancelled). Throws InputError for a malformed file, and InputError naming the file
-/// for a grid whose cells do not make a triangulation.
+/// Reads `path` as a mesh made elsewhere (.su2, .msh: a grid, its markers the curves'), a Triangle .poly
+/// (an input: its curves and points), a grid (looksLikeGrid) or a point/curve file, reporting progress to
+/// `observer` (which may cancel: OperationCancelled). Throws InputError for a malformed file, and InputError
+/// naming the file for a grid whose cells do not make a triangulation.
 OpenOutcome readDocumentFile(const QString& path, ProgressObserver* observer = nullptr);
 
 }  // namespace harley::ui
