@@ -34,18 +34,27 @@ BatchFlag runs(const char* flag, const char* value, const char* command, QString
   return {flag, value, command, true, std::move(words), {}, before, QObject::tr(help)};
 }
 
+BatchFlag repeating(BatchFlag row, BatchFlag::Repeats repeats) {
+  row.repeats = repeats;
+  return row;
+}
+
 BatchFlag adds(const char* flag, const char* value, const char* command, QStringList words, const char* help,
                QStringList absent = {}) {
   return {flag, value, command, false, std::move(words), std::move(absent), {}, QObject::tr(help)};
 }
 
-// The row's words with the flag's value put in.
-QStringList expand(const BatchFlag& row, const QString& value) {
+// The row's words with the flag's value put in (every value given, for a row whose values are all words).
+QStringList expand(const BatchFlag& row, const QString& value, const QStringList& values = {}) {
   QStringList out;
   const QStringList parts = value.split('x');
   for (const QString& w : row.words) {
-    if (w == "%")
+    if (w == "%" && row.repeats == BatchFlag::Repeats::AllWords)
+      out << values;
+    else if (w == "%")
       out << value;
+    else if (w == "%:")
+      out << value.split(':');
     else if (w == "%1" || w == "%2")
       out << parts.value(w == "%1" ? 0 : 1);
     else
@@ -67,7 +76,16 @@ const std::vector<BatchFlag>& batchFlags() {
   static const std::vector<BatchFlag> table = {
       runs("--open", "FILE", "open", {"%"}, "a point file or a grid (told by content)"),
       runs("--open-grid", "GRID", "open", {"%"}, "a grid"),
-      runs("--open-solution", "SOLN", "open-solution", {"%"}, "a solution for the grid opened"),
+      runs("--far-field", "SPEC", "far-field", {"%"},
+           "circle:R:N or rect:XMIN,YMIN,XMAX,YMAX:N round the airfoil"),
+      repeating(runs("--import-airfoil", "FILE.dat", "import-airfoil", {"%"},
+                     "an airfoil element (once per element, in order; needs --far-field)"),
+                BatchFlag::Repeats::AllWords),
+      runs("--open-solution", "SOLN", "open-solution", {"%"},
+           "a solution for the grid opened (HARLEY, .vtu, .vtk or SU2 .csv)"),
+      repeating(runs("--marker", "K:NAME[:KIND]", "marker", {"%:"},
+                     "names curve K (repeatable), as harley --marker"),
+                BatchFlag::Repeats::EachLine),
       runs("--triangulate", "maxmin|minmax", "triangulate", {"%"}, "triangulate the input"),
       runs("--refine", "", "refine", {}, "refine (what is not given: the Refinement panel's settings)"),
       adds("--min-angle", "DEG", "refine", {"min-angle", "%"}, "... to a smallest angle of DEG degrees"),
@@ -89,6 +107,15 @@ const std::vector<BatchFlag>& batchFlags() {
       runs("--export-grid", "FILE", "export-grid", {"%"}, "the mesh as a HARLEY grid"),
       runs("--export-solution", "FILE", "export-solution", {"%"}, "the solution"),
       runs("--export-vtu", "FILE", "export-vtu", {"%"}, "the mesh as a .vtu"),
+      runs("--export-su2", "FILE.su2", "export-su2", {"%"}, "the mesh as SU2"),
+      runs("--export-msh", "FILE.msh", "export-msh", {"%"}, "the mesh as Gmsh MSH 4.1"),
+      adds("--msh-version", "4.1|2.2", "export-msh", {"--msh-version", "%"}, "... or the legacy MSH 2.2"),
+      runs("--export-cgns", "FILE.cgns", "export-cgns", {"%"}, "the mesh (and solution) as CGNS"),
+      runs("--export-foam", "DIR", "export-foam", {"%"},
+           "the mesh as an OpenFOAM polyMesh in DIR/constant/polyMesh"),
+      runs("--export-medit", "FILE.mesh", "export-medit", {"%"}, "the mesh as Medit (.sol with a solution)"),
+      runs("--export-triangle", "FILE.node", "export-triangle", {"%"},
+           "the mesh as Triangle .node/.ele/.poly"),
       runs("--screenshot", "OUT.png", "screenshot", {"%"}, "the mesh view, fitted", "fit"),
       adds("--screenshot-size", "WxH", "screenshot", {"%1", "%2"}, "... W by H pixels (640x480)"),
       runs("--window-screenshot", "OUT.png", "window-screenshot", {"%"}, "the whole window, fitted", "fit"),
@@ -98,7 +125,8 @@ const std::vector<BatchFlag>& batchFlags() {
 
 QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
   const std::vector<BatchFlag>& table = batchFlags();
-  std::map<QString, QString> given;  // flag -> value (the last one given)
+  std::map<QString, QString> given;      // flag -> value (the last one given)
+  std::map<QString, QStringList> every;  // flag -> every value, in order
   int positional = 0;
   for (int k = 1; k < arguments.size(); ++k) {
     QString a = arguments[k];
@@ -136,6 +164,7 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
         return a + " takes WxH, two whole numbers of pixels (640x480), not '" + value + "'";
     }
     given[a] = value;
+    every[a] << value;
   }
   // Each argument flag needs a flag that runs its command.
   for (const auto& [flag, value] : given) {
@@ -157,10 +186,20 @@ QString parseBatchRequest(const QStringList& arguments, BatchRequest& request) {
   // The lines, in the table's order.
   for (const BatchFlag& row : table) {
     if (!row.runs || !given.count(row.flag)) continue;
+    if (row.repeats == BatchFlag::Repeats::EachLine) {  // a line per value, with no argument flags
+      for (const QString& value : every[row.flag]) {
+        QStringList quoted;
+        for (const QString& w : QStringList{row.command} + expand(row, value)) quoted << quoteCommandWord(w);
+        request.lines.push_back({quoted.join(' '), row.flag + ' ' + value});
+      }
+      continue;
+    }
     if (!row.before.isEmpty()) request.lines.push_back({row.before, row.flag});
     QStringList words{row.command};
-    QStringList flags{row.value.isEmpty() ? row.flag : row.flag + ' ' + given[row.flag]};
-    words << expand(row, given[row.flag]);
+    const QStringList shown =
+        row.repeats == BatchFlag::Repeats::AllWords ? every[row.flag] : QStringList{given[row.flag]};
+    QStringList flags{row.value.isEmpty() ? row.flag : row.flag + ' ' + shown.join(' ' + row.flag + ' ')};
+    words << expand(row, given[row.flag], every[row.flag]);
     for (const BatchFlag& arg : table) {
       if (arg.runs || arg.command != row.command) continue;
       if (given.count(arg.flag)) {
@@ -232,7 +271,8 @@ QString batchUsage(const CommandRegistry& registry) {
   for (const BatchFlag& f : batchFlags()) {
     QString command = f.runs ? f.command : f.command + " ...";
     for (const QString& w : f.words)
-      command += ' ' + (w == "%"    ? f.value
+      command += ' ' + (w == "%:"   ? QString(f.value).replace("[:", " [").replace(':', ' ')
+                        : w == "%"  ? f.value
                         : w == "%1" ? QStringLiteral("W")
                         : w == "%2" ? QStringLiteral("H")
                                     : w);

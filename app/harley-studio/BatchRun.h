@@ -28,11 +28,17 @@ struct BatchFlag {
   QString value;    ///< what it takes ("DEG", "WxH"); empty: no value
   QString command;  ///< the command it runs or gives arguments to
   bool runs;        ///< true: the flag runs `command`; false: it adds `words` to that command's line
-  /// The words it adds after the command's name: % is the value; for a WxH value %1 and %2 are W and H.
+  /// The words it adds after the command's name: % is the value; for a WxH value %1 and %2 are W and H; %:
+  /// is the value's parts between colons, a word each (`1:wall:wall` is `1 wall wall`).
   QStringList words;
   QStringList absent;  ///< an adding row's words when the flag is not given but its command runs
   QString before;      ///< a command run first (the screenshots' fit), or empty
   QString help;        ///< one line for --help
+  /// How a flag given more than once counts: the last value (Last), a line of its command per value
+  /// (EachLine: `--marker 1:wall --marker 2:farfield`), or every value a word of the one line (AllWords:
+  /// `--import-airfoil A.dat --import-airfoil B.dat` is `import-airfoil A.dat B.dat`).
+  enum class Repeats { Last, EachLine, AllWords };
+  Repeats repeats = Repeats::Last;
 };
 
 /// The alias table, in the order the commands run. Synonyms (--colour, --color) are rows of their own.

@@ -32,7 +32,7 @@ foreach(name SessionTest OperationSettingsTest)
   endif()
 endforeach()
 # The batch mode lives in the application; the tests that call it compile it in.
-foreach(name BatchRunTest BatchFlagsTest SolutionStudioTest PartitionStudioTest ViewTest)
+foreach(name BatchRunTest BatchFlagsTest SolutionStudioTest PartitionStudioTest ViewTest SolverStudioTest)
   if(TARGET ${name})
     target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio/BatchRun.cpp)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/app/harley-studio)

@@ -122,8 +122,10 @@ void addMarker(CommandRegistry& r, MainWindow& w) {
       if (m.kind == MarkerKind::Other) m.kindText = a.text("KIND").toStdString();
     }
     d.setMarker(k - 1, m, tr("Marker of curve %1").arg(k));
-    return CommandResult::ok(
-        tr("Curve %1 is %2 (%3)").arg(k).arg(name).arg(QString::fromStdString(markerKindName(m))));
+    const QString kindText = m.kindText.empty() && m.kind == MarkerKind::Other
+                                 ? tr("other")
+                                 : QString::fromStdString(markerKindName(m));
+    return CommandResult::ok(tr("Curve %1 is %2 (%3)").arg(k).arg(name).arg(kindText));
   };
   r.add(std::move(marker));
 }
