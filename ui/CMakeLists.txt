@@ -52,6 +52,7 @@ add_library(harley_ui STATIC
   render/RenderData.cpp
   render/ScaleBar.cpp
   render/ColourLegend.cpp
+  render/MarkerColours.cpp
   render/CellNumbers.cpp
   render/VertexClustering.cpp
   render/InteractionLod.cpp
@@ -87,6 +88,7 @@ add_library(harley_ui STATIC
   panels/LogPanel.cpp
   panels/JobProgress.cpp
   panels/ExportDialog.cpp
+  panels/SolverFileDialogs.cpp
   panels/PanelsMenu.cpp
   panels/PropertiesPanel.cpp
   tools/EditTool.cpp

@@ -60,6 +60,7 @@
 #include "panels/RefinementPanel.h"
 #include "panels/SettingsBinding.h"
 #include "panels/SmoothingPanel.h"
+#include "panels/SolverFileDialogs.h"
 #include "panels/TriangulatePanel.h"
 #include "panels/ViewActions.h"
 #include "render/MeshView.h"
@@ -336,6 +337,10 @@ void MainWindow::buildActions() {
   nameCommand(file->addAction(tr("Open &points…"), QKeySequence::Open, this, &MainWindow::openPointsDialog),
               "open", {}, true);
   nameCommand(file->addAction(tr("Open &grid…"), this, &MainWindow::openGridDialog), "open", {}, true);
+  QAction* importAirfoil =
+      file->addAction(tr("&Import airfoil…"), this, [this] { importAirfoilDialog(*this); });
+  importAirfoil->setObjectName("importAirfoil");
+  nameCommand(importAirfoil, "import-airfoil", {}, true);
   openSolutionAction_ = file->addAction(tr("Open &solution…"), this, &MainWindow::openSolutionDialog);
   openSolutionAction_->setToolTip(
       tr("A flow solution for the grid that is open (as many points, in its order)"));
@@ -355,6 +360,11 @@ void MainWindow::buildActions() {
     exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), "vtu", "export-vtu");
   });
   nameCommand(exportVtuAction_, "export-vtu", {}, true);
+  // Solver-ready meshes (panels/SolverFileDialogs.h): each dialog runs its commands.
+  QAction* exportSolver =
+      file->addAction(tr("Export for so&lver…"), this, [this] { solverExportDialog(*this); });
+  exportSolver->setObjectName("exportForSolver");
+  nameCommand(exportSolver, "export-su2", {}, true);
   buildPartitionExports(file);
   nameCommand(
       file->addAction(
@@ -549,9 +559,9 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 void MainWindow::openPointsDialog() {
   if (refusedNow("open")) return;  // no dialog for a file that cannot be opened now
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"),
-                                                    settings::startFolder("points", document_.inputPath()),
-                                                    tr("Point files (*.input *.dat *.txt);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open points"), settings::startFolder("points", document_.inputPath()),
+      tr("Point files (*.input *.dat *.txt);;Triangle .poly (*.poly);;All files (*)"));
   settings::rememberFolder("points", path);
   if (!path.isEmpty()) openFromUser({path});
 }
@@ -567,9 +577,9 @@ void MainWindow::openSolutionDialog() {
 
 void MainWindow::openGridDialog() {
   if (refusedNow("open")) return;  // no dialog for a file that cannot be opened now
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"),
-                                                    settings::startFolder("grid", document_.inputPath()),
-                                                    tr("HARLEY grids (*.grid *.dat);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open grid"), settings::startFolder("grid", document_.inputPath()),
+      tr("HARLEY grids (*.grid *.dat);;SU2 and Gmsh meshes (*.su2 *.msh);;All files (*)"));
   settings::rememberFolder("grid", path);
   if (!path.isEmpty()) openFromUser({path});
 }

@@ -29,6 +29,8 @@
 #include "model/Autosave.h"
 #include "model/EngineJob.h"
 #include "panels/InputPanel.h"
+#include "render/MarkerColours.h"
+#include "render/MeshView.h"
 #include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
@@ -339,6 +341,44 @@ class SolverStudioTest : public QObject, public test::StudioWindowFixture {
     QVERIFY2(read.snapshot, qPrintable(read.error));
     QVERIFY(read.snapshot->domain.markers == window_->document()->domain().markers);
     QCOMPARE(QString::fromStdString(read.snapshot->domain.markers[2].name), QString("outer"));
+  }
+
+  // show markers on: each boundary curve in its marker's colour, the names in the legend; off: none.
+  void theViewColoursTheBoundaryByMarker() {
+    QVERIFY(!run("far-field circle:2:64").failedNow());
+    QVERIFY(!run("import-airfoil " + airfoil("NLR7301-main.dat") + " " + airfoil("NLR7301-flap.dat"))
+                 .failedNow());
+    QVERIFY(!run("triangulate maxmin").failedNow());
+    QVERIFY(!run("marker 2 flap wall").failedNow());
+    const std::array<double, 3> farfield = markerColour(2);
+    const auto pixelsOfTheFarField = [&] {
+      window_->view()->waitForScene(true);
+      const QImage image = window_->view()->grabImage();
+      long long n = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+          const QColor c = image.pixelColor(x, y);
+          if (std::abs(c.red() - int(std::lround(farfield[0] * 255))) <= 8 &&
+              std::abs(c.green() - int(std::lround(farfield[1] * 255))) <= 8 &&
+              std::abs(c.blue() - int(std::lround(farfield[2] * 255))) <= 8)
+            ++n;
+        }
+      return n;
+    };
+    QVERIFY(!run("fit").failedNow());
+    QCOMPARE(pixelsOfTheFarField(), 0LL);
+    QVERIFY(!window_->view()->legend().visible());
+    QVERIFY(!run("show markers on").failedNow());
+    QVERIFY2(pixelsOfTheFarField() > 200, "the far field's circle is drawn in its marker's colour");
+    const ColourLegend& legend = window_->view()->legend();
+    QVERIFY(legend.visible() && legend.categorical());
+    QStringList labels;
+    for (const ColourLegend::Entry& e : legend.entries()) labels << e.label;
+    QCOMPARE(labels, (QStringList{"element_1 (wall)", "flap (wall)", "farfield (farfield)"}));
+    QVERIFY(legend.entries()[2].colour == farfield);
+    QVERIFY(!run("show markers off").failedNow());
+    QCOMPARE(pixelsOfTheFarField(), 0LL);
+    QVERIFY(!window_->view()->legend().visible());
   }
 
   void theBatchFlagsRepeat() {

@@ -46,10 +46,10 @@ const std::pair<const char*, EditToolbar::Tool> kTools[] = {
 void addShow(CommandRegistry& r, MainWindow& w) {
   Command show = viewCommand(
       "show",
-      {P::choice("ITEM", {"edges", "vertices", "curves", "cell-numbers", "scale-bar"}),
+      {P::choice("ITEM", {"edges", "vertices", "curves", "markers", "cell-numbers", "scale-bar"}),
        P::choice("STATE", {"on", "off", "auto"})},
-      tr("Shows or hides the cell edges, the vertices, the boundary curves, the cell numbers or the scale "
-         "bar "
+      tr("Shows or hides the cell edges, the vertices, the boundary curves, their markers' colours (with "
+         "the markers' legend), the cell numbers or the scale bar "
          "(the View menu's toggles and the Display panel's boxes); edges auto: drawn when not denser than a "
          "few pixels."));
   show.check = [](const CommandArgs& a) {
@@ -66,6 +66,8 @@ void addShow(CommandRegistry& r, MainWindow& w) {
       o.vertices = on;
     else if (item == "curves")
       o.curves = on;
+    else if (item == "markers")
+      o.markers = on;
     else if (item == "cell-numbers")
       o.cellNumbers = on;
     else

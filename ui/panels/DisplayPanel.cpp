@@ -68,6 +68,9 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   };
   vertices_ = box(tr("Vertices"), "vertices", tr("Mark the vertices of the cells shown"));
   curves_ = box(tr("Curves"), "curves", tr("Draw the boundary curves (the input's, or an opened grid's)"));
+  markers_ = box(tr("Markers"), "markers",
+                 tr("Colour the boundary curves by their markers, with the markers' legend (when no field is "
+                    "coloured)"));
   cellNumbers_ = box(tr("Cell numbers"), "cellNumbers",
                      tr("Number the cells as the exported grid does, when at most %1 are in view")
                          .arg(DisplayOptions::kMaxNumberedCells));
@@ -78,6 +81,7 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   toggles->addWidget(curves_, 0, 1);
   toggles->addWidget(cellNumbers_, 1, 0);
   toggles->addWidget(scaleBar_, 1, 1);
+  toggles->addWidget(markers_, 2, 0);
   form->addRow(tr("Show"), toggles);
   layout->addLayout(form);
   note_ = new QLabel;
@@ -92,7 +96,7 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   setOptions(DisplayOptions{});
   const auto optionsChangedNow = [this] { emit optionsChanged(options()); };
   connect(edges_, &QComboBox::currentIndexChanged, this, optionsChangedNow);
-  for (QCheckBox* b : {vertices_, curves_, cellNumbers_, scaleBar_})
+  for (QCheckBox* b : {vertices_, curves_, markers_, cellNumbers_, scaleBar_})
     connect(b, &QCheckBox::toggled, this, optionsChangedNow);
   connect(colour_, &QComboBox::currentIndexChanged, this, [this] {
     waiting_ = -1;  // a choice of the user's (or a command's) replaces the one waiting for its data
@@ -144,6 +148,7 @@ DisplayOptions DisplayPanel::options() const {
   o.edges = EdgeMode(edges_->currentData().toInt());
   o.vertices = vertices_->isChecked();
   o.curves = curves_->isChecked();
+  o.markers = markers_->isChecked();
   o.cellNumbers = cellNumbers_->isChecked();
   o.scaleBar = scaleBar_->isChecked();
   return o;
@@ -151,10 +156,11 @@ DisplayOptions DisplayPanel::options() const {
 
 void DisplayPanel::setOptions(const DisplayOptions& o) {
   {
-    const QSignalBlocker a(edges_), b(vertices_), c(curves_), d(cellNumbers_), e(scaleBar_);
+    const QSignalBlocker a(edges_), b(vertices_), c(curves_), d(cellNumbers_), e(scaleBar_), f(markers_);
     edges_->setCurrentIndex(edges_->findData(int(o.edges)));
     vertices_->setChecked(o.vertices);
     curves_->setChecked(o.curves);
+    markers_->setChecked(o.markers);
     cellNumbers_->setChecked(o.cellNumbers);
     scaleBar_->setChecked(o.scaleBar);
   }

@@ -56,7 +56,7 @@ class DisplayPanel : public QWidget {
   QCheckBox* contours_;
   QSpinBox* levels_;
   QComboBox* edges_;
-  QCheckBox *vertices_, *curves_, *cellNumbers_, *scaleBar_;
+  QCheckBox *vertices_, *curves_, *markers_, *cellNumbers_, *scaleBar_;
   QLabel* note_;
   SolutionMeasureChoice measure_;
   int fiedlerBisection_ = 0;

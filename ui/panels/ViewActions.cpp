@@ -26,6 +26,11 @@ void addDisplayActions(QMenu* menu, DisplaySettings* display, MeshView* view, co
                              "showVertices", "vertices");
   QAction* curves =
       toggle(QObject::tr("Show &curves"), QObject::tr("Draw the boundary curves"), "showCurves", "curves");
+  QAction* markers =
+      toggle(QObject::tr("Boundary &markers"),
+             QObject::tr("Colour each boundary curve by its marker, with the markers' names in a "
+                         "legend (when no field is coloured)"),
+             "showMarkers", "markers");
   QAction* numbers =
       toggle(QObject::tr("Show cell &numbers"), QObject::tr("Number the cells when few are in view"),
              "showCellNumbers", "cell-numbers");
@@ -41,8 +46,9 @@ void addDisplayActions(QMenu* menu, DisplaySettings* display, MeshView* view, co
 
   const auto sync = [=] {
     const DisplayOptions o = display->options();
-    for (auto [action, on] : {std::pair{vertices, o.vertices}, std::pair{curves, o.curves},
-                              std::pair{numbers, o.cellNumbers}, std::pair{scale, o.scaleBar}}) {
+    for (auto [action, on] :
+         {std::pair{vertices, o.vertices}, std::pair{curves, o.curves}, std::pair{markers, o.markers},
+          std::pair{numbers, o.cellNumbers}, std::pair{scale, o.scaleBar}}) {
       const QSignalBlocker block(action);
       action->setChecked(on);
     }

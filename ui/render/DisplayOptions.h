@@ -24,6 +24,8 @@ struct DisplayOptions {
   EdgeMode edges = EdgeMode::Automatic;
   bool vertices = false;
   bool curves = true;
+  /// The boundary curves coloured by their markers, with the markers' legend (when no field has it).
+  bool markers = false;
   bool cellNumbers = false;
   bool scaleBar = true;
 

@@ -37,6 +37,7 @@
 #include "render/ColourLegend.h"
 #include "render/ContourLines.h"
 #include "render/InteractionLod.h"
+#include "render/MarkerColours.h"
 #include "render/ScaleBar.h"
 #include "solution/FlowState.h"
 #include "tools/EditTool.h"
@@ -335,12 +336,34 @@ void MeshView::buildCurves() {
   if (curvesActor_) renderer()->RemoveActor(curvesActor_);
   curvesActor_ = nullptr;
   if (curves_.empty()) return;
-  curvesActor_ = actorFor(polylines(curves_, true));
+  vtkSmartPointer<vtkPolyData> lines = polylines(curves_, true);
+  curvesByMarker_ = options_.markers;
+  if (curvesByMarker_) colourCurvesByMarker(*lines);
+  curvesActor_ = actorFor(lines);
   const double orange[3] = {1.0, 0.55, 0.1};
   makeFlat(curvesActor_, orange);
-  curvesActor_->GetProperty()->SetLineWidth(2);
+  if (curvesByMarker_) {
+    curvesActor_->GetMapper()->ScalarVisibilityOn();
+    curvesActor_->GetMapper()->SetScalarModeToUseCellData();
+    curvesActor_->GetMapper()->SetColorModeToDirectScalars();
+    curvesActor_->GetProperty()->SetLineWidth(3);
+  }
+  if (!curvesByMarker_) curvesActor_->GetProperty()->SetLineWidth(2);
   curvesActor_->SetPosition(0.0, 0.0, kCurvesLift * frame_.scale);
   renderer()->AddActor(curvesActor_);
+  showMarkerLegend();
+}
+
+void MeshView::showMarkerLegend() {
+  if (field_) return;  // the field's legend has the place
+  if (!options_.markers || curves_.empty()) {
+    if (legend_->categorical() || !options_.markers) legend_->hide();
+    return;
+  }
+  const std::vector<Marker> markers =
+      markersForCurves(document_ ? document_->domain().markers : std::vector<Marker>{}, curves_.size());
+  legend_->showCategories(tr("Boundary markers"), markerLegendEntries(markers));
+  layoutLegend();
 }
 
 void MeshView::applyEdit(const DocumentView& snapshot, const EditChanges& changes) {
@@ -453,6 +476,7 @@ void MeshView::setThreshold(const std::optional<CellThreshold>& threshold) {
 }
 
 void MeshView::applyOptions() {
+  if (curvesActor_ && curvesByMarker_ != options_.markers) buildCurves();  // coloured anew
   if (curvesActor_) curvesActor_->SetVisibility(options_.curves);
   if (options_.vertices && meshData_ && !verticesActor_ && !scenePending_) {
     vtkNew<vtkPolyData> data;
@@ -693,6 +717,7 @@ void MeshView::applyFieldColours() {
   if (!meshMapper_ || !field_) {
     if (meshMapper_) meshMapper_->ScalarVisibilityOff();
     legend_->hide();
+    showMarkerLegend();
     return;
   }
   const MeshField& f = *field_;

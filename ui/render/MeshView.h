@@ -258,6 +258,8 @@ class MeshView : public VtkRenderWidget {
   /// What follows the mesh's points and cells: bounds and frame, mean edge, curves, vertices, pick.
   void meshGeometryChanged();
   void buildCurves();
+  /// The markers' legend when the view colours the curves by marker and no field has the legend.
+  void showMarkerLegend();
   void applyOptions();
   /// After every camera change: automatic edges, cell numbers and the scale bar follow the zoom.
   void cameraChanged();
@@ -301,6 +303,7 @@ class MeshView : public VtkRenderWidget {
   vtkSmartPointer<vtkPolyDataMapper> meshMapper_;
   vtkSmartPointer<vtkLookupTable> lookupTable_;
   std::unique_ptr<ColourLegend> legend_;
+  bool curvesByMarker_ = false;  ///< the curves' actor has its markers' colours
   QPoint pressPos_, lastPos_;
   bool dragging_ = false;
   // Display options, the frame and what they build.
