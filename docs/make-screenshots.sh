@@ -29,4 +29,8 @@ run --open-grid $c4/channel.grid --open-solution $c4/channel.soln --colour-by de
 "$field" oblique-shock -ig "$tmp/g3" -os "$tmp/q3x"
 run --open-grid "$tmp/g2" --open-solution "$tmp/q2" --colour-by density --contours 12 --screenshot docs/images/case4-cycle1.png --quit
 run --open-grid "$tmp/g3" --open-solution "$tmp/q3x" --colour-by density --contours 12 --screenshot docs/images/case4-cycle2.png --quit
+# From an airfoil file to an SU2 mesh: the NLR 7301 main element and flap, named, refined, coloured by marker.
+nlr=tests/data/nlr7301
+run --far-field circle:2:64 --import-airfoil $nlr/NLR7301-main.dat --import-airfoil $nlr/NLR7301-flap.dat --marker 1:main:wall --marker 2:flap:wall --triangulate maxmin --refine --min-angle 25 --max-cells 6000 --export-su2 "$tmp/nlr7301.su2" --show-markers --screenshot docs/images/airfoil-markers.png --screenshot-size 900x560 --quit
+run --far-field circle:2:64 --import-airfoil $nlr/NLR7301-main.dat --import-airfoil $nlr/NLR7301-flap.dat --marker 1:main:wall --marker 2:flap:wall --window-screenshot docs/images/airfoil-import.png --quit
 echo "Pictures written to docs/images/"

@@ -102,6 +102,7 @@ const std::vector<BatchFlag>& batchFlags() {
       runs("--colour", "FIELD", "colour-by", {"%"}, "the same"),
       runs("--color", "FIELD", "colour-by", {"%"}, "the same"),
       runs("--contours", "N", "contours", {"%"}, "N contour levels (0 = off)"),
+      runs("--show-markers", "", "show", {"markers", "on"}, "the boundary coloured by marker, with its legend"),
       runs("--export-part", "FILE", "export-part", {"%"}, "the partition's part file"),
       runs("--export-pvtu", "FILE.pvtu", "export-pvtu", {"%"}, "the partition's .pvtu"),
       runs("--export-grid", "FILE", "export-grid", {"%"}, "the mesh as a HARLEY grid"),

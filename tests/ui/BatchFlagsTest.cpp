@@ -36,13 +36,16 @@ QString sampleValue(const QString& kind) {
   if (kind == "E") return "0.01";
   if (kind == "DEG") return "25";
   if (kind == "N") return "100";
+  if (kind == "K:NAME[:KIND]") return "1:wall:wall";
+  if (kind == "SPEC") return "circle:10:32";
+  if (kind == "4.1|2.2") return "2.2";
   return "out.file";  // FILE, GRID, SOLN, OUT.png, FILE.pvtu
 }
 
 // The commands of a user guide's command table: each row's `name ...` cells.
 QStringList guideCommands(const QString& guide) {
   QStringList names;
-  const QRegularExpression cell("`([a-z][a-z-]*)[ `]");
+  const QRegularExpression cell("`([a-z][a-z0-9-]*)[ `]");  // digits: export-su2
   for (const QString& line : guide.split('\n')) {
     if (!line.startsWith("| `")) continue;
     const QString first = line.section('|', 1, 1);
