@@ -341,7 +341,9 @@ class ViewTest : public QObject {
     QVERIFY(list && list->topLevelItemCount() >= 2);
     QTreeWidgetItem* first = list->topLevelItem(0);
     QVERIFY(first->text(0).startsWith("Curve 1"));
-    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(first).center());
+    // On the curve's name (the row runs on past the dock's width, into its Marker and Kind columns).
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                      list->visualRect(list->model()->index(list->indexOfTopLevelItem(first), 0)).center());
     QCOMPARE(view()->highlightedCurve(), 0);
     const double red[3] = {0.95, 0.1, 0.1};
     QVERIFY(pixelsNear(grab("grid-selected-curve"), red, 3) > 50);
