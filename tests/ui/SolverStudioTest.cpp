@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "BatchRun.h"
@@ -322,6 +323,31 @@ class SolverStudioTest : public QObject, public test::StudioWindowFixture {
     for (std::size_t k = 0; k < n; ++k) {
       QCOMPARE(s.values[k].rho, soln.values[k].rho);
       QCOMPARE(s.values[k].E, soln.values[k].E);
+    }
+  }
+
+  // With a solution, the CGNS file carries it: read back, each file point has the value of the grid's
+  // point at the same coordinates; the Medit export writes its .sol beside the mesh.
+  void aSolutionGoesIntoTheFormatsThatCarryIt() {
+    QVERIFY(
+        !run("open " + QString::fromStdString(test::sourcePath("examples/case4/channel.grid"))).failedNow());
+    QVERIFY(!run("open-solution " + QString::fromStdString(test::sourcePath("examples/case4/channel.soln")))
+                 .failedNow());
+    QVERIFY(!run("export-cgns " + scratch("channel.cgns")).failedNow());
+    QVERIFY(!run("export-medit " + scratch("channel.mesh")).failedNow());
+    QVERIFY(!test::readFile(dir_ + "/channel.sol").empty());
+    const CgnsContents back = readCgnsFile(dir_ + "/channel.cgns");
+    QCOMPARE(back.solution.size(), back.mesh.points.size());
+    const Mesh& mesh = window_->document()->domain().mesh;
+    const SolutionState& s = *window_->document()->state().solution;
+    std::map<std::pair<double, double>, VertexId> vertexAt;
+    for (std::size_t v = 0; v < window_->document()->state().gridPointCount; ++v)
+      vertexAt[{mesh.point(VertexId(v)).x, mesh.point(VertexId(v)).y}] = VertexId(v);
+    for (std::size_t i = 0; i < back.mesh.points.size(); ++i) {
+      const auto it = vertexAt.find({back.mesh.points[i].x, back.mesh.points[i].y});
+      QVERIFY(it != vertexAt.end());
+      QCOMPARE(back.solution[i].rho, s.values[it->second].rho);
+      QCOMPARE(back.solution[i].E, s.values[it->second].E);
     }
   }
 
