@@ -48,4 +48,8 @@ for k in mesh0 adapt1 adapt2; do
     "$tmp/$k.grid" "$tmp/$k.soln" "docs/images/shock-reflection-$k.png" >"$tmp/$k.cmd"
   run --commands "$tmp/$k.cmd" --quit
 done
+# From an airfoil file to an SU2 mesh: the NLR 7301 main element and flap, named, refined, coloured by marker.
+nlr=tests/data/nlr7301
+run --far-field circle:2:64 --import-airfoil $nlr/NLR7301-main.dat --import-airfoil $nlr/NLR7301-flap.dat --marker 1:main:wall --marker 2:flap:wall --triangulate maxmin --refine --min-angle 25 --max-cells 6000 --export-su2 "$tmp/nlr7301.su2" --show-markers --screenshot docs/images/airfoil-markers.png --screenshot-size 900x560 --quit
+run --far-field circle:2:64 --import-airfoil $nlr/NLR7301-main.dat --import-airfoil $nlr/NLR7301-flap.dat --marker 1:main:wall --marker 2:flap:wall --window-screenshot docs/images/airfoil-import.png --quit
 echo "Pictures written to docs/images/"

@@ -39,6 +39,7 @@ add_library(harley_ui STATIC
   model/Autosave.cpp
   model/GridSnapshot.cpp
   model/OpenFile.cpp
+  model/AirfoilImport.cpp
   model/BackgroundTask.cpp
   model/Worker.cpp
   model/Settings.cpp
@@ -52,6 +53,7 @@ add_library(harley_ui STATIC
   render/RenderData.cpp
   render/ScaleBar.cpp
   render/ColourLegend.cpp
+  render/MarkerColours.cpp
   render/CellNumbers.cpp
   render/VertexClustering.cpp
   render/InteractionLod.cpp
@@ -88,6 +90,7 @@ add_library(harley_ui STATIC
   panels/LogPanel.cpp
   panels/JobProgress.cpp
   panels/ExportDialog.cpp
+  panels/SolverFileDialogs.cpp
   panels/PanelsMenu.cpp
   panels/PropertiesPanel.cpp
   tools/EditTool.cpp
@@ -109,6 +112,7 @@ add_library(harley_ui STATIC
   commands/ActionBinding.cpp
   commands/ViewCommands.cpp
   commands/RegionCommands.cpp
+  commands/SolverCommands.cpp
   model/DisplaySettings.cpp
   DisplayBinding.cpp
   MainWindow.cpp

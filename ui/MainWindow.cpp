@@ -30,6 +30,7 @@
 #include "commands/CommandRegistry.h"
 #include "commands/EditCommands.h"
 #include "commands/RegionCommands.h"
+#include "commands/SolverCommands.h"
 #include "commands/StudioCommands.h"
 #include "commands/ViewCommands.h"
 #include "domain/CurveValidation.h"
@@ -60,6 +61,7 @@
 #include "panels/RefinementPanel.h"
 #include "panels/SettingsBinding.h"
 #include "panels/SmoothingPanel.h"
+#include "panels/SolverFileDialogs.h"
 #include "panels/TriangulatePanel.h"
 #include "panels/ViewActions.h"
 #include "render/MeshView.h"
@@ -117,6 +119,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   registerEditCommands(*commands_, *editing_->controller());
   registerRegionCommands(*commands_, *this);
   registerViewCommands(*commands_, *this);
+  registerSolverCommands(*commands_, *this);
   buildActions();
   new KeyboardRules(this, view_, editing_, consolePanel_, [this] {
     consoleDock_->show();
@@ -176,6 +179,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     exportDialog(tr("Export quality report"), tr("CSV files (*.csv)"), "csv", "export-quality");
   });
   connect(inputPanel_, &InputPanel::curveSelected, view_, [this](int k) { view_->highlightCurve(k); });
+  // A marker edited in the Input list is the marker command (one undo step; a bad name is refused there).
+  connect(inputPanel_, &InputPanel::markerEdited, this,
+          [this](int k, const QString& name, const QString& kind) {
+            QStringList arguments{QString::number(k), name};
+            if (!kind.isEmpty()) arguments << kind;
+            runCommand("marker", arguments);
+          });
   connect(displayPanel_, &DisplayPanel::colourByChanged, view_, &MeshView::setColourBy);
   connect(displayPanel_, &DisplayPanel::contoursChanged, view_, &MeshView::setContours);
   // The Display panel's "measure" is the adapt settings' measure.
@@ -328,6 +338,10 @@ void MainWindow::buildActions() {
   nameCommand(file->addAction(tr("Open &points…"), QKeySequence::Open, this, &MainWindow::openPointsDialog),
               "open", {}, true);
   nameCommand(file->addAction(tr("Open &grid…"), this, &MainWindow::openGridDialog), "open", {}, true);
+  QAction* importAirfoil =
+      file->addAction(tr("&Import airfoil…"), this, [this] { importAirfoilDialog(*this); });
+  importAirfoil->setObjectName("importAirfoil");
+  nameCommand(importAirfoil, "import-airfoil", {}, true);
   openSolutionAction_ = file->addAction(tr("Open &solution…"), this, &MainWindow::openSolutionDialog);
   openSolutionAction_->setToolTip(
       tr("A flow solution for the grid that is open (as many points, in its order)"));
@@ -347,6 +361,11 @@ void MainWindow::buildActions() {
     exportDialog(tr("Export VTU"), tr("VTK unstructured grids (*.vtu)"), "vtu", "export-vtu");
   });
   nameCommand(exportVtuAction_, "export-vtu", {}, true);
+  // Solver-ready meshes (panels/SolverFileDialogs.h): each dialog runs its commands.
+  QAction* exportSolver =
+      file->addAction(tr("Export for so&lver…"), this, [this] { solverExportDialog(*this); });
+  exportSolver->setObjectName("exportForSolver");
+  nameCommand(exportSolver, "export-su2", {}, true);
   buildPartitionExports(file);
   nameCommand(
       file->addAction(
@@ -477,7 +496,7 @@ void MainWindow::installOpened(OpenOutcome& opened) {
   if (opened.grid)
     document_.replaceWithMesh(std::move(*opened.grid), opened.path);
   else
-    document_.replaceInput(std::move(opened.input), opened.path);
+    document_.replaceInput(std::move(opened.input), opened.path, std::move(opened.markers));
   addRecentFile(opened.path);
   inform(tr("Opened %1").arg(opened.path));
 }
@@ -507,14 +526,17 @@ bool MainWindow::startOpenSolution(const QString& path) {
   if (job_->isRunning()) return false;
   if (const QString why = solutionRefusal(path); !why.isEmpty())
     return refuse(tr("Cannot open the solution"), why);
-  // All the worker needs of the document: two counts.
+  // All the worker needs of the document: two counts, and the grid's points for a solution matched to them
+  // by coordinates (.csv, .vtu, .vtk).
   const std::size_t gridPoints = document_.state().gridPointCount,
                     meshVertices = document_.domain().mesh.vertexCount();
+  auto points =
+      std::make_shared<const std::vector<Point2>>(pointsToMatch(document_.view(), path.toStdString()));
   return runJob<SolutionOutcome>(
       tr("Open %1").arg(QFileInfo(path).fileName()), inputPanel_->progress(),
-      [path, gridPoints, meshVertices](ProgressObserver& observer) {
-        return SolutionOutcome{path,
-                               readSolutionFor(gridPoints, meshVertices, path.toStdString(), &observer)};
+      [path, points, gridPoints, meshVertices](ProgressObserver& observer) {
+        return SolutionOutcome{
+            path, readSolutionFor(*points, gridPoints, meshVertices, path.toStdString(), &observer)};
       },
       [this](SolutionOutcome& opened) { installSolution(opened); });
 }
@@ -566,9 +588,9 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 void MainWindow::openPointsDialog() {
   if (refusedNow("open")) return;  // no dialog for a file that cannot be opened now
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open points"),
-                                                    settings::startFolder("points", document_.inputPath()),
-                                                    tr("Point files (*.input *.dat *.txt);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open points"), settings::startFolder("points", document_.inputPath()),
+      tr("Point files (*.input *.dat *.txt);;Triangle .poly (*.poly);;All files (*)"));
   settings::rememberFolder("points", path);
   if (!path.isEmpty()) openFromUser({path});
 }
@@ -584,9 +606,9 @@ void MainWindow::openSolutionDialog() {
 
 void MainWindow::openGridDialog() {
   if (refusedNow("open")) return;  // no dialog for a file that cannot be opened now
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open grid"),
-                                                    settings::startFolder("grid", document_.inputPath()),
-                                                    tr("HARLEY grids (*.grid *.dat);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open grid"), settings::startFolder("grid", document_.inputPath()),
+      tr("HARLEY grids (*.grid *.dat);;SU2 and Gmsh meshes (*.su2 *.msh);;All files (*)"));
   settings::rememberFolder("grid", path);
   if (!path.isEmpty()) openFromUser({path});
 }
@@ -739,6 +761,7 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
   pipeline::TriangulateRequest request;
   request.criterion = criterion;
   request.order = settings.order;
+  request.markers = document_.domain().markers;  // named before the mesh: the input's curves' markers
   const auto work = [input, request](ProgressObserver& observer) {
     pipeline::TriangulateRequest r = request;
     r.observer = &observer;
