@@ -37,6 +37,7 @@ add_library(harley_core STATIC
   size/BuildSizeField.cpp
   size/CurveSpacing.cpp
   size/SizeSpecText.cpp
+  size/EdgeSizeRatios.cpp
   solution/FlowState.cpp
   solution/SolutionCheck.cpp
   solution/InputSolution.cpp

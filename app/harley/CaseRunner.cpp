@@ -130,11 +130,16 @@ int convertMesh(const CommandLine& cl, std::ostream& out) {
 }
 
 // A point file, or a Triangle .poly file (its curves, interior points and holes).
-PointInput readInput(const std::string& path) {
+// A .poly file's regions with a maximum area (Triangle's -a) become parts of the size field.
+PointInput readInput(const std::string& path, SizeSpec& size) {
   std::string lower = path;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower.size() > 5 && lower.ends_with(".poly")) return readPolyFile(path).input;
-  return readPointFile(path);
+  if (!(lower.size() > 5 && lower.ends_with(".poly"))) return readPointFile(path);
+  PolyInput poly = readPolyFile(path);
+  for (const PolyRegion& r : poly.regions)
+    if (r.maxArea) size.areaRegions.push_back({r.at, *r.maxArea, path, r.line});
+  validateSizeSpec(size);
+  return std::move(poly.input);
 }
 
 int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out, std::ostream& err) {
@@ -178,9 +183,9 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
       return runAirfoilCase(sized, in, out);
     });
   return reportingErrors(cl.inputPoints, err, [&] {
-    const CommandLine sized = withSizeFieldFile(cl);  // a bad size-field file: its line, exit 1
-    validateSizeSpec(sized.size);  // a bad size or ratio is refused before the input is read
-    const PointInput input = readInput(cl.inputPoints);
+    CommandLine sized = withSizeFieldFile(cl);  // a bad size-field file: its line, exit 1
+    validateSizeSpec(sized.size);               // a bad size or ratio is refused before the input is read
+    const PointInput input = readInput(cl.inputPoints, sized.size);
     if (!sized.size.empty() && input.curves.empty())
       throw ImpossibleRequest("the size field options (--size-max, --attractor, ...) refine a domain, and " +
                               cl.inputPoints + " has no curves");

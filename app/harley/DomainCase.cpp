@@ -86,6 +86,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& given, std::istream& 
     request.sizeField = sizeField;
     const RefinementReport report = pipeline::refine(domain, nullptr, request).report;
     if (!report.targetReached) out << "Refinement stopped: " << report.stopReason << "\n";
+    if (sizeField) printSizeShare(domain.mesh, *sizeField, out);
   } else {
     RefinementPass p;
     p.points = before.points - kBoxCornerCount;  // the box round the curves is not the domain's

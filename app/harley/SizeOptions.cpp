@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "size/BuildSizeField.h"
+#include "size/EdgeSizeRatios.h"
 #include "size/SizeSpecText.h"
 #include "util/Errors.h"
 
@@ -57,18 +58,23 @@ std::shared_ptr<const GradedSizeField> sizeFieldFor(const CommandLine& cl, const
   return field;
 }
 
+void printSizeShare(const Mesh& mesh, const SizeField& field, std::ostream& out) {
+  const EdgeSizeRatios r = edgeSizeRatios(mesh, field);
+  std::ostringstream share;
+  share.setf(std::ios::fixed);
+  share.precision(1);
+  share << 100.0 * r.share();
+  out << "Edges within [" << kSizeWindowLow << ", " << kSizeWindowHigh << "] of their size: " << share.str()
+      << "% of " << r.ratios.size() << "\n";
+}
+
 PointInput withCurveSpacing(const CommandLine& cl, const PointInput& input, std::ostream& out) {
   PointInput spaced = input;
   for (const CurveSpacing& s : cl.size.curveSpacing) {
     if (s.curve > input.curves.size()) {
-      std::ostringstream m;
-      m << "--curve-spacing " << s.curve << ":";
-      if (s.kind == CurveSpacing::Kind::Uniform)
-        m << s.spacing;
-      else
-        m << "curvature:" << s.pointsPerRadian;
-      m << ": there is no curve " << s.curve << " (the input has " << input.curves.size() << " curves)";
-      throw ImpossibleRequest(m.str());
+      throw ImpossibleRequest("--curve-spacing " + curveSpacingText(s) + ": there is no curve " +
+                              std::to_string(s.curve) + " (the input has " +
+                              std::to_string(input.curves.size()) + " curves)");
     }
     InputCurve& curve = spaced.curves[s.curve - 1];
     const std::size_t before = curve.points.size();
@@ -86,7 +92,10 @@ const char* sizeUsageText() {
          "    --size-min H           size field: no size below H, whatever the other parts say\n"
          "    --attractor curve:K:HMIN:D1:HMAX:D2   size HMIN within D1 of curve K, HMAX beyond D2,\n"
          "                           linear between (also point:X,Y:HMIN:D1:HMAX:D2); repeatable\n"
-         "    --size-box X0,Y0,X1,Y1:H:W   size H inside the box, growing to the maximum over W\n"
+         "    --size-box X0,Y0,X1,Y1:H:W   size H inside the box, growing to the maximum over W;\n"
+         "                           repeatable\n"
+         "    --size-disc X,Y,R:H:W  size H within R of (X,Y), growing to the maximum over W;\n"
+         "                           repeatable\n"
          "    --size-expr \"EXPR\"     size as a muParser expression of x and y; repeatable\n"
          "    --curve-spacing K:H    resample curve K before meshing: segments of about H between its\n"
          "                           corners (kept); K:curvature:N puts about N points per radian of\n"

@@ -1,6 +1,7 @@
 #pragma once
-// The size field's options (issue 19): --size-max, --size-min, --attractor, --size-box, --size-expr,
-// --grading; parsed here into CommandLine::size, checked and built over the domain by the Case 2/3 run.
+// The size field's options (issue 19): --size-max, --size-min, --attractor, --size-box, --size-disc,
+// --size-expr, --grading; parsed here into CommandLine::size, checked and built over the domain by the Case
+// 2/3 run.
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include "CommandLine.h"
 #include "io/PointFile.h"
+#include "mesh/Mesh.h"
 #include "size/GradedSizeField.h"
 
 namespace harley::cli {
@@ -30,6 +32,9 @@ std::string sizeMisuse(const CommandLine& cl);
 /// "Size field: min H, max H, grading R". Throws ImpossibleRequest naming the option for a bad value.
 std::shared_ptr<const GradedSizeField> sizeFieldFor(const CommandLine& cl, const Domain& domain,
                                                     std::ostream& out);
+
+/// "Edges within [0.7, 1.4] of their size: 97.5% of 12345": how well the refined mesh follows `field`.
+void printSizeShare(const Mesh& mesh, const SizeField& field, std::ostream& out);
 
 /// `input` with the curves --curve-spacing names resampled, printing "Curve K resampled: N -> M points" for
 /// each. Throws ImpossibleRequest naming the option for a curve the input does not have or a bad spacing.

@@ -7,6 +7,7 @@
 
 #include "size/SegmentDistance.h"
 #include "size/SizeExpression.h"
+#include "triangulate/Locate.h"
 #include "util/Errors.h"
 
 namespace harley {
@@ -49,11 +50,6 @@ Attractor makeAttractor(const SizeAttractor& a, const Domain& domain, double sho
   if (a.kind == SizeAttractor::Kind::Point) {
     segments.push_back({a.point, a.point});
   } else {
-    if (a.curve > domain.curves.size()) {
-      throw ImpossibleRequest("--attractor " + attractorText(a) + ": there is no curve " +
-                              std::to_string(a.curve) + " (the input has " +
-                              std::to_string(domain.curves.size()) + " curves)");
-    }
     const std::vector<VertexId>& c = domain.curves[a.curve - 1].vertices;
     for (std::size_t k = 0; k < c.size(); ++k)
       segments.push_back({domain.mesh.point(c[k]), domain.mesh.point(c[(k + 1) % c.size()])});
@@ -67,6 +63,18 @@ double distanceToBox(const SizeBox& b, const Point2& p) {
   return std::hypot(dx, dy);
 }
 
+double distanceToDisc(const SizeDisc& c, const Point2& p) {
+  return std::max(0.0, std::hypot(p.x - c.x, p.y - c.y) - c.radius);
+}
+
+// A box's or disc's size at distance d (already shortened) outside it: `size` within, growing linearly to
+// the maximum over `width`, the maximum beyond.
+double regionSizeAt(double size, double width, double sizeMax, double d) {
+  if (d <= 0.0) return size;
+  if (d < width) return size + (sizeMax - size) * d / width;
+  return sizeMax;
+}
+
 std::string pointText(const Point2& p) {
   std::ostringstream s;
   s << "(" << p.x << ", " << p.y << ")";
@@ -77,10 +85,18 @@ std::string pointText(const Point2& p) {
 
 std::shared_ptr<const GradedSizeField> buildSizeField(const SizeSpec& spec, const Domain& domain) {
   validateSizeSpec(spec);
+  validateSizeSpecCurves(spec, domain.curves.size());
   const Box box = boundingBox(domain);
   if (!(box.x1 >= box.x0)) throw ImpossibleRequest("a size field needs a domain with curves");
   const double width = box.x1 - box.x0, height = box.y1 - box.y0;
-  const double sizeMax = spec.sizeMax.value_or(std::max(width, height));
+  double sizeMax = spec.sizeMax.value_or(std::max(width, height));
+  for (const SizeRegion& r : spec.areaRegions) {
+    if (cellContaining(domain.mesh, r.at) == kNoId)
+      throw InputError(r.file, r.line,
+                       "the region point " + pointText(r.at) +
+                           " is not inside the domain (it is in a hole or outside the outer curve)");
+    sizeMax = std::min(sizeMax, sizeForArea(r.maxArea));  // the domain is the region (SizeSpec.h)
+  }
 
   std::vector<SizeExpression> expressions;
   for (const std::string& e : spec.expressions) expressions.emplace_back(e);
@@ -89,6 +105,7 @@ std::shared_ptr<const GradedSizeField> buildSizeField(const SizeSpec& spec, cons
   double smallest = sizeMax;
   for (const SizeAttractor& a : spec.attractors) smallest = std::min({smallest, a.sizeMin, a.sizeMax});
   for (const SizeBox& b : spec.boxes) smallest = std::min(smallest, b.size);
+  for (const SizeDisc& c : spec.discs) smallest = std::min(smallest, c.size);
   if (spec.sizeMin) smallest = std::max(smallest, *spec.sizeMin);
   if (!expressions.empty()) smallest = 0.0;  // an expression's sizes are unknown before it is sampled
   const double area = std::max(width, 1e-300) * std::max(height, 1e-300);
@@ -114,13 +131,10 @@ std::shared_ptr<const GradedSizeField> buildSizeField(const SizeSpec& spec, cons
         const double d = a.distance.distance(p, a.spec.distMax + shortening);
         h = std::min(h, a.sizeAt(std::max(0.0, d - shortening)));
       }
-      for (const SizeBox& b : spec.boxes) {
-        const double d = std::max(0.0, distanceToBox(b, p) - shortening);
-        if (d <= 0.0)
-          h = std::min(h, b.size);
-        else if (d < b.width)
-          h = std::min(h, b.size + (sizeMax - b.size) * d / b.width);
-      }
+      for (const SizeBox& b : spec.boxes)
+        h = std::min(h, regionSizeAt(b.size, b.width, sizeMax, distanceToBox(b, p) - shortening));
+      for (const SizeDisc& c : spec.discs)
+        h = std::min(h, regionSizeAt(c.size, c.width, sizeMax, distanceToDisc(c, p) - shortening));
       for (const SizeExpression& e : expressions) {
         const double v = e.at(p);
         if (!(v > 0.0) || !std::isfinite(v)) {

@@ -32,6 +32,32 @@ std::string attractorText(const SizeAttractor& a) {
   return s.str();
 }
 
+void validateSizeSpecCurves(const SizeSpec& spec, std::size_t curveCount) {
+  for (const SizeAttractor& a : spec.attractors)
+    if (a.kind == SizeAttractor::Kind::Curve && a.curve > curveCount)
+      throw ImpossibleRequest("--attractor " + attractorText(a) + ": there is no curve " +
+                              std::to_string(a.curve) + " (the input has " + std::to_string(curveCount) +
+                              " curves)");
+}
+
+std::string curveSpacingText(const CurveSpacing& c) {
+  std::ostringstream s;
+  s << c.curve << ":";
+  if (c.kind == CurveSpacing::Kind::Uniform)
+    s << c.spacing;
+  else
+    s << "curvature:" << c.pointsPerRadian;
+  return s.str();
+}
+
+double sizeForArea(double maxArea) { return std::sqrt(4.0 * maxArea / std::sqrt(3.0)) / 1.4; }
+
+std::string discText(const SizeDisc& d) {
+  std::ostringstream s;
+  s << d.x << "," << d.y << "," << d.radius << ":" << d.size << ":" << d.width;
+  return s.str();
+}
+
 void validateSizeSpec(const SizeSpec& spec) {
   if (spec.sizeMax) requirePositive(*spec.sizeMax, "--size-max");
   if (spec.sizeMin) requirePositive(*spec.sizeMin, "--size-min");
@@ -61,6 +87,18 @@ void validateSizeSpec(const SizeSpec& spec) {
       throw ImpossibleRequest(s.str() + ": the box needs X0 < X1 and Y0 < Y1");
     if (!(b.width >= 0.0) || !std::isfinite(b.width))
       throw ImpossibleRequest(s.str() + ": the transition width must be 0 or more");
+  }
+  for (const SizeRegion& r : spec.areaRegions)
+    if (!(r.maxArea > 0.0) || !std::isfinite(r.maxArea))
+      throw InputError(r.file, r.line,
+                       "a region's maximum area must be a positive number, not " + number(r.maxArea));
+  for (const SizeDisc& d : spec.discs) {
+    const std::string what = "--size-disc " + discText(d);
+    requirePositive(d.size, what);
+    if (!(d.radius >= 0.0) || !std::isfinite(d.radius))
+      throw ImpossibleRequest(what + ": the radius R must be 0 or more");
+    if (!(d.width >= 0.0) || !std::isfinite(d.width))
+      throw ImpossibleRequest(what + ": the transition width must be 0 or more");
   }
 }
 

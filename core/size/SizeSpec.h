@@ -1,8 +1,8 @@
 #pragma once
 /// \file SizeSpec.h
-/// A size field as the user gives it (harley's --size-max, --size-min, --attractor, --size-box, --size-expr,
-/// --grading; the studio's Size panel later): plain data, its parts combined by minimum. buildSizeField
-/// (BuildSizeField.h) turns it into the graded field refinement reads.
+/// A size field as the user gives it (harley's --size-max, --size-min, --attractor, --size-box, --size-disc,
+/// --size-expr, --grading; the studio's Size panel): plain data, its parts combined by minimum.
+/// buildSizeField (BuildSizeField.h) turns it into the graded field refinement reads.
 
 #include <cstddef>
 #include <optional>
@@ -29,6 +29,30 @@ struct SizeBox {
   double size = 0.0, width = 0.0;
 };
 
+/// `size` inside the disc of `radius` about (x, y), growing linearly to the field's maximum over `width`
+/// outside it.
+struct SizeDisc {
+  double x = 0.0, y = 0.0, radius = 0.0;
+  double size = 0.0, width = 0.0;
+};
+
+/// Triangle's maximum area per region (a .poly input's region list, `x y attribute maximum-area`): the
+/// region holding `at` gets cells of at most `maxArea`. The rule: a triangle whose longest edge is L has an
+/// area of at most sqrt(3)/4 L^2 (the equilateral one's), and refinement leaves every longest edge at most
+/// 1.4 h at the centroid (refine/SizeMeasure.h), so h = sqrt(4 maxArea / sqrt(3)) / 1.4 in the region
+/// bounds the area of every cell whose centroid is in it. The region is the part of the domain the curves
+/// enclose round `at`; as every HARLEY curve bounds the domain (the inside of an inner curve is a hole),
+/// that is the whole domain, so the part caps h everywhere.
+struct SizeRegion {
+  Point2 at;
+  double maxArea = 0.0;
+  std::string file;  ///< the .poly file it came from, and its line, for messages
+  std::size_t line = 0;
+};
+
+/// The size h that bounds the cells' area by `maxArea` (SizeRegion's rule).
+double sizeForArea(double maxArea);
+
 inline constexpr double kDefaultGrading = 1.2;
 
 struct SizeSpec {
@@ -36,6 +60,9 @@ struct SizeSpec {
   std::optional<double> sizeMin;  ///< --size-min: no size below it, whatever the parts say
   std::vector<SizeAttractor> attractors;
   std::vector<SizeBox> boxes;
+  std::vector<SizeDisc> discs;
+  /// From a .poly input's regions (not a flag or a size-field file's part).
+  std::vector<SizeRegion> areaRegions;
   std::vector<std::string> expressions;  ///< muParser expressions of x and y
   double grading = kDefaultGrading;      ///< the ratio R: |h(p) - h(q)| <= (R - 1) |p - q|
   bool gradingGiven = false;
@@ -45,13 +72,25 @@ struct SizeSpec {
 
   /// Whether any part was given (a grading alone is no field).
   bool empty() const {
-    return !sizeMax && !sizeMin && attractors.empty() && boxes.empty() && expressions.empty();
+    return !sizeMax && !sizeMin && attractors.empty() && boxes.empty() && discs.empty() &&
+           areaRegions.empty() && expressions.empty();
   }
 };
 
 /// Throws ImpossibleRequest, naming the option, for a size <= 0, a negative distance or width, distMax below
-/// distMin, an empty box, a minimum above the maximum or a grading ratio below 1 (or not finite).
+/// distMin, an empty box, a disc's radius below 0, a region's area <= 0, a minimum above the maximum or a
+/// grading ratio below 1 (or not finite).
 void validateSizeSpec(const SizeSpec& spec);
+
+/// Throws ImpossibleRequest, naming the option and the curve, for an attractor on a curve beyond
+/// `curveCount` ("--attractor curve:3:...: there is no curve 3 (the input has 1 curves)").
+void validateSizeSpecCurves(const SizeSpec& spec, std::size_t curveCount);
+
+/// "X,Y,R:H:W", as --size-disc takes it, for messages.
+std::string discText(const SizeDisc& d);
+
+/// "K:H" or "K:curvature:N", as --curve-spacing takes it, for messages.
+std::string curveSpacingText(const CurveSpacing& c);
 
 /// "curve:K:HMIN:D1:HMAX:D2" or "point:X,Y:HMIN:D1:HMAX:D2", as --attractor takes it, for messages.
 std::string attractorText(const SizeAttractor& a);

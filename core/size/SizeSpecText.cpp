@@ -1,8 +1,11 @@
 #include "size/SizeSpecText.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <istream>
+#include <sstream>
 #include <vector>
 
 #include "io/AtomicFile.h"
@@ -79,6 +82,21 @@ SizeBox parseBox(const std::string& v) {
   return b;
 }
 
+SizeDisc parseDisc(const std::string& v) {
+  const std::string form = "X,Y,R:H:W";
+  const std::vector<std::string> f = split(v, ':');
+  const std::vector<std::string> centre = split(f[0], ',');
+  if (f.size() != 3 || centre.size() != 3)
+    throw SizeTextError("--size-disc takes " + form + ", not \"" + v + "\"");
+  SizeDisc d;
+  d.x = number(centre[0], "--size-disc", form);
+  d.y = number(centre[1], "--size-disc", form);
+  d.radius = number(centre[2], "--size-disc", form);
+  d.size = number(f[1], "--size-disc", form);
+  d.width = number(f[2], "--size-disc", form);
+  return d;
+}
+
 CurveSpacing parseCurveSpacing(const std::string& v) {
   const std::string form = "K:H or K:curvature:N";
   const std::vector<std::string> f = split(v, ':');
@@ -107,7 +125,7 @@ std::string trimmed(const std::string& s) {
 
 bool isSizeOption(const std::string& name) {
   return name == "size-max" || name == "size-min" || name == "grading" || name == "attractor" ||
-         name == "size-box" || name == "size-expr" || name == "curve-spacing";
+         name == "size-box" || name == "size-disc" || name == "size-expr" || name == "curve-spacing";
 }
 
 void applySizeOption(const std::string& name, const std::string& value, SizeSpec& spec) {
@@ -122,6 +140,8 @@ void applySizeOption(const std::string& name, const std::string& value, SizeSpec
     spec.attractors.push_back(parseAttractor(value));
   } else if (name == "size-box") {
     spec.boxes.push_back(parseBox(value));
+  } else if (name == "size-disc") {
+    spec.discs.push_back(parseDisc(value));
   } else if (name == "size-expr") {
     spec.expressions.push_back(value);
   } else if (name == "curve-spacing") {
@@ -140,13 +160,37 @@ void mergeSizeSpec(SizeSpec& spec, const SizeSpec& more) {
   }
   spec.attractors.insert(spec.attractors.end(), more.attractors.begin(), more.attractors.end());
   spec.boxes.insert(spec.boxes.end(), more.boxes.begin(), more.boxes.end());
+  spec.discs.insert(spec.discs.end(), more.discs.begin(), more.discs.end());
+  spec.areaRegions.insert(spec.areaRegions.end(), more.areaRegions.begin(), more.areaRegions.end());
   spec.expressions.insert(spec.expressions.end(), more.expressions.begin(), more.expressions.end());
   spec.curveSpacing.insert(spec.curveSpacing.end(), more.curveSpacing.begin(), more.curveSpacing.end());
+}
+
+void applySizeLine(const std::string& line, SizeSpec& spec) {
+  const std::string text = trimmed(line);
+  const std::size_t space = text.find_first_of(" \t");
+  const std::string name = text.substr(0, space);
+  const std::string value = space == std::string::npos ? "" : trimmed(text.substr(space));
+  if (!isSizeOption(name))
+    throw SizeTextError("unknown part \"" + name +
+                        "\" (size-max, size-min, attractor, size-box, size-disc, size-expr, curve-spacing, "
+                        "grading)");
+  if (value.empty()) throw SizeTextError(name + " needs a value after it");
+  applySizeOption(name, value, spec);
 }
 
 SizeSpec readSizeFieldFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open the size-field file");
+  return readSizeField(in, path);
+}
+
+SizeSpec parseSizeFieldText(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  return readSizeField(in, name);
+}
+
+SizeSpec readSizeField(std::istream& in, const std::string& path) {
   SizeSpec spec;
   std::string line;
   std::size_t number = 0;
@@ -161,16 +205,8 @@ SizeSpec readSizeFieldFile(const std::string& path) {
       header = true;
       continue;
     }
-    const std::size_t space = text.find_first_of(" \t");
-    const std::string name = text.substr(0, space);
-    const std::string value = space == std::string::npos ? "" : trimmed(text.substr(space));
-    if (!isSizeOption(name))
-      throw InputError(path, number,
-                       "unknown part \"" + name +
-                           "\" (size-max, size-min, attractor, size-box, size-expr, curve-spacing, grading)");
-    if (value.empty()) throw InputError(path, number, name + " needs a value after it");
     try {
-      applySizeOption(name, value, spec);
+      applySizeLine(text, spec);
     } catch (const SizeTextError& e) {
       throw InputError(path, number, e.what());
     }
@@ -180,9 +216,14 @@ SizeSpec readSizeFieldFile(const std::string& path) {
   return spec;
 }
 
-void writeSizeFieldFile(const std::string& path, const SizeSpec& spec) {
+std::string sizeFieldText(const SizeSpec& spec) {
   std::string out = std::string(kHeader) + "\n";
-  const auto real = [&out](double x) { appendReal(out, x); };
+  // The shortest text that reads back as the same double (as io/SolverMeshText's writers put reals): the
+  // Size panel shows these lines, and 0.1 reads better than 0.10000000000000001.
+  const auto real = [&out](double x) {
+    char digits[32];
+    out.append(digits, std::to_chars(digits, digits + sizeof digits, x).ptr);
+  };
   if (spec.sizeMax) {
     out += "size-max ";
     real(*spec.sizeMax);
@@ -224,6 +265,19 @@ void writeSizeFieldFile(const std::string& path, const SizeSpec& spec) {
     real(b.width);
     out += "\n";
   }
+  for (const SizeDisc& d : spec.discs) {
+    out += "size-disc ";
+    real(d.x);
+    out += ",";
+    real(d.y);
+    out += ",";
+    real(d.radius);
+    out += ":";
+    real(d.size);
+    out += ":";
+    real(d.width);
+    out += "\n";
+  }
   for (const std::string& e : spec.expressions) out += "size-expr " + e + "\n";
   for (const CurveSpacing& c : spec.curveSpacing) {
     out += "curve-spacing " + std::to_string(c.curve) + ":";
@@ -240,8 +294,12 @@ void writeSizeFieldFile(const std::string& path, const SizeSpec& spec) {
     real(spec.grading);
     out += "\n";
   }
+  return out;
+}
+
+void writeSizeFieldFile(const std::string& path, const SizeSpec& spec) {
   AtomicFileWriter file(path);
-  file.write(out);
+  file.write(sizeFieldText(spec));
   file.commit();
 }
 

@@ -34,6 +34,17 @@ TEST(HarleySizeCli, AnAttractorRefinesToItsSizeAndSaysWhichField) {
   EXPECT_NE(r.out.find("# of Points, # of cells, Max Size Ratio-"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("Refinement stopped"), std::string::npos) << r.out;
   const Grid g = readGridFile(dir + "/size.grid");
+  // The share of edges in the window, over every edge of the grid (smoothing is off: the grid is the
+  // refined mesh): at least the issue's 95%.
+  const std::smatch share = [&r] {
+    std::smatch m;
+    std::regex_search(
+        r.out, m, std::regex("\nEdges within \\[0\\.7, 1\\.4\\] of their size: ([0-9.]+)% of ([0-9]+)\n"));
+    return m;
+  }();
+  ASSERT_EQ(share.size(), 3u) << r.out;
+  EXPECT_GE(std::stod(share[1]), 95.0) << r.out;
+  EXPECT_EQ(std::stoul(share[2]), g.edgeVertices.size()) << r.out;
   const PointInput input = readPointFile(test::sourcePath("examples/case3.input"));
   const std::vector<Point2>& airfoil = input.curves[1].points;
   const auto toAirfoil = [&](const Point2& p) {
@@ -143,7 +154,7 @@ TEST(HarleySizeCli, HelpListsTheOptions) {
   ASSERT_EQ(r.exitCode, 0);
   for (const char* flag :
        {"--size-max H", "--size-min H", "--attractor curve:K:HMIN:D1:HMAX:D2", "--size-box X0,Y0,X1,Y1:H:W",
-        "--curve-spacing K:H", "--size-expr \"EXPR\"", "--grading R"})
+        "--size-disc X,Y,R:H:W", "--curve-spacing K:H", "--size-expr \"EXPR\"", "--grading R"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 
@@ -160,6 +171,8 @@ TEST(HarleySizeCli, BadValuesNameTheOptionExitOneAndWriteNothing) {
        "harley: --attractor curve:2:-1:0.1:0.5:2 (HMIN): a size must be a positive number, not -1\n"},
       {"--size-box 0,0,1,1:0:0.5",
        "harley: --size-box 0,0,1,1:0:0.5: a size must be a positive number, not 0\n"},
+      {"--size-disc 0.5,0,0.2:-0.1:0.5",
+       "harley: --size-disc 0.5,0,0.2:-0.1:0.5: a size must be a positive number, not -0.1\n"},
       {"--size-expr 'x +'", "harley: --size-expr \"x +\": Unexpected end of expression at position 4\n"},
       {"--size-expr 'foo(x)'",
        "harley: --size-expr \"foo(x)\": Unexpected token \"foo\" found at position 0.\n"},
@@ -183,6 +196,7 @@ TEST(HarleySizeCli, MalformedValuesAreUsageErrors) {
   const std::pair<const char*, const char*> cases[] = {
       {"--attractor curve:2:0.01",
        "harley: --attractor takes curve:K:HMIN:D1:HMAX:D2 or point:X,Y:HMIN:D1:HMAX:D2"},
+      {"--size-disc 0.5,0:0.1:0.5", "harley: --size-disc takes X,Y,R:H:W, not \"0.5,0:0.1:0.5\""},
       {"--size-max big", "harley: --size-max takes a size, and \"big\" is not a number"},
       {"--grading 1.2", "harley: --grading grades a size field: give its parts too"},
   };

@@ -19,6 +19,7 @@ SizeSpec everyKindOfPart() {
   s.attractors.push_back({SizeAttractor::Kind::Curve, 3, {}, 0.01, 0.1, 0.5, 2});
   s.attractors.push_back({SizeAttractor::Kind::Point, 0, {-1.0 / 3, 2e10}, 1.0 / 7, 0, 3, 4.5});
   s.boxes.push_back({-1, -2.5, 3, 4, 0.02, 0.3});
+  s.discs.push_back({0.1, -1.0 / 3, 0.25, 0.004, 0.7});
   s.expressions.push_back("0.01 + 0.1 * sqrt(x^2 + y^2)");
   s.curveSpacing.push_back({CurveSpacing::Kind::Uniform, 2, 0.005, 0});
   s.curveSpacing.push_back({CurveSpacing::Kind::Curvature, 4, 0, 12.5});
@@ -46,6 +47,12 @@ void expectSame(const SizeSpec& a, const SizeSpec& b) {
     const SizeBox &p = a.boxes[k], &q = b.boxes[k];
     EXPECT_EQ(std::vector<double>({p.x0, p.y0, p.x1, p.y1, p.size, p.width}),
               std::vector<double>({q.x0, q.y0, q.x1, q.y1, q.size, q.width}));
+  }
+  ASSERT_EQ(a.discs.size(), b.discs.size());
+  for (std::size_t k = 0; k < a.discs.size(); ++k) {
+    const SizeDisc &p = a.discs[k], &q = b.discs[k];
+    EXPECT_EQ(std::vector<double>({p.x, p.y, p.radius, p.size, p.width}),
+              std::vector<double>({q.x, q.y, q.radius, q.size, q.width}));
   }
   EXPECT_EQ(a.expressions, b.expressions);
   ASSERT_EQ(a.curveSpacing.size(), b.curveSpacing.size());
@@ -99,6 +106,9 @@ TEST(SizeFieldFile, ErrorsNameTheFileAndLine) {
          {"--attractor takes curve:K:HMIN:D1:HMAX:D2 or point:X,Y:HMIN:D1:HMAX:D2, not \"curve:2:0.01\""});
   expect("harley-size-field 1\nsize-box 0,0,1,1:x:1\n", 2,
          {"--size-box takes X0,Y0,X1,Y1:H:W, and \"x\" is not a number"});
+  expect("harley-size-field 1\nsize-disc 0,0:0.1:1\n", 2, {"--size-disc takes X,Y,R:H:W, not \"0,0:0.1:1\""});
+  expect("harley-size-field 1\nsize-disc 0,0,1:0.1:w\n", 2,
+         {"--size-disc takes X,Y,R:H:W, and \"w\" is not a number"});
   expect("harley-size-field 1\ncurve-spacing 0:0.1\n", 2, {"the curve is a whole number from 1"});
   expect("harley-size-field 1\ngrading\n", 2, {"grading needs a value after it"});
   test::expectInputError([&] { readSizeFieldFile(dir + "/missing.size"); }, dir + "/missing.size", 0,
