@@ -38,6 +38,7 @@ add_library(harley_core STATIC
   size/CurveSpacing.cpp
   size/SizeSpecText.cpp
   size/EdgeSizeRatios.cpp
+  size/ResampleInput.cpp
   solution/FlowState.cpp
   solution/SolutionCheck.cpp
   solution/InputSolution.cpp

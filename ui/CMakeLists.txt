@@ -42,6 +42,7 @@ add_library(harley_ui STATIC
   model/Worker.cpp
   model/Settings.cpp
   model/OperationSettings.cpp
+  model/SizeSettings.cpp
   model/CellCorners.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp
@@ -63,8 +64,10 @@ add_library(harley_ui STATIC
   render/ContourLines.cpp
   render/PartitionOverlay.cpp
   panels/PartitionPanel.cpp
+  panels/SizePanel.cpp
   MainWindowPartition.cpp
   MainWindowExport.cpp
+  MainWindowSize.cpp
   model/UnsavedChanges.cpp
   model/EditController.cpp
   model/Picking.cpp
@@ -101,6 +104,7 @@ add_library(harley_ui STATIC
   commands/CommandScript.cpp
   commands/PartitionCommands.cpp
   commands/QualityCommands.cpp
+  commands/SizeCommands.cpp
   commands/HelpCommands.cpp
   commands/HistoryCommands.cpp
   commands/EditCommands.cpp

@@ -63,6 +63,7 @@
 #include "panels/ViewActions.h"
 #include "render/MeshView.h"
 #include "render/PartitionOverlay.h"
+#include "size/ResampleInput.h"
 #include "tools/EditToolbar.h"
 #include "util/Errors.h"
 
@@ -88,6 +89,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildDocks();
   buildPartition();
   bindSettings();
+  buildSizePanel();
   EditToolbar::Options editing;
   editing.busy = [this] { return job_->isRunning(); };
   editing.refinement = [this] {
@@ -713,10 +715,21 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
   pipeline::TriangulateRequest request;
   request.criterion = criterion;
   request.order = settings.order;
-  const auto work = [input, request](ProgressObserver& observer) {
+  // The size field's curve spacings resample the curves first, as harley's --curve-spacing does.
+  const std::vector<CurveSpacing> spacings = settings_->size().spec.curveSpacing;
+  const double cornerAngle = settings_->refine().cornerAngle;
+  const auto work = [input, request, spacings, cornerAngle](ProgressObserver& observer) {
     pipeline::TriangulateRequest r = request;
     r.observer = &observer;
-    return triangulateSnapshot(input, r);
+    std::vector<CurveResampled> resampled;
+    MeshOutcome outcome =
+        triangulateSnapshot(resampleInputCurves(input, spacings, cornerAngle, &resampled), r);
+    QStringList notes;
+    for (const CurveResampled& c : resampled)
+      notes << tr("curve %1 resampled: %2 -> %3 points").arg(c.curve).arg(c.before).arg(c.after);
+    if (!outcome.snapshot.state.note.isEmpty()) notes << outcome.snapshot.state.note;
+    outcome.snapshot.state.note = notes.join(", ");
+    return outcome;
   };
   return runJob<MeshOutcome>(
       title, triangulatePanel_->progress(), work,
@@ -733,23 +746,28 @@ bool MainWindow::startTriangulation(SwapCriterion criterion) {
       });
 }
 
-bool MainWindow::startRefinement() {
+bool MainWindow::startRefinement(bool toSize) {
   if (job_->isRunning()) return false;
   if (!document_.hasMesh() || document_.domain().curves.empty())
     return refuse(
         tr("Cannot refine"),
         tr("Refinement works on a domain bounded by curves: open a curve file and triangulate it first."));
   const RefinementOptions options = settings_->refine().options();
-  if (options.target <= 0.0 && options.maxCells == 0)
+  std::optional<SizeSpec> size;
+  if (toSize) size = settings_->size().spec;
+  if (size && size->empty())
+    return refuse(tr("Cannot refine"), tr("Give the size field's parts first (size-max, attractor, ...)."));
+  if (!size && options.target <= 0.0 && options.maxCells == 0)
     return refuse(tr("Cannot refine"), tr("Give a target or a maximum number of cells."));
   const auto current = std::make_shared<const DocumentCopy>(document_.copy());  // the worker's own
   refinementPanel_->clearPasses();
   RefinementPanel* panel = refinementPanel_;
-  const QString title = tr("Refine");
-  const auto work = [current, options, panel](ProgressObserver& observer) {
+  const QString title = size ? tr("Refine to size") : tr("Refine");
+  const auto work = [current, options, panel, size](ProgressObserver& observer) {
     return refineSnapshot(
         *current, options, observer,
-        PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }));
+        PassRelay(panel, [panel](const std::vector<RefinementPass>& passes) { panel->addPasses(passes); }),
+        size);
   };
   return runJob<MeshOutcome>(title, refinementPanel_->progress(), work, [this, title](MeshOutcome& outcome) {
     commitMesh(outcome.snapshot, title);

@@ -22,6 +22,7 @@
 #include "model/ExportPlan.h"
 #include "model/OpenFile.h"
 #include "model/UnsavedChanges.h"
+#include "size/SizeField.h"
 #include "triangulate/Triangulation.h"
 
 class QAction;
@@ -46,6 +47,7 @@ class MeshView;
 class OperationSettings;
 class PartitionOverlay;
 class PartitionPanel;
+class SizePanel;
 struct PartitionRequest;
 class QualityPanel;
 class RefinementPanel;
@@ -138,8 +140,9 @@ class MainWindow : public QMainWindow {
   /// (which the settings then keep).
   bool startTriangulation();
   bool startTriangulation(SwapCriterion criterion);
-  /// Starts Steiner refinement of the current domain mesh with the refine settings.
-  bool startRefinement();
+  /// Starts Steiner refinement of the current domain mesh with the refine settings, and with `toSize` to
+  /// the size settings' field too (the refine settings' target and cell limit then optional, as harley's).
+  bool startRefinement(bool toSize = false);
   /// Starts smoothing the current mesh with the smooth settings.
   bool startSmoothing();
   /// Starts one adaptation cycle on the current mesh and solution with the adapt settings.
@@ -199,6 +202,14 @@ class MainWindow : public QMainWindow {
   void bindSettings();
   /// The Partition panel's dock and wiring, and its File menu entries (MainWindowPartition.cpp).
   void buildPartition();
+  /// The Size panel's dock and wiring; in MainWindowSize.cpp.
+  void buildSizePanel();
+  /// The size settings' field over the document's domain, for the view's colouring by size (built on the
+  /// GUI thread: a background grid of at most about a million nodes); null without a domain or parts, or
+  /// when a part is refused (the Size panel says why).
+  std::shared_ptr<const SizeField> sizeFieldForView();
+  /// The Size panel's statistics of the mesh against that field.
+  void updateSizeStatistics();
   void buildPartitionExports(QMenu* file);
   /// Shows the document's partition in the panels and the overlay (on every document change).
   void showPartition();
@@ -268,6 +279,13 @@ class MainWindow : public QMainWindow {
   SmoothingPanel* smoothingPanel_ = nullptr;
   AdaptPanel* adaptPanel_ = nullptr;
   PartitionPanel* partitionPanel_ = nullptr;
+  SizePanel* sizePanel_ = nullptr;
+  /// The field sizeFieldForView built last, and what from: the size-field text and the document's epoch
+  /// (one more at each replace; refinement keeps the curves, so the field).
+  std::shared_ptr<const SizeField> sizeFieldShown_;
+  std::string sizeFieldKey_;
+  QString sizeFieldNote_;
+  quint64 sizeFieldEpoch_ = 0;
   std::unique_ptr<PartitionOverlay> partitionOverlay_;
   std::vector<QAction*> partitionExportActions_;
   LogPanel* logPanel_ = nullptr;

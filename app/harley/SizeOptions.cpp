@@ -8,6 +8,7 @@
 
 #include "size/BuildSizeField.h"
 #include "size/EdgeSizeRatios.h"
+#include "size/ResampleInput.h"
 #include "size/SizeSpecText.h"
 #include "util/Errors.h"
 
@@ -69,20 +70,11 @@ void printSizeShare(const Mesh& mesh, const SizeField& field, std::ostream& out)
 }
 
 PointInput withCurveSpacing(const CommandLine& cl, const PointInput& input, std::ostream& out) {
-  PointInput spaced = input;
-  for (const CurveSpacing& s : cl.size.curveSpacing) {
-    if (s.curve > input.curves.size()) {
-      throw ImpossibleRequest("--curve-spacing " + curveSpacingText(s) + ": there is no curve " +
-                              std::to_string(s.curve) + " (the input has " +
-                              std::to_string(input.curves.size()) + " curves)");
-    }
-    InputCurve& curve = spaced.curves[s.curve - 1];
-    const std::size_t before = curve.points.size();
-    curve.points = resampleCurve(curve.points, s, cl.cornerAngle.value_or(kDefaultCornerAngle));
-    // A resampled point has no line of its own: it takes the curve's first line, for messages.
-    curve.lines.assign(curve.points.size(), curve.lines.empty() ? 0 : curve.lines.front());
-    out << "Curve " << s.curve << " resampled: " << before << " -> " << curve.points.size() << " points\n";
-  }
+  std::vector<CurveResampled> done;
+  PointInput spaced =
+      resampleInputCurves(input, cl.size.curveSpacing, cl.cornerAngle.value_or(kDefaultCornerAngle), &done);
+  for (const CurveResampled& c : done)
+    out << "Curve " << c.curve << " resampled: " << c.before << " -> " << c.after << " points\n";
   return spaced;
 }
 

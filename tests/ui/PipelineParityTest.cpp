@@ -98,6 +98,33 @@ class PipelineParityTest : public QObject {
             {{"cli.grid", "studio.grid"}});
   }
 
+  // A size field given as flags to harley and as commands to the studio; then the studio's size-field
+  // file given back to harley: the same grids.
+  void aSizeFieldRefinedBothWays() {
+    const std::string in = quoted(sourcePath("examples/case3.input"));
+    compare("-i " + in +
+                " -o cli.grid --attractor curve:2:0.02:0.1:0.5:2 --size-disc 2,0,0.5:0.05:1 --grading 1.3 "
+                "--min-angle 20 --max-cells 40000 --smooth-iters 0",
+            "open " + in +
+                "\ntriangulate maxmin\nattractor curve:2:0.02:0.1:0.5:2\nsize-disc 2,0,0.5:0.05:1\n"
+                "grading 1.3\nrefine-size min-angle 20 max-cells 40000\nsave-size-field studio.size\n"
+                "export-grid studio.grid\n",
+            {{"cli.grid", "studio.grid"}});
+    compare("-i " + in + " -o cli-file.grid --size-field studio.size --smooth-iters 0",
+            "open " + in +
+                "\ntriangulate maxmin\nsize-field studio.size\n"
+                "refine-size aspect-ratio 0 max-cells 0\nexport-grid studio-file.grid\n",
+            {{"cli-file.grid", "studio-file.grid"}});
+    // A curve spacing resamples the curve before the triangulation, in both.
+    compare("-i " + in +
+                " -o cli-spaced.grid --curve-spacing 2:0.02 --attractor curve:2:0.02:0.1:0.5:2 "
+                "--max-cells 40000 --smooth-iters 0",
+            "open " + in +
+                "\ncurve-spacing 2:0.02\nattractor curve:2:0.02:0.1:0.5:2\ntriangulate maxmin\n"
+                "refine-size aspect-ratio 0 max-cells 40000\nexport-grid studio-spaced.grid\n",
+            {{"cli-spaced.grid", "studio-spaced.grid"}});
+  }
+
   void anAdaptationCycleAndItsSolution() {
     const std::string grid = quoted(sourcePath("examples/case4/channel.grid"));
     const std::string soln = quoted(sourcePath("examples/case4/channel.soln"));

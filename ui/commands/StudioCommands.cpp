@@ -15,6 +15,7 @@
 #include "commands/HistoryCommands.h"
 #include "commands/PartitionCommands.h"
 #include "commands/QualityCommands.h"
+#include "commands/SizeCommands.h"
 #include "model/DisplaySettings.h"
 #include "model/EngineJob.h"
 #include "model/OperationSettings.h"
@@ -161,13 +162,7 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
     return QString();
   };
   refine.run = [&w](const CommandArgs& a) {
-    RefineSettings s = w.operationSettings()->refine();
-    if (a.has("MEASURE")) {
-      s.measure = a.text("MEASURE") == "min-angle" ? ShapeMeasure::MinAngle : ShapeMeasure::AspectRatio;
-      s.target = a.real("TARGET");
-    }
-    if (a.has("max-cells")) s.maxCells = std::size_t(a.integer("max-cells"));
-    w.operationSettings()->setRefine(s);
+    const RefineSettings s = applyRefineArguments(w, a);
     const std::size_t before = w.document()->hasMesh() ? w.document()->view().mesh->cellCount() : 0;
     Document* document = w.document();
     return startWindowJob(
@@ -280,7 +275,8 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
   colour.params = {P::choice("NAME", colourByNames()), P::integer("N", 0, 1e6).after("bisection")};
   colour.help =
       tr("Colours the cells by a quality measure, a flow scalar of the solution, the Adapt panel's "
-         "refinement measure, the partition's parts, a spectral bisection's Fiedler vector (bisection N, "
+         "refinement measure, the size field h (size), the partition's parts, a spectral bisection's Fiedler "
+         "vector (bisection N, "
          "breadth-first from 0, the whole mesh's), or one colour (uniform). Parts and the Fiedler vector "
          "need a partition (a spectral one for the Fiedler vector).");
   colour.whileBusy = true;
@@ -312,6 +308,8 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
     const bool needsSolution = c.kind == ColourBy::Kind::Flow || c.kind == ColourBy::Kind::Measure;
     QString out = tr("Colouring by %1").arg(a.text("NAME"));
     if (needsSolution && !m.solution) out += tr(" (shown when a solution is open)");
+    if (c.kind == ColourBy::Kind::Size && !w.displaySettings()->colourBy().sizeField)
+      out += tr(" (shown on a domain's mesh once the size field has parts)");
     return CommandResult::ok(out);
   };
   r.add(std::move(colour));
@@ -441,6 +439,17 @@ CommandResult startWindowJob(MainWindow& w, const QString& what, const std::func
       });
 }
 
+RefineSettings applyRefineArguments(MainWindow& w, const CommandArgs& a) {
+  RefineSettings s = w.operationSettings()->refine();
+  if (a.has("MEASURE")) {
+    s.measure = a.text("MEASURE") == "min-angle" ? ShapeMeasure::MinAngle : ShapeMeasure::AspectRatio;
+    s.target = a.real("TARGET");
+  }
+  if (a.has("max-cells")) s.maxCells = std::size_t(a.integer("max-cells"));
+  w.operationSettings()->setRefine(s);
+  return s;
+}
+
 CommandResult exportCommand(MainWindow& w, ExportKind kind, const QString& path) {
   return startWindowJob(
       w, tr("Export"), [&w, kind, &path] { return w.startExport(kind, path); },
@@ -457,6 +466,7 @@ std::optional<ColourBy> colourByName(const QString& name) {
   if (name == "area") return ColourBy::byQuality(CellMeasure::Area);
   if (name == "part") return ColourBy::byPart();
   if (name == "fiedler") return ColourBy::byFiedler(0);
+  if (name == "size") return ColourBy::bySize();
   if (name == "uniform") return ColourBy::uniform();
   return std::nullopt;
 }
@@ -471,6 +481,7 @@ QStringList colourByNames() {
         << "area"
         << "part"
         << "fiedler"
+        << "size"
         << "uniform";
   return names;
 }
@@ -493,6 +504,7 @@ void registerStudioCommands(CommandRegistry& registry, MainWindow& window) {
   addExports(registry, window);
   registerPartitionCommands(registry, window);
   registerQualityCommands(registry, window);
+  registerSizeCommands(registry, window);
   registerHelpCommands(registry, window);
   registerHistoryCommands(registry);
 }

@@ -12,6 +12,7 @@
 #include "commands/Command.h"
 #include "model/ExportPlan.h"
 #include "model/Fields.h"
+#include "model/OperationSettings.h"
 
 class QMenu;
 
@@ -31,6 +32,9 @@ void addUndoRedoActions(MainWindow& window, QMenu& menu);
 /// failure or a cancellation fails; a finished job gives `complete`'s result, or the mesh's counts).
 CommandResult startWindowJob(MainWindow& window, const QString& what, const std::function<bool()>& start,
                              std::function<CommandResult(const JobEnd&)> complete = {});
+/// `[aspect-ratio|min-angle TARGET] [max-cells N]` of refine and refine-size into the refine settings;
+/// the settings as they are then.
+RefineSettings applyRefineArguments(MainWindow& window, const CommandArgs& args);
 /// A command's run of one of the window's exports: a job (MainWindow::startExport), refused while one runs;
 /// "Wrote FILE" when written.
 CommandResult exportCommand(MainWindow& window, ExportKind kind, const QString& path);

@@ -19,6 +19,7 @@ bool DisplaySettings::sameColouring(const ColourBy& a, const ColourBy& b) {
       return a.measure.ival == b.measure.ival && a.measure.power == b.measure.power;
     case ColourBy::Kind::Fiedler:
       return a.bisection == b.bisection;
+    case ColourBy::Kind::Size:
     case ColourBy::Kind::Uniform:
     case ColourBy::Kind::Part:
       break;
@@ -29,6 +30,14 @@ bool DisplaySettings::sameColouring(const ColourBy& a, const ColourBy& b) {
 void DisplaySettings::setColourBy(const ColourBy& colour) {
   if (sameColouring(colour, colourBy_)) return;
   colourBy_ = colour;
+  colourBy_.sizeField = colour.kind == ColourBy::Kind::Size ? sizeField_ : nullptr;
+  emit colourByChanged(colourBy_);
+}
+
+void DisplaySettings::setSizeField(std::shared_ptr<const SizeField> field) {
+  sizeField_ = std::move(field);
+  if (colourBy_.kind != ColourBy::Kind::Size || colourBy_.sizeField == sizeField_) return;
+  colourBy_.sizeField = sizeField_;
   emit colourByChanged(colourBy_);
 }
 

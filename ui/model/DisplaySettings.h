@@ -28,8 +28,12 @@ class DisplaySettings : public QObject {
   void setColourBy(const ColourBy& colour);
   void setContours(bool on, int levels);
   void setMarkWorst(bool on);
+  /// The size field the colouring by size draws (the window builds it from the size settings): kept here,
+  /// and in colourBy() whenever it colours by size (colourByChanged when that changes what is drawn).
+  void setSizeField(std::shared_ptr<const SizeField> field);
 
-  /// Whether two colourings show the same thing (a measure's choice and a bisection included).
+  /// Whether two colourings show the same thing (a measure's choice and a bisection included; for the size
+  /// field, the kind alone: its field is the store's).
   static bool sameColouring(const ColourBy& a, const ColourBy& b);
 
  signals:
@@ -41,6 +45,7 @@ class DisplaySettings : public QObject {
  private:
   DisplayOptions options_;
   ColourBy colourBy_;
+  std::shared_ptr<const SizeField> sizeField_;
   bool contoursOn_ = false;
   int contourLevels_ = 10;
   bool markWorst_ = false;

@@ -109,6 +109,20 @@ std::optional<MeshField> fiedlerField(const DocumentView& snapshot, int bisectio
 
 }  // namespace
 
+// h at every mesh vertex (the box corners' too: a point field's range is over the cells' corners).
+static std::optional<MeshField> sizeFieldOn(const DocumentView& snapshot, const SizeField* size) {
+  if (!size) return std::nullopt;
+  const Mesh& mesh = *snapshot.mesh;
+  MeshField field;
+  field.location = MeshField::Location::Point;
+  field.name = "size";
+  field.title = QStringLiteral("Size h");
+  field.values.resize(mesh.vertexCount());
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v) field.values[v] = size->sizeAt(mesh.point(v));
+  setRanges(mesh, field, std::numeric_limits<double>::infinity());
+  return field;
+}
+
 std::optional<MeshField> evaluateField(const DocumentView& snapshot, const ColourBy& choice) {
   if (!snapshot.mesh || choice.kind == ColourBy::Kind::Uniform) return std::nullopt;
   if (choice.needsSolution() && !snapshot.solution) return std::nullopt;
@@ -149,12 +163,15 @@ std::optional<MeshField> evaluateField(const DocumentView& snapshot, const Colou
       return partField(snapshot);
     case ColourBy::Kind::Fiedler:
       return fiedlerField(snapshot, choice.bisection);
+    case ColourBy::Kind::Size:
+      return sizeFieldOn(snapshot, choice.sizeField.get());
   }
   return std::nullopt;
 }
 
 std::optional<MeshField> contourFieldFor(const DocumentView& snapshot, const ColourBy& choice) {
-  if (choice.kind == ColourBy::Kind::Fiedler) return evaluateField(snapshot, choice);
+  if (choice.kind == ColourBy::Kind::Fiedler || choice.kind == ColourBy::Kind::Size)
+    return evaluateField(snapshot, choice);
   if (!snapshot.mesh || !snapshot.solution) return std::nullopt;
   if (choice.kind == ColourBy::Kind::Flow) return flowField(snapshot, choice.flow);
   if (choice.kind == ColourBy::Kind::Measure) return flowField(snapshot, choice.measure.scalar());

@@ -8,6 +8,7 @@
 
 #include <QString>
 #include <array>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "model/Document.h"
 #include "quality/CellQuality.h"
+#include "size/SizeField.h"
 #include "solution/FlowState.h"
 #include "solution/SolutionMeasures.h"
 
@@ -29,6 +31,7 @@ struct ColourBy {
     Measure,  ///< a solution refinement measure (per cell)
     Part,     ///< the partition's parts (per cell, categorical; model/PartitionState.h)
     Fiedler,  ///< the Fiedler vector of one spectral bisection (per vertex, with its median dashed)
+    Size,     ///< the size field h (issue 19) at the mesh's vertices, before refining to it
   };
   Kind kind = Kind::Uniform;
   CellMeasure quality = CellMeasure::MinAngle;
@@ -37,6 +40,10 @@ struct ColourBy {
   SolutionMeasureChoice measure;
   /// For Fiedler: the bisection, breadth-first (0 splits the whole mesh; see BisectionRecord).
   int bisection = 0;
+  /// For Size: the field built from the size settings over the document's domain (DisplaySettings holds
+  /// it, the window keeps it current: MainWindowSize.cpp); null until it is built, and then nothing is
+  /// drawn.
+  std::shared_ptr<const SizeField> sizeField;
 
   static ColourBy uniform() { return {}; }
   static ColourBy byQuality(CellMeasure m) {
@@ -60,6 +67,11 @@ struct ColourBy {
   static ColourBy byPart() {
     ColourBy c;
     c.kind = Kind::Part;
+    return c;
+  }
+  static ColourBy bySize() {
+    ColourBy c;
+    c.kind = Kind::Size;
     return c;
   }
   static ColourBy byFiedler(int bisection) {
@@ -105,7 +117,8 @@ struct MeshField {
 std::optional<MeshField> evaluateField(const DocumentView& snapshot, const ColourBy& choice);
 
 /// The per-vertex field contour lines are drawn of when the mesh is coloured by `choice`: the flow scalar
-/// itself, the scalar a refinement measure is taken of, or the Fiedler vector; nullopt for the others.
+/// itself, the scalar a refinement measure is taken of, the Fiedler vector, or the size field; nullopt for
+/// the others.
 std::optional<MeshField> contourFieldFor(const DocumentView& snapshot, const ColourBy& choice);
 
 /// `levels` contour values spread evenly inside (min, max): the middles of `levels` equal bands, so no

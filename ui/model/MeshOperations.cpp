@@ -7,6 +7,8 @@
 #include "pipeline/AdaptCycle.h"
 #include "pipeline/Refine.h"
 #include "pipeline/Smooth.h"
+#include "size/BuildSizeField.h"
+#include "size/EdgeSizeRatios.h"
 #include "solution/InputSolution.h"
 
 namespace harley::ui {
@@ -49,9 +51,10 @@ MeshOutcome triangulateSnapshot(const PointInput& input, pipeline::TriangulateRe
 }
 
 MeshOutcome refineSnapshot(const DocumentCopy& current, RefinementOptions options, ProgressObserver& observer,
-                           PassSink onPass) {
+                           PassSink onPass, const std::optional<SizeSpec>& size) {
   Domain domain = current.domain;
   pipeline::RefineRequest request;
+  if (size) request.sizeField = buildSizeField(*size, domain);
   request.options = std::move(options);
   request.options.observer = &observer;
   request.options.onPass = std::move(onPass);
@@ -64,6 +67,12 @@ MeshOutcome refineSnapshot(const DocumentCopy& current, RefinementOptions option
   snapshot.state.criterion = request.options.criterion;
   snapshot.state.note = outcome.cancelled ? tr("cancelled; the mesh so far is kept")
                                           : QString::fromStdString(outcome.report.stopReason);
+  if (request.sizeField) {
+    const EdgeSizeRatios r = edgeSizeRatios(snapshot.domain.mesh, *request.sizeField);
+    snapshot.state.note += tr("; %1% of the %2 edges within [0.7, 1.4] of h")
+                               .arg(100.0 * r.share(), 0, 'f', 1)
+                               .arg(r.ratios.size());
+  }
   if (solution) snapshot.state.solution = withValues(*solution, std::move(values));
   return MeshOutcome{std::move(snapshot)};
 }

@@ -16,6 +16,7 @@
 #include "pipeline/Triangulate.h"
 #include "refine/Refinement.h"
 #include "refine/Smoothing.h"
+#include "size/SizeSpec.h"
 #include "solution/Adaptation.h"
 #include "util/Progress.h"
 
@@ -26,10 +27,12 @@ using PassSink = std::function<void(const RefinementPass&)>;
 
 /// Triangulates the input (a point cloud or curves with interior points).
 MeshOutcome triangulateSnapshot(const PointInput& input, pipeline::TriangulateRequest request);
-/// Refines the snapshot's domain by a shape measure; a solution's new vertices take interpolated values.
-/// Cancel keeps the mesh so far.
+/// Refines the snapshot's domain by a shape measure and, given `size`, to the size field it stands for
+/// (built here, on the worker, over the snapshot's domain, as harley builds it: a bad part throws
+/// ImpossibleRequest naming the option); a solution's new vertices take interpolated values. Cancel keeps
+/// the mesh so far.
 MeshOutcome refineSnapshot(const DocumentCopy& current, RefinementOptions options, ProgressObserver& observer,
-                           PassSink onPass);
+                           PassSink onPass, const std::optional<SizeSpec>& size = std::nullopt);
 /// Smooths the snapshot's mesh; a solution is interpolated again at the moved vertices.
 MeshOutcome smoothSnapshot(const DocumentCopy& current, SmoothingOptions options, ProgressObserver& observer);
 /// One adaptation cycle on the snapshot (which has a solution), with smoothing after it when asked.

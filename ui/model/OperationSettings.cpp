@@ -279,12 +279,14 @@ void OperationSettings::setPartition(const PartitionSettings& s) {
   assign(this, partition_, s, &OperationSettings::partitionChanged);
 }
 
+void OperationSettings::setSize(const SizeSettings& s) {
+  assign(this, size_, s, &OperationSettings::sizeChanged);
+}
+
 QJsonObject OperationSettings::toJson() const {
-  return {{"triangulate", ui::toJson(triangulate_)},
-          {"refine", ui::toJson(refine_)},
-          {"smooth", ui::toJson(smooth_)},
-          {"adapt", ui::toJson(adapt_)},
-          {"partition", ui::toJson(partition_)}};
+  return {{"triangulate", ui::toJson(triangulate_)}, {"refine", ui::toJson(refine_)},
+          {"smooth", ui::toJson(smooth_)},           {"adapt", ui::toJson(adapt_)},
+          {"partition", ui::toJson(partition_)},     {"size", ui::toJson(size_)}};
 }
 
 void OperationSettings::setFromJson(const QJsonObject& o) {
@@ -293,6 +295,7 @@ void OperationSettings::setFromJson(const QJsonObject& o) {
   setSmooth(smoothSettingsFrom(o.value("smooth").toObject()));
   setAdapt(adaptSettingsFrom(o.value("adapt").toObject()));
   setPartition(partitionSettingsFrom(o.value("partition").toObject()));
+  setSize(sizeSettingsFrom(o.value("size").toObject()));
 }
 
 }  // namespace harley::ui

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "model/PartitionState.h"
+#include "model/SizeSettings.h"
 #include "refine/Refinement.h"
 #include "refine/Smoothing.h"
 #include "solution/Adaptation.h"
@@ -119,13 +120,16 @@ class OperationSettings : public QObject {
   const SmoothSettings& smooth() const { return smooth_; }
   const AdaptSettings& adapt() const { return adapt_; }
   const PartitionSettings& partition() const { return partition_; }
+  const SizeSettings& size() const { return size_; }
   void setTriangulate(const TriangulateSettings& s);
   void setRefine(const RefineSettings& s);
   void setSmooth(const SmoothSettings& s);
   void setAdapt(const AdaptSettings& s);
   void setPartition(const PartitionSettings& s);
+  void setSize(const SizeSettings& s);
 
-  /// {"triangulate": {...}, "refine": {...}, "smooth": {...}, "adapt": {...}, "partition": {...}}.
+  /// {"triangulate": {...}, "refine": {...}, "smooth": {...}, "adapt": {...}, "partition": {...},
+  /// "size": {...}}.
   QJsonObject toJson() const;
   /// Sets every operation's settings from such an object (a missing operation gets its defaults).
   void setFromJson(const QJsonObject& o);
@@ -136,6 +140,7 @@ class OperationSettings : public QObject {
   void smoothChanged();
   void adaptChanged();
   void partitionChanged();
+  void sizeChanged();
   void changed();
 
  private:
@@ -144,6 +149,7 @@ class OperationSettings : public QObject {
   SmoothSettings smooth_;
   AdaptSettings adapt_;
   PartitionSettings partition_;
+  SizeSettings size_;
 };
 
 }  // namespace harley::ui

@@ -35,6 +35,7 @@ DisplayPanel::DisplayPanel(QWidget* parent) : QWidget(parent) {
   colour_->insertSeparator(colour_->count());
   colour_->addItem(tr("Part (partition)"), code(ColourBy::Kind::Part, 0));
   colour_->addItem(tr("Fiedler vector (Partition panel's bisection)"), code(ColourBy::Kind::Fiedler, 0));
+  colour_->addItem(tr("Size field h (Size panel)"), code(ColourBy::Kind::Size, 0));
   colour_->setToolTip(tr("What colours the cells"));
   contours_ = new QCheckBox(tr("Contour lines"));
   contours_->setObjectName("contours");
@@ -120,6 +121,8 @@ ColourBy DisplayPanel::colourBy() const {
       return ColourBy::byPart();
     case ColourBy::Kind::Fiedler:
       return ColourBy::byFiedler(fiedlerBisection_);
+    case ColourBy::Kind::Size:
+      return ColourBy::bySize();
   }
   return ColourBy::uniform();
 }
