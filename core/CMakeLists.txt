@@ -43,6 +43,8 @@ add_library(harley_core STATIC
   size/BuildSizeField.cpp
   size/CurveSpacing.cpp
   size/SizeSpecText.cpp
+  size/EdgeSizeRatios.cpp
+  size/ResampleInput.cpp
   solution/FlowState.cpp
   solution/SolutionCheck.cpp
   solution/InputSolution.cpp

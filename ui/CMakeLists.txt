@@ -44,6 +44,7 @@ add_library(harley_ui STATIC
   model/Worker.cpp
   model/Settings.cpp
   model/OperationSettings.cpp
+  model/SizeSettings.cpp
   model/CellCorners.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp
@@ -67,8 +68,10 @@ add_library(harley_ui STATIC
   render/ContourLines.cpp
   render/PartitionOverlay.cpp
   panels/PartitionPanel.cpp
+  panels/SizePanel.cpp
   MainWindowPartition.cpp
   MainWindowExport.cpp
+  MainWindowSize.cpp
   model/UnsavedChanges.cpp
   model/EditController.cpp
   model/Picking.cpp
@@ -106,6 +109,7 @@ add_library(harley_ui STATIC
   commands/CommandScript.cpp
   commands/PartitionCommands.cpp
   commands/QualityCommands.cpp
+  commands/SizeCommands.cpp
   commands/HelpCommands.cpp
   commands/HistoryCommands.cpp
   commands/EditCommands.cpp

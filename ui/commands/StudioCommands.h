@@ -12,6 +12,7 @@
 #include "commands/Command.h"
 #include "model/ExportPlan.h"
 #include "model/Fields.h"
+#include "model/OperationSettings.h"
 
 class QMenu;
 
@@ -34,6 +35,9 @@ CommandResult startWindowJob(MainWindow& window, const QString& what, const std:
 /// Whether an open may replace the document (MainWindow::mayReplaceDocument by the command's source, or
 /// its --discard flag): Ok, or the typed refusal.
 CommandResult mayReplace(MainWindow& window, const CommandArgs& arguments);
+/// `[aspect-ratio|min-angle TARGET] [max-cells N]` of refine and refine-size into the refine settings;
+/// the settings as they are then.
+RefineSettings applyRefineArguments(MainWindow& window, const CommandArgs& args);
 /// A command's run of one of the window's exports: a job (MainWindow::startExport), refused while one runs;
 /// "Wrote FILE" when written.
 CommandResult exportCommand(MainWindow& window, ExportKind kind, const QString& path);
