@@ -65,6 +65,7 @@ add_library(harley_core STATIC
   io/GmshFile.cpp
   io/MeditFile.cpp
   io/TriangleFile.cpp
+  io/MetisGraphFile.cpp
   domain/CurveValidation.cpp
   partition/DualGraph.cpp
   partition/Bisection.cpp
@@ -74,6 +75,7 @@ add_library(harley_core STATIC
   partition/MetisPartition.cpp
   partition/Partition.cpp
   partition/CommunicationGraph.cpp
+  partition/CutCommunication.cpp
   edit/Region.cpp
   edit/EditStep.cpp
   edit/DomainEditor.cpp

@@ -1,6 +1,6 @@
 # The `harley` command-line program: the manual's flags and screen output over the engine.
 add_executable(harley main.cpp CommandLine.cpp CaseRunner.cpp DomainCase.cpp AdaptCase.cpp PartitionCase.cpp
-  Questions.cpp Output.cpp SizeOptions.cpp)
+  GraphCase.cpp Questions.cpp Output.cpp SizeOptions.cpp)
 target_link_libraries(harley PRIVATE harley_core)
 target_include_directories(harley PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(harley PRIVATE HARLEY_VERSION="${PROJECT_VERSION}")

@@ -7,6 +7,7 @@
 
 #include "AdaptCase.h"
 #include "DomainCase.h"
+#include "GraphCase.h"
 #include "Output.h"
 #include "PartitionCase.h"
 #include "SizeOptions.h"
@@ -145,6 +146,12 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
     return kExitUsage;
   }
 #endif
+  if (const std::string misuse = graphMisuse(cl); !misuse.empty()) {
+    err << "harley: " << misuse << "\n";
+    return kExitUsage;
+  }
+  if (!cl.inputGraph.empty())  // --graph -p: a METIS/Chaco graph partitioned
+    return reportingErrors(cl.inputGraph, err, [&] { return runGraphPartitionCase(cl, in, out); });
   if (const std::string misuse = partitionMisuse(cl); !misuse.empty()) {
     err << "harley: " << misuse << "\n";
     return kExitUsage;

@@ -64,6 +64,7 @@ struct CommandLine {
   std::optional<CoordinateAxis> coordinateAxis;          ///< --coordinate-axis alternate|longer
   std::optional<MetisScheme> metisScheme;                ///< --metis-scheme recursive|kway
   std::optional<std::pair<double, double>> messageCost;  ///< --message-cost ALPHA,BETA
+  std::string inputGraph;  ///< --graph FILE.graph: a METIS/Chaco graph partitioned instead of a mesh
   // Boundary markers and solver formats (issue 18).
   std::vector<std::string>
       markerFlags;  ///< --marker K:NAME[:KIND], as given (checked when the curves are known)

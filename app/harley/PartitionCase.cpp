@@ -88,6 +88,8 @@ bool parsePartitionOption(const std::string& arg, const std::function<std::strin
       cl.balance = PartitionBalance::Edges;
     else
       throw UsageError("--balance takes cells or edges, not \"" + v + "\"");
+  } else if (arg == "--graph") {
+    cl.inputGraph = value("a METIS/Chaco graph file name");
   } else if (arg == "--refine-cut") {
     cl.refineCut = true;
   } else if (arg == "--cm-split") {
@@ -161,9 +163,7 @@ std::vector<double> inGridCellOrder(const Mesh& mesh, std::span<const double> pe
   return v;
 }
 
-int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std::istream& in,
-                     std::ostream& out) {
-  const Grid& grid = *subject.grid;
+PartitionOptions askPartitionOptions(const CommandLine& cl, std::istream& in, std::ostream& out) {
   PartitionOptions options;
   Questions questions(in, out, !isatty(STDIN_FILENO));
   // The manual's two questions, unless the flags answer them.
@@ -204,6 +204,34 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
   if (cl.refineCut && options.method == PartitionMethod::Metis)
     out << "METIS refines its own cuts: --refine-cut is for types 1 to 3.\n";
 
+  return options;
+}
+
+void printFiedlerValues(const PartitionOptions& options, const PartitionResult& result, std::ostream& out) {
+  if (options.method != PartitionMethod::Spectral) return;
+  // The manual's sign: its Laplacian is L = -D + A, whose eigenvalues are ours negated.
+  for (const double lambda : result.fiedlerValues())
+    out << "Fiedler Value = " << (std::isnan(lambda) ? std::string("(not converged)") : fortranE(-lambda))
+        << "\n";
+  if (result.spectralFallbacks > 0)
+    out << "The eigen-solver did not converge for " << result.spectralFallbacks
+        << (result.spectralFallbacks == 1 ? " bisection" : " bisections") << ": split by Cuthill-McKee\n";
+}
+
+void printPartitionLine(const PartitionResult& result, const CommunicationGraph& comm, const char* unit,
+                        std::ostream& out) {
+  std::ostringstream imbalance;
+  imbalance << std::fixed << std::setprecision(4) << result.imbalance;
+  out << "Partition: " << result.partCount << " parts, cut " << result.cut << " edges, largest part "
+      << result.largestPartCells << " " << unit << " (imbalance " << imbalance.str()
+      << "), communication graph: " << comm.exchanges.size() << " pairs, max degree " << comm.maxDegree
+      << ", colours " << comm.cycleCount << "\n";
+}
+
+int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std::istream& in,
+                     std::ostream& out) {
+  const Grid& grid = *subject.grid;
+  const PartitionOptions options = askPartitionOptions(cl, in, out);
   const std::uint32_t parts = 1u << options.dimension;
   if (parts > grid.cellCount)
     throw ImpossibleRequest("cannot split " + std::to_string(grid.cellCount) + " cells into " +
@@ -211,15 +239,7 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
                             std::to_string(options.dimension) + ")");
   out << "number of partitions = " << parts << "\n" << std::flush;
   const PartitionResult result = partitionGrid(grid, options);
-  if (options.method == PartitionMethod::Spectral) {
-    // The manual's sign: its Laplacian is L = -D + A, whose eigenvalues are ours negated.
-    for (const double lambda : result.fiedlerValues())
-      out << "Fiedler Value = " << (std::isnan(lambda) ? std::string("(not converged)") : fortranE(-lambda))
-          << "\n";
-    if (result.spectralFallbacks > 0)
-      out << "The eigen-solver did not converge for " << result.spectralFallbacks
-          << (result.spectralFallbacks == 1 ? " bisection" : " bisections") << ": split by Cuthill-McKee\n";
-  }
+  printFiedlerValues(options, result, out);
   const std::vector<std::array<VertexId, 3>> corners = gridCellCorners(grid);
   const CommunicationGraph comm =
       communicationGraph(corners, grid.points.size(), result.part, result.partCount);
@@ -250,12 +270,7 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
   writeScheduleFile(scheduleFileName(base, parts), comm);
   out << "Partitioning write complete\n";
 
-  std::ostringstream imbalance;
-  imbalance << std::fixed << std::setprecision(4) << result.imbalance;
-  out << "Partition: " << parts << " parts, cut " << result.cut << " edges, largest part "
-      << result.largestPartCells << " cells (imbalance " << imbalance.str()
-      << "), communication graph: " << comm.exchanges.size() << " pairs, max degree " << comm.maxDegree
-      << ", colours " << comm.cycleCount << "\n";
+  printPartitionLine(result, comm, "cells", out);
   const double alpha = cl.messageCost ? cl.messageCost->first : kDefaultAlpha;
   const double beta = cl.messageCost ? cl.messageCost->second : kDefaultBeta;
   const CommunicationCost cost = communicationCost(comm, alpha, beta);

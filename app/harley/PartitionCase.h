@@ -12,6 +12,8 @@
 #include "CommandLine.h"
 #include "io/Grid.h"
 #include "mesh/Mesh.h"
+#include "partition/CommunicationGraph.h"
+#include "partition/Partition.h"
 #include "solution/FlowState.h"
 
 namespace harley::cli {
@@ -29,6 +31,18 @@ bool wantsPvtu(const std::string& path);
 /// True when the run partitions and -o names a .vtu or .pvtu: the partition writes that file itself (with the
 /// parts), so the case must not write it first.
 bool partitionWritesOutput(const CommandLine& cl);
+
+/// The dimension and the type from the flags or the manual's two questions, and the other options from the
+/// flags.
+PartitionOptions askPartitionOptions(const CommandLine& cl, std::istream& in, std::ostream& out);
+
+/// The spectral type's "Fiedler Value = ..." lines (nothing for the other types).
+void printFiedlerValues(const PartitionOptions& options, const PartitionResult& result, std::ostream& out);
+
+/// The summary "Partition: P parts, cut C edges, largest part L UNIT (imbalance I), communication graph:
+/// E pairs, max degree D, colours K".
+void printPartitionLine(const PartitionResult& result, const CommunicationGraph& comm, const char* unit,
+                        std::ostream& out);
 
 /// What is partitioned and what a .vtu / .pvtu carries beside the cells.
 struct PartitionSubject {
