@@ -72,6 +72,8 @@ add_library(harley_core STATIC
   partition/CuthillMcKee.cpp
   partition/Spectral.cpp
   partition/CutRefinement.cpp
+  partition/GraphCoarsening.cpp
+  partition/MultilevelFiedler.cpp
   partition/MetisPartition.cpp
   partition/Partition.cpp
   partition/CommunicationGraph.cpp

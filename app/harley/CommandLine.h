@@ -63,6 +63,7 @@ struct CommandLine {
   std::optional<CuthillMcKeeSplit> cuthillMcKeeSplit;    ///< --cm-split median|level-set
   std::optional<CoordinateAxis> coordinateAxis;          ///< --coordinate-axis alternate|longer
   std::optional<MetisScheme> metisScheme;                ///< --metis-scheme recursive|kway
+  std::optional<SpectralSolver> spectralSolver;          ///< --spectral multilevel|exact
   std::optional<std::pair<double, double>> messageCost;  ///< --message-cost ALPHA,BETA
   std::string inputGraph;  ///< --graph FILE.graph: a METIS/Chaco graph partitioned instead of a mesh
   // Boundary markers and solver formats (issue 18).

@@ -116,6 +116,14 @@ bool parsePartitionOption(const std::string& arg, const std::function<std::strin
       cl.metisScheme = MetisScheme::KWay;
     else
       throw UsageError("--metis-scheme takes recursive or kway, not \"" + v + "\"");
+  } else if (arg == "--spectral") {
+    const std::string v = value("multilevel or exact");
+    if (v == "multilevel")
+      cl.spectralSolver = SpectralSolver::Multilevel;
+    else if (v == "exact")
+      cl.spectralSolver = SpectralSolver::Exact;
+    else
+      throw UsageError("--spectral takes multilevel or exact, not \"" + v + "\"");
   } else if (arg == "--message-cost") {
     const std::string v = value("ALPHA,BETA");
     const std::size_t comma = v.find(',');
@@ -142,7 +150,7 @@ bool partitionWritesOutput(const CommandLine& cl) {
 std::string partitionMisuse(const CommandLine& cl) {
   if (!cl.partition) {
     if (cl.partitionDimension || cl.partitionType || cl.balance || cl.refineCut || cl.cuthillMcKeeSplit ||
-        cl.coordinateAxis || cl.metisScheme || cl.messageCost)
+        cl.coordinateAxis || cl.metisScheme || cl.messageCost || cl.spectralSolver)
       return "the partitioning options (--partition-dim, --partition-type, --balance, --refine-cut, ...) "
              "need -p";
     if (wantsPvtu(cl.outputGrid)) return "a .pvtu output holds one piece per part: give -p";
@@ -201,6 +209,7 @@ PartitionOptions askPartitionOptions(const CommandLine& cl, std::istream& in, st
   if (cl.cuthillMcKeeSplit) options.cuthillMcKeeSplit = *cl.cuthillMcKeeSplit;
   if (cl.coordinateAxis) options.axis = *cl.coordinateAxis;
   if (cl.metisScheme) options.metisScheme = *cl.metisScheme;
+  if (cl.spectralSolver) options.spectralSolver = *cl.spectralSolver;
   if (cl.refineCut && options.method == PartitionMethod::Metis)
     out << "METIS refines its own cuts: --refine-cut is for types 1 to 3.\n";
 

@@ -62,6 +62,22 @@ inline constexpr std::uint32_t kDenseFiedlerLimit = 24;
 FiedlerPair fiedlerPair(const DualGraph& graph, ProgressObserver* progress = nullptr,
                         std::span<const std::uint32_t> eliminationOrder = {});
 
+/// Graphs of more vertices than this are coarsened by the multilevel solve; this many or fewer are solved
+/// exactly (fiedlerPair), and the coarsest level is solved densely.
+inline constexpr std::uint32_t kMultilevelCoarsest = 100;
+
+/// The multilevel Fiedler vector of a CONNECTED graph (Barnard and Simon; MultilevelFiedler.cpp): heavy-edge
+/// coarsening to at most kMultilevelCoarsest vertices, the coarse generalized problem solved densely, then
+/// interpolation and a few LOBPCG steps (Jacobi preconditioned) at every level. `value` is the finest
+/// vector's Rayleigh quotient (an upper bound for lambda_2), `vector` unit, mean zero, sign normalised as
+/// fiedlerPair's; `next` is empty. Small graphs, and graphs that do not coarsen, go to fiedlerPair.
+/// Polls `progress` for cancellation at every step.
+FiedlerPair multilevelFiedler(const DualGraph& graph, ProgressObserver* progress = nullptr);
+
+/// The sign rule of the Fiedler vectors: the first entry at least half the largest in magnitude is made
+/// positive (the vector is negated otherwise).
+void normaliseSign(std::vector<double>& x);
+
 /// A fill-reducing elimination order of the graph's Laplacian: Eigen's approximate minimum degree.
 /// order[k] is the vertex eliminated k-th. The partition driver computes it once for the whole mesh and
 /// factorises every sub-graph in its restriction, which is nearly as good and saves an ordering per

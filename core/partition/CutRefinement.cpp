@@ -14,6 +14,7 @@
 #include <numeric>
 
 #include "partition/Bisection.h"
+#include "partition/GraphCoarsening.h"
 
 namespace harley {
 
@@ -23,19 +24,6 @@ namespace {
 constexpr std::uint32_t kBand = 64;
 // At most this many V-cycles.
 constexpr int kMaxCycles = 6;
-
-// A graph with edge weights (the fine edges a coarse edge stands for), vertex weights and vertex counts
-// (the cells a coarse vertex stands for).
-struct Level {
-  std::vector<std::uint32_t> offsets{0};
-  std::vector<std::uint32_t> adjacency;
-  std::vector<std::uint32_t> edgeWeight;
-  std::vector<std::uint64_t> weight;
-  std::vector<std::uint32_t> count;
-  /// Vertices that never move (the anchors standing for the cells beyond the band).
-  std::vector<std::uint8_t> fixed;
-  std::uint32_t size() const { return static_cast<std::uint32_t>(offsets.size() - 1); }
-};
 
 // Vertices of one side by gain, each bucket a doubly linked list (last in, first out). The per-vertex arrays
 // are shared by both sides and live as long as the level; only the buckets are reset between passes.
@@ -91,7 +79,7 @@ class GainBuckets {
 
 // FM passes on one level; returns the cut (sum of the weights of edges between the sides). Each pass costs
 // in proportion to the boundary, not to the level's size: the boundary list is kept up to date by the moves.
-std::uint64_t fm(const Level& g, std::vector<std::uint8_t>& side, std::uint64_t maxWeight,
+std::uint64_t fm(const WeightedLevel& g, std::vector<std::uint8_t>& side, std::uint64_t maxWeight,
                  std::uint32_t minCount, int maxPasses) {
   const std::uint32_t n = g.size();
   std::int64_t maxGain = 0;
@@ -225,78 +213,6 @@ std::uint64_t fm(const Level& g, std::vector<std::uint8_t>& side, std::uint64_t 
   return cut;
 }
 
-// One round of heavy-edge matching within each side; vertices whose merged weight would pass `cap` stay
-// single. Fills `coarseOf` and returns the coarse level (edge weights summed, no self-loops).
-Level coarsen(const Level& g, const std::vector<std::uint8_t>& side, std::uint64_t cap,
-              std::vector<std::uint32_t>& coarseOf, std::uint64_t seed) {
-  const std::uint32_t n = g.size();
-  // A fixed scrambled visiting order (the same on every run) matches better than the id order.
-  std::vector<std::uint32_t> visit(n);
-  std::iota(visit.begin(), visit.end(), 0u);
-  std::uint64_t state = 0x2545F4914F6CDD1Dull + seed;
-  for (std::uint32_t i = n; i > 1; --i) {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    std::swap(visit[i - 1], visit[(state >> 33) % i]);
-  }
-  coarseOf.assign(n, kNoId);
-  std::uint32_t coarse = 0;
-  for (const std::uint32_t v : visit) {
-    if (coarseOf[v] != kNoId) continue;
-    std::uint32_t mate = kNoId, mateWeight = 0;
-    for (std::uint32_t k = g.offsets[v]; k < g.offsets[v + 1] && !g.fixed[v]; ++k) {
-      const std::uint32_t u = g.adjacency[k];
-      if (coarseOf[u] != kNoId || g.fixed[u] || side[u] != side[v] || g.weight[u] + g.weight[v] > cap)
-        continue;
-      if (mate == kNoId || g.edgeWeight[k] > mateWeight ||
-          (g.edgeWeight[k] == mateWeight && g.weight[u] < g.weight[mate])) {
-        mate = u;
-        mateWeight = g.edgeWeight[k];
-      }
-    }
-    coarseOf[v] = coarse;
-    if (mate != kNoId) coarseOf[mate] = coarse;
-    ++coarse;
-  }
-  // Members of each coarse vertex, then its merged adjacency.
-  std::vector<std::uint32_t> first(coarse + 1, 0), members(n);
-  for (std::uint32_t v = 0; v < n; ++v) ++first[coarseOf[v] + 1];
-  for (std::uint32_t c = 0; c < coarse; ++c) first[c + 1] += first[c];
-  {
-    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-    for (std::uint32_t v = 0; v < n; ++v) members[fill[coarseOf[v]]++] = v;
-  }
-  Level c;
-  c.offsets.assign(coarse + 1, 0);
-  c.weight.assign(coarse, 0);
-  c.count.assign(coarse, 0);
-  c.fixed.assign(coarse, 0);
-  c.adjacency.reserve(g.adjacency.size() / 2);
-  c.edgeWeight.reserve(g.adjacency.size() / 2);
-  std::vector<std::uint32_t> slot(coarse, kNoId);
-  for (std::uint32_t cv = 0; cv < coarse; ++cv) {
-    const std::size_t rowStart = c.adjacency.size();
-    for (std::uint32_t i = first[cv]; i < first[cv + 1]; ++i) {
-      const std::uint32_t v = members[i];
-      c.weight[cv] += g.weight[v];
-      c.count[cv] += g.count[v];
-      c.fixed[cv] |= g.fixed[v];
-      for (std::uint32_t k = g.offsets[v]; k < g.offsets[v + 1]; ++k) {
-        const std::uint32_t cu = coarseOf[g.adjacency[k]];
-        if (cu == cv) continue;
-        if (slot[cu] == kNoId) {
-          slot[cu] = static_cast<std::uint32_t>(c.adjacency.size());
-          c.adjacency.push_back(cu);
-          c.edgeWeight.push_back(0);
-        }
-        c.edgeWeight[slot[cu]] += g.edgeWeight[k];
-      }
-    }
-    for (std::size_t k = rowStart; k < c.adjacency.size(); ++k) slot[c.adjacency[k]] = kNoId;
-    c.offsets[cv + 1] = static_cast<std::uint32_t>(c.adjacency.size());
-  }
-  return c;
-}
-
 }  // namespace
 
 std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,
@@ -329,7 +245,7 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
   std::vector<std::uint32_t> bandId(n, kNoId);
   for (std::uint32_t i = 0; i < nb; ++i) bandId[band[i]] = i;
 
-  Level fine;
+  WeightedLevel fine;
   const std::uint32_t size = nb + (anchored ? 2 : 0);
   fine.offsets.assign(size + 1, 0);
   fine.weight.assign(size, 0);
@@ -390,7 +306,7 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
 
   // V-cycles: coarsen (each cycle matching in another scrambled order, about the current bisection), refine
   // back up; again while a cycle lowers the cut by at least 0.5%, at most kMaxCycles times.
-  std::vector<Level> levels;
+  std::vector<WeightedLevel> levels;
   levels.push_back(std::move(fine));
   std::uint64_t cut = 0;
   for (int cycle = 0; cycle < kMaxCycles; ++cycle) {
@@ -400,8 +316,8 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
     // Coarsen while it pays (at least 10% fewer vertices), down to about 100 vertices.
     while (levels.back().size() > 100) {
       std::vector<std::uint32_t> map;
-      Level next =
-          coarsen(levels.back(), sides.back(), cap, map, std::uint64_t(cycle) * 0x9E3779B97F4A7C15ull);
+      WeightedLevel next = coarsenByMatching(levels.back(), sides.back(), cap, map,
+                                             std::uint64_t(cycle) * 0x9E3779B97F4A7C15ull);
       if (next.size() > 0.9 * levels.back().size()) break;
       std::vector<std::uint8_t> nextSide(next.size());
       for (std::uint32_t v = 0; v < levels.back().size(); ++v) nextSide[map[v]] = sides.back()[v];

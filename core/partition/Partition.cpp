@@ -128,23 +128,12 @@ std::size_t localCut(const DualGraph& g, const std::vector<std::uint8_t>& side) 
   return cut;
 }
 
-// The sign rule of fiedlerPair: the first entry at least half the largest in magnitude is positive.
-void normaliseSign(std::vector<double>& x) {
-  double largest = 0;
-  for (const double v : x) largest = std::max(largest, std::abs(v));
-  for (const double v : x)
-    if (std::abs(v) >= 0.5 * largest) {
-      if (v < 0)
-        for (double& w : x) w = -w;
-      return;
-    }
-}
-
 // Spectral bisection: a connected sub-graph by its Fiedler vector; a disconnected one by its components
 // (heaviest first) into the first half while they fit, the straddling one by its own Fiedler vector.
 // Returns false when the eigen-solve did not converge (the caller falls back on Cuthill-McKee).
-bool spectralSplit(const SubGraph& s, const Target& t, bool keep, std::span<const std::uint32_t> rank,
-                   ProgressObserver* progress, BisectionRecord& record, std::vector<std::uint8_t>& side) {
+bool spectralSplit(const SubGraph& s, const Target& t, bool keep, SpectralSolver solver,
+                   std::span<const std::uint32_t> rank, ProgressObserver* progress, BisectionRecord& record,
+                   std::vector<std::uint8_t>& side) {
   const std::uint32_t n = static_cast<std::uint32_t>(s.cells.size());
   std::vector<std::uint32_t> component;
   const std::uint32_t count = connectedComponents(s.graph, component);
@@ -185,20 +174,27 @@ bool spectralSplit(const SubGraph& s, const Target& t, bool keep, std::span<cons
     for (std::uint32_t v = 0; v < n; ++v)
       if (component[v] == straddler) members.push_back(v);
     if (members.size() >= 2) {
-      // The component's elimination order: the whole mesh's, restricted to it.
-      std::vector<std::uint32_t> byRank(members.size());
-      for (std::uint32_t i = 0; i < byRank.size(); ++i) byRank[i] = i;
-      std::sort(byRank.begin(), byRank.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return rank[s.cells[members[a]]] < rank[s.cells[members[b]]];
-      });
+      // The exact solve's elimination order: the whole mesh's, restricted to the component.
+      std::vector<std::uint32_t> byRank;
+      if (solver == SpectralSolver::Exact) {
+        byRank.resize(members.size());
+        for (std::uint32_t i = 0; i < byRank.size(); ++i) byRank[i] = i;
+        std::sort(byRank.begin(), byRank.end(), [&](std::uint32_t a, std::uint32_t b) {
+          return rank[s.cells[members[a]]] < rank[s.cells[members[b]]];
+        });
+      }
+      const auto solve = [&](const DualGraph& g) {
+        return solver == SpectralSolver::Exact ? fiedlerPair(g, progress, byRank)
+                                               : multilevelFiedler(g, progress);
+      };
       FiedlerPair pair;
       if (count == 1) {
-        pair = fiedlerPair(s.graph, progress, byRank);
+        pair = solve(s.graph);
       } else {
         std::vector<std::uint32_t> localOf(n, kNoId);
         const SubGraph piece = induced(s.graph, s.weight, members, localOf);
         forget(members, localOf);
-        pair = fiedlerPair(piece.graph, progress, byRank);
+        pair = solve(piece.graph);
       }
       if (!pair.converged) return false;
       record.fiedlerValue = pair.value;
@@ -322,9 +318,10 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
   ProgressTicker ticker(options.progress, "partition", std::size_t(n) * dim, 1);
   std::size_t placed = 0;
   std::vector<std::uint8_t> side;
-  // Spectral bisection factorises every sub-graph's Laplacian in the whole mesh's minimum degree order.
+  // The exact spectral solve factorises every sub-graph's Laplacian in the whole mesh's minimum degree order.
   std::vector<std::uint32_t> rank;
-  if (options.method == PartitionMethod::Spectral && dim > 0) {
+  if (options.method == PartitionMethod::Spectral && options.spectralSolver == SpectralSolver::Exact &&
+      dim > 0) {
     const std::vector<std::uint32_t> order = minimumDegreeOrder(graph);
     rank.resize(n);
     for (std::uint32_t k = 0; k < n; ++k) rank[order[k]] = k;
@@ -361,7 +358,8 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
           cuthillMcKeeSplit(s, options.cuthillMcKeeSplit, t, side);
           break;
         case PartitionMethod::Spectral:
-          if (!spectralSplit(s, t, options.keepFiedlerVectors, rank, options.progress, rec, side)) {
+          if (!spectralSplit(s, t, options.keepFiedlerVectors, options.spectralSolver, rank, options.progress,
+                             rec, side)) {
             ++r.spectralFallbacks;
             rec.fiedlerValue = std::numeric_limits<double>::quiet_NaN();
             cuthillMcKeeSplit(s, CuthillMcKeeSplit::Median, t, side);

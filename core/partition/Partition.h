@@ -45,6 +45,16 @@ enum class CuthillMcKeeSplit {
 
 enum class MetisScheme { RecursiveBisection, KWay };
 
+/// How the spectral type finds each Fiedler vector.
+enum class SpectralSolver {
+  /// Coarsen, solve the coarsest graph, interpolate and refine level by level (Barnard and Simon;
+  /// multilevelFiedler): the default. Its Fiedler value is the Rayleigh quotient of the vector found.
+  Multilevel,
+  /// Shift-invert Lanczos with a sparse LDLT factorisation of the whole sub-graph (fiedlerPair): lambda_2
+  /// to 1e-9, as the manual prints it.
+  Exact,
+};
+
 /// The largest dimension: 2^12 = 4096 parts.
 inline constexpr int kMaxPartitionDimension = 12;
 
@@ -56,6 +66,7 @@ struct PartitionOptions {
   CoordinateAxis axis = CoordinateAxis::Alternate;
   CuthillMcKeeSplit cuthillMcKeeSplit = CuthillMcKeeSplit::Median;
   MetisScheme metisScheme = MetisScheme::RecursiveBisection;
+  SpectralSolver spectralSolver = SpectralSolver::Multilevel;
   /// Fiduccia-Mattheyses refinement of the cut after every bisection (the first three methods).
   bool refineCut = false;
   /// The load imbalance the cut refinement and METIS may use: every part's weight stays within

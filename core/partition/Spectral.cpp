@@ -67,17 +67,6 @@ class DeflatedShiftInvert {
   mutable std::size_t operations_ = 0;
 };
 
-void normaliseSign(std::vector<double>& x) {
-  double largest = 0;
-  for (const double v : x) largest = std::max(largest, std::abs(v));
-  for (const double v : x)
-    if (std::abs(v) >= 0.5 * largest) {
-      if (v < 0)
-        for (double& w : x) w = -w;
-      return;
-    }
-}
-
 // Projects out the constant vector and scales to unit length.
 void deflateAndNormalise(std::vector<double>& x) {
   double mean = 0;
@@ -125,6 +114,17 @@ FiedlerPair denseFiedler(const DualGraph& g) {
 }
 
 }  // namespace
+
+void normaliseSign(std::vector<double>& x) {
+  double largest = 0;
+  for (const double v : x) largest = std::max(largest, std::abs(v));
+  for (const double v : x)
+    if (std::abs(v) >= 0.5 * largest) {
+      if (v < 0)
+        for (double& w : x) w = -w;
+      return;
+    }
+}
 
 std::vector<std::uint32_t> minimumDegreeOrder(const DualGraph& g) {
   const std::uint32_t n = g.vertexCount();

@@ -44,6 +44,7 @@ struct Method {
   MetisScheme scheme = MetisScheme::RecursiveBisection;
   CuthillMcKeeSplit split = CuthillMcKeeSplit::Median;
   bool slow = false;
+  SpectralSolver solver = SpectralSolver::Multilevel;
 };
 
 const std::vector<Method> kMethods = {
@@ -58,6 +59,8 @@ const std::vector<Method> kMethods = {
     {"spectral", PartitionMethod::Spectral, false, MetisScheme::RecursiveBisection, CuthillMcKeeSplit::Median,
      true},
     {"spectral + FM", PartitionMethod::Spectral, true},
+    {"exact spectral + FM", PartitionMethod::Spectral, true, MetisScheme::RecursiveBisection,
+     CuthillMcKeeSplit::Median, false, SpectralSolver::Exact},
 };
 
 std::vector<std::size_t> numberList(const std::string& s) {
@@ -178,6 +181,7 @@ int main(int argc, char** argv) {
           o.refineCut = kMethods[m].refine;
           o.metisScheme = kMethods[m].scheme;
           o.cuthillMcKeeSplit = kMethods[m].split;
+          o.spectralSolver = kMethods[m].solver;
           for (int rep = 0; rep < reps; ++rep) {
             const auto t0 = Clock::now();
             PartitionResult r = partitionGraph(graph, weights, centroids, o);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -125,6 +126,30 @@ TEST(HarleyGraphCli, EveryGraphTypeWritesOnePartPerVertexAndTheSummaryItsCounts)
               std::string::npos)
         << run.out;
   }
+}
+
+// The first Fiedler value printed: the exact solver's -lambda_2, the multilevel solve's -(its Rayleigh
+// quotient), which lies above lambda_2 and within 3% of it on this airfoil graph.
+TEST(HarleyGraphCli, SpectralPrintsTheExactOrTheMultilevelFiedlerValue) {
+  const std::string dir = test::scratchDirectory("HarleyGraphCli.Fiedler");
+  const std::string graph = test::testDataPath("walshaw/3elt.graph");
+  const std::regex fiedler(R"(Fiedler Value = (-\d\.\d{14}E[-+]\d\d)\n)");
+  std::map<std::string, double> value;
+  for (const std::string solver : {"exact", "multilevel"}) {
+    const Outcome run =
+        harley(dir, "--graph " + graph + " -p --partition-dim 1 --partition-type 3 --spectral " + solver +
+                        " -o " + solver);
+    ASSERT_EQ(run.exitCode, 0) << run.out;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(run.out, m, fiedler)) << run.out;
+    value[solver] = -std::stod(m[1]);
+  }
+  EXPECT_NEAR(value["exact"], 2.28292851810109e-03, 1e-15);
+  EXPECT_GE(value["multilevel"], value["exact"] * (1 - 1e-12));
+  EXPECT_LE(value["multilevel"], value["exact"] * 1.03);
+  EXPECT_EQ(
+      harley(dir, "--graph " + graph + " -p --partition-dim 1 --partition-type 3 --spectral fast").exitCode,
+      2);
 }
 
 TEST(HarleyGraphCli, RefusesBadGraphsAndMeshOptionsWritingNothing) {

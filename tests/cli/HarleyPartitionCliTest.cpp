@@ -159,7 +159,7 @@ TEST(HarleyPartitionCli, SpectralAfterCase3PrintsTheManualsOutputAndWritesConsis
   const Outcome run =
       harley(dir,
              "-i channel.input -o channel.grid --max-cells 700 --smooth-iters 0 -p --partition-dim 3 "
-             "--partition-type spectral");
+             "--partition-type spectral --spectral exact");
   ASSERT_EQ(run.exitCode, 0) << run.out;
   EXPECT_NE(run.out.find("Grid write complete\nnumber of partitions = 8\n"), std::string::npos) << run.out;
   EXPECT_EQ(run.out.find("Enter dimension of coloring:"), std::string::npos)

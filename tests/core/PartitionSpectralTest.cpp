@@ -1,6 +1,8 @@
 // Spectral partitioning: lambda_2 and the Fiedler vector against Eigen's dense solver on small graphs
 // (residual, orthogonality to the constant vector), disconnected graphs, symmetric graphs whose lambda_2 is
-// repeated, and the driver's first Fiedler value equal to the whole mesh's lambda_2.
+// repeated, and the driver's first Fiedler value equal to the whole mesh's lambda_2 (the exact solver); the
+// multilevel solve against the exact one where the spectral gap is clear (the angle between the vectors,
+// the Rayleigh quotient, the cut), its determinism, its cancellation and the partitions it gives.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -13,6 +15,7 @@
 #include "partition/Bisection.h"
 #include "partition/Partition.h"
 #include "refine/Refinement.h"
+#include "util/Errors.h"
 
 namespace harley {
 namespace {
@@ -130,6 +133,7 @@ TEST(PartitionSpectral, RepeatedLambda2GivesAnEigenvectorAndABalancedSplit) {
     o.method = PartitionMethod::Spectral;
     o.dimension = 2;
     o.refineCut = refine;
+    o.spectralSolver = SpectralSolver::Exact;  // lambda_2 to 1e-8 is the exact solver's
     const std::vector<std::uint32_t> w(n, 1);
     const PartitionResult r = partitionGraph(g, w, {}, o);
     EXPECT_NEAR(r.bisections[0].fiedlerValue, dense.eigenvalues()(1), 1e-8);
@@ -192,6 +196,7 @@ TEST(PartitionSpectral, TheFirstFiedlerValueIsTheWholeMeshsLambda2InBreadthFirst
   o.method = PartitionMethod::Spectral;
   o.dimension = 3;
   o.keepFiedlerVectors = true;
+  o.spectralSolver = SpectralSolver::Exact;  // the manual's values: lambda_2 itself
   const PartitionResult r = partitionGrid(g, o);
   ASSERT_EQ(r.bisections.size(), 7u);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense(laplacian(g.cellCount, gridEdges(g)));
@@ -223,6 +228,108 @@ TEST(PartitionSpectral, TheFirstFiedlerValueIsTheWholeMeshsLambda2InBreadthFirst
   if (connectedComponents(graphFromEdges(std::uint32_t(half.size()), sub), comp) == 1) {
     EXPECT_NEAR(r.fiedlerValues()[1], halfDense.eigenvalues()(1), 1e-9);
   }
+}
+
+// A rectangle 3 x 1: lambda_3 / lambda_2 is near 4 (the modes along the long side), a clear gap.
+Grid longRectangle(std::size_t cells) { return meshOf({{{0, 0}, {3, 0}, {3, 1}, {0, 1}}}, {true}, cells); }
+
+TEST(PartitionSpectral, MultilevelFiedlerVectorIsNearTheExactOneWhereTheGapIsClear) {
+  for (const std::size_t cells : {3000u, 20000u}) {
+    const Grid g = longRectangle(cells);
+    const DualGraph graph = dualGraph(g);
+    ASSERT_GT(graph.vertexCount(), 4 * kMultilevelCoarsest);  // the multilevel path, not the exact one
+    const FiedlerPair exact = fiedlerPair(graph);
+    ASSERT_TRUE(exact.converged);
+    ASSERT_GT(exact.nextValue, 2.0 * exact.value);
+    const FiedlerPair ml = multilevelFiedler(graph);
+    ASSERT_TRUE(ml.converged);
+    ASSERT_EQ(ml.vector.size(), graph.vertexCount());
+    double dot = 0, norm = 0, mean = 0;
+    for (std::uint32_t v = 0; v < graph.vertexCount(); ++v) {
+      dot += ml.vector[v] * exact.vector[v];
+      norm += ml.vector[v] * ml.vector[v];
+      mean += ml.vector[v];
+    }
+    EXPECT_NEAR(norm, 1.0, 1e-12);
+    EXPECT_NEAR(mean, 0.0, 1e-9);
+    // Both vectors are sign normalised alike, so the cosine is near +1: within 5 degrees.
+    EXPECT_GT(dot, std::cos(5.0 * std::acos(-1.0) / 180.0)) << cells << " cells";
+    // The Rayleigh quotient of the vector, recomputed here from the graph: above lambda_2, within 3%.
+    double rq = 0;
+    for (std::uint32_t v = 0; v < graph.vertexCount(); ++v)
+      for (const std::uint32_t u : graph.neighbours(v))
+        if (u > v) rq += (ml.vector[v] - ml.vector[u]) * (ml.vector[v] - ml.vector[u]);
+    EXPECT_NEAR(ml.value, rq, 1e-9 * rq);
+    EXPECT_GE(ml.value, exact.value * (1 - 1e-9));
+    EXPECT_LE(ml.value, exact.value * 1.03);
+    // Deterministic: the same vector bit for bit.
+    EXPECT_EQ(multilevelFiedler(graph).vector, ml.vector);
+  }
+}
+
+// Every cell in a part below partCount, the cut recounted from the grid's edges, the balance within the
+// tolerance (save one cell per bisection).
+void expectValidPartition(const Grid& g, const PartitionOptions& o, const PartitionResult& r) {
+  ASSERT_EQ(r.part.size(), g.cellCount);
+  std::vector<std::uint32_t> cells(r.partCount, 0);
+  for (const std::uint32_t p : r.part) {
+    ASSERT_LT(p, r.partCount);
+    ++cells[p];
+  }
+  std::size_t cut = 0;
+  for (const auto& [a, b] : gridEdges(g)) cut += r.part[a] != r.part[b];
+  EXPECT_EQ(cut, r.cut);
+  const double average = double(g.cellCount) / r.partCount;
+  for (const std::uint32_t c : cells) EXPECT_LE(c, average * (1 + o.tolerance) + o.dimension);
+}
+
+TEST(PartitionSpectral, MultilevelSpectralCutsAreWithinAFewPercentOfTheExactOnes) {
+  const Grid g = longRectangle(20000);
+  for (const bool refine : {false, true}) {
+    PartitionOptions o;
+    o.method = PartitionMethod::Spectral;
+    o.dimension = 3;
+    o.refineCut = refine;
+    o.spectralSolver = SpectralSolver::Exact;
+    const PartitionResult exact = partitionGrid(g, o);
+    o.spectralSolver = SpectralSolver::Multilevel;
+    const PartitionResult ml = partitionGrid(g, o);
+    expectValidPartition(g, o, exact);
+    expectValidPartition(g, o, ml);
+    EXPECT_LE(double(ml.cut), 1.05 * double(exact.cut)) << (refine ? "with" : "without") << " FM";
+    EXPECT_EQ(ml.spectralFallbacks, 0u);
+    // The printed value of a multilevel bisection is its Rayleigh quotient: at or above the exact lambda_2.
+    EXPECT_GE(ml.fiedlerValues()[0], exact.fiedlerValues()[0] * (1 - 1e-9));
+    EXPECT_EQ(partitionGrid(g, o).part, ml.part);  // reproducible
+  }
+}
+
+class StopAfter : public ProgressObserver {
+ public:
+  explicit StopAfter(int polls) : left_(polls) {}
+  void progress(std::string_view, std::size_t, std::size_t) override { ++reports; }
+  bool cancelRequested() const override { return --left_ < 0; }
+  int reports = 0;
+
+ private:
+  mutable int left_;
+};
+
+TEST(PartitionSpectral, MultilevelSolveReportsProgressAndStopsWhenAskedTo) {
+  const Grid g = longRectangle(5000);
+  const DualGraph graph = dualGraph(g);
+  StopAfter soon(3);  // inside the first solve: it polls at every coarsening and every LOBPCG step
+  EXPECT_THROW(multilevelFiedler(graph, &soon), OperationCancelled);
+  PartitionOptions o;
+  o.method = PartitionMethod::Spectral;
+  o.dimension = 2;
+  StopAfter never(1 << 30);
+  o.progress = &never;
+  partitionGrid(g, o);
+  EXPECT_GE(never.reports, 3);
+  StopAfter early(5);
+  o.progress = &early;
+  EXPECT_THROW(partitionGrid(g, o), OperationCancelled);
 }
 
 }  // namespace

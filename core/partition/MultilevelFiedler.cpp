@@ -1,0 +1,278 @@
+// The multilevel Fiedler vector (Barnard and Simon, 1994): the graph is coarsened by heavy-edge matching
+// (the partitioners' one coarsening, GraphCoarsening.h) to at most kMultilevelCoarsest vertices, where the
+// coarse problem is solved exactly and densely; the vector is then interpolated up level by level (every
+// fine vertex takes its coarse vertex's entry) and refined at each level by a few steps of LOBPCG
+// (Knyazev's locally optimal block preconditioned conjugate gradient, block size one, Jacobi
+// preconditioner) started from the interpolated vector.
+//
+// Level l's problem is the Galerkin projection of the fine one: with P the 0/1 interpolation, P^T L P is
+// the Laplacian of the coarse graph with summed edge weights and P^T P = M the diagonal of the cells each
+// coarse vertex stands for, so the coarse problem is L_c x = lambda M x, M-orthogonal to the constant
+// vector. The Rayleigh quotient of the finest vector, x^T L x / x^T x >= lambda_2, is the value returned.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "partition/Bisection.h"
+#include "partition/GraphCoarsening.h"
+#include "util/Errors.h"
+
+namespace harley {
+
+namespace {
+
+// LOBPCG steps per level at most, and the relative residual at which a level stops early.
+constexpr int kStepsPerLevel = 30;
+// Levels of more vertices than kFineLevel take only kFineSteps: what interpolation leaves there is rough,
+// which a few Jacobi-preconditioned steps remove; the smooth part was settled on the coarser levels.
+constexpr int kFineSteps = 4;
+constexpr std::uint32_t kFineLevel = 1000;
+constexpr double kResidualTolerance = 1e-3;
+// The third pair is refined too when the coarsest level's lambda_3 is within this factor of its lambda_2.
+constexpr double kFollowThird = 1.3;
+
+struct Problem {
+  const WeightedLevel& graph;
+  std::vector<double> degree;  // weighted degree: the Laplacian's diagonal
+  double totalMass = 0;
+
+  explicit Problem(const WeightedLevel& g) : graph(g), degree(g.size(), 0.0) {
+    for (std::uint32_t v = 0; v < g.size(); ++v) {
+      for (std::uint32_t k = g.offsets[v]; k < g.offsets[v + 1]; ++k) degree[v] += g.edgeWeight[k];
+      totalMass += g.count[v];
+    }
+  }
+  std::uint32_t size() const { return graph.size(); }
+  double mass(std::uint32_t v) const { return graph.count[v]; }
+
+  void laplacian(const std::vector<double>& x, std::vector<double>& y) const {
+    y.resize(x.size());
+    for (std::uint32_t v = 0; v < size(); ++v) {
+      double s = degree[v] * x[v];
+      for (std::uint32_t k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k)
+        s -= graph.edgeWeight[k] * x[graph.adjacency[k]];
+      y[v] = s;
+    }
+  }
+  double dotM(const std::vector<double>& a, const std::vector<double>& b) const {
+    double s = 0;
+    for (std::uint32_t v = 0; v < size(); ++v) s += mass(v) * a[v] * b[v];
+    return s;
+  }
+  // Removes the constant vector's M-component.
+  void deflate(std::vector<double>& x) const {
+    double s = 0;
+    for (std::uint32_t v = 0; v < size(); ++v) s += mass(v) * x[v];
+    const double mean = s / totalMass;
+    for (double& e : x) e -= mean;
+  }
+};
+
+// A vector with its image under L, kept together through the linear combinations.
+struct Pair {
+  std::vector<double> v, lv;
+};
+
+void axpy(double a, const Pair& x, Pair& y) {
+  for (std::size_t i = 0; i < y.v.size(); ++i) {
+    y.v[i] += a * x.v[i];
+    y.lv[i] += a * x.lv[i];
+  }
+}
+void scale(double a, Pair& x) {
+  for (double& e : x.v) e *= a;
+  for (double& e : x.lv) e *= a;
+}
+
+// M-orthonormalises `basis` in order (modified Gram-Schmidt), dropping vectors that (nearly) vanish.
+void orthonormalise(const Problem& p, std::vector<Pair>& basis) {
+  std::vector<Pair> kept;
+  for (Pair& b : basis) {
+    const double before = std::sqrt(std::max(0.0, p.dotM(b.v, b.v)));
+    if (!(before > 0)) continue;
+    for (const Pair& k : kept) axpy(-p.dotM(k.v, b.v), k, b);
+    const double norm = std::sqrt(std::max(0.0, p.dotM(b.v, b.v)));
+    if (!(norm > 1e-10 * before)) continue;
+    scale(1.0 / norm, b);
+    kept.push_back(std::move(b));
+  }
+  basis = std::move(kept);
+}
+
+// LOBPCG on L x = lambda M x from x (deflated, any scale); returns the Rayleigh quotient. Counts the
+// Laplacian products in `products`.
+double lobpcg(const Problem& p, std::vector<double>& x, const std::vector<double>* against,
+              ProgressObserver* progress, std::size_t& products) {
+  const std::uint32_t n = p.size();
+  // Removes the constant vector's and `against`'s M-components (`against` M-unit and mean zero).
+  const double againstNorm = against ? p.dotM(*against, *against) : 0.0;
+  const auto deflate = [&](std::vector<double>& y) {
+    p.deflate(y);
+    if (againstNorm > 0) {
+      const double c = p.dotM(*against, y) / againstNorm;
+      for (std::uint32_t v = 0; v < n; ++v) y[v] -= c * (*against)[v];
+    }
+  };
+  Pair cur{x, {}};
+  deflate(cur.v);
+  p.laplacian(cur.v, cur.lv);
+  ++products;
+  {
+    std::vector<Pair> one{std::move(cur)};
+    orthonormalise(p, one);
+    if (one.empty()) return 0.0;
+    cur = std::move(one.front());
+  }
+  Pair dir;  // the previous step's direction (empty at the start)
+  double rho = 0;
+  for (std::uint32_t v = 0; v < n; ++v) rho += cur.v[v] * cur.lv[v];
+  const int steps = n > kFineLevel ? kFineSteps : kStepsPerLevel;
+  for (int step = 0; step < steps; ++step) {
+    if (progress && progress->cancelRequested()) throw OperationCancelled();
+    // The residual r = L x - rho M x, its size in the M^-1 norm, and the preconditioned w = D^-1 r.
+    Pair w{std::vector<double>(n), {}};
+    double residual = 0;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      const double r = cur.lv[v] - rho * p.mass(v) * cur.v[v];
+      residual += r * r / p.mass(v);
+      w.v[v] = p.degree[v] > 0 ? r / p.degree[v] : r;
+    }
+    if (std::sqrt(residual) <= kResidualTolerance * rho) break;
+    deflate(w.v);
+    p.laplacian(w.v, w.lv);
+    ++products;
+    std::vector<Pair> basis;
+    basis.push_back(cur);
+    basis.push_back(std::move(w));
+    if (!dir.v.empty()) basis.push_back(dir);
+    orthonormalise(p, basis);
+    const int k = static_cast<int>(basis.size());
+    Eigen::MatrixXd a(k, k);
+    for (int i = 0; i < k; ++i)
+      for (int j = i; j < k; ++j) {
+        double s = 0;
+        for (std::uint32_t v = 0; v < n; ++v) s += basis[i].v[v] * basis[j].lv[v];
+        a(i, j) = a(j, i) = s;
+      }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> small(a);
+    const Eigen::VectorXd c = small.eigenvectors().col(0);
+    // The new direction: the part of the step outside the current vector.
+    Pair next{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+    Pair move{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+    for (int i = 0; i < k; ++i) {
+      axpy(c(i), basis[i], next);
+      if (i > 0) axpy(c(i), basis[i], move);
+    }
+    rho = small.eigenvalues()(0);
+    cur = std::move(next);
+    dir = std::move(move);
+  }
+  x = std::move(cur.v);
+  return rho;
+}
+
+// The dense generalized problem at the coarsest level: the second and third pairs of L x = lambda M x.
+struct CoarsePairs {
+  std::vector<double> second, third;
+  double secondValue = 0, thirdValue = std::numeric_limits<double>::infinity();
+};
+CoarsePairs coarsestPairs(const WeightedLevel& g) {
+  const std::uint32_t n = g.size();
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(n, n), m = Eigen::MatrixXd::Zero(n, n);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    m(v, v) = g.count[v];
+    for (std::uint32_t k = g.offsets[v]; k < g.offsets[v + 1]; ++k) {
+      l(v, g.adjacency[k]) -= g.edgeWeight[k];
+      l(v, v) += g.edgeWeight[k];
+    }
+  }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(l, m);
+  CoarsePairs c;
+  const Eigen::VectorXd x = solver.eigenvectors().col(1);
+  c.second.assign(x.data(), x.data() + n);
+  c.secondValue = solver.eigenvalues()(1);
+  if (n >= 3) {
+    const Eigen::VectorXd y = solver.eigenvectors().col(2);
+    c.third.assign(y.data(), y.data() + n);
+    c.thirdValue = solver.eigenvalues()(2);
+  }
+  return c;
+}
+
+// Unit length and mean zero (M = I at level 0), then the fiedlerPair sign rule.
+void finish(std::vector<double>& x) {
+  double mean = 0, norm = 0;
+  for (const double e : x) mean += e;
+  mean /= static_cast<double>(x.size());
+  for (double& e : x) {
+    e -= mean;
+    norm += e * e;
+  }
+  norm = std::sqrt(norm);
+  if (norm > 0)
+    for (double& e : x) e /= norm;
+  normaliseSign(x);
+}
+
+}  // namespace
+
+FiedlerPair multilevelFiedler(const DualGraph& g, ProgressObserver* progress) {
+  const std::uint32_t n = g.vertexCount();
+  if (n <= kMultilevelCoarsest) return fiedlerPair(g, progress);
+  // The hierarchy: level 0 is the graph itself (unit edges, unit masses).
+  std::vector<WeightedLevel> levels(1);
+  levels[0].offsets = g.offsets;
+  levels[0].adjacency = g.adjacency;
+  levels[0].edgeWeight.assign(g.adjacency.size(), 1);
+  levels[0].weight.assign(n, 1);
+  levels[0].count.assign(n, 1);
+  levels[0].fixed.assign(n, 0);
+  std::vector<std::vector<std::uint32_t>> coarseOf;
+  while (levels.back().size() > kMultilevelCoarsest) {
+    if (progress && progress->cancelRequested()) throw OperationCancelled();
+    const std::vector<std::uint8_t> oneSide(levels.back().size(), 0);
+    std::vector<std::uint32_t> map;
+    WeightedLevel next = coarsenByMatching(levels.back(), oneSide, std::numeric_limits<std::uint64_t>::max(),
+                                           map, levels.size() * 0x9E3779B97F4A7C15ull);
+    if (next.size() > 0.9 * levels.back().size()) break;  // matching no longer pays (a star, say)
+    levels.push_back(std::move(next));
+    coarseOf.push_back(std::move(map));
+  }
+  // A graph that will not coarsen far enough is solved exactly.
+  if (levels.back().size() > 4 * kMultilevelCoarsest) return fiedlerPair(g, progress);
+
+  FiedlerPair r;
+  const CoarsePairs coarse = coarsestPairs(levels.back());
+  std::vector<double> x = coarse.second, y = coarse.third;
+  // lambda_3 is followed too when the coarse problem says it may be near lambda_2 (the caller then searches
+  // the plane of the two vectors, as it does for the exact pair).
+  const bool withThird = !y.empty() && coarse.thirdValue <= kFollowThird * coarse.secondValue;
+  double rho = 0, rho3 = std::numeric_limits<double>::infinity();
+  for (std::size_t l = levels.size(); l-- > 0;) {
+    if (l + 1 < levels.size()) {
+      const auto up = [&](std::vector<double>& z) {
+        std::vector<double> fine(levels[l].size());
+        for (std::uint32_t v = 0; v < levels[l].size(); ++v) fine[v] = z[coarseOf[l][v]];
+        z = std::move(fine);
+      };
+      up(x);
+      if (withThird) up(y);
+    }
+    const Problem problem(levels[l]);
+    rho = lobpcg(problem, x, nullptr, progress, r.operations);
+    if (withThird) rho3 = lobpcg(problem, y, &x, progress, r.operations);
+  }
+  r.value = std::max(0.0, rho);
+  r.vector = std::move(x);
+  finish(r.vector);
+  if (withThird) {
+    r.nextValue = std::max(r.value, rho3);
+    r.next = std::move(y);
+    finish(r.next);
+  }
+  r.converged = std::isfinite(r.value);
+  return r;
+}
+
+}  // namespace harley
