@@ -336,6 +336,8 @@ std::string usageText() {
              "(coarsened,\n"
              "                           refined level by level; prints its Rayleigh quotient) or exact\n"
              "                           (shift-invert, the manual's values)      <default:multilevel>\n"
+             "    --imbalance T          Case 5: every part within (1 + T) of the average load, for cut\n"
+             "                           refinement and METIS                       <default:0.03>\n"
              "    --message-cost A,B     Case 5: a message costs A + B * its shared vertices "
              "<default:1,0.01>\n"
              "                           (-p after Cases 1 to 4, or on a grid read with -ig; the part file\n"

@@ -64,6 +64,7 @@ struct CommandLine {
   std::optional<CoordinateAxis> coordinateAxis;          ///< --coordinate-axis alternate|longer
   std::optional<MetisScheme> metisScheme;                ///< --metis-scheme recursive|kway
   std::optional<SpectralSolver> spectralSolver;          ///< --spectral multilevel|exact
+  std::optional<double> imbalance;                       ///< --imbalance T (the load tolerance, 0.03)
   std::optional<std::pair<double, double>> messageCost;  ///< --message-cost ALPHA,BETA
   std::string inputGraph;  ///< --graph FILE.graph: a METIS/Chaco graph partitioned instead of a mesh
   // Boundary markers and solver formats (issue 18).

@@ -124,6 +124,15 @@ bool parsePartitionOption(const std::string& arg, const std::function<std::strin
       cl.spectralSolver = SpectralSolver::Exact;
     else
       throw UsageError("--spectral takes multilevel or exact, not \"" + v + "\"");
+  } else if (arg == "--imbalance") {
+    const std::string v = value("a tolerance such as 0.03");
+    char* end = nullptr;
+    const double t = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end != '\0' || !(t >= 0 && t <= 1))
+      throw UsageError(
+          "--imbalance takes a tolerance from 0 to 1 (0.03: parts within 3% of the average), not \"" + v +
+          "\"");
+    cl.imbalance = t;
   } else if (arg == "--message-cost") {
     const std::string v = value("ALPHA,BETA");
     const std::size_t comma = v.find(',');
@@ -150,7 +159,7 @@ bool partitionWritesOutput(const CommandLine& cl) {
 std::string partitionMisuse(const CommandLine& cl) {
   if (!cl.partition) {
     if (cl.partitionDimension || cl.partitionType || cl.balance || cl.refineCut || cl.cuthillMcKeeSplit ||
-        cl.coordinateAxis || cl.metisScheme || cl.messageCost || cl.spectralSolver)
+        cl.coordinateAxis || cl.metisScheme || cl.messageCost || cl.spectralSolver || cl.imbalance)
       return "the partitioning options (--partition-dim, --partition-type, --balance, --refine-cut, ...) "
              "need -p";
     if (wantsPvtu(cl.outputGrid)) return "a .pvtu output holds one piece per part: give -p";
@@ -210,6 +219,7 @@ PartitionOptions askPartitionOptions(const CommandLine& cl, std::istream& in, st
   if (cl.coordinateAxis) options.axis = *cl.coordinateAxis;
   if (cl.metisScheme) options.metisScheme = *cl.metisScheme;
   if (cl.spectralSolver) options.spectralSolver = *cl.spectralSolver;
+  if (cl.imbalance) options.tolerance = *cl.imbalance;
   if (cl.refineCut && options.method == PartitionMethod::Metis)
     out << "METIS refines its own cuts: --refine-cut is for types 1 to 3.\n";
 

@@ -26,8 +26,8 @@ namespace {
 constexpr int kStepsPerLevel = 30;
 // Levels of more vertices than kFineLevel take only kFineSteps: what interpolation leaves there is rough,
 // which a few Jacobi-preconditioned steps remove; the smooth part was settled on the coarser levels.
-constexpr int kFineSteps = 4;
-constexpr std::uint32_t kFineLevel = 1000;
+constexpr int kFineSteps = 6;
+constexpr std::uint32_t kFineLevel = 20000;
 constexpr double kResidualTolerance = 1e-3;
 // The third pair is refined too when the coarsest level's lambda_3 is within this factor of its lambda_2.
 constexpr double kFollowThird = 1.3;

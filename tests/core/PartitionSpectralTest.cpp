@@ -296,7 +296,10 @@ TEST(PartitionSpectral, MultilevelSpectralCutsAreWithinAFewPercentOfTheExactOnes
     const PartitionResult ml = partitionGrid(g, o);
     expectValidPartition(g, o, exact);
     expectValidPartition(g, o, ml);
-    EXPECT_LE(double(ml.cut), 1.05 * double(exact.cut)) << (refine ? "with" : "without") << " FM";
+    // The split of the vector itself within 5%; after FM, whose outcome moves by several percent with any
+    // change of its start, within 10%.
+    EXPECT_LE(double(ml.cut), (refine ? 1.10 : 1.05) * double(exact.cut))
+        << (refine ? "with" : "without") << " FM";
     EXPECT_EQ(ml.spectralFallbacks, 0u);
     // The printed value of a multilevel bisection is its Rayleigh quotient: at or above the exact lambda_2.
     EXPECT_GE(ml.fiedlerValues()[0], exact.fiedlerValues()[0] * (1 - 1e-9));

@@ -144,6 +144,7 @@ class PartitionInspectionTest : public QObject {
     auto* axis = panelWidget<QComboBox>("coordinateAxis");
     auto* split = panelWidget<QComboBox>("cmSplit");
     auto* scheme = panelWidget<QComboBox>("metisScheme");
+    auto* solver = panelWidget<QComboBox>("spectralSolver");
     struct Case {
       PartitionMethod method;
       QComboBox* box;
@@ -157,6 +158,8 @@ class PartitionInspectionTest : public QObject {
          [](PartitionOptions& o) { o.cuthillMcKeeSplit = CuthillMcKeeSplit::LevelSet; }},
         {PartitionMethod::Metis, scheme, int(MetisScheme::KWay),
          [](PartitionOptions& o) { o.metisScheme = MetisScheme::KWay; }},
+        {PartitionMethod::Spectral, solver, int(SpectralSolver::Exact),
+         [](PartitionOptions& o) { o.spectralSolver = SpectralSolver::Exact; }},
     };
     // 16 parts: enough levels for each choice to tell.
     auto* dimension = panelWidget<QSpinBox>("partitionDimension");
@@ -167,7 +170,7 @@ class PartitionInspectionTest : public QObject {
     for (const Case& c : cases) {
       chooseByKeys(method, int(c.method));
       // Only the method's own choice is offered with it.
-      for (QComboBox* box : {axis, split, scheme}) QCOMPARE(box->isEnabled(), box == c.box);
+      for (QComboBox* box : {axis, split, scheme, solver}) QCOMPARE(box->isEnabled(), box == c.box);
       chooseByKeys(c.box, c.choice);
       QTest::mouseClick(panelWidget<QPushButton>("partitionRun"), Qt::LeftButton);
       QTRY_VERIFY(!window_->job()->isRunning());
@@ -191,6 +194,7 @@ class PartitionInspectionTest : public QObject {
     QCOMPARE(kept.axis, CoordinateAxis::LongerExtent);
     QCOMPARE(kept.cuthillMcKeeSplit, CuthillMcKeeSplit::LevelSet);
     QCOMPARE(kept.metisScheme, MetisScheme::KWay);
+    QCOMPARE(kept.spectralSolver, SpectralSolver::Exact);
   }
 
   // A click on a part's row, or on a cell of it in the view, highlights it: its cells keep their colour,
