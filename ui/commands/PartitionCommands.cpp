@@ -34,12 +34,14 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
       P::choice("yes|no", {"yes", "no"}).after("refine-cut"),
       P::choice("A", {"alternate", "longer"}).after("coordinate-axis"),
       P::choice("S", {"median", "level-set"}).after("cm-split"),
-      P::choice("S", {"recursive", "kway"}).after("metis-scheme")};
+      P::choice("S", {"recursive", "kway"}).after("metis-scheme"),
+      P::choice("S", {"multilevel", "exact"}).after("spectral-solver")};
   partition.help = QObject::tr(
       "Splits the mesh into 2^DIM parts by coordinate bisection, Cuthill-McKee, spectral bisection or METIS "
       "(harley's --partition-dim and --partition-type), balancing cells or edges, optionally refining each "
       "cut; coordinate-axis, cm-split and metis-scheme are harley's flags of those names, each used by its "
-      "method. What is not given is the partition settings' (the Partition panel's); what is given becomes "
+      "method, and spectral-solver multilevel|exact is harley's --spectral. What is not given is the "
+      "partition settings' (the Partition panel's); what is given becomes "
       "them.");
   partition.run = [&w](const CommandArgs& a) {
     PartitionRequest request = w.operationSettings()->partition().request();
@@ -51,6 +53,7 @@ void registerPartitionCommands(CommandRegistry& r, MainWindow& w) {
     if (a.has("coordinate-axis")) request.axis = *coordinateAxisNamed(a.text("coordinate-axis"));
     if (a.has("cm-split")) request.cuthillMcKeeSplit = *cuthillMcKeeSplitNamed(a.text("cm-split"));
     if (a.has("metis-scheme")) request.metisScheme = *metisSchemeNamed(a.text("metis-scheme"));
+    if (a.has("spectral-solver")) request.spectralSolver = *spectralSolverNamed(a.text("spectral-solver"));
     Document* document = w.document();
     return startWindowJob(
         w, QObject::tr("Partition"), [&w, request] { return w.startPartition(request); },

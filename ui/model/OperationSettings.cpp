@@ -65,6 +65,8 @@ constexpr const char* kSplitWords[] = {"median", "level-set"};
 constexpr CuthillMcKeeSplit kSplits[] = {CuthillMcKeeSplit::Median, CuthillMcKeeSplit::LevelSet};
 constexpr const char* kSchemeWords[] = {"recursive", "kway"};
 constexpr MetisScheme kSchemes[] = {MetisScheme::RecursiveBisection, MetisScheme::KWay};
+constexpr const char* kSolverWords[] = {"multilevel", "exact"};
+constexpr SpectralSolver kSolvers[] = {SpectralSolver::Multilevel, SpectralSolver::Exact};
 
 constexpr qint64 kMaxCells = 100'000'000;  // the panels' spin boxes' range
 
@@ -73,6 +75,10 @@ constexpr qint64 kMaxCells = 100'000'000;  // the panels' spin boxes' range
 QString partitionChoiceWord(CoordinateAxis axis) { return wordFor(axis, kAxisWords, kAxes); }
 QString partitionChoiceWord(CuthillMcKeeSplit split) { return wordFor(split, kSplitWords, kSplits); }
 QString partitionChoiceWord(MetisScheme scheme) { return wordFor(scheme, kSchemeWords, kSchemes); }
+QString partitionChoiceWord(SpectralSolver solver) { return wordFor(solver, kSolverWords, kSolvers); }
+std::optional<SpectralSolver> spectralSolverNamed(const QString& word) {
+  return named(word, kSolverWords, kSolvers);
+}
 std::optional<CoordinateAxis> coordinateAxisNamed(const QString& word) {
   return named(word, kAxisWords, kAxes);
 }
@@ -135,6 +141,7 @@ PartitionRequest PartitionSettings::request() const {
   r.axis = axis;
   r.cuthillMcKeeSplit = cuthillMcKeeSplit;
   r.metisScheme = metisScheme;
+  r.spectralSolver = spectralSolver;
   return r;
 }
 
@@ -146,6 +153,7 @@ void PartitionSettings::setRequest(const PartitionRequest& r) {
   axis = r.axis;
   cuthillMcKeeSplit = r.cuthillMcKeeSplit;
   metisScheme = r.metisScheme;
+  spectralSolver = r.spectralSolver;
 }
 
 QJsonObject toJson(const TriangulateSettings& s) {
@@ -188,6 +196,7 @@ QJsonObject toJson(const PartitionSettings& s) {
           {"coordinateAxis", partitionChoiceWord(s.axis)},
           {"cmSplit", partitionChoiceWord(s.cuthillMcKeeSplit)},
           {"metisScheme", partitionChoiceWord(s.metisScheme)},
+          {"spectral", partitionChoiceWord(s.spectralSolver)},
           {"alpha", s.alpha},
           {"beta", s.beta}};
 }
@@ -241,6 +250,7 @@ PartitionSettings partitionSettingsFrom(const QJsonObject& o) {
   s.axis = wordOf(o, "coordinateAxis", kAxisWords, kAxes, s.axis);
   s.cuthillMcKeeSplit = wordOf(o, "cmSplit", kSplitWords, kSplits, s.cuthillMcKeeSplit);
   s.metisScheme = wordOf(o, "metisScheme", kSchemeWords, kSchemes, s.metisScheme);
+  s.spectralSolver = wordOf(o, "spectral", kSolverWords, kSolvers, s.spectralSolver);
   s.alpha = realOf(o, "alpha", s.alpha, 0.0, 1e9);
   s.beta = realOf(o, "beta", s.beta, 0.0, 1e9);
   return s;

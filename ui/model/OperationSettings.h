@@ -77,6 +77,7 @@ struct PartitionSettings {
   CoordinateAxis axis = CoordinateAxis::Alternate;
   CuthillMcKeeSplit cuthillMcKeeSplit = CuthillMcKeeSplit::Median;
   MetisScheme metisScheme = MetisScheme::RecursiveBisection;
+  SpectralSolver spectralSolver = SpectralSolver::Multilevel;  ///< harley's --spectral multilevel|exact
   /// The communication cost model: alpha per message, beta per shared vertex.
   double alpha = 1.0;
   double beta = 0.01;
@@ -92,9 +93,11 @@ struct PartitionSettings {
 QString partitionChoiceWord(CoordinateAxis axis);
 QString partitionChoiceWord(CuthillMcKeeSplit split);
 QString partitionChoiceWord(MetisScheme scheme);
+QString partitionChoiceWord(SpectralSolver solver);
 std::optional<CoordinateAxis> coordinateAxisNamed(const QString& word);
 std::optional<CuthillMcKeeSplit> cuthillMcKeeSplitNamed(const QString& word);
 std::optional<MetisScheme> metisSchemeNamed(const QString& word);
+std::optional<SpectralSolver> spectralSolverNamed(const QString& word);
 
 QJsonObject toJson(const TriangulateSettings& s);
 QJsonObject toJson(const RefineSettings& s);

@@ -135,6 +135,7 @@ PartitionState partitionMesh(const Domain& domain, const PartitionRequest& reque
   options.axis = request.axis;
   options.cuthillMcKeeSplit = request.cuthillMcKeeSplit;
   options.metisScheme = request.metisScheme;
+  options.spectralSolver = request.spectralSolver;
   options.keepFiedlerVectors = true;
   options.progress = observer;
   s.result = partitionGrid(s.grid, options);

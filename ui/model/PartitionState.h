@@ -35,6 +35,7 @@ struct PartitionRequest {
   CoordinateAxis axis = CoordinateAxis::Alternate;
   CuthillMcKeeSplit cuthillMcKeeSplit = CuthillMcKeeSplit::Median;
   MetisScheme metisScheme = MetisScheme::RecursiveBisection;
+  SpectralSolver spectralSolver = SpectralSolver::Multilevel;  ///< harley's --spectral
   bool operator==(const PartitionRequest&) const = default;
 };
 

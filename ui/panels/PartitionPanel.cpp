@@ -108,6 +108,14 @@ void PartitionPanel::addRequestForm(QVBoxLayout* layout) {
   metisScheme_->addItem(tr("k-way"), int(MetisScheme::KWay));
   metisScheme_->setToolTip(
       tr("METIS: recursive bisection or its k-way partitioning (harley --metis-scheme recursive|kway)"));
+  spectralSolver_ = new QComboBox;
+  spectralSolver_->setObjectName("spectralSolver");
+  spectralSolver_->addItem(tr("Multilevel"), int(SpectralSolver::Multilevel));
+  spectralSolver_->addItem(tr("Exact"), int(SpectralSolver::Exact));
+  spectralSolver_->setToolTip(
+      tr("Spectral: each Fiedler vector by the multilevel solve (coarsened, refined level by level; its "
+         "lambda_2 is the vector's Rayleigh quotient) or the exact shift-invert solve (harley --spectral "
+         "multilevel|exact)"));
   form->addRow(tr("Dimension"), dimension_);
   form->addRow(tr("Type"), method_);
   form->addRow(tr("Balance"), balance_);
@@ -115,6 +123,7 @@ void PartitionPanel::addRequestForm(QVBoxLayout* layout) {
   form->addRow(tr("Axis"), axis_);
   form->addRow(tr("CM split"), cmSplit_);
   form->addRow(tr("METIS"), metisScheme_);
+  form->addRow(tr("Spectral"), spectralSolver_);
   layout->addLayout(form);
 }
 
@@ -259,7 +268,7 @@ void PartitionPanel::connectControls() {
   connect(method_, &QComboBox::currentIndexChanged, this, &PartitionPanel::edited);
   connect(balance_, &QComboBox::currentIndexChanged, this, &PartitionPanel::edited);
   connect(refineCut_, &QCheckBox::toggled, this, &PartitionPanel::edited);
-  for (QComboBox* choice : {axis_, cmSplit_, metisScheme_})
+  for (QComboBox* choice : {axis_, cmSplit_, metisScheme_, spectralSolver_})
     connect(choice, &QComboBox::currentIndexChanged, this, &PartitionPanel::edited);
   connect(table_, &QTableWidget::itemSelectionChanged, this, [this] { emit partSelected(selectedPart()); });
   connect(alpha_, &QDoubleSpinBox::valueChanged, this, &PartitionPanel::edited);
@@ -275,6 +284,7 @@ PartitionRequest PartitionPanel::request() const {
   r.axis = CoordinateAxis(axis_->currentData().toInt());
   r.cuthillMcKeeSplit = CuthillMcKeeSplit(cmSplit_->currentData().toInt());
   r.metisScheme = MetisScheme(metisScheme_->currentData().toInt());
+  r.spectralSolver = SpectralSolver(spectralSolver_->currentData().toInt());
   return r;
 }
 
@@ -295,6 +305,8 @@ void PartitionPanel::showSettings(const PartitionSettings& s) {
   if (const int k = axis_->findData(int(s.axis)); k >= 0) axis_->setCurrentIndex(k);
   if (const int k = cmSplit_->findData(int(s.cuthillMcKeeSplit)); k >= 0) cmSplit_->setCurrentIndex(k);
   if (const int k = metisScheme_->findData(int(s.metisScheme)); k >= 0) metisScheme_->setCurrentIndex(k);
+  if (const int k = spectralSolver_->findData(int(s.spectralSolver)); k >= 0)
+    spectralSolver_->setCurrentIndex(k);
   alpha_->setValue(s.alpha);
   beta_->setValue(s.beta);
   showing_ = false;
@@ -332,6 +344,7 @@ void PartitionPanel::updateMethodChoices() {
   axis_->setEnabled(m == PartitionMethod::CoordinateBisection);
   cmSplit_->setEnabled(m == PartitionMethod::CuthillMcKee);
   metisScheme_->setEnabled(m == PartitionMethod::Metis);
+  spectralSolver_->setEnabled(m == PartitionMethod::Spectral);
 }
 
 void PartitionPanel::setMessage(const QString& text) { message_->setText(text); }

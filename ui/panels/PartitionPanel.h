@@ -103,6 +103,7 @@ class PartitionPanel : public QWidget {
   QComboBox* axis_;
   QComboBox* cmSplit_;
   QComboBox* metisScheme_;
+  QComboBox* spectralSolver_;
   QPushButton* run_;
   QPushButton* cancel_;
   JobProgress* progress_;
