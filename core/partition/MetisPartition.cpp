@@ -36,14 +36,17 @@ std::vector<std::uint32_t> metisPartition(const DualGraph& g, std::span<const st
   idx_t options[METIS_NOPTIONS];
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_NUMBERING] = 0;
-  options[METIS_OPTION_SEED] = 1;  // the same partition on every run
-  real_t ubvec = static_cast<real_t>(1.0 + tolerance);
+  // As gpmetis calls the library: the tolerance as the load imbalance factor (1 + ufactor / 1000) and no
+  // ubvec, the seed left to METIS (its default is fixed, so the same partition on every run). Before, a seed
+  // of 1 and an ubvec of 1 + tolerance gave other cuts than gpmetis -ufactor on the same graph (3elt into two
+  // parts: 100 against gpmetis's 115; either can be the better one, but the METIS type is to be METIS's).
+  options[METIS_OPTION_UFACTOR] = static_cast<idx_t>(std::lround(1000.0 * tolerance));
   const int status =
       scheme == MetisScheme::KWay
           ? METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), unit ? nullptr : vwgt.data(),
-                                nullptr, nullptr, &nparts, nullptr, &ubvec, options, &objval, part.data())
+                                nullptr, nullptr, &nparts, nullptr, nullptr, options, &objval, part.data())
           : METIS_PartGraphRecursive(&nvtxs, &ncon, xadj.data(), adjncy.data(), unit ? nullptr : vwgt.data(),
-                                     nullptr, nullptr, &nparts, nullptr, &ubvec, options, &objval,
+                                     nullptr, nullptr, &nparts, nullptr, nullptr, options, &objval,
                                      part.data());
   if (status != METIS_OK)
     throw GeometryError(std::string("METIS failed (") +

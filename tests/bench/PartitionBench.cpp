@@ -15,7 +15,8 @@
 // same dual graph (cell-wise balance, tolerance 3%) into P parts (default 8, 16, 64); the time is that of
 // partitionGraph alone (best of K, default 1), the graph and the centroids being built once beforehand.
 // Every result is checked: each cell in one part, and the cut recounted from the grid's edges.
-// --skip-slow leaves out Cuthill-McKee's level-set split and the unrefined spectral runs.
+// --skip-slow leaves out Cuthill-McKee's level-set split, the unrefined spectral run and the exact spectral
+// solve (spectral + FM is the multilevel solve, the default).
 
 #include <chrono>
 #include <cstdio>
@@ -60,7 +61,7 @@ const std::vector<Method> kMethods = {
      true},
     {"spectral + FM", PartitionMethod::Spectral, true},
     {"exact spectral + FM", PartitionMethod::Spectral, true, MetisScheme::RecursiveBisection,
-     CuthillMcKeeSplit::Median, false, SpectralSolver::Exact},
+     CuthillMcKeeSplit::Median, true, SpectralSolver::Exact},
 };
 
 std::vector<std::size_t> numberList(const std::string& s) {

@@ -159,6 +159,41 @@ TEST(HarleyGraphCli, SpectralPrintsTheExactOrTheMultilevelFiedlerValue) {
       2);
 }
 
+// The METIS type calls the library as gpmetis does (Debian's metis package): the same parts, byte for
+// byte, as gpmetis -ptype=rb|kway -ufactor=30 on the same graph. harley keeps each vertex's neighbours in
+// ascending order, so the graph is written here with its rows sorted (on a file whose rows are in another
+// order METIS sees another graph and cuts differently).
+TEST(HarleyGraphCli, MetisTypeGivesGpmetisPartsOnTheSameGraph) {
+  const std::string dir = test::scratchDirectory("HarleyGraphCli.Gpmetis");
+  ASSERT_EQ(test::runProgram(dir, "/bin/sh", "-c 'command -v gpmetis'").exitCode, 0)
+      << "gpmetis is missing: install Debian's metis package (.ci/deps)";
+  for (const std::string name : {"3elt", "whitaker3"}) {
+    const auto rows = readAdjacency(test::testDataPath("walshaw/" + name + ".graph"));
+    std::size_t edges = 0;
+    for (const auto& r : rows) edges += r.size();
+    std::ostringstream text;
+    text << rows.size() << " " << edges / 2 << "\n";
+    for (auto r : rows) {
+      std::sort(r.begin(), r.end());
+      for (std::size_t k = 0; k < r.size(); ++k) text << (k ? " " : "") << r[k] + 1;
+      text << "\n";
+    }
+    test::writeFile(dir + "/" + name + ".graph", text.str());
+    for (const auto& [scheme, ptype] : {std::pair{"recursive", "rb"}, std::pair{"kway", "kway"}}) {
+      const Outcome ours = harley(dir, "--graph " + name +
+                                           ".graph -p --partition-dim 3 --partition-type 4 "
+                                           "--metis-scheme " +
+                                           std::string(scheme) + " -o ours");
+      ASSERT_EQ(ours.exitCode, 0) << ours.out;
+      const Outcome theirs = test::runProgram(
+          dir, "gpmetis", "-ptype=" + std::string(ptype) + " -ufactor=30 " + name + ".graph 8");
+      ASSERT_EQ(theirs.exitCode, 0) << theirs.out;
+      EXPECT_EQ(test::readFile(dir + "/ours.part.8"), test::readFile(dir + "/" + name + ".graph.part.8"))
+          << name << " " << scheme;
+    }
+  }
+}
+
 TEST(HarleyGraphCli, RefusesBadGraphsAndMeshOptionsWritingNothing) {
   const std::string dir = test::scratchDirectory("HarleyGraphCli.Refusals");
   test::writeFile(dir + "/asym.graph", "% a path with one end missing\n3 2\n2\n1 3\n\n");
