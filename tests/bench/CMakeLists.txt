@@ -81,3 +81,9 @@ add_executable(harley_bench_size_field SizeFieldBench.cpp)
 target_link_libraries(harley_bench_size_field PRIVATE harley_core harley_test_support)
 # --gmsh runs Gmsh 4.8's side (gmsh_size_field.py, Debian's python3-gmsh) in the same run.
 target_compile_definitions(harley_bench_size_field PRIVATE HARLEY_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Graph partitioning records (issue 20): spectral + FM and METIS on the Walshaw archive's graphs
+# (tests/data/walshaw), at 2 parts against the archive's best cuts, at 8 to 64 against METIS k-way.
+add_executable(harley_bench_walshaw WalshawBench.cpp)
+target_link_libraries(harley_bench_walshaw PRIVATE harley_core)
+target_compile_definitions(harley_bench_walshaw PRIVATE HARLEY_WALSHAW_DIR="${PROJECT_SOURCE_DIR}/tests/data/walshaw")
