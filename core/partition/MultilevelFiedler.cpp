@@ -22,10 +22,14 @@ namespace harley {
 
 namespace {
 
-// LOBPCG steps per level at most, and the relative residual at which a level stops early.
+// LOBPCG steps per level at most, and the relative residual at which a level stops early. A graph of at
+// most kSmallGraph vertices takes kStepsPerLevel on every level of at most kFineLevel vertices (the whole
+// solve is cheap, and the Walshaw graphs' cuts lose 3-8% with fewer); a larger one kLargeGraphSteps there,
+// its many levels smoothing between them. Levels above kFineLevel take kFineSteps: what interpolation
+// leaves there is rough, which a few Jacobi-preconditioned steps remove.
 constexpr int kStepsPerLevel = 30;
-// Levels of more vertices than kFineLevel take only kFineSteps: what interpolation leaves there is rough,
-// which a few Jacobi-preconditioned steps remove; the smooth part was settled on the coarser levels.
+constexpr int kLargeGraphSteps = 10;
+constexpr std::uint32_t kSmallGraph = 50000;
 constexpr int kFineSteps = 6;
 constexpr std::uint32_t kFineLevel = 20000;
 constexpr double kResidualTolerance = 1e-3;
@@ -69,43 +73,14 @@ struct Problem {
   }
 };
 
-// A vector with its image under L, kept together through the linear combinations.
-struct Pair {
-  std::vector<double> v, lv;
-};
-
-void axpy(double a, const Pair& x, Pair& y) {
-  for (std::size_t i = 0; i < y.v.size(); ++i) {
-    y.v[i] += a * x.v[i];
-    y.lv[i] += a * x.lv[i];
-  }
-}
-void scale(double a, Pair& x) {
-  for (double& e : x.v) e *= a;
-  for (double& e : x.lv) e *= a;
-}
-
-// M-orthonormalises `basis` in order (modified Gram-Schmidt), dropping vectors that (nearly) vanish.
-void orthonormalise(const Problem& p, std::vector<Pair>& basis) {
-  std::vector<Pair> kept;
-  for (Pair& b : basis) {
-    const double before = std::sqrt(std::max(0.0, p.dotM(b.v, b.v)));
-    if (!(before > 0)) continue;
-    for (const Pair& k : kept) axpy(-p.dotM(k.v, b.v), k, b);
-    const double norm = std::sqrt(std::max(0.0, p.dotM(b.v, b.v)));
-    if (!(norm > 1e-10 * before)) continue;
-    scale(1.0 / norm, b);
-    kept.push_back(std::move(b));
-  }
-  basis = std::move(kept);
-}
-
 // LOBPCG on L x = lambda M x from x (deflated, any scale); returns the Rayleigh quotient. Counts the
-// Laplacian products in `products`.
-double lobpcg(const Problem& p, std::vector<double>& x, const std::vector<double>* against,
+// Laplacian products in `products`. The Rayleigh-Ritz step works on the Gram matrices of [x, w, p] (L and M
+// inner products, taken in one pass over the vectors) rather than on an orthonormalised basis, and carries
+// L x and L p along by the same combinations, so that a step costs one Laplacian product and a few passes.
+double lobpcg(const Problem& p, std::vector<double>& x, const std::vector<double>* against, int coarseSteps,
               ProgressObserver* progress, std::size_t& products) {
   const std::uint32_t n = p.size();
-  // Removes the constant vector's and `against`'s M-components (`against` M-unit and mean zero).
+  // Removes the constant vector's and `against`'s M-components (`against` mean zero).
   const double againstNorm = against ? p.dotM(*against, *against) : 0.0;
   const auto deflate = [&](std::vector<double>& y) {
     p.deflate(y);
@@ -114,61 +89,80 @@ double lobpcg(const Problem& p, std::vector<double>& x, const std::vector<double
       for (std::uint32_t v = 0; v < n; ++v) y[v] -= c * (*against)[v];
     }
   };
-  Pair cur{x, {}};
-  deflate(cur.v);
-  p.laplacian(cur.v, cur.lv);
+  deflate(x);
+  const double norm = std::sqrt(std::max(0.0, p.dotM(x, x)));
+  if (!(norm > 0)) return 0.0;
+  for (double& e : x) e /= norm;
+  std::vector<double> lx, w(n), lw, dir, ldir;
+  p.laplacian(x, lx);
   ++products;
-  {
-    std::vector<Pair> one{std::move(cur)};
-    orthonormalise(p, one);
-    if (one.empty()) return 0.0;
-    cur = std::move(one.front());
-  }
-  Pair dir;  // the previous step's direction (empty at the start)
   double rho = 0;
-  for (std::uint32_t v = 0; v < n; ++v) rho += cur.v[v] * cur.lv[v];
-  const int steps = n > kFineLevel ? kFineSteps : kStepsPerLevel;
+  for (std::uint32_t v = 0; v < n; ++v) rho += x[v] * lx[v];
+  const int steps = n > kFineLevel ? kFineSteps : coarseSteps;
   for (int step = 0; step < steps; ++step) {
     if (progress && progress->cancelRequested()) throw OperationCancelled();
     // The residual r = L x - rho M x, its size in the M^-1 norm, and the preconditioned w = D^-1 r.
-    Pair w{std::vector<double>(n), {}};
     double residual = 0;
     for (std::uint32_t v = 0; v < n; ++v) {
-      const double r = cur.lv[v] - rho * p.mass(v) * cur.v[v];
+      const double r = lx[v] - rho * p.mass(v) * x[v];
       residual += r * r / p.mass(v);
-      w.v[v] = p.degree[v] > 0 ? r / p.degree[v] : r;
+      w[v] = p.degree[v] > 0 ? r / p.degree[v] : r;
     }
     if (std::sqrt(residual) <= kResidualTolerance * rho) break;
-    deflate(w.v);
-    p.laplacian(w.v, w.lv);
+    deflate(w);
+    p.laplacian(w, lw);
     ++products;
-    std::vector<Pair> basis;
-    basis.push_back(cur);
-    basis.push_back(std::move(w));
-    if (!dir.v.empty()) basis.push_back(dir);
-    orthonormalise(p, basis);
-    const int k = static_cast<int>(basis.size());
-    Eigen::MatrixXd a(k, k);
-    for (int i = 0; i < k; ++i)
-      for (int j = i; j < k; ++j) {
-        double s = 0;
-        for (std::uint32_t v = 0; v < n; ++v) s += basis[i].v[v] * basis[j].lv[v];
-        a(i, j) = a(j, i) = s;
+    // Gram matrices of S = [x, w, dir]: a = S^T L S, b = S^T M S.
+    const bool withDir = !dir.empty();
+    const int k = withDir ? 3 : 2;
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero(), b = Eigen::Matrix3d::Zero();
+    {
+      double xlx = 0, xlw = 0, xld = 0, wlw = 0, wld = 0, dld = 0, xx = 0, xw = 0, xd = 0, ww = 0, wd = 0,
+             dd = 0;
+      for (std::uint32_t v = 0; v < n; ++v) {
+        const double m = p.mass(v), d = withDir ? dir[v] : 0.0, ld = withDir ? ldir[v] : 0.0;
+        xlx += x[v] * lx[v], xlw += x[v] * lw[v], xld += x[v] * ld;
+        wlw += w[v] * lw[v], wld += w[v] * ld, dld += d * ld;
+        xx += m * x[v] * x[v], xw += m * x[v] * w[v], xd += m * x[v] * d;
+        ww += m * w[v] * w[v], wd += m * w[v] * d, dd += m * d * d;
       }
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> small(a);
-    const Eigen::VectorXd c = small.eigenvectors().col(0);
-    // The new direction: the part of the step outside the current vector.
-    Pair next{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
-    Pair move{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
-    for (int i = 0; i < k; ++i) {
-      axpy(c(i), basis[i], next);
-      if (i > 0) axpy(c(i), basis[i], move);
+      a << xlx, xlw, xld, xlw, wlw, wld, xld, wld, dld;
+      b << xx, xw, xd, xw, ww, wd, xd, wd, dd;
     }
-    rho = small.eigenvalues()(0);
-    cur = std::move(next);
-    dir = std::move(move);
+    // Scaled to unit diagonal of b; the direction is dropped when it has (nearly) become dependent.
+    const auto solve = [&](int size, Eigen::VectorXd& c, double& value) {
+      Eigen::VectorXd scale(size);
+      for (int i = 0; i < size; ++i) scale(i) = b(i, i) > 0 ? 1.0 / std::sqrt(b(i, i)) : 0.0;
+      const Eigen::MatrixXd as = scale.asDiagonal() * a.topLeftCorner(size, size) * scale.asDiagonal();
+      const Eigen::MatrixXd bs = scale.asDiagonal() * b.topLeftCorner(size, size) * scale.asDiagonal();
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> bEig(bs, Eigen::EigenvaluesOnly);
+      if (!(bEig.eigenvalues()(0) > 1e-10)) return false;
+      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> small(as, bs);
+      if (small.info() != Eigen::Success) return false;
+      c = scale.asDiagonal() * small.eigenvectors().col(0);
+      value = small.eigenvalues()(0);
+      return true;
+    };
+    Eigen::VectorXd c;
+    double value = 0;
+    if (!solve(k, c, value) && !(k == 3 && solve(2, c, value))) break;  // w adds nothing: converged
+    if (c.size() < 3) {
+      c.conservativeResize(3);
+      c(2) = 0;
+    }
+    // x <- S c (M-unit: c^T b c = 1), dir <- the part of the step outside x; their L images alike.
+    std::vector<double> nextDir(n), nextLdir(n);
+    for (std::uint32_t v = 0; v < n; ++v) {
+      const double d = withDir ? dir[v] : 0.0, ld = withDir ? ldir[v] : 0.0;
+      nextDir[v] = c(1) * w[v] + c(2) * d;
+      nextLdir[v] = c(1) * lw[v] + c(2) * ld;
+      x[v] = c(0) * x[v] + nextDir[v];
+      lx[v] = c(0) * lx[v] + nextLdir[v];
+    }
+    dir = std::move(nextDir);
+    ldir = std::move(nextLdir);
+    rho = value;
   }
-  x = std::move(cur.v);
   return rho;
 }
 
@@ -243,6 +237,7 @@ FiedlerPair multilevelFiedler(const DualGraph& g, ProgressObserver* progress) {
   if (levels.back().size() > 4 * kMultilevelCoarsest) return fiedlerPair(g, progress);
 
   FiedlerPair r;
+  const int coarseSteps = n <= kSmallGraph ? kStepsPerLevel : kLargeGraphSteps;
   const CoarsePairs coarse = coarsestPairs(levels.back());
   std::vector<double> x = coarse.second, y = coarse.third;
   // lambda_3 is followed too when the coarse problem says it may be near lambda_2 (the caller then searches
@@ -260,8 +255,8 @@ FiedlerPair multilevelFiedler(const DualGraph& g, ProgressObserver* progress) {
       if (withThird) up(y);
     }
     const Problem problem(levels[l]);
-    rho = lobpcg(problem, x, nullptr, progress, r.operations);
-    if (withThird) rho3 = lobpcg(problem, y, &x, progress, r.operations);
+    rho = lobpcg(problem, x, nullptr, coarseSteps, progress, r.operations);
+    if (withThird) rho3 = lobpcg(problem, y, &x, coarseSteps, progress, r.operations);
   }
   r.value = std::max(0.0, rho);
   r.vector = std::move(x);
