@@ -18,6 +18,8 @@
 // --skip-slow leaves out Cuthill-McKee's level-set split, the unrefined spectral run and the exact spectral
 // solve (spectral + FM is the multilevel solve, the default).
 
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +39,13 @@ namespace {
 
 using namespace harley;
 using Clock = std::chrono::steady_clock;
+
+// The CPU time of the process (every method here runs on one thread).
+double cpuNow() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 struct Method {
   const char* name;
@@ -108,6 +117,7 @@ std::size_t gridCut(const Grid& g, const std::vector<std::uint32_t>& part) {
 
 struct Row {
   double seconds = 1e300;
+  double cpuSeconds = 1e300;  // the process's CPU time: what a loaded machine does not inflate
   PartitionResult result;
 };
 
@@ -163,7 +173,7 @@ int main(int argc, char** argv) {
 
   std::printf(
       "| mesh | cells | parts | method | cut | cut / METIS rb | cut / METIS kway | imbalance | time s | "
-      "time / METIS rb |\n|---|---|---|---|---|---|---|---|---|---|\n");
+      "time / METIS rb | CPU s | CPU / METIS rb |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Shape& shape : shapes)
     for (const std::size_t size : sizes) {
       const Grid grid = mesh(shape.curves, shape.ccw, size, shape.name == "square");
@@ -184,14 +194,16 @@ int main(int argc, char** argv) {
           o.cuthillMcKeeSplit = kMethods[m].split;
           o.spectralSolver = kMethods[m].solver;
           for (int rep = 0; rep < reps; ++rep) {
+            const double c0 = cpuNow();
             const auto t0 = Clock::now();
             PartitionResult r = partitionGraph(graph, weights, centroids, o);
             const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+            const double cpu = cpuNow() - c0;
             if (gridCut(grid, r.part) != r.cut) {
               std::fprintf(stderr, "%s: the reported cut is wrong\n", kMethods[m].name);
               return 1;
             }
-            if (s < rows[m].seconds) rows[m] = {s, std::move(r)};
+            if (s < rows[m].seconds) rows[m] = {s, cpu, std::move(r)};
           }
         }
         const Row& rb = rows[0];
@@ -199,11 +211,11 @@ int main(int argc, char** argv) {
         for (std::size_t m = 0; m < kMethods.size(); ++m) {
           if (skipSlow && kMethods[m].slow) continue;
           const Row& r = rows[m];
-          std::printf("| %s | %u | %zu | %s | %zu | %.3f | %.3f | %.4f | %.3f | %.2f |\n", shape.name.c_str(),
-                      grid.cellCount, parts, kMethods[m].name, r.result.cut,
+          std::printf("| %s | %u | %zu | %s | %zu | %.3f | %.3f | %.4f | %.3f | %.2f | %.3f | %.2f |\n",
+                      shape.name.c_str(), grid.cellCount, parts, kMethods[m].name, r.result.cut,
                       double(r.result.cut) / double(rb.result.cut),
                       double(r.result.cut) / double(kway.result.cut), r.result.imbalance, r.seconds,
-                      r.seconds / rb.seconds);
+                      r.seconds / rb.seconds, r.cpuSeconds, r.cpuSeconds / rb.cpuSeconds);
           std::fflush(stdout);
         }
       }
