@@ -73,15 +73,19 @@ add_library(harley_core STATIC
   io/GmshFile.cpp
   io/MeditFile.cpp
   io/TriangleFile.cpp
+  io/MetisGraphFile.cpp
   domain/CurveValidation.cpp
   partition/DualGraph.cpp
   partition/Bisection.cpp
   partition/CuthillMcKee.cpp
   partition/Spectral.cpp
   partition/CutRefinement.cpp
+  partition/GraphCoarsening.cpp
+  partition/MultilevelFiedler.cpp
   partition/MetisPartition.cpp
   partition/Partition.cpp
   partition/CommunicationGraph.cpp
+  partition/CutCommunication.cpp
   edit/Region.cpp
   edit/EditStep.cpp
   edit/DomainEditor.cpp

@@ -82,6 +82,8 @@ bool parsePartitionOption(const std::string& arg, const std::function<std::strin
       cl.balance = PartitionBalance::Edges;
     else
       throw UsageError("--balance takes cells or edges, not \"" + v + "\"");
+  } else if (arg == "--graph") {
+    cl.inputGraph = value("a METIS/Chaco graph file name");
   } else if (arg == "--refine-cut") {
     cl.refineCut = true;
   } else if (arg == "--cm-split") {
@@ -108,6 +110,23 @@ bool parsePartitionOption(const std::string& arg, const std::function<std::strin
       cl.metisScheme = MetisScheme::KWay;
     else
       throw UsageError("--metis-scheme takes recursive or kway, not \"" + v + "\"");
+  } else if (arg == "--spectral") {
+    const std::string v = value("multilevel or exact");
+    if (v == "multilevel")
+      cl.spectralSolver = SpectralSolver::Multilevel;
+    else if (v == "exact")
+      cl.spectralSolver = SpectralSolver::Exact;
+    else
+      throw UsageError("--spectral takes multilevel or exact, not \"" + v + "\"");
+  } else if (arg == "--imbalance") {
+    const std::string v = value("a tolerance such as 0.03");
+    char* end = nullptr;
+    const double t = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end != '\0' || !(t >= 0 && t <= 1))
+      throw UsageError(
+          "--imbalance takes a tolerance from 0 to 1 (0.03: parts within 3% of the average), not \"" + v +
+          "\"");
+    cl.imbalance = t;
   } else if (arg == "--message-cost") {
     const std::string v = value("ALPHA,BETA");
     const std::size_t comma = v.find(',');
@@ -134,7 +153,7 @@ bool partitionWritesOutput(const CommandLine& cl) {
 std::string partitionMisuse(const CommandLine& cl) {
   if (!cl.partition) {
     if (cl.partitionDimension || cl.partitionType || cl.balance || cl.refineCut || cl.cuthillMcKeeSplit ||
-        cl.coordinateAxis || cl.metisScheme || cl.messageCost)
+        cl.coordinateAxis || cl.metisScheme || cl.messageCost || cl.spectralSolver || cl.imbalance)
       return "the partitioning options (--partition-dim, --partition-type, --balance, --refine-cut, ...) "
              "need -p";
     if (wantsPvtu(cl.outputGrid)) return "a .pvtu output holds one piece per part: give -p";
@@ -155,9 +174,7 @@ std::vector<double> inGridCellOrder(const Mesh& mesh, std::span<const double> pe
   return v;
 }
 
-int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std::istream& in,
-                     std::ostream& out) {
-  const Grid& grid = *subject.grid;
+pipeline::PartitionRequest askPartitionRequest(const CommandLine& cl, std::istream& in, std::ostream& out) {
   pipeline::PartitionRequest request;
   Questions questions(in, out, !isatty(STDIN_FILENO));
   // The manual's two questions, unless the flags answer them.
@@ -195,9 +212,29 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
   if (cl.cuthillMcKeeSplit) request.cuthillMcKeeSplit = *cl.cuthillMcKeeSplit;
   if (cl.coordinateAxis) request.axis = *cl.coordinateAxis;
   if (cl.metisScheme) request.metisScheme = *cl.metisScheme;
+  if (cl.spectralSolver) request.spectralSolver = *cl.spectralSolver;
+  if (cl.imbalance) request.tolerance = *cl.imbalance;
   if (cl.refineCut && request.method == PartitionMethod::Metis)
     out << "METIS refines its own cuts: --refine-cut is for types 1 to 3.\n";
+  return request;
+}
 
+void printFiedlerValues(const pipeline::PartitionRequest& request, const PartitionResult& result,
+                        std::ostream& out) {
+  if (request.method != PartitionMethod::Spectral) return;
+  // The manual's sign: its Laplacian is L = -D + A, whose eigenvalues are ours negated.
+  for (const double lambda : result.fiedlerValues())
+    out << "Fiedler Value = " << (std::isnan(lambda) ? std::string("(not converged)") : fortranE(-lambda))
+        << "\n";
+  if (result.spectralFallbacks > 0)
+    out << "The eigen-solver did not converge for " << result.spectralFallbacks
+        << (result.spectralFallbacks == 1 ? " bisection" : " bisections") << ": split by Cuthill-McKee\n";
+}
+
+int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std::istream& in,
+                     std::ostream& out) {
+  const Grid& grid = *subject.grid;
+  const pipeline::PartitionRequest request = askPartitionRequest(cl, in, out);
   const std::uint32_t parts = 1u << request.dimension;
   if (const std::optional<std::string> why = pipeline::partitionRefusal(grid.cellCount, request))
     throw ImpossibleRequest(*why);
@@ -205,15 +242,7 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
   const pipeline::PartitionOutcome outcome = pipeline::partition(grid, request, nullptr);
   const PartitionResult& result = outcome.result;
   const CommunicationGraph& comm = outcome.communication;
-  if (request.method == PartitionMethod::Spectral) {
-    // The manual's sign: its Laplacian is L = -D + A, whose eigenvalues are ours negated.
-    for (const double lambda : result.fiedlerValues())
-      out << "Fiedler Value = " << (std::isnan(lambda) ? std::string("(not converged)") : fortranE(-lambda))
-          << "\n";
-    if (result.spectralFallbacks > 0)
-      out << "The eigen-solver did not converge for " << result.spectralFallbacks
-          << (result.spectralFallbacks == 1 ? " bisection" : " bisections") << ": split by Cuthill-McKee\n";
-  }
+  printFiedlerValues(request, result, out);
   // Files: the .vtu / .pvtu (when -o names one), the part file and the schedule beside it.
   const std::string& output = cl.outputGrid;
   if (partitionWritesOutput(cl)) {
@@ -240,7 +269,7 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
   writeScheduleFile(scheduleFileName(base, parts), comm);
   out << "Partitioning write complete\n";
 
-  out << pipeline::partitionSummaryLine(outcome) << "\n";
+  out << pipeline::partitionSummaryLine(result, comm) << "\n";
   const double alpha = cl.messageCost ? cl.messageCost->first : kDefaultAlpha;
   const double beta = cl.messageCost ? cl.messageCost->second : kDefaultBeta;
   const CommunicationCost cost = communicationCost(comm, alpha, beta);

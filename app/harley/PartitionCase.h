@@ -12,6 +12,9 @@
 #include "CommandLine.h"
 #include "io/Grid.h"
 #include "mesh/Mesh.h"
+#include "partition/CommunicationGraph.h"
+#include "partition/Partition.h"
+#include "pipeline/Partition.h"
 #include "solution/FlowState.h"
 
 namespace harley::cli {
@@ -29,6 +32,14 @@ bool wantsPvtu(const std::string& path);
 /// True when the run partitions and -o names a .vtu or .pvtu: the partition writes that file itself (with the
 /// parts), so the case must not write it first.
 bool partitionWritesOutput(const CommandLine& cl);
+
+/// The dimension and the type from the flags or the manual's two questions, and the other options from the
+/// flags.
+pipeline::PartitionRequest askPartitionRequest(const CommandLine& cl, std::istream& in, std::ostream& out);
+
+/// The spectral type's "Fiedler Value = ..." lines (nothing for the other types).
+void printFiedlerValues(const pipeline::PartitionRequest& request, const PartitionResult& result,
+                        std::ostream& out);
 
 /// What is partitioned and what a .vtu / .pvtu carries beside the cells.
 struct PartitionSubject {

@@ -31,21 +31,20 @@ const char* partitionMethodTitle(PartitionMethod method) {
   return "";
 }
 
-std::optional<std::string> partitionRefusal(std::size_t cellCount, const PartitionRequest& request) {
+std::optional<std::string> partitionRefusal(std::size_t count, const PartitionRequest& request,
+                                            const char* one, const char* many) {
   if (request.dimension < 0 || request.dimension > kMaxPartitionDimension)
     return "the dimension of coloring is a whole number from 0 to " + std::to_string(kMaxPartitionDimension) +
            ", not " + std::to_string(request.dimension);
   const std::uint64_t parts = std::uint64_t(1) << request.dimension;
-  if (parts > cellCount)
-    return "cannot split " + std::to_string(cellCount) + " cells into " + std::to_string(parts) +
-           " parts (dimension of coloring " + std::to_string(request.dimension) + ")";
+  if (parts > count)
+    return "cannot split " + std::to_string(count) + " " + (count == 1 ? one : many) + " into " +
+           std::to_string(parts) + " parts (dimension of coloring " + std::to_string(request.dimension) + ")";
   return std::nullopt;
 }
 
-PartitionOutcome partition(const Grid& grid, const PartitionRequest& request, ProgressObserver* observer,
-                           bool keepFiedlerVectors) {
-  if (const std::optional<std::string> why = partitionRefusal(grid.cellCount, request))
-    throw ImpossibleRequest(*why);
+PartitionOptions partitionOptions(const PartitionRequest& request, ProgressObserver* observer,
+                                  bool keepFiedlerVectors) {
   PartitionOptions options;
   options.dimension = request.dimension;
   options.method = request.method;
@@ -54,8 +53,18 @@ PartitionOutcome partition(const Grid& grid, const PartitionRequest& request, Pr
   options.axis = request.axis;
   options.cuthillMcKeeSplit = request.cuthillMcKeeSplit;
   options.metisScheme = request.metisScheme;
+  options.spectralSolver = request.spectralSolver;
+  options.tolerance = request.tolerance;
   options.keepFiedlerVectors = keepFiedlerVectors;
   options.progress = observer;
+  return options;
+}
+
+PartitionOutcome partition(const Grid& grid, const PartitionRequest& request, ProgressObserver* observer,
+                           bool keepFiedlerVectors) {
+  if (const std::optional<std::string> why = partitionRefusal(grid.cellCount, request))
+    throw ImpossibleRequest(*why);
+  const PartitionOptions options = partitionOptions(request, observer, keepFiedlerVectors);
   PartitionOutcome outcome;
   outcome.result = partitionGrid(grid, options);
   outcome.communication = communicationGraph(gridCellCorners(grid), grid.points.size(), outcome.result.part,

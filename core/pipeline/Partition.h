@@ -26,6 +26,8 @@ struct PartitionRequest {
   CoordinateAxis axis = CoordinateAxis::Alternate;
   CuthillMcKeeSplit cuthillMcKeeSplit = CuthillMcKeeSplit::Median;
   MetisScheme metisScheme = MetisScheme::RecursiveBisection;
+  SpectralSolver spectralSolver = SpectralSolver::Multilevel;  ///< --spectral multilevel|exact
+  double tolerance = PartitionOptions{}.tolerance;             ///< --imbalance: the parts' allowed excess
   bool operator==(const PartitionRequest&) const = default;
 };
 
@@ -40,9 +42,15 @@ std::optional<PartitionMethod> partitionMethodNamed(const std::string& name);
 /// The method's title ("Spectral"), as the manual's menu of types lists it.
 const char* partitionMethodTitle(PartitionMethod method);
 
-/// Why `request` cannot split `cellCount` cells (a dimension outside 0..12, more parts than cells), or
-/// nothing when it can. The text is the one partition() throws.
-std::optional<std::string> partitionRefusal(std::size_t cellCount, const PartitionRequest& request);
+/// Why `request` cannot split `count` cells (or a graph's vertices: `one` and `many` name the unit) into
+/// its parts (a dimension outside 0..12, more parts than there are), or nothing when it can. The text is
+/// the one partition() throws.
+std::optional<std::string> partitionRefusal(std::size_t count, const PartitionRequest& request,
+                                            const char* one = "cell", const char* many = "cells");
+
+/// The engine's options for `request` (what partition() runs; a graph's partitioning too).
+PartitionOptions partitionOptions(const PartitionRequest& request, ProgressObserver* observer,
+                                  bool keepFiedlerVectors = false);
 
 /// Partitions the grid's cells and builds the communication graph and its schedule. Throws
 /// ImpossibleRequest with partitionRefusal's text, OperationCancelled when the observer asks.
@@ -50,7 +58,9 @@ PartitionOutcome partition(const Grid& grid, const PartitionRequest& request, Pr
                            bool keepFiedlerVectors = false);
 
 /// "Partition: P parts, cut C edges, largest part L cells (imbalance 1.0000), communication graph: E pairs,
-/// max degree D, colours K", the line `harley -p` prints after the files (without a newline).
-std::string partitionSummaryLine(const PartitionOutcome& outcome);
+/// max degree D, colours K", the line `harley -p` prints after the files (without a newline); a graph's
+/// says "vertices" for `unit`.
+std::string partitionSummaryLine(const PartitionResult& result, const CommunicationGraph& communication,
+                                 const char* unit = "cells");
 
 }  // namespace harley::pipeline

@@ -88,3 +88,9 @@ target_compile_definitions(harley_bench_size_field PRIVATE HARLEY_BENCH_DIR="${C
 add_executable(harley_bench_boundary_layer BoundaryLayerBench.cpp)
 target_link_libraries(harley_bench_boundary_layer PRIVATE harley_core)
 target_compile_definitions(harley_bench_boundary_layer PRIVATE HARLEY_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Graph partitioning records (issue 20): spectral + FM and METIS on the Walshaw archive's graphs
+# (tests/data/walshaw), at 2 parts against the archive's best cuts, at 8 to 64 against METIS k-way.
+add_executable(harley_bench_walshaw WalshawBench.cpp)
+target_link_libraries(harley_bench_walshaw PRIVATE harley_core)
+target_compile_definitions(harley_bench_walshaw PRIVATE HARLEY_WALSHAW_DIR="${PROJECT_SOURCE_DIR}/tests/data/walshaw")

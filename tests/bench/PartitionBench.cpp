@@ -15,7 +15,10 @@
 // same dual graph (cell-wise balance, tolerance 3%) into P parts (default 8, 16, 64); the time is that of
 // partitionGraph alone (best of K, default 1), the graph and the centroids being built once beforehand.
 // Every result is checked: each cell in one part, and the cut recounted from the grid's edges.
-// --skip-slow leaves out Cuthill-McKee's level-set split and the unrefined spectral runs.
+// --skip-slow leaves out Cuthill-McKee's level-set split, the unrefined spectral run and the exact spectral
+// solve (spectral + FM is the multilevel solve, the default).
+
+#include <time.h>
 
 #include <chrono>
 #include <cstdio>
@@ -37,6 +40,13 @@ namespace {
 using namespace harley;
 using Clock = std::chrono::steady_clock;
 
+// The CPU time of the process (every method here runs on one thread).
+double cpuNow() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Method {
   const char* name;
   PartitionMethod method;
@@ -44,6 +54,7 @@ struct Method {
   MetisScheme scheme = MetisScheme::RecursiveBisection;
   CuthillMcKeeSplit split = CuthillMcKeeSplit::Median;
   bool slow = false;
+  SpectralSolver solver = SpectralSolver::Multilevel;
 };
 
 const std::vector<Method> kMethods = {
@@ -58,6 +69,8 @@ const std::vector<Method> kMethods = {
     {"spectral", PartitionMethod::Spectral, false, MetisScheme::RecursiveBisection, CuthillMcKeeSplit::Median,
      true},
     {"spectral + FM", PartitionMethod::Spectral, true},
+    {"exact spectral + FM", PartitionMethod::Spectral, true, MetisScheme::RecursiveBisection,
+     CuthillMcKeeSplit::Median, true, SpectralSolver::Exact},
 };
 
 std::vector<std::size_t> numberList(const std::string& s) {
@@ -104,6 +117,7 @@ std::size_t gridCut(const Grid& g, const std::vector<std::uint32_t>& part) {
 
 struct Row {
   double seconds = 1e300;
+  double cpuSeconds = 1e300;  // the process's CPU time: what a loaded machine does not inflate
   PartitionResult result;
 };
 
@@ -159,7 +173,7 @@ int main(int argc, char** argv) {
 
   std::printf(
       "| mesh | cells | parts | method | cut | cut / METIS rb | cut / METIS kway | imbalance | time s | "
-      "time / METIS rb |\n|---|---|---|---|---|---|---|---|---|---|\n");
+      "time / METIS rb | CPU s | CPU / METIS rb |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Shape& shape : shapes)
     for (const std::size_t size : sizes) {
       const Grid grid = mesh(shape.curves, shape.ccw, size, shape.name == "square");
@@ -178,15 +192,18 @@ int main(int argc, char** argv) {
           o.refineCut = kMethods[m].refine;
           o.metisScheme = kMethods[m].scheme;
           o.cuthillMcKeeSplit = kMethods[m].split;
+          o.spectralSolver = kMethods[m].solver;
           for (int rep = 0; rep < reps; ++rep) {
+            const double c0 = cpuNow();
             const auto t0 = Clock::now();
             PartitionResult r = partitionGraph(graph, weights, centroids, o);
             const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+            const double cpu = cpuNow() - c0;
             if (gridCut(grid, r.part) != r.cut) {
               std::fprintf(stderr, "%s: the reported cut is wrong\n", kMethods[m].name);
               return 1;
             }
-            if (s < rows[m].seconds) rows[m] = {s, std::move(r)};
+            if (s < rows[m].seconds) rows[m] = {s, cpu, std::move(r)};
           }
         }
         const Row& rb = rows[0];
@@ -194,11 +211,11 @@ int main(int argc, char** argv) {
         for (std::size_t m = 0; m < kMethods.size(); ++m) {
           if (skipSlow && kMethods[m].slow) continue;
           const Row& r = rows[m];
-          std::printf("| %s | %u | %zu | %s | %zu | %.3f | %.3f | %.4f | %.3f | %.2f |\n", shape.name.c_str(),
-                      grid.cellCount, parts, kMethods[m].name, r.result.cut,
+          std::printf("| %s | %u | %zu | %s | %zu | %.3f | %.3f | %.4f | %.3f | %.2f | %.3f | %.2f |\n",
+                      shape.name.c_str(), grid.cellCount, parts, kMethods[m].name, r.result.cut,
                       double(r.result.cut) / double(rb.result.cut),
                       double(r.result.cut) / double(kway.result.cut), r.result.imbalance, r.seconds,
-                      r.seconds / rb.seconds);
+                      r.seconds / rb.seconds, r.cpuSeconds, r.cpuSeconds / rb.cpuSeconds);
           std::fflush(stdout);
         }
       }
