@@ -74,14 +74,12 @@ PartitionOutcome partition(const Grid& grid, const PartitionRequest& request, Pr
   return outcome;
 }
 
-std::string partitionSummaryLine(const PartitionOutcome& outcome) {
-  const PartitionResult& r = outcome.result;
-  const CommunicationGraph& comm = outcome.communication;
+std::string partitionSummaryLine(const PartitionResult& r, const CommunicationGraph& comm, const char* unit) {
   std::ostringstream s;
   s << "Partition: " << r.partCount << " parts, cut " << r.cut << " edges, largest part "
-    << r.largestPartCells << " cells (imbalance " << std::fixed << std::setprecision(4) << r.imbalance
-    << std::defaultfloat << "), communication graph: " << comm.exchanges.size() << " pairs, max degree "
-    << comm.maxDegree << ", colours " << comm.cycleCount;
+    << r.largestPartCells << " " << unit << " (imbalance " << std::fixed << std::setprecision(4)
+    << r.imbalance << std::defaultfloat << "), communication graph: " << comm.exchanges.size()
+    << " pairs, max degree " << comm.maxDegree << ", colours " << comm.cycleCount;
   return s.str();
 }
 
