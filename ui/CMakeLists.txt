@@ -69,6 +69,7 @@ add_library(harley_ui STATIC
   render/PartitionOverlay.cpp
   panels/PartitionPanel.cpp
   panels/SizePanel.cpp
+  MainWindowOpen.cpp
   MainWindowPartition.cpp
   MainWindowExport.cpp
   MainWindowSize.cpp
