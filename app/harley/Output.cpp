@@ -75,8 +75,9 @@ std::vector<CurveBoundary> curveBoundaryChoices(const CommandLine& cl, std::size
   std::vector<CurveBoundary> choices;
   for (const auto& [curve, mode] : cl.curveBoundary) {
     if (curve > curves)
-      throw UsageError("--curve-boundary " + std::to_string(curve) + ": the " + of + " has " +
-                       std::to_string(curves) + (curves == 1 ? " curve" : " curves"));
+      throw ImpossibleRequest("--curve-boundary " + std::to_string(curve) + ": there is no curve " +
+                              std::to_string(curve) + " (the " + of + " has " + std::to_string(curves) +
+                              (curves == 1 ? " curve)" : " curves)"));
     choices.resize(curves, CurveBoundary::Auto);
     choices[curve - 1] = mode;
   }

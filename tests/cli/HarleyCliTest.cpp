@@ -265,8 +265,11 @@ TEST(HarleyCli, CurveBoundaryChoicesAndTheCornerAngle) {
   EXPECT_EQ(slatPointsOffPolygon("corners.grid"), 0u);
 
   r = harley(dir, "-i '" + input + "' -o never.grid --curve-boundary 5:straight" + refine);
-  EXPECT_EQ(r.exitCode, 2) << r.out;
-  EXPECT_NE(r.out.find("--curve-boundary 5: the input has 4 curves"), std::string::npos) << r.out;
+  // A curve the input does not have is a request no run can meet (exit 1, as --attractor's), not a
+  // malformed command line (exit 2).
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("--curve-boundary 5: there is no curve 5 (the input has 4 curves)"), std::string::npos)
+      << r.out;
   EXPECT_FALSE(fs::exists(dir + "/never.grid"));
 }
 
