@@ -35,6 +35,8 @@ const char* editKindName(EditKind kind) {
       return "smooth region";
     case EditKind::ReplaceDomain:
       return "replace domain";
+    case EditKind::SetMarkers:
+      return "set markers";
   }
   return "edit";
 }
@@ -859,6 +861,18 @@ EditResult DomainEditor::replaceDomain(Domain replacement) {
   r.step = EditStep::replacement(std::move(before), std::move(values));
   r.message = "replaced the domain";
   hint_ = kNoId;
+  return r;
+}
+
+EditResult DomainEditor::setMarkers(std::vector<Marker> markers) {
+  EditResult r;
+  r.kind = EditKind::SetMarkers;
+  r.changes.wholeDomain = true;
+  r.changes.verticesBefore = r.changes.verticesAfter = domain_.mesh.vertexCount();
+  r.changes.triangleSlotsBefore = r.changes.triangleSlotsAfter = domain_.mesh.triangleSlotCount();
+  std::swap(domain_.markers, markers);
+  r.step = EditStep::markerChange(std::move(markers));
+  r.message = "set the markers";
   return r;
 }
 

@@ -137,6 +137,8 @@ class DomainEditor {
   /// (moved, not copied) and the attached attributes' old values, which are resized to the new vertex
   /// count (the caller sets the new values before any undo).
   EditResult replaceDomain(Domain replacement);
+  /// The domain's markers become `markers` (one per curve), as one step that keeps only the old markers.
+  EditResult setMarkers(std::vector<Marker> markers);
 
   /// Undoes or redoes a step of this domain (in stack order: see EditStep).
   EditResult undo(EditStep& step);

@@ -29,6 +29,7 @@ enum class EditKind {
   RefineRegion,
   SmoothRegion,
   ReplaceDomain,  ///< a whole-domain operation kept as a snapshot (EditStep::replacement)
+  SetMarkers,     ///< the curves' markers changed, nothing else (EditStep::markerChange)
 };
 
 /// "insert vertex", "delete vertex", ...
@@ -88,6 +89,8 @@ struct EditChanges {
   std::vector<TriangleId> trianglesChanged;
   std::size_t flips = 0;  ///< edge flips the mechanism made
   /// A whole-domain replacement (EditStep::replacement): everything may have changed; the lists are empty.
+  /// A marker change (EditStep::markerChange) sets it too: the mesh is the same, but what is drawn and
+  /// written from the markers is not, so readers rebuild as for a replacement.
   bool wholeDomain = false;
 
   bool empty() const {

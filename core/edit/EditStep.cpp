@@ -37,6 +37,10 @@ std::size_t EditStep::memoryBytes() const {
                       bytesOf(renumbered_) + bytesOf(otherValues_);
   for (const auto& v : otherValues_) bytes += bytesOf(v);
   if (other_) bytes += domainMemoryBytes(*other_);
+  if (otherMarkers_) {
+    bytes += bytesOf(*otherMarkers_);
+    for (const Marker& m : *otherMarkers_) bytes += m.name.capacity();
+  }
   return bytes;
 }
 
@@ -63,6 +67,13 @@ std::shared_ptr<EditStep> EditStep::replacement(Domain before,
   step->other_ = std::make_unique<Domain>(std::move(before));
   step->otherValues_ = std::move(attributesBefore);
   step->attributeCount_ = step->otherValues_.size();
+  return step;
+}
+
+std::shared_ptr<EditStep> EditStep::markerChange(std::vector<Marker> before) {
+  auto step = std::make_shared<EditStep>();
+  step->kind_ = EditKind::SetMarkers;
+  step->otherMarkers_ = std::move(before);
   return step;
 }
 
@@ -151,6 +162,15 @@ std::uint64_t EditStep::stateHash(const Mesh& mesh) const {
 EditChanges EditStep::toggle(Domain& domain, std::span<VertexAttribute* const> attributes) {
   Mesh& mesh = domain.mesh;
   const bool undoing = applied_;
+  if (otherMarkers_) {  // the markers alone: the mesh and the attributes stay as they are
+    EditChanges c;
+    c.wholeDomain = true;
+    c.verticesBefore = c.verticesAfter = mesh.vertexCount();
+    c.triangleSlotsBefore = c.triangleSlotsAfter = mesh.triangleSlotCount();
+    std::swap(domain.markers, *otherMarkers_);
+    applied_ = !applied_;
+    return c;
+  }
   if (attributes.size() != attributeCount_)
     throw std::logic_error("edit step: not the vertex attributes it was made with");
 

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <unordered_set>
 #include <vector>
@@ -46,6 +47,10 @@ class EditStep {
   /// domains (no copy either). The domain must be the replacement's already.
   static std::shared_ptr<EditStep> replacement(Domain before,
                                                std::vector<std::vector<std::byte>> attributesBefore);
+  /// A change of the markers alone as one step: `before` is the markers it replaced. Undo and redo swap
+  /// the domain's markers with the step's; the mesh, curves and attributes are not touched, so the step
+  /// holds only the markers (not a copy of the mesh, as a replacement would).
+  static std::shared_ptr<EditStep> markerChange(std::vector<Marker> before);
 
  private:
   friend class EditRecorder;
@@ -99,6 +104,8 @@ class EditStep {
   // A replacement step: the other domain and the other state's attribute values, whole.
   std::unique_ptr<Domain> other_;
   std::vector<std::vector<std::byte>> otherValues_;
+  // A marker step: the markers of the state that is not current.
+  std::optional<std::vector<Marker>> otherMarkers_;
 };
 
 /// Records one edit into an EditStep: the editor calls begin(), saves what it is about to write (or lets

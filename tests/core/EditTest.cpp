@@ -735,6 +735,34 @@ TEST(EditHistory, AWholeDomainReplacementSwapsBack) {
   EXPECT_TRUE(f.snap() == after);
 }
 
+// A marker change is a step of its own that holds the markers and nothing of the mesh: undo and redo swap
+// them and leave the mesh, the curves and the attached values bit for bit as they were.
+TEST(EditHistory, AMarkerChangeKeepsOnlyTheMarkersAndSwapsBack) {
+  Fixture f(holeyDomain(SwapCriterion::MaxMin, 2000));
+  f.d.markers = markersForCurves({}, f.d.curves.size());
+  const std::vector<Marker> before = f.d.markers;
+  const DomainImage mesh = f.snap();
+  std::vector<Marker> named = before;
+  named[1] = Marker{"airfoil", MarkerKind::Wall};
+  EditResult r = f.editor.setMarkers(named);
+  ASSERT_TRUE(r.ok() && r.step);
+  EXPECT_EQ(r.kind, EditKind::SetMarkers);
+  EXPECT_TRUE(r.changes.wholeDomain);
+  EXPECT_EQ(f.d.markers, named);
+  EXPECT_TRUE(f.snap() == mesh);
+  // A replacement step would hold the whole domain; this one holds a few markers.
+  EXPECT_LT(r.step->memoryBytes(), sizeof(EditStep) + f.d.markers.size() * (sizeof(Marker) + 64));
+  EXPECT_LT(r.step->memoryBytes() * 100, domainMemoryBytes(f.d));
+  f.editor.undo(*r.step);
+  EXPECT_EQ(f.d.markers, before);
+  EXPECT_TRUE(f.snap() == mesh);
+  EXPECT_THROW(f.editor.undo(*r.step), std::logic_error);
+  f.editor.redo(*r.step);
+  EXPECT_EQ(f.d.markers, named);
+  EXPECT_TRUE(f.snap() == mesh);
+  EXPECT_EQ(validity(f.d.mesh), "");
+}
+
 TEST(EditAttributes, AFlowSolutionAndALabelFollowTheEdits) {
   Fixture f(squareDomain(SwapCriterion::MaxMin, 200));
   std::vector<Conserved> u(f.d.mesh.vertexCount());

@@ -160,12 +160,10 @@ std::size_t Document::markedCurveCount() const {
 void Document::setMarker(std::size_t curve, const Marker& marker, const QString& text) {
   const std::size_t curves = markedCurveCount();
   if (curve >= curves) throw std::out_of_range("no such curve");
-  Domain changed = domain_;
-  changed.markers = markersForCurves(std::move(changed.markers), curves);
-  changed.markers[curve] = marker;
+  std::vector<Marker> markers = markersForCurves(domain_.markers, curves);
+  markers[curve] = marker;
   emit aboutToChange();
-  attachValues(false);  // a replacement step: the states keep their solutions whole
-  EditResult r = editor_.replaceDomain(std::move(changed));
+  EditResult r = editor_.setMarkers(std::move(markers));  // a step of the markers alone
   history_.push(r.step);
   undoStack_.push(new DocumentCommand(this, true, state_, state_, text));
 }

@@ -31,6 +31,8 @@ const char* commandText(EditKind kind) {
       return QT_TRANSLATE_NOOP("EditController", "Smooth region");
     case EditKind::ReplaceDomain:
       return QT_TRANSLATE_NOOP("EditController", "Replace mesh");
+    case EditKind::SetMarkers:
+      return QT_TRANSLATE_NOOP("EditController", "Name curve");
   }
   return "Edit";
 }
