@@ -94,6 +94,7 @@ add_library(harley_core STATIC
   edit/EditHistory.cpp
   pipeline/Triangulate.cpp
   pipeline/BoundaryLayers.cpp
+  pipeline/LayerReport.cpp
   pipeline/Refine.cpp
   pipeline/Smooth.cpp
   pipeline/Partition.cpp

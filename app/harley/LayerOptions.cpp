@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "pipeline/LayerReport.h"
 #include "util/Errors.h"
 
 namespace harley::cli {
@@ -104,26 +105,7 @@ pipeline::BoundaryLayerRequest layerRequestOf(const CommandLine& cl, SwapCriteri
 }
 
 void printLayers(const pipeline::BoundaryLayerOutcome& outcome, std::ostream& out) {
-  char height[32];
-  std::snprintf(height, sizeof height, "%.3e", outcome.firstHeight);
-  out << "First layer height: " << height << "\n";
-  for (const pipeline::WallLayerSummary& w : outcome.walls) {
-    out << "Boundary layer on curve " << w.curve << ": " << w.columns << " columns, " << w.fewestLayers
-        << " to " << w.mostLayers << " layers, " << w.points << " points\n";
-    out << "  fronts stopped:";
-    for (std::size_t k = 0; k < w.stopped.size(); ++k)
-      out << (k ? ", " : " ") << layerStopName(static_cast<LayerStop>(k)) << " " << w.stopped[k];
-    out << "\n";
-  }
-  const LayerStatistics& s = outcome.statistics;
-  char line[200];
-  std::snprintf(
-      line, sizeof line,
-      "Boundary layer cells: %zu, first height %.4g to %.4g, growth %.4g to %.4g, largest angle %.1f "
-      "(99th percentile %.1f)\n",
-      s.cells, s.firstHeightMin, s.firstHeightMax, s.growthMin, s.growthMax, s.largestAngle,
-      s.largestAngle99);
-  out << line;
+  out << pipeline::layerReport(outcome);
 }
 
 const char* layerUsageText() {

@@ -24,7 +24,9 @@ std::string heightOption(const BoundaryLayerRequest& r) {
   return r.firstHeight ? "--first-height " + number(*r.firstHeight) : "--yplus " + number(r.yplus->yplus);
 }
 
-void checkValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
+}  // namespace
+
+void checkLayerValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
   if (r.walls.empty()) throw ImpossibleRequest("--layers: name at least one wall curve");
   for (std::size_t k = 0; k < r.walls.size(); ++k) {
     const std::size_t c = r.walls[k];
@@ -43,6 +45,8 @@ void checkValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
   if (r.fanPerPi < 0 || r.fanPerPi > 1000)
     throw ImpossibleRequest("--fan " + std::to_string(r.fanPerPi) + ": between 0 and 1000 fan cells per pi");
 }
+
+namespace {
 
 // Layers that cannot fit: a wall on which no point grows even the first layer, or, when a thickness is
 // asked for, a point whose front the gap to another curve holds below it.
@@ -108,7 +112,7 @@ BoundaryLayerOutcome growBoundaryLayers(Domain& domain, const BoundaryLayerReque
                                         const SizeField* size) {
   BoundaryLayerOutcome outcome;
   outcome.firstHeight = firstLayerHeight(request);
-  checkValues(request, domain.curves.size());
+  checkLayerValues(request, domain.curves.size());
   LayerSpec spec;
   for (const std::size_t k : request.walls) spec.walls.push_back(k - 1);
   spec.firstHeight = outcome.firstHeight;

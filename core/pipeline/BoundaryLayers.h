@@ -68,6 +68,11 @@ struct BoundaryLayerOutcome {
 /// The first height the request asks for. Throws ImpossibleRequest naming the option for a bad value.
 double firstLayerHeight(const BoundaryLayerRequest& request);
 
+/// Checks the request's values other than the first height (firstLayerHeight checks those) against a
+/// domain of `curveCount` curves: at least one wall, each a curve it has and named once, the growth, the
+/// thickness, the layer count and the fan. Throws ImpossibleRequest naming the option (and the curve).
+void checkLayerValues(const BoundaryLayerRequest& request, std::size_t curveCount);
+
 /// Checks the request against `domain` (ImpossibleRequest naming the option, and the curve, for a bad
 /// value, a curve the domain does not have, or layers that cannot fit), then grows the layers into it.
 /// `size`: the outer size field, or null (then the fronts stop at the wall's own spacing).
