@@ -45,6 +45,7 @@ add_library(harley_ui STATIC
   model/Settings.cpp
   model/OperationSettings.cpp
   model/SizeSettings.cpp
+  model/LayerSettings.cpp
   model/CellCorners.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp
@@ -73,6 +74,9 @@ add_library(harley_ui STATIC
   MainWindowPartition.cpp
   MainWindowExport.cpp
   MainWindowSize.cpp
+  MainWindowLayers.cpp
+  model/LayerOperation.cpp
+  panels/LayerPanel.cpp
   model/UnsavedChanges.cpp
   model/EditController.cpp
   model/Picking.cpp
@@ -111,6 +115,7 @@ add_library(harley_ui STATIC
   commands/PartitionCommands.cpp
   commands/QualityCommands.cpp
   commands/SizeCommands.cpp
+  commands/LayerCommands.cpp
   commands/HelpCommands.cpp
   commands/HistoryCommands.cpp
   commands/EditCommands.cpp

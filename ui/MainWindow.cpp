@@ -85,6 +85,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildPartition();
   bindSettings();
   buildSizePanel();
+  buildLayerPanel();
   EditToolbar::Options editing;
   editing.busy = [this] { return job_->isRunning(); };
   editing.refinement = [this] {
@@ -586,6 +587,10 @@ bool MainWindow::runJob(const QString& title, JobProgress* progress,
 
 // The partition's job is started in MainWindowPartition.cpp, the exports' in MainWindowExport.cpp, opening a
 // file and a solution in MainWindowOpen.cpp.
+template bool MainWindow::runJob<MeshOutcome>(const QString&, JobProgress*,
+                                              std::function<MeshOutcome(ProgressObserver&)>,
+                                              std::function<void(MeshOutcome&)>,
+                                              std::function<void(const JobFailure&)>);
 template bool MainWindow::runJob<PartitionOutcome>(const QString&, JobProgress*,
                                                    std::function<PartitionOutcome(ProgressObserver&)>,
                                                    std::function<void(PartitionOutcome&)>,

@@ -45,6 +45,7 @@ class DisplayPanel;
 class DisplaySettings;
 class EditToolbar;
 class InputPanel;
+class LayerPanel;
 class JobProgress;
 class LogPanel;
 class MeshView;
@@ -76,6 +77,7 @@ class MainWindow : public QMainWindow {
   SmoothingPanel* smoothingPanel() { return smoothingPanel_; }
   AdaptPanel* adaptPanel() { return adaptPanel_; }
   PartitionPanel* partitionPanel() { return partitionPanel_; }
+  LayerPanel* layerPanel() { return layerPanel_; }
   PartitionOverlay* partitionOverlay() { return partitionOverlay_.get(); }
   /// Each operation's settings (model/OperationSettings.h): the panels show and edit them, the commands
   /// take their defaults from them and write their arguments into them, the operations read them.
@@ -152,6 +154,11 @@ class MainWindow : public QMainWindow {
   /// Starts Steiner refinement of the current domain mesh with the refine settings, and with `toSize` to
   /// the size settings' field too (the refine settings' target and cell limit then optional, as harley's).
   bool startRefinement(bool toSize = false);
+  /// Starts growing the layer settings' boundary layer on the current domain mesh (the size settings'
+  /// field, when it has parts, as the outer size): one undo step. Refused (false, reported) without a
+  /// domain, with a flow solution (whose values no layer point would have), or with a layer grown already.
+  /// In MainWindowLayers.cpp.
+  bool startLayers();
   /// Starts smoothing the current mesh with the smooth settings.
   bool startSmoothing();
   /// Starts one adaptation cycle on the current mesh and solution with the adapt settings.
@@ -213,6 +220,8 @@ class MainWindow : public QMainWindow {
   void buildPartition();
   /// The Size panel's dock and wiring; in MainWindowSize.cpp.
   void buildSizePanel();
+  /// The Boundary layer panel's dock and wiring (its walls picked in the view too); in MainWindowLayers.cpp.
+  void buildLayerPanel();
   /// The size settings' field over the document's domain, for the view's colouring by size (built on the
   /// GUI thread: a background grid of at most about a million nodes); null without a domain or parts, or
   /// when a part is refused (the Size panel says why).
@@ -293,6 +302,7 @@ class MainWindow : public QMainWindow {
   AdaptPanel* adaptPanel_ = nullptr;
   PartitionPanel* partitionPanel_ = nullptr;
   SizePanel* sizePanel_ = nullptr;
+  LayerPanel* layerPanel_ = nullptr;
   /// The field sizeFieldForView built last, and what from: the size-field text and the document's epoch
   /// (one more at each replace; refinement keeps the curves, so the field).
   std::shared_ptr<const SizeField> sizeFieldShown_;

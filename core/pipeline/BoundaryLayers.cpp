@@ -26,7 +26,7 @@ std::string heightOption(const BoundaryLayerRequest& r) {
 
 }  // namespace
 
-void checkLayerValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
+void checkLayerWalls(const BoundaryLayerRequest& r, std::size_t curveCount) {
   if (r.walls.empty()) throw ImpossibleRequest("--layers: name at least one wall curve");
   for (std::size_t k = 0; k < r.walls.size(); ++k) {
     const std::size_t c = r.walls[k];
@@ -36,6 +36,9 @@ void checkLayerValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
     if (std::find(r.walls.begin(), r.walls.begin() + k, c) != r.walls.begin() + k)
       throw ImpossibleRequest("--layers: curve " + std::to_string(c) + " is named twice");
   }
+}
+
+void checkLayerOptions(const BoundaryLayerRequest& r) {
   if (!(r.growth >= 1.0) || !std::isfinite(r.growth))
     throw ImpossibleRequest("--growth " + number(r.growth) + ": the growth ratio must be at least 1");
   if (r.thicknessGiven && !(r.thickness > 0.0 && std::isfinite(r.thickness)))
@@ -44,6 +47,11 @@ void checkLayerValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
     throw ImpossibleRequest("--max-layers " + std::to_string(r.maxLayers) + ": grow at least one layer");
   if (r.fanPerPi < 0 || r.fanPerPi > 1000)
     throw ImpossibleRequest("--fan " + std::to_string(r.fanPerPi) + ": between 0 and 1000 fan cells per pi");
+}
+
+void checkLayerValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
+  checkLayerWalls(r, curveCount);
+  checkLayerOptions(r);
 }
 
 namespace {

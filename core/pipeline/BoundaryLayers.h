@@ -68,9 +68,12 @@ struct BoundaryLayerOutcome {
 /// The first height the request asks for. Throws ImpossibleRequest naming the option for a bad value.
 double firstLayerHeight(const BoundaryLayerRequest& request);
 
-/// Checks the request's values other than the first height (firstLayerHeight checks those) against a
-/// domain of `curveCount` curves: at least one wall, each a curve it has and named once, the growth, the
-/// thickness, the layer count and the fan. Throws ImpossibleRequest naming the option (and the curve).
+/// Checks the request's values other than the first height (firstLayerHeight checks those), throwing
+/// ImpossibleRequest naming the option (and the curve): the walls against a domain of `curveCount` curves
+/// (at least one, each a curve it has, named once), the options (the growth, the thickness, the layer
+/// count and the fan), and both.
+void checkLayerWalls(const BoundaryLayerRequest& request, std::size_t curveCount);
+void checkLayerOptions(const BoundaryLayerRequest& request);
 void checkLayerValues(const BoundaryLayerRequest& request, std::size_t curveCount);
 
 /// Checks the request against `domain` (ImpossibleRequest naming the option, and the curve, for a bad

@@ -125,6 +125,36 @@ class PipelineParityTest : public QObject {
             {{"cli-spaced.grid", "studio-spaced.grid"}});
   }
 
+  // Boundary layers (issue 19) on the three elements of case 3, then refinement outside them: harley's
+  // --layers flags and the studio's layer commands, with the first height given and from y+.
+  void boundaryLayersThenRefinement() {
+    const std::string in = quoted(sourcePath("examples/case3.input"));
+    compare("-i " + in +
+                " -o cli.grid --layers 1,2,3 --first-height 1e-4 --growth 1.2 --max-layers 8 --fan 6 "
+                "--min-angle 20 --max-cells 30000 --smooth-iters 0",
+            "open " + in +
+                "\ntriangulate maxmin\nlayers 1,2,3\nfirst-height 1e-4\ngrowth 1.2\nmax-layers 8\nfan 6\n"
+                "grow-layers\nrefine min-angle 20 max-cells 30000\nexport-grid studio.grid\n",
+            {{"cli.grid", "studio.grid"}});
+    compare("-i " + in +
+                " -o cli-yplus.grid -minmax --layers 2 --yplus 1 --reynolds 6e6 --growth 1.3 "
+                "--layer-thickness 0.01 --max-ar 2 --max-cells 20000 --smooth-iters 0",
+            "open " + in +
+                "\ntriangulate minmax\nlayers 2\nyplus 1 reynolds 6e6 ref-length 1\ngrowth 1.3\n"
+                "layer-thickness 0.01\ngrow-layers\nrefine aspect-ratio 2 max-cells 20000\n"
+                "export-grid studio-yplus.grid\n",
+            {{"cli-yplus.grid", "studio-yplus.grid"}});
+    // A size field gives the outer size the fronts stop at, and the refinement's target, in both.
+    compare("-i " + in +
+                " -o cli-size.grid --layers 2 --first-height 2e-4 --growth 1.2 --attractor "
+                "curve:2:0.02:0.1:0.5:2 --max-cells 40000 --smooth-iters 0",
+            "open " + in +
+                "\ntriangulate maxmin\nattractor curve:2:0.02:0.1:0.5:2\nlayers 2\nfirst-height 2e-4\n"
+                "growth 1.2\ngrow-layers\nrefine-size aspect-ratio 0 max-cells 40000\n"
+                "export-grid studio-size.grid\n",
+            {{"cli-size.grid", "studio-size.grid"}});
+  }
+
   void anAdaptationCycleAndItsSolution() {
     const std::string grid = quoted(sourcePath("examples/case4/channel.grid"));
     const std::string soln = quoted(sourcePath("examples/case4/channel.soln"));

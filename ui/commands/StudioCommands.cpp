@@ -13,6 +13,7 @@
 #include "commands/CommandRegistry.h"
 #include "commands/HelpCommands.h"
 #include "commands/HistoryCommands.h"
+#include "commands/LayerCommands.h"
 #include "commands/PartitionCommands.h"
 #include "commands/QualityCommands.h"
 #include "commands/SizeCommands.h"
@@ -507,6 +508,7 @@ void registerStudioCommands(CommandRegistry& registry, MainWindow& window) {
   registerPartitionCommands(registry, window);
   registerQualityCommands(registry, window);
   registerSizeCommands(registry, window);
+  registerLayerCommands(registry, window);
   registerHelpCommands(registry, window);
   registerHistoryCommands(registry);
 }

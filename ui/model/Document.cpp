@@ -199,6 +199,7 @@ void Document::pushEdit(EditResult& result, const QString& text) {
   DocumentState after = state_;
   after.gridPointCount = 0;  // the numbering is no longer the grid file's
   after.partition.reset();   // its parts are of the cells before the edit (undo brings them back)
+  after.layers.reset();      // its cells and columns may be changed or renumbered (undo brings it back)
   after.note = QString::fromStdString(result.message);
   auto* command = new DocumentCommand(this, true, state_, std::move(after), text);
   // The push's redo installs the state with what the edit changed, so views update only that.

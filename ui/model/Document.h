@@ -36,6 +36,7 @@
 namespace harley::ui {
 
 struct PartitionState;  // model/PartitionState.h
+struct LayerState;      // model/LayerState.h
 class DeferredCopy;     // model/DeferredCopy.h
 
 /// A flow solution on the document's mesh.
@@ -72,6 +73,9 @@ struct DocumentState {
   /// The partition of the current mesh (null when there is none): any change of the domain drops it, and
   /// undo brings it back with the state it belonged to.
   std::shared_ptr<const PartitionState> partition;
+  /// The boundary layer grown in the mesh (null when there is none): refinement and smoothing keep it, an
+  /// edit drops it (undo brings it back), a new mesh has none.
+  std::shared_ptr<const LayerState> layers;
   /// For a mesh that is a grid file as it was read: the grid's point count, and mesh vertex i is grid point
   /// i, so a solution file for that grid can be opened on it. 0 for any other mesh (every operation that
   /// makes a new mesh clears it).

@@ -4,6 +4,7 @@
 #include <QStringList>
 #include <utility>
 
+#include "model/LayerState.h"
 #include "pipeline/AdaptCycle.h"
 #include "pipeline/Refine.h"
 #include "pipeline/Smooth.h"
@@ -55,6 +56,8 @@ MeshOutcome refineSnapshot(const DocumentCopy& current, RefinementOptions option
   Domain domain = current.domain;
   pipeline::RefineRequest request;
   if (size) request.sizeField = buildSizeField(*size, domain);
+  // A boundary layer grown before stays as it is: the outer region is refined, as harley's --layers run.
+  if (current.state.layers) request.layerCells = current.state.layers->cells;
   request.options = std::move(options);
   request.options.observer = &observer;
   request.options.onPass = std::move(onPass);
@@ -130,6 +133,7 @@ AdaptOutcome adaptSnapshot(const DocumentCopy& current, AdaptationOptions option
   outcome.report.worst = cycle.worst();
   DocumentCopy& snapshot = outcome.snapshot;
   snapshot = after(current, std::move(domain));
+  snapshot.state.layers.reset();  // adaptation refines wherever the solution asks, the layer too
   snapshot.state.criterion = request.options.criterion;
   snapshot.state.note = note;
   auto state = withValues(solution, std::move(values));

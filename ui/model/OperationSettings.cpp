@@ -293,10 +293,18 @@ void OperationSettings::setSize(const SizeSettings& s) {
   assign(this, size_, s, &OperationSettings::sizeChanged);
 }
 
+void OperationSettings::setLayers(const LayerSettings& s) {
+  assign(this, layers_, s, &OperationSettings::layersChanged);
+}
+
 QJsonObject OperationSettings::toJson() const {
-  return {{"triangulate", ui::toJson(triangulate_)}, {"refine", ui::toJson(refine_)},
-          {"smooth", ui::toJson(smooth_)},           {"adapt", ui::toJson(adapt_)},
-          {"partition", ui::toJson(partition_)},     {"size", ui::toJson(size_)}};
+  return {{"triangulate", ui::toJson(triangulate_)},
+          {"refine", ui::toJson(refine_)},
+          {"smooth", ui::toJson(smooth_)},
+          {"adapt", ui::toJson(adapt_)},
+          {"partition", ui::toJson(partition_)},
+          {"size", ui::toJson(size_)},
+          {"layers", ui::toJson(layers_)}};
 }
 
 void OperationSettings::setFromJson(const QJsonObject& o) {
@@ -306,6 +314,7 @@ void OperationSettings::setFromJson(const QJsonObject& o) {
   setAdapt(adaptSettingsFrom(o.value("adapt").toObject()));
   setPartition(partitionSettingsFrom(o.value("partition").toObject()));
   setSize(sizeSettingsFrom(o.value("size").toObject()));
+  setLayers(layerSettingsFrom(o.value("layers").toObject()));
 }
 
 }  // namespace harley::ui

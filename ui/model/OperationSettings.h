@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "model/LayerSettings.h"
 #include "model/PartitionState.h"
 #include "model/SizeSettings.h"
 #include "refine/Refinement.h"
@@ -124,15 +125,17 @@ class OperationSettings : public QObject {
   const AdaptSettings& adapt() const { return adapt_; }
   const PartitionSettings& partition() const { return partition_; }
   const SizeSettings& size() const { return size_; }
+  const LayerSettings& layers() const { return layers_; }
   void setTriangulate(const TriangulateSettings& s);
   void setRefine(const RefineSettings& s);
   void setSmooth(const SmoothSettings& s);
   void setAdapt(const AdaptSettings& s);
   void setPartition(const PartitionSettings& s);
   void setSize(const SizeSettings& s);
+  void setLayers(const LayerSettings& s);
 
   /// {"triangulate": {...}, "refine": {...}, "smooth": {...}, "adapt": {...}, "partition": {...},
-  /// "size": {...}}.
+  /// "size": {...}, "layers": {...}}.
   QJsonObject toJson() const;
   /// Sets every operation's settings from such an object (a missing operation gets its defaults).
   void setFromJson(const QJsonObject& o);
@@ -144,6 +147,7 @@ class OperationSettings : public QObject {
   void adaptChanged();
   void partitionChanged();
   void sizeChanged();
+  void layersChanged();
   void changed();
 
  private:
@@ -153,6 +157,7 @@ class OperationSettings : public QObject {
   AdaptSettings adapt_;
   PartitionSettings partition_;
   SizeSettings size_;
+  LayerSettings layers_;
 };
 
 }  // namespace harley::ui
