@@ -354,6 +354,8 @@ class LayerStudioTest : public QObject, public test::StudioWindowFixture {
     QVERIFY(window_->consolePanel()->transcript().contains(panel()->reportText().section('\n', -1)));
     // Refinement meshes the region outside: the layer's points and what they measure stay.
     type("refine min-angle 25 max-cells 20000");
+    // The layer's stretched cells are not the 25-degree target's: with them kept out, it is reached.
+    QCOMPARE(window_->document()->state().note, QString("target reached"));
     QVERIFY(window_->document()->domain().mesh.cellCount() > before.cells.size() + 200);
     const Domain& refined = window_->document()->domain();
     const MeasuredLayer after = measureLayer(refined, 0.002);
