@@ -56,6 +56,8 @@ LayerPanel::LayerPanel(QWidget* parent) : QWidget(parent) {
   byHeight_->setObjectName("layerByHeight");
   byYPlus_ = new QRadioButton(tr("From y+"));
   byYPlus_->setObjectName("layerByYPlus");
+  byHeight_->setToolTip(tr("The first height as given (first-height H)"));
+  byYPlus_->setToolTip(tr("The first height from y+ at the Reynolds number and reference length (yplus)"));
   auto* modes = new QHBoxLayout;
   modes->addWidget(byHeight_);
   modes->addWidget(byYPlus_);
