@@ -8,6 +8,7 @@
 // exist, a zero height) refused with the engine's message naming the option and the curve, the document
 // and the settings unchanged, and in a commands file with FILE:LINE.
 #include <QCheckBox>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -407,6 +408,30 @@ class LayerStudioTest : public QObject, public test::StudioWindowFixture {
     // No wall: the engine's words too.
     QVERIFY(!run("layers none").failedNow());
     QCOMPARE(run("grow-layers").message, QString("--layers: name at least one wall curve"));
+  }
+
+  // The settings travel as JSON (the session's settings and the autosave) and come back the same.
+  void theSettingsComeBackFromTheirJson() {
+    QVERIFY(!run("layers 2").failedNow());
+    QVERIFY(!run("yplus 2 reynolds 3e6 ref-length 0.5").failedNow());
+    QVERIFY(!run("growth 1.15").failedNow());
+    QVERIFY(!run("max-layers 30").failedNow());
+    QVERIFY(!run("layer-thickness 0.02").failedNow());
+    QVERIFY(!run("fan 5").failedNow());
+    const LayerSettings s = settings();
+    QCOMPARE(s.walls, std::vector<std::size_t>{2});
+    QVERIFY(s.fromYPlus && s.yplus == 2 && s.reynolds == 3e6 && s.refLength == 0.5);
+    QVERIFY(s.growth == 1.15 && s.maxLayers == 30 && s.thickness == 0.02 && s.fan == 5);
+    const QJsonObject json = window_->operationSettings()->toJson();
+    QVERIFY(!run("clear-layers").failedNow());
+    QVERIFY(settings() == LayerSettings{});
+    window_->operationSettings()->setFromJson(json);
+    QVERIFY(settings() == s);
+    // The panel shows them.
+    QCOMPARE(panel()->findChild<QLineEdit*>("layerGrowth")->text(), QString("1.15"));
+    QCOMPARE(panel()->heightText(), heightLine(firstHeightFor(2, 3e6, 0.5)));
+    QVERIFY(!run("max-layers none").failedNow());
+    QCOMPARE(settings().maxLayers, std::size_t(0));
   }
 
   // A commands file's bad line is named FILE:LINE, and the program exits 1.

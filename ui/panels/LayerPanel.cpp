@@ -9,6 +9,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -181,7 +182,9 @@ void LayerPanel::showSettings(const LayerSettings& s) {
 }
 
 void LayerPanel::setCurves(const QStringList& labels) {
-  showing_ = true;
+  if (labels == labels_) return;  // the same curves (most changes of the document): the list stays
+  labels_ = labels;
+  const QSignalBlocker block(walls_);  // no wall edited, no wall selected: the list is only refilled
   const int current = walls_->currentRow();
   walls_->clear();
   for (const QString& label : labels) {
@@ -190,7 +193,6 @@ void LayerPanel::setCurves(const QStringList& labels) {
     item->setCheckState(Qt::Unchecked);
   }
   if (current >= 0 && current < walls_->count()) walls_->setCurrentRow(current);
-  showing_ = false;
   showSettings(shown_);
 }
 

@@ -12,6 +12,7 @@
 /// command.
 
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <cstddef>
 #include <vector>
@@ -82,6 +83,7 @@ class LayerPanel : public QWidget {
   QLabel* report_;
   JobProgress* progress_;
   LayerSettings shown_;
+  QStringList labels_;    ///< the curves the list shows
   bool showing_ = false;  ///< showSettings is filling the controls: no settingsEdited
 };
 
