@@ -102,6 +102,8 @@ void MainWindow::buildLayerPanel() {
   follow();
   nameCommand(layerPanel_->findChild<QAbstractButton*>("layerGrow"), "grow-layers");
   nameCommand(layerPanel_->findChild<QAbstractButton*>("layerClear"), "clear-layers");
+  markNotACommand(layerPanel_->findChild<QAbstractButton*>("layerPick"),
+                  tr("makes a click in the view run the layers command for the curve clicked"));
 }
 
 bool MainWindow::startLayers() {
