@@ -372,6 +372,33 @@ class LayerStudioTest : public QObject, public test::StudioWindowFixture {
     QCOMPARE(panel()->reportText(), QString("No boundary layer in the mesh."));
   }
 
+  // Smoothing keeps the layer (its points are ends of constrained edges); an edit by hand drops it, and its
+  // undo brings it back; a second layer on a mesh with one is refused.
+  void smoothingKeepsTheLayerAndAnEditDropsIt() {
+    openSquares();
+    type("layers 1");
+    type("first-height 0.002");
+    type("max-layers 4");
+    type("grow-layers");
+    QVERIFY(window_->document()->state().layers);
+    const MeasuredLayer grown = measureLayer(window_->document()->domain(), 0.002);
+    QVERIFY(grown.columns >= 80);
+    type("smooth 0.5 3");
+    QVERIFY(window_->document()->state().layers);
+    const MeasuredLayer smoothed = measureLayer(window_->document()->domain(), 0.002);
+    QCOMPARE(smoothed.points, grown.points);
+    QCOMPARE(smoothed.largestAngle, grown.largestAngle);
+    const CommandResult again = run("grow-layers");
+    QVERIFY(again.failedNow());
+    QVERIFY2(again.message.contains("boundary layer already"), qPrintable(again.message));
+    QVERIFY(!run("insert-vertex 0.8 0.8").failedNow());
+    QVERIFY(!window_->document()->state().layers);
+    QCOMPARE(panel()->reportText(), QString("No boundary layer in the mesh."));
+    QVERIFY(!run("undo").failedNow());
+    QVERIFY(window_->document()->state().layers);
+    QVERIFY(parseReport(panel()->reportText(), 1).found);
+  }
+
   void badRequestsNameTheOptionAndTheCurveAndChangeNothing() {
     openSquares();
     QVERIFY(!run("layers 1").failedNow());
