@@ -24,7 +24,9 @@ std::string heightOption(const BoundaryLayerRequest& r) {
   return r.firstHeight ? "--first-height " + number(*r.firstHeight) : "--yplus " + number(r.yplus->yplus);
 }
 
-void checkValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
+}  // namespace
+
+void checkLayerWalls(const BoundaryLayerRequest& r, std::size_t curveCount) {
   if (r.walls.empty()) throw ImpossibleRequest("--layers: name at least one wall curve");
   for (std::size_t k = 0; k < r.walls.size(); ++k) {
     const std::size_t c = r.walls[k];
@@ -34,6 +36,9 @@ void checkValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
     if (std::find(r.walls.begin(), r.walls.begin() + k, c) != r.walls.begin() + k)
       throw ImpossibleRequest("--layers: curve " + std::to_string(c) + " is named twice");
   }
+}
+
+void checkLayerOptions(const BoundaryLayerRequest& r) {
   if (!(r.growth >= 1.0) || !std::isfinite(r.growth))
     throw ImpossibleRequest("--growth " + number(r.growth) + ": the growth ratio must be at least 1");
   if (r.thicknessGiven && !(r.thickness > 0.0 && std::isfinite(r.thickness)))
@@ -43,6 +48,13 @@ void checkValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
   if (r.fanPerPi < 0 || r.fanPerPi > 1000)
     throw ImpossibleRequest("--fan " + std::to_string(r.fanPerPi) + ": between 0 and 1000 fan cells per pi");
 }
+
+void checkLayerValues(const BoundaryLayerRequest& r, std::size_t curveCount) {
+  checkLayerWalls(r, curveCount);
+  checkLayerOptions(r);
+}
+
+namespace {
 
 // Layers that cannot fit: a wall on which no point grows even the first layer, or, when a thickness is
 // asked for, a point whose front the gap to another curve holds below it.
@@ -108,7 +120,7 @@ BoundaryLayerOutcome growBoundaryLayers(Domain& domain, const BoundaryLayerReque
                                         const SizeField* size) {
   BoundaryLayerOutcome outcome;
   outcome.firstHeight = firstLayerHeight(request);
-  checkValues(request, domain.curves.size());
+  checkLayerValues(request, domain.curves.size());
   LayerSpec spec;
   for (const std::size_t k : request.walls) spec.walls.push_back(k - 1);
   spec.firstHeight = outcome.firstHeight;

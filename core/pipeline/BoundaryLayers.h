@@ -68,6 +68,14 @@ struct BoundaryLayerOutcome {
 /// The first height the request asks for. Throws ImpossibleRequest naming the option for a bad value.
 double firstLayerHeight(const BoundaryLayerRequest& request);
 
+/// Checks the request's values other than the first height (firstLayerHeight checks those), throwing
+/// ImpossibleRequest naming the option (and the curve): the walls against a domain of `curveCount` curves
+/// (at least one, each a curve it has, named once), the options (the growth, the thickness, the layer
+/// count and the fan), and both.
+void checkLayerWalls(const BoundaryLayerRequest& request, std::size_t curveCount);
+void checkLayerOptions(const BoundaryLayerRequest& request);
+void checkLayerValues(const BoundaryLayerRequest& request, std::size_t curveCount);
+
 /// Checks the request against `domain` (ImpossibleRequest naming the option, and the curve, for a bad
 /// value, a curve the domain does not have, or layers that cannot fit), then grows the layers into it.
 /// `size`: the outer size field, or null (then the fronts stop at the wall's own spacing).
