@@ -8,9 +8,12 @@
 // Each run happens in a forked child that builds its domain from the grid (kept in the parent) and reports
 // its time and memory through a pipe: the time is that of the refinement alone (Case 3: refineDomain;
 // Case 4: building the input solution and adaptDomain, which includes interpolating every new vertex), best
-// of K; the memory is the child's peak resident set (VmHWM) less its resident set when the timed work began,
-// so the grid both share is not counted. Both meshes are checked with Mesh::isValid after each run.
+// of K, as wall-clock time and as the child's CPU time (user + system: on a machine shared with other work
+// the CPU time is the steadier figure, though other processes still share the caches); the memory is the
+// child's peak resident set (VmHWM) less its resident set when the timed work began, so the grid both share
+// is not counted. Both meshes are checked with Mesh::isValid after each run.
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -37,6 +40,7 @@ using Clock = std::chrono::steady_clock;
 struct Result {
   bool ok = false;
   double seconds = 0.0;
+  double cpuSeconds = 0.0;  // user + system time of the timed work
   std::size_t cellsBefore = 0, cellsAfter = 0;
   double peakMegabytes = 0.0;  // VmHWM less VmRSS at the start of the timed work
   bool valid = false;
@@ -50,6 +54,14 @@ double statusMegabytes(const char* key) {
   while (std::getline(in, line))
     if (line.rfind(key, 0) == 0) return std::atof(line.c_str() + std::strlen(key)) / 1024.0;
   return 0.0;
+}
+
+// User + system CPU time of this process so far.
+double cpuSecondsNow() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 // Resets VmHWM to the current resident set (Linux: writing 5 to clear_refs).
@@ -135,8 +147,10 @@ int main(int argc, char** argv) {
     RefinementOptions o;
     o.maxCells = cells;
     const auto t0 = Clock::now();
+    const double c0 = cpuSecondsNow();
     const RefinementReport rep = refineDomain(d, o);
     r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    r.cpuSeconds = cpuSecondsNow() - c0;
     r.peakMegabytes = statusMegabytes("VmHWM:") - base;
     r.cellsAfter = d.mesh.cellCount();
     r.walks = rep.walks, r.walkSteps = rep.walkSteps, r.splits = rep.segmentSplits;
@@ -156,9 +170,11 @@ int main(int argc, char** argv) {
     o.measure.ival = 6;
     o.measure.power = 0.5;
     const auto t0 = Clock::now();
+    const double c0 = cpuSecondsNow();
     const InputSolution input(a.domain.mesh, a.values);
     const RefinementReport rep = adaptDomain(a.domain, a.values, input, o);
     r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    r.cpuSeconds = cpuSecondsNow() - c0;
     r.peakMegabytes = statusMegabytes("VmHWM:") - base;
     r.cellsAfter = a.domain.mesh.cellCount();
     r.walks = rep.walks, r.walkSteps = rep.walkSteps, r.splits = rep.segmentSplits;
@@ -170,15 +186,19 @@ int main(int argc, char** argv) {
 
   if (only == 3 || only == 4) {
     const Result r = only == 3 ? case3() : case4();
-    std::printf("case %d: %.3f s, %zu cells, %zu walks of %.1f steps, %zu segment splits\n", only, r.seconds,
-                r.cellsAfter, r.walks, double(r.walkSteps) / double(r.walks), r.splits);
+    std::printf("case %d: %.3f s (CPU %.3f s), %zu cells, %zu walks of %.1f steps, %zu segment splits\n",
+                only, r.seconds, r.cpuSeconds, r.cellsAfter, r.walks, double(r.walkSteps) / double(r.walks),
+                r.splits);
     return 0;
   }
   Result best3, best4;
+  double cpu3 = 0.0, cpu4 = 0.0;    // the best CPU times, each of its own run
   for (int k = 0; k < reps; ++k) {  // alternating, so both see the same load
     const Result a = inChild(case3), b = inChild(case4);
     if (a.ok && (!best3.ok || a.seconds < best3.seconds)) best3 = a;
     if (b.ok && (!best4.ok || b.seconds < best4.seconds)) best4 = b;
+    if (a.ok && (cpu3 == 0.0 || a.cpuSeconds < cpu3)) cpu3 = a.cpuSeconds;
+    if (b.ok && (cpu4 == 0.0 || b.cpuSeconds < cpu4)) cpu4 = b.cpuSeconds;
     if (!a.ok || !b.ok) std::printf("run %d failed: case 3 %s, case 4 %s\n", k, a.stop, b.stop);
   }
   const auto line = [](const char* name, const Result& r) {
@@ -190,7 +210,11 @@ int main(int argc, char** argv) {
   };
   const double rate3 = line("Case 3 (aspect ratio)", best3);
   const double rate4 = line("Case 4 (density div. diff.)", best4);
-  std::printf("throughput ratio Case 4 / Case 3: %.2f (target >= 0.7)\n", rate4 / rate3);
+  std::printf("throughput ratio Case 4 / Case 3: %.2f wall clock (target >= 0.8)\n", rate4 / rate3);
+  std::printf("throughput ratio Case 4 / Case 3: %.2f CPU time (best %.3f s and %.3f s)\n",
+              (double(best4.cellsAfter - best4.cellsBefore) / cpu4) /
+                  (double(best3.cellsAfter - best3.cellsBefore) / cpu3),
+              cpu3, cpu4);
   std::printf("peak memory ratio Case 4 / Case 3: %.2f (target < 2)\n",
               best4.peakMegabytes / best3.peakMegabytes);
   return best3.valid && best4.valid ? 0 : 1;
