@@ -6,6 +6,11 @@
 /// may sit at any scale. Triangle's experience, which we share: buckets beat a binary heap here, since a push
 /// is an append and a pop an index walk, with none of the heap's cache misses. Entries remember their
 /// cell's corners; the caller drops the ones whose cell has changed since (lazy deletion).
+///
+/// The order it keeps: with k buckets per doubling, an entry of priority p lies in bucket
+/// floor(k (log2 p + 1080)), so every entry that comes out has a priority of at least the largest one left in
+/// the queue divided by 2^(1/k) (to the rounding of log2 at a bucket's edge): within 1.09% for k = 64, 9.05%
+/// for k = 8. Tests check it with an oracle of their own (AdaptationOrderTest).
 
 #include <array>
 #include <cmath>

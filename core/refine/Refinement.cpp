@@ -545,6 +545,7 @@ void Refiner::loop(ProgressTicker& ticker) {
       for (VertexId v : next->v) __builtin_prefetch(&mesh_.point(v));
     }
     heap_.pop();
+    if (options_.onTakeCell) options_.onTakeCell(e.triangle);
     if (hopeless(e.triangle)) {
       leave(e);
       continue;

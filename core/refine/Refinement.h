@@ -68,6 +68,9 @@ struct RefinementOptions {
   InsertionObserver* insertionObserver = nullptr;
   /// Called for each pass line, on the working thread (the CLI prints it, the studio tabulates it).
   std::function<void(const RefinementPass&)> onPass;
+  /// Called with each cell the loop takes off its queue to refine, before anything changes (the tests check
+  /// the order the queue keeps by it: RefinementMeasure::queueResolution).
+  std::function<void(TriangleId)> onTakeCell;
 };
 
 /// Why refinement stopped.

@@ -34,6 +34,7 @@ class RefinementMeasure {
   /// The off-centre's target angle in degrees, when useOffCentres().
   virtual double offCentreAngle() const { return 0.0; }
   /// How finely the loop orders cells: the queue's buckets per doubling of the badness (BadCellQueue.h).
+  /// Every cell refined has a badness of at least the largest one queued divided by 2^(1/queueResolution()).
   /// Within a bucket the most recent cell comes first, so a coarser queue refines more locally.
   virtual int queueResolution() const { return 64; }
   /// Cells whose badness is at most this (positive, or -infinity for none) are settled: as good as

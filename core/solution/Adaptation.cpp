@@ -52,6 +52,7 @@ RefinementReport adaptDomain(Domain& domain, std::vector<Conserved>& values, con
   refine.observer = options.observer;
   refine.insertionObserver = &field;
   refine.onPass = options.onPass;
+  refine.onTakeCell = options.onTakeCell;
   return refineDomain(domain, measure, refine);
 }
 

@@ -48,6 +48,8 @@ struct AdaptationOptions {
   double roundingLevel = 1e-10;
   ProgressObserver* observer = nullptr;
   std::function<void(const RefinementPass&)> onPass;
+  /// Each cell taken off the queue to refine (RefinementOptions::onTakeCell).
+  std::function<void(TriangleId)> onTakeCell;
 };
 
 /// Refines `domain` by the chosen solution measure; `values` (U per mesh vertex id) grows with the mesh, each
