@@ -66,6 +66,12 @@ class SolutionRefinementMeasure final : public RefinementMeasure {
   bool useOffCentres() const override { return false; }
   bool shapeMeasure() const override { return false; }
   bool hasTarget() const override { return maxError_ > 0.0; }
+  /// 8 buckets per doubling: every cell refined has a measure of at least the largest one left divided by
+  /// 2^(1/8), within 9.05% (BadCellQueue.h; AdaptationOrderTest checks it). The worst cells of a solution
+  /// measure lie anywhere in the mesh, so the finer queue of the shape measures (64, 1.09%) spreads its
+  /// cells thin over many buckets, and the next cell taken is seldom one just made and still in cache; with
+  /// 8, cachegrind counts 23% fewer first-level data misses on a smooth field (docs/performance.md).
+  int queueResolution() const override { return 8; }
   void validate() const override;
   std::string name() const override { return solutionMeasureTitle(choice_.ival); }
 
