@@ -45,6 +45,7 @@ add_library(harley_ui STATIC
   model/Settings.cpp
   model/OperationSettings.cpp
   model/SizeSettings.cpp
+  model/SizeFieldTask.cpp
   model/CellCorners.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp
@@ -66,6 +67,7 @@ add_library(harley_ui STATIC
   model/PartitionState.cpp
   model/PartitionExport.cpp
   render/ContourLines.cpp
+  render/SizeFieldPicture.cpp
   render/PartitionOverlay.cpp
   panels/PartitionPanel.cpp
   panels/SizePanel.cpp

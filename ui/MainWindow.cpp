@@ -40,6 +40,7 @@
 #include "model/OperationSettings.h"
 #include "model/PassRelay.h"
 #include "model/Settings.h"
+#include "model/SizeFieldTask.h"
 #include "model/UnsavedChanges.h"
 #include "panels/AboutDialog.h"
 #include "panels/AdaptPanel.h"
@@ -783,6 +784,7 @@ QImage MainWindow::grabViewAt(const QSize& size) {
 }
 
 QString MainWindow::exportPng(const QString& path, std::optional<QSize> size) {
+  sizeFieldTask_->deliverNow();  // h, built on a worker, when the view colours by it
   view_->waitForScene(true);  // the document's picture in full detail, not the one before or its coarse copy
   const QImage image = size ? grabViewAt(*size) : view_->grabImage();
   if (image.isNull()) return tr("The view has no picture yet.");

@@ -51,6 +51,7 @@ class MeshView;
 class OperationSettings;
 class PartitionOverlay;
 class PartitionPanel;
+class SizeFieldTask;
 class SizePanel;
 class QualityPanel;
 class RefinementPanel;
@@ -76,6 +77,8 @@ class MainWindow : public QMainWindow {
   SmoothingPanel* smoothingPanel() { return smoothingPanel_; }
   AdaptPanel* adaptPanel() { return adaptPanel_; }
   PartitionPanel* partitionPanel() { return partitionPanel_; }
+  /// The size field the view and the Size panel show, built on a worker (MainWindowSize.cpp).
+  SizeFieldTask* sizeFieldTask() { return sizeFieldTask_; }
   PartitionOverlay* partitionOverlay() { return partitionOverlay_.get(); }
   /// Each operation's settings (model/OperationSettings.h): the panels show and edit them, the commands
   /// take their defaults from them and write their arguments into them, the operations read them.
@@ -213,10 +216,9 @@ class MainWindow : public QMainWindow {
   void buildPartition();
   /// The Size panel's dock and wiring; in MainWindowSize.cpp.
   void buildSizePanel();
-  /// The size settings' field over the document's domain, for the view's colouring by size (built on the
-  /// GUI thread: a background grid of at most about a million nodes); null without a domain or parts, or
-  /// when a part is refused (the Size panel says why).
-  std::shared_ptr<const SizeField> sizeFieldForView();
+  /// Asks sizeFieldTask_ for the size settings' field over the document's curves (a mesh's, or the input's
+  /// before triangulation), when the view colours by size or a mesh has statistics to show; else clears it.
+  void requestSizeField();
   /// The Size panel's statistics of the mesh against that field.
   void updateSizeStatistics();
   void buildPartitionExports(QMenu* file);
@@ -293,11 +295,8 @@ class MainWindow : public QMainWindow {
   AdaptPanel* adaptPanel_ = nullptr;
   PartitionPanel* partitionPanel_ = nullptr;
   SizePanel* sizePanel_ = nullptr;
-  /// The field sizeFieldForView built last, and what from: the size-field text and the document's epoch
-  /// (one more at each replace; refinement keeps the curves, so the field).
-  std::shared_ptr<const SizeField> sizeFieldShown_;
-  std::string sizeFieldKey_;
-  QString sizeFieldNote_;
+  SizeFieldTask* sizeFieldTask_ = nullptr;
+  /// One more at each replace (other curves: the field is built again; refinement keeps the curves).
   quint64 sizeFieldEpoch_ = 0;
   std::unique_ptr<PartitionOverlay> partitionOverlay_;
   std::vector<QAction*> partitionExportActions_;

@@ -12,10 +12,10 @@
 #include "model/DisplaySettings.h"
 #include "model/OperationSettings.h"
 #include "model/Settings.h"
+#include "model/SizeFieldTask.h"
 #include "panels/SettingsBinding.h"
 #include "panels/SizePanel.h"
 #include "render/MeshView.h"
-#include "size/BuildSizeField.h"
 #include "size/EdgeSizeRatios.h"
 #include "size/SizeSpecText.h"
 #include "util/Errors.h"
@@ -71,30 +71,32 @@ void MainWindow::buildSizePanel() {
     runCommand("colour-by", {on ? "size" : "uniform"});
     if (on && !display_->contoursOn()) runCommand("contours", {"10"});
   });
-  // The colouring by size draws the field built from the size settings over the document's domain: built
-  // when that colouring is chosen, and again when the parts or the document's curves change (meanwhile,
-  // while another colouring is shown, none is kept).
-  const auto rebuild = [this] {
-    display_->setSizeField(display_->colourBy().kind == ColourBy::Kind::Size ? sizeFieldForView() : nullptr);
-  };
-  connect(display_, &DisplaySettings::colourByChanged, this, [rebuild](const ColourBy& c) {
-    if (c.kind == ColourBy::Kind::Size && !c.sizeField) rebuild();
+  // The colouring by size and the statistics draw the field built from the size settings over the
+  // document's curves, on a worker (model/SizeFieldTask.h): asked for again when the colouring, the parts
+  // or the document change (a request for the field already built starts nothing), shown when it is ready.
+  sizeFieldTask_ = new SizeFieldTask(this);
+  connect(sizeFieldTask_, &SizeFieldTask::ready, this, [this] {
+    sizePanel_->setFieldNote(sizeFieldTask_->note());
+    display_->setSizeField(sizeFieldTask_->field());
+    updateSizeStatistics();
+  });
+  connect(display_, &DisplaySettings::colourByChanged, this, [this](const ColourBy& c) {
+    if (c.kind == ColourBy::Kind::Size && !c.sizeField) requestSizeField();
   });
   // The view takes its colouring from the Display panel, whose choice names no field: the store's field
   // goes to the view from here, after the panel's.
   connect(display_, &DisplaySettings::colourByChanged, view_, [this] {
     if (display_->colourBy().kind == ColourBy::Kind::Size) view_->setColourBy(display_->colourBy());
   });
-  connect(&document_, &Document::replaced, this, [this, rebuild] {
+  connect(&document_, &Document::replaced, this, [this] {
     ++sizeFieldEpoch_;  // other curves: the field is built again
-    rebuild();
+    requestSizeField();
+  });
+  connect(settings_, &OperationSettings::sizeChanged, this, &MainWindow::requestSizeField);
+  connect(&document_, &Document::changed, this, [this] {
+    requestSizeField();  // a first mesh: its curves' field (the statistics need one)
     updateSizeStatistics();
   });
-  connect(settings_, &OperationSettings::sizeChanged, this, [this, rebuild] {
-    rebuild();
-    updateSizeStatistics();
-  });
-  connect(&document_, &Document::changed, this, &MainWindow::updateSizeStatistics);
 
   const struct {
     const char* button;
@@ -113,32 +115,39 @@ void MainWindow::buildSizePanel() {
     markNotACommand(remove, tr("removes the selected parts from the size settings, as editing a row does"));
 }
 
-std::shared_ptr<const SizeField> MainWindow::sizeFieldForView() {
+void MainWindow::requestSizeField() {
   const SizeSpec& spec = settings_->size().spec;
-  if (!document_.hasMesh() || document_.domain().curves.empty() || spec.empty()) {
-    sizePanel_->setFieldNote(tr("h is shown on a domain's mesh once the size field has parts"));
-    return nullptr;
-  }
-  const std::string key = sizeFieldText(spec) + "@" + std::to_string(sizeFieldEpoch_);
-  if (key != sizeFieldKey_) {
-    sizeFieldKey_ = key;
-    sizeFieldShown_.reset();
-    try {
-      std::shared_ptr<const GradedSizeField> field = buildSizeField(spec, document_.domain());
-      sizeFieldNote_ =
-          tr("h from %1 to %2 (grading %3)").arg(field->smallest()).arg(field->largest()).arg(field->ratio());
-      sizeFieldShown_ = field;
-    } catch (const std::exception& e) {  // ImpossibleRequest (a part), InputError (a region's point)
-      sizeFieldNote_ = QString::fromStdString(e.what());
+  const bool mesh = document_.hasMesh();
+  // The copy the worker builds from: the curves' points (a mesh's, else the input's).
+  SizeFieldTask::Input input{spec, {}};
+  if (mesh) {
+    const Domain& d = document_.domain();
+    for (const DomainCurve& c : d.curves) {
+      input.curves.emplace_back();
+      input.curves.back().reserve(c.vertices.size());
+      for (VertexId v : c.vertices) input.curves.back().push_back(d.mesh.point(v));
     }
+  } else {
+    for (const InputCurve& c : document_.input().curves) input.curves.push_back(c.points);
   }
-  sizePanel_->setFieldNote(sizeFieldNote_);
-  return sizeFieldShown_;
+  // Wanted for the colouring by size, and for a mesh's statistics.
+  const bool wanted = mesh || display_->colourBy().kind == ColourBy::Kind::Size;
+  if (!wanted || input.curves.empty() || spec.empty()) {
+    sizeFieldTask_->clear(tr("h is shown over a domain's curves once the size field has parts"));
+    sizePanel_->setFieldNote(sizeFieldTask_->note());
+    display_->setSizeField(nullptr);
+    updateSizeStatistics();
+    return;
+  }
+  const std::string key =
+      sizeFieldText(spec) + "@" + std::to_string(sizeFieldEpoch_) + (mesh ? "@mesh" : "@input");
+  sizeFieldTask_->request(std::move(input), key);
+  sizePanel_->setFieldNote(sizeFieldTask_->note());
 }
 
 void MainWindow::updateSizeStatistics() {
-  const std::shared_ptr<const SizeField> field = sizeFieldForView();
-  if (!field) {
+  const std::shared_ptr<const GradedSizeField>& field = sizeFieldTask_->field();
+  if (!field || !document_.hasMesh()) {
     sizePanel_->showStatistics(nullptr);
     return;
   }

@@ -4,21 +4,28 @@
 // (the drawn field's values are h at the vertices, checked against the field built here) with contour
 // lines; and Refine to size, after which the panel's share of edges in [0.7, 1.4] of h and its histogram
 // agree with the test's own count over the mesh's edges.
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+
 #include <QAbstractButton>
 #include <QCheckBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QRegularExpression>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include "MainWindow.h"
+#include "commands/CommandRegistry.h"
 #include "model/DisplaySettings.h"
 #include "model/EngineJob.h"
 #include "model/OperationSettings.h"
+#include "model/SizeFieldTask.h"
 #include "panels/ConsolePanel.h"
 #include "panels/HistogramWidget.h"
 #include "panels/SizePanel.h"
@@ -154,7 +161,7 @@ class SizePanelTest : public QObject, public test::StudioWindowFixture {
     QTest::mouseClick(show, Qt::LeftButton, {}, QPoint(8, show->height() / 2));  // on its box
     const ColourBy& c = window_->displaySettings()->colourBy();
     QCOMPARE(c.kind, ColourBy::Kind::Size);
-    QVERIFY(c.sizeField);
+    QTRY_VERIFY(c.sizeField);
     QVERIFY(window_->displaySettings()->contoursOn());
     MeshView* view = window_->view();
     QTRY_COMPARE(view->colourArrayName(), QString("size"));
@@ -170,8 +177,106 @@ class SizePanelTest : public QObject, public test::StudioWindowFixture {
     // A new part: the field drawn again from it.
     const auto first = c.sizeField;
     addPart("size-max 0.3");
-    QVERIFY(window_->displaySettings()->colourBy().sizeField != first);
+    QTRY_VERIFY(window_->displaySettings()->colourBy().sizeField &&
+                window_->displaySettings()->colourBy().sizeField != first);
     QTRY_COMPARE(view->field()->max, std::min(0.3, field->largest()));
+  }
+
+  // The field is built on a worker: when the command that changes the parts returns, there is none yet
+  // (its result reaches the GUI thread only through the event loop) and the panel says it is being built;
+  // then it is the field built here from the same parts over the document's domain, node for node, and the
+  // view draws it.
+  void theFieldIsBuiltOffTheGuiThread() {
+    openCase3();
+    QVERIFY(window_->runCommandToEnd("colour-by", {"size"}));
+    SizeFieldTask* task = window_->sizeFieldTask();
+    QVERIFY(!task->isBusy());  // no parts, no field
+    QVERIFY(window_->runCommandToEnd("attractor", {"curve:2:0.02:0.1:0.5:2"}));
+    QVERIFY(task->isBusy());
+    QVERIFY(!task->field());
+    QVERIFY(!window_->displaySettings()->colourBy().sizeField);
+    QCOMPARE(child<QLabel>("sizeFieldNote")->text(), QString("Building the size field…"));
+    task->waitForField();
+    QVERIFY(task->field());
+    const auto expected = buildSizeField(settings().spec, window_->document()->domain());
+    QCOMPARE(task->field()->nodeSizes().size(), expected->nodeSizes().size());
+    QVERIFY(task->field()->nodeSizes() == expected->nodeSizes());
+    QCOMPARE(window_->displaySettings()->colourBy().sizeField,
+             std::shared_ptr<const SizeField>(task->field()));
+    QVERIFY2(child<QLabel>("sizeFieldNote")->text().startsWith("h from 0.02 to "),
+             qPrintable(child<QLabel>("sizeFieldNote")->text()));
+    QTRY_COMPARE(window_->view()->colourArrayName(), QString("size"));
+    // A newer request wins: two changes in a row, and the field is the second's.
+    QVERIFY(window_->runCommandToEnd("size-max", {"0.4"}));
+    QVERIFY(window_->runCommandToEnd("size-max", {"0.3"}));
+    task->waitForField();
+    QCOMPARE(task->field()->largest(), 0.3);
+  }
+
+  // Before any triangulation (the input's curves alone), Show h draws h over the domain the curves bound,
+  // with contour lines. h = 1.6 + 0.1 x (its slope is below the grading's, so grading keeps it): at points
+  // between the contour levels the screenshot has the colour the view's ramp (blue to red over the range
+  // the legend shows) gives that h, and outside the far-field circle the background.
+  void hIsDrawnOverTheCurvesBeforeMeshing() {
+    QVERIFY(
+        window_->runCommandToEnd("open", {QString::fromStdString(test::sourcePath("examples/case3.input"))}));
+    QVERIFY(!window_->document()->hasMesh());
+    QVERIFY(window_->runCommandToEnd("size-expr", {"1.6 + 0.1 * x"}));
+    QVERIFY(window_->runCommandToEnd("colour-by", {"size"}));
+    QVERIFY(window_->runCommandToEnd("contours", {"10"}));
+    QVERIFY(window_->sizeFieldTask()->isBusy());
+    MeshView* view = window_->view();
+    QTRY_VERIFY(view->field().has_value());
+    QVERIFY(!window_->document()->hasMesh());
+    QCOMPARE(view->colourArrayName(), QString("size"));
+    QVERIFY(view->contourLineCount() > 0);
+    // The range is h's over the far-field circle (to within one square of the picture: 0.005 in h).
+    double xmin = 1e300, xmax = -1e300;
+    for (const Point2& p : window_->document()->input().curves.back().points) {
+      xmin = std::min(xmin, p.x);
+      xmax = std::max(xmax, p.x);
+    }
+    const double lo = view->field()->colourMin, hi = view->field()->colourMax;
+    QVERIFY2(std::abs(lo - (1.6 + 0.1 * xmin)) < 0.006 && std::abs(hi - (1.6 + 0.1 * xmax)) < 0.006,
+             qPrintable(QString("%1 %2 over x from %3 to %4").arg(lo).arg(hi).arg(xmin).arg(xmax)));
+    view->fitToView();
+    const QImage image = view->grabImage();
+    const auto drawnAt = [&](const Point2& p) {
+      const QPointF w = view->widgetAt(p) * view->devicePixelRatioF();
+      return image.pixelColor(int(std::lround(w.x())), int(std::lround(w.y())));
+    };
+    vtkNew<vtkLookupTable> ramp;
+    ramp->SetNumberOfTableValues(256);
+    ramp->SetHueRange(0.667, 0.0);
+    ramp->SetRange(lo, hi);
+    ramp->Build();
+    // The circle spans x from -9.5 to 10.5: contour levels are at h = 0.75, 0.95, ..., 2.55 (x = -8.5, -6.5,
+    // ..., 9.5); the samples are at even x, half a unit from the nearest.
+    const Point2 samples[] = {{-6, 3}, {-2, -6}, {0, 6}, {4, -4}, {6, 2}};
+    std::set<QRgb> seen;
+    for (const Point2& p : samples) {
+      double rgb[3];
+      ramp->GetColor(1.6 + 0.1 * p.x, rgb);
+      const QColor drawn = drawnAt(p);
+      QVERIFY2(std::abs(drawn.redF() - rgb[0]) < 0.04 && std::abs(drawn.greenF() - rgb[1]) < 0.04 &&
+                   std::abs(drawn.blueF() - rgb[2]) < 0.04,
+               qPrintable(QString("at (%1, %2): drawn %3, the ramp's %4 %5 %6")
+                              .arg(p.x)
+                              .arg(p.y)
+                              .arg(drawn.name())
+                              .arg(rgb[0])
+                              .arg(rgb[1])
+                              .arg(rgb[2])));
+      seen.insert(drawn.rgb());
+    }
+    QCOMPARE(seen.size(), std::size(samples));
+    const QColor outside = drawnAt({-9, 9});  // 13.1 from the circle's centre (0.5, 0)
+    QVERIFY2(std::abs(outside.redF() - 0.12) < 0.02 && std::abs(outside.greenF() - 0.14) < 0.02 &&
+                 std::abs(outside.blueF() - 0.18) < 0.02,
+             qPrintable(outside.name()));
+    // Triangulating gives a mesh, which h then colours instead.
+    QVERIFY(window_->runCommandToEnd("triangulate", {"maxmin"}));
+    QTRY_COMPARE(view->field()->values.size(), window_->document()->domain().mesh.vertexCount());
   }
 
   void refineToSizeAndItsStatistics() {
@@ -185,6 +290,7 @@ class SizePanelTest : public QObject, public test::StudioWindowFixture {
     window_->operationSettings()->setRefine(refine);
     QTest::mouseClick(child<QAbstractButton>("sizeRefine"), Qt::LeftButton);
     waitForJob();
+    window_->sizeFieldTask()->waitForField();  // the statistics follow the field
     QVERIFY2(window_->consolePanel()->transcript().contains("Refine to size: "),
              qPrintable(window_->consolePanel()->transcript()));
     // The test's own count: the cells' edges as vertex pairs, length over h at the midpoint.
@@ -217,6 +323,23 @@ class SizePanelTest : public QObject, public test::StudioWindowFixture {
     QCOMPARE(std::accumulate(counts.begin(), counts.end(), std::size_t(0)), edges.size());
     QCOMPARE(counts[2] + counts[3] + counts[4] + counts[5], within);  // the window's four bins
     QVERIFY(window_->consolePanel()->transcript().contains(expected));
+
+    // size-statistics prints the same share and the histogram's counts, for command files.
+    const CommandResult printed =
+        window_->commands()->runToEnd(window_->commands()->parse("size-statistics"));
+    QVERIFY2(printed.output.startsWith(expected), qPrintable(printed.output));
+    QVERIFY2(
+        printed.output.contains(QString("[0.875, 1.05) %1, ").arg(counts[3])) &&
+            printed.output.contains(QString("[1.225, 1.4] %1, (1.4, 2) %2, ").arg(counts[5]).arg(counts[6])),
+        qPrintable(printed.output));
+    // Every bin's count, after its closing bracket: they add up to the test's edges, the window's four to
+    // its count within [0.7, 1.4].
+    std::vector<std::size_t> printedCounts;
+    auto numbers = QRegularExpression("[\\])] (\\d+)").globalMatch(printed.output.section("length / h: ", 1));
+    while (numbers.hasNext()) printedCounts.push_back(numbers.next().captured(1).toULongLong());
+    QCOMPARE(printedCounts.size(), std::size(kSizeRatioBins));
+    QCOMPARE(std::accumulate(printedCounts.begin(), printedCounts.end(), std::size_t(0)), edges.size());
+    QCOMPARE(printedCounts[2] + printedCounts[3] + printedCounts[4] + printedCounts[5], within);
   }
 };
 

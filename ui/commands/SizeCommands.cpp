@@ -8,6 +8,9 @@
 #include "commands/StudioCommands.h"
 #include "model/Document.h"
 #include "model/OperationSettings.h"
+#include "model/SizeFieldTask.h"
+#include "panels/SizePanel.h"
+#include "size/EdgeSizeRatios.h"
 #include "size/SizeSpecText.h"
 #include "util/Errors.h"
 
@@ -166,18 +169,14 @@ void addRefineToSize(CommandRegistry& r, MainWindow& w) {
   Command refine;
   refine.name = "refine-size";
   refine.title = tr("Cannot refine");
-  refine.params = {P::choice("MEASURE", {"aspect-ratio", "min-angle"}).orNot(),
-                   P::real("TARGET", 0, 1e6).withPrevious(), P::integer("N", 0, 1e8).after("max-cells")};
+  const RefineTargetParams target = refineTargetParams();
+  refine.params = target.params;
+  refine.check = target.check;
   refine.help =
       tr("Refines the domain mesh until every cell's longest edge is at most 1.4 times the size field's h at "
          "its centroid, and meets TARGET (aspect-ratio or min-angle; 0: none) if one is set, up to N cells "
          "(0: no "
          "limit), as harley refines with a size field. What is not given is the refine settings'.");
-  refine.check = [](const CommandArgs& a) {
-    if (a.text("MEASURE") == "min-angle" && a.real("TARGET") >= 60)
-      return tr("TARGET: no triangle has all its angles above 60 degrees");
-    return QString();
-  };
   refine.run = [&w](const CommandArgs& a) {
     if (const QString problem = problemOf(w.operationSettings()->size().spec, curvesOf(w));
         !problem.isEmpty())
@@ -188,12 +187,34 @@ void addRefineToSize(CommandRegistry& r, MainWindow& w) {
   r.add(std::move(refine));
 }
 
+void addStatistics(CommandRegistry& r, MainWindow& w) {
+  Command statistics;
+  statistics.name = "size-statistics";
+  statistics.help =
+      tr("Prints how the mesh follows the size field, as the Size panel shows it: the share of its edges "
+         "within [0.7, 1.4] of h at their midpoint, and the histogram of length / h (each bin's count).");
+  statistics.run = [&w](const CommandArgs&) {
+    if (!w.document()->hasMesh())
+      return CommandResult::refused(CommandRefusal::NotApplicable, tr("there is no mesh: triangulate first"));
+    if (w.operationSettings()->size().spec.empty())
+      return CommandResult::refused(CommandRefusal::NotApplicable,
+                                    tr("the size field has no parts: add one (size-max H, attractor ...)"));
+    w.sizeFieldTask()->deliverNow();  // the field of the parts as they are now, if it is being built
+    const std::shared_ptr<const GradedSizeField>& field = w.sizeFieldTask()->field();
+    if (!field) return CommandResult::failed(w.sizeFieldTask()->note());
+    const EdgeSizeRatios ratios = edgeSizeRatios(w.document()->domain().mesh, *field);
+    return CommandResult::ok(sizeShareText(ratios) + "\n" + sizeHistogramText(ratios));
+  };
+  r.add(std::move(statistics));
+}
+
 }  // namespace
 
 void registerSizeCommands(CommandRegistry& registry, MainWindow& window) {
   addParts(registry, window);
   addFiles(registry, window);
   addRefineToSize(registry, window);
+  addStatistics(registry, window);
 }
 
 }  // namespace harley::ui

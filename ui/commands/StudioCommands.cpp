@@ -20,6 +20,7 @@
 #include "model/EngineJob.h"
 #include "model/OperationSettings.h"
 #include "model/PartitionState.h"
+#include "model/SizeFieldTask.h"
 #include "render/MeshView.h"
 #include "vtk/MeshToVtk.h"
 
@@ -133,17 +134,13 @@ void addMeshing(CommandRegistry& r, MainWindow& w) {
   Command refine;
   refine.name = "refine";
   refine.title = tr("Cannot refine");
-  refine.params = {P::choice("MEASURE", {"aspect-ratio", "min-angle"}).orNot(),
-                   P::real("TARGET", 0, 1e6).withPrevious(), P::integer("N", 0, 1e8).after("max-cells")};
+  const RefineTargetParams target = refineTargetParams();
+  refine.params = target.params;
+  refine.check = target.check;
   refine.help =
       tr("Steiner refinement of the domain mesh until every cell meets TARGET (maximum aspect ratio, or "
          "minimum angle in degrees) or the mesh has N cells. What is not given is the refine settings' (the "
          "Refinement panel's); what is given becomes them.");
-  refine.check = [](const CommandArgs& a) {
-    if (a.text("MEASURE") == "min-angle" && a.real("TARGET") >= 60)
-      return tr("TARGET: no triangle has all its angles above 60 degrees");
-    return QString();
-  };
   refine.run = [&w](const CommandArgs& a) {
     const RefineSettings s = applyRefineArguments(w, a);
     const std::size_t before = w.document()->hasMesh() ? w.document()->view().mesh->cellCount() : 0;
@@ -291,8 +288,8 @@ void addDisplay(CommandRegistry& r, MainWindow& w) {
     const bool needsSolution = c.kind == ColourBy::Kind::Flow || c.kind == ColourBy::Kind::Measure;
     QString out = tr("Colouring by %1").arg(a.text("NAME"));
     if (needsSolution && !m.solution) out += tr(" (shown when a solution is open)");
-    if (c.kind == ColourBy::Kind::Size && !w.displaySettings()->colourBy().sizeField)
-      out += tr(" (shown on a domain's mesh once the size field has parts)");
+    if (c.kind == ColourBy::Kind::Size && w.operationSettings()->size().spec.empty())
+      out += tr(" (shown over a domain's curves once the size field has parts)");
     return CommandResult::ok(out);
   };
   r.add(std::move(colour));
@@ -379,7 +376,8 @@ void addExports(CommandRegistry& r, MainWindow& w) {
   window.whileBusy = true;
   window.run = [&w](const CommandArgs& a) {
     const QString path = a.text("FILE");
-    // The document's picture, not the one before it (a large mesh's is built on a worker).
+    // The document's picture, not the one before it (a large mesh's is built on a worker, as h is).
+    w.sizeFieldTask()->deliverNow();
     w.view()->waitForScene(true);
     const QImage image = w.grab().toImage();
     if (image.isNull() || !image.save(path, "PNG"))
@@ -439,6 +437,18 @@ CommandResult startWindowJob(MainWindow& w, const QString& what, const std::func
         return CommandResult::refused(CommandRefusal::Cancelled,
                                       tr("%1 cancelled; the mesh is as it was").arg(end.title));
       });
+}
+
+RefineTargetParams refineTargetParams() {
+  RefineTargetParams t;
+  t.params = {P::choice("MEASURE", {"aspect-ratio", "min-angle"}).orNot(),
+              P::real("TARGET", 0, 1e6).withPrevious(), P::integer("N", 0, 1e8).after("max-cells")};
+  t.check = [](const CommandArgs& a) {
+    if (a.text("MEASURE") == "min-angle" && a.real("TARGET") >= 60)
+      return tr("TARGET: no triangle has all its angles above 60 degrees");
+    return QString();
+  };
+  return t;
 }
 
 RefineSettings applyRefineArguments(MainWindow& w, const CommandArgs& a) {

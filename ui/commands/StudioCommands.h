@@ -35,8 +35,14 @@ CommandResult startWindowJob(MainWindow& window, const QString& what, const std:
 /// Whether an open may replace the document (MainWindow::mayReplaceDocument by the command's source, or
 /// its --discard flag): Ok, or the typed refusal.
 CommandResult mayReplace(MainWindow& window, const CommandArgs& arguments);
-/// `[aspect-ratio|min-angle TARGET] [max-cells N]` of refine and refine-size into the refine settings;
-/// the settings as they are then.
+/// The parameters `[aspect-ratio|min-angle TARGET] [max-cells N]` of refine and refine-size, and their
+/// rule between arguments (a minimum angle of 60 degrees or more is refused): one declaration for both.
+struct RefineTargetParams {
+  std::vector<CommandParam> params;
+  std::function<QString(const CommandArgs&)> check;
+};
+RefineTargetParams refineTargetParams();
+/// Those parameters' values into the refine settings; the settings as they are then.
 RefineSettings applyRefineArguments(MainWindow& window, const CommandArgs& args);
 /// A command's run of one of the window's exports: a job (MainWindow::startExport), refused while one runs;
 /// "Wrote FILE" when written.

@@ -139,15 +139,39 @@ std::vector<std::size_t> sizeRatioCounts(const std::vector<double>& ratios) {
   return counts;
 }
 
+QString sizeShareText(const EdgeSizeRatios& ratios) {
+  return QObject::tr("%1% of the %2 edges within [0.7, 1.4] of h at their midpoint")
+      .arg(100.0 * ratios.share(), 0, 'f', 1)
+      .arg(ratios.ratios.size());
+}
+
+QString sizeHistogramText(const EdgeSizeRatios& ratios) {
+  const std::vector<std::size_t> counts = sizeRatioCounts(ratios.ratios);
+  QStringList bins;
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    const QString high =
+        k + 1 < counts.size() ? QString::number(kSizeRatioBins[k + 1]) : QStringLiteral("...");
+    // The window [0.7, 1.4] is closed: its last bin holds 1.4, and the next starts above it.
+    const QChar open = kSizeRatioBins[k] == kSizeWindowHigh ? QChar('(') : QChar('[');
+    const QChar close =
+        k + 1 < counts.size() && kSizeRatioBins[k + 1] == kSizeWindowHigh ? QChar(']') : QChar(')');
+    bins << QStringLiteral("%1%2, %3%4 %5")
+                .arg(open)
+                .arg(kSizeRatioBins[k])
+                .arg(high)
+                .arg(close)
+                .arg(counts[k]);
+  }
+  return QObject::tr("length / h: %1").arg(bins.join(", "));
+}
+
 void SizePanel::showStatistics(const EdgeSizeRatios* ratios) {
   histogram_->setVisible(ratios != nullptr);
   if (!ratios) {
     share_->clear();
     return;
   }
-  share_->setText(tr("%1% of the %2 edges within [0.7, 1.4] of h at their midpoint")
-                      .arg(100.0 * ratios->share(), 0, 'f', 1)
-                      .arg(ratios->ratios.size()));
+  share_->setText(sizeShareText(*ratios));
   QStringList labels;
   for (double edge : kSizeRatioBins) labels << QString::number(edge);
   histogram_->setBins(sizeRatioCounts(ratios->ratios), labels);

@@ -32,6 +32,12 @@ inline constexpr double kSizeRatioBins[] = {0.0, 0.5, 0.7, 0.875, 1.05, 1.225, 1
 /// The count of each bin of kSizeRatioBins (a ratio of exactly 1.4 in the window's last bin, as the window
 /// is closed; above the last lower end, the last bin).
 std::vector<std::size_t> sizeRatioCounts(const std::vector<double>& ratios);
+/// "97.5% of the 60515 edges within [0.7, 1.4] of h at their midpoint": the panel's line, and the first of
+/// size-statistics.
+QString sizeShareText(const EdgeSizeRatios& ratios);
+/// "length / h: [0, 0.5) 12, [0.5, 0.7) 40, ..., [2, ...) 3": the histogram's bins and counts as one line
+/// (size-statistics).
+QString sizeHistogramText(const EdgeSizeRatios& ratios);
 
 class SizePanel : public QWidget {
   Q_OBJECT

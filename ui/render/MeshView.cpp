@@ -39,6 +39,7 @@
 #include "render/InteractionLod.h"
 #include "render/MarkerColours.h"
 #include "render/ScaleBar.h"
+#include "render/SizeFieldPicture.h"
 #include "solution/FlowState.h"
 #include "tools/EditTool.h"
 #include "triangulate/Locate.h"
@@ -201,8 +202,8 @@ void MeshView::showDocument(const Document& document) {
   }
   curves_ = inputCurves_;
   buildCurves();
-  field_.reset();
-  legend_->hide();
+  showFieldPicture();
+  applyContours();
   applyOptions();
   if (fitPending_) {
     fitPending_ = false;
@@ -214,9 +215,11 @@ void MeshView::showDocument(const Document& document) {
 
 void MeshView::clearMesh() {
   for (vtkActor* a : {meshActor_.Get(), pointsActor_.Get(), contourActor_.Get(), dashedContourActor_.Get(),
-                      verticesActor_.Get()})
+                      verticesActor_.Get(), pictureActor_.Get()})
     if (a) renderer()->RemoveActor(a);
-  meshActor_ = pointsActor_ = contourActor_ = dashedContourActor_ = verticesActor_ = nullptr;
+  meshActor_ = pointsActor_ = contourActor_ = dashedContourActor_ = verticesActor_ = pictureActor_ = nullptr;
+  pictureData_ = nullptr;
+  pictureMapper_ = nullptr;
   contourSegments_ = dashedContourSegments_ = 0;
   solidLevels_.clear();
   dashedLevels_.clear();
@@ -707,26 +710,52 @@ void MeshView::setContours(bool on, int levels) {
   requestRender();
 }
 
+void MeshView::showFieldPicture() {
+  if (pictureActor_) renderer()->RemoveActor(pictureActor_);
+  pictureActor_ = nullptr;
+  pictureData_ = nullptr;
+  pictureMapper_ = nullptr;
+  field_.reset();
+  if (colourBy_.kind == ColourBy::Kind::Size && colourBy_.sizeField && !inputCurves_.empty()) {
+    SizeFieldPicture picture = sizeFieldPicture(*colourBy_.sizeField, inputCurves_);
+    if (picture.data) {
+      pictureData_ = picture.data;
+      pictureActor_ = actorFor(pictureData_, &pictureMapper_);
+      makeFlat(pictureActor_, kMeshColour);
+      renderer()->AddActor(pictureActor_);
+      field_ = std::move(picture.field);
+    }
+  }
+  applyFieldColours();
+}
+
+vtkPolyData* MeshView::colouredData() const { return meshData_ ? meshData_.Get() : pictureData_.Get(); }
+
 void MeshView::applyField() {
+  if (!snapshot_.mesh) {
+    showFieldPicture();
+    return;
+  }
   field_ = evaluateField(snapshot_, colourBy_);
   if (meshData_) attachField(meshData_, field_, slots_);
   applyFieldColours();
 }
 
 void MeshView::applyFieldColours() {
-  if (!meshMapper_ || !field_) {
-    if (meshMapper_) meshMapper_->ScalarVisibilityOff();
+  vtkPolyDataMapper* mapper = meshMapper_ ? meshMapper_.Get() : pictureMapper_.Get();
+  if (!mapper || !field_) {
+    if (mapper) mapper->ScalarVisibilityOff();
     legend_->hide();
     showMarkerLegend();
     return;
   }
   const MeshField& f = *field_;
   if (f.location == MeshField::Location::Cell) {
-    meshMapper_->SetScalarModeToUseCellFieldData();
+    mapper->SetScalarModeToUseCellFieldData();
   } else {
-    meshMapper_->SetScalarModeToUsePointFieldData();
+    mapper->SetScalarModeToUsePointFieldData();
     // Colours interpolated across each cell from its corners' values (not the corners' colours).
-    meshMapper_->InterpolateScalarsBeforeMappingOn();
+    mapper->InterpolateScalarsBeforeMappingOn();
   }
   double range[2] = {f.colourMin, f.colourMax};
   if (f.categorical) {
@@ -754,11 +783,11 @@ void MeshView::applyFieldColours() {
     lookupTable_->ForceBuild();
   }
   lookupTable_->SetRange(range);
-  meshMapper_->SelectColorArray(f.name.c_str());
-  meshMapper_->SetLookupTable(lookupTable_);
-  meshMapper_->SetScalarRange(range);
-  meshMapper_->UseLookupTableScalarRangeOff();
-  meshMapper_->ScalarVisibilityOn();
+  mapper->SelectColorArray(f.name.c_str());
+  mapper->SetLookupTable(lookupTable_);
+  mapper->SetScalarRange(range);
+  mapper->UseLookupTableScalarRangeOff();
+  mapper->ScalarVisibilityOn();
   if (!f.categorical) legend_->showRamp(colourBarTitle(), lookupTable_, range[0], range[1]);
   layoutLegend();
 }
@@ -782,17 +811,20 @@ QString MeshView::colourBarTitle() const {
 }
 
 QString MeshView::colourArrayName() const {
-  if (!meshMapper_ || !meshMapper_->GetScalarVisibility()) return {};
-  return QString::fromUtf8(meshMapper_->GetArrayName());
+  vtkPolyDataMapper* mapper = meshMapper_ ? meshMapper_.Get() : pictureMapper_.Get();
+  if (!mapper || !mapper->GetScalarVisibility()) return {};
+  return QString::fromUtf8(mapper->GetArrayName());
 }
 
 void MeshView::applyContours() {
   SceneContours contours;
-  if (contoursOn_ && meshData_)
-    if (const std::optional<MeshField> scalar = contourFieldFor(snapshot_, colourBy_)) {
-      const double* b = meshData_->GetBounds();
+  vtkPolyData* under = colouredData();
+  if (contoursOn_ && under)
+    // Before meshing, the picture's field is h itself.
+    if (const std::optional<MeshField> scalar = meshData_ ? contourFieldFor(snapshot_, colourBy_) : field_) {
+      const double* b = under->GetBounds();
       const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
-      contours = contourScene(meshData_->GetPoints(), meshData_->GetPolys(), *scalar, contourLevels_, size);
+      contours = contourScene(under->GetPoints(), under->GetPolys(), *scalar, contourLevels_, size);
     }
   installContours(std::move(contours));
 }
@@ -805,10 +837,11 @@ void MeshView::installContours(SceneContours contours) {
   dashedContourSegments_ = contours.dashedSegments;
   solidLevels_ = std::move(contours.solidLevels);
   dashedLevels_ = std::move(contours.dashedLevels);
-  if (!meshData_) return;
+  vtkPolyData* under = colouredData();
+  if (!under) return;
   const auto draw = [&](vtkPolyData* lines) {
     if (!lines) return vtkSmartPointer<vtkActor>();
-    const double* b = meshData_->GetBounds();
+    const double* b = under->GetBounds();
     const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
     vtkSmartPointer<vtkActor> actor = actorFor(lines);
     makeFlat(actor, kContourColour);

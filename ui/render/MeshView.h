@@ -22,6 +22,10 @@
 /// points, cells and field, and the document's aboutToChange stops it there first (the view then builds
 /// again if no change follows). A small mesh's picture is built at once. Screenshots and tests that look at
 /// the view's data after a change call waitForScene() first.
+///
+/// Before there is a mesh, a colouring by the size field draws h over the input's domain instead
+/// (render/SizeFieldPicture.h: a grid's squares inside the curves), with the same lookup table, legend and
+/// contour lines.
 
 #include <vtkSmartPointer.h>
 
@@ -253,6 +257,11 @@ class MeshView : public VtkRenderWidget {
   /// Removes the mesh's actors and data (before a new scene, or for a document without a mesh).
   void clearMesh();
   void installContours(SceneContours contours);
+  /// Without a mesh: h over the input's domain (render/SizeFieldPicture.h) when the view colours by a size
+  /// field, else nothing; field_ is then the picture's.
+  void showFieldPicture();
+  /// The data set the field colours and the contours follow: the mesh's, else the picture's (or null).
+  vtkPolyData* colouredData() const;
   /// The mesh mapper's colouring and the colour bar for field_.
   void applyFieldColours();
   /// What follows the mesh's points and cells: bounds and frame, mean edge, curves, vertices, pick.
@@ -296,6 +305,10 @@ class MeshView : public VtkRenderWidget {
   vtkSmartPointer<vtkActor> meshActor_, pointsActor_, curvesActor_, highlightActor_, contourActor_,
       dashedContourActor_;
   vtkSmartPointer<vtkPolyData> meshData_;
+  /// h before meshing (showFieldPicture): its data and actor, and the mapper the field colours then.
+  vtkSmartPointer<vtkPolyData> pictureData_;
+  vtkSmartPointer<vtkActor> pictureActor_;
+  vtkSmartPointer<vtkPolyDataMapper> pictureMapper_;
   long long contourSegments_ = 0, dashedContourSegments_ = 0;
   std::vector<double> solidLevels_, dashedLevels_;
   std::vector<std::vector<Point2>> curves_;
