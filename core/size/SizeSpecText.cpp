@@ -6,6 +6,7 @@
 #include <fstream>
 #include <istream>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "io/AtomicFile.h"
@@ -44,72 +45,97 @@ std::size_t curveNumber(const std::string& text, const std::string& option, cons
   return static_cast<std::size_t>(k);
 }
 
+// A part's value cut into its fields on ':', read for the option it is given to: every message names the
+// option and the form it takes ("--size-box takes X0,Y0,X1,Y1:H:W, not ...").
+class PartFields {
+ public:
+  PartFields(std::string option, std::string value, std::string form)
+      : option_(std::move(option)),
+        value_(std::move(value)),
+        form_(std::move(form)),
+        f_(split(value_, ':')) {}
+
+  std::size_t size() const { return f_.size(); }
+  const std::string& operator[](std::size_t k) const { return f_[k]; }
+  /// The value is not of the form.
+  [[noreturn]] void malformed() const {
+    throw SizeTextError(option_ + " takes " + form_ + ", not \"" + value_ + "\"");
+  }
+  /// Field k as a number.
+  double number(std::size_t k) const { return harley::number(f_[k], option_, form_); }
+  /// Field k as `count` numbers separated by ',' (another count: malformed).
+  std::vector<double> numbers(std::size_t k, std::size_t count) const {
+    const std::vector<std::string> parts = split(f_[k], ',');
+    if (parts.size() != count) malformed();
+    std::vector<double> out;
+    for (const std::string& p : parts) out.push_back(harley::number(p, option_, form_));
+    return out;
+  }
+  /// Field k as a curve number (1-based).
+  std::size_t curve(std::size_t k) const { return curveNumber(f_[k], option_, value_, form_); }
+
+ private:
+  std::string option_, value_, form_;
+  std::vector<std::string> f_;
+};
+
 SizeAttractor parseAttractor(const std::string& v) {
-  const std::string form = "curve:K:HMIN:D1:HMAX:D2 or point:X,Y:HMIN:D1:HMAX:D2";
-  const std::vector<std::string> f = split(v, ':');
-  if (f.size() != 6 || (f[0] != "curve" && f[0] != "point"))
-    throw SizeTextError("--attractor takes " + form + ", not \"" + v + "\"");
+  const PartFields f("--attractor", v, "curve:K:HMIN:D1:HMAX:D2 or point:X,Y:HMIN:D1:HMAX:D2");
+  if (f.size() != 6 || (f[0] != "curve" && f[0] != "point")) f.malformed();
   SizeAttractor a;
   if (f[0] == "curve") {
     a.kind = SizeAttractor::Kind::Curve;
-    a.curve = curveNumber(f[1], "--attractor", v, form);
+    a.curve = f.curve(1);
   } else {
-    const std::vector<std::string> xy = split(f[1], ',');
-    if (xy.size() != 2) throw SizeTextError("--attractor takes " + form + ", not \"" + v + "\"");
+    const std::vector<double> xy = f.numbers(1, 2);
     a.kind = SizeAttractor::Kind::Point;
-    a.point = {number(xy[0], "--attractor", form), number(xy[1], "--attractor", form)};
+    a.point = {xy[0], xy[1]};
   }
-  a.sizeMin = number(f[2], "--attractor", form);
-  a.distMin = number(f[3], "--attractor", form);
-  a.sizeMax = number(f[4], "--attractor", form);
-  a.distMax = number(f[5], "--attractor", form);
+  a.sizeMin = f.number(2);
+  a.distMin = f.number(3);
+  a.sizeMax = f.number(4);
+  a.distMax = f.number(5);
   return a;
 }
 
 SizeBox parseBox(const std::string& v) {
-  const std::string form = "X0,Y0,X1,Y1:H:W";
-  const std::vector<std::string> f = split(v, ':');
-  const std::vector<std::string> corners = split(f[0], ',');
-  if (f.size() != 3 || corners.size() != 4)
-    throw SizeTextError("--size-box takes " + form + ", not \"" + v + "\"");
+  const PartFields f("--size-box", v, "X0,Y0,X1,Y1:H:W");
+  if (f.size() != 3) f.malformed();
+  const std::vector<double> corners = f.numbers(0, 4);
   SizeBox b;
-  b.x0 = number(corners[0], "--size-box", form);
-  b.y0 = number(corners[1], "--size-box", form);
-  b.x1 = number(corners[2], "--size-box", form);
-  b.y1 = number(corners[3], "--size-box", form);
-  b.size = number(f[1], "--size-box", form);
-  b.width = number(f[2], "--size-box", form);
+  b.x0 = corners[0];
+  b.y0 = corners[1];
+  b.x1 = corners[2];
+  b.y1 = corners[3];
+  b.size = f.number(1);
+  b.width = f.number(2);
   return b;
 }
 
 SizeDisc parseDisc(const std::string& v) {
-  const std::string form = "X,Y,R:H:W";
-  const std::vector<std::string> f = split(v, ':');
-  const std::vector<std::string> centre = split(f[0], ',');
-  if (f.size() != 3 || centre.size() != 3)
-    throw SizeTextError("--size-disc takes " + form + ", not \"" + v + "\"");
+  const PartFields f("--size-disc", v, "X,Y,R:H:W");
+  if (f.size() != 3) f.malformed();
+  const std::vector<double> centre = f.numbers(0, 3);
   SizeDisc d;
-  d.x = number(centre[0], "--size-disc", form);
-  d.y = number(centre[1], "--size-disc", form);
-  d.radius = number(centre[2], "--size-disc", form);
-  d.size = number(f[1], "--size-disc", form);
-  d.width = number(f[2], "--size-disc", form);
+  d.x = centre[0];
+  d.y = centre[1];
+  d.radius = centre[2];
+  d.size = f.number(1);
+  d.width = f.number(2);
   return d;
 }
 
 CurveSpacing parseCurveSpacing(const std::string& v) {
-  const std::string form = "K:H or K:curvature:N";
-  const std::vector<std::string> f = split(v, ':');
-  if (f.size() != 2 && !(f.size() == 3 && f[1] == "curvature"))
-    throw SizeTextError("--curve-spacing takes " + form + ", not \"" + v + "\"");
+  const PartFields f("--curve-spacing", v, "K:H or K:curvature:N");
+  if (f.size() != 2 && !(f.size() == 3 && f[1] == "curvature")) f.malformed();
   CurveSpacing s;
-  s.curve = curveNumber(f[0], "--curve-spacing", v, form);
+  s.curve = f.curve(0);
   if (f.size() == 2) {
     s.kind = CurveSpacing::Kind::Uniform;
-    s.spacing = number(f[1], "--curve-spacing", form);
+    s.spacing = f.number(1);
   } else {
     s.kind = CurveSpacing::Kind::Curvature;
-    s.pointsPerRadian = number(f[2], "--curve-spacing", form);
+    s.pointsPerRadian = f.number(2);
   }
   return s;
 }
