@@ -20,13 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-test::ProgramOutcome harley(const std::string& dir, const std::string& args) {
-  return test::runProgram(dir, HARLEY_EXE, args);
-}
-
-// The three-element airfoil in a circle of radius 10: curves 1 to 3 the elements, 4 the far field.
-std::string case3() { return "-i '" + test::sourcePath("examples/case3.input") + "'"; }
-
 double distanceToPolyline(const Point2& p, const std::vector<Point2>& c) {
   double best = INFINITY;
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -40,10 +33,10 @@ double distanceToPolyline(const Point2& p, const std::vector<Point2>& c) {
 
 TEST(HarleyLayersCli, YPlusPrintsTheHeightAndEveryElementGrowsALayer) {
   const std::string dir = test::scratchDirectory("cli_layers_case3");
-  const test::ProgramOutcome r =
-      harley(dir, case3() +
-                      " -o bl.grid --layers 1,2,3 --yplus 1 --reynolds 6e6 --growth 1.2 --max-layers 12 "
-                      "--min-angle 20 --smooth 0 --smooth-iters 0");
+  const test::ProgramOutcome r = test::runHarley(
+      dir, test::case3InputFlag() +
+               " -o bl.grid --layers 1,2,3 --yplus 1 --reynolds 6e6 --growth 1.2 --max-layers 12 "
+               "--min-angle 20 --smooth 0 --smooth-iters 0");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("\nFirst layer height: 4.465e-06\n"), std::string::npos) << r.out;
   for (int k = 1; k <= 3; ++k) {
@@ -74,7 +67,7 @@ TEST(HarleyLayersCli, YPlusPrintsTheHeightAndEveryElementGrowsALayer) {
 }
 
 TEST(HarleyLayersCli, HelpListsTheOptions) {
-  const test::ProgramOutcome r = harley(test::scratchDirectory("cli_layers_help"), "--help");
+  const test::ProgramOutcome r = test::runHarley(test::scratchDirectory("cli_layers_help"), "--help");
   for (const char* flag :
        {"--layers K[,K...]", "--first-height H", "--yplus Y", "--reynolds RE", "--ref-length L", "--growth R",
         "--max-layers N", "--layer-thickness T", "--fan N"})
@@ -100,18 +93,19 @@ TEST(HarleyLayersCli, BadValuesNameTheOptionAndTheCurveExitOneAndWriteNothing) {
       {"--layers 2 --first-height 1e-4 --max-layers 0", "harley: --max-layers 0: grow at least one layer\n"},
   };
   for (const auto& [args, message] : cases) {
-    const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid --min-angle 20 " + args);
+    const test::ProgramOutcome r =
+        test::runHarley(dir, test::case3InputFlag() + " -o bad.grid --min-angle 20 " + args);
     EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(dir + "/bad.grid")) << args;
   }
-  const test::ProgramOutcome cloud = harley(dir, "-i '" + test::sourcePath("examples/case1.input") +
-                                                     "' -o bad.grid --layers 1 --first-height 1e-3");
+  const test::ProgramOutcome cloud = test::runHarley(dir, "-i '" + test::sourcePath("examples/case1.input") +
+                                                              "' -o bad.grid --layers 1 --first-height 1e-3");
   EXPECT_EQ(cloud.exitCode, 1) << cloud.out;
   EXPECT_NE(cloud.out.find("--layers grows boundary layers on a domain's curves, and "), std::string::npos)
       << cloud.out;
   EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
-  const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid --growth 1.2");
+  const test::ProgramOutcome r = test::runHarley(dir, test::case3InputFlag() + " -o bad.grid --growth 1.2");
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("need --layers K[,K...]"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/bad.grid"));

@@ -18,17 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-test::ProgramOutcome harley(const std::string& dir, const std::string& args) {
-  return test::runProgram(dir, HARLEY_EXE, args);
-}
-
-// The three-element airfoil in a circle of radius 10; curve 2 is the NLR 7301 main element.
-std::string case3() { return "-i '" + test::sourcePath("examples/case3.input") + "'"; }
-
 TEST(HarleySizeCli, AnAttractorRefinesToItsSizeAndSaysWhichField) {
   const std::string dir = test::scratchDirectory("cli_size_attractor");
-  const test::ProgramOutcome r =
-      harley(dir, case3() + " -o size.grid --attractor curve:2:0.01:0.1:0.5:2 --smooth 0 --smooth-iters 0");
+  const test::ProgramOutcome r = test::runHarley(
+      dir, test::case3InputFlag() +
+               " -o size.grid --attractor curve:2:0.01:0.1:0.5:2 --smooth 0 --smooth-iters 0");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("\nSize field: min 0.01, max 0.5, grading 1.2\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("# of Points, # of cells, Max Size Ratio-"), std::string::npos) << r.out;
@@ -74,9 +68,9 @@ TEST(HarleySizeCli, AnAttractorRefinesToItsSizeAndSaysWhichField) {
 TEST(HarleySizeCli, GradingAndACellLimitWithAMinimumAngle) {
   const std::string dir = test::scratchDirectory("cli_size_limit");
   test::ProgramOutcome r =
-      harley(dir, case3() +
-                      " -o g.grid --size-max 0.001 --grading 1.5 --min-angle 25 --max-cells 5000 "
-                      "--smooth 0 --smooth-iters 0");
+      test::runHarley(dir, test::case3InputFlag() +
+                               " -o g.grid --size-max 0.001 --grading 1.5 --min-angle 25 --max-cells 5000 "
+                               "--smooth 0 --smooth-iters 0");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("\nSize field: min 0.001, max 0.001, grading 1.5\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Refinement stopped: maximum number of cells reached"), std::string::npos) << r.out;
@@ -86,9 +80,9 @@ TEST(HarleySizeCli, GradingAndACellLimitWithAMinimumAngle) {
 TEST(HarleySizeCli, CurveSpacingResamplesTheCurveBeforeMeshing) {
   const std::string dir = test::scratchDirectory("cli_curve_spacing");
   const test::ProgramOutcome r =
-      harley(dir, case3() +
-                      " -o cs.grid --curve-spacing 2:0.02 --curve-spacing 4:curvature:3 "
-                      "--max-cells 3000 --smooth 0 --smooth-iters 0");
+      test::runHarley(dir, test::case3InputFlag() +
+                               " -o cs.grid --curve-spacing 2:0.02 --curve-spacing 4:curvature:3 "
+                               "--max-cells 3000 --smooth 0 --smooth-iters 0");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, std::regex("Curve 2 resampled: 247 -> (\\d+) points\n"))) << r.out;
@@ -104,18 +98,21 @@ TEST(HarleySizeCli, CurveSpacingResamplesTheCurveBeforeMeshing) {
   const Grid g = readGridFile(dir + "/cs.grid");
   EXPECT_GE(g.curveStart[2] - g.curveStart[1], points);
 
-  const test::ProgramOutcome bad = harley(dir, case3() + " -o bad.grid --curve-spacing 7:0.1");
+  const test::ProgramOutcome bad =
+      test::runHarley(dir, test::case3InputFlag() + " -o bad.grid --curve-spacing 7:0.1");
   EXPECT_EQ(bad.exitCode, 1) << bad.out;
   EXPECT_NE(bad.out.find("harley: --curve-spacing 7:0.1: there is no curve 7 (the input has 4 curves)\n"),
             std::string::npos)
       << bad.out;
   EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
-  const test::ProgramOutcome zero = harley(dir, case3() + " -o bad.grid --curve-spacing 2:0");
+  const test::ProgramOutcome zero =
+      test::runHarley(dir, test::case3InputFlag() + " -o bad.grid --curve-spacing 2:0");
   EXPECT_EQ(zero.exitCode, 1) << zero.out;
   EXPECT_NE(zero.out.find("harley: --curve-spacing 2:0: the spacing must be a positive number\n"),
             std::string::npos)
       << zero.out;
-  const test::ProgramOutcome malformed = harley(dir, case3() + " -o bad.grid --curve-spacing 2");
+  const test::ProgramOutcome malformed =
+      test::runHarley(dir, test::case3InputFlag() + " -o bad.grid --curve-spacing 2");
   EXPECT_EQ(malformed.exitCode, 2) << malformed.out;
   EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
 }
@@ -124,25 +121,26 @@ TEST(HarleySizeCli, ASizeFieldFileGivesTheSameGridAsItsFlags) {
   const std::string dir = test::scratchDirectory("cli_size_file");
   test::writeFile(dir + "/nlr.size",
                   "# written by hand\nharley-size-field 1\nattractor curve:2:0.01:0.1:0.5:2\ngrading 1.5\n");
-  const std::string common = case3() + " --smooth 0 --smooth-iters 0 ";
+  const std::string common = test::case3InputFlag() + " --smooth 0 --smooth-iters 0 ";
   // The flags' scalars win over the file's: --grading 1.3 replaces the file's 1.5.
-  const test::ProgramOutcome a = harley(dir, common + "-o file.grid --size-field nlr.size --grading 1.3");
+  const test::ProgramOutcome a =
+      test::runHarley(dir, common + "-o file.grid --size-field nlr.size --grading 1.3");
   ASSERT_EQ(a.exitCode, 0) << a.out;
   EXPECT_NE(a.out.find("\nSize field: min 0.01, max 0.5, grading 1.3\n"), std::string::npos) << a.out;
   const test::ProgramOutcome b =
-      harley(dir, common + "-o flags.grid --attractor curve:2:0.01:0.1:0.5:2 --grading 1.3");
+      test::runHarley(dir, common + "-o flags.grid --attractor curve:2:0.01:0.1:0.5:2 --grading 1.3");
   ASSERT_EQ(b.exitCode, 0) << b.out;
   EXPECT_EQ(test::readFile(dir + "/file.grid"), test::readFile(dir + "/flags.grid"));
 
   test::writeFile(dir + "/bad.size", "harley-size-field 1\nsize-max 0.5\nattractor curve:9:0.01:0.1:0.5:2\n");
-  const test::ProgramOutcome c = harley(dir, common + "-o bad.grid --size-field bad.size");
+  const test::ProgramOutcome c = test::runHarley(dir, common + "-o bad.grid --size-field bad.size");
   EXPECT_EQ(c.exitCode, 1) << c.out;
   EXPECT_NE(c.out.find(
                 "harley: --attractor curve:9:0.01:0.1:0.5:2: there is no curve 9 (the input has 4 curves)\n"),
             std::string::npos)
       << c.out;
   test::writeFile(dir + "/worse.size", "harley-size-field 1\nsize-max\n");
-  const test::ProgramOutcome d = harley(dir, common + "-o bad.grid --size-field worse.size");
+  const test::ProgramOutcome d = test::runHarley(dir, common + "-o bad.grid --size-field worse.size");
   EXPECT_EQ(d.exitCode, 1) << d.out;
   EXPECT_NE(d.out.find("harley: worse.size:2: size-max needs a value after it\n"), std::string::npos)
       << d.out;
@@ -150,7 +148,7 @@ TEST(HarleySizeCli, ASizeFieldFileGivesTheSameGridAsItsFlags) {
 }
 
 TEST(HarleySizeCli, HelpListsTheOptions) {
-  const test::ProgramOutcome r = harley(test::scratchDirectory("cli_size_help"), "--help");
+  const test::ProgramOutcome r = test::runHarley(test::scratchDirectory("cli_size_help"), "--help");
   ASSERT_EQ(r.exitCode, 0);
   for (const char* flag :
        {"--size-max H", "--size-min H", "--attractor curve:K:HMIN:D1:HMAX:D2", "--size-box X0,Y0,X1,Y1:H:W",
@@ -178,13 +176,14 @@ TEST(HarleySizeCli, BadValuesNameTheOptionExitOneAndWriteNothing) {
        "harley: --size-expr \"foo(x)\": Unexpected token \"foo\" found at position 0.\n"},
   };
   for (const auto& [args, message] : cases) {
-    const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid " + args);
+    const test::ProgramOutcome r = test::runHarley(dir, test::case3InputFlag() + " -o bad.grid " + args);
     EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(dir + "/bad.grid")) << args;
   }
   // A value at a point: the point is named.
-  const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid --size-expr '0.1 - x'");
+  const test::ProgramOutcome r =
+      test::runHarley(dir, test::case3InputFlag() + " -o bad.grid --size-expr '0.1 - x'");
   EXPECT_EQ(r.exitCode, 1) << r.out;
   EXPECT_NE(r.out.find("harley: --size-expr \"0.1 - x\": the size is "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" at ("), std::string::npos) << r.out;
@@ -201,7 +200,7 @@ TEST(HarleySizeCli, MalformedValuesAreUsageErrors) {
       {"--grading 1.2", "harley: --grading grades a size field: give its parts too"},
   };
   for (const auto& [args, message] : cases) {
-    const test::ProgramOutcome r = harley(dir, case3() + " -o bad.grid " + args);
+    const test::ProgramOutcome r = test::runHarley(dir, test::case3InputFlag() + " -o bad.grid " + args);
     EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(dir + "/bad.grid")) << args;

@@ -22,10 +22,6 @@
 namespace harley {
 namespace {
 
-test::ProgramOutcome harley(const std::string& dir, const std::string& args) {
-  return test::runProgram(dir, HARLEY_EXE, args);
-}
-
 // A channel grid of about 400 cells as DIR/g.grid.
 void channelGrid(const std::string& dir) {
   std::ostringstream pts;
@@ -37,7 +33,7 @@ void channelGrid(const std::string& dir) {
   pts << "0\n";
   test::writeFile(dir + "/channel.input", pts.str());
   const test::ProgramOutcome mesh =
-      harley(dir, "-i channel.input -o g.grid --max-cells 400 --smooth 0 --smooth-iters 0");
+      test::runHarley(dir, "-i channel.input -o g.grid --max-cells 400 --smooth 0 --smooth-iters 0");
   ASSERT_EQ(mesh.exitCode, 0) << mesh.out;
 }
 
@@ -88,10 +84,10 @@ TEST(HarleySolutionOutputCli, TheCsvOfAnAdaptedSolutionReadsBackEqual) {
   Solution q;
   for (const Point2& p : grid.points) q.values.push_back(stateAt(p.x, p.y));
   writeSolutionFile(dir + "/q.soln", q, {});
-  const test::ProgramOutcome run =
-      harley(dir,
-             "-ig g.grid -is q.soln -a --power 0.2 --max-cells 900 --smooth 0 --smooth-iters 0 -og g2.grid "
-             "-os q2.soln -os q2.csv");
+  const test::ProgramOutcome run = test::runHarley(
+      dir,
+      "-ig g.grid -is q.soln -a --power 0.2 --max-cells 900 --smooth 0 --smooth-iters 0 -og g2.grid "
+      "-os q2.soln -os q2.csv");
   ASSERT_EQ(run.exitCode, 0) << run.out;
   const Grid adapted = readGridFile(dir + "/g2.grid");
   ASSERT_GT(adapted.cellCount, grid.cellCount);
@@ -104,11 +100,12 @@ TEST(HarleySolutionOutputCli, TheCsvOfAnAdaptedSolutionReadsBackEqual) {
   }
   expectSameValues(matchToGrid(csv, adapted.points), soln, 0.0, "q2.csv");  // 17 digits: the same doubles
   // and harley takes it as the next cycle's -is
-  EXPECT_EQ(harley(dir,
-                   "-ig g2.grid -is q2.csv -a --power 0.2 --max-cells 1200 --smooth 0 --smooth-iters 0 "
-                   "-og g3.grid -os q3.soln")
-                .exitCode,
-            0);
+  EXPECT_EQ(
+      test::runHarley(dir,
+                      "-ig g2.grid -is q2.csv -a --power 0.2 --max-cells 1200 --smooth 0 --smooth-iters 0 "
+                      "-og g3.grid -os q3.soln")
+          .exitCode,
+      0);
 }
 
 #ifdef HARLEY_WITH_VTK
@@ -118,9 +115,9 @@ TEST(HarleySolutionOutputCli, TheVtuKeepsTheFormTheSolutionCameIn) {
   const Grid grid = readGridFile(dir + "/g.grid");
   writeFoamVtk(dir + "/foam.vtk", grid);
   const test::ProgramOutcome run =
-      harley(dir,
-             "-ig g.grid -is foam.vtk --gamma 1.4 -a --power 0.2 --max-cells 900 --smooth 0 "
-             "--smooth-iters 0 -og g2.grid -os q2.soln -os q2.vtu -os q2.csv");
+      test::runHarley(dir,
+                      "-ig g.grid -is foam.vtk --gamma 1.4 -a --power 0.2 --max-cells 900 --smooth 0 "
+                      "--smooth-iters 0 -og g2.grid -os q2.soln -os q2.vtu -os q2.csv");
   ASSERT_EQ(run.exitCode, 0) << run.out;
   const Grid adapted = readGridFile(dir + "/g2.grid");
   const Solution soln = readSolutionFile(dir + "/q2.soln");
@@ -131,11 +128,12 @@ TEST(HarleySolutionOutputCli, TheVtuKeepsTheFormTheSolutionCameIn) {
   expectSameValues(matchToGrid(vtu, adapted.points), soln, 1e-13, "q2.vtu");
 
   // A conservative input (the .csv) gives SU2's names.
-  ASSERT_EQ(harley(dir,
-                   "-ig g2.grid -is q2.csv -a --power 0.2 --max-cells 1200 --smooth 0 --smooth-iters 0 "
-                   "-og g3.grid -os q3.soln -os q3.vtu")
-                .exitCode,
-            0);
+  ASSERT_EQ(
+      test::runHarley(dir,
+                      "-ig g2.grid -is q2.csv -a --power 0.2 --max-cells 1200 --smooth 0 --smooth-iters 0 "
+                      "-og g3.grid -os q3.soln -os q3.vtu")
+          .exitCode,
+      0);
   const PointSolution su2 = vtkio::readVtkSolution(dir + "/q3.vtu", 1.4);
   EXPECT_EQ(su2.form, PointForm::Conservative);
   expectSameValues(matchToGrid(su2, readGridFile(dir + "/g3.grid").points),
@@ -150,10 +148,10 @@ TEST(HarleySolutionOutputCli, AnUnwritableSolutionOutputIsRefused) {
   Solution q;
   for (const Point2& p : grid.points) q.values.push_back(stateAt(p.x, p.y));
   writeSolutionFile(dir + "/q.soln", q, {});
-  const test::ProgramOutcome run =
-      harley(dir,
-             "-ig g.grid -is q.soln -a --power 0.2 --max-cells 900 --smooth 0 --smooth-iters 0 -og g2.grid "
-             "-os q2.soln -os no/such/folder/q2.csv");
+  const test::ProgramOutcome run = test::runHarley(
+      dir,
+      "-ig g.grid -is q.soln -a --power 0.2 --max-cells 900 --smooth 0 --smooth-iters 0 -og g2.grid "
+      "-os q2.soln -os no/such/folder/q2.csv");
   EXPECT_EQ(run.exitCode, 1) << run.out;
   EXPECT_NE(run.out.find("no/such/folder/q2.csv"), std::string::npos) << run.out;
 }

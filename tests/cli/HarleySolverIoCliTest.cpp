@@ -32,10 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-test::ProgramOutcome harley(const std::string& dir, const std::string& args) {
-  return test::runProgram(dir, HARLEY_EXE, args);
-}
-
 std::string nlr(const char* element) {
   return "'" + test::testDataPath(std::string("nlr7301/NLR7301-") + element + ".dat") + "'";
 }
@@ -58,9 +54,10 @@ void writeCaseFiles(const std::string& caseDir) {
 
 TEST(HarleySolverIoCli, TheNlr7301InAFarFieldIsAPolyMeshCheckMeshPasses) {
   const std::string dir = test::scratchDirectory("cli_airfoil_foam");
-  const test::ProgramOutcome r = harley(dir, "-i " + nlr("main") + " -i " + nlr("flap") +
-                                                 " --far-field circle:10:64 --min-angle 25 --smooth 0 "
-                                                 "-o case/constant/polyMesh");
+  const test::ProgramOutcome r =
+      test::runHarley(dir, "-i " + nlr("main") + " -i " + nlr("flap") +
+                               " --far-field circle:10:64 --min-angle 25 --smooth 0 "
+                               "-o case/constant/polyMesh");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("Airfoil element 1 "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("NLR7301-flap.dat: Selig, 159 points"), std::string::npos) << r.out;
@@ -84,8 +81,8 @@ TEST(HarleySolverIoCli, TheNlr7301InAFarFieldIsAPolyMeshCheckMeshPasses) {
 TEST(HarleySolverIoCli, OneAirfoilInARectangleIsACgnsFileWithItsMarkers) {
   const std::string dir = test::scratchDirectory("cli_airfoil_cgns");
   const test::ProgramOutcome r =
-      harley(dir, "-i " + nlr("main") +
-                      " --far-field rect:-5,-5,6,5:9 --max-ar 0 --max-cells 0 --smooth 0 -o a.cgns");
+      test::runHarley(dir, "-i " + nlr("main") +
+                               " --far-field rect:-5,-5,6,5:9 --max-ar 0 --max-cells 0 --smooth 0 -o a.cgns");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const CgnsContents back = readCgnsFile(dir + "/a.cgns");
   ASSERT_EQ(back.mesh.markers.size(), 2u);
@@ -99,7 +96,7 @@ TEST(HarleySolverIoCli, OneAirfoilInARectangleIsACgnsFileWithItsMarkers) {
 }
 
 TEST(HarleySolverIoCli, HelpListsTheAirfoilSolutionAndSolverMeshFlags) {
-  const test::ProgramOutcome r = harley(test::scratchDirectory("cli_solver_help"), "--help");
+  const test::ProgramOutcome r = test::runHarley(test::scratchDirectory("cli_solver_help"), "--help");
   EXPECT_EQ(r.exitCode, 0);
   for (const char* text : {"-i FILE.dat", "--far-field circle:R:N", "--far-field rect:XMIN,YMIN,XMAX,YMAX:N",
                            "-is FILE.csv|.vtu|.vtk", ".cgns CGNS", "constant/polyMesh an OpenFOAM"})
@@ -108,25 +105,27 @@ TEST(HarleySolverIoCli, HelpListsTheAirfoilSolutionAndSolverMeshFlags) {
 
 TEST(HarleySolverIoCli, AirfoilMisuseAndBadFilesAreRefused) {
   const std::string dir = test::scratchDirectory("cli_airfoil_bad");
-  test::ProgramOutcome r = harley(dir, "-i " + nlr("main") + " -o a.grid");
+  test::ProgramOutcome r = test::runHarley(dir, "-i " + nlr("main") + " -o a.grid");
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("need a far field"), std::string::npos) << r.out;
-  r = harley(dir, "-i '" + test::sourcePath("examples/case1.input") + "' -i " + nlr("main") +
-                      " --far-field circle:5:20");
+  r = test::runHarley(dir, "-i '" + test::sourcePath("examples/case1.input") + "' -i " + nlr("main") +
+                               " --far-field circle:5:20");
   EXPECT_EQ(r.exitCode, 2) << r.out;
-  r = harley(dir, "-i '" + test::sourcePath("examples/case2.input") + "' --far-field circle:5:20");
+  r = test::runHarley(dir, "-i '" + test::sourcePath("examples/case2.input") + "' --far-field circle:5:20");
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("--far-field goes round airfoil elements"), std::string::npos) << r.out;
-  r = harley(dir, "-i " + nlr("main") + " --far-field circle:5");
+  r = test::runHarley(dir, "-i " + nlr("main") + " --far-field circle:5");
   EXPECT_EQ(r.exitCode, 2) << r.out;
   EXPECT_NE(r.out.find("--far-field takes circle:R:N"), std::string::npos) << r.out;
   test::writeFile(dir + "/one.dat", "ONE POINT\n0.5 0.0\n");
-  r = harley(dir, "-i one.dat --far-field circle:5:20 --max-ar 0 --max-cells 0 --smooth 0 -o out.grid");
+  r = test::runHarley(dir,
+                      "-i one.dat --far-field circle:5:20 --max-ar 0 --max-cells 0 --smooth 0 -o out.grid");
   EXPECT_EQ(r.exitCode, 1) << r.out;
   EXPECT_NE(r.out.find("harley: one.dat:2: an airfoil needs at least 3 distinct points"), std::string::npos)
       << r.out;
   test::writeFile(dir + "/cross.dat", "BOW\n1 0.1\n0 -0.1\n0 0.1\n1 -0.1\n");
-  r = harley(dir, "-i cross.dat --far-field circle:5:20 --max-ar 0 --max-cells 0 --smooth 0 -o out.grid");
+  r = test::runHarley(dir,
+                      "-i cross.dat --far-field circle:5:20 --max-ar 0 --max-cells 0 --smooth 0 -o out.grid");
   EXPECT_EQ(r.exitCode, 1) << r.out;
   EXPECT_NE(r.out.find("harley: cross.dat:"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/out.grid"));
@@ -150,7 +149,8 @@ Reference reference(const std::string& name) {
   fs::copy_file(test::sourcePath("examples/case4/channel.soln"), ref.dir + "/channel.soln");
   ref.grid = readGridFile(ref.dir + "/channel.grid");
   ref.solution = readSolutionFile(ref.dir + "/channel.soln");
-  const test::ProgramOutcome r = harley(ref.dir, std::string("-ig channel.grid -is channel.soln") + kAdapt);
+  const test::ProgramOutcome r =
+      test::runHarley(ref.dir, std::string("-ig channel.grid -is channel.soln") + kAdapt);
   EXPECT_EQ(r.exitCode, 0) << r.out;
   ref.adaptedGrid = test::readFile(ref.dir + "/out.grid");
   ref.adapted = readSolutionFile(ref.dir + "/out.soln");
@@ -166,7 +166,7 @@ std::vector<std::size_t> shuffledTwice(std::size_t n) {
 }
 
 void expectSameAdaptation(const Reference& ref, const std::string& solutionFile, bool exact) {
-  const test::ProgramOutcome r = harley(ref.dir, "-ig channel.grid -is " + solutionFile + kAdapt);
+  const test::ProgramOutcome r = test::runHarley(ref.dir, "-ig channel.grid -is " + solutionFile + kAdapt);
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const Solution adapted = readSolutionFile(ref.dir + "/out.soln");
   if (exact) {
@@ -241,8 +241,8 @@ TEST(HarleySolverIoCli, FoamToVtksVtuAndLegacyVtkAreReadOnTheGridOfTheSameMesh) 
   const std::string dir = test::scratchDirectory("cli_foam_to_vtk");
   const std::string input =
       "-i '" + test::sourcePath("examples/case4/channel.input") + "' --max-ar 0 --max-cells 0 --smooth 0 ";
-  ASSERT_EQ(harley(dir, input + "-o channel.grid").exitCode, 0);
-  ASSERT_EQ(harley(dir, input + "-o case/constant/polyMesh").exitCode, 0);
+  ASSERT_EQ(test::runHarley(dir, input + "-o channel.grid").exitCode, 0);
+  ASSERT_EQ(test::runHarley(dir, input + "-o case/constant/polyMesh").exitCode, 0);
   writeCaseFiles(dir + "/case");
   fs::create_directories(dir + "/case/0");
   const char* fields[3][4] = {{"p", "volScalarField", "[1 -1 -2 0 0 0 0]", "100000"},
@@ -262,8 +262,9 @@ TEST(HarleySolverIoCli, FoamToVtksVtuAndLegacyVtkAreReadOnTheGridOfTheSameMesh) 
   const Conserved expected = conservedFromPrimitive(1.25, 100, 20, 1e5, 1.4);
   for (const char* file : {"case/VTK/case_0/internal.vtu", "case/VTK/case_0.vtk"}) {
     ASSERT_TRUE(fs::exists(dir + "/" + file)) << file << "\n" << vtk.out;
-    const test::ProgramOutcome r = harley(dir, std::string("-ig channel.grid -is ") + file +
-                                                   " -a --max-cells 1 --smooth 0 -og out.grid -os out.soln");
+    const test::ProgramOutcome r =
+        test::runHarley(dir, std::string("-ig channel.grid -is ") + file +
+                                 " -a --max-cells 1 --smooth 0 -og out.grid -os out.soln");
     ASSERT_EQ(r.exitCode, 0) << r.out;
     const Solution s = readSolutionFile(dir + "/out.soln");
     ASSERT_EQ(s.values.size(), readGridFile(dir + "/channel.grid").points.size());
@@ -298,7 +299,7 @@ TEST(HarleySolverIoCli, Su2sRestartCsvByColumnNameAdaptsAsTheSolutionFile) {
 
 TEST(HarleySolverIoCli, TheAdaptedSolutionGoesIntoTheCgnsFileAtTheGridsPoints) {
   const Reference ref = reference("cli_cgns_solution");
-  const test::ProgramOutcome r = harley(
+  const test::ProgramOutcome r = test::runHarley(
       ref.dir,
       "-ig channel.grid -is channel.soln -a -r 6 --power 0.2 --max-cells 3000 --smooth 0 -og out.cgns -os "
       "out.soln");
@@ -319,15 +320,15 @@ TEST(HarleySolverIoCli, ASolutionMissingAGridPointOrAColumnIsRefusedAndNothingWr
   for (std::size_t i = 1; i < grid.points.size(); ++i)  // grid point 1 is missing
     csv << i << ", " << grid.points[i].x << ", " << grid.points[i].y << ", 1, 0, 0, 2.5\n";
   test::writeFile(dir + "/missing.csv", csv.str());
-  test::ProgramOutcome r = harley(dir, std::string("-ig channel.grid -is missing.csv") + kAdapt);
+  test::ProgramOutcome r = test::runHarley(dir, std::string("-ig channel.grid -is missing.csv") + kAdapt);
   EXPECT_EQ(r.exitCode, 1) << r.out;
   EXPECT_NE(r.out.find("harley: missing.csv: grid point 1 ("), std::string::npos) << r.out;
   test::writeFile(dir + "/columns.csv", "\"PointID\",\"x\",\"y\",\"Density\",\"Energy\"\n0, 0, 0, 1, 2\n");
-  r = harley(dir, std::string("-ig channel.grid -is columns.csv") + kAdapt);
+  r = test::runHarley(dir, std::string("-ig channel.grid -is columns.csv") + kAdapt);
   EXPECT_EQ(r.exitCode, 1) << r.out;
   EXPECT_NE(r.out.find("harley: columns.csv:1: no column \"Momentum_x\""), std::string::npos) << r.out;
   test::writeFile(dir + "/arrays.vtu", "<VTKFile type=\"UnstructuredGrid\"></VTKFile>\n");
-  r = harley(dir, std::string("-ig channel.grid -is arrays.vtu") + kAdapt);
+  r = test::runHarley(dir, std::string("-ig channel.grid -is arrays.vtu") + kAdapt);
   EXPECT_EQ(r.exitCode, 1) << r.out;
   EXPECT_NE(r.out.find("harley: arrays.vtu: "), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/out.grid"));
@@ -346,10 +347,10 @@ TEST(HarleySolverIoCli, APointFileNamedDatIsStillAPointFile) {
   const std::string dir = test::scratchDirectory("cli_point_dat");
   fs::copy_file(test::sourcePath("examples/case1.input"), dir + "/case1.dat",
                 fs::copy_options::overwrite_existing);
-  const test::ProgramOutcome a = harley(dir, "-i case1.dat -o dat.grid");
+  const test::ProgramOutcome a = test::runHarley(dir, "-i case1.dat -o dat.grid");
   ASSERT_EQ(a.exitCode, 0) << a.out;
   const test::ProgramOutcome b =
-      harley(dir, "-i '" + test::sourcePath("examples/case1.input") + "' -o input.grid");
+      test::runHarley(dir, "-i '" + test::sourcePath("examples/case1.input") + "' -o input.grid");
   ASSERT_EQ(b.exitCode, 0) << b.out;
   EXPECT_EQ(test::readFile(dir + "/dat.grid"), test::readFile(dir + "/input.grid"));
 }

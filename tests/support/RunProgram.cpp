@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "support/TestData.h"
+
 namespace harley::test {
 
 ProgramOutcome runProgram(const std::string& dir, const std::string& program, const std::string& args,
@@ -21,5 +23,7 @@ ProgramOutcome runProgram(const std::string& dir, const std::string& program, co
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }
+
+std::string case3InputFlag() { return "-i '" + sourcePath("examples/case3.input") + "'"; }
 
 }  // namespace harley::test

@@ -15,4 +15,16 @@ struct ProgramOutcome {
 ProgramOutcome runProgram(const std::string& dir, const std::string& program, const std::string& args,
                           const std::string& input = "");
 
+#ifdef HARLEY_EXE
+/// harley itself (a CLI test is compiled with HARLEY_EXE, its path): `harley args` in `dir`.
+inline ProgramOutcome runHarley(const std::string& dir, const std::string& args) {
+  return runProgram(dir, HARLEY_EXE, args);
+}
+#endif
+
+/// The input flag of examples/case3.input, quoted (`-i '.../examples/case3.input'`): the three-element
+/// airfoil (curves 1 to 3 the slat, the NLR 7301 main element and the flap) in a circle of radius 10
+/// (curve 4).
+std::string case3InputFlag();
+
 }  // namespace harley::test
