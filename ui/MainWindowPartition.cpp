@@ -123,8 +123,13 @@ bool MainWindow::startPartition(const PartitionRequest& request) {
     return refuse(tr("Cannot partition"),
                   tr("There is no mesh to partition: open a grid or triangulate first."));
   if (const std::optional<std::string> why =
-          pipeline::partitionRefusal(document_.domain().mesh.cellCount(), request))
-    return refuse(tr("Cannot partition"), QString::fromStdString(*why) + tr(": choose a smaller dimension."));
+          pipeline::partitionRefusal(document_.domain().mesh.cellCount(), request)) {
+    // More parts than cells is mended by a smaller dimension; a dimension out of range names its range.
+    const bool tooManyParts = request.dimension >= 0 && request.dimension <= kMaxPartitionDimension;
+    return refuse(
+        tr("Cannot partition"),
+        QString::fromStdString(*why) + (tooManyParts ? tr(": choose a smaller dimension.") : QString()));
+  }
   const std::size_t parts = std::size_t(1) << request.dimension;
   PartitionSettings settings = settings_->partition();
   settings.setRequest(request);

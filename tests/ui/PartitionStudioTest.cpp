@@ -26,6 +26,7 @@
 #include "model/EngineJob.h"
 #include "model/PartitionState.h"
 #include "panels/DisplayPanel.h"
+#include "panels/LogPanel.h"
 #include "panels/PartitionPanel.h"
 #include "render/MeshView.h"
 #include "render/PartitionOverlay.h"
@@ -205,6 +206,18 @@ class PartitionStudioTest : public QObject, test::StudioWindowFixture {
     tooMany.dimension = 12;
     QVERIFY(!window_->startPartition(tooMany));
     QCOMPARE(window_->document()->state().partition, before);
+    QVERIFY2(window_->logPanel()->text().contains(" into 4096 parts (dimension of coloring 12): choose a "
+                                                  "smaller dimension."),
+             qPrintable(window_->logPanel()->text()));
+    // A dimension out of range says its range, and no smaller dimension is asked for.
+    PartitionRequest negative;
+    negative.dimension = -1;
+    QVERIFY(!window_->startPartition(negative));
+    QCOMPARE(window_->document()->state().partition, before);
+    const QString log = window_->logPanel()->text();
+    const QString said = "the dimension of coloring is a whole number from 0 to 12, not -1";
+    QVERIFY2(log.contains(said), qPrintable(log));
+    QVERIFY2(!log.contains(said + ": choose"), qPrintable(log));
   }
 
   void neighbouringPartsNeverShareAColour() {
