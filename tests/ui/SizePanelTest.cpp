@@ -191,6 +191,9 @@ class SizePanelTest : public QObject, public test::StudioWindowFixture {
     QVERIFY(window_->runCommandToEnd("colour-by", {"size"}));
     SizeFieldTask* task = window_->sizeFieldTask();
     QVERIFY(!task->isBusy());  // no parts, no field
+    const CommandResult none = window_->commands()->runToEnd(window_->commands()->parse("size-statistics"));
+    QVERIFY(none.failedNow());
+    QVERIFY2(none.message.contains("the size field has no parts"), qPrintable(none.message));
     QVERIFY(window_->runCommandToEnd("attractor", {"curve:2:0.02:0.1:0.5:2"}));
     QVERIFY(task->isBusy());
     QVERIFY(!task->field());
