@@ -39,7 +39,6 @@
 #include "render/InteractionLod.h"
 #include "render/MarkerColours.h"
 #include "render/ScaleBar.h"
-#include "render/SizeFieldPicture.h"
 #include "solution/FlowState.h"
 #include "tools/EditTool.h"
 #include "triangulate/Locate.h"
@@ -203,7 +202,6 @@ void MeshView::showDocument(const Document& document) {
   curves_ = inputCurves_;
   buildCurves();
   showFieldPicture();
-  applyContours();
   applyOptions();
   if (fitPending_) {
     fitPending_ = false;
@@ -689,6 +687,8 @@ void MeshView::setColourBy(const ColourBy& choice) {
   colourBy_ = choice;
   if (snapshot_.mesh && (scenePending_ || buildsInBackground())) {
     requestScene();  // the field, its array, the contours and the level of detail's copy, on the worker
+  } else if (!snapshot_.mesh) {
+    showFieldPicture();
   } else {
     applyField();
     applyContours();
@@ -705,6 +705,8 @@ void MeshView::setContours(bool on, int levels) {
   contourLevels_ = std::max(1, levels);
   if (snapshot_.mesh && (scenePending_ || buildsInBackground()))
     requestScene();
+  else if (!snapshot_.mesh)
+    showFieldPicture();  // its contour lines are built with it
   else
     applyContours();
   requestRender();
@@ -716,17 +718,52 @@ void MeshView::showFieldPicture() {
   pictureData_ = nullptr;
   pictureMapper_ = nullptr;
   field_.reset();
-  if (colourBy_.kind == ColourBy::Kind::Size && colourBy_.sizeField && !inputCurves_.empty()) {
-    SizeFieldPicture picture = sizeFieldPicture(*colourBy_.sizeField, inputCurves_);
-    if (picture.data) {
-      pictureData_ = picture.data;
-      pictureActor_ = actorFor(pictureData_, &pictureMapper_);
-      makeFlat(pictureActor_, kMeshColour);
-      renderer()->AddActor(pictureActor_);
-      field_ = std::move(picture.field);
+  applyFieldColours();
+  installContours({});
+  if (colourBy_.kind != ColourBy::Kind::Size || !colourBy_.sizeField || inputCurves_.empty()) return;
+  // Built on the worker (its contour lines take a quarter of a second): it reads only the field and the
+  // curves it is given; the picture shown until then is the curves alone.
+  const quint64 generation = ++sceneGeneration_;
+  if (gate_) gate_->cancel();
+  gate_.reset();
+  scenePending_ = true;
+  const bool contours = contoursOn_;
+  const int levels = contourLevels_;
+  sceneTask_->run([this, field = colourBy_.sizeField, curves = inputCurves_, contours, levels,
+                   generation](const std::atomic<bool>& stop) -> std::function<void()> {
+    auto picture = std::make_shared<SizeFieldPicture>(sizeFieldPicture(*field, curves));
+    auto lines = std::make_shared<SceneContours>();
+    if (stop) return {};
+    if (contours && picture->data) {
+      const double* b = picture->data->GetBounds();
+      const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
+      *lines =
+          contourScene(picture->data->GetPoints(), picture->data->GetPolys(), picture->field, levels, size);
     }
+    return [this, picture, lines, generation] {
+      if (generation != sceneGeneration_) return;  // a newer request was made meanwhile
+      installPicture(std::move(*picture), std::move(*lines));
+    };
+  });
+}
+
+void MeshView::installPicture(SizeFieldPicture picture, SceneContours contours) {
+  scenePending_ = false;
+  if (picture.data) {
+    pictureData_ = picture.data;
+    pictureActor_ = actorFor(pictureData_, &pictureMapper_);
+    makeFlat(pictureActor_, kMeshColour);
+    renderer()->AddActor(pictureActor_);
+    field_ = std::move(picture.field);
   }
   applyFieldColours();
+  installContours(std::move(contours));
+  if (fitPending_) {
+    fitPending_ = false;
+    fitToView();
+  }
+  requestRender();
+  emit sceneReady();
 }
 
 vtkPolyData* MeshView::colouredData() const { return meshData_ ? meshData_.Get() : pictureData_.Get(); }

@@ -25,7 +25,7 @@
 ///
 /// Before there is a mesh, a colouring by the size field draws h over the input's domain instead
 /// (render/SizeFieldPicture.h: a grid's squares inside the curves), with the same lookup table, legend and
-/// contour lines.
+/// contour lines, built on the worker too (it reads no document).
 
 #include <vtkSmartPointer.h>
 
@@ -41,6 +41,7 @@
 #include "render/DisplayOptions.h"
 #include "render/MeshScene.h"
 #include "render/RenderData.h"
+#include "render/SizeFieldPicture.h"
 #include "render/VtkRenderWidget.h"
 #include "vtk/IncrementalUpdate.h"
 
@@ -257,9 +258,11 @@ class MeshView : public VtkRenderWidget {
   /// Removes the mesh's actors and data (before a new scene, or for a document without a mesh).
   void clearMesh();
   void installContours(SceneContours contours);
-  /// Without a mesh: h over the input's domain (render/SizeFieldPicture.h) when the view colours by a size
-  /// field, else nothing; field_ is then the picture's.
+  /// Without a mesh: h over the input's domain (render/SizeFieldPicture.h) with its contour lines when the
+  /// view colours by a size field, built on the worker (scenePending() until it is installed), else
+  /// nothing; field_ is then the picture's.
   void showFieldPicture();
+  void installPicture(SizeFieldPicture picture, SceneContours contours);
   /// The data set the field colours and the contours follow: the mesh's, else the picture's (or null).
   vtkPolyData* colouredData() const;
   /// The mesh mapper's colouring and the colour bar for field_.
