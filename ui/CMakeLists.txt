@@ -46,6 +46,7 @@ add_library(harley_ui STATIC
   model/OperationSettings.cpp
   model/SizeSettings.cpp
   model/LayerSettings.cpp
+  model/SizeFieldTask.cpp
   model/CellCorners.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp
@@ -67,6 +68,7 @@ add_library(harley_ui STATIC
   model/PartitionState.cpp
   model/PartitionExport.cpp
   render/ContourLines.cpp
+  render/SizeFieldPicture.cpp
   render/PartitionOverlay.cpp
   panels/PartitionPanel.cpp
   panels/SizePanel.cpp

@@ -201,8 +201,7 @@ void MeshView::showDocument(const Document& document) {
   }
   curves_ = inputCurves_;
   buildCurves();
-  field_.reset();
-  legend_->hide();
+  showFieldPicture();
   applyOptions();
   if (fitPending_) {
     fitPending_ = false;
@@ -214,9 +213,11 @@ void MeshView::showDocument(const Document& document) {
 
 void MeshView::clearMesh() {
   for (vtkActor* a : {meshActor_.Get(), pointsActor_.Get(), contourActor_.Get(), dashedContourActor_.Get(),
-                      verticesActor_.Get()})
+                      verticesActor_.Get(), pictureActor_.Get()})
     if (a) renderer()->RemoveActor(a);
-  meshActor_ = pointsActor_ = contourActor_ = dashedContourActor_ = verticesActor_ = nullptr;
+  meshActor_ = pointsActor_ = contourActor_ = dashedContourActor_ = verticesActor_ = pictureActor_ = nullptr;
+  pictureData_ = nullptr;
+  pictureMapper_ = nullptr;
   contourSegments_ = dashedContourSegments_ = 0;
   solidLevels_.clear();
   dashedLevels_.clear();
@@ -686,6 +687,8 @@ void MeshView::setColourBy(const ColourBy& choice) {
   colourBy_ = choice;
   if (snapshot_.mesh && (scenePending_ || buildsInBackground())) {
     requestScene();  // the field, its array, the contours and the level of detail's copy, on the worker
+  } else if (!snapshot_.mesh) {
+    showFieldPicture();
   } else {
     applyField();
     applyContours();
@@ -702,31 +705,94 @@ void MeshView::setContours(bool on, int levels) {
   contourLevels_ = std::max(1, levels);
   if (snapshot_.mesh && (scenePending_ || buildsInBackground()))
     requestScene();
+  else if (!snapshot_.mesh)
+    showFieldPicture();  // its contour lines are built with it
   else
     applyContours();
   requestRender();
 }
 
+void MeshView::showFieldPicture() {
+  if (pictureActor_) renderer()->RemoveActor(pictureActor_);
+  pictureActor_ = nullptr;
+  pictureData_ = nullptr;
+  pictureMapper_ = nullptr;
+  field_.reset();
+  applyFieldColours();
+  installContours({});
+  if (colourBy_.kind != ColourBy::Kind::Size || !colourBy_.sizeField || inputCurves_.empty()) return;
+  // Built on the worker (its contour lines take a quarter of a second): it reads only the field and the
+  // curves it is given; the picture shown until then is the curves alone.
+  const quint64 generation = ++sceneGeneration_;
+  if (gate_) gate_->cancel();
+  gate_.reset();
+  scenePending_ = true;
+  const bool contours = contoursOn_;
+  const int levels = contourLevels_;
+  sceneTask_->run([this, field = colourBy_.sizeField, curves = inputCurves_, contours, levels,
+                   generation](const std::atomic<bool>& stop) -> std::function<void()> {
+    auto picture = std::make_shared<SizeFieldPicture>(sizeFieldPicture(*field, curves));
+    auto lines = std::make_shared<SceneContours>();
+    if (stop) return {};
+    if (contours && picture->data) {
+      const double* b = picture->data->GetBounds();
+      const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
+      *lines =
+          contourScene(picture->data->GetPoints(), picture->data->GetPolys(), picture->field, levels, size);
+    }
+    return [this, picture, lines, generation] {
+      if (generation != sceneGeneration_) return;  // a newer request was made meanwhile
+      installPicture(std::move(*picture), std::move(*lines));
+    };
+  });
+}
+
+void MeshView::installPicture(SizeFieldPicture picture, SceneContours contours) {
+  scenePending_ = false;
+  if (picture.data) {
+    pictureData_ = picture.data;
+    pictureActor_ = actorFor(pictureData_, &pictureMapper_);
+    makeFlat(pictureActor_, kMeshColour);
+    renderer()->AddActor(pictureActor_);
+    field_ = std::move(picture.field);
+  }
+  applyFieldColours();
+  installContours(std::move(contours));
+  if (fitPending_) {
+    fitPending_ = false;
+    fitToView();
+  }
+  requestRender();
+  emit sceneReady();
+}
+
+vtkPolyData* MeshView::colouredData() const { return meshData_ ? meshData_.Get() : pictureData_.Get(); }
+
 void MeshView::applyField() {
+  if (!snapshot_.mesh) {
+    showFieldPicture();
+    return;
+  }
   field_ = evaluateField(snapshot_, colourBy_);
   if (meshData_) attachField(meshData_, field_, slots_);
   applyFieldColours();
 }
 
 void MeshView::applyFieldColours() {
-  if (!meshMapper_ || !field_) {
-    if (meshMapper_) meshMapper_->ScalarVisibilityOff();
+  vtkPolyDataMapper* mapper = meshMapper_ ? meshMapper_.Get() : pictureMapper_.Get();
+  if (!mapper || !field_) {
+    if (mapper) mapper->ScalarVisibilityOff();
     legend_->hide();
     showMarkerLegend();
     return;
   }
   const MeshField& f = *field_;
   if (f.location == MeshField::Location::Cell) {
-    meshMapper_->SetScalarModeToUseCellFieldData();
+    mapper->SetScalarModeToUseCellFieldData();
   } else {
-    meshMapper_->SetScalarModeToUsePointFieldData();
+    mapper->SetScalarModeToUsePointFieldData();
     // Colours interpolated across each cell from its corners' values (not the corners' colours).
-    meshMapper_->InterpolateScalarsBeforeMappingOn();
+    mapper->InterpolateScalarsBeforeMappingOn();
   }
   double range[2] = {f.colourMin, f.colourMax};
   if (f.categorical) {
@@ -754,11 +820,11 @@ void MeshView::applyFieldColours() {
     lookupTable_->ForceBuild();
   }
   lookupTable_->SetRange(range);
-  meshMapper_->SelectColorArray(f.name.c_str());
-  meshMapper_->SetLookupTable(lookupTable_);
-  meshMapper_->SetScalarRange(range);
-  meshMapper_->UseLookupTableScalarRangeOff();
-  meshMapper_->ScalarVisibilityOn();
+  mapper->SelectColorArray(f.name.c_str());
+  mapper->SetLookupTable(lookupTable_);
+  mapper->SetScalarRange(range);
+  mapper->UseLookupTableScalarRangeOff();
+  mapper->ScalarVisibilityOn();
   if (!f.categorical) legend_->showRamp(colourBarTitle(), lookupTable_, range[0], range[1]);
   layoutLegend();
 }
@@ -782,17 +848,20 @@ QString MeshView::colourBarTitle() const {
 }
 
 QString MeshView::colourArrayName() const {
-  if (!meshMapper_ || !meshMapper_->GetScalarVisibility()) return {};
-  return QString::fromUtf8(meshMapper_->GetArrayName());
+  vtkPolyDataMapper* mapper = meshMapper_ ? meshMapper_.Get() : pictureMapper_.Get();
+  if (!mapper || !mapper->GetScalarVisibility()) return {};
+  return QString::fromUtf8(mapper->GetArrayName());
 }
 
 void MeshView::applyContours() {
   SceneContours contours;
-  if (contoursOn_ && meshData_)
-    if (const std::optional<MeshField> scalar = contourFieldFor(snapshot_, colourBy_)) {
-      const double* b = meshData_->GetBounds();
+  vtkPolyData* under = colouredData();
+  if (contoursOn_ && under)
+    // Before meshing, the picture's field is h itself.
+    if (const std::optional<MeshField> scalar = meshData_ ? contourFieldFor(snapshot_, colourBy_) : field_) {
+      const double* b = under->GetBounds();
       const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
-      contours = contourScene(meshData_->GetPoints(), meshData_->GetPolys(), *scalar, contourLevels_, size);
+      contours = contourScene(under->GetPoints(), under->GetPolys(), *scalar, contourLevels_, size);
     }
   installContours(std::move(contours));
 }
@@ -805,10 +874,11 @@ void MeshView::installContours(SceneContours contours) {
   dashedContourSegments_ = contours.dashedSegments;
   solidLevels_ = std::move(contours.solidLevels);
   dashedLevels_ = std::move(contours.dashedLevels);
-  if (!meshData_) return;
+  vtkPolyData* under = colouredData();
+  if (!under) return;
   const auto draw = [&](vtkPolyData* lines) {
     if (!lines) return vtkSmartPointer<vtkActor>();
-    const double* b = meshData_->GetBounds();
+    const double* b = under->GetBounds();
     const double size = std::max({b[1] - b[0], b[3] - b[2], 1e-30});
     vtkSmartPointer<vtkActor> actor = actorFor(lines);
     makeFlat(actor, kContourColour);
