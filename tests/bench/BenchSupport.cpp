@@ -1,6 +1,7 @@
 #include "BenchSupport.h"
 
 #include <malloc.h>
+#include <time.h>
 
 #include <chrono>
 #include <cstring>
@@ -34,13 +35,44 @@ std::string writeTemporaryGrid(const Domain& domain, const std::string& fileName
   return path;
 }
 
-double residentMegabytes() {
-  malloc_trim(0);
+namespace {
+
+// A "Vm...:" line of /proc/self/status in MB (its figures are kB).
+double statusMegabytes(const std::string& key) {
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+    if (line.rfind(key, 0) == 0) return std::stod(line.substr(key.size())) / 1024.0;
   return 0.0;
+}
+
+}  // namespace
+
+double residentMegabytes() {
+  malloc_trim(0);
+  return statusMegabytes("VmRSS:");
+}
+
+bool PeakResident::start() {
+  base_ = residentMegabytes();
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.flush();
+  return static_cast<bool>(clear) && statusMegabytes("VmHWM:") <= base_ + 1.0;
+}
+
+double PeakResident::growthMegabytes() const { return statusMegabytes("VmHWM:") - base_; }
+
+double PeakResident::heldMegabytes() const { return statusMegabytes("VmRSS:") - base_; }
+
+double bytesPer(double megabytes, std::size_t count) {
+  return count == 0 ? 0.0 : megabytes * 1024.0 * 1024.0 / static_cast<double>(count);
+}
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 bool samePointsAndSlots(const Mesh& a, const Mesh& b) {

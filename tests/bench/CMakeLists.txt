@@ -16,7 +16,7 @@ target_link_libraries(harley_bench_cli_input PRIVATE harley_core harley_test_sup
 
 # Steiner refinement (issue 4): our refineDomain against CGAL's Delaunay_mesher_2 on the unit square and the
 # three-element airfoil of examples/case3.input; cells/s, minimum angles, cells for the same angle.
-add_executable(harley_bench_refinement RefinementBench.cpp)
+add_executable(harley_bench_refinement RefinementBench.cpp BenchSupport.cpp)
 target_link_libraries(harley_bench_refinement PRIVATE harley_core CGAL::CGAL)
 target_compile_definitions(harley_bench_refinement PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
@@ -33,7 +33,7 @@ target_link_libraries(harley_bench_adaptation PRIVATE harley_core)
 
 # Mesh partitioning (issue 8): every method of core/partition with and without cut refinement against METIS
 # recursive bisection and k-way on the same dual graph (square and airfoil, 10^5 and 10^6 cells).
-add_executable(harley_bench_partition PartitionBench.cpp)
+add_executable(harley_bench_partition PartitionBench.cpp BenchSupport.cpp)
 target_link_libraries(harley_bench_partition PRIVATE harley_core)
 target_compile_definitions(harley_bench_partition PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 

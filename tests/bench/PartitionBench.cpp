@@ -3,7 +3,7 @@
 // Not a CTest test; run by hand, results go to docs/performance.md ("Mesh partitioning (issue 8)").
 //
 //   harley_bench_partition [--cells N,N,...] [--parts P,P,...] [--mesh square|airfoil|both] [--reps K]
-//                          [--input case3.input] [--skip-slow]
+//                          [--input case3.input] [--skip-slow] [--methods KEY,KEY,...]
 //
 // Meshes (default N = 10^5 and 10^6 cells):
 //  - square: the unit square with N/2 uniformly random interior points (Case 2, no refinement): uniform;
@@ -16,7 +16,14 @@
 // partitionGraph alone (best of K, default 1), the graph and the centroids being built once beforehand.
 // Every result is checked: each cell in one part, and the cut recounted from the grid's edges.
 // --skip-slow leaves out Cuthill-McKee's level-set split, the unrefined spectral run and the exact spectral
-// solve (spectral + FM is the multilevel solve, the default).
+// solve (spectral + FM is the multilevel solve, the default). --methods runs only the methods named by
+// their keys (metis-rb, metis-kway, coordinate, coordinate-fm, cm, cm-fm, cm-levels, spectral, spectral-fm,
+// exact-spectral-fm); the two METIS rows always run, as the ratios' references.
+//
+// Memory (issue 20): the grid and its dual graph, weights and centroids are resident before the methods run
+// (printed once per mesh, in bytes per cell); each method's peak is the growth of the resident set's
+// high-water mark over the resident set before its call (BenchSupport's PeakResident: its temporaries and
+// its result), printed in MB and in bytes per cell. With --reps K the peak is that of the fastest run.
 
 #include <time.h>
 
@@ -28,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchSupport.h"
 #include "domain/CurveValidation.h"
 #include "domain/DomainTriangulation.h"
 #include "io/PointFile.h"
@@ -41,13 +49,10 @@ using namespace harley;
 using Clock = std::chrono::steady_clock;
 
 // The CPU time of the process (every method here runs on one thread).
-double cpuNow() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+double cpuNow() { return bench::processCpuSeconds(); }
 
 struct Method {
+  const char* key;  // for --methods
   const char* name;
   PartitionMethod method;
   bool refine = false;
@@ -58,19 +63,19 @@ struct Method {
 };
 
 const std::vector<Method> kMethods = {
-    {"METIS recursive", PartitionMethod::Metis, false, MetisScheme::RecursiveBisection},
-    {"METIS k-way", PartitionMethod::Metis, false, MetisScheme::KWay},
-    {"coordinate", PartitionMethod::CoordinateBisection},
-    {"coordinate + FM", PartitionMethod::CoordinateBisection, true},
-    {"Cuthill-McKee", PartitionMethod::CuthillMcKee},
-    {"Cuthill-McKee + FM", PartitionMethod::CuthillMcKee, true},
-    {"CM level sets", PartitionMethod::CuthillMcKee, false, MetisScheme::RecursiveBisection,
+    {"metis-rb", "METIS recursive", PartitionMethod::Metis, false, MetisScheme::RecursiveBisection},
+    {"metis-kway", "METIS k-way", PartitionMethod::Metis, false, MetisScheme::KWay},
+    {"coordinate", "coordinate", PartitionMethod::CoordinateBisection},
+    {"coordinate-fm", "coordinate + FM", PartitionMethod::CoordinateBisection, true},
+    {"cm", "Cuthill-McKee", PartitionMethod::CuthillMcKee},
+    {"cm-fm", "Cuthill-McKee + FM", PartitionMethod::CuthillMcKee, true},
+    {"cm-levels", "CM level sets", PartitionMethod::CuthillMcKee, false, MetisScheme::RecursiveBisection,
      CuthillMcKeeSplit::LevelSet, true},
-    {"spectral", PartitionMethod::Spectral, false, MetisScheme::RecursiveBisection, CuthillMcKeeSplit::Median,
-     true},
-    {"spectral + FM", PartitionMethod::Spectral, true},
-    {"exact spectral + FM", PartitionMethod::Spectral, true, MetisScheme::RecursiveBisection,
-     CuthillMcKeeSplit::Median, true, SpectralSolver::Exact},
+    {"spectral", "spectral", PartitionMethod::Spectral, false, MetisScheme::RecursiveBisection,
+     CuthillMcKeeSplit::Median, true},
+    {"spectral-fm", "spectral + FM", PartitionMethod::Spectral, true},
+    {"exact-spectral-fm", "exact spectral + FM", PartitionMethod::Spectral, true,
+     MetisScheme::RecursiveBisection, CuthillMcKeeSplit::Median, true, SpectralSolver::Exact},
 };
 
 std::vector<std::size_t> numberList(const std::string& s) {
@@ -117,9 +122,22 @@ std::size_t gridCut(const Grid& g, const std::vector<std::uint32_t>& part) {
 
 struct Row {
   double seconds = 1e300;
-  double cpuSeconds = 1e300;  // the process's CPU time: what a loaded machine does not inflate
+  double cpuSeconds = 1e300;   // the process's CPU time: what a loaded machine does not inflate
+  double peakMegabytes = 0.0;  // the call's peak resident growth
   PartitionResult result;
 };
+
+bool named(const std::string& list, const char* key) {
+  if (list.empty()) return true;
+  const std::string k(key);
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    if (list.compare(start, comma - start, k) == 0) return true;
+    start = comma + 1;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -129,6 +147,7 @@ int main(int argc, char** argv) {
   std::string input = std::string(HARLEY_EXAMPLES_DIR) + "/case3.input";
   int reps = 1;
   bool skipSlow = false;
+  std::string methods;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     const auto next = [&]() -> std::string {
@@ -147,6 +166,8 @@ int main(int argc, char** argv) {
       input = next();
     else if (a == "--skip-slow")
       skipSlow = true;
+    else if (a == "--methods")
+      methods = next();
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -171,21 +192,34 @@ int main(int argc, char** argv) {
     shapes.push_back(s);
   }
 
-  std::printf(
-      "| mesh | cells | parts | method | cut | cut / METIS rb | cut / METIS kway | imbalance | time s | "
-      "time / METIS rb | CPU s | CPU / METIS rb |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  const auto skipped = [&](std::size_t m) {
+    return m >= 2 && ((skipSlow && kMethods[m].slow) || !named(methods, kMethods[m].key));
+  };
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3)
+    std::printf("load average at start: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
   for (const Shape& shape : shapes)
     for (const std::size_t size : sizes) {
+      const double before = bench::residentMegabytes();
       const Grid grid = mesh(shape.curves, shape.ccw, size, shape.name == "square");
       const DualGraph graph = dualGraph(grid);
       const std::vector<std::uint32_t> weights = cellWeights(grid, PartitionBalance::Cells);
       const std::vector<Point2> centroids = cellCentroids(grid, gridCellCorners(grid));
+      const double held = bench::residentMegabytes() - before;
+      std::printf(
+          "\n%s, %u cells: the grid, its dual graph, weights and centroids hold %.0f MB (%.1f bytes per "
+          "cell)\n\n",
+          shape.name.c_str(), grid.cellCount, held, bench::bytesPer(held, grid.cellCount));
+      std::printf(
+          "| mesh | cells | parts | method | cut | cut / METIS rb | cut / METIS kway | imbalance | time s | "
+          "time / METIS rb | CPU s | CPU / METIS rb | peak MB | peak B/cell |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
       for (const std::size_t parts : partCounts) {
         int dim = 0;
         while ((std::size_t(1) << dim) < parts) ++dim;
         std::vector<Row> rows(kMethods.size());
         for (std::size_t m = 0; m < kMethods.size(); ++m) {
-          if (skipSlow && kMethods[m].slow) continue;
+          if (skipped(m)) continue;
           PartitionOptions o;
           o.dimension = dim;
           o.method = kMethods[m].method;
@@ -194,31 +228,41 @@ int main(int argc, char** argv) {
           o.cuthillMcKeeSplit = kMethods[m].split;
           o.spectralSolver = kMethods[m].solver;
           for (int rep = 0; rep < reps; ++rep) {
+            bench::PeakResident peak;
+            if (!peak.start()) {
+              std::fprintf(stderr, "the peak resident set cannot be reset (/proc/self/clear_refs)\n");
+              return 1;
+            }
             const double c0 = cpuNow();
             const auto t0 = Clock::now();
             PartitionResult r = partitionGraph(graph, weights, centroids, o);
             const double s = std::chrono::duration<double>(Clock::now() - t0).count();
             const double cpu = cpuNow() - c0;
+            const double peakMegabytes = peak.growthMegabytes();
             if (gridCut(grid, r.part) != r.cut) {
               std::fprintf(stderr, "%s: the reported cut is wrong\n", kMethods[m].name);
               return 1;
             }
-            if (s < rows[m].seconds) rows[m] = {s, cpu, std::move(r)};
+            if (s < rows[m].seconds) rows[m] = {s, cpu, peakMegabytes, std::move(r)};
           }
         }
         const Row& rb = rows[0];
         const Row& kway = rows[1];
         for (std::size_t m = 0; m < kMethods.size(); ++m) {
-          if (skipSlow && kMethods[m].slow) continue;
+          if (skipped(m)) continue;
           const Row& r = rows[m];
-          std::printf("| %s | %u | %zu | %s | %zu | %.3f | %.3f | %.4f | %.3f | %.2f | %.3f | %.2f |\n",
-                      shape.name.c_str(), grid.cellCount, parts, kMethods[m].name, r.result.cut,
-                      double(r.result.cut) / double(rb.result.cut),
-                      double(r.result.cut) / double(kway.result.cut), r.result.imbalance, r.seconds,
-                      r.seconds / rb.seconds, r.cpuSeconds, r.cpuSeconds / rb.cpuSeconds);
+          std::printf(
+              "| %s | %u | %zu | %s | %zu | %.3f | %.3f | %.4f | %.3f | %.2f | %.3f | %.2f | %.0f | %.1f |\n",
+              shape.name.c_str(), grid.cellCount, parts, kMethods[m].name, r.result.cut,
+              double(r.result.cut) / double(rb.result.cut), double(r.result.cut) / double(kway.result.cut),
+              r.result.imbalance, r.seconds, r.seconds / rb.seconds, r.cpuSeconds,
+              r.cpuSeconds / rb.cpuSeconds, r.peakMegabytes,
+              bench::bytesPer(r.peakMegabytes, grid.cellCount));
           std::fflush(stdout);
         }
       }
     }
+  if (getloadavg(load, 3) == 3)
+    std::printf("\nload average at the end: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
   return 0;
 }

@@ -5,6 +5,7 @@
 //   harley_bench_refinement [--max-cells N] [--quick] [--reps K] [--timeout S] [--cgal-timeout S]
 //                           [--input case3.input]
 //   harley_bench_refinement --profile square|airfoil N [--reps K]   (only ours, in process: for perf)
+//   harley_bench_refinement --cells N,N,... [--timeout S]   (scale: ours only, time and memory per cell)
 //
 // Domains: (a) the unit square; (b) the three-element airfoil of examples/case3.input (slat, NLR 7301 main
 // element and flap in a far-field circle), read with readPointFile, checked with validateCurves.
@@ -27,6 +28,11 @@
 // a crash or a hang of either engine is reported, not fatal. The minimum angle is computed from the final
 // meshes with the same formula (minAngleDegrees): ours over its cells (meshQuality), CGAL's over the faces
 // in the domain; only in-domain faces are counted. Ours is checked with Mesh::isValid after every run.
+//
+// Scale (issue 20, --cells 1000000,10000000): ours alone by count (target 0, maxCells N) on both domains,
+// once each in a forked child: wall and CPU time of refineDomain, its peak resident set's growth over the
+// resident set before it (the domain's triangulation built; Linux's VmHWM reset, BenchSupport's
+// PeakResident) and what is resident after it, each also in bytes per cell made.
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
@@ -53,6 +59,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchSupport.h"
 #include "domain/CurveValidation.h"
 #include "domain/DomainTriangulation.h"
 #include "io/PointFile.h"
@@ -106,8 +113,11 @@ struct Result {
   bool valid = true;
   bool targetReached = false;
   std::size_t cellsLeftBad = 0;
-  char why[512] = {};   // isValid's description, or the exception's what()
-  char stop[160] = {};  // our stop reason
+  double cpuSeconds = 0.0;     // the scale runs: the process's CPU time of the refinement
+  double peakMegabytes = 0.0;  // the scale runs: peak resident growth during the refinement
+  double heldMegabytes = 0.0;  // the scale runs: resident growth left after it (the refined mesh)
+  char why[512] = {};          // isValid's description, or the exception's what()
+  char stop[160] = {};         // our stop reason
 };
 
 void copyText(char* dst, std::size_t n, const std::string& s) { std::snprintf(dst, n, "%s", s.c_str()); }
@@ -217,6 +227,35 @@ Result runOurs(const Case& c, double target, std::size_t maxCells, double below 
   r.minAngle = q.minAngle;
   for (double a : harley::cellMeasure(d.mesh, harley::CellMeasure::MinAngle))
     if (a < below - kAngleTolerance) ++r.belowAngle;
+  std::string why;
+  r.valid = d.mesh.isValid(&why);
+  copyText(r.why, sizeof r.why, why);
+  return r;
+}
+
+/// Ours by count to maxCells with the memory measured (the scale table).
+Result runScale(const Case& c, std::size_t maxCells) {
+  harley::Domain d = makeDomain(c);
+  harley::RefinementOptions o;
+  o.measure = harley::ShapeMeasure::MinAngle;
+  o.target = 0.0;
+  o.maxCells = maxCells;
+  harley::bench::PeakResident peak;
+  if (!peak.start())
+    throw std::runtime_error("the peak resident set cannot be reset (/proc/self/clear_refs)");
+  const double cpu0 = harley::bench::processCpuSeconds();
+  const auto t0 = Clock::now();
+  const harley::RefinementReport report = harley::refineDomain(d, o);
+  const auto t1 = Clock::now();
+  Result r;
+  r.cpuSeconds = harley::bench::processCpuSeconds() - cpu0;
+  r.seconds = std::chrono::duration<double>(t1 - t0).count();
+  r.peakMegabytes = peak.growthMegabytes();
+  r.heldMegabytes = peak.heldMegabytes();
+  copyText(r.stop, sizeof r.stop, report.stopReason);
+  const harley::MeshQuality q = harley::meshQuality(d.mesh);
+  r.cells = q.cells;
+  r.minAngle = q.minAngle;
   std::string why;
   r.valid = d.mesh.isValid(&why);
   copyText(r.why, sizeof r.why, why);
@@ -346,12 +385,44 @@ std::string describe(const Result& r) {
 
 bool ok(const Result& r) { return r.status == Result::Ok && r.valid; }
 
+/// The scale table: every domain to every size of `sizes`, one run each.
+int scaleTable(const std::vector<Case>& cases, const std::vector<std::size_t>& sizes, double timeout) {
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3)
+    std::printf("load average at start: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
+  std::printf("ours by count (min angle, target 0), one run each in a forked child (limit %.0f s)\n\n",
+              timeout);
+  std::printf(
+      "| domain | N | cells | wall s | CPU s | cells/s (CPU) | peak MB | peak B/cell | held MB | held B/cell "
+      "| "
+      "min angle | valid |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  int failures = 0;
+  for (const Case& c : cases)
+    for (const std::size_t n : sizes) {
+      const Result r = runInChild([&] { return runScale(c, n); }, timeout);
+      if (!ok(r)) {
+        ++failures;
+        std::printf("| %s | %zu | %s | | | | | | | | | |\n", c.name.c_str(), n, describe(r).c_str());
+      } else {
+        std::printf("| %s | %zu | %zu | %.2f | %.2f | %.3g | %.0f | %.1f | %.0f | %.1f | %.2f | yes |\n",
+                    c.name.c_str(), n, r.cells, r.seconds, r.cpuSeconds, double(r.cells) / r.cpuSeconds,
+                    r.peakMegabytes, harley::bench::bytesPer(r.peakMegabytes, r.cells), r.heldMegabytes,
+                    harley::bench::bytesPer(r.heldMegabytes, r.cells), r.minAngle);
+      }
+      std::fflush(stdout);
+    }
+  if (getloadavg(load, 3) == 3)
+    std::printf("\nload average at the end: %.2f %.2f %.2f\n", load[0], load[1], load[2]);
+  return failures > 0 ? 1 : 0;
+}
+
 void usage(const char* argv0) {
   std::fprintf(
       stderr,
       "usage: %s [--max-cells N] [--quick] [--reps K] [--timeout S] [--cgal-timeout S] [--input FILE]\n"
-      "       %s --profile square|airfoil N [--reps K] [--input FILE]\n",
-      argv0, argv0);
+      "       %s --profile square|airfoil N [--reps K] [--input FILE]\n"
+      "       %s --cells N,N,... [--timeout S] [--input FILE]\n",
+      argv0, argv0, argv0);
 }
 
 }  // namespace
@@ -365,6 +436,7 @@ int main(int argc, char** argv) {
   std::string inputPath = std::string(HARLEY_EXAMPLES_DIR) + "/case3.input";
   std::string profileCase;
   std::size_t profileN = 0;
+  std::vector<std::size_t> scaleSizes;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--max-cells" && k + 1 < argc) {
@@ -379,6 +451,13 @@ int main(int argc, char** argv) {
       cgalTimeout = std::atof(argv[++k]);
     } else if (a == "--input" && k + 1 < argc) {
       inputPath = argv[++k];
+    } else if (a == "--cells" && k + 1 < argc) {
+      for (const char* p = argv[++k]; *p;) {  // N,N,...: whole numbers or 1e7-style
+        char* end = nullptr;
+        scaleSizes.push_back(static_cast<std::size_t>(std::strtod(p, &end)));
+        p = *end == ',' ? end + 1 : end;
+        if (end == p && *p) break;
+      }
     } else if (a == "--profile" && k + 2 < argc) {
       profileCase = argv[++k];
       profileN = std::strtoull(argv[++k], nullptr, 10);
@@ -399,6 +478,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
   }
+
+  if (!scaleSizes.empty()) return scaleTable(cases, scaleSizes, timeout);
 
   if (profileN > 0) {
     // Only ours, by count, in this process, without the quality and validity checks: for perf record.
