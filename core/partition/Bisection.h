@@ -88,9 +88,9 @@ std::vector<std::uint32_t> minimumDegreeOrder(const DualGraph& graph);
 /// vertices: boundary vertices move, best gain first (gain buckets), each at most once a pass, while no
 /// side's weight passes maxWeight and no side keeps fewer than minCount vertices; every pass is rolled back
 /// to its best point (smallest cut, then the better balance). It works on the vertices within 64 steps of the
-/// cut, over a hierarchy of coarsened copies of them (multilevel), for as many V-cycles as pay; see
-/// CutRefinement.cpp. `side` must start within the bound. Returns the cut afterwards (never more than
-/// before).
+/// cut, over a hierarchy of coarsened copies of them (multilevel), for as many V-cycles as pay; a graph of at
+/// most 100,000 vertices is refined whole as well and the smaller cut kept; see CutRefinement.cpp. `side`
+/// must start within the bound. Returns the cut afterwards (never more than before).
 std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,
                             std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
                             int maxPasses = 12);

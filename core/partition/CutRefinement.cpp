@@ -6,7 +6,9 @@
 //  - the band graph is coarsened by heavy-edge matching within each half (so every coarse graph carries the
 //    same bisection and the same cut), FM runs on the boundary vertices of the coarsest graph, and the result
 //    is projected back level by level, FM running again at each; the last run is on the cells themselves;
-//  - such V-cycles repeat (matching in another order) while one lowers the cut by at least 0.5%.
+//  - such V-cycles repeat (matching in another order) while one lowers the cut by at least 0.5%;
+//  - a graph of at most kWholeGraphLimit vertices that the band does not cover is refined whole as well, from
+//    the same start, and the smaller of the two cuts kept: a cheaper cut may lie beyond the band.
 // Each FM pass keeps the boundary vertices in gain buckets, moves each vertex at most once and is rolled back
 // to its best point, so no level ever raises the cut or breaks the weight bound.
 #include <algorithm>
@@ -22,6 +24,8 @@ namespace {
 
 // How far from the cut (in steps of the dual graph) cells may move.
 constexpr std::uint32_t kBand = 64;
+// Graphs of at most this many vertices are also refined whole (no band), and the better cut kept.
+constexpr std::uint32_t kWholeGraphLimit = 100000;
 // At most this many V-cycles.
 constexpr int kMaxCycles = 6;
 
@@ -213,13 +217,11 @@ std::uint64_t fm(const WeightedLevel& g, std::vector<std::uint8_t>& side, std::u
   return cut;
 }
 
-}  // namespace
-
-std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,
-                            std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
-                            int maxPasses) {
+std::size_t refineInBand(const DualGraph& graph, std::span<const std::uint32_t> weight,
+                         std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
+                         int maxPasses, std::uint32_t bandSteps, bool* wholeGraph = nullptr) {
   const std::uint32_t n = graph.vertexCount();
-  // The band: the cells within kBand steps of the cut (a multi-source breadth-first search from the cells
+  // The band: the cells within bandSteps of the cut (a multi-source breadth-first search from the cells
   // with a neighbour across). Only they may move; the rest of each side is one fixed anchor vertex.
   std::vector<std::uint32_t> distance(n, kNoId), queue;
   for (std::uint32_t v = 0; v < n; ++v)
@@ -231,7 +233,7 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
       }
   for (std::size_t h = 0; h < queue.size(); ++h) {
     const std::uint32_t v = queue[h];
-    if (distance[v] == kBand) continue;
+    if (distance[v] == bandSteps) continue;
     for (const std::uint32_t u : graph.neighbours(v))
       if (distance[u] == kNoId) {
         distance[u] = distance[v] + 1;
@@ -242,6 +244,7 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
   const std::vector<std::uint32_t>& band = queue;
   const std::uint32_t nb = static_cast<std::uint32_t>(band.size());
   const bool anchored = nb < n;
+  if (wholeGraph) *wholeGraph = !anchored;
   std::vector<std::uint32_t> bandId(n, kNoId);
   for (std::uint32_t i = 0; i < nb; ++i) bandId[band[i]] = i;
 
@@ -340,6 +343,28 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
   }
   for (std::uint32_t i = 0; i < nb; ++i) side[band[i]] = fineSide[i];
   return static_cast<std::size_t>(cut);
+}
+
+}  // namespace
+
+std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,
+                            std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
+                            int maxPasses) {
+  // The band alone misses a cheaper cut farther away, such as a narrow neck beyond the band on a shape of
+  // long spikes (PartitionNeckTest: 16 edges where the whole graph gives 8 and METIS 5). A small graph is
+  // refined whole as well, from the same start, and the smaller cut kept.
+  std::vector<std::uint8_t> whole;
+  if (graph.vertexCount() <= kWholeGraphLimit) whole = side;
+  bool bandIsWhole = false;
+  const std::size_t inBand =
+      refineInBand(graph, weight, side, maxWeight, minCount, maxPasses, kBand, &bandIsWhole);
+  if (whole.empty() || bandIsWhole) return inBand;
+  const std::size_t wholeCut = refineInBand(graph, weight, whole, maxWeight, minCount, maxPasses, kNoId - 1);
+  if (wholeCut < inBand) {
+    side = std::move(whole);
+    return wholeCut;
+  }
+  return inBand;
 }
 
 }  // namespace harley

@@ -94,3 +94,8 @@ target_compile_definitions(harley_bench_boundary_layer PRIVATE HARLEY_BENCH_DIR=
 add_executable(harley_bench_walshaw WalshawBench.cpp)
 target_link_libraries(harley_bench_walshaw PRIVATE harley_core)
 target_compile_definitions(harley_bench_walshaw PRIVATE HARLEY_WALSHAW_DIR="${PROJECT_SOURCE_DIR}/tests/data/walshaw")
+
+# Partition quality on held-out shapes (issue 20, item 3): a coastline, a spiky polygon, rings of holes and a
+# glyph refined to 20,000 cells, into 8 and 16 parts: the refined methods and METIS against METIS rb.
+add_executable(harley_bench_heldout_partition HeldOutPartitionBench.cpp BenchSupport.cpp)
+target_link_libraries(harley_bench_heldout_partition PRIVATE harley_core harley_test_support)
