@@ -27,6 +27,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -192,6 +193,15 @@ int main(int argc, char** argv) {
     shapes.push_back(s);
   }
 
+  for (std::size_t start = 0; start < methods.size();) {  // every key named must be a method's
+    const std::size_t comma = std::min(methods.find(',', start), methods.size());
+    const std::string key = methods.substr(start, comma - start);
+    if (std::none_of(kMethods.begin(), kMethods.end(), [&](const Method& m) { return key == m.key; })) {
+      std::fprintf(stderr, "--methods: no method has the key '%s'\n", key.c_str());
+      return 2;
+    }
+    start = comma + 1;
+  }
   const auto skipped = [&](std::size_t m) {
     return m >= 2 && ((skipSlow && kMethods[m].slow) || !named(methods, kMethods[m].key));
   };
