@@ -72,6 +72,8 @@ struct PartitionOptions {
   /// The load imbalance the cut refinement and METIS may use: every part's weight stays within
   /// (1 + tolerance) of the average, save for the granularity of single cells (each bisection may miss its
   /// own bound by one cell's weight). Each bisection of a d-level recursion gets (1 + tolerance)^(1/d).
+  /// METIS gets it as its ufactor, as gpmetis passes it, and may exceed it: its recursive bisection of a
+  /// spiky polygon into 16 parts left 1.037 for 0.03, gpmetis the same (docs/performance.md, "Held-out").
   double tolerance = 0.03;
   /// Keep each spectral bisection's Fiedler vector in its BisectionRecord (for a view of it).
   bool keepFiedlerVectors = false;
