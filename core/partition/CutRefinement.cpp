@@ -351,7 +351,7 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
                             std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
                             int maxPasses) {
   // The band alone misses a cheaper cut farther away, such as a narrow neck beyond the band on a shape of
-  // long spikes (PartitionNeckTest: 16 edges where the whole graph gives 8 and METIS 5). A small graph is
+  // long spikes (PartitionHeldOutTest: 16 edges where the whole graph gives 8 and METIS 5). A small graph is
   // refined whole as well, from the same start, and the smaller cut kept.
   std::vector<std::uint8_t> whole;
   if (graph.vertexCount() <= kWholeGraphLimit) whole = side;

@@ -313,7 +313,8 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
 
   // node[c]: the breadth-first node of the recursion tree that cell c is in (0 = the root).
   std::vector<std::uint32_t> node(n, 0);
-  const double levelTolerance = dim > 0 ? std::pow(1.0 + options.tolerance, 1.0 / dim) - 1.0 : 0.0;
+  // The heaviest part the tolerance allows (see the cut refinement's bound below).
+  const double heaviestPart = (1.0 + options.tolerance) * static_cast<double>(totalOf(weights)) / parts;
   std::vector<std::uint32_t> localOf(n, kNoId);
   ProgressTicker ticker(options.progress, "partition", std::size_t(n) * dim, 1);
   std::size_t placed = 0;
@@ -377,8 +378,16 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
       if (options.refineCut && mine.size() >= 2) {
         std::uint64_t w[2] = {0, 0};
         for (std::size_t i = 0; i < side.size(); ++i) w[side[i]] += s.weight[i];
+        // The tolerance is a budget carried down the recursion: this node's 2^left parts may each weigh up to
+        // heaviestPart, so its halves may be (room)^(1/left) over half its weight, and what a bisection
+        // leaves unused its halves may use. (A fixed (1 + tolerance)^(1/dim) per bisection lost every unused
+        // share.) Rounded down, so the last level's bound is heaviestPart's whole part and no part passes it.
+        const int left = dim - level;
+        const double room =
+            std::max(1.0, heaviestPart * static_cast<double>(1u << left) / static_cast<double>(total));
         const auto bound =
-            static_cast<std::uint64_t>(std::ceil(0.5 * static_cast<double>(total) * (1.0 + levelTolerance)));
+            std::max((total + 1) / 2, static_cast<std::uint64_t>(std::floor(0.5 * static_cast<double>(total) *
+                                                                            std::pow(room, 1.0 / left))));
         rec.cutAfter = refineBisection(s.graph, s.weight, side, std::max({bound, w[0], w[1]}), t.minCount);
       }
       for (std::size_t i = 0; i < side.size(); ++i) {

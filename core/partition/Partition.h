@@ -71,7 +71,9 @@ struct PartitionOptions {
   bool refineCut = false;
   /// The load imbalance the cut refinement and METIS may use: every part's weight stays within
   /// (1 + tolerance) of the average, save for the granularity of single cells (each bisection may miss its
-  /// own bound by one cell's weight). Each bisection of a d-level recursion gets (1 + tolerance)^(1/d).
+  /// own bound by one cell's weight). The tolerance is a budget carried down the recursion: a bisection
+  /// whose 2^k parts may each weigh (1 + tolerance) of the average lets its halves be up to the k-th root
+  /// of what is left over half its weight, so what one bisection leaves unused its halves may use.
   /// METIS gets it as its ufactor, as gpmetis passes it, and may exceed it: its recursive bisection of a
   /// spiky polygon into 16 parts left 1.037 for 0.03, gpmetis the same (docs/performance.md, "Held-out").
   double tolerance = 0.03;

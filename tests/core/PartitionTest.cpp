@@ -197,11 +197,13 @@ TEST(Partition, CutRefinementNeverRaisesABisectionsCutAndKeepsItsBalance) {
     o.tolerance = 0.03;
     const PartitionResult refined = partitionGrid(g, o);
     checkPartition(g, o, refined);
-    const double levelTolerance = std::pow(1.03, 1.0 / 3) - 1;
+    // The tolerance is a budget carried down the recursion (issue 20): a half that is to hold 2^k parts
+    // never weighs more than 2^k of the heaviest part the tolerance allows (one cell of granularity aside).
+    const double heaviestPart = 1.03 * g.cellCount / 8.0;
     for (const BisectionRecord& b : refined.bisections) {
       EXPECT_LE(b.cutAfter, b.cutBefore) << "node " << b.node;
-      const double half = 0.5 * double(b.firstWeight + b.secondWeight);
-      EXPECT_LE(double(std::max(b.firstWeight, b.secondWeight)), std::ceil(half * (1 + levelTolerance)) + 1)
+      const double partsPerHalf = double(1u << (o.dimension - b.level - 1));
+      EXPECT_LE(double(std::max(b.firstWeight, b.secondWeight)), std::floor(heaviestPart * partsPerHalf) + 1)
           << "node " << b.node;
     }
     // The whole mesh's first bisection: refinement improves a coordinate or Cuthill-McKee cut here.

@@ -1,9 +1,16 @@
-// The cut refinement on a shape whose cheap cuts lie far from where a method's median split falls (issue
-// 20, item 3: the held-out runs of harley_bench_heldout_partition). A spiky star polygon of 200 corners
+// The causes of the held-out runs' shortfalls (issue 20, item 3; harley_bench_heldout_partition), each on
+// the shape that showed it.
+//
+// The band: the cut refinement on a shape whose cheap cuts lie far from where a method's median split
+// falls. A spiky star polygon of 200 corners
 // refined to 20,000 cells: its long spikes put the narrow necks that a balanced cut can use more than the
 // refinement's band (64 steps of the dual graph) away from the Fiedler vector's median, so a refinement
 // that only looks at the band keeps a cut several times METIS's. The yardstick is METIS's recursive
 // bisection of the same graph with the same tolerance.
+//
+// The tolerance: each bisection had a fixed share, (1 + tolerance)^(1/levels), of the load tolerance, and
+// what one bisection left unused was lost; the share is now a budget carried down, so that a bisection may
+// use what its parent left while no part passes 1 + tolerance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,7 +54,7 @@ Count count(const Grid& g, const std::vector<std::uint32_t>& part) {
   return c;
 }
 
-TEST(PartitionNeck, SpectralWithCutRefinementFindsANeckBeyondTheBand) {
+TEST(PartitionHeldOut, SpectralWithCutRefinementFindsANeckBeyondTheBand) {
   const Grid g = spikyGrid();
   ASSERT_GT(g.cellCount, 19000u);
   // The tolerance of the first of three bisections into 8 parts: (1.03)^(1/3) - 1.
@@ -70,6 +77,35 @@ TEST(PartitionNeck, SpectralWithCutRefinementFindsANeckBeyondTheBand) {
     // Refined in the band alone the multilevel split (cut 34) came to 16, METIS's 5; refined whole too, 8.
     EXPECT_LE(own.cut, 2 * metis.cut)
         << "METIS " << metis.cut << ", the unrefined split " << r.bisections[0].cutBefore;
+  }
+}
+
+TEST(PartitionHeldOut, TheToleranceIsABudgetCarriedDownTheRecursion) {
+  const Grid g = spikyGrid();
+  const double tolerance = 0.03;
+  for (const PartitionMethod method : {PartitionMethod::CoordinateBisection, PartitionMethod::Spectral}) {
+    PartitionOptions o;
+    o.dimension = 3;
+    o.method = method;
+    o.refineCut = true;
+    o.tolerance = tolerance;
+    const PartitionResult r = partitionGrid(g, o);
+    // No part passes the tolerance (unit weights: the test's own count of cells per part).
+    std::vector<std::size_t> cells(8, 0);
+    for (const std::uint32_t p : r.part) ++cells.at(p);
+    const auto heaviest = static_cast<std::size_t>(std::floor((1.0 + tolerance) * g.cellCount / 8.0));
+    for (const std::size_t c : cells) EXPECT_LE(c, heaviest);
+    EXPECT_EQ(count(g, r.part).cut, r.cut);
+    // Some bisection below the root used more than a fixed share would have let it (one cell over it
+    // being the granularity any bisection may miss by).
+    bool overFixedShare = false;
+    for (const BisectionRecord& b : r.bisections) {
+      const double share = 0.5 * b.cells * std::pow(1.0 + tolerance, 1.0 / 3.0);
+      if (b.level > 0 && double(std::max(b.firstWeight, b.secondWeight)) > std::ceil(share) + 1)
+        overFixedShare = true;
+    }
+    EXPECT_TRUE(overFixedShare) << "method " << int(method)
+                                << ": every bisection kept within its fixed share";
   }
 }
 
