@@ -16,7 +16,7 @@ target_link_libraries(harley_bench_cli_input PRIVATE harley_core harley_test_sup
 
 # Steiner refinement (issue 4): our refineDomain against CGAL's Delaunay_mesher_2 on the unit square and the
 # three-element airfoil of examples/case3.input; cells/s, minimum angles, cells for the same angle.
-add_executable(harley_bench_refinement RefinementBench.cpp)
+add_executable(harley_bench_refinement RefinementBench.cpp BenchSupport.cpp)
 target_link_libraries(harley_bench_refinement PRIVATE harley_core CGAL::CGAL)
 target_compile_definitions(harley_bench_refinement PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
@@ -33,7 +33,7 @@ target_link_libraries(harley_bench_adaptation PRIVATE harley_core)
 
 # Mesh partitioning (issue 8): every method of core/partition with and without cut refinement against METIS
 # recursive bisection and k-way on the same dual graph (square and airfoil, 10^5 and 10^6 cells).
-add_executable(harley_bench_partition PartitionBench.cpp)
+add_executable(harley_bench_partition PartitionBench.cpp BenchSupport.cpp)
 target_link_libraries(harley_bench_partition PRIVATE harley_core)
 target_compile_definitions(harley_bench_partition PRIVATE HARLEY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
@@ -94,3 +94,8 @@ target_compile_definitions(harley_bench_boundary_layer PRIVATE HARLEY_BENCH_DIR=
 add_executable(harley_bench_walshaw WalshawBench.cpp)
 target_link_libraries(harley_bench_walshaw PRIVATE harley_core)
 target_compile_definitions(harley_bench_walshaw PRIVATE HARLEY_WALSHAW_DIR="${PROJECT_SOURCE_DIR}/tests/data/walshaw")
+
+# Partition quality on held-out shapes (issue 20, item 3): a coastline, a spiky polygon, rings of holes and a
+# glyph refined to 20,000 cells, into 8 and 16 parts: the refined methods and METIS against METIS rb.
+add_executable(harley_bench_heldout_partition HeldOutPartitionBench.cpp BenchSupport.cpp)
+target_link_libraries(harley_bench_heldout_partition PRIVATE harley_core harley_test_support)
