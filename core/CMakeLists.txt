@@ -30,6 +30,7 @@ add_library(harley_core STATIC
   refine/Refinement.cpp
   refine/ShapeMeasures.cpp
   refine/SizeMeasure.cpp
+  refine/SizeSmoothing.cpp
   layers/FirstHeight.cpp
   layers/SegmentCrossings.cpp
   layers/LayerPlanning.cpp

@@ -11,6 +11,7 @@
 #include "io/Solution.h"
 #include "layers/LayerMesh.h"
 #include "refine/Refinement.h"
+#include "refine/SizeSmoothing.h"
 #include "size/SizeField.h"
 
 namespace harley::pipeline {
@@ -27,6 +28,10 @@ struct RefineRequest {
   /// A boundary layer's cells (pipeline/BoundaryLayers.h), or null: then they are good whatever the measure
   /// says (layers/LayerMeasure.h), so refinement meshes the region outside the layer only.
   std::shared_ptr<const LayerCells> layerCells;
+  /// With a size field: sweeps of the size smoothing (refine/SizeSmoothing.h) once refinement has met its
+  /// target, followed by refinement again, so that neighbouring cells' sizes follow the field's grading
+  /// (0: refinement alone, as before issue 19's gradation "in the result"; for tests).
+  int sizeSmoothingSweeps = kSizeSmoothingSweeps;
 };
 
 struct RefineOutcome {

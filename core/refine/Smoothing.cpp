@@ -94,7 +94,8 @@ SmoothingReport smoothMesh(Mesh& mesh, const SmoothingOptions& options) {
 }
 
 SmoothingReport smoothVertices(Mesh& mesh, std::span<const VertexId> movable, const SmoothingOptions& options,
-                               std::string_view stage, const SmoothingMoveHook& onMove) {
+                               std::string_view stage, const SmoothingMoveHook& onMove,
+                               const SmoothingRule& rule) {
   const double c = options.coefficient;
   SmoothingReport report;
   // Gauss-Seidel: each vertex moves in place, in vertex order, so later vertices of the same sweep average
@@ -111,20 +112,25 @@ SmoothingReport smoothVertices(Mesh& mesh, std::span<const VertexId> movable, co
         throw OperationCancelled();
       const VertexId v = movable[i];
       collectRing(mesh, v, ring);
-      double sx = 0.0, sy = 0.0;
-      for (VertexId w : ring) {
-        sx += mesh.point(w).x;
-        sy += mesh.point(w).y;
+      Point2 avg;
+      if (rule.target) {
+        avg = rule.target(v, ring);
+      } else {
+        double sx = 0.0, sy = 0.0;
+        for (VertexId w : ring) {
+          sx += mesh.point(w).x;
+          sy += mesh.point(w).y;
+        }
+        const double m = static_cast<double>(ring.size());
+        avg = {sx / m, sy / m};
       }
-      const double m = static_cast<double>(ring.size());
-      const Point2 avg{sx / m, sy / m};
       const Point2 p = mesh.point(v);
       const Point2 q = c == 1.0 ? avg : Point2{p.x + c * (avg.x - p.x), p.y + c * (avg.y - p.y)};
       if (q == p) continue;  // nothing to do (always so for c = 0): not a move, and the bits stay as they are
       bool positive = true;
       for (std::size_t k = 0; k < ring.size() && positive; ++k)
         positive = orient2d(q, mesh.point(ring[k]), mesh.point(ring[k + 1 == ring.size() ? 0 : k + 1])) > 0;
-      if (!positive) {
+      if (!positive || (rule.accept && !rule.accept(v, q, ring))) {
         ++report.refused;
         continue;
       }

@@ -27,8 +27,8 @@ struct SmoothingOptions {
 struct SmoothingReport {
   /// Vertex moves made, summed over all sweeps (a move that would leave the point where it is is not one).
   std::size_t moved = 0;
-  /// Moves not made because they would have made an incident cell not strictly counter-clockwise, summed
-  /// over all sweeps.
+  /// Moves not made because they would have made an incident cell not strictly counter-clockwise (or a
+  /// SmoothingRule refused them), summed over all sweeps.
   std::size_t refused = 0;
   /// Sweeps completed.
   int iterations = 0;
@@ -68,13 +68,26 @@ std::vector<VertexId> smoothableVertices(const Mesh& mesh, const std::function<b
 /// the move (an undo journal) or carry per-vertex data along; it must not change the mesh.
 using SmoothingMoveHook = std::function<void(VertexId v, const Point2& to, std::span<const VertexId> ring)>;
 
+/// Where a smoothing moves a vertex, and which moves it makes: the Laplacian's (the neighbours' average,
+/// every move that keeps the cells counter-clockwise) unless a smoothing of another aim says otherwise, as
+/// the size smoothing after refinement to a size field does (refine/SizeSmoothing.h).
+struct SmoothingRule {
+  /// The point v is pulled toward (avg above); empty: the average of its neighbours.
+  std::function<Point2(VertexId v, std::span<const VertexId> ring)> target;
+  /// Asked after the orientation check, with v still where it is: whether the move to `to` is made
+  /// (else it is refused and counted so); empty: every move is.
+  std::function<bool(VertexId v, const Point2& to, std::span<const VertexId> ring)> accept;
+};
+
 /// The one smoothing loop, smoothMesh's rule on a given vertex set: `iterations` Gauss-Seidel sweeps over
 /// `movable` in its order, each vertex moved to p + c (avg - p) (to avg itself for c = 1) unless that leaves
 /// it where it is or makes an incident triangle not strictly counter-clockwise (refused). `onMove` (may be
 /// empty) is told of every move before it is made. Progress goes to `options.observer` as `stage` after
 /// every sweep; a cancel (polled then and every 16384 vertices) throws OperationCancelled with the moves made
 /// so far kept. The options must be valid (smoothMesh checks them); `movable` must hold smoothable vertices.
+/// `rule` may replace the average by another target and refuse more moves.
 SmoothingReport smoothVertices(Mesh& mesh, std::span<const VertexId> movable, const SmoothingOptions& options,
-                               std::string_view stage = "Smoothing", const SmoothingMoveHook& onMove = {});
+                               std::string_view stage = "Smoothing", const SmoothingMoveHook& onMove = {},
+                               const SmoothingRule& rule = {});
 
 }  // namespace harley
