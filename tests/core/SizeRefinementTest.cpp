@@ -162,7 +162,7 @@ struct NlrResult {
   double smallestAngle = 180;
 };
 
-NlrResult nlrWithAttractor(double minAngle) {
+NlrResult nlrWithAttractor(double minAngle, int sizeSmoothingSweeps = kSizeSmoothingSweeps) {
   const Curve main = test::readAirfoil("NLR7301-main.dat"), flap = test::readAirfoil("NLR7301-flap.dat");
   Domain d = makeDomain({main, flap, test::circleCurve(0.5, 0, 10, 80)});
   SizeSpec spec;
@@ -170,7 +170,14 @@ NlrResult nlrWithAttractor(double minAngle) {
     spec.attractors.push_back({SizeAttractor::Kind::Curve, k, {}, 0.01, 0.1, 0.5, 2});
   spec.grading = 1.2;
   const auto field = buildSizeField(spec, d);
-  refineTo(d, field, minAngle);
+  pipeline::RefineRequest request;
+  request.sizeField = field;
+  if (minAngle > 0) {
+    request.options.measure = ShapeMeasure::MinAngle;
+    request.options.target = minAngle;
+  }
+  request.sizeSmoothingSweeps = sizeSmoothingSweeps;
+  pipeline::refine(d, nullptr, request);
   std::string why;
   EXPECT_TRUE(d.mesh.isValid(&why)) << why;
   NlrResult r;
@@ -210,11 +217,8 @@ NlrResult nlrWithAttractor(double minAngle) {
   return r;
 }
 
-// The issue's goal: at least 95% of the edges within [0.7, 1.4] of h at their midpoint (measured 97.5% by
-// size alone, 95.6% with a minimum angle of 25 degrees as well, at about 20,000 cells). Neighbouring cells'
-// sizes (longest edges) are printed against the ratio plus 10%: the field's own bound is exact
-// (SizeFieldTest), but two cells side by side scatter within the window even where h is constant, so about
-// 10% of neighbouring pairs differ by more than 1.32 (see docs/performance.md).
+// The issue's goal: at least 95% of the edges within [0.7, 1.4] of h at their midpoint (measured 98.4% by
+// size alone, 96.6% with a minimum angle of 25 degrees as well, at about 20,000 cells).
 TEST(SizeRefinement, Nlr7301ThresholdAttractorEdgesWithinTheWindow) {
   for (double angle : {0.0, 25.0}) {
     const NlrResult r = nlrWithAttractor(angle);
@@ -232,6 +236,32 @@ TEST(SizeRefinement, Nlr7301ThresholdAttractorEdgesWithinTheWindow) {
     EXPECT_GT(r.cells, 15000u);
     EXPECT_LT(r.cells, 30000u);
   }
+}
+
+// The gradation in the result (issue 19): two cells sharing an edge differ in size (longest edge, the
+// size measure's key, recomputed above from the mesh's points in long double) by at most the grading
+// ratio plus 10% for at least 98% of the pairs, and by at most 1.5 times the ratio for every pair; with a
+// minimum angle of 25 degrees as well, 97% and twice the ratio (docs/user-guide.md, "Neighbouring cells").
+// Measured 98.5% (worst 1.57) and 97.8% (worst 2.32). The size smoothing is what meets it: refinement
+// alone leaves 89.6% (worst 2.03) and 88.7%, so the last case fails if the mechanism is switched off.
+TEST(SizeRefinement, Nlr7301NeighbouringCellsWithinTheGrading) {
+  const double ratio = 1.2;
+  const NlrResult bySize = nlrWithAttractor(0);
+  const double share = double(bySize.neighboursWithinRatio) / double(bySize.neighbourPairs);
+  EXPECT_GE(share, 0.98);
+  EXPECT_LE(bySize.worstNeighbourRatio, 1.5 * ratio);
+  EXPECT_GE(double(bySize.inWindow) / double(bySize.edges), 0.95);
+
+  const NlrResult withAngle = nlrWithAttractor(25);
+  EXPECT_GE(double(withAngle.neighboursWithinRatio) / double(withAngle.neighbourPairs), 0.97);
+  EXPECT_LE(withAngle.worstNeighbourRatio, 2 * ratio);
+  EXPECT_GE(withAngle.smallestAngle, 25 - 1e-9);
+
+  const NlrResult refinedOnly = nlrWithAttractor(0, 0);
+  EXPECT_LT(double(refinedOnly.neighboursWithinRatio) / double(refinedOnly.neighbourPairs), 0.95);
+  // The smoothing never made the smallest angle worse (it sits at the input's points in the slot).
+  EXPECT_GE(bySize.smallestAngle, refinedOnly.smallestAngle);
+  EXPECT_NEAR(double(bySize.cells), double(refinedOnly.cells), 0.01 * refinedOnly.cells);
 }
 
 }  // namespace
