@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <regex>
 
@@ -69,6 +70,43 @@ TEST(HarleySizeCli, AnAttractorRefinesToItsSizeAndSaysWhichField) {
   EXPECT_LE(nearLongest, 0.02) << "edges at the main element follow its size 0.01";
   EXPECT_LE(farLongest, 1.4 * 0.5 * 1.001) << "no edge far away longer than 1.4 times 0.5";
   EXPECT_GE(farLongest, 0.35) << "far away the cells are coarse";
+}
+
+// Issue 19's gradation in the result, from the grid harley wrote: every cell's size (its longest edge,
+// from the grid's points) against its neighbours' across the grid's interior edges. The three elements of
+// examples/case3.input with the threshold attractor of the issue: at least 98% of the pairs within the
+// grading ratio plus 10%, every pair within 1.5 times the ratio (docs/user-guide.md, "Neighbouring cells").
+TEST(HarleySizeCli, NeighbouringCellsInTheGridFollowTheGrading) {
+  const std::string dir = test::scratchDirectory("cli_size_neighbours");
+  std::string attractors;
+  for (int k : {1, 2, 3}) attractors += " --attractor curve:" + std::to_string(k) + ":0.01:0.1:0.5:2";
+  const test::ProgramOutcome r =
+      harley(dir, case3() + " -o g.grid --grading 1.2 --smooth 0 --smooth-iters 0" + attractors);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const Grid g = readGridFile(dir + "/g.grid");
+  std::vector<long double> longest(g.cellCount, 0);
+  for (std::size_t e = 0; e < g.edgeVertices.size(); ++e) {
+    const Point2 a = g.points[g.edgeVertices[e][0]], b = g.points[g.edgeVertices[e][1]];
+    const long double dx = (long double)b.x - a.x, dy = (long double)b.y - a.y;
+    const long double len = std::sqrt(dx * dx + dy * dy);
+    for (std::uint32_t c : g.edgeCells[e])
+      if (c != kNoId) longest[c] = std::max(longest[c], len);
+  }
+  std::size_t pairs = 0, within = 0;
+  long double worst = 0;
+  for (const auto& cells : g.edgeCells) {
+    if (cells[0] == kNoId || cells[1] == kNoId) continue;
+    const long double q =
+        std::max(longest[cells[0]], longest[cells[1]]) / std::min(longest[cells[0]], longest[cells[1]]);
+    ++pairs;
+    within += q <= 1.2L * 1.1L;
+    worst = std::max(worst, q);
+  }
+  std::printf("%u cells, %zu neighbouring pairs, %.2f%% within 1.32, worst %.3f\n", g.cellCount, pairs,
+              100.0 * within / pairs, double(worst));
+  EXPECT_GT(g.cellCount, 20000u);
+  EXPECT_GE(double(within) / double(pairs), 0.98);
+  EXPECT_LE(worst, 1.5L * 1.2L);
 }
 
 TEST(HarleySizeCli, GradingAndACellLimitWithAMinimumAngle) {
