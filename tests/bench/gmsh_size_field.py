@@ -109,10 +109,21 @@ def run(algorithm, main, flap, scale):
         a, b, c = sides[:, i], sides[:, (i + 1) % 3], sides[:, (i + 2) % 3]
         angles.append(np.degrees(np.arccos(np.clip((b * b + c * c - a * a) / (2 * b * c), -1, 1))))
     angles = np.stack(angles, axis=1)
+    # Neighbouring cells (sharing an edge): their longest edges' ratio against the grading ratio plus 10%,
+    # as ours are measured (the Threshold has no grading of its own: 1.2 is ours).
+    longest = sides.max(axis=1)
+    cell_edges = np.sort(np.vstack([tri[:, [1, 2]], tri[:, [2, 0]], tri[:, [0, 1]]]), axis=1)
+    owner = np.tile(np.arange(len(tri)), 3)
+    order = np.lexsort((cell_edges[:, 1], cell_edges[:, 0]))
+    cell_edges, owner = cell_edges[order], owner[order]
+    same = np.all(cell_edges[1:] == cell_edges[:-1], axis=1)
+    a, b = longest[owner[:-1][same]], longest[owner[1:][same]]
+    pair = np.maximum(a, b) / np.minimum(a, b)
     name = {5: "Delaunay", 6: "Frontal-Delaunay"}[algorithm]
     print(f"Gmsh 4.8 {name:16s} scale {scale:.4f}: {len(tri)} cells in {seconds:.3f} s (CPU {cpu:.3f} s), "
           f"{100 * share:.1f}% of edges in [0.7, 1.4] h, smallest angle {angles.min():.2f}, "
-          f"largest {angles.max():.2f}")
+          f"largest {angles.max():.2f}; neighbouring cells within 1.32: {100 * np.mean(pair <= 1.32):.2f}%, "
+          f"within 1.8: {100 * np.mean(pair <= 1.8):.2f}%, worst {pair.max():.3f}")
     sys.stdout.flush()
 
 
