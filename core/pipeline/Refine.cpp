@@ -92,7 +92,10 @@ RefineOutcome refine(Domain& domain, std::vector<Conserved>* values, const Refin
   if (values) {
     TriangleId hint = kNoId;
     for (VertexId v = 0; v < values->size(); ++v)
-      if (domain.mesh.point(v) != placed[v]) (*values)[v] = field->at(domain.mesh.point(v), hint);
+      if (domain.mesh.point(v) != placed[v]) {
+        hint = field->cellOf(v);  // where it was: near where it is
+        (*values)[v] = field->at(domain.mesh.point(v), hint);
+      }
     for (VertexId v = static_cast<VertexId>(values->size()); v < domain.mesh.vertexCount(); ++v)
       values->push_back(field->at(domain.mesh.point(v), hint));
   }

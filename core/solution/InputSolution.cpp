@@ -55,8 +55,12 @@ TriangleId InputSolution::cellOf(VertexId v) const {
 // found depends on p and the hint alone. Ends in the triangle holding p (on its boundary, perhaps), or at a
 // ghost when p is beyond the hull; kNoId when the input has no cell to start from.
 TriangleId InputSolution::locate(const Point2& p, TriangleId start) const {
-  if (start == kNoId || start >= mesh_.triangleSlotCount())
-    start = cellOfVertex_.empty() ? 0 : cellOfVertex_[0];
+  if (start == kNoId || start >= mesh_.triangleSlotCount()) {
+    // From any cell: the first vertices are often the box round a domain's curves, in no cell, and without a
+    // start the nearest-cell search by edge distance could take a neighbour of the cell holding p.
+    start = kNoId;
+    for (std::size_t v = 0; v < cellOfVertex_.size() && start == kNoId; ++v) start = cellOfVertex_[v];
+  }
   if (start == kNoId || mesh_.triangleSlotCount() == 0) return kNoId;
   WalkRandom random = WalkRandom::seededBy(p);
   return harley::locate(mesh_, p, start, random).triangle;

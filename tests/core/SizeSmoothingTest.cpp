@@ -1,7 +1,7 @@
 // The size smoothing after refinement to a size field (refine/SizeSmoothing.h): the mesh stays valid with
 // its curves in place and its cells as many; neighbouring cells' longest edges (the test's own, in long
 // double) come closer together; no move takes a cell below the angle to keep; a frozen cell's edges never
-// swap.
+// swap; a flow solution follows the moved vertices.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -170,6 +170,36 @@ TEST(SizeSmoothing, FrozenCellsKeepTheirEdges) {
       EXPECT_EQ(kept, frozen.size());
     else
       EXPECT_LT(kept, frozen.size());  // unfrozen, some of them swap
+  }
+}
+
+// Through the pipeline with a flow solution on a mesh refined before (so it has interior vertices the
+// smoothing moves): every vertex, moved or new, holds the solution where it is now (a linear field, which
+// the mesh's interpolation reproduces to rounding); a moved vertex left with its old values would not.
+TEST(SizeSmoothing, MovedVerticesTakeTheSolutionWhereTheyAreNow) {
+  Refined r = refinedSquare(0.08);
+  Domain& d = r.domain;
+  const auto linear = [](const Point2& p) {
+    return Conserved{1.0 + 0.5 * p.x - 0.25 * p.y, 0.3 * p.x, -0.2 * p.y, 2.0 + p.x + p.y};
+  };
+  std::vector<Conserved> values;
+  for (VertexId v = 0; v < d.mesh.vertexCount(); ++v) values.push_back(linear(d.mesh.point(v)));
+  const std::vector<Point2> placed = d.mesh.points();
+  SizeSpec spec;
+  spec.sizeMax = 0.03;
+  pipeline::RefineRequest request;
+  request.sizeField = buildSizeField(spec, d);
+  pipeline::refine(d, &values, request);
+  ASSERT_EQ(values.size(), d.mesh.vertexCount());
+  std::size_t moved = 0;
+  for (VertexId v = 0; v < placed.size(); ++v) moved += d.mesh.point(v) != placed[v];
+  EXPECT_GT(moved, 10u);
+  for (VertexId v = 0; v < d.mesh.vertexCount(); ++v) {
+    const Conserved want = linear(d.mesh.point(v));
+    ASSERT_NEAR(values[v].rho, want.rho, 1e-12) << "vertex " << v;
+    ASSERT_NEAR(values[v].rhoU, want.rhoU, 1e-12) << "vertex " << v;
+    ASSERT_NEAR(values[v].rhoV, want.rhoV, 1e-12) << "vertex " << v;
+    ASSERT_NEAR(values[v].E, want.E, 1e-12) << "vertex " << v;
   }
 }
 
