@@ -39,7 +39,8 @@ double fanSmallestAngleSine2(const Mesh& mesh, const Point2& p, std::span<const 
 }
 
 // The springs' target for v: the average over its neighbours w of the point at kSpringRestLength from w
-// toward v, the length taken in the field's metric at the edge's midpoint.
+// toward v, the length taken in the field's metric at the edge's midpoint; over-relaxed, the step from v
+// to that average taken kSizeSmoothingOverRelaxation times.
 Point2 springTarget(const Mesh& mesh, const SizeField& field, VertexId v, std::span<const VertexId> ring) {
   const Point2 p = mesh.point(v);
   double sx = 0.0, sy = 0.0;
@@ -52,7 +53,8 @@ Point2 springTarget(const Mesh& mesh, const SizeField& field, VertexId v, std::s
     sy += q.y + s * dy;
   }
   const double n = static_cast<double>(ring.size());
-  return {sx / n, sy / n};
+  const double w = kSizeSmoothingOverRelaxation;
+  return {p.x + w * (sx / n - p.x), p.y + w * (sy / n - p.y)};
 }
 
 // Each edge once of the cells with a moved corner, but those of frozen cells: what the moves may have left

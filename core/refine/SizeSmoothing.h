@@ -3,11 +3,12 @@
 /// The size smoothing that follows refinement to a size field (issue 19's gradation "in the result"):
 /// refinement alone leaves each cell's longest edge anywhere in about [0.7, 1.4] h, so that two cells side
 /// by side differ by up to 2x even where h is constant. Each sweep moves every free vertex (the one
-/// smoothing loop, Smoothing.h's smoothVertices, with a rule of its own) to the average of the points its
-/// neighbours would put it at, each at kSpringRestLength from it in the field's metric at the edge's
-/// midpoint (a spring of that rest length along each edge), then swaps the edges round the moved vertices
-/// back to the criterion. A move is refused when it would take the smallest angle of the vertex's cells
-/// below both what it was and `keepAngle`, so smoothing does not undo a minimum-angle refinement.
+/// smoothing loop, Smoothing.h's smoothVertices, with a rule of its own) toward the average of the points
+/// its neighbours would put it at, each at kSpringRestLength from it in the field's metric at the edge's
+/// midpoint (a spring of that rest length along each edge), over-relaxed, then swaps the edges round the
+/// moved vertices back to the criterion. A move is refused when it would take the smallest angle of the
+/// vertex's cells below both what it was and `keepAngle`, so smoothing does not undo a minimum-angle
+/// refinement.
 ///
 /// A vertex is swept again only while it or a neighbour moved by more than 1% of h in the sweep before.
 ///
@@ -27,7 +28,10 @@ namespace harley {
 
 /// Sweeps after a refinement to a size field: the share of neighbouring cells within the grading ratio
 /// plus 10% against the time (docs/performance.md, "Size field (issue 19)").
-inline constexpr int kSizeSmoothingSweeps = 4;
+inline constexpr int kSizeSmoothingSweeps = 3;
+/// Each move goes this many times the step to the springs' average (successive over-relaxation): on the
+/// NLR 7301 case 3 sweeps at 1.5 even the cells out as well as 4 to 6 at 1 (docs/performance.md).
+inline constexpr double kSizeSmoothingOverRelaxation = 1.5;
 /// The springs' rest length in the metric: above 1, as DistMesh's 1.2, so that they push apart and spread
 /// the refined points evenly instead of letting them bunch (refinement leaves edges of about 0.9 h).
 inline constexpr double kSpringRestLength = 1.15;

@@ -128,16 +128,17 @@ TEST(SizeSmoothing, BringsNeighbouringCellsCloserInSize) {
 
 TEST(SizeSmoothing, NoMoveTakesACellBelowTheAngleToKeep) {
   for (bool keep : {true, false}) {
-    Refined r = refinedSquare(0.04, 30);
+    Refined r = refinedSquare(0.04, 32);
     const Mesh& m = r.domain.mesh;
     for (TriangleId t = 0; t < m.triangleSlotCount(); ++t)
-      if (m.isCell(t)) ASSERT_GE(smallestAngle(m, t), 30 - 1e-9);
+      if (m.isCell(t)) ASSERT_GE(smallestAngle(m, t), 32 - 1e-9);
     SizeSmoothingOptions options;
-    options.keepAngle = keep ? 30 : 1e-6;
+    options.keepAngle = keep ? 32 : 1e-6;
     smoothToSize(r.domain.mesh, *r.field, options);
     std::size_t below = 0;
     for (TriangleId t = 0; t < m.triangleSlotCount(); ++t)
-      if (m.isCell(t)) below += smallestAngle(m, t) < 30 - 1e-9;
+      if (m.isCell(t)) below += smallestAngle(m, t) < 32 - 1e-9;
+    std::printf("keep %d: %zu cells below 32 degrees\n", keep, below);
     if (keep)
       EXPECT_EQ(below, 0u);
     else
