@@ -44,11 +44,6 @@ RefinementReport refineAndSmoothToSize(Domain& domain, const RefinementMeasure& 
   smoothing.sweeps = request.sizeSmoothingSweeps;
   smoothing.criterion = o.criterion;
   if (o.measure == ShapeMeasure::MinAngle && o.target > 0.0) smoothing.keepAngle = o.target;
-  if (const std::shared_ptr<const LayerCells> layer = request.layerCells)
-    smoothing.frozen = [layer](const Mesh& mesh, TriangleId t) {
-      const Triangle& T = mesh.triangle(t);
-      return layer->contains(T.v[0], T.v[1], T.v[2]);
-    };
   smoothing.observer = o.observer;
   smoothToSize(domain.mesh, *request.sizeField, smoothing);
   RefinementReport after = refineDomain(domain, measure, o);

@@ -57,24 +57,22 @@ Point2 springTarget(const Mesh& mesh, const SizeField& field, VertexId v, std::s
   return {p.x + w * (sx / n - p.x), p.y + w * (sy / n - p.y)};
 }
 
-// Each edge once of the cells with a moved corner, but those of frozen cells: what the moves may have left
-// short of the criterion. One pass over the cells: cheaper than turning round every moved vertex, and no
-// edge is examined twice.
-std::vector<std::pair<TriangleId, int>> edgesOfMovedCells(const Mesh& mesh, const std::vector<char>& moved,
-                                                          const SizeSmoothingOptions& options) {
+// Each edge once of the cells with a moved corner, but constrained ones: what the moves may have left short
+// of the criterion. One pass over the cells: cheaper than turning round every moved vertex, and no edge is
+// examined twice.
+std::vector<std::pair<TriangleId, int>> edgesOfMovedCells(const Mesh& mesh, const std::vector<char>& moved) {
   std::vector<std::pair<TriangleId, int>> edges;
-  const auto frozen = [&](TriangleId t) { return options.frozen && options.frozen(mesh, t); };
   const auto touched = [&](TriangleId t) {
     const Triangle& T = mesh.triangle(t);
     return moved[T.v[0]] || moved[T.v[1]] || moved[T.v[2]];
   };
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
-    if (!mesh.isCell(t) || !touched(t) || frozen(t)) continue;
+    if (!mesh.isCell(t) || !touched(t)) continue;
     for (int i = 0; i < 3; ++i) {
       const TriangleId u = mesh.triangle(t).n[i];
       if (mesh.isConstrained(t, i) || !mesh.isCell(u)) continue;
       if (u < t && touched(u)) continue;  // the edge is u's
-      if (!frozen(u)) edges.push_back({t, i});
+      edges.push_back({t, i});
     }
   }
   return edges;
@@ -122,7 +120,7 @@ SizeSmoothingReport smoothToSize(Mesh& mesh, const SizeField& field, const SizeS
         smoothVertices(mesh, sweepSet, sweep, "Smoothing to the size field", noteMove, rule);
     report.moved += r.moved;
     report.refused += r.refused;
-    inserter.optimiseEdges(edgesOfMovedCells(mesh, moved, options));
+    inserter.optimiseEdges(edgesOfMovedCells(mesh, moved));
     report.sweeps = k + 1;
     sweepSet.clear();
     for (VertexId v : movable)

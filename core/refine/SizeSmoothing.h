@@ -12,12 +12,14 @@
 ///
 /// A vertex is swept again only while it or a neighbour moved by more than 1% of h in the sweep before.
 ///
-/// Fixed: what smoothing always fixes (curve and layer vertices, the hull, holes), and the edges of the
-/// `frozen` cells (a boundary layer's) never swap. The number of sweeps is fixed, so it ends; refinement
-/// runs again afterwards (pipeline/Refine.cpp) to restore its target where a move lengthened an edge.
+/// Fixed: what smoothing always fixes (the ends of constrained edges, so curve and boundary-layer vertices,
+/// the hull, holes). Only the edges of cells with a moved corner are given to the swaps, and a swap's
+/// propagation stops at constrained edges; so a boundary layer's cells, whose corners are all fixed and
+/// whose sides are all constrained, keep their MinMax diagonals. The number of sweeps is fixed, so it ends;
+/// refinement runs again afterwards (pipeline/Refine.cpp) to restore its target where a move lengthened
+/// an edge.
 
 #include <cstddef>
-#include <functional>
 
 #include "mesh/Mesh.h"
 #include "size/SizeField.h"
@@ -43,8 +45,6 @@ struct SizeSmoothingOptions {
   SwapCriterion criterion = SwapCriterion::MaxMin;
   /// Degrees, in (0, 60): see the file comment.
   double keepAngle = kSizeSmoothingKeepAngle;
-  /// Cells whose edges must not swap (may be empty).
-  std::function<bool(const Mesh&, TriangleId)> frozen;
   ProgressObserver* observer = nullptr;
 };
 

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <set>
 
@@ -264,6 +265,48 @@ TEST(BoundaryLayer, NoCellFoldsTheDiagonalsAreMinMaxAndTheOuterMeshMeetsTheMinim
   EXPECT_LE(st.largestAngle99, st.largestAngle);
   std::printf("layer cells %zu, largest angle %.2Lf; outer cells %zu, smallest angle %.2Lf\n", layerCells,
               largestLayer, outerCells, smallestOuter);
+}
+
+// With a size field outside the layer, refinement is followed by the size smoothing (refine/SizeSmoothing.h):
+// it moves no layer vertex (all are ends of the layer's constrained sides) and swaps no diagonal, so every
+// layer cell is there as grown, its diagonal still MinMax-optimal, and no cell folds.
+TEST(BoundaryLayer, TheSizeSmoothingLeavesTheLayerAsItWas) {
+  Domain d = makeDomain({naca0012(), test::circleCurve(0.5, 0.0, 20.0, 64)});
+  const auto size = std::make_shared<UniformSize>(0.5);
+  const pipeline::BoundaryLayerOutcome out = pipeline::growBoundaryLayers(d, nacaRequest(), size.get());
+  std::vector<Point2> grown;
+  for (const auto& column : out.vertexOf[0])
+    for (VertexId v : column) grown.push_back(d.mesh.point(v));
+  pipeline::RefineRequest refine;
+  refine.sizeField = size;
+  refine.layerCells = out.cells;
+  ASSERT_GT(refine.sizeSmoothingSweeps, 0);
+  pipeline::refine(d, nullptr, refine);
+  std::string why;
+  ASSERT_TRUE(d.mesh.isValid(&why)) << why;
+  const Mesh& m = d.mesh;
+  std::size_t k = 0;
+  for (const auto& column : out.vertexOf[0])
+    for (VertexId v : column) ASSERT_EQ(m.point(v), grown[k++]) << "layer vertex " << v;
+  std::size_t layerCells = 0, folded = 0, minMaxViolations = 0;
+  for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
+    if (!m.isCell(t)) continue;
+    const Triangle& T = m.triangle(t);
+    if (rationalOrientation(m.point(T.v[0]), m.point(T.v[1]), m.point(T.v[2])) <= 0) ++folded;
+    if (!isLayerCell(*out.cells, m, t)) continue;
+    ++layerCells;
+    for (int i = 0; i < 3; ++i) {
+      const TriangleId u = T.n[i];
+      if (m.isConstrained(t, i) || !m.isCell(u) || !isLayerCell(*out.cells, m, u)) continue;
+      const Triangle& U = m.triangle(u);
+      if (test::minMaxSwapImprovesExact(m.point(T.v[i]), m.point(T.v[(i + 1) % 3]), m.point(T.v[(i + 2) % 3]),
+                                        m.point(U.v[U.neighbourIndex(t)])))
+        ++minMaxViolations;
+    }
+  }
+  EXPECT_EQ(folded, 0u);
+  EXPECT_EQ(minMaxViolations, 0u);
+  EXPECT_EQ(layerCells, out.cells->cells.size());
 }
 
 TEST(BoundaryLayer, FrontsOfTwoCloseElementsStopBeforeCrossing) {

@@ -1,15 +1,13 @@
 // The size smoothing after refinement to a size field (refine/SizeSmoothing.h): the mesh stays valid with
 // its curves in place and its cells as many; neighbouring cells' longest edges (the test's own, in long
-// double) come closer together; no move takes a cell below the angle to keep; a frozen cell's edges never
-// swap; a flow solution follows the moved vertices.
+// double) come closer together; no move takes a cell below the angle to keep; a flow solution follows the
+// moved vertices. (A boundary layer's cells keep their shape: BoundaryLayerTest, through the pipeline.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <set>
 
 #include "domain/DomainTriangulation.h"
 #include "pipeline/Refine.h"
@@ -21,7 +19,6 @@ namespace harley {
 namespace {
 
 using Curve = std::vector<Point2>;
-using Triple = std::array<VertexId, 3>;
 
 Domain makeDomain(const std::vector<Curve>& curves) {
   std::vector<bool> ccw;
@@ -91,12 +88,6 @@ double pairShareWithin(const Mesh& m, long double bound) {
   return double(within) / double(pairs);
 }
 
-Triple sortedCorners(const Mesh& m, TriangleId t) {
-  Triple c = m.triangle(t).v;
-  std::sort(c.begin(), c.end());
-  return c;
-}
-
 TEST(SizeSmoothing, KeepsTheMeshValidTheCurvesInPlaceAndTheCells) {
   Refined r = refinedSquare(0.04);
   Mesh& m = r.domain.mesh;
@@ -143,34 +134,6 @@ TEST(SizeSmoothing, NoMoveTakesACellBelowTheAngleToKeep) {
       EXPECT_EQ(below, 0u);
     else
       EXPECT_GT(below, 0u);  // the rule is what keeps them: without it, moves make cells sharper
-  }
-}
-
-TEST(SizeSmoothing, FrozenCellsKeepTheirEdges) {
-  for (bool freeze : {true, false}) {
-    Refined r = refinedSquare(0.04);
-    const Mesh& m = r.domain.mesh;
-    std::set<Triple> frozen;
-    for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
-      if (!m.isCell(t)) continue;
-      const Point2 p = m.point(m.triangle(t).v[0]);
-      if (p.x < 0.3) frozen.insert(sortedCorners(m, t));
-    }
-    SizeSmoothingOptions options;
-    if (freeze)
-      options.frozen = [&frozen](const Mesh& mesh, TriangleId t) {
-        return frozen.count(sortedCorners(mesh, t)) > 0;
-      };
-    smoothToSize(r.domain.mesh, *r.field, options);
-    std::set<Triple> cells;
-    for (TriangleId t = 0; t < m.triangleSlotCount(); ++t)
-      if (m.isCell(t)) cells.insert(sortedCorners(m, t));
-    std::size_t kept = 0;
-    for (const Triple& c : frozen) kept += cells.count(c);
-    if (freeze)
-      EXPECT_EQ(kept, frozen.size());
-    else
-      EXPECT_LT(kept, frozen.size());  // unfrozen, some of them swap
   }
 }
 
