@@ -74,8 +74,8 @@ TEST(HarleySizeCli, NeighbouringCellsInTheGridFollowTheGrading) {
   const std::string dir = test::scratchDirectory("cli_size_neighbours");
   std::string attractors;
   for (int k : {1, 2, 3}) attractors += " --attractor curve:" + std::to_string(k) + ":0.01:0.1:0.5:2";
-  const test::ProgramOutcome r =
-      harley(dir, case3() + " -o g.grid --grading 1.2 --smooth 0 --smooth-iters 0" + attractors);
+  const test::ProgramOutcome r = test::runHarley(
+      dir, test::case3InputFlag() + " -o g.grid --grading 1.2 --smooth 0 --smooth-iters 0" + attractors);
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const Grid g = readGridFile(dir + "/g.grid");
   std::vector<long double> longest(g.cellCount, 0);
