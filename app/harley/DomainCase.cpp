@@ -93,6 +93,7 @@ int runDomainCase(const CommandLine& cl, const PointInput& given, std::istream& 
     pipeline::RefineRequest request;
     request.options = refine;
     request.sizeField = sizeField;
+    request.sizeSmoothingSweeps = cl.size.smoothingSweeps.value_or(kSizeSmoothingSweeps);
     request.layerCells = layerCells;
     const RefinementReport report = pipeline::refine(domain, nullptr, request).report;
     if (!report.targetReached) out << "Refinement stopped: " << report.stopReason << "\n";

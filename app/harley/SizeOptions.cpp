@@ -39,14 +39,18 @@ CommandLine withSizeFieldFile(const CommandLine& cl) {
 }
 
 std::string sizeMisuse(const CommandLine& cl) {
-  if (cl.size.empty() && !cl.size.gradingGiven && cl.size.curveSpacing.empty() && cl.sizeFieldFile.empty())
+  if (cl.size.empty() && !cl.size.gradingGiven && !cl.size.smoothingSweeps && cl.size.curveSpacing.empty() &&
+      cl.sizeFieldFile.empty())
     return "";
   if (cl.adapt || !cl.inputGrid.empty())
     return "the size field options (--size-max, --attractor, --curve-spacing, ...) refine a domain read with "
            "-i";
-  if (cl.size.empty() && !cl.size.gradingGiven) return "";
+  if (cl.size.empty() && !cl.size.gradingGiven && !cl.size.smoothingSweeps) return "";
   if (cl.size.empty() && cl.sizeFieldFile.empty())
-    return "--grading grades a size field: give its parts too (--size-max, --attractor, ...)";
+    return cl.size.gradingGiven
+               ? "--grading grades a size field: give its parts too (--size-max, --attractor, ...)"
+               : "--size-smoothing smooths a mesh refined to a size field: give its parts too (--size-max, "
+                 "--attractor, ...)";
   return "";
 }
 
@@ -98,7 +102,10 @@ const char* sizeUsageText() {
          "                           |h(p) - h(q)| <= (R - 1) |p - q|            <default:1.2>\n"
          "                           (the parts combine by minimum; refinement splits cells until\n"
          "                           their longest edge is at most 1.4 h at their centroid, with\n"
-         "                           --min-angle or --max-ar at once if given, up to --max-cells)\n";
+         "                           --min-angle or --max-ar at once if given, up to --max-cells)\n"
+         "    --size-smoothing N     sweeps of the size smoothing after refinement to a size field,\n"
+         "                           which brings neighbouring cells within the grading (0: none,\n"
+         "                           the fastest)                                <default:3>\n";
 }
 
 }  // namespace harley::cli

@@ -64,6 +64,10 @@ void validateSizeSpec(const SizeSpec& spec) {
   if (spec.sizeMax && spec.sizeMin && *spec.sizeMin > *spec.sizeMax)
     throw ImpossibleRequest("--size-min " + number(*spec.sizeMin) + " is above --size-max " +
                             number(*spec.sizeMax));
+  if (spec.smoothingSweeps && (*spec.smoothingSweeps < 0 || *spec.smoothingSweeps > kMaxSizeSmoothingSweeps))
+    throw ImpossibleRequest("--size-smoothing " + std::to_string(*spec.smoothingSweeps) +
+                            ": the sweeps are a whole number from 0 (none) to " +
+                            std::to_string(kMaxSizeSmoothingSweeps));
   if (!(spec.grading >= 1.0) || !std::isfinite(spec.grading))
     throw ImpossibleRequest("--grading " + number(spec.grading) +
                             ": the ratio must be at least 1 (1 keeps the size constant)");

@@ -55,6 +55,9 @@ double sizeForArea(double maxArea);
 
 inline constexpr double kDefaultGrading = 1.2;
 
+/// The most sweeps --size-smoothing takes (each costs about a refinement's third at 10^6 cells).
+inline constexpr int kMaxSizeSmoothingSweeps = 100;
+
 struct SizeSpec {
   std::optional<double> sizeMax;  ///< --size-max (default: the longer side of the domain's bounding box)
   std::optional<double> sizeMin;  ///< --size-min: no size below it, whatever the parts say
@@ -66,6 +69,9 @@ struct SizeSpec {
   std::vector<std::string> expressions;  ///< muParser expressions of x and y
   double grading = kDefaultGrading;      ///< the ratio R: |h(p) - h(q)| <= (R - 1) |p - q|
   bool gradingGiven = false;
+  /// --size-smoothing N: the sweeps of the size smoothing after refinement (refine/SizeSmoothing.h; 0: none);
+  /// not given: its default. A setting of the refinement, not a part of the field, so not counted by empty().
+  std::optional<int> smoothingSweeps;
   /// --curve-spacing: curves resampled before they are triangulated (CurveSpacing.h); not part of the field
   /// refinement reads, so not counted by empty().
   std::vector<CurveSpacing> curveSpacing;

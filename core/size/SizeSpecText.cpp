@@ -151,7 +151,8 @@ std::string trimmed(const std::string& s) {
 
 bool isSizeOption(const std::string& name) {
   return name == "size-max" || name == "size-min" || name == "grading" || name == "attractor" ||
-         name == "size-box" || name == "size-disc" || name == "size-expr" || name == "curve-spacing";
+         name == "size-box" || name == "size-disc" || name == "size-expr" || name == "curve-spacing" ||
+         name == "size-smoothing";
 }
 
 void applySizeOption(const std::string& name, const std::string& value, SizeSpec& spec) {
@@ -172,6 +173,11 @@ void applySizeOption(const std::string& name, const std::string& value, SizeSpec
     spec.expressions.push_back(value);
   } else if (name == "curve-spacing") {
     spec.curveSpacing.push_back(parseCurveSpacing(value));
+  } else if (name == "size-smoothing") {
+    const double n = number(value, "--size-smoothing", "a number of sweeps (0: none)");
+    if (n != std::floor(n) || std::abs(n) > 1e9)
+      throw SizeTextError("--size-smoothing takes a whole number of sweeps (0: none), not \"" + value + "\"");
+    spec.smoothingSweeps = static_cast<int>(n);
   } else {
     throw std::logic_error("applySizeOption: not a size option: " + name);
   }
@@ -180,6 +186,7 @@ void applySizeOption(const std::string& name, const std::string& value, SizeSpec
 void mergeSizeSpec(SizeSpec& spec, const SizeSpec& more) {
   if (more.sizeMax) spec.sizeMax = more.sizeMax;
   if (more.sizeMin) spec.sizeMin = more.sizeMin;
+  if (more.smoothingSweeps) spec.smoothingSweeps = more.smoothingSweeps;
   if (more.gradingGiven) {
     spec.grading = more.grading;
     spec.gradingGiven = true;
@@ -200,7 +207,7 @@ void applySizeLine(const std::string& line, SizeSpec& spec) {
   if (!isSizeOption(name))
     throw SizeTextError("unknown part \"" + name +
                         "\" (size-max, size-min, attractor, size-box, size-disc, size-expr, curve-spacing, "
-                        "grading)");
+                        "grading, size-smoothing)");
   if (value.empty()) throw SizeTextError(name + " needs a value after it");
   applySizeOption(name, value, spec);
 }
@@ -320,6 +327,7 @@ std::string sizeFieldText(const SizeSpec& spec) {
     real(spec.grading);
     out += "\n";
   }
+  if (spec.smoothingSweeps) out += "size-smoothing " + std::to_string(*spec.smoothingSweeps) + "\n";
   return out;
 }
 

@@ -66,18 +66,16 @@ TEST(HarleySizeCli, AnAttractorRefinesToItsSizeAndSaysWhichField) {
   EXPECT_GE(farLongest, 0.35) << "far away the cells are coarse";
 }
 
-// Issue 19's gradation in the result, from the grid harley wrote: every cell's size (its longest edge,
-// from the grid's points) against its neighbours' across the grid's interior edges. The three elements of
-// examples/case3.input with the threshold attractor of the issue: at least 98% of the pairs within the
-// grading ratio plus 10%, every pair within 1.5 times the ratio (docs/user-guide.md, "Neighbouring cells").
-TEST(HarleySizeCli, NeighbouringCellsInTheGridFollowTheGrading) {
-  const std::string dir = test::scratchDirectory("cli_size_neighbours");
-  std::string attractors;
-  for (int k : {1, 2, 3}) attractors += " --attractor curve:" + std::to_string(k) + ":0.01:0.1:0.5:2";
-  const test::ProgramOutcome r = test::runHarley(
-      dir, test::case3InputFlag() + " -o g.grid --grading 1.2 --smooth 0 --smooth-iters 0" + attractors);
-  ASSERT_EQ(r.exitCode, 0) << r.out;
-  const Grid g = readGridFile(dir + "/g.grid");
+// Issue 19's gradation in the result, from a grid harley wrote: every cell's size (its longest edge, from
+// the grid's points) against its neighbours' across the grid's interior edges.
+struct NeighbourPairs {
+  std::size_t cells = 0, pairs = 0, within = 0;  // within: pairs whose ratio is at most 1.2 * 1.1
+  long double worst = 0;
+  double share() const { return double(within) / double(pairs); }
+};
+
+NeighbourPairs neighbourPairs(const std::string& path) {
+  const Grid g = readGridFile(path);
   std::vector<long double> longest(g.cellCount, 0);
   for (std::size_t e = 0; e < g.edgeVertices.size(); ++e) {
     const Point2 a = g.points[g.edgeVertices[e][0]], b = g.points[g.edgeVertices[e][1]];
@@ -86,21 +84,59 @@ TEST(HarleySizeCli, NeighbouringCellsInTheGridFollowTheGrading) {
     for (std::uint32_t c : g.edgeCells[e])
       if (c != kNoId) longest[c] = std::max(longest[c], len);
   }
-  std::size_t pairs = 0, within = 0;
-  long double worst = 0;
+  NeighbourPairs n;
+  n.cells = g.cellCount;
   for (const auto& cells : g.edgeCells) {
     if (cells[0] == kNoId || cells[1] == kNoId) continue;
     const long double q =
         std::max(longest[cells[0]], longest[cells[1]]) / std::min(longest[cells[0]], longest[cells[1]]);
-    ++pairs;
-    within += q <= 1.2L * 1.1L;
-    worst = std::max(worst, q);
+    ++n.pairs;
+    n.within += q <= 1.2L * 1.1L;
+    n.worst = std::max(n.worst, q);
   }
-  std::printf("%u cells, %zu neighbouring pairs, %.2f%% within 1.32, worst %.3f\n", g.cellCount, pairs,
-              100.0 * within / pairs, double(worst));
-  EXPECT_GT(g.cellCount, 20000u);
-  EXPECT_GE(double(within) / double(pairs), 0.98);
-  EXPECT_LE(worst, 1.5L * 1.2L);
+  std::printf("%s: %zu cells, %zu neighbouring pairs, %.2f%% within 1.32, worst %.3f\n", path.c_str(),
+              n.cells, n.pairs, 100.0 * n.share(), double(n.worst));
+  return n;
+}
+
+// The three elements of examples/case3.input with the threshold attractor of the issue: at least 98% of the
+// pairs within the grading ratio plus 10%, every pair within 1.5 times the ratio (docs/user-guide.md,
+// "Neighbouring cells"); with --size-smoothing 0 the refinement alone, below 95%.
+TEST(HarleySizeCli, NeighbouringCellsInTheGridFollowTheGrading) {
+  const std::string dir = test::scratchDirectory("cli_size_neighbours");
+  std::string attractors;
+  for (int k : {1, 2, 3}) attractors += " --attractor curve:" + std::to_string(k) + ":0.01:0.1:0.5:2";
+  const std::string run = test::case3InputFlag() + " --grading 1.2 --smooth 0 --smooth-iters 0" + attractors;
+  const test::ProgramOutcome r = test::runHarley(dir, run + " -o g.grid");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const NeighbourPairs smoothed = neighbourPairs(dir + "/g.grid");
+  EXPECT_GT(smoothed.cells, 20000u);
+  EXPECT_GE(smoothed.share(), 0.98);
+  EXPECT_LE(smoothed.worst, 1.5L * 1.2L);
+
+  const test::ProgramOutcome off = test::runHarley(dir, run + " -o off.grid --size-smoothing 0");
+  ASSERT_EQ(off.exitCode, 0) << off.out;
+  const NeighbourPairs alone = neighbourPairs(dir + "/off.grid");
+  EXPECT_LT(alone.share(), 0.95) << "--size-smoothing 0 should leave the refinement's own scatter";
+  EXPECT_GT(alone.worst, smoothed.worst);
+}
+
+TEST(HarleySizeCli, SizeSmoothingRefusesWhatItCannotDo) {
+  const std::string dir = test::scratchDirectory("cli_size_smoothing_bad");
+  const std::string run = test::case3InputFlag() + " --attractor curve:2:0.01:0.1:0.5:2 ";
+  test::ProgramOutcome r = test::runHarley(dir, run + "-o bad.grid --size-smoothing -1");
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("--size-smoothing -1: the sweeps are a whole number from 0 (none) to 100"),
+            std::string::npos)
+      << r.out;
+  r = test::runHarley(dir, run + "-o bad.grid --size-smoothing 1.5");
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("--size-smoothing takes a whole number of sweeps"), std::string::npos) << r.out;
+  r = test::runHarley(dir, test::case3InputFlag() + " -o bad.grid --size-smoothing 2");
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("--size-smoothing smooths a mesh refined to a size field"), std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/bad.grid"));
 }
 
 TEST(HarleySizeCli, GradingAndACellLimitWithAMinimumAngle) {

@@ -25,6 +25,7 @@ SizeSpec everyKindOfPart() {
   s.curveSpacing.push_back({CurveSpacing::Kind::Curvature, 4, 0, 12.5});
   s.grading = 1.15;
   s.gradingGiven = true;
+  s.smoothingSweeps = 7;
   return s;
 }
 
@@ -64,6 +65,7 @@ void expectSame(const SizeSpec& a, const SizeSpec& b) {
   }
   EXPECT_EQ(a.grading, b.grading);
   EXPECT_EQ(a.gradingGiven, b.gradingGiven);
+  EXPECT_EQ(a.smoothingSweeps, b.smoothingSweeps);
 }
 
 TEST(SizeFieldFile, EveryPartReadsBackBitForBit) {
@@ -111,6 +113,8 @@ TEST(SizeFieldFile, ErrorsNameTheFileAndLine) {
          {"--size-disc takes X,Y,R:H:W, and \"w\" is not a number"});
   expect("harley-size-field 1\ncurve-spacing 0:0.1\n", 2, {"the curve is a whole number from 1"});
   expect("harley-size-field 1\ngrading\n", 2, {"grading needs a value after it"});
+  expect("harley-size-field 1\nsize-smoothing two\n", 2, {"--size-smoothing takes a number of sweeps"});
+  expect("harley-size-field 1\nsize-smoothing 2.5\n", 2, {"--size-smoothing takes a whole number of sweeps"});
   test::expectInputError([&] { readSizeFieldFile(dir + "/missing.size"); }, dir + "/missing.size", 0,
                          {"cannot open the size-field file"});
 }

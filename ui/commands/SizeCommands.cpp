@@ -63,6 +63,7 @@ QString partsSummary(const SizeSpec& s) {
   count(s.expressions.size(), "expression", "expressions");
   count(s.curveSpacing.size(), "curve spacing", "curve spacings");
   parts << tr("grading %1").arg(s.grading);
+  if (s.smoothingSweeps) parts << tr("size smoothing %1").arg(*s.smoothingSweeps);
   return parts.join(", ");
 }
 
@@ -98,6 +99,9 @@ void addParts(CommandRegistry& r, MainWindow& w) {
       {"curve-spacing", "K:H",
        "Adds a resampling of curve K (K:H, or K:curvature:N) to the size field file (--curve-spacing)."},
       {"grading", "R", "The gradation ratio, at least 1 (--grading; 1.2 by default)."},
+      {"size-smoothing", "N",
+       "Sweeps of the size smoothing after refinement to size, which brings neighbouring cells within the "
+       "grading; 0 turns it off, the fastest (--size-smoothing; 3 by default)."},
   };
   for (const PartCommand& part : parts) {
     Command c;

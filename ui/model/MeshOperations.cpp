@@ -55,7 +55,10 @@ MeshOutcome refineSnapshot(const DocumentCopy& current, RefinementOptions option
                            PassSink onPass, const std::optional<SizeSpec>& size) {
   Domain domain = current.domain;
   pipeline::RefineRequest request;
-  if (size) request.sizeField = buildSizeField(*size, domain);
+  if (size) {
+    request.sizeField = buildSizeField(*size, domain);
+    request.sizeSmoothingSweeps = size->smoothingSweeps.value_or(kSizeSmoothingSweeps);
+  }
   // A boundary layer grown before stays as it is: the outer region is refined, as harley's --layers run.
   if (current.state.layers) request.layerCells = current.state.layers->cells;
   request.options = std::move(options);
