@@ -13,6 +13,7 @@ find_path(MUPARSER_INCLUDE_DIR muParser.h REQUIRED)
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
 
 add_library(harley_core STATIC
+  util/Parallel.cpp
   geometry/Predicates.cpp
   geometry/AnglePredicates.cpp
   geometry/CurveSpline.cpp
@@ -58,6 +59,7 @@ add_library(harley_core STATIC
   io/Lexer.cpp
   io/AtomicFile.cpp
   io/PointFile.cpp
+  io/PointPairsParallel.cpp
   io/GridFile.cpp
   io/SolutionFile.cpp
   io/Markers.cpp
@@ -109,7 +111,9 @@ add_library(harley_core STATIC
   pipeline/AirfoilInput.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(harley_core PUBLIC Eigen3::Eigen)
+# The parallel steps (util/Parallel.h, issue 20 item 5) run on std::thread.
+find_package(Threads REQUIRED)
+target_link_libraries(harley_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY} ${CGNS_LIBRARY} ${MUPARSER_LIBRARY})
 target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR} ${CGNS_INCLUDE_DIR} ${MUPARSER_INCLUDE_DIR})
 target_compile_features(harley_core PUBLIC cxx_std_20)

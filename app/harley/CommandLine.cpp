@@ -52,7 +52,7 @@ bool parseFileOption(const std::string& arg, const ValueOf& value, CommandLine& 
   return true;
 }
 
-// Which cases run and how: -minmax, -p, -a, -r, --order.
+// Which cases run and how: -minmax, -p, -a, -r, --order, --threads.
 bool parseCaseOption(const std::string& arg, const ValueOf& value, CommandLine& cl) {
   if (is(arg, {"-minmax", "-MINMAX"})) {
     cl.minmax = true;
@@ -75,6 +75,13 @@ bool parseCaseOption(const std::string& arg, const ValueOf& value, CommandLine& 
       cl.order = InsertionOrder::File;
     else
       throw UsageError("--order takes spatial or file, not \"" + v + "\"");
+  } else if (arg == "--threads") {
+    const std::string v = value("a thread count");
+    unsigned n = 0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+    if (ec != std::errc() || end != v.data() + v.size() || n < 1 || n > 1024)
+      throw UsageError("--threads takes a thread count 1..1024, not \"" + v + "\"");
+    cl.threads = n;
   } else {
     return false;
   }
@@ -286,6 +293,9 @@ std::string usageText() {
              "  options of this version:\n"
              "    --order spatial|file   insertion order: Hilbert-sorted rounds (fast) or the file's order\n"
              "                           (as the original HARLEY)                 <default:spatial>\n"
+             "    --threads N            threads for reading, sorting, triangulating and writing a point\n"
+             "                           cloud (1: all in order, as before; HARLEY_THREADS=N says the same)\n"
+             "                                                                    <default:the cores>\n"
              "    --max-ar AR            refinement target aspect ratio (0: by cell count only)\n"
              "    --max-cells N          refinement stops before the cells would exceed N\n"
              "    --min-angle DEG        refine until every cell's smallest angle is at least DEG\n"

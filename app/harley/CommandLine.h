@@ -40,6 +40,7 @@ struct CommandLine {
   bool adapt = false;                              ///< -a
   std::optional<int> refineMeasure;                ///< -r ival (1..10; the manual's default is 6)
   InsertionOrder order = InsertionOrder::Spatial;  ///< --order spatial|file
+  unsigned threads = 0;  ///< --threads N (0: HARLEY_THREADS, else the machine's cores; util/Parallel.h)
   // Answers to the manual's questions given as flags, so scripts never wait (Cases 2 and 3).
   std::optional<double> maxAspectRatio;  ///< --max-ar
   std::optional<std::size_t> maxCells;   ///< --max-cells

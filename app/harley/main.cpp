@@ -1,12 +1,14 @@
 // harley: the command-line mesh generator. Parses the manual's flags and runs the requested case.
 #include <iostream>
 #include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "CaseRunner.h"
 #include "CommandLine.h"
 #include "common/MemoryTuning.h"
+#include "util/Parallel.h"
 
 int main(int argc, char** argv) {
   using namespace harley::cli;
@@ -28,6 +30,12 @@ int main(int argc, char** argv) {
       std::cout << "harley (HARLEY Studio) " << HARLEY_VERSION << "\n";
       return kExitOk;
     }
+    try {
+      harley::threadCountFromEnvironment();  // a bad HARLEY_THREADS is a usage error, as --threads is
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    harley::setThreadCount(cl.threads);
     return runCommandLine(cl, std::cin, std::cout, std::cerr);
   } catch (const UsageError& e) {
     std::cerr << "harley: " << e.what() << "\n";

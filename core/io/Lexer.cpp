@@ -66,6 +66,13 @@ RealForm parseDecimalReal(std::string_view digits, double& value) {
 
 Lexer::Lexer(std::string_view text, std::string name) : text_(text), name_(std::move(name)) {}
 
+Lexer::Lexer(std::string_view text, std::string name, std::size_t firstLine)
+    : text_(text),
+      name_(std::move(name)),
+      line_(firstLine),
+      tokenLine_(firstLine),
+      lastTokenLine_(firstLine) {}
+
 void Lexer::skipSeparators() {
   while (pos_ < text_.size()) {
     const char c = text_[pos_];

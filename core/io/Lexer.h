@@ -18,6 +18,12 @@ class Lexer {
  public:
   /// `text` must outlive the lexer; `name` is the file name used in messages.
   Lexer(std::string_view text, std::string name);
+  /// A lexer over a part of a larger text that starts on line `firstLine` of it (for messages).
+  Lexer(std::string_view text, std::string name, std::size_t firstLine);
+
+  /// The text not yet consumed, and the line it starts on (to hand the rest to a reader of parts).
+  std::string_view rest() const { return text_.substr(pos_); }
+  std::size_t restLine() const { return line_; }
 
   /// True when only separators and comments remain.
   bool atEnd();

@@ -4,13 +4,17 @@
 
 #include "io/AtomicFile.h"
 #include "io/Lexer.h"
+#include "io/PointPairsParallel.h"
 #include "util/Errors.h"
+#include "util/Parallel.h"
 
 namespace harley {
 
 namespace {
 
 constexpr std::size_t kNoLimit = std::numeric_limits<std::size_t>::max();
+// Below this many bytes a chunk is not worth a thread (a 10^6-point file is about 40 MB).
+constexpr std::size_t kParallelChunkBytes = 1u << 20;
 
 /// Reads formats.md section 1: the curves, then the optional interior block (for a point cloud, the cloud).
 class PointFileReader {
@@ -33,6 +37,10 @@ class PointFileReader {
                  Where&& where);
   void readPairsToEnd(std::vector<Point2>& points, std::vector<std::size_t>& lines, const std::string& noun);
   void expectEndAfter(const std::string& what);
+  /// Reads the pairs that run to the end of the file in parallel chunks into empty `points` and `lines`
+  /// (io/PointPairsParallel.h); false when it cannot, the lexer untouched, for the reading in order.
+  bool readPairsToEndInParallel(std::size_t expected, std::vector<Point2>& points,
+                                std::vector<std::size_t>& lines);
 
   Lexer lexer_;
   PointInput input_;
@@ -88,6 +96,7 @@ void PointFileReader::readInteriorBlock() {
   if (lexer_.atEnd()) return;
   const std::size_t count =
       readPointCount([] { return std::string("the number of interior points (NUMINT)"); }, "NUMINT");
+  if (readPairsToEndInParallel(count, input_.interior, input_.interiorLines)) return;
   if (count == 0) {
     readPairsToEnd(input_.interior, input_.interiorLines, "interior point");
     return;
@@ -104,6 +113,7 @@ void PointFileReader::readPointCloud() {
   }
   const std::size_t count =
       readPointCount([] { return std::string("the number of points of the point cloud"); }, "header");
+  if (readPairsToEndInParallel(count, input_.interior, input_.interiorLines)) return;
   if (count == 0) {
     readPairsToEnd(input_.interior, input_.interiorLines, "point");
     if (input_.interior.empty()) lexer_.fail("no points: the point cloud is empty");
@@ -141,6 +151,18 @@ void PointFileReader::readPairsToEnd(std::vector<Point2>& points, std::vector<st
     const double y = lexer_.readCoordinate([&] { return "the y coordinate of " + where(); });
     points.push_back({x, y});
   }
+}
+
+bool PointFileReader::readPairsToEndInParallel(std::size_t expected, std::vector<Point2>& points,
+                                               std::vector<std::size_t>& lines) {
+  const unsigned threads = threadCount();
+  if (threads < 2 || !points.empty() || lexer_.remainingBytes() < 2 * kParallelChunkBytes) return false;
+  ParallelPairsRead read;
+  if (!readPairsInParallel(lexer_.rest(), lexer_.restLine(), expected, threads, kParallelChunkBytes, read))
+    return false;
+  points = std::move(read.points);
+  lines = std::move(read.lines);
+  return true;
 }
 
 void PointFileReader::expectEndAfter(const std::string& what) {
