@@ -56,6 +56,7 @@ add_library(harley_core STATIC
   triangulate/Inserter.cpp
   triangulate/Locate.cpp
   triangulate/PointCloud.cpp
+  triangulate/ParallelDelaunay.cpp
   io/Lexer.cpp
   io/AtomicFile.cpp
   io/PointFile.cpp

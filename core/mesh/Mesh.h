@@ -119,6 +119,17 @@ class Mesh {
 
   void reserve(std::size_t vertices, std::size_t triangles);
 
+  /// Takes whole arrays at once: a triangulation assembled elsewhere (the parallel merge of
+  /// triangulate/ParallelDelaunay), which vouches for the invariants (isValid checks them all).
+  void assign(std::vector<Point2> points, std::vector<TriangleId> vertexTriangle,
+              std::vector<Triangle> triangles, std::vector<std::uint8_t> flags, TriangleId infiniteTriangle) {
+    points_ = std::move(points);
+    vertexTriangle_ = std::move(vertexTriangle);
+    triangles_ = std::move(triangles);
+    flags_ = std::move(flags);
+    infiniteTriangle_ = infiniteTriangle;
+  }
+
   // ---- editing (core/edit: undo, vertex removal) ----
   /// Drops the vertices from `count` on. No triangle or hint may refer to them any more.
   void truncateVertices(std::size_t count) {

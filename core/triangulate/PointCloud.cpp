@@ -3,9 +3,11 @@
 
 #include "geometry/Predicates.h"
 #include "triangulate/Inserter.h"
+#include "triangulate/ParallelDelaunay.h"
 #include "triangulate/SpatialSort.h"
 #include "triangulate/Triangulation.h"
 #include "util/Errors.h"
+#include "util/Parallel.h"
 
 namespace harley {
 
@@ -36,18 +38,10 @@ std::array<std::size_t, 3> firstTriangle(std::span<const Point2> points,
   return {0, k1, k2};
 }
 
-}  // namespace
-
-PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
-                                              const TriangulationOptions& options) {
+// The one insertion loop over every point, in the chosen order.
+PointCloudTriangulation triangulateInOrder(std::span<const Point2> points,
+                                           const TriangulationOptions& options) {
   const std::size_t n = points.size();
-  if (n >= kInfiniteVertex) throw GeometryError("too many points for 32-bit vertex ids");
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!std::isfinite(points[k].x) || !std::isfinite(points[k].y))
-      throw GeometryError("point " + std::to_string(k + 1) + " has a coordinate that is not a finite number");
-  }
-  if (n < 3) throw GeometryError("cannot triangulate fewer than 3 points (got " + std::to_string(n) + ")");
-
   const std::vector<std::uint32_t> order = insertionOrder(points, options.order);
   const auto first = firstTriangle(points, order);
 
@@ -78,6 +72,29 @@ PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
   }
   ticker.finish();
   return result;
+}
+
+}  // namespace
+
+PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
+                                              const TriangulationOptions& options) {
+  const std::size_t n = points.size();
+  if (n >= kInfiniteVertex) throw GeometryError("too many points for 32-bit vertex ids");
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(points[k].x) || !std::isfinite(points[k].y))
+      throw GeometryError("point " + std::to_string(k + 1) + " has a coordinate that is not a finite number");
+  }
+  if (n < 3) throw GeometryError("cannot triangulate fewer than 3 points (got " + std::to_string(n) + ")");
+
+  const unsigned threads = options.threads != 0 ? options.threads : threadCount();
+  if (threads < 2 || options.criterion != SwapCriterion::MaxMin || options.order != InsertionOrder::Spatial ||
+      n < options.parallelFromPoints)
+    return triangulateInOrder(points, options);
+  if (std::optional<PointCloudTriangulation> halves = triangulateInHalves(points, options))
+    return std::move(*halves);
+  PointCloudTriangulation inOrder = triangulateInOrder(points, options);
+  inOrder.path = TriangulationPath::FellBack;
+  return inOrder;
 }
 
 }  // namespace harley

@@ -23,6 +23,21 @@ struct TriangulationOptions {
   SwapCriterion criterion = SwapCriterion::MaxMin;
   InsertionOrder order = InsertionOrder::Spatial;
   ProgressObserver* observer = nullptr;
+  /// Threads (0: the process's count, util/Parallel.h). With 2 or more, a MaxMin (Delaunay) triangulation
+  /// in the spatial order of at least `parallelFromPoints` points is made in two halves at once and merged
+  /// exactly (triangulate/ParallelDelaunay.h); MinMax and the file order are made in order.
+  unsigned threads = 0;
+  std::size_t parallelFromPoints = 100000;
+  /// For the test of the fallback only: the merge drops one triangle, so its own check must fail and the
+  /// triangulation be made in order.
+  bool spoilMergeForTesting = false;
+};
+
+/// How a triangulation was made.
+enum class TriangulationPath {
+  InOrder,   ///< one insertion loop over every point
+  Halves,    ///< two halves at once, merged exactly (ParallelDelaunay.h)
+  FellBack,  ///< the halves' merge failed its own check, so the points were inserted in order after all
 };
 
 struct PointCloudTriangulation {
@@ -32,6 +47,9 @@ struct PointCloudTriangulation {
   std::vector<VertexId> vertexOfInput;
   /// How many input points were exact duplicates of an earlier one and were merged.
   std::size_t duplicateCount = 0;
+  TriangulationPath path = TriangulationPath::InOrder;
+  /// With Halves: how many points the merge triangulated again (the vertices near the cut).
+  std::size_t mergePoints = 0;
 };
 
 /// Triangulates the convex hull of `points` by incremental insertion and local edge swapping with the chosen

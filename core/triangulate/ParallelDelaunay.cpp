@@ -1,0 +1,294 @@
+#include "triangulate/ParallelDelaunay.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
+
+#include "geometry/Predicates.h"
+#include "util/Errors.h"
+#include "util/Parallel.h"
+
+namespace harley {
+
+namespace {
+
+enum class Side { Left, Right };
+
+// Whether the circumcircle of the counter-clockwise triangle (a, b, c) lies strictly left (or right) of the
+// line x = xm, decided conservatively. The centre u (relative to a) and the radius are computed in floating
+// point; a nearly flat triangle (the determinant within 2^-20 of its terms' size) is "unsure", and
+// otherwise the errors of u and r stay below 2^-27 of m + r, m bounding the centre's terms, so a margin of
+// 2^-24 of everything that enters the sum covers them. Unsure, or too close to the line: not final.
+bool circleStrictlyOnSide(const Point2& a, const Point2& b, const Point2& c, double xm, Side side) {
+  const double bx = b.x - a.x, by = b.y - a.y, cx = c.x - a.x, cy = c.y - a.y;
+  const double p = bx * cy, q = by * cx;
+  const double d = p - q;
+  if (!(std::abs(d) > 0x1p-20 * (std::abs(p) + std::abs(q)))) return false;
+  const double lb = bx * bx + by * by, lc = cx * cx + cy * cy;
+  const double ux = (cy * lb - by * lc) / (2.0 * d);
+  const double uy = (bx * lc - cx * lb) / (2.0 * d);
+  const double r = std::sqrt(ux * ux + uy * uy);
+  const double m =
+      (std::abs(cy) * lb + std::abs(by) * lc + std::abs(bx) * lc + std::abs(cx) * lb) / (2.0 * std::abs(d));
+  const double margin = 0x1p-24 * (std::abs(a.x) + std::abs(xm) + m + r);
+  if (side == Side::Left) return a.x + ux + r < xm - margin;
+  return a.x + ux - r > xm + margin;
+}
+
+// The same test with the corners taken from the one with the smallest id, so that a triangle gets the same
+// answer from DT(L) (or DT(R)) and from DT(S), whichever corner each lists first.
+bool finalOnSide(const std::vector<Point2>& points, std::array<VertexId, 3> v, double xm, Side side) {
+  const int first = v[0] < v[1] ? (v[0] < v[2] ? 0 : 2) : (v[1] < v[2] ? 1 : 2);
+  return circleStrictlyOnSide(points[v[first]], points[v[next3(first)]], points[v[prev3(first)]], xm, side);
+}
+
+// The left half's progress told as the whole's: its thread is the caller's (runParts' part 0), so the
+// observer is called from the working thread as always, and its Cancel stops the left half (the right one
+// finishes, and the cancellation is thrown after it).
+class WholeProgress : public ProgressObserver {
+ public:
+  WholeProgress(ProgressObserver* whole, std::size_t wholeTotal) : whole_(whole), wholeTotal_(wholeTotal) {}
+  void progress(std::string_view stage, std::size_t done, std::size_t total) override {
+    whole_->progress(stage,
+                     done >= total ? wholeTotal_ : done * (wholeTotal_ / std::max<std::size_t>(1, total)),
+                     wholeTotal_);
+  }
+  bool cancelRequested() const override { return whole_->cancelRequested(); }
+
+ private:
+  ProgressObserver* whole_;
+  std::size_t wholeTotal_;
+};
+
+struct Half {
+  Side side = Side::Left;
+  std::vector<Point2> points;             // this side's input points, in input order
+  std::vector<std::uint32_t> inputIndex;  // the input index of each
+  PointCloudTriangulation dt;
+  bool triangulated = false;
+  std::vector<char> isFinal;  // per triangle slot of dt.mesh
+  std::vector<char> inS;      // per vertex of dt.mesh: a corner of a non-final triangle
+};
+
+void triangulateHalf(std::span<const Point2> input, double xm, ProgressObserver* observer, Half& half) {
+  for (std::size_t k = 0; k < input.size(); ++k) {
+    if ((input[k].x < xm) != (half.side == Side::Left)) continue;
+    half.points.push_back(input[k]);
+    half.inputIndex.push_back(static_cast<std::uint32_t>(k));
+  }
+  TriangulationOptions options;
+  options.observer = observer;
+  options.threads = 1;
+  try {
+    half.dt = triangulatePointCloud(half.points, options);
+  } catch (const GeometryError&) {
+    return;  // this side alone spans no area: the caller goes in order
+  }
+  const Mesh& mesh = half.dt.mesh;
+  half.isFinal.assign(mesh.triangleSlotCount(), 0);
+  half.inS.assign(mesh.vertexCount(), 0);
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    const Triangle& T = mesh.triangle(t);
+    if (!T.hasInfinite() && finalOnSide(mesh.points(), T.v, xm, half.side)) {
+      half.isFinal[t] = 1;
+      continue;
+    }
+    for (VertexId v : T.v)
+      if (v != kInfiniteVertex) half.inS[v] = 1;
+  }
+  half.triangulated = true;
+}
+
+// The assembly under construction: the final triangles of both sides and the merged ones, their edges to a
+// triangle of another group still open (kNoId) until matched.
+struct Assembly {
+  std::vector<Point2> points;
+  std::vector<Triangle> triangles;
+  std::vector<TriangleId> vertexTriangle;
+  std::vector<std::pair<TriangleId, int>> open;  // edges whose neighbour is in another group
+};
+
+// Copies a side's final triangles to `first`, first + 1, ... (vertex ids shifted by `offset`), keeping the
+// links between final triangles and listing the other edges as open. Returns the open edges.
+std::vector<std::pair<TriangleId, int>> copyFinal(const Half& half, VertexId offset, TriangleId first,
+                                                  Assembly& out) {
+  const Mesh& mesh = half.dt.mesh;
+  std::vector<TriangleId> newId(mesh.triangleSlotCount(), kNoId);
+  TriangleId next = first;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
+    if (half.isFinal[t]) newId[t] = next++;
+  std::vector<std::pair<TriangleId, int>> open;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!half.isFinal[t]) continue;
+    const Triangle& T = mesh.triangle(t);
+    Triangle& N = out.triangles[newId[t]];
+    for (int i = 0; i < 3; ++i) {
+      N.v[i] = T.v[i] + offset;
+      N.n[i] = newId[T.n[i]];
+      if (N.n[i] == kNoId) open.push_back({newId[t], i});
+      out.vertexTriangle[N.v[i]] = newId[t];
+    }
+  }
+  return open;
+}
+
+std::size_t finalCount(const Half& half) {
+  return static_cast<std::size_t>(std::count(half.isFinal.begin(), half.isFinal.end(), 1));
+}
+
+std::uint64_t edgeKey(VertexId from, VertexId to) { return (std::uint64_t(from) << 32) | to; }
+
+// Links every open edge to the one open edge running the other way; false when one has none or two.
+bool matchOpenEdges(Assembly& out) {
+  std::unordered_map<std::uint64_t, std::pair<TriangleId, int>> byEdge;
+  byEdge.reserve(out.open.size() * 2);
+  for (const auto& [t, i] : out.open) {
+    const Triangle& T = out.triangles[t];
+    if (!byEdge.emplace(edgeKey(T.v[next3(i)], T.v[prev3(i)]), std::pair{t, i}).second) return false;
+  }
+  for (const auto& [t, i] : out.open) {
+    const Triangle& T = out.triangles[t];
+    const auto partner = byEdge.find(edgeKey(T.v[prev3(i)], T.v[next3(i)]));
+    if (partner == byEdge.end()) return false;
+    out.triangles[t].n[i] = partner->second.first;
+  }
+  return true;
+}
+
+// The edge opposite corner i of t is locally Delaunay: the far corner of its neighbour is not strictly
+// inside t's circumcircle (exactly; an edge on the hull is always).
+bool locallyDelaunay(const Assembly& out, TriangleId t, int i) {
+  const Triangle& T = out.triangles[t];
+  const Triangle& U = out.triangles[T.n[i]];
+  if (T.hasInfinite() || U.hasInfinite()) return true;
+  const VertexId d = U.v[U.neighbourIndex(t)];
+  return incircle(out.points[T.v[0]], out.points[T.v[1]], out.points[T.v[2]], out.points[d]) <= 0;
+}
+
+}  // namespace
+
+std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point2> points,
+                                                           const TriangulationOptions& options) {
+  const std::size_t n = points.size();
+  std::vector<double> xs(n);
+  for (std::size_t k = 0; k < n; ++k) xs[k] = points[k].x;
+  std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(n / 2), xs.end());
+  const double xm = xs[n / 2];
+  xs = {};
+
+  std::array<Half, 2> halves;
+  halves[1].side = Side::Right;
+  std::optional<WholeProgress> progress;
+  if (options.observer) progress.emplace(options.observer, n);
+  runParts(2, [&](std::size_t k) {
+    triangulateHalf(points, xm, k == 0 && progress ? &*progress : nullptr, halves[k]);
+  });
+  const Half& left = halves[0];
+  const Half& right = halves[1];
+  if (!left.triangulated || !right.triangulated) return std::nullopt;
+
+  // Every vertex, L's then R's; S, the corners of the non-final triangles, triangulated again.
+  const auto leftCount = static_cast<VertexId>(left.dt.mesh.vertexCount());
+  Assembly out;
+  out.points = left.dt.mesh.points();
+  out.points.insert(out.points.end(), right.dt.mesh.points().begin(), right.dt.mesh.points().end());
+  std::vector<VertexId> sVertices;
+  for (const Half* half : {&left, &right})
+    for (VertexId v = 0; v < half->inS.size(); ++v)
+      if (half->inS[v]) sVertices.push_back(v + (half == &right ? leftCount : 0));
+  std::vector<Point2> sPoints(sVertices.size());
+  for (std::size_t k = 0; k < sVertices.size(); ++k) sPoints[k] = out.points[sVertices[k]];
+  TriangulationOptions sOptions;
+  sOptions.threads = 1;
+  PointCloudTriangulation sDt;
+  try {
+    sDt = triangulatePointCloud(sPoints, sOptions);
+  } catch (const GeometryError&) {
+    return std::nullopt;
+  }
+  if (sDt.duplicateCount != 0) return std::nullopt;  // S's points are distinct vertices: cannot happen
+  const Mesh& sMesh = sDt.mesh;
+  std::vector<VertexId> global(sMesh.vertexCount(), kNoId);
+  for (std::size_t k = 0; k < sVertices.size(); ++k) global[sDt.vertexOfInput[k]] = sVertices[k];
+  const auto toGlobal = [&](VertexId v) { return v == kInfiniteVertex ? v : global[v]; };
+
+  // The merged triangles: DT(S)'s ghosts (its hull is the whole hull: every hull vertex of a side is in S)
+  // and its real triangles that are not final on their own side, which the side's copy already holds.
+  std::vector<TriangleId> sNewId(sMesh.triangleSlotCount(), kNoId);
+  const std::size_t leftFinal = finalCount(left), rightFinal = finalCount(right);
+  TriangleId next = static_cast<TriangleId>(leftFinal);
+  bool spoil = options.spoilMergeForTesting;
+  for (TriangleId t = 0; t < sMesh.triangleSlotCount(); ++t) {
+    const Triangle& T = sMesh.triangle(t);
+    if (!T.hasInfinite()) {
+      const std::array<VertexId, 3> g{global[T.v[0]], global[T.v[1]], global[T.v[2]]};
+      const bool allLeft = g[0] < leftCount && g[1] < leftCount && g[2] < leftCount;
+      const bool allRight = g[0] >= leftCount && g[1] >= leftCount && g[2] >= leftCount;
+      if ((allLeft && finalOnSide(out.points, g, xm, Side::Left)) ||
+          (allRight && finalOnSide(out.points, g, xm, Side::Right)))
+        continue;
+      if (spoil) {  // the test's broken merge: one triangle missing
+        spoil = false;
+        continue;
+      }
+    }
+    sNewId[t] = next++;
+  }
+  const std::size_t total = next + rightFinal;
+  if (total >= kNoId) return std::nullopt;
+  out.triangles.resize(total);
+  out.vertexTriangle.assign(out.points.size(), kNoId);
+
+  std::array<std::vector<std::pair<TriangleId, int>>, 2> openOfSide;
+  runParts(2, [&](std::size_t k) {
+    openOfSide[k] = k == 0 ? copyFinal(left, 0, 0, out) : copyFinal(right, leftCount, next, out);
+  });
+  std::vector<std::pair<TriangleId, int>> mergedEdges;
+  TriangleId ghost = kNoId;
+  std::size_t ghosts = 0;
+  for (TriangleId t = 0; t < sMesh.triangleSlotCount(); ++t) {
+    if (sNewId[t] == kNoId) continue;
+    const Triangle& T = sMesh.triangle(t);
+    Triangle& N = out.triangles[sNewId[t]];
+    for (int i = 0; i < 3; ++i) {
+      N.v[i] = toGlobal(T.v[i]);
+      N.n[i] = sNewId[T.n[i]];
+      if (N.n[i] == kNoId) out.open.push_back({sNewId[t], i});
+      mergedEdges.push_back({sNewId[t], i});
+      if (N.v[i] != kInfiniteVertex) out.vertexTriangle[N.v[i]] = sNewId[t];
+    }
+    if (T.hasInfinite()) {
+      ghost = sNewId[t];
+      ++ghosts;
+    }
+  }
+  for (const auto& open : openOfSide) out.open.insert(out.open.end(), open.begin(), open.end());
+  if (!matchOpenEdges(out)) return std::nullopt;
+
+  // The merge's own check: Euler's count, every vertex in a triangle, every seam locally Delaunay.
+  const std::size_t cells = total - ghosts;
+  if (ghost == kNoId || cells + ghosts + 2 != 2 * out.points.size()) return std::nullopt;
+  if (std::find(out.vertexTriangle.begin(), out.vertexTriangle.end(), kNoId) != out.vertexTriangle.end())
+    return std::nullopt;
+  for (const auto& [t, i] : out.open)
+    if (!locallyDelaunay(out, t, i)) return std::nullopt;
+  for (const auto& [t, i] : mergedEdges)
+    if (!locallyDelaunay(out, t, i)) return std::nullopt;
+
+  PointCloudTriangulation result;
+  result.vertexOfInput.assign(n, kNoId);
+  for (const Half* half : {&left, &right}) {
+    const VertexId offset = half == &right ? leftCount : 0;
+    for (std::size_t k = 0; k < half->inputIndex.size(); ++k)
+      result.vertexOfInput[half->inputIndex[k]] = half->dt.vertexOfInput[k] + offset;
+  }
+  result.duplicateCount = left.dt.duplicateCount + right.dt.duplicateCount;
+  result.mergePoints = sVertices.size();
+  result.path = TriangulationPath::Halves;
+  result.mesh.assign(std::move(out.points), std::move(out.vertexTriangle), std::move(out.triangles),
+                     std::vector<std::uint8_t>(total, 0), ghost);
+  return result;
+}
+
+}  // namespace harley
