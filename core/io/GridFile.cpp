@@ -8,6 +8,7 @@
 #include "geometry/Predicates.h"
 #include "io/AtomicFile.h"
 #include "io/Lexer.h"
+#include "io/ParallelFormat.h"
 #include "util/Errors.h"
 #include "util/Progress.h"
 
@@ -465,14 +466,19 @@ void emitGrid(TextWriter& out, const Grid& grid) {
   out.write(' ');
   out.writeInt(static_cast<long long>(grid.points.size()));
   out.write('\n');
-  for (const Point2& p : grid.points) {
-    out.writeReal(p.x);
-    out.write(' ');
-    out.writeReal(p.y);
-    out.write('\n');
-  }
-  for (const auto& cells : grid.edgeCells) writeIdPair(out, cells[0], cells[1]);
-  for (const auto& vertices : grid.edgeVertices) writeIdPair(out, vertices[0], vertices[1]);
+  // The long sections are formatted on every thread, written in order (io/ParallelFormat.h).
+  emitRecordsInParallel(out, grid.points.size(), [&](TextWriter& text, std::size_t i) {
+    text.writeReal(grid.points[i].x);
+    text.write(' ');
+    text.writeReal(grid.points[i].y);
+    text.write('\n');
+  });
+  emitRecordsInParallel(out, grid.edgeCells.size(), [&](TextWriter& text, std::size_t i) {
+    writeIdPair(text, grid.edgeCells[i][0], grid.edgeCells[i][1]);
+  });
+  emitRecordsInParallel(out, grid.edgeVertices.size(), [&](TextWriter& text, std::size_t i) {
+    writeIdPair(text, grid.edgeVertices[i][0], grid.edgeVertices[i][1]);
+  });
   for (const std::uint32_t e : grid.boundaryEdges) {
     out.writeInt(std::size_t{e} + 1);
     out.write('\n');

@@ -94,3 +94,11 @@ target_compile_definitions(harley_bench_boundary_layer PRIVATE HARLEY_BENCH_DIR=
 add_executable(harley_bench_walshaw WalshawBench.cpp)
 target_link_libraries(harley_bench_walshaw PRIVATE harley_core)
 target_compile_definitions(harley_bench_walshaw PRIVATE HARLEY_WALSHAW_DIR="${PROJECT_SOURCE_DIR}/tests/data/walshaw")
+
+# The whole harley run on a point cloud with 1 and 2 threads against CGAL on one core (issue 20 item 5):
+# wall and CPU time and peak memory of child processes, at 10^6 or 10^7 points.
+add_executable(harley_bench_cloud_pipeline CloudPipelineBench.cpp)
+target_link_libraries(harley_bench_cloud_pipeline PRIVATE harley_core harley_test_support CGAL::CGAL)
+target_compile_definitions(harley_bench_cloud_pipeline PRIVATE HARLEY_PROGRAM="$<TARGET_FILE:harley>"
+                           HARLEY_CLI_INPUT_PROGRAM="$<TARGET_FILE:harley_bench_cli_input>")
+add_dependencies(harley_bench_cloud_pipeline harley harley_bench_cli_input)

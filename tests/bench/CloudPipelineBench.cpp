@@ -1,0 +1,175 @@
+// The whole `harley -i FILE -o OUT` run on a point cloud (Case 1: reading, triangulating, the grid's
+// numbering, writing) with 1 and with 2 threads, against CGAL 5.5's Delaunay_triangulation_2 range insert
+// of the same points on one core, measured in the same run (issue 20 item 5).
+//
+//   harley_bench_cloud_pipeline [--n N = 1000000] [--reps K = 3] [--no-cgal] [--dir DIR = /tmp]
+//
+// The input is the file harley_bench_cli_input writes (uniform in the unit square, seed 12345, 17 digits).
+// Each repetition runs harley --threads 1, harley --threads 2 and CGAL in that order, so all three meet the
+// same spells of load on a shared machine; the best of K of each is printed. Every run is a child process:
+// wall time by steady_clock round fork and wait, CPU time (user + system) and peak resident set from
+// wait4's rusage. CGAL's child generates the points, builds its own copies, and only then starts its clock
+// (wall and CPU from getrusage round dt.insert alone); its peak includes the points, harley's the file's
+// text. The grids written with 1 and 2 threads are compared: same sizes, and whether the bytes are equal.
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/Generators.h"
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel>;
+using Clock = std::chrono::steady_clock;
+
+struct Measure {
+  double wall = 1e30, cpu = 1e30;  // seconds
+  double peakMiB = 0.0;
+  bool ok = true;
+  void keepBest(const Measure& m) {
+    wall = std::min(wall, m.wall);
+    cpu = std::min(cpu, m.cpu);
+    peakMiB = std::max(peakMiB, m.peakMiB);
+    ok = ok && m.ok;
+  }
+};
+
+double seconds(const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); }
+
+// harley as a child process, its standard output to /dev/null.
+Measure runHarley(const std::string& input, const std::string& output, unsigned threads) {
+  const std::string threadArg = std::to_string(threads);
+  const auto start = Clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    execl(HARLEY_PROGRAM, HARLEY_PROGRAM, "-i", input.c_str(), "-o", output.c_str(), "--threads",
+          threadArg.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  wait4(pid, &status, 0, &usage);
+  Measure m;
+  m.wall = std::chrono::duration<double>(Clock::now() - start).count();
+  m.cpu = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  m.peakMiB = double(usage.ru_maxrss) / 1024.0;
+  m.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  return m;
+}
+
+// CGAL in a child: the points generated and copied first, then the clock round dt.insert only.
+Measure runCgal(std::size_t n) {
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    const std::vector<harley::Point2> points = harley::test::uniformPoints(n, 12345);
+    std::vector<Kernel::Point_2> cgalPoints;
+    cgalPoints.reserve(points.size());
+    for (const harley::Point2& p : points) cgalPoints.emplace_back(p.x, p.y);
+    struct rusage before {
+    }, after{};
+    getrusage(RUSAGE_SELF, &before);
+    const auto start = Clock::now();
+    Delaunay dt;
+    dt.insert(cgalPoints.begin(), cgalPoints.end());
+    Measure m;
+    m.wall = std::chrono::duration<double>(Clock::now() - start).count();
+    getrusage(RUSAGE_SELF, &after);
+    m.cpu = seconds(after.ru_utime) - seconds(before.ru_utime) + seconds(after.ru_stime) -
+            seconds(before.ru_stime);
+    m.peakMiB = double(after.ru_maxrss) / 1024.0;
+    m.ok = dt.number_of_faces() > 0;
+    const ssize_t w = write(fds[1], &m, sizeof m);
+    _exit(w == static_cast<ssize_t>(sizeof m) ? 0 : 1);
+  }
+  close(fds[1]);
+  Measure m;
+  m.ok = read(fds[0], &m, sizeof m) == static_cast<ssize_t>(sizeof m);
+  close(fds[0]);
+  waitpid(pid, nullptr, 0);
+  return m;
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+double loadAverage() {
+  double load[1] = {0.0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::size_t n = 1000000;
+  int reps = 3;
+  bool cgal = true;
+  std::string dir = "/tmp";
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--n" && k + 1 < argc) {
+      n = std::strtoull(argv[++k], nullptr, 10);
+    } else if (a == "--reps" && k + 1 < argc) {
+      reps = std::atoi(argv[++k]);
+    } else if (a == "--no-cgal") {
+      cgal = false;
+    } else if (a == "--dir" && k + 1 < argc) {
+      dir = argv[++k];
+    } else {
+      std::fprintf(stderr, "usage: %s [--n N] [--reps K] [--no-cgal] [--dir DIR]\n", argv[0]);
+      return 2;
+    }
+  }
+  const std::string input = dir + "/harley-bench-cloud-" + std::to_string(n) + ".pts";
+  const std::string write =
+      std::string(HARLEY_CLI_INPUT_PROGRAM) + " " + input + " " + std::to_string(n) + " 12345 > /dev/null";
+  if (std::system(write.c_str()) != 0) {
+    std::fprintf(stderr, "could not write %s\n", input.c_str());
+    return 1;
+  }
+  const std::string out1 = dir + "/harley-bench-cloud-1.grid", out2 = dir + "/harley-bench-cloud-2.grid";
+  std::printf("n = %zu, best of %d; load average %.2f at the start\n", n, reps, loadAverage());
+  Measure one, two, reference;
+  for (int r = 0; r < reps; ++r) {
+    one.keepBest(runHarley(input, out1, 1));
+    two.keepBest(runHarley(input, out2, 2));
+    if (cgal) reference.keepBest(runCgal(n));
+  }
+  std::printf("%-26s %9s %9s %9s\n", "run", "wall s", "CPU s", "peak MiB");
+  std::printf("%-26s %9.3f %9.3f %9.1f\n", "harley --threads 1", one.wall, one.cpu, one.peakMiB);
+  std::printf("%-26s %9.3f %9.3f %9.1f\n", "harley --threads 2", two.wall, two.cpu, two.peakMiB);
+  if (cgal) {
+    std::printf("%-26s %9.3f %9.3f %9.1f\n", "CGAL dt.insert, 1 core", reference.wall, reference.cpu,
+                reference.peakMiB);
+    std::printf(
+        "harley 2 threads / CGAL: wall %.2f, CPU %.2f;  harley 1 thread / CGAL: wall %.2f, CPU %.2f\n",
+        two.wall / reference.wall, two.cpu / reference.cpu, one.wall / reference.wall,
+        one.cpu / reference.cpu);
+  }
+  const std::string g1 = fileText(out1), g2 = fileText(out2);
+  std::printf("grids: %zu and %zu bytes, %s; load average %.2f at the end\n", g1.size(), g2.size(),
+              g1 == g2 ? "byte-identical" : "different bytes (same sizes expected: numbering differs)",
+              loadAverage());
+  std::remove(out1.c_str());
+  std::remove(out2.c_str());
+  return one.ok && two.ok && reference.ok ? 0 : 1;
+}
