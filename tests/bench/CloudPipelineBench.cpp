@@ -52,10 +52,11 @@ double seconds(const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_
 // harley as a child process, its standard output to /dev/null.
 Measure runHarley(const std::string& input, const std::string& output, unsigned threads) {
   const std::string threadArg = std::to_string(threads);
+  std::fflush(stdout);
   const auto start = Clock::now();
   const pid_t pid = fork();
   if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
+    if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
     execl(HARLEY_PROGRAM, HARLEY_PROGRAM, "-i", input.c_str(), "-o", output.c_str(), "--threads",
           threadArg.c_str(), static_cast<char*>(nullptr));
     _exit(127);
