@@ -5,6 +5,7 @@
 
 #include "mesh/Connectivity.h"
 #include "util/Errors.h"
+#include "util/Parallel.h"
 
 namespace harley {
 
@@ -34,6 +35,66 @@ std::vector<HullEdge> hullCounterClockwise(const Mesh& mesh) {
   });
   std::rotate(hull.begin(), smallest, hull.end());
   return hull;
+}
+
+// Below this many triangle slots the numbering is not worth a thread.
+constexpr std::size_t kParallelSlots = 1u << 16;
+
+// The cells numbered in slot order, on every thread: each part counts its slots' cells, then numbers them
+// from the total of the parts before it, so the numbers are the loop in order's.
+std::vector<std::uint32_t> numberCells(const Mesh& mesh, std::uint32_t& cellCount) {
+  const std::size_t slots = mesh.triangleSlotCount();
+  std::vector<std::uint32_t> cellId(slots, kNoId);
+  const std::size_t parts = slots < kParallelSlots ? 1 : threadCount();
+  std::vector<std::uint32_t> first(parts + 1, 0);
+  runParts(parts, [&](std::size_t k) {
+    for (std::size_t t = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); t < end; ++t)
+      first[k + 1] += mesh.isCell(static_cast<TriangleId>(t)) ? 1 : 0;
+  });
+  for (std::size_t k = 0; k < parts; ++k) first[k + 1] += first[k];
+  runParts(parts, [&](std::size_t k) {
+    std::uint32_t next = first[k];
+    for (std::size_t t = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); t < end; ++t)
+      if (mesh.isCell(static_cast<TriangleId>(t))) cellId[t] = next++;
+  });
+  cellCount = first[parts];
+  return cellId;
+}
+
+// Interior edges, each once (from its cell with the smaller slot), the cell on its left first, in slot
+// order, appended to the grid's edges; on every thread, each part writing from the count of those before.
+void appendInteriorEdges(const Mesh& mesh, const std::vector<std::uint32_t>& newId,
+                         const std::vector<std::uint32_t>& cellId, Grid& grid) {
+  const std::size_t slots = mesh.triangleSlotCount();
+  const std::size_t parts = slots < kParallelSlots ? 1 : threadCount();
+  const auto interior = [&](TriangleId t, int i) {
+    const TriangleId u = mesh.triangle(t).n[i];
+    return mesh.isCell(u) && u > t;
+  };
+  std::vector<std::size_t> first(parts + 1, 0);
+  runParts(parts, [&](std::size_t k) {
+    for (std::size_t t = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); t < end; ++t)
+      if (mesh.isCell(static_cast<TriangleId>(t)))
+        for (int i = 0; i < 3; ++i) first[k + 1] += interior(static_cast<TriangleId>(t), i) ? 1 : 0;
+  });
+  first[0] = grid.edgeVertices.size();
+  for (std::size_t k = 0; k < parts; ++k) first[k + 1] += first[k];
+  grid.edgeVertices.resize(first[parts]);
+  grid.edgeCells.resize(first[parts]);
+  runParts(parts, [&](std::size_t k) {
+    std::size_t e = first[k];
+    for (std::size_t s = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); s < end; ++s) {
+      const auto t = static_cast<TriangleId>(s);
+      if (!mesh.isCell(t)) continue;
+      const Triangle& T = mesh.triangle(t);
+      for (int i = 0; i < 3; ++i) {
+        if (!interior(t, i)) continue;
+        grid.edgeVertices[e] = {newId[T.v[next3(i)]], newId[T.v[prev3(i)]]};
+        grid.edgeCells[e] = {cellId[t], cellId[T.n[i]]};
+        ++e;
+      }
+    }
+  });
 }
 
 }  // namespace
@@ -79,9 +140,7 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
   }
 
   // Cells: the mesh's cells in slot order.
-  std::vector<std::uint32_t> cellId(mesh.triangleSlotCount(), kNoId);
-  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
-    if (mesh.isCell(t)) cellId[t] = grid.cellCount++;
+  const std::vector<std::uint32_t> cellId = numberCells(mesh, grid.cellCount);
 
   const std::size_t edgeEstimate = 3 * nv;
   grid.edgeVertices.reserve(edgeEstimate);
@@ -103,17 +162,7 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
     }
   }
 
-  // Interior edges, each once (from its cell with the smaller slot), the cell on its left first.
-  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
-    if (!mesh.isCell(t)) continue;
-    const Triangle& T = mesh.triangle(t);
-    for (int i = 0; i < 3; ++i) {
-      const TriangleId u = T.n[i];
-      if (!mesh.isCell(u) || u < t) continue;
-      grid.edgeVertices.push_back({newId[T.v[next3(i)]], newId[T.v[prev3(i)]]});
-      grid.edgeCells.push_back({cellId[t], cellId[u]});
-    }
-  }
+  appendInteriorEdges(mesh, newId, cellId, grid);
   return grid;
 }
 
