@@ -226,6 +226,10 @@ Domain triangulateDomain(const std::vector<std::vector<Point2>>& curves,
   TriangulationOptions cloud;
   cloud.criterion = options.criterion;
   cloud.observer = options.observer;
+  // In order whatever the thread count: the halves' merge numbers vertices and triangles otherwise, and
+  // everything built on this mesh (recovery, interior points, refinement) follows its numbering, so a
+  // domain's files stay the same with any --threads.
+  cloud.threads = 1;
   PointCloudTriangulation base = triangulatePointCloud(boundary, cloud);
   if (base.duplicateCount > 0) throw GeometryError("two boundary curves share a point");
 

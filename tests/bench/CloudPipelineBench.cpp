@@ -2,7 +2,10 @@
 // numbering, writing) with 1 and with 2 threads, against CGAL 5.5's Delaunay_triangulation_2 range insert
 // of the same points on one core, measured in the same run (issue 20 item 5).
 //
-//   harley_bench_cloud_pipeline [--n N = 1000000] [--reps K = 3] [--no-cgal] [--dir DIR = /tmp]
+//   harley_bench_cloud_pipeline [--n N = 1000000] [--reps K = 3] [--no-cgal] [--dir DIR = /tmp] [--phases]
+//
+// --phases: the four steps of the run in this process instead (pipeline calls, as harley makes them),
+// each with its wall and CPU time (getrusage of the process: every thread's), with 1 and 2 threads.
 //
 // The input is the file harley_bench_cli_input writes (uniform in the unit square, seed 12345, 17 digits).
 // Each repetition runs harley --threads 1, harley --threads 2 and CGAL in that order, so all three meet the
@@ -27,7 +30,12 @@
 #include <string>
 #include <vector>
 
+#include "io/GridFile.h"
+#include "io/PointFile.h"
+#include "pipeline/GridOutput.h"
+#include "pipeline/Triangulate.h"
 #include "support/Generators.h"
+#include "util/Parallel.h"
 
 namespace {
 
@@ -118,12 +126,44 @@ double loadAverage() {
   return getloadavg(load, 1) == 1 ? load[0] : -1.0;
 }
 
+double processCpu() {
+  struct rusage u {};
+  getrusage(RUSAGE_SELF, &u);
+  return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
+
+// Times `step` (wall, CPU of the whole process) and prints one row.
+template <class Step>
+void timed(const char* name, unsigned threads, Step&& step) {
+  const double cpu = processCpu();
+  const auto start = Clock::now();
+  step();
+  std::printf("%-22s %7u %9.3f %9.3f\n", name, threads,
+              std::chrono::duration<double>(Clock::now() - start).count(), processCpu() - cpu);
+}
+
+void runPhases(const std::string& input, const std::string& output) {
+  std::printf("%-22s %7s %9s %9s\n", "step", "threads", "wall s", "CPU s");
+  for (unsigned threads : {1u, 2u, 1u, 2u}) {
+    harley::setThreadCount(threads);
+    harley::PointInput points;
+    harley::pipeline::TriangulateOutcome mesh;
+    harley::pipeline::GridOutcome grid;
+    timed("read", threads, [&] { points = harley::readPointFile(input); });
+    timed("triangulate", threads, [&] { mesh = harley::pipeline::triangulateInput(points, {}); });
+    timed("grid numbering", threads, [&] { grid = harley::pipeline::gridOf(mesh.domain); });
+    timed("write", threads, [&] { harley::writeGridFile(output, grid.grid); });
+  }
+  harley::setThreadCount(0);
+  std::remove(output.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t n = 1000000;
   int reps = 3;
-  bool cgal = true;
+  bool cgal = true, phases = false;
   std::string dir = "/tmp";
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
@@ -133,10 +173,12 @@ int main(int argc, char** argv) {
       reps = std::atoi(argv[++k]);
     } else if (a == "--no-cgal") {
       cgal = false;
+    } else if (a == "--phases") {
+      phases = true;
     } else if (a == "--dir" && k + 1 < argc) {
       dir = argv[++k];
     } else {
-      std::fprintf(stderr, "usage: %s [--n N] [--reps K] [--no-cgal] [--dir DIR]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--n N] [--reps K] [--no-cgal] [--dir DIR] [--phases]\n", argv[0]);
       return 2;
     }
   }
@@ -148,6 +190,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   const std::string out1 = dir + "/harley-bench-cloud-1.grid", out2 = dir + "/harley-bench-cloud-2.grid";
+  if (phases) {
+    std::printf("n = %zu, in this process; load average %.2f at the start\n", n, loadAverage());
+    runPhases(input, out1);
+    std::printf("load average %.2f at the end\n", loadAverage());
+    return 0;
+  }
   std::printf("n = %zu, best of %d; load average %.2f at the start\n", n, reps, loadAverage());
   Measure one, two, reference;
   for (int r = 0; r < reps; ++r) {
