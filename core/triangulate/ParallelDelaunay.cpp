@@ -72,6 +72,8 @@ struct Half {
 };
 
 void triangulateHalf(std::span<const Point2> input, double xm, ProgressObserver* observer, Half& half) {
+  half.points.reserve(input.size() / 2 + 1);
+  half.inputIndex.reserve(input.size() / 2 + 1);
   for (std::size_t k = 0; k < input.size(); ++k) {
     if ((input[k].x < xm) != (half.side == Side::Left)) continue;
     half.points.push_back(input[k]);

@@ -5,7 +5,8 @@
 //   harley_bench_cloud_pipeline [--n N = 1000000] [--reps K = 3] [--no-cgal] [--dir DIR = /tmp] [--phases]
 //
 // --phases: the four steps of the run in this process instead (pipeline calls, as harley makes them),
-// each with its wall and CPU time (getrusage of the process: every thread's), with 1 and 2 threads.
+// each with its wall and CPU time (getrusage of the process: every thread's) and the CPU time of the
+// calling thread (CLOCK_THREAD_CPUTIME_ID), with 1 and 2 threads.
 //
 // The input is the file harley_bench_cli_input writes (uniform in the unit square, seed 12345, 17 digits).
 // Each repetition runs harley --threads 1, harley --threads 2 and CGAL in that order, so all three meet the
@@ -26,6 +27,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -132,18 +134,28 @@ double processCpu() {
   return seconds(u.ru_utime) + seconds(u.ru_stime);
 }
 
-// Times `step` (wall, CPU of the whole process) and prints one row.
+// CPU time of the calling thread alone: it runs every step's part 0 and everything between the parallel
+// parts, so on an idle machine with a core per thread it is about the step's wall time (the other
+// threads' parts run beside it; the column says nothing of an unbalanced part that outlasts part 0).
+double threadCpu() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Times `step` (wall, CPU of the whole process, CPU of this thread) and prints one row.
 template <class Step>
 void timed(const char* name, unsigned threads, Step&& step) {
-  const double cpu = processCpu();
+  const double cpu = processCpu(), own = threadCpu();
   const auto start = Clock::now();
   step();
-  std::printf("%-22s %7u %9.3f %9.3f\n", name, threads,
-              std::chrono::duration<double>(Clock::now() - start).count(), processCpu() - cpu);
+  std::printf("%-22s %7u %9.3f %9.3f %11.3f\n", name, threads,
+              std::chrono::duration<double>(Clock::now() - start).count(), processCpu() - cpu,
+              threadCpu() - own);
 }
 
 void runPhases(const std::string& input, const std::string& output) {
-  std::printf("%-22s %7s %9s %9s\n", "step", "threads", "wall s", "CPU s");
+  std::printf("%-22s %7s %9s %9s %11s\n", "step", "threads", "wall s", "CPU s", "main thr s");
   for (unsigned threads : {1u, 2u, 1u, 2u}) {
     harley::setThreadCount(threads);
     harley::PointInput points;
