@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <istream>
 #include <sstream>
 #include <utility>
@@ -257,6 +258,13 @@ std::string sizeFieldText(const SizeSpec& spec) {
     char digits[32];
     out.append(digits, std::to_chars(digits, digits + sizeof digits, x).ptr);
   };
+  // Reals one after the other, each after its separator ("" before the first): a part's value.
+  const auto reals = [&](std::initializer_list<std::pair<const char*, double>> fields) {
+    for (const auto& [separator, x] : fields) {
+      out += separator;
+      real(x);
+    }
+  };
   if (spec.sizeMax) {
     out += "size-max ";
     real(*spec.sizeMax);
@@ -272,43 +280,17 @@ std::string sizeFieldText(const SizeSpec& spec) {
     if (a.kind == SizeAttractor::Kind::Curve) {
       out += "curve:" + std::to_string(a.curve);
     } else {
-      out += "point:";
-      real(a.point.x);
-      out += ",";
-      real(a.point.y);
+      reals({{"point:", a.point.x}, {",", a.point.y}});
     }
-    for (double x : {a.sizeMin, a.distMin, a.sizeMax, a.distMax}) {
-      out += ":";
-      real(x);
-    }
+    reals({{":", a.sizeMin}, {":", a.distMin}, {":", a.sizeMax}, {":", a.distMax}});
     out += "\n";
   }
   for (const SizeBox& b : spec.boxes) {
-    out += "size-box ";
-    real(b.x0);
-    out += ",";
-    real(b.y0);
-    out += ",";
-    real(b.x1);
-    out += ",";
-    real(b.y1);
-    out += ":";
-    real(b.size);
-    out += ":";
-    real(b.width);
+    reals({{"size-box ", b.x0}, {",", b.y0}, {",", b.x1}, {",", b.y1}, {":", b.size}, {":", b.width}});
     out += "\n";
   }
   for (const SizeDisc& d : spec.discs) {
-    out += "size-disc ";
-    real(d.x);
-    out += ",";
-    real(d.y);
-    out += ",";
-    real(d.radius);
-    out += ":";
-    real(d.size);
-    out += ":";
-    real(d.width);
+    reals({{"size-disc ", d.x}, {",", d.y}, {",", d.radius}, {":", d.size}, {":", d.width}});
     out += "\n";
   }
   for (const std::string& e : spec.expressions) out += "size-expr " + e + "\n";

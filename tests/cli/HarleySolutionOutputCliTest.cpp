@@ -77,17 +77,28 @@ void expectSameValues(const Solution& got, const Solution& want, double relative
   }
 }
 
-TEST(HarleySolutionOutputCli, TheCsvOfAnAdaptedSolutionReadsBackEqual) {
-  const std::string dir = test::scratchDirectory("HarleySolutionOutput.Csv");
+// The channel grid g.grid and a HARLEY solution q.soln of stateAt on it; returns the grid.
+Grid channelGridWithSolution(const std::string& dir) {
   channelGrid(dir);
-  const Grid grid = readGridFile(dir + "/g.grid");
+  Grid grid = readGridFile(dir + "/g.grid");
   Solution q;
   for (const Point2& p : grid.points) q.values.push_back(stateAt(p.x, p.y));
   writeSolutionFile(dir + "/q.soln", q, {});
-  const test::ProgramOutcome run = test::runHarley(
-      dir,
-      "-ig g.grid -is q.soln -a --power 0.2 --max-cells 900 --smooth 0 --smooth-iters 0 -og g2.grid "
-      "-os q2.soln -os q2.csv");
+  return grid;
+}
+
+// Case 4 on it to 900 cells: g2.grid, the solution as q2.soln and as `secondOutput`.
+test::ProgramOutcome adaptChannel(const std::string& dir, const std::string& secondOutput) {
+  return test::runHarley(dir,
+                         "-ig g.grid -is q.soln -a --power 0.2 --max-cells 900 --smooth 0 --smooth-iters 0 "
+                         "-og g2.grid -os q2.soln -os " +
+                             secondOutput);
+}
+
+TEST(HarleySolutionOutputCli, TheCsvOfAnAdaptedSolutionReadsBackEqual) {
+  const std::string dir = test::scratchDirectory("HarleySolutionOutput.Csv");
+  const Grid grid = channelGridWithSolution(dir);
+  const test::ProgramOutcome run = adaptChannel(dir, "q2.csv");
   ASSERT_EQ(run.exitCode, 0) << run.out;
   const Grid adapted = readGridFile(dir + "/g2.grid");
   ASSERT_GT(adapted.cellCount, grid.cellCount);
@@ -143,15 +154,8 @@ TEST(HarleySolutionOutputCli, TheVtuKeepsTheFormTheSolutionCameIn) {
 
 TEST(HarleySolutionOutputCli, AnUnwritableSolutionOutputIsRefused) {
   const std::string dir = test::scratchDirectory("HarleySolutionOutput.Refused");
-  channelGrid(dir);
-  const Grid grid = readGridFile(dir + "/g.grid");
-  Solution q;
-  for (const Point2& p : grid.points) q.values.push_back(stateAt(p.x, p.y));
-  writeSolutionFile(dir + "/q.soln", q, {});
-  const test::ProgramOutcome run = test::runHarley(
-      dir,
-      "-ig g.grid -is q.soln -a --power 0.2 --max-cells 900 --smooth 0 --smooth-iters 0 -og g2.grid "
-      "-os q2.soln -os no/such/folder/q2.csv");
+  channelGridWithSolution(dir);
+  const test::ProgramOutcome run = adaptChannel(dir, "no/such/folder/q2.csv");
   EXPECT_EQ(run.exitCode, 1) << run.out;
   EXPECT_NE(run.out.find("no/such/folder/q2.csv"), std::string::npos) << run.out;
 }
