@@ -84,6 +84,8 @@ add_library(harley_core STATIC
   partition/CuthillMcKee.cpp
   partition/Spectral.cpp
   partition/CutRefinement.cpp
+  partition/FmRefinement.cpp
+  partition/InitialBisection.cpp
   partition/GraphCoarsening.cpp
   partition/MultilevelFiedler.cpp
   partition/MetisPartition.cpp

@@ -43,12 +43,34 @@ const std::vector<Method> kMethods = {
 int main(int argc, char** argv) {
   std::string dir = HARLEY_WALSHAW_DIR;
   double tolerance = 0.03;
+  std::vector<int> dims = {1, 3, 4, 5, 6};
+  std::vector<Method> methods = kMethods;
+  int starts = PartitionOptions().refinementStarts;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--imbalance" && k + 1 < argc)
+    if (a == "--imbalance" && k + 1 < argc) {
       tolerance = std::atof(argv[++k]);
-    else
+    } else if (a == "--parts" && k + 1 < argc) {
+      dims.clear();
+      for (const char* p = argv[++k]; *p;) {
+        char* end = nullptr;
+        const unsigned long parts = std::strtoul(p, &end, 10);
+        int dim = 0;
+        while ((2ul << dim) <= parts) ++dim;
+        if (end == p || parts < 2 || (1ul << dim) != parts) {
+          std::fprintf(stderr, "--parts: a list of powers of two from 2, such as 2,8\n");
+          return 2;
+        }
+        dims.push_back(dim);
+        p = *end == ',' ? end + 1 : end;
+      }
+    } else if (a == "--starts" && k + 1 < argc) {
+      starts = std::atoi(argv[++k]);
+    } else if (a == "--no-exact") {
+      methods.pop_back();
+    } else {
       dir = a;
+    }
   }
   std::printf("| graph | parts | method | cut | cut / best | cut / METIS k-way | imbalance | time s |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
@@ -57,10 +79,10 @@ int main(int argc, char** argv) {
     DualGraph graph;
     graph.offsets = std::move(file.offsets);
     graph.adjacency = std::move(file.adjacency);
-    for (const int dim : {1, 3, 4, 5, 6}) {
+    for (const int dim : dims) {
       std::vector<PartitionResult> results;
       std::vector<double> seconds;
-      for (const Method& m : kMethods) {
+      for (const Method& m : methods) {
         PartitionOptions o;
         o.dimension = dim;
         o.method = m.method;
@@ -68,6 +90,7 @@ int main(int argc, char** argv) {
         o.metisScheme = m.scheme;
         o.refineCut = m.method != PartitionMethod::Metis;
         o.tolerance = tolerance;
+        o.refinementStarts = starts;
         const auto t0 = std::chrono::steady_clock::now();
         PartitionResult r = partitionGraph(graph, file.weight, {}, o);
         seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -78,11 +101,11 @@ int main(int argc, char** argv) {
         results.push_back(std::move(r));
       }
       const double kway = double(results[1].cut);
-      for (std::size_t m = 0; m < kMethods.size(); ++m) {
+      for (std::size_t m = 0; m < methods.size(); ++m) {
         const PartitionResult& r = results[m];
         char best[32] = "";
         if (dim == 1) std::snprintf(best, sizeof best, "%.3f", double(r.cut) / double(g.best));
-        std::printf("| %s | %u | %s | %zu | %s | %.3f | %.4f | %.3f |\n", g.name, 1u << dim, kMethods[m].name,
+        std::printf("| %s | %u | %s | %zu | %s | %.3f | %.4f | %.3f |\n", g.name, 1u << dim, methods[m].name,
                     r.cut, best, double(r.cut) / kway, r.imbalance, seconds[m]);
       }
       std::fflush(stdout);

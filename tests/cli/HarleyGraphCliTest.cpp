@@ -1,7 +1,7 @@
 // `harley --graph FILE.graph -p ...`: a METIS/Chaco graph partitioned as a user runs it. Every figure is
 // the test's own, from the graph file (read here by a parser of its own) and the part file written: the
-// cut and the largest part of the summary line, the two-part cuts of the Walshaw archive's 3elt and
-// whitaker3 against the archive's best, and the refusals (a bad file's line, coordinate bisection, the
+// cut and the largest part of the summary line, the two-part cuts of the Walshaw archive's four graphs
+// against the archive's best, and the refusals (a bad file's line, coordinate bisection, the
 // options that belong to a mesh).
 #include <gtest/gtest.h>
 
@@ -100,11 +100,13 @@ std::size_t twoPartCut(const std::string& name, const std::string& type) {
   return c.cut;
 }
 
-TEST(HarleyGraphCli, SpectralTwoPartCutsWithinThreeAndAHalfPercentOfTheArchivesBest) {
-  // The archive's best two-part cuts: 87 (3elt), 126 (whitaker3); the issue's target is 3% (89, 129), which
-  // 3elt misses by one edge (docs/performance.md, "Graph partitioning records").
-  EXPECT_LE(twoPartCut("3elt", "spectral"), 90u);
-  EXPECT_LE(twoPartCut("whitaker3", "spectral"), 130u);
+TEST(HarleyGraphCli, SpectralTwoPartCutsWithinThreePercentOfTheArchivesBest) {
+  // The archive's best two-part cuts and the issue's target, 3% above them (docs/performance.md, "The Walshaw
+  // records, third round"): the grown starts of the cut refinement are what reaches it on 3elt and crack.
+  EXPECT_LE(twoPartCut("3elt", "spectral"), 89u);        // best 87
+  EXPECT_LE(twoPartCut("4elt", "spectral"), 141u);       // best 137
+  EXPECT_LE(twoPartCut("crack", "spectral"), 187u);      // best 182
+  EXPECT_LE(twoPartCut("whitaker3", "spectral"), 129u);  // best 126
 }
 
 TEST(HarleyGraphCli, EveryGraphTypeWritesOnePartPerVertexAndTheSummaryItsCounts) {
