@@ -89,14 +89,19 @@ std::vector<std::uint32_t> minimumDegreeOrder(const DualGraph& graph);
 /// side's weight passes maxWeight and no side keeps fewer than minCount vertices; every pass is rolled back
 /// to its best point (smallest cut, then the better balance). It works on the vertices within 64 steps of the
 /// cut, over a hierarchy of coarsened copies of them (multilevel), for as many V-cycles as pay; a graph of at
-/// most 100,000 vertices is refined whole as well and the smaller cut kept; on such a graph `grownStarts`
-/// other bisections are grown on coarsened copies (InitialBisection.h; all of them up to 20,000 vertices,
-/// proportionally fewer above), the best eighth of them refined the same way, and the smallest cut of all
-/// kept; see CutRefinement.cpp. `side` must start within the bound. Returns the cut afterwards (never more
-/// than before).
+/// most 100,000 vertices is refined whole as well and the smaller cut kept; `grownStarts` other bisections
+/// are grown on coarsened copies (InitialBisection.h), the best eighth of them refined the same way, and the
+/// smallest cut of all kept; see CutRefinement.cpp. `side` must start within the bound. Returns the cut
+/// afterwards (never more than before).
 std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,
                             std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
                             int grownStarts = 0, int maxPasses = 12);
+
+/// How many grown starts the partition driver gives refineBisection for a sub-graph of `subGraphVertices`
+/// of a graph of `graphVertices`, when PartitionOptions::refinementStarts is `starts`: all of them up to
+/// 20,000 vertices, proportionally fewer (at least one) up to 100,000, none above, and none at all when the
+/// whole graph has more than 200,000 vertices (so that large partitions take no longer).
+int grownStartsFor(std::uint32_t graphVertices, std::uint32_t subGraphVertices, int starts);
 
 /// The part of every vertex by METIS 5.1 (METIS_PartGraphRecursive or METIS_PartGraphKway), with the
 /// vertex weights and a load imbalance of 1 + tolerance. One part, and more parts than vertices (on which

@@ -9,7 +9,8 @@
 //  - such V-cycles repeat (matching in another order) while one lowers the cut by at least 0.5%;
 //  - a graph of at most kWholeGraphLimit vertices that the band does not cover is refined whole as well, from
 //    the same start, and the smaller of the two cuts kept: a cheaper cut may lie beyond the band;
-//  - on such a graph, other starts are grown on coarsened copies of it (InitialBisection.cpp: Karypis and
+//  - on such a graph (of a graph of at most kGrownStartsGraphLimit vertices), other starts are grown on
+//  coarsened copies of it (InitialBisection.cpp: Karypis and
 //    Kumar's multiple initial partitions), the best few refined whole the same way, and the smallest cut of
 //    all kept: on the Walshaw graphs the Fiedler split's neighbourhood alone stayed 3-13% above the records.
 // Each FM pass keeps the boundary vertices in gain buckets, moves each vertex at most once and is rolled back
@@ -33,9 +34,11 @@ constexpr std::uint32_t kBand = 64;
 constexpr std::uint32_t kWholeGraphLimit = 100000;
 // At most this many V-cycles.
 constexpr int kMaxCycles = 6;
-// Graphs of at most this many vertices get all the grown starts asked for; larger ones (up to
-// kWholeGraphLimit) proportionally fewer, so the effort per bisection stays about the same.
+// Sub-graphs of at most this many vertices get all the grown starts asked for; larger ones (up to
+// kWholeGraphLimit) proportionally fewer, so that the effort per bisection stays about the same.
 constexpr std::uint32_t kFullStartsLimit = 20000;
+// Graphs of more vertices than this get no grown starts at all: their partitions take as long as before.
+constexpr std::uint32_t kGrownStartsGraphLimit = 200000;
 
 std::size_t refineInBand(const DualGraph& graph, std::span<const std::uint32_t> weight,
                          std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
@@ -167,6 +170,12 @@ std::size_t refineInBand(const DualGraph& graph, std::span<const std::uint32_t> 
 
 }  // namespace
 
+int grownStartsFor(std::uint32_t graphVertices, std::uint32_t subGraphVertices, int starts) {
+  if (starts <= 0 || graphVertices > kGrownStartsGraphLimit || subGraphVertices > kWholeGraphLimit) return 0;
+  if (subGraphVertices <= kFullStartsLimit) return starts;
+  return std::max(1, static_cast<int>(std::int64_t(starts) * kFullStartsLimit / subGraphVertices));
+}
+
 std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,
                             std::vector<std::uint8_t>& side, std::uint64_t maxWeight, std::uint32_t minCount,
                             int grownStarts, int maxPasses) {
@@ -189,15 +198,10 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
   }
   // Other starts grown on coarsened copies of the graph (InitialBisection.h); the best few of them go
   // through the same refinement, and the smallest cut of all is kept (the given start's on a tie).
-  const std::uint32_t n = graph.vertexCount();
-  const int starts = n > kWholeGraphLimit ? 0
-                     : n <= kFullStartsLimit
-                         ? grownStarts
-                         : std::max(grownStarts > 0 ? 1 : 0,
-                                    static_cast<int>(std::int64_t(grownStarts) * kFullStartsLimit / n));
-  if (starts > 0) {
-    const int keep = (starts + 7) / 8;
-    for (GrownBisection& g : grownBisections(graph, weight, maxWeight, minCount, starts, keep, maxPasses)) {
+  if (grownStarts > 0) {
+    const int keep = (grownStarts + 7) / 8;
+    for (GrownBisection& g :
+         grownBisections(graph, weight, maxWeight, minCount, grownStarts, keep, maxPasses)) {
       const std::size_t cut = refineInBand(graph, weight, g.side, maxWeight, minCount, maxPasses, kNoId - 1);
       if (cut < best) {
         side = std::move(g.side);

@@ -389,7 +389,7 @@ PartitionResult partitionGraph(const DualGraph& graph, std::span<const std::uint
             std::max((total + 1) / 2, static_cast<std::uint64_t>(std::floor(0.5 * static_cast<double>(total) *
                                                                             std::pow(room, 1.0 / left))));
         rec.cutAfter = refineBisection(s.graph, s.weight, side, std::max({bound, w[0], w[1]}), t.minCount,
-                                       options.refinementStarts);
+                                       grownStartsFor(n, rec.cells, options.refinementStarts));
       }
       for (std::size_t i = 0; i < side.size(); ++i) {
         node[s.cells[i]] = 2 * rec.node + 1 + side[i];

@@ -69,10 +69,10 @@ struct PartitionOptions {
   SpectralSolver spectralSolver = SpectralSolver::Multilevel;
   /// Fiduccia-Mattheyses refinement of the cut after every bisection (the first three methods).
   bool refineCut = false;
-  /// The cut refinement's effort on sub-graphs of at most 100,000 cells: this many other bisections grown on
-  /// coarsened copies of the sub-graph, the best of them refined as the policy's own, and the smallest cut of
-  /// all kept (all of them up to 20,000 cells, proportionally fewer above; InitialBisection.h). 0: only the
-  /// policy's bisection is refined.
+  /// The cut refinement's effort: this many other bisections grown on coarsened copies of each sub-graph,
+  /// the best of them refined as the policy's own, and the smallest cut of all kept (InitialBisection.h);
+  /// all of them on sub-graphs of up to 20,000 cells, proportionally fewer up to 100,000, none above, and
+  /// none on a graph of more than 200,000 cells (grownStartsFor). 0: only the policy's bisection is refined.
   int refinementStarts = 48;
   /// The load imbalance the cut refinement and METIS may use: every part's weight stays within
   /// (1 + tolerance) of the average, save for the granularity of single cells (each bisection may miss its

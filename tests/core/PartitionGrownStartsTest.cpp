@@ -136,3 +136,22 @@ TEST(PartitionGrownStarts, RefinementWithGrownStartsIsNeverWorseAndKeepsTheBound
 
 }  // namespace
 }  // namespace harley
+
+namespace harley {
+namespace {
+
+TEST(PartitionGrownStarts, EffortScalesDownWithTheSubGraphAndStopsOnLargeGraphs) {
+  EXPECT_EQ(grownStartsFor(10240, 10240, 48), 48);
+  EXPECT_EQ(grownStartsFor(200000, 20000, 48), 48);
+  EXPECT_EQ(grownStartsFor(200000, 40000, 48), 24);
+  EXPECT_EQ(grownStartsFor(200000, 100000, 48), 9);
+  EXPECT_EQ(grownStartsFor(200000, 100000, 2), 1);
+  EXPECT_EQ(grownStartsFor(200000, 100001, 48), 0);
+  // 10^6 cells: none at any sub-graph size, so the partition's time does not change.
+  EXPECT_EQ(grownStartsFor(1000000, 1000, 48), 0);
+  EXPECT_EQ(grownStartsFor(200001, 1000, 48), 0);
+  EXPECT_EQ(grownStartsFor(1000, 1000, 0), 0);
+}
+
+}  // namespace
+}  // namespace harley
