@@ -3,9 +3,12 @@
 // run, at 2 parts against the archive's best cut and at 8 to 64 parts against METIS k-way. Not a CTest test;
 // results go to docs/performance.md ("Graph partitioning records").
 //
-//   harley_bench_walshaw [--imbalance T] [DIR]     (DIR: tests/data/walshaw by default; T: 0.03)
+//   harley_bench_walshaw [--imbalance T] [--parts P,P,...] [--starts S] [--no-exact] [DIR]
 //
-// The cut is recounted from the parts here, and the largest part's weight is checked against the tolerance.
+// DIR: tests/data/walshaw by default; T: 0.03; P: 2,8,16,32,64; S: PartitionOptions::refinementStarts (the
+// cut refinement's grown starts, 48); --no-exact leaves out the exact spectral solve's row. The cut is
+// recounted from the parts here, and the heaviest part of ours is checked against the tolerance.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -96,6 +99,18 @@ int main(int argc, char** argv) {
         seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         if (cutEdges(graph, r.part) != r.cut) {
           std::fprintf(stderr, "%s: the reported cut is wrong\n", m.name);
+          return 1;
+        }
+        // Ours keep every part within the tolerance (METIS may pass it: docs/performance.md, "Held-out").
+        std::vector<std::uint64_t> load(r.partCount, 0);
+        std::uint64_t total = 0;
+        for (std::size_t v = 0; v < r.part.size(); ++v)
+          load[r.part[v]] += file.weight[v], total += file.weight[v];
+        const std::uint64_t heaviest = *std::max_element(load.begin(), load.end());
+        if (m.method != PartitionMethod::Metis &&
+            double(heaviest) > (1.0 + tolerance) * double(total) / double(r.partCount)) {
+          std::fprintf(stderr, "%s: a part of weight %llu passes the tolerance\n", m.name,
+                       static_cast<unsigned long long>(heaviest));
           return 1;
         }
         results.push_back(std::move(r));
