@@ -1,5 +1,6 @@
 #include "partition/GraphCoarsening.h"
 
+#include <algorithm>
 #include <numeric>
 #include <utility>
 
@@ -7,46 +8,78 @@
 
 namespace harley {
 
-// One round of heavy-edge matching within each side; vertices whose merged weight would pass `cap` stay
-// single. Fills `coarseOf` and returns the coarse level (edge weights summed, no self-loops).
-WeightedLevel coarsenByMatching(const WeightedLevel& g, const std::vector<std::uint8_t>& side,
-                                std::uint64_t cap, std::vector<std::uint32_t>& coarseOf, std::uint64_t seed) {
-  const std::uint32_t n = g.size();
-  // A fixed scrambled visiting order (the same on every run) matches better than the id order.
+namespace {
+
+// Levels of more vertices than this are visited block by block in their numbering (which follows the
+// cells' Hilbert order, and the coarse levels keep it), in a scrambled order within each block of
+// kVisitBlock, and their coarse vertices are numbered in the fine order: a scrambled order over the whole of
+// a 10^6-vertex level cost a cache miss per vertex, and numbering the coarse level in it scattered every
+// level below (issue 20). Smaller levels fit in the cache and keep the scrambled order over the whole level
+// and the coarse vertices numbered as they are visited: in the fine order such levels matched worse (at a
+// few thousand vertices a matching stalled, removing 10% of the vertices where the scrambled one removes
+// 45%).
+constexpr std::uint32_t kScrambledWhole = 1u << 16;
+constexpr std::uint32_t kVisitBlock = 64;
+
+// The visiting order: a fixed scramble (the same on every run) within blocks of `block` vertices.
+std::vector<std::uint32_t> visitingOrder(std::uint32_t n, std::uint32_t block, std::uint64_t seed) {
   std::vector<std::uint32_t> visit(n);
   std::iota(visit.begin(), visit.end(), 0u);
   std::uint64_t state = 0x2545F4914F6CDD1Dull + seed;
-  for (std::uint32_t i = n; i > 1; --i) {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    std::swap(visit[i - 1], visit[(state >> 33) % i]);
+  for (std::uint32_t start = 0; start < n; start += block) {
+    const std::uint32_t size = std::min(block, n - start);
+    for (std::uint32_t i = size; i > 1; --i) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      std::swap(visit[start + i - 1], visit[start + (state >> 33) % i]);
+    }
   }
-  coarseOf.assign(n, kNoId);
-  std::uint32_t coarse = 0;
+  return visit;
+}
+
+// Heavy-edge matching in the visiting order: mate[v] is v's partner, v itself when it stays single.
+std::vector<std::uint32_t> heavyEdgeMatching(const WeightedLevel& g, const std::vector<std::uint8_t>& side,
+                                             std::uint64_t cap, const std::vector<std::uint32_t>& visit) {
+  std::vector<std::uint32_t> mate(g.size(), kNoId);
   for (const std::uint32_t v : visit) {
-    if (coarseOf[v] != kNoId) continue;
-    std::uint32_t mate = kNoId, mateWeight = 0;
+    if (mate[v] != kNoId) continue;
+    std::uint32_t best = v, bestWeight = 0;
     for (std::uint32_t k = g.offsets[v]; k < g.offsets[v + 1] && !g.fixed[v]; ++k) {
       const std::uint32_t u = g.adjacency[k];
-      if (coarseOf[u] != kNoId || g.fixed[u] || side[u] != side[v] || g.weight[u] + g.weight[v] > cap)
-        continue;
-      if (mate == kNoId || g.edgeWeight[k] > mateWeight ||
-          (g.edgeWeight[k] == mateWeight && g.weight[u] < g.weight[mate])) {
-        mate = u;
-        mateWeight = g.edgeWeight[k];
+      if (mate[u] != kNoId || g.fixed[u] || side[u] != side[v] || g.weight[u] + g.weight[v] > cap) continue;
+      if (best == v || g.edgeWeight[k] > bestWeight ||
+          (g.edgeWeight[k] == bestWeight && g.weight[u] < g.weight[best])) {
+        best = u;
+        bestWeight = g.edgeWeight[k];
       }
     }
-    coarseOf[v] = coarse;
-    if (mate != kNoId) coarseOf[mate] = coarse;
-    ++coarse;
+    mate[v] = best;
+    mate[best] = v;
   }
-  // Members of each coarse vertex, then its merged adjacency.
-  std::vector<std::uint32_t> first(coarse + 1, 0), members(n);
-  for (std::uint32_t v = 0; v < n; ++v) ++first[coarseOf[v] + 1];
-  for (std::uint32_t c = 0; c < coarse; ++c) first[c + 1] += first[c];
-  {
-    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-    for (std::uint32_t v = 0; v < n; ++v) members[fill[coarseOf[v]]++] = v;
+  return mate;
+}
+
+}  // namespace
+
+WeightedLevel coarsenByMatching(const WeightedLevel& g, const std::vector<std::uint8_t>& side,
+                                std::uint64_t cap, std::vector<std::uint32_t>& coarseOf, std::uint64_t seed) {
+  const std::uint32_t n = g.size();
+  const bool local = n > kScrambledWhole;
+  std::vector<std::uint32_t> visit = visitingOrder(n, local ? kVisitBlock : n, seed);
+  const std::vector<std::uint32_t> mate = heavyEdgeMatching(g, side, cap, visit);
+  // Coarse vertex c stands for fine vertices low[c] and mate[low[c]] (low[c] itself when single), low[c]
+  // the smaller; numbered in the fine order on large levels, in the visiting order on small ones.
+  if (local) std::iota(visit.begin(), visit.end(), 0u);
+  coarseOf.assign(n, kNoId);
+  std::vector<std::uint32_t> low;
+  low.reserve(n / 2 + 1);
+  for (const std::uint32_t v : visit) {
+    if (coarseOf[v] != kNoId) continue;
+    coarseOf[v] = coarseOf[mate[v]] = static_cast<std::uint32_t>(low.size());
+    low.push_back(std::min(v, mate[v]));
   }
+  visit = {};
+  const std::uint32_t coarse = static_cast<std::uint32_t>(low.size());
+  // Each coarse vertex's merged adjacency, its members taken in ascending order.
   WeightedLevel c;
   c.offsets.assign(coarse + 1, 0);
   c.weight.assign(coarse, 0);
@@ -57,7 +90,8 @@ WeightedLevel coarsenByMatching(const WeightedLevel& g, const std::vector<std::u
   std::vector<std::uint32_t> slot(coarse, kNoId);
   for (std::uint32_t cv = 0; cv < coarse; ++cv) {
     const std::size_t rowStart = c.adjacency.size();
-    for (std::uint32_t i = first[cv]; i < first[cv + 1]; ++i) {
+    const std::uint32_t members[2] = {low[cv], mate[low[cv]]};
+    for (int i = 0; i < (members[1] == members[0] ? 1 : 2); ++i) {
       const std::uint32_t v = members[i];
       c.weight[cv] += g.weight[v];
       c.count[cv] += g.count[v];
