@@ -75,60 +75,75 @@ struct Problem {
 
 // LOBPCG on L x = lambda M x from x (deflated, any scale); returns the Rayleigh quotient. Counts the
 // Laplacian products in `products`. The Rayleigh-Ritz step works on the Gram matrices of [x, w, p] (L and M
-// inner products, taken in one pass over the vectors) rather than on an orthonormalised basis, and carries
-// L x and L p along by the same combinations, so that a step costs one Laplacian product and a few passes.
+// inner products) rather than on an orthonormalised basis, and carries L x and L p along by the same
+// combinations, so that a step costs one Laplacian product. A step is two passes over the vectors: the
+// Laplacian product of w with the Gram matrices' sums, then the update of x and p with the next residual
+// and preconditioned w. w's constant M-component is removed on the fly (L annihilates constants, so L w is
+// that of the raw w); a second vector to deflate against (`against`, mean zero) takes a pass of its own.
 double lobpcg(const Problem& p, std::vector<double>& x, const std::vector<double>* against, int coarseSteps,
               ProgressObserver* progress, std::size_t& products) {
   const std::uint32_t n = p.size();
-  // Removes the constant vector's and `against`'s M-components (`against` mean zero).
   const double againstNorm = against ? p.dotM(*against, *against) : 0.0;
-  const auto deflate = [&](std::vector<double>& y) {
-    p.deflate(y);
+  const auto removeAgainst = [&](std::vector<double>& y) {
     if (againstNorm > 0) {
       const double c = p.dotM(*against, y) / againstNorm;
       for (std::uint32_t v = 0; v < n; ++v) y[v] -= c * (*against)[v];
     }
   };
-  deflate(x);
+  p.deflate(x);
+  removeAgainst(x);
   const double norm = std::sqrt(std::max(0.0, p.dotM(x, x)));
   if (!(norm > 0)) return 0.0;
   for (double& e : x) e /= norm;
-  std::vector<double> lx, w(n), lw, dir, ldir;
+  std::vector<double> lx, w(n), lw(n), dir(n, 0.0), ldir(n, 0.0);
   p.laplacian(x, lx);
   ++products;
   double rho = 0;
   for (std::uint32_t v = 0; v < n; ++v) rho += x[v] * lx[v];
+  // The residual r = L x - rho M x, its size in the M^-1 norm, and the preconditioned w = D^-1 r (raw: its
+  // mean is `wMean`, removed where w is used).
+  double residual = 0, wMean = 0;
+  const auto precondition = [&](std::uint32_t v) {
+    const double r = lx[v] - rho * p.mass(v) * x[v];
+    residual += r * r / p.mass(v);
+    w[v] = p.degree[v] > 0 ? r / p.degree[v] : r;
+    wMean += p.mass(v) * w[v];
+  };
+  const auto finishW = [&]() {
+    wMean /= p.totalMass;
+    if (againstNorm > 0) {  // deflated in full, so that `against` can be taken out too
+      for (double& e : w) e -= wMean;
+      removeAgainst(w);
+      wMean = 0;
+    }
+  };
+  for (std::uint32_t v = 0; v < n; ++v) precondition(v);
+  finishW();
+  bool withDir = false;
   const int steps = n > kFineLevel ? kFineSteps : coarseSteps;
   for (int step = 0; step < steps; ++step) {
     if (progress && progress->cancelRequested()) throw OperationCancelled();
-    // The residual r = L x - rho M x, its size in the M^-1 norm, and the preconditioned w = D^-1 r.
-    double residual = 0;
-    for (std::uint32_t v = 0; v < n; ++v) {
-      const double r = lx[v] - rho * p.mass(v) * x[v];
-      residual += r * r / p.mass(v);
-      w[v] = p.degree[v] > 0 ? r / p.degree[v] : r;
-    }
     if (std::sqrt(residual) <= kResidualTolerance * rho) break;
-    deflate(w);
-    p.laplacian(w, lw);
+    // L w and the Gram matrices of S = [x, w, dir]: a = S^T L S, b = S^T M S, in one pass.
     ++products;
-    // Gram matrices of S = [x, w, dir]: a = S^T L S, b = S^T M S.
-    const bool withDir = !dir.empty();
-    const int k = withDir ? 3 : 2;
-    Eigen::Matrix3d a = Eigen::Matrix3d::Zero(), b = Eigen::Matrix3d::Zero();
-    {
-      double xlx = 0, xlw = 0, xld = 0, wlw = 0, wld = 0, dld = 0, xx = 0, xw = 0, xd = 0, ww = 0, wd = 0,
-             dd = 0;
-      for (std::uint32_t v = 0; v < n; ++v) {
-        const double m = p.mass(v), d = withDir ? dir[v] : 0.0, ld = withDir ? ldir[v] : 0.0;
-        xlx += x[v] * lx[v], xlw += x[v] * lw[v], xld += x[v] * ld;
-        wlw += w[v] * lw[v], wld += w[v] * ld, dld += d * ld;
-        xx += m * x[v] * x[v], xw += m * x[v] * w[v], xd += m * x[v] * d;
-        ww += m * w[v] * w[v], wd += m * w[v] * d, dd += m * d * d;
-      }
-      a << xlx, xlw, xld, xlw, wlw, wld, xld, wld, dld;
-      b << xx, xw, xd, xw, ww, wd, xd, wd, dd;
+    double xlx = 0, xlw = 0, xld = 0, wlw = 0, wld = 0, dld = 0, xx = 0, xw = 0, xd = 0, ww = 0, wd = 0,
+           dd = 0;
+    const WeightedLevel& g = p.graph;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      double s = p.degree[v] * w[v];
+      for (std::uint32_t k = g.offsets[v]; k < g.offsets[v + 1]; ++k)
+        s -= g.edgeWeight[k] * w[g.adjacency[k]];
+      lw[v] = s;
+      const double m = p.mass(v), wv = w[v] - wMean, d = dir[v], ld = ldir[v];
+      xlx += x[v] * lx[v], xlw += x[v] * s, xld += x[v] * ld;
+      wlw += wv * s, wld += wv * ld, dld += d * ld;
+      xx += m * x[v] * x[v], xw += m * x[v] * wv, xd += m * x[v] * d;
+      ww += m * wv * wv, wd += m * wv * d, dd += m * d * d;
     }
+    const int k = withDir ? 3 : 2;
+    Eigen::Matrix3d a, b;
+    a << xlx, xlw, xld, xlw, wlw, wld, xld, wld, dld;
+    b << xx, xw, xd, xw, ww, wd, xd, wd, dd;
     // Scaled to unit diagonal of b; the direction is dropped when it has (nearly) become dependent.
     const auto solve = [&](int size, Eigen::VectorXd& c, double& value) {
       Eigen::VectorXd scale(size);
@@ -150,18 +165,21 @@ double lobpcg(const Problem& p, std::vector<double>& x, const std::vector<double
       c.conservativeResize(3);
       c(2) = 0;
     }
-    // x <- S c (M-unit: c^T b c = 1), dir <- the part of the step outside x; their L images alike.
-    std::vector<double> nextDir(n), nextLdir(n);
-    for (std::uint32_t v = 0; v < n; ++v) {
-      const double d = withDir ? dir[v] : 0.0, ld = withDir ? ldir[v] : 0.0;
-      nextDir[v] = c(1) * w[v] + c(2) * d;
-      nextLdir[v] = c(1) * lw[v] + c(2) * ld;
-      x[v] = c(0) * x[v] + nextDir[v];
-      lx[v] = c(0) * lx[v] + nextLdir[v];
-    }
-    dir = std::move(nextDir);
-    ldir = std::move(nextLdir);
+    // x <- S c (M-unit: c^T b c = 1), dir <- the part of the step outside x; their L images alike; then the
+    // next residual from them.
     rho = value;
+    const double mean = wMean;
+    residual = 0;
+    wMean = 0;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      dir[v] = c(1) * (w[v] - mean) + c(2) * dir[v];
+      ldir[v] = c(1) * lw[v] + c(2) * ldir[v];
+      x[v] = c(0) * x[v] + dir[v];
+      lx[v] = c(0) * lx[v] + ldir[v];
+      precondition(v);
+    }
+    finishW();
+    withDir = true;
   }
   return rho;
 }
