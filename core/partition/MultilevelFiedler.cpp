@@ -26,11 +26,12 @@ namespace {
 // most kSmallGraph vertices takes kStepsPerLevel on every level of at most kFineLevel vertices (the whole
 // solve is cheap, and the Walshaw graphs' cuts lose 3-8% with fewer); a larger one kLargeGraphSteps there,
 // its many levels smoothing between them. Levels above kFineLevel take kFineSteps: what interpolation
-// leaves there is rough, which a few Jacobi-preconditioned steps remove.
+// leaves there is rough, which a few Jacobi-preconditioned steps remove (3: with 6, 4 and 3 the 10^6-cell
+// square into 16 parts cut 3521, 3535 and 3492 edges after cut refinement, 4692, 4666 and 4748 before).
 constexpr int kStepsPerLevel = 30;
 constexpr int kLargeGraphSteps = 10;
 constexpr std::uint32_t kSmallGraph = 50000;
-constexpr int kFineSteps = 6;
+constexpr int kFineSteps = 3;
 constexpr std::uint32_t kFineLevel = 20000;
 constexpr double kResidualTolerance = 1e-3;
 // The third pair is refined too when the coarsest level's lambda_3 is within this factor of its lambda_2.
