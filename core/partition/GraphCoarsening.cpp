@@ -85,8 +85,10 @@ WeightedLevel coarsenByMatching(const WeightedLevel& g, const std::vector<std::u
   c.weight.assign(coarse, 0);
   c.count.assign(coarse, 0);
   c.fixed.assign(coarse, 0);
-  c.adjacency.reserve(g.adjacency.size() / 2);
-  c.edgeWeight.reserve(g.adjacency.size() / 2);
+  // A coarse level keeps 0.58-0.69 of the fine level's entries on the dual graphs of triangulations (half
+  // of them was too few: the rows were copied on the way).
+  c.adjacency.reserve(g.adjacency.size() / 4 * 3);
+  c.edgeWeight.reserve(g.adjacency.size() / 4 * 3);
   std::vector<std::uint32_t> slot(coarse, kNoId);
   for (std::uint32_t cv = 0; cv < coarse; ++cv) {
     const std::size_t rowStart = c.adjacency.size();
