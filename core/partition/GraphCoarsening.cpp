@@ -10,16 +10,19 @@ namespace harley {
 
 namespace {
 
-// Levels of more vertices than this are visited block by block in their numbering (which follows the
-// cells' Hilbert order, and the coarse levels keep it), in a scrambled order within each block of
+// Levels of more vertices than kScrambledWhole are visited block by block in their numbering (which follows
+// the cells' Hilbert order, and the coarse levels keep it), in a scrambled order within each block of
 // kVisitBlock, and their coarse vertices are numbered in the fine order: a scrambled order over the whole of
 // a 10^6-vertex level cost a cache miss per vertex, and numbering the coarse level in it scattered every
-// level below (issue 20). Smaller levels fit in the cache and keep the scrambled order over the whole level
-// and the coarse vertices numbered as they are visited: in the fine order such levels matched worse (at a
-// few thousand vertices a matching stalled, removing 10% of the vertices where the scrambled one removes
-// 45%).
-constexpr std::uint32_t kScrambledWhole = 1u << 16;
-constexpr std::uint32_t kVisitBlock = 64;
+// level below (issue 20). Smaller levels keep the scrambled order over the whole level and the coarse
+// vertices numbered as they are visited: in the fine order at every level, matchings stalled at a few
+// thousand vertices (removing 10% of the vertices where the scrambled order removes 45%). Measured on the
+// square's dual graph into 16 parts (docs/performance.md, "Multilevel spectral, third round"): a threshold
+// of 2^16 instead of 2^14 cost 0.45 s of 3.5 at 10^6 cells; blocks of 64, 512 and 1024 cut 8168, 8165 and
+// 8068 edges summed over 3 x 10^5, 6 x 10^5 and 10^6 cells (the old scrambled order 8087), differences
+// within the 1-2% that another seed of the same order makes.
+constexpr std::uint32_t kScrambledWhole = 1u << 14;
+constexpr std::uint32_t kVisitBlock = 1024;
 
 // The visiting order: a fixed scramble (the same on every run) within blocks of `block` vertices.
 std::vector<std::uint32_t> visitingOrder(std::uint32_t n, std::uint32_t block, std::uint64_t seed) {
