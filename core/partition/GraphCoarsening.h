@@ -25,7 +25,9 @@ struct WeightedLevel {
 /// One round of heavy-edge matching within each side (all vertices on side 0: the whole graph); vertices
 /// whose merged weight would pass `cap` stay single, fixed vertices never match. Fills `coarseOf` (fine
 /// vertex -> coarse vertex) and returns the coarse level (edge weights summed, no self-loops). `seed`
-/// scrambles the visiting order (the same on every run).
+/// scrambles the visiting order (the same on every run): over the whole level on small levels, within
+/// blocks of the vertices' numbering on large ones, whose coarse vertices are numbered in the fine order
+/// (GraphCoarsening.cpp).
 WeightedLevel coarsenByMatching(const WeightedLevel& g, const std::vector<std::uint8_t>& side,
                                 std::uint64_t cap, std::vector<std::uint32_t>& coarseOf, std::uint64_t seed);
 
