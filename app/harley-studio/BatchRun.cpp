@@ -98,6 +98,8 @@ const std::vector<BatchFlag>& batchFlags() {
       runs("--size-disc", "VALUE", "size-disc", {"%"}, "size field: a disc, as harley's"),
       runs("--size-expr", "EXPR", "size-expr", {"%"}, "size field: an expression of x and y"),
       runs("--grading", "R", "grading", {"%"}, "size field: the gradation ratio"),
+      runs("--size-smoothing", "N", "size-smoothing", {"%"},
+           "size field: the smoothing's sweeps after refinement (0: none; 3)"),
       runs("--refine-size", "", "refine-size", {},
            "refine to the size field (with --min-angle, --max-cells)"),
       adds("--min-angle", "DEG", "refine-size", {"min-angle", "%"}, ""),

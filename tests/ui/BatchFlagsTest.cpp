@@ -130,6 +130,38 @@ class BatchFlagsTest : public QObject, test::StudioWindowFixture {
     for (const BatchFlag& f : batchFlags()) QVERIFY2(guide.contains("`" + f.flag), qPrintable(f.flag));
   }
 
+  // --size-smoothing N is the size-smoothing command, run before --refine-size whatever the flags' order,
+  // and it reaches the refinement: the studio's grid with 0 sweeps is harley's with --size-smoothing 0,
+  // which differs from the default's (so the flag, not the default, made it).
+  void sizeSmoothingFlagReachesTheRefinement() {
+    BatchRequest request;
+    QCOMPARE(parseBatchRequest({"harley-studio", "--refine-size", "--size-smoothing", "0", "--attractor",
+                                "curve:2:0.02:0.1:0.5:2"},
+                               request),
+             QString());
+    QStringList lines;
+    for (const ScriptLine& l : request.lines) lines << l.text;
+    QVERIFY2(lines.contains("size-smoothing 0"), qPrintable(lines.join(" | ")));
+    QVERIFY(lines.indexOf("size-smoothing 0") < lines.indexOf("refine-size"));
+    QVERIFY(!parseBatchRequest({"harley-studio", "--size-smoothing"}, request).isEmpty());
+
+    const std::string in = inQuotes(test::sourcePath("examples/case3.input"));
+    const std::string size = " --attractor curve:2:0.02:0.1:0.5:2 --min-angle 20 --max-cells 20000";
+    const std::string cd = "cd " + inQuotes(dir_) + " && ";
+    const std::string harley = cd + inQuotes(HARLEY_EXE) + " -i " + in + size + " --smooth-iters 0";
+    QVERIFY(test::shellOutput(harley + " -o cli0.grid --size-smoothing 0 </dev/null; echo exit=$?")
+                .ends_with("exit=0\n"));
+    QVERIFY(test::shellOutput(harley + " -o cli.grid </dev/null; echo exit=$?").ends_with("exit=0\n"));
+    const std::string studio = test::shellOutput(
+        cd + inQuotes(HARLEY_STUDIO_EXE) + " --open " + in + " --triangulate maxmin" + size +
+        " --size-smoothing 0 --refine-size --export-grid studio0.grid --quit; echo exit=$?");
+    QVERIFY2(studio.ends_with("exit=0\n"), studio.c_str());
+    const std::string cli0 = test::readFile(dir_ + "/cli0.grid");
+    QVERIFY(!cli0.empty());
+    QVERIFY(cli0 == test::readFile(dir_ + "/studio0.grid"));
+    QVERIFY(cli0 != test::readFile(dir_ + "/cli.grid"));
+  }
+
   // --verbose prints each command with its place and its result on standard output; without it, a
   // successful file prints nothing there.
   void verbosePrintsEachCommandAndItsResult() {
