@@ -25,6 +25,7 @@
 #include "domain/DomainTriangulation.h"
 #include "io/GridFile.h"
 #include "mesh/GridConversion.h"
+#include "model/BackgroundTask.h"
 #include "model/EditController.h"
 #include "model/EngineJob.h"
 #include "model/Worker.h"
@@ -278,6 +279,37 @@ class BackgroundWorkTest : public QObject {
   // The glue the three background owners share (model/Worker): the result arrives on the GUI thread, typed,
   // through the event loop; one run at a time; a run dropped or already delivered by waitForEnd() is never
   // delivered again when its queued end arrives; a handler may start the next run.
+  // BackgroundTask, the one guard of the panels' tasks (model/SizeFieldTask.h keeps no count of its own):
+  // of requests made while one runs, only the newest is delivered; after finish() nothing is, not even
+  // when the dropped run's queued end is handled (by the next request's wait).
+  void aBackgroundTaskDeliversOnlyTheNewestRequest() {
+    BackgroundTask task;
+    std::vector<int> got;
+    std::atomic<bool> release{false};
+    const auto work = [&](int value, bool blocks) {
+      return [&, value, blocks](const std::atomic<bool>& stop) -> std::function<void()> {
+        while (blocks && !release.load() && !stop.load()) QThread::msleep(1);
+        return [&got, value] { got.push_back(value); };
+      };
+    };
+    task.run(work(1, true));
+    task.run(work(2, true));
+    task.run(work(3, false));
+    release = true;
+    task.waitForResult();
+    QCOMPARE(got, std::vector<int>{3});
+
+    release = false;
+    task.run(work(4, true));
+    QVERIFY(task.isBusy());
+    release = true;
+    task.finish();
+    QVERIFY(!task.isBusy());
+    task.run(work(5, false));
+    task.waitForResult();
+    QCOMPARE(got, (std::vector<int>{3, 5}));
+  }
+
   void theWorkerDeliversEachResultOnceOnTheGuiThread() {
     Worker worker;
     std::vector<int> got;

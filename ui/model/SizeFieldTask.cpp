@@ -45,11 +45,10 @@ void SizeFieldTask::request(Input input, const std::string& key) {
   key_ = key;
   field_.reset();
   note_ = tr("Building the size field…");
-  const quint64 generation = ++generation_;
-  task_->run([this, input = std::move(input), generation](const std::atomic<bool>&) -> std::function<void()> {
+  // BackgroundTask delivers only the newest request's result, and none after a clear (its finish()).
+  task_->run([this, input = std::move(input)](const std::atomic<bool>&) -> std::function<void()> {
     auto built = std::make_shared<Built>(build(input));
-    return [this, built, generation] {
-      if (generation != generation_) return;  // a newer request or a clear came meanwhile
+    return [this, built] {
       field_ = built->field;
       note_ = built->note;
       emit ready();
@@ -58,7 +57,6 @@ void SizeFieldTask::request(Input input, const std::string& key) {
 }
 
 void SizeFieldTask::clear(const QString& why) {
-  ++generation_;
   task_->finish();
   key_.clear();
   field_.reset();

@@ -6,9 +6,10 @@
 /// lists (a mesh's curves, or an input's before it is triangulated). The worker triangulates the curves
 /// alone (pipeline::triangulateInput, which checks them first) and builds the field over that domain
 /// (buildSizeField): the same points, so the same field as over the document's domain. The newest request
-/// wins (model/BackgroundTask.h), and a result is taken only when its generation is the newest request's,
-/// so a field of older parts or curves never lands. A request whose key is the field's or the one under way
-/// starts nothing.
+/// wins and a clear drops the build under way (model/BackgroundTask.h, whose worker's generations are the
+/// one guard: a result is delivered only when no newer request or clear came after it), so a field of
+/// older parts or curves never lands. A request whose key is the field's or the one under way starts
+/// nothing.
 
 #include <QObject>
 #include <QString>
@@ -63,8 +64,7 @@ class SizeFieldTask : public QObject {
   BackgroundTask* task_;
   std::shared_ptr<const GradedSizeField> field_;
   QString note_;
-  std::string key_;         ///< the newest request's
-  quint64 generation_ = 0;  ///< counts the requests and clears
+  std::string key_;  ///< the newest request's
 };
 
 }  // namespace harley::ui
