@@ -47,6 +47,7 @@ add_library(harley_ui STATIC
   model/SizeSettings.cpp
   model/LayerSettings.cpp
   model/SizeFieldTask.cpp
+  model/SizeStatisticsTask.cpp
   model/CellCorners.cpp
   panels/AboutDialog.cpp
   panels/RecoveryPrompt.cpp

@@ -53,6 +53,7 @@ class OperationSettings;
 class PartitionOverlay;
 class PartitionPanel;
 class SizeFieldTask;
+class SizeStatisticsTask;
 class SizePanel;
 class QualityPanel;
 class RefinementPanel;
@@ -81,6 +82,8 @@ class MainWindow : public QMainWindow {
   LayerPanel* layerPanel() { return layerPanel_; }
   /// The size field the view and the Size panel show, built on a worker (MainWindowSize.cpp).
   SizeFieldTask* sizeFieldTask() { return sizeFieldTask_; }
+  /// The Size panel's statistics of the mesh against that field, computed on a worker.
+  SizeStatisticsTask* sizeStatisticsTask() { return sizeStatisticsTask_; }
   PartitionOverlay* partitionOverlay() { return partitionOverlay_.get(); }
   /// Each operation's settings (model/OperationSettings.h): the panels show and edit them, the commands
   /// take their defaults from them and write their arguments into them, the operations read them.
@@ -228,7 +231,8 @@ class MainWindow : public QMainWindow {
   /// Asks sizeFieldTask_ for the size settings' field over the document's curves (a mesh's, or the input's
   /// before triangulation), when the view colours by size or a mesh has statistics to show; else clears it.
   void requestSizeField();
-  /// The Size panel's statistics of the mesh against that field.
+  /// Asks sizeStatisticsTask_ for the Size panel's statistics of the mesh against that field (or clears
+  /// them); the panel shows them when they arrive.
   void updateSizeStatistics();
   void buildPartitionExports(QMenu* file);
   /// Shows the document's partition in the panels and the overlay (on every document change).
@@ -306,6 +310,7 @@ class MainWindow : public QMainWindow {
   SizePanel* sizePanel_ = nullptr;
   LayerPanel* layerPanel_ = nullptr;
   SizeFieldTask* sizeFieldTask_ = nullptr;
+  SizeStatisticsTask* sizeStatisticsTask_ = nullptr;
   /// One more at each replace (other curves: the field is built again; refinement keeps the curves).
   quint64 sizeFieldEpoch_ = 0;
   std::unique_ptr<PartitionOverlay> partitionOverlay_;

@@ -13,10 +13,10 @@
 #include "model/OperationSettings.h"
 #include "model/Settings.h"
 #include "model/SizeFieldTask.h"
+#include "model/SizeStatisticsTask.h"
 #include "panels/SettingsBinding.h"
 #include "panels/SizePanel.h"
 #include "render/MeshView.h"
-#include "size/EdgeSizeRatios.h"
 #include "size/SizeSpecText.h"
 #include "util/Errors.h"
 
@@ -80,6 +80,12 @@ void MainWindow::buildSizePanel() {
     display_->setSizeField(sizeFieldTask_->field());
     updateSizeStatistics();
   });
+  // The statistics read the document's mesh on a worker: it stops before anything writes to the mesh.
+  sizeStatisticsTask_ = new SizeStatisticsTask(this);
+  connect(sizeStatisticsTask_, &SizeStatisticsTask::ready, this,
+          [this] { sizePanel_->showStatistics(sizeStatisticsTask_->ratios()); });
+  connect(&document_, &Document::aboutToChange, sizeStatisticsTask_, &SizeStatisticsTask::finish,
+          Qt::DirectConnection);
   connect(display_, &DisplaySettings::colourByChanged, this, [this](const ColourBy& c) {
     if (c.kind == ColourBy::Kind::Size && !c.sizeField) requestSizeField();
   });
@@ -148,11 +154,12 @@ void MainWindow::requestSizeField() {
 void MainWindow::updateSizeStatistics() {
   const std::shared_ptr<const GradedSizeField>& field = sizeFieldTask_->field();
   if (!field || !document_.hasMesh()) {
+    sizeStatisticsTask_->finish();
     sizePanel_->showStatistics(nullptr);
     return;
   }
-  const EdgeSizeRatios ratios = edgeSizeRatios(document_.domain().mesh, *field);
-  sizePanel_->showStatistics(&ratios);
+  sizePanel_->showStatisticsPending();
+  sizeStatisticsTask_->request(&document_.domain().mesh, field);
 }
 
 }  // namespace harley::ui

@@ -23,9 +23,11 @@
 #include "MainWindow.h"
 #include "commands/CommandRegistry.h"
 #include "model/DisplaySettings.h"
+#include "model/EditController.h"
 #include "model/EngineJob.h"
 #include "model/OperationSettings.h"
 #include "model/SizeFieldTask.h"
+#include "model/SizeStatisticsTask.h"
 #include "panels/ConsolePanel.h"
 #include "panels/HistogramWidget.h"
 #include "panels/SizePanel.h"
@@ -34,9 +36,44 @@
 #include "support/StudioFixtures.h"
 #include "support/StudioTestMain.h"
 #include "support/TestData.h"
+#include "tools/EditToolbar.h"
 
 using namespace harley;
 using namespace harley::ui;
+
+namespace {
+
+// The test's own count of the panel's statistics: the cells' edges as vertex pairs, each once, and how many
+// have a length over h at the midpoint within [0.7, 1.4]; with the share line the panel starts with.
+struct OwnShare {
+  std::size_t edges = 0;
+  std::size_t within = 0;
+  QString text;
+};
+
+OwnShare ownShare(const Mesh& mesh, const SizeField& field) {
+  std::set<std::pair<VertexId, VertexId>> edges;
+  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (!mesh.isCell(t)) continue;
+    for (int i = 0; i < 3; ++i) {
+      const VertexId a = mesh.triangle(t).v[i], b = mesh.triangle(t).v[(i + 1) % 3];
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  }
+  OwnShare own;
+  own.edges = edges.size();
+  for (const auto& [u, v] : edges) {
+    const Point2 a = mesh.point(u), b = mesh.point(v);
+    const double r = std::hypot(b.x - a.x, b.y - a.y) / field.sizeAt({(a.x + b.x) / 2, (a.y + b.y) / 2});
+    own.within += r >= 0.7 && r <= 1.4;
+  }
+  own.text = QString("%1% of the %2 edges within [0.7, 1.4] of h")
+                 .arg(100.0 * double(own.within) / double(own.edges), 0, 'f', 1)
+                 .arg(own.edges);
+  return own;
+}
+
+}  // namespace
 
 class SizePanelTest : public QObject, public test::StudioWindowFixture {
   Q_OBJECT
@@ -293,37 +330,22 @@ class SizePanelTest : public QObject, public test::StudioWindowFixture {
     window_->operationSettings()->setRefine(refine);
     QTest::mouseClick(child<QAbstractButton>("sizeRefine"), Qt::LeftButton);
     waitForJob();
-    window_->sizeFieldTask()->waitForField();  // the statistics follow the field
+    window_->sizeFieldTask()->waitForField();            // the statistics follow the field
+    window_->sizeStatisticsTask()->waitForStatistics();  // computed on their own worker
     QVERIFY2(window_->consolePanel()->transcript().contains("Refine to size: "),
              qPrintable(window_->consolePanel()->transcript()));
-    // The test's own count: the cells' edges as vertex pairs, length over h at the midpoint.
     const Domain& domain = window_->document()->domain();
-    const Mesh& mesh = domain.mesh;
     const auto field = buildSizeField(settings().spec, domain);
-    std::map<std::pair<VertexId, VertexId>, bool> edges;
-    for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
-      if (!mesh.isCell(t)) continue;
-      for (int i = 0; i < 3; ++i) {
-        const VertexId a = mesh.triangle(t).v[i], b = mesh.triangle(t).v[(i + 1) % 3];
-        edges[{std::min(a, b), std::max(a, b)}] = true;
-      }
-    }
-    std::size_t within = 0;
-    for (const auto& [e, unused] : edges) {
-      const Point2 a = mesh.point(e.first), b = mesh.point(e.second);
-      const double r = std::hypot(b.x - a.x, b.y - a.y) / field->sizeAt({(a.x + b.x) / 2, (a.y + b.y) / 2});
-      within += r >= 0.7 && r <= 1.4;
-    }
-    const QString expected = QString("%1% of the %2 edges within [0.7, 1.4] of h")
-                                 .arg(100.0 * double(within) / double(edges.size()), 0, 'f', 1)
-                                 .arg(edges.size());
+    const OwnShare own = ownShare(domain.mesh, *field);
+    const QString expected = own.text;
+    const std::size_t within = own.within;
     const auto* sizePanel = window_->findChild<SizePanel*>();
     QVERIFY(sizePanel);
     QVERIFY2(sizePanel->shareText().startsWith(expected),
              qPrintable(sizePanel->shareText() + " / " + expected));
-    QVERIFY(double(within) / double(edges.size()) > 0.9);
+    QVERIFY(double(within) / double(own.edges) > 0.9);
     const std::vector<std::size_t>& counts = sizePanel->histogram()->counts();
-    QCOMPARE(std::accumulate(counts.begin(), counts.end(), std::size_t(0)), edges.size());
+    QCOMPARE(std::accumulate(counts.begin(), counts.end(), std::size_t(0)), own.edges);
     QCOMPARE(counts[2] + counts[3] + counts[4] + counts[5], within);  // the window's four bins
     QVERIFY(window_->consolePanel()->transcript().contains(expected));
 
@@ -341,8 +363,35 @@ class SizePanelTest : public QObject, public test::StudioWindowFixture {
     auto numbers = QRegularExpression("[\\])] (\\d+)").globalMatch(printed.output.section("length / h: ", 1));
     while (numbers.hasNext()) printedCounts.push_back(numbers.next().captured(1).toULongLong());
     QCOMPARE(printedCounts.size(), std::size(kSizeRatioBins));
-    QCOMPARE(std::accumulate(printedCounts.begin(), printedCounts.end(), std::size_t(0)), edges.size());
+    QCOMPARE(std::accumulate(printedCounts.begin(), printedCounts.end(), std::size_t(0)), own.edges);
     QCOMPARE(printedCounts[2] + printedCounts[3] + printedCounts[4] + printedCounts[5], within);
+  }
+
+  // The statistics are computed on a worker, not in the change that asks for them: right after an edit the
+  // panel says they are being computed, then shows the edited mesh's, which the test counts itself.
+  void statisticsArriveOffTheGuiThread() {
+    openCase3();
+    QVERIFY(window_->runCommandToEnd("attractor", {"curve:2:0.02:0.1:0.5:2"}));
+    window_->sizeFieldTask()->waitForField();
+    SizeStatisticsTask* statistics = window_->sizeStatisticsTask();
+    statistics->waitForStatistics();
+    const auto* sizePanel = window_->findChild<SizePanel*>();
+    const auto field = buildSizeField(settings().spec, window_->document()->domain());
+    const OwnShare before = ownShare(window_->document()->domain().mesh, *field);
+    QVERIFY2(sizePanel->shareText().startsWith(before.text), qPrintable(sizePanel->shareText()));
+    QVERIFY(statistics->ratios() && statistics->ratios()->ratios.size() == before.edges);
+
+    QVERIFY(window_->editing()->controller()->insertVertex({3.1416, 2.7183}).ok());
+    QVERIFY(statistics->isBusy());
+    QVERIFY(!statistics->ratios());
+    QCOMPARE(sizePanel->shareText(), QString("Computing the statistics…"));
+    QVERIFY(!sizePanel->histogram()->isVisible());
+    statistics->waitForStatistics();
+    const OwnShare after = ownShare(window_->document()->domain().mesh, *field);
+    QCOMPARE(after.edges, before.edges + 3);  // a vertex inside a cell: three new edges
+    QVERIFY2(sizePanel->shareText().startsWith(after.text),
+             qPrintable(sizePanel->shareText() + " / " + after.text));
+    QCOMPARE(statistics->ratios()->within, after.within);
   }
 };
 

@@ -22,6 +22,7 @@
 #include "model/OperationSettings.h"
 #include "model/PartitionState.h"
 #include "model/SizeFieldTask.h"
+#include "model/SizeStatisticsTask.h"
 #include "render/MeshView.h"
 #include "vtk/MeshToVtk.h"
 
@@ -379,6 +380,7 @@ void addExports(CommandRegistry& r, MainWindow& w) {
     const QString path = a.text("FILE");
     // The document's picture, not the one before it (a large mesh's is built on a worker, as h is).
     w.sizeFieldTask()->deliverNow();
+    w.sizeStatisticsTask()->deliverNow();  // the Size panel's statistics of that field
     w.view()->waitForScene(true);
     const QImage image = w.grab().toImage();
     if (image.isNull() || !image.save(path, "PNG"))

@@ -177,6 +177,11 @@ void SizePanel::showStatistics(const EdgeSizeRatios* ratios) {
   histogram_->setBins(sizeRatioCounts(ratios->ratios), labels);
 }
 
+void SizePanel::showStatisticsPending() {
+  histogram_->setVisible(false);
+  share_->setText(tr("Computing the statistics…"));
+}
+
 QString SizePanel::shareText() const { return share_->text(); }
 
 void SizePanel::rowsEdited() {

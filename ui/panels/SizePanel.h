@@ -57,6 +57,8 @@ class SizePanel : public QWidget {
   /// The mesh's edges against the field: the share within [0.7, 1.4] of h and the histogram of length / h
   /// (null: no mesh or no field, nothing shown).
   void showStatistics(const EdgeSizeRatios* ratios);
+  /// The statistics are being computed (off the GUI thread): says so until showStatistics().
+  void showStatisticsPending();
   const HistogramWidget* histogram() const { return histogram_; }
   QString shareText() const;
 
