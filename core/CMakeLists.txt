@@ -108,6 +108,7 @@ add_library(harley_core STATIC
   pipeline/SolverMeshInput.cpp
   pipeline/SolverFormats.cpp
   pipeline/MeshFormats.cpp
+  pipeline/SolutionFormats.cpp
   pipeline/CgnsFoamFormats.cpp
   pipeline/FarFieldText.cpp
   pipeline/SolverMeshOutput.cpp

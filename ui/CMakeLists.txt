@@ -17,6 +17,7 @@ add_library(harley_vtk STATIC
   vtk/IncrementalUpdate.cpp
   vtk/VtkSolutionReader.cpp
   vtk/VtkSolutionWriter.cpp
+  vtk/VtkSolutionFormats.cpp
 )
 target_include_directories(harley_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(harley_vtk PUBLIC harley_core ${VTK_LIBRARIES})

@@ -1,57 +1,36 @@
 #include "SolutionByExtension.h"
 
-#include <cctype>
-#include <cstring>
-
-#include "io/PointSolution.h"
-#include "io/RestartCsv.h"
-#include "io/SolutionFile.h"
-#include "util/Errors.h"
+#include "pipeline/SolutionFormats.h"
 #ifdef HARLEY_WITH_VTK
-#include "vtk/VtkSolutionReader.h"
-#include "vtk/VtkSolutionWriter.h"
+#include "vtk/VtkSolutionFormats.h"
 #endif
 
 namespace harley::cli {
 
 namespace {
 
-bool endsWith(const std::string& path, const char* ext) {
-  std::string lower = path;
-  for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return lower.size() > std::strlen(ext) && lower.ends_with(ext);
+// The formats chosen from by a name's extension (a HARLEY solution file for any other name); without VTK
+// the engine's, which refuse a .vtu or .vtk with that reason.
+const pipeline::SolutionFormatRegistry& solutionFormats() {
+#ifdef HARLEY_WITH_VTK
+  static const pipeline::SolutionFormatRegistry formats = vtkio::allSolutionFormats();
+#else
+  static const pipeline::SolutionFormatRegistry formats = pipeline::coreSolutionFormats();
+#endif
+  return formats;
 }
 
 }  // namespace
 
 Solution readSolutionByExtension(const std::string& path, const Grid& grid, double gamma, PointForm* form) {
-  if (form) *form = PointForm::Conservative;
-  if (endsWith(path, ".csv")) return matchToGrid(readRestartCsv(path), grid.points);
-  if (endsWith(path, ".vtu") || endsWith(path, ".vtk")) {
-#ifdef HARLEY_WITH_VTK
-    const PointSolution file = vtkio::readVtkSolution(path, gamma);
-    if (form) *form = file.form;
-    return matchToGrid(file, grid.points);
-#else
-    (void)gamma;
-    throw InputError(path, 0, "reading a solution from a VTK file needs a build with VTK");
-#endif
-  }
-  return readSolutionFile(path);
+  pipeline::SolutionInput read = solutionFormats().forReading(path).read(path, grid.points, gamma, nullptr);
+  if (form) *form = read.form;
+  return std::move(read.solution);
 }
 
 void writeSolutionByExtension(const std::string& path, const Grid& grid, const Solution& solution,
                               const SolutionEncoding& encoding, PointForm form, double gamma) {
-  if (endsWith(path, ".csv")) return writeRestartCsv(path, grid.points, solution.values);
-  if (endsWith(path, ".vtu")) {
-#ifdef HARLEY_WITH_VTK
-    return vtkio::writeVtkSolution(path, grid, solution.values, form, gamma);
-#else
-    (void)form;
-    throw OutputError("cannot write " + path + ": a VTK solution needs a build with VTK");
-#endif
-  }
-  writeSolutionFile(path, solution, encoding);
+  solutionFormats().forWriting(path).write(path, {&grid, &solution, encoding, form, gamma});
 }
 
 }  // namespace harley::cli

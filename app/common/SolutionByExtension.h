@@ -2,7 +2,8 @@
 // A flow solution for a grid, read (and written) by the file's extension (`-is` of harley, `--l1-error` of
 // harley-field): another solver's point data (SU2's restart_flow.csv, a .vtu or .vtk as SU2 or OpenFOAM's
 // foamToVTK writes it) matched to the grid's points by coordinates, or else a HARLEY solution file
-// (formats.md section 3). One reader for both programs, so they agree on what a solution file is.
+// (formats.md section 3). Both programs choose from the one registry of solution formats
+// (pipeline/SolutionFormats.h, with VTK's: vtk/VtkSolutionFormats.h), which the studio uses too.
 #include <string>
 
 #include "io/Grid.h"

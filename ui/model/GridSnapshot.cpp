@@ -2,18 +2,15 @@
 
 #include <QString>
 #include <filesystem>
-#include <optional>
 
 #include "domain/DomainFromGrid.h"
 #include "io/GridFile.h"
 #include "io/MarkerFile.h"
-#include "io/PointSolution.h"
-#include "io/RestartCsv.h"
-#include "io/SolutionFile.h"
 #include "model/Fields.h"
+#include "pipeline/SolutionFormats.h"
 #include "pipeline/SolverMeshInput.h"
 #include "solution/SolutionCheck.h"
-#include "vtk/VtkSolutionReader.h"
+#include "vtk/VtkSolutionFormats.h"
 
 namespace harley::ui {
 
@@ -31,21 +28,10 @@ DocumentCopy snapshotOf(const Grid& grid, std::vector<Marker> markers, ProgressO
   return snapshot;
 }
 
-bool hasExtension(const std::string& path, const char* extension) {
-  return QString::fromStdString(path).endsWith(QLatin1String(extension), Qt::CaseInsensitive);
-}
-
-bool isPointSolution(const std::string& path) {
-  return hasExtension(path, ".csv") || hasExtension(path, ".vtu") || hasExtension(path, ".vtk");
-}
-
-// Another solver's solution at its own points, in the grid's order (as `harley -is` reads one), or null.
-std::optional<Solution> readPointSolution(std::span<const Point2> gridPoints, const std::string& path,
-                                          double gamma) {
-  if (!isPointSolution(path)) return std::nullopt;
-  const bool csv = hasExtension(path, ".csv");
-  return matchToGrid(csv ? readRestartCsv(path) : vtkio::readVtkSolution(path, gamma),
-                     std::vector<Point2>(gridPoints.begin(), gridPoints.end()));
+// The solution formats open-solution chooses from by the file's extension, as harley -is does.
+const pipeline::SolutionFormat& solutionFormatOf(const std::string& path) {
+  static const pipeline::SolutionFormatRegistry formats = vtkio::allSolutionFormats();
+  return formats.forReading(path);
 }
 
 }  // namespace
@@ -71,7 +57,7 @@ DocumentCopy readSolverMeshSnapshot(const std::string& path, ProgressObserver* o
 
 std::vector<Point2> pointsToMatch(const DocumentView& mesh, const std::string& path) {
   std::vector<Point2> points;  // mesh vertex i is grid point i
-  if (!isPointSolution(path) || !mesh.mesh) return points;
+  if (!solutionFormatOf(path).atItsOwnPoints() || !mesh.mesh) return points;
   points.reserve(mesh.gridPointCount);
   for (std::size_t i = 0; i < mesh.gridPointCount; ++i) points.push_back(mesh.mesh->point(VertexId(i)));
   return points;
@@ -86,8 +72,10 @@ std::shared_ptr<SolutionState> readSolutionFor(std::span<const Point2> gridPoint
                                                std::size_t gridPoints, std::size_t meshVertices,
                                                const std::string& path, ProgressObserver* observer) {
   auto state = std::make_shared<SolutionState>();
-  std::optional<Solution> fromPoints = readPointSolution(gridPointCoordinates, path, state->gamma);
-  Solution solution = fromPoints ? std::move(*fromPoints) : readSolutionFile(path, observer);
+  Solution solution =
+      solutionFormatOf(path)
+          .read(path, {gridPointCoordinates.begin(), gridPointCoordinates.end()}, state->gamma, observer)
+          .solution;
   if (observer) {
     observer->progress("Checking the solution", 0, 0);
     if (observer->cancelRequested()) throw OperationCancelled();
