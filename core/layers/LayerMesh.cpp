@@ -19,7 +19,7 @@ namespace {
 using VertexPair = std::pair<VertexId, VertexId>;
 
 // Every layer point, column by column, by the one insertion mechanism; vertexOf gets their ids.
-void insertPoints(Domain& domain, const LayerPlan& plan, LayerMeshResult& result) {
+void insertPoints(Domain& domain, const LayerPlan& plan, LayerMeshResult& result, ProgressTicker& ticker) {
   Mesh& mesh = domain.mesh;
   Inserter inserter(mesh, SwapCriterion::MinMax);
   result.vertexOf.resize(plan.walls.size());
@@ -41,7 +41,7 @@ void insertPoints(Domain& domain, const LayerPlan& plan, LayerMeshResult& result
         const Inserter::Result r = inserter.insertAt(p, where);
         ids.push_back(r.vertex);
         hint = r.triangle;
-        ++result.pointsInserted;
+        ticker.tick(++result.pointsInserted);
       }
     }
   }
@@ -60,23 +60,34 @@ TriangleId leftOf(const Mesh& mesh, VertexId u, VertexId w) {
 
 }  // namespace
 
-LayerMeshResult insertLayers(Domain& domain, const LayerPlan& plan, SwapCriterion outerCriterion) {
-  LayerMeshResult result;
-  insertPoints(domain, plan, result);
-  Mesh& mesh = domain.mesh;
-
-  // Recover every side of every cell (a quadrilateral's four, a triangle's three).
-  std::vector<VertexPair> made;
+LayerMeshResult insertLayers(Domain& domain, const LayerPlan& plan, SwapCriterion outerCriterion,
+                             ProgressObserver* observer) {
   std::vector<std::pair<std::size_t, LayerCell>> cells;
   for (std::size_t w = 0; w < plan.walls.size(); ++w)
     for (std::uint32_t a = 0; a < plan.walls[w].columns.size(); ++a)
       forEachRegionCell(plan.walls[w], a, [&](const LayerCell& cell) { cells.push_back({w, cell}); });
-  for (const auto& [w, cell] : cells)
+  std::size_t points = 0;
+  for (const WallLayerPlan& wall : plan.walls)
+    for (const LayerColumn& c : wall.columns) points += c.layers;
+  // The work: each point, then each cell's sides; about a hundred reports whatever the size.
+  const std::size_t total = points + cells.size();
+  ProgressTicker ticker(observer, kLayerInsertStage, total, std::max<std::size_t>(1, total / 128));
+
+  LayerMeshResult result;
+  insertPoints(domain, plan, result, ticker);
+  Mesh& mesh = domain.mesh;
+
+  // Recover every side of every cell (a quadrilateral's four, a triangle's three).
+  std::vector<VertexPair> made;
+  std::size_t done = points;
+  for (const auto& [w, cell] : cells) {
     for (int k = 0; k < cell.count; ++k) {
       const std::vector<VertexPair> m = recoverConstrainedEdge(
           mesh, vertexAt(result, w, cell.corner[k]), vertexAt(result, w, cell.corner[(k + 1) % cell.count]));
       made.insert(made.end(), m.begin(), m.end());
     }
+    ticker.tick(++done);
+  }
 
   // The layer's triangles as they stand now: those left of each cell's first side, and for a
   // quadrilateral left of its third too.
@@ -124,6 +135,7 @@ LayerMeshResult insertLayers(Domain& domain, const LayerPlan& plan, SwapCriterio
     }
   }
   std::sort(result.cells.cells.begin(), result.cells.cells.end());
+  ticker.finish();
   return result;
 }
 

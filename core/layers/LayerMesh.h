@@ -14,6 +14,7 @@
 #include "domain/DomainTriangulation.h"
 #include "layers/LayerPlan.h"
 #include "triangulate/SwapCriterion.h"
+#include "util/Progress.h"
 
 namespace harley {
 
@@ -32,7 +33,11 @@ struct LayerMeshResult {
 };
 
 /// Inserts `plan` into `domain` (the plan made over this domain). Throws std::logic_error if a planned
-/// point falls outside the domain or on a curve, which the plan's exact checks rule out.
-LayerMeshResult insertLayers(Domain& domain, const LayerPlan& plan, SwapCriterion outerCriterion);
+/// point falls outside the domain or on a curve, which the plan's exact checks rule out. `observer` is
+/// told of the points inserted and the cells' sides recovered (stage kLayerInsertStage, of their sum) and
+/// polled for Cancel: OperationCancelled leaves `domain` valid but part-layered, so a caller that must keep
+/// its domain gives a copy (pipeline::growBoundaryLayers does).
+LayerMeshResult insertLayers(Domain& domain, const LayerPlan& plan, SwapCriterion outerCriterion,
+                             ProgressObserver* observer = nullptr);
 
 }  // namespace harley

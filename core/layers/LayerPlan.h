@@ -17,6 +17,10 @@
 
 namespace harley {
 
+/// The progress stages of a boundary layer: its planning's rounds, then its points and cells put in.
+inline constexpr const char* kLayerPlanStage = "Planning the boundary layer";
+inline constexpr const char* kLayerInsertStage = "Boundary layer";
+
 /// Why a column stopped where it did (the first rule that held it).
 enum class LayerStop : std::uint8_t {
   Requested,  ///< the number of layers or the thickness asked for

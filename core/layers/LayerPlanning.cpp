@@ -331,7 +331,8 @@ double rayDistanceToCurves(const Domain& domain, VertexId wall, const Point2& p,
   return best;
 }
 
-LayerPlan planLayers(const Domain& domain, const LayerSpec& spec, const SizeField* size) {
+LayerPlan planLayers(const Domain& domain, const LayerSpec& spec, const SizeField* size,
+                     ProgressObserver* observer) {
   LayerPlan plan;
   plan.firstHeight = spec.firstHeight;
   plan.growth = spec.growth;
@@ -347,7 +348,11 @@ LayerPlan planLayers(const Domain& domain, const LayerSpec& spec, const SizeFiel
     plan.walls.push_back(std::move(wall));
   }
   // Folds, collisions and steps, until none is left: every cut lowers a column, so this ends.
-  for (;;) {
+  for (std::size_t round = 0;; ++round) {
+    if (observer) {
+      observer->progress(kLayerPlanStage, round, 0);
+      if (observer->cancelRequested()) throw OperationCancelled();
+    }
     for (WallLayerPlan& wall : plan.walls) levelNeighbours(wall);
     std::vector<Cut> cuts = foldedCells(domain.mesh, plan);
     LayerStop why = LayerStop::Fold;

@@ -18,12 +18,15 @@
 #include "layers/LayerPlan.h"
 #include "layers/LayerSpec.h"
 #include "size/SizeField.h"
+#include "util/Progress.h"
 
 namespace harley {
 
 /// The plan of `spec`'s layers over `domain` (spec valid: pipeline/BoundaryLayers.cpp checks it). `size`
-/// is the outer size field, or null.
-LayerPlan planLayers(const Domain& domain, const LayerSpec& spec, const SizeField* size);
+/// is the outer size field, or null. `observer` is told of each round of cuts (stage kLayerPlanStage, of an
+/// unknown total) and polled for Cancel there (OperationCancelled; the domain is only read).
+LayerPlan planLayers(const Domain& domain, const LayerSpec& spec, const SizeField* size,
+                     ProgressObserver* observer = nullptr);
 
 /// The distance from p along the unit direction d to the nearest curve segment of `domain` that does not
 /// end at `wall` (+infinity when the ray meets none).

@@ -117,7 +117,7 @@ double firstLayerHeight(const BoundaryLayerRequest& r) {
 }
 
 BoundaryLayerOutcome growBoundaryLayers(Domain& domain, const BoundaryLayerRequest& request,
-                                        const SizeField* size) {
+                                        const SizeField* size, ProgressObserver* observer) {
   BoundaryLayerOutcome outcome;
   outcome.firstHeight = firstLayerHeight(request);
   checkLayerValues(request, domain.curves.size());
@@ -128,13 +128,15 @@ BoundaryLayerOutcome growBoundaryLayers(Domain& domain, const BoundaryLayerReque
   spec.maxLayers = request.maxLayers;
   spec.thickness = request.thicknessGiven ? request.thickness : 0.0;
   spec.fanPerPi = request.fanPerPi;
-  outcome.plan = planLayers(domain, spec, size);
+  outcome.plan = planLayers(domain, spec, size, observer);
   checkFit(request, domain, outcome.plan);
-  LayerMeshResult mesh = insertLayers(domain, outcome.plan, request.outerCriterion);
+  Domain layered = domain;  // the input stays whole until the layer is complete (a Cancel midway)
+  LayerMeshResult mesh = insertLayers(layered, outcome.plan, request.outerCriterion, observer);
   outcome.cells = std::make_shared<const LayerCells>(std::move(mesh.cells));
   outcome.vertexOf = std::move(mesh.vertexOf);
   for (const WallLayerPlan& wall : outcome.plan.walls) outcome.walls.push_back(summaryOf(wall));
-  outcome.statistics = layerStatistics(domain.mesh, outcome.vertexOf, *outcome.cells);
+  outcome.statistics = layerStatistics(layered.mesh, outcome.vertexOf, *outcome.cells);
+  domain = std::move(layered);
   return outcome;
 }
 

@@ -18,6 +18,7 @@
 #include "layers/LayerStatistics.h"
 #include "size/SizeField.h"
 #include "triangulate/SwapCriterion.h"
+#include "util/Progress.h"
 
 namespace harley::pipeline {
 
@@ -78,8 +79,11 @@ void checkLayerValues(const BoundaryLayerRequest& request, std::size_t curveCoun
 
 /// Checks the request against `domain` (ImpossibleRequest naming the option, and the curve, for a bad
 /// value, a curve the domain does not have, or layers that cannot fit), then grows the layers into it.
-/// `size`: the outer size field, or null (then the fronts stop at the wall's own spacing).
+/// `size`: the outer size field, or null (then the fronts stop at the wall's own spacing). `observer` is
+/// told of the planning's rounds and of the points and cells put in (layers/LayerPlanning.h's stages) and
+/// polled for Cancel: OperationCancelled (or any other failure) leaves `domain` as it was, since the layer
+/// goes into a copy that replaces it only when complete.
 BoundaryLayerOutcome growBoundaryLayers(Domain& domain, const BoundaryLayerRequest& request,
-                                        const SizeField* size);
+                                        const SizeField* size, ProgressObserver* observer = nullptr);
 
 }  // namespace harley::pipeline

@@ -24,7 +24,9 @@
 
 #include "MainWindow.h"
 #include "commands/CommandRegistry.h"
+#include "layers/LayerPlan.h"
 #include "model/EngineJob.h"
+#include "model/LayerOperation.h"
 #include "model/LayerState.h"
 #include "model/OperationSettings.h"
 #include "panels/ConsolePanel.h"
@@ -370,6 +372,44 @@ class LayerStudioTest : public QObject, public test::StudioWindowFixture {
     QVERIFY(imageOf(window_->document()->domain().mesh) == before);
     QVERIFY(!window_->document()->state().layers);
     QCOMPARE(panel()->reportText(), QString("No boundary layer in the mesh."));
+  }
+
+  // The layer worker's observer follows the growth (the job's progress bar moves through the points and
+  // cells, to their total) and a Cancel from it stops the growth midway: OperationCancelled, which leaves
+  // the document its mesh, and the copy given unchanged.
+  void theLayerWorkerReportsProgressAndStopsAtCancel() {
+    openSquares();
+    type("layers 1");
+    type("first-height 0.002");
+    type("growth 1.25");
+    type("max-layers 6");
+    const DocumentCopy current = window_->document()->copy();
+    const pipeline::BoundaryLayerRequest request = settings().request(current.state.criterion);
+    struct Follower : ProgressObserver {
+      std::vector<std::pair<std::size_t, std::size_t>> inserted;  // done, total
+      std::size_t cancelAfter = 0;                                // 0: never
+      void progress(std::string_view stage, std::size_t done, std::size_t total) override {
+        if (stage == kLayerInsertStage) inserted.push_back({done, total});
+      }
+      bool cancelRequested() const override { return cancelAfter && inserted.size() >= cancelAfter; }
+    };
+    Follower follow;
+    const MeshOutcome grown = growLayersSnapshot(current, request, std::nullopt, follow);
+    QVERIFY(grown.snapshot.state.layers);
+    QVERIFY2(follow.inserted.size() >= 10, qPrintable(QString::number(follow.inserted.size())));
+    for (std::size_t k = 1; k < follow.inserted.size(); ++k)
+      QVERIFY(follow.inserted[k].first >= follow.inserted[k - 1].first);
+    QCOMPARE(follow.inserted.back().first, follow.inserted.back().second);
+
+    const MeshImage before = imageOf(current.domain.mesh);
+    Follower cancel;
+    cancel.cancelAfter = 3;
+    QVERIFY_THROWS_EXCEPTION(OperationCancelled, growLayersSnapshot(current, request, std::nullopt, cancel));
+    QCOMPARE(cancel.inserted.size(), std::size_t(3));
+    QVERIFY(cancel.inserted.back().first < cancel.inserted.back().second);
+    QVERIFY(imageOf(current.domain.mesh) == before);
+    QVERIFY(imageOf(window_->document()->domain().mesh) == before);
+    QVERIFY(!window_->document()->state().layers);
   }
 
   // Smoothing keeps the layer (its points are ends of constrained edges); an edit by hand drops it, and its

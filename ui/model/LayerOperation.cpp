@@ -2,6 +2,7 @@
 
 #include <QObject>
 
+#include "layers/LayerPlan.h"
 #include "model/LayerState.h"
 #include "size/BuildSizeField.h"
 #include "util/Errors.h"
@@ -11,13 +12,13 @@ namespace harley::ui {
 MeshOutcome growLayersSnapshot(const DocumentCopy& current, const pipeline::BoundaryLayerRequest& request,
                                const std::optional<SizeSpec>& size, ProgressObserver& observer) {
   Domain domain = current.domain;
-  observer.progress("Boundary layer", 0, 1);
+  observer.progress(kLayerPlanStage, 0, 0);
   std::shared_ptr<const GradedSizeField> field;
   if (size && !size->empty()) field = buildSizeField(*size, domain);
   if (observer.cancelRequested()) throw OperationCancelled();
-  const pipeline::BoundaryLayerOutcome grown = pipeline::growBoundaryLayers(domain, request, field.get());
-  if (observer.cancelRequested()) throw OperationCancelled();
-  observer.progress("Boundary layer", 1, 1);
+  // The growth reports its planning's rounds and its points and cells, and stops at a Cancel.
+  const pipeline::BoundaryLayerOutcome grown =
+      pipeline::growBoundaryLayers(domain, request, field.get(), &observer);
   auto layers = std::make_shared<LayerState>();
   layers->cells = grown.cells;
   layers->firstHeight = grown.firstHeight;

@@ -16,7 +16,8 @@ namespace harley::ui {
 
 /// Grows the layer `request` asks for in the snapshot's domain. Throws ImpossibleRequest (the engine's
 /// message, naming the option and the curve) for a request the domain cannot take; OperationCancelled
-/// when Cancel was asked before the layer went in (the document then keeps its mesh).
+/// when Cancel was asked before the layer was complete (the document then keeps its mesh). `observer`
+/// follows the growth: its planning's rounds, then its points and cells (layers/LayerPlan.h's stages).
 MeshOutcome growLayersSnapshot(const DocumentCopy& current, const pipeline::BoundaryLayerRequest& request,
                                const std::optional<SizeSpec>& size, ProgressObserver& observer);
 
