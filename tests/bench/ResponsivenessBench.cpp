@@ -38,6 +38,8 @@
 #include "model/EditController.h"
 #include "model/EngineJob.h"
 #include "model/Fields.h"
+#include "model/SizeFieldTask.h"
+#include "model/SizeStatisticsTask.h"
 #include "panels/AdaptPanel.h"
 #include "panels/QualityPanel.h"
 #include "render/MeshView.h"
@@ -395,6 +397,23 @@ int main(int argc, char** argv) {
     const ExportFigures g = exportFile(window, ExportKind::Grid, "export-grid", out, asJob, stalls);
     std::printf("%-34s %8.2fs %11.0f ms\n",
                 asJob ? "export-grid command (job)" : "exportNow grid (GUI thread)", g.written, g.stall);
+  }
+  // The Size panel's statistics: a part given to the size field of the grid opened, whose field is built
+  // (model/SizeFieldTask) and then the ratios of the mesh's edges to it computed (model/SizeStatisticsTask)
+  // on workers, the panel showing them when they arrive.
+  {
+    stalls.reset();
+    QElapsedTimer t;
+    t.start();
+    window.runCommandToEnd("size-max", {"0.002"});
+    const double call = milliseconds(t);
+    waitUntil([&] { return !window.sizeFieldTask()->isBusy(); });
+    const double field = seconds(t);
+    waitUntil([&] { return window.sizeStatisticsTask()->ratios() != nullptr; });
+    std::printf(
+        "size-max 0.002 (field, statistics on workers): the call %.0f ms, the field %.2fs, "
+        "the statistics %.2fs, longest stall %.0f ms\n",
+        call, field, seconds(t), stalls.longestMs());
   }
   // Region refinement of a box holding about 4% of the cells, to a 30-degree minimum angle: at once on the
   // GUI thread, and as the studio now makes it (the edit on a copy by the worker, then its step redone on
