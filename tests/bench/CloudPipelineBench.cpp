@@ -1,6 +1,9 @@
 // The whole `harley -i FILE -o OUT` run on a point cloud (Case 1: reading, triangulating, the grid's
-// numbering, writing) with 1 and with 2 threads, against CGAL 5.5's Delaunay_triangulation_2 range insert
-// of the same points on one core, measured in the same run (issue 20 item 5).
+// numbering, writing) with 1 and with 2 threads, against two references on one core, measured in the same
+// run (issue 20 item 5): CGAL 5.5's Delaunay_triangulation_2 range insert of the same points alone, and the
+// same whole job done with CGAL as its users write it (the file read by std::ifstream >>, dt.insert of the
+// range with each point's index as its vertex's info, the vertices and triangles written as text by
+// std::ofstream <<, 17 digits, 1-based indices). Both ratios are printed.
 //
 //   harley_bench_cloud_pipeline [--n N = 1000000] [--reps K = 3] [--no-cgal] [--dir DIR = /tmp] [--phases]
 //
@@ -14,10 +17,14 @@
 // wall time by steady_clock round fork and wait, CPU time (user + system) and peak resident set from
 // wait4's rusage. CGAL's child generates the points, builds its own copies, and only then starts its clock
 // (wall and CPU from getrusage round dt.insert alone); its peak includes the points, harley's the file's
-// text. The grids written with 1 and 2 threads are compared: same sizes, and whether the bytes are equal.
+// text. The CGAL whole job is a forked child too (no exec: it pays no program start, harley does), timed like
+// harley from fork to wait. It writes less than harley (the points and the triangles, about half the
+// bytes of the grid file's points, edges and boundary). The grids written with 1 and 2 threads are
+// compared: same sizes, and whether the bytes are equal.
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,7 +36,9 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <iomanip>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/GridFile.h"
@@ -43,6 +52,9 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Delaunay = CGAL::Delaunay_triangulation_2<Kernel>;
+using IndexedVertex = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>;
+using IndexedDelaunay = CGAL::Delaunay_triangulation_2<
+    Kernel, CGAL::Triangulation_data_structure_2<IndexedVertex, CGAL::Triangulation_face_base_2<Kernel>>>;
 using Clock = std::chrono::steady_clock;
 
 struct Measure {
@@ -115,6 +127,51 @@ Measure runCgal(std::size_t n) {
   m.ok = read(fds[0], &m, sizeof m) == static_cast<ssize_t>(sizeof m);
   close(fds[0]);
   waitpid(pid, nullptr, 0);
+  return m;
+}
+
+// The whole job with CGAL on one core, as a CGAL user writes it: read the point file (formats.md section 1,
+// a cloud: "0", the count, the pairs) with std::ifstream >>, insert the range with each point's index as
+// its vertex's info, write "V T", the V points and the T triangles (1-based vertex numbers) as text.
+// Returns false when the file is not a point cloud or a stream fails.
+bool cgalWholeJob(const std::string& input, const std::string& output) {
+  std::ifstream in(input);
+  std::size_t curves = 1, count = 0;
+  if (!(in >> curves >> count) || curves != 0) return false;
+  std::vector<std::pair<Kernel::Point_2, std::uint32_t>> points;
+  points.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    double x = 0.0, y = 0.0;
+    if (!(in >> x >> y)) return false;
+    points.emplace_back(Kernel::Point_2(x, y), static_cast<std::uint32_t>(k));
+  }
+  IndexedDelaunay dt;
+  dt.insert(points.begin(), points.end());
+  std::ofstream out(output);
+  out << std::setprecision(17);
+  out << points.size() << ' ' << dt.number_of_faces() << '\n';
+  for (const auto& [p, index] : points) out << p.x() << ' ' << p.y() << '\n';
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    out << f->vertex(0)->info() + 1 << ' ' << f->vertex(1)->info() + 1 << ' ' << f->vertex(2)->info() + 1
+        << '\n';
+  out.close();
+  return static_cast<bool>(out) && dt.number_of_faces() > 0;
+}
+
+// The CGAL whole job in a forked child, timed as harley is: fork to wait, CPU and peak from wait4.
+Measure runCgalWholeJob(const std::string& input, const std::string& output) {
+  std::fflush(stdout);
+  const auto start = Clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) _exit(cgalWholeJob(input, output) ? 0 : 1);
+  int status = 0;
+  struct rusage usage {};
+  wait4(pid, &status, 0, &usage);
+  Measure m;
+  m.wall = std::chrono::duration<double>(Clock::now() - start).count();
+  m.cpu = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  m.peakMiB = double(usage.ru_maxrss) / 1024.0;
+  m.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   return m;
 }
 
@@ -209,11 +266,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf("n = %zu, best of %d; load average %.2f at the start\n", n, reps, loadAverage());
-  Measure one, two, reference;
+  const std::string outCgal = dir + "/harley-bench-cloud-cgal.txt";
+  Measure one, two, reference, wholeJob;
   for (int r = 0; r < reps; ++r) {
     one.keepBest(runHarley(input, out1, 1));
     two.keepBest(runHarley(input, out2, 2));
-    if (cgal) reference.keepBest(runCgal(n));
+    if (cgal) {
+      reference.keepBest(runCgal(n));
+      wholeJob.keepBest(runCgalWholeJob(input, outCgal));
+    }
   }
   std::printf("%-26s %9s %9s %9s\n", "run", "wall s", "CPU s", "peak MiB");
   std::printf("%-26s %9.3f %9.3f %9.1f\n", "harley --threads 1", one.wall, one.cpu, one.peakMiB);
@@ -221,10 +282,18 @@ int main(int argc, char** argv) {
   if (cgal) {
     std::printf("%-26s %9.3f %9.3f %9.1f\n", "CGAL dt.insert, 1 core", reference.wall, reference.cpu,
                 reference.peakMiB);
+    std::printf("%-26s %9.3f %9.3f %9.1f\n", "CGAL whole job, 1 core", wholeJob.wall, wholeJob.cpu,
+                wholeJob.peakMiB);
     std::printf(
-        "harley 2 threads / CGAL: wall %.2f, CPU %.2f;  harley 1 thread / CGAL: wall %.2f, CPU %.2f\n",
+        "harley 2 threads / CGAL dt.insert: wall %.2f, CPU %.2f;  harley 1 thread / CGAL dt.insert: wall "
+        "%.2f, CPU %.2f\n",
         two.wall / reference.wall, two.cpu / reference.cpu, one.wall / reference.wall,
         one.cpu / reference.cpu);
+    std::printf(
+        "harley 2 threads / CGAL whole job: wall %.2f, CPU %.2f;  harley 1 thread / CGAL whole job: wall "
+        "%.2f, CPU %.2f\n",
+        two.wall / wholeJob.wall, two.cpu / wholeJob.cpu, one.wall / wholeJob.wall, one.cpu / wholeJob.cpu);
+    std::remove(outCgal.c_str());
   }
   const std::string g1 = fileText(out1), g2 = fileText(out2);
   std::printf("grids: %zu and %zu bytes, %s; load average %.2f at the end\n", g1.size(), g2.size(),
@@ -232,5 +301,5 @@ int main(int argc, char** argv) {
               loadAverage());
   std::remove(out1.c_str());
   std::remove(out2.c_str());
-  return one.ok && two.ok && reference.ok ? 0 : 1;
+  return one.ok && two.ok && reference.ok && wholeJob.ok ? 0 : 1;
 }
