@@ -61,6 +61,7 @@ add_library(harley_core STATIC
   io/Lexer.cpp
   io/AtomicFile.cpp
   io/PointFile.cpp
+  io/ParallelFileRead.cpp
   io/PointPairsParallel.cpp
   io/GridFile.cpp
   io/SolutionFile.cpp

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "util/Errors.h"
+#include "util/Parallel.h"
 
 namespace harley {
 
@@ -263,6 +264,10 @@ std::string readTextFile(const std::string& path) {
   return text;
 }
 
-InputText::InputText(const std::string& path) : copy_(readTextFile(path)) {}
+InputText::InputText(const std::string& path) {
+  // Below this size one thread reads as fast (a 10^6-point file is about 40 MB).
+  constexpr std::size_t kParallelReadBytes = std::size_t{8} << 20;
+  if (!readFileInParallel(path, threadCount(), kParallelReadBytes, bytes_)) copy_ = readTextFile(path);
+}
 
 }  // namespace harley

@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "geometry/CoordinateRange.h"
+#include "io/ParallelFileRead.h"
 
 namespace harley {
 
@@ -139,13 +140,15 @@ class Lexer {
 std::string readTextFile(const std::string& path);
 
 /// The content of an input file for parsing, read into memory. (Mapping the file would spare the copy, but
-/// a file truncated by another process while mapped kills the reader with SIGBUS; a copy cannot.)
+/// a file truncated by another process while mapped kills the reader with SIGBUS; a copy cannot.) A large
+/// regular file is read on every thread (io/ParallelFileRead.h), any other in order by readTextFile.
 class InputText {
  public:
   explicit InputText(const std::string& path);
-  std::string_view text() const { return copy_; }
+  std::string_view text() const { return bytes_.data ? bytes_.text() : std::string_view(copy_); }
 
  private:
+  FileBytes bytes_;
   std::string copy_;
 };
 

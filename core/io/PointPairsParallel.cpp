@@ -27,17 +27,19 @@ std::vector<std::size_t> chunkStarts(std::string_view text, std::size_t parts, s
 
 struct Chunk {
   std::vector<Point2> points;
-  std::vector<std::size_t> lines;  // lines within the chunk, from 1
+  std::vector<std::size_t> lines;  // file lines for the first chunk, lines within the chunk from 1 for others
   std::size_t newlines = 0;
   bool plain = true;
 };
 
 // Reads one chunk's pairs as the sequential reader does; any trouble only marks the chunk not plain.
-void readChunk(std::string_view text, Chunk& chunk) {
+// `firstLine` is the line the chunk's text starts on (1 for a chunk whose place is not yet known), `room`
+// how many pairs to reserve.
+void readChunk(std::string_view text, std::size_t firstLine, std::size_t room, Chunk& chunk) {
   chunk.newlines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-  chunk.points.reserve(text.size() / 24 + 1);
-  chunk.lines.reserve(text.size() / 24 + 1);
-  Lexer lexer(text, std::string(), 1);
+  chunk.points.reserve(room);
+  chunk.lines.reserve(room);
+  Lexer lexer(text, std::string(), firstLine);
   const auto none = [] { return std::string(); };
   try {
     while (!lexer.atEnd()) {
@@ -55,6 +57,9 @@ void readChunk(std::string_view text, Chunk& chunk) {
   }
 }
 
+// Pairs a chunk of `bytes` bytes may hold, to reserve: a 17-digit pair takes about 40 bytes.
+std::size_t roomFor(std::size_t bytes) { return bytes / 24 + 1; }
+
 }  // namespace
 
 bool readPairsInParallel(std::string_view text, std::size_t firstLine, std::size_t expected,
@@ -63,9 +68,17 @@ bool readPairsInParallel(std::string_view text, std::size_t firstLine, std::size
   const std::vector<std::size_t> starts = chunkStarts(text, parts, minChunkBytes);
   const std::size_t count = starts.size() - 1;
   if (count < 2) return false;
+  // The first chunk reads straight into the result's arrays, reserved for the whole declared count (a
+  // count the reader checked against the file's size), so only the later chunks are copied after it.
   std::vector<Chunk> chunks(count);
-  runParts(count,
-           [&](std::size_t k) { readChunk(text.substr(starts[k], starts[k + 1] - starts[k]), chunks[k]); });
+  runParts(count, [&](std::size_t k) {
+    const std::string_view part = text.substr(starts[k], starts[k + 1] - starts[k]);
+    if (k == 0) {
+      readChunk(part, firstLine, std::max(expected, roomFor(part.size())), chunks[0]);
+    } else {
+      readChunk(part, 1, roomFor(part.size()), chunks[k]);
+    }
+  });
 
   std::size_t total = 0;
   for (const Chunk& c : chunks) {
@@ -74,17 +87,30 @@ bool readPairsInParallel(std::string_view text, std::size_t firstLine, std::size
   }
   if (expected == 0 ? total == 0 : total != expected) return false;
 
-  out.points.resize(total);
-  out.lines.resize(total);
   std::vector<std::size_t> offsets(count + 1, 0), lineBase(count, firstLine);
   for (std::size_t k = 0; k < count; ++k) {
     offsets[k + 1] = offsets[k] + chunks[k].points.size();
     if (k + 1 < count) lineBase[k + 1] = lineBase[k] + chunks[k].newlines;
   }
-  runParts(count, [&](std::size_t k) {
-    const Chunk& c = chunks[k];
-    std::copy(c.points.begin(), c.points.end(), out.points.begin() + static_cast<std::ptrdiff_t>(offsets[k]));
-    for (std::size_t i = 0; i < c.lines.size(); ++i) out.lines[offsets[k] + i] = c.lines[i] - 1 + lineBase[k];
+  out.points = std::move(chunks[0].points);
+  out.lines = std::move(chunks[0].lines);
+  out.points.resize(total);
+  out.lines.resize(total);
+  // The later chunks' pairs, [offsets[1], total), copied in equal shares, one per thread.
+  const std::size_t later = total - offsets[1];
+  runParts(count, [&](std::size_t part) {
+    std::size_t i = offsets[1] + partBegin(later, count, part);
+    const std::size_t end = offsets[1] + partBegin(later, count, part + 1);
+    std::size_t k = 1;
+    while (i < end) {
+      while (offsets[k + 1] <= i) ++k;
+      const Chunk& c = chunks[k];
+      const std::size_t stop = std::min(end, offsets[k + 1]);
+      for (; i < stop; ++i) {
+        out.points[i] = c.points[i - offsets[k]];
+        out.lines[i] = c.lines[i - offsets[k]] - 1 + lineBase[k];
+      }
+    }
   });
   return true;
 }
