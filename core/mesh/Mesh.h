@@ -130,6 +130,17 @@ class Mesh {
     infiniteTriangle_ = infiniteTriangle;
   }
 
+  /// Gives its arrays to the caller, leaving the mesh empty: for an assembly made in a mesh's own arrays
+  /// (the parallel merge builds the whole triangulation in the left half's), handed back by assign().
+  void releaseArrays(std::vector<Point2>& points, std::vector<TriangleId>& vertexTriangle,
+                     std::vector<Triangle>& triangles, std::vector<std::uint8_t>& flags) {
+    points = std::move(points_);
+    vertexTriangle = std::move(vertexTriangle_);
+    triangles = std::move(triangles_);
+    flags = std::move(flags_);
+    *this = Mesh();
+  }
+
   // ---- editing (core/edit: undo, vertex removal) ----
   /// Drops the vertices from `count` on. No triangle or hint may refer to them any more.
   void truncateVertices(std::size_t count) {

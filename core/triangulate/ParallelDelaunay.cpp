@@ -82,6 +82,8 @@ void triangulateHalf(std::span<const Point2> input, double xm, ProgressObserver*
   TriangulationOptions options;
   options.observer = observer;
   options.threads = 1;
+  // The merge assembles the whole in the left half's arrays: room for all of it, so they never move.
+  if (half.side == Side::Left) options.reserveVertices = input.size();
   try {
     half.dt = triangulatePointCloud(half.points, options);
   } catch (const GeometryError&) {
@@ -102,24 +104,55 @@ void triangulateHalf(std::span<const Point2> input, double xm, ProgressObserver*
   half.triangulated = true;
 }
 
-// The assembly under construction: the final triangles of both sides and the merged ones, their edges to a
-// triangle of another group still open (kNoId) until matched.
+// The assembly under construction, in the left half's own arrays: L's final triangles where DT(L) left
+// them, the merged ones in DT(L)'s other slots and after its last, R's final ones after those; edges to a
+// triangle of another group are still open (kNoId) until matched.
 struct Assembly {
   std::vector<Point2> points;
   std::vector<Triangle> triangles;
   std::vector<TriangleId> vertexTriangle;
+  std::vector<std::uint8_t> flags;
   std::vector<std::pair<TriangleId, int>> open;  // edges whose neighbour is in another group
 };
 
-// Copies a side's final triangles to `first`, first + 1, ... (vertex ids shifted by `offset`), keeping the
+// L's final triangles stay in their slots: their links to slots that are not final are opened, their
+// corners' hints set to them. Returns the open edges.
+std::vector<std::pair<TriangleId, int>> keepLeftFinal(const Half& left, Assembly& out) {
+  std::vector<std::pair<TriangleId, int>> open;
+  for (TriangleId t = 0; t < left.isFinal.size(); ++t) {
+    if (!left.isFinal[t]) continue;
+    Triangle& T = out.triangles[t];
+    for (int i = 0; i < 3; ++i) {
+      if (!left.isFinal[T.n[i]]) {
+        T.n[i] = kNoId;
+        open.push_back({t, i});
+      }
+      out.vertexTriangle[T.v[i]] = t;
+    }
+  }
+  return open;
+}
+
+// The slot of the j-th triangle placed after L's final ones (the merged ones first, then R's final ones):
+// DT(L)'s slots that are not final, in order, then those after DT(L)'s last.
+struct Places {
+  std::vector<TriangleId> free;
+  std::size_t leftSlots = 0;
+  TriangleId operator()(std::size_t j) const {
+    return static_cast<TriangleId>(j < free.size() ? free[j] : leftSlots + (j - free.size()));
+  }
+};
+
+// Copies R's final triangles to places first, first + 1, ... (vertex ids shifted by `offset`), keeping the
 // links between final triangles and listing the other edges as open. Returns the open edges.
-std::vector<std::pair<TriangleId, int>> copyFinal(const Half& half, VertexId offset, TriangleId first,
-                                                  Assembly& out) {
+std::vector<std::pair<TriangleId, int>> copyRightFinal(const Half& half, VertexId offset,
+                                                       const Places& places, std::size_t first,
+                                                       Assembly& out) {
   const Mesh& mesh = half.dt.mesh;
   std::vector<TriangleId> newId(mesh.triangleSlotCount(), kNoId);
-  TriangleId next = first;
+  std::size_t next = first;
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
-    if (half.isFinal[t]) newId[t] = next++;
+    if (half.isFinal[t]) newId[t] = places(next++);
   std::vector<std::pair<TriangleId, int>> open;
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
     if (!half.isFinal[t]) continue;
@@ -190,10 +223,12 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
   const Half& right = halves[1];
   if (!left.triangulated || !right.triangulated) return std::nullopt;
 
-  // Every vertex, L's then R's; S, the corners of the non-final triangles, triangulated again.
+  // Every vertex, L's then R's, in L's arrays; S, the corners of the non-final triangles, triangulated
+  // again.
   const auto leftCount = static_cast<VertexId>(left.dt.mesh.vertexCount());
+  const std::size_t leftSlots = left.dt.mesh.triangleSlotCount();
   Assembly out;
-  out.points = left.dt.mesh.points();
+  halves[0].dt.mesh.releaseArrays(out.points, out.vertexTriangle, out.triangles, out.flags);
   out.points.insert(out.points.end(), right.dt.mesh.points().begin(), right.dt.mesh.points().end());
   std::vector<VertexId> sVertices;
   for (const Half* half : {&left, &right})
@@ -216,10 +251,14 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
   const auto toGlobal = [&](VertexId v) { return v == kInfiniteVertex ? v : global[v]; };
 
   // The merged triangles: DT(S)'s ghosts (its hull is the whole hull: every hull vertex of a side is in S)
-  // and its real triangles that are not final on their own side, which the side's copy already holds.
+  // and its real triangles that are not final on their own side, which the side's part already holds.
+  // They and R's final triangles take DT(L)'s slots that are not final, then the slots after its last.
+  Places places;
+  places.leftSlots = leftSlots;
+  for (TriangleId t = 0; t < leftSlots; ++t)
+    if (!left.isFinal[t]) places.free.push_back(t);
   std::vector<TriangleId> sNewId(sMesh.triangleSlotCount(), kNoId);
-  const std::size_t leftFinal = finalCount(left), rightFinal = finalCount(right);
-  TriangleId next = static_cast<TriangleId>(leftFinal);
+  std::size_t merged = 0;
   bool spoil = options.spoilMergeForTesting;
   for (TriangleId t = 0; t < sMesh.triangleSlotCount(); ++t) {
     const Triangle& T = sMesh.triangle(t);
@@ -235,16 +274,19 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
         continue;
       }
     }
-    sNewId[t] = next++;
+    sNewId[t] = places(merged++);
   }
-  const std::size_t total = next + rightFinal;
+  const std::size_t placed = merged + finalCount(right);
+  if (placed < places.free.size()) return std::nullopt;  // DT(L)'s spare slots outnumber the rest: never
+  const std::size_t total = leftSlots + (placed - places.free.size());
   if (total >= kNoId) return std::nullopt;
   out.triangles.resize(total);
+  out.flags.assign(total, 0);
   out.vertexTriangle.assign(out.points.size(), kNoId);
 
   std::array<std::vector<std::pair<TriangleId, int>>, 2> openOfSide;
   runParts(2, [&](std::size_t k) {
-    openOfSide[k] = k == 0 ? copyFinal(left, 0, 0, out) : copyFinal(right, leftCount, next, out);
+    openOfSide[k] = k == 0 ? keepLeftFinal(left, out) : copyRightFinal(right, leftCount, places, merged, out);
   });
   std::vector<std::pair<TriangleId, int>> mergedEdges;
   TriangleId ghost = kNoId;
@@ -289,7 +331,7 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
   result.mergePoints = sVertices.size();
   result.path = TriangulationPath::Halves;
   result.mesh.assign(std::move(out.points), std::move(out.vertexTriangle), std::move(out.triangles),
-                     std::vector<std::uint8_t>(total, 0), ghost);
+                     std::move(out.flags), ghost);
   return result;
 }
 

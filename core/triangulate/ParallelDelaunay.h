@@ -18,9 +18,12 @@
 /// locally Delaunay by the exact incircle predicate. When a check fails (or a half cannot be triangulated,
 /// being collinear), it answers nothing and the caller triangulates the points in order.
 ///
-/// Vertices are numbered L's first (in L's insertion order), then R's; the triangles are L's final ones,
-/// the merged ones and the hull's ghosts, then R's final ones. On inputs in general position the cells are
-/// the sequential run's (the Delaunay triangulation is unique); with cocircular points either is Delaunay.
+/// The whole is assembled in DT(L)'s own arrays (reserved for all the points when L is triangulated, so
+/// nothing is copied but R's part): vertices are numbered L's first (in L's insertion order), then R's; L's
+/// final triangles keep their slots, and the merged ones (the hull's ghosts among them), then R's final
+/// ones, take DT(L)'s other slots in order and then the slots after its last. On inputs in general position
+/// the cells are the sequential run's (the Delaunay triangulation is unique); with cocircular points either
+/// is Delaunay.
 
 #include <optional>
 #include <span>

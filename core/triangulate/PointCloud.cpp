@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -48,7 +49,8 @@ PointCloudTriangulation triangulateInOrder(std::span<const Point2> points,
   PointCloudTriangulation result;
   result.vertexOfInput.assign(n, kNoId);
   Mesh& mesh = result.mesh;
-  mesh.reserve(n, 2 * n + 16);
+  const std::size_t room = std::max(n, options.reserveVertices);
+  mesh.reserve(room, 2 * room + 16);
   for (std::size_t k : first) result.vertexOfInput[order[k]] = mesh.addVertex(points[order[k]]);
   TriangleId hint = Inserter::makeFirstTriangle(mesh, 0, 1, 2);
 

@@ -28,6 +28,9 @@ struct TriangulationOptions {
   /// exactly (triangulate/ParallelDelaunay.h); MinMax and the file order are made in order.
   unsigned threads = 0;
   std::size_t parallelFromPoints = 100000;
+  /// The mesh's arrays are reserved for at least this many vertices (and twice as many triangles), so that
+  /// the parallel merge can assemble the whole in the left half's arrays without moving them.
+  std::size_t reserveVertices = 0;
   /// For the test of the fallback only: the merge drops one triangle, so its own check must fail and the
   /// triangulation be made in order.
   bool spoilMergeForTesting = false;
