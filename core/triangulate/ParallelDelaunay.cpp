@@ -206,10 +206,16 @@ bool locallyDelaunay(const Assembly& out, TriangleId t, int i) {
 std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point2> points,
                                                            const TriangulationOptions& options) {
   const std::size_t n = points.size();
-  std::vector<double> xs(n);
-  for (std::size_t k = 0; k < n; ++k) xs[k] = points[k].x;
-  std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(n / 2), xs.end());
-  const double xm = xs[n / 2];
+  // The cut at the median x of an even sample of about kMedianSample points: any cut gives the exact
+  // result (the halves only need points on both sides), and the sample's median splits within about 1% of
+  // the middle, for a fraction of the time of the whole median, which the second thread would wait for.
+  constexpr std::size_t kMedianSample = 4096;
+  const std::size_t stride = std::max<std::size_t>(1, n / kMedianSample);
+  std::vector<double> xs;
+  xs.reserve(n / stride + 1);
+  for (std::size_t k = 0; k < n; k += stride) xs.push_back(points[k].x);
+  std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(xs.size() / 2), xs.end());
+  const double xm = xs[xs.size() / 2];
   xs = {};
 
   std::array<Half, 2> halves;

@@ -2,16 +2,17 @@
 /// \file ParallelDelaunay.h
 /// The Delaunay triangulation of a point cloud on two threads (issue 20 item 5), exact.
 ///
-/// The points are cut at the median x, xm: L holds those with x < xm, R those with x >= xm, and DT(L) and
-/// DT(R) are made at once, each by the one insertion loop (triangulatePointCloud in order). A triangle of
-/// DT(L) whose circumcircle lies strictly left of the line x = xm holds no point of R either, so it is a
-/// triangle of DT(L u R): it is *final* (likewise right of the line for R). The test is conservative: when
-/// rounding could matter it says "not final", which only makes the merge do more. Every other triangle of
-/// DT(L u R) has its three corners in S, the corners of the non-final triangles (ghosts included): a vertex
-/// p all of whose triangles are final has its Voronoi cell in L, the hull of their circumcentres, strictly
-/// left of the line, and since c.x + |c - p| is convex in c and below xm at each circumcentre, every circle
-/// through p centred in that cell, so every empty circle through p, is strictly left of the line too.
-/// So DT(S) is made, and its triangles that are not final on their own side join the final ones.
+/// The points are cut at xm, the median x of an even sample of them: L holds those with x < xm, R those with
+/// x >= xm, and DT(L) and DT(R) are made at once, each by the one insertion loop (triangulatePointCloud in
+/// order). A triangle of DT(L) whose circumcircle lies strictly left of the line x = xm holds no point of R
+/// either, so it is a triangle of DT(L u R): it is *final* (likewise right of the line for R). The test is
+/// conservative: when rounding could matter it says "not final", which only makes the merge do more. Every
+/// other triangle of DT(L u R) has its three corners in S, the corners of the non-final triangles (ghosts
+/// included): a vertex p all of whose triangles are final has its Voronoi cell in L, the hull of their
+/// circumcentres, strictly left of the line, and since c.x + |c - p| is convex in c and below xm at each
+/// circumcentre, every circle through p centred in that cell, so every empty circle through p, is strictly
+/// left of the line too. So DT(S) is made, and its triangles that are not final on their own side join the
+/// final ones.
 ///
 /// The merge checks itself before it answers: every edge of the assembly is met from both sides, the cell
 /// count is Euler's (2V - H - 2 for H hull edges), and every edge with a merged triangle on a side is
