@@ -35,6 +35,10 @@ bool readRange(int fd, char* data, std::size_t begin, std::size_t end) {
 bool readFileInParallel(const std::string& path, std::size_t parts, std::size_t minBytes, FileBytes& out) {
   out = {};
   if (parts < 2) return false;
+  // Only a regular file is opened here: opening a FIFO and closing it again would end its writer's
+  // connection before the fallback reader opens it (and could hand that reader another file).
+  struct stat named {};
+  if (::stat(path.c_str(), &named) != 0 || !S_ISREG(named.st_mode)) return false;
   Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
   if (file.fd < 0) return false;
   struct stat status {};

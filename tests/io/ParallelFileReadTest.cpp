@@ -1,6 +1,10 @@
 // A large file read on several threads (issue 20 item 5): the same bytes as the reading in order for every
 // share, and a refusal, so that the reading in order speaks, for what it cannot take.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/inotify.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <random>
 #include <string>
@@ -52,6 +56,30 @@ TEST(ParallelFileRead, RefusesWhatTheReadingInOrderMustTakeOrExplain) {
   EXPECT_EQ(read.size, 0u);
   EXPECT_TRUE(readFileInParallel(small, 2, 1, read));
   EXPECT_EQ(read.text(), "0\n3\n0 0\n1 0\n0 1\n");
+}
+
+// A FIFO is refused without being opened: opening and closing it would end its writer's connection before
+// the reader in order opens it (the studio's open-solution from a pipe got the file renamed over the FIFO,
+// or its writer a SIGPIPE). The test holds the FIFO open for reading and writing, so an open by the reader
+// would not block, and watches the path for opens.
+TEST(ParallelFileRead, RefusesAFifoWithoutOpeningIt) {
+  const std::string dir = test::scratchDirectory("ParallelFileReadFifo");
+  const std::string fifo = dir + "/pipe";
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int held = ::open(fifo.c_str(), O_RDWR | O_NONBLOCK);
+  ASSERT_GE(held, 0);
+  const int watch = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  ASSERT_GE(watch, 0);
+  ASSERT_GE(::inotify_add_watch(watch, fifo.c_str(), IN_OPEN), 0);
+  FileBytes read;
+  EXPECT_FALSE(readFileInParallel(fifo, 2, 0, read));
+  alignas(inotify_event) char events[4096];
+  const ssize_t got = ::read(watch, events, sizeof events);
+  EXPECT_LT(got, 0) << "the FIFO was opened";
+  ::close(watch);
+  ::close(held);
+  ::unlink(fifo.c_str());
 }
 
 // Through InputText, which every reader of a large file uses: a file above its 8 MB threshold read with
