@@ -743,7 +743,7 @@ TEST(EditHistory, AMarkerChangeKeepsOnlyTheMarkersAndSwapsBack) {
   const std::vector<Marker> before = f.d.markers;
   const DomainImage mesh = f.snap();
   std::vector<Marker> named = before;
-  named[1] = Marker{"airfoil", MarkerKind::Wall};
+  named[1] = Marker{"airfoil", MarkerKind::Wall, ""};
   EditResult r = f.editor.setMarkers(named);
   ASSERT_TRUE(r.ok() && r.step);
   EXPECT_EQ(r.kind, EditKind::SetMarkers);

@@ -121,8 +121,11 @@ TEST(SizeSmoothing, NoMoveTakesACellBelowTheAngleToKeep) {
   for (bool keep : {true, false}) {
     Refined r = refinedSquare(0.04, 32);
     const Mesh& m = r.domain.mesh;
-    for (TriangleId t = 0; t < m.triangleSlotCount(); ++t)
-      if (m.isCell(t)) ASSERT_GE(smallestAngle(m, t), 32 - 1e-9);
+    for (TriangleId t = 0; t < m.triangleSlotCount(); ++t) {
+      if (m.isCell(t)) {
+        ASSERT_GE(smallestAngle(m, t), 32 - 1e-9);
+      }
+    }
     SizeSmoothingOptions options;
     options.keepAngle = keep ? 32 : 1e-6;
     smoothToSize(r.domain.mesh, *r.field, options);

@@ -117,9 +117,10 @@ void expectFoamOrdering(const std::string& dir, std::size_t cells) {
   ASSERT_EQ(m.owner.size(), m.faces.size());
   for (std::size_t f = 0; f < m.neighbour.size(); ++f) {
     EXPECT_LT(m.owner[f], m.neighbour[f]) << "face " << f;
-    if (f > 0)
+    if (f > 0) {
       EXPECT_TRUE(std::pair(m.owner[f - 1], m.neighbour[f - 1]) < std::pair(m.owner[f], m.neighbour[f]))
           << "face " << f << " out of upper-triangular order";
+    }
   }
   std::vector<Vec3> centre(cells, {0, 0, 0});
   std::vector<int> corners(cells, 0), faceCount(cells, 0);

@@ -131,7 +131,9 @@ class SizeCommandsTest : public QObject, public test::StudioWindowFixture {
     applySizeOption("attractor", "curve:1:0.01:0.1:0.5:2", spec);
     applySizeOption("size-disc", "0.1,0.2,0.3:0.04:0.5", spec);
     applySizeOption("grading", "1.1", spec);
-    window_->operationSettings()->setSize({spec});
+    SizeSettings settings;
+    settings.spec = spec;
+    window_->operationSettings()->setSize(settings);
     OperationSettings other;
     other.setFromJson(window_->operationSettings()->toJson());
     QCOMPARE(sizeFieldText(other.size().spec), sizeFieldText(spec));

@@ -67,8 +67,6 @@ DomainImage imageOf(const Domain& d) {
   return image;
 }
 
-bool samePoint(const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; }
-
 }  // namespace
 
 class SolverStudioTest : public QObject, public test::StudioWindowFixture {
