@@ -98,9 +98,11 @@ std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_
                             int grownStarts = 0, int maxPasses = 12);
 
 /// How many grown starts the partition driver gives refineBisection for a sub-graph of `subGraphVertices`
-/// of a graph of `graphVertices`, when PartitionOptions::refinementStarts is `starts`: all of them up to
-/// 20,000 vertices, proportionally fewer (at least one) up to 100,000, none above, and none at all when the
-/// whole graph has more than 200,000 vertices (so that large partitions take no longer).
+/// of a graph of `graphVertices`, when PartitionOptions::refinementStarts is `starts`: all of them on a graph
+/// of up to 20,000 vertices; on a larger graph `starts` x 20,000 / graphVertices, and for a sub-graph above
+/// 20,000 vertices that x 20,000 / subGraphVertices again (at least one); none on a sub-graph above 100,000,
+/// and none at all when the whole graph has more than 200,000 vertices (so that large partitions take no
+/// longer).
 int grownStartsFor(std::uint32_t graphVertices, std::uint32_t subGraphVertices, int starts);
 
 /// The part of every vertex by METIS 5.1 (METIS_PartGraphRecursive or METIS_PartGraphKway), with the

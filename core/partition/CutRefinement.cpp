@@ -34,7 +34,7 @@ constexpr std::uint32_t kBand = 64;
 constexpr std::uint32_t kWholeGraphLimit = 100000;
 // At most this many V-cycles.
 constexpr int kMaxCycles = 6;
-// Sub-graphs of at most this many vertices get all the grown starts asked for; larger ones (up to
+// Graphs and sub-graphs of at most this many vertices get all the grown starts asked for; larger ones (up to
 // kWholeGraphLimit) proportionally fewer, so that the effort per bisection stays about the same.
 constexpr std::uint32_t kFullStartsLimit = 20000;
 // Graphs of more vertices than this get no grown starts at all: their partitions take as long as before.
@@ -172,8 +172,13 @@ std::size_t refineInBand(const DualGraph& graph, std::span<const std::uint32_t> 
 
 int grownStartsFor(std::uint32_t graphVertices, std::uint32_t subGraphVertices, int starts) {
   if (starts <= 0 || graphVertices > kGrownStartsGraphLimit || subGraphVertices > kWholeGraphLimit) return 0;
-  if (subGraphVertices <= kFullStartsLimit) return starts;
-  return std::max(1, static_cast<int>(std::int64_t(starts) * kFullStartsLimit / subGraphVertices));
+  // A graph above kFullStartsLimit vertices gives each of its bisections proportionally fewer starts, so
+  // that the starts cost a level of its recursion about what they cost a graph of that size; a sub-graph
+  // above it fewer again.
+  std::int64_t n = starts;
+  if (graphVertices > kFullStartsLimit) n = n * kFullStartsLimit / graphVertices;
+  if (subGraphVertices > kFullStartsLimit) n = n * kFullStartsLimit / subGraphVertices;
+  return static_cast<int>(std::max<std::int64_t>(1, n));
 }
 
 std::size_t refineBisection(const DualGraph& graph, std::span<const std::uint32_t> weight,

@@ -141,11 +141,15 @@ namespace harley {
 namespace {
 
 TEST(PartitionGrownStarts, EffortScalesDownWithTheSubGraphAndStopsOnLargeGraphs) {
+  // A graph of up to 20,000 vertices (the Walshaw graphs, the held-out shapes): every start.
   EXPECT_EQ(grownStartsFor(10240, 10240, 48), 48);
-  EXPECT_EQ(grownStartsFor(200000, 20000, 48), 48);
-  EXPECT_EQ(grownStartsFor(200000, 40000, 48), 24);
-  EXPECT_EQ(grownStartsFor(200000, 100000, 48), 9);
-  EXPECT_EQ(grownStartsFor(200000, 100000, 2), 1);
+  EXPECT_EQ(grownStartsFor(20000, 20000, 48), 48);
+  EXPECT_EQ(grownStartsFor(20000, 5000, 48), 48);
+  // A larger graph: its bisections proportionally fewer, a larger sub-graph fewer again, at least one.
+  EXPECT_EQ(grownStartsFor(40000, 20000, 48), 24);
+  EXPECT_EQ(grownStartsFor(100000, 10000, 48), 9);
+  EXPECT_EQ(grownStartsFor(100000, 40000, 48), 4);
+  EXPECT_EQ(grownStartsFor(200000, 100000, 48), 1);
   EXPECT_EQ(grownStartsFor(200000, 100001, 48), 0);
   // 10^6 cells: none at any sub-graph size, so the partition's time does not change.
   EXPECT_EQ(grownStartsFor(1000000, 1000, 48), 0);
