@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <unordered_map>
 
 #include "geometry/Predicates.h"
@@ -206,16 +207,37 @@ bool locallyDelaunay(const Assembly& out, TriangleId t, int i) {
 std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point2> points,
                                                            const TriangulationOptions& options) {
   const std::size_t n = points.size();
-  // The cut at the median x of an even sample of about kMedianSample points: any cut gives the exact
-  // result (the halves only need points on both sides), and the sample's median splits within about 1% of
-  // the middle, for a fraction of the time of the whole median, which the second thread would wait for.
+  // The cut at the median x of a sample of about kMedianSample points: any cut gives the exact result (the
+  // halves only need points on both sides), and the sample's median splits within about 1% of the middle,
+  // for a fraction of the time of the whole median, which the second thread would wait for. The sample's
+  // positions are pseudo-random (a fixed sequence, so the cut repeats run to run): an even stride could
+  // fall on one column of points stored row by row (4096 x 4096, say) and put every point on one side.
+  // The sides are counted, and a cut that leaves either under a quarter takes the whole median instead.
   constexpr std::size_t kMedianSample = 4096;
-  const std::size_t stride = std::max<std::size_t>(1, n / kMedianSample);
+  const std::size_t samples = std::min(n, kMedianSample);
   std::vector<double> xs;
-  xs.reserve(n / stride + 1);
-  for (std::size_t k = 0; k < n; k += stride) xs.push_back(points[k].x);
-  std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(xs.size() / 2), xs.end());
-  const double xm = xs[xs.size() / 2];
+  xs.reserve(samples);
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  for (std::size_t k = 0; k < samples; ++k) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    xs.push_back(points[static_cast<std::size_t>((state >> 33) % n)].x);
+  }
+  const auto medianOf = [](std::vector<double>& values) {
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2),
+                     values.end());
+    return values[values.size() / 2];
+  };
+  double xm = medianOf(xs);
+  const auto leftOfCut = static_cast<std::size_t>(
+      std::count_if(points.begin(), points.end(), [xm](const Point2& p) { return p.x < xm; }));
+  if (leftOfCut < n / 4 || n - leftOfCut < n / 4) {
+    xs.resize(n);
+    for (std::size_t k = 0; k < n; ++k) xs[k] = points[k].x;
+    xm = medianOf(xs);
+    // Every point on one side of the whole median (all on one vertical line): no halves to make.
+    if (std::none_of(points.begin(), points.end(), [xm](const Point2& p) { return p.x < xm; }))
+      return std::nullopt;
+  }
   xs = {};
 
   std::array<Half, 2> halves;

@@ -123,6 +123,20 @@ TEST(ParallelDelaunay, DegenerateInputsGiveAValidDelaunayTriangulation) {
   EXPECT_GE(halves, inputs.size() - 3);
 }
 
+// Points stored row by row with a row length that divides n / 4096: an even stride of the cut's sample
+// would see one column only, cut at the smallest x and leave the left half empty (both halves made, then
+// the whole run in order again). The sample's pseudo-random positions, and the count of the sides, keep
+// the halves.
+TEST(ParallelDelaunay, PointsStoredRowByRowAreCutNearTheMiddle) {
+  std::vector<Point2> rows;
+  for (int j = 0; j < 4096; ++j)
+    for (int i = 0; i < 8; ++i) rows.push_back({double(i), double(j)});
+  const PointCloudTriangulation one = run(rows, 1);
+  const PointCloudTriangulation two = run(rows, 2);
+  EXPECT_EQ(two.path, TriangulationPath::Halves);
+  expectDelaunayLikeInOrder(rows, two, one);
+}
+
 TEST(ParallelDelaunay, AMergeThatFailsItsOwnCheckFallsBackToTheRunInOrder) {
   for (std::uint64_t seed : {1u, 2u}) {
     const std::vector<Point2> points = test::uniformPoints(5000, seed);
