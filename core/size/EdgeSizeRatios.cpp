@@ -4,9 +4,15 @@
 
 namespace harley {
 
-EdgeSizeRatios edgeSizeRatios(const Mesh& mesh, const SizeField& field) {
+namespace {
+
+// Every cell's edges as edgeSizeRatios counts them; nothing once `stop` (when given) is set.
+std::optional<EdgeSizeRatios> ratiosUnlessStopped(const Mesh& mesh, const SizeField& field,
+                                                  const std::atomic<bool>* stop) {
+  constexpr TriangleId kPollEvery = 4096;
   EdgeSizeRatios out;
   for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
+    if (stop && t % kPollEvery == 0 && stop->load(std::memory_order_relaxed)) return std::nullopt;
     if (!mesh.isCell(t)) continue;
     const Triangle& tri = mesh.triangle(t);
     for (int i = 0; i < 3; ++i) {
@@ -21,6 +27,17 @@ EdgeSizeRatios edgeSizeRatios(const Mesh& mesh, const SizeField& field) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+EdgeSizeRatios edgeSizeRatios(const Mesh& mesh, const SizeField& field) {
+  return *ratiosUnlessStopped(mesh, field, nullptr);
+}
+
+std::optional<EdgeSizeRatios> edgeSizeRatios(const Mesh& mesh, const SizeField& field,
+                                             const std::atomic<bool>& stop) {
+  return ratiosUnlessStopped(mesh, field, &stop);
 }
 
 }  // namespace harley

@@ -4,7 +4,9 @@
 /// over h at its midpoint; the share of edges within [0.7, 1.4] of their size, which harley prints after a
 /// size refinement and the studio's quality report shows with the ratios' histogram.
 
+#include <atomic>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "mesh/Mesh.h"
@@ -25,5 +27,11 @@ struct EdgeSizeRatios {
 /// The ratios of every edge of `mesh`'s cells: an edge between two cells counts once, an edge of one cell
 /// (on a curve) once.
 EdgeSizeRatios edgeSizeRatios(const Mesh& mesh, const SizeField& field);
+
+/// The same on a worker that may be told to stop: `stop` is polled every few thousand cells, and nothing is
+/// returned once it is set (a 10^6-cell mesh takes most of a second, which an edit waiting for the worker
+/// to end would otherwise wait for).
+std::optional<EdgeSizeRatios> edgeSizeRatios(const Mesh& mesh, const SizeField& field,
+                                             const std::atomic<bool>& stop);
 
 }  // namespace harley

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <utility>
@@ -63,6 +64,40 @@ TEST(EdgeSizeRatios, NoCellsNoShare) {
   const EdgeSizeRatios r = edgeSizeRatios(Mesh{}, field);
   EXPECT_TRUE(r.ratios.empty());
   EXPECT_EQ(r.share(), 0.0);
+}
+
+// The worker's form: the plain result while not told to stop; nothing once told, also when told midway
+// (the field sets the flag at its 100th size, and the loop must notice it at its next poll).
+class StoppingField final : public SizeField {
+ public:
+  explicit StoppingField(std::atomic<bool>& stop) : stop_(stop) {}
+  double sizeAt(const Point2& p) const override {
+    if (++calls_ == 100) stop_ = true;
+    return 0.05 + 0.04 * p.x + 0.01 * p.y;
+  }
+
+ private:
+  std::atomic<bool>& stop_;
+  mutable int calls_ = 0;
+};
+
+TEST(EdgeSizeRatios, AWorkerToldToStopGetsNothing) {
+  const std::vector<Point2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const Domain d =
+      triangulateDomain({square}, {true}, test::uniformPoints(20000, 8, 0.01, 0.99), DomainOptions{});
+  ASSERT_GT(d.mesh.triangleSlotCount(), 3 * 4096u);
+  const LinearField field;
+  std::atomic<bool> stop = false;
+  const std::optional<EdgeSizeRatios> whole = edgeSizeRatios(d.mesh, field, stop);
+  ASSERT_TRUE(whole.has_value());
+  const EdgeSizeRatios plain = edgeSizeRatios(d.mesh, field);
+  EXPECT_EQ(whole->ratios, plain.ratios);
+  EXPECT_EQ(whole->within, plain.within);
+  stop = true;
+  EXPECT_FALSE(edgeSizeRatios(d.mesh, field, stop).has_value());
+  std::atomic<bool> later = false;
+  const StoppingField stopping(later);
+  EXPECT_FALSE(edgeSizeRatios(d.mesh, stopping, later).has_value());
 }
 
 }  // namespace

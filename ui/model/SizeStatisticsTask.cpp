@@ -10,8 +10,11 @@ SizeStatisticsTask::~SizeStatisticsTask() { task_->finish(); }
 
 void SizeStatisticsTask::request(const Mesh* mesh, std::shared_ptr<const GradedSizeField> field) {
   ratios_.reset();
-  task_->run([this, mesh, field = std::move(field)](const std::atomic<bool>&) -> std::function<void()> {
-    auto ratios = std::make_shared<const EdgeSizeRatios>(edgeSizeRatios(*mesh, *field));
+  task_->run([this, mesh, field = std::move(field)](const std::atomic<bool>& stop) -> std::function<void()> {
+    // A stopped run (superseded, or the document about to change) ends at once, delivering nothing.
+    std::optional<EdgeSizeRatios> computed = edgeSizeRatios(*mesh, *field, stop);
+    if (!computed) return {};
+    auto ratios = std::make_shared<const EdgeSizeRatios>(std::move(*computed));
     return [this, ratios] {
       ratios_ = ratios;
       emit ready();
