@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <system_error>
 
@@ -267,7 +269,14 @@ std::string readTextFile(const std::string& path) {
 InputText::InputText(const std::string& path) {
   // Below this size one thread reads as fast (a 10^6-point file is about 40 MB).
   constexpr std::size_t kParallelReadBytes = std::size_t{8} << 20;
-  if (!readFileInParallel(path, threadCount(), kParallelReadBytes, bytes_)) copy_ = readTextFile(path);
+  // A thread for every 4 MB at most: on a machine of many cores a file just over the threshold is not cut
+  // into slivers of a few kilobytes, each a thread's start.
+  constexpr std::size_t kBytesPerThread = std::size_t{4} << 20;
+  std::error_code unknown;
+  const std::uintmax_t size = std::filesystem::file_size(path, unknown);
+  const std::size_t parts =
+      unknown ? 1 : std::min<std::size_t>(threadCount(), std::max<std::uintmax_t>(1, size / kBytesPerThread));
+  if (!readFileInParallel(path, parts, kParallelReadBytes, bytes_)) copy_ = readTextFile(path);
 }
 
 }  // namespace harley

@@ -39,7 +39,8 @@ bool readFileInParallel(const std::string& path, std::size_t parts, std::size_t 
   // connection before the fallback reader opens it (and could hand that reader another file).
   struct stat named {};
   if (::stat(path.c_str(), &named) != 0 || !S_ISREG(named.st_mode)) return false;
-  Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  // Non-blocking, so that a FIFO renamed over the path since is not waited for (fstat refuses it below).
+  Descriptor file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   if (file.fd < 0) return false;
   struct stat status {};
   if (::fstat(file.fd, &status) != 0 || !S_ISREG(status.st_mode) || status.st_size <= 0) return false;

@@ -101,6 +101,10 @@ TEST(ParallelFileRead, InputTextReadsALargeFileAlikeWithOneAndTwoThreads) {
     }
   }
   setThreadCount(0);
+  // The file is one the parallel reader takes (so the two-thread text above came from it).
+  FileBytes direct;
+  ASSERT_TRUE(readFileInParallel(path, 2, std::size_t{8} << 20, direct));
+  EXPECT_TRUE(direct.text() == bytes);
   EXPECT_TRUE(texts[0] == bytes);
   EXPECT_TRUE(texts[1] == bytes);
   EXPECT_EQ(messages[1], messages[0]);
