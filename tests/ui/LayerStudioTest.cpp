@@ -401,15 +401,13 @@ class LayerStudioTest : public QObject, public test::StudioWindowFixture {
       QVERIFY(follow.inserted[k].first >= follow.inserted[k - 1].first);
     QCOMPARE(follow.inserted.back().first, follow.inserted.back().second);
 
-    const MeshImage before = imageOf(current.domain.mesh);
+    // The worker's Cancel stops the growth where it is asked. (That the domain given is left as it was is
+    // BoundaryLayerProgressTest's: the worker grows a copy of its snapshot, so no check here could fail.)
     Follower cancel;
     cancel.cancelAfter = 3;
     QVERIFY_THROWS_EXCEPTION(OperationCancelled, growLayersSnapshot(current, request, std::nullopt, cancel));
     QCOMPARE(cancel.inserted.size(), std::size_t(3));
     QVERIFY(cancel.inserted.back().first < cancel.inserted.back().second);
-    QVERIFY(imageOf(current.domain.mesh) == before);
-    QVERIFY(imageOf(window_->document()->domain().mesh) == before);
-    QVERIFY(!window_->document()->state().layers);
   }
 
   // Smoothing keeps the layer (its points are ends of constrained edges); an edit by hand drops it, and its
