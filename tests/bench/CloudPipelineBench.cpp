@@ -71,6 +71,20 @@ struct Measure {
 
 double seconds(const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); }
 
+// Waits for a child forked at `start`: wall time from the fork to its end, CPU time (user + system) and
+// peak resident set from wait4's rusage, and whether it exited with 0.
+Measure waitForChild(pid_t pid, Clock::time_point start) {
+  int status = 0;
+  struct rusage usage {};
+  wait4(pid, &status, 0, &usage);
+  Measure m;
+  m.wall = std::chrono::duration<double>(Clock::now() - start).count();
+  m.cpu = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  m.peakMiB = double(usage.ru_maxrss) / 1024.0;
+  m.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  return m;
+}
+
 // harley as a child process, its standard output to /dev/null.
 Measure runHarley(const std::string& input, const std::string& output, unsigned threads) {
   const std::string threadArg = std::to_string(threads);
@@ -83,15 +97,7 @@ Measure runHarley(const std::string& input, const std::string& output, unsigned 
           threadArg.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  int status = 0;
-  struct rusage usage {};
-  wait4(pid, &status, 0, &usage);
-  Measure m;
-  m.wall = std::chrono::duration<double>(Clock::now() - start).count();
-  m.cpu = seconds(usage.ru_utime) + seconds(usage.ru_stime);
-  m.peakMiB = double(usage.ru_maxrss) / 1024.0;
-  m.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  return m;
+  return waitForChild(pid, start);
 }
 
 // CGAL in a child: the points generated and copied first, then the clock round dt.insert only.
@@ -164,15 +170,7 @@ Measure runCgalWholeJob(const std::string& input, const std::string& output) {
   const auto start = Clock::now();
   const pid_t pid = fork();
   if (pid == 0) _exit(cgalWholeJob(input, output) ? 0 : 1);
-  int status = 0;
-  struct rusage usage {};
-  wait4(pid, &status, 0, &usage);
-  Measure m;
-  m.wall = std::chrono::duration<double>(Clock::now() - start).count();
-  m.cpu = seconds(usage.ru_utime) + seconds(usage.ru_stime);
-  m.peakMiB = double(usage.ru_maxrss) / 1024.0;
-  m.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  return m;
+  return waitForChild(pid, start);
 }
 
 std::string fileText(const std::string& path) {
