@@ -207,6 +207,7 @@ bool locallyDelaunay(const Assembly& out, TriangleId t, int i) {
 std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point2> points,
                                                            const TriangulationOptions& options) {
   const std::size_t n = points.size();
+  if (n < 3) return std::nullopt;  // nothing to halve (and the sample below draws from n points)
   // The cut at the median x of a sample of about kMedianSample points: any cut gives the exact result (the
   // halves only need points on both sides), and the sample's median splits within about 1% of the middle,
   // for a fraction of the time of the whole median, which the second thread would wait for. The sample's
