@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   using namespace harley::cli;
-  harley::app::useHugePagesForLargeBlocks(argv);
+  harley::app::useHugePagesAndKeepFreedMemory(argv);
   std::ios::sync_with_stdio(false);
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {

@@ -45,7 +45,8 @@ RealForm parseHexReal(std::string_view digits, double& value) {
 RealForm parseDecimalReal(std::string_view digits, double& value) {
   std::array<char, 64> shortCopy;
   std::string longCopy;
-  if (digits.find_first_of("dD") != std::string_view::npos) {
+  // A loop, not find_first_of("dD"): that searches the two letters once for every character of the token.
+  if (std::any_of(digits.begin(), digits.end(), [](char c) { return c == 'd' || c == 'D'; })) {
     char* copy = shortCopy.data();
     if (digits.size() > shortCopy.size()) {
       longCopy.assign(digits);

@@ -1,11 +1,11 @@
 #include "io/PointPairsParallel.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstring>
 #include <string>
 
-#include "io/Lexer.h"
-#include "util/Errors.h"
+#include "geometry/CoordinateRange.h"
 #include "util/Parallel.h"
 
 namespace harley {
@@ -32,29 +32,84 @@ struct Chunk {
   bool plain = true;
 };
 
-// Reads one chunk's pairs as the sequential reader does; any trouble only marks the chunk not plain.
-// `firstLine` is the line the chunk's text starts on (1 for a chunk whose place is not yet known), `room`
-// how many pairs to reserve.
+bool isSeparatorByte(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r'; }
+
+// A coordinate in its plain form: an optional sign, then only digits, '.', an exponent (E, or Fortran's D,
+// read as an E) and its sign, the whole token read by std::from_chars to a finite value the predicates
+// decide, as the Lexer reads it. Any other token (a hexadecimal float, a NaN, a number out of range or
+// malformed) is left to the Lexer, which reads or explains it. Returns the token's end, or nullptr.
+const char* scanPlainCoordinate(const char* p, const char* end, double& value) {
+  const char* tokenEnd = p;
+  bool fortran = false;
+  while (tokenEnd < end) {
+    const char c = *tokenEnd;
+    if ((c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-') {
+      ++tokenEnd;
+    } else if (c == 'd' || c == 'D') {
+      fortran = true;
+      ++tokenEnd;
+    } else if (isSeparatorByte(c) || c == '\n' || c == '!') {
+      break;
+    } else {
+      return nullptr;
+    }
+  }
+  const bool negative = *p == '-';
+  const char* body = p + ((*p == '+' || *p == '-') ? 1 : 0);
+  if (body == tokenEnd || *body == '+' || *body == '-') return nullptr;
+  char copy[64];
+  const char* first = body;
+  const char* last = tokenEnd;
+  if (fortran) {
+    if (tokenEnd - body > static_cast<std::ptrdiff_t>(sizeof copy)) return nullptr;
+    for (const char* q = body; q < tokenEnd; ++q) copy[q - body] = *q == 'd' || *q == 'D' ? 'e' : *q;
+    first = copy;
+    last = copy + (tokenEnd - body);
+  }
+  const auto [stop, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || stop != last) return nullptr;
+  if (negative) value = -value;
+  return isDecidableCoordinate(value) ? tokenEnd : nullptr;
+}
+
+// Reads one chunk's pairs as the sequential reader would; anything else (a token the Lexer must read or
+// explain, a pair cut in two, an odd count) only marks the chunk not plain. `firstLine` is
+// the line the chunk's text starts on (1 for a chunk whose place is not yet known), `room` how many pairs
+// to reserve.
 void readChunk(std::string_view text, std::size_t firstLine, std::size_t room, Chunk& chunk) {
-  chunk.newlines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
   chunk.points.reserve(room);
   chunk.lines.reserve(room);
-  Lexer lexer(text, std::string(), firstLine);
-  const auto none = [] { return std::string(); };
-  try {
-    while (!lexer.atEnd()) {
-      chunk.lines.push_back(lexer.line());
-      const double x = lexer.readCoordinate(none);
-      if (lexer.atEnd()) {  // an odd count here: a pair cut in two, or a file with an odd count
-        chunk.plain = false;
-        return;
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  std::size_t line = firstLine;
+  // Skips separators and '!' comments, counting lines; false at the end of the text.
+  const auto skip = [&] {
+    while (p < end) {
+      if (*p == '\n') {
+        ++line;
+      } else if (*p == '!') {
+        p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        if (!p) p = end;
+        continue;
+      } else if (!isSeparatorByte(*p)) {
+        return true;
       }
-      const double y = lexer.readCoordinate(none);
-      chunk.points.push_back({x, y});
+      ++p;
     }
-  } catch (const InputError&) {
-    chunk.plain = false;
+    return false;
+  };
+  while (skip()) {
+    const std::size_t xLine = line;
+    double x = 0.0, y = 0.0;
+    p = scanPlainCoordinate(p, end, x);
+    if (!p || !skip() || !(p = scanPlainCoordinate(p, end, y))) {
+      chunk.plain = false;
+      return;
+    }
+    chunk.lines.push_back(xLine);
+    chunk.points.push_back({x, y});
   }
+  chunk.newlines = line - firstLine;
 }
 
 // Pairs a chunk of `bytes` bytes may hold, to reserve: a 17-digit pair takes about 40 bytes.

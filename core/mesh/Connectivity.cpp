@@ -78,12 +78,14 @@ std::size_t reachedInParallel(const Mesh& mesh, std::size_t floods) {
 
 }  // namespace
 
-std::size_t unreachableCellCount(const Mesh& mesh) {
+std::size_t unreachableCellCount(const Mesh& mesh) { return unreachableCellCount(mesh, threadCount()); }
+
+std::size_t unreachableCellCount(const Mesh& mesh, unsigned threads) {
   const std::size_t slots = mesh.triangleSlotCount();
   TriangleId start = 0;
   while (start < slots && !mesh.isCell(start)) ++start;
   if (start == slots) return 0;
-  const std::size_t floods = std::min<std::size_t>(threadCount(), kMaxFloods);
+  const std::size_t floods = std::min<std::size_t>(threads, kMaxFloods);
   if (floods > 1 && slots >= kParallelFloodSlots) return mesh.cellCount() - reachedInParallel(mesh, floods);
   std::vector<char> seen(slots, 0);
   std::vector<TriangleId> stack{start};

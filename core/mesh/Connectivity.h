@@ -44,5 +44,7 @@ std::vector<bool> cellVertexFlags(const Mesh& mesh);
 /// reach by crossing edges between cells. Zero for every mesh the engine makes; anything else means the
 /// domain fell apart into pieces.
 std::size_t unreachableCellCount(const Mesh& mesh);
+/// The same on at most `threads` threads (1: one flood fill on the calling thread).
+std::size_t unreachableCellCount(const Mesh& mesh, unsigned threads);
 
 }  // namespace harley

@@ -1,6 +1,7 @@
 #include "mesh/GridConversion.h"
 
 #include <algorithm>
+#include <atomic>
 #include <string>
 
 #include "mesh/Connectivity.h"
@@ -59,6 +60,38 @@ std::vector<std::uint32_t> numberCells(const Mesh& mesh, std::uint32_t& cellCoun
   });
   cellCount = first[parts];
   return cellId;
+}
+
+// Interior vertices: those of some cell (a domain's mesh also holds vertices outside it, such as the
+// corners of the box round its curves) not numbered yet, numbered after the grid's points in mesh order;
+// on every thread, each part numbering its vertices from the count of those before.
+void appendInteriorVertices(const Mesh& mesh, std::vector<std::uint32_t>& newId, Grid& grid) {
+  const std::size_t nv = mesh.vertexCount(), slots = mesh.triangleSlotCount();
+  const std::size_t parts = slots < kParallelSlots ? 1 : threadCount();
+  std::vector<char> inCell(nv, 0);
+  runParts(parts, [&](std::size_t k) {
+    for (std::size_t t = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); t < end; ++t)
+      if (mesh.isCell(static_cast<TriangleId>(t)))
+        for (VertexId v : mesh.triangle(static_cast<TriangleId>(t)).v)  // parts may mark a vertex both
+          std::atomic_ref<char>(inCell[v]).store(1, std::memory_order_relaxed);
+  });
+  const auto numbered = [&](std::size_t v) { return newId[v] == kNoId && inCell[v]; };
+  std::vector<std::size_t> first(parts + 1, 0);
+  runParts(parts, [&](std::size_t k) {
+    for (std::size_t v = partBegin(nv, parts, k), end = partBegin(nv, parts, k + 1); v < end; ++v)
+      first[k + 1] += numbered(v) ? 1 : 0;
+  });
+  first[0] = grid.points.size();
+  for (std::size_t k = 0; k < parts; ++k) first[k + 1] += first[k];
+  grid.points.resize(first[parts]);
+  runParts(parts, [&](std::size_t k) {
+    std::size_t next = first[k];
+    for (std::size_t v = partBegin(nv, parts, k), end = partBegin(nv, parts, k + 1); v < end; ++v) {
+      if (!numbered(v)) continue;
+      newId[v] = static_cast<std::uint32_t>(next);
+      grid.points[next++] = mesh.point(static_cast<VertexId>(v));
+    }
+  });
 }
 
 // Interior edges, each once (from its cell with the smaller slot), the cell on its left first, in slot
@@ -121,17 +154,7 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
     }
     grid.curveStart.push_back(static_cast<std::uint32_t>(grid.points.size()));
   }
-  // Interior vertices: those of some cell (a domain's mesh also holds vertices outside it, such as the
-  // corners of the box round its curves).
-  std::vector<char> inCell(nv, 0);
-  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t)
-    if (mesh.isCell(t))
-      for (VertexId v : mesh.triangle(t).v) inCell[v] = 1;
-  for (VertexId v = 0; v < nv; ++v) {
-    if (newId[v] != kNoId || !inCell[v]) continue;
-    newId[v] = static_cast<std::uint32_t>(grid.points.size());
-    grid.points.push_back(mesh.point(v));
-  }
+  appendInteriorVertices(mesh, newId, grid);
 
   if (meshVertexOfGridPoint) {
     meshVertexOfGridPoint->assign(grid.points.size(), kNoId);

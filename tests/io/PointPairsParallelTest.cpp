@@ -89,6 +89,9 @@ TEST(PointPairsParallel, RefusesWhatTheReadingInOrderMustExplain) {
       body.substr(0, middle) + "nan 1\n" + body.substr(middle),      // not finite
       body + "1.5\n",                                                // an odd count
       body.substr(0, middle) + "2.5\n" + body.substr(middle),        // a lone number in the middle
+      body.substr(0, middle) + "+-1 2\n" + body.substr(middle),      // two signs
+      body.substr(0, middle) + "1.5e 2\n" + body.substr(middle),     // an exponent without digits
+      body.substr(0, middle) + "- 2\n" + body.substr(middle),        // a sign alone
   };
   for (std::size_t k = 0; k < bad.size(); ++k) {
     for (std::size_t parts = 2; parts <= 5; ++parts) {
@@ -111,6 +114,30 @@ TEST(PointPairsParallel, PairsBrokenOverLinesAreReadAlikeOrLeftToTheReadingInOrd
       ASSERT_EQ(read.points, expected.interior);
       ASSERT_EQ(read.lines, expected.interiorLines);
     }
+  }
+}
+
+// Forms the chunks' scanner leaves to the Lexer (a hexadecimal float, a D exponent too long to copy): the
+// chunked reading gives up, and the reader, reading in order, gives the one-thread result.
+TEST(PointPairsParallel, FormsTheScannerLeavesToTheLexerAreReadInOrder) {
+  const std::size_t n = 80000;
+  const std::string body = pairsText(n, 5, false);
+  const std::size_t middle = body.find('\n', body.size() / 2) + 1;
+  const std::string longD = "1." + std::string(70, '0') + "D+00";
+  for (const std::string& odd : {std::string("0x1.8p3 -0X.4P-2\n"), longD + " " + longD + "\n"}) {
+    const std::string withOdd = body.substr(0, middle) + odd + body.substr(middle);
+    ParallelPairsRead read;
+    EXPECT_FALSE(readPairsInParallel(withOdd, 3, 0, 2, 1, read)) << odd;
+    const std::string text = "0\n" + std::to_string(n + 1) + "\n" + withOdd;
+    const PointInput one = readInOrder("", text);
+    PointInput two;
+    {
+      ThreadCountScope twoThreads(2);
+      two = parsePointText(text, "cloud.pts");
+    }
+    ASSERT_EQ(one.interior.size(), n + 1);
+    EXPECT_EQ(two.interior, one.interior);
+    EXPECT_EQ(two.interiorLines, one.interiorLines);
   }
 }
 
