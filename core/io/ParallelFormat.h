@@ -1,14 +1,18 @@
 #pragma once
 /// \file ParallelFormat.h
-/// A long run of records formatted on several threads and written in order (issue 20 item 5): a window of
-/// records is cut into one range per thread, each range formatted into a string of its own, and the strings
-/// written to the file's writer one after the other, so the bytes are those of the loop in order. Windows
-/// keep the memory held to a few megabytes whatever the file's size.
+/// A long run of records formatted on several threads and written in order (issue 20 item 5). The records
+/// are cut into windows of kRecordsPerWindow; thread k formats windows k, k + P, k + 2P, ... (P threads),
+/// each into a string of its own, and writes it to the file's writer when its turn comes (every window
+/// before it written), then goes on to its next. So the bytes are those of the loop in order, one thread's
+/// writing (the kernel's copy into the page cache) overlaps the others' formatting, and the memory held is
+/// a window per thread whatever the file's size.
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstddef>
+#include <exception>
+#include <mutex>
 #include <string>
-#include <vector>
 
 #include "io/AtomicFile.h"
 #include "util/Parallel.h"
@@ -16,26 +20,41 @@
 namespace harley {
 
 /// Calls emit(writer, i) for i in [0, count), the output going to `out` in order of i. With one thread, or
-/// fewer records than make a window worth cutting, the records go to `out` directly.
+/// fewer records than make two windows, the records go to `out` directly. An error of `out` (an
+/// OutputError: disk full) is rethrown once every thread has stopped; nothing is written after it.
 template <class Emit>
 void emitRecordsInParallel(TextWriter& out, std::size_t count, const Emit& emit) {
-  constexpr std::size_t kRecordsPerPart = 1u << 16;
-  const std::size_t parts = threadCount();
-  if (parts < 2 || count < 2 * kRecordsPerPart) {
+  constexpr std::size_t kRecordsPerWindow = 1u << 16;
+  const std::size_t windows = (count + kRecordsPerWindow - 1) / kRecordsPerWindow;
+  const std::size_t parts = std::min<std::size_t>(threadCount(), windows);
+  if (parts < 2) {
     for (std::size_t i = 0; i < count; ++i) emit(out, i);
     return;
   }
-  std::vector<std::string> texts(parts);
-  for (std::size_t start = 0; start < count; start += parts * kRecordsPerPart) {
-    const std::size_t window = std::min(count - start, parts * kRecordsPerPart);
-    runParts(parts, [&](std::size_t k) {
-      StringWriter text(kRecordsPerPart * 48);
-      for (std::size_t i = partBegin(window, parts, k), end = partBegin(window, parts, k + 1); i < end; ++i)
-        emit(text, start + i);
-      texts[k] = text.take();
-    });
-    for (const std::string& text : texts) out.write(text);
-  }
+  std::mutex mutex;
+  std::condition_variable turnChanged;
+  std::size_t turn = 0;  // the window to be written next
+  std::exception_ptr error;
+  runParts(parts, [&](std::size_t k) {
+    for (std::size_t w = k; w < windows; w += parts) {
+      StringWriter text(kRecordsPerWindow * 48);
+      for (std::size_t i = w * kRecordsPerWindow, end = std::min(count, i + kRecordsPerWindow); i < end; ++i)
+        emit(text, i);
+      const std::string formatted = text.take();
+      std::unique_lock lock(mutex);
+      turnChanged.wait(lock, [&] { return turn == w; });
+      if (!error) {
+        try {
+          out.write(formatted);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      }
+      ++turn;
+      turnChanged.notify_all();
+    }
+  });
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace harley

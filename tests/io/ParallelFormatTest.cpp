@@ -8,6 +8,7 @@
 #include "io/AtomicFile.h"
 #include "io/GridFile.h"
 #include "io/ParallelFormat.h"
+#include "util/Errors.h"
 #include "util/Parallel.h"
 
 namespace harley {
@@ -38,6 +39,45 @@ TEST(ParallelFormat, RecordsComeOutInOrderForEveryThreadCount) {
     const std::string inOrder = formatted(count, 1);
     for (unsigned threads : {2u, 3u, 5u})
       EXPECT_EQ(formatted(count, threads), inOrder) << count << " " << threads;
+  }
+}
+
+// A writer that fails once it has taken `limit` bytes (a disk filling up), and counts what it is handed
+// after that.
+class FillingDisk : public TextWriter {
+ public:
+  explicit FillingDisk(std::size_t limit) : limit_(limit) {}
+  std::size_t taken = 0;
+  int handedAfterFailure = 0;
+
+ protected:
+  void flushBlock(std::string_view block) override {
+    if (failed_) ++handedAfterFailure;
+    if (taken + block.size() > limit_) {
+      failed_ = true;
+      throw OutputError("cannot write out.grd: No space left on device");
+    }
+    taken += block.size();
+  }
+
+ private:
+  std::size_t limit_;
+  bool failed_ = false;
+};
+
+TEST(ParallelFormat, AWriterErrorIsThrownOnceAndNothingIsWrittenAfterIt) {
+  for (unsigned threads : {1u, 2u, 3u}) {
+    ThreadCountScope scope(threads);
+    FillingDisk out(5u << 20);
+    EXPECT_THROW(emitRecordsInParallel(out, 1000000,
+                                       [](TextWriter& text, std::size_t i) {
+                                         text.writeInt(static_cast<long long>(i));
+                                         text.write(" 0.25\n");
+                                       }),
+                 OutputError)
+        << threads << " threads";
+    EXPECT_EQ(out.handedAfterFailure, 0) << threads << " threads";
+    EXPECT_LE(out.taken, 5u << 20);
   }
 }
 
