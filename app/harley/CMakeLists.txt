@@ -1,6 +1,6 @@
 # The `harley` command-line program: the manual's flags and screen output over the engine.
 add_executable(harley main.cpp CommandLine.cpp CaseRunner.cpp DomainCase.cpp AdaptCase.cpp PartitionCase.cpp
-  ../common/SolutionByExtension.cpp
+  ../common/SolutionByExtension.cpp ../common/LargeBlockPool.cpp LargeBlockNew.cpp
   GraphCase.cpp Questions.cpp Output.cpp SizeOptions.cpp LayerOptions.cpp)
 target_link_libraries(harley PRIVATE harley_core)
 target_include_directories(harley PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

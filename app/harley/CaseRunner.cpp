@@ -4,6 +4,7 @@
 #include <cctype>
 #include <functional>
 #include <ostream>
+#include <utility>
 
 #include "AdaptCase.h"
 #include "DomainCase.h"
@@ -41,12 +42,13 @@ std::string adaptationMisuse(const CommandLine& cl) {
   return "";
 }
 
-int triangulateCloud(const CommandLine& cl, const PointInput& input, std::istream& in, std::ostream& out) {
+int triangulateCloud(const CommandLine& cl, PointInput input, std::istream& in, std::ostream& out) {
   out << "Reading curve 1 Number of points " << input.interior.size() << "\n";
   pipeline::TriangulateRequest request;
   request.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
   request.order = cl.order;
   pipeline::TriangulateOutcome result = pipeline::triangulateInput(input, request);
+  input = {};  // the points are the mesh's now; their memory serves the grid's arrays
   result.domain.markers = resolveMarkers(cl, cl.inputPoints, 1);  // the hull is the grid's one curve
   if (result.cloudDuplicates > 0)
     out << "Merged " << result.cloudDuplicates << " duplicate points (exact copies of earlier points)\n";
@@ -197,7 +199,7 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
   return reportingErrors(cl.inputPoints, err, [&] {
     CommandLine sized = withSizeFieldFile(cl);  // a bad size-field file: its line, exit 1
     validateSizeSpec(sized.size);               // a bad size or ratio is refused before the input is read
-    const PointInput input = readInput(cl.inputPoints, sized.size);
+    PointInput input = readInput(cl.inputPoints, sized.size);
     if (!sized.size.empty() && input.curves.empty())
       throw ImpossibleRequest("the size field options (--size-max, --attractor, ...) refine a domain, and " +
                               cl.inputPoints + " has no curves");
@@ -205,7 +207,7 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
       throw ImpossibleRequest("--layers grows boundary layers on a domain's curves, and " + cl.inputPoints +
                               " has no curves");
     if (!input.curves.empty()) return runDomainCase(sized, input, in, out);
-    return triangulateCloud(cl, input, in, out);
+    return triangulateCloud(cl, std::move(input), in, out);
   });
 }
 

@@ -7,12 +7,10 @@
 
 #include "CaseRunner.h"
 #include "CommandLine.h"
-#include "common/MemoryTuning.h"
 #include "util/Parallel.h"
 
 int main(int argc, char** argv) {
   using namespace harley::cli;
-  harley::app::useHugePagesAndKeepFreedMemory(argv);
   std::ios::sync_with_stdio(false);
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {

@@ -47,3 +47,8 @@ add_test(NAME SolverFormats.ReadByGmshAndMeshio
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/solver_formats_programs.py $<TARGET_FILE:harley>
           ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/solver_formats_programs)
 set_tests_properties(SolverFormats.ReadByGmshAndMeshio PROPERTIES LABELS cli TIMEOUT 600)
+# LargeBlockPoolTest checks the pool under harley's operator new (app/common/LargeBlockPool.h) itself.
+if(TARGET LargeBlockPoolTest)
+  target_sources(LargeBlockPoolTest PRIVATE ${PROJECT_SOURCE_DIR}/app/common/LargeBlockPool.cpp)
+  target_include_directories(LargeBlockPoolTest PRIVATE ${PROJECT_SOURCE_DIR}/app)
+endif()
