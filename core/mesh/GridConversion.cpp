@@ -100,14 +100,16 @@ void appendInteriorEdges(const Mesh& mesh, const std::vector<std::uint32_t>& new
                          const std::vector<std::uint32_t>& cellId, Grid& grid) {
   const std::size_t slots = mesh.triangleSlotCount();
   const std::size_t parts = slots < kParallelSlots ? 1 : threadCount();
+  // A neighbour is a cell exactly when it has a cell number: one read of cellId, which the edge needs
+  // anyway, rather than the neighbour's triangle and flags (two more cache misses an edge).
   const auto interior = [&](TriangleId t, int i) {
     const TriangleId u = mesh.triangle(t).n[i];
-    return mesh.isCell(u) && u > t;
+    return u > t && u != kNoId && cellId[u] != kNoId;
   };
   std::vector<std::size_t> first(parts + 1, 0);
   runParts(parts, [&](std::size_t k) {
     for (std::size_t t = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); t < end; ++t)
-      if (mesh.isCell(static_cast<TriangleId>(t)))
+      if (cellId[t] != kNoId)
         for (int i = 0; i < 3; ++i) first[k + 1] += interior(static_cast<TriangleId>(t), i) ? 1 : 0;
   });
   first[0] = grid.edgeVertices.size();
@@ -118,7 +120,7 @@ void appendInteriorEdges(const Mesh& mesh, const std::vector<std::uint32_t>& new
     std::size_t e = first[k];
     for (std::size_t s = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); s < end; ++s) {
       const auto t = static_cast<TriangleId>(s);
-      if (!mesh.isCell(t)) continue;
+      if (cellId[t] == kNoId) continue;
       const Triangle& T = mesh.triangle(t);
       for (int i = 0; i < 3; ++i) {
         if (!interior(t, i)) continue;
