@@ -9,7 +9,9 @@ namespace harley::app {
 
 namespace {
 
-std::size_t roundUp(std::size_t bytes, std::size_t granule) { return (bytes + granule - 1) / granule * granule; }
+std::size_t roundUp(std::size_t bytes, std::size_t granule) {
+  return (bytes + granule - 1) / granule * granule;
+}
 
 }  // namespace
 
@@ -18,13 +20,15 @@ LargeBlockPool::LargeBlockPool(std::size_t reserveBytes) {
   if (size == 0) return;
   // One huge page more, to start on a huge page's boundary; the spare ends are unmapped.
   const std::size_t span = size + kHugePage;
-  void* start = ::mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  void* start =
+      ::mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
   if (start == MAP_FAILED) return;
   char* const raw = static_cast<char*>(start);
   const auto address = reinterpret_cast<std::uintptr_t>(raw);
   char* const aligned = raw + (roundUp(address, kHugePage) - address);
   if (aligned > raw) ::munmap(raw, static_cast<std::size_t>(aligned - raw));
-  if (char* const end = aligned + size; end < raw + span) ::munmap(end, static_cast<std::size_t>(raw + span - end));
+  if (char* const end = aligned + size; end < raw + span)
+    ::munmap(end, static_cast<std::size_t>(raw + span - end));
   ::madvise(aligned, size, MADV_HUGEPAGE);  // a hint: without it (or without THP) pages are small
   base_ = aligned;
   size_ = size;
@@ -60,7 +64,8 @@ void LargeBlockPool::mergeAround(std::size_t k) {
     free_[k].bytes += free_[k + 1].bytes;
     removeSpan(k + 1);
   }
-  if (k > 0 && free_[k - 1].kept == free_[k].kept && free_[k - 1].offset + free_[k - 1].bytes == free_[k].offset) {
+  if (k > 0 && free_[k - 1].kept == free_[k].kept &&
+      free_[k - 1].offset + free_[k - 1].bytes == free_[k].offset) {
     free_[k - 1].bytes += free_[k].bytes;
     removeSpan(k);
   }
@@ -98,7 +103,8 @@ void* LargeBlockPool::allocate(std::size_t bytes, std::size_t& granted) {
   for (const bool kept : {true, false}) {
     std::size_t best = spans_;
     for (std::size_t k = 0; k < spans_; ++k)
-      if (free_[k].kept == kept && free_[k].bytes >= need && (best == spans_ || free_[k].bytes < free_[best].bytes))
+      if (free_[k].kept == kept && free_[k].bytes >= need &&
+          (best == spans_ || free_[k].bytes < free_[best].bytes))
         best = k;
     if (best == spans_) continue;
     void* const block = takeFront(best, need);
@@ -111,8 +117,10 @@ void* LargeBlockPool::allocate(std::size_t bytes, std::size_t& granted) {
   const bool grows = spans_ > 0 && free_[spans_ - 1].offset + free_[spans_ - 1].bytes == used_;
   if (grows) {
     offset = free_[spans_ - 1].offset;
-    if (!free_[spans_ - 1].kept) newBytes = need;
-    else newBytes = need - free_[spans_ - 1].bytes;
+    if (!free_[spans_ - 1].kept)
+      newBytes = need;
+    else
+      newBytes = need - free_[spans_ - 1].bytes;
   }
   if (offset + need > size_) return nullptr;
   if (grows) removeSpan(spans_ - 1);

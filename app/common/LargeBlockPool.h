@@ -29,7 +29,7 @@ namespace harley::app {
 
 class LargeBlockPool {
  public:
-  static constexpr std::size_t kGranule = 4096;                  // one page: blocks are whole pages
+  static constexpr std::size_t kGranule = 4096;                   // one page: blocks are whole pages
   static constexpr std::size_t kHugePage = std::size_t{2} << 20;  // where the range starts
 
   /// Reserves `reserveBytes` (rounded up to the granule) of address space; on failure the pool is empty

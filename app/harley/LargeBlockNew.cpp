@@ -23,8 +23,9 @@ constexpr std::size_t kHeader = 64;
 std::size_t reserveBytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
   if (pages <= 0 || pageSize <= 0) return 0;
-  return std::min<std::size_t>(std::size_t{2} * static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize),
-                               std::size_t{1} << 40);
+  return std::min<std::size_t>(
+      std::size_t{2} * static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize),
+      std::size_t{1} << 40);
 }
 
 // Made on first use (operator new may be called before main, from any library's start-up) and never
