@@ -110,6 +110,7 @@ add_library(harley_core STATIC
   pipeline/SolverMeshOutput.cpp
   pipeline/SolverMeshInput.cpp
   pipeline/SolverFormats.cpp
+  pipeline/FormatRegistry.cpp
   pipeline/MeshFormats.cpp
   pipeline/SolutionFormats.cpp
   pipeline/CgnsFoamFormats.cpp

@@ -1,8 +1,5 @@
 #include "pipeline/MeshFormats.h"
 
-#include <algorithm>
-#include <cctype>
-
 #include "io/GridFile.h"
 #include "io/MarkerFile.h"
 #include "pipeline/CgnsFoamFormats.h"
@@ -12,11 +9,6 @@
 namespace harley::pipeline {
 
 namespace {
-
-std::string lowerCase(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
 
 class HarleyGridFormat : public MeshFormat {
  public:
@@ -35,38 +27,10 @@ class HarleyGridFormat : public MeshFormat {
 
 }  // namespace
 
-void MeshFormatRegistry::add(std::shared_ptr<const MeshFormat> format, bool fallback) {
-  if (fallback) fallback_ = format;
-  formats_.push_back(std::move(format));
-}
-
-const MeshFormat* MeshFormatRegistry::byExtension(const std::string& path) const {
-  const std::string name = lowerCase(path);
-  for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
-    for (const std::string& e : (*it)->extensions())
-      // ".vtu" alone is no VTK file, but "constant/polyMesh" alone is an OpenFOAM mesh
-      if ((name.size() > e.size() || e[0] != '.') && name.ends_with(lowerCase(e))) return it->get();
-  return nullptr;
-}
-
-const MeshFormat* MeshFormatRegistry::withExtension(const std::string& extension) const {
-  const std::string wanted = lowerCase(extension);
-  for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
-    for (const std::string& e : (*it)->extensions())
-      if (lowerCase(e) == wanted) return it->get();
-  return nullptr;
-}
-
 const MeshFormat& MeshFormatRegistry::forPath(const std::string& path) const {
-  if (const MeshFormat* f = byExtension(path)) return *f;
-  if (!fallback_) throw OutputError("cannot write " + path + ": no format writes files of that name");
-  return *fallback_;
-}
-
-std::vector<const MeshFormat*> MeshFormatRegistry::formats() const {
-  std::vector<const MeshFormat*> out;
-  for (const auto& f : formats_) out.push_back(f.get());
-  return out;
+  const MeshFormat* f = byExtensionOrFallback(path);
+  if (!f) throw OutputError("cannot write " + path + ": no format writes files of that name");
+  return *f;
 }
 
 MeshFormatRegistry coreMeshFormats() {

@@ -16,6 +16,7 @@
 #include "io/Markers.h"
 #include "io/Solution.h"
 #include "mesh/Mesh.h"
+#include "pipeline/FormatRegistry.h"
 #include "util/Progress.h"
 
 namespace harley::pipeline {
@@ -59,23 +60,12 @@ class MeshFormat {
   virtual void write(const std::string& path, const MeshOutput& output) const = 0;
 };
 
-class MeshFormatRegistry {
+/// The mesh formats (FormatRegistry.h: the order added, the fallback, the extension lookup whatever the
+/// case, `byExtension`, `withExtension`, `formats`), with the writer's choice for a path.
+class MeshFormatRegistry : public FormatRegistry<MeshFormat> {
  public:
-  /// Adds a format; a later one with an extension already taken takes it over. The `fallback` format is
-  /// the one for a name no extension selects.
-  void add(std::shared_ptr<const MeshFormat> format, bool fallback = false);
-  /// The format whose extension ends `path` (case-insensitive), or null.
-  const MeshFormat* byExtension(const std::string& path) const;
-  /// The format that takes `extension` (".vtu"), or null.
-  const MeshFormat* withExtension(const std::string& extension) const;
   /// The format for `path`: by extension, else the fallback. Throws OutputError when there is neither.
   const MeshFormat& forPath(const std::string& path) const;
-  /// Every format, in the order added.
-  std::vector<const MeshFormat*> formats() const;
-
- private:
-  std::vector<std::shared_ptr<const MeshFormat>> formats_;
-  std::shared_ptr<const MeshFormat> fallback_;
 };
 
 /// The engine's own formats: the HARLEY grid (.grid, .dat), also the fallback, which writes the marker

@@ -1,7 +1,6 @@
 #include "pipeline/SolutionFormats.h"
 
-#include <algorithm>
-#include <cctype>
+#include <stdexcept>
 
 #include "io/RestartCsv.h"
 #include "io/SolutionFile.h"
@@ -10,16 +9,6 @@
 namespace harley::pipeline {
 
 namespace {
-
-std::string lowerCase(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
-
-// Whether `path` ends in `extension` with a name before it (".csv" alone is no CSV file).
-bool hasExtension(const std::string& lowerPath, const std::string& extension) {
-  return lowerPath.size() > extension.size() && lowerPath.ends_with(lowerCase(extension));
-}
 
 class HarleySolutionFormat : public SolutionFormat {
  public:
@@ -65,34 +54,20 @@ class VtkUnavailableFormat : public SolutionFormat {
   }
 };
 
+// Every solution registry has a fallback (coreSolutionFormats registers it): its absence is a bug.
+const SolutionFormat& orFallback(const SolutionFormat* format) {
+  if (!format) throw std::logic_error("a solution format registry without a fallback");
+  return *format;
+}
+
 }  // namespace
 
-void SolutionFormatRegistry::add(std::shared_ptr<const SolutionFormat> format, bool fallback) {
-  if (fallback) fallback_ = format;
-  formats_.push_back(std::move(format));
-}
-
-const SolutionFormat& SolutionFormatRegistry::byName(const std::string& path, bool writing) const {
-  const std::string name = lowerCase(path);
-  for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
-    for (const std::string& e : writing ? (*it)->writtenExtensions() : (*it)->extensions())
-      if (hasExtension(name, e)) return **it;
-  if (!fallback_) throw std::logic_error("a solution format registry without a fallback");
-  return *fallback_;
-}
-
 const SolutionFormat& SolutionFormatRegistry::forReading(const std::string& path) const {
-  return byName(path, false);
+  return orFallback(byExtensionOrFallback(path));
 }
 
 const SolutionFormat& SolutionFormatRegistry::forWriting(const std::string& path) const {
-  return byName(path, true);
-}
-
-std::vector<const SolutionFormat*> SolutionFormatRegistry::formats() const {
-  std::vector<const SolutionFormat*> out;
-  for (const auto& f : formats_) out.push_back(f.get());
-  return out;
+  return orFallback(byExtensionOrFallback(path, &SolutionFormat::writtenExtensions));
 }
 
 SolutionFormatRegistry coreSolutionFormats() {

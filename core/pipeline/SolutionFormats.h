@@ -16,6 +16,7 @@
 #include "io/Grid.h"
 #include "io/PointSolution.h"
 #include "io/Solution.h"
+#include "pipeline/FormatRegistry.h"
 #include "util/Progress.h"
 
 namespace harley::pipeline {
@@ -56,23 +57,14 @@ class SolutionFormat {
   virtual void write(const std::string& path, const SolutionOutput& output) const = 0;
 };
 
-class SolutionFormatRegistry {
+/// The solution formats (FormatRegistry.h: the order added, the fallback, the extension lookup whatever
+/// the case, `formats`), with the reader's and the writer's choice for a path.
+class SolutionFormatRegistry : public FormatRegistry<SolutionFormat> {
  public:
-  /// Adds a format; a later one with an extension already taken takes it over. The `fallback` format is
-  /// the one for a name no extension selects.
-  void add(std::shared_ptr<const SolutionFormat> format, bool fallback = false);
   /// The format that reads `path`: by its extension (case-insensitive), else the fallback.
   const SolutionFormat& forReading(const std::string& path) const;
   /// The format that writes `path`: by its written extensions, else the fallback.
   const SolutionFormat& forWriting(const std::string& path) const;
-  /// Every format, in the order added.
-  std::vector<const SolutionFormat*> formats() const;
-
- private:
-  const SolutionFormat& byName(const std::string& path, bool writing) const;
-
-  std::vector<std::shared_ptr<const SolutionFormat>> formats_;
-  std::shared_ptr<const SolutionFormat> fallback_;
 };
 
 /// The engine's formats: the HARLEY solution file (the fallback), SU2's restart_flow.csv, and .vtu/.vtk
