@@ -7,14 +7,12 @@
 
 #include "CaseRunner.h"
 #include "PartitionCase.h"
+#include "common/FormatChoice.h"
 #include "io/GridFile.h"
 #include "io/MarkerFile.h"
 #include "pipeline/MeshFormats.h"
 #include "pipeline/SolverMeshInput.h"
 #include "util/Errors.h"
-#ifdef HARLEY_WITH_VTK
-#include "vtk/VtkFormats.h"
-#endif
 
 namespace harley::cli {
 
@@ -90,27 +88,13 @@ void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid) {
   out << "Number of unreachable cells was: " << grid.unreachableCells << "\n";
 }
 
-namespace {
-
-// The formats -o chooses from by the name's extension (a HARLEY grid for any other name).
-const pipeline::MeshFormatRegistry& outputFormats() {
-#ifdef HARLEY_WITH_VTK
-  static const pipeline::MeshFormatRegistry formats = vtkio::allMeshFormats();
-#else
-  static const pipeline::MeshFormatRegistry formats = pipeline::coreMeshFormats();
-#endif
-  return formats;
-}
-
-}  // namespace
-
 void writeGridOutput(const CommandLine& cl, pipeline::MeshOutput output, std::ostream& out) {
   output.mshVersion = cl.mshVersion;
   const std::vector<std::string> paths = outputPaths(cl);
   bool wrote = false;
   for (std::size_t k = 0; k < paths.size(); ++k) {
     if (k == 0 && partitionWritesOutput(cl)) continue;
-    outputFormats().forPath(paths[k]).write(paths[k], output);
+    meshFormatsOfThisBuild().forPath(paths[k]).write(paths[k], output);
     wrote = true;
   }
   if (wrote) out << "Grid write complete\n";
