@@ -1,12 +1,12 @@
 #include "pipeline/SolverMeshInput.h"
 
 #include <algorithm>
-#include <cctype>
 #include <unordered_map>
 
 #include "geometry/Predicates.h"
 #include "io/GmshFile.h"
 #include "io/Su2File.h"
+#include "pipeline/FormatRegistry.h"
 #include "util/Errors.h"
 
 namespace harley::pipeline {
@@ -213,22 +213,17 @@ class GridBuilder {
   std::vector<Marker> markers_;
 };
 
-std::string lowerCase(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
-
 }  // namespace
 
 GridRead gridFromSolverMesh(const SolverMeshRead& read) { return GridBuilder(read).build(); }
 
 bool isSolverMeshPath(const std::string& path) {
-  const std::string p = lowerCase(path);
-  return (p.size() > 4 && p.ends_with(".su2")) || (p.size() > 4 && p.ends_with(".msh"));
+  const std::string p = lowerCaseName(path);
+  return endsInExtension(p, ".su2") || endsInExtension(p, ".msh");
 }
 
 GridRead readSolverMeshGrid(const std::string& path) {
-  const std::string p = lowerCase(path);
+  const std::string p = lowerCaseName(path);
   if (p.ends_with(".su2")) return gridFromSolverMesh(readSu2File(path));
   if (p.ends_with(".msh")) return gridFromSolverMesh(readMshFile(path));
   throw InputError(path, 0, "not a mesh HARLEY reads (.su2 or .msh)");
