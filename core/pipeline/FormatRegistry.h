@@ -37,19 +37,13 @@ class FormatRegistry {
   /// The latest added format one of whose extensions (in `list`) ends `path`, or null.
   const Format* byExtension(const std::string& path, ExtensionList list = &Format::extensions) const {
     const std::string name = lowerCaseName(path);
-    for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
-      for (const std::string& e : ((**it).*list)())
-        if (endsInExtension(name, e)) return it->get();
-    return nullptr;
+    return latestWhere(list, [&](const std::string& e) { return endsInExtension(name, e); });
   }
 
   /// The latest added format that has exactly `extension` (".vtu", any case) in `list`, or null.
   const Format* withExtension(const std::string& extension, ExtensionList list = &Format::extensions) const {
     const std::string wanted = lowerCaseName(extension);
-    for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
-      for (const std::string& e : ((**it).*list)())
-        if (lowerCaseName(e) == wanted) return it->get();
-    return nullptr;
+    return latestWhere(list, [&](const std::string& e) { return lowerCaseName(e) == wanted; });
   }
 
   /// The format for `path`: by extension, else the fallback; null when there is neither.
@@ -71,6 +65,15 @@ class FormatRegistry {
   }
 
  private:
+  // The latest added format with an extension in `list` that `matches`: the later layer wins.
+  template <class Matches>
+  const Format* latestWhere(ExtensionList list, const Matches& matches) const {
+    for (auto it = formats_.rbegin(); it != formats_.rend(); ++it)
+      for (const std::string& e : ((**it).*list)())
+        if (matches(e)) return it->get();
+    return nullptr;
+  }
+
   std::vector<std::shared_ptr<const Format>> formats_;
   std::shared_ptr<const Format> fallback_;
 };
