@@ -80,12 +80,12 @@ void MainWindow::buildSizePanel() {
     display_->setSizeField(sizeFieldTask_->field());
     updateSizeStatistics();
   });
-  // The statistics read the document's mesh on a worker: it stops before anything writes to the mesh.
+  // The statistics read the document's mesh on a worker: it stops before anything writes to the mesh,
+  // and starts again when the write does not come (a refused edit: the panel says "Computing" till then).
   sizeStatisticsTask_ = new SizeStatisticsTask(this);
   connect(sizeStatisticsTask_, &SizeStatisticsTask::ready, this,
           [this] { sizePanel_->showStatistics(sizeStatisticsTask_->ratios()); });
-  connect(&document_, &Document::aboutToChange, sizeStatisticsTask_, &SizeStatisticsTask::finish,
-          Qt::DirectConnection);
+  sizeStatisticsTask_->readsInPlace(document_, [this] { updateSizeStatistics(); });
   connect(display_, &DisplaySettings::colourByChanged, this, [this](const ColourBy& c) {
     if (c.kind == ColourBy::Kind::Size && !c.sizeField) requestSizeField();
   });

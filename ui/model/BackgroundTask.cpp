@@ -3,6 +3,9 @@
 #include <QCoreApplication>
 #include <QEventLoop>
 #include <QThread>
+#include <utility>
+
+#include "model/Document.h"
 
 namespace harley::ui {
 
@@ -50,6 +53,22 @@ void BackgroundTask::finish() {
   stop_->store(true);
   // Its end may still be queued (it cannot be recalled): the worker ignores it by its generation.
   worker_.drop();
+}
+
+void BackgroundTask::readsInPlace(const Document& document, std::function<void()> again) {
+  connect(
+      &document, &Document::aboutToChange, this,
+      [this] {
+        droppedForChange_ = isBusy();
+        finish();
+      },
+      Qt::DirectConnection);
+  connect(
+      &document, &Document::changeAbandoned, this,
+      [this, again = std::move(again)] {
+        if (std::exchange(droppedForChange_, false)) again();
+      },
+      Qt::DirectConnection);
 }
 
 void BackgroundTask::deliverNow() {

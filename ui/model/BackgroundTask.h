@@ -4,8 +4,9 @@
 /// worker at a time, the newest request wins, and a result reaches the GUI thread only when no newer
 /// request or finish() came after it. Unlike an EngineJob it is no operation of the document: it blocks
 /// nothing and has no progress; it only reads a snapshot, so whoever is about to change that snapshot in
-/// place calls finish() first (Document::aboutToChange). The worker is a model/Worker (QtConcurrent::run
-/// on a thread of its own), whose generations drop the end of a worker that finish() collected.
+/// place calls finish() first (Document::aboutToChange: readsInPlace()). The worker is a model/Worker
+/// (QtConcurrent::run on a thread of its own), whose generations drop the end of a worker that finish()
+/// collected.
 
 #include <QObject>
 #include <atomic>
@@ -15,6 +16,8 @@
 #include "model/Worker.h"
 
 namespace harley::ui {
+
+class Document;  // model/Document.h
 
 class BackgroundTask : public QObject {
   Q_OBJECT
@@ -30,6 +33,11 @@ class BackgroundTask : public QObject {
   void run(Work work);
   /// Drops every result not yet delivered and waits for the running work to end.
   void finish();
+  /// For work that reads `document` in place: finish() on its aboutToChange() (directly, before the write),
+  /// and when that change is abandoned (Document::changeAbandoned: the document is as it was), `again()`
+  /// if finish() dropped a request then, so that the result dropped is asked for again. A change that
+  /// happens is the owner's to follow (Document::changed).
+  void readsInPlace(const Document& document, std::function<void()> again);
   /// True while a request has not been delivered or dropped.
   bool isBusy() const { return worker_.isRunning() || static_cast<bool>(pending_); }
   /// Blocks (running the event loop) until the newest request is delivered (for tests).
@@ -49,6 +57,7 @@ class BackgroundTask : public QObject {
   Worker worker_;
   std::shared_ptr<std::atomic<bool>> stop_;  ///< the running work's
   Work pending_;
+  bool droppedForChange_ = false;  ///< the document's last aboutToChange() dropped a request
 };
 
 }  // namespace harley::ui

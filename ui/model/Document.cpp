@@ -39,6 +39,26 @@ DocumentView viewOf(const Domain& domain, const DocumentState& state) {
 
 }  // namespace
 
+/// One announced change: aboutToChange() when made, and when it goes (the change's function returns or
+/// throws) changeAbandoned() unless the change was installed meanwhile (every install counts a revision and
+/// emits changed()). So every path of every change, a refusal or an exception included, ends its
+/// announcement, and none can forget to.
+class Document::ChangeAnnouncement {
+ public:
+  explicit ChangeAnnouncement(Document& document) : document_(document), revision_(document.revision_) {
+    emit document_.aboutToChange();
+  }
+  ~ChangeAnnouncement() {
+    if (document_.revision_ == revision_) emit document_.changeAbandoned();
+  }
+  ChangeAnnouncement(const ChangeAnnouncement&) = delete;
+  ChangeAnnouncement& operator=(const ChangeAnnouncement&) = delete;
+
+ private:
+  Document& document_;
+  const quint64 revision_;
+};
+
 DocumentView DocumentCopy::view() const { return viewOf(domain, state); }
 
 DocumentCommand::DocumentCommand(Document* document, bool hasStep, DocumentState before, DocumentState after,
@@ -99,7 +119,7 @@ void Document::clearHistory() {
 }
 
 void Document::replaceInput(PointInput input, const QString& path, std::vector<Marker> markers) {
-  emit aboutToChange();
+  const ChangeAnnouncement announced(*this);
   clearHistory();
   ++revision_;
   input_ = std::move(input);
@@ -114,7 +134,7 @@ void Document::replaceInput(PointInput input, const QString& path, std::vector<M
 }
 
 void Document::replaceWithMesh(DocumentCopy mesh, const QString& path) {
-  emit aboutToChange();
+  const ChangeAnnouncement announced(*this);
   clearHistory();
   ++revision_;
   input_ = {};
@@ -144,7 +164,7 @@ void Document::install(DocumentState state, const EditChanges* changes) {
 }
 
 void Document::commitDomain(DocumentCopy result, const QString& text) {
-  emit aboutToChange();
+  const ChangeAnnouncement announced(*this);
   attachValues(false);  // the states keep their solutions whole
   EditResult r = editor_.replaceDomain(std::move(result.domain));
   history_.push(r.step);
@@ -162,20 +182,20 @@ void Document::setMarker(std::size_t curve, const Marker& marker, const QString&
   if (curve >= curves) throw std::out_of_range("no such curve");
   std::vector<Marker> markers = markersForCurves(domain_.markers, curves);
   markers[curve] = marker;
-  emit aboutToChange();
+  const ChangeAnnouncement announced(*this);
   EditResult r = editor_.setMarkers(std::move(markers));  // a step of the markers alone
   history_.push(r.step);
   undoStack_.push(new DocumentCommand(this, true, state_, state_, text));
 }
 
 void Document::commitState(DocumentState after, const QString& text) {
-  emit aboutToChange();    // the state's pointers change: readers off the GUI thread stop first
-  history_.discardRedo();  // the undo stack drops the commands they belong to
+  const ChangeAnnouncement announced(*this);  // the state's pointers change: readers off the GUI thread stop
+  history_.discardRedo();                     // the undo stack drops the commands they belong to
   undoStack_.push(new DocumentCommand(this, false, state_, std::move(after), text));
 }
 
 EditResult Document::edit(const std::function<EditResult(DomainEditor&)>& run, const QString& text) {
-  emit aboutToChange();
+  const ChangeAnnouncement announced(*this);
   attachValues(true);
   editor_.setCriterion(state_.criterion);
   EditResult result = run(editor_);
@@ -184,7 +204,7 @@ EditResult Document::edit(const std::function<EditResult(DomainEditor&)>& run, c
 }
 
 EditResult Document::redoPrepared(EditResult prepared, const QString& text) {
-  emit aboutToChange();
+  const ChangeAnnouncement announced(*this);
   attachValues(true);
   editor_.setCriterion(state_.criterion);
   prepared.changes = editor_.redo(*prepared.step).changes;  // std::logic_error: not this domain
@@ -207,7 +227,7 @@ void Document::pushEdit(EditResult& result, const QString& text) {
 }
 
 void Document::undoCommand(DocumentCommand& command) {
-  emit aboutToChange();
+  const ChangeAnnouncement announced(*this);
   if (!command.hasStep_) {
     install(command.before_, nullptr);
     return;
@@ -235,7 +255,7 @@ void Document::redoCommand(DocumentCommand& command) {
     install(command.after_, changes && !changes->wholeDomain ? changes : nullptr);
     return;
   }
-  emit aboutToChange();
+  const ChangeAnnouncement announced(*this);
   if (!command.hasStep_) {
     install(command.after_, nullptr);
     return;

@@ -11,7 +11,9 @@
 /// state before it. Readers on the GUI thread see the document through view(); a worker reads its own
 /// copy, a deferredCopy() it makes when it starts (the document makes any not made yet before it changes),
 /// so the document may change meanwhile, and its result comes back through commitDomain, commitState or
-/// edit. Views and panels listen to changed().
+/// edit. Views and panels listen to changed(); whoever reads the document off the GUI thread stops on
+/// aboutToChange(), which is always followed by changed() or, when the change did not happen (a refused
+/// edit), by changeAbandoned().
 
 #include <QObject>
 #include <QString>
@@ -202,11 +204,19 @@ class Document : public QObject {
   /// and only then (or on request), so undo, redo and every operation keep the user's view.
   void replaced();
   /// The domain or its solution is about to be written to: whoever reads them off the GUI thread (the
-  /// quality panel's task) must finish before returning (connect directly).
+  /// quality panel's task) must finish before returning (connect directly). Exactly one of changed() and
+  /// changeAbandoned() follows, before the call that announced the change returns (only the document's
+  /// destructor announces and ends nothing).
   void aboutToChange();
+  /// The change aboutToChange() announced did not happen: the editor refused the edit or it changed
+  /// nothing, a prepared edit was of another mesh, an undo or redo found no step. The domain and the state
+  /// are as they were before the announcement and revision() is the same; whoever stopped reading on
+  /// aboutToChange() may read again (the statistics panels ask again for what they dropped).
+  void changeAbandoned();
 
  private:
   friend class DocumentCommand;
+  class ChangeAnnouncement;  // aboutToChange() now, changeAbandoned() at the end unless changed() came
   void undoCommand(DocumentCommand& command);
   void redoCommand(DocumentCommand& command);
   /// Attaches the solution's values to the editor (a step is undone and redone with the attributes it was

@@ -1,5 +1,7 @@
 #include "model/SizeStatisticsTask.h"
 
+#include <utility>
+
 #include "model/BackgroundTask.h"
 
 namespace harley::ui {
@@ -25,6 +27,10 @@ void SizeStatisticsTask::request(const Mesh* mesh, std::shared_ptr<const GradedS
 void SizeStatisticsTask::finish() {
   task_->finish();
   ratios_.reset();
+}
+
+void SizeStatisticsTask::readsInPlace(const Document& document, std::function<void()> again) {
+  task_->readsInPlace(document, std::move(again));
 }
 
 bool SizeStatisticsTask::isBusy() const { return task_->isBusy(); }

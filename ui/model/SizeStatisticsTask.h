@@ -3,11 +3,12 @@
 /// The Size panel's statistics (each cell edge's length over h at its midpoint, size/EdgeSizeRatios.h),
 /// computed off the GUI thread: a mesh of 10^6 cells has 1.5 million edges, each a size-field lookup. The
 /// worker reads the document's mesh in place and holds the field it was given (shared), so its owner calls
-/// finish() before the mesh changes (Document::aboutToChange), as the Quality panel does. The newest request
-/// wins and finish() drops the one under way (model/BackgroundTask.h); ratios() is the newest
+/// finish() before the mesh changes (Document::aboutToChange: readsInPlace()), as the Quality panel does. The
+/// newest request wins and finish() drops the one under way (model/BackgroundTask.h); ratios() is the newest
 /// delivered result.
 
 #include <QObject>
+#include <functional>
 #include <memory>
 
 #include "mesh/Mesh.h"
@@ -17,6 +18,7 @@
 namespace harley::ui {
 
 class BackgroundTask;
+class Document;
 
 class SizeStatisticsTask : public QObject {
   Q_OBJECT
@@ -30,6 +32,10 @@ class SizeStatisticsTask : public QObject {
   /// Drops the computation under way and waits for its end (before the mesh it reads changes, or when no
   /// statistics are wanted); ratios() is null until the next request's arrive.
   void finish();
+
+  /// Stops before `document` changes and asks `again()` when the change is abandoned while ratios were
+  /// being computed (BackgroundTask::readsInPlace); the ratios delivered stay, as the mesh they are of.
+  void readsInPlace(const Document& document, std::function<void()> again);
 
   /// The newest request's ratios, or null while they are computed or when none are wanted.
   const EdgeSizeRatios* ratios() const { return ratios_.get(); }

@@ -136,8 +136,9 @@ QualityPanel::QualityPanel(Document* document, QWidget* parent)
   // The count below the value follows the value.
   connect(thresholdValue_, &QLineEdit::editingFinished, this, &QualityPanel::refreshHistogram);
   connect(document_, &Document::changed, this, &QualityPanel::refresh);
-  // The worker reads the document's mesh: it ends before anything writes to it.
-  connect(document_, &Document::aboutToChange, task_, &BackgroundTask::finish, Qt::DirectConnection);
+  // The worker reads the document's mesh: it ends before anything writes to it, and starts again when
+  // the write does not come (a refused edit), or the panel would say it is computing for ever.
+  task_->readsInPlace(*document_, [this] { refresh(); });
   refresh();
 }
 

@@ -106,6 +106,7 @@ MeshView::~MeshView() {
   if (gate_) gate_->cancel();
   sceneTask_.reset();
   QObject::disconnect(aboutToChange_);
+  QObject::disconnect(changeAbandoned_);
   renderer()->RemoveObserver(frameObserver_);
 }
 
@@ -144,24 +145,26 @@ void MeshView::setFrame(const ViewFrame& frame) {
 void MeshView::watch(const Document& document) {
   if (document_ == &document) return;
   QObject::disconnect(aboutToChange_);
+  QObject::disconnect(changeAbandoned_);
   document_ = &document;
   // Direct: the document is written right after it returns.
   aboutToChange_ = connect(&document, &Document::aboutToChange, this, &MeshView::documentAboutToChange,
                            Qt::DirectConnection);
+  // A change that does not happen (a refused edit) sends no changed(): the build it stopped starts again.
+  changeAbandoned_ = connect(
+      &document, &Document::changeAbandoned, this,
+      [this] {
+        if (sceneOutOfDate_ && document_) showDocument(*document_);
+      },
+      Qt::DirectConnection);
 }
 
 void MeshView::documentAboutToChange() {
   if (!gate_ || !gate_->abandon()) return;  // no build reading the document
-  // The build stopped reading and will not deliver: the change's changed() asks for a new one; when
-  // none comes (a refused edit changes nothing), the view builds again from the document as it is.
+  // The build stopped reading and will not deliver: the change's changed() asks for a new one, or its
+  // changeAbandoned() builds again from the document as it is.
   gate_.reset();
   sceneOutOfDate_ = true;
-  QMetaObject::invokeMethod(
-      this,
-      [this] {
-        if (sceneOutOfDate_ && document_) showDocument(*document_);
-      },
-      Qt::QueuedConnection);
 }
 
 void MeshView::showDocument(const Document& document) {

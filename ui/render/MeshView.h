@@ -20,8 +20,8 @@
 /// (scenePending()) until the new one is ready, which is then installed on the GUI thread (sceneReady());
 /// a newer change supersedes a build under way. The worker reads the live document only until it has its
 /// points, cells and field, and the document's aboutToChange stops it there first (the view then builds
-/// again if no change follows). A small mesh's picture is built at once. Screenshots and tests that look at
-/// the view's data after a change call waitForScene() first.
+/// again on its changeAbandoned() when the change does not happen). A small mesh's picture is built at once.
+/// Screenshots and tests that look at the view's data after a change call waitForScene() first.
 ///
 /// Before there is a mesh, a colouring by the size field draws h over the input's domain instead
 /// (render/SizeFieldPicture.h: a grid's squares inside the curves), with the same lookup table, legend and
@@ -244,7 +244,7 @@ class MeshView : public VtkRenderWidget {
   bool event(QEvent* event) override;
 
  private:
-  /// Follows `document`'s aboutToChange (once per document).
+  /// Follows `document`'s aboutToChange and changeAbandoned (once per document).
   void watch(const Document& document);
   /// Before the document changes: a worker still reading it stops (the view builds again after).
   void documentAboutToChange();
@@ -292,7 +292,7 @@ class MeshView : public VtkRenderWidget {
 
   DocumentView snapshot_;  ///< the document shown (as of its last change: every change updates it)
   QPointer<const Document> document_;  ///< the document last shown (its aboutToChange is followed)
-  QMetaObject::Connection aboutToChange_;
+  QMetaObject::Connection aboutToChange_, changeAbandoned_;
   std::vector<std::vector<Point2>> inputCurves_;  ///< the input's curves, drawn when the mesh has none
   // The scene's build: the worker, the gate of the build under way, the request's generation.
   std::unique_ptr<BackgroundTask> sceneTask_;
