@@ -7,6 +7,7 @@
 // copy does not follow the document, nor does a deferred copy, made by its worker or, when the document
 // changes first, before the change; the undo limit drops the oldest steps of both stacks, and a state
 // change made over undone edits drops them from the engine's history as the undo stack drops its commands.
+#include <QSignalSpy>
 #include <QUndoStack>
 #include <QtTest>
 #include <random>
@@ -322,6 +323,70 @@ class DocumentTest : public QObject {
     QCOMPARE(d.domain().mesh.vertexCount(), withOne - 1);
     d.undoStack()->undo();
     QVERIFY(!d.hasMesh());
+  }
+
+  // Every announced change ends: with changed() when it happens, with changeAbandoned() when it does not
+  // (a refused edit, an edit that changes nothing, a prepared step redone on another mesh, which throws),
+  // never both, before the call returns. A deferred copy the announcement made is of the document as it
+  // still is, and the revision a job remembered is still the document's.
+  void everyAnnouncedChangeEndsChangedOrAbandoned() {
+    std::mt19937_64 rng(13);
+    Document d;
+    EditController edits(&d);
+    triangulatedWithSolution(d, 100, rng);
+    QSignalSpy announced(&d, &Document::aboutToChange), changed(&d, &Document::changed),
+        abandoned(&d, &Document::changeAbandoned);
+    const auto ends = [&](int changes, int abandons) {
+      const bool ok = announced.count() == changes + abandons && changed.count() == changes &&
+                      abandoned.count() == abandons;
+      if (!ok)
+        qWarning("announced %d, changed %d, abandoned %d; expected %d changes, %d abandoned",
+                 int(announced.count()), int(changed.count()), int(abandoned.count()), changes, abandons);
+      announced.clear(), changed.clear(), abandoned.clear();
+      return ok;
+    };
+    const Captured before = capture(d);
+    const quint64 revision = d.revision();
+    const std::shared_ptr<DeferredCopy> copy = d.deferredCopy();
+    QCOMPARE(edits.insertVertex({5.0, 5.0}).refusal, EditRefusal::OutsideDomain);
+    QVERIFY(ends(0, 1));
+    QVERIFY(copy->made());  // by the announcement, of the document as it was and still is
+    QVERIFY(same(capture(*copy), before));
+    QCOMPARE(d.revision(), revision);
+    QVERIFY(same(capture(d), before));
+
+    // A step prepared on a copy, then an edit: the step is of another mesh.
+    DocumentCopy other = d.copy();
+    DomainEditor editor(other.domain, other.state.criterion);
+    EditResult prepared = editor.insertVertex({0.25, 0.75});
+    QVERIFY(prepared.ok() && prepared.step);
+    (void)editor.undo(*prepared.step);
+    const EditResult inserted = edits.insertVertex({0.5, 0.5});
+    QVERIFY(inserted.ok() && inserted.step);
+    QVERIFY(ends(1, 0));
+    const EditResult still = edits.moveVertexId(inserted.vertex, d.domain().mesh.point(inserted.vertex));
+    QVERIFY(still.ok() && !still.step);
+    QVERIFY(ends(0, 1));
+    const Captured afterInsert = capture(d);
+    QVERIFY_THROWS_EXCEPTION(std::logic_error, d.redoPrepared(std::move(prepared), "Insert"));
+    QVERIFY(ends(0, 1));
+    QVERIFY(same(capture(d), afterInsert));
+
+    // Changes that happen end with changed() alone.
+    DocumentState criterion = d.state();
+    criterion.criterion = SwapCriterion::MinMax;
+    d.commitState(std::move(criterion), "Criterion");
+    QVERIFY(ends(1, 0));
+    d.undoStack()->undo();
+    d.undoStack()->undo();
+    QVERIFY(ends(2, 0));
+    d.undoStack()->redo();
+    QVERIFY(ends(1, 0));
+    Marker wall;
+    wall.name = "wall";
+    wall.kind = MarkerKind::Wall;
+    d.setMarker(0, wall, "Marker");
+    QVERIFY(ends(1, 0));
   }
 };
 
