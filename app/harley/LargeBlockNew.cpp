@@ -19,13 +19,15 @@ constexpr std::size_t kLargeBlock = std::size_t{1} << 20;
 // The block's granted size is kept in front of it; 64 bytes keep the memory handed out 64-byte aligned.
 constexpr std::size_t kHeader = 64;
 
-// Twice the machine's memory of address space (none of it memory until touched), at most 1 TiB.
+// The machine's memory of address space (none of it memory until touched), at most 1 TiB. No more: the
+// pool's range is reserved without the kernel's accounting (MAP_NORESERVE), so a block larger than the
+// machine could hold must go to malloc, whose mapping the kernel refuses outright (std::bad_alloc, and
+// harley's "out of memory") rather than grant it and kill the process when it is touched.
 std::size_t reserveBytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
   if (pages <= 0 || pageSize <= 0) return 0;
-  return std::min<std::size_t>(
-      std::size_t{2} * static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize),
-      std::size_t{1} << 40);
+  return std::min<std::size_t>(static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize),
+                               std::size_t{1} << 40);
 }
 
 // Made on first use (operator new may be called before main, from any library's start-up) and never
