@@ -115,7 +115,6 @@ add_library(harley_core STATIC
   pipeline/SolutionFormats.cpp
   pipeline/CgnsFoamFormats.cpp
   pipeline/FarFieldText.cpp
-  pipeline/SolverMeshOutput.cpp
   pipeline/AirfoilInput.cpp
 )
 target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

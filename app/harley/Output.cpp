@@ -10,6 +10,7 @@
 #include "common/FormatChoice.h"
 #include "io/GridFile.h"
 #include "io/MarkerFile.h"
+#include "pipeline/FormatRegistry.h"
 #include "pipeline/MeshFormats.h"
 #include "pipeline/SolverMeshInput.h"
 #include "util/Errors.h"
@@ -28,7 +29,10 @@ void printPass(std::ostream& out, const RefinementPass& p) {
       << std::flush;
 }
 
-bool wantsVtu(const std::string& path) { return path.ends_with(".vtu") || path.ends_with(".VTU"); }
+// Any case, as the format registry picks the writer: x.Vtu is a .vtu.
+bool wantsVtu(const std::string& path) {
+  return pipeline::endsInExtension(pipeline::lowerCaseName(path), ".vtu");
+}
 
 std::vector<Marker> resolveMarkers(const CommandLine& cl, const std::string& input, std::size_t curves,
                                    std::vector<Marker> start) {

@@ -17,6 +17,7 @@
 #include "mesh/GridConversion.h"
 #include "partition/CommunicationGraph.h"
 #include "partition/Partition.h"
+#include "pipeline/FormatRegistry.h"
 #include "pipeline/Partition.h"
 #include "util/Errors.h"
 #ifdef HARLEY_WITH_VTK
@@ -50,10 +51,8 @@ std::string cost6(double v) {
 std::string partBase(std::string output) {
   // "case/constant/polyMesh/" names the polyMesh folder: its files go beside it, as for "...polyMesh".
   while (output.size() > 1 && output.back() == '/') output.pop_back();
-  for (const char* ext : {".pvtu", ".PVTU", ".vtu", ".VTU"}) {
-    const std::string e = ext;
-    if (output.size() > e.size() && output.ends_with(e)) return output.substr(0, output.size() - e.size());
-  }
+  if (wantsPvtu(output)) return output.substr(0, output.size() - 5);  // any case, as the writers are picked
+  if (wantsVtu(output)) return output.substr(0, output.size() - 4);
   return output;
 }
 
@@ -144,7 +143,9 @@ bool parsePartitionOption(const std::string& arg, const std::function<std::strin
   return true;
 }
 
-bool wantsPvtu(const std::string& path) { return path.ends_with(".pvtu") || path.ends_with(".PVTU"); }
+bool wantsPvtu(const std::string& path) {
+  return pipeline::endsInExtension(pipeline::lowerCaseName(path), ".pvtu");
+}
 
 bool partitionWritesOutput(const CommandLine& cl) {
   return cl.partition && (wantsVtu(cl.outputGrid) || wantsPvtu(cl.outputGrid));

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -426,6 +427,30 @@ TEST(HarleyPartitionCli, VtuAndPvtuOutputsReadBackWithVtksReaders) {
   EXPECT_NE(ad->GetCellData()->GetArray("part"), nullptr);
 }
 
+// The extension in any case, as the writers are picked: -o G.VtU and G.PvTu are a .vtu and a .pvtu, with
+// the part file named after G, the same bytes as the lower-case names'.
+TEST(HarleyPartitionCli, AVtuOrPvtuNameInAnyCaseIsOne) {
+  const std::string dir = test::scratchDirectory("HarleyPartitionCli.VtkCase");
+  writeChannelInput(dir + "/channel.input");
+  ASSERT_EQ(harley(dir, "-i channel.input -o in.grid --max-cells 400 --smooth-iters 0").exitCode, 0);
+  for (const auto& [lower, mixed, base] : {std::array<std::string, 3>{"a.vtu", "b.VtU", "b"},
+                                           std::array<std::string, 3>{"c.pvtu", "d.PvTu", "d"}}) {
+    const Outcome want = harley(dir, "-ig in.grid -p --partition-dim 2 --partition-type 1 -o " + lower);
+    const Outcome got = harley(dir, "-ig in.grid -p --partition-dim 2 --partition-type 1 -o " + mixed);
+    ASSERT_EQ(want.exitCode, 0) << want.out;
+    ASSERT_EQ(got.exitCode, 0) << got.out;
+    EXPECT_NE(got.out.find("Grid write complete\nPartitioning write complete\n"), std::string::npos)
+        << got.out;
+    EXPECT_TRUE(fs::exists(dir + "/" + base + ".part.4")) << mixed;
+    if (mixed.ends_with("VtU")) {
+      EXPECT_EQ(test::readFile(dir + "/" + lower), test::readFile(dir + "/" + mixed));
+    } else {  // the pieces beside the .pvtu, named after its stem
+      for (int p = 0; p < 4; ++p)
+        EXPECT_TRUE(fs::exists(dir + "/" + base + "_" + std::to_string(p) + ".vtu")) << p;
+    }
+  }
+}
+
 // writePvtu (VTK's parallel writer, which by itself leaves an empty piece out): a part without cells still
 // gets its piece, empty, and its entry in the summary; nothing temporary is left beside the files; a folder
 // that does not exist is an OutputError and leaves nothing.
@@ -466,7 +491,7 @@ TEST(HarleyPartitionCli, VtkOutputsAreRefusedWithoutVtk) {
   const std::string dir = test::scratchDirectory("HarleyPartitionCli.NoVtk");
   writeChannelInput(dir + "/channel.input");
   ASSERT_EQ(harley(dir, "-i channel.input -o in.grid --max-cells 200 --smooth-iters 0").exitCode, 0);
-  for (const char* out : {"x.vtu", "x.pvtu"}) {
+  for (const char* out : {"x.vtu", "x.pvtu", "x.VtU", "x.PVTU"}) {
     const Outcome run = harley(dir, std::string("-ig in.grid -p --partition-dim 1 -o ") + out);
     EXPECT_EQ(run.exitCode, 2) << run.out;
     EXPECT_NE(run.out.find("not available in this build"), std::string::npos) << run.out;

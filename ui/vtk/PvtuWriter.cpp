@@ -29,6 +29,7 @@
 #include <stdexcept>
 
 #include "mesh/GridConversion.h"
+#include "pipeline/FormatRegistry.h"
 #include "quality/CellQuality.h"
 #include "util/Errors.h"
 #include "vtk/MeshToVtk.h"
@@ -205,7 +206,8 @@ void writePartitionedVtu(const std::string& path, const PartitionedGrid& g) {
 
 std::vector<std::string> pvtuPiecePaths(const std::string& path, std::uint32_t parts) {
   std::string stem = path;
-  if (stem.size() > 5 && (stem.ends_with(".pvtu") || stem.ends_with(".PVTU"))) stem.resize(stem.size() - 5);
+  // Any case, as harley and the format registry take the name.
+  if (pipeline::endsInExtension(pipeline::lowerCaseName(stem), ".pvtu")) stem.resize(stem.size() - 5);
   std::vector<std::string> names;
   for (std::uint32_t p = 0; p < parts; ++p) names.push_back(stem + "_" + std::to_string(p) + ".vtu");
   return names;
