@@ -43,10 +43,13 @@ RealForm parseHexReal(std::string_view digits, double& value) {
 // An unsigned decimal real. A Fortran D exponent ("1.0D-02"), which std::from_chars does not take, is read
 // from a copy with the D made an E.
 RealForm parseDecimalReal(std::string_view digits, double& value) {
+  const char* last = digits.data() + digits.size();
+  std::from_chars_result read = std::from_chars(digits.data(), last, value);
   std::array<char, 64> shortCopy;
   std::string longCopy;
-  // A loop, not find_first_of("dD"): that searches the two letters once for every character of the token.
-  if (std::any_of(digits.begin(), digits.end(), [](char c) { return c == 'd' || c == 'D'; })) {
+  // A Fortran D exponent stops std::from_chars at the D: only then is the token copied with an E for it
+  // (millions of plain numbers are read without a second look at their characters).
+  if (read.ptr != last && std::any_of(read.ptr, last, [](char c) { return c == 'd' || c == 'D'; })) {
     char* copy = shortCopy.data();
     if (digits.size() > shortCopy.size()) {
       longCopy.assign(digits);
@@ -55,13 +58,13 @@ RealForm parseDecimalReal(std::string_view digits, double& value) {
     for (std::size_t i = 0; i < digits.size(); ++i)
       copy[i] = digits[i] == 'd' || digits[i] == 'D' ? 'e' : digits[i];
     digits = std::string_view(copy, digits.size());
+    last = digits.data() + digits.size();
+    read = std::from_chars(digits.data(), last, value);
   }
-  const char* last = digits.data() + digits.size();
-  const auto [end, ec] = std::from_chars(digits.data(), last, value);
-  if (end != last || ec == std::errc::invalid_argument) return RealForm::kMalformed;
+  if (read.ptr != last || read.ec == std::errc::invalid_argument) return RealForm::kMalformed;
   // Out of range is an overflow or an underflow; strtod tells which (it takes an underflow as 0 or a
   // subnormal).
-  if (ec != std::errc::result_out_of_range) return RealForm::kValid;
+  if (read.ec != std::errc::result_out_of_range) return RealForm::kValid;
   value = std::strtod(std::string(digits).c_str(), nullptr);
   return std::isinf(value) ? RealForm::kOverflow : RealForm::kValid;
 }
@@ -107,7 +110,7 @@ std::size_t Lexer::line() { return atEnd() ? endLine() : line_; }
 std::string_view Lexer::takeToken() {
   skipSeparators();
   const std::size_t start = pos_;
-  while (pos_ < text_.size() && !isSeparator(text_[pos_]) && text_[pos_] != '!') ++pos_;
+  while (pos_ < text_.size() && !endsToken(text_[pos_])) ++pos_;
   token_ = text_.substr(start, pos_ - start);
   if (!token_.empty()) {
     lastTokenLine_ = line_;
@@ -125,9 +128,22 @@ std::size_t Lexer::lineOfToken(std::size_t index) const {
   return scan.line();
 }
 
+bool Lexer::endsToken(char c) { return isSeparator(c) || c == '!'; }
+
+std::optional<double> Lexer::coordinateOf(std::string_view token) {
+  double value = 0.0;
+  if (token.empty() || parseReal(token, value) != Problem::kNone || !isDecidableCoordinate(value))
+    return std::nullopt;
+  return value;
+}
+
 Lexer::Problem Lexer::scanReal(double& value) {
   const std::string_view token = takeToken();
   if (token.empty()) return Problem::kEnd;
+  return parseReal(token, value);
+}
+
+Lexer::Problem Lexer::parseReal(std::string_view token, double& value) {
   std::string_view body = token;
   const bool negative = body[0] == '-';
   if (body[0] == '+' || body[0] == '-') {

@@ -85,6 +85,12 @@ class Lexer {
     return value;
   }
 
+  /// Whether `c` ends a token: a separator (space, tab, comma, CR, LF) or a comment's `!`.
+  static bool endsToken(char c);
+  /// One whole token (as this lexer cuts them) read as readCoordinate reads it: the value, or nothing for
+  /// any token readCoordinate would refuse, for readers of their own that leave the explaining to a Lexer.
+  static std::optional<double> coordinateOf(std::string_view token);
+
   /// The next token as it stands, uninterpreted (empty at the end of the text).
   std::string_view readToken() { return takeToken(); }
 
@@ -123,6 +129,8 @@ class Lexer {
   std::size_t endLine() const;
   Problem scanCount(std::size_t& value, std::size_t maxValue);
   Problem scanReal(double& value);
+  /// A whole token read as a finite real (scanReal's reading, without the lexer).
+  static Problem parseReal(std::string_view token, double& value);
   Problem scanInt(long long& value);
   [[noreturn]] void failNumber(std::string_view what, Problem problem, std::size_t maxValue);
 

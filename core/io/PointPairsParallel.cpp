@@ -1,11 +1,11 @@
 #include "io/PointPairsParallel.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstring>
+#include <optional>
 #include <string>
 
-#include "geometry/CoordinateRange.h"
+#include "io/Lexer.h"
 #include "util/Parallel.h"
 
 namespace harley {
@@ -32,44 +32,15 @@ struct Chunk {
   bool plain = true;
 };
 
-bool isSeparatorByte(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r'; }
-
-// A coordinate in its plain form: an optional sign, then only digits, '.', an exponent (E, or Fortran's D,
-// read as an E) and its sign, the whole token read by std::from_chars to a finite value the predicates
-// decide, as the Lexer reads it. Any other token (a hexadecimal float, a NaN, a number out of range or
-// malformed) is left to the Lexer, which reads or explains it. Returns the token's end, or nullptr.
-const char* scanPlainCoordinate(const char* p, const char* end, double& value) {
+// The coordinate whose token starts at p: its end, or nullptr for a token the Lexer would refuse (it is
+// left to the reading in order, which explains it). The token is cut and read by the Lexer's own rules.
+const char* scanCoordinate(const char* p, const char* end, double& value) {
   const char* tokenEnd = p;
-  bool fortran = false;
-  while (tokenEnd < end) {
-    const char c = *tokenEnd;
-    if ((c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-') {
-      ++tokenEnd;
-    } else if (c == 'd' || c == 'D') {
-      fortran = true;
-      ++tokenEnd;
-    } else if (isSeparatorByte(c) || c == '\n' || c == '!') {
-      break;
-    } else {
-      return nullptr;
-    }
-  }
-  const bool negative = *p == '-';
-  const char* body = p + ((*p == '+' || *p == '-') ? 1 : 0);
-  if (body == tokenEnd || *body == '+' || *body == '-') return nullptr;
-  char copy[64];
-  const char* first = body;
-  const char* last = tokenEnd;
-  if (fortran) {
-    if (tokenEnd - body > static_cast<std::ptrdiff_t>(sizeof copy)) return nullptr;
-    for (const char* q = body; q < tokenEnd; ++q) copy[q - body] = *q == 'd' || *q == 'D' ? 'e' : *q;
-    first = copy;
-    last = copy + (tokenEnd - body);
-  }
-  const auto [stop, ec] = std::from_chars(first, last, value);
-  if (ec != std::errc() || stop != last) return nullptr;
-  if (negative) value = -value;
-  return isDecidableCoordinate(value) ? tokenEnd : nullptr;
+  while (tokenEnd < end && !Lexer::endsToken(*tokenEnd)) ++tokenEnd;
+  const std::optional<double> read = Lexer::coordinateOf(std::string_view(p, std::size_t(tokenEnd - p)));
+  if (!read) return nullptr;
+  value = *read;
+  return tokenEnd;
 }
 
 // Reads one chunk's pairs as the sequential reader would; anything else (a token the Lexer must read or
@@ -91,7 +62,7 @@ void readChunk(std::string_view text, std::size_t firstLine, std::size_t room, C
         p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
         if (!p) p = end;
         continue;
-      } else if (!isSeparatorByte(*p)) {
+      } else if (!Lexer::endsToken(*p)) {
         return true;
       }
       ++p;
@@ -101,8 +72,8 @@ void readChunk(std::string_view text, std::size_t firstLine, std::size_t room, C
   while (skip()) {
     const std::size_t xLine = line;
     double x = 0.0, y = 0.0;
-    p = scanPlainCoordinate(p, end, x);
-    if (!p || !skip() || !(p = scanPlainCoordinate(p, end, y))) {
+    p = scanCoordinate(p, end, x);
+    if (!p || !skip() || !(p = scanCoordinate(p, end, y))) {
       chunk.plain = false;
       return;
     }

@@ -1,12 +1,12 @@
 #pragma once
 /// \file PointPairsParallel.h
 /// The coordinate pairs of a point file read in parallel chunks (issue 20 item 5): the text is cut just
-/// after line ends, each chunk is read by a scanner of decimal coordinates (a sign, digits, a point, an E
-/// or Fortran D exponent: std::from_chars, as the Lexer reads them) and '!' comments that knows its first
-/// line, and the chunks' points are joined in order. Only a plain reading is accepted: whatever the
-/// sequential reader would have to read its own way or explain (a hexadecimal float, a malformed number,
-/// a pair split over a cut, a total other than declared) makes it give up, so that the caller reads the
-/// text in order and says exactly what it says today, with the same line.
+/// after line ends, and each chunk is read by a scanner that knows its first line, skips separators and
+/// `!` comments itself and has each token cut and read by the Lexer's own rules (Lexer::endsToken,
+/// Lexer::coordinateOf), so a number means what it means to the reading in order; the chunks' points are
+/// joined in order. Only a plain reading is accepted: whatever the sequential reader would have to explain
+/// (a token it refuses, a pair split over a cut, a total other than declared) makes it give up, so that the
+/// caller reads the text in order and says exactly what it says today, with the same line.
 
 #include <cstddef>
 #include <string_view>

@@ -117,27 +117,23 @@ TEST(PointPairsParallel, PairsBrokenOverLinesAreReadAlikeOrLeftToTheReadingInOrd
   }
 }
 
-// Forms the chunks' scanner leaves to the Lexer (a hexadecimal float, a D exponent too long to copy): the
-// chunked reading gives up, and the reader, reading in order, gives the one-thread result.
-TEST(PointPairsParallel, FormsTheScannerLeavesToTheLexerAreReadInOrder) {
+// The forms of number the Lexer reads besides plain decimals (a hexadecimal float, a D exponent too long
+// for a short copy): the chunks read them as the reading in order does, to the same doubles and lines.
+TEST(PointPairsParallel, EveryFormTheLexerReadsIsReadAlike) {
   const std::size_t n = 80000;
   const std::string body = pairsText(n, 5, false);
   const std::size_t middle = body.find('\n', body.size() / 2) + 1;
-  const std::string longD = "1." + std::string(70, '0') + "D+00";
+  const std::string longD = "1." + std::string(70, '0') + "1D+00";
   for (const std::string& odd : {std::string("0x1.8p3 -0X.4P-2\n"), longD + " " + longD + "\n"}) {
     const std::string withOdd = body.substr(0, middle) + odd + body.substr(middle);
-    ParallelPairsRead read;
-    EXPECT_FALSE(readPairsInParallel(withOdd, 3, 0, 2, 1, read)) << odd;
-    const std::string text = "0\n" + std::to_string(n + 1) + "\n" + withOdd;
-    const PointInput one = readInOrder("", text);
-    PointInput two;
-    {
-      ThreadCountScope twoThreads(2);
-      two = parsePointText(text, "cloud.pts");
+    const PointInput expected = readInOrder("0\n0\n", withOdd);
+    ASSERT_EQ(expected.interior.size(), n + 1);
+    for (std::size_t parts = 2; parts <= 4; ++parts) {
+      ParallelPairsRead read;
+      ASSERT_TRUE(readPairsInParallel(withOdd, 3, 0, parts, 1, read)) << odd << " parts " << parts;
+      EXPECT_EQ(read.points, expected.interior);
+      EXPECT_EQ(read.lines, expected.interiorLines);
     }
-    ASSERT_EQ(one.interior.size(), n + 1);
-    EXPECT_EQ(two.interior, one.interior);
-    EXPECT_EQ(two.interiorLines, one.interiorLines);
   }
 }
 
