@@ -47,8 +47,9 @@ int triangulateCloud(const CommandLine& cl, PointInput input, std::istream& in, 
   pipeline::TriangulateRequest request;
   request.criterion = cl.minmax ? SwapCriterion::MinMax : SwapCriterion::MaxMin;
   request.order = cl.order;
-  pipeline::TriangulateOutcome result = pipeline::triangulateInput(input, request);
-  input = {};  // the points are the mesh's now; their memory serves the grid's arrays
+  // The input is the triangulation's: its points are freed once the halves have their copies, and their
+  // memory serves the meshes' arrays.
+  pipeline::TriangulateOutcome result = pipeline::triangulateInput(std::move(input), request);
   result.domain.markers = resolveMarkers(cl, cl.inputPoints, 1);  // the hull is the grid's one curve
   if (result.cloudDuplicates > 0)
     out << "Merged " << result.cloudDuplicates << " duplicate points (exact copies of earlier points)\n";

@@ -4,18 +4,35 @@
 
 namespace harley::pipeline {
 
-TriangulateOutcome triangulateInput(const PointInput& input, const TriangulateRequest& request) {
+namespace {
+
+TriangulationOptions cloudOptions(const TriangulateRequest& request) {
+  TriangulationOptions o;
+  o.criterion = request.criterion;
+  o.order = request.order;
+  o.observer = request.observer;
+  return o;
+}
+
+TriangulateOutcome cloudOutcome(PointCloudTriangulation cloud) {
   TriangulateOutcome outcome;
-  if (input.curves.empty()) {
-    TriangulationOptions o;
-    o.criterion = request.criterion;
-    o.order = request.order;
-    o.observer = request.observer;
-    PointCloudTriangulation cloud = triangulatePointCloud(input.interior, o);
-    outcome.cloudDuplicates = cloud.duplicateCount;
-    outcome.domain.mesh = std::move(cloud.mesh);
-    return outcome;
-  }
+  outcome.cloudDuplicates = cloud.duplicateCount;
+  outcome.domain.mesh = std::move(cloud.mesh);
+  return outcome;
+}
+
+}  // namespace
+
+TriangulateOutcome triangulateInput(PointInput&& input, const TriangulateRequest& request) {
+  if (!input.curves.empty()) return triangulateInput(std::as_const(input), request);
+  std::vector<Point2> points = std::move(input.interior);
+  input = {};
+  return cloudOutcome(triangulatePointCloud(std::move(points), cloudOptions(request)));
+}
+
+TriangulateOutcome triangulateInput(const PointInput& input, const TriangulateRequest& request) {
+  if (input.curves.empty()) return cloudOutcome(triangulatePointCloud(input.interior, cloudOptions(request)));
+  TriangulateOutcome outcome;
   outcome.curves = validateCurves(input);
   std::vector<std::vector<Point2>> polygons;
   std::vector<bool> counterClockwise;

@@ -40,5 +40,9 @@ struct TriangulateOutcome {
 /// Triangulates `input`. Throws CurveError (an InputError naming file, line, curve and point) for a bad
 /// curve, GeometryError for input that spans no area, OperationCancelled on request.
 TriangulateOutcome triangulateInput(const PointInput& input, const TriangulateRequest& request);
+/// The same, taking the input: a point cloud's points (and their lines) are freed as soon as the
+/// triangulation holds its own copies (triangulatePointCloud's owning form), so that the mesh's arrays reuse
+/// their memory. `harley`'s Case 1, where the points are read for this run alone.
+TriangulateOutcome triangulateInput(PointInput&& input, const TriangulateRequest& request);
 
 }  // namespace harley::pipeline

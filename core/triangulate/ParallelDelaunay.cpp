@@ -72,21 +72,27 @@ struct Half {
   std::vector<char> inS;      // per vertex of dt.mesh: a corner of a non-final triangle
 };
 
-void triangulateHalf(std::span<const Point2> input, double xm, ProgressObserver* observer, Half& half) {
-  half.points.reserve(input.size() / 2 + 1);
-  half.inputIndex.reserve(input.size() / 2 + 1);
+// The half's share of the input, in input order: `count` points.
+void takeShare(std::span<const Point2> input, double xm, std::size_t count, Half& half) {
+  half.points.reserve(count);
+  half.inputIndex.reserve(count);
   for (std::size_t k = 0; k < input.size(); ++k) {
     if ((input[k].x < xm) != (half.side == Side::Left)) continue;
     half.points.push_back(input[k]);
     half.inputIndex.push_back(static_cast<std::uint32_t>(k));
   }
+}
+
+// Triangulates the half's share; its points are freed once the insertion loop has its copy (and kept when
+// the share spans no area, so that the input can be made whole again).
+void triangulateHalf(std::size_t wholeSize, ProgressObserver* observer, double xm, Half& half) {
   TriangulationOptions options;
   options.observer = observer;
   options.threads = 1;
   // The merge assembles the whole in the left half's arrays: room for all of it, so they never move.
-  if (half.side == Side::Left) options.reserveVertices = input.size();
+  if (half.side == Side::Left) options.reserveVertices = wholeSize;
   try {
-    half.dt = triangulatePointCloud(half.points, options);
+    half.dt = triangulatePointCloud(std::move(half.points), options);
   } catch (const GeometryError&) {
     return;  // this side alone spans no area: the caller goes in order
   }
@@ -202,9 +208,29 @@ bool locallyDelaunay(const Assembly& out, TriangleId t, int i) {
   return incircle(out.points[T.v[0]], out.points[T.v[1]], out.points[T.v[2]], out.points[d]) <= 0;
 }
 
+// The input made whole again from the halves, in input order: a half's share from its points where they are
+// still there, else from the vertices its triangulation made of them (`leftVertices`: the left half's, which
+// the assembly may have taken into its own arrays by then).
+void restoreInput(const std::array<Half, 2>& halves, std::span<const Point2> leftVertices, std::size_t n,
+                  std::vector<Point2>& input) {
+  input.assign(n, Point2{});
+  for (const Half& half : halves) {
+    const std::span<const Point2> vertices =
+        half.side == Side::Left ? leftVertices : std::span<const Point2>(half.dt.mesh.points());
+    for (std::size_t j = 0; j < half.inputIndex.size(); ++j)
+      input[half.inputIndex[j]] = half.points.empty() ? vertices[half.dt.vertexOfInput[j]] : half.points[j];
+  }
+}
+
 }  // namespace
 
 std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point2> points,
+                                                           const TriangulationOptions& options) {
+  return triangulateInHalves(points, nullptr, options);
+}
+
+std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point2> points,
+                                                           std::vector<Point2>* owned,
                                                            const TriangulationOptions& options) {
   const std::size_t n = points.size();
   if (n < 3) return std::nullopt;  // nothing to halve (and the sample below draws from n points)
@@ -229,28 +255,43 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
     return values[values.size() / 2];
   };
   double xm = medianOf(xs);
-  const auto leftOfCut = static_cast<std::size_t>(
-      std::count_if(points.begin(), points.end(), [xm](const Point2& p) { return p.x < xm; }));
+  const auto countLeftOfCut = [&] {
+    return static_cast<std::size_t>(
+        std::count_if(points.begin(), points.end(), [xm](const Point2& p) { return p.x < xm; }));
+  };
+  std::size_t leftOfCut = countLeftOfCut();
   if (leftOfCut < n / 4 || n - leftOfCut < n / 4) {
     xs.resize(n);
     for (std::size_t k = 0; k < n; ++k) xs[k] = points[k].x;
     xm = medianOf(xs);
+    leftOfCut = countLeftOfCut();
     // Every point on one side of the whole median (all on one vertical line): no halves to make.
-    if (std::none_of(points.begin(), points.end(), [xm](const Point2& p) { return p.x < xm; }))
-      return std::nullopt;
+    if (leftOfCut == 0) return std::nullopt;
   }
-  xs = {};
+  std::vector<double>().swap(xs);
 
   std::array<Half, 2> halves;
   halves[1].side = Side::Right;
   std::optional<WholeProgress> progress;
   if (options.observer) progress.emplace(options.observer, n);
+  runParts(2, [&](std::size_t k) { takeShare(points, xm, k == 0 ? leftOfCut : n - leftOfCut, halves[k]); });
+  // The halves have their shares: an input the call may free is freed before their meshes' arrays are
+  // reserved, which then reuse its memory. Every way out below without a result makes it whole again.
+  if (owned != nullptr) {
+    std::vector<Point2>().swap(*owned);  // (`*owned = {}` would only clear it, keeping its memory)
+    points = {};
+  }
   runParts(2, [&](std::size_t k) {
-    triangulateHalf(points, xm, k == 0 && progress ? &*progress : nullptr, halves[k]);
+    triangulateHalf(n, k == 0 && progress ? &*progress : nullptr, xm, halves[k]);
   });
   const Half& left = halves[0];
   const Half& right = halves[1];
-  if (!left.triangulated || !right.triangulated) return std::nullopt;
+  std::span<const Point2> leftVertices = left.dt.mesh.points();
+  const auto giveUp = [&]() -> std::optional<PointCloudTriangulation> {
+    if (owned != nullptr) restoreInput(halves, leftVertices, n, *owned);
+    return std::nullopt;
+  };
+  if (!left.triangulated || !right.triangulated) return giveUp();
 
   // Every vertex, L's then R's, in L's arrays; S, the corners of the non-final triangles, triangulated
   // again.
@@ -259,6 +300,7 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
   Assembly out;
   halves[0].dt.mesh.releaseArrays(out.points, out.vertexTriangle, out.triangles, out.flags);
   out.points.insert(out.points.end(), right.dt.mesh.points().begin(), right.dt.mesh.points().end());
+  leftVertices = std::span<const Point2>(out.points).first(leftCount);
   std::vector<VertexId> sVertices;
   for (const Half* half : {&left, &right})
     for (VertexId v = 0; v < half->inS.size(); ++v)
@@ -271,9 +313,9 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
   try {
     sDt = triangulatePointCloud(sPoints, sOptions);
   } catch (const GeometryError&) {
-    return std::nullopt;
+    return giveUp();
   }
-  if (sDt.duplicateCount != 0) return std::nullopt;  // S's points are distinct vertices: cannot happen
+  if (sDt.duplicateCount != 0) return giveUp();  // S's points are distinct vertices: cannot happen
   const Mesh& sMesh = sDt.mesh;
   std::vector<VertexId> global(sMesh.vertexCount(), kNoId);
   for (std::size_t k = 0; k < sVertices.size(); ++k) global[sDt.vertexOfInput[k]] = sVertices[k];
@@ -306,9 +348,9 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
     sNewId[t] = places(merged++);
   }
   const std::size_t placed = merged + finalCount(right);
-  if (placed < places.free.size()) return std::nullopt;  // DT(L)'s spare slots outnumber the rest: never
+  if (placed < places.free.size()) return giveUp();  // DT(L)'s spare slots outnumber the rest: never
   const std::size_t total = leftSlots + (placed - places.free.size());
-  if (total >= kNoId) return std::nullopt;
+  if (total >= kNoId) return giveUp();
   out.triangles.resize(total);
   out.flags.assign(total, 0);
   out.vertexTriangle.assign(out.points.size(), kNoId);
@@ -337,17 +379,17 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
     }
   }
   for (const auto& open : openOfSide) out.open.insert(out.open.end(), open.begin(), open.end());
-  if (!matchOpenEdges(out)) return std::nullopt;
+  if (!matchOpenEdges(out)) return giveUp();
 
   // The merge's own check: Euler's count, every vertex in a triangle, every seam locally Delaunay.
   const std::size_t cells = total - ghosts;
-  if (ghost == kNoId || cells + ghosts + 2 != 2 * out.points.size()) return std::nullopt;
+  if (ghost == kNoId || cells + ghosts + 2 != 2 * out.points.size()) return giveUp();
   if (std::find(out.vertexTriangle.begin(), out.vertexTriangle.end(), kNoId) != out.vertexTriangle.end())
-    return std::nullopt;
+    return giveUp();
   for (const auto& [t, i] : out.open)
-    if (!locallyDelaunay(out, t, i)) return std::nullopt;
+    if (!locallyDelaunay(out, t, i)) return giveUp();
   for (const auto& [t, i] : mergedEdges)
-    if (!locallyDelaunay(out, t, i)) return std::nullopt;
+    if (!locallyDelaunay(out, t, i)) return giveUp();
 
   PointCloudTriangulation result;
   result.vertexOfInput.assign(n, kNoId);

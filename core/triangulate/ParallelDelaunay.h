@@ -37,5 +37,11 @@ namespace harley {
 /// nothing when the parallel path gives up. Throws OperationCancelled when the observer asks.
 std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point2> points,
                                                            const TriangulationOptions& options);
+/// The same for points the call may free (triangulatePointCloud's owning form): `owned` holds the points
+/// `points` views, and is emptied once the halves have their shares. When the parallel path then gives up,
+/// `owned` is given the points again, in input order, from the halves, so the caller can go in order.
+std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point2> points,
+                                                           std::vector<Point2>* owned,
+                                                           const TriangulationOptions& options);
 
 }  // namespace harley

@@ -39,25 +39,31 @@ std::array<std::size_t, 3> firstTriangle(std::span<const Point2> points,
   return {0, k1, k2};
 }
 
-// The one insertion loop over every point, in the chosen order.
-PointCloudTriangulation triangulateInOrder(std::span<const Point2> points,
+// The one insertion loop over every point, in the chosen order. `release`, when given, holds the points
+// `points` views and is emptied once they are copied in insertion order, before the mesh's arrays are
+// reserved, so that those reuse their memory.
+PointCloudTriangulation triangulateInOrder(std::span<const Point2> points, std::vector<Point2>* release,
                                            const TriangulationOptions& options) {
   const std::size_t n = points.size();
   const std::vector<std::uint32_t> order = insertionOrder(points, options.order);
   const auto first = firstTriangle(points, order);
+
+  // Gathering the points in insertion order first turns the insertion loop's reads into a sequential scan;
+  // the gather's own reads are independent of each other, so the memory system overlaps their misses.
+  std::vector<Point2> ordered(n);
+  for (std::size_t k = 0; k < n; ++k) ordered[k] = points[order[k]];
+  if (release != nullptr) {
+    std::vector<Point2>().swap(*release);  // (`*release = {}` would only clear it, keeping its memory)
+    points = {};
+  }
 
   PointCloudTriangulation result;
   result.vertexOfInput.assign(n, kNoId);
   Mesh& mesh = result.mesh;
   const std::size_t room = std::max(n, options.reserveVertices);
   mesh.reserve(room, 2 * room + 16);
-  for (std::size_t k : first) result.vertexOfInput[order[k]] = mesh.addVertex(points[order[k]]);
+  for (std::size_t k : first) result.vertexOfInput[order[k]] = mesh.addVertex(ordered[k]);
   TriangleId hint = Inserter::makeFirstTriangle(mesh, 0, 1, 2);
-
-  // Gathering the points in insertion order first turns the insertion loop's reads into a sequential scan;
-  // the gather's own reads are independent of each other, so the memory system overlaps their misses.
-  std::vector<Point2> ordered(n);
-  for (std::size_t k = 0; k < n; ++k) ordered[k] = points[order[k]];
 
   Inserter inserter(mesh, options.criterion);
   ProgressTicker ticker(options.observer, "Inserting points", n);
@@ -76,10 +82,9 @@ PointCloudTriangulation triangulateInOrder(std::span<const Point2> points,
   return result;
 }
 
-}  // namespace
-
-PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
-                                              const TriangulationOptions& options) {
+// Refuses what no triangulation can be made of: too many points for the ids, a coordinate that is not a
+// finite number, fewer than three points.
+void checkCloud(std::span<const Point2> points) {
   const std::size_t n = points.size();
   if (n >= kInfiniteVertex) throw GeometryError("too many points for 32-bit vertex ids");
   for (std::size_t k = 0; k < n; ++k) {
@@ -87,16 +92,36 @@ PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
       throw GeometryError("point " + std::to_string(k + 1) + " has a coordinate that is not a finite number");
   }
   if (n < 3) throw GeometryError("cannot triangulate fewer than 3 points (got " + std::to_string(n) + ")");
+}
 
+// Both forms: `owned`, when given, holds the points and may be emptied (triangulateInOrder,
+// triangulateInHalves say when).
+PointCloudTriangulation triangulate(std::span<const Point2> points, std::vector<Point2>* owned,
+                                    const TriangulationOptions& options) {
+  checkCloud(points);
   const unsigned threads = options.threads != 0 ? options.threads : threadCount();
   if (threads < 2 || options.criterion != SwapCriterion::MaxMin || options.order != InsertionOrder::Spatial ||
-      n < options.parallelFromPoints)
-    return triangulateInOrder(points, options);
-  if (std::optional<PointCloudTriangulation> halves = triangulateInHalves(points, options))
+      points.size() < options.parallelFromPoints)
+    return triangulateInOrder(points, owned, options);
+  if (std::optional<PointCloudTriangulation> halves = triangulateInHalves(points, owned, options))
     return std::move(*halves);
-  PointCloudTriangulation inOrder = triangulateInOrder(points, options);
+  // The halves gave up; an owned input they had freed is whole again in `owned`.
+  if (owned != nullptr) points = *owned;
+  PointCloudTriangulation inOrder = triangulateInOrder(points, owned, options);
   inOrder.path = TriangulationPath::FellBack;
   return inOrder;
+}
+
+}  // namespace
+
+PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
+                                              const TriangulationOptions& options) {
+  return triangulate(points, nullptr, options);
+}
+
+PointCloudTriangulation triangulatePointCloud(std::vector<Point2>&& points,
+                                              const TriangulationOptions& options) {
+  return triangulate(points, &points, options);
 }
 
 }  // namespace harley

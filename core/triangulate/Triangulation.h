@@ -60,5 +60,12 @@ struct PointCloudTriangulation {
 /// finite; OperationCancelled when the observer asks (the partial result is discarded).
 PointCloudTriangulation triangulatePointCloud(std::span<const Point2> points,
                                               const TriangulationOptions& options);
+/// The same, taking the points: their memory is given back as soon as the triangulation holds the copies it
+/// works on (the halves' shares, the points in insertion order), before the mesh's arrays are reserved, so
+/// those arrays reuse it and the run's peak holds one copy of the points less (issue 20 item 5). The result
+/// is the one the span form gives. `points` is emptied once those copies are made (so a cancelled call may
+/// leave it empty); a call refused for its points (too few, all on a line, not finite) leaves it as it was.
+PointCloudTriangulation triangulatePointCloud(std::vector<Point2>&& points,
+                                              const TriangulationOptions& options);
 
 }  // namespace harley

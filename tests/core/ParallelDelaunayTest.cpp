@@ -15,6 +15,7 @@
 #include "support/MeshChecks.h"
 #include "support/TestData.h"
 #include "triangulate/Triangulation.h"
+#include "util/Errors.h"
 
 namespace harley {
 namespace {
@@ -153,6 +154,69 @@ TEST(ParallelDelaunay, AMergeThatFailsItsOwnCheckFallsBackToTheRunInOrder) {
     }
     EXPECT_EQ(spoiled.mesh.points(), one.mesh.points());
     EXPECT_EQ(spoiled.vertexOfInput, one.vertexOfInput);
+  }
+}
+
+void expectSameTriangulation(const PointCloudTriangulation& a, const PointCloudTriangulation& b) {
+  EXPECT_EQ(a.path, b.path);
+  ASSERT_EQ(a.mesh.triangleSlotCount(), b.mesh.triangleSlotCount());
+  for (TriangleId t = 0; t < a.mesh.triangleSlotCount(); ++t) {
+    ASSERT_EQ(a.mesh.triangle(t).v, b.mesh.triangle(t).v);
+    ASSERT_EQ(a.mesh.triangle(t).n, b.mesh.triangle(t).n);
+  }
+  EXPECT_EQ(a.mesh.points(), b.mesh.points());
+  EXPECT_EQ(a.vertexOfInput, b.vertexOfInput);
+  EXPECT_EQ(a.duplicateCount, b.duplicateCount);
+}
+
+// The form that takes the points frees them on the way and gives what the span form gives, on every path:
+// the halves, the run in order (one thread), a merge that gives up (the input made whole again from the
+// assembly and the right half), a half that spans no area (from that half's points and the other's mesh).
+TEST(ParallelDelaunay, TheFormThatTakesThePointsGivesTheSameResultOnEveryPath) {
+  std::vector<Point2> leftOnALine;  // every point left of the cut on the line x = 0
+  for (int j = 0; j < 3000; ++j) leftOnALine.push_back({0.0, j / 3000.0});
+  for (const Point2& p : test::uniformPoints(3000, 21)) leftOnALine.push_back({0.5 + p.x, p.y});
+  struct Case {
+    std::string name;
+    std::vector<Point2> points;
+    unsigned threads;
+    bool spoil;
+    TriangulationPath path;
+  };
+  const std::vector<Case> cases = {
+      {"halves", test::withDuplicates(4000, 5, 22), 2, false, TriangulationPath::Halves},
+      {"in_order", test::uniformPoints(4000, 23), 1, false, TriangulationPath::InOrder},
+      {"spoiled_merge", test::uniformPoints(4000, 24), 2, true, TriangulationPath::FellBack},
+      {"left_half_on_a_line", leftOnALine, 2, false, TriangulationPath::FellBack},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const PointCloudTriangulation viewed = run(c.points, c.threads, c.spoil);
+    EXPECT_EQ(viewed.path, c.path);
+    TriangulationOptions options;
+    options.threads = c.threads;
+    options.parallelFromPoints = 3;
+    options.spoilMergeForTesting = c.spoil;
+    std::vector<Point2> given = c.points;
+    const PointCloudTriangulation taken = triangulatePointCloud(std::move(given), options);
+    EXPECT_EQ(given.capacity(), 0u);  // freed, not only cleared
+    std::string why;
+    ASSERT_TRUE(taken.mesh.isValid(&why)) << why;
+    expectSameTriangulation(taken, viewed);
+  }
+}
+
+// Points refused (all on a line, here cut into two halves that each span no area) are left to the caller.
+TEST(ParallelDelaunay, TheFormThatTakesThePointsLeavesPointsItRefuses) {
+  std::vector<Point2> line;
+  for (int j = 0; j < 5000; ++j) line.push_back({j * 0.5, j * 0.25});
+  for (unsigned threads : {1u, 2u}) {
+    TriangulationOptions options;
+    options.threads = threads;
+    options.parallelFromPoints = 3;
+    std::vector<Point2> given = line;
+    EXPECT_THROW(triangulatePointCloud(std::move(given), options), GeometryError);
+    EXPECT_EQ(given, line);
   }
 }
 
