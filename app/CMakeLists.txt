@@ -1,4 +1,5 @@
 add_subdirectory(harley)
+add_subdirectory(format-modules)
 add_subdirectory(harley-field)
 if(TARGET harley_ui)
   add_subdirectory(harley-studio)

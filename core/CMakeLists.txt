@@ -4,10 +4,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Spectra 1.0 REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
-# The CGNS writer (io/CgnsFile, issue 18) uses Debian's libcgns-dev, which ships no CMake package; the library
-# links HDF5 itself. A C library linked privately, as METIS is: core's users see no CGNS header.
-find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
-find_library(CGNS_LIBRARY cgns REQUIRED)
 # Size fields given as expressions of x and y (core/size/SizeExpression, issue 19): Debian's muParser.
 find_path(MUPARSER_INCLUDE_DIR muParser.h REQUIRED)
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
@@ -66,7 +62,6 @@ add_library(harley_core STATIC
   io/GridFile.cpp
   io/SolutionFile.cpp
   io/Markers.cpp
-  io/CgnsFile.cpp
   io/FoamMesh.cpp
   io/AirfoilFile.cpp
   io/PointSolution.cpp
@@ -113,7 +108,7 @@ add_library(harley_core STATIC
   pipeline/FormatRegistry.cpp
   pipeline/MeshFormats.cpp
   pipeline/SolutionFormats.cpp
-  pipeline/CgnsFoamFormats.cpp
+  pipeline/FoamFormat.cpp
   pipeline/FarFieldText.cpp
   pipeline/AirfoilInput.cpp
 )
@@ -121,6 +116,22 @@ target_include_directories(harley_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The parallel steps (util/Parallel.h, issue 20 item 5) run on std::thread.
 find_package(Threads REQUIRED)
 target_link_libraries(harley_core PUBLIC Eigen3::Eigen Threads::Threads)
-target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY} ${CGNS_LIBRARY} ${MUPARSER_LIBRARY})
-target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR} ${CGNS_INCLUDE_DIR} ${MUPARSER_INCLUDE_DIR})
+target_link_libraries(harley_core PRIVATE Spectra::Spectra ${METIS_LIBRARY} ${MUPARSER_LIBRARY})
+target_include_directories(harley_core PRIVATE ${METIS_INCLUDE_DIR} ${MUPARSER_INCLUDE_DIR})
 target_compile_features(harley_core PUBLIC cxx_std_20)
+# Position-independent, as the format modules that link it are shared objects (app/format-modules). Without
+# semantic interposition the compiler still inlines and specialises the engine's functions as it does for
+# the executable (-fPIE): nothing replaces them at run time.
+set_target_properties(harley_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(harley_core PRIVATE -fno-semantic-interposition)
+
+# The CGNS writer (io/CgnsFile, issue 18) and its format (pipeline/CgnsFormat), a library of their own: libcgns
+# links HDF5 and, through it, some forty shared libraries, which `harley` loads only when it writes a .cgns
+# file (through the module app/format-modules builds). Debian's libcgns-dev ships no CMake package; a C
+# library linked privately, as METIS is: the users see no CGNS header.
+find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
+find_library(CGNS_LIBRARY cgns REQUIRED)
+add_library(harley_cgns STATIC io/CgnsFile.cpp pipeline/CgnsFormat.cpp)
+target_link_libraries(harley_cgns PUBLIC harley_core PRIVATE ${CGNS_LIBRARY})
+target_include_directories(harley_cgns PRIVATE ${CGNS_INCLUDE_DIR})
+set_target_properties(harley_cgns PROPERTIES POSITION_INDEPENDENT_CODE ON)

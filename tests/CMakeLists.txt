@@ -11,7 +11,7 @@ find_package(CGAL REQUIRED)
 add_library(harley_test_support STATIC support/TestData.cpp support/Generators.cpp support/MeshChecks.cpp
   support/Shapes.cpp support/RunProgram.cpp)
 target_include_directories(harley_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(harley_test_support PUBLIC harley_core GTest::gtest ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(harley_test_support PUBLIC harley_core harley_cgns GTest::gtest ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(harley_test_support PUBLIC
   HARLEY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HARLEY_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -14,14 +14,18 @@ add_library(harley_vtk STATIC
   vtk/VtuWriter.cpp
   vtk/PvtuWriter.cpp
   vtk/VtkFormats.cpp
+  vtk/AllMeshFormats.cpp
   vtk/IncrementalUpdate.cpp
   vtk/VtkSolutionReader.cpp
   vtk/VtkSolutionWriter.cpp
   vtk/VtkSolutionFormats.cpp
 )
 target_include_directories(harley_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(harley_vtk PUBLIC harley_core ${VTK_LIBRARIES})
+target_link_libraries(harley_vtk PUBLIC harley_core harley_cgns ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS harley_vtk MODULES ${VTK_LIBRARIES})
+# Linked into the studio and the tests, and into harley's VTK formats module (app/format-modules), a shared
+# object.
+set_target_properties(harley_vtk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(CMAKE_AUTOMOC ON)
 # The icon and the licences the About dialog shows (resources/studio_resources.qrc), compiled in by rcc.

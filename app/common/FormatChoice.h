@@ -1,18 +1,22 @@
 #pragma once
-// The format registries of this build, for the programs in app/ that are built with or without VTK
-// (harley's -o, -is and -os; harley-field's solution files): VTK's (vtk/VtkFormats.h,
-// vtk/VtkSolutionFormats.h, each the engine's formats with VTK's added) when the program is compiled with
-// HARLEY_WITH_VTK, else the engine's (pipeline/MeshFormats.h, pipeline/SolutionFormats.h), which refuse a
-// .vtu or .vtk solution with that reason. Each registry is made once, on first use.
+// The format registries of this build, for the programs in app/ (harley's -o, -is and -os; harley-field's
+// solution files). harley, compiled with HARLEY_FORMAT_MODULES, takes common/ModuleFormats.h's: the
+// engine's formats and stand-ins that load the CGNS and VTK formats as modules when a run uses them.
+// harley-field links VTK itself: VTK's registries (vtk/VtkFormats.h, vtk/VtkSolutionFormats.h, each the
+// engine's formats with VTK's added) when it is compiled with HARLEY_WITH_VTK, else the engine's
+// (pipeline/MeshFormats.h, pipeline/SolutionFormats.h), which refuse a .vtu or .vtk solution with that
+// reason. Each registry is made once, on first use.
 //
 // Inline, not in a .cpp: a program that asks only for the solution formats (harley-field) then links no
-// mesh writer (CGNS, OpenFOAM, ...). HARLEY_WITH_VTK is defined for the whole program target
+// mesh writer (CGNS, OpenFOAM, ...). The macros are defined for the whole program target
 // (app/harley/CMakeLists.txt, app/harley-field/CMakeLists.txt), so every file of a program sees the same
 // choice. The studio is always built with VTK, and its library (harley_ui) does not include app/: it takes
 // VTK's registries itself, once each (ui/model/ExportPlan.h's meshFormats(), model/GridSnapshot.cpp).
 #include "pipeline/MeshFormats.h"
 #include "pipeline/SolutionFormats.h"
-#ifdef HARLEY_WITH_VTK
+#if defined(HARLEY_FORMAT_MODULES)
+#include "common/ModuleFormats.h"
+#elif defined(HARLEY_WITH_VTK)
 #include "vtk/VtkFormats.h"
 #include "vtk/VtkSolutionFormats.h"
 #endif
@@ -20,7 +24,10 @@
 namespace harley::cli {
 
 namespace formatchoice {
-#ifdef HARLEY_WITH_VTK
+#if defined(HARLEY_FORMAT_MODULES)
+inline pipeline::MeshFormatRegistry makeMeshFormats() { return moduleMeshFormats(); }
+inline pipeline::SolutionFormatRegistry makeSolutionFormats() { return moduleSolutionFormats(); }
+#elif defined(HARLEY_WITH_VTK)
 inline pipeline::MeshFormatRegistry makeMeshFormats() { return vtkio::allMeshFormats(); }
 inline pipeline::SolutionFormatRegistry makeSolutionFormats() { return vtkio::allSolutionFormats(); }
 #else

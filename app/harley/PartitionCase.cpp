@@ -12,6 +12,7 @@
 #include "CaseRunner.h"
 #include "Output.h"
 #include "Questions.h"
+#include "common/ModuleFormats.h"
 #include "domain/DomainFromGrid.h"
 #include "io/GridFile.h"
 #include "mesh/GridConversion.h"
@@ -20,9 +21,6 @@
 #include "pipeline/FormatRegistry.h"
 #include "pipeline/Partition.h"
 #include "util/Errors.h"
-#ifdef HARLEY_WITH_VTK
-#include "vtk/PvtuWriter.h"
-#endif
 
 namespace harley::cli {
 
@@ -256,10 +254,7 @@ int runPartitionCase(const CommandLine& cl, const PartitionSubject& subject, std
     pg.gamma = subject.gamma;
     pg.cellMeasure = subject.cellMeasure;
     pg.measureName = subject.measureName;
-    if (wantsPvtu(output))
-      vtkio::writePvtu(output, pg);
-    else
-      vtkio::writePartitionedVtu(output, pg);
+    writePartitionedVtk(output, pg, wantsPvtu(output));
     out << "Grid write complete\n";
 #else
     throw OutputError("cannot write " + output + ": VTK output needs a build with VTK");

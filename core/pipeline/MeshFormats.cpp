@@ -2,7 +2,7 @@
 
 #include "io/GridFile.h"
 #include "io/MarkerFile.h"
-#include "pipeline/CgnsFoamFormats.h"
+#include "pipeline/FoamFormat.h"
 #include "pipeline/SolverFormats.h"
 #include "util/Errors.h"
 
@@ -36,7 +36,7 @@ const MeshFormat& MeshFormatRegistry::forPath(const std::string& path) const {
 MeshFormatRegistry coreMeshFormats() {
   MeshFormatRegistry r;
   r.add(std::make_shared<HarleyGridFormat>(), true);
-  addCgnsAndFoamFormats(r);
+  addFoamFormat(r);
   addSolverMeshFormats(r);
   return r;
 }

@@ -6,8 +6,14 @@
 #include <unordered_map>
 
 #include "mesh/GridConversion.h"
+#include "util/Errors.h"
 
 namespace harley::pipeline {
+
+SolverMesh solverMeshOfOutput(const std::string& path, const MeshOutput& output) {
+  if (!output.grid) throw OutputError("cannot write " + path + ": there is no grid");
+  return solverMeshOf(*output.grid, output.markers);
+}
 
 SolverMesh solverMeshOf(const Grid& grid, std::span<const Marker> markers) {
   SolverMesh out;

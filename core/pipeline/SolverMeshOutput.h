@@ -11,11 +11,16 @@
 #include "io/Markers.h"
 #include "io/SolverMesh.h"
 #include "mesh/Mesh.h"
+#include "pipeline/MeshFormats.h"
 
 namespace harley::pipeline {
 
 /// `markers` per curve (missing ones default). Throws GeometryError for a grid whose cells do not close.
 SolverMesh solverMeshOf(const Grid& grid, std::span<const Marker> markers = {});
+
+/// The solver mesh of what a format writes to `path`: solverMeshOf(grid, markers). Throws OutputError
+/// naming the path when the output has no grid.
+SolverMesh solverMeshOfOutput(const std::string& path, const MeshOutput& output);
 
 /// The mesh vertex of each grid point: `given` when it has one entry per grid point (gridOf's
 /// meshVertexOfGridPoint), else found by the points' coordinates, which are the mesh vertices' own (a mesh

@@ -52,3 +52,9 @@ if(TARGET LargeBlockPoolTest)
   target_sources(LargeBlockPoolTest PRIVATE ${PROJECT_SOURCE_DIR}/app/common/LargeBlockPool.cpp)
   target_include_directories(LargeBlockPoolTest PRIVATE ${PROJECT_SOURCE_DIR}/app)
 endif()
+# HarleyFormatModulesCliTest reads harley's .vtu back with VTK's reader (and its .cgns with libcgns, which
+# every test links); without VTK there is no VTK module, and only the CGNS module is tested.
+if(TARGET HarleyFormatModulesCliTest AND TARGET harley_vtk)
+  target_link_libraries(HarleyFormatModulesCliTest PRIVATE harley_vtk)
+  target_compile_definitions(HarleyFormatModulesCliTest PRIVATE HARLEY_WITH_VTK=1)
+endif()

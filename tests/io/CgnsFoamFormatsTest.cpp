@@ -1,11 +1,13 @@
-// The CGNS and OpenFOAM formats in the registry (pipeline/CgnsFoamFormats.h): chosen by `.cgns` and by a
-// path ending in constant/polyMesh (alone too, or with a slash), writing the grid's mesh with the output's
-// markers and its solution at the grid's points, and refusing a solution without the grid's numbering.
+// The CGNS and OpenFOAM formats in the registry (pipeline/CgnsFormat.h, pipeline/FoamFormat.h): chosen by
+// `.cgns` and by a path ending in constant/polyMesh (alone too, or with a slash), writing the grid's mesh
+// with the output's markers and its solution at the grid's points, and refusing a solution without the grid's
+// numbering.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "io/CgnsFile.h"
+#include "pipeline/CgnsFormat.h"
 #include "pipeline/GridOutput.h"
 #include "pipeline/MeshFormats.h"
 #include "pipeline/Triangulate.h"
@@ -18,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(CgnsFoamFormats, TheNamesChooseThem) {
-  const pipeline::MeshFormatRegistry formats = pipeline::coreMeshFormats();
+  const pipeline::MeshFormatRegistry formats = pipeline::coreMeshFormatsWithCgns();
   const pipeline::MeshFormat* cgns = formats.byExtension("a.cgns");
   ASSERT_NE(cgns, nullptr);
   EXPECT_EQ(cgns->name(), "CGNS");
@@ -67,7 +69,7 @@ TEST(CgnsFoamFormats, TheCgnsFormatWritesTheMarkersAndTheSolutionAtTheGridsPoint
   output.markers = markers;
   output.solution = &solution;
   output.meshVertexOfGridPoint = c.grid.meshVertexOfGridPoint;
-  pipeline::coreMeshFormats().forPath(dir + "/a.cgns").write(dir + "/a.cgns", output);
+  pipeline::coreMeshFormatsWithCgns().forPath(dir + "/a.cgns").write(dir + "/a.cgns", output);
   const CgnsContents back = readCgnsFile(dir + "/a.cgns");
   ASSERT_EQ(back.mesh.markers.size(), c.grid.grid.curveCount());
   EXPECT_EQ(back.mesh.markers[0].name, "wing");
@@ -80,7 +82,7 @@ TEST(CgnsFoamFormats, TheCgnsFormatWritesTheMarkersAndTheSolutionAtTheGridsPoint
     EXPECT_EQ(back.solution[i], (Conserved{1 + p.x, p.y, 0.5, 3 + p.x * p.y})) << i;
   }
   output.meshVertexOfGridPoint = {};
-  EXPECT_THROW(pipeline::coreMeshFormats().forPath(dir + "/b.cgns").write(dir + "/b.cgns", output),
+  EXPECT_THROW(pipeline::coreMeshFormatsWithCgns().forPath(dir + "/b.cgns").write(dir + "/b.cgns", output),
                OutputError);
   EXPECT_FALSE(fs::exists(dir + "/b.cgns"));
 }
@@ -96,7 +98,7 @@ TEST(CgnsFoamFormats, ThePolyMeshFormatMakesTheFoldersAndNamesThePatches) {
   output.grid = &c.grid.grid;
   output.markers = markers;
   const std::string path = dir + "/case/constant/polyMesh";
-  pipeline::coreMeshFormats().forPath(path).write(path, output);
+  pipeline::coreMeshFormatsWithCgns().forPath(path).write(path, output);
   for (const char* f : {"points", "faces", "owner", "neighbour", "boundary"})
     EXPECT_TRUE(fs::is_regular_file(path + "/" + f)) << f;
   const std::string boundary = test::readFile(path + "/boundary");

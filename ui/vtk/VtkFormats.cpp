@@ -80,10 +80,4 @@ void addVtkMeshFormats(pipeline::MeshFormatRegistry& registry) {
   registry.add(std::make_shared<VtuFormat>());
 }
 
-pipeline::MeshFormatRegistry allMeshFormats() {
-  pipeline::MeshFormatRegistry r = pipeline::coreMeshFormats();
-  addVtkMeshFormats(r);
-  return r;
-}
-
 }  // namespace harley::vtkio

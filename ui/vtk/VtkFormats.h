@@ -11,7 +11,8 @@ namespace harley::vtkio {
 /// Adds the .vtu format to `registry`.
 void addVtkMeshFormats(pipeline::MeshFormatRegistry& registry);
 
-/// The engine's formats and VTK's: what `harley` and the studio write.
+/// The engine's formats, CGNS (pipeline/CgnsFormat.h) and VTK's: what the studio writes, and `harley`
+/// through its format modules (app/common/ModuleFormats.h).
 pipeline::MeshFormatRegistry allMeshFormats();
 
 }  // namespace harley::vtkio

@@ -1,18 +1,12 @@
-#include "pipeline/CgnsFoamFormats.h"
+#include "pipeline/CgnsFormat.h"
 
 #include "io/CgnsFile.h"
-#include "io/FoamMesh.h"
 #include "pipeline/SolverMeshOutput.h"
 #include "util/Errors.h"
 
 namespace harley::pipeline {
 
 namespace {
-
-SolverMesh solverMeshFor(const std::string& path, const MeshOutput& output) {
-  if (!output.grid) throw OutputError("cannot write " + path + ": there is no grid");
-  return solverMeshOf(*output.grid, output.markers);
-}
 
 // U at each grid point, from U per mesh vertex through the mesh vertex of each grid point.
 std::vector<Conserved> valuesAtGridPoints(const std::string& path, const MeshOutput& output) {
@@ -31,28 +25,20 @@ class CgnsFormat : public MeshFormat {
   bool opensAsDocument() const override { return false; }
   bool needsGrid() const override { return true; }
   void write(const std::string& path, const MeshOutput& output) const override {
-    const SolverMesh mesh = solverMeshFor(path, output);
+    const SolverMesh mesh = solverMeshOfOutput(path, output);
     if (!output.solution) return writeCgnsFile(path, mesh);
     writeCgnsFile(path, mesh, valuesAtGridPoints(path, output));
   }
 };
 
-class FoamFormat : public MeshFormat {
- public:
-  std::string name() const override { return "OpenFOAM polyMesh"; }
-  std::vector<std::string> extensions() const override { return {"constant/polyMesh", "constant/polyMesh/"}; }
-  bool opensAsDocument() const override { return false; }
-  bool needsGrid() const override { return true; }
-  void write(const std::string& path, const MeshOutput& output) const override {
-    writeFoamPolyMesh(path, solverMeshFor(path, output));
-  }
-};
-
 }  // namespace
 
-void addCgnsAndFoamFormats(MeshFormatRegistry& registry) {
-  registry.add(std::make_shared<CgnsFormat>());
-  registry.add(std::make_shared<FoamFormat>());
+void addCgnsFormat(MeshFormatRegistry& registry) { registry.add(std::make_shared<CgnsFormat>()); }
+
+MeshFormatRegistry coreMeshFormatsWithCgns() {
+  MeshFormatRegistry r = coreMeshFormats();
+  addCgnsFormat(r);
+  return r;
 }
 
 }  // namespace harley::pipeline
