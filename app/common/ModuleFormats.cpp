@@ -46,6 +46,7 @@ struct MeshFormatFacts {
 class ModuleMeshFormat : public pipeline::MeshFormat {
  public:
   explicit ModuleMeshFormat(MeshFormatFacts facts) : facts_(std::move(facts)) {}
+  FormatModuleId module() const { return facts_.module; }
   std::string name() const override { return facts_.name; }
   std::vector<std::string> extensions() const override { return facts_.extensions; }
   bool opensAsDocument() const override { return facts_.opensAsDocument; }
@@ -71,6 +72,7 @@ struct SolutionFormatFacts {
 class ModuleSolutionFormat : public pipeline::SolutionFormat {
  public:
   explicit ModuleSolutionFormat(SolutionFormatFacts facts) : facts_(std::move(facts)) {}
+  FormatModuleId module() const { return facts_.module; }
   std::string name() const override { return facts_.name; }
   std::vector<std::string> extensions() const override { return facts_.extensions; }
   std::vector<std::string> writtenExtensions() const override { return facts_.writtenExtensions; }
@@ -115,6 +117,23 @@ pipeline::SolutionFormatRegistry moduleSolutionFormats() {
 #endif
   return r;
 }
+
+void loadModuleToWrite(const pipeline::MeshFormat& format, const std::string& path) {
+  if (const auto* standIn = dynamic_cast<const ModuleMeshFormat*>(&format))
+    moduleForWriting(standIn->module(), path);
+}
+
+void loadModuleToWrite(const pipeline::SolutionFormat& format, const std::string& path) {
+  if (const auto* standIn = dynamic_cast<const ModuleSolutionFormat*>(&format))
+    moduleForWriting(standIn->module(), path);
+}
+
+void loadModuleToRead(const pipeline::SolutionFormat& format, const std::string& path) {
+  if (const auto* standIn = dynamic_cast<const ModuleSolutionFormat*>(&format))
+    moduleForReading(standIn->module(), path);
+}
+
+void loadVtkModuleToWrite(const std::string& path) { moduleForWriting(FormatModuleId::Vtk, path); }
 
 void writePartitionedVtk(const std::string& path, const vtkio::PartitionedGrid& grid, bool pvtu) {
   const LoadedFormatModule& module = moduleForWriting(FormatModuleId::Vtk, path);

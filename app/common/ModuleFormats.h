@@ -19,6 +19,14 @@ namespace harley::cli {
 pipeline::MeshFormatRegistry moduleMeshFormats();
 pipeline::SolutionFormatRegistry moduleSolutionFormats();
 
+/// When `format` is one of the stand-ins, loads its module now, with the errors its write or read would
+/// give for `path`; for any other format, nothing. So a run stops before its work, not after it.
+void loadModuleToWrite(const pipeline::MeshFormat& format, const std::string& path);
+void loadModuleToWrite(const pipeline::SolutionFormat& format, const std::string& path);
+void loadModuleToRead(const pipeline::SolutionFormat& format, const std::string& path);
+/// Loads the VTK module now, with writePartitionedVtk's errors for `path`.
+void loadVtkModuleToWrite(const std::string& path);
+
 /// A partitioned grid as VTK XML through the VTK module: a .pvtu and its pieces when `pvtu`, else one .vtu.
 void writePartitionedVtk(const std::string& path, const vtkio::PartitionedGrid& grid, bool pvtu);
 

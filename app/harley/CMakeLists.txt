@@ -8,7 +8,7 @@ target_compile_definitions(harley PRIVATE HARLEY_VERSION="${PROJECT_VERSION}")
 # The CGNS and VTK formats come from modules harley loads when a run uses them (app/format-modules,
 # common/FormatModuleLoader.h): harley links neither library, so a run without them starts in a few
 # milliseconds instead of some thirty. HARLEY_WITH_VTK: the build has the VTK formats (.vtu, .pvtu, .vtk).
-target_sources(harley PRIVATE ../common/FormatModuleLoader.cpp ../common/ModuleFormats.cpp)
+target_sources(harley PRIVATE ../common/FormatModuleLoader.cpp ../common/ModuleFormats.cpp ModulePreload.cpp)
 file(RELATIVE_PATH HARLEY_MODULE_DIR_FROM_BIN /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/harley)
 target_compile_definitions(harley PRIVATE HARLEY_FORMAT_MODULES=1
                                           HARLEY_MODULE_DIR_FROM_BIN="${HARLEY_MODULE_DIR_FROM_BIN}")

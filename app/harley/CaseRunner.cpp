@@ -10,6 +10,7 @@
 #include "DomainCase.h"
 #include "GraphCase.h"
 #include "LayerOptions.h"
+#include "ModulePreload.h"
 #include "Output.h"
 #include "PartitionCase.h"
 #include "SizeOptions.h"
@@ -180,6 +181,12 @@ int runCommandLine(const CommandLine& given, std::istream& in, std::ostream& out
     err << "harley: " << misuse << "\n";
     return kExitUsage;
   }
+  // A format module the run needs and cannot load: its file's error before any work (ModulePreload.h).
+  const int modules = reportingErrors(cl.inputPoints, err, [&] {
+    loadFormatModulesFor(cl);
+    return 0;
+  });
+  if (modules != 0) return modules;
   if (cl.adapt) return reportingErrors(cl.inputGrid, err, [&] { return runAdaptCase(cl, in, out); });
   if (!cl.inputGrid.empty() && cl.partition)  // -ig -p: partition the grid read (Case 5 on a grid)
     return reportingErrors(cl.inputGrid, err, [&] { return runGridPartitionCase(cl, in, out); });

@@ -368,6 +368,8 @@ std::string usageText() {
          "  conditions); a name ending in constant/polyMesh an OpenFOAM polyMesh (one cell thick; the\n"
          "  folders are made); .vtu a VTK unstructured grid; any other a HARLEY grid.\n"
          "  -o may be given several times: every file is written from the same mesh.\n"
+         "  The .vtu, .pvtu, .vtk and .cgns formats are modules harley loads when a run uses them, from\n"
+         "  lib/harley beside its bin folder (HARLEY_FORMAT_MODULE_DIR=DIR: from DIR, for tests).\n"
          "  Exit status: 0 done; 1 a bad input file, an output not written, or a request no input can\n"
          "  meet (the reason is printed); 2 a malformed command line.\n";
 }

@@ -105,7 +105,7 @@ TEST(HarleyFormatModulesCli, ACgnsOutputLoadsTheCgnsModuleAndCgnsReadsTheFileBac
   EXPECT_EQ(back.mesh.triangles.size(), grid.cellCount);
 }
 
-TEST(HarleyFormatModulesCli, AMissingModuleIsAnErrorNamingItAndTheGridStillWrites) {
+TEST(HarleyFormatModulesCli, AMissingModuleIsAnErrorNamingItBeforeTheRunAndAGridStillWrites) {
   const std::string dir = test::scratchDirectory("cli_modules_missing");
   const std::string empty = dir + "/no-modules";
   fs::create_directories(empty);
@@ -117,10 +117,12 @@ TEST(HarleyFormatModulesCli, AMissingModuleIsAnErrorNamingItAndTheGridStillWrite
   outputs.emplace_back("x.pvtu", "harley-formats-vtk.so", "VTK formats");  // a partitioned grid's
 #endif
   for (const auto& [file, module, description] : outputs) {
-    const std::string args = file == "x.pvtu" ? " -p --partition-dim 2 -o " : " -o ";
+    // With a grid written too: the module is loaded before the run, which then does nothing.
+    const std::string outputs =
+        file == "x.pvtu" ? " -p --partition-dim 2 -o x.pvtu -o first.grd" : " -o first.grd -o " + file;
     const std::string path = empty + "/" + module;
     const test::ProgramOutcome r =
-        test::runProgram(dir, "env", env + " " + HARLEY_EXE + " " + case1() + args + file);
+        test::runProgram(dir, "env", env + " " + HARLEY_EXE + " " + case1() + outputs);
     EXPECT_EQ(r.exitCode, 1) << r.out;
     EXPECT_NE(r.out.find("harley: cannot write " + file + ": the " + description + " module " + path +
                          " could not be loaded: " + path +
@@ -128,12 +130,33 @@ TEST(HarleyFormatModulesCli, AMissingModuleIsAnErrorNamingItAndTheGridStillWrite
               std::string::npos)
         << r.out;
     EXPECT_FALSE(fs::exists(dir + "/" + file));
+    EXPECT_FALSE(fs::exists(dir + "/first.grd"));
+    EXPECT_EQ(r.out.find("Number of cells"), std::string::npos) << r.out;
   }
   const test::ProgramOutcome grid =
       test::runProgram(dir, "env", env + " " + HARLEY_EXE + " " + case1() + " -o x.grd");
   ASSERT_EQ(grid.exitCode, 0) << grid.out;
   EXPECT_EQ(readGridFile(dir + "/x.grd").points.size(), 500u);
 }
+
+#ifdef HARLEY_WITH_VTK
+TEST(HarleyFormatModulesCli, AVtuSolutionToReadWithoutTheModuleIsAnInputErrorNamingIt) {
+  const std::string dir = test::scratchDirectory("cli_modules_missing_input");
+  const std::string empty = dir + "/no-modules";
+  fs::create_directories(empty);
+  ASSERT_EQ(test::runHarley(dir, case1() + " -o x.grd").exitCode, 0);
+  const std::string path = empty + "/harley-formats-vtk.so";
+  const test::ProgramOutcome r = test::runProgram(
+      dir, "env",
+      "HARLEY_FORMAT_MODULE_DIR=" + empty + " " + HARLEY_EXE + " -a -ig x.grd -is s.vtu -os s.dat");
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("harley: s.vtu: the VTK formats module " + path + " could not be loaded: " + path +
+                       ": cannot open shared object file: No such file or directory\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir + "/s.dat"));
+}
+#endif
 
 TEST(HarleyFormatModulesCli, ABrokenModuleIsAnErrorNamingIt) {
   const std::string dir = test::scratchDirectory("cli_modules_broken");
