@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <system_error>
 
 namespace harley::cli {
@@ -37,7 +36,7 @@ fs::path executableFolder() {
   return ec ? fs::path() : exe.parent_path();
 }
 
-// A module's state: loaded, or the reason it is not; absent until the first request.
+// A module's state: loaded, or the reason it is not, from its first request on.
 struct ModuleState {
   std::once_flag once;
   std::unique_ptr<LoadedFormatModule> loaded;
@@ -45,8 +44,8 @@ struct ModuleState {
 };
 
 ModuleState& stateOf(FormatModuleId id) {
-  static ModuleState states[2];
-  return states[id == FormatModuleId::Vtk ? 0 : 1];
+  static ModuleState vtk, cgns;
+  return id == FormatModuleId::Vtk ? vtk : cgns;
 }
 
 // Opens the module and runs its entry point; the failure's reason, or the tables filled.
