@@ -60,6 +60,7 @@ add_library(harley_core STATIC
   triangulate/ParallelDelaunay.cpp
   io/Lexer.cpp
   io/AtomicFile.cpp
+  io/NumberFormat.cpp
   io/PointFile.cpp
   io/ParallelFileRead.cpp
   io/PointPairsParallel.cpp

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -42,15 +41,13 @@ int createTemporary(const std::string& path, std::string& tempPath) {
 }  // namespace
 
 void appendReal(std::string& out, double value) {
-  char digits[32];
-  const auto result = std::to_chars(digits, digits + sizeof digits, value, std::chars_format::general, 17);
-  out.append(digits, result.ptr);
+  char digits[kNumberRoom];
+  out.append(digits, formatReal17(digits, value));
 }
 
 void appendInt(std::string& out, long long value) {
-  char digits[24];
-  const auto result = std::to_chars(digits, digits + sizeof digits, value);
-  out.append(digits, result.ptr);
+  char digits[kNumberRoom];
+  out.append(digits, formatInt(digits, value));
 }
 
 TextWriter::TextWriter() : block_(new char[kBlockSize]) {}

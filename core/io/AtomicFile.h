@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "io/NumberFormat.h"
+
 namespace harley {
 
 /// Appends `value` with 17 significant digits, exactly as `%.17g` prints it ("0.10000000000000001", "1",
@@ -36,16 +38,18 @@ class TextWriter {
     makeRoom(1);
     block_[used_++] = c;
   }
-  /// Appends a real with 17 significant digits (shortest form that `%.17g` gives), no separator.
+  /// Appends a real with 17 significant digits, exactly as `%.17g` prints it (io/NumberFormat.h), no
+  /// separator.
   void writeReal(double value) {
     makeRoom(kRecordRoom);
     char* const first = block_.get() + used_;
-    used_ += std::to_chars(first, first + kRecordRoom, value, std::chars_format::general, 17).ptr - first;
+    used_ += formatReal17(first, value) - first;
   }
+  /// Appends an integer as std::to_chars prints it (io/NumberFormat.h), no separator.
   void writeInt(long long value) {
     makeRoom(kRecordRoom);
     char* const first = block_.get() + used_;
-    used_ += std::to_chars(first, first + kRecordRoom, value).ptr - first;
+    used_ += formatInt(first, value) - first;
   }
 
  protected:
@@ -56,8 +60,10 @@ class TextWriter {
 
  private:
   static constexpr std::size_t kBlockSize = 1 << 20;
-  /// Room enough for any one number ("-2.2250738585072014e-308" is 24 characters) or short text.
+  /// Room enough for any one number ("-2.2250738585072014e-308" is 24 characters, and the formatters
+  /// want kNumberRoom) or short text.
   static constexpr std::size_t kRecordRoom = 64;
+  static_assert(kRecordRoom >= kNumberRoom);
   void makeRoom(std::size_t bytes) {
     if (kBlockSize - used_ < bytes) flushBuffer();
   }

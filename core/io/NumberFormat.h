@@ -1,0 +1,104 @@
+#pragma once
+/// \file NumberFormat.h
+/// The text writers' number formatting (issue 20 item 5): a double with 17 significant digits, byte for
+/// byte what `std::to_chars(..., std::chars_format::general, 17)` (C's "%.17g") writes, and an integer,
+/// byte for byte what `std::to_chars` writes, both several times faster than the library.
+///
+/// Both write into a buffer the caller sizes with kNumberRoom: they may store scratch bytes past the end
+/// they return, never past out + kNumberRoom.
+///
+/// Integers below 10^8 (every id of a grid below 10^8 points) are eight digits made at once in a 64-bit
+/// word, by multiplications that split all its lanes together (digitBytesOfEight), stored whole and
+/// shifted past their leading zeros: no division, no table, no loop and no branch on the length.
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+namespace harley {
+
+/// The room formatReal17 and formatInt need at `out` (the longest real is 24 characters).
+inline constexpr std::size_t kNumberRoom = 48;
+
+/// Writes `value` exactly as std::to_chars(out, out + kNumberRoom, value, std::chars_format::general, 17)
+/// does ("0.10000000000000001", "1", "1e+300", "-0", "inf", "-nan") and returns the end.
+char* formatReal17(char* out, double value);
+
+/// formatReal17's own path alone: nullptr for infinity and NaN, and where its error bound does not decide
+/// the rounding (formatReal17 then asks std::to_chars). For the tests, which count how rarely that is.
+char* formatReal17Fast(char* out, double value);
+
+namespace number_format_detail {
+
+/// The eight decimal digits of n < 10^8 (leading zeros included) as eight ASCII bytes, the first digit in
+/// the lowest byte, so that storing the word little-endian writes them in order. Split in lanes, each step
+/// a multiplication that divides every lane at once: n into n / 10^4 and n % 10^4 (two 32-bit lanes), each
+/// into / 100 and % 100 (16-bit lanes), each into / 10 and % 10 (bytes). The divisions by reciprocals are
+/// exact over the lanes' ranges (checked below, and n / 10^4 by the bound of the header: n 0.2224 < 2^40 /
+/// 10^4), and no lane's product reaches the next lane's bits.
+constexpr std::uint64_t digitBytesOfEight(std::uint32_t n) {
+  const std::uint64_t high = (std::uint64_t{n} * 109'951'163) >> 40;  // n / 10^4
+  std::uint64_t lanes = high | ((n - high * 10'000) << 32);
+  const std::uint64_t hundreds = ((lanes * 10'486) >> 20) & 0x0000'007F'0000'007F;
+  lanes = hundreds | ((lanes - hundreds * 100) << 16);
+  const std::uint64_t tens = ((lanes * 103) >> 10) & 0x000F'000F'000F'000F;
+  lanes = tens | ((lanes - tens * 10) << 8);
+  return lanes | 0x3030'3030'3030'3030;
+}
+
+constexpr bool laneDivisionsAreExact() {
+  for (std::uint64_t l = 0; l < 10'000; ++l)
+    if (((l * 10'486) >> 20) != l / 100) return false;
+  for (std::uint64_t l = 0; l < 100; ++l)
+    if (((l * 103) >> 10) != l / 10) return false;
+  return 99'999'999ull * 109'951'163 < (std::uint64_t{1} << 63) &&
+         (99'999'999ull * 109'951'163 >> 40) == 9'999 && (10'000ull * 109'951'163 >> 40) == 1 &&
+         (9'999ull * 109'951'163 >> 40) == 0;
+}
+static_assert(laneDivisionsAreExact());
+
+inline void storeWord(char* out, std::uint64_t bytes) {
+  static_assert(std::endian::native == std::endian::little, "digit words are stored little-endian");
+  std::memcpy(out, &bytes, 8);
+}
+
+/// Exactly eight digits of n < 10^8, leading zeros included.
+inline char* putEightDigits(char* out, std::uint32_t n) {
+  storeWord(out, digitBytesOfEight(n));
+  return out + 8;
+}
+
+/// An unsigned value of 2^32 or more (three or more groups of eight digits at most).
+char* formatLargeUnsigned(char* out, std::uint64_t value);
+
+}  // namespace number_format_detail
+
+/// Writes n as std::to_chars does (no sign, no leading zeros) and returns the end.
+inline char* formatUnsigned(char* out, std::uint32_t n) {
+  using namespace number_format_detail;
+  if (n >= 100'000'000) {
+    const std::uint32_t high = n / 100'000'000;  // 1 ... 42
+    if (high >= 10) *out++ = static_cast<char>('0' + high / 10);
+    *out++ = static_cast<char>('0' + high % 10);
+    return putEightDigits(out, n - high * 100'000'000);
+  }
+  const std::uint64_t bytes = digitBytesOfEight(n);
+  // Leading zeros are the low bytes equal to '0'; the last digit always stays, so 0 is "0".
+  const int leadingZeros = std::countr_zero((bytes & 0x0F0F'0F0F'0F0F'0F0F) | (std::uint64_t{1} << 56)) / 8;
+  storeWord(out, bytes >> (8 * leadingZeros));
+  return out + 8 - leadingZeros;
+}
+
+/// Writes `value` as std::to_chars does ("-12", "0", "-9223372036854775808") and returns the end.
+inline char* formatInt(char* out, long long value) {
+  std::uint64_t magnitude = static_cast<std::uint64_t>(value);
+  if (value < 0) {
+    *out++ = '-';
+    magnitude = 0 - magnitude;
+  }
+  if (magnitude <= 0xFFFFFFFFu) return formatUnsigned(out, static_cast<std::uint32_t>(magnitude));
+  return number_format_detail::formatLargeUnsigned(out, magnitude);
+}
+
+}  // namespace harley
