@@ -90,18 +90,16 @@ SeventeenDigits seventeenDigitsOf(std::uint64_t q) {
   return d;
 }
 
-/// The e+XX of d.ddde+XX: at least two exponent digits.
+/// The e+XX of d.ddde+XX: at least two exponent digits (three from 100 on), without a branch.
 char* putExponent(char* out, int exponent) {
-  *out++ = 'e';
-  *out++ = exponent < 0 ? '-' : '+';
-  unsigned magnitude = static_cast<unsigned>(exponent < 0 ? -exponent : exponent);
-  if (magnitude >= 100) {
-    *out++ = static_cast<char>('0' + magnitude / 100);
-    magnitude %= 100;
-  }
-  out[0] = static_cast<char>('0' + magnitude / 10);
-  out[1] = static_cast<char>('0' + magnitude % 10);
-  return out + 2;
+  out[0] = 'e';
+  out[1] = exponent < 0 ? '-' : '+';
+  const unsigned magnitude = static_cast<unsigned>(exponent < 0 ? -exponent : exponent);
+  const int wide = magnitude >= 100 ? 1 : 0;
+  out[2] = static_cast<char>('0' + magnitude / 100);  // overwritten below when there is no third digit
+  out[2 + wide] = static_cast<char>('0' + magnitude / 10 % 10);
+  out[3 + wide] = static_cast<char>('0' + magnitude % 10);
+  return out + 4 + wide;
 }
 
 /// Digit word `word` stored at `out` with a point after its first `before` digits (0 <= before < 8): the
@@ -157,7 +155,8 @@ char* formatReal17Fast(char* out, double value) {
   const int biased = static_cast<int>((bits >> 52) & 0x7FF);
   std::uint64_t significand = bits & ((std::uint64_t{1} << 52) - 1);
   if (biased == 0x7FF) return nullptr;  // infinity and NaN: as the library spells them
-  if (bits >> 63) *out++ = '-';
+  *out = '-';
+  out += bits >> 63;  // no branch on the sign
   if (biased == 0 && significand == 0) {
     *out = '0';
     return out + 1;

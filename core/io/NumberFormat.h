@@ -38,12 +38,14 @@ namespace number_format_detail {
 /// exact over the lanes' ranges (checked below, and n / 10^4 by the bound of the header: n 0.2224 < 2^40 /
 /// 10^4), and no lane's product reaches the next lane's bits.
 constexpr std::uint64_t digitBytesOfEight(std::uint32_t n) {
+  // Each step puts quotient | remainder << width as lanes 2^width - quotient (100 2^width - 1), which
+  // needs no borrow between lanes since every lane's result is that non-negative pair.
   const std::uint64_t high = (std::uint64_t{n} * 109'951'163) >> 40;  // n / 10^4
-  std::uint64_t lanes = high | ((n - high * 10'000) << 32);
+  std::uint64_t lanes = (std::uint64_t{n} << 32) - high * ((10'000ull << 32) - 1);
   const std::uint64_t hundreds = ((lanes * 10'486) >> 20) & 0x0000'007F'0000'007F;
-  lanes = hundreds | ((lanes - hundreds * 100) << 16);
+  lanes = (lanes << 16) - hundreds * ((100ull << 16) - 1);
   const std::uint64_t tens = ((lanes * 103) >> 10) & 0x000F'000F'000F'000F;
-  lanes = tens | ((lanes - tens * 10) << 8);
+  lanes = (lanes << 8) - tens * ((10ull << 8) - 1);
   return lanes | 0x3030'3030'3030'3030;
 }
 
@@ -69,6 +71,18 @@ inline char* putEightDigits(char* out, std::uint32_t n) {
   return out + 8;
 }
 
+inline constexpr std::uint32_t kPowersOfTenBelow2To32[10] = {
+    1, 10, 100, 1'000, 10'000, 100'000, 1'000'000, 10'000'000, 100'000'000, 1'000'000'000};
+
+/// The number of decimal digits of n (1 for 0), read as n | 1, which has as many (10^k is even for k > 0):
+/// t = floor(bit_width(n) log10 2), close enough from 1233 / 4096, is floor(log10 n) or one more, and the
+/// table tells which.
+inline int decimalDigits(std::uint32_t n) {
+  n |= 1;
+  const int t = (std::bit_width(n) * 1233) >> 12;
+  return t + 1 - (n < kPowersOfTenBelow2To32[t] ? 1 : 0);
+}
+
 /// An unsigned value of 2^32 or more (three or more groups of eight digits at most).
 char* formatLargeUnsigned(char* out, std::uint64_t value);
 
@@ -83,11 +97,10 @@ inline char* formatUnsigned(char* out, std::uint32_t n) {
     *out++ = static_cast<char>('0' + high % 10);
     return putEightDigits(out, n - high * 100'000'000);
   }
-  const std::uint64_t bytes = digitBytesOfEight(n);
-  // Leading zeros are the low bytes equal to '0'; the last digit always stays, so 0 is "0".
-  const int leadingZeros = std::countr_zero((bytes & 0x0F0F'0F0F'0F0F'0F0F) | (std::uint64_t{1} << 56)) / 8;
-  storeWord(out, bytes >> (8 * leadingZeros));
-  return out + 8 - leadingZeros;
+  // The length from the comparisons alone, so that the next number's place is known before the digits.
+  const int digits = decimalDigits(n);
+  storeWord(out, digitBytesOfEight(n) >> (8 * (8 - digits)));  // past the leading zeros
+  return out + digits;
 }
 
 /// Writes `value` as std::to_chars does ("-12", "0", "-9223372036854775808") and returns the end.

@@ -107,3 +107,8 @@ target_link_libraries(harley_bench_cloud_pipeline PRIVATE harley_core harley_tes
 target_compile_definitions(harley_bench_cloud_pipeline PRIVATE HARLEY_PROGRAM="$<TARGET_FILE:harley>"
                            HARLEY_CLI_INPUT_PROGRAM="$<TARGET_FILE:harley_bench_cli_input>")
 add_dependencies(harley_bench_cloud_pipeline harley harley_bench_cli_input)
+
+# The writers' number formatting (issue 20 item 5): io/NumberFormat against std::to_chars, ns per number
+# and the ratio, the bytes compared; --exhaustive-int checks every 32-bit integer too.
+add_executable(harley_bench_number_format NumberFormatBench.cpp)
+target_link_libraries(harley_bench_number_format PRIVATE harley_core)
