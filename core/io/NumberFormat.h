@@ -11,6 +11,7 @@
 /// word, by multiplications that split all its lanes together (digitBytesOfEight), stored whole and
 /// shifted past their leading zeros: no division, no table, no loop and no branch on the length.
 
+#include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -71,16 +72,26 @@ inline char* putEightDigits(char* out, std::uint32_t n) {
   return out + 8;
 }
 
-inline constexpr std::uint32_t kPowersOfTenBelow2To32[10] = {
-    1, 10, 100, 1'000, 10'000, 100'000, 1'000'000, 10'000'000, 100'000'000, 1'000'000'000};
+/// Per binade j (2^j <= n < 2^(j+1)): d << 32 with d the digits of 2^j, plus 2^32 - 10^d when 10^d is
+/// in the binade, so that (n + entry) >> 32 is d, or d + 1 exactly when n >= 10^d.
+inline constexpr auto kDigitCountSteps = [] {
+  std::array<std::uint64_t, 32> steps{};
+  for (int j = 0; j < 32; ++j) {
+    const std::uint64_t lowest = std::uint64_t{1} << j;
+    std::uint64_t power = 10;
+    int digits = 1;
+    while (power <= lowest) {
+      power *= 10;
+      ++digits;
+    }
+    steps[j] = (std::uint64_t(digits) << 32) + (power < 2 * lowest ? (std::uint64_t{1} << 32) - power : 0);
+  }
+  return steps;
+}();
 
-/// The number of decimal digits of n (1 for 0), read as n | 1, which has as many (10^k is even for k > 0):
-/// t = floor(bit_width(n) log10 2), close enough from 1233 / 4096, is floor(log10 n) or one more, and the
-/// table tells which.
+/// The number of decimal digits of n (1 for 0): one table step by the binade, no multiplication.
 inline int decimalDigits(std::uint32_t n) {
-  n |= 1;
-  const int t = (std::bit_width(n) * 1233) >> 12;
-  return t + 1 - (n < kPowersOfTenBelow2To32[t] ? 1 : 0);
+  return static_cast<int>((n + kDigitCountSteps[std::bit_width(n | 1) - 1]) >> 32);
 }
 
 /// An unsigned value of 2^32 or more (three or more groups of eight digits at most).
@@ -96,6 +107,10 @@ inline char* formatUnsigned(char* out, std::uint32_t n) {
     if (high >= 10) *out++ = static_cast<char>('0' + high / 10);
     *out++ = static_cast<char>('0' + high % 10);
     return putEightDigits(out, n - high * 100'000'000);
+  }
+  if (n < 10) {  // the grid's "no cell" 0 and small counts: one character
+    *out = static_cast<char>('0' + n);
+    return out + 1;
   }
   // The length from the comparisons alone, so that the next number's place is known before the digits.
   const int digits = decimalDigits(n);

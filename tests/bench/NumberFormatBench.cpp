@@ -4,10 +4,12 @@
 // buffer at the end of the previous number, as TextWriter does, so a formatter's latency counts too.
 // The formatters' bytes are compared on every value timed.
 //
-// With --exhaustive-int, formatUnsigned is also checked against std::to_chars on every 32-bit value (a
-// minute or so; the test suite checks every value below 10^7 and the ranges round each power of ten).
+// With --grid FILE, the numbers of a HARLEY grid file in the file's order are timed too (its reals and
+// its integers: what writing that grid formats). With --exhaustive-int, formatUnsigned is also checked
+// against std::to_chars on every 32-bit value (a minute or so; the test suite checks every value below
+// 10^7 and the ranges round each power of ten).
 //
-//   harley_bench_number_format [--exhaustive-int] [N = 4000000]
+//   harley_bench_number_format [--grid FILE] [--exhaustive-int] [N = 4000000]
 
 #include <algorithm>
 #include <bit>
@@ -90,14 +92,50 @@ bool exhaustiveUnsigned() {
   return true;
 }
 
+/// Every token of a text file, in order: those with a point or an exponent as reals, the rest as integers.
+bool readNumbers(const char* path, std::vector<double>& reals, std::vector<long long>& integers) {
+  std::FILE* f = std::fopen(path, "rb");
+  if (!f) return false;
+  std::string text;
+  char block[1 << 16];
+  for (std::size_t got; (got = std::fread(block, 1, sizeof block, f)) > 0;) text.append(block, got);
+  std::fclose(f);
+  const char* p = text.data();
+  const char* const end = p + text.size();
+  while (p < end) {
+    while (p < end && (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t')) ++p;
+    const char* q = p;
+    bool real = false;
+    while (q < end && *q != ' ' && *q != '\n' && *q != '\r' && *q != '\t') {
+      real = real || *q == '.' || *q == 'e' || *q == 'E';
+      ++q;
+    }
+    if (q == p) break;
+    if (real) {
+      double v = 0;
+      std::from_chars(p, q, v);
+      reals.push_back(v);
+    } else {
+      long long v = 0;
+      std::from_chars(p, q, v);
+      integers.push_back(v);
+    }
+    p = q;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool exhaustive = false;
+  const char* grid = nullptr;
   std::size_t n = 4'000'000;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--exhaustive-int") == 0)
       exhaustive = true;
+    else if (std::strcmp(argv[i], "--grid") == 0 && i + 1 < argc)
+      grid = argv[++i];
     else
       n = std::strtoull(argv[i], nullptr, 10);
   }
@@ -125,6 +163,23 @@ int main(int argc, char** argv) {
   ok &= report("ints: random ids 1 ... 3 10^6", ids, harley::formatInt, libraryInt);
   ok &= report("ints: 1 ... N in order", sequential, harley::formatInt, libraryInt);
   ok &= report("ints: random 64-bit, every length", wide, harley::formatInt, libraryInt);
+  if (grid) {
+    std::vector<double> gridReals;
+    std::vector<long long> gridIntegers;
+    if (!readNumbers(grid, gridReals, gridIntegers)) {
+      std::fprintf(stderr, "cannot read %s\n", grid);
+      return 2;
+    }
+    std::printf("%s: %zu reals, %zu integers\n", grid, gridReals.size(), gridIntegers.size());
+    ok &= report("grid file: its reals in order", gridReals, harley::formatReal17, libraryReal);
+    ok &= report("grid file: its integers in order", gridIntegers, harley::formatInt, libraryInt);
+    const double before = nanosecondsPerValue(gridReals, libraryReal) * gridReals.size() +
+                          nanosecondsPerValue(gridIntegers, libraryInt) * gridIntegers.size();
+    const double after = nanosecondsPerValue(gridReals, harley::formatReal17) * gridReals.size() +
+                         nanosecondsPerValue(gridIntegers, harley::formatInt) * gridIntegers.size();
+    std::printf("grid file: all its numbers on one thread  to_chars %.1f ms  ours %.1f ms  ratio %.2fx\n",
+                before * 1e-6, after * 1e-6, before / after);
+  }
   if (exhaustive) ok &= exhaustiveUnsigned();
   return ok ? 0 : 1;
 }
