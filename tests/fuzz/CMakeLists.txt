@@ -5,7 +5,7 @@
 #    every regression input; these are the tests labelled "fuzz".
 set(harley_fuzz_targets point_file PointFileFuzz.cpp grid_file GridFileFuzz.cpp pipeline PipelineFuzz.cpp
   solution_file SolutionFileFuzz.cpp su2_file Su2FileFuzz.cpp msh_file MshFileFuzz.cpp
-  graph_file GraphFileFuzz.cpp)
+  graph_file GraphFileFuzz.cpp number_format NumberFormatFuzz.cpp)
 set(harley_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})
 
 while(harley_fuzz_targets)
