@@ -269,12 +269,14 @@ TEST(NumberFormat, IntegersAroundEveryPowerOfTenAreTheLibrarysBytes) {
   };
   for (long long v = 0; v < 10'000'000; ++v) check(v);
   for (long long v = -1'000'000; v < 0; ++v) check(v);
-  long long power = 1;
-  for (int j = 0; j <= 18; ++j, power *= 10)
+  for (int j = 0; j <= 18; ++j) {
+    long long power = 1;
+    for (int i = 0; i < j; ++i) power *= 10;
     for (long long d = -2000; d <= 2000; ++d) {
       check(power + d);
       check(-(power + d));
     }
+  }
   for (long long around : {LLONG_MIN, LLONG_MAX, (1LL << 32), -(1LL << 32), (1LL << 31)})
     for (long long d = -2000; d <= 2000; ++d) {
       const long long v =
