@@ -8,8 +8,10 @@
 /// they return, never past out + kNumberRoom.
 ///
 /// Integers below 10^8 (every id of a grid below 10^8 points) are eight digits made at once in a 64-bit
-/// word, by multiplications that split all its lanes together (digitBytesOfEight), stored whole and
-/// shifted past their leading zeros: no division, no table, no loop and no branch on the length.
+/// word from two four-digit groups of a 40 KB table (digitBytesOfEight), stored whole and shifted past
+/// their leading zeros, the length from one table step by the binade: no division, no loop and no branch
+/// on the length. (Digit pairs from a 200-byte table with branches on the length were 1.1-1.6x
+/// std::to_chars; eight digits split in SWAR lanes by multiplications 1.3-2.3x; the groups 2.5-4x.)
 
 #include <array>
 #include <bit>
@@ -32,34 +34,29 @@ char* formatReal17Fast(char* out, double value);
 
 namespace number_format_detail {
 
-/// The eight decimal digits of n < 10^8 (leading zeros included) as eight ASCII bytes, the first digit in
-/// the lowest byte, so that storing the word little-endian writes them in order. Split in lanes, each step
-/// a multiplication that divides every lane at once: n into n / 10^4 and n % 10^4 (two 32-bit lanes), each
-/// into / 100 and % 100 (16-bit lanes), each into / 10 and % 10 (bytes). The divisions by reciprocals are
-/// exact over the lanes' ranges (checked below, and n / 10^4 by the bound of the header: n 0.2224 < 2^40 /
-/// 10^4), and no lane's product reaches the next lane's bits.
-constexpr std::uint64_t digitBytesOfEight(std::uint32_t n) {
-  // Each step puts quotient | remainder << width as lanes 2^width - quotient (100 2^width - 1), which
-  // needs no borrow between lanes since every lane's result is that non-negative pair.
-  const std::uint64_t high = (std::uint64_t{n} * 109'951'163) >> 40;  // n / 10^4
-  std::uint64_t lanes = (std::uint64_t{n} << 32) - high * ((10'000ull << 32) - 1);
-  const std::uint64_t hundreds = ((lanes * 10'486) >> 20) & 0x0000'007F'0000'007F;
-  lanes = (lanes << 16) - hundreds * ((100ull << 16) - 1);
-  const std::uint64_t tens = ((lanes * 103) >> 10) & 0x000F'000F'000F'000F;
-  lanes = (lanes << 8) - tens * ((10ull << 8) - 1);
-  return lanes | 0x3030'3030'3030'3030;
-}
+/// Every four-digit group 0000 ... 9999 as four ASCII bytes, the first digit in the lowest byte.
+inline constexpr auto kFourDigitGroups = [] {
+  std::array<std::uint32_t, 10'000> groups{};
+  for (std::uint32_t i = 0; i < 10'000; ++i)
+    groups[i] = (0x30 + i / 1000) | ((0x30 + i / 100 % 10) << 8) | ((0x30 + i / 10 % 10) << 16) |
+                ((0x30 + i % 10) << 24);
+  return groups;
+}();
 
-constexpr bool laneDivisionsAreExact() {
-  for (std::uint64_t l = 0; l < 10'000; ++l)
-    if (((l * 10'486) >> 20) != l / 100) return false;
-  for (std::uint64_t l = 0; l < 100; ++l)
-    if (((l * 103) >> 10) != l / 10) return false;
-  return 99'999'999ull * 109'951'163 < (std::uint64_t{1} << 63) &&
-         (99'999'999ull * 109'951'163 >> 40) == 9'999 && (10'000ull * 109'951'163 >> 40) == 1 &&
-         (9'999ull * 109'951'163 >> 40) == 0;
+/// n / 10^4 for n < 10^8 as (n c) >> 40 with c = ceil(2^40 / 10^4) = 2^40 / 10^4 + e, e = 0.2224...: the
+/// error n e / 2^40 stays below 10^-4, the least distance from n / 10^4 up to the next integer, while
+/// n < 2^40 / (10^4 e), about 4.9 10^8.
+inline constexpr std::uint64_t kTenThousandth = 109'951'163;
+static_assert(kTenThousandth * 10'000 - (std::uint64_t{1} << 40) == 2'224 &&
+              99'999'999ull * 2'224 < (std::uint64_t{1} << 40));
+
+/// The eight decimal digits of n < 10^8 (leading zeros included) as eight ASCII bytes, the first digit in
+/// the lowest byte, so that storing the word little-endian writes them in order.
+constexpr std::uint64_t digitBytesOfEight(std::uint32_t n) {
+  const std::uint64_t high = (std::uint64_t{n} * kTenThousandth) >> 40;  // n / 10^4
+  const std::uint64_t low = n - high * 10'000;
+  return kFourDigitGroups[high] | (std::uint64_t{kFourDigitGroups[low]} << 32);
 }
-static_assert(laneDivisionsAreExact());
 
 inline void storeWord(char* out, std::uint64_t bytes) {
   static_assert(std::endian::native == std::endian::little, "digit words are stored little-endian");

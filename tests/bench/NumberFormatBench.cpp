@@ -51,10 +51,15 @@ double nanosecondsPerValue(const std::vector<T>& values, const Format& format) {
   return best;
 }
 
-char* libraryReal(char* out, double v) {
+// Lambdas, so that both sides are inlined into the timing loop as TextWriter inlines them.
+constexpr auto libraryReal = [](char* out, double v) {
   return std::to_chars(out, out + kNumberRoom, v, std::chars_format::general, 17).ptr;
-}
-char* libraryInt(char* out, long long v) { return std::to_chars(out, out + kNumberRoom, v).ptr; }
+};
+constexpr auto libraryInt = [](char* out, long long v) {
+  return std::to_chars(out, out + kNumberRoom, v).ptr;
+};
+constexpr auto ourReal = [](char* out, double v) { return harley::formatReal17(out, v); };
+constexpr auto ourInt = [](char* out, long long v) { return harley::formatInt(out, v); };
 
 template <class T, class Ours, class Library>
 bool sameBytes(const std::vector<T>& values, const Ours& ours, const Library& library) {
@@ -156,13 +161,13 @@ int main(int argc, char** argv) {
 
   std::printf("%zu values per set, best of %d\n", n, kRepeats);
   bool ok = true;
-  ok &= report("reals: uniform [0, 1) (grid coordinates)", unit, harley::formatReal17, libraryReal);
-  ok &= report("reals: log-uniform [1e-300, 1e300], +-", logUniform, harley::formatReal17, libraryReal);
-  ok &= report("reals: random finite bit patterns", bits, harley::formatReal17, libraryReal);
-  ok &= report("reals: integers below 10^5", integers, harley::formatReal17, libraryReal);
-  ok &= report("ints: random ids 1 ... 3 10^6", ids, harley::formatInt, libraryInt);
-  ok &= report("ints: 1 ... N in order", sequential, harley::formatInt, libraryInt);
-  ok &= report("ints: random 64-bit, every length", wide, harley::formatInt, libraryInt);
+  ok &= report("reals: uniform [0, 1) (grid coordinates)", unit, ourReal, libraryReal);
+  ok &= report("reals: log-uniform [1e-300, 1e300], +-", logUniform, ourReal, libraryReal);
+  ok &= report("reals: random finite bit patterns", bits, ourReal, libraryReal);
+  ok &= report("reals: integers below 10^5", integers, ourReal, libraryReal);
+  ok &= report("ints: random ids 1 ... 3 10^6", ids, ourInt, libraryInt);
+  ok &= report("ints: 1 ... N in order", sequential, ourInt, libraryInt);
+  ok &= report("ints: random 64-bit, every length", wide, ourInt, libraryInt);
   if (grid) {
     std::vector<double> gridReals;
     std::vector<long long> gridIntegers;
@@ -171,12 +176,12 @@ int main(int argc, char** argv) {
       return 2;
     }
     std::printf("%s: %zu reals, %zu integers\n", grid, gridReals.size(), gridIntegers.size());
-    ok &= report("grid file: its reals in order", gridReals, harley::formatReal17, libraryReal);
-    ok &= report("grid file: its integers in order", gridIntegers, harley::formatInt, libraryInt);
+    ok &= report("grid file: its reals in order", gridReals, ourReal, libraryReal);
+    ok &= report("grid file: its integers in order", gridIntegers, ourInt, libraryInt);
     const double before = nanosecondsPerValue(gridReals, libraryReal) * gridReals.size() +
                           nanosecondsPerValue(gridIntegers, libraryInt) * gridIntegers.size();
-    const double after = nanosecondsPerValue(gridReals, harley::formatReal17) * gridReals.size() +
-                         nanosecondsPerValue(gridIntegers, harley::formatInt) * gridIntegers.size();
+    const double after = nanosecondsPerValue(gridReals, ourReal) * gridReals.size() +
+                         nanosecondsPerValue(gridIntegers, ourInt) * gridIntegers.size();
     std::printf("grid file: all its numbers on one thread  to_chars %.1f ms  ours %.1f ms  ratio %.2fx\n",
                 before * 1e-6, after * 1e-6, before / after);
   }
