@@ -25,7 +25,7 @@
 // The q so rounded is in [10^16, 10^17] (10^17: one more decimal place), also where q was 10^16 - 1 with
 // the true value at or just past 10^16.
 // Exact ties need no fallback: |x| 10^k = q + 1/2 makes 2 |x| 10^k an odd integer above 2 10^16 > 2^53,
-// impossible for k < 0 (its odd part would divide the 53-bit significand's) and for k > 55 (then
+// impossible for k < 0 (it would be the odd part of m divided by 5^-k, below 2^53) and for k > 55 (then
 // |x| < 10^-39 and |x| = odd / 2^(k+1), so |x| 10^k >= 5^k / 2 > 10^17); every tie has an exact entry.
 // For the other entries the fallback needs f to be h - 1 or h: about 2 in 2^64 of all doubles.
 
