@@ -10,6 +10,7 @@ find_library(MUPARSER_LIBRARY muparser REQUIRED)
 
 add_library(harley_core STATIC
   util/Parallel.cpp
+  util/Prefault.cpp
   geometry/Predicates.cpp
   geometry/AnglePredicates.cpp
   geometry/CurveSpline.cpp

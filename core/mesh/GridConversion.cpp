@@ -7,6 +7,7 @@
 #include "mesh/Connectivity.h"
 #include "util/Errors.h"
 #include "util/Parallel.h"
+#include "util/Prefault.h"
 
 namespace harley {
 
@@ -45,8 +46,11 @@ constexpr std::size_t kParallelSlots = 1u << 16;
 // from the total of the parts before it, so the numbers are the loop in order's.
 std::vector<std::uint32_t> numberCells(const Mesh& mesh, std::uint32_t& cellCount) {
   const std::size_t slots = mesh.triangleSlotCount();
-  std::vector<std::uint32_t> cellId(slots, kNoId);
   const std::size_t parts = slots < kParallelSlots ? 1 : threadCount();
+  std::vector<std::uint32_t> cellId;
+  cellId.reserve(slots);
+  prefaultSpareCapacity(cellId, slots, parts);  // (the fill below is one thread's)
+  cellId.assign(slots, kNoId);
   std::vector<std::uint32_t> first(parts + 1, 0);
   runParts(parts, [&](std::size_t k) {
     for (std::size_t t = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); t < end; ++t)
@@ -83,6 +87,7 @@ void appendInteriorVertices(const Mesh& mesh, std::vector<std::uint32_t>& newId,
   });
   first[0] = grid.points.size();
   for (std::size_t k = 0; k < parts; ++k) first[k + 1] += first[k];
+  prefaultSpareCapacity(grid.points, first[parts], parts);  // (resize's fill is one thread's)
   grid.points.resize(first[parts]);
   runParts(parts, [&](std::size_t k) {
     std::size_t next = first[k];
@@ -114,6 +119,8 @@ void appendInteriorEdges(const Mesh& mesh, const std::vector<std::uint32_t>& new
   });
   first[0] = grid.edgeVertices.size();
   for (std::size_t k = 0; k < parts; ++k) first[k + 1] += first[k];
+  prefaultSpareCapacity(grid.edgeVertices, first[parts], parts);  // (resize's fill is one thread's)
+  prefaultSpareCapacity(grid.edgeCells, first[parts], parts);
   grid.edgeVertices.resize(first[parts]);
   grid.edgeCells.resize(first[parts]);
   runParts(parts, [&](std::size_t k) {
@@ -146,7 +153,11 @@ Grid gridFromDomain(const Mesh& mesh, const std::vector<std::vector<VertexId>>& 
   const std::size_t nv = mesh.vertexCount();
 
   // Vertices: the curves' first, curve by curve, then the others in mesh order.
-  std::vector<std::uint32_t> newId(nv, kNoId);
+  const std::size_t parts = mesh.triangleSlotCount() < kParallelSlots ? 1 : threadCount();
+  std::vector<std::uint32_t> newId;
+  newId.reserve(nv);
+  prefaultSpareCapacity(newId, nv, parts);
+  newId.assign(nv, kNoId);
   grid.points.reserve(nv);
   grid.curveStart.push_back(0);
   for (const std::vector<VertexId>& curve : curves) {

@@ -9,6 +9,7 @@
 #include "geometry/Predicates.h"
 #include "util/Errors.h"
 #include "util/Parallel.h"
+#include "util/Prefault.h"
 
 namespace harley {
 
@@ -299,6 +300,13 @@ std::optional<PointCloudTriangulation> triangulateInHalves(std::span<const Point
   const std::size_t leftSlots = left.dt.mesh.triangleSlotCount();
   Assembly out;
   halves[0].dt.mesh.releaseArrays(out.points, out.vertexTriangle, out.triangles, out.flags);
+  // What the merge writes beyond the left half's own part (the right half's vertices, the merged and the
+  // right half's triangles) is memory no one has touched yet: faulted in on both threads first, where the
+  // merge's one thread would wait for every page of it.
+  prefaultSpareCapacity(out.points, n, 2);
+  prefaultSpareCapacity(out.vertexTriangle, n, 2);
+  prefaultSpareCapacity(out.triangles, out.triangles.capacity(), 2);
+  prefaultSpareCapacity(out.flags, out.flags.capacity(), 2);
   out.points.insert(out.points.end(), right.dt.mesh.points().begin(), right.dt.mesh.points().end());
   leftVertices = std::span<const Point2>(out.points).first(leftCount);
   std::vector<VertexId> sVertices;
