@@ -138,27 +138,9 @@ TEST(ParallelDelaunay, PointsStoredRowByRowAreCutNearTheMiddle) {
   expectDelaunayLikeInOrder(rows, two, one);
 }
 
-TEST(ParallelDelaunay, AMergeThatFailsItsOwnCheckFallsBackToTheRunInOrder) {
-  for (std::uint64_t seed : {1u, 2u}) {
-    const std::vector<Point2> points = test::uniformPoints(5000, seed);
-    const PointCloudTriangulation one = run(points, 1);
-    const PointCloudTriangulation spoiled = run(points, 2, true);
-    EXPECT_EQ(spoiled.path, TriangulationPath::FellBack);
-    std::string why;
-    ASSERT_TRUE(spoiled.mesh.isValid(&why)) << why;
-    // The run in order itself: the same arrays, slot for slot.
-    ASSERT_EQ(spoiled.mesh.triangleSlotCount(), one.mesh.triangleSlotCount());
-    for (TriangleId t = 0; t < one.mesh.triangleSlotCount(); ++t) {
-      ASSERT_EQ(spoiled.mesh.triangle(t).v, one.mesh.triangle(t).v);
-      ASSERT_EQ(spoiled.mesh.triangle(t).n, one.mesh.triangle(t).n);
-    }
-    EXPECT_EQ(spoiled.mesh.points(), one.mesh.points());
-    EXPECT_EQ(spoiled.vertexOfInput, one.vertexOfInput);
-  }
-}
-
-void expectSameTriangulation(const PointCloudTriangulation& a, const PointCloudTriangulation& b) {
-  EXPECT_EQ(a.path, b.path);
+// The same arrays, slot for slot, the same vertex of every input point and the same duplicates (whichever
+// path made each).
+void expectSameArrays(const PointCloudTriangulation& a, const PointCloudTriangulation& b) {
   ASSERT_EQ(a.mesh.triangleSlotCount(), b.mesh.triangleSlotCount());
   for (TriangleId t = 0; t < a.mesh.triangleSlotCount(); ++t) {
     ASSERT_EQ(a.mesh.triangle(t).v, b.mesh.triangle(t).v);
@@ -167,6 +149,18 @@ void expectSameTriangulation(const PointCloudTriangulation& a, const PointCloudT
   EXPECT_EQ(a.mesh.points(), b.mesh.points());
   EXPECT_EQ(a.vertexOfInput, b.vertexOfInput);
   EXPECT_EQ(a.duplicateCount, b.duplicateCount);
+}
+
+TEST(ParallelDelaunay, AMergeThatFailsItsOwnCheckFallsBackToTheRunInOrder) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    const std::vector<Point2> points = test::uniformPoints(5000, seed);
+    const PointCloudTriangulation one = run(points, 1);
+    const PointCloudTriangulation spoiled = run(points, 2, true);
+    EXPECT_EQ(spoiled.path, TriangulationPath::FellBack);
+    std::string why;
+    ASSERT_TRUE(spoiled.mesh.isValid(&why)) << why;
+    expectSameArrays(spoiled, one);  // the run in order itself
+  }
 }
 
 // The form that takes the points frees them on the way and gives what the span form gives, on every path:
@@ -202,7 +196,8 @@ TEST(ParallelDelaunay, TheFormThatTakesThePointsGivesTheSameResultOnEveryPath) {
     EXPECT_EQ(given.capacity(), 0u);  // freed, not only cleared
     std::string why;
     ASSERT_TRUE(taken.mesh.isValid(&why)) << why;
-    expectSameTriangulation(taken, viewed);
+    EXPECT_EQ(taken.path, viewed.path);
+    expectSameArrays(taken, viewed);
   }
 }
 
