@@ -84,6 +84,46 @@ void takeShare(std::span<const Point2> input, double xm, std::size_t count, Half
   }
 }
 
+// Marks the half's triangles that are not final (isFinal 0, their corners in inS), every other one final,
+// by a walk from the ghosts through the triangles the test finds not final, so that only they and their
+// neighbours are tested, not the whole half. It finds every triangle that is not final exactly: for such a
+// triangle t, take a point p of its closed circumdisk on the far side of the line (outside the half's hull,
+// since every point of the half is on its own side). Walking from inside t straight to p crosses triangles
+// whose closed circumdisks all hold p (of two triangles on the two sides of a locally Delaunay edge, the
+// second's circle holds the part of the first's beyond the edge), so none of them is final, and it ends by
+// crossing a hull edge into a ghost. A triangle the test cannot decide but that no such walk reaches is final
+// exactly (it is not among those), so the classification stays a sound one: every triangle marked final is.
+void markNotFinal(const Mesh& mesh, double xm, Half& half) {
+  half.isFinal.assign(mesh.triangleSlotCount(), 1);
+  half.inS.assign(mesh.vertexCount(), 0);
+  std::vector<TriangleId> pending;
+  const auto mark = [&](TriangleId t) {
+    half.isFinal[t] = 0;
+    for (VertexId v : mesh.triangle(t).v)
+      if (v != kInfiniteVertex) half.inS[v] = 1;
+    pending.push_back(t);
+  };
+  // The ghosts, round the hull: a ghost (a, b, inf) is followed by the one across its edge (b, inf).
+  const TriangleId start = mesh.vertexTriangle(kInfiniteVertex);
+  TriangleId g = start;
+  for (std::size_t k = 0; k < mesh.triangleSlotCount(); ++k) {
+    const int gi = mesh.triangle(g).indexOf(kInfiniteVertex);
+    if (gi < 0) break;  // not a ghost: cannot happen in a valid mesh
+    mark(g);
+    g = mesh.triangle(g).n[prev3(gi)];
+    if (g == start) break;
+  }
+  while (!pending.empty()) {
+    const TriangleId t = pending.back();
+    pending.pop_back();
+    for (const TriangleId u : mesh.triangle(t).n) {
+      if (!half.isFinal[u]) continue;  // marked already
+      const Triangle& U = mesh.triangle(u);
+      if (U.hasInfinite() || !finalOnSide(mesh.points(), U.v, xm, half.side)) mark(u);
+    }
+  }
+}
+
 // Triangulates the half's share; its points are freed once the insertion loop has its copy (and kept when
 // the share spans no area, so that the input can be made whole again).
 void triangulateHalf(std::size_t wholeSize, ProgressObserver* observer, double xm, Half& half) {
@@ -97,18 +137,7 @@ void triangulateHalf(std::size_t wholeSize, ProgressObserver* observer, double x
   } catch (const GeometryError&) {
     return;  // this side alone spans no area: the caller goes in order
   }
-  const Mesh& mesh = half.dt.mesh;
-  half.isFinal.assign(mesh.triangleSlotCount(), 0);
-  half.inS.assign(mesh.vertexCount(), 0);
-  for (TriangleId t = 0; t < mesh.triangleSlotCount(); ++t) {
-    const Triangle& T = mesh.triangle(t);
-    if (!T.hasInfinite() && finalOnSide(mesh.points(), T.v, xm, half.side)) {
-      half.isFinal[t] = 1;
-      continue;
-    }
-    for (VertexId v : T.v)
-      if (v != kInfiniteVertex) half.inS[v] = 1;
-  }
+  markNotFinal(half.dt.mesh, xm, half);
   half.triangulated = true;
 }
 

@@ -6,7 +6,9 @@
 /// x >= xm, and DT(L) and DT(R) are made at once, each by the one insertion loop (triangulatePointCloud in
 /// order). A triangle of DT(L) whose circumcircle lies strictly left of the line x = xm holds no point of R
 /// either, so it is a triangle of DT(L u R): it is *final* (likewise right of the line for R). The test is
-/// conservative: when rounding could matter it says "not final", which only makes the merge do more. Every
+/// conservative: when rounding could matter it says "not final", which only makes the merge do more. The
+/// triangles that are not final are found by a walk from the hull's ghosts through those the test finds not
+/// final (they are connected to the ghosts that way), so the test runs near the cut only. Every
 /// other triangle of DT(L u R) has its three corners in S, the corners of the non-final triangles (ghosts
 /// included): a vertex p all of whose triangles are final has its Voronoi cell in L, the hull of their
 /// circumcentres, strictly left of the line, and since c.x + |c - p| is convex in c and below xm at each
