@@ -42,7 +42,8 @@ std::vector<bool> cellVertexFlags(const Mesh& mesh);
 
 /// The manual's "number of unreachable cells": cells that a flood fill started from the first cell does not
 /// reach by crossing edges between cells. Zero for every mesh the engine makes; anything else means the
-/// domain fell apart into pieces.
+/// domain fell apart into pieces. Without cells outside the domain it is zero at once (the cells then
+/// triangulate the convex hull, a disc); only a mesh with outside cells is flooded.
 std::size_t unreachableCellCount(const Mesh& mesh);
 /// The same on at most `threads` threads (1: one flood fill on the calling thread).
 std::size_t unreachableCellCount(const Mesh& mesh, unsigned threads);

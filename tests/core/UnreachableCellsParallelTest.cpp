@@ -80,6 +80,37 @@ TEST(UnreachableCellsParallel, AWholeCloudHasNone) {
   expectCountOfTheWalk(mesh, "the whole cloud");
 }
 
+// Without outside cells the count answers 0 without a fill (the cells triangulate the convex hull): the
+// walk agrees on clouds of every kind, small and degenerate ones included; and one outside cell anywhere
+// brings the fill back (it must then find the cut-off corner cell).
+TEST(UnreachableCellsParallel, WithoutOutsideCellsEveryCellIsReachedAsTheWalkFinds) {
+  const std::vector<std::vector<Point2>> clouds = {test::uniformPoints(3, 5),
+                                                   test::uniformPoints(1000, 6),
+                                                   test::squareLattice(40),
+                                                   test::circlePoints(300, 2.0),
+                                                   test::gaussianClusters(5000, 7, 1e-3, 8),
+                                                   test::withDuplicates(2000, 4, 9)};
+  for (const std::vector<Point2>& points : clouds) {
+    TriangulationOptions options;
+    options.threads = 1;
+    Mesh mesh = triangulatePointCloud(points, options).mesh;
+    EXPECT_EQ(unreachableByWalk(mesh), 0u) << points.size() << " points";
+    EXPECT_EQ(unreachableCellCount(mesh), 0u) << points.size() << " points";
+    if (mesh.cellCount() < 3) continue;
+    // Cut a cell off: take out every cell round one of its corners but itself.
+    TriangleId lone = 0;
+    while (mesh.triangle(lone).hasInfinite()) ++lone;
+    std::size_t cutOff = 0;
+    for (TriangleId u : mesh.triangle(lone).n) {
+      if (mesh.triangle(u).hasInfinite()) continue;
+      mesh.setOutside(u, true);
+      ++cutOff;
+    }
+    if (cutOff == 0) continue;
+    EXPECT_EQ(unreachableCellCount(mesh), unreachableByWalk(mesh)) << points.size() << " points, cut";
+  }
+}
+
 TEST(UnreachableCellsParallel, PiecesCutByBandsAreCountedAsTheWalkCountsThem) {
   Mesh bands = cloudMesh(80000, 2);
   takeOut(bands, [](const Point2& p) {
