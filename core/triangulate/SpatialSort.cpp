@@ -1,8 +1,11 @@
 #include "triangulate/SpatialSort.h"
 
 #include <algorithm>
+#include <bit>
 #include <numeric>
 #include <random>
+
+#include "triangulate/HilbertKey.h"
 
 namespace harley {
 
@@ -53,29 +56,9 @@ void hilbertRecurse(Item* first, Item* last) {
 
 void sortItems(Item* first, Item* last) { hilbertRecurse<0, true, true>(first, last); }
 
-// Position along a Hilbert curve of order kOrder (a 2^kOrder square grid) of the cell (x, y). At each level
-// the quadrant's digit is appended and the frame turned so that the sub-curve is in standard position; the
-// turn is done with masks rather than branches, which the quadrant sequence would make unpredictable.
-constexpr int kOrder = 14;
-constexpr std::uint32_t kCells = 1u << kOrder;
-
-std::uint32_t hilbertKey(std::uint32_t x, std::uint32_t y) {
-  std::uint32_t key = 0;
-  for (std::uint32_t s = kCells >> 1; s > 0; s >>= 1) {
-    const std::uint32_t rx = (x & s) ? 1u : 0u;
-    const std::uint32_t ry = (y & s) ? 1u : 0u;
-    key += s * s * ((3u * rx) ^ ry);
-    // When ry == 0: reflect if rx == 1, then swap x and y.
-    const std::uint32_t reflect = 0u - (rx & (ry ^ 1u));  // all ones when reflecting
-    x ^= reflect & (kCells - 1);
-    y ^= reflect & (kCells - 1);
-    const std::uint32_t swap = 0u - (ry ^ 1u);
-    const std::uint32_t t = (x ^ y) & swap;
-    x ^= t;
-    y ^= t;
-  }
-  return key;
-}
+// The Hilbert grid's size (triangulate/HilbertKey.h).
+constexpr int kOrder = kHilbertOrder;
+constexpr std::uint32_t kCells = kHilbertCells;
 
 struct Keyed {
   std::uint32_t key;
@@ -178,12 +161,10 @@ std::vector<std::uint32_t> brioOrder(std::span<const Point2> points, std::uint64
   const GridMap grid(points);
   std::vector<Keyed> items(n);
   for (std::size_t k = 0; k < n; ++k) {
-    std::uint64_t bits = mix(seed ^ (std::uint64_t(k) * 0xD1B54A32D192ED03ull));
-    std::uint32_t round = kLastRound;
-    while (round > 0 && (bits & 7u) == 0) {
-      --round;
-      bits >>= 3;
-    }
+    // One round earlier for each group of three zero bits at the bottom, down to round 0.
+    const std::uint64_t bits = mix(seed ^ (std::uint64_t(k) * 0xD1B54A32D192ED03ull));
+    const auto zeroGroups = static_cast<std::uint32_t>(std::countr_zero(bits) / 3);
+    const std::uint32_t round = kLastRound - std::min(zeroGroups, kLastRound);
     items[k] = {(round << (2 * kOrder)) | grid.key(points[k]), static_cast<std::uint32_t>(k)};
   }
   radixSort(items);
