@@ -6,6 +6,12 @@
 // std::ofstream <<, 17 digits, 1-based indices). Both ratios are printed.
 //
 //   harley_bench_cloud_pipeline [--n N = 1000000] [--reps K = 3] [--no-cgal] [--dir DIR = /tmp] [--phases]
+//                               [--pause S = 0]
+//
+// --pause S: the machine left idle S seconds before every run (harley's and CGAL's alike). On the virtual
+// machines this runs on, memory a process takes right after another freed some is cheap, and after a few
+// seconds idle the host must back it again (docs/performance.md, "Two regimes of this machine"): the
+// default measures the first regime, --pause 3 the second, for every side.
 //
 // --phases: the four steps of the run in this process instead (pipeline calls, as harley makes them),
 // each with its wall and CPU time (getrusage of the process: every thread's) and the CPU time of the
@@ -38,6 +44,7 @@
 #include <fstream>
 #include <iomanip>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -231,6 +238,7 @@ int main(int argc, char** argv) {
   std::size_t n = 1000000;
   int reps = 3;
   bool cgal = true, phases = false;
+  double pause = 0.0;
   std::string dir = "/tmp";
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
@@ -242,10 +250,13 @@ int main(int argc, char** argv) {
       cgal = false;
     } else if (a == "--phases") {
       phases = true;
+    } else if (a == "--pause" && k + 1 < argc) {
+      pause = std::atof(argv[++k]);
     } else if (a == "--dir" && k + 1 < argc) {
       dir = argv[++k];
     } else {
-      std::fprintf(stderr, "usage: %s [--n N] [--reps K] [--no-cgal] [--dir DIR] [--phases]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--n N] [--reps K] [--no-cgal] [--dir DIR] [--phases] [--pause S]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -263,14 +274,22 @@ int main(int argc, char** argv) {
     std::printf("load average %.2f at the end\n", loadAverage());
     return 0;
   }
-  std::printf("n = %zu, best of %d; load average %.2f at the start\n", n, reps, loadAverage());
+  std::printf("n = %zu, best of %d, %.1f s idle before each run; load average %.2f at the start\n", n, reps,
+              pause, loadAverage());
+  const auto idle = [pause] {
+    if (pause > 0) std::this_thread::sleep_for(std::chrono::duration<double>(pause));
+  };
   const std::string outCgal = dir + "/harley-bench-cloud-cgal.txt";
   Measure one, two, reference, wholeJob;
   for (int r = 0; r < reps; ++r) {
+    idle();
     one.keepBest(runHarley(input, out1, 1));
+    idle();
     two.keepBest(runHarley(input, out2, 2));
     if (cgal) {
+      idle();
       reference.keepBest(runCgal(n));
+      idle();
       wholeJob.keepBest(runCgalWholeJob(input, outCgal));
     }
   }
