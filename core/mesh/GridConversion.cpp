@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <stdexcept>
 #include <string>
 
 #include "mesh/Connectivity.h"
@@ -111,18 +112,43 @@ void appendInteriorEdges(const Mesh& mesh, const std::vector<std::uint32_t>& new
     const TriangleId u = mesh.triangle(t).n[i];
     return u > t && u != kNoId && cellId[u] != kNoId;
   };
-  std::vector<std::size_t> first(parts + 1, 0);
+  // Each part's count, from one pass over the triangles in slot order that looks no neighbour up: a cell
+  // counts its neighbours in later slots, and a slot that is not a cell (a ghost, a triangle outside)
+  // takes one off the count of each cell among its neighbours in earlier slots, the edges that are not
+  // interior after all. Only the neighbours of the slots that are not cells are looked up (a cloud's
+  // ghosts: a few hundred), where asking of every edge whether its far side is a cell took a cache miss an
+  // edge.
+  const auto partOf = [&](std::size_t t) {
+    std::size_t k = 0;
+    while (t >= partBegin(slots, parts, k + 1)) ++k;
+    return k;
+  };
+  std::vector<std::vector<std::ptrdiff_t>> counted(parts, std::vector<std::ptrdiff_t>(parts, 0));
   runParts(parts, [&](std::size_t k) {
-    for (std::size_t t = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); t < end; ++t)
-      if (cellId[t] != kNoId)
-        for (int i = 0; i < 3; ++i) first[k + 1] += interior(static_cast<TriangleId>(t), i) ? 1 : 0;
+    std::vector<std::ptrdiff_t>& count = counted[k];
+    for (std::size_t s = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); s < end; ++s) {
+      const auto t = static_cast<TriangleId>(s);
+      const Triangle& T = mesh.triangle(t);
+      if (cellId[t] != kNoId) {
+        for (const TriangleId u : T.n) count[k] += u > t && u != kNoId ? 1 : 0;
+        continue;
+      }
+      for (const TriangleId u : T.n)
+        if (u < t && cellId[u] != kNoId) --count[partOf(u)];
+    }
   });
+  std::vector<std::size_t> first(parts + 1, 0);
   first[0] = grid.edgeVertices.size();
-  for (std::size_t k = 0; k < parts; ++k) first[k + 1] += first[k];
+  for (std::size_t k = 0; k < parts; ++k) {
+    std::ptrdiff_t edges = 0;
+    for (std::size_t j = 0; j < parts; ++j) edges += counted[j][k];
+    first[k + 1] = first[k] + static_cast<std::size_t>(edges);
+  }
   prefaultSpareCapacity(grid.edgeVertices, first[parts], parts);  // (resize's fill is one thread's)
   prefaultSpareCapacity(grid.edgeCells, first[parts], parts);
   grid.edgeVertices.resize(first[parts]);
   grid.edgeCells.resize(first[parts]);
+  std::atomic<bool> miscounted = false;
   runParts(parts, [&](std::size_t k) {
     std::size_t e = first[k];
     for (std::size_t s = partBegin(slots, parts, k), end = partBegin(slots, parts, k + 1); s < end; ++s) {
@@ -136,7 +162,9 @@ void appendInteriorEdges(const Mesh& mesh, const std::vector<std::uint32_t>& new
         ++e;
       }
     }
+    if (e != first[k + 1]) miscounted = true;
   });
+  if (miscounted) throw std::logic_error("grid conversion: the interior edges were miscounted");
 }
 
 }  // namespace
