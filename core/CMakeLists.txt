@@ -18,6 +18,8 @@ add_library(harley_core STATIC
   mesh/Mesh.cpp
   mesh/MeshValidity.cpp
   mesh/GridConversion.cpp
+  mesh/GridNumbering.cpp
+  mesh/MeshGridFile.cpp
   mesh/Connectivity.cpp
   mesh/VertexRemoval.cpp
   domain/DomainTriangulation.cpp

@@ -86,10 +86,14 @@ std::vector<CurveBoundary> curveBoundaryChoices(const CommandLine& cl, std::size
   return choices;
 }
 
+void printGridSummary(std::ostream& out, std::size_t cells, std::size_t edges, std::size_t unreachableCells) {
+  out << "Number of cells " << cells << "\n";
+  out << "Number of edges " << edges << "\n";
+  out << "Number of unreachable cells was: " << unreachableCells << "\n";
+}
+
 void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid) {
-  out << "Number of cells " << grid.grid.cellCount << "\n";
-  out << "Number of edges " << grid.grid.edgeVertices.size() << "\n";
-  out << "Number of unreachable cells was: " << grid.unreachableCells << "\n";
+  printGridSummary(out, grid.grid.cellCount, grid.grid.edgeVertices.size(), grid.unreachableCells);
 }
 
 void writeGridOutput(const CommandLine& cl, pipeline::MeshOutput output, std::ostream& out) {
@@ -110,7 +114,27 @@ bool anyVtuOutput(const CommandLine& cl) {
   return false;
 }
 
+// Whether every file the run writes can be written from the grid's numbering alone (a HARLEY grid,
+// straight from the mesh), so that the grid need not be built.
+bool outputsNeedOnlyTheNumbering(const CommandLine& cl) {
+  if (cl.partition) return false;
+  for (const std::string& path : outputPaths(cl))
+    if (!meshFormatsOfThisBuild().forPath(path).writesFromNumbering()) return false;
+  return true;
+}
+
 int writeAndPartition(const CommandLine& cl, const Domain& domain, std::istream& in, std::ostream& out) {
+  if (outputsNeedOnlyTheNumbering(cl)) {
+    const pipeline::GridNumberingOutcome numbered = pipeline::gridNumberingOf(domain);
+    printGridSummary(out, numbered.numbering.cellCount, numbered.numbering.edgeCount(),
+                     numbered.unreachableCells);
+    pipeline::MeshOutput output;
+    output.mesh = &domain.mesh;
+    output.numbering = &numbered.numbering;
+    output.markers = numbered.markers;
+    writeGridOutput(cl, output, out);
+    return kExitOk;
+  }
   const pipeline::GridOutcome grid = pipeline::gridOf(domain);
   printGridSummary(out, grid);
   pipeline::MeshOutput output;

@@ -42,6 +42,7 @@ std::vector<CurveBoundary> curveBoundaryChoices(const CommandLine& cl, std::size
 
 /// "Number of cells N", "Number of edges N", "Number of unreachable cells was: N".
 void printGridSummary(std::ostream& out, const pipeline::GridOutcome& grid);
+void printGridSummary(std::ostream& out, std::size_t cells, std::size_t edges, std::size_t unreachableCells);
 /// Writes every -o atomically in the format its name selects (pipeline/MeshFormats.h), all from `output`
 /// (its mesh, grid, markers, solution), except a first -o the partition writes (partitionWritesOutput),
 /// then says "Grid write complete". Throws OutputError.

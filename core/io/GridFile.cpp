@@ -7,6 +7,7 @@
 
 #include "geometry/Predicates.h"
 #include "io/AtomicFile.h"
+#include "io/GridRecords.h"
 #include "io/Lexer.h"
 #include "io/ParallelFormat.h"
 #include "util/Errors.h"
@@ -448,56 +449,55 @@ void checkWritable(const Grid& grid) {
   }
 }
 
-void writeIdPair(TextWriter& out, std::uint32_t a, std::uint32_t b) {
-  // kNoId + 1 wraps to 0, the file's "no cell".
-  out.writeInt(static_cast<std::uint32_t>(a + 1));
+void emitGrid(TextWriter& out, const Grid& grid) {
+  checkWritable(grid);
+  writeGridHeader(out,
+                  {grid.cellCount, grid.edgeVertices.size(), grid.boundaryEdges.size(), grid.points.size()});
+  // The long sections are formatted on every thread, written in order (io/ParallelFormat.h).
+  emitRecordsInParallel(out, grid.points.size(),
+                        [&](TextWriter& text, std::size_t i) { writeGridPoint(text, grid.points[i]); });
+  emitRecordsInParallel(out, grid.edgeCells.size(), [&](TextWriter& text, std::size_t i) {
+    writeGridIdPair(text, grid.edgeCells[i][0], grid.edgeCells[i][1]);
+  });
+  emitRecordsInParallel(out, grid.edgeVertices.size(), [&](TextWriter& text, std::size_t i) {
+    writeGridIdPair(text, grid.edgeVertices[i][0], grid.edgeVertices[i][1]);
+  });
+  writeGridBoundary(out, grid.boundaryEdges, grid.boundaryCurve, grid.curveStart);
+}
+
+}  // namespace
+
+void writeGridHeader(TextWriter& out, const GridCounts& counts) {
+  out.writeInt(static_cast<long long>(counts.cells));
   out.write(' ');
-  out.writeInt(static_cast<std::uint32_t>(b + 1));
+  out.writeInt(static_cast<long long>(counts.edges));
+  out.write(' ');
+  out.writeInt(static_cast<long long>(counts.boundaryEdges));
+  out.write(' ');
+  out.writeInt(static_cast<long long>(counts.points));
   out.write('\n');
 }
 
-void emitGrid(TextWriter& out, const Grid& grid) {
-  checkWritable(grid);
-  out.writeInt(grid.cellCount);
-  out.write(' ');
-  out.writeInt(static_cast<long long>(grid.edgeVertices.size()));
-  out.write(' ');
-  out.writeInt(static_cast<long long>(grid.boundaryEdges.size()));
-  out.write(' ');
-  out.writeInt(static_cast<long long>(grid.points.size()));
-  out.write('\n');
-  // The long sections are formatted on every thread, written in order (io/ParallelFormat.h).
-  emitRecordsInParallel(out, grid.points.size(), [&](TextWriter& text, std::size_t i) {
-    text.writeReal(grid.points[i].x);
-    text.write(' ');
-    text.writeReal(grid.points[i].y);
-    text.write('\n');
-  });
-  emitRecordsInParallel(out, grid.edgeCells.size(), [&](TextWriter& text, std::size_t i) {
-    writeIdPair(text, grid.edgeCells[i][0], grid.edgeCells[i][1]);
-  });
-  emitRecordsInParallel(out, grid.edgeVertices.size(), [&](TextWriter& text, std::size_t i) {
-    writeIdPair(text, grid.edgeVertices[i][0], grid.edgeVertices[i][1]);
-  });
-  for (const std::uint32_t e : grid.boundaryEdges) {
+void writeGridBoundary(TextWriter& out, std::span<const std::uint32_t> boundaryEdges,
+                       std::span<const std::uint32_t> boundaryCurve,
+                       std::span<const std::uint32_t> curveStart) {
+  for (const std::uint32_t e : boundaryEdges) {
     out.writeInt(std::size_t{e} + 1);
     out.write('\n');
   }
-  for (const std::uint32_t curve : grid.boundaryCurve) {
+  for (const std::uint32_t curve : boundaryCurve) {
     out.writeInt(curve);
     out.write(" 0 0\n");
   }
-  out.writeInt(static_cast<long long>(grid.curveCount()));
+  out.writeInt(static_cast<long long>(curveStart.empty() ? 0 : curveStart.size() - 1));
   out.write('\n');
   // A grid without curves still needs ncpts(1) = number of boundary vertices + 1.
-  if (grid.curveStart.empty()) out.write("1\n");
-  for (const std::uint32_t start : grid.curveStart) {
+  if (curveStart.empty()) out.write("1\n");
+  for (const std::uint32_t start : curveStart) {
     out.writeInt(std::size_t{start} + 1);
     out.write('\n');
   }
 }
-
-}  // namespace
 
 Grid parseGridText(const std::string& text, const std::string& name, ProgressObserver* observer) {
   return GridFileReader(text, name, observer).read();

@@ -11,6 +11,12 @@
 
 namespace harley {
 
+struct GridNumbering;
+
+/// The grid of a mesh numbered as `numbering` says (mesh/GridNumbering.h). Throws std::logic_error if
+/// the numbering's interior-edge counts are not the mesh's.
+Grid gridFromNumbering(const Mesh& mesh, const GridNumbering& numbering);
+
 /// Builds the grid of a triangulated point cloud: the convex hull becomes the one boundary curve (hull
 /// vertices first, counter-clockwise, collinear hull points included), interior vertices follow in mesh
 /// order. Boundary edges come first in the edge list, in boundary order; then interior edges.

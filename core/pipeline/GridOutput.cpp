@@ -9,31 +9,47 @@ namespace harley::pipeline {
 namespace {
 // Below this many triangle slots the count is not worth a thread of its own.
 constexpr std::size_t kConcurrentCountSlots = std::size_t{1} << 17;
-}  // namespace
 
-GridOutcome gridOf(const Domain& domain) {
-  GridOutcome outcome;
-  const auto convert = [&] {
-    if (domain.curves.empty())
-      outcome.grid = gridFromMesh(domain.mesh);
-    else
-      outcome.grid =
-          gridFromDomain(domain.mesh, curveVertices(domain.curves), &outcome.meshVertexOfGridPoint);
+// The numbering, then `then(numbering)` on the same thread; beside them, with threads to spare, the flood
+// fill of the unreachable-cell count (one thread, latency-bound; none for a mesh without cells outside the
+// domain). All read the mesh only; the numbering's own steps use every thread but not all of the time.
+template <class Then>
+GridNumberingOutcome numberBesideCount(const Domain& domain, const Then& then) {
+  GridNumberingOutcome outcome;
+  const auto number = [&] {
+    outcome.numbering = domain.curves.empty() ? numberPointCloudGrid(domain.mesh)
+                                              : numberDomainGrid(domain.mesh, curveVertices(domain.curves));
+    then(outcome.numbering);
   };
-  // Both read the mesh only. With threads to spare, the flood fill (one thread, latency-bound) runs beside
-  // the conversion, whose own steps use every thread but not all of the time.
   if (threadCount() < 2 || domain.mesh.triangleSlotCount() < kConcurrentCountSlots) {
-    convert();
+    number();
     outcome.unreachableCells = unreachableCellCount(domain.mesh);
   } else {
     runParts(2, [&](std::size_t part) {
       if (part == 0)
-        convert();
+        number();
       else
         outcome.unreachableCells = unreachableCellCount(domain.mesh, 1);
     });
   }
-  outcome.markers = markersForCurves(domain.markers, outcome.grid.curveCount());
+  outcome.markers = markersForCurves(domain.markers, outcome.numbering.curveCount());
+  return outcome;
+}
+
+}  // namespace
+
+GridNumberingOutcome gridNumberingOf(const Domain& domain) {
+  return numberBesideCount(domain, [](const GridNumbering&) {});
+}
+
+GridOutcome gridOf(const Domain& domain) {
+  GridOutcome outcome;
+  GridNumberingOutcome numbered = numberBesideCount(
+      domain, [&](const GridNumbering& n) { outcome.grid = gridFromNumbering(domain.mesh, n); });
+  // A point cloud's grid points need no mesh vertices beside them: its writers find them by coordinates.
+  if (!domain.curves.empty()) outcome.meshVertexOfGridPoint = std::move(numbered.numbering.vertexOfPoint);
+  outcome.unreachableCells = numbered.unreachableCells;
+  outcome.markers = std::move(numbered.markers);
   return outcome;
 }
 

@@ -8,6 +8,7 @@
 
 #include "domain/DomainTriangulation.h"
 #include "io/Grid.h"
+#include "mesh/GridNumbering.h"
 
 namespace harley::pipeline {
 
@@ -23,5 +24,16 @@ struct GridOutcome {
 };
 
 GridOutcome gridOf(const Domain& domain);
+
+/// The grid's numbering alone (mesh/GridNumbering.h), for a run whose outputs all write from it
+/// (MeshFormat::writesFromNumbering: the HARLEY grid, straight from the mesh): the counts the screen
+/// prints, and what the writer needs, without the grid's points and edges.
+struct GridNumberingOutcome {
+  GridNumbering numbering;
+  std::size_t unreachableCells = 0;
+  std::vector<Marker> markers;
+};
+
+GridNumberingOutcome gridNumberingOf(const Domain& domain);
 
 }  // namespace harley::pipeline

@@ -2,6 +2,7 @@
 
 #include "io/GridFile.h"
 #include "io/MarkerFile.h"
+#include "mesh/MeshGridFile.h"
 #include "pipeline/FoamFormat.h"
 #include "pipeline/SolverFormats.h"
 #include "util/Errors.h"
@@ -16,11 +17,20 @@ class HarleyGridFormat : public MeshFormat {
   std::vector<std::string> extensions() const override { return {".grid", ".dat"}; }
   bool opensAsDocument() const override { return true; }
   bool needsGrid() const override { return true; }
+  bool writesFromNumbering() const override { return true; }
   void write(const std::string& path, const MeshOutput& output) const override {
-    if (!output.grid) throw OutputError("cannot write " + path + ": there is no grid");
-    writeGridFile(path, *output.grid);
+    std::size_t curves = 0;
+    if (output.grid) {
+      writeGridFile(path, *output.grid);
+      curves = output.grid->curveCount();
+    } else if (output.numbering && output.mesh) {
+      writeGridFileOfMesh(path, *output.mesh, *output.numbering);
+      curves = output.numbering->curveCount();
+    } else {
+      throw OutputError("cannot write " + path + ": there is no grid");
+    }
     const std::vector<Marker> markers =
-        markersForCurves({output.markers.begin(), output.markers.end()}, output.grid->curveCount());
+        markersForCurves({output.markers.begin(), output.markers.end()}, curves);
     if (!allDefaultMarkers(markers)) writeMarkerFile(markerSidecarPath(path), markers);
   }
 };

@@ -15,6 +15,7 @@
 #include "io/Grid.h"
 #include "io/Markers.h"
 #include "io/Solution.h"
+#include "mesh/GridNumbering.h"
 #include "mesh/Mesh.h"
 #include "pipeline/FormatRegistry.h"
 #include "util/Progress.h"
@@ -33,6 +34,9 @@ struct SolutionData {
 struct MeshOutput {
   const Mesh* mesh = nullptr;
   const Grid* grid = nullptr;
+  /// The grid's numbering alone (gridNumberingOf), for a format that writes from it
+  /// (MeshFormat::writesFromNumbering) where there is no grid.
+  const GridNumbering* numbering = nullptr;
   const SolutionData* solution = nullptr;  ///< null: no solution
   ProgressObserver* observer = nullptr;    ///< progress and Cancel, for a writer that reports them
   /// One marker per grid curve (GridOutcome::markers); empty or short: the defaults `curve_K`.
@@ -56,6 +60,9 @@ class MeshFormat {
   virtual bool opensAsDocument() const = 0;
   /// True when the writer reads MeshOutput::grid (the grid numbering); false when the mesh is enough.
   virtual bool needsGrid() const = 0;
+  /// True when the writer can do with MeshOutput::numbering and the mesh in place of the grid (the HARLEY
+  /// grid, written straight from the mesh): a run whose every output says so never builds the grid.
+  virtual bool writesFromNumbering() const { return false; }
   /// Writes atomically (nothing is left at `path` on failure); throws OutputError naming the path.
   virtual void write(const std::string& path, const MeshOutput& output) const = 0;
 };
