@@ -6,7 +6,12 @@
 // std::ofstream <<, 17 digits, 1-based indices). Both ratios are printed.
 //
 //   harley_bench_cloud_pipeline [--n N = 1000000] [--reps K = 3] [--no-cgal] [--dir DIR = /tmp] [--phases]
-//                               [--pause S = 0]
+//                               [--pause S = 0] [--replace]
+//
+// Every run writes a new file: the last run's output is removed first, outside the timing. --replace
+// keeps it, so each run replaces the file the same run made in the repetition before (on this machine's
+// root file system, ext4 without a journal mounted with online discard, freeing the old file's blocks
+// waits for their TRIM in the rename: 20-40 ms for the 126 MB grid; docs/performance.md).
 //
 // --pause S: the machine left idle S seconds before every run (harley's and CGAL's alike). On the virtual
 // machines this runs on, memory a process takes right after another freed some is cheap, and after a few
@@ -239,6 +244,7 @@ int main(int argc, char** argv) {
   int reps = 3;
   bool cgal = true, phases = false;
   double pause = 0.0;
+  bool replace = false;
   std::string dir = "/tmp";
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
@@ -250,13 +256,16 @@ int main(int argc, char** argv) {
       cgal = false;
     } else if (a == "--phases") {
       phases = true;
+    } else if (a == "--replace") {
+      replace = true;
     } else if (a == "--pause" && k + 1 < argc) {
       pause = std::atof(argv[++k]);
     } else if (a == "--dir" && k + 1 < argc) {
       dir = argv[++k];
     } else {
-      std::fprintf(stderr, "usage: %s [--n N] [--reps K] [--no-cgal] [--dir DIR] [--phases] [--pause S]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr, "usage: %s [--n N] [--reps K] [--no-cgal] [--dir DIR] [--phases] [--pause S] [--replace]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -274,22 +283,25 @@ int main(int argc, char** argv) {
     std::printf("load average %.2f at the end\n", loadAverage());
     return 0;
   }
-  std::printf("n = %zu, best of %d, %.1f s idle before each run; load average %.2f at the start\n", n, reps,
-              pause, loadAverage());
-  const auto idle = [pause] {
+  std::printf("n = %zu, best of %d, %.1f s idle before each run, %s; load average %.2f at the start\n", n,
+              reps, pause, replace ? "each output replacing the last run's" : "each output a new file",
+              loadAverage());
+  // Before each run, outside its timing: the last output removed (unless --replace), then the idle spell.
+  const auto prepare = [&](const std::string& output) {
+    if (!replace) std::remove(output.c_str());
     if (pause > 0) std::this_thread::sleep_for(std::chrono::duration<double>(pause));
   };
   const std::string outCgal = dir + "/harley-bench-cloud-cgal.txt";
   Measure one, two, reference, wholeJob;
   for (int r = 0; r < reps; ++r) {
-    idle();
+    prepare(out1);
     one.keepBest(runHarley(input, out1, 1));
-    idle();
+    prepare(out2);
     two.keepBest(runHarley(input, out2, 2));
     if (cgal) {
-      idle();
+      prepare(outCgal);
       reference.keepBest(runCgal(n));
-      idle();
+      prepare(outCgal);
       wholeJob.keepBest(runCgalWholeJob(input, outCgal));
     }
   }
