@@ -26,6 +26,7 @@ Grid gridFromNumbering(const Mesh& mesh, const GridNumbering& numbering) {
 
   const std::size_t points = numbering.vertexOfPoint.size();
   const std::size_t pointParts = points < kParallelRecords ? 1 : threadCount();
+  grid.points.reserve(points);
   prefaultSpareCapacity(grid.points, points, pointParts);  // (resize's fill is one thread's)
   grid.points.resize(points);
   runParts(pointParts, [&](std::size_t k) {
@@ -37,8 +38,11 @@ Grid gridFromNumbering(const Mesh& mesh, const GridNumbering& numbering) {
   // The boundary edges first, then the interior ones, each part of the slots writing from the count of
   // those before it.
   const std::size_t boundary = numbering.boundary.size(), edges = numbering.edgeCount();
-  prefaultSpareCapacity(grid.edgeVertices, edges, threadCount());  // (resize's fill is one thread's)
-  prefaultSpareCapacity(grid.edgeCells, edges, threadCount());
+  const std::size_t edgeParts = edges < kParallelRecords ? 1 : threadCount();
+  grid.edgeVertices.reserve(edges);
+  grid.edgeCells.reserve(edges);
+  prefaultSpareCapacity(grid.edgeVertices, edges, edgeParts);  // (resize's fill is one thread's)
+  prefaultSpareCapacity(grid.edgeCells, edges, edgeParts);
   grid.edgeVertices.resize(edges);
   grid.edgeCells.resize(edges);
   for (std::size_t e = 0; e < boundary; ++e) {

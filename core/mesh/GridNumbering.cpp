@@ -76,6 +76,7 @@ void numberPoints(const Mesh& mesh, const std::vector<std::vector<VertexId>>& cu
   prefaultSpareCapacity(newId, nv, parts);
   newId.assign(nv, kNoId);
   std::vector<VertexId>& vertexOf = numbering.vertexOfPoint;
+  vertexOf.reserve(nv);
   numbering.curveStart.push_back(0);
   for (const std::vector<VertexId>& curve : curves) {
     for (VertexId v : curve) {

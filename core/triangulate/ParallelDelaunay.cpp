@@ -87,12 +87,15 @@ void takeShare(std::span<const Point2> input, double xm, std::size_t count, Half
 // Marks the half's triangles that are not final (isFinal 0, their corners in inS), every other one final,
 // by a walk from the ghosts through the triangles the test finds not final, so that only they and their
 // neighbours are tested, not the whole half. It finds every triangle that is not final exactly: for such a
-// triangle t, take a point p of its closed circumdisk on the far side of the line (outside the half's hull,
-// since every point of the half is on its own side). Walking from inside t straight to p crosses triangles
-// whose closed circumdisks all hold p (of two triangles on the two sides of a locally Delaunay edge, the
-// second's circle holds the part of the first's beyond the edge), so none of them is final, and it ends by
-// crossing a hull edge into a ghost. A triangle the test cannot decide but that no such walk reaches is final
-// exactly (it is not among those), so the classification stays a sound one: every triangle marked final is.
+// triangle t, take a point p of its closed circumdisk on the far side of the line (x >= xm for the left
+// half, x <= xm for the right), strictly beyond it where the disk reaches past the line. Walking from inside
+// t straight to p crosses triangles whose closed circumdisks all hold p (of two triangles on the two sides
+// of a locally Delaunay edge, the second's circle holds the part of the first's beyond the edge), so none
+// of them is final. The walk ends at the half's hull: crossing a hull edge into a ghost (p outside the hull,
+// or on a hull edge along the line), or, where p is a point of the right half on the line (a hull vertex:
+// none of the half lies further left), at that vertex, all of whose triangles hold p, a ghost among them.
+// A triangle the test cannot decide but that no such walk reaches is final exactly (it is not among
+// those), so the classification stays a sound one: every triangle marked final is.
 void markNotFinal(const Mesh& mesh, double xm, Half& half) {
   half.isFinal.assign(mesh.triangleSlotCount(), 1);
   half.inS.assign(mesh.vertexCount(), 0);
