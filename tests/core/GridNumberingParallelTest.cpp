@@ -5,16 +5,14 @@
 
 #include "mesh/GridConversion.h"
 #include "support/Generators.h"
+#include "support/ThreadCountScope.h"
 #include "triangulate/Triangulation.h"
 #include "util/Parallel.h"
 
 namespace harley {
 namespace {
 
-struct ThreadCountScope {
-  explicit ThreadCountScope(unsigned n) { setThreadCount(n); }
-  ~ThreadCountScope() { setThreadCount(0); }
-};
+using test::ThreadCountScope;
 
 void expectSameGrid(const Grid& a, const Grid& b) {
   EXPECT_EQ(a.cellCount, b.cellCount);

@@ -16,16 +16,14 @@
 #include "refine/Refinement.h"
 #include "support/Generators.h"
 #include "support/Shapes.h"
+#include "support/ThreadCountScope.h"
 #include "triangulate/Triangulation.h"
 #include "util/Parallel.h"
 
 namespace harley {
 namespace {
 
-struct ThreadCountScope {
-  explicit ThreadCountScope(unsigned n) { setThreadCount(n); }
-  ~ThreadCountScope() { setThreadCount(0); }
-};
+using test::ThreadCountScope;
 
 Mesh cloudMesh(std::size_t n, std::uint64_t seed) {
   TriangulationOptions options;

@@ -9,16 +9,14 @@
 
 #include "mesh/Connectivity.h"
 #include "support/Generators.h"
+#include "support/ThreadCountScope.h"
 #include "triangulate/Triangulation.h"
 #include "util/Parallel.h"
 
 namespace harley {
 namespace {
 
-struct ThreadCountScope {
-  explicit ThreadCountScope(unsigned n) { setThreadCount(n); }
-  ~ThreadCountScope() { setThreadCount(0); }
-};
+using test::ThreadCountScope;
 
 Mesh cloudMesh(std::size_t n, std::uint64_t seed) {
   TriangulationOptions options;

@@ -8,16 +8,14 @@
 #include "io/AtomicFile.h"
 #include "io/GridFile.h"
 #include "io/ParallelFormat.h"
+#include "support/ThreadCountScope.h"
 #include "util/Errors.h"
 #include "util/Parallel.h"
 
 namespace harley {
 namespace {
 
-struct ThreadCountScope {
-  explicit ThreadCountScope(unsigned n) { setThreadCount(n); }
-  ~ThreadCountScope() { setThreadCount(0); }
-};
+using test::ThreadCountScope;
 
 std::string formatted(std::size_t count, unsigned threads) {
   ThreadCountScope scope(threads);

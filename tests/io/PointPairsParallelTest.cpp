@@ -10,6 +10,7 @@
 
 #include "io/PointFile.h"
 #include "io/PointPairsParallel.h"
+#include "support/ThreadCountScope.h"
 #include "util/Errors.h"
 #include "util/Parallel.h"
 
@@ -17,10 +18,7 @@ namespace harley {
 namespace {
 
 // Restores the process's thread count when a test ends.
-struct ThreadCountScope {
-  explicit ThreadCountScope(unsigned n) { setThreadCount(n); }
-  ~ThreadCountScope() { setThreadCount(0); }
-};
+using test::ThreadCountScope;
 
 std::string real(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1e3, 1e3);
