@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "geometry/Predicates.h"
+#include "mesh/Connectivity.h"
 #include "util/Errors.h"
 #include "util/Parallel.h"
 #include "util/Prefault.h"
@@ -106,16 +107,8 @@ void markNotFinal(const Mesh& mesh, double xm, Half& half) {
       if (v != kInfiniteVertex) half.inS[v] = 1;
     pending.push_back(t);
   };
-  // The ghosts, round the hull: a ghost (a, b, inf) is followed by the one across its edge (b, inf).
-  const TriangleId start = mesh.vertexTriangle(kInfiniteVertex);
-  TriangleId g = start;
-  for (std::size_t k = 0; k < mesh.triangleSlotCount(); ++k) {
-    const int gi = mesh.triangle(g).indexOf(kInfiniteVertex);
-    if (gi < 0) break;  // not a ghost: cannot happen in a valid mesh
-    mark(g);
-    g = mesh.triangle(g).n[prev3(gi)];
-    if (g == start) break;
-  }
+  // The ghosts: the triangles round the infinite vertex.
+  forEachTriangleAround(mesh, kInfiniteVertex, [&](TriangleId g, int) { mark(g); });
   while (!pending.empty()) {
     const TriangleId t = pending.back();
     pending.pop_back();

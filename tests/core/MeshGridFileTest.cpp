@@ -25,12 +25,6 @@ namespace {
 
 using test::ThreadCountScope;
 
-Mesh cloudMesh(std::size_t n, std::uint64_t seed) {
-  TriangulationOptions options;
-  options.threads = 1;
-  return triangulatePointCloud(test::uniformPoints(n, seed), options).mesh;
-}
-
 bool counterClockwise(const std::vector<Point2>& curve) {
   double area = 0;
   for (std::size_t k = 0; k < curve.size(); ++k) {
@@ -69,7 +63,7 @@ void expectSameFile(const Mesh& mesh, const GridNumbering& numbering, const std:
 
 TEST(MeshGridFile, APointCloudsFileIsTheGridsFile) {
   for (std::size_t n : {3u, 50u, 60000u}) {
-    const Mesh mesh = cloudMesh(n, n + 5);
+    const Mesh mesh = test::uniformCloudMesh(n, n + 5);
     expectSameFile(mesh, numberPointCloudGrid(mesh), std::to_string(n) + " points");
   }
   const Mesh lattice = [] {
@@ -88,14 +82,14 @@ TEST(MeshGridFile, ADomainsFileIsTheGridsFile) {
   }
   // Cells outside the domain everywhere, and no curves (not a whole grid: its cells' sides on the holes are
   // no edges of it).
-  Mesh holes = cloudMesh(60000, 9);
+  Mesh holes = test::uniformCloudMesh(60000, 9);
   for (TriangleId t = 0; t < holes.triangleSlotCount(); t += 7)
     if (!holes.isGhost(t)) holes.setOutside(t, true);
   expectSameFile(holes, numberDomainGrid(holes, {}), "every 7th slot outside", false);
 }
 
 TEST(MeshGridFile, ANumberingThatMiscountsLeavesTheTargetAsItWas) {
-  const Mesh mesh = cloudMesh(60000, 4);
+  const Mesh mesh = test::uniformCloudMesh(60000, 4);
   GridNumbering numbering = numberPointCloudGrid(mesh);
   numbering.interiorBefore.back() += 1;
   const std::string path = ::testing::TempDir() + "mesh-grid-file-miscounted.grid";

@@ -18,12 +18,6 @@ namespace {
 
 using test::ThreadCountScope;
 
-Mesh cloudMesh(std::size_t n, std::uint64_t seed) {
-  TriangulationOptions options;
-  options.threads = 1;
-  return triangulatePointCloud(test::uniformPoints(n, seed), options).mesh;
-}
-
 // The oracle: cells not reached from the lowest-numbered cell by a breadth-first walk across cell edges.
 std::size_t unreachableByWalk(const Mesh& mesh) {
   std::vector<char> seen(mesh.triangleSlotCount(), 0);
@@ -73,7 +67,7 @@ void expectCountOfTheWalk(const Mesh& mesh, const std::string& what) {
 }
 
 TEST(UnreachableCellsParallel, AWholeCloudHasNone) {
-  const Mesh mesh = cloudMesh(80000, 1);
+  const Mesh mesh = test::uniformCloudMesh(80000, 1);
   ASSERT_EQ(unreachableByWalk(mesh), 0u);
   expectCountOfTheWalk(mesh, "the whole cloud");
 }
@@ -110,7 +104,7 @@ TEST(UnreachableCellsParallel, WithoutOutsideCellsEveryCellIsReachedAsTheWalkFin
 }
 
 TEST(UnreachableCellsParallel, PiecesCutByBandsAreCountedAsTheWalkCountsThem) {
-  Mesh bands = cloudMesh(80000, 2);
+  Mesh bands = test::uniformCloudMesh(80000, 2);
   takeOut(bands, [](const Point2& p) {
     const int x = sideOf(p.x, 0.30, 0.32), y = sideOf(p.y, 0.55, 0.57);
     return x < 0 || y < 0 ? -1 : 2 * x + y;
@@ -119,7 +113,7 @@ TEST(UnreachableCellsParallel, PiecesCutByBandsAreCountedAsTheWalkCountsThem) {
   expectCountOfTheWalk(bands, "two bands");
 
   // Rings round many small islands, so that fills on every thread start in pieces of their own.
-  Mesh islands = cloudMesh(80000, 3);
+  Mesh islands = test::uniformCloudMesh(80000, 3);
   takeOut(islands, [](const Point2& p) {
     const double fx = p.x * 10 - std::floor(p.x * 10), fy = p.y * 10 - std::floor(p.y * 10);
     const double r2 = (fx - 0.5) * (fx - 0.5) + (fy - 0.5) * (fy - 0.5);
@@ -131,7 +125,7 @@ TEST(UnreachableCellsParallel, PiecesCutByBandsAreCountedAsTheWalkCountsThem) {
 }
 
 TEST(UnreachableCellsParallel, AFirstCellCutOffAloneLeavesTheRestUnreachable) {
-  Mesh mesh = cloudMesh(80000, 4);
+  Mesh mesh = test::uniformCloudMesh(80000, 4);
   TriangleId first = 0;
   while (mesh.triangle(first).hasInfinite()) ++first;
   for (TriangleId u : mesh.triangle(first).n)

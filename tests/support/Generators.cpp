@@ -6,6 +6,8 @@
 #include <numbers>
 #include <random>
 
+#include "triangulate/Triangulation.h"
+
 namespace harley::test {
 
 std::vector<Point2> uniformPoints(std::size_t n, std::uint64_t seed, double lo, double hi) {
@@ -128,6 +130,12 @@ double polygonDistance(const Point2& p, const std::vector<Point2>& polygon) {
   for (std::size_t i = 0; i < polygon.size(); ++i)
     best = std::min(best, segmentDistance(p, polygon[i], polygon[(i + 1) % polygon.size()]));
   return best;
+}
+
+Mesh uniformCloudMesh(std::size_t n, std::uint64_t seed) {
+  TriangulationOptions options;
+  options.threads = 1;
+  return triangulatePointCloud(uniformPoints(n, seed), options).mesh;
 }
 
 }  // namespace harley::test

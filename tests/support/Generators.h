@@ -4,10 +4,13 @@
 #include <vector>
 
 #include "geometry/Point.h"
+#include "mesh/Mesh.h"
 
 namespace harley::test {
 
 std::vector<Point2> uniformPoints(std::size_t n, std::uint64_t seed, double lo = 0.0, double hi = 1.0);
+/// The Delaunay mesh of uniformPoints(n, seed), made on one thread (the run in order).
+Mesh uniformCloudMesh(std::size_t n, std::uint64_t seed);
 /// Points in `clusters` Gaussian blobs of standard deviation `sigma` in the unit square.
 std::vector<Point2> gaussianClusters(std::size_t n, std::size_t clusters, double sigma, std::uint64_t seed);
 /// A side x side square lattice with unit spacing (every cell's four corners cocircular).
